@@ -1,0 +1,73 @@
+"""The `.ncap` artifact: resolved circuit + compile options + learned state, loadable without code.
+
+It is a `torch.save` of plain data (dicts, lists, strings, numbers and tensors) read back with
+`torch.load(weights_only=True)`, so opening one never executes or unpickles arbitrary objects.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from .compiler import Compiled, CompileOptions, compile_with_options
+from .errors import CircuitError, Location
+from .loader import load_circuit_data
+
+FORMAT = "ncap-artifact"
+VERSION = 1
+
+
+def save_artifact(compiled: Compiled, path: str | Path) -> Path:
+    """Write atomically: a crash mid-write never leaves a half-written artifact behind."""
+    path = Path(path)
+    payload: dict[str, Any] = {
+        "format": FORMAT,
+        "version": VERSION,
+        "circuit": compiled.circuit.to_dict(),
+        "source": compiled.circuit.file,
+        "options": compiled.options.to_dict(),
+        "parameter_names": list(compiled.module.parameter_names),
+        "state": {"theta": compiled.module.theta.detach().cpu().clone()},
+    }
+    atomic_torch_save(payload, path)
+    return path
+
+
+def atomic_torch_save(payload: Any, path: Path) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        torch.save(payload, tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def load_artifact(path: str | Path) -> Compiled:
+    """Recompile the stored circuit with its stored options and load the stored weights."""
+    path = Path(path)
+    where = Location(str(path))
+    try:
+        payload = torch.load(path, map_location="cpu", weights_only=True)
+    except FileNotFoundError:
+        raise CircuitError(where, "no such artifact file") from None
+    except Exception as exc:  # torch raises many types for a corrupt or foreign file
+        raise CircuitError(where, f"not a readable .ncap artifact ({type(exc).__name__})") from None
+    if not isinstance(payload, dict) or payload.get("format") != FORMAT:
+        raise CircuitError(where, "not an ncap-graph artifact", "make one with ncap-compile -o FILE.ncap")
+    if payload.get("version") != VERSION:
+        raise CircuitError(where, f"artifact version {payload.get('version')} is not supported (expected {VERSION})")
+    circuit = load_circuit_data(payload["circuit"], file=f"{path}#circuit")
+    compiled = compile_with_options(circuit, CompileOptions.from_dict(payload["options"]))
+    names = payload["parameter_names"]
+    if names != compiled.module.parameter_names:
+        raise CircuitError(where, "stored parameters do not match the recompiled circuit", f"stored {names}")
+    with torch.no_grad():
+        compiled.module.theta.copy_(payload["state"]["theta"])
+    return compiled

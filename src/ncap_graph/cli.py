@@ -1,0 +1,96 @@
+"""Command-line shells over the library: parse arguments, call one function, report errors cleanly."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import warnings
+from collections.abc import Callable, Sequence
+
+from .artifact import save_artifact
+from .compiler import compile_circuit
+from .errors import CircuitError
+from .export import graph_to_dot, graph_to_json
+from .summary import summary
+
+
+def run_cli(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None = None) -> int:
+    """Run a CLI body: located errors and bad options print one message and exit 2, never a traceback."""
+
+    def show(message, category, filename, lineno, file=None, line=None):  # noqa: ARG001 (warnings API)
+        print(f"warning: {message}", file=sys.stderr)
+
+    with warnings.catch_warnings():
+        warnings.showwarning = show
+        try:
+            return main(argv)
+        except CircuitError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        except (ValueError, KeyError) as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 2
+        except KeyboardInterrupt:
+            print("interrupted", file=sys.stderr)
+            return 130
+
+
+def _compile_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="ncap-compile",
+        description="Validate a connectome YAML, compile it into a torch network, print its summary.",
+    )
+    parser.add_argument("circuit", help="connectome YAML file, e.g. connectomes/swimmer.yaml")
+    parser.add_argument("--joints", type=int, default=5, help="body joints (links - 1); default 5")
+    parser.add_argument("--turn-joints", type=int, help="head joints taking turn commands (constant turn_joints)")
+    parser.add_argument(
+        "--modules", default="", help="modules to switch on, comma-separated (e.g. speed,turn; -name switches one off)"
+    )
+    parser.add_argument("--no-weight-sharing", action="store_true", help="one parameter per synapse instance")
+    parser.add_argument("--unsigned", action="store_true", help="drop sign constraints (every group unsigned)")
+    parser.add_argument("--init", choices=("constant", "uniform"), default="constant")
+    parser.add_argument("--seed", type=int, default=0, help="seed for random initialisations")
+    parser.add_argument("--set", action="append", default=[], metavar="NAME=INT", help="override a circuit constant")
+    parser.add_argument("--execution", choices=("auto", "dense", "sparse"), default="auto")
+    parser.add_argument("-o", "--output", help="write the compiled artifact (.ncap)")
+    parser.add_argument(
+        "--format",
+        choices=("table", "json", "dot"),
+        default="table",
+        help="print the summary table (default) or the instanced graph as JSON or DOT",
+    )
+    return parser
+
+
+def compile_main(argv: Sequence[str] | None = None) -> int:
+    args = _compile_parser().parse_args(argv)
+    constants = {}
+    for item in args.set:
+        name, sep, value = item.partition("=")
+        if not sep or not value.strip().lstrip("-").isdigit():
+            raise ValueError(f"--set expects NAME=INTEGER, got {item!r}")
+        constants[name.strip()] = int(value)
+    compiled = compile_circuit(
+        args.circuit,
+        joints=args.joints,
+        turn_joints=args.turn_joints,
+        modules=[m.strip() for m in args.modules.split(",") if m.strip()],
+        weight_sharing=not args.no_weight_sharing,
+        sign_constraints=not args.unsigned,
+        init=args.init,
+        seed=args.seed,
+        constants=constants,
+        execution=args.execution,
+    )
+    text = {"table": summary, "json": lambda c: graph_to_json(c.graph), "dot": lambda c: graph_to_dot(c.graph)}[args.format](
+        compiled
+    )
+    sys.stdout.write(text)
+    if args.output:
+        path = save_artifact(compiled, args.output)
+        print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def ncap_compile() -> None:
+    sys.exit(run_cli(compile_main))

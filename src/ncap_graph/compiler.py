@@ -1,0 +1,127 @@
+"""compile_circuit: spec -> instanced graph -> layered plan -> torch module, in one call."""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Iterable, Mapping
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import networkx as nx
+import torch
+
+from .errors import CircuitError, CircuitWarning, Location
+from .instance import check_graph, instantiate, resolve_constants, resolve_modules
+from .loader import load_circuit
+from .module import CircuitModule, Execution
+from .plan import Init, Plan, make_plan
+from .spec import Circuit
+
+
+@dataclass(frozen=True)
+class CompileOptions:
+    """Everything besides the circuit that decides the compiled network (ablations included)."""
+
+    joints: int
+    modules: tuple[str, ...] = ()  # modules switched on, resolved against the circuit's defaults
+    constants: tuple[tuple[str, int], ...] = ()
+    weight_sharing: bool = True
+    sign_constraints: bool = True
+    init: Init = "constant"
+    seed: int = 0
+    execution: Execution = "auto"
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["modules"] = list(self.modules)
+        d["constants"] = dict(self.constants)
+        return d
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> CompileOptions:
+        d = dict(data)
+        d["modules"] = tuple(d.get("modules", ()))
+        d["constants"] = tuple(sorted(dict(d.get("constants", {})).items()))
+        return cls(**d)
+
+
+@dataclass
+class Compiled:
+    """A compiled circuit: the graph (for drawing), the plan (for embedding), the module (for running)."""
+
+    circuit: Circuit
+    options: CompileOptions
+    graph: nx.DiGraph
+    plan: Plan
+    module: CircuitModule
+    warnings: list[str] = field(default_factory=list)
+
+    @property
+    def n_parameters(self) -> int:
+        return len(self.plan.parameters)
+
+
+def compile_circuit(
+    circuit: Circuit | str | Path,
+    joints: int,
+    turn_joints: int | None = None,
+    modules: Iterable[str] | Mapping[str, bool] | None = None,
+    weight_sharing: bool = True,
+    sign_constraints: bool = True,
+    init: Init = "constant",
+    seed: int = 0,
+    constants: Mapping[str, int] | None = None,
+    execution: Execution = "auto",
+) -> Compiled:
+    """Compile a circuit (a Circuit or a YAML path) for a body with `joints` joints.
+
+    `turn_joints` is shorthand for the constant of that name; `modules` switches optional modules
+    on (see `resolve_modules`); sharing, sign constraints and init are the ablations.
+    """
+    if not isinstance(circuit, Circuit):
+        circuit = load_circuit(circuit)
+    overrides = dict(constants or {})
+    if turn_joints is not None:
+        overrides["turn_joints"] = turn_joints
+    values = resolve_constants(circuit, overrides)
+    enabled = resolve_modules(circuit, modules)
+    options = CompileOptions(
+        joints=joints,
+        modules=tuple(m.name for m in circuit.modules if m.name in enabled),
+        constants=tuple(sorted(values.items())),
+        weight_sharing=weight_sharing,
+        sign_constraints=sign_constraints,
+        init=init,
+        seed=seed,
+        execution=execution,
+    )
+    return compile_with_options(circuit, options)
+
+
+def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
+    modules = {m.name: m.name in options.modules for m in circuit.modules}
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", CircuitWarning)
+        graph = instantiate(circuit, options.joints, modules, dict(options.constants))
+        check_graph(circuit, graph, unreachable="warn")
+    messages = [str(w.message) for w in caught if issubclass(w.category, CircuitWarning)]
+    if not any(d["role"] == "output" for _, d in graph.nodes(data=True)):
+        raise CircuitError(Location(circuit.file, None, "modules"), "no output neuron is left with these modules")
+    plan = make_plan(circuit, graph, options.weight_sharing, options.sign_constraints, options.init, options.seed)
+    sign = {p.name: p.sign for p in plan.parameters}
+    for (u, v), name in plan.edge_parameter.items():
+        graph.edges[u, v].update(parameter=name, sign=sign[name])  # 'unsigned' when constraints are off
+    module = CircuitModule(plan, execution=options.execution)
+    return Compiled(circuit, options, graph, plan, module, messages)
+
+
+def set_weights(module: CircuitModule, values: Mapping[str, float | torch.Tensor]) -> None:
+    """Assign learnable parameters by name (raw values: a wrong sign is clamped in forward)."""
+    unknown = [k for k in values if k not in module.parameter_names]
+    if unknown:
+        raise KeyError(f"unknown parameter(s) {unknown}; this circuit has {module.parameter_names}")
+    params = module.params
+    with torch.no_grad():
+        for name, value in values.items():
+            params[name].copy_(torch.as_tensor(value, dtype=module.theta.dtype).reshape(1))

@@ -1,0 +1,175 @@
+"""Instantiate a circuit spec for a body: one graph node per neuron instance, one edge per synapse."""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Iterable, Mapping
+
+import networkx as nx
+
+from .errors import CircuitError, CircuitWarning, Location, did_you_mean
+from .spec import Circuit, IndexMap, NeuronClass, Synapse
+
+
+def node_id(cls: NeuronClass, joint: int | None) -> str:
+    return f"{cls.name}[{joint}]" if cls.per_joint else cls.name
+
+
+def resolve_modules(circuit: Circuit, modules: Iterable[str] | Mapping[str, bool] | None) -> frozenset[str]:
+    """Modules switched on: the defaults, changed by `modules`.
+
+    `modules` is a list of names to switch on (a leading '-' switches one off; an unambiguous
+    prefix such as 'speed' for 'speed_control' is enough) or a mapping of name to on/off.
+    """
+    enabled = {m.name for m in circuit.modules if m.default}
+    names = [m.name for m in circuit.modules]
+    items = modules.items() if isinstance(modules, Mapping) else ((m.lstrip("-"), not m.startswith("-")) for m in modules or ())
+    for raw, on in items:
+        matches = [n for n in names if n == raw] or [n for n in names if n.startswith(raw)]
+        if len(matches) != 1:
+            hint = f"ambiguous: {', '.join(matches)}" if matches else did_you_mean(raw, names)
+            raise CircuitError(Location(circuit.file, None, "modules"), f"unknown module '{raw}'", hint)
+        (enabled.add if on else enabled.discard)(matches[0])
+    return frozenset(enabled)
+
+
+def resolve_constants(circuit: Circuit, overrides: Mapping[str, int] | None = None) -> dict[str, int]:
+    constants = dict(circuit.constants)
+    for key, value in (overrides or {}).items():
+        if key not in constants:
+            raise CircuitError(
+                Location(circuit.file, None, "constants"), f"unknown constant '{key}'", did_you_mean(key, constants)
+            )
+        if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+            raise CircuitError(
+                Location(circuit.file, None, f"constants.{key}"), f"expected a non-negative integer, got {value!r}"
+            )
+        constants[key] = value
+    return constants
+
+
+def instantiate(
+    circuit: Circuit,
+    joints: int,
+    modules: Iterable[str] | Mapping[str, bool] | None = None,
+    constants: Mapping[str, int] | None = None,
+) -> nx.DiGraph:
+    """The instanced graph for a body with `joints` joints.
+
+    Nodes carry class, joint, role, activation, bias, side, label and source; edges carry the
+    synapse index, group, sign, fixed weight and provenance note. Drawing and compiling read this.
+    """
+    if not isinstance(joints, int) or joints < 1:
+        raise CircuitError(Location(circuit.file, None, "joints"), f"joints must be a positive integer, got {joints!r}")
+    enabled = resolve_modules(circuit, modules)
+    values = resolve_constants(circuit, constants)
+    graph = nx.DiGraph(circuit=circuit.name, joints=joints, modules=sorted(enabled), constants=values)
+    live = {n.name: n for n in circuit.neurons if n.module is None or n.module in enabled}
+    for cls in live.values():
+        for joint in range(joints) if cls.per_joint else (None,):
+            source = cls.source
+            period = None
+            if source is not None and source.period is not None:
+                period = values[source.period] if isinstance(source.period, str) else source.period
+            graph.add_node(
+                node_id(cls, joint),
+                cls=cls.name,
+                joint=joint,
+                role=cls.role,
+                activation=cls.activation,
+                bias=cls.bias,
+                side=cls.side,
+                label=cls.label,
+                module=cls.module,
+                source=None if source is None else source.kind,
+                signal=None if source is None else source.signal,
+                period=period,
+                phase=None if source is None else source.phase,
+            )
+    graph.graph["synapses"] = []  # indices of the synapse declarations in force
+    for index, syn in enumerate(circuit.synapses):
+        if syn.pre not in live or syn.post not in live or (syn.module is not None and syn.module not in enabled):
+            continue
+        graph.graph["synapses"].append(index)
+        pre, post = live[syn.pre], live[syn.post]
+        for a, b in _index_pairs(circuit, syn, pre, post, joints, values):
+            u, v = node_id(pre, a), node_id(post, b)
+            if graph.has_edge(u, v):
+                first = graph.edges[u, v]["synapse"]
+                raise CircuitError(
+                    Location(circuit.file, syn.line, f"synapses[{index}]"),
+                    f"synapse {u} -> {v} is declared twice",
+                    f"also by synapses[{first}]",
+                )
+            graph.add_edge(
+                u,
+                v,
+                synapse=index,
+                group=syn.group,
+                weight=syn.weight,
+                sign=circuit.group(syn.group).sign if syn.group else syn.resolved_sign,
+                note=syn.note,
+                module=syn.module or post.module or pre.module,
+            )
+    return graph
+
+
+def _index_pairs(
+    circuit: Circuit, syn: Synapse, pre: NeuronClass, post: NeuronClass, joints: int, constants: Mapping[str, int]
+) -> list[tuple[int | None, int | None]]:
+    """(pre joint, post joint) pairs of a synapse; None stands for a single neuron's index."""
+    m: IndexMap = syn.map
+    pre_idx = list(range(joints)) if pre.per_joint else [None]
+    post_idx = list(range(joints)) if post.per_joint else [None]
+    if m.kind == "same":
+        return [(i, i) for i in post_idx]
+    if m.kind == "previous":
+        return [(i - 1, i) for i in range(1, joints)]
+    if m.kind == "next":
+        return [(i + 1, i) for i in range(joints - 1)]
+    if m.kind == "head":
+        return [(0 if pre.per_joint else None, 0)]
+    if m.kind == "first":
+        count = constants[m.count] if isinstance(m.count, str) else m.count
+        return [(None, i) for i in range(min(count, joints))]
+    if m.kind == "all":
+        return [(a, b) for a in pre_idx for b in post_idx]
+    pairs = []
+    for a, b in m.pairs:
+        for value, per in ((a, pre.per_joint), (b, post.per_joint)):
+            if per and not -joints <= value < joints:
+                raise CircuitError(
+                    Location(circuit.file, syn.line, "map.pairs"),
+                    f"joint index {value} is out of range for a body with {joints} joints",
+                )
+        pairs.append((a % joints if pre.per_joint else None, b % joints if post.per_joint else None))
+    return pairs
+
+
+def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") -> None:
+    """Cycles are always an error; outputs that no input reaches are an error or a warning."""
+    try:
+        cycle = nx.find_cycle(graph)
+    except nx.NetworkXNoCycle:
+        cycle = None
+    if cycle:
+        involved = sorted({graph.edges[u, v]["synapse"] for u, v in cycle})
+        path = " -> ".join([u for u, _ in cycle] + [cycle[0][0]])
+        others = ", ".join(f"synapses[{k}] (line {circuit.synapses[k].line})" for k in involved[:-1])
+        raise CircuitError(
+            Location(circuit.file, circuit.synapses[involved[-1]].line, f"synapses[{involved[-1]}]"),
+            f"the synapses form a cycle: {path}",
+            "a feed-forward circuit is required; the cycle also runs through " + others
+            if others
+            else "a feed-forward circuit is required",
+        )
+    inputs = [n for n, d in graph.nodes(data=True) if d["role"] == "input"]
+    reached = set(inputs).union(*(nx.descendants(graph, n) for n in inputs)) if inputs else set()
+    for node, data in graph.nodes(data=True):
+        if data["role"] == "output" and node not in reached:
+            cls = circuit.neuron(data["cls"])
+            location = Location(circuit.file, cls.line, f"neurons.{cls.name}")
+            message = f"output {node} is reached by no input"
+            if unreachable == "error":
+                raise CircuitError(location, message, "add a synapse path from an input to it")
+            warnings.warn(CircuitWarning(f"{location}: {message}"), stacklevel=3)

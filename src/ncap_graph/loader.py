@@ -1,0 +1,441 @@
+"""Load and validate circuit files: every mistake is reported with file, line, key and a hint."""
+
+from __future__ import annotations
+
+import re
+import warnings
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+from .errors import CircuitError, CircuitWarning, Location, did_you_mean
+from .spec import (
+    ACTIVATIONS,
+    MAPS,
+    ROLES,
+    SIDES,
+    SIGNS,
+    SOURCES,
+    Circuit,
+    Group,
+    IndexMap,
+    Module,
+    NeuronClass,
+    Source,
+    Synapse,
+)
+from .yaml_source import line_of, load_located
+
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_TOP_KEYS = ("name", "description", "reference", "constants", "modules", "neurons", "groups", "synapses")
+_NEURON_KEYS = ("role", "per", "activation", "bias", "source", "signal", "period", "phase", "module", "side", "label", "doc")
+_GROUP_KEYS = ("sign", "init", "init_range", "doc")
+_MODULE_KEYS = ("default", "doc")
+_SYNAPSE_KEYS = ("from", "to", "map", "group", "weight", "sign", "module", "note")
+
+
+def load_circuit(path: str | Path) -> Circuit:
+    """Read and validate a circuit YAML file."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise CircuitError(Location(str(path)), f"cannot read the circuit file: {exc.strerror}") from None
+    return load_circuit_text(text, str(path))
+
+
+def load_circuit_text(text: str, file: str | None = None) -> Circuit:
+    return load_circuit_data(load_located(text, file), file)
+
+
+def load_circuit_data(data: Any, file: str | None = None) -> Circuit:
+    """Validate parsed YAML (or plain dicts, e.g. from an artifact) into a Circuit."""
+    circuit = _Reader(file).circuit(data)
+    _check_instances(circuit)
+    return circuit
+
+
+class _Reader:
+    """Turns located YAML data into spec objects, raising located errors."""
+
+    def __init__(self, file: str | None):
+        self.file = file
+
+    def error(self, container: Any, key: str | int | None, path: str, message: str, hint: str | None = None) -> CircuitError:
+        return CircuitError(Location(self.file, line_of(container, key), path), message, hint)
+
+    def fields(self, data: Any, path: str, allowed: tuple[str, ...], required: tuple[str, ...] = ()) -> Mapping[str, Any]:
+        if not isinstance(data, Mapping):
+            raise self.error(data, None, path, f"expected a mapping of fields, got {_kind(data)}")
+        for key in data:
+            if key not in allowed:
+                raise self.error(data, key, f"{path}.{key}", f"unknown field '{key}'", did_you_mean(key, allowed))
+        for key in required:
+            if key not in data:
+                raise self.error(data, None, path, f"missing required field '{key}'")
+        return data
+
+    def value(self, data: Mapping[str, Any], key: str, path: str, check: Callable[[Any], bool], expected: str) -> Any:
+        value = data[key]
+        if not check(value):
+            raise self.error(data, key, f"{path}.{key}", f"expected {expected}, got {_kind(value)} {value!r}")
+        return value
+
+    def choice(self, data: Mapping[str, Any], key: str, path: str, options: tuple[str, ...]) -> str:
+        value = data[key]
+        if value not in options:
+            raise self.error(data, key, f"{path}.{key}", f"'{value}' is not valid here", did_you_mean(value, options))
+        return value
+
+    def name(self, container: Any, key: str, path: str) -> str:
+        if not _NAME.match(key):
+            raise self.error(container, key, path, f"'{key}' is not a valid name", "use letters, digits and _")
+        return key
+
+    def text(self, data: Mapping[str, Any], key: str, path: str) -> str:
+        if key not in data or data[key] is None:
+            return ""
+        return str(self.value(data, key, path, lambda v: isinstance(v, str | int | float), "text"))
+
+    def circuit(self, data: Any) -> Circuit:
+        top = self.fields(data, "", _TOP_KEYS, ("neurons", "synapses"))
+        name = self.text(top, "name", "") or (Path(self.file).stem if self.file else "circuit")
+        constants = self.constants(top.get("constants") or {}, top)
+        modules = self.modules(top.get("modules") or {}, top)
+        module_names = [m.name for m in modules]
+        neurons = self.neurons(top["neurons"], top, module_names, dict(constants))
+        groups = self.groups(top.get("groups") or {}, top)
+        synapses = self.synapses(top["synapses"], top, neurons, groups, module_names, dict(constants))
+        circuit = Circuit(
+            name=name,
+            neurons=tuple(neurons.values()),
+            synapses=synapses,
+            groups=tuple(groups.values()),
+            modules=modules,
+            constants=constants,
+            description=self.text(top, "description", "description").strip(),
+            reference=self.text(top, "reference", "reference").strip(),
+            file=self.file,
+        )
+        self.warn_unused(circuit)
+        return circuit
+
+    def constants(self, data: Any, top: Any) -> tuple[tuple[str, int], ...]:
+        if not isinstance(data, Mapping):
+            raise self.error(top, "constants", "constants", "expected a mapping of name: integer")
+        for key in data:
+            self.name(data, key, f"constants.{key}")
+            self.value(data, key, f"constants.{key}", _is_count, "a non-negative integer")
+        return tuple(data.items())
+
+    def modules(self, data: Any, top: Any) -> tuple[Module, ...]:
+        if not isinstance(data, Mapping):
+            raise self.error(top, "modules", "modules", "expected a mapping of module name: {default, doc}")
+        out = []
+        for key, body in data.items():
+            path = f"modules.{key}"
+            self.name(data, key, path)
+            if body is None:
+                body = {}
+            body = self.fields(body, path, _MODULE_KEYS)
+            default = self.value(body, "default", path, _is_bool, "on or off") if "default" in body else False
+            out.append(Module(key, default=default, doc=self.text(body, "doc", path)))
+        return tuple(out)
+
+    def ref(self, data: Mapping[str, Any], key: str, path: str, names: Mapping[str, Any] | list[str], what: str) -> str:
+        value = data[key]
+        if value not in names:
+            raise self.error(data, key, f"{path}.{key}", f"unknown {what} '{value}'", did_you_mean(value, names))
+        return value
+
+    def count(self, data: Mapping[str, Any], key: str, path: str, constants: dict[str, int]) -> int | str:
+        value = data[key]
+        if isinstance(value, str):
+            return self.ref(data, key, path, constants, "constant")
+        if not _is_count(value) or value < 1:
+            raise self.error(data, key, f"{path}.{key}", f"expected a positive integer or a constant's name, got {value!r}")
+        return value
+
+    def neurons(self, data: Any, top: Any, modules: list[str], constants: dict[str, int]) -> dict[str, NeuronClass]:
+        if not isinstance(data, Mapping) or not data:
+            raise self.error(top, "neurons", "neurons", "expected a non-empty mapping of neuron class name: fields")
+        out: dict[str, NeuronClass] = {}
+        for key, body in data.items():
+            path = f"neurons.{key}"
+            self.name(data, key, path)
+            body = self.fields(body, path, _NEURON_KEYS, ("role",))
+            role = self.choice(body, "role", path, ROLES)
+            per_joint = False
+            if "per" in body:
+                per_joint = self.choice(body, "per", path, ("joint", "single")) == "joint"
+            source = None
+            if role == "input":
+                for forbidden in ("activation", "bias"):
+                    if forbidden in body:
+                        raise self.error(
+                            body,
+                            forbidden,
+                            f"{path}.{forbidden}",
+                            f"an input neuron takes no '{forbidden}'",
+                            "its value is its source",
+                        )
+                if "source" not in body:
+                    raise self.error(body, None, path, "missing required field 'source' for an input", did_you_mean("", SOURCES))
+                source = self.source(body, path, constants, per_joint)
+            else:
+                for forbidden in ("source", "signal", "period", "phase"):
+                    if forbidden in body:
+                        raise self.error(
+                            body, forbidden, f"{path}.{forbidden}", f"only inputs take '{forbidden}'", "set role: input"
+                        )
+            default_activation = {"input": "identity", "hidden": "graded", "output": "identity"}[role]
+            activation = self.choice(body, "activation", path, ACTIVATIONS) if "activation" in body else default_activation
+            bias = float(self.value(body, "bias", path, _is_number, "a number")) if "bias" in body else 0.0
+            module = self.ref(body, "module", path, modules, "module") if "module" in body else None
+            side = self.choice(body, "side", path, SIDES) if "side" in body else None
+            out[key] = NeuronClass(
+                name=key,
+                role=role,
+                per_joint=per_joint,
+                activation=activation,
+                bias=bias,
+                source=source,
+                module=module,
+                side=side,
+                label=self.text(body, "label", path) or None,
+                doc=self.text(body, "doc", path),
+                line=line_of(data, key),
+            )
+        if not any(n.role == "output" for n in out.values()):
+            raise self.error(data, None, "neurons", "the circuit has no output neuron", "give one class role: output")
+        return out
+
+    def source(self, body: Mapping[str, Any], path: str, constants: dict[str, int], per_joint: bool) -> Source:
+        kind = self.choice(body, "source", path, SOURCES)
+        allowed = {"joint_angle": (), "oscillator": ("period", "phase"), "control": ("signal",)}[kind]
+        for key in ("signal", "period", "phase"):
+            if key in body and key not in allowed:
+                raise self.error(body, key, f"{path}.{key}", f"a '{kind}' source takes no '{key}'")
+        if kind == "joint_angle":
+            if not per_joint:
+                raise self.error(body, "source", f"{path}.source", "a joint_angle input must be per joint", "add per: joint")
+            return Source(kind)
+        if per_joint:
+            raise self.error(body, "per", f"{path}.per", f"a '{kind}' input is a single neuron", "remove per: joint")
+        if kind == "oscillator":
+            for key in ("period", "phase"):
+                if key not in body:
+                    raise self.error(body, None, path, f"missing required field '{key}' for an oscillator")
+            period = self.count(body, "period", path, constants)
+            if isinstance(period, int) and period < 2:
+                raise self.error(body, "period", f"{path}.period", "an oscillator period must be at least 2 steps")
+            return Source(kind, period=period, phase=self.choice(body, "phase", path, SIDES))
+        signal = self.text(body, "signal", path) or path.rsplit(".", 1)[-1]
+        return Source(kind, signal=signal)
+
+    def groups(self, data: Any, top: Any) -> dict[str, Group]:
+        if not isinstance(data, Mapping):
+            raise self.error(top, "groups", "groups", "expected a mapping of group name: {sign, init, init_range}")
+        out: dict[str, Group] = {}
+        for key, body in data.items():
+            path = f"groups.{key}"
+            self.name(data, key, path)
+            body = self.fields(body, path, _GROUP_KEYS, ("sign",))
+            sign = self.choice(body, "sign", path, SIGNS)
+            init = None
+            if "init" in body:
+                init = float(self.value(body, "init", path, _is_number, "a number"))
+                if not _sign_allows(sign, init):
+                    raise self.error(body, "init", f"{path}.init", f"init {init:g} contradicts sign '{sign}'")
+            init_range = None
+            if "init_range" in body:
+                pair = self.value(
+                    body,
+                    "init_range",
+                    path,
+                    lambda v: isinstance(v, list) and len(v) == 2 and all(_is_number(x) for x in v) and v[0] <= v[1],
+                    "[low, high] with low <= high",
+                )
+                init_range = (float(pair[0]), float(pair[1]))
+                if not (_sign_allows(sign, init_range[0]) and _sign_allows(sign, init_range[1])):
+                    raise self.error(
+                        body, "init_range", f"{path}.init_range", f"range {list(init_range)} contradicts sign '{sign}'"
+                    )
+            out[key] = Group(key, sign, init, init_range, self.text(body, "doc", path), line=line_of(data, key))
+        return out
+
+    def synapses(
+        self,
+        data: Any,
+        top: Any,
+        neurons: dict[str, NeuronClass],
+        groups: dict[str, Group],
+        modules: list[str],
+        constants: dict[str, int],
+    ) -> tuple[Synapse, ...]:
+        if not isinstance(data, list) or not data:
+            raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses")
+        out: list[Synapse] = []
+        seen: dict[tuple[str, str, IndexMap], int] = {}
+        for index, body in enumerate(data):
+            path = f"synapses[{index}]"
+            if not isinstance(body, Mapping):
+                raise self.error(data, index, path, f"expected a mapping {{from, to, ...}}, got {_kind(body)}")
+            body = self.fields(body, path, _SYNAPSE_KEYS, ("from", "to"))
+            pre = neurons[self.ref(body, "from", path, neurons, "neuron class")]
+            post = neurons[self.ref(body, "to", path, neurons, "neuron class")]
+            if post.role == "input":
+                raise self.error(body, "to", f"{path}.to", f"'{post.name}' is an input; nothing may synapse onto it")
+            index_map = self.index_map(body, path, pre, post, constants)
+            if ("group" in body) == ("weight" in body):
+                raise self.error(body, None, path, "a synapse needs exactly one of 'group' (learnable) or 'weight' (fixed)")
+            group = self.ref(body, "group", path, groups, "group") if "group" in body else None
+            weight = float(self.value(body, "weight", path, _is_number, "a number")) if "weight" in body else None
+            sign = self.choice(body, "sign", path, SIGNS) if "sign" in body else None
+            if sign is not None and weight is not None and not _sign_allows(sign, weight):
+                raise self.error(
+                    body, "weight", f"{path}.weight", f"fixed weight {weight:g} contradicts the declared sign '{sign}'"
+                )
+            if sign is not None and group is not None and groups[group].sign != sign:
+                raise self.error(
+                    body,
+                    "sign",
+                    f"{path}.sign",
+                    f"declared sign '{sign}' contradicts group '{group}', which is {groups[group].sign}",
+                )
+            module = self.ref(body, "module", path, modules, "module") if "module" in body else None
+            synapse = Synapse(
+                pre.name,
+                post.name,
+                index_map,
+                group=group,
+                weight=weight,
+                sign=sign,
+                module=module,
+                note=self.text(body, "note", path),
+                line=line_of(data, index),
+            )
+            key = (pre.name, post.name, index_map)
+            if key in seen:
+                raise self.error(
+                    data, index, path, f"duplicate synapse {pre.name} -> {post.name}", f"same as synapses[{seen[key]}]"
+                )
+            seen[key] = index
+            out.append(synapse)
+        return tuple(out)
+
+    def index_map(
+        self, body: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass, constants: dict[str, int]
+    ) -> IndexMap:
+        key = f"{path}.map"
+        if "map" not in body:
+            return IndexMap("same" if pre.per_joint and post.per_joint else "all")
+        raw = body["map"]
+        if isinstance(raw, str):
+            kind = self.choice(body, "map", path, tuple(m for m in MAPS if m not in ("first", "pairs")))
+            index_map = IndexMap(kind)
+        elif isinstance(raw, Mapping) and len(raw) == 1 and next(iter(raw)) in ("first", "pairs"):
+            kind = next(iter(raw))
+            if kind == "first":
+                index_map = IndexMap("first", count=self.count(raw, "first", key, constants))
+            else:
+                pairs = self.value(
+                    raw,
+                    "pairs",
+                    key,
+                    lambda v: (
+                        isinstance(v, list)
+                        and bool(v)
+                        and all(isinstance(p, list) and len(p) == 2 and all(_is_int(i) for i in p) for p in v)
+                    ),
+                    "a non-empty list of [pre index, post index] pairs",
+                )
+                index_map = IndexMap("pairs", pairs=tuple((int(a), int(b)) for a, b in pairs))
+        else:
+            raise self.error(
+                body, "map", key, f"expected one of {', '.join(MAPS[:5])}, {{first: k}} or {{pairs: [[i, j], ...]}}, got {raw!r}"
+            )
+        problem = _map_problem(index_map, pre, post)
+        if problem:
+            raise self.error(body, "map", key, problem)
+        return index_map
+
+    def warn_unused(self, circuit: Circuit) -> None:
+        used_pre = {s.pre for s in circuit.synapses}
+        used_groups = {s.group for s in circuit.synapses}
+        for n in circuit.neurons:
+            if n.role == "input" and n.name not in used_pre:
+                warnings.warn(
+                    CircuitWarning(f"{Location(self.file, n.line, f'neurons.{n.name}')}: input '{n.name}' feeds nothing"),
+                    stacklevel=4,
+                )
+        for g in circuit.groups:
+            if g.name not in used_groups:
+                warnings.warn(
+                    CircuitWarning(f"{Location(self.file, g.line, f'groups.{g.name}')}: group '{g.name}' is used by no synapse"),
+                    stacklevel=4,
+                )
+
+
+def _map_problem(index_map: IndexMap, pre: NeuronClass, post: NeuronClass) -> str | None:
+    """Why an index map makes no sense between these classes, or None."""
+    kind = index_map.kind
+    per = {True: "per joint", False: "single"}
+    if kind in ("same", "previous", "next") and not (pre.per_joint and post.per_joint):
+        return (
+            f"map '{kind}' pairs joint indices, but '{pre.name}' is {per[pre.per_joint]} and "
+            f"'{post.name}' is {per[post.per_joint]}; use 'all' or 'head' for single neurons"
+        )
+    if kind in ("head", "first") and not post.per_joint:
+        return f"map '{kind}' selects joints of the target, but '{post.name}' is a single neuron; use 'all'"
+    if kind == "first" and pre.per_joint:
+        return f"map 'first' broadcasts a single neuron; '{pre.name}' is per joint (use 'pairs')"
+    if kind == "pairs":
+        for a, b in index_map.pairs:
+            if (not pre.per_joint and a not in (0, -1)) or (not post.per_joint and b not in (0, -1)):
+                return f"pair [{a}, {b}] indexes a single neuron with something other than 0"
+    return None
+
+
+def _check_instances(circuit: Circuit) -> None:
+    """Cycles and unreachable outputs show up on instances; check a small body with default modules."""
+    from .instance import check_graph, instantiate
+
+    joints = 3 + max((max(abs(a), abs(b)) for s in circuit.synapses for a, b in s.map.pairs), default=0)
+    joints = max([joints] + [v + 1 for _, v in circuit.constants])
+    graph = instantiate(circuit, joints=joints)
+    check_graph(circuit, graph, unreachable="error")
+
+
+def _kind(value: Any) -> str:
+    if isinstance(value, Mapping):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, str):
+        return "text"
+    return "nothing" if value is None else type(value).__name__
+
+
+def _is_bool(v: Any) -> bool:
+    return isinstance(v, bool)
+
+
+def _is_int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _is_count(v: Any) -> bool:
+    return _is_int(v) and v >= 0
+
+
+def _is_number(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
+
+
+def _sign_allows(sign: str, value: float) -> bool:
+    return sign == "unsigned" or (sign == "excitatory" and value >= 0) or (sign == "inhibitory" and value <= 0)

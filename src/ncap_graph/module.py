@@ -1,0 +1,259 @@
+"""The compiled torch module: a few batched matrix products, no Python loop over joints or synapses."""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+import torch
+from torch import Tensor, nn
+
+from .plan import Plan
+
+Execution = Literal["auto", "dense", "sparse"]
+_SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf)}
+_ACTIVATE = {
+    "graded": lambda x: x.clamp(0.0, 1.0),
+    "relu": torch.relu,
+    "identity": lambda x: x,
+    "tanh": torch.tanh,
+    "sigmoid": torch.sigmoid,
+}
+_ACTIVATE_INPLACE = {
+    "graded": lambda x: x.clamp_(0.0, 1.0),
+    "relu": torch.relu_,
+    "identity": lambda x: x,
+    "tanh": torch.tanh_,
+    "sigmoid": torch.sigmoid_,
+}
+# Above this many matrix entries and below this density a layer runs as CSR (see bench/scale.py).
+SPARSE_MIN_ENTRIES = 65_536
+SPARSE_MAX_DENSITY = 0.02
+
+
+@dataclass
+class _Layer:
+    """Per-layer execution recipe; tensors are re-fetched from buffers after `.to()`."""
+
+    index: int
+    shape: tuple[int, int]
+    sparse: bool
+    dense_offset: int
+    segments: tuple[tuple[int, int, str], ...]  # (start row, end row, activation)
+    has_bias: bool
+
+
+class CircuitModule(nn.Module):
+    """A compiled circuit.
+
+    Drop-in for the seed notebook's `SwimmerModule`: `forward(joint_pos, right_control,
+    left_control, speed_control, timesteps)` maps joint positions in [-1, 1] of shape (..., N) to
+    outputs of shape (..., n_outputs). Learnable weights live in one vector `theta`; `params`
+    addresses them by name.
+    """
+
+    def __init__(self, plan: Plan, execution: Execution = "auto"):
+        super().__init__()
+        if execution not in ("auto", "dense", "sparse"):
+            raise ValueError(f"execution must be 'auto', 'dense' or 'sparse', not {execution!r}")
+        self.parameter_names = [p.name for p in plan.parameters]
+        self.input_names = [i.node for i in plan.inputs]
+        self.output_names = list(plan.outputs)
+        self.unit_names = [list(layer.units) for layer in plan.layers]
+        self.theta = nn.Parameter(torch.tensor([p.init for p in plan.parameters], dtype=torch.float32))
+        bounds = torch.tensor([_SIGN_BOUNDS[p.sign] for p in plan.parameters], dtype=torch.float32).reshape(-1, 2)
+        self.register_buffer("lower", bounds[:, 0].contiguous())
+        self.register_buffer("upper", bounds[:, 1].contiguous())
+        self._constrained = any(p.sign != "unsigned" for p in plan.parameters)
+        self.register_buffer("fixed", torch.tensor([0.0, *plan.fixed], dtype=torch.float32))
+        self._n_params = len(plan.parameters)
+
+        # Inputs: joint angles, then oscillators, then control signals (the plan's order).
+        joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
+        self.n_joints = 1 + max((i.joint for i in joint_inputs), default=-1)
+        self._joint_classes = len(joint_inputs) // max(self.n_joints, 1)
+        # Oscillators: (period, half, dorsal) per input; one remainder per distinct period.
+        self._oscillators = [
+            (float(o.period), float(o.period // 2), o.phase == "dorsal") for o in plan.inputs if o.kind == "oscillator"
+        ]
+        self.signals = [i.signal for i in plan.inputs if i.kind == "control"]
+        self.timestep = 0  # used when forward() gets no timesteps, as in the seed
+
+        dense_index: list[Tensor] = []
+        offset = 0
+        self._layers: list[_Layer] = []
+        for k, lp in enumerate(plan.layers):
+            n, m = lp.shape
+            rows, cols, slots = (torch.tensor(x, dtype=torch.long) for x in (lp.rows, lp.cols, lp.slots))
+            mask = torch.zeros(n, m)
+            mask[rows, cols] = 1.0
+            self.register_buffer(f"mask{k}", mask, persistent=False)
+            sparse = execution == "sparse" or (
+                execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and lp.density <= SPARSE_MAX_DENSITY
+            )
+            if sparse:
+                order = torch.argsort(rows * m + cols)
+                crow = torch.zeros(n + 1, dtype=torch.long)
+                crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
+                self.register_buffer(f"crow{k}", crow, persistent=False)
+                self.register_buffer(f"col{k}", cols[order].contiguous(), persistent=False)
+                self.register_buffer(f"slots{k}", slots[order].contiguous(), persistent=False)
+            else:
+                flat = torch.zeros(n * m, dtype=torch.long)
+                flat[rows * m + cols] = slots
+                dense_index.append(flat)
+            segments: list[list] = []  # (start, end, activation) row ranges: the plan groups units by activation
+            for row, activation in enumerate(lp.activation):
+                if segments and segments[-1][2] == activation:
+                    segments[-1][1] = row + 1
+                else:
+                    segments.append([row, row + 1, activation])
+            self.register_buffer(f"bias{k}", torch.tensor(lp.bias).reshape(n, 1), persistent=False)
+            self._layers.append(_Layer(k, (n, m), sparse, offset, tuple(map(tuple, segments)), any(lp.bias)))
+            if not sparse:
+                offset += n * m
+        self.register_buffer(
+            "dense_index", torch.cat(dense_index) if dense_index else torch.zeros(0, dtype=torch.long), persistent=False
+        )
+        rows = list(plan.output_rows)
+        self._output_identity = rows == list(range(plan.layers[-1].shape[0]))
+        self.register_buffer("output_rows", torch.tensor(rows, dtype=torch.long), persistent=False)
+
+    # ----------------------------------------------------------------------------------------
+    # parameters by name
+
+    @property
+    def params(self) -> dict[str, Tensor]:
+        """Each learnable parameter as a 1-element view of `theta`, keyed by its name."""
+        return {name: self.theta[k : k + 1] for k, name in enumerate(self.parameter_names)}
+
+    def weights(self) -> Tensor:
+        """The learnable weights as the circuit uses them (sign constraints applied)."""
+        if not self._constrained:
+            return self.theta
+        return torch.clamp(self.theta, self.lower, self.upper)
+
+    def named_weights(self) -> dict[str, float]:
+        return dict(zip(self.parameter_names, self.weights().tolist(), strict=True))
+
+    @property
+    def execution(self) -> list[str]:
+        """How each layer runs: 'dense' (masked) or 'sparse' (CSR)."""
+        return ["sparse" if layer.sparse else "dense" for layer in self._layers]
+
+    def reset(self) -> None:
+        self.timestep = 0
+
+    # ----------------------------------------------------------------------------------------
+    # forward
+
+    def forward(
+        self,
+        joint_pos: Tensor,
+        right_control: Tensor | None = None,
+        left_control: Tensor | None = None,
+        speed_control: Tensor | None = None,
+        timesteps: Tensor | None = None,
+        controls: Mapping[str, Tensor] | None = None,
+    ) -> Tensor:
+        lead = joint_pos.shape[:-1]
+        x0 = self.encode(joint_pos, right_control, left_control, speed_control, timesteps, controls)
+        return self.run(x0).reshape(*lead, -1)
+
+    def encode(
+        self,
+        joint_pos: Tensor,
+        right_control: Tensor | None = None,
+        left_control: Tensor | None = None,
+        speed_control: Tensor | None = None,
+        timesteps: Tensor | None = None,
+        controls: Mapping[str, Tensor] | None = None,
+    ) -> Tensor:
+        """The input layer, shape (B, n_inputs) in `input_names` order."""
+        dtype = self.theta.dtype
+        if joint_pos.shape[-1] != self.n_joints:
+            raise ValueError(f"joint_pos has {joint_pos.shape[-1]} joints; this circuit was compiled for {self.n_joints}")
+        q = joint_pos.reshape(-1, self.n_joints).to(dtype)
+        pieces = [q] * self._joint_classes
+        if self._oscillators:
+            if timesteps is None:
+                t = torch.full((q.shape[0], 1), float(self.timestep), dtype=dtype, device=q.device)
+            else:
+                t = timesteps.reshape(-1, 1).to(dtype).round()
+            first_half: dict[float, Tensor] = {}
+            for period, half, dorsal in self._oscillators:
+                if period not in first_half:
+                    first_half[period] = (torch.remainder(t, period) < half).to(dtype)
+                pieces.append(first_half[period] if dorsal else 1.0 - first_half[period])
+        if self.signals:
+            given = {"right": right_control, "left": left_control, "speed": speed_control, **(controls or {})}
+            for signal in self.signals:
+                value = given.get(signal)
+                if value is None:
+                    raise ValueError(f"this circuit reads the control signal '{signal}'; pass it (shape (..., 1))")
+                pieces.append(value.reshape(-1, 1).to(dtype))
+        self.timestep += 1
+        return torch.cat(pieces, dim=-1) if len(pieces) > 1 else pieces[0]
+
+    def run(self, x0: Tensor, record: bool = False) -> Tensor | list[Tensor]:
+        """Outputs (B, n_outputs) for an input layer; with `record`, every layer's units (B, n_l)."""
+        values = torch.cat([self.fixed[:1], self.weights(), self.fixed[1:]])
+        dense = values[self.dense_index] if self.dense_index.numel() else None
+        x = x0.T
+        trace = []
+        for layer in self._layers:
+            k = layer.index
+            n, m = layer.shape
+            if layer.sparse:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", UserWarning)
+                    weight = torch.sparse_csr_tensor(
+                        getattr(self, f"crow{k}"),
+                        getattr(self, f"col{k}"),
+                        values[getattr(self, f"slots{k}")],
+                        (n, m),
+                        check_invariants=False,
+                    )
+                x = weight @ x
+                if layer.has_bias:
+                    x = x + getattr(self, f"bias{k}")
+            else:
+                weight = dense[layer.dense_offset : layer.dense_offset + n * m].view(n, m)
+                x = torch.addmm(getattr(self, f"bias{k}"), weight, x) if layer.has_bias else weight @ x
+            x = self._activate(layer, x)
+            if record:
+                trace.append(x.T)
+        if record:
+            return trace
+        if not self._output_identity:
+            x = x[self.output_rows]
+        return x.T
+
+    @staticmethod
+    def _activate(layer: _Layer, x: Tensor) -> Tensor:
+        if len(layer.segments) == 1:
+            return _ACTIVATE[layer.segments[0][2]](x)
+        if not torch.is_grad_enabled():  # rollouts: activate each row range in place
+            for start, end, activation in layer.segments:
+                _ACTIVATE_INPLACE[activation](x[start:end])
+            return x
+        return torch.cat([_ACTIVATE[a](x[start:end]) for start, end, a in layer.segments])
+
+    def layer_weights(self) -> list[Tensor]:
+        """Each layer's dense weight matrix (n_l, n_{l-1}), as forward uses it."""
+        values = torch.cat([self.fixed[:1], self.weights(), self.fixed[1:]])
+        out = []
+        for layer in self._layers:
+            n, m = layer.shape
+            w = torch.zeros(n, m, dtype=values.dtype, device=values.device)
+            mask = getattr(self, f"mask{layer.index}")
+            if layer.sparse:
+                rows = torch.repeat_interleave(torch.arange(n, device=w.device), torch.diff(getattr(self, f"crow{layer.index}")))
+                w[rows, getattr(self, f"col{layer.index}")] = values[getattr(self, f"slots{layer.index}")]
+            else:
+                w = values[self.dense_index[layer.dense_offset : layer.dense_offset + n * m]].view(n, m)
+            out.append(w * mask)
+        return out

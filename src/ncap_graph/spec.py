@@ -1,0 +1,205 @@
+"""The circuit spec: small, typed, immutable dataclasses that round-trip to YAML.
+
+A spec describes neuron *classes* (one per joint, or single), learnable parameter *groups*, and
+*synapses* between classes with an index map saying which instances connect. It knows nothing of
+torch; `instantiate` turns it into a graph of neuron instances for a body of a given length.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+import yaml
+
+Role = Literal["input", "hidden", "output"]
+Sign = Literal["excitatory", "inhibitory", "unsigned"]
+SourceKind = Literal["joint_angle", "oscillator", "control"]
+MapKind = Literal["same", "previous", "next", "head", "first", "all", "pairs"]
+
+ROLES: tuple[str, ...] = ("input", "hidden", "output")
+SIGNS: tuple[str, ...] = ("excitatory", "inhibitory", "unsigned")
+SOURCES: tuple[str, ...] = ("joint_angle", "oscillator", "control")
+MAPS: tuple[str, ...] = ("same", "previous", "next", "head", "first", "all", "pairs")
+SIDES: tuple[str, ...] = ("dorsal", "ventral")
+# Activations that are clamps run as one fused clamp per layer; the others are applied by mask.
+CLAMP_ACTIVATIONS: dict[str, tuple[float, float]] = {
+    "graded": (0.0, 1.0),
+    "relu": (0.0, float("inf")),
+    "identity": (float("-inf"), float("inf")),
+}
+ACTIVATIONS: tuple[str, ...] = (*CLAMP_ACTIVATIONS, "tanh", "sigmoid")
+
+Number = int | float
+Count = int | str  # an integer, or the name of a circuit constant
+
+
+@dataclass(frozen=True)
+class Source:
+    """Where an input neuron's value comes from."""
+
+    kind: SourceKind
+    signal: str | None = None  # control: the signal's name ("speed", "right", ...)
+    period: Count | None = None  # oscillator: control steps per cycle
+    phase: Literal["dorsal", "ventral"] | None = None  # oscillator: on in first / second half
+
+
+@dataclass(frozen=True)
+class NeuronClass:
+    name: str
+    role: Role
+    per_joint: bool = False
+    activation: str = "identity"
+    bias: float = 0.0
+    source: Source | None = None
+    module: str | None = None
+    side: Literal["dorsal", "ventral"] | None = None
+    label: str | None = None
+    doc: str = ""
+    line: int | None = field(default=None, compare=False)
+
+
+@dataclass(frozen=True)
+class Group:
+    """A learnable weight shared by every synapse that names it (when sharing is on)."""
+
+    name: str
+    sign: Sign
+    init: float | None = None  # constant init; default +1 / -1 / +-1 by sign
+    init_range: tuple[float, float] | None = None  # uniform init; default [0,1] / [-1,0] / [-1,1]
+    doc: str = ""
+    line: int | None = field(default=None, compare=False)
+
+    @property
+    def constant(self) -> float:
+        if self.init is not None:
+            return self.init
+        return -1.0 if self.sign == "inhibitory" else 1.0
+
+    @property
+    def uniform(self) -> tuple[float, float]:
+        if self.init_range is not None:
+            return self.init_range
+        return {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}[self.sign]
+
+
+@dataclass(frozen=True)
+class IndexMap:
+    """Which instances of the pre class connect to which of the post class."""
+
+    kind: MapKind
+    count: Count | None = None  # "first": how many joints
+    pairs: tuple[tuple[int, int], ...] = ()  # "pairs": explicit (pre index, post index)
+
+
+@dataclass(frozen=True)
+class Synapse:
+    pre: str
+    post: str
+    map: IndexMap
+    group: str | None = None
+    weight: float | None = None  # a fixed weight, when no group is named
+    sign: Sign | None = None  # declared sign of a fixed weight (checked against the weight)
+    module: str | None = None
+    note: str = ""
+    line: int | None = field(default=None, compare=False)
+
+    @property
+    def resolved_sign(self) -> Sign:
+        """The declared sign, else that of the fixed weight ('unsigned' for a group: ask the group)."""
+        if self.sign is not None:
+            return self.sign
+        if self.weight is None:
+            return "unsigned"
+        return "excitatory" if self.weight >= 0 else "inhibitory"
+
+
+@dataclass(frozen=True)
+class Module:
+    """An optional part of the circuit, switched on or off at compile time."""
+
+    name: str
+    default: bool = False
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class Circuit:
+    name: str
+    neurons: tuple[NeuronClass, ...]
+    synapses: tuple[Synapse, ...]
+    groups: tuple[Group, ...] = ()
+    modules: tuple[Module, ...] = ()
+    constants: tuple[tuple[str, int], ...] = ()
+    description: str = ""
+    reference: str = ""
+    file: str | None = field(default=None, compare=False)
+
+    def neuron(self, name: str) -> NeuronClass:
+        return next(n for n in self.neurons if n.name == name)
+
+    def group(self, name: str) -> Group:
+        return next(g for g in self.groups if g.name == name)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data in the YAML format; `load_circuit_data(to_dict())` gives back an equal circuit."""
+        out: dict[str, Any] = {"name": self.name}
+        if self.description:
+            out["description"] = self.description
+        if self.reference:
+            out["reference"] = self.reference
+        if self.constants:
+            out["constants"] = dict(self.constants)
+        if self.modules:
+            out["modules"] = {m.name: _compact({"default": m.default, "doc": m.doc}) for m in self.modules}
+        out["neurons"] = {n.name: _neuron_dict(n) for n in self.neurons}
+        if self.groups:
+            out["groups"] = {g.name: _group_dict(g) for g in self.groups}
+        out["synapses"] = [_synapse_dict(s) for s in self.synapses]
+        return out
+
+    def to_yaml(self) -> str:
+        return yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
+
+
+def _compact(d: dict[str, Any]) -> dict[str, Any]:
+    return {k: v for k, v in d.items() if v not in (None, "", ())}
+
+
+def _neuron_dict(n: NeuronClass) -> dict[str, Any]:
+    d: dict[str, Any] = {"role": n.role}
+    if n.per_joint:
+        d["per"] = "joint"
+    if n.role != "input":
+        d["activation"] = n.activation
+    if n.bias:
+        d["bias"] = n.bias
+    if n.source is not None:
+        d["source"] = n.source.kind
+        d.update(_compact({"signal": n.source.signal, "period": n.source.period, "phase": n.source.phase}))
+    d.update(_compact({"module": n.module, "side": n.side, "label": n.label, "doc": n.doc}))
+    return d
+
+
+def _group_dict(g: Group) -> dict[str, Any]:
+    d: dict[str, Any] = {"sign": g.sign}
+    if g.init is not None:
+        d["init"] = g.init
+    if g.init_range is not None:
+        d["init_range"] = list(g.init_range)
+    return d | _compact({"doc": g.doc})
+
+
+def _synapse_dict(s: Synapse) -> dict[str, Any]:
+    d: dict[str, Any] = {"from": s.pre, "to": s.post}
+    if s.map.kind == "first":
+        d["map"] = {"first": s.map.count}
+    elif s.map.kind == "pairs":
+        d["map"] = {"pairs": [list(p) for p in s.map.pairs]}
+    else:
+        d["map"] = s.map.kind
+    if s.group is not None:
+        d["group"] = s.group
+    if s.weight is not None:
+        d["weight"] = s.weight
+    return d | _compact({"sign": s.sign, "module": s.module, "note": s.note})

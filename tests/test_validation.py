@@ -1,0 +1,210 @@
+"""Every class of bad circuit gets an error naming file, line and key, with a hint where one helps."""
+
+import re
+import warnings
+
+import pytest
+
+from conftest import SWIMMER
+from ncap_graph import CircuitError, CircuitWarning, compile_circuit, load_circuit
+
+TEXT = SWIMMER.read_text()
+
+
+def _write(tmp_path, text):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    return path
+
+
+def _line_of(text, needle):
+    return next(k for k, line in enumerate(text.splitlines(), 1) if needle in line)
+
+
+def _edit(old, new, count=1):
+    assert old in TEXT, old
+    return TEXT.replace(old, new, count)
+
+
+def _error(tmp_path, text):
+    path = _write(tmp_path, text)
+    with pytest.raises(CircuitError) as info:
+        load_circuit(path)
+    return path, str(info.value)
+
+
+def _assert_located(message, path, line, key, *fragments):
+    assert message.startswith(f"{path}:{line}: {key}: "), message
+    for fragment in fragments:
+        assert fragment in message, message
+
+
+def test_yaml_syntax_error(tmp_path):
+    text = _edit("  q_d:    {role: hidden", "  q_d:    {role: [hidden")
+    path, message = _error(tmp_path, text)
+    assert re.match(rf"{re.escape(str(path))}:{_line_of(text, 'q_d:    {role: [hidden')}: YAML syntax error", message), message
+
+
+def test_empty_file(tmp_path):
+    path, message = _error(tmp_path, "# nothing here\n")
+    assert message.startswith(f"{path}:1: the file is empty"), message
+
+
+def test_missing_field(tmp_path):
+    text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, group: muscle_ipsi}")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"), "synapses[13]", "missing required field 'to'"
+    )
+
+
+def test_mistyped_field_name(tmp_path):
+    text = _edit("  - {from: m_d, to: torque, weight: 1}", "  - {from: m_d, to: torque, wieght: 1}")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message, path, _line_of(text, "wieght"), "synapses[17].wieght", "unknown field 'wieght'", "did you mean 'weight'?"
+    )
+
+
+def test_mistyped_value(tmp_path):
+    text = _edit(
+        "  b_d:    {role: hidden, per: joint, activation: graded", "  b_d:    {role: hidden, per: joint, activation: gradd"
+    )
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message, path, _line_of(text, "gradd"), "neurons.b_d.activation", "'gradd' is not valid", "did you mean 'graded'?"
+    )
+
+
+def test_wrong_type(tmp_path):
+    text = _edit("bias: 1, module: speed_control", "bias: high, module: speed_control")
+    path, message = _error(tmp_path, text)
+    _assert_located(message, path, _line_of(text, "bias: high"), "neurons.brake.bias", "expected a number")
+
+
+def test_unknown_neuron_reference(tmp_path):
+    text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, to: m_dd, group: muscle_ipsi}")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message, path, _line_of(text, "m_dd"), "synapses[13].to", "unknown neuron class 'm_dd'", "did you mean 'm_d'?"
+    )
+
+
+def test_unknown_group_reference(tmp_path):
+    text = _edit("map: head, group: bneuron_osc, note", "map: head, group: bneuron_oscc, note")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message,
+        path,
+        _line_of(text, "bneuron_oscc"),
+        "synapses[4].group",
+        "unknown group 'bneuron_oscc'",
+        "did you mean 'bneuron_osc'?",
+    )
+
+
+def test_unknown_module_reference(tmp_path):
+    text = _edit("module: speed_control, label: 1-s", "module: sped_control, label: 1-s")
+    path, message = _error(tmp_path, text)
+    _assert_located(message, path, _line_of(text, "sped_control"), "neurons.brake.module", "did you mean 'speed_control'?")
+
+
+def test_duplicate_neuron_name(tmp_path):
+    text = _edit("  torque: {role: output", "  m_v:    {role: hidden, per: joint}\n  torque: {role: output")
+    path, message = _error(tmp_path, text)
+    first = _line_of(TEXT, "  m_v:    {role")
+    _assert_located(message, path, first + 1, "neurons.m_v", "duplicate name 'm_v'", f"first defined on line {first}")
+
+
+def test_duplicate_synapse(tmp_path):
+    text = _edit(
+        "  - {from: b_d, to: m_d, group: muscle_ipsi}",
+        "  - {from: b_d, to: m_d, group: muscle_ipsi}\n  - {from: b_d, to: m_d, weight: 2}",
+    )
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message,
+        path,
+        _line_of(text, "{from: b_d, to: m_d, weight: 2}"),
+        "synapses[14]",
+        "duplicate synapse b_d -> m_d",
+        "synapses[13]",
+    )
+
+
+def test_fixed_weight_contradicting_its_sign(tmp_path):
+    text = _edit("  - {from: m_v, to: torque, weight: -1}", "  - {from: m_v, to: torque, weight: 1, sign: inhibitory}")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message, path, _line_of(text, "sign: inhibitory}"), "synapses[18].weight", "contradicts the declared sign 'inhibitory'"
+    )
+
+
+def test_group_init_contradicting_its_sign(tmp_path):
+    text = _edit("muscle_contra: {sign: inhibitory,", "muscle_contra: {sign: inhibitory, init: 0.5,")
+    path, message = _error(tmp_path, text)
+    _assert_located(message, path, _line_of(text, "init: 0.5"), "groups.muscle_contra.init", "contradicts sign 'inhibitory'")
+
+
+def test_index_map_that_makes_no_sense(tmp_path):
+    text = _edit("  - {from: brake, to: b_d, map: all,", "  - {from: brake, to: b_d, map: previous,")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message,
+        path,
+        _line_of(text, "brake, to: b_d, map: previous"),
+        "synapses[7].map",
+        "map 'previous' pairs joint indices",
+        "'brake' is single",
+    )
+
+
+def test_cycle(tmp_path):
+    text = _edit("  # torque from", "  - {from: m_d, to: b_d, weight: 1}\n  # torque from")
+    path, message = _error(tmp_path, text)
+    # located at the last-declared synapse of the cycle (the new one), naming the others
+    _assert_located(message, path, _line_of(text, "{from: m_d, to: b_d, weight: 1}"), "synapses[17]", "the synapses form a cycle")
+    assert re.search(r"b_d\[\d\] -> m_d\[\d\] -> b_d\[\d\]|m_d\[\d\] -> b_d\[\d\] -> m_d\[\d\]", message), message
+    assert f"synapses[13] (line {_line_of(text, '{from: b_d, to: m_d, group: muscle_ipsi}')})" in message
+
+
+def test_output_that_nothing_reaches(tmp_path):
+    text = _edit("  torque: {role: output", "  tail:   {role: output, per: joint}\n  torque: {role: output")
+    path, message = _error(tmp_path, text)
+    _assert_located(
+        message, path, _line_of(text, "tail:   {role: output"), "neurons.tail", "output tail[0] is reached by no input"
+    )
+
+
+def test_top_level_typo(tmp_path):
+    _, message = _error(tmp_path, TEXT.replace("synapses:\n", "synapse:\n"))
+    assert "unknown field 'synapse'" in message and "did you mean 'synapses'?" in message
+
+
+def test_unused_input_and_group_are_warnings(tmp_path):
+    text = _edit("groups:\n", "groups:\n  spare:  {sign: unsigned}\n").replace(
+        "  # controller units", "  idle:   {role: input, source: control}\n  # controller units"
+    )
+    path = _write(tmp_path, text)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        load_circuit(path)
+    messages = [str(w.message) for w in caught if issubclass(w.category, CircuitWarning)]
+    assert any(m.startswith(f"{path}:{_line_of(text, 'idle:')}: neurons.idle") and "feeds nothing" in m for m in messages), (
+        messages
+    )
+    assert any(
+        m.startswith(f"{path}:{_line_of(text, 'spare:')}: groups.spare") and "used by no synapse" in m for m in messages
+    ), messages
+
+
+def test_unknown_module_at_compile_time():
+    with pytest.raises(CircuitError, match=r"unknown module 'sped'.*did you mean 'speed_control'"):
+        compile_circuit(SWIMMER, joints=3, modules=["sped"])
+
+
+def test_a_module_switched_off_leaves_an_unreached_output_as_a_warning():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        compiled = compile_circuit(SWIMMER, joints=3, modules=["-head_oscillators", "-proprioception"])
+    assert any("torque[0] is reached by no input" in w for w in compiled.warnings)
