@@ -51,8 +51,8 @@ synapses:
   - {from: q, to: q_d, weight: 1, note: "dorsal stretch = clamp(q, 0, 1)"}
   - {from: q, to: q_v, weight: -1, note: "ventral stretch = clamp(-q, 0, 1)"}
   # B-neurons: proprioception from the previous joint propagates the wave down the body
-  - {from: q_d, to: b_d, map: previous, group: bneuron_prop, note: "B-neurons sense posterior bending of the body in front of them (Wen et al., Neuron 2012)"}
-  - {from: q_v, to: b_v, map: previous, group: bneuron_prop, note: "B-neurons sense posterior bending of the body in front of them (Wen et al., Neuron 2012)"}
+  - {from: q_d, to: b_d, map: previous, group: bneuron_prop, note: "each B-neuron senses the bending of the body just in front of it (Wen et al., Neuron 2012)"}
+  - {from: q_v, to: b_v, map: previous, group: bneuron_prop, note: "each B-neuron senses the bending of the body just in front of it (Wen et al., Neuron 2012)"}
   - {from: osc_d, to: b_d, map: head, group: bneuron_osc, note: head oscillators start the wave}
   - {from: osc_v, to: b_v, map: head, group: bneuron_osc, note: head oscillators start the wave}
   # speed control: the brake inhibits all B-neurons

@@ -18,6 +18,12 @@ def _inputs(module, batch=512, seed=0):
     return torch.rand(batch, n, generator=g) * 2 - 1, kwargs
 
 
+def _encode(module, joint_pos, kwargs):
+    """The input layer for forward()'s keyword arguments."""
+    controls = {k.removesuffix("_control"): v for k, v in kwargs.items() if k.endswith("_control")}
+    return module.encode(joint_pos, kwargs["timesteps"], controls)
+
+
 @pytest.mark.parametrize("modules", [[], ["speed", "turn"]])
 @pytest.mark.parametrize("sharing", [True, False])
 def test_graded_embedding_reproduces_the_circuit_exactly(modules, sharing):
@@ -26,7 +32,7 @@ def test_graded_embedding_reproduces_the_circuit_exactly(modules, sharing):
     assert sum(isinstance(m, torch.nn.Linear) for m in mlp) == 4
     assert mlp[0].in_features == len(compiled.plan.inputs) and mlp[-1].out_features == 6
     joint_pos, kwargs = _inputs(compiled.module)
-    x0 = compiled.module.encode(joint_pos, **kwargs)
+    x0 = _encode(compiled.module, joint_pos, kwargs)
     torch.testing.assert_close(mlp(x0), compiled.module(joint_pos, **kwargs), rtol=0, atol=1e-6)
 
 
@@ -47,7 +53,7 @@ def test_relu_embedding_is_exact_until_a_graded_unit_saturates():
     scale = torch.linspace(0, 1, 4096).unsqueeze(1)  # from still to fully bent
     joint_pos = joint_pos * scale
     kwargs["right_control"] = kwargs["left_control"] = torch.zeros(4096, 1)  # b = oscillator + turn would reach 2
-    x0 = compiled.module.encode(joint_pos, **kwargs)
+    x0 = _encode(compiled.module, joint_pos, kwargs)
     with torch.no_grad():
         compiled.module.params["bneuron_prop"].fill_(1.8)  # a trained-like weight: b can exceed 1
         mlp = embed_mlp(compiled, activation="relu")
@@ -72,7 +78,7 @@ def test_relu_embedding_is_exact_until_a_graded_unit_saturates():
 def test_relu_embedding_is_exact_at_the_constant_init_without_turn_control():
     compiled = compile_circuit(CIRCUIT, joints=6, modules=["speed"])
     joint_pos, kwargs = _inputs(compiled.module, batch=4096)
-    x0 = compiled.module.encode(joint_pos, **kwargs)
+    x0 = _encode(compiled.module, joint_pos, kwargs)
     with torch.no_grad():
         assert _relu_hidden_max(embed_mlp(compiled, activation="relu"), x0).max() <= 1
         torch.testing.assert_close(
@@ -83,7 +89,7 @@ def test_relu_embedding_is_exact_at_the_constant_init_without_turn_control():
 def test_keep_mask_holds_zeros_while_training_and_release_does_not():
     compiled = compile_circuit(CIRCUIT, joints=4)
     joint_pos, kwargs = _inputs(compiled.module, batch=64)
-    x0 = compiled.module.encode(joint_pos, **kwargs)
+    x0 = _encode(compiled.module, joint_pos, kwargs)
     for mask in ("keep", "release"):
         mlp = embed_mlp(compiled, hidden=(32, 32, 32), mask=mask)
         optimiser = torch.optim.SGD(mlp.parameters(), lr=0.1)

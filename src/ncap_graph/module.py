@@ -1,4 +1,11 @@
-"""The compiled torch module: a few batched matrix products, no Python loop over joints or synapses."""
+"""The compiled torch module: a few batched matrix products, no Python loop over joints or synapses.
+
+Weights: every layer's matrix is `take(values, index_map)` with `values = [0, w, fixed]`, where
+`w` is the learnable vector `theta` after the sign clamp. Index 0 (a constant zero) is the mask:
+entries with no synapse point at it, so sign constraints, weight sharing and sparsity are all
+one gather. Activations are kept feature-major (units x batch), which makes each activation a
+contiguous row range and lets CSR layers multiply without transposes.
+"""
 
 from __future__ import annotations
 
@@ -34,14 +41,11 @@ SPARSE_MIN_ENTRIES = 65_536
 SPARSE_MAX_DENSITY = 0.02
 
 
-@dataclass
+@dataclass(frozen=True)
 class _Layer:
-    """Per-layer execution recipe; tensors are re-fetched from buffers after `.to()`."""
-
     index: int
     shape: tuple[int, int]
     sparse: bool
-    dense_offset: int
     segments: tuple[tuple[int, int, str], ...]  # (start row, end row, activation)
     has_bias: bool
 
@@ -68,22 +72,21 @@ class CircuitModule(nn.Module):
         self.register_buffer("lower", bounds[:, 0].contiguous())
         self.register_buffer("upper", bounds[:, 1].contiguous())
         self._constrained = any(p.sign != "unsigned" for p in plan.parameters)
-        self.register_buffer("fixed", torch.tensor([0.0, *plan.fixed], dtype=torch.float32))
-        self._n_params = len(plan.parameters)
+        self.register_buffer("zero", torch.zeros(1))
+        self.register_buffer("fixed", torch.tensor(plan.fixed, dtype=torch.float32))
+        self._weights_cache: tuple[Tensor, list[Tensor]] | None = None
 
         # Inputs: joint angles, then oscillators, then control signals (the plan's order).
         joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
         self.n_joints = 1 + max((i.joint for i in joint_inputs), default=-1)
         self._joint_classes = len(joint_inputs) // max(self.n_joints, 1)
-        # Oscillators: (period, half, dorsal) per input; one remainder per distinct period.
+        # (period, half, dorsal) per oscillator input; one remainder per distinct period.
         self._oscillators = [
             (float(o.period), float(o.period // 2), o.phase == "dorsal") for o in plan.inputs if o.kind == "oscillator"
         ]
         self.signals = [i.signal for i in plan.inputs if i.kind == "control"]
         self.timestep = 0  # used when forward() gets no timesteps, as in the seed
 
-        dense_index: list[Tensor] = []
-        offset = 0
         self._layers: list[_Layer] = []
         for k, lp in enumerate(plan.layers):
             n, m = lp.shape
@@ -100,24 +103,19 @@ class CircuitModule(nn.Module):
                 crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
                 self.register_buffer(f"crow{k}", crow, persistent=False)
                 self.register_buffer(f"col{k}", cols[order].contiguous(), persistent=False)
-                self.register_buffer(f"slots{k}", slots[order].contiguous(), persistent=False)
+                self.register_buffer(f"index{k}", slots[order].contiguous(), persistent=False)
             else:
-                flat = torch.zeros(n * m, dtype=torch.long)
-                flat[rows * m + cols] = slots
-                dense_index.append(flat)
-            segments: list[list] = []  # (start, end, activation) row ranges: the plan groups units by activation
+                index = torch.zeros(n, m, dtype=torch.long)
+                index[rows, cols] = slots
+                self.register_buffer(f"index{k}", index, persistent=False)
+            segments: list[list] = []  # row ranges of one activation: the plan groups units by activation
             for row, activation in enumerate(lp.activation):
                 if segments and segments[-1][2] == activation:
                     segments[-1][1] = row + 1
                 else:
                     segments.append([row, row + 1, activation])
             self.register_buffer(f"bias{k}", torch.tensor(lp.bias).reshape(n, 1), persistent=False)
-            self._layers.append(_Layer(k, (n, m), sparse, offset, tuple(map(tuple, segments)), any(lp.bias)))
-            if not sparse:
-                offset += n * m
-        self.register_buffer(
-            "dense_index", torch.cat(dense_index) if dense_index else torch.zeros(0, dtype=torch.long), persistent=False
-        )
+            self._layers.append(_Layer(k, (n, m), sparse, tuple(map(tuple, segments)), any(lp.bias)))
         rows = list(plan.output_rows)
         self._output_identity = rows == list(range(plan.layers[-1].shape[0]))
         self.register_buffer("output_rows", torch.tensor(rows, dtype=torch.long), persistent=False)
@@ -159,20 +157,14 @@ class CircuitModule(nn.Module):
         timesteps: Tensor | None = None,
         controls: Mapping[str, Tensor] | None = None,
     ) -> Tensor:
-        lead = joint_pos.shape[:-1]
-        x0 = self.encode(joint_pos, right_control, left_control, speed_control, timesteps, controls)
-        return self.run(x0).reshape(*lead, -1)
+        """The seed's SwimmerModule signature; `controls` passes any other control signal by name."""
+        seed_controls = {"right": right_control, "left": left_control, "speed": speed_control}
+        named = {k: v for k, v in seed_controls.items() if v is not None} | dict(controls or {})
+        x0 = self.encode(joint_pos, timesteps, named)
+        return self.run(x0).reshape(*joint_pos.shape[:-1], -1)
 
-    def encode(
-        self,
-        joint_pos: Tensor,
-        right_control: Tensor | None = None,
-        left_control: Tensor | None = None,
-        speed_control: Tensor | None = None,
-        timesteps: Tensor | None = None,
-        controls: Mapping[str, Tensor] | None = None,
-    ) -> Tensor:
-        """The input layer, shape (B, n_inputs) in `input_names` order."""
+    def encode(self, joint_pos: Tensor, timesteps: Tensor | None = None, controls: Mapping[str, Tensor] | None = None) -> Tensor:
+        """The input layer, shape (B, n_inputs) in `input_names` order; advances the step counter."""
         dtype = self.theta.dtype
         if joint_pos.shape[-1] != self.n_joints:
             raise ValueError(f"joint_pos has {joint_pos.shape[-1]} joints; this circuit was compiled for {self.n_joints}")
@@ -189,9 +181,8 @@ class CircuitModule(nn.Module):
                     first_half[period] = (torch.remainder(t, period) < half).to(dtype)
                 pieces.append(first_half[period] if dorsal else 1.0 - first_half[period])
         if self.signals:
-            given = {"right": right_control, "left": left_control, "speed": speed_control, **(controls or {})}
             for signal in self.signals:
-                value = given.get(signal)
+                value = (controls or {}).get(signal)
                 if value is None:
                     raise ValueError(f"this circuit reads the control signal '{signal}'; pass it (shape (..., 1))")
                 pieces.append(value.reshape(-1, 1).to(dtype))
@@ -200,29 +191,16 @@ class CircuitModule(nn.Module):
 
     def run(self, x0: Tensor, record: bool = False) -> Tensor | list[Tensor]:
         """Outputs (B, n_outputs) for an input layer; with `record`, every layer's units (B, n_l)."""
-        values = torch.cat([self.fixed[:1], self.weights(), self.fixed[1:]])
-        dense = values[self.dense_index] if self.dense_index.numel() else None
         x = x0.T
         trace = []
-        for layer in self._layers:
+        for layer, weight in zip(self._layers, self._weights_for_run(), strict=True):
             k = layer.index
-            n, m = layer.shape
-            if layer.sparse:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("ignore", UserWarning)
-                    weight = torch.sparse_csr_tensor(
-                        getattr(self, f"crow{k}"),
-                        getattr(self, f"col{k}"),
-                        values[getattr(self, f"slots{k}")],
-                        (n, m),
-                        check_invariants=False,
-                    )
+            if not layer.has_bias:
                 x = weight @ x
-                if layer.has_bias:
-                    x = x + getattr(self, f"bias{k}")
+            elif layer.sparse:
+                x = weight @ x + getattr(self, f"bias{k}")
             else:
-                weight = dense[layer.dense_offset : layer.dense_offset + n * m].view(n, m)
-                x = torch.addmm(getattr(self, f"bias{k}"), weight, x) if layer.has_bias else weight @ x
+                x = torch.addmm(getattr(self, f"bias{k}"), weight, x)
             x = self._activate(layer, x)
             if record:
                 trace.append(x.T)
@@ -231,6 +209,45 @@ class CircuitModule(nn.Module):
         if not self._output_identity:
             x = x[self.output_rows]
         return x.T
+
+    def layer_weights(self) -> list[Tensor]:
+        """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it."""
+        return [w.to_dense() if layer.sparse else w for layer, w in zip(self._layers, self._build_weights(), strict=True)]
+
+    def _weights_for_run(self) -> list[Tensor]:
+        """Layer weights; without autograd on the CPU they are reused while `theta` is unchanged.
+
+        A rollout calls forward once per environment step with the same weights; comparing `theta`
+        to a snapshot costs one small op, rebuilding costs a clamp, a concat and a gather per layer.
+        """
+        theta = self.theta
+        if torch.is_grad_enabled() or theta.device.type != "cpu":
+            return self._build_weights()
+        cache = self._weights_cache
+        if cache is not None and cache[0].dtype == theta.dtype and torch.equal(cache[0], theta):
+            return cache[1]
+        built = self._build_weights()
+        self._weights_cache = (theta.detach().clone(), built)
+        return built
+
+    def _build_weights(self) -> list[Tensor]:
+        values = torch.cat([self.zero, self.weights(), self.fixed])
+        out = []
+        for layer in self._layers:
+            k = layer.index
+            if layer.sparse:
+                with warnings.catch_warnings():  # "sparse CSR support is in beta"
+                    warnings.simplefilter("ignore", UserWarning)
+                    entries = values.index_select(0, getattr(self, f"index{k}"))
+                    crow, col = getattr(self, f"crow{k}"), getattr(self, f"col{k}")
+                    out.append(torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False))
+            else:
+                out.append(torch.take(values, getattr(self, f"index{k}")))
+        return out
+
+    def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
+        self._weights_cache = None
+        return super()._apply(fn, recurse)
 
     @staticmethod
     def _activate(layer: _Layer, x: Tensor) -> Tensor:
@@ -241,19 +258,3 @@ class CircuitModule(nn.Module):
                 _ACTIVATE_INPLACE[activation](x[start:end])
             return x
         return torch.cat([_ACTIVATE[a](x[start:end]) for start, end, a in layer.segments])
-
-    def layer_weights(self) -> list[Tensor]:
-        """Each layer's dense weight matrix (n_l, n_{l-1}), as forward uses it."""
-        values = torch.cat([self.fixed[:1], self.weights(), self.fixed[1:]])
-        out = []
-        for layer in self._layers:
-            n, m = layer.shape
-            w = torch.zeros(n, m, dtype=values.dtype, device=values.device)
-            mask = getattr(self, f"mask{layer.index}")
-            if layer.sparse:
-                rows = torch.repeat_interleave(torch.arange(n, device=w.device), torch.diff(getattr(self, f"crow{layer.index}")))
-                w[rows, getattr(self, f"col{layer.index}")] = values[getattr(self, f"slots{layer.index}")]
-            else:
-                w = values[self.dense_index[layer.dense_offset : layer.dense_offset + n * m]].view(n, m)
-            out.append(w * mask)
-        return out
