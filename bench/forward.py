@@ -10,11 +10,13 @@ This script measures both in the same process, on the same inputs and weights:
   parameters via `torch.autograd.grad`, so nothing accumulates between calls);
 
 for bodies of 5 and 11 joints, and the speedups reference / compiled. Inputs are random joint
-positions in [-1, 1] and random integer timesteps in [0, 1000). Each measurement warms up, picks
-a call count so that all its repeats together take about `--seconds`, and reports the median
-µs per call over `--repeats` repeats. One intra-op thread by default (`--threads K` to change),
-which is how rollout workers run. It prints one JSON object, with a `goals` section saying whether
-the speed targets are met.
+positions in [-1, 1] and random integer timesteps in [0, 1000); the two models get the same
+weights, and their outputs and gradients are compared as a check. Each measurement warms up, picks
+a call count so that its repeats together take about `--seconds`, and reports the median µs per
+call over `--repeats` repeats; compiled and reference loops alternate, so the speedups are fair
+on a noisy machine. One intra-op thread by default (`--threads K` to change), as in per-process
+rollout workers. It prints one JSON object, with a `goals` section saying whether the speed
+targets are met.
 
     python bench/forward.py [--threads K] [--seconds S] [--repeats R]
 """
@@ -27,7 +29,7 @@ import json
 import platform
 import statistics
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -42,7 +44,7 @@ JOINTS = (5, 11)
 FORWARD_BATCHES = (1, 64, 4096)
 BACKWARD_BATCH = 4096
 WARMUP_CALLS = 10
-CALIBRATION_S = 0.05  # time the calibration loop must reach before its per-call estimate is trusted
+CALIBRATION_S = 0.02  # time the calibration loop must reach before its per-call estimate is trusted
 GOAL_SPEEDUP = {5: 5.0, 11: 10.0}  # reference / compiled at batch 4096
 GOAL_BATCH1_US = 60.0
 
@@ -56,8 +58,8 @@ def load_reference() -> type[nn.Module]:
     return module.ReferenceSwimmer
 
 
-def median_us_per_call(fn: Callable[[], object], seconds: float, repeats: int) -> float:
-    """Median µs per call of `fn` over `repeats` timed loops that together take about `seconds`."""
+def calls_per_loop(fn: Callable[[], object], seconds: float) -> int:
+    """Warm `fn` up, then the number of calls that takes about `seconds`."""
     for _ in range(WARMUP_CALLS):
         fn()
     calls = 1
@@ -67,16 +69,24 @@ def median_us_per_call(fn: Callable[[], object], seconds: float, repeats: int) -
             fn()
         elapsed = time.perf_counter() - start
         if elapsed >= CALIBRATION_S:
-            break
+            return max(1, round(seconds * calls / elapsed))
         calls *= 2
-    calls = max(1, round(seconds / repeats / (elapsed / calls)))
-    samples = []
+
+
+def median_us_per_call(fns: Mapping[str, Callable[[], object]], seconds: float, repeats: int) -> dict[str, float]:
+    """Median µs per call of each function over `repeats` timed loops, about `seconds` in all per function.
+
+    The functions' loops alternate, so a slow spell of the (shared, noisy) machine hits all of them alike.
+    """
+    calls = {name: calls_per_loop(fn, seconds / repeats) for name, fn in fns.items()}
+    samples: dict[str, list[float]] = {name: [] for name in fns}
     for _ in range(repeats):
-        start = time.perf_counter()
-        for _ in range(calls):
-            fn()
-        samples.append((time.perf_counter() - start) / calls)
-    return statistics.median(samples) * 1e6
+        for name, fn in fns.items():
+            start = time.perf_counter()
+            for _ in range(calls[name]):
+                fn()
+            samples[name].append((time.perf_counter() - start) / calls[name])
+    return {name: statistics.median(times) * 1e6 for name, times in samples.items()}
 
 
 def inputs(batch: int, joints: int, generator: torch.Generator) -> tuple[Tensor, Tensor]:
@@ -105,8 +115,8 @@ def backward_fn(model: nn.Module, joint_pos: Tensor, timesteps: Tensor) -> Calla
 
 def bench_body(joints: int, reference_cls: type[nn.Module], seconds: float, repeats: int) -> dict[str, Any]:
     """All measurements for one body length, compiled and reference on the same inputs and weights."""
-    circuit = compile_circuit(CIRCUIT, joints=joints)
-    compiled = circuit.module
+    built = compile_circuit(CIRCUIT, joints=joints)
+    compiled = built.module
     reference = reference_cls(joints)
     with torch.no_grad():  # the reference starts at all-ones; give it the compiled circuit's weights
         for name, value in compiled.named_weights().items():
@@ -116,25 +126,28 @@ def bench_body(joints: int, reference_cls: type[nn.Module], seconds: float, repe
     data = {b: inputs(b, joints, generator) for b in {*FORWARD_BATCHES, BACKWARD_BATCH}}
 
     with torch.no_grad():
-        max_abs_diff = max(
-            (compiled(q, timesteps=t) - reference(q, timesteps=t)).abs().max().item() for q, t in data.values()
-        )
-    forward = {
-        name: {str(b): median_us_per_call(forward_fn(model, *data[b]), seconds, repeats) for b in FORWARD_BATCHES}
-        for name, model in models.items()
-    }
-    backward = {
-        name: {str(BACKWARD_BATCH): median_us_per_call(backward_fn(model, *data[BACKWARD_BATCH]), seconds, repeats)}
-        for name, model in models.items()
-    }
+        max_abs_diff = max((compiled(q, timesteps=t) - reference(q, timesteps=t)).abs().max().item() for q, t in data.values())
+    (compiled_grad,) = backward_fn(compiled, *data[BACKWARD_BATCH])()
+    reference_grad = torch.cat(backward_fn(reference, *data[BACKWARD_BATCH])())  # one element per name in reference.params
+    order = [list(reference.params).index(name) for name in compiled.parameter_names]
+    grad_diff = ((compiled_grad - reference_grad[order]).abs().max() / reference_grad.abs().max()).item()
+    forward: dict[str, dict[str, float]] = {name: {} for name in models}
+    for b in FORWARD_BATCHES:
+        timed = median_us_per_call({name: forward_fn(model, *data[b]) for name, model in models.items()}, seconds, repeats)
+        for name, us in timed.items():
+            forward[name][str(b)] = us
+    timed = median_us_per_call(
+        {name: backward_fn(model, *data[BACKWARD_BATCH]) for name, model in models.items()}, seconds, repeats
+    )
+    backward = {name: {str(BACKWARD_BATCH): us} for name, us in timed.items()}
 
     def speedup(table: dict[str, dict[str, float]]) -> dict[str, float]:
         return {b: round(table["reference"][b] / table["compiled"][b], 2) for b in table["compiled"]}
 
     return {
         "execution": compiled.execution,
-        "layer_shapes": [list(layer.shape) for layer in circuit.plan.layers],
-        "max_abs_diff_vs_reference": max_abs_diff,
+        "layer_shapes": ["x".join(map(str, layer.shape)) for layer in built.plan.layers],
+        "vs_reference": {"output_max_abs_diff": max_abs_diff, "gradient_max_rel_diff": grad_diff},
         "forward_us": _rounded(forward),
         "forward_backward_us": _rounded(backward),
         "speedup_forward": speedup(forward),
@@ -146,16 +159,20 @@ def _rounded(table: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
     return {name: {b: round(us, 1) for b, us in row.items()} for name, row in table.items()}
 
 
+def goal(target: str, measured: float, passed: bool) -> dict[str, Any]:
+    return {"target": target, "measured": measured, "pass": passed}
+
+
 def goals(results: dict[int, dict[str, Any]]) -> dict[str, dict[str, Any]]:
     out: dict[str, dict[str, Any]] = {}
     b = str(BACKWARD_BATCH)
     for joints, target in GOAL_SPEEDUP.items():
         for kind in ("forward", "forward_backward"):
             measured = results[joints][f"speedup_{kind}"][b]
-            out[f"N{joints}_{kind}_b{b}_speedup"] = {"target": f">= {target:g}x", "measured": measured, "pass": measured >= target}
+            out[f"N{joints}_{kind}_b{b}_speedup"] = goal(f">= {target:g}x", measured, measured >= target)
     for joints in JOINTS:
         measured = results[joints]["forward_us"]["compiled"]["1"]
-        out[f"N{joints}_forward_b1_us"] = {"target": f"<= {GOAL_BATCH1_US:g} us", "measured": measured, "pass": measured <= GOAL_BATCH1_US}
+        out[f"N{joints}_forward_b1_us"] = goal(f"<= {GOAL_BATCH1_US:g} us", measured, measured <= GOAL_BATCH1_US)
     return out
 
 
@@ -163,7 +180,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--threads", type=int, default=1, help="torch intra-op threads (default 1)")
     parser.add_argument("--seconds", type=float, default=0.75, help="approximate wall time per measurement")
-    parser.add_argument("--repeats", type=int, default=7, help="timed repeats per measurement (the median is reported)")
+    parser.add_argument("--repeats", type=int, default=15, help="timed repeats per measurement (the median is reported)")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(0)

@@ -144,6 +144,9 @@ def test_sparse_and_dense_execution_agree():
     torch.testing.assert_close(dense.theta.grad, sparse.theta.grad, rtol=1e-5, atol=1e-6)
     for w_d, w_s in zip(dense.layer_weights(), sparse.layer_weights(), strict=True):
         torch.testing.assert_close(w_d, w_s)
+    for k in range(4):
+        assert torch.equal(dense.layer_mask(k), sparse.layer_mask(k))
+        assert dense.layer_mask(k).sum() == len(compile_circuit(CIRCUIT, joints=7, modules=["speed"]).plan.layers[k].slots)
 
 
 def _tiny(synapses, neurons=None):

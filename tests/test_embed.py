@@ -106,7 +106,7 @@ def test_keep_mask_holds_zeros_while_training_and_release_does_not():
 
 def compiled_mask_pad(compiled, k, shape):
     mask = torch.zeros(shape)
-    m = getattr(compiled.module, f"mask{k}")
+    m = compiled.module.layer_mask(k)
     if k == len(compiled.plan.layers) - 1:
         m = m[compiled.plan.output_rows]
     mask[: m.shape[0], : m.shape[1]] = m

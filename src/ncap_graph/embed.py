@@ -113,5 +113,5 @@ def embed_mlp(
 
 def _circuit_mask(module: CircuitModule, plan: Plan, k: int) -> Tensor:
     """Layer k's synapse mask: a learnable weight sitting at zero still belongs to the circuit."""
-    mask = getattr(module, f"mask{k}")
+    mask = module.layer_mask(k)
     return mask if k < len(plan.layers) - 1 else mask[plan.output_rows]

@@ -148,10 +148,7 @@ def _index_pairs(
 
 def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") -> None:
     """Cycles are always an error; outputs that no input reaches are an error or a warning."""
-    try:
-        cycle = nx.find_cycle(graph)
-    except nx.NetworkXNoCycle:
-        cycle = None
+    cycle = None if nx.is_directed_acyclic_graph(graph) else nx.find_cycle(graph)  # find_cycle alone is slow at scale
     if cycle:
         involved = sorted({graph.edges[u, v]["synapse"] for u, v in cycle})
         path = " -> ".join([u for u, _ in cycle] + [cycle[0][0]])
@@ -164,7 +161,7 @@ def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") 
             else "a feed-forward circuit is required",
         )
     inputs = [n for n, d in graph.nodes(data=True) if d["role"] == "input"]
-    reached = set(inputs).union(*(nx.descendants(graph, n) for n in inputs)) if inputs else set()
+    reached = _reachable(graph, inputs)
     for node, data in graph.nodes(data=True):
         if data["role"] == "output" and node not in reached:
             cls = circuit.neuron(data["cls"])
@@ -173,3 +170,14 @@ def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") 
             if unreachable == "error":
                 raise CircuitError(location, message, "add a synapse path from an input to it")
             warnings.warn(CircuitWarning(f"{location}: {message}"), stacklevel=3)
+
+
+def _reachable(graph: nx.DiGraph, sources: list[str]) -> set[str]:
+    """Nodes reachable from any source: one search from all sources at once."""
+    reached, frontier = set(sources), list(sources)
+    while frontier:
+        for succ in graph.successors(frontier.pop()):
+            if succ not in reached:
+                reached.add(succ)
+                frontier.append(succ)
+    return reached

@@ -22,8 +22,31 @@ from .plan import Plan
 
 Execution = Literal["auto", "dense", "sparse"]
 _SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf)}
+
+
+class _Graded(torch.autograd.Function):
+    """clamp(x, 0, 1) with torch.clamp's gradient (passed where 0 <= x <= 1, bounds included, as in
+    the seed) at half the cost of clamp's own backward."""
+
+    @staticmethod
+    def forward(ctx, x: Tensor) -> Tensor:
+        y = x.clamp(0.0, 1.0)
+        ctx.save_for_backward((y == x).to(x.dtype))
+        return y
+
+    @staticmethod
+    @torch.autograd.function.once_differentiable
+    def backward(ctx, grad: Tensor) -> Tensor:
+        (inside,) = ctx.saved_tensors
+        return grad * inside
+
+
+def _graded(x: Tensor) -> Tensor:
+    return _Graded.apply(x) if x.requires_grad else x.clamp(0.0, 1.0)
+
+
 _ACTIVATE = {
-    "graded": lambda x: x.clamp(0.0, 1.0),
+    "graded": _graded,
     "relu": torch.relu,
     "identity": lambda x: x,
     "tanh": torch.tanh,
@@ -38,7 +61,7 @@ _ACTIVATE_INPLACE = {
 }
 # Above this many matrix entries and below this density a layer runs as CSR (see bench/scale.py).
 SPARSE_MIN_ENTRIES = 65_536
-SPARSE_MAX_DENSITY = 0.02
+SPARSE_MAX_DENSITY = 0.05
 
 
 @dataclass(frozen=True)
@@ -91,9 +114,6 @@ class CircuitModule(nn.Module):
         for k, lp in enumerate(plan.layers):
             n, m = lp.shape
             rows, cols, slots = (torch.tensor(x, dtype=torch.long) for x in (lp.rows, lp.cols, lp.slots))
-            mask = torch.zeros(n, m)
-            mask[rows, cols] = 1.0
-            self.register_buffer(f"mask{k}", mask, persistent=False)
             sparse = execution == "sparse" or (
                 execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and lp.density <= SPARSE_MAX_DENSITY
             )
@@ -209,6 +229,17 @@ class CircuitModule(nn.Module):
         if not self._output_identity:
             x = x[self.output_rows]
         return x.T
+
+    def layer_mask(self, k: int) -> Tensor:
+        """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
+        layer = self._layers[k]
+        index = getattr(self, f"index{k}")
+        if not layer.sparse:
+            return (index != 0).to(self.theta.dtype)
+        mask = torch.zeros(layer.shape, dtype=self.theta.dtype, device=index.device)
+        rows = torch.repeat_interleave(torch.arange(layer.shape[0], device=index.device), torch.diff(getattr(self, f"crow{k}")))
+        mask[rows, getattr(self, f"col{k}")] = 1.0
+        return mask
 
     def layer_weights(self) -> list[Tensor]:
         """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it."""

@@ -1,0 +1,108 @@
+"""What environment to build, as plain data: specs come from YAML/JSON configs, never from code strings.
+
+The stock dm_control swimmer XML sets `density="3000"` and no viscosity, so MuJoCo's fluid model sees
+viscosity 0.0 and density 3000.0 (`physics.model.opt`): the swimmer is pushed only by the quadratic,
+density-driven drag. `None` keeps those stock values; a number overrides them for every episode, and
+`randomize` draws them afresh at each episode start.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields
+from typing import Any
+
+from ncap_graph.errors import CircuitError, Location, did_you_mean
+
+ENVS = ("swim",)  # 'navigate' (swim to a visible target) will join here
+MEDIUM = ("viscosity", "density")
+CONTROL_TIMESTEP = 0.03  # seconds per action: dm_control.suite.swimmer._CONTROL_TIMESTEP (15 physics steps of 2 ms)
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """One swimmer environment: body length, reward target and the fluid it swims in."""
+
+    env: str = "swim"
+    links: int = 6
+    desired_speed: float = 0.1
+    viscosity: float | None = None
+    density: float | None = None
+    time_limit: float = 30.0
+    randomize: dict[str, tuple[float, float]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        """Reject specs that would build a broken or silently different environment."""
+        if self.env not in ENVS:
+            raise CircuitError(Location(key="env"), f"unknown environment {self.env!r}", did_you_mean(self.env, ENVS))
+        if not isinstance(self.links, int) or isinstance(self.links, bool) or self.links < 3:
+            raise CircuitError(Location(key="links"), f"links must be an integer >= 3, got {self.links!r}",
+                               "dm_control's swimmer needs at least 3 bodies")
+        for name in ("desired_speed", "time_limit"):
+            value = getattr(self, name)
+            if not _is_number(value) or value <= 0:
+                raise CircuitError(Location(key=name), f"{name} must be a positive number, got {value!r}")
+        for name in MEDIUM:
+            value = getattr(self, name)
+            if value is not None and (not _is_number(value) or value < 0):
+                raise CircuitError(Location(key=name), f"{name} must be a non-negative number or null, got {value!r}")
+        if not isinstance(self.randomize, Mapping):
+            raise CircuitError(Location(key="randomize"), f"randomize must be a mapping, got {self.randomize!r}",
+                               "e.g. {viscosity: [0.0, 0.2]}")
+        ranges = {}
+        for name, bounds in self.randomize.items():
+            key = f"randomize.{name}"
+            if name not in MEDIUM:
+                raise CircuitError(Location(key=key), f"cannot randomize {name!r}", did_you_mean(name, MEDIUM))
+            if getattr(self, name) is not None:
+                raise CircuitError(Location(key=key), f"{name} is both fixed and randomized", f"drop {name} or randomize.{name}")
+            if isinstance(bounds, (str, bytes)) or not isinstance(bounds, (tuple, list)) or len(bounds) != 2 \
+                    or not all(_is_number(b) for b in bounds):
+                raise CircuitError(Location(key=key), f"expected a range [low, high], got {bounds!r}")
+            low, high = bounds
+            if not 0 <= low <= high:
+                raise CircuitError(Location(key=key), f"range must satisfy 0 <= low <= high, got [{low}, {high}]")
+            ranges[name] = (float(low), float(high))
+        object.__setattr__(self, "randomize", ranges)  # tuples of floats, whatever sequence type came in
+
+    @property
+    def action_size(self) -> int:
+        """One motor per joint; a body of n links has n - 1 joints."""
+        return self.links - 1
+
+    @property
+    def obs_size(self) -> int:
+        """Flat observation: joint angles (links - 1), body velocities (3 per link: vx, vy, wz), time feature (1)."""
+        return (self.links - 1) + 3 * self.links + 1
+
+    @property
+    def max_steps(self) -> int:
+        """Actions per episode, counted exactly as dm_control's `control.Environment` ends episodes."""
+        return math.ceil(self.time_limit / CONTROL_TIMESTEP)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (YAML/JSON friendly) that `from_dict` turns back into an equal spec."""
+        data = asdict(self)
+        data["randomize"] = {name: list(bounds) for name, bounds in self.randomize.items()}
+        return data
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> EnvSpec:
+        """Build a spec from config data; errors name `where` (the config file) and the offending key."""
+        if not isinstance(data, Mapping):
+            raise CircuitError(Location(where), f"an environment spec must be a mapping, got {type(data).__name__}",
+                               "e.g. {env: swim, links: 12, viscosity: 0.1}")
+        names = [f.name for f in fields(cls)]
+        for key in data:
+            if key not in names:
+                raise CircuitError(Location(where, None, str(key)), f"unknown environment setting {key!r}",
+                                   did_you_mean(key, names))
+        try:
+            return cls(**data)
+        except CircuitError as error:
+            raise CircuitError(Location(where, None, error.location.key), error.message, error.hint) from None

@@ -1,0 +1,72 @@
+"""The seed notebook's swim task: swim forward (head's -y) at `desired_speed` or faster, target hidden.
+
+`make_env(spec, seed)` builds the dm_control environment; `flatten_observation` turns its time steps into
+the flat float32 vector the policies read (joints, body velocities, time feature).
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import dm_env
+import numpy as np
+from dm_control.rl import control
+from dm_control.suite import swimmer
+from dm_control.utils import rewards
+
+from .spec import CONTROL_TIMESTEP, MEDIUM, EnvSpec
+
+
+def joint_limit(links: int) -> float:
+    """Joint range half-width in radians: dm_control builds each hinge with range ±360°/links."""
+    return 2 * math.pi / links
+
+
+def time_feature(step_index: int, max_steps: int) -> float:
+    """Tonic's TimeFeature: -1 at an episode's first observation, +1 at its last (after `max_steps` actions)."""
+    return -1.0 + 2.0 * step_index / max_steps
+
+
+class Swim(swimmer.Swimmer):
+    """Swimmer task rewarding forward speed, in a fluid set (or drawn per episode) by the spec."""
+
+    def __init__(self, spec: EnvSpec, random: np.random.RandomState | int | None = None):
+        super().__init__(random=random)
+        self.spec = spec
+
+    def initialize_episode(self, physics: swimmer.Physics) -> None:
+        """Stock pose and target draws first, so an unrandomized spec sees dm_control's exact random stream."""
+        super().initialize_episode(physics)
+        for name in ("target", "target_default", "target_highlight"):
+            physics.named.model.mat_rgba[name, "a"] = 0
+        for name, (low, high) in self.spec.randomize.items():
+            setattr(physics.model.opt, name, self.random.uniform(low, high))
+
+    def get_observation(self, physics: swimmer.Physics) -> collections.OrderedDict[str, np.ndarray]:
+        """Body-only observation: no target direction, the task is to swim, not to reach."""
+        return collections.OrderedDict(joints=physics.joints(), body_velocities=physics.body_velocities())
+
+    def get_reward(self, physics: swimmer.Physics) -> float:
+        """1 at or above `desired_speed` forward, falling linearly to 0 at standstill or backwards."""
+        forward = -physics.named.data.sensordata["head_vel"][1]
+        speed = self.spec.desired_speed
+        return float(rewards.tolerance(forward, bounds=(speed, float("inf")), margin=speed, value_at_margin=0.0,
+                                       sigmoid="linear"))
+
+
+def make_env(spec: EnvSpec, seed: int | None = None) -> control.Environment:
+    """A dm_control environment for `spec`; `seed` seeds the task's RandomState (poses and fluid draws)."""
+    model, assets = swimmer.get_model_and_assets(spec.links)
+    physics = swimmer.Physics.from_xml_string(model, assets=assets)
+    for name in MEDIUM:
+        if getattr(spec, name) is not None:
+            setattr(physics.model.opt, name, getattr(spec, name))
+    return control.Environment(physics, Swim(spec, random=seed), time_limit=spec.time_limit,
+                               control_timestep=CONTROL_TIMESTEP)
+
+
+def flatten_observation(time_step: dm_env.TimeStep, step_index: int, max_steps: int) -> np.ndarray:
+    """Flat float32 observation: joints, body velocities, then the time feature for `step_index`."""
+    obs = time_step.observation
+    return np.concatenate([obs["joints"], obs["body_velocities"], [time_feature(step_index, max_steps)]]).astype(np.float32)

@@ -1,0 +1,253 @@
+"""Many swimmers stepped together, so the policy runs once per step on the whole batch.
+
+Worker processes each own a contiguous slice of the environments. Actions, observations, rewards and
+flags live in one `multiprocessing.shared_memory` block seen as numpy arrays by every process; a step
+costs one tiny wake-up message per worker and back, never a pickled array. Environment k is exactly
+`make_env(spec, seed + k)`, so any single environment of a batch can be replayed on its own, and the
+results do not depend on how many workers share the work (`workers=0` steps everything in-process).
+
+Workers start with 'forkserver' (its server imports dm_control and torch once, then forks cheap
+workers; plain fork is unsafe once torch is loaded), or 'spawn' where forkserver does not exist.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import itertools
+import math
+import multiprocessing as mp
+import os
+import traceback
+import weakref
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
+from multiprocessing.shared_memory import SharedMemory
+
+import numpy as np
+
+from .spec import EnvSpec
+from .swim import flatten_observation, make_env
+
+_RESET, _STEP, _CLOSE, _OK = b"r", b"s", b"c", b"k"
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """One batched step; row k belongs to environment k. The arrays are copies, safe to keep."""
+
+    observations: np.ndarray  # (n, obs) float32: what the policy sees next (a new episode's first where resets)
+    next_observations: np.ndarray  # (n, obs) float32: reached by this step, before any reset (bootstrap at time limits)
+    rewards: np.ndarray  # (n,) float32
+    resets: np.ndarray  # (n,) bool: an episode ended with this step and the environment was reset
+    terminations: np.ndarray  # (n,) bool: a true terminal state (dm_control discount 0); the swimmer only times out
+    episode_scores: np.ndarray  # (n,) float64: return of the episode that ended here, NaN where none did
+    episode_lengths: np.ndarray  # (n,) int64: length of the episode that ended here, 0 where none did
+
+
+def _layout(spec: EnvSpec, n_envs: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
+    """Shape and dtype of each shared array: the step results plus the actions."""
+    obs, row = (n_envs, spec.obs_size), (n_envs,)
+    dtypes = {"observations": np.float32, "next_observations": np.float32, "rewards": np.float32, "resets": np.bool_,
+              "terminations": np.bool_, "episode_scores": np.float64, "episode_lengths": np.int64}
+    shapes = {"observations": obs, "next_observations": obs}
+    layout = {f.name: (shapes.get(f.name, row), np.dtype(dtypes[f.name])) for f in fields(StepResult)}
+    layout["actions"] = ((n_envs, spec.action_size), np.dtype(np.float64))  # float64: MuJoCo's ctrl type, no rounding
+    return layout
+
+
+def _nbytes(shape: tuple[int, ...], dtype: np.dtype) -> int:
+    return -(-math.prod(shape) * dtype.itemsize // 8) * 8  # rounded up to 8 bytes, keeping every array aligned
+
+
+def _views(buffer: memoryview, spec: EnvSpec, n_envs: int) -> dict[str, np.ndarray]:
+    """Numpy arrays over the shared block, laid out identically in every process."""
+    arrays, offset = {}, 0
+    for name, (shape, dtype) in _layout(spec, n_envs).items():
+        arrays[name] = np.ndarray(shape, dtype, buffer=buffer, offset=offset)
+        offset += _nbytes(shape, dtype)
+    return arrays
+
+
+class _Slice:
+    """Environments [lo, hi) of a batch, reading and writing their rows of the shared arrays."""
+
+    def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
+        self.envs = [make_env(spec, seed) for seed in seeds]
+        self.max_steps = spec.max_steps
+        self.arrays = arrays
+        self.steps = [0] * len(self.envs)
+        self.scores = [0.0] * len(self.envs)
+
+    def _begin(self, k: int) -> None:
+        self.arrays["observations"][k] = flatten_observation(self.envs[k].reset(), 0, self.max_steps)
+        self.steps[k], self.scores[k] = 0, 0.0
+
+    def reset(self) -> None:
+        for k in range(len(self.envs)):
+            self._begin(k)
+
+    def step(self) -> None:
+        a = self.arrays
+        for k, env in enumerate(self.envs):
+            time_step = env.step(a["actions"][k])
+            self.steps[k] += 1
+            self.scores[k] += time_step.reward
+            a["next_observations"][k] = flatten_observation(time_step, self.steps[k], self.max_steps)
+            a["rewards"][k] = time_step.reward
+            ended = time_step.last()
+            a["resets"][k], a["terminations"][k] = ended, ended and time_step.discount == 0
+            a["episode_scores"][k] = self.scores[k] if ended else math.nan
+            a["episode_lengths"][k] = self.steps[k] if ended else 0
+            if ended:
+                self._begin(k)
+            else:
+                a["observations"][k] = a["next_observations"][k]
+
+    def run(self, command: bytes) -> None:
+        """Execute a reset or step command, the same way in a worker or in-process."""
+        if command == _RESET:
+            self.reset()
+        else:
+            self.step()
+
+    def close(self) -> None:
+        for env in self.envs:
+            env.physics.free()  # else dm_control's atexit hooks may print tracebacks
+        self.envs, self.arrays = [], {}
+
+
+def _worker(spec: EnvSpec, shm_name: str, n_envs: int, lo: int, hi: int, seed: int, conn: Connection) -> None:
+    """Serve reset/step commands for environments [lo, hi) until told to close."""
+    shm = SharedMemory(name=shm_name)
+    envs = None
+    try:
+        rows = {name: array[lo:hi] for name, array in _views(shm.buf, spec, n_envs).items()}
+        envs = _Slice(spec, range(seed + lo, seed + hi), rows)
+        del rows  # the slice holds the only views, dropped by its close() before shm.close()
+        conn.send_bytes(_OK)
+        while (command := conn.recv_bytes()) != _CLOSE:
+            envs.run(command)
+            conn.send_bytes(_OK)
+    except Exception:
+        conn.send_bytes(traceback.format_exc().encode())
+    finally:
+        if envs is not None:
+            envs.close()
+        shm.close()
+
+
+def _context(start_method: str) -> mp.context.BaseContext:
+    """The start context; forkserver preloads this module so each worker forks with dm_control imported."""
+    if start_method == "forkserver" and "forkserver" not in mp.get_all_start_methods():
+        start_method = "spawn"
+    context = mp.get_context(start_method)
+    if start_method == "forkserver":
+        context.set_forkserver_preload([__name__])
+    return context
+
+
+def _release(processes: list[BaseProcess], conns: list[Connection], shm: SharedMemory) -> None:
+    """Stop the workers and remove the shared block; also runs at exit if `close` was never called."""
+    for conn in conns:
+        with contextlib.suppress(OSError):  # that worker already exited
+            conn.send_bytes(_CLOSE)
+    for process in processes:
+        process.join(timeout=5)
+        if process.is_alive():
+            process.terminate()
+            process.join()
+    for conn in conns:
+        conn.close()
+    shm.unlink()
+
+
+class VectorEnv:
+    """`n_envs` swimmers for `spec`; environment k is seeded `seed + k`, whatever the number of workers.
+
+    `workers=None` uses min(n_envs, cpu count) processes; `workers=0` steps all environments in this process.
+    """
+
+    def __init__(self, spec: EnvSpec, n_envs: int, seed: int = 0, workers: int | None = None,
+                 start_method: str = "forkserver"):
+        if n_envs < 1:
+            raise ValueError(f"n_envs must be >= 1, got {n_envs}")
+        workers = min(n_envs, os.cpu_count() or 1) if workers is None else min(workers, n_envs)
+        if workers < 0:
+            raise ValueError(f"workers must be >= 0, got {workers}")
+        self.spec, self.n_envs, self.workers = spec, n_envs, workers
+        size = sum(_nbytes(shape, dtype) for shape, dtype in _layout(spec, n_envs).values())
+        self._shm = SharedMemory(create=True, size=size)
+        self._arrays = _views(self._shm.buf, spec, n_envs)
+        self._local = _Slice(spec, range(seed, seed + n_envs), self._arrays) if workers == 0 else None
+        self._conns: list[Connection] = []
+        processes: list[BaseProcess] = []
+        self._finalizer = weakref.finalize(self, _release, processes, self._conns, self._shm)
+        context = _context(start_method)
+        bounds = np.linspace(0, n_envs, workers + 1).round().astype(int).tolist()
+        for lo, hi in itertools.pairwise(bounds):
+            ours, theirs = context.Pipe()
+            process = context.Process(target=_worker, args=(spec, self._shm.name, n_envs, lo, hi, seed, theirs),
+                                      daemon=True, name=f"swim-envs-{lo}-{hi}")
+            process.start()
+            theirs.close()
+            self._conns.append(ours)
+            processes.append(process)
+        self._wait()
+        self._started = False
+
+    def _command(self, command: bytes) -> None:
+        if self._local is not None:
+            self._local.run(command)
+            return
+        for conn in self._conns:
+            conn.send_bytes(command)
+        self._wait()
+
+    def _wait(self) -> None:
+        """Collect every worker's reply, so that a failure anywhere surfaces here with its traceback."""
+        failures = []
+        for conn in self._conns:
+            try:
+                reply = conn.recv_bytes()
+            except EOFError:
+                reply = b"worker exited unexpectedly"
+            if reply != _OK:
+                failures.append(reply.decode())
+        if failures:
+            self.close()
+            raise RuntimeError("environment worker failed:\n" + "\n".join(failures))
+
+    def reset(self) -> np.ndarray:
+        """Start an episode in every environment; returns the first observations, (n_envs, obs_size) float32."""
+        self._command(_RESET)
+        self._started = True
+        return self._arrays["observations"].copy()
+
+    def step(self, actions: np.ndarray) -> StepResult:
+        """Apply (n_envs, action_size) actions, clipped to [-1, 1]; finished episodes restart automatically."""
+        if not self._started:
+            raise RuntimeError("call reset() before step()")
+        actions = np.asarray(actions)
+        if actions.shape != (self.n_envs, self.spec.action_size):
+            raise ValueError(f"actions must have shape {(self.n_envs, self.spec.action_size)}, got {actions.shape}")
+        np.clip(actions, -1.0, 1.0, out=self._arrays["actions"])
+        self._command(_STEP)
+        return StepResult(**{f.name: self._arrays[f.name].copy() for f in fields(StepResult)})
+
+    def close(self) -> None:
+        """Stop the workers, free the physics and the shared memory; safe to call twice."""
+        if not self._finalizer.alive:
+            return
+        if self._local is not None:
+            self._local.close()
+        self._arrays = {}
+        self._finalizer()
+        self._shm.close()
+
+    def __enter__(self) -> VectorEnv:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
