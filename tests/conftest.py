@@ -1,6 +1,10 @@
+import os
 from pathlib import Path
 
 import pytest
+import torch
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # headless, before anything imports dm_control
 
 ROOT = Path(__file__).resolve().parents[1]
 SWIMMER = ROOT / "connectomes" / "swimmer.yaml"
@@ -9,3 +13,12 @@ SWIMMER = ROOT / "connectomes" / "swimmer.yaml"
 @pytest.fixture
 def swimmer_path() -> Path:
     return SWIMMER
+
+
+@pytest.fixture(autouse=True, scope="session")
+def one_torch_thread():
+    """Tests share 2 cores with environment workers: more intra-op threads only spin (and vary results)."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(threads)

@@ -208,3 +208,16 @@ def test_unsigned_ablation_marks_learnable_edges_unsigned_in_the_graph():
     graph = compile_circuit(CIRCUIT, joints=3, sign_constraints=False).graph
     assert graph.edges["b_v[1]", "m_d[1]"]["sign"] == "unsigned"
     assert graph.edges["m_v[1]", "torque[1]"]["sign"] == "inhibitory"  # fixed weights keep theirs
+
+
+def test_per_sample_weights_evaluate_a_population_in_one_call():
+    compiled = compile_circuit(CIRCUIT, joints=5, modules=["speed"], weight_sharing=False, init="uniform")
+    module = compiled.module
+    population = torch.randn(6, module.theta.numel())
+    joint_pos, speed, t = torch.rand(6, 5) * 2 - 1, torch.rand(6, 1), torch.randint(0, 99, (6, 1)).float()
+    x0 = module.encode(joint_pos, t, {"speed": speed})
+    together = module.run(x0, theta=population)
+    for k in range(6):
+        with torch.no_grad():
+            module.theta.copy_(population[k])
+        torch.testing.assert_close(together[k], module.run(x0[k : k + 1])[0], rtol=0, atol=1e-6)

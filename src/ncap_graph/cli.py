@@ -14,8 +14,13 @@ from .export import graph_to_dot, graph_to_json
 from .summary import summary
 
 
-def run_cli(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | None = None) -> int:
-    """Run a CLI body: located errors and bad options print one message and exit 2, never a traceback."""
+def run_cli(
+    main: Callable[[Sequence[str] | None], int],
+    argv: Sequence[str] | None = None,
+    failures: tuple[type[Exception], ...] = (),
+) -> int:
+    """Run a CLI body: located errors and bad options print one message and exit 2, never a traceback;
+    `failures` (e.g. a training run that diverged) print one message and exit 1."""
 
     def show(message, category, filename, lineno, file=None, line=None):  # noqa: ARG001 (warnings API)
         print(f"warning: {message}", file=sys.stderr)
@@ -30,6 +35,9 @@ def run_cli(main: Callable[[Sequence[str] | None], int], argv: Sequence[str] | N
         except (ValueError, KeyError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
+        except failures as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 1
         except KeyboardInterrupt:
             print("interrupted", file=sys.stderr)
             return 130

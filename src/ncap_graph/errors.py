@@ -16,9 +16,9 @@ class Location:
     key: str | None = None
 
     def __str__(self) -> str:
-        place = self.file or "<circuit>"
-        if self.line is not None:
-            place += f":{self.line}"
+        if self.file is None:  # plain data or command-line options: the key is the location
+            return self.key or "<input>"
+        place = self.file if self.line is None else f"{self.file}:{self.line}"
         return f"{place}: {self.key}" if self.key else place
 
 

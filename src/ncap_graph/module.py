@@ -209,13 +209,20 @@ class CircuitModule(nn.Module):
         self.timestep += 1
         return torch.cat(pieces, dim=-1) if len(pieces) > 1 else pieces[0]
 
-    def run(self, x0: Tensor, record: bool = False) -> Tensor | list[Tensor]:
-        """Outputs (B, n_outputs) for an input layer; with `record`, every layer's units (B, n_l)."""
+    def run(self, x0: Tensor, record: bool = False, theta: Tensor | None = None) -> Tensor | list[Tensor]:
+        """Outputs (B, n_outputs) for an input layer; with `record`, every layer's units (B, n_l).
+
+        `theta` of shape (B, n_parameters) gives every sample its own learnable weights (a whole
+        evolution-strategies population in one call); dense layers only.
+        """
         x = x0.T
         trace = []
-        for layer, weight in zip(self._layers, self._weights_for_run(), strict=True):
+        weights = self._weights_for_run() if theta is None else self._population_weights(theta)
+        for layer, weight in zip(self._layers, weights, strict=True):
             k = layer.index
-            if not layer.has_bias:
+            if theta is not None:
+                x = torch.bmm(weight, x.T.unsqueeze(-1)).squeeze(-1).T + getattr(self, f"bias{k}")
+            elif not layer.has_bias:
                 x = weight @ x
             elif layer.sparse:
                 x = weight @ x + getattr(self, f"bias{k}")
@@ -275,6 +282,14 @@ class CircuitModule(nn.Module):
             else:
                 out.append(torch.take(values, getattr(self, f"index{k}")))
         return out
+
+    def _population_weights(self, theta: Tensor) -> list[Tensor]:
+        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta`."""
+        if any(layer.sparse for layer in self._layers):
+            raise ValueError("per-sample weights need dense layers: compile with execution='dense'")
+        w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
+        values = torch.cat([self.zero.expand(len(theta), 1), w, self.fixed.expand(len(theta), -1)], dim=1)
+        return [values[:, getattr(self, f"index{layer.index}")] for layer in self._layers]
 
     def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
         self._weights_cache = None

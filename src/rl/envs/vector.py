@@ -1,18 +1,20 @@
 """Many swimmers stepped together, so the policy runs once per step on the whole batch.
 
 Worker processes each own a contiguous slice of the environments. Actions, observations, rewards and
-flags live in one `multiprocessing.shared_memory` block seen as numpy arrays by every process; a step
-costs one tiny wake-up message per worker and back, never a pickled array. Environment k is exactly
-`make_env(spec, seed + k)`, so any single environment of a batch can be replayed on its own, and the
-results do not depend on how many workers share the work (`workers=0` steps everything in-process).
+flags live in one `multiprocessing.shared_memory` block seen as numpy arrays by every process. A step
+writes the command byte into the block's header and wakes each worker through its semaphore; each
+posts one shared `done` semaphore when its slice has stepped. Nothing is pickled per step, and a
+semaphore round trip took ~3x less than a one-byte pipe message and reply (~20 µs against ~65 µs on
+the 2-CPU VM this was written on). A pipe per worker carries only a failure's traceback.
 
-Workers start with 'forkserver' (its server imports dm_control and torch once, then forks cheap
-workers; plain fork is unsafe once torch is loaded), or 'spawn' where forkserver does not exist.
+Environment k is exactly `make_env(spec, seed + k)`, so any one environment of a batch can be replayed
+on its own, and results do not depend on how many workers share the work (`workers=0`: in-process).
+Workers start with 'forkserver' (its server imports dm_control and torch once, then forks workers in
+a fraction of a second; plain fork is unsafe once torch is loaded), or 'spawn' where there is no forkserver.
 """
 
 from __future__ import annotations
 
-import contextlib
 import itertools
 import math
 import multiprocessing as mp
@@ -24,13 +26,16 @@ from dataclasses import dataclass, fields
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from multiprocessing.shared_memory import SharedMemory
+from multiprocessing.synchronize import Semaphore
 
 import numpy as np
 
 from .spec import EnvSpec
 from .swim import flatten_observation, make_env
 
-_RESET, _STEP, _CLOSE, _OK = b"r", b"s", b"c", b"k"
+# Header of the shared block: byte 0 holds the command, byte 1 + w is set when worker w failed.
+_RESET, _STEP, _CLOSE = 1, 2, 3
+_POLL_S = 1.0  # how often a waiting process checks that the other side is still alive
 
 
 @dataclass(frozen=True)
@@ -61,11 +66,15 @@ def _nbytes(shape: tuple[int, ...], dtype: np.dtype) -> int:
     return -(-math.prod(shape) * dtype.itemsize // 8) * 8  # rounded up to 8 bytes, keeping every array aligned
 
 
-def _views(buffer: memoryview, spec: EnvSpec, n_envs: int) -> dict[str, np.ndarray]:
-    """Numpy arrays over the shared block, laid out identically in every process."""
-    arrays, offset = {}, 0
+def _header_size(workers: int) -> int:
+    return _nbytes((1 + workers,), np.dtype(np.uint8))
+
+
+def _views(buffer: memoryview, spec: EnvSpec, n_envs: int, offset: int, rows: slice = slice(None)) -> dict[str, np.ndarray]:
+    """Numpy arrays over the shared block after its header, laid out identically in every process; `rows` of each."""
+    arrays = {}
     for name, (shape, dtype) in _layout(spec, n_envs).items():
-        arrays[name] = np.ndarray(shape, dtype, buffer=buffer, offset=offset)
+        arrays[name] = np.ndarray(shape, dtype, buffer=buffer, offset=offset)[rows]
         offset += _nbytes(shape, dtype)
     return arrays
 
@@ -105,7 +114,7 @@ class _Slice:
             else:
                 a["observations"][k] = a["next_observations"][k]
 
-    def run(self, command: bytes) -> None:
+    def run(self, command: int) -> None:
         """Execute a reset or step command, the same way in a worker or in-process."""
         if command == _RESET:
             self.reset()
@@ -118,20 +127,27 @@ class _Slice:
         self.envs, self.arrays = [], {}
 
 
-def _worker(spec: EnvSpec, shm_name: str, n_envs: int, lo: int, hi: int, seed: int, conn: Connection) -> None:
-    """Serve reset/step commands for environments [lo, hi) until told to close."""
-    shm = SharedMemory(name=shm_name)
+def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int, seed: int,
+            go: Semaphore, done: Semaphore, errors: Connection) -> None:
+    """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`."""
+    shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
-    try:
-        rows = {name: array[lo:hi] for name, array in _views(shm.buf, spec, n_envs).items()}
-        envs = _Slice(spec, range(seed + lo, seed + hi), rows)
-        del rows  # the slice holds the only views, dropped by its close() before shm.close()
-        conn.send_bytes(_OK)
-        while (command := conn.recv_bytes()) != _CLOSE:
-            envs.run(command)
-            conn.send_bytes(_OK)
+    try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
+        envs = _Slice(spec, range(seed + lo, seed + hi), _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
+        done.release()
+        while True:
+            if not go.acquire(timeout=_POLL_S):
+                if parent is not None and not parent.is_alive():
+                    break  # the main process died without closing us
+                continue
+            if shm.buf[0] == _CLOSE:
+                break
+            envs.run(shm.buf[0])
+            done.release()
     except Exception:
-        conn.send_bytes(traceback.format_exc().encode())
+        shm.buf[1 + index] = 1
+        done.release()  # before sending, so a long traceback cannot block both sides
+        errors.send_bytes(traceback.format_exc().encode())
     finally:
         if envs is not None:
             envs.close()
@@ -148,11 +164,11 @@ def _context(start_method: str) -> mp.context.BaseContext:
     return context
 
 
-def _release(processes: list[BaseProcess], conns: list[Connection], shm: SharedMemory) -> None:
+def _release(processes: list[BaseProcess], gos: list[Semaphore], conns: list[Connection], shm: SharedMemory) -> None:
     """Stop the workers and remove the shared block; also runs at exit if `close` was never called."""
-    for conn in conns:
-        with contextlib.suppress(OSError):  # that worker already exited
-            conn.send_bytes(_CLOSE)
+    shm.buf[0] = _CLOSE
+    for go in gos:
+        go.release()
     for process in processes:
         process.join(timeout=5)
         if process.is_alive():
@@ -167,6 +183,9 @@ class VectorEnv:
     """`n_envs` swimmers for `spec`; environment k is seeded `seed + k`, whatever the number of workers.
 
     `workers=None` uses min(n_envs, cpu count) processes; `workers=0` steps all environments in this process.
+    Start-up: the first forkserver VectorEnv of a process waits ~1.5 s for the server's imports, later ones
+    ~0.1 s; compiling each MuJoCo model adds ~60 ms per environment, spread over the workers. Workers exit
+    by themselves if this process dies.
     """
 
     def __init__(self, spec: EnvSpec, n_envs: int, seed: int = 0, workers: int | None = None,
@@ -177,45 +196,51 @@ class VectorEnv:
         if workers < 0:
             raise ValueError(f"workers must be >= 0, got {workers}")
         self.spec, self.n_envs, self.workers = spec, n_envs, workers
-        size = sum(_nbytes(shape, dtype) for shape, dtype in _layout(spec, n_envs).values())
-        self._shm = SharedMemory(create=True, size=size)
-        self._arrays = _views(self._shm.buf, spec, n_envs)
+        header = _header_size(workers)
+        self._shm = SharedMemory(create=True, size=header + sum(_nbytes(*entry) for entry in _layout(spec, n_envs).values()))
+        self._arrays = _views(self._shm.buf, spec, n_envs, header)
         self._local = _Slice(spec, range(seed, seed + n_envs), self._arrays) if workers == 0 else None
-        self._conns: list[Connection] = []
-        processes: list[BaseProcess] = []
-        self._finalizer = weakref.finalize(self, _release, processes, self._conns, self._shm)
         context = _context(start_method)
+        self._done = context.Semaphore(0)
+        self._gos: list[Semaphore] = []
+        self._conns: list[Connection] = []
+        self._processes: list[BaseProcess] = []
+        self._finalizer = weakref.finalize(self, _release, self._processes, self._gos, self._conns, self._shm)
         bounds = np.linspace(0, n_envs, workers + 1).round().astype(int).tolist()
-        for lo, hi in itertools.pairwise(bounds):
-            ours, theirs = context.Pipe()
-            process = context.Process(target=_worker, args=(spec, self._shm.name, n_envs, lo, hi, seed, theirs),
-                                      daemon=True, name=f"swim-envs-{lo}-{hi}")
+        for index, (lo, hi) in enumerate(itertools.pairwise(bounds)):
+            go, (ours, theirs) = context.Semaphore(0), context.Pipe(duplex=False)
+            process = context.Process(target=_worker, name=f"swim-envs-{lo}-{hi}", daemon=True,
+                                      args=(spec, self._shm.name, n_envs, header, index, lo, hi, seed, go, self._done, theirs))
             process.start()
             theirs.close()
+            self._gos.append(go)
             self._conns.append(ours)
-            processes.append(process)
+            self._processes.append(process)
         self._wait()
         self._started = False
 
-    def _command(self, command: bytes) -> None:
+    def _command(self, command: int) -> None:
         if self._local is not None:
             self._local.run(command)
             return
-        for conn in self._conns:
-            conn.send_bytes(command)
+        self._shm.buf[0] = command
+        for go in self._gos:
+            go.release()
         self._wait()
 
     def _wait(self) -> None:
-        """Collect every worker's reply, so that a failure anywhere surfaces here with its traceback."""
-        failures = []
-        for conn in self._conns:
-            try:
-                reply = conn.recv_bytes()
-            except EOFError:
-                reply = b"worker exited unexpectedly"
-            if reply != _OK:
-                failures.append(reply.decode())
-        if failures:
+        """Block until every worker has posted `done`; a failure anywhere surfaces here, with its traceback."""
+        pending = len(self._processes)
+        while pending:
+            if self._done.acquire(timeout=_POLL_S):
+                pending -= 1
+            elif not all(process.is_alive() for process in self._processes):
+                break  # a worker died without posting (killed, out of memory, crashed in C)
+        flags = self._shm.buf[1 : 1 + len(self._processes)].tobytes()
+        if pending or any(flags):
+            failures = [conn.recv_bytes().decode() if failed else f"{process.name} exited with code {process.exitcode}"
+                        for process, conn, failed in zip(self._processes, self._conns, flags, strict=True)
+                        if failed or not process.is_alive()]
             self.close()
             raise RuntimeError("environment worker failed:\n" + "\n".join(failures))
 

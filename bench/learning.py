@@ -1,0 +1,72 @@
+"""Learning curves: test score vs environment steps for each algorithm on the 6-link swim task.
+
+Each (algorithm, seed) trains into a temporary run directory through `rl.trainer.train`, exactly
+as `ncap-train` would; the curve is read back from its log.csv. Prints one JSON object with the
+curves, the final scores (mean ± std over seeds) and the wall time, plus the goal checks.
+
+    python bench/learning.py [--algos cmaes,es] [--seeds 3] [--steps 3e5] [--test-episodes 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from rl.trainer import RunConfig, train
+
+GOAL_CMAES_SCORE, GOAL_CMAES_SECONDS = 920.0, 120.0
+
+
+def curve(algo: str, seed: int, steps: int, epoch_steps: int, test_episodes: int, out: Path) -> dict[str, Any]:
+    config = RunConfig(algo=algo, circuit="connectomes/swimmer.yaml", env={"links": 6}, steps=steps, seed=seed,
+                       epoch_steps=epoch_steps, test_episodes=test_episodes)
+    start = time.perf_counter()
+    run = train(config, out / f"{algo}-{seed}", progress=False)
+    wall = time.perf_counter() - start
+    rows = run.read_log()
+    return {
+        "steps": [int(r["train/steps"]) for r in rows],
+        "train_seconds": [float(r["train/seconds"]) for r in rows],
+        "score": [round(float(r["test/episode_score/mean"]), 1) for r in rows],
+        "wall_seconds": round(wall, 1),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--algos", default="cmaes,es")
+    parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--steps", type=float, default=3e5)
+    parser.add_argument("--epoch-steps", type=float, default=3.2e4)
+    parser.add_argument("--test-episodes", type=int, default=10)
+    args = parser.parse_args()
+    results: dict[str, Any] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for algo in args.algos.split(","):
+            runs = [curve(algo, seed, int(args.steps), int(args.epoch_steps), args.test_episodes, Path(tmp))
+                    for seed in range(args.seeds)]
+            finals = [r["score"][-1] for r in runs]
+            results[algo] = {
+                "final_score_mean": round(statistics.mean(finals), 1),
+                "final_score_std": round(statistics.pstdev(finals), 1),
+                "best_score_mean": round(statistics.mean(max(r["score"]) for r in runs), 1),
+                "runs": runs,
+            }
+    goals = {}
+    if "cmaes" in results:
+        reached = [next((t for t, s in zip(r["train_seconds"], r["score"], strict=True) if s >= GOAL_CMAES_SCORE), None)
+                   for r in results["cmaes"]["runs"]]
+        goals["cmaes_920_within_2_minutes"] = {
+            "seconds_to_920_per_seed": reached,
+            "pass": all(t is not None and t <= GOAL_CMAES_SECONDS for t in reached),
+        }
+    print(json.dumps({"benchmark": "learning", "env": {"env": "swim", "links": 6}, "results": results, "goals": goals}, indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,28 @@
+"""What every learning algorithm offers the trainer: train for a step budget, act, checkpoint.
+
+Algorithms read top to bottom in their own module; the trainer only sees this protocol, so PPO,
+DDPG, ES and CMA-ES share one run directory format, one log and one checkpoint scheme.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Protocol
+
+import numpy as np
+
+
+class Algorithm(Protocol):
+    env_steps: int  # every environment step taken so far, all rollouts counted
+
+    def train(self, steps: int) -> dict[str, float]:
+        """Learn until at least `steps` more environment steps are taken; returns metrics to log."""
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        """Deterministic test actions (n, action_size) for observations (n, obs_size)."""
+
+    def state_dict(self) -> dict[str, Any]:
+        """Everything needed to resume: weights, optimiser, normaliser, RNG states (plain data + tensors)."""
+
+    def load_state_dict(self, state: dict[str, Any]) -> None: ...
+
+    def close(self) -> None: ...

@@ -1,0 +1,234 @@
+"""Evolution strategies over a circuit's learnable weights: OpenAI-ES and CMA-ES.
+
+Both search only `theta`, the circuit's few learnable parameters (4 for the swimmer), and evaluate
+a whole population in one vectorized rollout: every member's episodes run as separate
+environments, and the circuit is called once per step with per-member weights. Every environment
+step of every rollout counts towards `env_steps`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import cmaes
+import numpy as np
+import torch
+
+from ..envs import EnvSpec, VectorEnv
+from ..policies import CircuitActor
+
+_BOUNDS = {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
+
+
+class PopulationRollout:
+    """Scores of a population of weight vectors: mean episode return of each over `episodes` episodes."""
+
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None):
+        self.actor, self.population, self.episodes = actor, population, episodes
+        self.env = VectorEnv(spec, population * episodes, seed=seed, workers=workers)
+        self.observations = self.env.reset()
+        self.max_steps = spec.max_steps
+        self.env_steps = 0
+        self.rounds = 0  # episodes each environment has run
+
+    def fast_forward(self, rounds: int) -> None:
+        """Advance every environment's episode stream by `rounds` episodes, as a resumed run must:
+        an episode's only randomness is its initial state, drawn at reset."""
+        for _ in range(rounds - self.rounds):
+            self.observations = self.env.reset()
+        self.rounds = rounds
+
+    def scores(self, thetas: np.ndarray) -> np.ndarray:
+        """Run one episode in every environment (they all start and end together); (population,) returns."""
+        rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32)
+        returns = np.zeros(self.env.n_envs)
+        with torch.no_grad():
+            for _ in range(self.max_steps):
+                actions = self.actor(torch.from_numpy(self.observations), theta=rows).numpy()
+                result = self.env.step(actions)
+                returns += result.rewards
+                self.observations = result.observations
+        self.env_steps += self.env.n_envs * self.max_steps
+        self.rounds += 1
+        return returns.reshape(self.population, self.episodes).mean(axis=1)
+
+    def close(self) -> None:
+        self.env.close()
+
+
+def _parameter_bounds(actor: CircuitActor, bound: float) -> np.ndarray:
+    """Box per parameter from its sign: searching below an excitatory weight's 0 is searching a flat,
+    clamped direction (where an unbounded CMA-ES lets sigma drift to ~150)."""
+    signs = [p.sign for p in actor.compiled.plan.parameters]
+    return np.array([_BOUNDS[s] for s in signs], dtype=np.float64) * bound
+
+
+@dataclass
+class CMAESConfig:
+    population: int = 8
+    episodes: int = 2  # episodes per candidate
+    sigma: float = 0.25  # initial step size
+    bound: float = 4.0  # |weight| <= bound, and sign-constrained weights stay on their side of 0
+    workers: int | None = None
+
+
+class CMAES:
+    """CMA-ES (the `cmaes` package) on the circuit's weights, started from their current values."""
+
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int):
+        self.actor, self.config = actor, config
+        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers)
+        bounds = _parameter_bounds(actor, config.bound)
+        start = np.clip(actor.parameter_vector.detach().double().numpy(), bounds[:, 0], bounds[:, 1])
+        self.optimizer = cmaes.CMA(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
+
+    @property
+    def env_steps(self) -> int:
+        return self.rollout.env_steps
+
+    def train(self, steps: int) -> dict[str, float]:
+        target, scores = self.env_steps + steps, []
+        while self.env_steps < target:
+            candidates = np.stack([self.optimizer.ask() for _ in range(self.optimizer.population_size)])
+            fitness = self.rollout.scores(candidates)
+            self.optimizer.tell(list(zip(candidates, -fitness, strict=True)))  # cmaes minimises
+            scores.append(fitness)
+        self._publish_mean()
+        population = np.concatenate(scores)
+        return {
+            "train/episode_score/mean": float(population.mean()),
+            "train/episode_score/max": float(population.max()),
+            "cmaes/sigma": float(self.optimizer._sigma),
+            "cmaes/generations": float(self.optimizer.generation),
+        }
+
+    def _publish_mean(self) -> None:
+        with torch.no_grad():
+            self.actor.parameter_vector.copy_(torch.from_numpy(self.optimizer._mean))
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            return self.actor(torch.from_numpy(observations)).numpy()
+
+    def state_dict(self) -> dict[str, Any]:
+        """The optimiser's full state (the `cmaes` package keeps it in private attributes)."""
+        state: dict[str, Any] = {}
+        for name, value in vars(self.optimizer).items():
+            if name == "_rng":
+                state[name] = json.dumps(value.get_state(legacy=False), default=lambda a: a.tolist())
+            elif isinstance(value, np.ndarray):
+                state[name] = torch.from_numpy(value.copy())
+            elif isinstance(value, np.generic):
+                state[name] = value.item()
+            else:
+                state[name] = value
+        return {"cmaes": state, "env_steps": self.env_steps, "rounds": self.rollout.rounds}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        for name, value in state["cmaes"].items():
+            if name == "_rng":
+                rng_state = json.loads(value)
+                rng_state["state"]["key"] = np.array(rng_state["state"]["key"], dtype=np.uint32)
+                self.optimizer._rng.set_state(rng_state)
+            else:
+                setattr(self.optimizer, name, value.numpy() if isinstance(value, torch.Tensor) else value)
+        self.rollout.env_steps = state["env_steps"]
+        self.rollout.fast_forward(state["rounds"])
+        self._publish_mean()
+
+    def close(self) -> None:
+        self.rollout.close()
+
+
+@dataclass
+class ESConfig:
+    population: int = 16  # antithetic pairs: population / 2 noise vectors
+    episodes: int = 1
+    sigma: float = 0.02
+    learning_rate: float = 0.01
+    l2: float = 0.005
+    workers: int | None = None
+
+
+class ES:
+    """OpenAI-style evolution strategies: antithetic sampling, centred ranks, Adam, L2 decay."""
+
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, config: ESConfig, seed: int):
+        if config.population % 2:
+            raise ValueError(f"ES population must be even (antithetic pairs), got {config.population}")
+        self.actor, self.config = actor, config
+        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers)
+        self.theta = actor.parameter_vector.detach().double().numpy().copy()
+        self.moment1, self.moment2, self.updates = np.zeros_like(self.theta), np.zeros_like(self.theta), 0
+        self.rng = np.random.default_rng(seed)
+
+    @property
+    def env_steps(self) -> int:
+        return self.rollout.env_steps
+
+    def train(self, steps: int) -> dict[str, float]:
+        target, scores, norms = self.env_steps + steps, [], []
+        while self.env_steps < target:
+            noise = self.rng.standard_normal((self.config.population // 2, self.theta.size))
+            candidates = self.theta + self.config.sigma * np.concatenate([noise, -noise])
+            fitness = self.rollout.scores(candidates)
+            ranks = _centred_ranks(fitness)
+            half = len(noise)
+            gradient = (ranks[:half] - ranks[half:]) @ noise / (len(candidates) * self.config.sigma)
+            gradient -= self.config.l2 * self.theta
+            self.theta += self._adam(gradient)
+            scores.append(fitness)
+            norms.append(float(np.linalg.norm(gradient)))
+        with torch.no_grad():
+            self.actor.parameter_vector.copy_(torch.from_numpy(self.theta))
+        population = np.concatenate(scores)
+        return {
+            "train/episode_score/mean": float(population.mean()),
+            "train/episode_score/max": float(population.max()),
+            "es/gradient_norm": float(np.mean(norms)),
+        }
+
+    def _adam(self, gradient: np.ndarray, beta1: float = 0.9, beta2: float = 0.999, eps: float = 1e-8) -> np.ndarray:
+        """Adam ascent step for the fitness gradient."""
+        self.updates += 1
+        self.moment1 = beta1 * self.moment1 + (1 - beta1) * gradient
+        self.moment2 = beta2 * self.moment2 + (1 - beta2) * gradient**2
+        step_size = self.config.learning_rate * math.sqrt(1 - beta2**self.updates) / (1 - beta1**self.updates)
+        return step_size * self.moment1 / (np.sqrt(self.moment2) + eps)
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            return self.actor(torch.from_numpy(observations)).numpy()
+
+    def state_dict(self) -> dict[str, Any]:
+        return {
+            "theta": torch.from_numpy(self.theta.copy()),
+            "moment1": torch.from_numpy(self.moment1.copy()),
+            "moment2": torch.from_numpy(self.moment2.copy()),
+            "updates": self.updates,
+            "rng": json.dumps(self.rng.bit_generator.state),
+            "env_steps": self.env_steps,
+            "rounds": self.rollout.rounds,
+        }
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.theta, self.moment1, self.moment2 = (state[k].numpy().copy() for k in ("theta", "moment1", "moment2"))
+        self.updates = state["updates"]
+        self.rng.bit_generator.state = json.loads(state["rng"])
+        self.rollout.env_steps = state["env_steps"]
+        self.rollout.fast_forward(state["rounds"])
+        with torch.no_grad():
+            self.actor.parameter_vector.copy_(torch.from_numpy(self.theta))
+
+    def close(self) -> None:
+        self.rollout.close()
+
+
+def _centred_ranks(values: np.ndarray) -> np.ndarray:
+    """Ranks scaled to [-0.5, 0.5]: ES is then invariant to the scale of the returns."""
+    ranks = np.empty(len(values))
+    ranks[np.argsort(values)] = np.arange(len(values))
+    return ranks / (len(values) - 1) - 0.5

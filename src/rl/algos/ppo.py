@@ -1,0 +1,204 @@
+"""Proximal Policy Optimisation with tonic's settings, as the seed trained its swimmers.
+
+Each update collects one segment (`segment` transitions across all environments), computes GAE
+advantages that bootstrap from the critic at time limits, then takes up to `actor_epochs` full-batch
+clipped-ratio steps, stopping early once the policy's KL to the behaviour policy passes `target_kl`,
+and `critic_epochs` full-batch regression steps on the lambda-returns. The observation normaliser is
+updated after the update (as tonic does), so the old log-probabilities are exactly the behaviour policy's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from ..envs import EnvSpec, VectorEnv
+from ..networks import Critic, GaussianActor, ObservationNormalizer
+
+
+@dataclass
+class PPOConfig:
+    """Hyperparameters; the defaults are tonic's PPO with the seed's discount."""
+
+    n_envs: int = 16
+    workers: int | None = None  # environment processes; None: one per core up to n_envs, 0: in-process
+    segment: int = 4096  # transitions per update, across all environments (256 steps each for 16 envs)
+    gamma: float = 0.99
+    gae_lambda: float = 0.97
+    clip_ratio: float = 0.2
+    target_kl: float = 0.015  # stop the actor's epochs once the KL to the behaviour policy exceeds this
+    actor_epochs: int = 80
+    critic_epochs: int = 80
+    actor_lr: float = 3e-4
+    critic_lr: float = 1e-3
+    max_grad_norm: float | None = None  # tonic clips no gradients; 0.5 is the usual choice when clipping
+    entropy_coef: float = 0.0
+    normalize_advantages: bool = True
+
+
+@dataclass
+class Segment:
+    """One segment of experience, (steps per env, n_envs, ...) float32 tensors."""
+
+    observations: torch.Tensor
+    next_observations: torch.Tensor  # before any reset, so time-limited episodes can be bootstrapped
+    actions: torch.Tensor
+    rewards: torch.Tensor
+    resets: torch.Tensor  # an episode ended at this step: no advantage flows back across it
+    terminations: torch.Tensor  # a true terminal state: no value beyond it
+
+
+def gae(rewards: torch.Tensor, values: torch.Tensor, next_values: torch.Tensor, resets: torch.Tensor,
+        terminations: torch.Tensor, gamma: float, lam: float) -> torch.Tensor:
+    """Generalised advantage estimates for (T, N) tensors.
+
+    `next_values` are the values of the states each step reached, before any reset: episodes cut by a time
+    limit bootstrap from them, only true terminations count as zero. The trace stops at every reset.
+    """
+    deltas = rewards + gamma * next_values * (1.0 - terminations) - values
+    advantages = torch.zeros_like(deltas)
+    running = torch.zeros_like(deltas[0])
+    for t in reversed(range(len(deltas))):
+        running = deltas[t] + gamma * lam * (1.0 - resets[t]) * running
+        advantages[t] = running
+    return advantages
+
+
+def _trainable(module: nn.Module) -> list[nn.Parameter]:
+    return [p for p in module.parameters() if p.requires_grad]
+
+
+class PPO:
+    """PPO for any Gaussian actor (MLP or compiled circuit) with an MLP critic; see `rl.algos.base.Algorithm`.
+
+    The caller builds (and seeds) the networks; `seed` seeds the environments and the exploration noise.
+    Checkpoints hold the learner (networks, optimisers, normaliser, noise generator, step count); episodes in
+    flight are not part of them, so a resumed run starts fresh episodes.
+    """
+
+    def __init__(self, actor: GaussianActor, critic: Critic, normalizer: ObservationNormalizer | None, spec: EnvSpec,
+                 config: PPOConfig, seed: int):
+        if config.segment % config.n_envs:
+            raise ValueError(f"segment ({config.segment}) must be a multiple of n_envs ({config.n_envs})")
+        self.actor, self.critic, self.normalizer, self.config = actor, critic, normalizer, config
+        self.steps_per_env = config.segment // config.n_envs
+        self.actor_optimizer = torch.optim.Adam(_trainable(actor), lr=config.actor_lr)
+        self.critic_optimizer = torch.optim.Adam(_trainable(critic), lr=config.critic_lr)
+        self.generator = torch.Generator().manual_seed(seed)
+        self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
+        self.observations = self.env.reset()
+        self.env_steps = 0
+
+    def train(self, steps: int) -> dict[str, float]:
+        """Collect and learn from whole segments until at least `steps` more environment steps are taken."""
+        target = self.env_steps + steps
+        updates: list[dict[str, float]] = []
+        scores: list[float] = []
+        lengths: list[int] = []
+        while self.env_steps < target:
+            segment = self._collect(scores, lengths)
+            updates.append(self._update(segment))
+        metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
+        if scores:
+            metrics["train/episode_score/mean"] = float(np.mean(scores))
+            metrics["train/episode_length/mean"] = float(np.mean(lengths))
+            metrics["train/episodes"] = float(len(scores))
+        return metrics
+
+    def _collect(self, scores: list[float], lengths: list[int]) -> Segment:
+        """Step every environment `steps_per_env` times, the policy called once per step on the whole batch."""
+        observations, next_observations, actions, rewards, resets, terminations = [], [], [], [], [], []
+        for _ in range(self.steps_per_env):
+            obs = torch.from_numpy(self.observations)
+            with torch.no_grad():
+                action = self.actor.sample(obs, self.generator)
+            result = self.env.step(action.numpy())
+            observations.append(obs)
+            next_observations.append(torch.from_numpy(result.next_observations))
+            actions.append(action)
+            rewards.append(torch.from_numpy(result.rewards))
+            resets.append(torch.from_numpy(result.resets))
+            terminations.append(torch.from_numpy(result.terminations))
+            scores.extend(result.episode_scores[result.resets].tolist())
+            lengths.extend(result.episode_lengths[result.resets].tolist())
+            self.observations = result.observations
+        self.env_steps += self.steps_per_env * self.config.n_envs
+        return Segment(torch.stack(observations), torch.stack(next_observations), torch.stack(actions),
+                       torch.stack(rewards), torch.stack(resets).float(), torch.stack(terminations).float())
+
+    def _update(self, segment: Segment) -> dict[str, float]:
+        """Full-batch actor epochs (KL early stop) then critic epochs; the normaliser learns the segment last."""
+        cfg = self.config
+        obs = segment.observations.flatten(0, 1)
+        actions = segment.actions.flatten(0, 1)
+        with torch.no_grad():
+            values = self.critic(obs).view_as(segment.rewards)
+            next_values = self.critic(segment.next_observations.flatten(0, 1)).view_as(segment.rewards)
+            old_log_probs = self.actor.distribution(obs).log_prob(actions).sum(-1)
+        advantages = gae(segment.rewards, values, next_values, segment.resets, segment.terminations,
+                         cfg.gamma, cfg.gae_lambda)
+        returns = (advantages + values).flatten()
+        advantages = advantages.flatten()
+        if cfg.normalize_advantages:
+            advantages = (advantages - advantages.mean()) / (advantages.std(correction=0) + 1e-8)
+
+        epochs = 0
+        for _ in range(cfg.actor_epochs):
+            epochs += 1
+            distribution = self.actor.distribution(obs)
+            log_probs = distribution.log_prob(actions).sum(-1)
+            ratio = torch.exp(log_probs - old_log_probs)
+            clipped = ratio.clamp(1 - cfg.clip_ratio, 1 + cfg.clip_ratio)
+            policy_loss = -torch.min(ratio * advantages, clipped * advantages).mean()
+            loss = policy_loss - cfg.entropy_coef * distribution.entropy().sum(-1).mean()
+            self._step(self.actor_optimizer, self.actor, loss)
+            with torch.no_grad():
+                kl = (old_log_probs - log_probs).mean().item()  # of the policy before this step, as tonic
+                clip_fraction = (ratio != clipped).float().mean().item()
+            if kl > cfg.target_kl:
+                break
+
+        for _ in range(cfg.critic_epochs):
+            value_loss = (self.critic(obs) - returns).square().mean()
+            self._step(self.critic_optimizer, self.critic, value_loss)
+
+        if self.normalizer is not None:
+            self.normalizer.update(obs.numpy())
+        return {"ppo/policy_loss": policy_loss.item(), "ppo/value_loss": value_loss.item(), "ppo/kl": kl,
+                "ppo/clip_fraction": clip_fraction, "ppo/epochs": float(epochs),
+                "ppo/std": self.actor.log_std.exp().mean().item()}
+
+    def _step(self, optimizer: torch.optim.Optimizer, module: nn.Module, loss: torch.Tensor) -> None:
+        optimizer.zero_grad()
+        loss.backward()
+        if self.config.max_grad_norm is not None:
+            nn.utils.clip_grad_norm_(_trainable(module), self.config.max_grad_norm)
+        optimizer.step()
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        """The actor's mean action: deterministic, for tests and evaluation."""
+        with torch.no_grad():
+            return self.actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+                "normalizer": None if self.normalizer is None else self.normalizer.state_dict(),
+                "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
+                "generator": self.generator.get_state(), "env_steps": self.env_steps}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        if self.normalizer is not None:
+            self.normalizer.load_state_dict(state["normalizer"])
+        self.actor_optimizer.load_state_dict(state["actor_optimizer"])
+        self.critic_optimizer.load_state_dict(state["critic_optimizer"])
+        self.generator.set_state(state["generator"])
+        self.env_steps = state["env_steps"]
+
+    def close(self) -> None:
+        self.env.close()

@@ -1,0 +1,117 @@
+"""`ncap-train`: a thin shell over `rl.trainer.train`."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from typing import Any
+
+import yaml
+
+from ncap_graph.cli import run_cli
+
+from .trainer import ALGORITHMS, RunConfig, TrainingError, train
+
+
+def _number(text: str) -> int:
+    """Step counts as people write them: 20000, 2e4, 1_000_000."""
+    try:
+        value = float(text.replace("_", ""))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if value != int(value) or value < 1:
+        raise argparse.ArgumentTypeError(f"expected a positive whole number, got {text!r}")
+    return int(value)
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="ncap-train", description="Train a circuit on a swimmer task into a run directory.")
+    p.add_argument("--config", help="a run YAML (the keys of a run's config.yaml); flags below override it")
+    p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
+    p.add_argument("--out", help="run directory to create")
+    p.add_argument("--circuit", help="connectome YAML or .ncap artifact (default connectomes/swimmer.yaml)")
+    p.add_argument("--algo", choices=sorted(ALGORITHMS))
+    p.add_argument("--model", choices=("circuit", "mlp"))
+    p.add_argument("--hidden", help="MLP sizes, e.g. 64,64 (actor and critic)")
+    p.add_argument("--env", choices=("swim",))
+    p.add_argument("--links", type=int)
+    p.add_argument("--viscosity", type=float)
+    p.add_argument("--density", type=float)
+    p.add_argument("--time-limit", type=float)
+    p.add_argument("--randomize", action="append", default=[], metavar="NAME=LOW:HIGH",
+                   help="per-episode range, e.g. viscosity=0:0.2")
+    p.add_argument("--steps", type=_number)
+    p.add_argument("--seed", type=int)
+    p.add_argument("--epoch-steps", type=_number)
+    p.add_argument("--test-episodes", type=int)
+    p.add_argument("--threads", type=int)
+    p.add_argument("--modules", help="circuit modules to switch on, comma-separated")
+    p.add_argument("--no-weight-sharing", action="store_true")
+    p.add_argument("--unsigned", action="store_true")
+    p.add_argument("--init", choices=("constant", "uniform"))
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="algorithm setting, e.g. population=16")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return p
+
+
+def _overrides(args: argparse.Namespace) -> dict[str, Any]:
+    data: dict[str, Any] = {}
+    for key in ("circuit", "algo", "model", "steps", "seed", "epoch_steps", "test_episodes", "threads"):
+        if getattr(args, key) is not None:
+            data[key] = getattr(args, key)
+    if args.hidden:
+        data["hidden"] = [int(h) for h in args.hidden.split(",")]
+    env = {k: getattr(args, k) for k in ("env", "links", "viscosity", "density", "time_limit") if getattr(args, k) is not None}
+    for item in args.randomize:
+        name, _, bounds = item.partition("=")
+        low, _, high = bounds.partition(":")
+        try:
+            env.setdefault("randomize", {})[name] = [float(low), float(high)]
+        except ValueError:
+            raise ValueError(f"--randomize expects NAME=LOW:HIGH, got {item!r}") from None
+    compile_options: dict[str, Any] = {}
+    if args.modules:
+        compile_options["modules"] = [m.strip() for m in args.modules.split(",") if m.strip()]
+    if args.no_weight_sharing:
+        compile_options["weight_sharing"] = False
+    if args.unsigned:
+        compile_options["sign_constraints"] = False
+    if args.init:
+        compile_options["init"] = args.init
+    algo_config = {}
+    for item in args.set:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise ValueError(f"--set expects KEY=VALUE, got {item!r}")
+        algo_config[key.strip()] = yaml.safe_load(value)
+    return {"data": data, "env": env, "compile": compile_options, "algo_config": algo_config}
+
+
+def train_main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    if args.resume:
+        run = train(RunConfig(), args.resume, resume=True, progress=not args.no_progress)
+    else:
+        if not args.out:
+            raise ValueError("--out RUN_DIR is required (or --resume RUN_DIR)")
+        base = RunConfig.load(args.config).to_dict() if args.config else {}
+        if args.algo and base.get("algo", args.algo) != args.algo:
+            base.pop("algo_config")  # another algorithm than the file's: start from its own defaults
+        parts = _overrides(args)
+        base.update(parts["data"])
+        for key in ("env", "compile", "algo_config"):
+            base[key] = {**base.get(key, {}), **parts[key]}
+        run = train(RunConfig.from_dict(base, where=args.config), args.out, progress=not args.no_progress)
+    last = run.read_log()[-1]
+    print(f"{run.path}: {last['train/steps']} steps, test score {float(last['test/episode_score/mean']):.1f}", file=sys.stderr)
+    return 0
+
+
+def ncap_train() -> None:
+    sys.exit(run_cli(train_main, failures=(TrainingError,)))
+
+
+if __name__ == "__main__":
+    ncap_train()
+

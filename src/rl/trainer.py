@@ -1,0 +1,228 @@
+"""The trainer: one run = one directory (config.yaml, log.csv, checkpoints/, the final artifact).
+
+A run's `config.yaml` is complete and declarative: `train(RunConfig.load(path))` reproduces it.
+Everything downstream (play, eval, plot, sweep) reads run directories and nothing else.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import math
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+import yaml
+from torch import nn
+from tqdm import tqdm
+
+from ncap_graph import CircuitError, save_artifact
+from ncap_graph.artifact import atomic_torch_save
+from ncap_graph.errors import Location, did_you_mean
+
+from .algos.base import Algorithm
+from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
+from .algos.ppo import PPO, PPOConfig
+from .envs import EnvSpec, VectorEnv
+from .networks import Critic, GaussianActor, ObservationNormalizer, mlp_actor
+from .policies import CircuitActor, load_circuit_model
+
+ALGORITHMS: dict[str, tuple[type, type]] = {"cmaes": (CMAES, CMAESConfig), "es": (ES, ESConfig), "ppo": (PPO, PPOConfig)}
+SEARCH = ("cmaes", "es")  # search the circuit's weights directly; the others learn through gradients
+MODELS = ("circuit", "mlp")
+
+
+class TrainingError(RuntimeError):
+    """Training cannot go on (a NaN in a loss or an action); the last good checkpoint is kept."""
+
+
+@dataclass
+class RunConfig:
+    algo: str = "cmaes"
+    model: str = "circuit"
+    circuit: str = "connectomes/swimmer.yaml"
+    compile: dict[str, Any] = field(default_factory=dict)  # compile_circuit options (modules, init, ...)
+    env: dict[str, Any] = field(default_factory=dict)  # EnvSpec fields
+    algo_config: dict[str, Any] = field(default_factory=dict)  # overrides of the algorithm's config
+    hidden: list[int] = field(default_factory=lambda: [64, 64])  # MLP actor and critic sizes
+    action_std: float = 0.1  # Gaussian exploration noise of gradient-based algorithms
+    learnable_std: bool = False
+    steps: int = 1_000_000
+    seed: int = 0
+    epoch_steps: int = 20_000
+    test_episodes: int = 5
+    threads: int = 1
+
+    def __post_init__(self) -> None:
+        if self.algo not in ALGORITHMS:
+            raise CircuitError(Location(key="algo"), f"unknown algorithm '{self.algo}'", did_you_mean(self.algo, ALGORITHMS))
+        if self.model not in MODELS:
+            raise CircuitError(Location(key="model"), f"unknown model '{self.model}'", did_you_mean(self.model, MODELS))
+        for name in ("steps", "epoch_steps", "test_episodes", "threads"):
+            if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
+                raise CircuitError(Location(key=name), f"{name} must be a positive integer, got {getattr(self, name)!r}")
+        if self.model == "mlp" and self.algo in SEARCH:
+            hint = "use --model circuit, or --algo ppo"
+            raise CircuitError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
+        if not self.hidden or not all(isinstance(h, int) and h > 0 for h in self.hidden):
+            raise CircuitError(Location(key="hidden"), f"hidden must be a list of positive sizes, got {self.hidden!r}")
+        self.env_spec = EnvSpec.from_dict(self.env)
+        self.env = self.env_spec.to_dict()
+        config_cls = ALGORITHMS[self.algo][1]
+        names = [f.name for f in dataclasses.fields(config_cls)]
+        for key in self.algo_config:
+            if key not in names:
+                raise CircuitError(
+                    Location(key=f"algo_config.{key}"), f"unknown {self.algo} setting '{key}'", did_you_mean(key, names)
+                )
+        self.algo_settings = config_cls(**self.algo_config)
+
+    def to_dict(self) -> dict[str, Any]:
+        data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        data["algo_config"] = dataclasses.asdict(self.algo_settings)  # complete: defaults written out
+        return data
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> RunConfig:
+        names = [f.name for f in dataclasses.fields(cls)]
+        for key in data:
+            if key not in names:
+                raise CircuitError(Location(where, None, str(key)), f"unknown run setting '{key}'", did_you_mean(key, names))
+        try:
+            return cls(**data)
+        except CircuitError as error:
+            raise CircuitError(Location(where, None, error.location.key), error.message, error.hint) from None
+
+    @classmethod
+    def load(cls, path: str | Path) -> RunConfig:
+        path = Path(path)
+        try:
+            data = yaml.safe_load(path.read_text())
+        except OSError as exc:
+            raise CircuitError(Location(str(path)), f"cannot read the run config: {exc.strerror}") from None
+        return cls.from_dict(data or {}, where=str(path))
+
+
+def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
+    """The algorithm and the policy module it trains (the circuit actor, or the MLP actor)."""
+    torch.set_num_threads(config.threads)
+    torch.manual_seed(config.seed)
+    spec = config.env_spec
+    algo_cls = ALGORITHMS[config.algo][0]
+    if config.model == "circuit":
+        policy: nn.Module = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec)
+        if config.algo in SEARCH:
+            return algo_cls(policy, spec, config.algo_settings, config.seed), policy
+    normalizer = ObservationNormalizer(spec.obs_size)
+    if config.model == "mlp":
+        policy = mlp_actor(spec.obs_size, spec.action_size, config.hidden, "tanh", normalizer)
+    actor = GaussianActor(policy, spec.action_size, std=config.action_std, learnable_std=config.learnable_std)
+    critic = Critic(spec.obs_size, config.hidden, "tanh", normalizer)
+    return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed), policy
+
+
+def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> np.ndarray:
+    """Scores of `episodes` test episodes of the deterministic policy, all run side by side."""
+    with VectorEnv(spec, episodes, seed=seed, workers=0) as env:  # in-process: no worker start-up per test
+        observations, scores = env.reset(), np.zeros(episodes)
+        for _ in range(spec.max_steps):
+            actions = act(observations)
+            if not np.isfinite(actions).all():
+                raise TrainingError("the policy produced a NaN or infinite action")
+            result = env.step(actions)
+            scores += result.rewards
+            observations = result.observations
+    return scores
+
+
+class Run:
+    """A run directory: its config, log and checkpoints."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+        self.config_path = self.path / "config.yaml"
+        self.log_path = self.path / "log.csv"
+        self.checkpoints = self.path / "checkpoints"
+
+    def checkpoint_steps(self) -> list[int]:
+        return sorted(int(p.stem.removeprefix("step_")) for p in self.checkpoints.glob("step_*.pt"))
+
+    def checkpoint(self, step: int) -> Path:
+        return self.checkpoints / f"step_{step}.pt"
+
+    def read_log(self) -> list[dict[str, str]]:
+        if not self.log_path.exists():
+            return []
+        with self.log_path.open() as f:
+            return list(csv.DictReader(f))
+
+    def write_log(self, rows: list[dict[str, Any]]) -> None:
+        """Rewrite the whole log atomically (it is small: one row per epoch)."""
+        columns = list(dict.fromkeys(key for row in rows for key in row))
+        tmp = self.log_path.with_suffix(".csv.tmp")
+        with tmp.open("w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=columns)
+            writer.writeheader()
+            writer.writerows(rows)
+        tmp.replace(self.log_path)
+
+
+def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bool = True) -> Run:
+    """Train `config` into the run directory `out`; with `resume`, continue it from its last checkpoint."""
+    run = Run(out)
+    if resume:
+        if not run.config_path.exists():
+            raise CircuitError(Location(str(run.path)), "no run to resume here (config.yaml is missing)")
+        config = RunConfig.load(run.config_path)
+    elif run.config_path.exists():
+        hint = "use --resume to continue it or choose another --out"
+        raise CircuitError(Location(str(run.path)), "a run already exists here", hint)
+    algo, policy = build(config)
+    try:
+        rows: list[dict[str, Any]] = []
+        seconds = 0.0
+        if resume and run.checkpoint_steps():
+            state = torch.load(run.checkpoint(run.checkpoint_steps()[-1]), weights_only=True)
+            algo.load_state_dict(state["algo"])
+            rows = [dict(r) for r in run.read_log()[: state["log_rows"]]]
+            seconds = float(rows[-1]["train/seconds"]) if rows else 0.0
+        else:
+            run.checkpoints.mkdir(parents=True, exist_ok=True)
+            run.config_path.write_text(yaml.safe_dump(config.to_dict(), sort_keys=False))
+        with tqdm(total=config.steps, initial=algo.env_steps, unit="step", disable=not progress, dynamic_ncols=True) as bar:
+            while algo.env_steps < config.steps:
+                before, start = algo.env_steps, time.perf_counter()
+                metrics = algo.train(min(config.epoch_steps, config.steps - algo.env_steps))
+                elapsed = time.perf_counter() - start
+                seconds += elapsed
+                bad = [k for k, v in metrics.items() if not math.isfinite(v)]
+                if bad:
+                    raise TrainingError(f"{', '.join(bad)} became NaN or infinite at step {algo.env_steps}")
+                scores = evaluate(algo.act, config.env_spec, config.test_episodes, seed=config.seed + 1_000_003)
+                rows.append({
+                    "train/steps": algo.env_steps,
+                    "train/seconds": round(seconds, 3),
+                    "train/steps_per_second": round((algo.env_steps - before) / elapsed, 1),
+                    "test/episode_score/mean": float(scores.mean()),
+                    "test/episode_score/std": float(scores.std()),
+                    "test/episode_score/min": float(scores.min()),
+                    "test/episode_score/max": float(scores.max()),
+                    "test/episode_length/mean": config.env_spec.max_steps,
+                    **metrics,
+                })
+                run.write_log(rows)
+                atomic_torch_save({"algo": algo.state_dict(), "log_rows": len(rows)}, run.checkpoint(algo.env_steps))
+                bar.update(algo.env_steps - before)
+                bar.set_postfix(score=f"{scores.mean():.0f}", steps_per_s=rows[-1]["train/steps_per_second"])
+        if isinstance(policy, CircuitActor):
+            save_artifact(policy.compiled, run.path / "model.ncap")
+        else:
+            atomic_torch_save(policy.state_dict(), run.path / "model.pt")
+    finally:
+        algo.close()
+    return run

@@ -1,0 +1,38 @@
+"""The circuit actor reads observations the way the seed's SwimmerActor does."""
+
+import pytest
+import torch
+
+from conftest import SWIMMER
+from ncap_graph import CircuitError, compile_circuit, save_artifact
+from reference_swimmer import ReferenceActor, ReferenceSwimmer
+from rl.envs import EnvSpec
+from rl.policies import CircuitActor, load_circuit_model
+
+
+def test_circuit_actor_matches_the_seed_actor_on_observations():
+    spec = EnvSpec(links=6)
+    actor = CircuitActor(load_circuit_model(SWIMMER, spec), spec)
+    generator = torch.Generator().manual_seed(0)
+    observations = (torch.rand(64, spec.obs_size, generator=generator) * 2 - 1) * 1.5
+    observations[:, -1] = torch.randint(0, 1001, (64,), generator=generator) / 500.0 - 1.0
+    expected = ReferenceActor(ReferenceSwimmer(5), action_size=5)(observations)
+    torch.testing.assert_close(actor(observations), expected, rtol=0, atol=1e-6)
+
+
+def test_population_rows_use_their_own_weights():
+    spec = EnvSpec(links=4)
+    actor = CircuitActor(load_circuit_model(SWIMMER, spec), spec)
+    observations = torch.rand(3, spec.obs_size) * 2 - 1
+    population = torch.tensor([[1.0, 1.0, 1.0, -1.0], [0.5, 2.0, 1.0, -0.5], [1.0, 1.0, 0.0, 0.0]])
+    actions = actor(observations, theta=population)
+    assert actions[2].abs().max() == 0  # both muscle weights zero: no torque
+    torch.testing.assert_close(actions[0], actor(observations[:1])[0])
+
+
+def test_a_circuit_for_another_body_is_refused(tmp_path):
+    path = save_artifact(compile_circuit(SWIMMER, joints=3), tmp_path / "three.ncap")
+    with pytest.raises(CircuitError, match="a 6-link swimmer has 5 joints"):
+        load_circuit_model(path, EnvSpec(links=6))
+    with pytest.raises(CircuitError, match="no control signals"):
+        CircuitActor(load_circuit_model(SWIMMER, EnvSpec(links=6), {"modules": ["speed"]}), EnvSpec(links=6))

@@ -1,0 +1,154 @@
+"""Training runs: run directory, log, checkpoints, resume, reproducibility, bad input."""
+
+import csv
+
+import numpy as np
+import pytest
+import torch
+import yaml
+
+from conftest import SWIMMER
+from ncap_graph import CircuitError, compile_circuit, load_artifact, save_artifact
+from ncap_graph.cli import run_cli
+from rl import trainer
+from rl.cli import train_main
+from rl.policies import CircuitActor
+from rl.trainer import Run, RunConfig, TrainingError, build, train
+
+TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
+TIMING = ("train/seconds", "train/steps_per_second")
+
+
+def _config(algo="cmaes", **kw):
+    settings = {"cmaes": {"population": 4, "episodes": 1, "workers": 0}, "es": {"population": 4, "workers": 0}}[algo]
+    return RunConfig(algo=algo, circuit=str(SWIMMER), env=TINY, algo_config=settings, steps=160, epoch_steps=40,
+                     test_episodes=2, **kw)
+
+
+def _log(run):
+    return [{k: v for k, v in row.items() if k not in TIMING} for row in run.read_log()]
+
+
+@pytest.mark.parametrize("algo", ["cmaes", "es"])
+def test_a_short_run_writes_config_log_checkpoints_and_artifact(tmp_path, algo):
+    run = train(_config(algo), tmp_path / "run", progress=False)
+    rows = run.read_log()
+    assert [int(r["train/steps"]) for r in rows] == [40, 80, 120, 160]
+    for column in ("train/steps_per_second", "test/episode_score/mean", "test/episode_score/std",
+                   "test/episode_score/min", "test/episode_score/max", "train/episode_score/mean"):
+        assert np.isfinite(float(rows[-1][column]))
+    assert run.checkpoint_steps() == [40, 80, 120, 160]
+    saved = yaml.safe_load(run.config_path.read_text())
+    assert RunConfig.from_dict(saved).to_dict() == saved  # complete and declarative
+    assert saved["algo_config"]["sigma"] > 0  # defaults written out
+    model = load_artifact(run.path / "model.ncap")
+    algo_, actor = build(RunConfig.from_dict(saved))
+    state = torch.load(run.checkpoint(160), weights_only=True)
+    algo_.load_state_dict(state["algo"])
+    torch.testing.assert_close(actor.parameter_vector, model.module.theta)
+    observations = np.random.default_rng(0).uniform(-1, 1, (3, 4 - 1 + 12 + 1)).astype(np.float32)
+    reloaded = CircuitActor(model, RunConfig.from_dict(saved).env_spec)
+    np.testing.assert_array_equal(algo_.act(observations), reloaded(torch.from_numpy(observations)).detach().numpy())
+    algo_.close()
+
+
+@pytest.mark.parametrize("model", ["circuit", "mlp"])
+def test_ppo_runs_log_its_losses_and_reload_to_identical_actions(tmp_path, model):
+    settings = {"n_envs": 4, "workers": 0, "segment": 64, "actor_epochs": 3, "critic_epochs": 3}
+    config = RunConfig(algo="ppo", model=model, circuit=str(SWIMMER), env=TINY, steps=128, epoch_steps=64, test_episodes=1,
+                       hidden=[16, 16], algo_config=settings)
+    run = train(config, tmp_path / model, progress=False)
+    last = run.read_log()[-1]
+    assert int(last["train/steps"]) == 128
+    for column in ("ppo/policy_loss", "ppo/value_loss", "ppo/kl", "test/episode_score/mean"):
+        assert np.isfinite(float(last[column]))
+    assert (run.path / ("model.ncap" if model == "circuit" else "model.pt")).exists()
+    algo, _ = build(RunConfig.from_dict(yaml.safe_load(run.config_path.read_text())))
+    observations = np.random.default_rng(1).uniform(-1, 1, (5, 16)).astype(np.float32)
+    before = algo.act(observations)
+    algo.load_state_dict(torch.load(run.checkpoint(128), weights_only=True)["algo"])
+    after = algo.act(observations)
+    again, _ = build(RunConfig.from_dict(yaml.safe_load(run.config_path.read_text())))
+    again.load_state_dict(torch.load(run.checkpoint(128), weights_only=True)["algo"])
+    np.testing.assert_array_equal(after, again.act(observations))
+    assert not np.array_equal(before, after)  # training changed the policy
+    algo.close()
+    again.close()
+
+
+def test_the_same_seed_gives_the_same_log_and_another_seed_does_not(tmp_path):
+    first = train(_config(), tmp_path / "a", progress=False)
+    second = train(_config(), tmp_path / "b", progress=False)
+    other = train(_config(seed=1), tmp_path / "c", progress=False)
+    assert _log(first) == _log(second)
+    assert _log(first) != _log(other)
+
+
+@pytest.mark.parametrize("algo", ["cmaes", "es"])
+def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypatch, algo):
+    whole = train(_config(algo), tmp_path / "whole", progress=False)
+    calls = {"n": 0}
+    evaluate = trainer.evaluate
+
+    def interrupted(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise KeyboardInterrupt
+        return evaluate(*args, **kwargs)
+
+    monkeypatch.setattr(trainer, "evaluate", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        train(_config(algo), tmp_path / "cut", progress=False)
+    monkeypatch.setattr(trainer, "evaluate", evaluate)
+    assert Run(tmp_path / "cut").checkpoint_steps() == [40, 80]
+    resumed = train(RunConfig(), tmp_path / "cut", resume=True, progress=False)
+    assert _log(resumed) == _log(whole)
+
+
+def test_a_nan_stops_the_run_and_keeps_the_last_good_checkpoint(tmp_path, monkeypatch):
+    original = trainer.CMAES.train
+    calls = {"n": 0}
+
+    def diverging(self, steps):
+        calls["n"] += 1
+        metrics = original(self, steps)
+        return {**metrics, "cmaes/sigma": float("nan")} if calls["n"] == 2 else metrics
+
+    monkeypatch.setattr(trainer.CMAES, "train", diverging)
+    with pytest.raises(TrainingError, match="cmaes/sigma became NaN"):
+        train(_config(), tmp_path / "run", progress=False)
+    assert Run(tmp_path / "run").checkpoint_steps() == [40]
+    assert len(Run(tmp_path / "run").read_log()) == 1
+
+
+def test_cli_trains_and_bad_input_exits_2_writing_nothing(tmp_path, capsys):
+    out = tmp_path / "cli"
+    args = ["--circuit", str(SWIMMER), "--algo", "cmaes", "--links", "4", "--time-limit", "0.3", "--steps", "40",
+            "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=4", "--set", "episodes=1", "--no-progress"]
+    assert run_cli(train_main, [*args, "--out", str(out)]) == 0
+    assert "test score" in capsys.readouterr().err
+    with open(out / "log.csv") as f:
+        assert len(list(csv.DictReader(f))) == 1
+    assert run_cli(train_main, [*args, "--out", str(out)]) == 2  # exists: refuse to overwrite
+    assert "a run already exists" in capsys.readouterr().err
+    bad = tmp_path / "bad"
+    assert run_cli(train_main, [*args, "--set", "populaton=4", "--out", str(bad)]) == 2
+    assert "did you mean 'population'?" in capsys.readouterr().err
+    artifact = save_artifact(compile_circuit(SWIMMER, joints=5), tmp_path / "five.ncap")
+    assert run_cli(train_main, [*args, "--circuit", str(artifact), "--out", str(bad)]) == 2
+    assert "a 4-link swimmer has 3 joints" in capsys.readouterr().err
+    assert run_cli(train_main, ["--resume", str(tmp_path / "nowhere")]) == 2
+    assert not bad.exists() and not (tmp_path / "nowhere").exists()
+    with pytest.raises(SystemExit):
+        train_main(["--algo", "sac", "--out", str(bad)])
+    assert not bad.exists()
+
+
+def test_run_config_errors_are_located(tmp_path):
+    path = tmp_path / "run.yaml"
+    path.write_text("algo: cmaes\nenv: {links: 2}\n")
+    with pytest.raises(CircuitError, match=r"run.yaml: links: links must be an integer >= 3"):
+        RunConfig.load(path)
+    path.write_text("algo: cmaes\nstep: 100\n")
+    with pytest.raises(CircuitError, match=r"unknown run setting 'step' \(did you mean 'steps'\?\)"):
+        RunConfig.load(path)
