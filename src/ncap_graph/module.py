@@ -98,6 +98,7 @@ class CircuitModule(nn.Module):
         self.register_buffer("zero", torch.zeros(1))
         self.register_buffer("fixed", torch.tensor(plan.fixed, dtype=torch.float32))
         self._weights_cache: tuple[Tensor, list[Tensor]] | None = None
+        self._population_cache: tuple[Tensor, int, list[Tensor]] | None = None
 
         # Inputs: joint angles, then oscillators, then control signals (the plan's order).
         joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
@@ -284,15 +285,24 @@ class CircuitModule(nn.Module):
         return out
 
     def _population_weights(self, theta: Tensor) -> list[Tensor]:
-        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta`."""
+        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta`.
+
+        Without autograd they are reused while the same, unmodified `theta` tensor comes back: an
+        evolution-strategies rollout passes one population's weights for a whole episode.
+        """
         if any(layer.sparse for layer in self._layers):
             raise ValueError("per-sample weights need dense layers: compile with execution='dense'")
+        cache = self._population_cache
+        if not torch.is_grad_enabled() and cache is not None and cache[0] is theta and cache[1] == theta._version:
+            return cache[2]
         w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
         values = torch.cat([self.zero.expand(len(theta), 1), w, self.fixed.expand(len(theta), -1)], dim=1)
-        return [values[:, getattr(self, f"index{layer.index}")] for layer in self._layers]
+        built = [values[:, getattr(self, f"index{layer.index}")] for layer in self._layers]
+        self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
+        return built
 
     def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
-        self._weights_cache = None
+        self._weights_cache = self._population_cache = None
         return super()._apply(fn, recurse)
 
     @staticmethod

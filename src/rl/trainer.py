@@ -155,6 +155,14 @@ class Run:
     def checkpoint(self, step: int) -> Path:
         return self.checkpoints / f"step_{step}.pt"
 
+    def load_checkpoint(self, step: int) -> dict[str, Any]:
+        """A checkpoint's plain data (no code runs on load); a damaged file is a located error."""
+        path = self.checkpoint(step)
+        try:
+            return torch.load(path, weights_only=True)
+        except Exception as exc:  # torch raises many types for a damaged or foreign file
+            raise CircuitError(Location(str(path)), f"cannot read the checkpoint ({type(exc).__name__})") from None
+
     def read_log(self) -> list[dict[str, str]]:
         if not self.log_path.exists():
             return []
@@ -187,7 +195,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
         rows: list[dict[str, Any]] = []
         seconds = 0.0
         if resume and run.checkpoint_steps():
-            state = torch.load(run.checkpoint(run.checkpoint_steps()[-1]), weights_only=True)
+            state = run.load_checkpoint(run.checkpoint_steps()[-1])
             algo.load_state_dict(state["algo"])
             rows = [dict(r) for r in run.read_log()[: state["log_rows"]]]
             seconds = float(rows[-1]["train/seconds"]) if rows else 0.0
