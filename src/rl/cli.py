@@ -51,6 +51,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--unsigned", action="store_true")
     p.add_argument("--init", choices=("constant", "uniform"))
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="algorithm setting, e.g. population=16")
+    p.add_argument("--tensorboard", action="store_true", help="also write a TensorBoard log (pip install .[tensorboard])")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     return p
 
@@ -60,6 +61,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     for key in ("circuit", "algo", "model", "steps", "seed", "epoch_steps", "test_episodes", "threads"):
         if getattr(args, key) is not None:
             data[key] = getattr(args, key)
+    if args.tensorboard:
+        data["tensorboard"] = True
     if args.hidden:
         data["hidden"] = [int(h) for h in args.hidden.split(",")]
     env = {k: getattr(args, k) for k in ("env", "links", "viscosity", "density", "time_limit") if getattr(args, k) is not None}

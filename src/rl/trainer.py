@@ -57,6 +57,7 @@ class RunConfig:
     epoch_steps: int = 20_000
     test_episodes: int = 5
     threads: int = 1
+    tensorboard: bool = False  # also log every column to RUN/tensorboard (pip install .[tensorboard])
 
     def __post_init__(self) -> None:
         if self.algo not in ALGORITHMS:
@@ -202,6 +203,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
         else:
             run.checkpoints.mkdir(parents=True, exist_ok=True)
             run.config_path.write_text(yaml.safe_dump(config.to_dict(), sort_keys=False))
+        board = _tensorboard(run) if config.tensorboard else None
         with tqdm(total=config.steps, initial=algo.env_steps, unit="step", disable=not progress, dynamic_ncols=True) as bar:
             while algo.env_steps < config.steps:
                 before, start = algo.env_steps, time.perf_counter()
@@ -224,6 +226,10 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                     **metrics,
                 })
                 run.write_log(rows)
+                if board is not None:
+                    for key, value in rows[-1].items():
+                        board.add_scalar(key, float(value), algo.env_steps)
+                    board.flush()
                 atomic_torch_save({"algo": algo.state_dict(), "log_rows": len(rows)}, run.checkpoint(algo.env_steps))
                 bar.update(algo.env_steps - before)
                 bar.set_postfix(score=f"{scores.mean():.0f}", steps_per_s=rows[-1]["train/steps_per_second"])
@@ -234,3 +240,12 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     finally:
         algo.close()
     return run
+
+
+def _tensorboard(run: Run):
+    try:
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        raise CircuitError(Location(key="tensorboard"), "TensorBoard logging needs the tensorboard package",
+                           "pip install .[tensorboard]") from None
+    return SummaryWriter(str(run.path / "tensorboard"))

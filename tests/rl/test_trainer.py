@@ -152,3 +152,15 @@ def test_run_config_errors_are_located(tmp_path):
     path.write_text("algo: cmaes\nstep: 100\n")
     with pytest.raises(CircuitError, match=r"unknown run setting 'step' \(did you mean 'steps'\?\)"):
         RunConfig.load(path)
+
+
+def test_tensorboard_log_holds_the_logged_columns(tmp_path):
+    pytest.importorskip("tensorboard")
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    run = train(_config(tensorboard=True), tmp_path / "run", progress=False)
+    events = EventAccumulator(str(run.path / "tensorboard"))
+    events.Reload()
+    scores = events.Scalars("test/episode_score/mean")
+    assert [e.step for e in scores] == [40, 80, 120, 160]
+    assert [e.value for e in scores] == pytest.approx([float(r["test/episode_score/mean"]) for r in run.read_log()])
