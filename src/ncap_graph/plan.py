@@ -105,12 +105,13 @@ def make_plan(
     ]
     needs_relay: dict[int, list[str]] = {d: [] for d in range(1, n_layers + 1)}
     reach = {n: max((depth[s] for s in graph.successors(n)), default=depth[n]) for n in graph}
+    output_set = set(outputs)
     for node in outputs:
         reach[node] = n_layers
     for node in (u for units in layer_units for u in units):
         for d in range(depth[node] + 1, reach[node]):
             needs_relay[d].append(node)
-        if node in outputs and depth[node] < n_layers:
+        if node in output_set and depth[node] < n_layers:
             needs_relay[n_layers].append(node)
 
     layers: list[LayerPlan] = []

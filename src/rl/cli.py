@@ -33,7 +33,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--circuit", help="connectome YAML or .ncap artifact (default connectomes/swimmer.yaml)")
     p.add_argument("--algo", choices=sorted(ALGORITHMS))
     p.add_argument("--model", choices=("circuit", "mlp"))
-    p.add_argument("--hidden", help="MLP sizes, e.g. 64,64 (actor and critic)")
+    p.add_argument("--hidden", help="MLP actor sizes, e.g. 64,64 (PPO's critic too)")
+    p.add_argument("--activation", choices=("tanh", "relu"), help="MLP actor activation (default: tanh for PPO, relu otherwise)")
     p.add_argument("--env", choices=("swim",))
     p.add_argument("--links", type=int)
     p.add_argument("--viscosity", type=float)
@@ -58,7 +59,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     data: dict[str, Any] = {}
-    for key in ("circuit", "algo", "model", "steps", "seed", "epoch_steps", "test_episodes", "threads"):
+    for key in ("circuit", "algo", "model", "activation", "steps", "seed", "epoch_steps", "test_episodes", "threads"):
         if getattr(args, key) is not None:
             data[key] = getattr(args, key)
     if args.tensorboard:

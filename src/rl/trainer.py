@@ -26,14 +26,22 @@ from ncap_graph.artifact import atomic_torch_save
 from ncap_graph.errors import Location, did_you_mean
 
 from .algos.base import Algorithm
+from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
 from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
 from .algos.ppo import PPO, PPOConfig
 from .envs import EnvSpec, VectorEnv
 from .networks import Critic, GaussianActor, ObservationNormalizer, mlp_actor
 from .policies import CircuitActor, load_circuit_model
 
-ALGORITHMS: dict[str, tuple[type, type]] = {"cmaes": (CMAES, CMAESConfig), "es": (ES, ESConfig), "ppo": (PPO, PPOConfig)}
+ALGORITHMS: dict[str, tuple[type, type]] = {
+    "cmaes": (CMAES, CMAESConfig),
+    "es": (ES, ESConfig),
+    "ppo": (PPO, PPOConfig),
+    "ddpg": (DDPG, DDPGConfig),
+    "d4pg": (D4PG, D4PGConfig),
+}
 SEARCH = ("cmaes", "es")  # search the circuit's weights directly; the others learn through gradients
+OFF_POLICY = ("ddpg", "d4pg")  # deterministic actor, critic built by the algorithm
 MODELS = ("circuit", "mlp")
 
 
@@ -49,7 +57,8 @@ class RunConfig:
     compile: dict[str, Any] = field(default_factory=dict)  # compile_circuit options (modules, init, ...)
     env: dict[str, Any] = field(default_factory=dict)  # EnvSpec fields
     algo_config: dict[str, Any] = field(default_factory=dict)  # overrides of the algorithm's config
-    hidden: list[int] = field(default_factory=lambda: [64, 64])  # MLP actor and critic sizes
+    hidden: list[int] = field(default_factory=lambda: [64, 64])  # MLP actor (and PPO critic) sizes
+    activation: str | None = None  # MLP actor activation: tanh for PPO, relu for DDPG/D4PG when unset
     action_std: float = 0.1  # Gaussian exploration noise of gradient-based algorithms
     learnable_std: bool = False
     steps: int = 1_000_000
@@ -70,6 +79,10 @@ class RunConfig:
         if self.model == "mlp" and self.algo in SEARCH:
             hint = "use --model circuit, or --algo ppo"
             raise CircuitError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
+        if self.activation is None:
+            self.activation = "relu" if self.algo in OFF_POLICY else "tanh"
+        if self.activation not in ("tanh", "relu"):
+            raise CircuitError(Location(key="activation"), f"unknown activation '{self.activation}'", "expected tanh or relu")
         if not self.hidden or not all(isinstance(h, int) and h > 0 for h in self.hidden):
             raise CircuitError(Location(key="hidden"), f"hidden must be a list of positive sizes, got {self.hidden!r}")
         self.env_spec = EnvSpec.from_dict(self.env)
@@ -121,7 +134,9 @@ def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
             return algo_cls(policy, spec, config.algo_settings, config.seed), policy
     normalizer = ObservationNormalizer(spec.obs_size)
     if config.model == "mlp":
-        policy = mlp_actor(spec.obs_size, spec.action_size, config.hidden, "tanh", normalizer)
+        policy = mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer)
+    if config.algo in OFF_POLICY:
+        return algo_cls(policy, spec, config.algo_settings, config.seed), policy
     actor = GaussianActor(policy, spec.action_size, std=config.action_std, learnable_std=config.learnable_std)
     critic = Critic(spec.obs_size, config.hidden, "tanh", normalizer)
     return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed), policy

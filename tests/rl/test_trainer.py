@@ -76,6 +76,18 @@ def test_ppo_runs_log_its_losses_and_reload_to_identical_actions(tmp_path, model
     again.close()
 
 
+@pytest.mark.parametrize(("algo", "model"), [("d4pg", "circuit"), ("ddpg", "mlp")])
+def test_off_policy_runs_train_through_the_trainer(tmp_path, algo, model):
+    settings = {"workers": 0, "warmup_steps": 20, "batch_size": 16, "replay_size": 1000, "steps_between_updates": 10,
+                "updates_per_step_block": 10, "critic_hidden": [32, 32]}
+    config = RunConfig(algo=algo, model=model, circuit=str(SWIMMER), env=TINY, steps=80, epoch_steps=40, test_episodes=1,
+                       hidden=[16, 16], algo_config=settings)
+    rows = train(config, tmp_path / algo, progress=False).read_log()
+    assert [int(r["train/steps"]) for r in rows] == [40, 80]
+    assert np.isfinite(float(rows[-1]["ddpg/critic_loss"])) and np.isfinite(float(rows[-1]["ddpg/q"]))
+    assert config.activation == "relu"
+
+
 def test_the_same_seed_gives_the_same_log_and_another_seed_does_not(tmp_path):
     first = train(_config(), tmp_path / "a", progress=False)
     second = train(_config(), tmp_path / "b", progress=False)

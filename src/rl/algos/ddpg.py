@@ -1,0 +1,320 @@
+"""DDPG and D4PG with tonic's settings, as the seed trained its swimmers with D4PG.
+
+One or more environments step with the deterministic actor plus Gaussian noise (uniform random actions
+during the warm-up). Every step's transitions wait in an n-step window; once a window holds n steps its
+oldest becomes one replay transition: the discounted rewards up to the first episode end, the observation
+to bootstrap from (the one reached before any reset, so time limits bootstrap) and the discount to apply
+(zero after a true termination). Every `steps_between_updates` environment steps, `updates_per_step_block`
+gradient steps follow, each on a uniform batch: the critic regresses on the target networks' bootstrapped
+returns (D4PG: cross-entropy to the categorical projection of the target distribution), then the actor
+ascends the critic's expected Q, then the targets move by Polyak averaging.
+
+The actor is any deterministic module mapping raw observations to actions (a compiled circuit, or an MLP
+actor that normalises inside); observations are never normalised for everyone: the critic owns its own
+normaliser, and every `ObservationNormalizer` in the actor or critic learns from each observation acted on.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, NamedTuple
+
+import numpy as np
+import torch
+from torch import nn
+
+from ..envs import EnvSpec, VectorEnv
+from ..networks import MLP, ObservationNormalizer
+
+
+@dataclass
+class DDPGConfig:
+    """Hyperparameters; the defaults are tonic's DDPG with the seed's discount."""
+
+    n_envs: int = 1  # tonic trains off-policy with one environment
+    workers: int | None = None  # environment processes; None: one per core up to n_envs, 0: in-process
+    replay_size: int = 1_000_000
+    batch_size: int = 100
+    steps_between_updates: int = 50  # environment steps (all environments counted) between update blocks
+    updates_per_step_block: int = 50  # gradient steps per block: one per environment step on average
+    warmup_steps: int = 10_000  # uniform random actions, and no learning, for this many environment steps
+    actor_lr: float = 1e-3
+    critic_lr: float = 1e-3
+    tau: float = 0.005  # Polyak step of the target networks after every gradient step
+    exploration_std: float = 0.1  # Gaussian noise on the actor's actions while collecting
+    gamma: float = 0.99
+    critic_hidden: list[int] = field(default_factory=lambda: [256, 256])  # ReLU MLP
+    distributional: bool = False  # True: a categorical critic over `atoms` returns in [v_min, v_max] (D4PG)
+    atoms: int = 51
+    v_min: float = -150.0
+    v_max: float = 150.0
+    n_step: int = 1  # rewards summed per transition before bootstrapping
+
+
+@dataclass
+class D4PGConfig(DDPGConfig):
+    """DDPG's settings with D4PG's categorical critic and 5-step returns, as tonic's D4PG."""
+
+    distributional: bool = True
+    n_step: int = 5
+
+
+class Step(NamedTuple):
+    """One batched environment step, (n_envs, ...) tensors."""
+
+    observations: torch.Tensor
+    actions: torch.Tensor
+    rewards: torch.Tensor
+    next_observations: torch.Tensor  # before any reset
+    resets: torch.Tensor  # bool: an episode ended with this step
+    terminations: torch.Tensor  # bool: a true terminal state, nothing to bootstrap from
+
+
+def n_step_transition(rewards: torch.Tensor, next_observations: torch.Tensor, resets: torch.Tensor,
+                      terminations: torch.Tensor, gamma: float) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """The n-step transition starting at the first of n consecutive steps, for (n, N) tensors.
+
+    Rewards are summed (discounted) up to and including the first episode end, if any; the returned
+    observations (N, obs) are those reached at that last step, before any reset, and the discounts (N,) are
+    gamma^steps, zero where that step was a true termination. So time limits bootstrap and terminations do not.
+    """
+    n = rewards.shape[0]
+    ended_before = (resets.cumsum(0) - resets.long()) > 0  # a step after an episode end belongs to the next one
+    powers = gamma ** torch.arange(n, dtype=rewards.dtype)
+    returns = (powers[:, None] * rewards * ~ended_before).sum(0)
+    last = torch.where(resets.any(0), resets.float().argmax(0), n - 1)  # argmax: the first end
+    envs = torch.arange(rewards.shape[1])
+    discounts = gamma ** (last + 1).to(rewards.dtype) * ~terminations[last, envs]
+    return returns, next_observations[last, envs], discounts
+
+
+def categorical_projection(probs: torch.Tensor, returns: torch.Tensor, discounts: torch.Tensor,
+                           support: torch.Tensor) -> torch.Tensor:
+    """Project the distribution of returns + discounts * Z onto `support` (C51 / D4PG), for (B, K) probs.
+
+    Each shifted atom, clipped to the support's range, splits its mass between its two neighbouring atoms
+    in proportion to closeness (the triangular kernel), so mass beyond either edge lands on that edge.
+    """
+    v_min, v_max, atoms = support[0], support[-1], support.numel()
+    shifted = (returns[:, None] + discounts[:, None] * support).clamp(v_min, v_max)
+    position = (shifted - v_min) / (v_max - v_min) * (atoms - 1)  # (B, K) fractional atom index
+    kernel = (1 - (position[:, :, None] - torch.arange(atoms, dtype=probs.dtype)).abs()).clamp_min(0)
+    return torch.einsum("bi,bij->bj", probs, kernel)
+
+
+class ActionCritic(nn.Module):
+    """Q(observations, actions) -> (B, outputs): one value (DDPG) or logits over return atoms (D4PG).
+
+    It normalises its own observations, so the actor can read them raw.
+    """
+
+    def __init__(self, obs_size: int, action_size: int, hidden: list[int], outputs: int):
+        super().__init__()
+        self.normalizer = ObservationNormalizer(obs_size)
+        self.net = MLP(obs_size + action_size, hidden, outputs, "relu")
+
+    def forward(self, observations: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        return self.net(torch.cat([self.normalizer(observations), actions], -1))
+
+
+class Replay:
+    """Transitions in preallocated tensors used as a ring, sampled uniformly with the learner's generator."""
+
+    def __init__(self, capacity: int, obs_size: int, action_size: int):
+        self.capacity, self.position, self.size = capacity, 0, 0
+        self.arrays = {"observations": torch.zeros(capacity, obs_size), "actions": torch.zeros(capacity, action_size),
+                       "returns": torch.zeros(capacity), "next_observations": torch.zeros(capacity, obs_size),
+                       "discounts": torch.zeros(capacity)}
+
+    def add(self, **rows: torch.Tensor) -> None:
+        """Write a batch of rows over the oldest ones once full."""
+        index = (self.position + torch.arange(len(rows["returns"]))) % self.capacity
+        for name, array in self.arrays.items():
+            array[index] = rows[name]
+        self.position = (self.position + len(index)) % self.capacity
+        self.size = min(self.size + len(index), self.capacity)
+
+    def sample(self, batch_size: int, generator: torch.Generator) -> dict[str, torch.Tensor]:
+        index = torch.randint(self.size, (batch_size,), generator=generator)
+        return {name: array[index] for name, array in self.arrays.items()}
+
+    def state_dict(self) -> dict[str, Any]:
+        """The filled rows only, cloned: saving a view would write the whole preallocated storage."""
+        return {"position": self.position, "size": self.size,
+                **{name: array[: self.size].clone() for name, array in self.arrays.items()}}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.position, self.size = state["position"], state["size"]
+        for name, array in self.arrays.items():
+            array[: self.size] = state[name]
+
+
+def _trainable(module: nn.Module) -> list[nn.Parameter]:
+    return [p for p in module.parameters() if p.requires_grad]
+
+
+class DDPG:
+    """DDPG (or D4PG with `distributional`) for any deterministic actor; see `rl.algos.base.Algorithm`.
+
+    The caller builds the actor; the critic is built here, initialised from `seed` alone (the global RNG
+    is left as it was), and `seed` also seeds the environments, the exploration noise and the batches.
+    Checkpoints hold the learner and its replay; episodes in flight (the environments, their current
+    observations and the n-step window of unfinished transitions) are not part of them, so a resumed run
+    starts fresh episodes and loses at most n_step - 1 transitions per environment.
+    """
+
+    Config: ClassVar[type[DDPGConfig]] = DDPGConfig  # the settings used when none are given
+
+    def __init__(self, actor: nn.Module, spec: EnvSpec, config: DDPGConfig | None = None, seed: int = 0):
+        config = self.Config() if config is None else config
+        if config.warmup_steps < config.n_step * config.n_envs:
+            raise ValueError(f"warmup_steps ({config.warmup_steps}) must cover n_step * n_envs "
+                             f"({config.n_step * config.n_envs}) so the replay holds a transition at the first update")
+        self.actor, self.config = actor, config
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            self.critic = ActionCritic(spec.obs_size, spec.action_size, config.critic_hidden,
+                                       config.atoms if config.distributional else 1)
+        # Targets share the online normalisers (as tonic's), so both read observations in the same units
+        self.normalizers = list({id(m): m for net in (actor, self.critic) for m in net.modules()
+                                 if isinstance(m, ObservationNormalizer)}.values())
+        shared = {id(m): m for m in self.normalizers}
+        self.target_actor = copy.deepcopy(actor, dict(shared))
+        self.target_critic = copy.deepcopy(self.critic, dict(shared))
+        for target in (self.target_actor, self.target_critic):
+            target.requires_grad_(False)
+        self.support = torch.linspace(config.v_min, config.v_max, config.atoms)
+        self.actor_parameters = _trainable(actor)
+        self.actor_optimizer = torch.optim.Adam(self.actor_parameters, lr=config.actor_lr)
+        self.critic_optimizer = torch.optim.Adam(_trainable(self.critic), lr=config.critic_lr)
+        self.generator = torch.Generator().manual_seed(seed)
+        self.replay = Replay(config.replay_size, spec.obs_size, spec.action_size)
+        self.action_size = spec.action_size
+        self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
+        self.observations = self.env.reset()
+        self.window: deque[Step] = deque(maxlen=config.n_step)
+        self.env_steps = 0
+        self.blocks = 0  # update blocks done
+
+    def train(self, steps: int) -> dict[str, float]:
+        """Step the environments until at least `steps` more steps are taken, running each update block when due.
+
+        The learner's metrics are averaged over this call's gradient steps; none during the warm-up.
+        """
+        target = self.env_steps + steps
+        updates: list[dict[str, float]] = []
+        scores: list[float] = []
+        lengths: list[int] = []
+        while self.env_steps < target:
+            self._interact(scores, lengths)
+            while self.blocks < self._blocks_due():
+                self.blocks += 1
+                updates.extend(self._update() for _ in range(self.config.updates_per_step_block))
+        metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
+        if scores:
+            metrics["train/episode_score/mean"] = float(np.mean(scores))
+            metrics["train/episode_length/mean"] = float(np.mean(lengths))
+            metrics["train/episodes"] = float(len(scores))
+        return metrics
+
+    def _blocks_due(self) -> int:
+        """The first block runs once the warm-up is over, then one every `steps_between_updates` steps."""
+        cfg = self.config
+        return 0 if self.env_steps < cfg.warmup_steps else (self.env_steps - cfg.warmup_steps) // cfg.steps_between_updates + 1
+
+    def _interact(self, scores: list[float], lengths: list[int]) -> None:
+        """One step of every environment; its transitions enter the n-step window, the oldest complete one the replay."""
+        cfg = self.config
+        obs = torch.from_numpy(self.observations)
+        if self.env_steps < cfg.warmup_steps:
+            actions = torch.rand((cfg.n_envs, self.action_size), generator=self.generator) * 2 - 1
+        else:
+            with torch.no_grad():
+                mean = self.actor(obs)
+            noise = torch.randn(mean.shape, generator=self.generator, dtype=mean.dtype)
+            actions = (mean + cfg.exploration_std * noise).clamp(-1.0, 1.0)
+        result = self.env.step(actions.numpy())
+        self.window.append(Step(obs, actions, torch.from_numpy(result.rewards), torch.from_numpy(result.next_observations),
+                                torch.from_numpy(result.resets), torch.from_numpy(result.terminations)))
+        if len(self.window) == cfg.n_step:
+            first = self.window[0]
+            returns, next_observations, discounts = n_step_transition(
+                torch.stack([s.rewards for s in self.window]), torch.stack([s.next_observations for s in self.window]),
+                torch.stack([s.resets for s in self.window]), torch.stack([s.terminations for s in self.window]), cfg.gamma)
+            self.replay.add(observations=first.observations, actions=first.actions, returns=returns,
+                            next_observations=next_observations, discounts=discounts)
+        for normalizer in self.normalizers:
+            normalizer.update(self.observations)
+        scores.extend(result.episode_scores[result.resets].tolist())
+        lengths.extend(result.episode_lengths[result.resets].tolist())
+        self.observations = result.observations
+        self.env_steps += cfg.n_envs
+
+    def _value(self, critic_out: torch.Tensor) -> torch.Tensor:
+        """Q (B,) from the critic's output: the value itself, or the expectation over the atoms."""
+        if self.config.distributional:
+            return critic_out.softmax(-1) @ self.support
+        return critic_out.squeeze(-1)
+
+    def _update(self) -> dict[str, float]:
+        """One critic step, one actor step and one Polyak step of the targets, on one replay batch."""
+        cfg = self.config
+        batch = self.replay.sample(cfg.batch_size, self.generator)
+        obs, actions, returns, discounts = batch["observations"], batch["actions"], batch["returns"], batch["discounts"]
+        with torch.no_grad():
+            next_out = self.target_critic(batch["next_observations"], self.target_actor(batch["next_observations"]))
+        out = self.critic(obs, actions)
+        if cfg.distributional:
+            target = categorical_projection(next_out.softmax(-1), returns, discounts, self.support)
+            critic_loss = -(target * out.log_softmax(-1)).sum(-1).mean()
+        else:
+            critic_loss = (out.squeeze(-1) - (returns + discounts * next_out.squeeze(-1))).square().mean()
+        self.critic_optimizer.zero_grad()
+        critic_loss.backward()
+        self.critic_optimizer.step()
+
+        actor_loss = -self._value(self.critic(obs, self.actor(obs))).mean()
+        self.actor_optimizer.zero_grad()
+        actor_loss.backward(inputs=self.actor_parameters)  # the critic's gradients stay untouched
+        self.actor_optimizer.step()
+
+        with torch.no_grad():
+            for online, target in ((self.actor, self.target_actor), (self.critic, self.target_critic)):
+                for p, p_target in zip(online.parameters(), target.parameters(), strict=True):
+                    p_target.lerp_(p, cfg.tau)
+        return {"ddpg/actor_loss": actor_loss.item(), "ddpg/critic_loss": critic_loss.item(),
+                "ddpg/q": self._value(out.detach()).mean().item()}
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        """The actor's action without exploration noise: deterministic, for tests and evaluation."""
+        with torch.no_grad():
+            return self.actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+
+    def state_dict(self) -> dict[str, Any]:
+        return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
+                "target_actor": self.target_actor.state_dict(), "target_critic": self.target_critic.state_dict(),
+                "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
+                "generator": self.generator.get_state(), "replay": self.replay.state_dict(),
+                "env_steps": self.env_steps, "blocks": self.blocks}
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        self.target_actor.load_state_dict(state["target_actor"])
+        self.target_critic.load_state_dict(state["target_critic"])
+        self.actor_optimizer.load_state_dict(state["actor_optimizer"])
+        self.critic_optimizer.load_state_dict(state["critic_optimizer"])
+        self.generator.set_state(state["generator"])
+        self.replay.load_state_dict(state["replay"])
+        self.env_steps, self.blocks = state["env_steps"], state["blocks"]
+
+    def close(self) -> None:
+        self.env.close()
+
+
+class D4PG(DDPG):
+    """DDPG with a categorical critic and 5-step returns by default (D4PGConfig), as the seed trained with."""
+
+    Config = D4PGConfig
