@@ -3,9 +3,9 @@
 For 6 and 12 links, a short `rl.trainer.train` run per algorithm, reporting the
 `train/steps_per_second` of its epochs (collection + updates; test episodes excluded). The limit,
 stepping with random actions, is `bench/env_throughput.py`. Goals on 2 cores: PPO with the circuit
->= 5,000 steps/s, ES and CMA-ES >= 15,000 steps/s.
+>= 5,000 steps/s, ES and CMA-ES >= 15,000 steps/s, D4PG with the circuit >= 3x tonic's ~110.
 
-    python bench/throughput.py [--links 6,12] [--algos cmaes,es,ppo,ppo-mlp] [--steps 1e5]
+    python bench/throughput.py [--links 6,12] [--algos cmaes,es,ppo,ppo-mlp,d4pg] [--steps 1e5]
 """
 
 from __future__ import annotations
@@ -19,9 +19,10 @@ from typing import Any
 
 from rl.trainer import RunConfig, train
 
-GOALS = {"ppo": 5_000, "es": 15_000, "cmaes": 15_000}
+GOALS = {"ppo": 5_000, "es": 15_000, "cmaes": 15_000, "d4pg": 330}
 RUNS = {  # name: (algo, model)
     "cmaes": ("cmaes", "circuit"), "es": ("es", "circuit"), "ppo": ("ppo", "circuit"), "ppo-mlp": ("ppo", "mlp"),
+    "d4pg": ("d4pg", "circuit"),  # one update per step after 1e4 random steps: use --steps >= 3e4
 }
 
 
