@@ -59,8 +59,8 @@ class RunConfig:
     algo_config: dict[str, Any] = field(default_factory=dict)  # overrides of the algorithm's config
     hidden: list[int] = field(default_factory=lambda: [64, 64])  # MLP actor (and PPO critic) sizes
     activation: str | None = None  # MLP actor activation: tanh for PPO, relu for DDPG/D4PG when unset
-    action_std: float = 0.1  # Gaussian exploration noise of gradient-based algorithms
-    learnable_std: bool = False
+    action_std: float | None = None  # PPO's Gaussian noise: 0.1 fixed for the circuit (the seed's),
+    learnable_std: bool | None = None  # 1.0 learnable for an MLP (tonic's policy head) when unset
     steps: int = 1_000_000
     seed: int = 0
     epoch_steps: int = 20_000
@@ -79,6 +79,10 @@ class RunConfig:
         if self.model == "mlp" and self.algo in SEARCH:
             hint = "use --model circuit, or --algo ppo"
             raise CircuitError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
+        if self.action_std is None:
+            self.action_std = 0.1 if self.model == "circuit" else 1.0
+        if self.learnable_std is None:
+            self.learnable_std = self.model == "mlp"
         if self.activation is None:
             self.activation = "relu" if self.algo in OFF_POLICY else "tanh"
         if self.activation not in ("tanh", "relu"):
