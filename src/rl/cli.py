@@ -47,6 +47,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--epoch-steps", type=_number)
     p.add_argument("--test-episodes", type=int)
     p.add_argument("--threads", type=int)
+    p.add_argument("--device", help="where the networks learn: cpu (default), cuda or cuda:N")
     p.add_argument("--modules", help="circuit modules to switch on, comma-separated")
     p.add_argument("--no-weight-sharing", action="store_true")
     p.add_argument("--unsigned", action="store_true")
@@ -59,7 +60,7 @@ def _parser() -> argparse.ArgumentParser:
 
 def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     data: dict[str, Any] = {}
-    for key in ("circuit", "algo", "model", "activation", "steps", "seed", "epoch_steps", "test_episodes", "threads"):
+    for key in ("circuit", "algo", "model", "activation", "steps", "seed", "epoch_steps", "test_episodes", "threads", "device"):
         if getattr(args, key) is not None:
             data[key] = getattr(args, key)
     if args.tensorboard:

@@ -29,7 +29,7 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last") -> tuple[Callable
     run = Run(run_dir)
     if not run.config_path.exists():
         raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
-    config = RunConfig.load(run.config_path)
+    config = RunConfig.load(run.config_path, device="cpu")  # playing needs no GPU, whatever trained it
     steps = run.checkpoint_steps()
     if checkpoint == "none":
         step = None

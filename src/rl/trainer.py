@@ -9,6 +9,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import math
+import re
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -67,6 +68,7 @@ class RunConfig:
     test_episodes: int = 5
     threads: int = 1
     tensorboard: bool = False  # also log every column to RUN/tensorboard (pip install .[tensorboard])
+    device: str = "cpu"  # where the networks learn: cpu, cuda or cuda:N (the environments always step on the CPU)
 
     def __post_init__(self) -> None:
         if self.algo not in ALGORITHMS:
@@ -83,6 +85,10 @@ class RunConfig:
             self.action_std = 0.1 if self.model == "circuit" else 1.0
         if self.learnable_std is None:
             self.learnable_std = self.model == "mlp"
+        if not re.fullmatch(r"cpu|cuda(:\d+)?", str(self.device)):
+            raise CircuitError(Location(key="device"), f"unknown device '{self.device}'", "expected cpu, cuda or cuda:N")
+        if self.device != "cpu" and not torch.cuda.is_available():
+            raise CircuitError(Location(key="device"), "CUDA was requested but no CUDA device is available", "use --device cpu")
         if self.activation is None:
             self.activation = "relu" if self.algo in OFF_POLICY else "tanh"
         if self.activation not in ("tanh", "relu"):
@@ -117,33 +123,34 @@ class RunConfig:
             raise CircuitError(Location(where, None, error.location.key), error.message, error.hint) from None
 
     @classmethod
-    def load(cls, path: str | Path) -> RunConfig:
+    def load(cls, path: str | Path, **overrides: Any) -> RunConfig:
+        """A run YAML, with `overrides` applied before validation (e.g. device='cpu' to replay a GPU run)."""
         path = Path(path)
         try:
             data = yaml.safe_load(path.read_text())
         except OSError as exc:
             raise CircuitError(Location(str(path)), f"cannot read the run config: {exc.strerror}") from None
-        return cls.from_dict(data or {}, where=str(path))
+        return cls.from_dict({**(data or {}), **overrides}, where=str(path))
 
 
 def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
     """The algorithm and the policy module it trains (the circuit actor, or the MLP actor)."""
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
-    spec = config.env_spec
+    spec, device = config.env_spec, torch.device(config.device)
     algo_cls = ALGORITHMS[config.algo][0]
     if config.model == "circuit":
-        policy: nn.Module = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec)
+        policy: nn.Module = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec).to(device)
         if config.algo in SEARCH:
-            return algo_cls(policy, spec, config.algo_settings, config.seed), policy
+            return algo_cls(policy, spec, config.algo_settings, config.seed, device=device), policy
     normalizer = ObservationNormalizer(spec.obs_size)
     if config.model == "mlp":
-        policy = mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer)
+        policy = mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer).to(device)
     if config.algo in OFF_POLICY:
-        return algo_cls(policy, spec, config.algo_settings, config.seed), policy
+        return algo_cls(policy, spec, config.algo_settings, config.seed, device=device), policy
     actor = GaussianActor(policy, spec.action_size, std=config.action_std, learnable_std=config.learnable_std)
     critic = Critic(spec.obs_size, config.hidden, "tanh", normalizer)
-    return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed), policy
+    return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed, device=device), policy
 
 
 def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> np.ndarray:
@@ -176,10 +183,11 @@ class Run:
         return self.checkpoints / f"step_{step}.pt"
 
     def load_checkpoint(self, step: int) -> dict[str, Any]:
-        """A checkpoint's plain data (no code runs on load); a damaged file is a located error."""
+        """A checkpoint's plain data (no code runs on load), mapped to the CPU so a GPU run's checkpoints load on any
+        machine (`load_state_dict` moves them to the algorithm's device); a damaged file is a located error."""
         path = self.checkpoint(step)
         try:
-            return torch.load(path, weights_only=True)
+            return torch.load(path, map_location="cpu", weights_only=True)
         except Exception as exc:  # torch raises many types for a damaged or foreign file
             raise CircuitError(Location(str(path)), f"cannot read the checkpoint ({type(exc).__name__})") from None
 
@@ -255,7 +263,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
         if isinstance(policy, CircuitActor):
             save_artifact(policy.compiled, run.path / "model.ncap")
         else:
-            atomic_torch_save(policy.state_dict(), run.path / "model.pt")
+            atomic_torch_save({k: v.cpu() for k, v in policy.state_dict().items()}, run.path / "model.pt")
     finally:
         algo.close()
     return run

@@ -82,10 +82,10 @@ def n_step_transition(rewards: torch.Tensor, next_observations: torch.Tensor, re
     """
     n = rewards.shape[0]
     ended_before = (resets.cumsum(0) - resets.long()) > 0  # a step after an episode end belongs to the next one
-    powers = gamma ** torch.arange(n, dtype=rewards.dtype)
+    powers = gamma ** torch.arange(n, dtype=rewards.dtype, device=rewards.device)
     returns = (powers[:, None] * rewards * ~ended_before).sum(0)
     last = torch.where(resets.any(0), resets.float().argmax(0), n - 1)  # argmax: the first end
-    envs = torch.arange(rewards.shape[1])
+    envs = torch.arange(rewards.shape[1], device=rewards.device)
     discounts = gamma ** (last + 1).to(rewards.dtype) * ~terminations[last, envs]
     return returns, next_observations[last, envs], discounts
 
@@ -100,7 +100,7 @@ def categorical_projection(probs: torch.Tensor, returns: torch.Tensor, discounts
     v_min, v_max, atoms = support[0], support[-1], support.numel()
     shifted = (returns[:, None] + discounts[:, None] * support).clamp(v_min, v_max)
     position = (shifted - v_min) / (v_max - v_min) * (atoms - 1)  # (B, K) fractional atom index
-    kernel = (1 - (position[:, :, None] - torch.arange(atoms, dtype=probs.dtype)).abs()).clamp_min(0)
+    kernel = (1 - (position[:, :, None] - torch.arange(atoms, dtype=probs.dtype, device=probs.device)).abs()).clamp_min(0)
     return torch.einsum("bi,bij->bj", probs, kernel)
 
 
@@ -120,24 +120,24 @@ class ActionCritic(nn.Module):
 
 
 class Replay:
-    """Transitions in preallocated tensors used as a ring, sampled uniformly with the learner's generator."""
+    """Transitions in preallocated tensors used as a ring, sampled uniformly with the learner's generator (on its device)."""
 
-    def __init__(self, capacity: int, obs_size: int, action_size: int):
-        self.capacity, self.position, self.size = capacity, 0, 0
-        self.arrays = {"observations": torch.zeros(capacity, obs_size), "actions": torch.zeros(capacity, action_size),
-                       "returns": torch.zeros(capacity), "next_observations": torch.zeros(capacity, obs_size),
-                       "discounts": torch.zeros(capacity)}
+    def __init__(self, capacity: int, obs_size: int, action_size: int, device: torch.device | str = "cpu"):
+        self.capacity, self.position, self.size, self.device = capacity, 0, 0, torch.device(device)
+        shapes = {"observations": (obs_size,), "actions": (action_size,), "returns": (), "next_observations": (obs_size,),
+                  "discounts": ()}
+        self.arrays = {name: torch.zeros(capacity, *shape, device=self.device) for name, shape in shapes.items()}
 
     def add(self, **rows: torch.Tensor) -> None:
         """Write a batch of rows over the oldest ones once full."""
-        index = (self.position + torch.arange(len(rows["returns"]))) % self.capacity
+        index = (self.position + torch.arange(len(rows["returns"]), device=self.device)) % self.capacity
         for name, array in self.arrays.items():
             array[index] = rows[name]
         self.position = (self.position + len(index)) % self.capacity
         self.size = min(self.size + len(index), self.capacity)
 
     def sample(self, batch_size: int, generator: torch.Generator) -> dict[str, torch.Tensor]:
-        index = torch.randint(self.size, (batch_size,), generator=generator)
+        index = torch.randint(self.size, (batch_size,), generator=generator, device=self.device)
         return {name: array[index] for name, array in self.arrays.items()}
 
     def state_dict(self) -> dict[str, Any]:
@@ -167,16 +167,18 @@ class DDPG:
 
     Config: ClassVar[type[DDPGConfig]] = DDPGConfig  # the settings used when none are given
 
-    def __init__(self, actor: nn.Module, spec: EnvSpec, config: DDPGConfig | None = None, seed: int = 0):
+    def __init__(self, actor: nn.Module, spec: EnvSpec, config: DDPGConfig | None = None, seed: int = 0,
+                 device: torch.device | str = "cpu"):
         config = self.Config() if config is None else config
         if config.warmup_steps < config.n_step * config.n_envs:
             raise ValueError(f"warmup_steps ({config.warmup_steps}) must cover n_step * n_envs "
                              f"({config.n_step * config.n_envs}) so the replay holds a transition at the first update")
-        self.actor, self.config = actor, config
-        with torch.random.fork_rng(devices=[]):
+        self.device = torch.device(device)
+        self.actor, self.config = actor.to(self.device), config
+        with torch.random.fork_rng(devices=[]):  # initialised on the CPU, then moved: the same critic on every device
             torch.manual_seed(seed)
             self.critic = ActionCritic(spec.obs_size, spec.action_size, config.critic_hidden,
-                                       config.atoms if config.distributional else 1)
+                                       config.atoms if config.distributional else 1).to(self.device)
         # Targets share the online normalisers (as tonic's), so both read observations in the same units
         self.normalizers = list({id(m): m for net in (actor, self.critic) for m in net.modules()
                                  if isinstance(m, ObservationNormalizer)}.values())
@@ -185,12 +187,12 @@ class DDPG:
         self.target_critic = copy.deepcopy(self.critic, dict(shared))
         for target in (self.target_actor, self.target_critic):
             target.requires_grad_(False)
-        self.support = torch.linspace(config.v_min, config.v_max, config.atoms)
+        self.support = torch.linspace(config.v_min, config.v_max, config.atoms, device=self.device)
         self.actor_parameters = _trainable(actor)
         self.actor_optimizer = torch.optim.Adam(self.actor_parameters, lr=config.actor_lr)
         self.critic_optimizer = torch.optim.Adam(_trainable(self.critic), lr=config.critic_lr)
-        self.generator = torch.Generator().manual_seed(seed)
-        self.replay = Replay(config.replay_size, spec.obs_size, spec.action_size)
+        self.generator = torch.Generator(device=self.device).manual_seed(seed)
+        self.replay = Replay(config.replay_size, spec.obs_size, spec.action_size, self.device)
         self.action_size = spec.action_size
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
         self.observations = self.env.reset()
@@ -227,17 +229,17 @@ class DDPG:
     def _interact(self, scores: list[float], lengths: list[int]) -> None:
         """One step of every environment; its transitions enter the n-step window, the oldest complete one the replay."""
         cfg = self.config
-        obs = torch.from_numpy(self.observations)
+        obs = torch.from_numpy(self.observations).to(self.device)
         if self.env_steps < cfg.warmup_steps:
-            actions = torch.rand((cfg.n_envs, self.action_size), generator=self.generator) * 2 - 1
+            actions = torch.rand((cfg.n_envs, self.action_size), generator=self.generator, device=self.device) * 2 - 1
         else:
             with torch.no_grad():
                 mean = self.actor(obs)
-            noise = torch.randn(mean.shape, generator=self.generator, dtype=mean.dtype)
+            noise = torch.randn(mean.shape, generator=self.generator, dtype=mean.dtype, device=self.device)
             actions = (mean + cfg.exploration_std * noise).clamp(-1.0, 1.0)
-        result = self.env.step(actions.numpy())
-        self.window.append(Step(obs, actions, torch.from_numpy(result.rewards), torch.from_numpy(result.next_observations),
-                                torch.from_numpy(result.resets), torch.from_numpy(result.terminations)))
+        result = self.env.step(actions.cpu().numpy())
+        self.window.append(Step(obs, actions, *(torch.from_numpy(a).to(self.device) for a in (
+            result.rewards, result.next_observations, result.resets, result.terminations))))
         if len(self.window) == cfg.n_step:
             first = self.window[0]
             returns, next_observations, discounts = n_step_transition(
@@ -246,7 +248,7 @@ class DDPG:
             self.replay.add(observations=first.observations, actions=first.actions, returns=returns,
                             next_observations=next_observations, discounts=discounts)
         for normalizer in self.normalizers:
-            normalizer.update(self.observations)
+            normalizer.update(obs)  # a tensor on the device: the statistics are updated where they live
         scores.extend(result.episode_scores[result.resets].tolist())
         lengths.extend(result.episode_lengths[result.resets].tolist())
         self.observations = result.observations
@@ -290,7 +292,7 @@ class DDPG:
     def act(self, observations: np.ndarray) -> np.ndarray:
         """The actor's action without exploration noise: deterministic, for tests and evaluation."""
         with torch.no_grad():
-            return self.actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+            return self.actor(torch.as_tensor(observations, dtype=torch.float32, device=self.device)).cpu().numpy()
 
     def state_dict(self) -> dict[str, Any]:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),

@@ -26,8 +26,9 @@ _BOUNDS = {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.
 class PopulationRollout:
     """Scores of a population of weight vectors: mean episode return of each over `episodes` episodes."""
 
-    def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None):
-        self.actor, self.population, self.episodes = actor, population, episodes
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None,
+                 device: torch.device):
+        self.actor, self.population, self.episodes, self.device = actor, population, episodes, device
         self.env = VectorEnv(spec, population * episodes, seed=seed, workers=workers)
         self.observations = self.env.reset()
         self.max_steps = spec.max_steps
@@ -43,11 +44,11 @@ class PopulationRollout:
 
     def scores(self, thetas: np.ndarray) -> np.ndarray:
         """Run one episode in every environment (they all start and end together); (population,) returns."""
-        rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32)
+        rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32, device=self.device)
         returns = np.zeros(self.env.n_envs)
         with torch.no_grad():
             for _ in range(self.max_steps):
-                actions = self.actor(torch.from_numpy(self.observations), theta=rows).numpy()
+                actions = self.actor(torch.from_numpy(self.observations).to(self.device), theta=rows).cpu().numpy()
                 result = self.env.step(actions)
                 returns += result.rewards
                 self.observations = result.observations
@@ -78,11 +79,12 @@ class CMAESConfig:
 class CMAES:
     """CMA-ES (the `cmaes` package) on the circuit's weights, started from their current values."""
 
-    def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int):
-        self.actor, self.config = actor, config
-        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers)
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int, device: torch.device | str = "cpu"):
+        self.device = torch.device(device)
+        self.actor, self.config = actor.to(self.device), config
+        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device)
         bounds = _parameter_bounds(actor, config.bound)
-        start = np.clip(actor.parameter_vector.detach().double().numpy(), bounds[:, 0], bounds[:, 1])
+        start = np.clip(actor.parameter_vector.detach().cpu().double().numpy(), bounds[:, 0], bounds[:, 1])
         self.optimizer = cmaes.CMA(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
 
     @property
@@ -111,7 +113,7 @@ class CMAES:
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         with torch.no_grad():
-            return self.actor(torch.from_numpy(observations)).numpy()
+            return self.actor(torch.from_numpy(observations).to(self.device)).cpu().numpy()
 
     def state_dict(self) -> dict[str, Any]:
         """The optimiser's full state (the `cmaes` package keeps it in private attributes)."""
@@ -156,12 +158,13 @@ class ESConfig:
 class ES:
     """OpenAI-style evolution strategies: antithetic sampling, centred ranks, Adam, L2 decay."""
 
-    def __init__(self, actor: CircuitActor, spec: EnvSpec, config: ESConfig, seed: int):
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, config: ESConfig, seed: int, device: torch.device | str = "cpu"):
         if config.population % 2:
             raise ValueError(f"ES population must be even (antithetic pairs), got {config.population}")
-        self.actor, self.config = actor, config
-        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers)
-        self.theta = actor.parameter_vector.detach().double().numpy().copy()
+        self.device = torch.device(device)
+        self.actor, self.config = actor.to(self.device), config
+        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device)
+        self.theta = actor.parameter_vector.detach().cpu().double().numpy().copy()
         self.moment1, self.moment2, self.updates = np.zeros_like(self.theta), np.zeros_like(self.theta), 0
         self.rng = np.random.default_rng(seed)
 
@@ -201,7 +204,7 @@ class ES:
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         with torch.no_grad():
-            return self.actor(torch.from_numpy(observations)).numpy()
+            return self.actor(torch.from_numpy(observations).to(self.device)).cpu().numpy()
 
     def state_dict(self) -> dict[str, Any]:
         return {

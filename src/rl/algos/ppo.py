@@ -81,14 +81,15 @@ class PPO:
     """
 
     def __init__(self, actor: GaussianActor, critic: Critic, normalizer: ObservationNormalizer | None, spec: EnvSpec,
-                 config: PPOConfig, seed: int):
+                 config: PPOConfig, seed: int, device: torch.device | str = "cpu"):
         if config.segment % config.n_envs:
             raise ValueError(f"segment ({config.segment}) must be a multiple of n_envs ({config.n_envs})")
-        self.actor, self.critic, self.normalizer, self.config = actor, critic, normalizer, config
+        self.device = torch.device(device)
+        self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
         self.actor_optimizer = torch.optim.Adam(_trainable(actor), lr=config.actor_lr)
         self.critic_optimizer = torch.optim.Adam(_trainable(critic), lr=config.critic_lr)
-        self.generator = torch.Generator().manual_seed(seed)
+        self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
         self.observations = self.env.reset()
         self.env_steps = 0
@@ -113,16 +114,16 @@ class PPO:
         """Step every environment `steps_per_env` times, the policy called once per step on the whole batch."""
         observations, next_observations, actions, rewards, resets, terminations = [], [], [], [], [], []
         for _ in range(self.steps_per_env):
-            obs = torch.from_numpy(self.observations)
+            obs = torch.from_numpy(self.observations).to(self.device)
             with torch.no_grad():
                 action = self.actor.sample(obs, self.generator)
-            result = self.env.step(action.numpy())
+            result = self.env.step(action.cpu().numpy())
             observations.append(obs)
-            next_observations.append(torch.from_numpy(result.next_observations))
+            next_observations.append(torch.from_numpy(result.next_observations).to(self.device))
             actions.append(action)
-            rewards.append(torch.from_numpy(result.rewards))
-            resets.append(torch.from_numpy(result.resets))
-            terminations.append(torch.from_numpy(result.terminations))
+            rewards.append(torch.from_numpy(result.rewards).to(self.device))
+            resets.append(torch.from_numpy(result.resets).to(self.device))
+            terminations.append(torch.from_numpy(result.terminations).to(self.device))
             scores.extend(result.episode_scores[result.resets].tolist())
             lengths.extend(result.episode_lengths[result.resets].tolist())
             self.observations = result.observations
@@ -167,7 +168,7 @@ class PPO:
             self._step(self.critic_optimizer, self.critic, value_loss)
 
         if self.normalizer is not None:
-            self.normalizer.update(obs.numpy())
+            self.normalizer.update(obs)  # a tensor on the device: the statistics are updated where they live
         return {"ppo/policy_loss": policy_loss.item(), "ppo/value_loss": value_loss.item(), "ppo/kl": kl,
                 "ppo/clip_fraction": clip_fraction, "ppo/epochs": float(epochs),
                 "ppo/std": self.actor.log_std.exp().mean().item()}
@@ -182,7 +183,7 @@ class PPO:
     def act(self, observations: np.ndarray) -> np.ndarray:
         """The actor's mean action: deterministic, for tests and evaluation."""
         with torch.no_grad():
-            return self.actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+            return self.actor(torch.as_tensor(observations, dtype=torch.float32, device=self.device)).cpu().numpy()
 
     def state_dict(self) -> dict[str, Any]:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
