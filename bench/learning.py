@@ -4,7 +4,9 @@ Each (algorithm, seed) trains into a temporary run directory through `rl.trainer
 as `ncap-train` would; the curve is read back from its log.csv. Prints one JSON object with the
 curves, the final scores (mean ± std over seeds) and the wall time, plus the goal checks.
 
-    python bench/learning.py [--algos cmaes,es] [--seeds 3] [--steps 3e5] [--test-episodes 10]
+    python bench/learning.py [--algos cmaes,es,ppo,ppo:mlp,d4pg] [--seeds 3] [--steps 3e5] [--test-episodes 10]
+
+An entry `ALGO:MODEL` trains MODEL (circuit by default, or mlp) with ALGO.
 """
 
 from __future__ import annotations
@@ -22,11 +24,12 @@ from rl.trainer import RunConfig, train
 GOAL_CMAES_SCORE, GOAL_CMAES_SECONDS = 920.0, 120.0
 
 
-def curve(algo: str, seed: int, steps: int, epoch_steps: int, test_episodes: int, out: Path) -> dict[str, Any]:
-    config = RunConfig(algo=algo, circuit="connectomes/swimmer.yaml", env={"links": 6}, steps=steps, seed=seed,
-                       epoch_steps=epoch_steps, test_episodes=test_episodes)
+def curve(name: str, seed: int, steps: int, epoch_steps: int, test_episodes: int, out: Path) -> dict[str, Any]:
+    algo, _, model = name.partition(":")
+    config = RunConfig(algo=algo, model=model or "circuit", circuit="connectomes/swimmer.yaml", env={"links": 6}, steps=steps,
+                       seed=seed, epoch_steps=epoch_steps, test_episodes=test_episodes)
     start = time.perf_counter()
-    run = train(config, out / f"{algo}-{seed}", progress=False)
+    run = train(config, out / f"{algo}-{model or 'circuit'}-{seed}", progress=False)
     wall = time.perf_counter() - start
     rows = run.read_log()
     return {
