@@ -38,14 +38,23 @@ def save_artifact(compiled: Compiled, path: str | Path) -> Path:
 
 
 def atomic_torch_save(payload: Any, path: Path) -> None:
+    _atomic_write(path, lambda tmp: torch.save(payload, tmp))
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    _atomic_write(path, lambda tmp: Path(tmp).write_bytes(data))
+
+
+def _atomic_write(path: Path, write) -> None:
+    """Write through a temporary file and rename: readers see the old file or the whole new one."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     os.close(fd)
     umask = os.umask(0)
     os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; an artifact is an ordinary file
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; these are ordinary files
     try:
-        torch.save(payload, tmp)
+        write(tmp)
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)

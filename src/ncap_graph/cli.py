@@ -6,9 +6,12 @@ import argparse
 import sys
 import warnings
 from collections.abc import Callable, Sequence
+from pathlib import Path
 
-from .artifact import save_artifact
-from .compiler import compile_circuit
+import graphviz
+
+from .artifact import atomic_write_bytes, load_artifact, save_artifact
+from .compiler import Compiled, compile_circuit
 from .errors import CircuitError
 from .export import graph_to_dot, graph_to_json
 from .summary import summary
@@ -70,15 +73,17 @@ def _compile_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def compile_main(argv: Sequence[str] | None = None) -> int:
-    args = _compile_parser().parse_args(argv)
+def _compile_from(args: argparse.Namespace) -> Compiled:
+    """The circuit a compile-style command line describes: a YAML compiled with its options, or an artifact."""
+    if str(args.circuit).endswith(".ncap"):
+        return load_artifact(args.circuit)
     constants = {}
     for item in args.set:
         name, sep, value = item.partition("=")
         if not sep or not value.strip().lstrip("-").isdigit():
             raise ValueError(f"--set expects NAME=INTEGER, got {item!r}")
         constants[name.strip()] = int(value)
-    compiled = compile_circuit(
+    return compile_circuit(
         args.circuit,
         joints=args.joints,
         turn_joints=args.turn_joints,
@@ -90,6 +95,11 @@ def compile_main(argv: Sequence[str] | None = None) -> int:
         constants=constants,
         execution=args.execution,
     )
+
+
+def compile_main(argv: Sequence[str] | None = None) -> int:
+    args = _compile_parser().parse_args(argv)
+    compiled = _compile_from(args)
     text = {"table": summary, "json": lambda c: graph_to_json(c.graph), "dot": lambda c: graph_to_dot(c.graph)}[args.format](
         compiled
     )
@@ -102,3 +112,39 @@ def compile_main(argv: Sequence[str] | None = None) -> int:
 
 def ncap_compile() -> None:
     sys.exit(run_cli(compile_main))
+
+
+def draw_main(argv: Sequence[str] | None = None) -> int:
+    from .draw import draw
+
+    parser = _compile_parser()
+    parser.prog, parser.description = "ncap-draw", "Draw a circuit (YAML, .ncap artifact or run directory) with graphviz."
+    parser.set_defaults(output="circuit.svg")
+    parser.add_argument("--weights", help="label edges with trained values from a .ncap artifact or a run directory")
+    args = parser.parse_args(argv)
+    if Path(args.circuit).is_dir():
+        args.circuit = str(Path(args.circuit) / "model.ncap")
+    compiled = _compile_from(args)
+    weights = None
+    if args.weights or str(args.circuit).endswith(".ncap"):
+        source = Path(args.weights or args.circuit)
+        trained = load_artifact(source / "model.ncap" if source.is_dir() else source).module.named_weights()
+        missing = sorted(set(compiled.module.parameter_names) - set(trained))
+        if missing:
+            raise ValueError(f"{source} has no value for {', '.join(missing)}; it was trained with other compile options")
+        weights = trained
+    fmt = Path(args.output).suffix.lstrip(".") or "svg"
+    if fmt not in ("svg", "png", "pdf", "dot"):
+        raise ValueError(f"cannot write '{args.output}': expected .svg, .png, .pdf or .dot")
+    diagram = draw(compiled.graph, weights)
+    try:
+        data = diagram.source.encode() if fmt == "dot" else diagram.pipe(format=fmt)
+    except graphviz.ExecutableNotFound:
+        raise ValueError("graphviz's 'neato' program is not installed (apt-get install graphviz)") from None
+    atomic_write_bytes(Path(args.output), data)
+    print(f"wrote {args.output}", file=sys.stderr)
+    return 0
+
+
+def ncap_draw() -> None:
+    sys.exit(run_cli(draw_main))

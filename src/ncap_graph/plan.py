@@ -88,7 +88,7 @@ def make_plan(
         return (order[data["cls"]], -1 if data["joint"] is None else data["joint"])
 
     outputs = sorted((n for n, d in graph.nodes(data=True) if d["role"] == "output"), key=sort_key)
-    depth = _depths(graph)
+    depth = layer_depths(graph)
     n_layers = max(depth.values())
     if n_layers == 0:
         raise CircuitError(Location(circuit.file, None, "synapses"), "the circuit has no layer between inputs and outputs")
@@ -147,7 +147,7 @@ def make_plan(
     return Plan(inputs, layers, parameters, fixed, outputs, output_rows, edge_parameter)
 
 
-def _depths(graph: nx.DiGraph) -> dict[str, int]:
+def layer_depths(graph: nx.DiGraph) -> dict[str, int]:
     """Layer of each node: as late as possible (so a class shares a layer: b_d[0] sits with b_d[1:]),
     inputs at 0, and units that reach no output right after their latest input."""
     order = list(nx.topological_sort(graph))
