@@ -26,3 +26,14 @@ class Algorithm(Protocol):
     def load_state_dict(self, state: dict[str, Any]) -> None: ...
 
     def close(self) -> None: ...
+
+
+def epoch_metrics(updates: list[dict[str, float]], scores: list[float], lengths: list[int]) -> dict[str, float]:
+    """What a gradient-based algorithm logs per `train` call: its update metrics averaged, and the
+    episodes that finished meanwhile."""
+    metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
+    if scores:
+        metrics["train/episode_score/mean"] = float(np.mean(scores))
+        metrics["train/episode_length/mean"] = float(np.mean(lengths))
+        metrics["train/episodes"] = float(len(scores))
+    return metrics

@@ -27,6 +27,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import MLP, ObservationNormalizer
+from .base import epoch_metrics
 
 
 @dataclass
@@ -214,12 +215,7 @@ class DDPG:
             while self.blocks < self._blocks_due():
                 self.blocks += 1
                 updates.extend(self._update() for _ in range(self.config.updates_per_step_block))
-        metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
-        if scores:
-            metrics["train/episode_score/mean"] = float(np.mean(scores))
-            metrics["train/episode_length/mean"] = float(np.mean(lengths))
-            metrics["train/episodes"] = float(len(scores))
-        return metrics
+        return epoch_metrics(updates, scores, lengths)
 
     def _blocks_due(self) -> int:
         """The first block runs once the warm-up is over, then one every `steps_between_updates` steps."""

@@ -18,6 +18,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import Critic, GaussianActor, ObservationNormalizer
+from .base import epoch_metrics
 
 
 @dataclass
@@ -103,12 +104,7 @@ class PPO:
         while self.env_steps < target:
             segment = self._collect(scores, lengths)
             updates.append(self._update(segment))
-        metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
-        if scores:
-            metrics["train/episode_score/mean"] = float(np.mean(scores))
-            metrics["train/episode_length/mean"] = float(np.mean(lengths))
-            metrics["train/episodes"] = float(len(scores))
-        return metrics
+        return epoch_metrics(updates, scores, lengths)
 
     def _collect(self, scores: list[float], lengths: list[int]) -> Segment:
         """Step every environment `steps_per_env` times, the policy called once per step on the whole batch."""
