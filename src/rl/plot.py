@@ -1,0 +1,107 @@
+"""Learning curves from run directories: `ncap-plot RUN_DIR... [-o curves.png] [--x steps|seconds]`.
+
+Runs whose configs differ only in the seed form one group, drawn as the mean with a band of ± one
+standard error; a group's label is what distinguishes its config from the others.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from io import BytesIO
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+
+from ncap_graph import CircuitError
+from ncap_graph.artifact import atomic_write_bytes
+from ncap_graph.cli import run_cli
+from ncap_graph.errors import Location, did_you_mean
+
+from .trainer import Run, RunConfig
+
+# Okabe-Ito: distinguishable with the common colour-vision deficiencies.
+PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
+X_COLUMNS = {"steps": "train/steps", "seconds": "train/seconds"}
+
+
+def _flat(config: dict, prefix: str = "") -> dict[str, str]:
+    out = {}
+    for key, value in config.items():
+        if isinstance(value, dict):
+            out.update(_flat(value, f"{prefix}{key}."))
+        else:
+            out[f"{prefix}{key}"] = str(value)
+    return out
+
+
+def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
+    """Runs grouped by config without the seed, labelled by the settings that tell groups apart."""
+    runs, configs = [], []
+    for path in paths:
+        run = Run(path)
+        if not run.log_path.exists():
+            raise CircuitError(Location(str(run.path)), "not a run directory with a log (log.csv is missing)")
+        runs.append(run)
+        configs.append({k: v for k, v in _flat(RunConfig.load(run.config_path, device="cpu").to_dict()).items() if k != "seed"})
+    varying = sorted(k for k in set().union(*configs) if len({c.get(k) for c in configs}) > 1)
+    groups: dict[str, list[Run]] = {}
+    for run, config in zip(runs, configs, strict=True):
+        label = ", ".join(f"{k.split('.')[-1]}={config.get(k)}" for k in varying) or config["algo"]
+        groups.setdefault(label, []).append(run)
+    return groups
+
+
+def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x: str = "steps", log_x: bool = False) -> bytes:
+    """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group."""
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
+    for colour, (label, runs) in zip(PALETTE * 4, group_runs(paths).items(), strict=False):
+        curves = []
+        for run in runs:
+            rows = run.read_log()
+            if rows and metric not in rows[0]:
+                where = Location(str(run.log_path), None, metric)
+                raise CircuitError(where, f"no column '{metric}'", did_you_mean(metric, rows[0]))
+            curves.append((np.array([float(r[X_COLUMNS[x]]) for r in rows]), np.array([float(r[metric]) for r in rows])))
+        length = min(len(c[1]) for c in curves)
+        xs = np.mean([c[0][:length] for c in curves], axis=0)
+        ys = np.array([c[1][:length] for c in curves])
+        mean = ys.mean(axis=0)
+        error = ys.std(axis=0, ddof=1) / np.sqrt(len(ys)) if len(ys) > 1 else np.zeros_like(mean)
+        ax.plot(xs, mean, color=colour, label=f"{label} (n={len(ys)})")
+        ax.fill_between(xs, mean - error, mean + error, color=colour, alpha=0.25, linewidth=0)
+    ax.set_xlabel({"steps": "environment steps", "seconds": "training seconds"}[x])
+    ax.set_ylabel(metric)
+    if log_x:
+        ax.set_xscale("log")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    buffer = BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+def plot_main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="ncap-plot", description="Plot learning curves of run directories.")
+    parser.add_argument("runs", nargs="+", help="run directories (made by ncap-train)")
+    parser.add_argument("-o", "--output", default="curves.png")
+    parser.add_argument("--x", choices=sorted(X_COLUMNS), default="steps")
+    parser.add_argument("--log-x", action="store_true")
+    parser.add_argument("--metric", default="test/episode_score/mean", help="any column of log.csv")
+    args = parser.parse_args(argv)
+    if not args.output.endswith(".png"):
+        raise ValueError(f"cannot write '{args.output}': ncap-plot writes .png")
+    atomic_write_bytes(Path(args.output), plot(args.runs, args.metric, args.x, args.log_x))
+    print(f"wrote {args.output}", file=sys.stderr)
+    return 0
+
+
+def ncap_plot() -> None:
+    sys.exit(run_cli(plot_main))
