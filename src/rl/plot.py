@@ -46,11 +46,12 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
             raise CircuitError(Location(str(run.path)), "not a run directory with a log (log.csv is missing)")
         runs.append(run)
         configs.append({k: v for k, v in _flat(RunConfig.load(run.config_path, device="cpu").to_dict()).items() if k != "seed"})
-    varying = sorted(k for k in set().union(*configs) if len({c.get(k) for c in configs}) > 1)
+    shared = set.intersection(*(set(c) for c in configs))  # settings of one algorithm are not compared with another's
+    varying = sorted((k for k in shared if len({c[k] for c in configs}) > 1), key=lambda k: (k != "algo", k))
     groups: dict[str, list[Run]] = {}
     for run, config in zip(runs, configs, strict=True):
-        label = ", ".join(f"{k.split('.')[-1]}={config.get(k)}" for k in varying) or config["algo"]
-        groups.setdefault(label, []).append(run)
+        parts = [config[k] if k in ("algo", "model") else f"{k.split('.')[-1]}={config[k]}" for k in varying]
+        groups.setdefault(", ".join(parts) or config["algo"], []).append(run)
     return groups
 
 
@@ -80,7 +81,7 @@ def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x
     if log_x:
         ax.set_xscale("log")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     buffer = BytesIO()
     fig.savefig(buffer, format="png")
