@@ -46,12 +46,10 @@ def run_cli(
             return 130
 
 
-def _compile_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="ncap-compile",
-        description="Validate a connectome YAML, compile it into a torch network, print its summary.",
-    )
-    parser.add_argument("circuit", help="connectome YAML file, e.g. connectomes/swimmer.yaml")
+def _circuit_parser(prog: str, description: str) -> argparse.ArgumentParser:
+    """The circuit argument and the compile options that ncap-compile and ncap-draw share."""
+    parser = argparse.ArgumentParser(prog=prog, description=description)
+    parser.add_argument("circuit", help="connectome YAML (e.g. connectomes/swimmer.yaml) or a .ncap artifact")
     parser.add_argument("--joints", type=int, default=5, help="body joints (links - 1); default 5")
     parser.add_argument("--turn-joints", type=int, help="head joints taking turn commands (constant turn_joints)")
     parser.add_argument(
@@ -63,6 +61,11 @@ def _compile_parser() -> argparse.ArgumentParser:
     parser.add_argument("--seed", type=int, default=0, help="seed for random initialisations")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=INT", help="override a circuit constant")
     parser.add_argument("--execution", choices=("auto", "dense", "sparse"), default="auto")
+    return parser
+
+
+def _compile_parser() -> argparse.ArgumentParser:
+    parser = _circuit_parser("ncap-compile", "Validate a connectome YAML, compile it into a torch network, print its summary.")
     parser.add_argument("-o", "--output", help="write the compiled artifact (.ncap)")
     parser.add_argument(
         "--format",
@@ -117,9 +120,8 @@ def ncap_compile() -> None:
 def draw_main(argv: Sequence[str] | None = None) -> int:
     from .draw import draw
 
-    parser = _compile_parser()
-    parser.prog, parser.description = "ncap-draw", "Draw a circuit (YAML, .ncap artifact or run directory) with graphviz."
-    parser.set_defaults(output="circuit.svg")
+    parser = _circuit_parser("ncap-draw", "Draw a circuit (YAML, .ncap artifact or run directory) with graphviz.")
+    parser.add_argument("-o", "--output", default="circuit.svg", help="output file: .svg, .png, .pdf or .dot")
     parser.add_argument("--weights", help="label edges with trained values from a .ncap artifact or a run directory")
     args = parser.parse_args(argv)
     if Path(args.circuit).is_dir():
