@@ -9,6 +9,8 @@ from __future__ import annotations
 from typing import Any, Protocol
 
 import numpy as np
+import torch
+from torch import nn
 
 
 class Algorithm(Protocol):
@@ -37,3 +39,14 @@ def epoch_metrics(updates: list[dict[str, float]], scores: list[float], lengths:
         metrics["train/episode_length/mean"] = float(np.mean(lengths))
         metrics["train/episodes"] = float(len(scores))
     return metrics
+
+
+def deterministic_actions(policy: nn.Module, observations: np.ndarray, device: torch.device | str) -> np.ndarray:
+    """A policy's noise-free actions for numpy observations: every algorithm's `act`."""
+    with torch.no_grad():
+        return policy(torch.as_tensor(observations, dtype=torch.float32, device=device)).cpu().numpy()
+
+
+def trainable(module: nn.Module) -> list[nn.Parameter]:
+    """Parameters an optimiser may change (fixed buffers and frozen weights left out)."""
+    return [p for p in module.parameters() if p.requires_grad]

@@ -27,7 +27,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import MLP, ObservationNormalizer
-from .base import epoch_metrics
+from .base import deterministic_actions, epoch_metrics, trainable
 
 
 @dataclass
@@ -152,10 +152,6 @@ class Replay:
             array[: self.size] = state[name]
 
 
-def _trainable(module: nn.Module) -> list[nn.Parameter]:
-    return [p for p in module.parameters() if p.requires_grad]
-
-
 class DDPG:
     """DDPG (or D4PG with `distributional`) for any deterministic actor; see `rl.algos.base.Algorithm`.
 
@@ -189,9 +185,9 @@ class DDPG:
         for target in (self.target_actor, self.target_critic):
             target.requires_grad_(False)
         self.support = torch.linspace(config.v_min, config.v_max, config.atoms, device=self.device)
-        self.actor_parameters = _trainable(actor)
+        self.actor_parameters = trainable(actor)
         self.actor_optimizer = torch.optim.Adam(self.actor_parameters, lr=config.actor_lr)
-        self.critic_optimizer = torch.optim.Adam(_trainable(self.critic), lr=config.critic_lr)
+        self.critic_optimizer = torch.optim.Adam(trainable(self.critic), lr=config.critic_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.replay = Replay(config.replay_size, spec.obs_size, spec.action_size, self.device)
         self.action_size = spec.action_size
@@ -287,8 +283,7 @@ class DDPG:
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         """The actor's action without exploration noise: deterministic, for tests and evaluation."""
-        with torch.no_grad():
-            return self.actor(torch.as_tensor(observations, dtype=torch.float32, device=self.device)).cpu().numpy()
+        return deterministic_actions(self.actor, observations, self.device)
 
     def state_dict(self) -> dict[str, Any]:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),

@@ -19,6 +19,7 @@ import torch
 
 from ..envs import EnvSpec, VectorEnv
 from ..policies import CircuitActor
+from .base import deterministic_actions
 
 _BOUNDS = {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
 
@@ -67,6 +68,24 @@ def _parameter_bounds(actor: CircuitActor, bound: float) -> np.ndarray:
     return np.array([_BOUNDS[s] for s in signs], dtype=np.float64) * bound
 
 
+class _Search:
+    """What CMA-ES and ES share: a circuit actor whose weights they set, evaluated by a rollout."""
+
+    actor: CircuitActor
+    rollout: PopulationRollout
+    device: torch.device
+
+    @property
+    def env_steps(self) -> int:
+        return self.rollout.env_steps
+
+    def act(self, observations: np.ndarray) -> np.ndarray:
+        return deterministic_actions(self.actor, observations, self.device)
+
+    def close(self) -> None:
+        self.rollout.close()
+
+
 @dataclass
 class CMAESConfig:
     population: int = 8
@@ -76,7 +95,7 @@ class CMAESConfig:
     workers: int | None = None
 
 
-class CMAES:
+class CMAES(_Search):
     """CMA-ES (the `cmaes` package) on the circuit's weights, started from their current values."""
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int, device: torch.device | str = "cpu"):
@@ -86,10 +105,6 @@ class CMAES:
         bounds = _parameter_bounds(actor, config.bound)
         start = np.clip(actor.parameter_vector.detach().cpu().double().numpy(), bounds[:, 0], bounds[:, 1])
         self.optimizer = cmaes.CMA(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
-
-    @property
-    def env_steps(self) -> int:
-        return self.rollout.env_steps
 
     def train(self, steps: int) -> dict[str, float]:
         target, scores = self.env_steps + steps, []
@@ -110,10 +125,6 @@ class CMAES:
     def _publish_mean(self) -> None:
         with torch.no_grad():
             self.actor.parameter_vector.copy_(torch.from_numpy(self.optimizer._mean))
-
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        with torch.no_grad():
-            return self.actor(torch.from_numpy(observations).to(self.device)).cpu().numpy()
 
     def state_dict(self) -> dict[str, Any]:
         """The optimiser's full state (the `cmaes` package keeps it in private attributes)."""
@@ -141,9 +152,6 @@ class CMAES:
         self.rollout.fast_forward(state["rounds"])
         self._publish_mean()
 
-    def close(self) -> None:
-        self.rollout.close()
-
 
 @dataclass
 class ESConfig:
@@ -155,7 +163,7 @@ class ESConfig:
     workers: int | None = None
 
 
-class ES:
+class ES(_Search):
     """OpenAI-style evolution strategies: antithetic sampling, centred ranks, Adam, L2 decay."""
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: ESConfig, seed: int, device: torch.device | str = "cpu"):
@@ -167,10 +175,6 @@ class ES:
         self.theta = actor.parameter_vector.detach().cpu().double().numpy().copy()
         self.moment1, self.moment2, self.updates = np.zeros_like(self.theta), np.zeros_like(self.theta), 0
         self.rng = np.random.default_rng(seed)
-
-    @property
-    def env_steps(self) -> int:
-        return self.rollout.env_steps
 
     def train(self, steps: int) -> dict[str, float]:
         target, scores, norms = self.env_steps + steps, [], []
@@ -202,10 +206,6 @@ class ES:
         step_size = self.config.learning_rate * math.sqrt(1 - beta2**self.updates) / (1 - beta1**self.updates)
         return step_size * self.moment1 / (np.sqrt(self.moment2) + eps)
 
-    def act(self, observations: np.ndarray) -> np.ndarray:
-        with torch.no_grad():
-            return self.actor(torch.from_numpy(observations).to(self.device)).cpu().numpy()
-
     def state_dict(self) -> dict[str, Any]:
         return {
             "theta": torch.from_numpy(self.theta.copy()),
@@ -226,8 +226,6 @@ class ES:
         with torch.no_grad():
             self.actor.parameter_vector.copy_(torch.from_numpy(self.theta))
 
-    def close(self) -> None:
-        self.rollout.close()
 
 
 def _centred_ranks(values: np.ndarray) -> np.ndarray:

@@ -18,7 +18,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import Critic, GaussianActor, ObservationNormalizer
-from .base import epoch_metrics
+from .base import deterministic_actions, epoch_metrics, trainable
 
 
 @dataclass
@@ -69,10 +69,6 @@ def gae(rewards: torch.Tensor, values: torch.Tensor, next_values: torch.Tensor, 
     return advantages
 
 
-def _trainable(module: nn.Module) -> list[nn.Parameter]:
-    return [p for p in module.parameters() if p.requires_grad]
-
-
 class PPO:
     """PPO for any Gaussian actor (MLP or compiled circuit) with an MLP critic; see `rl.algos.base.Algorithm`.
 
@@ -88,8 +84,8 @@ class PPO:
         self.device = torch.device(device)
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
-        self.actor_optimizer = torch.optim.Adam(_trainable(actor), lr=config.actor_lr)
-        self.critic_optimizer = torch.optim.Adam(_trainable(critic), lr=config.critic_lr)
+        self.actor_optimizer = torch.optim.Adam(trainable(actor), lr=config.actor_lr)
+        self.critic_optimizer = torch.optim.Adam(trainable(critic), lr=config.critic_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
         self.observations = self.env.reset()
@@ -173,13 +169,12 @@ class PPO:
         optimizer.zero_grad()
         loss.backward()
         if self.config.max_grad_norm is not None:
-            nn.utils.clip_grad_norm_(_trainable(module), self.config.max_grad_norm)
+            nn.utils.clip_grad_norm_(trainable(module), self.config.max_grad_norm)
         optimizer.step()
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         """The actor's mean action: deterministic, for tests and evaluation."""
-        with torch.no_grad():
-            return self.actor(torch.as_tensor(observations, dtype=torch.float32, device=self.device)).cpu().numpy()
+        return deterministic_actions(self.actor, observations, self.device)
 
     def state_dict(self) -> dict[str, Any]:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
