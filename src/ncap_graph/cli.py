@@ -127,9 +127,9 @@ def draw_main(argv: Sequence[str] | None = None) -> int:
     if Path(args.circuit).is_dir():
         args.circuit = str(Path(args.circuit) / "model.ncap")
     compiled = _compile_from(args)
-    weights = None
-    if args.weights or str(args.circuit).endswith(".ncap"):
-        source = Path(args.weights or args.circuit)
+    weights = compiled.module.named_weights() if str(args.circuit).endswith(".ncap") else None  # an artifact's own values
+    if args.weights:
+        source = Path(args.weights)
         trained = load_artifact(source / "model.ncap" if source.is_dir() else source).module.named_weights()
         missing = sorted(set(compiled.module.parameter_names) - set(trained))
         if missing:

@@ -43,7 +43,8 @@ def draw(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> graph
     dot.attr(splines="true", outputorder="edgesfirst", fontname="Helvetica")
     dot.attr("node", fontname="Helvetica", fontsize="11", width="0.55", fixedsize="true", style="filled", fillcolor="white")
     dot.attr("edge", fontname="Helvetica", fontsize="8")
-    for node, (x, y) in positions(graph).items():
+    placed = positions(graph)
+    for node, (x, y) in placed.items():
         data = graph.nodes[node]
         shape = {"input": "box", "output": "doublecircle"}.get(data["role"], "circle")
         label = data["label"] or data["cls"]
@@ -52,7 +53,7 @@ def draw(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> graph
         dot.node(node, label=label, shape=shape, pos=f"{x:.2f},{y:.2f}!", tooltip=node)
     for u, v, data in graph.edges(data=True):
         dot.edge(u, v, **_edge_style(data, weights))
-    _legend(dot, graph, weights is not None)
+    _legend(dot, min(y for _, y in placed.values()) - 1.6, weights is not None)
     return dot
 
 
@@ -72,7 +73,8 @@ def _edge_style(data: Mapping, weights: Mapping[str, float] | None) -> dict[str,
     return style
 
 
-def _legend(dot: graphviz.Digraph, graph: nx.DiGraph, trained: bool) -> None:
+def _legend(dot: graphviz.Digraph, bottom: float, trained: bool) -> None:
+    """The key to colours, heads and line styles, placed under the lowest joint band."""
     rows = [
         f'<tr><td><font color="{COLOUR["excitatory"]}">&#8594;</font></td><td align="left">excitatory</td></tr>',
         f'<tr><td><font color="{COLOUR["inhibitory"]}">&#8867;</font></td><td align="left">inhibitory</td></tr>',
@@ -80,6 +82,5 @@ def _legend(dot: graphviz.Digraph, graph: nx.DiGraph, trained: bool) -> None:
         '<tr><td>- -</td><td align="left">fixed weight</td></tr>',
         '<tr><td></td><td align="left">labels: parameter group' + (" and trained value" if trained else "") + "</td></tr>",
     ]
-    bottom = min(y for _, y in positions(graph).values()) - 1.6
     dot.node("legend", label=f'<<table border="1" cellborder="0" cellspacing="2">{"".join(rows)}</table>>',
              shape="plaintext", fixedsize="false", pos=f"0,{bottom:.2f}!")
