@@ -7,47 +7,18 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 
-from ncap_graph import CircuitError
 from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location
 
+from .checkpoints import load_policy
 from .envs import EnvSpec, flatten_observation, make_env
-from .trainer import Run, RunConfig, build
 
 FRAME_SIZE = (240, 320)  # height, width
-
-
-def load_policy(run_dir: str | Path, checkpoint: str = "last") -> tuple[Callable[[np.ndarray], np.ndarray], RunConfig]:
-    """The run's deterministic policy at a checkpoint ('last', 'first', a step, or 'none': untrained)."""
-    run = Run(run_dir)
-    if not run.config_path.exists():
-        raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
-    config = RunConfig.load(run.config_path, device="cpu")  # playing needs no GPU, whatever trained it
-    steps = run.checkpoint_steps()
-    if checkpoint == "none":
-        step = None
-    elif checkpoint in ("last", "first"):
-        if not steps:
-            raise CircuitError(Location(str(run.checkpoints)), "the run has no checkpoint yet")
-        step = steps[-1] if checkpoint == "last" else steps[0]
-    elif checkpoint.isdigit() and int(checkpoint) in steps:
-        step = int(checkpoint)
-    else:
-        raise CircuitError(Location(str(run.checkpoints)), f"no checkpoint '{checkpoint}'",
-                           f"expected last, first, none or one of {steps}")
-    local = dataclasses.replace(config, algo_config={**config.algo_config, "workers": 0})  # no worker processes
-    algo, _ = build(local)
-    if step is not None:
-        algo.load_state_dict(run.load_checkpoint(step)["algo"])
-    algo.close()
-    return algo.act, config
 
 
 def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int,
@@ -95,16 +66,16 @@ def play_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--episodes", type=int, default=1)
     parser.add_argument("--video", help="write the first episode as .mp4 or .gif")
     parser.add_argument("--seed", type=int, default=12345, help="seed of the episodes' initial states")
+    parser.add_argument("--links", type=int, help="another body length (a shared circuit is recompiled for it)")
     parser.add_argument("--viscosity", type=float)
     parser.add_argument("--density", type=float)
     parser.add_argument("--time-limit", type=float)
     args = parser.parse_args(argv)
     if args.episodes < 1:
         raise ValueError("--episodes must be at least 1")
-    act, config = load_policy(args.run, args.checkpoint)
-    overrides = {k: getattr(args, k) for k in ("viscosity", "density", "time_limit") if getattr(args, k) is not None}
-    spec = EnvSpec.from_dict({**config.env, **overrides})
-    scores = play(act, spec, args.episodes, args.seed, args.video)
+    overrides = {k: getattr(args, k) for k in ("links", "viscosity", "density", "time_limit") if getattr(args, k) is not None}
+    policy = load_policy(args.run, args.checkpoint, overrides)
+    scores = play(policy.act, policy.spec, args.episodes, args.seed, args.video)
     for k, score in enumerate(scores):
         print(f"episode {k}: {score:.1f}")
     print(f"mean: {np.mean(scores):.1f}")

@@ -37,3 +37,14 @@ def test_bad_input_exits_2(tiny_run, tmp_path, capsys):
     assert "no checkpoint '99'" in capsys.readouterr().err
     assert run_cli(play_main, [str(tmp_path / "missing")]) == 2
     assert "not a run directory" in capsys.readouterr().err
+
+
+def test_a_shared_circuit_plays_on_a_longer_body_and_an_mlp_does_not_transfer(tiny_run, tmp_path, capsys):
+    assert run_cli(play_main, [str(tiny_run.path), "--links", "8"]) == 0
+    assert "mean: " in capsys.readouterr().out
+    ppo = {"segment": 20, "n_envs": 2, "workers": 0, "actor_epochs": 1, "critic_epochs": 1}
+    mlp = RunConfig(algo="ppo", model="mlp", env={"links": 4, "time_limit": 0.3}, steps=20, epoch_steps=20,
+                    test_episodes=1, algo_config=ppo)
+    run = train(mlp, tmp_path / "mlp", progress=False)
+    assert run_cli(play_main, [str(run.path), "--links", "8"]) == 2
+    assert "cannot read a 8-link body" in capsys.readouterr().err
