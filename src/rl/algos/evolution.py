@@ -1,9 +1,8 @@
 """Evolution strategies over a circuit's learnable weights: OpenAI-ES and CMA-ES.
 
-Both search only `theta`, the circuit's few learnable parameters (4 for the swimmer), and evaluate
-a whole population in one vectorized rollout: every member's episodes run as separate
-environments, and the circuit is called once per step with per-member weights. Every environment
-step of every rollout counts towards `env_steps`.
+Both search only `theta`, the circuit's few learnable parameters (4 for the swimmer), and score a
+whole population per generation with `PopulationRollout` (whole episodes in worker processes). Every
+environment step of every rollout counts towards `env_steps`.
 """
 
 from __future__ import annotations
@@ -17,48 +16,12 @@ import cmaes
 import numpy as np
 import torch
 
-from ..envs import EnvSpec, VectorEnv
+from ..envs import EnvSpec
 from ..policies import CircuitActor
 from .base import deterministic_actions
+from .population import PopulationRollout
 
 _BOUNDS = {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
-
-
-class PopulationRollout:
-    """Scores of a population of weight vectors: mean episode return of each over `episodes` episodes."""
-
-    def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None,
-                 device: torch.device):
-        self.actor, self.population, self.episodes, self.device = actor, population, episodes, device
-        self.env = VectorEnv(spec, population * episodes, seed=seed, workers=workers)
-        self.observations = self.env.reset()
-        self.max_steps = spec.max_steps
-        self.env_steps = 0
-        self.rounds = 0  # episodes each environment has run
-
-    def fast_forward(self, rounds: int) -> None:
-        """Advance every environment's episode stream by `rounds` episodes, as a resumed run must:
-        an episode's only randomness is its initial state, drawn at reset."""
-        for _ in range(rounds - self.rounds):
-            self.observations = self.env.reset()
-        self.rounds = rounds
-
-    def scores(self, thetas: np.ndarray) -> np.ndarray:
-        """Run one episode in every environment (they all start and end together); (population,) returns."""
-        rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32, device=self.device)
-        returns = np.zeros(self.env.n_envs)
-        with torch.no_grad():
-            for _ in range(self.max_steps):
-                actions = self.actor(torch.from_numpy(self.observations).to(self.device), theta=rows).cpu().numpy()
-                result = self.env.step(actions)
-                returns += result.rewards
-                self.observations = result.observations
-        self.env_steps += self.env.n_envs * self.max_steps
-        self.rounds += 1
-        return returns.reshape(self.population, self.episodes).mean(axis=1)
-
-    def close(self) -> None:
-        self.env.close()
 
 
 def _parameter_bounds(actor: CircuitActor, bound: float) -> np.ndarray:

@@ -1,0 +1,153 @@
+"""Scores of a population of circuit weight vectors, each over whole episodes.
+
+In one process, the population's episodes run as one batch of environments and the circuit is called
+once per step with per-member weights. With workers, the population is split into shards, and each
+worker process runs its shard's episodes start to end, circuit included: the policy call no longer
+waits between the workers' environment steps, and only the weight vectors and the returns cross the
+process boundary, once per generation. Member i's episode e is environment `seed + i * episodes + e`
+whatever the sharding, so the scores do not depend on the number of workers.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import itertools
+import os
+import traceback
+from multiprocessing.connection import Connection
+from multiprocessing.process import BaseProcess
+
+import numpy as np
+import torch
+
+from ..envs import EnvSpec, VectorEnv
+from ..envs.vector import _context
+from ..policies import CircuitActor
+
+
+class _Batch:
+    """A slice of the population, stepped in this process: its episodes side by side."""
+
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, members: int, episodes: int, seed: int, device: torch.device):
+        self.actor, self.episodes, self.device = actor, episodes, device
+        self.env = VectorEnv(spec, members * episodes, seed=seed, workers=0)
+        self.observations = self.env.reset()
+        self.max_steps = spec.max_steps
+
+    def skip(self, rounds: int) -> None:
+        """Skip `rounds` episodes of every environment: an episode's only randomness is its initial state."""
+        for _ in range(rounds):
+            self.observations = self.env.reset()
+
+    def scores(self, thetas: np.ndarray) -> np.ndarray:
+        """Run one episode in every environment (they all start and end together); (members,) mean returns."""
+        rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32, device=self.device)
+        returns = np.zeros(self.env.n_envs)
+        with torch.no_grad():
+            for _ in range(self.max_steps):
+                actions = self.actor(torch.from_numpy(self.observations).to(self.device), theta=rows).cpu().numpy()
+                result = self.env.step(actions)
+                returns += result.rewards
+                self.observations = result.observations
+        return returns.reshape(len(thetas), self.episodes).mean(axis=1)
+
+    def close(self) -> None:
+        self.env.close()
+
+
+def _serve(conn: Connection, actor: CircuitActor, spec: EnvSpec, members: int, episodes: int, seed: int) -> None:
+    """A worker: one `_Batch` on the CPU, answering ('scores', thetas) and ('skip', rounds) until None."""
+    torch.set_num_threads(1)
+    batch = None
+    try:
+        batch = _Batch(actor, spec, members, episodes, seed, torch.device("cpu"))
+        conn.send(("ready", None))
+        while (message := conn.recv()) is not None:
+            command, argument = message
+            conn.send(("ok", batch.scores(argument) if command == "scores" else batch.skip(argument)))
+    except (EOFError, KeyboardInterrupt):
+        pass  # the main process went away or is stopping: nothing to report
+    except Exception:
+        conn.send(("error", traceback.format_exc()))
+    finally:
+        if batch is not None:
+            batch.close()
+
+
+class PopulationRollout:
+    """Mean episode return of each population member over `episodes` episodes; counts every env step.
+
+    `workers=None` uses one process per core (up to the population size), `workers=0` runs in-process.
+    """
+
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None,
+                 device: torch.device):
+        workers = min(population, os.cpu_count() or 1) if workers is None else min(workers, population)
+        if workers < 0:
+            raise ValueError(f"workers must be >= 0, got {workers}")
+        self.population, self.episodes, self.max_steps = population, episodes, spec.max_steps
+        self.env_steps = 0
+        self.rounds = 0  # episodes each environment has run
+        self._local: _Batch | None = None
+        self._shards: list[tuple[slice, Connection, BaseProcess]] = []
+        if workers == 0:
+            self._local = _Batch(actor, spec, population, episodes, seed, device)
+            return
+        context, cpu_actor = _context("forkserver"), copy.deepcopy(actor).cpu()  # workers step on the CPU
+        bounds = np.linspace(0, population, workers + 1).round().astype(int)
+        try:
+            for lo, hi in itertools.pairwise(bounds):
+                mine, theirs = context.Pipe()
+                process = context.Process(target=_serve, args=(theirs, cpu_actor, spec, hi - lo, episodes,
+                                                               seed + lo * episodes), daemon=True)
+                process.start()
+                theirs.close()
+                self._shards.append((slice(lo, hi), mine, process))
+            for _, conn, _ in self._shards:
+                self._answer(conn)
+        except BaseException:
+            self.close()
+            raise
+
+    def fast_forward(self, rounds: int) -> None:
+        """Advance every environment's episode stream to episode `rounds`, as a resumed run must."""
+        self._run("skip", rounds - self.rounds)
+        self.rounds = rounds
+
+    def scores(self, thetas: np.ndarray) -> np.ndarray:
+        """(population,) mean returns of one round of episodes, one weight vector per member."""
+        scores = self._run("scores", thetas)
+        self.env_steps += self.population * self.episodes * self.max_steps
+        self.rounds += 1
+        return scores
+
+    def _run(self, command: str, argument):
+        if self._local is not None:
+            return getattr(self._local, command)(argument)
+        for members, conn, _ in self._shards:  # all shards start before any answer is awaited
+            conn.send((command, argument[members] if command == "scores" else argument))
+        answers = [self._answer(conn) for _, conn, _ in self._shards]
+        return np.concatenate(answers) if command == "scores" else None
+
+    @staticmethod
+    def _answer(conn: Connection):
+        try:
+            status, value = conn.recv()
+        except EOFError:
+            raise RuntimeError("a population worker died (see its output above)") from None
+        if status == "error":
+            raise RuntimeError(f"a population worker failed:\n{value}")
+        return value
+
+    def close(self) -> None:
+        if self._local is not None:
+            self._local.close()
+        for _, conn, process in self._shards:
+            with contextlib.suppress(BrokenPipeError, OSError):
+                conn.send(None)
+            process.join(timeout=5)
+            if process.is_alive():
+                process.terminate()
+            conn.close()
+        self._shards = []

@@ -1,0 +1,54 @@
+"""PopulationRollout: scores do not depend on how the population is sharded across worker processes."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import torch
+
+from conftest import SWIMMER
+from rl.algos.population import PopulationRollout
+from rl.envs import EnvSpec
+from rl.policies import CircuitActor, load_circuit_model
+
+SHORT = EnvSpec(links=4, time_limit=0.6)  # 20-step episodes
+
+
+@pytest.fixture(scope="module")
+def actor():
+    return CircuitActor(load_circuit_model(SWIMMER, SHORT), SHORT)
+
+
+def _scores(actor, workers, thetas, rounds_skipped=0):
+    rollout = PopulationRollout(actor, SHORT, population=len(thetas), episodes=2, seed=5, workers=workers,
+                                device=torch.device("cpu"))
+    try:
+        rollout.fast_forward(rounds_skipped)
+        first, second = rollout.scores(thetas), rollout.scores(thetas)
+        return first, second, rollout.env_steps
+    finally:
+        rollout.close()
+
+
+def test_sharded_workers_give_the_in_process_scores_bit_for_bit(actor):
+    thetas = actor.parameter_vector.detach().numpy() + 0.2 * np.random.default_rng(0).standard_normal((5, 4))
+    local = _scores(actor, 0, thetas)
+    sharded = _scores(actor, 2, thetas)  # 3 + 2 members: uneven shards
+    np.testing.assert_array_equal(local[0], sharded[0])
+    np.testing.assert_array_equal(local[1], sharded[1])
+    assert not np.array_equal(local[0], local[1])  # the second round plays new initial states
+    assert local[2] == sharded[2] == 2 * 5 * 2 * SHORT.max_steps  # every step of every episode counted
+
+
+def test_fast_forward_replays_the_episode_stream(actor):
+    thetas = np.repeat(actor.parameter_vector.detach().numpy()[None], 3, axis=0)
+    _, second, _ = _scores(actor, 0, thetas)
+    skipped, _, _ = _scores(actor, 2, thetas, rounds_skipped=1)
+    np.testing.assert_array_equal(second, skipped)
+
+
+def test_a_failing_worker_is_reported_not_hung(actor):
+    broken = dataclasses.replace(SHORT)
+    object.__setattr__(broken, "links", 2)  # slips past validation; only the workers build environments
+    with pytest.raises(RuntimeError, match="population worker failed"):
+        PopulationRollout(actor, broken, population=2, episodes=1, seed=0, workers=2, device=torch.device("cpu"))
