@@ -1,47 +1,84 @@
 """Watch a trained policy: score episodes of a run's policy and write a video, rendered headless.
 
-`ncap-play RUN_DIR [--checkpoint last|first|STEP|none] [--episodes N] [--video out.mp4] ...`:
-`none` plays the untrained policy ("can it swim at birth?").
+`ncap-play RUN_DIR [--checkpoint last|first|STEP|none] [--episodes N] [--video out.mp4 [--overlay]]
+[--record activity.npz] ...`: `none` plays the untrained policy ("can it swim at birth?"); `--overlay`
+writes step, time, reward and score into each frame's corner; `--record` saves the first episode's
+neural activity (see `rl.activity`).
 """
 
 from __future__ import annotations
 
 import argparse
+import functools
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 
+from ncap_graph.artifact import atomic_write_bytes
 from ncap_graph.cli import run_cli
+from ncap_graph.errors import Location
 
-from .checkpoints import load_policy
+from .activity import ActivityRecorder
+from .checkpoints import checkpoint_step, load_policy
 from .envs import EnvSpec, flatten_observation, make_env
+from .trainer import Run
 
 FRAME_SIZE = (240, 320)  # height, width
+OVERLAY_BOX = (40, 184)  # height, width of the top-left corner the overlay draws in; nothing outside changes
 
 
 def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int,
-         video: str | Path | None = None) -> list[float]:
-    """Scores of `episodes` episodes; with `video`, the first episode is rendered to that file."""
+         video: str | Path | None = None, overlay: bool = False, recorder: ActivityRecorder | None = None) -> list[float]:
+    """Scores of `episodes` episodes; with `video`, the first episode is rendered to that file (with
+    `overlay`, step, time, last reward and score so far in each frame's corner); `recorder` sees every
+    step of the first episode."""
     env = make_env(spec, seed)
+    dt = env.control_timestep()
     frames: list[np.ndarray] = []
     scores = []
     try:
         for episode in range(episodes):
-            time_step, step, score = env.reset(), 0, 0.0
+            time_step, step, score, reward = env.reset(), 0, 0.0, 0.0
             while not time_step.last():
                 if video and episode == 0:
-                    frames.append(env.physics.render(*FRAME_SIZE, camera_id=0))
+                    frame = env.physics.render(*FRAME_SIZE, camera_id=0)
+                    text = f"step {step}   t {step * dt:.2f} s\nreward {reward:.2f}   score {score:.1f}"
+                    frames.append(draw_overlay(frame, text) if overlay else frame)
                 observation = flatten_observation(time_step, step, spec.max_steps)
-                time_step = env.step(act(observation[None])[0])
-                score, step = score + time_step.reward, step + 1
+                action = act(observation[None])[0]
+                time_step = env.step(action)
+                reward = time_step.reward
+                if recorder is not None and episode == 0:
+                    recorder.step(observation, action, reward)
+                score, step = score + reward, step + 1
             scores.append(score)
         if video:
-            _write_video(Path(video), frames, fps=round(1 / env.control_timestep()))
+            _write_video(Path(video), frames, fps=round(1 / dt))
     finally:
         env.physics.free()
     return scores
+
+
+def draw_overlay(frame: np.ndarray, text: str) -> np.ndarray:
+    """A copy of `frame` with `text` in white on its darkened top-left corner (`OVERLAY_BOX`), drawn with PIL
+    on that corner alone so the rest of the frame stays untouched."""
+    from PIL import Image, ImageDraw
+
+    height, width = OVERLAY_BOX
+    corner = Image.fromarray((frame[:height, :width] * 0.35).astype(np.uint8))
+    ImageDraw.Draw(corner).multiline_text((6, 4), text, fill=(255, 255, 255), font=_overlay_font(), spacing=4)
+    out = frame.copy()
+    out[:height, :width] = np.asarray(corner)
+    return out
+
+
+@functools.cache
+def _overlay_font():
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size=13)
 
 
 def _write_video(path: Path, frames: list[np.ndarray], fps: int) -> None:
@@ -65,6 +102,8 @@ def play_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--checkpoint", default="last", help="last, first, a step, or none (untrained)")
     parser.add_argument("--episodes", type=int, default=1)
     parser.add_argument("--video", help="write the first episode as .mp4 or .gif")
+    parser.add_argument("--overlay", action="store_true", help="write step, time, reward and score into the video's frames")
+    parser.add_argument("--record", help="save the first episode's neural activity to this .npz (circuit runs)")
     parser.add_argument("--seed", type=int, default=12345, help="seed of the episodes' initial states")
     parser.add_argument("--links", type=int, help="another body length (a shared circuit is recompiled for it)")
     parser.add_argument("--viscosity", type=float)
@@ -73,14 +112,26 @@ def play_main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.episodes < 1:
         raise ValueError("--episodes must be at least 1")
+    if args.overlay and not args.video:
+        raise ValueError("--overlay draws on video frames: give --video too")
+    if args.record and not args.record.endswith(".npz"):
+        raise ValueError(f"cannot write '{args.record}': --record writes .npz")
     overrides = {k: getattr(args, k) for k in ("links", "viscosity", "density", "time_limit") if getattr(args, k) is not None}
     policy = load_policy(args.run, args.checkpoint, overrides)
-    scores = play(policy.act, policy.spec, args.episodes, args.seed, args.video)
+    recorder = None
+    if args.record:
+        recorder = ActivityRecorder(policy.module, policy.spec, Location(str(Run(args.run).config_path), None, "model"))
+    scores = play(policy.act, policy.spec, args.episodes, args.seed, args.video, args.overlay, recorder)
     for k, score in enumerate(scores):
         print(f"episode {k}: {score:.1f}")
     print(f"mean: {np.mean(scores):.1f}")
-    if args.video:
-        print(f"wrote {args.video}", file=sys.stderr)
+    if recorder is not None:
+        step = checkpoint_step(Run(args.run), args.checkpoint)
+        recording = recorder.recording(str(args.run), "none" if step is None else str(step), args.seed)
+        atomic_write_bytes(Path(args.record), recording.to_npz())
+    for path in (args.video, args.record):
+        if path:
+            print(f"wrote {path}", file=sys.stderr)
     return 0
 
 

@@ -1,19 +1,28 @@
-"""ncap-play: scores a run's policy and writes a headless video; bad input exits 2."""
+"""ncap-play: scores a run's policy and writes a headless video (optionally overlaid); bad input exits 2."""
+
+from pathlib import Path
 
 import imageio.v3 as iio
+import numpy as np
 import pytest
 
 from conftest import SWIMMER
 from ncap_graph.cli import run_cli
+from rl import play
 from rl.play import play_main
-from rl.trainer import RunConfig, train
+from rl.trainer import Run, RunConfig, train
+
+
+def train_tiny_run(path: Path) -> Run:
+    """A CMA-ES circuit run on a 4-link body with 10-step episodes: seconds to train and to play."""
+    config = RunConfig(algo="cmaes", circuit=str(SWIMMER), env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+                       test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+    return train(config, path, progress=False)
 
 
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory):
-    config = RunConfig(algo="cmaes", circuit=str(SWIMMER), env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
-                       test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
-    return train(config, tmp_path_factory.mktemp("runs") / "tiny", progress=False)
+    return train_tiny_run(tmp_path_factory.mktemp("runs") / "tiny")
 
 
 def test_play_prints_scores_and_writes_a_video_with_one_frame_per_step(tiny_run, tmp_path, capsys):
@@ -24,6 +33,33 @@ def test_play_prints_scores_and_writes_a_video_with_one_frame_per_step(tiny_run,
     frames = iio.imread(video)
     assert frames.shape == (10, 240, 320, 3)  # 0.3 s at 0.03 s per step
     assert frames.std() > 5  # a rendered scene, not a blank frame
+
+
+def _played_frames(run: Run, monkeypatch, *options: str) -> np.ndarray:
+    """The frames `ncap-play --video` hands to the video writer (before the codec rounds them)."""
+    written: list[np.ndarray] = []
+    monkeypatch.setattr(play, "_write_video", lambda _path, frames, **_: written.extend(frames))
+    assert run_cli(play.play_main, [str(run.path), "--video", "unused.mp4", *options]) == 0
+    return np.stack(written)
+
+
+def test_overlaid_frames_differ_from_plain_ones_only_in_the_overlay_corner(tiny_run, monkeypatch):
+    plain, overlaid = _played_frames(tiny_run, monkeypatch), _played_frames(tiny_run, monkeypatch, "--overlay")
+    assert plain.shape == overlaid.shape == (10, 240, 320, 3)
+    height, width = play.OVERLAY_BOX
+    changed = (plain != overlaid).any(axis=-1)
+    assert changed[:, :height, :width].any(axis=(1, 2)).all()  # every frame carries it
+    assert not changed[:, height:].any() and not changed[:, :, width:].any()
+    corners = overlaid[:, :height, :width].astype(np.int16)
+    assert corners.mean() < plain[:, :height, :width].mean()  # a darkened box behind the text
+
+
+def test_the_overlay_writes_its_text(tiny_run, monkeypatch):
+    frame = _played_frames(tiny_run, monkeypatch)[0]
+    first, later = play.draw_overlay(frame, "step 0   t 0.00 s"), play.draw_overlay(frame, "step 7   t 0.21 s")
+    height, width = play.OVERLAY_BOX
+    assert (first != later).any() and (first[height:] == later[height:]).all()
+    assert (first[:height, :width] == 255).all(axis=-1).sum() > 20  # white text pixels
 
 
 def test_untrained_and_named_checkpoints_play(tiny_run, capsys):
@@ -37,6 +73,8 @@ def test_bad_input_exits_2(tiny_run, tmp_path, capsys):
     assert "no checkpoint '99'" in capsys.readouterr().err
     assert run_cli(play_main, [str(tmp_path / "missing")]) == 2
     assert "not a run directory" in capsys.readouterr().err
+    assert run_cli(play_main, [str(tiny_run.path), "--overlay"]) == 2
+    assert "give --video too" in capsys.readouterr().err
 
 
 def test_a_shared_circuit_plays_on_a_longer_body_and_an_mlp_does_not_transfer(tiny_run, tmp_path, capsys):
