@@ -8,8 +8,6 @@ import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-import graphviz
-
 from .artifact import atomic_write_bytes, load_artifact, save_artifact
 from .compiler import Compiled, compile_circuit
 from .errors import CircuitError
@@ -118,34 +116,52 @@ def ncap_compile() -> None:
 
 
 def draw_main(argv: Sequence[str] | None = None) -> int:
-    from .draw import draw
+    from .draw import FORMATS, check_format, circuit_diagram, render
+    from .draw_mlp import embedded_diagram, mlp_diagram
 
-    parser = _circuit_parser("ncap-draw", "Draw a circuit (YAML, .ncap artifact or run directory) with graphviz.")
-    parser.add_argument("-o", "--output", default="circuit.svg", help="output file: .svg, .png, .pdf or .dot")
+    parser = _circuit_parser(
+        "ncap-draw", "Draw a circuit (YAML, .ncap artifact or run directory), the MLP of its embedding, or the circuit inside it."
+    )
+    parser.add_argument("-o", "--output", default="circuit.svg", help="output file: .svg, .png, .pdf or .dot (graphviz only)")
     parser.add_argument("--weights", help="label edges with trained values from a .ncap artifact or a run directory")
+    picture = parser.add_mutually_exclusive_group()
+    picture.add_argument("--mlp", action="store_true", help="the fully connected MLP of the circuit's embedding sizes")
+    picture.add_argument("--embedded", action="store_true", help="the circuit's mask inside that MLP")
+    parser.add_argument(
+        "--backend", choices=tuple(FORMATS), default="graphviz", help="graphviz (falls back to matplotlib where not installed)"
+    )
     args = parser.parse_args(argv)
+    fmt = Path(args.output).suffix.lstrip(".") or "svg"
+    try:
+        check_format(fmt, args.backend)
+    except ValueError as exc:
+        raise ValueError(f"cannot write '{args.output}': {exc}") from None
+    if args.weights and (args.mlp or args.embedded):
+        raise ValueError("--weights labels the circuit drawing; --mlp and --embedded draw the embedding's structure only")
     if Path(args.circuit).is_dir():
         args.circuit = str(Path(args.circuit) / "model.ncap")
     compiled = _compile_from(args)
-    weights = compiled.module.named_weights() if str(args.circuit).endswith(".ncap") else None  # an artifact's own values
-    if args.weights:
-        source = Path(args.weights)
-        trained = load_artifact(source / "model.ncap" if source.is_dir() else source).module.named_weights()
-        missing = sorted(set(compiled.module.parameter_names) - set(trained))
-        if missing:
-            raise ValueError(f"{source} has no value for {', '.join(missing)}; it was trained with other compile options")
-        weights = trained
-    fmt = Path(args.output).suffix.lstrip(".") or "svg"
-    if fmt not in ("svg", "png", "pdf", "dot"):
-        raise ValueError(f"cannot write '{args.output}': expected .svg, .png, .pdf or .dot")
-    diagram = draw(compiled.graph, weights)
-    try:
-        data = diagram.source.encode() if fmt == "dot" else diagram.pipe(format=fmt)
-    except graphviz.ExecutableNotFound:
-        raise ValueError("graphviz's 'neato' program is not installed (apt-get install graphviz)") from None
-    atomic_write_bytes(Path(args.output), data)
+    if args.mlp:
+        diagram = mlp_diagram(compiled)
+    elif args.embedded:
+        diagram = embedded_diagram(compiled)
+    else:
+        diagram = circuit_diagram(compiled.graph, _drawn_weights(args, compiled))
+    atomic_write_bytes(Path(args.output), render(diagram, fmt, args.backend))
     print(f"wrote {args.output}", file=sys.stderr)
     return 0
+
+
+def _drawn_weights(args: argparse.Namespace, compiled: Compiled) -> dict[str, float] | None:
+    """The values a circuit drawing labels its edges with: from --weights, else an artifact's own, else none."""
+    if not args.weights:
+        return compiled.module.named_weights() if str(args.circuit).endswith(".ncap") else None
+    source = Path(args.weights)
+    trained = load_artifact(source / "model.ncap" if source.is_dir() else source).module.named_weights()
+    missing = sorted(set(compiled.module.parameter_names) - set(trained))
+    if missing:
+        raise ValueError(f"{source} has no value for {', '.join(missing)}; it was trained with other compile options")
+    return trained
 
 
 def ncap_draw() -> None:

@@ -1,24 +1,96 @@
 """Circuit diagrams drawn from the instanced graph, laid out like the seed notebook's figure.
 
-Columns are layers (inputs left, torques right), each joint has a row band with its dorsal unit
-above its ventral one, head at the top, single neurons (oscillators, brake, turn units) above the
-head. Excitatory synapses are blue arrows, inhibitory ones vermilion tees (Okabe-Ito colours, safe
-for colour-blind readers), unsigned ones grey dots; fixed weights are dashed. The drawing reads only
-the graph, so a YAML edit shows up in the next drawing.
+A `Diagram` is what to draw (nodes pinned in inches, signed edges, a legend), whichever backend
+draws it: graphviz (`to_graphviz`, here) or matplotlib (`draw_matplotlib.figure`); `render` picks
+one and writes the bytes. Columns are layers (inputs left, torques right), each joint has a row band with its dorsal
+unit above its ventral one, head at the top, single neurons (oscillators, brake, turn units) above
+the head. Excitatory synapses are blue arrows, inhibitory ones vermilion tees (Okabe-Ito colours,
+safe for colour-blind readers), unsigned ones grey dots; fixed weights are dashed. The drawing
+reads only the graph, so a YAML edit shows up in the next drawing.
 """
 
 from __future__ import annotations
 
+import io
+import shutil
+import warnings
 from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Literal
 
 import graphviz
 import networkx as nx
+from PIL import Image  # pillow: a matplotlib dependency
 
 from .plan import layer_depths
 
+Sign = Literal["excitatory", "inhibitory", "unsigned"]
+Shape = Literal["box", "circle", "doublecircle"]
+LegendKey = Literal["excitatory", "inhibitory", "unsigned", "fixed", "mlp", "note"]
+
 COLOUR = {"excitatory": "#0072B2", "inhibitory": "#D55E00", "unsigned": "#555555"}
+MLP_COLOUR = "#999999"
+FAINT = "40"  # alpha suffix of a faint edge's colour (#RRGGBBAA, read by both backends)
 ARROWHEAD = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot"}
+ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
+FORMATS = {"graphviz": ("svg", "png", "pdf", "dot"), "matplotlib": ("svg", "png", "pdf")}
+NODE_INCHES = 0.55
+SIGN_LEGEND: list[tuple[LegendKey, str]] = [(sign, sign) for sign in ("excitatory", "inhibitory", "unsigned")]
 _SIDE_OFFSET = {"dorsal": 0.45, "ventral": -0.45, None: 0.0}
+
+
+@dataclass(frozen=True)
+class DiagramNode:
+    """A unit pinned where both backends place it."""
+
+    id: str
+    label: str
+    x: float  # inches
+    y: float
+    shape: Shape
+    tooltip: str
+
+
+@dataclass(frozen=True)
+class DiagramEdge:
+    """A connection, styled by what it is (sign, fixed or not, trained value), not by a backend's terms."""
+
+    u: str
+    v: str
+    sign: Sign | None  # None: a plain MLP weight (grey, no head)
+    dashed: bool = False  # a fixed weight
+    label: str = ""
+    width: float = 1.2  # points
+    faint: bool = False  # a weight at zero: clamped there, or outside the circuit
+
+    @property
+    def colour(self) -> str:
+        base = MLP_COLOUR if self.sign is None else COLOUR[self.sign]
+        return base + FAINT if self.faint else base
+
+
+@dataclass
+class Diagram:
+    """What to draw, whichever backend draws it: one description, so both backends show the same picture."""
+
+    name: str
+    nodes: list[DiagramNode]
+    edges: list[DiagramEdge]  # drawn in order: later edges on top
+    legend: list[tuple[LegendKey, str]]
+    title: str = ""
+    curved: bool = True  # graphviz may bend edges around nodes; False: straight lines
+    font_size: float = 11.0
+
+
+def node_label(graph: nx.DiGraph, node: str) -> str:
+    """A neuron instance's label: its class label, with its joint below."""
+    data = graph.nodes[node]
+    label = data["label"] or data["cls"]
+    return label if data["joint"] is None else f"{label}\n{data['joint']}"
+
+
+def _node_shape(graph: nx.DiGraph, node: str) -> Shape:
+    return {"input": "box", "output": "doublecircle"}.get(graph.nodes[node]["role"], "circle")
 
 
 def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
@@ -37,50 +109,115 @@ def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
     return out
 
 
-def draw(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> graphviz.Digraph:
-    """The diagram; with `weights` (parameter name -> trained value) edges are labelled and sized by them."""
-    dot = graphviz.Digraph(graph.graph.get("circuit", "circuit"), engine="neato")
-    dot.attr(splines="true", outputorder="edgesfirst", fontname="Helvetica")
-    dot.attr("node", fontname="Helvetica", fontsize="11", width="0.55", fixedsize="true", style="filled", fillcolor="white")
+def circuit_diagram(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> Diagram:
+    """The circuit; with `weights` (parameter name -> trained value) edges are labelled and sized by them."""
+    nodes = [DiagramNode(n, node_label(graph, n), x, y, _node_shape(graph, n), n) for n, (x, y) in positions(graph).items()]
+    edges = [_circuit_edge(u, v, data, weights) for u, v, data in graph.edges(data=True)]
+    label_note = "labels: parameter group" + (" and trained value" if weights is not None else "")
+    legend: list[tuple[LegendKey, str]] = [*SIGN_LEGEND, ("fixed", "fixed weight"), ("note", label_note)]
+    return Diagram(graph.graph.get("circuit", "circuit"), nodes, edges, legend)
+
+
+def _circuit_edge(u: str, v: str, data: Mapping, weights: Mapping[str, float] | None) -> DiagramEdge:
+    if data["group"] is None:
+        return DiagramEdge(u, v, data["sign"], dashed=True, label=f"{data['weight']:+g}")
+    if weights is None:
+        return DiagramEdge(u, v, data["sign"], label=data["group"])
+    value = weights[data["parameter"]]
+    return DiagramEdge(
+        u, v, data["sign"], label=f"{data['group']} {value:+.3g}", width=0.6 + 2.4 * min(abs(value), 2.0) / 2.0, faint=value == 0
+    )
+
+
+def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
+    """The diagram as a file's bytes. Where graphviz's binary is missing, graphviz falls back to
+    matplotlib with a warning (a .dot file needs no binary)."""
+    check_format(fmt, backend)
+    if backend == "graphviz" and fmt != "dot" and shutil.which(ENGINE) is None:
+        warnings.warn(
+            f"graphviz's '{ENGINE}' program is not installed (apt-get install graphviz): drawing with matplotlib instead",
+            stacklevel=2,
+        )
+        backend = "matplotlib"
+    if backend == "graphviz":
+        dot = to_graphviz(diagram)
+        data = dot.source.encode() if fmt == "dot" else dot.pipe(format=fmt)
+    else:
+        from .draw_matplotlib import figure_bytes  # matplotlib loads only when it draws
+
+        data = figure_bytes(diagram, fmt)
+    return _palette_png(data) if fmt == "png" else data
+
+
+def _palette_png(data: bytes) -> bytes:
+    """A line drawing needs few colours: a 256-colour palette makes its PNG about 4x smaller, no visible change."""
+    image = Image.open(io.BytesIO(data)).convert("RGB").quantize(256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    buffer = io.BytesIO()
+    image.save(buffer, format="PNG", optimize=True)
+    return buffer.getvalue()
+
+
+def check_format(fmt: str, backend: str) -> None:
+    """Raise ValueError unless `backend` exists and writes `fmt` (a suffix without its dot)."""
+    if backend not in FORMATS:
+        raise ValueError(f"unknown backend '{backend}': expected {' or '.join(FORMATS)}")
+    if fmt not in FORMATS[backend]:
+        dotted = [f".{f}" for f in FORMATS[backend]]
+        raise ValueError(f"{backend} writes {', '.join(dotted[:-1])} or {dotted[-1]}, not '.{fmt}'")
+
+
+def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
+    """The diagram for graphviz's `neato`, every node pinned at its position."""
+    dot = graphviz.Digraph(diagram.name, engine=ENGINE)
+    dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica")
+    if diagram.title:
+        dot.attr(label=diagram.title, labelloc="t", fontsize="16")
+    dot.attr(
+        "node",
+        fontname="Helvetica",
+        fontsize=f"{diagram.font_size:g}",
+        width=f"{NODE_INCHES}",
+        fixedsize="true",
+        style="filled",
+        fillcolor="white",
+    )
     dot.attr("edge", fontname="Helvetica", fontsize="8")
-    placed = positions(graph)
-    for node, (x, y) in placed.items():
-        data = graph.nodes[node]
-        shape = {"input": "box", "output": "doublecircle"}.get(data["role"], "circle")
-        label = data["label"] or data["cls"]
-        if data["joint"] is not None:
-            label = f"{label}\n{data['joint']}"
-        dot.node(node, label=label, shape=shape, pos=f"{x:.2f},{y:.2f}!", tooltip=node)
-    for u, v, data in graph.edges(data=True):
-        dot.edge(u, v, **_edge_style(data, weights))
-    _legend(dot, min(y for _, y in placed.values()) - 1.6, weights is not None)
+    for node in diagram.nodes:
+        dot.node(node.id, label=node.label, shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
+    for edge in diagram.edges:
+        style = {
+            "color": edge.colour,
+            "arrowhead": "none" if edge.sign is None else ARROWHEAD[edge.sign],
+            "penwidth": f"{edge.width:.2f}",
+        }
+        if edge.dashed:
+            style["style"] = "dashed"
+        if edge.label:
+            style["label"] = edge.label
+        dot.edge(edge.u, edge.v, **style)
+    _graphviz_legend(dot, diagram)
     return dot
 
 
-def _edge_style(data: Mapping, weights: Mapping[str, float] | None) -> dict[str, str]:
-    sign = data["sign"]
-    style = {"color": COLOUR[sign], "arrowhead": ARROWHEAD[sign], "penwidth": "1.2"}
-    if data["group"] is None:
-        style.update(style="dashed", label=f"{data['weight']:+g}")
-        return style
-    style["label"] = data["group"]
-    if weights is not None:
-        value = weights[data["parameter"]]
-        style["label"] = f"{data['group']} {value:+.3g}"
-        style["penwidth"] = f"{0.6 + 2.4 * min(abs(value), 2.0) / 2.0:.2f}"
-        if value == 0:
-            style["color"] = COLOUR[sign] + "40"  # a weight clamped to zero: drawn faint
-    return style
+_LEGEND_SYMBOL = {
+    "excitatory": f'<font color="{COLOUR["excitatory"]}">&#8594;</font>',
+    "inhibitory": f'<font color="{COLOUR["inhibitory"]}">&#8867;</font>',
+    "unsigned": f'<font color="{COLOUR["unsigned"]}">&#8226;</font>',
+    "fixed": "- -",
+    "mlp": f'<font color="{MLP_COLOUR}">&#8212;</font>',
+    "note": "",
+}
 
 
-def _legend(dot: graphviz.Digraph, bottom: float, trained: bool) -> None:
-    """The key to colours, heads and line styles, placed under the lowest joint band."""
-    rows = [
-        f'<tr><td><font color="{COLOUR["excitatory"]}">&#8594;</font></td><td align="left">excitatory</td></tr>',
-        f'<tr><td><font color="{COLOUR["inhibitory"]}">&#8867;</font></td><td align="left">inhibitory</td></tr>',
-        f'<tr><td><font color="{COLOUR["unsigned"]}">&#8226;</font></td><td align="left">unsigned</td></tr>',
-        '<tr><td>- -</td><td align="left">fixed weight</td></tr>',
-        '<tr><td></td><td align="left">labels: parameter group' + (" and trained value" if trained else "") + "</td></tr>",
-    ]
-    dot.node("legend", label=f'<<table border="1" cellborder="0" cellspacing="2">{"".join(rows)}</table>>',
-             shape="plaintext", fixedsize="false", pos=f"0,{bottom:.2f}!")
+def _graphviz_legend(dot: graphviz.Digraph, diagram: Diagram) -> None:
+    """The key to colours, heads and line styles, placed under the lowest node."""
+    rows = "".join(f'<tr><td>{_LEGEND_SYMBOL[key]}</td><td align="left">{text}</td></tr>' for key, text in diagram.legend)
+    left = min(n.x for n in diagram.nodes)
+    bottom = min(n.y for n in diagram.nodes) - 1.6
+    dot.node(
+        "legend",
+        label=f'<<table border="1" cellborder="0" cellspacing="2">{rows}</table>>',
+        shape="plaintext",
+        fixedsize="false",
+        pos=f"{left:.2f},{bottom:.2f}!",
+    )
