@@ -34,6 +34,10 @@ class CircuitError(ValueError):
             text += f" ({hint})"
         super().__init__(text)
 
+    def __reduce__(self):
+        """Pickle by fields (the default passes only the text back to __init__), so errors cross process pools."""
+        return type(self), (self.location, self.message, self.hint)
+
 
 class CircuitWarning(UserWarning):
     """Something legal but probably unintended, such as an input that feeds nothing."""
