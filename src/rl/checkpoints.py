@@ -16,13 +16,13 @@ from typing import Any
 import numpy as np
 import torch
 
-from ncap_graph import CircuitError, set_weights
+from ncap_graph import CircuitError, compile_with_options, set_weights
 from ncap_graph.errors import Location
 
 from .algos.base import deterministic_actions
 from .envs import EnvSpec
-from .policies import CircuitActor, load_circuit_model
-from .trainer import Run, RunConfig, build
+from .policies import CircuitActor
+from .trainer import Run, RunConfig, build_policy
 
 
 class NotTransferable(CircuitError):
@@ -62,26 +62,31 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
         raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
     config = RunConfig.load(run.config_path, device="cpu")  # playing needs no GPU, whatever trained it
     step = checkpoint_step(run, checkpoint)
-    local = dataclasses.replace(config, algo_config={**config.algo_config, "workers": 0})  # no worker processes
-    algo, module = build(local)
+    torch.manual_seed(config.seed)  # an untrained MLP is the one the run started from
+    module, _ = build_policy(config)
     if step is not None:
-        algo.load_state_dict(run.load_checkpoint(step)["algo"])
-    algo.close()
+        module.load_state_dict(run.load_checkpoint(step)["policy"])
     spec = EnvSpec.from_dict({**config.env, **(env or {})})
     if spec.links == config.env_spec.links:
-        return Policy(algo.act, config, spec, module)
+        return Policy(_acting(module), config, spec, module)
     where = Location(str(run.config_path), None, "links")
     if not isinstance(module, CircuitActor):
         raise NotTransferable(where, f"an MLP trained on {config.env_spec.links} links cannot read a {spec.links}-link body",
                               "its input size depends on the body; only a shared circuit transfers")
-    if not config.compile.get("weight_sharing", True):
+    if not module.compiled.options.weight_sharing:
         raise NotTransferable(where, "an unshared circuit has one weight per joint and does not transfer to another body",
                               "train with weight sharing on")
     circuit = module.circuit
     trained = dict(zip(circuit.parameter_names, circuit.theta.detach().tolist(), strict=True))
-    actor = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec)
+    compiled = module.compiled  # recompiled from its own spec and options: a YAML or an artifact source alike
+    options = dataclasses.replace(compiled.options, joints=spec.action_size)
+    actor = CircuitActor(compile_with_options(compiled.circuit, options), spec)
     if set(actor.circuit.parameter_names) != set(trained):
         raise NotTransferable(where, f"the circuit's parameters differ on {spec.links} links",
                               f"trained {sorted(trained)}, recompiled {sorted(actor.circuit.parameter_names)}")
     set_weights(actor.circuit, trained)
-    return Policy(lambda observations: deterministic_actions(actor, observations, "cpu"), config, spec, actor)
+    return Policy(_acting(actor), config, spec, actor)
+
+
+def _acting(module: torch.nn.Module) -> Callable[[np.ndarray], np.ndarray]:
+    return lambda observations: deterministic_actions(module, observations, "cpu")

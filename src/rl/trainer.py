@@ -44,6 +44,7 @@ ALGORITHMS: dict[str, tuple[type, type]] = {
 SEARCH = ("cmaes", "es")  # search the circuit's weights directly; the others learn through gradients
 OFF_POLICY = ("ddpg", "d4pg")  # deterministic actor, critic built by the algorithm
 MODELS = ("circuit", "mlp")
+TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
 
 
 class TrainingError(RuntimeError):
@@ -133,21 +134,26 @@ class RunConfig:
         return cls.from_dict({**(data or {}), **overrides}, where=str(path))
 
 
+def build_policy(config: RunConfig) -> tuple[nn.Module, ObservationNormalizer | None]:
+    """The policy a run trains, acting on raw observations: the circuit actor, or the MLP actor and its normaliser."""
+    spec, device = config.env_spec, torch.device(config.device)
+    if config.model == "circuit":
+        return CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec).to(device), None
+    normalizer = ObservationNormalizer(spec.obs_size)
+    return mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer).to(device), normalizer
+
+
 def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
     """The algorithm and the policy module it trains (the circuit actor, or the MLP actor)."""
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
     spec, device = config.env_spec, torch.device(config.device)
     algo_cls = ALGORITHMS[config.algo][0]
-    if config.model == "circuit":
-        policy: nn.Module = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec).to(device)
-        if config.algo in SEARCH:
-            return algo_cls(policy, spec, config.algo_settings, config.seed, device=device), policy
-    normalizer = ObservationNormalizer(spec.obs_size)
-    if config.model == "mlp":
-        policy = mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer).to(device)
-    if config.algo in OFF_POLICY:
+    policy, normalizer = build_policy(config)
+    if config.algo in SEARCH or config.algo in OFF_POLICY:
         return algo_cls(policy, spec, config.algo_settings, config.seed, device=device), policy
+    if normalizer is None:  # the critic's own; an MLP actor shares its normaliser with the critic
+        normalizer = ObservationNormalizer(spec.obs_size)
     actor = GaussianActor(policy, spec.action_size, std=config.action_std, learnable_std=config.learnable_std)
     critic = Critic(spec.obs_size, config.hidden, "tanh", normalizer)
     return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed, device=device), policy
@@ -240,7 +246,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                 bad = [k for k, v in metrics.items() if not math.isfinite(v)]
                 if bad:
                     raise TrainingError(f"{', '.join(bad)} became NaN or infinite at step {algo.env_steps}")
-                scores = evaluate(algo.act, config.env_spec, config.test_episodes, seed=config.seed + 1_000_003)
+                scores = evaluate(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)
                 rows.append({
                     "train/steps": algo.env_steps,
                     "train/seconds": round(seconds, 3),
@@ -257,7 +263,8 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                     for key, value in rows[-1].items():
                         board.add_scalar(key, float(value), algo.env_steps)
                     board.flush()
-                atomic_torch_save({"algo": algo.state_dict(), "log_rows": len(rows)}, run.checkpoint(algo.env_steps))
+                checkpoint = {"algo": algo.state_dict(), "policy": policy.state_dict(), "log_rows": len(rows)}  # policy: to act
+                atomic_torch_save(checkpoint, run.checkpoint(algo.env_steps))
                 bar.update(algo.env_steps - before)
                 bar.set_postfix(score=f"{scores.mean():.0f}", steps_per_s=rows[-1]["train/steps_per_second"])
         if isinstance(policy, CircuitActor):
