@@ -1,7 +1,14 @@
-"""Load and validate circuit files: every mistake is reported with file, line, key and a hint."""
+"""Load and validate circuit files: every mistake is reported with file, line, key and a hint.
+
+A file may `extends: BASE.yaml` (a path relative to it): the base is loaded and validated on its own,
+then the file's constants, modules, neurons and groups are added to the base's, an entry with a base
+entry's name replacing it (a control input becomes a unit driven by a controller; a module is switched
+on by default), and its synapses are appended. The result is one flat circuit.
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import warnings
 from collections.abc import Callable, Mapping
@@ -27,7 +34,7 @@ from .spec import (
 from .yaml_source import line_of, load_located
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_TOP_KEYS = ("name", "description", "reference", "constants", "modules", "neurons", "groups", "synapses")
+_TOP_KEYS = ("name", "extends", "description", "reference", "constants", "modules", "neurons", "groups", "synapses")
 _NEURON_KEYS = ("role", "per", "activation", "bias", "source", "signal", "period", "phase", "module", "side", "label", "doc")
 _GROUP_KEYS = ("sign", "init", "init_range", "doc")
 _MODULE_KEYS = ("default", "doc")
@@ -48,9 +55,12 @@ def load_circuit_text(text: str, file: str | None = None) -> Circuit:
     return load_circuit_data(load_located(text, file), file)
 
 
-def load_circuit_data(data: Any, file: str | None = None) -> Circuit:
-    """Validate parsed YAML (or plain dicts, e.g. from an artifact) into a Circuit."""
-    circuit = _Reader(file).circuit(data)
+def load_circuit_data(data: Any, file: str | None = None, extending: tuple[Path, ...] = ()) -> Circuit:
+    """Validate parsed YAML (or plain dicts, e.g. from an artifact) into a Circuit.
+
+    `extending` lists the files whose `extends` led here, so a loop of bases is an error, not a hang.
+    """
+    circuit = _Reader(file, extending).circuit(data)
     _check_instances(circuit)
     return circuit
 
@@ -58,8 +68,9 @@ def load_circuit_data(data: Any, file: str | None = None) -> Circuit:
 class _Reader:
     """Turns located YAML data into spec objects, raising located errors."""
 
-    def __init__(self, file: str | None):
+    def __init__(self, file: str | None, extending: tuple[Path, ...] = ()):
         self.file = file
+        self.extending = extending
 
     def error(self, container: Any, key: str | int | None, path: str, message: str, hint: str | None = None) -> CircuitError:
         return CircuitError(Location(self.file, line_of(container, key), path), message, hint)
@@ -98,27 +109,74 @@ class _Reader:
         return str(self.value(data, key, path, lambda v: isinstance(v, str | int | float), "text"))
 
     def circuit(self, data: Any) -> Circuit:
-        top = self.fields(data, "", _TOP_KEYS, ("neurons", "synapses"))
+        extending = isinstance(data, Mapping) and "extends" in data
+        top = self.fields(data, "", _TOP_KEYS, () if extending else ("neurons", "synapses"))
+        base = self.base(top) if extending else Circuit("", (), ())  # no base: nothing to add to
         name = self.text(top, "name", "") or (Path(self.file).stem if self.file else "circuit")
-        constants = self.constants(top.get("constants") or {}, top)
-        modules = self.modules(top.get("modules") or {}, top)
-        module_names = [m.name for m in modules]
-        neurons = self.neurons(top["neurons"], top, module_names, dict(constants))
-        groups = self.groups(top.get("groups") or {}, top)
-        synapses = self.synapses(top["synapses"], top, neurons, groups, module_names, dict(constants))
+        constants = dict(base.constants) | dict(self.constants(top.get("constants") or {}, top))
+        modules = {m.name: m for m in base.modules} | {m.name: m for m in self.modules(top.get("modules") or {}, top)}
+        neurons = {n.name: n for n in base.neurons} | self.neurons(top.get("neurons", {}), top, list(modules), constants, base)
+        if not any(n.role == "output" for n in neurons.values()):
+            hint = "give one class role: output"
+            raise self.error(top.get("neurons"), None, "neurons", "the circuit has no output neuron", hint)
+        groups = {g.name: g for g in base.groups} | self.groups(top.get("groups") or {}, top)
+        self.check_base_synapses(base, top, neurons, groups)
+        synapses = self.synapses(top.get("synapses", []), top, neurons, groups, list(modules), constants, base)
         circuit = Circuit(
             name=name,
             neurons=tuple(neurons.values()),
-            synapses=synapses,
+            synapses=base.synapses + synapses,
             groups=tuple(groups.values()),
-            modules=modules,
-            constants=constants,
+            modules=tuple(modules.values()),
+            constants=tuple(constants.items()),
             description=self.text(top, "description", "description").strip(),
             reference=self.text(top, "reference", "reference").strip(),
             file=self.file,
         )
         self.warn_unused(circuit)
         return circuit
+
+    def base(self, top: Mapping[str, Any]) -> Circuit:
+        """The circuit named by `extends`, loaded on its own; its items lose their line numbers, which point into
+        another file than the one the merged circuit reports."""
+        where = self.file if self.file is not None else "."
+        raw = top["extends"]
+        if not isinstance(raw, str) or not raw.strip():
+            raise self.error(top, "extends", "extends", f"expected a file path, got {_kind(raw)} {raw!r}")
+        path = (Path(where).parent / raw).resolve()
+        chain = (*self.extending, Path(where).resolve())
+        if path in chain:
+            raise self.error(top, "extends", "extends", f"'{raw}' extends this file again", "the bases form a loop")
+        try:
+            text = path.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise self.error(top, "extends", "extends", f"cannot read the base circuit '{raw}': {exc.strerror}") from None
+        base = load_circuit_data(load_located(text, str(path)), str(path), chain)
+        return dataclasses.replace(
+            base,
+            neurons=tuple(dataclasses.replace(n, line=None) for n in base.neurons),
+            groups=tuple(dataclasses.replace(g, line=None) for g in base.groups),
+            synapses=tuple(dataclasses.replace(s, line=None) for s in base.synapses),
+        )
+
+    def check_base_synapses(self, base: Circuit, top: Mapping[str, Any], neurons: Mapping[str, NeuronClass],
+                            groups: Mapping[str, Group]) -> None:
+        """The base's synapses must still make sense between the neurons and groups that replaced the base's."""
+        for index, syn in enumerate(base.synapses):
+            pre, post = neurons[syn.pre], neurons[syn.post]
+            what = f"{syn.pre} -> {syn.post} (synapses[{index}] of {base.file})"
+            for cls in {pre, post} - set(base.neurons):
+                section = top["neurons"]
+                if cls is post and post.role == "input":
+                    raise self.error(section, cls.name, f"neurons.{cls.name}", f"the base synapse {what} cannot end at an input",
+                                     "replace it by a hidden neuron")
+                problem = _map_problem(syn.map, pre, post)
+                if problem:
+                    message = f"the base synapse {what} no longer fits: {problem}"
+                    raise self.error(section, cls.name, f"neurons.{cls.name}", message)
+            if syn.group is not None and syn.sign is not None and groups[syn.group].sign != syn.sign:
+                raise self.error(top["groups"], syn.group, f"groups.{syn.group}",
+                                 f"sign '{groups[syn.group].sign}' contradicts the base synapse {what}, declared {syn.sign}")
 
     def constants(self, data: Any, top: Any) -> tuple[tuple[str, int], ...]:
         if not isinstance(data, Mapping):
@@ -156,8 +214,11 @@ class _Reader:
             raise self.error(data, key, f"{path}.{key}", f"expected a positive integer or a constant's name, got {value!r}")
         return value
 
-    def neurons(self, data: Any, top: Any, modules: list[str], constants: dict[str, int]) -> dict[str, NeuronClass]:
-        if not isinstance(data, Mapping) or not data:
+    def neurons(
+        self, data: Any, top: Any, modules: list[str], constants: dict[str, int], base: Circuit
+    ) -> dict[str, NeuronClass]:
+        """The file's neuron classes (an extending file's may be none)."""
+        if not isinstance(data, Mapping) or not (data or base.neurons):
             raise self.error(top, "neurons", "neurons", "expected a non-empty mapping of neuron class name: fields")
         out: dict[str, NeuronClass] = {}
         for key, body in data.items():
@@ -206,8 +267,6 @@ class _Reader:
                 doc=self.text(body, "doc", path),
                 line=line_of(data, key),
             )
-        if not any(n.role == "output" for n in out.values()):
-            raise self.error(data, None, "neurons", "the circuit has no output neuron", "give one class role: output")
         return out
 
     def source(self, body: Mapping[str, Any], path: str, constants: dict[str, int], per_joint: bool) -> Source:
@@ -272,11 +331,15 @@ class _Reader:
         groups: dict[str, Group],
         modules: list[str],
         constants: dict[str, int],
+        base: Circuit,
     ) -> tuple[Synapse, ...]:
-        if not isinstance(data, list) or not data:
+        """The file's synapses (an extending file's may be none); a repeat of a base synapse is a duplicate."""
+        if not isinstance(data, list) or not (data or base.synapses):
             raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses")
         out: list[Synapse] = []
-        seen: dict[tuple[str, str, IndexMap], int] = {}
+        seen: dict[tuple[str, str, IndexMap], str] = {
+            (syn.pre, syn.post, syn.map): f"synapses[{k}] of {base.file}" for k, syn in enumerate(base.synapses)
+        }
         for index, body in enumerate(data):
             path = f"synapses[{index}]"
             if not isinstance(body, Mapping):
@@ -317,10 +380,8 @@ class _Reader:
             )
             key = (pre.name, post.name, index_map)
             if key in seen:
-                raise self.error(
-                    data, index, path, f"duplicate synapse {pre.name} -> {post.name}", f"same as synapses[{seen[key]}]"
-                )
-            seen[key] = index
+                raise self.error(data, index, path, f"duplicate synapse {pre.name} -> {post.name}", f"same as {seen[key]}")
+            seen[key] = path
             out.append(synapse)
         return tuple(out)
 

@@ -11,6 +11,7 @@ import yaml
 
 from ncap_graph.cli import run_cli
 
+from .envs.spec import ENVS, TARGETS
 from .trainer import ALGORITHMS, RunConfig, TrainingError, train
 
 
@@ -35,7 +36,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--model", choices=("circuit", "mlp"))
     p.add_argument("--hidden", help="MLP actor sizes, e.g. 64,64 (PPO's critic too)")
     p.add_argument("--activation", choices=("tanh", "relu"), help="MLP actor activation (default: tanh for PPO, relu otherwise)")
-    p.add_argument("--env", choices=("swim",))
+    p.add_argument("--env", choices=ENVS, help="swim (the seed's task) or navigate (reach targets)")
+    p.add_argument("--targets", choices=TARGETS, help="navigate: one target per episode, or a new one each time one is reached")
     p.add_argument("--links", type=int)
     p.add_argument("--viscosity", type=float)
     p.add_argument("--density", type=float)
@@ -67,7 +69,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
         data["tensorboard"] = True
     if args.hidden:
         data["hidden"] = [int(h) for h in args.hidden.split(",")]
-    env = {k: getattr(args, k) for k in ("env", "links", "viscosity", "density", "time_limit") if getattr(args, k) is not None}
+    env = {k: getattr(args, k) for k in ("env", "targets", "links", "viscosity", "density", "time_limit")
+           if getattr(args, k) is not None}
     for item in args.randomize:
         name, _, bounds = item.partition("=")
         low, _, high = bounds.partition(":")

@@ -2,12 +2,14 @@
 
 The circuit sees what the seed's `SwimmerActor` gives it: joint angles divided by the joint limit
 2π/links and clipped to [-1, 1], and the timestep recovered from the time feature. It reads raw
-observations (no normalisation): the circuit's weights are meaningful only in those units.
+observations (no normalisation): the circuit's weights are meaningful only in those units. On the
+navigate task its control inputs may read the target (`TARGET_SIGNALS`), in metres in the head frame,
+so a controller declared in the circuit turns the target's direction into turn and speed commands.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -18,6 +20,12 @@ from ncap_graph import CircuitError, Compiled, compile_circuit, load_artifact
 from ncap_graph.errors import Location
 
 from .envs import EnvSpec, joint_limit
+
+# Control signals computed from the nose-to-target vector `to_target` (head frame; the head points along -y).
+TARGET_SIGNALS: dict[str, Callable[[Tensor], Tensor]] = {
+    "target_x": lambda to_target: -to_target[..., 0:1],  # > 0: the target is on the swimmer's right
+    "target_y": lambda to_target: to_target[..., 1:2],  # < 0: the target is ahead
+}
 
 
 def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, Any] | None = None) -> Compiled:
@@ -52,18 +60,25 @@ class CircuitActor(nn.Module):
         self.action_size = spec.action_size
         self.joint_limit = joint_limit(spec.links)
         self.max_steps = spec.max_steps
-        if self.circuit.signals:
-            raise CircuitError(
-                Location(compiled.circuit.file, None, "modules"),
-                f"the swim task provides no control signals, but the circuit reads {self.circuit.signals}",
-                "switch speed/turn control off for swimming",
-            )
+        self.to_target = spec.observation_layout.get("to_target")
+        provided = list(TARGET_SIGNALS) if self.to_target else []
+        unknown = [signal for signal in self.circuit.signals if signal not in provided]
+        if unknown:
+            offered = f"the control signals {provided}" if provided else "no control signals"
+            hint = ("drive right/left/speed from the target, as connectomes/swimmer_navigate.yaml does" if provided
+                    else "switch speed/turn control off for swimming, or use env: navigate")
+            raise CircuitError(Location(compiled.circuit.file, None, "neurons"),
+                               f"the {spec.env} task provides {offered}, but the circuit reads {unknown}", hint)
 
     def encode(self, observations: Tensor) -> Tensor:
         """The circuit's input layer for a batch of observations (B, obs_size)."""
         joint_pos = torch.clamp(observations[..., : self.action_size] / self.joint_limit, -1.0, 1.0)
         timesteps = (observations[..., -1:] + 1.0) / 2.0 * self.max_steps
-        return self.circuit.encode(joint_pos, timesteps)
+        controls = {}
+        if self.circuit.signals:
+            to_target = observations[..., self.to_target]
+            controls = {signal: TARGET_SIGNALS[signal](to_target) for signal in self.circuit.signals}
+        return self.circuit.encode(joint_pos, timesteps, controls)
 
     def forward(self, observations: Tensor, theta: Tensor | None = None) -> Tensor:
         """Torques (B, action_size); `theta` (B, n_parameters) gives each row its own weights."""

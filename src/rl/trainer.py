@@ -31,6 +31,7 @@ from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
 from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
 from .algos.ppo import PPO, PPOConfig
 from .envs import EnvSpec, VectorEnv
+from .envs.navigate import summarize
 from .networks import Critic, GaussianActor, ObservationNormalizer, mlp_actor
 from .policies import CircuitActor, load_circuit_model
 
@@ -159,8 +160,16 @@ def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
     return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed, device=device), policy
 
 
-def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> np.ndarray:
-    """Scores of `episodes` test episodes of the deterministic policy, all run side by side."""
+@dataclass(frozen=True)
+class Episodes:
+    """Test episodes of a policy: their scores and the task's per-episode metrics (by `EnvSpec.metric_names`)."""
+
+    scores: np.ndarray  # (episodes,)
+    metrics: dict[str, np.ndarray]  # name -> (episodes,); empty for the swim task
+
+
+def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> Episodes:
+    """`episodes` test episodes of the deterministic policy, all run side by side."""
     with VectorEnv(spec, episodes, seed=seed, workers=0) as env:  # in-process: no worker start-up per test
         observations, scores = env.reset(), np.zeros(episodes)
         for _ in range(spec.max_steps):
@@ -170,7 +179,12 @@ def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: i
             result = env.step(actions)
             scores += result.rewards
             observations = result.observations
-    return scores
+    return Episodes(scores, dict(zip(spec.metric_names, result.episode_metrics.T, strict=True)))
+
+
+def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> np.ndarray:
+    """Scores of `episodes` test episodes of the deterministic policy, all run side by side."""
+    return run_episodes(act, spec, episodes, seed).scores
 
 
 class Run:
@@ -246,7 +260,8 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                 bad = [k for k, v in metrics.items() if not math.isfinite(v)]
                 if bad:
                     raise TrainingError(f"{', '.join(bad)} became NaN or infinite at step {algo.env_steps}")
-                scores = evaluate(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)
+                tests = run_episodes(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)
+                scores = tests.scores
                 rows.append({
                     "train/steps": algo.env_steps,
                     "train/seconds": round(seconds, 3),
@@ -256,6 +271,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                     "test/episode_score/min": float(scores.min()),
                     "test/episode_score/max": float(scores.max()),
                     "test/episode_length/mean": config.env_spec.max_steps,
+                    **summarize(tests.metrics, "test"),
                     **metrics,
                 })
                 run.write_log(rows)

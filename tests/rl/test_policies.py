@@ -3,11 +3,13 @@
 import pytest
 import torch
 
-from conftest import SWIMMER
+from conftest import ROOT, SWIMMER
 from ncap_graph import CircuitError, compile_circuit, save_artifact
 from reference_swimmer import ReferenceActor, ReferenceSwimmer
 from rl.envs import EnvSpec
 from rl.policies import CircuitActor, load_circuit_model
+
+NAVIGATE = ROOT / "connectomes" / "swimmer_navigate.yaml"
 
 
 def test_circuit_actor_matches_the_seed_actor_on_observations():
@@ -36,3 +38,17 @@ def test_a_circuit_for_another_body_is_refused(tmp_path):
         load_circuit_model(path, EnvSpec(links=6))
     with pytest.raises(CircuitError, match="no control signals"):
         CircuitActor(load_circuit_model(SWIMMER, EnvSpec(links=6), {"modules": ["speed"]}), EnvSpec(links=6))
+
+
+def test_navigate_observations_feed_the_target_signals_in_the_head_frame():
+    spec = EnvSpec(env="navigate", links=5)
+    actor = CircuitActor(load_circuit_model(NAVIGATE, spec), spec)
+    observations = torch.rand(7, spec.obs_size) * 2 - 1
+    inputs = dict(zip(actor.circuit.input_names, actor.encode(observations).T, strict=True))
+    to_target = observations[:, spec.observation_layout["to_target"]]
+    torch.testing.assert_close(inputs["target_x"], -to_target[:, 0])  # > 0: on the swimmer's right
+    torch.testing.assert_close(inputs["target_y"], to_target[:, 1])
+    swim = EnvSpec(links=5)  # the same body on the swim task: joints and timestep read as before
+    swim_actor = CircuitActor(load_circuit_model(SWIMMER, swim), swim)
+    body = torch.cat([observations[:, :19], observations[:, -1:]], dim=1)
+    torch.testing.assert_close(actor.encode(observations)[:, :6], swim_actor.encode(body)[:, :6])

@@ -100,18 +100,18 @@ def test_the_same_seed_gives_the_same_log_and_another_seed_does_not(tmp_path):
 def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypatch, algo):
     whole = train(_config(algo), tmp_path / "whole", progress=False)
     calls = {"n": 0}
-    evaluate = trainer.evaluate
+    run_episodes = trainer.run_episodes
 
     def interrupted(*args, **kwargs):
         calls["n"] += 1
         if calls["n"] == 3:
             raise KeyboardInterrupt
-        return evaluate(*args, **kwargs)
+        return run_episodes(*args, **kwargs)
 
-    monkeypatch.setattr(trainer, "evaluate", interrupted)
+    monkeypatch.setattr(trainer, "run_episodes", interrupted)
     with pytest.raises(KeyboardInterrupt):
         train(_config(algo), tmp_path / "cut", progress=False)
-    monkeypatch.setattr(trainer, "evaluate", evaluate)
+    monkeypatch.setattr(trainer, "run_episodes", run_episodes)
     assert Run(tmp_path / "cut").checkpoint_steps() == [40, 80]
     resumed = train(RunConfig(), tmp_path / "cut", resume=True, progress=False)
     assert _log(resumed) == _log(whole)

@@ -1,4 +1,5 @@
-"""Swimmer environments: plain-data specs, the seed's swim task, and batched stepping in worker processes.
+"""Swimmer environments: plain-data specs, the seed's swim task, the target task, and batched stepping in worker
+processes.
 
 The Gymnasium adapter lives in `rl.envs.gym` and is imported on its own, so gymnasium stays optional.
 """
@@ -7,8 +8,11 @@ import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; also keeps dm_control from probing for a display
 
+from .make import make_env
+from .navigate import Navigate
 from .spec import EnvSpec
-from .swim import Swim, flatten_observation, joint_limit, make_env, time_feature
+from .swim import Swim, flatten_observation, joint_limit, time_feature
 from .vector import StepResult, VectorEnv
 
-__all__ = ["EnvSpec", "StepResult", "Swim", "VectorEnv", "flatten_observation", "joint_limit", "make_env", "time_feature"]
+__all__ = ["EnvSpec", "Navigate", "StepResult", "Swim", "VectorEnv", "flatten_observation", "joint_limit", "make_env",
+           "time_feature"]

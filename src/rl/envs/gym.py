@@ -16,8 +16,9 @@ try:
 except ImportError as error:
     raise ImportError("rl.envs.gym needs gymnasium: pip install .[gymnasium]") from error
 
+from .make import make_env
 from .spec import CONTROL_TIMESTEP, EnvSpec
-from .swim import flatten_observation, make_env
+from .swim import flatten_observation
 
 SWIM_ID = "ncap/Swim-v0"
 

@@ -1,5 +1,9 @@
 """What environment to build, as plain data: specs come from YAML/JSON configs, never from code strings.
 
+Two tasks share the body and the fluid: `swim` (the seed's: swim forward, target hidden) and `navigate`
+(dm_control's target task: reach a target drawn at random, `targets: sequence` for a new one each time
+the current one is reached).
+
 The stock dm_control swimmer XML sets `density="3000"` and no viscosity, so MuJoCo's fluid model sees
 viscosity 0.0 and density 3000.0 (`physics.model.opt`): the swimmer is pushed only by the quadratic,
 density-driven drag. `None` keeps those stock values; a number overrides them for every episode, and
@@ -8,6 +12,7 @@ density-driven drag. `None` keeps those stock values; a number overrides them fo
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields
@@ -15,8 +20,10 @@ from typing import Any
 
 from ncap_graph.errors import CircuitError, Location, did_you_mean
 
-ENVS = ("swim",)  # 'navigate' (swim to a visible target) will join here
+ENVS = ("swim", "navigate")
+TARGETS = ("single", "sequence")  # navigate: one target per episode, or a new one whenever the current is reached
 MEDIUM = ("viscosity", "density")
+NAVIGATION_METRICS = ("targets_reached", "time_to_reach", "final_distance")  # per episode; see rl.envs.navigate
 CONTROL_TIMESTEP = 0.03  # seconds per action: dm_control.suite.swimmer._CONTROL_TIMESTEP (15 physics steps of 2 ms)
 
 
@@ -26,11 +33,12 @@ def _is_number(value: object) -> bool:
 
 @dataclass(frozen=True)
 class EnvSpec:
-    """One swimmer environment: body length, reward target and the fluid it swims in."""
+    """One swimmer environment: the task, body length, reward target and the fluid it swims in."""
 
     env: str = "swim"
     links: int = 6
-    desired_speed: float = 0.1
+    desired_speed: float = 0.1  # swim's reward; navigate rewards nearness to the target instead
+    targets: str = "single"  # navigate only: 'single' or 'sequence'
     viscosity: float | None = None
     density: float | None = None
     time_limit: float = 30.0
@@ -40,6 +48,11 @@ class EnvSpec:
         """Reject specs that would build a broken or silently different environment."""
         if self.env not in ENVS:
             raise CircuitError(Location(key="env"), f"unknown environment {self.env!r}", did_you_mean(self.env, ENVS))
+        if self.targets not in TARGETS:
+            raise CircuitError(Location(key="targets"), f"unknown target mode {self.targets!r}",
+                               did_you_mean(self.targets, TARGETS))
+        if self.targets != "single" and self.env != "navigate":
+            raise CircuitError(Location(key="targets"), f"the {self.env} task has no targets", "use env: navigate")
         if not isinstance(self.links, int) or isinstance(self.links, bool) or self.links < 3:
             raise CircuitError(Location(key="links"), f"links must be an integer >= 3, got {self.links!r}",
                                "dm_control's swimmer needs at least 3 bodies")
@@ -76,9 +89,25 @@ class EnvSpec:
         return self.links - 1
 
     @property
+    def observation_layout(self) -> dict[str, slice]:
+        """Where each part sits in the flat observation: joint angles (links - 1), body velocities (3 per link:
+        vx, vy, wz), for navigate the nose-to-target vector in the head frame (2), and the time feature, always last."""
+        sizes = {"joints": self.links - 1, "body_velocities": 3 * self.links}
+        if self.env == "navigate":
+            sizes["to_target"] = 2
+        sizes["time"] = 1
+        ends = list(itertools.accumulate(sizes.values()))
+        return {name: slice(end - size, end) for (name, size), end in zip(sizes.items(), ends, strict=True)}
+
+    @property
     def obs_size(self) -> int:
-        """Flat observation: joint angles (links - 1), body velocities (3 per link: vx, vy, wz), time feature (1)."""
-        return (self.links - 1) + 3 * self.links + 1
+        """Length of the flat observation (see `observation_layout`)."""
+        return self.observation_layout["time"].stop
+
+    @property
+    def metric_names(self) -> tuple[str, ...]:
+        """What the task reports about each finished episode besides its score and length."""
+        return NAVIGATION_METRICS if self.env == "navigate" else ()
 
     @property
     def max_steps(self) -> int:
@@ -96,7 +125,7 @@ class EnvSpec:
         """Build a spec from config data; errors name `where` (the config file) and the offending key."""
         if not isinstance(data, Mapping):
             raise CircuitError(Location(where), f"an environment spec must be a mapping, got {type(data).__name__}",
-                               "e.g. {env: swim, links: 12, viscosity: 0.1}")
+                               "e.g. {env: swim, links: 12, viscosity: 0.1} or {env: navigate, targets: sequence}")
         names = [f.name for f in fields(cls)]
         for key in data:
             if key not in names:

@@ -1,7 +1,7 @@
 """The seed notebook's swim task: swim forward (head's -y) at `desired_speed` or faster, target hidden.
 
-`make_env(spec, seed)` builds the dm_control environment; `flatten_observation` turns its time steps into
-the flat float32 vector the policies read (joints, body velocities, time feature).
+Also what every task shares: the fluid drawn per episode, and the flat float32 vector the policies read
+(the task's observation parts in order, then the time feature).
 """
 
 from __future__ import annotations
@@ -11,11 +11,10 @@ import math
 
 import dm_env
 import numpy as np
-from dm_control.rl import control
 from dm_control.suite import swimmer
 from dm_control.utils import rewards
 
-from .spec import CONTROL_TIMESTEP, MEDIUM, EnvSpec
+from .spec import EnvSpec
 
 
 def joint_limit(links: int) -> float:
@@ -28,6 +27,13 @@ def time_feature(step_index: int, max_steps: int) -> float:
     return -1.0 + 2.0 * step_index / max_steps
 
 
+def draw_medium(physics: swimmer.Physics, spec: EnvSpec, random: np.random.RandomState) -> None:
+    """This episode's fluid, for the settings `spec` randomizes; drawn after dm_control's own draws, so an
+    unrandomized spec sees dm_control's exact random stream."""
+    for name, (low, high) in spec.randomize.items():
+        setattr(physics.model.opt, name, random.uniform(low, high))
+
+
 class Swim(swimmer.Swimmer):
     """Swimmer task rewarding forward speed, in a fluid set (or drawn per episode) by the spec."""
 
@@ -36,12 +42,11 @@ class Swim(swimmer.Swimmer):
         self.spec = spec
 
     def initialize_episode(self, physics: swimmer.Physics) -> None:
-        """Stock pose and target draws first, so an unrandomized spec sees dm_control's exact random stream."""
+        """Stock pose and target draws, the target hidden, then the fluid."""
         super().initialize_episode(physics)
         for name in ("target", "target_default", "target_highlight"):
             physics.named.model.mat_rgba[name, "a"] = 0
-        for name, (low, high) in self.spec.randomize.items():
-            setattr(physics.model.opt, name, self.random.uniform(low, high))
+        draw_medium(physics, self.spec, self.random)
 
     def get_observation(self, physics: swimmer.Physics) -> collections.OrderedDict[str, np.ndarray]:
         """Body-only observation: no target direction, the task is to swim, not to reach."""
@@ -55,18 +60,8 @@ class Swim(swimmer.Swimmer):
                                        sigmoid="linear"))
 
 
-def make_env(spec: EnvSpec, seed: int | None = None) -> control.Environment:
-    """A dm_control environment for `spec`; `seed` seeds the task's RandomState (poses and fluid draws)."""
-    model, assets = swimmer.get_model_and_assets(spec.links)
-    physics = swimmer.Physics.from_xml_string(model, assets=assets)
-    for name in MEDIUM:
-        if getattr(spec, name) is not None:
-            setattr(physics.model.opt, name, getattr(spec, name))
-    return control.Environment(physics, Swim(spec, random=seed), time_limit=spec.time_limit,
-                               control_timestep=CONTROL_TIMESTEP)
-
-
 def flatten_observation(time_step: dm_env.TimeStep, step_index: int, max_steps: int) -> np.ndarray:
-    """Flat float32 observation: joints, body velocities, then the time feature for `step_index`."""
-    obs = time_step.observation
-    return np.concatenate([obs["joints"], obs["body_velocities"], [time_feature(step_index, max_steps)]]).astype(np.float32)
+    """Flat float32 observation: the task's parts in order (see `EnvSpec.observation_layout`), then the time
+    feature for `step_index`."""
+    parts = [*time_step.observation.values(), [time_feature(step_index, max_steps)]]
+    return np.concatenate(parts).astype(np.float32)

@@ -30,8 +30,9 @@ from multiprocessing.synchronize import Semaphore
 
 import numpy as np
 
+from .make import make_env
 from .spec import EnvSpec
-from .swim import flatten_observation, make_env
+from .swim import flatten_observation
 
 # Header of the shared block: byte 0 holds the command, byte 1 + w is set when worker w failed.
 _RESET, _STEP, _CLOSE = 1, 2, 3
@@ -49,14 +50,16 @@ class StepResult:
     terminations: np.ndarray  # (n,) bool: a true terminal state (dm_control discount 0); the swimmer only times out
     episode_scores: np.ndarray  # (n,) float64: return of the episode that ended here, NaN where none did
     episode_lengths: np.ndarray  # (n,) int64: length of the episode that ended here, 0 where none did
+    episode_metrics: np.ndarray  # (n, len(spec.metric_names)) float64: the task's metrics of that episode, NaN where none
 
 
 def _layout(spec: EnvSpec, n_envs: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
     """Shape and dtype of each shared array: the step results plus the actions."""
     obs, row = (n_envs, spec.obs_size), (n_envs,)
     dtypes = {"observations": np.float32, "next_observations": np.float32, "rewards": np.float32, "resets": np.bool_,
-              "terminations": np.bool_, "episode_scores": np.float64, "episode_lengths": np.int64}
-    shapes = {"observations": obs, "next_observations": obs}
+              "terminations": np.bool_, "episode_scores": np.float64, "episode_lengths": np.int64,
+              "episode_metrics": np.float64}
+    shapes = {"observations": obs, "next_observations": obs, "episode_metrics": (n_envs, len(spec.metric_names))}
     layout = {f.name: (shapes.get(f.name, row), np.dtype(dtypes[f.name])) for f in fields(StepResult)}
     layout["actions"] = ((n_envs, spec.action_size), np.dtype(np.float64))  # float64: MuJoCo's ctrl type, no rounding
     return layout
@@ -85,6 +88,7 @@ class _Slice:
     def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
         self.envs = [make_env(spec, seed) for seed in seeds]
         self.max_steps = spec.max_steps
+        self.metric_names = spec.metric_names
         self.arrays = arrays
         self.steps = [0] * len(self.envs)
         self.scores = [0.0] * len(self.envs)
@@ -109,6 +113,9 @@ class _Slice:
             a["resets"][k], a["terminations"][k] = ended, ended and time_step.discount == 0
             a["episode_scores"][k] = self.scores[k] if ended else math.nan
             a["episode_lengths"][k] = self.steps[k] if ended else 0
+            if self.metric_names:
+                metrics = env.task.episode_metrics(env.physics) if ended else {}
+                a["episode_metrics"][k] = [metrics.get(name, math.nan) for name in self.metric_names]
             if ended:
                 self._begin(k)
             else:

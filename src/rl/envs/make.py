@@ -1,0 +1,23 @@
+"""Build the dm_control environment for a spec: the body, the fluid, the task."""
+
+from __future__ import annotations
+
+from dm_control.rl import control
+from dm_control.suite import swimmer
+
+from .navigate import Navigate
+from .spec import CONTROL_TIMESTEP, MEDIUM, EnvSpec
+from .swim import Swim
+
+TASKS = {"swim": Swim, "navigate": Navigate}
+
+
+def make_env(spec: EnvSpec, seed: int | None = None) -> control.Environment:
+    """A dm_control environment for `spec`; `seed` seeds the task's RandomState (poses, targets and fluid draws)."""
+    model, assets = swimmer.get_model_and_assets(spec.links)
+    physics = swimmer.Physics.from_xml_string(model, assets=assets)
+    for name in MEDIUM:
+        if getattr(spec, name) is not None:
+            setattr(physics.model.opt, name, getattr(spec, name))
+    return control.Environment(physics, TASKS[spec.env](spec, random=seed), time_limit=spec.time_limit,
+                               control_timestep=CONTROL_TIMESTEP)

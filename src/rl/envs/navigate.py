@@ -1,0 +1,98 @@
+"""The navigate task: dm_control's swimmer target task, with a sequence of targets and per-episode metrics.
+
+The stock `swimmer.Swimmer` draws the pose and a target at random (with odds 0.2 within ±0.3 m of the
+origin, else within ±2 m), rewards `tolerance(nose-to-target distance, bounds=(0, radius), margin=5 radius,
+sigmoid='long_tail')` (radius 0.1 m) and observes `to_target`, the nose-to-target vector in the head frame
+(the head points along its -y, so `to_target[1] < 0` is ahead and `to_target[0] < 0` is on the right).
+This task keeps all of that, the first target being dm_control's own draw, and the target stays visible,
+so videos show it. A target is *reached* when the nose is within its radius after a step; with
+`targets: sequence` a new one is drawn (same boxes and odds) at the start of the next step.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+from collections.abc import Mapping
+
+import numpy as np
+from dm_control.suite import swimmer
+
+from .spec import CONTROL_TIMESTEP, EnvSpec
+from .swim import draw_medium
+
+CLOSE_ODDS, CLOSE_BOX, FAR_BOX = 0.2, 0.3, 2.0  # dm_control's target draw: Swimmer.initialize_episode
+
+
+def target_radius(physics: swimmer.Physics) -> float:
+    return float(physics.named.model.geom_size["target", 0])
+
+
+def place_target(physics: swimmer.Physics, random: np.random.RandomState) -> None:
+    """Move the target to a new draw from dm_control's boxes, at least two radii from the nose (a target that
+    appears on the nose would count as reached for nothing)."""
+    nose = physics.named.data.geom_xpos["nose"][:2]
+    while True:
+        box = CLOSE_BOX if random.rand() < CLOSE_ODDS else FAR_BOX
+        xy = random.uniform(-box, box, size=2)
+        if np.linalg.norm(xy - nose) > 2 * target_radius(physics):
+            break
+    physics.named.model.geom_pos["target"][:2] = xy
+    physics.named.model.light_pos["target_light"][:2] = xy
+
+
+class Navigate(swimmer.Swimmer):
+    """Reach the target (dm_control's reward and draws), in a fluid set or drawn per episode by the spec."""
+
+    def __init__(self, spec: EnvSpec, random: np.random.RandomState | int | None = None):
+        super().__init__(random=random)
+        self.spec = spec
+        self.steps, self.targets_reached, self.first_reach_step, self.replace_target = 0, 0, None, False
+
+    def initialize_episode(self, physics: swimmer.Physics) -> None:
+        """Stock pose and target draws first (the same random stream as dm_control's), then the fluid."""
+        super().initialize_episode(physics)
+        draw_medium(physics, self.spec, self.random)
+        self.steps, self.targets_reached, self.first_reach_step, self.replace_target = 0, 0, None, False
+
+    def before_step(self, action: np.ndarray, physics: swimmer.Physics) -> None:
+        if self.replace_target:
+            place_target(physics, self.random)
+            self.replace_target = False
+        super().before_step(action, physics)
+
+    def after_step(self, physics: swimmer.Physics) -> None:
+        """Count a reach; the reward and observation of this step still see the reached target."""
+        super().after_step(physics)
+        self.steps += 1
+        counts = self.spec.targets == "sequence" or self.targets_reached == 0
+        if counts and physics.nose_to_target_dist() <= target_radius(physics):
+            self.targets_reached += 1
+            self.first_reach_step = self.first_reach_step or self.steps
+            self.replace_target = self.spec.targets == "sequence"
+
+    def get_observation(self, physics: swimmer.Physics) -> collections.OrderedDict[str, np.ndarray]:
+        """Swim's parts, then the target: the flat layout keeps the time feature last for every task."""
+        return collections.OrderedDict(joints=physics.joints(), body_velocities=physics.body_velocities(),
+                                       to_target=physics.nose_to_target())
+
+    def episode_metrics(self, physics: swimmer.Physics) -> dict[str, float]:
+        """The episode so far, by `EnvSpec.metric_names`: read it at the last step, before the reset."""
+        first = math.nan if self.first_reach_step is None else self.first_reach_step * CONTROL_TIMESTEP
+        return {"targets_reached": float(self.targets_reached), "time_to_reach": first,
+                "final_distance": float(physics.nose_to_target_dist())}
+
+
+def summarize(metrics: Mapping[str, np.ndarray], prefix: str) -> dict[str, float]:
+    """Log columns for finished episodes' metrics (empty for tasks without any): mean targets reached, the
+    success rate (share of episodes reaching a target), mean seconds to the first reach over the episodes
+    that reached one (NaN if none did), mean final distance."""
+    if not metrics or not len(metrics["targets_reached"]):
+        return {}
+    times = metrics["time_to_reach"][np.isfinite(metrics["time_to_reach"])]
+    return {
+        f"{prefix}/targets_reached/mean": float(metrics["targets_reached"].mean()),
+        f"{prefix}/success_rate": float((metrics["targets_reached"] > 0).mean()),
+        f"{prefix}/time_to_reach/mean": float(times.mean()) if times.size else math.nan,
+        f"{prefix}/final_distance/mean": float(metrics["final_distance"].mean()),
+    }
