@@ -138,12 +138,8 @@ def test_checkpoint_restores_actions_and_resumes_the_same_run(make: Make, cls: t
     resumed.load_state_dict(state)
     assert resumed.env_steps == 155
     np.testing.assert_array_equal(resumed.act(original.observations), original.act(original.observations))
-
-    # Episodes in flight are not checkpointed: hand the resumed learner a twin's identical environments and window
-    twin = make(cls, 0)
-    twin.train(155)
-    resumed.env.close()
-    resumed.env, resumed.observations, resumed.window = twin.env, twin.observations, twin.window
+    np.testing.assert_array_equal(resumed.observations, original.observations)  # the episodes in flight, restored
+    assert len(resumed.window) == len(original.window) > 0
     assert resumed.train(100) == original.train(100)
     _assert_same(resumed, original)
     assert resumed.env_steps == original.env_steps == 255

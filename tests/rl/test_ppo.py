@@ -168,12 +168,7 @@ def test_checkpoint_restores_actions_and_resumes_the_same_run(make: Make):
     resumed.load_state_dict(state)
     assert resumed.env_steps == 512
     np.testing.assert_array_equal(resumed.act(original.observations), original.act(original.observations))
-
-    # Episodes in flight are not checkpointed: hand the resumed learner a twin's identical environments
-    twin = make(0)
-    twin.train(512)
-    resumed.env.close()
-    resumed.env, resumed.observations = twin.env, twin.observations
+    np.testing.assert_array_equal(resumed.observations, original.observations)  # the episodes in flight, restored
     assert resumed.train(512) == original.train(512)
     _assert_same(resumed, original)
     assert resumed.env_steps == original.env_steps == 1024

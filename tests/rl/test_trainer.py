@@ -19,9 +19,17 @@ TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
 TIMING = ("train/seconds", "train/steps_per_second")
 
 
-def _config(algo="cmaes", **kw):
-    settings = {"cmaes": {"population": 4, "episodes": 1, "workers": 0}, "es": {"population": 4, "workers": 0}}[algo]
-    return RunConfig(algo=algo, circuit=str(SWIMMER), env=TINY, algo_config=settings, steps=160, epoch_steps=40,
+SETTINGS = {
+    "cmaes": {"population": 4, "episodes": 1, "workers": 0},
+    "es": {"population": 4, "workers": 0},
+    "ppo": {"n_envs": 2, "workers": 2, "segment": 20, "actor_epochs": 2, "critic_epochs": 2},  # workers: their state too
+    "d4pg": {"workers": 0, "warmup_steps": 20, "batch_size": 16, "replay_size": 1000, "steps_between_updates": 10,
+             "updates_per_step_block": 10, "critic_hidden": [32, 32]},
+}
+
+
+def _config(algo="cmaes", env=TINY, **kw):
+    return RunConfig(algo=algo, circuit=str(SWIMMER), env=env, algo_config=SETTINGS[algo], steps=160, epoch_steps=40,
                      test_episodes=2, **kw)
 
 
@@ -96,9 +104,11 @@ def test_the_same_seed_gives_the_same_log_and_another_seed_does_not(tmp_path):
     assert _log(first) != _log(other)
 
 
-@pytest.mark.parametrize("algo", ["cmaes", "es"])
+@pytest.mark.parametrize("algo", ["cmaes", "es", "ppo", "d4pg"])
 def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypatch, algo):
-    whole = train(_config(algo), tmp_path / "whole", progress=False)
+    """Cut between epochs of 40 steps, mid-episode (15-step episodes): the resumed log is the uninterrupted one."""
+    env = {"links": 4, "time_limit": 0.45}
+    whole = train(_config(algo, env), tmp_path / "whole", progress=False)
     calls = {"n": 0}
     run_episodes = trainer.run_episodes
 
@@ -110,9 +120,9 @@ def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypat
 
     monkeypatch.setattr(trainer, "run_episodes", interrupted)
     with pytest.raises(KeyboardInterrupt):
-        train(_config(algo), tmp_path / "cut", progress=False)
+        train(_config(algo, env), tmp_path / "cut", progress=False)
     monkeypatch.setattr(trainer, "run_episodes", run_episodes)
-    assert Run(tmp_path / "cut").checkpoint_steps() == [40, 80]
+    assert Run(tmp_path / "cut").checkpoint_steps() == whole.checkpoint_steps()[:2]
     resumed = train(RunConfig(), tmp_path / "cut", resume=True, progress=False)
     assert _log(resumed) == _log(whole)
 

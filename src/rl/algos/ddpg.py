@@ -163,9 +163,8 @@ class DDPG:
 
     The caller builds the actor; the critic is built here, initialised from `seed` alone (the global RNG
     is left as it was), and `seed` also seeds the environments, the exploration noise and the batches.
-    Checkpoints hold the learner and its replay; episodes in flight (the environments, their current
-    observations and the n-step window of unfinished transitions) are not part of them, so a resumed run
-    starts fresh episodes and loses at most n_step - 1 transitions per environment.
+    Checkpoints hold the learner, its replay and the episodes in flight (the environments and the n-step
+    window of unfinished transitions), so a resumed run continues exactly as an uninterrupted one.
     """
 
     Config: ClassVar[type[DDPGConfig]] = DDPGConfig  # the settings used when none are given
@@ -296,7 +295,8 @@ class DDPG:
                 "target_actor": self.target_actor.state_dict(), "target_critic": self.target_critic.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
                 "generator": self.generator.get_state(), "replay": self.replay.state_dict(),
-                "env_steps": self.env_steps, "blocks": self.blocks}
+                "env_steps": self.env_steps, "blocks": self.blocks, "env": self.env.state(),
+                "window": [list(step) for step in self.window]}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.actor.load_state_dict(state["actor"])
@@ -308,6 +308,9 @@ class DDPG:
         self.generator.set_state(state["generator"])
         self.replay.load_state_dict(state["replay"])
         self.env_steps, self.blocks = state["env_steps"], state["blocks"]
+        self.observations = self.env.load_state(state["env"])
+        self.window.clear()
+        self.window.extend(Step(*(t.to(self.device) for t in step)) for step in state["window"])
 
     def close(self) -> None:
         self.env.close()

@@ -73,8 +73,8 @@ class PPO:
     """PPO for any Gaussian actor (MLP or compiled circuit) with an MLP critic; see `rl.algos.base.Algorithm`.
 
     The caller builds (and seeds) the networks; `seed` seeds the environments and the exploration noise.
-    Checkpoints hold the learner (networks, optimisers, normaliser, noise generator, step count); episodes in
-    flight are not part of them, so a resumed run starts fresh episodes.
+    Checkpoints hold the learner (networks, optimisers, normaliser, noise generator, step count) and the
+    episodes in flight, so a resumed run continues exactly as an uninterrupted one.
     """
 
     def __init__(self, actor: GaussianActor, critic: Critic, normalizer: ObservationNormalizer | None, spec: EnvSpec,
@@ -180,7 +180,7 @@ class PPO:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "normalizer": None if self.normalizer is None else self.normalizer.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
-                "generator": self.generator.get_state(), "env_steps": self.env_steps}
+                "generator": self.generator.get_state(), "env_steps": self.env_steps, "env": self.env.state()}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.actor.load_state_dict(state["actor"])
@@ -191,6 +191,7 @@ class PPO:
         self.critic_optimizer.load_state_dict(state["critic_optimizer"])
         self.generator.set_state(state["generator"])
         self.env_steps = state["env_steps"]
+        self.observations = self.env.load_state(state["env"])
 
     def close(self) -> None:
         self.env.close()

@@ -5,7 +5,8 @@ flags live in one `multiprocessing.shared_memory` block seen as numpy arrays by 
 writes the command byte into the block's header and wakes each worker through its semaphore; each
 posts one shared `done` semaphore when its slice has stepped. Nothing is pickled per step, and a
 semaphore round trip took ~3x less than a one-byte pipe message and reply (~20 µs against ~65 µs on
-the 2-CPU VM this was written on). A pipe per worker carries only a failure's traceback.
+the 2-CPU VM this was written on). A pipe per worker carries only what is rare: the
+environments' states at checkpoints (`state`, `load_state`) and a failure's traceback.
 
 Environment k is exactly `make_env(spec, seed + k)`, so any one environment of a batch can be replayed
 on its own, and results do not depend on how many workers share the work (`workers=0`: in-process).
@@ -29,14 +30,23 @@ from multiprocessing.shared_memory import SharedMemory
 from multiprocessing.synchronize import Semaphore
 
 import numpy as np
+import torch
 
 from .make import make_env
 from .spec import EnvSpec
+from .state import env_state, restore_env_state
 from .swim import flatten_observation
 
 # Header of the shared block: byte 0 holds the command, byte 1 + w is set when worker w failed.
-_RESET, _STEP, _CLOSE = 1, 2, 3
+_RESET, _STEP, _CLOSE, _GET_STATE, _SET_STATE = 1, 2, 3, 4, 5
 _POLL_S = 1.0  # how often a waiting process checks that the other side is still alive
+
+
+@dataclass(frozen=True)
+class _Failure:
+    """What a failed worker sends back."""
+
+    traceback: str
 
 
 @dataclass(frozen=True)
@@ -128,6 +138,16 @@ class _Slice:
         else:
             self.step()
 
+    def state(self) -> list[dict]:
+        """Each environment's episode in flight (see `rl.envs.state`) with its step count and score so far."""
+        return [{"env": env_state(env), "steps": steps, "score": float(score)}
+                for env, steps, score in zip(self.envs, self.steps, self.scores, strict=True)]
+
+    def load_state(self, states: list[dict]) -> None:
+        for k, (env, state) in enumerate(zip(self.envs, states, strict=True)):
+            restore_env_state(env, state["env"])
+            self.steps[k], self.scores[k] = state["steps"], state["score"]
+
     def close(self) -> None:
         for env in self.envs:
             env.physics.free()  # else dm_control's atexit hooks may print tracebacks
@@ -135,8 +155,9 @@ class _Slice:
 
 
 def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int, seed: int,
-            go: Semaphore, done: Semaphore, errors: Connection) -> None:
-    """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`."""
+            go: Semaphore, done: Semaphore, conn: Connection) -> None:
+    """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`.
+    States travel over `conn` (rarely: at checkpoints), and so does a failure's traceback."""
     shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
     try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
@@ -149,12 +170,18 @@ def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, 
                 continue
             if shm.buf[0] == _CLOSE:
                 break
-            envs.run(shm.buf[0])
+            command = shm.buf[0]
+            if command == _GET_STATE:
+                conn.send(envs.state())
+            elif command == _SET_STATE:
+                envs.load_state(conn.recv())
+            else:
+                envs.run(command)
             done.release()
     except Exception:
         shm.buf[1 + index] = 1
         done.release()  # before sending, so a long traceback cannot block both sides
-        errors.send_bytes(traceback.format_exc().encode())
+        conn.send(_Failure(traceback.format_exc()))
     finally:
         if envs is not None:
             envs.close()
@@ -214,8 +241,9 @@ class VectorEnv:
         self._processes: list[BaseProcess] = []
         self._finalizer = weakref.finalize(self, _release, self._processes, self._gos, self._conns, self._shm)
         bounds = np.linspace(0, n_envs, workers + 1).round().astype(int).tolist()
+        self._slices = [slice(lo, hi) for lo, hi in itertools.pairwise(bounds)]
         for index, (lo, hi) in enumerate(itertools.pairwise(bounds)):
-            go, (ours, theirs) = context.Semaphore(0), context.Pipe(duplex=False)
+            go, (ours, theirs) = context.Semaphore(0), context.Pipe()
             process = context.Process(target=_worker, name=f"swim-envs-{lo}-{hi}", daemon=True,
                                       args=(spec, self._shm.name, n_envs, header, index, lo, hi, seed, go, self._done, theirs))
             process.start()
@@ -245,11 +273,56 @@ class VectorEnv:
                 break  # a worker died without posting (killed, out of memory, crashed in C)
         flags = self._shm.buf[1 : 1 + len(self._processes)].tobytes()
         if pending or any(flags):
-            failures = [conn.recv_bytes().decode() if failed else f"{process.name} exited with code {process.exitcode}"
+            failures = [conn.recv().traceback if failed else f"{process.name} exited with code {process.exitcode}"
                         for process, conn, failed in zip(self._processes, self._conns, flags, strict=True)
                         if failed or not process.is_alive()]
-            self.close()
-            raise RuntimeError("environment worker failed:\n" + "\n".join(failures))
+            self._fail(failures)
+
+    def _fail(self, failures: list[str]) -> None:
+        self.close()
+        raise RuntimeError("environment worker failed:\n" + "\n".join(failures))
+
+    def _receive(self, index: int) -> object:
+        """A worker's reply over its pipe, watching that it is still alive."""
+        conn, process = self._conns[index], self._processes[index]
+        while not conn.poll(_POLL_S):
+            if not process.is_alive():
+                self._fail([f"{process.name} exited with code {process.exitcode}"])
+        reply = conn.recv()
+        if isinstance(reply, _Failure):
+            self._fail([reply.traceback])
+        return reply
+
+    def state(self) -> dict:
+        """The episodes in flight, as checkpointable data: `load_state` on a VectorEnv of the same spec, size and
+        seed continues them bit for bit, whatever the number of workers on either side."""
+        if not self._started:
+            raise RuntimeError("call reset() before state()")
+        if self._local is not None:
+            envs = self._local.state()
+        else:
+            self._shm.buf[0] = _GET_STATE
+            for go in self._gos:
+                go.release()
+            envs = [state for index in range(len(self._processes)) for state in self._receive(index)]
+            self._wait()
+        return {"envs": envs, "observations": torch.from_numpy(self._arrays["observations"].copy())}
+
+    def load_state(self, state: dict) -> np.ndarray:
+        """Continue the episodes `state` holds; returns their current observations."""
+        if len(state["envs"]) != self.n_envs:
+            raise ValueError(f"the state holds {len(state['envs'])} environments, this VectorEnv has {self.n_envs}")
+        if self._local is not None:
+            self._local.load_state(state["envs"])
+        else:
+            self._shm.buf[0] = _SET_STATE
+            for go, conn, rows in zip(self._gos, self._conns, self._slices, strict=True):
+                go.release()
+                conn.send(state["envs"][rows])
+            self._wait()
+        self._arrays["observations"][:] = state["observations"].numpy()
+        self._started = True
+        return self._arrays["observations"].copy()
 
     def reset(self) -> np.ndarray:
         """Start an episode in every environment; returns the first observations, (n_envs, obs_size) float32."""
