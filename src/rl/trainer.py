@@ -257,7 +257,8 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                 metrics = algo.train(min(config.epoch_steps, config.steps - algo.env_steps))
                 elapsed = time.perf_counter() - start
                 seconds += elapsed
-                bad = [k for k, v in metrics.items() if not math.isfinite(v)]
+                # losses and learner statistics; an episode statistic may be NaN (no target reached yet)
+                bad = [k for k, v in metrics.items() if not k.startswith("train/") and not math.isfinite(v)]
                 if bad:
                     raise TrainingError(f"{', '.join(bad)} became NaN or infinite at step {algo.env_steps}")
                 tests = run_episodes(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)

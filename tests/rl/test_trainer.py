@@ -186,3 +186,14 @@ def test_tensorboard_log_holds_the_logged_columns(tmp_path):
     scores = events.Scalars("test/episode_score/mean")
     assert [e.step for e in scores] == [40, 80, 120, 160]
     assert [e.value for e in scores] == pytest.approx([float(r["test/episode_score/mean"]) for r in run.read_log()])
+
+
+@pytest.mark.parametrize("algo", ["cmaes", "ppo", "d4pg"])
+def test_navigation_runs_log_reach_metrics_of_training_and_test_episodes(tmp_path, algo):
+    config = RunConfig(algo=algo, circuit=str(SWIMMER.parent / "swimmer_navigate.yaml"), algo_config=SETTINGS[algo],
+                       env={"env": "navigate", "links": 4, "time_limit": 0.3}, steps=80, epoch_steps=40, test_episodes=2)
+    last = train(config, tmp_path / algo, progress=False).read_log()[-1]
+    for phase in ("train", "test"):
+        assert 0 <= float(last[f"{phase}/success_rate"]) <= 1
+        assert float(last[f"{phase}/final_distance/mean"]) > 0
+        assert float(last[f"{phase}/targets_reached/mean"]) >= 0

@@ -12,6 +12,9 @@ import numpy as np
 import torch
 from torch import nn
 
+from ..envs import EnvSpec, StepResult
+from ..envs.navigate import summarize
+
 
 class Algorithm(Protocol):
     env_steps: int  # every environment step taken so far, all rollouts counted
@@ -30,15 +33,39 @@ class Algorithm(Protocol):
     def close(self) -> None: ...
 
 
-def epoch_metrics(updates: list[dict[str, float]], scores: list[float], lengths: list[int]) -> dict[str, float]:
+class FinishedEpisodes:
+    """The episodes that finish during one `train` call, gathered from each batched step: their scores,
+    lengths and the task's metrics (the navigate task's reaches)."""
+
+    def __init__(self, spec: EnvSpec):
+        self.metric_names = spec.metric_names
+        self.scores: list[float] = []
+        self.lengths: list[int] = []
+        self.metrics: list[np.ndarray] = []
+
+    def add(self, result: StepResult) -> None:
+        ended = result.resets
+        self.scores.extend(result.episode_scores[ended].tolist())
+        self.lengths.extend(result.episode_lengths[ended].tolist())
+        self.metrics.extend(result.episode_metrics[ended])
+
+    def log(self) -> dict[str, float]:
+        if not self.scores:
+            return {}
+        metrics = np.array(self.metrics).reshape(len(self.scores), len(self.metric_names))
+        return {
+            "train/episode_score/mean": float(np.mean(self.scores)),
+            "train/episode_length/mean": float(np.mean(self.lengths)),
+            "train/episodes": float(len(self.scores)),
+            **summarize(dict(zip(self.metric_names, metrics.T, strict=True)), "train"),
+        }
+
+
+def epoch_metrics(updates: list[dict[str, float]], episodes: FinishedEpisodes) -> dict[str, float]:
     """What a gradient-based algorithm logs per `train` call: its update metrics averaged, and the
     episodes that finished meanwhile."""
     metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
-    if scores:
-        metrics["train/episode_score/mean"] = float(np.mean(scores))
-        metrics["train/episode_length/mean"] = float(np.mean(lengths))
-        metrics["train/episodes"] = float(len(scores))
-    return metrics
+    return {**metrics, **episodes.log()}
 
 
 def deterministic_actions(policy: nn.Module, observations: np.ndarray, device: torch.device | str) -> np.ndarray:

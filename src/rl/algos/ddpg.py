@@ -27,7 +27,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import MLP, ObservationNormalizer
-from .base import deterministic_actions, epoch_metrics, trainable
+from .base import FinishedEpisodes, deterministic_actions, epoch_metrics, trainable
 
 
 @dataclass
@@ -210,21 +210,20 @@ class DDPG:
         """
         target = self.env_steps + steps
         updates: list[dict[str, float]] = []
-        scores: list[float] = []
-        lengths: list[int] = []
+        episodes = FinishedEpisodes(self.env.spec)
         while self.env_steps < target:
-            self._interact(scores, lengths)
+            self._interact(episodes)
             while self.blocks < self._blocks_due():
                 self.blocks += 1
                 updates.extend(self._update() for _ in range(self.config.updates_per_step_block))
-        return epoch_metrics(updates, scores, lengths)
+        return epoch_metrics(updates, episodes)
 
     def _blocks_due(self) -> int:
         """The first block runs once the warm-up is over, then one every `steps_between_updates` steps."""
         cfg = self.config
         return 0 if self.env_steps < cfg.warmup_steps else (self.env_steps - cfg.warmup_steps) // cfg.steps_between_updates + 1
 
-    def _interact(self, scores: list[float], lengths: list[int]) -> None:
+    def _interact(self, episodes: FinishedEpisodes) -> None:
         """One step of every environment; its transitions enter the n-step window, the oldest complete one the replay."""
         cfg = self.config
         obs = torch.from_numpy(self.observations).to(self.device)
@@ -247,8 +246,7 @@ class DDPG:
                             next_observations=next_observations, discounts=discounts)
         for normalizer in self.normalizers:
             normalizer.update(obs)  # a tensor on the device: the statistics are updated where they live
-        scores.extend(result.episode_scores[result.resets].tolist())
-        lengths.extend(result.episode_lengths[result.resets].tolist())
+        episodes.add(result)
         self.observations = result.observations
         self.env_steps += cfg.n_envs
 

@@ -83,6 +83,7 @@ class CMAES(_Search):
             "train/episode_score/max": float(population.max()),
             "cmaes/sigma": float(self.optimizer._sigma),
             "cmaes/generations": float(self.optimizer.generation),
+            **self.rollout.take_metrics(),
         }
 
     def _publish_mean(self) -> None:
@@ -159,6 +160,7 @@ class ES(_Search):
             "train/episode_score/mean": float(population.mean()),
             "train/episode_score/max": float(population.max()),
             "es/gradient_norm": float(np.mean(norms)),
+            **self.rollout.take_metrics(),
         }
 
     def _adam(self, gradient: np.ndarray, beta1: float = 0.9, beta2: float = 0.999, eps: float = 1e-8) -> np.ndarray:

@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from ..envs import EnvSpec, VectorEnv
+from ..envs.navigate import summarize
 from ..envs.vector import _context
 from ..policies import CircuitActor
 
@@ -40,8 +41,9 @@ class _Batch:
         for _ in range(rounds):
             self.observations = self.env.reset()
 
-    def scores(self, thetas: np.ndarray) -> np.ndarray:
-        """Run one episode in every environment (they all start and end together); (members,) mean returns."""
+    def scores(self, thetas: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Run one episode in every environment (they all start and end together): (members,) mean returns, and
+        each episode's task metrics (environments × `spec.metric_names`)."""
         rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32, device=self.device)
         returns = np.zeros(self.env.n_envs)
         with torch.no_grad():
@@ -50,7 +52,7 @@ class _Batch:
                 result = self.env.step(actions)
                 returns += result.rewards
                 self.observations = result.observations
-        return returns.reshape(len(thetas), self.episodes).mean(axis=1)
+        return returns.reshape(len(thetas), self.episodes).mean(axis=1), result.episode_metrics
 
     def close(self) -> None:
         self.env.close()
@@ -87,6 +89,8 @@ class PopulationRollout:
         if workers < 0:
             raise ValueError(f"workers must be >= 0, got {workers}")
         self.population, self.episodes, self.max_steps = population, episodes, spec.max_steps
+        self.metric_names = spec.metric_names
+        self.episode_metrics: list[np.ndarray] = []  # since the last `take_metrics`
         self.env_steps = 0
         self.rounds = 0  # episodes each environment has run
         self._local: _Batch | None = None
@@ -117,10 +121,17 @@ class PopulationRollout:
 
     def scores(self, thetas: np.ndarray) -> np.ndarray:
         """(population,) mean returns of one round of episodes, one weight vector per member."""
-        scores = self._run("scores", thetas)
+        scores, metrics = self._run("scores", thetas)
+        self.episode_metrics.append(metrics)
         self.env_steps += self.population * self.episodes * self.max_steps
         self.rounds += 1
         return scores
+
+    def take_metrics(self) -> dict[str, float]:
+        """Log columns of the task metrics of the episodes run since the last call (none for the swim task)."""
+        metrics = np.concatenate(self.episode_metrics) if self.episode_metrics else np.empty((0, len(self.metric_names)))
+        self.episode_metrics = []
+        return summarize(dict(zip(self.metric_names, metrics.T, strict=True)), "train")
 
     def _run(self, command: str, argument):
         if self._local is not None:
@@ -128,7 +139,9 @@ class PopulationRollout:
         for members, conn, _ in self._shards:  # all shards start before any answer is awaited
             conn.send((command, argument[members] if command == "scores" else argument))
         answers = [self._answer(conn) for _, conn, _ in self._shards]
-        return np.concatenate(answers) if command == "scores" else None
+        if command == "scores":
+            return tuple(np.concatenate(part) for part in zip(*answers, strict=True))
+        return None
 
     @staticmethod
     def _answer(conn: Connection):

@@ -18,7 +18,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import Critic, GaussianActor, ObservationNormalizer
-from .base import deterministic_actions, epoch_metrics, trainable
+from .base import FinishedEpisodes, deterministic_actions, epoch_metrics, trainable
 
 
 @dataclass
@@ -95,14 +95,13 @@ class PPO:
         """Collect and learn from whole segments until at least `steps` more environment steps are taken."""
         target = self.env_steps + steps
         updates: list[dict[str, float]] = []
-        scores: list[float] = []
-        lengths: list[int] = []
+        episodes = FinishedEpisodes(self.env.spec)
         while self.env_steps < target:
-            segment = self._collect(scores, lengths)
+            segment = self._collect(episodes)
             updates.append(self._update(segment))
-        return epoch_metrics(updates, scores, lengths)
+        return epoch_metrics(updates, episodes)
 
-    def _collect(self, scores: list[float], lengths: list[int]) -> Segment:
+    def _collect(self, episodes: FinishedEpisodes) -> Segment:
         """Step every environment `steps_per_env` times, the policy called once per step on the whole batch."""
         observations, next_observations, actions, rewards, resets, terminations = [], [], [], [], [], []
         for _ in range(self.steps_per_env):
@@ -116,8 +115,7 @@ class PPO:
             rewards.append(torch.from_numpy(result.rewards).to(self.device))
             resets.append(torch.from_numpy(result.resets).to(self.device))
             terminations.append(torch.from_numpy(result.terminations).to(self.device))
-            scores.extend(result.episode_scores[result.resets].tolist())
-            lengths.extend(result.episode_lengths[result.resets].tolist())
+            episodes.add(result)
             self.observations = result.observations
         self.env_steps += self.steps_per_env * self.config.n_envs
         return Segment(torch.stack(observations), torch.stack(next_observations), torch.stack(actions),
