@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from io import BytesIO
 from pathlib import Path
 
@@ -24,6 +24,7 @@ from .trainer import Run, RunConfig
 
 # Okabe-Ito: distinguishable with the common colour-vision deficiencies.
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
+LINE_STYLES = ["-", "--", ":", "-."]  # past 8 groups the colours repeat with another line style
 X_COLUMNS = {"steps": "train/steps", "seconds": "train/seconds"}
 
 
@@ -57,11 +58,18 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
 
 def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x: str = "steps", log_x: bool = False) -> bytes:
     """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group."""
+    return plot_groups(group_runs(paths), metric, x, log_x)
+
+
+def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_score/mean", x: str = "steps",
+                log_x: bool = False) -> bytes:
+    """`plot` for groups the caller has formed and labelled (a sweep knows its own)."""
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
-    for colour, (label, runs) in zip(PALETTE * 4, group_runs(paths).items(), strict=False):
+    for index, (label, runs) in enumerate(groups.items()):
+        colour, style = PALETTE[index % len(PALETTE)], LINE_STYLES[index // len(PALETTE) % len(LINE_STYLES)]
         curves = []
         for run in runs:
             rows = run.read_log()
@@ -74,7 +82,7 @@ def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x
         ys = np.array([c[1][:length] for c in curves])
         mean = ys.mean(axis=0)
         error = ys.std(axis=0, ddof=1) / np.sqrt(len(ys)) if len(ys) > 1 else np.zeros_like(mean)
-        ax.plot(xs, mean, color=colour, label=f"{label} (n={len(ys)})")
+        ax.plot(xs, mean, color=colour, linestyle=style, label=f"{label} (n={len(ys)})")
         ax.fill_between(xs, mean - error, mean + error, color=colour, alpha=0.25, linewidth=0)
     ax.set_xlabel({"steps": "environment steps", "seconds": "training seconds"}[x])
     ax.set_ylabel(metric)

@@ -1,0 +1,330 @@
+"""`ncap-report STUDY`: a sweep's results as a page, STUDY/report.md and STUDY/report.html, with its plots.
+
+Read from STUDY/summary.csv and the run directories (nothing is re-run): learning curves per group
+with seed bands (one figure per value of `--split`, by default the algorithm), the test score of the
+untrained and the trained policy per group with 95% confidence intervals, the paired effect of each
+axis, the transfer heatmap when the sweep evaluated one, and the table of groups.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import html
+import re
+import statistics
+import sys
+import textwrap
+from collections import Counter
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from io import BytesIO
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+import yaml
+from scipy import stats
+
+from ncap_graph import CircuitError
+from ncap_graph.artifact import atomic_write_bytes
+from ncap_graph.cli import run_cli
+from ncap_graph.errors import Location, did_you_mean
+
+from .plot import PALETTE, plot_groups
+from .sweep import read_summary
+from .trainer import Run
+
+Row = Mapping[str, str]
+EFFECT_MEASURES = {  # what an effect is measured on; the gain is what training added to the untrained policy
+    "Δ score at step 0": lambda r: float(r["score_at_0"]),
+    "Δ final score": lambda r: float(r["final_score"]),
+    "Δ gain (final − step 0)": lambda r: float(r["final_score"]) - float(r["score_at_0"]),
+    "Δ AUC": lambda r: float(r["auc"]),
+}
+
+
+# ----------------------------------------------------------------------------------------------- statistics
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A mean over seeds with the half-width of its 95% t-interval (0 for a single seed)."""
+
+    mean: float
+    half_width: float
+    n: int
+
+    @classmethod
+    def of(cls, values: Sequence[float]) -> Estimate:
+        n = len(values)
+        if n == 0:
+            return cls(float("nan"), 0.0, 0)
+        spread = stats.t.ppf(0.975, n - 1) * statistics.stdev(values) / np.sqrt(n) if n > 1 else 0.0
+        return cls(statistics.fmean(values), float(spread), n)
+
+    def text(self, signed: bool = False) -> str:
+        if self.n == 0:
+            return ""
+        mean = f"{self.mean:+.1f}" if signed else f"{self.mean:.1f}"
+        return f"{mean} ± {self.half_width:.1f}" if self.n > 1 else mean
+
+
+def _numbers(rows: Sequence[Row], column: str) -> list[float]:
+    return [float(r[column]) for r in rows if r.get(column, "") != ""]
+
+
+@dataclass(frozen=True)
+class Study:
+    """A study's summary rows and what their columns mean."""
+
+    path: Path
+    rows: list[dict[str, str]]
+    axes: list[str]  # the axis columns: between 'group' and 'seed'
+    budgets: list[str]  # score_at_N columns (N > 0)
+    threshold: str  # the steps_to_T column
+
+    @classmethod
+    def read(cls, path: str | Path) -> Study:
+        rows = read_summary(path)
+        with (Path(path) / "summary.csv").open() as f:
+            header = next(csv.reader(f))
+        axes = header[header.index("group") + 1 : header.index("seed")]
+        budgets = [c for c in header if c.startswith("score_at_") and c != "score_at_0"]
+        return cls(Path(path), rows, axes, budgets, next(c for c in header if c.startswith("steps_to_")))
+
+    @property
+    def done(self) -> list[dict[str, str]]:
+        return [r for r in self.rows if r["status"] == "done"]
+
+    def groups(self, rows: Sequence[Row] | None = None) -> dict[str, list[Row]]:
+        """Rows by group, in the sweep's order."""
+        out: dict[str, list[Row]] = {}
+        for row in self.rows if rows is None else rows:
+            out.setdefault(row["group"], []).append(row)
+        return out
+
+    def run(self, row: Row) -> Run:
+        return Run(self.path / "runs" / row["run"])
+
+
+def effects(study: Study, split: str | None) -> list[dict[str, str]]:
+    """The paired effect of each axis: for every run at another level than the axis's first, the difference to
+    the run with the first level and everything else equal (case, other axes, seed); mean ± 95% CI per level."""
+    rows, table = study.done, []
+    for axis in (a for a in study.axes if a not in ("case", split)):
+        levels = list(dict.fromkeys(r[axis] for r in rows if r[axis] != ""))
+        if len(levels) < 2:
+            continue
+        others = [a for a in study.axes if a != axis]
+        partner = {(*(r[a] for a in others), r["seed"]): r for r in rows if r[axis] == levels[0]}
+        for level in levels[1:]:
+            pairs = [(r, partner[key]) for r in rows if r[axis] == level
+                     and (key := (*(r[a] for a in others), r["seed"])) in partner]
+            for part in dict.fromkeys(r[split] for r, _ in pairs) if split else [None]:
+                chosen = [(r, p) for r, p in pairs if split is None or r[split] == part]
+                difference = {name: Estimate.of([measure(r) - measure(p) for r, p in chosen]).text(signed=True)
+                              for name, measure in EFFECT_MEASURES.items()}
+                table.append({**({split: part} if split else {}), "axis": axis, "change": f"{levels[0]} → {level}",
+                              "pairs": str(len(chosen)), **difference})
+    return table
+
+
+def group_table(study: Study) -> list[dict[str, str]]:
+    table = []
+    for label, members in study.groups().items():
+        done = [r for r in members if r["status"] == "done"]
+        reached = _numbers(done, study.threshold)
+        table.append({
+            "group": label,
+            "runs": f"{len(done)}/{len(members)}",
+            "parameters": "/".join(dict.fromkeys(r["parameters"] for r in done)),
+            "score at step 0": Estimate.of(_numbers(done, "score_at_0")).text(),
+            **{f"at {c.removeprefix('score_at_')} steps": Estimate.of(_numbers(done, c)).text() for c in study.budgets},
+            "final score": Estimate.of(_numbers(done, "final_score")).text(),
+            "AUC": Estimate.of(_numbers(done, "auc")).text(),
+            f"steps to {study.threshold.removeprefix('steps_to_')}":
+                f"{statistics.median(reached):.0f} ({len(reached)}/{len(done)})" if reached else f"– (0/{len(done)})",
+            "steps/s": f"{statistics.fmean(_numbers(done, 'steps_per_second')):.0f}" if done else "",
+        })
+    return table
+
+
+def _medium(cell: Row) -> str:
+    return cell["viscosity"] if not cell["density"] else f"{cell['viscosity']}/{cell['density']}"
+
+
+def transfer_table(study: Study) -> list[dict[str, str]]:
+    """transfer.csv averaged over each group's seeds: one row per group and body, one column per medium."""
+    with (study.path / "transfer.csv").open() as f:
+        cells = list(csv.DictReader(f))
+    group_of = {r["run"]: r["group"] for r in study.rows}
+    media = list(dict.fromkeys(_medium(c) for c in cells))
+    scores: dict[tuple[str, str], dict[str, list[float]]] = {}
+    for cell in cells:
+        entry = scores.setdefault((group_of.get(Path(cell["run"]).name, cell["label"]), cell["links"]), {})
+        entry.setdefault(_medium(cell), []).extend([float(cell["score_mean"])] if cell["score_mean"] else [])
+    return [{"group": group, "links": links,
+             **{f"viscosity {m}": Estimate.of(entry.get(m, [])).text() or "n/t" for m in media}}
+            for (group, links), entry in scores.items()]
+
+
+# -------------------------------------------------------------------------------------------------- figures
+
+
+def score_chart(study: Study) -> bytes:
+    """Horizontal bars per group: the untrained and the final test score, mean with 95% CI over seeds."""
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    groups = study.groups(study.done)
+    fig, ax = plt.subplots(figsize=(7, 1.2 + 0.45 * len(groups)), dpi=110)
+    y = np.arange(len(groups))
+    for offset, column, name, colour in ((-0.2, "score_at_0", "untrained (step 0)", PALETTE[4]),
+                                         (0.2, "final_score", "final", PALETTE[0])):
+        estimates = [Estimate.of(_numbers(rows, column)) for rows in groups.values()]
+        ax.barh(y + offset, [e.mean for e in estimates], height=0.38, xerr=[e.half_width for e in estimates],
+                color=colour, label=name, error_kw={"elinewidth": 1, "capsize": 2})
+    ax.set_yticks(y, [textwrap.fill(label, 34) for label in groups], fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlabel("test score, mean ± 95% CI over seeds")
+    ax.grid(axis="x", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, frameon=False)
+    fig.tight_layout()
+    buffer = BytesIO()
+    fig.savefig(buffer, format="png")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+# ------------------------------------------------------------------------------------------------ the page
+
+
+Block = tuple  # ("h", text) | ("p", text) | ("img", file, caption) | ("table", rows)
+
+
+def _markdown(blocks: Sequence[Block], title: str) -> str:
+    lines = [f"# {title}", ""]
+    for block in blocks:
+        if block[0] == "h":
+            lines += [f"## {block[1]}", ""]
+        elif block[0] == "p":
+            lines += [block[1], ""]
+        elif block[0] == "img":
+            lines += [f"![{block[2]}]({block[1]})", ""]
+        elif block[1]:
+            header = list(block[1][0])
+            lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+            lines += ["| " + " | ".join(str(row[h]).replace("|", "\\|") for h in header) + " |" for row in block[1]]
+            lines.append("")
+    return "\n".join(lines)
+
+
+def _html(blocks: Sequence[Block], title: str) -> str:
+    e = html.escape
+    body = [f"<h1>{e(title)}</h1>"]
+    for block in blocks:
+        if block[0] == "h":
+            body.append(f"<h2>{e(block[1])}</h2>")
+        elif block[0] == "p":
+            body.append(f"<p>{e(block[1])}</p>")
+        elif block[0] == "img":
+            body.append(f'<figure><img src="{e(block[1])}" alt="{e(block[2])}"><figcaption>{e(block[2])}</figcaption></figure>')
+        elif block[1]:
+            header = list(block[1][0])
+            head = "".join(f"<th>{e(h)}</th>" for h in header)
+            rows = "".join("<tr>" + "".join(f"<td>{e(str(row[h]))}</td>" for h in header) + "</tr>" for row in block[1])
+            body.append(f"<table><thead><tr>{head}</tr></thead><tbody>{rows}</tbody></table>")
+    style = ("body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em}"
+             "table{border-collapse:collapse;font-size:90%}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:left}"
+             "img{max-width:100%}figcaption{font-size:85%;color:#555}")
+    return (f"<!doctype html>\n<html><head><meta charset='utf-8'><title>{e(title)}</title><style>{style}</style></head>"
+            f"<body>\n" + "\n".join(body) + "\n</body></html>\n")
+
+
+def _file_name(value: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.-]+", "-", value).strip("-") or "all"
+
+
+def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
+    """Write the study's figures and its page; returns the paths written."""
+    study = Study.read(study_dir)
+    if split is not None and split not in study.axes:
+        if split != "algo":
+            raise CircuitError(Location(str(study.path / "summary.csv"), None, split), f"no axis column '{split}'",
+                               did_you_mean(split, study.axes))
+        split = None  # the default: split by algorithm only where the sweep varies it
+    done = study.done
+    if not done:
+        raise CircuitError(Location(str(study.path)), "no finished run to report yet", "let ncap-sweep finish some runs")
+    sweep_file = study.path / "sweep.yaml"
+    sweep = yaml.safe_load(sweep_file.read_text()) if sweep_file.exists() else {}
+    written, blocks = [], []
+    counts = ", ".join(f"{n} {status}" for status, n in Counter(r["status"] for r in study.rows).items())
+    steps = "/".join(dict.fromkeys(r["steps"] for r in done))
+    seeds = len({r["seed"] for r in study.rows})
+    if sweep.get("description"):
+        blocks.append(("p", str(sweep["description"]).strip()))
+    blocks.append(("p", f"{len(study.rows)} runs ({counts}), {steps} environment steps each, seeds per group: {seeds}."))
+
+    blocks.append(("h", "Learning curves"))
+    parts = dict.fromkeys(r[split] for r in done) if split else [None]
+    for part in parts:
+        members = [r for r in done if split is None or r[split] == part]
+        groups = {label: [study.run(r) for r in rows] for label, rows in study.groups(members).items()}
+        path = study.path / (f"curves-{_file_name(part)}.png" if part else "curves.png")
+        atomic_write_bytes(path, plot_groups(groups))
+        written.append(path)
+        caption = f"test score vs environment steps{f', {split} = {part}' if part else ''}: mean ± s.e. over seeds"
+        blocks.append(("img", path.name, caption))
+
+    blocks.append(("h", "Scores"))
+    path = study.path / "scores.png"
+    atomic_write_bytes(path, score_chart(study))
+    written.append(path)
+    blocks.append(("img", path.name, "test score of the untrained policy (step 0) and the final one, mean ± 95% CI"))
+    budgets = ", ".join(c.removeprefix("score_at_") for c in study.budgets)
+    blocks.append(("p", f"Test score: the mean over each run's test episodes; at N steps: the last test within N steps "
+                        f"(budgets {budgets}); AUC: the area under the score curve from step 0, divided by the steps; "
+                        f"steps to {study.threshold.removeprefix('steps_to_')}: median over the runs that reached it. "
+                        "± is the half-width of the 95% t-interval over seeds."))
+    blocks.append(("table", group_table(study)))
+
+    effect_rows = effects(study, split)
+    if effect_rows:
+        blocks.append(("h", "Effects"))
+        blocks.append(("p", "Paired over seeds: each run against the run that differs only in this axis (mean ± 95% CI); "
+                            "the gain is what training added to the untrained policy's score."))
+        blocks.append(("table", effect_rows))
+
+    if (study.path / "transfer.png").exists() and (study.path / "transfer.csv").exists():
+        blocks.append(("h", "Transfer"))
+        blocks.append(("img", "transfer.png", "trained policies scored on other bodies and media (transfer.csv)"))
+        blocks.append(("p", "Mean over seeds of each cell's episode mean; n/t: not transferable."))
+        blocks.append(("table", transfer_table(study)))
+
+    failed = [r for r in study.rows if r["status"] == "failed"]
+    if failed:
+        blocks.append(("h", "Failed runs"))
+        blocks.append(("table", [{"run": f"runs/{r['run']}", "group": r["group"], "seed": r["seed"], "error": r["error"]}
+                                 for r in failed]))
+    title = f"Study: {sweep.get('name') or study.path.name}"
+    for name, text in (("report.md", _markdown(blocks, title)), ("report.html", _html(blocks, title))):
+        atomic_write_bytes(study.path / name, text.encode())
+        written.append(study.path / name)
+    return written
+
+
+def report_main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="ncap-report", description="Plots and tables of a study made by ncap-sweep.")
+    parser.add_argument("study", help="study directory (made by ncap-sweep)")
+    parser.add_argument("--split", default="algo", help="one curve figure and effect table per value of this axis "
+                        "(default algo, where the sweep varies it; 'none' for one figure)")
+    args = parser.parse_args(argv)
+    for path in report(args.study, None if args.split == "none" else args.split):
+        print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def ncap_report() -> None:
+    sys.exit(run_cli(report_main))
