@@ -4,13 +4,21 @@ name: swimmer_navigate
 extends: swimmer.yaml
 description: |
   The NCAP swimmer (swimmer.yaml) steered towards a target. The controller replaces the swimmer's right,
-  left and speed inputs by units driven by the target: right when the target is more than about 0.1 m to
-  the right (graded over 0.1 m), left likewise; speed never drops below 0.5 and is full once the target is
-  0.1 m ahead or behind. This removes two stalls of the binary rule (right if x > 0.1, left if x < -0.1,
-  speed if |y| > 0.12): speed 0 (a target beside the head) brakes every B-neuron, and a full turn command
-  saturates the head's B-neuron; either stops the wave, and without a wave the swimmer neither swims nor
-  turns. Held turn commands on the untrained 6-link swimmer turn it at 0.36 rad/s through a turn weight of
-  0.7, 0.24 at 0.8, 0.05 at 0.9 and not at all at 1; 0.8 reached the most targets.
+  left and speed inputs by units driven by the target: right = clamp(20 x) whenever the target is to the
+  right, left likewise, speed = clamp(0.5 + 5 |y|), never below 0.5 and full once the target is 0.1 m
+  ahead or behind. The target is seen from the head, which yaws about ±30° with every stroke, so x swings
+  by about ±0.5 d over each oscillator cycle (d the target's distance): right and left alternate with the
+  stroke, and the bearing sets how long each lasts. A steep rule makes them full commands even close to
+  the target, where the swing is small: 0.2 m away, x swings about ±0.1 m, which the earlier clamp(10 x
+  - 0.5) turned into half commands at most, and close targets were passed 0.1 m off.
+  Speed never reaching 0 removes the stall of the binary rule (right if x > 0.1, left if x < -0.1, speed
+  if |y| > 0.12): speed 0 beside the target brakes every B-neuron. A full turn command saturates the
+  head's B-neuron and stops the wave; held commands on the 6-link swimmer (body weights 1) turn it at
+  0.36 rad/s through a turn weight of 0.7, 0.24 at 0.8, 0.05 at 0.9 and not at all at 1; 0.8 reached
+  the most targets.
+  Most targets missed are far ones the swimmer runs out of time for, so the body's shared weights start
+  sharper than the swimmer's (1.5: proprioception and both muscle weights): squarer B-neuron and muscle
+  waves swim at 0.084 m/s instead of 0.075.
 reference: the official NCAP code's hand-set navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
@@ -23,17 +31,20 @@ neurons:
   ahead:    {role: hidden, activation: relu, module: speed_control, label: "y⁻", doc: "max(-y, 0)"}
   behind:   {role: hidden, activation: relu, module: speed_control, label: "y⁺", doc: "max(y, 0)"}
   # the swimmer's control inputs, now controller units
-  right:    {role: hidden, activation: graded, bias: -0.5, side: dorsal, module: turn_control, label: r, doc: "clamp(10 x - 0.5)"}
-  left:     {role: hidden, activation: graded, bias: -0.5, side: ventral, module: turn_control, label: l, doc: "clamp(-10 x - 0.5)"}
+  right:    {role: hidden, activation: graded, side: dorsal, module: turn_control, label: r, doc: "clamp(20 x)"}
+  left:     {role: hidden, activation: graded, side: ventral, module: turn_control, label: l, doc: "clamp(-20 x)"}
   speed:    {role: hidden, activation: graded, bias: 0.5, module: speed_control, label: s, doc: "clamp(0.5 + 5 |y|)"}
 
 groups:
-  bneuron_turn: {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}
+  bneuron_prop:  {sign: excitatory, init: 1.5, doc: previous joint's stretch onto B-neurons}
+  muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
+  muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
+  bneuron_turn:  {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}
 
 synapses:
   - {from: target_y, to: ahead, weight: -1}
   - {from: target_y, to: behind, weight: 1}
-  - {from: target_x, to: right, weight: 10, module: turn_control}
-  - {from: target_x, to: left, weight: -10, module: turn_control}
+  - {from: target_x, to: right, weight: 20, module: turn_control}
+  - {from: target_x, to: left, weight: -20, module: turn_control}
   - {from: ahead, to: speed, weight: 5, module: speed_control}
   - {from: behind, to: speed, weight: 5, module: speed_control}

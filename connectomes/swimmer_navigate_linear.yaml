@@ -7,7 +7,8 @@ description: |
   learned with the swimmer's 6: right, left and speed = clamp(w_x x + w_y |y| + b, 0, 1), where x is the
   target's offset to the right of the nose and |y| its distance along the body (|y| = relu(y) + relu(-y),
   through one shared weight). Initialised as the hand-set controller of swimmer_navigate.yaml, within
-  the CMA-ES box (|w| <= 4): right = clamp(4 x - 0.2), left = clamp(-4 x - 0.2), speed = clamp(0.5 + 4 |y|).
+  the CMA-ES box (|w| <= 4): right = clamp(4 x), left = clamp(-4 x), speed = clamp(0.5 + 4 |y|), and its
+  sharper body weights (1.5 for proprioception and both muscle weights).
 reference: the official NCAP code's learned navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
@@ -26,13 +27,16 @@ neurons:
   speed:    {role: hidden, activation: graded, module: speed_control, label: s}
 
 groups:
+  bneuron_prop:  {sign: excitatory, init: 1.5, doc: previous joint's stretch onto B-neurons}
+  muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
+  muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
   bneuron_turn: {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}
   right_x:    {sign: unsigned, init: 4}
   right_y:    {sign: unsigned, init: 0}
-  right_bias: {sign: unsigned, init: -0.2}
+  right_bias: {sign: unsigned, init: 0}
   left_x:     {sign: unsigned, init: -4}
   left_y:     {sign: unsigned, init: 0}
-  left_bias:  {sign: unsigned, init: -0.2}
+  left_bias:  {sign: unsigned, init: 0}
   speed_x:    {sign: unsigned, init: 0}
   speed_y:    {sign: unsigned, init: 4}
   speed_bias: {sign: unsigned, init: 0.5}

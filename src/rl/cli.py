@@ -11,7 +11,7 @@ import yaml
 
 from ncap_graph.cli import run_cli
 
-from .envs.spec import ENVS, TARGETS
+from .envs.spec import ENVS, REWARDS, TARGETS
 from .trainer import ALGORITHMS, RunConfig, TrainingError, train
 
 
@@ -38,6 +38,7 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--activation", choices=("tanh", "relu"), help="MLP actor activation (default: tanh for PPO, relu otherwise)")
     p.add_argument("--env", choices=ENVS, help="swim (the seed's task) or navigate (reach targets)")
     p.add_argument("--targets", choices=TARGETS, help="navigate: one target per episode, or a new one each time one is reached")
+    p.add_argument("--reward", choices=REWARDS, help="navigate: target (dm_control's nearness) or progress (distance gained)")
     p.add_argument("--links", type=int)
     p.add_argument("--viscosity", type=float)
     p.add_argument("--density", type=float)
@@ -69,7 +70,7 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
         data["tensorboard"] = True
     if args.hidden:
         data["hidden"] = [int(h) for h in args.hidden.split(",")]
-    env = {k: getattr(args, k) for k in ("env", "targets", "links", "viscosity", "density", "time_limit")
+    env = {k: getattr(args, k) for k in ("env", "targets", "reward", "links", "viscosity", "density", "time_limit")
            if getattr(args, k) is not None}
     for item in args.randomize:
         name, _, bounds = item.partition("=")

@@ -12,7 +12,7 @@ from conftest import ROOT
 from ncap_graph import CircuitError, compile_circuit
 from ncap_graph.cli import run_cli
 from rl.envs import EnvSpec, VectorEnv, flatten_observation, make_env
-from rl.envs.navigate import summarize, target_radius
+from rl.envs.navigate import REACH_BONUS, summarize, target_radius
 from rl.paths import paths_main, wilson_interval
 from rl.policies import CircuitActor, load_circuit_model
 from rl.trainer import RunConfig, run_episodes, train
@@ -111,10 +111,43 @@ def test_workers_step_navigate_like_in_process_metrics_included():
         np.testing.assert_array_equal(ours.episode_metrics, theirs.episode_metrics)
 
 
+def test_the_progress_reward_adds_up_to_the_distance_gained_and_a_bonus_per_reach():
+    # No reach: an episode's rewards sum to the initial minus the final nose-to-target distance.
+    spec = EnvSpec(env="navigate", reward="progress", time_limit=3.0)
+    env = make_env(spec, seed=4)
+    env.reset()
+    start = env.physics.nose_to_target_dist()
+    rewards = [env.step(_wave(t, 5)).reward for t in range(spec.max_steps)]
+    assert env.task.targets_reached == 0 and max(map(abs, rewards)) < 0.01  # metres per 0.03-s step
+    assert sum(rewards) == pytest.approx(start - env.physics.nose_to_target_dist(), abs=1e-9)
+    env.physics.free()
+    # A reach adds the bonus; a single target pays nothing after it, a sequence starts over on the new target.
+    for targets in ("single", "sequence"):
+        env = make_env(EnvSpec(env="navigate", reward="progress", targets=targets, time_limit=0.3), seed=0)
+        env.reset()
+        _put_target_on_nose(env)
+        start = env.physics.nose_to_target_dist()
+        first = env.step(np.zeros(5))
+        assert env.task.targets_reached == 1
+        assert first.reward == pytest.approx(start - env.physics.nose_to_target_dist() + REACH_BONUS, abs=1e-9)
+        before = env.physics.nose_to_target_dist() if targets == "single" else None
+        second = env.step(_wave(0, 5))
+        if targets == "single":
+            assert second.reward == 0 and env.physics.nose_to_target_dist() != before
+        else:  # measured from the new target, which the nose is far from
+            new = np.linalg.norm(env.physics.named.model.geom_pos["target"][:2] - env.physics.named.data.geom_xpos["nose"][:2])
+            assert abs(second.reward) < 0.01 and new > 2 * target_radius(env.physics)
+        env.physics.free()
+    # The default stays dm_control's reward.
+    assert EnvSpec(env="navigate").reward == "target"
+
+
 @pytest.mark.parametrize(("data", "key", "match"), [
     ({"env": "navigat"}, "env", "did you mean 'navigate'"),
     ({"env": "navigate", "targets": "many"}, "targets", "did you mean|expected one of"),
     ({"env": "swim", "targets": "sequence"}, "targets", "has no targets"),
+    ({"env": "navigate", "reward": "distance"}, "reward", "unknown navigate reward 'distance'"),
+    ({"env": "swim", "reward": "progress"}, "reward", "rewards speed only"),
 ])
 def test_bad_navigate_specs_are_located_errors(data, key, match):
     with pytest.raises(CircuitError, match=match) as error:

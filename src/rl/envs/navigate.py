@@ -7,6 +7,14 @@ sigmoid='long_tail')` (radius 0.1 m) and observes `to_target`, the nose-to-targe
 This task keeps all of that, the first target being dm_control's own draw, and the target stays visible,
 so videos show it. A target is *reached* when the nose is within its radius after a step; with
 `targets: sequence` a new one is drawn (same boxes and odds) at the start of the next step.
+
+`reward: progress` replaces dm_control's reward (≈ 1 per step within a radius of the target, ≈ 0 beyond a
+few radii, so an episode's return mostly counts the steps spent at a close target) by the distance the
+step brought the nose nearer its target, in metres, plus `REACH_BONUS` for each reach it counts, and 0 once a
+single target is reached (the episode's goal is met; swimming on past it costs nothing). A step measures
+both distances to the same target, so over an episode the rewards add up to the initial minus the final
+distance (at the reach, or at the end) plus the bonuses, and with `targets: sequence` to the distance covered
+towards each target: the return grows with getting to far targets as much as with near ones.
 """
 
 from __future__ import annotations
@@ -22,10 +30,17 @@ from .spec import CONTROL_TIMESTEP, EnvSpec
 from .swim import draw_medium
 
 CLOSE_ODDS, CLOSE_BOX, FAR_BOX = 0.2, 0.3, 2.0  # dm_control's target draw: Swimmer.initialize_episode
+REACH_BONUS = 1.0  # reward: progress, per counted reach (about the distance the 6-link swimmer covers in 12 s)
 
 
 def target_radius(physics: swimmer.Physics) -> float:
     return float(physics.named.model.geom_size["target", 0])
+
+
+def target_distance(physics: swimmer.Physics) -> float:
+    """Nose to target in the plane, from the target's model position: right even before the physics has seen a
+    target just moved (`nose_to_target_dist` reads the target's position as of the last physics step)."""
+    return float(np.linalg.norm(physics.named.model.geom_pos["target"][:2] - physics.named.data.geom_xpos["nose"][:2]))
 
 
 def place_target(physics: swimmer.Physics, random: np.random.RandomState) -> None:
@@ -48,6 +63,7 @@ class Navigate(swimmer.Swimmer):
         super().__init__(random=random)
         self.spec = spec
         self.steps, self.targets_reached, self.first_reach_step, self.replace_target = 0, 0, None, False
+        self.distance_before, self.progress = math.nan, 0.0
 
     def initialize_episode(self, physics: swimmer.Physics) -> None:
         """Stock pose and target draws first (the same random stream as dm_control's), then the fluid."""
@@ -59,17 +75,24 @@ class Navigate(swimmer.Swimmer):
         if self.replace_target:
             place_target(physics, self.random)
             self.replace_target = False
+        self.distance_before = target_distance(physics)
         super().before_step(action, physics)
 
     def after_step(self, physics: swimmer.Physics) -> None:
         """Count a reach; the reward and observation of this step still see the reached target."""
         super().after_step(physics)
         self.steps += 1
-        counts = self.spec.targets == "sequence" or self.targets_reached == 0
-        if counts and physics.nose_to_target_dist() <= target_radius(physics):
+        pending = self.spec.targets == "sequence" or self.targets_reached == 0
+        reached = pending and physics.nose_to_target_dist() <= target_radius(physics)
+        if reached:
             self.targets_reached += 1
             self.first_reach_step = self.first_reach_step or self.steps
             self.replace_target = self.spec.targets == "sequence"
+        self.progress = self.distance_before - target_distance(physics) + REACH_BONUS * reached if pending else 0.0
+
+    def get_reward(self, physics: swimmer.Physics) -> float:
+        """dm_control's nearness to the target, or with `reward: progress` this step's progress (module doc)."""
+        return self.progress if self.spec.reward == "progress" else super().get_reward(physics)
 
     def get_observation(self, physics: swimmer.Physics) -> collections.OrderedDict[str, np.ndarray]:
         """Swim's parts, then the target: the flat layout keeps the time feature last for every task."""

@@ -2,7 +2,8 @@
 
 Two tasks share the body and the fluid: `swim` (the seed's: swim forward, target hidden) and `navigate`
 (dm_control's target task: reach a target drawn at random, `targets: sequence` for a new one each time
-the current one is reached).
+the current one is reached; `reward: progress` pays the distance gained towards the target instead of
+dm_control's nearness).
 
 The stock dm_control swimmer XML sets `density="3000"` and no viscosity, so MuJoCo's fluid model sees
 viscosity 0.0 and density 3000.0 (`physics.model.opt`): the swimmer is pushed only by the quadratic,
@@ -22,6 +23,7 @@ from ncap_graph.errors import CircuitError, Location, did_you_mean
 
 ENVS = ("swim", "navigate")
 TARGETS = ("single", "sequence")  # navigate: one target per episode, or a new one whenever the current is reached
+REWARDS = ("target", "progress")  # navigate: dm_control's nearness to the target, or the distance gained per step
 MEDIUM = ("viscosity", "density")
 NAVIGATION_METRICS = ("targets_reached", "time_to_reach", "final_distance")  # per episode; see rl.envs.navigate
 CONTROL_TIMESTEP = 0.03  # seconds per action: dm_control.suite.swimmer._CONTROL_TIMESTEP (15 physics steps of 2 ms)
@@ -39,6 +41,7 @@ class EnvSpec:
     links: int = 6
     desired_speed: float = 0.1  # swim's reward; navigate rewards nearness to the target instead
     targets: str = "single"  # navigate only: 'single' or 'sequence'
+    reward: str = "target"  # navigate only: 'target' (dm_control's) or 'progress' (see rl.envs.navigate)
     viscosity: float | None = None
     density: float | None = None
     time_limit: float = 30.0
@@ -53,6 +56,11 @@ class EnvSpec:
                                did_you_mean(self.targets, TARGETS))
         if self.targets != "single" and self.env != "navigate":
             raise CircuitError(Location(key="targets"), f"the {self.env} task has no targets", "use env: navigate")
+        if self.reward not in REWARDS:
+            raise CircuitError(Location(key="reward"), f"unknown navigate reward {self.reward!r}",
+                               did_you_mean(self.reward, REWARDS))
+        if self.reward != "target" and self.env != "navigate":
+            raise CircuitError(Location(key="reward"), f"the {self.env} task rewards speed only", "use env: navigate")
         if not isinstance(self.links, int) or isinstance(self.links, bool) or self.links < 3:
             raise CircuitError(Location(key="links"), f"links must be an integer >= 3, got {self.links!r}",
                                "dm_control's swimmer needs at least 3 bodies")
