@@ -1,6 +1,5 @@
 """ncap-report: a study's page (Markdown and HTML), its figures, paired effects and confidence intervals."""
 
-import importlib.util
 import re
 
 import pytest
@@ -11,7 +10,6 @@ from ncap_graph.cli import run_cli
 from rl.report import Estimate, Study, effects, report_main
 from rl.sweep import read_summary, sweep_main
 
-HAS_TRANSFER = importlib.util.find_spec("rl.transfer") is not None
 SWEEP = f"""\
 name: tiny
 description: search algorithms with and without sign constraints
@@ -26,7 +24,8 @@ grid:
   algo: [cmaes, es]
   compile.sign_constraints: [true, false]
 seeds: 2
-""" + ("evaluate: {links: [4, 5], viscosity: [0.0], episodes: 1}\n" if HAS_TRANSFER else "")
+evaluate: {{links: [4, 5], viscosity: [0.0], episodes: 1}}
+"""
 
 
 @pytest.fixture(scope="module")
@@ -78,7 +77,6 @@ def test_a_95_percent_interval_is_the_t_interval():
     assert Estimate.of([5.0]).text() == "5.0" and Estimate.of([]).text() == ""
 
 
-@pytest.mark.skipif(not HAS_TRANSFER, reason="rl.transfer is not there yet")
 def test_the_report_shows_the_transfer_heatmap_and_its_table(study):
     page = (study / "report.md").read_text()
     assert "## Transfer" in page and "](transfer.png)" in page
