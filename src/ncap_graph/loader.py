@@ -31,7 +31,7 @@ from .spec import (
     Source,
     Synapse,
 )
-from .yaml_source import line_of, load_located
+from .yaml_source import line_of, load_located, read_source
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _TOP_KEYS = ("name", "extends", "description", "reference", "constants", "modules", "neurons", "groups", "synapses")
@@ -43,12 +43,7 @@ _SYNAPSE_KEYS = ("from", "to", "map", "group", "weight", "sign", "module", "note
 
 def load_circuit(path: str | Path) -> Circuit:
     """Read and validate a circuit YAML file."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise CircuitError(Location(str(path)), f"cannot read the circuit file: {exc.strerror}") from None
-    return load_circuit_text(text, str(path))
+    return load_circuit_text(read_source(path, "circuit file"), str(path))
 
 
 def load_circuit_text(text: str, file: str | None = None) -> Circuit:

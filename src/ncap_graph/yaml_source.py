@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -21,6 +22,14 @@ class LocatedList(list):
 
     line: int | None = None
     item_lines: list[int]
+
+
+def read_source(path: str | Path, what: str) -> str:
+    """A source file's text; an unreadable file is a located error naming `what` it should have been."""
+    try:
+        return Path(path).read_text(encoding="utf-8")
+    except OSError as exc:
+        raise CircuitError(Location(str(path)), f"cannot read the {what}: {exc.strerror}") from None
 
 
 def line_of(container: Any, key: str | int | None = None) -> int | None:

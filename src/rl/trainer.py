@@ -25,6 +25,7 @@ from tqdm import tqdm
 from ncap_graph import CircuitError, save_artifact
 from ncap_graph.artifact import atomic_torch_save
 from ncap_graph.errors import Location, did_you_mean
+from ncap_graph.yaml_source import read_source
 
 from .algos.base import Algorithm
 from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
@@ -127,11 +128,7 @@ class RunConfig:
     @classmethod
     def load(cls, path: str | Path, **overrides: Any) -> RunConfig:
         """A run YAML, with `overrides` applied before validation (e.g. device='cpu' to replay a GPU run)."""
-        path = Path(path)
-        try:
-            data = yaml.safe_load(path.read_text())
-        except OSError as exc:
-            raise CircuitError(Location(str(path)), f"cannot read the run config: {exc.strerror}") from None
+        data = yaml.safe_load(read_source(path, "run config"))
         return cls.from_dict({**(data or {}), **overrides}, where=str(path))
 
 

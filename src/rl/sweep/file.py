@@ -26,7 +26,7 @@ from typing import Any
 
 from ncap_graph import CircuitError, compile_circuit
 from ncap_graph.errors import Location, did_you_mean
-from ncap_graph.yaml_source import LocatedDict, line_of, load_located
+from ncap_graph.yaml_source import LocatedDict, line_of, load_located, read_source
 
 from ..envs import EnvSpec
 from ..policies import CircuitActor, load_circuit_model
@@ -253,10 +253,7 @@ def _is_seed(value: Any) -> bool:
 def load_sweep(path: str | Path) -> Sweep:
     """Read, expand and validate a sweep file: every run's config, checked as a run would check it."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise CircuitError(Location(str(path)), f"cannot read the sweep file: {exc.strerror}") from None
+    text = read_source(path, "sweep file")
     file = str(path)
     reader = _Reader(file)
     top = load_located(text, file)
