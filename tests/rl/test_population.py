@@ -52,3 +52,18 @@ def test_a_failing_worker_is_reported_not_hung(actor):
     object.__setattr__(broken, "links", 2)  # slips past validation; only the workers build environments
     with pytest.raises(RuntimeError, match="population worker failed"):
         PopulationRollout(actor, broken, population=2, episodes=1, seed=0, workers=2, device=torch.device("cpu"))
+
+
+def test_common_episodes_give_every_member_the_same_episodes(actor):
+    thetas = np.repeat(actor.parameter_vector.detach().numpy()[None], 3, axis=0)
+    for workers in (0, 2):
+        rollout = PopulationRollout(actor, SHORT, population=3, episodes=2, seed=5, workers=workers,
+                                    device=torch.device("cpu"), common_episodes=True)
+        try:
+            shared = rollout.scores(thetas)
+        finally:
+            rollout.close()
+        assert shared[0] == shared[1] == shared[2]  # the same weights on the same episodes
+    independent, _, _ = _scores(actor, 0, thetas)
+    assert len(set(independent.tolist())) == 3  # without: each member its own initial states
+    assert independent[0] == shared[0]  # member 0's episodes are the same either way

@@ -56,6 +56,7 @@ class CMAESConfig:
     sigma: float = 0.25  # initial step size
     bound: float = 4.0  # |weight| <= bound, and sign-constrained weights stay on their side of 0
     workers: int | None = None
+    common_episodes: bool = False  # every candidate plays the same episodes per generation (common random numbers)
 
 
 class CMAES(_Search):
@@ -64,7 +65,8 @@ class CMAES(_Search):
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int, device: torch.device | str = "cpu"):
         self.device = torch.device(device)
         self.actor, self.config = actor.to(self.device), config
-        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device)
+        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device,
+                                         config.common_episodes)
         bounds = _parameter_bounds(actor, config.bound)
         start = np.clip(actor.parameter_vector.detach().cpu().double().numpy(), bounds[:, 0], bounds[:, 1])
         self.optimizer = cmaes.CMA(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
@@ -125,6 +127,7 @@ class ESConfig:
     learning_rate: float = 0.01
     l2: float = 0.005
     workers: int | None = None
+    common_episodes: bool = False  # every candidate plays the same episodes per generation (common random numbers)
 
 
 class ES(_Search):
@@ -135,7 +138,8 @@ class ES(_Search):
             raise ValueError(f"ES population must be even (antithetic pairs), got {config.population}")
         self.device = torch.device(device)
         self.actor, self.config = actor.to(self.device), config
-        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device)
+        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device,
+                                         config.common_episodes)
         self.theta = actor.parameter_vector.detach().cpu().double().numpy().copy()
         self.moment1, self.moment2, self.updates = np.zeros_like(self.theta), np.zeros_like(self.theta), 0
         self.rng = np.random.default_rng(seed)

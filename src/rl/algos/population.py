@@ -5,7 +5,7 @@ once per step with per-member weights. With workers, the population is split int
 worker process runs its shard's episodes start to end, circuit included: the policy call no longer
 waits between the workers' environment steps, and only the weight vectors and the returns cross the
 process boundary, once per generation. Member i's episode e is environment `seed + i * episodes + e`
-whatever the sharding, so the scores do not depend on the number of workers.
+(`seed + e` with common episodes) whatever the sharding, so the scores do not depend on the number of workers.
 """
 
 from __future__ import annotations
@@ -30,9 +30,9 @@ from ..policies import CircuitActor
 class _Batch:
     """A slice of the population, stepped in this process: its episodes side by side."""
 
-    def __init__(self, actor: CircuitActor, spec: EnvSpec, members: int, episodes: int, seed: int, device: torch.device):
+    def __init__(self, actor: CircuitActor, spec: EnvSpec, episodes: int, seeds: list[int], device: torch.device):
         self.actor, self.episodes, self.device = actor, episodes, device
-        self.env = VectorEnv(spec, members * episodes, seed=seed, workers=0)
+        self.env = VectorEnv(spec, len(seeds), seed=seeds, workers=0)
         self.observations = self.env.reset()
         self.max_steps = spec.max_steps
 
@@ -58,12 +58,12 @@ class _Batch:
         self.env.close()
 
 
-def _serve(conn: Connection, actor: CircuitActor, spec: EnvSpec, members: int, episodes: int, seed: int) -> None:
+def _serve(conn: Connection, actor: CircuitActor, spec: EnvSpec, episodes: int, seeds: list[int]) -> None:
     """A worker: one `_Batch` on the CPU, answering ('scores', thetas) and ('skip', rounds) until None."""
     torch.set_num_threads(1)
     batch = None
     try:
-        batch = _Batch(actor, spec, members, episodes, seed, torch.device("cpu"))
+        batch = _Batch(actor, spec, episodes, seeds, torch.device("cpu"))
         conn.send(("ready", None))
         while (message := conn.recv()) is not None:
             command, argument = message
@@ -81,10 +81,12 @@ class PopulationRollout:
     """Mean episode return of each population member over `episodes` episodes; counts every env step.
 
     `workers=None` uses one process per core (up to the population size), `workers=0` runs in-process.
+    With `common_episodes`, every member plays the same `episodes` episodes each round (common random numbers:
+    members are ranked on their weights, not on their luck with the initial states and targets).
     """
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None,
-                 device: torch.device):
+                 device: torch.device, common_episodes: bool = False):
         workers = min(population, os.cpu_count() or 1) if workers is None else min(workers, population)
         if workers < 0:
             raise ValueError(f"workers must be >= 0, got {workers}")
@@ -95,16 +97,18 @@ class PopulationRollout:
         self.rounds = 0  # episodes each environment has run
         self._local: _Batch | None = None
         self._shards: list[tuple[slice, Connection, BaseProcess]] = []
+        seeds = [seed + (e if common_episodes else member * episodes + e)
+                 for member in range(population) for e in range(episodes)]
         if workers == 0:
-            self._local = _Batch(actor, spec, population, episodes, seed, device)
+            self._local = _Batch(actor, spec, episodes, seeds, device)
             return
         context, cpu_actor = _context("forkserver"), copy.deepcopy(actor).cpu()  # workers step on the CPU
         bounds = np.linspace(0, population, workers + 1).round().astype(int)
         try:
             for lo, hi in itertools.pairwise(bounds):
                 mine, theirs = context.Pipe()
-                process = context.Process(target=_serve, args=(theirs, cpu_actor, spec, hi - lo, episodes,
-                                                               seed + lo * episodes), daemon=True)
+                process = context.Process(target=_serve, args=(theirs, cpu_actor, spec, episodes,
+                                                               seeds[lo * episodes : hi * episodes]), daemon=True)
                 process.start()
                 theirs.close()
                 self._shards.append((slice(lo, hi), mine, process))

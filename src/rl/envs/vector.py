@@ -154,14 +154,14 @@ class _Slice:
         self.envs, self.arrays = [], {}
 
 
-def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int, seed: int,
+def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int, seeds: list[int],
             go: Semaphore, done: Semaphore, conn: Connection) -> None:
     """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`.
     States travel over `conn` (rarely: at checkpoints), and so does a failure's traceback."""
     shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
     try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
-        envs = _Slice(spec, range(seed + lo, seed + hi), _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
+        envs = _Slice(spec, seeds, _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
         done.release()
         while True:
             if not go.acquire(timeout=_POLL_S):
@@ -214,7 +214,8 @@ def _release(processes: list[BaseProcess], gos: list[Semaphore], conns: list[Con
 
 
 class VectorEnv:
-    """`n_envs` swimmers for `spec`; environment k is seeded `seed + k`, whatever the number of workers.
+    """`n_envs` swimmers for `spec`; environment k is seeded `seed + k` (or `seed[k]`, given one seed per
+    environment, as for episodes shared by a population), whatever the number of workers.
 
     `workers=None` uses min(n_envs, cpu count) processes; `workers=0` steps all environments in this process.
     Start-up: the first forkserver VectorEnv of a process waits ~1.5 s for the server's imports, later ones
@@ -222,10 +223,13 @@ class VectorEnv:
     by themselves if this process dies.
     """
 
-    def __init__(self, spec: EnvSpec, n_envs: int, seed: int = 0, workers: int | None = None,
+    def __init__(self, spec: EnvSpec, n_envs: int, seed: int | Sequence[int] = 0, workers: int | None = None,
                  start_method: str = "forkserver"):
         if n_envs < 1:
             raise ValueError(f"n_envs must be >= 1, got {n_envs}")
+        seeds = list(range(seed, seed + n_envs)) if isinstance(seed, int) else [int(s) for s in seed]
+        if len(seeds) != n_envs:
+            raise ValueError(f"{len(seeds)} seeds for {n_envs} environments")
         workers = min(n_envs, os.cpu_count() or 1) if workers is None else min(workers, n_envs)
         if workers < 0:
             raise ValueError(f"workers must be >= 0, got {workers}")
@@ -233,7 +237,7 @@ class VectorEnv:
         header = _header_size(workers)
         self._shm = SharedMemory(create=True, size=header + sum(_nbytes(*entry) for entry in _layout(spec, n_envs).values()))
         self._arrays = _views(self._shm.buf, spec, n_envs, header)
-        self._local = _Slice(spec, range(seed, seed + n_envs), self._arrays) if workers == 0 else None
+        self._local = _Slice(spec, seeds, self._arrays) if workers == 0 else None
         context = _context(start_method)
         self._done = context.Semaphore(0)
         self._gos: list[Semaphore] = []
@@ -245,7 +249,8 @@ class VectorEnv:
         for index, (lo, hi) in enumerate(itertools.pairwise(bounds)):
             go, (ours, theirs) = context.Semaphore(0), context.Pipe()
             process = context.Process(target=_worker, name=f"swim-envs-{lo}-{hi}", daemon=True,
-                                      args=(spec, self._shm.name, n_envs, header, index, lo, hi, seed, go, self._done, theirs))
+                                      args=(spec, self._shm.name, n_envs, header, index, lo, hi, seeds[lo:hi], go, self._done,
+                                            theirs))
             process.start()
             theirs.close()
             self._gos.append(go)
