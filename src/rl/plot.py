@@ -26,6 +26,7 @@ from .trainer import Run, RunConfig
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
 LINE_STYLES = ["-", "--", ":", "-."]  # past 8 groups the colours repeat with another line style
 X_COLUMNS = {"steps": "train/steps", "seconds": "train/seconds"}
+SEED_KEYS = ("seed", "compile.seed")  # replicates: a sweep seeds a circuit's random init with the run's seed
 
 
 def _flat(config: dict, prefix: str = "") -> dict[str, str]:
@@ -46,7 +47,8 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
         if not run.log_path.exists():
             raise CircuitError(Location(str(run.path)), "not a run directory with a log (log.csv is missing)")
         runs.append(run)
-        configs.append({k: v for k, v in _flat(RunConfig.load(run.config_path, device="cpu").to_dict()).items() if k != "seed"})
+        flat = _flat(RunConfig.load(run.config_path, device="cpu").to_dict())
+        configs.append({k: v for k, v in flat.items() if k not in SEED_KEYS})
     shared = set.intersection(*(set(c) for c in configs))  # settings of one algorithm are not compared with another's
     varying = sorted((k for k in shared if len({c[k] for c in configs}) > 1), key=lambda k: (k != "algo", k))
     groups: dict[str, list[Run]] = {}

@@ -17,7 +17,7 @@ def runs(tmp_path_factory):
         for seed in (0, 1):
             settings = {"population": 4, "episodes": 1, "workers": 0, "sigma": sigma}
             config = RunConfig(algo="cmaes", circuit=str(SWIMMER), env={"links": 4, "time_limit": 0.3}, steps=80, epoch_steps=40,
-                               seed=seed, test_episodes=1, algo_config=settings)
+                               seed=seed, test_episodes=1, algo_config=settings, compile={"seed": seed})  # as sweeps seed
             out.append(train(config, root / f"s{sigma}-{seed}", progress=False).path)
     return out
 
