@@ -8,6 +8,14 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # headless, before anything imports d
 
 ROOT = Path(__file__).resolve().parents[1]
 SWIMMER = ROOT / "connectomes" / "swimmer.yaml"
+SWEEP_BASE = f"""\
+base:
+  circuit: {SWIMMER}
+  env: {{links: 4, time_limit: 0.3}}
+  steps: 80
+  epoch_steps: 40
+  test_episodes: 2
+"""  # a sweep file's base of tiny runs: 10-step episodes, two epochs
 
 
 @pytest.fixture

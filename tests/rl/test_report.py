@@ -5,26 +5,21 @@ import re
 import pytest
 from matplotlib.image import imread
 
-from conftest import SWIMMER
+from conftest import SWEEP_BASE
 from ncap_graph.cli import run_cli
 from rl.report import Estimate, Study, effects, report_main
 from rl.sweep import read_summary, sweep_main
 
-SWEEP = f"""\
+SWEEP = """\
 name: tiny
 description: search algorithms with and without sign constraints
-base:
-  circuit: {SWIMMER}
-  env: {{links: 4, time_limit: 0.3}}
-  steps: 80
-  epoch_steps: 40
-  test_episodes: 2
-  algo_config: {{population: 4}}
+""" + SWEEP_BASE + """\
+  algo_config: {population: 4}
 grid:
   algo: [cmaes, es]
   compile.sign_constraints: [true, false]
 seeds: 2
-evaluate: {{links: [4, 5], viscosity: [0.0], episodes: 1}}
+evaluate: {links: [4, 5], viscosity: [0.0], episodes: 1}
 """
 
 

@@ -6,7 +6,7 @@ from io import StringIO
 
 import pytest
 
-from conftest import SWIMMER
+from conftest import SWEEP_BASE
 from ncap_graph import CircuitError
 from ncap_graph.cli import run_cli
 from rl import sweep as sweep_module
@@ -25,14 +25,7 @@ from rl.sweep import (
 )
 from rl.trainer import Run, RunConfig, train
 
-BASE = f"""\
-base:
-  circuit: {SWIMMER}
-  env: {{links: 4, time_limit: 0.3}}
-  steps: 80
-  epoch_steps: 40
-  test_episodes: 2
-"""
+BASE = SWEEP_BASE
 TINY = BASE + """\
 grid:
   compile.sign_constraints: [true, false]
