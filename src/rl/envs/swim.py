@@ -12,7 +12,6 @@ import math
 import dm_env
 import numpy as np
 from dm_control.suite import swimmer
-from dm_control.utils import rewards
 
 from .spec import EnvSpec
 
@@ -47,17 +46,26 @@ class Swim(swimmer.Swimmer):
         for name in ("target", "target_default", "target_highlight"):
             physics.named.model.mat_rgba[name, "a"] = 0
         draw_medium(physics, self.spec, self.random)
+        # where the head velocimeter's y component sits in sensordata: its negative is the forward speed
+        self.forward_index = int(physics.model.sensor_adr[physics.model.name2id("head_vel", "sensor")]) + 1
 
     def get_observation(self, physics: swimmer.Physics) -> collections.OrderedDict[str, np.ndarray]:
         """Body-only observation: no target direction, the task is to swim, not to reach."""
         return collections.OrderedDict(joints=physics.joints(), body_velocities=physics.body_velocities())
 
     def get_reward(self, physics: swimmer.Physics) -> float:
-        """1 at or above `desired_speed` forward, falling linearly to 0 at standstill or backwards."""
-        forward = -physics.named.data.sensordata["head_vel"][1]
+        """1 at or above `desired_speed` forward, falling linearly to 0 at standstill or backwards.
+
+        This is dm_control's `tolerance(forward, bounds=(speed, inf), margin=speed, sigmoid='linear',
+        value_at_margin=0)` written out with the same float operations, so bit-identical (tested): the library
+        call and the named sensor lookup cost ~25 µs a step, a fifth of the whole step.
+        """
+        forward = -float(physics.data.sensordata[self.forward_index])
         speed = self.spec.desired_speed
-        return float(rewards.tolerance(forward, bounds=(speed, float("inf")), margin=speed, value_at_margin=0.0,
-                                       sigmoid="linear"))
+        if forward >= speed:
+            return 1.0
+        distance = (speed - forward) / speed
+        return 1.0 - distance if abs(distance) < 1 else 0.0
 
 
 def flatten_observation(time_step: dm_env.TimeStep, step_index: int, max_steps: int) -> np.ndarray:
