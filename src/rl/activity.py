@@ -29,7 +29,7 @@ from ncap_graph.errors import Location
 
 from .envs import EnvSpec
 from .envs.spec import CONTROL_TIMESTEP
-from .plot import PALETTE
+from .plot import PALETTE, png_bytes
 from .policies import CircuitActor
 
 FORMAT = "ncap-activity/1"  # marks an npz written by `ncap-play --record`
@@ -217,10 +217,7 @@ def plot_activity(recording: Recording, steps: slice) -> bytes:
     axes[-1].set_xlabel("time (s)")
     fig.suptitle(f"{recording.circuit}, {recording.links} links, checkpoint {recording.checkpoint}: "
                  f"steps {index[0]}-{index[-1]} of {recording.steps}, head = joint 0", fontsize=10)
-    buffer = BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    return buffer.getvalue()
+    return png_bytes(fig)
 
 
 def parse_steps(text: str, total: int) -> slice:

@@ -14,7 +14,6 @@ import math
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from io import BytesIO
 from pathlib import Path
 
 import matplotlib
@@ -29,7 +28,7 @@ from .checkpoints import load_policy
 from .envs import EnvSpec, flatten_observation, make_env
 from .envs.navigate import target_radius
 from .envs.spec import TARGETS
-from .plot import PALETTE
+from .plot import PALETTE, png_bytes
 
 
 @dataclass(frozen=True)
@@ -113,10 +112,7 @@ def plot_paths(paths: Sequence[SwimPath], title: str) -> bytes:
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    buffer = BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    return buffer.getvalue()
+    return png_bytes(fig)
 
 
 def paths_main(argv: Sequence[str] | None = None) -> int:

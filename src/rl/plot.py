@@ -93,6 +93,13 @@ def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
+    return png_bytes(fig)
+
+
+def png_bytes(fig) -> bytes:
+    """A finished figure as PNG bytes, the figure closed (pyplot keeps every open one alive)."""
+    import matplotlib.pyplot as plt
+
     buffer = BytesIO()
     fig.savefig(buffer, format="png")
     plt.close(fig)

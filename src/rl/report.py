@@ -18,7 +18,6 @@ import textwrap
 from collections import Counter
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from io import BytesIO
 from pathlib import Path
 
 import matplotlib
@@ -31,7 +30,7 @@ from ncap_graph.artifact import atomic_write_bytes
 from ncap_graph.cli import run_cli
 from ncap_graph.errors import Location, did_you_mean
 
-from .plot import PALETTE, plot_groups
+from .plot import PALETTE, plot_groups, png_bytes
 from .sweep import read_summary
 from .trainer import Run
 
@@ -191,10 +190,7 @@ def score_chart(study: Study) -> bytes:
     ax.grid(axis="x", alpha=0.3)
     ax.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, frameon=False)
     fig.tight_layout()
-    buffer = BytesIO()
-    fig.savefig(buffer, format="png")
-    plt.close(fig)
-    return buffer.getvalue()
+    return png_bytes(fig)
 
 
 # ------------------------------------------------------------------------------------------------ the page

@@ -18,7 +18,7 @@ import sys
 from collections.abc import Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
-from io import BytesIO, StringIO
+from io import StringIO
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -33,6 +33,7 @@ from ncap_graph.errors import Location
 from .checkpoints import NotTransferable, Policy, checkpoint_step, load_policy
 from .envs import EnvSpec
 from .envs.vector import _context  # forkserver (spawn where there is none), as the environment workers
+from .plot import png_bytes
 from .trainer import Run, RunConfig, TrainingError, evaluate
 
 if TYPE_CHECKING:  # matplotlib loads only to draw: the pool's workers never import it
@@ -235,9 +236,7 @@ def heatmap_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
 
 def heatmap(rows: Sequence[Mapping[str, Any]]) -> bytes:
     """PNG bytes of `heatmap_figure(rows)`."""
-    buffer = BytesIO()
-    heatmap_figure(rows).savefig(buffer, format="png")
-    return buffer.getvalue()
+    return png_bytes(heatmap_figure(rows))
 
 
 def _csv(rows: Sequence[Mapping[str, Any]]) -> bytes:
