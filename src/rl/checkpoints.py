@@ -37,6 +37,7 @@ class Policy:
     config: RunConfig  # the run's training config
     spec: EnvSpec  # the environment the policy acts in (the training one, or the transfer target)
     module: torch.nn.Module  # the CircuitActor or the MLP actor
+    step: int | None  # the checkpoint's step; None: the untrained policy
 
 
 def checkpoint_step(run: Run, checkpoint: str) -> int | None:
@@ -68,7 +69,7 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
         module.load_state_dict(run.load_checkpoint(step)["policy"])
     spec = EnvSpec.from_dict({**config.env, **(env or {})})
     if spec.links == config.env_spec.links:
-        return Policy(_acting(module), config, spec, module)
+        return Policy(_acting(module), config, spec, module, step)
     where = Location(str(run.config_path), None, "links")
     if not isinstance(module, CircuitActor):
         raise NotTransferable(where, f"an MLP trained on {config.env_spec.links} links cannot read a {spec.links}-link body",
@@ -85,7 +86,7 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
         raise NotTransferable(where, f"the circuit's parameters differ on {spec.links} links",
                               f"trained {sorted(trained)}, recompiled {sorted(actor.circuit.parameter_names)}")
     set_weights(actor.circuit, trained)
-    return Policy(_acting(actor), config, spec, actor)
+    return Policy(_acting(actor), config, spec, actor, step)
 
 
 def _acting(module: torch.nn.Module) -> Callable[[np.ndarray], np.ndarray]:

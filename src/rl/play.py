@@ -21,7 +21,7 @@ from ncap_graph.cli import run_cli
 from ncap_graph.errors import Location
 
 from .activity import ActivityRecorder
-from .checkpoints import checkpoint_step, load_policy
+from .checkpoints import load_policy
 from .envs import EnvSpec, flatten_observation, make_env
 from .trainer import Run
 
@@ -126,8 +126,7 @@ def play_main(argv: Sequence[str] | None = None) -> int:
         print(f"episode {k}: {score:.1f}")
     print(f"mean: {np.mean(scores):.1f}")
     if recorder is not None:
-        step = checkpoint_step(Run(args.run), args.checkpoint)
-        recording = recorder.recording(str(args.run), "none" if step is None else str(step), args.seed)
+        recording = recorder.recording(str(args.run), "none" if policy.step is None else str(policy.step), args.seed)
         atomic_write_bytes(Path(args.record), recording.to_npz())
     for path in (args.video, args.record):
         if path:
