@@ -123,9 +123,9 @@ class _Slice:
             a["resets"][k], a["terminations"][k] = ended, ended and time_step.discount == 0
             a["episode_scores"][k] = self.scores[k] if ended else math.nan
             a["episode_lengths"][k] = self.steps[k] if ended else 0
-            if self.metric_names:
-                metrics = env.task.episode_metrics(env.physics) if ended else {}
-                a["episode_metrics"][k] = [metrics.get(name, math.nan) for name in self.metric_names]
+            if self.metric_names:  # read from the task only when its episode ends
+                metrics = env.task.episode_metrics(env.physics) if ended else None
+                a["episode_metrics"][k] = [metrics[name] for name in self.metric_names] if metrics else math.nan
             if ended:
                 self._begin(k)
             else:
