@@ -32,7 +32,7 @@ from ncap_graph.errors import Location
 
 from .checkpoints import NotTransferable, Policy, checkpoint_step, load_policy
 from .envs import EnvSpec
-from .envs.vector import _context  # forkserver (spawn where there is none), as the environment workers
+from .envs.vector import process_context  # forkserver (spawn where there is none), as the environment workers
 from .plot import png_bytes
 from .trainer import Run, RunConfig, TrainingError, evaluate
 
@@ -173,7 +173,7 @@ def transfer_rows(runs: Sequence[str | Path], links: Sequence[int], viscosities:
     workers = min(workers, len(cells))
     media = len(cells) // (len(runs) * len(links))
     chunk = max(1, min(media, math.ceil(len(cells) / workers)))  # a body's media together: one policy load per body
-    with ProcessPoolExecutor(workers, mp_context=_context("forkserver"), initializer=_start_worker) as pool:
+    with ProcessPoolExecutor(workers, mp_context=process_context(), initializer=_start_worker) as pool:
         return list(pool.map(_score, cells, chunksize=chunk))
 
 

@@ -45,6 +45,8 @@ class FinishedEpisodes:
 
     def add(self, result: StepResult) -> None:
         ended = result.resets
+        if not ended.any():
+            return
         self.scores.extend(result.episode_scores[ended].tolist())
         self.lengths.extend(result.episode_lengths[ended].tolist())
         self.metrics.extend(result.episode_metrics[ended])

@@ -23,7 +23,7 @@ import torch
 
 from ..envs import EnvSpec, VectorEnv
 from ..envs.navigate import summarize
-from ..envs.vector import _context
+from ..envs.vector import process_context
 from ..policies import CircuitActor
 
 
@@ -102,7 +102,7 @@ class PopulationRollout:
         if workers == 0:
             self._local = _Batch(actor, spec, episodes, seeds, device)
             return
-        context, cpu_actor = _context("forkserver"), copy.deepcopy(actor).cpu()  # workers step on the CPU
+        context, cpu_actor = process_context(), copy.deepcopy(actor).cpu()  # workers step on the CPU
         bounds = np.linspace(0, population, workers + 1).round().astype(int)
         try:
             for lo, hi in itertools.pairwise(bounds):

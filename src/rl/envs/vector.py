@@ -188,13 +188,14 @@ def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, 
         shm.close()
 
 
-def _context(start_method: str) -> mp.context.BaseContext:
-    """The start context; forkserver preloads this module so each worker forks with dm_control imported."""
+def process_context(start_method: str = "forkserver", preload: str = __name__) -> mp.context.BaseContext:
+    """The start context for worker processes; a forkserver (spawn where there is none) preloads `preload`,
+    by default this module, so each worker forks with dm_control and torch already imported."""
     if start_method == "forkserver" and "forkserver" not in mp.get_all_start_methods():
         start_method = "spawn"
     context = mp.get_context(start_method)
     if start_method == "forkserver":
-        context.set_forkserver_preload([__name__])
+        context.set_forkserver_preload([preload])
     return context
 
 
@@ -238,7 +239,7 @@ class VectorEnv:
         self._shm = SharedMemory(create=True, size=header + sum(_nbytes(*entry) for entry in _layout(spec, n_envs).values()))
         self._arrays = _views(self._shm.buf, spec, n_envs, header)
         self._local = _Slice(spec, seeds, self._arrays) if workers == 0 else None
-        context = _context(start_method)
+        context = process_context(start_method)
         self._done = context.Semaphore(0)
         self._gos: list[Semaphore] = []
         self._conns: list[Connection] = []

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import contextlib
 import json
-import multiprocessing as mp
 import os
 import signal
 import sys
@@ -25,6 +24,7 @@ import torch
 from ncap_graph.artifact import atomic_write_bytes
 
 from ..checkpoints import load_policy
+from ..envs.vector import process_context
 from ..trainer import TEST_SEED_OFFSET, Run, RunConfig, evaluate, train
 from .file import PlannedRun
 
@@ -123,10 +123,7 @@ class LocalBackend:
 
     def __init__(self, capacity: int):
         self.capacity = capacity
-        method = "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
-        self.context = mp.get_context(method)
-        if method == "forkserver":
-            self.context.set_forkserver_preload([__name__])
+        self.context = process_context(preload=__name__)
         self.processes: dict[str, BaseProcess] = {}
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
