@@ -58,7 +58,7 @@ class Swim(swimmer.Swimmer):
 
         This is dm_control's `tolerance(forward, bounds=(speed, inf), margin=speed, sigmoid='linear',
         value_at_margin=0)` written out with the same float operations, so bit-identical (tested): the library
-        call and the named sensor lookup cost ~25 µs a step, a fifth of the whole step.
+        call and the named sensor lookup cost ~17 µs of a swimmer's ~84 µs step.
         """
         forward = -float(physics.data.sensordata[self.forward_index])
         speed = self.spec.desired_speed
