@@ -17,20 +17,24 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from rl.algos.ddpg import D4PGConfig
 from rl.trainer import RunConfig, train
 
 GOALS = {"ppo": 5_000, "es": 15_000, "cmaes": 15_000, "d4pg": 330}
 RUNS = {  # name: (algo, model)
     "cmaes": ("cmaes", "circuit"), "es": ("es", "circuit"), "ppo": ("ppo", "circuit"), "ppo-mlp": ("ppo", "mlp"),
-    "d4pg": ("d4pg", "circuit"),  # one update per step after 1e4 random steps: use --steps >= 3e4
+    "d4pg": ("d4pg", "circuit"),  # one update per step after 1e4 random steps: use --steps >= 2e4
 }
 
 
 def training(name: str, links: int, steps: int, out: Path) -> dict[str, Any]:
+    """One run's mean steps/s over its epochs; D4PG's first epoch is its random warm-up, left out of the mean."""
     algo, model = RUNS[name]
-    config = RunConfig(algo=algo, model=model, env={"links": links}, steps=steps, epoch_steps=steps // 2, test_episodes=1)
+    warmup = D4PGConfig().warmup_steps if algo == "d4pg" else 0
+    epoch_steps = warmup or steps // 2
+    config = RunConfig(algo=algo, model=model, env={"links": links}, steps=steps, epoch_steps=epoch_steps, test_episodes=1)
     rows = train(config, out / f"{name}-{links}", progress=False).read_log()
-    rates = [float(r["train/steps_per_second"]) for r in rows]
+    rates = [float(r["train/steps_per_second"]) for r in rows][1 if warmup else 0:]
     score = round(float(rows[-1]["test/episode_score/mean"]), 1)
     return {"steps_per_second": round(statistics.mean(rates), 1), "epochs": rates, "score": score}
 

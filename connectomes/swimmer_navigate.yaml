@@ -16,9 +16,11 @@ description: |
   head's B-neuron and stops the wave; held commands on the 6-link swimmer (body weights 1) turn it at
   0.36 rad/s through a turn weight of 0.7, 0.24 at 0.8, 0.05 at 0.9 and not at all at 1; 0.8 reached
   the most targets.
-  Most targets missed are far ones the swimmer runs out of time for, so the body's shared weights start
-  sharper than the swimmer's (1.5: proprioception and both muscle weights): squarer B-neuron and muscle
-  waves swim at 0.084 m/s instead of 0.075.
+  Most targets missed are far ones the swimmer runs out of time for, so both muscle weights start sharper
+  than the swimmer's (1.5): squarer muscle waves swim faster. Proprioception stays at the swimmer's 1:
+  at 1.5 a B-neuron saturates once the joint in front bends by 2/3 of its limit, and a body coiled
+  towards a target held beside it (the turn command pinned at 1) latched, every joint bent fully to one
+  side and each B-neuron held on by the bend in front, so the swimmer stalled on the spot.
 reference: the official NCAP code's hand-set navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
@@ -36,7 +38,6 @@ neurons:
   speed:    {role: hidden, activation: graded, bias: 0.5, module: speed_control, label: s, doc: "clamp(0.5 + 5 |y|)"}
 
 groups:
-  bneuron_prop:  {sign: excitatory, init: 1.5, doc: previous joint's stretch onto B-neurons}
   muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
   muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
   bneuron_turn:  {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}

@@ -8,7 +8,7 @@ description: |
   target's offset to the right of the nose and |y| its distance along the body (|y| = relu(y) + relu(-y),
   through one shared weight). Initialised as the hand-set controller of swimmer_navigate.yaml, within
   the CMA-ES box (|w| <= 4): right = clamp(4 x), left = clamp(-4 x), speed = clamp(0.5 + 4 |y|), and its
-  sharper body weights (1.5 for proprioception and both muscle weights).
+  body (muscle weights 1.5, proprioception 1).
 reference: the official NCAP code's learned navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
@@ -27,7 +27,6 @@ neurons:
   speed:    {role: hidden, activation: graded, module: speed_control, label: s}
 
 groups:
-  bneuron_prop:  {sign: excitatory, init: 1.5, doc: previous joint's stretch onto B-neurons}
   muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
   muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
   bneuron_turn: {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}

@@ -139,6 +139,12 @@ def _rollout(workers: int, n_envs: int = 3, seed: int = 7, steps: int = 25) -> t
         return first, [env.step(a) for a in actions]
 
 
+def test_a_single_environment_steps_in_process_unless_asked():
+    with VectorEnv(SHORT, n_envs=1) as alone, VectorEnv(SHORT, n_envs=1, workers=1) as asked:
+        assert (alone.workers, asked.workers) == (0, 1)
+        assert np.array_equal(alone.reset(), asked.reset())
+
+
 def test_workers_match_in_process_stepping_bit_for_bit():
     first, sequential = _rollout(workers=0)
     first_2, parallel = _rollout(workers=2)

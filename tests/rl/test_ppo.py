@@ -156,6 +156,23 @@ def test_same_seed_same_run_other_seed_other_run(make: Make):
     assert results[0] != results[2]
 
 
+def test_updates_use_a_thread_per_waiting_worker_and_stay_reproducible(make: Make, monkeypatch: pytest.MonkeyPatch):
+    threads_seen: list[int] = []
+    update = PPO._update
+
+    def counting(self: PPO, segment):
+        threads_seen.append(torch.get_num_threads())
+        return update(self, segment)
+
+    monkeypatch.setattr(PPO, "_update", counting)
+    first, second = make(0, workers=2), make(0, workers=2)
+    assert first.update_threads == 2 and make(0, workers=2, update_threads=1).update_threads == 1
+    assert first.train(512) == second.train(512)
+    _assert_same(first, second)
+    assert threads_seen == [2, 2, 2, 2]  # two segments each: learning on 2 threads while 2 workers wait
+    assert torch.get_num_threads() == 1  # collection is back on one
+
+
 def test_checkpoint_restores_actions_and_resumes_the_same_run(make: Make):
     original = make(0)
     original.train(512)

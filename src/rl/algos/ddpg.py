@@ -27,7 +27,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import MLP, ObservationNormalizer
-from .base import FinishedEpisodes, deterministic_actions, epoch_metrics, trainable
+from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, learner_threads, trainable
 
 
 @dataclass
@@ -35,7 +35,7 @@ class DDPGConfig:
     """Hyperparameters; the defaults are tonic's DDPG with the seed's discount."""
 
     n_envs: int = 1  # tonic trains off-policy with one environment
-    workers: int | None = None  # environment processes; None: one per core up to n_envs, 0: in-process
+    workers: int | None = None  # environment processes; None: one per core up to n_envs (none for one), 0: in-process
     replay_size: int = 1_000_000
     batch_size: int = 100
     steps_between_updates: int = 50  # environment steps (all environments counted) between update blocks
@@ -52,6 +52,7 @@ class DDPGConfig:
     v_min: float = -150.0
     v_max: float = 150.0
     n_step: int = 1  # rewards summed per transition before bootstrapping
+    update_threads: int | None = None  # torch threads while learning; None: one per environment worker (they wait meanwhile)
 
 
 @dataclass
@@ -191,13 +192,13 @@ class DDPG:
             target.requires_grad_(False)
         self.support = torch.linspace(config.v_min, config.v_max, config.atoms, device=self.device)
         self.actor_parameters = trainable(actor)
-        # foreach: one kernel per step for all tensors (the default only on CUDA); ~0.3 ms less per update on the CPU
-        self.actor_optimizer = torch.optim.Adam(self.actor_parameters, lr=config.actor_lr, foreach=True)
-        self.critic_optimizer = torch.optim.Adam(trainable(self.critic), lr=config.critic_lr, foreach=True)
+        self.actor_optimizer = adam(self.actor_parameters, config.actor_lr)
+        self.critic_optimizer = adam(trainable(self.critic), config.critic_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.replay = Replay(config.replay_size, spec.obs_size, spec.action_size, self.device)
         self.action_size = spec.action_size
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
+        self.update_threads = self.env.workers if config.update_threads is None else config.update_threads
         self.observations = self.env.reset()
         self.window: deque[Step] = deque(maxlen=config.n_step)
         self.env_steps = 0
@@ -215,7 +216,8 @@ class DDPG:
             self._interact(episodes)
             while self.blocks < self._blocks_due():
                 self.blocks += 1
-                updates.extend(self._update() for _ in range(self.config.updates_per_step_block))
+                with learner_threads(self.update_threads):
+                    updates.extend(self._update() for _ in range(self.config.updates_per_step_block))
         return epoch_metrics(updates, episodes)
 
     def _blocks_due(self) -> int:

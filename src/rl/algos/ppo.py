@@ -18,7 +18,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import Critic, GaussianActor, ObservationNormalizer
-from .base import FinishedEpisodes, deterministic_actions, epoch_metrics, trainable
+from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, learner_threads, trainable
 
 
 @dataclass
@@ -39,6 +39,7 @@ class PPOConfig:
     max_grad_norm: float | None = None  # tonic clips no gradients; 0.5 is the usual choice when clipping
     entropy_coef: float = 0.0
     normalize_advantages: bool = True
+    update_threads: int | None = None  # torch threads while learning; None: one per environment worker (they wait meanwhile)
 
 
 @dataclass
@@ -84,10 +85,11 @@ class PPO:
         self.device = torch.device(device)
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
-        self.actor_optimizer = torch.optim.Adam(trainable(actor), lr=config.actor_lr)
-        self.critic_optimizer = torch.optim.Adam(trainable(critic), lr=config.critic_lr)
+        self.actor_optimizer = adam(trainable(actor), config.actor_lr)
+        self.critic_optimizer = adam(trainable(critic), config.critic_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
+        self.update_threads = self.env.workers if config.update_threads is None else config.update_threads
         self.observations = self.env.reset()
         self.env_steps = 0
 
@@ -98,7 +100,8 @@ class PPO:
         episodes = FinishedEpisodes(self.env.spec)
         while self.env_steps < target:
             segment = self._collect(episodes)
-            updates.append(self._update(segment))
+            with learner_threads(self.update_threads):
+                updates.append(self._update(segment))
         return epoch_metrics(updates, episodes)
 
     def _collect(self, episodes: FinishedEpisodes) -> Segment:

@@ -218,7 +218,8 @@ class VectorEnv:
     """`n_envs` swimmers for `spec`; environment k is seeded `seed + k` (or `seed[k]`, given one seed per
     environment, as for episodes shared by a population), whatever the number of workers.
 
-    `workers=None` uses min(n_envs, cpu count) processes; `workers=0` steps all environments in this process.
+    `workers=None` uses min(n_envs, cpu count) processes, none for a single environment (a lone worker only
+    adds a round trip per step: 213 against 86 µs); `workers=0` steps all environments in this process.
     Start-up: the first forkserver VectorEnv of a process waits ~1.5 s for the server's imports, later ones
     ~0.1 s; compiling each MuJoCo model adds ~60 ms per environment, spread over the workers. Workers exit
     by themselves if this process dies.
@@ -231,7 +232,7 @@ class VectorEnv:
         seeds = list(range(seed, seed + n_envs)) if isinstance(seed, int) else [int(s) for s in seed]
         if len(seeds) != n_envs:
             raise ValueError(f"{len(seeds)} seeds for {n_envs} environments")
-        workers = min(n_envs, os.cpu_count() or 1) if workers is None else min(workers, n_envs)
+        workers = (min(n_envs, os.cpu_count() or 1) if n_envs > 1 else 0) if workers is None else min(workers, n_envs)
         if workers < 0:
             raise ValueError(f"workers must be >= 0, got {workers}")
         self.spec, self.n_envs, self.workers = spec, n_envs, workers
