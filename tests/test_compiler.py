@@ -221,3 +221,26 @@ def test_per_sample_weights_evaluate_a_population_in_one_call():
         with torch.no_grad():
             module.theta.copy_(population[k])
         torch.testing.assert_close(together[k], module.run(x0[k : k + 1])[0], rtol=0, atol=1e-6)
+
+
+def test_saturated_slope_passes_gradient_through_clamped_units_and_leaves_outputs_alone():
+    compiled = compile_circuit(SWIMMER, joints=5)
+    module = compiled.module
+    joint_pos = torch.rand(64, 5) * 2 - 1
+    timesteps = torch.randint(0, 1000, (64, 1)).float()
+    x0 = module.encode(joint_pos, timesteps)
+    contra = module.parameter_names.index("muscle_contra")
+
+    def outputs_and_gradient(slope: float) -> tuple[torch.Tensor, torch.Tensor]:
+        module.saturated_slope = slope
+        module.theta.grad = None
+        out = module.run(x0)
+        out.sum().backward()
+        return out.detach(), module.theta.grad.clone()
+
+    exact_out, exact = outputs_and_gradient(0.0)
+    leaky_out, leaky = outputs_and_gradient(0.1)
+    assert torch.equal(exact_out, leaky_out)
+    # at the constant init a muscle's contralateral input only ever pushes it below 0: no exact gradient
+    assert exact[contra] == 0 and leaky[contra] != 0
+    assert torch.equal(exact != 0, (leaky != 0) & (exact != 0))  # the slope adds gradient, never removes it

@@ -26,27 +26,28 @@ _SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "
 
 class _Graded(torch.autograd.Function):
     """clamp(x, 0, 1) with torch.clamp's gradient (passed where 0 <= x <= 1, bounds included, as in
-    the seed) at half the cost of clamp's own backward."""
+    the seed) at half the cost of clamp's own backward; where x is clamped, `slope` times the gradient
+    passes instead of none (a surrogate gradient: 0 is clamp's)."""
 
     @staticmethod
-    def forward(ctx, x: Tensor) -> Tensor:
+    def forward(ctx, x: Tensor, slope: float) -> Tensor:
         y = x.clamp(0.0, 1.0)
-        ctx.save_for_backward((y == x).to(x.dtype))
+        inside = (y == x).to(x.dtype)
+        ctx.save_for_backward(inside if slope == 0.0 else inside * (1.0 - slope) + slope)
         return y
 
     @staticmethod
     @torch.autograd.function.once_differentiable
-    def backward(ctx, grad: Tensor) -> Tensor:
-        (inside,) = ctx.saved_tensors
-        return grad * inside
+    def backward(ctx, grad: Tensor) -> tuple[Tensor, None]:
+        (passed,) = ctx.saved_tensors
+        return grad * passed, None
 
 
-def _graded(x: Tensor) -> Tensor:
-    return _Graded.apply(x) if x.requires_grad else x.clamp(0.0, 1.0)
+def _graded(x: Tensor, slope: float) -> Tensor:
+    return _Graded.apply(x, slope) if x.requires_grad else x.clamp(0.0, 1.0)
 
 
-_ACTIVATE = {
-    "graded": _graded,
+_ACTIVATE = {  # graded: `_graded`, with the module's saturated slope
     "relu": torch.relu,
     "identity": lambda x: x,
     "tanh": torch.tanh,
@@ -80,7 +81,15 @@ class CircuitModule(nn.Module):
     left_control, speed_control, timesteps)` maps joint positions in [-1, 1] of shape (..., N) to
     outputs of shape (..., n_outputs). Learnable weights live in one vector `theta`; `params`
     addresses them by name.
+
+    `saturated_slope` is the share of the gradient a graded unit passes where it is clamped at 0 or
+    1: 0 (the default) is torch.clamp's exact gradient, as the seed's. Outputs never change with it.
+    A weight whose units are saturated wherever it acts gets no exact gradient at all (the swimmer's
+    head oscillator weight, whose B-neuron the oscillator drives to 1 or beyond), so gradient
+    learners cannot move it; a small slope lets them.
     """
+
+    saturated_slope: float = 0.0
 
     def __init__(self, plan: Plan, execution: Execution = "auto"):
         super().__init__()
@@ -305,12 +314,14 @@ class CircuitModule(nn.Module):
         self._weights_cache = self._population_cache = None
         return super()._apply(fn, recurse)
 
-    @staticmethod
-    def _activate(layer: _Layer, x: Tensor) -> Tensor:
+    def _activate(self, layer: _Layer, x: Tensor) -> Tensor:
         if len(layer.segments) == 1:
-            return _ACTIVATE[layer.segments[0][2]](x)
+            return self._activation(layer.segments[0][2], x)
         if not torch.is_grad_enabled():  # rollouts: activate each row range in place
             for start, end, activation in layer.segments:
                 _ACTIVATE_INPLACE[activation](x[start:end])
             return x
-        return torch.cat([_ACTIVATE[a](x[start:end]) for start, end, a in layer.segments])
+        return torch.cat([self._activation(a, x[start:end]) for start, end, a in layer.segments])
+
+    def _activation(self, name: str, x: Tensor) -> Tensor:
+        return _graded(x, self.saturated_slope) if name == "graded" else _ACTIVATE[name](x)

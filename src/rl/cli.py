@@ -55,6 +55,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--no-weight-sharing", action="store_true")
     p.add_argument("--unsigned", action="store_true")
     p.add_argument("--init", choices=("constant", "uniform"))
+    p.add_argument("--saturated-slope", type=float,
+                   help="circuit, PPO/DDPG/D4PG: gradient share through clamped graded units (default 0, exact; try 0.1)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="algorithm setting, e.g. population=16")
     p.add_argument("--tensorboard", action="store_true", help="also write a TensorBoard log (pip install .[tensorboard])")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -63,7 +65,8 @@ def _parser() -> argparse.ArgumentParser:
 
 def _overrides(args: argparse.Namespace) -> dict[str, Any]:
     data: dict[str, Any] = {}
-    for key in ("circuit", "algo", "model", "activation", "steps", "seed", "epoch_steps", "test_episodes", "threads", "device"):
+    for key in ("circuit", "algo", "model", "activation", "steps", "seed", "epoch_steps", "test_episodes", "threads", "device",
+                "saturated_slope"):
         if getattr(args, key) is not None:
             data[key] = getattr(args, key)
     if args.tensorboard:

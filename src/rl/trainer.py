@@ -65,6 +65,7 @@ class RunConfig:
     activation: str | None = None  # MLP actor activation: tanh for PPO, relu for DDPG/D4PG when unset
     action_std: float | None = None  # PPO's Gaussian noise: 0.1 fixed for the circuit (the seed's),
     learnable_std: bool | None = None  # 1.0 learnable for an MLP (tonic's policy head) when unset
+    saturated_slope: float = 0.0  # circuit, gradient learners: gradient share through clamped units (0: exact)
     steps: int = 1_000_000
     seed: int = 0
     epoch_steps: int = 20_000
@@ -78,6 +79,9 @@ class RunConfig:
             raise CircuitError(Location(key="algo"), f"unknown algorithm '{self.algo}'", did_you_mean(self.algo, ALGORITHMS))
         if self.model not in MODELS:
             raise CircuitError(Location(key="model"), f"unknown model '{self.model}'", did_you_mean(self.model, MODELS))
+        if not (isinstance(self.saturated_slope, (int, float)) and 0.0 <= self.saturated_slope <= 1.0):
+            raise CircuitError(Location(key="saturated_slope"),
+                               f"saturated_slope must be in [0, 1], got {self.saturated_slope!r}")
         for name in ("steps", "epoch_steps", "test_episodes", "threads"):
             if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
                 raise CircuitError(Location(key=name), f"{name} must be a positive integer, got {getattr(self, name)!r}")
@@ -136,7 +140,9 @@ def build_policy(config: RunConfig) -> tuple[nn.Module, ObservationNormalizer | 
     """The policy a run trains, acting on raw observations: the circuit actor, or the MLP actor and its normaliser."""
     spec, device = config.env_spec, torch.device(config.device)
     if config.model == "circuit":
-        return CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec).to(device), None
+        actor = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec)
+        actor.circuit.saturated_slope = config.saturated_slope
+        return actor.to(device), None
     normalizer = ObservationNormalizer(spec.obs_size)
     return mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer).to(device), normalizer
 

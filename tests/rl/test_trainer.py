@@ -174,6 +174,16 @@ def test_run_config_errors_are_located(tmp_path):
     path.write_text("algo: cmaes\nstep: 100\n")
     with pytest.raises(CircuitError, match=r"unknown run setting 'step' \(did you mean 'steps'\?\)"):
         RunConfig.load(path)
+    path.write_text("algo: ppo\nsaturated_slope: 2\n")
+    with pytest.raises(CircuitError, match=r"run.yaml: saturated_slope: saturated_slope must be in \[0, 1\], got 2"):
+        RunConfig.load(path)
+
+
+def test_a_saturated_slope_reaches_the_trained_circuit():
+    config = RunConfig(algo="ppo", env=TINY, saturated_slope=0.1, algo_config={"workers": 0, "n_envs": 2, "segment": 20})
+    algo, policy = build(config)
+    algo.close()
+    assert isinstance(policy, CircuitActor) and policy.circuit.saturated_slope == 0.1
 
 
 def test_tensorboard_log_holds_the_logged_columns(tmp_path):
