@@ -93,7 +93,7 @@ def learner_threads(threads: int) -> Iterator[None]:
     """Let the learner use `threads` torch threads (never fewer than it has) for the duration.
 
     Collection and learning take turns: while the learner updates, the environment workers wait, each
-    with its core idle, so an update may use one thread per worker (PPO with the circuit: 474 -> 380 ms
+    with its core idle, so an update may use one thread per worker (PPO with the circuit: 446 -> 374 ms
     per 4096-step segment on 2 cores). Torch's CPU kernels split work by thread count alone, so a run
     stays reproducible on the same machine.
     """
