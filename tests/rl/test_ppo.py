@@ -166,11 +166,12 @@ def test_updates_use_a_thread_per_waiting_worker_and_stay_reproducible(make: Mak
 
     monkeypatch.setattr(PPO, "_update", counting)
     first, second = make(0, workers=2), make(0, workers=2)
-    assert first.update_threads == 2 and make(0, workers=2, update_threads=1).update_threads == 1
     assert first.train(512) == second.train(512)
     _assert_same(first, second)
     assert threads_seen == [2, 2, 2, 2]  # two segments each: learning on 2 threads while 2 workers wait
     assert torch.get_num_threads() == 1  # collection is back on one
+    make(0, workers=2, update_threads=1).train(256)
+    assert threads_seen[4:] == [1]  # as configured
 
 
 def test_checkpoint_restores_actions_and_resumes_the_same_run(make: Make):

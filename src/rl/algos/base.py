@@ -89,14 +89,16 @@ def adam(parameters: Iterable[nn.Parameter], lr: float) -> torch.optim.Adam:
 
 
 @contextmanager
-def learner_threads(threads: int) -> Iterator[None]:
-    """Let the learner use `threads` torch threads (never fewer than it has) for the duration.
+def learner_threads(configured: int | None, workers: int) -> Iterator[None]:
+    """Let the learner use `configured` torch threads, by default one per environment worker, for the
+    duration (never fewer than it has).
 
     Collection and learning take turns: while the learner updates, the environment workers wait, each
     with its core idle, so an update may use one thread per worker (PPO with the circuit: 446 -> 374 ms
     per 4096-step segment on 2 cores). Torch's CPU kernels split work by thread count alone, so a run
     stays reproducible on the same machine.
     """
+    threads = workers if configured is None else configured
     previous = torch.get_num_threads()
     torch.set_num_threads(max(previous, threads))
     try:

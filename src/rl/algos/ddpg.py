@@ -198,7 +198,6 @@ class DDPG:
         self.replay = Replay(config.replay_size, spec.obs_size, spec.action_size, self.device)
         self.action_size = spec.action_size
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
-        self.update_threads = self.env.workers if config.update_threads is None else config.update_threads
         self.observations = self.env.reset()
         self.window: deque[Step] = deque(maxlen=config.n_step)
         self.env_steps = 0
@@ -216,7 +215,7 @@ class DDPG:
             self._interact(episodes)
             while self.blocks < self._blocks_due():
                 self.blocks += 1
-                with learner_threads(self.update_threads):
+                with learner_threads(self.config.update_threads, self.env.workers):
                     updates.extend(self._update() for _ in range(self.config.updates_per_step_block))
         return epoch_metrics(updates, episodes)
 

@@ -89,7 +89,6 @@ class PPO:
         self.critic_optimizer = adam(trainable(critic), config.critic_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
-        self.update_threads = self.env.workers if config.update_threads is None else config.update_threads
         self.observations = self.env.reset()
         self.env_steps = 0
 
@@ -100,7 +99,7 @@ class PPO:
         episodes = FinishedEpisodes(self.env.spec)
         while self.env_steps < target:
             segment = self._collect(episodes)
-            with learner_threads(self.update_threads):
+            with learner_threads(self.config.update_threads, self.env.workers):
                 updates.append(self._update(segment))
         return epoch_metrics(updates, episodes)
 
