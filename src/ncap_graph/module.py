@@ -1,10 +1,11 @@
 """The compiled torch module: a few batched matrix products, no Python loop over joints or synapses.
 
-Weights: every layer's matrix is `take(values, index_map)` with `values = [0, w, fixed]`, where
+Weights: every layer's matrix is `values[index_map]` with `values = [0, w, fixed]`, where
 `w` is the learnable vector `theta` after the sign clamp. Index 0 (a constant zero) is the mask:
 entries with no synapse point at it, so sign constraints, weight sharing and sparsity are all
-one gather. Activations are kept feature-major (units x batch), which makes each activation a
-contiguous row range and lets CSR layers multiply without transposes.
+one gather (of all layers' index maps at once). Activations are kept feature-major (units x
+batch), which makes each activation a contiguous row range and lets CSR layers multiply without
+transposes.
 """
 
 from __future__ import annotations
@@ -25,9 +26,8 @@ _SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "
 
 
 class _Graded(torch.autograd.Function):
-    """clamp(x, 0, 1) with torch.clamp's gradient (passed where 0 <= x <= 1, bounds included, as in
-    the seed) at half the cost of clamp's own backward; where x is clamped, `slope` times the gradient
-    passes instead of none (a surrogate gradient: 0 is clamp's)."""
+    """clamp(x, 0, 1) whose gradient passes where 0 <= x <= 1 (bounds included, as torch.clamp's) and,
+    where x is clamped, `slope` times the gradient instead of none: a surrogate gradient."""
 
     @staticmethod
     def forward(ctx, x: Tensor, slope: float) -> Tensor:
@@ -44,7 +44,8 @@ class _Graded(torch.autograd.Function):
 
 
 def _graded(x: Tensor, slope: float) -> Tensor:
-    return _Graded.apply(x, slope) if x.requires_grad else x.clamp(0.0, 1.0)
+    """With slope 0 torch.clamp's own autograd is the exact gradient, and cheaper than a Python Function."""
+    return _Graded.apply(x, slope) if slope and x.requires_grad else x.clamp(0.0, 1.0)
 
 
 _ACTIVATE = {  # graded: `_graded`, with the module's saturated slope
@@ -72,6 +73,7 @@ class _Layer:
     sparse: bool
     segments: tuple[tuple[int, int, str], ...]  # (start row, end row, activation)
     has_bias: bool
+    entries: int  # its share of `CircuitModule.slots`: n_l * n_{l-1} (dense) or its synapses (CSR)
 
 
 class CircuitModule(nn.Module):
@@ -121,6 +123,7 @@ class CircuitModule(nn.Module):
         self.timestep = 0  # used when forward() gets no timesteps, as in the seed
 
         self._layers: list[_Layer] = []
+        slot_maps: list[Tensor] = []  # every layer's entries, flat, gathered from `values` in one go
         for k, lp in enumerate(plan.layers):
             n, m = lp.shape
             rows, cols, slots = (torch.tensor(x, dtype=torch.long) for x in (lp.rows, lp.cols, lp.slots))
@@ -133,11 +136,11 @@ class CircuitModule(nn.Module):
                 crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
                 self.register_buffer(f"crow{k}", crow, persistent=False)
                 self.register_buffer(f"col{k}", cols[order].contiguous(), persistent=False)
-                self.register_buffer(f"index{k}", slots[order].contiguous(), persistent=False)
+                slot_maps.append(slots[order])
             else:
                 index = torch.zeros(n, m, dtype=torch.long)
                 index[rows, cols] = slots
-                self.register_buffer(f"index{k}", index, persistent=False)
+                slot_maps.append(index.flatten())
             segments: list[list] = []  # row ranges of one activation: the plan groups units by activation
             for row, activation in enumerate(lp.activation):
                 if segments and segments[-1][2] == activation:
@@ -145,7 +148,9 @@ class CircuitModule(nn.Module):
                 else:
                     segments.append([row, row + 1, activation])
             self.register_buffer(f"bias{k}", torch.tensor(lp.bias).reshape(n, 1), persistent=False)
-            self._layers.append(_Layer(k, (n, m), sparse, tuple(map(tuple, segments)), any(lp.bias)))
+            self._layers.append(_Layer(k, (n, m), sparse, tuple(map(tuple, segments)), any(lp.bias),
+                                       len(slot_maps[-1])))
+        self.register_buffer("slots", torch.cat(slot_maps), persistent=False)
         rows = list(plan.output_rows)
         self._output_identity = rows == list(range(plan.layers[-1].shape[0]))
         self.register_buffer("output_rows", torch.tensor(rows, dtype=torch.long), persistent=False)
@@ -249,14 +254,18 @@ class CircuitModule(nn.Module):
 
     def layer_mask(self, k: int) -> Tensor:
         """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
-        layer = self._layers[k]
-        index = getattr(self, f"index{k}")
+        layer, slots = self._layers[k], self._per_layer(self.slots)[k]
         if not layer.sparse:
-            return (index != 0).to(self.theta.dtype)
-        mask = torch.zeros(layer.shape, dtype=self.theta.dtype, device=index.device)
-        rows = torch.repeat_interleave(torch.arange(layer.shape[0], device=index.device), torch.diff(getattr(self, f"crow{k}")))
+            return (slots != 0).to(self.theta.dtype)
+        mask = torch.zeros(layer.shape, dtype=self.theta.dtype, device=slots.device)
+        rows = torch.repeat_interleave(torch.arange(layer.shape[0], device=slots.device), torch.diff(getattr(self, f"crow{k}")))
         mask[rows, getattr(self, f"col{k}")] = 1.0
         return mask
+
+    def _per_layer(self, entries: Tensor) -> list[Tensor]:
+        """Split (..., total entries), laid out as `slots`, into each layer's: (..., n_l, n_{l-1}) if dense, flat if CSR."""
+        chunks = entries.split([layer.entries for layer in self._layers], dim=-1)
+        return [c if layer.sparse else c.unflatten(-1, layer.shape) for layer, c in zip(self._layers, chunks, strict=True)]
 
     def layer_weights(self) -> list[Tensor]:
         """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it."""
@@ -266,7 +275,7 @@ class CircuitModule(nn.Module):
         """Layer weights; without autograd on the CPU they are reused while `theta` is unchanged.
 
         A rollout calls forward once per environment step with the same weights; comparing `theta`
-        to a snapshot costs one small op, rebuilding costs a clamp, a concat and a gather per layer.
+        to a snapshot costs one small op, rebuilding costs a clamp, a concat and a gather.
         """
         theta = self.theta
         if torch.is_grad_enabled() or theta.device.type != "cpu":
@@ -281,16 +290,13 @@ class CircuitModule(nn.Module):
     def _build_weights(self) -> list[Tensor]:
         values = torch.cat([self.zero, self.weights(), self.fixed])
         out = []
-        for layer in self._layers:
-            k = layer.index
+        for layer, entries in zip(self._layers, self._per_layer(values.index_select(0, self.slots)), strict=True):
             if layer.sparse:
                 with warnings.catch_warnings():  # "sparse CSR support is in beta"
                     warnings.simplefilter("ignore", UserWarning)
-                    entries = values.index_select(0, getattr(self, f"index{k}"))
-                    crow, col = getattr(self, f"crow{k}"), getattr(self, f"col{k}")
-                    out.append(torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False))
-            else:
-                out.append(torch.take(values, getattr(self, f"index{k}")))
+                    crow, col = getattr(self, f"crow{layer.index}"), getattr(self, f"col{layer.index}")
+                    entries = torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
+            out.append(entries)
         return out
 
     def _population_weights(self, theta: Tensor) -> list[Tensor]:
@@ -306,7 +312,7 @@ class CircuitModule(nn.Module):
             return cache[2]
         w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
         values = torch.cat([self.zero.expand(len(theta), 1), w, self.fixed.expand(len(theta), -1)], dim=1)
-        built = [values[:, getattr(self, f"index{layer.index}")] for layer in self._layers]
+        built = self._per_layer(values[:, self.slots])
         self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
         return built
 

@@ -55,8 +55,21 @@ class ObservationNormalizer(nn.Module):
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
         """(observations - mean) / std, clipped to ±clip, in the observations' own dtype."""
-        mean, std = self.mean.to(observations.dtype), self.std.to(observations.dtype)
+        mean, std = self._statistics(observations.dtype)
         return ((observations - mean) / std).clamp(-self.clip, self.clip)
+
+    def _statistics(self, dtype: torch.dtype) -> tuple[torch.Tensor, torch.Tensor]:
+        """Mean and std in `dtype`, converted again only once the float64 statistics have changed.
+
+        A learner normalises several batches between two updates (D4PG: three per gradient step).
+        The cache is keyed by the buffers themselves and their versions, which every in-place change
+        (update, load_state_dict) bumps and copies keep.
+        """
+        mean, var, versions = self.mean, self.var, (self.mean._version, self.var._version)
+        cached = self.__dict__.get("_cached")
+        if cached is None or cached[:2] != (dtype, versions) or cached[2] is not mean or cached[3] is not var:
+            cached = self._cached = (dtype, versions, mean, var, mean.to(dtype), self.std.to(dtype))
+        return cached[4], cached[5]
 
     normalize = forward
 

@@ -40,7 +40,7 @@ def _tensors(algo):
     optimizers = [getattr(algo, name) for name in ("actor_optimizer", "critic_optimizer") if hasattr(algo, name)]
     tensors += [v for o in optimizers for s in o.state.values() for k, v in s.items() if k != "step"]  # Adam's step: CPU
     if hasattr(algo, "replay"):
-        tensors += [*algo.replay.arrays.values(), algo.support]
+        tensors += [algo.replay.rows, algo.support]
     return tensors
 
 

@@ -1,5 +1,6 @@
 """PPO learns from the swimmer reproducibly, checkpoints everything it needs, and its parts compute what they claim."""
 
+import copy
 import io
 import math
 from collections.abc import Callable, Iterator
@@ -89,6 +90,31 @@ def test_normalizer_merges_batches_like_numpy_over_everything():
     restored = ObservationNormalizer(3, clip=2.0)
     restored.load_state_dict(normalizer.state_dict())
     torch.testing.assert_close(restored(x), out)
+
+
+def test_normalizer_reconverts_its_statistics_after_every_change_and_in_copies():
+    normalizer = ObservationNormalizer(3)
+    x = torch.randn(10, 3)
+
+    def expected(n: ObservationNormalizer) -> torch.Tensor:
+        return ((x - n.mean.float()) / n.var.sqrt().clamp_min(1e-2).float()).clamp(-5.0, 5.0)
+
+    normalizer(x)  # converted and cached at the initial statistics
+    normalizer.update(3 * torch.randn(5, 3) + 1)
+    assert torch.equal(normalizer(x), expected(normalizer))
+    other = ObservationNormalizer(3)
+    other.update(torch.randn(7, 3) - 4)
+    normalizer.load_state_dict(other.state_dict())
+    assert torch.equal(normalizer(x), expected(other))
+    assert normalizer(x.double()).dtype == torch.float64
+    stale = ObservationNormalizer(3)
+    stale(x)  # cached before the update: copies must not normalise with that cache
+    stale.update(torch.randn(5, 3) + 2)
+    buffer = io.BytesIO()
+    torch.save(stale, buffer)
+    buffer.seek(0)
+    for copied in (copy.deepcopy(stale), torch.load(buffer, weights_only=False)):
+        assert torch.equal(copied(x), expected(stale))
 
 
 def test_networks_shapes_squashing_and_std_storage():

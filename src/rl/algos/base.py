@@ -6,7 +6,7 @@ DDPG, ES and CMA-ES share one run directory format, one log and one checkpoint s
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from typing import Any, Protocol
 
@@ -65,10 +65,13 @@ class FinishedEpisodes:
         }
 
 
-def epoch_metrics(updates: list[dict[str, float]], episodes: FinishedEpisodes) -> dict[str, float]:
-    """What a gradient-based algorithm logs per `train` call: its update metrics averaged, and the
-    episodes that finished meanwhile."""
-    metrics = {key: float(np.mean([u[key] for u in updates])) for key in updates[0]} if updates else {}
+def epoch_metrics(updates: Sequence[Mapping[str, float | torch.Tensor]], episodes: FinishedEpisodes) -> dict[str, float]:
+    """What a gradient-based algorithm logs per `train` call: its update metrics averaged (floats, or
+    0-d tensors read here in one go), and the episodes that finished meanwhile."""
+    metrics = {}
+    for key in updates[0] if updates else ():
+        values = [u[key] for u in updates]
+        metrics[key] = float(np.mean(torch.stack(values).tolist() if isinstance(values[0], torch.Tensor) else values))
     return {**metrics, **episodes.log()}
 
 

@@ -128,35 +128,43 @@ class ActionCritic(nn.Module):
 
 
 class Replay:
-    """Transitions in preallocated tensors used as a ring, sampled uniformly with the learner's generator (on its device)."""
+    """Transitions as the rows of one preallocated tensor used as a ring, sampled uniformly with the
+    learner's generator (on its device): one gather a batch, the fields column views of it."""
+
+    FIELDS = ("observations", "actions", "returns", "next_observations", "discounts")
 
     def __init__(self, capacity: int, obs_size: int, action_size: int, device: torch.device | str = "cpu"):
         self.capacity, self.position, self.size, self.device = capacity, 0, 0, torch.device(device)
-        shapes = {"observations": (obs_size,), "actions": (action_size,), "returns": (), "next_observations": (obs_size,),
-                  "discounts": ()}
-        self.arrays = {name: torch.zeros(capacity, *shape, device=self.device) for name, shape in shapes.items()}
+        widths = dict(zip(self.FIELDS, (obs_size, action_size, 1, obs_size, 1), strict=True))
+        ends = np.cumsum(list(widths.values())).tolist()
+        self.columns = {name: slice(end - width, end) for (name, width), end in zip(widths.items(), ends, strict=True)}
+        self.rows = torch.zeros(capacity, ends[-1], device=self.device)
 
-    def add(self, **rows: torch.Tensor) -> None:
-        """Write a batch of rows over the oldest ones once full."""
-        index = (self.position + torch.arange(len(rows["returns"]), device=self.device)) % self.capacity
-        for name, array in self.arrays.items():
-            array[index] = rows[name]
-        self.position = (self.position + len(index)) % self.capacity
-        self.size = min(self.size + len(index), self.capacity)
+    def add(self, **fields: torch.Tensor) -> None:
+        """Write a batch of transitions over the oldest ones once full."""
+        rows = torch.cat([fields[name].reshape(len(fields["returns"]), -1) for name in self.FIELDS], 1)
+        index = (self.position + torch.arange(len(rows), device=self.device)) % self.capacity
+        self.rows[index] = rows
+        self.position = (self.position + len(rows)) % self.capacity
+        self.size = min(self.size + len(rows), self.capacity)
 
     def sample(self, batch_size: int, generator: torch.Generator) -> dict[str, torch.Tensor]:
-        index = torch.randint(self.size, (batch_size,), generator=generator, device=self.device)
-        return {name: array[index] for name, array in self.arrays.items()}
+        batch = self.rows[torch.randint(self.size, (batch_size,), generator=generator, device=self.device)]
+        return self._fields(batch)
+
+    def _fields(self, rows: torch.Tensor) -> dict[str, torch.Tensor]:
+        fields = {name: rows[:, columns] for name, columns in self.columns.items()}
+        return fields | {name: fields[name].squeeze(1) for name in ("returns", "discounts")}
 
     def state_dict(self) -> dict[str, Any]:
-        """The filled rows only, cloned: saving a view would write the whole preallocated storage."""
+        """The filled rows only, field by field, cloned: saving a view would write the whole preallocated storage."""
         return {"position": self.position, "size": self.size,
-                **{name: array[: self.size].clone() for name, array in self.arrays.items()}}
+                **{name: field.clone() for name, field in self._fields(self.rows[: self.size]).items()}}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.position, self.size = state["position"], state["size"]
-        for name, array in self.arrays.items():
-            array[: self.size] = state[name]
+        for name, columns in self.columns.items():
+            self.rows[: self.size, columns] = state[name].reshape(self.size, -1)
 
 
 class DDPG:
@@ -190,6 +198,8 @@ class DDPG:
         self.target_critic = copy.deepcopy(self.critic, dict(shared))
         for target in (self.target_actor, self.target_critic):
             target.requires_grad_(False)
+        self.online_parameters = [*actor.parameters(), *self.critic.parameters()]  # Polyak-averaged into the targets
+        self.target_parameters = [*self.target_actor.parameters(), *self.target_critic.parameters()]
         self.support = torch.linspace(config.v_min, config.v_max, config.atoms, device=self.device)
         self.actor_parameters = trainable(actor)
         self.actor_optimizer = adam(self.actor_parameters, config.actor_lr)
@@ -209,7 +219,7 @@ class DDPG:
         The learner's metrics are averaged over this call's gradient steps; none during the warm-up.
         """
         target = self.env_steps + steps
-        updates: list[dict[str, float]] = []
+        updates: list[dict[str, torch.Tensor]] = []
         episodes = FinishedEpisodes(self.env.spec)
         while self.env_steps < target:
             self._interact(episodes)
@@ -257,7 +267,7 @@ class DDPG:
             return critic_out.softmax(-1) @ self.support
         return critic_out.squeeze(-1)
 
-    def _update(self) -> dict[str, float]:
+    def _update(self) -> dict[str, torch.Tensor]:
         """One critic step, one actor step and one Polyak step of the targets, on one replay batch."""
         cfg = self.config
         batch = self.replay.sample(cfg.batch_size, self.generator)
@@ -280,10 +290,9 @@ class DDPG:
         self.actor_optimizer.step()
 
         with torch.no_grad():
-            for online, target in ((self.actor, self.target_actor), (self.critic, self.target_critic)):
-                torch._foreach_lerp_(list(target.parameters()), list(online.parameters()), cfg.tau)
-        return {"ddpg/actor_loss": actor_loss.item(), "ddpg/critic_loss": critic_loss.item(),
-                "ddpg/q": self._value(out.detach()).mean().item()}
+            torch._foreach_lerp_(self.target_parameters, self.online_parameters, cfg.tau)
+        return {"ddpg/actor_loss": actor_loss.detach(), "ddpg/critic_loss": critic_loss.detach(),
+                "ddpg/q": self._value(out.detach()).mean()}  # tensors: read once per epoch, not once per update
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         """The actor's action without exploration noise: deterministic, for tests and evaluation."""
