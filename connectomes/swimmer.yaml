@@ -16,6 +16,7 @@ modules:
   head_oscillators: {default: on, doc: a square wave drives the head B-neurons}
   speed_control:    {default: off, doc: a brake (1 - speed) inhibits every B-neuron}
   turn_control:     {default: off, doc: right / left commands excite the head B-neurons}
+  coil_reflex:      {default: off, doc: a head curled to one side silences that side's turn command}
 
 neurons:
   # inputs
@@ -29,6 +30,8 @@ neurons:
   brake:  {role: hidden, activation: graded, bias: 1, module: speed_control, label: 1-s}
   turn_d: {role: hidden, activation: graded, side: dorsal, module: turn_control, label: t^d}
   turn_v: {role: hidden, activation: graded, side: ventral, module: turn_control, label: t^v}
+  coil_d: {role: hidden, activation: graded, bias: -2, side: dorsal, module: coil_reflex, label: c^d, doc: "clamp(q_d[0] + q_d[1] + q_d[2] - 2): the first 3 joints curled dorsally"}
+  coil_v: {role: hidden, activation: graded, bias: -2, side: ventral, module: coil_reflex, label: c^v, doc: "clamp(q_v[0] + q_v[1] + q_v[2] - 2): the first 3 joints curled ventrally"}
   # body, per joint
   q_d:    {role: hidden, per: joint, activation: graded, side: dorsal, module: proprioception, label: q^d, doc: dorsal stretch}
   q_v:    {role: hidden, per: joint, activation: graded, side: ventral, module: proprioception, label: q^v, doc: ventral stretch}
@@ -64,6 +67,11 @@ synapses:
   - {from: left, to: turn_v, weight: 1}
   - {from: turn_d, to: b_d, map: {first: turn_joints}, group: bneuron_turn}
   - {from: turn_v, to: b_v, map: {first: turn_joints}, group: bneuron_turn}
+  # coil reflex: a head curled to one side silences that side's turn command
+  - {from: q_d, to: coil_d, map: {first: 3}, weight: 1, note: "the head's stretch, from the first three joints"}
+  - {from: q_v, to: coil_v, map: {first: 3}, weight: 1, note: "the head's stretch, from the first three joints"}
+  - {from: coil_d, to: turn_d, weight: -1, note: "a held turn command cannot latch the body into a coil (see swimmer_navigate.yaml)"}
+  - {from: coil_v, to: turn_v, weight: -1, note: "a held turn command cannot latch the body into a coil (see swimmer_navigate.yaml)"}
   # muscles: excitatory ipsilateral, inhibitory contralateral (cross-inhibition, as in VD/DD neurons)
   - {from: b_d, to: m_d, group: muscle_ipsi}
   - {from: b_v, to: m_v, group: muscle_ipsi}

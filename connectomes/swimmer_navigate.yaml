@@ -17,15 +17,20 @@ description: |
   0.36 rad/s through a turn weight of 0.7, 0.24 at 0.8, 0.05 at 0.9 and not at all at 1; 0.8 reached
   the most targets.
   Most targets missed are far ones the swimmer runs out of time for, so both muscle weights start sharper
-  than the swimmer's (1.5): squarer muscle waves swim faster. Proprioception stays at the swimmer's 1:
-  at 1.5 a B-neuron saturates once the joint in front bends by 2/3 of its limit, and a body coiled
-  towards a target held beside it (the turn command pinned at 1) latched, every joint bent fully to one
-  side and each B-neuron held on by the bend in front, so the swimmer stalled on the spot.
+  than the swimmer's (1.5): squarer muscle waves swim faster, and proprioception 1.2. A target held
+  beside the head pins the turn command at 1 and the head bends towards it; once a B-neuron saturates
+  on the bend in front of it, that bend latched down the body, every joint bent fully to one side and
+  each B-neuron held on by the bend in front, and the swimmer stalled on the spot, coiled. The coil
+  reflex (swimmer.yaml's coil_reflex module) breaks the latch: once the first three joints are curled
+  to one side by more than 2/3 of their limit on average, that side's turn command is silenced, the
+  head oscillator unbends the head and the wave runs again. Without the reflex, proprioception had
+  to stay at 1, where the latch is rarer.
 reference: the official NCAP code's hand-set navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
   speed_control: {default: on, doc: a brake (1 - speed) inhibits every B-neuron}
   turn_control:  {default: on, doc: right / left commands excite the head B-neurons}
+  coil_reflex:   {default: on, doc: a head curled to one side silences that side's turn command}
 
 neurons:
   target_x: {role: input, source: control, signal: target_x, label: x, doc: "target's offset to the right of the nose, m"}
@@ -41,6 +46,7 @@ groups:
   muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
   muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
   bneuron_turn:  {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}
+  bneuron_prop:  {sign: excitatory, init: 1.2, doc: previous joint's stretch onto B-neurons}
 
 synapses:
   - {from: target_y, to: ahead, weight: -1}

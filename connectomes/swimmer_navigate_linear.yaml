@@ -8,12 +8,13 @@ description: |
   target's offset to the right of the nose and |y| its distance along the body (|y| = relu(y) + relu(-y),
   through one shared weight). Initialised as the hand-set controller of swimmer_navigate.yaml, within
   the CMA-ES box (|w| <= 4): right = clamp(4 x), left = clamp(-4 x), speed = clamp(0.5 + 4 |y|), and its
-  body (muscle weights 1.5, proprioception 1).
+  body (muscle weights 1.5, proprioception 1.2, the coil reflex).
 reference: the official NCAP code's learned navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
   speed_control: {default: on, doc: a brake (1 - speed) inhibits every B-neuron}
   turn_control:  {default: on, doc: right / left commands excite the head B-neurons}
+  coil_reflex:   {default: on, doc: a head curled to one side silences that side's turn command}
 
 neurons:
   target_x: {role: input, source: control, signal: target_x, label: x, doc: "target's offset to the right of the nose, m"}
@@ -30,6 +31,7 @@ groups:
   muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
   muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
   bneuron_turn: {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}
+  bneuron_prop:  {sign: excitatory, init: 1.2, doc: previous joint's stretch onto B-neurons}
   right_x:    {sign: unsigned, init: 4}
   right_y:    {sign: unsigned, init: 0}
   right_bias: {sign: unsigned, init: 0}

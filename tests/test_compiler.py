@@ -5,7 +5,7 @@ import torch
 from torch.profiler import ProfilerActivity, profile
 
 from conftest import SWIMMER
-from ncap_graph import compile_circuit, load_circuit, load_circuit_data
+from ncap_graph import CircuitError, compile_circuit, load_circuit, load_circuit_data
 
 CIRCUIT = load_circuit(SWIMMER)
 
@@ -179,6 +179,31 @@ def test_index_maps_next_pairs_and_all():
     out = module(torch.tensor([[1.0, 2.0, 3.0, -4.0]]))
     # h = relu([2, 3, -4, 2]) = [2, 3, 0, 2]; every y sums all h with w = 1
     torch.testing.assert_close(out, torch.full((1, 4), 7.0))
+
+
+def test_map_first_converges_the_first_joints_onto_a_single_neuron_on_any_body():
+    neurons = {
+        "x": {"role": "input", "per": "joint", "source": "joint_angle"},
+        "s": {"role": "hidden", "activation": "relu"},
+        "y": {"role": "output", "per": "joint"},
+    }
+    circuit = _tiny([{"from": "x", "to": "s", "map": {"first": 3}, "weight": 1}, {"from": "s", "to": "y", "weight": 1}], neurons)
+    graph = compile_circuit(circuit, joints=5).graph
+    assert {u for u, v in graph.edges if v == "s"} == {"x[0]", "x[1]", "x[2]"}
+    out = compile_circuit(circuit, joints=5).module(torch.tensor([[1.0, 2.0, 4.0, 8.0, 16.0]]))
+    torch.testing.assert_close(out, torch.full((1, 5), 7.0))
+    assert {u for u, v in compile_circuit(circuit, joints=2).graph.edges if v == "s"} == {"x[0]", "x[1]"}
+
+
+def test_map_first_between_two_per_joint_classes_is_a_located_error(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        "name: bad\nneurons:\n  x: {role: input, per: joint, source: joint_angle}\n  y: {role: output, per: joint}\n"
+        "synapses:\n  - {from: x, to: y, map: {first: 2}, weight: 1}\n"
+    )
+    expected = r"bad.yaml:6: synapses\[0\].map: map 'first' links a single neuron .* both per joint; use 'pairs'"
+    with pytest.raises(CircuitError, match=expected):
+        load_circuit(path)
 
 
 def test_other_activations_run_on_their_own_rows():

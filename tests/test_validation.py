@@ -54,7 +54,7 @@ def test_missing_field(tmp_path):
     text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, group: muscle_ipsi}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"), "synapses[13]", "missing required field 'to'"
+        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"), "synapses[17]", "missing required field 'to'"
     )
 
 
@@ -62,7 +62,7 @@ def test_mistyped_field_name(tmp_path):
     text = _edit("  - {from: m_d, to: torque, weight: 1}", "  - {from: m_d, to: torque, wieght: 1}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "wieght"), "synapses[17].wieght", "unknown field 'wieght'", "did you mean 'weight'?"
+        message, path, _line_of(text, "wieght"), "synapses[21].wieght", "unknown field 'wieght'", "did you mean 'weight'?"
     )
 
 
@@ -86,7 +86,7 @@ def test_unknown_neuron_reference(tmp_path):
     text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, to: m_dd, group: muscle_ipsi}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "m_dd"), "synapses[13].to", "unknown neuron class 'm_dd'", "did you mean 'm_d'?"
+        message, path, _line_of(text, "m_dd"), "synapses[17].to", "unknown neuron class 'm_dd'", "did you mean 'm_d'?"
     )
 
 
@@ -126,9 +126,9 @@ def test_duplicate_synapse(tmp_path):
         message,
         path,
         _line_of(text, "{from: b_d, to: m_d, weight: 2}"),
-        "synapses[14]",
+        "synapses[18]",
         "duplicate synapse b_d -> m_d",
-        "synapses[13]",
+        "synapses[17]",
     )
 
 
@@ -136,7 +136,7 @@ def test_fixed_weight_contradicting_its_sign(tmp_path):
     text = _edit("  - {from: m_v, to: torque, weight: -1}", "  - {from: m_v, to: torque, weight: 1, sign: inhibitory}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "sign: inhibitory}"), "synapses[18].weight", "contradicts the declared sign 'inhibitory'"
+        message, path, _line_of(text, "sign: inhibitory}"), "synapses[22].weight", "contradicts the declared sign 'inhibitory'"
     )
 
 
@@ -163,9 +163,9 @@ def test_cycle(tmp_path):
     text = _edit("  # torque from", "  - {from: m_d, to: b_d, weight: 1}\n  # torque from")
     path, message = _error(tmp_path, text)
     # located at the last-declared synapse of the cycle (the new one), naming the others
-    _assert_located(message, path, _line_of(text, "{from: m_d, to: b_d, weight: 1}"), "synapses[17]", "the synapses form a cycle")
+    _assert_located(message, path, _line_of(text, "{from: m_d, to: b_d, weight: 1}"), "synapses[21]", "the synapses form a cycle")
     assert re.search(r"b_d\[\d\] -> m_d\[\d\] -> b_d\[\d\]|m_d\[\d\] -> b_d\[\d\] -> m_d\[\d\]", message), message
-    assert f"synapses[13] (line {_line_of(text, '{from: b_d, to: m_d, group: muscle_ipsi}')})" in message
+    assert f"synapses[17] (line {_line_of(text, '{from: b_d, to: m_d, group: muscle_ipsi}')})" in message
 
 
 def test_output_that_nothing_reaches(tmp_path):

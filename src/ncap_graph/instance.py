@@ -131,7 +131,8 @@ def _index_pairs(
         return [(0 if pre.per_joint else None, 0)]
     if m.kind == "first":
         count = constants[m.count] if isinstance(m.count, str) else m.count
-        return [(None, i) for i in range(min(count, joints))]
+        first = range(min(count, joints))  # a shorter body has fewer: one file serves any length
+        return [(i, None) for i in first] if pre.per_joint else [(None, i) for i in first]
     if m.kind == "all":
         return [(a, b) for a in pre_idx for b in post_idx]
     pairs = []

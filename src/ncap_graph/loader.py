@@ -442,10 +442,11 @@ def _map_problem(index_map: IndexMap, pre: NeuronClass, post: NeuronClass) -> st
             f"map '{kind}' pairs joint indices, but '{pre.name}' is {per[pre.per_joint]} and "
             f"'{post.name}' is {per[post.per_joint]}; use 'all' or 'head' for single neurons"
         )
-    if kind in ("head", "first") and not post.per_joint:
-        return f"map '{kind}' selects joints of the target, but '{post.name}' is a single neuron; use 'all'"
-    if kind == "first" and pre.per_joint:
-        return f"map 'first' broadcasts a single neuron; '{pre.name}' is per joint (use 'pairs')"
+    if kind == "head" and not post.per_joint:
+        return f"map 'head' selects joints of the target, but '{post.name}' is a single neuron; use 'all'"
+    if kind == "first" and pre.per_joint == post.per_joint:
+        return (f"map 'first' links a single neuron with the first joints of a per-joint class, but '{pre.name}' and "
+                f"'{post.name}' are both {per[pre.per_joint]}" + ("; use 'pairs'" if pre.per_joint else "; use 'all'"))
     if kind == "pairs":
         for a, b in index_map.pairs:
             if (not pre.per_joint and a not in (0, -1)) or (not post.per_joint and b not in (0, -1)):
