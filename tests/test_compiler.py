@@ -248,6 +248,23 @@ def test_per_sample_weights_evaluate_a_population_in_one_call():
         torch.testing.assert_close(together[k], module.run(x0[k : k + 1])[0], rtol=0, atol=1e-6)
 
 
+def test_graded_units_give_the_same_gradient_through_clamp_and_through_the_function(monkeypatch):
+    """Small batches use torch.clamp's own backward, large ones `_Graded`'s: the gradients must be identical."""
+    import ncap_graph.module as module_code
+
+    module = compile_circuit(SWIMMER, joints=5).module
+    x0 = module.encode(torch.rand(300, 5) * 2 - 1, torch.randint(0, 1000, (300, 1)).float())
+
+    def gradient() -> torch.Tensor:
+        module.theta.grad = None
+        module.run(x0).square().sum().backward()
+        return module.theta.grad.clone()
+
+    through_clamp = gradient()
+    monkeypatch.setattr(module_code, "GRADED_FUNCTION_MIN_ENTRIES", 0)
+    assert torch.equal(gradient(), through_clamp) and through_clamp.abs().sum() > 0
+
+
 def test_saturated_slope_passes_gradient_through_clamped_units_and_leaves_outputs_alone():
     compiled = compile_circuit(SWIMMER, joints=5)
     module = compiled.module

@@ -25,9 +25,16 @@ Execution = Literal["auto", "dense", "sparse"]
 _SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf)}
 
 
+# Units x batch from which a graded layer's backward goes through `_Graded`: the swimmer's forward and
+# backward costs the same both ways at batch 1024 (10 units a layer), 430 against 355 us at batch 100,
+# 1.2 against 1.4 ms at batch 4096.
+GRADED_FUNCTION_MIN_ENTRIES = 10_000
+
+
 class _Graded(torch.autograd.Function):
     """clamp(x, 0, 1) whose gradient passes where 0 <= x <= 1 (bounds included, as torch.clamp's) and,
-    where x is clamped, `slope` times the gradient instead of none: a surrogate gradient."""
+    where x is clamped, `slope` times the gradient instead of none: a surrogate gradient. Its backward
+    is one product with a mask saved in the forward, cheaper than clamp's own on large batches."""
 
     @staticmethod
     def forward(ctx, x: Tensor, slope: float) -> Tensor:
@@ -44,8 +51,11 @@ class _Graded(torch.autograd.Function):
 
 
 def _graded(x: Tensor, slope: float) -> Tensor:
-    """With slope 0 torch.clamp's own autograd is the exact gradient, and cheaper than a Python Function."""
-    return _Graded.apply(x, slope) if slope and x.requires_grad else x.clamp(0.0, 1.0)
+    """With slope 0 torch.clamp's own autograd gives the same gradient, and below `GRADED_FUNCTION_MIN_ENTRIES`
+    it is the cheaper: a Python Function's overhead outweighs clamp's longer backward."""
+    if x.requires_grad and (slope or x.numel() >= GRADED_FUNCTION_MIN_ENTRIES):
+        return _Graded.apply(x, slope)
+    return x.clamp(0.0, 1.0)
 
 
 _ACTIVATE = {  # graded: `_graded`, with the module's saturated slope
