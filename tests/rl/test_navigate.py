@@ -189,6 +189,23 @@ def test_the_fixed_controller_turns_right_when_the_target_is_on_the_right():
     torch.testing.assert_close(right["torque[3]"], ahead["torque[3]"])
 
 
+def test_the_coil_reflex_silences_the_turn_command_of_a_curled_head_and_nothing_else():
+    def turn_d(actor, spec, head_bend):
+        """turn_d for a target on the right, the body still, joints 0..k-1 bent by `head_bend` joint limits."""
+        rows = _observations(spec, [-0.5, -0.5], 1)
+        rows[:, : len(head_bend)] = torch.tensor(head_bend) * actor.joint_limit
+        trace = actor.circuit.run(actor.encode(rows), record=True)
+        (k, j), = [(k, j) for k, layer in enumerate(actor.circuit.unit_names) for j, name in enumerate(layer) if name == "turn_d"]
+        return trace[k][0, j].item()
+
+    actor, spec = _actor(NAVIGATE)
+    assert turn_d(actor, spec, [1, 1, 1]) == 0  # curled towards the target: the command that curled it is off
+    assert turn_d(actor, spec, [0.9, 0.9, 0.9]) == pytest.approx(0.3)  # graded from 2/3 of the limit on average
+    assert turn_d(actor, spec, [1, 1, 0]) == turn_d(actor, spec, [-1, -1, -1]) == turn_d(actor, spec, [0, 0, 0]) == 1
+    plain = CircuitActor(load_circuit_model(NAVIGATE, spec, {"modules": ["-coil_reflex"]}), spec)
+    assert turn_d(plain, spec, [1, 1, 1]) == 1
+
+
 def test_the_fixed_controller_swims_towards_the_side_of_the_target():
     actor, spec = _actor(NAVIGATE)
     headings = {}
