@@ -168,11 +168,16 @@ def _observations(spec, to_target, steps):
     return rows
 
 
+def _unit_index(circuit):
+    """(layer, row) of every unit by name, for reading `run(..., record=True)` traces."""
+    return {name: (k, j) for k, layer in enumerate(circuit.unit_names) for j, name in enumerate(layer)}
+
+
 def test_the_fixed_controller_turns_right_when_the_target_is_on_the_right():
     actor, spec = _actor(NAVIGATE)
     circuit = actor.circuit
     period = 60
-    units = {name: (k, j) for k, layer in enumerate(circuit.unit_names) for j, name in enumerate(layer)}
+    units = _unit_index(circuit)
 
     def run(to_target):
         trace = circuit.run(actor.encode(_observations(spec, to_target, period)), record=True)
@@ -195,7 +200,7 @@ def test_the_coil_reflex_silences_the_turn_command_of_a_curled_head_and_nothing_
         rows = _observations(spec, [-0.5, -0.5], 1)
         rows[:, : len(head_bend)] = torch.tensor(head_bend) * actor.joint_limit
         trace = actor.circuit.run(actor.encode(rows), record=True)
-        (k, j), = [(k, j) for k, layer in enumerate(actor.circuit.unit_names) for j, name in enumerate(layer) if name == "turn_d"]
+        k, j = _unit_index(actor.circuit)["turn_d"]
         return trace[k][0, j].item()
 
     actor, spec = _actor(NAVIGATE)

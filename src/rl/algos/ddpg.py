@@ -131,18 +131,18 @@ class Replay:
     """Transitions as the rows of one preallocated tensor used as a ring, sampled uniformly with the
     learner's generator (on its device): one gather a batch, the fields column views of it."""
 
-    FIELDS = ("observations", "actions", "returns", "next_observations", "discounts")
+    SCALARS = ("returns", "discounts")  # one number per transition: (B,) when sampled
 
     def __init__(self, capacity: int, obs_size: int, action_size: int, device: torch.device | str = "cpu"):
         self.capacity, self.position, self.size, self.device = capacity, 0, 0, torch.device(device)
-        widths = dict(zip(self.FIELDS, (obs_size, action_size, 1, obs_size, 1), strict=True))
+        widths = {"observations": obs_size, "actions": action_size, "returns": 1, "next_observations": obs_size, "discounts": 1}
         ends = np.cumsum(list(widths.values())).tolist()
         self.columns = {name: slice(end - width, end) for (name, width), end in zip(widths.items(), ends, strict=True)}
         self.rows = torch.zeros(capacity, ends[-1], device=self.device)
 
     def add(self, **fields: torch.Tensor) -> None:
         """Write a batch of transitions over the oldest ones once full."""
-        rows = torch.cat([fields[name].reshape(len(fields["returns"]), -1) for name in self.FIELDS], 1)
+        rows = torch.cat([fields[name].reshape(len(fields["returns"]), -1) for name in self.columns], 1)
         index = (self.position + torch.arange(len(rows), device=self.device)) % self.capacity
         self.rows[index] = rows
         self.position = (self.position + len(rows)) % self.capacity
@@ -154,7 +154,7 @@ class Replay:
 
     def _fields(self, rows: torch.Tensor) -> dict[str, torch.Tensor]:
         fields = {name: rows[:, columns] for name, columns in self.columns.items()}
-        return fields | {name: fields[name].squeeze(1) for name in ("returns", "discounts")}
+        return fields | {name: fields[name].squeeze(1) for name in self.SCALARS}
 
     def state_dict(self) -> dict[str, Any]:
         """The filled rows only, field by field, cloned: saving a view would write the whole preallocated storage."""
