@@ -84,8 +84,8 @@ def open_loop(x: np.ndarray) -> Policy:
     return lambda i, _obs: np.clip(3.0 * amplitude * np.sin(2 * np.pi * i / period - phase) + bias, -1.0, 1.0)
 
 
-def _open_loop_figure(x: np.ndarray, spec: EnvSpec, key: str, settle_s: float) -> float:
-    return rates(spec, open_loop(x), POSE_SEED, settle_s)[key]
+def _open_loop_rates(x: np.ndarray, spec: EnvSpec, settle_s: float) -> dict[str, float]:
+    return rates(spec, open_loop(x), POSE_SEED, settle_s)
 
 
 def search(spec: EnvSpec, key: str, generations: int, seed: int, settle_s: float, pool) -> dict[str, object]:
@@ -93,17 +93,16 @@ def search(spec: EnvSpec, key: str, generations: int, seed: int, settle_s: float
     joints = spec.action_size
     start = np.concatenate([[0.0], np.full(joints, 0.5), 1.4 * np.arange(joints), np.zeros(joints)])
     optimizer = CMA(mean=start, sigma=0.5, seed=seed, population_size=14)
-    figure = partial(_open_loop_figure, spec=spec, key=key, settle_s=settle_s)
-    best_value, best_x = -np.inf, start
+    candidate_rates = partial(_open_loop_rates, spec=spec, settle_s=settle_s)
+    best: tuple[dict[str, float], np.ndarray] = ({key: -np.inf}, start)
     for _ in range(generations):
         xs = [optimizer.ask() for _ in range(optimizer.population_size)]
-        values = pool.map(figure, xs)
-        optimizer.tell([(x, -v) for x, v in zip(xs, values, strict=True)])
-        i = int(np.argmax(values))
-        if values[i] > best_value:
-            best_value, best_x = values[i], xs[i]
-    result = rates(spec, open_loop(best_x), POSE_SEED, settle_s)
-    return {**result, "period_steps": round(float(period_steps(best_x)), 1),
+        results = pool.map(candidate_rates, xs)
+        optimizer.tell([(x, -r[key]) for x, r in zip(xs, results, strict=True)])
+        i = max(range(len(results)), key=lambda k: results[k][key])
+        if results[i][key] > best[0][key]:
+            best = (results[i], xs[i])
+    return {**best[0], "period_steps": round(float(period_steps(best[1])), 1),
             "evaluations": generations * optimizer.population_size}
 
 
@@ -121,9 +120,8 @@ def held(actor: CircuitActor, to_target: tuple[float, float]) -> Policy:
     return policy
 
 
-def circuit_rates(spec: EnvSpec, circuit: Path, seeds: range, settle_s: float) -> dict[str, dict[str, float]]:
+def circuit_rates(spec: EnvSpec, actor: CircuitActor, seeds: range, settle_s: float) -> dict[str, dict[str, float]]:
     """The circuit's held commands, averaged over episodes from the task's random poses."""
-    actor = CircuitActor(load_circuit_model(circuit, spec), spec)
     out = {}
     for command, to_target in VIRTUAL_TARGETS.items():
         runs = [rates(spec, held(actor, to_target), seed, settle_s) for seed in seeds]
@@ -145,14 +143,14 @@ def main() -> None:
     try:  # a bad body or circuit fails before minutes of search, with its location
         navigate = EnvSpec(env="navigate", links=args.links, viscosity=args.viscosity)
         body = EnvSpec(env="swim", links=args.links, viscosity=args.viscosity)
-        CircuitActor(load_circuit_model(args.circuit, navigate), navigate)
+        actor = CircuitActor(load_circuit_model(args.circuit, navigate), navigate)
     except (CircuitError, OSError) as error:
         parser.error(str(error))
     started = time.perf_counter()
     with multiprocessing.get_context("fork").Pool() as pool:
         ceiling = {key: search(body, key, args.generations, args.seed, args.settle, pool)
                    for key in ("speed_m_s", "turn_rad_s")}
-    circuit = circuit_rates(navigate, args.circuit, range(1000, 1000 + args.episodes), args.settle)
+    circuit = circuit_rates(navigate, actor, range(1000, 1000 + args.episodes), args.settle)
     share = {"speed": circuit["speed"]["speed_m_s"] / ceiling["speed_m_s"]["speed_m_s"],
              "turn": circuit["turn"]["turn_rad_s"] / ceiling["turn_rad_s"]["turn_rad_s"]}
     print(json.dumps({
