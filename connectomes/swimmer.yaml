@@ -17,6 +17,7 @@ modules:
   speed_control:    {default: off, doc: a brake (1 - speed) inhibits every B-neuron}
   turn_control:     {default: off, doc: right / left commands excite the head B-neurons}
   coil_reflex:      {default: off, doc: a head curled to one side silences that side's turn command}
+  own_stretch:      {default: off, doc: B-neurons also sense their own joint bent to the other side}
 
 neurons:
   # inputs
@@ -43,6 +44,7 @@ neurons:
 
 groups:
   bneuron_prop:  {sign: excitatory, doc: previous joint's stretch onto B-neurons}
+  bneuron_own:   {sign: excitatory, doc: own joint's other-side stretch onto B-neurons}
   bneuron_osc:   {sign: excitatory, doc: head oscillators onto the first B-neurons}
   bneuron_speed: {sign: inhibitory, doc: brake onto every B-neuron}
   bneuron_turn:  {sign: excitatory, doc: turn commands onto the head B-neurons}
@@ -56,6 +58,9 @@ synapses:
   # B-neurons: proprioception from the previous joint propagates the wave down the body
   - {from: q_d, to: b_d, map: previous, group: bneuron_prop, note: "each B-neuron senses the bending of the body just in front of it (Wen et al., Neuron 2012)"}
   - {from: q_v, to: b_v, map: previous, group: bneuron_prop, note: "each B-neuron senses the bending of the body just in front of it (Wen et al., Neuron 2012)"}
+  # own stretch: a joint bent to one side excites the B-neuron of the other side, so it turns back early
+  - {from: q_v, to: b_d, map: same, group: bneuron_own, module: own_stretch, note: "the joint starts back before the bend in front of it has switched: a shorter lag between joints"}
+  - {from: q_d, to: b_v, map: same, group: bneuron_own, module: own_stretch, note: "the joint starts back before the bend in front of it has switched: a shorter lag between joints"}
   - {from: osc_d, to: b_d, map: head, group: bneuron_osc, note: head oscillators start the wave}
   - {from: osc_v, to: b_v, map: head, group: bneuron_osc, note: head oscillators start the wave}
   # speed control: the brake inhibits all B-neurons

@@ -4,17 +4,20 @@ name: swimmer_navigate_linear
 extends: swimmer.yaml
 description: |
   The NCAP swimmer (swimmer.yaml) steered towards a target by a linear controller whose 9 weights are
-  learned with the swimmer's 6: right, left and speed = clamp(w_x x + w_y |y| + b, 0, 1), where x is the
+  learned with the body's 7: right, left and speed = clamp(w_x x + w_y |y| + b, 0, 1), where x is the
   target's offset to the right of the nose and |y| its distance along the body (|y| = relu(y) + relu(-y),
   through one shared weight). Initialised as the hand-set controller of swimmer_navigate.yaml, within
-  the CMA-ES box (|w| <= 4): right = clamp(4 x), left = clamp(-4 x), speed = clamp(0.5 + 4 |y|), and its
-  body (muscle weights 1.5, proprioception 1.2, the coil reflex).
+  the CMA-ES box (|w| <= 4): right = clamp(4 x - 2 |y|), left = clamp(-4 x - 2 |y|), speed = clamp(0.5 +
+  4 |y|), and its body (muscle weights 1.5, proprioception 1.2, own stretch 0.6, the coil reflex). With
+  |y| rather than the distance ahead alone, the dead zone (26.6° either side of the nose) applies behind
+  too, where the head's yaw still swings a target straight behind out of it.
 reference: the official NCAP code's learned navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
   speed_control: {default: on, doc: a brake (1 - speed) inhibits every B-neuron}
   turn_control:  {default: on, doc: right / left commands excite the head B-neurons}
   coil_reflex:   {default: on, doc: a head curled to one side silences that side's turn command}
+  own_stretch:   {default: on, doc: B-neurons also sense their own joint's stretch on the other side}
 
 neurons:
   target_x: {role: input, source: control, signal: target_x, label: x, doc: "target's offset to the right of the nose, m"}
@@ -30,13 +33,13 @@ neurons:
 groups:
   muscle_ipsi:   {sign: excitatory, init: 1.5, doc: B-neuron onto the muscle on its own side}
   muscle_contra: {sign: inhibitory, init: -1.5, doc: B-neuron onto the muscle on the other side}
-  bneuron_turn: {sign: excitatory, init: 0.8, doc: turn commands onto the head B-neurons}
   bneuron_prop:  {sign: excitatory, init: 1.2, doc: previous joint's stretch onto B-neurons}
+  bneuron_own:   {sign: excitatory, init: 0.6, doc: own joint's other-side stretch onto B-neurons}
   right_x:    {sign: unsigned, init: 4}
-  right_y:    {sign: unsigned, init: 0}
+  right_y:    {sign: unsigned, init: -2}
   right_bias: {sign: unsigned, init: 0}
   left_x:     {sign: unsigned, init: -4}
-  left_y:     {sign: unsigned, init: 0}
+  left_y:     {sign: unsigned, init: -2}
   left_bias:  {sign: unsigned, init: 0}
   speed_x:    {sign: unsigned, init: 0}
   speed_y:    {sign: unsigned, init: 4}

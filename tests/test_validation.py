@@ -54,7 +54,7 @@ def test_missing_field(tmp_path):
     text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, group: muscle_ipsi}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"), "synapses[17]", "missing required field 'to'"
+        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"), "synapses[19]", "missing required field 'to'"
     )
 
 
@@ -62,7 +62,7 @@ def test_mistyped_field_name(tmp_path):
     text = _edit("  - {from: m_d, to: torque, weight: 1}", "  - {from: m_d, to: torque, wieght: 1}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "wieght"), "synapses[21].wieght", "unknown field 'wieght'", "did you mean 'weight'?"
+        message, path, _line_of(text, "wieght"), "synapses[23].wieght", "unknown field 'wieght'", "did you mean 'weight'?"
     )
 
 
@@ -86,7 +86,7 @@ def test_unknown_neuron_reference(tmp_path):
     text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, to: m_dd, group: muscle_ipsi}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "m_dd"), "synapses[17].to", "unknown neuron class 'm_dd'", "did you mean 'm_d'?"
+        message, path, _line_of(text, "m_dd"), "synapses[19].to", "unknown neuron class 'm_dd'", "did you mean 'm_d'?"
     )
 
 
@@ -97,7 +97,7 @@ def test_unknown_group_reference(tmp_path):
         message,
         path,
         _line_of(text, "bneuron_oscc"),
-        "synapses[4].group",
+        "synapses[6].group",
         "unknown group 'bneuron_oscc'",
         "did you mean 'bneuron_osc'?",
     )
@@ -126,9 +126,9 @@ def test_duplicate_synapse(tmp_path):
         message,
         path,
         _line_of(text, "{from: b_d, to: m_d, weight: 2}"),
-        "synapses[18]",
+        "synapses[20]",
         "duplicate synapse b_d -> m_d",
-        "synapses[17]",
+        "synapses[19]",
     )
 
 
@@ -136,7 +136,7 @@ def test_fixed_weight_contradicting_its_sign(tmp_path):
     text = _edit("  - {from: m_v, to: torque, weight: -1}", "  - {from: m_v, to: torque, weight: 1, sign: inhibitory}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "sign: inhibitory}"), "synapses[22].weight", "contradicts the declared sign 'inhibitory'"
+        message, path, _line_of(text, "sign: inhibitory}"), "synapses[24].weight", "contradicts the declared sign 'inhibitory'"
     )
 
 
@@ -153,7 +153,7 @@ def test_index_map_that_makes_no_sense(tmp_path):
         message,
         path,
         _line_of(text, "brake, to: b_d, map: previous"),
-        "synapses[7].map",
+        "synapses[9].map",
         "map 'previous' pairs joint indices",
         "'brake' is single",
     )
@@ -163,9 +163,9 @@ def test_cycle(tmp_path):
     text = _edit("  # torque from", "  - {from: m_d, to: b_d, weight: 1}\n  # torque from")
     path, message = _error(tmp_path, text)
     # located at the last-declared synapse of the cycle (the new one), naming the others
-    _assert_located(message, path, _line_of(text, "{from: m_d, to: b_d, weight: 1}"), "synapses[21]", "the synapses form a cycle")
+    _assert_located(message, path, _line_of(text, "{from: m_d, to: b_d, weight: 1}"), "synapses[23]", "the synapses form a cycle")
     assert re.search(r"b_d\[\d\] -> m_d\[\d\] -> b_d\[\d\]|m_d\[\d\] -> b_d\[\d\] -> m_d\[\d\]", message), message
-    assert f"synapses[17] (line {_line_of(text, '{from: b_d, to: m_d, group: muscle_ipsi}')})" in message
+    assert f"synapses[19] (line {_line_of(text, '{from: b_d, to: m_d, group: muscle_ipsi}')})" in message
 
 
 def test_output_that_nothing_reaches(tmp_path):

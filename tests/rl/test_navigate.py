@@ -194,6 +194,38 @@ def test_the_fixed_controller_turns_right_when_the_target_is_on_the_right():
     torch.testing.assert_close(right["torque[3]"], ahead["torque[3]"])
 
 
+def test_the_turn_commands_leave_a_dead_zone_ahead_as_wide_as_the_head_yaw():
+    actor, spec = _actor(NAVIGATE)
+    units = _unit_index(actor.circuit)
+
+    def commands(bearing_deg, distance=1.0):
+        """right, left for a target `distance` m away at `bearing_deg` (> 0 on the right, 0 ahead, 180 behind)."""
+        b = np.radians(bearing_deg)
+        to_target = [-distance * np.sin(b), -distance * np.cos(b)]  # x = -to_target[0], y = to_target[1]
+        trace = actor.circuit.run(actor.encode(_observations(spec, to_target, 1)), record=True)
+        return tuple(trace[units[name][0]][0, units[name][1]].item() for name in ("right", "left"))
+
+    assert commands(20) == commands(-20) == commands(25, 0.3) == (0, 0)  # within 26.6 deg of the nose: no command
+    assert commands(35) == commands(40, 0.3) == (1, 0) and commands(-35) == (0, 1)  # steep beyond it, near or far
+    assert commands(175) == (1, 0) and commands(-175) == (0, 1)  # behind, the commands turn it at any bearing
+
+
+def test_own_stretch_excites_the_b_neuron_opposite_its_own_joints_bend():
+    actor, spec = _actor(NAVIGATE)
+    units = _unit_index(actor.circuit)
+
+    def b_neurons(module_actor, joint_bend):
+        rows = _observations(spec, [0.0, -1.0], 1)
+        rows[:, 2] = joint_bend * module_actor.joint_limit  # joint 2 bent, the joint in front of it straight
+        trace = module_actor.circuit.run(module_actor.encode(rows), record=True)
+        return tuple(trace[units[n][0]][0, units[n][1]].item() for n in ("b_d[2]", "b_v[2]"))
+
+    assert b_neurons(actor, -0.5) == pytest.approx((0.3, 0))  # bent ventrally: 0.6 x 0.5 onto the dorsal B-neuron
+    assert b_neurons(actor, 0.5) == pytest.approx((0, 0.3))
+    plain = CircuitActor(load_circuit_model(NAVIGATE, spec, {"modules": ["-own_stretch"]}), spec)
+    assert b_neurons(plain, -0.5) == b_neurons(plain, 0.5) == (0, 0)
+
+
 def test_the_coil_reflex_silences_the_turn_command_of_a_curled_head_and_nothing_else():
     def turn_d(actor, spec, head_bend):
         """turn_d for a target on the right, the body still, joints 0..k-1 bent by `head_bend` joint limits."""
@@ -231,7 +263,7 @@ def test_the_fixed_controller_swims_towards_the_side_of_the_target():
 
 
 def test_the_linear_controller_has_tens_of_parameters_and_both_variants_transfer():
-    for path, count in ((NAVIGATE, 6), (LINEAR, 15)):
+    for path, count in ((NAVIGATE, 7), (LINEAR, 16)):
         actor, _ = _actor(path)
         assert len(actor.circuit.parameter_names) == count
         longer, _ = _actor(path, links=10)
