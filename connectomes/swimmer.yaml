@@ -17,7 +17,7 @@ modules:
   speed_control:    {default: off, doc: a brake (1 - speed) inhibits every B-neuron}
   turn_control:     {default: off, doc: right / left commands excite the head B-neurons}
   coil_reflex:      {default: off, doc: a head curled to one side silences that side's turn command}
-  own_stretch:      {default: off, doc: B-neurons also sense their own joint bent to the other side}
+  own_stretch:      {default: off, doc: B-neurons also sense their own joint's stretch on the other side}
 
 neurons:
   # inputs

@@ -8,9 +8,9 @@ description: |
   target's offset to the right of the nose and |y| its distance along the body (|y| = relu(y) + relu(-y),
   through one shared weight). Initialised as the hand-set controller of swimmer_navigate.yaml, within
   the CMA-ES box (|w| <= 4): right = clamp(4 x - 2 |y|), left = clamp(-4 x - 2 |y|), speed = clamp(0.5 +
-  4 |y|), and its body (muscle weights 1.5, proprioception 1.2, own stretch 0.6, the coil reflex). With
-  |y| rather than the distance ahead alone, the dead zone (26.6° either side of the nose) applies behind
-  too, where the head's yaw still swings a target straight behind out of it.
+  4 |y|), and its body (muscle weights 1.5, proprioception 1.2, own stretch 0.6, the coil reflex). Through
+  |y| rather than the distance ahead alone, its dead zone (26.6° either side of the nose) also covers
+  26.6° either side of the tail, out of which the head's ±30° yaw swings a target behind every stroke.
 reference: the official NCAP code's learned navigation controller (Bhattasali, Zador & Engel, NeurIPS 2022)
 
 modules:
