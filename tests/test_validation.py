@@ -21,6 +21,15 @@ def _line_of(text, needle):
     return next(k for k, line in enumerate(text.splitlines(), 1) if needle in line)
 
 
+def _synapse(text, needle):
+    """`synapses[k]`, k the position of the one synapse whose line holds `needle` (the swimmer's synapses are one
+    line each), so the expected keys follow the file as synapses are added to it."""
+    lines = text.splitlines()
+    items = [line for line in lines[lines.index("synapses:") + 1 :] if line.startswith("  - ")]
+    (index,) = [k for k, line in enumerate(items) if needle in line]
+    return f"synapses[{index}]"
+
+
 def _edit(old, new, count=1):
     assert old in TEXT, old
     return TEXT.replace(old, new, count)
@@ -54,7 +63,8 @@ def test_missing_field(tmp_path):
     text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, group: muscle_ipsi}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"), "synapses[19]", "missing required field 'to'"
+        message, path, _line_of(text, "{from: b_d, group: muscle_ipsi}"),
+        _synapse(text, "{from: b_d, group: muscle_ipsi}"), "missing required field 'to'"
     )
 
 
@@ -62,7 +72,8 @@ def test_mistyped_field_name(tmp_path):
     text = _edit("  - {from: m_d, to: torque, weight: 1}", "  - {from: m_d, to: torque, wieght: 1}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "wieght"), "synapses[23].wieght", "unknown field 'wieght'", "did you mean 'weight'?"
+        message, path, _line_of(text, "wieght"), _synapse(text, "wieght") + ".wieght", "unknown field 'wieght'",
+        "did you mean 'weight'?",
     )
 
 
@@ -86,7 +97,8 @@ def test_unknown_neuron_reference(tmp_path):
     text = _edit("  - {from: b_d, to: m_d, group: muscle_ipsi}", "  - {from: b_d, to: m_dd, group: muscle_ipsi}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "m_dd"), "synapses[19].to", "unknown neuron class 'm_dd'", "did you mean 'm_d'?"
+        message, path, _line_of(text, "m_dd"), _synapse(text, "m_dd") + ".to", "unknown neuron class 'm_dd'",
+        "did you mean 'm_d'?",
     )
 
 
@@ -97,7 +109,7 @@ def test_unknown_group_reference(tmp_path):
         message,
         path,
         _line_of(text, "bneuron_oscc"),
-        "synapses[6].group",
+        _synapse(text, "bneuron_oscc") + ".group",
         "unknown group 'bneuron_oscc'",
         "did you mean 'bneuron_osc'?",
     )
@@ -126,9 +138,9 @@ def test_duplicate_synapse(tmp_path):
         message,
         path,
         _line_of(text, "{from: b_d, to: m_d, weight: 2}"),
-        "synapses[20]",
+        _synapse(text, "{from: b_d, to: m_d, weight: 2}"),
         "duplicate synapse b_d -> m_d",
-        "synapses[19]",
+        _synapse(text, "{from: b_d, to: m_d, group: muscle_ipsi}"),
     )
 
 
@@ -136,7 +148,8 @@ def test_fixed_weight_contradicting_its_sign(tmp_path):
     text = _edit("  - {from: m_v, to: torque, weight: -1}", "  - {from: m_v, to: torque, weight: 1, sign: inhibitory}")
     path, message = _error(tmp_path, text)
     _assert_located(
-        message, path, _line_of(text, "sign: inhibitory}"), "synapses[24].weight", "contradicts the declared sign 'inhibitory'"
+        message, path, _line_of(text, "sign: inhibitory}"), _synapse(text, "sign: inhibitory}") + ".weight",
+        "contradicts the declared sign 'inhibitory'",
     )
 
 
@@ -153,7 +166,7 @@ def test_index_map_that_makes_no_sense(tmp_path):
         message,
         path,
         _line_of(text, "brake, to: b_d, map: previous"),
-        "synapses[9].map",
+        _synapse(text, "brake, to: b_d, map: previous") + ".map",
         "map 'previous' pairs joint indices",
         "'brake' is single",
     )
@@ -163,9 +176,11 @@ def test_cycle(tmp_path):
     text = _edit("  # torque from", "  - {from: m_d, to: b_d, weight: 1}\n  # torque from")
     path, message = _error(tmp_path, text)
     # located at the last-declared synapse of the cycle (the new one), naming the others
-    _assert_located(message, path, _line_of(text, "{from: m_d, to: b_d, weight: 1}"), "synapses[23]", "the synapses form a cycle")
+    added = "{from: m_d, to: b_d, weight: 1}"
+    _assert_located(message, path, _line_of(text, added), _synapse(text, added), "the synapses form a cycle")
     assert re.search(r"b_d\[\d\] -> m_d\[\d\] -> b_d\[\d\]|m_d\[\d\] -> b_d\[\d\] -> m_d\[\d\]", message), message
-    assert f"synapses[19] (line {_line_of(text, '{from: b_d, to: m_d, group: muscle_ipsi}')})" in message
+    first = "{from: b_d, to: m_d, group: muscle_ipsi}"
+    assert f"{_synapse(text, first)} (line {_line_of(text, first)})" in message
 
 
 def test_output_that_nothing_reaches(tmp_path):

@@ -173,6 +173,12 @@ def _unit_index(circuit):
     return {name: (k, j) for k, layer in enumerate(circuit.unit_names) for j, name in enumerate(layer)}
 
 
+def _unit_values(actor, rows, names):
+    """The named units' values for the first of `rows` (raw observations)."""
+    trace, units = actor.circuit.run(actor.encode(rows), record=True), _unit_index(actor.circuit)
+    return tuple(trace[units[name][0]][0, units[name][1]].item() for name in names)
+
+
 def test_the_fixed_controller_turns_right_when_the_target_is_on_the_right():
     actor, spec = _actor(NAVIGATE)
     circuit = actor.circuit
@@ -196,14 +202,12 @@ def test_the_fixed_controller_turns_right_when_the_target_is_on_the_right():
 
 def test_the_turn_commands_leave_a_dead_zone_ahead_as_wide_as_the_head_yaw():
     actor, spec = _actor(NAVIGATE)
-    units = _unit_index(actor.circuit)
 
     def commands(bearing_deg, distance=1.0):
         """right, left for a target `distance` m away at `bearing_deg` (> 0 on the right, 0 ahead, 180 behind)."""
         b = np.radians(bearing_deg)
         to_target = [-distance * np.sin(b), -distance * np.cos(b)]  # x = -to_target[0], y = to_target[1]
-        trace = actor.circuit.run(actor.encode(_observations(spec, to_target, 1)), record=True)
-        return tuple(trace[units[name][0]][0, units[name][1]].item() for name in ("right", "left"))
+        return _unit_values(actor, _observations(spec, to_target, 1), ("right", "left"))
 
     assert commands(20) == commands(-20) == commands(25, 0.3) == (0, 0)  # within 26.6 deg of the nose: no command
     assert commands(35) == commands(40, 0.3) == (1, 0) and commands(-35) == (0, 1)  # steep beyond it, near or far
@@ -212,13 +216,11 @@ def test_the_turn_commands_leave_a_dead_zone_ahead_as_wide_as_the_head_yaw():
 
 def test_own_stretch_excites_the_b_neuron_opposite_its_own_joints_bend():
     actor, spec = _actor(NAVIGATE)
-    units = _unit_index(actor.circuit)
 
     def b_neurons(module_actor, joint_bend):
         rows = _observations(spec, [0.0, -1.0], 1)
         rows[:, 2] = joint_bend * module_actor.joint_limit  # joint 2 bent, the joint in front of it straight
-        trace = module_actor.circuit.run(module_actor.encode(rows), record=True)
-        return tuple(trace[units[n][0]][0, units[n][1]].item() for n in ("b_d[2]", "b_v[2]"))
+        return _unit_values(module_actor, rows, ("b_d[2]", "b_v[2]"))
 
     assert b_neurons(actor, -0.5) == pytest.approx((0.3, 0))  # bent ventrally: 0.6 x 0.5 onto the dorsal B-neuron
     assert b_neurons(actor, 0.5) == pytest.approx((0, 0.3))
@@ -231,9 +233,8 @@ def test_the_coil_reflex_silences_the_turn_command_of_a_curled_head_and_nothing_
         """turn_d for a target on the right, the body still, joints 0..k-1 bent by `head_bend` joint limits."""
         rows = _observations(spec, [-0.5, -0.5], 1)
         rows[:, : len(head_bend)] = torch.tensor(head_bend) * actor.joint_limit
-        trace = actor.circuit.run(actor.encode(rows), record=True)
-        k, j = _unit_index(actor.circuit)["turn_d"]
-        return trace[k][0, j].item()
+        (value,) = _unit_values(actor, rows, ("turn_d",))
+        return value
 
     actor, spec = _actor(NAVIGATE)
     assert turn_d(actor, spec, [1, 1, 1]) == 0  # curled towards the target: the command that curled it is off
