@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass, field
@@ -14,7 +15,7 @@ import torch
 from .errors import CircuitError, CircuitWarning, Location
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .loader import load_circuit
-from .module import CircuitModule, Execution
+from .module import TAU_FLOOR, CircuitModule, Execution
 from .plan import Init, Plan, make_plan
 from .spec import Circuit
 
@@ -105,15 +106,49 @@ def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
         warnings.simplefilter("always", CircuitWarning)
         graph = instantiate(circuit, options.joints, modules, dict(options.constants))
         check_graph(circuit, graph, unreachable="warn")
+        if not any(d["role"] == "output" for _, d in graph.nodes(data=True)):
+            raise CircuitError(Location(circuit.file, None, "modules"), "no output neuron is left with these modules")
+        plan = make_plan(circuit, graph, options.weight_sharing, options.sign_constraints, options.init, options.seed)
+        sign = {p.name: p.sign for p in plan.parameters}
+        for (u, v), name in plan.edge_parameter.items():
+            graph.edges[u, v].update(parameter=name, sign=sign[name])  # 'unsigned' when constraints are off
+        for node, name in plan.node_parameter.items():
+            graph.nodes[node]["tau_parameter"] = name
+        for k, name in plan.gap_parameter.items():
+            graph.graph["gap_junctions"][k]["parameter"] = name
+        module = CircuitModule(plan, execution=options.execution)
+        if plan.dynamics is not None:
+            _warn_unstable(circuit, graph, plan, module)
     messages = [str(w.message) for w in caught if issubclass(w.category, CircuitWarning)]
-    if not any(d["role"] == "output" for _, d in graph.nodes(data=True)):
-        raise CircuitError(Location(circuit.file, None, "modules"), "no output neuron is left with these modules")
-    plan = make_plan(circuit, graph, options.weight_sharing, options.sign_constraints, options.init, options.seed)
-    sign = {p.name: p.sign for p in plan.parameters}
-    for (u, v), name in plan.edge_parameter.items():
-        graph.edges[u, v].update(parameter=name, sign=sign[name])  # 'unsigned' when constraints are off
-    module = CircuitModule(plan, execution=options.execution)
     return Compiled(circuit, options, graph, plan, module, messages)
+
+
+def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: CircuitModule) -> None:
+    """Warn, per neuron class, where a substep may diverge at the initial values. The update v += alpha (I - v) with gap
+    junctions of total conductance g into a neuron is stable if alpha (1 + 2 g) < 2 (Gershgorin's bound), where
+    alpha = dt / tau (explicit Euler) or 1 - exp(-dt / tau) < 1 (exponential Euler, whose leak alone is always stable)."""
+    dyn = plan.dynamics
+    with torch.no_grad():
+        values = torch.cat([module.zero, module.weights(), module.fixed]).double()
+    integration = dyn.integration
+    dt = integration.timestep / integration.substeps
+    rate = (dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)).tolist()
+    conductance = [0.0] * len(dyn.units)
+    for row, slot in zip(dyn.gap_rows, dyn.gap_slots, strict=True):
+        conductance[row] += float(values[slot])
+    worst: dict[str, tuple[float, str]] = {}
+    for k, unit in enumerate(dyn.units):
+        alpha = rate[k] if integration.method == "euler" else -math.expm1(-rate[k])
+        factor = alpha * (1 + 2 * conductance[k])
+        cls = graph.nodes[unit]["cls"]
+        if factor >= 2 and factor > worst.get(cls, (0.0, ""))[0]:
+            worst[cls] = (factor, f"{unit}: dt / tau = {rate[k]:.3g}, gap conductance {conductance[k]:.3g}")
+    for cls, (factor, detail) in worst.items():
+        warnings.warn(CircuitWarning(
+            f"{Location(circuit.file, circuit.neuron(cls).line, f'neurons.{cls}')}: the integration step may be unstable "
+            f"({detail}; alpha (1 + 2 g) = {factor:.3g} >= 2 with dt = {dt:g} s, method {integration.method})"
+            + (" (raise integration.substeps, or use method: exponential)" if integration.method == "euler"
+               else " (raise integration.substeps or lower the conductance)")), stacklevel=2)
 
 
 def set_weights(module: CircuitModule, values: Mapping[str, float | torch.Tensor]) -> None:

@@ -54,6 +54,9 @@ def embed_mlp(
     per hidden layer of the circuit. `mask='keep'` keeps non-circuit weights at zero while
     training (a sparse prior inside a dense net); `'release'` trains them all.
     """
+    if compiled.plan.dynamics is not None:
+        raise ValueError(f"{compiled.circuit.name} is stateful (leaky neurons or delayed synapses): an MLP has no state to "
+                         "hold them; embed a memoryless circuit")
     if activation not in _MLP_ACTIVATION:
         raise ValueError(f"activation must be 'graded' or 'relu', not {activation!r}")
     if mask not in ("keep", "release"):

@@ -56,8 +56,11 @@ def instantiate(
 ) -> nx.DiGraph:
     """The instanced graph for a body with `joints` joints.
 
-    Nodes carry class, joint, role, activation, bias, side, label and source; edges carry the
-    synapse index, group, sign, fixed weight and provenance note. Drawing and compiling read this.
+    Nodes carry class, joint, role, activation, bias, side, label, source and, for a stateful neuron,
+    tau and rest; edges carry the synapse index, group, sign, fixed weight, delay and provenance note.
+    Gap junctions are undirected, so they are no edges: `graph.graph["gap_junctions"]` lists them, each
+    a dict of the two neurons `a`, `b` and the synapse index, group and fixed conductance `weight`.
+    Drawing and compiling read this.
     """
     if not isinstance(joints, int) or joints < 1:
         raise CircuitError(Location(circuit.file, None, "joints"), f"joints must be a positive integer, got {joints!r}")
@@ -85,8 +88,12 @@ def instantiate(
                 signal=None if source is None else source.signal,
                 period=period,
                 phase=None if source is None else source.phase,
+                tau=cls.tau,
+                rest=cls.rest,
             )
     graph.graph["synapses"] = []  # indices of the synapse declarations in force
+    graph.graph["gap_junctions"] = []
+    coupled: dict[frozenset[str], int] = {}
     for index, syn in enumerate(circuit.synapses):
         if syn.pre not in live or syn.post not in live or (syn.module is not None and syn.module not in enabled):
             continue
@@ -94,6 +101,9 @@ def instantiate(
         pre, post = live[syn.pre], live[syn.post]
         for a, b in _index_pairs(circuit, syn, pre, post, joints, values):
             u, v = node_id(pre, a), node_id(post, b)
+            if syn.kind == "electrical":
+                _add_gap_junction(circuit, graph, coupled, index, syn, u, v)
+                continue
             if graph.has_edge(u, v):
                 first = graph.edges[u, v]["synapse"]
                 raise CircuitError(
@@ -109,9 +119,36 @@ def instantiate(
                 weight=syn.weight,
                 sign=circuit.group(syn.group).sign if syn.group else syn.resolved_sign,
                 note=syn.note,
+                delay=syn.delay,
                 module=syn.module or post.module or pre.module,
             )
     return graph
+
+
+def _add_gap_junction(circuit: Circuit, graph: nx.DiGraph, coupled: dict[frozenset[str], int], index: int, syn: Synapse,
+                      u: str, v: str) -> None:
+    where = Location(circuit.file, syn.line, f"synapses[{index}]")
+    if u == v:
+        raise CircuitError(where, f"the gap junction couples {u} to itself", "use another index map, such as 'previous'")
+    pair = frozenset((u, v))
+    if pair in coupled:
+        raise CircuitError(where, f"gap junction {u} -- {v} is declared twice", f"also by synapses[{coupled[pair]}]")
+    coupled[pair] = index
+    graph.graph["gap_junctions"].append(
+        {"a": u, "b": v, "synapse": index, "group": syn.group, "weight": syn.weight, "note": syn.note,
+         "module": syn.module or graph.nodes[u]["module"] or graph.nodes[v]["module"]})
+
+
+def is_stateful(graph: nx.DiGraph) -> bool:
+    """Whether compiling this graph needs a state: a leaky neuron or a delayed synapse."""
+    return any(d["tau"] is not None for _, d in graph.nodes(data=True)) or any(
+        d["delay"] for _, _, d in graph.edges(data=True))
+
+
+def within_step(graph: nx.DiGraph) -> nx.DiGraph:
+    """The synapses that act within a substep: not delayed, and not out of a stateful neuron (whose output
+    is read from the previous substep). A cycle of these is what no order of evaluation can satisfy."""
+    return nx.subgraph_view(graph, filter_edge=lambda u, v: not graph.edges[u, v]["delay"] and graph.nodes[u]["tau"] is None)
 
 
 def _index_pairs(
@@ -148,21 +185,21 @@ def _index_pairs(
 
 
 def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") -> None:
-    """Cycles are always an error; outputs that no input reaches are an error or a warning."""
-    cycle = None if nx.is_directed_acyclic_graph(graph) else nx.find_cycle(graph)  # find_cycle alone is slow at scale
+    """A cycle within a step is always an error; outputs that no input or stateful neuron reaches are an error or a warning."""
+    step = within_step(graph)
+    cycle = None if nx.is_directed_acyclic_graph(step) else nx.find_cycle(step)  # find_cycle alone is slow at scale
     if cycle:
         involved = sorted({graph.edges[u, v]["synapse"] for u, v in cycle})
         path = " -> ".join([u for u, _ in cycle] + [cycle[0][0]])
         others = ", ".join(f"synapses[{k}] (line {circuit.synapses[k].line})" for k in involved[:-1])
+        hint = "a cycle must pass through a stateful neuron (one with a time constant tau) or a delayed synapse (delay: 1)"
         raise CircuitError(
             Location(circuit.file, circuit.synapses[involved[-1]].line, f"synapses[{involved[-1]}]"),
-            f"the synapses form a cycle: {path}",
-            "a feed-forward circuit is required; the cycle also runs through " + others
-            if others
-            else "a feed-forward circuit is required",
+            f"the synapses form a cycle of memoryless neurons: {path}",
+            hint + ("; the cycle also runs through " + others if others else ""),
         )
-    inputs = [n for n, d in graph.nodes(data=True) if d["role"] == "input"]
-    reached = _reachable(graph, inputs)
+    sources = [n for n, d in graph.nodes(data=True) if d["role"] == "input" or d["tau"] is not None]
+    reached = _reachable(graph, sources)
     for node, data in graph.nodes(data=True):
         if data["role"] == "output" and node not in reached:
             cls = circuit.neuron(data["cls"])

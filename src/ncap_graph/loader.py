@@ -19,13 +19,17 @@ from .errors import CircuitError, CircuitWarning, Location, did_you_mean
 from .spec import (
     ACTIVATIONS,
     MAPS,
+    METHODS,
     ROLES,
     SIDES,
     SIGNS,
     SOURCES,
+    SYNAPSE_KINDS,
+    SYNAPSE_SIGNS,
     Circuit,
     Group,
     IndexMap,
+    Integration,
     Module,
     NeuronClass,
     Source,
@@ -34,11 +38,14 @@ from .spec import (
 from .yaml_source import line_of, load_located, read_source
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
-_TOP_KEYS = ("name", "extends", "description", "reference", "constants", "modules", "neurons", "groups", "synapses")
-_NEURON_KEYS = ("role", "per", "activation", "bias", "source", "signal", "period", "phase", "module", "side", "label", "doc")
+_TOP_KEYS = ("name", "extends", "description", "reference", "constants", "integration", "modules", "neurons", "groups",
+             "synapses")
+_NEURON_KEYS = ("role", "per", "activation", "bias", "tau", "rest", "source", "signal", "period", "phase", "module", "side",
+                "label", "doc")
 _GROUP_KEYS = ("sign", "init", "init_range", "doc")
 _MODULE_KEYS = ("default", "doc")
-_SYNAPSE_KEYS = ("from", "to", "map", "group", "weight", "sign", "module", "note")
+_INTEGRATION_KEYS = ("timestep", "substeps", "method")
+_SYNAPSE_KEYS = ("from", "to", "kind", "map", "group", "weight", "sign", "delay", "module", "note")
 
 
 def load_circuit(path: str | Path) -> Circuit:
@@ -110,11 +117,12 @@ class _Reader:
         name = self.text(top, "name", "") or (Path(self.file).stem if self.file else "circuit")
         constants = dict(base.constants) | dict(self.constants(top.get("constants") or {}, top))
         modules = {m.name: m for m in base.modules} | {m.name: m for m in self.modules(top.get("modules") or {}, top)}
-        neurons = {n.name: n for n in base.neurons} | self.neurons(top.get("neurons", {}), top, list(modules), constants, base)
+        groups = {g.name: g for g in base.groups} | self.groups(top.get("groups") or {}, top)
+        neurons = {n.name: n for n in base.neurons} | self.neurons(top.get("neurons", {}), top, list(modules), constants, base,
+                                                                   groups)
         if not any(n.role == "output" for n in neurons.values()):
             hint = "give one class role: output"
             raise self.error(top.get("neurons"), None, "neurons", "the circuit has no output neuron", hint)
-        groups = {g.name: g for g in base.groups} | self.groups(top.get("groups") or {}, top)
         self.check_base_synapses(base, top, neurons, groups)
         synapses = self.synapses(top.get("synapses", []), top, neurons, groups, list(modules), constants, base)
         circuit = Circuit(
@@ -124,6 +132,7 @@ class _Reader:
             groups=tuple(groups.values()),
             modules=tuple(modules.values()),
             constants=tuple(constants.items()),
+            integration=self.integration(top["integration"], top) if "integration" in top else base.integration,
             description=self.text(top, "description", "description").strip(),
             reference=self.text(top, "reference", "reference").strip(),
             file=self.file,
@@ -165,13 +174,26 @@ class _Reader:
                 if cls is post and post.role == "input":
                     raise self.error(section, cls.name, f"neurons.{cls.name}", f"the base synapse {what} cannot end at an input",
                                      "replace it by a hidden neuron")
-                problem = _map_problem(syn.map, pre, post)
+                problem = _map_problem(syn.map, pre, post) or (syn.kind == "electrical" and _electrical_problem(pre, post))
                 if problem:
                     message = f"the base synapse {what} no longer fits: {problem}"
                     raise self.error(section, cls.name, f"neurons.{cls.name}", message)
             if syn.group is not None and syn.sign is not None and groups[syn.group].sign != syn.sign:
                 raise self.error(top["groups"], syn.group, f"groups.{syn.group}",
                                  f"sign '{groups[syn.group].sign}' contradicts the base synapse {what}, declared {syn.sign}")
+
+    def integration(self, data: Any, top: Any) -> Integration:
+        if not isinstance(data, Mapping):
+            raise self.error(top, "integration", "integration",
+                             f"expected a mapping {{timestep, substeps, method}}, got {_kind(data)}")
+        body = self.fields(data, "integration", _INTEGRATION_KEYS)
+        default = Integration()
+        timestep = float(self.value(body, "timestep", "integration", lambda v: _is_number(v) and v > 0,
+                                    "a positive number of seconds")) if "timestep" in body else default.timestep
+        substeps = self.value(body, "substeps", "integration", lambda v: _is_int(v) and v >= 1,
+                              "a positive integer") if "substeps" in body else default.substeps
+        method = self.choice(body, "method", "integration", METHODS) if "method" in body else default.method
+        return Integration(timestep, substeps, method)
 
     def constants(self, data: Any, top: Any) -> tuple[tuple[str, int], ...]:
         if not isinstance(data, Mapping):
@@ -210,7 +232,7 @@ class _Reader:
         return value
 
     def neurons(
-        self, data: Any, top: Any, modules: list[str], constants: dict[str, int], base: Circuit
+        self, data: Any, top: Any, modules: list[str], constants: dict[str, int], base: Circuit, groups: Mapping[str, Group]
     ) -> dict[str, NeuronClass]:
         """The file's neuron classes (an extending file's may be none)."""
         if not isinstance(data, Mapping) or not (data or base.neurons):
@@ -226,7 +248,7 @@ class _Reader:
                 per_joint = self.choice(body, "per", path, ("joint", "single")) == "joint"
             source = None
             if role == "input":
-                for forbidden in ("activation", "bias"):
+                for forbidden in ("activation", "bias", "tau", "rest"):
                     if forbidden in body:
                         raise self.error(
                             body,
@@ -247,6 +269,7 @@ class _Reader:
             default_activation = {"input": "identity", "hidden": "graded", "output": "identity"}[role]
             activation = self.choice(body, "activation", path, ACTIVATIONS) if "activation" in body else default_activation
             bias = float(self.value(body, "bias", path, _is_number, "a number")) if "bias" in body else 0.0
+            tau, rest = self.time_constant(body, path, groups)
             module = self.ref(body, "module", path, modules, "module") if "module" in body else None
             side = self.choice(body, "side", path, SIDES) if "side" in body else None
             out[key] = NeuronClass(
@@ -260,9 +283,32 @@ class _Reader:
                 side=side,
                 label=self.text(body, "label", path) or None,
                 doc=self.text(body, "doc", path),
+                tau=tau,
+                rest=rest,
                 line=line_of(data, key),
             )
         return out
+
+    def time_constant(self, body: Mapping[str, Any], path: str, groups: Mapping[str, Group]) -> tuple[float | str | None, float]:
+        """A stateful neuron's tau (seconds, or a positive group) and resting level; (None, 0) for a memoryless one."""
+        if "tau" not in body:
+            if "rest" in body:
+                raise self.error(body, "rest", f"{path}.rest", "only a stateful neuron takes 'rest'",
+                                 "give it a time constant tau")
+            return None, 0.0
+        if "bias" in body:
+            raise self.error(body, "bias", f"{path}.bias", "a stateful neuron takes no 'bias'", "its resting level is 'rest'")
+        raw = body["tau"]
+        if isinstance(raw, str):
+            tau: float | str = self.ref(body, "tau", path, groups, "group")
+            if groups[raw].sign != "positive":
+                raise self.error(body, "tau", f"{path}.tau", f"group '{raw}' is {groups[raw].sign}; a time constant's group "
+                                 "must be positive", "declare it with sign: positive")
+        else:
+            tau = float(self.value(body, "tau", path, lambda v: _is_number(v) and v > 0,
+                                   "a positive time constant in seconds or a positive group's name"))
+        rest = float(self.value(body, "rest", path, _is_number, "a number")) if "rest" in body else 0.0
+        return tau, rest
 
     def source(self, body: Mapping[str, Any], path: str, constants: dict[str, int], per_joint: bool) -> Source:
         kind = self.choice(body, "source", path, SOURCES)
@@ -332,8 +378,8 @@ class _Reader:
         if not isinstance(data, list) or not (data or base.synapses):
             raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses")
         out: list[Synapse] = []
-        seen: dict[tuple[str, str, IndexMap], str] = {
-            (syn.pre, syn.post, syn.map): f"synapses[{k}] of {base.file}" for k, syn in enumerate(base.synapses)
+        seen: dict[tuple[str, str, IndexMap, str], str] = {
+            (syn.pre, syn.post, syn.map, syn.kind): f"synapses[{k}] of {base.file}" for k, syn in enumerate(base.synapses)
         }
         for index, body in enumerate(data):
             path = f"synapses[{index}]"
@@ -344,16 +390,23 @@ class _Reader:
             post = neurons[self.ref(body, "to", path, neurons, "neuron class")]
             if post.role == "input":
                 raise self.error(body, "to", f"{path}.to", f"'{post.name}' is an input; nothing may synapse onto it")
+            kind = self.choice(body, "kind", path, SYNAPSE_KINDS) if "kind" in body else "chemical"
             index_map = self.index_map(body, path, pre, post, constants)
             if ("group" in body) == ("weight" in body):
                 raise self.error(body, None, path, "a synapse needs exactly one of 'group' (learnable) or 'weight' (fixed)")
             group = self.ref(body, "group", path, groups, "group") if "group" in body else None
             weight = float(self.value(body, "weight", path, _is_number, "a number")) if "weight" in body else None
-            sign = self.choice(body, "sign", path, SIGNS) if "sign" in body else None
+            delay = self.value(body, "delay", path, _is_count, "a non-negative number of control steps") if "delay" in body else 0
+            sign = self.choice(body, "sign", path, SYNAPSE_SIGNS) if "sign" in body else None
+            if kind == "electrical":
+                self.check_electrical(body, path, pre, post, group and groups[group], weight)
             if sign is not None and weight is not None and not _sign_allows(sign, weight):
                 raise self.error(
                     body, "weight", f"{path}.weight", f"fixed weight {weight:g} contradicts the declared sign '{sign}'"
                 )
+            if kind == "chemical" and group is not None and groups[group].sign == "positive":
+                raise self.error(body, "group", f"{path}.group", f"group '{group}' is positive, which only time constants and "
+                                 "gap junctions take", "a chemical synapse's group is excitatory, inhibitory or unsigned")
             if sign is not None and group is not None and groups[group].sign != sign:
                 raise self.error(
                     body,
@@ -371,14 +424,32 @@ class _Reader:
                 sign=sign,
                 module=module,
                 note=self.text(body, "note", path),
+                kind=kind,
+                delay=delay,
                 line=line_of(data, index),
             )
-            key = (pre.name, post.name, index_map)
+            key = (pre.name, post.name, index_map, kind)
             if key in seen:
                 raise self.error(data, index, path, f"duplicate synapse {pre.name} -> {post.name}", f"same as {seen[key]}")
             seen[key] = path
             out.append(synapse)
         return tuple(out)
+
+    def check_electrical(self, body: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass, group: Group | None,
+                         weight: float | None) -> None:
+        """A gap junction couples two stateful neurons' states with a conductance >= 0; it has no sign and no delay."""
+        for key in ("sign", "delay"):
+            if key in body:
+                raise self.error(body, key, f"{path}.{key}", f"an electrical synapse takes no '{key}'",
+                                 "a gap junction is symmetric and instantaneous")
+        problem = _electrical_problem(pre, post)
+        if problem:
+            raise self.error(body, "from", f"{path}.from", problem, "give both classes a time constant tau")
+        if group is not None and group.sign != "positive":
+            raise self.error(body, "group", f"{path}.group", f"a conductance's group must be positive, but '{group.name}' is "
+                             f"{group.sign}", "declare it with sign: positive")
+        if weight is not None and weight < 0:
+            raise self.error(body, "weight", f"{path}.weight", f"a conductance must be >= 0, got {weight:g}")
 
     def index_map(
         self, body: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass, constants: dict[str, int]
@@ -418,7 +489,7 @@ class _Reader:
 
     def warn_unused(self, circuit: Circuit) -> None:
         used_pre = {s.pre for s in circuit.synapses}
-        used_groups = {s.group for s in circuit.synapses}
+        used_groups = {s.group for s in circuit.synapses} | {n.tau for n in circuit.neurons if isinstance(n.tau, str)}
         for n in circuit.neurons:
             if n.role == "input" and n.name not in used_pre:
                 warnings.warn(
@@ -431,6 +502,14 @@ class _Reader:
                     CircuitWarning(f"{Location(self.file, g.line, f'groups.{g.name}')}: group '{g.name}' is used by no synapse"),
                     stacklevel=4,
                 )
+
+
+def _electrical_problem(pre: NeuronClass, post: NeuronClass) -> str | None:
+    memoryless = [n.name for n in (pre, post) if not n.stateful]
+    if memoryless:
+        return (f"a gap junction couples neuron states, but {' and '.join(dict.fromkeys(memoryless))} "
+                f"{'is' if len(set(memoryless)) == 1 else 'are'} memoryless")
+    return None
 
 
 def _map_problem(index_map: IndexMap, pre: NeuronClass, post: NeuronClass) -> str | None:
@@ -495,4 +574,4 @@ def _is_number(v: Any) -> bool:
 
 
 def _sign_allows(sign: str, value: float) -> bool:
-    return sign == "unsigned" or (sign == "excitatory" and value >= 0) or (sign == "inhibitory" and value <= 0)
+    return sign == "unsigned" or (sign in ("excitatory", "positive") and value >= 0) or (sign == "inhibitory" and value <= 0)

@@ -6,6 +6,14 @@ entries with no synapse point at it, so sign constraints, weight sharing and spa
 one gather (of all layers' index maps at once). Activations are kept feature-major (units x
 batch), which makes each activation a contiguous row range and lets CSR layers multiply without
 transposes.
+
+A stateful circuit carries a state per sample, (batch, state_size): the leaky neurons' v, then the
+history its delayed synapses read. `step` maps (inputs, state) to (outputs, state) for training code;
+`forward` and `run` keep the state inside, as they keep the step counter, until `reset()`. Each substep
+is one pass through the layers with layer 0 = [inputs, f(v), delayed values], then one product for
+the gap junctions and one update v += alpha (drive + rest + gap current - v) for every leaky neuron
+(alpha = 1 - exp(-dt / tau), exponential Euler; or dt / tau, explicit Euler). Time constants and
+conductances are read through the same gather as the weights.
 """
 
 from __future__ import annotations
@@ -22,7 +30,9 @@ from torch import Tensor, nn
 from .plan import Plan
 
 Execution = Literal["auto", "dense", "sparse"]
-_SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf)}
+_SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf),
+                "positive": (0.0, math.inf)}
+TAU_FLOOR = 1e-6  # seconds: a learnable tau clamped at 0 still gives a finite dt / tau
 
 
 # Units x batch from which a graded layer's backward goes through `_Graded`: the swimmer's forward and
@@ -86,6 +96,48 @@ class _Layer:
     entries: int  # its share of `CircuitModule.slots`: n_l * n_{l-1} (dense) or its synapses (CSR)
 
 
+@dataclass(frozen=True)
+class _State:
+    """A stateful circuit's layout: `units` leaky neurons, then `depth` steps of history of `taps` values."""
+
+    units: int
+    taps: int
+    depth: int
+    substeps: int
+    dt: float
+    euler: bool
+    segments: tuple[tuple[int, int, str], ...]  # f(v): row ranges of one activation
+    gap: Literal["none", "dense", "sparse"]
+    gap_entries: int  # its share of `slots`, after the time constants
+
+    @property
+    def size(self) -> int:
+        return self.units + self.depth * self.taps
+
+
+def _segments(activations: list[str]) -> tuple[tuple[int, int, str], ...]:
+    """Row ranges of one activation each, in order."""
+    segments: list[list] = []
+    for row, activation in enumerate(activations):
+        if segments and segments[-1][2] == activation:
+            segments[-1][1] = row + 1
+        else:
+            segments.append([row, row + 1, activation])
+    return tuple(map(tuple, segments))
+
+
+def _use_sparse(execution: str, n: int, m: int, density: float) -> bool:
+    return execution == "sparse" or (execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and density <= SPARSE_MAX_DENSITY)
+
+
+def _csr_layout(rows: Tensor, cols: Tensor, n: int, m: int) -> tuple[Tensor, Tensor, Tensor]:
+    """CSR row pointers, columns in row order, and the order that sorts entries so."""
+    order = torch.argsort(rows * m + cols)
+    crow = torch.zeros(n + 1, dtype=torch.long)
+    crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
+    return crow, cols[order].contiguous(), order
+
+
 class CircuitModule(nn.Module):
     """A compiled circuit.
 
@@ -108,7 +160,7 @@ class CircuitModule(nn.Module):
         if execution not in ("auto", "dense", "sparse"):
             raise ValueError(f"execution must be 'auto', 'dense' or 'sparse', not {execution!r}")
         self.parameter_names = [p.name for p in plan.parameters]
-        self.input_names = [i.node for i in plan.inputs]
+        self.input_names = [i.node for i in plan.inputs if i.kind not in ("state", "delay")]
         self.output_names = list(plan.outputs)
         self.unit_names = [list(layer.units) for layer in plan.layers]
         self.theta = nn.Parameter(torch.tensor([p.init for p in plan.parameters], dtype=torch.float32))
@@ -131,39 +183,61 @@ class CircuitModule(nn.Module):
         ]
         self.signals = [i.signal for i in plan.inputs if i.kind == "control"]
         self.timestep = 0  # used when forward() gets no timesteps, as in the seed
+        self.state: Tensor | None = None  # a stateful circuit's state while forward() runs it, as in the seed
 
         self._layers: list[_Layer] = []
         slot_maps: list[Tensor] = []  # every layer's entries, flat, gathered from `values` in one go
         for k, lp in enumerate(plan.layers):
             n, m = lp.shape
             rows, cols, slots = (torch.tensor(x, dtype=torch.long) for x in (lp.rows, lp.cols, lp.slots))
-            sparse = execution == "sparse" or (
-                execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and lp.density <= SPARSE_MAX_DENSITY
-            )
-            if sparse:
-                order = torch.argsort(rows * m + cols)
-                crow = torch.zeros(n + 1, dtype=torch.long)
-                crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
-                self.register_buffer(f"crow{k}", crow, persistent=False)
-                self.register_buffer(f"col{k}", cols[order].contiguous(), persistent=False)
-                slot_maps.append(slots[order])
-            else:
-                index = torch.zeros(n, m, dtype=torch.long)
-                index[rows, cols] = slots
-                slot_maps.append(index.flatten())
-            segments: list[list] = []  # row ranges of one activation: the plan groups units by activation
-            for row, activation in enumerate(lp.activation):
-                if segments and segments[-1][2] == activation:
-                    segments[-1][1] = row + 1
-                else:
-                    segments.append([row, row + 1, activation])
+            sparse = _use_sparse(execution, n, m, lp.density)
+            slot_maps.append(self._index_map(f"{k}", rows, cols, slots, n, m, sparse))
+            # row ranges of one activation: the plan groups units by activation
             self.register_buffer(f"bias{k}", torch.tensor(lp.bias).reshape(n, 1), persistent=False)
-            self._layers.append(_Layer(k, (n, m), sparse, tuple(map(tuple, segments)), any(lp.bias),
-                                       len(slot_maps[-1])))
+            self._layers.append(_Layer(k, (n, m), sparse, _segments(lp.activation), any(lp.bias), len(slot_maps[-1])))
+        self._state_layout: _State | None = None
+        if plan.dynamics is not None:
+            slot_maps += self._init_dynamics(plan, execution)
         self.register_buffer("slots", torch.cat(slot_maps), persistent=False)
         rows = list(plan.output_rows)
         self._output_identity = rows == list(range(plan.layers[-1].shape[0]))
         self.register_buffer("output_rows", torch.tensor(rows, dtype=torch.long), persistent=False)
+
+    def _index_map(self, name: str, rows: Tensor, cols: Tensor, slots: Tensor, n: int, m: int, sparse: bool) -> Tensor:
+        """A matrix's slots: flat n x m (dense, 0 = no entry) or in CSR order with its `crow{name}`, `col{name}`."""
+        if sparse:
+            crow, col, order = _csr_layout(rows, cols, n, m)
+            self.register_buffer(f"crow{name}", crow, persistent=False)
+            self.register_buffer(f"col{name}", col, persistent=False)
+            return slots[order]
+        index = torch.zeros(n, m, dtype=torch.long)
+        index[rows, cols] = slots
+        return index.flatten()
+
+    def _init_dynamics(self, plan: Plan, execution: Execution) -> list[Tensor]:
+        """Buffers of the stateful part; returns its slot maps (time constants, then gap junctions)."""
+        dyn = plan.dynamics
+        n, taps = len(dyn.units), len(dyn.taps)
+        long = torch.long
+        self.state_names = list(dyn.units)
+        self.register_buffer("rest", torch.tensor(dyn.rest).reshape(n, 1), persistent=False)
+        self.register_buffer("drive_rows", torch.tensor(dyn.drive_rows, dtype=long), persistent=False)
+        self.register_buffer("tap_rows", torch.tensor(dyn.tap_rows, dtype=long), persistent=False)
+        self.register_buffer("delay_sources", torch.tensor(dyn.delay_sources, dtype=long), persistent=False)
+        maps = [torch.tensor(dyn.tau_slots, dtype=long)]
+        gap = "none"
+        if dyn.gap_slots:
+            rows, cols = torch.tensor(dyn.gap_rows, dtype=long), torch.tensor(dyn.gap_cols, dtype=long)
+            sparse = _use_sparse(execution, n, n, len(dyn.gap_slots) / (n * n))
+            maps.append(self._index_map("_gap", rows, cols, torch.tensor(dyn.gap_slots, dtype=long), n, n, sparse))
+            if sparse:
+                self.register_buffer("gap_rows", torch.sort(rows).values, persistent=False)  # each entry's row, in CSR order
+            gap = "sparse" if sparse else "dense"
+        integration = dyn.integration
+        self._state_layout = _State(n, taps, dyn.depth, integration.substeps, integration.timestep / integration.substeps,
+                                    integration.method == "euler", _segments(dyn.activation), gap,
+                                    len(maps[1]) if len(maps) > 1 else 0)
+        return maps
 
     # ----------------------------------------------------------------------------------------
     # parameters by name
@@ -188,7 +262,89 @@ class CircuitModule(nn.Module):
         return ["sparse" if layer.sparse else "dense" for layer in self._layers]
 
     def reset(self) -> None:
+        """Start again: the step counter at 0 and, for a stateful circuit, no state (the next call starts at rest)."""
         self.timestep = 0
+        self.state = None
+
+    # ----------------------------------------------------------------------------------------
+    # state
+
+    @property
+    def stateful(self) -> bool:
+        """Whether outputs depend on the past: leaky neurons or delayed synapses."""
+        return self._state_layout is not None
+
+    @property
+    def state_size(self) -> int:
+        return 0 if self._state_layout is None else self._state_layout.size
+
+    def initial_state(self, batch: int) -> Tensor:
+        """(batch, state_size): every leaky neuron at its resting level, every delayed value 0."""
+        layout = self._state_layout
+        if layout is None:
+            return self.theta.new_zeros(batch, 0)
+        history = self.theta.new_zeros(batch, layout.depth * layout.taps)
+        return torch.cat([self.rest.to(self.theta.dtype).T.expand(batch, -1), history], dim=1)
+
+    def step(self, x0: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:
+        """One control step: (input layer (B, n_inputs), state (B, state_size)) -> (outputs (B, n_outputs), new state).
+
+        Inputs are held over the step's substeps. `theta` (B, n_parameters) gives every sample its own
+        parameters, as in `run`. Functional: nothing in the module changes, so gradients flow through time.
+        """
+        if self._state_layout is None:
+            return self.run(x0, theta=theta), state
+        return self._step(x0, state, theta)
+
+    def _step(self, x0: Tensor, state: Tensor, theta: Tensor | None, trace: list[Tensor] | None = None) -> tuple[Tensor, Tensor]:
+        """`step`; with `trace`, the last substep's layers (B, n_l) are appended to it."""
+        layout = self._state_layout
+        if state.shape != (x0.shape[0], layout.size):
+            raise ValueError(f"state has shape {tuple(state.shape)}; expected ({x0.shape[0]}, {layout.size})")
+        weights = self._weights_for_run() if theta is None else self._population_weights(theta)
+        alpha, gap, gap_sum = weights[len(self._layers):]
+        n, taps = layout.units, layout.taps
+        v, history = state[:, :n].T, state[:, n:].T
+        pieces = [x0.T, None] + ([history.index_select(0, self.delay_sources)] if len(self.delay_sources) else [])
+        for substep in range(layout.substeps):
+            pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
+            y = self._feed(torch.cat(pieces), weights, theta is not None, trace if substep == layout.substeps - 1 else None)
+            drive = y.index_select(0, self.drive_rows) + self.rest
+            if gap is not None:
+                drive = drive + self._gap_current(gap, gap_sum, v)
+            v = v + alpha * (drive - v)
+        if taps:
+            history = torch.cat([y.index_select(0, self.tap_rows), history[: (layout.depth - 1) * taps]])
+        outputs = y if self._output_identity else y.index_select(0, self.output_rows)
+        return outputs.T, torch.cat([v, history]).T
+
+    def _gap_current(self, gap: Tensor, gap_sum: Tensor | None, v: Tensor) -> Tensor:
+        """sum_j g_ij (v_j - v_i): a dense (G - diag(G 1)) v, per sample for a population, or a CSR G v - (G 1) v."""
+        if gap.dim() == 3:
+            return torch.bmm(gap, v.T.unsqueeze(-1)).squeeze(-1).T
+        if gap_sum is None:
+            return gap @ v
+        return gap @ v - gap_sum * v
+
+    def _dynamics_tensors(self, entries: list[Tensor]) -> tuple[Tensor, Tensor | None, Tensor | None]:
+        """alpha (n, 1) or per sample (n, B), and the gap junctions' matrix (and row sums, for CSR)."""
+        layout = self._state_layout
+        tau = entries[0].clamp_min(TAU_FLOOR)
+        rate = layout.dt / tau
+        alpha = rate if layout.euler else -torch.expm1(-rate)
+        alpha = alpha.reshape(-1, 1) if alpha.dim() == 1 else alpha.T
+        if layout.gap == "none":
+            return alpha, None, None
+        g = entries[1]
+        n = layout.units
+        if layout.gap == "sparse":
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                matrix = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, g, (n, n), check_invariants=False)
+            row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g)
+            return alpha, matrix, row_sum.reshape(n, 1)
+        g = g.unflatten(-1, (n, n))
+        return alpha, g - torch.diag_embed(g.sum(-1)), None
 
     # ----------------------------------------------------------------------------------------
     # forward
@@ -238,14 +394,35 @@ class CircuitModule(nn.Module):
         """Outputs (B, n_outputs) for an input layer; with `record`, every layer's units (B, n_l).
 
         `theta` of shape (B, n_parameters) gives every sample its own learnable weights (a whole
-        evolution-strategies population in one call); dense layers only.
+        evolution-strategies population in one call); dense layers only. A stateful circuit advances
+        its own `state` (starting at rest), and `record` shows the last substep.
         """
-        x = x0.T
-        trace = []
+        if self._state_layout is not None:
+            return self._run_stateful(x0, record, theta)
+        trace: list[Tensor] | None = [] if record else None
         weights = self._weights_for_run() if theta is None else self._population_weights(theta)
-        for layer, weight in zip(self._layers, weights, strict=True):
+        x = self._feed(x0.T, weights, theta is not None, trace)
+        if record:
+            return trace
+        if not self._output_identity:
+            x = x[self.output_rows]
+        return x.T
+
+    def _run_stateful(self, x0: Tensor, record: bool, theta: Tensor | None) -> Tensor | list[Tensor]:
+        if self.state is None:
+            self.state = self.initial_state(x0.shape[0])
+        elif self.state.shape[0] != x0.shape[0]:
+            raise ValueError(f"the circuit holds a state for a batch of {self.state.shape[0]}, not {x0.shape[0]}: "
+                             "call reset() to start another batch")
+        trace: list[Tensor] | None = [] if record else None
+        outputs, self.state = self._step(x0, self.state, theta, trace)
+        return trace if record else outputs
+
+    def _feed(self, x: Tensor, weights: list[Tensor], population: bool, trace: list[Tensor] | None = None) -> Tensor:
+        """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B); with `trace`, each layer (B, n_l)."""
+        for layer, weight in zip(self._layers, weights, strict=False):
             k = layer.index
-            if theta is not None:
+            if population:
                 x = torch.bmm(weight, x.T.unsqueeze(-1)).squeeze(-1).T + getattr(self, f"bias{k}")
             elif not layer.has_bias:
                 x = weight @ x
@@ -253,14 +430,10 @@ class CircuitModule(nn.Module):
                 x = weight @ x + getattr(self, f"bias{k}")
             else:
                 x = torch.addmm(getattr(self, f"bias{k}"), weight, x)
-            x = self._activate(layer, x)
-            if record:
+            x = self._activate_segments(layer.segments, x)
+            if trace is not None:
                 trace.append(x.T)
-        if record:
-            return trace
-        if not self._output_identity:
-            x = x[self.output_rows]
-        return x.T
+        return x
 
     def layer_mask(self, k: int) -> Tensor:
         """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
@@ -273,16 +446,23 @@ class CircuitModule(nn.Module):
         return mask
 
     def _per_layer(self, entries: Tensor) -> list[Tensor]:
-        """Split (..., total entries), laid out as `slots`, into each layer's: (..., n_l, n_{l-1}) if dense, flat if CSR."""
-        chunks = entries.split([layer.entries for layer in self._layers], dim=-1)
-        return [c if layer.sparse else c.unflatten(-1, layer.shape) for layer, c in zip(self._layers, chunks, strict=True)]
+        """Split (..., total entries), laid out as `slots`, into each layer's: (..., n_l, n_{l-1}) if dense, flat if CSR;
+        a stateful circuit's time constants and gap conductances follow, flat."""
+        sizes = [layer.entries for layer in self._layers]
+        layout = self._state_layout
+        if layout is not None:
+            sizes += [layout.units, layout.gap_entries]
+        chunks = entries.split(sizes, dim=-1)
+        layers = [c if layer.sparse else c.unflatten(-1, layer.shape) for layer, c in zip(self._layers, chunks, strict=False)]
+        return layers + list(chunks[len(layers):])
 
     def layer_weights(self) -> list[Tensor]:
         """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it."""
-        return [w.to_dense() if layer.sparse else w for layer, w in zip(self._layers, self._build_weights(), strict=True)]
+        return [w.to_dense() if layer.sparse else w for layer, w in zip(self._layers, self._build_weights(), strict=False)]
 
     def _weights_for_run(self) -> list[Tensor]:
-        """Layer weights; without autograd on the CPU they are reused while `theta` is unchanged.
+        """Layer weights (then alpha, gap matrix and row sums for a stateful circuit); without autograd on the CPU
+        they are reused while `theta` is unchanged.
 
         A rollout calls forward once per environment step with the same weights; comparing `theta`
         to a snapshot costs one small op, rebuilding costs a clamp, a concat and a gather.
@@ -299,23 +479,26 @@ class CircuitModule(nn.Module):
 
     def _build_weights(self) -> list[Tensor]:
         values = torch.cat([self.zero, self.weights(), self.fixed])
+        parts = self._per_layer(values.index_select(0, self.slots))
         out = []
-        for layer, entries in zip(self._layers, self._per_layer(values.index_select(0, self.slots)), strict=True):
+        for layer, entries in zip(self._layers, parts, strict=False):
             if layer.sparse:
                 with warnings.catch_warnings():  # "sparse CSR support is in beta"
                     warnings.simplefilter("ignore", UserWarning)
                     crow, col = getattr(self, f"crow{layer.index}"), getattr(self, f"col{layer.index}")
                     entries = torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
             out.append(entries)
+        if self._state_layout is not None:
+            out += self._dynamics_tensors(parts[len(out):])
         return out
 
     def _population_weights(self, theta: Tensor) -> list[Tensor]:
-        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta`.
+        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (then alpha (n, B) and (B, n, n) gap matrices).
 
         Without autograd they are reused while the same, unmodified `theta` tensor comes back: an
         evolution-strategies rollout passes one population's weights for a whole episode.
         """
-        if any(layer.sparse for layer in self._layers):
+        if any(layer.sparse for layer in self._layers) or (self._state_layout and self._state_layout.gap == "sparse"):
             raise ValueError("per-sample weights need dense layers: compile with execution='dense'")
         cache = self._population_cache
         if not torch.is_grad_enabled() and cache is not None and cache[0] is theta and cache[1] == theta._version:
@@ -323,21 +506,25 @@ class CircuitModule(nn.Module):
         w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
         values = torch.cat([self.zero.expand(len(theta), 1), w, self.fixed.expand(len(theta), -1)], dim=1)
         built = self._per_layer(values[:, self.slots])
+        if self._state_layout is not None:
+            built = built[: len(self._layers)] + list(self._dynamics_tensors(built[len(self._layers):]))
         self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
         return built
 
     def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
         self._weights_cache = self._population_cache = None
+        if self.state is not None:
+            self.state = fn(self.state)
         return super()._apply(fn, recurse)
 
-    def _activate(self, layer: _Layer, x: Tensor) -> Tensor:
-        if len(layer.segments) == 1:
-            return self._activation(layer.segments[0][2], x)
-        if not torch.is_grad_enabled():  # rollouts: activate each row range in place
-            for start, end, activation in layer.segments:
+    def _activate_segments(self, segments: tuple[tuple[int, int, str], ...], x: Tensor, inplace: bool = True) -> Tensor:
+        if len(segments) <= 1:  # none: a circuit whose only state is its delayed values
+            return self._activation(segments[0][2], x) if segments else x
+        if inplace and not torch.is_grad_enabled():  # rollouts: activate each row range in place
+            for start, end, activation in segments:
                 _ACTIVATE_INPLACE[activation](x[start:end])
             return x
-        return torch.cat([self._activation(a, x[start:end]) for start, end, a in layer.segments])
+        return torch.cat([self._activation(a, x[start:end]) for start, end, a in segments])
 
     def _activation(self, name: str, x: Tensor) -> Tensor:
         return _graded(x, self.saturated_slope) if name == "graded" else _ACTIVATE[name](x)

@@ -4,10 +4,18 @@ Each unit sits at its longest-path depth from the inputs; a synapse that skips l
 chain of identity *relay* units. Each layer's weight matrix is described by index maps into one
 value vector `[0, learnable parameters..., fixed weights...]`, so building every weight matrix is a
 single gather, and slot 0 (a constant zero) is the mask.
+
+A stateful circuit (leaky neurons, delayed synapses) is planned as the same layers over its
+*within-step* graph, which one substep evaluates: a stateful neuron X appears twice, as a layer-0
+source holding its output f(v) from the previous substep (node X) and as a sink summing its chemical
+input (node `X:drive`); a synapse delayed by k control steps reads a layer-0 source `u:delay{k}`, fed
+from a history of `u`'s values. `Dynamics` holds the rest: which rows are drives, time constants, gap
+junctions and the history, all as slots into the same value vector.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -15,7 +23,8 @@ import networkx as nx
 import torch
 
 from .errors import CircuitError, Location
-from .spec import ACTIVATIONS, Circuit
+from .instance import is_stateful
+from .spec import ACTIVATIONS, Circuit, Integration
 
 Init = Literal["constant", "uniform"]
 
@@ -32,7 +41,7 @@ class ParameterSpec:
 @dataclass(frozen=True)
 class InputSpec:
     node: str
-    kind: str  # joint_angle | oscillator | control
+    kind: str  # joint_angle | oscillator | control; inside the circuit: state | delay
     joint: int | None = None
     signal: str | None = None
     period: int | None = None
@@ -61,6 +70,27 @@ class LayerPlan:
 
 
 @dataclass
+class Dynamics:
+    """The stateful part of a plan. Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give
+    the last layer y; v += alpha * (y[drive_rows] + rest + gap current - v). After the last substep the
+    outputs are y[output_rows] and the history takes y[tap_rows]."""
+
+    units: list[str]  # stateful neurons, in state order (= their layer-0 sources' order)
+    activation: list[str]
+    rest: list[float]
+    tau_slots: list[int]  # into [0, params..., fixed...]
+    drive_rows: list[int]  # last-layer rows: each unit's chemical input
+    gap_rows: list[int]  # gap junctions, each in both directions: current into row from col
+    gap_cols: list[int]
+    gap_slots: list[int]
+    taps: list[str]  # neurons whose values delayed synapses read later
+    tap_rows: list[int]
+    delay_sources: list[int]  # per layer-0 delay source: (k - 1) * len(taps) + its tap
+    depth: int  # the longest delay, in control steps
+    integration: Integration
+
+
+@dataclass
 class Plan:
     inputs: list[InputSpec]
     layers: list[LayerPlan]
@@ -69,6 +99,9 @@ class Plan:
     outputs: list[str]
     output_rows: list[int]
     edge_parameter: dict[tuple[str, str], str]  # graph edge -> parameter name (learnable edges)
+    dynamics: Dynamics | None = None  # None: a memoryless circuit
+    node_parameter: dict[str, str] = field(default_factory=dict)  # stateful neuron -> its learnable tau
+    gap_parameter: dict[int, str] = field(default_factory=dict)  # index into graph.graph["gap_junctions"] -> parameter
 
 
 def make_plan(
@@ -88,13 +121,17 @@ def make_plan(
         return (order[data["cls"]], -1 if data["joint"] is None else data["joint"])
 
     outputs = sorted((n for n, d in graph.nodes(data=True) if d["role"] == "output"), key=sort_key)
-    depth = layer_depths(graph)
+    stateful = is_stateful(graph)
+    full = graph
+    graph, sinks = within_step_graph(graph) if stateful else (graph, set(outputs))
+    depth = layer_depths(graph, sinks)
     n_layers = max(depth.values())
     if n_layers == 0:
         raise CircuitError(Location(circuit.file, None, "synapses"), "the circuit has no layer between inputs and outputs")
 
     inputs = _input_specs(graph, sorted((n for n in graph if depth[n] == 0), key=_input_key(graph, sort_key)))
-    parameters, edge_parameter, edge_slot, fixed = _parameters(circuit, graph, weight_sharing, sign_constraints, init, seed)
+    values = _parameters(circuit, full, graph, weight_sharing, sign_constraints, init, seed)
+    parameters, edge_parameter, edge_slot, fixed = values.parameters, values.edge_parameter, values.edge_slot, values.fixed
 
     # Units per layer; relays carry a value forward one layer at a time.
     # Within a layer, units are grouped by activation so each activation runs on one row range.
@@ -105,13 +142,12 @@ def make_plan(
     ]
     needs_relay: dict[int, list[str]] = {d: [] for d in range(1, n_layers + 1)}
     reach = {n: max((depth[s] for s in graph.successors(n)), default=depth[n]) for n in graph}
-    output_set = set(outputs)
-    for node in outputs:
+    for node in sinks:
         reach[node] = n_layers
     for node in (u for units in layer_units for u in units):
         for d in range(depth[node] + 1, reach[node]):
             needs_relay[d].append(node)
-        if node in output_set and depth[node] < n_layers:
+        if node in sinks and depth[node] < n_layers:
             needs_relay[n_layers].append(node)
 
     layers: list[LayerPlan] = []
@@ -143,13 +179,47 @@ def make_plan(
         layers.append(layer)
 
     last = position[-1]
-    output_rows = [last[o] if o in last else last[f"{o}@{n_layers}"] for o in outputs]
-    return Plan(inputs, layers, parameters, fixed, outputs, output_rows, edge_parameter)
+
+    def rows(nodes: list[str]) -> list[int]:
+        return [last[o] if o in last else last[f"{o}@{n_layers}"] for o in nodes]
+
+    plan = Plan(inputs, layers, parameters, fixed, outputs, rows(outputs), edge_parameter,
+                node_parameter=values.node_parameter, gap_parameter=values.gap_parameter)
+    if stateful:
+        plan.dynamics = _dynamics(circuit, full, graph, inputs, values, rows, sort_key)
+    return plan
 
 
-def layer_depths(graph: nx.DiGraph) -> dict[str, int]:
+def within_step_graph(graph: nx.DiGraph) -> tuple[nx.DiGraph, set[str]]:
+    """The graph one substep evaluates, and its sinks (outputs, drives, taps); see the module docstring.
+
+    Edges keep their attributes and name the instanced graph's edge they stand for in `origin`.
+    """
+    step = nx.DiGraph(**graph.graph)
+    sinks = {n for n, d in graph.nodes(data=True) if d["role"] == "output"}
+    for node, data in graph.nodes(data=True):
+        if data["tau"] is None:
+            step.add_node(node, **data)
+        else:  # the source keeps the neuron's name: layer 0 shows its output
+            step.add_node(node, **{**data, "role": "input", "source": "state"})
+            step.add_node(f"{node}:drive", **{**data, "role": "hidden", "activation": "identity", "bias": 0.0, "tau": None})
+            sinks.add(f"{node}:drive")
+    for u, v, data in graph.edges(data=True):
+        source = u
+        if data["delay"]:
+            source = f"{u}:delay{data['delay']}"
+            step.add_node(source, **{**graph.nodes[u], "role": "input", "source": "delay", "tau": None, "tap": u,
+                                     "delay": data["delay"]})
+            sinks.add(u)
+        step.add_edge(source, f"{v}:drive" if graph.nodes[v]["tau"] is not None else v, **data, origin=(u, v))
+    return step, sinks
+
+
+def layer_depths(graph: nx.DiGraph, sinks: set[str] | None = None) -> dict[str, int]:
     """Layer of each node: as late as possible (so a class shares a layer: b_d[0] sits with b_d[1:]),
-    inputs at 0, and units that reach no output right after their latest input."""
+    inputs at 0, and units that reach no sink (by default: no output) right after their latest input."""
+    if sinks is None:
+        sinks = {n for n, d in graph.nodes(data=True) if d["role"] == "output"}
     order = list(nx.topological_sort(graph))
     asap: dict[str, int] = {}
     for node in order:
@@ -162,7 +232,7 @@ def layer_depths(graph: nx.DiGraph) -> dict[str, int]:
         if below:
             height[node] = 1 + max(below)
         else:
-            height[node] = 0 if graph.nodes[node]["role"] == "output" else None
+            height[node] = 0 if node in sinks else None
     depth: dict[str, int] = {}
     for node in order:
         if graph.nodes[node]["role"] == "input":
@@ -176,10 +246,11 @@ def layer_depths(graph: nx.DiGraph) -> dict[str, int]:
 
 def _input_key(graph: nx.DiGraph, sort_key):
     """Inputs are ordered joint angles first, then oscillators, then controls: the module's concat order."""
-    kinds = {"joint_angle": 0, "oscillator": 1, "control": 2}
+    kinds = {"joint_angle": 0, "oscillator": 1, "control": 2, "state": 3, "delay": 4}
 
-    def key(node: str) -> tuple[int, int, int]:
-        return (kinds[graph.nodes[node]["source"]], *sort_key(node))
+    def key(node: str) -> tuple[int, int, int, int]:
+        data = graph.nodes[node]
+        return (kinds[data["source"]], data.get("delay", 0), *sort_key(node))
 
     return key
 
@@ -191,49 +262,110 @@ def _input_specs(graph: nx.DiGraph, nodes: list[str]) -> list[InputSpec]:
     ]
 
 
+@dataclass
+class _Values:
+    """Learnable parameters and where every synapse, time constant and gap junction reads its value."""
+
+    parameters: list[ParameterSpec]
+    fixed: list[float]
+    edge_parameter: dict[tuple[str, str], str]  # instanced-graph edge -> parameter
+    edge_slot: dict[tuple[str, str], int]  # within-step edge -> slot
+    node_parameter: dict[str, str] = field(default_factory=dict)
+    node_slot: dict[str, int] = field(default_factory=dict)  # stateful neuron -> its tau's slot
+    gap_parameter: dict[int, str] = field(default_factory=dict)
+    gap_slot: list[int] = field(default_factory=list)  # per gap junction
+
+
 def _parameters(
-    circuit: Circuit, graph: nx.DiGraph, weight_sharing: bool, sign_constraints: bool, init: Init, seed: int
-) -> tuple[list[ParameterSpec], dict[tuple[str, str], str], dict[tuple[str, str], int], list[float]]:
-    """Learnable parameters (one per group, or one per synapse instance) and every edge's value slot."""
+    circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, weight_sharing: bool, sign_constraints: bool, init: Init, seed: int
+) -> _Values:
+    """Learnable parameters (one per group, or one per synapse instance, neuron or gap junction) and every value's slot.
+
+    `full` is the instanced graph, `graph` the within-step graph whose edges the layers hold (the same graph
+    for a memoryless circuit).
+    """
     edges = sorted(graph.edges(data=True), key=lambda e: (e[2]["synapse"], _joint_order(graph, e[0], e[1])))
+    taus = [(n, d["tau"]) for n, d in full.nodes(data=True) if d["tau"] is not None]
+    gaps = full.graph.get("gap_junctions", [])
     names: list[str] = []
     groups: dict[str, str] = {}
     readers: dict[str, int] = {}
-    edge_parameter: dict[tuple[str, str], str] = {}
+
+    def read(group: str | None, unshared: str) -> str | None:
+        if group is None:
+            return None
+        name = group if weight_sharing else f"{group}/{unshared}"
+        if name not in groups:
+            names.append(name)
+            groups[name] = group
+        readers[name] = readers.get(name, 0) + 1
+        return name
+
     if weight_sharing:
         # One parameter per group in force, even where this body has no instance of it (a 1-joint
         # body has no proprioceptive synapse), so shared parameters transfer across body lengths.
-        in_force = {circuit.synapses[k].group for k in graph.graph["synapses"]} - {None}
+        in_force = {circuit.synapses[k].group for k in full.graph["synapses"]} | {t for _, t in taus if isinstance(t, str)}
         names = [g.name for g in circuit.groups if g.name in in_force]
         groups = {name: name for name in names}
         readers = dict.fromkeys(names, 0)
+    edge_parameter: dict[tuple[str, str], str] = {}
     for u, v, data in edges:
-        if data["group"] is None:
-            continue
-        name = data["group"] if weight_sharing else f"{data['group']}/{u}->{v}"
-        if name not in groups:
-            names.append(name)
-            groups[name] = data["group"]
-        readers[name] = readers.get(name, 0) + 1
-        edge_parameter[u, v] = name
+        origin = data.get("origin", (u, v))
+        name = read(data["group"], f"{origin[0]}->{origin[1]}")
+        if name is not None:
+            edge_parameter[origin] = name
+    node_parameter = {n: read(t, n) for n, t in taus if isinstance(t, str)}
+    gap_parameter = {k: read(g["group"], f"{g['a']}--{g['b']}") for k, g in enumerate(gaps) if g["group"] is not None}
     generator = torch.Generator().manual_seed(seed)
     parameters = []
     for name in names:
         group = circuit.group(groups[name])
-        sign = group.sign if sign_constraints else "unsigned"
-        parameters.append(
-            ParameterSpec(name, group.name, sign, _init_value(group, sign_constraints, init, generator), readers[name])
-        )
+        constrained = sign_constraints or group.sign == "positive"  # a time constant or conductance stays >= 0
+        sign = group.sign if constrained else "unsigned"
+        parameters.append(ParameterSpec(name, group.name, sign, _init_value(group, constrained, init, generator), readers[name]))
     slot_of = {p.name: 1 + k for k, p in enumerate(parameters)}
     fixed: list[float] = []
-    edge_slot: dict[tuple[str, str], int] = {}
-    for u, v, data in edges:
-        if data["group"] is not None:
-            edge_slot[u, v] = slot_of[edge_parameter[u, v]]
-        else:
-            edge_slot[u, v] = 1 + len(parameters) + len(fixed)
-            fixed.append(float(data["weight"]))
-    return parameters, edge_parameter, edge_slot, fixed
+
+    def slot(parameter: str | None, value: float | None) -> int:
+        if parameter is not None:
+            return slot_of[parameter]
+        fixed.append(float(value))
+        return len(parameters) + len(fixed)
+
+    edge_slot = {(u, v): slot(edge_parameter.get(data.get("origin", (u, v))), data["weight"]) for u, v, data in edges}
+    node_slot = {n: slot(node_parameter.get(n), t) for n, t in taus}
+    gap_slot = [slot(gap_parameter.get(k), g["weight"]) for k, g in enumerate(gaps)]
+    return _Values(parameters, fixed, edge_parameter, edge_slot, node_parameter, node_slot, gap_parameter, gap_slot)
+
+
+def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: list[InputSpec], values: _Values,
+              rows: Callable[[list[str]], list[int]], sort_key: Callable[[str], tuple[int, int]]) -> Dynamics:
+    units = sorted((n for n, d in full.nodes(data=True) if d["tau"] is not None), key=sort_key)
+    index = {u: k for k, u in enumerate(units)}
+    taps = sorted({d["tap"] for _, d in graph.nodes(data=True) if d.get("source") == "delay"}, key=sort_key)
+    tap_index = {u: k for k, u in enumerate(taps)}
+    delayed = [graph.nodes[i.node] for i in inputs if i.kind == "delay"]
+    gap_rows, gap_cols, gap_slots = [], [], []
+    for junction, slot in zip(full.graph["gap_junctions"], values.gap_slot, strict=True):
+        a, b = index[junction["a"]], index[junction["b"]]
+        gap_rows += [a, b]
+        gap_cols += [b, a]
+        gap_slots += [slot, slot]
+    return Dynamics(
+        units=units,
+        activation=[full.nodes[u]["activation"] for u in units],
+        rest=[float(full.nodes[u]["rest"]) for u in units],
+        tau_slots=[values.node_slot[u] for u in units],
+        drive_rows=rows([f"{u}:drive" for u in units]),
+        gap_rows=gap_rows,
+        gap_cols=gap_cols,
+        gap_slots=gap_slots,
+        taps=taps,
+        tap_rows=rows(taps),
+        delay_sources=[(d["delay"] - 1) * len(taps) + tap_index[d["tap"]] for d in delayed],
+        depth=max((d["delay"] for d in delayed), default=0),
+        integration=circuit.integration,
+    )
 
 
 def _joint_order(graph: nx.DiGraph, u: str, v: str) -> tuple[int, int]:

@@ -13,12 +13,16 @@ from typing import Any, Literal
 import yaml
 
 Role = Literal["input", "hidden", "output"]
-Sign = Literal["excitatory", "inhibitory", "unsigned"]
+Sign = Literal["excitatory", "inhibitory", "unsigned", "positive"]
 SourceKind = Literal["joint_angle", "oscillator", "control"]
 MapKind = Literal["same", "previous", "next", "head", "first", "all", "pairs"]
 
 ROLES: tuple[str, ...] = ("input", "hidden", "output")
-SIGNS: tuple[str, ...] = ("excitatory", "inhibitory", "unsigned")
+SIGNS: tuple[str, ...] = ("excitatory", "inhibitory", "unsigned", "positive")
+# Chemical synapses carry a sign; time constants and gap-junction conductances are 'positive' groups.
+SYNAPSE_SIGNS: tuple[str, ...] = ("excitatory", "inhibitory", "unsigned")
+SYNAPSE_KINDS: tuple[str, ...] = ("chemical", "electrical")
+METHODS: tuple[str, ...] = ("exponential", "euler")
 SOURCES: tuple[str, ...] = ("joint_angle", "oscillator", "control")
 MAPS: tuple[str, ...] = ("same", "previous", "next", "head", "first", "all", "pairs")
 SIDES: tuple[str, ...] = ("dorsal", "ventral")
@@ -56,7 +60,27 @@ class NeuronClass:
     side: Literal["dorsal", "ventral"] | None = None
     label: str | None = None
     doc: str = ""
+    tau: float | str | None = None  # stateful: a time constant in seconds, or a positive group's name
+    rest: float = 0.0  # stateful: the resting level v_rest
     line: int | None = field(default=None, compare=False)
+
+    @property
+    def stateful(self) -> bool:
+        """A leaky neuron with a state v (tau dv/dt = -v + rest + inputs); the others are memoryless."""
+        return self.tau is not None
+
+
+@dataclass(frozen=True)
+class Integration:
+    """How stateful neurons integrate over one control step: `substeps` steps of dt = timestep / substeps.
+
+    'exponential' (exponential Euler) is exact for the leak with held inputs and stable for any dt / tau,
+    so a learnable tau cannot make it diverge; 'euler' (explicit Euler, flyvis's) needs dt / tau < 2.
+    """
+
+    timestep: float = 0.03  # seconds per control step: the dm_control swimmer's
+    substeps: int = 1
+    method: Literal["exponential", "euler"] = "exponential"
 
 
 @dataclass(frozen=True)
@@ -80,7 +104,7 @@ class Group:
     def uniform(self) -> tuple[float, float]:
         if self.init_range is not None:
             return self.init_range
-        return {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}[self.sign]
+        return {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0), "positive": (0.0, 1.0)}[self.sign]
 
 
 @dataclass(frozen=True)
@@ -102,6 +126,8 @@ class Synapse:
     sign: Sign | None = None  # declared sign of a fixed weight (checked against the weight)
     module: str | None = None
     note: str = ""
+    kind: Literal["chemical", "electrical"] = "chemical"  # electrical: a gap junction, weight = conductance
+    delay: int = 0  # control steps: the post neuron reads the pre neuron's value from `delay` steps before
     line: int | None = field(default=None, compare=False)
 
     @property
@@ -131,6 +157,7 @@ class Circuit:
     groups: tuple[Group, ...] = ()
     modules: tuple[Module, ...] = ()
     constants: tuple[tuple[str, int], ...] = ()
+    integration: Integration = Integration()
     description: str = ""
     reference: str = ""
     file: str | None = field(default=None, compare=False)
@@ -150,6 +177,9 @@ class Circuit:
             out["reference"] = self.reference
         if self.constants:
             out["constants"] = dict(self.constants)
+        if self.integration != Integration():
+            out["integration"] = {"timestep": self.integration.timestep, "substeps": self.integration.substeps,
+                                  "method": self.integration.method}
         if self.modules:
             out["modules"] = {m.name: _compact({"default": m.default, "doc": m.doc}) for m in self.modules}
         out["neurons"] = {n.name: _neuron_dict(n) for n in self.neurons}
@@ -177,6 +207,10 @@ def _neuron_dict(n: NeuronClass) -> dict[str, Any]:
     if n.source is not None:
         d["source"] = n.source.kind
         d.update(_compact({"signal": n.source.signal, "period": n.source.period, "phase": n.source.phase}))
+    if n.stateful:
+        d["tau"] = n.tau
+        if n.rest:
+            d["rest"] = n.rest
     d.update(_compact({"module": n.module, "side": n.side, "label": n.label, "doc": n.doc}))
     return d
 
@@ -192,6 +226,8 @@ def _group_dict(g: Group) -> dict[str, Any]:
 
 def _synapse_dict(s: Synapse) -> dict[str, Any]:
     d: dict[str, Any] = {"from": s.pre, "to": s.post}
+    if s.kind != "chemical":
+        d["kind"] = s.kind
     if s.map.kind == "first":
         d["map"] = {"first": s.map.count}
     elif s.map.kind == "pairs":
@@ -202,4 +238,6 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
         d["group"] = s.group
     if s.weight is not None:
         d["weight"] = s.weight
+    if s.delay:
+        d["delay"] = s.delay
     return d | _compact({"sign": s.sign, "module": s.module, "note": s.note})

@@ -1,0 +1,331 @@
+"""Circuits with time: random valid circuits (leaky neurons, recurrence, delays, gap junctions) compile to modules that
+agree with the per-neuron interpreter over 50 control steps; random invalid ones get located errors."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+import torch
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit_text
+from reference_interpreter import interpret
+
+ACTIVATIONS = ["identity", "relu", "graded", "tanh", "sigmoid"]
+# Constants exact in float32, so the float64 module and interpreter see the same values even where a fast
+# explicit Euler step makes the circuit diverge.
+GROUPS = {"exc": {"sign": "excitatory", "init": 0.75}, "inh": {"sign": "inhibitory", "init": -0.625},
+          "free": {"sign": "unsigned", "init": 0.375}, "tau_g": {"sign": "positive", "init": 0.0625},
+          "gap_g": {"sign": "positive", "init": 0.25}}
+
+
+def _maps(pre_per: bool, post_per: bool, same_class: bool) -> list:
+    if pre_per and post_per:
+        return ["previous", "next"] + ([] if same_class else ["same", "all", {"pairs": [[0, -1]]}])
+    if post_per:
+        return ["all", "head", {"first": 2}]
+    if pre_per:
+        return ["all", {"first": 2}]
+    return ["all"]
+
+
+@st.composite
+def circuits(draw) -> dict:
+    """A valid circuit as YAML data: an input class, hidden classes, an output class; forward synapses from every
+    class's predecessor, extra synapses anywhere that a stateful pre neuron or a delay makes legal, gap junctions."""
+    n_hidden = draw(st.integers(1, 4))
+    names = ["q", *(f"h{k}" for k in range(n_hidden)), "out"]
+    neurons: dict = {"q": {"role": "input", "per": "joint", "source": "joint_angle"}}
+    if draw(st.booleans()):
+        neurons["c"] = {"role": "input", "source": "control", "signal": "c"}
+    stateful = {}
+    for name in names[1:]:
+        body: dict = {"role": "output" if name == "out" else "hidden", "activation": draw(st.sampled_from(ACTIVATIONS))}
+        if draw(st.booleans()):
+            body["per"] = "joint"
+        stateful[name] = draw(st.booleans())
+        if stateful[name]:
+            body["tau"] = draw(st.sampled_from([0.015625, 0.0625, 0.25, "tau_g"]))
+            body["rest"] = draw(st.sampled_from([0.0, 0.25, -0.375]))
+        elif draw(st.booleans()):
+            body["bias"] = draw(st.sampled_from([0.25, -0.5]))
+        neurons[name] = body
+    per = {n: neurons[n].get("per") == "joint" for n in neurons}
+
+    def weight() -> dict:
+        if draw(st.booleans()):
+            return {"weight": draw(st.sampled_from([0.75, -0.5, 1.25, -1.125]))}
+        return {"group": draw(st.sampled_from(["exc", "inh", "free"]))}
+
+    synapses, seen = [], set()
+
+    def add(pre: str, post: str, covering: bool = False, **extra) -> None:
+        """A synapse; a `covering` one reaches every instance of `post`."""
+        if (pre, post) in seen:
+            return
+        seen.add((pre, post))
+        maps = ["same" if per[pre] and per[post] else "all"] if covering else _maps(per[pre], per[post], pre == post)
+        index_map = draw(st.sampled_from(maps))
+        synapses.append({"from": pre, "to": post, "map": index_map, **weight(), **extra})
+
+    for k in range(1, len(names)):  # a chain from the input: every class is reached
+        add(names[draw(st.integers(0, k - 1))], names[k], True, **({"delay": 1} if draw(st.integers(0, 4)) == 0 else {}))
+    if "c" in neurons:
+        add("c", names[draw(st.integers(1, len(names) - 1))])
+    for _ in range(draw(st.integers(0, 4))):  # recurrence: backwards or onto itself, through a state or a delay
+        pre, post = draw(st.sampled_from(names[1:])), draw(st.sampled_from(names[1:]))
+        if names.index(pre) < names.index(post):
+            add(pre, post)
+        elif stateful[pre]:
+            add(pre, post, **({"delay": 2} if draw(st.booleans()) else {}))
+        else:
+            add(pre, post, delay=draw(st.integers(1, 2)))
+    coupled = [n for n in names[1:] if stateful[n]]
+    for _ in range(draw(st.integers(0, 3)) if coupled else 0):
+        a, b = sorted((draw(st.sampled_from(coupled)), draw(st.sampled_from(coupled))))
+        if ("gap", a, b) in seen or (a == b and not per[a]):
+            continue
+        seen.add(("gap", a, b))
+        index_map = draw(st.sampled_from(_maps(per[a], per[b], a == b)))
+        conductance = {"group": "gap_g"} if draw(st.booleans()) else {"weight": draw(st.sampled_from([0.0, 0.25, 0.875]))}
+        synapses.append({"from": a, "to": b, "kind": "electrical", "map": index_map, **conductance})
+    integration = {"substeps": draw(st.integers(1, 3)), "method": draw(st.sampled_from(["exponential", "euler"]))}
+    return {"name": "random", "integration": integration, "neurons": neurons, "groups": GROUPS, "synapses": synapses}
+
+
+def _load(data: dict):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CircuitWarning)  # unused groups and inputs are fine here
+        return load_circuit_text(yaml.safe_dump(data, sort_keys=False), "random.yaml")
+
+
+def _compile(circuit, joints: int, **options):
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CircuitWarning)  # a fast euler step may be flagged unstable
+        return compile_circuit(circuit, joints=joints, **options)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(data=circuits(), joints=st.integers(1, 4), sharing=st.booleans(), seed=st.integers(0, 2**16))
+def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed):
+    compiled = _compile(_load(data), joints, weight_sharing=sharing, init="uniform", seed=seed)
+    module = compiled.module.double()
+    rng = np.random.default_rng(seed)
+    x0 = rng.uniform(-1, 1, (50, 3, len(module.input_names)))
+    state = module.initial_state(3)
+    outputs = []
+    for x in torch.from_numpy(x0):
+        y, state = module.step(x, state)
+        outputs.append(y.detach().numpy())
+    expected = interpret(compiled, x0)
+    np.testing.assert_allclose(np.array(outputs), expected, rtol=1e-9, atol=1e-12)
+    # a population: every sample its own parameters, in one batch
+    theta = rng.uniform(-1, 1, (3, len(module.parameter_names)))
+    state = module.initial_state(3)
+    population = []
+    for x in torch.from_numpy(x0[:10]):
+        y, state = module.step(x, state, theta=torch.from_numpy(theta))
+        population.append(y.numpy())
+    np.testing.assert_allclose(np.array(population), interpret(compiled, x0[:10], theta), rtol=1e-9, atol=1e-12)
+
+
+# Corruptions of a valid circuit, each with the error it must raise.
+def _memoryless_cycle(data: dict) -> dict:
+    memoryless = [n for n, b in data["neurons"].items() if b["role"] != "input" and "tau" not in b]
+    if not memoryless:
+        data["neurons"]["out"].pop("tau"), data["neurons"]["out"].pop("rest")
+        memoryless = ["out"]
+        data["synapses"] = [s for s in data["synapses"] if s.get("kind") != "electrical" or "out" not in (s["from"], s["to"])]
+    name = memoryless[0]
+    data["synapses"] = [s for s in data["synapses"] if s["from"] != name or s["to"] != name]
+    data["synapses"].append({"from": name, "to": name, "map": "same" if data["neurons"][name].get("per") else "all",
+                             "weight": 0.5})
+    return data
+
+
+def _gap_onto_memoryless(data: dict) -> dict:
+    data["neurons"]["zz"] = {"role": "hidden", "activation": "relu"}
+    data["synapses"] += [{"from": "q", "to": "zz", "map": "all", "weight": 1.0},
+                         {"from": "zz", "to": "out", "map": "all", "weight": 1.0},
+                         {"from": "zz", "to": "zz", "kind": "electrical", "map": "all", "weight": 0.1}]
+    return data
+
+
+def _set_tau(value):
+    def corrupt(data: dict) -> dict:
+        data["neurons"]["out"]["tau"] = value
+        data["neurons"]["out"].pop("bias", None)
+        return data
+    return corrupt
+
+
+def _electrical(**extra):
+    def corrupt(data: dict) -> dict:
+        data["neurons"]["out"]["tau"] = 0.1
+        data["neurons"]["out"].pop("bias", None)
+        data["synapses"].append({"from": "out", "to": "out", "kind": "electrical", "map": "next", "weight": 0.1, **extra})
+        data["neurons"]["out"]["per"] = "joint"
+        data["synapses"] = [s for s in data["synapses"] if not (s["to"] == "out" or s["from"] == "out")
+                            or s.get("kind") == "electrical"] + [{"from": "q", "to": "out", "weight": 1.0}]
+        return data
+    return corrupt
+
+
+CORRUPTIONS = {
+    "memoryless cycle": (_memoryless_cycle, "cycle of memoryless neurons"),
+    "gap junction onto a memoryless neuron": (_gap_onto_memoryless, "memoryless"),
+    "negative tau": (_set_tau(-0.1), "positive time constant"),
+    "zero tau": (_set_tau(0), "positive time constant"),
+    "tau from a signed group": (_set_tau("exc"), "must be positive"),
+    "negative conductance": (_electrical(weight=-0.2), "conductance must be >= 0"),
+    "delayed gap junction": (_electrical(delay=1), "takes no 'delay'"),
+    "signed gap junction": (_electrical(sign="excitatory"), "takes no 'sign'"),
+}
+
+
+@settings(max_examples=40, deadline=None)
+@given(data=circuits(), corruption=st.sampled_from(sorted(CORRUPTIONS)))
+def test_random_invalid_circuits_get_located_errors(data, corruption):
+    corrupt, message = CORRUPTIONS[corruption]
+    with pytest.raises(CircuitError, match=message) as error:
+        _load(corrupt(data))
+    assert error.value.location.file == "random.yaml" and error.value.location.line is not None
+
+
+LEAKY = """
+name: leaky
+integration: {timestep: 0.1, substeps: SUBSTEPS, method: METHOD}
+neurons:
+  x: {role: input, source: control, signal: x}
+  v: {role: output, activation: identity, tau: 0.5, rest: 0.25}
+synapses:
+  - {from: x, to: v, weight: 1}
+"""
+
+
+@pytest.mark.parametrize("method", ["exponential", "euler"])
+def test_a_leaky_neuron_relaxes_to_rest_plus_input_as_its_method_says(method):
+    """v(t) for a constant input: exactly rest + x + (v0 - rest - x) e^(-t/tau) (exponential Euler), or (1 - dt/tau)^n."""
+    module = compile_circuit(load_circuit_text(LEAKY.replace("SUBSTEPS", "4").replace("METHOD", method)), joints=1).module
+    state = module.initial_state(1).double()
+    module = module.double()
+    outputs = []
+    for _ in range(10):
+        y, state = module.step(torch.ones(1, 1, dtype=torch.float64), state)
+        outputs.append(float(y.detach()))
+    decay = np.exp(-0.025 / 0.5) if method == "exponential" else 1 - 0.025 / 0.5
+    # the output is f(v) at the start of the last substep: after 4 k - 1 substeps
+    expected = [1.25 - decay ** (4 * k - 1) for k in range(1, 11)]
+    np.testing.assert_allclose(outputs, expected, rtol=1e-12)
+    assert float(state[0, 0].detach()) == pytest.approx(1.25 - decay**40, rel=1e-12)
+
+
+def test_gap_junctions_pull_states_together_symmetrically():
+    text = """
+name: pair
+neurons:
+  x: {role: input, source: control, signal: x}
+  a: {role: hidden, tau: 0.1}
+  b: {role: output, tau: 0.1}
+synapses:
+  - {from: x, to: a, weight: 1}
+  - {from: a, to: b, kind: electrical, weight: 0.5}
+"""
+    module = compile_circuit(load_circuit_text(text), joints=1).module.double()
+    state = module.initial_state(1)
+    for _ in range(200):
+        _, state = module.step(torch.ones(1, 1, dtype=torch.float64), state)
+    a, b = state[0].tolist()
+    # steady state: a = 1 + 0.5 (b - a), b = 0.5 (a - b): a = 0.75, b = 0.25
+    assert a == pytest.approx(0.75, abs=1e-9) and b == pytest.approx(0.25, abs=1e-9)
+
+
+def test_forward_keeps_its_state_like_the_seed_and_reset_clears_it():
+    module = compile_circuit(load_circuit_text(LEAKY.replace("SUBSTEPS", "1").replace("METHOD", "exponential")),
+                             joints=1).module
+    x = torch.ones(2, 1)
+    first = [module.run(x).clone() for _ in range(3)]
+    assert not torch.equal(first[0], first[2])  # it integrates
+    with pytest.raises(ValueError, match="call reset"):
+        module.run(torch.ones(3, 1))
+    module.reset()
+    assert torch.equal(module.run(x), first[0])
+    state = module.initial_state(2)
+    for expected in first:
+        y, state = module.step(x, state)
+        assert torch.equal(y, expected)
+
+
+def test_a_stability_warning_names_the_neuron_class():
+    text = LEAKY.replace("SUBSTEPS", "1").replace("METHOD", "euler").replace("tau: 0.5", "tau: 0.04")
+    (message,) = compile_circuit(load_circuit_text(text, "leaky.yaml"), joints=1).warnings
+    assert message.startswith("leaky.yaml:6: neurons.v: the integration step may be unstable")
+    assert "dt / tau = 2.5" in message and "substeps" in message
+    assert compile_circuit(load_circuit_text(text.replace("euler", "exponential"), "leaky.yaml"), joints=1).warnings == []
+    gap = text.replace("euler", "exponential").replace("tau: 0.04", "tau: 0.04}\n  w: {role: hidden, tau: 0.04").replace(
+        "  - {from: x, to: v, weight: 1}", "  - {from: x, to: v, weight: 1}\n  - {from: v, to: w, kind: electrical, weight: 5}")
+    coupled = compile_circuit(load_circuit_text(gap, "leaky.yaml"), joints=1).warnings
+    assert [m.split(": ")[1] for m in coupled] == ["neurons.v", "neurons.w"] and all("gap conductance 5" in m for m in coupled)
+
+
+def test_gradients_flow_through_time_into_tau_and_conductances():
+    text = """
+name: learn
+integration: {substeps: 2}
+neurons:
+  x: {role: input, source: control, signal: x}
+  a: {role: hidden, activation: tanh, tau: tau_a}
+  b: {role: output, tau: 0.2}
+groups:
+  tau_a: {sign: positive, init: 0.1}
+  g: {sign: positive, init: 0.2}
+  w: {sign: excitatory}
+synapses:
+  - {from: x, to: a, group: w}
+  - {from: a, to: b, kind: electrical, group: g}
+  - {from: b, to: a, weight: -0.5}
+"""
+    module = compile_circuit(load_circuit_text(text), joints=1).module.double()
+    state = module.initial_state(4)
+    total = 0
+    for t in range(20):
+        y, state = module.step(torch.full((4, 1), float(t % 5) / 5, dtype=torch.float64), state)
+        total = total + y.sum()
+    (grad,) = torch.autograd.grad(total, module.theta)
+    assert module.parameter_names == ["tau_a", "g", "w"] and torch.all(grad != 0)
+    eps = 1e-6
+    for k in range(3):  # against finite differences of the whole 20-step unroll
+        def unrolled(delta: float, k: int = k) -> float:
+            with torch.no_grad():
+                theta = module.theta.detach().clone()
+                theta[k] += delta
+                s, out = module.initial_state(4), 0.0
+                for t in range(20):
+                    y, s = module.step(torch.full((4, 1), float(t % 5) / 5, dtype=torch.float64), s,
+                                       theta=theta.expand(4, -1))
+                    out += float(y.sum())
+            return out
+        assert float(grad[k]) == pytest.approx((unrolled(eps) - unrolled(-eps)) / (2 * eps), rel=1e-5)
+
+
+def test_embed_mlp_refuses_a_stateful_circuit():
+    compiled = compile_circuit(load_circuit_text(LEAKY.replace("SUBSTEPS", "1").replace("METHOD", "euler")), joints=1)
+    with pytest.raises(ValueError, match="stateful"):
+        embed_mlp(compiled)
+
+
+def test_stateful_round_trip_through_yaml():
+    circuit = _load({
+        "name": "rt", "integration": {"timestep": 0.02, "substeps": 3, "method": "euler"},
+        "neurons": {"q": {"role": "input", "per": "joint", "source": "joint_angle"},
+                    "a": {"role": "hidden", "per": "joint", "activation": "relu", "tau": "tau_g", "rest": 0.1},
+                    "out": {"role": "output", "per": "joint", "tau": 0.2}},
+        "groups": GROUPS,
+        "synapses": [{"from": "q", "to": "a", "weight": 1.0}, {"from": "a", "to": "out", "group": "exc", "delay": 2},
+                     {"from": "a", "to": "a", "kind": "electrical", "map": "next", "group": "gap_g"}]})
+    again = load_circuit_text(circuit.to_yaml())
+    assert again == circuit and again.integration.substeps == 3 and again.synapses[1].delay == 2
