@@ -11,6 +11,7 @@ import dataclasses
 import math
 import re
 import time
+import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,7 +23,7 @@ import yaml
 from torch import nn
 from tqdm import tqdm
 
-from ncap_graph import CircuitError, save_artifact
+from ncap_graph import CircuitError, CircuitWarning, save_artifact
 from ncap_graph.artifact import atomic_torch_save
 from ncap_graph.errors import Location, did_you_mean
 from ncap_graph.yaml_source import read_source
@@ -47,10 +48,15 @@ SEARCH = ("cmaes", "es")  # search the circuit's weights directly; the others le
 OFF_POLICY = ("ddpg", "d4pg")  # deterministic actor, critic built by the algorithm
 MODELS = ("circuit", "mlp")
 TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
+CHECKPOINT_KEYS = ("algo", "policy", "log_rows")  # what resuming and acting read from a checkpoint
 
 
 class TrainingError(RuntimeError):
     """Training cannot go on (a NaN in a loss or an action); the last good checkpoint is kept."""
+
+
+class CheckpointWarning(CircuitWarning):
+    """A damaged checkpoint was passed over for the newest readable one."""
 
 
 @dataclass
@@ -207,12 +213,31 @@ class Run:
 
     def load_checkpoint(self, step: int) -> dict[str, Any]:
         """A checkpoint's plain data (no code runs on load), mapped to the CPU so a GPU run's checkpoints load on any
-        machine (`load_state_dict` moves them to the algorithm's device); a damaged file is a located error."""
+        machine (`load_state_dict` moves them to the algorithm's device); a damaged file (truncated, empty, garbage,
+        or a torch file that is no checkpoint) is a located error."""
         path = self.checkpoint(step)
         try:
-            return torch.load(path, map_location="cpu", weights_only=True)
+            state = torch.load(path, map_location="cpu", weights_only=True)
         except Exception as exc:  # torch raises many types for a damaged or foreign file
             raise CircuitError(Location(str(path)), f"cannot read the checkpoint ({type(exc).__name__})") from None
+        missing = [key for key in CHECKPOINT_KEYS if not isinstance(state, dict) or key not in state]
+        if missing:
+            raise CircuitError(Location(str(path)), f"not a checkpoint (no {', '.join(map(repr, missing))})")
+        return state
+
+    def newest_readable_checkpoint(self) -> tuple[int, dict[str, Any], list[CircuitError]]:
+        """The newest checkpoint that can be read, its data, and why each newer one cannot: a save cut short costs
+        an epoch, not the run. A located error when there is none, or none can be read."""
+        damaged: list[CircuitError] = []
+        for step in reversed(self.checkpoint_steps()):
+            try:
+                return step, self.load_checkpoint(step), damaged
+            except CircuitError as error:
+                damaged.append(error)
+        if not damaged:
+            raise CircuitError(Location(str(self.checkpoints)), "the run has no checkpoint yet")
+        reasons = "; ".join(f"{Path(str(error.location.file)).name}: {error.message}" for error in reversed(damaged))
+        raise CircuitError(Location(str(self.checkpoints)), "no checkpoint of the run can be read", reasons)
 
     def read_log(self) -> list[dict[str, str]]:
         if not self.log_path.exists():
@@ -246,10 +271,11 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
         rows: list[dict[str, Any]] = []
         seconds = 0.0
         if resume and run.checkpoint_steps():
-            state = run.load_checkpoint(run.checkpoint_steps()[-1])
+            step, state, damaged = run.newest_readable_checkpoint()
             algo.load_state_dict(state["algo"])
             rows = [dict(r) for r in run.read_log()[: state["log_rows"]]]
             seconds = float(rows[-1]["train/seconds"]) if rows else 0.0
+            _set_aside(damaged, step)
         else:
             run.checkpoints.mkdir(parents=True, exist_ok=True)
             run.config_path.write_text(yaml.safe_dump(config.to_dict(), sort_keys=False))
@@ -294,6 +320,16 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     finally:
         algo.close()
     return run
+
+
+def _set_aside(damaged: list[CircuitError], step: int) -> None:
+    """Rename each damaged checkpoint newer than the resumed `step` to STEP.pt.damaged, saying so: no reader picks it
+    up again until training writes that step afresh, and its bytes stay for a look (nothing that might be good is lost)."""
+    for error in damaged:
+        path = Path(str(error.location.file))
+        kept = path.replace(path.with_name(f"{path.name}.damaged"))
+        warnings.warn(f"{error}; resuming from step {step}, the newest readable one (the file is kept as {kept.name})",
+                      CheckpointWarning, stacklevel=3)
 
 
 def _tensorboard(run: Run):

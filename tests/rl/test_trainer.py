@@ -1,6 +1,7 @@
 """Training runs: run directory, log, checkpoints, resume, reproducibility, bad input."""
 
 import csv
+import re
 
 import numpy as np
 import pytest
@@ -13,7 +14,7 @@ from ncap_graph.cli import run_cli
 from rl import trainer
 from rl.cli import train_main
 from rl.policies import CircuitActor
-from rl.trainer import Run, RunConfig, TrainingError, build, train
+from rl.trainer import CheckpointWarning, Run, RunConfig, TrainingError, build, train
 
 TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
 TIMING = ("train/seconds", "train/steps_per_second")
@@ -35,6 +36,38 @@ def _config(algo="cmaes", env=TINY, **kw):
 
 def _log(run):
     return [{k: v for k, v in row.items() if k not in TIMING} for row in run.read_log()]
+
+
+def _interrupted(config, out, monkeypatch, epochs):
+    """`config` trained into `out` and interrupted (Ctrl-C) after `epochs` epochs, as they were checkpointed."""
+    calls = {"n": 0}
+    run_episodes = trainer.run_episodes
+
+    def interrupted(*args, **kwargs):
+        calls["n"] += 1
+        if calls["n"] > epochs:
+            raise KeyboardInterrupt
+        return run_episodes(*args, **kwargs)
+
+    with monkeypatch.context() as patch, pytest.raises(KeyboardInterrupt):
+        patch.setattr(trainer, "run_episodes", interrupted)
+        train(config, out, progress=False)
+    return Run(out)
+
+
+GOOD = {"algo": {"env_steps": 40}, "policy": {"theta": torch.zeros(3)}, "log_rows": 1}  # a checkpoint's keys, in small
+
+
+def _damage(path, how):
+    """A checkpoint file spoiled the ways a disk, a killed save or a wrong copy spoil one."""
+    if how == "truncated":
+        path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    elif how == "empty":
+        path.write_bytes(b"")
+    elif how == "garbage":
+        path.write_bytes(bytes(range(256)) * 4)
+    else:  # a torch file, but not a checkpoint
+        torch.save({"policy": GOOD["policy"]}, path)
 
 
 @pytest.mark.parametrize("algo", ["cmaes", "es"])
@@ -109,22 +142,81 @@ def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypat
     """Cut between epochs of 40 steps, mid-episode (15-step episodes): the resumed log is the uninterrupted one."""
     env = {"links": 4, "time_limit": 0.45}
     whole = train(_config(algo, env), tmp_path / "whole", progress=False)
-    calls = {"n": 0}
-    run_episodes = trainer.run_episodes
-
-    def interrupted(*args, **kwargs):
-        calls["n"] += 1
-        if calls["n"] == 3:
-            raise KeyboardInterrupt
-        return run_episodes(*args, **kwargs)
-
-    monkeypatch.setattr(trainer, "run_episodes", interrupted)
-    with pytest.raises(KeyboardInterrupt):
-        train(_config(algo, env), tmp_path / "cut", progress=False)
-    monkeypatch.setattr(trainer, "run_episodes", run_episodes)
-    assert Run(tmp_path / "cut").checkpoint_steps() == whole.checkpoint_steps()[:2]
+    assert _interrupted(_config(algo, env), tmp_path / "cut", monkeypatch, 2).checkpoint_steps() == whole.checkpoint_steps()[:2]
     resumed = train(RunConfig(), tmp_path / "cut", resume=True, progress=False)
     assert _log(resumed) == _log(whole)
+
+
+def test_resume_passes_over_a_truncated_newest_checkpoint_and_continues_the_same_run(tmp_path, monkeypatch):
+    """Cut after three epochs whose last save was cut short: resumed from step 80, the run ends as the uninterrupted one."""
+    whole = train(_config(), tmp_path / "whole", progress=False)
+    cut = _interrupted(_config(), tmp_path / "cut", monkeypatch, 3)
+    assert cut.checkpoint_steps() == [40, 80, 120] and len(cut.read_log()) == 3
+    _damage(cut.checkpoint(120), "truncated")
+    with pytest.warns(CheckpointWarning) as warned:
+        resumed = train(RunConfig(), cut.path, resume=True, progress=False)
+    assert len(warned) == 1
+    assert re.fullmatch(rf"{cut.checkpoint(120)}: cannot read the checkpoint \(\w+\); resuming from step 80, the newest "
+                        r"readable one \(the file is kept as step_120.pt.damaged\)", str(warned[0].message))
+    assert _log(resumed) == _log(whole)
+    assert load_artifact(resumed.path / "model.ncap").module.named_weights() == load_artifact(
+        whole.path / "model.ncap").module.named_weights()
+    assert resumed.checkpoint_steps() == [40, 80, 120, 160]
+    for step in (120, 160):  # the damaged step written afresh, as the uninterrupted run wrote it
+        torch.testing.assert_close(resumed.load_checkpoint(step)["policy"], whole.load_checkpoint(step)["policy"], rtol=0, atol=0)
+    assert (cut.checkpoints / "step_120.pt.damaged").stat().st_size == whole.checkpoint(120).stat().st_size // 2
+
+
+@pytest.mark.parametrize(("how", "why"), [("truncated", r"cannot read the checkpoint \((RuntimeError|OSError)\)"),
+                                          ("empty", r"cannot read the checkpoint \(EOFError\)"),
+                                          ("garbage", r"cannot read the checkpoint \(UnpicklingError\)"),
+                                          ("foreign", r"not a checkpoint \(no 'algo', 'log_rows'\)")])
+def test_a_damaged_checkpoint_is_a_located_error(tmp_path, how, why):
+    run = Run(tmp_path)
+    run.checkpoints.mkdir()
+    torch.save(GOOD, run.checkpoint(40))
+    _damage(run.checkpoint(40), how)
+    with pytest.raises(CircuitError, match=f"^{run.checkpoint(40)}: {why}$"):
+        run.load_checkpoint(40)
+
+
+def test_the_newest_readable_checkpoint_passes_over_newer_damaged_ones_only(tmp_path):
+    run = Run(tmp_path)
+    run.checkpoints.mkdir()
+    for step, how in [(40, "garbage"), (80, None), (120, "empty"), (160, "foreign")]:
+        torch.save({**GOOD, "log_rows": step // 40}, run.checkpoint(step))
+        if how:
+            _damage(run.checkpoint(step), how)
+    step, state, damaged = run.newest_readable_checkpoint()
+    assert step == 80 and state["log_rows"] == 2
+    assert [error.location.file for error in damaged] == [str(run.checkpoint(160)), str(run.checkpoint(120))]
+    _damage(run.checkpoint(80), "truncated")
+    with pytest.raises(CircuitError, match=r"checkpoints: no checkpoint of the run can be read \(step_40.pt: cannot read "
+                                           r"the checkpoint \(UnpicklingError\); step_80.pt: .*; step_160.pt: not a checkpoint"):
+        run.newest_readable_checkpoint()
+    assert run.checkpoint_steps() == [40, 80, 120, 160]  # reading moves nothing
+
+
+def test_cli_resume_says_which_checkpoint_it_passed_over_and_fails_cleanly_when_none_can_be_read(tmp_path, capsys):
+    out = tmp_path / "cli"
+    args = ["--circuit", str(SWIMMER), "--algo", "cmaes", "--links", "4", "--time-limit", "0.3", "--steps", "80",
+            "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=4", "--set", "episodes=1", "--set", "workers=0",
+            "--no-progress"]
+    assert run_cli(train_main, [*args, "--out", str(out)]) == 0
+    _damage(out / "checkpoints" / "step_80.pt", "garbage")
+    capsys.readouterr()
+    assert run_cli(train_main, ["--resume", str(out), "--no-progress"]) == 0
+    err = capsys.readouterr().err
+    assert err.startswith(f"warning: {out}/checkpoints/step_80.pt: cannot read the checkpoint (UnpicklingError); "
+                          "resuming from step 40, the newest readable one (the file is kept as step_80.pt.damaged)\n")
+    assert f"{out}: 80 steps" in err
+    for step in (40, 80):
+        _damage(out / "checkpoints" / f"step_{step}.pt", "empty")
+    assert run_cli(train_main, ["--resume", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {out}/checkpoints: no checkpoint of the run can be read (step_40.pt: cannot read")
+    assert "Traceback" not in err and "warning" not in err
+    assert Run(out).checkpoint_steps() == [40, 80]  # nothing is moved when there is nothing to resume from
 
 
 def test_a_nan_stops_the_run_and_keeps_the_last_good_checkpoint(tmp_path, monkeypatch):
