@@ -8,6 +8,7 @@ observation size changes does not: that is a `NotTransferable`, not a crash.
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,7 +23,7 @@ from ncap_graph.errors import Location
 from .algos.base import deterministic_actions
 from .envs import EnvSpec
 from .policies import CircuitActor
-from .trainer import Run, RunConfig, build_policy
+from .trainer import CheckpointWarning, Run, RunConfig, build_policy
 
 
 class NotTransferable(CircuitError):
@@ -40,19 +41,34 @@ class Policy:
     step: int | None  # the checkpoint's step; None: the untrained policy
 
 
-def checkpoint_step(run: Run, checkpoint: str) -> int | None:
-    """The step of a checkpoint name: 'last', 'first', a step number, or 'none' (untrained: None)."""
+def read_checkpoint(run: Run, checkpoint: str) -> tuple[int, dict[str, Any]] | None:
+    """The step and data of a checkpoint name: 'last' (the newest readable one, each newer damaged one reported as a
+    `CheckpointWarning`), 'first', a step number; None for 'none' (untrained). A damaged named one is an error."""
     steps = run.checkpoint_steps()
     if checkpoint == "none":
         return None
-    if checkpoint in ("last", "first"):
-        if not steps:
-            raise CircuitError(Location(str(run.checkpoints)), "the run has no checkpoint yet")
-        return steps[-1] if checkpoint == "last" else steps[0]
-    if checkpoint.isdigit() and int(checkpoint) in steps:
-        return int(checkpoint)
+    if checkpoint == "last" or not steps:
+        step, state, damaged = run.newest_readable_checkpoint()  # with none at all, it says so
+        for error in damaged:
+            warnings.warn(f"{error}; using step {step}, the newest readable one", CheckpointWarning, stacklevel=2)
+        return step, state
+    if checkpoint == "first" or (checkpoint.isdigit() and int(checkpoint) in steps):
+        step = steps[0] if checkpoint == "first" else int(checkpoint)
+        try:
+            return step, run.load_checkpoint(step)
+        except CircuitError as error:
+            raise CircuitError(error.location, error.message, _readable_hint(run)) from None
     raise CircuitError(Location(str(run.checkpoints)), f"no checkpoint '{checkpoint}'",
                        f"expected last, first, none or one of {steps}")
+
+
+def _readable_hint(run: Run) -> str:
+    """Which checkpoint to ask for instead of a damaged one."""
+    try:
+        step = run.newest_readable_checkpoint()[0]
+    except CircuitError as none:
+        return none.message
+    return f"the newest readable one is step {step}, which --checkpoint last uses"
 
 
 def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str, Any] | None = None) -> Policy:
@@ -62,11 +78,12 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
     if not run.config_path.exists():
         raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
     config = RunConfig.load(run.config_path, device="cpu")  # playing needs no GPU, whatever trained it
-    step = checkpoint_step(run, checkpoint)
+    checkpointed = read_checkpoint(run, checkpoint)
     torch.manual_seed(config.seed)  # an untrained MLP is the one the run started from
     module, _ = build_policy(config)
-    if step is not None:
-        module.load_state_dict(run.load_checkpoint(step)["policy"])
+    step = None if checkpointed is None else checkpointed[0]
+    if checkpointed is not None:
+        module.load_state_dict(checkpointed[1]["policy"])
     spec = EnvSpec.from_dict({**config.env, **(env or {})})
     if spec.links == config.env_spec.links:
         return Policy(_acting(module), config, spec, module, step)

@@ -1,13 +1,15 @@
 """A run's policy from its checkpoints: the trained actions, on its own body or recompiled for another."""
 
+import re
+
 import numpy as np
 import pytest
 
 from conftest import SWIMMER
-from ncap_graph import compile_circuit, load_artifact, save_artifact
+from ncap_graph import CircuitError, compile_circuit, load_artifact, save_artifact
 from rl.checkpoints import NotTransferable, load_policy
 from rl.envs import EnvSpec
-from rl.trainer import RunConfig, train
+from rl.trainer import CheckpointWarning, RunConfig, train
 
 TINY = {"links": 4, "time_limit": 0.3}
 CMAES = {"population": 4, "episodes": 1, "workers": 0}
@@ -40,3 +42,18 @@ def test_a_circuit_trained_from_an_artifact_transfers_and_an_unshared_one_does_n
                                compile={"weight_sharing": False}, algo_config=CMAES), tmp_path / "unshared", progress=False)
     with pytest.raises(NotTransferable, match="unshared circuit"):
         load_policy(unshared.path, env={"links": 6})
+
+
+def test_last_falls_back_to_the_newest_readable_checkpoint_and_a_damaged_named_one_is_an_error(tmp_path):
+    run = train(RunConfig(algo="cmaes", circuit=str(SWIMMER), env=TINY, steps=40, epoch_steps=40, test_episodes=1,
+                          algo_config=CMAES), tmp_path / "run", progress=False)
+    run.checkpoint(80).write_bytes(b"")  # a save cut short, newer than the good one
+    message = f"{run.checkpoint(80)}: cannot read the checkpoint (EOFError); using step 40, the newest readable one"
+    with pytest.warns(CheckpointWarning, match=f"^{re.escape(message)}$"):
+        policy = load_policy(run.path)
+    assert policy.step == 40
+    assert policy.module.circuit.named_weights() == load_artifact(run.path / "model.ncap").module.named_weights()
+    hint = "(the newest readable one is step 40, which --checkpoint last uses)"
+    with pytest.raises(CircuitError, match=re.escape(f"{run.checkpoint(80)}: cannot read the checkpoint (EOFError) {hint}")):
+        load_policy(run.path, "80")
+    assert run.checkpoint_steps() == [40, 80]  # reading sets nothing aside: that is for the run's own resume

@@ -1,5 +1,6 @@
 """ncap-play: scores a run's policy and writes a headless video (optionally overlaid); bad input exits 2."""
 
+import shutil
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -86,3 +87,23 @@ def test_a_shared_circuit_plays_on_a_longer_body_and_an_mlp_does_not_transfer(ti
     run = train(mlp, tmp_path / "mlp", progress=False)
     assert run_cli(play_main, [str(run.path), "--links", "8"]) == 2
     assert "cannot read a 8-link body" in capsys.readouterr().err
+
+
+def test_play_falls_back_from_a_damaged_last_checkpoint_saying_so_and_exits_2_when_none_can_be_read(tiny_run, tmp_path,
+                                                                                                    capsys):
+    run = Run(shutil.copytree(tiny_run.path, tmp_path / "run"))
+    run.checkpoint(80).write_bytes(b"")
+    assert run_cli(play_main, [str(run.path), "--checkpoint", "40"]) == 0
+    at_40 = capsys.readouterr().out
+    assert run_cli(play_main, [str(run.path)]) == 0
+    fallback = capsys.readouterr()
+    assert fallback.out == at_40
+    assert fallback.err == (f"warning: {run.checkpoint(80)}: cannot read the checkpoint (EOFError); "
+                            "using step 40, the newest readable one\n")
+    assert run_cli(play_main, [str(run.path), "--checkpoint", "80"]) == 2
+    assert "the newest readable one is step 40" in capsys.readouterr().err
+    run.checkpoint(40).write_bytes(b"garbage")
+    assert run_cli(play_main, [str(run.path)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {run.checkpoints}: no checkpoint of the run can be read (step_40.pt: cannot read")
+    assert "Traceback" not in err
