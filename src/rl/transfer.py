@@ -30,7 +30,7 @@ from ncap_graph.artifact import atomic_write_bytes
 from ncap_graph.cli import run_cli
 from ncap_graph.errors import Location
 
-from .checkpoints import NotTransferable, Policy, checkpoint_step, load_policy
+from .checkpoints import NotTransferable, Policy, load_policy, read_checkpoint
 from .envs import EnvSpec
 from .envs.vector import process_context  # forkserver (spawn where there is none), as the environment workers
 from .plot import png_bytes
@@ -72,13 +72,14 @@ def run_labels(runs: Sequence[str | Path]) -> list[str]:
     return labels
 
 
-def _run_config(run_dir: str | Path, checkpoint: str) -> RunConfig:
-    """The run's config; a missing run or an unknown checkpoint fails here, before any cell is scored."""
+def _run_config(run_dir: str | Path, checkpoint: str) -> tuple[RunConfig, str]:
+    """The run's config and the checkpoint its cells load: a missing run or an unknown or damaged checkpoint fails
+    here, before any cell is scored, and 'last' becomes the newest readable step, said once, not by every worker."""
     run = Run(run_dir)
     if not run.config_path.exists():
         raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
-    checkpoint_step(run, checkpoint)
-    return RunConfig.load(run.config_path, device="cpu")
+    checkpointed = read_checkpoint(run, checkpoint)
+    return RunConfig.load(run.config_path, device="cpu"), "none" if checkpointed is None else str(checkpointed[0])
 
 
 def _check_values(name: str, values: Sequence[Any]) -> None:
@@ -113,11 +114,12 @@ def _cells(runs: Sequence[str | Path], links: Sequence[int], viscosities: Sequen
         _check_values("density", densities)
     cells = []
     for run, label in zip(runs, run_labels(runs), strict=True):
-        trained_env = _run_config(run, checkpoint).env
+        config, step = _run_config(run, checkpoint)
+        trained_env = config.env
         for body in links:
             for viscosity in viscosities:
                 for density in densities or [None]:
-                    cells.append(Cell(str(run), label, checkpoint, body, viscosity,
+                    cells.append(Cell(str(run), label, step, body, viscosity,
                                       trained_env["density"] if density is None else density,
                                       _medium(trained_env, viscosity, density), episodes, seed))
     return cells

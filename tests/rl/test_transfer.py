@@ -2,13 +2,14 @@
 
 import csv
 import math
+import shutil
 
 import matplotlib.image
 import pytest
 
 from conftest import SWIMMER
 from ncap_graph.cli import run_cli
-from rl.trainer import RunConfig, train
+from rl.trainer import CheckpointWarning, Run, RunConfig, train
 from rl.transfer import COLUMNS, eval_main, heatmap_figure, transfer_rows
 
 BODIES, VISCOSITIES, EPISODES = [4, 6], [0.0, 0.1], 2
@@ -124,3 +125,12 @@ def test_a_missing_run_exits_2_and_writes_nothing(runs, tmp_path, capsys):
                                "--out", str(out)]) == 2
     assert "not a run directory" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_last_falls_back_to_the_newest_readable_checkpoint_once_for_all_cells(runs, tmp_path):
+    run = Run(shutil.copytree(runs["circuit"], tmp_path / "run"))
+    run.checkpoint(80).write_bytes(b"")
+    with pytest.warns(CheckpointWarning, match="step_80.pt: cannot read the checkpoint") as warned:
+        rows = transfer_rows([run.path], BODIES, [0.0], episodes=1, workers=0)
+    assert len(warned) == 1  # said by the main process, not by every body's (or worker's) policy load
+    assert rows == transfer_rows([run.path], BODIES, [0.0], episodes=1, workers=0, checkpoint="40")
