@@ -81,9 +81,10 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
     checkpointed = read_checkpoint(run, checkpoint)
     torch.manual_seed(config.seed)  # an untrained MLP is the one the run started from
     module, _ = build_policy(config)
-    step = None if checkpointed is None else checkpointed[0]
+    step = None
     if checkpointed is not None:
-        module.load_state_dict(checkpointed[1]["policy"])
+        step, state = checkpointed
+        module.load_state_dict(state["policy"])
     spec = EnvSpec.from_dict({**config.env, **(env or {})})
     if spec.links == config.env_spec.links:
         return Policy(_acting(module), config, spec, module, step)
