@@ -108,14 +108,19 @@ class GaussianActor(nn.Module):
         return self.mean(observations)
 
     def distribution(self, observations: torch.Tensor) -> torch.distributions.Normal:
-        mean = self.mean(observations)
-        return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
+        return self.gaussian(self.mean(observations))
 
     def sample(self, observations: torch.Tensor, generator: torch.Generator | None = None) -> torch.Tensor:
         """Exploration actions drawn from `generator`, so a run's randomness is its own and can be checkpointed."""
-        mean = self.mean(observations)
+        return self.around(self.mean(observations), generator)
+
+    def around(self, mean: torch.Tensor, generator: torch.Generator | None = None) -> torch.Tensor:
+        """Exploration actions around given mean actions (a recurrent mean computed by its caller)."""
         noise = torch.randn(mean.shape, generator=generator, dtype=mean.dtype, device=mean.device)
         return mean + self.log_std.exp() * noise
+
+    def gaussian(self, mean: torch.Tensor) -> torch.distributions.Normal:
+        return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
 
 
 def mlp_actor(obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",

@@ -51,7 +51,13 @@ def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, 
 
 
 class CircuitActor(nn.Module):
-    """Deterministic mean actions of a compiled circuit for flat observations (..., obs_size)."""
+    """Deterministic mean actions of a compiled circuit for flat observations (..., obs_size).
+
+    A stateful circuit's state lives beside it: `step` takes and returns it (training code: PPO's
+    rollout and its unroll), `forward` keeps its own (acting, testing, playing, evolution strategies).
+    Either way a row whose observation is an episode's first (time feature -1) starts at rest, so an
+    episode's actions never depend on the episode before it, whoever steps the environments.
+    """
 
     def __init__(self, compiled: Compiled, spec: EnvSpec):
         super().__init__()
@@ -69,6 +75,11 @@ class CircuitActor(nn.Module):
                     else "switch speed/turn control off for swimming, or use env: navigate")
             raise CircuitError(Location(compiled.circuit.file, None, "neurons"),
                                f"the {spec.env} task provides {offered}, but the circuit reads {unknown}", hint)
+        self.state: Tensor | None = None  # forward's state of a stateful circuit, one row per observation
+
+    @property
+    def stateful(self) -> bool:
+        return self.circuit.stateful
 
     def encode(self, observations: Tensor) -> Tensor:
         """The circuit's input layer for a batch of observations (B, obs_size)."""
@@ -82,9 +93,34 @@ class CircuitActor(nn.Module):
 
     def forward(self, observations: Tensor, theta: Tensor | None = None) -> Tensor:
         """Torques (B, action_size); `theta` (B, n_parameters) gives each row its own weights."""
+        if not self.circuit.stateful:
+            lead = observations.shape[:-1]
+            x0 = self.encode(observations.reshape(-1, observations.shape[-1]))
+            return self.circuit.run(x0, theta=theta).reshape(*lead, -1)
+        batch = observations[..., 0].numel()
+        if self.state is None or len(self.state) != batch:  # a new set of episodes
+            self.state = self.circuit.initial_state(batch).to(observations.device)
+        torques, self.state = self.step(observations, self.state, theta)
+        return torques
+
+    def step(self, observations: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:
+        """(torques (..., action_size), new state (B, state_size)) for observations (..., obs_size) and a state
+        (B, state_size), B the observations' batch; rows at an episode's first observation start at rest."""
         lead = observations.shape[:-1]
-        x0 = self.encode(observations.reshape(-1, observations.shape[-1]))
-        return self.circuit.run(x0, theta=theta).reshape(*lead, -1)
+        flat = observations.reshape(-1, observations.shape[-1])
+        first = flat[:, -1:] <= -1.0 + 1.0 / self.max_steps  # time feature -1: step 0
+        state = torch.where(first, self.circuit.initial_state(len(flat)).to(state), state)
+        torques, state = self.circuit.step(self.encode(flat), state, theta)
+        return torques.reshape(*lead, -1), state
+
+    def unroll(self, observations: Tensor, state: Tensor) -> Tensor:
+        """Torques (T, B, action_size) for a sequence of observations (T, B, obs_size) from a state (B, state_size):
+        `step` in a loop, so gradients flow through the whole sequence (and not into `state`, which is given)."""
+        torques = []
+        for obs in observations:
+            action, state = self.step(obs, state)
+            torques.append(action)
+        return torch.stack(torques)
 
     @property
     def parameter_vector(self) -> Tensor:

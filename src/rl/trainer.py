@@ -160,6 +160,10 @@ def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
     spec, device = config.env_spec, torch.device(config.device)
     algo_cls = ALGORITHMS[config.algo][0]
     policy, normalizer = build_policy(config)
+    if config.algo in OFF_POLICY and getattr(policy, "stateful", False):
+        raise CircuitError(Location(config.circuit, None, "algo"),
+                           f"{config.algo} learns from single transitions in a replay buffer, which hold no circuit state, "
+                           "but this circuit is stateful (leaky neurons or delayed synapses)", "train it with ppo, es or cmaes")
     if config.algo in SEARCH or config.algo in OFF_POLICY:
         return algo_cls(policy, spec, config.algo_settings, config.seed, device=device), policy
     if normalizer is None:  # the critic's own; an MLP actor shares its normaliser with the critic

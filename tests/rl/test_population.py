@@ -14,9 +14,10 @@ from rl.policies import CircuitActor, load_circuit_model
 SHORT = EnvSpec(links=4, time_limit=0.6)  # 20-step episodes
 
 
-@pytest.fixture(scope="module")
-def actor():
-    return CircuitActor(load_circuit_model(SWIMMER, SHORT), SHORT)
+@pytest.fixture(scope="module", params=["swimmer.yaml", "swimmer_cpg.yaml"])
+def actor(request):
+    """The swimmer, and the swimmer with a half-centre oscillator (stateful: each episode must start at rest)."""
+    return CircuitActor(load_circuit_model(SWIMMER.parent / request.param, SHORT), SHORT)
 
 
 def _scores(actor, workers, thetas, rounds_skipped=0):
@@ -31,7 +32,8 @@ def _scores(actor, workers, thetas, rounds_skipped=0):
 
 
 def test_sharded_workers_give_the_in_process_scores_bit_for_bit(actor):
-    thetas = actor.parameter_vector.detach().numpy() + 0.2 * np.random.default_rng(0).standard_normal((5, 4))
+    size = len(actor.parameter_vector)
+    thetas = actor.parameter_vector.detach().numpy() + 0.2 * np.random.default_rng(0).standard_normal((5, size))
     local = _scores(actor, 0, thetas)
     sharded = _scores(actor, 2, thetas)  # 3 + 2 members: uneven shards
     np.testing.assert_array_equal(local[0], sharded[0])
@@ -67,3 +69,26 @@ def test_common_episodes_give_every_member_the_same_episodes(actor):
     independent, _, _ = _scores(actor, 0, thetas)
     assert len(set(independent.tolist())) == 3  # without: each member its own initial states
     assert independent[0] == shared[0]  # member 0's episodes are the same either way
+
+
+def test_a_stateful_members_score_is_its_own_episode_from_rest(actor):
+    """Member scores equal each member evaluated alone from a fresh circuit: no state leaks between rounds or members."""
+    size = len(actor.parameter_vector)
+    thetas = actor.parameter_vector.detach().numpy() + 0.3 * np.random.default_rng(1).standard_normal((3, size))
+    rollout = PopulationRollout(actor, SHORT, population=3, episodes=1, seed=5, workers=0, device=torch.device("cpu"),
+                                common_episodes=True)
+    try:
+        rollout.scores(thetas[::-1].copy())  # another round first: its final states must not carry over
+        together = rollout.scores(thetas)
+    finally:
+        rollout.close()
+    for theta, score in zip(thetas, together, strict=True):
+        alone = CircuitActor(load_circuit_model(SWIMMER.parent / actor.compiled.circuit.file, SHORT), SHORT)
+        with torch.no_grad():
+            alone.parameter_vector.copy_(torch.as_tensor(theta))
+        rerun = PopulationRollout(alone, SHORT, population=1, episodes=1, seed=5, workers=0, device=torch.device("cpu"))
+        try:
+            rerun.fast_forward(1)
+            assert rerun.scores(theta[None])[0] == pytest.approx(score, rel=1e-6)
+        finally:
+            rerun.close()

@@ -10,9 +10,14 @@ import pytest
 import torch
 from torch import nn
 
+from conftest import ROOT
+from rl.algos.base import FinishedEpisodes
 from rl.algos.ppo import PPO, PPOConfig, gae
 from rl.envs import EnvSpec
 from rl.networks import MLP, Critic, GaussianActor, ObservationNormalizer, mlp_actor
+from rl.policies import CircuitActor, load_circuit_model
+
+CPG = ROOT / "connectomes" / "swimmer_cpg.yaml"
 
 SPEC = EnvSpec(links=4, time_limit=0.6)  # 20 steps per episode: every segment crosses episode boundaries
 SMALL = {"n_envs": 4, "workers": 0, "segment": 256}  # 64 steps per environment, in-process for determinism
@@ -200,15 +205,24 @@ def test_updates_use_a_thread_per_waiting_worker_and_stay_reproducible(make: Mak
     assert threads_seen[4:] == [1]  # as configured
 
 
-def test_checkpoint_restores_actions_and_resumes_the_same_run(make: Make):
-    original = make(0)
+def _cpg_actor() -> CircuitActor:
+    """The swimmer with a half-centre oscillator: a stateful circuit, so PPO's actor is recurrent."""
+    return CircuitActor(load_circuit_model(CPG, SPEC), SPEC)
+
+
+@pytest.mark.parametrize("actor", ["mlp", "stateful circuit"])
+def test_checkpoint_restores_actions_and_resumes_the_same_run(make: Make, actor: str):
+    mean = (lambda: _cpg_actor()) if actor == "stateful circuit" else (lambda: None)
+    original = make(0, mean=mean())
     original.train(512)
     buffer = io.BytesIO()
     torch.save(original.state_dict(), buffer)
     buffer.seek(0)
     state = torch.load(buffer, weights_only=True)
+    if original.recurrent:  # 20-step episodes in 64-step segments: a state in flight that is not the rest state
+        assert not torch.equal(state["rollout_state"], _cpg_actor().circuit.initial_state(SMALL["n_envs"]))
 
-    resumed = make(seed=7)  # other weights, other noise: everything must come from the checkpoint
+    resumed = make(seed=7, mean=mean())  # other weights, other noise: everything must come from the checkpoint
     resumed.load_state_dict(state)
     assert resumed.env_steps == 512
     np.testing.assert_array_equal(resumed.act(original.observations), original.act(original.observations))
@@ -249,3 +263,40 @@ def test_normalizer_sees_every_observation_acted_on_and_actors_without_one_see_t
     first_segment = torch.cat(received[:64])  # its 64 collection steps, then the update's one batched call
     assert torch.equal(first_segment, torch.from_numpy(np.concatenate(acted_on[:64])))
     assert torch.equal(received[64], first_segment)
+
+
+def test_a_recurrent_actor_unrolls_chunks_as_the_plain_loop_computes_and_differentiates_them(make: Make):
+    """PPO's chunked truncated BPTT (all chunks of a segment side by side from their stored start states) gives the
+    log-probabilities and their gradient that a plain loop gives, one environment and one step at a time."""
+    ppo = make(0, mean=_cpg_actor(), bptt=16)
+    segment = ppo._collect(FinishedEpisodes(SPEC))
+    steps, n_envs = segment.actions.shape[:2]
+    assert segment.starts.shape == (steps // 16, n_envs, ppo.actor.mean.circuit.state_size)
+    actions = segment.actions.flatten(0, 1)
+    theta = ppo.actor.mean.parameter_vector
+    chunked = ppo.distribution(segment).log_prob(actions).sum()
+    (chunked_grad,) = torch.autograd.grad(chunked, theta)
+
+    plain, states = [], [None] * n_envs
+    for t in range(steps):  # the loop: every env, every step; a chunk restarts from its stored state
+        row = []
+        for n in range(n_envs):
+            state = segment.starts[t // 16, n : n + 1] if t % 16 == 0 else states[n]
+            mean, states[n] = ppo.actor.mean.step(segment.observations[t, n : n + 1], state)
+            row.append(mean)
+        plain.append(torch.cat(row))
+    means = torch.stack(plain).flatten(0, 1)
+    looped = ppo.actor.gaussian(means).log_prob(actions).sum()
+    (looped_grad,) = torch.autograd.grad(looped, theta)
+    torch.testing.assert_close(chunked, looped, rtol=1e-5, atol=1e-4)
+    torch.testing.assert_close(chunked_grad, looped_grad, rtol=1e-4, atol=1e-3)
+    assert chunked_grad.abs().sum() > 0
+    # the rollout's behaviour actions came from the same means (plus the noise): one step of the rollout, replayed
+    with torch.no_grad():
+        first, _ = ppo.actor.mean.step(segment.observations[0], segment.starts[0])
+    torch.testing.assert_close(means[:n_envs], first)
+
+
+def test_bptt_must_divide_the_steps_per_environment(make: Make):
+    with pytest.raises(ValueError, match="bptt"):
+        make(0, mean=_cpg_actor(), bptt=48)

@@ -1,6 +1,7 @@
 """Training runs: run directory, log, checkpoints, resume, reproducibility, bad input."""
 
 import csv
+import dataclasses
 import re
 
 import numpy as np
@@ -8,7 +9,7 @@ import pytest
 import torch
 import yaml
 
-from conftest import SWIMMER
+from conftest import ROOT, SWIMMER
 from ncap_graph import CircuitError, compile_circuit, load_artifact, save_artifact
 from ncap_graph.cli import run_cli
 from rl import trainer
@@ -18,6 +19,7 @@ from rl.trainer import CheckpointWarning, Run, RunConfig, TrainingError, build, 
 
 TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
 TIMING = ("train/seconds", "train/steps_per_second")
+CPG = ROOT / "connectomes" / "swimmer_cpg.yaml"  # stateful: a half-centre oscillator
 
 
 SETTINGS = {
@@ -137,12 +139,16 @@ def test_the_same_seed_gives_the_same_log_and_another_seed_does_not(tmp_path):
     assert _log(first) != _log(other)
 
 
-@pytest.mark.parametrize("algo", ["cmaes", "es", "ppo", "d4pg"])
-def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypatch, algo):
-    """Cut between epochs of 40 steps, mid-episode (15-step episodes): the resumed log is the uninterrupted one."""
+@pytest.mark.parametrize(("algo", "circuit"), [("cmaes", SWIMMER), ("es", SWIMMER), ("ppo", SWIMMER), ("d4pg", SWIMMER),
+                                               ("cmaes", CPG), ("ppo", CPG)])
+def test_resume_after_an_interruption_continues_the_same_run(tmp_path, monkeypatch, algo, circuit):
+    """Cut between epochs of 40 steps, mid-episode (15-step episodes): the resumed log is the uninterrupted one, for a
+    stateful circuit too (PPO's recurrent state in the episodes in flight comes back from the checkpoint)."""
     env = {"links": 4, "time_limit": 0.45}
-    whole = train(_config(algo, env), tmp_path / "whole", progress=False)
-    assert _interrupted(_config(algo, env), tmp_path / "cut", monkeypatch, 2).checkpoint_steps() == whole.checkpoint_steps()[:2]
+    settings = {**SETTINGS[algo], "bptt": 5} if circuit == CPG and algo == "ppo" else SETTINGS[algo]
+    config = dataclasses.replace(_config(algo, env), circuit=str(circuit), algo_config=settings)
+    whole = train(config, tmp_path / "whole", progress=False)
+    assert _interrupted(config, tmp_path / "cut", monkeypatch, 2).checkpoint_steps() == whole.checkpoint_steps()[:2]
     resumed = train(RunConfig(), tmp_path / "cut", resume=True, progress=False)
     assert _log(resumed) == _log(whole)
 
@@ -251,6 +257,8 @@ def test_cli_trains_and_bad_input_exits_2_writing_nothing(tmp_path, capsys):
     artifact = save_artifact(compile_circuit(SWIMMER, joints=5), tmp_path / "five.ncap")
     assert run_cli(train_main, [*args, "--circuit", str(artifact), "--out", str(bad)]) == 2
     assert "a 4-link swimmer has 3 joints" in capsys.readouterr().err
+    assert run_cli(train_main, [*args[:-5], "--circuit", str(CPG), "--algo", "ddpg", "--out", str(bad)]) == 2
+    assert "ddpg learns from single transitions" in capsys.readouterr().err
     assert run_cli(train_main, ["--resume", str(tmp_path / "nowhere")]) == 2
     assert not bad.exists() and not (tmp_path / "nowhere").exists()
     with pytest.raises(SystemExit):

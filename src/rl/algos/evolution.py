@@ -21,7 +21,7 @@ from ..policies import CircuitActor
 from .base import deterministic_actions
 from .population import PopulationRollout
 
-_BOUNDS = {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
+_BOUNDS = {"excitatory": (0.0, 1.0), "positive": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
 
 
 def _parameter_bounds(actor: CircuitActor, bound: float) -> np.ndarray:

@@ -5,6 +5,10 @@ advantages that bootstrap from the critic at time limits, then takes up to `acto
 clipped-ratio steps, stopping early once the policy's KL to the behaviour policy passes `target_kl`,
 and `critic_epochs` full-batch regression steps on the lambda-returns. The observation normaliser is
 updated after the update (as tonic does), so the old log-probabilities are exactly the behaviour policy's.
+
+A stateful circuit actor is recurrent: its state is carried through the rollout (each episode starting
+at rest), stored at the start of every `bptt` steps, and the update unrolls all those chunks side by side
+from their stored states, backpropagating through time within each chunk (truncated BPTT).
 """
 
 from __future__ import annotations
@@ -40,6 +44,7 @@ class PPOConfig:
     entropy_coef: float = 0.0
     normalize_advantages: bool = True
     update_threads: int | None = None  # torch threads while learning; None: one per environment worker (they wait meanwhile)
+    bptt: int = 32  # a stateful actor's truncated backpropagation through time: steps per chunk (divides segment / n_envs)
 
 
 @dataclass
@@ -52,6 +57,7 @@ class Segment:
     rewards: torch.Tensor
     resets: torch.Tensor  # an episode ended at this step: no advantage flows back across it
     terminations: torch.Tensor  # a true terminal state: no value beyond it
+    starts: torch.Tensor | None = None  # a recurrent actor's state at each chunk's start (chunks, n_envs, state_size)
 
 
 def gae(rewards: torch.Tensor, values: torch.Tensor, next_values: torch.Tensor, resets: torch.Tensor,
@@ -88,6 +94,13 @@ class PPO:
         self.actor_optimizer = adam(trainable(actor), config.actor_lr)
         self.critic_optimizer = adam(trainable(critic), config.critic_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
+        self.recurrent = bool(getattr(actor.mean, "stateful", False))
+        self.rollout_state = None  # a recurrent actor's state in the episodes in flight
+        if self.recurrent:
+            if self.steps_per_env % config.bptt:
+                raise ValueError(f"bptt ({config.bptt}) must divide the steps per environment in a segment "
+                                 f"({self.steps_per_env} = segment / n_envs)")
+            self.rollout_state = actor.mean.circuit.initial_state(config.n_envs).to(self.device)
         self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
         self.observations = self.env.reset()
         self.env_steps = 0
@@ -105,11 +118,17 @@ class PPO:
 
     def _collect(self, episodes: FinishedEpisodes) -> Segment:
         """Step every environment `steps_per_env` times, the policy called once per step on the whole batch."""
-        observations, next_observations, actions, rewards, resets, terminations = [], [], [], [], [], []
-        for _ in range(self.steps_per_env):
+        observations, next_observations, actions, rewards, resets, terminations, starts = [], [], [], [], [], [], []
+        for t in range(self.steps_per_env):
             obs = torch.from_numpy(self.observations).to(self.device)
             with torch.no_grad():
-                action = self.actor.sample(obs, self.generator)
+                if self.recurrent:
+                    if t % self.config.bptt == 0:
+                        starts.append(self.rollout_state)
+                    mean, self.rollout_state = self.actor.mean.step(obs, self.rollout_state)
+                    action = self.actor.around(mean, self.generator)
+                else:
+                    action = self.actor.sample(obs, self.generator)
             result = self.env.step(action.cpu().numpy())
             observations.append(obs)
             next_observations.append(torch.from_numpy(result.next_observations).to(self.device))
@@ -121,7 +140,23 @@ class PPO:
             self.observations = result.observations
         self.env_steps += self.steps_per_env * self.config.n_envs
         return Segment(torch.stack(observations), torch.stack(next_observations), torch.stack(actions),
-                       torch.stack(rewards), torch.stack(resets).float(), torch.stack(terminations).float())
+                       torch.stack(rewards), torch.stack(resets).float(), torch.stack(terminations).float(),
+                       torch.stack(starts) if starts else None)
+
+    def distribution(self, segment: Segment) -> torch.distributions.Normal:
+        """The actor's distribution at every step of the segment, flat (T * n_envs, action_size) as the observations.
+
+        A recurrent actor unrolls each `bptt`-step chunk from its stored start state, all chunks as one batch.
+        """
+        if not self.recurrent:
+            return self.actor.distribution(segment.observations.flatten(0, 1))
+        steps, n_envs = segment.observations.shape[:2]
+        chunks, length = len(segment.starts), self.config.bptt
+        # (T, N, obs) -> (chunk, L, N, obs) -> (L, chunk * N, obs): chunk c's step l of env n is row c * N + n
+        obs = segment.observations.reshape(chunks, length, n_envs, -1).transpose(0, 1).reshape(length, chunks * n_envs, -1)
+        means = self.actor.mean.unroll(obs, segment.starts.reshape(chunks * n_envs, -1))
+        means = means.reshape(length, chunks, n_envs, -1).transpose(0, 1).reshape(steps * n_envs, -1)
+        return self.actor.gaussian(means)
 
     def _update(self, segment: Segment) -> dict[str, float]:
         """Full-batch actor epochs (KL early stop) then critic epochs; the normaliser learns the segment last."""
@@ -131,7 +166,7 @@ class PPO:
         with torch.no_grad():
             values = self.critic(obs).view_as(segment.rewards)
             next_values = self.critic(segment.next_observations.flatten(0, 1)).view_as(segment.rewards)
-            old_log_probs = self.actor.distribution(obs).log_prob(actions).sum(-1)
+            old_log_probs = self.distribution(segment).log_prob(actions).sum(-1)
         advantages = gae(segment.rewards, values, next_values, segment.resets, segment.terminations,
                          cfg.gamma, cfg.gae_lambda)
         returns = (advantages + values).flatten()
@@ -142,7 +177,7 @@ class PPO:
         epochs = 0
         for _ in range(cfg.actor_epochs):
             epochs += 1
-            distribution = self.actor.distribution(obs)
+            distribution = self.distribution(segment)
             log_probs = distribution.log_prob(actions).sum(-1)
             ratio = torch.exp(log_probs - old_log_probs)
             clipped = ratio.clamp(1 - cfg.clip_ratio, 1 + cfg.clip_ratio)
@@ -180,7 +215,8 @@ class PPO:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "normalizer": None if self.normalizer is None else self.normalizer.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
-                "generator": self.generator.get_state(), "env_steps": self.env_steps, "env": self.env.state()}
+                "generator": self.generator.get_state(), "env_steps": self.env_steps, "env": self.env.state(),
+                "rollout_state": self.rollout_state}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.actor.load_state_dict(state["actor"])
@@ -192,6 +228,8 @@ class PPO:
         self.generator.set_state(state["generator"])
         self.env_steps = state["env_steps"]
         self.observations = self.env.load_state(state["env"])
+        if self.recurrent:
+            self.rollout_state = state["rollout_state"].to(self.device)
 
     def close(self) -> None:
         self.env.close()
