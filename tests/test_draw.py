@@ -180,3 +180,43 @@ def test_bad_input_exits_2_and_writes_nothing(tmp_path, capsys):
             run_cli(draw_main, [str(SWIMMER), *argv, "-o", str(out)])
         assert exit_.value.code == 2
     assert sorted(p.name for p in tmp_path.iterdir()) == ["three.ncap"]
+
+
+CPG = SWIMMER.parent / "swimmer_cpg.yaml"
+TIMED = """
+name: timed
+neurons:
+  x: {role: input, source: control, signal: x}
+  a: {role: hidden, activation: relu, tau: 0.1}
+  b: {role: hidden, activation: relu, tau: 0.2}
+  out: {role: output}
+synapses:
+  - {from: x, to: a, weight: 1}
+  - {from: a, to: b, kind: electrical, weight: 0.5}
+  - {from: b, to: out, weight: 1, delay: 1}
+  - {from: out, to: a, weight: -1, delay: 2}
+"""
+
+
+def test_stateful_neurons_delays_and_gap_junctions_are_drawn():
+    from ncap_graph import load_circuit_text
+
+    graph = compile_circuit(load_circuit_text(TIMED), joints=1).graph
+    source = to_graphviz(circuit_diagram(graph)).source
+    edges = _edges(source)
+    assert set(edges) == {*graph.edges, ("a", "b")}  # the gap junction, once, undirected
+    assert f'color="{COLOUR["electrical"]}"' in edges["a", "b"] and "dir=none" in edges["a", "b"]
+    assert "z^-1" in edges["b", "out"] and "z^-2" in edges["out", "a"] and "z^-" not in edges["x", "a"]
+    assert "τ 0.1s" in source and "τ 0.2s" in source and "gap junction" in source
+    cpg = compile_circuit(CPG, joints=5)
+    learnable = to_graphviz(circuit_diagram(cpg.graph)).source
+    assert learnable.count("τ*") == 4 + 1  # and the legend
+    trained = to_graphviz(circuit_diagram(cpg.graph, cpg.module.named_weights())).source
+    assert "τ 0.12s" in trained and "τ 0.72s" in trained
+
+
+def test_cli_draws_a_cyclic_circuit_with_both_backends(tmp_path):
+    for backend in ("graphviz", "matplotlib"):
+        out = tmp_path / f"cpg-{backend}.png"
+        assert run_cli(draw_main, [str(CPG), "-o", str(out), "--backend", backend]) == 0
+        assert Image.open(out).size[0] > 400

@@ -5,12 +5,15 @@ draws it: graphviz (`to_graphviz`, here) or matplotlib (`draw_matplotlib.figure`
 one and writes the bytes. Columns are layers (inputs left, torques right), each joint has a row band with its dorsal
 unit above its ventral one, head at the top, single neurons (oscillators, brake, turn units) above
 the head. Excitatory synapses are blue arrows, inhibitory ones vermilion tees (Okabe-Ito colours,
-safe for colour-blind readers), unsigned ones grey dots; fixed weights are dashed. The drawing
-reads only the graph, so a YAML edit shows up in the next drawing.
+safe for colour-blind readers), unsigned ones grey dots; fixed weights are dashed. Gap junctions are
+undirected green lines; a delayed synapse's label ends in z^-k (k control steps); a leaky neuron shows
+its time constant under its name. The drawing reads only the graph, so a YAML edit shows up in the
+next drawing.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import shutil
 import warnings
@@ -22,16 +25,17 @@ import graphviz
 import networkx as nx
 from PIL import Image  # pillow: a matplotlib dependency
 
+from .instance import is_stateful
 from .plan import layer_depths
 
-Sign = Literal["excitatory", "inhibitory", "unsigned"]
+Sign = Literal["excitatory", "inhibitory", "unsigned", "electrical"]
 Shape = Literal["box", "circle", "doublecircle"]
-LegendKey = Literal["excitatory", "inhibitory", "unsigned", "fixed", "mlp", "note"]
+LegendKey = Literal["excitatory", "inhibitory", "unsigned", "electrical", "fixed", "mlp", "note"]
 
-COLOUR = {"excitatory": "#0072B2", "inhibitory": "#D55E00", "unsigned": "#555555"}
+COLOUR = {"excitatory": "#0072B2", "inhibitory": "#D55E00", "unsigned": "#555555", "electrical": "#009E73"}
 MLP_COLOUR = "#999999"
 FAINT = "40"  # alpha suffix of a faint edge's colour (#RRGGBBAA, read by both backends)
-ARROWHEAD = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot"}
+ARROWHEAD = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot", "electrical": "none"}
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
 FORMATS = {"graphviz": ("svg", "png", "pdf", "dot"), "matplotlib": ("svg", "png", "pdf")}
 NODE_INCHES = 0.55
@@ -57,7 +61,7 @@ class DiagramEdge:
 
     u: str
     v: str
-    sign: Sign | None  # None: a plain MLP weight (grey, no head)
+    sign: Sign | None  # None: a plain MLP weight (grey, no head); 'electrical': a gap junction (green, no head)
     dashed: bool = False  # a fixed weight
     label: str = ""
     width: float = 1.2  # points
@@ -82,11 +86,20 @@ class Diagram:
     font_size: float = 11.0
 
 
-def node_label(graph: nx.DiGraph, node: str) -> str:
-    """A neuron instance's label: its class label, with its joint below."""
+def node_label(graph: nx.DiGraph, node: str, weights: Mapping[str, float] | None = None) -> str:
+    """A neuron instance's label: its class label, with its joint below, and a leaky neuron's time constant
+    (τ* if learnable, unless trained `weights` give its value)."""
     data = graph.nodes[node]
     label = data["label"] or data["cls"]
-    return label if data["joint"] is None else f"{label}\n{data['joint']}"
+    if data["joint"] is not None:
+        label += f"\n{data['joint']}"
+    tau = data.get("tau")
+    if isinstance(tau, str):
+        tau = weights[data["tau_parameter"]] if weights is not None else None
+        label += "\nτ*" if tau is None else f"\nτ {tau:.2g}s"
+    elif tau is not None:
+        label += f"\nτ {tau:g}s"
+    return label
 
 
 def _node_shape(graph: nx.DiGraph, node: str) -> Shape:
@@ -95,7 +108,7 @@ def _node_shape(graph: nx.DiGraph, node: str) -> Shape:
 
 def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
     """(x, y) in inches: x by layer, y by joint band (head on top) and side within the band."""
-    depth = layer_depths(graph)
+    depth = layer_depths(_feed_forward(graph))
     singles = [n for n, d in graph.nodes(data=True) if d["joint"] is None]
     out: dict[str, tuple[float, float]] = {}
     for node, data in graph.nodes(data=True):
@@ -109,24 +122,46 @@ def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
     return out
 
 
+def _feed_forward(graph: nx.DiGraph) -> nx.DiGraph:
+    """The graph without the synapses that close its cycles, to lay it out by layers: every cycle runs through a
+    delayed synapse or out of a stateful neuron (the validator requires it), and one whose two ends share a strongly
+    connected component lies on a cycle, so dropping those leaves no cycle and keeps every feed-forward path."""
+    if not is_stateful(graph):
+        return graph
+    component = {n: k for k, nodes in enumerate(nx.strongly_connected_components(graph)) for n in nodes}
+    closing = [(u, v) for u, v, d in graph.edges(data=True)
+               if (d["delay"] or graph.nodes[u]["tau"] is not None) and component[u] == component[v]]
+    return nx.restricted_view(graph, [], closing)
+
+
 def circuit_diagram(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> Diagram:
     """The circuit; with `weights` (parameter name -> trained value) edges are labelled and sized by them."""
-    nodes = [DiagramNode(n, node_label(graph, n), x, y, _node_shape(graph, n), n) for n, (x, y) in positions(graph).items()]
+    nodes = [DiagramNode(n, node_label(graph, n, weights), x, y, _node_shape(graph, n), n)
+             for n, (x, y) in positions(graph).items()]
     edges = [_circuit_edge(u, v, data, weights) for u, v, data in graph.edges(data=True)]
+    gaps = graph.graph.get("gap_junctions", [])
+    edges += [_circuit_edge(g["a"], g["b"], {**g, "sign": "electrical", "delay": 0}, weights) for g in gaps]
     label_note = "labels: parameter group" + (" and trained value" if weights is not None else "")
-    legend: list[tuple[LegendKey, str]] = [*SIGN_LEGEND, ("fixed", "fixed weight"), ("note", label_note)]
+    legend: list[tuple[LegendKey, str]] = [*SIGN_LEGEND, ("fixed", "fixed weight")]
+    if gaps:
+        legend.append(("electrical", "gap junction (conductance)"))
+    if any(d["delay"] for _, _, d in graph.edges(data=True)):
+        legend.append(("note", "z^-k: delayed k control steps"))
+    if any(d.get("tau") is not None for _, d in graph.nodes(data=True)):
+        legend.append(("note", "τ: a leaky neuron's time constant (τ*: learnable)"))
+    legend.append(("note", label_note))
     return Diagram(graph.graph.get("circuit", "circuit"), nodes, edges, legend)
 
 
 def _circuit_edge(u: str, v: str, data: Mapping, weights: Mapping[str, float] | None) -> DiagramEdge:
+    delay = f" z^-{data['delay']}" if data["delay"] else ""
     if data["group"] is None:
-        return DiagramEdge(u, v, data["sign"], dashed=True, label=f"{data['weight']:+g}")
+        return DiagramEdge(u, v, data["sign"], dashed=True, label=f"{data['weight']:+g}{delay}")
     if weights is None:
-        return DiagramEdge(u, v, data["sign"], label=data["group"])
+        return DiagramEdge(u, v, data["sign"], label=f"{data['group']}{delay}")
     value = weights[data["parameter"]]
-    return DiagramEdge(
-        u, v, data["sign"], label=f"{data['group']} {value:+.3g}", width=0.6 + 2.4 * min(abs(value), 2.0) / 2.0, faint=value == 0
-    )
+    return DiagramEdge(u, v, data["sign"], label=f"{data['group']} {value:+.3g}{delay}",
+                       width=0.6 + 2.4 * min(abs(value), 2.0) / 2.0, faint=value == 0)
 
 
 def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
@@ -141,7 +176,13 @@ def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
         backend = "matplotlib"
     if backend == "graphviz":
         dot = to_graphviz(diagram)
-        data = dot.source.encode() if fmt == "dot" else dot.pipe(format=fmt)
+        try:
+            data = dot.source.encode() if fmt == "dot" else dot.pipe(format=fmt)
+        except graphviz.CalledProcessError as exc:
+            if diagram.curved:  # neato's spline router crashes on some layouts (cycles between stacked nodes)
+                return render(dataclasses.replace(diagram, curved=False), fmt, backend)
+            warnings.warn(f"graphviz's '{ENGINE}' failed ({exc.returncode}): drawing with matplotlib instead", stacklevel=2)
+            return render(diagram, fmt, "matplotlib")
     else:
         from .draw_matplotlib import figure_bytes  # matplotlib loads only when it draws
 
@@ -188,6 +229,7 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         style = {
             "color": edge.colour,
             "arrowhead": "none" if edge.sign is None else ARROWHEAD[edge.sign],
+            **({"dir": "none"} if edge.sign == "electrical" else {}),
             "penwidth": f"{edge.width:.2f}",
         }
         if edge.dashed:
@@ -203,6 +245,7 @@ _LEGEND_SYMBOL = {
     "excitatory": f'<font color="{COLOUR["excitatory"]}">&#8594;</font>',
     "inhibitory": f'<font color="{COLOUR["inhibitory"]}">&#8867;</font>',
     "unsigned": f'<font color="{COLOUR["unsigned"]}">&#8226;</font>',
+    "electrical": f'<font color="{COLOUR["electrical"]}">&#8212;</font>',
     "fixed": "- -",
     "mlp": f'<font color="{MLP_COLOUR}">&#8212;</font>',
     "note": "",

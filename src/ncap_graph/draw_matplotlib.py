@@ -19,7 +19,7 @@ from matplotlib.lines import Line2D
 from .draw import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge
 
 DPI = 100
-ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-"}  # tees and dots: `_draw_heads`
+ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-", "electrical": "-"}  # tees and dots: `_draw_heads`
 _NODE_AREA = (NODE_INCHES * 72) ** 2  # a scatter marker's area in points^2
 _MARGIN = 0.6
 _LEGEND_ROW = 0.24
@@ -31,6 +31,7 @@ _LEGEND_HANDLE = {
     "excitatory": {"color": COLOUR["excitatory"], "marker": ">"},
     "inhibitory": {"color": COLOUR["inhibitory"], "marker": "|", "markersize": 9, "markeredgewidth": 2},
     "unsigned": {"color": COLOUR["unsigned"], "marker": "o", "markersize": 4},
+    "electrical": {"color": COLOUR["electrical"]},
     "fixed": {"color": "black", "linestyle": "--"},
     "mlp": {"color": MLP_COLOUR},
     "note": {"linestyle": "none"},

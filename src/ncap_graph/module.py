@@ -196,6 +196,7 @@ class CircuitModule(nn.Module):
             self.register_buffer(f"bias{k}", torch.tensor(lp.bias).reshape(n, 1), persistent=False)
             self._layers.append(_Layer(k, (n, m), sparse, _segments(lp.activation), any(lp.bias), len(slot_maps[-1])))
         self._state_layout: _State | None = None
+        self.state_names: list[str] = []  # the leaky neurons, in the state's order
         if plan.dynamics is not None:
             slot_maps += self._init_dynamics(plan, execution)
         self.register_buffer("slots", torch.cat(slot_maps), persistent=False)

@@ -100,6 +100,7 @@ class ActivityRecorder:
     It recomputes the circuit on each observation rather than wrapping the policy, so recording cannot
     change an action. Activations are read from the input layer and every layer's units; a relay unit
     (`node@d`, an identity copy through a skipped layer) is never read: each instance once, at its layer.
+    A leaky neuron's column is its state v at the end of the step (the circuit replays the episode from rest).
     """
 
     def __init__(self, actor: torch.nn.Module, spec: EnvSpec, where: Location):
@@ -108,7 +109,9 @@ class ActivityRecorder:
                                "record a run trained with --model circuit")
         self.actor, self.spec = actor, spec
         circuit = actor.circuit
-        units = [*circuit.input_names, *(unit for layer in circuit.unit_names for unit in layer)]
+        circuit.reset()
+        units = [*circuit.input_names, *(unit for layer in circuit.unit_names for unit in layer),
+                 *circuit.state_names]
         column = {unit: k for k, unit in enumerate(units)}
         self.nodes = list(actor.compiled.graph.nodes)
         self.columns = torch.tensor([column[node] for node in self.nodes])
@@ -116,8 +119,11 @@ class ActivityRecorder:
 
     def step(self, observation: np.ndarray, action: np.ndarray, reward: float) -> None:
         with torch.no_grad():
+            circuit = self.actor.circuit
             x0 = self.actor.encode(torch.as_tensor(observation[None], dtype=torch.float32))
-            units = torch.cat([x0, *self.actor.circuit.run(x0, record=True)], dim=1)[0]
+            layers = circuit.run(x0, record=True)
+            state = [circuit.state[:, : len(circuit.state_names)]] if circuit.stateful else []
+            units = torch.cat([x0, *layers, *state], dim=1)[0]
         for key, value in zip(self.rows, (units[self.columns].numpy(), observation, action, reward), strict=True):
             self.rows[key].append(np.asarray(value, dtype=np.float32))
 

@@ -109,3 +109,27 @@ def test_bad_input_exits_2_and_writes_nothing(recorded, tmp_path, capsys):
         assert "--steps" in capsys.readouterr().err
     assert run_cli(plot_activity_main, [str(recorded[1]), "-o", str(tmp_path / "wave.svg")]) == 2
     assert not png.exists()
+
+
+def test_a_stateful_circuit_records_its_state_from_rest(tmp_path):
+    """The CPG swimmer's half-centres are recorded as their state v, replayed from rest as the actor stepped them."""
+    from conftest import ROOT
+
+    config = RunConfig(algo="cmaes", circuit=str(ROOT / "connectomes" / "swimmer_cpg.yaml"), env={"links": 4, "time_limit": 0.6},
+                       steps=40, epoch_steps=40, test_episodes=1, algo_config={"population": 2, "episodes": 1, "workers": 0})
+    run = train(config, tmp_path / "cpg", progress=False)
+    path = tmp_path / "cpg.npz"
+    assert run_cli(play_main, [str(run.path), "--record", str(path), "--episodes", "2"]) == 0
+    recording = Recording.load(path)
+    actor = load_policy(run.path).module
+    circuit = actor.circuit
+    state = circuit.initial_state(1)
+    names = list(recording.names)
+    for step, observation in enumerate(recording.observations):
+        _, state = circuit.step(actor.encode(torch.as_tensor(observation[None])), state)
+        for k, neuron in enumerate(circuit.state_names):
+            assert recording.activity[step, names.index(neuron)] == pytest.approx(float(state[0, k]), abs=1e-6)
+    hco = recording.activity[:, names.index("hco_d")]
+    assert hco.std() > 0.05  # it oscillates on its own
+    panels = choose_panels(recording)
+    assert "hco_d" in [str(recording.names[k]) for k in panels[0].columns]
