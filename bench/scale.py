@@ -23,8 +23,14 @@ JSON object:
   way the module runs it (feature-major activations X of shape (n, B); dense W = `torch.take` of
   the value vector, CSR W = `torch.sparse_csr_tensor` on the gathered nonzeros; then W @ X) at
   batch 1 and 4096, the weight build and the product timed apart;
+- a recurrent variant of the same size (`recurrent_circuit`): every hidden and output class leaky
+  (tau 50 ms), the unsigned long-range synapses of each layer but the first reversed (from the later
+  class back to the earlier: recurrent loops), and the next-joint synapses between leaky classes made gap junctions
+  (one shared conductance), so the synapse count (chemical plus gap junctions) is the feed-forward
+  circuit's; one control step of one substep at batch 4096 (`module.step`, 'auto' execution, no grad)
+  and with autograd, against the feed-forward forward;
 - pass / fail for the goals: load + compile < 5 s; auto forward at batch 4096 < 150 ms and at
-  least 3x faster than all-dense.
+  least 3x faster than all-dense; the recurrent step <= 1.5x the feed-forward forward.
 
 One intra-op thread by default (`--threads K` to change).
 
@@ -74,6 +80,7 @@ PROBE_BATCHES = (1, 4096)
 GOAL_COMPILE_S = 5.0
 GOAL_AUTO_FORWARD_MS = 150.0
 GOAL_AUTO_VS_DENSE = 3.0
+GOAL_RECURRENT_VS_FEEDFORWARD = 1.5
 
 
 def synthetic_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
@@ -102,6 +109,58 @@ def synthetic_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
         "neurons": neurons,
         "groups": {name: {"sign": sign} for name, sign in GROUPS.items()},
         "synapses": synapses,
+    }
+
+
+def recurrent_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
+    """`synthetic_circuit` made recurrent, with the same number of synapses (see the module docstring)."""
+    data = synthetic_circuit(joints, seed)
+    for name in CLASSES[1:]:
+        data["neurons"][name]["tau"] = 0.05
+    synapses = []
+    for syn in data["synapses"]:
+        if syn["group"] == "long_unsigned" and syn["from"] != "q":  # back from the later class: loops through leaky neurons
+            syn = {**syn, "from": syn["to"], "to": syn["from"], "map": {"pairs": [[b, a] for a, b in syn["map"]["pairs"]]}}
+        elif syn["group"] == "chain_backward" and syn["from"] != "q":
+            syn = {"from": syn["from"], "to": syn["to"], "kind": "electrical", "map": "next", "group": "gap"}
+        synapses.append(syn)
+    data["synapses"] = synapses
+    data["groups"]["gap"] = {"sign": "positive", "init": 0.1}
+    data["name"] = "synthetic_recurrent"
+    return data
+
+
+def recurrent_report(joints: int, feedforward: dict[str, Any], batch: int) -> dict[str, Any]:
+    """One control step of the recurrent variant against the feed-forward circuit's forward."""
+    start = time.perf_counter()
+    compiled = compile_circuit(load_circuit_data(recurrent_circuit(joints)), joints=joints, init="uniform", seed=0)
+    compile_s = time.perf_counter() - start
+    module = compiled.module
+    x0 = module.encode(torch.rand(batch, joints, generator=torch.Generator().manual_seed(0)) * 2 - 1)
+    state = module.initial_state(batch)
+    with torch.no_grad():
+        step_ms = median_ms(lambda: module.step(x0, state))
+
+    def step_backward() -> tuple[Tensor, ...]:
+        outputs, new_state = module.step(x0, state)
+        return torch.autograd.grad(outputs.square().sum() + new_state.square().sum(), [module.theta])
+
+    gaps = len(compiled.graph.graph["gap_junctions"])
+    ratio = step_ms / feedforward["forward_ms"]["auto"]
+    return {
+        "neuron_instances": compiled.graph.number_of_nodes(),
+        "leaky_neurons": len(module.state_names),
+        "chemical_synapses": compiled.graph.number_of_edges(),
+        "gap_junctions": gaps,
+        "synapses": compiled.graph.number_of_edges() + gaps,
+        "within_step_layers": ["x".join(map(str, layer.shape)) for layer in compiled.plan.layers],
+        "auto_execution": module.execution,
+        "gap_junction_execution": module.gap_execution,
+        "load_plus_compile_s": round(compile_s, 3),
+        "batch": batch,
+        "step_ms": round(step_ms, 2),
+        "step_backward_ms": round(median_ms(step_backward), 2),
+        "step_over_feedforward_forward": round(ratio, 3),
     }
 
 
@@ -284,11 +343,14 @@ def goal(target: str, measured: float, passed: bool) -> dict[str, Any]:
     return {"target": target, "measured": measured, "pass": passed}
 
 
-def goals(compile_info: dict[str, Any], forward: dict[str, Any]) -> dict[str, dict[str, Any]]:
+def goals(compile_info: dict[str, Any], forward: dict[str, Any], recurrent: dict[str, Any]) -> dict[str, dict[str, Any]]:
     total_s = compile_info["total_s"]
     auto_ms = forward["forward_ms"]["auto"]
     speedup = forward["speedup_auto_vs_dense"]
+    ratio = recurrent["step_over_feedforward_forward"]
     return {
+        "recurrent_step_vs_feedforward": goal(f"<= {GOAL_RECURRENT_VS_FEEDFORWARD:g}x at batch {BATCH}", ratio,
+                                              ratio <= GOAL_RECURRENT_VS_FEEDFORWARD),
         "load_plus_compile_s": goal(f"< {GOAL_COMPILE_S:g} s", total_s, total_s < GOAL_COMPILE_S),
         "auto_forward_ms": goal(f"< {GOAL_AUTO_FORWARD_MS:g} ms at batch {BATCH}", auto_ms, auto_ms < GOAL_AUTO_FORWARD_MS),
         "auto_vs_dense_speedup": goal(f">= {GOAL_AUTO_VS_DENSE:g}x", speedup, speedup >= GOAL_AUTO_VS_DENSE),
@@ -310,6 +372,7 @@ def main() -> None:
     data = synthetic_circuit(args.joints)
     compiled, compile_info = compile_report(data, args.joints)
     forward = forward_report(compiled, BATCH)
+    recurrent = recurrent_report(args.joints, forward, BATCH)
     report: dict[str, Any] = {
         "benchmark": "scale",
         "config": {
@@ -323,7 +386,8 @@ def main() -> None:
         "circuit": circuit_report(compiled),
         "compile": compile_info,
         "forward": forward,
-        "goals": goals(compile_info, forward),
+        "recurrent": recurrent,
+        "goals": goals(compile_info, forward, recurrent),
     }
     if not args.no_probe:
         report["crossover_probe"] = crossover_probe()

@@ -165,12 +165,11 @@ def _set_tau(value):
 
 def _electrical(**extra):
     def corrupt(data: dict) -> dict:
-        data["neurons"]["out"]["tau"] = 0.1
+        data["neurons"]["out"].update(tau=0.1, per="joint")
         data["neurons"]["out"].pop("bias", None)
-        data["synapses"].append({"from": "out", "to": "out", "kind": "electrical", "map": "next", "weight": 0.1, **extra})
-        data["neurons"]["out"]["per"] = "joint"
-        data["synapses"] = [s for s in data["synapses"] if not (s["to"] == "out" or s["from"] == "out")
-                            or s.get("kind") == "electrical"] + [{"from": "q", "to": "out", "weight": 1.0}]
+        data["synapses"] = [s for s in data["synapses"] if "out" not in (s["from"], s["to"])] + [
+            {"from": "q", "to": "out", "weight": 1.0},
+            {"from": "out", "to": "out", "kind": "electrical", "map": "next", "weight": 0.1, **extra}]
         return data
     return corrupt
 

@@ -148,7 +148,12 @@ def is_stateful(graph: nx.DiGraph) -> bool:
 def within_step(graph: nx.DiGraph) -> nx.DiGraph:
     """The synapses that act within a substep: not delayed, and not out of a stateful neuron (whose output
     is read from the previous substep). A cycle of these is what no order of evaluation can satisfy."""
-    return nx.subgraph_view(graph, filter_edge=lambda u, v: not graph.edges[u, v]["delay"] and graph.nodes[u]["tau"] is None)
+    if not is_stateful(graph):
+        return graph
+    step = nx.DiGraph()
+    step.add_nodes_from(graph)
+    step.add_edges_from((u, v) for u, v, d in graph.edges(data=True) if not d["delay"] and graph.nodes[u]["tau"] is None)
+    return step
 
 
 def _index_pairs(

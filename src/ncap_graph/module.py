@@ -262,6 +262,11 @@ class CircuitModule(nn.Module):
         """How each layer runs: 'dense' (masked) or 'sparse' (CSR)."""
         return ["sparse" if layer.sparse else "dense" for layer in self._layers]
 
+    @property
+    def gap_execution(self) -> str:
+        """How the gap junctions' product runs: 'dense', 'sparse' (CSR) or 'none' (no gap junctions)."""
+        return "none" if self._state_layout is None else self._state_layout.gap
+
     def reset(self) -> None:
         """Start again: the step counter at 0 and, for a stateful circuit, no state (the next call starts at rest)."""
         self.timestep = 0
@@ -280,12 +285,16 @@ class CircuitModule(nn.Module):
         return 0 if self._state_layout is None else self._state_layout.size
 
     def initial_state(self, batch: int) -> Tensor:
-        """(batch, state_size): every leaky neuron at its resting level, every delayed value 0."""
+        """(batch, state_size): every leaky neuron at its resting level, every delayed value 0.
+
+        Stored feature-major (the transpose of a contiguous (state_size, batch)), as `step` returns it: each
+        neuron's batch is contiguous, which `step` reads without copies.
+        """
         layout = self._state_layout
         if layout is None:
             return self.theta.new_zeros(batch, 0)
-        history = self.theta.new_zeros(batch, layout.depth * layout.taps)
-        return torch.cat([self.rest.to(self.theta.dtype).T.expand(batch, -1), history], dim=1)
+        history = self.theta.new_zeros(layout.depth * layout.taps, batch)
+        return torch.cat([self.rest.to(self.theta.dtype).expand(-1, batch), history]).T
 
     def step(self, x0: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:
         """One control step: (input layer (B, n_inputs), state (B, state_size)) -> (outputs (B, n_outputs), new state).
@@ -310,22 +319,23 @@ class CircuitModule(nn.Module):
         for substep in range(layout.substeps):
             pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
             y = self._feed(torch.cat(pieces), weights, theta is not None, trace if substep == layout.substeps - 1 else None)
-            drive = y.index_select(0, self.drive_rows) + self.rest
+            drive = y.index_select(0, self.drive_rows)  # rest included: the drive rows' bias
             if gap is not None:
-                drive = drive + self._gap_current(gap, gap_sum, v)
-            v = v + alpha * (drive - v)
-        if taps:
-            history = torch.cat([y.index_select(0, self.tap_rows), history[: (layout.depth - 1) * taps]])
-        outputs = y if self._output_identity else y.index_select(0, self.output_rows)
-        return outputs.T, torch.cat([v, history]).T
+                drive = self._add_gap_current(drive, gap, gap_sum, v)
+            v = torch.lerp(v, drive, alpha)  # v + alpha (drive - v)
+        outputs = (y if self._output_identity else y.index_select(0, self.output_rows)).T
+        if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
+            return outputs, v.T
+        history = torch.cat([y.index_select(0, self.tap_rows), history[: (layout.depth - 1) * taps]])
+        return outputs, torch.cat([v, history]).T
 
-    def _gap_current(self, gap: Tensor, gap_sum: Tensor | None, v: Tensor) -> Tensor:
-        """sum_j g_ij (v_j - v_i): a dense (G - diag(G 1)) v, per sample for a population, or a CSR G v - (G 1) v."""
+    def _add_gap_current(self, drive: Tensor, gap: Tensor, gap_sum: Tensor | None, v: Tensor) -> Tensor:
+        """drive + sum_j g_ij (v_j - v_i): a dense (G - diag(G 1)) v, per sample for a population, or a CSR G v - (G 1) v."""
         if gap.dim() == 3:
-            return torch.bmm(gap, v.T.unsqueeze(-1)).squeeze(-1).T
+            return drive + torch.bmm(gap, v.T.unsqueeze(-1)).squeeze(-1).T
         if gap_sum is None:
-            return gap @ v
-        return gap @ v - gap_sum * v
+            return torch.addmm(drive, gap, v)
+        return drive + (gap @ v - gap_sum * v)
 
     def _dynamics_tensors(self, entries: list[Tensor]) -> tuple[Tensor, Tensor | None, Tensor | None]:
         """alpha (n, 1) or per sample (n, B), and the gap junctions' matrix (and row sums, for CSR)."""

@@ -7,9 +7,9 @@ single gather, and slot 0 (a constant zero) is the mask.
 
 A stateful circuit (leaky neurons, delayed synapses) is planned as the same layers over its
 *within-step* graph, which one substep evaluates: a stateful neuron X appears twice, as a layer-0
-source holding its output f(v) from the previous substep (node X) and as a sink summing its chemical
-input (node `X:drive`); a synapse delayed by k control steps reads a layer-0 source `u:delay{k}`, fed
-from a history of `u`'s values. `Dynamics` holds the rest: which rows are drives, time constants, gap
+source holding its output f(v) from the previous substep (node X) and as a sink summing its resting
+level and chemical input (node `X:drive`, whose bias is the rest); a synapse delayed by k control
+steps reads a layer-0 source `u:delay{k}`, fed from a history of `u`'s values. `Dynamics` holds the rest: which rows are drives, time constants, gap
 junctions and the history, all as slots into the same value vector.
 """
 
@@ -72,7 +72,8 @@ class LayerPlan:
 @dataclass
 class Dynamics:
     """The stateful part of a plan. Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give
-    the last layer y; v += alpha * (y[drive_rows] + rest + gap current - v). After the last substep the
+    the last layer y; v += alpha * (y[drive_rows] + gap current - v), the rest being the drive rows' bias.
+    After the last substep the
     outputs are y[output_rows] and the history takes y[tap_rows]."""
 
     units: list[str]  # stateful neurons, in state order (= their layer-0 sources' order)
@@ -202,7 +203,8 @@ def within_step_graph(graph: nx.DiGraph) -> tuple[nx.DiGraph, set[str]]:
             step.add_node(node, **data)
         else:  # the source keeps the neuron's name: layer 0 shows its output
             step.add_node(node, **{**data, "role": "input", "source": "state"})
-            step.add_node(f"{node}:drive", **{**data, "role": "hidden", "activation": "identity", "bias": 0.0, "tau": None})
+            drive = {**data, "role": "hidden", "activation": "identity", "bias": data["rest"], "tau": None}
+            step.add_node(f"{node}:drive", **drive)
             sinks.add(f"{node}:drive")
     for u, v, data in graph.edges(data=True):
         source = u

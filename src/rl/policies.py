@@ -109,7 +109,8 @@ class CircuitActor(nn.Module):
         lead = observations.shape[:-1]
         flat = observations.reshape(-1, observations.shape[-1])
         first = flat[:, -1:] <= -1.0 + 1.0 / self.max_steps  # time feature -1: step 0
-        state = torch.where(first, self.circuit.initial_state(len(flat)).to(state), state)
+        # feature-major, as the circuit keeps its state
+        state = torch.where(first.T, self.circuit.initial_state(len(flat)).to(state).T, state.T).T
         torques, state = self.circuit.step(self.encode(flat), state, theta)
         return torques.reshape(*lead, -1), state
 
