@@ -9,8 +9,9 @@ A stateful circuit (leaky neurons, delayed synapses) is planned as the same laye
 *within-step* graph, which one substep evaluates: a stateful neuron X appears twice, as a layer-0
 source holding its output f(v) from the previous substep (node X) and as a sink summing its resting
 level and chemical input (node `X:drive`, whose bias is the rest); a synapse delayed by k control
-steps reads a layer-0 source `u:delay{k}`, fed from a history of `u`'s values. `Dynamics` holds the rest: which rows are drives, time constants, gap
-junctions and the history, all as slots into the same value vector.
+steps reads a layer-0 source `u:delay{k}`, fed from a history of `u`'s values. `Dynamics` holds the
+rest: which rows are drives, time constants, gap junctions and the history, all as slots into the
+same value vector.
 """
 
 from __future__ import annotations
