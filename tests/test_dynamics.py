@@ -328,3 +328,19 @@ def test_stateful_round_trip_through_yaml():
                      {"from": "a", "to": "a", "kind": "electrical", "map": "next", "group": "gap_g"}]})
     again = load_circuit_text(circuit.to_yaml())
     assert again == circuit and again.integration.substeps == 3 and again.synapses[1].delay == 2
+
+
+def test_a_stateful_circuit_round_trips_through_an_artifact_and_the_summary_shows_its_state(tmp_path):
+    from ncap_graph import load_artifact, save_artifact
+    from ncap_graph.summary import summary
+
+    compiled = _compile(load_circuit_text(LEAKY.replace("SUBSTEPS", "3").replace("METHOD", "euler")), 1)
+    again = load_artifact(save_artifact(compiled, tmp_path / "leaky.ncap"))
+    x = torch.rand(4, 1)
+    state, state_again = compiled.module.initial_state(4), again.module.initial_state(4)
+    for _ in range(5):
+        (y, state), (y_again, state_again) = compiled.module.step(x, state), again.module.step(x, state_again)
+        assert torch.equal(y, y_again) and torch.equal(state, state_again)
+    text = summary(compiled)
+    assert "state  1 leaky neurons + 0 x 0 delayed values = 1 per sample" in text
+    assert "euler Euler, 3 substeps of 0.0333333 s per 0.1 s control step" in text and "MLP embedding  none" in text
