@@ -223,3 +223,42 @@ def test_a_module_switched_off_leaves_an_unreached_output_as_a_warning():
         warnings.simplefilter("error")
         compiled = compile_circuit(SWIMMER, joints=3, modules=["-head_oscillators", "-proprioception"])
     assert any("torque[0] is reached by no input" in w for w in compiled.warnings)
+
+
+@pytest.mark.parametrize("section, name", [("neurons", "b_d"), ("groups", "bneuron_own")])
+def test_an_entry_with_no_fields_is_located_at_its_key(tmp_path, section, name):
+    (entry,) = [line for line in TEXT.splitlines() if line.startswith(f"  {name}:")]
+    text = _edit(entry, f"  {name}:")
+    path, message = _error(tmp_path, text)
+    _assert_located(message, path, _line_of(text, f"  {name}:"), f"{section}.{name}", "expected a mapping of fields, got nothing")
+
+
+@pytest.mark.parametrize(
+    "old, new, field, fragment",
+    [
+        ("{from: b_d, to: m_d,", "{from: [q, x], to: m_d,", "from", "expected the name of a neuron class, got a list ['q', 'x']"),
+        ("{from: b_d, to: m_d,", "{from: b_d, to: {m_d: 1},", "to", "expected the name of a neuron class, got a mapping"),
+        ("{from: b_d, to: m_d,", "{from: yes, to: m_d,", "from", "expected the name of a neuron class, got a boolean True"),
+        ("to: m_d, group: muscle_ipsi}", "to: m_d, group: [muscle_ipsi]}", "group", "expected the name of a group, got a list"),
+        ("to: m_d, group: muscle_ipsi}", "to: m_d, group: muscle_ipsi, sign: 1}", "sign", "expected one of excitatory"),
+    ],
+    ids=["list", "mapping", "boolean", "group list", "number for a choice"],
+)
+def test_a_value_where_a_name_is_expected_is_located(tmp_path, old, new, field, fragment):
+    text = _edit(old, new)
+    path, message = _error(tmp_path, text)
+    _assert_located(message, path, _line_of(text, new), f"{_synapse(text, new)}.{field}", fragment)
+
+
+@pytest.mark.parametrize(
+    "old, new, key, fragment",
+    [
+        ("oscillator_period: 60", "oscillator_period: [60]", "constants.oscillator_period", "expected a non-negative integer"),
+        ("name: swimmer", "name: [swimmer]", "name", "expected text, got a list"),
+    ],
+    ids=["constant", "top-level field"],
+)
+def test_a_bad_value_is_located_at_its_key(tmp_path, old, new, key, fragment):
+    text = _edit(old, new)
+    path, message = _error(tmp_path, text)
+    _assert_located(message, path, _line_of(text, new), key, fragment)

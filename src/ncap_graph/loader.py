@@ -77,12 +77,21 @@ class _Reader:
     def error(self, container: Any, key: str | int | None, path: str, message: str, hint: str | None = None) -> CircuitError:
         return CircuitError(Location(self.file, line_of(container, key), path), message, hint)
 
-    def fields(self, data: Any, path: str, allowed: tuple[str, ...], required: tuple[str, ...] = ()) -> Mapping[str, Any]:
+    def field_error(self, data: Any, key: str, path: str, message: str, hint: str | None = None) -> CircuitError:
+        """An error about `data[key]`, the field `key` of the entry at `path` (a top-level field's path is its key)."""
+        return self.error(data, key, f"{path}.{key}" if path else key, message, hint)
+
+    def fields(
+        self, data: Any, path: str, allowed: tuple[str, ...], required: tuple[str, ...] = (), at: tuple[Any, str] | None = None
+    ) -> Mapping[str, Any]:
+        """`data` checked as a mapping of these fields; `at` is the (container, key) it was read from, whose line
+        locates a value that has none of its own (nothing, a number)."""
         if not isinstance(data, Mapping):
-            raise self.error(data, None, path, f"expected a mapping of fields, got {_kind(data)}")
+            container, key = at or (data, None)
+            raise self.error(container, key, path, f"expected a mapping of fields, got {_kind(data)}")
         for key in data:
             if key not in allowed:
-                raise self.error(data, key, f"{path}.{key}", f"unknown field '{key}'", did_you_mean(key, allowed))
+                raise self.field_error(data, key, path, f"unknown field '{key}'", did_you_mean(key, allowed))
         for key in required:
             if key not in data:
                 raise self.error(data, None, path, f"missing required field '{key}'")
@@ -91,17 +100,19 @@ class _Reader:
     def value(self, data: Mapping[str, Any], key: str, path: str, check: Callable[[Any], bool], expected: str) -> Any:
         value = data[key]
         if not check(value):
-            raise self.error(data, key, f"{path}.{key}", f"expected {expected}, got {_kind(value)} {value!r}")
+            raise self.field_error(data, key, path, f"expected {expected}, got {_kind(value)} {value!r}")
         return value
 
     def choice(self, data: Mapping[str, Any], key: str, path: str, options: tuple[str, ...]) -> str:
         value = data[key]
+        if not isinstance(value, str):
+            raise self.field_error(data, key, path, f"expected one of {', '.join(options)}, got {_kind(value)} {value!r}")
         if value not in options:
-            raise self.error(data, key, f"{path}.{key}", f"'{value}' is not valid here", did_you_mean(value, options))
+            raise self.field_error(data, key, path, f"'{value}' is not valid here", did_you_mean(value, options))
         return value
 
-    def name(self, container: Any, key: str, path: str) -> str:
-        if not _NAME.match(key):
+    def name(self, container: Any, key: Any, path: str) -> str:
+        if not isinstance(key, str) or not _NAME.match(key):
             raise self.error(container, key, path, f"'{key}' is not a valid name", "use letters, digits and _")
         return key
 
@@ -133,8 +144,8 @@ class _Reader:
             modules=tuple(modules.values()),
             constants=tuple(constants.items()),
             integration=self.integration(top["integration"], top) if "integration" in top else base.integration,
-            description=self.text(top, "description", "description").strip(),
-            reference=self.text(top, "reference", "reference").strip(),
+            description=self.text(top, "description", "").strip(),
+            reference=self.text(top, "reference", "").strip(),
             file=self.file,
         )
         self.warn_unused(circuit)
@@ -200,7 +211,7 @@ class _Reader:
             raise self.error(top, "constants", "constants", "expected a mapping of name: integer")
         for key in data:
             self.name(data, key, f"constants.{key}")
-            self.value(data, key, f"constants.{key}", _is_count, "a non-negative integer")
+            self.value(data, key, "constants", _is_count, "a non-negative integer")
         return tuple(data.items())
 
     def modules(self, data: Any, top: Any) -> tuple[Module, ...]:
@@ -212,15 +223,18 @@ class _Reader:
             self.name(data, key, path)
             if body is None:
                 body = {}
-            body = self.fields(body, path, _MODULE_KEYS)
+            body = self.fields(body, path, _MODULE_KEYS, at=(data, key))
             default = self.value(body, "default", path, _is_bool, "on or off") if "default" in body else False
             out.append(Module(key, default=default, doc=self.text(body, "doc", path)))
         return tuple(out)
 
     def ref(self, data: Mapping[str, Any], key: str, path: str, names: Mapping[str, Any] | list[str], what: str) -> str:
+        """The name at `data[key]`, checked to be text before it is looked up (a list cannot be, a number never is)."""
         value = data[key]
+        if not isinstance(value, str):
+            raise self.field_error(data, key, path, f"expected the name of a {what}, got {_kind(value)} {value!r}")
         if value not in names:
-            raise self.error(data, key, f"{path}.{key}", f"unknown {what} '{value}'", did_you_mean(value, names))
+            raise self.field_error(data, key, path, f"unknown {what} '{value}'", did_you_mean(value, names))
         return value
 
     def count(self, data: Mapping[str, Any], key: str, path: str, constants: dict[str, int]) -> int | str:
@@ -228,7 +242,7 @@ class _Reader:
         if isinstance(value, str):
             return self.ref(data, key, path, constants, "constant")
         if not _is_count(value) or value < 1:
-            raise self.error(data, key, f"{path}.{key}", f"expected a positive integer or a constant's name, got {value!r}")
+            raise self.field_error(data, key, path, f"expected a positive integer or a constant's name, got {value!r}")
         return value
 
     def neurons(
@@ -241,7 +255,7 @@ class _Reader:
         for key, body in data.items():
             path = f"neurons.{key}"
             self.name(data, key, path)
-            body = self.fields(body, path, _NEURON_KEYS, ("role",))
+            body = self.fields(body, path, _NEURON_KEYS, ("role",), at=(data, key))
             role = self.choice(body, "role", path, ROLES)
             per_joint = False
             if "per" in body:
@@ -340,7 +354,7 @@ class _Reader:
         for key, body in data.items():
             path = f"groups.{key}"
             self.name(data, key, path)
-            body = self.fields(body, path, _GROUP_KEYS, ("sign",))
+            body = self.fields(body, path, _GROUP_KEYS, ("sign",), at=(data, key))
             sign = self.choice(body, "sign", path, SIGNS)
             init = None
             if "init" in body:
