@@ -225,6 +225,22 @@ def test_a_module_switched_off_leaves_an_unreached_output_as_a_warning():
     assert any("torque[0] is reached by no input" in w for w in compiled.warnings)
 
 
+def test_a_nul_byte_is_a_located_syntax_error(tmp_path):
+    text = _edit("name: swimmer", "name: swim\x00mer")
+    path, message = _error(tmp_path, text)
+    line = _line_of(text, "name: swim")
+    assert message.startswith(f"{path}:{line}: YAML syntax error: unprintable character U+0000 at column 11"), message
+
+
+def test_bytes_that_are_not_utf8_are_located(tmp_path):
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(TEXT.encode().replace(b"doc: dorsal B-neuron}", b"doc: dorsal B-neur\xf3n}"))  # a Latin-1 ó
+    with pytest.raises(CircuitError) as info:
+        load_circuit(path)
+    line = _line_of(TEXT, "doc: dorsal B-neuron}")
+    assert str(info.value).startswith(f"{path}:{line}: the circuit file is not UTF-8 text: byte 0xf3"), info.value
+
+
 @pytest.mark.parametrize("section, name", [("neurons", "b_d"), ("groups", "bneuron_own")])
 def test_an_entry_with_no_fields_is_located_at_its_key(tmp_path, section, name):
     (entry,) = [line for line in TEXT.splitlines() if line.startswith(f"  {name}:")]
@@ -255,8 +271,12 @@ def test_a_value_where_a_name_is_expected_is_located(tmp_path, old, new, field, 
     [
         ("oscillator_period: 60", "oscillator_period: [60]", "constants.oscillator_period", "expected a non-negative integer"),
         ("name: swimmer", "name: [swimmer]", "name", "expected text, got a list"),
+        ("doc: dorsal B-neuron}", "doc: 2001-13-01}", "neurons.b_d.doc", "cannot read '2001-13-01' as timestamp"),
+        ("bias: 1, module", "bias: !!int one, module", "neurons.brake.bias", "cannot read 'one' as int"),
+        ("  brake:  {role: hidden,", "  brake:  {<<: {role: hidden},", "neurons.brake", "YAML merge keys (<<) are not supported"),
+        ("name: swimmer", "name: &loop [*loop]", "name[0]", "a YAML alias refers to the value that holds it"),
     ],
-    ids=["constant", "top-level field"],
+    ids=["constant", "top-level field", "impossible date", "tag", "merge key", "alias loop"],
 )
 def test_a_bad_value_is_located_at_its_key(tmp_path, old, new, key, fragment):
     text = _edit(old, new)

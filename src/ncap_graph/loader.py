@@ -162,10 +162,8 @@ class _Reader:
         chain = (*self.extending, Path(where).resolve())
         if path in chain:
             raise self.error(top, "extends", "extends", f"'{raw}' extends this file again", "the bases form a loop")
-        try:
-            text = path.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise self.error(top, "extends", "extends", f"cannot read the base circuit '{raw}': {exc.strerror}") from None
+        at = Location(self.file, line_of(top, "extends"), "extends")
+        text = read_source(path, f"base circuit '{raw}'", at)
         base = load_circuit_data(load_located(text, str(path)), str(path), chain)
         return dataclasses.replace(
             base,

@@ -24,12 +24,19 @@ class LocatedList(list):
     item_lines: list[int]
 
 
-def read_source(path: str | Path, what: str) -> str:
-    """A source file's text; an unreadable file is a located error naming `what` it should have been."""
+def read_source(path: str | Path, what: str, at: Location | None = None) -> str:
+    """A source file's text; an unreadable file is a located error naming `what` it should have been (reported `at`
+    the key that names the file, where one does), and a byte that is not UTF-8 is one at its own line."""
     try:
-        return Path(path).read_text(encoding="utf-8")
+        data = Path(path).read_bytes()
     except OSError as exc:
-        raise CircuitError(Location(str(path)), f"cannot read the {what}: {exc.strerror}") from None
+        raise CircuitError(at or Location(str(path)), f"cannot read the {what}: {exc.strerror}") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        message = f"the {what} is not UTF-8 text: byte {data[exc.start]:#04x} cannot start or continue a character"
+        raise CircuitError(Location(str(path), line), message, "save it as UTF-8") from None
 
 
 def line_of(container: Any, key: str | int | None = None) -> int | None:
@@ -46,11 +53,21 @@ def line_of(container: Any, key: str | int | None = None) -> int | None:
 def load_located(text: str, file: str | None = None) -> Any:
     """Parse YAML text into plain values whose dicts and lists carry line numbers.
 
-    Raises CircuitError for syntax errors, duplicate keys and empty documents.
+    Raises CircuitError for characters YAML refuses, syntax errors, values their tag cannot read, duplicate keys
+    and empty documents.
     """
-    loader = yaml.SafeLoader(text)
+    bad = yaml.reader.Reader.NON_PRINTABLE.search(text)
+    if bad:  # the YAML reader refuses it too, but with an offset into the text, not a line
+        column = bad.start() - text.rfind("\n", 0, bad.start())
+        message = f"YAML syntax error: unprintable character U+{ord(bad.group()):04X} at column {column}"
+        hint = "delete it; a file full of NUL bytes is binary or UTF-16"
+        raise CircuitError(Location(file, text.count("\n", 0, bad.start()) + 1), message, hint)
     try:
+        loader = yaml.SafeLoader(text)
         node = loader.get_single_node()
+        if node is None:
+            raise CircuitError(Location(file, 1), "the file is empty", "a circuit needs at least 'neurons' and 'synapses'")
+        return _Builder(loader, file).build(node, "")
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else None
@@ -58,38 +75,65 @@ def load_located(text: str, file: str | None = None) -> Any:
         raise CircuitError(Location(file, line), f"YAML syntax error: {problem}") from None
     except yaml.YAMLError as exc:
         raise CircuitError(Location(file), f"YAML syntax error: {exc}") from None
-    finally:
-        loader.dispose()
-    if node is None:
-        raise CircuitError(Location(file, 1), "the file is empty", "a circuit needs at least 'neurons' and 'synapses'")
-    return _construct(loader, node, file, path="")
 
 
-def _construct(loader: yaml.SafeLoader, node: yaml.Node, file: str | None, path: str) -> Any:
-    line = node.start_mark.line + 1
-    if isinstance(node, yaml.MappingNode):
-        out = LocatedDict()
-        out.line, out.key_lines = line, {}
-        for key_node, value_node in node.value:
-            key = loader.construct_object(key_node)
-            if not isinstance(key, str | int | float | bool) or key is None:
-                raise CircuitError(Location(file, key_node.start_mark.line + 1, path), "keys must be plain names")
-            key = str(key) if not isinstance(key, bool) else ("on" if key else "off")
-            child = f"{path}.{key}" if path else key
-            if key in out:
-                raise CircuitError(
-                    Location(file, key_node.start_mark.line + 1, child),
-                    f"duplicate name '{key}'",
-                    f"first defined on line {out.key_lines[key]}",
-                )
-            out.key_lines[key] = key_node.start_mark.line + 1
-            out[key] = _construct(loader, value_node, file, child)
-        return out
-    if isinstance(node, yaml.SequenceNode):
-        items = LocatedList()
-        items.line, items.item_lines = line, []
-        for index, item in enumerate(node.value):
-            items.item_lines.append(item.start_mark.line + 1)
-            items.append(_construct(loader, item, file, f"{path}[{index}]"))
-        return items
-    return loader.construct_object(node)
+class _Builder:
+    """Located values from composed YAML nodes. A node that aliases repeat is built once and shared, as PyYAML does
+    (so nested aliases cannot blow up); one that holds an alias of itself is an error, not endless recursion."""
+
+    def __init__(self, loader: Any, file: str | None):
+        self.loader = loader
+        self.file = file
+        self.built: dict[int, Any] = {}  # id(node) -> value; None while the node is being built
+
+    def build(self, node: yaml.Node, path: str) -> Any:
+        line = node.start_mark.line + 1
+        if id(node) in self.built:
+            if self.built[id(node)] is None:
+                raise CircuitError(Location(self.file, line, path), "a YAML alias refers to the value that holds it")
+            return self.built[id(node)]
+        if isinstance(node, yaml.MappingNode):
+            self.built[id(node)] = None
+            out = LocatedDict()
+            out.line, out.key_lines = line, {}
+            for key_node, value_node in node.value:
+                key = self.scalar(key_node, path)
+                if not isinstance(key, str | int | float | bool) or key is None:
+                    raise CircuitError(Location(self.file, key_node.start_mark.line + 1, path), "keys must be plain names")
+                key = str(key) if not isinstance(key, bool) else ("on" if key else "off")
+                child = f"{path}.{key}" if path else key
+                if key in out:
+                    raise CircuitError(
+                        Location(self.file, key_node.start_mark.line + 1, child),
+                        f"duplicate name '{key}'",
+                        f"first defined on line {out.key_lines[key]}",
+                    )
+                out.key_lines[key] = key_node.start_mark.line + 1
+                out[key] = self.build(value_node, child)
+            self.built[id(node)] = out
+            return out
+        if isinstance(node, yaml.SequenceNode):
+            self.built[id(node)] = None
+            items = LocatedList()
+            items.line, items.item_lines = line, []
+            for index, item in enumerate(node.value):
+                items.item_lines.append(item.start_mark.line + 1)
+                items.append(self.build(item, f"{path}[{index}]"))
+            self.built[id(node)] = items
+            return items
+        return self.scalar(node, path)
+
+    def scalar(self, node: yaml.Node, path: str) -> Any:
+        """A plain value. A merge key's constructor runs only inside PyYAML's own mapping constructor, and a tag that
+        the text does not fit (`!!int abc`, an unquoted 2001-13-01 read as a date) makes the constructor raise what
+        its Python conversion raises: both are located errors here."""
+        where = Location(self.file, node.start_mark.line + 1, path)
+        if node.tag == "tag:yaml.org,2002:merge":
+            raise CircuitError(where, "YAML merge keys (<<) are not supported", "write the fields out")
+        try:
+            return self.loader.construct_object(node)
+        except yaml.YAMLError:
+            raise
+        except Exception:  # ValueError, KeyError, AttributeError: each tag's conversion fails its own way
+            message = f"YAML syntax error: cannot read {node.value!r} as {node.tag.rsplit(':', 1)[-1]}"
+            raise CircuitError(where, message, "quote it to keep it as text") from None
