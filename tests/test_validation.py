@@ -282,3 +282,9 @@ def test_a_bad_value_is_located_at_its_key(tmp_path, old, new, key, fragment):
     text = _edit(old, new)
     path, message = _error(tmp_path, text)
     _assert_located(message, path, _line_of(text, new), key, fragment)
+
+
+def test_a_syntax_error_names_the_character_and_its_line(tmp_path):
+    text = _edit("  q_d:    {role: hidden", "\tq_d:    {role: hidden")
+    path, message = _error(tmp_path, text)
+    assert message.startswith(f"{path}:{_line_of(text, 'q_d:    {role')}: YAML syntax error: found character '\\t'"), message

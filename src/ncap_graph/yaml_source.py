@@ -9,6 +9,8 @@ import yaml
 
 from .errors import CircuitError, Location
 
+_FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml, where installed
+
 
 class LocatedDict(dict):
     """A mapping from YAML that knows the line of itself and of each key."""
@@ -63,8 +65,7 @@ def load_located(text: str, file: str | None = None) -> Any:
         hint = "delete it; a file full of NUL bytes is binary or UTF-16"
         raise CircuitError(Location(file, text.count("\n", 0, bad.start()) + 1), message, hint)
     try:
-        loader = yaml.SafeLoader(text)
-        node = loader.get_single_node()
+        loader, node = _compose(text)
         if node is None:
             raise CircuitError(Location(file, 1), "the file is empty", "a circuit needs at least 'neurons' and 'synapses'")
         return _Builder(loader, file).build(node, "")
@@ -75,6 +76,20 @@ def load_located(text: str, file: str | None = None) -> Any:
         raise CircuitError(Location(file, line), f"YAML syntax error: {problem}") from None
     except yaml.YAMLError as exc:
         raise CircuitError(Location(file), f"YAML syntax error: {exc}") from None
+
+
+def _compose(text: str) -> tuple[Any, yaml.Node | None]:
+    """The document's node and the loader that composed it. libyaml parses ~8x faster, to the same nodes; a text it
+    refuses is parsed again by PyYAML, whose messages name the offending character and put an unclosed bracket on
+    its own line rather than past the end of the file."""
+    loader = _FAST_LOADER(text)
+    try:
+        return loader, loader.get_single_node()
+    except yaml.YAMLError:
+        if _FAST_LOADER is yaml.SafeLoader:
+            raise
+    loader = yaml.SafeLoader(text)
+    return loader, loader.get_single_node()
 
 
 class _Builder:
