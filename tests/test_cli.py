@@ -64,3 +64,10 @@ def test_console_script_prints_no_traceback(tmp_path):
     result = subprocess.run([sys.executable, "-m", "ncap_graph", str(bad)], capture_output=True, text=True)
     assert result.returncode == 2
     assert "Traceback" not in result.stderr and "the file is empty" in result.stderr
+
+
+def test_an_output_that_cannot_be_written_exits_2_with_one_message(capsys, tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    code, _, err = _run(capsys, SWIMMER, "--format", "json", "-o", blocker / "swimmer.ncap")
+    assert code == 2 and err.startswith("error: ") and str(blocker) in err and "Traceback" not in err

@@ -20,8 +20,8 @@ def run_cli(
     argv: Sequence[str] | None = None,
     failures: tuple[type[Exception], ...] = (),
 ) -> int:
-    """Run a CLI body: located errors and bad options print one message and exit 2, never a traceback;
-    `failures` (e.g. a training run that diverged) print one message and exit 1."""
+    """Run a CLI body: located errors, bad options and files that cannot be read or written print one message and
+    exit 2, never a traceback; `failures` (e.g. a training run that diverged) print one message and exit 1."""
 
     def show(message, category, filename, lineno, file=None, line=None):  # noqa: ARG001 (warnings API)
         print(f"warning: {message}", file=sys.stderr)
@@ -33,7 +33,7 @@ def run_cli(
         except CircuitError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
-        except (ValueError, KeyError) as exc:
+        except (ValueError, KeyError, OSError) as exc:
             print(f"error: {exc}", file=sys.stderr)
             return 2
         except failures as exc:
