@@ -100,13 +100,13 @@ class _Reader:
     def value(self, data: Mapping[str, Any], key: str, path: str, check: Callable[[Any], bool], expected: str) -> Any:
         value = data[key]
         if not check(value):
-            raise self.field_error(data, key, path, f"expected {expected}, got {_kind(value)} {value!r}")
+            raise self.field_error(data, key, path, f"expected {expected}, got {_got(value)}")
         return value
 
     def choice(self, data: Mapping[str, Any], key: str, path: str, options: tuple[str, ...]) -> str:
         value = data[key]
         if not isinstance(value, str):
-            raise self.field_error(data, key, path, f"expected one of {', '.join(options)}, got {_kind(value)} {value!r}")
+            raise self.field_error(data, key, path, f"expected one of {', '.join(options)}, got {_got(value)}")
         if value not in options:
             raise self.field_error(data, key, path, f"'{value}' is not valid here", did_you_mean(value, options))
         return value
@@ -157,7 +157,7 @@ class _Reader:
         where = self.file if self.file is not None else "."
         raw = top["extends"]
         if not isinstance(raw, str) or not raw.strip():
-            raise self.error(top, "extends", "extends", f"expected a file path, got {_kind(raw)} {raw!r}")
+            raise self.error(top, "extends", "extends", f"expected a file path, got {_got(raw)}")
         path = (Path(where).parent / raw).resolve()
         chain = (*self.extending, Path(where).resolve())
         if path in chain:
@@ -230,7 +230,7 @@ class _Reader:
         """The name at `data[key]`, checked to be text before it is looked up (a list cannot be, a number never is)."""
         value = data[key]
         if not isinstance(value, str):
-            raise self.field_error(data, key, path, f"expected the name of a {what}, got {_kind(value)} {value!r}")
+            raise self.field_error(data, key, path, f"expected the name of a {what}, got {_got(value)}")
         if value not in names:
             raise self.field_error(data, key, path, f"unknown {what} '{value}'", did_you_mean(value, names))
         return value
@@ -240,7 +240,7 @@ class _Reader:
         if isinstance(value, str):
             return self.ref(data, key, path, constants, "constant")
         if not _is_count(value) or value < 1:
-            raise self.field_error(data, key, path, f"expected a positive integer or a constant's name, got {value!r}")
+            raise self.field_error(data, key, path, f"expected a positive integer or a constant's name, got {_got(value)}")
         return value
 
     def neurons(
@@ -567,6 +567,11 @@ def _kind(value: Any) -> str:
     if isinstance(value, str):
         return "text"
     return "nothing" if value is None else type(value).__name__
+
+
+def _got(value: Any) -> str:
+    """What was written instead: its kind and value ('a list ['q', 'x']'), or 'nothing'."""
+    return "nothing" if value is None else f"{_kind(value)} {value!r}"
 
 
 def _is_bool(v: Any) -> bool:
