@@ -54,7 +54,8 @@ def summary(compiled: Compiled) -> str:
                   f"per {integration.timestep:g} s control step", ""]
     weights = module.named_weights()
     param_rows = [(p.name, p.group, p.sign, f"{weights[p.name]:+.4g}", p.synapses) for p in plan.parameters]
-    parts += [format_table(("parameter", "group", "sign", "value", "uses"), param_rows)]
+    # a time constant is used by neurons and a conductance by gap junctions: 'uses' counts them all
+    parts += [format_table(("parameter", "group", "sign", "value", "uses" if stateful else "synapses"), param_rows)]
     parts += [f"learnable parameters  {len(plan.parameters)}", ""]
     layer_rows = [
         (
