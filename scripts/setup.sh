@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Set up this checkout on a fresh Debian/Ubuntu machine: graphviz and headless-GL libraries,
-# a virtualenv in .venv with the CPU build of torch, and the project with its test tools.
+# a virtualenv in .venv with the CPU build of torch, and the project with its test and documentation tools.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -15,5 +15,5 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip 2>&1 | grep -v "^WARNING: Location" || true
 # The CPU build first: an open-ended torch requirement would otherwise pull a multi-GB CUDA build.
 .venv/bin/python -c "import torch" 2>/dev/null || .venv/bin/python -m pip install -q torch==2.13.0 2>&1 | grep -v "^WARNING: Location" || true
-.venv/bin/python -m pip install -q -e '.[test,gymnasium,tensorboard,ray]' 2>&1 | grep -v "^WARNING: Location" || true
+.venv/bin/python -m pip install -q -e '.[test,gymnasium,tensorboard,ray,docs]' 2>&1 | grep -v "^WARNING: Location" || true
 .venv/bin/python -c "import ncap_graph, torch; print('ready: torch', torch.__version__)"

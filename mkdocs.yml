@@ -1,0 +1,58 @@
+# The documentation site: pip install -e '.[docs]', then `mkdocs serve` (or `mkdocs build --strict`, as the tests do).
+site_name: ncap-graph
+site_description: A connectome graph compiler for C. elegans-style circuits, and the swimmer they control
+docs_dir: docs
+site_dir: site
+strict: true
+
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - navigation.top
+    - content.code.copy
+    - toc.follow
+
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - User guide:
+      - The circuit language: language.md
+      - Compiling: compiling.md
+      - Drawing: drawing.md
+      - Training: training.md
+      - Studies: studies.md
+      - Navigation: navigation.md
+      - Command reference: cli.md
+  - Results:
+      - Results: results.md
+      - Benchmarks: benchmarks.md
+  - Project:
+      - Design: design.md
+      - Contributing: contributing.md
+  - API reference:
+      - ncap_graph: api/ncap_graph.md
+      - rl: api/rl.md
+
+markdown_extensions:
+  - admonition
+  - attr_list
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.highlight
+  - pymdownx.superfences
+
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: null
+            show_source: false
+            show_root_heading: true
+            members_order: source
+            filters: ["!^_"]
+            heading_level: 2
