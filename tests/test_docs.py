@@ -72,7 +72,7 @@ def commands(text: str) -> list[str]:
 def shrink(argv: list[str], scratch: Path) -> bool:
     """Cut a command's budgets in place (see SHRINK; a sweep file is rewritten); True if anything was cut."""
     key = argv[1] if argv[0] == "python" else argv[0]
-    if argv[0] == "ncap-sweep":
+    if argv[0] == "ncap-sweep" and (scratch / argv[1]).is_file():
         shrink_sweep(scratch / argv[1])
         return True
     if key not in SHRINK:
@@ -89,7 +89,8 @@ def shrink(argv: list[str], scratch: Path) -> bool:
 
 def shrink_sweep(path: Path) -> None:
     data = yaml.safe_load(path.read_text())
-    data["base"] |= {"steps": 80, "epoch_steps": 40, "test_episodes": 1, "env": {**data["base"].get("env", {}), "time_limit": 0.3}}
+    env = {**data["base"].get("env", {}), "time_limit": 0.3}
+    data["base"] |= {"steps": 80, "epoch_steps": 40, "test_episodes": 1, "env": env}
     data["seeds"] = 1 if isinstance(data.get("seeds", 1), int) else data["seeds"][:1]
     if "summary" in data:
         data["summary"]["budgets"] = [40]
@@ -225,14 +226,16 @@ def map_drawing(header: str, joints: int = 4) -> str:
     synapses = [{"from": "a", "to": "b", "map": yaml.safe_load(spec), "weight": 1}, {"from": "b", "to": "out", "weight": 1},
                 {"from": "q", "to": "out", "weight": 1}]  # every output reached, whatever the map
     graph = instantiate(load_circuit_data({"neurons": neurons, "synapses": synapses}), joints)
-    names = {side: [f"{side}[{i}]" for i in range(joints)] if kind == "per joint" else [side] for side, kind in (("a", pre), ("b", post))}
+    names = {side: [f"{side}[{i}]" for i in range(joints)] if kind == "per joint" else [side]
+             for side, kind in (("a", pre), ("b", post))}
     rows = [header, " " * 6 + "".join(b.center(6) for b in names["b"])]
     rows += [a.ljust(6) + "".join(("●" if graph.has_edge(a, b) else "·").center(6) for b in names["b"]) for a in names["a"]]
     return "\n".join(row.rstrip() for row in rows)
 
 
 def test_index_map_drawings_are_what_the_compiler_connects():
-    drawings = [text for language, text in blocks(ROOT / "docs" / "language.md") if language == "text" and text.startswith("map: ")]
+    page = ROOT / "docs" / "language.md"
+    drawings = [text for language, text in blocks(page) if language == "text" and text.startswith("map: ")]
     assert len(drawings) >= 7
     for text in drawings:
         assert text.rstrip("\n") == map_drawing(text.splitlines()[0])

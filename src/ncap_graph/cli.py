@@ -44,10 +44,10 @@ def run_cli(
             return 130
 
 
-def _circuit_parser(prog: str, description: str) -> argparse.ArgumentParser:
+def _circuit_parser(prog: str, description: str, sources: str = "or a .ncap artifact") -> argparse.ArgumentParser:
     """The circuit argument and the compile options that ncap-compile and ncap-draw share."""
     parser = argparse.ArgumentParser(prog=prog, description=description)
-    parser.add_argument("circuit", help="connectome YAML (e.g. connectomes/swimmer.yaml) or a .ncap artifact")
+    parser.add_argument("circuit", help=f"connectome YAML (e.g. connectomes/swimmer.yaml) {sources}")
     parser.add_argument("--joints", type=int, default=5, help="body joints (links - 1); default 5")
     parser.add_argument("--turn-joints", type=int, help="head joints taking turn commands (constant turn_joints)")
     parser.add_argument(
@@ -55,10 +55,11 @@ def _circuit_parser(prog: str, description: str) -> argparse.ArgumentParser:
     )
     parser.add_argument("--no-weight-sharing", action="store_true", help="one parameter per synapse instance")
     parser.add_argument("--unsigned", action="store_true", help="drop sign constraints (every group unsigned)")
-    parser.add_argument("--init", choices=("constant", "uniform"), default="constant")
+    parser.add_argument("--init", choices=("constant", "uniform"), default="constant", help="initial weights (default constant)")
     parser.add_argument("--seed", type=int, default=0, help="seed for random initialisations")
     parser.add_argument("--set", action="append", default=[], metavar="NAME=INT", help="override a circuit constant")
-    parser.add_argument("--execution", choices=("auto", "dense", "sparse"), default="auto")
+    parser.add_argument("--execution", choices=("auto", "dense", "sparse"), default="auto",
+                        help="layers as masked dense or CSR matrices (default auto: CSR for large, sparse layers)")
     return parser
 
 
@@ -120,7 +121,9 @@ def draw_main(argv: Sequence[str] | None = None) -> int:
     from .draw_mlp import embedded_diagram, mlp_diagram
 
     parser = _circuit_parser(
-        "ncap-draw", "Draw a circuit (YAML, .ncap artifact or run directory), the MLP of its embedding, or the circuit inside it."
+        "ncap-draw",
+        "Draw a circuit (YAML, .ncap artifact or run directory), the MLP of its embedding, or the circuit inside it.",
+        ", a .ncap artifact or a run directory (its trained model.ncap)",
     )
     parser.add_argument("-o", "--output", default="circuit.svg", help="output file: .svg, .png, .pdf or .dot (graphviz only)")
     parser.add_argument("--weights", help="label edges with trained values from a .ncap artifact or a run directory")

@@ -236,7 +236,7 @@ def plot_activity_main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="ncap-plot-activity",
                                      description="Draw a recorded episode's neural activity as a kymograph.")
     parser.add_argument("recording", help="an npz written by ncap-play --record")
-    parser.add_argument("-o", "--output", default="activity.png")
+    parser.add_argument("-o", "--output", default="activity.png", help="PNG to write (default activity.png)")
     parser.add_argument("--steps", help="a window A:B of the episode's steps (default: all)")
     args = parser.parse_args(argv)
     if not args.output.endswith(".png"):

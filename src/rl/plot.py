@@ -109,10 +109,12 @@ def png_bytes(fig) -> bytes:
 def plot_main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="ncap-plot", description="Plot learning curves of run directories.")
     parser.add_argument("runs", nargs="+", help="run directories (made by ncap-train)")
-    parser.add_argument("-o", "--output", default="curves.png")
-    parser.add_argument("--x", choices=sorted(X_COLUMNS), default="steps")
-    parser.add_argument("--log-x", action="store_true")
-    parser.add_argument("--metric", default="test/episode_score/mean", help="any column of log.csv")
+    parser.add_argument("-o", "--output", default="curves.png", help="PNG to write (default curves.png)")
+    parser.add_argument("--x", choices=sorted(X_COLUMNS), default="steps",
+                        help="x axis: environment steps (default) or training seconds")
+    parser.add_argument("--log-x", action="store_true", help="logarithmic x axis")
+    parser.add_argument("--metric", default="test/episode_score/mean",
+                        help="any column of log.csv (default test/episode_score/mean)")
     args = parser.parse_args(argv)
     if not args.output.endswith(".png"):
         raise ValueError(f"cannot write '{args.output}': ncap-plot writes .png")

@@ -286,11 +286,12 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--links", required=True, help="body lengths, comma-separated, e.g. 4,6,8,10,12,14")
     parser.add_argument("--viscosity", required=True, help="fluid viscosities, comma-separated, e.g. 0,0.05,0.1")
     parser.add_argument("--density", help="fluid densities, comma-separated (default: each run's own)")
-    parser.add_argument("--episodes", type=int, default=5, help="episodes per cell")
-    parser.add_argument("--checkpoint", default="last", help="last, first, a step, or none (untrained)")
-    parser.add_argument("--seed", type=int, default=DEFAULT_SEED, help="seed of the episodes' initial states (every cell)")
+    parser.add_argument("--episodes", type=int, default=5, help="episodes per cell (default 5)")
+    parser.add_argument("--checkpoint", default="last", help="last (default), first, a step, or none (untrained)")
+    parser.add_argument("--seed", type=int, default=DEFAULT_SEED,
+                        help=f"seed of the episodes' initial states, the same in every cell (default {DEFAULT_SEED})")
     parser.add_argument("--workers", type=int, help="processes scoring cells (default: one per core; 0: in this process)")
-    parser.add_argument("--out", default=".", help="directory for transfer.csv and transfer.png")
+    parser.add_argument("--out", default=".", help="directory for transfer.csv and transfer.png (default .)")
     args = parser.parse_args(argv)
     densities = None if args.density is None else _list(args.density, float, "--density")
     rows = transfer_rows(args.runs, _list(args.links, int, "--links"), _list(args.viscosity, float, "--viscosity"),

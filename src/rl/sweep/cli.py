@@ -20,7 +20,8 @@ def sweep_main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="ncap-sweep", description="Run a sweep of training runs into a study directory.")
     parser.add_argument("sweep", help="sweep YAML (e.g. sweeps/ablations.yaml)")
     parser.add_argument("--out", help="study directory (default studies/NAME)")
-    parser.add_argument("--backend", choices=("local", "ray"), default="local")
+    parser.add_argument("--backend", choices=("local", "ray"), default="local",
+                        help="run on local processes (default) or as Ray tasks (pip install .[ray])")
     parser.add_argument("--address", help="Ray cluster to join: auto or HOST:PORT (default: a local Ray for the sweep)")
     parser.add_argument("--max-parallel", type=int, help="runs at a time (default: the cores, or the cluster's CPUs)")
     parser.add_argument("--dry-run", action="store_true", help="validate and list the runs, run nothing")
