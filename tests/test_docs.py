@@ -48,6 +48,7 @@ SHRINK: dict[str, tuple[dict[str, str], tuple[str, ...]]] = {
                    ("--no-progress", "--set", "workers=0")),
     "ncap-eval": ({"--episodes": "1", "--workers": "0"}, ()),
     "ncap-plot-paths": ({"--episodes": "2"}, ()),
+    "ncap-plot-activity": ({"--steps": "0:10"}, ()),  # a shrunk run's episodes are 10 steps long
     "bench/forward.py": ({"--seconds": "0.01", "--repeats": "1"}, ()),
     "bench/scale.py": ({"--joints": "30"}, ("--no-probe",)),
     "bench/learning.py": ({"--seeds": "1", "--steps": "2000", "--epoch-steps": "2000", "--test-episodes": "1"}, ()),
