@@ -6,7 +6,7 @@ The convention (docs/contributing.md, "Documentation examples"), by a fenced blo
 - `bash`: each command is run and must succeed;
 - `yaml`: parsed, or, with a first line `# file: NAME`, written to NAME (as printed, mistakes included);
 - anything else (`text`): shown only.
-A page runs in a scratch directory holding copies of connectomes/, sweeps/ and bench/ and empty docs/ and out/.
+A page runs in a scratch directory holding copies of connectomes/ and sweeps/ and empty docs/ and out/.
 `ncap-*` commands run in this process through their console-script entry points; others run as programs.
 Commands that train or score many episodes run with tiny budgets (`shrunk`): after the first on a page,
 expected outputs are compared with their numbers masked.
@@ -51,11 +51,7 @@ SHRINK: dict[str, tuple[dict[str, str], tuple[str, ...]]] = {
     "ncap-plot-activity": ({"--steps": "0:10"}, ()),  # a shrunk run's episodes are 10 steps long
     "bench/forward.py": ({"--seconds": "0.01", "--repeats": "1"}, ()),
     "bench/scale.py": ({"--joints": "30"}, ("--no-probe",)),
-    "bench/learning.py": ({"--seeds": "1", "--steps": "2000", "--epoch-steps": "2000", "--test-episodes": "1"}, ()),
-    "bench/throughput.py": ({"--links": "6", "--steps": "4096"}, ()),
-    "bench/env_throughput.py": ({"--seconds": "0.005"}, ()),
     "bench/body_limits.py": ({"--generations": "1", "--episodes": "1"}, ()),
-    "bench/sweep.py": ({"--runs": "2", "--steps": "2000"}, ("--no-ray",)),
 }
 
 
@@ -73,7 +69,7 @@ def commands(text: str) -> list[str]:
 def shrink(argv: list[str], scratch: Path) -> bool:
     """Cut a command's budgets in place (see SHRINK; a sweep file is rewritten); True if anything was cut."""
     key = argv[1] if argv[0] == "python" else argv[0]
-    if argv[0] == "ncap-sweep" and (scratch / argv[1]).is_file():
+    if argv[0] == "ncap-sweep" and (scratch / argv[1]).is_file() and "--dry-run" not in argv:
         shrink_sweep(scratch / argv[1])
         return True
     if key not in SHRINK:
@@ -89,10 +85,13 @@ def shrink(argv: list[str], scratch: Path) -> bool:
 
 
 def shrink_sweep(path: Path) -> None:
+    """Tiny runs, one seed, each case's own axes at their first value, and a small transfer evaluation."""
     data = yaml.safe_load(path.read_text())
     env = {**data["base"].get("env", {}), "time_limit": 0.3}
     data["base"] |= {"steps": 80, "epoch_steps": 40, "test_episodes": 1, "env": env}
     data["seeds"] = 1 if isinstance(data.get("seeds", 1), int) else data["seeds"][:1]
+    for case in data.get("cases", []):
+        case["grid"] = {axis: values[:1] for axis, values in case.get("grid", {}).items()}
     if "summary" in data:
         data["summary"]["budgets"] = [40]
     if "evaluate" in data:
@@ -108,7 +107,7 @@ def run(command: str, scratch: Path) -> tuple[int, str, bool]:
     if argv[0] in SCRIPTS:
         code, out, err = run_entry_point(argv)
     else:
-        program = [sys.executable, *argv[1:]] if argv[0] == "python" else argv
+        program = [sys.executable, str(ROOT / argv[1]), *argv[2:]] if argv[0] == "python" else argv  # bench/ beside tests/
         done = subprocess.run(program, cwd=scratch, capture_output=True, text=True)
         code, out, err = done.returncode, done.stdout, done.stderr
     for program in downstream:  # a pipe into another program: it reads the command's stdout
@@ -153,7 +152,7 @@ def console(text: str) -> list[tuple[str, str]]:
 
 
 def scratch_directory(path: Path) -> Path:
-    for folder in ("connectomes", "sweeps", "bench"):
+    for folder in ("connectomes", "sweeps"):
         shutil.copytree(ROOT / folder, path / folder)
     (path / "docs").mkdir()
     (path / "out").mkdir()
@@ -253,3 +252,16 @@ def test_every_listed_error_message_is_one_the_code_can_print():
     for message in messages:
         for piece in message.split("…"):
             assert piece.strip(" .") in source, f"{message!r}: {piece!r} is in no message of src/ncap_graph"
+
+
+def test_study_results_are_the_studies_own_numbers():
+    """Every `mean ± CI` of the results page's ablation and transfer-study tables is in that study's report."""
+    page = (ROOT / "docs" / "results.md").read_text().replace("−", "-")
+    ablations, transfer = page.split("## Ablations")[1].split("## Transfer")
+    transfer = transfer.split("## Navigation")[0]
+    for section, study in ((ablations, "ablations"), (transfer, "transfer")):
+        report = (ROOT / "studies" / study / "report.md").read_text()
+        numbers = re.findall(r"[-+]?\d+\.\d ± \d+\.\d", section)
+        assert len(numbers) >= 12
+        for number in numbers:
+            assert number.lstrip("+") in report, f"{number} is not in studies/{study}/report.md"
