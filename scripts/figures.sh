@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# Regenerate every figure in docs/ (the README's picture among them) from real runs, with the commands the
+# docs give for them. Runs go to runs/ and out/; the two studies to studies/ (their reports too).
+#   bash scripts/figures.sh                  # everything: about 40 minutes on 2 cores (the ablation study ~20)
+#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity transfer curves d4pg navigate studies
+# Not run by CI. Rendering is headless (MUJOCO_GL=egl).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export PATH="$PWD/.venv/bin:$PATH" MUJOCO_GL=egl
+mkdir -p out
+
+frame() {  # frame N of a video, as a PNG
+  python -c "import sys, imageio.v3 as iio; iio.imwrite(sys.argv[3], iio.imread(sys.argv[1], index=int(sys.argv[2])))" "$@"
+}
+
+train_once() {  # ncap-train ARGS... --out RUN, unless RUN is already trained
+  local run="${*: -1}"
+  [ -f "$run/log.csv" ] || { rm -rf "$run"; ncap-train "$@"; }
+}
+
+drawings() {  # docs/drawing.md, docs/compiling.md; the trained circuit is the demo's run
+  train_once --circuit connectomes/swimmer.yaml --algo cmaes --links 6 --steps 1e5 --epoch-steps 3.2e4 \
+    --test-episodes 10 --seed 0 --out runs/demo
+  ncap-compile connectomes/swimmer.yaml --joints 3 --format dot | dot -Tpng -Gdpi=60 -o docs/swimmer-graph.png
+  ncap-draw runs/demo -o docs/swimmer-circuit.png
+  ncap-draw connectomes/swimmer.yaml --joints 5 --mlp -o docs/swimmer-mlp.png
+  ncap-draw connectomes/swimmer.yaml --joints 5 --embedded -o docs/swimmer-embedded.png
+  ncap-draw connectomes/swimmer.yaml --joints 5 --backend matplotlib -o docs/swimmer-circuit-matplotlib.png
+}
+
+video() {  # docs/training.md: a frame of the demo's video
+  drawings
+  ncap-play runs/demo --episodes 3 --video out/swimmer.mp4
+  frame out/swimmer.mp4 300 docs/swimmer-frame.png
+}
+
+activity() {  # docs/training.md: the overlay and the kymograph
+  train_once --circuit connectomes/swimmer.yaml --algo cmaes --links 6 --steps 100000 --seed 0 --out runs/cmaes
+  ncap-play runs/cmaes --record out/activity.npz --overlay --video out/swim.mp4
+  frame out/swim.mp4 300 docs/play-overlay.png
+  ncap-plot-activity out/activity.npz -o docs/activity.png --steps 0:200
+}
+
+transfer() {  # docs/training.md, docs/results.md: one circuit and one MLP across bodies and media
+  train_once --circuit connectomes/swimmer.yaml --algo cmaes --links 6 --steps 100000 --seed 0 --out runs/cmaes
+  train_once --algo ppo --model mlp --links 6 --steps 1e5 --out runs/mlp
+  ncap-eval runs/cmaes runs/mlp --links 4,6,8,10,12,14 --viscosity 0,0.05,0.1 --episodes 3 --out out
+  cp out/transfer.png docs/transfer.png
+}
+
+curves() {  # docs/training.md: CMA-ES, ES and PPO, 3 seeds each
+  local runs=()
+  for algo in cmaes es ppo; do
+    for seed in 0 1 2; do
+      train_once --algo "$algo" --steps 1e5 --epoch-steps 2e4 --test-episodes 5 --seed "$seed" --out "runs/$algo-$seed"
+      runs+=("runs/$algo-$seed")
+    done
+  done
+  ncap-plot "${runs[@]}" -o docs/curves.png
+}
+
+d4pg() {  # docs/results.md: D4PG on the circuit, 3 seeds
+  cat > out/d4pg.yaml <<'EOF'
+name: d4pg
+description: D4PG on the circuit, 6-link swimmer, 3 seeds.
+base: {circuit: connectomes/swimmer.yaml, algo: d4pg, steps: 30000, epoch_steps: 5000}
+seeds: 3
+EOF
+  ncap-sweep out/d4pg.yaml --out out/d4pg
+  ncap-plot out/d4pg/runs/* -o docs/d4pg-curves.png
+}
+
+navigate() {  # docs/navigation.md: the hand-set circuit's swim paths
+  train_once --circuit connectomes/swimmer_navigate.yaml --env navigate --algo ppo --steps 3e5 --epoch-steps 1e5 \
+    --test-episodes 20 --out runs/navigate-ppo
+  ncap-plot-paths runs/navigate-ppo --checkpoint none -o docs/navigate-paths.png
+}
+
+studies() {  # docs/results.md: the ablation and transfer studies and their reports
+  ncap-sweep sweeps/ablations.yaml && ncap-report studies/ablations
+  ncap-sweep sweeps/transfer.yaml && ncap-report studies/transfer
+  cp studies/ablations/scores.png docs/ablations.png
+}
+
+parts=("$@")
+[ ${#parts[@]} -gt 0 ] || parts=(video activity transfer curves d4pg navigate studies)
+for part in "${parts[@]}"; do
+  case "$part" in
+    drawings|video|activity|transfer|curves|d4pg|navigate|studies) "$part" ;;
+    *) echo "unknown part '$part' (drawings video activity transfer curves d4pg navigate studies)" >&2; exit 2 ;;
+  esac
+done
+echo "regenerated the figures of: ${parts[*]}"
