@@ -255,7 +255,8 @@ def test_every_listed_error_message_is_one_the_code_can_print():
 
 
 def test_study_results_are_the_studies_own_numbers():
-    """Every `mean ± CI` of the results page's ablation and transfer-study tables is in that study's report."""
+    """Every `mean ± CI` of the results page's ablation and transfer-study tables, and of the README's results, is in
+    the studies' reports."""
     page = (ROOT / "docs" / "results.md").read_text().replace("−", "-")
     ablations, transfer = page.split("## Ablations")[1].split("## Transfer")
     transfer = transfer.split("## Navigation")[0]
@@ -265,3 +266,6 @@ def test_study_results_are_the_studies_own_numbers():
         assert len(numbers) >= 12
         for number in numbers:
             assert number.lstrip("+") in report, f"{number} is not in studies/{study}/report.md"
+    reports = "".join((ROOT / "studies" / study / "report.md").read_text() for study in ("ablations", "transfer"))
+    headline = (ROOT / "README.md").read_text().split("## Results")[1].split("## Documentation")[0]
+    assert all(n in reports for n in re.findall(r"\d+\.\d ± \d+\.\d", headline)), "the README's results are the studies'"
