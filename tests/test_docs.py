@@ -269,3 +269,25 @@ def test_study_results_are_the_studies_own_numbers():
     reports = "".join((ROOT / "studies" / study / "report.md").read_text() for study in ("ablations", "transfer"))
     headline = (ROOT / "README.md").read_text().split("## Results")[1].split("## Documentation")[0]
     assert all(n in reports for n in re.findall(r"\d+\.\d ± \d+\.\d", headline)), "the README's results are the studies'"
+
+
+def test_every_algorithm_setting_is_documented_with_its_default():
+    """The training page's table of each algorithm lists every field of its config dataclass, with its default."""
+    import dataclasses
+
+    from rl.trainer import ALGORITHMS
+
+    page = (ROOT / "docs" / "training.md").read_text()
+    for key in ("cmaes", "es", "ppo", "ddpg"):
+        section = re.search(rf"^### .*\(`{key}`.*?\n(.*?)(?=^#)", page, re.S | re.M).group(1)
+        rows = dict(re.findall(r"^\| `(\w+)` \| (.+?) \|", section, re.M))
+        configs = [ALGORITHMS[key][1], *([ALGORITHMS["d4pg"][1]] if key == "ddpg" else [])]
+        for config in configs:
+            defaults = {f.name: f.default if f.default is not dataclasses.MISSING else f.default_factory()
+                        for f in dataclasses.fields(config)}
+            assert set(rows) == set(defaults), f"{key}: documented {sorted(rows)}"
+            for name, value in defaults.items():
+                documented = re.findall(r"`([^`]+)`", rows[name])
+                shown = documented[documented.index("d4pg") + 1] if config is not configs[0] and "d4pg" in documented \
+                    else documented[0]
+                assert shown == str(value), f"{config.__name__}.{name}: documented {shown}, default {value}"
