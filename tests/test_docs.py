@@ -189,10 +189,12 @@ def test_page_examples_run_as_printed(page, tmp_path, monkeypatch):
                     assert lines(output, masked) == lines(expected, masked), f"{where}: `{command}` printed\n{output}"
 
 
-def test_readme_is_short_and_starts_with_the_two_commands():
+def test_readme_is_short_starts_with_the_two_commands_and_links_into_the_docs():
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     assert len(text) <= 12_000
     assert text.startswith(README_HEAD)
+    links = re.findall(r"\]\(((?:docs|notebooks)/[^)#]+)", text)
+    assert links and all((ROOT / link).exists() for link in links), [link for link in links if not (ROOT / link).exists()]
 
 
 def test_every_command_has_its_help_in_the_command_reference():
