@@ -4,6 +4,8 @@ site_description: A connectome graph compiler for C. elegans-style circuits, and
 docs_dir: docs
 site_dir: site
 strict: true
+validation:
+  anchors: warn  # with strict: a link to a missing #section fails the build
 
 theme:
   name: material
