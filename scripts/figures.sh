@@ -2,7 +2,7 @@
 # Regenerate every figure in docs/ (the README's picture among them) from real runs, with the commands the
 # docs give for them. Runs go to runs/ and out/; the two studies to studies/ (their reports too).
 #   bash scripts/figures.sh                  # everything: about 40 minutes on 2 cores (the ablation study ~20)
-#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity transfer curves d4pg navigate studies
+#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg transfer curves d4pg navigate studies
 # Not run by CI. Rendering is headless (MUJOCO_GL=egl).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,6 +40,14 @@ activity() {  # docs/training.md: the overlay and the kymograph
   ncap-play runs/cmaes --record out/activity.npz --overlay --video out/swim.mp4
   frame out/swim.mp4 300 docs/play-overlay.png
   ncap-plot-activity out/activity.npz -o docs/activity.png --steps 0:200
+}
+
+cpg() {  # docs/language.md, docs/results.md: the half-centre oscillator swimmer, its drawing and its rhythm
+  train_once --circuit connectomes/swimmer_cpg.yaml --algo cmaes --links 6 --steps 4e5 --epoch-steps 4e4 \
+    --test-episodes 10 --seed 0 --out runs/cpg
+  ncap-draw runs/cpg -o docs/swimmer-cpg.png
+  ncap-play runs/cpg --record out/cpg.npz
+  ncap-plot-activity out/cpg.npz -o docs/cpg-activity.png --steps 0:300
 }
 
 transfer() {  # docs/training.md, docs/results.md: one circuit and one MLP across bodies and media
@@ -84,11 +92,11 @@ studies() {  # docs/results.md: the ablation and transfer studies and their repo
 }
 
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(video activity transfer curves d4pg navigate studies)
+[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg transfer curves d4pg navigate studies)
 for part in "${parts[@]}"; do
   case "$part" in
-    drawings|video|activity|transfer|curves|d4pg|navigate|studies) "$part" ;;
-    *) echo "unknown part '$part' (drawings video activity transfer curves d4pg navigate studies)" >&2; exit 2 ;;
+    drawings|video|activity|cpg|transfer|curves|d4pg|navigate|studies) "$part" ;;
+    *) echo "unknown part '$part' (drawings video activity cpg transfer curves d4pg navigate studies)" >&2; exit 2 ;;
   esac
 done
 echo "regenerated the figures of: ${parts[*]}"

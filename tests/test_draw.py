@@ -220,3 +220,18 @@ def test_cli_draws_a_cyclic_circuit_with_both_backends(tmp_path):
         out = tmp_path / f"cpg-{backend}.png"
         assert run_cli(draw_main, [str(CPG), "-o", str(out), "--backend", backend]) == 0
         assert Image.open(out).size[0] > 400
+
+
+def test_the_dot_and_json_exports_hold_the_gap_junctions():
+    import json
+
+    from ncap_graph import load_circuit_text
+    from ncap_graph.export import graph_to_dot, graph_to_json
+
+    graph = compile_circuit(load_circuit_text(TIMED), joints=1).graph
+    dot = graph_to_dot(graph)
+    assert '"a" -> "b" [dir=none, color="#009E73", label="0.5"];' in dot
+    data = json.loads(graph_to_json(graph))
+    assert data["graph"]["gap_junctions"] == [{"a": "a", "b": "b", "synapse": 1, "group": None, "weight": 0.5, "note": "",
+                                               "module": None}]
+    assert {(e["source"], e["target"]): e["delay"] for e in data["edges"]}[("b", "out")] == 1

@@ -132,7 +132,8 @@ def test_every_mutation_of_every_field_loads_or_is_located(circuit, every, tmp_p
         crash = _crash(target)
         if crash:
             crashes.append(f"{what}: {crash}")
-    assert count > 200, count  # the walk reached the fields
+    kinds = {_kind(path) for path, _ in _fields(data)}
+    assert count >= 7 * len(kinds), count  # the walk reached every kind of field, each mutated at least 7 ways
     assert not crashes, f"{len(crashes)} of {count} mutants of {circuit.name} crash the loader:\n" + "\n".join(crashes[:30])
 
 

@@ -13,7 +13,8 @@ def graph_to_json(graph: nx.DiGraph) -> str:
 
 
 def graph_to_dot(graph: nx.DiGraph) -> str:
-    """Plain DOT: one node per neuron instance, edges coloured by sign and labelled by parameter."""
+    """Plain DOT: one node per neuron instance, edges coloured by sign and labelled by parameter; gap junctions as
+    green lines without arrowheads."""
     colour = {"excitatory": "#0072B2", "inhibitory": "#D55E00", "unsigned": "#555555"}
     head = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot"}
     lines = [f"digraph {_quote(graph.graph.get('circuit', 'circuit'))} {{", "  rankdir=LR;"]
@@ -27,6 +28,9 @@ def graph_to_dot(graph: nx.DiGraph) -> str:
             f"  {_quote(u)} -> {_quote(v)} [color={_quote(colour[data['sign']])}, "
             f"arrowhead={head[data['sign']]}, label={_quote(label)}{style}];"
         )
+    for gap in graph.graph.get("gap_junctions", []):  # undirected: one line, no arrowheads
+        label = gap.get("parameter") or (f"{gap['weight']:g}" if gap["weight"] is not None else gap["group"])
+        lines.append(f"  {_quote(gap['a'])} -> {_quote(gap['b'])} [dir=none, color=\"#009E73\", label={_quote(label)}];")
     lines.append("}")
     return "\n".join(lines) + "\n"
 

@@ -20,7 +20,8 @@ from __future__ import annotations
 
 import math
 import warnings
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Literal
 
@@ -171,6 +172,7 @@ class CircuitModule(nn.Module):
         self.register_buffer("zero", torch.zeros(1))
         self.register_buffer("fixed", torch.tensor(plan.fixed, dtype=torch.float32))
         self._weights_cache: tuple[Tensor, list[Tensor]] | None = None
+        self._shared_weights: list[Tensor] | None = None  # inside `shared_weights()`
         self._population_cache: tuple[Tensor, int, list[Tensor]] | None = None
 
         # Inputs: joint angles, then oscillators, then control signals (the plan's order).
@@ -283,6 +285,14 @@ class CircuitModule(nn.Module):
     @property
     def state_size(self) -> int:
         return 0 if self._state_layout is None else self._state_layout.size
+
+    def restart(self, state: Tensor, starting: Tensor) -> Tensor:
+        """`state` with the rows where `starting` (B, 1) is true back at the initial state: episodes that begin."""
+        if self._state_layout is None:
+            return state
+        layout = self._state_layout
+        initial = torch.cat([self.rest, self.rest.new_zeros(layout.depth * layout.taps, 1)]).to(state.dtype)
+        return torch.where(starting.T, initial, state.T).T  # feature-major, as `step` keeps it
 
     def initial_state(self, batch: int) -> Tensor:
         """(batch, state_size): every leaky neuron at its resting level, every delayed value 0.
@@ -478,6 +488,8 @@ class CircuitModule(nn.Module):
         A rollout calls forward once per environment step with the same weights; comparing `theta`
         to a snapshot costs one small op, rebuilding costs a clamp, a concat and a gather.
         """
+        if self._shared_weights is not None:
+            return self._shared_weights
         theta = self.theta
         if torch.is_grad_enabled() or theta.device.type != "cpu":
             return self._build_weights()
@@ -487,6 +499,16 @@ class CircuitModule(nn.Module):
         built = self._build_weights()
         self._weights_cache = (theta.detach().clone(), built)
         return built
+
+    @contextmanager
+    def shared_weights(self) -> Iterator[None]:
+        """Build the weights once for every call inside: an unrolled sequence under autograd builds them once, not
+        per step, and its gradient still reaches `theta` through each use. `theta` must not change inside."""
+        self._shared_weights = self._build_weights()
+        try:
+            yield
+        finally:
+            self._shared_weights = None
 
     def _build_weights(self) -> list[Tensor]:
         values = torch.cat([self.zero, self.weights(), self.fixed])

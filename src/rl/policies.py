@@ -109,18 +109,17 @@ class CircuitActor(nn.Module):
         lead = observations.shape[:-1]
         flat = observations.reshape(-1, observations.shape[-1])
         first = flat[:, -1:] <= -1.0 + 1.0 / self.max_steps  # time feature -1: step 0
-        # feature-major, as the circuit keeps its state
-        state = torch.where(first.T, self.circuit.initial_state(len(flat)).to(state).T, state.T).T
-        torques, state = self.circuit.step(self.encode(flat), state, theta)
+        torques, state = self.circuit.step(self.encode(flat), self.circuit.restart(state, first), theta)
         return torques.reshape(*lead, -1), state
 
     def unroll(self, observations: Tensor, state: Tensor) -> Tensor:
         """Torques (T, B, action_size) for a sequence of observations (T, B, obs_size) from a state (B, state_size):
         `step` in a loop, so gradients flow through the whole sequence (and not into `state`, which is given)."""
         torques = []
-        for obs in observations:
-            action, state = self.step(obs, state)
-            torques.append(action)
+        with self.circuit.shared_weights():
+            for obs in observations:
+                action, state = self.step(obs, state)
+                torques.append(action)
         return torch.stack(torques)
 
     @property
