@@ -110,26 +110,32 @@ def _compile(circuit, joints: int, **options):
 
 
 @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(data=circuits(), joints=st.integers(1, 4), sharing=st.booleans(), seed=st.integers(0, 2**16))
-def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed):
-    compiled = _compile(_load(data), joints, weight_sharing=sharing, init="uniform", seed=seed)
+@given(data=circuits(), joints=st.integers(1, 4), sharing=st.booleans(), seed=st.integers(0, 2**16),
+       execution=st.sampled_from(["dense", "sparse"]))
+def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed, execution):
+    """Dense (masked) and CSR execution alike; a population of parameter vectors (dense only) too."""
+    compiled = _compile(_load(data), joints, weight_sharing=sharing, init="uniform", seed=seed, execution=execution)
     module = compiled.module.double()
     rng = np.random.default_rng(seed)
     x0 = rng.uniform(-1, 1, (50, 3, len(module.input_names)))
     state = module.initial_state(3)
     outputs = []
-    for x in torch.from_numpy(x0):
-        y, state = module.step(x, state)
-        outputs.append(y.detach().numpy())
+    with torch.set_grad_enabled(execution == "dense"):  # with autograd (layer 0 in pieces) and without (one buffer)
+        for x in torch.from_numpy(x0):
+            y, state = module.step(x, state)
+            outputs.append(y.detach().numpy())
     expected = interpret(compiled, x0)
     np.testing.assert_allclose(np.array(outputs), expected, rtol=1e-9, atol=1e-12)
+    if execution == "sparse":
+        return
     # a population: every sample its own parameters, in one batch
     theta = rng.uniform(-1, 1, (3, len(module.parameter_names)))
     state = module.initial_state(3)
     population = []
-    for x in torch.from_numpy(x0[:10]):
-        y, state = module.step(x, state, theta=torch.from_numpy(theta))
-        population.append(y.numpy())
+    with torch.no_grad():
+        for x in torch.from_numpy(x0[:10]):
+            y, state = module.step(x, state, theta=torch.from_numpy(theta))
+            population.append(y.numpy())
     np.testing.assert_allclose(np.array(population), interpret(compiled, x0[:10], theta), rtol=1e-9, atol=1e-12)
 
 

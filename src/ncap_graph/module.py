@@ -82,6 +82,13 @@ _ACTIVATE_INPLACE = {
     "tanh": torch.tanh_,
     "sigmoid": torch.sigmoid_,
 }
+_ACTIVATE_OUT = {  # activation(x) written into `out`, for buffers built without autograd
+    "graded": lambda x, out: torch.clamp(x, 0.0, 1.0, out=out),
+    "relu": lambda x, out: torch.clamp(x, min=0.0, out=out),
+    "identity": lambda x, out: out.copy_(x),
+    "tanh": lambda x, out: torch.tanh(x, out=out),
+    "sigmoid": lambda x, out: torch.sigmoid(x, out=out),
+}
 # Above this many matrix entries and below this density a layer runs as CSR (see bench/scale.py).
 SPARSE_MIN_ENTRIES = 65_536
 SPARSE_MAX_DENSITY = 0.05
@@ -125,6 +132,13 @@ def _segments(activations: list[str]) -> tuple[tuple[int, int, str], ...]:
         else:
             segments.append([row, row + 1, activation])
     return tuple(map(tuple, segments))
+
+
+def _as_slice(rows: list[int]) -> slice | None:
+    """Rows that are one ascending run, as a slice (a view instead of a copy), else None."""
+    if rows and rows == list(range(rows[0], rows[0] + len(rows))):
+        return slice(rows[0], rows[0] + len(rows))
+    return None
 
 
 def _use_sparse(execution: str, n: int, m: int, density: float) -> bool:
@@ -227,6 +241,9 @@ class CircuitModule(nn.Module):
         self.register_buffer("drive_rows", torch.tensor(dyn.drive_rows, dtype=long), persistent=False)
         self.register_buffer("tap_rows", torch.tensor(dyn.tap_rows, dtype=long), persistent=False)
         self.register_buffer("delay_sources", torch.tensor(dyn.delay_sources, dtype=long), persistent=False)
+        # the last layer's rows that step reads, as views where they are one run (the plan groups them by class)
+        self._cuts = {name: _as_slice(rows) for name, rows in
+                      (("drive_rows", dyn.drive_rows), ("output_rows", plan.output_rows), ("tap_rows", dyn.tap_rows))}
         maps = [torch.tensor(dyn.tau_slots, dtype=long)]
         gap = "none"
         if dyn.gap_slots:
@@ -322,33 +339,65 @@ class CircuitModule(nn.Module):
         if state.shape != (x0.shape[0], layout.size):
             raise ValueError(f"state has shape {tuple(state.shape)}; expected ({x0.shape[0]}, {layout.size})")
         weights = self._weights_for_run() if theta is None else self._population_weights(theta)
-        alpha, gap, gap_sum = weights[len(self._layers):]
+        alpha, gap, gap_scale = weights[len(self._layers):]
         n, taps = layout.units, layout.taps
         v, history = state[:, :n].T, state[:, n:].T
         pieces = [x0.T, None] + ([history.index_select(0, self.delay_sources)] if len(self.delay_sources) else [])
+        # Layer 0 in one buffer, f(v) written straight into it, where a single product reads it (a CSR first
+        # layer, a population) and no gradient is needed; else in pieces (see `_feed`).
+        assemble = not torch.is_grad_enabled() and (theta is not None or self._layers[0].sparse)
         for substep in range(layout.substeps):
-            pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
-            y = self._feed(torch.cat(pieces), weights, theta is not None, trace if substep == layout.substeps - 1 else None)
-            drive = y.index_select(0, self.drive_rows)  # rest included: the drive rows' bias
+            if assemble:
+                layer0 = self._layer0(pieces, v, layout.segments)
+            else:
+                pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
+                layer0 = pieces
+            y = self._feed(layer0, weights, theta is not None, trace if substep == layout.substeps - 1 else None)
+            drive = self._take(y, "drive_rows")  # rest included: the drive rows' bias
             if gap is not None:
-                drive = self._add_gap_current(drive, gap, gap_sum, v)
+                drive = self._add_gap_current(drive, gap, v)
+            if gap_scale is not None:  # CSR gap junctions: the conductance to the neuron's own v is in the rate
+                drive = drive * gap_scale
             v = torch.lerp(v, drive, alpha)  # v + alpha (drive - v)
-        outputs = (y if self._output_identity else y.index_select(0, self.output_rows)).T
+        outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
             return outputs, v.T
-        history = torch.cat([y.index_select(0, self.tap_rows), history[: (layout.depth - 1) * taps]])
+        history = torch.cat([self._take(y, "tap_rows"), history[: (layout.depth - 1) * taps]])
         return outputs, torch.cat([v, history]).T
 
-    def _add_gap_current(self, drive: Tensor, gap: Tensor, gap_sum: Tensor | None, v: Tensor) -> Tensor:
-        """drive + sum_j g_ij (v_j - v_i): a dense (G - diag(G 1)) v, per sample for a population, or a CSR G v - (G 1) v."""
+    @staticmethod
+    def _layer0(pieces: list[Tensor | None], v: Tensor, segments: tuple[tuple[int, int, str], ...]) -> Tensor:
+        """[inputs, f(v), delayed] (n_0, B) in one buffer, f(v) written into it segment by segment (no autograd)."""
+        sizes = [len(v) if p is None else len(p) for p in pieces]
+        layer0 = v.new_empty(sum(sizes), v.shape[1])
+        start = 0
+        for piece, size in zip(pieces, sizes, strict=True):
+            if piece is None:
+                for a, b, activation in segments:
+                    _ACTIVATE_OUT[activation](v[a:b], layer0[start + a : start + b])
+            else:
+                layer0[start : start + size] = piece
+            start += size
+        return layer0
+
+    def _take(self, y: Tensor, rows: str) -> Tensor:
+        """The last layer's `rows` (a buffer's name): a view where they are one run, else a copy."""
+        cut = self._cuts[rows]
+        return y[cut] if cut is not None else y.index_select(0, getattr(self, rows))
+
+    @staticmethod
+    def _add_gap_current(drive: Tensor, gap: Tensor, v: Tensor) -> Tensor:
+        """drive + the gap matrix times v: dense G - diag(G 1) (per sample for a population), or CSR G alone."""
         if gap.dim() == 3:
             return drive + torch.bmm(gap, v.T.unsqueeze(-1)).squeeze(-1).T
-        if gap_sum is None:
-            return torch.addmm(drive, gap, v)
-        return drive + (gap @ v - gap_sum * v)
+        return torch.addmm(drive, gap, v)
 
     def _dynamics_tensors(self, entries: list[Tensor]) -> tuple[Tensor, Tensor | None, Tensor | None]:
-        """alpha (n, 1) or per sample (n, B), and the gap junctions' matrix (and row sums, for CSR)."""
+        """alpha (n, 1) or per sample (n, B), the gap junctions' matrix, and for CSR gap junctions a scale.
+
+        Dense: the matrix is G - diag(G 1), so drive + matrix v is the whole input. CSR: the matrix is G, and with
+        s = G 1 the update v + alpha (drive + G v - s v - v) is lerp(v, (drive + G v) / (1 + s), alpha (1 + s)):
+        two passes over the state fewer than subtracting s v."""
         layout = self._state_layout
         tau = entries[0].clamp_min(TAU_FLOOR)
         rate = layout.dt / tau
@@ -362,8 +411,8 @@ class CircuitModule(nn.Module):
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", UserWarning)
                 matrix = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, g, (n, n), check_invariants=False)
-            row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g)
-            return alpha, matrix, row_sum.reshape(n, 1)
+            row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g).reshape(n, 1)
+            return alpha * (1 + row_sum), matrix, 1 / (1 + row_sum)
         g = g.unflatten(-1, (n, n))
         return alpha, g - torch.diag_embed(g.sum(-1)), None
 
@@ -439,22 +488,44 @@ class CircuitModule(nn.Module):
         outputs, self.state = self._step(x0, self.state, theta, trace)
         return trace if record else outputs
 
-    def _feed(self, x: Tensor, weights: list[Tensor], population: bool, trace: list[Tensor] | None = None) -> Tensor:
-        """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B); with `trace`, each layer (B, n_l)."""
+    def _feed(self, x: Tensor | list[Tensor], weights: list[Tensor], population: bool,
+              trace: list[Tensor] | None = None) -> Tensor:
+        """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B); with `trace`, each layer (B, n_l).
+
+        Layer 0 may come in pieces (a stateful circuit's inputs, f(v) and delayed values): a dense first layer then
+        multiplies each piece by its block of columns, instead of copying the pieces together.
+        """
         for layer, weight in zip(self._layers, weights, strict=False):
             k = layer.index
+            if isinstance(x, list):
+                if population or layer.sparse:
+                    x = torch.cat(x)
+                else:
+                    x = self._blocks(x, weight, getattr(self, f"bias{k}") if layer.has_bias else None)
+                    x = self._activate_segments(layer.segments, x)
+                    if trace is not None:
+                        trace.append(x.T)
+                    continue
             if population:
                 x = torch.bmm(weight, x.T.unsqueeze(-1)).squeeze(-1).T + getattr(self, f"bias{k}")
             elif not layer.has_bias:
                 x = weight @ x
-            elif layer.sparse:
-                x = weight @ x + getattr(self, f"bias{k}")
-            else:
+            else:  # dense or CSR: one pass writes the product onto the bias
                 x = torch.addmm(getattr(self, f"bias{k}"), weight, x)
             x = self._activate_segments(layer.segments, x)
             if trace is not None:
                 trace.append(x.T)
         return x
+
+    @staticmethod
+    def _blocks(pieces: list[Tensor], weight: Tensor, bias: Tensor | None) -> Tensor:
+        """weight @ cat(pieces) + bias, one addmm per piece's block of columns."""
+        start, out = 0, bias
+        for piece in pieces:
+            block = weight[:, start : start + len(piece)]
+            out = block @ piece if out is None else torch.addmm(out, block, piece)
+            start += len(piece)
+        return out
 
     def layer_mask(self, k: int) -> Tensor:
         """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
