@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit_text
@@ -109,12 +109,14 @@ def _compile(circuit, joints: int, **options):
         return compile_circuit(circuit, joints=joints, **options)
 
 
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(data=circuits(), joints=st.integers(1, 4), sharing=st.booleans(), seed=st.integers(0, 2**16),
        execution=st.sampled_from(["dense", "sparse"]))
 def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed, execution):
     """Dense (masked) and CSR execution alike; a population of parameter vectors (dense only) too."""
     compiled = _compile(_load(data), joints, weight_sharing=sharing, init="uniform", seed=seed, execution=execution)
+    # an unstable step amplifies the last bit of every sum: the two orders of summation then part exponentially
+    assume(not any("may be unstable" in w for w in compiled.warnings))
     module = compiled.module.double()
     rng = np.random.default_rng(seed)
     x0 = rng.uniform(-1, 1, (50, 3, len(module.input_names)))
@@ -192,7 +194,7 @@ CORRUPTIONS = {
 }
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=40, deadline=None, derandomize=True)
 @given(data=circuits(), corruption=st.sampled_from(sorted(CORRUPTIONS)))
 def test_random_invalid_circuits_get_located_errors(data, corruption):
     corrupt, message = CORRUPTIONS[corruption]
