@@ -326,14 +326,14 @@ def test_embed_mlp_refuses_a_stateful_circuit():
 
 
 def test_stateful_round_trip_through_yaml():
-    circuit = _load({
+    circuit = load_circuit_text(yaml.safe_dump({
         "name": "rt", "integration": {"timestep": 0.02, "substeps": 3, "method": "euler"},
         "neurons": {"q": {"role": "input", "per": "joint", "source": "joint_angle"},
                     "a": {"role": "hidden", "per": "joint", "activation": "relu", "tau": "tau_g", "rest": 0.1},
                     "out": {"role": "output", "per": "joint", "tau": 0.2}},
-        "groups": GROUPS,
+        "groups": {name: GROUPS[name] for name in ("exc", "tau_g", "gap_g")},
         "synapses": [{"from": "q", "to": "a", "weight": 1.0}, {"from": "a", "to": "out", "group": "exc", "delay": 2},
-                     {"from": "a", "to": "a", "kind": "electrical", "map": "next", "group": "gap_g"}]})
+                     {"from": "a", "to": "a", "kind": "electrical", "map": "next", "group": "gap_g"}]}))
     again = load_circuit_text(circuit.to_yaml())
     assert again == circuit and again.integration.substeps == 3 and again.synapses[1].delay == 2
 

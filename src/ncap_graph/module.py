@@ -237,7 +237,9 @@ class CircuitModule(nn.Module):
         n, taps = len(dyn.units), len(dyn.taps)
         long = torch.long
         self.state_names = list(dyn.units)
-        self.register_buffer("rest", torch.tensor(dyn.rest).reshape(n, 1), persistent=False)
+        # the state at rest, one column: v = rest, then every delayed value 0
+        initial = torch.cat([torch.tensor(dyn.rest).reshape(n, 1), torch.zeros(dyn.depth * taps, 1)])
+        self.register_buffer("initial", initial, persistent=False)
         self.register_buffer("drive_rows", torch.tensor(dyn.drive_rows, dtype=long), persistent=False)
         self.register_buffer("tap_rows", torch.tensor(dyn.tap_rows, dtype=long), persistent=False)
         self.register_buffer("delay_sources", torch.tensor(dyn.delay_sources, dtype=long), persistent=False)
@@ -307,9 +309,7 @@ class CircuitModule(nn.Module):
         """`state` with the rows where `starting` (B, 1) is true back at the initial state: episodes that begin."""
         if self._state_layout is None:
             return state
-        layout = self._state_layout
-        initial = torch.cat([self.rest, self.rest.new_zeros(layout.depth * layout.taps, 1)]).to(state.dtype)
-        return torch.where(starting.T, initial, state.T).T  # feature-major, as `step` keeps it
+        return torch.where(starting.T, self.initial.to(state.dtype), state.T).T  # feature-major, as `step` keeps it
 
     def initial_state(self, batch: int) -> Tensor:
         """(batch, state_size): every leaky neuron at its resting level, every delayed value 0.
@@ -317,11 +317,9 @@ class CircuitModule(nn.Module):
         Stored feature-major (the transpose of a contiguous (state_size, batch)), as `step` returns it: each
         neuron's batch is contiguous, which `step` reads without copies.
         """
-        layout = self._state_layout
-        if layout is None:
+        if self._state_layout is None:
             return self.theta.new_zeros(batch, 0)
-        history = self.theta.new_zeros(layout.depth * layout.taps, batch)
-        return torch.cat([self.rest.to(self.theta.dtype).expand(-1, batch), history]).T
+        return self.initial.to(self.theta.dtype).expand(-1, batch).contiguous().T
 
     def step(self, x0: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:
         """One control step: (input layer (B, n_inputs), state (B, state_size)) -> (outputs (B, n_outputs), new state).

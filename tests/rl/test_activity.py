@@ -126,7 +126,8 @@ def test_a_stateful_circuit_records_its_state_from_rest(tmp_path):
     state = circuit.initial_state(1)
     names = list(recording.names)
     for step, observation in enumerate(recording.observations):
-        _, state = circuit.step(actor.encode(torch.as_tensor(observation[None])), state)
+        with torch.no_grad():
+            _, state = circuit.step(actor.encode(torch.as_tensor(observation[None])), state)
         for k, neuron in enumerate(circuit.state_names):
             assert recording.activity[step, names.index(neuron)] == pytest.approx(float(state[0, k]), abs=1e-6)
     hco = recording.activity[:, names.index("hco_d")]
