@@ -116,7 +116,7 @@ def test_a_stateful_circuit_records_its_state_from_rest(tmp_path):
     from conftest import ROOT
 
     config = RunConfig(algo="cmaes", circuit=str(ROOT / "connectomes" / "swimmer_cpg.yaml"), env={"links": 4, "time_limit": 0.6},
-                       steps=40, epoch_steps=40, test_episodes=1, algo_config={"population": 2, "episodes": 1, "workers": 0})
+                       steps=40, epoch_steps=40, test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
     run = train(config, tmp_path / "cpg", progress=False)
     path = tmp_path / "cpg.npz"
     assert run_cli(play_main, [str(run.path), "--record", str(path), "--episodes", "2"]) == 0
