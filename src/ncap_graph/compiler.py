@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass, field
@@ -15,7 +14,7 @@ import torch
 from .errors import CircuitError, CircuitWarning, Location
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .loader import load_circuit
-from .module import TAU_FLOOR, CircuitModule, Execution
+from .module import TAU_FLOOR, CircuitModule, Execution, step_fraction
 from .plan import Init, Plan, make_plan
 from .spec import Circuit
 
@@ -132,14 +131,15 @@ def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: Circ
         values = torch.cat([module.zero, module.weights(), module.fixed]).double()
     integration = dyn.integration
     dt = integration.timestep / integration.substeps
-    rate = (dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)).tolist()
+    rate = dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)
+    alpha = step_fraction(rate, integration.method == "euler").tolist()
+    rate = rate.tolist()
     conductance = [0.0] * len(dyn.units)
     for row, slot in zip(dyn.gap_rows, dyn.gap_slots, strict=True):
         conductance[row] += float(values[slot])
     worst: dict[str, tuple[float, str]] = {}
     for k, unit in enumerate(dyn.units):
-        alpha = rate[k] if integration.method == "euler" else -math.expm1(-rate[k])
-        factor = alpha * (1 + 2 * conductance[k])
+        factor = alpha[k] * (1 + 2 * conductance[k])
         cls = graph.nodes[unit]["cls"]
         if factor >= 2 and factor > worst.get(cls, (0.0, ""))[0]:
             worst[cls] = (factor, f"{unit}: dt / tau = {rate[k]:.3g}, gap conductance {conductance[k]:.3g}")

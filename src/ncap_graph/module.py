@@ -134,6 +134,12 @@ def _segments(activations: list[str]) -> tuple[tuple[int, int, str], ...]:
     return tuple(map(tuple, segments))
 
 
+def step_fraction(rate: Tensor, euler: bool) -> Tensor:
+    """alpha, the share of the way to its input a leaky neuron moves in one substep, for dt / tau = `rate`:
+    dt / tau (explicit Euler) or 1 - exp(-dt / tau) (exponential Euler)."""
+    return rate if euler else -torch.expm1(-rate)
+
+
 def _as_slice(rows: list[int]) -> slice | None:
     """Rows that are one ascending run, as a slice (a view instead of a copy), else None."""
     if rows and rows == list(range(rows[0], rows[0] + len(rows))):
@@ -397,9 +403,7 @@ class CircuitModule(nn.Module):
         s = G 1 the update v + alpha (drive + G v - s v - v) is lerp(v, (drive + G v) / (1 + s), alpha (1 + s)):
         two passes over the state fewer than subtracting s v."""
         layout = self._state_layout
-        tau = entries[0].clamp_min(TAU_FLOOR)
-        rate = layout.dt / tau
-        alpha = rate if layout.euler else -torch.expm1(-rate)
+        alpha = step_fraction(layout.dt / entries[0].clamp_min(TAU_FLOOR), layout.euler)
         alpha = alpha.reshape(-1, 1) if alpha.dim() == 1 else alpha.T
         if layout.gap == "none":
             return alpha, None, None

@@ -74,8 +74,7 @@ class LayerPlan:
 class Dynamics:
     """The stateful part of a plan. Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give
     the last layer y; v += alpha * (y[drive_rows] + gap current - v), the rest being the drive rows' bias.
-    After the last substep the
-    outputs are y[output_rows] and the history takes y[tap_rows]."""
+    After the last substep the outputs are y[output_rows] and the history takes y[tap_rows]."""
 
     units: list[str]  # stateful neurons, in state order (= their layer-0 sources' order)
     activation: list[str]
