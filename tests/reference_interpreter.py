@@ -44,7 +44,8 @@ class Interpreter:
         self.past: list[dict[str, float]] = []  # the values of earlier control steps, newest first
 
     def weight(self, data: Mapping) -> float:
-        return self.values[data["parameter"]] if data["group"] is not None else float(data["weight"])
+        value = self.values[data["parameter"]] if data["group"] is not None else float(data["weight"])
+        return data["scale"] * value
 
     def tau(self, node: str) -> float:
         data = self.graph.nodes[node]

@@ -232,6 +232,6 @@ def test_the_dot_and_json_exports_hold_the_gap_junctions():
     dot = graph_to_dot(graph)
     assert '"a" -> "b" [dir=none, color="#009E73", label="0.5"];' in dot
     data = json.loads(graph_to_json(graph))
-    assert data["graph"]["gap_junctions"] == [{"a": "a", "b": "b", "synapse": 1, "group": None, "weight": 0.5, "note": "",
-                                               "module": None}]
+    assert data["graph"]["gap_junctions"] == [{"a": "a", "b": "b", "synapse": 1, "group": None, "weight": 0.5, "scale": 1.0,
+                                               "note": "", "module": None}]
     assert {(e["source"], e["target"]): e["delay"] for e in data["edges"]}[("b", "out")] == 1

@@ -53,8 +53,19 @@ def circuits(draw) -> dict:
             body["rest"] = draw(st.sampled_from([0.0, 0.25, -0.375]))
         elif draw(st.booleans()):
             body["bias"] = draw(st.sampled_from([0.25, -0.5]))
+        if name != "out" and draw(st.booleans()):  # cells from data: binned to joints, or one unit each
+            cells = [f"{name}c{k}" for k in range(draw(st.integers(1, 3)))]
+            positions = st.sampled_from([0.0, 0.2, 0.5, 0.75, 1.0])
+            body["cells"] = {c: draw(positions) for c in cells} if body.get("per") else cells
         neurons[name] = body
     per = {n: neurons[n].get("per") == "joint" for n in neurons}
+    cells = {n: list(neurons[n].get("cells", ())) for n in neurons}
+
+    def contacts(pre: str, post: str, electrical: bool = False) -> list:
+        """Some of the cell pairs, each with a synapse count; a gap junction's once and between two cells."""
+        pairs = [(a, b) for a in cells[pre] for b in cells[post] if not electrical or a < b]
+        chosen = draw(st.lists(st.sampled_from(pairs), min_size=1, max_size=4, unique=True)) if pairs else []
+        return [[a, b, draw(st.sampled_from([1, 2, 5]))] for a, b in chosen]
 
     def weight() -> dict:
         if draw(st.booleans()):
@@ -69,7 +80,8 @@ def circuits(draw) -> dict:
             return
         seen.add((pre, post))
         maps = ["same" if per[pre] and per[post] else "all"] if covering else _maps(per[pre], per[post], pre == post)
-        index_map = draw(st.sampled_from(maps))
+        found = contacts(pre, post) if not covering and cells[pre] and cells[post] else []
+        index_map = draw(st.sampled_from(maps + ([{"contacts": found}] if found else [])))
         synapses.append({"from": pre, "to": post, "map": index_map, **weight(), **extra})
 
     for k in range(1, len(names)):  # a chain from the input: every class is reached
@@ -84,13 +96,20 @@ def circuits(draw) -> dict:
             add(pre, post, **({"delay": 2} if draw(st.booleans()) else {}))
         else:
             add(pre, post, delay=draw(st.integers(1, 2)))
+    with_cells = [n for n in names[1:] if cells[n]]
+    for _ in range(draw(st.integers(0, 3)) if with_cells else 0):  # synapse counts from data
+        pre, post = draw(st.sampled_from(with_cells)), draw(st.sampled_from(with_cells))
+        if (pre, post) not in seen and (names.index(pre) < names.index(post) or stateful[pre]):
+            seen.add((pre, post))
+            synapses.append({"from": pre, "to": post, "map": {"contacts": contacts(pre, post)}, **weight()})
     coupled = [n for n in names[1:] if stateful[n]]
     for _ in range(draw(st.integers(0, 3)) if coupled else 0):
         a, b = sorted((draw(st.sampled_from(coupled)), draw(st.sampled_from(coupled))))
         if ("gap", a, b) in seen or (a == b and not per[a]):
             continue
         seen.add(("gap", a, b))
-        index_map = draw(st.sampled_from(_maps(per[a], per[b], a == b)))
+        found = contacts(a, b, electrical=True) if cells[a] and cells[b] else []
+        index_map = draw(st.sampled_from(_maps(per[a], per[b], a == b) + ([{"contacts": found}] if found else [])))
         conductance = {"group": "gap_g"} if draw(st.booleans()) else {"weight": draw(st.sampled_from([0.0, 0.25, 0.875]))}
         synapses.append({"from": a, "to": b, "kind": "electrical", "map": index_map, **conductance})
     integration = {"substeps": draw(st.integers(1, 3)), "method": draw(st.sampled_from(["exponential", "euler"]))}

@@ -11,7 +11,7 @@ from pathlib import Path
 from .artifact import atomic_write_bytes, load_artifact, save_artifact
 from .compiler import Compiled, compile_circuit
 from .errors import CircuitError
-from .export import graph_to_dot, graph_to_json
+from .export import graph_to_dot, graph_to_graphml, graph_to_json
 from .summary import summary
 
 
@@ -68,9 +68,9 @@ def _compile_parser() -> argparse.ArgumentParser:
     parser.add_argument("-o", "--output", help="write the compiled artifact (.ncap)")
     parser.add_argument(
         "--format",
-        choices=("table", "json", "dot"),
+        choices=("table", "json", "dot", "graphml"),
         default="table",
-        help="print the summary table (default) or the instanced graph as JSON or DOT",
+        help="print the summary table (default) or the instanced graph as JSON, DOT or GraphML (Cytoscape, Gephi)",
     )
     return parser
 
@@ -102,9 +102,8 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
 def compile_main(argv: Sequence[str] | None = None) -> int:
     args = _compile_parser().parse_args(argv)
     compiled = _compile_from(args)
-    text = {"table": summary, "json": lambda c: graph_to_json(c.graph), "dot": lambda c: graph_to_dot(c.graph)}[args.format](
-        compiled
-    )
+    exports = {"json": graph_to_json, "dot": graph_to_dot, "graphml": graph_to_graphml}
+    text = summary(compiled) if args.format == "table" else exports[args.format](compiled.graph)
     sys.stdout.write(text)
     if args.output:
         path = save_artifact(compiled, args.output)

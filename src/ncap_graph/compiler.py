@@ -128,7 +128,7 @@ def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: Circ
     alpha = dt / tau (explicit Euler) or 1 - exp(-dt / tau) < 1 (exponential Euler, whose leak alone is always stable)."""
     dyn = plan.dynamics
     with torch.no_grad():
-        values = torch.cat([module.zero, module.weights(), module.fixed]).double()
+        values = module.values(module.weights()).double()
     integration = dyn.integration
     dt = integration.timestep / integration.substeps
     rate = dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)

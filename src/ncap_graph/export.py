@@ -1,8 +1,11 @@
-"""The instanced graph as JSON (node-link) or Graphviz DOT text, for other tools to read."""
+"""The instanced graph as JSON (node-link), GraphML (Cytoscape, Gephi) or Graphviz DOT text, for other tools to read."""
 
 from __future__ import annotations
 
+import io
 import json
+from collections.abc import Mapping
+from typing import Any
 
 import networkx as nx
 
@@ -22,17 +25,50 @@ def graph_to_dot(graph: nx.DiGraph) -> str:
         shape = {"input": "box", "output": "doublecircle"}.get(data["role"], "circle")
         lines.append(f"  {_quote(node)} [shape={shape}, class={_quote(data['cls'])}];")
     for u, v, data in graph.edges(data=True):
-        label = data.get("parameter") or (f"{data['weight']:+g}" if data["weight"] is not None else data["group"])
+        label = _scaled(data, data.get("parameter") or (f"{data['weight']:+g}" if data["weight"] is not None else data["group"]))
         style = ", style=dashed" if data["group"] is None else ""
         lines.append(
             f"  {_quote(u)} -> {_quote(v)} [color={_quote(colour[data['sign']])}, "
             f"arrowhead={head[data['sign']]}, label={_quote(label)}{style}];"
         )
     for gap in graph.graph.get("gap_junctions", []):  # undirected: one line, no arrowheads
-        label = gap.get("parameter") or (f"{gap['weight']:g}" if gap["weight"] is not None else gap["group"])
+        label = _scaled(gap, gap.get("parameter") or (f"{gap['weight']:g}" if gap["weight"] is not None else gap["group"]))
         lines.append(f"  {_quote(gap['a'])} -> {_quote(gap['b'])} [dir=none, color=\"#009E73\", label={_quote(label)}];")
     lines.append("}")
     return "\n".join(lines) + "\n"
+
+
+def graph_to_graphml(graph: nx.DiGraph) -> str:
+    """GraphML with one edge per chemical synapse (`kind: chemical`) and one per gap junction (`kind: electrical`,
+    `directed: false`); attributes that GraphML cannot hold (lists, nothing) become text or are left out."""
+    out = nx.MultiDiGraph(**_plain(graph.graph, skip=("gap_junctions", "synapses")))
+    for node, data in graph.nodes(data=True):
+        out.add_node(node, **_plain(data))
+    for u, v, data in graph.edges(data=True):
+        out.add_edge(u, v, kind="chemical", directed=True, **_plain(data))
+    for gap in graph.graph.get("gap_junctions", []):
+        out.add_edge(gap["a"], gap["b"], kind="electrical", directed=False, sign="electrical",
+                     **_plain(gap, skip=("a", "b")))
+    buffer = io.BytesIO()
+    nx.write_graphml(out, buffer, encoding="utf-8")
+    return buffer.getvalue().decode("utf-8")
+
+
+def _plain(data: Mapping[str, Any], skip: tuple[str, ...] = ()) -> dict[str, Any]:
+    plain: dict[str, Any] = {}
+    for key, value in data.items():
+        if key in skip or value is None:
+            continue
+        if isinstance(value, list | tuple | set | frozenset):
+            value = ",".join(map(str, value))
+        plain[key] = value if isinstance(value, bool | int | float | str) else str(value)
+    return plain
+
+
+def _scaled(data: Mapping[str, Any], label: object) -> str:
+    """A weight from data reads 'count x strength'."""
+    scale = data.get("scale", 1.0)
+    return str(label) if scale == 1.0 else f"{scale:g}×{label}"
 
 
 def _quote(text: object) -> str:

@@ -10,9 +10,23 @@ import networkx as nx
 from .errors import CircuitError, CircuitWarning, Location, did_you_mean
 from .spec import Circuit, IndexMap, NeuronClass, Synapse
 
+Unit = int | str | None  # a joint, a cell of a single class with cells, or None for a single neuron
 
-def node_id(cls: NeuronClass, joint: int | None) -> str:
-    return f"{cls.name}[{joint}]" if cls.per_joint else cls.name
+
+def node_id(cls: NeuronClass, unit: Unit) -> str:
+    return cls.name if unit is None else f"{cls.name}[{unit}]"
+
+
+def units(cls: NeuronClass, joints: int) -> list[Unit]:
+    """A class's units: one per joint, one per cell (a single class with cells), or one."""
+    if cls.per_joint:
+        return list(range(joints))
+    return [cell for cell, _ in cls.cells] or [None]
+
+
+def joint_of(position: float, joints: int) -> int:
+    """The joint whose stretch of the body (head 0, tail 1, in equal parts) holds a cell at `position`."""
+    return min(int(position * joints), joints - 1)
 
 
 def resolve_modules(circuit: Circuit, modules: Iterable[str] | Mapping[str, bool] | None) -> frozenset[str]:
@@ -69,15 +83,20 @@ def instantiate(
     graph = nx.DiGraph(circuit=circuit.name, joints=joints, modules=sorted(enabled), constants=values)
     live = {n.name: n for n in circuit.neurons if n.module is None or n.module in enabled}
     for cls in live.values():
-        for joint in range(joints) if cls.per_joint else (None,):
+        binned: dict[Unit, list[str]] = {}
+        for cell, position in cls.cells:
+            binned.setdefault(joint_of(position, joints) if cls.per_joint else cell, []).append(cell)
+        for unit in units(cls, joints):
+            joint = unit if cls.per_joint else None
             source = cls.source
             period = None
             if source is not None and source.period is not None:
                 period = values[source.period] if isinstance(source.period, str) else source.period
             graph.add_node(
-                node_id(cls, joint),
+                node_id(cls, unit),
                 cls=cls.name,
                 joint=joint,
+                cells=tuple(binned.get(unit, ())),
                 role=cls.role,
                 activation=cls.activation,
                 bias=cls.bias,
@@ -99,10 +118,11 @@ def instantiate(
             continue
         graph.graph["synapses"].append(index)
         pre, post = live[syn.pre], live[syn.post]
-        for a, b in _index_pairs(circuit, syn, pre, post, joints, values):
+        for a, b, scale in _index_pairs(circuit, syn, pre, post, joints, values):
             u, v = node_id(pre, a), node_id(post, b)
             if syn.kind == "electrical":
-                _add_gap_junction(circuit, graph, coupled, index, syn, u, v)
+                if u != v or syn.map.kind != "contacts":  # cells binned to one unit share its potential: no current
+                    _add_gap_junction(circuit, graph, coupled, index, syn, u, v, scale)
                 continue
             if graph.has_edge(u, v):
                 first = graph.edges[u, v]["synapse"]
@@ -117,6 +137,7 @@ def instantiate(
                 synapse=index,
                 group=syn.group,
                 weight=syn.weight,
+                scale=scale,
                 sign=circuit.group(syn.group).sign if syn.group else syn.resolved_sign,
                 note=syn.note,
                 delay=syn.delay,
@@ -126,7 +147,7 @@ def instantiate(
 
 
 def _add_gap_junction(circuit: Circuit, graph: nx.DiGraph, coupled: dict[frozenset[str], int], index: int, syn: Synapse,
-                      u: str, v: str) -> None:
+                      u: str, v: str, scale: float) -> None:
     where = Location(circuit.file, syn.line, f"synapses[{index}]")
     if u == v:
         raise CircuitError(where, f"the gap junction couples {u} to itself", "use another index map, such as 'previous'")
@@ -135,7 +156,7 @@ def _add_gap_junction(circuit: Circuit, graph: nx.DiGraph, coupled: dict[frozens
         raise CircuitError(where, f"gap junction {u} -- {v} is declared twice", f"also by synapses[{coupled[pair]}]")
     coupled[pair] = index
     graph.graph["gap_junctions"].append(
-        {"a": u, "b": v, "synapse": index, "group": syn.group, "weight": syn.weight, "note": syn.note,
+        {"a": u, "b": v, "synapse": index, "group": syn.group, "weight": syn.weight, "scale": scale, "note": syn.note,
          "module": syn.module or graph.nodes[u]["module"] or graph.nodes[v]["module"]})
 
 
@@ -158,35 +179,53 @@ def within_step(graph: nx.DiGraph) -> nx.DiGraph:
 
 def _index_pairs(
     circuit: Circuit, syn: Synapse, pre: NeuronClass, post: NeuronClass, joints: int, constants: Mapping[str, int]
-) -> list[tuple[int | None, int | None]]:
-    """(pre joint, post joint) pairs of a synapse; None stands for a single neuron's index."""
+) -> list[tuple[Unit, Unit, float]]:
+    """(pre unit, post unit, scale) of a synapse's instances; the scale is 1 but for contacts, whose counts it sums."""
     m: IndexMap = syn.map
-    pre_idx = list(range(joints)) if pre.per_joint else [None]
-    post_idx = list(range(joints)) if post.per_joint else [None]
+    pre_idx, post_idx = units(pre, joints), units(post, joints)
+    if m.kind == "contacts":
+        return _contact_pairs(m, pre, post, joints, undirected=syn.kind == "electrical")
     if m.kind == "same":
-        return [(i, i) for i in post_idx]
-    if m.kind == "previous":
-        return [(i - 1, i) for i in range(1, joints)]
-    if m.kind == "next":
-        return [(i + 1, i) for i in range(joints - 1)]
-    if m.kind == "head":
-        return [(0 if pre.per_joint else None, 0)]
-    if m.kind == "first":
+        pairs = [(i, i) for i in post_idx]
+    elif m.kind == "previous":
+        pairs = [(i - 1, i) for i in range(1, joints)]
+    elif m.kind == "next":
+        pairs = [(i + 1, i) for i in range(joints - 1)]
+    elif m.kind == "head":
+        pairs = [(a, 0) for a in ([0] if pre.per_joint else pre_idx)]
+    elif m.kind == "first":
         count = constants[m.count] if isinstance(m.count, str) else m.count
         first = range(min(count, joints))  # a shorter body has fewer: one file serves any length
-        return [(i, None) for i in first] if pre.per_joint else [(None, i) for i in first]
-    if m.kind == "all":
-        return [(a, b) for a in pre_idx for b in post_idx]
-    pairs = []
-    for a, b in m.pairs:
-        for value, per in ((a, pre.per_joint), (b, post.per_joint)):
-            if per and not -joints <= value < joints:
-                raise CircuitError(
-                    Location(circuit.file, syn.line, "map.pairs"),
-                    f"joint index {value} is out of range for a body with {joints} joints",
-                )
-        pairs.append((a % joints if pre.per_joint else None, b % joints if post.per_joint else None))
-    return pairs
+        pairs = [(i, b) for i in first for b in post_idx] if pre.per_joint else [(a, i) for a in pre_idx for i in first]
+    elif m.kind == "all":
+        pairs = [(a, b) for a in pre_idx for b in post_idx]
+    else:
+        pairs = []
+        for a, b in m.pairs:
+            for value, per in ((a, pre.per_joint), (b, post.per_joint)):
+                if per and not -joints <= value < joints:
+                    raise CircuitError(
+                        Location(circuit.file, syn.line, "map.pairs"),
+                        f"joint index {value} is out of range for a body with {joints} joints",
+                    )
+            pairs.append((a % joints if pre.per_joint else pre_idx[0], b % joints if post.per_joint else post_idx[0]))
+    return [(a, b, 1.0) for a, b in pairs]
+
+
+def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int,
+                   undirected: bool) -> list[tuple[Unit, Unit, float]]:
+    """Contacts binned to units, the synapse counts of those that fall in the same pair summed (in the order first seen)."""
+    def unit_of(cls: NeuronClass) -> dict[str, Unit]:
+        return {c: joint_of(p, joints) if cls.per_joint else c for c, p in cls.cells}
+
+    pre_unit, post_unit = unit_of(pre), unit_of(post)
+    counts: dict[tuple[Unit, Unit], float] = {}
+    for a, b, count in m.contacts:
+        pair = (pre_unit[a], post_unit[b])
+        if undirected and pair[::-1] in counts:
+            pair = pair[::-1]
+        counts[pair] = counts.get(pair, 0.0) + count
+    return [(a, b, n) for (a, b), n in counts.items()]
 
 
 def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") -> None:

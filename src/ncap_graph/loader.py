@@ -41,7 +41,8 @@ _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _TOP_KEYS = ("name", "extends", "description", "reference", "constants", "integration", "modules", "neurons", "groups",
              "synapses")
 _NEURON_KEYS = ("role", "per", "activation", "bias", "tau", "rest", "source", "signal", "period", "phase", "module", "side",
-                "label", "doc")
+                "label", "doc", "cells")
+_CELL = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.'-]*$")
 _GROUP_KEYS = ("sign", "init", "init_range", "doc")
 _MODULE_KEYS = ("default", "doc")
 _INTEGRATION_KEYS = ("timestep", "substeps", "method")
@@ -134,6 +135,7 @@ class _Reader:
         if not any(n.role == "output" for n in neurons.values()):
             hint = "give one class role: output"
             raise self.error(top.get("neurons"), None, "neurons", "the circuit has no output neuron", hint)
+        self.check_cells(neurons, top.get("neurons"))
         self.check_base_synapses(base, top, neurons, groups)
         synapses = self.synapses(top.get("synapses", []), top, neurons, groups, list(modules), constants, base)
         circuit = Circuit(
@@ -297,9 +299,54 @@ class _Reader:
                 doc=self.text(body, "doc", path),
                 tau=tau,
                 rest=rest,
+                cells=self.cells(body, path, per_joint, role) if "cells" in body else (),
                 line=line_of(data, key),
             )
         return out
+
+    def cells(self, body: Mapping[str, Any], path: str, per_joint: bool, role: str) -> tuple[tuple[str, float | None], ...]:
+        """A class's cells from data: a mapping of cell: body position in [0, 1] (per joint), else a list of cells."""
+        key = f"{path}.cells"
+        raw = body["cells"]
+        if role == "input":
+            raise self.error(body, "cells", key, "an input neuron has no cells", "its value is its source")
+        if per_joint:
+            if not isinstance(raw, Mapping) or not raw:
+                raise self.error(body, "cells", key, f"expected a mapping of cell name: body position in [0, 1], got {_got(raw)}",
+                                 "a per-joint class bins its cells to joints by position, head (0) to tail (1)")
+            out = []
+            for cell, position in raw.items():
+                self.cell_name(raw, cell, key)
+                if not _is_number(position) or not 0 <= position <= 1:
+                    raise self.error(raw, cell, f"{key}.{cell}", f"expected a body position in [0, 1], got {_got(position)}")
+                out.append((cell, float(position)))
+            return tuple(out)
+        if not isinstance(raw, list) or not raw:
+            raise self.error(body, "cells", key, f"expected a non-empty list of cell names, got {_got(raw)}",
+                             "a single class has one unit per cell; give positions ({cell: position}) only with per: joint")
+        seen: set[str] = set()
+        for k, cell in enumerate(raw):
+            self.cell_name(raw, k, key, cell)
+            if cell in seen:
+                raise self.error(raw, k, f"{key}[{k}]", f"cell '{cell}' is listed twice")
+            seen.add(cell)
+        return tuple((cell, None) for cell in raw)
+
+    def check_cells(self, neurons: Mapping[str, NeuronClass], data: Any) -> None:
+        """A cell is one unit, so it belongs to one class."""
+        owner: dict[str, str] = {}
+        for cls in neurons.values():
+            for cell, _ in cls.cells:
+                if cell in owner:
+                    raise self.error(data, cls.name, f"neurons.{cls.name}.cells",
+                                     f"cell '{cell}' is in class '{owner[cell]}' and '{cls.name}'", "a cell belongs to one class")
+                owner[cell] = cls.name
+
+    def cell_name(self, container: Any, key: Any, path: str, value: Any = None) -> str:
+        cell = key if value is None else value
+        if not isinstance(cell, str) or not _CELL.match(cell):
+            raise self.error(container, key, path, f"'{cell}' is not a valid cell name", "use letters, digits and _ . ' -")
+        return cell
 
     def time_constant(self, body: Mapping[str, Any], path: str, groups: Mapping[str, Group]) -> tuple[float | str | None, float]:
         """A stateful neuron's tau (seconds, or a positive group) and resting level; (None, 0) for a memoryless one."""
@@ -412,6 +459,13 @@ class _Reader:
             sign = self.choice(body, "sign", path, SYNAPSE_SIGNS) if "sign" in body else None
             if kind == "electrical":
                 self.check_electrical(body, path, pre, post, group and groups[group], weight)
+                listed = {(a, b) for a, b, _ in index_map.contacts}
+                for a, b, _ in index_map.contacts:
+                    if a == b:
+                        raise self.error(body, "map", f"{path}.map", f"the gap junction couples cell '{a}' to itself")
+                    if (b, a) in listed:
+                        raise self.error(body, "map", f"{path}.map", f"gap junction {a} -- {b} is listed both ways",
+                                         "a gap junction is symmetric: list each pair once")
             if sign is not None and weight is not None and not _sign_allows(sign, weight):
                 raise self.error(
                     body, "weight", f"{path}.weight", f"fixed weight {weight:g} contradicts the declared sign '{sign}'"
@@ -473,10 +527,12 @@ class _Reader:
         if isinstance(raw, str):
             kind = self.choice(body, "map", path, tuple(m for m in MAPS if m not in ("first", "pairs")))
             index_map = IndexMap(kind)
-        elif isinstance(raw, Mapping) and len(raw) == 1 and next(iter(raw)) in ("first", "pairs"):
+        elif isinstance(raw, Mapping) and len(raw) == 1 and next(iter(raw)) in ("first", "pairs", "contacts"):
             kind = next(iter(raw))
             if kind == "first":
                 index_map = IndexMap("first", count=self.count(raw, "first", key, constants))
+            elif kind == "contacts":
+                index_map = self.contacts(raw, key, pre, post)
             else:
                 pairs = self.value(
                     raw,
@@ -492,12 +548,42 @@ class _Reader:
                 index_map = IndexMap("pairs", pairs=tuple((int(a), int(b)) for a, b in pairs))
         else:
             raise self.error(
-                body, "map", key, f"expected one of {', '.join(MAPS[:5])}, {{first: k}} or {{pairs: [[i, j], ...]}}, got {raw!r}"
+                body, "map", key, f"expected one of {', '.join(MAPS[:5])}, {{first: k}}, {{pairs: [[i, j], ...]}} or "
+                f"{{contacts: [[pre cell, post cell, count], ...]}}, got {raw!r}"
             )
         problem = _map_problem(index_map, pre, post)
         if problem:
             raise self.error(body, "map", key, problem)
         return index_map
+
+    def contacts(self, raw: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass) -> IndexMap:
+        """Cell-to-cell contacts from data, each with its synapse count: the units they fall in connect, their
+        counts summed into a fixed factor on the synapse's weight."""
+        key = f"{path}.contacts"
+        for cls in (pre, post):
+            if not cls.cells:
+                raise self.error(raw, "contacts", key, f"map 'contacts' connects cells, but '{cls.name}' has none",
+                                 "list the class's cells under 'cells'")
+        entries = raw["contacts"]
+        if not isinstance(entries, list) or not entries:
+            raise self.error(raw, "contacts", key,
+                             f"expected a non-empty list of [pre cell, post cell, count], got {_got(entries)}")
+        pre_cells, post_cells = (dict(c.cells) for c in (pre, post))
+        out: list[tuple[str, str, float]] = []
+        seen: set[tuple[str, str]] = set()
+        for k, entry in enumerate(entries):
+            where = f"{key}[{k}]"
+            if not (isinstance(entry, list) and len(entry) == 3 and _is_number(entry[2]) and entry[2] > 0):
+                raise self.error(entries, k, where, f"expected [pre cell, post cell, count > 0], got {_got(entry)}")
+            a, b = (self.cell_name(entries, k, where, c) for c in entry[:2])
+            for cell, cells, cls in ((a, pre_cells, pre), (b, post_cells, post)):
+                if cell not in cells:
+                    raise self.error(entries, k, where, f"'{cell}' is not a cell of '{cls.name}'", did_you_mean(cell, cells))
+            if (a, b) in seen:
+                raise self.error(entries, k, where, f"contact {a} -> {b} is listed twice")
+            seen.add((a, b))
+            out.append((a, b, float(entry[2])))
+        return IndexMap("contacts", contacts=tuple(out))
 
     def warn_unused(self, circuit: Circuit) -> None:
         used_pre = {s.pre for s in circuit.synapses}
@@ -539,6 +625,9 @@ def _map_problem(index_map: IndexMap, pre: NeuronClass, post: NeuronClass) -> st
         return (f"map 'first' links a single neuron with the first joints of a per-joint class, but '{pre.name}' and "
                 f"'{post.name}' are both {per[pre.per_joint]}" + ("; use 'pairs'" if pre.per_joint else "; use 'all'"))
     if kind == "pairs":
+        many = [c.name for c in (pre, post) if not c.per_joint and len(c.cells) > 1]
+        if many:
+            return f"map 'pairs' indexes joints, but '{many[0]}' has one unit per cell; use 'contacts'"
         for a, b in index_map.pairs:
             if (not pre.per_joint and a not in (0, -1)) or (not post.per_joint and b not in (0, -1)):
                 return f"pair [{a}, {b}] indexes a single neuron with something other than 0"

@@ -191,6 +191,10 @@ class CircuitModule(nn.Module):
         self._constrained = any(p.sign != "unsigned" for p in plan.parameters)
         self.register_buffer("zero", torch.zeros(1))
         self.register_buffer("fixed", torch.tensor(plan.fixed, dtype=torch.float32))
+        # Scaled parameters (a weight from data: synapse count x a learnable strength) come after the fixed values.
+        self._scaled = bool(plan.scaled)
+        self.register_buffer("scaled_index", torch.tensor([k for k, _ in plan.scaled], dtype=torch.long), persistent=False)
+        self.register_buffer("scaled_factor", torch.tensor([f for _, f in plan.scaled], dtype=torch.float32), persistent=False)
         self._weights_cache: tuple[Tensor, list[Tensor]] | None = None
         self._shared_weights: list[Tensor] | None = None  # inside `shared_weights()`
         self._population_cache: tuple[Tensor, int, list[Tensor]] | None = None
@@ -583,8 +587,17 @@ class CircuitModule(nn.Module):
         finally:
             self._shared_weights = None
 
+    def values(self, w: Tensor) -> Tensor:
+        """What the slots index: [0, w, fixed values, scaled parameters], along the last axis of `w`
+        (the constrained weights, or a population of them)."""
+        lead = w.shape[:-1]
+        pieces = [self.zero.expand(*lead, 1), w, self.fixed.expand(*lead, -1)]
+        if self._scaled:
+            pieces.append(w.index_select(-1, self.scaled_index) * self.scaled_factor)
+        return torch.cat(pieces, dim=-1)
+
     def _build_weights(self) -> list[Tensor]:
-        values = torch.cat([self.zero, self.weights(), self.fixed])
+        values = self.values(self.weights())
         parts = self._per_layer(values.index_select(0, self.slots))
         out = []
         for layer, entries in zip(self._layers, parts, strict=False):
@@ -610,7 +623,7 @@ class CircuitModule(nn.Module):
         if not torch.is_grad_enabled() and cache is not None and cache[0] is theta and cache[1] == theta._version:
             return cache[2]
         w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
-        values = torch.cat([self.zero.expand(len(theta), 1), w, self.fixed.expand(len(theta), -1)], dim=1)
+        values = self.values(w)
         built = self._per_layer(values[:, self.slots])
         if self._state_layout is not None:
             built = built[: len(self._layers)] + list(self._dynamics_tensors(built[len(self._layers):]))

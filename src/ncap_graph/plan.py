@@ -103,6 +103,7 @@ class Plan:
     dynamics: Dynamics | None = None  # None: a memoryless circuit
     node_parameter: dict[str, str] = field(default_factory=dict)  # stateful neuron -> its learnable tau
     gap_parameter: dict[int, str] = field(default_factory=dict)  # index into graph.graph["gap_junctions"] -> parameter
+    scaled: list[tuple[int, float]] = field(default_factory=list)  # (parameter index, factor): slots after `fixed`
 
 
 def make_plan(
@@ -185,10 +186,26 @@ def make_plan(
         return [last[o] if o in last else last[f"{o}@{n_layers}"] for o in nodes]
 
     plan = Plan(inputs, layers, parameters, fixed, outputs, rows(outputs), edge_parameter,
-                node_parameter=values.node_parameter, gap_parameter=values.gap_parameter)
+                node_parameter=values.node_parameter, gap_parameter=values.gap_parameter, scaled=values.scaled)
     if stateful:
         plan.dynamics = _dynamics(circuit, full, graph, inputs, values, rows, sort_key)
+    _place_scaled(plan)
     return plan
+
+
+def _place_scaled(plan: Plan) -> None:
+    """Point the scaled parameters' placeholder slots past the fixed values, where the module puts them."""
+    if not plan.scaled:
+        return
+    first = 1 + len(plan.parameters) + len(plan.fixed)
+
+    def place(slots: list[int]) -> list[int]:
+        return [first - 1 - s if s < 0 else s for s in slots]
+
+    for layer in plan.layers:
+        layer.slots = place(layer.slots)
+    if plan.dynamics is not None:
+        plan.dynamics.gap_slots = place(plan.dynamics.gap_slots)
 
 
 def within_step_graph(graph: nx.DiGraph) -> tuple[nx.DiGraph, set[str]]:
@@ -276,6 +293,7 @@ class _Values:
     node_slot: dict[str, int] = field(default_factory=dict)  # stateful neuron -> its tau's slot
     gap_parameter: dict[int, str] = field(default_factory=dict)
     gap_slot: list[int] = field(default_factory=list)  # per gap junction
+    scaled: list[tuple[int, float]] = field(default_factory=list)  # (parameter index, factor), slots -1, -2, ... until placed
 
 
 def _parameters(
@@ -327,17 +345,23 @@ def _parameters(
         parameters.append(ParameterSpec(name, group.name, sign, _init_value(group, constrained, init, generator), readers[name]))
     slot_of = {p.name: 1 + k for k, p in enumerate(parameters)}
     fixed: list[float] = []
+    scaled: dict[tuple[int, float], int] = {}
 
-    def slot(parameter: str | None, value: float | None) -> int:
-        if parameter is not None:
+    def slot(parameter: str | None, value: float | None, scale: float = 1.0) -> int:
+        """A value's slot; a scaled parameter's is a placeholder (-1, -2, ...) until the fixed values are all known."""
+        if parameter is None:
+            fixed.append(float(value) * scale if scale != 1.0 else float(value))
+            return len(parameters) + len(fixed)
+        if scale == 1.0:
             return slot_of[parameter]
-        fixed.append(float(value))
-        return len(parameters) + len(fixed)
+        return scaled.setdefault((slot_of[parameter] - 1, scale), -1 - len(scaled))
 
-    edge_slot = {(u, v): slot(edge_parameter.get(data.get("origin", (u, v))), data["weight"]) for u, v, data in edges}
+    edge_slot = {(u, v): slot(edge_parameter.get(data.get("origin", (u, v))), data["weight"], data["scale"])
+                 for u, v, data in edges}
     node_slot = {n: slot(node_parameter.get(n), t) for n, t in taus}
-    gap_slot = [slot(gap_parameter.get(k), g["weight"]) for k, g in enumerate(gaps)]
-    return _Values(parameters, fixed, edge_parameter, edge_slot, node_parameter, node_slot, gap_parameter, gap_slot)
+    gap_slot = [slot(gap_parameter.get(k), g["weight"], g["scale"]) for k, g in enumerate(gaps)]
+    return _Values(parameters, fixed, edge_parameter, edge_slot, node_parameter, node_slot, gap_parameter, gap_slot,
+                   list(scaled))
 
 
 def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: list[InputSpec], values: _Values,

@@ -15,7 +15,7 @@ import yaml
 Role = Literal["input", "hidden", "output"]
 Sign = Literal["excitatory", "inhibitory", "unsigned", "positive"]
 SourceKind = Literal["joint_angle", "oscillator", "control"]
-MapKind = Literal["same", "previous", "next", "head", "first", "all", "pairs"]
+MapKind = Literal["same", "previous", "next", "head", "first", "all", "pairs", "contacts"]
 
 ROLES: tuple[str, ...] = ("input", "hidden", "output")
 SIGNS: tuple[str, ...] = ("excitatory", "inhibitory", "unsigned", "positive")
@@ -24,7 +24,7 @@ SYNAPSE_SIGNS: tuple[str, ...] = ("excitatory", "inhibitory", "unsigned")
 SYNAPSE_KINDS: tuple[str, ...] = ("chemical", "electrical")
 METHODS: tuple[str, ...] = ("exponential", "euler")
 SOURCES: tuple[str, ...] = ("joint_angle", "oscillator", "control")
-MAPS: tuple[str, ...] = ("same", "previous", "next", "head", "first", "all", "pairs")
+MAPS: tuple[str, ...] = ("same", "previous", "next", "head", "first", "all", "pairs", "contacts")
 SIDES: tuple[str, ...] = ("dorsal", "ventral")
 # Activations that are clamps run as one fused clamp per layer; the others are applied by mask.
 CLAMP_ACTIVATIONS: dict[str, tuple[float, float]] = {
@@ -62,6 +62,9 @@ class NeuronClass:
     doc: str = ""
     tau: float | str | None = None  # stateful: a time constant in seconds, or a positive group's name
     rest: float = 0.0  # stateful: the resting level v_rest
+    # Cells from data: (name, body position in [0, 1] head to tail, for a per-joint class; else None).
+    # A per-joint class bins its cells to joints by position; a single class has one unit per cell.
+    cells: tuple[tuple[str, float | None], ...] = ()
     line: int | None = field(default=None, compare=False)
 
     @property
@@ -114,6 +117,7 @@ class IndexMap:
     kind: MapKind
     count: Count | None = None  # "first": how many joints
     pairs: tuple[tuple[int, int], ...] = ()  # "pairs": explicit (pre index, post index)
+    contacts: tuple[tuple[str, str, float], ...] = ()  # "contacts": (pre cell, post cell, synapse count) from data
 
 
 @dataclass(frozen=True)
@@ -212,7 +216,14 @@ def _neuron_dict(n: NeuronClass) -> dict[str, Any]:
         if n.rest:
             d["rest"] = n.rest
     d.update(_compact({"module": n.module, "side": n.side, "label": n.label, "doc": n.doc}))
+    if n.cells:
+        d["cells"] = {c: p for c, p in n.cells} if n.per_joint else [c for c, _ in n.cells]
     return d
+
+
+def _plain(x: float) -> float | int:
+    """A count as written: 3, not 3.0."""
+    return int(x) if float(x).is_integer() else x
 
 
 def _group_dict(g: Group) -> dict[str, Any]:
@@ -232,6 +243,8 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
         d["map"] = {"first": s.map.count}
     elif s.map.kind == "pairs":
         d["map"] = {"pairs": [list(p) for p in s.map.pairs]}
+    elif s.map.kind == "contacts":
+        d["map"] = {"contacts": [[a, b, _plain(n)] for a, b, n in s.map.contacts]}
     else:
         d["map"] = s.map.kind
     if s.group is not None:
