@@ -4,8 +4,9 @@ It reads only the instanced graph (nodes, edges, gap junctions) and parameter va
 or the module's index maps, and evaluates one neuron at a time in numpy float64: slow and readable. Semantics,
 as the language reference states them: per substep, every memoryless neuron is evaluated in order from the
 held inputs, the stateful neurons' outputs f(v) at the start of the substep and the delayed values; then every
-stateful neuron integrates tau dv/dt = -v + rest + chemical input + gap current over dt. The outputs of a control
-step are the last substep's values; a synapse delayed by k steps reads its pre neuron's value from k control
+stateful neuron integrates tau dv/dt = -v + rest + chemical input + gap current over dt, its own leak and
+conductance exactly (exponential Euler) or explicitly (Euler), its inputs and its neighbours' states held. The
+outputs of a control step are the last substep's values; a synapse delayed by k steps reads its pre neuron's value from k control
 steps before (0 before the first).
 """
 
@@ -69,15 +70,19 @@ class Interpreter:
                 data = self.graph.nodes[node]
                 value[node] = ACTIVATIONS[data["activation"]](data["bias"] + self.chemical_input(node, value))
             drive = {n: self.graph.nodes[n]["rest"] + self.chemical_input(n, value) for n in self.stateful}
+            conductance = dict.fromkeys(self.stateful, 0.0)
             for junction in self.graph.graph["gap_junctions"]:
                 g = self.weight(junction)
                 a, b = junction["a"], junction["b"]
-                drive[a] += g * (self.v[b] - self.v[a])
-                drive[b] += g * (self.v[a] - self.v[b])
+                drive[a] += g * self.v[b]
+                drive[b] += g * self.v[a]
+                conductance[a] += g
+                conductance[b] += g
             for node in self.stateful:
-                rate = self.dt / max(self.tau(node), 1e-6)
+                # tau dv/dt = drive - (1 + g) v: a leak of rate (1 + g) / tau towards drive / (1 + g)
+                rate = self.dt / max(self.tau(node), 1e-6) * (1 + conductance[node])
                 alpha = rate if self.method == "euler" else 1.0 - math.exp(-rate)
-                self.v[node] += alpha * (drive[node] - self.v[node])
+                self.v[node] += alpha * (drive[node] / (1 + conductance[node]) - self.v[node])
         self.past.insert(0, value)
         return [value[o] for o in self.outputs]
 

@@ -292,10 +292,17 @@ def test_a_stability_warning_names_the_neuron_class():
     assert message.startswith("leaky.yaml:6: neurons.v: the integration step may be unstable")
     assert "dt / tau = 2.5" in message and "substeps" in message
     assert compile_circuit(load_circuit_text(text.replace("euler", "exponential"), "leaky.yaml"), joints=1).warnings == []
-    gap = text.replace("euler", "exponential").replace("tau: 0.04", "tau: 0.04}\n  w: {role: hidden, tau: 0.04").replace(
-        "  - {from: x, to: v, weight: 1}", "  - {from: x, to: v, weight: 1}\n  - {from: v, to: w, kind: electrical, weight: 5}")
-    coupled = compile_circuit(load_circuit_text(gap, "leaky.yaml"), joints=1).warnings
-    assert [m.split(": ")[1] for m in coupled] == ["neurons.v", "neurons.w"] and all("gap conductance 5" in m for m in coupled)
+    # dt / tau = 0.06 is stable alone; a conductance of 20 makes the explicit step diverge, never the exponential one
+    gap = LEAKY.replace("SUBSTEPS", "1").replace("tau: 0.5", "tau: 0.5}\n  w: {role: hidden, tau: 0.5").replace(
+        "  - {from: x, to: v, weight: 1}", "  - {from: x, to: v, weight: 1}\n  - {from: v, to: w, kind: electrical, weight: 20}")
+    coupled = compile_circuit(load_circuit_text(gap.replace("METHOD", "euler"), "leaky.yaml"), joints=1).warnings
+    assert [m.split(": ")[1] for m in coupled] == ["neurons.v", "neurons.w"] and all("gap conductance 20" in m for m in coupled)
+    exponential = compile_circuit(load_circuit_text(gap.replace("METHOD", "exponential"), "leaky.yaml"), joints=1)
+    assert exponential.warnings == []
+    state = exponential.module.initial_state(1)
+    for _ in range(200):
+        _, state = exponential.module.step(torch.ones(1, 1), state)
+    assert state.abs().max() <= 1.25  # v and w settle between 0 and v's rest + input
 
 
 def test_gradients_flow_through_time_into_tau_and_conductances():

@@ -14,7 +14,7 @@ import torch
 from .errors import CircuitError, CircuitWarning, Location
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .loader import load_circuit
-from .module import TAU_FLOOR, CircuitModule, Execution, step_fraction
+from .module import TAU_FLOOR, CircuitModule, Execution
 from .plan import Init, Plan, make_plan
 from .spec import Circuit
 
@@ -123,32 +123,31 @@ def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
 
 
 def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: CircuitModule) -> None:
-    """Warn, per neuron class, where a substep may diverge at the initial values. The update v += alpha (I - v) with gap
-    junctions of total conductance g into a neuron is stable if alpha (1 + 2 g) < 2 (Gershgorin's bound), where
-    alpha = dt / tau (explicit Euler) or 1 - exp(-dt / tau) < 1 (exponential Euler, whose leak alone is always stable)."""
+    """Warn, per neuron class, where an explicit Euler substep may diverge at the initial values. With gap junctions
+    of total conductance g into a neuron, the step is stable if dt / tau (1 + 2 g) < 2 (Gershgorin's bound); the
+    exponential step is stable for any dt / tau and g (see `CircuitModule._dynamics_tensors`)."""
     dyn = plan.dynamics
+    integration = dyn.integration
+    if integration.method != "euler":
+        return
     with torch.no_grad():
         values = module.values(module.weights()).double()
-    integration = dyn.integration
     dt = integration.timestep / integration.substeps
-    rate = dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)
-    alpha = step_fraction(rate, integration.method == "euler").tolist()
-    rate = rate.tolist()
+    rate = (dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)).tolist()
     conductance = [0.0] * len(dyn.units)
     for row, slot in zip(dyn.gap_rows, dyn.gap_slots, strict=True):
         conductance[row] += float(values[slot])
     worst: dict[str, tuple[float, str]] = {}
     for k, unit in enumerate(dyn.units):
-        factor = alpha[k] * (1 + 2 * conductance[k])
+        factor = rate[k] * (1 + 2 * conductance[k])
         cls = graph.nodes[unit]["cls"]
         if factor >= 2 and factor > worst.get(cls, (0.0, ""))[0]:
             worst[cls] = (factor, f"{unit}: dt / tau = {rate[k]:.3g}, gap conductance {conductance[k]:.3g}")
     for cls, (factor, detail) in worst.items():
         warnings.warn(CircuitWarning(
             f"{Location(circuit.file, circuit.neuron(cls).line, f'neurons.{cls}')}: the integration step may be unstable "
-            f"({detail}; alpha (1 + 2 g) = {factor:.3g} >= 2 with dt = {dt:g} s, method {integration.method})"
-            + (" (raise integration.substeps, or use method: exponential)" if integration.method == "euler"
-               else " (raise integration.substeps or lower the conductance)")), stacklevel=2)
+            f"({detail}; dt / tau (1 + 2 g) = {factor:.3g} >= 2 with dt = {dt:g} s, method euler) "
+            "(raise integration.substeps, or use method: exponential)"), stacklevel=2)
 
 
 def set_weights(module: CircuitModule, values: Mapping[str, float | torch.Tensor]) -> None:

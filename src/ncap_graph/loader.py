@@ -639,7 +639,8 @@ def _check_instances(circuit: Circuit) -> None:
     from .instance import check_graph, instantiate
 
     joints = 3 + max((max(abs(a), abs(b)) for s in circuit.synapses for a, b in s.map.pairs), default=0)
-    joints = max([joints] + [v + 1 for _, v in circuit.constants])
+    counts = {s.map.count for s in circuit.synapses if s.map.kind == "first"}  # a joint count: check one joint more
+    joints = max([joints] + [v + 1 for name, v in circuit.constants if name in counts])
     graph = instantiate(circuit, joints=joints)
     check_graph(circuit, graph, unreachable="error")
 

@@ -1,7 +1,8 @@
 """The compiled torch module: a few batched matrix products, no Python loop over joints or synapses.
 
-Weights: every layer's matrix is `values[index_map]` with `values = [0, w, fixed]`, where
-`w` is the learnable vector `theta` after the sign clamp. Index 0 (a constant zero) is the mask:
+Weights: every layer's matrix is `values[index_map]` with `values = [0, w, fixed, scaled]`, where
+`w` is the learnable vector `theta` after the sign clamp and `scaled` the parameters that a fixed factor
+multiplies (a synapse count from data). Index 0 (a constant zero) is the mask:
 entries with no synapse point at it, so sign constraints, weight sharing and sparsity are all
 one gather (of all layers' index maps at once). Activations are kept feature-major (units x
 batch), which makes each activation a contiguous row range and lets CSR layers multiply without
@@ -11,9 +12,9 @@ A stateful circuit carries a state per sample, (batch, state_size): the leaky ne
 history its delayed synapses read. `step` maps (inputs, state) to (outputs, state) for training code;
 `forward` and `run` keep the state inside, as they keep the step counter, until `reset()`. Each substep
 is one pass through the layers with layer 0 = [inputs, f(v), delayed values], then one product for
-the gap junctions and one update v += alpha (drive + rest + gap current - v) for every leaky neuron
-(alpha = 1 - exp(-dt / tau), exponential Euler; or dt / tau, explicit Euler). Time constants and
-conductances are read through the same gather as the weights.
+the gap junctions and one update v += alpha ((drive + G v) / (1 + g) - v) for every leaky neuron of total
+gap conductance g (alpha = 1 - exp(-dt (1 + g) / tau), exponential Euler; or dt (1 + g) / tau, explicit
+Euler). Time constants and conductances are read through the same gather as the weights.
 """
 
 from __future__ import annotations
@@ -362,10 +363,8 @@ class CircuitModule(nn.Module):
                 layer0 = pieces
             y = self._feed(layer0, weights, theta is not None, trace if substep == layout.substeps - 1 else None)
             drive = self._take(y, "drive_rows")  # rest included: the drive rows' bias
-            if gap is not None:
-                drive = self._add_gap_current(drive, gap, v)
-            if gap_scale is not None:  # CSR gap junctions: the conductance to the neuron's own v is in the rate
-                drive = drive * gap_scale
+            if gap is not None:  # the conductance to the neuron's own v is in alpha (see `_dynamics_tensors`)
+                drive = self._add_gap_current(drive, gap, v) * gap_scale
             v = torch.lerp(v, drive, alpha)  # v + alpha (drive - v)
         outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
@@ -395,22 +394,23 @@ class CircuitModule(nn.Module):
 
     @staticmethod
     def _add_gap_current(drive: Tensor, gap: Tensor, v: Tensor) -> Tensor:
-        """drive + the gap matrix times v: dense G - diag(G 1) (per sample for a population), or CSR G alone."""
+        """drive + G v: G dense (per sample for a population) or CSR."""
         if gap.dim() == 3:
             return drive + torch.bmm(gap, v.T.unsqueeze(-1)).squeeze(-1).T
         return torch.addmm(drive, gap, v)
 
     def _dynamics_tensors(self, entries: list[Tensor]) -> tuple[Tensor, Tensor | None, Tensor | None]:
-        """alpha (n, 1) or per sample (n, B), the gap junctions' matrix, and for CSR gap junctions a scale.
+        """alpha (n, 1) or per sample (n, B), the gap junctions' matrix G, and 1 / (1 + s) for s = G 1.
 
-        Dense: the matrix is G - diag(G 1), so drive + matrix v is the whole input. CSR: the matrix is G, and with
-        s = G 1 the update v + alpha (drive + G v - s v - v) is lerp(v, (drive + G v) / (1 + s), alpha (1 + s)):
-        two passes over the state fewer than subtracting s v."""
+        With gap junctions, tau dv/dt = drive + G v - (1 + s) v: a leak of rate (1 + s) / tau towards
+        (drive + G v) / (1 + s). The update is lerp(v, (drive + G v) / (1 + s), alpha) with alpha the step fraction
+        of dt (1 + s) / tau: explicit Euler exactly, and for exponential Euler exact in the neuron's own leak and
+        conductance with its inputs and neighbours held, which keeps it stable for any conductance."""
         layout = self._state_layout
-        alpha = step_fraction(layout.dt / entries[0].clamp_min(TAU_FLOOR), layout.euler)
-        alpha = alpha.reshape(-1, 1) if alpha.dim() == 1 else alpha.T
+        rate = layout.dt / entries[0].clamp_min(TAU_FLOOR)
+        rate = rate.reshape(-1, 1) if rate.dim() == 1 else rate.T
         if layout.gap == "none":
-            return alpha, None, None
+            return step_fraction(rate, layout.euler), None, None
         g = entries[1]
         n = layout.units
         if layout.gap == "sparse":
@@ -418,9 +418,11 @@ class CircuitModule(nn.Module):
                 warnings.simplefilter("ignore", UserWarning)
                 matrix = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, g, (n, n), check_invariants=False)
             row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g).reshape(n, 1)
-            return alpha * (1 + row_sum), matrix, 1 / (1 + row_sum)
-        g = g.unflatten(-1, (n, n))
-        return alpha, g - torch.diag_embed(g.sum(-1)), None
+        else:
+            matrix = g.unflatten(-1, (n, n))
+            row_sum = matrix.sum(-1)
+            row_sum = row_sum.reshape(n, 1) if row_sum.dim() == 1 else row_sum.T
+        return step_fraction(rate * (1 + row_sum), layout.euler), matrix, 1 / (1 + row_sum)
 
     # ----------------------------------------------------------------------------------------
     # forward

@@ -1,0 +1,348 @@
+"""From published wiring to a circuit file: select cells, group them into classes, sign their synapses, lay them
+along the body, and write YAML in the circuit language with its provenance.
+
+The rules, each configurable:
+- Classes: an ordered list of regular expressions whose named group `class` names a cell's class; a rule with an
+  `index` group marks cells that repeat along the body (VB01..VB11, MDL01..MDL24), which become `per: joint`
+  classes. A cell that no rule matches loses a final L or R when its mirror cell exists (AVBL, AVBR -> AVB), else
+  is a class of its own. Cells of a single class are one unit each.
+- Body positions (per-joint classes, head 0 to tail 1): a muscle's from its index (of 24); a motor neuron's the
+  count-weighted mean index of the body-wall muscles it synapses onto, else its rank in its class. The selected
+  neurons' span of the body is stretched over the swimmer's joints, so the body models what the circuit drives.
+- Sharing: one learnable strength per (pre class, post class, synapse kind), times the synapse count from data
+  (`contacts`), as flyvis shares per cell-type pair; or `fixed` weights (count x sign x strength) with only the
+  time constants learnable. Per-unit parameters are the compile-time ablation (`--no-weight-sharing`).
+- Signs: from the presynaptic cell's transmitters through a table (GABA inhibitory; acetylcholine and glutamate
+  excitatory), with per-class-pair overrides; a cell whose transmitters are unknown or disagree gives unsigned
+  synapses, counted in a warning. Receptor-level polarity is not in the data: this is an approximation.
+- The swimmer body: body-wall muscles MDL/MDR (dorsal) and MVL/MVR (ventral) become classes `MD` and `MV` per
+  joint, torque = MD - MV; NCAP's proprioception (each joint's stretch onto the next joint's B-type motor neurons)
+  and head oscillators; tonically driven command cells (rest 1).
+"""
+
+from __future__ import annotations
+
+import fnmatch
+import re
+import warnings
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import yaml
+
+from .connectome import Connectome
+from .errors import CircuitError, CircuitWarning, Location, did_you_mean
+
+DEFAULT_RULES: tuple[str, ...] = (
+    r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail
+    r"^(?P<class>M[DV])[LR](?P<index>\d+)$",  # body-wall muscles: dorsal / ventral, left and right, 24 along the body
+)
+DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitatory", "Glutamate": "excitatory"}
+MUSCLES_PER_ROW = 24
+MUSCLE_CLASSES = {"MD": "dorsal", "MV": "ventral"}
+MOTOR_CIRCUIT = ("AS", "DA", "DB", "DD", "VA", "VB", "VD", "AVA", "AVB")  # classes: the ventral-cord motor circuit
+
+
+@dataclass
+class ImportOptions:
+    cells: Sequence[str] = MOTOR_CIRCUIT  # glob patterns on cell or class names
+    exclude: Sequence[str] = ()
+    rules: Sequence[str] = DEFAULT_RULES
+    sharing: str = "class"  # "class" | "fixed"
+    signs: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_SIGNS))  # transmitter -> sign
+    pair_signs: Mapping[tuple[str, str], str] = field(default_factory=dict)  # (pre class, post class) -> sign
+    learn_signs: bool = False  # every chemical group unsigned: the signs are learnt, not taken from data
+    gap_junctions: bool = True
+    drive: Sequence[str] = ("AVB",)  # classes at rest 1
+    proprioception: Mapping[str, str] = field(default_factory=lambda: {"DB": "dorsal", "VB": "ventral"})
+    oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
+    tau: float = 0.1  # initial time constant of every neuron class, s
+    strength: float = 1.0  # a contact's initial weight, in units of 1 / the group's mean count
+    name: str = ""
+
+
+@dataclass
+class _Cell:
+    name: str
+    cls: str
+    index: int | None  # along the body, from a rule's `index` group
+    muscle: bool
+
+
+def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str, int | None]]:
+    """Each cell's (class, index along the body or None)."""
+    compiled = []
+    for rule in rules:
+        try:
+            pattern = re.compile(rule)
+        except re.error as error:
+            raise CircuitError(Location(None, None, "class rule"), f"'{rule}' is not a regular expression: {error}") from None
+        if "class" not in pattern.groupindex:
+            raise CircuitError(Location(None, None, "class rule"), f"'{rule}' has no (?P<class>...) group")
+        compiled.append(pattern)
+    names = set(cells)
+    out: dict[str, tuple[str, int | None]] = {}
+    for cell in cells:
+        match = next((m for m in (p.match(cell) for p in compiled) if m), None)
+        if match is not None:
+            index = match.groupdict().get("index")
+            out[cell] = (match.group("class"), int(index) if index else None)
+        elif cell[-1:] in ("L", "R") and cell[:-1] + {"L": "R", "R": "L"}[cell[-1]] in names:
+            out[cell] = (cell[:-1], None)
+        else:
+            out[cell] = (cell, None)
+    return out
+
+
+def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
+    """The circuit file's text: YAML in the circuit language, with its provenance in comments and fields."""
+    classes = classify(connectome.cells, options.rules)
+    selected = _select(connectome, classes, options)
+    cells = {c: _Cell(c, *classes[c], muscle=classes[c][0] in MUSCLE_CLASSES) for c in selected}
+    cells.update({c: _Cell(c, *classes[c], muscle=True) for c in connectome.cells if classes[c][0] in MUSCLE_CLASSES})
+    missing = [m for m in MUSCLE_CLASSES if not any(c.cls == m for c in cells.values())]
+    if missing:
+        raise CircuitError(Location(None, None, "dataset"), f"the dataset has no body-wall muscles of class '{missing[0]}'",
+                           "the swimmer body needs dorsal and ventral muscles (MDL/MDR, MVL/MVR 01-24)")
+    by_class: dict[str, list[_Cell]] = {}
+    for cell in cells.values():
+        by_class.setdefault(cell.cls, []).append(cell)
+    for name in by_class:
+        if not re.match(r"^[A-Za-z_][A-Za-z0-9_]*$", name) or name in _BODY_NAMES:
+            raise CircuitError(Location(None, None, "class rule"), f"class '{name}' is not a usable class name",
+                               "rename it with a class rule; body names " + ", ".join(sorted(_BODY_NAMES)) + " are taken")
+    positions = _positions(connectome, cells, by_class)
+    neurons = [k for k, v in by_class.items() if not v[0].muscle]
+    for option, names in (("drive", options.drive), ("proprioception", list(options.proprioception))):
+        for name in names:
+            if name not in neurons:
+                raise CircuitError(Location(None, None, option), f"'{name}' is not a selected neuron class",
+                                   did_you_mean(name, neurons))
+            if option == "proprioception" and any(c.index is None for c in by_class[name]):
+                raise CircuitError(Location(None, None, option), f"'{name}' does not repeat along the body",
+                                   "proprioception reaches a per-joint class (one whose class rule captures an index)")
+    return _Writer(connectome, options, cells, by_class, positions).text()
+
+
+_BODY_NAMES = {"q", "q_d", "q_v", "osc_d", "osc_v", "torque"}
+
+
+def _select(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]], options: ImportOptions) -> list[str]:
+    """The cells whose name or class matches a pattern of `cells` and none of `exclude`; a pattern matching
+    nothing is an error (a typo would otherwise drop cells silently)."""
+    def matches(pattern: str, cell: str) -> bool:
+        return fnmatch.fnmatchcase(cell, pattern) or fnmatch.fnmatchcase(classes[cell][0], pattern)
+
+    for option, patterns in (("cells", options.cells), ("exclude", options.exclude)):
+        for pattern in patterns:
+            if not any(matches(pattern, c) for c in connectome.cells):
+                raise CircuitError(Location(None, None, option), f"'{pattern}' matches no cell of {connectome.source}",
+                                   did_you_mean(pattern, connectome.cells))
+    chosen = [c for c in connectome.cells if any(matches(p, c) for p in options.cells)
+              and not any(matches(p, c) for p in options.exclude) and classes[c][0] not in MUSCLE_CLASSES]
+    if not chosen:
+        raise CircuitError(Location(None, None, "cells"), "the selection holds no neuron",
+                           "name cells or classes, e.g. 'VB*,DB*' (muscles are added for the body)")
+    return chosen
+
+
+def _positions(connectome: Connectome, cells: Mapping[str, _Cell], by_class: Mapping[str, list[_Cell]]) -> dict[str, float]:
+    """Body positions of the cells of per-joint classes, head 0 to tail 1 (see the module docstring)."""
+    raw: dict[str, float] = {}
+    muscle_at = {c.name: c.index - 0.5 for c in cells.values() if c.muscle and c.index is not None}
+    for members in by_class.values():
+        indexed = sorted((c for c in members if c.index is not None), key=lambda c: c.index)
+        for rank, cell in enumerate(indexed):
+            if cell.muscle:
+                raw[cell.name] = muscle_at[cell.name]
+                continue
+            innervated = [(muscle_at[m], n) for (pre, m), n in connectome.chemical.items() if pre == cell.name and m in muscle_at]
+            total = sum(n for _, n in innervated)
+            raw[cell.name] = (sum(p * n for p, n in innervated) / total if total
+                              else (rank + 0.5) / len(indexed) * MUSCLES_PER_ROW)
+    neurons = [raw[c] for c in raw if not cells[c].muscle] or list(raw.values())
+    low, high = min(neurons), max(neurons)
+    span = high - low or float(MUSCLES_PER_ROW)
+    return {c: round(min(max((p - low) / span, 0.0), 1.0), 3) for c, p in raw.items()}
+
+
+class _Writer:
+    """Builds the circuit's YAML data and text."""
+
+    def __init__(self, connectome: Connectome, options: ImportOptions, cells: Mapping[str, _Cell],
+                 by_class: Mapping[str, list[_Cell]], positions: Mapping[str, float]):
+        self.connectome, self.options, self.cells, self.by_class, self.positions = connectome, options, cells, by_class, positions
+        self.per_joint = {name: all(c.index is not None for c in members) for name, members in by_class.items()}
+        self.groups: dict[str, dict[str, Any]] = {}
+        self.synapses: list[dict[str, Any]] = []
+        self.unknown: set[str] = set()  # presynaptic cells without a usable transmitter sign
+        self.dropped: dict[str, int] = {"gap junctions onto muscles": 0}
+
+    def text(self) -> str:
+        neurons = self.neurons()
+        self.data_synapses()
+        self.body_synapses()
+        if self.unknown:
+            warnings.warn(CircuitWarning(
+                f"{len(self.unknown)} presynaptic cells have no transmitter sign ({', '.join(sorted(self.unknown)[:8])}"
+                f"{', ...' if len(self.unknown) > 8 else ''}): their synapses are unsigned"), stacklevel=3)
+        data: dict[str, Any] = {
+            "name": self.options.name or "imported",
+            "description": self.description(),
+            "reference": "; ".join(x for x in (self.connectome.citation, self.connectome.transmitter_source) if x),
+            "constants": {"oscillator_period": 60},
+            "modules": {"head_oscillators": {"default": self.options.oscillators,
+                                             "doc": "a square wave drives the first joint's proprioceptive classes"}},
+            "integration": {"timestep": 0.03, "substeps": 1, "method": "exponential"},
+            "neurons": neurons,
+            "groups": self.groups,
+            "synapses": self.synapses,
+        }
+        header = "\n".join(f"# {line}".rstrip() for line in self.header())
+        return header + "\n" + yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=110, allow_unicode=True)
+
+    def header(self) -> list[str]:
+        o, c = self.options, self.connectome
+        from_data = [s for s in self.synapses if isinstance(s.get("map"), dict)]
+        electrical = sum(1 for s in from_data if s.get("kind") == "electrical")
+        return [f"Imported by ncap-import from {c.source}. Edit freely; re-import to refresh from data.",
+                f"selection: {', '.join(o.cells)}" + (f" minus {', '.join(o.exclude)}" if o.exclude else ""),
+                f"{sum(not x.muscle for x in self.cells.values())} neurons and {sum(x.muscle for x in self.cells.values())} "
+                f"muscles in {len(self.by_class)} classes; {len(from_data) - electrical} chemical and {electrical} "
+                "electrical class pairs from data",
+                f"class rules: {'; '.join(o.rules)}; then L/R pairs",
+                f"sharing: {o.sharing}; signs: {'learnt' if o.learn_signs else _table(o.signs)}"]
+
+    def description(self) -> str:
+        o = self.options
+        dropped = ", ".join(f"{n} {what}" for what, n in self.dropped.items() if n) or "nothing"
+        return (f"Wiring from {self.connectome.source}: the cells matching {', '.join(o.cells)}, grouped into classes, "
+                f"their chemical synapses weighted by synapse count x a learnable strength per class pair "
+                f"({o.sharing} sharing) and signed by the presynaptic transmitter "
+                f"({'signs learnt' if o.learn_signs else _table(o.signs)}), gap junctions as conductances "
+                f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau learnable per class), graded; body-wall "
+                f"muscles per joint, torque = MD - MV; NCAP proprioception onto "
+                f"{', '.join(f'{k} ({v})' for k, v in o.proprioception.items())}; tonic drive: {', '.join(o.drive) or 'none'}. "
+                f"Left out: {dropped}.")
+
+    def neurons(self) -> dict[str, Any]:
+        o = self.options
+        out: dict[str, Any] = {
+            "q": {"role": "input", "per": "joint", "source": "joint_angle", "label": "q", "doc": "joint angle / limit"},
+            "osc_d": {"role": "input", "source": "oscillator", "period": "oscillator_period", "phase": "dorsal",
+                      "side": "dorsal", "module": "head_oscillators", "label": "o^d"},
+            "osc_v": {"role": "input", "source": "oscillator", "period": "oscillator_period", "phase": "ventral",
+                      "side": "ventral", "module": "head_oscillators", "label": "o^v"},
+            "q_d": {"role": "hidden", "per": "joint", "activation": "graded", "side": "dorsal", "label": "q^d",
+                    "doc": "dorsal stretch"},
+            "q_v": {"role": "hidden", "per": "joint", "activation": "graded", "side": "ventral", "label": "q^v",
+                    "doc": "ventral stretch"},
+        }
+        for name, members in self.by_class.items():
+            muscle = members[0].muscle
+            body: dict[str, Any] = {"role": "hidden"}
+            if self.per_joint[name]:
+                body["per"] = "joint"
+            body["activation"] = "graded"
+            if not muscle:
+                tau = f"tau_{name}"
+                self.groups[tau] = {"sign": "positive", "init": o.tau, "doc": f"{name}'s time constant, s"}
+                body["tau"] = tau
+                if name in o.drive:
+                    body["rest"] = 1.0
+            side = MUSCLE_CLASSES.get(name) or o.proprioception.get(name)
+            if side:
+                body["side"] = side
+            cells = f"{len(members)} cell{'s' if len(members) > 1 else ''}" + (", tonic drive" if name in o.drive else "")
+            body["doc"] = f"body-wall muscles {'dorsal' if name == 'MD' else 'ventral'}, per joint" if muscle else cells
+            ordered = sorted(members, key=lambda c: (c.index or 0, c.name))
+            body["cells"] = ({c.name: self.positions[c.name] for c in ordered} if self.per_joint[name]
+                             else [c.name for c in ordered])
+            out[name] = body
+        out["torque"] = {"role": "output", "per": "joint", "activation": "identity", "label": "τ",
+                         "doc": "joint torque = dorsal - ventral muscle"}
+        return out
+
+    def data_synapses(self) -> None:
+        """One synapse per (pre class, post class, kind) with the cells' contacts and counts."""
+        chemical: dict[tuple[str, str], list[list[Any]]] = {}
+        for (pre, post), count in self.connectome.chemical.items():
+            if pre in self.cells and post in self.cells and not self.cells[pre].muscle:
+                chemical.setdefault((self.cells[pre].cls, self.cells[post].cls), []).append([pre, post, _plain(count)])
+        for (pre, post), contacts in chemical.items():
+            sign = self.sign(pre, post)
+            self.add(pre, post, "chemical", sign, contacts)
+        if not self.options.gap_junctions:
+            return
+        electrical: dict[tuple[str, str], list[list[Any]]] = {}
+        for (a, b), count in self.connectome.electrical.items():
+            if a not in self.cells or b not in self.cells:
+                continue
+            if self.cells[a].muscle or self.cells[b].muscle:  # muscles are memoryless here: no state to couple
+                self.dropped["gap junctions onto muscles"] += 1
+                continue
+            pair = tuple(sorted((self.cells[a].cls, self.cells[b].cls)))
+            first, second = (a, b) if self.cells[a].cls == pair[0] else (b, a)
+            electrical.setdefault(pair, []).append([first, second, _plain(count)])
+        for (pre, post), contacts in electrical.items():
+            self.add(pre, post, "electrical", "positive", contacts)
+
+    def sign(self, pre: str, post: str) -> str:
+        if self.options.learn_signs:
+            return "unsigned"
+        if (pre, post) in self.options.pair_signs:
+            return self.options.pair_signs[pre, post]
+        signs = set()
+        for cell in self.by_class[pre]:
+            given = {s for (a, _), s in self.connectome.signs.items() if a == cell.name}
+            found = given or {self.options.signs.get(t, "unsigned") for t in self.connectome.transmitters.get(cell.name, ())}
+            if len(found) != 1 or "unsigned" in found:
+                self.unknown.add(cell.name)
+                found = {"unsigned"}
+            signs |= found
+        return signs.pop() if len(signs) == 1 else "unsigned"
+
+    def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
+        mean = sum(c[2] for c in contacts) / len(contacts)
+        magnitude = round(self.options.strength / mean, 4)
+        value = -magnitude if sign == "inhibitory" else magnitude
+        name = f"{pre}_{post}" + ("_gap" if kind == "electrical" else "")
+        entry: dict[str, Any] = {"from": pre, "to": post}
+        if kind == "electrical":
+            entry["kind"] = "electrical"
+        entry["map"] = {"contacts": contacts}
+        if self.options.sharing == "fixed":
+            entry["weight"] = value
+            if kind == "chemical":
+                entry["sign"] = sign if sign != "unsigned" else ("excitatory" if value >= 0 else "inhibitory")
+        else:
+            self.groups[name] = {"sign": sign, "init": value,
+                                 "doc": f"{pre} -> {post} {kind}, per synapse; {len(contacts)} cell pairs, mean count {mean:.3g}"}
+            entry["group"] = name
+        self.synapses.append(entry)
+
+    def body_synapses(self) -> None:
+        """Stretch receptors, NCAP's proprioception and head oscillators, and torque from the muscles."""
+        body = [{"from": "q", "to": "q_d", "weight": 1, "note": "dorsal stretch = clamp(q, 0, 1)"},
+                {"from": "q", "to": "q_v", "weight": -1, "note": "ventral stretch = clamp(-q, 0, 1)"}]
+        for cls, side in self.options.proprioception.items():
+            stretch = "q_d" if side == "dorsal" else "q_v"
+            self.groups[f"prop_{cls}"] = {"sign": "excitatory", "init": 1.0,
+                                          "doc": f"the previous joint's {side} stretch onto {cls}"}
+            body.append({"from": stretch, "to": cls, "map": "previous", "group": f"prop_{cls}",
+                         "note": "NCAP proprioception: a bend travels down the body"})
+            oscillator = "osc_d" if side == "dorsal" else "osc_v"
+            self.groups[f"osc_{cls}"] = {"sign": "excitatory", "init": 1.0, "doc": f"the head oscillator onto {cls}"}
+            body.append({"from": oscillator, "to": cls, "map": "head", "group": f"osc_{cls}", "module": "head_oscillators",
+                         "note": "starts the wave at the head"})
+        body += [{"from": "MD", "to": "torque", "weight": 1}, {"from": "MV", "to": "torque", "weight": -1}]
+        self.synapses += body
+
+
+def _table(signs: Mapping[str, str]) -> str:
+    return ", ".join(f"{t} {s}" for t, s in signs.items())
+
+
+def _plain(x: float) -> float | int:
+    return int(x) if float(x).is_integer() else x
