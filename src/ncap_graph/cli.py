@@ -168,3 +168,88 @@ def _drawn_weights(args: argparse.Namespace, compiled: Compiled) -> dict[str, fl
 
 def ncap_draw() -> None:
     sys.exit(run_cli(draw_main))
+
+
+def _pairs(option: str, items: Sequence[str], split: str = "=") -> dict[str, str]:
+    out = {}
+    for item in items:
+        key, sep, value = item.partition(split)
+        if not sep or not key.strip() or not value.strip():
+            raise ValueError(f"{option} expects KEY{split}VALUE, got {item!r}")
+        out[key.strip()] = value.strip()
+    return out
+
+
+def _list(text: str) -> list[str]:
+    return [x.strip() for x in text.split(",") if x.strip()]
+
+
+def import_main(argv: Sequence[str] | None = None) -> int:
+    from .connectome import DATASETS, load_connectome
+    from .importer import DEFAULT_RULES, DEFAULT_SIGNS, MOTOR_CIRCUIT, ImportOptions, import_circuit
+    from .loader import load_circuit_text
+
+    parser = argparse.ArgumentParser(
+        prog="ncap-import", description="Import published wiring (a cect dataset or an edge-list CSV) as a circuit YAML "
+        "for the swimmer body.", epilog="datasets: " + "; ".join(f"{k} ({v.doc})" for k, v in DATASETS.items()))
+    parser.add_argument("source", help="a dataset name, a cect-style .json file, or a .csv edge list "
+                        "(columns pre, post, kind, count[, transmitter | sign])")
+    parser.add_argument("-o", "--output", required=True, help="the circuit YAML to write")
+    parser.add_argument("--name", help="the circuit's name (default: the output file's stem)")
+    parser.add_argument("--cells", default=",".join(MOTOR_CIRCUIT),
+                        help="cells or classes to import, comma-separated glob patterns (default: the ventral-cord "
+                        "motor circuit, %(default)s); body-wall muscles are added for the body")
+    parser.add_argument("--exclude", default="", help="cells or classes to leave out, comma-separated glob patterns")
+    parser.add_argument("--class-rule", action="append", default=[], metavar="REGEX",
+                        help="a rule from cell names to classes, tried before the defaults: a regular expression with a "
+                        "(?P<class>...) group and, for cells repeating along the body, an (?P<index>...) group")
+    parser.add_argument("--sharing", choices=("class", "fixed"), default="class",
+                        help="class: a learnable strength per (pre class, post class, kind) times the synapse count "
+                        "(default); fixed: weights count x sign x --strength, only time constants learnable")
+    parser.add_argument("--sign", action="append", default=[], metavar="TRANSMITTER=SIGN",
+                        help="the sign of a transmitter (defaults: " + ", ".join(f"{k}={v}" for k, v in DEFAULT_SIGNS.items())
+                        + ")")
+    parser.add_argument("--pair-sign", action="append", default=[], metavar="PRE:POST=SIGN",
+                        help="the sign of one class pair's synapses, overriding the transmitter's")
+    parser.add_argument("--learn-signs", action="store_true", help="every chemical group unsigned: signs learnt, not from data")
+    parser.add_argument("--no-gap-junctions", action="store_true", help="leave out the electrical synapses")
+    parser.add_argument("--muscles", choices=("joint", "cell"), default="joint",
+                        help="joint: a motor neuron drives its own joint's muscles (default); cell: each synapse the "
+                        "joint of its muscle")
+    parser.add_argument("--drive", default="AVB", help="classes tonically active (rest 1), comma-separated (default AVB)")
+    parser.add_argument("--proprioception", default="DB:dorsal,VB:ventral",
+                        help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
+                        "(default %(default)s, NCAP's B-neurons)")
+    parser.add_argument("--no-oscillators", action="store_true", help="the head oscillators' module off by default")
+    parser.add_argument("--tau", type=float, default=0.1, help="initial time constant of every class, s (default 0.1)")
+    parser.add_argument("--strength", type=float, default=1.0,
+                        help="a contact's initial weight, in units of 1 / its class pair's mean synapse count (default 1)")
+    args = parser.parse_args(argv)
+    signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
+    pair_signs = {tuple(k.split(":", 1)): v for k, v in _pairs("--pair-sign", args.pair_sign).items()}
+    for where, value in [*(("--sign", s) for s in signs.values()), *(("--pair-sign", s) for s in pair_signs.values())]:
+        if value not in ("excitatory", "inhibitory", "unsigned"):
+            raise ValueError(f"{where}: expected excitatory, inhibitory or unsigned, got {value!r}")
+    if any(len(k) != 2 for k in pair_signs):
+        raise ValueError("--pair-sign expects PRE:POST=SIGN")
+    proprioception = _pairs("--proprioception", _list(args.proprioception), split=":")
+    if any(side not in ("dorsal", "ventral") for side in proprioception.values()):
+        raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
+    if not args.tau > 0 or not args.strength > 0:
+        raise ValueError("--tau and --strength must be positive")
+    output = Path(args.output)
+    options = ImportOptions(
+        cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
+        sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
+        gap_junctions=not args.no_gap_junctions, drive=_list(args.drive), proprioception=proprioception,
+        oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, strength=args.strength,
+        name=args.name or output.stem)
+    text = import_circuit(load_connectome(args.source), options)
+    load_circuit_text(text, str(output))  # what is written compiles
+    atomic_write_bytes(output, text.encode("utf-8"))
+    print(f"wrote {output}", file=sys.stderr)
+    return 0
+
+
+def ncap_import() -> None:
+    sys.exit(run_cli(import_main))

@@ -10,22 +10,27 @@ The rules, each configurable:
   count-weighted mean index of the body-wall muscles it synapses onto, else its rank in its class. The selected
   neurons' span of the body is stretched over the swimmer's joints, so the body models what the circuit drives.
 - Sharing: one learnable strength per (pre class, post class, synapse kind), times the synapse count from data
-  (`contacts`), as flyvis shares per cell-type pair; or `fixed` weights (count x sign x strength) with only the
-  time constants learnable. Per-unit parameters are the compile-time ablation (`--no-weight-sharing`).
+  (`contacts`), as flyvis shares per cell-type pair; a unit that merges cells gets their mean input; or `fixed`
+  weights (count x sign x strength) with only the time constants learnable. Per-unit parameters are the compile-time ablation
+  (`--no-weight-sharing`).
 - Signs: from the presynaptic cell's transmitters through a table (GABA inhibitory; acetylcholine and glutamate
   excitatory), with per-class-pair overrides; a cell whose transmitters are unknown or disagree gives unsigned
   synapses, counted in a warning. Receptor-level polarity is not in the data: this is an approximation.
 - The swimmer body: body-wall muscles MDL/MDR (dorsal) and MVL/MVR (ventral) become classes `MD` and `MV` per
-  joint, torque = MD - MV; NCAP's proprioception (each joint's stretch onto the next joint's B-type motor neurons)
-  and head oscillators; tonically driven command cells (rest 1).
+  joint, torque = MD - MV. A motor neuron drives the muscles of its own joint, as in NCAP and in the repeating
+  units of Olivares, Izquierdo & Beer (2021): binned by muscle instead, a neuron's synapses onto the muscles
+  of the joint in front of it would feed that joint's own stretch back onto it and latch the body (option
+  `muscles: cell` keeps that anatomy, e.g. to show it). NCAP's proprioception (each joint's stretch onto the
+  next joint's B-type motor neurons) and head oscillators; tonically driven command cells (rest 1).
 """
 
 from __future__ import annotations
 
+import difflib
 import fnmatch
 import re
 import warnings
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -58,7 +63,9 @@ class ImportOptions:
     proprioception: Mapping[str, str] = field(default_factory=lambda: {"DB": "dorsal", "VB": "ventral"})
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
     tau: float = 0.1  # initial time constant of every neuron class, s
-    strength: float = 1.0  # a contact's initial weight, in units of 1 / the group's mean count
+    strength: float = 1.0  # a typical chemical contact's initial weight (over the selection's mean count)
+    gap_strength: float = 0.1  # a typical gap junction's initial conductance (over the selection's mean count)
+    muscles: str = "joint"  # "joint": a motor neuron drives its own joint's muscles; "cell": each muscle's joint
     name: str = ""
 
 
@@ -137,8 +144,9 @@ def _select(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]
     for option, patterns in (("cells", options.cells), ("exclude", options.exclude)):
         for pattern in patterns:
             if not any(matches(pattern, c) for c in connectome.cells):
-                raise CircuitError(Location(None, None, option), f"'{pattern}' matches no cell of {connectome.source}",
-                                   did_you_mean(pattern, connectome.cells))
+                close = difflib.get_close_matches(pattern, {*connectome.cells, *(c for c, _ in classes.values())}, n=3)
+                raise CircuitError(Location(None, None, option), f"'{pattern}' matches no cell or class of {connectome.source}",
+                                   f"did you mean {' or '.join(close)}?" if close else "patterns match cell or class names")
     chosen = [c for c in connectome.cells if any(matches(p, c) for p in options.cells)
               and not any(matches(p, c) for p in options.exclude) and classes[c][0] not in MUSCLE_CLASSES]
     if not chosen:
@@ -181,6 +189,9 @@ class _Writer:
 
     def text(self) -> str:
         neurons = self.neurons()
+        kinds = (("chemical", self.connectome.chemical), ("electrical", self.connectome.electrical))
+        self.mean_count = {kind: _mean(n for (a, b), n in pairs.items() if a in self.cells and b in self.cells)
+                           for kind, pairs in kinds}
         self.data_synapses()
         self.body_synapses()
         if self.unknown:
@@ -266,13 +277,16 @@ class _Writer:
 
     def data_synapses(self) -> None:
         """One synapse per (pre class, post class, kind) with the cells' contacts and counts."""
-        chemical: dict[tuple[str, str], list[list[Any]]] = {}
+        chemical: dict[tuple[str, str], dict[tuple[str, str], float]] = {}
         for (pre, post), count in self.connectome.chemical.items():
             if pre in self.cells and post in self.cells and not self.cells[pre].muscle:
-                chemical.setdefault((self.cells[pre].cls, self.cells[post].cls), []).append([pre, post, _plain(count)])
+                pair = (self.cells[pre].cls, self.cells[post].cls)
+                if self.options.muscles == "joint" and self.cells[post].muscle and self.per_joint[pair[0]]:
+                    post = pair[1]  # onto the muscles of the motor neuron's own joint
+                contacts = chemical.setdefault(pair, {})
+                contacts[pre, post] = contacts.get((pre, post), 0.0) + count
         for (pre, post), contacts in chemical.items():
-            sign = self.sign(pre, post)
-            self.add(pre, post, "chemical", sign, contacts)
+            self.add(pre, post, "chemical", self.sign(pre, post), [[a, b, _plain(n)] for (a, b), n in contacts.items()])
         if not self.options.gap_junctions:
             return
         electrical: dict[tuple[str, str], list[list[Any]]] = {}
@@ -304,14 +318,18 @@ class _Writer:
         return signs.pop() if len(signs) == 1 else "unsigned"
 
     def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
+        """Weights are synapse counts times a learnable strength per class pair, starting at `strength` over the
+        selection's mean count per contact (so weights start in the data's proportions, a typical contact at
+        `strength`); chemical counts onto a unit that merges cells are divided by their number (its mean input)."""
         mean = sum(c[2] for c in contacts) / len(contacts)
-        magnitude = round(self.options.strength / mean, 4)
+        electrical = kind == "electrical"
+        magnitude = round((self.options.gap_strength if electrical else self.options.strength) / self.mean_count[kind], 4)
         value = -magnitude if sign == "inhibitory" else magnitude
-        name = f"{pre}_{post}" + ("_gap" if kind == "electrical" else "")
+        name = f"{pre}_{post}" + ("_gap" if electrical else "")
         entry: dict[str, Any] = {"from": pre, "to": post}
-        if kind == "electrical":
+        if electrical:
             entry["kind"] = "electrical"
-        entry["map"] = {"contacts": contacts}
+        entry["map"] = {"contacts": contacts} if electrical else {"contacts": contacts, "normalize": True}
         if self.options.sharing == "fixed":
             entry["weight"] = value
             if kind == "chemical":
@@ -338,6 +356,11 @@ class _Writer:
                          "note": "starts the wave at the head"})
         body += [{"from": "MD", "to": "torque", "weight": 1}, {"from": "MV", "to": "torque", "weight": -1}]
         self.synapses += body
+
+
+def _mean(values: Iterable[float]) -> float:
+    values = list(values)
+    return sum(values) / len(values) if values else 1.0
 
 
 def _table(signs: Mapping[str, str]) -> str:

@@ -113,13 +113,15 @@ def instantiate(
     graph.graph["synapses"] = []  # indices of the synapse declarations in force
     graph.graph["gap_junctions"] = []
     coupled: dict[frozenset[str], int] = {}
-    for index, syn in enumerate(circuit.synapses):
-        if syn.pre not in live or syn.post not in live or (syn.module is not None and syn.module not in enabled):
-            continue
+    in_force = [(index, syn) for index, syn in enumerate(circuit.synapses)
+                if syn.pre in live and syn.post in live and (syn.module is None or syn.module in enabled)]
+    instances = {index: _index_pairs(circuit, syn, live[syn.pre], live[syn.post], joints, values) for index, syn in in_force}
+    for index, syn in in_force:
         graph.graph["synapses"].append(index)
         pre, post = live[syn.pre], live[syn.post]
-        for a, b, scale in _index_pairs(circuit, syn, pre, post, joints, values):
+        for a, b, count in instances[index]:
             u, v = node_id(pre, a), node_id(post, b)
+            scale = count / max(len(graph.nodes[v]["cells"]), 1) if syn.map.normalize else count
             if syn.kind == "electrical":
                 if u != v or syn.map.kind != "contacts":  # cells binned to one unit share its potential: no current
                     _add_gap_junction(circuit, graph, coupled, index, syn, u, v, scale)
@@ -221,7 +223,7 @@ def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int
     pre_unit, post_unit = unit_of(pre), unit_of(post)
     counts: dict[tuple[Unit, Unit], float] = {}
     for a, b, count in m.contacts:
-        pair = (pre_unit[a], post_unit[b])
+        pair = (pre_unit[a], post_unit[b] if b in post_unit else pre_unit[a])  # onto the class: the cell's own joint
         if undirected and pair[::-1] in counts:
             pair = pair[::-1]
         counts[pair] = counts.get(pair, 0.0) + count

@@ -459,6 +459,9 @@ class _Reader:
             sign = self.choice(body, "sign", path, SYNAPSE_SIGNS) if "sign" in body else None
             if kind == "electrical":
                 self.check_electrical(body, path, pre, post, group and groups[group], weight)
+                if index_map.normalize:
+                    raise self.error(body["map"], "normalize", f"{path}.map.normalize", "normalize applies to chemical "
+                                     "synapses", "a gap junction's conductance is symmetric: give its counts as they are")
                 listed = {(a, b) for a, b, _ in index_map.contacts}
                 for a, b, _ in index_map.contacts:
                     if a == b:
@@ -527,12 +530,13 @@ class _Reader:
         if isinstance(raw, str):
             kind = self.choice(body, "map", path, tuple(m for m in MAPS if m not in ("first", "pairs")))
             index_map = IndexMap(kind)
-        elif isinstance(raw, Mapping) and len(raw) == 1 and next(iter(raw)) in ("first", "pairs", "contacts"):
+        elif isinstance(raw, Mapping) and "contacts" in raw:
+            self.fields(raw, key, ("contacts", "normalize"))
+            index_map = self.contacts(raw, key, pre, post)
+        elif isinstance(raw, Mapping) and len(raw) == 1 and next(iter(raw)) in ("first", "pairs"):
             kind = next(iter(raw))
             if kind == "first":
                 index_map = IndexMap("first", count=self.count(raw, "first", key, constants))
-            elif kind == "contacts":
-                index_map = self.contacts(raw, key, pre, post)
             else:
                 pairs = self.value(
                     raw,
@@ -558,13 +562,17 @@ class _Reader:
 
     def contacts(self, raw: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass) -> IndexMap:
         """Cell-to-cell contacts from data, each with its synapse count: the units they fall in connect, their
-        counts summed into a fixed factor on the synapse's weight."""
+        counts summed into a fixed factor on the synapse's weight (with `normalize`, divided by the number of cells
+        the post unit merges, so that its input is their mean input). A contact onto the post class's name lands on
+        the pre cell's own joint."""
         key = f"{path}.contacts"
-        for cls in (pre, post):
+        entries = raw["contacts"]
+        onto_class = isinstance(entries, list) and all(
+            isinstance(e, list) and len(e) == 3 and e[1] == post.name and e[1] not in dict(post.cells) for e in entries)
+        for cls in (pre,) if onto_class else (pre, post):
             if not cls.cells:
                 raise self.error(raw, "contacts", key, f"map 'contacts' connects cells, but '{cls.name}' has none",
                                  "list the class's cells under 'cells'")
-        entries = raw["contacts"]
         if not isinstance(entries, list) or not entries:
             raise self.error(raw, "contacts", key,
                              f"expected a non-empty list of [pre cell, post cell, count], got {_got(entries)}")
@@ -576,14 +584,19 @@ class _Reader:
             if not (isinstance(entry, list) and len(entry) == 3 and _is_number(entry[2]) and entry[2] > 0):
                 raise self.error(entries, k, where, f"expected [pre cell, post cell, count > 0], got {_got(entry)}")
             a, b = (self.cell_name(entries, k, where, c) for c in entry[:2])
-            for cell, cells, cls in ((a, pre_cells, pre), (b, post_cells, post)):
+            onto = b == post.name and b not in post_cells
+            if onto and not (pre.per_joint and post.per_joint):
+                raise self.error(entries, k, where, f"a contact onto the class '{b}' lands on its pre cell's joint, but "
+                                 f"'{pre.name}' and '{post.name}' are not both per joint", "name a cell of the post class")
+            for cell, cells, cls in ((a, pre_cells, pre), *(() if onto else ((b, post_cells, post),))):
                 if cell not in cells:
                     raise self.error(entries, k, where, f"'{cell}' is not a cell of '{cls.name}'", did_you_mean(cell, cells))
             if (a, b) in seen:
                 raise self.error(entries, k, where, f"contact {a} -> {b} is listed twice")
             seen.add((a, b))
             out.append((a, b, float(entry[2])))
-        return IndexMap("contacts", contacts=tuple(out))
+        normalize = bool(self.value(raw, "normalize", path, _is_bool, "true or false")) if "normalize" in raw else False
+        return IndexMap("contacts", contacts=tuple(out), normalize=normalize)
 
     def warn_unused(self, circuit: Circuit) -> None:
         used_pre = {s.pre for s in circuit.synapses}

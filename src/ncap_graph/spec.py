@@ -117,7 +117,9 @@ class IndexMap:
     kind: MapKind
     count: Count | None = None  # "first": how many joints
     pairs: tuple[tuple[int, int], ...] = ()  # "pairs": explicit (pre index, post index)
-    contacts: tuple[tuple[str, str, float], ...] = ()  # "contacts": (pre cell, post cell, synapse count) from data
+    # "contacts": (pre cell, post cell or the post class's name = the pre cell's own joint, synapse count) from data
+    contacts: tuple[tuple[str, str, float], ...] = ()
+    normalize: bool = False  # "contacts": counts divided by the post unit's number of cells (their mean input)
 
 
 @dataclass(frozen=True)
@@ -245,6 +247,8 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
         d["map"] = {"pairs": [list(p) for p in s.map.pairs]}
     elif s.map.kind == "contacts":
         d["map"] = {"contacts": [[a, b, _plain(n)] for a, b, n in s.map.contacts]}
+        if s.map.normalize:
+            d["map"]["normalize"] = True
     else:
         d["map"] = s.map.kind
     if s.group is not None:
