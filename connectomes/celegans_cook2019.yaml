@@ -1,4 +1,5 @@
 # Imported by ncap-import from cect Cook2019HermReader.json. Edit freely; re-import to refresh from data.
+# command: ncap-import cook2019 --cells '[A-Z]*' --exclude 'CEPsh*,GLR*' -o celegans_cook2019.yaml
 # selection: [A-Z]* minus CEPsh*, GLR*
 # 302 neurons and 95 muscles in 138 classes; 2075 chemical and 658 electrical class pairs from data
 # class rules: ^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$; ^(?P<class>M[DV])[LR](?P<index>\d+)$; then L/R pairs

@@ -1,4 +1,5 @@
 # Imported by ncap-import from cect Cook2019HermReader.json. Edit freely; re-import to refresh from data.
+# command: ncap-import cook2019 -o celegans_motor.yaml
 # selection: AS, DA, DB, DD, VA, VB, VD, AVA, AVB
 # 73 neurons and 95 muscles in 11 classes; 59 chemical and 34 electrical class pairs from data
 # class rules: ^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$; ^(?P<class>M[DV])[LR](?P<index>\d+)$; then L/R pairs

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
 import warnings
 from collections.abc import Callable, Sequence
@@ -184,6 +185,14 @@ def _list(text: str) -> list[str]:
     return [x.strip() for x in text.split(",") if x.strip()]
 
 
+def _command(prog: str, argv: Sequence[str] | None, output: Path) -> str:
+    """The command line, its output named by file name alone (the file's header records it)."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    kept = [a for k, a in enumerate(args) if a not in ("-o", "--output") and (k == 0 or args[k - 1] not in ("-o", "--output"))
+            and not a.startswith("--output=")]
+    return shlex.join([prog, *kept, "-o", output.name])
+
+
 def import_main(argv: Sequence[str] | None = None) -> int:
     from .connectome import DATASETS, load_connectome
     from .importer import DEFAULT_RULES, DEFAULT_SIGNS, MOTOR_CIRCUIT, ImportOptions, import_circuit
@@ -216,7 +225,7 @@ def import_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--muscles", choices=("joint", "cell"), default="joint",
                         help="joint: a motor neuron drives its own joint's muscles (default); cell: each synapse the "
                         "joint of its muscle")
-    parser.add_argument("--drive", default="AVB", help="classes tonically active (rest 1), comma-separated (default AVB)")
+    parser.add_argument("--drive", help="classes tonically active (rest 1), comma-separated (default: AVB if selected)")
     parser.add_argument("--proprioception", default="DB:dorsal,VB:ventral",
                         help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
                         "(default %(default)s, NCAP's B-neurons)")
@@ -241,9 +250,10 @@ def import_main(argv: Sequence[str] | None = None) -> int:
     options = ImportOptions(
         cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
-        gap_junctions=not args.no_gap_junctions, drive=_list(args.drive), proprioception=proprioception,
+        gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
+        proprioception=proprioception,
         oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, strength=args.strength,
-        name=args.name or output.stem)
+        name=args.name or output.stem, command=_command("ncap-import", argv, output))
     text = import_circuit(load_connectome(args.source), options)
     load_circuit_text(text, str(output))  # what is written compiles
     atomic_write_bytes(output, text.encode("utf-8"))

@@ -26,6 +26,7 @@ The rules, each configurable:
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import fnmatch
 import re
@@ -59,7 +60,7 @@ class ImportOptions:
     pair_signs: Mapping[tuple[str, str], str] = field(default_factory=dict)  # (pre class, post class) -> sign
     learn_signs: bool = False  # every chemical group unsigned: the signs are learnt, not taken from data
     gap_junctions: bool = True
-    drive: Sequence[str] = ("AVB",)  # classes at rest 1
+    drive: Sequence[str] | None = None  # classes at rest 1; None: AVB where selected
     proprioception: Mapping[str, str] = field(default_factory=lambda: {"DB": "dorsal", "VB": "ventral"})
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
     tau: float = 0.1  # initial time constant of every neuron class, s
@@ -67,6 +68,7 @@ class ImportOptions:
     gap_strength: float = 0.1  # a typical gap junction's initial conductance (over the selection's mean count)
     muscles: str = "joint"  # "joint": a motor neuron drives its own joint's muscles; "cell": each muscle's joint
     name: str = ""
+    command: str = ""  # the command line that wrote the file, for its header
 
 
 @dataclass
@@ -94,6 +96,9 @@ def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str,
         match = next((m for m in (p.match(cell) for p in compiled) if m), None)
         if match is not None:
             index = match.groupdict().get("index")
+            if index and not index.isdigit():
+                raise CircuitError(Location(None, None, "class rule"), f"rule '{match.re.pattern}' gives {cell} the index "
+                                   f"'{index}'", "the (?P<index>...) group must match digits, the position along the body")
             out[cell] = (match.group("class"), int(index) if index else None)
         elif cell[-1:] in ("L", "R") and cell[:-1] + {"L": "R", "R": "L"}[cell[-1]] in names:
             out[cell] = (cell[:-1], None)
@@ -121,6 +126,8 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
                                "rename it with a class rule; body names " + ", ".join(sorted(_BODY_NAMES)) + " are taken")
     positions = _positions(connectome, cells, by_class)
     neurons = [k for k, v in by_class.items() if not v[0].muscle]
+    if options.drive is None:
+        options = dataclasses.replace(options, drive=[name for name in ("AVB",) if name in neurons])
     for option, names in (("drive", options.drive), ("proprioception", list(options.proprioception))):
         for name in names:
             if name not in neurons:
@@ -218,6 +225,7 @@ class _Writer:
         from_data = [s for s in self.synapses if isinstance(s.get("map"), dict)]
         electrical = sum(1 for s in from_data if s.get("kind") == "electrical")
         return [f"Imported by ncap-import from {c.source}. Edit freely; re-import to refresh from data.",
+                *([f"command: {o.command}"] if o.command else []),
                 f"selection: {', '.join(o.cells)}" + (f" minus {', '.join(o.exclude)}" if o.exclude else ""),
                 f"{sum(not x.muscle for x in self.cells.values())} neurons and {sum(x.muscle for x in self.cells.values())} "
                 f"muscles in {len(self.by_class)} classes; {len(from_data) - electrical} chemical and {electrical} "

@@ -231,7 +231,8 @@ def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int
 
 
 def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") -> None:
-    """A cycle within a step is always an error; outputs that no input or stateful neuron reaches are an error or a warning."""
+    """A cycle within a step is always an error; outputs that no input or stateful neuron reaches are an error or a
+    warning, or with `unreachable="class"` an error where no instance of the output class is reached."""
     step = within_step(graph)
     cycle = None if nx.is_directed_acyclic_graph(step) else nx.find_cycle(step)  # find_cycle alone is slow at scale
     if cycle:
@@ -246,8 +247,11 @@ def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") 
         )
     sources = [n for n, d in graph.nodes(data=True) if d["role"] == "input" or d["tau"] is not None]
     reached = _reachable(graph, sources)
+    reached_classes = {graph.nodes[n]["cls"] for n in reached}
     for node, data in graph.nodes(data=True):
         if data["role"] == "output" and node not in reached:
+            if unreachable == "class" and data["cls"] in reached_classes:
+                continue  # a joint without cells from data: its instance is idle in this body, not the class
             cls = circuit.neuron(data["cls"])
             location = Location(circuit.file, cls.line, f"neurons.{cls.name}")
             message = f"output {node} is reached by no input"

@@ -648,14 +648,15 @@ def _map_problem(index_map: IndexMap, pre: NeuronClass, post: NeuronClass) -> st
 
 
 def _check_instances(circuit: Circuit) -> None:
-    """Cycles and unreachable outputs show up on instances; check a small body with default modules."""
+    """Cycles and unreachable outputs show up on instances; check a small body with default modules (where a joint
+    holds no cells from data, its output instance may be idle: compiling for a body warns)."""
     from .instance import check_graph, instantiate
 
     joints = 3 + max((max(abs(a), abs(b)) for s in circuit.synapses for a, b in s.map.pairs), default=0)
     counts = {s.map.count for s in circuit.synapses if s.map.kind == "first"}  # a joint count: check one joint more
     joints = max([joints] + [v + 1 for name, v in circuit.constants if name in counts])
     graph = instantiate(circuit, joints=joints)
-    check_graph(circuit, graph, unreachable="error")
+    check_graph(circuit, graph, unreachable="class")
 
 
 def _kind(value: Any) -> str:
