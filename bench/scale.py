@@ -28,7 +28,8 @@ JSON object:
   class back to the earlier: recurrent loops), and the next-joint synapses between leaky classes made gap junctions
   (one shared conductance), so the synapse count (chemical plus gap junctions) is the feed-forward
   circuit's; one control step of one substep at batch 4096 (`module.step`, 'auto' execution, no grad)
-  and with autograd, against the feed-forward forward;
+  and with autograd, against the feed-forward circuit's 'auto' forward (no grad; the two timed in
+  alternating loops, medians);
 - pass / fail for the goals: load + compile < 5 s; auto forward at batch 4096 < 150 ms and at
   least 3x faster than all-dense; the recurrent step <= 1.5x the feed-forward forward.
 
@@ -130,23 +131,25 @@ def recurrent_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
     return data
 
 
-def recurrent_report(joints: int, feedforward: dict[str, Any], batch: int) -> dict[str, Any]:
-    """One control step of the recurrent variant against the feed-forward circuit's forward."""
+def recurrent_report(joints: int, feedforward: CircuitModule, batch: int) -> dict[str, Any]:
+    """One control step of the recurrent variant against the feed-forward circuit's forward, timed in alternation."""
     start = time.perf_counter()
     compiled = compile_circuit(load_circuit_data(recurrent_circuit(joints)), joints=joints, init="uniform", seed=0)
     compile_s = time.perf_counter() - start
     module = compiled.module
     x0 = module.encode(torch.rand(batch, joints, generator=torch.Generator().manual_seed(0)) * 2 - 1)
     state = module.initial_state(batch)
+    joint_pos = torch.rand(batch, joints, generator=torch.Generator().manual_seed(0)) * 2 - 1
     with torch.no_grad():
-        step_ms = median_ms(lambda: module.step(x0, state))
+        timed = interleaved_ms({"step": lambda: module.step(x0, state), "feedforward": lambda: feedforward(joint_pos)})
+    step_ms, feedforward_ms = timed["step"], timed["feedforward"]
 
     def step_backward() -> tuple[Tensor, ...]:
         outputs, new_state = module.step(x0, state)
         return torch.autograd.grad(outputs.square().sum() + new_state.square().sum(), [module.theta])
 
     gaps = len(compiled.graph.graph["gap_junctions"])
-    ratio = step_ms / feedforward["forward_ms"]["auto"]
+    ratio = step_ms / feedforward_ms
     return {
         "neuron_instances": compiled.graph.number_of_nodes(),
         "leaky_neurons": len(module.state_names),
@@ -159,6 +162,7 @@ def recurrent_report(joints: int, feedforward: dict[str, Any], batch: int) -> di
         "load_plus_compile_s": round(compile_s, 3),
         "batch": batch,
         "step_ms": round(step_ms, 2),
+        "feedforward_forward_ms": round(feedforward_ms, 2),
         "step_backward_ms": round(median_ms(step_backward), 2),
         "step_over_feedforward_forward": round(ratio, 3),
     }
@@ -183,6 +187,21 @@ def median_ms(fn: Callable[[], object], seconds: float = SECONDS, repeats: int =
         elapsed = timed_s(fn, calls)
     per_loop = max(1, round(seconds / repeats * calls / elapsed))
     return statistics.median(timed_s(fn, per_loop) / per_loop for _ in range(repeats)) * 1e3
+
+
+def interleaved_ms(fns: dict[str, Callable[[], object]], seconds: float = SECONDS,
+                   repeats: int = 2 * REPEATS) -> dict[str, float]:
+    """Median ms per call of each function over `repeats` timed loops each, the functions' loops alternating: a slow
+    spell of the (shared) machine hits all of them alike."""
+    calls = {}
+    for name, fn in fns.items():
+        fn()  # the warm-up
+        calls[name] = max(1, round(seconds / repeats / timed_s(fn, 1)))
+    samples: dict[str, list[float]] = {name: [] for name in fns}
+    for _ in range(repeats):
+        for name, fn in fns.items():
+            samples[name].append(timed_s(fn, calls[name]) / calls[name])
+    return {name: statistics.median(times) * 1e3 for name, times in samples.items()}
 
 
 def maxrss_mib() -> float:
@@ -372,7 +391,7 @@ def main() -> None:
     data = synthetic_circuit(args.joints)
     compiled, compile_info = compile_report(data, args.joints)
     forward = forward_report(compiled, BATCH)
-    recurrent = recurrent_report(args.joints, forward, BATCH)
+    recurrent = recurrent_report(args.joints, compiled.module, BATCH)
     report: dict[str, Any] = {
         "benchmark": "scale",
         "config": {

@@ -10,20 +10,22 @@ transposes.
 A stateful circuit carries a state per sample, (batch, state_size): the leaky neurons' v, then the
 history its delayed synapses read. `step` maps (inputs, state) to (outputs, state) for training code;
 `forward` and `run` keep the state inside, as they keep the step counter, until `reset()`. Each substep
-is one pass through the layers with layer 0 = [inputs, f(v), delayed values], then one product for
-the gap junctions and one update v += alpha (drive + rest + gap current - v) for every leaky neuron
-(alpha = 1 - exp(-dt / tau), exponential Euler; or dt / tau, explicit Euler). Time constants and
-conductances are read through the same gather as the weights.
+is one pass through the layers with layer 0 = [inputs, f(v), delayed values], then one update
+v += alpha (drive + rest + gap current - v) for every leaky neuron (alpha = 1 - exp(-dt / tau), exponential
+Euler; or dt / tau, explicit Euler): with alpha folded into the last layer's drive rows, one pass
+(`_Leak`), which is also the gap junctions' product. Time constants and conductances are read through
+the same gather as the weights.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 import warnings
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import torch
 from torch import Tensor, nn
@@ -123,6 +125,17 @@ class _State:
         return self.units + self.depth * self.taps
 
 
+class _Leak(NamedTuple):
+    """A stateful circuit's substep tensors. With alpha folded into the last layer's drive rows (weight and bias),
+    v' = v + alpha (drive + gap current - v) is one pass: drive + update * v without gap junctions (update = 1 - alpha,
+    per neuron), drive + update @ v with them (update = alpha (G - diag(G 1)) + diag(1 - alpha); CSR: G's entries
+    and the diagonal)."""
+
+    weight: Tensor  # the last layer's
+    bias: Tensor | None
+    update: Tensor
+
+
 def _segments(activations: list[str]) -> tuple[tuple[int, int, str], ...]:
     """Row ranges of one activation each, in order."""
     segments: list[list] = []
@@ -145,6 +158,12 @@ def _as_slice(rows: list[int]) -> slice | None:
     if rows and rows == list(range(rows[0], rows[0] + len(rows))):
         return slice(rows[0], rows[0] + len(rows))
     return None
+
+
+def _row_range(rows: list[int], cols: list[int], start: int, end: int) -> tuple[int, int]:
+    """The rows with an entry in columns start..end-1, as one range ((0, 0) if none)."""
+    inside = [r for r, c in zip(rows, cols, strict=True) if start <= c < end]
+    return (min(inside), max(inside) + 1) if inside else (0, 0)
 
 
 def _use_sparse(execution: str, n: int, m: int, density: float) -> bool:
@@ -194,6 +213,7 @@ class CircuitModule(nn.Module):
         self._weights_cache: tuple[Tensor, list[Tensor]] | None = None
         self._shared_weights: list[Tensor] | None = None  # inside `shared_weights()`
         self._population_cache: tuple[Tensor, int, list[Tensor]] | None = None
+        self._layer0_buffer: Tensor | None = None  # a stateful step's layer 0, reused without autograd (`_layer0`)
 
         # Inputs: joint angles, then oscillators, then control signals (the plan's order).
         joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
@@ -249,6 +269,12 @@ class CircuitModule(nn.Module):
         self.register_buffer("drive_rows", torch.tensor(dyn.drive_rows, dtype=long), persistent=False)
         self.register_buffer("tap_rows", torch.tensor(dyn.tap_rows, dtype=long), persistent=False)
         self.register_buffer("delay_sources", torch.tensor(dyn.delay_sources, dtype=long), persistent=False)
+        # a dense first layer multiplies layer 0's pieces (inputs, f(v), delayed values) by their blocks of columns,
+        # each only over the rows where its block has entries (f(v) feeds only the neurons that the leaky ones drive)
+        sizes = [len(self.input_names), n] + ([len(dyn.delay_sources)] if dyn.delay_sources else [])
+        bounds = list(itertools.accumulate([0, *sizes]))
+        first = plan.layers[0]
+        self._piece_rows = tuple(_row_range(first.rows, first.cols, a, b) for a, b in itertools.pairwise(bounds))
         # the last layer's rows that step reads, as views where they are one run (the plan groups them by class)
         self._cuts = {name: _as_slice(rows) for name, rows in
                       (("drive_rows", dyn.drive_rows), ("output_rows", plan.output_rows), ("tap_rows", dyn.tap_rows))}
@@ -256,11 +282,20 @@ class CircuitModule(nn.Module):
         gap = "none"
         if dyn.gap_slots:
             rows, cols = torch.tensor(dyn.gap_rows, dtype=long), torch.tensor(dyn.gap_cols, dtype=long)
-            sparse = _use_sparse(execution, n, n, len(dyn.gap_slots) / (n * n))
-            maps.append(self._index_map("_gap", rows, cols, torch.tensor(dyn.gap_slots, dtype=long), n, n, sparse))
-            if sparse:
-                self.register_buffer("gap_rows", torch.sort(rows).values, persistent=False)  # each entry's row, in CSR order
-            gap = "sparse" if sparse else "dense"
+            gap = "sparse" if _use_sparse(execution, n, n, len(dyn.gap_slots) / (n * n)) else "dense"
+            if gap == "sparse":  # G's entries and then its diagonal, in the order of their CSR layout
+                self.register_buffer("gap_rows", rows, persistent=False)
+                diagonal = torch.arange(n)
+                crow, col, order = _csr_layout(torch.cat([rows, diagonal]), torch.cat([cols, diagonal]), n, n)
+                for name, buffer in (("crow_gap", crow), ("col_gap", col), ("order_gap", order)):
+                    self.register_buffer(name, buffer, persistent=False)
+                maps.append(torch.tensor(dyn.gap_slots, dtype=long))
+            else:
+                maps.append(self._index_map("_gap", rows, cols, torch.tensor(dyn.gap_slots, dtype=long), n, n, False))
+        last = self._layers[-1]
+        if last.sparse:  # each CSR entry's row, to scale the drive rows by alpha
+            entry_rows = torch.repeat_interleave(torch.arange(last.shape[0]), torch.diff(getattr(self, f"crow{last.index}")))
+            self.register_buffer("last_entry_rows", entry_rows, persistent=False)
         integration = dyn.integration
         self._state_layout = _State(n, taps, dyn.depth, integration.substeps, integration.timestep / integration.substeps,
                                     integration.method == "euler", _segments(dyn.activation), gap,
@@ -342,42 +377,46 @@ class CircuitModule(nn.Module):
         layout = self._state_layout
         if state.shape != (x0.shape[0], layout.size):
             raise ValueError(f"state has shape {tuple(state.shape)}; expected ({x0.shape[0]}, {layout.size})")
-        weights = self._weights_for_run() if theta is None else self._population_weights(theta)
-        alpha, gap, gap_scale = weights[len(self._layers):]
+        *weights, leak = self._weights_for_run() if theta is None else self._population_weights(theta)
+        weights[-1] = leak.weight
+        biases = self._biases()
+        biases[-1] = leak.bias
         n, taps = layout.units, layout.taps
         v, history = state[:, :n].T, state[:, n:].T
         pieces = [x0.T, None] + ([history.index_select(0, self.delay_sources)] if len(self.delay_sources) else [])
         # Layer 0 in one buffer, f(v) written straight into it, where a single product reads it (a CSR first
         # layer, a population) and no gradient is needed; else in pieces (see `_feed`).
         assemble = not torch.is_grad_enabled() and (theta is not None or self._layers[0].sparse)
+        # without autograd or a trace, v moves on in the last layer's drive rows (rows no output or tap reads)
+        inplace = trace is None and not torch.is_grad_enabled()
         for substep in range(layout.substeps):
             if assemble:
-                layer0 = self._layer0(pieces, v, layout.segments)
+                layer0 = self._layer0(pieces, v)
             else:
                 pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
                 layer0 = pieces
-            y = self._feed(layer0, weights, theta is not None, trace if substep == layout.substeps - 1 else None)
-            drive = self._take(y, "drive_rows")  # rest included: the drive rows' bias
-            if gap is not None:
-                drive = self._add_gap_current(drive, gap, v)
-            if gap_scale is not None:  # CSR gap junctions: the conductance to the neuron's own v is in the rate
-                drive = drive * gap_scale
-            v = torch.lerp(v, drive, alpha)  # v + alpha (drive - v)
+            y = self._feed(layer0, weights, biases, theta is not None, trace if substep == layout.substeps - 1 else None)
+            v = self._advance(self._take(y, "drive_rows"), v, leak.update, inplace)
         outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
             return outputs, v.T
         history = torch.cat([self._take(y, "tap_rows"), history[: (layout.depth - 1) * taps]])
         return outputs, torch.cat([v, history]).T
 
-    @staticmethod
-    def _layer0(pieces: list[Tensor | None], v: Tensor, segments: tuple[tuple[int, int, str], ...]) -> Tensor:
-        """[inputs, f(v), delayed] (n_0, B) in one buffer, f(v) written into it segment by segment (no autograd)."""
+    def _layer0(self, pieces: list[Tensor | None], v: Tensor) -> Tensor:
+        """[inputs, f(v), delayed] (n_0, B) in one buffer, f(v) written into it segment by segment (no autograd).
+
+        The buffer is kept for the next call with the same shape: at connectome scale (10,000 x 4096) a fresh one
+        costs more than writing it, the kernel zeroing each new page on its first touch.
+        """
         sizes = [len(v) if p is None else len(p) for p in pieces]
-        layer0 = v.new_empty(sum(sizes), v.shape[1])
+        layer0 = self._layer0_buffer
+        if layer0 is None or layer0.shape != (sum(sizes), v.shape[1]) or layer0.dtype != v.dtype or layer0.device != v.device:
+            layer0 = self._layer0_buffer = v.new_empty(sum(sizes), v.shape[1])
         start = 0
         for piece, size in zip(pieces, sizes, strict=True):
             if piece is None:
-                for a, b, activation in segments:
+                for a, b, activation in self._state_layout.segments:
                     _ACTIVATE_OUT[activation](v[a:b], layer0[start + a : start + b])
             else:
                 layer0[start : start + size] = piece
@@ -389,34 +428,38 @@ class CircuitModule(nn.Module):
         cut = self._cuts[rows]
         return y[cut] if cut is not None else y.index_select(0, getattr(self, rows))
 
-    @staticmethod
-    def _add_gap_current(drive: Tensor, gap: Tensor, v: Tensor) -> Tensor:
-        """drive + the gap matrix times v: dense G - diag(G 1) (per sample for a population), or CSR G alone."""
-        if gap.dim() == 3:
-            return drive + torch.bmm(gap, v.T.unsqueeze(-1)).squeeze(-1).T
-        return torch.addmm(drive, gap, v)
+    def _advance(self, drive: Tensor, v: Tensor, update: Tensor, inplace: bool) -> Tensor:
+        """v one substep on, from the drive rows (alpha folded in): drive + update * v, or + update @ v (see `_Leak`)."""
+        if update.dim() == 3:  # a population's gap junctions, one matrix per sample
+            return drive + torch.bmm(update, v.T.unsqueeze(-1)).squeeze(-1).T
+        if self._state_layout.gap == "none":
+            return drive.addcmul_(update, v) if inplace else torch.addcmul(drive, update, v)
+        return drive.addmm_(update, v) if inplace else torch.addmm(drive, update, v)
 
-    def _dynamics_tensors(self, entries: list[Tensor]) -> tuple[Tensor, Tensor | None, Tensor | None]:
-        """alpha (n, 1) or per sample (n, B), the gap junctions' matrix, and for CSR gap junctions a scale.
-
-        Dense: the matrix is G - diag(G 1), so drive + matrix v is the whole input. CSR: the matrix is G, and with
-        s = G 1 the update v + alpha (drive + G v - s v - v) is lerp(v, (drive + G v) / (1 + s), alpha (1 + s)):
-        two passes over the state fewer than subtracting s v."""
-        layout = self._state_layout
-        alpha = step_fraction(layout.dt / entries[0].clamp_min(TAU_FLOOR), layout.euler)
-        alpha = alpha.reshape(-1, 1) if alpha.dim() == 1 else alpha.T
-        if layout.gap == "none":
-            return alpha, None, None
-        g = entries[1]
+    def _leak(self, last: Tensor, entries: list[Tensor]) -> _Leak:
+        """The substep's tensors from the last layer's entries and the time constants' and conductances' (per sample
+        for a population, whose last layer is dense)."""
+        layout, layer = self._state_layout, self._layers[-1]
+        alpha = step_fraction(layout.dt / entries[0].clamp_min(TAU_FLOOR), layout.euler)  # (n,) or (B, n)
+        scale = alpha.new_ones(*alpha.shape[:-1], layer.shape[0]).index_copy(-1, self.drive_rows, alpha)
+        weight = self._csr(layer, last * scale[self.last_entry_rows]) if layer.sparse else last * scale.unsqueeze(-1)
+        rows_first = scale.T if scale.dim() == 2 else scale.unsqueeze(-1)  # (n_L, B) or (n_L, 1)
+        bias = getattr(self, f"bias{layer.index}") * rows_first if layer.has_bias else None
+        decay = 1 - alpha
         n = layout.units
-        if layout.gap == "sparse":
+        if layout.gap == "none":
+            update = decay.T if decay.dim() == 2 else decay.unsqueeze(-1)
+        elif layout.gap == "sparse":
+            g = entries[1]
+            row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g)
+            values = torch.cat([g * alpha[self.gap_rows], decay - alpha * row_sum])[self.order_gap]
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", UserWarning)
-                matrix = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, g, (n, n), check_invariants=False)
-            row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g).reshape(n, 1)
-            return alpha * (1 + row_sum), matrix, 1 / (1 + row_sum)
-        g = g.unflatten(-1, (n, n))
-        return alpha, g - torch.diag_embed(g.sum(-1)), None
+                update = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, values, (n, n), check_invariants=False)
+        else:
+            g = entries[1].unflatten(-1, (n, n))
+            update = alpha.unsqueeze(-1) * (g - torch.diag_embed(g.sum(-1))) + torch.diag_embed(decay)
+        return _Leak(weight, bias, update)
 
     # ----------------------------------------------------------------------------------------
     # forward
@@ -473,7 +516,7 @@ class CircuitModule(nn.Module):
             return self._run_stateful(x0, record, theta)
         trace: list[Tensor] | None = [] if record else None
         weights = self._weights_for_run() if theta is None else self._population_weights(theta)
-        x = self._feed(x0.T, weights, theta is not None, trace)
+        x = self._feed(x0.T, weights, self._biases(), theta is not None, trace)
         if record:
             return trace
         if not self._output_identity:
@@ -490,42 +533,46 @@ class CircuitModule(nn.Module):
         outputs, self.state = self._step(x0, self.state, theta, trace)
         return trace if record else outputs
 
-    def _feed(self, x: Tensor | list[Tensor], weights: list[Tensor], population: bool,
+    def _feed(self, x: Tensor | list[Tensor], weights: list[Tensor], biases: list[Tensor | None], population: bool,
               trace: list[Tensor] | None = None) -> Tensor:
         """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B); with `trace`, each layer (B, n_l).
 
         Layer 0 may come in pieces (a stateful circuit's inputs, f(v) and delayed values): a dense first layer then
         multiplies each piece by its block of columns, instead of copying the pieces together.
         """
-        for layer, weight in zip(self._layers, weights, strict=False):
-            k = layer.index
+        for layer, weight, bias in zip(self._layers, weights, biases, strict=True):
             if isinstance(x, list):
                 if population or layer.sparse:
                     x = torch.cat(x)
                 else:
-                    x = self._blocks(x, weight, getattr(self, f"bias{k}") if layer.has_bias else None)
+                    x = self._blocks(x, weight, bias)
                     x = self._activate_segments(layer.segments, x)
                     if trace is not None:
                         trace.append(x.T)
                     continue
             if population:
-                x = torch.bmm(weight, x.T.unsqueeze(-1)).squeeze(-1).T + getattr(self, f"bias{k}")
-            elif not layer.has_bias:
+                x = torch.bmm(weight, x.T.unsqueeze(-1)).squeeze(-1).T
+                x = x if bias is None else x + bias
+            elif bias is not None:  # dense or CSR: one pass writes the product onto the bias
+                x = torch.addmm(bias, weight, x)
+            elif layer.sparse:  # in place onto uninitialised memory (beta 0: not read): `@` fills zeros, then copies
+                x = x.new_empty(layer.shape[0], x.shape[1]).addmm_(weight, x, beta=0)
+            else:
                 x = weight @ x
-            else:  # dense or CSR: one pass writes the product onto the bias
-                x = torch.addmm(getattr(self, f"bias{k}"), weight, x)
             x = self._activate_segments(layer.segments, x)
             if trace is not None:
                 trace.append(x.T)
         return x
 
-    @staticmethod
-    def _blocks(pieces: list[Tensor], weight: Tensor, bias: Tensor | None) -> Tensor:
-        """weight @ cat(pieces) + bias, one addmm per piece's block of columns."""
-        start, out = 0, bias
-        for piece in pieces:
-            block = weight[:, start : start + len(piece)]
-            out = block @ piece if out is None else torch.addmm(out, block, piece)
+    def _blocks(self, pieces: list[Tensor], weight: Tensor, bias: Tensor | None) -> Tensor:
+        """weight @ cat(pieces) + bias: the first piece's block of columns over every row, each later block added in
+        place onto its rows with entries (`_piece_rows`)."""
+        block = weight[:, : len(pieces[0])]
+        out = block @ pieces[0] if bias is None else torch.addmm(bias, block, pieces[0])
+        start = len(pieces[0])
+        for piece, (first, end) in zip(pieces[1:], self._piece_rows[1:], strict=True):
+            if end > first:
+                out[first:end].addmm_(weight[first:end, start : start + len(piece)], piece)
             start += len(piece)
         return out
 
@@ -555,7 +602,7 @@ class CircuitModule(nn.Module):
         return [w.to_dense() if layer.sparse else w for layer, w in zip(self._layers, self._build_weights(), strict=False)]
 
     def _weights_for_run(self) -> list[Tensor]:
-        """Layer weights (then alpha, gap matrix and row sums for a stateful circuit); without autograd on the CPU
+        """Layer weights (then a stateful circuit's `_Leak`); without autograd on the CPU
         they are reused while `theta` is unchanged.
 
         A rollout calls forward once per environment step with the same weights; comparing `theta`
@@ -586,20 +633,23 @@ class CircuitModule(nn.Module):
     def _build_weights(self) -> list[Tensor]:
         values = torch.cat([self.zero, self.weights(), self.fixed])
         parts = self._per_layer(values.index_select(0, self.slots))
-        out = []
-        for layer, entries in zip(self._layers, parts, strict=False):
-            if layer.sparse:
-                with warnings.catch_warnings():  # "sparse CSR support is in beta"
-                    warnings.simplefilter("ignore", UserWarning)
-                    crow, col = getattr(self, f"crow{layer.index}"), getattr(self, f"col{layer.index}")
-                    entries = torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
-            out.append(entries)
+        out = [self._csr(layer, part) if layer.sparse else part for layer, part in zip(self._layers, parts, strict=False)]
         if self._state_layout is not None:
-            out += self._dynamics_tensors(parts[len(out):])
+            out.append(self._leak(parts[len(out) - 1], parts[len(out):]))
         return out
 
+    def _csr(self, layer: _Layer, entries: Tensor) -> Tensor:
+        """A CSR layer's matrix from its entries in CSR order."""
+        with warnings.catch_warnings():  # "sparse CSR support is in beta"
+            warnings.simplefilter("ignore", UserWarning)
+            crow, col = getattr(self, f"crow{layer.index}"), getattr(self, f"col{layer.index}")
+            return torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
+
+    def _biases(self) -> list[Tensor | None]:
+        return [getattr(self, f"bias{layer.index}") if layer.has_bias else None for layer in self._layers]
+
     def _population_weights(self, theta: Tensor) -> list[Tensor]:
-        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (then alpha (n, B) and (B, n, n) gap matrices).
+        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (then a stateful circuit's `_Leak`).
 
         Without autograd they are reused while the same, unmodified `theta` tensor comes back: an
         evolution-strategies rollout passes one population's weights for a whole episode.
@@ -613,12 +663,13 @@ class CircuitModule(nn.Module):
         values = torch.cat([self.zero.expand(len(theta), 1), w, self.fixed.expand(len(theta), -1)], dim=1)
         built = self._per_layer(values[:, self.slots])
         if self._state_layout is not None:
-            built = built[: len(self._layers)] + list(self._dynamics_tensors(built[len(self._layers):]))
+            layers = len(self._layers)
+            built = [*built[:layers], self._leak(built[layers - 1], built[layers:])]
         self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
         return built
 
     def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
-        self._weights_cache = self._population_cache = None
+        self._weights_cache = self._population_cache = self._layer0_buffer = None
         if self.state is not None:
             self.state = fn(self.state)
         return super()._apply(fn, recurse)
