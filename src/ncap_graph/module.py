@@ -131,8 +131,8 @@ class _Leak(NamedTuple):
     per neuron), drive + update @ v with them (update = alpha (G - diag(G 1)) + diag(1 - alpha); CSR: G's entries
     and the diagonal)."""
 
-    weight: Tensor  # the last layer's
-    bias: Tensor | None
+    weights: list[Tensor]  # every layer's, as `_feed` takes them (the last one scaled)
+    biases: list[Tensor | None]
     update: Tensor
 
 
@@ -377,10 +377,7 @@ class CircuitModule(nn.Module):
         layout = self._state_layout
         if state.shape != (x0.shape[0], layout.size):
             raise ValueError(f"state has shape {tuple(state.shape)}; expected ({x0.shape[0]}, {layout.size})")
-        *weights, leak = self._weights_for_run() if theta is None else self._population_weights(theta)
-        weights[-1] = leak.weight
-        biases = self._biases()
-        biases[-1] = leak.bias
+        leak = (self._weights_for_run() if theta is None else self._population_weights(theta))[-1]
         n, taps = layout.units, layout.taps
         v, history = state[:, :n].T, state[:, n:].T
         pieces = [x0.T, None] + ([history.index_select(0, self.delay_sources)] if len(self.delay_sources) else [])
@@ -395,7 +392,8 @@ class CircuitModule(nn.Module):
             else:
                 pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
                 layer0 = pieces
-            y = self._feed(layer0, weights, biases, theta is not None, trace if substep == layout.substeps - 1 else None)
+            y = self._feed(layer0, leak.weights, leak.biases, theta is not None,
+                           trace if substep == layout.substeps - 1 else None)
             v = self._advance(self._take(y, "drive_rows"), v, leak.update, inplace)
         outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
@@ -436,9 +434,9 @@ class CircuitModule(nn.Module):
             return drive.addcmul_(update, v) if inplace else torch.addcmul(drive, update, v)
         return drive.addmm_(update, v) if inplace else torch.addmm(drive, update, v)
 
-    def _leak(self, last: Tensor, entries: list[Tensor]) -> _Leak:
-        """The substep's tensors from the last layer's entries and the time constants' and conductances' (per sample
-        for a population, whose last layer is dense)."""
+    def _leak(self, layers: list[Tensor], last: Tensor, entries: list[Tensor]) -> _Leak:
+        """The substep's tensors from the layers' weights, the last layer's entries and the time constants' and
+        conductances' (per sample for a population, whose last layer is dense)."""
         layout, layer = self._state_layout, self._layers[-1]
         alpha = step_fraction(layout.dt / entries[0].clamp_min(TAU_FLOOR), layout.euler)  # (n,) or (B, n)
         scale = alpha.new_ones(*alpha.shape[:-1], layer.shape[0]).index_copy(-1, self.drive_rows, alpha)
@@ -459,7 +457,7 @@ class CircuitModule(nn.Module):
         else:
             g = entries[1].unflatten(-1, (n, n))
             update = alpha.unsqueeze(-1) * (g - torch.diag_embed(g.sum(-1))) + torch.diag_embed(decay)
-        return _Leak(weight, bias, update)
+        return _Leak([*layers[:-1], weight], [*self._biases()[:-1], bias], update)
 
     # ----------------------------------------------------------------------------------------
     # forward
@@ -635,7 +633,7 @@ class CircuitModule(nn.Module):
         parts = self._per_layer(values.index_select(0, self.slots))
         out = [self._csr(layer, part) if layer.sparse else part for layer, part in zip(self._layers, parts, strict=False)]
         if self._state_layout is not None:
-            out.append(self._leak(parts[len(out) - 1], parts[len(out):]))
+            out.append(self._leak(out, parts[len(out) - 1], parts[len(out):]))
         return out
 
     def _csr(self, layer: _Layer, entries: Tensor) -> Tensor:
@@ -664,7 +662,7 @@ class CircuitModule(nn.Module):
         built = self._per_layer(values[:, self.slots])
         if self._state_layout is not None:
             layers = len(self._layers)
-            built = [*built[:layers], self._leak(built[layers - 1], built[layers:])]
+            built = [*built[:layers], self._leak(built[:layers], built[layers - 1], built[layers:])]
         self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
         return built
 
