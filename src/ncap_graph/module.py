@@ -508,7 +508,8 @@ class CircuitModule(nn.Module):
 
         `theta` of shape (B, n_parameters) gives every sample its own learnable weights (a whole
         evolution-strategies population in one call); dense layers only. A stateful circuit advances
-        its own `state` (starting at rest), and `record` shows the last substep.
+        its own `state` (starting at rest), and `record` shows the last substep (a leaky neuron's drive row holding alpha
+        times its drive, as `_Leak` folds it in).
         """
         if self._state_layout is not None:
             return self._run_stateful(x0, record, theta)
