@@ -1019,3412 +1019,3412 @@ groups:
   tau_PDB: {sign: positive, init: 0.1, doc: 'PDB''s time constant, s'}
   tau_PDA: {sign: positive, init: 0.1, doc: 'PDA''s time constant, s'}
   tau_SABV: {sign: positive, init: 0.1, doc: 'SABV''s time constant, s'}
-  I1_I2: {sign: excitatory, init: 0.1762, doc: 'I1 -> I2 chemical, per synapse; 2 cell pairs, mean count 8'}
-  I1_I3: {sign: excitatory, init: 0.1762, doc: 'I1 -> I3 chemical, per synapse; 2 cell pairs, mean count 2'}
-  I1_I5: {sign: excitatory, init: 0.1762, doc: 'I1 -> I5 chemical, per synapse; 2 cell pairs, mean count 2'}
-  I1_I6: {sign: excitatory, init: 0.1762, doc: 'I1 -> I6 chemical, per synapse; 1 cell pairs, mean count 1'}
-  I1_M2: {sign: excitatory, init: 0.1762, doc: 'I1 -> M2 chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  I1_M3: {sign: excitatory, init: 0.1762, doc: 'I1 -> M3 chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  I1_MC: {sign: excitatory, init: 0.1762, doc: 'I1 -> MC chemical, per synapse; 4 cell pairs, mean count 2.75'}
-  I1_MI: {sign: excitatory, init: 0.1762, doc: 'I1 -> MI chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  I1_NSM: {sign: excitatory, init: 0.1762, doc: 'I1 -> NSM chemical, per synapse; 3 cell pairs, mean count 2'}
-  I2_I1: {sign: excitatory, init: 0.1762, doc: 'I2 -> I1 chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  I2_I5: {sign: excitatory, init: 0.1762, doc: 'I2 -> I5 chemical, per synapse; 2 cell pairs, mean count 2'}
-  I2_I6: {sign: excitatory, init: 0.1762, doc: 'I2 -> I6 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  I2_M3: {sign: excitatory, init: 0.1762, doc: 'I2 -> M3 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  I2_NSM: {sign: excitatory, init: 0.1762, doc: 'I2 -> NSM chemical, per synapse; 4 cell pairs, mean count 19.8'}
-  I2_I2: {sign: excitatory, init: 0.1762, doc: 'I2 -> I2 chemical, per synapse; 2 cell pairs, mean count 3'}
-  I2_M1: {sign: excitatory, init: 0.1762, doc: 'I2 -> M1 chemical, per synapse; 2 cell pairs, mean count 2'}
-  I2_I4: {sign: excitatory, init: 0.1762, doc: 'I2 -> I4 chemical, per synapse; 2 cell pairs, mean count 16.5'}
-  I2_M4: {sign: excitatory, init: 0.1762, doc: 'I2 -> M4 chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  I3_I1: {sign: excitatory, init: 0.1762, doc: 'I3 -> I1 chemical, per synapse; 2 cell pairs, mean count 1'}
-  I3_I5: {sign: excitatory, init: 0.1762, doc: 'I3 -> I5 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I3_I6: {sign: excitatory, init: 0.1762, doc: 'I3 -> I6 chemical, per synapse; 1 cell pairs, mean count 1'}
-  I3_M2: {sign: excitatory, init: 0.1762, doc: 'I3 -> M2 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I3_M3: {sign: excitatory, init: 0.1762, doc: 'I3 -> M3 chemical, per synapse; 2 cell pairs, mean count 2'}
-  I3_MC: {sign: excitatory, init: 0.1762, doc: 'I3 -> MC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  I3_MI: {sign: excitatory, init: 0.1762, doc: 'I3 -> MI chemical, per synapse; 1 cell pairs, mean count 1'}
-  I3_M1: {sign: excitatory, init: 0.1762, doc: 'I3 -> M1 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I3_NSM: {sign: excitatory, init: 0.1762, doc: 'I3 -> NSM chemical, per synapse; 1 cell pairs, mean count 2'}
-  I3_M4: {sign: excitatory, init: 0.1762, doc: 'I3 -> M4 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I5_I1: {sign: excitatory, init: 0.1762, doc: 'I5 -> I1 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I5_I2: {sign: excitatory, init: 0.1762, doc: 'I5 -> I2 chemical, per synapse; 2 cell pairs, mean count 2'}
-  I5_I3: {sign: excitatory, init: 0.1762, doc: 'I5 -> I3 chemical, per synapse; 1 cell pairs, mean count 1'}
-  I5_M2: {sign: excitatory, init: 0.1762, doc: 'I5 -> M2 chemical, per synapse; 1 cell pairs, mean count 4'}
-  I5_M3: {sign: excitatory, init: 0.1762, doc: 'I5 -> M3 chemical, per synapse; 2 cell pairs, mean count 3'}
-  I5_MI: {sign: excitatory, init: 0.1762, doc: 'I5 -> MI chemical, per synapse; 1 cell pairs, mean count 4'}
-  I5_NSM: {sign: excitatory, init: 0.1762, doc: 'I5 -> NSM chemical, per synapse; 2 cell pairs, mean count 3'}
-  I5_M1: {sign: excitatory, init: 0.1762, doc: 'I5 -> M1 chemical, per synapse; 1 cell pairs, mean count 3'}
-  I5_I4: {sign: excitatory, init: 0.1762, doc: 'I5 -> I4 chemical, per synapse; 1 cell pairs, mean count 7'}
-  I5_M4: {sign: excitatory, init: 0.1762, doc: 'I5 -> M4 chemical, per synapse; 1 cell pairs, mean count 19'}
-  I5_M5: {sign: excitatory, init: 0.1762, doc: 'I5 -> M5 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I6_I2: {sign: unsigned, init: 0.1762, doc: 'I6 -> I2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  I6_I3: {sign: unsigned, init: 0.1762, doc: 'I6 -> I3 chemical, per synapse; 1 cell pairs, mean count 12'}
-  I6_M3: {sign: unsigned, init: 0.1762, doc: 'I6 -> M3 chemical, per synapse; 1 cell pairs, mean count 10'}
-  I6_NSM: {sign: unsigned, init: 0.1762, doc: 'I6 -> NSM chemical, per synapse; 2 cell pairs, mean count 23.5'}
-  I6_I1: {sign: unsigned, init: 0.1762, doc: 'I6 -> I1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  I6_M4: {sign: unsigned, init: 0.1762, doc: 'I6 -> M4 chemical, per synapse; 1 cell pairs, mean count 15'}
-  M2_I3: {sign: excitatory, init: 0.1762, doc: 'M2 -> I3 chemical, per synapse; 1 cell pairs, mean count 2'}
-  M2_I5: {sign: excitatory, init: 0.1762, doc: 'M2 -> I5 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  M2_M3: {sign: excitatory, init: 0.1762, doc: 'M2 -> M3 chemical, per synapse; 4 cell pairs, mean count 1.75'}
-  M2_I4: {sign: excitatory, init: 0.1762, doc: 'M2 -> I4 chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  M3_NSM: {sign: excitatory, init: 0.1762, doc: 'M3 -> NSM chemical, per synapse; 1 cell pairs, mean count 1'}
-  M3_M4: {sign: excitatory, init: 0.1762, doc: 'M3 -> M4 chemical, per synapse; 1 cell pairs, mean count 2'}
-  MI_I1: {sign: excitatory, init: 0.1762, doc: 'MI -> I1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  MI_I3: {sign: excitatory, init: 0.1762, doc: 'MI -> I3 chemical, per synapse; 1 cell pairs, mean count 2'}
-  MI_M2: {sign: excitatory, init: 0.1762, doc: 'MI -> M2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  MI_M3: {sign: excitatory, init: 0.1762, doc: 'MI -> M3 chemical, per synapse; 2 cell pairs, mean count 2'}
-  MI_MC: {sign: excitatory, init: 0.1762, doc: 'MI -> MC chemical, per synapse; 1 cell pairs, mean count 3'}
-  MI_NSM: {sign: excitatory, init: 0.1762, doc: 'MI -> NSM chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  MI_M1: {sign: excitatory, init: 0.1762, doc: 'MI -> M1 chemical, per synapse; 1 cell pairs, mean count 7'}
-  MI_I4: {sign: excitatory, init: 0.1762, doc: 'MI -> I4 chemical, per synapse; 1 cell pairs, mean count 1'}
-  NSM_I6: {sign: unsigned, init: 0.1762, doc: 'NSM -> I6 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  NSM_M3: {sign: unsigned, init: 0.1762, doc: 'NSM -> M3 chemical, per synapse; 3 cell pairs, mean count 15.3'}
-  NSM_NSM: {sign: unsigned, init: 0.1762, doc: 'NSM -> NSM chemical, per synapse; 1 cell pairs, mean count 7'}
-  NSM_I4: {sign: unsigned, init: 0.1762, doc: 'NSM -> I4 chemical, per synapse; 2 cell pairs, mean count 2'}
-  NSM_M4: {sign: unsigned, init: 0.1762, doc: 'NSM -> M4 chemical, per synapse; 1 cell pairs, mean count 13'}
-  I1_M1: {sign: excitatory, init: 0.1762, doc: 'I1 -> M1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  I2_MC: {sign: excitatory, init: 0.1762, doc: 'I2 -> MC chemical, per synapse; 1 cell pairs, mean count 1'}
-  I2_M2: {sign: excitatory, init: 0.1762, doc: 'I2 -> M2 chemical, per synapse; 1 cell pairs, mean count 2'}
-  M1_I2: {sign: excitatory, init: 0.1762, doc: 'M1 -> I2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  M1_I3: {sign: excitatory, init: 0.1762, doc: 'M1 -> I3 chemical, per synapse; 1 cell pairs, mean count 8'}
-  M1_I5: {sign: excitatory, init: 0.1762, doc: 'M1 -> I5 chemical, per synapse; 1 cell pairs, mean count 2'}
-  M1_MI: {sign: excitatory, init: 0.1762, doc: 'M1 -> MI chemical, per synapse; 1 cell pairs, mean count 6'}
-  M1_NSM: {sign: excitatory, init: 0.1762, doc: 'M1 -> NSM chemical, per synapse; 1 cell pairs, mean count 2'}
-  M1_I1: {sign: excitatory, init: 0.1762, doc: 'M1 -> I1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M1_I4: {sign: excitatory, init: 0.1762, doc: 'M1 -> I4 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M1_M4: {sign: excitatory, init: 0.1762, doc: 'M1 -> M4 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M1_M5: {sign: excitatory, init: 0.1762, doc: 'M1 -> M5 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M1_RIP: {sign: excitatory, init: 0.1762, doc: 'M1 -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
-  M2_NSM: {sign: excitatory, init: 0.1762, doc: 'M2 -> NSM chemical, per synapse; 1 cell pairs, mean count 1'}
-  NSM_I2: {sign: unsigned, init: 0.1762, doc: 'NSM -> I2 chemical, per synapse; 2 cell pairs, mean count 1'}
-  I4_I5: {sign: excitatory, init: 0.1762, doc: 'I4 -> I5 chemical, per synapse; 1 cell pairs, mean count 2'}
-  I4_M2: {sign: excitatory, init: 0.1762, doc: 'I4 -> M2 chemical, per synapse; 1 cell pairs, mean count 5'}
-  I4_M3: {sign: excitatory, init: 0.1762, doc: 'I4 -> M3 chemical, per synapse; 2 cell pairs, mean count 14'}
-  I4_MI: {sign: excitatory, init: 0.1762, doc: 'I4 -> MI chemical, per synapse; 1 cell pairs, mean count 1'}
-  I4_NSM: {sign: excitatory, init: 0.1762, doc: 'I4 -> NSM chemical, per synapse; 2 cell pairs, mean count 11.5'}
-  I4_I2: {sign: excitatory, init: 0.1762, doc: 'I4 -> I2 chemical, per synapse; 1 cell pairs, mean count 7'}
-  M4_I5: {sign: excitatory, init: 0.1762, doc: 'M4 -> I5 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M4_M2: {sign: excitatory, init: 0.1762, doc: 'M4 -> M2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M4_M3: {sign: excitatory, init: 0.1762, doc: 'M4 -> M3 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M4_MC: {sign: excitatory, init: 0.1762, doc: 'M4 -> MC chemical, per synapse; 1 cell pairs, mean count 1'}
-  M4_I4: {sign: excitatory, init: 0.1762, doc: 'M4 -> I4 chemical, per synapse; 1 cell pairs, mean count 5'}
-  M4_M4: {sign: excitatory, init: 0.1762, doc: 'M4 -> M4 chemical, per synapse; 1 cell pairs, mean count 15'}
-  M5_I5: {sign: excitatory, init: 0.1762, doc: 'M5 -> I5 chemical, per synapse; 1 cell pairs, mean count 1'}
-  M5_M1: {sign: excitatory, init: 0.1762, doc: 'M5 -> M1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIP_RIP: {sign: excitatory, init: 0.1762, doc: 'RIP -> RIP chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIP_ADF: {sign: excitatory, init: 0.1762, doc: 'RIP -> ADF chemical, per synapse; 2 cell pairs, mean count 2'}
-  RIP_BAG: {sign: excitatory, init: 0.1762, doc: 'RIP -> BAG chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIP_RIH: {sign: excitatory, init: 0.1762, doc: 'RIP -> RIH chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RIP_OLQV: {sign: excitatory, init: 0.1762, doc: 'RIP -> OLQV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RIP_OLL: {sign: excitatory, init: 0.1762, doc: 'RIP -> OLL chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIP_OLQD: {sign: excitatory, init: 0.1762, doc: 'RIP -> OLQD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ASI_AWA: {sign: unsigned, init: 0.1762, doc: 'ASI -> AWA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ASI_ASG: {sign: unsigned, init: 0.1762, doc: 'ASI -> ASG chemical, per synapse; 2 cell pairs, mean count 3'}
-  ASI_ASE: {sign: unsigned, init: 0.1762, doc: 'ASI -> ASE chemical, per synapse; 3 cell pairs, mean count 4'}
-  ASI_ADF: {sign: unsigned, init: 0.1762, doc: 'ASI -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASI_AWC: {sign: unsigned, init: 0.1762, doc: 'ASI -> AWC chemical, per synapse; 4 cell pairs, mean count 3.5'}
-  ASI_ASK: {sign: unsigned, init: 0.1762, doc: 'ASI -> ASK chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASI_CEPV: {sign: unsigned, init: 0.1762, doc: 'ASI -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
-  ASI_AIY: {sign: unsigned, init: 0.1762, doc: 'ASI -> AIY chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ASI_AIA: {sign: unsigned, init: 0.1762, doc: 'ASI -> AIA chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  ASI_AIZ: {sign: unsigned, init: 0.1762, doc: 'ASI -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASI_RIB: {sign: unsigned, init: 0.1762, doc: 'ASI -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASI_AIB: {sign: unsigned, init: 0.1762, doc: 'ASI -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
-  ASI_SAAV: {sign: unsigned, init: 0.1762, doc: 'ASI -> SAAV chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASI_RIA: {sign: unsigned, init: 0.1762, doc: 'ASI -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASI_RMF: {sign: unsigned, init: 0.1762, doc: 'ASI -> RMF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWA_ASI: {sign: excitatory, init: 0.1762, doc: 'AWA -> ASI chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWA_ASE: {sign: excitatory, init: 0.1762, doc: 'AWA -> ASE chemical, per synapse; 2 cell pairs, mean count 6'}
-  AWA_AIY: {sign: excitatory, init: 0.1762, doc: 'AWA -> AIY chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  AWA_ASG: {sign: excitatory, init: 0.1762, doc: 'AWA -> ASG chemical, per synapse; 2 cell pairs, mean count 1'}
-  AWA_AIA: {sign: excitatory, init: 0.1762, doc: 'AWA -> AIA chemical, per synapse; 1 cell pairs, mean count 3'}
-  AWA_AWB: {sign: excitatory, init: 0.1762, doc: 'AWA -> AWB chemical, per synapse; 2 cell pairs, mean count 6'}
-  AWA_ADF: {sign: excitatory, init: 0.1762, doc: 'AWA -> ADF chemical, per synapse; 1 cell pairs, mean count 9'}
-  AWA_AFD: {sign: excitatory, init: 0.1762, doc: 'AWA -> AFD chemical, per synapse; 2 cell pairs, mean count 15'}
-  AWA_RIR: {sign: excitatory, init: 0.1762, doc: 'AWA -> RIR chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWA_AUA: {sign: excitatory, init: 0.1762, doc: 'AWA -> AUA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWA_AIZ: {sign: excitatory, init: 0.1762, doc: 'AWA -> AIZ chemical, per synapse; 2 cell pairs, mean count 24'}
-  AWA_RIF: {sign: excitatory, init: 0.1762, doc: 'AWA -> RIF chemical, per synapse; 1 cell pairs, mean count 5'}
-  AWA_RIG: {sign: excitatory, init: 0.1762, doc: 'AWA -> RIG chemical, per synapse; 1 cell pairs, mean count 6'}
-  ASG_ASK: {sign: excitatory, init: 0.1762, doc: 'ASG -> ASK chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASG_AIA: {sign: excitatory, init: 0.1762, doc: 'ASG -> AIA chemical, per synapse; 2 cell pairs, mean count 48.5'}
-  ASG_AIB: {sign: excitatory, init: 0.1762, doc: 'ASG -> AIB chemical, per synapse; 2 cell pairs, mean count 18.5'}
-  ASG_AIN: {sign: excitatory, init: 0.1762, doc: 'ASG -> AIN chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASE_AWA: {sign: excitatory, init: 0.1762, doc: 'ASE -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_AWC: {sign: excitatory, init: 0.1762, doc: 'ASE -> AWC chemical, per synapse; 4 cell pairs, mean count 7.25'}
-  ASE_ASK: {sign: excitatory, init: 0.1762, doc: 'ASE -> ASK chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_AIY: {sign: excitatory, init: 0.1762, doc: 'ASE -> AIY chemical, per synapse; 4 cell pairs, mean count 25'}
-  ASE_AIA: {sign: excitatory, init: 0.1762, doc: 'ASE -> AIA chemical, per synapse; 3 cell pairs, mean count 6'}
-  ASE_AIZ: {sign: excitatory, init: 0.1762, doc: 'ASE -> AIZ chemical, per synapse; 2 cell pairs, mean count 1'}
-  ASE_AIB: {sign: excitatory, init: 0.1762, doc: 'ASE -> AIB chemical, per synapse; 4 cell pairs, mean count 16.2'}
-  ASE_ASE: {sign: excitatory, init: 0.1762, doc: 'ASE -> ASE chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ASE_ASH: {sign: excitatory, init: 0.1762, doc: 'ASE -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASE_ADL: {sign: excitatory, init: 0.1762, doc: 'ASE -> ADL chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ASE_AFD: {sign: excitatory, init: 0.1762, doc: 'ASE -> AFD chemical, per synapse; 3 cell pairs, mean count 2.67'}
-  ADF_AWC: {sign: excitatory, init: 0.1762, doc: 'ADF -> AWC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADF_AIA: {sign: excitatory, init: 0.1762, doc: 'ADF -> AIA chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADF_AIZ: {sign: excitatory, init: 0.1762, doc: 'ADF -> AIZ chemical, per synapse; 2 cell pairs, mean count 38'}
-  ADF_RIB: {sign: excitatory, init: 0.1762, doc: 'ADF -> RIB chemical, per synapse; 1 cell pairs, mean count 4'}
-  ADF_AIB: {sign: excitatory, init: 0.1762, doc: 'ADF -> AIB chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADF_RIA: {sign: excitatory, init: 0.1762, doc: 'ADF -> RIA chemical, per synapse; 2 cell pairs, mean count 53.5'}
-  ADF_AWB: {sign: excitatory, init: 0.1762, doc: 'ADF -> AWB chemical, per synapse; 2 cell pairs, mean count 3'}
-  ADF_AFD: {sign: excitatory, init: 0.1762, doc: 'ADF -> AFD chemical, per synapse; 2 cell pairs, mean count 1'}
-  ADF_ADA: {sign: excitatory, init: 0.1762, doc: 'ADF -> ADA chemical, per synapse; 2 cell pairs, mean count 3'}
-  ADF_RIR: {sign: excitatory, init: 0.1762, doc: 'ADF -> RIR chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  ADF_RIG: {sign: excitatory, init: 0.1762, doc: 'ADF -> RIG chemical, per synapse; 3 cell pairs, mean count 9.67'}
-  ADF_SMBD: {sign: excitatory, init: 0.1762, doc: 'ADF -> SMBD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADF_SMBV: {sign: excitatory, init: 0.1762, doc: 'ADF -> SMBV chemical, per synapse; 2 cell pairs, mean count 14'}
-  ADF_ADL: {sign: excitatory, init: 0.1762, doc: 'ADF -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_URX: {sign: excitatory, init: 0.1762, doc: 'ADF -> URX chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  ADF_AUA: {sign: excitatory, init: 0.1762, doc: 'ADF -> AUA chemical, per synapse; 2 cell pairs, mean count 10.5'}
-  ADF_RIV: {sign: excitatory, init: 0.1762, doc: 'ADF -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_SMDV: {sign: excitatory, init: 0.1762, doc: 'ADF -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWC_ASI: {sign: excitatory, init: 0.1762, doc: 'AWC -> ASI chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AWC_ASE: {sign: excitatory, init: 0.1762, doc: 'AWC -> ASE chemical, per synapse; 3 cell pairs, mean count 4.67'}
-  AWC_AWC: {sign: excitatory, init: 0.1762, doc: 'AWC -> AWC chemical, per synapse; 2 cell pairs, mean count 14'}
-  AWC_AIY: {sign: excitatory, init: 0.1762, doc: 'AWC -> AIY chemical, per synapse; 3 cell pairs, mean count 18.7'}
-  AWC_AIA: {sign: excitatory, init: 0.1762, doc: 'AWC -> AIA chemical, per synapse; 4 cell pairs, mean count 3.75'}
-  AWC_AIZ: {sign: excitatory, init: 0.1762, doc: 'AWC -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWC_AIB: {sign: excitatory, init: 0.1762, doc: 'AWC -> AIB chemical, per synapse; 4 cell pairs, mean count 8.75'}
-  AWC_RIA: {sign: excitatory, init: 0.1762, doc: 'AWC -> RIA chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  AWC_ASG: {sign: excitatory, init: 0.1762, doc: 'AWC -> ASG chemical, per synapse; 2 cell pairs, mean count 2'}
-  AWC_AFD: {sign: excitatory, init: 0.1762, doc: 'AWC -> AFD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWC_SMDV: {sign: excitatory, init: 0.1762, doc: 'AWC -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWC_AVA: {sign: excitatory, init: 0.1762, doc: 'AWC -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWC_ASH: {sign: excitatory, init: 0.1762, doc: 'AWC -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWC_ADF: {sign: excitatory, init: 0.1762, doc: 'AWC -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWC_RIV: {sign: excitatory, init: 0.1762, doc: 'AWC -> RIV chemical, per synapse; 1 cell pairs, mean count 3'}
-  AWC_IL2: {sign: excitatory, init: 0.1762, doc: 'AWC -> IL2 chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASK_ASE: {sign: excitatory, init: 0.1762, doc: 'ASK -> ASE chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ASK_AIA: {sign: excitatory, init: 0.1762, doc: 'ASK -> AIA chemical, per synapse; 3 cell pairs, mean count 21.7'}
-  ASK_AIB: {sign: excitatory, init: 0.1762, doc: 'ASK -> AIB chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  ASK_ASJ: {sign: excitatory, init: 0.1762, doc: 'ASK -> ASJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASK_AIM: {sign: excitatory, init: 0.1762, doc: 'ASK -> AIM chemical, per synapse; 2 cell pairs, mean count 5'}
-  CEPV_RIA: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RIA chemical, per synapse; 3 cell pairs, mean count 1'}
-  CEPV_ASG: {sign: unsigned, init: 0.1762, doc: 'CEPV -> ASG chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPV_ADL: {sign: unsigned, init: 0.1762, doc: 'CEPV -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
-  CEPV_URYV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> URYV chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  CEPV_OLQV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> OLQV chemical, per synapse; 2 cell pairs, mean count 15'}
-  CEPV_OLL: {sign: unsigned, init: 0.1762, doc: 'CEPV -> OLL chemical, per synapse; 2 cell pairs, mean count 9'}
-  CEPV_RIV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RIV chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPV_SMBV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> SMBV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  CEPV_RIC: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RIC chemical, per synapse; 4 cell pairs, mean count 15.5'}
-  CEPV_RIP: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RIP chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  CEPV_AVE: {sign: unsigned, init: 0.1762, doc: 'CEPV -> AVE chemical, per synapse; 2 cell pairs, mean count 9'}
-  CEPV_URAV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> URAV chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  CEPV_CEPD: {sign: unsigned, init: 0.1762, doc: 'CEPV -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPV_SIAV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> SIAV chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  CEPV_RMDD: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RMDD chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  CEPV_SMDD: {sign: unsigned, init: 0.1762, doc: 'CEPV -> SMDD chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPV_RMH: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RMH chemical, per synapse; 3 cell pairs, mean count 10'}
-  CEPV_IL2V: {sign: unsigned, init: 0.1762, doc: 'CEPV -> IL2V chemical, per synapse; 1 cell pairs, mean count 3'}
-  CEPV_IL1V: {sign: unsigned, init: 0.1762, doc: 'CEPV -> IL1V chemical, per synapse; 2 cell pairs, mean count 8.5'}
-  CEPV_MV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> MV chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AIY_ASE: {sign: excitatory, init: 0.1762, doc: 'AIY -> ASE chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  AIY_AWC: {sign: excitatory, init: 0.1762, doc: 'AIY -> AWC chemical, per synapse; 2 cell pairs, mean count 4'}
-  AIY_AIZ: {sign: excitatory, init: 0.1762, doc: 'AIY -> AIZ chemical, per synapse; 2 cell pairs, mean count 68.5'}
-  AIY_RIB: {sign: excitatory, init: 0.1762, doc: 'AIY -> RIB chemical, per synapse; 2 cell pairs, mean count 51'}
-  AIY_AIB: {sign: excitatory, init: 0.1762, doc: 'AIY -> AIB chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIY_RIA: {sign: excitatory, init: 0.1762, doc: 'AIY -> RIA chemical, per synapse; 2 cell pairs, mean count 50.5'}
-  AIY_HSN: {sign: excitatory, init: 0.1762, doc: 'AIY -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_AWA: {sign: excitatory, init: 0.1762, doc: 'AIY -> AWA chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  AIY_AFD: {sign: excitatory, init: 0.1762, doc: 'AIY -> AFD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AIY_RIR: {sign: excitatory, init: 0.1762, doc: 'AIY -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_RIH: {sign: excitatory, init: 0.1762, doc: 'AIY -> RIH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_AIY: {sign: excitatory, init: 0.1762, doc: 'AIY -> AIY chemical, per synapse; 1 cell pairs, mean count 7'}
-  AIY_ASG: {sign: excitatory, init: 0.1762, doc: 'AIY -> ASG chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIY_AWB: {sign: excitatory, init: 0.1762, doc: 'AIY -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_ADF: {sign: excitatory, init: 0.1762, doc: 'AIY -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_BAG: {sign: excitatory, init: 0.1762, doc: 'AIY -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_AIN: {sign: excitatory, init: 0.1762, doc: 'AIY -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIY_RIV: {sign: excitatory, init: 0.1762, doc: 'AIY -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIA_ASG: {sign: excitatory, init: 0.1762, doc: 'AIA -> ASG chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIA_ASE: {sign: excitatory, init: 0.1762, doc: 'AIA -> ASE chemical, per synapse; 3 cell pairs, mean count 6.67'}
-  AIA_ADF: {sign: excitatory, init: 0.1762, doc: 'AIA -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIA_AWC: {sign: excitatory, init: 0.1762, doc: 'AIA -> AWC chemical, per synapse; 4 cell pairs, mean count 4.75'}
-  AIA_ASK: {sign: excitatory, init: 0.1762, doc: 'AIA -> ASK chemical, per synapse; 2 cell pairs, mean count 5'}
-  AIA_AIZ: {sign: excitatory, init: 0.1762, doc: 'AIA -> AIZ chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIA_AIB: {sign: excitatory, init: 0.1762, doc: 'AIA -> AIB chemical, per synapse; 2 cell pairs, mean count 34'}
-  AIA_ASJ: {sign: excitatory, init: 0.1762, doc: 'AIA -> ASJ chemical, per synapse; 1 cell pairs, mean count 4'}
-  AIA_PVQ: {sign: excitatory, init: 0.1762, doc: 'AIA -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIA_ASH: {sign: excitatory, init: 0.1762, doc: 'AIA -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIA_ADA: {sign: excitatory, init: 0.1762, doc: 'AIA -> ADA chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AIA_RIR: {sign: excitatory, init: 0.1762, doc: 'AIA -> RIR chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIA_ADL: {sign: excitatory, init: 0.1762, doc: 'AIA -> ADL chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  AIA_AIM: {sign: excitatory, init: 0.1762, doc: 'AIA -> AIM chemical, per synapse; 1 cell pairs, mean count 6'}
-  AIA_RMG: {sign: excitatory, init: 0.1762, doc: 'AIA -> RMG chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIA_RIF: {sign: excitatory, init: 0.1762, doc: 'AIA -> RIF chemical, per synapse; 2 cell pairs, mean count 10'}
-  AIZ_ADF: {sign: excitatory, init: 0.1762, doc: 'AIZ -> ADF chemical, per synapse; 2 cell pairs, mean count 1'}
-  AIZ_AWC: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AWC chemical, per synapse; 2 cell pairs, mean count 2'}
-  AIZ_AIA: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AIA chemical, per synapse; 2 cell pairs, mean count 8.5'}
-  AIZ_AIB: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AIB chemical, per synapse; 4 cell pairs, mean count 29'}
-  AIZ_RIA: {sign: excitatory, init: 0.1762, doc: 'AIZ -> RIA chemical, per synapse; 2 cell pairs, mean count 27'}
-  AIZ_ASE: {sign: excitatory, init: 0.1762, doc: 'AIZ -> ASE chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIZ_AFD: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AFD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIZ_RIG: {sign: excitatory, init: 0.1762, doc: 'AIZ -> RIG chemical, per synapse; 1 cell pairs, mean count 4'}
-  AIZ_SMBD: {sign: excitatory, init: 0.1762, doc: 'AIZ -> SMBD chemical, per synapse; 2 cell pairs, mean count 20.5'}
-  AIZ_SMBV: {sign: excitatory, init: 0.1762, doc: 'AIZ -> SMBV chemical, per synapse; 2 cell pairs, mean count 15.5'}
-  AIZ_SMDV: {sign: excitatory, init: 0.1762, doc: 'AIZ -> SMDV chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIZ_RIM: {sign: excitatory, init: 0.1762, doc: 'AIZ -> RIM chemical, per synapse; 2 cell pairs, mean count 34.5'}
-  AIZ_AVE: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AVE chemical, per synapse; 4 cell pairs, mean count 14.5'}
-  AIZ_RIC: {sign: excitatory, init: 0.1762, doc: 'AIZ -> RIC chemical, per synapse; 1 cell pairs, mean count 11'}
-  AIZ_DVA: {sign: excitatory, init: 0.1762, doc: 'AIZ -> DVA chemical, per synapse; 2 cell pairs, mean count 2'}
-  AIZ_URYD: {sign: excitatory, init: 0.1762, doc: 'AIZ -> URYD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIZ_VB: {sign: excitatory, init: 0.1762, doc: 'AIZ -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIZ_MV: {sign: excitatory, init: 0.1762, doc: 'AIZ -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIZ_AVK: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AVK chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIB_RIA: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RIA chemical, per synapse; 2 cell pairs, mean count 7'}
-  RIB_AIB: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AIB chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  RIB_RIG: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RIG chemical, per synapse; 2 cell pairs, mean count 3'}
-  RIB_AVB: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AVB chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RIB_AUA: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AUA chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  RIB_AVA: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AVA chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  RIB_AVD: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AVD chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIB_RIM: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIB_AVE: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AVE chemical, per synapse; 4 cell pairs, mean count 8.25'}
-  RIB_BAG: {sign: inhibitory, init: -0.1762, doc: 'RIB -> BAG chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  RIB_RMD: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIB_RIS: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RIS chemical, per synapse; 2 cell pairs, mean count 3'}
-  RIB_CEPV: {sign: inhibitory, init: -0.1762, doc: 'RIB -> CEPV chemical, per synapse; 1 cell pairs, mean count
+  I1_I2: {sign: excitatory, init: 0.0176, doc: 'I1 -> I2 chemical, per synapse; 2 cell pairs, mean count 8'}
+  I1_I3: {sign: excitatory, init: 0.0176, doc: 'I1 -> I3 chemical, per synapse; 2 cell pairs, mean count 2'}
+  I1_I5: {sign: excitatory, init: 0.0176, doc: 'I1 -> I5 chemical, per synapse; 2 cell pairs, mean count 2'}
+  I1_I6: {sign: excitatory, init: 0.0176, doc: 'I1 -> I6 chemical, per synapse; 1 cell pairs, mean count 1'}
+  I1_M2: {sign: excitatory, init: 0.0176, doc: 'I1 -> M2 chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  I1_M3: {sign: excitatory, init: 0.0176, doc: 'I1 -> M3 chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  I1_MC: {sign: excitatory, init: 0.0176, doc: 'I1 -> MC chemical, per synapse; 4 cell pairs, mean count 2.75'}
+  I1_MI: {sign: excitatory, init: 0.0176, doc: 'I1 -> MI chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  I1_NSM: {sign: excitatory, init: 0.0176, doc: 'I1 -> NSM chemical, per synapse; 3 cell pairs, mean count 2'}
+  I2_I1: {sign: excitatory, init: 0.0176, doc: 'I2 -> I1 chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  I2_I5: {sign: excitatory, init: 0.0176, doc: 'I2 -> I5 chemical, per synapse; 2 cell pairs, mean count 2'}
+  I2_I6: {sign: excitatory, init: 0.0176, doc: 'I2 -> I6 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  I2_M3: {sign: excitatory, init: 0.0176, doc: 'I2 -> M3 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  I2_NSM: {sign: excitatory, init: 0.0176, doc: 'I2 -> NSM chemical, per synapse; 4 cell pairs, mean count 19.8'}
+  I2_I2: {sign: excitatory, init: 0.0176, doc: 'I2 -> I2 chemical, per synapse; 2 cell pairs, mean count 3'}
+  I2_M1: {sign: excitatory, init: 0.0176, doc: 'I2 -> M1 chemical, per synapse; 2 cell pairs, mean count 2'}
+  I2_I4: {sign: excitatory, init: 0.0176, doc: 'I2 -> I4 chemical, per synapse; 2 cell pairs, mean count 16.5'}
+  I2_M4: {sign: excitatory, init: 0.0176, doc: 'I2 -> M4 chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  I3_I1: {sign: excitatory, init: 0.0176, doc: 'I3 -> I1 chemical, per synapse; 2 cell pairs, mean count 1'}
+  I3_I5: {sign: excitatory, init: 0.0176, doc: 'I3 -> I5 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I3_I6: {sign: excitatory, init: 0.0176, doc: 'I3 -> I6 chemical, per synapse; 1 cell pairs, mean count 1'}
+  I3_M2: {sign: excitatory, init: 0.0176, doc: 'I3 -> M2 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I3_M3: {sign: excitatory, init: 0.0176, doc: 'I3 -> M3 chemical, per synapse; 2 cell pairs, mean count 2'}
+  I3_MC: {sign: excitatory, init: 0.0176, doc: 'I3 -> MC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  I3_MI: {sign: excitatory, init: 0.0176, doc: 'I3 -> MI chemical, per synapse; 1 cell pairs, mean count 1'}
+  I3_M1: {sign: excitatory, init: 0.0176, doc: 'I3 -> M1 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I3_NSM: {sign: excitatory, init: 0.0176, doc: 'I3 -> NSM chemical, per synapse; 1 cell pairs, mean count 2'}
+  I3_M4: {sign: excitatory, init: 0.0176, doc: 'I3 -> M4 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I5_I1: {sign: excitatory, init: 0.0176, doc: 'I5 -> I1 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I5_I2: {sign: excitatory, init: 0.0176, doc: 'I5 -> I2 chemical, per synapse; 2 cell pairs, mean count 2'}
+  I5_I3: {sign: excitatory, init: 0.0176, doc: 'I5 -> I3 chemical, per synapse; 1 cell pairs, mean count 1'}
+  I5_M2: {sign: excitatory, init: 0.0176, doc: 'I5 -> M2 chemical, per synapse; 1 cell pairs, mean count 4'}
+  I5_M3: {sign: excitatory, init: 0.0176, doc: 'I5 -> M3 chemical, per synapse; 2 cell pairs, mean count 3'}
+  I5_MI: {sign: excitatory, init: 0.0176, doc: 'I5 -> MI chemical, per synapse; 1 cell pairs, mean count 4'}
+  I5_NSM: {sign: excitatory, init: 0.0176, doc: 'I5 -> NSM chemical, per synapse; 2 cell pairs, mean count 3'}
+  I5_M1: {sign: excitatory, init: 0.0176, doc: 'I5 -> M1 chemical, per synapse; 1 cell pairs, mean count 3'}
+  I5_I4: {sign: excitatory, init: 0.0176, doc: 'I5 -> I4 chemical, per synapse; 1 cell pairs, mean count 7'}
+  I5_M4: {sign: excitatory, init: 0.0176, doc: 'I5 -> M4 chemical, per synapse; 1 cell pairs, mean count 19'}
+  I5_M5: {sign: excitatory, init: 0.0176, doc: 'I5 -> M5 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I6_I2: {sign: unsigned, init: 0.0176, doc: 'I6 -> I2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  I6_I3: {sign: unsigned, init: 0.0176, doc: 'I6 -> I3 chemical, per synapse; 1 cell pairs, mean count 12'}
+  I6_M3: {sign: unsigned, init: 0.0176, doc: 'I6 -> M3 chemical, per synapse; 1 cell pairs, mean count 10'}
+  I6_NSM: {sign: unsigned, init: 0.0176, doc: 'I6 -> NSM chemical, per synapse; 2 cell pairs, mean count 23.5'}
+  I6_I1: {sign: unsigned, init: 0.0176, doc: 'I6 -> I1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  I6_M4: {sign: unsigned, init: 0.0176, doc: 'I6 -> M4 chemical, per synapse; 1 cell pairs, mean count 15'}
+  M2_I3: {sign: excitatory, init: 0.0176, doc: 'M2 -> I3 chemical, per synapse; 1 cell pairs, mean count 2'}
+  M2_I5: {sign: excitatory, init: 0.0176, doc: 'M2 -> I5 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  M2_M3: {sign: excitatory, init: 0.0176, doc: 'M2 -> M3 chemical, per synapse; 4 cell pairs, mean count 1.75'}
+  M2_I4: {sign: excitatory, init: 0.0176, doc: 'M2 -> I4 chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  M3_NSM: {sign: excitatory, init: 0.0176, doc: 'M3 -> NSM chemical, per synapse; 1 cell pairs, mean count 1'}
+  M3_M4: {sign: excitatory, init: 0.0176, doc: 'M3 -> M4 chemical, per synapse; 1 cell pairs, mean count 2'}
+  MI_I1: {sign: excitatory, init: 0.0176, doc: 'MI -> I1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  MI_I3: {sign: excitatory, init: 0.0176, doc: 'MI -> I3 chemical, per synapse; 1 cell pairs, mean count 2'}
+  MI_M2: {sign: excitatory, init: 0.0176, doc: 'MI -> M2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  MI_M3: {sign: excitatory, init: 0.0176, doc: 'MI -> M3 chemical, per synapse; 2 cell pairs, mean count 2'}
+  MI_MC: {sign: excitatory, init: 0.0176, doc: 'MI -> MC chemical, per synapse; 1 cell pairs, mean count 3'}
+  MI_NSM: {sign: excitatory, init: 0.0176, doc: 'MI -> NSM chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  MI_M1: {sign: excitatory, init: 0.0176, doc: 'MI -> M1 chemical, per synapse; 1 cell pairs, mean count 7'}
+  MI_I4: {sign: excitatory, init: 0.0176, doc: 'MI -> I4 chemical, per synapse; 1 cell pairs, mean count 1'}
+  NSM_I6: {sign: unsigned, init: 0.0176, doc: 'NSM -> I6 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  NSM_M3: {sign: unsigned, init: 0.0176, doc: 'NSM -> M3 chemical, per synapse; 3 cell pairs, mean count 15.3'}
+  NSM_NSM: {sign: unsigned, init: 0.0176, doc: 'NSM -> NSM chemical, per synapse; 1 cell pairs, mean count 7'}
+  NSM_I4: {sign: unsigned, init: 0.0176, doc: 'NSM -> I4 chemical, per synapse; 2 cell pairs, mean count 2'}
+  NSM_M4: {sign: unsigned, init: 0.0176, doc: 'NSM -> M4 chemical, per synapse; 1 cell pairs, mean count 13'}
+  I1_M1: {sign: excitatory, init: 0.0176, doc: 'I1 -> M1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  I2_MC: {sign: excitatory, init: 0.0176, doc: 'I2 -> MC chemical, per synapse; 1 cell pairs, mean count 1'}
+  I2_M2: {sign: excitatory, init: 0.0176, doc: 'I2 -> M2 chemical, per synapse; 1 cell pairs, mean count 2'}
+  M1_I2: {sign: excitatory, init: 0.0176, doc: 'M1 -> I2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  M1_I3: {sign: excitatory, init: 0.0176, doc: 'M1 -> I3 chemical, per synapse; 1 cell pairs, mean count 8'}
+  M1_I5: {sign: excitatory, init: 0.0176, doc: 'M1 -> I5 chemical, per synapse; 1 cell pairs, mean count 2'}
+  M1_MI: {sign: excitatory, init: 0.0176, doc: 'M1 -> MI chemical, per synapse; 1 cell pairs, mean count 6'}
+  M1_NSM: {sign: excitatory, init: 0.0176, doc: 'M1 -> NSM chemical, per synapse; 1 cell pairs, mean count 2'}
+  M1_I1: {sign: excitatory, init: 0.0176, doc: 'M1 -> I1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M1_I4: {sign: excitatory, init: 0.0176, doc: 'M1 -> I4 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M1_M4: {sign: excitatory, init: 0.0176, doc: 'M1 -> M4 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M1_M5: {sign: excitatory, init: 0.0176, doc: 'M1 -> M5 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M1_RIP: {sign: excitatory, init: 0.0176, doc: 'M1 -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
+  M2_NSM: {sign: excitatory, init: 0.0176, doc: 'M2 -> NSM chemical, per synapse; 1 cell pairs, mean count 1'}
+  NSM_I2: {sign: unsigned, init: 0.0176, doc: 'NSM -> I2 chemical, per synapse; 2 cell pairs, mean count 1'}
+  I4_I5: {sign: excitatory, init: 0.0176, doc: 'I4 -> I5 chemical, per synapse; 1 cell pairs, mean count 2'}
+  I4_M2: {sign: excitatory, init: 0.0176, doc: 'I4 -> M2 chemical, per synapse; 1 cell pairs, mean count 5'}
+  I4_M3: {sign: excitatory, init: 0.0176, doc: 'I4 -> M3 chemical, per synapse; 2 cell pairs, mean count 14'}
+  I4_MI: {sign: excitatory, init: 0.0176, doc: 'I4 -> MI chemical, per synapse; 1 cell pairs, mean count 1'}
+  I4_NSM: {sign: excitatory, init: 0.0176, doc: 'I4 -> NSM chemical, per synapse; 2 cell pairs, mean count 11.5'}
+  I4_I2: {sign: excitatory, init: 0.0176, doc: 'I4 -> I2 chemical, per synapse; 1 cell pairs, mean count 7'}
+  M4_I5: {sign: excitatory, init: 0.0176, doc: 'M4 -> I5 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M4_M2: {sign: excitatory, init: 0.0176, doc: 'M4 -> M2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M4_M3: {sign: excitatory, init: 0.0176, doc: 'M4 -> M3 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M4_MC: {sign: excitatory, init: 0.0176, doc: 'M4 -> MC chemical, per synapse; 1 cell pairs, mean count 1'}
+  M4_I4: {sign: excitatory, init: 0.0176, doc: 'M4 -> I4 chemical, per synapse; 1 cell pairs, mean count 5'}
+  M4_M4: {sign: excitatory, init: 0.0176, doc: 'M4 -> M4 chemical, per synapse; 1 cell pairs, mean count 15'}
+  M5_I5: {sign: excitatory, init: 0.0176, doc: 'M5 -> I5 chemical, per synapse; 1 cell pairs, mean count 1'}
+  M5_M1: {sign: excitatory, init: 0.0176, doc: 'M5 -> M1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIP_RIP: {sign: excitatory, init: 0.0176, doc: 'RIP -> RIP chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIP_ADF: {sign: excitatory, init: 0.0176, doc: 'RIP -> ADF chemical, per synapse; 2 cell pairs, mean count 2'}
+  RIP_BAG: {sign: excitatory, init: 0.0176, doc: 'RIP -> BAG chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIP_RIH: {sign: excitatory, init: 0.0176, doc: 'RIP -> RIH chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RIP_OLQV: {sign: excitatory, init: 0.0176, doc: 'RIP -> OLQV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RIP_OLL: {sign: excitatory, init: 0.0176, doc: 'RIP -> OLL chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIP_OLQD: {sign: excitatory, init: 0.0176, doc: 'RIP -> OLQD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ASI_AWA: {sign: unsigned, init: 0.0176, doc: 'ASI -> AWA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ASI_ASG: {sign: unsigned, init: 0.0176, doc: 'ASI -> ASG chemical, per synapse; 2 cell pairs, mean count 3'}
+  ASI_ASE: {sign: unsigned, init: 0.0176, doc: 'ASI -> ASE chemical, per synapse; 3 cell pairs, mean count 4'}
+  ASI_ADF: {sign: unsigned, init: 0.0176, doc: 'ASI -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASI_AWC: {sign: unsigned, init: 0.0176, doc: 'ASI -> AWC chemical, per synapse; 4 cell pairs, mean count 3.5'}
+  ASI_ASK: {sign: unsigned, init: 0.0176, doc: 'ASI -> ASK chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASI_CEPV: {sign: unsigned, init: 0.0176, doc: 'ASI -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
+  ASI_AIY: {sign: unsigned, init: 0.0176, doc: 'ASI -> AIY chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ASI_AIA: {sign: unsigned, init: 0.0176, doc: 'ASI -> AIA chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  ASI_AIZ: {sign: unsigned, init: 0.0176, doc: 'ASI -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASI_RIB: {sign: unsigned, init: 0.0176, doc: 'ASI -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASI_AIB: {sign: unsigned, init: 0.0176, doc: 'ASI -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
+  ASI_SAAV: {sign: unsigned, init: 0.0176, doc: 'ASI -> SAAV chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASI_RIA: {sign: unsigned, init: 0.0176, doc: 'ASI -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASI_RMF: {sign: unsigned, init: 0.0176, doc: 'ASI -> RMF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWA_ASI: {sign: excitatory, init: 0.0176, doc: 'AWA -> ASI chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWA_ASE: {sign: excitatory, init: 0.0176, doc: 'AWA -> ASE chemical, per synapse; 2 cell pairs, mean count 6'}
+  AWA_AIY: {sign: excitatory, init: 0.0176, doc: 'AWA -> AIY chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  AWA_ASG: {sign: excitatory, init: 0.0176, doc: 'AWA -> ASG chemical, per synapse; 2 cell pairs, mean count 1'}
+  AWA_AIA: {sign: excitatory, init: 0.0176, doc: 'AWA -> AIA chemical, per synapse; 1 cell pairs, mean count 3'}
+  AWA_AWB: {sign: excitatory, init: 0.0176, doc: 'AWA -> AWB chemical, per synapse; 2 cell pairs, mean count 6'}
+  AWA_ADF: {sign: excitatory, init: 0.0176, doc: 'AWA -> ADF chemical, per synapse; 1 cell pairs, mean count 9'}
+  AWA_AFD: {sign: excitatory, init: 0.0176, doc: 'AWA -> AFD chemical, per synapse; 2 cell pairs, mean count 15'}
+  AWA_RIR: {sign: excitatory, init: 0.0176, doc: 'AWA -> RIR chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWA_AUA: {sign: excitatory, init: 0.0176, doc: 'AWA -> AUA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWA_AIZ: {sign: excitatory, init: 0.0176, doc: 'AWA -> AIZ chemical, per synapse; 2 cell pairs, mean count 24'}
+  AWA_RIF: {sign: excitatory, init: 0.0176, doc: 'AWA -> RIF chemical, per synapse; 1 cell pairs, mean count 5'}
+  AWA_RIG: {sign: excitatory, init: 0.0176, doc: 'AWA -> RIG chemical, per synapse; 1 cell pairs, mean count 6'}
+  ASG_ASK: {sign: excitatory, init: 0.0176, doc: 'ASG -> ASK chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASG_AIA: {sign: excitatory, init: 0.0176, doc: 'ASG -> AIA chemical, per synapse; 2 cell pairs, mean count 48.5'}
+  ASG_AIB: {sign: excitatory, init: 0.0176, doc: 'ASG -> AIB chemical, per synapse; 2 cell pairs, mean count 18.5'}
+  ASG_AIN: {sign: excitatory, init: 0.0176, doc: 'ASG -> AIN chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASE_AWA: {sign: excitatory, init: 0.0176, doc: 'ASE -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_AWC: {sign: excitatory, init: 0.0176, doc: 'ASE -> AWC chemical, per synapse; 4 cell pairs, mean count 7.25'}
+  ASE_ASK: {sign: excitatory, init: 0.0176, doc: 'ASE -> ASK chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_AIY: {sign: excitatory, init: 0.0176, doc: 'ASE -> AIY chemical, per synapse; 4 cell pairs, mean count 25'}
+  ASE_AIA: {sign: excitatory, init: 0.0176, doc: 'ASE -> AIA chemical, per synapse; 3 cell pairs, mean count 6'}
+  ASE_AIZ: {sign: excitatory, init: 0.0176, doc: 'ASE -> AIZ chemical, per synapse; 2 cell pairs, mean count 1'}
+  ASE_AIB: {sign: excitatory, init: 0.0176, doc: 'ASE -> AIB chemical, per synapse; 4 cell pairs, mean count 16.2'}
+  ASE_ASE: {sign: excitatory, init: 0.0176, doc: 'ASE -> ASE chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ASE_ASH: {sign: excitatory, init: 0.0176, doc: 'ASE -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASE_ADL: {sign: excitatory, init: 0.0176, doc: 'ASE -> ADL chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ASE_AFD: {sign: excitatory, init: 0.0176, doc: 'ASE -> AFD chemical, per synapse; 3 cell pairs, mean count 2.67'}
+  ADF_AWC: {sign: excitatory, init: 0.0176, doc: 'ADF -> AWC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADF_AIA: {sign: excitatory, init: 0.0176, doc: 'ADF -> AIA chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADF_AIZ: {sign: excitatory, init: 0.0176, doc: 'ADF -> AIZ chemical, per synapse; 2 cell pairs, mean count 38'}
+  ADF_RIB: {sign: excitatory, init: 0.0176, doc: 'ADF -> RIB chemical, per synapse; 1 cell pairs, mean count 4'}
+  ADF_AIB: {sign: excitatory, init: 0.0176, doc: 'ADF -> AIB chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADF_RIA: {sign: excitatory, init: 0.0176, doc: 'ADF -> RIA chemical, per synapse; 2 cell pairs, mean count 53.5'}
+  ADF_AWB: {sign: excitatory, init: 0.0176, doc: 'ADF -> AWB chemical, per synapse; 2 cell pairs, mean count 3'}
+  ADF_AFD: {sign: excitatory, init: 0.0176, doc: 'ADF -> AFD chemical, per synapse; 2 cell pairs, mean count 1'}
+  ADF_ADA: {sign: excitatory, init: 0.0176, doc: 'ADF -> ADA chemical, per synapse; 2 cell pairs, mean count 3'}
+  ADF_RIR: {sign: excitatory, init: 0.0176, doc: 'ADF -> RIR chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  ADF_RIG: {sign: excitatory, init: 0.0176, doc: 'ADF -> RIG chemical, per synapse; 3 cell pairs, mean count 9.67'}
+  ADF_SMBD: {sign: excitatory, init: 0.0176, doc: 'ADF -> SMBD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADF_SMBV: {sign: excitatory, init: 0.0176, doc: 'ADF -> SMBV chemical, per synapse; 2 cell pairs, mean count 14'}
+  ADF_ADL: {sign: excitatory, init: 0.0176, doc: 'ADF -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_URX: {sign: excitatory, init: 0.0176, doc: 'ADF -> URX chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  ADF_AUA: {sign: excitatory, init: 0.0176, doc: 'ADF -> AUA chemical, per synapse; 2 cell pairs, mean count 10.5'}
+  ADF_RIV: {sign: excitatory, init: 0.0176, doc: 'ADF -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_SMDV: {sign: excitatory, init: 0.0176, doc: 'ADF -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWC_ASI: {sign: excitatory, init: 0.0176, doc: 'AWC -> ASI chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AWC_ASE: {sign: excitatory, init: 0.0176, doc: 'AWC -> ASE chemical, per synapse; 3 cell pairs, mean count 4.67'}
+  AWC_AWC: {sign: excitatory, init: 0.0176, doc: 'AWC -> AWC chemical, per synapse; 2 cell pairs, mean count 14'}
+  AWC_AIY: {sign: excitatory, init: 0.0176, doc: 'AWC -> AIY chemical, per synapse; 3 cell pairs, mean count 18.7'}
+  AWC_AIA: {sign: excitatory, init: 0.0176, doc: 'AWC -> AIA chemical, per synapse; 4 cell pairs, mean count 3.75'}
+  AWC_AIZ: {sign: excitatory, init: 0.0176, doc: 'AWC -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWC_AIB: {sign: excitatory, init: 0.0176, doc: 'AWC -> AIB chemical, per synapse; 4 cell pairs, mean count 8.75'}
+  AWC_RIA: {sign: excitatory, init: 0.0176, doc: 'AWC -> RIA chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  AWC_ASG: {sign: excitatory, init: 0.0176, doc: 'AWC -> ASG chemical, per synapse; 2 cell pairs, mean count 2'}
+  AWC_AFD: {sign: excitatory, init: 0.0176, doc: 'AWC -> AFD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWC_SMDV: {sign: excitatory, init: 0.0176, doc: 'AWC -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWC_AVA: {sign: excitatory, init: 0.0176, doc: 'AWC -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWC_ASH: {sign: excitatory, init: 0.0176, doc: 'AWC -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWC_ADF: {sign: excitatory, init: 0.0176, doc: 'AWC -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWC_RIV: {sign: excitatory, init: 0.0176, doc: 'AWC -> RIV chemical, per synapse; 1 cell pairs, mean count 3'}
+  AWC_IL2: {sign: excitatory, init: 0.0176, doc: 'AWC -> IL2 chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASK_ASE: {sign: excitatory, init: 0.0176, doc: 'ASK -> ASE chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ASK_AIA: {sign: excitatory, init: 0.0176, doc: 'ASK -> AIA chemical, per synapse; 3 cell pairs, mean count 21.7'}
+  ASK_AIB: {sign: excitatory, init: 0.0176, doc: 'ASK -> AIB chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  ASK_ASJ: {sign: excitatory, init: 0.0176, doc: 'ASK -> ASJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASK_AIM: {sign: excitatory, init: 0.0176, doc: 'ASK -> AIM chemical, per synapse; 2 cell pairs, mean count 5'}
+  CEPV_RIA: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RIA chemical, per synapse; 3 cell pairs, mean count 1'}
+  CEPV_ASG: {sign: unsigned, init: 0.0176, doc: 'CEPV -> ASG chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPV_ADL: {sign: unsigned, init: 0.0176, doc: 'CEPV -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
+  CEPV_URYV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> URYV chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  CEPV_OLQV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> OLQV chemical, per synapse; 2 cell pairs, mean count 15'}
+  CEPV_OLL: {sign: unsigned, init: 0.0176, doc: 'CEPV -> OLL chemical, per synapse; 2 cell pairs, mean count 9'}
+  CEPV_RIV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RIV chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPV_SMBV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> SMBV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  CEPV_RIC: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RIC chemical, per synapse; 4 cell pairs, mean count 15.5'}
+  CEPV_RIP: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RIP chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  CEPV_AVE: {sign: unsigned, init: 0.0176, doc: 'CEPV -> AVE chemical, per synapse; 2 cell pairs, mean count 9'}
+  CEPV_URAV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> URAV chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  CEPV_CEPD: {sign: unsigned, init: 0.0176, doc: 'CEPV -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPV_SIAV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> SIAV chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  CEPV_RMDD: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RMDD chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  CEPV_SMDD: {sign: unsigned, init: 0.0176, doc: 'CEPV -> SMDD chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPV_RMH: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RMH chemical, per synapse; 3 cell pairs, mean count 10'}
+  CEPV_IL2V: {sign: unsigned, init: 0.0176, doc: 'CEPV -> IL2V chemical, per synapse; 1 cell pairs, mean count 3'}
+  CEPV_IL1V: {sign: unsigned, init: 0.0176, doc: 'CEPV -> IL1V chemical, per synapse; 2 cell pairs, mean count 8.5'}
+  CEPV_MV: {sign: unsigned, init: 0.5285, doc: 'CEPV -> MV chemical, per synapse; 5 cell pairs, mean count 1.6'}
+  AIY_ASE: {sign: excitatory, init: 0.0176, doc: 'AIY -> ASE chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  AIY_AWC: {sign: excitatory, init: 0.0176, doc: 'AIY -> AWC chemical, per synapse; 2 cell pairs, mean count 4'}
+  AIY_AIZ: {sign: excitatory, init: 0.0176, doc: 'AIY -> AIZ chemical, per synapse; 2 cell pairs, mean count 68.5'}
+  AIY_RIB: {sign: excitatory, init: 0.0176, doc: 'AIY -> RIB chemical, per synapse; 2 cell pairs, mean count 51'}
+  AIY_AIB: {sign: excitatory, init: 0.0176, doc: 'AIY -> AIB chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIY_RIA: {sign: excitatory, init: 0.0176, doc: 'AIY -> RIA chemical, per synapse; 2 cell pairs, mean count 50.5'}
+  AIY_HSN: {sign: excitatory, init: 0.0176, doc: 'AIY -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_AWA: {sign: excitatory, init: 0.0176, doc: 'AIY -> AWA chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  AIY_AFD: {sign: excitatory, init: 0.0176, doc: 'AIY -> AFD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AIY_RIR: {sign: excitatory, init: 0.0176, doc: 'AIY -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_RIH: {sign: excitatory, init: 0.0176, doc: 'AIY -> RIH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_AIY: {sign: excitatory, init: 0.0176, doc: 'AIY -> AIY chemical, per synapse; 1 cell pairs, mean count 7'}
+  AIY_ASG: {sign: excitatory, init: 0.0176, doc: 'AIY -> ASG chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIY_AWB: {sign: excitatory, init: 0.0176, doc: 'AIY -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_ADF: {sign: excitatory, init: 0.0176, doc: 'AIY -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_BAG: {sign: excitatory, init: 0.0176, doc: 'AIY -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_AIN: {sign: excitatory, init: 0.0176, doc: 'AIY -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIY_RIV: {sign: excitatory, init: 0.0176, doc: 'AIY -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIA_ASG: {sign: excitatory, init: 0.0176, doc: 'AIA -> ASG chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIA_ASE: {sign: excitatory, init: 0.0176, doc: 'AIA -> ASE chemical, per synapse; 3 cell pairs, mean count 6.67'}
+  AIA_ADF: {sign: excitatory, init: 0.0176, doc: 'AIA -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIA_AWC: {sign: excitatory, init: 0.0176, doc: 'AIA -> AWC chemical, per synapse; 4 cell pairs, mean count 4.75'}
+  AIA_ASK: {sign: excitatory, init: 0.0176, doc: 'AIA -> ASK chemical, per synapse; 2 cell pairs, mean count 5'}
+  AIA_AIZ: {sign: excitatory, init: 0.0176, doc: 'AIA -> AIZ chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIA_AIB: {sign: excitatory, init: 0.0176, doc: 'AIA -> AIB chemical, per synapse; 2 cell pairs, mean count 34'}
+  AIA_ASJ: {sign: excitatory, init: 0.0176, doc: 'AIA -> ASJ chemical, per synapse; 1 cell pairs, mean count 4'}
+  AIA_PVQ: {sign: excitatory, init: 0.0176, doc: 'AIA -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIA_ASH: {sign: excitatory, init: 0.0176, doc: 'AIA -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIA_ADA: {sign: excitatory, init: 0.0176, doc: 'AIA -> ADA chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AIA_RIR: {sign: excitatory, init: 0.0176, doc: 'AIA -> RIR chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIA_ADL: {sign: excitatory, init: 0.0176, doc: 'AIA -> ADL chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  AIA_AIM: {sign: excitatory, init: 0.0176, doc: 'AIA -> AIM chemical, per synapse; 1 cell pairs, mean count 6'}
+  AIA_RMG: {sign: excitatory, init: 0.0176, doc: 'AIA -> RMG chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIA_RIF: {sign: excitatory, init: 0.0176, doc: 'AIA -> RIF chemical, per synapse; 2 cell pairs, mean count 10'}
+  AIZ_ADF: {sign: excitatory, init: 0.0176, doc: 'AIZ -> ADF chemical, per synapse; 2 cell pairs, mean count 1'}
+  AIZ_AWC: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AWC chemical, per synapse; 2 cell pairs, mean count 2'}
+  AIZ_AIA: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AIA chemical, per synapse; 2 cell pairs, mean count 8.5'}
+  AIZ_AIB: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AIB chemical, per synapse; 4 cell pairs, mean count 29'}
+  AIZ_RIA: {sign: excitatory, init: 0.0176, doc: 'AIZ -> RIA chemical, per synapse; 2 cell pairs, mean count 27'}
+  AIZ_ASE: {sign: excitatory, init: 0.0176, doc: 'AIZ -> ASE chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIZ_AFD: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AFD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIZ_RIG: {sign: excitatory, init: 0.0176, doc: 'AIZ -> RIG chemical, per synapse; 1 cell pairs, mean count 4'}
+  AIZ_SMBD: {sign: excitatory, init: 0.0176, doc: 'AIZ -> SMBD chemical, per synapse; 2 cell pairs, mean count 20.5'}
+  AIZ_SMBV: {sign: excitatory, init: 0.0176, doc: 'AIZ -> SMBV chemical, per synapse; 2 cell pairs, mean count 15.5'}
+  AIZ_SMDV: {sign: excitatory, init: 0.0176, doc: 'AIZ -> SMDV chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIZ_RIM: {sign: excitatory, init: 0.0176, doc: 'AIZ -> RIM chemical, per synapse; 2 cell pairs, mean count 34.5'}
+  AIZ_AVE: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AVE chemical, per synapse; 4 cell pairs, mean count 14.5'}
+  AIZ_RIC: {sign: excitatory, init: 0.0176, doc: 'AIZ -> RIC chemical, per synapse; 1 cell pairs, mean count 11'}
+  AIZ_DVA: {sign: excitatory, init: 0.0176, doc: 'AIZ -> DVA chemical, per synapse; 2 cell pairs, mean count 2'}
+  AIZ_URYD: {sign: excitatory, init: 0.0176, doc: 'AIZ -> URYD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIZ_VB: {sign: excitatory, init: 0.0176, doc: 'AIZ -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIZ_MV: {sign: excitatory, init: 0.5285, doc: 'AIZ -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIZ_AVK: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AVK chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIB_RIA: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RIA chemical, per synapse; 2 cell pairs, mean count 7'}
+  RIB_AIB: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AIB chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  RIB_RIG: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RIG chemical, per synapse; 2 cell pairs, mean count 3'}
+  RIB_AVB: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AVB chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RIB_AUA: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AUA chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  RIB_AVA: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AVA chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  RIB_AVD: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AVD chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIB_RIM: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIB_AVE: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AVE chemical, per synapse; 4 cell pairs, mean count 8.25'}
+  RIB_BAG: {sign: inhibitory, init: -0.0176, doc: 'RIB -> BAG chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  RIB_RMD: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIB_RIS: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RIS chemical, per synapse; 2 cell pairs, mean count 3'}
+  RIB_CEPV: {sign: inhibitory, init: -0.0176, doc: 'RIB -> CEPV chemical, per synapse; 1 cell pairs, mean count
       5'}
-  RIB_URYD: {sign: inhibitory, init: -0.1762, doc: 'RIB -> URYD chemical, per synapse; 1 cell pairs, mean count
+  RIB_URYD: {sign: inhibitory, init: -0.0176, doc: 'RIB -> URYD chemical, per synapse; 1 cell pairs, mean count
       3'}
-  RIB_SMDV: {sign: inhibitory, init: -0.1762, doc: 'RIB -> SMDV chemical, per synapse; 3 cell pairs, mean count
+  RIB_SMDV: {sign: inhibitory, init: -0.0176, doc: 'RIB -> SMDV chemical, per synapse; 3 cell pairs, mean count
       3.33'}
-  RIB_DVC: {sign: inhibitory, init: -0.1762, doc: 'RIB -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_AIB: {sign: excitatory, init: 0.1762, doc: 'AIB -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIB_SAAV: {sign: excitatory, init: 0.1762, doc: 'AIB -> SAAV chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AIB_ASH: {sign: excitatory, init: 0.1762, doc: 'AIB -> ASH chemical, per synapse; 2 cell pairs, mean count 2'}
-  AIB_AIZ: {sign: excitatory, init: 0.1762, doc: 'AIB -> AIZ chemical, per synapse; 1 cell pairs, mean count 7'}
-  AIB_RIG: {sign: excitatory, init: 0.1762, doc: 'AIB -> RIG chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIB_AVB: {sign: excitatory, init: 0.1762, doc: 'AIB -> AVB chemical, per synapse; 2 cell pairs, mean count 17'}
-  AIB_AVA: {sign: excitatory, init: 0.1762, doc: 'AIB -> AVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  AIB_RIM: {sign: excitatory, init: 0.1762, doc: 'AIB -> RIM chemical, per synapse; 4 cell pairs, mean count 27.2'}
-  AIB_RIB: {sign: excitatory, init: 0.1762, doc: 'AIB -> RIB chemical, per synapse; 2 cell pairs, mean count 13.5'}
-  AIB_AVE: {sign: excitatory, init: 0.1762, doc: 'AIB -> AVE chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AIB_SIAV: {sign: excitatory, init: 0.1762, doc: 'AIB -> SIAV chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIB_SIAD: {sign: excitatory, init: 0.1762, doc: 'AIB -> SIAD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AIB_SMDD: {sign: excitatory, init: 0.1762, doc: 'AIB -> SMDD chemical, per synapse; 2 cell pairs, mean count 16.5'}
-  AIB_SAAD: {sign: excitatory, init: 0.1762, doc: 'AIB -> SAAD chemical, per synapse; 4 cell pairs, mean count 5'}
-  AIB_FLP: {sign: excitatory, init: 0.1762, doc: 'AIB -> FLP chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_RIF: {sign: excitatory, init: 0.1762, doc: 'AIB -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_SMDV: {sign: excitatory, init: 0.1762, doc: 'AIB -> SMDV chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  AIB_SIBV: {sign: excitatory, init: 0.1762, doc: 'AIB -> SIBV chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIB_RMF: {sign: excitatory, init: 0.1762, doc: 'AIB -> RMF chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  SAAV_AIB: {sign: excitatory, init: 0.1762, doc: 'SAAV -> AIB chemical, per synapse; 2 cell pairs, mean count 1'}
-  SAAV_OLL: {sign: excitatory, init: 0.1762, doc: 'SAAV -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAV_SMDV: {sign: excitatory, init: 0.1762, doc: 'SAAV -> SMDV chemical, per synapse; 1 cell pairs, mean count
+  RIB_DVC: {sign: inhibitory, init: -0.0176, doc: 'RIB -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_AIB: {sign: excitatory, init: 0.0176, doc: 'AIB -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIB_SAAV: {sign: excitatory, init: 0.0176, doc: 'AIB -> SAAV chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AIB_ASH: {sign: excitatory, init: 0.0176, doc: 'AIB -> ASH chemical, per synapse; 2 cell pairs, mean count 2'}
+  AIB_AIZ: {sign: excitatory, init: 0.0176, doc: 'AIB -> AIZ chemical, per synapse; 1 cell pairs, mean count 7'}
+  AIB_RIG: {sign: excitatory, init: 0.0176, doc: 'AIB -> RIG chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIB_AVB: {sign: excitatory, init: 0.0176, doc: 'AIB -> AVB chemical, per synapse; 2 cell pairs, mean count 17'}
+  AIB_AVA: {sign: excitatory, init: 0.0176, doc: 'AIB -> AVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  AIB_RIM: {sign: excitatory, init: 0.0176, doc: 'AIB -> RIM chemical, per synapse; 4 cell pairs, mean count 27.2'}
+  AIB_RIB: {sign: excitatory, init: 0.0176, doc: 'AIB -> RIB chemical, per synapse; 2 cell pairs, mean count 13.5'}
+  AIB_AVE: {sign: excitatory, init: 0.0176, doc: 'AIB -> AVE chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AIB_SIAV: {sign: excitatory, init: 0.0176, doc: 'AIB -> SIAV chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIB_SIAD: {sign: excitatory, init: 0.0176, doc: 'AIB -> SIAD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AIB_SMDD: {sign: excitatory, init: 0.0176, doc: 'AIB -> SMDD chemical, per synapse; 2 cell pairs, mean count 16.5'}
+  AIB_SAAD: {sign: excitatory, init: 0.0176, doc: 'AIB -> SAAD chemical, per synapse; 4 cell pairs, mean count 5'}
+  AIB_FLP: {sign: excitatory, init: 0.0176, doc: 'AIB -> FLP chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_RIF: {sign: excitatory, init: 0.0176, doc: 'AIB -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_SMDV: {sign: excitatory, init: 0.0176, doc: 'AIB -> SMDV chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  AIB_SIBV: {sign: excitatory, init: 0.0176, doc: 'AIB -> SIBV chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIB_RMF: {sign: excitatory, init: 0.0176, doc: 'AIB -> RMF chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  SAAV_AIB: {sign: excitatory, init: 0.0176, doc: 'SAAV -> AIB chemical, per synapse; 2 cell pairs, mean count 1'}
+  SAAV_OLL: {sign: excitatory, init: 0.0176, doc: 'SAAV -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAV_SMDV: {sign: excitatory, init: 0.0176, doc: 'SAAV -> SMDV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAV_SMBD: {sign: excitatory, init: 0.1762, doc: 'SAAV -> SMBD chemical, per synapse; 2 cell pairs, mean count
+  SAAV_SMBD: {sign: excitatory, init: 0.0176, doc: 'SAAV -> SMBD chemical, per synapse; 2 cell pairs, mean count
       1.5'}
-  SAAV_AVA: {sign: excitatory, init: 0.1762, doc: 'SAAV -> AVA chemical, per synapse; 2 cell pairs, mean count 47.5'}
-  SAAV_RIM: {sign: excitatory, init: 0.1762, doc: 'SAAV -> RIM chemical, per synapse; 4 cell pairs, mean count 14.2'}
-  SAAV_SMDD: {sign: excitatory, init: 0.1762, doc: 'SAAV -> SMDD chemical, per synapse; 2 cell pairs, mean count
+  SAAV_AVA: {sign: excitatory, init: 0.0176, doc: 'SAAV -> AVA chemical, per synapse; 2 cell pairs, mean count 47.5'}
+  SAAV_RIM: {sign: excitatory, init: 0.0176, doc: 'SAAV -> RIM chemical, per synapse; 4 cell pairs, mean count 14.2'}
+  SAAV_SMDD: {sign: excitatory, init: 0.0176, doc: 'SAAV -> SMDD chemical, per synapse; 2 cell pairs, mean count
       17.5'}
-  SAAV_SABD: {sign: excitatory, init: 0.1762, doc: 'SAAV -> SABD chemical, per synapse; 1 cell pairs, mean count
+  SAAV_SABD: {sign: excitatory, init: 0.0176, doc: 'SAAV -> SABD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAV_MV: {sign: excitatory, init: 0.1762, doc: 'SAAV -> MV chemical, per synapse; 7 cell pairs, mean count 3.57'}
-  SAAV_RMF: {sign: excitatory, init: 0.1762, doc: 'SAAV -> RMF chemical, per synapse; 1 cell pairs, mean count 11'}
-  RIA_AIZ: {sign: excitatory, init: 0.1762, doc: 'RIA -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIA_RIB: {sign: excitatory, init: 0.1762, doc: 'RIA -> RIB chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RIA_CEPD: {sign: excitatory, init: 0.1762, doc: 'RIA -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIA_RIR: {sign: excitatory, init: 0.1762, doc: 'RIA -> RIR chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIA_RIA: {sign: excitatory, init: 0.1762, doc: 'RIA -> RIA chemical, per synapse; 3 cell pairs, mean count 21.3'}
-  RIA_URX: {sign: excitatory, init: 0.1762, doc: 'RIA -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIA_RIV: {sign: excitatory, init: 0.1762, doc: 'RIA -> RIV chemical, per synapse; 4 cell pairs, mean count 6.5'}
-  RIA_SMDV: {sign: excitatory, init: 0.1762, doc: 'RIA -> SMDV chemical, per synapse; 4 cell pairs, mean count 28.8'}
-  RIA_SMBD: {sign: excitatory, init: 0.1762, doc: 'RIA -> SMBD chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIA_AVA: {sign: excitatory, init: 0.1762, doc: 'RIA -> AVA chemical, per synapse; 2 cell pairs, mean count 2'}
-  RIA_RIM: {sign: excitatory, init: 0.1762, doc: 'RIA -> RIM chemical, per synapse; 2 cell pairs, mean count 2'}
-  RIA_BAG: {sign: excitatory, init: 0.1762, doc: 'RIA -> BAG chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIA_AQR: {sign: excitatory, init: 0.1762, doc: 'RIA -> AQR chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIA_RMDD: {sign: excitatory, init: 0.1762, doc: 'RIA -> RMDD chemical, per synapse; 4 cell pairs, mean count 46'}
-  RIA_RMD: {sign: excitatory, init: 0.1762, doc: 'RIA -> RMD chemical, per synapse; 4 cell pairs, mean count 21.8'}
-  RIA_SIAD: {sign: excitatory, init: 0.1762, doc: 'RIA -> SIAD chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  RIA_SIAV: {sign: excitatory, init: 0.1762, doc: 'RIA -> SIAV chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIA_SMDD: {sign: excitatory, init: 0.1762, doc: 'RIA -> SMDD chemical, per synapse; 4 cell pairs, mean count 28.2'}
-  RIA_SAAD: {sign: excitatory, init: 0.1762, doc: 'RIA -> SAAD chemical, per synapse; 2 cell pairs, mean count 1'}
-  RIA_RMDV: {sign: excitatory, init: 0.1762, doc: 'RIA -> RMDV chemical, per synapse; 4 cell pairs, mean count 50'}
-  RMF_SMDV: {sign: excitatory, init: 0.1762, doc: 'RMF -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMF_BAG: {sign: excitatory, init: 0.1762, doc: 'RMF -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMF_RIB: {sign: excitatory, init: 0.1762, doc: 'RMF -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMF_RMD: {sign: excitatory, init: 0.1762, doc: 'RMF -> RMD chemical, per synapse; 3 cell pairs, mean count 6.67'}
-  RMF_RMH: {sign: excitatory, init: 0.1762, doc: 'RMF -> RMH chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMF_SAAV: {sign: excitatory, init: 0.1762, doc: 'RMF -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMF_RIS: {sign: excitatory, init: 0.1762, doc: 'RMF -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMF_AVK: {sign: excitatory, init: 0.1762, doc: 'RMF -> AVK chemical, per synapse; 4 cell pairs, mean count 9.75'}
-  RMF_RIM: {sign: excitatory, init: 0.1762, doc: 'RMF -> RIM chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMF_PVT: {sign: excitatory, init: 0.1762, doc: 'RMF -> PVT chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMF_DVC: {sign: excitatory, init: 0.1762, doc: 'RMF -> DVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ASI_ASH: {sign: unsigned, init: 0.1762, doc: 'ASI -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASI_ADL: {sign: unsigned, init: 0.1762, doc: 'ASI -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASG_ASE: {sign: excitatory, init: 0.1762, doc: 'ASG -> ASE chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASG_AIY: {sign: excitatory, init: 0.1762, doc: 'ASG -> AIY chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_ASJ: {sign: excitatory, init: 0.1762, doc: 'ASE -> ASJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_AWB: {sign: excitatory, init: 0.1762, doc: 'ASE -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_ADF: {sign: excitatory, init: 0.1762, doc: 'ASE -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_RIR: {sign: excitatory, init: 0.1762, doc: 'ASE -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_RIA: {sign: excitatory, init: 0.1762, doc: 'ASE -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASE_IL2: {sign: excitatory, init: 0.1762, doc: 'ASE -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASE_OLL: {sign: excitatory, init: 0.1762, doc: 'ASE -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASH_AWA: {sign: excitatory, init: 0.1762, doc: 'ASH -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASH_ASH: {sign: excitatory, init: 0.1762, doc: 'ASH -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASH_ADL: {sign: excitatory, init: 0.1762, doc: 'ASH -> ADL chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  ASH_AIA: {sign: excitatory, init: 0.1762, doc: 'ASH -> AIA chemical, per synapse; 2 cell pairs, mean count 26'}
-  ASH_AIB: {sign: excitatory, init: 0.1762, doc: 'ASH -> AIB chemical, per synapse; 2 cell pairs, mean count 10'}
-  ASH_HSN: {sign: excitatory, init: 0.1762, doc: 'ASH -> HSN chemical, per synapse; 3 cell pairs, mean count 3.67'}
-  ASH_AWB: {sign: excitatory, init: 0.1762, doc: 'ASH -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASH_ADF: {sign: excitatory, init: 0.1762, doc: 'ASH -> ADF chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  ASH_RIA: {sign: excitatory, init: 0.1762, doc: 'ASH -> RIA chemical, per synapse; 2 cell pairs, mean count 6'}
-  ASH_AVB: {sign: excitatory, init: 0.1762, doc: 'ASH -> AVB chemical, per synapse; 2 cell pairs, mean count 10'}
-  ASH_ADA: {sign: excitatory, init: 0.1762, doc: 'ASH -> ADA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  ASH_AVH: {sign: excitatory, init: 0.1762, doc: 'ASH -> AVH chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ASH_PVP: {sign: excitatory, init: 0.1762, doc: 'ASH -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASH_SMBV: {sign: excitatory, init: 0.1762, doc: 'ASH -> SMBV chemical, per synapse; 1 cell pairs, mean count 7'}
-  ASH_AVD: {sign: excitatory, init: 0.1762, doc: 'ASH -> AVD chemical, per synapse; 4 cell pairs, mean count 14'}
-  ASH_AVA: {sign: excitatory, init: 0.1762, doc: 'ASH -> AVA chemical, per synapse; 3 cell pairs, mean count 8.67'}
-  ASH_RMG: {sign: excitatory, init: 0.1762, doc: 'ASH -> RMG chemical, per synapse; 1 cell pairs, mean count 6'}
-  ASH_AVE: {sign: excitatory, init: 0.1762, doc: 'ASH -> AVE chemical, per synapse; 1 cell pairs, mean count 7'}
-  ASH_PVC: {sign: excitatory, init: 0.1762, doc: 'ASH -> PVC chemical, per synapse; 1 cell pairs, mean count 3'}
-  ADL_ASE: {sign: excitatory, init: 0.1762, doc: 'ADL -> ASE chemical, per synapse; 3 cell pairs, mean count 5'}
-  ADL_AWC: {sign: excitatory, init: 0.1762, doc: 'ADL -> AWC chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  ADL_CEPV: {sign: excitatory, init: 0.1762, doc: 'ADL -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADL_ASH: {sign: excitatory, init: 0.1762, doc: 'ADL -> ASH chemical, per synapse; 2 cell pairs, mean count 5'}
-  ADL_ADL: {sign: excitatory, init: 0.1762, doc: 'ADL -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
-  ADL_AIA: {sign: excitatory, init: 0.1762, doc: 'ADL -> AIA chemical, per synapse; 2 cell pairs, mean count 20.5'}
-  ADL_AIB: {sign: excitatory, init: 0.1762, doc: 'ADL -> AIB chemical, per synapse; 2 cell pairs, mean count 26.5'}
-  ADL_RIF: {sign: excitatory, init: 0.1762, doc: 'ADL -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADL_AVB: {sign: excitatory, init: 0.1762, doc: 'ADL -> AVB chemical, per synapse; 3 cell pairs, mean count 7.33'}
-  ADL_OLQV: {sign: excitatory, init: 0.1762, doc: 'ADL -> OLQV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADL_OLL: {sign: excitatory, init: 0.1762, doc: 'ADL -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADL_URX: {sign: excitatory, init: 0.1762, doc: 'ADL -> URX chemical, per synapse; 1 cell pairs, mean count 8'}
-  ADL_ADA: {sign: excitatory, init: 0.1762, doc: 'ADL -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
-  ADL_SMBV: {sign: excitatory, init: 0.1762, doc: 'ADL -> SMBV chemical, per synapse; 2 cell pairs, mean count 5'}
-  ADL_AVD: {sign: excitatory, init: 0.1762, doc: 'ADL -> AVD chemical, per synapse; 4 cell pairs, mean count 12'}
-  ADL_AVA: {sign: excitatory, init: 0.1762, doc: 'ADL -> AVA chemical, per synapse; 3 cell pairs, mean count 7.33'}
-  ADL_PVC: {sign: excitatory, init: 0.1762, doc: 'ADL -> PVC chemical, per synapse; 1 cell pairs, mean count 3'}
-  ADL_AVJ: {sign: excitatory, init: 0.1762, doc: 'ADL -> AVJ chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  ADL_URB: {sign: excitatory, init: 0.1762, doc: 'ADL -> URB chemical, per synapse; 1 cell pairs, mean count 6'}
-  ADL_RIC: {sign: excitatory, init: 0.1762, doc: 'ADL -> RIC chemical, per synapse; 2 cell pairs, mean count 3'}
-  ADL_RIP: {sign: excitatory, init: 0.1762, doc: 'ADL -> RIP chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ADL_SIBV: {sign: excitatory, init: 0.1762, doc: 'ADL -> SIBV chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIA_AWA: {sign: excitatory, init: 0.1762, doc: 'AIA -> AWA chemical, per synapse; 1 cell pairs, mean count 4'}
-  AIA_ASI: {sign: excitatory, init: 0.1762, doc: 'AIA -> ASI chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIA_AIA: {sign: excitatory, init: 0.1762, doc: 'AIA -> AIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_AWC: {sign: excitatory, init: 0.1762, doc: 'AIB -> AWC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_AIY: {sign: excitatory, init: 0.1762, doc: 'AIB -> AIY chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_RIA: {sign: excitatory, init: 0.1762, doc: 'AIB -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIB_ADL: {sign: excitatory, init: 0.1762, doc: 'AIB -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_AIA: {sign: excitatory, init: 0.1762, doc: 'AIB -> AIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_AUA: {sign: excitatory, init: 0.1762, doc: 'AIB -> AUA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_RIC: {sign: excitatory, init: 0.1762, doc: 'AIB -> RIC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_AQR: {sign: excitatory, init: 0.1762, doc: 'AIB -> AQR chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_DVA: {sign: excitatory, init: 0.1762, doc: 'AIB -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIB_VB: {sign: excitatory, init: 0.1762, doc: 'AIB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIB_SIBD: {sign: excitatory, init: 0.1762, doc: 'AIB -> SIBD chemical, per synapse; 2 cell pairs, mean count 1'}
-  ASJ_ASK: {sign: excitatory, init: 0.1762, doc: 'ASJ -> ASK chemical, per synapse; 3 cell pairs, mean count 8.33'}
-  ASJ_CEPD: {sign: excitatory, init: 0.1762, doc: 'ASJ -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASJ_ALA: {sign: excitatory, init: 0.1762, doc: 'ASJ -> ALA chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASJ_PVQ: {sign: excitatory, init: 0.1762, doc: 'ASJ -> PVQ chemical, per synapse; 2 cell pairs, mean count 26.5'}
-  ASJ_HSN: {sign: excitatory, init: 0.1762, doc: 'ASJ -> HSN chemical, per synapse; 3 cell pairs, mean count 1'}
-  ASK_AWA: {sign: excitatory, init: 0.1762, doc: 'ASK -> AWA chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASK_CEPV: {sign: excitatory, init: 0.1762, doc: 'ASK -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASK_ASG: {sign: excitatory, init: 0.1762, doc: 'ASK -> ASG chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASK_ADL: {sign: excitatory, init: 0.1762, doc: 'ASK -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASK_ALA: {sign: excitatory, init: 0.1762, doc: 'ASK -> ALA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASK_HSN: {sign: excitatory, init: 0.1762, doc: 'ASK -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASK_RIF: {sign: excitatory, init: 0.1762, doc: 'ASK -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPD_RIP: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RIP chemical, per synapse; 1 cell pairs, mean count 8'}
-  CEPD_RIB: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RIB chemical, per synapse; 2 cell pairs, mean count 3'}
-  CEPD_AFD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> AFD chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_RIH: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RIH chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  CEPD_SMBD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> SMBD chemical, per synapse; 2 cell pairs, mean count 3'}
-  CEPD_AVE: {sign: unsigned, init: 0.1762, doc: 'CEPD -> AVE chemical, per synapse; 2 cell pairs, mean count 11'}
-  CEPD_RIC: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RIC chemical, per synapse; 4 cell pairs, mean count 12.8'}
-  CEPD_AIN: {sign: unsigned, init: 0.1762, doc: 'CEPD -> AIN chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_IL1D: {sign: unsigned, init: 0.1762, doc: 'CEPD -> IL1D chemical, per synapse; 2 cell pairs, mean count 16.5'}
-  CEPD_RMG: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RMG chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  CEPD_CEPD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> CEPD chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  CEPD_RMDD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_RMH: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RMH chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  CEPD_SIAD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> SIAD chemical, per synapse; 1 cell pairs, mean count 4'}
-  CEPD_RMDV: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RMDV chemical, per synapse; 2 cell pairs, mean count 8'}
-  CEPD_ALM: {sign: unsigned, init: 0.1762, doc: 'CEPD -> ALM chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_RIS: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RIS chemical, per synapse; 1 cell pairs, mean count 3'}
-  CEPD_URYD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> URYD chemical, per synapse; 2 cell pairs, mean count 5'}
-  CEPD_OLL: {sign: unsigned, init: 0.1762, doc: 'CEPD -> OLL chemical, per synapse; 2 cell pairs, mean count 10.5'}
-  CEPD_URB: {sign: unsigned, init: 0.1762, doc: 'CEPD -> URB chemical, per synapse; 2 cell pairs, mean count 12.5'}
-  CEPD_SIBD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_MD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> MD chemical, per synapse; 3 cell pairs, mean count 3'}
-  CEPD_IL2D: {sign: unsigned, init: 0.1762, doc: 'CEPD -> IL2D chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPD_OLQD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> OLQD chemical, per synapse; 2 cell pairs, mean count 23.5'}
-  CEPD_URAD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> URAD chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  ALA_ASJ: {sign: inhibitory, init: -0.1762, doc: 'ALA -> ASJ chemical, per synapse; 1 cell pairs, mean count 4'}
-  ALA_RIA: {sign: inhibitory, init: -0.1762, doc: 'ALA -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
-  ALA_AVD: {sign: inhibitory, init: -0.1762, doc: 'ALA -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALA_AVE: {sign: inhibitory, init: -0.1762, doc: 'ALA -> AVE chemical, per synapse; 2 cell pairs, mean count 6'}
-  ALA_RMD: {sign: inhibitory, init: -0.1762, doc: 'ALA -> RMD chemical, per synapse; 1 cell pairs, mean count 3'}
-  ALA_PVD: {sign: inhibitory, init: -0.1762, doc: 'ALA -> PVD chemical, per synapse; 2 cell pairs, mean count 75'}
-  ALA_CAN: {sign: inhibitory, init: -0.1762, doc: 'ALA -> CAN chemical, per synapse; 2 cell pairs, mean count 30'}
-  PVQ_ASK: {sign: unsigned, init: 0.1762, doc: 'PVQ -> ASK chemical, per synapse; 2 cell pairs, mean count 9'}
-  PVQ_AIA: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AIA chemical, per synapse; 3 cell pairs, mean count 7.67'}
-  PVQ_ASJ: {sign: unsigned, init: 0.1762, doc: 'PVQ -> ASJ chemical, per synapse; 2 cell pairs, mean count 2'}
-  PVQ_HSN: {sign: unsigned, init: 0.1762, doc: 'PVQ -> HSN chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  PVQ_AWA: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AWA chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  PVQ_AVH: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_RMG: {sign: unsigned, init: 0.1762, doc: 'PVQ -> RMG chemical, per synapse; 2 cell pairs, mean count 1'}
-  PVQ_PVP: {sign: unsigned, init: 0.1762, doc: 'PVQ -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_DA: {sign: unsigned, init: 0.1762, doc: 'PVQ -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_MV: {sign: unsigned, init: 0.1762, doc: 'PVQ -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_DD: {sign: unsigned, init: 0.1762, doc: 'PVQ -> DD chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  HSN_AWA: {sign: excitatory, init: 0.1762, doc: 'HSN -> AWA chemical, per synapse; 1 cell pairs, mean count 3'}
-  HSN_ASK: {sign: excitatory, init: 0.1762, doc: 'HSN -> ASK chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  HSN_AIA: {sign: excitatory, init: 0.1762, doc: 'HSN -> AIA chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  HSN_AIZ: {sign: excitatory, init: 0.1762, doc: 'HSN -> AIZ chemical, per synapse; 4 cell pairs, mean count 3.25'}
-  HSN_ASH: {sign: excitatory, init: 0.1762, doc: 'HSN -> ASH chemical, per synapse; 3 cell pairs, mean count 2.67'}
-  HSN_ADL: {sign: excitatory, init: 0.1762, doc: 'HSN -> ADL chemical, per synapse; 2 cell pairs, mean count 1'}
-  HSN_PVQ: {sign: excitatory, init: 0.1762, doc: 'HSN -> PVQ chemical, per synapse; 2 cell pairs, mean count 1'}
-  HSN_HSN: {sign: excitatory, init: 0.1762, doc: 'HSN -> HSN chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  HSN_ASJ: {sign: excitatory, init: 0.1762, doc: 'HSN -> ASJ chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_AWB: {sign: excitatory, init: 0.1762, doc: 'HSN -> AWB chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  HSN_RIR: {sign: excitatory, init: 0.1762, doc: 'HSN -> RIR chemical, per synapse; 1 cell pairs, mean count 3'}
-  HSN_AIM: {sign: excitatory, init: 0.1762, doc: 'HSN -> AIM chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_AVF: {sign: excitatory, init: 0.1762, doc: 'HSN -> AVF chemical, per synapse; 4 cell pairs, mean count 5.25'}
-  HSN_RIM: {sign: excitatory, init: 0.1762, doc: 'HSN -> RIM chemical, per synapse; 3 cell pairs, mean count 2'}
-  HSN_RMG: {sign: excitatory, init: 0.1762, doc: 'HSN -> RMG chemical, per synapse; 2 cell pairs, mean count 1'}
-  HSN_AVJ: {sign: excitatory, init: 0.1762, doc: 'HSN -> AVJ chemical, per synapse; 2 cell pairs, mean count 3'}
-  HSN_RIF: {sign: excitatory, init: 0.1762, doc: 'HSN -> RIF chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  HSN_MV: {sign: excitatory, init: 0.1762, doc: 'HSN -> MV chemical, per synapse; 8 cell pairs, mean count 1.75'}
-  HSN_VC: {sign: excitatory, init: 0.1762, doc: 'HSN -> VC chemical, per synapse; 5 cell pairs, mean count 3.8'}
-  HSN_AIB: {sign: excitatory, init: 0.1762, doc: 'HSN -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_AVH: {sign: excitatory, init: 0.1762, doc: 'HSN -> AVH chemical, per synapse; 2 cell pairs, mean count 2'}
-  HSN_PVP: {sign: excitatory, init: 0.1762, doc: 'HSN -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  HSN_AVD: {sign: excitatory, init: 0.1762, doc: 'HSN -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  HSN_AVE: {sign: excitatory, init: 0.1762, doc: 'HSN -> AVE chemical, per synapse; 2 cell pairs, mean count 1'}
-  HSN_RMDD: {sign: excitatory, init: 0.1762, doc: 'HSN -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
-  HSN_BDU: {sign: excitatory, init: 0.1762, doc: 'HSN -> BDU chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_PVN: {sign: excitatory, init: 0.1762, doc: 'HSN -> PVN chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_SABD: {sign: excitatory, init: 0.1762, doc: 'HSN -> SABD chemical, per synapse; 1 cell pairs, mean count 1'}
-  HSN_VA: {sign: excitatory, init: 0.1762, doc: 'HSN -> VA chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_PVT: {sign: excitatory, init: 0.1762, doc: 'HSN -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
-  HSN_DA: {sign: excitatory, init: 0.1762, doc: 'HSN -> DA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  HSN_SABV: {sign: excitatory, init: 0.1762, doc: 'HSN -> SABV chemical, per synapse; 1 cell pairs, mean count 1'}
-  HSN_AS: {sign: excitatory, init: 0.1762, doc: 'HSN -> AS chemical, per synapse; 1 cell pairs, mean count 2'}
-  HSN_DB: {sign: excitatory, init: 0.1762, doc: 'HSN -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_ASE: {sign: unsigned, init: 0.1762, doc: 'PVQ -> ASE chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVQ_RIF: {sign: unsigned, init: 0.1762, doc: 'PVQ -> RIF chemical, per synapse; 1 cell pairs, mean count 4'}
-  PVQ_AIM: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AIM chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVQ_AVB: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_AVL: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AVL chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVQ_PVT: {sign: unsigned, init: 0.1762, doc: 'PVQ -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_DVC: {sign: unsigned, init: 0.1762, doc: 'PVQ -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_AVF: {sign: unsigned, init: 0.1762, doc: 'PVQ -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_VD: {sign: unsigned, init: 0.1762, doc: 'PVQ -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVQ_VC: {sign: unsigned, init: 0.1762, doc: 'PVQ -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWA_ASH: {sign: excitatory, init: 0.1762, doc: 'AWA -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWA_ADA: {sign: excitatory, init: 0.1762, doc: 'AWA -> ADA chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWB_ADF: {sign: excitatory, init: 0.1762, doc: 'AWB -> ADF chemical, per synapse; 2 cell pairs, mean count 16'}
-  AWB_AWC: {sign: excitatory, init: 0.1762, doc: 'AWB -> AWC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_AIY: {sign: excitatory, init: 0.1762, doc: 'AWB -> AIY chemical, per synapse; 2 cell pairs, mean count 1'}
-  AWB_AIA: {sign: excitatory, init: 0.1762, doc: 'AWB -> AIA chemical, per synapse; 1 cell pairs, mean count 4'}
-  AWB_AIZ: {sign: excitatory, init: 0.1762, doc: 'AWB -> AIZ chemical, per synapse; 2 cell pairs, mean count 11.5'}
-  AWB_RIA: {sign: excitatory, init: 0.1762, doc: 'AWB -> RIA chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  AWB_ASE: {sign: excitatory, init: 0.1762, doc: 'AWB -> ASE chemical, per synapse; 2 cell pairs, mean count 1'}
-  AWB_AIB: {sign: excitatory, init: 0.1762, doc: 'AWB -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_HSN: {sign: excitatory, init: 0.1762, doc: 'AWB -> HSN chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AWB_AWA: {sign: excitatory, init: 0.1762, doc: 'AWB -> AWA chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWB_ASH: {sign: excitatory, init: 0.1762, doc: 'AWB -> ASH chemical, per synapse; 2 cell pairs, mean count 2'}
-  AWB_AVH: {sign: excitatory, init: 0.1762, doc: 'AWB -> AVH chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWB_RIG: {sign: excitatory, init: 0.1762, doc: 'AWB -> RIG chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWB_AVB: {sign: excitatory, init: 0.1762, doc: 'AWB -> AVB chemical, per synapse; 2 cell pairs, mean count 2'}
-  AWB_SMBD: {sign: excitatory, init: 0.1762, doc: 'AWB -> SMBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AWB_SMBV: {sign: excitatory, init: 0.1762, doc: 'AWB -> SMBV chemical, per synapse; 1 cell pairs, mean count 3'}
-  AFD_ASE: {sign: excitatory, init: 0.1762, doc: 'AFD -> ASE chemical, per synapse; 4 cell pairs, mean count 1.75'}
-  AFD_AIY: {sign: excitatory, init: 0.1762, doc: 'AFD -> AIY chemical, per synapse; 2 cell pairs, mean count 27'}
-  AFD_AIB: {sign: excitatory, init: 0.1762, doc: 'AFD -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AFD_AWB: {sign: excitatory, init: 0.1762, doc: 'AFD -> AWB chemical, per synapse; 1 cell pairs, mean count 4'}
-  AFD_AFD: {sign: excitatory, init: 0.1762, doc: 'AFD -> AFD chemical, per synapse; 2 cell pairs, mean count 1'}
-  AFD_AIN: {sign: excitatory, init: 0.1762, doc: 'AFD -> AIN chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASH_RIP: {sign: excitatory, init: 0.1762, doc: 'ASH -> RIP chemical, per synapse; 1 cell pairs, mean count 4'}
-  ASH_ASK: {sign: excitatory, init: 0.1762, doc: 'ASH -> ASK chemical, per synapse; 1 cell pairs, mean count 1'}
-  ASH_AIZ: {sign: excitatory, init: 0.1762, doc: 'ASH -> AIZ chemical, per synapse; 1 cell pairs, mean count 3'}
-  ASH_RIR: {sign: excitatory, init: 0.1762, doc: 'ASH -> RIR chemical, per synapse; 1 cell pairs, mean count 4'}
-  ASH_URX: {sign: excitatory, init: 0.1762, doc: 'ASH -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASH_AVF: {sign: excitatory, init: 0.1762, doc: 'ASH -> AVF chemical, per synapse; 1 cell pairs, mean count 2'}
-  ASH_RIM: {sign: excitatory, init: 0.1762, doc: 'ASH -> RIM chemical, per synapse; 1 cell pairs, mean count 4'}
-  ADA_RIP: {sign: excitatory, init: 0.1762, doc: 'ADA -> RIP chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  ADA_AIA: {sign: excitatory, init: 0.1762, doc: 'ADA -> AIA chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADA_AIB: {sign: excitatory, init: 0.1762, doc: 'ADA -> AIB chemical, per synapse; 4 cell pairs, mean count 2'}
-  ADA_ADA: {sign: excitatory, init: 0.1762, doc: 'ADA -> ADA chemical, per synapse; 1 cell pairs, mean count 6'}
-  ADA_AVB: {sign: excitatory, init: 0.1762, doc: 'ADA -> AVB chemical, per synapse; 4 cell pairs, mean count 12.2'}
-  ADA_ADL: {sign: excitatory, init: 0.1762, doc: 'ADA -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADA_URX: {sign: excitatory, init: 0.1762, doc: 'ADA -> URX chemical, per synapse; 2 cell pairs, mean count 2'}
-  ADA_AVA: {sign: excitatory, init: 0.1762, doc: 'ADA -> AVA chemical, per synapse; 3 cell pairs, mean count 6'}
-  ADA_AVD: {sign: excitatory, init: 0.1762, doc: 'ADA -> AVD chemical, per synapse; 4 cell pairs, mean count 2'}
-  ADA_RIM: {sign: excitatory, init: 0.1762, doc: 'ADA -> RIM chemical, per synapse; 2 cell pairs, mean count 12'}
-  ADA_AVJ: {sign: excitatory, init: 0.1762, doc: 'ADA -> AVJ chemical, per synapse; 2 cell pairs, mean count 12'}
-  ADA_RIC: {sign: excitatory, init: 0.1762, doc: 'ADA -> RIC chemical, per synapse; 2 cell pairs, mean count 2'}
-  ADA_AVE: {sign: excitatory, init: 0.1762, doc: 'ADA -> AVE chemical, per synapse; 2 cell pairs, mean count 2'}
-  ADA_PVP: {sign: excitatory, init: 0.1762, doc: 'ADA -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADA_SMDV: {sign: excitatory, init: 0.1762, doc: 'ADA -> SMDV chemical, per synapse; 2 cell pairs, mean count 2'}
-  ADA_URAV: {sign: excitatory, init: 0.1762, doc: 'ADA -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_ASG: {sign: excitatory, init: 0.1762, doc: 'AWB -> ASG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_RIR: {sign: excitatory, init: 0.1762, doc: 'AWB -> RIR chemical, per synapse; 1 cell pairs, mean count 7'}
-  AWB_RIF: {sign: excitatory, init: 0.1762, doc: 'AWB -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_URYV: {sign: excitatory, init: 0.1762, doc: 'AWB -> URYV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_OLQV: {sign: excitatory, init: 0.1762, doc: 'AWB -> OLQV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AWB_AIM: {sign: excitatory, init: 0.1762, doc: 'AWB -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_AWA: {sign: excitatory, init: 0.1762, doc: 'ADF -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_AIY: {sign: excitatory, init: 0.1762, doc: 'ADF -> AIY chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADF_ASH: {sign: excitatory, init: 0.1762, doc: 'ADF -> ASH chemical, per synapse; 1 cell pairs, mean count 6'}
-  ADF_ADF: {sign: excitatory, init: 0.1762, doc: 'ADF -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_URYV: {sign: excitatory, init: 0.1762, doc: 'ADF -> URYV chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADF_OLQV: {sign: excitatory, init: 0.1762, doc: 'ADF -> OLQV chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_BAG: {sign: excitatory, init: 0.1762, doc: 'ADF -> BAG chemical, per synapse; 1 cell pairs, mean count 6'}
-  ADF_RIH: {sign: excitatory, init: 0.1762, doc: 'ADF -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADF_AVH: {sign: excitatory, init: 0.1762, doc: 'ADF -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADF_PVP: {sign: excitatory, init: 0.1762, doc: 'ADF -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_ADF: {sign: unsigned, init: 0.1762, doc: 'RIR -> ADF chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIR_AIZ: {sign: unsigned, init: 0.1762, doc: 'RIR -> AIZ chemical, per synapse; 2 cell pairs, mean count 13.5'}
-  RIR_RIA: {sign: unsigned, init: 0.1762, doc: 'RIR -> RIA chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  RIR_ASH: {sign: unsigned, init: 0.1762, doc: 'RIR -> ASH chemical, per synapse; 2 cell pairs, mean count 1'}
-  RIR_HSN: {sign: unsigned, init: 0.1762, doc: 'RIR -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_AWB: {sign: unsigned, init: 0.1762, doc: 'RIR -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_AFD: {sign: unsigned, init: 0.1762, doc: 'RIR -> AFD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_RIG: {sign: unsigned, init: 0.1762, doc: 'RIR -> RIG chemical, per synapse; 2 cell pairs, mean count 3'}
-  RIR_AIM: {sign: unsigned, init: 0.1762, doc: 'RIR -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_URX: {sign: unsigned, init: 0.1762, doc: 'RIR -> URX chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  RIR_AUA: {sign: unsigned, init: 0.1762, doc: 'RIR -> AUA chemical, per synapse; 1 cell pairs, mean count 7'}
-  RIR_ADA: {sign: unsigned, init: 0.1762, doc: 'RIR -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_PVP: {sign: unsigned, init: 0.1762, doc: 'RIR -> PVP chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RIR_RMG: {sign: unsigned, init: 0.1762, doc: 'RIR -> RMG chemical, per synapse; 2 cell pairs, mean count 1'}
-  RIR_BAG: {sign: unsigned, init: 0.1762, doc: 'RIR -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIR_AVE: {sign: unsigned, init: 0.1762, doc: 'RIR -> AVE chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIR_AQR: {sign: unsigned, init: 0.1762, doc: 'RIR -> AQR chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIR_DVA: {sign: unsigned, init: 0.1762, doc: 'RIR -> DVA chemical, per synapse; 1 cell pairs, mean count 9'}
-  AUA_AIY: {sign: unsigned, init: 0.1762, doc: 'AUA -> AIY chemical, per synapse; 2 cell pairs, mean count 1'}
-  AUA_AIZ: {sign: unsigned, init: 0.1762, doc: 'AUA -> AIZ chemical, per synapse; 2 cell pairs, mean count 2'}
-  AUA_AIN: {sign: unsigned, init: 0.1762, doc: 'AUA -> AIN chemical, per synapse; 2 cell pairs, mean count 1'}
-  AUA_RIA: {sign: unsigned, init: 0.1762, doc: 'AUA -> RIA chemical, per synapse; 2 cell pairs, mean count 21.5'}
-  AUA_BAG: {sign: unsigned, init: 0.1762, doc: 'AUA -> BAG chemical, per synapse; 2 cell pairs, mean count 2'}
-  AUA_URX: {sign: unsigned, init: 0.1762, doc: 'AUA -> URX chemical, per synapse; 2 cell pairs, mean count 3'}
-  AUA_AVA: {sign: unsigned, init: 0.1762, doc: 'AUA -> AVA chemical, per synapse; 2 cell pairs, mean count 7'}
-  AUA_AVE: {sign: unsigned, init: 0.1762, doc: 'AUA -> AVE chemical, per synapse; 2 cell pairs, mean count 11'}
-  AUA_RIB: {sign: unsigned, init: 0.1762, doc: 'AUA -> RIB chemical, per synapse; 2 cell pairs, mean count 33'}
-  AIZ_AWA: {sign: excitatory, init: 0.1762, doc: 'AIZ -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIZ_SIAD: {sign: excitatory, init: 0.1762, doc: 'AIZ -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIZ_SMDD: {sign: excitatory, init: 0.1762, doc: 'AIZ -> SMDD chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIF_CEPV: {sign: excitatory, init: 0.1762, doc: 'RIF -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIF_AIZ: {sign: excitatory, init: 0.1762, doc: 'RIF -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIF_ASH: {sign: excitatory, init: 0.1762, doc: 'RIF -> ASH chemical, per synapse; 1 cell pairs, mean count 6'}
-  RIF_ADL: {sign: excitatory, init: 0.1762, doc: 'RIF -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIF_HSN: {sign: excitatory, init: 0.1762, doc: 'RIF -> HSN chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIF_AWB: {sign: excitatory, init: 0.1762, doc: 'RIF -> AWB chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIF_AVB: {sign: excitatory, init: 0.1762, doc: 'RIF -> AVB chemical, per synapse; 4 cell pairs, mean count 15.8'}
-  RIF_RIA: {sign: excitatory, init: 0.1762, doc: 'RIF -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIF_URX: {sign: excitatory, init: 0.1762, doc: 'RIF -> URX chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIF_PVP: {sign: excitatory, init: 0.1762, doc: 'RIF -> PVP chemical, per synapse; 2 cell pairs, mean count 7'}
-  RIF_AVF: {sign: excitatory, init: 0.1762, doc: 'RIF -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIF_PVC: {sign: excitatory, init: 0.1762, doc: 'RIF -> PVC chemical, per synapse; 2 cell pairs, mean count 1'}
-  RIF_AVJ: {sign: excitatory, init: 0.1762, doc: 'RIF -> AVJ chemical, per synapse; 3 cell pairs, mean count 4'}
-  RIF_RIP: {sign: excitatory, init: 0.1762, doc: 'RIF -> RIP chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIF_RIF: {sign: excitatory, init: 0.1762, doc: 'RIF -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIF_RIM: {sign: excitatory, init: 0.1762, doc: 'RIF -> RIM chemical, per synapse; 2 cell pairs, mean count 8.5'}
-  RIG_AIB: {sign: excitatory, init: 0.1762, doc: 'RIG -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
-  RIG_AFD: {sign: excitatory, init: 0.1762, doc: 'RIG -> AFD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIG_RIR: {sign: excitatory, init: 0.1762, doc: 'RIG -> RIR chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  RIG_AIZ: {sign: excitatory, init: 0.1762, doc: 'RIG -> AIZ chemical, per synapse; 3 cell pairs, mean count 5.67'}
-  RIG_URYV: {sign: excitatory, init: 0.1762, doc: 'RIG -> URYV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIG_OLQV: {sign: excitatory, init: 0.1762, doc: 'RIG -> OLQV chemical, per synapse; 2 cell pairs, mean count 2'}
-  RIG_RIA: {sign: excitatory, init: 0.1762, doc: 'RIG -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIG_BAG: {sign: excitatory, init: 0.1762, doc: 'RIG -> BAG chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIG_URX: {sign: excitatory, init: 0.1762, doc: 'RIG -> URX chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIG_AVD: {sign: excitatory, init: 0.1762, doc: 'RIG -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIG_AVE: {sign: excitatory, init: 0.1762, doc: 'RIG -> AVE chemical, per synapse; 3 cell pairs, mean count 4'}
-  RIG_RIB: {sign: excitatory, init: 0.1762, doc: 'RIG -> RIB chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIG_RMH: {sign: excitatory, init: 0.1762, doc: 'RIG -> RMH chemical, per synapse; 2 cell pairs, mean count 20'}
-  RIG_ALN: {sign: excitatory, init: 0.1762, doc: 'RIG -> ALN chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIG_DVA: {sign: excitatory, init: 0.1762, doc: 'RIG -> DVA chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIG_AVK: {sign: excitatory, init: 0.1762, doc: 'RIG -> AVK chemical, per synapse; 3 cell pairs, mean count 14.3'}
-  RIG_PVT: {sign: excitatory, init: 0.1762, doc: 'RIG -> PVT chemical, per synapse; 1 cell pairs, mean count 5'}
-  RIG_DVC: {sign: excitatory, init: 0.1762, doc: 'RIG -> DVC chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIN_ASG: {sign: excitatory, init: 0.1762, doc: 'AIN -> ASG chemical, per synapse; 2 cell pairs, mean count 1'}
-  AIN_ASE: {sign: excitatory, init: 0.1762, doc: 'AIN -> ASE chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AIN_AWC: {sign: excitatory, init: 0.1762, doc: 'AIN -> AWC chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIN_AIA: {sign: excitatory, init: 0.1762, doc: 'AIN -> AIA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AIN_RIB: {sign: excitatory, init: 0.1762, doc: 'AIN -> RIB chemical, per synapse; 3 cell pairs, mean count 4.33'}
-  AIN_AIB: {sign: excitatory, init: 0.1762, doc: 'AIN -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIN_CEPD: {sign: excitatory, init: 0.1762, doc: 'AIN -> CEPD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIN_AFD: {sign: excitatory, init: 0.1762, doc: 'AIN -> AFD chemical, per synapse; 3 cell pairs, mean count 7.33'}
-  AIN_AUA: {sign: excitatory, init: 0.1762, doc: 'AIN -> AUA chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AIN_AIN: {sign: excitatory, init: 0.1762, doc: 'AIN -> AIN chemical, per synapse; 2 cell pairs, mean count 1'}
-  AIN_URX: {sign: excitatory, init: 0.1762, doc: 'AIN -> URX chemical, per synapse; 2 cell pairs, mean count 2'}
-  AIN_BAG: {sign: excitatory, init: 0.1762, doc: 'AIN -> BAG chemical, per synapse; 2 cell pairs, mean count 7'}
-  AIN_RID: {sign: excitatory, init: 0.1762, doc: 'AIN -> RID chemical, per synapse; 2 cell pairs, mean count 2'}
-  AVH_ADL: {sign: unsigned, init: 0.1762, doc: 'AVH -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVH_ASK: {sign: unsigned, init: 0.1762, doc: 'AVH -> ASK chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_AWB: {sign: unsigned, init: 0.1762, doc: 'AVH -> AWB chemical, per synapse; 2 cell pairs, mean count 2'}
-  AVH_RIR: {sign: unsigned, init: 0.1762, doc: 'AVH -> RIR chemical, per synapse; 2 cell pairs, mean count 5'}
-  AVH_RIG: {sign: unsigned, init: 0.1762, doc: 'AVH -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_AVB: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVB chemical, per synapse; 4 cell pairs, mean count 1.75'}
-  AVH_SMBD: {sign: unsigned, init: 0.1762, doc: 'AVH -> SMBD chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  AVH_SMBV: {sign: unsigned, init: 0.1762, doc: 'AVH -> SMBV chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AVH_AVH: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVH chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVH_AVA: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVA chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVH_AVF: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVF chemical, per synapse; 4 cell pairs, mean count 2.5'}
-  AVH_AVD: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVD chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVH_AVJ: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVJ chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  AVH_AQR: {sign: unsigned, init: 0.1762, doc: 'AVH -> AQR chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_DVA: {sign: unsigned, init: 0.1762, doc: 'AVH -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_PVP: {sign: unsigned, init: 0.1762, doc: 'AVH -> PVP chemical, per synapse; 3 cell pairs, mean count 4'}
-  AVH_AVG: {sign: unsigned, init: 0.1762, doc: 'AVH -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_MV: {sign: unsigned, init: 0.1762, doc: 'AVH -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIG_ADF: {sign: excitatory, init: 0.1762, doc: 'RIG -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIG_ADL: {sign: excitatory, init: 0.1762, doc: 'RIG -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIG_RIH: {sign: excitatory, init: 0.1762, doc: 'RIG -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIG_RMG: {sign: excitatory, init: 0.1762, doc: 'RIG -> RMG chemical, per synapse; 1 cell pairs, mean count 6'}
-  RIG_PVP: {sign: excitatory, init: 0.1762, doc: 'RIG -> PVP chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_AVB: {sign: excitatory, init: 0.1762, doc: 'AVB -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
-  AVB_PVP: {sign: excitatory, init: 0.1762, doc: 'AVB -> PVP chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVB_AVA: {sign: excitatory, init: 0.1762, doc: 'AVB -> AVA chemical, per synapse; 4 cell pairs, mean count 11.8'}
-  AVB_AVD: {sign: excitatory, init: 0.1762, doc: 'AVB -> AVD chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  AVB_AVE: {sign: excitatory, init: 0.1762, doc: 'AVB -> AVE chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  AVB_AVJ: {sign: excitatory, init: 0.1762, doc: 'AVB -> AVJ chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVB_SDQ: {sign: excitatory, init: 0.1762, doc: 'AVB -> SDQ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVB_DVA: {sign: excitatory, init: 0.1762, doc: 'AVB -> DVA chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_PVC: {sign: excitatory, init: 0.1762, doc: 'AVB -> PVC chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_PVN: {sign: excitatory, init: 0.1762, doc: 'AVB -> PVN chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVB_VA: {sign: excitatory, init: 0.1762, doc: 'AVB -> VA chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AVB_AVL: {sign: excitatory, init: 0.1762, doc: 'AVB -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVB_VB: {sign: excitatory, init: 0.1762, doc: 'AVB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVB_DA: {sign: excitatory, init: 0.1762, doc: 'AVB -> DA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  AVB_AS: {sign: excitatory, init: 0.1762, doc: 'AVB -> AS chemical, per synapse; 8 cell pairs, mean count 1.75'}
-  AVB_VC: {sign: excitatory, init: 0.1762, doc: 'AVB -> VC chemical, per synapse; 1 cell pairs, mean count 3'}
-  SMBD_AIZ: {sign: excitatory, init: 0.1762, doc: 'SMBD -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBD_SMBV: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SMBV chemical, per synapse; 1 cell pairs, mean count
+  SAAV_MV: {sign: excitatory, init: 0.5285, doc: 'SAAV -> MV chemical, per synapse; 7 cell pairs, mean count 3.57'}
+  SAAV_RMF: {sign: excitatory, init: 0.0176, doc: 'SAAV -> RMF chemical, per synapse; 1 cell pairs, mean count 11'}
+  RIA_AIZ: {sign: excitatory, init: 0.0176, doc: 'RIA -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIA_RIB: {sign: excitatory, init: 0.0176, doc: 'RIA -> RIB chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RIA_CEPD: {sign: excitatory, init: 0.0176, doc: 'RIA -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIA_RIR: {sign: excitatory, init: 0.0176, doc: 'RIA -> RIR chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIA_RIA: {sign: excitatory, init: 0.0176, doc: 'RIA -> RIA chemical, per synapse; 3 cell pairs, mean count 21.3'}
+  RIA_URX: {sign: excitatory, init: 0.0176, doc: 'RIA -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIA_RIV: {sign: excitatory, init: 0.0176, doc: 'RIA -> RIV chemical, per synapse; 4 cell pairs, mean count 6.5'}
+  RIA_SMDV: {sign: excitatory, init: 0.0176, doc: 'RIA -> SMDV chemical, per synapse; 4 cell pairs, mean count 28.8'}
+  RIA_SMBD: {sign: excitatory, init: 0.0176, doc: 'RIA -> SMBD chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIA_AVA: {sign: excitatory, init: 0.0176, doc: 'RIA -> AVA chemical, per synapse; 2 cell pairs, mean count 2'}
+  RIA_RIM: {sign: excitatory, init: 0.0176, doc: 'RIA -> RIM chemical, per synapse; 2 cell pairs, mean count 2'}
+  RIA_BAG: {sign: excitatory, init: 0.0176, doc: 'RIA -> BAG chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIA_AQR: {sign: excitatory, init: 0.0176, doc: 'RIA -> AQR chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIA_RMDD: {sign: excitatory, init: 0.0176, doc: 'RIA -> RMDD chemical, per synapse; 4 cell pairs, mean count 46'}
+  RIA_RMD: {sign: excitatory, init: 0.0176, doc: 'RIA -> RMD chemical, per synapse; 4 cell pairs, mean count 21.8'}
+  RIA_SIAD: {sign: excitatory, init: 0.0176, doc: 'RIA -> SIAD chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  RIA_SIAV: {sign: excitatory, init: 0.0176, doc: 'RIA -> SIAV chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIA_SMDD: {sign: excitatory, init: 0.0176, doc: 'RIA -> SMDD chemical, per synapse; 4 cell pairs, mean count 28.2'}
+  RIA_SAAD: {sign: excitatory, init: 0.0176, doc: 'RIA -> SAAD chemical, per synapse; 2 cell pairs, mean count 1'}
+  RIA_RMDV: {sign: excitatory, init: 0.0176, doc: 'RIA -> RMDV chemical, per synapse; 4 cell pairs, mean count 50'}
+  RMF_SMDV: {sign: excitatory, init: 0.0176, doc: 'RMF -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMF_BAG: {sign: excitatory, init: 0.0176, doc: 'RMF -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMF_RIB: {sign: excitatory, init: 0.0176, doc: 'RMF -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMF_RMD: {sign: excitatory, init: 0.0176, doc: 'RMF -> RMD chemical, per synapse; 3 cell pairs, mean count 6.67'}
+  RMF_RMH: {sign: excitatory, init: 0.0176, doc: 'RMF -> RMH chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMF_SAAV: {sign: excitatory, init: 0.0176, doc: 'RMF -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMF_RIS: {sign: excitatory, init: 0.0176, doc: 'RMF -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMF_AVK: {sign: excitatory, init: 0.0176, doc: 'RMF -> AVK chemical, per synapse; 4 cell pairs, mean count 9.75'}
+  RMF_RIM: {sign: excitatory, init: 0.0176, doc: 'RMF -> RIM chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMF_PVT: {sign: excitatory, init: 0.0176, doc: 'RMF -> PVT chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMF_DVC: {sign: excitatory, init: 0.0176, doc: 'RMF -> DVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ASI_ASH: {sign: unsigned, init: 0.0176, doc: 'ASI -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASI_ADL: {sign: unsigned, init: 0.0176, doc: 'ASI -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASG_ASE: {sign: excitatory, init: 0.0176, doc: 'ASG -> ASE chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASG_AIY: {sign: excitatory, init: 0.0176, doc: 'ASG -> AIY chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_ASJ: {sign: excitatory, init: 0.0176, doc: 'ASE -> ASJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_AWB: {sign: excitatory, init: 0.0176, doc: 'ASE -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_ADF: {sign: excitatory, init: 0.0176, doc: 'ASE -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_RIR: {sign: excitatory, init: 0.0176, doc: 'ASE -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_RIA: {sign: excitatory, init: 0.0176, doc: 'ASE -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASE_IL2: {sign: excitatory, init: 0.0176, doc: 'ASE -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASE_OLL: {sign: excitatory, init: 0.0176, doc: 'ASE -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASH_AWA: {sign: excitatory, init: 0.0176, doc: 'ASH -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASH_ASH: {sign: excitatory, init: 0.0176, doc: 'ASH -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASH_ADL: {sign: excitatory, init: 0.0176, doc: 'ASH -> ADL chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  ASH_AIA: {sign: excitatory, init: 0.0176, doc: 'ASH -> AIA chemical, per synapse; 2 cell pairs, mean count 26'}
+  ASH_AIB: {sign: excitatory, init: 0.0176, doc: 'ASH -> AIB chemical, per synapse; 2 cell pairs, mean count 10'}
+  ASH_HSN: {sign: excitatory, init: 0.0176, doc: 'ASH -> HSN chemical, per synapse; 3 cell pairs, mean count 3.67'}
+  ASH_AWB: {sign: excitatory, init: 0.0176, doc: 'ASH -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASH_ADF: {sign: excitatory, init: 0.0176, doc: 'ASH -> ADF chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  ASH_RIA: {sign: excitatory, init: 0.0176, doc: 'ASH -> RIA chemical, per synapse; 2 cell pairs, mean count 6'}
+  ASH_AVB: {sign: excitatory, init: 0.0176, doc: 'ASH -> AVB chemical, per synapse; 2 cell pairs, mean count 10'}
+  ASH_ADA: {sign: excitatory, init: 0.0176, doc: 'ASH -> ADA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  ASH_AVH: {sign: excitatory, init: 0.0176, doc: 'ASH -> AVH chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ASH_PVP: {sign: excitatory, init: 0.0176, doc: 'ASH -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASH_SMBV: {sign: excitatory, init: 0.0176, doc: 'ASH -> SMBV chemical, per synapse; 1 cell pairs, mean count 7'}
+  ASH_AVD: {sign: excitatory, init: 0.0176, doc: 'ASH -> AVD chemical, per synapse; 4 cell pairs, mean count 14'}
+  ASH_AVA: {sign: excitatory, init: 0.0176, doc: 'ASH -> AVA chemical, per synapse; 3 cell pairs, mean count 8.67'}
+  ASH_RMG: {sign: excitatory, init: 0.0176, doc: 'ASH -> RMG chemical, per synapse; 1 cell pairs, mean count 6'}
+  ASH_AVE: {sign: excitatory, init: 0.0176, doc: 'ASH -> AVE chemical, per synapse; 1 cell pairs, mean count 7'}
+  ASH_PVC: {sign: excitatory, init: 0.0176, doc: 'ASH -> PVC chemical, per synapse; 1 cell pairs, mean count 3'}
+  ADL_ASE: {sign: excitatory, init: 0.0176, doc: 'ADL -> ASE chemical, per synapse; 3 cell pairs, mean count 5'}
+  ADL_AWC: {sign: excitatory, init: 0.0176, doc: 'ADL -> AWC chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  ADL_CEPV: {sign: excitatory, init: 0.0176, doc: 'ADL -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADL_ASH: {sign: excitatory, init: 0.0176, doc: 'ADL -> ASH chemical, per synapse; 2 cell pairs, mean count 5'}
+  ADL_ADL: {sign: excitatory, init: 0.0176, doc: 'ADL -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
+  ADL_AIA: {sign: excitatory, init: 0.0176, doc: 'ADL -> AIA chemical, per synapse; 2 cell pairs, mean count 20.5'}
+  ADL_AIB: {sign: excitatory, init: 0.0176, doc: 'ADL -> AIB chemical, per synapse; 2 cell pairs, mean count 26.5'}
+  ADL_RIF: {sign: excitatory, init: 0.0176, doc: 'ADL -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADL_AVB: {sign: excitatory, init: 0.0176, doc: 'ADL -> AVB chemical, per synapse; 3 cell pairs, mean count 7.33'}
+  ADL_OLQV: {sign: excitatory, init: 0.0176, doc: 'ADL -> OLQV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADL_OLL: {sign: excitatory, init: 0.0176, doc: 'ADL -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADL_URX: {sign: excitatory, init: 0.0176, doc: 'ADL -> URX chemical, per synapse; 1 cell pairs, mean count 8'}
+  ADL_ADA: {sign: excitatory, init: 0.0176, doc: 'ADL -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
+  ADL_SMBV: {sign: excitatory, init: 0.0176, doc: 'ADL -> SMBV chemical, per synapse; 2 cell pairs, mean count 5'}
+  ADL_AVD: {sign: excitatory, init: 0.0176, doc: 'ADL -> AVD chemical, per synapse; 4 cell pairs, mean count 12'}
+  ADL_AVA: {sign: excitatory, init: 0.0176, doc: 'ADL -> AVA chemical, per synapse; 3 cell pairs, mean count 7.33'}
+  ADL_PVC: {sign: excitatory, init: 0.0176, doc: 'ADL -> PVC chemical, per synapse; 1 cell pairs, mean count 3'}
+  ADL_AVJ: {sign: excitatory, init: 0.0176, doc: 'ADL -> AVJ chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  ADL_URB: {sign: excitatory, init: 0.0176, doc: 'ADL -> URB chemical, per synapse; 1 cell pairs, mean count 6'}
+  ADL_RIC: {sign: excitatory, init: 0.0176, doc: 'ADL -> RIC chemical, per synapse; 2 cell pairs, mean count 3'}
+  ADL_RIP: {sign: excitatory, init: 0.0176, doc: 'ADL -> RIP chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ADL_SIBV: {sign: excitatory, init: 0.0176, doc: 'ADL -> SIBV chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIA_AWA: {sign: excitatory, init: 0.0176, doc: 'AIA -> AWA chemical, per synapse; 1 cell pairs, mean count 4'}
+  AIA_ASI: {sign: excitatory, init: 0.0176, doc: 'AIA -> ASI chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIA_AIA: {sign: excitatory, init: 0.0176, doc: 'AIA -> AIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_AWC: {sign: excitatory, init: 0.0176, doc: 'AIB -> AWC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_AIY: {sign: excitatory, init: 0.0176, doc: 'AIB -> AIY chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_RIA: {sign: excitatory, init: 0.0176, doc: 'AIB -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIB_ADL: {sign: excitatory, init: 0.0176, doc: 'AIB -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_AIA: {sign: excitatory, init: 0.0176, doc: 'AIB -> AIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_AUA: {sign: excitatory, init: 0.0176, doc: 'AIB -> AUA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_RIC: {sign: excitatory, init: 0.0176, doc: 'AIB -> RIC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_AQR: {sign: excitatory, init: 0.0176, doc: 'AIB -> AQR chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_DVA: {sign: excitatory, init: 0.0176, doc: 'AIB -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIB_VB: {sign: excitatory, init: 0.0176, doc: 'AIB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIB_SIBD: {sign: excitatory, init: 0.0176, doc: 'AIB -> SIBD chemical, per synapse; 2 cell pairs, mean count 1'}
+  ASJ_ASK: {sign: excitatory, init: 0.0176, doc: 'ASJ -> ASK chemical, per synapse; 3 cell pairs, mean count 8.33'}
+  ASJ_CEPD: {sign: excitatory, init: 0.0176, doc: 'ASJ -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASJ_ALA: {sign: excitatory, init: 0.0176, doc: 'ASJ -> ALA chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASJ_PVQ: {sign: excitatory, init: 0.0176, doc: 'ASJ -> PVQ chemical, per synapse; 2 cell pairs, mean count 26.5'}
+  ASJ_HSN: {sign: excitatory, init: 0.0176, doc: 'ASJ -> HSN chemical, per synapse; 3 cell pairs, mean count 1'}
+  ASK_AWA: {sign: excitatory, init: 0.0176, doc: 'ASK -> AWA chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASK_CEPV: {sign: excitatory, init: 0.0176, doc: 'ASK -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASK_ASG: {sign: excitatory, init: 0.0176, doc: 'ASK -> ASG chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASK_ADL: {sign: excitatory, init: 0.0176, doc: 'ASK -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASK_ALA: {sign: excitatory, init: 0.0176, doc: 'ASK -> ALA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASK_HSN: {sign: excitatory, init: 0.0176, doc: 'ASK -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASK_RIF: {sign: excitatory, init: 0.0176, doc: 'ASK -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPD_RIP: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RIP chemical, per synapse; 1 cell pairs, mean count 8'}
+  CEPD_RIB: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RIB chemical, per synapse; 2 cell pairs, mean count 3'}
+  CEPD_AFD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> AFD chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_RIH: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RIH chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  CEPD_SMBD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> SMBD chemical, per synapse; 2 cell pairs, mean count 3'}
+  CEPD_AVE: {sign: unsigned, init: 0.0176, doc: 'CEPD -> AVE chemical, per synapse; 2 cell pairs, mean count 11'}
+  CEPD_RIC: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RIC chemical, per synapse; 4 cell pairs, mean count 12.8'}
+  CEPD_AIN: {sign: unsigned, init: 0.0176, doc: 'CEPD -> AIN chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_IL1D: {sign: unsigned, init: 0.0176, doc: 'CEPD -> IL1D chemical, per synapse; 2 cell pairs, mean count 16.5'}
+  CEPD_RMG: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RMG chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  CEPD_CEPD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> CEPD chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  CEPD_RMDD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_RMH: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RMH chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  CEPD_SIAD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> SIAD chemical, per synapse; 1 cell pairs, mean count 4'}
+  CEPD_RMDV: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RMDV chemical, per synapse; 2 cell pairs, mean count 8'}
+  CEPD_ALM: {sign: unsigned, init: 0.0176, doc: 'CEPD -> ALM chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_RIS: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RIS chemical, per synapse; 1 cell pairs, mean count 3'}
+  CEPD_URYD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> URYD chemical, per synapse; 2 cell pairs, mean count 5'}
+  CEPD_OLL: {sign: unsigned, init: 0.0176, doc: 'CEPD -> OLL chemical, per synapse; 2 cell pairs, mean count 10.5'}
+  CEPD_URB: {sign: unsigned, init: 0.0176, doc: 'CEPD -> URB chemical, per synapse; 2 cell pairs, mean count 12.5'}
+  CEPD_SIBD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_MD: {sign: unsigned, init: 0.5285, doc: 'CEPD -> MD chemical, per synapse; 3 cell pairs, mean count 3'}
+  CEPD_IL2D: {sign: unsigned, init: 0.0176, doc: 'CEPD -> IL2D chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPD_OLQD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> OLQD chemical, per synapse; 2 cell pairs, mean count 23.5'}
+  CEPD_URAD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> URAD chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  ALA_ASJ: {sign: inhibitory, init: -0.0176, doc: 'ALA -> ASJ chemical, per synapse; 1 cell pairs, mean count 4'}
+  ALA_RIA: {sign: inhibitory, init: -0.0176, doc: 'ALA -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
+  ALA_AVD: {sign: inhibitory, init: -0.0176, doc: 'ALA -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALA_AVE: {sign: inhibitory, init: -0.0176, doc: 'ALA -> AVE chemical, per synapse; 2 cell pairs, mean count 6'}
+  ALA_RMD: {sign: inhibitory, init: -0.0176, doc: 'ALA -> RMD chemical, per synapse; 1 cell pairs, mean count 3'}
+  ALA_PVD: {sign: inhibitory, init: -0.0176, doc: 'ALA -> PVD chemical, per synapse; 2 cell pairs, mean count 75'}
+  ALA_CAN: {sign: inhibitory, init: -0.0176, doc: 'ALA -> CAN chemical, per synapse; 2 cell pairs, mean count 30'}
+  PVQ_ASK: {sign: unsigned, init: 0.0176, doc: 'PVQ -> ASK chemical, per synapse; 2 cell pairs, mean count 9'}
+  PVQ_AIA: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AIA chemical, per synapse; 3 cell pairs, mean count 7.67'}
+  PVQ_ASJ: {sign: unsigned, init: 0.0176, doc: 'PVQ -> ASJ chemical, per synapse; 2 cell pairs, mean count 2'}
+  PVQ_HSN: {sign: unsigned, init: 0.0176, doc: 'PVQ -> HSN chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  PVQ_AWA: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AWA chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  PVQ_AVH: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_RMG: {sign: unsigned, init: 0.0176, doc: 'PVQ -> RMG chemical, per synapse; 2 cell pairs, mean count 1'}
+  PVQ_PVP: {sign: unsigned, init: 0.0176, doc: 'PVQ -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_DA: {sign: unsigned, init: 0.0176, doc: 'PVQ -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_MV: {sign: unsigned, init: 0.5285, doc: 'PVQ -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_DD: {sign: unsigned, init: 0.0176, doc: 'PVQ -> DD chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  HSN_AWA: {sign: excitatory, init: 0.0176, doc: 'HSN -> AWA chemical, per synapse; 1 cell pairs, mean count 3'}
+  HSN_ASK: {sign: excitatory, init: 0.0176, doc: 'HSN -> ASK chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  HSN_AIA: {sign: excitatory, init: 0.0176, doc: 'HSN -> AIA chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  HSN_AIZ: {sign: excitatory, init: 0.0176, doc: 'HSN -> AIZ chemical, per synapse; 4 cell pairs, mean count 3.25'}
+  HSN_ASH: {sign: excitatory, init: 0.0176, doc: 'HSN -> ASH chemical, per synapse; 3 cell pairs, mean count 2.67'}
+  HSN_ADL: {sign: excitatory, init: 0.0176, doc: 'HSN -> ADL chemical, per synapse; 2 cell pairs, mean count 1'}
+  HSN_PVQ: {sign: excitatory, init: 0.0176, doc: 'HSN -> PVQ chemical, per synapse; 2 cell pairs, mean count 1'}
+  HSN_HSN: {sign: excitatory, init: 0.0176, doc: 'HSN -> HSN chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  HSN_ASJ: {sign: excitatory, init: 0.0176, doc: 'HSN -> ASJ chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_AWB: {sign: excitatory, init: 0.0176, doc: 'HSN -> AWB chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  HSN_RIR: {sign: excitatory, init: 0.0176, doc: 'HSN -> RIR chemical, per synapse; 1 cell pairs, mean count 3'}
+  HSN_AIM: {sign: excitatory, init: 0.0176, doc: 'HSN -> AIM chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_AVF: {sign: excitatory, init: 0.0176, doc: 'HSN -> AVF chemical, per synapse; 4 cell pairs, mean count 5.25'}
+  HSN_RIM: {sign: excitatory, init: 0.0176, doc: 'HSN -> RIM chemical, per synapse; 3 cell pairs, mean count 2'}
+  HSN_RMG: {sign: excitatory, init: 0.0176, doc: 'HSN -> RMG chemical, per synapse; 2 cell pairs, mean count 1'}
+  HSN_AVJ: {sign: excitatory, init: 0.0176, doc: 'HSN -> AVJ chemical, per synapse; 2 cell pairs, mean count 3'}
+  HSN_RIF: {sign: excitatory, init: 0.0176, doc: 'HSN -> RIF chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  HSN_MV: {sign: excitatory, init: 0.5285, doc: 'HSN -> MV chemical, per synapse; 8 cell pairs, mean count 1.75'}
+  HSN_VC: {sign: excitatory, init: 0.0176, doc: 'HSN -> VC chemical, per synapse; 5 cell pairs, mean count 3.8'}
+  HSN_AIB: {sign: excitatory, init: 0.0176, doc: 'HSN -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_AVH: {sign: excitatory, init: 0.0176, doc: 'HSN -> AVH chemical, per synapse; 2 cell pairs, mean count 2'}
+  HSN_PVP: {sign: excitatory, init: 0.0176, doc: 'HSN -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  HSN_AVD: {sign: excitatory, init: 0.0176, doc: 'HSN -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  HSN_AVE: {sign: excitatory, init: 0.0176, doc: 'HSN -> AVE chemical, per synapse; 2 cell pairs, mean count 1'}
+  HSN_RMDD: {sign: excitatory, init: 0.0176, doc: 'HSN -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
+  HSN_BDU: {sign: excitatory, init: 0.0176, doc: 'HSN -> BDU chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_PVN: {sign: excitatory, init: 0.0176, doc: 'HSN -> PVN chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_SABD: {sign: excitatory, init: 0.0176, doc: 'HSN -> SABD chemical, per synapse; 1 cell pairs, mean count 1'}
+  HSN_VA: {sign: excitatory, init: 0.0176, doc: 'HSN -> VA chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_PVT: {sign: excitatory, init: 0.0176, doc: 'HSN -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
+  HSN_DA: {sign: excitatory, init: 0.0176, doc: 'HSN -> DA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  HSN_SABV: {sign: excitatory, init: 0.0176, doc: 'HSN -> SABV chemical, per synapse; 1 cell pairs, mean count 1'}
+  HSN_AS: {sign: excitatory, init: 0.0176, doc: 'HSN -> AS chemical, per synapse; 1 cell pairs, mean count 2'}
+  HSN_DB: {sign: excitatory, init: 0.0176, doc: 'HSN -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_ASE: {sign: unsigned, init: 0.0176, doc: 'PVQ -> ASE chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVQ_RIF: {sign: unsigned, init: 0.0176, doc: 'PVQ -> RIF chemical, per synapse; 1 cell pairs, mean count 4'}
+  PVQ_AIM: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AIM chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVQ_AVB: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_AVL: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AVL chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVQ_PVT: {sign: unsigned, init: 0.0176, doc: 'PVQ -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_DVC: {sign: unsigned, init: 0.0176, doc: 'PVQ -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_AVF: {sign: unsigned, init: 0.0176, doc: 'PVQ -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_VD: {sign: unsigned, init: 0.0176, doc: 'PVQ -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVQ_VC: {sign: unsigned, init: 0.0176, doc: 'PVQ -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWA_ASH: {sign: excitatory, init: 0.0176, doc: 'AWA -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWA_ADA: {sign: excitatory, init: 0.0176, doc: 'AWA -> ADA chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWB_ADF: {sign: excitatory, init: 0.0176, doc: 'AWB -> ADF chemical, per synapse; 2 cell pairs, mean count 16'}
+  AWB_AWC: {sign: excitatory, init: 0.0176, doc: 'AWB -> AWC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_AIY: {sign: excitatory, init: 0.0176, doc: 'AWB -> AIY chemical, per synapse; 2 cell pairs, mean count 1'}
+  AWB_AIA: {sign: excitatory, init: 0.0176, doc: 'AWB -> AIA chemical, per synapse; 1 cell pairs, mean count 4'}
+  AWB_AIZ: {sign: excitatory, init: 0.0176, doc: 'AWB -> AIZ chemical, per synapse; 2 cell pairs, mean count 11.5'}
+  AWB_RIA: {sign: excitatory, init: 0.0176, doc: 'AWB -> RIA chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  AWB_ASE: {sign: excitatory, init: 0.0176, doc: 'AWB -> ASE chemical, per synapse; 2 cell pairs, mean count 1'}
+  AWB_AIB: {sign: excitatory, init: 0.0176, doc: 'AWB -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_HSN: {sign: excitatory, init: 0.0176, doc: 'AWB -> HSN chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AWB_AWA: {sign: excitatory, init: 0.0176, doc: 'AWB -> AWA chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWB_ASH: {sign: excitatory, init: 0.0176, doc: 'AWB -> ASH chemical, per synapse; 2 cell pairs, mean count 2'}
+  AWB_AVH: {sign: excitatory, init: 0.0176, doc: 'AWB -> AVH chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWB_RIG: {sign: excitatory, init: 0.0176, doc: 'AWB -> RIG chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWB_AVB: {sign: excitatory, init: 0.0176, doc: 'AWB -> AVB chemical, per synapse; 2 cell pairs, mean count 2'}
+  AWB_SMBD: {sign: excitatory, init: 0.0176, doc: 'AWB -> SMBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AWB_SMBV: {sign: excitatory, init: 0.0176, doc: 'AWB -> SMBV chemical, per synapse; 1 cell pairs, mean count 3'}
+  AFD_ASE: {sign: excitatory, init: 0.0176, doc: 'AFD -> ASE chemical, per synapse; 4 cell pairs, mean count 1.75'}
+  AFD_AIY: {sign: excitatory, init: 0.0176, doc: 'AFD -> AIY chemical, per synapse; 2 cell pairs, mean count 27'}
+  AFD_AIB: {sign: excitatory, init: 0.0176, doc: 'AFD -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AFD_AWB: {sign: excitatory, init: 0.0176, doc: 'AFD -> AWB chemical, per synapse; 1 cell pairs, mean count 4'}
+  AFD_AFD: {sign: excitatory, init: 0.0176, doc: 'AFD -> AFD chemical, per synapse; 2 cell pairs, mean count 1'}
+  AFD_AIN: {sign: excitatory, init: 0.0176, doc: 'AFD -> AIN chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASH_RIP: {sign: excitatory, init: 0.0176, doc: 'ASH -> RIP chemical, per synapse; 1 cell pairs, mean count 4'}
+  ASH_ASK: {sign: excitatory, init: 0.0176, doc: 'ASH -> ASK chemical, per synapse; 1 cell pairs, mean count 1'}
+  ASH_AIZ: {sign: excitatory, init: 0.0176, doc: 'ASH -> AIZ chemical, per synapse; 1 cell pairs, mean count 3'}
+  ASH_RIR: {sign: excitatory, init: 0.0176, doc: 'ASH -> RIR chemical, per synapse; 1 cell pairs, mean count 4'}
+  ASH_URX: {sign: excitatory, init: 0.0176, doc: 'ASH -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASH_AVF: {sign: excitatory, init: 0.0176, doc: 'ASH -> AVF chemical, per synapse; 1 cell pairs, mean count 2'}
+  ASH_RIM: {sign: excitatory, init: 0.0176, doc: 'ASH -> RIM chemical, per synapse; 1 cell pairs, mean count 4'}
+  ADA_RIP: {sign: excitatory, init: 0.0176, doc: 'ADA -> RIP chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  ADA_AIA: {sign: excitatory, init: 0.0176, doc: 'ADA -> AIA chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADA_AIB: {sign: excitatory, init: 0.0176, doc: 'ADA -> AIB chemical, per synapse; 4 cell pairs, mean count 2'}
+  ADA_ADA: {sign: excitatory, init: 0.0176, doc: 'ADA -> ADA chemical, per synapse; 1 cell pairs, mean count 6'}
+  ADA_AVB: {sign: excitatory, init: 0.0176, doc: 'ADA -> AVB chemical, per synapse; 4 cell pairs, mean count 12.2'}
+  ADA_ADL: {sign: excitatory, init: 0.0176, doc: 'ADA -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADA_URX: {sign: excitatory, init: 0.0176, doc: 'ADA -> URX chemical, per synapse; 2 cell pairs, mean count 2'}
+  ADA_AVA: {sign: excitatory, init: 0.0176, doc: 'ADA -> AVA chemical, per synapse; 3 cell pairs, mean count 6'}
+  ADA_AVD: {sign: excitatory, init: 0.0176, doc: 'ADA -> AVD chemical, per synapse; 4 cell pairs, mean count 2'}
+  ADA_RIM: {sign: excitatory, init: 0.0176, doc: 'ADA -> RIM chemical, per synapse; 2 cell pairs, mean count 12'}
+  ADA_AVJ: {sign: excitatory, init: 0.0176, doc: 'ADA -> AVJ chemical, per synapse; 2 cell pairs, mean count 12'}
+  ADA_RIC: {sign: excitatory, init: 0.0176, doc: 'ADA -> RIC chemical, per synapse; 2 cell pairs, mean count 2'}
+  ADA_AVE: {sign: excitatory, init: 0.0176, doc: 'ADA -> AVE chemical, per synapse; 2 cell pairs, mean count 2'}
+  ADA_PVP: {sign: excitatory, init: 0.0176, doc: 'ADA -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADA_SMDV: {sign: excitatory, init: 0.0176, doc: 'ADA -> SMDV chemical, per synapse; 2 cell pairs, mean count 2'}
+  ADA_URAV: {sign: excitatory, init: 0.0176, doc: 'ADA -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_ASG: {sign: excitatory, init: 0.0176, doc: 'AWB -> ASG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_RIR: {sign: excitatory, init: 0.0176, doc: 'AWB -> RIR chemical, per synapse; 1 cell pairs, mean count 7'}
+  AWB_RIF: {sign: excitatory, init: 0.0176, doc: 'AWB -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_URYV: {sign: excitatory, init: 0.0176, doc: 'AWB -> URYV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_OLQV: {sign: excitatory, init: 0.0176, doc: 'AWB -> OLQV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AWB_AIM: {sign: excitatory, init: 0.0176, doc: 'AWB -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_AWA: {sign: excitatory, init: 0.0176, doc: 'ADF -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_AIY: {sign: excitatory, init: 0.0176, doc: 'ADF -> AIY chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADF_ASH: {sign: excitatory, init: 0.0176, doc: 'ADF -> ASH chemical, per synapse; 1 cell pairs, mean count 6'}
+  ADF_ADF: {sign: excitatory, init: 0.0176, doc: 'ADF -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_URYV: {sign: excitatory, init: 0.0176, doc: 'ADF -> URYV chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADF_OLQV: {sign: excitatory, init: 0.0176, doc: 'ADF -> OLQV chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_BAG: {sign: excitatory, init: 0.0176, doc: 'ADF -> BAG chemical, per synapse; 1 cell pairs, mean count 6'}
+  ADF_RIH: {sign: excitatory, init: 0.0176, doc: 'ADF -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADF_AVH: {sign: excitatory, init: 0.0176, doc: 'ADF -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADF_PVP: {sign: excitatory, init: 0.0176, doc: 'ADF -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_ADF: {sign: unsigned, init: 0.0176, doc: 'RIR -> ADF chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIR_AIZ: {sign: unsigned, init: 0.0176, doc: 'RIR -> AIZ chemical, per synapse; 2 cell pairs, mean count 13.5'}
+  RIR_RIA: {sign: unsigned, init: 0.0176, doc: 'RIR -> RIA chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  RIR_ASH: {sign: unsigned, init: 0.0176, doc: 'RIR -> ASH chemical, per synapse; 2 cell pairs, mean count 1'}
+  RIR_HSN: {sign: unsigned, init: 0.0176, doc: 'RIR -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_AWB: {sign: unsigned, init: 0.0176, doc: 'RIR -> AWB chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_AFD: {sign: unsigned, init: 0.0176, doc: 'RIR -> AFD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_RIG: {sign: unsigned, init: 0.0176, doc: 'RIR -> RIG chemical, per synapse; 2 cell pairs, mean count 3'}
+  RIR_AIM: {sign: unsigned, init: 0.0176, doc: 'RIR -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_URX: {sign: unsigned, init: 0.0176, doc: 'RIR -> URX chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  RIR_AUA: {sign: unsigned, init: 0.0176, doc: 'RIR -> AUA chemical, per synapse; 1 cell pairs, mean count 7'}
+  RIR_ADA: {sign: unsigned, init: 0.0176, doc: 'RIR -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_PVP: {sign: unsigned, init: 0.0176, doc: 'RIR -> PVP chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RIR_RMG: {sign: unsigned, init: 0.0176, doc: 'RIR -> RMG chemical, per synapse; 2 cell pairs, mean count 1'}
+  RIR_BAG: {sign: unsigned, init: 0.0176, doc: 'RIR -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIR_AVE: {sign: unsigned, init: 0.0176, doc: 'RIR -> AVE chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIR_AQR: {sign: unsigned, init: 0.0176, doc: 'RIR -> AQR chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIR_DVA: {sign: unsigned, init: 0.0176, doc: 'RIR -> DVA chemical, per synapse; 1 cell pairs, mean count 9'}
+  AUA_AIY: {sign: unsigned, init: 0.0176, doc: 'AUA -> AIY chemical, per synapse; 2 cell pairs, mean count 1'}
+  AUA_AIZ: {sign: unsigned, init: 0.0176, doc: 'AUA -> AIZ chemical, per synapse; 2 cell pairs, mean count 2'}
+  AUA_AIN: {sign: unsigned, init: 0.0176, doc: 'AUA -> AIN chemical, per synapse; 2 cell pairs, mean count 1'}
+  AUA_RIA: {sign: unsigned, init: 0.0176, doc: 'AUA -> RIA chemical, per synapse; 2 cell pairs, mean count 21.5'}
+  AUA_BAG: {sign: unsigned, init: 0.0176, doc: 'AUA -> BAG chemical, per synapse; 2 cell pairs, mean count 2'}
+  AUA_URX: {sign: unsigned, init: 0.0176, doc: 'AUA -> URX chemical, per synapse; 2 cell pairs, mean count 3'}
+  AUA_AVA: {sign: unsigned, init: 0.0176, doc: 'AUA -> AVA chemical, per synapse; 2 cell pairs, mean count 7'}
+  AUA_AVE: {sign: unsigned, init: 0.0176, doc: 'AUA -> AVE chemical, per synapse; 2 cell pairs, mean count 11'}
+  AUA_RIB: {sign: unsigned, init: 0.0176, doc: 'AUA -> RIB chemical, per synapse; 2 cell pairs, mean count 33'}
+  AIZ_AWA: {sign: excitatory, init: 0.0176, doc: 'AIZ -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIZ_SIAD: {sign: excitatory, init: 0.0176, doc: 'AIZ -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIZ_SMDD: {sign: excitatory, init: 0.0176, doc: 'AIZ -> SMDD chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIF_CEPV: {sign: excitatory, init: 0.0176, doc: 'RIF -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIF_AIZ: {sign: excitatory, init: 0.0176, doc: 'RIF -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIF_ASH: {sign: excitatory, init: 0.0176, doc: 'RIF -> ASH chemical, per synapse; 1 cell pairs, mean count 6'}
+  RIF_ADL: {sign: excitatory, init: 0.0176, doc: 'RIF -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIF_HSN: {sign: excitatory, init: 0.0176, doc: 'RIF -> HSN chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIF_AWB: {sign: excitatory, init: 0.0176, doc: 'RIF -> AWB chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIF_AVB: {sign: excitatory, init: 0.0176, doc: 'RIF -> AVB chemical, per synapse; 4 cell pairs, mean count 15.8'}
+  RIF_RIA: {sign: excitatory, init: 0.0176, doc: 'RIF -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIF_URX: {sign: excitatory, init: 0.0176, doc: 'RIF -> URX chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIF_PVP: {sign: excitatory, init: 0.0176, doc: 'RIF -> PVP chemical, per synapse; 2 cell pairs, mean count 7'}
+  RIF_AVF: {sign: excitatory, init: 0.0176, doc: 'RIF -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIF_PVC: {sign: excitatory, init: 0.0176, doc: 'RIF -> PVC chemical, per synapse; 2 cell pairs, mean count 1'}
+  RIF_AVJ: {sign: excitatory, init: 0.0176, doc: 'RIF -> AVJ chemical, per synapse; 3 cell pairs, mean count 4'}
+  RIF_RIP: {sign: excitatory, init: 0.0176, doc: 'RIF -> RIP chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIF_RIF: {sign: excitatory, init: 0.0176, doc: 'RIF -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIF_RIM: {sign: excitatory, init: 0.0176, doc: 'RIF -> RIM chemical, per synapse; 2 cell pairs, mean count 8.5'}
+  RIG_AIB: {sign: excitatory, init: 0.0176, doc: 'RIG -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
+  RIG_AFD: {sign: excitatory, init: 0.0176, doc: 'RIG -> AFD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIG_RIR: {sign: excitatory, init: 0.0176, doc: 'RIG -> RIR chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  RIG_AIZ: {sign: excitatory, init: 0.0176, doc: 'RIG -> AIZ chemical, per synapse; 3 cell pairs, mean count 5.67'}
+  RIG_URYV: {sign: excitatory, init: 0.0176, doc: 'RIG -> URYV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIG_OLQV: {sign: excitatory, init: 0.0176, doc: 'RIG -> OLQV chemical, per synapse; 2 cell pairs, mean count 2'}
+  RIG_RIA: {sign: excitatory, init: 0.0176, doc: 'RIG -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIG_BAG: {sign: excitatory, init: 0.0176, doc: 'RIG -> BAG chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIG_URX: {sign: excitatory, init: 0.0176, doc: 'RIG -> URX chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIG_AVD: {sign: excitatory, init: 0.0176, doc: 'RIG -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIG_AVE: {sign: excitatory, init: 0.0176, doc: 'RIG -> AVE chemical, per synapse; 3 cell pairs, mean count 4'}
+  RIG_RIB: {sign: excitatory, init: 0.0176, doc: 'RIG -> RIB chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIG_RMH: {sign: excitatory, init: 0.0176, doc: 'RIG -> RMH chemical, per synapse; 2 cell pairs, mean count 20'}
+  RIG_ALN: {sign: excitatory, init: 0.0176, doc: 'RIG -> ALN chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIG_DVA: {sign: excitatory, init: 0.0176, doc: 'RIG -> DVA chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIG_AVK: {sign: excitatory, init: 0.0176, doc: 'RIG -> AVK chemical, per synapse; 3 cell pairs, mean count 14.3'}
+  RIG_PVT: {sign: excitatory, init: 0.0176, doc: 'RIG -> PVT chemical, per synapse; 1 cell pairs, mean count 5'}
+  RIG_DVC: {sign: excitatory, init: 0.0176, doc: 'RIG -> DVC chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIN_ASG: {sign: excitatory, init: 0.0176, doc: 'AIN -> ASG chemical, per synapse; 2 cell pairs, mean count 1'}
+  AIN_ASE: {sign: excitatory, init: 0.0176, doc: 'AIN -> ASE chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AIN_AWC: {sign: excitatory, init: 0.0176, doc: 'AIN -> AWC chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIN_AIA: {sign: excitatory, init: 0.0176, doc: 'AIN -> AIA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AIN_RIB: {sign: excitatory, init: 0.0176, doc: 'AIN -> RIB chemical, per synapse; 3 cell pairs, mean count 4.33'}
+  AIN_AIB: {sign: excitatory, init: 0.0176, doc: 'AIN -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIN_CEPD: {sign: excitatory, init: 0.0176, doc: 'AIN -> CEPD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIN_AFD: {sign: excitatory, init: 0.0176, doc: 'AIN -> AFD chemical, per synapse; 3 cell pairs, mean count 7.33'}
+  AIN_AUA: {sign: excitatory, init: 0.0176, doc: 'AIN -> AUA chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AIN_AIN: {sign: excitatory, init: 0.0176, doc: 'AIN -> AIN chemical, per synapse; 2 cell pairs, mean count 1'}
+  AIN_URX: {sign: excitatory, init: 0.0176, doc: 'AIN -> URX chemical, per synapse; 2 cell pairs, mean count 2'}
+  AIN_BAG: {sign: excitatory, init: 0.0176, doc: 'AIN -> BAG chemical, per synapse; 2 cell pairs, mean count 7'}
+  AIN_RID: {sign: excitatory, init: 0.0176, doc: 'AIN -> RID chemical, per synapse; 2 cell pairs, mean count 2'}
+  AVH_ADL: {sign: unsigned, init: 0.0176, doc: 'AVH -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVH_ASK: {sign: unsigned, init: 0.0176, doc: 'AVH -> ASK chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_AWB: {sign: unsigned, init: 0.0176, doc: 'AVH -> AWB chemical, per synapse; 2 cell pairs, mean count 2'}
+  AVH_RIR: {sign: unsigned, init: 0.0176, doc: 'AVH -> RIR chemical, per synapse; 2 cell pairs, mean count 5'}
+  AVH_RIG: {sign: unsigned, init: 0.0176, doc: 'AVH -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_AVB: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVB chemical, per synapse; 4 cell pairs, mean count 1.75'}
+  AVH_SMBD: {sign: unsigned, init: 0.0176, doc: 'AVH -> SMBD chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  AVH_SMBV: {sign: unsigned, init: 0.0176, doc: 'AVH -> SMBV chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AVH_AVH: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVH chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVH_AVA: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVA chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVH_AVF: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVF chemical, per synapse; 4 cell pairs, mean count 2.5'}
+  AVH_AVD: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVD chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVH_AVJ: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVJ chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  AVH_AQR: {sign: unsigned, init: 0.0176, doc: 'AVH -> AQR chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_DVA: {sign: unsigned, init: 0.0176, doc: 'AVH -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_PVP: {sign: unsigned, init: 0.0176, doc: 'AVH -> PVP chemical, per synapse; 3 cell pairs, mean count 4'}
+  AVH_AVG: {sign: unsigned, init: 0.0176, doc: 'AVH -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_MV: {sign: unsigned, init: 0.5285, doc: 'AVH -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIG_ADF: {sign: excitatory, init: 0.0176, doc: 'RIG -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIG_ADL: {sign: excitatory, init: 0.0176, doc: 'RIG -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIG_RIH: {sign: excitatory, init: 0.0176, doc: 'RIG -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIG_RMG: {sign: excitatory, init: 0.0176, doc: 'RIG -> RMG chemical, per synapse; 1 cell pairs, mean count 6'}
+  RIG_PVP: {sign: excitatory, init: 0.0176, doc: 'RIG -> PVP chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVB_AVB: {sign: excitatory, init: 0.0176, doc: 'AVB -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
+  AVB_PVP: {sign: excitatory, init: 0.0176, doc: 'AVB -> PVP chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVB_AVA: {sign: excitatory, init: 0.0176, doc: 'AVB -> AVA chemical, per synapse; 4 cell pairs, mean count 11.8'}
+  AVB_AVD: {sign: excitatory, init: 0.0176, doc: 'AVB -> AVD chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  AVB_AVE: {sign: excitatory, init: 0.0176, doc: 'AVB -> AVE chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  AVB_AVJ: {sign: excitatory, init: 0.0176, doc: 'AVB -> AVJ chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVB_SDQ: {sign: excitatory, init: 0.0176, doc: 'AVB -> SDQ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVB_DVA: {sign: excitatory, init: 0.0176, doc: 'AVB -> DVA chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVB_PVC: {sign: excitatory, init: 0.0176, doc: 'AVB -> PVC chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVB_PVN: {sign: excitatory, init: 0.0176, doc: 'AVB -> PVN chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVB_VA: {sign: excitatory, init: 0.0176, doc: 'AVB -> VA chemical, per synapse; 5 cell pairs, mean count 1.6'}
+  AVB_AVL: {sign: excitatory, init: 0.0176, doc: 'AVB -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVB_VB: {sign: excitatory, init: 0.0176, doc: 'AVB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVB_DA: {sign: excitatory, init: 0.0176, doc: 'AVB -> DA chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  AVB_AS: {sign: excitatory, init: 0.0176, doc: 'AVB -> AS chemical, per synapse; 8 cell pairs, mean count 1.75'}
+  AVB_VC: {sign: excitatory, init: 0.0176, doc: 'AVB -> VC chemical, per synapse; 1 cell pairs, mean count 3'}
+  SMBD_AIZ: {sign: excitatory, init: 0.0176, doc: 'SMBD -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBD_SMBV: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SMBV chemical, per synapse; 1 cell pairs, mean count
       2'}
-  SMBD_RIH: {sign: excitatory, init: 0.1762, doc: 'SMBD -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  SMBD_SIAD: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SIAD chemical, per synapse; 2 cell pairs, mean count
+  SMBD_RIH: {sign: excitatory, init: 0.0176, doc: 'SMBD -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  SMBD_SIAD: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SIAD chemical, per synapse; 2 cell pairs, mean count
       19.5'}
-  SMBD_ALN: {sign: excitatory, init: 0.1762, doc: 'SMBD -> ALN chemical, per synapse; 2 cell pairs, mean count 3'}
-  SMBD_SAAV: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SAAV chemical, per synapse; 2 cell pairs, mean count
+  SMBD_ALN: {sign: excitatory, init: 0.0176, doc: 'SMBD -> ALN chemical, per synapse; 2 cell pairs, mean count 3'}
+  SMBD_SAAV: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SAAV chemical, per synapse; 2 cell pairs, mean count
       8.5'}
-  SMBD_SIAV: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SIAV chemical, per synapse; 2 cell pairs, mean count
+  SMBD_SIAV: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SIAV chemical, per synapse; 2 cell pairs, mean count
       2'}
-  SMBD_SDQ: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SDQ chemical, per synapse; 2 cell pairs, mean count 18'}
-  SMBD_SMDD: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SMDD chemical, per synapse; 2 cell pairs, mean count
+  SMBD_SDQ: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SDQ chemical, per synapse; 2 cell pairs, mean count 18'}
+  SMBD_SMDD: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SMDD chemical, per synapse; 2 cell pairs, mean count
       5.5'}
-  SMBD_MD: {sign: excitatory, init: 0.1762, doc: 'SMBD -> MD chemical, per synapse; 34 cell pairs, mean count 8.35'}
-  SMBD_RMED: {sign: excitatory, init: 0.1762, doc: 'SMBD -> RMED chemical, per synapse; 2 cell pairs, mean count
+  SMBD_MD: {sign: excitatory, init: 0.5285, doc: 'SMBD -> MD chemical, per synapse; 34 cell pairs, mean count 8.35'}
+  SMBD_RMED: {sign: excitatory, init: 0.0176, doc: 'SMBD -> RMED chemical, per synapse; 2 cell pairs, mean count
       14.5'}
-  SMBV_AVH: {sign: excitatory, init: 0.1762, doc: 'SMBV -> AVH chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  SMBV_SMBD: {sign: excitatory, init: 0.1762, doc: 'SMBV -> SMBD chemical, per synapse; 2 cell pairs, mean count
+  SMBV_AVH: {sign: excitatory, init: 0.0176, doc: 'SMBV -> AVH chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  SMBV_SMBD: {sign: excitatory, init: 0.0176, doc: 'SMBV -> SMBD chemical, per synapse; 2 cell pairs, mean count
       2'}
-  SMBV_AVB: {sign: excitatory, init: 0.1762, doc: 'SMBV -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_AIM: {sign: excitatory, init: 0.1762, doc: 'SMBV -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_AVF: {sign: excitatory, init: 0.1762, doc: 'SMBV -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_AVJ: {sign: excitatory, init: 0.1762, doc: 'SMBV -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_PLN: {sign: excitatory, init: 0.1762, doc: 'SMBV -> PLN chemical, per synapse; 2 cell pairs, mean count 5'}
-  SMBV_SAAD: {sign: excitatory, init: 0.1762, doc: 'SMBV -> SAAD chemical, per synapse; 2 cell pairs, mean count
+  SMBV_AVB: {sign: excitatory, init: 0.0176, doc: 'SMBV -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_AIM: {sign: excitatory, init: 0.0176, doc: 'SMBV -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_AVF: {sign: excitatory, init: 0.0176, doc: 'SMBV -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_AVJ: {sign: excitatory, init: 0.0176, doc: 'SMBV -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_PLN: {sign: excitatory, init: 0.0176, doc: 'SMBV -> PLN chemical, per synapse; 2 cell pairs, mean count 5'}
+  SMBV_SAAD: {sign: excitatory, init: 0.0176, doc: 'SMBV -> SAAD chemical, per synapse; 2 cell pairs, mean count
       14'}
-  SMBV_SIAV: {sign: excitatory, init: 0.1762, doc: 'SMBV -> SIAV chemical, per synapse; 2 cell pairs, mean count
+  SMBV_SIAV: {sign: excitatory, init: 0.0176, doc: 'SMBV -> SIAV chemical, per synapse; 2 cell pairs, mean count
       1'}
-  SMBV_PVP: {sign: excitatory, init: 0.1762, doc: 'SMBV -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_MV: {sign: excitatory, init: 0.1762, doc: 'SMBV -> MV chemical, per synapse; 32 cell pairs, mean count 4.62'}
-  SMBV_RMEV: {sign: excitatory, init: 0.1762, doc: 'SMBV -> RMEV chemical, per synapse; 2 cell pairs, mean count
+  SMBV_PVP: {sign: excitatory, init: 0.0176, doc: 'SMBV -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_MV: {sign: excitatory, init: 0.5285, doc: 'SMBV -> MV chemical, per synapse; 32 cell pairs, mean count 4.62'}
+  SMBV_RMEV: {sign: excitatory, init: 0.0176, doc: 'SMBV -> RMEV chemical, per synapse; 2 cell pairs, mean count
       14'}
-  SMBV_RMDV: {sign: excitatory, init: 0.1762, doc: 'SMBV -> RMDV chemical, per synapse; 1 cell pairs, mean count
+  SMBV_RMDV: {sign: excitatory, init: 0.0176, doc: 'SMBV -> RMDV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  URYV_CEPV: {sign: excitatory, init: 0.1762, doc: 'URYV -> CEPV chemical, per synapse; 2 cell pairs, mean count
+  URYV_CEPV: {sign: excitatory, init: 0.0176, doc: 'URYV -> CEPV chemical, per synapse; 2 cell pairs, mean count
       2'}
-  URYV_AVB: {sign: excitatory, init: 0.1762, doc: 'URYV -> AVB chemical, per synapse; 2 cell pairs, mean count 3'}
-  URYV_RIA: {sign: excitatory, init: 0.1762, doc: 'URYV -> RIA chemical, per synapse; 2 cell pairs, mean count 2'}
-  URYV_SMDV: {sign: excitatory, init: 0.1762, doc: 'URYV -> SMDV chemical, per synapse; 2 cell pairs, mean count
+  URYV_AVB: {sign: excitatory, init: 0.0176, doc: 'URYV -> AVB chemical, per synapse; 2 cell pairs, mean count 3'}
+  URYV_RIA: {sign: excitatory, init: 0.0176, doc: 'URYV -> RIA chemical, per synapse; 2 cell pairs, mean count 2'}
+  URYV_SMDV: {sign: excitatory, init: 0.0176, doc: 'URYV -> SMDV chemical, per synapse; 2 cell pairs, mean count
       12'}
-  URYV_ADA: {sign: excitatory, init: 0.1762, doc: 'URYV -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
-  URYV_SMBD: {sign: excitatory, init: 0.1762, doc: 'URYV -> SMBD chemical, per synapse; 1 cell pairs, mean count
+  URYV_ADA: {sign: excitatory, init: 0.0176, doc: 'URYV -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
+  URYV_SMBD: {sign: excitatory, init: 0.0176, doc: 'URYV -> SMBD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  URYV_AVA: {sign: excitatory, init: 0.1762, doc: 'URYV -> AVA chemical, per synapse; 1 cell pairs, mean count 2'}
-  URYV_SIBV: {sign: excitatory, init: 0.1762, doc: 'URYV -> SIBV chemical, per synapse; 3 cell pairs, mean count
+  URYV_AVA: {sign: excitatory, init: 0.0176, doc: 'URYV -> AVA chemical, per synapse; 1 cell pairs, mean count 2'}
+  URYV_SIBV: {sign: excitatory, init: 0.0176, doc: 'URYV -> SIBV chemical, per synapse; 3 cell pairs, mean count
       3.33'}
-  URYV_RIB: {sign: excitatory, init: 0.1762, doc: 'URYV -> RIB chemical, per synapse; 2 cell pairs, mean count 14'}
-  URYV_AVE: {sign: excitatory, init: 0.1762, doc: 'URYV -> AVE chemical, per synapse; 2 cell pairs, mean count 24.5'}
-  URYV_RMDD: {sign: excitatory, init: 0.1762, doc: 'URYV -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  URYV_RIB: {sign: excitatory, init: 0.0176, doc: 'URYV -> RIB chemical, per synapse; 2 cell pairs, mean count 14'}
+  URYV_AVE: {sign: excitatory, init: 0.0176, doc: 'URYV -> AVE chemical, per synapse; 2 cell pairs, mean count 24.5'}
+  URYV_RMDD: {sign: excitatory, init: 0.0176, doc: 'URYV -> RMDD chemical, per synapse; 2 cell pairs, mean count
       27.5'}
-  URYV_RMDV: {sign: excitatory, init: 0.1762, doc: 'URYV -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  URYV_RMDV: {sign: excitatory, init: 0.0176, doc: 'URYV -> RMDV chemical, per synapse; 2 cell pairs, mean count
       18'}
-  URYV_AVL: {sign: excitatory, init: 0.1762, doc: 'URYV -> AVL chemical, per synapse; 1 cell pairs, mean count 5'}
-  URYV_RMD: {sign: excitatory, init: 0.1762, doc: 'URYV -> RMD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URYV_SIBD: {sign: excitatory, init: 0.1762, doc: 'URYV -> SIBD chemical, per synapse; 1 cell pairs, mean count
+  URYV_AVL: {sign: excitatory, init: 0.0176, doc: 'URYV -> AVL chemical, per synapse; 1 cell pairs, mean count 5'}
+  URYV_RMD: {sign: excitatory, init: 0.0176, doc: 'URYV -> RMD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URYV_SIBD: {sign: excitatory, init: 0.0176, doc: 'URYV -> SIBD chemical, per synapse; 1 cell pairs, mean count
       4'}
-  URYV_IL1V: {sign: excitatory, init: 0.1762, doc: 'URYV -> IL1V chemical, per synapse; 2 cell pairs, mean count
+  URYV_IL1V: {sign: excitatory, init: 0.0176, doc: 'URYV -> IL1V chemical, per synapse; 2 cell pairs, mean count
       2'}
-  OLQV_RIH: {sign: excitatory, init: 0.1762, doc: 'OLQV -> RIH chemical, per synapse; 1 cell pairs, mean count 18'}
-  OLQV_RIC: {sign: excitatory, init: 0.1762, doc: 'OLQV -> RIC chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  OLQV_RIP: {sign: excitatory, init: 0.1762, doc: 'OLQV -> RIP chemical, per synapse; 1 cell pairs, mean count 18'}
-  OLQV_RMDV: {sign: excitatory, init: 0.1762, doc: 'OLQV -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  OLQV_RIH: {sign: excitatory, init: 0.0176, doc: 'OLQV -> RIH chemical, per synapse; 1 cell pairs, mean count 18'}
+  OLQV_RIC: {sign: excitatory, init: 0.0176, doc: 'OLQV -> RIC chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  OLQV_RIP: {sign: excitatory, init: 0.0176, doc: 'OLQV -> RIP chemical, per synapse; 1 cell pairs, mean count 18'}
+  OLQV_RMDV: {sign: excitatory, init: 0.0176, doc: 'OLQV -> RMDV chemical, per synapse; 2 cell pairs, mean count
       16'}
-  OLQV_RMH: {sign: excitatory, init: 0.1762, doc: 'OLQV -> RMH chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  OLQV_RME: {sign: excitatory, init: 0.1762, doc: 'OLQV -> RME chemical, per synapse; 1 cell pairs, mean count 2'}
-  OLQV_SIBD: {sign: excitatory, init: 0.1762, doc: 'OLQV -> SIBD chemical, per synapse; 2 cell pairs, mean count
+  OLQV_RMH: {sign: excitatory, init: 0.0176, doc: 'OLQV -> RMH chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  OLQV_RME: {sign: excitatory, init: 0.0176, doc: 'OLQV -> RME chemical, per synapse; 1 cell pairs, mean count 2'}
+  OLQV_SIBD: {sign: excitatory, init: 0.0176, doc: 'OLQV -> SIBD chemical, per synapse; 2 cell pairs, mean count
       15.5'}
-  OLQV_IL1V: {sign: excitatory, init: 0.1762, doc: 'OLQV -> IL1V chemical, per synapse; 1 cell pairs, mean count
+  OLQV_IL1V: {sign: excitatory, init: 0.0176, doc: 'OLQV -> IL1V chemical, per synapse; 1 cell pairs, mean count
       2'}
-  AIM_CEPV: {sign: excitatory, init: 0.1762, doc: 'AIM -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_ASG: {sign: excitatory, init: 0.1762, doc: 'AIM -> ASG chemical, per synapse; 2 cell pairs, mean count 7'}
-  AIM_AIA: {sign: excitatory, init: 0.1762, doc: 'AIM -> AIA chemical, per synapse; 2 cell pairs, mean count 10.5'}
-  AIM_ASK: {sign: excitatory, init: 0.1762, doc: 'AIM -> ASK chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  AIM_ALA: {sign: excitatory, init: 0.1762, doc: 'AIM -> ALA chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIM_HSN: {sign: excitatory, init: 0.1762, doc: 'AIM -> HSN chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIM_ASJ: {sign: excitatory, init: 0.1762, doc: 'AIM -> ASJ chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIM_ADF: {sign: excitatory, init: 0.1762, doc: 'AIM -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIM_RIF: {sign: excitatory, init: 0.1762, doc: 'AIM -> RIF chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AIM_AVH: {sign: excitatory, init: 0.1762, doc: 'AIM -> AVH chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AIM_AIM: {sign: excitatory, init: 0.1762, doc: 'AIM -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_URX: {sign: excitatory, init: 0.1762, doc: 'AIM -> URX chemical, per synapse; 2 cell pairs, mean count 3'}
-  AIM_AVF: {sign: excitatory, init: 0.1762, doc: 'AIM -> AVF chemical, per synapse; 4 cell pairs, mean count 4'}
-  AIM_AVD: {sign: excitatory, init: 0.1762, doc: 'AIM -> AVD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AIM_AVA: {sign: excitatory, init: 0.1762, doc: 'AIM -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_RMG: {sign: excitatory, init: 0.1762, doc: 'AIM -> RMG chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  AIM_AVJ: {sign: excitatory, init: 0.1762, doc: 'AIM -> AVJ chemical, per synapse; 2 cell pairs, mean count 1'}
-  AIM_RMD: {sign: excitatory, init: 0.1762, doc: 'AIM -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_BDU: {sign: excitatory, init: 0.1762, doc: 'AIM -> BDU chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIM_PVN: {sign: excitatory, init: 0.1762, doc: 'AIM -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_OLQD: {sign: excitatory, init: 0.1762, doc: 'AIM -> OLQD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIA_CEPV: {sign: excitatory, init: 0.1762, doc: 'RIA -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
-  RIA_ADF: {sign: excitatory, init: 0.1762, doc: 'RIA -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIA_AUA: {sign: excitatory, init: 0.1762, doc: 'RIA -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIA_SMBV: {sign: excitatory, init: 0.1762, doc: 'RIA -> SMBV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIA_IL1: {sign: excitatory, init: 0.1762, doc: 'RIA -> IL1 chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIA_MV: {sign: excitatory, init: 0.1762, doc: 'RIA -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_AIB: {sign: excitatory, init: 0.1762, doc: 'AVB -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVB_HSN: {sign: excitatory, init: 0.1762, doc: 'AVB -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVB_VD: {sign: excitatory, init: 0.1762, doc: 'AVB -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_MV: {sign: excitatory, init: 0.1762, doc: 'AVB -> MV chemical, per synapse; 2 cell pairs, mean count 1'}
-  IL2_OLQV: {sign: excitatory, init: 0.1762, doc: 'IL2 -> OLQV chemical, per synapse; 2 cell pairs, mean count 22.5'}
-  IL2_OLL: {sign: excitatory, init: 0.1762, doc: 'IL2 -> OLL chemical, per synapse; 1 cell pairs, mean count 5'}
-  IL2_URX: {sign: excitatory, init: 0.1762, doc: 'IL2 -> URX chemical, per synapse; 2 cell pairs, mean count 2'}
-  IL2_RIH: {sign: excitatory, init: 0.1762, doc: 'IL2 -> RIH chemical, per synapse; 2 cell pairs, mean count 22'}
-  IL2_RMG: {sign: excitatory, init: 0.1762, doc: 'IL2 -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2_AVE: {sign: excitatory, init: 0.1762, doc: 'IL2 -> AVE chemical, per synapse; 2 cell pairs, mean count 2'}
-  IL2_URB: {sign: excitatory, init: 0.1762, doc: 'IL2 -> URB chemical, per synapse; 1 cell pairs, mean count 3'}
-  IL2_URAV: {sign: excitatory, init: 0.1762, doc: 'IL2 -> URAV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  IL2_ADE: {sign: excitatory, init: 0.1762, doc: 'IL2 -> ADE chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  IL2_RMD: {sign: excitatory, init: 0.1762, doc: 'IL2 -> RMD chemical, per synapse; 2 cell pairs, mean count 3'}
-  IL2_IL1: {sign: excitatory, init: 0.1762, doc: 'IL2 -> IL1 chemical, per synapse; 2 cell pairs, mean count 4'}
-  IL2_RME: {sign: excitatory, init: 0.1762, doc: 'IL2 -> RME chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  IL2_RMEV: {sign: excitatory, init: 0.1762, doc: 'IL2 -> RMEV chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  IL2_OLQD: {sign: excitatory, init: 0.1762, doc: 'IL2 -> OLQD chemical, per synapse; 2 cell pairs, mean count 15'}
-  IL2_URAD: {sign: excitatory, init: 0.1762, doc: 'IL2 -> URAD chemical, per synapse; 1 cell pairs, mean count 2'}
-  OLL_CEPV: {sign: excitatory, init: 0.1762, doc: 'OLL -> CEPV chemical, per synapse; 2 cell pairs, mean count 15'}
-  OLL_IL2: {sign: excitatory, init: 0.1762, doc: 'OLL -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLL_OLL: {sign: excitatory, init: 0.1762, doc: 'OLL -> OLL chemical, per synapse; 2 cell pairs, mean count 4'}
-  OLL_SMDV: {sign: excitatory, init: 0.1762, doc: 'OLL -> SMDV chemical, per synapse; 3 cell pairs, mean count 8.33'}
-  OLL_RIB: {sign: excitatory, init: 0.1762, doc: 'OLL -> RIB chemical, per synapse; 2 cell pairs, mean count 22.5'}
-  OLL_AVE: {sign: excitatory, init: 0.1762, doc: 'OLL -> AVE chemical, per synapse; 2 cell pairs, mean count 46'}
-  OLL_CEPD: {sign: excitatory, init: 0.1762, doc: 'OLL -> CEPD chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  OLL_RMD: {sign: excitatory, init: 0.1762, doc: 'OLL -> RMD chemical, per synapse; 3 cell pairs, mean count 5.67'}
-  OLL_RMDD: {sign: excitatory, init: 0.1762, doc: 'OLL -> RMDD chemical, per synapse; 2 cell pairs, mean count 24'}
-  OLL_ADE: {sign: excitatory, init: 0.1762, doc: 'OLL -> ADE chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  OLL_SMDD: {sign: excitatory, init: 0.1762, doc: 'OLL -> SMDD chemical, per synapse; 4 cell pairs, mean count 5.25'}
-  OLL_RIS: {sign: excitatory, init: 0.1762, doc: 'OLL -> RIS chemical, per synapse; 1 cell pairs, mean count 2'}
-  OLL_RME: {sign: excitatory, init: 0.1762, doc: 'OLL -> RME chemical, per synapse; 2 cell pairs, mean count 4'}
-  OLL_RMED: {sign: excitatory, init: 0.1762, doc: 'OLL -> RMED chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLL_OLQD: {sign: excitatory, init: 0.1762, doc: 'OLL -> OLQD chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLL_IL1D: {sign: excitatory, init: 0.1762, doc: 'OLL -> IL1D chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLL_IL1V: {sign: excitatory, init: 0.1762, doc: 'OLL -> IL1V chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  OLL_RMDV: {sign: excitatory, init: 0.1762, doc: 'OLL -> RMDV chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  ADL_ASG: {sign: excitatory, init: 0.1762, doc: 'ADL -> ASG chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADL_RIA: {sign: excitatory, init: 0.1762, doc: 'ADL -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADL_ALA: {sign: excitatory, init: 0.1762, doc: 'ADL -> ALA chemical, per synapse; 1 cell pairs, mean count 5'}
-  ADL_AWA: {sign: excitatory, init: 0.1762, doc: 'ADL -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADL_AWB: {sign: excitatory, init: 0.1762, doc: 'ADL -> AWB chemical, per synapse; 1 cell pairs, mean count 3'}
-  ADL_RIR: {sign: excitatory, init: 0.1762, doc: 'ADL -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADL_RIG: {sign: excitatory, init: 0.1762, doc: 'ADL -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_ASI: {sign: excitatory, init: 0.1762, doc: 'URX -> ASI chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_ADF: {sign: excitatory, init: 0.1762, doc: 'URX -> ADF chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  URX_AIZ: {sign: excitatory, init: 0.1762, doc: 'URX -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_RIA: {sign: excitatory, init: 0.1762, doc: 'URX -> RIA chemical, per synapse; 2 cell pairs, mean count 17.5'}
-  URX_CEPD: {sign: excitatory, init: 0.1762, doc: 'URX -> CEPD chemical, per synapse; 2 cell pairs, mean count 1'}
-  URX_HSN: {sign: excitatory, init: 0.1762, doc: 'URX -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_ASH: {sign: excitatory, init: 0.1762, doc: 'URX -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_ADA: {sign: excitatory, init: 0.1762, doc: 'URX -> ADA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  URX_RIR: {sign: excitatory, init: 0.1762, doc: 'URX -> RIR chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  URX_RIG: {sign: excitatory, init: 0.1762, doc: 'URX -> RIG chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  URX_AVB: {sign: excitatory, init: 0.1762, doc: 'URX -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
-  URX_URX: {sign: excitatory, init: 0.1762, doc: 'URX -> URX chemical, per synapse; 1 cell pairs, mean count 3'}
-  URX_AUA: {sign: excitatory, init: 0.1762, doc: 'URX -> AUA chemical, per synapse; 2 cell pairs, mean count 17.5'}
-  URX_AVA: {sign: excitatory, init: 0.1762, doc: 'URX -> AVA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  URX_IL2: {sign: excitatory, init: 0.1762, doc: 'URX -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_AIM: {sign: excitatory, init: 0.1762, doc: 'URX -> AIM chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  URX_AVD: {sign: excitatory, init: 0.1762, doc: 'URX -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_OLQV: {sign: excitatory, init: 0.1762, doc: 'URX -> OLQV chemical, per synapse; 2 cell pairs, mean count 2'}
-  URX_AVJ: {sign: excitatory, init: 0.1762, doc: 'URX -> AVJ chemical, per synapse; 1 cell pairs, mean count 4'}
-  URX_RIC: {sign: excitatory, init: 0.1762, doc: 'URX -> RIC chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  URX_BAG: {sign: excitatory, init: 0.1762, doc: 'URX -> BAG chemical, per synapse; 1 cell pairs, mean count 2'}
-  URX_AVE: {sign: excitatory, init: 0.1762, doc: 'URX -> AVE chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  URX_RID: {sign: excitatory, init: 0.1762, doc: 'URX -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_IL1D: {sign: excitatory, init: 0.1762, doc: 'URX -> IL1D chemical, per synapse; 1 cell pairs, mean count 2'}
-  URX_RMG: {sign: excitatory, init: 0.1762, doc: 'URX -> RMG chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  AUA_ADF: {sign: unsigned, init: 0.1762, doc: 'AUA -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AUA_AIB: {sign: unsigned, init: 0.1762, doc: 'AUA -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AUA_AVD: {sign: unsigned, init: 0.1762, doc: 'AUA -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AUA_DVA: {sign: unsigned, init: 0.1762, doc: 'AUA -> DVA chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIV_RIA: {sign: excitatory, init: 0.1762, doc: 'RIV -> RIA chemical, per synapse; 4 cell pairs, mean count 3.75'}
-  RIV_SMDV: {sign: excitatory, init: 0.1762, doc: 'RIV -> SMDV chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIV_RIV: {sign: excitatory, init: 0.1762, doc: 'RIV -> RIV chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIV_SIAV: {sign: excitatory, init: 0.1762, doc: 'RIV -> SIAV chemical, per synapse; 2 cell pairs, mean count 5'}
-  RIV_SMDD: {sign: excitatory, init: 0.1762, doc: 'RIV -> SMDD chemical, per synapse; 2 cell pairs, mean count 7'}
-  RIV_SAAD: {sign: excitatory, init: 0.1762, doc: 'RIV -> SAAD chemical, per synapse; 2 cell pairs, mean count 11.5'}
-  RIV_RMDV: {sign: excitatory, init: 0.1762, doc: 'RIV -> RMDV chemical, per synapse; 2 cell pairs, mean count 3'}
-  RIV_MV: {sign: excitatory, init: 0.1762, doc: 'RIV -> MV chemical, per synapse; 8 cell pairs, mean count 7.62'}
-  RIV_RMD: {sign: excitatory, init: 0.1762, doc: 'RIV -> RMD chemical, per synapse; 2 cell pairs, mean count 4'}
-  SMDV_CEPV: {sign: unsigned, init: 0.1762, doc: 'SMDV -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
-  SMDV_RIA: {sign: unsigned, init: 0.1762, doc: 'SMDV -> RIA chemical, per synapse; 4 cell pairs, mean count 22.5'}
-  SMDV_RIV: {sign: unsigned, init: 0.1762, doc: 'SMDV -> RIV chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  SMDV_IL2: {sign: unsigned, init: 0.1762, doc: 'SMDV -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_SIBV: {sign: unsigned, init: 0.1762, doc: 'SMDV -> SIBV chemical, per synapse; 2 cell pairs, mean count 30'}
-  SMDV_RIB: {sign: unsigned, init: 0.1762, doc: 'SMDV -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_SIAV: {sign: unsigned, init: 0.1762, doc: 'SMDV -> SIAV chemical, per synapse; 2 cell pairs, mean count 30'}
-  SMDV_ALN: {sign: unsigned, init: 0.1762, doc: 'SMDV -> ALN chemical, per synapse; 2 cell pairs, mean count 4'}
-  SMDV_RMDD: {sign: unsigned, init: 0.1762, doc: 'SMDV -> RMDD chemical, per synapse; 2 cell pairs, mean count 3'}
-  SMDV_SIAD: {sign: unsigned, init: 0.1762, doc: 'SMDV -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_SMDD: {sign: unsigned, init: 0.1762, doc: 'SMDV -> SMDD chemical, per synapse; 2 cell pairs, mean count 18'}
-  SMDV_PLN: {sign: unsigned, init: 0.1762, doc: 'SMDV -> PLN chemical, per synapse; 2 cell pairs, mean count 6'}
-  SMDV_PVR: {sign: unsigned, init: 0.1762, doc: 'SMDV -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_MV: {sign: unsigned, init: 0.1762, doc: 'SMDV -> MV chemical, per synapse; 29 cell pairs, mean count 13.6'}
-  SMDV_SMDV: {sign: unsigned, init: 0.1762, doc: 'SMDV -> SMDV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  SMDV_MD: {sign: unsigned, init: 0.1762, doc: 'SMDV -> MD chemical, per synapse; 2 cell pairs, mean count 3'}
-  BAG_CEPV: {sign: excitatory, init: 0.1762, doc: 'BAG -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
-  BAG_AIB: {sign: excitatory, init: 0.1762, doc: 'BAG -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
-  BAG_ADF: {sign: excitatory, init: 0.1762, doc: 'BAG -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_AUA: {sign: excitatory, init: 0.1762, doc: 'BAG -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
-  BAG_AIZ: {sign: excitatory, init: 0.1762, doc: 'BAG -> AIZ chemical, per synapse; 1 cell pairs, mean count 2'}
-  BAG_RIG: {sign: excitatory, init: 0.1762, doc: 'BAG -> RIG chemical, per synapse; 3 cell pairs, mean count 6.67'}
-  BAG_RIA: {sign: excitatory, init: 0.1762, doc: 'BAG -> RIA chemical, per synapse; 2 cell pairs, mean count 18'}
-  BAG_URX: {sign: excitatory, init: 0.1762, doc: 'BAG -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_AVA: {sign: excitatory, init: 0.1762, doc: 'BAG -> AVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  BAG_AVE: {sign: excitatory, init: 0.1762, doc: 'BAG -> AVE chemical, per synapse; 3 cell pairs, mean count 5.67'}
-  BAG_RIP: {sign: excitatory, init: 0.1762, doc: 'BAG -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_BAG: {sign: excitatory, init: 0.1762, doc: 'BAG -> BAG chemical, per synapse; 2 cell pairs, mean count 2'}
-  BAG_AIN: {sign: excitatory, init: 0.1762, doc: 'BAG -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_RIB: {sign: excitatory, init: 0.1762, doc: 'BAG -> RIB chemical, per synapse; 3 cell pairs, mean count 14'}
-  BAG_RID: {sign: excitatory, init: 0.1762, doc: 'BAG -> RID chemical, per synapse; 1 cell pairs, mean count 3'}
-  BAG_URAV: {sign: excitatory, init: 0.1762, doc: 'BAG -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_RIV: {sign: excitatory, init: 0.1762, doc: 'BAG -> RIV chemical, per synapse; 1 cell pairs, mean count 2'}
-  URX_ADL: {sign: excitatory, init: 0.1762, doc: 'URX -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
-  URX_AWB: {sign: excitatory, init: 0.1762, doc: 'URX -> AWB chemical, per synapse; 1 cell pairs, mean count 2'}
-  URX_RIF: {sign: excitatory, init: 0.1762, doc: 'URX -> RIF chemical, per synapse; 1 cell pairs, mean count 3'}
-  URX_SMBV: {sign: excitatory, init: 0.1762, doc: 'URX -> SMBV chemical, per synapse; 1 cell pairs, mean count 7'}
-  URX_URB: {sign: excitatory, init: 0.1762, doc: 'URX -> URB chemical, per synapse; 1 cell pairs, mean count 8'}
-  URX_RIP: {sign: excitatory, init: 0.1762, doc: 'URX -> RIP chemical, per synapse; 1 cell pairs, mean count 10'}
-  URX_ALM: {sign: excitatory, init: 0.1762, doc: 'URX -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  URX_RMDD: {sign: excitatory, init: 0.1762, doc: 'URX -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URX_RMD: {sign: excitatory, init: 0.1762, doc: 'URX -> RMD chemical, per synapse; 1 cell pairs, mean count 8'}
-  URX_SIAD: {sign: excitatory, init: 0.1762, doc: 'URX -> SIAD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URX_SIAV: {sign: excitatory, init: 0.1762, doc: 'URX -> SIAV chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIH_RIP: {sign: excitatory, init: 0.1762, doc: 'RIH -> RIP chemical, per synapse; 2 cell pairs, mean count 12.5'}
-  RIH_CEPV: {sign: excitatory, init: 0.1762, doc: 'RIH -> CEPV chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  RIH_AIY: {sign: excitatory, init: 0.1762, doc: 'RIH -> AIY chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  RIH_AIZ: {sign: excitatory, init: 0.1762, doc: 'RIH -> AIZ chemical, per synapse; 2 cell pairs, mean count 15.5'}
-  RIH_RIB: {sign: excitatory, init: 0.1762, doc: 'RIH -> RIB chemical, per synapse; 2 cell pairs, mean count 16.5'}
-  RIH_RIA: {sign: excitatory, init: 0.1762, doc: 'RIH -> RIA chemical, per synapse; 2 cell pairs, mean count 35'}
-  RIH_CEPD: {sign: excitatory, init: 0.1762, doc: 'RIH -> CEPD chemical, per synapse; 1 cell pairs, mean count 6'}
-  RIH_ADF: {sign: excitatory, init: 0.1762, doc: 'RIH -> ADF chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIH_AUA: {sign: excitatory, init: 0.1762, doc: 'RIH -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIH_URYV: {sign: excitatory, init: 0.1762, doc: 'RIH -> URYV chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIH_OLQV: {sign: excitatory, init: 0.1762, doc: 'RIH -> OLQV chemical, per synapse; 2 cell pairs, mean count 10'}
-  RIH_IL2: {sign: excitatory, init: 0.1762, doc: 'RIH -> IL2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIH_BAG: {sign: excitatory, init: 0.1762, doc: 'RIH -> BAG chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  RIH_URAV: {sign: excitatory, init: 0.1762, doc: 'RIH -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIH_RME: {sign: excitatory, init: 0.1762, doc: 'RIH -> RME chemical, per synapse; 1 cell pairs, mean count 6'}
-  RIH_OLQD: {sign: excitatory, init: 0.1762, doc: 'RIH -> OLQD chemical, per synapse; 2 cell pairs, mean count 9'}
-  RIH_RMEV: {sign: excitatory, init: 0.1762, doc: 'RIH -> RMEV chemical, per synapse; 1 cell pairs, mean count 10'}
-  RIH_IL2V: {sign: excitatory, init: 0.1762, doc: 'RIH -> IL2V chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  ADA_ASH: {sign: excitatory, init: 0.1762, doc: 'ADA -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADA_RIF: {sign: excitatory, init: 0.1762, doc: 'ADA -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADA_RIV: {sign: excitatory, init: 0.1762, doc: 'ADA -> RIV chemical, per synapse; 1 cell pairs, mean count 5'}
-  ADA_PVR: {sign: excitatory, init: 0.1762, doc: 'ADA -> PVR chemical, per synapse; 1 cell pairs, mean count 6'}
-  ADA_URYD: {sign: excitatory, init: 0.1762, doc: 'ADA -> URYD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVH_ASH: {sign: unsigned, init: 0.1762, doc: 'AVH -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_PVQ: {sign: unsigned, init: 0.1762, doc: 'AVH -> PVQ chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVH_ADF: {sign: unsigned, init: 0.1762, doc: 'AVH -> ADF chemical, per synapse; 1 cell pairs, mean count 5'}
-  AVH_RIF: {sign: unsigned, init: 0.1762, doc: 'AVH -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_BDU: {sign: unsigned, init: 0.1762, doc: 'AVH -> BDU chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_DD: {sign: unsigned, init: 0.1762, doc: 'AVH -> DD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_RIM: {sign: unsigned, init: 0.1762, doc: 'AVH -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_SABD: {sign: unsigned, init: 0.1762, doc: 'AVH -> SABD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_VD: {sign: unsigned, init: 0.1762, doc: 'AVH -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_ASH: {sign: excitatory, init: 0.1762, doc: 'PVP -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVP_HSN: {sign: excitatory, init: 0.1762, doc: 'PVP -> HSN chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVP_PVQ: {sign: excitatory, init: 0.1762, doc: 'PVP -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_ADF: {sign: excitatory, init: 0.1762, doc: 'PVP -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVP_RIG: {sign: excitatory, init: 0.1762, doc: 'PVP -> RIG chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  PVP_AVB: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVB chemical, per synapse; 4 cell pairs, mean count 11'}
-  PVP_RIA: {sign: excitatory, init: 0.1762, doc: 'PVP -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVP_URX: {sign: excitatory, init: 0.1762, doc: 'PVP -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_AVH: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVH chemical, per synapse; 2 cell pairs, mean count 3'}
-  PVP_AVA: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVA chemical, per synapse; 4 cell pairs, mean count 3.25'}
-  PVP_PVC: {sign: excitatory, init: 0.1762, doc: 'PVP -> PVC chemical, per synapse; 4 cell pairs, mean count 7.75'}
-  PVP_AVJ: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVJ chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVP_AQR: {sign: excitatory, init: 0.1762, doc: 'PVP -> AQR chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  PVP_AVG: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_MV: {sign: excitatory, init: 0.1762, doc: 'PVP -> MV chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  PVP_RIM: {sign: excitatory, init: 0.1762, doc: 'PVP -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_AVL: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVL chemical, per synapse; 1 cell pairs, mean count 4'}
-  PVP_DVC: {sign: excitatory, init: 0.1762, doc: 'PVP -> DVC chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVP_DD: {sign: excitatory, init: 0.1762, doc: 'PVP -> DD chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBD_SMBD: {sign: excitatory, init: 0.1762, doc: 'SMBD -> SMBD chemical, per synapse; 1 cell pairs, mean count
+  AIM_CEPV: {sign: excitatory, init: 0.0176, doc: 'AIM -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_ASG: {sign: excitatory, init: 0.0176, doc: 'AIM -> ASG chemical, per synapse; 2 cell pairs, mean count 7'}
+  AIM_AIA: {sign: excitatory, init: 0.0176, doc: 'AIM -> AIA chemical, per synapse; 2 cell pairs, mean count 10.5'}
+  AIM_ASK: {sign: excitatory, init: 0.0176, doc: 'AIM -> ASK chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  AIM_ALA: {sign: excitatory, init: 0.0176, doc: 'AIM -> ALA chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIM_HSN: {sign: excitatory, init: 0.0176, doc: 'AIM -> HSN chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIM_ASJ: {sign: excitatory, init: 0.0176, doc: 'AIM -> ASJ chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIM_ADF: {sign: excitatory, init: 0.0176, doc: 'AIM -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIM_RIF: {sign: excitatory, init: 0.0176, doc: 'AIM -> RIF chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AIM_AVH: {sign: excitatory, init: 0.0176, doc: 'AIM -> AVH chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AIM_AIM: {sign: excitatory, init: 0.0176, doc: 'AIM -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_URX: {sign: excitatory, init: 0.0176, doc: 'AIM -> URX chemical, per synapse; 2 cell pairs, mean count 3'}
+  AIM_AVF: {sign: excitatory, init: 0.0176, doc: 'AIM -> AVF chemical, per synapse; 4 cell pairs, mean count 4'}
+  AIM_AVD: {sign: excitatory, init: 0.0176, doc: 'AIM -> AVD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AIM_AVA: {sign: excitatory, init: 0.0176, doc: 'AIM -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_RMG: {sign: excitatory, init: 0.0176, doc: 'AIM -> RMG chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  AIM_AVJ: {sign: excitatory, init: 0.0176, doc: 'AIM -> AVJ chemical, per synapse; 2 cell pairs, mean count 1'}
+  AIM_RMD: {sign: excitatory, init: 0.0176, doc: 'AIM -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_BDU: {sign: excitatory, init: 0.0176, doc: 'AIM -> BDU chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIM_PVN: {sign: excitatory, init: 0.0176, doc: 'AIM -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_OLQD: {sign: excitatory, init: 0.0176, doc: 'AIM -> OLQD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIA_CEPV: {sign: excitatory, init: 0.0176, doc: 'RIA -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
+  RIA_ADF: {sign: excitatory, init: 0.0176, doc: 'RIA -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIA_AUA: {sign: excitatory, init: 0.0176, doc: 'RIA -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIA_SMBV: {sign: excitatory, init: 0.0176, doc: 'RIA -> SMBV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIA_IL1: {sign: excitatory, init: 0.0176, doc: 'RIA -> IL1 chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIA_MV: {sign: excitatory, init: 0.5285, doc: 'RIA -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVB_AIB: {sign: excitatory, init: 0.0176, doc: 'AVB -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVB_HSN: {sign: excitatory, init: 0.0176, doc: 'AVB -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVB_VD: {sign: excitatory, init: 0.0176, doc: 'AVB -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVB_MV: {sign: excitatory, init: 0.5285, doc: 'AVB -> MV chemical, per synapse; 2 cell pairs, mean count 1'}
+  IL2_OLQV: {sign: excitatory, init: 0.0176, doc: 'IL2 -> OLQV chemical, per synapse; 2 cell pairs, mean count 22.5'}
+  IL2_OLL: {sign: excitatory, init: 0.0176, doc: 'IL2 -> OLL chemical, per synapse; 1 cell pairs, mean count 5'}
+  IL2_URX: {sign: excitatory, init: 0.0176, doc: 'IL2 -> URX chemical, per synapse; 2 cell pairs, mean count 2'}
+  IL2_RIH: {sign: excitatory, init: 0.0176, doc: 'IL2 -> RIH chemical, per synapse; 2 cell pairs, mean count 22'}
+  IL2_RMG: {sign: excitatory, init: 0.0176, doc: 'IL2 -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2_AVE: {sign: excitatory, init: 0.0176, doc: 'IL2 -> AVE chemical, per synapse; 2 cell pairs, mean count 2'}
+  IL2_URB: {sign: excitatory, init: 0.0176, doc: 'IL2 -> URB chemical, per synapse; 1 cell pairs, mean count 3'}
+  IL2_URAV: {sign: excitatory, init: 0.0176, doc: 'IL2 -> URAV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  IL2_ADE: {sign: excitatory, init: 0.0176, doc: 'IL2 -> ADE chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  IL2_RMD: {sign: excitatory, init: 0.0176, doc: 'IL2 -> RMD chemical, per synapse; 2 cell pairs, mean count 3'}
+  IL2_IL1: {sign: excitatory, init: 0.0176, doc: 'IL2 -> IL1 chemical, per synapse; 2 cell pairs, mean count 4'}
+  IL2_RME: {sign: excitatory, init: 0.0176, doc: 'IL2 -> RME chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  IL2_RMEV: {sign: excitatory, init: 0.0176, doc: 'IL2 -> RMEV chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  IL2_OLQD: {sign: excitatory, init: 0.0176, doc: 'IL2 -> OLQD chemical, per synapse; 2 cell pairs, mean count 15'}
+  IL2_URAD: {sign: excitatory, init: 0.0176, doc: 'IL2 -> URAD chemical, per synapse; 1 cell pairs, mean count 2'}
+  OLL_CEPV: {sign: excitatory, init: 0.0176, doc: 'OLL -> CEPV chemical, per synapse; 2 cell pairs, mean count 15'}
+  OLL_IL2: {sign: excitatory, init: 0.0176, doc: 'OLL -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLL_OLL: {sign: excitatory, init: 0.0176, doc: 'OLL -> OLL chemical, per synapse; 2 cell pairs, mean count 4'}
+  OLL_SMDV: {sign: excitatory, init: 0.0176, doc: 'OLL -> SMDV chemical, per synapse; 3 cell pairs, mean count 8.33'}
+  OLL_RIB: {sign: excitatory, init: 0.0176, doc: 'OLL -> RIB chemical, per synapse; 2 cell pairs, mean count 22.5'}
+  OLL_AVE: {sign: excitatory, init: 0.0176, doc: 'OLL -> AVE chemical, per synapse; 2 cell pairs, mean count 46'}
+  OLL_CEPD: {sign: excitatory, init: 0.0176, doc: 'OLL -> CEPD chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  OLL_RMD: {sign: excitatory, init: 0.0176, doc: 'OLL -> RMD chemical, per synapse; 3 cell pairs, mean count 5.67'}
+  OLL_RMDD: {sign: excitatory, init: 0.0176, doc: 'OLL -> RMDD chemical, per synapse; 2 cell pairs, mean count 24'}
+  OLL_ADE: {sign: excitatory, init: 0.0176, doc: 'OLL -> ADE chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  OLL_SMDD: {sign: excitatory, init: 0.0176, doc: 'OLL -> SMDD chemical, per synapse; 4 cell pairs, mean count 5.25'}
+  OLL_RIS: {sign: excitatory, init: 0.0176, doc: 'OLL -> RIS chemical, per synapse; 1 cell pairs, mean count 2'}
+  OLL_RME: {sign: excitatory, init: 0.0176, doc: 'OLL -> RME chemical, per synapse; 2 cell pairs, mean count 4'}
+  OLL_RMED: {sign: excitatory, init: 0.0176, doc: 'OLL -> RMED chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLL_OLQD: {sign: excitatory, init: 0.0176, doc: 'OLL -> OLQD chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLL_IL1D: {sign: excitatory, init: 0.0176, doc: 'OLL -> IL1D chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLL_IL1V: {sign: excitatory, init: 0.0176, doc: 'OLL -> IL1V chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  OLL_RMDV: {sign: excitatory, init: 0.0176, doc: 'OLL -> RMDV chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  ADL_ASG: {sign: excitatory, init: 0.0176, doc: 'ADL -> ASG chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADL_RIA: {sign: excitatory, init: 0.0176, doc: 'ADL -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADL_ALA: {sign: excitatory, init: 0.0176, doc: 'ADL -> ALA chemical, per synapse; 1 cell pairs, mean count 5'}
+  ADL_AWA: {sign: excitatory, init: 0.0176, doc: 'ADL -> AWA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADL_AWB: {sign: excitatory, init: 0.0176, doc: 'ADL -> AWB chemical, per synapse; 1 cell pairs, mean count 3'}
+  ADL_RIR: {sign: excitatory, init: 0.0176, doc: 'ADL -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADL_RIG: {sign: excitatory, init: 0.0176, doc: 'ADL -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_ASI: {sign: excitatory, init: 0.0176, doc: 'URX -> ASI chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_ADF: {sign: excitatory, init: 0.0176, doc: 'URX -> ADF chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  URX_AIZ: {sign: excitatory, init: 0.0176, doc: 'URX -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_RIA: {sign: excitatory, init: 0.0176, doc: 'URX -> RIA chemical, per synapse; 2 cell pairs, mean count 17.5'}
+  URX_CEPD: {sign: excitatory, init: 0.0176, doc: 'URX -> CEPD chemical, per synapse; 2 cell pairs, mean count 1'}
+  URX_HSN: {sign: excitatory, init: 0.0176, doc: 'URX -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_ASH: {sign: excitatory, init: 0.0176, doc: 'URX -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_ADA: {sign: excitatory, init: 0.0176, doc: 'URX -> ADA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  URX_RIR: {sign: excitatory, init: 0.0176, doc: 'URX -> RIR chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  URX_RIG: {sign: excitatory, init: 0.0176, doc: 'URX -> RIG chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  URX_AVB: {sign: excitatory, init: 0.0176, doc: 'URX -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
+  URX_URX: {sign: excitatory, init: 0.0176, doc: 'URX -> URX chemical, per synapse; 1 cell pairs, mean count 3'}
+  URX_AUA: {sign: excitatory, init: 0.0176, doc: 'URX -> AUA chemical, per synapse; 2 cell pairs, mean count 17.5'}
+  URX_AVA: {sign: excitatory, init: 0.0176, doc: 'URX -> AVA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  URX_IL2: {sign: excitatory, init: 0.0176, doc: 'URX -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_AIM: {sign: excitatory, init: 0.0176, doc: 'URX -> AIM chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  URX_AVD: {sign: excitatory, init: 0.0176, doc: 'URX -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_OLQV: {sign: excitatory, init: 0.0176, doc: 'URX -> OLQV chemical, per synapse; 2 cell pairs, mean count 2'}
+  URX_AVJ: {sign: excitatory, init: 0.0176, doc: 'URX -> AVJ chemical, per synapse; 1 cell pairs, mean count 4'}
+  URX_RIC: {sign: excitatory, init: 0.0176, doc: 'URX -> RIC chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  URX_BAG: {sign: excitatory, init: 0.0176, doc: 'URX -> BAG chemical, per synapse; 1 cell pairs, mean count 2'}
+  URX_AVE: {sign: excitatory, init: 0.0176, doc: 'URX -> AVE chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  URX_RID: {sign: excitatory, init: 0.0176, doc: 'URX -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_IL1D: {sign: excitatory, init: 0.0176, doc: 'URX -> IL1D chemical, per synapse; 1 cell pairs, mean count 2'}
+  URX_RMG: {sign: excitatory, init: 0.0176, doc: 'URX -> RMG chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  AUA_ADF: {sign: unsigned, init: 0.0176, doc: 'AUA -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AUA_AIB: {sign: unsigned, init: 0.0176, doc: 'AUA -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AUA_AVD: {sign: unsigned, init: 0.0176, doc: 'AUA -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AUA_DVA: {sign: unsigned, init: 0.0176, doc: 'AUA -> DVA chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIV_RIA: {sign: excitatory, init: 0.0176, doc: 'RIV -> RIA chemical, per synapse; 4 cell pairs, mean count 3.75'}
+  RIV_SMDV: {sign: excitatory, init: 0.0176, doc: 'RIV -> SMDV chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIV_RIV: {sign: excitatory, init: 0.0176, doc: 'RIV -> RIV chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIV_SIAV: {sign: excitatory, init: 0.0176, doc: 'RIV -> SIAV chemical, per synapse; 2 cell pairs, mean count 5'}
+  RIV_SMDD: {sign: excitatory, init: 0.0176, doc: 'RIV -> SMDD chemical, per synapse; 2 cell pairs, mean count 7'}
+  RIV_SAAD: {sign: excitatory, init: 0.0176, doc: 'RIV -> SAAD chemical, per synapse; 2 cell pairs, mean count 11.5'}
+  RIV_RMDV: {sign: excitatory, init: 0.0176, doc: 'RIV -> RMDV chemical, per synapse; 2 cell pairs, mean count 3'}
+  RIV_MV: {sign: excitatory, init: 0.5285, doc: 'RIV -> MV chemical, per synapse; 8 cell pairs, mean count 7.62'}
+  RIV_RMD: {sign: excitatory, init: 0.0176, doc: 'RIV -> RMD chemical, per synapse; 2 cell pairs, mean count 4'}
+  SMDV_CEPV: {sign: unsigned, init: 0.0176, doc: 'SMDV -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
+  SMDV_RIA: {sign: unsigned, init: 0.0176, doc: 'SMDV -> RIA chemical, per synapse; 4 cell pairs, mean count 22.5'}
+  SMDV_RIV: {sign: unsigned, init: 0.0176, doc: 'SMDV -> RIV chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  SMDV_IL2: {sign: unsigned, init: 0.0176, doc: 'SMDV -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_SIBV: {sign: unsigned, init: 0.0176, doc: 'SMDV -> SIBV chemical, per synapse; 2 cell pairs, mean count 30'}
+  SMDV_RIB: {sign: unsigned, init: 0.0176, doc: 'SMDV -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_SIAV: {sign: unsigned, init: 0.0176, doc: 'SMDV -> SIAV chemical, per synapse; 2 cell pairs, mean count 30'}
+  SMDV_ALN: {sign: unsigned, init: 0.0176, doc: 'SMDV -> ALN chemical, per synapse; 2 cell pairs, mean count 4'}
+  SMDV_RMDD: {sign: unsigned, init: 0.0176, doc: 'SMDV -> RMDD chemical, per synapse; 2 cell pairs, mean count 3'}
+  SMDV_SIAD: {sign: unsigned, init: 0.0176, doc: 'SMDV -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_SMDD: {sign: unsigned, init: 0.0176, doc: 'SMDV -> SMDD chemical, per synapse; 2 cell pairs, mean count 18'}
+  SMDV_PLN: {sign: unsigned, init: 0.0176, doc: 'SMDV -> PLN chemical, per synapse; 2 cell pairs, mean count 6'}
+  SMDV_PVR: {sign: unsigned, init: 0.0176, doc: 'SMDV -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_MV: {sign: unsigned, init: 0.5285, doc: 'SMDV -> MV chemical, per synapse; 29 cell pairs, mean count 13.6'}
+  SMDV_SMDV: {sign: unsigned, init: 0.0176, doc: 'SMDV -> SMDV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  SMDV_MD: {sign: unsigned, init: 0.5285, doc: 'SMDV -> MD chemical, per synapse; 2 cell pairs, mean count 3'}
+  BAG_CEPV: {sign: excitatory, init: 0.0176, doc: 'BAG -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
+  BAG_AIB: {sign: excitatory, init: 0.0176, doc: 'BAG -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
+  BAG_ADF: {sign: excitatory, init: 0.0176, doc: 'BAG -> ADF chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_AUA: {sign: excitatory, init: 0.0176, doc: 'BAG -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
+  BAG_AIZ: {sign: excitatory, init: 0.0176, doc: 'BAG -> AIZ chemical, per synapse; 1 cell pairs, mean count 2'}
+  BAG_RIG: {sign: excitatory, init: 0.0176, doc: 'BAG -> RIG chemical, per synapse; 3 cell pairs, mean count 6.67'}
+  BAG_RIA: {sign: excitatory, init: 0.0176, doc: 'BAG -> RIA chemical, per synapse; 2 cell pairs, mean count 18'}
+  BAG_URX: {sign: excitatory, init: 0.0176, doc: 'BAG -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_AVA: {sign: excitatory, init: 0.0176, doc: 'BAG -> AVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  BAG_AVE: {sign: excitatory, init: 0.0176, doc: 'BAG -> AVE chemical, per synapse; 3 cell pairs, mean count 5.67'}
+  BAG_RIP: {sign: excitatory, init: 0.0176, doc: 'BAG -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_BAG: {sign: excitatory, init: 0.0176, doc: 'BAG -> BAG chemical, per synapse; 2 cell pairs, mean count 2'}
+  BAG_AIN: {sign: excitatory, init: 0.0176, doc: 'BAG -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_RIB: {sign: excitatory, init: 0.0176, doc: 'BAG -> RIB chemical, per synapse; 3 cell pairs, mean count 14'}
+  BAG_RID: {sign: excitatory, init: 0.0176, doc: 'BAG -> RID chemical, per synapse; 1 cell pairs, mean count 3'}
+  BAG_URAV: {sign: excitatory, init: 0.0176, doc: 'BAG -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_RIV: {sign: excitatory, init: 0.0176, doc: 'BAG -> RIV chemical, per synapse; 1 cell pairs, mean count 2'}
+  URX_ADL: {sign: excitatory, init: 0.0176, doc: 'URX -> ADL chemical, per synapse; 1 cell pairs, mean count 3'}
+  URX_AWB: {sign: excitatory, init: 0.0176, doc: 'URX -> AWB chemical, per synapse; 1 cell pairs, mean count 2'}
+  URX_RIF: {sign: excitatory, init: 0.0176, doc: 'URX -> RIF chemical, per synapse; 1 cell pairs, mean count 3'}
+  URX_SMBV: {sign: excitatory, init: 0.0176, doc: 'URX -> SMBV chemical, per synapse; 1 cell pairs, mean count 7'}
+  URX_URB: {sign: excitatory, init: 0.0176, doc: 'URX -> URB chemical, per synapse; 1 cell pairs, mean count 8'}
+  URX_RIP: {sign: excitatory, init: 0.0176, doc: 'URX -> RIP chemical, per synapse; 1 cell pairs, mean count 10'}
+  URX_ALM: {sign: excitatory, init: 0.0176, doc: 'URX -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  URX_RMDD: {sign: excitatory, init: 0.0176, doc: 'URX -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URX_RMD: {sign: excitatory, init: 0.0176, doc: 'URX -> RMD chemical, per synapse; 1 cell pairs, mean count 8'}
+  URX_SIAD: {sign: excitatory, init: 0.0176, doc: 'URX -> SIAD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URX_SIAV: {sign: excitatory, init: 0.0176, doc: 'URX -> SIAV chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIH_RIP: {sign: excitatory, init: 0.0176, doc: 'RIH -> RIP chemical, per synapse; 2 cell pairs, mean count 12.5'}
+  RIH_CEPV: {sign: excitatory, init: 0.0176, doc: 'RIH -> CEPV chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  RIH_AIY: {sign: excitatory, init: 0.0176, doc: 'RIH -> AIY chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  RIH_AIZ: {sign: excitatory, init: 0.0176, doc: 'RIH -> AIZ chemical, per synapse; 2 cell pairs, mean count 15.5'}
+  RIH_RIB: {sign: excitatory, init: 0.0176, doc: 'RIH -> RIB chemical, per synapse; 2 cell pairs, mean count 16.5'}
+  RIH_RIA: {sign: excitatory, init: 0.0176, doc: 'RIH -> RIA chemical, per synapse; 2 cell pairs, mean count 35'}
+  RIH_CEPD: {sign: excitatory, init: 0.0176, doc: 'RIH -> CEPD chemical, per synapse; 1 cell pairs, mean count 6'}
+  RIH_ADF: {sign: excitatory, init: 0.0176, doc: 'RIH -> ADF chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIH_AUA: {sign: excitatory, init: 0.0176, doc: 'RIH -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIH_URYV: {sign: excitatory, init: 0.0176, doc: 'RIH -> URYV chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIH_OLQV: {sign: excitatory, init: 0.0176, doc: 'RIH -> OLQV chemical, per synapse; 2 cell pairs, mean count 10'}
+  RIH_IL2: {sign: excitatory, init: 0.0176, doc: 'RIH -> IL2 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIH_BAG: {sign: excitatory, init: 0.0176, doc: 'RIH -> BAG chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  RIH_URAV: {sign: excitatory, init: 0.0176, doc: 'RIH -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIH_RME: {sign: excitatory, init: 0.0176, doc: 'RIH -> RME chemical, per synapse; 1 cell pairs, mean count 6'}
+  RIH_OLQD: {sign: excitatory, init: 0.0176, doc: 'RIH -> OLQD chemical, per synapse; 2 cell pairs, mean count 9'}
+  RIH_RMEV: {sign: excitatory, init: 0.0176, doc: 'RIH -> RMEV chemical, per synapse; 1 cell pairs, mean count 10'}
+  RIH_IL2V: {sign: excitatory, init: 0.0176, doc: 'RIH -> IL2V chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  ADA_ASH: {sign: excitatory, init: 0.0176, doc: 'ADA -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADA_RIF: {sign: excitatory, init: 0.0176, doc: 'ADA -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADA_RIV: {sign: excitatory, init: 0.0176, doc: 'ADA -> RIV chemical, per synapse; 1 cell pairs, mean count 5'}
+  ADA_PVR: {sign: excitatory, init: 0.0176, doc: 'ADA -> PVR chemical, per synapse; 1 cell pairs, mean count 6'}
+  ADA_URYD: {sign: excitatory, init: 0.0176, doc: 'ADA -> URYD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVH_ASH: {sign: unsigned, init: 0.0176, doc: 'AVH -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_PVQ: {sign: unsigned, init: 0.0176, doc: 'AVH -> PVQ chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVH_ADF: {sign: unsigned, init: 0.0176, doc: 'AVH -> ADF chemical, per synapse; 1 cell pairs, mean count 5'}
+  AVH_RIF: {sign: unsigned, init: 0.0176, doc: 'AVH -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_BDU: {sign: unsigned, init: 0.0176, doc: 'AVH -> BDU chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_DD: {sign: unsigned, init: 0.0176, doc: 'AVH -> DD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_RIM: {sign: unsigned, init: 0.0176, doc: 'AVH -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_SABD: {sign: unsigned, init: 0.0176, doc: 'AVH -> SABD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_VD: {sign: unsigned, init: 0.0176, doc: 'AVH -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_ASH: {sign: excitatory, init: 0.0176, doc: 'PVP -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVP_HSN: {sign: excitatory, init: 0.0176, doc: 'PVP -> HSN chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVP_PVQ: {sign: excitatory, init: 0.0176, doc: 'PVP -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_ADF: {sign: excitatory, init: 0.0176, doc: 'PVP -> ADF chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVP_RIG: {sign: excitatory, init: 0.0176, doc: 'PVP -> RIG chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  PVP_AVB: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVB chemical, per synapse; 4 cell pairs, mean count 11'}
+  PVP_RIA: {sign: excitatory, init: 0.0176, doc: 'PVP -> RIA chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVP_URX: {sign: excitatory, init: 0.0176, doc: 'PVP -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_AVH: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVH chemical, per synapse; 2 cell pairs, mean count 3'}
+  PVP_AVA: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVA chemical, per synapse; 4 cell pairs, mean count 3.25'}
+  PVP_PVC: {sign: excitatory, init: 0.0176, doc: 'PVP -> PVC chemical, per synapse; 4 cell pairs, mean count 7.75'}
+  PVP_AVJ: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVJ chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVP_AQR: {sign: excitatory, init: 0.0176, doc: 'PVP -> AQR chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  PVP_AVG: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_MV: {sign: excitatory, init: 0.5285, doc: 'PVP -> MV chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  PVP_RIM: {sign: excitatory, init: 0.0176, doc: 'PVP -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_AVL: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVL chemical, per synapse; 1 cell pairs, mean count 4'}
+  PVP_DVC: {sign: excitatory, init: 0.0176, doc: 'PVP -> DVC chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVP_DD: {sign: excitatory, init: 0.0176, doc: 'PVP -> DD chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBD_SMBD: {sign: excitatory, init: 0.0176, doc: 'SMBD -> SMBD chemical, per synapse; 1 cell pairs, mean count
       3'}
-  SMBD_RIV: {sign: excitatory, init: 0.1762, doc: 'SMBD -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBD_AVA: {sign: excitatory, init: 0.1762, doc: 'SMBD -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_CEPV: {sign: excitatory, init: 0.1762, doc: 'SMBV -> CEPV chemical, per synapse; 1 cell pairs, mean count
+  SMBD_RIV: {sign: excitatory, init: 0.0176, doc: 'SMBD -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBD_AVA: {sign: excitatory, init: 0.0176, doc: 'SMBD -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_CEPV: {sign: excitatory, init: 0.0176, doc: 'SMBV -> CEPV chemical, per synapse; 1 cell pairs, mean count
       8'}
-  SMBV_ADL: {sign: excitatory, init: 0.1762, doc: 'SMBV -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
-  SMBV_RIA: {sign: excitatory, init: 0.1762, doc: 'SMBV -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMBV_RMG: {sign: excitatory, init: 0.1762, doc: 'SMBV -> RMG chemical, per synapse; 1 cell pairs, mean count 3'}
-  SMBV_RMD: {sign: excitatory, init: 0.1762, doc: 'SMBV -> RMD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  SMBV_PVR: {sign: excitatory, init: 0.1762, doc: 'SMBV -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
-  SMBV_MD: {sign: excitatory, init: 0.1762, doc: 'SMBV -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVA_RIA: {sign: excitatory, init: 0.1762, doc: 'AVA -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVA_AVB: {sign: excitatory, init: 0.1762, doc: 'AVA -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
-  AVA_AVD: {sign: excitatory, init: 0.1762, doc: 'AVA -> AVD chemical, per synapse; 4 cell pairs, mean count 3.5'}
-  AVA_AVA: {sign: excitatory, init: 0.1762, doc: 'AVA -> AVA chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  AVA_AVE: {sign: excitatory, init: 0.1762, doc: 'AVA -> AVE chemical, per synapse; 4 cell pairs, mean count 2'}
-  AVA_PVC: {sign: excitatory, init: 0.1762, doc: 'AVA -> PVC chemical, per synapse; 4 cell pairs, mean count 19.2'}
-  AVA_LUA: {sign: excitatory, init: 0.1762, doc: 'AVA -> LUA chemical, per synapse; 4 cell pairs, mean count 7'}
-  AVA_PVN: {sign: excitatory, init: 0.1762, doc: 'AVA -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVA_DA: {sign: excitatory, init: 0.1762, doc: 'AVA -> DA chemical, per synapse; 18 cell pairs, mean count 7.61'}
-  AVA_DB: {sign: excitatory, init: 0.1762, doc: 'AVA -> DB chemical, per synapse; 5 cell pairs, mean count 2'}
-  AVA_AS: {sign: excitatory, init: 0.1762, doc: 'AVA -> AS chemical, per synapse; 16 cell pairs, mean count 5.06'}
-  AVA_VA: {sign: excitatory, init: 0.1762, doc: 'AVA -> VA chemical, per synapse; 22 cell pairs, mean count 6.59'}
-  AVA_SABV: {sign: excitatory, init: 0.1762, doc: 'AVA -> SABV chemical, per synapse; 2 cell pairs, mean count 2'}
-  IL2_RIC: {sign: excitatory, init: 0.1762, doc: 'IL2 -> RIC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_CEPD: {sign: excitatory, init: 0.1762, doc: 'AIM -> CEPD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIM_PVQ: {sign: excitatory, init: 0.1762, doc: 'AIM -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_SMBV: {sign: excitatory, init: 0.1762, doc: 'AIM -> SMBV chemical, per synapse; 1 cell pairs, mean count 4'}
-  AIM_RID: {sign: excitatory, init: 0.1762, doc: 'AIM -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
-  AIM_ALM: {sign: excitatory, init: 0.1762, doc: 'AIM -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_PVQ: {sign: unsigned, init: 0.1762, doc: 'AVF -> PVQ chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  AVF_HSN: {sign: unsigned, init: 0.1762, doc: 'AVF -> HSN chemical, per synapse; 4 cell pairs, mean count 3'}
-  AVF_RIF: {sign: unsigned, init: 0.1762, doc: 'AVF -> RIF chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVF_AVH: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVH chemical, per synapse; 4 cell pairs, mean count 2.75'}
-  AVF_AVB: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVB chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  AVF_SMBV: {sign: unsigned, init: 0.1762, doc: 'AVF -> SMBV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_AIM: {sign: unsigned, init: 0.1762, doc: 'AVF -> AIM chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVF_AVJ: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVJ chemical, per synapse; 3 cell pairs, mean count 2.67'}
-  AVF_PVN: {sign: unsigned, init: 0.1762, doc: 'AVF -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_AVG: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVG chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVF_PDE: {sign: unsigned, init: 0.1762, doc: 'AVF -> PDE chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_VB: {sign: unsigned, init: 0.1762, doc: 'AVF -> VB chemical, per synapse; 2 cell pairs, mean count 2'}
-  AVF_AVL: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVL chemical, per synapse; 1 cell pairs, mean count 5'}
-  AVF_AVF: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVF chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  AVF_DVB: {sign: unsigned, init: 0.1762, doc: 'AVF -> DVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_AS: {sign: unsigned, init: 0.1762, doc: 'AVF -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_MV: {sign: unsigned, init: 0.1762, doc: 'AVF -> MV chemical, per synapse; 8 cell pairs, mean count 1.12'}
-  AVF_VC: {sign: unsigned, init: 0.1762, doc: 'AVF -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVD_AVA: {sign: excitatory, init: 0.1762, doc: 'AVD -> AVA chemical, per synapse; 4 cell pairs, mean count 41.8'}
-  AVD_AVD: {sign: excitatory, init: 0.1762, doc: 'AVD -> AVD chemical, per synapse; 2 cell pairs, mean count 4'}
-  AVD_PVC: {sign: excitatory, init: 0.1762, doc: 'AVD -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVD_AVJ: {sign: excitatory, init: 0.1762, doc: 'AVD -> AVJ chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVD_AVE: {sign: excitatory, init: 0.1762, doc: 'AVD -> AVE chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  AVD_DA: {sign: excitatory, init: 0.1762, doc: 'AVD -> DA chemical, per synapse; 14 cell pairs, mean count 3'}
-  AVD_AS: {sign: excitatory, init: 0.1762, doc: 'AVD -> AS chemical, per synapse; 5 cell pairs, mean count 2.4'}
-  AVD_VA: {sign: excitatory, init: 0.1762, doc: 'AVD -> VA chemical, per synapse; 9 cell pairs, mean count 1.78'}
-  AVD_SABD: {sign: excitatory, init: 0.1762, doc: 'AVD -> SABD chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVD_LUA: {sign: excitatory, init: 0.1762, doc: 'AVD -> LUA chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AVD_DVC: {sign: excitatory, init: 0.1762, doc: 'AVD -> DVC chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVD_SABV: {sign: excitatory, init: 0.1762, doc: 'AVD -> SABV chemical, per synapse; 4 cell pairs, mean count 3.25'}
-  AVD_ALA: {sign: excitatory, init: 0.1762, doc: 'AVD -> ALA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVD_AVB: {sign: excitatory, init: 0.1762, doc: 'AVD -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVD_PQR: {sign: excitatory, init: 0.1762, doc: 'AVD -> PQR chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVD_DB: {sign: excitatory, init: 0.1762, doc: 'AVD -> DB chemical, per synapse; 2 cell pairs, mean count 1'}
-  RIM_RIB: {sign: unsigned, init: 0.1762, doc: 'RIM -> RIB chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  RIM_AIB: {sign: unsigned, init: 0.1762, doc: 'RIM -> AIB chemical, per synapse; 3 cell pairs, mean count 12.7'}
-  RIM_SAAV: {sign: unsigned, init: 0.1762, doc: 'RIM -> SAAV chemical, per synapse; 4 cell pairs, mean count 9.75'}
-  RIM_RIA: {sign: unsigned, init: 0.1762, doc: 'RIM -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIM_RMF: {sign: unsigned, init: 0.1762, doc: 'RIM -> RMF chemical, per synapse; 4 cell pairs, mean count 3'}
-  RIM_AVB: {sign: unsigned, init: 0.1762, doc: 'RIM -> AVB chemical, per synapse; 4 cell pairs, mean count 10.2'}
-  RIM_SMDV: {sign: unsigned, init: 0.1762, doc: 'RIM -> SMDV chemical, per synapse; 3 cell pairs, mean count 5.33'}
-  RIM_AVA: {sign: unsigned, init: 0.1762, doc: 'RIM -> AVA chemical, per synapse; 3 cell pairs, mean count 5.33'}
-  RIM_RIM: {sign: unsigned, init: 0.1762, doc: 'RIM -> RIM chemical, per synapse; 3 cell pairs, mean count 5.67'}
-  RIM_AVE: {sign: unsigned, init: 0.1762, doc: 'RIM -> AVE chemical, per synapse; 1 cell pairs, mean count 5'}
-  RIM_RIC: {sign: unsigned, init: 0.1762, doc: 'RIM -> RIC chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIM_RMD: {sign: unsigned, init: 0.1762, doc: 'RIM -> RMD chemical, per synapse; 4 cell pairs, mean count 14.2'}
-  RIM_SMDD: {sign: unsigned, init: 0.1762, doc: 'RIM -> SMDD chemical, per synapse; 4 cell pairs, mean count 12'}
-  RIM_SAAD: {sign: unsigned, init: 0.1762, doc: 'RIM -> SAAD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIM_VB: {sign: unsigned, init: 0.1762, doc: 'RIM -> VB chemical, per synapse; 2 cell pairs, mean count 5'}
-  RIM_MD: {sign: unsigned, init: 0.1762, doc: 'RIM -> MD chemical, per synapse; 2 cell pairs, mean count 10.5'}
-  RIM_MV: {sign: unsigned, init: 0.1762, doc: 'RIM -> MV chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  RIM_AVK: {sign: unsigned, init: 0.1762, doc: 'RIM -> AVK chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVA_RIG: {sign: excitatory, init: 0.1762, doc: 'AVA -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVA_SAAV: {sign: excitatory, init: 0.1762, doc: 'AVA -> SAAV chemical, per synapse; 1 cell pairs, mean count 6'}
-  AVA_PDE: {sign: excitatory, init: 0.1762, doc: 'AVA -> PDE chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVA_SMDV: {sign: excitatory, init: 0.1762, doc: 'AVA -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_ASH: {sign: unsigned, init: 0.1762, doc: 'RMG -> ASH chemical, per synapse; 2 cell pairs, mean count 1'}
-  RMG_RIR: {sign: unsigned, init: 0.1762, doc: 'RMG -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_RIG: {sign: unsigned, init: 0.1762, doc: 'RMG -> RIG chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMG_AVB: {sign: unsigned, init: 0.1762, doc: 'RMG -> AVB chemical, per synapse; 3 cell pairs, mean count 2.67'}
-  RMG_AIM: {sign: unsigned, init: 0.1762, doc: 'RMG -> AIM chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RMG_IL2: {sign: unsigned, init: 0.1762, doc: 'RMG -> IL2 chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMG_OLL: {sign: unsigned, init: 0.1762, doc: 'RMG -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_URX: {sign: unsigned, init: 0.1762, doc: 'RMG -> URX chemical, per synapse; 2 cell pairs, mean count 3'}
-  RMG_ADA: {sign: unsigned, init: 0.1762, doc: 'RMG -> ADA chemical, per synapse; 2 cell pairs, mean count 3'}
-  RMG_SMBV: {sign: unsigned, init: 0.1762, doc: 'RMG -> SMBV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RMG_AVA: {sign: unsigned, init: 0.1762, doc: 'RMG -> AVA chemical, per synapse; 2 cell pairs, mean count 2'}
-  RMG_AVD: {sign: unsigned, init: 0.1762, doc: 'RMG -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMG_AVE: {sign: unsigned, init: 0.1762, doc: 'RMG -> AVE chemical, per synapse; 2 cell pairs, mean count 4'}
-  RMG_AVJ: {sign: unsigned, init: 0.1762, doc: 'RMG -> AVJ chemical, per synapse; 1 cell pairs, mean count 4'}
-  RMG_ALM: {sign: unsigned, init: 0.1762, doc: 'RMG -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_RMDD: {sign: unsigned, init: 0.1762, doc: 'RMG -> RMDD chemical, per synapse; 2 cell pairs, mean count 1'}
-  RMG_RMD: {sign: unsigned, init: 0.1762, doc: 'RMG -> RMD chemical, per synapse; 4 cell pairs, mean count 11.2'}
-  RMG_SIAD: {sign: unsigned, init: 0.1762, doc: 'RMG -> SIAD chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  RMG_SIAV: {sign: unsigned, init: 0.1762, doc: 'RMG -> SIAV chemical, per synapse; 2 cell pairs, mean count 3'}
-  RMG_ALN: {sign: unsigned, init: 0.1762, doc: 'RMG -> ALN chemical, per synapse; 1 cell pairs, mean count 4'}
-  RMG_ADE: {sign: unsigned, init: 0.1762, doc: 'RMG -> ADE chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMG_SAAV: {sign: unsigned, init: 0.1762, doc: 'RMG -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_SAAD: {sign: unsigned, init: 0.1762, doc: 'RMG -> SAAD chemical, per synapse; 2 cell pairs, mean count 2'}
-  RMG_RMDV: {sign: unsigned, init: 0.1762, doc: 'RMG -> RMDV chemical, per synapse; 2 cell pairs, mean count 19'}
-  RMG_MD: {sign: unsigned, init: 0.1762, doc: 'RMG -> MD chemical, per synapse; 3 cell pairs, mean count 3.67'}
-  RMG_MV: {sign: unsigned, init: 0.1762, doc: 'RMG -> MV chemical, per synapse; 2 cell pairs, mean count 2'}
-  RMG_SIBD: {sign: unsigned, init: 0.1762, doc: 'RMG -> SIBD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVE_CEPD: {sign: excitatory, init: 0.1762, doc: 'AVE -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_AIZ: {sign: excitatory, init: 0.1762, doc: 'AVE -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_URX: {sign: excitatory, init: 0.1762, doc: 'AVE -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_AVA: {sign: excitatory, init: 0.1762, doc: 'AVE -> AVA chemical, per synapse; 4 cell pairs, mean count 16.8'}
-  AVE_AVD: {sign: excitatory, init: 0.1762, doc: 'AVE -> AVD chemical, per synapse; 3 cell pairs, mean count 4.33'}
-  AVE_RMG: {sign: excitatory, init: 0.1762, doc: 'AVE -> RMG chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVE_AVE: {sign: excitatory, init: 0.1762, doc: 'AVE -> AVE chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVE_DA: {sign: excitatory, init: 0.1762, doc: 'AVE -> DA chemical, per synapse; 7 cell pairs, mean count 6.29'}
-  AVE_VA: {sign: excitatory, init: 0.1762, doc: 'AVE -> VA chemical, per synapse; 7 cell pairs, mean count 3.71'}
-  AVE_RIM: {sign: excitatory, init: 0.1762, doc: 'AVE -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_SABD: {sign: excitatory, init: 0.1762, doc: 'AVE -> SABD chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  AVE_DB: {sign: excitatory, init: 0.1762, doc: 'AVE -> DB chemical, per synapse; 3 cell pairs, mean count 1'}
-  AVE_OLL: {sign: excitatory, init: 0.1762, doc: 'AVE -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_SABV: {sign: excitatory, init: 0.1762, doc: 'AVE -> SABV chemical, per synapse; 4 cell pairs, mean count 12.8'}
-  AVE_AS: {sign: excitatory, init: 0.1762, doc: 'AVE -> AS chemical, per synapse; 5 cell pairs, mean count 3.2'}
-  PVC_ASH: {sign: excitatory, init: 0.1762, doc: 'PVC -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_ADL: {sign: excitatory, init: 0.1762, doc: 'PVC -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_AVB: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVB chemical, per synapse; 4 cell pairs, mean count 17.2'}
-  PVC_SMBV: {sign: excitatory, init: 0.1762, doc: 'PVC -> SMBV chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVC_AVA: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVA chemical, per synapse; 4 cell pairs, mean count 6.75'}
-  PVC_AVD: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVD chemical, per synapse; 4 cell pairs, mean count 10'}
-  PVC_AVE: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVE chemical, per synapse; 4 cell pairs, mean count 5.25'}
-  PVC_PVC: {sign: excitatory, init: 0.1762, doc: 'PVC -> PVC chemical, per synapse; 3 cell pairs, mean count 5.33'}
-  PVC_AVJ: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVJ chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  PVC_SIBV: {sign: excitatory, init: 0.1762, doc: 'PVC -> SIBV chemical, per synapse; 2 cell pairs, mean count 8.5'}
-  PVC_RID: {sign: excitatory, init: 0.1762, doc: 'PVC -> RID chemical, per synapse; 2 cell pairs, mean count 15.5'}
-  PVC_DVA: {sign: excitatory, init: 0.1762, doc: 'PVC -> DVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  PVC_RIS: {sign: excitatory, init: 0.1762, doc: 'PVC -> RIS chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_AVG: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_DA: {sign: excitatory, init: 0.1762, doc: 'PVC -> DA chemical, per synapse; 6 cell pairs, mean count 1.33'}
-  PVC_DB: {sign: excitatory, init: 0.1762, doc: 'PVC -> DB chemical, per synapse; 10 cell pairs, mean count 3.9'}
-  PVC_PDE: {sign: excitatory, init: 0.1762, doc: 'PVC -> PDE chemical, per synapse; 2 cell pairs, mean count 1'}
-  PVC_VB: {sign: excitatory, init: 0.1762, doc: 'PVC -> VB chemical, per synapse; 11 cell pairs, mean count 1.82'}
-  PVC_SIBD: {sign: excitatory, init: 0.1762, doc: 'PVC -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_AS: {sign: excitatory, init: 0.1762, doc: 'PVC -> AS chemical, per synapse; 2 cell pairs, mean count 1'}
-  OLQV_AVA: {sign: excitatory, init: 0.1762, doc: 'OLQV -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLQV_IL2: {sign: excitatory, init: 0.1762, doc: 'OLQV -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLQV_AVD: {sign: excitatory, init: 0.1762, doc: 'OLQV -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLQV_SIAV: {sign: excitatory, init: 0.1762, doc: 'OLQV -> SIAV chemical, per synapse; 1 cell pairs, mean count
+  SMBV_ADL: {sign: excitatory, init: 0.0176, doc: 'SMBV -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
+  SMBV_RIA: {sign: excitatory, init: 0.0176, doc: 'SMBV -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMBV_RMG: {sign: excitatory, init: 0.0176, doc: 'SMBV -> RMG chemical, per synapse; 1 cell pairs, mean count 3'}
+  SMBV_RMD: {sign: excitatory, init: 0.0176, doc: 'SMBV -> RMD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  SMBV_PVR: {sign: excitatory, init: 0.0176, doc: 'SMBV -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
+  SMBV_MD: {sign: excitatory, init: 0.5285, doc: 'SMBV -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVA_RIA: {sign: excitatory, init: 0.0176, doc: 'AVA -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVA_AVB: {sign: excitatory, init: 0.0176, doc: 'AVA -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
+  AVA_AVD: {sign: excitatory, init: 0.0176, doc: 'AVA -> AVD chemical, per synapse; 4 cell pairs, mean count 3.5'}
+  AVA_AVA: {sign: excitatory, init: 0.0176, doc: 'AVA -> AVA chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  AVA_AVE: {sign: excitatory, init: 0.0176, doc: 'AVA -> AVE chemical, per synapse; 4 cell pairs, mean count 2'}
+  AVA_PVC: {sign: excitatory, init: 0.0176, doc: 'AVA -> PVC chemical, per synapse; 4 cell pairs, mean count 19.2'}
+  AVA_LUA: {sign: excitatory, init: 0.0176, doc: 'AVA -> LUA chemical, per synapse; 4 cell pairs, mean count 7'}
+  AVA_PVN: {sign: excitatory, init: 0.0176, doc: 'AVA -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVA_DA: {sign: excitatory, init: 0.0176, doc: 'AVA -> DA chemical, per synapse; 18 cell pairs, mean count 7.61'}
+  AVA_DB: {sign: excitatory, init: 0.0176, doc: 'AVA -> DB chemical, per synapse; 5 cell pairs, mean count 2'}
+  AVA_AS: {sign: excitatory, init: 0.0176, doc: 'AVA -> AS chemical, per synapse; 16 cell pairs, mean count 5.06'}
+  AVA_VA: {sign: excitatory, init: 0.0176, doc: 'AVA -> VA chemical, per synapse; 22 cell pairs, mean count 6.59'}
+  AVA_SABV: {sign: excitatory, init: 0.0176, doc: 'AVA -> SABV chemical, per synapse; 2 cell pairs, mean count 2'}
+  IL2_RIC: {sign: excitatory, init: 0.0176, doc: 'IL2 -> RIC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_CEPD: {sign: excitatory, init: 0.0176, doc: 'AIM -> CEPD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIM_PVQ: {sign: excitatory, init: 0.0176, doc: 'AIM -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_SMBV: {sign: excitatory, init: 0.0176, doc: 'AIM -> SMBV chemical, per synapse; 1 cell pairs, mean count 4'}
+  AIM_RID: {sign: excitatory, init: 0.0176, doc: 'AIM -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
+  AIM_ALM: {sign: excitatory, init: 0.0176, doc: 'AIM -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_PVQ: {sign: unsigned, init: 0.0176, doc: 'AVF -> PVQ chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  AVF_HSN: {sign: unsigned, init: 0.0176, doc: 'AVF -> HSN chemical, per synapse; 4 cell pairs, mean count 3'}
+  AVF_RIF: {sign: unsigned, init: 0.0176, doc: 'AVF -> RIF chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVF_AVH: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVH chemical, per synapse; 4 cell pairs, mean count 2.75'}
+  AVF_AVB: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVB chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  AVF_SMBV: {sign: unsigned, init: 0.0176, doc: 'AVF -> SMBV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_AIM: {sign: unsigned, init: 0.0176, doc: 'AVF -> AIM chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVF_AVJ: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVJ chemical, per synapse; 3 cell pairs, mean count 2.67'}
+  AVF_PVN: {sign: unsigned, init: 0.0176, doc: 'AVF -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_AVG: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVG chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVF_PDE: {sign: unsigned, init: 0.0176, doc: 'AVF -> PDE chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_VB: {sign: unsigned, init: 0.0176, doc: 'AVF -> VB chemical, per synapse; 2 cell pairs, mean count 2'}
+  AVF_AVL: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVL chemical, per synapse; 1 cell pairs, mean count 5'}
+  AVF_AVF: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVF chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  AVF_DVB: {sign: unsigned, init: 0.0176, doc: 'AVF -> DVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_AS: {sign: unsigned, init: 0.0176, doc: 'AVF -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_MV: {sign: unsigned, init: 0.5285, doc: 'AVF -> MV chemical, per synapse; 8 cell pairs, mean count 1.12'}
+  AVF_VC: {sign: unsigned, init: 0.0176, doc: 'AVF -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVD_AVA: {sign: excitatory, init: 0.0176, doc: 'AVD -> AVA chemical, per synapse; 4 cell pairs, mean count 41.8'}
+  AVD_AVD: {sign: excitatory, init: 0.0176, doc: 'AVD -> AVD chemical, per synapse; 2 cell pairs, mean count 4'}
+  AVD_PVC: {sign: excitatory, init: 0.0176, doc: 'AVD -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVD_AVJ: {sign: excitatory, init: 0.0176, doc: 'AVD -> AVJ chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVD_AVE: {sign: excitatory, init: 0.0176, doc: 'AVD -> AVE chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  AVD_DA: {sign: excitatory, init: 0.0176, doc: 'AVD -> DA chemical, per synapse; 14 cell pairs, mean count 3'}
+  AVD_AS: {sign: excitatory, init: 0.0176, doc: 'AVD -> AS chemical, per synapse; 5 cell pairs, mean count 2.4'}
+  AVD_VA: {sign: excitatory, init: 0.0176, doc: 'AVD -> VA chemical, per synapse; 9 cell pairs, mean count 1.78'}
+  AVD_SABD: {sign: excitatory, init: 0.0176, doc: 'AVD -> SABD chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVD_LUA: {sign: excitatory, init: 0.0176, doc: 'AVD -> LUA chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AVD_DVC: {sign: excitatory, init: 0.0176, doc: 'AVD -> DVC chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVD_SABV: {sign: excitatory, init: 0.0176, doc: 'AVD -> SABV chemical, per synapse; 4 cell pairs, mean count 3.25'}
+  AVD_ALA: {sign: excitatory, init: 0.0176, doc: 'AVD -> ALA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVD_AVB: {sign: excitatory, init: 0.0176, doc: 'AVD -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVD_PQR: {sign: excitatory, init: 0.0176, doc: 'AVD -> PQR chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVD_DB: {sign: excitatory, init: 0.0176, doc: 'AVD -> DB chemical, per synapse; 2 cell pairs, mean count 1'}
+  RIM_RIB: {sign: unsigned, init: 0.0176, doc: 'RIM -> RIB chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  RIM_AIB: {sign: unsigned, init: 0.0176, doc: 'RIM -> AIB chemical, per synapse; 3 cell pairs, mean count 12.7'}
+  RIM_SAAV: {sign: unsigned, init: 0.0176, doc: 'RIM -> SAAV chemical, per synapse; 4 cell pairs, mean count 9.75'}
+  RIM_RIA: {sign: unsigned, init: 0.0176, doc: 'RIM -> RIA chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIM_RMF: {sign: unsigned, init: 0.0176, doc: 'RIM -> RMF chemical, per synapse; 4 cell pairs, mean count 3'}
+  RIM_AVB: {sign: unsigned, init: 0.0176, doc: 'RIM -> AVB chemical, per synapse; 4 cell pairs, mean count 10.2'}
+  RIM_SMDV: {sign: unsigned, init: 0.0176, doc: 'RIM -> SMDV chemical, per synapse; 3 cell pairs, mean count 5.33'}
+  RIM_AVA: {sign: unsigned, init: 0.0176, doc: 'RIM -> AVA chemical, per synapse; 3 cell pairs, mean count 5.33'}
+  RIM_RIM: {sign: unsigned, init: 0.0176, doc: 'RIM -> RIM chemical, per synapse; 3 cell pairs, mean count 5.67'}
+  RIM_AVE: {sign: unsigned, init: 0.0176, doc: 'RIM -> AVE chemical, per synapse; 1 cell pairs, mean count 5'}
+  RIM_RIC: {sign: unsigned, init: 0.0176, doc: 'RIM -> RIC chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIM_RMD: {sign: unsigned, init: 0.0176, doc: 'RIM -> RMD chemical, per synapse; 4 cell pairs, mean count 14.2'}
+  RIM_SMDD: {sign: unsigned, init: 0.0176, doc: 'RIM -> SMDD chemical, per synapse; 4 cell pairs, mean count 12'}
+  RIM_SAAD: {sign: unsigned, init: 0.0176, doc: 'RIM -> SAAD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIM_VB: {sign: unsigned, init: 0.0176, doc: 'RIM -> VB chemical, per synapse; 2 cell pairs, mean count 5'}
+  RIM_MD: {sign: unsigned, init: 0.5285, doc: 'RIM -> MD chemical, per synapse; 2 cell pairs, mean count 10.5'}
+  RIM_MV: {sign: unsigned, init: 0.5285, doc: 'RIM -> MV chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  RIM_AVK: {sign: unsigned, init: 0.0176, doc: 'RIM -> AVK chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVA_RIG: {sign: excitatory, init: 0.0176, doc: 'AVA -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVA_SAAV: {sign: excitatory, init: 0.0176, doc: 'AVA -> SAAV chemical, per synapse; 1 cell pairs, mean count 6'}
+  AVA_PDE: {sign: excitatory, init: 0.0176, doc: 'AVA -> PDE chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVA_SMDV: {sign: excitatory, init: 0.0176, doc: 'AVA -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_ASH: {sign: unsigned, init: 0.0176, doc: 'RMG -> ASH chemical, per synapse; 2 cell pairs, mean count 1'}
+  RMG_RIR: {sign: unsigned, init: 0.0176, doc: 'RMG -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_RIG: {sign: unsigned, init: 0.0176, doc: 'RMG -> RIG chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMG_AVB: {sign: unsigned, init: 0.0176, doc: 'RMG -> AVB chemical, per synapse; 3 cell pairs, mean count 2.67'}
+  RMG_AIM: {sign: unsigned, init: 0.0176, doc: 'RMG -> AIM chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RMG_IL2: {sign: unsigned, init: 0.0176, doc: 'RMG -> IL2 chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMG_OLL: {sign: unsigned, init: 0.0176, doc: 'RMG -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_URX: {sign: unsigned, init: 0.0176, doc: 'RMG -> URX chemical, per synapse; 2 cell pairs, mean count 3'}
+  RMG_ADA: {sign: unsigned, init: 0.0176, doc: 'RMG -> ADA chemical, per synapse; 2 cell pairs, mean count 3'}
+  RMG_SMBV: {sign: unsigned, init: 0.0176, doc: 'RMG -> SMBV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RMG_AVA: {sign: unsigned, init: 0.0176, doc: 'RMG -> AVA chemical, per synapse; 2 cell pairs, mean count 2'}
+  RMG_AVD: {sign: unsigned, init: 0.0176, doc: 'RMG -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMG_AVE: {sign: unsigned, init: 0.0176, doc: 'RMG -> AVE chemical, per synapse; 2 cell pairs, mean count 4'}
+  RMG_AVJ: {sign: unsigned, init: 0.0176, doc: 'RMG -> AVJ chemical, per synapse; 1 cell pairs, mean count 4'}
+  RMG_ALM: {sign: unsigned, init: 0.0176, doc: 'RMG -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_RMDD: {sign: unsigned, init: 0.0176, doc: 'RMG -> RMDD chemical, per synapse; 2 cell pairs, mean count 1'}
+  RMG_RMD: {sign: unsigned, init: 0.0176, doc: 'RMG -> RMD chemical, per synapse; 4 cell pairs, mean count 11.2'}
+  RMG_SIAD: {sign: unsigned, init: 0.0176, doc: 'RMG -> SIAD chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  RMG_SIAV: {sign: unsigned, init: 0.0176, doc: 'RMG -> SIAV chemical, per synapse; 2 cell pairs, mean count 3'}
+  RMG_ALN: {sign: unsigned, init: 0.0176, doc: 'RMG -> ALN chemical, per synapse; 1 cell pairs, mean count 4'}
+  RMG_ADE: {sign: unsigned, init: 0.0176, doc: 'RMG -> ADE chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMG_SAAV: {sign: unsigned, init: 0.0176, doc: 'RMG -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_SAAD: {sign: unsigned, init: 0.0176, doc: 'RMG -> SAAD chemical, per synapse; 2 cell pairs, mean count 2'}
+  RMG_RMDV: {sign: unsigned, init: 0.0176, doc: 'RMG -> RMDV chemical, per synapse; 2 cell pairs, mean count 19'}
+  RMG_MD: {sign: unsigned, init: 0.5285, doc: 'RMG -> MD chemical, per synapse; 3 cell pairs, mean count 3.67'}
+  RMG_MV: {sign: unsigned, init: 0.5285, doc: 'RMG -> MV chemical, per synapse; 2 cell pairs, mean count 2'}
+  RMG_SIBD: {sign: unsigned, init: 0.0176, doc: 'RMG -> SIBD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVE_CEPD: {sign: excitatory, init: 0.0176, doc: 'AVE -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_AIZ: {sign: excitatory, init: 0.0176, doc: 'AVE -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_URX: {sign: excitatory, init: 0.0176, doc: 'AVE -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_AVA: {sign: excitatory, init: 0.0176, doc: 'AVE -> AVA chemical, per synapse; 4 cell pairs, mean count 16.8'}
+  AVE_AVD: {sign: excitatory, init: 0.0176, doc: 'AVE -> AVD chemical, per synapse; 3 cell pairs, mean count 4.33'}
+  AVE_RMG: {sign: excitatory, init: 0.0176, doc: 'AVE -> RMG chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVE_AVE: {sign: excitatory, init: 0.0176, doc: 'AVE -> AVE chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVE_DA: {sign: excitatory, init: 0.0176, doc: 'AVE -> DA chemical, per synapse; 7 cell pairs, mean count 6.29'}
+  AVE_VA: {sign: excitatory, init: 0.0176, doc: 'AVE -> VA chemical, per synapse; 7 cell pairs, mean count 3.71'}
+  AVE_RIM: {sign: excitatory, init: 0.0176, doc: 'AVE -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_SABD: {sign: excitatory, init: 0.0176, doc: 'AVE -> SABD chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  AVE_DB: {sign: excitatory, init: 0.0176, doc: 'AVE -> DB chemical, per synapse; 3 cell pairs, mean count 1'}
+  AVE_OLL: {sign: excitatory, init: 0.0176, doc: 'AVE -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_SABV: {sign: excitatory, init: 0.0176, doc: 'AVE -> SABV chemical, per synapse; 4 cell pairs, mean count 12.8'}
+  AVE_AS: {sign: excitatory, init: 0.0176, doc: 'AVE -> AS chemical, per synapse; 5 cell pairs, mean count 3.2'}
+  PVC_ASH: {sign: excitatory, init: 0.0176, doc: 'PVC -> ASH chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_ADL: {sign: excitatory, init: 0.0176, doc: 'PVC -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_AVB: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVB chemical, per synapse; 4 cell pairs, mean count 17.2'}
+  PVC_SMBV: {sign: excitatory, init: 0.0176, doc: 'PVC -> SMBV chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVC_AVA: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVA chemical, per synapse; 4 cell pairs, mean count 6.75'}
+  PVC_AVD: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVD chemical, per synapse; 4 cell pairs, mean count 10'}
+  PVC_AVE: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVE chemical, per synapse; 4 cell pairs, mean count 5.25'}
+  PVC_PVC: {sign: excitatory, init: 0.0176, doc: 'PVC -> PVC chemical, per synapse; 3 cell pairs, mean count 5.33'}
+  PVC_AVJ: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVJ chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  PVC_SIBV: {sign: excitatory, init: 0.0176, doc: 'PVC -> SIBV chemical, per synapse; 2 cell pairs, mean count 8.5'}
+  PVC_RID: {sign: excitatory, init: 0.0176, doc: 'PVC -> RID chemical, per synapse; 2 cell pairs, mean count 15.5'}
+  PVC_DVA: {sign: excitatory, init: 0.0176, doc: 'PVC -> DVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  PVC_RIS: {sign: excitatory, init: 0.0176, doc: 'PVC -> RIS chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_AVG: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_DA: {sign: excitatory, init: 0.0176, doc: 'PVC -> DA chemical, per synapse; 6 cell pairs, mean count 1.33'}
+  PVC_DB: {sign: excitatory, init: 0.0176, doc: 'PVC -> DB chemical, per synapse; 10 cell pairs, mean count 3.9'}
+  PVC_PDE: {sign: excitatory, init: 0.0176, doc: 'PVC -> PDE chemical, per synapse; 2 cell pairs, mean count 1'}
+  PVC_VB: {sign: excitatory, init: 0.0176, doc: 'PVC -> VB chemical, per synapse; 11 cell pairs, mean count 1.82'}
+  PVC_SIBD: {sign: excitatory, init: 0.0176, doc: 'PVC -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_AS: {sign: excitatory, init: 0.0176, doc: 'PVC -> AS chemical, per synapse; 2 cell pairs, mean count 1'}
+  OLQV_AVA: {sign: excitatory, init: 0.0176, doc: 'OLQV -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLQV_IL2: {sign: excitatory, init: 0.0176, doc: 'OLQV -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLQV_AVD: {sign: excitatory, init: 0.0176, doc: 'OLQV -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLQV_SIAV: {sign: excitatory, init: 0.0176, doc: 'OLQV -> SIAV chemical, per synapse; 1 cell pairs, mean count
       9'}
-  AVJ_ASH: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_RIF: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_AVB: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVB chemical, per synapse; 4 cell pairs, mean count 5.75'}
-  AVJ_AVH: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVH chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVJ_AVD: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVD chemical, per synapse; 3 cell pairs, mean count 3'}
-  AVJ_AVA: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVA chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  AVJ_PVC: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> PVC chemical, per synapse; 4 cell pairs, mean count 4.5'}
-  AVJ_AVJ: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVJ chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVJ_AIN: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_AVE: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVE chemical, per synapse; 2 cell pairs, mean count 2'}
-  AVJ_RIS: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_PVN: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> PVN chemical, per synapse; 1 cell pairs, mean count 4'}
-  AVJ_SABD: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> SABD chemical, per synapse; 1 cell pairs, mean count
+  AVJ_ASH: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_RIF: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_AVB: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVB chemical, per synapse; 4 cell pairs, mean count 5.75'}
+  AVJ_AVH: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVH chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVJ_AVD: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVD chemical, per synapse; 3 cell pairs, mean count 3'}
+  AVJ_AVA: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVA chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  AVJ_PVC: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> PVC chemical, per synapse; 4 cell pairs, mean count 4.5'}
+  AVJ_AVJ: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVJ chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVJ_AIN: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_AVE: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVE chemical, per synapse; 2 cell pairs, mean count 2'}
+  AVJ_RIS: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_PVN: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> PVN chemical, per synapse; 1 cell pairs, mean count 4'}
+  AVJ_SABD: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> SABD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  AVJ_PVQ: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_RID: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVJ_ALM: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> ALM chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVJ_AVM: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVM chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_FLP: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVJ_AVF: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_SABV: {sign: inhibitory, init: -0.1762, doc: 'AVJ -> SABV chemical, per synapse; 1 cell pairs, mean count
+  AVJ_PVQ: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_RID: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVJ_ALM: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> ALM chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVJ_AVM: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVM chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_FLP: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVJ_AVF: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_SABV: {sign: inhibitory, init: -0.0176, doc: 'AVJ -> SABV chemical, per synapse; 1 cell pairs, mean count
       3'}
-  URB_CEPV: {sign: excitatory, init: 0.1762, doc: 'URB -> CEPV chemical, per synapse; 1 cell pairs, mean count 4'}
-  URB_ADL: {sign: excitatory, init: 0.1762, doc: 'URB -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
-  URB_SMBD: {sign: excitatory, init: 0.1762, doc: 'URB -> SMBD chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  URB_AVB: {sign: excitatory, init: 0.1762, doc: 'URB -> AVB chemical, per synapse; 2 cell pairs, mean count 1'}
-  URB_IL2: {sign: excitatory, init: 0.1762, doc: 'URB -> IL2 chemical, per synapse; 1 cell pairs, mean count 3'}
-  URB_OLL: {sign: excitatory, init: 0.1762, doc: 'URB -> OLL chemical, per synapse; 2 cell pairs, mean count 1'}
-  URB_URX: {sign: excitatory, init: 0.1762, doc: 'URB -> URX chemical, per synapse; 2 cell pairs, mean count 21'}
-  URB_ADA: {sign: excitatory, init: 0.1762, doc: 'URB -> ADA chemical, per synapse; 2 cell pairs, mean count 4'}
-  URB_SMBV: {sign: excitatory, init: 0.1762, doc: 'URB -> SMBV chemical, per synapse; 1 cell pairs, mean count 1'}
-  URB_AVD: {sign: excitatory, init: 0.1762, doc: 'URB -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  URB_RMG: {sign: excitatory, init: 0.1762, doc: 'URB -> RMG chemical, per synapse; 1 cell pairs, mean count 8'}
-  URB_RIC: {sign: excitatory, init: 0.1762, doc: 'URB -> RIC chemical, per synapse; 4 cell pairs, mean count 1'}
-  URB_CEPD: {sign: excitatory, init: 0.1762, doc: 'URB -> CEPD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  URB_RMD: {sign: excitatory, init: 0.1762, doc: 'URB -> RMD chemical, per synapse; 2 cell pairs, mean count 1'}
-  URB_SIAD: {sign: excitatory, init: 0.1762, doc: 'URB -> SIAD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  URB_SIAV: {sign: excitatory, init: 0.1762, doc: 'URB -> SIAV chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  URB_ADE: {sign: excitatory, init: 0.1762, doc: 'URB -> ADE chemical, per synapse; 1 cell pairs, mean count 1'}
-  URB_SIBD: {sign: excitatory, init: 0.1762, doc: 'URB -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URB_IL1: {sign: excitatory, init: 0.1762, doc: 'URB -> IL1 chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  URB_OLQD: {sign: excitatory, init: 0.1762, doc: 'URB -> OLQD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URB_IL1D: {sign: excitatory, init: 0.1762, doc: 'URB -> IL1D chemical, per synapse; 1 cell pairs, mean count 2'}
-  URB_SIBV: {sign: excitatory, init: 0.1762, doc: 'URB -> SIBV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIC_SAAV: {sign: excitatory, init: 0.1762, doc: 'RIC -> SAAV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIC_ADL: {sign: excitatory, init: 0.1762, doc: 'RIC -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIC_CEPD: {sign: excitatory, init: 0.1762, doc: 'RIC -> CEPD chemical, per synapse; 3 cell pairs, mean count 1'}
-  RIC_ADA: {sign: excitatory, init: 0.1762, doc: 'RIC -> ADA chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  RIC_SMBD: {sign: excitatory, init: 0.1762, doc: 'RIC -> SMBD chemical, per synapse; 3 cell pairs, mean count 3'}
-  RIC_AVA: {sign: excitatory, init: 0.1762, doc: 'RIC -> AVA chemical, per synapse; 4 cell pairs, mean count 15.2'}
-  RIC_RIM: {sign: excitatory, init: 0.1762, doc: 'RIC -> RIM chemical, per synapse; 4 cell pairs, mean count 5'}
-  RIC_OLQV: {sign: excitatory, init: 0.1762, doc: 'RIC -> OLQV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIC_URB: {sign: excitatory, init: 0.1762, doc: 'RIC -> URB chemical, per synapse; 2 cell pairs, mean count 2'}
-  RIC_RIC: {sign: excitatory, init: 0.1762, doc: 'RIC -> RIC chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIC_RIV: {sign: excitatory, init: 0.1762, doc: 'RIC -> RIV chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RIC_SMDD: {sign: excitatory, init: 0.1762, doc: 'RIC -> SMDD chemical, per synapse; 4 cell pairs, mean count 9.25'}
-  RIC_CEPV: {sign: excitatory, init: 0.1762, doc: 'RIC -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIC_SMDV: {sign: excitatory, init: 0.1762, doc: 'RIC -> SMDV chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  RIC_RMF: {sign: excitatory, init: 0.1762, doc: 'RIC -> RMF chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RIC_AIZ: {sign: excitatory, init: 0.1762, doc: 'RIC -> AIZ chemical, per synapse; 1 cell pairs, mean count 6'}
-  RIC_AIB: {sign: excitatory, init: 0.1762, doc: 'RIC -> AIB chemical, per synapse; 2 cell pairs, mean count 2'}
-  RIC_RMG: {sign: excitatory, init: 0.1762, doc: 'RIC -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIC_VB: {sign: excitatory, init: 0.1762, doc: 'RIC -> VB chemical, per synapse; 1 cell pairs, mean count 7'}
-  RIC_AVK: {sign: excitatory, init: 0.1762, doc: 'RIC -> AVK chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIP_AVB: {sign: excitatory, init: 0.1762, doc: 'RIP -> AVB chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIP_URB: {sign: excitatory, init: 0.1762, doc: 'RIP -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIP_URAV: {sign: excitatory, init: 0.1762, doc: 'RIP -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIP_IL1: {sign: excitatory, init: 0.1762, doc: 'RIP -> IL1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIBV_SMBD: {sign: excitatory, init: 0.1762, doc: 'SIBV -> SMBD chemical, per synapse; 1 cell pairs, mean count
+  URB_CEPV: {sign: excitatory, init: 0.0176, doc: 'URB -> CEPV chemical, per synapse; 1 cell pairs, mean count 4'}
+  URB_ADL: {sign: excitatory, init: 0.0176, doc: 'URB -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
+  URB_SMBD: {sign: excitatory, init: 0.0176, doc: 'URB -> SMBD chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  URB_AVB: {sign: excitatory, init: 0.0176, doc: 'URB -> AVB chemical, per synapse; 2 cell pairs, mean count 1'}
+  URB_IL2: {sign: excitatory, init: 0.0176, doc: 'URB -> IL2 chemical, per synapse; 1 cell pairs, mean count 3'}
+  URB_OLL: {sign: excitatory, init: 0.0176, doc: 'URB -> OLL chemical, per synapse; 2 cell pairs, mean count 1'}
+  URB_URX: {sign: excitatory, init: 0.0176, doc: 'URB -> URX chemical, per synapse; 2 cell pairs, mean count 21'}
+  URB_ADA: {sign: excitatory, init: 0.0176, doc: 'URB -> ADA chemical, per synapse; 2 cell pairs, mean count 4'}
+  URB_SMBV: {sign: excitatory, init: 0.0176, doc: 'URB -> SMBV chemical, per synapse; 1 cell pairs, mean count 1'}
+  URB_AVD: {sign: excitatory, init: 0.0176, doc: 'URB -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  URB_RMG: {sign: excitatory, init: 0.0176, doc: 'URB -> RMG chemical, per synapse; 1 cell pairs, mean count 8'}
+  URB_RIC: {sign: excitatory, init: 0.0176, doc: 'URB -> RIC chemical, per synapse; 4 cell pairs, mean count 1'}
+  URB_CEPD: {sign: excitatory, init: 0.0176, doc: 'URB -> CEPD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  URB_RMD: {sign: excitatory, init: 0.0176, doc: 'URB -> RMD chemical, per synapse; 2 cell pairs, mean count 1'}
+  URB_SIAD: {sign: excitatory, init: 0.0176, doc: 'URB -> SIAD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  URB_SIAV: {sign: excitatory, init: 0.0176, doc: 'URB -> SIAV chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  URB_ADE: {sign: excitatory, init: 0.0176, doc: 'URB -> ADE chemical, per synapse; 1 cell pairs, mean count 1'}
+  URB_SIBD: {sign: excitatory, init: 0.0176, doc: 'URB -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URB_IL1: {sign: excitatory, init: 0.0176, doc: 'URB -> IL1 chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  URB_OLQD: {sign: excitatory, init: 0.0176, doc: 'URB -> OLQD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URB_IL1D: {sign: excitatory, init: 0.0176, doc: 'URB -> IL1D chemical, per synapse; 1 cell pairs, mean count 2'}
+  URB_SIBV: {sign: excitatory, init: 0.0176, doc: 'URB -> SIBV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIC_SAAV: {sign: excitatory, init: 0.0176, doc: 'RIC -> SAAV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIC_ADL: {sign: excitatory, init: 0.0176, doc: 'RIC -> ADL chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIC_CEPD: {sign: excitatory, init: 0.0176, doc: 'RIC -> CEPD chemical, per synapse; 3 cell pairs, mean count 1'}
+  RIC_ADA: {sign: excitatory, init: 0.0176, doc: 'RIC -> ADA chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  RIC_SMBD: {sign: excitatory, init: 0.0176, doc: 'RIC -> SMBD chemical, per synapse; 3 cell pairs, mean count 3'}
+  RIC_AVA: {sign: excitatory, init: 0.0176, doc: 'RIC -> AVA chemical, per synapse; 4 cell pairs, mean count 15.2'}
+  RIC_RIM: {sign: excitatory, init: 0.0176, doc: 'RIC -> RIM chemical, per synapse; 4 cell pairs, mean count 5'}
+  RIC_OLQV: {sign: excitatory, init: 0.0176, doc: 'RIC -> OLQV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIC_URB: {sign: excitatory, init: 0.0176, doc: 'RIC -> URB chemical, per synapse; 2 cell pairs, mean count 2'}
+  RIC_RIC: {sign: excitatory, init: 0.0176, doc: 'RIC -> RIC chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIC_RIV: {sign: excitatory, init: 0.0176, doc: 'RIC -> RIV chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RIC_SMDD: {sign: excitatory, init: 0.0176, doc: 'RIC -> SMDD chemical, per synapse; 4 cell pairs, mean count 9.25'}
+  RIC_CEPV: {sign: excitatory, init: 0.0176, doc: 'RIC -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIC_SMDV: {sign: excitatory, init: 0.0176, doc: 'RIC -> SMDV chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  RIC_RMF: {sign: excitatory, init: 0.0176, doc: 'RIC -> RMF chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RIC_AIZ: {sign: excitatory, init: 0.0176, doc: 'RIC -> AIZ chemical, per synapse; 1 cell pairs, mean count 6'}
+  RIC_AIB: {sign: excitatory, init: 0.0176, doc: 'RIC -> AIB chemical, per synapse; 2 cell pairs, mean count 2'}
+  RIC_RMG: {sign: excitatory, init: 0.0176, doc: 'RIC -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIC_VB: {sign: excitatory, init: 0.0176, doc: 'RIC -> VB chemical, per synapse; 1 cell pairs, mean count 7'}
+  RIC_AVK: {sign: excitatory, init: 0.0176, doc: 'RIC -> AVK chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIP_AVB: {sign: excitatory, init: 0.0176, doc: 'RIP -> AVB chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIP_URB: {sign: excitatory, init: 0.0176, doc: 'RIP -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIP_URAV: {sign: excitatory, init: 0.0176, doc: 'RIP -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIP_IL1: {sign: excitatory, init: 0.0176, doc: 'RIP -> IL1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIBV_SMBD: {sign: excitatory, init: 0.0176, doc: 'SIBV -> SMBD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SIBV_SIAV: {sign: excitatory, init: 0.1762, doc: 'SIBV -> SIAV chemical, per synapse; 2 cell pairs, mean count
+  SIBV_SIAV: {sign: excitatory, init: 0.0176, doc: 'SIBV -> SIAV chemical, per synapse; 2 cell pairs, mean count
       5'}
-  SIBV_ALN: {sign: excitatory, init: 0.1762, doc: 'SIBV -> ALN chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIBV_MV: {sign: excitatory, init: 0.1762, doc: 'SIBV -> MV chemical, per synapse; 25 cell pairs, mean count 8.84'}
-  SIBV_PVP: {sign: excitatory, init: 0.1762, doc: 'SIBV -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_AIY: {sign: excitatory, init: 0.1762, doc: 'BAG -> AIY chemical, per synapse; 1 cell pairs, mean count 3'}
-  BAG_SMDV: {sign: excitatory, init: 0.1762, doc: 'BAG -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  BAG_OLQV: {sign: excitatory, init: 0.1762, doc: 'BAG -> OLQV chemical, per synapse; 1 cell pairs, mean count 2'}
-  BAG_AQR: {sign: excitatory, init: 0.1762, doc: 'BAG -> AQR chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIN_ASI: {sign: excitatory, init: 0.1762, doc: 'AIN -> ASI chemical, per synapse; 1 cell pairs, mean count 11'}
-  AIN_SAAV: {sign: excitatory, init: 0.1762, doc: 'AIN -> SAAV chemical, per synapse; 1 cell pairs, mean count 3'}
-  AIN_RMF: {sign: excitatory, init: 0.1762, doc: 'AIN -> RMF chemical, per synapse; 1 cell pairs, mean count 1'}
-  AIN_RMDV: {sign: excitatory, init: 0.1762, doc: 'AIN -> RMDV chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIB_AIZ: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AIZ chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIB_URYV: {sign: inhibitory, init: -0.1762, doc: 'RIB -> URYV chemical, per synapse; 1 cell pairs, mean count
+  SIBV_ALN: {sign: excitatory, init: 0.0176, doc: 'SIBV -> ALN chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIBV_MV: {sign: excitatory, init: 0.5285, doc: 'SIBV -> MV chemical, per synapse; 25 cell pairs, mean count 8.84'}
+  SIBV_PVP: {sign: excitatory, init: 0.0176, doc: 'SIBV -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_AIY: {sign: excitatory, init: 0.0176, doc: 'BAG -> AIY chemical, per synapse; 1 cell pairs, mean count 3'}
+  BAG_SMDV: {sign: excitatory, init: 0.0176, doc: 'BAG -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  BAG_OLQV: {sign: excitatory, init: 0.0176, doc: 'BAG -> OLQV chemical, per synapse; 1 cell pairs, mean count 2'}
+  BAG_AQR: {sign: excitatory, init: 0.0176, doc: 'BAG -> AQR chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIN_ASI: {sign: excitatory, init: 0.0176, doc: 'AIN -> ASI chemical, per synapse; 1 cell pairs, mean count 11'}
+  AIN_SAAV: {sign: excitatory, init: 0.0176, doc: 'AIN -> SAAV chemical, per synapse; 1 cell pairs, mean count 3'}
+  AIN_RMF: {sign: excitatory, init: 0.0176, doc: 'AIN -> RMF chemical, per synapse; 1 cell pairs, mean count 1'}
+  AIN_RMDV: {sign: excitatory, init: 0.0176, doc: 'AIN -> RMDV chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIB_AIZ: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AIZ chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIB_URYV: {sign: inhibitory, init: -0.0176, doc: 'RIB -> URYV chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RIB_OLL: {sign: inhibitory, init: -0.1762, doc: 'RIB -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIB_RIH: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIB_AIN: {sign: inhibitory, init: -0.1762, doc: 'RIB -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIB_SMDD: {sign: inhibitory, init: -0.1762, doc: 'RIB -> SMDD chemical, per synapse; 1 cell pairs, mean count
+  RIB_OLL: {sign: inhibitory, init: -0.0176, doc: 'RIB -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIB_RIH: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIB_AIN: {sign: inhibitory, init: -0.0176, doc: 'RIB -> AIN chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIB_SMDD: {sign: inhibitory, init: -0.0176, doc: 'RIB -> SMDD chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RIB_RMED: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RMED chemical, per synapse; 1 cell pairs, mean count
+  RIB_RMED: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RMED chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RIB_RMDV: {sign: inhibitory, init: -0.1762, doc: 'RIB -> RMDV chemical, per synapse; 1 cell pairs, mean count
+  RIB_RMDV: {sign: inhibitory, init: -0.0176, doc: 'RIB -> RMDV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_PVC: {sign: excitatory, init: 0.1762, doc: 'AVE -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVE_ALM: {sign: excitatory, init: 0.1762, doc: 'AVE -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_PVT: {sign: excitatory, init: 0.1762, doc: 'AVE -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_VD: {sign: excitatory, init: 0.1762, doc: 'AVE -> VD chemical, per synapse; 2 cell pairs, mean count 1'}
-  RID_FLP: {sign: unsigned, init: 0.1762, doc: 'RID -> FLP chemical, per synapse; 1 cell pairs, mean count 1'}
-  RID_AS: {sign: unsigned, init: 0.1762, doc: 'RID -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
-  RID_DD: {sign: unsigned, init: 0.1762, doc: 'RID -> DD chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  RID_DA: {sign: unsigned, init: 0.1762, doc: 'RID -> DA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RID_RMED: {sign: unsigned, init: 0.1762, doc: 'RID -> RMED chemical, per synapse; 1 cell pairs, mean count 5'}
-  RID_VD: {sign: unsigned, init: 0.1762, doc: 'RID -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RID_DB: {sign: unsigned, init: 0.1762, doc: 'RID -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  RID_MD: {sign: unsigned, init: 0.1762, doc: 'RID -> MD chemical, per synapse; 3 cell pairs, mean count 1'}
-  URAV_URYV: {sign: excitatory, init: 0.1762, doc: 'URAV -> URYV chemical, per synapse; 1 cell pairs, mean count
+  AVE_PVC: {sign: excitatory, init: 0.0176, doc: 'AVE -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVE_ALM: {sign: excitatory, init: 0.0176, doc: 'AVE -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_PVT: {sign: excitatory, init: 0.0176, doc: 'AVE -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_VD: {sign: excitatory, init: 0.0176, doc: 'AVE -> VD chemical, per synapse; 2 cell pairs, mean count 1'}
+  RID_FLP: {sign: unsigned, init: 0.0176, doc: 'RID -> FLP chemical, per synapse; 1 cell pairs, mean count 1'}
+  RID_AS: {sign: unsigned, init: 0.0176, doc: 'RID -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
+  RID_DD: {sign: unsigned, init: 0.0176, doc: 'RID -> DD chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  RID_DA: {sign: unsigned, init: 0.0176, doc: 'RID -> DA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RID_RMED: {sign: unsigned, init: 0.0176, doc: 'RID -> RMED chemical, per synapse; 1 cell pairs, mean count 5'}
+  RID_VD: {sign: unsigned, init: 0.0176, doc: 'RID -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RID_DB: {sign: unsigned, init: 0.0176, doc: 'RID -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
+  RID_MD: {sign: unsigned, init: 0.5285, doc: 'RID -> MD chemical, per synapse; 3 cell pairs, mean count 1'}
+  URAV_URYV: {sign: excitatory, init: 0.0176, doc: 'URAV -> URYV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  URAV_RIH: {sign: excitatory, init: 0.1762, doc: 'URAV -> RIH chemical, per synapse; 1 cell pairs, mean count 1'}
-  URAV_ADA: {sign: excitatory, init: 0.1762, doc: 'URAV -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
-  URAV_RIP: {sign: excitatory, init: 0.1762, doc: 'URAV -> RIP chemical, per synapse; 2 cell pairs, mean count 14'}
-  URAV_RMDD: {sign: excitatory, init: 0.1762, doc: 'URAV -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  URAV_RIH: {sign: excitatory, init: 0.0176, doc: 'URAV -> RIH chemical, per synapse; 1 cell pairs, mean count 1'}
+  URAV_ADA: {sign: excitatory, init: 0.0176, doc: 'URAV -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
+  URAV_RIP: {sign: excitatory, init: 0.0176, doc: 'URAV -> RIP chemical, per synapse; 2 cell pairs, mean count 14'}
+  URAV_RMDD: {sign: excitatory, init: 0.0176, doc: 'URAV -> RMDD chemical, per synapse; 2 cell pairs, mean count
       4'}
-  URAV_RMDV: {sign: excitatory, init: 0.1762, doc: 'URAV -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  URAV_RMDV: {sign: excitatory, init: 0.0176, doc: 'URAV -> RMDV chemical, per synapse; 2 cell pairs, mean count
       1'}
-  URAV_RME: {sign: excitatory, init: 0.1762, doc: 'URAV -> RME chemical, per synapse; 4 cell pairs, mean count 4'}
-  URAV_IL1: {sign: excitatory, init: 0.1762, doc: 'URAV -> IL1 chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  URAV_PVT: {sign: excitatory, init: 0.1762, doc: 'URAV -> PVT chemical, per synapse; 1 cell pairs, mean count 3'}
-  URAV_RMEV: {sign: excitatory, init: 0.1762, doc: 'URAV -> RMEV chemical, per synapse; 2 cell pairs, mean count
+  URAV_RME: {sign: excitatory, init: 0.0176, doc: 'URAV -> RME chemical, per synapse; 4 cell pairs, mean count 4'}
+  URAV_IL1: {sign: excitatory, init: 0.0176, doc: 'URAV -> IL1 chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  URAV_PVT: {sign: excitatory, init: 0.0176, doc: 'URAV -> PVT chemical, per synapse; 1 cell pairs, mean count 3'}
+  URAV_RMEV: {sign: excitatory, init: 0.0176, doc: 'URAV -> RMEV chemical, per synapse; 2 cell pairs, mean count
       6'}
-  URAV_IL2V: {sign: excitatory, init: 0.1762, doc: 'URAV -> IL2V chemical, per synapse; 1 cell pairs, mean count
+  URAV_IL2V: {sign: excitatory, init: 0.0176, doc: 'URAV -> IL2V chemical, per synapse; 1 cell pairs, mean count
       3'}
-  URAV_IL1V: {sign: excitatory, init: 0.1762, doc: 'URAV -> IL1V chemical, per synapse; 2 cell pairs, mean count
+  URAV_IL1V: {sign: excitatory, init: 0.0176, doc: 'URAV -> IL1V chemical, per synapse; 2 cell pairs, mean count
       7.5'}
-  URAV_MV: {sign: excitatory, init: 0.1762, doc: 'URAV -> MV chemical, per synapse; 7 cell pairs, mean count 11.7'}
-  RIV_SMBV: {sign: excitatory, init: 0.1762, doc: 'RIV -> SMBV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIV_RMDD: {sign: excitatory, init: 0.1762, doc: 'RIV -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIV_RMH: {sign: excitatory, init: 0.1762, doc: 'RIV -> RMH chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIV_MD: {sign: excitatory, init: 0.1762, doc: 'RIV -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AQR_RIA: {sign: excitatory, init: 0.1762, doc: 'AQR -> RIA chemical, per synapse; 2 cell pairs, mean count 6'}
-  AQR_RIR: {sign: excitatory, init: 0.1762, doc: 'AQR -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
-  AQR_RIG: {sign: excitatory, init: 0.1762, doc: 'AQR -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AQR_AVB: {sign: excitatory, init: 0.1762, doc: 'AQR -> AVB chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  AQR_URX: {sign: excitatory, init: 0.1762, doc: 'AQR -> URX chemical, per synapse; 1 cell pairs, mean count 5'}
-  AQR_BAG: {sign: excitatory, init: 0.1762, doc: 'AQR -> BAG chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  AQR_PVP: {sign: excitatory, init: 0.1762, doc: 'AQR -> PVP chemical, per synapse; 2 cell pairs, mean count 2'}
-  AQR_AVA: {sign: excitatory, init: 0.1762, doc: 'AQR -> AVA chemical, per synapse; 2 cell pairs, mean count 5'}
-  AQR_AVD: {sign: excitatory, init: 0.1762, doc: 'AQR -> AVD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AQR_PVC: {sign: excitatory, init: 0.1762, doc: 'AQR -> PVC chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AQR_AVJ: {sign: excitatory, init: 0.1762, doc: 'AQR -> AVJ chemical, per synapse; 1 cell pairs, mean count 3'}
-  AQR_DVA: {sign: excitatory, init: 0.1762, doc: 'AQR -> DVA chemical, per synapse; 1 cell pairs, mean count 6'}
-  IL1D_RIP: {sign: excitatory, init: 0.1762, doc: 'IL1D -> RIP chemical, per synapse; 2 cell pairs, mean count 19.5'}
-  IL1D_RMDD: {sign: excitatory, init: 0.1762, doc: 'IL1D -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  URAV_MV: {sign: excitatory, init: 0.5285, doc: 'URAV -> MV chemical, per synapse; 7 cell pairs, mean count 11.7'}
+  RIV_SMBV: {sign: excitatory, init: 0.0176, doc: 'RIV -> SMBV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIV_RMDD: {sign: excitatory, init: 0.0176, doc: 'RIV -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIV_RMH: {sign: excitatory, init: 0.0176, doc: 'RIV -> RMH chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIV_MD: {sign: excitatory, init: 0.5285, doc: 'RIV -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AQR_RIA: {sign: excitatory, init: 0.0176, doc: 'AQR -> RIA chemical, per synapse; 2 cell pairs, mean count 6'}
+  AQR_RIR: {sign: excitatory, init: 0.0176, doc: 'AQR -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
+  AQR_RIG: {sign: excitatory, init: 0.0176, doc: 'AQR -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AQR_AVB: {sign: excitatory, init: 0.0176, doc: 'AQR -> AVB chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  AQR_URX: {sign: excitatory, init: 0.0176, doc: 'AQR -> URX chemical, per synapse; 1 cell pairs, mean count 5'}
+  AQR_BAG: {sign: excitatory, init: 0.0176, doc: 'AQR -> BAG chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  AQR_PVP: {sign: excitatory, init: 0.0176, doc: 'AQR -> PVP chemical, per synapse; 2 cell pairs, mean count 2'}
+  AQR_AVA: {sign: excitatory, init: 0.0176, doc: 'AQR -> AVA chemical, per synapse; 2 cell pairs, mean count 5'}
+  AQR_AVD: {sign: excitatory, init: 0.0176, doc: 'AQR -> AVD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AQR_PVC: {sign: excitatory, init: 0.0176, doc: 'AQR -> PVC chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AQR_AVJ: {sign: excitatory, init: 0.0176, doc: 'AQR -> AVJ chemical, per synapse; 1 cell pairs, mean count 3'}
+  AQR_DVA: {sign: excitatory, init: 0.0176, doc: 'AQR -> DVA chemical, per synapse; 1 cell pairs, mean count 6'}
+  IL1D_RIP: {sign: excitatory, init: 0.0176, doc: 'IL1D -> RIP chemical, per synapse; 2 cell pairs, mean count 19.5'}
+  IL1D_RMDD: {sign: excitatory, init: 0.0176, doc: 'IL1D -> RMDD chemical, per synapse; 2 cell pairs, mean count
       7'}
-  IL1D_RMDV: {sign: excitatory, init: 0.1762, doc: 'IL1D -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  IL1D_RMDV: {sign: excitatory, init: 0.0176, doc: 'IL1D -> RMDV chemical, per synapse; 2 cell pairs, mean count
       17.5'}
-  IL1D_MD: {sign: excitatory, init: 0.1762, doc: 'IL1D -> MD chemical, per synapse; 8 cell pairs, mean count 7.88'}
-  IL1D_IL2D: {sign: excitatory, init: 0.1762, doc: 'IL1D -> IL2D chemical, per synapse; 2 cell pairs, mean count
+  IL1D_MD: {sign: excitatory, init: 0.5285, doc: 'IL1D -> MD chemical, per synapse; 8 cell pairs, mean count 7.88'}
+  IL1D_IL2D: {sign: excitatory, init: 0.0176, doc: 'IL1D -> IL2D chemical, per synapse; 2 cell pairs, mean count
       3'}
-  IL1D_URAD: {sign: excitatory, init: 0.1762, doc: 'IL1D -> URAD chemical, per synapse; 2 cell pairs, mean count
+  IL1D_URAD: {sign: excitatory, init: 0.0176, doc: 'IL1D -> URAD chemical, per synapse; 2 cell pairs, mean count
       9'}
-  IL1D_RME: {sign: excitatory, init: 0.1762, doc: 'IL1D -> RME chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_AIB: {sign: unsigned, init: 0.1762, doc: 'RMG -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMG_CEPD: {sign: unsigned, init: 0.1762, doc: 'RMG -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_ADL: {sign: unsigned, init: 0.1762, doc: 'RMG -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_SIBV: {sign: unsigned, init: 0.1762, doc: 'RMG -> SIBV chemical, per synapse; 2 cell pairs, mean count 4'}
-  RMG_RID: {sign: unsigned, init: 0.1762, doc: 'RMG -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMG_RMH: {sign: unsigned, init: 0.1762, doc: 'RMG -> RMH chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RMG_SMDD: {sign: unsigned, init: 0.1762, doc: 'RMG -> SMDD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RMG_PVP: {sign: unsigned, init: 0.1762, doc: 'RMG -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_RIF: {sign: unsigned, init: 0.1762, doc: 'RMG -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMG_AVF: {sign: unsigned, init: 0.1762, doc: 'RMG -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_CEPV: {sign: excitatory, init: 0.1762, doc: 'ALM -> CEPV chemical, per synapse; 2 cell pairs, mean count 3'}
-  ALM_URB: {sign: excitatory, init: 0.1762, doc: 'ALM -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_CEPD: {sign: excitatory, init: 0.1762, doc: 'ALM -> CEPD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ALM_RMDD: {sign: excitatory, init: 0.1762, doc: 'ALM -> RMDD chemical, per synapse; 2 cell pairs, mean count 1'}
-  ALM_SIAD: {sign: excitatory, init: 0.1762, doc: 'ALM -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_PVC: {sign: excitatory, init: 0.1762, doc: 'ALM -> PVC chemical, per synapse; 3 cell pairs, mean count 8.33'}
-  ALM_BDU: {sign: excitatory, init: 0.1762, doc: 'ALM -> BDU chemical, per synapse; 2 cell pairs, mean count 14.5'}
-  ALM_SMDD: {sign: excitatory, init: 0.1762, doc: 'ALM -> SMDD chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPD_RIF: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_URX: {sign: unsigned, init: 0.1762, doc: 'CEPD -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPD_RMD: {sign: unsigned, init: 0.1762, doc: 'CEPD -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPD_BDU: {sign: unsigned, init: 0.1762, doc: 'CEPD -> BDU chemical, per synapse; 1 cell pairs, mean count 5'}
-  CEPD_IL1: {sign: unsigned, init: 0.1762, doc: 'CEPD -> IL1 chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPD_SIBV: {sign: unsigned, init: 0.1762, doc: 'CEPD -> SIBV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDD_RIA: {sign: excitatory, init: 0.1762, doc: 'RMDD -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDD_AVE: {sign: excitatory, init: 0.1762, doc: 'RMDD -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDD_RMH: {sign: excitatory, init: 0.1762, doc: 'RMDD -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDD_RMDV: {sign: excitatory, init: 0.1762, doc: 'RMDD -> RMDV chemical, per synapse; 4 cell pairs, mean count
+  IL1D_RME: {sign: excitatory, init: 0.0176, doc: 'IL1D -> RME chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_AIB: {sign: unsigned, init: 0.0176, doc: 'RMG -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMG_CEPD: {sign: unsigned, init: 0.0176, doc: 'RMG -> CEPD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_ADL: {sign: unsigned, init: 0.0176, doc: 'RMG -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_SIBV: {sign: unsigned, init: 0.0176, doc: 'RMG -> SIBV chemical, per synapse; 2 cell pairs, mean count 4'}
+  RMG_RID: {sign: unsigned, init: 0.0176, doc: 'RMG -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMG_RMH: {sign: unsigned, init: 0.0176, doc: 'RMG -> RMH chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RMG_SMDD: {sign: unsigned, init: 0.0176, doc: 'RMG -> SMDD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RMG_PVP: {sign: unsigned, init: 0.0176, doc: 'RMG -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_RIF: {sign: unsigned, init: 0.0176, doc: 'RMG -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMG_AVF: {sign: unsigned, init: 0.0176, doc: 'RMG -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_CEPV: {sign: excitatory, init: 0.0176, doc: 'ALM -> CEPV chemical, per synapse; 2 cell pairs, mean count 3'}
+  ALM_URB: {sign: excitatory, init: 0.0176, doc: 'ALM -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_CEPD: {sign: excitatory, init: 0.0176, doc: 'ALM -> CEPD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ALM_RMDD: {sign: excitatory, init: 0.0176, doc: 'ALM -> RMDD chemical, per synapse; 2 cell pairs, mean count 1'}
+  ALM_SIAD: {sign: excitatory, init: 0.0176, doc: 'ALM -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_PVC: {sign: excitatory, init: 0.0176, doc: 'ALM -> PVC chemical, per synapse; 3 cell pairs, mean count 8.33'}
+  ALM_BDU: {sign: excitatory, init: 0.0176, doc: 'ALM -> BDU chemical, per synapse; 2 cell pairs, mean count 14.5'}
+  ALM_SMDD: {sign: excitatory, init: 0.0176, doc: 'ALM -> SMDD chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPD_RIF: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_URX: {sign: unsigned, init: 0.0176, doc: 'CEPD -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPD_RMD: {sign: unsigned, init: 0.0176, doc: 'CEPD -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPD_BDU: {sign: unsigned, init: 0.0176, doc: 'CEPD -> BDU chemical, per synapse; 1 cell pairs, mean count 5'}
+  CEPD_IL1: {sign: unsigned, init: 0.0176, doc: 'CEPD -> IL1 chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPD_SIBV: {sign: unsigned, init: 0.0176, doc: 'CEPD -> SIBV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDD_RIA: {sign: excitatory, init: 0.0176, doc: 'RMDD -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDD_AVE: {sign: excitatory, init: 0.0176, doc: 'RMDD -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDD_RMH: {sign: excitatory, init: 0.0176, doc: 'RMDD -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDD_RMDV: {sign: excitatory, init: 0.0176, doc: 'RMDD -> RMDV chemical, per synapse; 4 cell pairs, mean count
       13'}
-  RMDD_CEPV: {sign: excitatory, init: 0.1762, doc: 'RMDD -> CEPV chemical, per synapse; 1 cell pairs, mean count
+  RMDD_CEPV: {sign: excitatory, init: 0.0176, doc: 'RMDD -> CEPV chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RMDD_MV: {sign: excitatory, init: 0.1762, doc: 'RMDD -> MV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RMDD_IL1: {sign: excitatory, init: 0.1762, doc: 'RMDD -> IL1 chemical, per synapse; 1 cell pairs, mean count 9'}
-  RMDD_MD: {sign: excitatory, init: 0.1762, doc: 'RMDD -> MD chemical, per synapse; 15 cell pairs, mean count 6.53'}
-  RMDD_RMEV: {sign: excitatory, init: 0.1762, doc: 'RMDD -> RMEV chemical, per synapse; 1 cell pairs, mean count
+  RMDD_MV: {sign: excitatory, init: 0.5285, doc: 'RMDD -> MV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RMDD_IL1: {sign: excitatory, init: 0.0176, doc: 'RMDD -> IL1 chemical, per synapse; 1 cell pairs, mean count 9'}
+  RMDD_MD: {sign: excitatory, init: 0.5285, doc: 'RMDD -> MD chemical, per synapse; 15 cell pairs, mean count 6.53'}
+  RMDD_RMEV: {sign: excitatory, init: 0.0176, doc: 'RMDD -> RMEV chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RMDD_IL1D: {sign: excitatory, init: 0.1762, doc: 'RMDD -> IL1D chemical, per synapse; 1 cell pairs, mean count
+  RMDD_IL1D: {sign: excitatory, init: 0.0176, doc: 'RMDD -> IL1D chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RMD_RIA: {sign: excitatory, init: 0.1762, doc: 'RMD -> RIA chemical, per synapse; 4 cell pairs, mean count 19.2'}
-  RMD_OLL: {sign: excitatory, init: 0.1762, doc: 'RMD -> OLL chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  RMD_RMG: {sign: excitatory, init: 0.1762, doc: 'RMD -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMD_RMDD: {sign: excitatory, init: 0.1762, doc: 'RMD -> RMDD chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  RMD_SMDD: {sign: excitatory, init: 0.1762, doc: 'RMD -> SMDD chemical, per synapse; 2 cell pairs, mean count 1'}
-  RMD_SIAV: {sign: excitatory, init: 0.1762, doc: 'RMD -> SIAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMD_RMDV: {sign: excitatory, init: 0.1762, doc: 'RMD -> RMDV chemical, per synapse; 3 cell pairs, mean count 4.67'}
-  RMD_RIS: {sign: excitatory, init: 0.1762, doc: 'RMD -> RIS chemical, per synapse; 2 cell pairs, mean count 1'}
-  RMD_RIM: {sign: excitatory, init: 0.1762, doc: 'RMD -> RIM chemical, per synapse; 2 cell pairs, mean count 2'}
-  RMD_IL1: {sign: excitatory, init: 0.1762, doc: 'RMD -> IL1 chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  RMD_RMD: {sign: excitatory, init: 0.1762, doc: 'RMD -> RMD chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  RMD_MD: {sign: excitatory, init: 0.1762, doc: 'RMD -> MD chemical, per synapse; 5 cell pairs, mean count 3'}
-  RMD_MV: {sign: excitatory, init: 0.1762, doc: 'RMD -> MV chemical, per synapse; 5 cell pairs, mean count 3.4'}
-  RMD_AVK: {sign: excitatory, init: 0.1762, doc: 'RMD -> AVK chemical, per synapse; 2 cell pairs, mean count 1'}
-  SIAD_SMBD: {sign: excitatory, init: 0.1762, doc: 'SIAD -> SMBD chemical, per synapse; 2 cell pairs, mean count
+  RMD_RIA: {sign: excitatory, init: 0.0176, doc: 'RMD -> RIA chemical, per synapse; 4 cell pairs, mean count 19.2'}
+  RMD_OLL: {sign: excitatory, init: 0.0176, doc: 'RMD -> OLL chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  RMD_RMG: {sign: excitatory, init: 0.0176, doc: 'RMD -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMD_RMDD: {sign: excitatory, init: 0.0176, doc: 'RMD -> RMDD chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  RMD_SMDD: {sign: excitatory, init: 0.0176, doc: 'RMD -> SMDD chemical, per synapse; 2 cell pairs, mean count 1'}
+  RMD_SIAV: {sign: excitatory, init: 0.0176, doc: 'RMD -> SIAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMD_RMDV: {sign: excitatory, init: 0.0176, doc: 'RMD -> RMDV chemical, per synapse; 3 cell pairs, mean count 4.67'}
+  RMD_RIS: {sign: excitatory, init: 0.0176, doc: 'RMD -> RIS chemical, per synapse; 2 cell pairs, mean count 1'}
+  RMD_RIM: {sign: excitatory, init: 0.0176, doc: 'RMD -> RIM chemical, per synapse; 2 cell pairs, mean count 2'}
+  RMD_IL1: {sign: excitatory, init: 0.0176, doc: 'RMD -> IL1 chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  RMD_RMD: {sign: excitatory, init: 0.0176, doc: 'RMD -> RMD chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  RMD_MD: {sign: excitatory, init: 0.5285, doc: 'RMD -> MD chemical, per synapse; 5 cell pairs, mean count 3'}
+  RMD_MV: {sign: excitatory, init: 0.5285, doc: 'RMD -> MV chemical, per synapse; 5 cell pairs, mean count 3.4'}
+  RMD_AVK: {sign: excitatory, init: 0.0176, doc: 'RMD -> AVK chemical, per synapse; 2 cell pairs, mean count 1'}
+  SIAD_SMBD: {sign: excitatory, init: 0.0176, doc: 'SIAD -> SMBD chemical, per synapse; 2 cell pairs, mean count
       17.5'}
-  SIAD_ALN: {sign: excitatory, init: 0.1762, doc: 'SIAD -> ALN chemical, per synapse; 1 cell pairs, mean count 4'}
-  SIAD_SDQ: {sign: excitatory, init: 0.1762, doc: 'SIAD -> SDQ chemical, per synapse; 2 cell pairs, mean count 4'}
-  SIAD_SMDD: {sign: excitatory, init: 0.1762, doc: 'SIAD -> SMDD chemical, per synapse; 2 cell pairs, mean count
+  SIAD_ALN: {sign: excitatory, init: 0.0176, doc: 'SIAD -> ALN chemical, per synapse; 1 cell pairs, mean count 4'}
+  SIAD_SDQ: {sign: excitatory, init: 0.0176, doc: 'SIAD -> SDQ chemical, per synapse; 2 cell pairs, mean count 4'}
+  SIAD_SMDD: {sign: excitatory, init: 0.0176, doc: 'SIAD -> SMDD chemical, per synapse; 2 cell pairs, mean count
       17'}
-  SIAD_RMD: {sign: excitatory, init: 0.1762, doc: 'SIAD -> RMD chemical, per synapse; 1 cell pairs, mean count 4'}
-  SIAD_MD: {sign: excitatory, init: 0.1762, doc: 'SIAD -> MD chemical, per synapse; 24 cell pairs, mean count 7.5'}
-  SIAD_SIBD: {sign: excitatory, init: 0.1762, doc: 'SIAD -> SIBD chemical, per synapse; 2 cell pairs, mean count
+  SIAD_RMD: {sign: excitatory, init: 0.0176, doc: 'SIAD -> RMD chemical, per synapse; 1 cell pairs, mean count 4'}
+  SIAD_MD: {sign: excitatory, init: 0.5285, doc: 'SIAD -> MD chemical, per synapse; 24 cell pairs, mean count 7.5'}
+  SIAD_SIBD: {sign: excitatory, init: 0.0176, doc: 'SIAD -> SIBD chemical, per synapse; 2 cell pairs, mean count
       4'}
-  SIAD_AVF: {sign: excitatory, init: 0.1762, doc: 'SIAD -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIAV_SIBV: {sign: excitatory, init: 0.1762, doc: 'SIAV -> SIBV chemical, per synapse; 2 cell pairs, mean count
+  SIAD_AVF: {sign: excitatory, init: 0.0176, doc: 'SIAD -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIAV_SIBV: {sign: excitatory, init: 0.0176, doc: 'SIAV -> SIBV chemical, per synapse; 2 cell pairs, mean count
       2'}
-  SIAV_PLN: {sign: excitatory, init: 0.1762, doc: 'SIAV -> PLN chemical, per synapse; 2 cell pairs, mean count 10'}
-  SIAV_MV: {sign: excitatory, init: 0.1762, doc: 'SIAV -> MV chemical, per synapse; 24 cell pairs, mean count 3.58'}
-  SIAV_RMD: {sign: excitatory, init: 0.1762, doc: 'SIAV -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALN_SAAV: {sign: excitatory, init: 0.1762, doc: 'ALN -> SAAV chemical, per synapse; 2 cell pairs, mean count 7'}
-  ALN_RIA: {sign: excitatory, init: 0.1762, doc: 'ALN -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALN_SMDV: {sign: excitatory, init: 0.1762, doc: 'ALN -> SMDV chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ALN_SMBD: {sign: excitatory, init: 0.1762, doc: 'ALN -> SMBD chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  ALN_RMG: {sign: excitatory, init: 0.1762, doc: 'ALN -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALN_RMDD: {sign: excitatory, init: 0.1762, doc: 'ALN -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALN_RMH: {sign: excitatory, init: 0.1762, doc: 'ALN -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALN_SIAD: {sign: excitatory, init: 0.1762, doc: 'ALN -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDD_RMDD: {sign: excitatory, init: 0.1762, doc: 'RMDD -> RMDD chemical, per synapse; 1 cell pairs, mean count
+  SIAV_PLN: {sign: excitatory, init: 0.0176, doc: 'SIAV -> PLN chemical, per synapse; 2 cell pairs, mean count 10'}
+  SIAV_MV: {sign: excitatory, init: 0.5285, doc: 'SIAV -> MV chemical, per synapse; 24 cell pairs, mean count 3.58'}
+  SIAV_RMD: {sign: excitatory, init: 0.0176, doc: 'SIAV -> RMD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALN_SAAV: {sign: excitatory, init: 0.0176, doc: 'ALN -> SAAV chemical, per synapse; 2 cell pairs, mean count 7'}
+  ALN_RIA: {sign: excitatory, init: 0.0176, doc: 'ALN -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALN_SMDV: {sign: excitatory, init: 0.0176, doc: 'ALN -> SMDV chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ALN_SMBD: {sign: excitatory, init: 0.0176, doc: 'ALN -> SMBD chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  ALN_RMG: {sign: excitatory, init: 0.0176, doc: 'ALN -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALN_RMDD: {sign: excitatory, init: 0.0176, doc: 'ALN -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALN_RMH: {sign: excitatory, init: 0.0176, doc: 'ALN -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALN_SIAD: {sign: excitatory, init: 0.0176, doc: 'ALN -> SIAD chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDD_RMDD: {sign: excitatory, init: 0.0176, doc: 'RMDD -> RMDD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMH_SAAV: {sign: excitatory, init: 0.1762, doc: 'RMH -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMH_URX: {sign: excitatory, init: 0.1762, doc: 'RMH -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMH_AVA: {sign: excitatory, init: 0.1762, doc: 'RMH -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMH_RIC: {sign: excitatory, init: 0.1762, doc: 'RMH -> RIC chemical, per synapse; 2 cell pairs, mean count 1'}
-  RMH_RID: {sign: excitatory, init: 0.1762, doc: 'RMH -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMH_RMDD: {sign: excitatory, init: 0.1762, doc: 'RMH -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMH_RMD: {sign: excitatory, init: 0.1762, doc: 'RMH -> RMD chemical, per synapse; 3 cell pairs, mean count 2'}
-  RMH_IL1: {sign: excitatory, init: 0.1762, doc: 'RMH -> IL1 chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMH_MD: {sign: excitatory, init: 0.1762, doc: 'RMH -> MD chemical, per synapse; 6 cell pairs, mean count 4.5'}
-  SIAD_CEPD: {sign: excitatory, init: 0.1762, doc: 'SIAD -> CEPD chemical, per synapse; 1 cell pairs, mean count
+  RMH_SAAV: {sign: excitatory, init: 0.0176, doc: 'RMH -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMH_URX: {sign: excitatory, init: 0.0176, doc: 'RMH -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMH_AVA: {sign: excitatory, init: 0.0176, doc: 'RMH -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMH_RIC: {sign: excitatory, init: 0.0176, doc: 'RMH -> RIC chemical, per synapse; 2 cell pairs, mean count 1'}
+  RMH_RID: {sign: excitatory, init: 0.0176, doc: 'RMH -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMH_RMDD: {sign: excitatory, init: 0.0176, doc: 'RMH -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMH_RMD: {sign: excitatory, init: 0.0176, doc: 'RMH -> RMD chemical, per synapse; 3 cell pairs, mean count 2'}
+  RMH_IL1: {sign: excitatory, init: 0.0176, doc: 'RMH -> IL1 chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMH_MD: {sign: excitatory, init: 0.5285, doc: 'RMH -> MD chemical, per synapse; 6 cell pairs, mean count 4.5'}
+  SIAD_CEPD: {sign: excitatory, init: 0.0176, doc: 'SIAD -> CEPD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SIAD_AVA: {sign: excitatory, init: 0.1762, doc: 'SIAD -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIAD_ALM: {sign: excitatory, init: 0.1762, doc: 'SIAD -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIAD_IL1V: {sign: excitatory, init: 0.1762, doc: 'SIAD -> IL1V chemical, per synapse; 1 cell pairs, mean count
+  SIAD_AVA: {sign: excitatory, init: 0.0176, doc: 'SIAD -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIAD_ALM: {sign: excitatory, init: 0.0176, doc: 'SIAD -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIAD_IL1V: {sign: excitatory, init: 0.0176, doc: 'SIAD -> IL1V chemical, per synapse; 1 cell pairs, mean count
       1'}
-  ALN_AVA: {sign: excitatory, init: 0.1762, doc: 'ALN -> AVA chemical, per synapse; 1 cell pairs, mean count 6'}
-  ALN_RIM: {sign: excitatory, init: 0.1762, doc: 'ALN -> RIM chemical, per synapse; 1 cell pairs, mean count 5'}
-  ALN_ADE: {sign: excitatory, init: 0.1762, doc: 'ALN -> ADE chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALN_SMDD: {sign: excitatory, init: 0.1762, doc: 'ALN -> SMDD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_CEPV: {sign: unsigned, init: 0.1762, doc: 'ADE -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
-  ADE_ASI: {sign: unsigned, init: 0.1762, doc: 'ADE -> ASI chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_RIG: {sign: unsigned, init: 0.1762, doc: 'ADE -> RIG chemical, per synapse; 4 cell pairs, mean count 14'}
-  ADE_RIA: {sign: unsigned, init: 0.1762, doc: 'ADE -> RIA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADE_IL2: {sign: unsigned, init: 0.1762, doc: 'ADE -> IL2 chemical, per synapse; 2 cell pairs, mean count 3'}
-  ADE_OLL: {sign: unsigned, init: 0.1762, doc: 'ADE -> OLL chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  ADE_URX: {sign: unsigned, init: 0.1762, doc: 'ADE -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADE_ADA: {sign: unsigned, init: 0.1762, doc: 'ADE -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
-  ADE_AVA: {sign: unsigned, init: 0.1762, doc: 'ADE -> AVA chemical, per synapse; 4 cell pairs, mean count 7.25'}
-  ADE_AVD: {sign: unsigned, init: 0.1762, doc: 'ADE -> AVD chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  ADE_RMG: {sign: unsigned, init: 0.1762, doc: 'ADE -> RMG chemical, per synapse; 2 cell pairs, mean count 6'}
-  ADE_AVE: {sign: unsigned, init: 0.1762, doc: 'ADE -> AVE chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  ADE_AVJ: {sign: unsigned, init: 0.1762, doc: 'ADE -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_URB: {sign: unsigned, init: 0.1762, doc: 'ADE -> URB chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADE_CEPD: {sign: unsigned, init: 0.1762, doc: 'ADE -> CEPD chemical, per synapse; 2 cell pairs, mean count 3'}
-  ADE_RMD: {sign: unsigned, init: 0.1762, doc: 'ADE -> RMD chemical, per synapse; 3 cell pairs, mean count 6'}
-  ADE_ALN: {sign: unsigned, init: 0.1762, doc: 'ADE -> ALN chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_FLP: {sign: unsigned, init: 0.1762, doc: 'ADE -> FLP chemical, per synapse; 3 cell pairs, mean count 3'}
-  ADE_ADE: {sign: unsigned, init: 0.1762, doc: 'ADE -> ADE chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  ADE_IL1: {sign: unsigned, init: 0.1762, doc: 'ADE -> IL1 chemical, per synapse; 2 cell pairs, mean count 2'}
-  ADE_SMDV: {sign: unsigned, init: 0.1762, doc: 'ADE -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_MD: {sign: unsigned, init: 0.1762, doc: 'ADE -> MD chemical, per synapse; 3 cell pairs, mean count 1'}
-  SAAV_RIP: {sign: excitatory, init: 0.1762, doc: 'SAAV -> RIP chemical, per synapse; 1 cell pairs, mean count 12'}
-  SAAV_ASI: {sign: excitatory, init: 0.1762, doc: 'SAAV -> ASI chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAV_AVB: {sign: excitatory, init: 0.1762, doc: 'SAAV -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAV_RIA: {sign: excitatory, init: 0.1762, doc: 'SAAV -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAV_IL1D: {sign: excitatory, init: 0.1762, doc: 'SAAV -> IL1D chemical, per synapse; 1 cell pairs, mean count
+  ALN_AVA: {sign: excitatory, init: 0.0176, doc: 'ALN -> AVA chemical, per synapse; 1 cell pairs, mean count 6'}
+  ALN_RIM: {sign: excitatory, init: 0.0176, doc: 'ALN -> RIM chemical, per synapse; 1 cell pairs, mean count 5'}
+  ALN_ADE: {sign: excitatory, init: 0.0176, doc: 'ALN -> ADE chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALN_SMDD: {sign: excitatory, init: 0.0176, doc: 'ALN -> SMDD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_CEPV: {sign: unsigned, init: 0.0176, doc: 'ADE -> CEPV chemical, per synapse; 2 cell pairs, mean count 1'}
+  ADE_ASI: {sign: unsigned, init: 0.0176, doc: 'ADE -> ASI chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_RIG: {sign: unsigned, init: 0.0176, doc: 'ADE -> RIG chemical, per synapse; 4 cell pairs, mean count 14'}
+  ADE_RIA: {sign: unsigned, init: 0.0176, doc: 'ADE -> RIA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADE_IL2: {sign: unsigned, init: 0.0176, doc: 'ADE -> IL2 chemical, per synapse; 2 cell pairs, mean count 3'}
+  ADE_OLL: {sign: unsigned, init: 0.0176, doc: 'ADE -> OLL chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  ADE_URX: {sign: unsigned, init: 0.0176, doc: 'ADE -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADE_ADA: {sign: unsigned, init: 0.0176, doc: 'ADE -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
+  ADE_AVA: {sign: unsigned, init: 0.0176, doc: 'ADE -> AVA chemical, per synapse; 4 cell pairs, mean count 7.25'}
+  ADE_AVD: {sign: unsigned, init: 0.0176, doc: 'ADE -> AVD chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  ADE_RMG: {sign: unsigned, init: 0.0176, doc: 'ADE -> RMG chemical, per synapse; 2 cell pairs, mean count 6'}
+  ADE_AVE: {sign: unsigned, init: 0.0176, doc: 'ADE -> AVE chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  ADE_AVJ: {sign: unsigned, init: 0.0176, doc: 'ADE -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_URB: {sign: unsigned, init: 0.0176, doc: 'ADE -> URB chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADE_CEPD: {sign: unsigned, init: 0.0176, doc: 'ADE -> CEPD chemical, per synapse; 2 cell pairs, mean count 3'}
+  ADE_RMD: {sign: unsigned, init: 0.0176, doc: 'ADE -> RMD chemical, per synapse; 3 cell pairs, mean count 6'}
+  ADE_ALN: {sign: unsigned, init: 0.0176, doc: 'ADE -> ALN chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_FLP: {sign: unsigned, init: 0.0176, doc: 'ADE -> FLP chemical, per synapse; 3 cell pairs, mean count 3'}
+  ADE_ADE: {sign: unsigned, init: 0.0176, doc: 'ADE -> ADE chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  ADE_IL1: {sign: unsigned, init: 0.0176, doc: 'ADE -> IL1 chemical, per synapse; 2 cell pairs, mean count 2'}
+  ADE_SMDV: {sign: unsigned, init: 0.0176, doc: 'ADE -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_MD: {sign: unsigned, init: 0.5285, doc: 'ADE -> MD chemical, per synapse; 3 cell pairs, mean count 1'}
+  SAAV_RIP: {sign: excitatory, init: 0.0176, doc: 'SAAV -> RIP chemical, per synapse; 1 cell pairs, mean count 12'}
+  SAAV_ASI: {sign: excitatory, init: 0.0176, doc: 'SAAV -> ASI chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAV_AVB: {sign: excitatory, init: 0.0176, doc: 'SAAV -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAV_RIA: {sign: excitatory, init: 0.0176, doc: 'SAAV -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAV_IL1D: {sign: excitatory, init: 0.0176, doc: 'SAAV -> IL1D chemical, per synapse; 1 cell pairs, mean count
       12'}
-  SAAV_ALN: {sign: excitatory, init: 0.1762, doc: 'SAAV -> ALN chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAV_SAAV: {sign: excitatory, init: 0.1762, doc: 'SAAV -> SAAV chemical, per synapse; 1 cell pairs, mean count
+  SAAV_ALN: {sign: excitatory, init: 0.0176, doc: 'SAAV -> ALN chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAV_SAAV: {sign: excitatory, init: 0.0176, doc: 'SAAV -> SAAV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAV_RMEV: {sign: excitatory, init: 0.1762, doc: 'SAAV -> RMEV chemical, per synapse; 1 cell pairs, mean count
+  SAAV_RMEV: {sign: excitatory, init: 0.0176, doc: 'SAAV -> RMEV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SMDD_ASG: {sign: unsigned, init: 0.1762, doc: 'SMDD -> ASG chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDD_RIB: {sign: unsigned, init: 0.1762, doc: 'SMDD -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDD_RIA: {sign: unsigned, init: 0.1762, doc: 'SMDD -> RIA chemical, per synapse; 4 cell pairs, mean count 7.75'}
-  SMDD_ASJ: {sign: unsigned, init: 0.1762, doc: 'SMDD -> ASJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDD_AIZ: {sign: unsigned, init: 0.1762, doc: 'SMDD -> AIZ chemical, per synapse; 1 cell pairs, mean count 2'}
-  SMDD_RIV: {sign: unsigned, init: 0.1762, doc: 'SMDD -> RIV chemical, per synapse; 2 cell pairs, mean count 1'}
-  SMDD_SMDV: {sign: unsigned, init: 0.1762, doc: 'SMDD -> SMDV chemical, per synapse; 3 cell pairs, mean count 8'}
-  SMDD_SMBD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> SMBD chemical, per synapse; 2 cell pairs, mean count 3'}
-  SMDD_AVE: {sign: unsigned, init: 0.1762, doc: 'SMDD -> AVE chemical, per synapse; 3 cell pairs, mean count 1'}
-  SMDD_RMD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> RMD chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  SMDD_ALN: {sign: unsigned, init: 0.1762, doc: 'SMDD -> ALN chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  SMDD_SIAD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> SIAD chemical, per synapse; 2 cell pairs, mean count 14'}
-  SMDD_RIS: {sign: unsigned, init: 0.1762, doc: 'SMDD -> RIS chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  SMDD_SMDD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> SMDD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  SMDD_RIM: {sign: unsigned, init: 0.1762, doc: 'SMDD -> RIM chemical, per synapse; 3 cell pairs, mean count 2'}
-  SMDD_SIBD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> SIBD chemical, per synapse; 2 cell pairs, mean count 14'}
-  SMDD_MD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> MD chemical, per synapse; 31 cell pairs, mean count 5.03'}
-  SMDD_MV: {sign: unsigned, init: 0.1762, doc: 'SMDD -> MV chemical, per synapse; 5 cell pairs, mean count 5'}
-  PLN_SMBV: {sign: excitatory, init: 0.1762, doc: 'PLN -> SMBV chemical, per synapse; 2 cell pairs, mean count 10'}
-  PLN_SAAD: {sign: excitatory, init: 0.1762, doc: 'PLN -> SAAD chemical, per synapse; 2 cell pairs, mean count 6.5'}
-  PLN_SIAV: {sign: excitatory, init: 0.1762, doc: 'PLN -> SIAV chemical, per synapse; 2 cell pairs, mean count 10'}
-  SAAD_AIB: {sign: excitatory, init: 0.1762, doc: 'SAAD -> AIB chemical, per synapse; 3 cell pairs, mean count 1'}
-  SAAD_RIG: {sign: excitatory, init: 0.1762, doc: 'SAAD -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAD_OLL: {sign: excitatory, init: 0.1762, doc: 'SAAD -> OLL chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  SAAD_AVA: {sign: excitatory, init: 0.1762, doc: 'SAAD -> AVA chemical, per synapse; 3 cell pairs, mean count 14.7'}
-  SAAD_RIM: {sign: excitatory, init: 0.1762, doc: 'SAAD -> RIM chemical, per synapse; 4 cell pairs, mean count 16'}
-  SAAD_RIV: {sign: excitatory, init: 0.1762, doc: 'SAAD -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAD_SABD: {sign: excitatory, init: 0.1762, doc: 'SAAD -> SABD chemical, per synapse; 2 cell pairs, mean count
+  SMDD_ASG: {sign: unsigned, init: 0.0176, doc: 'SMDD -> ASG chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDD_RIB: {sign: unsigned, init: 0.0176, doc: 'SMDD -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDD_RIA: {sign: unsigned, init: 0.0176, doc: 'SMDD -> RIA chemical, per synapse; 4 cell pairs, mean count 7.75'}
+  SMDD_ASJ: {sign: unsigned, init: 0.0176, doc: 'SMDD -> ASJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDD_AIZ: {sign: unsigned, init: 0.0176, doc: 'SMDD -> AIZ chemical, per synapse; 1 cell pairs, mean count 2'}
+  SMDD_RIV: {sign: unsigned, init: 0.0176, doc: 'SMDD -> RIV chemical, per synapse; 2 cell pairs, mean count 1'}
+  SMDD_SMDV: {sign: unsigned, init: 0.0176, doc: 'SMDD -> SMDV chemical, per synapse; 3 cell pairs, mean count 8'}
+  SMDD_SMBD: {sign: unsigned, init: 0.0176, doc: 'SMDD -> SMBD chemical, per synapse; 2 cell pairs, mean count 3'}
+  SMDD_AVE: {sign: unsigned, init: 0.0176, doc: 'SMDD -> AVE chemical, per synapse; 3 cell pairs, mean count 1'}
+  SMDD_RMD: {sign: unsigned, init: 0.0176, doc: 'SMDD -> RMD chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  SMDD_ALN: {sign: unsigned, init: 0.0176, doc: 'SMDD -> ALN chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  SMDD_SIAD: {sign: unsigned, init: 0.0176, doc: 'SMDD -> SIAD chemical, per synapse; 2 cell pairs, mean count 14'}
+  SMDD_RIS: {sign: unsigned, init: 0.0176, doc: 'SMDD -> RIS chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  SMDD_SMDD: {sign: unsigned, init: 0.0176, doc: 'SMDD -> SMDD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  SMDD_RIM: {sign: unsigned, init: 0.0176, doc: 'SMDD -> RIM chemical, per synapse; 3 cell pairs, mean count 2'}
+  SMDD_SIBD: {sign: unsigned, init: 0.0176, doc: 'SMDD -> SIBD chemical, per synapse; 2 cell pairs, mean count 14'}
+  SMDD_MD: {sign: unsigned, init: 0.5285, doc: 'SMDD -> MD chemical, per synapse; 31 cell pairs, mean count 5.03'}
+  SMDD_MV: {sign: unsigned, init: 0.5285, doc: 'SMDD -> MV chemical, per synapse; 5 cell pairs, mean count 5'}
+  PLN_SMBV: {sign: excitatory, init: 0.0176, doc: 'PLN -> SMBV chemical, per synapse; 2 cell pairs, mean count 10'}
+  PLN_SAAD: {sign: excitatory, init: 0.0176, doc: 'PLN -> SAAD chemical, per synapse; 2 cell pairs, mean count 6.5'}
+  PLN_SIAV: {sign: excitatory, init: 0.0176, doc: 'PLN -> SIAV chemical, per synapse; 2 cell pairs, mean count 10'}
+  SAAD_AIB: {sign: excitatory, init: 0.0176, doc: 'SAAD -> AIB chemical, per synapse; 3 cell pairs, mean count 1'}
+  SAAD_RIG: {sign: excitatory, init: 0.0176, doc: 'SAAD -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAD_OLL: {sign: excitatory, init: 0.0176, doc: 'SAAD -> OLL chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  SAAD_AVA: {sign: excitatory, init: 0.0176, doc: 'SAAD -> AVA chemical, per synapse; 3 cell pairs, mean count 14.7'}
+  SAAD_RIM: {sign: excitatory, init: 0.0176, doc: 'SAAD -> RIM chemical, per synapse; 4 cell pairs, mean count 16'}
+  SAAD_RIV: {sign: excitatory, init: 0.0176, doc: 'SAAD -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAD_SABD: {sign: excitatory, init: 0.0176, doc: 'SAAD -> SABD chemical, per synapse; 2 cell pairs, mean count
       2'}
-  SAAD_MD: {sign: excitatory, init: 0.1762, doc: 'SAAD -> MD chemical, per synapse; 6 cell pairs, mean count 4'}
-  SAAD_RMDV: {sign: excitatory, init: 0.1762, doc: 'SAAD -> RMDV chemical, per synapse; 1 cell pairs, mean count
+  SAAD_MD: {sign: excitatory, init: 0.5285, doc: 'SAAD -> MD chemical, per synapse; 6 cell pairs, mean count 4'}
+  SAAD_RMDV: {sign: excitatory, init: 0.0176, doc: 'SAAD -> RMDV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAD_SIBV: {sign: excitatory, init: 0.1762, doc: 'SAAD -> SIBV chemical, per synapse; 1 cell pairs, mean count
+  SAAD_SIBV: {sign: excitatory, init: 0.0176, doc: 'SAAD -> SIBV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAD_RMF: {sign: excitatory, init: 0.1762, doc: 'SAAD -> RMF chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  SIAV_SMBV: {sign: excitatory, init: 0.1762, doc: 'SIAV -> SMBV chemical, per synapse; 1 cell pairs, mean count
+  SAAD_RMF: {sign: excitatory, init: 0.0176, doc: 'SAAD -> RMF chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  SIAV_SMBV: {sign: excitatory, init: 0.0176, doc: 'SIAV -> SMBV chemical, per synapse; 1 cell pairs, mean count
       2'}
-  SIAV_IL2: {sign: excitatory, init: 0.1762, doc: 'SIAV -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIAV_ADE: {sign: excitatory, init: 0.1762, doc: 'SIAV -> ADE chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIAV_SMDV: {sign: excitatory, init: 0.1762, doc: 'SIAV -> SMDV chemical, per synapse; 1 cell pairs, mean count
+  SIAV_IL2: {sign: excitatory, init: 0.0176, doc: 'SIAV -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIAV_ADE: {sign: excitatory, init: 0.0176, doc: 'SIAV -> ADE chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIAV_SMDV: {sign: excitatory, init: 0.0176, doc: 'SIAV -> SMDV chemical, per synapse; 1 cell pairs, mean count
       10'}
-  PLN_SAAV: {sign: excitatory, init: 0.1762, doc: 'PLN -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  PLN_SMDV: {sign: excitatory, init: 0.1762, doc: 'PLN -> SMDV chemical, per synapse; 1 cell pairs, mean count 2'}
-  PLN_RMDV: {sign: excitatory, init: 0.1762, doc: 'PLN -> RMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAD_SMDV: {sign: excitatory, init: 0.1762, doc: 'SAAD -> SMDV chemical, per synapse; 1 cell pairs, mean count
+  PLN_SAAV: {sign: excitatory, init: 0.0176, doc: 'PLN -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  PLN_SMDV: {sign: excitatory, init: 0.0176, doc: 'PLN -> SMDV chemical, per synapse; 1 cell pairs, mean count 2'}
+  PLN_RMDV: {sign: excitatory, init: 0.0176, doc: 'PLN -> RMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAD_SMDV: {sign: excitatory, init: 0.0176, doc: 'SAAD -> SMDV chemical, per synapse; 1 cell pairs, mean count
       5'}
-  SAAD_SMBD: {sign: excitatory, init: 0.1762, doc: 'SAAD -> SMBD chemical, per synapse; 1 cell pairs, mean count
+  SAAD_SMBD: {sign: excitatory, init: 0.0176, doc: 'SAAD -> SMBD chemical, per synapse; 1 cell pairs, mean count
       2'}
-  SAAD_SMBV: {sign: excitatory, init: 0.1762, doc: 'SAAD -> SMBV chemical, per synapse; 1 cell pairs, mean count
+  SAAD_SMBV: {sign: excitatory, init: 0.0176, doc: 'SAAD -> SMBV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAD_RMG: {sign: excitatory, init: 0.1762, doc: 'SAAD -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  SAAD_PLN: {sign: excitatory, init: 0.1762, doc: 'SAAD -> PLN chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDV_CEPD: {sign: excitatory, init: 0.1762, doc: 'RMDV -> CEPD chemical, per synapse; 2 cell pairs, mean count
+  SAAD_RMG: {sign: excitatory, init: 0.0176, doc: 'SAAD -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  SAAD_PLN: {sign: excitatory, init: 0.0176, doc: 'SAAD -> PLN chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDV_CEPD: {sign: excitatory, init: 0.0176, doc: 'RMDV -> CEPD chemical, per synapse; 2 cell pairs, mean count
       2'}
-  RMDV_URYV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> URYV chemical, per synapse; 1 cell pairs, mean count
+  RMDV_URYV: {sign: excitatory, init: 0.0176, doc: 'RMDV -> URYV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_OLQV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> OLQV chemical, per synapse; 2 cell pairs, mean count
+  RMDV_OLQV: {sign: excitatory, init: 0.0176, doc: 'RMDV -> OLQV chemical, per synapse; 2 cell pairs, mean count
       2.5'}
-  RMDV_AVE: {sign: excitatory, init: 0.1762, doc: 'RMDV -> AVE chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMDV_RMD: {sign: excitatory, init: 0.1762, doc: 'RMDV -> RMD chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMDV_SIAV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> SIAV chemical, per synapse; 2 cell pairs, mean count
+  RMDV_AVE: {sign: excitatory, init: 0.0176, doc: 'RMDV -> AVE chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMDV_RMD: {sign: excitatory, init: 0.0176, doc: 'RMDV -> RMD chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMDV_SIAV: {sign: excitatory, init: 0.0176, doc: 'RMDV -> SIAV chemical, per synapse; 2 cell pairs, mean count
       2'}
-  RMDV_RMDD: {sign: excitatory, init: 0.1762, doc: 'RMDV -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  RMDV_RMDD: {sign: excitatory, init: 0.0176, doc: 'RMDV -> RMDD chemical, per synapse; 2 cell pairs, mean count
       42'}
-  RMDV_MV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> MV chemical, per synapse; 15 cell pairs, mean count 11.1'}
-  RMDV_SIBD: {sign: excitatory, init: 0.1762, doc: 'RMDV -> SIBD chemical, per synapse; 1 cell pairs, mean count
+  RMDV_MV: {sign: excitatory, init: 0.5285, doc: 'RMDV -> MV chemical, per synapse; 15 cell pairs, mean count 11.1'}
+  RMDV_SIBD: {sign: excitatory, init: 0.0176, doc: 'RMDV -> SIBD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_IL1: {sign: excitatory, init: 0.1762, doc: 'RMDV -> IL1 chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  RMDV_IL2V: {sign: excitatory, init: 0.1762, doc: 'RMDV -> IL2V chemical, per synapse; 1 cell pairs, mean count
+  RMDV_IL1: {sign: excitatory, init: 0.0176, doc: 'RMDV -> IL1 chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  RMDV_IL2V: {sign: excitatory, init: 0.0176, doc: 'RMDV -> IL2V chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_RMDV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  RMDV_RMDV: {sign: excitatory, init: 0.0176, doc: 'RMDV -> RMDV chemical, per synapse; 2 cell pairs, mean count
       1.5'}
-  SDQ_RMF: {sign: excitatory, init: 0.1762, doc: 'SDQ -> RMF chemical, per synapse; 1 cell pairs, mean count 3'}
-  SDQ_AIB: {sign: excitatory, init: 0.1762, doc: 'SDQ -> AIB chemical, per synapse; 2 cell pairs, mean count 5'}
-  SDQ_AVB: {sign: excitatory, init: 0.1762, doc: 'SDQ -> AVB chemical, per synapse; 4 cell pairs, mean count 11.2'}
-  SDQ_SMBD: {sign: excitatory, init: 0.1762, doc: 'SDQ -> SMBD chemical, per synapse; 1 cell pairs, mean count 11'}
-  SDQ_AVA: {sign: excitatory, init: 0.1762, doc: 'SDQ -> AVA chemical, per synapse; 3 cell pairs, mean count 7.33'}
-  SDQ_AVD: {sign: excitatory, init: 0.1762, doc: 'SDQ -> AVD chemical, per synapse; 1 cell pairs, mean count 3'}
-  SDQ_PVC: {sign: excitatory, init: 0.1762, doc: 'SDQ -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  SDQ_RIC: {sign: excitatory, init: 0.1762, doc: 'SDQ -> RIC chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  SDQ_RIP: {sign: excitatory, init: 0.1762, doc: 'SDQ -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
-  SDQ_SIBV: {sign: excitatory, init: 0.1762, doc: 'SDQ -> SIBV chemical, per synapse; 1 cell pairs, mean count 1'}
-  SDQ_AVE: {sign: excitatory, init: 0.1762, doc: 'SDQ -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  SDQ_SIAD: {sign: excitatory, init: 0.1762, doc: 'SDQ -> SIAD chemical, per synapse; 2 cell pairs, mean count 2'}
-  SDQ_SAAD: {sign: excitatory, init: 0.1762, doc: 'SDQ -> SAAD chemical, per synapse; 1 cell pairs, mean count 2'}
-  SDQ_ALM: {sign: excitatory, init: 0.1762, doc: 'SDQ -> ALM chemical, per synapse; 2 cell pairs, mean count 1'}
-  SDQ_FLP: {sign: excitatory, init: 0.1762, doc: 'SDQ -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
-  SDQ_DVA: {sign: excitatory, init: 0.1762, doc: 'SDQ -> DVA chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  SDQ_RIS: {sign: excitatory, init: 0.1762, doc: 'SDQ -> RIS chemical, per synapse; 1 cell pairs, mean count 8'}
-  SDQ_PVR: {sign: excitatory, init: 0.1762, doc: 'SDQ -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_SMBD: {sign: excitatory, init: 0.1762, doc: 'ALM -> SMBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  ALM_AIM: {sign: excitatory, init: 0.1762, doc: 'ALM -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_AVD: {sign: excitatory, init: 0.1762, doc: 'ALM -> AVD chemical, per synapse; 1 cell pairs, mean count 3'}
-  ALM_RIC: {sign: excitatory, init: 0.1762, doc: 'ALM -> RIC chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  ALM_AVE: {sign: excitatory, init: 0.1762, doc: 'ALM -> AVE chemical, per synapse; 1 cell pairs, mean count 3'}
-  ALM_RMG: {sign: excitatory, init: 0.1762, doc: 'ALM -> RMG chemical, per synapse; 1 cell pairs, mean count 3'}
-  ALM_SDQ: {sign: excitatory, init: 0.1762, doc: 'ALM -> SDQ chemical, per synapse; 1 cell pairs, mean count 2'}
-  ALM_ALM: {sign: excitatory, init: 0.1762, doc: 'ALM -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_RIF: {sign: excitatory, init: 0.1762, doc: 'ALM -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
-  FLP_AIB: {sign: excitatory, init: 0.1762, doc: 'FLP -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
-  FLP_AVB: {sign: excitatory, init: 0.1762, doc: 'FLP -> AVB chemical, per synapse; 4 cell pairs, mean count 21.2'}
-  FLP_AVA: {sign: excitatory, init: 0.1762, doc: 'FLP -> AVA chemical, per synapse; 4 cell pairs, mean count 28.5'}
-  FLP_AVD: {sign: excitatory, init: 0.1762, doc: 'FLP -> AVD chemical, per synapse; 4 cell pairs, mean count 24.2'}
-  FLP_ADE: {sign: excitatory, init: 0.1762, doc: 'FLP -> ADE chemical, per synapse; 3 cell pairs, mean count 10.3'}
-  FLP_DVA: {sign: excitatory, init: 0.1762, doc: 'FLP -> DVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  FLP_RIS: {sign: excitatory, init: 0.1762, doc: 'FLP -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
-  FLP_PVC: {sign: excitatory, init: 0.1762, doc: 'FLP -> PVC chemical, per synapse; 2 cell pairs, mean count 4'}
-  FLP_FLP: {sign: excitatory, init: 0.1762, doc: 'FLP -> FLP chemical, per synapse; 2 cell pairs, mean count 8'}
-  FLP_DD: {sign: excitatory, init: 0.1762, doc: 'FLP -> DD chemical, per synapse; 1 cell pairs, mean count 6'}
-  FLP_VA: {sign: excitatory, init: 0.1762, doc: 'FLP -> VA chemical, per synapse; 1 cell pairs, mean count 5'}
-  DVA_AIZ: {sign: excitatory, init: 0.1762, doc: 'DVA -> AIZ chemical, per synapse; 2 cell pairs, mean count 4'}
-  DVA_SAAV: {sign: excitatory, init: 0.1762, doc: 'DVA -> SAAV chemical, per synapse; 2 cell pairs, mean count 2'}
-  DVA_RIA: {sign: excitatory, init: 0.1762, doc: 'DVA -> RIA chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  DVA_RIR: {sign: excitatory, init: 0.1762, doc: 'DVA -> RIR chemical, per synapse; 1 cell pairs, mean count 4'}
-  DVA_AUA: {sign: excitatory, init: 0.1762, doc: 'DVA -> AUA chemical, per synapse; 2 cell pairs, mean count 6'}
-  DVA_AVB: {sign: excitatory, init: 0.1762, doc: 'DVA -> AVB chemical, per synapse; 2 cell pairs, mean count 1'}
-  DVA_SMBD: {sign: excitatory, init: 0.1762, doc: 'DVA -> SMBD chemical, per synapse; 2 cell pairs, mean count 6'}
-  DVA_SMBV: {sign: excitatory, init: 0.1762, doc: 'DVA -> SMBV chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  DVA_URX: {sign: excitatory, init: 0.1762, doc: 'DVA -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVA_SMDV: {sign: excitatory, init: 0.1762, doc: 'DVA -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVA_PVP: {sign: excitatory, init: 0.1762, doc: 'DVA -> PVP chemical, per synapse; 1 cell pairs, mean count 3'}
-  DVA_AVA: {sign: excitatory, init: 0.1762, doc: 'DVA -> AVA chemical, per synapse; 2 cell pairs, mean count 4'}
-  DVA_AVD: {sign: excitatory, init: 0.1762, doc: 'DVA -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVA_AVE: {sign: excitatory, init: 0.1762, doc: 'DVA -> AVE chemical, per synapse; 2 cell pairs, mean count 18'}
-  DVA_PVC: {sign: excitatory, init: 0.1762, doc: 'DVA -> PVC chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  DVA_AQR: {sign: excitatory, init: 0.1762, doc: 'DVA -> AQR chemical, per synapse; 1 cell pairs, mean count 6'}
-  DVA_SAAD: {sign: excitatory, init: 0.1762, doc: 'DVA -> SAAD chemical, per synapse; 1 cell pairs, mean count 5'}
-  DVA_PVR: {sign: excitatory, init: 0.1762, doc: 'DVA -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVA_DB: {sign: excitatory, init: 0.1762, doc: 'DVA -> DB chemical, per synapse; 4 cell pairs, mean count 1.75'}
-  DVA_VA: {sign: excitatory, init: 0.1762, doc: 'DVA -> VA chemical, per synapse; 4 cell pairs, mean count 1.25'}
-  DVA_PDE: {sign: excitatory, init: 0.1762, doc: 'DVA -> PDE chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVA_VB: {sign: excitatory, init: 0.1762, doc: 'DVA -> VB chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  DVA_URYD: {sign: excitatory, init: 0.1762, doc: 'DVA -> URYD chemical, per synapse; 1 cell pairs, mean count 3'}
-  DVA_RIM: {sign: excitatory, init: 0.1762, doc: 'DVA -> RIM chemical, per synapse; 1 cell pairs, mean count 5'}
-  DVA_SABD: {sign: excitatory, init: 0.1762, doc: 'DVA -> SABD chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVA_DA: {sign: excitatory, init: 0.1762, doc: 'DVA -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVA_MV: {sign: excitatory, init: 0.1762, doc: 'DVA -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RIS_CEPV: {sign: inhibitory, init: -0.1762, doc: 'RIS -> CEPV chemical, per synapse; 2 cell pairs, mean count
+  SDQ_RMF: {sign: excitatory, init: 0.0176, doc: 'SDQ -> RMF chemical, per synapse; 1 cell pairs, mean count 3'}
+  SDQ_AIB: {sign: excitatory, init: 0.0176, doc: 'SDQ -> AIB chemical, per synapse; 2 cell pairs, mean count 5'}
+  SDQ_AVB: {sign: excitatory, init: 0.0176, doc: 'SDQ -> AVB chemical, per synapse; 4 cell pairs, mean count 11.2'}
+  SDQ_SMBD: {sign: excitatory, init: 0.0176, doc: 'SDQ -> SMBD chemical, per synapse; 1 cell pairs, mean count 11'}
+  SDQ_AVA: {sign: excitatory, init: 0.0176, doc: 'SDQ -> AVA chemical, per synapse; 3 cell pairs, mean count 7.33'}
+  SDQ_AVD: {sign: excitatory, init: 0.0176, doc: 'SDQ -> AVD chemical, per synapse; 1 cell pairs, mean count 3'}
+  SDQ_PVC: {sign: excitatory, init: 0.0176, doc: 'SDQ -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  SDQ_RIC: {sign: excitatory, init: 0.0176, doc: 'SDQ -> RIC chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  SDQ_RIP: {sign: excitatory, init: 0.0176, doc: 'SDQ -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
+  SDQ_SIBV: {sign: excitatory, init: 0.0176, doc: 'SDQ -> SIBV chemical, per synapse; 1 cell pairs, mean count 1'}
+  SDQ_AVE: {sign: excitatory, init: 0.0176, doc: 'SDQ -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  SDQ_SIAD: {sign: excitatory, init: 0.0176, doc: 'SDQ -> SIAD chemical, per synapse; 2 cell pairs, mean count 2'}
+  SDQ_SAAD: {sign: excitatory, init: 0.0176, doc: 'SDQ -> SAAD chemical, per synapse; 1 cell pairs, mean count 2'}
+  SDQ_ALM: {sign: excitatory, init: 0.0176, doc: 'SDQ -> ALM chemical, per synapse; 2 cell pairs, mean count 1'}
+  SDQ_FLP: {sign: excitatory, init: 0.0176, doc: 'SDQ -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
+  SDQ_DVA: {sign: excitatory, init: 0.0176, doc: 'SDQ -> DVA chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  SDQ_RIS: {sign: excitatory, init: 0.0176, doc: 'SDQ -> RIS chemical, per synapse; 1 cell pairs, mean count 8'}
+  SDQ_PVR: {sign: excitatory, init: 0.0176, doc: 'SDQ -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_SMBD: {sign: excitatory, init: 0.0176, doc: 'ALM -> SMBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  ALM_AIM: {sign: excitatory, init: 0.0176, doc: 'ALM -> AIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_AVD: {sign: excitatory, init: 0.0176, doc: 'ALM -> AVD chemical, per synapse; 1 cell pairs, mean count 3'}
+  ALM_RIC: {sign: excitatory, init: 0.0176, doc: 'ALM -> RIC chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  ALM_AVE: {sign: excitatory, init: 0.0176, doc: 'ALM -> AVE chemical, per synapse; 1 cell pairs, mean count 3'}
+  ALM_RMG: {sign: excitatory, init: 0.0176, doc: 'ALM -> RMG chemical, per synapse; 1 cell pairs, mean count 3'}
+  ALM_SDQ: {sign: excitatory, init: 0.0176, doc: 'ALM -> SDQ chemical, per synapse; 1 cell pairs, mean count 2'}
+  ALM_ALM: {sign: excitatory, init: 0.0176, doc: 'ALM -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_RIF: {sign: excitatory, init: 0.0176, doc: 'ALM -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
+  FLP_AIB: {sign: excitatory, init: 0.0176, doc: 'FLP -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
+  FLP_AVB: {sign: excitatory, init: 0.0176, doc: 'FLP -> AVB chemical, per synapse; 4 cell pairs, mean count 21.2'}
+  FLP_AVA: {sign: excitatory, init: 0.0176, doc: 'FLP -> AVA chemical, per synapse; 4 cell pairs, mean count 28.5'}
+  FLP_AVD: {sign: excitatory, init: 0.0176, doc: 'FLP -> AVD chemical, per synapse; 4 cell pairs, mean count 24.2'}
+  FLP_ADE: {sign: excitatory, init: 0.0176, doc: 'FLP -> ADE chemical, per synapse; 3 cell pairs, mean count 10.3'}
+  FLP_DVA: {sign: excitatory, init: 0.0176, doc: 'FLP -> DVA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  FLP_RIS: {sign: excitatory, init: 0.0176, doc: 'FLP -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
+  FLP_PVC: {sign: excitatory, init: 0.0176, doc: 'FLP -> PVC chemical, per synapse; 2 cell pairs, mean count 4'}
+  FLP_FLP: {sign: excitatory, init: 0.0176, doc: 'FLP -> FLP chemical, per synapse; 2 cell pairs, mean count 8'}
+  FLP_DD: {sign: excitatory, init: 0.0176, doc: 'FLP -> DD chemical, per synapse; 1 cell pairs, mean count 6'}
+  FLP_VA: {sign: excitatory, init: 0.0176, doc: 'FLP -> VA chemical, per synapse; 1 cell pairs, mean count 5'}
+  DVA_AIZ: {sign: excitatory, init: 0.0176, doc: 'DVA -> AIZ chemical, per synapse; 2 cell pairs, mean count 4'}
+  DVA_SAAV: {sign: excitatory, init: 0.0176, doc: 'DVA -> SAAV chemical, per synapse; 2 cell pairs, mean count 2'}
+  DVA_RIA: {sign: excitatory, init: 0.0176, doc: 'DVA -> RIA chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  DVA_RIR: {sign: excitatory, init: 0.0176, doc: 'DVA -> RIR chemical, per synapse; 1 cell pairs, mean count 4'}
+  DVA_AUA: {sign: excitatory, init: 0.0176, doc: 'DVA -> AUA chemical, per synapse; 2 cell pairs, mean count 6'}
+  DVA_AVB: {sign: excitatory, init: 0.0176, doc: 'DVA -> AVB chemical, per synapse; 2 cell pairs, mean count 1'}
+  DVA_SMBD: {sign: excitatory, init: 0.0176, doc: 'DVA -> SMBD chemical, per synapse; 2 cell pairs, mean count 6'}
+  DVA_SMBV: {sign: excitatory, init: 0.0176, doc: 'DVA -> SMBV chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  DVA_URX: {sign: excitatory, init: 0.0176, doc: 'DVA -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVA_SMDV: {sign: excitatory, init: 0.0176, doc: 'DVA -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVA_PVP: {sign: excitatory, init: 0.0176, doc: 'DVA -> PVP chemical, per synapse; 1 cell pairs, mean count 3'}
+  DVA_AVA: {sign: excitatory, init: 0.0176, doc: 'DVA -> AVA chemical, per synapse; 2 cell pairs, mean count 4'}
+  DVA_AVD: {sign: excitatory, init: 0.0176, doc: 'DVA -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVA_AVE: {sign: excitatory, init: 0.0176, doc: 'DVA -> AVE chemical, per synapse; 2 cell pairs, mean count 18'}
+  DVA_PVC: {sign: excitatory, init: 0.0176, doc: 'DVA -> PVC chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  DVA_AQR: {sign: excitatory, init: 0.0176, doc: 'DVA -> AQR chemical, per synapse; 1 cell pairs, mean count 6'}
+  DVA_SAAD: {sign: excitatory, init: 0.0176, doc: 'DVA -> SAAD chemical, per synapse; 1 cell pairs, mean count 5'}
+  DVA_PVR: {sign: excitatory, init: 0.0176, doc: 'DVA -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVA_DB: {sign: excitatory, init: 0.0176, doc: 'DVA -> DB chemical, per synapse; 4 cell pairs, mean count 1.75'}
+  DVA_VA: {sign: excitatory, init: 0.0176, doc: 'DVA -> VA chemical, per synapse; 4 cell pairs, mean count 1.25'}
+  DVA_PDE: {sign: excitatory, init: 0.0176, doc: 'DVA -> PDE chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVA_VB: {sign: excitatory, init: 0.0176, doc: 'DVA -> VB chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  DVA_URYD: {sign: excitatory, init: 0.0176, doc: 'DVA -> URYD chemical, per synapse; 1 cell pairs, mean count 3'}
+  DVA_RIM: {sign: excitatory, init: 0.0176, doc: 'DVA -> RIM chemical, per synapse; 1 cell pairs, mean count 5'}
+  DVA_SABD: {sign: excitatory, init: 0.0176, doc: 'DVA -> SABD chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVA_DA: {sign: excitatory, init: 0.0176, doc: 'DVA -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVA_MV: {sign: excitatory, init: 0.5285, doc: 'DVA -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RIS_CEPV: {sign: inhibitory, init: -0.0176, doc: 'RIS -> CEPV chemical, per synapse; 2 cell pairs, mean count
       5.5'}
-  RIS_RIB: {sign: inhibitory, init: -0.1762, doc: 'RIS -> RIB chemical, per synapse; 2 cell pairs, mean count 13'}
-  RIS_CEPD: {sign: inhibitory, init: -0.1762, doc: 'RIS -> CEPD chemical, per synapse; 2 cell pairs, mean count
+  RIS_RIB: {sign: inhibitory, init: -0.0176, doc: 'RIS -> RIB chemical, per synapse; 2 cell pairs, mean count 13'}
+  RIS_CEPD: {sign: inhibitory, init: -0.0176, doc: 'RIS -> CEPD chemical, per synapse; 2 cell pairs, mean count
       2.5'}
-  RIS_URYV: {sign: inhibitory, init: -0.1762, doc: 'RIS -> URYV chemical, per synapse; 1 cell pairs, mean count
+  RIS_URYV: {sign: inhibitory, init: -0.0176, doc: 'RIS -> URYV chemical, per synapse; 1 cell pairs, mean count
       5'}
-  RIS_OLL: {sign: inhibitory, init: -0.1762, doc: 'RIS -> OLL chemical, per synapse; 1 cell pairs, mean count 5'}
-  RIS_SMDV: {sign: inhibitory, init: -0.1762, doc: 'RIS -> SMDV chemical, per synapse; 2 cell pairs, mean count
+  RIS_OLL: {sign: inhibitory, init: -0.0176, doc: 'RIS -> OLL chemical, per synapse; 1 cell pairs, mean count 5'}
+  RIS_SMDV: {sign: inhibitory, init: -0.0176, doc: 'RIS -> SMDV chemical, per synapse; 2 cell pairs, mean count
       1'}
-  RIS_RIM: {sign: inhibitory, init: -0.1762, doc: 'RIS -> RIM chemical, per synapse; 2 cell pairs, mean count 12.5'}
-  RIS_AVE: {sign: inhibitory, init: -0.1762, doc: 'RIS -> AVE chemical, per synapse; 2 cell pairs, mean count 17.5'}
-  RIS_RMDD: {sign: inhibitory, init: -0.1762, doc: 'RIS -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  RIS_RIM: {sign: inhibitory, init: -0.0176, doc: 'RIS -> RIM chemical, per synapse; 2 cell pairs, mean count 12.5'}
+  RIS_AVE: {sign: inhibitory, init: -0.0176, doc: 'RIS -> AVE chemical, per synapse; 2 cell pairs, mean count 17.5'}
+  RIS_RMDD: {sign: inhibitory, init: -0.0176, doc: 'RIS -> RMDD chemical, per synapse; 2 cell pairs, mean count
       1'}
-  RIS_RMD: {sign: inhibitory, init: -0.1762, doc: 'RIS -> RMD chemical, per synapse; 2 cell pairs, mean count 13'}
-  RIS_SMDD: {sign: inhibitory, init: -0.1762, doc: 'RIS -> SMDD chemical, per synapse; 2 cell pairs, mean count
+  RIS_RMD: {sign: inhibitory, init: -0.0176, doc: 'RIS -> RMD chemical, per synapse; 2 cell pairs, mean count 13'}
+  RIS_SMDD: {sign: inhibitory, init: -0.0176, doc: 'RIS -> SMDD chemical, per synapse; 2 cell pairs, mean count
       3.5'}
-  RIS_RIS: {sign: inhibitory, init: -0.1762, doc: 'RIS -> RIS chemical, per synapse; 1 cell pairs, mean count 3'}
-  RIS_AVK: {sign: inhibitory, init: -0.1762, doc: 'RIS -> AVK chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  RIS_AVL: {sign: inhibitory, init: -0.1762, doc: 'RIS -> AVL chemical, per synapse; 1 cell pairs, mean count 9'}
-  RIS_RMEV: {sign: inhibitory, init: -0.1762, doc: 'RIS -> RMEV chemical, per synapse; 1 cell pairs, mean count
+  RIS_RIS: {sign: inhibitory, init: -0.0176, doc: 'RIS -> RIS chemical, per synapse; 1 cell pairs, mean count 3'}
+  RIS_AVK: {sign: inhibitory, init: -0.0176, doc: 'RIS -> AVK chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  RIS_AVL: {sign: inhibitory, init: -0.0176, doc: 'RIS -> AVL chemical, per synapse; 1 cell pairs, mean count 9'}
+  RIS_RMEV: {sign: inhibitory, init: -0.0176, doc: 'RIS -> RMEV chemical, per synapse; 1 cell pairs, mean count
       3'}
-  RIS_URYD: {sign: inhibitory, init: -0.1762, doc: 'RIS -> URYD chemical, per synapse; 1 cell pairs, mean count
+  RIS_URYD: {sign: inhibitory, init: -0.0176, doc: 'RIS -> URYD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  PVR_RIP: {sign: excitatory, init: 0.1762, doc: 'PVR -> RIP chemical, per synapse; 2 cell pairs, mean count 17.5'}
-  PVR_CEPV: {sign: excitatory, init: 0.1762, doc: 'PVR -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVR_AVB: {sign: excitatory, init: 0.1762, doc: 'PVR -> AVB chemical, per synapse; 2 cell pairs, mean count 17'}
-  PVR_ADA: {sign: excitatory, init: 0.1762, doc: 'PVR -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVR_PVC: {sign: excitatory, init: 0.1762, doc: 'PVR -> PVC chemical, per synapse; 1 cell pairs, mean count 4'}
-  PVR_AVJ: {sign: excitatory, init: 0.1762, doc: 'PVR -> AVJ chemical, per synapse; 2 cell pairs, mean count 8'}
-  PVR_ALM: {sign: excitatory, init: 0.1762, doc: 'PVR -> ALM chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVR_DVA: {sign: excitatory, init: 0.1762, doc: 'PVR -> DVA chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVR_PVR: {sign: excitatory, init: 0.1762, doc: 'PVR -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVR_SDQ: {sign: excitatory, init: 0.1762, doc: 'PVR -> SDQ chemical, per synapse; 1 cell pairs, mean count 5'}
-  PVR_DB: {sign: excitatory, init: 0.1762, doc: 'PVR -> DB chemical, per synapse; 4 cell pairs, mean count 2'}
-  PVR_AVK: {sign: excitatory, init: 0.1762, doc: 'PVR -> AVK chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVR_VB: {sign: excitatory, init: 0.1762, doc: 'PVR -> VB chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PVR_PVM: {sign: excitatory, init: 0.1762, doc: 'PVR -> PVM chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVR_PDE: {sign: excitatory, init: 0.1762, doc: 'PVR -> PDE chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVR_SABD: {sign: excitatory, init: 0.1762, doc: 'PVR -> SABD chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVR_DA: {sign: excitatory, init: 0.1762, doc: 'PVR -> DA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PVR_URAD: {sign: excitatory, init: 0.1762, doc: 'PVR -> URAD chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVR_IL1D: {sign: excitatory, init: 0.1762, doc: 'PVR -> IL1D chemical, per synapse; 1 cell pairs, mean count 5'}
-  PVR_IL1V: {sign: excitatory, init: 0.1762, doc: 'PVR -> IL1V chemical, per synapse; 2 cell pairs, mean count 9'}
-  PVR_MV: {sign: excitatory, init: 0.1762, doc: 'PVR -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  SDQ_ADL: {sign: excitatory, init: 0.1762, doc: 'SDQ -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  SDQ_RMH: {sign: excitatory, init: 0.1762, doc: 'SDQ -> RMH chemical, per synapse; 2 cell pairs, mean count 11'}
-  SDQ_SDQ: {sign: excitatory, init: 0.1762, doc: 'SDQ -> SDQ chemical, per synapse; 1 cell pairs, mean count 4'}
-  SDQ_MV: {sign: excitatory, init: 0.1762, doc: 'SDQ -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMH_AIB: {sign: excitatory, init: 0.1762, doc: 'RMH -> AIB chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMH_RMG: {sign: excitatory, init: 0.1762, doc: 'RMH -> RMG chemical, per synapse; 1 cell pairs, mean count 8'}
-  RMH_RMH: {sign: excitatory, init: 0.1762, doc: 'RMH -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMH_CEPV: {sign: excitatory, init: 0.1762, doc: 'RMH -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMH_SMDD: {sign: excitatory, init: 0.1762, doc: 'RMH -> SMDD chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMH_RME: {sign: excitatory, init: 0.1762, doc: 'RMH -> RME chemical, per synapse; 1 cell pairs, mean count 4'}
-  RMH_MV: {sign: excitatory, init: 0.1762, doc: 'RMH -> MV chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVP_ADA: {sign: excitatory, init: 0.1762, doc: 'PVP -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_RIR: {sign: excitatory, init: 0.1762, doc: 'PVP -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_AVD: {sign: excitatory, init: 0.1762, doc: 'PVP -> AVD chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVP_PVD: {sign: excitatory, init: 0.1762, doc: 'PVP -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_AVH: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_PVP: {sign: excitatory, init: 0.1762, doc: 'PVC -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_AQR: {sign: excitatory, init: 0.1762, doc: 'PVC -> AQR chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_FLP: {sign: excitatory, init: 0.1762, doc: 'PVC -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVC_PVR: {sign: excitatory, init: 0.1762, doc: 'PVC -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_LUA: {sign: excitatory, init: 0.1762, doc: 'PVC -> LUA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_PVD: {sign: excitatory, init: 0.1762, doc: 'PVC -> PVD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PVC_AVL: {sign: excitatory, init: 0.1762, doc: 'PVC -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_PVW: {sign: excitatory, init: 0.1762, doc: 'PVC -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
-  PQR_AVH: {sign: excitatory, init: 0.1762, doc: 'PQR -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
-  PQR_PVP: {sign: excitatory, init: 0.1762, doc: 'PQR -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  PQR_AVA: {sign: excitatory, init: 0.1762, doc: 'PQR -> AVA chemical, per synapse; 2 cell pairs, mean count 24.5'}
-  PQR_AVD: {sign: excitatory, init: 0.1762, doc: 'PQR -> AVD chemical, per synapse; 2 cell pairs, mean count 17.5'}
-  PQR_PVC: {sign: excitatory, init: 0.1762, doc: 'PQR -> PVC chemical, per synapse; 2 cell pairs, mean count 1'}
-  PQR_AVJ: {sign: excitatory, init: 0.1762, doc: 'PQR -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  PQR_PHB: {sign: excitatory, init: 0.1762, doc: 'PQR -> PHB chemical, per synapse; 1 cell pairs, mean count 2'}
-  PQR_LUA: {sign: excitatory, init: 0.1762, doc: 'PQR -> LUA chemical, per synapse; 1 cell pairs, mean count 3'}
-  PQR_PVN: {sign: excitatory, init: 0.1762, doc: 'PQR -> PVN chemical, per synapse; 1 cell pairs, mean count 2'}
-  PQR_AVG: {sign: excitatory, init: 0.1762, doc: 'PQR -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
-  PQR_DA: {sign: excitatory, init: 0.1762, doc: 'PQR -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PQR_DB: {sign: excitatory, init: 0.1762, doc: 'PQR -> DB chemical, per synapse; 1 cell pairs, mean count 2'}
-  PQR_AS: {sign: excitatory, init: 0.1762, doc: 'PQR -> AS chemical, per synapse; 1 cell pairs, mean count 2'}
-  PHB_AVA: {sign: excitatory, init: 0.1762, doc: 'PHB -> AVA chemical, per synapse; 4 cell pairs, mean count 38.5'}
-  PHB_AVD: {sign: excitatory, init: 0.1762, doc: 'PHB -> AVD chemical, per synapse; 4 cell pairs, mean count 4.75'}
-  PHB_PVC: {sign: excitatory, init: 0.1762, doc: 'PHB -> PVC chemical, per synapse; 3 cell pairs, mean count 43.7'}
-  PHB_PVN: {sign: excitatory, init: 0.1762, doc: 'PHB -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  PHB_AVG: {sign: excitatory, init: 0.1762, doc: 'PHB -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
-  PHB_DA: {sign: excitatory, init: 0.1762, doc: 'PHB -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PHB_AS: {sign: excitatory, init: 0.1762, doc: 'PHB -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
-  PHB_VA: {sign: excitatory, init: 0.1762, doc: 'PHB -> VA chemical, per synapse; 2 cell pairs, mean count 3'}
-  PHB_PHB: {sign: excitatory, init: 0.1762, doc: 'PHB -> PHB chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  LUA_AVA: {sign: excitatory, init: 0.1762, doc: 'LUA -> AVA chemical, per synapse; 4 cell pairs, mean count 23.5'}
-  LUA_AVD: {sign: excitatory, init: 0.1762, doc: 'LUA -> AVD chemical, per synapse; 4 cell pairs, mean count 13'}
-  LUA_AVJ: {sign: excitatory, init: 0.1762, doc: 'LUA -> AVJ chemical, per synapse; 3 cell pairs, mean count 3'}
-  LUA_PVR: {sign: excitatory, init: 0.1762, doc: 'LUA -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
-  LUA_PVC: {sign: excitatory, init: 0.1762, doc: 'LUA -> PVC chemical, per synapse; 1 cell pairs, mean count 9'}
-  LUA_PQR: {sign: excitatory, init: 0.1762, doc: 'LUA -> PQR chemical, per synapse; 1 cell pairs, mean count 7'}
-  LUA_PVN: {sign: excitatory, init: 0.1762, doc: 'LUA -> PVN chemical, per synapse; 2 cell pairs, mean count 1'}
-  LUA_PVW: {sign: excitatory, init: 0.1762, doc: 'LUA -> PVW chemical, per synapse; 3 cell pairs, mean count 2'}
-  LUA_PDB: {sign: excitatory, init: 0.1762, doc: 'LUA -> PDB chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVN_AVB: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVB chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PVN_PVP: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVN_AVA: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVA chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  PVN_AVD: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVD chemical, per synapse; 4 cell pairs, mean count 4'}
-  PVN_PVC: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVC chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  PVN_AVJ: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVJ chemical, per synapse; 4 cell pairs, mean count 4'}
-  PVN_PQR: {sign: excitatory, init: 0.1762, doc: 'PVN -> PQR chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  PVN_AVG: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVN_BDU: {sign: excitatory, init: 0.1762, doc: 'PVN -> BDU chemical, per synapse; 3 cell pairs, mean count 2.67'}
-  PVN_PVN: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVN chemical, per synapse; 2 cell pairs, mean count 5'}
-  PVN_DD: {sign: excitatory, init: 0.1762, doc: 'PVN -> DD chemical, per synapse; 2 cell pairs, mean count 3'}
-  PVN_VA: {sign: excitatory, init: 0.1762, doc: 'PVN -> VA chemical, per synapse; 3 cell pairs, mean count 1'}
-  PVN_PVD: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVD chemical, per synapse; 2 cell pairs, mean count 4'}
-  PVN_AVL: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVL chemical, per synapse; 2 cell pairs, mean count 2'}
-  PVN_PVT: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVT chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  PVN_LUA: {sign: excitatory, init: 0.1762, doc: 'PVN -> LUA chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVN_MV: {sign: excitatory, init: 0.1762, doc: 'PVN -> MV chemical, per synapse; 7 cell pairs, mean count 2.43'}
-  PVN_PVW: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVW chemical, per synapse; 4 cell pairs, mean count 4'}
-  PVN_VD: {sign: excitatory, init: 0.1762, doc: 'PVN -> VD chemical, per synapse; 7 cell pairs, mean count 2'}
-  AVG_PVQ: {sign: excitatory, init: 0.1762, doc: 'AVG -> PVQ chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVG_AVB: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
-  AVG_AVA: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVA chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVG_AVF: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVF chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVG_AVD: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVD chemical, per synapse; 2 cell pairs, mean count 2'}
-  AVG_AVE: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVE chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVG_PVC: {sign: excitatory, init: 0.1762, doc: 'AVG -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVG_AVJ: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVJ chemical, per synapse; 2 cell pairs, mean count 5'}
-  AVG_PVN: {sign: excitatory, init: 0.1762, doc: 'AVG -> PVN chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVG_AVG: {sign: excitatory, init: 0.1762, doc: 'AVG -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVG_DA: {sign: excitatory, init: 0.1762, doc: 'AVG -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVG_VA: {sign: excitatory, init: 0.1762, doc: 'AVG -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVG_PHA: {sign: excitatory, init: 0.1762, doc: 'AVG -> PHA chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVG_PVT: {sign: excitatory, init: 0.1762, doc: 'AVG -> PVT chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVG_DVC: {sign: excitatory, init: 0.1762, doc: 'AVG -> DVC chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVG_MV: {sign: excitatory, init: 0.1762, doc: 'AVG -> MV chemical, per synapse; 4 cell pairs, mean count 1.75'}
-  AVG_VC: {sign: excitatory, init: 0.1762, doc: 'AVG -> VC chemical, per synapse; 1 cell pairs, mean count 2'}
-  DA_DB: {sign: excitatory, init: 0.1762, doc: 'DA -> DB chemical, per synapse; 9 cell pairs, mean count 1.33'}
-  DA_DD: {sign: excitatory, init: 0.1762, doc: 'DA -> DD chemical, per synapse; 10 cell pairs, mean count 6'}
-  DA_VD: {sign: excitatory, init: 0.1762, doc: 'DA -> VD chemical, per synapse; 28 cell pairs, mean count 10.3'}
-  DA_DA: {sign: excitatory, init: 0.1762, doc: 'DA -> DA chemical, per synapse; 7 cell pairs, mean count 1.14'}
-  DA_MD: {sign: excitatory, init: 0.1762, doc: 'DA -> MD chemical, per synapse; 9 cell pairs, mean count 38.4'}
-  DB_AS: {sign: excitatory, init: 0.1762, doc: 'DB -> AS chemical, per synapse; 13 cell pairs, mean count 4.15'}
-  DB_VD: {sign: excitatory, init: 0.1762, doc: 'DB -> VD chemical, per synapse; 22 cell pairs, mean count 10.7'}
-  DB_DA: {sign: excitatory, init: 0.1762, doc: 'DB -> DA chemical, per synapse; 14 cell pairs, mean count 4.71'}
-  DB_DD: {sign: excitatory, init: 0.1762, doc: 'DB -> DD chemical, per synapse; 11 cell pairs, mean count 9.45'}
-  DB_MD: {sign: excitatory, init: 0.1762, doc: 'DB -> MD chemical, per synapse; 7 cell pairs, mean count 24.3'}
-  AS_DB: {sign: excitatory, init: 0.1762, doc: 'AS -> DB chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AS_DD: {sign: excitatory, init: 0.1762, doc: 'AS -> DD chemical, per synapse; 8 cell pairs, mean count 2.5'}
-  AS_VD: {sign: excitatory, init: 0.1762, doc: 'AS -> VD chemical, per synapse; 13 cell pairs, mean count 16.9'}
-  AS_MD: {sign: excitatory, init: 0.1762, doc: 'AS -> MD chemical, per synapse; 11 cell pairs, mean count 15.8'}
-  CEPV_RIB: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RIB chemical, per synapse; 1 cell pairs, mean count 3'}
-  CEPV_URX: {sign: unsigned, init: 0.1762, doc: 'CEPV -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPV_RMG: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RMG chemical, per synapse; 1 cell pairs, mean count 2'}
-  CEPV_PVR: {sign: unsigned, init: 0.1762, doc: 'CEPV -> PVR chemical, per synapse; 1 cell pairs, mean count 3'}
-  CEPV_SMDV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  CEPV_RMDV: {sign: unsigned, init: 0.1762, doc: 'CEPV -> RMDV chemical, per synapse; 1 cell pairs, mean count 8'}
-  RIF_AVH: {sign: excitatory, init: 0.1762, doc: 'RIF -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
-  RIF_ALM: {sign: excitatory, init: 0.1762, doc: 'RIF -> ALM chemical, per synapse; 1 cell pairs, mean count 5'}
-  RIF_MD: {sign: excitatory, init: 0.1762, doc: 'RIF -> MD chemical, per synapse; 1 cell pairs, mean count 2'}
-  BDU_HSN: {sign: unsigned, init: 0.1762, doc: 'BDU -> HSN chemical, per synapse; 2 cell pairs, mean count 5.5'}
-  BDU_ADA: {sign: unsigned, init: 0.1762, doc: 'BDU -> ADA chemical, per synapse; 1 cell pairs, mean count 2'}
-  BDU_AVH: {sign: unsigned, init: 0.1762, doc: 'BDU -> AVH chemical, per synapse; 2 cell pairs, mean count 2'}
-  BDU_AVJ: {sign: unsigned, init: 0.1762, doc: 'BDU -> AVJ chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  BDU_RMG: {sign: unsigned, init: 0.1762, doc: 'BDU -> RMG chemical, per synapse; 1 cell pairs, mean count 3'}
-  BDU_SAAD: {sign: unsigned, init: 0.1762, doc: 'BDU -> SAAD chemical, per synapse; 1 cell pairs, mean count 3'}
-  BDU_ALM: {sign: unsigned, init: 0.1762, doc: 'BDU -> ALM chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  BDU_PVN: {sign: unsigned, init: 0.1762, doc: 'BDU -> PVN chemical, per synapse; 4 cell pairs, mean count 5.5'}
-  BDU_RIF: {sign: unsigned, init: 0.1762, doc: 'BDU -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
-  BDU_ADE: {sign: unsigned, init: 0.1762, doc: 'BDU -> ADE chemical, per synapse; 2 cell pairs, mean count 5'}
-  BDU_MD: {sign: unsigned, init: 0.1762, doc: 'BDU -> MD chemical, per synapse; 2 cell pairs, mean count 2'}
-  BDU_URAD: {sign: unsigned, init: 0.1762, doc: 'BDU -> URAD chemical, per synapse; 2 cell pairs, mean count 3'}
-  BDU_CEPV: {sign: unsigned, init: 0.1762, doc: 'BDU -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
-  BDU_AVB: {sign: unsigned, init: 0.1762, doc: 'BDU -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  BDU_AVA: {sign: unsigned, init: 0.1762, doc: 'BDU -> AVA chemical, per synapse; 1 cell pairs, mean count 7'}
-  BDU_PVC: {sign: unsigned, init: 0.1762, doc: 'BDU -> PVC chemical, per synapse; 1 cell pairs, mean count 3'}
-  BDU_SDQ: {sign: unsigned, init: 0.1762, doc: 'BDU -> SDQ chemical, per synapse; 1 cell pairs, mean count 2'}
-  SMDD_SAAV: {sign: unsigned, init: 0.1762, doc: 'SMDD -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDD_URYD: {sign: unsigned, init: 0.1762, doc: 'SMDD -> URYD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVM_AVB: {sign: excitatory, init: 0.1762, doc: 'AVM -> AVB chemical, per synapse; 2 cell pairs, mean count 11'}
-  AVM_AVH: {sign: excitatory, init: 0.1762, doc: 'AVM -> AVH chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVM_AVD: {sign: excitatory, init: 0.1762, doc: 'AVM -> AVD chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVM_PVC: {sign: excitatory, init: 0.1762, doc: 'AVM -> PVC chemical, per synapse; 2 cell pairs, mean count 13.5'}
-  AVM_AVJ: {sign: excitatory, init: 0.1762, doc: 'AVM -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVM_SIBV: {sign: excitatory, init: 0.1762, doc: 'AVM -> SIBV chemical, per synapse; 1 cell pairs, mean count 4'}
-  AVM_RID: {sign: excitatory, init: 0.1762, doc: 'AVM -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVM_ADE: {sign: excitatory, init: 0.1762, doc: 'AVM -> ADE chemical, per synapse; 1 cell pairs, mean count 4'}
-  AVM_PVR: {sign: excitatory, init: 0.1762, doc: 'AVM -> PVR chemical, per synapse; 1 cell pairs, mean count 6'}
-  AVM_PVN: {sign: excitatory, init: 0.1762, doc: 'AVM -> PVN chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  AVM_BDU: {sign: excitatory, init: 0.1762, doc: 'AVM -> BDU chemical, per synapse; 2 cell pairs, mean count 4'}
-  AVM_AVK: {sign: excitatory, init: 0.1762, doc: 'AVM -> AVK chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVM_DA: {sign: excitatory, init: 0.1762, doc: 'AVM -> DA chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVM_VA: {sign: excitatory, init: 0.1762, doc: 'AVM -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVM_VB: {sign: excitatory, init: 0.1762, doc: 'AVM -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVN_CEPD: {sign: excitatory, init: 0.1762, doc: 'PVN -> CEPD chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVN_HSN: {sign: excitatory, init: 0.1762, doc: 'PVN -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVN_URX: {sign: excitatory, init: 0.1762, doc: 'PVN -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVN_AVE: {sign: excitatory, init: 0.1762, doc: 'PVN -> AVE chemical, per synapse; 1 cell pairs, mean count 5'}
-  PVN_ALM: {sign: excitatory, init: 0.1762, doc: 'PVN -> ALM chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVN_PVR: {sign: excitatory, init: 0.1762, doc: 'PVN -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVN_DB: {sign: excitatory, init: 0.1762, doc: 'PVN -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVN_URB: {sign: excitatory, init: 0.1762, doc: 'PVN -> URB chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVN_VC: {sign: excitatory, init: 0.1762, doc: 'PVN -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_RMF: {sign: unsigned, init: 0.1762, doc: 'AVK -> RMF chemical, per synapse; 2 cell pairs, mean count 2'}
-  AVK_AVB: {sign: unsigned, init: 0.1762, doc: 'AVK -> AVB chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVK_RIV: {sign: unsigned, init: 0.1762, doc: 'AVK -> RIV chemical, per synapse; 1 cell pairs, mean count 5'}
-  AVK_RIM: {sign: unsigned, init: 0.1762, doc: 'AVK -> RIM chemical, per synapse; 4 cell pairs, mean count 3.25'}
-  AVK_AVE: {sign: unsigned, init: 0.1762, doc: 'AVK -> AVE chemical, per synapse; 2 cell pairs, mean count 3'}
-  AVK_SIAV: {sign: unsigned, init: 0.1762, doc: 'AVK -> SIAV chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVK_SAAD: {sign: unsigned, init: 0.1762, doc: 'AVK -> SAAD chemical, per synapse; 3 cell pairs, mean count 2'}
-  AVK_DVA: {sign: unsigned, init: 0.1762, doc: 'AVK -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_AVM: {sign: unsigned, init: 0.1762, doc: 'AVK -> AVM chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVK_PDE: {sign: unsigned, init: 0.1762, doc: 'AVK -> PDE chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVK_VB: {sign: unsigned, init: 0.1762, doc: 'AVK -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVK_RMD: {sign: unsigned, init: 0.1762, doc: 'AVK -> RMD chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  AVK_SIBD: {sign: unsigned, init: 0.1762, doc: 'AVK -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVK_MV: {sign: unsigned, init: 0.1762, doc: 'AVK -> MV chemical, per synapse; 7 cell pairs, mean count 2.14'}
-  DA_FLP: {sign: excitatory, init: 0.1762, doc: 'DA -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
-  DA_AS: {sign: excitatory, init: 0.1762, doc: 'DA -> AS chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  VA_AVA: {sign: excitatory, init: 0.1762, doc: 'VA -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VA_MV: {sign: excitatory, init: 0.1762, doc: 'VA -> MV chemical, per synapse; 12 cell pairs, mean count 26.5'}
-  VA_DD: {sign: excitatory, init: 0.1762, doc: 'VA -> DD chemical, per synapse; 19 cell pairs, mean count 11.4'}
-  VA_VA: {sign: excitatory, init: 0.1762, doc: 'VA -> VA chemical, per synapse; 6 cell pairs, mean count 2.33'}
-  VA_VB: {sign: excitatory, init: 0.1762, doc: 'VA -> VB chemical, per synapse; 17 cell pairs, mean count 2.35'}
-  VA_VD: {sign: excitatory, init: 0.1762, doc: 'VA -> VD chemical, per synapse; 24 cell pairs, mean count 5.71'}
-  VB_MV: {sign: excitatory, init: 0.1762, doc: 'VB -> MV chemical, per synapse; 11 cell pairs, mean count 30.7'}
-  VB_DD: {sign: excitatory, init: 0.1762, doc: 'VB -> DD chemical, per synapse; 16 cell pairs, mean count 18.1'}
-  VB_VA: {sign: excitatory, init: 0.1762, doc: 'VB -> VA chemical, per synapse; 19 cell pairs, mean count 3.32'}
-  VB_VD: {sign: excitatory, init: 0.1762, doc: 'VB -> VD chemical, per synapse; 21 cell pairs, mean count 6.71'}
-  PVM_PVC: {sign: unsigned, init: 0.1762, doc: 'PVM -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PVM_DVA: {sign: unsigned, init: 0.1762, doc: 'PVM -> DVA chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVM_PVR: {sign: unsigned, init: 0.1762, doc: 'PVM -> PVR chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVM_AVM: {sign: unsigned, init: 0.1762, doc: 'PVM -> AVM chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVM_AVK: {sign: unsigned, init: 0.1762, doc: 'PVM -> AVK chemical, per synapse; 1 cell pairs, mean count 15'}
-  PVM_PVM: {sign: unsigned, init: 0.1762, doc: 'PVM -> PVM chemical, per synapse; 1 cell pairs, mean count 6'}
-  PVM_PDE: {sign: unsigned, init: 0.1762, doc: 'PVM -> PDE chemical, per synapse; 2 cell pairs, mean count 8.5'}
-  PVM_MV: {sign: unsigned, init: 0.1762, doc: 'PVM -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
-  PDE_DVA: {sign: excitatory, init: 0.1762, doc: 'PDE -> DVA chemical, per synapse; 2 cell pairs, mean count 4'}
-  PDE_PVR: {sign: excitatory, init: 0.1762, doc: 'PDE -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
-  PDE_AVK: {sign: excitatory, init: 0.1762, doc: 'PDE -> AVK chemical, per synapse; 2 cell pairs, mean count 10.5'}
-  PDE_PVM: {sign: excitatory, init: 0.1762, doc: 'PDE -> PVM chemical, per synapse; 2 cell pairs, mean count 2'}
-  PDE_PDE: {sign: excitatory, init: 0.1762, doc: 'PDE -> PDE chemical, per synapse; 1 cell pairs, mean count 4'}
-  PDE_PVC: {sign: excitatory, init: 0.1762, doc: 'PDE -> PVC chemical, per synapse; 2 cell pairs, mean count 1'}
-  PDE_VB: {sign: excitatory, init: 0.1762, doc: 'PDE -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
-  PLM_AVA: {sign: excitatory, init: 0.1762, doc: 'PLM -> AVA chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  PLM_AVD: {sign: excitatory, init: 0.1762, doc: 'PLM -> AVD chemical, per synapse; 3 cell pairs, mean count 6'}
-  PLM_DVA: {sign: excitatory, init: 0.1762, doc: 'PLM -> DVA chemical, per synapse; 2 cell pairs, mean count 14'}
-  PLM_PDE: {sign: excitatory, init: 0.1762, doc: 'PLM -> PDE chemical, per synapse; 4 cell pairs, mean count 15.8'}
-  PLM_VA: {sign: excitatory, init: 0.1762, doc: 'PLM -> VA chemical, per synapse; 1 cell pairs, mean count 6'}
-  VA_AS: {sign: excitatory, init: 0.1762, doc: 'VA -> AS chemical, per synapse; 21 cell pairs, mean count 4.76'}
-  FLP_ADA: {sign: excitatory, init: 0.1762, doc: 'FLP -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
-  FLP_AVE: {sign: excitatory, init: 0.1762, doc: 'FLP -> AVE chemical, per synapse; 2 cell pairs, mean count 14'}
-  FLP_AVJ: {sign: excitatory, init: 0.1762, doc: 'FLP -> AVJ chemical, per synapse; 2 cell pairs, mean count 2'}
-  FLP_VB: {sign: excitatory, init: 0.1762, doc: 'FLP -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_SMBV: {sign: unsigned, init: 0.1762, doc: 'ADE -> SMBV chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADE_RIV: {sign: unsigned, init: 0.1762, doc: 'ADE -> RIV chemical, per synapse; 2 cell pairs, mean count 2'}
-  ADE_RIH: {sign: unsigned, init: 0.1762, doc: 'ADE -> RIH chemical, per synapse; 1 cell pairs, mean count 3'}
-  ADE_AVH: {sign: unsigned, init: 0.1762, doc: 'ADE -> AVH chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADE_SMBD: {sign: unsigned, init: 0.1762, doc: 'ADE -> SMBD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_RMH: {sign: unsigned, init: 0.1762, doc: 'ADE -> RMH chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  ADE_SIAD: {sign: unsigned, init: 0.1762, doc: 'ADE -> SIAD chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADE_SAAD: {sign: unsigned, init: 0.1762, doc: 'ADE -> SAAD chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_ALM: {sign: unsigned, init: 0.1762, doc: 'ADE -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_RIF: {sign: unsigned, init: 0.1762, doc: 'ADE -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_BDU: {sign: unsigned, init: 0.1762, doc: 'ADE -> BDU chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_VB: {sign: unsigned, init: 0.1762, doc: 'ADE -> VB chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADE_AVL: {sign: unsigned, init: 0.1762, doc: 'ADE -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_RME: {sign: unsigned, init: 0.1762, doc: 'ADE -> RME chemical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_SIBD: {sign: unsigned, init: 0.1762, doc: 'ADE -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
-  ADE_MV: {sign: unsigned, init: 0.1762, doc: 'ADE -> MV chemical, per synapse; 1 cell pairs, mean count 4'}
-  DD_DA: {sign: inhibitory, init: -0.1762, doc: 'DD -> DA chemical, per synapse; 3 cell pairs, mean count 2'}
-  DD_MD: {sign: inhibitory, init: -0.1762, doc: 'DD -> MD chemical, per synapse; 6 cell pairs, mean count 40.5'}
-  DD_VD: {sign: inhibitory, init: -0.1762, doc: 'DD -> VD chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VA_DA: {sign: excitatory, init: 0.1762, doc: 'VA -> DA chemical, per synapse; 3 cell pairs, mean count 9'}
-  VB_RMF: {sign: excitatory, init: 0.1762, doc: 'VB -> RMF chemical, per synapse; 1 cell pairs, mean count 10'}
-  VB_AIB: {sign: excitatory, init: 0.1762, doc: 'VB -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
-  VB_ADA: {sign: excitatory, init: 0.1762, doc: 'VB -> ADA chemical, per synapse; 1 cell pairs, mean count 5'}
-  VB_SMBV: {sign: excitatory, init: 0.1762, doc: 'VB -> SMBV chemical, per synapse; 1 cell pairs, mean count 3'}
-  VB_RIM: {sign: excitatory, init: 0.1762, doc: 'VB -> RIM chemical, per synapse; 1 cell pairs, mean count 10'}
-  VB_SAAD: {sign: excitatory, init: 0.1762, doc: 'VB -> SAAD chemical, per synapse; 2 cell pairs, mean count 11.5'}
-  VB_SABD: {sign: excitatory, init: 0.1762, doc: 'VB -> SABD chemical, per synapse; 1 cell pairs, mean count 1'}
-  VB_VB: {sign: excitatory, init: 0.1762, doc: 'VB -> VB chemical, per synapse; 3 cell pairs, mean count 1'}
-  URYD_AIZ: {sign: excitatory, init: 0.1762, doc: 'URYD -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYD_RIB: {sign: excitatory, init: 0.1762, doc: 'URYD -> RIB chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  URYD_AVE: {sign: excitatory, init: 0.1762, doc: 'URYD -> AVE chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  URYD_IL1D: {sign: excitatory, init: 0.1762, doc: 'URYD -> IL1D chemical, per synapse; 2 cell pairs, mean count
+  PVR_RIP: {sign: excitatory, init: 0.0176, doc: 'PVR -> RIP chemical, per synapse; 2 cell pairs, mean count 17.5'}
+  PVR_CEPV: {sign: excitatory, init: 0.0176, doc: 'PVR -> CEPV chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVR_AVB: {sign: excitatory, init: 0.0176, doc: 'PVR -> AVB chemical, per synapse; 2 cell pairs, mean count 17'}
+  PVR_ADA: {sign: excitatory, init: 0.0176, doc: 'PVR -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVR_PVC: {sign: excitatory, init: 0.0176, doc: 'PVR -> PVC chemical, per synapse; 1 cell pairs, mean count 4'}
+  PVR_AVJ: {sign: excitatory, init: 0.0176, doc: 'PVR -> AVJ chemical, per synapse; 2 cell pairs, mean count 8'}
+  PVR_ALM: {sign: excitatory, init: 0.0176, doc: 'PVR -> ALM chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVR_DVA: {sign: excitatory, init: 0.0176, doc: 'PVR -> DVA chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVR_PVR: {sign: excitatory, init: 0.0176, doc: 'PVR -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVR_SDQ: {sign: excitatory, init: 0.0176, doc: 'PVR -> SDQ chemical, per synapse; 1 cell pairs, mean count 5'}
+  PVR_DB: {sign: excitatory, init: 0.0176, doc: 'PVR -> DB chemical, per synapse; 4 cell pairs, mean count 2'}
+  PVR_AVK: {sign: excitatory, init: 0.0176, doc: 'PVR -> AVK chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVR_VB: {sign: excitatory, init: 0.0176, doc: 'PVR -> VB chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PVR_PVM: {sign: excitatory, init: 0.0176, doc: 'PVR -> PVM chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVR_PDE: {sign: excitatory, init: 0.0176, doc: 'PVR -> PDE chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVR_SABD: {sign: excitatory, init: 0.0176, doc: 'PVR -> SABD chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVR_DA: {sign: excitatory, init: 0.0176, doc: 'PVR -> DA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PVR_URAD: {sign: excitatory, init: 0.0176, doc: 'PVR -> URAD chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVR_IL1D: {sign: excitatory, init: 0.0176, doc: 'PVR -> IL1D chemical, per synapse; 1 cell pairs, mean count 5'}
+  PVR_IL1V: {sign: excitatory, init: 0.0176, doc: 'PVR -> IL1V chemical, per synapse; 2 cell pairs, mean count 9'}
+  PVR_MV: {sign: excitatory, init: 0.5285, doc: 'PVR -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  SDQ_ADL: {sign: excitatory, init: 0.0176, doc: 'SDQ -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  SDQ_RMH: {sign: excitatory, init: 0.0176, doc: 'SDQ -> RMH chemical, per synapse; 2 cell pairs, mean count 11'}
+  SDQ_SDQ: {sign: excitatory, init: 0.0176, doc: 'SDQ -> SDQ chemical, per synapse; 1 cell pairs, mean count 4'}
+  SDQ_MV: {sign: excitatory, init: 0.5285, doc: 'SDQ -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMH_AIB: {sign: excitatory, init: 0.0176, doc: 'RMH -> AIB chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMH_RMG: {sign: excitatory, init: 0.0176, doc: 'RMH -> RMG chemical, per synapse; 1 cell pairs, mean count 8'}
+  RMH_RMH: {sign: excitatory, init: 0.0176, doc: 'RMH -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMH_CEPV: {sign: excitatory, init: 0.0176, doc: 'RMH -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMH_SMDD: {sign: excitatory, init: 0.0176, doc: 'RMH -> SMDD chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMH_RME: {sign: excitatory, init: 0.0176, doc: 'RMH -> RME chemical, per synapse; 1 cell pairs, mean count 4'}
+  RMH_MV: {sign: excitatory, init: 0.5285, doc: 'RMH -> MV chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVP_ADA: {sign: excitatory, init: 0.0176, doc: 'PVP -> ADA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_RIR: {sign: excitatory, init: 0.0176, doc: 'PVP -> RIR chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_AVD: {sign: excitatory, init: 0.0176, doc: 'PVP -> AVD chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVP_PVD: {sign: excitatory, init: 0.0176, doc: 'PVP -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_AVH: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_PVP: {sign: excitatory, init: 0.0176, doc: 'PVC -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_AQR: {sign: excitatory, init: 0.0176, doc: 'PVC -> AQR chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_FLP: {sign: excitatory, init: 0.0176, doc: 'PVC -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVC_PVR: {sign: excitatory, init: 0.0176, doc: 'PVC -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_LUA: {sign: excitatory, init: 0.0176, doc: 'PVC -> LUA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_PVD: {sign: excitatory, init: 0.0176, doc: 'PVC -> PVD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PVC_AVL: {sign: excitatory, init: 0.0176, doc: 'PVC -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_PVW: {sign: excitatory, init: 0.0176, doc: 'PVC -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
+  PQR_AVH: {sign: excitatory, init: 0.0176, doc: 'PQR -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
+  PQR_PVP: {sign: excitatory, init: 0.0176, doc: 'PQR -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  PQR_AVA: {sign: excitatory, init: 0.0176, doc: 'PQR -> AVA chemical, per synapse; 2 cell pairs, mean count 24.5'}
+  PQR_AVD: {sign: excitatory, init: 0.0176, doc: 'PQR -> AVD chemical, per synapse; 2 cell pairs, mean count 17.5'}
+  PQR_PVC: {sign: excitatory, init: 0.0176, doc: 'PQR -> PVC chemical, per synapse; 2 cell pairs, mean count 1'}
+  PQR_AVJ: {sign: excitatory, init: 0.0176, doc: 'PQR -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  PQR_PHB: {sign: excitatory, init: 0.0176, doc: 'PQR -> PHB chemical, per synapse; 1 cell pairs, mean count 2'}
+  PQR_LUA: {sign: excitatory, init: 0.0176, doc: 'PQR -> LUA chemical, per synapse; 1 cell pairs, mean count 3'}
+  PQR_PVN: {sign: excitatory, init: 0.0176, doc: 'PQR -> PVN chemical, per synapse; 1 cell pairs, mean count 2'}
+  PQR_AVG: {sign: excitatory, init: 0.0176, doc: 'PQR -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
+  PQR_DA: {sign: excitatory, init: 0.0176, doc: 'PQR -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PQR_DB: {sign: excitatory, init: 0.0176, doc: 'PQR -> DB chemical, per synapse; 1 cell pairs, mean count 2'}
+  PQR_AS: {sign: excitatory, init: 0.0176, doc: 'PQR -> AS chemical, per synapse; 1 cell pairs, mean count 2'}
+  PHB_AVA: {sign: excitatory, init: 0.0176, doc: 'PHB -> AVA chemical, per synapse; 4 cell pairs, mean count 38.5'}
+  PHB_AVD: {sign: excitatory, init: 0.0176, doc: 'PHB -> AVD chemical, per synapse; 4 cell pairs, mean count 4.75'}
+  PHB_PVC: {sign: excitatory, init: 0.0176, doc: 'PHB -> PVC chemical, per synapse; 3 cell pairs, mean count 43.7'}
+  PHB_PVN: {sign: excitatory, init: 0.0176, doc: 'PHB -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  PHB_AVG: {sign: excitatory, init: 0.0176, doc: 'PHB -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
+  PHB_DA: {sign: excitatory, init: 0.0176, doc: 'PHB -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PHB_AS: {sign: excitatory, init: 0.0176, doc: 'PHB -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
+  PHB_VA: {sign: excitatory, init: 0.0176, doc: 'PHB -> VA chemical, per synapse; 2 cell pairs, mean count 3'}
+  PHB_PHB: {sign: excitatory, init: 0.0176, doc: 'PHB -> PHB chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  LUA_AVA: {sign: excitatory, init: 0.0176, doc: 'LUA -> AVA chemical, per synapse; 4 cell pairs, mean count 23.5'}
+  LUA_AVD: {sign: excitatory, init: 0.0176, doc: 'LUA -> AVD chemical, per synapse; 4 cell pairs, mean count 13'}
+  LUA_AVJ: {sign: excitatory, init: 0.0176, doc: 'LUA -> AVJ chemical, per synapse; 3 cell pairs, mean count 3'}
+  LUA_PVR: {sign: excitatory, init: 0.0176, doc: 'LUA -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
+  LUA_PVC: {sign: excitatory, init: 0.0176, doc: 'LUA -> PVC chemical, per synapse; 1 cell pairs, mean count 9'}
+  LUA_PQR: {sign: excitatory, init: 0.0176, doc: 'LUA -> PQR chemical, per synapse; 1 cell pairs, mean count 7'}
+  LUA_PVN: {sign: excitatory, init: 0.0176, doc: 'LUA -> PVN chemical, per synapse; 2 cell pairs, mean count 1'}
+  LUA_PVW: {sign: excitatory, init: 0.0176, doc: 'LUA -> PVW chemical, per synapse; 3 cell pairs, mean count 2'}
+  LUA_PDB: {sign: excitatory, init: 0.0176, doc: 'LUA -> PDB chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVN_AVB: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVB chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PVN_PVP: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVN_AVA: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVA chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  PVN_AVD: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVD chemical, per synapse; 4 cell pairs, mean count 4'}
+  PVN_PVC: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVC chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  PVN_AVJ: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVJ chemical, per synapse; 4 cell pairs, mean count 4'}
+  PVN_PQR: {sign: excitatory, init: 0.0176, doc: 'PVN -> PQR chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  PVN_AVG: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVN_BDU: {sign: excitatory, init: 0.0176, doc: 'PVN -> BDU chemical, per synapse; 3 cell pairs, mean count 2.67'}
+  PVN_PVN: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVN chemical, per synapse; 2 cell pairs, mean count 5'}
+  PVN_DD: {sign: excitatory, init: 0.0176, doc: 'PVN -> DD chemical, per synapse; 2 cell pairs, mean count 3'}
+  PVN_VA: {sign: excitatory, init: 0.0176, doc: 'PVN -> VA chemical, per synapse; 3 cell pairs, mean count 1'}
+  PVN_PVD: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVD chemical, per synapse; 2 cell pairs, mean count 4'}
+  PVN_AVL: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVL chemical, per synapse; 2 cell pairs, mean count 2'}
+  PVN_PVT: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVT chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  PVN_LUA: {sign: excitatory, init: 0.0176, doc: 'PVN -> LUA chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVN_MV: {sign: excitatory, init: 0.5285, doc: 'PVN -> MV chemical, per synapse; 7 cell pairs, mean count 2.43'}
+  PVN_PVW: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVW chemical, per synapse; 4 cell pairs, mean count 4'}
+  PVN_VD: {sign: excitatory, init: 0.0176, doc: 'PVN -> VD chemical, per synapse; 7 cell pairs, mean count 2'}
+  AVG_PVQ: {sign: excitatory, init: 0.0176, doc: 'AVG -> PVQ chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVG_AVB: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
+  AVG_AVA: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVA chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVG_AVF: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVF chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVG_AVD: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVD chemical, per synapse; 2 cell pairs, mean count 2'}
+  AVG_AVE: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVE chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVG_PVC: {sign: excitatory, init: 0.0176, doc: 'AVG -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVG_AVJ: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVJ chemical, per synapse; 2 cell pairs, mean count 5'}
+  AVG_PVN: {sign: excitatory, init: 0.0176, doc: 'AVG -> PVN chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVG_AVG: {sign: excitatory, init: 0.0176, doc: 'AVG -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVG_DA: {sign: excitatory, init: 0.0176, doc: 'AVG -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVG_VA: {sign: excitatory, init: 0.0176, doc: 'AVG -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVG_PHA: {sign: excitatory, init: 0.0176, doc: 'AVG -> PHA chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVG_PVT: {sign: excitatory, init: 0.0176, doc: 'AVG -> PVT chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVG_DVC: {sign: excitatory, init: 0.0176, doc: 'AVG -> DVC chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVG_MV: {sign: excitatory, init: 0.5285, doc: 'AVG -> MV chemical, per synapse; 4 cell pairs, mean count 1.75'}
+  AVG_VC: {sign: excitatory, init: 0.0176, doc: 'AVG -> VC chemical, per synapse; 1 cell pairs, mean count 2'}
+  DA_DB: {sign: excitatory, init: 0.0176, doc: 'DA -> DB chemical, per synapse; 9 cell pairs, mean count 1.33'}
+  DA_DD: {sign: excitatory, init: 0.0176, doc: 'DA -> DD chemical, per synapse; 10 cell pairs, mean count 6'}
+  DA_VD: {sign: excitatory, init: 0.0176, doc: 'DA -> VD chemical, per synapse; 28 cell pairs, mean count 10.3'}
+  DA_DA: {sign: excitatory, init: 0.0176, doc: 'DA -> DA chemical, per synapse; 7 cell pairs, mean count 1.14'}
+  DA_MD: {sign: excitatory, init: 0.5285, doc: 'DA -> MD chemical, per synapse; 9 cell pairs, mean count 38.4'}
+  DB_AS: {sign: excitatory, init: 0.0176, doc: 'DB -> AS chemical, per synapse; 13 cell pairs, mean count 4.15'}
+  DB_VD: {sign: excitatory, init: 0.0176, doc: 'DB -> VD chemical, per synapse; 22 cell pairs, mean count 10.7'}
+  DB_DA: {sign: excitatory, init: 0.0176, doc: 'DB -> DA chemical, per synapse; 14 cell pairs, mean count 4.71'}
+  DB_DD: {sign: excitatory, init: 0.0176, doc: 'DB -> DD chemical, per synapse; 11 cell pairs, mean count 9.45'}
+  DB_MD: {sign: excitatory, init: 0.5285, doc: 'DB -> MD chemical, per synapse; 7 cell pairs, mean count 24.3'}
+  AS_DB: {sign: excitatory, init: 0.0176, doc: 'AS -> DB chemical, per synapse; 5 cell pairs, mean count 1.6'}
+  AS_DD: {sign: excitatory, init: 0.0176, doc: 'AS -> DD chemical, per synapse; 8 cell pairs, mean count 2.5'}
+  AS_VD: {sign: excitatory, init: 0.0176, doc: 'AS -> VD chemical, per synapse; 13 cell pairs, mean count 16.9'}
+  AS_MD: {sign: excitatory, init: 0.5285, doc: 'AS -> MD chemical, per synapse; 11 cell pairs, mean count 15.8'}
+  CEPV_RIB: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RIB chemical, per synapse; 1 cell pairs, mean count 3'}
+  CEPV_URX: {sign: unsigned, init: 0.0176, doc: 'CEPV -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPV_RMG: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RMG chemical, per synapse; 1 cell pairs, mean count 2'}
+  CEPV_PVR: {sign: unsigned, init: 0.0176, doc: 'CEPV -> PVR chemical, per synapse; 1 cell pairs, mean count 3'}
+  CEPV_SMDV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  CEPV_RMDV: {sign: unsigned, init: 0.0176, doc: 'CEPV -> RMDV chemical, per synapse; 1 cell pairs, mean count 8'}
+  RIF_AVH: {sign: excitatory, init: 0.0176, doc: 'RIF -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
+  RIF_ALM: {sign: excitatory, init: 0.0176, doc: 'RIF -> ALM chemical, per synapse; 1 cell pairs, mean count 5'}
+  RIF_MD: {sign: excitatory, init: 0.5285, doc: 'RIF -> MD chemical, per synapse; 1 cell pairs, mean count 2'}
+  BDU_HSN: {sign: unsigned, init: 0.0176, doc: 'BDU -> HSN chemical, per synapse; 2 cell pairs, mean count 5.5'}
+  BDU_ADA: {sign: unsigned, init: 0.0176, doc: 'BDU -> ADA chemical, per synapse; 1 cell pairs, mean count 2'}
+  BDU_AVH: {sign: unsigned, init: 0.0176, doc: 'BDU -> AVH chemical, per synapse; 2 cell pairs, mean count 2'}
+  BDU_AVJ: {sign: unsigned, init: 0.0176, doc: 'BDU -> AVJ chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  BDU_RMG: {sign: unsigned, init: 0.0176, doc: 'BDU -> RMG chemical, per synapse; 1 cell pairs, mean count 3'}
+  BDU_SAAD: {sign: unsigned, init: 0.0176, doc: 'BDU -> SAAD chemical, per synapse; 1 cell pairs, mean count 3'}
+  BDU_ALM: {sign: unsigned, init: 0.0176, doc: 'BDU -> ALM chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  BDU_PVN: {sign: unsigned, init: 0.0176, doc: 'BDU -> PVN chemical, per synapse; 4 cell pairs, mean count 5.5'}
+  BDU_RIF: {sign: unsigned, init: 0.0176, doc: 'BDU -> RIF chemical, per synapse; 1 cell pairs, mean count 2'}
+  BDU_ADE: {sign: unsigned, init: 0.0176, doc: 'BDU -> ADE chemical, per synapse; 2 cell pairs, mean count 5'}
+  BDU_MD: {sign: unsigned, init: 0.5285, doc: 'BDU -> MD chemical, per synapse; 2 cell pairs, mean count 2'}
+  BDU_URAD: {sign: unsigned, init: 0.0176, doc: 'BDU -> URAD chemical, per synapse; 2 cell pairs, mean count 3'}
+  BDU_CEPV: {sign: unsigned, init: 0.0176, doc: 'BDU -> CEPV chemical, per synapse; 1 cell pairs, mean count 1'}
+  BDU_AVB: {sign: unsigned, init: 0.0176, doc: 'BDU -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  BDU_AVA: {sign: unsigned, init: 0.0176, doc: 'BDU -> AVA chemical, per synapse; 1 cell pairs, mean count 7'}
+  BDU_PVC: {sign: unsigned, init: 0.0176, doc: 'BDU -> PVC chemical, per synapse; 1 cell pairs, mean count 3'}
+  BDU_SDQ: {sign: unsigned, init: 0.0176, doc: 'BDU -> SDQ chemical, per synapse; 1 cell pairs, mean count 2'}
+  SMDD_SAAV: {sign: unsigned, init: 0.0176, doc: 'SMDD -> SAAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDD_URYD: {sign: unsigned, init: 0.0176, doc: 'SMDD -> URYD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVM_AVB: {sign: excitatory, init: 0.0176, doc: 'AVM -> AVB chemical, per synapse; 2 cell pairs, mean count 11'}
+  AVM_AVH: {sign: excitatory, init: 0.0176, doc: 'AVM -> AVH chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVM_AVD: {sign: excitatory, init: 0.0176, doc: 'AVM -> AVD chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVM_PVC: {sign: excitatory, init: 0.0176, doc: 'AVM -> PVC chemical, per synapse; 2 cell pairs, mean count 13.5'}
+  AVM_AVJ: {sign: excitatory, init: 0.0176, doc: 'AVM -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVM_SIBV: {sign: excitatory, init: 0.0176, doc: 'AVM -> SIBV chemical, per synapse; 1 cell pairs, mean count 4'}
+  AVM_RID: {sign: excitatory, init: 0.0176, doc: 'AVM -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVM_ADE: {sign: excitatory, init: 0.0176, doc: 'AVM -> ADE chemical, per synapse; 1 cell pairs, mean count 4'}
+  AVM_PVR: {sign: excitatory, init: 0.0176, doc: 'AVM -> PVR chemical, per synapse; 1 cell pairs, mean count 6'}
+  AVM_PVN: {sign: excitatory, init: 0.0176, doc: 'AVM -> PVN chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  AVM_BDU: {sign: excitatory, init: 0.0176, doc: 'AVM -> BDU chemical, per synapse; 2 cell pairs, mean count 4'}
+  AVM_AVK: {sign: excitatory, init: 0.0176, doc: 'AVM -> AVK chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVM_DA: {sign: excitatory, init: 0.0176, doc: 'AVM -> DA chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVM_VA: {sign: excitatory, init: 0.0176, doc: 'AVM -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVM_VB: {sign: excitatory, init: 0.0176, doc: 'AVM -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVN_CEPD: {sign: excitatory, init: 0.0176, doc: 'PVN -> CEPD chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVN_HSN: {sign: excitatory, init: 0.0176, doc: 'PVN -> HSN chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVN_URX: {sign: excitatory, init: 0.0176, doc: 'PVN -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVN_AVE: {sign: excitatory, init: 0.0176, doc: 'PVN -> AVE chemical, per synapse; 1 cell pairs, mean count 5'}
+  PVN_ALM: {sign: excitatory, init: 0.0176, doc: 'PVN -> ALM chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVN_PVR: {sign: excitatory, init: 0.0176, doc: 'PVN -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVN_DB: {sign: excitatory, init: 0.0176, doc: 'PVN -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVN_URB: {sign: excitatory, init: 0.0176, doc: 'PVN -> URB chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVN_VC: {sign: excitatory, init: 0.0176, doc: 'PVN -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_RMF: {sign: unsigned, init: 0.0176, doc: 'AVK -> RMF chemical, per synapse; 2 cell pairs, mean count 2'}
+  AVK_AVB: {sign: unsigned, init: 0.0176, doc: 'AVK -> AVB chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVK_RIV: {sign: unsigned, init: 0.0176, doc: 'AVK -> RIV chemical, per synapse; 1 cell pairs, mean count 5'}
+  AVK_RIM: {sign: unsigned, init: 0.0176, doc: 'AVK -> RIM chemical, per synapse; 4 cell pairs, mean count 3.25'}
+  AVK_AVE: {sign: unsigned, init: 0.0176, doc: 'AVK -> AVE chemical, per synapse; 2 cell pairs, mean count 3'}
+  AVK_SIAV: {sign: unsigned, init: 0.0176, doc: 'AVK -> SIAV chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVK_SAAD: {sign: unsigned, init: 0.0176, doc: 'AVK -> SAAD chemical, per synapse; 3 cell pairs, mean count 2'}
+  AVK_DVA: {sign: unsigned, init: 0.0176, doc: 'AVK -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_AVM: {sign: unsigned, init: 0.0176, doc: 'AVK -> AVM chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVK_PDE: {sign: unsigned, init: 0.0176, doc: 'AVK -> PDE chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVK_VB: {sign: unsigned, init: 0.0176, doc: 'AVK -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVK_RMD: {sign: unsigned, init: 0.0176, doc: 'AVK -> RMD chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  AVK_SIBD: {sign: unsigned, init: 0.0176, doc: 'AVK -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVK_MV: {sign: unsigned, init: 0.5285, doc: 'AVK -> MV chemical, per synapse; 7 cell pairs, mean count 2.14'}
+  DA_FLP: {sign: excitatory, init: 0.0176, doc: 'DA -> FLP chemical, per synapse; 1 cell pairs, mean count 2'}
+  DA_AS: {sign: excitatory, init: 0.0176, doc: 'DA -> AS chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  VA_AVA: {sign: excitatory, init: 0.0176, doc: 'VA -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  VA_MV: {sign: excitatory, init: 0.5285, doc: 'VA -> MV chemical, per synapse; 12 cell pairs, mean count 26.5'}
+  VA_DD: {sign: excitatory, init: 0.0176, doc: 'VA -> DD chemical, per synapse; 19 cell pairs, mean count 11.4'}
+  VA_VA: {sign: excitatory, init: 0.0176, doc: 'VA -> VA chemical, per synapse; 6 cell pairs, mean count 2.33'}
+  VA_VB: {sign: excitatory, init: 0.0176, doc: 'VA -> VB chemical, per synapse; 17 cell pairs, mean count 2.35'}
+  VA_VD: {sign: excitatory, init: 0.0176, doc: 'VA -> VD chemical, per synapse; 24 cell pairs, mean count 5.71'}
+  VB_MV: {sign: excitatory, init: 0.5285, doc: 'VB -> MV chemical, per synapse; 11 cell pairs, mean count 30.7'}
+  VB_DD: {sign: excitatory, init: 0.0176, doc: 'VB -> DD chemical, per synapse; 16 cell pairs, mean count 18.1'}
+  VB_VA: {sign: excitatory, init: 0.0176, doc: 'VB -> VA chemical, per synapse; 19 cell pairs, mean count 3.32'}
+  VB_VD: {sign: excitatory, init: 0.0176, doc: 'VB -> VD chemical, per synapse; 21 cell pairs, mean count 6.71'}
+  PVM_PVC: {sign: unsigned, init: 0.0176, doc: 'PVM -> PVC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PVM_DVA: {sign: unsigned, init: 0.0176, doc: 'PVM -> DVA chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVM_PVR: {sign: unsigned, init: 0.0176, doc: 'PVM -> PVR chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVM_AVM: {sign: unsigned, init: 0.0176, doc: 'PVM -> AVM chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVM_AVK: {sign: unsigned, init: 0.0176, doc: 'PVM -> AVK chemical, per synapse; 1 cell pairs, mean count 15'}
+  PVM_PVM: {sign: unsigned, init: 0.0176, doc: 'PVM -> PVM chemical, per synapse; 1 cell pairs, mean count 6'}
+  PVM_PDE: {sign: unsigned, init: 0.0176, doc: 'PVM -> PDE chemical, per synapse; 2 cell pairs, mean count 8.5'}
+  PVM_MV: {sign: unsigned, init: 0.5285, doc: 'PVM -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
+  PDE_DVA: {sign: excitatory, init: 0.0176, doc: 'PDE -> DVA chemical, per synapse; 2 cell pairs, mean count 4'}
+  PDE_PVR: {sign: excitatory, init: 0.0176, doc: 'PDE -> PVR chemical, per synapse; 1 cell pairs, mean count 2'}
+  PDE_AVK: {sign: excitatory, init: 0.0176, doc: 'PDE -> AVK chemical, per synapse; 2 cell pairs, mean count 10.5'}
+  PDE_PVM: {sign: excitatory, init: 0.0176, doc: 'PDE -> PVM chemical, per synapse; 2 cell pairs, mean count 2'}
+  PDE_PDE: {sign: excitatory, init: 0.0176, doc: 'PDE -> PDE chemical, per synapse; 1 cell pairs, mean count 4'}
+  PDE_PVC: {sign: excitatory, init: 0.0176, doc: 'PDE -> PVC chemical, per synapse; 2 cell pairs, mean count 1'}
+  PDE_VB: {sign: excitatory, init: 0.0176, doc: 'PDE -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
+  PLM_AVA: {sign: excitatory, init: 0.0176, doc: 'PLM -> AVA chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  PLM_AVD: {sign: excitatory, init: 0.0176, doc: 'PLM -> AVD chemical, per synapse; 3 cell pairs, mean count 6'}
+  PLM_DVA: {sign: excitatory, init: 0.0176, doc: 'PLM -> DVA chemical, per synapse; 2 cell pairs, mean count 14'}
+  PLM_PDE: {sign: excitatory, init: 0.0176, doc: 'PLM -> PDE chemical, per synapse; 4 cell pairs, mean count 15.8'}
+  PLM_VA: {sign: excitatory, init: 0.0176, doc: 'PLM -> VA chemical, per synapse; 1 cell pairs, mean count 6'}
+  VA_AS: {sign: excitatory, init: 0.0176, doc: 'VA -> AS chemical, per synapse; 21 cell pairs, mean count 4.76'}
+  FLP_ADA: {sign: excitatory, init: 0.0176, doc: 'FLP -> ADA chemical, per synapse; 2 cell pairs, mean count 1'}
+  FLP_AVE: {sign: excitatory, init: 0.0176, doc: 'FLP -> AVE chemical, per synapse; 2 cell pairs, mean count 14'}
+  FLP_AVJ: {sign: excitatory, init: 0.0176, doc: 'FLP -> AVJ chemical, per synapse; 2 cell pairs, mean count 2'}
+  FLP_VB: {sign: excitatory, init: 0.0176, doc: 'FLP -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_SMBV: {sign: unsigned, init: 0.0176, doc: 'ADE -> SMBV chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADE_RIV: {sign: unsigned, init: 0.0176, doc: 'ADE -> RIV chemical, per synapse; 2 cell pairs, mean count 2'}
+  ADE_RIH: {sign: unsigned, init: 0.0176, doc: 'ADE -> RIH chemical, per synapse; 1 cell pairs, mean count 3'}
+  ADE_AVH: {sign: unsigned, init: 0.0176, doc: 'ADE -> AVH chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADE_SMBD: {sign: unsigned, init: 0.0176, doc: 'ADE -> SMBD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_RMH: {sign: unsigned, init: 0.0176, doc: 'ADE -> RMH chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  ADE_SIAD: {sign: unsigned, init: 0.0176, doc: 'ADE -> SIAD chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADE_SAAD: {sign: unsigned, init: 0.0176, doc: 'ADE -> SAAD chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_ALM: {sign: unsigned, init: 0.0176, doc: 'ADE -> ALM chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_RIF: {sign: unsigned, init: 0.0176, doc: 'ADE -> RIF chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_BDU: {sign: unsigned, init: 0.0176, doc: 'ADE -> BDU chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_VB: {sign: unsigned, init: 0.0176, doc: 'ADE -> VB chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADE_AVL: {sign: unsigned, init: 0.0176, doc: 'ADE -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_RME: {sign: unsigned, init: 0.0176, doc: 'ADE -> RME chemical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_SIBD: {sign: unsigned, init: 0.0176, doc: 'ADE -> SIBD chemical, per synapse; 1 cell pairs, mean count 2'}
+  ADE_MV: {sign: unsigned, init: 0.5285, doc: 'ADE -> MV chemical, per synapse; 1 cell pairs, mean count 4'}
+  DD_DA: {sign: inhibitory, init: -0.0176, doc: 'DD -> DA chemical, per synapse; 3 cell pairs, mean count 2'}
+  DD_MD: {sign: inhibitory, init: -0.5285, doc: 'DD -> MD chemical, per synapse; 6 cell pairs, mean count 40.5'}
+  DD_VD: {sign: inhibitory, init: -0.0176, doc: 'DD -> VD chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  VA_DA: {sign: excitatory, init: 0.0176, doc: 'VA -> DA chemical, per synapse; 3 cell pairs, mean count 9'}
+  VB_RMF: {sign: excitatory, init: 0.0176, doc: 'VB -> RMF chemical, per synapse; 1 cell pairs, mean count 10'}
+  VB_AIB: {sign: excitatory, init: 0.0176, doc: 'VB -> AIB chemical, per synapse; 1 cell pairs, mean count 2'}
+  VB_ADA: {sign: excitatory, init: 0.0176, doc: 'VB -> ADA chemical, per synapse; 1 cell pairs, mean count 5'}
+  VB_SMBV: {sign: excitatory, init: 0.0176, doc: 'VB -> SMBV chemical, per synapse; 1 cell pairs, mean count 3'}
+  VB_RIM: {sign: excitatory, init: 0.0176, doc: 'VB -> RIM chemical, per synapse; 1 cell pairs, mean count 10'}
+  VB_SAAD: {sign: excitatory, init: 0.0176, doc: 'VB -> SAAD chemical, per synapse; 2 cell pairs, mean count 11.5'}
+  VB_SABD: {sign: excitatory, init: 0.0176, doc: 'VB -> SABD chemical, per synapse; 1 cell pairs, mean count 1'}
+  VB_VB: {sign: excitatory, init: 0.0176, doc: 'VB -> VB chemical, per synapse; 3 cell pairs, mean count 1'}
+  URYD_AIZ: {sign: excitatory, init: 0.0176, doc: 'URYD -> AIZ chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYD_RIB: {sign: excitatory, init: 0.0176, doc: 'URYD -> RIB chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  URYD_AVE: {sign: excitatory, init: 0.0176, doc: 'URYD -> AVE chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  URYD_IL1D: {sign: excitatory, init: 0.0176, doc: 'URYD -> IL1D chemical, per synapse; 2 cell pairs, mean count
       4'}
-  URYD_RMDD: {sign: excitatory, init: 0.1762, doc: 'URYD -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  URYD_RMDD: {sign: excitatory, init: 0.0176, doc: 'URYD -> RMDD chemical, per synapse; 2 cell pairs, mean count
       12'}
-  URYD_SMDD: {sign: excitatory, init: 0.1762, doc: 'URYD -> SMDD chemical, per synapse; 3 cell pairs, mean count
+  URYD_SMDD: {sign: excitatory, init: 0.0176, doc: 'URYD -> SMDD chemical, per synapse; 3 cell pairs, mean count
       5.33'}
-  URYD_RMDV: {sign: excitatory, init: 0.1762, doc: 'URYD -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  URYD_RMDV: {sign: excitatory, init: 0.0176, doc: 'URYD -> RMDV chemical, per synapse; 2 cell pairs, mean count
       15'}
-  URYD_OLL: {sign: excitatory, init: 0.1762, doc: 'URYD -> OLL chemical, per synapse; 1 cell pairs, mean count 3'}
-  URYD_OLQD: {sign: excitatory, init: 0.1762, doc: 'URYD -> OLQD chemical, per synapse; 2 cell pairs, mean count
+  URYD_OLL: {sign: excitatory, init: 0.0176, doc: 'URYD -> OLL chemical, per synapse; 1 cell pairs, mean count 3'}
+  URYD_OLQD: {sign: excitatory, init: 0.0176, doc: 'URYD -> OLQD chemical, per synapse; 2 cell pairs, mean count
       1.5'}
-  RIM_ADA: {sign: unsigned, init: 0.1762, doc: 'RIM -> ADA chemical, per synapse; 1 cell pairs, mean count 9'}
-  RIM_AVJ: {sign: unsigned, init: 0.1762, doc: 'RIM -> AVJ chemical, per synapse; 1 cell pairs, mean count 4'}
-  RIM_RIS: {sign: unsigned, init: 0.1762, doc: 'RIM -> RIS chemical, per synapse; 1 cell pairs, mean count 2'}
-  SABD_SAAD: {sign: excitatory, init: 0.1762, doc: 'SABD -> SAAD chemical, per synapse; 2 cell pairs, mean count
+  RIM_ADA: {sign: unsigned, init: 0.0176, doc: 'RIM -> ADA chemical, per synapse; 1 cell pairs, mean count 9'}
+  RIM_AVJ: {sign: unsigned, init: 0.0176, doc: 'RIM -> AVJ chemical, per synapse; 1 cell pairs, mean count 4'}
+  RIM_RIS: {sign: unsigned, init: 0.0176, doc: 'RIM -> RIS chemical, per synapse; 1 cell pairs, mean count 2'}
+  SABD_SAAD: {sign: excitatory, init: 0.0176, doc: 'SABD -> SAAD chemical, per synapse; 2 cell pairs, mean count
       4'}
-  SABD_MD: {sign: excitatory, init: 0.1762, doc: 'SABD -> MD chemical, per synapse; 8 cell pairs, mean count 41.2'}
-  VA_PVC: {sign: excitatory, init: 0.1762, doc: 'VA -> PVC chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  VA_DB: {sign: excitatory, init: 0.1762, doc: 'VA -> DB chemical, per synapse; 1 cell pairs, mean count 10'}
-  VA_PHC: {sign: excitatory, init: 0.1762, doc: 'VA -> PHC chemical, per synapse; 1 cell pairs, mean count 1'}
-  VA_LUA: {sign: excitatory, init: 0.1762, doc: 'VA -> LUA chemical, per synapse; 1 cell pairs, mean count 2'}
-  VB_PVC: {sign: excitatory, init: 0.1762, doc: 'VB -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  VB_PVW: {sign: excitatory, init: 0.1762, doc: 'VB -> PVW chemical, per synapse; 2 cell pairs, mean count 1'}
-  PVD_AVA: {sign: excitatory, init: 0.1762, doc: 'PVD -> AVA chemical, per synapse; 4 cell pairs, mean count 20.2'}
-  PVD_AVF: {sign: excitatory, init: 0.1762, doc: 'PVD -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVD_AVD: {sign: excitatory, init: 0.1762, doc: 'PVD -> AVD chemical, per synapse; 3 cell pairs, mean count 1'}
-  PVD_PVC: {sign: excitatory, init: 0.1762, doc: 'PVD -> PVC chemical, per synapse; 4 cell pairs, mean count 26.8'}
-  PVD_PVP: {sign: excitatory, init: 0.1762, doc: 'PVD -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVD_AVG: {sign: excitatory, init: 0.1762, doc: 'PVD -> AVG chemical, per synapse; 1 cell pairs, mean count 8'}
-  PVD_PVD: {sign: excitatory, init: 0.1762, doc: 'PVD -> PVD chemical, per synapse; 2 cell pairs, mean count 6'}
-  PVD_DD: {sign: excitatory, init: 0.1762, doc: 'PVD -> DD chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVD_VD: {sign: excitatory, init: 0.1762, doc: 'PVD -> VD chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVD_DVA: {sign: excitatory, init: 0.1762, doc: 'PVD -> DVA chemical, per synapse; 1 cell pairs, mean count 5'}
-  PVD_PVR: {sign: excitatory, init: 0.1762, doc: 'PVD -> PVR chemical, per synapse; 1 cell pairs, mean count 4'}
-  PVD_VA: {sign: excitatory, init: 0.1762, doc: 'PVD -> VA chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  PVD_VB: {sign: excitatory, init: 0.1762, doc: 'PVD -> VB chemical, per synapse; 2 cell pairs, mean count 3'}
-  VD_MV: {sign: inhibitory, init: -0.1762, doc: 'VD -> MV chemical, per synapse; 13 cell pairs, mean count 27.8'}
-  VD_VA: {sign: inhibitory, init: -0.1762, doc: 'VD -> VA chemical, per synapse; 16 cell pairs, mean count 4.38'}
-  VD_VB: {sign: inhibitory, init: -0.1762, doc: 'VD -> VB chemical, per synapse; 15 cell pairs, mean count 1.87'}
-  VB_DVA: {sign: excitatory, init: 0.1762, doc: 'VB -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  VB_PVN: {sign: excitatory, init: 0.1762, doc: 'VB -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  OLL_URYD: {sign: excitatory, init: 0.1762, doc: 'OLL -> URYD chemical, per synapse; 1 cell pairs, mean count 2'}
-  OLL_URYV: {sign: excitatory, init: 0.1762, doc: 'OLL -> URYV chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1_IL2: {sign: excitatory, init: 0.1762, doc: 'IL1 -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1_AVE: {sign: excitatory, init: 0.1762, doc: 'IL1 -> AVE chemical, per synapse; 3 cell pairs, mean count 4'}
-  IL1_RMG: {sign: excitatory, init: 0.1762, doc: 'IL1 -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1_RMDD: {sign: excitatory, init: 0.1762, doc: 'IL1 -> RMDD chemical, per synapse; 3 cell pairs, mean count 13.3'}
-  IL1_RMD: {sign: excitatory, init: 0.1762, doc: 'IL1 -> RMD chemical, per synapse; 3 cell pairs, mean count 8'}
-  IL1_RMDV: {sign: excitatory, init: 0.1762, doc: 'IL1 -> RMDV chemical, per synapse; 4 cell pairs, mean count 13'}
-  IL1_ADE: {sign: excitatory, init: 0.1762, doc: 'IL1 -> ADE chemical, per synapse; 1 cell pairs, mean count 3'}
-  IL1_OLL: {sign: excitatory, init: 0.1762, doc: 'IL1 -> OLL chemical, per synapse; 2 cell pairs, mean count 1'}
-  IL1_URB: {sign: excitatory, init: 0.1762, doc: 'IL1 -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1_RME: {sign: excitatory, init: 0.1762, doc: 'IL1 -> RME chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  IL1_MD: {sign: excitatory, init: 0.1762, doc: 'IL1 -> MD chemical, per synapse; 6 cell pairs, mean count 11.7'}
-  IL1_MV: {sign: excitatory, init: 0.1762, doc: 'IL1 -> MV chemical, per synapse; 4 cell pairs, mean count 12.2'}
-  IL1_URAV: {sign: excitatory, init: 0.1762, doc: 'IL1 -> URAV chemical, per synapse; 1 cell pairs, mean count 4'}
-  URB_RMDD: {sign: excitatory, init: 0.1762, doc: 'URB -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URB_PVR: {sign: excitatory, init: 0.1762, doc: 'URB -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  URB_RMH: {sign: excitatory, init: 0.1762, doc: 'URB -> RMH chemical, per synapse; 1 cell pairs, mean count 5'}
-  URB_URYD: {sign: excitatory, init: 0.1762, doc: 'URB -> URYD chemical, per synapse; 1 cell pairs, mean count 1'}
-  URB_URB: {sign: excitatory, init: 0.1762, doc: 'URB -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVL_HSN: {sign: inhibitory, init: -0.1762, doc: 'AVL -> HSN chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVL_PVP: {sign: inhibitory, init: -0.1762, doc: 'AVL -> PVP chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVL_AVE: {sign: inhibitory, init: -0.1762, doc: 'AVL -> AVE chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVL_RIS: {sign: inhibitory, init: -0.1762, doc: 'AVL -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVL_DD: {sign: inhibitory, init: -0.1762, doc: 'AVL -> DD chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AVL_RIM: {sign: inhibitory, init: -0.1762, doc: 'AVL -> RIM chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVL_SABD: {sign: inhibitory, init: -0.1762, doc: 'AVL -> SABD chemical, per synapse; 1 cell pairs, mean count
+  SABD_MD: {sign: excitatory, init: 0.5285, doc: 'SABD -> MD chemical, per synapse; 8 cell pairs, mean count 41.2'}
+  VA_PVC: {sign: excitatory, init: 0.0176, doc: 'VA -> PVC chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  VA_DB: {sign: excitatory, init: 0.0176, doc: 'VA -> DB chemical, per synapse; 1 cell pairs, mean count 10'}
+  VA_PHC: {sign: excitatory, init: 0.0176, doc: 'VA -> PHC chemical, per synapse; 1 cell pairs, mean count 1'}
+  VA_LUA: {sign: excitatory, init: 0.0176, doc: 'VA -> LUA chemical, per synapse; 1 cell pairs, mean count 2'}
+  VB_PVC: {sign: excitatory, init: 0.0176, doc: 'VB -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  VB_PVW: {sign: excitatory, init: 0.0176, doc: 'VB -> PVW chemical, per synapse; 2 cell pairs, mean count 1'}
+  PVD_AVA: {sign: excitatory, init: 0.0176, doc: 'PVD -> AVA chemical, per synapse; 4 cell pairs, mean count 20.2'}
+  PVD_AVF: {sign: excitatory, init: 0.0176, doc: 'PVD -> AVF chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVD_AVD: {sign: excitatory, init: 0.0176, doc: 'PVD -> AVD chemical, per synapse; 3 cell pairs, mean count 1'}
+  PVD_PVC: {sign: excitatory, init: 0.0176, doc: 'PVD -> PVC chemical, per synapse; 4 cell pairs, mean count 26.8'}
+  PVD_PVP: {sign: excitatory, init: 0.0176, doc: 'PVD -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVD_AVG: {sign: excitatory, init: 0.0176, doc: 'PVD -> AVG chemical, per synapse; 1 cell pairs, mean count 8'}
+  PVD_PVD: {sign: excitatory, init: 0.0176, doc: 'PVD -> PVD chemical, per synapse; 2 cell pairs, mean count 6'}
+  PVD_DD: {sign: excitatory, init: 0.0176, doc: 'PVD -> DD chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVD_VD: {sign: excitatory, init: 0.0176, doc: 'PVD -> VD chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVD_DVA: {sign: excitatory, init: 0.0176, doc: 'PVD -> DVA chemical, per synapse; 1 cell pairs, mean count 5'}
+  PVD_PVR: {sign: excitatory, init: 0.0176, doc: 'PVD -> PVR chemical, per synapse; 1 cell pairs, mean count 4'}
+  PVD_VA: {sign: excitatory, init: 0.0176, doc: 'PVD -> VA chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  PVD_VB: {sign: excitatory, init: 0.0176, doc: 'PVD -> VB chemical, per synapse; 2 cell pairs, mean count 3'}
+  VD_MV: {sign: inhibitory, init: -0.5285, doc: 'VD -> MV chemical, per synapse; 13 cell pairs, mean count 27.8'}
+  VD_VA: {sign: inhibitory, init: -0.0176, doc: 'VD -> VA chemical, per synapse; 16 cell pairs, mean count 4.38'}
+  VD_VB: {sign: inhibitory, init: -0.0176, doc: 'VD -> VB chemical, per synapse; 15 cell pairs, mean count 1.87'}
+  VB_DVA: {sign: excitatory, init: 0.0176, doc: 'VB -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  VB_PVN: {sign: excitatory, init: 0.0176, doc: 'VB -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  OLL_URYD: {sign: excitatory, init: 0.0176, doc: 'OLL -> URYD chemical, per synapse; 1 cell pairs, mean count 2'}
+  OLL_URYV: {sign: excitatory, init: 0.0176, doc: 'OLL -> URYV chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1_IL2: {sign: excitatory, init: 0.0176, doc: 'IL1 -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1_AVE: {sign: excitatory, init: 0.0176, doc: 'IL1 -> AVE chemical, per synapse; 3 cell pairs, mean count 4'}
+  IL1_RMG: {sign: excitatory, init: 0.0176, doc: 'IL1 -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1_RMDD: {sign: excitatory, init: 0.0176, doc: 'IL1 -> RMDD chemical, per synapse; 3 cell pairs, mean count 13.3'}
+  IL1_RMD: {sign: excitatory, init: 0.0176, doc: 'IL1 -> RMD chemical, per synapse; 3 cell pairs, mean count 8'}
+  IL1_RMDV: {sign: excitatory, init: 0.0176, doc: 'IL1 -> RMDV chemical, per synapse; 4 cell pairs, mean count 13'}
+  IL1_ADE: {sign: excitatory, init: 0.0176, doc: 'IL1 -> ADE chemical, per synapse; 1 cell pairs, mean count 3'}
+  IL1_OLL: {sign: excitatory, init: 0.0176, doc: 'IL1 -> OLL chemical, per synapse; 2 cell pairs, mean count 1'}
+  IL1_URB: {sign: excitatory, init: 0.0176, doc: 'IL1 -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1_RME: {sign: excitatory, init: 0.0176, doc: 'IL1 -> RME chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  IL1_MD: {sign: excitatory, init: 0.5285, doc: 'IL1 -> MD chemical, per synapse; 6 cell pairs, mean count 11.7'}
+  IL1_MV: {sign: excitatory, init: 0.5285, doc: 'IL1 -> MV chemical, per synapse; 4 cell pairs, mean count 12.2'}
+  IL1_URAV: {sign: excitatory, init: 0.0176, doc: 'IL1 -> URAV chemical, per synapse; 1 cell pairs, mean count 4'}
+  URB_RMDD: {sign: excitatory, init: 0.0176, doc: 'URB -> RMDD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URB_PVR: {sign: excitatory, init: 0.0176, doc: 'URB -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  URB_RMH: {sign: excitatory, init: 0.0176, doc: 'URB -> RMH chemical, per synapse; 1 cell pairs, mean count 5'}
+  URB_URYD: {sign: excitatory, init: 0.0176, doc: 'URB -> URYD chemical, per synapse; 1 cell pairs, mean count 1'}
+  URB_URB: {sign: excitatory, init: 0.0176, doc: 'URB -> URB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVL_HSN: {sign: inhibitory, init: -0.0176, doc: 'AVL -> HSN chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVL_PVP: {sign: inhibitory, init: -0.0176, doc: 'AVL -> PVP chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVL_AVE: {sign: inhibitory, init: -0.0176, doc: 'AVL -> AVE chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVL_RIS: {sign: inhibitory, init: -0.0176, doc: 'AVL -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVL_DD: {sign: inhibitory, init: -0.0176, doc: 'AVL -> DD chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AVL_RIM: {sign: inhibitory, init: -0.0176, doc: 'AVL -> RIM chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVL_SABD: {sign: inhibitory, init: -0.0176, doc: 'AVL -> SABD chemical, per synapse; 1 cell pairs, mean count
       9'}
-  AVL_DVC: {sign: inhibitory, init: -0.1762, doc: 'AVL -> DVC chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVL_MV: {sign: inhibitory, init: -0.1762, doc: 'AVL -> MV chemical, per synapse; 6 cell pairs, mean count 2.83'}
-  AVL_AVK: {sign: inhibitory, init: -0.1762, doc: 'AVL -> AVK chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVL_VC: {sign: inhibitory, init: -0.1762, doc: 'AVL -> VC chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  AVL_DVB: {sign: inhibitory, init: -0.1762, doc: 'AVL -> DVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVL_PVW: {sign: inhibitory, init: -0.1762, doc: 'AVL -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVL_VD: {sign: inhibitory, init: -0.1762, doc: 'AVL -> VD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVL_SABV: {sign: inhibitory, init: -0.1762, doc: 'AVL -> SABV chemical, per synapse; 2 cell pairs, mean count
+  AVL_DVC: {sign: inhibitory, init: -0.0176, doc: 'AVL -> DVC chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVL_MV: {sign: inhibitory, init: -0.5285, doc: 'AVL -> MV chemical, per synapse; 6 cell pairs, mean count 2.83'}
+  AVL_AVK: {sign: inhibitory, init: -0.0176, doc: 'AVL -> AVK chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVL_VC: {sign: inhibitory, init: -0.0176, doc: 'AVL -> VC chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  AVL_DVB: {sign: inhibitory, init: -0.0176, doc: 'AVL -> DVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVL_PVW: {sign: inhibitory, init: -0.0176, doc: 'AVL -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVL_VD: {sign: inhibitory, init: -0.0176, doc: 'AVL -> VD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVL_SABV: {sign: inhibitory, init: -0.0176, doc: 'AVL -> SABV chemical, per synapse; 2 cell pairs, mean count
       7.5'}
-  RME_RMH: {sign: inhibitory, init: -0.1762, doc: 'RME -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
-  RME_IL1: {sign: inhibitory, init: -0.1762, doc: 'RME -> IL1 chemical, per synapse; 2 cell pairs, mean count 3'}
-  RME_RME: {sign: inhibitory, init: -0.1762, doc: 'RME -> RME chemical, per synapse; 1 cell pairs, mean count 5'}
-  RME_MD: {sign: inhibitory, init: -0.1762, doc: 'RME -> MD chemical, per synapse; 4 cell pairs, mean count 19.5'}
-  RME_MV: {sign: inhibitory, init: -0.1762, doc: 'RME -> MV chemical, per synapse; 3 cell pairs, mean count 10'}
-  RMD_RIV: {sign: excitatory, init: 0.1762, doc: 'RMD -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMD_URX: {sign: excitatory, init: 0.1762, doc: 'RMD -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMD_SMBV: {sign: excitatory, init: 0.1762, doc: 'RMD -> SMBV chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMD_RIB: {sign: excitatory, init: 0.1762, doc: 'RMD -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMD_RMH: {sign: excitatory, init: 0.1762, doc: 'RMD -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMD_ADE: {sign: excitatory, init: 0.1762, doc: 'RMD -> ADE chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMD_SIBV: {sign: excitatory, init: 0.1762, doc: 'RMD -> SIBV chemical, per synapse; 1 cell pairs, mean count 3'}
-  RMD_RMF: {sign: excitatory, init: 0.1762, doc: 'RMD -> RMF chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIBD_SIAD: {sign: excitatory, init: 0.1762, doc: 'SIBD -> SIAD chemical, per synapse; 2 cell pairs, mean count
+  RME_RMH: {sign: inhibitory, init: -0.0176, doc: 'RME -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
+  RME_IL1: {sign: inhibitory, init: -0.0176, doc: 'RME -> IL1 chemical, per synapse; 2 cell pairs, mean count 3'}
+  RME_RME: {sign: inhibitory, init: -0.0176, doc: 'RME -> RME chemical, per synapse; 1 cell pairs, mean count 5'}
+  RME_MD: {sign: inhibitory, init: -0.5285, doc: 'RME -> MD chemical, per synapse; 4 cell pairs, mean count 19.5'}
+  RME_MV: {sign: inhibitory, init: -0.5285, doc: 'RME -> MV chemical, per synapse; 3 cell pairs, mean count 10'}
+  RMD_RIV: {sign: excitatory, init: 0.0176, doc: 'RMD -> RIV chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMD_URX: {sign: excitatory, init: 0.0176, doc: 'RMD -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMD_SMBV: {sign: excitatory, init: 0.0176, doc: 'RMD -> SMBV chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMD_RIB: {sign: excitatory, init: 0.0176, doc: 'RMD -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMD_RMH: {sign: excitatory, init: 0.0176, doc: 'RMD -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMD_ADE: {sign: excitatory, init: 0.0176, doc: 'RMD -> ADE chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMD_SIBV: {sign: excitatory, init: 0.0176, doc: 'RMD -> SIBV chemical, per synapse; 1 cell pairs, mean count 3'}
+  RMD_RMF: {sign: excitatory, init: 0.0176, doc: 'RMD -> RMF chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIBD_SIAD: {sign: excitatory, init: 0.0176, doc: 'SIBD -> SIAD chemical, per synapse; 2 cell pairs, mean count
       2'}
-  SIBD_SMDD: {sign: excitatory, init: 0.1762, doc: 'SIBD -> SMDD chemical, per synapse; 1 cell pairs, mean count
+  SIBD_SMDD: {sign: excitatory, init: 0.0176, doc: 'SIBD -> SMDD chemical, per synapse; 1 cell pairs, mean count
       10'}
-  SIBD_MD: {sign: excitatory, init: 0.1762, doc: 'SIBD -> MD chemical, per synapse; 25 cell pairs, mean count 2.68'}
-  IL1_URX: {sign: excitatory, init: 0.1762, doc: 'IL1 -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1_RMH: {sign: excitatory, init: 0.1762, doc: 'IL1 -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
-  SMDV_AIB: {sign: unsigned, init: 0.1762, doc: 'SMDV -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_RIM: {sign: unsigned, init: 0.1762, doc: 'SMDV -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_AVA: {sign: unsigned, init: 0.1762, doc: 'SMDV -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_AVE: {sign: unsigned, init: 0.1762, doc: 'SMDV -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_VB: {sign: unsigned, init: 0.1762, doc: 'SMDV -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
-  SMDV_RMED: {sign: unsigned, init: 0.1762, doc: 'SMDV -> RMED chemical, per synapse; 1 cell pairs, mean count 9'}
-  VB_AVE: {sign: excitatory, init: 0.1762, doc: 'VB -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  VB_VC: {sign: excitatory, init: 0.1762, doc: 'VB -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
-  PHA_PVQ: {sign: excitatory, init: 0.1762, doc: 'PHA -> PVQ chemical, per synapse; 3 cell pairs, mean count 2.67'}
-  PHA_AVH: {sign: excitatory, init: 0.1762, doc: 'PHA -> AVH chemical, per synapse; 3 cell pairs, mean count 2'}
-  PHA_AVF: {sign: excitatory, init: 0.1762, doc: 'PHA -> AVF chemical, per synapse; 1 cell pairs, mean count 4'}
-  PHA_AVD: {sign: excitatory, init: 0.1762, doc: 'PHA -> AVD chemical, per synapse; 2 cell pairs, mean count 2'}
-  PHA_DVA: {sign: excitatory, init: 0.1762, doc: 'PHA -> DVA chemical, per synapse; 2 cell pairs, mean count 4'}
-  PHA_PHB: {sign: excitatory, init: 0.1762, doc: 'PHA -> PHB chemical, per synapse; 4 cell pairs, mean count 7'}
-  PHA_AVG: {sign: excitatory, init: 0.1762, doc: 'PHA -> AVG chemical, per synapse; 2 cell pairs, mean count 10'}
-  PHA_DA: {sign: excitatory, init: 0.1762, doc: 'PHA -> DA chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  PHA_PHA: {sign: excitatory, init: 0.1762, doc: 'PHA -> PHA chemical, per synapse; 2 cell pairs, mean count 12'}
-  PHA_PVP: {sign: excitatory, init: 0.1762, doc: 'PHA -> PVP chemical, per synapse; 1 cell pairs, mean count 3'}
-  PHA_PVT: {sign: excitatory, init: 0.1762, doc: 'PHA -> PVT chemical, per synapse; 1 cell pairs, mean count 2'}
-  PHB_PHC: {sign: excitatory, init: 0.1762, doc: 'PHB -> PHC chemical, per synapse; 2 cell pairs, mean count 2'}
-  PVT_AIB: {sign: unsigned, init: 0.1762, doc: 'PVT -> AIB chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  PVT_RMF: {sign: unsigned, init: 0.1762, doc: 'PVT -> RMF chemical, per synapse; 2 cell pairs, mean count 5'}
-  PVT_RIG: {sign: unsigned, init: 0.1762, doc: 'PVT -> RIG chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  PVT_RIH: {sign: unsigned, init: 0.1762, doc: 'PVT -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVT_RIS: {sign: unsigned, init: 0.1762, doc: 'PVT -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVT_AVK: {sign: unsigned, init: 0.1762, doc: 'PVT -> AVK chemical, per synapse; 2 cell pairs, mean count 7.5'}
-  PVT_AVL: {sign: unsigned, init: 0.1762, doc: 'PVT -> AVL chemical, per synapse; 1 cell pairs, mean count 3'}
-  PVT_RMEV: {sign: unsigned, init: 0.1762, doc: 'PVT -> RMEV chemical, per synapse; 1 cell pairs, mean count 4'}
-  PVT_DVC: {sign: unsigned, init: 0.1762, doc: 'PVT -> DVC chemical, per synapse; 1 cell pairs, mean count 3'}
-  PHC_PVQ: {sign: excitatory, init: 0.1762, doc: 'PHC -> PVQ chemical, per synapse; 2 cell pairs, mean count 3'}
-  PHC_AVH: {sign: excitatory, init: 0.1762, doc: 'PHC -> AVH chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PHC_AVA: {sign: excitatory, init: 0.1762, doc: 'PHC -> AVA chemical, per synapse; 1 cell pairs, mean count 5'}
-  PHC_PVC: {sign: excitatory, init: 0.1762, doc: 'PHC -> PVC chemical, per synapse; 2 cell pairs, mean count 16'}
-  PHC_DVA: {sign: excitatory, init: 0.1762, doc: 'PHC -> DVA chemical, per synapse; 2 cell pairs, mean count 17'}
-  PHC_VA: {sign: excitatory, init: 0.1762, doc: 'PHC -> VA chemical, per synapse; 2 cell pairs, mean count 7'}
-  PHC_PHA: {sign: excitatory, init: 0.1762, doc: 'PHC -> PHA chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PHC_PHC: {sign: excitatory, init: 0.1762, doc: 'PHC -> PHC chemical, per synapse; 2 cell pairs, mean count 3'}
-  PHC_LUA: {sign: excitatory, init: 0.1762, doc: 'PHC -> LUA chemical, per synapse; 2 cell pairs, mean count 4'}
-  PHC_DA: {sign: excitatory, init: 0.1762, doc: 'PHC -> DA chemical, per synapse; 2 cell pairs, mean count 12'}
-  LUA_PHB: {sign: excitatory, init: 0.1762, doc: 'LUA -> PHB chemical, per synapse; 1 cell pairs, mean count 2'}
-  DA_DVA: {sign: excitatory, init: 0.1762, doc: 'DA -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  DA_VA: {sign: excitatory, init: 0.1762, doc: 'DA -> VA chemical, per synapse; 2 cell pairs, mean count 1'}
-  IL2D_RIP: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RIP chemical, per synapse; 3 cell pairs, mean count 24'}
-  IL2D_RIB: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2D_AVB: {sign: excitatory, init: 0.1762, doc: 'IL2D -> AVB chemical, per synapse; 1 cell pairs, mean count 2'}
-  IL2D_AUA: {sign: excitatory, init: 0.1762, doc: 'IL2D -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
-  IL2D_RIH: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  IL2D_IL1D: {sign: excitatory, init: 0.1762, doc: 'IL2D -> IL1D chemical, per synapse; 2 cell pairs, mean count
+  SIBD_MD: {sign: excitatory, init: 0.5285, doc: 'SIBD -> MD chemical, per synapse; 25 cell pairs, mean count 2.68'}
+  IL1_URX: {sign: excitatory, init: 0.0176, doc: 'IL1 -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1_RMH: {sign: excitatory, init: 0.0176, doc: 'IL1 -> RMH chemical, per synapse; 1 cell pairs, mean count 3'}
+  SMDV_AIB: {sign: unsigned, init: 0.0176, doc: 'SMDV -> AIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_RIM: {sign: unsigned, init: 0.0176, doc: 'SMDV -> RIM chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_AVA: {sign: unsigned, init: 0.0176, doc: 'SMDV -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_AVE: {sign: unsigned, init: 0.0176, doc: 'SMDV -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_VB: {sign: unsigned, init: 0.0176, doc: 'SMDV -> VB chemical, per synapse; 1 cell pairs, mean count 1'}
+  SMDV_RMED: {sign: unsigned, init: 0.0176, doc: 'SMDV -> RMED chemical, per synapse; 1 cell pairs, mean count 9'}
+  VB_AVE: {sign: excitatory, init: 0.0176, doc: 'VB -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  VB_VC: {sign: excitatory, init: 0.0176, doc: 'VB -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
+  PHA_PVQ: {sign: excitatory, init: 0.0176, doc: 'PHA -> PVQ chemical, per synapse; 3 cell pairs, mean count 2.67'}
+  PHA_AVH: {sign: excitatory, init: 0.0176, doc: 'PHA -> AVH chemical, per synapse; 3 cell pairs, mean count 2'}
+  PHA_AVF: {sign: excitatory, init: 0.0176, doc: 'PHA -> AVF chemical, per synapse; 1 cell pairs, mean count 4'}
+  PHA_AVD: {sign: excitatory, init: 0.0176, doc: 'PHA -> AVD chemical, per synapse; 2 cell pairs, mean count 2'}
+  PHA_DVA: {sign: excitatory, init: 0.0176, doc: 'PHA -> DVA chemical, per synapse; 2 cell pairs, mean count 4'}
+  PHA_PHB: {sign: excitatory, init: 0.0176, doc: 'PHA -> PHB chemical, per synapse; 4 cell pairs, mean count 7'}
+  PHA_AVG: {sign: excitatory, init: 0.0176, doc: 'PHA -> AVG chemical, per synapse; 2 cell pairs, mean count 10'}
+  PHA_DA: {sign: excitatory, init: 0.0176, doc: 'PHA -> DA chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  PHA_PHA: {sign: excitatory, init: 0.0176, doc: 'PHA -> PHA chemical, per synapse; 2 cell pairs, mean count 12'}
+  PHA_PVP: {sign: excitatory, init: 0.0176, doc: 'PHA -> PVP chemical, per synapse; 1 cell pairs, mean count 3'}
+  PHA_PVT: {sign: excitatory, init: 0.0176, doc: 'PHA -> PVT chemical, per synapse; 1 cell pairs, mean count 2'}
+  PHB_PHC: {sign: excitatory, init: 0.0176, doc: 'PHB -> PHC chemical, per synapse; 2 cell pairs, mean count 2'}
+  PVT_AIB: {sign: unsigned, init: 0.0176, doc: 'PVT -> AIB chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  PVT_RMF: {sign: unsigned, init: 0.0176, doc: 'PVT -> RMF chemical, per synapse; 2 cell pairs, mean count 5'}
+  PVT_RIG: {sign: unsigned, init: 0.0176, doc: 'PVT -> RIG chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  PVT_RIH: {sign: unsigned, init: 0.0176, doc: 'PVT -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVT_RIS: {sign: unsigned, init: 0.0176, doc: 'PVT -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVT_AVK: {sign: unsigned, init: 0.0176, doc: 'PVT -> AVK chemical, per synapse; 2 cell pairs, mean count 7.5'}
+  PVT_AVL: {sign: unsigned, init: 0.0176, doc: 'PVT -> AVL chemical, per synapse; 1 cell pairs, mean count 3'}
+  PVT_RMEV: {sign: unsigned, init: 0.0176, doc: 'PVT -> RMEV chemical, per synapse; 1 cell pairs, mean count 4'}
+  PVT_DVC: {sign: unsigned, init: 0.0176, doc: 'PVT -> DVC chemical, per synapse; 1 cell pairs, mean count 3'}
+  PHC_PVQ: {sign: excitatory, init: 0.0176, doc: 'PHC -> PVQ chemical, per synapse; 2 cell pairs, mean count 3'}
+  PHC_AVH: {sign: excitatory, init: 0.0176, doc: 'PHC -> AVH chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PHC_AVA: {sign: excitatory, init: 0.0176, doc: 'PHC -> AVA chemical, per synapse; 1 cell pairs, mean count 5'}
+  PHC_PVC: {sign: excitatory, init: 0.0176, doc: 'PHC -> PVC chemical, per synapse; 2 cell pairs, mean count 16'}
+  PHC_DVA: {sign: excitatory, init: 0.0176, doc: 'PHC -> DVA chemical, per synapse; 2 cell pairs, mean count 17'}
+  PHC_VA: {sign: excitatory, init: 0.0176, doc: 'PHC -> VA chemical, per synapse; 2 cell pairs, mean count 7'}
+  PHC_PHA: {sign: excitatory, init: 0.0176, doc: 'PHC -> PHA chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PHC_PHC: {sign: excitatory, init: 0.0176, doc: 'PHC -> PHC chemical, per synapse; 2 cell pairs, mean count 3'}
+  PHC_LUA: {sign: excitatory, init: 0.0176, doc: 'PHC -> LUA chemical, per synapse; 2 cell pairs, mean count 4'}
+  PHC_DA: {sign: excitatory, init: 0.0176, doc: 'PHC -> DA chemical, per synapse; 2 cell pairs, mean count 12'}
+  LUA_PHB: {sign: excitatory, init: 0.0176, doc: 'LUA -> PHB chemical, per synapse; 1 cell pairs, mean count 2'}
+  DA_DVA: {sign: excitatory, init: 0.0176, doc: 'DA -> DVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  DA_VA: {sign: excitatory, init: 0.0176, doc: 'DA -> VA chemical, per synapse; 2 cell pairs, mean count 1'}
+  IL2D_RIP: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RIP chemical, per synapse; 3 cell pairs, mean count 24'}
+  IL2D_RIB: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2D_AVB: {sign: excitatory, init: 0.0176, doc: 'IL2D -> AVB chemical, per synapse; 1 cell pairs, mean count 2'}
+  IL2D_AUA: {sign: excitatory, init: 0.0176, doc: 'IL2D -> AUA chemical, per synapse; 1 cell pairs, mean count 2'}
+  IL2D_RIH: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  IL2D_IL1D: {sign: excitatory, init: 0.0176, doc: 'IL2D -> IL1D chemical, per synapse; 2 cell pairs, mean count
       22.5'}
-  IL2D_RMH: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2D_RME: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RME chemical, per synapse; 4 cell pairs, mean count 10.5'}
-  IL2D_IL2D: {sign: excitatory, init: 0.1762, doc: 'IL2D -> IL2D chemical, per synapse; 1 cell pairs, mean count
+  IL2D_RMH: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2D_RME: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RME chemical, per synapse; 4 cell pairs, mean count 10.5'}
+  IL2D_IL2D: {sign: excitatory, init: 0.0176, doc: 'IL2D -> IL2D chemical, per synapse; 1 cell pairs, mean count
       2'}
-  IL2D_OLQD: {sign: excitatory, init: 0.1762, doc: 'IL2D -> OLQD chemical, per synapse; 2 cell pairs, mean count
+  IL2D_OLQD: {sign: excitatory, init: 0.0176, doc: 'IL2D -> OLQD chemical, per synapse; 2 cell pairs, mean count
       2'}
-  IL2D_URAD: {sign: excitatory, init: 0.1762, doc: 'IL2D -> URAD chemical, per synapse; 2 cell pairs, mean count
+  IL2D_URAD: {sign: excitatory, init: 0.0176, doc: 'IL2D -> URAD chemical, per synapse; 2 cell pairs, mean count
       6.5'}
-  IL2D_RMED: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RMED chemical, per synapse; 2 cell pairs, mean count
+  IL2D_RMED: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RMED chemical, per synapse; 2 cell pairs, mean count
       2.5'}
-  IL2D_RMEV: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RMEV chemical, per synapse; 2 cell pairs, mean count
+  IL2D_RMEV: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RMEV chemical, per synapse; 2 cell pairs, mean count
       3'}
-  OLQD_CEPD: {sign: excitatory, init: 0.1762, doc: 'OLQD -> CEPD chemical, per synapse; 1 cell pairs, mean count
+  OLQD_CEPD: {sign: excitatory, init: 0.0176, doc: 'OLQD -> CEPD chemical, per synapse; 1 cell pairs, mean count
       3'}
-  OLQD_RIH: {sign: excitatory, init: 0.1762, doc: 'OLQD -> RIH chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  OLQD_RIC: {sign: excitatory, init: 0.1762, doc: 'OLQD -> RIC chemical, per synapse; 3 cell pairs, mean count 3.33'}
-  OLQD_SIBV: {sign: excitatory, init: 0.1762, doc: 'OLQD -> SIBV chemical, per synapse; 2 cell pairs, mean count
+  OLQD_RIH: {sign: excitatory, init: 0.0176, doc: 'OLQD -> RIH chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  OLQD_RIC: {sign: excitatory, init: 0.0176, doc: 'OLQD -> RIC chemical, per synapse; 3 cell pairs, mean count 3.33'}
+  OLQD_SIBV: {sign: excitatory, init: 0.0176, doc: 'OLQD -> SIBV chemical, per synapse; 2 cell pairs, mean count
       8'}
-  OLQD_RMDD: {sign: excitatory, init: 0.1762, doc: 'OLQD -> RMDD chemical, per synapse; 3 cell pairs, mean count
+  OLQD_RMDD: {sign: excitatory, init: 0.0176, doc: 'OLQD -> RMDD chemical, per synapse; 3 cell pairs, mean count
       7.33'}
-  OLQD_RMH: {sign: excitatory, init: 0.1762, doc: 'OLQD -> RMH chemical, per synapse; 2 cell pairs, mean count 2'}
-  OLQD_URYD: {sign: excitatory, init: 0.1762, doc: 'OLQD -> URYD chemical, per synapse; 1 cell pairs, mean count
+  OLQD_RMH: {sign: excitatory, init: 0.0176, doc: 'OLQD -> RMH chemical, per synapse; 2 cell pairs, mean count 2'}
+  OLQD_URYD: {sign: excitatory, init: 0.0176, doc: 'OLQD -> URYD chemical, per synapse; 1 cell pairs, mean count
       3'}
-  OLQD_RME: {sign: excitatory, init: 0.1762, doc: 'OLQD -> RME chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  OLQD_RMED: {sign: excitatory, init: 0.1762, doc: 'OLQD -> RMED chemical, per synapse; 1 cell pairs, mean count
+  OLQD_RME: {sign: excitatory, init: 0.0176, doc: 'OLQD -> RME chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  OLQD_RMED: {sign: excitatory, init: 0.0176, doc: 'OLQD -> RMED chemical, per synapse; 1 cell pairs, mean count
       1'}
-  OLQD_MD: {sign: excitatory, init: 0.1762, doc: 'OLQD -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
-  URAD_RIP: {sign: excitatory, init: 0.1762, doc: 'URAD -> RIP chemical, per synapse; 2 cell pairs, mean count 14'}
-  URAD_RIH: {sign: excitatory, init: 0.1762, doc: 'URAD -> RIH chemical, per synapse; 1 cell pairs, mean count 3'}
-  URAD_IL1D: {sign: excitatory, init: 0.1762, doc: 'URAD -> IL1D chemical, per synapse; 2 cell pairs, mean count
+  OLQD_MD: {sign: excitatory, init: 0.5285, doc: 'OLQD -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
+  URAD_RIP: {sign: excitatory, init: 0.0176, doc: 'URAD -> RIP chemical, per synapse; 2 cell pairs, mean count 14'}
+  URAD_RIH: {sign: excitatory, init: 0.0176, doc: 'URAD -> RIH chemical, per synapse; 1 cell pairs, mean count 3'}
+  URAD_IL1D: {sign: excitatory, init: 0.0176, doc: 'URAD -> IL1D chemical, per synapse; 2 cell pairs, mean count
       3.5'}
-  URAD_RME: {sign: excitatory, init: 0.1762, doc: 'URAD -> RME chemical, per synapse; 2 cell pairs, mean count 4.5'}
-  URAD_MD: {sign: excitatory, init: 0.1762, doc: 'URAD -> MD chemical, per synapse; 8 cell pairs, mean count 6.88'}
-  RME_OLL: {sign: inhibitory, init: -0.1762, doc: 'RME -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  RME_RIP: {sign: inhibitory, init: -0.1762, doc: 'RME -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
-  RME_RMEV: {sign: inhibitory, init: -0.1762, doc: 'RME -> RMEV chemical, per synapse; 1 cell pairs, mean count
+  URAD_RME: {sign: excitatory, init: 0.0176, doc: 'URAD -> RME chemical, per synapse; 2 cell pairs, mean count 4.5'}
+  URAD_MD: {sign: excitatory, init: 0.5285, doc: 'URAD -> MD chemical, per synapse; 8 cell pairs, mean count 6.88'}
+  RME_OLL: {sign: inhibitory, init: -0.0176, doc: 'RME -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  RME_RIP: {sign: inhibitory, init: -0.0176, doc: 'RME -> RIP chemical, per synapse; 1 cell pairs, mean count 1'}
+  RME_RMEV: {sign: inhibitory, init: -0.0176, doc: 'RME -> RMEV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMED_RIB: {sign: inhibitory, init: -0.1762, doc: 'RMED -> RIB chemical, per synapse; 2 cell pairs, mean count
+  RMED_RIB: {sign: inhibitory, init: -0.0176, doc: 'RMED -> RIB chemical, per synapse; 2 cell pairs, mean count
       1'}
-  RMED_SMDD: {sign: inhibitory, init: -0.1762, doc: 'RMED -> SMDD chemical, per synapse; 2 cell pairs, mean count
+  RMED_SMDD: {sign: inhibitory, init: -0.0176, doc: 'RMED -> SMDD chemical, per synapse; 2 cell pairs, mean count
       2.5'}
-  RMED_RMED: {sign: inhibitory, init: -0.1762, doc: 'RMED -> RMED chemical, per synapse; 1 cell pairs, mean count
+  RMED_RMED: {sign: inhibitory, init: -0.0176, doc: 'RMED -> RMED chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMED_MV: {sign: inhibitory, init: -0.1762, doc: 'RMED -> MV chemical, per synapse; 5 cell pairs, mean count 15.6'}
-  RMEV_SMDV: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> SMDV chemical, per synapse; 1 cell pairs, mean count
+  RMED_MV: {sign: inhibitory, init: -0.5285, doc: 'RMED -> MV chemical, per synapse; 5 cell pairs, mean count 15.6'}
+  RMEV_SMDV: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> SMDV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMEV_RIH: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> RIH chemical, per synapse; 1 cell pairs, mean count
+  RMEV_RIH: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> RIH chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RMEV_RIB: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> RIB chemical, per synapse; 1 cell pairs, mean count
+  RMEV_RIB: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> RIB chemical, per synapse; 1 cell pairs, mean count
       2'}
-  RMEV_RMDD: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  RMEV_RMDD: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> RMDD chemical, per synapse; 2 cell pairs, mean count
       1'}
-  RMEV_SMDD: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> SMDD chemical, per synapse; 1 cell pairs, mean count
+  RMEV_SMDD: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> SMDD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMEV_RIS: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> RIS chemical, per synapse; 1 cell pairs, mean count
+  RMEV_RIS: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> RIS chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMEV_RMED: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> RMED chemical, per synapse; 1 cell pairs, mean count
+  RMEV_RMED: {sign: inhibitory, init: -0.0176, doc: 'RMEV -> RMED chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMEV_MD: {sign: inhibitory, init: -0.1762, doc: 'RMEV -> MD chemical, per synapse; 6 cell pairs, mean count 4.83'}
-  IL2D_RIC: {sign: excitatory, init: 0.1762, doc: 'IL2D -> RIC chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  IL2D_CEPD: {sign: excitatory, init: 0.1762, doc: 'IL2D -> CEPD chemical, per synapse; 1 cell pairs, mean count
+  RMEV_MD: {sign: inhibitory, init: -0.5285, doc: 'RMEV -> MD chemical, per synapse; 6 cell pairs, mean count 4.83'}
+  IL2D_RIC: {sign: excitatory, init: 0.0176, doc: 'IL2D -> RIC chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  IL2D_CEPD: {sign: excitatory, init: 0.0176, doc: 'IL2D -> CEPD chemical, per synapse; 1 cell pairs, mean count
       2'}
-  OLQD_IL1D: {sign: excitatory, init: 0.1762, doc: 'OLQD -> IL1D chemical, per synapse; 1 cell pairs, mean count
+  OLQD_IL1D: {sign: excitatory, init: 0.0176, doc: 'OLQD -> IL1D chemical, per synapse; 1 cell pairs, mean count
       1'}
-  IL1D_OLL: {sign: excitatory, init: 0.1762, doc: 'IL1D -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1D_PVR: {sign: excitatory, init: 0.1762, doc: 'IL1D -> PVR chemical, per synapse; 1 cell pairs, mean count 5'}
-  IL1D_IL1: {sign: excitatory, init: 0.1762, doc: 'IL1D -> IL1 chemical, per synapse; 1 cell pairs, mean count 2'}
-  IL1D_IL1D: {sign: excitatory, init: 0.1762, doc: 'IL1D -> IL1D chemical, per synapse; 1 cell pairs, mean count
+  IL1D_OLL: {sign: excitatory, init: 0.0176, doc: 'IL1D -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1D_PVR: {sign: excitatory, init: 0.0176, doc: 'IL1D -> PVR chemical, per synapse; 1 cell pairs, mean count 5'}
+  IL1D_IL1: {sign: excitatory, init: 0.0176, doc: 'IL1D -> IL1 chemical, per synapse; 1 cell pairs, mean count 2'}
+  IL1D_IL1D: {sign: excitatory, init: 0.0176, doc: 'IL1D -> IL1D chemical, per synapse; 1 cell pairs, mean count
       1'}
-  IL1D_URYD: {sign: excitatory, init: 0.1762, doc: 'IL1D -> URYD chemical, per synapse; 1 cell pairs, mean count
+  IL1D_URYD: {sign: excitatory, init: 0.0176, doc: 'IL1D -> URYD chemical, per synapse; 1 cell pairs, mean count
       2'}
-  URAD_URYD: {sign: excitatory, init: 0.1762, doc: 'URAD -> URYD chemical, per synapse; 1 cell pairs, mean count
+  URAD_URYD: {sign: excitatory, init: 0.0176, doc: 'URAD -> URYD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  URAV_RIB: {sign: excitatory, init: 0.1762, doc: 'URAV -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
-  URAV_AVE: {sign: excitatory, init: 0.1762, doc: 'URAV -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  URAV_CEPV: {sign: excitatory, init: 0.1762, doc: 'URAV -> CEPV chemical, per synapse; 1 cell pairs, mean count
+  URAV_RIB: {sign: excitatory, init: 0.0176, doc: 'URAV -> RIB chemical, per synapse; 1 cell pairs, mean count 1'}
+  URAV_AVE: {sign: excitatory, init: 0.0176, doc: 'URAV -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  URAV_CEPV: {sign: excitatory, init: 0.0176, doc: 'URAV -> CEPV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  URAV_DVC: {sign: excitatory, init: 0.1762, doc: 'URAV -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2V_RIP: {sign: excitatory, init: 0.1762, doc: 'IL2V -> RIP chemical, per synapse; 2 cell pairs, mean count 39.5'}
-  IL2V_RIA: {sign: excitatory, init: 0.1762, doc: 'IL2V -> RIA chemical, per synapse; 2 cell pairs, mean count 3'}
-  IL2V_RIH: {sign: excitatory, init: 0.1762, doc: 'IL2V -> RIH chemical, per synapse; 2 cell pairs, mean count 5'}
-  IL2V_IL2: {sign: excitatory, init: 0.1762, doc: 'IL2V -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2V_OLQV: {sign: excitatory, init: 0.1762, doc: 'IL2V -> OLQV chemical, per synapse; 2 cell pairs, mean count
+  URAV_DVC: {sign: excitatory, init: 0.0176, doc: 'URAV -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2V_RIP: {sign: excitatory, init: 0.0176, doc: 'IL2V -> RIP chemical, per synapse; 2 cell pairs, mean count 39.5'}
+  IL2V_RIA: {sign: excitatory, init: 0.0176, doc: 'IL2V -> RIA chemical, per synapse; 2 cell pairs, mean count 3'}
+  IL2V_RIH: {sign: excitatory, init: 0.0176, doc: 'IL2V -> RIH chemical, per synapse; 2 cell pairs, mean count 5'}
+  IL2V_IL2: {sign: excitatory, init: 0.0176, doc: 'IL2V -> IL2 chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2V_OLQV: {sign: excitatory, init: 0.0176, doc: 'IL2V -> OLQV chemical, per synapse; 2 cell pairs, mean count
       7.5'}
-  IL2V_BAG: {sign: excitatory, init: 0.1762, doc: 'IL2V -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2V_RME: {sign: excitatory, init: 0.1762, doc: 'IL2V -> RME chemical, per synapse; 4 cell pairs, mean count 9.5'}
-  IL2V_RMEV: {sign: excitatory, init: 0.1762, doc: 'IL2V -> RMEV chemical, per synapse; 2 cell pairs, mean count
+  IL2V_BAG: {sign: excitatory, init: 0.0176, doc: 'IL2V -> BAG chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2V_RME: {sign: excitatory, init: 0.0176, doc: 'IL2V -> RME chemical, per synapse; 4 cell pairs, mean count 9.5'}
+  IL2V_RMEV: {sign: excitatory, init: 0.0176, doc: 'IL2V -> RMEV chemical, per synapse; 2 cell pairs, mean count
       8.5'}
-  IL2V_URAV: {sign: excitatory, init: 0.1762, doc: 'IL2V -> URAV chemical, per synapse; 2 cell pairs, mean count
+  IL2V_URAV: {sign: excitatory, init: 0.0176, doc: 'IL2V -> URAV chemical, per synapse; 2 cell pairs, mean count
       11.5'}
-  IL2V_IL1V: {sign: excitatory, init: 0.1762, doc: 'IL2V -> IL1V chemical, per synapse; 2 cell pairs, mean count
+  IL2V_IL1V: {sign: excitatory, init: 0.0176, doc: 'IL2V -> IL1V chemical, per synapse; 2 cell pairs, mean count
       28'}
-  IL2V_DVC: {sign: excitatory, init: 0.1762, doc: 'IL2V -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1V_RIP: {sign: excitatory, init: 0.1762, doc: 'IL1V -> RIP chemical, per synapse; 2 cell pairs, mean count 14.5'}
-  IL1V_OLQV: {sign: excitatory, init: 0.1762, doc: 'IL1V -> OLQV chemical, per synapse; 2 cell pairs, mean count
+  IL2V_DVC: {sign: excitatory, init: 0.0176, doc: 'IL2V -> DVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1V_RIP: {sign: excitatory, init: 0.0176, doc: 'IL1V -> RIP chemical, per synapse; 2 cell pairs, mean count 14.5'}
+  IL1V_OLQV: {sign: excitatory, init: 0.0176, doc: 'IL1V -> OLQV chemical, per synapse; 2 cell pairs, mean count
       3.5'}
-  IL1V_RMDD: {sign: excitatory, init: 0.1762, doc: 'IL1V -> RMDD chemical, per synapse; 2 cell pairs, mean count
+  IL1V_RMDD: {sign: excitatory, init: 0.0176, doc: 'IL1V -> RMDD chemical, per synapse; 2 cell pairs, mean count
       35'}
-  IL1V_RMH: {sign: excitatory, init: 0.1762, doc: 'IL1V -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1V_IL1: {sign: excitatory, init: 0.1762, doc: 'IL1V -> IL1 chemical, per synapse; 2 cell pairs, mean count 3.5'}
-  IL1V_AVL: {sign: excitatory, init: 0.1762, doc: 'IL1V -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1V_MV: {sign: excitatory, init: 0.1762, doc: 'IL1V -> MV chemical, per synapse; 4 cell pairs, mean count 18.2'}
-  IL1V_URAV: {sign: excitatory, init: 0.1762, doc: 'IL1V -> URAV chemical, per synapse; 2 cell pairs, mean count
+  IL1V_RMH: {sign: excitatory, init: 0.0176, doc: 'IL1V -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1V_IL1: {sign: excitatory, init: 0.0176, doc: 'IL1V -> IL1 chemical, per synapse; 2 cell pairs, mean count 3.5'}
+  IL1V_AVL: {sign: excitatory, init: 0.0176, doc: 'IL1V -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1V_MV: {sign: excitatory, init: 0.5285, doc: 'IL1V -> MV chemical, per synapse; 4 cell pairs, mean count 18.2'}
+  IL1V_URAV: {sign: excitatory, init: 0.0176, doc: 'IL1V -> URAV chemical, per synapse; 2 cell pairs, mean count
       4'}
-  IL1V_IL1V: {sign: excitatory, init: 0.1762, doc: 'IL1V -> IL1V chemical, per synapse; 1 cell pairs, mean count
+  IL1V_IL1V: {sign: excitatory, init: 0.0176, doc: 'IL1V -> IL1V chemical, per synapse; 1 cell pairs, mean count
       5'}
-  IL1V_RMDV: {sign: excitatory, init: 0.1762, doc: 'IL1V -> RMDV chemical, per synapse; 2 cell pairs, mean count
+  IL1V_RMDV: {sign: excitatory, init: 0.0176, doc: 'IL1V -> RMDV chemical, per synapse; 2 cell pairs, mean count
       4'}
-  IL1V_URYV: {sign: excitatory, init: 0.1762, doc: 'IL1V -> URYV chemical, per synapse; 1 cell pairs, mean count
+  IL1V_URYV: {sign: excitatory, init: 0.0176, doc: 'IL1V -> URYV chemical, per synapse; 1 cell pairs, mean count
       4'}
-  DVC_RIB: {sign: excitatory, init: 0.1762, doc: 'DVC -> RIB chemical, per synapse; 2 cell pairs, mean count 4'}
-  DVC_AIB: {sign: excitatory, init: 0.1762, doc: 'DVC -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
-  DVC_RMF: {sign: excitatory, init: 0.1762, doc: 'DVC -> RMF chemical, per synapse; 2 cell pairs, mean count 11.5'}
-  DVC_RIG: {sign: excitatory, init: 0.1762, doc: 'DVC -> RIG chemical, per synapse; 2 cell pairs, mean count 14.5'}
-  DVC_AVB: {sign: excitatory, init: 0.1762, doc: 'DVC -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVC_AVA: {sign: excitatory, init: 0.1762, doc: 'DVC -> AVA chemical, per synapse; 2 cell pairs, mean count 15'}
-  DVC_RIV: {sign: excitatory, init: 0.1762, doc: 'DVC -> RIV chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVC_AVK: {sign: excitatory, init: 0.1762, doc: 'DVC -> AVK chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVC_PVD: {sign: excitatory, init: 0.1762, doc: 'DVC -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVC_PVT: {sign: excitatory, init: 0.1762, doc: 'DVC -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVC_URAV: {sign: excitatory, init: 0.1762, doc: 'DVC -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVC_MV: {sign: excitatory, init: 0.1762, doc: 'DVC -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVC_VD: {sign: excitatory, init: 0.1762, doc: 'DVC -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
-  IL2V_ADL: {sign: excitatory, init: 0.1762, doc: 'IL2V -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2V_URX: {sign: excitatory, init: 0.1762, doc: 'IL2V -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2V_AVA: {sign: excitatory, init: 0.1762, doc: 'IL2V -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL2V_SIAD: {sign: excitatory, init: 0.1762, doc: 'IL2V -> SIAD chemical, per synapse; 1 cell pairs, mean count
+  DVC_RIB: {sign: excitatory, init: 0.0176, doc: 'DVC -> RIB chemical, per synapse; 2 cell pairs, mean count 4'}
+  DVC_AIB: {sign: excitatory, init: 0.0176, doc: 'DVC -> AIB chemical, per synapse; 2 cell pairs, mean count 3'}
+  DVC_RMF: {sign: excitatory, init: 0.0176, doc: 'DVC -> RMF chemical, per synapse; 2 cell pairs, mean count 11.5'}
+  DVC_RIG: {sign: excitatory, init: 0.0176, doc: 'DVC -> RIG chemical, per synapse; 2 cell pairs, mean count 14.5'}
+  DVC_AVB: {sign: excitatory, init: 0.0176, doc: 'DVC -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVC_AVA: {sign: excitatory, init: 0.0176, doc: 'DVC -> AVA chemical, per synapse; 2 cell pairs, mean count 15'}
+  DVC_RIV: {sign: excitatory, init: 0.0176, doc: 'DVC -> RIV chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVC_AVK: {sign: excitatory, init: 0.0176, doc: 'DVC -> AVK chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVC_PVD: {sign: excitatory, init: 0.0176, doc: 'DVC -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVC_PVT: {sign: excitatory, init: 0.0176, doc: 'DVC -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVC_URAV: {sign: excitatory, init: 0.0176, doc: 'DVC -> URAV chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVC_MV: {sign: excitatory, init: 0.5285, doc: 'DVC -> MV chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVC_VD: {sign: excitatory, init: 0.0176, doc: 'DVC -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
+  IL2V_ADL: {sign: excitatory, init: 0.0176, doc: 'IL2V -> ADL chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2V_URX: {sign: excitatory, init: 0.0176, doc: 'IL2V -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2V_AVA: {sign: excitatory, init: 0.0176, doc: 'IL2V -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL2V_SIAD: {sign: excitatory, init: 0.0176, doc: 'IL2V -> SIAD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  IL2V_RMED: {sign: excitatory, init: 0.1762, doc: 'IL2V -> RMED chemical, per synapse; 1 cell pairs, mean count
+  IL2V_RMED: {sign: excitatory, init: 0.0176, doc: 'IL2V -> RMED chemical, per synapse; 1 cell pairs, mean count
       2'}
-  IL1V_OLL: {sign: excitatory, init: 0.1762, doc: 'IL1V -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
-  IL1V_IL2V: {sign: excitatory, init: 0.1762, doc: 'IL1V -> IL2V chemical, per synapse; 1 cell pairs, mean count
+  IL1V_OLL: {sign: excitatory, init: 0.0176, doc: 'IL1V -> OLL chemical, per synapse; 1 cell pairs, mean count 1'}
+  IL1V_IL2V: {sign: excitatory, init: 0.0176, doc: 'IL1V -> IL2V chemical, per synapse; 1 cell pairs, mean count
       2'}
-  URYD_AWC: {sign: excitatory, init: 0.1762, doc: 'URYD -> AWC chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYD_AVB: {sign: excitatory, init: 0.1762, doc: 'URYD -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYD_URX: {sign: excitatory, init: 0.1762, doc: 'URYD -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYD_CEPD: {sign: excitatory, init: 0.1762, doc: 'URYD -> CEPD chemical, per synapse; 1 cell pairs, mean count
+  URYD_AWC: {sign: excitatory, init: 0.0176, doc: 'URYD -> AWC chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYD_AVB: {sign: excitatory, init: 0.0176, doc: 'URYD -> AVB chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYD_URX: {sign: excitatory, init: 0.0176, doc: 'URYD -> URX chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYD_CEPD: {sign: excitatory, init: 0.0176, doc: 'URYD -> CEPD chemical, per synapse; 1 cell pairs, mean count
       3'}
-  URYD_SMDV: {sign: excitatory, init: 0.1762, doc: 'URYD -> SMDV chemical, per synapse; 1 cell pairs, mean count
+  URYD_SMDV: {sign: excitatory, init: 0.0176, doc: 'URYD -> SMDV chemical, per synapse; 1 cell pairs, mean count
       3'}
-  URYD_RMED: {sign: excitatory, init: 0.1762, doc: 'URYD -> RMED chemical, per synapse; 1 cell pairs, mean count
+  URYD_RMED: {sign: excitatory, init: 0.0176, doc: 'URYD -> RMED chemical, per synapse; 1 cell pairs, mean count
       7'}
-  URYD_MD: {sign: excitatory, init: 0.1762, doc: 'URYD -> MD chemical, per synapse; 1 cell pairs, mean count 2'}
-  RMDV_RIA: {sign: excitatory, init: 0.1762, doc: 'RMDV -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDV_SMBD: {sign: excitatory, init: 0.1762, doc: 'RMDV -> SMBD chemical, per synapse; 1 cell pairs, mean count
+  URYD_MD: {sign: excitatory, init: 0.5285, doc: 'URYD -> MD chemical, per synapse; 1 cell pairs, mean count 2'}
+  RMDV_RIA: {sign: excitatory, init: 0.0176, doc: 'RMDV -> RIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDV_SMBD: {sign: excitatory, init: 0.0176, doc: 'RMDV -> SMBD chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_AVA: {sign: excitatory, init: 0.1762, doc: 'RMDV -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  RMDV_MD: {sign: excitatory, init: 0.1762, doc: 'RMDV -> MD chemical, per synapse; 1 cell pairs, mean count 5'}
-  RMDV_IL1D: {sign: excitatory, init: 0.1762, doc: 'RMDV -> IL1D chemical, per synapse; 1 cell pairs, mean count
+  RMDV_AVA: {sign: excitatory, init: 0.0176, doc: 'RMDV -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  RMDV_MD: {sign: excitatory, init: 0.5285, doc: 'RMDV -> MD chemical, per synapse; 1 cell pairs, mean count 5'}
+  RMDV_IL1D: {sign: excitatory, init: 0.0176, doc: 'RMDV -> IL1D chemical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_URAV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> URAV chemical, per synapse; 1 cell pairs, mean count
+  RMDV_URAV: {sign: excitatory, init: 0.0176, doc: 'RMDV -> URAV chemical, per synapse; 1 cell pairs, mean count
       8'}
-  RMDV_SIBV: {sign: excitatory, init: 0.1762, doc: 'RMDV -> SIBV chemical, per synapse; 1 cell pairs, mean count
+  RMDV_SIBV: {sign: excitatory, init: 0.0176, doc: 'RMDV -> SIBV chemical, per synapse; 1 cell pairs, mean count
       1'}
-  SIBV_AVD: {sign: excitatory, init: 0.1762, doc: 'SIBV -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIBV_RID: {sign: excitatory, init: 0.1762, doc: 'SIBV -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
-  SIBV_MD: {sign: excitatory, init: 0.1762, doc: 'SIBV -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYV_URX: {sign: excitatory, init: 0.1762, doc: 'URYV -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
-  URYV_RIH: {sign: excitatory, init: 0.1762, doc: 'URYV -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
-  URYV_AVD: {sign: excitatory, init: 0.1762, doc: 'URYV -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
-  URYV_OLQV: {sign: excitatory, init: 0.1762, doc: 'URYV -> OLQV chemical, per synapse; 1 cell pairs, mean count
+  SIBV_AVD: {sign: excitatory, init: 0.0176, doc: 'SIBV -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIBV_RID: {sign: excitatory, init: 0.0176, doc: 'SIBV -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
+  SIBV_MD: {sign: excitatory, init: 0.5285, doc: 'SIBV -> MD chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYV_URX: {sign: excitatory, init: 0.0176, doc: 'URYV -> URX chemical, per synapse; 1 cell pairs, mean count 2'}
+  URYV_RIH: {sign: excitatory, init: 0.0176, doc: 'URYV -> RIH chemical, per synapse; 1 cell pairs, mean count 2'}
+  URYV_AVD: {sign: excitatory, init: 0.0176, doc: 'URYV -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
+  URYV_OLQV: {sign: excitatory, init: 0.0176, doc: 'URYV -> OLQV chemical, per synapse; 1 cell pairs, mean count
       9'}
-  URYV_AVJ: {sign: excitatory, init: 0.1762, doc: 'URYV -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYV_RID: {sign: excitatory, init: 0.1762, doc: 'URYV -> RID chemical, per synapse; 1 cell pairs, mean count 4'}
-  URYV_RIS: {sign: excitatory, init: 0.1762, doc: 'URYV -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
-  URYV_OLL: {sign: excitatory, init: 0.1762, doc: 'URYV -> OLL chemical, per synapse; 1 cell pairs, mean count 9'}
-  AVF_AIA: {sign: unsigned, init: 0.1762, doc: 'AVF -> AIA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_ASH: {sign: unsigned, init: 0.1762, doc: 'AVF -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_PVP: {sign: unsigned, init: 0.1762, doc: 'AVF -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_AVA: {sign: unsigned, init: 0.1762, doc: 'AVF -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_RMG: {sign: unsigned, init: 0.1762, doc: 'AVF -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_RMDD: {sign: unsigned, init: 0.1762, doc: 'AVF -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_PVC: {sign: unsigned, init: 0.1762, doc: 'AVF -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_VA: {sign: unsigned, init: 0.1762, doc: 'AVF -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_PVD: {sign: unsigned, init: 0.1762, doc: 'AVF -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_VD: {sign: unsigned, init: 0.1762, doc: 'AVF -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_PVQ: {sign: unsigned, init: 0.1762, doc: 'AVK -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_RIG: {sign: unsigned, init: 0.1762, doc: 'AVK -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_SMBD: {sign: unsigned, init: 0.1762, doc: 'AVK -> SMBD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVK_RMG: {sign: unsigned, init: 0.1762, doc: 'AVK -> RMG chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVK_SIAD: {sign: unsigned, init: 0.1762, doc: 'AVK -> SIAD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVK_SMDD: {sign: unsigned, init: 0.1762, doc: 'AVK -> SMDD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVK_RMH: {sign: unsigned, init: 0.1762, doc: 'AVK -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_PVP: {sign: unsigned, init: 0.1762, doc: 'AVK -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_BDU: {sign: unsigned, init: 0.1762, doc: 'AVK -> BDU chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVK_AVK: {sign: unsigned, init: 0.1762, doc: 'AVK -> AVK chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVK_PVM: {sign: unsigned, init: 0.1762, doc: 'AVK -> PVM chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVK_SMDV: {sign: unsigned, init: 0.1762, doc: 'AVK -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
-  DD_DB: {sign: inhibitory, init: -0.1762, doc: 'DD -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_DD: {sign: inhibitory, init: -0.1762, doc: 'VD -> DD chemical, per synapse; 10 cell pairs, mean count 2.9'}
-  VC_PVQ: {sign: excitatory, init: 0.1762, doc: 'VC -> PVQ chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  VC_PVP: {sign: excitatory, init: 0.1762, doc: 'VC -> PVP chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  VC_PVC: {sign: excitatory, init: 0.1762, doc: 'VC -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_DD: {sign: excitatory, init: 0.1762, doc: 'VC -> DD chemical, per synapse; 11 cell pairs, mean count 6.45'}
-  VC_DB: {sign: excitatory, init: 0.1762, doc: 'VC -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_PVT: {sign: excitatory, init: 0.1762, doc: 'VC -> PVT chemical, per synapse; 4 cell pairs, mean count 4'}
-  VC_DVC: {sign: excitatory, init: 0.1762, doc: 'VC -> DVC chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  VC_MV: {sign: excitatory, init: 0.1762, doc: 'VC -> MV chemical, per synapse; 6 cell pairs, mean count 8.83'}
-  VC_VD: {sign: excitatory, init: 0.1762, doc: 'VC -> VD chemical, per synapse; 20 cell pairs, mean count 3.75'}
-  VC_VC: {sign: excitatory, init: 0.1762, doc: 'VC -> VC chemical, per synapse; 10 cell pairs, mean count 3.3'}
-  DVB_PVP: {sign: inhibitory, init: -0.1762, doc: 'DVB -> PVP chemical, per synapse; 1 cell pairs, mean count 10'}
-  DVB_DA: {sign: inhibitory, init: -0.1762, doc: 'DVB -> DA chemical, per synapse; 1 cell pairs, mean count 10'}
-  DVB_AVL: {sign: inhibitory, init: -0.1762, doc: 'DVB -> AVL chemical, per synapse; 1 cell pairs, mean count 21'}
-  DVB_PHC: {sign: inhibitory, init: -0.1762, doc: 'DVB -> PHC chemical, per synapse; 1 cell pairs, mean count 2'}
-  DVB_DVC: {sign: inhibitory, init: -0.1762, doc: 'DVB -> DVC chemical, per synapse; 1 cell pairs, mean count 5'}
-  DVB_DD: {sign: inhibitory, init: -0.1762, doc: 'DVB -> DD chemical, per synapse; 1 cell pairs, mean count 10'}
-  DVB_VD: {sign: inhibitory, init: -0.1762, doc: 'DVB -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
-  DVB_PDA: {sign: inhibitory, init: -0.1762, doc: 'DVB -> PDA chemical, per synapse; 1 cell pairs, mean count 2'}
-  VC_AVF: {sign: excitatory, init: 0.1762, doc: 'VC -> AVF chemical, per synapse; 3 cell pairs, mean count 1.33'}
-  VC_AVL: {sign: excitatory, init: 0.1762, doc: 'VC -> AVL chemical, per synapse; 3 cell pairs, mean count 2.33'}
-  VD_AVA: {sign: inhibitory, init: -0.1762, doc: 'VD -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VD_PVT: {sign: inhibitory, init: -0.1762, doc: 'VD -> PVT chemical, per synapse; 2 cell pairs, mean count 1'}
-  PVW_PVC: {sign: unsigned, init: 0.1762, doc: 'PVW -> PVC chemical, per synapse; 3 cell pairs, mean count 1'}
-  PVW_AVJ: {sign: unsigned, init: 0.1762, doc: 'PVW -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVW_PVT: {sign: unsigned, init: 0.1762, doc: 'PVW -> PVT chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  PVW_PVW: {sign: unsigned, init: 0.1762, doc: 'PVW -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVW_VD: {sign: unsigned, init: 0.1762, doc: 'PVW -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVW_AVD: {sign: unsigned, init: 0.1762, doc: 'PVW -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
-  PVW_AVA: {sign: unsigned, init: 0.1762, doc: 'PVW -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVW_LUA: {sign: unsigned, init: 0.1762, doc: 'PVW -> LUA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVW_VA: {sign: unsigned, init: 0.1762, doc: 'PVW -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PVW_AVL: {sign: unsigned, init: 0.1762, doc: 'PVW -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
-  PDB_DD: {sign: excitatory, init: 0.1762, doc: 'PDB -> DD chemical, per synapse; 1 cell pairs, mean count 2'}
-  PDB_VD: {sign: excitatory, init: 0.1762, doc: 'PDB -> VD chemical, per synapse; 2 cell pairs, mean count 6'}
-  PDB_MD: {sign: excitatory, init: 0.1762, doc: 'PDB -> MD chemical, per synapse; 5 cell pairs, mean count 2.4'}
-  VD_VC: {sign: inhibitory, init: -0.1762, doc: 'VD -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
-  VA_PVN: {sign: excitatory, init: 0.1762, doc: 'VA -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_PVN: {sign: inhibitory, init: -0.1762, doc: 'VD -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_PVC: {sign: inhibitory, init: -0.1762, doc: 'VD -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_PVW: {sign: inhibitory, init: -0.1762, doc: 'VD -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_VD: {sign: inhibitory, init: -0.1762, doc: 'VD -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  VD_MD: {sign: inhibitory, init: -0.1762, doc: 'VD -> MD chemical, per synapse; 1 cell pairs, mean count 3'}
-  PDA_PVN: {sign: excitatory, init: 0.1762, doc: 'PDA -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
-  PDA_DA: {sign: excitatory, init: 0.1762, doc: 'PDA -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
-  PDA_DD: {sign: excitatory, init: 0.1762, doc: 'PDA -> DD chemical, per synapse; 1 cell pairs, mean count 3'}
-  PDA_VD: {sign: excitatory, init: 0.1762, doc: 'PDA -> VD chemical, per synapse; 3 cell pairs, mean count 8.33'}
-  PDA_MD: {sign: excitatory, init: 0.1762, doc: 'PDA -> MD chemical, per synapse; 8 cell pairs, mean count 4.38'}
-  RMF_RIH: {sign: excitatory, init: 0.1762, doc: 'RMF -> RIH chemical, per synapse; 1 cell pairs, mean count 1'}
-  SABV_RIG: {sign: excitatory, init: 0.1762, doc: 'SABV -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
-  SABV_MV: {sign: excitatory, init: 0.1762, doc: 'SABV -> MV chemical, per synapse; 8 cell pairs, mean count 41.2'}
-  AS_DA: {sign: excitatory, init: 0.1762, doc: 'AS -> DA chemical, per synapse; 5 cell pairs, mean count 2.6'}
-  DB_RID: {sign: excitatory, init: 0.1762, doc: 'DB -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
-  DB_FLP: {sign: excitatory, init: 0.1762, doc: 'DB -> FLP chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_AVG: {sign: excitatory, init: 0.1762, doc: 'VC -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
-  VC_PVN: {sign: excitatory, init: 0.1762, doc: 'VC -> PVN chemical, per synapse; 2 cell pairs, mean count 2.5'}
-  AS_AS: {sign: excitatory, init: 0.1762, doc: 'AS -> AS chemical, per synapse; 2 cell pairs, mean count 3'}
-  VA_AVD: {sign: excitatory, init: 0.1762, doc: 'VA -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  VA_AVE: {sign: excitatory, init: 0.1762, doc: 'VA -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_AVE: {sign: inhibitory, init: -0.1762, doc: 'VD -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_AS: {sign: inhibitory, init: -0.1762, doc: 'VD -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
-  AS_RID: {sign: excitatory, init: 0.1762, doc: 'AS -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
-  DD_MV: {sign: inhibitory, init: -0.1762, doc: 'DD -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AS_PVD: {sign: excitatory, init: 0.1762, doc: 'AS -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_HSN: {sign: excitatory, init: 0.1762, doc: 'VC -> HSN chemical, per synapse; 3 cell pairs, mean count 1.67'}
-  VC_AVB: {sign: excitatory, init: 0.1762, doc: 'VC -> AVB chemical, per synapse; 2 cell pairs, mean count 1'}
-  VC_AVJ: {sign: excitatory, init: 0.1762, doc: 'VC -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_VB: {sign: excitatory, init: 0.1762, doc: 'VC -> VB chemical, per synapse; 2 cell pairs, mean count 1'}
-  VC_SABV: {sign: excitatory, init: 0.1762, doc: 'VC -> SABV chemical, per synapse; 1 cell pairs, mean count 1'}
-  VB_AVG: {sign: excitatory, init: 0.1762, doc: 'VB -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
-  VB_PVT: {sign: excitatory, init: 0.1762, doc: 'VB -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_PVR: {sign: excitatory, init: 0.1762, doc: 'VC -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
-  VC_AVH: {sign: excitatory, init: 0.1762, doc: 'VC -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
-  I1_I2_gap: {sign: positive, init: 0.0166, doc: 'I1 -> I2 electrical, per synapse; 2 cell pairs, mean count 1.5'}
-  I1_M3_gap: {sign: positive, init: 0.0166, doc: 'I1 -> M3 electrical, per synapse; 1 cell pairs, mean count 2'}
-  I1_MC_gap: {sign: positive, init: 0.0166, doc: 'I1 -> MC electrical, per synapse; 2 cell pairs, mean count 2.5'}
-  I1_NSM_gap: {sign: positive, init: 0.0166, doc: 'I1 -> NSM electrical, per synapse; 2 cell pairs, mean count 2.5'}
-  I1_RIP_gap: {sign: positive, init: 0.0166, doc: 'I1 -> RIP electrical, per synapse; 2 cell pairs, mean count 2'}
-  I2_M2_gap: {sign: positive, init: 0.0166, doc: 'I2 -> M2 electrical, per synapse; 2 cell pairs, mean count 1'}
-  I2_I4_gap: {sign: positive, init: 0.0166, doc: 'I2 -> I4 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I3_MI_gap: {sign: positive, init: 0.0166, doc: 'I3 -> MI electrical, per synapse; 1 cell pairs, mean count 1'}
-  I1_I3_gap: {sign: positive, init: 0.0166, doc: 'I1 -> I3 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I3_M1_gap: {sign: positive, init: 0.0166, doc: 'I3 -> M1 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I3_M2_gap: {sign: positive, init: 0.0166, doc: 'I3 -> M2 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I5_M2_gap: {sign: positive, init: 0.0166, doc: 'I5 -> M2 electrical, per synapse; 2 cell pairs, mean count 1'}
-  I5_M5_gap: {sign: positive, init: 0.0166, doc: 'I5 -> M5 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I6_M4_gap: {sign: positive, init: 0.0166, doc: 'I6 -> M4 electrical, per synapse; 1 cell pairs, mean count 5'}
-  M2_MC_gap: {sign: positive, init: 0.0166, doc: 'M2 -> MC electrical, per synapse; 2 cell pairs, mean count 6'}
-  M2_M4_gap: {sign: positive, init: 0.0166, doc: 'M2 -> M4 electrical, per synapse; 1 cell pairs, mean count 1'}
-  M3_NSM_gap: {sign: positive, init: 0.0166, doc: 'M3 -> NSM electrical, per synapse; 2 cell pairs, mean count 1.5'}
-  M2_M3_gap: {sign: positive, init: 0.0166, doc: 'M2 -> M3 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I2_MC_gap: {sign: positive, init: 0.0166, doc: 'I2 -> MC electrical, per synapse; 1 cell pairs, mean count 1'}
-  M2_MI_gap: {sign: positive, init: 0.0166, doc: 'M2 -> MI electrical, per synapse; 1 cell pairs, mean count 5'}
-  NSM_NSM_gap: {sign: positive, init: 0.0166, doc: 'NSM -> NSM electrical, per synapse; 1 cell pairs, mean count
+  URYV_AVJ: {sign: excitatory, init: 0.0176, doc: 'URYV -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYV_RID: {sign: excitatory, init: 0.0176, doc: 'URYV -> RID chemical, per synapse; 1 cell pairs, mean count 4'}
+  URYV_RIS: {sign: excitatory, init: 0.0176, doc: 'URYV -> RIS chemical, per synapse; 1 cell pairs, mean count 1'}
+  URYV_OLL: {sign: excitatory, init: 0.0176, doc: 'URYV -> OLL chemical, per synapse; 1 cell pairs, mean count 9'}
+  AVF_AIA: {sign: unsigned, init: 0.0176, doc: 'AVF -> AIA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_ASH: {sign: unsigned, init: 0.0176, doc: 'AVF -> ASH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_PVP: {sign: unsigned, init: 0.0176, doc: 'AVF -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_AVA: {sign: unsigned, init: 0.0176, doc: 'AVF -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_RMG: {sign: unsigned, init: 0.0176, doc: 'AVF -> RMG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_RMDD: {sign: unsigned, init: 0.0176, doc: 'AVF -> RMDD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_PVC: {sign: unsigned, init: 0.0176, doc: 'AVF -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_VA: {sign: unsigned, init: 0.0176, doc: 'AVF -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_PVD: {sign: unsigned, init: 0.0176, doc: 'AVF -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_VD: {sign: unsigned, init: 0.0176, doc: 'AVF -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_PVQ: {sign: unsigned, init: 0.0176, doc: 'AVK -> PVQ chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_RIG: {sign: unsigned, init: 0.0176, doc: 'AVK -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_SMBD: {sign: unsigned, init: 0.0176, doc: 'AVK -> SMBD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVK_RMG: {sign: unsigned, init: 0.0176, doc: 'AVK -> RMG chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVK_SIAD: {sign: unsigned, init: 0.0176, doc: 'AVK -> SIAD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVK_SMDD: {sign: unsigned, init: 0.0176, doc: 'AVK -> SMDD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVK_RMH: {sign: unsigned, init: 0.0176, doc: 'AVK -> RMH chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_PVP: {sign: unsigned, init: 0.0176, doc: 'AVK -> PVP chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_BDU: {sign: unsigned, init: 0.0176, doc: 'AVK -> BDU chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVK_AVK: {sign: unsigned, init: 0.0176, doc: 'AVK -> AVK chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVK_PVM: {sign: unsigned, init: 0.0176, doc: 'AVK -> PVM chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVK_SMDV: {sign: unsigned, init: 0.0176, doc: 'AVK -> SMDV chemical, per synapse; 1 cell pairs, mean count 1'}
+  DD_DB: {sign: inhibitory, init: -0.0176, doc: 'DD -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_DD: {sign: inhibitory, init: -0.0176, doc: 'VD -> DD chemical, per synapse; 10 cell pairs, mean count 2.9'}
+  VC_PVQ: {sign: excitatory, init: 0.0176, doc: 'VC -> PVQ chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  VC_PVP: {sign: excitatory, init: 0.0176, doc: 'VC -> PVP chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  VC_PVC: {sign: excitatory, init: 0.0176, doc: 'VC -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_DD: {sign: excitatory, init: 0.0176, doc: 'VC -> DD chemical, per synapse; 11 cell pairs, mean count 6.45'}
+  VC_DB: {sign: excitatory, init: 0.0176, doc: 'VC -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_PVT: {sign: excitatory, init: 0.0176, doc: 'VC -> PVT chemical, per synapse; 4 cell pairs, mean count 4'}
+  VC_DVC: {sign: excitatory, init: 0.0176, doc: 'VC -> DVC chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  VC_MV: {sign: excitatory, init: 0.5285, doc: 'VC -> MV chemical, per synapse; 6 cell pairs, mean count 8.83'}
+  VC_VD: {sign: excitatory, init: 0.0176, doc: 'VC -> VD chemical, per synapse; 20 cell pairs, mean count 3.75'}
+  VC_VC: {sign: excitatory, init: 0.0176, doc: 'VC -> VC chemical, per synapse; 10 cell pairs, mean count 3.3'}
+  DVB_PVP: {sign: inhibitory, init: -0.0176, doc: 'DVB -> PVP chemical, per synapse; 1 cell pairs, mean count 10'}
+  DVB_DA: {sign: inhibitory, init: -0.0176, doc: 'DVB -> DA chemical, per synapse; 1 cell pairs, mean count 10'}
+  DVB_AVL: {sign: inhibitory, init: -0.0176, doc: 'DVB -> AVL chemical, per synapse; 1 cell pairs, mean count 21'}
+  DVB_PHC: {sign: inhibitory, init: -0.0176, doc: 'DVB -> PHC chemical, per synapse; 1 cell pairs, mean count 2'}
+  DVB_DVC: {sign: inhibitory, init: -0.0176, doc: 'DVB -> DVC chemical, per synapse; 1 cell pairs, mean count 5'}
+  DVB_DD: {sign: inhibitory, init: -0.0176, doc: 'DVB -> DD chemical, per synapse; 1 cell pairs, mean count 10'}
+  DVB_VD: {sign: inhibitory, init: -0.0176, doc: 'DVB -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
+  DVB_PDA: {sign: inhibitory, init: -0.0176, doc: 'DVB -> PDA chemical, per synapse; 1 cell pairs, mean count 2'}
+  VC_AVF: {sign: excitatory, init: 0.0176, doc: 'VC -> AVF chemical, per synapse; 3 cell pairs, mean count 1.33'}
+  VC_AVL: {sign: excitatory, init: 0.0176, doc: 'VC -> AVL chemical, per synapse; 3 cell pairs, mean count 2.33'}
+  VD_AVA: {sign: inhibitory, init: -0.0176, doc: 'VD -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  VD_PVT: {sign: inhibitory, init: -0.0176, doc: 'VD -> PVT chemical, per synapse; 2 cell pairs, mean count 1'}
+  PVW_PVC: {sign: unsigned, init: 0.0176, doc: 'PVW -> PVC chemical, per synapse; 3 cell pairs, mean count 1'}
+  PVW_AVJ: {sign: unsigned, init: 0.0176, doc: 'PVW -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVW_PVT: {sign: unsigned, init: 0.0176, doc: 'PVW -> PVT chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  PVW_PVW: {sign: unsigned, init: 0.0176, doc: 'PVW -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVW_VD: {sign: unsigned, init: 0.0176, doc: 'PVW -> VD chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVW_AVD: {sign: unsigned, init: 0.0176, doc: 'PVW -> AVD chemical, per synapse; 1 cell pairs, mean count 2'}
+  PVW_AVA: {sign: unsigned, init: 0.0176, doc: 'PVW -> AVA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVW_LUA: {sign: unsigned, init: 0.0176, doc: 'PVW -> LUA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVW_VA: {sign: unsigned, init: 0.0176, doc: 'PVW -> VA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PVW_AVL: {sign: unsigned, init: 0.0176, doc: 'PVW -> AVL chemical, per synapse; 1 cell pairs, mean count 1'}
+  PDB_DD: {sign: excitatory, init: 0.0176, doc: 'PDB -> DD chemical, per synapse; 1 cell pairs, mean count 2'}
+  PDB_VD: {sign: excitatory, init: 0.0176, doc: 'PDB -> VD chemical, per synapse; 2 cell pairs, mean count 6'}
+  PDB_MD: {sign: excitatory, init: 0.5285, doc: 'PDB -> MD chemical, per synapse; 5 cell pairs, mean count 2.4'}
+  VD_VC: {sign: inhibitory, init: -0.0176, doc: 'VD -> VC chemical, per synapse; 1 cell pairs, mean count 1'}
+  VA_PVN: {sign: excitatory, init: 0.0176, doc: 'VA -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_PVN: {sign: inhibitory, init: -0.0176, doc: 'VD -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_PVC: {sign: inhibitory, init: -0.0176, doc: 'VD -> PVC chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_PVW: {sign: inhibitory, init: -0.0176, doc: 'VD -> PVW chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_VD: {sign: inhibitory, init: -0.0176, doc: 'VD -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  VD_MD: {sign: inhibitory, init: -0.5285, doc: 'VD -> MD chemical, per synapse; 1 cell pairs, mean count 3'}
+  PDA_PVN: {sign: excitatory, init: 0.0176, doc: 'PDA -> PVN chemical, per synapse; 1 cell pairs, mean count 1'}
+  PDA_DA: {sign: excitatory, init: 0.0176, doc: 'PDA -> DA chemical, per synapse; 1 cell pairs, mean count 1'}
+  PDA_DD: {sign: excitatory, init: 0.0176, doc: 'PDA -> DD chemical, per synapse; 1 cell pairs, mean count 3'}
+  PDA_VD: {sign: excitatory, init: 0.0176, doc: 'PDA -> VD chemical, per synapse; 3 cell pairs, mean count 8.33'}
+  PDA_MD: {sign: excitatory, init: 0.5285, doc: 'PDA -> MD chemical, per synapse; 8 cell pairs, mean count 4.38'}
+  RMF_RIH: {sign: excitatory, init: 0.0176, doc: 'RMF -> RIH chemical, per synapse; 1 cell pairs, mean count 1'}
+  SABV_RIG: {sign: excitatory, init: 0.0176, doc: 'SABV -> RIG chemical, per synapse; 1 cell pairs, mean count 1'}
+  SABV_MV: {sign: excitatory, init: 0.5285, doc: 'SABV -> MV chemical, per synapse; 8 cell pairs, mean count 41.2'}
+  AS_DA: {sign: excitatory, init: 0.0176, doc: 'AS -> DA chemical, per synapse; 5 cell pairs, mean count 2.6'}
+  DB_RID: {sign: excitatory, init: 0.0176, doc: 'DB -> RID chemical, per synapse; 1 cell pairs, mean count 1'}
+  DB_FLP: {sign: excitatory, init: 0.0176, doc: 'DB -> FLP chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_AVG: {sign: excitatory, init: 0.0176, doc: 'VC -> AVG chemical, per synapse; 1 cell pairs, mean count 2'}
+  VC_PVN: {sign: excitatory, init: 0.0176, doc: 'VC -> PVN chemical, per synapse; 2 cell pairs, mean count 2.5'}
+  AS_AS: {sign: excitatory, init: 0.0176, doc: 'AS -> AS chemical, per synapse; 2 cell pairs, mean count 3'}
+  VA_AVD: {sign: excitatory, init: 0.0176, doc: 'VA -> AVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  VA_AVE: {sign: excitatory, init: 0.0176, doc: 'VA -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_AVE: {sign: inhibitory, init: -0.0176, doc: 'VD -> AVE chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_AS: {sign: inhibitory, init: -0.0176, doc: 'VD -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
+  AS_RID: {sign: excitatory, init: 0.0176, doc: 'AS -> RID chemical, per synapse; 1 cell pairs, mean count 2'}
+  DD_MV: {sign: inhibitory, init: -0.5285, doc: 'DD -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AS_PVD: {sign: excitatory, init: 0.0176, doc: 'AS -> PVD chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_HSN: {sign: excitatory, init: 0.0176, doc: 'VC -> HSN chemical, per synapse; 3 cell pairs, mean count 1.67'}
+  VC_AVB: {sign: excitatory, init: 0.0176, doc: 'VC -> AVB chemical, per synapse; 2 cell pairs, mean count 1'}
+  VC_AVJ: {sign: excitatory, init: 0.0176, doc: 'VC -> AVJ chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_VB: {sign: excitatory, init: 0.0176, doc: 'VC -> VB chemical, per synapse; 2 cell pairs, mean count 1'}
+  VC_SABV: {sign: excitatory, init: 0.0176, doc: 'VC -> SABV chemical, per synapse; 1 cell pairs, mean count 1'}
+  VB_AVG: {sign: excitatory, init: 0.0176, doc: 'VB -> AVG chemical, per synapse; 1 cell pairs, mean count 1'}
+  VB_PVT: {sign: excitatory, init: 0.0176, doc: 'VB -> PVT chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_PVR: {sign: excitatory, init: 0.0176, doc: 'VC -> PVR chemical, per synapse; 1 cell pairs, mean count 1'}
+  VC_AVH: {sign: excitatory, init: 0.0176, doc: 'VC -> AVH chemical, per synapse; 1 cell pairs, mean count 1'}
+  I1_I2_gap: {sign: positive, init: 0.0017, doc: 'I1 -> I2 electrical, per synapse; 2 cell pairs, mean count 1.5'}
+  I1_M3_gap: {sign: positive, init: 0.0017, doc: 'I1 -> M3 electrical, per synapse; 1 cell pairs, mean count 2'}
+  I1_MC_gap: {sign: positive, init: 0.0017, doc: 'I1 -> MC electrical, per synapse; 2 cell pairs, mean count 2.5'}
+  I1_NSM_gap: {sign: positive, init: 0.0017, doc: 'I1 -> NSM electrical, per synapse; 2 cell pairs, mean count 2.5'}
+  I1_RIP_gap: {sign: positive, init: 0.0017, doc: 'I1 -> RIP electrical, per synapse; 2 cell pairs, mean count 2'}
+  I2_M2_gap: {sign: positive, init: 0.0017, doc: 'I2 -> M2 electrical, per synapse; 2 cell pairs, mean count 1'}
+  I2_I4_gap: {sign: positive, init: 0.0017, doc: 'I2 -> I4 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I3_MI_gap: {sign: positive, init: 0.0017, doc: 'I3 -> MI electrical, per synapse; 1 cell pairs, mean count 1'}
+  I1_I3_gap: {sign: positive, init: 0.0017, doc: 'I1 -> I3 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I3_M1_gap: {sign: positive, init: 0.0017, doc: 'I3 -> M1 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I3_M2_gap: {sign: positive, init: 0.0017, doc: 'I3 -> M2 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I5_M2_gap: {sign: positive, init: 0.0017, doc: 'I5 -> M2 electrical, per synapse; 2 cell pairs, mean count 1'}
+  I5_M5_gap: {sign: positive, init: 0.0017, doc: 'I5 -> M5 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I6_M4_gap: {sign: positive, init: 0.0017, doc: 'I6 -> M4 electrical, per synapse; 1 cell pairs, mean count 5'}
+  M2_MC_gap: {sign: positive, init: 0.0017, doc: 'M2 -> MC electrical, per synapse; 2 cell pairs, mean count 6'}
+  M2_M4_gap: {sign: positive, init: 0.0017, doc: 'M2 -> M4 electrical, per synapse; 1 cell pairs, mean count 1'}
+  M3_NSM_gap: {sign: positive, init: 0.0017, doc: 'M3 -> NSM electrical, per synapse; 2 cell pairs, mean count 1.5'}
+  M2_M3_gap: {sign: positive, init: 0.0017, doc: 'M2 -> M3 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I2_MC_gap: {sign: positive, init: 0.0017, doc: 'I2 -> MC electrical, per synapse; 1 cell pairs, mean count 1'}
+  M2_MI_gap: {sign: positive, init: 0.0017, doc: 'M2 -> MI electrical, per synapse; 1 cell pairs, mean count 5'}
+  NSM_NSM_gap: {sign: positive, init: 0.0017, doc: 'NSM -> NSM electrical, per synapse; 1 cell pairs, mean count
       2'}
-  I2_M1_gap: {sign: positive, init: 0.0166, doc: 'I2 -> M1 electrical, per synapse; 1 cell pairs, mean count 1'}
-  I2_NSM_gap: {sign: positive, init: 0.0166, doc: 'I2 -> NSM electrical, per synapse; 1 cell pairs, mean count 2'}
-  I4_M2_gap: {sign: positive, init: 0.0166, doc: 'I4 -> M2 electrical, per synapse; 1 cell pairs, mean count 2'}
-  I4_M4_gap: {sign: positive, init: 0.0166, doc: 'I4 -> M4 electrical, per synapse; 1 cell pairs, mean count 1'}
-  M4_M5_gap: {sign: positive, init: 0.0166, doc: 'M4 -> M5 electrical, per synapse; 1 cell pairs, mean count 2'}
-  ADF_RIP_gap: {sign: positive, init: 0.0166, doc: 'ADF -> RIP electrical, per synapse; 1 cell pairs, mean count
+  I2_M1_gap: {sign: positive, init: 0.0017, doc: 'I2 -> M1 electrical, per synapse; 1 cell pairs, mean count 1'}
+  I2_NSM_gap: {sign: positive, init: 0.0017, doc: 'I2 -> NSM electrical, per synapse; 1 cell pairs, mean count 2'}
+  I4_M2_gap: {sign: positive, init: 0.0017, doc: 'I4 -> M2 electrical, per synapse; 1 cell pairs, mean count 2'}
+  I4_M4_gap: {sign: positive, init: 0.0017, doc: 'I4 -> M4 electrical, per synapse; 1 cell pairs, mean count 1'}
+  M4_M5_gap: {sign: positive, init: 0.0017, doc: 'M4 -> M5 electrical, per synapse; 1 cell pairs, mean count 2'}
+  ADF_RIP_gap: {sign: positive, init: 0.0017, doc: 'ADF -> RIP electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIP_RIP_gap: {sign: positive, init: 0.0166, doc: 'RIP -> RIP electrical, per synapse; 1 cell pairs, mean count
+  RIP_RIP_gap: {sign: positive, init: 0.0017, doc: 'RIP -> RIP electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL1_RIP_gap: {sign: positive, init: 0.0166, doc: 'IL1 -> RIP electrical, per synapse; 1 cell pairs, mean count
+  IL1_RIP_gap: {sign: positive, init: 0.0017, doc: 'IL1 -> RIP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIP_RMED_gap: {sign: positive, init: 0.0166, doc: 'RIP -> RMED electrical, per synapse; 2 cell pairs, mean count
+  RIP_RMED_gap: {sign: positive, init: 0.0017, doc: 'RIP -> RMED electrical, per synapse; 2 cell pairs, mean count
       3'}
-  RIP_URAV_gap: {sign: positive, init: 0.0166, doc: 'RIP -> URAV electrical, per synapse; 1 cell pairs, mean count
+  RIP_URAV_gap: {sign: positive, init: 0.0017, doc: 'RIP -> URAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_ASI_gap: {sign: positive, init: 0.0166, doc: 'AIA -> ASI electrical, per synapse; 3 cell pairs, mean count
+  AIA_ASI_gap: {sign: positive, init: 0.0017, doc: 'AIA -> ASI electrical, per synapse; 3 cell pairs, mean count
       2'}
-  ASI_ASI_gap: {sign: positive, init: 0.0166, doc: 'ASI -> ASI electrical, per synapse; 1 cell pairs, mean count
+  ASI_ASI_gap: {sign: positive, init: 0.0017, doc: 'ASI -> ASI electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AIN_ASI_gap: {sign: positive, init: 0.0166, doc: 'AIN -> ASI electrical, per synapse; 1 cell pairs, mean count
+  AIN_ASI_gap: {sign: positive, init: 0.0017, doc: 'AIN -> ASI electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_AWA_gap: {sign: positive, init: 0.0166, doc: 'AIA -> AWA electrical, per synapse; 2 cell pairs, mean count
+  AIA_AWA_gap: {sign: positive, init: 0.0017, doc: 'AIA -> AWA electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AWA_AWA_gap: {sign: positive, init: 0.0166, doc: 'AWA -> AWA electrical, per synapse; 1 cell pairs, mean count
+  AWA_AWA_gap: {sign: positive, init: 0.0017, doc: 'AWA -> AWA electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ADF_AWA_gap: {sign: positive, init: 0.0166, doc: 'ADF -> AWA electrical, per synapse; 1 cell pairs, mean count
+  ADF_AWA_gap: {sign: positive, init: 0.0017, doc: 'ADF -> AWA electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AIZ_AWA_gap: {sign: positive, init: 0.0166, doc: 'AIZ -> AWA electrical, per synapse; 2 cell pairs, mean count
+  AIZ_AWA_gap: {sign: positive, init: 0.0017, doc: 'AIZ -> AWA electrical, per synapse; 2 cell pairs, mean count
       3'}
-  AIZ_ASG_gap: {sign: positive, init: 0.0166, doc: 'AIZ -> ASG electrical, per synapse; 2 cell pairs, mean count
+  AIZ_ASG_gap: {sign: positive, init: 0.0017, doc: 'AIZ -> ASG electrical, per synapse; 2 cell pairs, mean count
       2'}
-  ASE_ASG_gap: {sign: positive, init: 0.0166, doc: 'ASE -> ASG electrical, per synapse; 2 cell pairs, mean count
+  ASE_ASG_gap: {sign: positive, init: 0.0017, doc: 'ASE -> ASG electrical, per synapse; 2 cell pairs, mean count
       3'}
-  ASG_AWB_gap: {sign: positive, init: 0.0166, doc: 'ASG -> AWB electrical, per synapse; 1 cell pairs, mean count
+  ASG_AWB_gap: {sign: positive, init: 0.0017, doc: 'ASG -> AWB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIN_ASG_gap: {sign: positive, init: 0.0166, doc: 'AIN -> ASG electrical, per synapse; 2 cell pairs, mean count
+  AIN_ASG_gap: {sign: positive, init: 0.0017, doc: 'AIN -> ASG electrical, per synapse; 2 cell pairs, mean count
       1'}
-  AIM_ASG_gap: {sign: positive, init: 0.0166, doc: 'AIM -> ASG electrical, per synapse; 1 cell pairs, mean count
+  AIM_ASG_gap: {sign: positive, init: 0.0017, doc: 'AIM -> ASG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASG_SMDD_gap: {sign: positive, init: 0.0166, doc: 'ASG -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  ASG_SMDD_gap: {sign: positive, init: 0.0017, doc: 'ASG -> SMDD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ASE_PVQ_gap: {sign: positive, init: 0.0166, doc: 'ASE -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  ASE_PVQ_gap: {sign: positive, init: 0.0017, doc: 'ASE -> PVQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASE_AWB_gap: {sign: positive, init: 0.0166, doc: 'ASE -> AWB electrical, per synapse; 1 cell pairs, mean count
+  ASE_AWB_gap: {sign: positive, init: 0.0017, doc: 'ASE -> AWB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AFD_ASE_gap: {sign: positive, init: 0.0166, doc: 'AFD -> ASE electrical, per synapse; 3 cell pairs, mean count
+  AFD_ASE_gap: {sign: positive, init: 0.0017, doc: 'AFD -> ASE electrical, per synapse; 3 cell pairs, mean count
       3'}
-  ADF_AWC_gap: {sign: positive, init: 0.0166, doc: 'ADF -> AWC electrical, per synapse; 1 cell pairs, mean count
+  ADF_AWC_gap: {sign: positive, init: 0.0017, doc: 'ADF -> AWC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADF_AIZ_gap: {sign: positive, init: 0.0166, doc: 'ADF -> AIZ electrical, per synapse; 1 cell pairs, mean count
+  ADF_AIZ_gap: {sign: positive, init: 0.0017, doc: 'ADF -> AIZ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADF_RIA_gap: {sign: positive, init: 0.0166, doc: 'ADF -> RIA electrical, per synapse; 1 cell pairs, mean count
+  ADF_RIA_gap: {sign: positive, init: 0.0017, doc: 'ADF -> RIA electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADF_AFD_gap: {sign: positive, init: 0.0166, doc: 'ADF -> AFD electrical, per synapse; 2 cell pairs, mean count
+  ADF_AFD_gap: {sign: positive, init: 0.0017, doc: 'ADF -> AFD electrical, per synapse; 2 cell pairs, mean count
       4'}
-  ADF_ASH_gap: {sign: positive, init: 0.0166, doc: 'ADF -> ASH electrical, per synapse; 1 cell pairs, mean count
+  ADF_ASH_gap: {sign: positive, init: 0.0017, doc: 'ADF -> ASH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADA_ADF_gap: {sign: positive, init: 0.0166, doc: 'ADA -> ADF electrical, per synapse; 2 cell pairs, mean count
+  ADA_ADF_gap: {sign: positive, init: 0.0017, doc: 'ADA -> ADF electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  ADF_URB_gap: {sign: positive, init: 0.0166, doc: 'ADF -> URB electrical, per synapse; 1 cell pairs, mean count
+  ADF_URB_gap: {sign: positive, init: 0.0017, doc: 'ADF -> URB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASE_AWC_gap: {sign: positive, init: 0.0166, doc: 'ASE -> AWC electrical, per synapse; 2 cell pairs, mean count
+  ASE_AWC_gap: {sign: positive, init: 0.0017, doc: 'ASE -> AWC electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  AUA_AWC_gap: {sign: positive, init: 0.0166, doc: 'AUA -> AWC electrical, per synapse; 1 cell pairs, mean count
+  AUA_AWC_gap: {sign: positive, init: 0.0017, doc: 'AUA -> AWC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_AWC_gap: {sign: positive, init: 0.0166, doc: 'AIA -> AWC electrical, per synapse; 2 cell pairs, mean count
+  AIA_AWC_gap: {sign: positive, init: 0.0017, doc: 'AIA -> AWC electrical, per synapse; 2 cell pairs, mean count
       1'}
-  ASG_AWC_gap: {sign: positive, init: 0.0166, doc: 'ASG -> AWC electrical, per synapse; 1 cell pairs, mean count
+  ASG_AWC_gap: {sign: positive, init: 0.0017, doc: 'ASG -> AWC electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AFD_AWC_gap: {sign: positive, init: 0.0166, doc: 'AFD -> AWC electrical, per synapse; 1 cell pairs, mean count
+  AFD_AWC_gap: {sign: positive, init: 0.0017, doc: 'AFD -> AWC electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AIA_ASK_gap: {sign: positive, init: 0.0166, doc: 'AIA -> ASK electrical, per synapse; 2 cell pairs, mean count
+  AIA_ASK_gap: {sign: positive, init: 0.0017, doc: 'AIA -> ASK electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  AIB_ASK_gap: {sign: positive, init: 0.0166, doc: 'AIB -> ASK electrical, per synapse; 2 cell pairs, mean count
+  AIB_ASK_gap: {sign: positive, init: 0.0017, doc: 'AIB -> ASK electrical, per synapse; 2 cell pairs, mean count
       2'}
-  ASK_ASK_gap: {sign: positive, init: 0.0166, doc: 'ASK -> ASK electrical, per synapse; 1 cell pairs, mean count
+  ASK_ASK_gap: {sign: positive, init: 0.0017, doc: 'ASK -> ASK electrical, per synapse; 1 cell pairs, mean count
       9'}
-  ASK_PVQ_gap: {sign: positive, init: 0.0166, doc: 'ASK -> PVQ electrical, per synapse; 2 cell pairs, mean count
+  ASK_PVQ_gap: {sign: positive, init: 0.0017, doc: 'ASK -> PVQ electrical, per synapse; 2 cell pairs, mean count
       16.5'}
-  ASK_HSN_gap: {sign: positive, init: 0.0166, doc: 'ASK -> HSN electrical, per synapse; 3 cell pairs, mean count
+  ASK_HSN_gap: {sign: positive, init: 0.0017, doc: 'ASK -> HSN electrical, per synapse; 3 cell pairs, mean count
       2.33'}
-  ASH_ASK_gap: {sign: positive, init: 0.0166, doc: 'ASH -> ASK electrical, per synapse; 2 cell pairs, mean count
+  ASH_ASK_gap: {sign: positive, init: 0.0017, doc: 'ASH -> ASK electrical, per synapse; 2 cell pairs, mean count
       10'}
-  ASK_AVH_gap: {sign: positive, init: 0.0166, doc: 'ASK -> AVH electrical, per synapse; 2 cell pairs, mean count
+  ASK_AVH_gap: {sign: positive, init: 0.0017, doc: 'ASK -> AVH electrical, per synapse; 2 cell pairs, mean count
       9'}
-  CEPV_OLQV_gap: {sign: positive, init: 0.0166, doc: 'CEPV -> OLQV electrical, per synapse; 2 cell pairs, mean count
+  CEPV_OLQV_gap: {sign: positive, init: 0.0017, doc: 'CEPV -> OLQV electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AIM_CEPV_gap: {sign: positive, init: 0.0166, doc: 'AIM -> CEPV electrical, per synapse; 1 cell pairs, mean count
+  AIM_CEPV_gap: {sign: positive, init: 0.0017, doc: 'AIM -> CEPV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  CEPV_IL2V_gap: {sign: positive, init: 0.0166, doc: 'CEPV -> IL2V electrical, per synapse; 1 cell pairs, mean count
+  CEPV_IL2V_gap: {sign: positive, init: 0.0017, doc: 'CEPV -> IL2V electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIY_AIY_gap: {sign: positive, init: 0.0166, doc: 'AIY -> AIY electrical, per synapse; 1 cell pairs, mean count
+  AIY_AIY_gap: {sign: positive, init: 0.0017, doc: 'AIY -> AIY electrical, per synapse; 1 cell pairs, mean count
       4'}
-  AFD_AIY_gap: {sign: positive, init: 0.0166, doc: 'AFD -> AIY electrical, per synapse; 1 cell pairs, mean count
+  AFD_AIY_gap: {sign: positive, init: 0.0017, doc: 'AFD -> AIY electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AIY_RIM_gap: {sign: positive, init: 0.0166, doc: 'AIY -> RIM electrical, per synapse; 2 cell pairs, mean count
+  AIY_RIM_gap: {sign: positive, init: 0.0017, doc: 'AIY -> RIM electrical, per synapse; 2 cell pairs, mean count
       4'}
-  AIY_AVK_gap: {sign: positive, init: 0.0166, doc: 'AIY -> AVK electrical, per synapse; 1 cell pairs, mean count
+  AIY_AVK_gap: {sign: positive, init: 0.0017, doc: 'AIY -> AVK electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIY_ASI_gap: {sign: positive, init: 0.0166, doc: 'AIY -> ASI electrical, per synapse; 1 cell pairs, mean count
+  AIY_ASI_gap: {sign: positive, init: 0.0017, doc: 'AIY -> ASI electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIY_AUA_gap: {sign: positive, init: 0.0166, doc: 'AIY -> AUA electrical, per synapse; 1 cell pairs, mean count
+  AIY_AUA_gap: {sign: positive, init: 0.0017, doc: 'AIY -> AUA electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_AIB_gap: {sign: positive, init: 0.0166, doc: 'AIA -> AIB electrical, per synapse; 1 cell pairs, mean count
+  AIA_AIB_gap: {sign: positive, init: 0.0017, doc: 'AIA -> AIB electrical, per synapse; 1 cell pairs, mean count
       5'}
-  AIA_AIA_gap: {sign: positive, init: 0.0166, doc: 'AIA -> AIA electrical, per synapse; 1 cell pairs, mean count
+  AIA_AIA_gap: {sign: positive, init: 0.0017, doc: 'AIA -> AIA electrical, per synapse; 1 cell pairs, mean count
       7'}
-  AIA_ASJ_gap: {sign: positive, init: 0.0166, doc: 'AIA -> ASJ electrical, per synapse; 1 cell pairs, mean count
+  AIA_ASJ_gap: {sign: positive, init: 0.0017, doc: 'AIA -> ASJ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_AWB_gap: {sign: positive, init: 0.0166, doc: 'AIA -> AWB electrical, per synapse; 1 cell pairs, mean count
+  AIA_AWB_gap: {sign: positive, init: 0.0017, doc: 'AIA -> AWB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIB_AIZ_gap: {sign: positive, init: 0.0166, doc: 'AIB -> AIZ electrical, per synapse; 2 cell pairs, mean count
+  AIB_AIZ_gap: {sign: positive, init: 0.0017, doc: 'AIB -> AIZ electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AIZ_ASH_gap: {sign: positive, init: 0.0166, doc: 'AIZ -> ASH electrical, per synapse; 2 cell pairs, mean count
+  AIZ_ASH_gap: {sign: positive, init: 0.0017, doc: 'AIZ -> ASH electrical, per synapse; 2 cell pairs, mean count
       4'}
-  AIZ_AIZ_gap: {sign: positive, init: 0.0166, doc: 'AIZ -> AIZ electrical, per synapse; 1 cell pairs, mean count
+  AIZ_AIZ_gap: {sign: positive, init: 0.0017, doc: 'AIZ -> AIZ electrical, per synapse; 1 cell pairs, mean count
       18'}
-  AIZ_RIG_gap: {sign: positive, init: 0.0166, doc: 'AIZ -> RIG electrical, per synapse; 1 cell pairs, mean count
+  AIZ_RIG_gap: {sign: positive, init: 0.0017, doc: 'AIZ -> RIG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIZ_RIH_gap: {sign: positive, init: 0.0166, doc: 'AIZ -> RIH electrical, per synapse; 1 cell pairs, mean count
+  AIZ_RIH_gap: {sign: positive, init: 0.0017, doc: 'AIZ -> RIH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIA_RIB_gap: {sign: positive, init: 0.0166, doc: 'RIA -> RIB electrical, per synapse; 1 cell pairs, mean count
+  RIA_RIB_gap: {sign: positive, init: 0.0017, doc: 'RIA -> RIB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIB_RIG_gap: {sign: positive, init: 0.0166, doc: 'RIB -> RIG electrical, per synapse; 2 cell pairs, mean count
+  RIB_RIG_gap: {sign: positive, init: 0.0017, doc: 'RIB -> RIG electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AVB_RIB_gap: {sign: positive, init: 0.0166, doc: 'AVB -> RIB electrical, per synapse; 4 cell pairs, mean count
+  AVB_RIB_gap: {sign: positive, init: 0.0017, doc: 'AVB -> RIB electrical, per synapse; 4 cell pairs, mean count
       3.5'}
-  OLQV_RIB_gap: {sign: positive, init: 0.0166, doc: 'OLQV -> RIB electrical, per synapse; 2 cell pairs, mean count
+  OLQV_RIB_gap: {sign: positive, init: 0.0017, doc: 'OLQV -> RIB electrical, per synapse; 2 cell pairs, mean count
       4'}
-  RIB_RIB_gap: {sign: positive, init: 0.0166, doc: 'RIB -> RIB electrical, per synapse; 1 cell pairs, mean count
+  RIB_RIB_gap: {sign: positive, init: 0.0017, doc: 'RIB -> RIB electrical, per synapse; 1 cell pairs, mean count
       15'}
-  RIB_SIAD_gap: {sign: positive, init: 0.0166, doc: 'RIB -> SIAD electrical, per synapse; 2 cell pairs, mean count
+  RIB_SIAD_gap: {sign: positive, init: 0.0017, doc: 'RIB -> SIAD electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  RIB_SIAV_gap: {sign: positive, init: 0.0166, doc: 'RIB -> SIAV electrical, per synapse; 2 cell pairs, mean count
+  RIB_SIAV_gap: {sign: positive, init: 0.0017, doc: 'RIB -> SIAV electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  RIB_SMDD_gap: {sign: positive, init: 0.0166, doc: 'RIB -> SMDD electrical, per synapse; 3 cell pairs, mean count
+  RIB_SMDD_gap: {sign: positive, init: 0.0017, doc: 'RIB -> SMDD electrical, per synapse; 3 cell pairs, mean count
       3'}
-  OLQD_RIB_gap: {sign: positive, init: 0.0166, doc: 'OLQD -> RIB electrical, per synapse; 2 cell pairs, mean count
+  OLQD_RIB_gap: {sign: positive, init: 0.0017, doc: 'OLQD -> RIB electrical, per synapse; 2 cell pairs, mean count
       5'}
-  RIB_RMEV_gap: {sign: positive, init: 0.0166, doc: 'RIB -> RMEV electrical, per synapse; 1 cell pairs, mean count
+  RIB_RMEV_gap: {sign: positive, init: 0.0017, doc: 'RIB -> RMEV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIB_SIBV_gap: {sign: positive, init: 0.0166, doc: 'RIB -> SIBV electrical, per synapse; 2 cell pairs, mean count
+  RIB_SIBV_gap: {sign: positive, init: 0.0017, doc: 'RIB -> SIBV electrical, per synapse; 2 cell pairs, mean count
       4'}
-  RIB_SIBD_gap: {sign: positive, init: 0.0166, doc: 'RIB -> SIBD electrical, per synapse; 2 cell pairs, mean count
+  RIB_SIBD_gap: {sign: positive, init: 0.0017, doc: 'RIB -> SIBD electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AFD_AIB_gap: {sign: positive, init: 0.0166, doc: 'AFD -> AIB electrical, per synapse; 2 cell pairs, mean count
+  AFD_AIB_gap: {sign: positive, init: 0.0017, doc: 'AFD -> AIB electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AIB_RIG_gap: {sign: positive, init: 0.0166, doc: 'AIB -> RIG electrical, per synapse; 2 cell pairs, mean count
+  AIB_RIG_gap: {sign: positive, init: 0.0017, doc: 'AIB -> RIG electrical, per synapse; 2 cell pairs, mean count
       3'}
-  AIB_RIV_gap: {sign: positive, init: 0.0166, doc: 'AIB -> RIV electrical, per synapse; 2 cell pairs, mean count
+  AIB_RIV_gap: {sign: positive, init: 0.0017, doc: 'AIB -> RIV electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AIB_SIAD_gap: {sign: positive, init: 0.0166, doc: 'AIB -> SIAD electrical, per synapse; 1 cell pairs, mean count
+  AIB_SIAD_gap: {sign: positive, init: 0.0017, doc: 'AIB -> SIAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIB_SMDD_gap: {sign: positive, init: 0.0166, doc: 'AIB -> SMDD electrical, per synapse; 2 cell pairs, mean count
+  AIB_SMDD_gap: {sign: positive, init: 0.0017, doc: 'AIB -> SMDD electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  AIB_FLP_gap: {sign: positive, init: 0.0166, doc: 'AIB -> FLP electrical, per synapse; 1 cell pairs, mean count
+  AIB_FLP_gap: {sign: positive, init: 0.0017, doc: 'AIB -> FLP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIB_RIS_gap: {sign: positive, init: 0.0166, doc: 'AIB -> RIS electrical, per synapse; 2 cell pairs, mean count
+  AIB_RIS_gap: {sign: positive, init: 0.0017, doc: 'AIB -> RIS electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AIB_SDQ_gap: {sign: positive, init: 0.0166, doc: 'AIB -> SDQ electrical, per synapse; 1 cell pairs, mean count
+  AIB_SDQ_gap: {sign: positive, init: 0.0017, doc: 'AIB -> SDQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIB_RIM_gap: {sign: positive, init: 0.0166, doc: 'AIB -> RIM electrical, per synapse; 2 cell pairs, mean count
+  AIB_RIM_gap: {sign: positive, init: 0.0017, doc: 'AIB -> RIM electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  AIB_RMED_gap: {sign: positive, init: 0.0166, doc: 'AIB -> RMED electrical, per synapse; 1 cell pairs, mean count
+  AIB_RMED_gap: {sign: positive, init: 0.0017, doc: 'AIB -> RMED electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AIB_DVC_gap: {sign: positive, init: 0.0166, doc: 'AIB -> DVC electrical, per synapse; 2 cell pairs, mean count
+  AIB_DVC_gap: {sign: positive, init: 0.0017, doc: 'AIB -> DVC electrical, per synapse; 2 cell pairs, mean count
       5.5'}
-  SAAV_SMDV_gap: {sign: positive, init: 0.0166, doc: 'SAAV -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  SAAV_SMDV_gap: {sign: positive, init: 0.0017, doc: 'SAAV -> SMDV electrical, per synapse; 1 cell pairs, mean count
       8'}
-  SAAV_SMBD_gap: {sign: positive, init: 0.0166, doc: 'SAAV -> SMBD electrical, per synapse; 2 cell pairs, mean count
+  SAAV_SMBD_gap: {sign: positive, init: 0.0017, doc: 'SAAV -> SMBD electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  SAAV_SMBV_gap: {sign: positive, init: 0.0166, doc: 'SAAV -> SMBV electrical, per synapse; 2 cell pairs, mean count
+  SAAV_SMBV_gap: {sign: positive, init: 0.0017, doc: 'SAAV -> SMBV electrical, per synapse; 2 cell pairs, mean count
       16.5'}
-  SAAV_SAAV_gap: {sign: positive, init: 0.0166, doc: 'SAAV -> SAAV electrical, per synapse; 1 cell pairs, mean count
+  SAAV_SAAV_gap: {sign: positive, init: 0.0017, doc: 'SAAV -> SAAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_SAAV_gap: {sign: positive, init: 0.0166, doc: 'RMDV -> SAAV electrical, per synapse; 2 cell pairs, mean count
+  RMDV_SAAV_gap: {sign: positive, init: 0.0017, doc: 'RMDV -> SAAV electrical, per synapse; 2 cell pairs, mean count
       6'}
-  AIN_RIA_gap: {sign: positive, init: 0.0166, doc: 'AIN -> RIA electrical, per synapse; 1 cell pairs, mean count
+  AIN_RIA_gap: {sign: positive, init: 0.0017, doc: 'AIN -> RIA electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIA_SMDV_gap: {sign: positive, init: 0.0166, doc: 'RIA -> SMDV electrical, per synapse; 2 cell pairs, mean count
+  RIA_SMDV_gap: {sign: positive, init: 0.0017, doc: 'RIA -> SMDV electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  RIG_RMF_gap: {sign: positive, init: 0.0166, doc: 'RIG -> RMF electrical, per synapse; 2 cell pairs, mean count
+  RIG_RMF_gap: {sign: positive, init: 0.0017, doc: 'RIG -> RMF electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RIM_RMF_gap: {sign: positive, init: 0.0166, doc: 'RIM -> RMF electrical, per synapse; 1 cell pairs, mean count
+  RIM_RMF_gap: {sign: positive, init: 0.0017, doc: 'RIM -> RMF electrical, per synapse; 1 cell pairs, mean count
       3'}
-  RMF_SAAV_gap: {sign: positive, init: 0.0166, doc: 'RMF -> SAAV electrical, per synapse; 1 cell pairs, mean count
+  RMF_SAAV_gap: {sign: positive, init: 0.0017, doc: 'RMF -> SAAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMF_SAAD_gap: {sign: positive, init: 0.0166, doc: 'RMF -> SAAD electrical, per synapse; 1 cell pairs, mean count
+  RMF_SAAD_gap: {sign: positive, init: 0.0017, doc: 'RMF -> SAAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASG_ASI_gap: {sign: positive, init: 0.0166, doc: 'ASG -> ASI electrical, per synapse; 1 cell pairs, mean count
+  ASG_ASI_gap: {sign: positive, init: 0.0017, doc: 'ASG -> ASI electrical, per synapse; 1 cell pairs, mean count
       4'}
-  ADL_ASG_gap: {sign: positive, init: 0.0166, doc: 'ADL -> ASG electrical, per synapse; 1 cell pairs, mean count
+  ADL_ASG_gap: {sign: positive, init: 0.0017, doc: 'ADL -> ASG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_ASG_gap: {sign: positive, init: 0.0166, doc: 'AIA -> ASG electrical, per synapse; 1 cell pairs, mean count
+  AIA_ASG_gap: {sign: positive, init: 0.0017, doc: 'AIA -> ASG electrical, per synapse; 1 cell pairs, mean count
       3'}
-  ADF_ASG_gap: {sign: positive, init: 0.0166, doc: 'ADF -> ASG electrical, per synapse; 1 cell pairs, mean count
+  ADF_ASG_gap: {sign: positive, init: 0.0017, doc: 'ADF -> ASG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIA_ASH_gap: {sign: positive, init: 0.0166, doc: 'AIA -> ASH electrical, per synapse; 1 cell pairs, mean count
+  AIA_ASH_gap: {sign: positive, init: 0.0017, doc: 'AIA -> ASH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASH_ASH_gap: {sign: positive, init: 0.0166, doc: 'ASH -> ASH electrical, per synapse; 1 cell pairs, mean count
+  ASH_ASH_gap: {sign: positive, init: 0.0017, doc: 'ASH -> ASH electrical, per synapse; 1 cell pairs, mean count
       7'}
-  AFD_ASH_gap: {sign: positive, init: 0.0166, doc: 'AFD -> ASH electrical, per synapse; 1 cell pairs, mean count
+  AFD_ASH_gap: {sign: positive, init: 0.0017, doc: 'AFD -> ASH electrical, per synapse; 1 cell pairs, mean count
       4'}
-  ADA_ASH_gap: {sign: positive, init: 0.0166, doc: 'ADA -> ASH electrical, per synapse; 2 cell pairs, mean count
+  ADA_ASH_gap: {sign: positive, init: 0.0017, doc: 'ADA -> ASH electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  ASH_AVH_gap: {sign: positive, init: 0.0166, doc: 'ASH -> AVH electrical, per synapse; 1 cell pairs, mean count
+  ASH_AVH_gap: {sign: positive, init: 0.0017, doc: 'ASH -> AVH electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ASH_AVA_gap: {sign: positive, init: 0.0166, doc: 'ASH -> AVA electrical, per synapse; 1 cell pairs, mean count
+  ASH_AVA_gap: {sign: positive, init: 0.0017, doc: 'ASH -> AVA electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ASH_RMG_gap: {sign: positive, init: 0.0166, doc: 'ASH -> RMG electrical, per synapse; 2 cell pairs, mean count
+  ASH_RMG_gap: {sign: positive, init: 0.0017, doc: 'ASH -> RMG electrical, per synapse; 2 cell pairs, mean count
       3'}
-  ASH_AVE_gap: {sign: positive, init: 0.0166, doc: 'ASH -> AVE electrical, per synapse; 1 cell pairs, mean count
+  ASH_AVE_gap: {sign: positive, init: 0.0017, doc: 'ASH -> AVE electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASH_RIC_gap: {sign: positive, init: 0.0166, doc: 'ASH -> RIC electrical, per synapse; 2 cell pairs, mean count
+  ASH_RIC_gap: {sign: positive, init: 0.0017, doc: 'ASH -> RIC electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  ADL_ASK_gap: {sign: positive, init: 0.0166, doc: 'ADL -> ASK electrical, per synapse; 1 cell pairs, mean count
+  ADL_ASK_gap: {sign: positive, init: 0.0017, doc: 'ADL -> ASK electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADL_ADL_gap: {sign: positive, init: 0.0166, doc: 'ADL -> ADL electrical, per synapse; 1 cell pairs, mean count
+  ADL_ADL_gap: {sign: positive, init: 0.0017, doc: 'ADL -> ADL electrical, per synapse; 1 cell pairs, mean count
       6'}
-  ADF_AIA_gap: {sign: positive, init: 0.0166, doc: 'ADF -> AIA electrical, per synapse; 1 cell pairs, mean count
+  ADF_AIA_gap: {sign: positive, init: 0.0017, doc: 'ADF -> AIA electrical, per synapse; 1 cell pairs, mean count
       4'}
-  AIB_RIC_gap: {sign: positive, init: 0.0166, doc: 'AIB -> RIC electrical, per synapse; 1 cell pairs, mean count
+  AIB_RIC_gap: {sign: positive, init: 0.0017, doc: 'AIB -> RIC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIB_SIAV_gap: {sign: positive, init: 0.0166, doc: 'AIB -> SIAV electrical, per synapse; 1 cell pairs, mean count
+  AIB_SIAV_gap: {sign: positive, init: 0.0017, doc: 'AIB -> SIAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIB_PVP_gap: {sign: positive, init: 0.0166, doc: 'AIB -> PVP electrical, per synapse; 1 cell pairs, mean count
+  AIB_PVP_gap: {sign: positive, init: 0.0017, doc: 'AIB -> PVP electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AIB_PVT_gap: {sign: positive, init: 0.0166, doc: 'AIB -> PVT electrical, per synapse; 1 cell pairs, mean count
+  AIB_PVT_gap: {sign: positive, init: 0.0017, doc: 'AIB -> PVT electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALA_ASJ_gap: {sign: positive, init: 0.0166, doc: 'ALA -> ASJ electrical, per synapse; 1 cell pairs, mean count
+  ALA_ASJ_gap: {sign: positive, init: 0.0017, doc: 'ALA -> ASJ electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ASJ_PVQ_gap: {sign: positive, init: 0.0166, doc: 'ASJ -> PVQ electrical, per synapse; 2 cell pairs, mean count
+  ASJ_PVQ_gap: {sign: positive, init: 0.0017, doc: 'ASJ -> PVQ electrical, per synapse; 2 cell pairs, mean count
       3'}
-  ASJ_ASJ_gap: {sign: positive, init: 0.0166, doc: 'ASJ -> ASJ electrical, per synapse; 1 cell pairs, mean count
+  ASJ_ASJ_gap: {sign: positive, init: 0.0017, doc: 'ASJ -> ASJ electrical, per synapse; 1 cell pairs, mean count
       7'}
-  ASJ_IL2_gap: {sign: positive, init: 0.0166, doc: 'ASJ -> IL2 electrical, per synapse; 1 cell pairs, mean count
+  ASJ_IL2_gap: {sign: positive, init: 0.0017, doc: 'ASJ -> IL2 electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASJ_SMDD_gap: {sign: positive, init: 0.0166, doc: 'ASJ -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  ASJ_SMDD_gap: {sign: positive, init: 0.0017, doc: 'ASJ -> SMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALA_ASK_gap: {sign: positive, init: 0.0166, doc: 'ALA -> ASK electrical, per synapse; 1 cell pairs, mean count
+  ALA_ASK_gap: {sign: positive, init: 0.0017, doc: 'ALA -> ASK electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ASK_RMG_gap: {sign: positive, init: 0.0166, doc: 'ASK -> RMG electrical, per synapse; 1 cell pairs, mean count
+  ASK_RMG_gap: {sign: positive, init: 0.0017, doc: 'ASK -> RMG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  CEPD_OLQD_gap: {sign: positive, init: 0.0166, doc: 'CEPD -> OLQD electrical, per synapse; 2 cell pairs, mean count
+  CEPD_OLQD_gap: {sign: positive, init: 0.0017, doc: 'CEPD -> OLQD electrical, per synapse; 2 cell pairs, mean count
       5'}
-  ALA_HSN_gap: {sign: positive, init: 0.0166, doc: 'ALA -> HSN electrical, per synapse; 2 cell pairs, mean count
+  ALA_HSN_gap: {sign: positive, init: 0.0017, doc: 'ALA -> HSN electrical, per synapse; 2 cell pairs, mean count
       1'}
-  ALA_AVE_gap: {sign: positive, init: 0.0166, doc: 'ALA -> AVE electrical, per synapse; 1 cell pairs, mean count
+  ALA_AVE_gap: {sign: positive, init: 0.0017, doc: 'ALA -> AVE electrical, per synapse; 1 cell pairs, mean count
       3'}
-  ALA_RID_gap: {sign: positive, init: 0.0166, doc: 'ALA -> RID electrical, per synapse; 1 cell pairs, mean count
+  ALA_RID_gap: {sign: positive, init: 0.0017, doc: 'ALA -> RID electrical, per synapse; 1 cell pairs, mean count
       4'}
-  ALA_PVD_gap: {sign: positive, init: 0.0166, doc: 'ALA -> PVD electrical, per synapse; 2 cell pairs, mean count
+  ALA_PVD_gap: {sign: positive, init: 0.0017, doc: 'ALA -> PVD electrical, per synapse; 2 cell pairs, mean count
       250'}
-  ALA_CAN_gap: {sign: positive, init: 0.0166, doc: 'ALA -> CAN electrical, per synapse; 2 cell pairs, mean count
+  ALA_CAN_gap: {sign: positive, init: 0.0017, doc: 'ALA -> CAN electrical, per synapse; 2 cell pairs, mean count
       401'}
-  PVQ_PVQ_gap: {sign: positive, init: 0.0166, doc: 'PVQ -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  PVQ_PVQ_gap: {sign: positive, init: 0.0017, doc: 'PVQ -> PVQ electrical, per synapse; 1 cell pairs, mean count
       46'}
-  ADA_PVQ_gap: {sign: positive, init: 0.0166, doc: 'ADA -> PVQ electrical, per synapse; 2 cell pairs, mean count
+  ADA_PVQ_gap: {sign: positive, init: 0.0017, doc: 'ADA -> PVQ electrical, per synapse; 2 cell pairs, mean count
       3'}
-  AVH_PVQ_gap: {sign: positive, init: 0.0166, doc: 'AVH -> PVQ electrical, per synapse; 2 cell pairs, mean count
+  AVH_PVQ_gap: {sign: positive, init: 0.0017, doc: 'AVH -> PVQ electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  PVP_PVQ_gap: {sign: positive, init: 0.0166, doc: 'PVP -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  PVP_PVQ_gap: {sign: positive, init: 0.0017, doc: 'PVP -> PVQ electrical, per synapse; 1 cell pairs, mean count
       8'}
-  PHB_PVQ_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  PHB_PVQ_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PVQ electrical, per synapse; 1 cell pairs, mean count
       3'}
-  DA_PVQ_gap: {sign: positive, init: 0.0166, doc: 'DA -> PVQ electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVF_PVQ_gap: {sign: positive, init: 0.0166, doc: 'AVF -> PVQ electrical, per synapse; 2 cell pairs, mean count
+  DA_PVQ_gap: {sign: positive, init: 0.0017, doc: 'DA -> PVQ electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVF_PVQ_gap: {sign: positive, init: 0.0017, doc: 'AVF -> PVQ electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AVK_PVQ_gap: {sign: positive, init: 0.0166, doc: 'AVK -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  AVK_PVQ_gap: {sign: positive, init: 0.0017, doc: 'AVK -> PVQ electrical, per synapse; 1 cell pairs, mean count
       2'}
-  HSN_HSN_gap: {sign: positive, init: 0.0166, doc: 'HSN -> HSN electrical, per synapse; 1 cell pairs, mean count
+  HSN_HSN_gap: {sign: positive, init: 0.0017, doc: 'HSN -> HSN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  HSN_PVP_gap: {sign: positive, init: 0.0166, doc: 'HSN -> PVP electrical, per synapse; 2 cell pairs, mean count
+  HSN_PVP_gap: {sign: positive, init: 0.0017, doc: 'HSN -> PVP electrical, per synapse; 2 cell pairs, mean count
       1'}
-  HSN_RIF_gap: {sign: positive, init: 0.0166, doc: 'HSN -> RIF electrical, per synapse; 1 cell pairs, mean count
+  HSN_RIF_gap: {sign: positive, init: 0.0017, doc: 'HSN -> RIF electrical, per synapse; 1 cell pairs, mean count
       1'}
-  BDU_HSN_gap: {sign: positive, init: 0.0166, doc: 'BDU -> HSN electrical, per synapse; 2 cell pairs, mean count
+  BDU_HSN_gap: {sign: positive, init: 0.0017, doc: 'BDU -> HSN electrical, per synapse; 2 cell pairs, mean count
       1'}
-  HSN_PVN_gap: {sign: positive, init: 0.0166, doc: 'HSN -> PVN electrical, per synapse; 2 cell pairs, mean count
+  HSN_PVN_gap: {sign: positive, init: 0.0017, doc: 'HSN -> PVN electrical, per synapse; 2 cell pairs, mean count
       2'}
-  DD_HSN_gap: {sign: positive, init: 0.0166, doc: 'DD -> HSN electrical, per synapse; 1 cell pairs, mean count 1'}
-  AIM_ASJ_gap: {sign: positive, init: 0.0166, doc: 'AIM -> ASJ electrical, per synapse; 1 cell pairs, mean count
+  DD_HSN_gap: {sign: positive, init: 0.0017, doc: 'DD -> HSN electrical, per synapse; 1 cell pairs, mean count 1'}
+  AIM_ASJ_gap: {sign: positive, init: 0.0017, doc: 'AIM -> ASJ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADE_PVQ_gap: {sign: positive, init: 0.0166, doc: 'ADE -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  ADE_PVQ_gap: {sign: positive, init: 0.0017, doc: 'ADE -> PVQ electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PVQ_PVT_gap: {sign: positive, init: 0.0166, doc: 'PVQ -> PVT electrical, per synapse; 1 cell pairs, mean count
+  PVQ_PVT_gap: {sign: positive, init: 0.0017, doc: 'PVQ -> PVT electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DVC_PVQ_gap: {sign: positive, init: 0.0166, doc: 'DVC -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  DVC_PVQ_gap: {sign: positive, init: 0.0017, doc: 'DVC -> PVQ electrical, per synapse; 1 cell pairs, mean count
       7'}
-  DVB_PVQ_gap: {sign: positive, init: 0.0166, doc: 'DVB -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  DVB_PVQ_gap: {sign: positive, init: 0.0017, doc: 'DVB -> PVQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVQ_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVQ -> PVW electrical, per synapse; 1 cell pairs, mean count
+  PVQ_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVQ -> PVW electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PDA_PVQ_gap: {sign: positive, init: 0.0166, doc: 'PDA -> PVQ electrical, per synapse; 1 cell pairs, mean count
+  PDA_PVQ_gap: {sign: positive, init: 0.0017, doc: 'PDA -> PVQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADL_AWA_gap: {sign: positive, init: 0.0166, doc: 'ADL -> AWA electrical, per synapse; 1 cell pairs, mean count
+  ADL_AWA_gap: {sign: positive, init: 0.0017, doc: 'ADL -> AWA electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AWB_AWB_gap: {sign: positive, init: 0.0166, doc: 'AWB -> AWB electrical, per synapse; 1 cell pairs, mean count
+  AWB_AWB_gap: {sign: positive, init: 0.0017, doc: 'AWB -> AWB electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AUA_AWB_gap: {sign: positive, init: 0.0166, doc: 'AUA -> AWB electrical, per synapse; 2 cell pairs, mean count
+  AUA_AWB_gap: {sign: positive, init: 0.0017, doc: 'AUA -> AWB electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AWB_RMG_gap: {sign: positive, init: 0.0166, doc: 'AWB -> RMG electrical, per synapse; 2 cell pairs, mean count
+  AWB_RMG_gap: {sign: positive, init: 0.0017, doc: 'AWB -> RMG electrical, per synapse; 2 cell pairs, mean count
       1'}
-  AFD_AFD_gap: {sign: positive, init: 0.0166, doc: 'AFD -> AFD electrical, per synapse; 1 cell pairs, mean count
+  AFD_AFD_gap: {sign: positive, init: 0.0017, doc: 'AFD -> AFD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AFD_AVE_gap: {sign: positive, init: 0.0166, doc: 'AFD -> AVE electrical, per synapse; 1 cell pairs, mean count
+  AFD_AVE_gap: {sign: positive, init: 0.0017, doc: 'AFD -> AVE electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AFD_URB_gap: {sign: positive, init: 0.0166, doc: 'AFD -> URB electrical, per synapse; 2 cell pairs, mean count
+  AFD_URB_gap: {sign: positive, init: 0.0017, doc: 'AFD -> URB electrical, per synapse; 2 cell pairs, mean count
       5.5'}
-  ADA_ADA_gap: {sign: positive, init: 0.0166, doc: 'ADA -> ADA electrical, per synapse; 1 cell pairs, mean count
+  ADA_ADA_gap: {sign: positive, init: 0.0017, doc: 'ADA -> ADA electrical, per synapse; 1 cell pairs, mean count
       3'}
-  ADA_AVD_gap: {sign: positive, init: 0.0166, doc: 'ADA -> AVD electrical, per synapse; 2 cell pairs, mean count
+  ADA_AVD_gap: {sign: positive, init: 0.0017, doc: 'ADA -> AVD electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  ADA_OLQV_gap: {sign: positive, init: 0.0166, doc: 'ADA -> OLQV electrical, per synapse; 1 cell pairs, mean count
+  ADA_OLQV_gap: {sign: positive, init: 0.0017, doc: 'ADA -> OLQV electrical, per synapse; 1 cell pairs, mean count
       4'}
-  ADF_AWB_gap: {sign: positive, init: 0.0166, doc: 'ADF -> AWB electrical, per synapse; 1 cell pairs, mean count
+  ADF_AWB_gap: {sign: positive, init: 0.0017, doc: 'ADF -> AWB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AWB_RIC_gap: {sign: positive, init: 0.0166, doc: 'AWB -> RIC electrical, per synapse; 1 cell pairs, mean count
+  AWB_RIC_gap: {sign: positive, init: 0.0017, doc: 'AWB -> RIC electrical, per synapse; 1 cell pairs, mean count
       4'}
-  ADF_RIH_gap: {sign: positive, init: 0.0166, doc: 'ADF -> RIH electrical, per synapse; 1 cell pairs, mean count
+  ADF_RIH_gap: {sign: positive, init: 0.0017, doc: 'ADF -> RIH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADF_SMBV_gap: {sign: positive, init: 0.0166, doc: 'ADF -> SMBV electrical, per synapse; 1 cell pairs, mean count
+  ADF_SMBV_gap: {sign: positive, init: 0.0017, doc: 'ADF -> SMBV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADF_SMDV_gap: {sign: positive, init: 0.0166, doc: 'ADF -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  ADF_SMDV_gap: {sign: positive, init: 0.0017, doc: 'ADF -> SMDV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AFD_RMDV_gap: {sign: positive, init: 0.0166, doc: 'AFD -> RMDV electrical, per synapse; 1 cell pairs, mean count
+  AFD_RMDV_gap: {sign: positive, init: 0.0017, doc: 'AFD -> RMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  BAG_RIR_gap: {sign: positive, init: 0.0166, doc: 'BAG -> RIR electrical, per synapse; 2 cell pairs, mean count
+  BAG_RIR_gap: {sign: positive, init: 0.0017, doc: 'BAG -> RIR electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  AUA_AUA_gap: {sign: positive, init: 0.0166, doc: 'AUA -> AUA electrical, per synapse; 1 cell pairs, mean count
+  AUA_AUA_gap: {sign: positive, init: 0.0017, doc: 'AUA -> AUA electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AUA_URX_gap: {sign: positive, init: 0.0166, doc: 'AUA -> URX electrical, per synapse; 1 cell pairs, mean count
+  AUA_URX_gap: {sign: positive, init: 0.0017, doc: 'AUA -> URX electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AIN_AUA_gap: {sign: positive, init: 0.0166, doc: 'AIN -> AUA electrical, per synapse; 2 cell pairs, mean count
+  AIN_AUA_gap: {sign: positive, init: 0.0017, doc: 'AIN -> AUA electrical, per synapse; 2 cell pairs, mean count
       2'}
-  RIF_RMG_gap: {sign: positive, init: 0.0166, doc: 'RIF -> RMG electrical, per synapse; 1 cell pairs, mean count
+  RIF_RMG_gap: {sign: positive, init: 0.0017, doc: 'RIF -> RMG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVJ_RIF_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> RIF electrical, per synapse; 1 cell pairs, mean count
+  AVJ_RIF_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> RIF electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVG_RIF_gap: {sign: positive, init: 0.0166, doc: 'AVG -> RIF electrical, per synapse; 1 cell pairs, mean count
+  AVG_RIF_gap: {sign: positive, init: 0.0017, doc: 'AVG -> RIF electrical, per synapse; 1 cell pairs, mean count
       3'}
-  DD_RIF_gap: {sign: positive, init: 0.0166, doc: 'DD -> RIF electrical, per synapse; 1 cell pairs, mean count 2'}
-  RIG_RIG_gap: {sign: positive, init: 0.0166, doc: 'RIG -> RIG electrical, per synapse; 1 cell pairs, mean count
+  DD_RIF_gap: {sign: positive, init: 0.0017, doc: 'DD -> RIF electrical, per synapse; 1 cell pairs, mean count 2'}
+  RIG_RIG_gap: {sign: positive, init: 0.0017, doc: 'RIG -> RIG electrical, per synapse; 1 cell pairs, mean count
       81'}
-  OLQV_RIG_gap: {sign: positive, init: 0.0166, doc: 'OLQV -> RIG electrical, per synapse; 2 cell pairs, mean count
+  OLQV_RIG_gap: {sign: positive, init: 0.0017, doc: 'OLQV -> RIG electrical, per synapse; 2 cell pairs, mean count
       4'}
-  OLL_RIG_gap: {sign: positive, init: 0.0166, doc: 'OLL -> RIG electrical, per synapse; 2 cell pairs, mean count
+  OLL_RIG_gap: {sign: positive, init: 0.0017, doc: 'OLL -> RIG electrical, per synapse; 2 cell pairs, mean count
       4'}
-  BAG_RIG_gap: {sign: positive, init: 0.0166, doc: 'BAG -> RIG electrical, per synapse; 2 cell pairs, mean count
+  BAG_RIG_gap: {sign: positive, init: 0.0017, doc: 'BAG -> RIG electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  AQR_RIG_gap: {sign: positive, init: 0.0166, doc: 'AQR -> RIG electrical, per synapse; 1 cell pairs, mean count
+  AQR_RIG_gap: {sign: positive, init: 0.0017, doc: 'AQR -> RIG electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVK_RIG_gap: {sign: positive, init: 0.0166, doc: 'AVK -> RIG electrical, per synapse; 3 cell pairs, mean count
+  AVK_RIG_gap: {sign: positive, init: 0.0017, doc: 'AVK -> RIG electrical, per synapse; 3 cell pairs, mean count
       1.67'}
-  ADE_RIG_gap: {sign: positive, init: 0.0166, doc: 'ADE -> RIG electrical, per synapse; 1 cell pairs, mean count
+  ADE_RIG_gap: {sign: positive, init: 0.0017, doc: 'ADE -> RIG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  OLQD_RIG_gap: {sign: positive, init: 0.0166, doc: 'OLQD -> RIG electrical, per synapse; 2 cell pairs, mean count
+  OLQD_RIG_gap: {sign: positive, init: 0.0017, doc: 'OLQD -> RIG electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  RIG_URYD_gap: {sign: positive, init: 0.0166, doc: 'RIG -> URYD electrical, per synapse; 2 cell pairs, mean count
+  RIG_URYD_gap: {sign: positive, init: 0.0017, doc: 'RIG -> URYD electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  RIG_VD_gap: {sign: positive, init: 0.0166, doc: 'RIG -> VD electrical, per synapse; 2 cell pairs, mean count 2.5'}
-  AIN_BAG_gap: {sign: positive, init: 0.0166, doc: 'AIN -> BAG electrical, per synapse; 1 cell pairs, mean count
+  RIG_VD_gap: {sign: positive, init: 0.0017, doc: 'RIG -> VD electrical, per synapse; 2 cell pairs, mean count 2.5'}
+  AIN_BAG_gap: {sign: positive, init: 0.0017, doc: 'AIN -> BAG electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AIN_AIN_gap: {sign: positive, init: 0.0166, doc: 'AIN -> AIN electrical, per synapse; 1 cell pairs, mean count
+  AIN_AIN_gap: {sign: positive, init: 0.0017, doc: 'AIN -> AIN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADE_AIN_gap: {sign: positive, init: 0.0166, doc: 'ADE -> AIN electrical, per synapse; 2 cell pairs, mean count
+  ADE_AIN_gap: {sign: positive, init: 0.0017, doc: 'ADE -> AIN electrical, per synapse; 2 cell pairs, mean count
       3'}
-  AVH_AVH_gap: {sign: positive, init: 0.0166, doc: 'AVH -> AVH electrical, per synapse; 1 cell pairs, mean count
+  AVH_AVH_gap: {sign: positive, init: 0.0017, doc: 'AVH -> AVH electrical, per synapse; 1 cell pairs, mean count
       15'}
-  AVH_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVH -> PVP electrical, per synapse; 3 cell pairs, mean count
+  AVH_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVH -> PVP electrical, per synapse; 3 cell pairs, mean count
       4.33'}
-  AVF_AVH_gap: {sign: positive, init: 0.0166, doc: 'AVF -> AVH electrical, per synapse; 4 cell pairs, mean count
+  AVF_AVH_gap: {sign: positive, init: 0.0017, doc: 'AVF -> AVH electrical, per synapse; 4 cell pairs, mean count
       6.75'}
-  AVH_AVJ_gap: {sign: positive, init: 0.0166, doc: 'AVH -> AVJ electrical, per synapse; 3 cell pairs, mean count
+  AVH_AVJ_gap: {sign: positive, init: 0.0017, doc: 'AVH -> AVJ electrical, per synapse; 3 cell pairs, mean count
       3.67'}
-  AVH_SIAV_gap: {sign: positive, init: 0.0166, doc: 'AVH -> SIAV electrical, per synapse; 1 cell pairs, mean count
+  AVH_SIAV_gap: {sign: positive, init: 0.0017, doc: 'AVH -> SIAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVH_PHB_gap: {sign: positive, init: 0.0166, doc: 'AVH -> PHB electrical, per synapse; 4 cell pairs, mean count
+  AVH_PHB_gap: {sign: positive, init: 0.0017, doc: 'AVH -> PHB electrical, per synapse; 4 cell pairs, mean count
       3.75'}
-  AVG_AVH_gap: {sign: positive, init: 0.0166, doc: 'AVG -> AVH electrical, per synapse; 1 cell pairs, mean count
+  AVG_AVH_gap: {sign: positive, init: 0.0017, doc: 'AVG -> AVH electrical, per synapse; 1 cell pairs, mean count
       4'}
-  AVH_DA_gap: {sign: positive, init: 0.0166, doc: 'AVH -> DA electrical, per synapse; 1 cell pairs, mean count 5'}
-  AS_AVH_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVH electrical, per synapse; 3 cell pairs, mean count 7'}
-  AVH_PHA_gap: {sign: positive, init: 0.0166, doc: 'AVH -> PHA electrical, per synapse; 2 cell pairs, mean count
+  AVH_DA_gap: {sign: positive, init: 0.0017, doc: 'AVH -> DA electrical, per synapse; 1 cell pairs, mean count 5'}
+  AS_AVH_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVH electrical, per synapse; 3 cell pairs, mean count 7'}
+  AVH_PHA_gap: {sign: positive, init: 0.0017, doc: 'AVH -> PHA electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  AVH_DVC_gap: {sign: positive, init: 0.0166, doc: 'AVH -> DVC electrical, per synapse; 1 cell pairs, mean count
+  AVH_DVC_gap: {sign: positive, init: 0.0017, doc: 'AVH -> DVC electrical, per synapse; 1 cell pairs, mean count
       4'}
-  AVH_DD_gap: {sign: positive, init: 0.0166, doc: 'AVH -> DD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVH_VD_gap: {sign: positive, init: 0.0166, doc: 'AVH -> VD electrical, per synapse; 2 cell pairs, mean count 10.5'}
-  PVP_RIG_gap: {sign: positive, init: 0.0166, doc: 'PVP -> RIG electrical, per synapse; 1 cell pairs, mean count
+  AVH_DD_gap: {sign: positive, init: 0.0017, doc: 'AVH -> DD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVH_VD_gap: {sign: positive, init: 0.0017, doc: 'AVH -> VD electrical, per synapse; 2 cell pairs, mean count 10.5'}
+  PVP_RIG_gap: {sign: positive, init: 0.0017, doc: 'PVP -> RIG electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIG_RME_gap: {sign: positive, init: 0.0166, doc: 'RIG -> RME electrical, per synapse; 1 cell pairs, mean count
+  RIG_RME_gap: {sign: positive, init: 0.0017, doc: 'RIG -> RME electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIG_URYV_gap: {sign: positive, init: 0.0166, doc: 'RIG -> URYV electrical, per synapse; 1 cell pairs, mean count
+  RIG_URYV_gap: {sign: positive, init: 0.0017, doc: 'RIG -> URYV electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVB_AVB_gap: {sign: positive, init: 0.0166, doc: 'AVB -> AVB electrical, per synapse; 1 cell pairs, mean count
+  AVB_AVB_gap: {sign: positive, init: 0.0017, doc: 'AVB -> AVB electrical, per synapse; 1 cell pairs, mean count
       18'}
-  AVA_AVB_gap: {sign: positive, init: 0.0166, doc: 'AVA -> AVB electrical, per synapse; 1 cell pairs, mean count
+  AVA_AVB_gap: {sign: positive, init: 0.0017, doc: 'AVA -> AVB electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVB_SIBV_gap: {sign: positive, init: 0.0166, doc: 'AVB -> SIBV electrical, per synapse; 3 cell pairs, mean count
+  AVB_SIBV_gap: {sign: positive, init: 0.0017, doc: 'AVB -> SIBV electrical, per synapse; 3 cell pairs, mean count
       2.33'}
-  AVB_RID_gap: {sign: positive, init: 0.0166, doc: 'AVB -> RID electrical, per synapse; 2 cell pairs, mean count
+  AVB_RID_gap: {sign: positive, init: 0.0017, doc: 'AVB -> RID electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  AQR_AVB_gap: {sign: positive, init: 0.0166, doc: 'AQR -> AVB electrical, per synapse; 1 cell pairs, mean count
+  AQR_AVB_gap: {sign: positive, init: 0.0017, doc: 'AQR -> AVB electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVB_DVA_gap: {sign: positive, init: 0.0166, doc: 'AVB -> DVA electrical, per synapse; 2 cell pairs, mean count
+  AVB_DVA_gap: {sign: positive, init: 0.0017, doc: 'AVB -> DVA electrical, per synapse; 2 cell pairs, mean count
       7'}
-  AVB_SDQ_gap: {sign: positive, init: 0.0166, doc: 'AVB -> SDQ electrical, per synapse; 1 cell pairs, mean count
+  AVB_SDQ_gap: {sign: positive, init: 0.0017, doc: 'AVB -> SDQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVB_DB_gap: {sign: positive, init: 0.0166, doc: 'AVB -> DB electrical, per synapse; 12 cell pairs, mean count
+  AVB_DB_gap: {sign: positive, init: 0.0017, doc: 'AVB -> DB electrical, per synapse; 12 cell pairs, mean count
       5.75'}
-  AVB_PVN_gap: {sign: positive, init: 0.0166, doc: 'AVB -> PVN electrical, per synapse; 3 cell pairs, mean count
+  AVB_PVN_gap: {sign: positive, init: 0.0017, doc: 'AVB -> PVN electrical, per synapse; 3 cell pairs, mean count
       4.67'}
-  AVB_VB_gap: {sign: positive, init: 0.0166, doc: 'AVB -> VB electrical, per synapse; 19 cell pairs, mean count
+  AVB_VB_gap: {sign: positive, init: 0.0017, doc: 'AVB -> VB electrical, per synapse; 19 cell pairs, mean count
       4.58'}
-  AS_AVB_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVB electrical, per synapse; 3 cell pairs, mean count 1.33'}
-  SIAD_SMBD_gap: {sign: positive, init: 0.0166, doc: 'SIAD -> SMBD electrical, per synapse; 2 cell pairs, mean count
+  AS_AVB_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVB electrical, per synapse; 3 cell pairs, mean count 1.33'}
+  SIAD_SMBD_gap: {sign: positive, init: 0.0017, doc: 'SIAD -> SMBD electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  SAAD_SMBD_gap: {sign: positive, init: 0.0166, doc: 'SAAD -> SMBD electrical, per synapse; 1 cell pairs, mean count
+  SAAD_SMBD_gap: {sign: positive, init: 0.0017, doc: 'SAAD -> SMBD electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVK_SMBD_gap: {sign: positive, init: 0.0166, doc: 'AVK -> SMBD electrical, per synapse; 4 cell pairs, mean count
+  AVK_SMBD_gap: {sign: positive, init: 0.0017, doc: 'AVK -> SMBD electrical, per synapse; 4 cell pairs, mean count
       3.5'}
-  SIBV_SMBD_gap: {sign: positive, init: 0.0166, doc: 'SIBV -> SMBD electrical, per synapse; 1 cell pairs, mean count
+  SIBV_SMBD_gap: {sign: positive, init: 0.0017, doc: 'SIBV -> SMBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SIBD_SMBD_gap: {sign: positive, init: 0.0166, doc: 'SIBD -> SMBD electrical, per synapse; 1 cell pairs, mean count
+  SIBD_SMBD_gap: {sign: positive, init: 0.0017, doc: 'SIBD -> SMBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SIBV_SMBV_gap: {sign: positive, init: 0.0166, doc: 'SIBV -> SMBV electrical, per synapse; 1 cell pairs, mean count
+  SIBV_SMBV_gap: {sign: positive, init: 0.0017, doc: 'SIBV -> SMBV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVK_SMBV_gap: {sign: positive, init: 0.0166, doc: 'AVK -> SMBV electrical, per synapse; 3 cell pairs, mean count
+  AVK_SMBV_gap: {sign: positive, init: 0.0017, doc: 'AVK -> SMBV electrical, per synapse; 3 cell pairs, mean count
       4.67'}
-  SIBD_SMBV_gap: {sign: positive, init: 0.0166, doc: 'SIBD -> SMBV electrical, per synapse; 2 cell pairs, mean count
+  SIBD_SMBV_gap: {sign: positive, init: 0.0017, doc: 'SIBD -> SMBV electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AVA_URYV_gap: {sign: positive, init: 0.0166, doc: 'AVA -> URYV electrical, per synapse; 2 cell pairs, mean count
+  AVA_URYV_gap: {sign: positive, init: 0.0017, doc: 'AVA -> URYV electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  OLQV_URB_gap: {sign: positive, init: 0.0166, doc: 'OLQV -> URB electrical, per synapse; 1 cell pairs, mean count
+  OLQV_URB_gap: {sign: positive, init: 0.0017, doc: 'OLQV -> URB electrical, per synapse; 1 cell pairs, mean count
       5'}
-  OLQV_RMDD_gap: {sign: positive, init: 0.0166, doc: 'OLQV -> RMDD electrical, per synapse; 2 cell pairs, mean count
+  OLQV_RMDD_gap: {sign: positive, init: 0.0017, doc: 'OLQV -> RMDD electrical, per synapse; 2 cell pairs, mean count
       2'}
-  OLQV_RMDV_gap: {sign: positive, init: 0.0166, doc: 'OLQV -> RMDV electrical, per synapse; 1 cell pairs, mean count
+  OLQV_RMDV_gap: {sign: positive, init: 0.0017, doc: 'OLQV -> RMDV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  OLQV_RMH_gap: {sign: positive, init: 0.0166, doc: 'OLQV -> RMH electrical, per synapse; 1 cell pairs, mean count
+  OLQV_RMH_gap: {sign: positive, init: 0.0017, doc: 'OLQV -> RMH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIM_SMBV_gap: {sign: positive, init: 0.0166, doc: 'AIM -> SMBV electrical, per synapse; 1 cell pairs, mean count
+  AIM_SMBV_gap: {sign: positive, init: 0.0017, doc: 'AIM -> SMBV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIM_AVK_gap: {sign: positive, init: 0.0166, doc: 'AIM -> AVK electrical, per synapse; 1 cell pairs, mean count
+  AIM_AVK_gap: {sign: positive, init: 0.0017, doc: 'AIM -> AVK electrical, per synapse; 1 cell pairs, mean count
       3'}
-  RIA_RMDD_gap: {sign: positive, init: 0.0166, doc: 'RIA -> RMDD electrical, per synapse; 2 cell pairs, mean count
+  RIA_RMDD_gap: {sign: positive, init: 0.0017, doc: 'RIA -> RMDD electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RIA_SIAV_gap: {sign: positive, init: 0.0166, doc: 'RIA -> SIAV electrical, per synapse; 2 cell pairs, mean count
+  RIA_SIAV_gap: {sign: positive, init: 0.0017, doc: 'RIA -> SIAV electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RIA_SAAV_gap: {sign: positive, init: 0.0166, doc: 'RIA -> SAAV electrical, per synapse; 1 cell pairs, mean count
+  RIA_SAAV_gap: {sign: positive, init: 0.0017, doc: 'RIA -> SAAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIA_SMDD_gap: {sign: positive, init: 0.0166, doc: 'RIA -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  RIA_SMDD_gap: {sign: positive, init: 0.0017, doc: 'RIA -> SMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  IL2_URX_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> URX electrical, per synapse; 2 cell pairs, mean count
+  IL2_URX_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> URX electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  IL2_RMG_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> RMG electrical, per synapse; 2 cell pairs, mean count
+  IL2_RMG_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> RMG electrical, per synapse; 2 cell pairs, mean count
       3'}
-  IL2_URB_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> URB electrical, per synapse; 2 cell pairs, mean count
+  IL2_URB_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> URB electrical, per synapse; 2 cell pairs, mean count
       4'}
-  OLL_OLL_gap: {sign: positive, init: 0.0166, doc: 'OLL -> OLL electrical, per synapse; 1 cell pairs, mean count
+  OLL_OLL_gap: {sign: positive, init: 0.0017, doc: 'OLL -> OLL electrical, per synapse; 1 cell pairs, mean count
       11'}
-  ADL_AVD_gap: {sign: positive, init: 0.0166, doc: 'ADL -> AVD electrical, per synapse; 1 cell pairs, mean count
+  ADL_AVD_gap: {sign: positive, init: 0.0017, doc: 'ADL -> AVD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ADL_RMG_gap: {sign: positive, init: 0.0166, doc: 'ADL -> RMG electrical, per synapse; 1 cell pairs, mean count
+  ADL_RMG_gap: {sign: positive, init: 0.0017, doc: 'ADL -> RMG electrical, per synapse; 1 cell pairs, mean count
       3'}
-  RMG_URX_gap: {sign: positive, init: 0.0166, doc: 'RMG -> URX electrical, per synapse; 2 cell pairs, mean count
+  RMG_URX_gap: {sign: positive, init: 0.0017, doc: 'RMG -> URX electrical, per synapse; 2 cell pairs, mean count
       4'}
-  AUA_RMDV_gap: {sign: positive, init: 0.0166, doc: 'AUA -> RMDV electrical, per synapse; 1 cell pairs, mean count
+  AUA_RMDV_gap: {sign: positive, init: 0.0017, doc: 'AUA -> RMDV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIV_SMDV_gap: {sign: positive, init: 0.0166, doc: 'RIV -> SMDV electrical, per synapse; 2 cell pairs, mean count
+  RIV_SMDV_gap: {sign: positive, init: 0.0017, doc: 'RIV -> SMDV electrical, per synapse; 2 cell pairs, mean count
       5'}
-  RIV_RIV_gap: {sign: positive, init: 0.0166, doc: 'RIV -> RIV electrical, per synapse; 1 cell pairs, mean count
+  RIV_RIV_gap: {sign: positive, init: 0.0017, doc: 'RIV -> RIV electrical, per synapse; 1 cell pairs, mean count
       28'}
-  RIV_SAAD_gap: {sign: positive, init: 0.0166, doc: 'RIV -> SAAD electrical, per synapse; 2 cell pairs, mean count
+  RIV_SAAD_gap: {sign: positive, init: 0.0017, doc: 'RIV -> SAAD electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  RIV_SDQ_gap: {sign: positive, init: 0.0166, doc: 'RIV -> SDQ electrical, per synapse; 2 cell pairs, mean count
+  RIV_SDQ_gap: {sign: positive, init: 0.0017, doc: 'RIV -> SDQ electrical, per synapse; 2 cell pairs, mean count
       4'}
-  RIV_SIBD_gap: {sign: positive, init: 0.0166, doc: 'RIV -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  RIV_SIBD_gap: {sign: positive, init: 0.0017, doc: 'RIV -> SIBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALN_SMDV_gap: {sign: positive, init: 0.0166, doc: 'ALN -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  ALN_SMDV_gap: {sign: positive, init: 0.0017, doc: 'ALN -> SMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SMDD_SMDV_gap: {sign: positive, init: 0.0166, doc: 'SMDD -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  SMDD_SMDV_gap: {sign: positive, init: 0.0017, doc: 'SMDD -> SMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_SMDV_gap: {sign: positive, init: 0.0166, doc: 'RMDV -> SMDV electrical, per synapse; 2 cell pairs, mean count
+  RMDV_SMDV_gap: {sign: positive, init: 0.0017, doc: 'RMDV -> SMDV electrical, per synapse; 2 cell pairs, mean count
       6.5'}
-  RIS_SMDV_gap: {sign: positive, init: 0.0166, doc: 'RIS -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  RIS_SMDV_gap: {sign: positive, init: 0.0017, doc: 'RIS -> SMDV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  SMDV_VB_gap: {sign: positive, init: 0.0166, doc: 'SMDV -> VB electrical, per synapse; 1 cell pairs, mean count
+  SMDV_VB_gap: {sign: positive, init: 0.0017, doc: 'SMDV -> VB electrical, per synapse; 1 cell pairs, mean count
       6'}
-  RMEV_SMDV_gap: {sign: positive, init: 0.0166, doc: 'RMEV -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  RMEV_SMDV_gap: {sign: positive, init: 0.0017, doc: 'RMEV -> SMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  BAG_BAG_gap: {sign: positive, init: 0.0166, doc: 'BAG -> BAG electrical, per synapse; 1 cell pairs, mean count
+  BAG_BAG_gap: {sign: positive, init: 0.0017, doc: 'BAG -> BAG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIC_URX_gap: {sign: positive, init: 0.0166, doc: 'RIC -> URX electrical, per synapse; 1 cell pairs, mean count
+  RIC_URX_gap: {sign: positive, init: 0.0017, doc: 'RIC -> URX electrical, per synapse; 1 cell pairs, mean count
       1'}
-  FLP_RIH_gap: {sign: positive, init: 0.0166, doc: 'FLP -> RIH electrical, per synapse; 1 cell pairs, mean count
+  FLP_RIH_gap: {sign: positive, init: 0.0017, doc: 'FLP -> RIH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  CEPV_RIH_gap: {sign: positive, init: 0.0166, doc: 'CEPV -> RIH electrical, per synapse; 1 cell pairs, mean count
+  CEPV_RIH_gap: {sign: positive, init: 0.0017, doc: 'CEPV -> RIH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  OLQD_RIH_gap: {sign: positive, init: 0.0166, doc: 'OLQD -> RIH electrical, per synapse; 1 cell pairs, mean count
+  OLQD_RIH_gap: {sign: positive, init: 0.0017, doc: 'OLQD -> RIH electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVD_AVH_gap: {sign: positive, init: 0.0166, doc: 'AVD -> AVH electrical, per synapse; 1 cell pairs, mean count
+  AVD_AVH_gap: {sign: positive, init: 0.0017, doc: 'AVD -> AVH electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVH_PVN_gap: {sign: positive, init: 0.0166, doc: 'AVH -> PVN electrical, per synapse; 1 cell pairs, mean count
+  AVH_PVN_gap: {sign: positive, init: 0.0017, doc: 'AVH -> PVN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVH_DB_gap: {sign: positive, init: 0.0166, doc: 'AVH -> DB electrical, per synapse; 1 cell pairs, mean count 3'}
-  AVH_LUA_gap: {sign: positive, init: 0.0166, doc: 'AVH -> LUA electrical, per synapse; 1 cell pairs, mean count
+  AVH_DB_gap: {sign: positive, init: 0.0017, doc: 'AVH -> DB electrical, per synapse; 1 cell pairs, mean count 3'}
+  AVH_LUA_gap: {sign: positive, init: 0.0017, doc: 'AVH -> LUA electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PVP electrical, per synapse; 2 cell pairs, mean count
+  AVA_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PVP electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  PVP_RMG_gap: {sign: positive, init: 0.0166, doc: 'PVP -> RMG electrical, per synapse; 1 cell pairs, mean count
+  PVP_RMG_gap: {sign: positive, init: 0.0017, doc: 'PVP -> RMG electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVJ_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PVP electrical, per synapse; 1 cell pairs, mean count
+  AVJ_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PVP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVE -> PVP electrical, per synapse; 1 cell pairs, mean count
+  AVE_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVE -> PVP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AQR_PVP_gap: {sign: positive, init: 0.0166, doc: 'AQR -> PVP electrical, per synapse; 2 cell pairs, mean count
+  AQR_PVP_gap: {sign: positive, init: 0.0017, doc: 'AQR -> PVP electrical, per synapse; 2 cell pairs, mean count
       51'}
-  PVP_PVP_gap: {sign: positive, init: 0.0166, doc: 'PVP -> PVP electrical, per synapse; 1 cell pairs, mean count
+  PVP_PVP_gap: {sign: positive, init: 0.0017, doc: 'PVP -> PVP electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PQR_PVP_gap: {sign: positive, init: 0.0166, doc: 'PQR -> PVP electrical, per synapse; 2 cell pairs, mean count
+  PQR_PVP_gap: {sign: positive, init: 0.0017, doc: 'PQR -> PVP electrical, per synapse; 2 cell pairs, mean count
       13'}
-  PVN_PVP_gap: {sign: positive, init: 0.0166, doc: 'PVN -> PVP electrical, per synapse; 2 cell pairs, mean count
+  PVN_PVP_gap: {sign: positive, init: 0.0017, doc: 'PVN -> PVP electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AVK_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVK -> PVP electrical, per synapse; 3 cell pairs, mean count
+  AVK_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVK -> PVP electrical, per synapse; 3 cell pairs, mean count
       10.3'}
-  AVL_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVL -> PVP electrical, per synapse; 2 cell pairs, mean count
+  AVL_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVL -> PVP electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  PHA_PVP_gap: {sign: positive, init: 0.0166, doc: 'PHA -> PVP electrical, per synapse; 2 cell pairs, mean count
+  PHA_PVP_gap: {sign: positive, init: 0.0017, doc: 'PHA -> PVP electrical, per synapse; 2 cell pairs, mean count
       11'}
-  PVP_PVT_gap: {sign: positive, init: 0.0166, doc: 'PVP -> PVT electrical, per synapse; 2 cell pairs, mean count
+  PVP_PVT_gap: {sign: positive, init: 0.0017, doc: 'PVP -> PVT electrical, per synapse; 2 cell pairs, mean count
       15.5'}
-  DVC_PVP_gap: {sign: positive, init: 0.0166, doc: 'DVC -> PVP electrical, per synapse; 2 cell pairs, mean count
+  DVC_PVP_gap: {sign: positive, init: 0.0017, doc: 'DVC -> PVP electrical, per synapse; 2 cell pairs, mean count
       27'}
-  DD_PVP_gap: {sign: positive, init: 0.0166, doc: 'DD -> PVP electrical, per synapse; 2 cell pairs, mean count 5.5'}
-  DVB_PVP_gap: {sign: positive, init: 0.0166, doc: 'DVB -> PVP electrical, per synapse; 2 cell pairs, mean count
+  DD_PVP_gap: {sign: positive, init: 0.0017, doc: 'DD -> PVP electrical, per synapse; 2 cell pairs, mean count 5.5'}
+  DVB_PVP_gap: {sign: positive, init: 0.0017, doc: 'DVB -> PVP electrical, per synapse; 2 cell pairs, mean count
       4'}
-  PVP_VC_gap: {sign: positive, init: 0.0166, doc: 'PVP -> VC electrical, per synapse; 1 cell pairs, mean count 1'}
-  PVP_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVP -> PVW electrical, per synapse; 1 cell pairs, mean count
+  PVP_VC_gap: {sign: positive, init: 0.0017, doc: 'PVP -> VC electrical, per synapse; 1 cell pairs, mean count 1'}
+  PVP_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVP -> PVW electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVP_VD_gap: {sign: positive, init: 0.0166, doc: 'PVP -> VD electrical, per synapse; 2 cell pairs, mean count 23'}
-  SMBD_SMBV_gap: {sign: positive, init: 0.0166, doc: 'SMBD -> SMBV electrical, per synapse; 1 cell pairs, mean count
+  PVP_VD_gap: {sign: positive, init: 0.0017, doc: 'PVP -> VD electrical, per synapse; 2 cell pairs, mean count 23'}
+  SMBD_SMBV_gap: {sign: positive, init: 0.0017, doc: 'SMBD -> SMBV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIB_SMBD_gap: {sign: positive, init: 0.0166, doc: 'RIB -> SMBD electrical, per synapse; 1 cell pairs, mean count
+  RIB_SMBD_gap: {sign: positive, init: 0.0017, doc: 'RIB -> SMBD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ALN_SMBD_gap: {sign: positive, init: 0.0166, doc: 'ALN -> SMBD electrical, per synapse; 1 cell pairs, mean count
+  ALN_SMBD_gap: {sign: positive, init: 0.0017, doc: 'ALN -> SMBD electrical, per synapse; 1 cell pairs, mean count
       3'}
-  SMBD_SMDD_gap: {sign: positive, init: 0.0166, doc: 'SMBD -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  SMBD_SMDD_gap: {sign: positive, init: 0.0017, doc: 'SMBD -> SMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALM_SMBD_gap: {sign: positive, init: 0.0166, doc: 'ALM -> SMBD electrical, per synapse; 1 cell pairs, mean count
+  ALM_SMBD_gap: {sign: positive, init: 0.0017, doc: 'ALM -> SMBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMG_SMBV_gap: {sign: positive, init: 0.0166, doc: 'RMG -> SMBV electrical, per synapse; 1 cell pairs, mean count
+  RMG_SMBV_gap: {sign: positive, init: 0.0017, doc: 'RMG -> SMBV electrical, per synapse; 1 cell pairs, mean count
       3'}
-  SMBV_URB_gap: {sign: positive, init: 0.0166, doc: 'SMBV -> URB electrical, per synapse; 1 cell pairs, mean count
+  SMBV_URB_gap: {sign: positive, init: 0.0017, doc: 'SMBV -> URB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_AVD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> AVD electrical, per synapse; 4 cell pairs, mean count
+  AVA_AVD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> AVD electrical, per synapse; 4 cell pairs, mean count
       8.25'}
-  AVA_AVA_gap: {sign: positive, init: 0.0166, doc: 'AVA -> AVA electrical, per synapse; 1 cell pairs, mean count
+  AVA_AVA_gap: {sign: positive, init: 0.0017, doc: 'AVA -> AVA electrical, per synapse; 1 cell pairs, mean count
       18'}
-  AVA_PVC_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PVC electrical, per synapse; 4 cell pairs, mean count
+  AVA_PVC_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PVC electrical, per synapse; 4 cell pairs, mean count
       13'}
-  AVA_AVJ_gap: {sign: positive, init: 0.0166, doc: 'AVA -> AVJ electrical, per synapse; 3 cell pairs, mean count
+  AVA_AVJ_gap: {sign: positive, init: 0.0017, doc: 'AVA -> AVJ electrical, per synapse; 3 cell pairs, mean count
       4.67'}
-  AVA_AVE_gap: {sign: positive, init: 0.0166, doc: 'AVA -> AVE electrical, per synapse; 2 cell pairs, mean count
+  AVA_AVE_gap: {sign: positive, init: 0.0017, doc: 'AVA -> AVE electrical, per synapse; 2 cell pairs, mean count
       2'}
-  AVA_LUA_gap: {sign: positive, init: 0.0166, doc: 'AVA -> LUA electrical, per synapse; 3 cell pairs, mean count
+  AVA_LUA_gap: {sign: positive, init: 0.0017, doc: 'AVA -> LUA electrical, per synapse; 3 cell pairs, mean count
       2.67'}
-  AVA_PVN_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PVN electrical, per synapse; 1 cell pairs, mean count
+  AVA_PVN_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PVN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_DA_gap: {sign: positive, init: 0.0166, doc: 'AVA -> DA electrical, per synapse; 17 cell pairs, mean count
+  AVA_DA_gap: {sign: positive, init: 0.0017, doc: 'AVA -> DA electrical, per synapse; 17 cell pairs, mean count
       4.76'}
-  AVA_VA_gap: {sign: positive, init: 0.0166, doc: 'AVA -> VA electrical, per synapse; 20 cell pairs, mean count
+  AVA_VA_gap: {sign: positive, init: 0.0017, doc: 'AVA -> VA electrical, per synapse; 20 cell pairs, mean count
       5.65'}
-  AVA_PLM_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PLM electrical, per synapse; 3 cell pairs, mean count
+  AVA_PLM_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PLM electrical, per synapse; 3 cell pairs, mean count
       2'}
-  AVA_URYD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> URYD electrical, per synapse; 2 cell pairs, mean count
+  AVA_URYD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> URYD electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AVA_RIM_gap: {sign: positive, init: 0.0166, doc: 'AVA -> RIM electrical, per synapse; 3 cell pairs, mean count
+  AVA_RIM_gap: {sign: positive, init: 0.0017, doc: 'AVA -> RIM electrical, per synapse; 3 cell pairs, mean count
       7'}
-  AVA_SABD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> SABD electrical, per synapse; 1 cell pairs, mean count
+  AVA_SABD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> SABD electrical, per synapse; 1 cell pairs, mean count
       7'}
-  AVA_VB_gap: {sign: positive, init: 0.0166, doc: 'AVA -> VB electrical, per synapse; 1 cell pairs, mean count 2'}
-  AVA_PVD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PVD electrical, per synapse; 2 cell pairs, mean count
+  AVA_VB_gap: {sign: positive, init: 0.0017, doc: 'AVA -> VB electrical, per synapse; 1 cell pairs, mean count 2'}
+  AVA_PVD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PVD electrical, per synapse; 2 cell pairs, mean count
       5'}
-  AVA_PHC_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PHC electrical, per synapse; 3 cell pairs, mean count
+  AVA_PHC_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PHC electrical, per synapse; 3 cell pairs, mean count
       1.67'}
-  AS_AVA_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVA electrical, per synapse; 5 cell pairs, mean count 2.6'}
-  AVA_SABV_gap: {sign: positive, init: 0.0166, doc: 'AVA -> SABV electrical, per synapse; 3 cell pairs, mean count
+  AS_AVA_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVA electrical, per synapse; 5 cell pairs, mean count 2.6'}
+  AVA_SABV_gap: {sign: positive, init: 0.0017, doc: 'AVA -> SABV electrical, per synapse; 3 cell pairs, mean count
       8.33'}
-  ADE_IL2_gap: {sign: positive, init: 0.0166, doc: 'ADE -> IL2 electrical, per synapse; 1 cell pairs, mean count
+  ADE_IL2_gap: {sign: positive, init: 0.0017, doc: 'ADE -> IL2 electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL2_OLL_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> OLL electrical, per synapse; 1 cell pairs, mean count
+  IL2_OLL_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> OLL electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL2_RME_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> RME electrical, per synapse; 1 cell pairs, mean count
+  IL2_RME_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> RME electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL2_RMD_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> RMD electrical, per synapse; 1 cell pairs, mean count
+  IL2_RMD_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> RMD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL2_URAV_gap: {sign: positive, init: 0.0166, doc: 'IL2 -> URAV electrical, per synapse; 1 cell pairs, mean count
+  IL2_URAV_gap: {sign: positive, init: 0.0017, doc: 'IL2 -> URAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AIM_SIBD_gap: {sign: positive, init: 0.0166, doc: 'AIM -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  AIM_SIBD_gap: {sign: positive, init: 0.0017, doc: 'AIM -> SIBD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVF_PVC_gap: {sign: positive, init: 0.0166, doc: 'AVF -> PVC electrical, per synapse; 1 cell pairs, mean count
+  AVF_PVC_gap: {sign: positive, init: 0.0017, doc: 'AVF -> PVC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVF_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVF -> PVP electrical, per synapse; 2 cell pairs, mean count
+  AVF_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVF -> PVP electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AVF_AVG_gap: {sign: positive, init: 0.0166, doc: 'AVF -> AVG electrical, per synapse; 1 cell pairs, mean count
+  AVF_AVG_gap: {sign: positive, init: 0.0017, doc: 'AVF -> AVG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AS_AVF_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVF electrical, per synapse; 1 cell pairs, mean count 2'}
-  AVF_PVN_gap: {sign: positive, init: 0.0166, doc: 'AVF -> PVN electrical, per synapse; 1 cell pairs, mean count
+  AS_AVF_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVF electrical, per synapse; 1 cell pairs, mean count 2'}
+  AVF_PVN_gap: {sign: positive, init: 0.0017, doc: 'AVF -> PVN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVF_AVF_gap: {sign: positive, init: 0.0166, doc: 'AVF -> AVF electrical, per synapse; 1 cell pairs, mean count
+  AVF_AVF_gap: {sign: positive, init: 0.0017, doc: 'AVF -> AVF electrical, per synapse; 1 cell pairs, mean count
       31'}
-  AVF_VD_gap: {sign: positive, init: 0.0166, doc: 'AVF -> VD electrical, per synapse; 1 cell pairs, mean count 3'}
-  AVF_VC_gap: {sign: positive, init: 0.0166, doc: 'AVF -> VC electrical, per synapse; 4 cell pairs, mean count 1'}
-  AVD_AVD_gap: {sign: positive, init: 0.0166, doc: 'AVD -> AVD electrical, per synapse; 1 cell pairs, mean count
+  AVF_VD_gap: {sign: positive, init: 0.0017, doc: 'AVF -> VD electrical, per synapse; 1 cell pairs, mean count 3'}
+  AVF_VC_gap: {sign: positive, init: 0.0017, doc: 'AVF -> VC electrical, per synapse; 4 cell pairs, mean count 1'}
+  AVD_AVD_gap: {sign: positive, init: 0.0017, doc: 'AVD -> AVD electrical, per synapse; 1 cell pairs, mean count
       6'}
-  AVD_AVJ_gap: {sign: positive, init: 0.0166, doc: 'AVD -> AVJ electrical, per synapse; 2 cell pairs, mean count
+  AVD_AVJ_gap: {sign: positive, init: 0.0017, doc: 'AVD -> AVJ electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AVD_FLP_gap: {sign: positive, init: 0.0166, doc: 'AVD -> FLP electrical, per synapse; 3 cell pairs, mean count
+  AVD_FLP_gap: {sign: positive, init: 0.0017, doc: 'AVD -> FLP electrical, per synapse; 3 cell pairs, mean count
       5.33'}
-  AVD_PQR_gap: {sign: positive, init: 0.0166, doc: 'AVD -> PQR electrical, per synapse; 2 cell pairs, mean count
+  AVD_PQR_gap: {sign: positive, init: 0.0017, doc: 'AVD -> PQR electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AVD_RIF_gap: {sign: positive, init: 0.0166, doc: 'AVD -> RIF electrical, per synapse; 1 cell pairs, mean count
+  AVD_RIF_gap: {sign: positive, init: 0.0017, doc: 'AVD -> RIF electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVD_AVM_gap: {sign: positive, init: 0.0166, doc: 'AVD -> AVM electrical, per synapse; 1 cell pairs, mean count
+  AVD_AVM_gap: {sign: positive, init: 0.0017, doc: 'AVD -> AVM electrical, per synapse; 1 cell pairs, mean count
       8'}
-  AVD_PVN_gap: {sign: positive, init: 0.0166, doc: 'AVD -> PVN electrical, per synapse; 3 cell pairs, mean count
+  AVD_PVN_gap: {sign: positive, init: 0.0017, doc: 'AVD -> PVN electrical, per synapse; 3 cell pairs, mean count
       1'}
-  AVD_PLM_gap: {sign: positive, init: 0.0166, doc: 'AVD -> PLM electrical, per synapse; 2 cell pairs, mean count
+  AVD_PLM_gap: {sign: positive, init: 0.0017, doc: 'AVD -> PLM electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AVD_PVT_gap: {sign: positive, init: 0.0166, doc: 'AVD -> PVT electrical, per synapse; 1 cell pairs, mean count
+  AVD_PVT_gap: {sign: positive, init: 0.0017, doc: 'AVD -> PVT electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVD_VA_gap: {sign: positive, init: 0.0166, doc: 'AVD -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  ALM_AVD_gap: {sign: positive, init: 0.0166, doc: 'ALM -> AVD electrical, per synapse; 1 cell pairs, mean count
+  AVD_VA_gap: {sign: positive, init: 0.0017, doc: 'AVD -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  ALM_AVD_gap: {sign: positive, init: 0.0017, doc: 'ALM -> AVD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVD_SIAD_gap: {sign: positive, init: 0.0166, doc: 'AVD -> SIAD electrical, per synapse; 1 cell pairs, mean count
+  AVD_SIAD_gap: {sign: positive, init: 0.0017, doc: 'AVD -> SIAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVD_PVC_gap: {sign: positive, init: 0.0166, doc: 'AVD -> PVC electrical, per synapse; 1 cell pairs, mean count
+  AVD_PVC_gap: {sign: positive, init: 0.0017, doc: 'AVD -> PVC electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVD_SIBD_gap: {sign: positive, init: 0.0166, doc: 'AVD -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  AVD_SIBD_gap: {sign: positive, init: 0.0017, doc: 'AVD -> SIBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVD_PVW_gap: {sign: positive, init: 0.0166, doc: 'AVD -> PVW electrical, per synapse; 1 cell pairs, mean count
+  AVD_PVW_gap: {sign: positive, init: 0.0017, doc: 'AVD -> PVW electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_RIM_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RIM electrical, per synapse; 4 cell pairs, mean count
+  AVE_RIM_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RIM electrical, per synapse; 4 cell pairs, mean count
       9.25'}
-  RIM_SIAD_gap: {sign: positive, init: 0.0166, doc: 'RIM -> SIAD electrical, per synapse; 2 cell pairs, mean count
+  RIM_SIAD_gap: {sign: positive, init: 0.0017, doc: 'RIM -> SIAD electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RIM_RIS_gap: {sign: positive, init: 0.0166, doc: 'RIM -> RIS electrical, per synapse; 2 cell pairs, mean count
+  RIM_RIS_gap: {sign: positive, init: 0.0017, doc: 'RIM -> RIS electrical, per synapse; 2 cell pairs, mean count
       2'}
-  RIM_RMD_gap: {sign: positive, init: 0.0166, doc: 'RIM -> RMD electrical, per synapse; 1 cell pairs, mean count
+  RIM_RMD_gap: {sign: positive, init: 0.0017, doc: 'RIM -> RMD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_RMD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> RMD electrical, per synapse; 1 cell pairs, mean count
+  AVA_RMD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> RMD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVA_SAAV_gap: {sign: positive, init: 0.0166, doc: 'AVA -> SAAV electrical, per synapse; 1 cell pairs, mean count
+  AVA_SAAV_gap: {sign: positive, init: 0.0017, doc: 'AVA -> SAAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_PQR_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PQR electrical, per synapse; 1 cell pairs, mean count
+  AVA_PQR_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PQR electrical, per synapse; 1 cell pairs, mean count
       17'}
-  AVA_PHB_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PHB electrical, per synapse; 1 cell pairs, mean count
+  AVA_PHB_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PHB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_PVT_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PVT electrical, per synapse; 1 cell pairs, mean count
+  AVA_PVT_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PVT electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVA_RMDV_gap: {sign: positive, init: 0.0166, doc: 'AVA -> RMDV electrical, per synapse; 1 cell pairs, mean count
+  AVA_RMDV_gap: {sign: positive, init: 0.0017, doc: 'AVA -> RMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_SIBD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  AVA_SIBD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> SIBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVA_VD_gap: {sign: positive, init: 0.0166, doc: 'AVA -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVA_PVW_gap: {sign: positive, init: 0.0166, doc: 'AVA -> PVW electrical, per synapse; 1 cell pairs, mean count
+  AVA_VD_gap: {sign: positive, init: 0.0017, doc: 'AVA -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVA_PVW_gap: {sign: positive, init: 0.0017, doc: 'AVA -> PVW electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RMG_RMH_gap: {sign: positive, init: 0.0166, doc: 'RMG -> RMH electrical, per synapse; 3 cell pairs, mean count
+  RMG_RMH_gap: {sign: positive, init: 0.0017, doc: 'RMG -> RMH electrical, per synapse; 3 cell pairs, mean count
       3.67'}
-  ALN_RMG_gap: {sign: positive, init: 0.0166, doc: 'ALN -> RMG electrical, per synapse; 1 cell pairs, mean count
+  ALN_RMG_gap: {sign: positive, init: 0.0017, doc: 'ALN -> RMG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_AVE_gap: {sign: positive, init: 0.0166, doc: 'AVE -> AVE electrical, per synapse; 1 cell pairs, mean count
+  AVE_AVE_gap: {sign: positive, init: 0.0017, doc: 'AVE -> AVE electrical, per synapse; 1 cell pairs, mean count
       5'}
-  AVE_RMDD_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RMDD electrical, per synapse; 1 cell pairs, mean count
+  AVE_RMDD_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RMDD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVE_RMD_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RMD electrical, per synapse; 1 cell pairs, mean count
+  AVE_RMD_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RMD electrical, per synapse; 1 cell pairs, mean count
       5'}
-  AVE_SMDD_gap: {sign: positive, init: 0.0166, doc: 'AVE -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  AVE_SMDD_gap: {sign: positive, init: 0.0017, doc: 'AVE -> SMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_RMDV_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RMDV electrical, per synapse; 3 cell pairs, mean count
+  AVE_RMDV_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RMDV electrical, per synapse; 3 cell pairs, mean count
       3.33'}
-  AVE_RIF_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RIF electrical, per synapse; 1 cell pairs, mean count
+  AVE_RIF_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RIF electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_DA_gap: {sign: positive, init: 0.0166, doc: 'AVE -> DA electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVE_RMEV_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RMEV electrical, per synapse; 2 cell pairs, mean count
+  AVE_DA_gap: {sign: positive, init: 0.0017, doc: 'AVE -> DA electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVE_RMEV_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RMEV electrical, per synapse; 2 cell pairs, mean count
       1'}
-  AVE_AVK_gap: {sign: positive, init: 0.0166, doc: 'AVE -> AVK electrical, per synapse; 1 cell pairs, mean count
+  AVE_AVK_gap: {sign: positive, init: 0.0017, doc: 'AVE -> AVK electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AS_AVE_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVE electrical, per synapse; 2 cell pairs, mean count 1.5'}
-  AVJ_PVC_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PVC electrical, per synapse; 4 cell pairs, mean count
+  AS_AVE_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVE electrical, per synapse; 2 cell pairs, mean count 1.5'}
+  AVJ_PVC_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PVC electrical, per synapse; 4 cell pairs, mean count
       6.5'}
-  DVA_PVC_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PVC electrical, per synapse; 2 cell pairs, mean count
+  DVA_PVC_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PVC electrical, per synapse; 2 cell pairs, mean count
       2'}
-  PVC_PVC_gap: {sign: positive, init: 0.0166, doc: 'PVC -> PVC electrical, per synapse; 1 cell pairs, mean count
+  PVC_PVC_gap: {sign: positive, init: 0.0017, doc: 'PVC -> PVC electrical, per synapse; 1 cell pairs, mean count
       67'}
-  PQR_PVC_gap: {sign: positive, init: 0.0166, doc: 'PQR -> PVC electrical, per synapse; 1 cell pairs, mean count
+  PQR_PVC_gap: {sign: positive, init: 0.0017, doc: 'PQR -> PVC electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PHB_PVC_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PVC electrical, per synapse; 1 cell pairs, mean count
+  PHB_PVC_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PVC electrical, per synapse; 1 cell pairs, mean count
       3'}
-  PVC_PVN_gap: {sign: positive, init: 0.0166, doc: 'PVC -> PVN electrical, per synapse; 1 cell pairs, mean count
+  PVC_PVN_gap: {sign: positive, init: 0.0017, doc: 'PVC -> PVN electrical, per synapse; 1 cell pairs, mean count
       2'}
-  DA_PVC_gap: {sign: positive, init: 0.0166, doc: 'DA -> PVC electrical, per synapse; 5 cell pairs, mean count 5'}
-  DB_PVC_gap: {sign: positive, init: 0.0166, doc: 'DB -> PVC electrical, per synapse; 2 cell pairs, mean count 5'}
-  PDE_PVC_gap: {sign: positive, init: 0.0166, doc: 'PDE -> PVC electrical, per synapse; 3 cell pairs, mean count
+  DA_PVC_gap: {sign: positive, init: 0.0017, doc: 'DA -> PVC electrical, per synapse; 5 cell pairs, mean count 5'}
+  DB_PVC_gap: {sign: positive, init: 0.0017, doc: 'DB -> PVC electrical, per synapse; 2 cell pairs, mean count 5'}
+  PDE_PVC_gap: {sign: positive, init: 0.0017, doc: 'PDE -> PVC electrical, per synapse; 3 cell pairs, mean count
       1.67'}
-  PLM_PVC_gap: {sign: positive, init: 0.0166, doc: 'PLM -> PVC electrical, per synapse; 2 cell pairs, mean count
+  PLM_PVC_gap: {sign: positive, init: 0.0017, doc: 'PLM -> PVC electrical, per synapse; 2 cell pairs, mean count
       6'}
-  PVC_VA_gap: {sign: positive, init: 0.0166, doc: 'PVC -> VA electrical, per synapse; 4 cell pairs, mean count 8'}
-  PVC_VB_gap: {sign: positive, init: 0.0166, doc: 'PVC -> VB electrical, per synapse; 4 cell pairs, mean count 2.25'}
-  LUA_PVC_gap: {sign: positive, init: 0.0166, doc: 'LUA -> PVC electrical, per synapse; 1 cell pairs, mean count
+  PVC_VA_gap: {sign: positive, init: 0.0017, doc: 'PVC -> VA electrical, per synapse; 4 cell pairs, mean count 8'}
+  PVC_VB_gap: {sign: positive, init: 0.0017, doc: 'PVC -> VB electrical, per synapse; 4 cell pairs, mean count 2.25'}
+  LUA_PVC_gap: {sign: positive, init: 0.0017, doc: 'LUA -> PVC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DD_PVC_gap: {sign: positive, init: 0.0166, doc: 'DD -> PVC electrical, per synapse; 1 cell pairs, mean count 1'}
-  PVC_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVC -> PVW electrical, per synapse; 3 cell pairs, mean count
+  DD_PVC_gap: {sign: positive, init: 0.0017, doc: 'DD -> PVC electrical, per synapse; 1 cell pairs, mean count 1'}
+  PVC_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVC -> PVW electrical, per synapse; 3 cell pairs, mean count
       8'}
-  PVC_VD_gap: {sign: positive, init: 0.0166, doc: 'PVC -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVJ_AVJ_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> AVJ electrical, per synapse; 1 cell pairs, mean count
+  PVC_VD_gap: {sign: positive, init: 0.0017, doc: 'PVC -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVJ_AVJ_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> AVJ electrical, per synapse; 1 cell pairs, mean count
       10'}
-  AVJ_RIS_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> RIS electrical, per synapse; 1 cell pairs, mean count
+  AVJ_RIS_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> RIS electrical, per synapse; 1 cell pairs, mean count
       15'}
-  AVJ_PQR_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PQR electrical, per synapse; 2 cell pairs, mean count
+  AVJ_PQR_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PQR electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  AVJ_LUA_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> LUA electrical, per synapse; 3 cell pairs, mean count
+  AVJ_LUA_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> LUA electrical, per synapse; 3 cell pairs, mean count
       2.33'}
-  AVJ_PVN_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PVN electrical, per synapse; 3 cell pairs, mean count
+  AVJ_PVN_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PVN electrical, per synapse; 3 cell pairs, mean count
       3.67'}
-  AVJ_PVT_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PVT electrical, per synapse; 1 cell pairs, mean count
+  AVJ_PVT_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PVT electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVJ_PVW_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PVW electrical, per synapse; 2 cell pairs, mean count
+  AVJ_PVW_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PVW electrical, per synapse; 2 cell pairs, mean count
       4'}
-  AVJ_PDB_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PDB electrical, per synapse; 1 cell pairs, mean count
+  AVJ_PDB_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PDB electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ADE_AVJ_gap: {sign: positive, init: 0.0166, doc: 'ADE -> AVJ electrical, per synapse; 1 cell pairs, mean count
+  ADE_AVJ_gap: {sign: positive, init: 0.0017, doc: 'ADE -> AVJ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVJ_PHB_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PHB electrical, per synapse; 1 cell pairs, mean count
+  AVJ_PHB_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PHB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVG_AVJ_gap: {sign: positive, init: 0.0166, doc: 'AVG -> AVJ electrical, per synapse; 1 cell pairs, mean count
+  AVG_AVJ_gap: {sign: positive, init: 0.0017, doc: 'AVG -> AVJ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVJ_PHC_gap: {sign: positive, init: 0.0166, doc: 'AVJ -> PHC electrical, per synapse; 1 cell pairs, mean count
+  AVJ_PHC_gap: {sign: positive, init: 0.0017, doc: 'AVJ -> PHC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  OLQD_URB_gap: {sign: positive, init: 0.0166, doc: 'OLQD -> URB electrical, per synapse; 2 cell pairs, mean count
+  OLQD_URB_gap: {sign: positive, init: 0.0017, doc: 'OLQD -> URB electrical, per synapse; 2 cell pairs, mean count
       5'}
-  AVK_RIC_gap: {sign: positive, init: 0.0166, doc: 'AVK -> RIC electrical, per synapse; 2 cell pairs, mean count
+  AVK_RIC_gap: {sign: positive, init: 0.0017, doc: 'AVK -> RIC electrical, per synapse; 2 cell pairs, mean count
       3'}
-  RIC_RMH_gap: {sign: positive, init: 0.0166, doc: 'RIC -> RMH electrical, per synapse; 1 cell pairs, mean count
+  RIC_RMH_gap: {sign: positive, init: 0.0017, doc: 'RIC -> RMH electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SIAV_SIBV_gap: {sign: positive, init: 0.0166, doc: 'SIAV -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  SIAV_SIBV_gap: {sign: positive, init: 0.0017, doc: 'SIAV -> SIBV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  SDQ_SIBV_gap: {sign: positive, init: 0.0166, doc: 'SDQ -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  SDQ_SIBV_gap: {sign: positive, init: 0.0017, doc: 'SDQ -> SIBV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PVC_SIBV_gap: {sign: positive, init: 0.0166, doc: 'PVC -> SIBV electrical, per synapse; 2 cell pairs, mean count
+  PVC_SIBV_gap: {sign: positive, init: 0.0017, doc: 'PVC -> SIBV electrical, per synapse; 2 cell pairs, mean count
       1'}
-  ADE_SIBV_gap: {sign: positive, init: 0.0166, doc: 'ADE -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  ADE_SIBV_gap: {sign: positive, init: 0.0017, doc: 'ADE -> SIBV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMD_SIBV_gap: {sign: positive, init: 0.0166, doc: 'RMD -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  RMD_SIBV_gap: {sign: positive, init: 0.0017, doc: 'RMD -> SIBV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  SIBV_SIBV_gap: {sign: positive, init: 0.0166, doc: 'SIBV -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  SIBV_SIBV_gap: {sign: positive, init: 0.0017, doc: 'SIBV -> SIBV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SIBD_SIBV_gap: {sign: positive, init: 0.0166, doc: 'SIBD -> SIBV electrical, per synapse; 2 cell pairs, mean count
+  SIBD_SIBV_gap: {sign: positive, init: 0.0017, doc: 'SIBD -> SIBV electrical, per synapse; 2 cell pairs, mean count
       9'}
-  AVE_BAG_gap: {sign: positive, init: 0.0166, doc: 'AVE -> BAG electrical, per synapse; 1 cell pairs, mean count
+  AVE_BAG_gap: {sign: positive, init: 0.0017, doc: 'AVE -> BAG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_RMG_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RMG electrical, per synapse; 1 cell pairs, mean count
+  AVE_RMG_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RMG electrical, per synapse; 1 cell pairs, mean count
       2'}
-  AVE_RIS_gap: {sign: positive, init: 0.0166, doc: 'AVE -> RIS electrical, per synapse; 1 cell pairs, mean count
+  AVE_RIS_gap: {sign: positive, init: 0.0017, doc: 'AVE -> RIS electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVE_AVL_gap: {sign: positive, init: 0.0166, doc: 'AVE -> AVL electrical, per synapse; 1 cell pairs, mean count
+  AVE_AVL_gap: {sign: positive, init: 0.0017, doc: 'AVE -> AVL electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVE_SMDV_gap: {sign: positive, init: 0.0166, doc: 'AVE -> SMDV electrical, per synapse; 1 cell pairs, mean count
+  AVE_SMDV_gap: {sign: positive, init: 0.0017, doc: 'AVE -> SMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AS_RID_gap: {sign: positive, init: 0.0166, doc: 'AS -> RID electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_RID_gap: {sign: positive, init: 0.0166, doc: 'DB -> RID electrical, per synapse; 2 cell pairs, mean count 1.5'}
-  DA_RID_gap: {sign: positive, init: 0.0166, doc: 'DA -> RID electrical, per synapse; 1 cell pairs, mean count 1'}
-  PDB_RID_gap: {sign: positive, init: 0.0166, doc: 'PDB -> RID electrical, per synapse; 1 cell pairs, mean count
+  AS_RID_gap: {sign: positive, init: 0.0017, doc: 'AS -> RID electrical, per synapse; 1 cell pairs, mean count 1'}
+  DB_RID_gap: {sign: positive, init: 0.0017, doc: 'DB -> RID electrical, per synapse; 2 cell pairs, mean count 1.5'}
+  DA_RID_gap: {sign: positive, init: 0.0017, doc: 'DA -> RID electrical, per synapse; 1 cell pairs, mean count 1'}
+  PDB_RID_gap: {sign: positive, init: 0.0017, doc: 'PDB -> RID electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL1V_URAV_gap: {sign: positive, init: 0.0166, doc: 'IL1V -> URAV electrical, per synapse; 1 cell pairs, mean count
+  IL1V_URAV_gap: {sign: positive, init: 0.0017, doc: 'IL1V -> URAV electrical, per synapse; 1 cell pairs, mean count
       4'}
-  AQR_AVK_gap: {sign: positive, init: 0.0166, doc: 'AQR -> AVK electrical, per synapse; 2 cell pairs, mean count
+  AQR_AVK_gap: {sign: positive, init: 0.0017, doc: 'AQR -> AVK electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  IL1_IL1D_gap: {sign: positive, init: 0.0166, doc: 'IL1 -> IL1D electrical, per synapse; 2 cell pairs, mean count
+  IL1_IL1D_gap: {sign: positive, init: 0.0017, doc: 'IL1 -> IL1D electrical, per synapse; 2 cell pairs, mean count
       5'}
-  IL1D_RMEV_gap: {sign: positive, init: 0.0166, doc: 'IL1D -> RMEV electrical, per synapse; 2 cell pairs, mean count
+  IL1D_RMEV_gap: {sign: positive, init: 0.0017, doc: 'IL1D -> RMEV electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  IL1D_IL1D_gap: {sign: positive, init: 0.0166, doc: 'IL1D -> IL1D electrical, per synapse; 1 cell pairs, mean count
+  IL1D_IL1D_gap: {sign: positive, init: 0.0017, doc: 'IL1D -> IL1D electrical, per synapse; 1 cell pairs, mean count
       3'}
-  RMDD_RMG_gap: {sign: positive, init: 0.0166, doc: 'RMDD -> RMG electrical, per synapse; 1 cell pairs, mean count
+  RMDD_RMG_gap: {sign: positive, init: 0.0017, doc: 'RMDD -> RMG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALM_RMG_gap: {sign: positive, init: 0.0166, doc: 'ALM -> RMG electrical, per synapse; 1 cell pairs, mean count
+  ALM_RMG_gap: {sign: positive, init: 0.0017, doc: 'ALM -> RMG electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVF_RMG_gap: {sign: positive, init: 0.0166, doc: 'AVF -> RMG electrical, per synapse; 1 cell pairs, mean count
+  AVF_RMG_gap: {sign: positive, init: 0.0017, doc: 'AVF -> RMG electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALM_PVR_gap: {sign: positive, init: 0.0166, doc: 'ALM -> PVR electrical, per synapse; 2 cell pairs, mean count
+  ALM_PVR_gap: {sign: positive, init: 0.0017, doc: 'ALM -> PVR electrical, per synapse; 2 cell pairs, mean count
       3'}
-  ALM_SDQ_gap: {sign: positive, init: 0.0166, doc: 'ALM -> SDQ electrical, per synapse; 1 cell pairs, mean count
+  ALM_SDQ_gap: {sign: positive, init: 0.0017, doc: 'ALM -> SDQ electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ALM_AVM_gap: {sign: positive, init: 0.0166, doc: 'ALM -> AVM electrical, per synapse; 2 cell pairs, mean count
+  ALM_AVM_gap: {sign: positive, init: 0.0017, doc: 'ALM -> AVM electrical, per synapse; 2 cell pairs, mean count
       11.5'}
-  RMDD_RMDV_gap: {sign: positive, init: 0.0166, doc: 'RMDD -> RMDV electrical, per synapse; 2 cell pairs, mean count
+  RMDD_RMDV_gap: {sign: positive, init: 0.0017, doc: 'RMDD -> RMDV electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  RMDD_SMDD_gap: {sign: positive, init: 0.0166, doc: 'RMDD -> SMDD electrical, per synapse; 2 cell pairs, mean count
+  RMDD_SMDD_gap: {sign: positive, init: 0.0017, doc: 'RMDD -> SMDD electrical, per synapse; 2 cell pairs, mean count
       2'}
-  RMD_RMDD_gap: {sign: positive, init: 0.0166, doc: 'RMD -> RMDD electrical, per synapse; 2 cell pairs, mean count
+  RMD_RMDD_gap: {sign: positive, init: 0.0017, doc: 'RMD -> RMDD electrical, per synapse; 2 cell pairs, mean count
       1'}
-  IL1V_RMDD_gap: {sign: positive, init: 0.0166, doc: 'IL1V -> RMDD electrical, per synapse; 1 cell pairs, mean count
+  IL1V_RMDD_gap: {sign: positive, init: 0.0017, doc: 'IL1V -> RMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDD_SIBV_gap: {sign: positive, init: 0.0166, doc: 'RMDD -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  RMDD_SIBV_gap: {sign: positive, init: 0.0017, doc: 'RMDD -> SIBV electrical, per synapse; 1 cell pairs, mean count
       2'}
-  RIS_RMD_gap: {sign: positive, init: 0.0166, doc: 'RIS -> RMD electrical, per synapse; 1 cell pairs, mean count
+  RIS_RMD_gap: {sign: positive, init: 0.0017, doc: 'RIS -> RMD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMD_RMDV_gap: {sign: positive, init: 0.0166, doc: 'RMD -> RMDV electrical, per synapse; 2 cell pairs, mean count
+  RMD_RMDV_gap: {sign: positive, init: 0.0017, doc: 'RMD -> RMDV electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RMDD_SIAD_gap: {sign: positive, init: 0.0166, doc: 'RMDD -> SIAD electrical, per synapse; 1 cell pairs, mean count
+  RMDD_SIAD_gap: {sign: positive, init: 0.0017, doc: 'RMDD -> SIAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_SIAV_gap: {sign: positive, init: 0.0166, doc: 'RMDV -> SIAV electrical, per synapse; 2 cell pairs, mean count
+  RMDV_SIAV_gap: {sign: positive, init: 0.0017, doc: 'RMDV -> SIAV electrical, per synapse; 2 cell pairs, mean count
       1'}
-  DVA_SIAV_gap: {sign: positive, init: 0.0166, doc: 'DVA -> SIAV electrical, per synapse; 1 cell pairs, mean count
+  DVA_SIAV_gap: {sign: positive, init: 0.0017, doc: 'DVA -> SIAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SDQ_SIAV_gap: {sign: positive, init: 0.0166, doc: 'SDQ -> SIAV electrical, per synapse; 1 cell pairs, mean count
+  SDQ_SIAV_gap: {sign: positive, init: 0.0017, doc: 'SDQ -> SIAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMD_SIAV_gap: {sign: positive, init: 0.0166, doc: 'RMD -> SIAV electrical, per synapse; 1 cell pairs, mean count
+  RMD_SIAV_gap: {sign: positive, init: 0.0017, doc: 'RMD -> SIAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALN_SMDD_gap: {sign: positive, init: 0.0166, doc: 'ALN -> SMDD electrical, per synapse; 2 cell pairs, mean count
+  ALN_SMDD_gap: {sign: positive, init: 0.0017, doc: 'ALN -> SMDD electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  RMDD_SAAD_gap: {sign: positive, init: 0.0166, doc: 'RMDD -> SAAD electrical, per synapse; 1 cell pairs, mean count
+  RMDD_SAAD_gap: {sign: positive, init: 0.0017, doc: 'RMDD -> SAAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ALM_RMDD_gap: {sign: positive, init: 0.0166, doc: 'ALM -> RMDD electrical, per synapse; 1 cell pairs, mean count
+  ALM_RMDD_gap: {sign: positive, init: 0.0017, doc: 'ALM -> RMDD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ADE_RMDD_gap: {sign: positive, init: 0.0166, doc: 'ADE -> RMDD electrical, per synapse; 1 cell pairs, mean count
+  ADE_RMDD_gap: {sign: positive, init: 0.0017, doc: 'ADE -> RMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMH_SMDD_gap: {sign: positive, init: 0.0166, doc: 'RMH -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  RMH_SMDD_gap: {sign: positive, init: 0.0017, doc: 'RMH -> SMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMH_SIBV_gap: {sign: positive, init: 0.0166, doc: 'RMH -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  RMH_SIBV_gap: {sign: positive, init: 0.0017, doc: 'RMH -> SIBV electrical, per synapse; 1 cell pairs, mean count
       3'}
-  SIAD_SMDD_gap: {sign: positive, init: 0.0166, doc: 'SIAD -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  SIAD_SMDD_gap: {sign: positive, init: 0.0017, doc: 'SIAD -> SMDD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SDQ_SIAD_gap: {sign: positive, init: 0.0166, doc: 'SDQ -> SIAD electrical, per synapse; 1 cell pairs, mean count
+  SDQ_SIAD_gap: {sign: positive, init: 0.0017, doc: 'SDQ -> SIAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  FLP_SIAD_gap: {sign: positive, init: 0.0166, doc: 'FLP -> SIAD electrical, per synapse; 1 cell pairs, mean count
+  FLP_SIAD_gap: {sign: positive, init: 0.0017, doc: 'FLP -> SIAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DVA_SIAD_gap: {sign: positive, init: 0.0166, doc: 'DVA -> SIAD electrical, per synapse; 1 cell pairs, mean count
+  DVA_SIAD_gap: {sign: positive, init: 0.0017, doc: 'DVA -> SIAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADE_ALN_gap: {sign: positive, init: 0.0166, doc: 'ADE -> ALN electrical, per synapse; 1 cell pairs, mean count
+  ADE_ALN_gap: {sign: positive, init: 0.0017, doc: 'ADE -> ALN electrical, per synapse; 1 cell pairs, mean count
       2'}
-  ALN_PVR_gap: {sign: positive, init: 0.0166, doc: 'ALN -> PVR electrical, per synapse; 1 cell pairs, mean count
+  ALN_PVR_gap: {sign: positive, init: 0.0017, doc: 'ALN -> PVR electrical, per synapse; 1 cell pairs, mean count
       16'}
-  ADE_AVK_gap: {sign: positive, init: 0.0166, doc: 'ADE -> AVK electrical, per synapse; 1 cell pairs, mean count
+  ADE_AVK_gap: {sign: positive, init: 0.0017, doc: 'ADE -> AVK electrical, per synapse; 1 cell pairs, mean count
       4'}
-  ADE_PVM_gap: {sign: positive, init: 0.0166, doc: 'ADE -> PVM electrical, per synapse; 1 cell pairs, mean count
+  ADE_PVM_gap: {sign: positive, init: 0.0017, doc: 'ADE -> PVM electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADE_FLP_gap: {sign: positive, init: 0.0166, doc: 'ADE -> FLP electrical, per synapse; 1 cell pairs, mean count
+  ADE_FLP_gap: {sign: positive, init: 0.0017, doc: 'ADE -> FLP electrical, per synapse; 1 cell pairs, mean count
       4'}
-  DVA_SAAV_gap: {sign: positive, init: 0.0166, doc: 'DVA -> SAAV electrical, per synapse; 1 cell pairs, mean count
+  DVA_SAAV_gap: {sign: positive, init: 0.0017, doc: 'DVA -> SAAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SAAV_SMDD_gap: {sign: positive, init: 0.0166, doc: 'SAAV -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  SAAV_SMDD_gap: {sign: positive, init: 0.0017, doc: 'SAAV -> SMDD electrical, per synapse; 1 cell pairs, mean count
       4'}
-  SAAV_VB_gap: {sign: positive, init: 0.0166, doc: 'SAAV -> VB electrical, per synapse; 1 cell pairs, mean count
+  SAAV_VB_gap: {sign: positive, init: 0.0017, doc: 'SAAV -> VB electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIS_SMDD_gap: {sign: positive, init: 0.0166, doc: 'RIS -> SMDD electrical, per synapse; 2 cell pairs, mean count
+  RIS_SMDD_gap: {sign: positive, init: 0.0017, doc: 'RIS -> SMDD electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  SMDD_VD_gap: {sign: positive, init: 0.0166, doc: 'SMDD -> VD electrical, per synapse; 1 cell pairs, mean count
+  SMDD_VD_gap: {sign: positive, init: 0.0017, doc: 'SMDD -> VD electrical, per synapse; 1 cell pairs, mean count
       5'}
-  PHB_PLN_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PLN electrical, per synapse; 1 cell pairs, mean count
+  PHB_PLN_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PLN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PHA_PLN_gap: {sign: positive, init: 0.0166, doc: 'PHA -> PLN electrical, per synapse; 2 cell pairs, mean count
+  PHA_PLN_gap: {sign: positive, init: 0.0017, doc: 'PHA -> PLN electrical, per synapse; 2 cell pairs, mean count
       3.5'}
-  PHC_PLN_gap: {sign: positive, init: 0.0166, doc: 'PHC -> PLN electrical, per synapse; 1 cell pairs, mean count
+  PHC_PLN_gap: {sign: positive, init: 0.0017, doc: 'PHC -> PLN electrical, per synapse; 1 cell pairs, mean count
       2'}
-  SAAD_SDQ_gap: {sign: positive, init: 0.0166, doc: 'SAAD -> SDQ electrical, per synapse; 1 cell pairs, mean count
+  SAAD_SDQ_gap: {sign: positive, init: 0.0017, doc: 'SAAD -> SDQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RMDV_SAAD_gap: {sign: positive, init: 0.0166, doc: 'RMDV -> SAAD electrical, per synapse; 1 cell pairs, mean count
+  RMDV_SAAD_gap: {sign: positive, init: 0.0017, doc: 'RMDV -> SAAD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SIAV_SIBD_gap: {sign: positive, init: 0.0166, doc: 'SIAV -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  SIAV_SIBD_gap: {sign: positive, init: 0.0017, doc: 'SIAV -> SIBD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PLN_VA_gap: {sign: positive, init: 0.0166, doc: 'PLN -> VA electrical, per synapse; 1 cell pairs, mean count 2'}
-  PLM_PLN_gap: {sign: positive, init: 0.0166, doc: 'PLM -> PLN electrical, per synapse; 1 cell pairs, mean count
+  PLN_VA_gap: {sign: positive, init: 0.0017, doc: 'PLN -> VA electrical, per synapse; 1 cell pairs, mean count 2'}
+  PLM_PLN_gap: {sign: positive, init: 0.0017, doc: 'PLM -> PLN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  OLQD_RMDV_gap: {sign: positive, init: 0.0166, doc: 'OLQD -> RMDV electrical, per synapse; 2 cell pairs, mean count
+  OLQD_RMDV_gap: {sign: positive, init: 0.0017, doc: 'OLQD -> RMDV electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RMDV_SIBV_gap: {sign: positive, init: 0.0166, doc: 'RMDV -> SIBV electrical, per synapse; 1 cell pairs, mean count
+  RMDV_SIBV_gap: {sign: positive, init: 0.0017, doc: 'RMDV -> SIBV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  FLP_SDQ_gap: {sign: positive, init: 0.0166, doc: 'FLP -> SDQ electrical, per synapse; 1 cell pairs, mean count
+  FLP_SDQ_gap: {sign: positive, init: 0.0017, doc: 'FLP -> SDQ electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DVA_SDQ_gap: {sign: positive, init: 0.0166, doc: 'DVA -> SDQ electrical, per synapse; 2 cell pairs, mean count
+  DVA_SDQ_gap: {sign: positive, init: 0.0017, doc: 'DVA -> SDQ electrical, per synapse; 2 cell pairs, mean count
       1'}
-  SDQ_SDQ_gap: {sign: positive, init: 0.0166, doc: 'SDQ -> SDQ electrical, per synapse; 1 cell pairs, mean count
+  SDQ_SDQ_gap: {sign: positive, init: 0.0017, doc: 'SDQ -> SDQ electrical, per synapse; 1 cell pairs, mean count
       2'}
-  FLP_FLP_gap: {sign: positive, init: 0.0166, doc: 'FLP -> FLP electrical, per synapse; 1 cell pairs, mean count
+  FLP_FLP_gap: {sign: positive, init: 0.0017, doc: 'FLP -> FLP electrical, per synapse; 1 cell pairs, mean count
       6'}
-  DD_FLP_gap: {sign: positive, init: 0.0166, doc: 'DD -> FLP electrical, per synapse; 1 cell pairs, mean count 1'}
-  DVA_PVR_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PVR electrical, per synapse; 1 cell pairs, mean count
+  DD_FLP_gap: {sign: positive, init: 0.0017, doc: 'DD -> FLP electrical, per synapse; 1 cell pairs, mean count 1'}
+  DVA_PVR_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PVR electrical, per synapse; 1 cell pairs, mean count
       15'}
-  DVA_PVP_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PVP electrical, per synapse; 1 cell pairs, mean count
+  DVA_PVP_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PVP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DB_DVA_gap: {sign: positive, init: 0.0166, doc: 'DB -> DVA electrical, per synapse; 2 cell pairs, mean count 3'}
-  AS_DVA_gap: {sign: positive, init: 0.0166, doc: 'AS -> DVA electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_DVA_gap: {sign: positive, init: 0.0166, doc: 'AVK -> DVA electrical, per synapse; 1 cell pairs, mean count
+  DB_DVA_gap: {sign: positive, init: 0.0017, doc: 'DB -> DVA electrical, per synapse; 2 cell pairs, mean count 3'}
+  AS_DVA_gap: {sign: positive, init: 0.0017, doc: 'AS -> DVA electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_DVA_gap: {sign: positive, init: 0.0017, doc: 'AVK -> DVA electrical, per synapse; 1 cell pairs, mean count
       18'}
-  DVA_PVM_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PVM electrical, per synapse; 1 cell pairs, mean count
+  DVA_PVM_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PVM electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DVA_PDE_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PDE electrical, per synapse; 2 cell pairs, mean count
+  DVA_PDE_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PDE electrical, per synapse; 2 cell pairs, mean count
       4.5'}
-  DVA_PVT_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PVT electrical, per synapse; 1 cell pairs, mean count
+  DVA_PVT_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PVT electrical, per synapse; 1 cell pairs, mean count
       8'}
-  DA_DVA_gap: {sign: positive, init: 0.0166, doc: 'DA -> DVA electrical, per synapse; 1 cell pairs, mean count 3'}
-  DVA_DVC_gap: {sign: positive, init: 0.0166, doc: 'DVA -> DVC electrical, per synapse; 1 cell pairs, mean count
+  DA_DVA_gap: {sign: positive, init: 0.0017, doc: 'DA -> DVA electrical, per synapse; 1 cell pairs, mean count 3'}
+  DVA_DVC_gap: {sign: positive, init: 0.0017, doc: 'DVA -> DVC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DVA_VA_gap: {sign: positive, init: 0.0166, doc: 'DVA -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  DVA_PDA_gap: {sign: positive, init: 0.0166, doc: 'DVA -> PDA electrical, per synapse; 1 cell pairs, mean count
+  DVA_VA_gap: {sign: positive, init: 0.0017, doc: 'DVA -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  DVA_PDA_gap: {sign: positive, init: 0.0017, doc: 'DVA -> PDA electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RIS_RMEV_gap: {sign: positive, init: 0.0166, doc: 'RIS -> RMEV electrical, per synapse; 1 cell pairs, mean count
+  RIS_RMEV_gap: {sign: positive, init: 0.0017, doc: 'RIS -> RMEV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVC_PVR_gap: {sign: positive, init: 0.0166, doc: 'PVC -> PVR electrical, per synapse; 1 cell pairs, mean count
+  PVC_PVR_gap: {sign: positive, init: 0.0017, doc: 'PVC -> PVR electrical, per synapse; 1 cell pairs, mean count
       19'}
-  LUA_PVR_gap: {sign: positive, init: 0.0166, doc: 'LUA -> PVR electrical, per synapse; 2 cell pairs, mean count
+  LUA_PVR_gap: {sign: positive, init: 0.0017, doc: 'LUA -> PVR electrical, per synapse; 2 cell pairs, mean count
       7.5'}
-  DB_PVR_gap: {sign: positive, init: 0.0166, doc: 'DB -> PVR electrical, per synapse; 1 cell pairs, mean count 4'}
-  BDU_PVR_gap: {sign: positive, init: 0.0166, doc: 'BDU -> PVR electrical, per synapse; 1 cell pairs, mean count
+  DB_PVR_gap: {sign: positive, init: 0.0017, doc: 'DB -> PVR electrical, per synapse; 1 cell pairs, mean count 4'}
+  BDU_PVR_gap: {sign: positive, init: 0.0017, doc: 'BDU -> PVR electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVM_PVR_gap: {sign: positive, init: 0.0166, doc: 'AVM -> PVR electrical, per synapse; 1 cell pairs, mean count
+  AVM_PVR_gap: {sign: positive, init: 0.0017, doc: 'AVM -> PVR electrical, per synapse; 1 cell pairs, mean count
       4'}
-  PVN_PVR_gap: {sign: positive, init: 0.0166, doc: 'PVN -> PVR electrical, per synapse; 1 cell pairs, mean count
+  PVN_PVR_gap: {sign: positive, init: 0.0017, doc: 'PVN -> PVR electrical, per synapse; 1 cell pairs, mean count
       5'}
-  PVM_PVR_gap: {sign: positive, init: 0.0166, doc: 'PVM -> PVR electrical, per synapse; 1 cell pairs, mean count
+  PVM_PVR_gap: {sign: positive, init: 0.0017, doc: 'PVM -> PVR electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PDE_PVR_gap: {sign: positive, init: 0.0166, doc: 'PDE -> PVR electrical, per synapse; 2 cell pairs, mean count
+  PDE_PVR_gap: {sign: positive, init: 0.0017, doc: 'PDE -> PVR electrical, per synapse; 2 cell pairs, mean count
       8.5'}
-  PLM_PVR_gap: {sign: positive, init: 0.0166, doc: 'PLM -> PVR electrical, per synapse; 2 cell pairs, mean count
+  PLM_PVR_gap: {sign: positive, init: 0.0017, doc: 'PLM -> PVR electrical, per synapse; 2 cell pairs, mean count
       9'}
-  PHA_PVR_gap: {sign: positive, init: 0.0166, doc: 'PHA -> PVR electrical, per synapse; 1 cell pairs, mean count
+  PHA_PVR_gap: {sign: positive, init: 0.0017, doc: 'PHA -> PVR electrical, per synapse; 1 cell pairs, mean count
       2'}
-  DA_PVR_gap: {sign: positive, init: 0.0166, doc: 'DA -> PVR electrical, per synapse; 1 cell pairs, mean count 15'}
-  PVR_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVR -> PVW electrical, per synapse; 1 cell pairs, mean count
+  DA_PVR_gap: {sign: positive, init: 0.0017, doc: 'DA -> PVR electrical, per synapse; 1 cell pairs, mean count 15'}
+  PVR_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVR -> PVW electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PDB_PVR_gap: {sign: positive, init: 0.0166, doc: 'PDB -> PVR electrical, per synapse; 1 cell pairs, mean count
+  PDB_PVR_gap: {sign: positive, init: 0.0017, doc: 'PDB -> PVR electrical, per synapse; 1 cell pairs, mean count
       13'}
-  PVR_VD_gap: {sign: positive, init: 0.0166, doc: 'PVR -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVG_PVP_gap: {sign: positive, init: 0.0166, doc: 'AVG -> PVP electrical, per synapse; 1 cell pairs, mean count
+  PVR_VD_gap: {sign: positive, init: 0.0017, doc: 'PVR -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVG_PVP_gap: {sign: positive, init: 0.0017, doc: 'AVG -> PVP electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AS_PVP_gap: {sign: positive, init: 0.0166, doc: 'AS -> PVP electrical, per synapse; 1 cell pairs, mean count 6'}
-  PVP_VA_gap: {sign: positive, init: 0.0166, doc: 'PVP -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  PHB_PVP_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PVP electrical, per synapse; 1 cell pairs, mean count
+  AS_PVP_gap: {sign: positive, init: 0.0017, doc: 'AS -> PVP electrical, per synapse; 1 cell pairs, mean count 6'}
+  PVP_VA_gap: {sign: positive, init: 0.0017, doc: 'PVP -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  PHB_PVP_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PVP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PDB_PVP_gap: {sign: positive, init: 0.0166, doc: 'PDB -> PVP electrical, per synapse; 1 cell pairs, mean count
+  PDB_PVP_gap: {sign: positive, init: 0.0017, doc: 'PDB -> PVP electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVC_PVD_gap: {sign: positive, init: 0.0166, doc: 'PVC -> PVD electrical, per synapse; 2 cell pairs, mean count
+  PVC_PVD_gap: {sign: positive, init: 0.0017, doc: 'PVC -> PVD electrical, per synapse; 2 cell pairs, mean count
       1.5'}
-  PVC_SIBD_gap: {sign: positive, init: 0.0166, doc: 'PVC -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  PVC_SIBD_gap: {sign: positive, init: 0.0017, doc: 'PVC -> SIBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVC_PVT_gap: {sign: positive, init: 0.0166, doc: 'PVC -> PVT electrical, per synapse; 1 cell pairs, mean count
+  PVC_PVT_gap: {sign: positive, init: 0.0017, doc: 'PVC -> PVT electrical, per synapse; 1 cell pairs, mean count
       4'}
-  PHC_PVC_gap: {sign: positive, init: 0.0166, doc: 'PHC -> PVC electrical, per synapse; 1 cell pairs, mean count
+  PHC_PVC_gap: {sign: positive, init: 0.0017, doc: 'PHC -> PVC electrical, per synapse; 1 cell pairs, mean count
       5'}
-  PQR_PVN_gap: {sign: positive, init: 0.0166, doc: 'PQR -> PVN electrical, per synapse; 2 cell pairs, mean count
+  PQR_PVN_gap: {sign: positive, init: 0.0017, doc: 'PQR -> PVN electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  PHB_PHB_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PHB electrical, per synapse; 1 cell pairs, mean count
+  PHB_PHB_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PHB electrical, per synapse; 1 cell pairs, mean count
       17'}
-  LUA_PVN_gap: {sign: positive, init: 0.0166, doc: 'LUA -> PVN electrical, per synapse; 2 cell pairs, mean count
+  LUA_PVN_gap: {sign: positive, init: 0.0017, doc: 'LUA -> PVN electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  LUA_PLM_gap: {sign: positive, init: 0.0166, doc: 'LUA -> PLM electrical, per synapse; 2 cell pairs, mean count
+  LUA_PLM_gap: {sign: positive, init: 0.0017, doc: 'LUA -> PLM electrical, per synapse; 2 cell pairs, mean count
       8.5'}
-  LUA_PVT_gap: {sign: positive, init: 0.0166, doc: 'LUA -> PVT electrical, per synapse; 1 cell pairs, mean count
+  LUA_PVT_gap: {sign: positive, init: 0.0017, doc: 'LUA -> PVT electrical, per synapse; 1 cell pairs, mean count
       4'}
-  LUA_PVW_gap: {sign: positive, init: 0.0166, doc: 'LUA -> PVW electrical, per synapse; 2 cell pairs, mean count
+  LUA_PVW_gap: {sign: positive, init: 0.0017, doc: 'LUA -> PVW electrical, per synapse; 2 cell pairs, mean count
       3'}
-  BDU_PVN_gap: {sign: positive, init: 0.0166, doc: 'BDU -> PVN electrical, per synapse; 1 cell pairs, mean count
+  BDU_PVN_gap: {sign: positive, init: 0.0017, doc: 'BDU -> PVN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVN_PVN_gap: {sign: positive, init: 0.0166, doc: 'PVN -> PVN electrical, per synapse; 1 cell pairs, mean count
+  PVN_PVN_gap: {sign: positive, init: 0.0017, doc: 'PVN -> PVN electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PVN_PVT_gap: {sign: positive, init: 0.0166, doc: 'PVN -> PVT electrical, per synapse; 2 cell pairs, mean count
+  PVN_PVT_gap: {sign: positive, init: 0.0017, doc: 'PVN -> PVT electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AS_AVG_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVG electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVG_PVD_gap: {sign: positive, init: 0.0166, doc: 'AVG -> PVD electrical, per synapse; 1 cell pairs, mean count
+  AS_AVG_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVG electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVG_PVD_gap: {sign: positive, init: 0.0017, doc: 'AVG -> PVD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVG_PHA_gap: {sign: positive, init: 0.0166, doc: 'AVG -> PHA electrical, per synapse; 2 cell pairs, mean count
+  AVG_PHA_gap: {sign: positive, init: 0.0017, doc: 'AVG -> PHA electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  AVG_PVT_gap: {sign: positive, init: 0.0166, doc: 'AVG -> PVT electrical, per synapse; 1 cell pairs, mean count
+  AVG_PVT_gap: {sign: positive, init: 0.0017, doc: 'AVG -> PVT electrical, per synapse; 1 cell pairs, mean count
       4'}
-  AVG_PHC_gap: {sign: positive, init: 0.0166, doc: 'AVG -> PHC electrical, per synapse; 1 cell pairs, mean count
+  AVG_PHC_gap: {sign: positive, init: 0.0017, doc: 'AVG -> PHC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVG_DVC_gap: {sign: positive, init: 0.0166, doc: 'AVG -> DVC electrical, per synapse; 1 cell pairs, mean count
+  AVG_DVC_gap: {sign: positive, init: 0.0017, doc: 'AVG -> DVC electrical, per synapse; 1 cell pairs, mean count
       12'}
-  AVG_DD_gap: {sign: positive, init: 0.0166, doc: 'AVG -> DD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AS_DA_gap: {sign: positive, init: 0.0166, doc: 'AS -> DA electrical, per synapse; 6 cell pairs, mean count 2.33'}
-  DA_VA_gap: {sign: positive, init: 0.0166, doc: 'DA -> VA electrical, per synapse; 9 cell pairs, mean count 3'}
-  DA_DA_gap: {sign: positive, init: 0.0166, doc: 'DA -> DA electrical, per synapse; 6 cell pairs, mean count 3.33'}
-  DA_DD_gap: {sign: positive, init: 0.0166, doc: 'DA -> DD electrical, per synapse; 1 cell pairs, mean count 2'}
-  DA_DVB_gap: {sign: positive, init: 0.0166, doc: 'DA -> DVB electrical, per synapse; 1 cell pairs, mean count 5'}
-  DA_PDA_gap: {sign: positive, init: 0.0166, doc: 'DA -> PDA electrical, per synapse; 2 cell pairs, mean count 5'}
-  AS_DB_gap: {sign: positive, init: 0.0166, doc: 'AS -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_PDB_gap: {sign: positive, init: 0.0166, doc: 'DB -> PDB electrical, per synapse; 1 cell pairs, mean count 2'}
-  DB_VA_gap: {sign: positive, init: 0.0166, doc: 'DB -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_DB_gap: {sign: positive, init: 0.0166, doc: 'DB -> DB electrical, per synapse; 6 cell pairs, mean count 5.83'}
-  AS_AVK_gap: {sign: positive, init: 0.0166, doc: 'AS -> AVK electrical, per synapse; 2 cell pairs, mean count 1'}
-  AS_VB_gap: {sign: positive, init: 0.0166, doc: 'AS -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  AS_DVB_gap: {sign: positive, init: 0.0166, doc: 'AS -> DVB electrical, per synapse; 1 cell pairs, mean count 4'}
-  AS_PDB_gap: {sign: positive, init: 0.0166, doc: 'AS -> PDB electrical, per synapse; 1 cell pairs, mean count 4'}
-  CEPV_URAV_gap: {sign: positive, init: 0.0166, doc: 'CEPV -> URAV electrical, per synapse; 1 cell pairs, mean count
+  AVG_DD_gap: {sign: positive, init: 0.0017, doc: 'AVG -> DD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AS_DA_gap: {sign: positive, init: 0.0017, doc: 'AS -> DA electrical, per synapse; 6 cell pairs, mean count 2.33'}
+  DA_VA_gap: {sign: positive, init: 0.0017, doc: 'DA -> VA electrical, per synapse; 9 cell pairs, mean count 3'}
+  DA_DA_gap: {sign: positive, init: 0.0017, doc: 'DA -> DA electrical, per synapse; 6 cell pairs, mean count 3.33'}
+  DA_DD_gap: {sign: positive, init: 0.0017, doc: 'DA -> DD electrical, per synapse; 1 cell pairs, mean count 2'}
+  DA_DVB_gap: {sign: positive, init: 0.0017, doc: 'DA -> DVB electrical, per synapse; 1 cell pairs, mean count 5'}
+  DA_PDA_gap: {sign: positive, init: 0.0017, doc: 'DA -> PDA electrical, per synapse; 2 cell pairs, mean count 5'}
+  AS_DB_gap: {sign: positive, init: 0.0017, doc: 'AS -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
+  DB_PDB_gap: {sign: positive, init: 0.0017, doc: 'DB -> PDB electrical, per synapse; 1 cell pairs, mean count 2'}
+  DB_VA_gap: {sign: positive, init: 0.0017, doc: 'DB -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  DB_DB_gap: {sign: positive, init: 0.0017, doc: 'DB -> DB electrical, per synapse; 6 cell pairs, mean count 5.83'}
+  AS_AVK_gap: {sign: positive, init: 0.0017, doc: 'AS -> AVK electrical, per synapse; 2 cell pairs, mean count 1'}
+  AS_VB_gap: {sign: positive, init: 0.0017, doc: 'AS -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
+  AS_DVB_gap: {sign: positive, init: 0.0017, doc: 'AS -> DVB electrical, per synapse; 1 cell pairs, mean count 4'}
+  AS_PDB_gap: {sign: positive, init: 0.0017, doc: 'AS -> PDB electrical, per synapse; 1 cell pairs, mean count 4'}
+  CEPV_URAV_gap: {sign: positive, init: 0.0017, doc: 'CEPV -> URAV electrical, per synapse; 1 cell pairs, mean count
       3'}
-  RIF_VD_gap: {sign: positive, init: 0.0166, doc: 'RIF -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  RMD_SMDD_gap: {sign: positive, init: 0.0166, doc: 'RMD -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  RIF_VD_gap: {sign: positive, init: 0.0017, doc: 'RIF -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  RMD_SMDD_gap: {sign: positive, init: 0.0017, doc: 'RMD -> SMDD electrical, per synapse; 1 cell pairs, mean count
       2'}
-  SIBD_SMDD_gap: {sign: positive, init: 0.0166, doc: 'SIBD -> SMDD electrical, per synapse; 1 cell pairs, mean count
+  SIBD_SMDD_gap: {sign: positive, init: 0.0017, doc: 'SIBD -> SMDD electrical, per synapse; 1 cell pairs, mean count
       3'}
-  DVC_PVN_gap: {sign: positive, init: 0.0166, doc: 'DVC -> PVN electrical, per synapse; 1 cell pairs, mean count
+  DVC_PVN_gap: {sign: positive, init: 0.0017, doc: 'DVC -> PVN electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVN_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVN -> PVW electrical, per synapse; 1 cell pairs, mean count
+  PVN_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVN -> PVW electrical, per synapse; 1 cell pairs, mean count
       6'}
-  PVN_VD_gap: {sign: positive, init: 0.0166, doc: 'PVN -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_PVM_gap: {sign: positive, init: 0.0166, doc: 'AVK -> PVM electrical, per synapse; 1 cell pairs, mean count
+  PVN_VD_gap: {sign: positive, init: 0.0017, doc: 'PVN -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_PVM_gap: {sign: positive, init: 0.0017, doc: 'AVK -> PVM electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AVK_PDE_gap: {sign: positive, init: 0.0166, doc: 'AVK -> PDE electrical, per synapse; 2 cell pairs, mean count
+  AVK_PDE_gap: {sign: positive, init: 0.0017, doc: 'AVK -> PDE electrical, per synapse; 2 cell pairs, mean count
       1'}
-  AVK_VB_gap: {sign: positive, init: 0.0166, doc: 'AVK -> VB electrical, per synapse; 2 cell pairs, mean count 1'}
-  AVK_AVL_gap: {sign: positive, init: 0.0166, doc: 'AVK -> AVL electrical, per synapse; 1 cell pairs, mean count
+  AVK_VB_gap: {sign: positive, init: 0.0017, doc: 'AVK -> VB electrical, per synapse; 2 cell pairs, mean count 1'}
+  AVK_AVL_gap: {sign: positive, init: 0.0017, doc: 'AVK -> AVL electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVK_PVT_gap: {sign: positive, init: 0.0166, doc: 'AVK -> PVT electrical, per synapse; 2 cell pairs, mean count
+  AVK_PVT_gap: {sign: positive, init: 0.0017, doc: 'AVK -> PVT electrical, per synapse; 2 cell pairs, mean count
       3'}
-  AVK_AVK_gap: {sign: positive, init: 0.0166, doc: 'AVK -> AVK electrical, per synapse; 1 cell pairs, mean count
+  AVK_AVK_gap: {sign: positive, init: 0.0017, doc: 'AVK -> AVK electrical, per synapse; 1 cell pairs, mean count
       9'}
-  DA_FLP_gap: {sign: positive, init: 0.0166, doc: 'DA -> FLP electrical, per synapse; 3 cell pairs, mean count 9'}
-  DA_SABV_gap: {sign: positive, init: 0.0166, doc: 'DA -> SABV electrical, per synapse; 1 cell pairs, mean count
+  DA_FLP_gap: {sign: positive, init: 0.0017, doc: 'DA -> FLP electrical, per synapse; 3 cell pairs, mean count 9'}
+  DA_SABV_gap: {sign: positive, init: 0.0017, doc: 'DA -> SABV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SABD_VA_gap: {sign: positive, init: 0.0166, doc: 'SABD -> VA electrical, per synapse; 2 cell pairs, mean count
+  SABD_VA_gap: {sign: positive, init: 0.0017, doc: 'SABD -> VA electrical, per synapse; 2 cell pairs, mean count
       7'}
-  VA_VA_gap: {sign: positive, init: 0.0166, doc: 'VA -> VA electrical, per synapse; 3 cell pairs, mean count 1'}
-  VA_VD_gap: {sign: positive, init: 0.0166, doc: 'VA -> VD electrical, per synapse; 4 cell pairs, mean count 4'}
-  VB_VB_gap: {sign: positive, init: 0.0166, doc: 'VB -> VB electrical, per synapse; 11 cell pairs, mean count 3.73'}
-  DB_VB_gap: {sign: positive, init: 0.0166, doc: 'DB -> VB electrical, per synapse; 5 cell pairs, mean count 1.8'}
-  VA_VB_gap: {sign: positive, init: 0.0166, doc: 'VA -> VB electrical, per synapse; 4 cell pairs, mean count 3.5'}
-  PDE_PVM_gap: {sign: positive, init: 0.0166, doc: 'PDE -> PVM electrical, per synapse; 2 cell pairs, mean count
+  VA_VA_gap: {sign: positive, init: 0.0017, doc: 'VA -> VA electrical, per synapse; 3 cell pairs, mean count 1'}
+  VA_VD_gap: {sign: positive, init: 0.0017, doc: 'VA -> VD electrical, per synapse; 4 cell pairs, mean count 4'}
+  VB_VB_gap: {sign: positive, init: 0.0017, doc: 'VB -> VB electrical, per synapse; 11 cell pairs, mean count 3.73'}
+  DB_VB_gap: {sign: positive, init: 0.0017, doc: 'DB -> VB electrical, per synapse; 5 cell pairs, mean count 1.8'}
+  VA_VB_gap: {sign: positive, init: 0.0017, doc: 'VA -> VB electrical, per synapse; 4 cell pairs, mean count 3.5'}
+  PDE_PVM_gap: {sign: positive, init: 0.0017, doc: 'PDE -> PVM electrical, per synapse; 2 cell pairs, mean count
       9.5'}
-  DB_PVM_gap: {sign: positive, init: 0.0166, doc: 'DB -> PVM electrical, per synapse; 1 cell pairs, mean count 2'}
-  PVM_VD_gap: {sign: positive, init: 0.0166, doc: 'PVM -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  PDE_PDE_gap: {sign: positive, init: 0.0166, doc: 'PDE -> PDE electrical, per synapse; 1 cell pairs, mean count
+  DB_PVM_gap: {sign: positive, init: 0.0017, doc: 'DB -> PVM electrical, per synapse; 1 cell pairs, mean count 2'}
+  PVM_VD_gap: {sign: positive, init: 0.0017, doc: 'PVM -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  PDE_PDE_gap: {sign: positive, init: 0.0017, doc: 'PDE -> PDE electrical, per synapse; 1 cell pairs, mean count
       25'}
-  PDE_PLM_gap: {sign: positive, init: 0.0166, doc: 'PDE -> PLM electrical, per synapse; 4 cell pairs, mean count
+  PDE_PLM_gap: {sign: positive, init: 0.0017, doc: 'PDE -> PLM electrical, per synapse; 4 cell pairs, mean count
       2.75'}
-  PDE_VD_gap: {sign: positive, init: 0.0166, doc: 'PDE -> VD electrical, per synapse; 2 cell pairs, mean count 3.5'}
-  PDE_VB_gap: {sign: positive, init: 0.0166, doc: 'PDE -> VB electrical, per synapse; 3 cell pairs, mean count 4'}
-  PDE_PVD_gap: {sign: positive, init: 0.0166, doc: 'PDE -> PVD electrical, per synapse; 1 cell pairs, mean count
+  PDE_VD_gap: {sign: positive, init: 0.0017, doc: 'PDE -> VD electrical, per synapse; 2 cell pairs, mean count 3.5'}
+  PDE_VB_gap: {sign: positive, init: 0.0017, doc: 'PDE -> VB electrical, per synapse; 3 cell pairs, mean count 4'}
+  PDE_PVD_gap: {sign: positive, init: 0.0017, doc: 'PDE -> PVD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  AS_FLP_gap: {sign: positive, init: 0.0166, doc: 'AS -> FLP electrical, per synapse; 1 cell pairs, mean count 1'}
-  ADE_RME_gap: {sign: positive, init: 0.0166, doc: 'ADE -> RME electrical, per synapse; 1 cell pairs, mean count
+  AS_FLP_gap: {sign: positive, init: 0.0017, doc: 'AS -> FLP electrical, per synapse; 1 cell pairs, mean count 1'}
+  ADE_RME_gap: {sign: positive, init: 0.0017, doc: 'ADE -> RME electrical, per synapse; 1 cell pairs, mean count
       1'}
-  ADE_SIBD_gap: {sign: positive, init: 0.0166, doc: 'ADE -> SIBD electrical, per synapse; 1 cell pairs, mean count
+  ADE_SIBD_gap: {sign: positive, init: 0.0017, doc: 'ADE -> SIBD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DD_VD_gap: {sign: positive, init: 0.0166, doc: 'DD -> VD electrical, per synapse; 18 cell pairs, mean count 2.39'}
-  DD_VC_gap: {sign: positive, init: 0.0166, doc: 'DD -> VC electrical, per synapse; 3 cell pairs, mean count 1.67'}
-  DD_DD_gap: {sign: positive, init: 0.0166, doc: 'DD -> DD electrical, per synapse; 5 cell pairs, mean count 3.4'}
-  DD_SABV_gap: {sign: positive, init: 0.0166, doc: 'DD -> SABV electrical, per synapse; 1 cell pairs, mean count
+  DD_VD_gap: {sign: positive, init: 0.0017, doc: 'DD -> VD electrical, per synapse; 18 cell pairs, mean count 2.39'}
+  DD_VC_gap: {sign: positive, init: 0.0017, doc: 'DD -> VC electrical, per synapse; 3 cell pairs, mean count 1.67'}
+  DD_DD_gap: {sign: positive, init: 0.0017, doc: 'DD -> DD electrical, per synapse; 5 cell pairs, mean count 3.4'}
+  DD_SABV_gap: {sign: positive, init: 0.0017, doc: 'DD -> SABV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  SABD_VB_gap: {sign: positive, init: 0.0166, doc: 'SABD -> VB electrical, per synapse; 1 cell pairs, mean count
+  SABD_VB_gap: {sign: positive, init: 0.0017, doc: 'SABD -> VB electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVF_VB_gap: {sign: positive, init: 0.0166, doc: 'AVF -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  AVK_RIM_gap: {sign: positive, init: 0.0166, doc: 'AVK -> RIM electrical, per synapse; 1 cell pairs, mean count
+  AVF_VB_gap: {sign: positive, init: 0.0017, doc: 'AVF -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVK_RIM_gap: {sign: positive, init: 0.0017, doc: 'AVK -> RIM electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DB_DD_gap: {sign: positive, init: 0.0166, doc: 'DB -> DD electrical, per synapse; 2 cell pairs, mean count 1'}
-  PHC_VA_gap: {sign: positive, init: 0.0166, doc: 'PHC -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  DD_VA_gap: {sign: positive, init: 0.0166, doc: 'DD -> VA electrical, per synapse; 1 cell pairs, mean count 7'}
-  AS_VA_gap: {sign: positive, init: 0.0166, doc: 'AS -> VA electrical, per synapse; 5 cell pairs, mean count 4'}
-  DA_VB_gap: {sign: positive, init: 0.0166, doc: 'DA -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  VB_VD_gap: {sign: positive, init: 0.0166, doc: 'VB -> VD electrical, per synapse; 3 cell pairs, mean count 1'}
-  PVD_PVD_gap: {sign: positive, init: 0.0166, doc: 'PVD -> PVD electrical, per synapse; 1 cell pairs, mean count
+  DB_DD_gap: {sign: positive, init: 0.0017, doc: 'DB -> DD electrical, per synapse; 2 cell pairs, mean count 1'}
+  PHC_VA_gap: {sign: positive, init: 0.0017, doc: 'PHC -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  DD_VA_gap: {sign: positive, init: 0.0017, doc: 'DD -> VA electrical, per synapse; 1 cell pairs, mean count 7'}
+  AS_VA_gap: {sign: positive, init: 0.0017, doc: 'AS -> VA electrical, per synapse; 5 cell pairs, mean count 4'}
+  DA_VB_gap: {sign: positive, init: 0.0017, doc: 'DA -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
+  VB_VD_gap: {sign: positive, init: 0.0017, doc: 'VB -> VD electrical, per synapse; 3 cell pairs, mean count 1'}
+  PVD_PVD_gap: {sign: positive, init: 0.0017, doc: 'PVD -> PVD electrical, per synapse; 1 cell pairs, mean count
       3'}
-  CAN_PVD_gap: {sign: positive, init: 0.0166, doc: 'CAN -> PVD electrical, per synapse; 2 cell pairs, mean count
+  CAN_PVD_gap: {sign: positive, init: 0.0017, doc: 'CAN -> PVD electrical, per synapse; 2 cell pairs, mean count
       100'}
-  DA_PVD_gap: {sign: positive, init: 0.0166, doc: 'DA -> PVD electrical, per synapse; 2 cell pairs, mean count 1'}
-  PVD_VA_gap: {sign: positive, init: 0.0166, doc: 'PVD -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_PVD_gap: {sign: positive, init: 0.0166, doc: 'DB -> PVD electrical, per synapse; 1 cell pairs, mean count 1'}
-  DVC_PVD_gap: {sign: positive, init: 0.0166, doc: 'DVC -> PVD electrical, per synapse; 1 cell pairs, mean count
+  DA_PVD_gap: {sign: positive, init: 0.0017, doc: 'DA -> PVD electrical, per synapse; 2 cell pairs, mean count 1'}
+  PVD_VA_gap: {sign: positive, init: 0.0017, doc: 'PVD -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  DB_PVD_gap: {sign: positive, init: 0.0017, doc: 'DB -> PVD electrical, per synapse; 1 cell pairs, mean count 1'}
+  DVC_PVD_gap: {sign: positive, init: 0.0017, doc: 'DVC -> PVD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVD_VD_gap: {sign: positive, init: 0.0166, doc: 'PVD -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AS_PVD_gap: {sign: positive, init: 0.0166, doc: 'AS -> PVD electrical, per synapse; 1 cell pairs, mean count 1'}
-  VD_VD_gap: {sign: positive, init: 0.0166, doc: 'VD -> VD electrical, per synapse; 12 cell pairs, mean count 6.58'}
-  IL1_URB_gap: {sign: positive, init: 0.0166, doc: 'IL1 -> URB electrical, per synapse; 1 cell pairs, mean count
+  PVD_VD_gap: {sign: positive, init: 0.0017, doc: 'PVD -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AS_PVD_gap: {sign: positive, init: 0.0017, doc: 'AS -> PVD electrical, per synapse; 1 cell pairs, mean count 1'}
+  VD_VD_gap: {sign: positive, init: 0.0017, doc: 'VD -> VD electrical, per synapse; 12 cell pairs, mean count 6.58'}
+  IL1_URB_gap: {sign: positive, init: 0.0017, doc: 'IL1 -> URB electrical, per synapse; 1 cell pairs, mean count
       2'}
-  IL1_RME_gap: {sign: positive, init: 0.0166, doc: 'IL1 -> RME electrical, per synapse; 1 cell pairs, mean count
+  IL1_RME_gap: {sign: positive, init: 0.0017, doc: 'IL1 -> RME electrical, per synapse; 1 cell pairs, mean count
       1'}
-  IL1_IL1V_gap: {sign: positive, init: 0.0166, doc: 'IL1 -> IL1V electrical, per synapse; 2 cell pairs, mean count
+  IL1_IL1V_gap: {sign: positive, init: 0.0017, doc: 'IL1 -> IL1V electrical, per synapse; 2 cell pairs, mean count
       8'}
-  AVL_PVT_gap: {sign: positive, init: 0.0166, doc: 'AVL -> PVT electrical, per synapse; 1 cell pairs, mean count
+  AVL_PVT_gap: {sign: positive, init: 0.0017, doc: 'AVL -> PVT electrical, per synapse; 1 cell pairs, mean count
       6'}
-  AVL_DA_gap: {sign: positive, init: 0.0166, doc: 'AVL -> DA electrical, per synapse; 1 cell pairs, mean count 4'}
-  AVL_DVC_gap: {sign: positive, init: 0.0166, doc: 'AVL -> DVC electrical, per synapse; 1 cell pairs, mean count
+  AVL_DA_gap: {sign: positive, init: 0.0017, doc: 'AVL -> DA electrical, per synapse; 1 cell pairs, mean count 4'}
+  AVL_DVC_gap: {sign: positive, init: 0.0017, doc: 'AVL -> DVC electrical, per synapse; 1 cell pairs, mean count
       22'}
-  AVL_DD_gap: {sign: positive, init: 0.0166, doc: 'AVL -> DD electrical, per synapse; 1 cell pairs, mean count 28'}
-  AVL_DVB_gap: {sign: positive, init: 0.0166, doc: 'AVL -> DVB electrical, per synapse; 1 cell pairs, mean count
+  AVL_DD_gap: {sign: positive, init: 0.0017, doc: 'AVL -> DD electrical, per synapse; 1 cell pairs, mean count 28'}
+  AVL_DVB_gap: {sign: positive, init: 0.0017, doc: 'AVL -> DVB electrical, per synapse; 1 cell pairs, mean count
       14'}
-  AVL_VD_gap: {sign: positive, init: 0.0166, doc: 'AVL -> VD electrical, per synapse; 3 cell pairs, mean count 2.67'}
-  AVL_PVW_gap: {sign: positive, init: 0.0166, doc: 'AVL -> PVW electrical, per synapse; 1 cell pairs, mean count
+  AVL_VD_gap: {sign: positive, init: 0.0017, doc: 'AVL -> VD electrical, per synapse; 3 cell pairs, mean count 2.67'}
+  AVL_PVW_gap: {sign: positive, init: 0.0017, doc: 'AVL -> PVW electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVL_PDA_gap: {sign: positive, init: 0.0166, doc: 'AVL -> PDA electrical, per synapse; 1 cell pairs, mean count
+  AVL_PDA_gap: {sign: positive, init: 0.0017, doc: 'AVL -> PDA electrical, per synapse; 1 cell pairs, mean count
       3'}
-  RMD_RME_gap: {sign: positive, init: 0.0166, doc: 'RMD -> RME electrical, per synapse; 1 cell pairs, mean count
+  RMD_RME_gap: {sign: positive, init: 0.0017, doc: 'RMD -> RME electrical, per synapse; 1 cell pairs, mean count
       1'}
-  RME_RMEV_gap: {sign: positive, init: 0.0166, doc: 'RME -> RMEV electrical, per synapse; 2 cell pairs, mean count
+  RME_RMEV_gap: {sign: positive, init: 0.0017, doc: 'RME -> RMEV electrical, per synapse; 2 cell pairs, mean count
       2.5'}
-  PHA_PHA_gap: {sign: positive, init: 0.0166, doc: 'PHA -> PHA electrical, per synapse; 1 cell pairs, mean count
+  PHA_PHA_gap: {sign: positive, init: 0.0017, doc: 'PHA -> PHA electrical, per synapse; 1 cell pairs, mean count
       7'}
-  PHA_PHC_gap: {sign: positive, init: 0.0166, doc: 'PHA -> PHC electrical, per synapse; 2 cell pairs, mean count
+  PHA_PHC_gap: {sign: positive, init: 0.0017, doc: 'PHA -> PHC electrical, per synapse; 2 cell pairs, mean count
       1'}
-  PDA_PHA_gap: {sign: positive, init: 0.0166, doc: 'PDA -> PHA electrical, per synapse; 1 cell pairs, mean count
+  PDA_PHA_gap: {sign: positive, init: 0.0017, doc: 'PDA -> PHA electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PHB_PVT_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PVT electrical, per synapse; 1 cell pairs, mean count
+  PHB_PVT_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PVT electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PHB_PHC_gap: {sign: positive, init: 0.0166, doc: 'PHB -> PHC electrical, per synapse; 1 cell pairs, mean count
+  PHB_PHC_gap: {sign: positive, init: 0.0017, doc: 'PHB -> PHC electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVT_RMEV_gap: {sign: positive, init: 0.0166, doc: 'PVT -> RMEV electrical, per synapse; 1 cell pairs, mean count
+  PVT_RMEV_gap: {sign: positive, init: 0.0017, doc: 'PVT -> RMEV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  PVT_URAV_gap: {sign: positive, init: 0.0166, doc: 'PVT -> URAV electrical, per synapse; 1 cell pairs, mean count
+  PVT_URAV_gap: {sign: positive, init: 0.0017, doc: 'PVT -> URAV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DVC_PVT_gap: {sign: positive, init: 0.0166, doc: 'DVC -> PVT electrical, per synapse; 1 cell pairs, mean count
+  DVC_PVT_gap: {sign: positive, init: 0.0017, doc: 'DVC -> PVT electrical, per synapse; 1 cell pairs, mean count
       11'}
-  DD_PVT_gap: {sign: positive, init: 0.0166, doc: 'DD -> PVT electrical, per synapse; 1 cell pairs, mean count 3'}
-  PVT_VC_gap: {sign: positive, init: 0.0166, doc: 'PVT -> VC electrical, per synapse; 4 cell pairs, mean count 1.5'}
-  DVB_PVT_gap: {sign: positive, init: 0.0166, doc: 'DVB -> PVT electrical, per synapse; 1 cell pairs, mean count
+  DD_PVT_gap: {sign: positive, init: 0.0017, doc: 'DD -> PVT electrical, per synapse; 1 cell pairs, mean count 3'}
+  PVT_VC_gap: {sign: positive, init: 0.0017, doc: 'PVT -> VC electrical, per synapse; 4 cell pairs, mean count 1.5'}
+  DVB_PVT_gap: {sign: positive, init: 0.0017, doc: 'DVB -> PVT electrical, per synapse; 1 cell pairs, mean count
       3'}
-  PVT_VD_gap: {sign: positive, init: 0.0166, doc: 'PVT -> VD electrical, per synapse; 3 cell pairs, mean count 8'}
-  PVT_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVT -> PVW electrical, per synapse; 1 cell pairs, mean count
+  PVT_VD_gap: {sign: positive, init: 0.0017, doc: 'PVT -> VD electrical, per synapse; 3 cell pairs, mean count 8'}
+  PVT_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVT -> PVW electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PHC_PHC_gap: {sign: positive, init: 0.0166, doc: 'PHC -> PHC electrical, per synapse; 1 cell pairs, mean count
+  PHC_PHC_gap: {sign: positive, init: 0.0017, doc: 'PHC -> PHC electrical, per synapse; 1 cell pairs, mean count
       2'}
-  DA_PHC_gap: {sign: positive, init: 0.0166, doc: 'DA -> PHC electrical, per synapse; 1 cell pairs, mean count 7'}
-  DA_VD_gap: {sign: positive, init: 0.0166, doc: 'DA -> VD electrical, per synapse; 1 cell pairs, mean count 2'}
-  IL2D_URAD_gap: {sign: positive, init: 0.0166, doc: 'IL2D -> URAD electrical, per synapse; 2 cell pairs, mean count
+  DA_PHC_gap: {sign: positive, init: 0.0017, doc: 'DA -> PHC electrical, per synapse; 1 cell pairs, mean count 7'}
+  DA_VD_gap: {sign: positive, init: 0.0017, doc: 'DA -> VD electrical, per synapse; 1 cell pairs, mean count 2'}
+  IL2D_URAD_gap: {sign: positive, init: 0.0017, doc: 'IL2D -> URAD electrical, per synapse; 2 cell pairs, mean count
       1'}
-  RMED_RMEV_gap: {sign: positive, init: 0.0166, doc: 'RMED -> RMEV electrical, per synapse; 1 cell pairs, mean count
+  RMED_RMEV_gap: {sign: positive, init: 0.0017, doc: 'RMED -> RMEV electrical, per synapse; 1 cell pairs, mean count
       6'}
-  IL2D_RMED_gap: {sign: positive, init: 0.0166, doc: 'IL2D -> RMED electrical, per synapse; 1 cell pairs, mean count
+  IL2D_RMED_gap: {sign: positive, init: 0.0017, doc: 'IL2D -> RMED electrical, per synapse; 1 cell pairs, mean count
       1'}
-  IL1V_RMED_gap: {sign: positive, init: 0.0166, doc: 'IL1V -> RMED electrical, per synapse; 1 cell pairs, mean count
+  IL1V_RMED_gap: {sign: positive, init: 0.0017, doc: 'IL1V -> RMED electrical, per synapse; 1 cell pairs, mean count
       3'}
-  IL1D_RMDV_gap: {sign: positive, init: 0.0166, doc: 'IL1D -> RMDV electrical, per synapse; 1 cell pairs, mean count
+  IL1D_RMDV_gap: {sign: positive, init: 0.0017, doc: 'IL1D -> RMDV electrical, per synapse; 1 cell pairs, mean count
       1'}
-  URAD_URYD_gap: {sign: positive, init: 0.0166, doc: 'URAD -> URYD electrical, per synapse; 1 cell pairs, mean count
+  URAD_URYD_gap: {sign: positive, init: 0.0017, doc: 'URAD -> URYD electrical, per synapse; 1 cell pairs, mean count
       1'}
-  IL2V_URAV_gap: {sign: positive, init: 0.0166, doc: 'IL2V -> URAV electrical, per synapse; 1 cell pairs, mean count
+  IL2V_URAV_gap: {sign: positive, init: 0.0017, doc: 'IL2V -> URAV electrical, per synapse; 1 cell pairs, mean count
       3'}
-  IL1V_IL1V_gap: {sign: positive, init: 0.0166, doc: 'IL1V -> IL1V electrical, per synapse; 1 cell pairs, mean count
+  IL1V_IL1V_gap: {sign: positive, init: 0.0017, doc: 'IL1V -> IL1V electrical, per synapse; 1 cell pairs, mean count
       11'}
-  DD_DVC_gap: {sign: positive, init: 0.0166, doc: 'DD -> DVC electrical, per synapse; 1 cell pairs, mean count 1'}
-  DVC_VD_gap: {sign: positive, init: 0.0166, doc: 'DVC -> VD electrical, per synapse; 3 cell pairs, mean count 1.33'}
-  DVB_DVC_gap: {sign: positive, init: 0.0166, doc: 'DVB -> DVC electrical, per synapse; 1 cell pairs, mean count
+  DD_DVC_gap: {sign: positive, init: 0.0017, doc: 'DD -> DVC electrical, per synapse; 1 cell pairs, mean count 1'}
+  DVC_VD_gap: {sign: positive, init: 0.0017, doc: 'DVC -> VD electrical, per synapse; 3 cell pairs, mean count 1.33'}
+  DVB_DVC_gap: {sign: positive, init: 0.0017, doc: 'DVB -> DVC electrical, per synapse; 1 cell pairs, mean count
       15'}
-  DVC_VC_gap: {sign: positive, init: 0.0166, doc: 'DVC -> VC electrical, per synapse; 2 cell pairs, mean count 1'}
-  IL1V_IL2V_gap: {sign: positive, init: 0.0166, doc: 'IL1V -> IL2V electrical, per synapse; 1 cell pairs, mean count
+  DVC_VC_gap: {sign: positive, init: 0.0017, doc: 'DVC -> VC electrical, per synapse; 2 cell pairs, mean count 1'}
+  IL1V_IL2V_gap: {sign: positive, init: 0.0017, doc: 'IL1V -> IL2V electrical, per synapse; 1 cell pairs, mean count
       1'}
-  DD_DVB_gap: {sign: positive, init: 0.0166, doc: 'DD -> DVB electrical, per synapse; 1 cell pairs, mean count 3'}
-  DD_PDB_gap: {sign: positive, init: 0.0166, doc: 'DD -> PDB electrical, per synapse; 1 cell pairs, mean count 2'}
-  DD_PDA_gap: {sign: positive, init: 0.0166, doc: 'DD -> PDA electrical, per synapse; 1 cell pairs, mean count 1'}
-  VC_VD_gap: {sign: positive, init: 0.0166, doc: 'VC -> VD electrical, per synapse; 2 cell pairs, mean count 1'}
-  VC_VC_gap: {sign: positive, init: 0.0166, doc: 'VC -> VC electrical, per synapse; 6 cell pairs, mean count 5.67'}
-  DVB_VD_gap: {sign: positive, init: 0.0166, doc: 'DVB -> VD electrical, per synapse; 1 cell pairs, mean count 5'}
-  PVW_PVW_gap: {sign: positive, init: 0.0166, doc: 'PVW -> PVW electrical, per synapse; 1 cell pairs, mean count
+  DD_DVB_gap: {sign: positive, init: 0.0017, doc: 'DD -> DVB electrical, per synapse; 1 cell pairs, mean count 3'}
+  DD_PDB_gap: {sign: positive, init: 0.0017, doc: 'DD -> PDB electrical, per synapse; 1 cell pairs, mean count 2'}
+  DD_PDA_gap: {sign: positive, init: 0.0017, doc: 'DD -> PDA electrical, per synapse; 1 cell pairs, mean count 1'}
+  VC_VD_gap: {sign: positive, init: 0.0017, doc: 'VC -> VD electrical, per synapse; 2 cell pairs, mean count 1'}
+  VC_VC_gap: {sign: positive, init: 0.0017, doc: 'VC -> VC electrical, per synapse; 6 cell pairs, mean count 5.67'}
+  DVB_VD_gap: {sign: positive, init: 0.0017, doc: 'DVB -> VD electrical, per synapse; 1 cell pairs, mean count 5'}
+  PVW_PVW_gap: {sign: positive, init: 0.0017, doc: 'PVW -> PVW electrical, per synapse; 1 cell pairs, mean count
       2'}
-  PVW_VD_gap: {sign: positive, init: 0.0166, doc: 'PVW -> VD electrical, per synapse; 2 cell pairs, mean count 1.5'}
-  PDB_VD_gap: {sign: positive, init: 0.0166, doc: 'PDB -> VD electrical, per synapse; 1 cell pairs, mean count 4'}
-  PDA_PDB_gap: {sign: positive, init: 0.0166, doc: 'PDA -> PDB electrical, per synapse; 1 cell pairs, mean count
+  PVW_VD_gap: {sign: positive, init: 0.0017, doc: 'PVW -> VD electrical, per synapse; 2 cell pairs, mean count 1.5'}
+  PDB_VD_gap: {sign: positive, init: 0.0017, doc: 'PDB -> VD electrical, per synapse; 1 cell pairs, mean count 4'}
+  PDA_PDB_gap: {sign: positive, init: 0.0017, doc: 'PDA -> PDB electrical, per synapse; 1 cell pairs, mean count
       5'}
-  DA_DB_gap: {sign: positive, init: 0.0166, doc: 'DA -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
+  DA_DB_gap: {sign: positive, init: 0.0017, doc: 'DA -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
   prop_DB: {sign: excitatory, init: 1.0, doc: the previous joint's dorsal stretch onto DB}
   osc_DB: {sign: excitatory, init: 1.0, doc: the head oscillator onto DB}
   prop_VB: {sign: excitatory, init: 1.0, doc: the previous joint's ventral stretch onto VB}

@@ -130,106 +130,106 @@ groups:
   tau_VB: {sign: positive, init: 0.1, doc: 'VB''s time constant, s'}
   tau_DD: {sign: positive, init: 0.1, doc: 'DD''s time constant, s'}
   tau_VD: {sign: positive, init: 0.1, doc: 'VD''s time constant, s'}
-  AVB_AVB: {sign: excitatory, init: 0.1913, doc: 'AVB -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
-  AVB_AVA: {sign: excitatory, init: 0.1913, doc: 'AVB -> AVA chemical, per synapse; 4 cell pairs, mean count 11.8'}
-  AVB_VA: {sign: excitatory, init: 0.1913, doc: 'AVB -> VA chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AVB_VB: {sign: excitatory, init: 0.1913, doc: 'AVB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVB_DA: {sign: excitatory, init: 0.1913, doc: 'AVB -> DA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  AVB_AS: {sign: excitatory, init: 0.1913, doc: 'AVB -> AS chemical, per synapse; 8 cell pairs, mean count 1.75'}
-  AVB_VD: {sign: excitatory, init: 0.1913, doc: 'AVB -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_MV: {sign: excitatory, init: 0.1913, doc: 'AVB -> MV chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVA_AVB: {sign: excitatory, init: 0.1913, doc: 'AVA -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
-  AVA_AVA: {sign: excitatory, init: 0.1913, doc: 'AVA -> AVA chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  AVA_DA: {sign: excitatory, init: 0.1913, doc: 'AVA -> DA chemical, per synapse; 18 cell pairs, mean count 7.61'}
-  AVA_DB: {sign: excitatory, init: 0.1913, doc: 'AVA -> DB chemical, per synapse; 5 cell pairs, mean count 2'}
-  AVA_AS: {sign: excitatory, init: 0.1913, doc: 'AVA -> AS chemical, per synapse; 16 cell pairs, mean count 5.06'}
-  AVA_VA: {sign: excitatory, init: 0.1913, doc: 'AVA -> VA chemical, per synapse; 22 cell pairs, mean count 6.59'}
-  DA_DB: {sign: excitatory, init: 0.1913, doc: 'DA -> DB chemical, per synapse; 9 cell pairs, mean count 1.33'}
-  DA_DD: {sign: excitatory, init: 0.1913, doc: 'DA -> DD chemical, per synapse; 10 cell pairs, mean count 6'}
-  DA_VD: {sign: excitatory, init: 0.1913, doc: 'DA -> VD chemical, per synapse; 28 cell pairs, mean count 10.3'}
-  DA_DA: {sign: excitatory, init: 0.1913, doc: 'DA -> DA chemical, per synapse; 7 cell pairs, mean count 1.14'}
-  DA_MD: {sign: excitatory, init: 0.1913, doc: 'DA -> MD chemical, per synapse; 9 cell pairs, mean count 38.4'}
-  DB_AS: {sign: excitatory, init: 0.1913, doc: 'DB -> AS chemical, per synapse; 13 cell pairs, mean count 4.15'}
-  DB_VD: {sign: excitatory, init: 0.1913, doc: 'DB -> VD chemical, per synapse; 22 cell pairs, mean count 10.7'}
-  DB_DA: {sign: excitatory, init: 0.1913, doc: 'DB -> DA chemical, per synapse; 14 cell pairs, mean count 4.71'}
-  DB_DD: {sign: excitatory, init: 0.1913, doc: 'DB -> DD chemical, per synapse; 11 cell pairs, mean count 9.45'}
-  DB_MD: {sign: excitatory, init: 0.1913, doc: 'DB -> MD chemical, per synapse; 7 cell pairs, mean count 24.3'}
-  AS_DB: {sign: excitatory, init: 0.1913, doc: 'AS -> DB chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AS_DD: {sign: excitatory, init: 0.1913, doc: 'AS -> DD chemical, per synapse; 8 cell pairs, mean count 2.5'}
-  AS_VD: {sign: excitatory, init: 0.1913, doc: 'AS -> VD chemical, per synapse; 13 cell pairs, mean count 16.9'}
-  AS_MD: {sign: excitatory, init: 0.1913, doc: 'AS -> MD chemical, per synapse; 11 cell pairs, mean count 15.8'}
-  DA_AS: {sign: excitatory, init: 0.1913, doc: 'DA -> AS chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  VA_AVA: {sign: excitatory, init: 0.1913, doc: 'VA -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VA_MV: {sign: excitatory, init: 0.1913, doc: 'VA -> MV chemical, per synapse; 12 cell pairs, mean count 26.5'}
-  VA_DD: {sign: excitatory, init: 0.1913, doc: 'VA -> DD chemical, per synapse; 19 cell pairs, mean count 11.4'}
-  VA_VA: {sign: excitatory, init: 0.1913, doc: 'VA -> VA chemical, per synapse; 6 cell pairs, mean count 2.33'}
-  VA_VB: {sign: excitatory, init: 0.1913, doc: 'VA -> VB chemical, per synapse; 17 cell pairs, mean count 2.35'}
-  VA_VD: {sign: excitatory, init: 0.1913, doc: 'VA -> VD chemical, per synapse; 24 cell pairs, mean count 5.71'}
-  VB_MV: {sign: excitatory, init: 0.1913, doc: 'VB -> MV chemical, per synapse; 11 cell pairs, mean count 30.7'}
-  VB_DD: {sign: excitatory, init: 0.1913, doc: 'VB -> DD chemical, per synapse; 16 cell pairs, mean count 18.1'}
-  VB_VA: {sign: excitatory, init: 0.1913, doc: 'VB -> VA chemical, per synapse; 19 cell pairs, mean count 3.32'}
-  VB_VD: {sign: excitatory, init: 0.1913, doc: 'VB -> VD chemical, per synapse; 21 cell pairs, mean count 6.71'}
-  VA_AS: {sign: excitatory, init: 0.1913, doc: 'VA -> AS chemical, per synapse; 21 cell pairs, mean count 4.76'}
-  DD_DA: {sign: inhibitory, init: -0.1913, doc: 'DD -> DA chemical, per synapse; 3 cell pairs, mean count 2'}
-  DD_MD: {sign: inhibitory, init: -0.1913, doc: 'DD -> MD chemical, per synapse; 6 cell pairs, mean count 40.5'}
-  DD_VD: {sign: inhibitory, init: -0.1913, doc: 'DD -> VD chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VA_DA: {sign: excitatory, init: 0.1913, doc: 'VA -> DA chemical, per synapse; 3 cell pairs, mean count 9'}
-  VB_VB: {sign: excitatory, init: 0.1913, doc: 'VB -> VB chemical, per synapse; 3 cell pairs, mean count 1'}
-  VA_DB: {sign: excitatory, init: 0.1913, doc: 'VA -> DB chemical, per synapse; 1 cell pairs, mean count 10'}
-  VD_MV: {sign: inhibitory, init: -0.1913, doc: 'VD -> MV chemical, per synapse; 13 cell pairs, mean count 27.8'}
-  VD_VA: {sign: inhibitory, init: -0.1913, doc: 'VD -> VA chemical, per synapse; 16 cell pairs, mean count 4.38'}
-  VD_VB: {sign: inhibitory, init: -0.1913, doc: 'VD -> VB chemical, per synapse; 15 cell pairs, mean count 1.87'}
-  DA_VA: {sign: excitatory, init: 0.1913, doc: 'DA -> VA chemical, per synapse; 2 cell pairs, mean count 1'}
-  DD_DB: {sign: inhibitory, init: -0.1913, doc: 'DD -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_DD: {sign: inhibitory, init: -0.1913, doc: 'VD -> DD chemical, per synapse; 10 cell pairs, mean count 2.9'}
-  VD_AVA: {sign: inhibitory, init: -0.1913, doc: 'VD -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VD_VD: {sign: inhibitory, init: -0.1913, doc: 'VD -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  VD_MD: {sign: inhibitory, init: -0.1913, doc: 'VD -> MD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AS_DA: {sign: excitatory, init: 0.1913, doc: 'AS -> DA chemical, per synapse; 5 cell pairs, mean count 2.6'}
-  AS_AS: {sign: excitatory, init: 0.1913, doc: 'AS -> AS chemical, per synapse; 2 cell pairs, mean count 3'}
-  VD_AS: {sign: inhibitory, init: -0.1913, doc: 'VD -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
-  DD_MV: {sign: inhibitory, init: -0.1913, doc: 'DD -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVB_AVB_gap: {sign: positive, init: 0.0131, doc: 'AVB -> AVB electrical, per synapse; 1 cell pairs, mean count
+  AVB_AVB: {sign: excitatory, init: 0.0191, doc: 'AVB -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
+  AVB_AVA: {sign: excitatory, init: 0.0191, doc: 'AVB -> AVA chemical, per synapse; 4 cell pairs, mean count 11.8'}
+  AVB_VA: {sign: excitatory, init: 0.0191, doc: 'AVB -> VA chemical, per synapse; 5 cell pairs, mean count 1.6'}
+  AVB_VB: {sign: excitatory, init: 0.0191, doc: 'AVB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
+  AVB_DA: {sign: excitatory, init: 0.0191, doc: 'AVB -> DA chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  AVB_AS: {sign: excitatory, init: 0.0191, doc: 'AVB -> AS chemical, per synapse; 8 cell pairs, mean count 1.75'}
+  AVB_VD: {sign: excitatory, init: 0.0191, doc: 'AVB -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
+  AVB_MV: {sign: excitatory, init: 0.574, doc: 'AVB -> MV chemical, per synapse; 2 cell pairs, mean count 1'}
+  AVA_AVB: {sign: excitatory, init: 0.0191, doc: 'AVA -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
+  AVA_AVA: {sign: excitatory, init: 0.0191, doc: 'AVA -> AVA chemical, per synapse; 2 cell pairs, mean count 9.5'}
+  AVA_DA: {sign: excitatory, init: 0.0191, doc: 'AVA -> DA chemical, per synapse; 18 cell pairs, mean count 7.61'}
+  AVA_DB: {sign: excitatory, init: 0.0191, doc: 'AVA -> DB chemical, per synapse; 5 cell pairs, mean count 2'}
+  AVA_AS: {sign: excitatory, init: 0.0191, doc: 'AVA -> AS chemical, per synapse; 16 cell pairs, mean count 5.06'}
+  AVA_VA: {sign: excitatory, init: 0.0191, doc: 'AVA -> VA chemical, per synapse; 22 cell pairs, mean count 6.59'}
+  DA_DB: {sign: excitatory, init: 0.0191, doc: 'DA -> DB chemical, per synapse; 9 cell pairs, mean count 1.33'}
+  DA_DD: {sign: excitatory, init: 0.0191, doc: 'DA -> DD chemical, per synapse; 10 cell pairs, mean count 6'}
+  DA_VD: {sign: excitatory, init: 0.0191, doc: 'DA -> VD chemical, per synapse; 28 cell pairs, mean count 10.3'}
+  DA_DA: {sign: excitatory, init: 0.0191, doc: 'DA -> DA chemical, per synapse; 7 cell pairs, mean count 1.14'}
+  DA_MD: {sign: excitatory, init: 0.574, doc: 'DA -> MD chemical, per synapse; 9 cell pairs, mean count 38.4'}
+  DB_AS: {sign: excitatory, init: 0.0191, doc: 'DB -> AS chemical, per synapse; 13 cell pairs, mean count 4.15'}
+  DB_VD: {sign: excitatory, init: 0.0191, doc: 'DB -> VD chemical, per synapse; 22 cell pairs, mean count 10.7'}
+  DB_DA: {sign: excitatory, init: 0.0191, doc: 'DB -> DA chemical, per synapse; 14 cell pairs, mean count 4.71'}
+  DB_DD: {sign: excitatory, init: 0.0191, doc: 'DB -> DD chemical, per synapse; 11 cell pairs, mean count 9.45'}
+  DB_MD: {sign: excitatory, init: 0.574, doc: 'DB -> MD chemical, per synapse; 7 cell pairs, mean count 24.3'}
+  AS_DB: {sign: excitatory, init: 0.0191, doc: 'AS -> DB chemical, per synapse; 5 cell pairs, mean count 1.6'}
+  AS_DD: {sign: excitatory, init: 0.0191, doc: 'AS -> DD chemical, per synapse; 8 cell pairs, mean count 2.5'}
+  AS_VD: {sign: excitatory, init: 0.0191, doc: 'AS -> VD chemical, per synapse; 13 cell pairs, mean count 16.9'}
+  AS_MD: {sign: excitatory, init: 0.574, doc: 'AS -> MD chemical, per synapse; 11 cell pairs, mean count 15.8'}
+  DA_AS: {sign: excitatory, init: 0.0191, doc: 'DA -> AS chemical, per synapse; 4 cell pairs, mean count 4.25'}
+  VA_AVA: {sign: excitatory, init: 0.0191, doc: 'VA -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  VA_MV: {sign: excitatory, init: 0.574, doc: 'VA -> MV chemical, per synapse; 12 cell pairs, mean count 26.5'}
+  VA_DD: {sign: excitatory, init: 0.0191, doc: 'VA -> DD chemical, per synapse; 19 cell pairs, mean count 11.4'}
+  VA_VA: {sign: excitatory, init: 0.0191, doc: 'VA -> VA chemical, per synapse; 6 cell pairs, mean count 2.33'}
+  VA_VB: {sign: excitatory, init: 0.0191, doc: 'VA -> VB chemical, per synapse; 17 cell pairs, mean count 2.35'}
+  VA_VD: {sign: excitatory, init: 0.0191, doc: 'VA -> VD chemical, per synapse; 24 cell pairs, mean count 5.71'}
+  VB_MV: {sign: excitatory, init: 0.574, doc: 'VB -> MV chemical, per synapse; 11 cell pairs, mean count 30.7'}
+  VB_DD: {sign: excitatory, init: 0.0191, doc: 'VB -> DD chemical, per synapse; 16 cell pairs, mean count 18.1'}
+  VB_VA: {sign: excitatory, init: 0.0191, doc: 'VB -> VA chemical, per synapse; 19 cell pairs, mean count 3.32'}
+  VB_VD: {sign: excitatory, init: 0.0191, doc: 'VB -> VD chemical, per synapse; 21 cell pairs, mean count 6.71'}
+  VA_AS: {sign: excitatory, init: 0.0191, doc: 'VA -> AS chemical, per synapse; 21 cell pairs, mean count 4.76'}
+  DD_DA: {sign: inhibitory, init: -0.0191, doc: 'DD -> DA chemical, per synapse; 3 cell pairs, mean count 2'}
+  DD_MD: {sign: inhibitory, init: -0.574, doc: 'DD -> MD chemical, per synapse; 6 cell pairs, mean count 40.5'}
+  DD_VD: {sign: inhibitory, init: -0.0191, doc: 'DD -> VD chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  VA_DA: {sign: excitatory, init: 0.0191, doc: 'VA -> DA chemical, per synapse; 3 cell pairs, mean count 9'}
+  VB_VB: {sign: excitatory, init: 0.0191, doc: 'VB -> VB chemical, per synapse; 3 cell pairs, mean count 1'}
+  VA_DB: {sign: excitatory, init: 0.0191, doc: 'VA -> DB chemical, per synapse; 1 cell pairs, mean count 10'}
+  VD_MV: {sign: inhibitory, init: -0.574, doc: 'VD -> MV chemical, per synapse; 13 cell pairs, mean count 27.8'}
+  VD_VA: {sign: inhibitory, init: -0.0191, doc: 'VD -> VA chemical, per synapse; 16 cell pairs, mean count 4.38'}
+  VD_VB: {sign: inhibitory, init: -0.0191, doc: 'VD -> VB chemical, per synapse; 15 cell pairs, mean count 1.87'}
+  DA_VA: {sign: excitatory, init: 0.0191, doc: 'DA -> VA chemical, per synapse; 2 cell pairs, mean count 1'}
+  DD_DB: {sign: inhibitory, init: -0.0191, doc: 'DD -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
+  VD_DD: {sign: inhibitory, init: -0.0191, doc: 'VD -> DD chemical, per synapse; 10 cell pairs, mean count 2.9'}
+  VD_AVA: {sign: inhibitory, init: -0.0191, doc: 'VD -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
+  VD_VD: {sign: inhibitory, init: -0.0191, doc: 'VD -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
+  VD_MD: {sign: inhibitory, init: -0.574, doc: 'VD -> MD chemical, per synapse; 1 cell pairs, mean count 3'}
+  AS_DA: {sign: excitatory, init: 0.0191, doc: 'AS -> DA chemical, per synapse; 5 cell pairs, mean count 2.6'}
+  AS_AS: {sign: excitatory, init: 0.0191, doc: 'AS -> AS chemical, per synapse; 2 cell pairs, mean count 3'}
+  VD_AS: {sign: inhibitory, init: -0.0191, doc: 'VD -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
+  DD_MV: {sign: inhibitory, init: -0.574, doc: 'DD -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
+  AVB_AVB_gap: {sign: positive, init: 0.0013, doc: 'AVB -> AVB electrical, per synapse; 1 cell pairs, mean count
       18'}
-  AVA_AVB_gap: {sign: positive, init: 0.0131, doc: 'AVA -> AVB electrical, per synapse; 1 cell pairs, mean count
+  AVA_AVB_gap: {sign: positive, init: 0.0013, doc: 'AVA -> AVB electrical, per synapse; 1 cell pairs, mean count
       3'}
-  AVB_DB_gap: {sign: positive, init: 0.0131, doc: 'AVB -> DB electrical, per synapse; 12 cell pairs, mean count
+  AVB_DB_gap: {sign: positive, init: 0.0013, doc: 'AVB -> DB electrical, per synapse; 12 cell pairs, mean count
       5.75'}
-  AVB_VB_gap: {sign: positive, init: 0.0131, doc: 'AVB -> VB electrical, per synapse; 19 cell pairs, mean count
+  AVB_VB_gap: {sign: positive, init: 0.0013, doc: 'AVB -> VB electrical, per synapse; 19 cell pairs, mean count
       4.58'}
-  AS_AVB_gap: {sign: positive, init: 0.0131, doc: 'AS -> AVB electrical, per synapse; 3 cell pairs, mean count 1.33'}
-  AVA_AVA_gap: {sign: positive, init: 0.0131, doc: 'AVA -> AVA electrical, per synapse; 1 cell pairs, mean count
+  AS_AVB_gap: {sign: positive, init: 0.0013, doc: 'AS -> AVB electrical, per synapse; 3 cell pairs, mean count 1.33'}
+  AVA_AVA_gap: {sign: positive, init: 0.0013, doc: 'AVA -> AVA electrical, per synapse; 1 cell pairs, mean count
       18'}
-  AVA_DA_gap: {sign: positive, init: 0.0131, doc: 'AVA -> DA electrical, per synapse; 17 cell pairs, mean count
+  AVA_DA_gap: {sign: positive, init: 0.0013, doc: 'AVA -> DA electrical, per synapse; 17 cell pairs, mean count
       4.76'}
-  AVA_VA_gap: {sign: positive, init: 0.0131, doc: 'AVA -> VA electrical, per synapse; 20 cell pairs, mean count
+  AVA_VA_gap: {sign: positive, init: 0.0013, doc: 'AVA -> VA electrical, per synapse; 20 cell pairs, mean count
       5.65'}
-  AVA_VB_gap: {sign: positive, init: 0.0131, doc: 'AVA -> VB electrical, per synapse; 1 cell pairs, mean count 2'}
-  AS_AVA_gap: {sign: positive, init: 0.0131, doc: 'AS -> AVA electrical, per synapse; 5 cell pairs, mean count 2.6'}
-  AVA_VD_gap: {sign: positive, init: 0.0131, doc: 'AVA -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AS_DA_gap: {sign: positive, init: 0.0131, doc: 'AS -> DA electrical, per synapse; 6 cell pairs, mean count 2.33'}
-  DA_VA_gap: {sign: positive, init: 0.0131, doc: 'DA -> VA electrical, per synapse; 9 cell pairs, mean count 3'}
-  DA_DA_gap: {sign: positive, init: 0.0131, doc: 'DA -> DA electrical, per synapse; 6 cell pairs, mean count 3.33'}
-  DA_DD_gap: {sign: positive, init: 0.0131, doc: 'DA -> DD electrical, per synapse; 1 cell pairs, mean count 2'}
-  AS_DB_gap: {sign: positive, init: 0.0131, doc: 'AS -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_VA_gap: {sign: positive, init: 0.0131, doc: 'DB -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_DB_gap: {sign: positive, init: 0.0131, doc: 'DB -> DB electrical, per synapse; 6 cell pairs, mean count 5.83'}
-  AS_VB_gap: {sign: positive, init: 0.0131, doc: 'AS -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  VA_VA_gap: {sign: positive, init: 0.0131, doc: 'VA -> VA electrical, per synapse; 3 cell pairs, mean count 1'}
-  VA_VD_gap: {sign: positive, init: 0.0131, doc: 'VA -> VD electrical, per synapse; 4 cell pairs, mean count 4'}
-  VB_VB_gap: {sign: positive, init: 0.0131, doc: 'VB -> VB electrical, per synapse; 11 cell pairs, mean count 3.73'}
-  DB_VB_gap: {sign: positive, init: 0.0131, doc: 'DB -> VB electrical, per synapse; 5 cell pairs, mean count 1.8'}
-  VA_VB_gap: {sign: positive, init: 0.0131, doc: 'VA -> VB electrical, per synapse; 4 cell pairs, mean count 3.5'}
-  DD_VD_gap: {sign: positive, init: 0.0131, doc: 'DD -> VD electrical, per synapse; 18 cell pairs, mean count 2.39'}
-  DD_DD_gap: {sign: positive, init: 0.0131, doc: 'DD -> DD electrical, per synapse; 5 cell pairs, mean count 3.4'}
-  DB_DD_gap: {sign: positive, init: 0.0131, doc: 'DB -> DD electrical, per synapse; 2 cell pairs, mean count 1'}
-  DD_VA_gap: {sign: positive, init: 0.0131, doc: 'DD -> VA electrical, per synapse; 1 cell pairs, mean count 7'}
-  AS_VA_gap: {sign: positive, init: 0.0131, doc: 'AS -> VA electrical, per synapse; 5 cell pairs, mean count 4'}
-  DA_VB_gap: {sign: positive, init: 0.0131, doc: 'DA -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  VB_VD_gap: {sign: positive, init: 0.0131, doc: 'VB -> VD electrical, per synapse; 3 cell pairs, mean count 1'}
-  VD_VD_gap: {sign: positive, init: 0.0131, doc: 'VD -> VD electrical, per synapse; 12 cell pairs, mean count 6.58'}
-  DA_VD_gap: {sign: positive, init: 0.0131, doc: 'DA -> VD electrical, per synapse; 1 cell pairs, mean count 2'}
-  DA_DB_gap: {sign: positive, init: 0.0131, doc: 'DA -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVA_VB_gap: {sign: positive, init: 0.0013, doc: 'AVA -> VB electrical, per synapse; 1 cell pairs, mean count 2'}
+  AS_AVA_gap: {sign: positive, init: 0.0013, doc: 'AS -> AVA electrical, per synapse; 5 cell pairs, mean count 2.6'}
+  AVA_VD_gap: {sign: positive, init: 0.0013, doc: 'AVA -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
+  AS_DA_gap: {sign: positive, init: 0.0013, doc: 'AS -> DA electrical, per synapse; 6 cell pairs, mean count 2.33'}
+  DA_VA_gap: {sign: positive, init: 0.0013, doc: 'DA -> VA electrical, per synapse; 9 cell pairs, mean count 3'}
+  DA_DA_gap: {sign: positive, init: 0.0013, doc: 'DA -> DA electrical, per synapse; 6 cell pairs, mean count 3.33'}
+  DA_DD_gap: {sign: positive, init: 0.0013, doc: 'DA -> DD electrical, per synapse; 1 cell pairs, mean count 2'}
+  AS_DB_gap: {sign: positive, init: 0.0013, doc: 'AS -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
+  DB_VA_gap: {sign: positive, init: 0.0013, doc: 'DB -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
+  DB_DB_gap: {sign: positive, init: 0.0013, doc: 'DB -> DB electrical, per synapse; 6 cell pairs, mean count 5.83'}
+  AS_VB_gap: {sign: positive, init: 0.0013, doc: 'AS -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
+  VA_VA_gap: {sign: positive, init: 0.0013, doc: 'VA -> VA electrical, per synapse; 3 cell pairs, mean count 1'}
+  VA_VD_gap: {sign: positive, init: 0.0013, doc: 'VA -> VD electrical, per synapse; 4 cell pairs, mean count 4'}
+  VB_VB_gap: {sign: positive, init: 0.0013, doc: 'VB -> VB electrical, per synapse; 11 cell pairs, mean count 3.73'}
+  DB_VB_gap: {sign: positive, init: 0.0013, doc: 'DB -> VB electrical, per synapse; 5 cell pairs, mean count 1.8'}
+  VA_VB_gap: {sign: positive, init: 0.0013, doc: 'VA -> VB electrical, per synapse; 4 cell pairs, mean count 3.5'}
+  DD_VD_gap: {sign: positive, init: 0.0013, doc: 'DD -> VD electrical, per synapse; 18 cell pairs, mean count 2.39'}
+  DD_DD_gap: {sign: positive, init: 0.0013, doc: 'DD -> DD electrical, per synapse; 5 cell pairs, mean count 3.4'}
+  DB_DD_gap: {sign: positive, init: 0.0013, doc: 'DB -> DD electrical, per synapse; 2 cell pairs, mean count 1'}
+  DD_VA_gap: {sign: positive, init: 0.0013, doc: 'DD -> VA electrical, per synapse; 1 cell pairs, mean count 7'}
+  AS_VA_gap: {sign: positive, init: 0.0013, doc: 'AS -> VA electrical, per synapse; 5 cell pairs, mean count 4'}
+  DA_VB_gap: {sign: positive, init: 0.0013, doc: 'DA -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
+  VB_VD_gap: {sign: positive, init: 0.0013, doc: 'VB -> VD electrical, per synapse; 3 cell pairs, mean count 1'}
+  VD_VD_gap: {sign: positive, init: 0.0013, doc: 'VD -> VD electrical, per synapse; 12 cell pairs, mean count 6.58'}
+  DA_VD_gap: {sign: positive, init: 0.0013, doc: 'DA -> VD electrical, per synapse; 1 cell pairs, mean count 2'}
+  DA_DB_gap: {sign: positive, init: 0.0013, doc: 'DA -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
   prop_DB: {sign: excitatory, init: 1.0, doc: the previous joint's dorsal stretch onto DB}
   osc_DB: {sign: excitatory, init: 1.0, doc: the head oscillator onto DB}
   prop_VB: {sign: excitatory, init: 1.0, doc: the previous joint's ventral stretch onto VB}

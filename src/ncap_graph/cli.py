@@ -231,8 +231,13 @@ def import_main(argv: Sequence[str] | None = None) -> int:
                         "(default %(default)s, NCAP's B-neurons)")
     parser.add_argument("--no-oscillators", action="store_true", help="the head oscillators' module off by default")
     parser.add_argument("--tau", type=float, default=0.1, help="initial time constant of every class, s (default 0.1)")
-    parser.add_argument("--strength", type=float, default=1.0,
-                        help="a contact's initial weight, in units of 1 / its class pair's mean synapse count (default 1)")
+    parser.add_argument("--strength", type=float, default=0.1,
+                        help="a typical synapse's initial weight between neurons, over the mean count (default 0.1: the "
+                        "data's interneuronal wiring starts weak and learning sets its gains)")
+    parser.add_argument("--gap-strength", type=float, default=0.01,
+                        help="a typical gap junction's initial conductance, over the mean count (default 0.01)")
+    parser.add_argument("--nmj-strength", type=float, default=3.0,
+                        help="a typical neuromuscular synapse's initial weight, over the mean count (default 3)")
     args = parser.parse_args(argv)
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
     pair_signs = {tuple(k.split(":", 1)): v for k, v in _pairs("--pair-sign", args.pair_sign).items()}
@@ -244,8 +249,8 @@ def import_main(argv: Sequence[str] | None = None) -> int:
     proprioception = _pairs("--proprioception", _list(args.proprioception), split=":")
     if any(side not in ("dorsal", "ventral") for side in proprioception.values()):
         raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
-    if not args.tau > 0 or not args.strength > 0:
-        raise ValueError("--tau and --strength must be positive")
+    if not min(args.tau, args.strength, args.gap_strength, args.nmj_strength) > 0:
+        raise ValueError("--tau and the strengths must be positive")
     output = Path(args.output)
     options = ImportOptions(
         cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
@@ -253,6 +258,7 @@ def import_main(argv: Sequence[str] | None = None) -> int:
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
         oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, strength=args.strength,
+        gap_strength=args.gap_strength, nmj_strength=args.nmj_strength,
         name=args.name or output.stem, command=_command("ncap-import", argv, output))
     text = import_circuit(load_connectome(args.source), options)
     load_circuit_text(text, str(output))  # what is written compiles

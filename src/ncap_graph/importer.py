@@ -64,8 +64,9 @@ class ImportOptions:
     proprioception: Mapping[str, str] = field(default_factory=lambda: {"DB": "dorsal", "VB": "ventral"})
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
     tau: float = 0.1  # initial time constant of every neuron class, s
-    strength: float = 1.0  # a typical chemical contact's initial weight (over the selection's mean count)
-    gap_strength: float = 0.1  # a typical gap junction's initial conductance (over the selection's mean count)
+    strength: float = 0.1  # a typical chemical contact's initial weight between neurons (over the mean count)
+    gap_strength: float = 0.01  # a typical gap junction's initial conductance (over the mean count)
+    nmj_strength: float = 3.0  # a typical neuromuscular synapse's initial weight (over the mean count)
     muscles: str = "joint"  # "joint": a motor neuron drives its own joint's muscles; "cell": each muscle's joint
     name: str = ""
     command: str = ""  # the command line that wrote the file, for its header
@@ -331,7 +332,9 @@ class _Writer:
         `strength`); chemical counts onto a unit that merges cells are divided by their number (its mean input)."""
         mean = sum(c[2] for c in contacts) / len(contacts)
         electrical = kind == "electrical"
-        magnitude = round((self.options.gap_strength if electrical else self.options.strength) / self.mean_count[kind], 4)
+        onto_muscle = post in MUSCLE_CLASSES
+        strength = self.options.gap_strength if electrical else self.options.nmj_strength if onto_muscle else self.options.strength
+        magnitude = round(strength / self.mean_count[kind], 4)
         value = -magnitude if sign == "inhibitory" else magnitude
         name = f"{pre}_{post}" + ("_gap" if electrical else "")
         entry: dict[str, Any] = {"from": pre, "to": post}

@@ -255,7 +255,7 @@ def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") 
             cls = circuit.neuron(data["cls"])
             location = Location(circuit.file, cls.line, f"neurons.{cls.name}")
             message = f"output {node} is reached by no input"
-            if unreachable == "error":
+            if unreachable in ("error", "class"):
                 raise CircuitError(location, message, "add a synapse path from an input to it")
             warnings.warn(CircuitWarning(f"{location}: {message}"), stacklevel=3)
 

@@ -8,6 +8,7 @@ torch; `instantiate` turns it into a graph of neuron instances for a body of a g
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any, Literal
 
 import yaml
@@ -169,10 +170,15 @@ class Circuit:
     file: str | None = field(default=None, compare=False)
 
     def neuron(self, name: str) -> NeuronClass:
-        return next(n for n in self.neurons if n.name == name)
+        return self._by_name[0][name]
 
     def group(self, name: str) -> Group:
-        return next(g for g in self.groups if g.name == name)
+        return self._by_name[1][name]
+
+    @cached_property
+    def _by_name(self) -> tuple[dict[str, NeuronClass], dict[str, Group]]:
+        """Lookups by name: a connectome has thousands of groups, and every synapse instance asks for its own."""
+        return {n.name: n for n in self.neurons}, {g.name: g for g in self.groups}
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data in the YAML format; `load_circuit_data(to_dict())` gives back an equal circuit."""

@@ -78,6 +78,9 @@ def load_located(text: str, file: str | None = None) -> Any:
         raise CircuitError(Location(file), f"YAML syntax error: {exc}") from None
 
 
+_STR = "tag:yaml.org,2002:str"
+
+
 def _compose(text: str) -> tuple[Any, yaml.Node | None]:
     """The document's node and the loader that composed it. libyaml parses ~8x faster, to the same nodes; a text it
     refuses is parsed again by PyYAML, whose messages name the offending character and put an unclosed bracket on
@@ -142,6 +145,8 @@ class _Builder:
         """A plain value. A merge key's constructor runs only inside PyYAML's own mapping constructor, and a tag that
         the text does not fit (`!!int abc`, an unquoted 2001-13-01 read as a date) makes the constructor raise what
         its Python conversion raises: both are located errors here."""
+        if node.tag == _STR:  # the common case, as PyYAML's constructor would read it, without its dispatch
+            return node.value
         where = Location(self.file, node.start_mark.line + 1, path)
         if node.tag == "tag:yaml.org,2002:merge":
             raise CircuitError(where, "YAML merge keys (<<) are not supported", "write the fields out")
