@@ -8,12 +8,16 @@ import sys
 import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from .artifact import atomic_write_bytes, load_artifact, save_artifact
 from .compiler import Compiled, compile_circuit
 from .errors import CircuitError
 from .export import graph_to_dot, graph_to_graphml, graph_to_json
 from .summary import summary
+
+if TYPE_CHECKING:
+    from .draw import Diagram
 
 
 def run_cli(
@@ -117,8 +121,8 @@ def ncap_compile() -> None:
 
 
 def draw_main(argv: Sequence[str] | None = None) -> int:
-    from .draw import FORMATS, check_format, circuit_diagram, render
-    from .draw_mlp import embedded_diagram, mlp_diagram
+    from .draw import FORMATS, check_format, render
+    from .draw_connectome import adjacency_bytes, class_circuit, render_classes
 
     parser = _circuit_parser(
         "ncap-draw",
@@ -130,29 +134,51 @@ def draw_main(argv: Sequence[str] | None = None) -> int:
     picture = parser.add_mutually_exclusive_group()
     picture.add_argument("--mlp", action="store_true", help="the fully connected MLP of the circuit's embedding sizes")
     picture.add_argument("--embedded", action="store_true", help="the circuit's mask inside that MLP")
+    picture.add_argument("--adjacency", action="store_true",
+                         help="the unit-by-unit adjacency matrix sorted by class, chemical and electrical (matplotlib)")
+    parser.add_argument("--level", choices=("cell", "class"), default="cell",
+                        help="cell: a node per neuron instance (default); class: a node per class, edges summing the "
+                        "synapse counts (graphviz)")
     parser.add_argument(
         "--backend", choices=tuple(FORMATS), default="graphviz", help="graphviz (falls back to matplotlib where not installed)"
     )
     args = parser.parse_args(argv)
     fmt = Path(args.output).suffix.lstrip(".") or "svg"
+    if args.level == "class" and (args.mlp or args.embedded or args.adjacency):
+        raise ValueError("--level class draws the circuit; --mlp, --embedded and --adjacency draw other pictures")
+    if args.level == "class" and args.backend == "matplotlib":
+        raise ValueError("--level class is laid out by graphviz; --backend matplotlib draws the per-cell drawing")
     try:
-        check_format(fmt, args.backend)
+        check_format(fmt, "matplotlib" if args.adjacency else args.backend)
     except ValueError as exc:
         raise ValueError(f"cannot write '{args.output}': {exc}") from None
-    if args.weights and (args.mlp or args.embedded):
-        raise ValueError("--weights labels the circuit drawing; --mlp and --embedded draw the embedding's structure only")
+    if args.weights and (args.mlp or args.embedded or args.adjacency or args.level == "class"):
+        raise ValueError("--weights labels the circuit drawing; --mlp, --embedded, --adjacency and --level class draw "
+                         "the structure only")
     if Path(args.circuit).is_dir():
         args.circuit = str(Path(args.circuit) / "model.ncap")
     compiled = _compile_from(args)
-    if args.mlp:
-        diagram = mlp_diagram(compiled)
-    elif args.embedded:
-        diagram = embedded_diagram(compiled)
+    if args.adjacency:
+        data = adjacency_bytes(compiled.graph, fmt)
+    elif args.level == "class":
+        data = render_classes(class_circuit(compiled.graph), fmt)
     else:
-        diagram = circuit_diagram(compiled.graph, _drawn_weights(args, compiled))
-    atomic_write_bytes(Path(args.output), render(diagram, fmt, args.backend))
+        data = render(_picture(args, compiled), fmt, args.backend)
+    atomic_write_bytes(Path(args.output), data)
     print(f"wrote {args.output}", file=sys.stderr)
     return 0
+
+
+def _picture(args: argparse.Namespace, compiled: Compiled) -> Diagram:
+    """The per-cell drawings' diagram: the circuit, its MLP or the circuit inside that MLP."""
+    from .draw import circuit_diagram
+    from .draw_mlp import embedded_diagram, mlp_diagram
+
+    if args.mlp:
+        return mlp_diagram(compiled)
+    if args.embedded:
+        return embedded_diagram(compiled)
+    return circuit_diagram(compiled.graph, _drawn_weights(args, compiled))
 
 
 def _drawn_weights(args: argparse.Namespace, compiled: Compiled) -> dict[str, float] | None:

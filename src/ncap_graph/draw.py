@@ -39,6 +39,7 @@ ARROWHEAD = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot", "el
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
 FORMATS = {"graphviz": ("svg", "png", "pdf", "dot"), "matplotlib": ("svg", "png", "pdf")}
 NODE_INCHES = 0.55
+ROLE_SHAPE: dict[str, Shape] = {"input": "box", "output": "doublecircle"}  # any other role: a circle
 SIGN_LEGEND: list[tuple[LegendKey, str]] = [(sign, sign) for sign in ("excitatory", "inhibitory", "unsigned")]
 _SIDE_OFFSET = {"dorsal": 0.45, "ventral": -0.45, None: 0.0}
 
@@ -103,7 +104,7 @@ def node_label(graph: nx.DiGraph, node: str, weights: Mapping[str, float] | None
 
 
 def _node_shape(graph: nx.DiGraph, node: str) -> Shape:
-    return {"input": "box", "output": "doublecircle"}.get(graph.nodes[node]["role"], "circle")
+    return ROLE_SHAPE.get(graph.nodes[node]["role"], "circle")
 
 
 def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
@@ -187,10 +188,10 @@ def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
         from .draw_matplotlib import figure_bytes  # matplotlib loads only when it draws
 
         data = figure_bytes(diagram, fmt)
-    return _palette_png(data) if fmt == "png" else data
+    return palette_png(data) if fmt == "png" else data
 
 
-def _palette_png(data: bytes) -> bytes:
+def palette_png(data: bytes) -> bytes:
     """A line drawing needs few colours: a 256-colour palette makes its PNG about 4x smaller, no visible change."""
     image = Image.open(io.BytesIO(data)).convert("RGB").quantize(256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
     buffer = io.BytesIO()
@@ -252,14 +253,19 @@ _LEGEND_SYMBOL = {
 }
 
 
+def legend_table(legend: list[tuple[LegendKey, str]]) -> str:
+    """The key to colours, heads and line styles as a graphviz HTML label, one row per entry."""
+    rows = "".join(f'<tr><td>{_LEGEND_SYMBOL[key]}</td><td align="left">{text}</td></tr>' for key, text in legend)
+    return f'<<table border="1" cellborder="0" cellspacing="2">{rows}</table>>'
+
+
 def _graphviz_legend(dot: graphviz.Digraph, diagram: Diagram) -> None:
     """The key to colours, heads and line styles, placed under the lowest node."""
-    rows = "".join(f'<tr><td>{_LEGEND_SYMBOL[key]}</td><td align="left">{text}</td></tr>' for key, text in diagram.legend)
     left = min(n.x for n in diagram.nodes)
     bottom = min(n.y for n in diagram.nodes) - 1.6
     dot.node(
         "legend",
-        label=f'<<table border="1" cellborder="0" cellspacing="2">{rows}</table>>',
+        label=legend_table(diagram.legend),
         shape="plaintext",
         fixedsize="false",
         pos=f"{left:.2f},{bottom:.2f}!",
