@@ -20,6 +20,7 @@ nav:
   - Getting started: getting-started.md
   - User guide:
       - The circuit language: language.md
+      - Connectomes from data: connectomes.md
       - Compiling: compiling.md
       - Drawing: drawing.md
       - Training: training.md

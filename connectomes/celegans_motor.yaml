@@ -8,9 +8,9 @@ name: celegans_motor
 description: 'Wiring from cect Cook2019HermReader.json: the cells matching AS, DA, DB, DD, VA, VB, VD, AVA, AVB,
   grouped into classes, their chemical synapses weighted by synapse count x a learnable strength per class pair
   (class sharing) and signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate
-  excitatory), gap junctions as conductances (on). Leaky neurons (tau learnable per class), graded; body-wall muscles
-  per joint, torque = MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100
-  gap junctions onto muscles.'
+  excitatory), gap junctions as conductances (on). Leaky neurons (tau 0.1 s), graded; body-wall muscles per joint,
+  torque = MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100 gap junctions
+  onto muscles.'
 reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes.
   Nature 571:63-71; Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites.
   eLife 13:RP95402 (via cect''s OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic cell''s
@@ -30,28 +30,28 @@ neurons:
   AVB:
     role: hidden
     activation: graded
-    tau: tau_AVB
+    tau: 0.1
     rest: 1.0
     doc: 2 cells, tonic drive
     cells: [AVBL, AVBR]
   AVA:
     role: hidden
     activation: graded
-    tau: tau_AVA
+    tau: 0.1
     doc: 2 cells
     cells: [AVAL, AVAR]
   DA:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_DA
+    tau: 0.1
     doc: 9 cells
     cells: {DA1: 0.005, DA2: 0.113, DA3: 0.225, DA4: 0.329, DA5: 0.412, DA6: 0.452, DA7: 0.608, DA8: 0.729, DA9: 0.915}
   DB:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_DB
+    tau: 0.1
     side: dorsal
     doc: 7 cells
     cells: {DB1: 0.095, DB2: 0.237, DB3: 0.326, DB4: 0.479, DB5: 0.603, DB6: 0.724, DB7: 0.905}
@@ -59,7 +59,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_AS
+    tau: 0.1
     doc: 11 cells
     cells: {AS1: 0.0, AS2: 0.097, AS3: 0.184, AS4: 0.276, AS5: 0.321, AS6: 0.43, AS7: 0.549, AS8: 0.67, AS9: 0.785,
       AS10: 0.87, AS11: 0.929}
@@ -67,7 +67,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_VA
+    tau: 0.1
     doc: 12 cells
     cells: {VA1: 0.038, VA2: 0.093, VA3: 0.212, VA4: 0.32, VA5: 0.378, VA6: 0.438, VA7: 0.518, VA8: 0.626, VA9: 0.7,
       VA10: 0.768, VA11: 0.846, VA12: 0.934}
@@ -75,7 +75,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_VB
+    tau: 0.1
     side: ventral
     doc: 11 cells
     cells: {VB1: 0.043, VB2: 0.177, VB3: 0.306, VB4: 0.385, VB5: 0.445, VB6: 0.522, VB7: 0.633, VB8: 0.755, VB9: 0.815,
@@ -84,14 +84,14 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_DD
+    tau: 0.1
     doc: 6 cells
     cells: {DD1: 0.102, DD2: 0.272, DD3: 0.407, DD4: 0.614, DD5: 0.815, DD6: 1.0}
   VD:
     role: hidden
     per: joint
     activation: graded
-    tau: tau_VD
+    tau: 0.1
     doc: 13 cells
     cells: {VD1: 0.041, VD2: 0.106, VD3: 0.248, VD4: 0.345, VD5: 0.377, VD6: 0.454, VD7: 0.514, VD8: 0.603, VD9: 0.724,
       VD10: 0.785, VD11: 0.844, VD12: 0.892, VD13: 0.933}
@@ -121,115 +121,99 @@ neurons:
       MDR21: 0.876, MDL22: 0.936, MDR22: 0.936, MDL23: 0.997, MDR23: 0.997, MDL24: 1.0, MDR24: 1.0}
   torque: {role: output, per: joint, activation: identity, label: τ, doc: joint torque = dorsal - ventral muscle}
 groups:
-  tau_AVB: {sign: positive, init: 0.1, doc: 'AVB''s time constant, s'}
-  tau_AVA: {sign: positive, init: 0.1, doc: 'AVA''s time constant, s'}
-  tau_DA: {sign: positive, init: 0.1, doc: 'DA''s time constant, s'}
-  tau_DB: {sign: positive, init: 0.1, doc: 'DB''s time constant, s'}
-  tau_AS: {sign: positive, init: 0.1, doc: 'AS''s time constant, s'}
-  tau_VA: {sign: positive, init: 0.1, doc: 'VA''s time constant, s'}
-  tau_VB: {sign: positive, init: 0.1, doc: 'VB''s time constant, s'}
-  tau_DD: {sign: positive, init: 0.1, doc: 'DD''s time constant, s'}
-  tau_VD: {sign: positive, init: 0.1, doc: 'VD''s time constant, s'}
-  AVB_AVB: {sign: excitatory, init: 0.0191, doc: 'AVB -> AVB chemical, per synapse; 2 cell pairs, mean count 4'}
-  AVB_AVA: {sign: excitatory, init: 0.0191, doc: 'AVB -> AVA chemical, per synapse; 4 cell pairs, mean count 11.8'}
-  AVB_VA: {sign: excitatory, init: 0.0191, doc: 'AVB -> VA chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AVB_VB: {sign: excitatory, init: 0.0191, doc: 'AVB -> VB chemical, per synapse; 1 cell pairs, mean count 3'}
-  AVB_DA: {sign: excitatory, init: 0.0191, doc: 'AVB -> DA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  AVB_AS: {sign: excitatory, init: 0.0191, doc: 'AVB -> AS chemical, per synapse; 8 cell pairs, mean count 1.75'}
-  AVB_VD: {sign: excitatory, init: 0.0191, doc: 'AVB -> VD chemical, per synapse; 1 cell pairs, mean count 2'}
-  AVB_MV: {sign: excitatory, init: 0.574, doc: 'AVB -> MV chemical, per synapse; 2 cell pairs, mean count 1'}
-  AVA_AVB: {sign: excitatory, init: 0.0191, doc: 'AVA -> AVB chemical, per synapse; 3 cell pairs, mean count 3'}
-  AVA_AVA: {sign: excitatory, init: 0.0191, doc: 'AVA -> AVA chemical, per synapse; 2 cell pairs, mean count 9.5'}
-  AVA_DA: {sign: excitatory, init: 0.0191, doc: 'AVA -> DA chemical, per synapse; 18 cell pairs, mean count 7.61'}
-  AVA_DB: {sign: excitatory, init: 0.0191, doc: 'AVA -> DB chemical, per synapse; 5 cell pairs, mean count 2'}
-  AVA_AS: {sign: excitatory, init: 0.0191, doc: 'AVA -> AS chemical, per synapse; 16 cell pairs, mean count 5.06'}
-  AVA_VA: {sign: excitatory, init: 0.0191, doc: 'AVA -> VA chemical, per synapse; 22 cell pairs, mean count 6.59'}
-  DA_DB: {sign: excitatory, init: 0.0191, doc: 'DA -> DB chemical, per synapse; 9 cell pairs, mean count 1.33'}
-  DA_DD: {sign: excitatory, init: 0.0191, doc: 'DA -> DD chemical, per synapse; 10 cell pairs, mean count 6'}
-  DA_VD: {sign: excitatory, init: 0.0191, doc: 'DA -> VD chemical, per synapse; 28 cell pairs, mean count 10.3'}
-  DA_DA: {sign: excitatory, init: 0.0191, doc: 'DA -> DA chemical, per synapse; 7 cell pairs, mean count 1.14'}
-  DA_MD: {sign: excitatory, init: 0.574, doc: 'DA -> MD chemical, per synapse; 9 cell pairs, mean count 38.4'}
-  DB_AS: {sign: excitatory, init: 0.0191, doc: 'DB -> AS chemical, per synapse; 13 cell pairs, mean count 4.15'}
-  DB_VD: {sign: excitatory, init: 0.0191, doc: 'DB -> VD chemical, per synapse; 22 cell pairs, mean count 10.7'}
-  DB_DA: {sign: excitatory, init: 0.0191, doc: 'DB -> DA chemical, per synapse; 14 cell pairs, mean count 4.71'}
-  DB_DD: {sign: excitatory, init: 0.0191, doc: 'DB -> DD chemical, per synapse; 11 cell pairs, mean count 9.45'}
-  DB_MD: {sign: excitatory, init: 0.574, doc: 'DB -> MD chemical, per synapse; 7 cell pairs, mean count 24.3'}
-  AS_DB: {sign: excitatory, init: 0.0191, doc: 'AS -> DB chemical, per synapse; 5 cell pairs, mean count 1.6'}
-  AS_DD: {sign: excitatory, init: 0.0191, doc: 'AS -> DD chemical, per synapse; 8 cell pairs, mean count 2.5'}
-  AS_VD: {sign: excitatory, init: 0.0191, doc: 'AS -> VD chemical, per synapse; 13 cell pairs, mean count 16.9'}
-  AS_MD: {sign: excitatory, init: 0.574, doc: 'AS -> MD chemical, per synapse; 11 cell pairs, mean count 15.8'}
-  DA_AS: {sign: excitatory, init: 0.0191, doc: 'DA -> AS chemical, per synapse; 4 cell pairs, mean count 4.25'}
-  VA_AVA: {sign: excitatory, init: 0.0191, doc: 'VA -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VA_MV: {sign: excitatory, init: 0.574, doc: 'VA -> MV chemical, per synapse; 12 cell pairs, mean count 26.5'}
-  VA_DD: {sign: excitatory, init: 0.0191, doc: 'VA -> DD chemical, per synapse; 19 cell pairs, mean count 11.4'}
-  VA_VA: {sign: excitatory, init: 0.0191, doc: 'VA -> VA chemical, per synapse; 6 cell pairs, mean count 2.33'}
-  VA_VB: {sign: excitatory, init: 0.0191, doc: 'VA -> VB chemical, per synapse; 17 cell pairs, mean count 2.35'}
-  VA_VD: {sign: excitatory, init: 0.0191, doc: 'VA -> VD chemical, per synapse; 24 cell pairs, mean count 5.71'}
-  VB_MV: {sign: excitatory, init: 0.574, doc: 'VB -> MV chemical, per synapse; 11 cell pairs, mean count 30.7'}
-  VB_DD: {sign: excitatory, init: 0.0191, doc: 'VB -> DD chemical, per synapse; 16 cell pairs, mean count 18.1'}
-  VB_VA: {sign: excitatory, init: 0.0191, doc: 'VB -> VA chemical, per synapse; 19 cell pairs, mean count 3.32'}
-  VB_VD: {sign: excitatory, init: 0.0191, doc: 'VB -> VD chemical, per synapse; 21 cell pairs, mean count 6.71'}
-  VA_AS: {sign: excitatory, init: 0.0191, doc: 'VA -> AS chemical, per synapse; 21 cell pairs, mean count 4.76'}
-  DD_DA: {sign: inhibitory, init: -0.0191, doc: 'DD -> DA chemical, per synapse; 3 cell pairs, mean count 2'}
-  DD_MD: {sign: inhibitory, init: -0.574, doc: 'DD -> MD chemical, per synapse; 6 cell pairs, mean count 40.5'}
-  DD_VD: {sign: inhibitory, init: -0.0191, doc: 'DD -> VD chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VA_DA: {sign: excitatory, init: 0.0191, doc: 'VA -> DA chemical, per synapse; 3 cell pairs, mean count 9'}
-  VB_VB: {sign: excitatory, init: 0.0191, doc: 'VB -> VB chemical, per synapse; 3 cell pairs, mean count 1'}
-  VA_DB: {sign: excitatory, init: 0.0191, doc: 'VA -> DB chemical, per synapse; 1 cell pairs, mean count 10'}
-  VD_MV: {sign: inhibitory, init: -0.574, doc: 'VD -> MV chemical, per synapse; 13 cell pairs, mean count 27.8'}
-  VD_VA: {sign: inhibitory, init: -0.0191, doc: 'VD -> VA chemical, per synapse; 16 cell pairs, mean count 4.38'}
-  VD_VB: {sign: inhibitory, init: -0.0191, doc: 'VD -> VB chemical, per synapse; 15 cell pairs, mean count 1.87'}
-  DA_VA: {sign: excitatory, init: 0.0191, doc: 'DA -> VA chemical, per synapse; 2 cell pairs, mean count 1'}
-  DD_DB: {sign: inhibitory, init: -0.0191, doc: 'DD -> DB chemical, per synapse; 1 cell pairs, mean count 1'}
-  VD_DD: {sign: inhibitory, init: -0.0191, doc: 'VD -> DD chemical, per synapse; 10 cell pairs, mean count 2.9'}
-  VD_AVA: {sign: inhibitory, init: -0.0191, doc: 'VD -> AVA chemical, per synapse; 4 cell pairs, mean count 1.5'}
-  VD_VD: {sign: inhibitory, init: -0.0191, doc: 'VD -> VD chemical, per synapse; 2 cell pairs, mean count 1.5'}
-  VD_MD: {sign: inhibitory, init: -0.574, doc: 'VD -> MD chemical, per synapse; 1 cell pairs, mean count 3'}
-  AS_DA: {sign: excitatory, init: 0.0191, doc: 'AS -> DA chemical, per synapse; 5 cell pairs, mean count 2.6'}
-  AS_AS: {sign: excitatory, init: 0.0191, doc: 'AS -> AS chemical, per synapse; 2 cell pairs, mean count 3'}
-  VD_AS: {sign: inhibitory, init: -0.0191, doc: 'VD -> AS chemical, per synapse; 1 cell pairs, mean count 1'}
-  DD_MV: {sign: inhibitory, init: -0.574, doc: 'DD -> MV chemical, per synapse; 1 cell pairs, mean count 1'}
-  AVB_AVB_gap: {sign: positive, init: 0.0013, doc: 'AVB -> AVB electrical, per synapse; 1 cell pairs, mean count
-      18'}
-  AVA_AVB_gap: {sign: positive, init: 0.0013, doc: 'AVA -> AVB electrical, per synapse; 1 cell pairs, mean count
-      3'}
-  AVB_DB_gap: {sign: positive, init: 0.0013, doc: 'AVB -> DB electrical, per synapse; 12 cell pairs, mean count
-      5.75'}
-  AVB_VB_gap: {sign: positive, init: 0.0013, doc: 'AVB -> VB electrical, per synapse; 19 cell pairs, mean count
-      4.58'}
-  AS_AVB_gap: {sign: positive, init: 0.0013, doc: 'AS -> AVB electrical, per synapse; 3 cell pairs, mean count 1.33'}
-  AVA_AVA_gap: {sign: positive, init: 0.0013, doc: 'AVA -> AVA electrical, per synapse; 1 cell pairs, mean count
-      18'}
-  AVA_DA_gap: {sign: positive, init: 0.0013, doc: 'AVA -> DA electrical, per synapse; 17 cell pairs, mean count
-      4.76'}
-  AVA_VA_gap: {sign: positive, init: 0.0013, doc: 'AVA -> VA electrical, per synapse; 20 cell pairs, mean count
-      5.65'}
-  AVA_VB_gap: {sign: positive, init: 0.0013, doc: 'AVA -> VB electrical, per synapse; 1 cell pairs, mean count 2'}
-  AS_AVA_gap: {sign: positive, init: 0.0013, doc: 'AS -> AVA electrical, per synapse; 5 cell pairs, mean count 2.6'}
-  AVA_VD_gap: {sign: positive, init: 0.0013, doc: 'AVA -> VD electrical, per synapse; 1 cell pairs, mean count 1'}
-  AS_DA_gap: {sign: positive, init: 0.0013, doc: 'AS -> DA electrical, per synapse; 6 cell pairs, mean count 2.33'}
-  DA_VA_gap: {sign: positive, init: 0.0013, doc: 'DA -> VA electrical, per synapse; 9 cell pairs, mean count 3'}
-  DA_DA_gap: {sign: positive, init: 0.0013, doc: 'DA -> DA electrical, per synapse; 6 cell pairs, mean count 3.33'}
-  DA_DD_gap: {sign: positive, init: 0.0013, doc: 'DA -> DD electrical, per synapse; 1 cell pairs, mean count 2'}
-  AS_DB_gap: {sign: positive, init: 0.0013, doc: 'AS -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_VA_gap: {sign: positive, init: 0.0013, doc: 'DB -> VA electrical, per synapse; 1 cell pairs, mean count 1'}
-  DB_DB_gap: {sign: positive, init: 0.0013, doc: 'DB -> DB electrical, per synapse; 6 cell pairs, mean count 5.83'}
-  AS_VB_gap: {sign: positive, init: 0.0013, doc: 'AS -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  VA_VA_gap: {sign: positive, init: 0.0013, doc: 'VA -> VA electrical, per synapse; 3 cell pairs, mean count 1'}
-  VA_VD_gap: {sign: positive, init: 0.0013, doc: 'VA -> VD electrical, per synapse; 4 cell pairs, mean count 4'}
-  VB_VB_gap: {sign: positive, init: 0.0013, doc: 'VB -> VB electrical, per synapse; 11 cell pairs, mean count 3.73'}
-  DB_VB_gap: {sign: positive, init: 0.0013, doc: 'DB -> VB electrical, per synapse; 5 cell pairs, mean count 1.8'}
-  VA_VB_gap: {sign: positive, init: 0.0013, doc: 'VA -> VB electrical, per synapse; 4 cell pairs, mean count 3.5'}
-  DD_VD_gap: {sign: positive, init: 0.0013, doc: 'DD -> VD electrical, per synapse; 18 cell pairs, mean count 2.39'}
-  DD_DD_gap: {sign: positive, init: 0.0013, doc: 'DD -> DD electrical, per synapse; 5 cell pairs, mean count 3.4'}
-  DB_DD_gap: {sign: positive, init: 0.0013, doc: 'DB -> DD electrical, per synapse; 2 cell pairs, mean count 1'}
-  DD_VA_gap: {sign: positive, init: 0.0013, doc: 'DD -> VA electrical, per synapse; 1 cell pairs, mean count 7'}
-  AS_VA_gap: {sign: positive, init: 0.0013, doc: 'AS -> VA electrical, per synapse; 5 cell pairs, mean count 4'}
-  DA_VB_gap: {sign: positive, init: 0.0013, doc: 'DA -> VB electrical, per synapse; 1 cell pairs, mean count 1'}
-  VB_VD_gap: {sign: positive, init: 0.0013, doc: 'VB -> VD electrical, per synapse; 3 cell pairs, mean count 1'}
-  VD_VD_gap: {sign: positive, init: 0.0013, doc: 'VD -> VD electrical, per synapse; 12 cell pairs, mean count 6.58'}
-  DA_VD_gap: {sign: positive, init: 0.0013, doc: 'DA -> VD electrical, per synapse; 1 cell pairs, mean count 2'}
-  DA_DB_gap: {sign: positive, init: 0.0013, doc: 'DA -> DB electrical, per synapse; 1 cell pairs, mean count 1'}
+  AVB_AVB: {sign: excitatory, init: 1.0, doc: 'AVB -> AVB chemical gain; 2 cell pairs, mean count 4'}
+  AVB_AVA: {sign: excitatory, init: 1.0, doc: 'AVB -> AVA chemical gain; 4 cell pairs, mean count 11.8'}
+  AVB_VA: {sign: excitatory, init: 1.0, doc: 'AVB -> VA chemical gain; 5 cell pairs, mean count 1.6'}
+  AVB_VB: {sign: excitatory, init: 1.0, doc: 'AVB -> VB chemical gain; 1 cell pairs, mean count 3'}
+  AVB_DA: {sign: excitatory, init: 1.0, doc: 'AVB -> DA chemical gain; 4 cell pairs, mean count 1.5'}
+  AVB_AS: {sign: excitatory, init: 1.0, doc: 'AVB -> AS chemical gain; 8 cell pairs, mean count 1.75'}
+  AVB_VD: {sign: excitatory, init: 1.0, doc: 'AVB -> VD chemical gain; 1 cell pairs, mean count 2'}
+  AVB_MV: {sign: excitatory, init: 1.0, doc: 'AVB -> MV chemical gain; 2 cell pairs, mean count 1'}
+  AVA_AVB: {sign: excitatory, init: 1.0, doc: 'AVA -> AVB chemical gain; 3 cell pairs, mean count 3'}
+  AVA_AVA: {sign: excitatory, init: 1.0, doc: 'AVA -> AVA chemical gain; 2 cell pairs, mean count 9.5'}
+  AVA_DA: {sign: excitatory, init: 1.0, doc: 'AVA -> DA chemical gain; 18 cell pairs, mean count 7.61'}
+  AVA_DB: {sign: excitatory, init: 1.0, doc: 'AVA -> DB chemical gain; 5 cell pairs, mean count 2'}
+  AVA_AS: {sign: excitatory, init: 1.0, doc: 'AVA -> AS chemical gain; 16 cell pairs, mean count 5.06'}
+  AVA_VA: {sign: excitatory, init: 1.0, doc: 'AVA -> VA chemical gain; 22 cell pairs, mean count 6.59'}
+  DA_DB: {sign: excitatory, init: 1.0, doc: 'DA -> DB chemical gain; 9 cell pairs, mean count 1.33'}
+  DA_DD: {sign: excitatory, init: 1.0, doc: 'DA -> DD chemical gain; 10 cell pairs, mean count 6'}
+  DA_VD: {sign: excitatory, init: 1.0, doc: 'DA -> VD chemical gain; 28 cell pairs, mean count 10.3'}
+  DA_DA: {sign: excitatory, init: 1.0, doc: 'DA -> DA chemical gain; 7 cell pairs, mean count 1.14'}
+  DA_MD: {sign: excitatory, init: 1.0, doc: 'DA -> MD chemical gain; 9 cell pairs, mean count 38.4'}
+  DB_AS: {sign: excitatory, init: 1.0, doc: 'DB -> AS chemical gain; 13 cell pairs, mean count 4.15'}
+  DB_VD: {sign: excitatory, init: 1.0, doc: 'DB -> VD chemical gain; 22 cell pairs, mean count 10.7'}
+  DB_DA: {sign: excitatory, init: 1.0, doc: 'DB -> DA chemical gain; 14 cell pairs, mean count 4.71'}
+  DB_DD: {sign: excitatory, init: 1.0, doc: 'DB -> DD chemical gain; 11 cell pairs, mean count 9.45'}
+  DB_MD: {sign: excitatory, init: 1.0, doc: 'DB -> MD chemical gain; 7 cell pairs, mean count 24.3'}
+  AS_DB: {sign: excitatory, init: 1.0, doc: 'AS -> DB chemical gain; 5 cell pairs, mean count 1.6'}
+  AS_DD: {sign: excitatory, init: 1.0, doc: 'AS -> DD chemical gain; 8 cell pairs, mean count 2.5'}
+  AS_VD: {sign: excitatory, init: 1.0, doc: 'AS -> VD chemical gain; 13 cell pairs, mean count 16.9'}
+  AS_MD: {sign: excitatory, init: 1.0, doc: 'AS -> MD chemical gain; 11 cell pairs, mean count 15.8'}
+  DA_AS: {sign: excitatory, init: 1.0, doc: 'DA -> AS chemical gain; 4 cell pairs, mean count 4.25'}
+  VA_AVA: {sign: excitatory, init: 1.0, doc: 'VA -> AVA chemical gain; 4 cell pairs, mean count 1.5'}
+  VA_MV: {sign: excitatory, init: 1.0, doc: 'VA -> MV chemical gain; 12 cell pairs, mean count 26.5'}
+  VA_DD: {sign: excitatory, init: 1.0, doc: 'VA -> DD chemical gain; 19 cell pairs, mean count 11.4'}
+  VA_VA: {sign: excitatory, init: 1.0, doc: 'VA -> VA chemical gain; 6 cell pairs, mean count 2.33'}
+  VA_VB: {sign: excitatory, init: 1.0, doc: 'VA -> VB chemical gain; 17 cell pairs, mean count 2.35'}
+  VA_VD: {sign: excitatory, init: 1.0, doc: 'VA -> VD chemical gain; 24 cell pairs, mean count 5.71'}
+  VB_MV: {sign: excitatory, init: 1.0, doc: 'VB -> MV chemical gain; 11 cell pairs, mean count 30.7'}
+  VB_DD: {sign: excitatory, init: 1.0, doc: 'VB -> DD chemical gain; 16 cell pairs, mean count 18.1'}
+  VB_VA: {sign: excitatory, init: 1.0, doc: 'VB -> VA chemical gain; 19 cell pairs, mean count 3.32'}
+  VB_VD: {sign: excitatory, init: 1.0, doc: 'VB -> VD chemical gain; 21 cell pairs, mean count 6.71'}
+  VA_AS: {sign: excitatory, init: 1.0, doc: 'VA -> AS chemical gain; 21 cell pairs, mean count 4.76'}
+  DD_DA: {sign: inhibitory, init: -1.0, doc: 'DD -> DA chemical gain; 3 cell pairs, mean count 2'}
+  DD_MD: {sign: inhibitory, init: -1.0, doc: 'DD -> MD chemical gain; 6 cell pairs, mean count 40.5'}
+  DD_VD: {sign: inhibitory, init: -1.0, doc: 'DD -> VD chemical gain; 4 cell pairs, mean count 1.5'}
+  VA_DA: {sign: excitatory, init: 1.0, doc: 'VA -> DA chemical gain; 3 cell pairs, mean count 9'}
+  VB_VB: {sign: excitatory, init: 1.0, doc: 'VB -> VB chemical gain; 3 cell pairs, mean count 1'}
+  VA_DB: {sign: excitatory, init: 1.0, doc: 'VA -> DB chemical gain; 1 cell pairs, mean count 10'}
+  VD_MV: {sign: inhibitory, init: -1.0, doc: 'VD -> MV chemical gain; 13 cell pairs, mean count 27.8'}
+  VD_VA: {sign: inhibitory, init: -1.0, doc: 'VD -> VA chemical gain; 16 cell pairs, mean count 4.38'}
+  VD_VB: {sign: inhibitory, init: -1.0, doc: 'VD -> VB chemical gain; 15 cell pairs, mean count 1.87'}
+  DA_VA: {sign: excitatory, init: 1.0, doc: 'DA -> VA chemical gain; 2 cell pairs, mean count 1'}
+  DD_DB: {sign: inhibitory, init: -1.0, doc: 'DD -> DB chemical gain; 1 cell pairs, mean count 1'}
+  VD_DD: {sign: inhibitory, init: -1.0, doc: 'VD -> DD chemical gain; 10 cell pairs, mean count 2.9'}
+  VD_AVA: {sign: inhibitory, init: -1.0, doc: 'VD -> AVA chemical gain; 4 cell pairs, mean count 1.5'}
+  VD_VD: {sign: inhibitory, init: -1.0, doc: 'VD -> VD chemical gain; 2 cell pairs, mean count 1.5'}
+  VD_MD: {sign: inhibitory, init: -1.0, doc: 'VD -> MD chemical gain; 1 cell pairs, mean count 3'}
+  AS_DA: {sign: excitatory, init: 1.0, doc: 'AS -> DA chemical gain; 5 cell pairs, mean count 2.6'}
+  AS_AS: {sign: excitatory, init: 1.0, doc: 'AS -> AS chemical gain; 2 cell pairs, mean count 3'}
+  VD_AS: {sign: inhibitory, init: -1.0, doc: 'VD -> AS chemical gain; 1 cell pairs, mean count 1'}
+  DD_MV: {sign: inhibitory, init: -1.0, doc: 'DD -> MV chemical gain; 1 cell pairs, mean count 1'}
+  AVB_AVB_gap: {sign: positive, init: 1.0, doc: 'AVB -> AVB electrical gain; 1 cell pairs, mean count 18'}
+  AVA_AVB_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVB electrical gain; 1 cell pairs, mean count 3'}
+  AVB_DB_gap: {sign: positive, init: 1.0, doc: 'AVB -> DB electrical gain; 12 cell pairs, mean count 5.75'}
+  AVB_VB_gap: {sign: positive, init: 1.0, doc: 'AVB -> VB electrical gain; 19 cell pairs, mean count 4.58'}
+  AS_AVB_gap: {sign: positive, init: 1.0, doc: 'AS -> AVB electrical gain; 3 cell pairs, mean count 1.33'}
+  AVA_AVA_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVA electrical gain; 1 cell pairs, mean count 18'}
+  AVA_DA_gap: {sign: positive, init: 1.0, doc: 'AVA -> DA electrical gain; 17 cell pairs, mean count 4.76'}
+  AVA_VA_gap: {sign: positive, init: 1.0, doc: 'AVA -> VA electrical gain; 20 cell pairs, mean count 5.65'}
+  AVA_VB_gap: {sign: positive, init: 1.0, doc: 'AVA -> VB electrical gain; 1 cell pairs, mean count 2'}
+  AS_AVA_gap: {sign: positive, init: 1.0, doc: 'AS -> AVA electrical gain; 5 cell pairs, mean count 2.6'}
+  AVA_VD_gap: {sign: positive, init: 1.0, doc: 'AVA -> VD electrical gain; 1 cell pairs, mean count 1'}
+  AS_DA_gap: {sign: positive, init: 1.0, doc: 'AS -> DA electrical gain; 6 cell pairs, mean count 2.33'}
+  DA_VA_gap: {sign: positive, init: 1.0, doc: 'DA -> VA electrical gain; 9 cell pairs, mean count 3'}
+  DA_DA_gap: {sign: positive, init: 1.0, doc: 'DA -> DA electrical gain; 6 cell pairs, mean count 3.33'}
+  DA_DD_gap: {sign: positive, init: 1.0, doc: 'DA -> DD electrical gain; 1 cell pairs, mean count 2'}
+  AS_DB_gap: {sign: positive, init: 1.0, doc: 'AS -> DB electrical gain; 1 cell pairs, mean count 1'}
+  DB_VA_gap: {sign: positive, init: 1.0, doc: 'DB -> VA electrical gain; 1 cell pairs, mean count 1'}
+  DB_DB_gap: {sign: positive, init: 1.0, doc: 'DB -> DB electrical gain; 6 cell pairs, mean count 5.83'}
+  AS_VB_gap: {sign: positive, init: 1.0, doc: 'AS -> VB electrical gain; 1 cell pairs, mean count 1'}
+  VA_VA_gap: {sign: positive, init: 1.0, doc: 'VA -> VA electrical gain; 3 cell pairs, mean count 1'}
+  VA_VD_gap: {sign: positive, init: 1.0, doc: 'VA -> VD electrical gain; 4 cell pairs, mean count 4'}
+  VB_VB_gap: {sign: positive, init: 1.0, doc: 'VB -> VB electrical gain; 11 cell pairs, mean count 3.73'}
+  DB_VB_gap: {sign: positive, init: 1.0, doc: 'DB -> VB electrical gain; 5 cell pairs, mean count 1.8'}
+  VA_VB_gap: {sign: positive, init: 1.0, doc: 'VA -> VB electrical gain; 4 cell pairs, mean count 3.5'}
+  DD_VD_gap: {sign: positive, init: 1.0, doc: 'DD -> VD electrical gain; 18 cell pairs, mean count 2.39'}
+  DD_DD_gap: {sign: positive, init: 1.0, doc: 'DD -> DD electrical gain; 5 cell pairs, mean count 3.4'}
+  DB_DD_gap: {sign: positive, init: 1.0, doc: 'DB -> DD electrical gain; 2 cell pairs, mean count 1'}
+  DD_VA_gap: {sign: positive, init: 1.0, doc: 'DD -> VA electrical gain; 1 cell pairs, mean count 7'}
+  AS_VA_gap: {sign: positive, init: 1.0, doc: 'AS -> VA electrical gain; 5 cell pairs, mean count 4'}
+  DA_VB_gap: {sign: positive, init: 1.0, doc: 'DA -> VB electrical gain; 1 cell pairs, mean count 1'}
+  VB_VD_gap: {sign: positive, init: 1.0, doc: 'VB -> VD electrical gain; 3 cell pairs, mean count 1'}
+  VD_VD_gap: {sign: positive, init: 1.0, doc: 'VD -> VD electrical gain; 12 cell pairs, mean count 6.58'}
+  DA_VD_gap: {sign: positive, init: 1.0, doc: 'DA -> VD electrical gain; 1 cell pairs, mean count 2'}
+  DA_DB_gap: {sign: positive, init: 1.0, doc: 'DA -> DB electrical gain; 1 cell pairs, mean count 1'}
   prop_DB: {sign: excitatory, init: 1.0, doc: the previous joint's dorsal stretch onto DB}
   osc_DB: {sign: excitatory, init: 1.0, doc: the head oscillator onto DB}
   prop_VB: {sign: excitatory, init: 1.0, doc: the previous joint's ventral stretch onto VB}
@@ -243,6 +227,7 @@ synapses:
     - [AVBR, AVBL, 2]
     normalize: true
   group: AVB_AVB
+  scale: 0.01913
 - from: AVB
   to: AVA
   map:
@@ -253,6 +238,7 @@ synapses:
     - [AVBR, AVAR, 14]
     normalize: true
   group: AVB_AVA
+  scale: 0.01913
 - from: AVB
   to: VA
   map:
@@ -264,6 +250,7 @@ synapses:
     - [AVBR, VA7, 1]
     normalize: true
   group: AVB_VA
+  scale: 0.01913
 - from: AVB
   to: VB
   map:
@@ -271,6 +258,7 @@ synapses:
     - [AVBL, VB2, 3]
     normalize: true
   group: AVB_VB
+  scale: 0.01913
 - from: AVB
   to: DA
   map:
@@ -281,6 +269,7 @@ synapses:
     - [AVBR, DA7, 1]
     normalize: true
   group: AVB_DA
+  scale: 0.01913
 - from: AVB
   to: AS
   map:
@@ -295,6 +284,7 @@ synapses:
     - [AVBR, AS5, 2]
     normalize: true
   group: AVB_AS
+  scale: 0.01913
 - from: AVB
   to: VD
   map:
@@ -302,6 +292,7 @@ synapses:
     - [AVBR, VD3, 2]
     normalize: true
   group: AVB_VD
+  scale: 0.01913
 - from: AVB
   to: MV
   map:
@@ -310,6 +301,7 @@ synapses:
     - [AVBR, MVR16, 1]
     normalize: true
   group: AVB_MV
+  scale: 0.574
 - from: AVA
   to: AVB
   map:
@@ -319,6 +311,7 @@ synapses:
     - [AVAR, AVBR, 4]
     normalize: true
   group: AVA_AVB
+  scale: 0.01913
 - from: AVA
   to: AVA
   map:
@@ -327,6 +320,7 @@ synapses:
     - [AVAR, AVAL, 7]
     normalize: true
   group: AVA_AVA
+  scale: 0.01913
 - from: AVA
   to: DA
   map:
@@ -351,6 +345,7 @@ synapses:
     - [AVAR, DA7, 6]
     normalize: true
   group: AVA_DA
+  scale: 0.01913
 - from: AVA
   to: DB
   map:
@@ -362,6 +357,7 @@ synapses:
     - [AVAR, DB5, 2]
     normalize: true
   group: AVA_DB
+  scale: 0.01913
 - from: AVA
   to: AS
   map:
@@ -384,6 +380,7 @@ synapses:
     - [AVAR, AS9, 10]
     normalize: true
   group: AVA_AS
+  scale: 0.01913
 - from: AVA
   to: VA
   map:
@@ -412,6 +409,7 @@ synapses:
     - [AVAR, VA7, 7]
     normalize: true
   group: AVA_VA
+  scale: 0.01913
 - from: DA
   to: DB
   map:
@@ -427,6 +425,7 @@ synapses:
     - [DA7, DB6, 1]
     normalize: true
   group: DA_DB
+  scale: 0.01913
 - from: DA
   to: DD
   map:
@@ -443,6 +442,7 @@ synapses:
     - [DA7, DD4, 3]
     normalize: true
   group: DA_DD
+  scale: 0.01913
 - from: DA
   to: VD
   map:
@@ -477,6 +477,7 @@ synapses:
     - [DA7, VD8, 12]
     normalize: true
   group: DA_VD
+  scale: 0.01913
 - from: DA
   to: DA
   map:
@@ -490,6 +491,7 @@ synapses:
     - [DA7, DA6, 1]
     normalize: true
   group: DA_DA
+  scale: 0.01913
 - from: DA
   to: MD
   map:
@@ -505,6 +507,7 @@ synapses:
     - [DA7, MD, 38]
     normalize: true
   group: DA_MD
+  scale: 0.574
 - from: DB
   to: AS
   map:
@@ -524,6 +527,7 @@ synapses:
     - [DB6, AS9, 1]
     normalize: true
   group: DB_AS
+  scale: 0.01913
 - from: DB
   to: VD
   map:
@@ -552,6 +556,7 @@ synapses:
     - [DB6, VD8, 12]
     normalize: true
   group: DB_VD
+  scale: 0.01913
 - from: DB
   to: DA
   map:
@@ -572,6 +577,7 @@ synapses:
     - [DB6, DA9, 1]
     normalize: true
   group: DB_DA
+  scale: 0.01913
 - from: DB
   to: DD
   map:
@@ -589,6 +595,7 @@ synapses:
     - [DB1, DD1, 31]
     normalize: true
   group: DB_DD
+  scale: 0.01913
 - from: DB
   to: MD
   map:
@@ -602,6 +609,7 @@ synapses:
     - [DB6, MD, 24]
     normalize: true
   group: DB_MD
+  scale: 0.574
 - from: AS
   to: DB
   map:
@@ -613,6 +621,7 @@ synapses:
     - [AS6, DB4, 1]
     normalize: true
   group: AS_DB
+  scale: 0.01913
 - from: AS
   to: DD
   map:
@@ -627,6 +636,7 @@ synapses:
     - [AS6, DD3, 4]
     normalize: true
   group: AS_DD
+  scale: 0.01913
 - from: AS
   to: VD
   map:
@@ -646,6 +656,7 @@ synapses:
     - [AS9, VD9, 20]
     normalize: true
   group: AS_VD
+  scale: 0.01913
 - from: AS
   to: MD
   map:
@@ -663,6 +674,7 @@ synapses:
     - [AS9, MD, 10]
     normalize: true
   group: AS_MD
+  scale: 0.574
 - from: DA
   to: AS
   map:
@@ -673,6 +685,7 @@ synapses:
     - [DA3, AS4, 2]
     normalize: true
   group: DA_AS
+  scale: 0.01913
 - from: VA
   to: AVA
   map:
@@ -683,6 +696,7 @@ synapses:
     - [VA4, AVAR, 1]
     normalize: true
   group: VA_AVA
+  scale: 0.01913
 - from: VA
   to: MV
   map:
@@ -701,6 +715,7 @@ synapses:
     - [VA7, MV, 31]
     normalize: true
   group: VA_MV
+  scale: 0.574
 - from: VA
   to: DD
   map:
@@ -726,6 +741,7 @@ synapses:
     - [VA7, DD4, 17]
     normalize: true
   group: VA_DD
+  scale: 0.01913
 - from: VA
   to: VA
   map:
@@ -738,6 +754,7 @@ synapses:
     - [VA3, VA4, 2]
     normalize: true
   group: VA_VA
+  scale: 0.01913
 - from: VA
   to: VB
   map:
@@ -761,6 +778,7 @@ synapses:
     - [VA7, VB6, 1]
     normalize: true
   group: VA_VB
+  scale: 0.01913
 - from: VA
   to: VD
   map:
@@ -791,6 +809,7 @@ synapses:
     - [VA7, VD7, 13]
     normalize: true
   group: VA_VD
+  scale: 0.01913
 - from: VB
   to: MV
   map:
@@ -808,6 +827,7 @@ synapses:
     - [VB10, MV, 37]
     normalize: true
   group: VB_MV
+  scale: 0.574
 - from: VB
   to: DD
   map:
@@ -830,6 +850,7 @@ synapses:
     - [VB10, DD6, 19]
     normalize: true
   group: VB_DD
+  scale: 0.01913
 - from: VB
   to: VA
   map:
@@ -855,6 +876,7 @@ synapses:
     - [VB10, VA11, 3]
     normalize: true
   group: VB_VA
+  scale: 0.01913
 - from: VB
   to: VD
   map:
@@ -882,6 +904,7 @@ synapses:
     - [VB10, VD12, 6]
     normalize: true
   group: VB_VD
+  scale: 0.01913
 - from: VA
   to: AS
   map:
@@ -909,6 +932,7 @@ synapses:
     - [VA7, AS2, 10]
     normalize: true
   group: VA_AS
+  scale: 0.01913
 - from: DD
   to: DA
   map:
@@ -918,6 +942,7 @@ synapses:
     - [DD3, DA5, 1]
     normalize: true
   group: DD_DA
+  scale: 0.01913
 - from: DD
   to: MD
   map:
@@ -930,6 +955,7 @@ synapses:
     - [DD4, MD, 43]
     normalize: true
   group: DD_MD
+  scale: 0.574
 - from: DD
   to: VD
   map:
@@ -940,6 +966,7 @@ synapses:
     - [DD2, VD4, 1]
     normalize: true
   group: DD_VD
+  scale: 0.01913
 - from: VA
   to: DA
   map:
@@ -949,6 +976,7 @@ synapses:
     - [VA12, DA9, 17]
     normalize: true
   group: VA_DA
+  scale: 0.01913
 - from: VB
   to: VB
   map:
@@ -958,6 +986,7 @@ synapses:
     - [VB4, VB5, 1]
     normalize: true
   group: VB_VB
+  scale: 0.01913
 - from: VA
   to: DB
   map:
@@ -965,6 +994,7 @@ synapses:
     - [VA12, DB7, 10]
     normalize: true
   group: VA_DB
+  scale: 0.01913
 - from: VD
   to: MV
   map:
@@ -984,6 +1014,7 @@ synapses:
     - [VD8, MV, 24]
     normalize: true
   group: VD_MV
+  scale: 0.574
 - from: VD
   to: VA
   map:
@@ -1006,6 +1037,7 @@ synapses:
     - [VD8, VA8, 2]
     normalize: true
   group: VD_VA
+  scale: 0.01913
 - from: VD
   to: VB
   map:
@@ -1027,6 +1059,7 @@ synapses:
     - [VD8, VB7, 2]
     normalize: true
   group: VD_VB
+  scale: 0.01913
 - from: DA
   to: VA
   map:
@@ -1035,6 +1068,7 @@ synapses:
     - [DA9, VA11, 1]
     normalize: true
   group: DA_VA
+  scale: 0.01913
 - from: DD
   to: DB
   map:
@@ -1042,6 +1076,7 @@ synapses:
     - [DD6, DB7, 1]
     normalize: true
   group: DD_DB
+  scale: 0.01913
 - from: VD
   to: DD
   map:
@@ -1058,6 +1093,7 @@ synapses:
     - [VD8, DD4, 5]
     normalize: true
   group: VD_DD
+  scale: 0.01913
 - from: VD
   to: AVA
   map:
@@ -1068,6 +1104,7 @@ synapses:
     - [VD5, AVAR, 1]
     normalize: true
   group: VD_AVA
+  scale: 0.01913
 - from: VD
   to: VD
   map:
@@ -1076,6 +1113,7 @@ synapses:
     - [VD13, VD13, 2]
     normalize: true
   group: VD_VD
+  scale: 0.01913
 - from: VD
   to: MD
   map:
@@ -1083,6 +1121,7 @@ synapses:
     - [VD13, MD, 3]
     normalize: true
   group: VD_MD
+  scale: 0.574
 - from: AS
   to: DA
   map:
@@ -1094,6 +1133,7 @@ synapses:
     - [AS6, DA5, 1]
     normalize: true
   group: AS_DA
+  scale: 0.01913
 - from: AS
   to: AS
   map:
@@ -1102,6 +1142,7 @@ synapses:
     - [AS5, AS5, 3]
     normalize: true
   group: AS_AS
+  scale: 0.01913
 - from: VD
   to: AS
   map:
@@ -1109,6 +1150,7 @@ synapses:
     - [VD2, AS1, 1]
     normalize: true
   group: VD_AS
+  scale: 0.01913
 - from: DD
   to: MV
   map:
@@ -1116,6 +1158,7 @@ synapses:
     - [DD3, MV, 1]
     normalize: true
   group: DD_MV
+  scale: 0.574
 - from: AVB
   to: AVB
   kind: electrical
@@ -1123,6 +1166,7 @@ synapses:
     contacts:
     - [AVBL, AVBR, 18]
   group: AVB_AVB_gap
+  scale: 0.001308
 - from: AVA
   to: AVB
   kind: electrical
@@ -1130,6 +1174,7 @@ synapses:
     contacts:
     - [AVAR, AVBL, 3]
   group: AVA_AVB_gap
+  scale: 0.001308
 - from: AVB
   to: DB
   kind: electrical
@@ -1148,6 +1193,7 @@ synapses:
     - [AVBR, DB5, 4]
     - [AVBR, DB6, 4]
   group: AVB_DB_gap
+  scale: 0.001308
 - from: AVB
   to: VB
   kind: electrical
@@ -1173,6 +1219,7 @@ synapses:
     - [AVBR, VB8, 4]
     - [AVBR, VB9, 4]
   group: AVB_VB_gap
+  scale: 0.001308
 - from: AS
   to: AVB
   kind: electrical
@@ -1182,6 +1229,7 @@ synapses:
     - [AS5, AVBR, 2]
     - [AS6, AVBR, 1]
   group: AS_AVB_gap
+  scale: 0.001308
 - from: AVA
   to: AVA
   kind: electrical
@@ -1189,6 +1237,7 @@ synapses:
     contacts:
     - [AVAL, AVAR, 18]
   group: AVA_AVA_gap
+  scale: 0.001308
 - from: AVA
   to: DA
   kind: electrical
@@ -1212,6 +1261,7 @@ synapses:
     - [AVAR, DA4, 2]
     - [AVAR, DA6, 4]
   group: AVA_DA_gap
+  scale: 0.001308
 - from: AVA
   to: VA
   kind: electrical
@@ -1238,6 +1288,7 @@ synapses:
     - [AVAR, VA4, 3]
     - [AVAR, VA7, 5]
   group: AVA_VA_gap
+  scale: 0.001308
 - from: AVA
   to: VB
   kind: electrical
@@ -1245,6 +1296,7 @@ synapses:
     contacts:
     - [AVAL, VB11, 2]
   group: AVA_VB_gap
+  scale: 0.001308
 - from: AS
   to: AVA
   kind: electrical
@@ -1256,6 +1308,7 @@ synapses:
     - [AS5, AVAR, 3]
     - [AS6, AVAR, 2]
   group: AS_AVA_gap
+  scale: 0.001308
 - from: AVA
   to: VD
   kind: electrical
@@ -1263,6 +1316,7 @@ synapses:
     contacts:
     - [AVAR, VD11, 1]
   group: AVA_VD_gap
+  scale: 0.001308
 - from: AS
   to: DA
   kind: electrical
@@ -1275,6 +1329,7 @@ synapses:
     - [AS10, DA7, 1]
     - [AS4, DA3, 4]
   group: AS_DA_gap
+  scale: 0.001308
 - from: DA
   to: VA
   kind: electrical
@@ -1290,6 +1345,7 @@ synapses:
     - [DA9, VA11, 3]
     - [DA4, VA3, 1]
   group: DA_VA_gap
+  scale: 0.001308
 - from: DA
   to: DA
   kind: electrical
@@ -1302,6 +1358,7 @@ synapses:
     - [DA3, DA5, 1]
     - [DA3, DA4, 1]
   group: DA_DA_gap
+  scale: 0.001308
 - from: DA
   to: DD
   kind: electrical
@@ -1309,6 +1366,7 @@ synapses:
     contacts:
     - [DA8, DD6, 2]
   group: DA_DD_gap
+  scale: 0.001308
 - from: AS
   to: DB
   kind: electrical
@@ -1316,6 +1374,7 @@ synapses:
     contacts:
     - [AS10, DB7, 1]
   group: AS_DB_gap
+  scale: 0.001308
 - from: DB
   to: VA
   kind: electrical
@@ -1323,6 +1382,7 @@ synapses:
     contacts:
     - [DB7, VA10, 1]
   group: DB_VA_gap
+  scale: 0.001308
 - from: DB
   to: DB
   kind: electrical
@@ -1335,6 +1395,7 @@ synapses:
     - [DB4, DB5, 5]
     - [DB5, DB6, 5]
   group: DB_DB_gap
+  scale: 0.001308
 - from: AS
   to: VB
   kind: electrical
@@ -1342,6 +1403,7 @@ synapses:
     contacts:
     - [AS11, VB11, 1]
   group: AS_VB_gap
+  scale: 0.001308
 - from: VA
   to: VA
   kind: electrical
@@ -1351,6 +1413,7 @@ synapses:
     - [VA11, VA12, 1]
     - [VA4, VA7, 1]
   group: VA_VA_gap
+  scale: 0.001308
 - from: VA
   to: VD
   kind: electrical
@@ -1361,6 +1424,7 @@ synapses:
     - [VA12, VD13, 6]
     - [VA3, VD3, 1]
   group: VA_VD_gap
+  scale: 0.001308
 - from: VB
   to: VB
   kind: electrical
@@ -1378,6 +1442,7 @@ synapses:
     - [VB8, VB9, 5]
     - [VB10, VB9, 5]
   group: VB_VB_gap
+  scale: 0.001308
 - from: DB
   to: VB
   kind: electrical
@@ -1389,6 +1454,7 @@ synapses:
     - [DB3, VB6, 1]
     - [DB4, VB7, 1]
   group: DB_VB_gap
+  scale: 0.001308
 - from: VA
   to: VB
   kind: electrical
@@ -1399,6 +1465,7 @@ synapses:
     - [VA12, VB11, 7]
     - [VA11, VB10, 3]
   group: VA_VB_gap
+  scale: 0.001308
 - from: DD
   to: VD
   kind: electrical
@@ -1423,6 +1490,7 @@ synapses:
     - [DD3, VD5, 1]
     - [DD4, VD8, 2]
   group: DD_VD_gap
+  scale: 0.001308
 - from: DD
   to: DD
   kind: electrical
@@ -1434,6 +1502,7 @@ synapses:
     - [DD2, DD3, 2]
     - [DD3, DD4, 3]
   group: DD_DD_gap
+  scale: 0.001308
 - from: DB
   to: DD
   kind: electrical
@@ -1442,6 +1511,7 @@ synapses:
     - [DB3, DD3, 1]
     - [DB4, DD3, 1]
   group: DB_DD_gap
+  scale: 0.001308
 - from: DD
   to: VA
   kind: electrical
@@ -1449,6 +1519,7 @@ synapses:
     contacts:
     - [DD6, VA12, 7]
   group: DD_VA_gap
+  scale: 0.001308
 - from: AS
   to: VA
   kind: electrical
@@ -1460,6 +1531,7 @@ synapses:
     - [AS2, VA3, 2]
     - [AS2, VA4, 9]
   group: AS_VA_gap
+  scale: 0.001308
 - from: DA
   to: VB
   kind: electrical
@@ -1467,6 +1539,7 @@ synapses:
     contacts:
     - [DA9, VB11, 1]
   group: DA_VB_gap
+  scale: 0.001308
 - from: VB
   to: VD
   kind: electrical
@@ -1476,6 +1549,7 @@ synapses:
     - [VB10, VD11, 1]
     - [VB10, VD12, 1]
   group: VB_VD_gap
+  scale: 0.001308
 - from: VD
   to: VD
   kind: electrical
@@ -1494,6 +1568,7 @@ synapses:
     - [VD7, VD8, 6]
     - [VD8, VD9, 6]
   group: VD_VD_gap
+  scale: 0.001308
 - from: DA
   to: VD
   kind: electrical
@@ -1501,6 +1576,7 @@ synapses:
     contacts:
     - [DA9, VD13, 2]
   group: DA_VD_gap
+  scale: 0.001308
 - from: DA
   to: DB
   kind: electrical
@@ -1508,6 +1584,7 @@ synapses:
     contacts:
     - [DA6, DB1, 1]
   group: DA_DB_gap
+  scale: 0.001308
 - {from: q, to: q_d, weight: 1, note: 'dorsal stretch = clamp(q, 0, 1)'}
 - {from: q, to: q_v, weight: -1, note: 'ventral stretch = clamp(-q, 0, 1)'}
 - {from: q_d, to: DB, map: previous, group: prop_DB, note: 'NCAP proprioception: a bend travels down the body'}

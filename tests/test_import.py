@@ -336,3 +336,20 @@ def test_graphml_holds_chemical_and_electrical_edges(capsys):
     assert kinds.count("chemical") == compiled.graph.number_of_edges()
     assert kinds.count("electrical") == len(compiled.graph.graph["gap_junctions"])
     assert graph.nodes["AVB[AVBL]"]["cells"] == "AVBL"
+
+
+def test_time_constants_are_fixed_or_learnt_per_class():
+    fixed, _ = _motor(tau=0.2)
+    assert fixed["neurons"]["VB"]["tau"] == 0.2 and not any(name.startswith("tau_") for name in fixed["groups"])
+    learnt, _ = _motor(learn_tau=True)
+    assert learnt["neurons"]["VB"]["tau"] == "tau_VB" and learnt["groups"]["tau_VB"] == {
+        "sign": "positive", "init": 0.1, "doc": "VB's time constant, s"}
+
+
+def test_gains_start_at_one_and_scales_carry_the_units():
+    data, _ = _motor()
+    gains = [g["init"] for name, g in data["groups"].items()]
+    assert set(gains) <= {1.0, -1.0}
+    scales = {(s["from"], s["to"], s.get("kind", "chemical")): s["scale"] for s in data["synapses"] if "scale" in s}
+    assert scales["DB", "MD", "chemical"] == pytest.approx(30 * scales["DB", "VD", "chemical"], rel=1e-3)  # 3 / 0.1
+    assert scales["VB", "VB", "electrical"] < scales["DB", "VD", "chemical"]

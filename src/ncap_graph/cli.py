@@ -256,7 +256,8 @@ def import_main(argv: Sequence[str] | None = None) -> int:
                         help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
                         "(default %(default)s, NCAP's B-neurons)")
     parser.add_argument("--no-oscillators", action="store_true", help="the head oscillators' module off by default")
-    parser.add_argument("--tau", type=float, default=0.1, help="initial time constant of every class, s (default 0.1)")
+    parser.add_argument("--tau", type=float, default=0.1, help="time constant of every neuron class, s (default 0.1)")
+    parser.add_argument("--learn-tau", action="store_true", help="a learnable time constant per class (starting at --tau)")
     parser.add_argument("--strength", type=float, default=0.1,
                         help="a typical synapse's initial weight between neurons, over the mean count (default 0.1: the "
                         "data's interneuronal wiring starts weak and learning sets its gains)")
@@ -283,7 +284,7 @@ def import_main(argv: Sequence[str] | None = None) -> int:
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
-        oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, strength=args.strength,
+        oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, learn_tau=args.learn_tau, strength=args.strength,
         gap_strength=args.gap_strength, nmj_strength=args.nmj_strength,
         name=args.name or output.stem, command=_command("ncap-import", argv, output))
     text = import_circuit(load_connectome(args.source), options)

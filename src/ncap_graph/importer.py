@@ -63,7 +63,8 @@ class ImportOptions:
     drive: Sequence[str] | None = None  # classes at rest 1; None: AVB where selected
     proprioception: Mapping[str, str] = field(default_factory=lambda: {"DB": "dorsal", "VB": "ventral"})
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
-    tau: float = 0.1  # initial time constant of every neuron class, s
+    tau: float = 0.1  # time constant of every neuron class, s
+    learn_tau: bool = False  # a learnable time constant per class (a positive group) instead of a fixed one
     strength: float = 0.1  # a typical chemical contact's initial weight between neurons (over the mean count)
     gap_strength: float = 0.01  # a typical gap junction's initial conductance (over the mean count)
     nmj_strength: float = 3.0  # a typical neuromuscular synapse's initial weight (over the mean count)
@@ -241,7 +242,8 @@ class _Writer:
                 f"their chemical synapses weighted by synapse count x a learnable strength per class pair "
                 f"({o.sharing} sharing) and signed by the presynaptic transmitter "
                 f"({'signs learnt' if o.learn_signs else _table(o.signs)}), gap junctions as conductances "
-                f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau learnable per class), graded; body-wall "
+                f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau {'learnable per class' if o.learn_tau else o.tau}"
+                f" s), graded; body-wall "
                 f"muscles per joint, torque = MD - MV; NCAP proprioception onto "
                 f"{', '.join(f'{k} ({v})' for k, v in o.proprioception.items())}; tonic drive: {', '.join(o.drive) or 'none'}. "
                 f"Left out: {dropped}.")
@@ -266,9 +268,9 @@ class _Writer:
                 body["per"] = "joint"
             body["activation"] = "graded"
             if not muscle:
-                tau = f"tau_{name}"
-                self.groups[tau] = {"sign": "positive", "init": o.tau, "doc": f"{name}'s time constant, s"}
-                body["tau"] = tau
+                body["tau"] = f"tau_{name}" if o.learn_tau else o.tau
+                if o.learn_tau:
+                    self.groups[body["tau"]] = {"sign": "positive", "init": o.tau, "doc": f"{name}'s time constant, s"}
                 if name in o.drive:
                     body["rest"] = 1.0
             side = MUSCLE_CLASSES.get(name) or o.proprioception.get(name)
@@ -327,15 +329,16 @@ class _Writer:
         return signs.pop() if len(signs) == 1 else "unsigned"
 
     def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
-        """Weights are synapse counts times a learnable strength per class pair, starting at `strength` over the
-        selection's mean count per contact (so weights start in the data's proportions, a typical contact at
-        `strength`); chemical counts onto a unit that merges cells are divided by their number (its mean input)."""
+        """A weight is the synapse count x `scale` (one synapse's weight: `strength` over the selection's mean count,
+        so weights start in the data's proportions) x a learnable gain per class pair, starting at +-1 as NCAP's
+        weights do (so one step size suits every gain); chemical counts onto a unit that merges cells are divided by
+        their number (its mean input)."""
         mean = sum(c[2] for c in contacts) / len(contacts)
         electrical = kind == "electrical"
-        onto_muscle = post in MUSCLE_CLASSES
-        strength = self.options.gap_strength if electrical else self.options.nmj_strength if onto_muscle else self.options.strength
-        magnitude = round(strength / self.mean_count[kind], 4)
-        value = -magnitude if sign == "inhibitory" else magnitude
+        strength = (self.options.gap_strength if electrical else
+                    self.options.nmj_strength if post in MUSCLE_CLASSES else self.options.strength)
+        magnitude = float(f"{strength / self.mean_count[kind]:.4g}")  # the weight of one synapse at gain 1
+        value = -1.0 if sign == "inhibitory" else 1.0
         name = f"{pre}_{post}" + ("_gap" if electrical else "")
         entry: dict[str, Any] = {"from": pre, "to": post}
         if electrical:
@@ -343,12 +346,11 @@ class _Writer:
         entry["map"] = {"contacts": contacts} if electrical else {"contacts": contacts, "normalize": True}
         if self.options.sharing == "fixed":
             entry["weight"] = value
-            if kind == "chemical":
-                entry["sign"] = sign if sign != "unsigned" else ("excitatory" if value >= 0 else "inhibitory")
         else:
             self.groups[name] = {"sign": sign, "init": value,
-                                 "doc": f"{pre} -> {post} {kind}, per synapse; {len(contacts)} cell pairs, mean count {mean:.3g}"}
+                                 "doc": f"{pre} -> {post} {kind} gain; {len(contacts)} cell pairs, mean count {mean:.3g}"}
             entry["group"] = name
+        entry["scale"] = magnitude
         self.synapses.append(entry)
 
     def body_synapses(self) -> None:

@@ -121,7 +121,7 @@ def instantiate(
         pre, post = live[syn.pre], live[syn.post]
         for a, b, count in instances[index]:
             u, v = node_id(pre, a), node_id(post, b)
-            scale = count / max(len(graph.nodes[v]["cells"]), 1) if syn.map.normalize else count
+            scale = syn.scale * (count / max(len(graph.nodes[v]["cells"]), 1) if syn.map.normalize else count)
             if syn.kind == "electrical":
                 if u != v or syn.map.kind != "contacts":  # cells binned to one unit share its potential: no current
                     _add_gap_junction(circuit, graph, coupled, index, syn, u, v, scale)

@@ -46,7 +46,7 @@ _CELL = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.'-]*$")
 _GROUP_KEYS = ("sign", "init", "init_range", "doc")
 _MODULE_KEYS = ("default", "doc")
 _INTEGRATION_KEYS = ("timestep", "substeps", "method")
-_SYNAPSE_KEYS = ("from", "to", "kind", "map", "group", "weight", "sign", "delay", "module", "note")
+_SYNAPSE_KEYS = ("from", "to", "kind", "map", "group", "weight", "scale", "sign", "delay", "module", "note")
 
 
 def load_circuit(path: str | Path) -> Circuit:
@@ -456,6 +456,8 @@ class _Reader:
             group = self.ref(body, "group", path, groups, "group") if "group" in body else None
             weight = float(self.value(body, "weight", path, _is_number, "a number")) if "weight" in body else None
             delay = self.value(body, "delay", path, _is_count, "a non-negative number of control steps") if "delay" in body else 0
+            scale = float(self.value(body, "scale", path, lambda v: _is_number(v) and v > 0, "a positive number")) \
+                if "scale" in body else 1.0
             sign = self.choice(body, "sign", path, SYNAPSE_SIGNS) if "sign" in body else None
             if kind == "electrical":
                 self.check_electrical(body, path, pre, post, group and groups[group], weight)
@@ -495,6 +497,7 @@ class _Reader:
                 note=self.text(body, "note", path),
                 kind=kind,
                 delay=delay,
+                scale=scale,
                 line=line_of(data, index),
             )
             key = (pre.name, post.name, index_map, kind)
@@ -648,15 +651,16 @@ def _map_problem(index_map: IndexMap, pre: NeuronClass, post: NeuronClass) -> st
 
 
 def _check_instances(circuit: Circuit) -> None:
-    """Cycles and unreachable outputs show up on instances; check a small body with default modules (where a joint
-    holds no cells from data, its output instance may be idle: compiling for a body warns)."""
+    """Cycles and unreachable outputs show up on instances; check a small body with default modules. With cells from
+    data an output's instance may be idle (its joint holds no cells): only a class that nothing reaches is an error,
+    and compiling for a body warns."""
     from .instance import check_graph, instantiate
 
     joints = 3 + max((max(abs(a), abs(b)) for s in circuit.synapses for a, b in s.map.pairs), default=0)
     counts = {s.map.count for s in circuit.synapses if s.map.kind == "first"}  # a joint count: check one joint more
     joints = max([joints] + [v + 1 for name, v in circuit.constants if name in counts])
     graph = instantiate(circuit, joints=joints)
-    check_graph(circuit, graph, unreachable="class")
+    check_graph(circuit, graph, unreachable="class" if any(n.cells for n in circuit.neurons) else "error")
 
 
 def _kind(value: Any) -> str:

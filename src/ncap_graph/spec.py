@@ -135,6 +135,7 @@ class Synapse:
     note: str = ""
     kind: Literal["chemical", "electrical"] = "chemical"  # electrical: a gap junction, weight = conductance
     delay: int = 0  # control steps: the post neuron reads the pre neuron's value from `delay` steps before
+    scale: float = 1.0  # a fixed factor on the weight: e.g. a unit per synapse for counts from data
     line: int | None = field(default=None, compare=False)
 
     @property
@@ -263,4 +264,6 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
         d["weight"] = s.weight
     if s.delay:
         d["delay"] = s.delay
+    if s.scale != 1.0:
+        d["scale"] = s.scale
     return d | _compact({"sign": s.sign, "module": s.module, "note": s.note})
