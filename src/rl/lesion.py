@@ -1,0 +1,94 @@
+"""`ncap-lesion`: which connections a trained circuit needs. Each learnable parameter (a class pair's gain, a
+conductance, a time constant) is set to zero in turn, the others kept, and the policy scored on the same test
+episodes; the drop in score from the intact circuit says how much the circuit relies on that connection.
+
+A lesion is not retraining: a connection whose loss the rest could make up for still shows its drop here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from collections.abc import Sequence
+from io import StringIO
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ncap_graph.artifact import atomic_write_bytes
+from ncap_graph.cli import run_cli
+from ncap_graph.errors import CircuitError, Location
+
+from .checkpoints import load_policy
+from .plot import png_bytes
+from .policies import CircuitActor
+from .trainer import evaluate
+
+
+def lesion_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoint: str = "last") -> list[dict[str, Any]]:
+    """One row per parameter, the intact circuit first: its value and the mean score with it set to zero."""
+    policy = load_policy(run, checkpoint)
+    if not isinstance(policy.module, CircuitActor):
+        raise CircuitError(Location(str(run)), "an MLP has no connections to lesion", "lesion a circuit's run")
+    torch.set_num_threads(1)
+    theta = policy.module.circuit.theta
+
+    def score() -> float:
+        return float(np.mean(evaluate(policy.act, policy.spec, episodes, seed)))
+
+    intact = score()
+    rows = [{"parameter": "(intact)", "value": float("nan"), "score": intact, "drop": 0.0}]
+    for k, name in enumerate(policy.module.circuit.parameter_names):
+        value = float(theta[k])
+        with torch.no_grad():
+            theta[k] = 0.0
+        lesioned = score()
+        with torch.no_grad():
+            theta[k] = value
+        rows.append({"parameter": name, "value": value, "score": lesioned, "drop": intact - lesioned})
+    return rows
+
+
+def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30):
+    """Horizontal bars: the `top` largest drops in score, largest first."""
+    import matplotlib.pyplot as plt
+
+    lesions = sorted(rows[1:], key=lambda r: -r["drop"])[:top]
+    fig, ax = plt.subplots(figsize=(7, 0.28 * len(lesions) + 1.2), layout="constrained")
+    ax.barh([r["parameter"] for r in lesions][::-1], [r["drop"] for r in lesions][::-1], color="#0072B2")
+    ax.set_xlabel(f"score lost when set to 0 (intact: {rows[0]['score']:.1f})")
+    ax.set_title("Which connections the trained circuit needs")
+    ax.tick_params(axis="y", labelsize=8)
+    return fig
+
+
+def lesion_main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="ncap-lesion", description=__doc__.splitlines()[0].split(": ", 1)[1])
+    parser.add_argument("run", help="a run directory (made by ncap-train) of a circuit")
+    parser.add_argument("--episodes", type=int, default=5, help="test episodes per lesion (default 5)")
+    parser.add_argument("--seed", type=int, default=12345, help="seed of the test episodes, the same for every lesion")
+    parser.add_argument("--checkpoint", default="last", help="last (default), first or a step")
+    parser.add_argument("--top", type=int, default=30, help="bars in the figure (default 30)")
+    parser.add_argument("--out", default=".", help="directory for lesions.csv and lesions.png (default .)")
+    args = parser.parse_args(argv)
+    if args.episodes < 1 or args.top < 1:
+        raise ValueError("--episodes and --top must be at least 1")
+    rows = lesion_rows(args.run, args.episodes, args.seed, args.checkpoint)
+    text = StringIO()
+    writer = csv.DictWriter(text, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    out = Path(args.out)
+    atomic_write_bytes(out / "lesions.csv", text.getvalue().encode())
+    atomic_write_bytes(out / "lesions.png", png_bytes(lesion_figure(rows, args.top)))
+    worst = sorted(rows[1:], key=lambda r: -r["drop"])[:5]
+    print(f"intact {rows[0]['score']:.1f}; largest drops: " + ", ".join(f"{r['parameter']} {r['drop']:+.1f}" for r in worst))
+    print(f"wrote {out / 'lesions.csv'} and {out / 'lesions.png'}", file=sys.stderr)
+    return 0
+
+
+def ncap_lesion() -> None:
+    sys.exit(run_cli(lesion_main))
