@@ -42,7 +42,7 @@ def lesion_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
     intact = score()
     rows = [{"parameter": "(intact)", "value": float("nan"), "score": intact, "drop": 0.0}]
     for k, name in enumerate(policy.module.circuit.parameter_names):
-        value = float(theta[k])
+        value = float(theta[k].detach())
         with torch.no_grad():
             theta[k] = 0.0
         lesioned = score()
