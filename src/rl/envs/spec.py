@@ -9,6 +9,10 @@ The stock dm_control swimmer XML sets `density="3000"` and no viscosity, so MuJo
 viscosity 0.0 and density 3000.0 (`physics.model.opt`): the swimmer is pushed only by the quadratic,
 density-driven drag. `None` keeps those stock values; a number overrides them for every episode, and
 `randomize` draws them afresh at each episode start.
+
+`backend` picks the physics under the tasks: `mujoco` (default) steps the batch straight in MuJoCo
+(`rl.envs.batched`), `dm_control` steps one `control.Environment` per swimmer. Both give the same
+observations, rewards and episodes bit for bit (tests/rl/test_batched.py); rendering always uses dm_control.
 """
 
 from __future__ import annotations
@@ -25,6 +29,7 @@ ENVS = ("swim", "navigate")
 TARGETS = ("single", "sequence")  # navigate: one target per episode, or a new one whenever the current is reached
 REWARDS = ("target", "progress")  # navigate: dm_control's nearness to the target, or the distance gained per step
 MEDIUM = ("viscosity", "density")
+BACKENDS = ("mujoco", "dm_control")  # batched MuJoCo (rl.envs.batched) or one dm_control Environment per swimmer
 NAVIGATION_METRICS = ("targets_reached", "time_to_reach", "final_distance")  # per episode; see rl.envs.navigate
 CONTROL_TIMESTEP = 0.03  # seconds per action: dm_control.suite.swimmer._CONTROL_TIMESTEP (15 physics steps of 2 ms)
 
@@ -46,11 +51,15 @@ class EnvSpec:
     density: float | None = None
     time_limit: float = 30.0
     randomize: dict[str, tuple[float, float]] = field(default_factory=dict)
+    backend: str = "mujoco"  # 'mujoco' (batched, rl.envs.batched) or 'dm_control'; same episodes bit for bit
 
     def __post_init__(self) -> None:
         """Reject specs that would build a broken or silently different environment."""
         if self.env not in ENVS:
             raise CircuitError(Location(key="env"), f"unknown environment {self.env!r}", did_you_mean(self.env, ENVS))
+        if self.backend not in BACKENDS:
+            raise CircuitError(Location(key="backend"), f"unknown physics backend {self.backend!r}",
+                               did_you_mean(self.backend, BACKENDS))
         if self.targets not in TARGETS:
             raise CircuitError(Location(key="targets"), f"unknown target mode {self.targets!r}",
                                did_you_mean(self.targets, TARGETS))

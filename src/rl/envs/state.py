@@ -1,10 +1,13 @@
-"""One dm_control environment's complete state mid-episode, as checkpointable plain data (tensors and numbers).
+"""One swimmer's complete state mid-episode, as checkpointable plain data (tensors and numbers).
 
 A resumed run must continue its episodes in flight bit for bit. That takes MuJoCo's integration state
 (`mjSTATE_INTEGRATION`: time, positions, velocities, actuation and the solver's warm start, without which the
 next step differs in the last bits), the model fields a task changes per episode (the fluid, the target's
 position), the control loop's step counter, and the task's own state: its RandomState (the next episode's
 draws) and its plain attributes (numbers and flags, such as the navigate task's reach counters).
+
+Both physics backends write and read this one format (`rl.envs.batched` through `physics_state` and
+`random_state`), so a checkpoint taken under one continues under the other.
 """
 
 from __future__ import annotations
@@ -21,19 +24,44 @@ _MODEL_FIELDS = ("geom_pos", "light_pos")  # where tasks move the target (and it
 _PLAIN = (bool, int, float, type(None), np.generic)
 
 
-def env_state(env: control.Environment) -> dict[str, Any]:
-    physics, task = env.physics, env.task
-    integration = np.empty(mujoco.mj_stateSize(physics.model.ptr, _INTEGRATION))
-    mujoco.mj_getState(physics.model.ptr, physics.data.ptr, integration, _INTEGRATION)
-    _, key, position, has_gauss, cached_gaussian = task.random.get_state()
+def physics_state(model: mujoco.MjModel, data: mujoco.MjData) -> dict[str, torch.Tensor]:
+    """The integration state and the model fields tasks change per episode."""
+    integration = np.empty(mujoco.mj_stateSize(model, _INTEGRATION))
+    mujoco.mj_getState(model, data, integration, _INTEGRATION)
     return {
         "integration": torch.from_numpy(integration),
-        "medium": torch.tensor([physics.model.opt.viscosity, physics.model.opt.density], dtype=torch.float64),
-        **{name: torch.from_numpy(getattr(physics.model, name).copy()) for name in _MODEL_FIELDS},
+        "medium": torch.tensor([model.opt.viscosity, model.opt.density], dtype=torch.float64),
+        **{name: torch.from_numpy(getattr(model, name).copy()) for name in _MODEL_FIELDS},
+    }
+
+
+def restore_physics(model: mujoco.MjModel, data: mujoco.MjData, state: dict[str, Any]) -> None:
+    """Put a model and data (of the same body) where `physics_state` found its twin."""
+    model.opt.viscosity, model.opt.density = state["medium"].tolist()
+    for name in _MODEL_FIELDS:
+        getattr(model, name)[:] = state[name].numpy()
+    mujoco.mj_setState(model, data, state["integration"].numpy(), _INTEGRATION)
+    mujoco.mj_forward(model, data)  # the derived quantities observations read
+
+
+def random_state(random: np.random.RandomState) -> dict[str, Any]:
+    _, key, position, has_gauss, cached_gaussian = random.get_state()
+    return {"key": torch.from_numpy(key.astype(np.int64)), "position": position, "has_gauss": has_gauss,
+            "cached_gaussian": cached_gaussian}
+
+
+def restore_random(random: np.random.RandomState, state: dict[str, Any]) -> None:
+    random.set_state(("MT19937", state["key"].numpy().astype(np.uint32), state["position"], state["has_gauss"],
+                      state["cached_gaussian"]))
+
+
+def env_state(env: control.Environment) -> dict[str, Any]:
+    physics, task = env.physics, env.task
+    return {
+        **physics_state(physics.model.ptr, physics.data.ptr),
         "step_count": env._step_count,
         "reset_next_step": env._reset_next_step,
-        "random": {"key": torch.from_numpy(key.astype(np.int64)), "position": position, "has_gauss": has_gauss,
-                   "cached_gaussian": cached_gaussian},
+        "random": random_state(task.random),
         "task": {name: _plain(value) for name, value in vars(task).items() if isinstance(value, _PLAIN)},
     }
 
@@ -45,15 +73,8 @@ def _plain(value: Any) -> Any:
 
 def restore_env_state(env: control.Environment, state: dict[str, Any]) -> None:
     """Put `env` (built from the same spec) exactly where `env_state` found its twin."""
-    physics, task = env.physics, env.task
-    physics.model.opt.viscosity, physics.model.opt.density = state["medium"].tolist()
-    for name in _MODEL_FIELDS:
-        getattr(physics.model, name)[:] = state[name].numpy()
-    mujoco.mj_setState(physics.model.ptr, physics.data.ptr, state["integration"].numpy(), _INTEGRATION)
-    mujoco.mj_forward(physics.model.ptr, physics.data.ptr)  # the derived quantities observations read
+    restore_physics(env.physics.model.ptr, env.physics.data.ptr, state)
     env._step_count, env._reset_next_step = state["step_count"], state["reset_next_step"]
-    rs = state["random"]
-    task.random.set_state(("MT19937", rs["key"].numpy().astype(np.uint32), rs["position"], rs["has_gauss"],
-                           rs["cached_gaussian"]))
+    restore_random(env.task.random, state["random"])
     for name, value in state["task"].items():
-        setattr(task, name, value)
+        setattr(env.task, name, value)

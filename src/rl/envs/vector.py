@@ -10,6 +10,8 @@ environments' states at checkpoints (`state`, `load_state`) and a failure's trac
 
 Environment k is exactly `make_env(spec, seed + k)`, so any one environment of a batch can be replayed
 on its own, and results do not depend on how many workers share the work (`workers=0`: in-process).
+Each process steps its slice with the spec's backend: `spec.backend: mujoco` as one `SwimmerBatch`
+(`rl.envs.batched`), `dm_control` as one `control.Environment` per swimmer; the episodes are the same.
 Workers start with 'forkserver' (its server imports dm_control and torch once, then forks workers in
 a fraction of a second; plain fork is unsafe once torch is loaded), or 'spawn' where there is no forkserver.
 """
@@ -32,6 +34,7 @@ from multiprocessing.synchronize import Semaphore
 import numpy as np
 import torch
 
+from .batched import SwimmerBatch
 from .make import make_env
 from .spec import EnvSpec
 from .state import env_state, restore_env_state
@@ -93,7 +96,8 @@ def _views(buffer: memoryview, spec: EnvSpec, n_envs: int, offset: int, rows: sl
 
 
 class _Slice:
-    """Environments [lo, hi) of a batch, reading and writing their rows of the shared arrays."""
+    """Environments [lo, hi) of a batch on the dm_control backend, reading and writing their rows of the shared
+    arrays."""
 
     def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
         self.envs = [make_env(spec, seed) for seed in seeds]
@@ -154,6 +158,64 @@ class _Slice:
         self.envs, self.arrays = [], {}
 
 
+class _BatchedSlice:
+    """Environments [lo, hi) of a batch on the batched MuJoCo backend: `_Slice`'s bookkeeping, over arrays."""
+
+    def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
+        self.batch = SwimmerBatch(spec, seeds)
+        self.max_steps = spec.max_steps
+        self.arrays = arrays
+        self.scores = np.zeros(len(seeds))
+
+    def reset(self) -> None:
+        self.batch.reset(range(self.batch.n))
+        self.scores[:] = 0.0
+        self.arrays["observations"][:] = self.batch.observations()
+
+    def step(self) -> None:
+        a, batch = self.arrays, self.batch
+        rewards = batch.step(a["actions"])
+        self.scores += rewards
+        a["next_observations"][:] = batch.observations()
+        a["rewards"][:] = rewards
+        ended = batch.steps >= self.max_steps  # the swimmer has no terminal states: episodes only time out
+        a["resets"][:], a["terminations"][:] = ended, False
+        a["episode_scores"][:] = np.where(ended, self.scores, math.nan)
+        a["episode_lengths"][:] = np.where(ended, batch.steps, 0)
+        a["episode_metrics"][:] = np.where(ended[:, None], batch.episode_metrics(), math.nan)
+        a["observations"][:] = a["next_observations"]
+        if ended.any():
+            rows = np.flatnonzero(ended)
+            batch.reset(rows)
+            self.scores[rows] = 0.0
+            a["observations"][rows] = batch.observations()[rows]
+
+    def run(self, command: int) -> None:
+        if command == _RESET:
+            self.reset()
+        else:
+            self.step()
+
+    def state(self) -> list[dict]:
+        return [{"env": self.batch.state(k), "steps": int(self.batch.steps[k]), "score": float(self.scores[k])}
+                for k in range(self.batch.n)]
+
+    def load_state(self, states: list[dict]) -> None:
+        if len(states) != self.batch.n:
+            raise ValueError(f"{len(states)} states for {self.batch.n} environments")
+        for k, state in enumerate(states):
+            self.batch.load_state(k, state["env"])
+            self.scores[k] = state["score"]
+
+    def close(self) -> None:
+        self.batch, self.arrays = None, {}
+
+
+def _slice(spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]) -> _Slice | _BatchedSlice:
+    """The slice stepping `seeds`' environments with the spec's backend."""
+    return (_BatchedSlice if spec.backend == "mujoco" else _Slice)(spec, seeds, arrays)
+
+
 def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int, seeds: list[int],
             go: Semaphore, done: Semaphore, conn: Connection) -> None:
     """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`.
@@ -161,7 +223,7 @@ def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, 
     shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
     try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
-        envs = _Slice(spec, seeds, _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
+        envs = _slice(spec, seeds, _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
         done.release()
         while True:
             if not go.acquire(timeout=_POLL_S):
@@ -239,7 +301,7 @@ class VectorEnv:
         header = _header_size(workers)
         self._shm = SharedMemory(create=True, size=header + sum(_nbytes(*entry) for entry in _layout(spec, n_envs).values()))
         self._arrays = _views(self._shm.buf, spec, n_envs, header)
-        self._local = _Slice(spec, seeds, self._arrays) if workers == 0 else None
+        self._local = _slice(spec, seeds, self._arrays) if workers == 0 else None
         context = process_context(start_method)
         self._done = context.Semaphore(0)
         self._gos: list[Semaphore] = []
