@@ -11,6 +11,7 @@ from rl.envs import EnvSpec, StepResult, VectorEnv
 SPECS = {
     "swim, viscosity drawn per episode": EnvSpec(links=5, time_limit=0.6, randomize={"viscosity": [0.0, 0.2]}),
     "navigate, a target sequence": EnvSpec(env="navigate", links=4, time_limit=0.6, targets="sequence"),
+    "navigate on dm_control": EnvSpec(env="navigate", links=4, time_limit=0.6, targets="sequence", backend="dm_control"),
 }
 
 
