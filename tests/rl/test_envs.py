@@ -299,3 +299,31 @@ def test_gym_adapter_renders_frames():
         pytest.skip(f"cannot render: {error}")
     assert frame.shape == (240, 320, 3) and frame.dtype == np.uint8 and frame.std() > 0
     env.close()
+
+
+def test_gym_adapter_registers_navigate_and_a_vector_env_over_the_batched_backend():
+    gymnasium = pytest.importorskip("gymnasium")
+    from rl.envs.gym import NAVIGATE_ID, SwimVectorEnv, register
+
+    register()
+    made = gymnasium.make(NAVIGATE_ID, links=5, targets="sequence")
+    assert made.unwrapped.swim_spec == EnvSpec(env="navigate", links=5, targets="sequence")
+    assert made.observation_space.shape == (made.unwrapped.swim_spec.obs_size,)
+    made.close()
+
+    spec = EnvSpec(env="navigate", links=4, time_limit=0.3)
+    envs = gymnasium.make_vec(NAVIGATE_ID, num_envs=3, links=4, time_limit=0.3)
+    assert isinstance(envs, SwimVectorEnv) and envs.swim_spec == spec and envs.observation_space.shape == (3, spec.obs_size)
+    observations, _ = envs.reset(seed=5)
+    with VectorEnv(spec, 3, seed=5, workers=0) as reference:
+        np.testing.assert_array_equal(observations, reference.reset())
+        for t in range(spec.max_steps):
+            actions = np.tile(_wave(t, 3), (3, 1))
+            observations, rewards, terminations, truncations, infos = envs.step(actions)
+            want = reference.step(actions)
+            np.testing.assert_array_equal(observations, want.observations)
+            np.testing.assert_array_equal(rewards, want.rewards)
+            assert not terminations.any() and (truncations == (t == spec.max_steps - 1)).all()
+    np.testing.assert_array_equal(np.stack(infos["final_obs"]), want.next_observations)
+    assert infos["_final_obs"].all()
+    envs.close()

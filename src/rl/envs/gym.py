@@ -1,7 +1,11 @@
-"""Gymnasium adapter: the swim task for tools that speak `gymnasium.Env` (checkers, baselines, recorders).
+"""Gymnasium adapter: the swim and navigate tasks for tools that speak Gymnasium (checkers, baselines,
+recorders), one swimmer as a `gymnasium.Env` or a batch as a `gymnasium.vector.VectorEnv`.
 
-Observations are the same flat float32 vectors as `VectorEnv`'s (joints, body velocities, time feature);
-episodes end by truncation at the time limit, never by termination.
+Observations are the same flat float32 vectors as `VectorEnv`'s (joints, body velocities, for navigate the
+target in the head frame, time feature); episodes end by truncation at the time limit, never by termination.
+The single `SwimEnv` steps a dm_control environment (it renders, and its episodes are the batched backend's
+bit for bit); `SwimVectorEnv` steps `rl.envs.VectorEnv` with the spec's backend, batched MuJoCo by default,
+for libraries that train on vectorised environments.
 """
 
 from __future__ import annotations
@@ -13,28 +17,44 @@ import numpy as np
 try:
     import gymnasium
     from gymnasium import spaces
+    from gymnasium.vector import AutoresetMode
+    from gymnasium.vector.utils import batch_space
 except ImportError as error:
     raise ImportError("rl.envs.gym needs gymnasium: pip install .[gymnasium]") from error
 
 from .make import make_env
 from .spec import CONTROL_TIMESTEP, EnvSpec
 from .swim import flatten_observation
+from .vector import VectorEnv
 
-SWIM_ID = "ncap/Swim-v0"
+SWIM_ID, NAVIGATE_ID = "ncap/Swim-v0", "ncap/Navigate-v0"
+IDS = {"swim": SWIM_ID, "navigate": NAVIGATE_ID}
+
+
+def _spec(spec: EnvSpec | None, overrides: dict[str, Any]) -> EnvSpec:
+    """`spec` (the default swimmer if None) edited by keyword overrides, validated; errors name the task's id."""
+    data = {**(spec or EnvSpec()).to_dict(), **overrides}
+    return EnvSpec.from_dict(data, where=IDS.get(data.get("env"), SWIM_ID))
+
+
+def _spaces(spec: EnvSpec) -> tuple[spaces.Box, spaces.Box]:
+    """One swimmer's observation and action spaces."""
+    return (spaces.Box(-np.inf, np.inf, (spec.obs_size,), np.float32),
+            spaces.Box(-1.0, 1.0, (spec.action_size,), np.float32))
 
 
 class SwimEnv(gymnasium.Env):
-    """One swimmer as a `gymnasium.Env`; keyword overrides (links=12, viscosity=0.1) edit `spec` and are validated."""
+    """One swimmer as a `gymnasium.Env`; keyword overrides (links=12, viscosity=0.1, env='navigate') edit `spec`
+    and are validated."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1 / CONTROL_TIMESTEP}  # noqa: RUF012 - gymnasium's convention
 
     def __init__(self, spec: EnvSpec | None = None, render_mode: str | None = None, **overrides: Any):
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
-        self.swim_spec = EnvSpec.from_dict({**(spec or EnvSpec()).to_dict(), **overrides}, where=SWIM_ID)
+        self.swim_spec = _spec(spec, overrides)
         self.render_mode = render_mode
-        self.observation_space = spaces.Box(-np.inf, np.inf, (self.swim_spec.obs_size,), np.float32)
-        self.action_space = spaces.Box(-1.0, 1.0, (self.swim_spec.action_size,), np.float32)
+        self.observation_space, self.action_space = _spaces(self.swim_spec)
         self._env = make_env(self.swim_spec)
         self._steps = 0
 
@@ -68,7 +88,60 @@ class SwimEnv(gymnasium.Env):
             self._env = None
 
 
+class SwimVectorEnv(gymnasium.vector.VectorEnv):
+    """`num_envs` swimmers stepped together by `rl.envs.VectorEnv` (the spec's backend; `workers` processes, by
+    default none: in-process), as a `gymnasium.vector.VectorEnv`.
+
+    `reset(seed=s)` seeds swimmer k with s + k, exactly as `make_env(spec, s + k)`; `reset()` starts new
+    episodes where the swimmers' draws left off. An ended episode restarts in the same step (Gymnasium's
+    `AutoresetMode.SAME_STEP`): the observation returned is the new episode's first, and the last one is in
+    `infos['final_obs']` (masked by `infos['_final_obs']`).
+    """
+
+    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}  # noqa: RUF012 - gymnasium's convention
+
+    def __init__(self, num_envs: int = 8, spec: EnvSpec | None = None, workers: int = 0, **overrides: Any):
+        self.swim_spec = _spec(spec, overrides)
+        self.num_envs, self.workers = num_envs, workers
+        self.single_observation_space, self.single_action_space = _spaces(self.swim_spec)
+        self.observation_space = batch_space(self.single_observation_space, num_envs)
+        self.action_space = batch_space(self.single_action_space, num_envs)
+        self._envs: VectorEnv | None = None
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
+        """First observations (num_envs, obs_size) of new episodes; a seed rebuilds the swimmers from it."""
+        super().reset(seed=seed, options=options)
+        if seed is not None or self._envs is None:
+            if self._envs is not None:
+                self._envs.close()
+            start = int(self.np_random.integers(2**31)) if seed is None else seed
+            self._envs = VectorEnv(self.swim_spec, self.num_envs, seed=start, workers=self.workers)
+        return self._envs.reset(), {}
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
+        """One step of every swimmer; actions (num_envs, action_size) are clipped to [-1, 1]."""
+        if self._envs is None:
+            raise RuntimeError("call reset() before step()")
+        result = self._envs.step(np.asarray(actions, dtype=np.float64))
+        truncations = result.resets & ~result.terminations
+        infos: dict[str, Any] = {}
+        if result.resets.any():
+            final = np.full(self.num_envs, None, dtype=object)
+            for k in np.flatnonzero(result.resets):
+                final[k] = result.next_observations[k]
+            infos = {"final_obs": final, "_final_obs": result.resets.copy()}
+        return result.observations, result.rewards, result.terminations, truncations, infos
+
+    def close_extras(self, **kwargs: Any) -> None:  # noqa: ARG002 - gymnasium passes close() its keywords
+        if self._envs is not None:
+            self._envs.close()
+            self._envs = None
+
+
 def register() -> None:
-    """Register `ncap/Swim-v0`: `gymnasium.make("ncap/Swim-v0", links=12, viscosity=0.1)` passes the overrides on."""
-    if SWIM_ID not in gymnasium.registry:
-        gymnasium.register(SWIM_ID, entry_point=f"{__name__}:SwimEnv")
+    """Register `ncap/Swim-v0` and `ncap/Navigate-v0`: `gymnasium.make("ncap/Swim-v0", links=12, viscosity=0.1)`
+    passes the overrides on, and `gymnasium.make_vec(id, num_envs=16)` builds a `SwimVectorEnv`."""
+    for task, env_id in IDS.items():
+        if env_id not in gymnasium.registry:
+            gymnasium.register(env_id, entry_point=f"{__name__}:SwimEnv", vector_entry_point=f"{__name__}:SwimVectorEnv",
+                               kwargs={"env": task})
