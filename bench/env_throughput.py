@@ -5,11 +5,14 @@ Random actions in [-1, 1] on the 6- and 12-link swimmer, measured in this order:
 - `mj_step`: raw MuJoCo on the same model, `n_substeps` (control timestep / physics timestep = 15) calls
   per control step: the physics limit, with no observation, reward or Python wrapper;
 - `single_env`: one dm_control environment in a plain loop (step, reset when an episode ends);
-- `vector`: `VectorEnv` with workers in {0 (in-process), 1, 2} and n_envs in {2, 8, 16}; steps/s counts
-  environment steps (n_envs per batched step), `startup_s` is construction time (worker start-up included).
+- `vector`: `VectorEnv` on each physics backend (`mujoco`: batched, `dm_control`: one Environment per
+  swimmer) with workers in {0 (in-process), 1, 2} and n_envs in {2, 8, 16}; steps/s counts environment steps
+  (n_envs per batched step), `startup_s` is construction time (worker start-up included), `of_limit` is
+  steps/s over the `mj_step` limit times the cores the workers can use (one in-process, else `workers`).
 
-`overhead_us_per_env_step` = µs per environment step minus the single env's, given for workers 0 and 1
-(for 2 workers, parallel speed-up hides it): the cost of batching, flattening, bookkeeping and messaging.
+`overhead_us_per_env_step` = µs per environment step minus raw `mj_step`'s, given for workers 0 and 1
+(for 2 workers, parallel speed-up hides it): the cost of the Python layers, batching, observations, rewards,
+bookkeeping and messaging.
 Each measurement warms up, then steps for `--seconds`. Prints one JSON object.
 
     python bench/env_throughput.py [--seconds S]
@@ -29,7 +32,7 @@ import mujoco
 import numpy as np
 
 from rl.envs import EnvSpec, VectorEnv, make_env
-from rl.envs.spec import CONTROL_TIMESTEP
+from rl.envs.spec import BACKENDS, CONTROL_TIMESTEP
 
 LINKS = (6, 12)
 WORKERS = (0, 1, 2)
@@ -90,14 +93,15 @@ def bench_single_env(spec: EnvSpec, seconds: float) -> float:
     return rate
 
 
-def bench_vector(spec: EnvSpec, workers: int, n_envs: int, seconds: float) -> dict[str, float]:
+def bench_vector(spec: EnvSpec, workers: int, n_envs: int, seconds: float) -> dict[str, float | str]:
     start = time.perf_counter()
     with VectorEnv(spec, n_envs, seed=0, workers=workers) as env:
         startup = time.perf_counter() - start
         env.reset()
         action = _actions((n_envs, spec.action_size))
         rate = _rate(lambda: env.step(action()), seconds) * n_envs
-    return {"workers": workers, "n_envs": n_envs, "steps_per_s": round(rate), "startup_s": round(startup, 3)}
+    return {"backend": spec.backend, "workers": workers, "n_envs": n_envs, "steps_per_s": round(rate),
+            "startup_s": round(startup, 3)}
 
 
 def main() -> None:
@@ -111,14 +115,18 @@ def main() -> None:
     }
     for links in LINKS:
         spec = EnvSpec(links=links)
+        raw = bench_mj_step(spec, args.seconds)
+        limit = raw["steps_per_s"]
         single = bench_single_env(spec, args.seconds)
-        vector = [bench_vector(spec, w, n, args.seconds) for w in WORKERS for n in N_ENVS]
+        vector = [bench_vector(EnvSpec(links=links, backend=b), w, n, args.seconds)
+                  for b in BACKENDS for w in WORKERS for n in N_ENVS]
         for row in vector:
             row["speedup_vs_single_env"] = round(row["steps_per_s"] / single, 2)
+            row["of_limit"] = round(row["steps_per_s"] / (limit * max(1, row["workers"])), 3)
             if row["workers"] <= 1:
-                row["overhead_us_per_env_step"] = round(1e6 / row["steps_per_s"] - 1e6 / single, 1)
-        report[f"links_{links}"] = {"mj_step": bench_mj_step(spec, args.seconds), "single_env_steps_per_s": round(single),
-                                    "vector": vector}
+                row["overhead_us_per_env_step"] = round(1e6 / row["steps_per_s"] - 1e6 / limit, 1)
+        report[f"links_{links}"] = {"mj_step": raw, "single_env_steps_per_s": round(single),
+                                    "single_env_of_limit": round(single / limit, 3), "vector": vector}
     print(json.dumps(report, indent=1))
 
 
