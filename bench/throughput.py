@@ -1,10 +1,11 @@
 """Training throughput: environment steps per second, end to end, for each algorithm and physics backend,
 against the physics limit measured in the same run.
 
-For 6 and 12 links: first the limit, raw `mujoco.mj_step(model, data, 15)` per control step on one core (no
-observation, reward or Python layer; `limit_steps_per_s`); then a short `rl.trainer.train` run per algorithm
-and backend, reporting the `train/steps_per_second` of its epochs (collection + updates; test episodes
-excluded) and, for ES and CMA-ES, `of_limit`: that rate over `cores` × the one-core limit, the most any CPU
+For 6 and 12 links, a short `rl.trainer.train` run per algorithm and backend, reporting the
+`train/steps_per_second` of its epochs (collection + updates; test episodes excluded), and just before it
+the limit, raw `mujoco.mj_step(model, data, 15)` per control step on one core (no observation, reward or
+Python layer; `limit_steps_per_s`, measured next to each run so that a shared machine's load changes both
+alike); for ES and CMA-ES, `of_limit` is the run's rate over `cores` × that limit, the most any CPU
 training loop can step here. `cmaes-pop32` is CMA-ES with 32 candidates (64 swimmers a generation instead of
 16): each circuit call then serves 32 swimmers per worker rather than 8. Goals on 2 cores: ES and CMA-ES
 >= 85% of the limit at 6 links, PPO with the circuit >= 8,000 steps/s, D4PG with the circuit >= 3x tonic's ~110.
@@ -85,11 +86,11 @@ def main() -> None:
     goals: dict[str, Any] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for links in links_list:
-            limit = physics_limit(links)
-            entry: dict[str, Any] = {"limit_steps_per_s": round(limit)}
+            entry: dict[str, Any] = {}
             for backend in backends:
                 for name in algos:
-                    run = training(name, links, backend, int(args.steps), Path(tmp))
+                    limit = physics_limit(links)
+                    run = {"limit_steps_per_s": round(limit), **training(name, links, backend, int(args.steps), Path(tmp))}
                     if name in LIMIT_GOALS:
                         run["of_limit"] = round(run["steps_per_second"] / (cores * limit), 3)
                     entry[f"{name}/{backend}"] = run

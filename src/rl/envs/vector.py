@@ -95,7 +95,22 @@ def _views(buffer: memoryview, spec: EnvSpec, n_envs: int, offset: int, rows: sl
     return arrays
 
 
-class _Slice:
+class _Commands:
+    """What both backends' slices share: a reset or step command runs the same way in a worker or in-process."""
+
+    def reset(self) -> None: ...
+
+    def step(self) -> None: ...
+
+    def run(self, command: int) -> None:
+        """Execute a reset or step command, the same way in a worker or in-process."""
+        if command == _RESET:
+            self.reset()
+        else:
+            self.step()
+
+
+class _Slice(_Commands):
     """Environments [lo, hi) of a batch on the dm_control backend, reading and writing their rows of the shared
     arrays."""
 
@@ -135,13 +150,6 @@ class _Slice:
             else:
                 a["observations"][k] = a["next_observations"][k]
 
-    def run(self, command: int) -> None:
-        """Execute a reset or step command, the same way in a worker or in-process."""
-        if command == _RESET:
-            self.reset()
-        else:
-            self.step()
-
     def state(self) -> list[dict]:
         """Each environment's episode in flight (see `rl.envs.state`) with its step count and score so far."""
         return [{"env": env_state(env), "steps": steps, "score": float(score)}
@@ -158,7 +166,7 @@ class _Slice:
         self.envs, self.arrays = [], {}
 
 
-class _BatchedSlice:
+class _BatchedSlice(_Commands):
     """Environments [lo, hi) of a batch on the batched MuJoCo backend: `_Slice`'s bookkeeping, over arrays."""
 
     def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
@@ -190,20 +198,12 @@ class _BatchedSlice:
             self.scores[rows] = 0.0
             a["observations"][rows] = batch.observations()[rows]
 
-    def run(self, command: int) -> None:
-        if command == _RESET:
-            self.reset()
-        else:
-            self.step()
-
     def state(self) -> list[dict]:
         return [{"env": self.batch.state(k), "steps": int(self.batch.steps[k]), "score": float(self.scores[k])}
                 for k in range(self.batch.n)]
 
     def load_state(self, states: list[dict]) -> None:
-        if len(states) != self.batch.n:
-            raise ValueError(f"{len(states)} states for {self.batch.n} environments")
-        for k, state in enumerate(states):
+        for k, state in zip(range(self.batch.n), states, strict=True):
             self.batch.load_state(k, state["env"])
             self.scores[k] = state["score"]
 
