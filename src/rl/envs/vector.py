@@ -283,8 +283,9 @@ class VectorEnv:
     `workers=None` uses min(n_envs, cpu count) processes, none for a single environment (a lone worker only
     adds a round trip per step: 213 against 86 µs); `workers=0` steps all environments in this process.
     Start-up: the first forkserver VectorEnv of a process waits ~1.5 s for the server's imports, later ones
-    ~0.1 s; compiling each MuJoCo model adds ~60 ms per environment, spread over the workers. Workers exit
-    by themselves if this process dies.
+    ~0.1 s; on dm_control, compiling each MuJoCo model adds ~60 ms per environment, spread over the workers
+    (the batched backend compiles once per process and copies the model). Workers exit by themselves if this
+    process dies.
     """
 
     def __init__(self, spec: EnvSpec, n_envs: int, seed: int | Sequence[int] = 0, workers: int | None = None,
