@@ -47,6 +47,7 @@ SHRINK: dict[str, tuple[dict[str, str], tuple[str, ...]]] = {
     "ncap-train": ({"--steps": "80", "--epoch-steps": "40", "--test-episodes": "1", "--time-limit": "0.3"},
                    ("--no-progress", "--set", "workers=0")),
     "ncap-eval": ({"--episodes": "1", "--workers": "0"}, ()),
+    "ncap-lesion": ({"--episodes": "1"}, ()),
     "ncap-plot-paths": ({"--episodes": "2"}, ()),
     "ncap-plot-activity": ({"--steps": "0:10"}, ()),  # a shrunk run's episodes are 10 steps long
     "bench/forward.py": ({"--seconds": "0.01", "--repeats": "1"}, ()),

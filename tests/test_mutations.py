@@ -79,7 +79,8 @@ def _mutations(path: FieldPath, value: Any) -> Iterator[tuple[str, Callable[[Any
 
 def _kind(path: FieldPath) -> tuple[str | int, ...]:
     """What a field is, whichever entry holds it: its path without the entry's name or position (neurons.*.bias)."""
-    return (path[0], "*", *path[2:]) if len(path) > 1 else path
+    return tuple("*" if isinstance(p, int) or k == 1 or path[k - 1] == "cells" else p  # any entry, position or cell
+                 for k, p in enumerate(path))
 
 
 def _mutants(data: Any, every: bool = True) -> Iterator[tuple[str, Any]]:
@@ -121,7 +122,9 @@ def _crash(path: Path) -> str | None:
 
 
 @pytest.mark.parametrize("every", [False, pytest.param(True, marks=pytest.mark.slow)], ids=["each kind", "every field"])
-@pytest.mark.parametrize("circuit", CIRCUITS, ids=lambda p: p.stem)
+# The whole connectome has the motor circuit's kinds of field, thirty times over, and takes a second to load.
+@pytest.mark.parametrize("circuit", [pytest.param(c, marks=pytest.mark.slow) if c.stat().st_size > 200_000 else c
+                                     for c in CIRCUITS], ids=lambda p: p.stem)
 def test_every_mutation_of_every_field_loads_or_is_located(circuit, every, tmp_path):
     data = yaml.safe_load(circuit.read_text())
     target = _workdir(tmp_path) / f"mutant_{circuit.name}"

@@ -239,8 +239,8 @@ def import_main(argv: Sequence[str] | None = None) -> int:
                         help="a rule from cell names to classes, tried before the defaults: a regular expression with a "
                         "(?P<class>...) group and, for cells repeating along the body, an (?P<index>...) group")
     parser.add_argument("--sharing", choices=("class", "fixed"), default="class",
-                        help="class: a learnable strength per (pre class, post class, kind) times the synapse count "
-                        "(default); fixed: weights count x sign x --strength, only time constants learnable")
+                        help="class: a learnable gain per (pre class, post class, kind) times count x scale (default); "
+                        "fixed: the gains fixed at +-1, only time constants learnable")
     parser.add_argument("--sign", action="append", default=[], metavar="TRANSMITTER=SIGN",
                         help="the sign of a transmitter (defaults: " + ", ".join(f"{k}={v}" for k, v in DEFAULT_SIGNS.items())
                         + ")")
