@@ -29,6 +29,8 @@ from ncap_graph import CircuitError, load_circuit
 from ncap_graph.cli import compile_main, run_cli
 
 CIRCUITS = sorted((ROOT / "connectomes").glob("*.yaml"))
+# The whole connectome has the motor circuit's kinds of field, thirty times over, and takes a second to load.
+LARGE = {c for c in CIRCUITS if c.stat().st_size > 200_000}
 FieldPath = tuple[str | int, ...]
 
 
@@ -122,9 +124,8 @@ def _crash(path: Path) -> str | None:
 
 
 @pytest.mark.parametrize("every", [False, pytest.param(True, marks=pytest.mark.slow)], ids=["each kind", "every field"])
-# The whole connectome has the motor circuit's kinds of field, thirty times over, and takes a second to load.
-@pytest.mark.parametrize("circuit", [pytest.param(c, marks=pytest.mark.slow) if c.stat().st_size > 200_000 else c
-                                     for c in CIRCUITS], ids=lambda p: p.stem)
+@pytest.mark.parametrize("circuit", [pytest.param(c, marks=pytest.mark.slow) if c in LARGE else c for c in CIRCUITS],
+                         ids=lambda p: p.stem)
 def test_every_mutation_of_every_field_loads_or_is_located(circuit, every, tmp_path):
     data = yaml.safe_load(circuit.read_text())
     target = _workdir(tmp_path) / f"mutant_{circuit.name}"
@@ -147,7 +148,7 @@ def _broken_files() -> Iterator[tuple[str, bytes]]:
     yield "list_for_a_name.yaml", text.replace("{from: b_d, to: m_d,", "{from: [q, x], to: m_d,").encode()
     yield "no_fields.yaml", re.sub(r"(?m)^  b_d: .*$", "  b_d:", text).encode()
     yield "latin1.yaml", text.encode().replace(b"name: swimmer", b"name: swimm\xe9r")
-    for circuit in CIRCUITS:
+    for circuit in sorted(set(CIRCUITS) - LARGE):
         for k, (_, mutant) in enumerate(_mutants(yaml.safe_load(circuit.read_text()))):
             if k % 401 == 0:
                 yield f"mutant{k}_{circuit.name}", _dump(mutant).encode()
