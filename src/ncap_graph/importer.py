@@ -39,6 +39,7 @@ import yaml
 
 from .connectome import Connectome
 from .errors import CircuitError, CircuitWarning, Location, did_you_mean
+from .spec import plain_number
 
 DEFAULT_RULES: tuple[str, ...] = (
     r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail
@@ -168,13 +169,17 @@ def _positions(connectome: Connectome, cells: Mapping[str, _Cell], by_class: Map
     """Body positions of the cells of per-joint classes, head 0 to tail 1 (see the module docstring)."""
     raw: dict[str, float] = {}
     muscle_at = {c.name: c.index - 0.5 for c in cells.values() if c.muscle and c.index is not None}
+    onto_muscles: dict[str, list[tuple[float, float]]] = {}  # cell -> (muscle position, count) of its synapses
+    for (pre, muscle), n in connectome.chemical.items():
+        if muscle in muscle_at:
+            onto_muscles.setdefault(pre, []).append((muscle_at[muscle], n))
     for members in by_class.values():
         indexed = sorted((c for c in members if c.index is not None), key=lambda c: c.index)
         for rank, cell in enumerate(indexed):
             if cell.muscle:
                 raw[cell.name] = muscle_at[cell.name]
                 continue
-            innervated = [(muscle_at[m], n) for (pre, m), n in connectome.chemical.items() if pre == cell.name and m in muscle_at]
+            innervated = onto_muscles.get(cell.name, [])
             total = sum(n for _, n in innervated)
             raw[cell.name] = (sum(p * n for p, n in innervated) / total if total
                               else (rank + 0.5) / len(indexed) * MUSCLES_PER_ROW)
@@ -194,6 +199,10 @@ class _Writer:
         self.groups: dict[str, dict[str, Any]] = {}
         self.synapses: list[dict[str, Any]] = []
         self.unknown: set[str] = set()  # presynaptic cells without a usable transmitter sign
+        self.class_signs: dict[str, str] = {}  # a presynaptic class's sign, from its cells' transmitters
+        self.given_signs: dict[str, set[str]] = {}  # signs a CSV gives, per presynaptic cell
+        for (cell, _), sign in connectome.signs.items():
+            self.given_signs.setdefault(cell, set()).add(sign)
         self.dropped: dict[str, int] = {"gap junctions onto muscles": 0}
 
     def text(self) -> str:
@@ -297,7 +306,7 @@ class _Writer:
                 contacts = chemical.setdefault(pair, {})
                 contacts[pre, post] = contacts.get((pre, post), 0.0) + count
         for (pre, post), contacts in chemical.items():
-            self.add(pre, post, "chemical", self.sign(pre, post), [[a, b, _plain(n)] for (a, b), n in contacts.items()])
+            self.add(pre, post, "chemical", self.sign(pre, post), [[a, b, plain_number(n)] for (a, b), n in contacts.items()])
         if not self.options.gap_junctions:
             return
         electrical: dict[tuple[str, str], list[list[Any]]] = {}
@@ -309,7 +318,7 @@ class _Writer:
                 continue
             pair = tuple(sorted((self.cells[a].cls, self.cells[b].cls)))
             first, second = (a, b) if self.cells[a].cls == pair[0] else (b, a)
-            electrical.setdefault(pair, []).append([first, second, _plain(count)])
+            electrical.setdefault(pair, []).append([first, second, plain_number(count)])
         for (pre, post), contacts in electrical.items():
             self.add(pre, post, "electrical", "positive", contacts)
 
@@ -318,15 +327,17 @@ class _Writer:
             return "unsigned"
         if (pre, post) in self.options.pair_signs:
             return self.options.pair_signs[pre, post]
-        signs = set()
-        for cell in self.by_class[pre]:
-            given = {s for (a, _), s in self.connectome.signs.items() if a == cell.name}
-            found = given or {self.options.signs.get(t, "unsigned") for t in self.connectome.transmitters.get(cell.name, ())}
-            if len(found) != 1 or "unsigned" in found:
-                self.unknown.add(cell.name)
-                found = {"unsigned"}
-            signs |= found
-        return signs.pop() if len(signs) == 1 else "unsigned"
+        if pre not in self.class_signs:
+            signs = set()
+            for cell in self.by_class[pre]:
+                found = self.given_signs.get(cell.name) or {
+                    self.options.signs.get(t, "unsigned") for t in self.connectome.transmitters.get(cell.name, ())}
+                if len(found) != 1 or "unsigned" in found:
+                    self.unknown.add(cell.name)
+                    found = {"unsigned"}
+                signs |= found
+            self.class_signs[pre] = signs.pop() if len(signs) == 1 else "unsigned"
+        return self.class_signs[pre]
 
     def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
         """A weight is the synapse count x `scale` (one synapse's weight: `strength` over the selection's mean count,
@@ -379,6 +390,3 @@ def _mean(values: Iterable[float]) -> float:
 def _table(signs: Mapping[str, str]) -> str:
     return ", ".join(f"{t} {s}" for t, s in signs.items())
 
-
-def _plain(x: float) -> float | int:
-    return int(x) if float(x).is_integer() else x

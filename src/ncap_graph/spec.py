@@ -230,7 +230,7 @@ def _neuron_dict(n: NeuronClass) -> dict[str, Any]:
     return d
 
 
-def _plain(x: float) -> float | int:
+def plain_number(x: float) -> float | int:
     """A count as written: 3, not 3.0."""
     return int(x) if float(x).is_integer() else x
 
@@ -253,7 +253,7 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
     elif s.map.kind == "pairs":
         d["map"] = {"pairs": [list(p) for p in s.map.pairs]}
     elif s.map.kind == "contacts":
-        d["map"] = {"contacts": [[a, b, _plain(n)] for a, b, n in s.map.contacts]}
+        d["map"] = {"contacts": [[a, b, plain_number(n)] for a, b, n in s.map.contacts]}
         if s.map.normalize:
             d["map"]["normalize"] = True
     else:
