@@ -135,6 +135,7 @@ class _Leak(NamedTuple):
     weights: list[Tensor]  # every layer's, as `_feed` takes them (the last one scaled)
     biases: list[Tensor | None]
     update: Tensor
+    blocks: tuple[tuple[int, int, Tensor | None], ...]  # a dense first layer's block per layer-0 piece (see `_blocks`)
 
 
 def _segments(activations: list[str]) -> tuple[tuple[int, int, str], ...]:
@@ -165,6 +166,13 @@ def _row_range(rows: list[int], cols: list[int], start: int, end: int) -> tuple[
     """The rows with an entry in columns start..end-1, as one range ((0, 0) if none)."""
     inside = [r for r, c in zip(rows, cols, strict=True) if start <= c < end]
     return (min(inside), max(inside) + 1) if inside else (0, 0)
+
+
+def _as_rows(x: Tensor, width: int, dtype: torch.dtype) -> Tensor:
+    """x as (rows, width) of `dtype`; x itself where it already is (a rollout's every step: no dispatch)."""
+    if x.dim() != 2 or x.shape[1] != width:
+        x = x.reshape(-1, width)
+    return x if x.dtype == dtype else x.to(dtype)
 
 
 def _use_sparse(execution: str, n: int, m: int, density: float) -> bool:
@@ -279,7 +287,7 @@ class CircuitModule(nn.Module):
         sizes = [len(self.input_names), n] + ([len(dyn.delay_sources)] if dyn.delay_sources else [])
         bounds = list(itertools.accumulate([0, *sizes]))
         first = plan.layers[0]
-        self._piece_rows = tuple(_row_range(first.rows, first.cols, a, b) for a, b in itertools.pairwise(bounds))
+        self._pieces = tuple((*_row_range(first.rows, first.cols, a, b), a, b) for a, b in itertools.pairwise(bounds))
         # the last layer's rows that step reads, as views where they are one run (the plan groups them by class)
         self._cuts = {name: _as_slice(rows) for name, rows in
                       (("drive_rows", dyn.drive_rows), ("output_rows", plan.output_rows), ("tap_rows", dyn.tap_rows))}
@@ -384,7 +392,7 @@ class CircuitModule(nn.Module):
             raise ValueError(f"state has shape {tuple(state.shape)}; expected ({x0.shape[0]}, {layout.size})")
         leak = (self._weights_for_run() if theta is None else self._population_weights(theta))[-1]
         n, taps = layout.units, layout.taps
-        v, history = state[:, :n].T, state[:, n:].T
+        v, history = (state[:, :n].T, state[:, n:].T) if taps else (state.T, None)
         pieces = [x0.T, None] + ([history.index_select(0, self.delay_sources)] if len(self.delay_sources) else [])
         # Layer 0 in one buffer, f(v) written straight into it, where a single product reads it (a CSR first
         # layer, a population) and no gradient is needed; else in pieces (see `_feed`).
@@ -398,7 +406,7 @@ class CircuitModule(nn.Module):
                 pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
                 layer0 = pieces
             y = self._feed(layer0, leak.weights, leak.biases, theta is not None,
-                           trace if substep == layout.substeps - 1 else None)
+                           trace if substep == layout.substeps - 1 else None, leak.blocks)
             v = self._advance(self._take(y, "drive_rows"), v, leak.update, inplace)
         outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
@@ -475,7 +483,8 @@ class CircuitModule(nn.Module):
                 update = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, values, (n, n), check_invariants=False)
         else:
             update = beta.unsqueeze(-1) * g + torch.diag_embed(decay)
-        return _Leak([*layers[:-1], weight], [*self._biases()[:-1], bias], update)
+        weights = [*layers[:-1], weight]
+        return _Leak(weights, [*self._biases()[:-1], bias], update, self._first_blocks(weights[0]))
 
     # ----------------------------------------------------------------------------------------
     # forward
@@ -500,13 +509,13 @@ class CircuitModule(nn.Module):
         dtype = self.theta.dtype
         if joint_pos.shape[-1] != self.n_joints:
             raise ValueError(f"joint_pos has {joint_pos.shape[-1]} joints; this circuit was compiled for {self.n_joints}")
-        q = joint_pos.reshape(-1, self.n_joints).to(dtype)
+        q = _as_rows(joint_pos, self.n_joints, dtype)
         pieces = [q] * self._joint_classes
         if self._oscillators:
             if timesteps is None:
                 t = torch.full((q.shape[0], 1), float(self.timestep), dtype=dtype, device=q.device)
             else:
-                t = timesteps.reshape(-1, 1).to(dtype).round()
+                t = _as_rows(timesteps, 1, dtype).round()
             first_half: dict[float, Tensor] = {}
             for period, half, dorsal in self._oscillators:
                 if period not in first_half:
@@ -551,26 +560,25 @@ class CircuitModule(nn.Module):
         return trace if record else outputs
 
     def _feed(self, x: Tensor | list[Tensor], weights: list[Tensor], biases: list[Tensor | None], population: bool,
-              trace: list[Tensor] | None = None) -> Tensor:
+              trace: list[Tensor] | None = None, blocks: tuple[tuple[int, int, Tensor | None], ...] = ()) -> Tensor:
         """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B); with `trace`, each layer (B, n_l).
 
         Layer 0 may come in pieces (a stateful circuit's inputs, f(v) and delayed values): a dense first layer then
         multiplies each piece by its block of columns, instead of copying the pieces together.
         """
+        if population:
+            return self._feed_population(torch.cat(x) if isinstance(x, list) else x, weights, biases, trace)
         for layer, weight, bias in zip(self._layers, weights, biases, strict=True):
             if isinstance(x, list):
-                if population or layer.sparse:
+                if layer.sparse:
                     x = torch.cat(x)
                 else:
-                    x = self._blocks(x, weight, bias)
+                    x = self._blocks(x, blocks, bias)
                     x = self._activate_segments(layer.segments, x)
                     if trace is not None:
                         trace.append(x.T)
                     continue
-            if population:
-                x = torch.bmm(weight, x.T.unsqueeze(-1)).squeeze(-1).T
-                x = x if bias is None else x + bias
-            elif bias is not None:  # dense or CSR: one pass writes the product onto the bias
+            if bias is not None:  # dense or CSR: one pass writes the product onto the bias
                 x = torch.addmm(bias, weight, x)
             elif layer.sparse:  # in place onto uninitialised memory (beta 0: not read): `@` fills zeros, then copies
                 x = x.new_empty(layer.shape[0], x.shape[1]).addmm_(weight, x, beta=0)
@@ -581,17 +589,39 @@ class CircuitModule(nn.Module):
                 trace.append(x.T)
         return x
 
-    def _blocks(self, pieces: list[Tensor], weight: Tensor, bias: Tensor | None) -> Tensor:
-        """weight @ cat(pieces) + bias: the first piece's block of columns over every row, each later block added in
-        place onto its rows with entries (`_piece_rows`)."""
-        block = weight[:, : len(pieces[0])]
+    def _feed_population(self, x: Tensor, weights: list[Tensor], biases: list[Tensor | None],
+                         trace: list[Tensor] | None) -> Tensor:
+        """`_feed` with a weight set per sample (B, n_l, n_{l-1}): the layers run batch-major, (B, n_l, 1), one `bmm`
+        each and no transposes between them; returns the last layer feature-major (n_L, B), as `_feed` does."""
+        x = x.T.unsqueeze(-1)
+        for layer, weight, bias in zip(self._layers, weights, biases, strict=True):
+            x = torch.bmm(weight, x)
+            if bias is not None:  # (n_l, 1), or (n_l, B) where a stateful circuit scales it per sample
+                x = x + (bias.T.unsqueeze(-1) if bias.shape[-1] > 1 else bias)
+            x = self._activate_segments(layer.segments, x, dim=1)
+            if trace is not None:
+                trace.append(x.squeeze(-1))
+        return x.squeeze(-1).T
+
+    @staticmethod
+    def _blocks(pieces: list[Tensor], blocks: tuple[tuple[int, int, Tensor | None], ...], bias: Tensor | None) -> Tensor:
+        """weight @ cat(pieces) + bias: the first piece's block of columns over every row, each later block (built
+        with the weights, `_first_blocks`) added in place onto its rows with entries."""
+        (_, _, block), *rest = blocks
         out = block @ pieces[0] if bias is None else torch.addmm(bias, block, pieces[0])
-        start = len(pieces[0])
-        for piece, (first, end) in zip(pieces[1:], self._piece_rows[1:], strict=True):
-            if end > first:
-                out[first:end].addmm_(weight[first:end, start : start + len(piece)], piece)
-            start += len(piece)
+        for piece, (first, end, block) in zip(pieces[1:], rest, strict=True):
+            if block is not None:
+                out[first:end].addmm_(block, piece)
         return out
+
+    def _first_blocks(self, weight: Tensor) -> tuple[tuple[int, int, Tensor | None], ...]:
+        """A dense first layer's column block per layer-0 piece, over the rows where it has entries (the first piece's
+        over every row); none for CSR or a population's (which concatenate the pieces)."""
+        if self._layers[0].sparse or weight.dim() != 2:
+            return ()
+        (_, _, start, end), *rest = self._pieces
+        return ((0, len(weight), weight[:, start:end]),
+                *((first, last, weight[first:last, a:b] if last > first else None) for first, last, a, b in rest))
 
     def layer_mask(self, k: int) -> Tensor:
         """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
@@ -700,14 +730,17 @@ class CircuitModule(nn.Module):
             self.state = fn(self.state)
         return super()._apply(fn, recurse)
 
-    def _activate_segments(self, segments: tuple[tuple[int, int, str], ...], x: Tensor, inplace: bool = True) -> Tensor:
+    def _activate_segments(self, segments: tuple[tuple[int, int, str], ...], x: Tensor, inplace: bool = True,
+                           dim: int = 0) -> Tensor:
+        """Each row range's activation along `dim` (units: 0 feature-major, 1 in a population's (B, n, 1))."""
         if len(segments) <= 1:  # none: a circuit whose only state is its delayed values
             return self._activation(segments[0][2], x) if segments else x
         if inplace and not torch.is_grad_enabled():  # rollouts: activate each row range in place
             for start, end, activation in segments:
-                _ACTIVATE_INPLACE[activation](x[start:end])
+                if activation != "identity":
+                    _ACTIVATE_INPLACE[activation](x.narrow(dim, start, end - start))
             return x
-        return torch.cat([self._activation(a, x[start:end]) for start, end, a in segments])
+        return torch.cat([self._activation(a, x.narrow(dim, start, end - start)) for start, end, a in segments], dim)
 
     def _activation(self, name: str, x: Tensor) -> Tensor:
         return _graded(x, self.saturated_slope) if name == "graded" else _ACTIVATE[name](x)

@@ -83,8 +83,8 @@ class CircuitActor(nn.Module):
 
     def encode(self, observations: Tensor) -> Tensor:
         """The circuit's input layer for a batch of observations (B, obs_size)."""
-        joint_pos = torch.clamp(observations[..., : self.action_size] / self.joint_limit, -1.0, 1.0)
-        timesteps = (observations[..., -1:] + 1.0) / 2.0 * self.max_steps
+        joint_pos = (observations[..., : self.action_size] / self.joint_limit).clamp_(-1.0, 1.0)
+        timesteps = (observations[..., -1:] + 1.0).mul_(self.max_steps / 2)  # step indices, to within rounding
         controls = {}
         if self.circuit.signals:
             to_target = observations[..., self.to_target]

@@ -115,7 +115,10 @@ class SwimmerBatch:
         self.replace_target = np.zeros(self.n, dtype=bool)
         self.distance_before = np.full(self.n, math.nan)
         self.progress = np.zeros(self.n)
-        self._warnings = [d.warning.number for d in self.datas]  # views: MuJoCo counts its warnings here
+        # each swimmer's arrays that a step touches, as views made once (an MjData attribute makes a new view per read);
+        # MuJoCo counts its warnings in `warning.number`, compared as bytes with none (cheaper than `.any()`)
+        self._views = [(d.ctrl, d.qpos, d.sensordata, d.warning.number) for d in self.datas]
+        self._no_warnings = bytes(self._views[0][3].nbytes)
 
     def reset(self, rows: Sequence[int]) -> None:
         """Start a new episode for each swimmer in `rows`: pose, target and fluid drawn as dm_control does."""
@@ -140,28 +143,29 @@ class SwimmerBatch:
         self.targets[k] = xy
 
     def _gather(self, k: int) -> None:
-        np.copyto(self.qpos[k], self.datas[k].qpos)
-        np.copyto(self.sensors[k], self.datas[k].sensordata)
+        _, qpos, sensors, _ = self._views[k]
+        self.qpos[k], self.sensors[k] = qpos, sensors
 
     def step(self, actions: np.ndarray) -> np.ndarray:
         """Apply (n, action_size) float64 controls for one control step; returns the (n,) float64 rewards."""
         navigate = self.spec.env == "navigate"
         if navigate:
             self._before_step()
-        for k, (model, data) in enumerate(zip(self.models, self.datas, strict=True)):
-            np.copyto(data.ctrl, actions[k])
+        views = zip(self.models, self.datas, self._views, strict=True)
+        for k, (model, data, (ctrl, qpos, sensors, warnings)) in enumerate(views):
+            ctrl[:] = actions[k]
             mujoco.mj_step2(model, data)
             mujoco.mj_step(model, data, self.n_substeps - 1)
             mujoco.mj_step1(model, data)
-            if self._warnings[k].any():
+            if warnings.tobytes() != self._no_warnings:
                 self._diverged(k)
-            self._gather(k)
+            self.qpos[k], self.sensors[k] = qpos, sensors
         self.steps += 1
         return self._after_step() if navigate else self._swim_reward()
 
     def _diverged(self, k: int) -> None:
         """dm_control's `check_invalid_state`: a MuJoCo warning (an unstable state) ends the run."""
-        names = [name for name, count in zip(mujoco.mjtWarning.__members__, self._warnings[k], strict=False) if count]
+        names = [name for name, count in zip(mujoco.mjtWarning.__members__, self._views[k][3], strict=False) if count]
         raise control.PhysicsError(f"swimmer {k}: MuJoCo warned {', '.join(names)} (the physics state is invalid)")
 
     def _swim_reward(self) -> np.ndarray:
