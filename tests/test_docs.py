@@ -53,6 +53,7 @@ SHRINK: dict[str, tuple[dict[str, str], tuple[str, ...]]] = {
     "bench/forward.py": ({"--seconds": "0.01", "--repeats": "1"}, ()),
     "bench/scale.py": ({"--joints": "30"}, ("--no-probe",)),
     "bench/body_limits.py": ({"--generations": "1", "--episodes": "1"}, ()),
+    "bench/start_limit.py": ({"--generations": "1", "--poses": "1", "--steps": "5"}, ()),
 }
 
 
