@@ -8,7 +8,9 @@ description: |
   the square wave the head oscillator and the stretch receptors feed it and lets a learner set how
   fast a B-neuron follows the bend in front of it. Six learnable parameters. Of the variants tried
   (leaky muscles, a half-centre oscillator in place of the clock, B-neurons driving the next joint's
-  muscle), this one swam fastest under CMA-ES; none reached 985 (docs/results.md).
+  muscle), this one swam fastest under CMA-ES: 970.3 / 967.9 / 966.3 (3 seeds) ranking 16 candidates on
+  common episodes (--set population=16 --set common_episodes=true, 4e6 steps); none reached 985, and most
+  of what it misses goes in its first 1.5 s from rest (docs/results.md).
 reference: Bhattasali, Zador & Engel, NeurIPS 2022
 
 modules:
