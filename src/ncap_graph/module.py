@@ -78,10 +78,9 @@ _ACTIVATE = {  # graded: `_graded`, with the module's saturated slope
     "tanh": torch.tanh,
     "sigmoid": torch.sigmoid,
 }
-_ACTIVATE_INPLACE = {
+_ACTIVATE_INPLACE = {  # identity: nothing to do (`_activate_segments` skips it)
     "graded": lambda x: x.clamp_(0.0, 1.0),
     "relu": torch.relu_,
-    "identity": lambda x: x,
     "tanh": torch.tanh_,
     "sigmoid": torch.sigmoid_,
 }
