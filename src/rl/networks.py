@@ -10,7 +10,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 import torch
@@ -88,6 +88,32 @@ class ObservationNormalizer(nn.Module):
         self.count.copy_(total)
 
 
+class DiagonalGaussian(NamedTuple):
+    """Independent Gaussians around `mean` (batch, actions) with one std per action, densities summed over actions.
+
+    torch.distributions.Normal's log-density and entropy with the same float operations (the same values, bit for
+    bit), without its argument checks and with the std's log taken per action rather than over the batch: PPO
+    evaluates it up to 80 times a segment (circuit PPO: 178 -> 143 ms of actor epochs per 4096-step segment).
+    """
+
+    mean: torch.Tensor
+    log_std: torch.Tensor  # (actions,)
+
+    @property
+    def stddev(self) -> torch.Tensor:
+        return self.log_std.exp().expand_as(self.mean)
+
+    def log_prob(self, actions: torch.Tensor) -> torch.Tensor:
+        """log p(actions), (batch,)."""
+        scale = self.log_std.exp()
+        return (-((actions - self.mean) ** 2) / (2 * scale**2) - scale.log() - math.log(math.sqrt(2 * math.pi))).sum(-1)
+
+    def entropy(self) -> torch.Tensor:
+        """(batch,)."""
+        per_action = 0.5 + 0.5 * math.log(2 * math.pi) + self.log_std.exp().log()
+        return per_action.expand_as(self.mean).sum(-1)
+
+
 class GaussianActor(nn.Module):
     """A diagonal Gaussian around `mean(observations)`; the std is a fixed buffer or a learnt parameter.
 
@@ -107,7 +133,7 @@ class GaussianActor(nn.Module):
         """The deterministic (test) action: the distribution's mean."""
         return self.mean(observations)
 
-    def distribution(self, observations: torch.Tensor) -> torch.distributions.Normal:
+    def distribution(self, observations: torch.Tensor) -> DiagonalGaussian:
         return self.gaussian(self.mean(observations))
 
     def sample(self, observations: torch.Tensor, generator: torch.Generator | None = None) -> torch.Tensor:
@@ -119,8 +145,8 @@ class GaussianActor(nn.Module):
         noise = torch.randn(mean.shape, generator=generator, dtype=mean.dtype, device=mean.device)
         return mean + self.log_std.exp() * noise
 
-    def gaussian(self, mean: torch.Tensor) -> torch.distributions.Normal:
-        return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
+    def gaussian(self, mean: torch.Tensor) -> DiagonalGaussian:
+        return DiagonalGaussian(mean, self.log_std)
 
 
 def mlp_actor(obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
@@ -131,7 +157,10 @@ def mlp_actor(obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64),
 
 
 class Critic(nn.Module):
-    """State-value function V(observations) -> (batch,) on normalised observations."""
+    """State-value function V(observations) -> (batch,) on normalised observations.
+
+    `inputs` then `value` is `forward` in two parts, so a learner fitting it for many epochs on one batch normalises
+    that batch once."""
 
     def __init__(self, obs_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
                  normalizer: ObservationNormalizer | None = None):
@@ -140,4 +169,12 @@ class Critic(nn.Module):
         self.net = nn.Sequential(*layers, MLP(obs_size, hidden, 1, activation))
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
-        return self.net(observations).squeeze(-1)
+        return self.value(self.inputs(observations))
+
+    def inputs(self, observations: torch.Tensor) -> torch.Tensor:
+        """The observations as the network reads them: normalised (when it has a normaliser), without gradient."""
+        with torch.no_grad():
+            return self.net[:-1](observations)
+
+    def value(self, inputs: torch.Tensor) -> torch.Tensor:
+        return self.net[-1](inputs).squeeze(-1)

@@ -14,7 +14,7 @@ from conftest import ROOT
 from rl.algos.base import FinishedEpisodes
 from rl.algos.ppo import PPO, PPOConfig, gae
 from rl.envs import EnvSpec
-from rl.networks import MLP, Critic, GaussianActor, ObservationNormalizer, mlp_actor
+from rl.networks import MLP, Critic, DiagonalGaussian, GaussianActor, ObservationNormalizer, mlp_actor
 from rl.policies import CircuitActor, load_circuit_model
 
 CPG = ROOT / "connectomes" / "swimmer_cpg.yaml"
@@ -142,6 +142,26 @@ def test_networks_shapes_squashing_and_std_storage():
     assert abs(noise.std().item() - 0.1) < 0.002 and abs(noise.mean().item()) < 0.002
 
 
+def test_the_diagonal_gaussian_is_torch_normal_bit_for_bit_and_the_critic_splits_into_inputs_and_value():
+    generator = torch.Generator().manual_seed(0)
+    mean, actions = torch.randn(64, 5, generator=generator), torch.randn(64, 5, generator=generator)
+    log_std = torch.randn(5, generator=generator, requires_grad=True)
+    ours, theirs = DiagonalGaussian(mean, log_std), torch.distributions.Normal(mean, log_std.exp().expand_as(mean))
+    assert torch.equal(ours.log_prob(actions), theirs.log_prob(actions).sum(-1))
+    assert torch.equal(ours.entropy(), theirs.entropy().sum(-1))
+    assert torch.equal(ours.stddev, theirs.stddev)
+    (grad,) = torch.autograd.grad(ours.log_prob(actions).sum(), log_std)
+    (expected,) = torch.autograd.grad(theirs.log_prob(actions).sum(), log_std)
+    torch.testing.assert_close(grad, expected)
+
+    normalizer = ObservationNormalizer(SPEC.obs_size)
+    obs = torch.randn(8, SPEC.obs_size, generator=generator) * 3
+    normalizer.update(obs.numpy())
+    critic = Critic(SPEC.obs_size, normalizer=normalizer)
+    assert torch.equal(critic.value(critic.inputs(obs)), critic(obs))
+    assert torch.equal(critic.inputs(obs), normalizer(obs)) and not critic.inputs(obs).requires_grad
+
+
 def test_train_reports_finite_metrics_and_counts_every_step(make: Make):
     ppo = make()
     calls = 0
@@ -203,6 +223,32 @@ def test_updates_use_a_thread_per_waiting_worker_and_stay_reproducible(make: Mak
     assert torch.get_num_threads() == 1  # collection is back on one
     make(0, workers=2, update_threads=1).train(256)
     assert threads_seen[4:] == [1]  # as configured
+
+
+def test_the_critic_learns_in_its_own_process_with_the_same_numbers_and_checkpoints_across(make: Make):
+    remote, local = make(0), make(0, critic_process=False)
+    assert type(remote.critic_learner).__name__ == "CriticProcess" and type(local.critic_learner).__name__ == "CriticFit"
+    assert remote.train(512) == local.train(512)  # value losses included
+    _assert_same(remote, local)  # the main process's critic holds what its process learnt
+    buffer = io.BytesIO()
+    torch.save(remote.state_dict(), buffer)
+    buffer.seek(0)
+    state = torch.load(buffer, weights_only=True)
+    assert all(torch.equal(a, b) for a, b in zip(state["critic_optimizer"]["state"][0].values(),
+                                                 local.state_dict()["critic_optimizer"]["state"][0].values(), strict=True))
+    resumed = make(seed=5, critic_process=False)  # a checkpoint of one kind resumes in the other
+    resumed.load_state_dict(state)
+    assert resumed.train(512) == remote.train(512)
+    _assert_same(resumed, remote)
+
+
+def test_a_critic_process_that_dies_is_reported(make: Make):
+    ppo = make(0)
+    ppo.train(256)
+    ppo.critic_learner._process.kill()
+    ppo.critic_learner._process.join()
+    with pytest.raises(RuntimeError, match="the critic's process stopped"):
+        ppo.train(256)
 
 
 def _cpg_actor() -> CircuitActor:

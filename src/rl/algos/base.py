@@ -91,6 +91,16 @@ def adam(parameters: Iterable[nn.Parameter], lr: float) -> torch.optim.Adam:
     return torch.optim.Adam(parameters, lr=lr, fused=True)
 
 
+def gradient_step(optimizer: torch.optim.Optimizer, module: nn.Module, loss: torch.Tensor,
+                  max_grad_norm: float | None = None) -> None:
+    """One optimiser step on `loss`, the module's gradients clipped to `max_grad_norm` first if given."""
+    optimizer.zero_grad()
+    loss.backward()
+    if max_grad_norm is not None:
+        nn.utils.clip_grad_norm_(trainable(module), max_grad_norm)
+    optimizer.step()
+
+
 @contextmanager
 def learner_threads(configured: int | None, workers: int) -> Iterator[None]:
     """Let the learner use `configured` torch threads, by default one per environment worker, for the

@@ -6,6 +6,10 @@ clipped-ratio steps, stopping early once the policy's KL to the behaviour policy
 and `critic_epochs` full-batch regression steps on the lambda-returns. The observation normaliser is
 updated after the update (as tonic does), so the old log-probabilities are exactly the behaviour policy's.
 
+The critic's fit reads neither the actor nor the next segment, so on the CPU it runs in a process of its own
+(`critic_process`, `rl.algos.critic`) while the actor learns and the next segment is collected: the same numbers,
+and the time of the critic's 80 epochs (~40% of an update) off the main process's path.
+
 A stateful circuit actor is recurrent: its state is carried through the rollout (each episode starting
 at rest), stored at the start of every `bptt` steps, and the update unrolls all those chunks side by side
 from their stored states, backpropagating through time within each chunk (truncated BPTT).
@@ -13,16 +17,17 @@ from their stored states, backpropagating through time within each chunk (trunca
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import torch
-from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
-from ..networks import Critic, GaussianActor, ObservationNormalizer
-from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, learner_threads, trainable
+from ..networks import Critic, DiagonalGaussian, GaussianActor, ObservationNormalizer
+from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, gradient_step, learner_threads, trainable
+from .critic import CriticFit, CriticProcess
 
 
 @dataclass
@@ -30,7 +35,9 @@ class PPOConfig:
     """Hyperparameters; the defaults are tonic's PPO with the seed's discount."""
 
     n_envs: int = 16
-    workers: int | None = None  # environment processes; None: one per core up to n_envs, 0: in-process
+    workers: int | None = None  # environment processes; None: one per core up to n_envs (one fewer with
+    # critic_process, and then none rather than one), 0: in-process
+    critic_process: bool = True  # on the CPU, the critic learns in a process of its own while the actor learns
     segment: int = 4096  # transitions per update, across all environments (256 steps each for 16 envs)
     gamma: float = 0.99
     gae_lambda: float = 0.97
@@ -92,7 +99,9 @@ class PPO:
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
         self.actor_optimizer = adam(trainable(actor), config.actor_lr)
-        self.critic_optimizer = adam(trainable(critic), config.critic_lr)
+        remote = config.critic_process and self.device.type == "cpu"
+        learner = CriticProcess if remote else CriticFit
+        self.critic_learner = learner(self.critic, config.critic_lr, config.critic_epochs, config.max_grad_norm)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.recurrent = bool(getattr(actor.mean, "stateful", False))
         self.rollout_state = None  # a recurrent actor's state in the episodes in flight
@@ -101,7 +110,11 @@ class PPO:
                 raise ValueError(f"bptt ({config.bptt}) must divide the steps per environment in a segment "
                                  f"({self.steps_per_env} = segment / n_envs)")
             self.rollout_state = actor.mean.circuit.initial_state(config.n_envs).to(self.device)
-        self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=config.workers)
+        workers = config.workers
+        if workers is None and remote:  # a core for the critic; one environment worker would only add a hop
+            workers = max(0, (os.cpu_count() or 1) - 1)
+            workers = 0 if workers == 1 else workers
+        self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=workers)
         self.observations = self.env.reset()
         self.env_steps = 0
 
@@ -114,6 +127,9 @@ class PPO:
             segment = self._collect(episodes)
             with learner_threads(self.config.update_threads, self.env.workers):
                 updates.append(self._update(segment))
+        self.critic_learner.learnt()
+        for update in updates:
+            update["ppo/value_loss"] = update["ppo/value_loss"].result()
         return epoch_metrics(updates, episodes)
 
     def _collect(self, episodes: FinishedEpisodes) -> Segment:
@@ -143,7 +159,7 @@ class PPO:
                        torch.stack(rewards), torch.stack(resets).float(), torch.stack(terminations).float(),
                        torch.stack(starts) if starts else None)
 
-    def distribution(self, segment: Segment) -> torch.distributions.Normal:
+    def distribution(self, segment: Segment) -> DiagonalGaussian:
         """The actor's distribution at every step of the segment, flat (T * n_envs, action_size) as the observations.
 
         A recurrent actor unrolls each `bptt`-step chunk from its stored start state, all chunks as one batch.
@@ -158,54 +174,45 @@ class PPO:
         means = means.reshape(length, chunks, n_envs, -1).transpose(0, 1).reshape(steps * n_envs, -1)
         return self.actor.gaussian(means)
 
-    def _update(self, segment: Segment) -> dict[str, float]:
-        """Full-batch actor epochs (KL early stop) then critic epochs; the normaliser learns the segment last."""
+    def _update(self, segment: Segment) -> dict[str, Any]:
+        """The critic's epochs (here or in its process) and full-batch actor epochs (KL early stop); the normaliser
+        learns the segment last. The value loss is a future, read once the critic has learnt."""
         cfg = self.config
         obs = segment.observations.flatten(0, 1)
         actions = segment.actions.flatten(0, 1)
+        values, next_values = (v.view_as(segment.rewards) for v in
+                               self.critic_learner.values(obs, segment.next_observations.flatten(0, 1)))
         with torch.no_grad():
-            values = self.critic(obs).view_as(segment.rewards)
-            next_values = self.critic(segment.next_observations.flatten(0, 1)).view_as(segment.rewards)
-            old_log_probs = self.distribution(segment).log_prob(actions).sum(-1)
+            old_log_probs = self.distribution(segment).log_prob(actions)
         advantages = gae(segment.rewards, values, next_values, segment.resets, segment.terminations,
                          cfg.gamma, cfg.gae_lambda)
         returns = (advantages + values).flatten()
         advantages = advantages.flatten()
         if cfg.normalize_advantages:
             advantages = (advantages - advantages.mean()) / (advantages.std(correction=0) + 1e-8)
+        value_loss = self.critic_learner.fit(obs, returns)
 
         epochs = 0
         for _ in range(cfg.actor_epochs):
             epochs += 1
             distribution = self.distribution(segment)
-            log_probs = distribution.log_prob(actions).sum(-1)
+            log_probs = distribution.log_prob(actions)
             ratio = torch.exp(log_probs - old_log_probs)
             clipped = ratio.clamp(1 - cfg.clip_ratio, 1 + cfg.clip_ratio)
             policy_loss = -torch.min(ratio * advantages, clipped * advantages).mean()
-            loss = policy_loss - cfg.entropy_coef * distribution.entropy().sum(-1).mean()
-            self._step(self.actor_optimizer, self.actor, loss)
+            loss = policy_loss - cfg.entropy_coef * distribution.entropy().mean()
+            gradient_step(self.actor_optimizer, self.actor, loss, cfg.max_grad_norm)
             with torch.no_grad():
                 kl = (old_log_probs - log_probs).mean().item()  # of the policy before this step, as tonic
                 clip_fraction = (ratio != clipped).float().mean().item()
             if kl > cfg.target_kl:
                 break
 
-        for _ in range(cfg.critic_epochs):
-            value_loss = (self.critic(obs) - returns).square().mean()
-            self._step(self.critic_optimizer, self.critic, value_loss)
-
         if self.normalizer is not None:
             self.normalizer.update(obs)  # a tensor on the device: the statistics are updated where they live
-        return {"ppo/policy_loss": policy_loss.item(), "ppo/value_loss": value_loss.item(), "ppo/kl": kl,
+        return {"ppo/policy_loss": policy_loss.item(), "ppo/value_loss": value_loss, "ppo/kl": kl,
                 "ppo/clip_fraction": clip_fraction, "ppo/epochs": float(epochs),
                 "ppo/std": self.actor.log_std.exp().mean().item()}
-
-    def _step(self, optimizer: torch.optim.Optimizer, module: nn.Module, loss: torch.Tensor) -> None:
-        optimizer.zero_grad()
-        loss.backward()
-        if self.config.max_grad_norm is not None:
-            nn.utils.clip_grad_norm_(trainable(module), self.config.max_grad_norm)
-        optimizer.step()
 
     def act(self, observations: np.ndarray) -> np.ndarray:
         """The actor's mean action: deterministic, for tests and evaluation."""
@@ -214,17 +221,16 @@ class PPO:
     def state_dict(self) -> dict[str, Any]:
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "normalizer": None if self.normalizer is None else self.normalizer.state_dict(),
-                "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
+                "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_learner.optimizer_state(),
                 "generator": self.generator.get_state(), "env_steps": self.env_steps, "env": self.env.state(),
                 "rollout_state": self.rollout_state}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
         self.actor.load_state_dict(state["actor"])
-        self.critic.load_state_dict(state["critic"])
+        self.critic_learner.load(state["critic"], state["critic_optimizer"])
         if self.normalizer is not None:
             self.normalizer.load_state_dict(state["normalizer"])
         self.actor_optimizer.load_state_dict(state["actor_optimizer"])
-        self.critic_optimizer.load_state_dict(state["critic_optimizer"])
         self.generator.set_state(state["generator"])
         self.env_steps = state["env_steps"]
         self.observations = self.env.load_state(state["env"])
@@ -233,3 +239,4 @@ class PPO:
 
     def close(self) -> None:
         self.env.close()
+        self.critic_learner.close()

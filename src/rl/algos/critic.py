@@ -1,0 +1,170 @@
+"""PPO's critic learning: the values of a segment, then full-batch regression on its lambda-returns, in turn with
+the actor or in a process of its own.
+
+Fitting the critic needs only the segment's observations and returns, and neither the actor's epochs nor the
+collection of the next segment read the critic, so on the CPU it can learn in a second process meanwhile
+(`CriticProcess`), on a core that would otherwise wait. That process holds the critic, its optimiser and its own
+copy of the observation normaliser, and does what fitting in turn (`CriticFit`) does, in the same order: the
+values, the fit on observations normalised with the statistics from before the segment, then the normaliser's
+update with the segment. With one torch thread on both sides the two give the same numbers bit for bit (tested).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import traceback
+from concurrent.futures import Future
+from multiprocessing.connection import Connection
+from typing import Any, NoReturn
+
+import torch
+
+from ..envs.vector import process_context
+from ..networks import Critic, ObservationNormalizer
+from .base import adam, gradient_step, trainable
+
+
+class CriticFit:
+    """The critic learning in this process; `fit` returns once it has learnt."""
+
+    def __init__(self, critic: Critic, lr: float, epochs: int, max_grad_norm: float | None):
+        self.critic, self.epochs, self.max_grad_norm = critic, epochs, max_grad_norm
+        self.optimizer = adam(trainable(critic), lr)
+
+    def values(self, observations: torch.Tensor, next_observations: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """V of every observation (flat) and of the state each step reached."""
+        with torch.no_grad():
+            return self.critic(observations), self.critic(next_observations)
+
+    def fit(self, observations: torch.Tensor, returns: torch.Tensor) -> Future[float]:
+        """`learn`, its loss as a future (done here; `CriticProcess` answers later)."""
+        done: Future[float] = Future()
+        done.set_result(self.learn(observations, returns))
+        return done
+
+    def learn(self, observations: torch.Tensor, returns: torch.Tensor) -> float:
+        """`epochs` full-batch steps on the squared error to `returns`; the last step's loss."""
+        inputs = self.critic.inputs(observations)  # normalised once for every epoch
+        for _ in range(self.epochs):
+            loss = (self.critic.value(inputs) - returns).square().mean()
+            gradient_step(self.optimizer, self.critic, loss, self.max_grad_norm)
+        return loss.item()
+
+    def learnt(self) -> None:
+        """Every fit has finished and `critic` holds its weights (here: always)."""
+
+    def optimizer_state(self) -> dict[str, Any]:
+        return self.optimizer.state_dict()
+
+    def load(self, critic: dict[str, Any], optimizer: dict[str, Any]) -> None:
+        self.critic.load_state_dict(critic)
+        self.optimizer.load_state_dict(optimizer)
+
+    def close(self) -> None:
+        pass
+
+
+class _Learner(CriticFit):
+    """A `CriticFit` in the critic's process: after each fit its normaliser (a copy) learns the segment too, as
+    PPO's does in the main process."""
+
+    def learn(self, observations: torch.Tensor, returns: torch.Tensor) -> float:
+        loss = super().learn(observations, returns)
+        for module in self.critic.modules():
+            if isinstance(module, ObservationNormalizer):
+                module.update(observations)
+        return loss
+
+    def state(self) -> tuple[dict[str, Any], dict[str, Any]]:
+        return self.critic.state_dict(), self.optimizer.state_dict()
+
+
+def _serve(conn: Connection, learner: _Learner) -> None:
+    """The critic's process: (method, arguments) -> ('ok', result) or ('error', traceback), in order, until None."""
+    torch.set_num_threads(1)
+    try:
+        while (message := conn.recv()) is not None:
+            method, arguments = message
+            try:
+                conn.send(("ok", getattr(learner, method)(*arguments)))
+            except Exception:
+                conn.send(("error", traceback.format_exc()))
+    except (EOFError, KeyboardInterrupt):
+        pass  # the main process went away or is stopping
+
+
+class CriticProcess:
+    """`CriticFit`'s interface, the learning done in a process of its own (CPU only).
+
+    `fit` returns at once; its loss, and every later call's answer, come back in order, so `values` for the next
+    segment waits for the fit before. `learnt` waits for every fit and copies the weights into `critic`, which
+    this process keeps as the critic's mirror (for checkpoints and callers).
+    """
+
+    def __init__(self, critic: Critic, lr: float, epochs: int, max_grad_norm: float | None):
+        self.critic = critic
+        context = process_context()
+        self._conn, theirs = context.Pipe()
+        learner = _Learner(copy.deepcopy(critic).cpu(), lr, epochs, max_grad_norm)
+        self._process = context.Process(target=_serve, args=(theirs, learner), name="ppo-critic", daemon=True)
+        self._process.start()
+        theirs.close()
+        self._pending: list[Future[float]] = []  # fits whose answer has not been read yet
+
+    def _send(self, method: str, *arguments: Any) -> None:
+        try:
+            self._conn.send((method, arguments))
+        except (BrokenPipeError, ConnectionResetError, EOFError):
+            self._stopped()
+
+    def _answer(self) -> Any:
+        try:
+            status, result = self._conn.recv()
+        except (EOFError, ConnectionResetError):
+            self._stopped()
+        if status == "error":
+            raise RuntimeError(f"the critic's process failed:\n{result}")
+        return result
+
+    def _stopped(self) -> NoReturn:
+        self._process.join(timeout=1.0)
+        raise RuntimeError(f"the critic's process stopped (exit code {self._process.exitcode})")
+
+    def _call(self, method: str, *arguments: Any) -> Any:
+        self._send(method, *arguments)
+        self._drain()
+        return self._answer()
+
+    def _drain(self) -> None:
+        """Read the answers of the fits sent before (each a loss), oldest first."""
+        while self._pending:
+            self._pending.pop(0).set_result(self._answer())
+
+    def values(self, observations: torch.Tensor, next_observations: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        return self._call("values", observations, next_observations)
+
+    def fit(self, observations: torch.Tensor, returns: torch.Tensor) -> Future[float]:
+        self._send("learn", observations, returns)
+        self._pending.append(Future())
+        return self._pending[-1]
+
+    def learnt(self) -> None:
+        critic, _ = self._call("state")
+        self.critic.load_state_dict(critic)
+
+    def optimizer_state(self) -> dict[str, Any]:
+        return self._call("state")[1]
+
+    def load(self, critic: dict[str, Any], optimizer: dict[str, Any]) -> None:
+        self._call("load", critic, optimizer)
+        self.critic.load_state_dict(critic)
+
+    def close(self) -> None:
+        if self._process.is_alive():
+            with contextlib.suppress(BrokenPipeError, ConnectionResetError):
+                self._conn.send(None)
+            self._process.join(timeout=5.0)
+        if self._process.is_alive():
+            self._process.kill()
+        self._conn.close()
