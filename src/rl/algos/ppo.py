@@ -99,9 +99,6 @@ class PPO:
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
         self.actor_optimizer = adam(trainable(actor), config.actor_lr)
-        remote = config.critic_process and self.device.type == "cpu"
-        learner = CriticProcess if remote else CriticFit
-        self.critic_learner = learner(self.critic, config.critic_lr, config.critic_epochs, config.max_grad_norm)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.recurrent = bool(getattr(actor.mean, "stateful", False))
         self.rollout_state = None  # a recurrent actor's state in the episodes in flight
@@ -110,11 +107,18 @@ class PPO:
                 raise ValueError(f"bptt ({config.bptt}) must divide the steps per environment in a segment "
                                  f"({self.steps_per_env} = segment / n_envs)")
             self.rollout_state = actor.mean.circuit.initial_state(config.n_envs).to(self.device)
+        remote = config.critic_process and self.device.type == "cpu"
         workers = config.workers
         if workers is None and remote:  # a core for the critic; one environment worker would only add a hop
             workers = max(0, (os.cpu_count() or 1) - 1)
             workers = 0 if workers == 1 else workers
-        self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=workers)
+        learner = CriticProcess if remote else CriticFit
+        self.critic_learner = learner(self.critic, config.critic_lr, config.critic_epochs, config.max_grad_norm)
+        try:
+            self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=workers)
+        except BaseException:
+            self.critic_learner.close()
+            raise
         self.observations = self.env.reset()
         self.env_steps = 0
 
