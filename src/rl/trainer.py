@@ -32,6 +32,7 @@ from .algos.base import Algorithm
 from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
 from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
 from .algos.ppo import PPO, PPOConfig
+from .algos.settings import SettingError
 from .envs import EnvSpec, VectorEnv
 from .envs.navigate import summarize
 from .networks import Critic, GaussianActor, ObservationNormalizer, mlp_actor
@@ -117,7 +118,10 @@ class RunConfig:
                 raise CircuitError(
                     Location(key=f"algo_config.{key}"), f"unknown {self.algo} setting '{key}'", did_you_mean(key, names)
                 )
-        self.algo_settings = config_cls(**self.algo_config)
+        try:
+            self.algo_settings = config_cls(**self.algo_config)
+        except SettingError as error:
+            raise CircuitError(Location(key=f"algo_config.{error.name}"), f"{self.algo} {error.name} {error.message}") from None
 
     def to_dict(self) -> dict[str, Any]:
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}

@@ -6,7 +6,7 @@ from io import StringIO
 
 import pytest
 
-from conftest import SWEEP_BASE
+from conftest import ROOT, SWEEP_BASE
 from ncap_graph import CircuitError
 from ncap_graph.cli import run_cli
 from rl import sweep as sweep_module
@@ -157,13 +157,14 @@ def test_a_failing_run_is_recorded_and_the_others_finish(tmp_path, capsys):
     text = BASE + """\
 cases:
   - {name: good, algo: cmaes, algo_config: {population: 4, episodes: 1}}
-  - {name: odd, algo: es, algo_config: {population: 3}}
-"""
+  - {name: odd, algo: ppo, circuit: CPG, algo_config: {bptt: 7}}
+""".replace("CPG", str(ROOT / "connectomes" / "swimmer_cpg.yaml"))
     study = tmp_path / "study"
     assert run_cli(sweep_main, [str(_write(tmp_path, text)), "--out", str(study)]) == 1
     good, odd = read_summary(study)
     assert good["status"] == "done" and good["final_score"] != ""
-    assert odd["status"] == "failed" and odd["error"] == "ValueError: ES population must be even (antithetic pairs), got 3"
+    expected = "ValueError: bptt (7) must divide the steps per environment in a segment (256 = segment / n_envs)"
+    assert odd["status"] == "failed" and odd["error"] == expected
     assert "Traceback" in (study / "runs" / odd["run"] / "error.txt").read_text()
     assert "failed: odd" in capsys.readouterr().err
 

@@ -28,6 +28,7 @@ from torch import nn
 from ..envs import EnvSpec, VectorEnv
 from ..networks import MLP, ObservationNormalizer
 from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, learner_threads, trainable
+from .settings import SettingError, check_settings
 
 
 @dataclass
@@ -53,6 +54,14 @@ class DDPGConfig:
     v_max: float = 150.0
     n_step: int = 1  # rewards summed per transition before bootstrapping
     update_threads: int | None = None  # torch threads while learning; None: one per environment worker (they wait meanwhile)
+
+    def __post_init__(self) -> None:
+        check_settings(self, at_least={"n_envs": 1, "workers": 0, "replay_size": 1, "batch_size": 1, "steps_between_updates": 1,
+                                       "updates_per_step_block": 0, "warmup_steps": 0, "exploration_std": 0, "gamma": 0,
+                                       "critic_hidden": 1, "atoms": 2, "n_step": 1, "update_threads": 1},
+                       above={"actor_lr": 0, "critic_lr": 0, "tau": 0}, at_most={"tau": 1, "gamma": 1})
+        if not self.v_min < self.v_max:
+            raise SettingError("v_min", f"must be below v_max ({self.v_max}), got {self.v_min}")
 
 
 @dataclass

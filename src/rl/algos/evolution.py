@@ -20,6 +20,7 @@ from ..envs import EnvSpec
 from ..policies import CircuitActor
 from .base import deterministic_actions
 from .population import PopulationRollout
+from .settings import SettingError, check_settings
 
 _BOUNDS = {"excitatory": (0.0, 1.0), "positive": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
 
@@ -57,6 +58,9 @@ class CMAESConfig:
     bound: float = 4.0  # |weight| <= bound, and sign-constrained weights stay on their side of 0
     workers: int | None = None
     common_episodes: bool = False  # every candidate plays the same episodes per generation (common random numbers)
+
+    def __post_init__(self) -> None:
+        check_settings(self, at_least={"population": 2, "episodes": 1, "workers": 0}, above={"sigma": 0, "bound": 0})
 
 
 class CMAES(_Search):
@@ -129,13 +133,17 @@ class ESConfig:
     workers: int | None = None
     common_episodes: bool = False  # every candidate plays the same episodes per generation (common random numbers)
 
+    def __post_init__(self) -> None:
+        check_settings(self, at_least={"population": 2, "episodes": 1, "l2": 0, "workers": 0},
+                       above={"sigma": 0, "learning_rate": 0})
+        if self.population % 2:
+            raise SettingError("population", f"must be even (antithetic pairs), got {self.population}")
+
 
 class ES(_Search):
     """OpenAI-style evolution strategies: antithetic sampling, centred ranks, Adam, L2 decay."""
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: ESConfig, seed: int, device: torch.device | str = "cpu"):
-        if config.population % 2:
-            raise ValueError(f"ES population must be even (antithetic pairs), got {config.population}")
         self.device = torch.device(device)
         self.actor, self.config = actor.to(self.device), config
         self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device,

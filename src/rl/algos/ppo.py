@@ -28,6 +28,7 @@ from ..envs import EnvSpec, VectorEnv
 from ..networks import Critic, DiagonalGaussian, GaussianActor, ObservationNormalizer
 from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, gradient_step, learner_threads, trainable
 from .critic import CriticFit, CriticProcess
+from .settings import SettingError, check_settings
 
 
 @dataclass
@@ -52,6 +53,14 @@ class PPOConfig:
     normalize_advantages: bool = True
     update_threads: int | None = None  # torch threads while learning; None: one per environment worker (they wait meanwhile)
     bptt: int = 32  # a stateful actor's truncated backpropagation through time: steps per chunk (divides segment / n_envs)
+
+    def __post_init__(self) -> None:
+        check_settings(self, at_least={"n_envs": 1, "workers": 0, "segment": 1, "gamma": 0, "gae_lambda": 0,
+                                       "actor_epochs": 1, "critic_epochs": 1, "update_threads": 1, "bptt": 1},
+                       above={"clip_ratio": 0, "actor_lr": 0, "critic_lr": 0, "max_grad_norm": 0},
+                       at_most={"gamma": 1, "gae_lambda": 1})
+        if self.segment % self.n_envs:
+            raise SettingError("segment", f"must be a multiple of n_envs ({self.n_envs}), got {self.segment}")
 
 
 @dataclass
@@ -93,8 +102,6 @@ class PPO:
 
     def __init__(self, actor: GaussianActor, critic: Critic, normalizer: ObservationNormalizer | None, spec: EnvSpec,
                  config: PPOConfig, seed: int, device: torch.device | str = "cpu"):
-        if config.segment % config.n_envs:
-            raise ValueError(f"segment ({config.segment}) must be a multiple of n_envs ({config.n_envs})")
         self.device = torch.device(device)
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
