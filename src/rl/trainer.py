@@ -11,6 +11,7 @@ import dataclasses
 import math
 import re
 import time
+import typing
 import warnings
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -23,7 +24,7 @@ import yaml
 from torch import nn
 from tqdm import tqdm
 
-from ncap_graph import CircuitError, CircuitWarning, save_artifact
+from ncap_graph import CircuitError, CircuitWarning, compile_circuit, save_artifact
 from ncap_graph.artifact import atomic_torch_save
 from ncap_graph.errors import Location, did_you_mean
 from ncap_graph.yaml_source import read_source
@@ -32,7 +33,7 @@ from .algos.base import Algorithm
 from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
 from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
 from .algos.ppo import PPO, PPOConfig
-from .algos.settings import SettingError
+from .algos.settings import SettingError, check_settings, check_value
 from .envs import EnvSpec, VectorEnv
 from .envs.navigate import summarize
 from .networks import Critic, GaussianActor, ObservationNormalizer, mlp_actor
@@ -48,6 +49,7 @@ ALGORITHMS: dict[str, tuple[type, type]] = {
 SEARCH = ("cmaes", "es")  # search the circuit's weights directly; the others learn through gradients
 OFF_POLICY = ("ddpg", "d4pg")  # deterministic actor, critic built by the algorithm
 MODELS = ("circuit", "mlp")
+COMPILE_OPTIONS = [name for name in typing.get_type_hints(compile_circuit) if name not in ("circuit", "joints", "return")]
 TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
 CHECKPOINT_KEYS = ("algo", "policy", "log_rows")  # what resuming and acting read from a checkpoint
 
@@ -82,16 +84,22 @@ class RunConfig:
     device: str = "cpu"  # where the networks learn: cpu, cuda or cuda:N (the environments always step on the CPU)
 
     def __post_init__(self) -> None:
+        try:
+            check_settings(self, at_least={"steps": 1, "epoch_steps": 1, "test_episodes": 1, "threads": 1, "seed": 0,
+                                           "hidden": 1, "saturated_slope": 0}, above={"action_std": 0},
+                           at_most={"saturated_slope": 1})
+            options = typing.get_type_hints(compile_circuit)
+            for key, value in self.compile.items():
+                if key not in COMPILE_OPTIONS:
+                    raise CircuitError(Location(key=f"compile.{key}"), f"unknown compile option '{key}'",
+                                       did_you_mean(key, COMPILE_OPTIONS))
+                check_value(f"compile.{key}", value, options[key])
+        except SettingError as error:
+            raise CircuitError(Location(key=error.name), f"{error.name.split('.')[-1]} {error.message}") from None
         if self.algo not in ALGORITHMS:
             raise CircuitError(Location(key="algo"), f"unknown algorithm '{self.algo}'", did_you_mean(self.algo, ALGORITHMS))
         if self.model not in MODELS:
             raise CircuitError(Location(key="model"), f"unknown model '{self.model}'", did_you_mean(self.model, MODELS))
-        if not (isinstance(self.saturated_slope, (int, float)) and 0.0 <= self.saturated_slope <= 1.0):
-            raise CircuitError(Location(key="saturated_slope"),
-                               f"saturated_slope must be in [0, 1], got {self.saturated_slope!r}")
-        for name in ("steps", "epoch_steps", "test_episodes", "threads"):
-            if not isinstance(getattr(self, name), int) or getattr(self, name) < 1:
-                raise CircuitError(Location(key=name), f"{name} must be a positive integer, got {getattr(self, name)!r}")
         if self.model == "mlp" and self.algo in SEARCH:
             hint = "use --model circuit, or --algo ppo"
             raise CircuitError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
@@ -107,8 +115,8 @@ class RunConfig:
             self.activation = "relu" if self.algo in OFF_POLICY else "tanh"
         if self.activation not in ("tanh", "relu"):
             raise CircuitError(Location(key="activation"), f"unknown activation '{self.activation}'", "expected tanh or relu")
-        if not self.hidden or not all(isinstance(h, int) and h > 0 for h in self.hidden):
-            raise CircuitError(Location(key="hidden"), f"hidden must be a list of positive sizes, got {self.hidden!r}")
+        if not self.hidden:
+            raise CircuitError(Location(key="hidden"), "hidden must be a list of positive sizes, got []")
         self.env_spec = EnvSpec.from_dict(self.env)
         self.env = self.env_spec.to_dict()
         config_cls = ALGORITHMS[self.algo][1]

@@ -105,7 +105,7 @@ seeds: [3]
      r"x.yaml:7: algo_config: unknown sweep field 'algo_config' \(run settings go under base: \(base.algo_config\)\)"),
     (BASE + "grid:\n  algo_config.populaton: [4]\n", r"x.yaml:8: grid.algo_config.populaton\[0\]: unknown cmaes setting"),
     (BASE + "grid:\n  compile.init: [constant, gaussian]\n",
-     r"x.yaml:8: grid.compile.init\[1\]: the circuit does not compile: .*unknown init 'gaussian'"),
+     r"x.yaml:8: grid.compile.init\[1\]: init must be 'constant' or 'uniform', got 'gaussian'"),
     (BASE + "grid:\n  compile.weight_sharing: [no, 0]\n", r"x.yaml:8: grid.compile.weight_sharing\[1\]: .* must be bool"),
     (BASE + "grid:\n  algo: [cmaes, cmaes]\n", r"gives the same run"),
     (BASE + "grid:\n  seed: [1, 2]\n", r"x.yaml:8: grid.seed: seeds are set by 'seeds:'"),

@@ -274,9 +274,23 @@ def test_run_config_errors_are_located(tmp_path):
     path.write_text("algo: cmaes\nstep: 100\n")
     with pytest.raises(CircuitError, match=r"unknown run setting 'step' \(did you mean 'steps'\?\)"):
         RunConfig.load(path)
-    path.write_text("algo: ppo\nsaturated_slope: 2\n")
-    with pytest.raises(CircuitError, match=r"run.yaml: saturated_slope: saturated_slope must be in \[0, 1\], got 2"):
-        RunConfig.load(path)
+    for line, expected in [
+        ("saturated_slope: 2", r"saturated_slope: saturated_slope must be <= 1, got 2"),
+        ("action_std: -1", r"action_std: action_std must be > 0, got -1"),
+        ("action_std: abc", r"action_std: action_std must be a number or null, got 'abc'"),
+        ("learnable_std: maybe", r"learnable_std: learnable_std must be true or false or null, got 'maybe'"),
+        ("seed: -3", r"seed: seed must be >= 0, got -3"),
+        ("circuit: 3", r"circuit: circuit must be a string, got 3"),
+        ("compile: {nonsense: 1}", r"compile.nonsense: unknown compile option 'nonsense'"),
+        ("compile: {weight_sharing: maybe}", r"compile.weight_sharing: weight_sharing must be true or false, got 'maybe'"),
+        ("compile: {sign_constraint: false}",
+         r"compile.sign_constraint: unknown compile option 'sign_constraint' \(did you mean 'sign_constraints'\?\)"),
+        ("compile: {constants: {oscillator_period: x}}",
+         r"compile.constants: constants must be a mapping \(string: integer\) or null"),
+    ]:
+        path.write_text(f"algo: ppo\n{line}\n")
+        with pytest.raises(CircuitError, match=r"run.yaml: " + expected):
+            RunConfig.load(path)
 
 
 def test_a_saturated_slope_reaches_the_trained_circuit():

@@ -11,6 +11,7 @@ import dataclasses
 import operator
 import types
 import typing
+from collections import abc
 from collections.abc import Mapping
 from typing import Any
 
@@ -24,27 +25,45 @@ class SettingError(ValueError):
 
 
 def _describe(hint: Any) -> str:
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
     if hint is type(None):
         return "null"
-    if typing.get_origin(hint) in (typing.Union, types.UnionType):
-        return " or ".join(_describe(arg) for arg in typing.get_args(hint))
-    if typing.get_origin(hint) is list:
-        return f"a list of {_describe(typing.get_args(hint)[0])}s"
+    if origin in (typing.Union, types.UnionType):
+        return " or ".join(_describe(arg) for arg in args)
+    if origin is typing.Literal:
+        return " or ".join(repr(arg) for arg in args)
+    if origin in (list, abc.Iterable):
+        return f"a list of {_describe(args[0]).removeprefix('an ').removeprefix('a ')}s"
+    if origin in (dict, abc.Mapping):
+        return f"a mapping ({_describe(args[0]).removeprefix('a ')}: {_describe(args[1]).removeprefix('an ').removeprefix('a ')})"
     return {bool: "true or false", int: "an integer", float: "a number", str: "a string"}.get(hint, str(hint))
 
 
 def _matches(value: Any, hint: Any) -> bool:
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if hint is Any:
+        return True
     if hint is type(None):
         return value is None
-    if typing.get_origin(hint) in (typing.Union, types.UnionType):
-        return any(_matches(value, arg) for arg in typing.get_args(hint))
-    if typing.get_origin(hint) is list:
-        return isinstance(value, list) and all(_matches(v, typing.get_args(hint)[0]) for v in value)
+    if origin in (typing.Union, types.UnionType):
+        return any(_matches(value, arg) for arg in args)
+    if origin is typing.Literal:
+        return value in args
+    if origin in (list, abc.Iterable):
+        return isinstance(value, list) and all(_matches(v, args[0]) for v in value)
+    if origin in (dict, abc.Mapping):
+        return isinstance(value, dict) and all(_matches(k, args[0]) and _matches(v, args[1]) for k, v in value.items())
     if hint is float:
         return isinstance(value, (int, float)) and not isinstance(value, bool)
     if hint is int:
         return isinstance(value, int) and not isinstance(value, bool)
     return isinstance(value, hint)
+
+
+def check_value(name: str, value: Any, hint: Any) -> None:
+    """`value` of the type `hint` (as a YAML scalar or list or mapping would give it), else SettingError."""
+    if not _matches(value, hint):
+        raise SettingError(name, f"must be {_describe(hint)}, got {value!r}")
 
 
 _COMPARISONS = (("at_least", ">=", operator.ge), ("above", ">", operator.gt), ("at_most", "<=", operator.le))
@@ -58,9 +77,8 @@ def check_settings(settings: Any, at_least: Mapping[str, float] | None = None, a
     bounds = {"at_least": at_least or {}, "above": above or {}, "at_most": at_most or {}}
     hints = typing.get_type_hints(type(settings))
     for field in dataclasses.fields(settings):
-        value, hint = getattr(settings, field.name), hints[field.name]
-        if not _matches(value, hint):
-            raise SettingError(field.name, f"must be {_describe(hint)}, got {value!r}")
+        value = getattr(settings, field.name)
+        check_value(field.name, value, hints[field.name])
         if value is None or isinstance(value, bool):
             continue
         for kind, text, compare in _COMPARISONS:
