@@ -95,6 +95,13 @@ def test_the_adjacency_figure_renders_a_whole_connectome(cook):
     assert adjacency_bytes(cook, "svg").lstrip().startswith(b"<?xml")
 
 
+def test_graphviz_layout_notes_stay_out_of_the_terminal(tmp_path, capfd):
+    """neato notes on its stderr that it routes some of this circuit's edges straight: not an error of the user's."""
+    assert run_cli(draw_main, [str(MOTOR), "-o", str(tmp_path / "motor.svg")]) == 0
+    err = capfd.readouterr().err
+    assert "<svg" in (tmp_path / "motor.svg").read_text() and "Warning" not in err and "falling back" not in err
+
+
 def test_cli_draws_classes_and_the_adjacency_and_refuses_bad_combinations(tmp_path, capsys):
     svg, png, dot = tmp_path / "classes.svg", tmp_path / "adjacency.png", tmp_path / "classes.dot"
     assert run_cli(draw_main, [str(MOTOR), "--level", "class", "-o", str(svg)]) == 0

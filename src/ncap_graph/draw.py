@@ -178,7 +178,7 @@ def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
     if backend == "graphviz":
         dot = to_graphviz(diagram)
         try:
-            data = dot.source.encode() if fmt == "dot" else dot.pipe(format=fmt)
+            data = dot.source.encode() if fmt == "dot" else dot.pipe(format=fmt, quiet=True)  # quiet: layout notes read as errors
         except graphviz.CalledProcessError as exc:
             if diagram.curved:  # neato's spline router crashes on some layouts (cycles between stacked nodes)
                 return render(dataclasses.replace(diagram, curved=False), fmt, backend)

@@ -158,7 +158,7 @@ def render_classes(circuit: ClassCircuit, fmt: str) -> bytes:
     if shutil.which(dot.engine) is None:
         raise ValueError(f"graphviz's '{dot.engine}' program is not installed (apt-get install graphviz): "
                          "the class-level drawing needs it (or write .dot)")
-    data = dot.pipe(format=fmt)
+    data = dot.pipe(format=fmt, quiet=True)  # quiet: layout notes (edges routed straight) read as errors
     return palette_png(data) if fmt == "png" else data
 
 
