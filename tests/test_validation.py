@@ -288,3 +288,20 @@ def test_a_syntax_error_names_the_character_and_its_line(tmp_path):
     text = _edit("  q_d:    {role: hidden", "\tq_d:    {role: hidden")
     path, message = _error(tmp_path, text)
     assert message.startswith(f"{path}:{_line_of(text, 'q_d:    {role')}: YAML syntax error: found character '\\t'"), message
+
+
+def test_a_shipped_circuit_loads_by_name_from_any_directory_and_a_local_file_comes_first(tmp_path, monkeypatch):
+    from ncap_graph.loader import SHIPPED, shipped_circuits
+
+    assert SHIPPED.resolve() == SWIMMER.parent.resolve()  # in a checkout, the link to connectomes/
+    assert {"swimmer", "swimmer_fast", "swimmer_cpg", "celegans_motor"} <= set(shipped_circuits())
+    monkeypatch.chdir(tmp_path)
+    for name in ("swimmer_fast", "swimmer_fast.yaml", "connectomes/swimmer_fast.yaml"):  # the last: a run's default
+        assert load_circuit(name).name == "swimmer_fast"
+    assert compile_circuit("swimmer", joints=3).module.n_joints == 3
+    (tmp_path / "swimmer.yaml").write_text(SWIMMER.read_text().replace("name: swimmer", "name: mine", 1))
+    assert load_circuit("swimmer.yaml").name == "mine" and load_circuit("swimmer").name == "swimmer"
+    with pytest.raises(CircuitError, match=r"^swimmer_fastest: cannot read the circuit file: .*by name: .*swimmer_fast"):
+        load_circuit("swimmer_fastest")
+    with pytest.raises(CircuitError, match="cannot read the circuit file"):
+        load_circuit("elsewhere/swimmer.yaml")  # a path into another folder is never a shipped circuit

@@ -49,10 +49,11 @@ def run_cli(
             return 130
 
 
-def _circuit_parser(prog: str, description: str, sources: str = "or a .ncap artifact") -> argparse.ArgumentParser:
+def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap artifact") -> argparse.ArgumentParser:
     """The circuit argument and the compile options that ncap-compile and ncap-draw share."""
     parser = argparse.ArgumentParser(prog=prog, description=description)
-    parser.add_argument("circuit", help=f"connectome YAML (e.g. connectomes/swimmer.yaml) {sources}")
+    parser.add_argument("circuit", help=f"connectome YAML (e.g. connectomes/swimmer.yaml), a shipped circuit's name "
+                                        f"(e.g. swimmer_fast){sources}")
     parser.add_argument("--joints", type=int, default=5, help="body joints (links - 1); default 5")
     parser.add_argument("--turn-joints", type=int, help="head joints taking turn commands (constant turn_joints)")
     parser.add_argument(

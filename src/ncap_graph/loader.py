@@ -49,9 +49,32 @@ _INTEGRATION_KEYS = ("timestep", "substeps", "method")
 _SYNAPSE_KEYS = ("from", "to", "kind", "map", "group", "weight", "scale", "sign", "delay", "module", "note")
 
 
+# The project's connectomes/: a link to it in a checkout, a copy in an installed wheel.
+SHIPPED = Path(__file__).resolve().parent / "connectomes"
+
+
+def shipped_circuits() -> list[str]:
+    """The names of the circuits that come with the package (connectomes/*.yaml)."""
+    return sorted(path.stem for path in SHIPPED.glob("*.yaml"))
+
+
+def circuit_path(source: str | Path) -> Path:
+    """The file a circuit names: `source` where it is one; else, for a name (`swimmer_fast`, `swimmer_fast.yaml`)
+    or a relative `connectomes/NAME.yaml` (the default circuit, from another directory), the shipped circuit."""
+    path = Path(source)
+    if path.exists() or path.is_absolute() or str(path.parent) not in (".", "connectomes"):
+        return path
+    shipped = SHIPPED / (path.name if path.suffix else f"{path.name}.yaml")
+    return shipped if shipped.is_file() else path
+
+
 def load_circuit(path: str | Path) -> Circuit:
-    """Read and validate a circuit YAML file."""
-    return load_circuit_text(read_source(path, "circuit file"), str(path))
+    """Read and validate a circuit YAML file, or a shipped circuit by name (see `circuit_path`)."""
+    found = circuit_path(path)
+    if not found.exists():
+        raise CircuitError(Location(str(path)), "cannot read the circuit file: No such file or directory",
+                           f"give a path, or a shipped circuit by name: {', '.join(shipped_circuits())}")
+    return load_circuit_text(read_source(found, "circuit file"), str(found))
 
 
 def load_circuit_text(text: str, file: str | None = None) -> Circuit:

@@ -32,7 +32,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--config", help="a run YAML (the keys of a run's config.yaml); flags below override it")
     p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
     p.add_argument("--out", help="run directory to create (required unless --resume)")
-    p.add_argument("--circuit", help="connectome YAML or .ncap artifact (default connectomes/swimmer.yaml)")
+    p.add_argument("--circuit", help="connectome YAML, a shipped circuit's name (e.g. swimmer_fast) or a .ncap artifact "
+                                     "(default connectomes/swimmer.yaml)")
     p.add_argument("--algo", choices=sorted(ALGORITHMS), help="learning algorithm (default cmaes)")
     p.add_argument("--model", choices=("circuit", "mlp"), help="the actor: the circuit (default) or an MLP")
     p.add_argument("--hidden", help="MLP actor sizes (default 64,64; PPO's critic too)")
