@@ -27,7 +27,7 @@ from torch import nn
 
 from ..envs import EnvSpec, VectorEnv
 from ..networks import MLP, ObservationNormalizer
-from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, learner_threads, trainable
+from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, gradient_step, learner_threads, trainable
 from .settings import SettingError, check_settings
 
 
@@ -289,9 +289,7 @@ class DDPG:
             critic_loss = -(target * out.log_softmax(-1)).sum(-1).mean()
         else:
             critic_loss = (out.squeeze(-1) - (returns + discounts * next_out.squeeze(-1))).square().mean()
-        self.critic_optimizer.zero_grad()
-        critic_loss.backward()
-        self.critic_optimizer.step()
+        gradient_step(self.critic_optimizer, self.critic, critic_loss)
 
         actor_loss = -self._value(self.critic(obs, self.actor(obs))).mean()
         self.actor_optimizer.zero_grad()
