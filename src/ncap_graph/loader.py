@@ -50,7 +50,7 @@ _SYNAPSE_KEYS = ("from", "to", "kind", "map", "group", "weight", "scale", "sign"
 
 
 # The project's connectomes/: a link to it in a checkout, a copy in an installed wheel.
-SHIPPED = Path(__file__).resolve().parent / "connectomes"
+SHIPPED = (Path(__file__).resolve().parent / "connectomes").resolve()
 
 
 def shipped_circuits() -> list[str]:
