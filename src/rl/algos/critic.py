@@ -76,8 +76,8 @@ class _Learner(CriticFit):
                 module.update(observations)
         return loss
 
-    def state(self) -> tuple[dict[str, Any], dict[str, Any]]:
-        return self.critic.state_dict(), self.optimizer.state_dict()
+    def critic_state(self) -> dict[str, Any]:
+        return self.critic.state_dict()
 
 
 def _serve(conn: Connection, learner: _Learner) -> None:
@@ -150,11 +150,10 @@ class CriticProcess:
         return self._pending[-1]
 
     def learnt(self) -> None:
-        critic, _ = self._call("state")
-        self.critic.load_state_dict(critic)
+        self.critic.load_state_dict(self._call("critic_state"))
 
     def optimizer_state(self) -> dict[str, Any]:
-        return self._call("state")[1]
+        return self._call("optimizer_state")
 
     def load(self, critic: dict[str, Any], optimizer: dict[str, Any]) -> None:
         self._call("load", critic, optimizer)
