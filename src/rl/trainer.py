@@ -49,7 +49,9 @@ ALGORITHMS: dict[str, tuple[type, type]] = {
 SEARCH = ("cmaes", "es")  # search the circuit's weights directly; the others learn through gradients
 OFF_POLICY = ("ddpg", "d4pg")  # deterministic actor, critic built by the algorithm
 MODELS = ("circuit", "mlp")
-COMPILE_OPTIONS = [name for name in typing.get_type_hints(compile_circuit) if name not in ("circuit", "joints", "return")]
+# compile_circuit's options a run may set: the body gives the joints, and training always runs dense
+COMPILE_OPTIONS = [name for name in typing.get_type_hints(compile_circuit)
+                   if name not in ("circuit", "joints", "execution", "return")]
 TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
 CHECKPOINT_KEYS = ("algo", "policy", "log_rows")  # what resuming and acting read from a checkpoint
 

@@ -282,6 +282,7 @@ def test_run_config_errors_are_located(tmp_path):
         ("seed: -3", r"seed: seed must be >= 0, got -3"),
         ("circuit: 3", r"circuit: circuit must be a string, got 3"),
         ("compile: {nonsense: 1}", r"compile.nonsense: unknown compile option 'nonsense'"),
+        ("compile: {execution: sparse}", r"compile.execution: unknown compile option 'execution'"),  # training runs dense
         ("compile: {weight_sharing: maybe}", r"compile.weight_sharing: weight_sharing must be true or false, got 'maybe'"),
         ("compile: {sign_constraint: false}",
          r"compile.sign_constraint: unknown compile option 'sign_constraint' \(did you mean 'sign_constraints'\?\)"),

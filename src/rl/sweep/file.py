@@ -16,7 +16,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import hashlib
-import inspect
 import itertools
 import json
 from collections.abc import Mapping, Sequence
@@ -24,19 +23,17 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ncap_graph import CircuitError, compile_circuit
+from ncap_graph import CircuitError
 from ncap_graph.errors import Location, did_you_mean
 from ncap_graph.yaml_source import LocatedDict, line_of, load_located, read_source
 
 from ..envs import EnvSpec
 from ..policies import CircuitActor, load_circuit_model
-from ..trainer import RunConfig
+from ..trainer import COMPILE_OPTIONS, RunConfig
 
 TOP_KEYS = ("name", "description", "base", "grid", "cases", "seeds", "skip_invalid", "summary", "evaluate")
 RUN_KEYS = tuple(f.name for f in dataclasses.fields(RunConfig) if f.name != "seed")
 NESTED = ("compile", "env", "algo_config")  # settings that hold settings: compile.init, env.links, algo_config.sigma
-COMPILE_OPTIONS = {name: p.default for name, p in inspect.signature(compile_circuit).parameters.items()
-                   if name not in ("circuit", "joints", "execution")}  # joints come from the body
 EVALUATE_KEYS = ("links", "viscosity", "density", "episodes")
 
 
@@ -157,12 +154,6 @@ class _Reader:
         if head in NESTED and not rest and not isinstance(setting.value, Mapping):
             raise CircuitError(setting.where, f"{head} takes a mapping of settings, got {setting.value!r}",
                                f"e.g. {head}.NAME: VALUE")
-        if head == "compile" and rest in COMPILE_OPTIONS:
-            default, value = COMPILE_OPTIONS[rest], setting.value
-            wrong_bool = isinstance(default, bool) and not isinstance(value, bool)
-            wrong_int = type(default) is int and (not isinstance(value, int) or isinstance(value, bool))
-            if wrong_bool or wrong_int:
-                raise CircuitError(setting.where, f"compile.{rest} must be {type(default).__name__}, got {value!r}")
 
     def settings(self, value: Any, key: str, path: str, container: Any, name: Any) -> tuple[Setting, ...]:
         settings = tuple(_leaves(value, key, path, self.file, container, name))
