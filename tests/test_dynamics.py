@@ -13,6 +13,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit_text
+from ncap_graph.population import NumpyPopulation
 from reference_interpreter import interpret
 
 ACTIVATIONS = ["identity", "relu", "graded", "tanh", "sigmoid"]
@@ -132,7 +133,8 @@ def _compile(circuit, joints: int, **options):
 @given(data=circuits(), joints=st.integers(1, 4), sharing=st.booleans(), seed=st.integers(0, 2**16),
        execution=st.sampled_from(["dense", "sparse"]))
 def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed, execution):
-    """Dense (masked) and CSR execution alike; a population of parameter vectors (dense only) too."""
+    """Dense (masked) and CSR execution alike; a population of parameter vectors (dense only) too, in torch and
+    in numpy."""
     compiled = _compile(_load(data), joints, weight_sharing=sharing, init="uniform", seed=seed, execution=execution)
     # an unstable step amplifies the last bit of every sum: the two orders of summation then part exponentially
     assume(not any("may be unstable" in w for w in compiled.warnings))
@@ -157,7 +159,10 @@ def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, shari
         for x in torch.from_numpy(x0[:10]):
             y, state = module.step(x, state, theta=torch.from_numpy(theta))
             population.append(y.numpy())
-    np.testing.assert_allclose(np.array(population), interpret(compiled, x0[:10], theta), rtol=1e-9, atol=1e-12)
+    expected = interpret(compiled, x0[:10], theta)
+    np.testing.assert_allclose(np.array(population), expected, rtol=1e-9, atol=1e-12)
+    in_numpy = NumpyPopulation(module, torch.from_numpy(theta))  # the same population, stepped in numpy
+    np.testing.assert_allclose(np.array([in_numpy.step(x) for x in x0[:10]]), expected, rtol=1e-9, atol=1e-12)
 
 
 # Corruptions of a valid circuit, each with the error it must raise.

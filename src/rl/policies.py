@@ -13,11 +13,13 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 from torch import Tensor, nn
 
 from ncap_graph import CircuitError, Compiled, compile_circuit, load_artifact
 from ncap_graph.errors import Location
+from ncap_graph.population import NumpyPopulation
 
 from .envs import EnvSpec, joint_limit
 
@@ -122,7 +124,35 @@ class CircuitActor(nn.Module):
                 torques.append(action)
         return torch.stack(torques)
 
+    def population(self, theta: Tensor) -> PopulationPolicy:
+        """This actor with the weights `theta[i]` for observation row i, stepped in numpy (see `PopulationPolicy`)."""
+        return PopulationPolicy(self, theta)
+
     @property
     def parameter_vector(self) -> Tensor:
         """The learnable weights that search methods (ES, CMA-ES) vary: the circuit's `theta`."""
         return self.circuit.theta
+
+
+class PopulationPolicy:
+    """A `CircuitActor` with a weight set per row, numpy observations (B, obs_size) in and torques out, for search
+    methods on the CPU: the actor's encoding and the circuit (`ncap_graph.population.NumpyPopulation`) as the same
+    float32 operations, without torch's per-operation dispatch. A stateful circuit keeps its state here, and rows
+    at an episode's first observation start at rest, as in `CircuitActor.step`."""
+
+    def __init__(self, actor: CircuitActor, theta: Tensor):
+        self.actor, self.circuit = actor, NumpyPopulation(actor.circuit, theta)
+        self._joint_limit = np.float32(actor.joint_limit)
+        self._half_episode = np.float32(actor.max_steps / 2)
+        self._first = np.float32(-1.0 + 1.0 / actor.max_steps)
+
+    def encode(self, observations: np.ndarray) -> np.ndarray:
+        """`CircuitActor.encode` in numpy, bit for bit."""
+        actor = self.actor
+        joint_pos = np.clip(observations[:, : actor.action_size] / self._joint_limit, -1.0, 1.0)
+        timesteps = (observations[:, -1:] + 1.0) * self._half_episode
+        controls = {signal: TARGET_SIGNALS[signal](observations[:, actor.to_target]) for signal in actor.circuit.signals}
+        return self.circuit.encode(joint_pos, timesteps, controls)
+
+    def __call__(self, observations: np.ndarray) -> np.ndarray:
+        return self.circuit.step(self.encode(observations), observations[:, -1] <= self._first)

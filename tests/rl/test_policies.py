@@ -1,5 +1,6 @@
 """The circuit actor reads observations the way the seed's SwimmerActor does."""
 
+import numpy as np
 import pytest
 import torch
 
@@ -30,6 +31,28 @@ def test_population_rows_use_their_own_weights():
     actions = actor(observations, theta=population)
     assert actions[2].abs().max() == 0  # both muscle weights zero: no torque
     torch.testing.assert_close(actions[0], actor(observations[:1])[0])
+
+
+@pytest.mark.parametrize("name", ["swimmer", "swimmer_fast", "swimmer_cpg", "swimmer_navigate", "celegans_motor"])
+def test_a_population_stepped_in_numpy_acts_as_the_actor_does(name):
+    """`PopulationPolicy` against the actor with per-row weights over 60 steps, rows restarting mid-way: the same
+    inputs bit for bit, the same torques to float32 rounding (a stateful circuit's rows start at rest at an
+    episode's first observation)."""
+    spec = EnvSpec(env="navigate" if "navigate" in name else "swim", links=6)
+    actor = CircuitActor(load_circuit_model(ROOT / "connectomes" / f"{name}.yaml", spec), spec)
+    rng = np.random.default_rng(0)
+    theta = actor.parameter_vector.detach().numpy() * rng.uniform(0.5, 1.5, (4, len(actor.parameter_vector)))
+    rows = torch.as_tensor(theta, dtype=torch.float32)
+    policy = actor.population(rows)
+    for step in range(60):
+        observations = rng.uniform(-1.5, 1.5, (4, spec.obs_size)).astype(np.float32)
+        observations[:, -1] = -1.0 + 2.0 * (step % 40) / spec.max_steps  # rows restart at step 40
+        if step == 50:
+            observations[[0, 2], -1] = -1.0  # and two of them again
+        with torch.no_grad():
+            np.testing.assert_array_equal(policy.encode(observations), actor.encode(torch.from_numpy(observations)))
+            expected = actor(torch.from_numpy(observations), theta=rows).numpy()
+        np.testing.assert_allclose(policy(observations), expected, rtol=1e-5, atol=1e-5)
 
 
 def test_a_circuit_for_another_body_is_refused(tmp_path):

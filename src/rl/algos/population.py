@@ -15,6 +15,7 @@ import copy
 import itertools
 import os
 import traceback
+from collections.abc import Callable
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 
@@ -46,13 +47,23 @@ class _Batch:
         each episode's task metrics (environments × `spec.metric_names`)."""
         rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32, device=self.device)
         returns = np.zeros(self.env.n_envs)
-        with torch.no_grad():
-            for _ in range(self.max_steps):
-                actions = self.actor(torch.from_numpy(self.observations).to(self.device), theta=rows).cpu().numpy()
-                result = self.env.step(actions)
-                returns += result.rewards
-                self.observations = result.observations
+        act = self._policy(rows)
+        for _ in range(self.max_steps):
+            result = self.env.step(act(self.observations))
+            returns += result.rewards
+            self.observations = result.observations
         return returns.reshape(len(thetas), self.episodes).mean(axis=1), result.episode_metrics
+
+    def _policy(self, rows: torch.Tensor) -> Callable[[np.ndarray], np.ndarray]:
+        """Torques for numpy observations, row i with the weights `rows[i]`: in numpy on the CPU (`PopulationPolicy`:
+        the circuit's small products cost less there than torch's dispatch), else the actor on the device."""
+        if self.device.type == "cpu":
+            return self.actor.population(rows)
+
+        def act(observations: np.ndarray) -> np.ndarray:
+            with torch.no_grad():
+                return self.actor(torch.from_numpy(observations).to(self.device), theta=rows).cpu().numpy()
+        return act
 
     def close(self) -> None:
         self.env.close()
