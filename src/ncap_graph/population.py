@@ -33,8 +33,13 @@ def _sigmoid(x: np.ndarray) -> np.ndarray:
     return np.reciprocal(x, out=x)
 
 
+def clamp(x: np.ndarray, low: float, high: float, out: np.ndarray | None = None) -> np.ndarray:
+    """torch.clamp's min(max(x, low), high) as two ufuncs: `np.clip` costs ~5 µs a call in its Python wrappers."""
+    return np.minimum(np.maximum(x, low, out=out), high, out=out)
+
+
 _ACTIVATE: dict[str, Callable[[np.ndarray], object]] = {  # in place; identity: nothing to do
-    "graded": lambda x: np.clip(x, 0.0, 1.0, out=x),
+    "graded": lambda x: clamp(x, 0.0, 1.0, out=x),
     "relu": lambda x: np.maximum(x, 0.0, out=x),
     "tanh": lambda x: np.tanh(x, out=x),
     "sigmoid": _sigmoid,

@@ -19,7 +19,7 @@ from torch import Tensor, nn
 
 from ncap_graph import CircuitError, Compiled, compile_circuit, load_artifact
 from ncap_graph.errors import Location
-from ncap_graph.population import NumpyPopulation
+from ncap_graph.population import NumpyPopulation, clamp
 
 from .envs import EnvSpec, joint_limit
 
@@ -149,7 +149,7 @@ class PopulationPolicy:
     def encode(self, observations: np.ndarray) -> np.ndarray:
         """`CircuitActor.encode` in numpy, bit for bit."""
         actor = self.actor
-        joint_pos = np.clip(observations[:, : actor.action_size] / self._joint_limit, -1.0, 1.0)
+        joint_pos = clamp(observations[:, : actor.action_size] / self._joint_limit, -1.0, 1.0)
         timesteps = (observations[:, -1:] + 1.0) * self._half_episode
         controls = {signal: TARGET_SIGNALS[signal](observations[:, actor.to_target]) for signal in actor.circuit.signals}
         return self.circuit.encode(joint_pos, timesteps, controls)
