@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import torch
 from dm_control.rl import control
+from dm_control.utils import rewards
 
 from conftest import SWIMMER
 from ncap_graph import CircuitError
@@ -128,3 +129,16 @@ def test_a_diverged_state_stops_the_run_as_dm_control_does():
 def test_an_unknown_backend_is_named():
     with pytest.raises(CircuitError, match="backend: unknown physics backend 'mjx'"):
         EnvSpec.from_dict({"backend": "mjx"}, where="run.yaml")
+
+
+def test_the_swim_reward_is_dm_controls_tolerance_at_every_speed():
+    """At, above and below the reward's speed, at rest and backwards, and at speeds of every rounding in between."""
+    spec = EnvSpec(links=4)
+    speed = spec.desired_speed
+    forward = np.concatenate([[speed, np.nextafter(speed, 0), np.nextafter(speed, 1), 2 * speed, 0.0, -0.0, -speed,
+                               1e-300, -1e-300], np.random.default_rng(0).uniform(-2 * speed, 3 * speed, 500)])
+    batch = SwimmerBatch(spec, [0] * len(forward))
+    batch.sensors[:, batch._forward] = -forward  # the head velocimeter's y: minus the forward speed
+    expected = [rewards.tolerance(f, bounds=(speed, float("inf")), margin=speed, sigmoid="linear", value_at_margin=0)
+                for f in forward]
+    np.testing.assert_array_equal(batch._swim_reward(), expected)

@@ -106,8 +106,11 @@ class SwimmerBatch:
         self._radius = model.geom_size[self._target, 0]
         # where the head velocimeter's y component sits in sensordata: its negative is the forward speed
         self._forward = int(model.sensor_adr[model.sensor("head_vel").id]) + 1
-        self.qpos = np.zeros((self.n, model.nq))
-        self.sensors = np.zeros((self.n, model.nsensordata))
+        # each swimmer's qpos and sensordata side by side, so that an observation's physics is one gather (`observed`)
+        self._physics = np.zeros((self.n, model.nq + model.nsensordata))
+        self.qpos, self.sensors = self._physics[:, : model.nq], self._physics[:, model.nq :]
+        velocities = _VELOCITIES + np.arange(model.nsensordata - _VELOCITIES).reshape(-1, 6)[:, [0, 1, 5]].ravel()
+        self._observed = np.concatenate([np.arange(3, model.nq), model.nq + velocities])  # joint angles, velocities
         self.targets = np.zeros((self.n, 2))  # each model's target position (x, y)
         self.steps = np.zeros(self.n, dtype=np.int64)
         # the navigate task's counters (Navigate's attributes, one entry per swimmer)
@@ -176,11 +179,11 @@ class SwimmerBatch:
         raise control.PhysicsError(f"swimmer {k}: MuJoCo warned {', '.join(names)} (the physics state is invalid)")
 
     def _swim_reward(self) -> np.ndarray:
-        """`Swim.get_reward` over the batch, the same float operations."""
+        """`Swim.get_reward` over the batch: dm_control's linear tolerance is 1 at or above the speed, 0 at or below
+        rest and 1 - (speed - forward) / speed between, the same float operations, which this clips to [0, 1]."""
         forward = -self.sensors[:, self._forward]
         speed = self.spec.desired_speed
-        distance = (speed - forward) / speed
-        return np.where(forward >= speed, 1.0, np.where(np.abs(distance) < 1, 1.0 - distance, 0.0))
+        return np.minimum(np.maximum(1.0 - (speed - forward) / speed, 0.0), 1.0)
 
     def _target_distance(self) -> np.ndarray:
         """`navigate.target_distance`: nose to the model's target position, in the plane."""
@@ -220,12 +223,11 @@ class SwimmerBatch:
 
     def observations(self) -> np.ndarray:
         """(n, obs_size) float32, laid out as `EnvSpec.observation_layout`, time feature from `steps`."""
-        velocities = self.sensors[:, _VELOCITIES:].reshape(self.n, -1, 6)[:, :, [0, 1, 5]].reshape(self.n, -1)
-        parts = [self.qpos[:, 3:], velocities]
+        parts = [self._physics[:, self._observed]]
         if self.spec.env == "navigate":
             parts.append(self.to_target())
         parts.append((-1.0 + 2.0 * self.steps / self.spec.max_steps)[:, None])
-        return np.concatenate(parts, axis=1).astype(np.float32)
+        return np.concatenate(parts, axis=1, dtype=np.float32)
 
     def episode_metrics(self) -> np.ndarray:
         """(n, len(spec.metric_names)) float64: `Navigate.episode_metrics` of each swimmer's episode so far."""

@@ -66,6 +66,9 @@ class StepResult:
     episode_metrics: np.ndarray  # (n, len(spec.metric_names)) float64: the task's metrics of that episode, NaN where none
 
 
+_RESULTS = tuple(f.name for f in fields(StepResult))
+
+
 def _layout(spec: EnvSpec, n_envs: int) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
     """Shape and dtype of each shared array: the step results plus the actions."""
     obs, row = (n_envs, spec.obs_size), (n_envs,)
@@ -73,7 +76,7 @@ def _layout(spec: EnvSpec, n_envs: int) -> dict[str, tuple[tuple[int, ...], np.d
               "terminations": np.bool_, "episode_scores": np.float64, "episode_lengths": np.int64,
               "episode_metrics": np.float64}
     shapes = {"observations": obs, "next_observations": obs, "episode_metrics": (n_envs, len(spec.metric_names))}
-    layout = {f.name: (shapes.get(f.name, row), np.dtype(dtypes[f.name])) for f in fields(StepResult)}
+    layout = {name: (shapes.get(name, row), np.dtype(dtypes[name])) for name in _RESULTS}
     layout["actions"] = ((n_envs, spec.action_size), np.dtype(np.float64))  # float64: MuJoCo's ctrl type, no rounding
     return layout
 
@@ -174,25 +177,31 @@ class _BatchedSlice(_Commands):
         self.max_steps = spec.max_steps
         self.arrays = arrays
         self.scores = np.zeros(len(seeds))
+        self._reported = True  # the episode columns may hold an ended episode (they are written only when one ends)
 
     def reset(self) -> None:
         self.batch.reset(range(self.batch.n))
         self.scores[:] = 0.0
         self.arrays["observations"][:] = self.batch.observations()
+        self.arrays["terminations"][:] = False  # the swimmer has no terminal states: episodes only time out
 
     def step(self) -> None:
         a, batch = self.arrays, self.batch
         rewards = batch.step(a["actions"])
         self.scores += rewards
-        a["next_observations"][:] = batch.observations()
+        observations = batch.observations()
+        a["next_observations"][:] = observations
         a["rewards"][:] = rewards
-        ended = batch.steps >= self.max_steps  # the swimmer has no terminal states: episodes only time out
-        a["resets"][:], a["terminations"][:] = ended, False
-        a["episode_scores"][:] = np.where(ended, self.scores, math.nan)
-        a["episode_lengths"][:] = np.where(ended, batch.steps, 0)
-        a["episode_metrics"][:] = np.where(ended[:, None], batch.episode_metrics(), math.nan)
-        a["observations"][:] = a["next_observations"]
-        if ended.any():
+        ended = batch.steps >= self.max_steps
+        a["resets"][:] = ended
+        ending = ended.any()
+        if ending or self._reported:  # one step in a thousand: the others leave "no episode ended" as it was
+            a["episode_scores"][:] = np.where(ended, self.scores, math.nan)
+            a["episode_lengths"][:] = np.where(ended, batch.steps, 0)
+            a["episode_metrics"][:] = np.where(ended[:, None], batch.episode_metrics(), math.nan)
+            self._reported = ending
+        a["observations"][:] = observations
+        if ending:
             rows = np.flatnonzero(ended)
             batch.reset(rows)
             self.scores[rows] = 0.0
@@ -206,6 +215,8 @@ class _BatchedSlice(_Commands):
         for k, state in zip(range(self.batch.n), states, strict=True):
             self.batch.load_state(k, state["env"])
             self.scores[k] = state["score"]
+        self.arrays["terminations"][:] = False
+        self._reported = True
 
     def close(self) -> None:
         self.batch, self.arrays = None, {}
@@ -407,9 +418,10 @@ class VectorEnv:
         actions = np.asarray(actions)
         if actions.shape != (self.n_envs, self.spec.action_size):
             raise ValueError(f"actions must have shape {(self.n_envs, self.spec.action_size)}, got {actions.shape}")
-        np.clip(actions, -1.0, 1.0, out=self._arrays["actions"])
+        clipped = self._arrays["actions"]
+        np.minimum(np.maximum(actions, -1.0, out=clipped), 1.0, out=clipped)  # np.clip's wrappers cost more
         self._command(_STEP)
-        return StepResult(**{f.name: self._arrays[f.name].copy() for f in fields(StepResult)})
+        return StepResult(*[self._arrays[name].copy() for name in _RESULTS])
 
     def close(self) -> None:
         """Stop the workers, free the physics and the shared memory; safe to call twice."""
