@@ -136,6 +136,17 @@ class GaussianActor(nn.Module):
     def distribution(self, observations: torch.Tensor) -> DiagonalGaussian:
         return self.gaussian(self.mean(observations))
 
+    def inputs(self, observations: torch.Tensor) -> torch.Tensor:
+        """What the mean network reads of `observations` before any learnable weight, once for many evaluations
+        (PPO's epochs on one segment): its `inputs` where it splits its forward so (`from_inputs` the rest, as
+        `MeanMLP` and the circuit actor do), else the observations themselves."""
+        split = getattr(self.mean, "inputs", None)
+        return observations if split is None else split(observations)
+
+    def distribution_of(self, inputs: torch.Tensor) -> DiagonalGaussian:
+        """`distribution` of the observations whose `inputs` these are."""
+        return self.gaussian(getattr(self.mean, "from_inputs", self.mean)(inputs))
+
     def sample(self, observations: torch.Tensor, generator: torch.Generator | None = None) -> torch.Tensor:
         """Exploration actions drawn from `generator`, so a run's randomness is its own and can be checkpointed."""
         return self.around(self.mean(observations), generator)
@@ -149,11 +160,25 @@ class GaussianActor(nn.Module):
         return DiagonalGaussian(mean, self.log_std)
 
 
-def mlp_actor(obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
-              normalizer: ObservationNormalizer | None = None) -> nn.Sequential:
-    """Mean-action network for `GaussianActor`: normalise, MLP, tanh (tonic's Gaussian head with a tanh loc)."""
-    layers = [] if normalizer is None else [normalizer]
-    return nn.Sequential(*layers, MLP(obs_size, hidden, action_size, activation), nn.Tanh())
+class MeanMLP(nn.Sequential):
+    """Mean-action network for `GaussianActor`: normalise (with a normaliser), MLP, tanh (tonic's Gaussian head with
+    a tanh loc). `inputs` then `from_inputs` is `forward` in two parts, as the critic's `inputs` then `value`."""
+
+    def __init__(self, obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
+                 normalizer: ObservationNormalizer | None = None):
+        layers = [] if normalizer is None else [normalizer]
+        super().__init__(*layers, MLP(obs_size, hidden, action_size, activation), nn.Tanh())
+
+    def inputs(self, observations: torch.Tensor) -> torch.Tensor:
+        """The observations normalised (when there is a normaliser), without gradient."""
+        if len(self) == 2:
+            return observations
+        with torch.no_grad():
+            return self[0](observations)
+
+    def from_inputs(self, inputs: torch.Tensor) -> torch.Tensor:
+        return self[-1](self[-2](inputs))
+
 
 
 class Critic(nn.Module):

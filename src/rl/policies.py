@@ -105,6 +105,14 @@ class CircuitActor(nn.Module):
         torques, self.state = self.step(observations, self.state, theta)
         return torques
 
+    def inputs(self, observations: Tensor) -> Tensor:
+        """A memoryless circuit's input layer for observations (B, obs_size): `from_inputs` of it is `forward`'s
+        torques, so that many evaluations on one batch (PPO's epochs) encode it once."""
+        return self.encode(observations)
+
+    def from_inputs(self, inputs: Tensor) -> Tensor:
+        return self.circuit.run(inputs)
+
     def step(self, observations: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:
         """(torques (..., action_size), new state (B, state_size)) for observations (..., obs_size) and a state
         (B, state_size), B the observations' batch; rows at an episode's first observation start at rest."""

@@ -36,7 +36,7 @@ from .algos.ppo import PPO, PPOConfig
 from .algos.settings import SettingError, check_settings, check_value
 from .envs import EnvSpec, VectorEnv
 from .envs.navigate import summarize
-from .networks import Critic, GaussianActor, ObservationNormalizer, mlp_actor
+from .networks import Critic, GaussianActor, MeanMLP, ObservationNormalizer
 from .policies import CircuitActor, load_circuit_model
 
 ALGORITHMS: dict[str, tuple[type, type]] = {
@@ -164,7 +164,7 @@ def build_policy(config: RunConfig) -> tuple[nn.Module, ObservationNormalizer | 
         actor.circuit.saturated_slope = config.saturated_slope
         return actor.to(device), None
     normalizer = ObservationNormalizer(spec.obs_size)
-    return mlp_actor(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer).to(device), normalizer
+    return MeanMLP(spec.obs_size, spec.action_size, config.hidden, config.activation, normalizer).to(device), normalizer
 
 
 def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:

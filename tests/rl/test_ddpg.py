@@ -12,7 +12,7 @@ from torch import nn
 from conftest import SWIMMER
 from rl.algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig, categorical_projection, n_step_transition
 from rl.envs import EnvSpec
-from rl.networks import mlp_actor
+from rl.networks import MeanMLP
 from rl.policies import CircuitActor, load_circuit_model
 
 SPEC = EnvSpec(links=4, time_limit=0.3)  # 10 steps per episode: n-step windows cross episode ends all the time
@@ -32,7 +32,7 @@ def make() -> Iterator[Make]:
 
     def build(cls: type[DDPG] = DDPG, seed: int = 0, actor: nn.Module | None = None, **config: object) -> DDPG:
         torch.manual_seed(seed)
-        actor = actor or mlp_actor(SPEC.obs_size, SPEC.action_size, (32, 32))
+        actor = actor or MeanMLP(SPEC.obs_size, SPEC.action_size, (32, 32))
         algo = cls(actor, SPEC, CONFIGS[cls](**{**SMALL, **config}), seed=seed)
         made.append(algo)
         return algo
@@ -160,4 +160,4 @@ def test_a_circuit_actor_learns_and_its_target_follows(make: Make):
 
 def test_warmup_must_leave_a_transition_to_learn_from():
     with pytest.raises(ValueError, match="warmup_steps"):
-        D4PG(mlp_actor(SPEC.obs_size, SPEC.action_size), SPEC, D4PGConfig(**{**SMALL, "warmup_steps": 4}), seed=0)
+        D4PG(MeanMLP(SPEC.obs_size, SPEC.action_size), SPEC, D4PGConfig(**{**SMALL, "warmup_steps": 4}), seed=0)

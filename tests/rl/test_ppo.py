@@ -14,7 +14,7 @@ from conftest import ROOT
 from rl.algos.base import FinishedEpisodes
 from rl.algos.ppo import PPO, PPOConfig, gae
 from rl.envs import EnvSpec
-from rl.networks import MLP, Critic, DiagonalGaussian, GaussianActor, ObservationNormalizer, mlp_actor
+from rl.networks import MLP, Critic, DiagonalGaussian, GaussianActor, MeanMLP, ObservationNormalizer
 from rl.policies import CircuitActor, load_circuit_model
 
 CPG = ROOT / "connectomes" / "swimmer_cpg.yaml"
@@ -39,7 +39,7 @@ def make() -> Iterator[Make]:
     def build(seed: int = 0, mean: nn.Module | None = None, learnable_std: bool = False, **config: object) -> PPO:
         torch.manual_seed(seed)
         normalizer = ObservationNormalizer(SPEC.obs_size)
-        mean = mean or mlp_actor(SPEC.obs_size, SPEC.action_size, normalizer=normalizer)
+        mean = mean or MeanMLP(SPEC.obs_size, SPEC.action_size, normalizer=normalizer)
         actor = GaussianActor(mean, SPEC.action_size, learnable_std=learnable_std)
         critic = Critic(SPEC.obs_size, normalizer=normalizer)
         ppo = PPO(actor, critic, normalizer, SPEC, PPOConfig(**{**SMALL, **config}), seed=seed)
@@ -125,7 +125,7 @@ def test_normalizer_reconverts_its_statistics_after_every_change_and_in_copies()
 def test_networks_shapes_squashing_and_std_storage():
     assert [type(layer) for layer in MLP(3, (4, 5), 2, "relu")] == [nn.Linear, nn.ReLU, nn.Linear, nn.ReLU, nn.Linear]
     normalizer = ObservationNormalizer(SPEC.obs_size)
-    mean = mlp_actor(SPEC.obs_size, SPEC.action_size, normalizer=normalizer)
+    mean = MeanMLP(SPEC.obs_size, SPEC.action_size, normalizer=normalizer)
     obs = 100 * torch.randn(8, SPEC.obs_size)
     before = mean(obs)
     assert before.shape == (8, SPEC.action_size) and before.abs().max() < 1
@@ -142,7 +142,7 @@ def test_networks_shapes_squashing_and_std_storage():
     assert abs(noise.std().item() - 0.1) < 0.002 and abs(noise.mean().item()) < 0.002
 
 
-def test_the_diagonal_gaussian_is_torch_normal_bit_for_bit_and_the_critic_splits_into_inputs_and_value():
+def test_the_diagonal_gaussian_is_torch_normal_bit_for_bit_and_critic_and_actor_split_their_forward():
     generator = torch.Generator().manual_seed(0)
     mean, actions = torch.randn(64, 5, generator=generator), torch.randn(64, 5, generator=generator)
     log_std = torch.randn(5, generator=generator, requires_grad=True)
@@ -160,6 +160,14 @@ def test_the_diagonal_gaussian_is_torch_normal_bit_for_bit_and_the_critic_splits
     critic = Critic(SPEC.obs_size, normalizer=normalizer)
     assert torch.equal(critic.value(critic.inputs(obs)), critic(obs))
     assert torch.equal(critic.inputs(obs), normalizer(obs)) and not critic.inputs(obs).requires_grad
+    # the actor's forward in two parts, so that PPO's epochs encode a segment once: the same distribution
+    circuit = CircuitActor(load_circuit_model(ROOT / "connectomes" / "swimmer.yaml", SPEC), SPEC)
+    mlp = MeanMLP(SPEC.obs_size, SPEC.action_size, normalizer=normalizer)
+    for mean in (mlp, circuit, nn.Linear(SPEC.obs_size, SPEC.action_size)):  # the last one does not split
+        actor = GaussianActor(mean, SPEC.action_size)
+        inputs = actor.inputs(obs)
+        assert not inputs.requires_grad
+        assert torch.equal(actor.distribution_of(inputs).mean, actor.distribution(obs).mean)
 
 
 def test_train_reports_finite_metrics_and_counts_every_step(make: Make):

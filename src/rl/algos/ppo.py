@@ -170,13 +170,15 @@ class PPO:
                        torch.stack(rewards), torch.stack(resets).float(), torch.stack(terminations).float(),
                        torch.stack(starts) if starts else None)
 
-    def distribution(self, segment: Segment) -> DiagonalGaussian:
-        """The actor's distribution at every step of the segment, flat (T * n_envs, action_size) as the observations.
+    def distribution(self, segment: Segment, inputs: torch.Tensor | None = None) -> DiagonalGaussian:
+        """The actor's distribution at every step of the segment, flat (T * n_envs, action_size) as the observations;
+        `inputs`: the actor's `inputs` of those observations, when already computed.
 
         A recurrent actor unrolls each `bptt`-step chunk from its stored start state, all chunks as one batch.
         """
         if not self.recurrent:
-            return self.actor.distribution(segment.observations.flatten(0, 1))
+            return self.actor.distribution_of(self.actor.inputs(segment.observations.flatten(0, 1))
+                                              if inputs is None else inputs)
         steps, n_envs = segment.observations.shape[:2]
         chunks, length = len(segment.starts), self.config.bptt
         # (T, N, obs) -> (chunk, L, N, obs) -> (L, chunk * N, obs): chunk c's step l of env n is row c * N + n
@@ -193,8 +195,9 @@ class PPO:
         actions = segment.actions.flatten(0, 1)
         values, next_values = (v.view_as(segment.rewards) for v in
                                self.critic_learner.values(obs, segment.next_observations.flatten(0, 1)))
+        inputs = None if self.recurrent else self.actor.inputs(obs)  # encoded once for every epoch
         with torch.no_grad():
-            old_log_probs = self.distribution(segment).log_prob(actions)
+            old_log_probs = self.distribution(segment, inputs).log_prob(actions)
         advantages = gae(segment.rewards, values, next_values, segment.resets, segment.terminations,
                          cfg.gamma, cfg.gae_lambda)
         returns = (advantages + values).flatten()
@@ -206,7 +209,7 @@ class PPO:
         epochs = 0
         for _ in range(cfg.actor_epochs):
             epochs += 1
-            distribution = self.distribution(segment)
+            distribution = self.distribution(segment, inputs)
             log_probs = distribution.log_prob(actions)
             ratio = torch.exp(log_probs - old_log_probs)
             clipped = ratio.clamp(1 - cfg.clip_ratio, 1 + cfg.clip_ratio)
