@@ -27,18 +27,23 @@ def _roundtrip(state: dict) -> dict:
     return torch.load(buffer, weights_only=True)
 
 
+def _env(spec: EnvSpec, n_envs: int, seed: int, steppers: str) -> VectorEnv:
+    """'0': in-process; '2': two workers; '1+main': one worker, and this process stepping the first rows."""
+    return VectorEnv(spec, n_envs, seed=seed, workers=int(steppers[0]), main_share=steppers.endswith("+main"))
+
+
 @pytest.mark.parametrize("spec", SPECS.values(), ids=SPECS.keys())
-@pytest.mark.parametrize(("saved_by", "restored_by"), [(0, 0), (2, 0), (0, 2)])
+@pytest.mark.parametrize(("saved_by", "restored_by"), [("0", "0"), ("2", "0"), ("0", "2"), ("1+main", "2"), ("0", "1+main")])
 def test_a_restored_vector_env_continues_its_episodes_bit_for_bit(spec, saved_by, restored_by):
     n_envs, before, after = 3, 13, 30  # 20-step episodes: the cut is mid-episode, and episodes end after it
     actions = _actions(spec, n_envs, before + after)
-    with VectorEnv(spec, n_envs, seed=4, workers=saved_by) as original:
+    with _env(spec, n_envs, 4, saved_by) as original:
         original.reset()
         for a in actions[:before]:
             original.step(a)
         state = _roundtrip(original.state())
         expected = [original.step(a) for a in actions[before:]]
-    with VectorEnv(spec, n_envs, seed=99, workers=restored_by) as restored:  # another seed: all must come from the state
+    with _env(spec, n_envs, 99, restored_by) as restored:  # another seed: all must come from the state
         restored.reset()
         observations = restored.load_state(state)
         np.testing.assert_array_equal(observations, state["observations"].numpy())

@@ -132,9 +132,10 @@ def test_randomization_draws_per_episode_and_follows_the_seed():
     varied.physics.free()
 
 
-def _rollout(workers: int, n_envs: int = 3, seed: int = 7, steps: int = 25) -> tuple[np.ndarray, list[StepResult]]:
+def _rollout(workers: int, n_envs: int = 3, seed: int = 7, steps: int = 25,
+             main_share: bool = False) -> tuple[np.ndarray, list[StepResult]]:
     actions = np.random.default_rng(0).uniform(-1.5, 1.5, (steps, n_envs, SHORT.action_size)).astype(np.float32)
-    with VectorEnv(SHORT, n_envs=n_envs, seed=seed, workers=workers) as env:
+    with VectorEnv(SHORT, n_envs=n_envs, seed=seed, workers=workers, main_share=main_share) as env:
         first = env.reset()
         return first, [env.step(a) for a in actions]
 
@@ -145,9 +146,11 @@ def test_a_single_environment_steps_in_process_unless_asked():
         assert np.array_equal(alone.reset(), asked.reset())
 
 
-def test_workers_match_in_process_stepping_bit_for_bit():
+@pytest.mark.parametrize(("workers", "main_share"), [(2, False), (1, True)])
+def test_workers_match_in_process_stepping_bit_for_bit(workers, main_share):
+    """Two workers, or one worker and this process stepping the first rows."""
     first, sequential = _rollout(workers=0)
-    first_2, parallel = _rollout(workers=2)
+    first_2, parallel = _rollout(workers=workers, main_share=main_share)
     np.testing.assert_array_equal(first, first_2)
     for a, b in zip(sequential, parallel, strict=True):
         for name in StepResult.__dataclass_fields__:
@@ -207,12 +210,13 @@ def test_worker_failures_surface_with_their_traceback():
     with pytest.raises(RuntimeError, match=r"(?s)environment worker failed.*At least 3 bodies"):
         VectorEnv(broken, n_envs=2, workers=2)
 
-    env = VectorEnv(SHORT, n_envs=2, workers=2)
-    env.reset()
-    env._processes[1].kill()  # a hard death (OOM killer, segfault): no traceback, but no hang either
-    with pytest.raises(RuntimeError, match="exited with code -9"):
-        env.step(np.zeros((2, 5)))
-    env.close()
+    for workers, main_share in ((2, False), (1, True)):  # also while this process steps its own share
+        env = VectorEnv(SHORT, n_envs=2, workers=workers, main_share=main_share)
+        env.reset()
+        env._processes[-1].kill()  # a hard death (OOM killer, segfault): no traceback, but no hang either
+        with pytest.raises(RuntimeError, match="exited with code -9"):
+            env.step(np.zeros((2, 5)))
+        env.close()
 
 
 def test_spec_round_trips_plain_data():

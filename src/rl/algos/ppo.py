@@ -36,8 +36,8 @@ class PPOConfig:
     """Hyperparameters; the defaults are tonic's PPO with the seed's discount."""
 
     n_envs: int = 16
-    workers: int | None = None  # environment processes; None: one per core up to n_envs (one fewer with
-    # critic_process, and then none rather than one), 0: in-process
+    workers: int | None = None  # environment processes; None: one per core up to n_envs (with critic_process,
+    # one fewer, and this process steps a share too), 0: in-process
     critic_process: bool = True  # on the CPU, the critic learns in a process of its own while the actor learns
     segment: int = 4096  # transitions per update, across all environments (256 steps each for 16 envs)
     gamma: float = 0.99
@@ -115,14 +115,13 @@ class PPO:
                                  f"({self.steps_per_env} = segment / n_envs)")
             self.rollout_state = actor.mean.circuit.initial_state(config.n_envs).to(self.device)
         remote = config.critic_process and self.device.type == "cpu"
-        workers = config.workers
-        if workers is None and remote:  # a core for the critic; one environment worker would only add a hop
-            workers = max(0, (os.cpu_count() or 1) - 1)
-            workers = 0 if workers == 1 else workers
+        workers, main_share = config.workers, False
+        if workers is None and remote:  # the critic's process shares a core with a worker; this process steps too
+            workers, main_share = max(0, (os.cpu_count() or 1) - 1), True
         learner = CriticProcess if remote else CriticFit
         self.critic_learner = learner(self.critic, config.critic_lr, config.critic_epochs, config.max_grad_norm)
         try:
-            self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=workers)
+            self.env = VectorEnv(spec, config.n_envs, seed=seed, workers=workers, main_share=main_share)
         except BaseException:
             self.critic_learner.close()
             raise

@@ -292,7 +292,9 @@ class VectorEnv:
     environment, as for episodes shared by a population), whatever the number of workers.
 
     `workers=None` uses min(n_envs, cpu count) processes, none for a single environment (a lone worker only
-    adds a round trip per step: 213 against 86 µs); `workers=0` steps all environments in this process.
+    adds a round trip per step: 213 against 86 µs); `workers=0` steps all environments in this process. With
+    `main_share`, this process steps a share too (the first rows, as much as a worker's) while the workers step
+    theirs, instead of waiting for them: PPO on 2 cores steps half its swimmers here and half in one worker.
     Start-up: the first forkserver VectorEnv of a process waits ~1.5 s for the server's imports, later ones
     ~0.1 s; on dm_control, compiling each MuJoCo model adds ~60 ms per environment, spread over the workers
     (the batched backend compiles once per process and copies the model). Workers exit by themselves if this
@@ -300,7 +302,7 @@ class VectorEnv:
     """
 
     def __init__(self, spec: EnvSpec, n_envs: int, seed: int | Sequence[int] = 0, workers: int | None = None,
-                 start_method: str = "forkserver"):
+                 start_method: str = "forkserver", main_share: bool = False):
         if n_envs < 1:
             raise ValueError(f"n_envs must be >= 1, got {n_envs}")
         seeds = list(range(seed, seed + n_envs)) if isinstance(seed, int) else [int(s) for s in seed]
@@ -313,14 +315,20 @@ class VectorEnv:
         header = _header_size(workers)
         self._shm = SharedMemory(create=True, size=header + sum(_nbytes(*entry) for entry in _layout(spec, n_envs).values()))
         self._arrays = _views(self._shm.buf, spec, n_envs, header)
-        self._local = _slice(spec, seeds, self._arrays) if workers == 0 else None
+        shares = workers + (main_share or workers == 0)
+        bounds = np.linspace(0, n_envs, shares + 1).round().astype(int).tolist()
+        self._local: _Slice | _BatchedSlice | None = None
+        self._local_rows = slice(0, 0)
+        if shares > workers:  # the first share is this process's
+            self._local_rows = slice(0, bounds[1])
+            self._local = _slice(spec, seeds[self._local_rows], _views(self._shm.buf, spec, n_envs, header, self._local_rows))
+            bounds = bounds[1:]
         context = process_context(start_method)
         self._done = context.Semaphore(0)
         self._gos: list[Semaphore] = []
         self._conns: list[Connection] = []
         self._processes: list[BaseProcess] = []
         self._finalizer = weakref.finalize(self, _release, self._processes, self._gos, self._conns, self._shm)
-        bounds = np.linspace(0, n_envs, workers + 1).round().astype(int).tolist()
         self._slices = [slice(lo, hi) for lo, hi in itertools.pairwise(bounds)]
         for index, (lo, hi) in enumerate(itertools.pairwise(bounds)):
             go, (ours, theirs) = context.Semaphore(0), context.Pipe()
@@ -336,13 +344,17 @@ class VectorEnv:
         self._started = False
 
     def _command(self, command: int) -> None:
-        if self._local is not None:
+        if not self._processes:
             self._local.run(command)
             return
         self._shm.buf[0] = command
         for go in self._gos:
             go.release()
-        self._wait()
+        try:
+            if self._local is not None:
+                self._local.run(command)
+        finally:  # the workers finish their part either way, so that the next command finds them waiting
+            self._wait()
 
     def _wait(self) -> None:
         """Block until every worker has posted `done`; a failure anywhere surfaces here, with its traceback."""
@@ -379,13 +391,12 @@ class VectorEnv:
         seed continues them bit for bit, whatever the number of workers on either side."""
         if not self._started:
             raise RuntimeError("call reset() before state()")
-        if self._local is not None:
-            envs = self._local.state()
-        else:
+        envs = [] if self._local is None else self._local.state()
+        if self._processes:
             self._shm.buf[0] = _GET_STATE
             for go in self._gos:
                 go.release()
-            envs = [state for index in range(len(self._processes)) for state in self._receive(index)]
+            envs += [state for index in range(len(self._processes)) for state in self._receive(index)]
             self._wait()
         return {"envs": envs, "observations": torch.from_numpy(self._arrays["observations"].copy())}
 
@@ -394,8 +405,8 @@ class VectorEnv:
         if len(state["envs"]) != self.n_envs:
             raise ValueError(f"the state holds {len(state['envs'])} environments, this VectorEnv has {self.n_envs}")
         if self._local is not None:
-            self._local.load_state(state["envs"])
-        else:
+            self._local.load_state(state["envs"][self._local_rows])
+        if self._processes:
             self._shm.buf[0] = _SET_STATE
             for go, conn, rows in zip(self._gos, self._conns, self._slices, strict=True):
                 go.release()
