@@ -79,6 +79,7 @@ class NumpyPopulation:
         with torch.no_grad():
             built = module._population_weights(theta.to(module.theta))
         self._segments = [layer.segments for layer in module._layers]
+        self.state: np.ndarray | None = None  # a stateful circuit's (B, state_size): v, then the delayed values' history
         layout = self._layout = module._state_layout
         if layout is None:
             self._weights = [_array(w) for w in built]
@@ -97,7 +98,6 @@ class NumpyPopulation:
         self._outputs = _rows(cuts["output_rows"], module.output_rows)
         self._taps = _rows(cuts["tap_rows"], module.tap_rows)
         self._delay_sources = module.delay_sources.cpu().numpy()
-        self.state: np.ndarray | None = None  # (B, state_size): v, then the delayed values' history
 
     def reset(self) -> None:
         """Every sample back at rest on the next step."""
