@@ -144,6 +144,8 @@ def test_a_single_environment_steps_in_process_unless_asked():
     with VectorEnv(SHORT, n_envs=1) as alone, VectorEnv(SHORT, n_envs=1, workers=1) as asked:
         assert (alone.workers, asked.workers) == (0, 1)
         assert np.array_equal(alone.reset(), asked.reset())
+    with VectorEnv(SHORT, n_envs=2, workers=2, main_share=True) as shared:  # a share each: one worker, not two
+        assert shared.workers == 1 and shared.reset().shape == (2, SHORT.obs_size)
 
 
 @pytest.mark.parametrize(("workers", "main_share"), [(2, False), (1, True)])

@@ -309,6 +309,8 @@ class VectorEnv:
         if len(seeds) != n_envs:
             raise ValueError(f"{len(seeds)} seeds for {n_envs} environments")
         workers = (min(n_envs, os.cpu_count() or 1) if n_envs > 1 else 0) if workers is None else min(workers, n_envs)
+        if main_share:  # every share holds at least one environment
+            workers = min(workers, n_envs - 1)
         if workers < 0:
             raise ValueError(f"workers must be >= 0, got {workers}")
         self.spec, self.n_envs, self.workers = spec, n_envs, workers
