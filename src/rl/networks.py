@@ -180,7 +180,6 @@ class MeanMLP(nn.Sequential):
         return self[-1](self[-2](inputs))
 
 
-
 class Critic(nn.Module):
     """State-value function V(observations) -> (batch,) on normalised observations.
 

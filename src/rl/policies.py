@@ -111,6 +111,8 @@ class CircuitActor(nn.Module):
         return self.encode(observations)
 
     def from_inputs(self, inputs: Tensor) -> Tensor:
+        if self.stateful:
+            raise ValueError("a stateful circuit's torques depend on its state as well: use step or unroll")
         return self.circuit.run(inputs)
 
     def step(self, observations: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:

@@ -168,6 +168,9 @@ def test_the_diagonal_gaussian_is_torch_normal_bit_for_bit_and_critic_and_actor_
         inputs = actor.inputs(obs)
         assert not inputs.requires_grad
         assert torch.equal(actor.distribution_of(inputs).mean, actor.distribution(obs).mean)
+    stateful = GaussianActor(CircuitActor(load_circuit_model(CPG, SPEC), SPEC), SPEC.action_size)
+    with pytest.raises(ValueError, match="use step or unroll"):
+        stateful.distribution_of(stateful.inputs(obs))
 
 
 def test_train_reports_finite_metrics_and_counts_every_step(make: Make):
