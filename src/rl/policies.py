@@ -68,6 +68,7 @@ class CircuitActor(nn.Module):
         self.action_size = spec.action_size
         self.joint_limit = joint_limit(spec.links)
         self.max_steps = spec.max_steps
+        self.episode_start = -1.0 + 1.0 / spec.max_steps  # a time feature at or below it: an episode's first step
         self.to_target = spec.observation_layout.get("to_target")
         provided = list(TARGET_SIGNALS) if self.to_target else []
         unknown = [signal for signal in self.circuit.signals if signal not in provided]
@@ -120,7 +121,7 @@ class CircuitActor(nn.Module):
         (B, state_size), B the observations' batch; rows at an episode's first observation start at rest."""
         lead = observations.shape[:-1]
         flat = observations.reshape(-1, observations.shape[-1])
-        first = flat[:, -1:] <= -1.0 + 1.0 / self.max_steps  # time feature -1: step 0
+        first = flat[:, -1:] <= self.episode_start
         torques, state = self.circuit.step(self.encode(flat), self.circuit.restart(state, first), theta)
         return torques.reshape(*lead, -1), state
 
@@ -154,7 +155,7 @@ class PopulationPolicy:
         self.actor, self.circuit = actor, NumpyPopulation(actor.circuit, theta)
         self._joint_limit = np.float32(actor.joint_limit)
         self._half_episode = np.float32(actor.max_steps / 2)
-        self._first = np.float32(-1.0 + 1.0 / actor.max_steps)
+        self._episode_start = np.float32(actor.episode_start)
 
     def encode(self, observations: np.ndarray) -> np.ndarray:
         """`CircuitActor.encode` in numpy, bit for bit."""
@@ -165,4 +166,4 @@ class PopulationPolicy:
         return self.circuit.encode(joint_pos, timesteps, controls)
 
     def __call__(self, observations: np.ndarray) -> np.ndarray:
-        return self.circuit.step(self.encode(observations), observations[:, -1] <= self._first)
+        return self.circuit.step(self.encode(observations), observations[:, -1] <= self._episode_start)

@@ -183,7 +183,7 @@ class SwimmerBatch:
         rest and 1 - (speed - forward) / speed between, the same float operations, which this clips to [0, 1]."""
         forward = -self.sensors[:, self._forward]
         speed = self.spec.desired_speed
-        return np.minimum(np.maximum(1.0 - (speed - forward) / speed, 0.0), 1.0)
+        return np.clip(1.0 - (speed - forward) / speed, 0.0, 1.0)
 
     def _target_distance(self) -> np.ndarray:
         """`navigate.target_distance`: nose to the model's target position, in the plane."""

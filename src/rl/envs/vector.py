@@ -431,8 +431,7 @@ class VectorEnv:
         actions = np.asarray(actions)
         if actions.shape != (self.n_envs, self.spec.action_size):
             raise ValueError(f"actions must have shape {(self.n_envs, self.spec.action_size)}, got {actions.shape}")
-        clipped = self._arrays["actions"]
-        np.minimum(np.maximum(actions, -1.0, out=clipped), 1.0, out=clipped)  # np.clip's wrappers cost more
+        np.clip(actions, -1.0, 1.0, out=self._arrays["actions"])
         self._command(_STEP)
         return StepResult(*[self._arrays[name].copy() for name in _RESULTS])
 
