@@ -20,7 +20,7 @@ from typing import Any, NoReturn
 
 import torch
 
-from ..envs.vector import process_context
+from ..envs import vector
 from ..networks import Critic, ObservationNormalizer
 from .base import adam, gradient_step, trainable
 
@@ -80,6 +80,11 @@ class _Learner(CriticFit):
         return self.critic.state_dict()
 
 
+# The critic's process unpickles and steps a torch optimiser, whose first parameter group imports torch._dynamo
+# (~1.1 s here, which the first fit waited for): the process server imports it once, before it forks.
+_PRELOAD = (vector.__name__, "torch._dynamo")
+
+
 def _serve(conn: Connection, learner: _Learner) -> None:
     """The critic's process: (method, arguments) -> ('ok', result) or ('error', traceback), in order, until None."""
     torch.set_num_threads(1)
@@ -104,13 +109,18 @@ class CriticProcess:
 
     def __init__(self, critic: Critic, lr: float, epochs: int, max_grad_norm: float | None):
         self.critic = critic
-        context = process_context()
+        context = vector.process_context(preload=_PRELOAD)
         self._conn, theirs = context.Pipe()
         learner = _Learner(copy.deepcopy(critic).cpu(), lr, epochs, max_grad_norm)
         self._process = context.Process(target=_serve, args=(theirs, learner), name="ppo-critic", daemon=True)
         self._process.start()
         theirs.close()
         self._pending: list[Future[float]] = []  # fits whose answer has not been read yet
+
+    @staticmethod
+    def start_server() -> None:
+        """Start the process server now, so that its imports overlap this process's own start-up."""
+        vector.process_context(preload=_PRELOAD, start=True)
 
     def _send(self, method: str, *arguments: Any) -> None:
         try:

@@ -103,6 +103,9 @@ class PPO:
     def __init__(self, actor: GaussianActor, critic: Critic, normalizer: ObservationNormalizer | None, spec: EnvSpec,
                  config: PPOConfig, seed: int, device: torch.device | str = "cpu"):
         self.device = torch.device(device)
+        remote = config.critic_process and self.device.type == "cpu"
+        if remote:
+            CriticProcess.start_server()  # its imports overlap building the actor's optimiser below
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
         self.actor_optimizer = adam(trainable(actor), config.actor_lr)
@@ -114,7 +117,6 @@ class PPO:
                 raise ValueError(f"bptt ({config.bptt}) must divide the steps per environment in a segment "
                                  f"({self.steps_per_env} = segment / n_envs)")
             self.rollout_state = actor.mean.circuit.initial_state(config.n_envs).to(self.device)
-        remote = config.critic_process and self.device.type == "cpu"
         workers, main_share = config.workers, False
         if workers is None and remote:  # the critic's process shares a core with a worker; this process steps too
             workers, main_share = max(0, (os.cpu_count() or 1) - 1), True

@@ -26,6 +26,7 @@ import traceback
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
+from multiprocessing import forkserver
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from multiprocessing.shared_memory import SharedMemory
@@ -261,14 +262,21 @@ def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, 
         shm.close()
 
 
-def process_context(start_method: str = "forkserver", preload: str = __name__) -> mp.context.BaseContext:
-    """The start context for worker processes; a forkserver (spawn where there is none) preloads `preload`,
-    by default this module, so each worker forks with dm_control and torch already imported."""
+def process_context(start_method: str = "forkserver", preload: Sequence[str] = (__name__,),
+                    start: bool = False) -> mp.context.BaseContext:
+    """The start context for worker processes; a forkserver (spawn where there is none) preloads the modules
+    `preload`, by default this one, so each worker forks with dm_control and torch already imported.
+
+    The server is one per process and imports what the first start asks for. It starts with the first process
+    it forks, which waits for its imports (~1.5 s); `start` starts it now instead, so that its imports overlap
+    the caller's own work."""
     if start_method == "forkserver" and "forkserver" not in mp.get_all_start_methods():
         start_method = "spawn"
     context = mp.get_context(start_method)
     if start_method == "forkserver":
-        context.set_forkserver_preload([preload])
+        context.set_forkserver_preload(list(preload))
+        if start:
+            forkserver.ensure_running()
     return context
 
 

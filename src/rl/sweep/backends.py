@@ -123,7 +123,7 @@ class LocalBackend:
 
     def __init__(self, capacity: int):
         self.capacity = capacity
-        self.context = process_context(preload=__name__)
+        self.context = process_context(preload=(__name__,))
         self.processes: dict[str, BaseProcess] = {}
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
