@@ -28,8 +28,9 @@ JSON object:
   class back to the earlier: recurrent loops), and the next-joint synapses between leaky classes made gap junctions
   (one shared conductance), so the synapse count (chemical plus gap junctions) is the feed-forward
   circuit's; one control step of one substep at batch 4096 (`module.step`, 'auto' execution, no grad)
-  and with autograd, against the feed-forward circuit's 'auto' forward (no grad; the two timed in
-  alternating loops, medians);
+  and with autograd, and one of 4 substeps (per substep: every substep but the last writes into kept
+  buffers, so only the last pays for fresh memory), against the feed-forward circuit's 'auto' forward
+  (no grad; the three timed in alternating loops, medians);
 - pass / fail for the goals: load + compile < 5 s; auto forward at batch 4096 < 150 ms and at
   least 3x faster than all-dense; the recurrent step <= 1.5x the feed-forward forward.
 
@@ -82,6 +83,7 @@ GOAL_COMPILE_S = 5.0
 GOAL_AUTO_FORWARD_MS = 150.0
 GOAL_AUTO_VS_DENSE = 3.0
 GOAL_RECURRENT_VS_FEEDFORWARD = 1.5
+SUBSTEPS = 4  # the recurrent step also timed with this many substeps a control step
 
 
 def synthetic_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
@@ -113,7 +115,7 @@ def synthetic_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
     }
 
 
-def recurrent_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
+def recurrent_circuit(joints: int, seed: int = 0, substeps: int = 1) -> dict[str, Any]:
     """`synthetic_circuit` made recurrent, with the same number of synapses (see the module docstring)."""
     data = synthetic_circuit(joints, seed)
     for name in CLASSES[1:]:
@@ -127,6 +129,7 @@ def recurrent_circuit(joints: int, seed: int = 0) -> dict[str, Any]:
         synapses.append(syn)
     data["synapses"] = synapses
     data["groups"]["gap"] = {"sign": "positive", "init": 0.1}
+    data["integration"] = {"substeps": substeps}
     data["name"] = "synthetic_recurrent"
     return data
 
@@ -137,12 +140,15 @@ def recurrent_report(joints: int, feedforward: CircuitModule, batch: int) -> dic
     compiled = compile_circuit(load_circuit_data(recurrent_circuit(joints)), joints=joints, init="uniform", seed=0)
     compile_s = time.perf_counter() - start
     module = compiled.module
+    substepped = compile_circuit(load_circuit_data(recurrent_circuit(joints, substeps=SUBSTEPS)), joints=joints,
+                                 init="uniform", seed=0).module
     x0 = module.encode(torch.rand(batch, joints, generator=torch.Generator().manual_seed(0)) * 2 - 1)
     state = module.initial_state(batch)
     joint_pos = torch.rand(batch, joints, generator=torch.Generator().manual_seed(0)) * 2 - 1
     with torch.no_grad():
-        timed = interleaved_ms({"step": lambda: module.step(x0, state), "feedforward": lambda: feedforward(joint_pos)})
-    step_ms, feedforward_ms = timed["step"], timed["feedforward"]
+        timed = interleaved_ms({"step": lambda: module.step(x0, state), "feedforward": lambda: feedforward(joint_pos),
+                                "substepped": lambda: substepped.step(x0, state)})
+    step_ms, feedforward_ms, substep_ms = timed["step"], timed["feedforward"], timed["substepped"] / SUBSTEPS
 
     def step_backward() -> tuple[Tensor, ...]:
         outputs, new_state = module.step(x0, state)
@@ -165,6 +171,8 @@ def recurrent_report(joints: int, feedforward: CircuitModule, batch: int) -> dic
         "feedforward_forward_ms": round(feedforward_ms, 2),
         "step_backward_ms": round(median_ms(step_backward), 2),
         "step_over_feedforward_forward": round(ratio, 3),
+        f"substep_of_{SUBSTEPS}_ms": round(substep_ms, 2),
+        f"substep_of_{SUBSTEPS}_over_feedforward_forward": round(substep_ms / feedforward_ms, 3),
     }
 
 

@@ -131,10 +131,11 @@ def _compile(circuit, joints: int, **options):
 
 @settings(max_examples=60, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow])
 @given(data=circuits(), joints=st.integers(1, 4), sharing=st.booleans(), seed=st.integers(0, 2**16),
-       execution=st.sampled_from(["dense", "sparse"]))
-def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed, execution):
-    """Dense (masked) and CSR execution alike; a population of parameter vectors (dense only) too, in torch and
-    in numpy."""
+       execution=st.sampled_from(["dense", "sparse"]), grad=st.booleans())
+def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, sharing, seed, execution, grad):
+    """Dense (masked) and CSR execution alike, with autograd (layer 0 in pieces) and without (layer 0 in one buffer
+    for CSR, the substeps but the last in kept buffers); a population of parameter vectors (dense only) too, in
+    torch and in numpy."""
     compiled = _compile(_load(data), joints, weight_sharing=sharing, init="uniform", seed=seed, execution=execution)
     # an unstable step amplifies the last bit of every sum: the two orders of summation then part exponentially
     assume(not any("may be unstable" in w for w in compiled.warnings))
@@ -143,7 +144,7 @@ def test_random_circuits_match_the_interpreter_over_50_steps(data, joints, shari
     x0 = rng.uniform(-1, 1, (50, 3, len(module.input_names)))
     state = module.initial_state(3)
     outputs = []
-    with torch.set_grad_enabled(execution == "dense"):  # with autograd (layer 0 in pieces) and without (one buffer)
+    with torch.set_grad_enabled(grad):
         for x in torch.from_numpy(x0):
             y, state = module.step(x, state)
             outputs.append(y.detach().numpy())

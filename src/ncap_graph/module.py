@@ -225,7 +225,7 @@ class CircuitModule(nn.Module):
         self._weights_cache: tuple[Tensor, list[Tensor]] | None = None
         self._shared_weights: list[Tensor] | None = None  # inside `shared_weights()`
         self._population_cache: tuple[Tensor, int, list[Tensor]] | None = None
-        self._layer0_buffer: Tensor | None = None  # a stateful step's layer 0, reused without autograd (`_layer0`)
+        self._scratch: dict[str, Tensor] = {}  # a stateful step's buffers, reused without autograd (`_kept`)
 
         # Inputs: joint angles, then oscillators, then control signals (the plan's order).
         joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
@@ -396,16 +396,19 @@ class CircuitModule(nn.Module):
         # Layer 0 in one buffer, f(v) written straight into it, where a single product reads it (a CSR first
         # layer, a population) and no gradient is needed; else in pieces (see `_feed`).
         assemble = not torch.is_grad_enabled() and (theta is not None or self._layers[0].sparse)
-        # without autograd or a trace, v moves on in the last layer's drive rows (rows no output or tap reads)
+        # without autograd or a trace, v moves on in the last layer's drive rows (rows no output or tap reads), and
+        # every substep but the last writes that layer into one of two kept buffers (the last one's is returned)
         inplace = trace is None and not torch.is_grad_enabled()
+        spares = inplace and theta is None
         for substep in range(layout.substeps):
             if assemble:
                 layer0 = self._layer0(pieces, v)
             else:
                 pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
                 layer0 = pieces
-            y = self._feed(layer0, leak.weights, leak.biases, theta is not None,
-                           trace if substep == layout.substeps - 1 else None, leak.blocks)
+            last = substep == layout.substeps - 1
+            out = self._kept(f"substep{substep % 2}", (self._layers[-1].shape[0], v.shape[1]), v) if spares and not last else None
+            y = self._feed(layer0, leak.weights, leak.biases, theta is not None, trace if last else None, leak.blocks, out)
             v = self._advance(self._take(y, "drive_rows"), v, leak.update, inplace)
         outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
@@ -413,16 +416,18 @@ class CircuitModule(nn.Module):
         history = torch.cat([self._take(y, "tap_rows"), history[: (layout.depth - 1) * taps]])
         return outputs, torch.cat([v, history]).T
 
-    def _layer0(self, pieces: list[Tensor | None], v: Tensor) -> Tensor:
-        """[inputs, f(v), delayed] (n_0, B) in one buffer, f(v) written into it segment by segment (no autograd).
+    def _kept(self, name: str, shape: tuple[int, int], like: Tensor) -> Tensor:
+        """The buffer `name` of `shape`, kept between calls (no autograd): at connectome scale (10,000 x 4096) a fresh
+        one costs more than writing it, the kernel zeroing each new page on its first touch."""
+        buffer = self._scratch.get(name)
+        if buffer is None or buffer.shape != shape or buffer.dtype != like.dtype or buffer.device != like.device:
+            buffer = self._scratch[name] = like.new_empty(shape)
+        return buffer
 
-        The buffer is kept for the next call with the same shape: at connectome scale (10,000 x 4096) a fresh one
-        costs more than writing it, the kernel zeroing each new page on its first touch.
-        """
+    def _layer0(self, pieces: list[Tensor | None], v: Tensor) -> Tensor:
+        """[inputs, f(v), delayed] (n_0, B) in one kept buffer, f(v) written into it segment by segment (no autograd)."""
         sizes = [len(v) if p is None else len(p) for p in pieces]
-        layer0 = self._layer0_buffer
-        if layer0 is None or layer0.shape != (sum(sizes), v.shape[1]) or layer0.dtype != v.dtype or layer0.device != v.device:
-            layer0 = self._layer0_buffer = v.new_empty(sum(sizes), v.shape[1])
+        layer0 = self._kept("layer0", (sum(sizes), v.shape[1]), v)
         start = 0
         for piece, size in zip(pieces, sizes, strict=True):
             if piece is None:
@@ -559,30 +564,34 @@ class CircuitModule(nn.Module):
         return trace if record else outputs
 
     def _feed(self, x: Tensor | list[Tensor], weights: list[Tensor], biases: list[Tensor | None], population: bool,
-              trace: list[Tensor] | None = None, blocks: tuple[tuple[int, int, Tensor | None], ...] = ()) -> Tensor:
-        """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B); with `trace`, each layer (B, n_l).
+              trace: list[Tensor] | None = None, blocks: tuple[tuple[int, int, Tensor | None], ...] = (),
+              out: Tensor | None = None) -> Tensor:
+        """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B), written into `out` if given (no
+        autograd, no population); with `trace`, each layer (B, n_l).
 
         Layer 0 may come in pieces (a stateful circuit's inputs, f(v) and delayed values): a dense first layer then
         multiplies each piece by its block of columns, instead of copying the pieces together.
         """
         if population:
             return self._feed_population(torch.cat(x) if isinstance(x, list) else x, weights, biases, trace)
-        for layer, weight, bias in zip(self._layers, weights, biases, strict=True):
+        last = len(self._layers) - 1
+        for k, (layer, weight, bias) in enumerate(zip(self._layers, weights, biases, strict=True)):
+            into = out if out is not None and k == last else None
             if isinstance(x, list):
                 if layer.sparse:
                     x = torch.cat(x)
                 else:
-                    x = self._blocks(x, blocks, bias)
+                    x = self._blocks(x, blocks, bias, into)
                     x = self._activate_segments(layer.segments, x)
                     if trace is not None:
                         trace.append(x.T)
                     continue
             if bias is not None:  # dense or CSR: one pass writes the product onto the bias
-                x = torch.addmm(bias, weight, x)
+                x = torch.addmm(bias, weight, x) if into is None else torch.addmm(bias, weight, x, out=into)
             elif layer.sparse:  # in place onto uninitialised memory (beta 0: not read): `@` fills zeros, then copies
-                x = x.new_empty(layer.shape[0], x.shape[1]).addmm_(weight, x, beta=0)
+                x = (x.new_empty(layer.shape[0], x.shape[1]) if into is None else into).addmm_(weight, x, beta=0)
             else:
-                x = weight @ x
+                x = weight @ x if into is None else torch.mm(weight, x, out=into)
             x = self._activate_segments(layer.segments, x)
             if trace is not None:
                 trace.append(x.T)
@@ -603,11 +612,15 @@ class CircuitModule(nn.Module):
         return x.squeeze(-1).T
 
     @staticmethod
-    def _blocks(pieces: list[Tensor], blocks: tuple[tuple[int, int, Tensor | None], ...], bias: Tensor | None) -> Tensor:
-        """weight @ cat(pieces) + bias: the first piece's block of columns over every row, each later block (built
-        with the weights, `_first_blocks`) added in place onto its rows with entries."""
+    def _blocks(pieces: list[Tensor], blocks: tuple[tuple[int, int, Tensor | None], ...], bias: Tensor | None,
+                into: Tensor | None = None) -> Tensor:
+        """weight @ cat(pieces) + bias (into `into` if given): the first piece's block of columns over every row, each
+        later block (built with the weights, `_first_blocks`) added in place onto its rows with entries."""
         (_, _, block), *rest = blocks
-        out = block @ pieces[0] if bias is None else torch.addmm(bias, block, pieces[0])
+        if into is None:
+            out = block @ pieces[0] if bias is None else torch.addmm(bias, block, pieces[0])
+        else:
+            out = torch.mm(block, pieces[0], out=into) if bias is None else torch.addmm(bias, block, pieces[0], out=into)
         for piece, (first, end, block) in zip(pieces[1:], rest, strict=True):
             if block is not None:
                 out[first:end].addmm_(block, piece)
@@ -724,7 +737,8 @@ class CircuitModule(nn.Module):
         return built
 
     def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
-        self._weights_cache = self._population_cache = self._layer0_buffer = None
+        self._weights_cache = self._population_cache = None
+        self._scratch.clear()
         if self.state is not None:
             self.state = fn(self.state)
         return super()._apply(fn, recurse)
