@@ -587,11 +587,11 @@ class CircuitModule(nn.Module):
                         trace.append(x.T)
                     continue
             if bias is not None:  # dense or CSR: one pass writes the product onto the bias
-                x = torch.addmm(bias, weight, x) if into is None else torch.addmm(bias, weight, x, out=into)
+                x = torch.addmm(bias, weight, x, out=into)
             elif layer.sparse:  # in place onto uninitialised memory (beta 0: not read): `@` fills zeros, then copies
                 x = (x.new_empty(layer.shape[0], x.shape[1]) if into is None else into).addmm_(weight, x, beta=0)
             else:
-                x = weight @ x if into is None else torch.mm(weight, x, out=into)
+                x = torch.mm(weight, x, out=into)
             x = self._activate_segments(layer.segments, x)
             if trace is not None:
                 trace.append(x.T)
@@ -617,10 +617,7 @@ class CircuitModule(nn.Module):
         """weight @ cat(pieces) + bias (into `into` if given): the first piece's block of columns over every row, each
         later block (built with the weights, `_first_blocks`) added in place onto its rows with entries."""
         (_, _, block), *rest = blocks
-        if into is None:
-            out = block @ pieces[0] if bias is None else torch.addmm(bias, block, pieces[0])
-        else:
-            out = torch.mm(block, pieces[0], out=into) if bias is None else torch.addmm(bias, block, pieces[0], out=into)
+        out = torch.mm(block, pieces[0], out=into) if bias is None else torch.addmm(bias, block, pieces[0], out=into)
         for piece, (first, end, block) in zip(pieces[1:], rest, strict=True):
             if block is not None:
                 out[first:end].addmm_(block, piece)
