@@ -1,14 +1,15 @@
 """Training throughput: environment steps per second, end to end, for each algorithm and physics backend,
 against the physics limit measured in the same run.
 
-For 6 and 12 links, a short `rl.trainer.train` run per algorithm and backend, reporting the
+For 6 and 12 links, a short `rl.trainer.train` run per algorithm and backend (each in a fresh process, as
+`ncap-train` runs it), reporting the
 `train/steps_per_second` of its epochs (collection + updates; test episodes excluded), and just before it
 the limit, raw `mujoco.mj_step(model, data, 15)` per control step on one core (no observation, reward or
 Python layer; `limit_steps_per_s`, measured next to each run so that a shared machine's load changes both
 alike); for ES and CMA-ES, `of_limit` is the run's rate over `cores` × that limit, the most any CPU
 training loop can step here. On a shared machine the wall clock measures the neighbours too, so each run
-also reports `cpu_s`, the CPU seconds of this process and its workers (sampled every 0.2 s; start-up
-included), and `of_limit_cpu`: steps (training and test episodes) per CPU second over the limit's steps
+also reports `cpu_s`, the CPU seconds of the run's process and its workers (sampled every 0.2 s; the run's
+start-up included, the process's imports not), and `of_limit_cpu`: steps (training and test episodes) per CPU second over the limit's steps
 per CPU second, the share of the busy cores' time that went into physics (`of_limit` on a quiet machine
 whose workers never wait).
 
@@ -30,11 +31,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing as mp
 import os
 import statistics
 import tempfile
 import threading
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -123,15 +126,30 @@ class CpuClock:
         return sum(cpu - self.start.get(pid, 0.0) for pid, cpu in self.seen.items())
 
 
+def _ready() -> None:
+    """Nothing: the pool's process has started and imported this module."""
+
+
+def _train_rows(config: dict[str, Any], out: str) -> list[dict[str, Any]]:
+    torch.set_num_threads(1)
+    return train(RunConfig.from_dict(config), out, progress=False).read_log()
+
+
 def training(name: str, links: int, backend: str, steps: int, out: Path) -> dict[str, Any]:
-    """One run's mean steps/s over its epochs; D4PG's first epoch is its random warm-up, left out of the mean."""
+    """One run's mean steps/s over its epochs; D4PG's first epoch is its random warm-up, left out of the mean.
+
+    The run has a process of its own, as under `ncap-train`, so that what it starts is its own (the process server
+    its workers fork from imports what the first algorithm of a process asks for); the clock starts once that
+    process has imported its libraries."""
     algo, model, algo_config = RUNS[name]
     warmup = D4PGConfig().warmup_steps if algo == "d4pg" else 0
     epoch_steps = warmup or steps // 2
     config = RunConfig(algo=algo, model=model, env={"links": links, "backend": backend}, algo_config=algo_config,
                        steps=steps, epoch_steps=epoch_steps, test_episodes=1)
-    with CpuClock() as clock:
-        rows = train(config, out / f"{name}-{links}-{backend}", progress=False).read_log()
+    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+        pool.submit(_ready).result()
+        with CpuClock() as clock:
+            rows = pool.submit(_train_rows, config.to_dict(), str(out / f"{name}-{links}-{backend}")).result()
     rates = [float(r["train/steps_per_second"]) for r in rows][1 if warmup else 0:]
     score = round(float(rows[-1]["test/episode_score/mean"]), 1)
     return {"steps_per_second": round(statistics.mean(rates), 1), "epochs": rates, "score": score,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import importlib
 import traceback
 from concurrent.futures import Future
 from multiprocessing.connection import Connection
@@ -80,14 +81,16 @@ class _Learner(CriticFit):
         return self.critic.state_dict()
 
 
-# The critic's process unpickles and steps a torch optimiser, whose first parameter group imports torch._dynamo
-# (~1.1 s here, which the first fit waited for): the process server imports it once, before it forks.
+# The critic's process steps a torch optimiser, whose first `zero_grad` (like its constructor) imports torch._dynamo:
+# ~1.1 s here, which PPO's first epoch waited for. The process server imports it once, before it forks; a server
+# that some other caller started without it leaves the import to `_serve`, at the start, beside PPO's own start-up.
 _PRELOAD = (vector.__name__, "torch._dynamo")
 
 
 def _serve(conn: Connection, learner: _Learner) -> None:
     """The critic's process: (method, arguments) -> ('ok', result) or ('error', traceback), in order, until None."""
     torch.set_num_threads(1)
+    importlib.import_module("torch._dynamo")  # already there when the server preloaded it (see _PRELOAD)
     try:
         while (message := conn.recv()) is not None:
             method, arguments = message
