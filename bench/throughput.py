@@ -2,16 +2,15 @@
 against the physics limit measured in the same run.
 
 For 6 and 12 links, a short `rl.trainer.train` run per algorithm and backend (each in a fresh process, as
-`ncap-train` runs it), reporting the
-`train/steps_per_second` of its epochs (collection + updates; test episodes excluded), and just before it
-the limit, raw `mujoco.mj_step(model, data, 15)` per control step on one core (no observation, reward or
-Python layer; `limit_steps_per_s`, measured next to each run so that a shared machine's load changes both
-alike); for ES and CMA-ES, `of_limit` is the run's rate over `cores` × that limit, the most any CPU
-training loop can step here. On a shared machine the wall clock measures the neighbours too, so each run
-also reports `cpu_s`, the CPU seconds of the run's process and its workers (sampled every 0.2 s; the run's
-start-up included, the process's imports not), and `of_limit_cpu`: steps (training and test episodes) per CPU second over the limit's steps
-per CPU second, the share of the busy cores' time that went into physics (`of_limit` on a quiet machine
-whose workers never wait).
+`ncap-train` runs it), reporting the `train/steps_per_second` of its epochs (collection + updates; test
+episodes excluded), and just before it the limit, raw `mujoco.mj_step(model, data, 15)` per control step on
+one core (no observation, reward or Python layer; `limit_steps_per_s`, measured next to each run so that a
+shared machine's load changes both alike); for ES and CMA-ES, `of_limit` is the run's rate over `cores` ×
+that limit, the most any CPU training loop can step here. On a shared machine the wall clock measures the
+neighbours too, so each run also reports `cpu_s`, the CPU seconds of the run's process and its workers
+(sampled every 0.2 s; the run's start-up included, the process's imports not), and `of_limit_cpu`: steps
+(training and test episodes) per CPU second over the limit's steps per CPU second, the share of the busy
+cores' time that went into physics (`of_limit` on a quiet machine whose workers never wait).
 
 `shard`: what each ES / CMA-ES worker does, alone on one core and without start-up: a `PopulationRollout`
 in-process over `--shard-swimmers` swimmers (8: the default CMA-ES population 8 x 2 episodes split over 2
