@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Regenerate every figure in docs/ (the README's picture among them) from real runs, with the commands the
 # docs give for them. Runs go to runs/ and out/; the two studies to studies/ (their reports too).
-#   bash scripts/figures.sh                  # everything: about 40 minutes on 2 cores (the ablation study ~20)
-#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg transfer curves d4pg navigate studies
+#   bash scripts/figures.sh                  # everything: about 60 minutes on 2 cores (the ablation study ~20, the fast swimmer's 6 runs ~17)
+#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg fast transfer curves d4pg navigate studies
 # Not run by CI. Rendering is headless (MUJOCO_GL=egl).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -68,6 +68,18 @@ curves() {  # docs/training.md: CMA-ES, ES and PPO, 3 seeds each
   ncap-plot "${runs[@]}" -o docs/curves.png
 }
 
+fast() {  # README, docs/results.md: the fastest few-parameter swimmer against the swimmer, CMA-ES, 3 seeds each
+  local runs=()
+  for circuit in swimmer_fast swimmer; do
+    for seed in 0 1 2; do
+      train_once --circuit "connectomes/$circuit.yaml" --algo cmaes --links 6 --steps 4e6 --epoch-steps 4e5 \
+        --test-episodes 10 --set population=16 --set common_episodes=true --seed "$seed" --out "runs/fast-$circuit-$seed"
+      runs+=("runs/fast-$circuit-$seed")
+    done
+  done
+  ncap-plot "${runs[@]}" --log-x --reference "985=the goal (PPO's 64x64 MLP: 985.8 at best)" -o docs/fast-curves.png
+}
+
 d4pg() {  # docs/results.md: D4PG on the circuit, 3 seeds
   cat > out/d4pg.yaml <<'EOF'
 name: d4pg
@@ -92,11 +104,11 @@ studies() {  # docs/results.md: the ablation and transfer studies and their repo
 }
 
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg transfer curves d4pg navigate studies)
+[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg fast transfer curves d4pg navigate studies)
 for part in "${parts[@]}"; do
   case "$part" in
-    drawings|video|activity|cpg|transfer|curves|d4pg|navigate|studies) "$part" ;;
-    *) echo "unknown part '$part' (drawings video activity cpg transfer curves d4pg navigate studies)" >&2; exit 2 ;;
+    drawings|video|activity|cpg|fast|transfer|curves|d4pg|navigate|studies) "$part" ;;
+    *) echo "unknown part '$part' (drawings video activity cpg fast transfer curves d4pg navigate studies)" >&2; exit 2 ;;
   esac
 done
 echo "regenerated the figures of: ${parts[*]}"

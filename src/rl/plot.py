@@ -58,14 +58,22 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
     return groups
 
 
-def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x: str = "steps", log_x: bool = False) -> bytes:
-    """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group."""
-    return plot_groups(group_runs(paths), metric, x, log_x)
+def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x: str = "steps", log_x: bool = False,
+         references: Sequence[tuple[float, str]] = ()) -> bytes:
+    """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group; each (value, label) of
+    `references` a dashed horizontal line (a baseline's score, a goal)."""
+    return plot_groups(group_runs(paths), metric, x, log_x, references)
 
 
 def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_score/mean", x: str = "steps",
-                log_x: bool = False) -> bytes:
+                log_x: bool = False, references: Sequence[tuple[float, str]] = ()) -> bytes:
     """`plot` for groups the caller has formed and labelled (a sweep knows its own)."""
+    return png_bytes(figure(groups, metric, x, log_x, references))
+
+
+def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_score/mean", x: str = "steps",
+           log_x: bool = False, references: Sequence[tuple[float, str]] = ()):
+    """The matplotlib figure `plot_groups` renders."""
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -86,6 +94,8 @@ def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode
         error = ys.std(axis=0, ddof=1) / np.sqrt(len(ys)) if len(ys) > 1 else np.zeros_like(mean)
         ax.plot(xs, mean, color=colour, linestyle=style, label=f"{label} (n={len(ys)})")
         ax.fill_between(xs, mean - error, mean + error, color=colour, alpha=0.25, linewidth=0)
+    for index, (value, label) in enumerate(references):
+        ax.axhline(value, color="0.35", linestyle=LINE_STYLES[1 + index % (len(LINE_STYLES) - 1)], linewidth=1, label=label)
     ax.set_xlabel({"steps": "environment steps", "seconds": "training seconds"}[x])
     ax.set_ylabel(metric)
     if log_x:
@@ -93,7 +103,7 @@ def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
-    return png_bytes(fig)
+    return fig
 
 
 def png_bytes(fig) -> bytes:
@@ -115,12 +125,26 @@ def plot_main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--log-x", action="store_true", help="logarithmic x axis")
     parser.add_argument("--metric", default="test/episode_score/mean",
                         help="any column of log.csv (default test/episode_score/mean)")
+    parser.add_argument("--reference", action="append", default=[], metavar="VALUE=LABEL",
+                        help="a dashed horizontal line at VALUE, labelled (e.g. '985=the MLP'); repeatable")
     args = parser.parse_args(argv)
     if not args.output.endswith(".png"):
         raise ValueError(f"cannot write '{args.output}': ncap-plot writes .png")
-    atomic_write_bytes(Path(args.output), plot(args.runs, args.metric, args.x, args.log_x))
+    references = [_reference(text) for text in args.reference]
+    atomic_write_bytes(Path(args.output), plot(args.runs, args.metric, args.x, args.log_x, references))
     print(f"wrote {args.output}", file=sys.stderr)
     return 0
+
+
+def _reference(text: str) -> tuple[float, str]:
+    value, _, label = text.partition("=")
+    try:
+        number = float(value)
+    except ValueError:
+        number = float("nan")
+    if not np.isfinite(number) or not label.strip():
+        raise ValueError(f"--reference '{text}': expected VALUE=LABEL, a number and a label (e.g. '985=the MLP')")
+    return number, label.strip()
 
 
 def ncap_plot() -> None:

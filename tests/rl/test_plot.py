@@ -5,7 +5,7 @@ from matplotlib.image import imread
 
 from conftest import SWIMMER
 from ncap_graph.cli import run_cli
-from rl.plot import group_runs, plot_main
+from rl.plot import figure, group_runs, plot_main, png_bytes
 from rl.trainer import RunConfig, train
 
 
@@ -35,7 +35,21 @@ def test_plot_writes_a_png(runs, tmp_path):
     assert run_cli(plot_main, [str(runs[0]), "--metric", "cmaes/sigma", "-o", str(tmp_path / "sigma.png")]) == 0
 
 
+def test_reference_lines_are_drawn_and_labelled(runs, tmp_path):
+    fig = figure(group_runs(runs), references=[(985.0, "the MLP"), (900.0, "goal")])
+    lines, labels = fig.axes[0].get_legend_handles_labels()
+    assert labels[-2:] == ["the MLP", "goal"]
+    assert [list(line.get_ydata()) for line in lines[-2:]] == [[985.0, 985.0], [900.0, 900.0]]
+    png_bytes(fig)
+    out = tmp_path / "ref.png"
+    assert run_cli(plot_main, [str(runs[0]), "--reference", "985=the MLP", "-o", str(out)]) == 0 and out.exists()
+
+
 def test_bad_input_exits_2(runs, tmp_path, capsys):
+    for bad in ("985", "x=label", "985=", "nan=label"):
+        assert run_cli(plot_main, [str(runs[0]), "--reference", bad, "-o", str(tmp_path / "r.png")]) == 2
+        assert f"--reference '{bad}': expected VALUE=LABEL" in capsys.readouterr().err
+    assert not (tmp_path / "r.png").exists()
     assert run_cli(plot_main, [str(runs[0]), "--metric", "test/score", "-o", str(tmp_path / "x.png")]) == 2
     assert "no column 'test/score'" in capsys.readouterr().err
     assert run_cli(plot_main, [str(tmp_path / "missing"), "-o", str(tmp_path / "y.png")]) == 2
