@@ -11,6 +11,7 @@ import sys
 from collections.abc import Mapping, Sequence
 from io import BytesIO
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 import numpy as np
@@ -21,6 +22,9 @@ from ncap_graph.cli import run_cli
 from ncap_graph.errors import Location, did_you_mean
 
 from .trainer import Run, RunConfig
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 # Okabe-Ito: distinguishable with the common colour-vision deficiencies.
 PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000"]
@@ -72,7 +76,7 @@ def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode
 
 
 def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_score/mean", x: str = "steps",
-           log_x: bool = False, references: Sequence[tuple[float, str]] = ()):
+           log_x: bool = False, references: Sequence[tuple[float, str]] = ()) -> Figure:
     """The matplotlib figure `plot_groups` renders."""
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
