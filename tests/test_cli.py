@@ -58,6 +58,16 @@ def test_bad_options_exit_2(capsys, tmp_path):
     assert _run(capsys, tmp_path / "missing.yaml")[0] == 2
 
 
+def test_a_constant_that_makes_an_oscillator_period_too_short_is_located(capsys):
+    line = next(k for k, text in enumerate(SWIMMER.read_text().splitlines(), 1) if text.startswith("  osc_d:"))
+    for period in (0, 1):
+        code, out, err = _run(capsys, SWIMMER, "--set", f"oscillator_period={period}")
+        assert code == 2 and out == ""
+        assert err == (f"error: {SWIMMER}:{line}: neurons.osc_d.period: an oscillator period must be at least 2 steps; "
+                       f"the constant oscillator_period is {period} (set oscillator_period to 2 or more)\n")
+    assert _run(capsys, SWIMMER, "--set", "oscillator_period=2")[0] == 0
+
+
 def test_console_script_prints_no_traceback(tmp_path):
     bad = tmp_path / "empty.yaml"
     bad.write_text("")

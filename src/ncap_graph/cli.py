@@ -81,16 +81,22 @@ def _compile_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def parse_constants(items: Sequence[str], flag: str) -> dict[str, int]:
+    """Circuit constants from command-line `NAME=INT` items (the option `flag`, for its error)."""
+    constants = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip() or not value.strip().lstrip("-").isdigit():
+            raise ValueError(f"{flag} expects NAME=INTEGER, got {item!r}")
+        constants[name.strip()] = int(value)
+    return constants
+
+
 def _compile_from(args: argparse.Namespace) -> Compiled:
     """The circuit a compile-style command line describes: a YAML compiled with its options, or an artifact."""
     if str(args.circuit).endswith(".ncap"):
         return load_artifact(args.circuit)
-    constants = {}
-    for item in args.set:
-        name, sep, value = item.partition("=")
-        if not sep or not value.strip().lstrip("-").isdigit():
-            raise ValueError(f"--set expects NAME=INTEGER, got {item!r}")
-        constants[name.strip()] = int(value)
+    constants = parse_constants(args.set, "--set")
     return compile_circuit(
         args.circuit,
         joints=args.joints,

@@ -86,12 +86,16 @@ def instantiate(
         binned: dict[Unit, list[str]] = {}
         for cell, position in cls.cells:
             binned.setdefault(joint_of(position, joints) if cls.per_joint else cell, []).append(cell)
+        source = cls.source
+        period = None
+        if source is not None and source.period is not None:
+            period = values[source.period] if isinstance(source.period, str) else source.period
+            if period < 2:  # a literal is checked as the file loads; a constant's value only now
+                raise CircuitError(Location(circuit.file, cls.line, f"neurons.{cls.name}.period"),
+                                   f"an oscillator period must be at least 2 steps; the constant {source.period} is {period}",
+                                   f"set {source.period} to 2 or more")
         for unit in units(cls, joints):
             joint = unit if cls.per_joint else None
-            source = cls.source
-            period = None
-            if source is not None and source.period is not None:
-                period = values[source.period] if isinstance(source.period, str) else source.period
             graph.add_node(
                 node_id(cls, unit),
                 cls=cls.name,

@@ -9,7 +9,7 @@ from typing import Any
 
 import yaml
 
-from ncap_graph.cli import run_cli
+from ncap_graph.cli import parse_constants, run_cli
 
 from .envs.spec import ENVS, REWARDS, TARGETS
 from .trainer import ALGORITHMS, RunConfig, TrainingError, train
@@ -57,6 +57,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--no-weight-sharing", action="store_true", help="one parameter per synapse instance")
     p.add_argument("--unsigned", action="store_true", help="drop sign constraints (every group unsigned)")
     p.add_argument("--init", choices=("constant", "uniform"), help="the circuit's initial weights (default constant)")
+    p.add_argument("--constant", action="append", default=[], metavar="NAME=INT",
+                   help="override a circuit constant, e.g. oscillator_period=40")
     p.add_argument("--saturated-slope", type=float,
                    help="circuit, PPO/DDPG/D4PG: gradient share through clamped graded units (default 0, exact; try 0.1)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="algorithm setting, e.g. population=16")
@@ -93,6 +95,8 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
         compile_options["sign_constraints"] = False
     if args.init:
         compile_options["init"] = args.init
+    if args.constant:
+        compile_options["constants"] = parse_constants(args.constant, "--constant")
     algo_config = {}
     for item in args.set:
         key, sep, value = item.partition("=")

@@ -260,10 +260,25 @@ def test_cli_trains_and_bad_input_exits_2_writing_nothing(tmp_path, capsys):
     assert run_cli(train_main, [*args[:-5], "--circuit", str(CPG), "--algo", "ddpg", "--out", str(bad)]) == 2
     assert "ddpg learns from single transitions" in capsys.readouterr().err
     assert run_cli(train_main, ["--resume", str(tmp_path / "nowhere")]) == 2
+    for constant, message in (("oscillator_period=x", "--constant expects NAME=INTEGER, got 'oscillator_period=x'"),
+                              ("oscilator_period=40", "did you mean 'oscillator_period'?"),
+                              ("oscillator_period=1", "an oscillator period must be at least 2 steps")):
+        capsys.readouterr()
+        assert run_cli(train_main, [*args, "--constant", constant, "--out", str(bad)]) == 2
+        assert message in capsys.readouterr().err
     assert not bad.exists() and not (tmp_path / "nowhere").exists()
     with pytest.raises(SystemExit):
         train_main(["--algo", "sac", "--out", str(bad)])
     assert not bad.exists()
+
+
+def test_a_constant_given_on_the_command_line_reaches_the_circuit_and_the_config(tmp_path):
+    args = ["--circuit", str(SWIMMER), "--algo", "cmaes", "--links", "4", "--time-limit", "0.3", "--steps", "40",
+            "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=4", "--set", "episodes=1", "--no-progress"]
+    assert run_cli(train_main, [*args, "--constant", "oscillator_period=40", "--out", str(tmp_path / "run")]) == 0
+    assert RunConfig.load(tmp_path / "run" / "config.yaml").compile == {"constants": {"oscillator_period": 40}}
+    graph = load_artifact(tmp_path / "run" / "model.ncap").graph
+    assert {data["period"] for _, data in graph.nodes(data=True) if data["source"] == "oscillator"} == {40}
 
 
 def test_run_config_errors_are_located(tmp_path):
