@@ -87,10 +87,10 @@ def instantiate(
         for cell, position in cls.cells:
             binned.setdefault(joint_of(position, joints) if cls.per_joint else cell, []).append(cell)
         source = cls.source
-        period = None
-        if source is not None and source.period is not None:
-            period = values[source.period] if isinstance(source.period, str) else source.period
-            if period < 2:  # a literal is checked as the file loads; a constant's value only now
+        period = None if source is None else source.period
+        if isinstance(period, str):  # a constant, whose value is known only now (a literal was checked as the file loaded)
+            period = values[source.period]
+            if period < 2:
                 raise CircuitError(Location(circuit.file, cls.line, f"neurons.{cls.name}.period"),
                                    f"an oscillator period must be at least 2 steps; the constant {source.period} is {period}",
                                    f"set {source.period} to 2 or more")

@@ -241,10 +241,13 @@ def test_a_nan_stops_the_run_and_keeps_the_last_good_checkpoint(tmp_path, monkey
     assert len(Run(tmp_path / "run").read_log()) == 1
 
 
+CLI_TRAINING = ["--circuit", str(SWIMMER), "--algo", "cmaes", "--links", "4", "--time-limit", "0.3", "--steps", "40",
+                "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=4", "--set", "episodes=1", "--no-progress"]
+
+
 def test_cli_trains_and_bad_input_exits_2_writing_nothing(tmp_path, capsys):
     out = tmp_path / "cli"
-    args = ["--circuit", str(SWIMMER), "--algo", "cmaes", "--links", "4", "--time-limit", "0.3", "--steps", "40",
-            "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=4", "--set", "episodes=1", "--no-progress"]
+    args = CLI_TRAINING
     assert run_cli(train_main, [*args, "--out", str(out)]) == 0
     assert "test score" in capsys.readouterr().err
     with open(out / "log.csv") as f:
@@ -273,8 +276,7 @@ def test_cli_trains_and_bad_input_exits_2_writing_nothing(tmp_path, capsys):
 
 
 def test_a_constant_given_on_the_command_line_reaches_the_circuit_and_the_config(tmp_path):
-    args = ["--circuit", str(SWIMMER), "--algo", "cmaes", "--links", "4", "--time-limit", "0.3", "--steps", "40",
-            "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=4", "--set", "episodes=1", "--no-progress"]
+    args = CLI_TRAINING
     assert run_cli(train_main, [*args, "--constant", "oscillator_period=40", "--out", str(tmp_path / "run")]) == 0
     assert RunConfig.load(tmp_path / "run" / "config.yaml").compile == {"constants": {"oscillator_period": 40}}
     graph = load_artifact(tmp_path / "run" / "model.ncap").graph
