@@ -9,7 +9,9 @@ Two comparisons, each measured in one run of this script:
   each reports medians; the figures are medians over rounds and the ratio new / old.
 - `stateful`: the swimmer against the same circuit with leaky B-neurons (tau 50 ms, substeps 1; the
   same units and synapses), both at the working tree, at batch 1 and 4096: the seed-style forward
-  (which keeps the state) and the functional `step`, against the memoryless forward.
+  (which keeps the state) and the functional `step`, against the memoryless forward. Each round is
+  a fresh child process too (the machine's caches are shared: one process can run slow throughout);
+  the ratios are medians over rounds of each round's ratio.
 
 One torch thread per process. It prints one JSON object with a `goals` section: memoryless no slower
 (new / old <= 1.05 everywhere: within the machine's noise) and stateful <= 1.5x the memoryless forward.
@@ -79,8 +81,8 @@ def memoryless(baseline: str, rounds: int, seconds: float) -> dict[str, Any]:
             "new_over_old": ratio, "worst": max(ratio.values())}
 
 
-def stateful(seconds: float) -> dict[str, Any]:
-    """The swimmer against itself with leaky B-neurons: same units, same synapses."""
+def stateful_child(seconds: float) -> dict[str, Any]:
+    """In a child process: the swimmer against itself with leaky B-neurons (same units, same synapses), us."""
     import torch
     import yaml
 
@@ -112,25 +114,37 @@ def stateful(seconds: float) -> dict[str, Any]:
                                         "stateful forward": forward_fn(leaky, joint_pos, timesteps),
                                         "stateful step": step}, seconds, repeats=9)
             base = timed["memoryless forward"]
-            out[f"N{joints}/batch{batch}"] = {**{k: round(v, 1) for k, v in timed.items()},
-                                              "forward_ratio": round(timed["stateful forward"] / base, 3),
-                                              "step_ratio": round(timed["stateful step"] / base, 3)}
+            out[f"N{joints}/batch{batch}"] = {**timed, "forward_ratio": timed["stateful forward"] / base,
+                                              "step_ratio": timed["stateful step"] / base}
     return out
+
+
+def stateful(rounds: int, seconds: float) -> dict[str, Any]:
+    """`stateful_child` in `rounds` fresh processes: the medians of its figures."""
+    runs = [json.loads(subprocess.run([sys.executable, __file__, "--stateful-child", "--seconds", str(seconds)],
+                                      check=True, capture_output=True, text=True).stdout) for _ in range(rounds)]
+    return {cell: {k: round(statistics.median(run[cell][k] for run in runs), 3 if k.endswith("ratio") else 1)
+                   for k in runs[0][cell]} for cell in runs[0]}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--baseline", default=BASELINE, help=f"the commit to compare memoryless circuits with ({BASELINE})")
-    parser.add_argument("--rounds", type=int, default=5, help="alternating child runs per version (medians over them)")
+    parser.add_argument("--rounds", type=int, default=5,
+                        help="child processes per version, and for the stateful comparison (medians over them)")
     parser.add_argument("--seconds", type=float, default=0.5, help="approximate wall time per measurement")
     parser.add_argument("--child", help=argparse.SUPPRESS)
+    parser.add_argument("--stateful-child", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         print(json.dumps(child(args.child, args.seconds)))
         return
+    if args.stateful_child:
+        print(json.dumps(stateful_child(args.seconds)))
+        return
     start = time.perf_counter()
     old_new = memoryless(args.baseline, args.rounds, args.seconds)
-    timed = stateful(args.seconds)
+    timed = stateful(args.rounds, args.seconds)
     worst_stateful = max(max(row["forward_ratio"], row["step_ratio"]) for row in timed.values())
     report = {
         "benchmark": "dynamics",
