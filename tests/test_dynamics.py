@@ -3,6 +3,8 @@ agree with the per-neuron interpreter over 50 control steps; random invalid ones
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import warnings
 
 import numpy as np
@@ -12,7 +14,7 @@ import yaml
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit_text
+from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit, load_circuit_text
 from ncap_graph.population import NumpyPopulation
 from reference_interpreter import interpret
 
@@ -290,6 +292,47 @@ def test_forward_keeps_its_state_like_the_seed_and_reset_clears_it():
     for expected in first:
         y, state = module.step(x, state)
         assert torch.equal(y, expected)
+
+
+def test_drives_held_over_a_control_step_run_the_layers_on_its_first_and_last_substep_only():
+    """swimmer_fast's B-neurons read only stretch and the oscillator, so their drives are the same on every substep: its
+    10 substeps run the layers twice a control step, not 10 times, and give the same outputs and states bit for bit,
+    with and without autograd and for a population, in torch and in numpy. The CPG swimmer's half-centres read each
+    other: every substep."""
+    module = compile_circuit(load_circuit("swimmer_fast"), joints=5).module
+    assert module._state_layout.held_drive and module._state_layout.substeps == 10
+    assert not compile_circuit(load_circuit("swimmer_cpg"), joints=5).module._state_layout.held_drive
+    every = copy.deepcopy(module)
+    every._state_layout = dataclasses.replace(every._state_layout, held_drive=False)
+    feeds = {id(module): 0, id(every): 0}
+    for m in (module, every):
+        def counted(*args, m=m, feed=m._feed, **kwargs):
+            feeds[id(m)] += 1
+            return feed(*args, **kwargs)
+        m._feed = counted
+    generator = torch.Generator().manual_seed(0)
+    x = torch.rand(30, 4, len(module.input_names), generator=generator) * 2 - 1
+    theta = torch.rand(4, len(module.parameter_names), generator=generator)
+    for grad, population in ((False, False), (True, False), (False, True)):
+        results = []
+        for m in (module, every):
+            feeds[id(m)] = 0
+            state, outputs = m.initial_state(4), []
+            with torch.set_grad_enabled(grad):
+                for step in x:
+                    y, state = m.step(step, state, theta=theta if population else None)
+                    outputs.append(y)
+            results.append((torch.stack(outputs), state))
+        assert (feeds[id(module)], feeds[id(every)]) == (2 * 30, 10 * 30)
+        assert torch.equal(results[0][0], results[1][0]) and torch.equal(results[0][1], results[1][1])
+        if grad:
+            (held,) = torch.autograd.grad(results[0][0].square().sum(), module.theta)
+            (each,) = torch.autograd.grad(results[1][0].square().sum(), every.theta)
+            torch.testing.assert_close(held, each, rtol=1e-6, atol=0)
+    in_numpy = [NumpyPopulation(m, theta) for m in (module, every)]  # what the search methods step
+    for step in x.numpy():
+        held, each = (p.step(step) for p in in_numpy)
+        np.testing.assert_array_equal(held, each)
 
 
 def test_a_stability_warning_names_the_neuron_class():

@@ -15,6 +15,8 @@ is one pass through the layers with layer 0 = [inputs, f(v), delayed values], th
 v += alpha ((drive + G v) / (1 + g) - v) for every leaky neuron of total gap conductance g (alpha =
 1 - exp(-dt (1 + g) / tau), exponential Euler; or dt (1 + g) / tau, explicit Euler): with the drive's factor
 folded into the last layer's drive rows, one pass (`_Leak`), which is also the gap junctions' product.
+Where no drive reads a leaky neuron's output (`held_drive`), every substep's drives are the first one's: the
+layers run on the first and the last substep only, v alone moving on between them.
 Time constants and conductances are read through the same gather as the weights.
 """
 
@@ -119,6 +121,7 @@ class _State:
     segments: tuple[tuple[int, int, str], ...]  # f(v): row ranges of one activation
     gap: Literal["none", "dense", "sparse"]
     gap_entries: int  # its share of `slots`, after the time constants
+    held_drive: bool  # the drives read only inputs and delayed values: the layers run on the first and last substep
 
     @property
     def size(self) -> int:
@@ -311,7 +314,7 @@ class CircuitModule(nn.Module):
         integration = dyn.integration
         self._state_layout = _State(n, taps, dyn.depth, integration.substeps, integration.timestep / integration.substeps,
                                     integration.method == "euler", _segments(dyn.activation), gap,
-                                    len(maps[1]) if len(maps) > 1 else 0)
+                                    len(maps[1]) if len(maps) > 1 else 0, dyn.held_drive)
         return maps
 
     # ----------------------------------------------------------------------------------------
@@ -400,16 +403,23 @@ class CircuitModule(nn.Module):
         # every substep but the last writes that layer into one of two kept buffers (the last one's is returned)
         inplace = trace is None and not torch.is_grad_enabled()
         spares = inplace and theta is None
+        held = None  # the first substep's drives, where every substep's are the same (`held_drive`)
         for substep in range(layout.substeps):
+            last = substep == layout.substeps - 1
+            if held is not None and not last:  # between the first substep and the last, v alone moves on
+                v = self._advance(held, v, leak.update, inplace=False)
+                continue
             if assemble:
                 layer0 = self._layer0(pieces, v)
             else:
                 pieces[1] = self._activate_segments(layout.segments, v, inplace=False)
                 layer0 = pieces
-            last = substep == layout.substeps - 1
             out = self._kept(f"substep{substep % 2}", (self._layers[-1].shape[0], v.shape[1]), v) if spares and not last else None
             y = self._feed(layer0, leak.weights, leak.biases, theta is not None, trace if last else None, leak.blocks, out)
-            v = self._advance(self._take(y, "drive_rows"), v, leak.update, inplace)
+            drive = self._take(y, "drive_rows")
+            if layout.held_drive and not last:
+                held = drive.clone() if inplace else drive  # the advance in place would write over it
+            v = self._advance(drive, v, leak.update, inplace)
         outputs = self._take(y, "output_rows").T
         if not taps:  # v feature-major (n, B): its transpose is the state, batch-major, without a copy
             return outputs, v.T

@@ -89,7 +89,7 @@ class Dynamics:
     delay_sources: list[int]  # per layer-0 delay source: (k - 1) * len(taps) + its tap
     depth: int  # the longest delay, in control steps
     integration: Integration
-
+    held_drive: bool = False  # no drive reads a leaky neuron's output: every drive is the same over a control step
 
 @dataclass
 class Plan:
@@ -391,6 +391,7 @@ def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: lis
         delay_sources=[(d["delay"] - 1) * len(taps) + tap_index[d["tap"]] for d in delayed],
         depth=max((d["delay"] for d in delayed), default=0),
         integration=circuit.integration,
+        held_drive=not any(graph.nodes[a].get("source") == "state" for u in units for a in nx.ancestors(graph, f"{u}:drive")),
     )
 
 

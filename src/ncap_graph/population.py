@@ -141,10 +141,12 @@ class NumpyPopulation:
         n = layout.units
         v, history = self.state[:, :n], self.state[:, n:]
         delayed = [history[:, self._delay_sources]] if len(self._delay_sources) else []
-        for _ in range(layout.substeps):
-            y = self._feed(np.concatenate([x0, _activate(layout.segments, v.copy()), *delayed], axis=1))
-            gaps = self._update.ndim == 3  # gap junctions: one update matrix per sample
-            v = y[:, self._drive] + (_product(self._update, v) if gaps else self._update * v)
+        gaps = self._update.ndim == 3  # gap junctions: one update matrix per sample
+        for substep in range(layout.substeps):  # held drives: the layers on the first and last substep (as the module)
+            if not layout.held_drive or substep in (0, layout.substeps - 1):
+                y = self._feed(np.concatenate([x0, _activate(layout.segments, v.copy()), *delayed], axis=1))
+                drive = y[:, self._drive]
+            v = drive + (_product(self._update, v) if gaps else self._update * v)
         if layout.taps:
             history = np.concatenate([y[:, self._taps], history[:, : (layout.depth - 1) * layout.taps]], axis=1)
         self.state = np.concatenate([v, history], axis=1)
