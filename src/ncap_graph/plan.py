@@ -89,7 +89,8 @@ class Dynamics:
     delay_sources: list[int]  # per layer-0 delay source: (k - 1) * len(taps) + its tap
     depth: int  # the longest delay, in control steps
     integration: Integration
-    held_drive: bool = False  # no drive reads a leaky neuron's output: every drive is the same over a control step
+    held_drive: bool  # no drive reads a leaky neuron's output: every drive is the same over a control step
+
 
 @dataclass
 class Plan:
