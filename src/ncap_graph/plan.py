@@ -372,6 +372,9 @@ def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: lis
     taps = sorted({d["tap"] for _, d in graph.nodes(data=True) if d.get("source") == "delay"}, key=sort_key)
     tap_index = {u: k for k, u in enumerate(taps)}
     delayed = [graph.nodes[i.node] for i in inputs if i.kind == "delay"]
+    # what a leaky neuron's output reaches within a substep: where no drive is among it, every substep's drives are equal
+    states = [n for n, d in graph.nodes(data=True) if d.get("source") == "state"]
+    reads_state = {n for layer in nx.bfs_layers(graph, states) for n in layer} if states else set()
     gap_rows, gap_cols, gap_slots = [], [], []
     for junction, slot in zip(full.graph["gap_junctions"], values.gap_slot, strict=True):
         a, b = index[junction["a"]], index[junction["b"]]
@@ -392,7 +395,7 @@ def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: lis
         delay_sources=[(d["delay"] - 1) * len(taps) + tap_index[d["tap"]] for d in delayed],
         depth=max((d["delay"] for d in delayed), default=0),
         integration=circuit.integration,
-        held_drive=not any(graph.nodes[a].get("source") == "state" for u in units for a in nx.ancestors(graph, f"{u}:drive")),
+        held_drive=not any(f"{u}:drive" in reads_state for u in units),
     )
 
 
