@@ -33,7 +33,7 @@ import numpy as np
 import torch
 from cmaes import CMA
 
-from ncap_graph.errors import CircuitError
+from ncap_graph.language.errors import CircuitError
 from rl.envs import EnvSpec, flatten_observation, make_env
 from rl.envs.spec import CONTROL_TIMESTEP
 from rl.policies import CircuitActor, load_circuit_model

@@ -27,9 +27,9 @@ from typing import Any
 import torch
 
 from ncap_graph import compile_circuit
-from ncap_graph.connectome import load_dataset
-from ncap_graph.errors import CircuitWarning
-from ncap_graph.importer import ImportOptions, import_circuit
+from ncap_graph.data.datasets import load_dataset
+from ncap_graph.data.importer import ImportOptions, import_circuit
+from ncap_graph.language.errors import CircuitWarning
 
 ROOT = Path(__file__).resolve().parent.parent
 CIRCUIT = ROOT / "connectomes" / "celegans_cook2019.yaml"

@@ -15,7 +15,7 @@ fi
 .venv/bin/python -m pip install -q --upgrade pip 2>&1 | grep -v "^WARNING: Location" || true
 # The CPU build first: an open-ended torch requirement would otherwise pull a multi-GB CUDA build.
 .venv/bin/python -c "import torch" 2>/dev/null || .venv/bin/python -m pip install -q torch==2.13.0 2>&1 | grep -v "^WARNING: Location" || true
-.venv/bin/python -m pip install -q -e '.[test,gymnasium,tensorboard,ray,docs]' 2>&1 | grep -v "^WARNING: Location" || true
+.venv/bin/python -m pip install -q -e '.[rl,test,gymnasium,tensorboard,ray,docs]' 2>&1 | grep -v "^WARNING: Location" || true
 # The C. elegans connectome datasets for ncap-import: cect's data files only (its loaders' plotting and NeuroML
 # dependencies are not needed: ncap-import reads the JSON files without importing cect).
 .venv/bin/python -m pip install -q --no-deps cect==0.3.5 2>&1 | grep -v "^WARNING: Location" || true

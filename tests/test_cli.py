@@ -6,7 +6,8 @@ import sys
 
 from conftest import SWIMMER
 from ncap_graph import load_artifact
-from ncap_graph.cli import compile_main, run_cli
+from ncap_graph.cli import compile_main
+from ncap_graph.plumbing import run_cli
 
 
 def _run(capsys, *argv):

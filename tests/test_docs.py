@@ -247,7 +247,7 @@ def test_index_map_drawings_are_what_the_compiler_connects():
 
 def test_every_listed_error_message_is_one_the_code_can_print():
     """The language reference's table of messages: each piece between placeholders (…) is in the source."""
-    source = "".join(p.read_text() for p in (ROOT / "src" / "ncap_graph").glob("*.py"))
+    source = "".join(p.read_text() for p in (ROOT / "src" / "ncap_graph").rglob("*.py"))
     source = re.sub(r"\{[^{}]*\}", "…", re.sub(r"\"\s*\n\s*f?\"", "", source))  # joined literals, fields as …
     source = source.replace("……", "…")
     table = (ROOT / "docs" / "language.md").read_text().split("Every message, by kind")[1]

@@ -11,10 +11,12 @@ from PIL import Image
 
 from conftest import SWIMMER
 from ncap_graph import compile_circuit, embed_mlp, save_artifact
-from ncap_graph.cli import draw_main, run_cli
-from ncap_graph.draw import ARROWHEAD, COLOUR, FAINT, circuit_diagram, to_graphviz
-from ncap_graph.draw_matplotlib import DPI, figure
-from ncap_graph.draw_mlp import embedded_diagram, mlp_diagram, unit_id
+from ncap_graph.cli import draw_main
+from ncap_graph.draw.diagram import ARROWHEAD, COLOUR, FAINT, circuit_diagram
+from ncap_graph.draw.graphviz_backend import to_graphviz
+from ncap_graph.draw.matplotlib_backend import DPI, figure
+from ncap_graph.draw.mlp import embedded_diagram, mlp_diagram, unit_id
+from ncap_graph.plumbing import run_cli
 
 EDGE = re.compile(r'^\s*"?(?P<u>[^"\s]+)"? -> "?(?P<v>[^"\s]+)"? \[(?P<attrs>.*)\]$')
 
@@ -226,7 +228,7 @@ def test_the_dot_and_json_exports_hold_the_gap_junctions():
     import json
 
     from ncap_graph import load_circuit_text
-    from ncap_graph.export import graph_to_dot, graph_to_json
+    from ncap_graph.data.export import graph_to_dot, graph_to_json
 
     graph = compile_circuit(load_circuit_text(TIMED), joints=1).graph
     dot = graph_to_dot(graph)

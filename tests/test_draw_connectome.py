@@ -10,9 +10,10 @@ from PIL import Image
 
 from conftest import ROOT
 from ncap_graph import compile_circuit
-from ncap_graph.cli import draw_main, run_cli
-from ncap_graph.draw import ARROWHEAD, COLOUR
-from ncap_graph.draw_connectome import SIGNS, adjacency, adjacency_bytes, class_circuit, class_graphviz, edge_width
+from ncap_graph.cli import draw_main
+from ncap_graph.draw.connectome import SIGNS, adjacency, adjacency_bytes, class_circuit, class_graphviz, edge_width
+from ncap_graph.draw.diagram import ARROWHEAD, COLOUR
+from ncap_graph.plumbing import run_cli
 
 MOTOR = ROOT / "connectomes" / "celegans_motor.yaml"
 COOK = ROOT / "connectomes" / "celegans_cook2019.yaml"

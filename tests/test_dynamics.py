@@ -15,7 +15,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit, load_circuit_text
-from ncap_graph.population import NumpyPopulation
+from ncap_graph.compiler.population import NumpyPopulation
 from reference_interpreter import interpret
 
 ACTIVATIONS = ["identity", "relu", "graded", "tanh", "sigmoid"]
@@ -415,7 +415,7 @@ def test_stateful_round_trip_through_yaml():
 
 def test_a_stateful_circuit_round_trips_through_an_artifact_and_the_summary_shows_its_state(tmp_path):
     from ncap_graph import load_artifact, save_artifact
-    from ncap_graph.summary import summary
+    from ncap_graph.compiler.summary import summary
 
     compiled = _compile(load_circuit_text(LEAKY.replace("SUBSTEPS", "3").replace("METHOD", "euler")), 1)
     again = load_artifact(save_artifact(compiled, tmp_path / "leaky.ncap"))

@@ -12,11 +12,12 @@ import yaml
 
 from conftest import ROOT
 from ncap_graph import compile_circuit, load_circuit, load_circuit_text
-from ncap_graph.cli import compile_main, import_main, run_cli
-from ncap_graph.connectome import DATASETS, cect_dir, load_dataset, read_csv
-from ncap_graph.errors import CircuitError, CircuitWarning
-from ncap_graph.importer import DEFAULT_RULES, ImportOptions, classify, import_circuit
-from ncap_graph.instance import instantiate, joint_of
+from ncap_graph.cli import compile_main, import_main
+from ncap_graph.compiler.instance import instantiate, joint_of
+from ncap_graph.data.datasets import DATASETS, cect_dir, load_dataset, read_csv
+from ncap_graph.data.importer import DEFAULT_RULES, ImportOptions, classify, import_circuit
+from ncap_graph.language.errors import CircuitError, CircuitWarning
+from ncap_graph.plumbing import run_cli
 
 MOTOR = ROOT / "connectomes" / "celegans_motor.yaml"
 COOK = ROOT / "connectomes" / "celegans_cook2019.yaml"

@@ -26,7 +26,8 @@ import yaml
 
 from conftest import ROOT
 from ncap_graph import CircuitError, load_circuit
-from ncap_graph.cli import compile_main, run_cli
+from ncap_graph.cli import compile_main
+from ncap_graph.plumbing import run_cli
 
 CIRCUITS = sorted((ROOT / "connectomes").glob("*.yaml"))
 # The whole connectome has the motor circuit's kinds of field, thirty times over, and takes a second to load.

@@ -291,7 +291,7 @@ def test_a_syntax_error_names_the_character_and_its_line(tmp_path):
 
 
 def test_a_shipped_circuit_loads_by_name_from_any_directory_and_a_local_file_comes_first(tmp_path, monkeypatch):
-    from ncap_graph.loader import SHIPPED, shipped_circuits
+    from ncap_graph.language.loader import SHIPPED, shipped_circuits
 
     assert SHIPPED.resolve() == SWIMMER.parent.resolve()  # in a checkout, the link to connectomes/
     assert {"swimmer", "swimmer_fast", "swimmer_cpg", "celegans_motor"} <= set(shipped_circuits())

@@ -1,13 +1,13 @@
 """ncap-graph: connectome YAML -> validated circuit -> instanced graph -> batched torch network."""
 
-from .artifact import load_artifact, save_artifact
-from .compiler import Compiled, CompileOptions, compile_circuit, compile_with_options, set_weights
-from .embed import EmbeddedMLP, embed_mlp
-from .errors import CircuitError, CircuitWarning
-from .instance import instantiate
-from .loader import load_circuit, load_circuit_data, load_circuit_text
-from .module import CircuitModule
-from .spec import Circuit
+from .compiler.artifact import load_artifact, save_artifact
+from .compiler.embed import EmbeddedMLP, embed_mlp
+from .compiler.instance import instantiate
+from .compiler.module import CircuitModule
+from .compiler.pipeline import Compiled, CompileOptions, compile_circuit, compile_with_options, set_weights
+from .language.errors import CircuitError, CircuitWarning
+from .language.loader import load_circuit, load_circuit_data, load_circuit_text
+from .language.spec import Circuit
 
 compile = compile_circuit  # noqa: A001 - the issue's spelling: ncap_graph.compile(circuit, joints=...)
 

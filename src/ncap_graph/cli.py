@@ -5,48 +5,18 @@ from __future__ import annotations
 import argparse
 import shlex
 import sys
-import warnings
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from .artifact import atomic_write_bytes, load_artifact, save_artifact
-from .compiler import Compiled, compile_circuit
-from .errors import CircuitError
-from .export import graph_to_dot, graph_to_graphml, graph_to_json
-from .summary import summary
+from .compiler.artifact import load_artifact, save_artifact
+from .compiler.pipeline import Compiled, compile_circuit
+from .compiler.summary import summary
+from .data.export import graph_to_dot, graph_to_graphml, graph_to_json
+from .plumbing import atomic_write_bytes, run_cli
 
 if TYPE_CHECKING:
-    from .draw import Diagram
-
-
-def run_cli(
-    main: Callable[[Sequence[str] | None], int],
-    argv: Sequence[str] | None = None,
-    failures: tuple[type[Exception], ...] = (),
-) -> int:
-    """Run a CLI body: located errors, bad options and files that cannot be read or written print one message and
-    exit 2, never a traceback; `failures` (e.g. a training run that diverged) print one message and exit 1."""
-
-    def show(message, category, filename, lineno, file=None, line=None):  # noqa: ARG001 (warnings API)
-        print(f"warning: {message}", file=sys.stderr)
-
-    with warnings.catch_warnings():
-        warnings.showwarning = show
-        try:
-            return main(argv)
-        except CircuitError as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        except (ValueError, KeyError, OSError) as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 2
-        except failures as exc:
-            print(f"error: {exc}", file=sys.stderr)
-            return 1
-        except KeyboardInterrupt:
-            print("interrupted", file=sys.stderr)
-            return 130
+    from .draw.diagram import Diagram
 
 
 def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap artifact") -> argparse.ArgumentParser:
@@ -128,8 +98,8 @@ def ncap_compile() -> None:
 
 
 def draw_main(argv: Sequence[str] | None = None) -> int:
-    from .draw import FORMATS, check_format, render
-    from .draw_connectome import adjacency_bytes, class_circuit, render_classes
+    from .draw.connectome import adjacency_bytes, class_circuit, render_classes
+    from .draw.render import FORMATS, check_format, render
 
     parser = _circuit_parser(
         "ncap-draw",
@@ -178,8 +148,8 @@ def draw_main(argv: Sequence[str] | None = None) -> int:
 
 def _picture(args: argparse.Namespace, compiled: Compiled) -> Diagram:
     """The per-cell drawings' diagram: the circuit, its MLP or the circuit inside that MLP."""
-    from .draw import circuit_diagram
-    from .draw_mlp import embedded_diagram, mlp_diagram
+    from .draw.diagram import circuit_diagram
+    from .draw.mlp import embedded_diagram, mlp_diagram
 
     if args.mlp:
         return mlp_diagram(compiled)
@@ -227,9 +197,9 @@ def _command(prog: str, argv: Sequence[str] | None, output: Path) -> str:
 
 
 def import_main(argv: Sequence[str] | None = None) -> int:
-    from .connectome import DATASETS, load_connectome
-    from .importer import DEFAULT_RULES, DEFAULT_SIGNS, MOTOR_CIRCUIT, ImportOptions, import_circuit
-    from .loader import load_circuit_text
+    from .data.datasets import DATASETS, load_connectome
+    from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, MOTOR_CIRCUIT, ImportOptions, import_circuit
+    from .language.loader import load_circuit_text
 
     parser = argparse.ArgumentParser(
         prog="ncap-import", description="Import published wiring (a cect dataset or an edge-list CSV) as a circuit YAML "

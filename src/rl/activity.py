@@ -22,13 +22,11 @@ import matplotlib
 import numpy as np
 import torch
 
-from ncap_graph import CircuitError
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location
+from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .envs import EnvSpec
 from .envs.spec import CONTROL_TIMESTEP
+from .errors import ConfigError
 from .plot import PALETTE, png_bytes
 from .policies import CircuitActor
 
@@ -72,24 +70,24 @@ class Recording:
         """Read an npz written by `ncap-play --record`; anything else is a located error."""
         where = Location(str(path))
         if not Path(path).is_file():
-            raise CircuitError(where, "no such file")
+            raise ConfigError(where, "no such file")
         hint = "make one with ncap-play RUN_DIR --record activity.npz"
         try:
             data = np.load(path, allow_pickle=False)
         except (OSError, ValueError, EOFError, zipfile.BadZipFile):
-            raise CircuitError(where, "not an npz file", hint) from None
+            raise ConfigError(where, "not an npz file", hint) from None
         if not isinstance(data, np.lib.npyio.NpzFile) or "format" not in data or str(data["format"]) != FORMAT:
-            raise CircuitError(where, "not an activity recording (made by ncap-play --record)", hint)
+            raise ConfigError(where, "not an activity recording (made by ncap-play --record)", hint)
         with data:
             missing = [f.name for f in fields(cls) if f.name not in data]
             if missing:
-                raise CircuitError(where, f"the recording lacks {', '.join(missing)}", hint)
+                raise ConfigError(where, f"the recording lacks {', '.join(missing)}", hint)
             kinds = {"float": float, "int": int, "str": str}  # metadata fields (annotations are strings here)
             values = {f.name: kinds[f.type](data[f.name]) if f.type in kinds else data[f.name] for f in fields(cls)}
         recording = cls(**values)
         if recording.activity.ndim != 2 or recording.activity.shape[1] != len(recording.names) or recording.steps == 0 \
                 or len(recording.actions) != recording.steps:
-            raise CircuitError(where, f"inconsistent recording: activity {recording.activity.shape}, "
+            raise ConfigError(where, f"inconsistent recording: activity {recording.activity.shape}, "
                                       f"{len(recording.names)} names, {len(recording.actions)} actions")
         return recording
 
@@ -105,7 +103,7 @@ class ActivityRecorder:
 
     def __init__(self, actor: torch.nn.Module, spec: EnvSpec, where: Location):
         if not isinstance(actor, CircuitActor):
-            raise CircuitError(where, "--record needs a circuit policy; this run's policy is an MLP",
+            raise ConfigError(where, "--record needs a circuit policy; this run's policy is an MLP",
                                "record a run trained with --model circuit")
         self.actor, self.spec = actor, spec
         circuit = actor.circuit

@@ -17,16 +17,17 @@ from typing import Any
 import numpy as np
 import torch
 
-from ncap_graph import CircuitError, compile_with_options, set_weights
-from ncap_graph.errors import Location
+from ncap_graph import compile_with_options, set_weights
+from ncap_graph.plumbing import LocatedError, Location
 
 from .algos.base import deterministic_actions
 from .envs import EnvSpec
+from .errors import ConfigError
 from .policies import CircuitActor
 from .trainer import CheckpointWarning, Run, RunConfig, build_policy
 
 
-class NotTransferable(CircuitError):
+class NotTransferable(ConfigError):
     """The run's policy cannot act in the requested body (its input or parameter layout would change)."""
 
 
@@ -56,9 +57,9 @@ def read_checkpoint(run: Run, checkpoint: str) -> tuple[int, dict[str, Any]] | N
         step = steps[0] if checkpoint == "first" else int(checkpoint)
         try:
             return step, run.load_checkpoint(step)
-        except CircuitError as error:
-            raise CircuitError(error.location, error.message, _readable_hint(run)) from None
-    raise CircuitError(Location(str(run.checkpoints)), f"no checkpoint '{checkpoint}'",
+        except LocatedError as error:
+            raise ConfigError(error.location, error.message, _readable_hint(run)) from None
+    raise ConfigError(Location(str(run.checkpoints)), f"no checkpoint '{checkpoint}'",
                        f"expected last, first, none or one of {steps}")
 
 
@@ -66,7 +67,7 @@ def _readable_hint(run: Run) -> str:
     """Which checkpoint to ask for instead of a damaged one."""
     try:
         step = run.newest_readable_checkpoint()[0]
-    except CircuitError as none:
+    except LocatedError as none:
         return none.message
     return f"the newest readable one is step {step}, which --checkpoint last uses"
 
@@ -76,7 +77,7 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
     (EnvSpec fields such as links, viscosity, density, time_limit)."""
     run = Run(run_dir)
     if not run.config_path.exists():
-        raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
+        raise ConfigError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
     config = RunConfig.load(run.config_path, device="cpu")  # playing needs no GPU, whatever trained it
     checkpointed = read_checkpoint(run, checkpoint)
     torch.manual_seed(config.seed)  # an untrained MLP is the one the run started from

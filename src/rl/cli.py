@@ -9,7 +9,8 @@ from typing import Any
 
 import yaml
 
-from ncap_graph.cli import parse_constants, run_cli
+from ncap_graph.cli import parse_constants
+from ncap_graph.plumbing import run_cli
 
 from .envs.spec import ENVS, REWARDS, TARGETS
 from .trainer import ALGORITHMS, RunConfig, TrainingError, train

@@ -18,11 +18,10 @@ from typing import Any
 import numpy as np
 import torch
 
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import CircuitError, Location
+from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .checkpoints import load_policy
+from .errors import ConfigError
 from .plot import png_bytes
 from .policies import CircuitActor
 from .trainer import evaluate
@@ -32,7 +31,7 @@ def lesion_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
     """One row per parameter, the intact circuit first: its value and the mean score with it set to zero."""
     policy = load_policy(run, checkpoint)
     if not isinstance(policy.module, CircuitActor):
-        raise CircuitError(Location(str(run)), "an MLP has no connections to lesion", "lesion a circuit's run")
+        raise ConfigError(Location(str(run)), "an MLP has no connections to lesion", "lesion a circuit's run")
     torch.set_num_threads(1)
     theta = policy.module.circuit.theta
 

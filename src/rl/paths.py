@@ -19,15 +19,13 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 
-from ncap_graph import CircuitError
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location
+from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .checkpoints import load_policy
 from .envs import EnvSpec, flatten_observation, make_env
 from .envs.navigate import target_radius
 from .envs.spec import TARGETS
+from .errors import ConfigError
 from .plot import PALETTE, png_bytes
 
 
@@ -132,7 +130,7 @@ def paths_main(argv: Sequence[str] | None = None) -> int:
     overrides = {k: getattr(args, k) for k in ("links", "targets") if getattr(args, k) is not None}
     policy = load_policy(args.run, args.checkpoint, overrides)
     if policy.spec.env != "navigate":
-        raise CircuitError(Location(str(Path(args.run) / "config.yaml"), None, "env"),
+        raise ConfigError(Location(str(Path(args.run) / "config.yaml"), None, "env"),
                            f"the run trained on the {policy.spec.env} task, which has no targets", "train with --env navigate")
     paths = swim_paths(policy.act, policy.spec, args.episodes, args.seed)
     print(summary(paths))

@@ -16,9 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location
+from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .activity import ActivityRecorder
 from .checkpoints import load_policy

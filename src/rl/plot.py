@@ -16,11 +16,9 @@ from typing import TYPE_CHECKING
 import matplotlib
 import numpy as np
 
-from ncap_graph import CircuitError
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location, did_you_mean
+from ncap_graph.plumbing import Location, atomic_write_bytes, did_you_mean, run_cli
 
+from .errors import ConfigError
 from .trainer import Run, RunConfig
 
 if TYPE_CHECKING:
@@ -49,7 +47,7 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
     for path in paths:
         run = Run(path)
         if not run.log_path.exists():
-            raise CircuitError(Location(str(run.path)), "not a run directory with a log (log.csv is missing)")
+            raise ConfigError(Location(str(run.path)), "not a run directory with a log (log.csv is missing)")
         runs.append(run)
         flat = _flat(RunConfig.load(run.config_path, device="cpu").to_dict())
         configs.append({k: v for k, v in flat.items() if k not in SEED_KEYS})
@@ -89,7 +87,7 @@ def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_scor
             rows = run.read_log()
             if rows and metric not in rows[0]:
                 where = Location(str(run.log_path), None, metric)
-                raise CircuitError(where, f"no column '{metric}'", did_you_mean(metric, rows[0]))
+                raise ConfigError(where, f"no column '{metric}'", did_you_mean(metric, rows[0]))
             curves.append((np.array([float(r[X_COLUMNS[x]]) for r in rows]), np.array([float(r[metric]) for r in rows])))
         length = min(len(c[1]) for c in curves)
         xs = np.mean([c[0][:length] for c in curves], axis=0)

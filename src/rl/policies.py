@@ -18,8 +18,8 @@ import torch
 from torch import Tensor, nn
 
 from ncap_graph import CircuitError, Compiled, compile_circuit, load_artifact
-from ncap_graph.errors import Location
-from ncap_graph.population import NumpyPopulation, clamp
+from ncap_graph.compiler.population import NumpyPopulation, clamp
+from ncap_graph.plumbing import Location
 
 from .envs import EnvSpec, joint_limit
 
@@ -147,7 +147,7 @@ class CircuitActor(nn.Module):
 
 class PopulationPolicy:
     """A `CircuitActor` with a weight set per row, numpy observations (B, obs_size) in and torques out, for search
-    methods on the CPU: the actor's encoding and the circuit (`ncap_graph.population.NumpyPopulation`) as the same
+    methods on the CPU: the actor's encoding and the circuit (`ncap_graph.compiler.population.NumpyPopulation`) as the same
     float32 operations, without torch's per-operation dispatch. A stateful circuit keeps its state here, and rows
     at an episode's first observation start at rest, as in `CircuitActor.step`."""
 

@@ -25,11 +25,9 @@ import numpy as np
 import yaml
 from scipy import stats
 
-from ncap_graph import CircuitError
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location, did_you_mean
+from ncap_graph.plumbing import Location, atomic_write_bytes, did_you_mean, run_cli
 
+from .errors import ConfigError
 from .plot import PALETTE, plot_groups, png_bytes
 from .sweep import read_summary
 from .trainer import Run
@@ -247,12 +245,12 @@ def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
     study = Study.read(study_dir)
     if split is not None and split not in study.axes:
         if split != "algo":
-            raise CircuitError(Location(str(study.path / "summary.csv"), None, split), f"no axis column '{split}'",
+            raise ConfigError(Location(str(study.path / "summary.csv"), None, split), f"no axis column '{split}'",
                                did_you_mean(split, study.axes))
         split = None  # the default: split by algorithm only where the sweep varies it
     done = study.done
     if not done:
-        raise CircuitError(Location(str(study.path)), "no finished run to report yet", "let ncap-sweep finish some runs")
+        raise ConfigError(Location(str(study.path)), "no finished run to report yet", "let ncap-sweep finish some runs")
     sweep_file = study.path / "sweep.yaml"
     sweep = yaml.safe_load(sweep_file.read_text()) if sweep_file.exists() else {}
     written, blocks = [], []

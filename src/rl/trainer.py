@@ -24,10 +24,9 @@ import yaml
 from torch import nn
 from tqdm import tqdm
 
-from ncap_graph import CircuitError, CircuitWarning, compile_circuit, save_artifact
-from ncap_graph.artifact import atomic_torch_save
-from ncap_graph.errors import Location, did_you_mean
-from ncap_graph.yaml_source import read_source
+from ncap_graph import CircuitWarning, compile_circuit, save_artifact
+from ncap_graph.language.source import read_source
+from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save, did_you_mean
 
 from .algos.base import Algorithm
 from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
@@ -36,6 +35,7 @@ from .algos.ppo import PPO, PPOConfig
 from .algos.settings import SettingError, check_settings, check_value
 from .envs import EnvSpec, VectorEnv
 from .envs.navigate import summarize
+from .errors import ConfigError
 from .networks import Critic, GaussianActor, MeanMLP, ObservationNormalizer
 from .policies import CircuitActor, load_circuit_model
 
@@ -93,45 +93,45 @@ class RunConfig:
             options = typing.get_type_hints(compile_circuit)
             for key, value in self.compile.items():
                 if key not in COMPILE_OPTIONS:
-                    raise CircuitError(Location(key=f"compile.{key}"), f"unknown compile option '{key}'",
+                    raise ConfigError(Location(key=f"compile.{key}"), f"unknown compile option '{key}'",
                                        did_you_mean(key, COMPILE_OPTIONS))
                 check_value(f"compile.{key}", value, options[key])
         except SettingError as error:
-            raise CircuitError(Location(key=error.name), f"{error.name.split('.')[-1]} {error.message}") from None
+            raise ConfigError(Location(key=error.name), f"{error.name.split('.')[-1]} {error.message}") from None
         if self.algo not in ALGORITHMS:
-            raise CircuitError(Location(key="algo"), f"unknown algorithm '{self.algo}'", did_you_mean(self.algo, ALGORITHMS))
+            raise ConfigError(Location(key="algo"), f"unknown algorithm '{self.algo}'", did_you_mean(self.algo, ALGORITHMS))
         if self.model not in MODELS:
-            raise CircuitError(Location(key="model"), f"unknown model '{self.model}'", did_you_mean(self.model, MODELS))
+            raise ConfigError(Location(key="model"), f"unknown model '{self.model}'", did_you_mean(self.model, MODELS))
         if self.model == "mlp" and self.algo in SEARCH:
             hint = "use --model circuit, or --algo ppo"
-            raise CircuitError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
+            raise ConfigError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
         if self.action_std is None:
             self.action_std = 0.1 if self.model == "circuit" else 1.0
         if self.learnable_std is None:
             self.learnable_std = self.model == "mlp"
         if not re.fullmatch(r"cpu|cuda(:\d+)?", str(self.device)):
-            raise CircuitError(Location(key="device"), f"unknown device '{self.device}'", "expected cpu, cuda or cuda:N")
+            raise ConfigError(Location(key="device"), f"unknown device '{self.device}'", "expected cpu, cuda or cuda:N")
         if self.device != "cpu" and not torch.cuda.is_available():
-            raise CircuitError(Location(key="device"), "CUDA was requested but no CUDA device is available", "use --device cpu")
+            raise ConfigError(Location(key="device"), "CUDA was requested but no CUDA device is available", "use --device cpu")
         if self.activation is None:
             self.activation = "relu" if self.algo in OFF_POLICY else "tanh"
         if self.activation not in ("tanh", "relu"):
-            raise CircuitError(Location(key="activation"), f"unknown activation '{self.activation}'", "expected tanh or relu")
+            raise ConfigError(Location(key="activation"), f"unknown activation '{self.activation}'", "expected tanh or relu")
         if not self.hidden:
-            raise CircuitError(Location(key="hidden"), "hidden must be a list of positive sizes, got []")
+            raise ConfigError(Location(key="hidden"), "hidden must be a list of positive sizes, got []")
         self.env_spec = EnvSpec.from_dict(self.env)
         self.env = self.env_spec.to_dict()
         config_cls = ALGORITHMS[self.algo][1]
         names = [f.name for f in dataclasses.fields(config_cls)]
         for key in self.algo_config:
             if key not in names:
-                raise CircuitError(
+                raise ConfigError(
                     Location(key=f"algo_config.{key}"), f"unknown {self.algo} setting '{key}'", did_you_mean(key, names)
                 )
         try:
             self.algo_settings = config_cls(**self.algo_config)
         except SettingError as error:
-            raise CircuitError(Location(key=f"algo_config.{error.name}"), f"{self.algo} {error.name} {error.message}") from None
+            raise ConfigError(Location(key=f"algo_config.{error.name}"), f"{self.algo} {error.name} {error.message}") from None
 
     def to_dict(self) -> dict[str, Any]:
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
@@ -143,11 +143,11 @@ class RunConfig:
         names = [f.name for f in dataclasses.fields(cls)]
         for key in data:
             if key not in names:
-                raise CircuitError(Location(where, None, str(key)), f"unknown run setting '{key}'", did_you_mean(key, names))
+                raise ConfigError(Location(where, None, str(key)), f"unknown run setting '{key}'", did_you_mean(key, names))
         try:
             return cls(**data)
-        except CircuitError as error:
-            raise CircuitError(Location(where, None, error.location.key), error.message, error.hint) from None
+        except LocatedError as error:
+            raise ConfigError(Location(where, None, error.location.key), error.message, error.hint) from None
 
     @classmethod
     def load(cls, path: str | Path, **overrides: Any) -> RunConfig:
@@ -175,7 +175,7 @@ def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
     algo_cls = ALGORITHMS[config.algo][0]
     policy, normalizer = build_policy(config)
     if config.algo in OFF_POLICY and getattr(policy, "stateful", False):
-        raise CircuitError(Location(config.circuit, None, "algo"),
+        raise ConfigError(Location(config.circuit, None, "algo"),
                            f"{config.algo} learns from single transitions in a replay buffer, which hold no circuit state, "
                            "but this circuit is stateful (leaky neurons or delayed synapses)", "train it with ppo, es or cmaes")
     if config.algo in SEARCH or config.algo in OFF_POLICY:
@@ -237,25 +237,25 @@ class Run:
         try:
             state = torch.load(path, map_location="cpu", weights_only=True)
         except Exception as exc:  # torch raises many types for a damaged or foreign file
-            raise CircuitError(Location(str(path)), f"cannot read the checkpoint ({type(exc).__name__})") from None
+            raise ConfigError(Location(str(path)), f"cannot read the checkpoint ({type(exc).__name__})") from None
         missing = [key for key in CHECKPOINT_KEYS if not isinstance(state, dict) or key not in state]
         if missing:
-            raise CircuitError(Location(str(path)), f"not a checkpoint (no {', '.join(map(repr, missing))})")
+            raise ConfigError(Location(str(path)), f"not a checkpoint (no {', '.join(map(repr, missing))})")
         return state
 
-    def newest_readable_checkpoint(self) -> tuple[int, dict[str, Any], list[CircuitError]]:
+    def newest_readable_checkpoint(self) -> tuple[int, dict[str, Any], list[ConfigError]]:
         """The newest checkpoint that can be read, its data, and why each newer one cannot: a save cut short costs
         an epoch, not the run. A located error when there is none, or none can be read."""
-        damaged: list[CircuitError] = []
+        damaged: list[ConfigError] = []
         for step in reversed(self.checkpoint_steps()):
             try:
                 return step, self.load_checkpoint(step), damaged
-            except CircuitError as error:
+            except LocatedError as error:
                 damaged.append(error)
         if not damaged:
-            raise CircuitError(Location(str(self.checkpoints)), "the run has no checkpoint yet")
+            raise ConfigError(Location(str(self.checkpoints)), "the run has no checkpoint yet")
         reasons = "; ".join(f"{Path(str(error.location.file)).name}: {error.message}" for error in reversed(damaged))
-        raise CircuitError(Location(str(self.checkpoints)), "no checkpoint of the run can be read", reasons)
+        raise ConfigError(Location(str(self.checkpoints)), "no checkpoint of the run can be read", reasons)
 
     def read_log(self) -> list[dict[str, str]]:
         if not self.log_path.exists():
@@ -279,11 +279,11 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     run = Run(out)
     if resume:
         if not run.config_path.exists():
-            raise CircuitError(Location(str(run.path)), "no run to resume here (config.yaml is missing)")
+            raise ConfigError(Location(str(run.path)), "no run to resume here (config.yaml is missing)")
         config = RunConfig.load(run.config_path)
     elif run.config_path.exists():
         hint = "use --resume to continue it or choose another --out"
-        raise CircuitError(Location(str(run.path)), "a run already exists here", hint)
+        raise ConfigError(Location(str(run.path)), "a run already exists here", hint)
     algo, policy = build(config)
     try:
         rows: list[dict[str, Any]] = []
@@ -340,7 +340,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     return run
 
 
-def _set_aside(damaged: list[CircuitError], step: int) -> None:
+def _set_aside(damaged: list[ConfigError], step: int) -> None:
     """Rename each damaged checkpoint newer than the resumed `step` to STEP.pt.damaged, saying so: no reader picks it
     up again until training writes that step afresh, and its bytes stay for a look (nothing that might be good is lost)."""
     for error in damaged:
@@ -354,6 +354,6 @@ def _tensorboard(run: Run):
     try:
         from torch.utils.tensorboard import SummaryWriter
     except ImportError:
-        raise CircuitError(Location(key="tensorboard"), "TensorBoard logging needs the tensorboard package",
+        raise ConfigError(Location(key="tensorboard"), "TensorBoard logging needs the tensorboard package",
                            "pip install .[tensorboard]") from None
     return SummaryWriter(str(run.path / "tensorboard"))

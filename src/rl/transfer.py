@@ -25,14 +25,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import torch
 
-from ncap_graph import CircuitError
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location
+from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .checkpoints import NotTransferable, Policy, load_policy, read_checkpoint
 from .envs import EnvSpec
 from .envs.vector import process_context  # forkserver (spawn where there is none), as the environment workers
+from .errors import ConfigError
 from .plot import png_bytes
 from .trainer import Run, RunConfig, TrainingError, evaluate
 
@@ -77,7 +75,7 @@ def _run_config(run_dir: str | Path, checkpoint: str) -> tuple[RunConfig, str]:
     here, before any cell is scored, and 'last' becomes the newest readable step, said once, not by every worker."""
     run = Run(run_dir)
     if not run.config_path.exists():
-        raise CircuitError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
+        raise ConfigError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
     checkpointed = read_checkpoint(run, checkpoint)
     return RunConfig.load(run.config_path, device="cpu"), "none" if checkpointed is None else str(checkpointed[0])
 
@@ -85,10 +83,10 @@ def _run_config(run_dir: str | Path, checkpoint: str) -> tuple[RunConfig, str]:
 def _check_values(name: str, values: Sequence[Any]) -> None:
     """A non-empty list of distinct values that the environment accepts (links >= 3, media >= 0)."""
     if not values:
-        raise CircuitError(Location(key=name), f"no {name} values given", "give a comma-separated list")
+        raise ConfigError(Location(key=name), f"no {name} values given", "give a comma-separated list")
     repeated = sorted({v for v in values if list(values).count(v) > 1})
     if repeated:
-        raise CircuitError(Location(key=name), f"{name} values repeat: {repeated}", "give each value once")
+        raise ConfigError(Location(key=name), f"{name} values repeat: {repeated}", "give each value once")
     for value in values:
         EnvSpec.from_dict({name: value})
 

@@ -6,8 +6,7 @@ import torch
 from PIL import Image
 from test_play import train_tiny_run
 
-from ncap_graph.cli import run_cli
-from ncap_graph.errors import Location
+from ncap_graph.plumbing import Location, run_cli
 from rl.activity import ActivityRecorder, Recording, choose_panels, plot_activity_main
 from rl.checkpoints import load_policy
 from rl.play import play, play_main

@@ -11,9 +11,9 @@ from dm_control.rl import control
 from dm_control.utils import rewards
 
 from conftest import SWIMMER
-from ncap_graph import CircuitError
 from rl.envs import EnvSpec, StepResult, VectorEnv
 from rl.envs.batched import SwimmerBatch
+from rl.errors import ConfigError
 from rl.policies import CircuitActor, load_circuit_model
 from rl.trainer import run_episodes
 
@@ -127,7 +127,7 @@ def test_a_diverged_state_stops_the_run_as_dm_control_does():
 
 
 def test_an_unknown_backend_is_named():
-    with pytest.raises(CircuitError, match="backend: unknown physics backend 'mjx'"):
+    with pytest.raises(ConfigError, match="backend: unknown physics backend 'mjx'"):
         EnvSpec.from_dict({"backend": "mjx"}, where="run.yaml")
 
 

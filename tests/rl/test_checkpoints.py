@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 
 from conftest import SWIMMER
-from ncap_graph import CircuitError, compile_circuit, load_artifact, save_artifact
+from ncap_graph import compile_circuit, load_artifact, save_artifact
 from rl.checkpoints import NotTransferable, load_policy
 from rl.envs import EnvSpec
+from rl.errors import ConfigError
 from rl.trainer import CheckpointWarning, RunConfig, train
 
 TINY = {"links": 4, "time_limit": 0.3}
@@ -54,6 +55,6 @@ def test_last_falls_back_to_the_newest_readable_checkpoint_and_a_damaged_named_o
     assert policy.step == 40
     assert policy.module.circuit.named_weights() == load_artifact(run.path / "model.ncap").module.named_weights()
     hint = "(the newest readable one is step 40, which --checkpoint last uses)"
-    with pytest.raises(CircuitError, match=re.escape(f"{run.checkpoint(80)}: cannot read the checkpoint (EOFError) {hint}")):
+    with pytest.raises(ConfigError, match=re.escape(f"{run.checkpoint(80)}: cannot read the checkpoint (EOFError) {hint}")):
         load_policy(run.path, "80")
     assert run.checkpoint_steps() == [40, 80]  # reading sets nothing aside: that is for the run's own resume

@@ -8,9 +8,9 @@ import torch
 import yaml
 
 from conftest import SWIMMER
-from ncap_graph import CircuitError
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.cli import train_main
+from rl.errors import ConfigError
 from rl.trainer import Run, RunConfig, build, train
 
 TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
@@ -85,7 +85,7 @@ def test_cli_asking_for_cuda_without_one_exits_2_writing_nothing(tmp_path, capsy
 
 @pytest.mark.parametrize("device", ["gpu", "cuda:", "cuda:x", "CPU", "cpu:0", ""])
 def test_an_unknown_device_is_a_located_error(device):
-    with pytest.raises(CircuitError, match=r"device: unknown device .*expected cpu, cuda or cuda:N"):
+    with pytest.raises(ConfigError, match=r"device: unknown device .*expected cpu, cuda or cuda:N"):
         RunConfig(device=device)
 
 

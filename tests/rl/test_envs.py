@@ -9,9 +9,9 @@ import pytest
 from dm_control.suite import swimmer
 from dm_control.utils import rewards
 
-from ncap_graph import CircuitError
 from rl.envs import EnvSpec, StepResult, VectorEnv, flatten_observation, joint_limit, make_env, time_feature
 from rl.envs.spec import CONTROL_TIMESTEP
+from rl.errors import ConfigError
 
 SHORT = EnvSpec(time_limit=0.3)  # 10 steps per episode, so tests cross episode boundaries quickly
 
@@ -244,7 +244,7 @@ def test_spec_round_trips_plain_data():
     ],
 )
 def test_spec_errors_name_the_key(data, key, text):
-    with pytest.raises(CircuitError) as caught:
+    with pytest.raises(ConfigError) as caught:
         EnvSpec.from_dict(data, where="run.yaml")
     assert caught.value.location.file == "run.yaml" and caught.value.location.key == key
     assert text in str(caught.value)
@@ -288,7 +288,7 @@ def test_gym_adapter_passes_the_checker():
     assert made.unwrapped.swim_spec == EnvSpec(links=12, viscosity=0.1)
     assert made.observation_space.shape == (EnvSpec(links=12).obs_size,)
     made.close()
-    with pytest.raises(CircuitError, match="did you mean 'links'"):
+    with pytest.raises(ConfigError, match="did you mean 'links'"):
         SwimEnv(link=5)
 
 

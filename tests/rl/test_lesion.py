@@ -5,7 +5,7 @@ import csv
 import pytest
 
 from conftest import SWIMMER
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.lesion import lesion_main, lesion_rows
 from rl.trainer import RunConfig, train
 

@@ -10,9 +10,10 @@ from dm_control.suite import swimmer
 
 from conftest import ROOT
 from ncap_graph import CircuitError, compile_circuit
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.envs import EnvSpec, VectorEnv, flatten_observation, make_env
 from rl.envs.navigate import REACH_BONUS, summarize, target_radius
+from rl.errors import ConfigError
 from rl.paths import paths_main, wilson_interval
 from rl.policies import CircuitActor, load_circuit_model
 from rl.trainer import RunConfig, run_episodes, train
@@ -150,7 +151,7 @@ def test_the_progress_reward_adds_up_to_the_distance_gained_and_a_bonus_per_reac
     ({"env": "swim", "reward": "progress"}, "reward", "rewards speed only"),
 ])
 def test_bad_navigate_specs_are_located_errors(data, key, match):
-    with pytest.raises(CircuitError, match=match) as error:
+    with pytest.raises(ConfigError, match=match) as error:
         EnvSpec.from_dict(data, where="run.yaml")
     assert error.value.location.file == "run.yaml" and error.value.location.key == key
 

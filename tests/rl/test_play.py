@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import SWIMMER
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl import play
 from rl.play import play_main
 from rl.trainer import Run, RunConfig, train

@@ -4,7 +4,7 @@ import pytest
 from matplotlib.image import imread
 
 from conftest import SWIMMER
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.plot import figure, group_runs, plot_main, png_bytes
 from rl.trainer import RunConfig, train
 

@@ -6,7 +6,7 @@ import pytest
 from matplotlib.image import imread
 
 from conftest import SWEEP_BASE
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.report import Estimate, Study, effects, report_main
 from rl.sweep import read_summary, sweep_main
 

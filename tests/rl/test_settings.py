@@ -5,13 +5,13 @@ import math
 
 import pytest
 
-from ncap_graph import CircuitError
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.algos.ddpg import D4PGConfig, DDPGConfig
 from rl.algos.evolution import CMAESConfig, ESConfig
 from rl.algos.ppo import PPOConfig
 from rl.algos.settings import SettingError
 from rl.cli import train_main
+from rl.errors import ConfigError
 from rl.trainer import RunConfig
 
 CONFIGS = (CMAESConfig, ESConfig, PPOConfig, DDPGConfig, D4PGConfig)
@@ -62,7 +62,7 @@ def test_cross_setting_checks_and_values_that_are_in_range():
 
 
 def test_a_run_config_locates_the_setting_and_the_cli_exits_without_a_traceback(tmp_path, capsys):
-    with pytest.raises(CircuitError, match=r"algo_config\.population: cmaes population must be >= 2, got 1"):
+    with pytest.raises(ConfigError, match=r"algo_config\.population: cmaes population must be >= 2, got 1"):
         RunConfig(algo="cmaes", algo_config={"population": 1})
     assert run_cli(train_main, ["--algo", "ppo", "--set", "gamma=abc", "--out", str(tmp_path / "run")]) == 2
     err = capsys.readouterr().err

@@ -7,10 +7,10 @@ from io import StringIO
 import pytest
 
 from conftest import ROOT, SWEEP_BASE
-from ncap_graph import CircuitError
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl import sweep as sweep_module
 from rl.algos.evolution import CMAES
+from rl.errors import ConfigError
 from rl.sweep import (
     TIMING,
     LocalBackend,
@@ -115,7 +115,7 @@ seeds: [3]
 ])
 def test_bad_sweep_files_are_located_errors_and_run_nothing(tmp_path, capsys, text, message):
     path = _write(tmp_path, text, "x.yaml")
-    with pytest.raises(CircuitError, match=message):
+    with pytest.raises(ConfigError, match=message):
         load_sweep(path)
     assert run_cli(sweep_main, [str(path), "--out", str(tmp_path / "study")]) == 2
     assert "error: " in capsys.readouterr().err

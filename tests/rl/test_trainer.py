@@ -10,10 +10,11 @@ import torch
 import yaml
 
 from conftest import ROOT, SWIMMER
-from ncap_graph import CircuitError, compile_circuit, load_artifact, save_artifact
-from ncap_graph.cli import run_cli
+from ncap_graph import compile_circuit, load_artifact, save_artifact
+from ncap_graph.plumbing import run_cli
 from rl import trainer
 from rl.cli import train_main
+from rl.errors import ConfigError
 from rl.policies import CircuitActor
 from rl.trainer import CheckpointWarning, Run, RunConfig, TrainingError, build, train
 
@@ -182,7 +183,7 @@ def test_a_damaged_checkpoint_is_a_located_error(tmp_path, how, why):
     run.checkpoints.mkdir()
     torch.save(GOOD, run.checkpoint(40))
     _damage(run.checkpoint(40), how)
-    with pytest.raises(CircuitError, match=f"^{run.checkpoint(40)}: {why}$"):
+    with pytest.raises(ConfigError, match=f"^{run.checkpoint(40)}: {why}$"):
         run.load_checkpoint(40)
 
 
@@ -197,7 +198,7 @@ def test_the_newest_readable_checkpoint_passes_over_newer_damaged_ones_only(tmp_
     assert step == 80 and state["log_rows"] == 2
     assert [error.location.file for error in damaged] == [str(run.checkpoint(160)), str(run.checkpoint(120))]
     _damage(run.checkpoint(80), "truncated")
-    with pytest.raises(CircuitError, match=r"checkpoints: no checkpoint of the run can be read \(step_40.pt: cannot read "
+    with pytest.raises(ConfigError, match=r"checkpoints: no checkpoint of the run can be read \(step_40.pt: cannot read "
                                            r"the checkpoint \(UnpicklingError\); step_80.pt: .*; step_160.pt: not a checkpoint"):
         run.newest_readable_checkpoint()
     assert run.checkpoint_steps() == [40, 80, 120, 160]  # reading moves nothing
@@ -286,10 +287,10 @@ def test_a_constant_given_on_the_command_line_reaches_the_circuit_and_the_config
 def test_run_config_errors_are_located(tmp_path):
     path = tmp_path / "run.yaml"
     path.write_text("algo: cmaes\nenv: {links: 2}\n")
-    with pytest.raises(CircuitError, match=r"run.yaml: links: links must be an integer >= 3"):
+    with pytest.raises(ConfigError, match=r"run.yaml: links: links must be an integer >= 3"):
         RunConfig.load(path)
     path.write_text("algo: cmaes\nstep: 100\n")
-    with pytest.raises(CircuitError, match=r"unknown run setting 'step' \(did you mean 'steps'\?\)"):
+    with pytest.raises(ConfigError, match=r"unknown run setting 'step' \(did you mean 'steps'\?\)"):
         RunConfig.load(path)
     for line, expected in [
         ("saturated_slope: 2", r"saturated_slope: saturated_slope must be <= 1, got 2"),
@@ -307,7 +308,7 @@ def test_run_config_errors_are_located(tmp_path):
          r"compile.constants: constants must be a mapping \(string: integer\) or null"),
     ]:
         path.write_text(f"algo: ppo\n{line}\n")
-        with pytest.raises(CircuitError, match=r"run.yaml: " + expected):
+        with pytest.raises(ConfigError, match=r"run.yaml: " + expected):
             RunConfig.load(path)
 
 

@@ -8,7 +8,7 @@ import matplotlib.image
 import pytest
 
 from conftest import SWIMMER
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 from rl.trainer import CheckpointWarning, Run, RunConfig, train
 from rl.transfer import COLUMNS, eval_main, heatmap_figure, transfer_rows
 

@@ -23,7 +23,9 @@ from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
-from ncap_graph.errors import CircuitError, Location, did_you_mean
+from ncap_graph.plumbing import LocatedError, Location, did_you_mean
+
+from ..errors import ConfigError
 
 ENVS = ("swim", "navigate")
 TARGETS = ("single", "sequence")  # navigate: one target per episode, or a new one whenever the current is reached
@@ -56,47 +58,47 @@ class EnvSpec:
     def __post_init__(self) -> None:
         """Reject specs that would build a broken or silently different environment."""
         if self.env not in ENVS:
-            raise CircuitError(Location(key="env"), f"unknown environment {self.env!r}", did_you_mean(self.env, ENVS))
+            raise ConfigError(Location(key="env"), f"unknown environment {self.env!r}", did_you_mean(self.env, ENVS))
         if self.backend not in BACKENDS:
-            raise CircuitError(Location(key="backend"), f"unknown physics backend {self.backend!r}",
+            raise ConfigError(Location(key="backend"), f"unknown physics backend {self.backend!r}",
                                did_you_mean(self.backend, BACKENDS))
         if self.targets not in TARGETS:
-            raise CircuitError(Location(key="targets"), f"unknown target mode {self.targets!r}",
+            raise ConfigError(Location(key="targets"), f"unknown target mode {self.targets!r}",
                                did_you_mean(self.targets, TARGETS))
         if self.targets != "single" and self.env != "navigate":
-            raise CircuitError(Location(key="targets"), f"the {self.env} task has no targets", "use env: navigate")
+            raise ConfigError(Location(key="targets"), f"the {self.env} task has no targets", "use env: navigate")
         if self.reward not in REWARDS:
-            raise CircuitError(Location(key="reward"), f"unknown navigate reward {self.reward!r}",
+            raise ConfigError(Location(key="reward"), f"unknown navigate reward {self.reward!r}",
                                did_you_mean(self.reward, REWARDS))
         if self.reward != "target" and self.env != "navigate":
-            raise CircuitError(Location(key="reward"), f"the {self.env} task rewards speed only", "use env: navigate")
+            raise ConfigError(Location(key="reward"), f"the {self.env} task rewards speed only", "use env: navigate")
         if not isinstance(self.links, int) or isinstance(self.links, bool) or self.links < 3:
-            raise CircuitError(Location(key="links"), f"links must be an integer >= 3, got {self.links!r}",
+            raise ConfigError(Location(key="links"), f"links must be an integer >= 3, got {self.links!r}",
                                "dm_control's swimmer needs at least 3 bodies")
         for name in ("desired_speed", "time_limit"):
             value = getattr(self, name)
             if not _is_number(value) or value <= 0:
-                raise CircuitError(Location(key=name), f"{name} must be a positive number, got {value!r}")
+                raise ConfigError(Location(key=name), f"{name} must be a positive number, got {value!r}")
         for name in MEDIUM:
             value = getattr(self, name)
             if value is not None and (not _is_number(value) or value < 0):
-                raise CircuitError(Location(key=name), f"{name} must be a non-negative number or null, got {value!r}")
+                raise ConfigError(Location(key=name), f"{name} must be a non-negative number or null, got {value!r}")
         if not isinstance(self.randomize, Mapping):
-            raise CircuitError(Location(key="randomize"), f"randomize must be a mapping, got {self.randomize!r}",
+            raise ConfigError(Location(key="randomize"), f"randomize must be a mapping, got {self.randomize!r}",
                                "e.g. {viscosity: [0.0, 0.2]}")
         ranges = {}
         for name, bounds in self.randomize.items():
             key = f"randomize.{name}"
             if name not in MEDIUM:
-                raise CircuitError(Location(key=key), f"cannot randomize {name!r}", did_you_mean(name, MEDIUM))
+                raise ConfigError(Location(key=key), f"cannot randomize {name!r}", did_you_mean(name, MEDIUM))
             if getattr(self, name) is not None:
-                raise CircuitError(Location(key=key), f"{name} is both fixed and randomized", f"drop {name} or randomize.{name}")
+                raise ConfigError(Location(key=key), f"{name} is both fixed and randomized", f"drop {name} or randomize.{name}")
             if isinstance(bounds, (str, bytes)) or not isinstance(bounds, (tuple, list)) or len(bounds) != 2 \
                     or not all(_is_number(b) for b in bounds):
-                raise CircuitError(Location(key=key), f"expected a range [low, high], got {bounds!r}")
+                raise ConfigError(Location(key=key), f"expected a range [low, high], got {bounds!r}")
             low, high = bounds
             if not 0 <= low <= high:
-                raise CircuitError(Location(key=key), f"range must satisfy 0 <= low <= high, got [{low}, {high}]")
+                raise ConfigError(Location(key=key), f"range must satisfy 0 <= low <= high, got [{low}, {high}]")
             ranges[name] = (float(low), float(high))
         object.__setattr__(self, "randomize", ranges)  # tuples of floats, whatever sequence type came in
 
@@ -141,14 +143,14 @@ class EnvSpec:
     def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> EnvSpec:
         """Build a spec from config data; errors name `where` (the config file) and the offending key."""
         if not isinstance(data, Mapping):
-            raise CircuitError(Location(where), f"an environment spec must be a mapping, got {type(data).__name__}",
+            raise ConfigError(Location(where), f"an environment spec must be a mapping, got {type(data).__name__}",
                                "e.g. {env: swim, links: 12, viscosity: 0.1} or {env: navigate, targets: sequence}")
         names = [f.name for f in fields(cls)]
         for key in data:
             if key not in names:
-                raise CircuitError(Location(where, None, str(key)), f"unknown environment setting {key!r}",
+                raise ConfigError(Location(where, None, str(key)), f"unknown environment setting {key!r}",
                                    did_you_mean(key, names))
         try:
             return cls(**data)
-        except CircuitError as error:
-            raise CircuitError(Location(where, None, error.location.key), error.message, error.hint) from None
+        except LocatedError as error:
+            raise ConfigError(Location(where, None, error.location.key), error.message, error.hint) from None

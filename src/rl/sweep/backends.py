@@ -21,7 +21,7 @@ from typing import Any, Protocol
 
 import torch
 
-from ncap_graph.artifact import atomic_write_bytes
+from ncap_graph.plumbing import atomic_write_bytes
 
 from ..checkpoints import load_policy
 from ..envs.vector import process_context

@@ -8,7 +8,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from ncap_graph.cli import run_cli
+from ncap_graph.plumbing import run_cli
 
 from .backends import Backend, LocalBackend, RayBackend, read_result, run_directory
 from .file import load_sweep

@@ -23,11 +23,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ncap_graph import CircuitError
-from ncap_graph.errors import Location, did_you_mean
-from ncap_graph.yaml_source import LocatedDict, line_of, load_located, read_source
+from ncap_graph.language.source import LocatedDict, line_of, load_located, read_source
+from ncap_graph.plumbing import LocatedError, Location, did_you_mean
 
 from ..envs import EnvSpec
+from ..errors import ConfigError
 from ..policies import CircuitActor, load_circuit_model
 from ..trainer import COMPILE_OPTIONS, RunConfig
 
@@ -120,8 +120,8 @@ class _Reader:
     def __init__(self, file: str):
         self.file = file
 
-    def error(self, container: Any, key: Any, path: str, message: str, hint: str | None = None) -> CircuitError:
-        return CircuitError(Location(self.file, line_of(container, key), path), message, hint)
+    def error(self, container: Any, key: Any, path: str, message: str, hint: str | None = None) -> ConfigError:
+        return ConfigError(Location(self.file, line_of(container, key), path), message, hint)
 
     def mapping(self, value: Any, container: Any, key: Any, path: str) -> Mapping[str, Any]:
         if value is None:
@@ -136,23 +136,23 @@ class _Reader:
         head, _, rest = key.partition(".")
         name = rest.split(".")[0]
         if head == "seed":
-            raise CircuitError(where, "seeds are set by 'seeds:'", "e.g. seeds: 3, or seeds: [0, 1, 2]")
+            raise ConfigError(where, "seeds are set by 'seeds:'", "e.g. seeds: 3, or seeds: [0, 1, 2]")
         if head not in RUN_KEYS:
-            raise CircuitError(where, f"unknown run setting '{head}'", did_you_mean(head, RUN_KEYS))
+            raise ConfigError(where, f"unknown run setting '{head}'", did_you_mean(head, RUN_KEYS))
         if rest and head not in NESTED:
-            raise CircuitError(where, f"'{head}' is a single setting; it has no '{rest}'")
+            raise ConfigError(where, f"'{head}' is a single setting; it has no '{rest}'")
         fields = [f.name for f in dataclasses.fields(EnvSpec)]
         if head == "env" and name and name not in fields:
-            raise CircuitError(where, f"unknown environment setting '{name}'", did_you_mean(name, fields))
+            raise ConfigError(where, f"unknown environment setting '{name}'", did_you_mean(name, fields))
         if head == "compile" and name and name not in COMPILE_OPTIONS:
-            raise CircuitError(where, f"unknown compile option '{name}'", did_you_mean(name, COMPILE_OPTIONS))
+            raise ConfigError(where, f"unknown compile option '{name}'", did_you_mean(name, COMPILE_OPTIONS))
 
     def check_setting(self, setting: Setting) -> None:
         """A known key, with a value of the right shape where the sweep can tell (the run's own checks do the rest)."""
         self.check_key(setting.key, setting.where)
         head, _, rest = setting.key.partition(".")
         if head in NESTED and not rest and not isinstance(setting.value, Mapping):
-            raise CircuitError(setting.where, f"{head} takes a mapping of settings, got {setting.value!r}",
+            raise ConfigError(setting.where, f"{head} takes a mapping of settings, got {setting.value!r}",
                                f"e.g. {head}.NAME: VALUE")
 
     def settings(self, value: Any, key: str, path: str, container: Any, name: Any) -> tuple[Setting, ...]:
@@ -249,7 +249,7 @@ def load_sweep(path: str | Path) -> Sweep:
     reader = _Reader(file)
     top = load_located(text, file)
     if not isinstance(top, LocatedDict):
-        raise CircuitError(Location(file, 1), "a sweep file is a mapping", "with base:, grid: and/or cases:, seeds:")
+        raise ConfigError(Location(file, 1), "a sweep file is a mapping", "with base:, grid: and/or cases:, seeds:")
     for key in top:
         if key not in TOP_KEYS:
             hint = f"run settings go under base: (base.{key})" if key in RUN_KEYS else did_you_mean(key, TOP_KEYS)
@@ -263,7 +263,7 @@ def load_sweep(path: str | Path) -> Sweep:
         raise reader.error(top, "skip_invalid", "skip_invalid", f"skip_invalid takes true or false, got {skip_invalid!r}")
     runs, skipped = _expand(base, grid, cases, seeds, skip_invalid)
     if not runs:
-        raise CircuitError(Location(file, line_of(top)), "every combination of this sweep is invalid", "; ".join(skipped[:3]))
+        raise ConfigError(Location(file, line_of(top)), "every combination of this sweep is invalid", "; ".join(skipped[:3]))
     budgets, threshold = reader.summary(top.get("summary"), top, runs[0].config)
     columns = (["case"] if top.get("cases") is not None else []) + list(dict.fromkeys(
         [*grid, *(key for case in cases for key in [*case.grid, *(s.key for s in case.fixed)])]))
@@ -291,7 +291,7 @@ def _expand(base: Sequence[Setting], grid: Mapping[str, Axis], cases: Sequence[C
                 try:
                     config = _validated(settings, case, point_values, seed)
                     _check_compiles(config, settings, case, point_values, checked)
-                except CircuitError as error:
+                except LocatedError as error:
                     if not skip_invalid:
                         raise
                     skipped.append(str(error))
@@ -299,7 +299,7 @@ def _expand(base: Sequence[Setting], grid: Mapping[str, Axis], cases: Sequence[C
                 run = PlannedRun(config, case.name, point_values)
                 if run.key in seen:
                     other = seen[run.key]
-                    raise CircuitError(case.where, f"this gives the same run as case '{other.case}' "
+                    raise ConfigError(case.where, f"this gives the same run as case '{other.case}' "
                                        f"({_describe_point(other.values) or 'its base'}, seed {seed})",
                                        "make the cases and axis values differ")
                 seen[run.key] = run
@@ -350,11 +350,11 @@ def _validated(settings: Sequence[Setting], case: Case, point: Mapping[str, str]
     context = _context(case, point)
     try:
         return RunConfig.from_dict(data)
-    except CircuitError as error:
+    except LocatedError as error:
         message = f"{error.message} (in the run {context})" if context else error.message
-        raise CircuitError(_source(settings, error.location.key, case), message, error.hint) from None
+        raise ConfigError(_source(settings, error.location.key, case), message, error.hint) from None
     except (TypeError, ValueError) as error:
-        raise CircuitError(case.where, f"{error} (in the run {context})" if context else str(error)) from None
+        raise ConfigError(case.where, f"{error} (in the run {context})" if context else str(error)) from None
 
 
 def _check_compiles(config: RunConfig, settings: Sequence[Setting], case: Case, point: Mapping[str, str],
@@ -367,12 +367,12 @@ def _check_compiles(config: RunConfig, settings: Sequence[Setting], case: Case, 
         return
     try:
         CircuitActor(load_circuit_model(config.circuit, config.env_spec, config.compile), config.env_spec)
-    except CircuitError as error:
+    except LocatedError as error:
         option = error.location.key
         where = _source(settings, f"compile.{option}" if option in COMPILE_OPTIONS else "circuit", case)
         context = _context(case, point)
         message = f"the circuit does not compile: {error}" + (f" (in the run {context})" if context else "")
-        raise CircuitError(where, message) from None
+        raise ConfigError(where, message) from None
     checked.add(key)
 
 

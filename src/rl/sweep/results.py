@@ -10,10 +10,9 @@ from typing import Any
 
 import numpy as np
 
-from ncap_graph import CircuitError
-from ncap_graph.artifact import atomic_write_bytes
-from ncap_graph.errors import Location
+from ncap_graph.plumbing import Location, atomic_write_bytes
 
+from ..errors import ConfigError
 from ..trainer import Run
 from .backends import read_result, run_directory
 from .file import Sweep
@@ -84,7 +83,7 @@ def write_summary(sweep: Sweep, study: Path) -> Path:
 def read_summary(study: str | Path) -> list[dict[str, str]]:
     path = Path(study) / "summary.csv"
     if not path.exists():
-        raise CircuitError(Location(str(study)), "not a study directory (summary.csv is missing)", "run ncap-sweep first")
+        raise ConfigError(Location(str(study)), "not a study directory (summary.csv is missing)", "run ncap-sweep first")
     with path.open() as f:
         return list(csv.DictReader(f))
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from ncap_graph.artifact import atomic_write_bytes
+from ncap_graph.plumbing import atomic_write_bytes
 
 from .backends import Backend, read_result, run_directory, write_result
 from .file import Sweep

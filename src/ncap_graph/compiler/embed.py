@@ -15,8 +15,8 @@ import torch
 from torch import Tensor, nn
 from torch.nn.utils import parametrize
 
-from .compiler import Compiled
 from .module import CircuitModule
+from .pipeline import Compiled
 from .plan import Plan
 
 _MLP_ACTIVATION = {"graded": lambda: nn.Hardtanh(0.0, 1.0), "relu": nn.ReLU}

@@ -7,7 +7,8 @@ from typing import Any
 
 import yaml
 
-from .errors import CircuitError, Location
+from ..plumbing import Location
+from .errors import CircuitError
 
 _FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml, where installed
 

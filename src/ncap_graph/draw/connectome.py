@@ -24,7 +24,8 @@ from matplotlib.colors import to_rgb
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from .draw import ARROWHEAD, COLOUR, ROLE_SHAPE, LegendKey, Sign, legend_table, palette_png
+from .diagram import ARROWHEAD, COLOUR, ROLE_SHAPE, LegendKey, Sign
+from .graphviz_backend import legend_table, palette_png
 
 Kind = Literal["chemical", "electrical"]
 LARGE = 40  # classes: above this, a force-directed layout (sfdp); a layered one (dot) would be kilometres wide

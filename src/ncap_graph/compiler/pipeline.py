@@ -11,12 +11,13 @@ from typing import Any
 import networkx as nx
 import torch
 
-from .errors import CircuitError, CircuitWarning, Location
+from ..language.errors import CircuitError, CircuitWarning
+from ..language.loader import load_circuit
+from ..language.spec import Circuit
+from ..plumbing import Location
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
-from .loader import load_circuit
 from .module import TAU_FLOOR, CircuitModule, Execution
 from .plan import Init, Plan, make_plan
-from .spec import Circuit
 
 
 @dataclass(frozen=True)

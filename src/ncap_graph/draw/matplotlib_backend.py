@@ -16,7 +16,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .draw import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge
+from .diagram import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge
 
 DPI = 100
 ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-", "electrical": "-"}  # tees and dots: `_draw_heads`

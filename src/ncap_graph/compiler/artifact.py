@@ -6,16 +6,15 @@ It is a `torch.save` of plain data (dicts, lists, strings, numbers and tensors) 
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import torch
 
-from .compiler import Compiled, CompileOptions, compile_with_options
-from .errors import CircuitError, Location
-from .loader import load_circuit_data
+from ..language.errors import CircuitError
+from ..language.loader import load_circuit_data
+from ..plumbing import Location, atomic_torch_save
+from .pipeline import Compiled, CompileOptions, compile_with_options
 
 FORMAT = "ncap-artifact"
 VERSION = 1
@@ -35,30 +34,6 @@ def save_artifact(compiled: Compiled, path: str | Path) -> Path:
     }
     atomic_torch_save(payload, path)
     return path
-
-
-def atomic_torch_save(payload: Any, path: Path) -> None:
-    _atomic_write(path, lambda tmp: torch.save(payload, tmp))
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> None:
-    _atomic_write(path, lambda tmp: Path(tmp).write_bytes(data))
-
-
-def _atomic_write(path: Path, write) -> None:
-    """Write through a temporary file and rename: readers see the old file or the whole new one."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; these are ordinary files
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def load_artifact(path: str | Path) -> Compiled:

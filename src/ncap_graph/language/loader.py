@@ -15,7 +15,9 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-from .errors import CircuitError, CircuitWarning, Location, did_you_mean
+from ..plumbing import Location, did_you_mean
+from .errors import CircuitError, CircuitWarning
+from .source import line_of, load_located, read_source
 from .spec import (
     ACTIVATIONS,
     MAPS,
@@ -35,7 +37,6 @@ from .spec import (
     Source,
     Synapse,
 )
-from .yaml_source import line_of, load_located, read_source
 
 _NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _TOP_KEYS = ("name", "extends", "description", "reference", "constants", "integration", "modules", "neurons", "groups",
@@ -50,7 +51,7 @@ _SYNAPSE_KEYS = ("from", "to", "kind", "map", "group", "weight", "scale", "sign"
 
 
 # The project's connectomes/: a link to it in a checkout, a copy in an installed wheel.
-SHIPPED = (Path(__file__).resolve().parent / "connectomes").resolve()
+SHIPPED = (Path(__file__).resolve().parent.parent / "connectomes").resolve()
 
 
 def shipped_circuits() -> list[str]:
@@ -677,7 +678,7 @@ def _check_instances(circuit: Circuit) -> None:
     """Cycles and unreachable outputs show up on instances; check a small body with default modules. With cells from
     data an output's instance may be idle (its joint holds no cells): only a class that nothing reaches is an error,
     and compiling for a body warns."""
-    from .instance import check_graph, instantiate
+    from ..compiler.instance import check_graph, instantiate
 
     joints = 3 + max((max(abs(a), abs(b)) for s in circuit.synapses for a, b in s.map.pairs), default=0)
     counts = {s.map.count for s in circuit.synapses if s.map.kind == "first"}  # a joint count: check one joint more

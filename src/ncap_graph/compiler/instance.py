@@ -7,8 +7,9 @@ from collections.abc import Iterable, Mapping
 
 import networkx as nx
 
-from .errors import CircuitError, CircuitWarning, Location, did_you_mean
-from .spec import Circuit, IndexMap, NeuronClass, Synapse
+from ..language.errors import CircuitError, CircuitWarning
+from ..language.spec import Circuit, IndexMap, NeuronClass, Synapse
+from ..plumbing import Location, did_you_mean
 
 Unit = int | str | None  # a joint, a cell of a single class with cells, or None for a single neuron
 

@@ -23,9 +23,10 @@ from typing import Literal
 import networkx as nx
 import torch
 
-from .errors import CircuitError, Location
+from ..language.errors import CircuitError
+from ..language.spec import ACTIVATIONS, Circuit, Integration
+from ..plumbing import Location
 from .instance import is_stateful
-from .spec import ACTIVATIONS, Circuit, Integration
 
 Init = Literal["constant", "uniform"]
 

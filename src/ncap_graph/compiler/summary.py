@@ -6,7 +6,7 @@ from collections import Counter
 from collections.abc import Sequence
 from itertools import pairwise
 
-from .compiler import Compiled
+from .pipeline import Compiled
 
 
 def format_table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:

@@ -37,9 +37,10 @@ from typing import Any
 
 import yaml
 
-from .connectome import Connectome
-from .errors import CircuitError, CircuitWarning, Location, did_you_mean
-from .spec import plain_number
+from ..language.errors import CircuitError, CircuitWarning
+from ..language.spec import plain_number
+from ..plumbing import Location, did_you_mean
+from .datasets import Connectome
 
 DEFAULT_RULES: tuple[str, ...] = (
     r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail

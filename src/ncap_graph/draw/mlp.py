@@ -12,9 +12,9 @@ from collections.abc import Iterator
 import networkx as nx
 from torch import Tensor, nn
 
-from .compiler import Compiled
-from .draw import SIGN_LEGEND, Diagram, DiagramEdge, DiagramNode, LegendKey, Shape, node_label
-from .embed import EmbeddedMLP, embed_mlp
+from ..compiler.embed import EmbeddedMLP, embed_mlp
+from ..compiler.pipeline import Compiled
+from .diagram import SIGN_LEGEND, Diagram, DiagramEdge, DiagramNode, LegendKey, Shape, node_label
 
 _COLUMN_INCHES = 2.4
 _ROW_INCHES = 0.75

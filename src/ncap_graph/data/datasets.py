@@ -16,8 +16,9 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import CircuitError, Location, did_you_mean
-from .yaml_source import read_source
+from ..language.errors import CircuitError
+from ..language.source import read_source
+from ..plumbing import Location, did_you_mean
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,84 @@
+"""The graphviz backend: a `Diagram` as a `neato` graph with every node pinned, and its legend as an HTML table."""
+
+from __future__ import annotations
+
+import io
+
+import graphviz
+from PIL import Image  # pillow: a matplotlib dependency
+
+from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, LegendKey
+
+ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
+
+
+def palette_png(data: bytes) -> bytes:
+    """A line drawing needs few colours: a 256-colour palette makes its PNG about 4x smaller, no visible change."""
+    image = Image.open(io.BytesIO(data)).convert("RGB").quantize(256, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE)
+    buffer = io.BytesIO()
+    image.save(buffer, format="PNG", optimize=True)
+    return buffer.getvalue()
+
+
+def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
+    """The diagram for graphviz's `neato`, every node pinned at its position."""
+    dot = graphviz.Digraph(diagram.name, engine=ENGINE)
+    dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica")
+    if diagram.title:
+        dot.attr(label=diagram.title, labelloc="t", fontsize="16")
+    dot.attr(
+        "node",
+        fontname="Helvetica",
+        fontsize=f"{diagram.font_size:g}",
+        width=f"{NODE_INCHES}",
+        fixedsize="true",
+        style="filled",
+        fillcolor="white",
+    )
+    dot.attr("edge", fontname="Helvetica", fontsize="8")
+    for node in diagram.nodes:
+        dot.node(node.id, label=node.label, shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
+    for edge in diagram.edges:
+        style = {
+            "color": edge.colour,
+            "arrowhead": "none" if edge.sign is None else ARROWHEAD[edge.sign],
+            **({"dir": "none"} if edge.sign == "electrical" else {}),
+            "penwidth": f"{edge.width:.2f}",
+        }
+        if edge.dashed:
+            style["style"] = "dashed"
+        if edge.label:
+            style["label"] = edge.label
+        dot.edge(edge.u, edge.v, **style)
+    _graphviz_legend(dot, diagram)
+    return dot
+
+
+_LEGEND_SYMBOL = {
+    "excitatory": f'<font color="{COLOUR["excitatory"]}">&#8594;</font>',
+    "inhibitory": f'<font color="{COLOUR["inhibitory"]}">&#8867;</font>',
+    "unsigned": f'<font color="{COLOUR["unsigned"]}">&#8226;</font>',
+    "electrical": f'<font color="{COLOUR["electrical"]}">&#8212;</font>',
+    "fixed": "- -",
+    "mlp": f'<font color="{MLP_COLOUR}">&#8212;</font>',
+    "note": "",
+}
+
+
+def legend_table(legend: list[tuple[LegendKey, str]]) -> str:
+    """The key to colours, heads and line styles as a graphviz HTML label, one row per entry."""
+    rows = "".join(f'<tr><td>{_LEGEND_SYMBOL[key]}</td><td align="left">{text}</td></tr>' for key, text in legend)
+    return f'<<table border="1" cellborder="0" cellspacing="2">{rows}</table>>'
+
+
+def _graphviz_legend(dot: graphviz.Digraph, diagram: Diagram) -> None:
+    """The key to colours, heads and line styles, placed under the lowest node."""
+    left = min(n.x for n in diagram.nodes)
+    bottom = min(n.y for n in diagram.nodes) - 1.6
+    dot.node(
+        "legend",
+        label=legend_table(diagram.legend),
+        shape="plaintext",
+        fixedsize="false",
+        pos=f"{left:.2f},{bottom:.2f}!",
+    )

@@ -1,0 +1,1 @@
+"""The circuit language: the typed spec of a circuit file, reading YAML with located errors."""
