@@ -229,7 +229,7 @@ def map_drawing(header: str, joints: int = 4) -> str:
     }
     synapses = [{"from": "a", "to": "b", "map": yaml.safe_load(spec), "weight": 1}, {"from": "b", "to": "out", "weight": 1},
                 {"from": "q", "to": "out", "weight": 1}]  # every output reached, whatever the map
-    graph = instantiate(load_circuit_data({"neurons": neurons, "synapses": synapses}), joints)
+    graph = instantiate(load_circuit_data({"neurons": neurons, "synapses": synapses}), joints).to_networkx()
     names = {side: [f"{side}[{i}]" for i in range(joints)] if kind == "per joint" else [side]
              for side, kind in (("a", pre), ("b", post))}
     rows = [header, " " * 6 + "".join(b.center(6) for b in names["b"])]

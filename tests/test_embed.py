@@ -108,7 +108,7 @@ def compiled_mask_pad(compiled, k, shape):
     mask = torch.zeros(shape)
     m = compiled.module.layer_mask(k)
     if k == len(compiled.plan.layers) - 1:
-        m = m[compiled.plan.output_rows]
+        m = m[list(compiled.plan.output_rows)]
     mask[: m.shape[0], : m.shape[1]] = m
     return mask
 

@@ -118,10 +118,10 @@ def test_body_positions_run_head_to_tail_and_bin_to_joints():
     assert [joint_of(p, 5) for p in (0.0, 0.199, 0.2, 0.99, 1.0)] == [0, 0, 1, 4, 4]
     circuit = load_circuit(MOTOR)
     for joints in (3, 5, 11):
-        graph = instantiate(circuit, joints)
-        binned = [c for j in range(joints) for c in graph.nodes[f"VB[{j}]"]["cells"]]
+        instance = instantiate(circuit, joints)
+        binned = [c for j in range(joints) for c in instance.neuron(f"VB[{j}]").cells]
         assert sorted(binned) == sorted(data["neurons"]["VB"]["cells"])  # every cell in one unit
-        assert graph.nodes["AVB[AVBL]"]["cells"] == ("AVBL",)  # single classes: a unit per cell
+        assert instance.neuron("AVB[AVBL]").cells == ("AVBL",)  # single classes: a unit per cell
 
 
 def test_yaml_graph_yaml_round_trip():
@@ -129,7 +129,8 @@ def test_yaml_graph_yaml_round_trip():
     again = load_circuit_text(circuit.to_yaml(), "again.yaml")
     assert again == circuit
     a, b = instantiate(circuit, 5), instantiate(again, 5)
-    assert nx.utils.graphs_equal(a, b) and a.graph["gap_junctions"] == b.graph["gap_junctions"]
+    assert a == b and a.gap_junctions
+    assert nx.utils.graphs_equal(a.to_networkx(), b.to_networkx())
 
 
 def test_contacts_scale_weights_by_synapse_count_and_merged_cells():

@@ -73,9 +73,9 @@ def embed_mlp(
 
     with torch.no_grad():
         weights = [w.detach() for w in module.layer_weights()]
-    weights[-1] = weights[-1][plan.output_rows]
+    weights[-1] = weights[-1][list(plan.output_rows)]
     biases = [torch.tensor(layer.bias, dtype=weights[0].dtype) for layer in plan.layers]
-    biases[-1] = biases[-1][plan.output_rows]
+    biases[-1] = biases[-1][list(plan.output_rows)]
     sizes = [len(plan.inputs), *hidden, len(plan.outputs)]
     layers: list[nn.Module] = []
     for k, (w, b) in enumerate(zip(weights, biases, strict=True)):
@@ -117,4 +117,4 @@ def embed_mlp(
 def _circuit_mask(module: CircuitModule, plan: Plan, k: int) -> Tensor:
     """Layer k's synapse mask: a learnable weight sitting at zero still belongs to the circuit."""
     mask = module.layer_mask(k)
-    return mask if k < len(plan.layers) - 1 else mask[plan.output_rows]
+    return mask if k < len(plan.layers) - 1 else mask[list(plan.output_rows)]

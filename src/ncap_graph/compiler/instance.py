@@ -1,4 +1,4 @@
-"""Instantiate a circuit spec for a body: one graph node per neuron instance, one edge per synapse."""
+"""Instantiate a circuit spec for a body: the typed instanced circuit of `ir`, and its checks."""
 
 from __future__ import annotations
 
@@ -10,8 +10,7 @@ import networkx as nx
 from ..language.errors import CircuitError, CircuitWarning
 from ..language.spec import Circuit, IndexMap, NeuronClass, Synapse
 from ..plumbing import Location, did_you_mean
-
-Unit = int | str | None  # a joint, a cell of a single class with cells, or None for a single neuron
+from .ir import ChemicalSynapse, GapJunction, Instance, Neuron, Unit
 
 
 def node_id(cls: NeuronClass, unit: Unit) -> str:
@@ -68,103 +67,73 @@ def instantiate(
     joints: int,
     modules: Iterable[str] | Mapping[str, bool] | None = None,
     constants: Mapping[str, int] | None = None,
-) -> nx.DiGraph:
-    """The instanced graph for a body with `joints` joints.
-
-    Nodes carry class, joint, role, activation, bias, side, label, source and, for a stateful neuron,
-    tau and rest; edges carry the synapse index, group, sign, fixed weight, delay and provenance note.
-    Gap junctions are undirected, so they are no edges: `graph.graph["gap_junctions"]` lists them, each
-    a dict of the two neurons `a`, `b` and the synapse index, group and fixed conductance `weight`.
-    Drawing and compiling read this.
-    """
+) -> Instance:
+    """The instanced circuit for a body with `joints` joints (see `ir`): a neuron per instance of every class in
+    force, a chemical synapse per directed pair that a synapse declaration's index map connects, a gap junction
+    per electrically coupled pair. Drawing and compiling read this."""
     if not isinstance(joints, int) or joints < 1:
         raise CircuitError(Location(circuit.file, None, "joints"), f"joints must be a positive integer, got {joints!r}")
     enabled = resolve_modules(circuit, modules)
     values = resolve_constants(circuit, constants)
-    graph = nx.DiGraph(circuit=circuit.name, joints=joints, modules=sorted(enabled), constants=values)
     live = {n.name: n for n in circuit.neurons if n.module is None or n.module in enabled}
-    for cls in live.values():
-        binned: dict[Unit, list[str]] = {}
-        for cell, position in cls.cells:
-            binned.setdefault(joint_of(position, joints) if cls.per_joint else cell, []).append(cell)
-        source = cls.source
-        period = None if source is None else source.period
-        if isinstance(period, str):  # a constant, whose value is known only now (a literal was checked as the file loaded)
-            period = values[source.period]
-            if period < 2:
-                raise CircuitError(Location(circuit.file, cls.line, f"neurons.{cls.name}.period"),
-                                   f"an oscillator period must be at least 2 steps; the constant {source.period} is {period}",
-                                   f"set {source.period} to 2 or more")
-        for unit in units(cls, joints):
-            joint = unit if cls.per_joint else None
-            graph.add_node(
-                node_id(cls, unit),
-                cls=cls.name,
-                joint=joint,
-                cells=tuple(binned.get(unit, ())),
-                role=cls.role,
-                activation=cls.activation,
-                bias=cls.bias,
-                side=cls.side,
-                label=cls.label,
-                module=cls.module,
-                source=None if source is None else source.kind,
-                signal=None if source is None else source.signal,
-                period=period,
-                phase=None if source is None else source.phase,
-                tau=cls.tau,
-                rest=cls.rest,
-            )
-    graph.graph["synapses"] = []  # indices of the synapse declarations in force
-    graph.graph["gap_junctions"] = []
-    coupled: dict[frozenset[str], int] = {}
-    in_force = [(index, syn) for index, syn in enumerate(circuit.synapses)
+    neurons = [neuron for cls in live.values() for neuron in _neurons(circuit, cls, joints, values)]
+    index = {n.id: k for k, n in enumerate(neurons)}
+    in_force = [(k, syn) for k, syn in enumerate(circuit.synapses)
                 if syn.pre in live and syn.post in live and (syn.module is None or syn.module in enabled)]
-    instances = {index: _index_pairs(circuit, syn, live[syn.pre], live[syn.post], joints, values) for index, syn in in_force}
-    for index, syn in in_force:
-        graph.graph["synapses"].append(index)
+    synapses: dict[tuple[int, int], ChemicalSynapse] = {}
+    gaps: dict[frozenset[int], GapJunction] = {}
+    pairs = {k: _index_pairs(circuit, syn, live[syn.pre], live[syn.post], joints, values) for k, syn in in_force}
+    for k, syn in in_force:
         pre, post = live[syn.pre], live[syn.post]
-        for a, b, count in instances[index]:
-            u, v = node_id(pre, a), node_id(post, b)
-            scale = syn.scale * (count / max(len(graph.nodes[v]["cells"]), 1) if syn.map.normalize else count)
+        for a, b, count in pairs[k]:
+            u, v = index[node_id(pre, a)], index[node_id(post, b)]
+            scale = syn.scale * (count / max(len(neurons[v].cells), 1) if syn.map.normalize else count)
+            module = syn.module or post.module or pre.module
+            where = Location(circuit.file, syn.line, f"synapses[{k}]")
             if syn.kind == "electrical":
                 if u != v or syn.map.kind != "contacts":  # cells binned to one unit share its potential: no current
-                    _add_gap_junction(circuit, graph, coupled, index, syn, u, v, scale)
+                    _add_gap_junction(gaps, where, neurons, GapJunction(u, v, k, syn.group, syn.weight, scale, syn.note,
+                                                                        syn.module or neurons[u].module or neurons[v].module))
                 continue
-            if graph.has_edge(u, v):
-                first = graph.edges[u, v]["synapse"]
-                raise CircuitError(
-                    Location(circuit.file, syn.line, f"synapses[{index}]"),
-                    f"synapse {u} -> {v} is declared twice",
-                    f"also by synapses[{first}]",
-                )
-            graph.add_edge(
-                u,
-                v,
-                synapse=index,
-                group=syn.group,
-                weight=syn.weight,
-                scale=scale,
-                sign=circuit.group(syn.group).sign if syn.group else syn.resolved_sign,
-                note=syn.note,
-                delay=syn.delay,
-                module=syn.module or post.module or pre.module,
-            )
-    return graph
+            if (u, v) in synapses:
+                raise CircuitError(where, f"synapse {neurons[u].id} -> {neurons[v].id} is declared twice",
+                                   f"also by synapses[{synapses[u, v].declaration}]")
+            sign = circuit.group(syn.group).sign if syn.group else syn.resolved_sign
+            synapses[u, v] = ChemicalSynapse(u, v, k, sign, syn.group, syn.weight, scale, syn.delay, syn.note, module)
+    return Instance(circuit.name, joints, tuple(sorted(enabled)), tuple(sorted(values.items())), tuple(neurons),
+                    tuple(synapses.values()), tuple(gaps.values()), tuple(k for k, _ in in_force))
 
 
-def _add_gap_junction(circuit: Circuit, graph: nx.DiGraph, coupled: dict[frozenset[str], int], index: int, syn: Synapse,
-                      u: str, v: str, scale: float) -> None:
-    where = Location(circuit.file, syn.line, f"synapses[{index}]")
-    if u == v:
-        raise CircuitError(where, f"the gap junction couples {u} to itself", "use another index map, such as 'previous'")
-    pair = frozenset((u, v))
-    if pair in coupled:
-        raise CircuitError(where, f"gap junction {u} -- {v} is declared twice", f"also by synapses[{coupled[pair]}]")
-    coupled[pair] = index
-    graph.graph["gap_junctions"].append(
-        {"a": u, "b": v, "synapse": index, "group": syn.group, "weight": syn.weight, "scale": scale, "note": syn.note,
-         "module": syn.module or graph.nodes[u]["module"] or graph.nodes[v]["module"]})
+def _neurons(circuit: Circuit, cls: NeuronClass, joints: int, constants: Mapping[str, int]) -> list[Neuron]:
+    """A class's instances: one per joint, one per cell (a single class with cells), or one."""
+    binned: dict[Unit, list[str]] = {}
+    for cell, position in cls.cells:
+        binned.setdefault(joint_of(position, joints) if cls.per_joint else cell, []).append(cell)
+    source = cls.source
+    period = None if source is None else source.period
+    if isinstance(period, str):  # a constant, whose value is known only now (a literal was checked as the file loaded)
+        period = constants[source.period]
+        if period < 2:
+            raise CircuitError(Location(circuit.file, cls.line, f"neurons.{cls.name}.period"),
+                               f"an oscillator period must be at least 2 steps; the constant {source.period} is {period}",
+                               f"set {source.period} to 2 or more")
+    return [Neuron(cls=cls.name, unit=unit, role=cls.role, activation=cls.activation,
+                   joint=unit if cls.per_joint else None, bias=cls.bias, side=cls.side, label=cls.label, module=cls.module,
+                   cells=tuple(binned.get(unit, ())), source=None if source is None else source.kind,
+                   signal=None if source is None else source.signal, period=period,
+                   phase=None if source is None else source.phase, tau=cls.tau, rest=cls.rest)
+            for unit in units(cls, joints)]
+
+
+def _add_gap_junction(gaps: dict[frozenset[int], GapJunction], where: Location, neurons: list[Neuron],
+                      junction: GapJunction) -> None:
+    a, b = neurons[junction.a].id, neurons[junction.b].id
+    if a == b:
+        raise CircuitError(where, f"the gap junction couples {a} to itself", "use another index map, such as 'previous'")
+    pair = frozenset((junction.a, junction.b))
+    if pair in gaps:
+        raise CircuitError(where, f"gap junction {a} -- {b} is declared twice", f"also by synapses[{gaps[pair].declaration}]")
+    gaps[pair] = junction
 
 
 def is_stateful(graph: nx.DiGraph) -> bool:
@@ -235,9 +204,10 @@ def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int
     return [(a, b, n) for (a, b), n in counts.items()]
 
 
-def check_graph(circuit: Circuit, graph: nx.DiGraph, unreachable: str = "warn") -> None:
+def check_graph(circuit: Circuit, instance: Instance, unreachable: str = "warn") -> None:
     """A cycle within a step is always an error; outputs that no input or stateful neuron reaches are an error or a
     warning, or with `unreachable="class"` an error where no instance of the output class is reached."""
+    graph = instance.to_networkx()
     step = within_step(graph)
     cycle = None if nx.is_directed_acyclic_graph(step) else nx.find_cycle(step)  # find_cycle alone is slow at scale
     if cycle:

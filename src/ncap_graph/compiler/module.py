@@ -25,7 +25,7 @@ from __future__ import annotations
 import itertools
 import math
 import warnings
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Literal, NamedTuple
@@ -157,9 +157,9 @@ def step_fraction(rate: Tensor, euler: bool) -> Tensor:
     return rate if euler else -torch.expm1(-rate)
 
 
-def _as_slice(rows: list[int]) -> slice | None:
+def _as_slice(rows: Sequence[int]) -> slice | None:
     """Rows that are one ascending run, as a slice (a view instead of a copy), else None."""
-    if rows and rows == list(range(rows[0], rows[0] + len(rows))):
+    if rows and tuple(rows) == tuple(range(rows[0], rows[0] + len(rows))):
         return slice(rows[0], rows[0] + len(rows))
     return None
 

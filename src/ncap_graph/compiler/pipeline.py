@@ -16,6 +16,7 @@ from ..language.loader import load_circuit
 from ..language.spec import Circuit
 from ..plumbing import Location
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
+from .ir import Instance
 from .module import TAU_FLOOR, CircuitModule, Execution
 from .plan import Init, Plan, make_plan
 
@@ -49,10 +50,12 @@ class CompileOptions:
 
 @dataclass
 class Compiled:
-    """A compiled circuit: the graph (for drawing), the plan (for embedding), the module (for running)."""
+    """A compiled circuit: the typed instance, its networkx view with each synapse's parameter (for drawing, export and
+    graph algorithms), the plan (for embedding), the module (for running)."""
 
     circuit: Circuit
     options: CompileOptions
+    instance: Instance
     graph: nx.DiGraph
     plan: Plan
     module: CircuitModule
@@ -104,23 +107,17 @@ def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
     modules = {m.name: m.name in options.modules for m in circuit.modules}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CircuitWarning)
-        graph = instantiate(circuit, options.joints, modules, dict(options.constants))
-        check_graph(circuit, graph, unreachable="warn")
-        if not any(d["role"] == "output" for _, d in graph.nodes(data=True)):
+        instance = instantiate(circuit, options.joints, modules, dict(options.constants))
+        check_graph(circuit, instance, unreachable="warn")
+        if not any(n.role == "output" for n in instance.neurons):
             raise CircuitError(Location(circuit.file, None, "modules"), "no output neuron is left with these modules")
-        plan = make_plan(circuit, graph, options.weight_sharing, options.sign_constraints, options.init, options.seed)
-        sign = {p.name: p.sign for p in plan.parameters}
-        for (u, v), name in plan.edge_parameter.items():
-            graph.edges[u, v].update(parameter=name, sign=sign[name])  # 'unsigned' when constraints are off
-        for node, name in plan.node_parameter.items():
-            graph.nodes[node]["tau_parameter"] = name
-        for k, name in plan.gap_parameter.items():
-            graph.graph["gap_junctions"][k]["parameter"] = name
+        plan = make_plan(circuit, instance, options.weight_sharing, options.sign_constraints, options.init, options.seed)
+        graph = instance.to_networkx(plan.parameters)
         module = CircuitModule(plan, execution=options.execution)
         if plan.dynamics is not None:
             _warn_unstable(circuit, graph, plan, module)
     messages = [str(w.message) for w in caught if issubclass(w.category, CircuitWarning)]
-    return Compiled(circuit, options, graph, plan, module, messages)
+    return Compiled(circuit, options, instance, graph, plan, module, messages)
 
 
 def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: CircuitModule) -> None:
@@ -134,7 +131,7 @@ def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: Circ
     with torch.no_grad():
         values = module.values(module.weights()).double()
     dt = integration.timestep / integration.substeps
-    rate = (dt / values[dyn.tau_slots].clamp_min(TAU_FLOOR)).tolist()
+    rate = (dt / values[list(dyn.tau_slots)].clamp_min(TAU_FLOOR)).tolist()
     conductance = [0.0] * len(dyn.units)
     for row, slot in zip(dyn.gap_rows, dyn.gap_slots, strict=True):
         conductance[row] += float(values[slot])

@@ -17,7 +17,7 @@ same value vector.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Literal
 
 import networkx as nx
@@ -27,17 +27,9 @@ from ..language.errors import CircuitError
 from ..language.spec import ACTIVATIONS, Circuit, Integration
 from ..plumbing import Location
 from .instance import is_stateful
+from .ir import Instance, Parameter
 
 Init = Literal["constant", "uniform"]
-
-
-@dataclass(frozen=True)
-class ParameterSpec:
-    name: str
-    group: str
-    sign: str  # effective sign: 'unsigned' when sign constraints are off
-    init: float
-    synapses: int  # how many synapse instances read it
 
 
 @dataclass(frozen=True)
@@ -50,16 +42,16 @@ class InputSpec:
     phase: str | None = None
 
 
-@dataclass
+@dataclass(frozen=True)
 class LayerPlan:
-    units: list[str]  # node ids, or relay ids 'node@depth'
-    activation: list[str]
-    bias: list[float]
-    rows: list[int] = field(default_factory=list)  # one entry per nonzero weight
-    cols: list[int] = field(default_factory=list)
-    slots: list[int] = field(default_factory=list)  # index into [0, params..., fixed...]
-    relays: int = 0
-    fan_in: int = 0
+    units: tuple[str, ...]  # node ids, or relay ids 'node@depth'
+    activation: tuple[str, ...]
+    bias: tuple[float, ...]
+    rows: tuple[int, ...]  # one entry per nonzero weight
+    cols: tuple[int, ...]
+    slots: tuple[int, ...]  # index into [0, params..., fixed..., scaled...]
+    relays: int
+    fan_in: int
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -71,46 +63,46 @@ class LayerPlan:
         return len(self.slots) / (rows * cols) if rows * cols else 0.0
 
 
-@dataclass
+@dataclass(frozen=True)
 class Dynamics:
     """The stateful part of a plan. Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give
     the last layer y; v += alpha * (y[drive_rows] + gap current - v), the rest being the drive rows' bias.
     After the last substep the outputs are y[output_rows] and the history takes y[tap_rows]."""
 
-    units: list[str]  # stateful neurons, in state order (= their layer-0 sources' order)
-    activation: list[str]
-    rest: list[float]
-    tau_slots: list[int]  # into [0, params..., fixed...]
-    drive_rows: list[int]  # last-layer rows: each unit's chemical input
-    gap_rows: list[int]  # gap junctions, each in both directions: current into row from col
-    gap_cols: list[int]
-    gap_slots: list[int]
-    taps: list[str]  # neurons whose values delayed synapses read later
-    tap_rows: list[int]
-    delay_sources: list[int]  # per layer-0 delay source: (k - 1) * len(taps) + its tap
+    units: tuple[str, ...]  # stateful neurons, in state order (= their layer-0 sources' order)
+    activation: tuple[str, ...]
+    rest: tuple[float, ...]
+    tau_slots: tuple[int, ...]  # into [0, params..., fixed...]
+    drive_rows: tuple[int, ...]  # last-layer rows: each unit's chemical input
+    gap_rows: tuple[int, ...]  # gap junctions, each in both directions: current into row from col
+    gap_cols: tuple[int, ...]
+    gap_slots: tuple[int, ...]
+    taps: tuple[str, ...]  # neurons whose values delayed synapses read later
+    tap_rows: tuple[int, ...]
+    delay_sources: tuple[int, ...]  # per layer-0 delay source: (k - 1) * len(taps) + its tap
     depth: int  # the longest delay, in control steps
     integration: Integration
     held_drive: bool  # no drive reads a leaky neuron's output: every drive is the same over a control step
 
 
-@dataclass
+@dataclass(frozen=True)
 class Plan:
-    inputs: list[InputSpec]
-    layers: list[LayerPlan]
-    parameters: list[ParameterSpec]
-    fixed: list[float]  # fixed weight values; slot 1 + len(parameters) + k
-    outputs: list[str]
-    output_rows: list[int]
-    edge_parameter: dict[tuple[str, str], str]  # graph edge -> parameter name (learnable edges)
+    """Slots index the value vector [0, parameters..., fixed..., scaled...]: a scaled slot k holds parameter
+    `scaled[k][0]` times `scaled[k][1]` (a learnable strength times a synapse count)."""
+
+    inputs: tuple[InputSpec, ...]
+    layers: tuple[LayerPlan, ...]
+    parameters: tuple[Parameter, ...]  # by name, each with the synapses, gap junctions and time constants it drives
+    fixed: tuple[float, ...]  # fixed weight values; slot 1 + len(parameters) + k
+    outputs: tuple[str, ...]
+    output_rows: tuple[int, ...]
     dynamics: Dynamics | None = None  # None: a memoryless circuit
-    node_parameter: dict[str, str] = field(default_factory=dict)  # stateful neuron -> its learnable tau
-    gap_parameter: dict[int, str] = field(default_factory=dict)  # index into graph.graph["gap_junctions"] -> parameter
-    scaled: list[tuple[int, float]] = field(default_factory=list)  # (parameter index, factor): slots after `fixed`
+    scaled: tuple[tuple[int, float], ...] = ()  # (parameter index, factor): slots after `fixed`
 
 
 def make_plan(
     circuit: Circuit,
-    graph: nx.DiGraph,
+    instance: Instance,
     weight_sharing: bool = True,
     sign_constraints: bool = True,
     init: Init = "constant",
@@ -119,6 +111,7 @@ def make_plan(
     if init not in ("constant", "uniform"):
         raise CircuitError(Location(circuit.file, None, "init"), f"unknown init '{init}'", "expected 'constant' or 'uniform'")
     order = {n.name: k for k, n in enumerate(circuit.neurons)}
+    graph = instance.to_networkx()
 
     def sort_key(node: str) -> tuple[int, int]:
         data = graph.nodes[node]
@@ -134,8 +127,8 @@ def make_plan(
         raise CircuitError(Location(circuit.file, None, "synapses"), "the circuit has no layer between inputs and outputs")
 
     inputs = _input_specs(graph, sorted((n for n in graph if depth[n] == 0), key=_input_key(graph, sort_key)))
-    values = _parameters(circuit, full, graph, weight_sharing, sign_constraints, init, seed)
-    parameters, edge_parameter, edge_slot, fixed = values.parameters, values.edge_parameter, values.edge_slot, values.fixed
+    values = _parameters(circuit, instance, graph, weight_sharing, sign_constraints, init, seed)
+    edge_slot = values.edge_slot
 
     # Units per layer; relays carry a value forward one layer at a time.
     # Within a layer, units are grouped by activation so each activation runs on one row range.
@@ -156,58 +149,39 @@ def make_plan(
 
     layers: list[LayerPlan] = []
     position: list[dict[str, int]] = [{u: k for k, u in enumerate(layer_units[0])}]
-    relay_fixed_slot = 1 + len(parameters) + len(fixed)
-    fixed.append(1.0)
     for d in range(1, n_layers + 1):
-        units = layer_units[d]
-        activation = [graph.nodes[u]["activation"] for u in units]
-        bias = [float(graph.nodes[u]["bias"]) for u in units]
-        layer = LayerPlan(units=list(units), activation=activation, bias=bias)
-        for row, node in enumerate(units):
-            for pre in sorted(graph.predecessors(node), key=lambda p: graph.edges[p, node]["synapse"]):
-                source = pre if depth[pre] == d - 1 else f"{pre}@{d - 1}"
-                layer.rows.append(row)
-                layer.cols.append(position[d - 1][source])
-                layer.slots.append(edge_slot[pre, node])
-        for node in needs_relay[d]:
-            source = node if depth[node] == d - 1 else f"{node}@{d - 1}"
-            layer.rows.append(len(layer.units))
-            layer.cols.append(position[d - 1][source])
-            layer.slots.append(relay_fixed_slot)
-            layer.units.append(f"{node}@{d}")
-            layer.activation.append("identity")
-            layer.bias.append(0.0)
-            layer.relays += 1
-        layer.fan_in = len(position[d - 1])
-        position.append({u: k for k, u in enumerate(layer.units)})
-        layers.append(layer)
-
+        layers.append(_layer(graph, layer_units[d], needs_relay[d], depth, d, position[d - 1], edge_slot,
+                             values.relay_slot))
+        position.append({u: k for k, u in enumerate(layers[-1].units)})
     last = position[-1]
 
-    def rows(nodes: list[str]) -> list[int]:
-        return [last[o] if o in last else last[f"{o}@{n_layers}"] for o in nodes]
+    def rows(nodes: list[str]) -> tuple[int, ...]:
+        return tuple(last[o] if o in last else last[f"{o}@{n_layers}"] for o in nodes)
 
-    plan = Plan(inputs, layers, parameters, fixed, outputs, rows(outputs), edge_parameter,
-                node_parameter=values.node_parameter, gap_parameter=values.gap_parameter, scaled=values.scaled)
-    if stateful:
-        plan.dynamics = _dynamics(circuit, full, graph, inputs, values, rows, sort_key)
-    _place_scaled(plan)
-    return plan
+    dynamics = _dynamics(circuit, full, graph, inputs, values, rows, sort_key) if stateful else None
+    return Plan(tuple(inputs), tuple(layers), values.parameters, values.fixed, tuple(outputs), rows(outputs), dynamics,
+                values.scaled)
 
 
-def _place_scaled(plan: Plan) -> None:
-    """Point the scaled parameters' placeholder slots past the fixed values, where the module puts them."""
-    if not plan.scaled:
-        return
-    first = 1 + len(plan.parameters) + len(plan.fixed)
-
-    def place(slots: list[int]) -> list[int]:
-        return [first - 1 - s if s < 0 else s for s in slots]
-
-    for layer in plan.layers:
-        layer.slots = place(layer.slots)
-    if plan.dynamics is not None:
-        plan.dynamics.gap_slots = place(plan.dynamics.gap_slots)
+def _layer(graph: nx.DiGraph, units: list[str], relayed: list[str], depth: dict[str, int], d: int,
+           previous: dict[str, int], edge_slot: dict[tuple[str, str], int], relay_slot: int) -> LayerPlan:
+    """Layer d: its units' synapses from layer d - 1 (or a relay there), then an identity relay per unit in `relayed`."""
+    rows, cols, slots = [], [], []
+    for row, node in enumerate(units):
+        for pre in sorted(graph.predecessors(node), key=lambda p: graph.edges[p, node]["synapse"]):
+            rows.append(row)
+            cols.append(previous[pre if depth[pre] == d - 1 else f"{pre}@{d - 1}"])
+            slots.append(edge_slot[pre, node])
+    for k, node in enumerate(relayed):
+        rows.append(len(units) + k)
+        cols.append(previous[node if depth[node] == d - 1 else f"{node}@{d - 1}"])
+        slots.append(relay_slot)
+    return LayerPlan(
+        units=(*units, *(f"{node}@{d}" for node in relayed)),
+        activation=(*(graph.nodes[u]["activation"] for u in units), *("identity" for _ in relayed)),
+        bias=(*(float(graph.nodes[u]["bias"]) for u in units), *(0.0 for _ in relayed)),
+        rows=tuple(rows), cols=tuple(cols), slots=tuple(slots), relays=len(relayed), fan_in=len(previous),
+    )
 
 
 def within_step_graph(graph: nx.DiGraph) -> tuple[nx.DiGraph, set[str]]:
@@ -283,91 +257,92 @@ def _input_specs(graph: nx.DiGraph, nodes: list[str]) -> list[InputSpec]:
     ]
 
 
-@dataclass
+@dataclass(frozen=True)
 class _Values:
-    """Learnable parameters and where every synapse, time constant and gap junction reads its value."""
+    """Learnable parameters and the slot every synapse, time constant and gap junction reads its value from."""
 
-    parameters: list[ParameterSpec]
-    fixed: list[float]
-    edge_parameter: dict[tuple[str, str], str]  # instanced-graph edge -> parameter
+    parameters: tuple[Parameter, ...]
+    fixed: tuple[float, ...]  # the relays' 1.0 last
+    scaled: tuple[tuple[int, float], ...]  # (parameter index, factor), slots after the fixed values
     edge_slot: dict[tuple[str, str], int]  # within-step edge -> slot
-    node_parameter: dict[str, str] = field(default_factory=dict)
-    node_slot: dict[str, int] = field(default_factory=dict)  # stateful neuron -> its tau's slot
-    gap_parameter: dict[int, str] = field(default_factory=dict)
-    gap_slot: list[int] = field(default_factory=list)  # per gap junction
-    scaled: list[tuple[int, float]] = field(default_factory=list)  # (parameter index, factor), slots -1, -2, ... until placed
+    node_slot: dict[str, int]  # stateful neuron -> its tau's slot
+    gap_slot: tuple[int, ...]  # per gap junction
+    relay_slot: int
 
 
 def _parameters(
-    circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, weight_sharing: bool, sign_constraints: bool, init: Init, seed: int
+    circuit: Circuit, instance: Instance, graph: nx.DiGraph, weight_sharing: bool, sign_constraints: bool, init: Init,
+    seed: int,
 ) -> _Values:
-    """Learnable parameters (one per group, or one per synapse instance, neuron or gap junction) and every value's slot.
-
-    `full` is the instanced graph, `graph` the within-step graph whose edges the layers hold (the same graph
-    for a memoryless circuit).
-    """
+    """Learnable parameters (one per group, or one per synapse instance, neuron or gap junction), each naming what it
+    drives, and every value's slot. `graph` is the within-step graph whose edges the layers hold (the instance's
+    own graph for a memoryless circuit); an edge's `origin` names the instanced synapse it stands for."""
+    ids = [n.id for n in instance.neurons]
+    synapse_of = {(ids[s.pre], ids[s.post]): k for k, s in enumerate(instance.synapses)}
     edges = sorted(graph.edges(data=True), key=lambda e: (e[2]["synapse"], _joint_order(graph, e[0], e[1])))
-    taus = [(n, d["tau"]) for n, d in full.nodes(data=True) if d["tau"] is not None]
-    gaps = full.graph.get("gap_junctions", [])
-    names: list[str] = []
-    groups: dict[str, str] = {}
-    readers: dict[str, int] = {}
+    taus = [(k, n) for k, n in enumerate(instance.neurons) if n.tau is not None]
+    groups: dict[str, str] = {}  # parameter name -> its group, in creation order
+    drives: dict[str, dict[str, list[int]]] = {}
 
-    def read(group: str | None, unshared: str) -> str | None:
+    def new(name: str, group: str) -> None:
+        if name not in groups:
+            groups[name] = group
+            drives[name] = {"synapses": [], "gap_junctions": [], "neurons": []}
+
+    def read(group: str | None, unshared: str, kind: str, index: int) -> str | None:
         if group is None:
             return None
         name = group if weight_sharing else f"{group}/{unshared}"
-        if name not in groups:
-            names.append(name)
-            groups[name] = group
-        readers[name] = readers.get(name, 0) + 1
+        new(name, group)
+        drives[name][kind].append(index)
         return name
 
     if weight_sharing:
         # One parameter per group in force, even where this body has no instance of it (a 1-joint
         # body has no proprioceptive synapse), so shared parameters transfer across body lengths.
-        in_force = {circuit.synapses[k].group for k in full.graph["synapses"]} | {t for _, t in taus if isinstance(t, str)}
-        names = [g.name for g in circuit.groups if g.name in in_force]
-        groups = {name: name for name in names}
-        readers = dict.fromkeys(names, 0)
-    edge_parameter: dict[tuple[str, str], str] = {}
-    for u, v, data in edges:
-        origin = data.get("origin", (u, v))
-        name = read(data["group"], f"{origin[0]}->{origin[1]}")
-        if name is not None:
-            edge_parameter[origin] = name
-    node_parameter = {n: read(t, n) for n, t in taus if isinstance(t, str)}
-    gap_parameter = {k: read(g["group"], f"{g['a']}--{g['b']}") for k, g in enumerate(gaps) if g["group"] is not None}
+        in_force = {circuit.synapses[k].group for k in instance.declarations} | {n.tau for _, n in taus if isinstance(n.tau, str)}
+        for g in circuit.groups:
+            if g.name in in_force:
+                new(g.name, g.name)
+    entries = [(read(d["group"], "->".join(d.get("origin", (u, v))), "synapses", synapse_of[d.get("origin", (u, v))]),
+                d["weight"], d["scale"]) for u, v, d in edges]
+    entries += [(read(n.tau, n.id, "neurons", k) if isinstance(n.tau, str) else None, n.tau, 1.0) for k, n in taus]
+    entries += [(read(g.group, f"{ids[g.a]}--{ids[g.b]}", "gap_junctions", k), g.weight, g.scale)
+                for k, g in enumerate(instance.gap_junctions)]
     generator = torch.Generator().manual_seed(seed)
     parameters = []
-    for name in names:
-        group = circuit.group(groups[name])
+    for name, group_name in groups.items():
+        group = circuit.group(group_name)
         constrained = sign_constraints or group.sign == "positive"  # a time constant or conductance stays >= 0
-        sign = group.sign if constrained else "unsigned"
-        parameters.append(ParameterSpec(name, group.name, sign, _init_value(group, constrained, init, generator), readers[name]))
+        parameters.append(Parameter(name, group.name, group.sign if constrained else "unsigned",
+                                    _init_value(group, constrained, init, generator),
+                                    **{kind: tuple(indices) for kind, indices in drives[name].items()}))
     slot_of = {p.name: 1 + k for k, p in enumerate(parameters)}
     fixed: list[float] = []
     scaled: dict[tuple[int, float], int] = {}
-
-    def slot(parameter: str | None, value: float | None, scale: float = 1.0) -> int:
-        """A value's slot; a scaled parameter's is a placeholder (-1, -2, ...) until the fixed values are all known."""
-        if parameter is None:
+    places: list[tuple[str, int]] = []
+    for name, value, scale in entries:
+        if name is None:
             fixed.append(float(value) * scale if scale != 1.0 else float(value))
-            return len(parameters) + len(fixed)
-        if scale == 1.0:
-            return slot_of[parameter]
-        return scaled.setdefault((slot_of[parameter] - 1, scale), -1 - len(scaled))
-
-    edge_slot = {(u, v): slot(edge_parameter.get(data.get("origin", (u, v))), data["weight"], data["scale"])
-                 for u, v, data in edges}
-    node_slot = {n: slot(node_parameter.get(n), t) for n, t in taus}
-    gap_slot = [slot(gap_parameter.get(k), g["weight"], g["scale"]) for k, g in enumerate(gaps)]
-    return _Values(parameters, fixed, edge_parameter, edge_slot, node_parameter, node_slot, gap_parameter, gap_slot,
-                   list(scaled))
+            places.append(("fixed", len(fixed) - 1))
+        elif scale == 1.0:
+            places.append(("parameter", slot_of[name]))
+        else:
+            places.append(("scaled", scaled.setdefault((slot_of[name] - 1, scale), len(scaled))))
+    fixed.append(1.0)  # the relays' weight
+    first = {"parameter": 0, "fixed": 1 + len(parameters), "scaled": 1 + len(parameters) + len(fixed)}
+    slots = [first[kind] + k for kind, k in places]
+    n_edges, n_taus = len(edges), len(taus)
+    return _Values(
+        parameters=tuple(parameters), fixed=tuple(fixed), scaled=tuple(scaled),
+        edge_slot={(u, v): slot for (u, v, _), slot in zip(edges, slots, strict=False)},
+        node_slot={n.id: slot for (_, n), slot in zip(taus, slots[n_edges:], strict=False)},
+        gap_slot=tuple(slots[n_edges + n_taus:]), relay_slot=1 + len(parameters) + len(fixed) - 1,
+    )
 
 
 def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: list[InputSpec], values: _Values,
-              rows: Callable[[list[str]], list[int]], sort_key: Callable[[str], tuple[int, int]]) -> Dynamics:
+              rows: Callable[[list[str]], tuple[int, ...]], sort_key: Callable[[str], tuple[int, int]]) -> Dynamics:
     units = sorted((n for n, d in full.nodes(data=True) if d["tau"] is not None), key=sort_key)
     index = {u: k for k, u in enumerate(units)}
     taps = sorted({d["tap"] for _, d in graph.nodes(data=True) if d.get("source") == "delay"}, key=sort_key)
@@ -383,17 +358,17 @@ def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: lis
         gap_cols += [b, a]
         gap_slots += [slot, slot]
     return Dynamics(
-        units=units,
-        activation=[full.nodes[u]["activation"] for u in units],
-        rest=[float(full.nodes[u]["rest"]) for u in units],
-        tau_slots=[values.node_slot[u] for u in units],
+        units=tuple(units),
+        activation=tuple(full.nodes[u]["activation"] for u in units),
+        rest=tuple(float(full.nodes[u]["rest"]) for u in units),
+        tau_slots=tuple(values.node_slot[u] for u in units),
         drive_rows=rows([f"{u}:drive" for u in units]),
-        gap_rows=gap_rows,
-        gap_cols=gap_cols,
-        gap_slots=gap_slots,
-        taps=taps,
+        gap_rows=tuple(gap_rows),
+        gap_cols=tuple(gap_cols),
+        gap_slots=tuple(gap_slots),
+        taps=tuple(taps),
         tap_rows=rows(taps),
-        delay_sources=[(d["delay"] - 1) * len(taps) + tap_index[d["tap"]] for d in delayed],
+        delay_sources=tuple((d["delay"] - 1) * len(taps) + tap_index[d["tap"]] for d in delayed),
         depth=max((d["delay"] for d in delayed), default=0),
         integration=circuit.integration,
         held_drive=not any(f"{u}:drive" in reads_state for u in units),

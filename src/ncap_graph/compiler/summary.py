@@ -53,7 +53,7 @@ def summary(compiled: Compiled) -> str:
                   f"substep{'s' if integration.substeps > 1 else ''} of {integration.timestep / integration.substeps:g} s "
                   f"per {integration.timestep:g} s control step", ""]
     weights = module.named_weights()
-    param_rows = [(p.name, p.group, p.sign, f"{weights[p.name]:+.4g}", p.synapses) for p in plan.parameters]
+    param_rows = [(p.name, p.group, p.sign, f"{weights[p.name]:+.4g}", p.readers) for p in plan.parameters]
     # a time constant is used by neurons and a conductance by gap junctions: 'uses' counts them all
     parts += [format_table(("parameter", "group", "sign", "value", "uses" if stateful else "synapses"), param_rows)]
     parts += [f"learnable parameters  {len(plan.parameters)}", ""]

@@ -1,0 +1,226 @@
+"""The instanced circuit: typed records for one body, the compiler's intermediate representation.
+
+A circuit spec says what a *class* of neurons is and how classes connect; instancing it for a body of
+`joints` joints gives the tables here (as flyvis's node and edge tables, one dataclass per kind as NIR's):
+a `Neuron` per neuron instance, a `ChemicalSynapse` per directed synapse, a `GapJunction` per electrically
+coupled pair. Synapses name their neurons by position in `Instance.neurons`; a neuron's identity is its
+class and unit (a joint, a cell, or none), and `Neuron.id` (`b_d[3]`) is only how it is written.
+
+`Instance.to_dict` / `from_dict` round-trip through plain data; `to_networkx` is the view that graph
+algorithms, exports (node-link JSON, GraphML, dot) and the drawings read, with each learnable synapse's
+parameter written on it when the parameters are given. Nothing writes into an instance.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import asdict, dataclass, field
+from functools import cached_property
+from typing import Any, Protocol
+
+import networkx as nx
+
+Unit = int | str | None  # a joint, a cell of a single class with cells, or None for a single neuron
+
+
+@dataclass(frozen=True)
+class Neuron:
+    """One neuron instance: its class's properties, where it sits, and (an input) where its value comes from."""
+
+    cls: str
+    unit: Unit  # the joint of a per-joint class, a cell of a single class with cells, else None
+    role: str  # input | hidden | output
+    activation: str
+    joint: int | None = None  # the body joint it belongs to (per-joint classes)
+    bias: float = 0.0
+    side: str | None = None  # dorsal | ventral
+    label: str | None = None
+    module: str | None = None
+    cells: tuple[str, ...] = ()  # cells from data binned to this unit
+    source: str | None = None  # an input's: joint_angle | oscillator | control
+    signal: str | None = None  # a control input's signal
+    period: int | None = None  # an oscillator's period in control steps
+    phase: str | None = None  # an oscillator's half: dorsal | ventral
+    tau: float | str | None = None  # a leaky neuron's time constant (seconds) or the positive group that learns it
+    rest: float = 0.0  # a leaky neuron's resting level
+
+    @property
+    def id(self) -> str:
+        return self.cls if self.unit is None else f"{self.cls}[{self.unit}]"
+
+    @property
+    def stateful(self) -> bool:
+        return self.tau is not None
+
+
+@dataclass(frozen=True)
+class ChemicalSynapse:
+    """A directed synapse pre -> post; its weight is `scale` times a fixed `weight` or its group's parameter."""
+
+    pre: int  # index into Instance.neurons
+    post: int
+    declaration: int  # index of the spec's synapse that made it
+    sign: str  # the declared sign: excitatory | inhibitory | unsigned
+    group: str | None = None  # the parameter group it learns in; None: fixed
+    weight: float | None = None  # a fixed weight
+    scale: float = 1.0  # a fixed factor (synapse counts from data)
+    delay: int = 0  # control steps between the pre neuron's value and the post neuron reading it
+    note: str = ""
+    module: str | None = None
+
+
+@dataclass(frozen=True)
+class GapJunction:
+    """An electrical coupling of two neurons: undirected, of conductance `scale` times `weight` or its group's parameter."""
+
+    a: int  # indices into Instance.neurons
+    b: int
+    declaration: int
+    group: str | None = None
+    weight: float | None = None
+    scale: float = 1.0
+    note: str = ""
+    module: str | None = None
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """A learnable value by name, and everything it drives: the synapses and gap junctions whose weight is it (times
+    their own `scale`) and the leaky neurons whose time constant it is. `init` is its raw initial value; `sign`
+    bounds it (the sign clamp): 'unsigned' when sign constraints are off."""
+
+    name: str
+    group: str
+    sign: str
+    init: float
+    synapses: tuple[int, ...] = ()  # indices into Instance.synapses
+    gap_junctions: tuple[int, ...] = ()  # indices into Instance.gap_junctions
+    neurons: tuple[int, ...] = ()  # indices into Instance.neurons (time constants)
+
+    @property
+    def readers(self) -> int:
+        """How many values read it."""
+        return len(self.synapses) + len(self.gap_junctions) + len(self.neurons)
+
+
+class _Raises(Protocol):
+    def __call__(self, message: str) -> Exception: ...
+
+
+@dataclass(frozen=True)
+class Instance:
+    """A circuit instanced for a body of `joints` joints, with `modules` on and `constants` resolved."""
+
+    circuit: str
+    joints: int
+    modules: tuple[str, ...]
+    constants: tuple[tuple[str, int], ...]
+    neurons: tuple[Neuron, ...]
+    synapses: tuple[ChemicalSynapse, ...] = ()
+    gap_junctions: tuple[GapJunction, ...] = ()
+    declarations: tuple[int, ...] = ()  # the spec's synapses in force (their module on)
+    index: dict[str, int] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "index", {n.id: k for k, n in enumerate(self.neurons)})
+
+    def neuron(self, id: str) -> Neuron:  # noqa: A002 - a neuron's id
+        return self.neurons[self.index[id]]
+
+    @cached_property
+    def stateful(self) -> bool:
+        """Whether compiling needs a state: a leaky neuron or a delayed synapse."""
+        return any(n.stateful for n in self.neurons) or any(s.delay for s in self.synapses)
+
+    def validate(self, error: _Raises = ValueError) -> None:
+        """Structural checks: ids unique, every index in range, no synapse declared twice, no self-coupling."""
+        if len(self.index) != len(self.neurons):
+            raise error("two neurons share an id")
+        n = len(self.neurons)
+        seen: set[tuple[int, int]] = set()
+        for k, s in enumerate(self.synapses):
+            if not (0 <= s.pre < n and 0 <= s.post < n):
+                raise error(f"synapses[{k}] names a neuron out of range")
+            if (s.pre, s.post) in seen:
+                raise error(f"synapses[{k}]: {self.neurons[s.pre].id} -> {self.neurons[s.post].id} appears twice")
+            seen.add((s.pre, s.post))
+            if (s.group is None) == (s.weight is None):
+                raise error(f"synapses[{k}] needs exactly one of a group and a fixed weight")
+        pairs: set[frozenset[int]] = set()
+        for k, g in enumerate(self.gap_junctions):
+            if not (0 <= g.a < n and 0 <= g.b < n) or g.a == g.b:
+                raise error(f"gap_junctions[{k}] couples no two neurons")
+            if frozenset((g.a, g.b)) in pairs:
+                raise error(f"gap_junctions[{k}] couples a pair twice")
+            pairs.add(frozenset((g.a, g.b)))
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (lists, dicts, strings, numbers); `Instance.from_dict` gives back an equal instance."""
+        return {
+            "circuit": self.circuit,
+            "joints": self.joints,
+            "modules": list(self.modules),
+            "constants": dict(self.constants),
+            "neurons": [_record(n) for n in self.neurons],
+            "synapses": [_record(s) for s in self.synapses],
+            "gap_junctions": [_record(g) for g in self.gap_junctions],
+            "declarations": list(self.declarations),
+        }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Instance:
+        return cls(
+            circuit=data["circuit"],
+            joints=data["joints"],
+            modules=tuple(data["modules"]),
+            constants=tuple(sorted(data["constants"].items())),
+            neurons=tuple(Neuron(**{**n, "cells": tuple(n.get("cells", ()))}) for n in data["neurons"]),
+            synapses=tuple(ChemicalSynapse(**s) for s in data["synapses"]),
+            gap_junctions=tuple(GapJunction(**g) for g in data["gap_junctions"]),
+            declarations=tuple(data["declarations"]),
+        )
+
+    def to_networkx(self, parameters: Sequence[Parameter] = ()) -> nx.DiGraph:
+        """The instance as a networkx graph for algorithms and export: a node per neuron (keyed by id, its fields as
+        attributes, the class as `cls`), an edge per chemical synapse (`synapse` = its declaration), and the gap
+        junctions (undirected) as dicts in `graph["gap_junctions"]`. With `parameters`, every learnable synapse and
+        gap junction names its `parameter`, every learnt time constant its `tau_parameter`, and a synapse's `sign`
+        is its parameter's (unsigned when sign constraints are off)."""
+        by_synapse, by_gap, by_neuron = {}, {}, {}
+        for p in parameters:
+            by_synapse |= dict.fromkeys(p.synapses, p)
+            by_gap |= dict.fromkeys(p.gap_junctions, p)
+            by_neuron |= dict.fromkeys(p.neurons, p)
+        ids = [n.id for n in self.neurons]
+        graph = nx.DiGraph(circuit=self.circuit, joints=self.joints, modules=sorted(self.modules),
+                           constants=dict(self.constants), synapses=list(self.declarations), gap_junctions=[])
+        for k, n in enumerate(self.neurons):
+            attrs = {key: getattr(n, key) for key in _NODE_KEYS}
+            if k in by_neuron:
+                attrs["tau_parameter"] = by_neuron[k].name
+            graph.add_node(ids[k], **attrs)
+        for k, s in enumerate(self.synapses):
+            attrs = {"synapse": s.declaration, "group": s.group, "weight": s.weight, "scale": s.scale, "sign": s.sign,
+                     "note": s.note, "delay": s.delay, "module": s.module}
+            if k in by_synapse:
+                attrs.update(parameter=by_synapse[k].name, sign=by_synapse[k].sign)
+            graph.add_edge(ids[s.pre], ids[s.post], **attrs)
+        for k, g in enumerate(self.gap_junctions):
+            junction = {"a": ids[g.a], "b": ids[g.b], "synapse": g.declaration, "group": g.group, "weight": g.weight,
+                        "scale": g.scale, "note": g.note, "module": g.module}
+            if k in by_gap:
+                junction["parameter"] = by_gap[k].name
+            graph.graph["gap_junctions"].append(junction)
+        return graph
+
+
+# a node's attributes in the order exports write them
+_NODE_KEYS = ("cls", "joint", "cells", "role", "activation", "bias", "side", "label", "module", "source", "signal", "period",
+              "phase", "tau", "rest")
+
+
+def _record(record: Any) -> dict[str, Any]:
+    d = asdict(record)
+    if "cells" in d:
+        d["cells"] = list(d["cells"])
+    return d
