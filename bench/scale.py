@@ -19,7 +19,7 @@ JSON object:
   every layer CSR, and the 'auto' choice, built from the same plan; forward + backward for 'auto';
   and the max abs difference between the three executions' outputs;
 - a crossover probe for tuning the 'auto' rule (`SPARSE_MIN_ENTRIES` / `SPARSE_MAX_DENSITY` in
-  ncap_graph/module.py): one square layer of size 64..2000 at 1%, 5% and 20% density, run the
+  ncap_graph/compiler/weights.py): one square layer of size 64..2000 at 1%, 5% and 20% density, run the
   way the module runs it (feature-major activations X of shape (n, B); dense W = `torch.take` of
   the value vector, CSR W = `torch.sparse_csr_tensor` on the gathered nonzeros; then W @ X) at
   batch 1 and 4096, the weight build and the product timed apart;
@@ -58,7 +58,7 @@ import torch
 from torch import Tensor
 
 from ncap_graph import CircuitModule, Compiled, compile_circuit, load_circuit_data
-from ncap_graph.compiler.module import SPARSE_MAX_DENSITY, SPARSE_MIN_ENTRIES
+from ncap_graph.compiler.weights import SPARSE_MAX_DENSITY, SPARSE_MIN_ENTRIES
 
 CLASSES = ("q", "h1", "h2", "h3", "h4", "out")
 GROUPS = {

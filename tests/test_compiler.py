@@ -250,7 +250,7 @@ def test_per_sample_weights_evaluate_a_population_in_one_call():
 
 def test_graded_units_give_the_same_gradient_through_clamp_and_through_the_function(monkeypatch):
     """Small batches use torch.clamp's own backward, large ones `_Graded`'s: the gradients must be identical."""
-    import ncap_graph.compiler.module as module_code
+    import ncap_graph.compiler.activations as module_code
 
     module = compile_circuit(SWIMMER, joints=5).module
     x0 = module.encode(torch.rand(300, 5) * 2 - 1, torch.randint(0, 1000, (300, 1)).float())

@@ -300,10 +300,10 @@ def test_drives_held_over_a_control_step_run_the_layers_on_its_first_and_last_su
     with and without autograd and for a population, in torch and in numpy. The CPG swimmer's half-centres read each
     other: every substep."""
     module = compile_circuit(load_circuit("swimmer_fast"), joints=5).module
-    assert module._state_layout.held_drive and module._state_layout.substeps == 10
-    assert not compile_circuit(load_circuit("swimmer_cpg"), joints=5).module._state_layout.held_drive
+    assert module.step_layout.held_drive and module.step_layout.substeps == 10
+    assert not compile_circuit(load_circuit("swimmer_cpg"), joints=5).module.step_layout.held_drive
     every = copy.deepcopy(module)
-    every._state_layout = dataclasses.replace(every._state_layout, held_drive=False)
+    every.step_layout = dataclasses.replace(every.step_layout, held_drive=False)
     feeds = {id(module): 0, id(every): 0}
     for m in (module, every):
         def counted(*args, m=m, feed=m._feed, **kwargs):

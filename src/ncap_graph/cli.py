@@ -197,9 +197,23 @@ def _command(prog: str, argv: Sequence[str] | None, output: Path) -> str:
 
 
 def import_main(argv: Sequence[str] | None = None) -> int:
-    from .data.datasets import DATASETS, load_connectome
-    from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, MOTOR_CIRCUIT, ImportOptions, import_circuit
+    from .data.datasets import load_connectome
+    from .data.importer import import_circuit
     from .language.loader import load_circuit_text
+
+    args = _import_parser().parse_args(argv)
+    output = Path(args.output)
+    options = _import_options(args, argv, output)
+    text = import_circuit(load_connectome(args.source), options)
+    load_circuit_text(text, str(output))  # what is written compiles
+    atomic_write_bytes(output, text.encode("utf-8"))
+    print(f"wrote {output}", file=sys.stderr)
+    return 0
+
+
+def _import_parser() -> argparse.ArgumentParser:
+    from .data.datasets import DATASETS
+    from .data.importer import DEFAULT_SIGNS, MOTOR_CIRCUIT
 
     parser = argparse.ArgumentParser(
         prog="ncap-import", description="Import published wiring (a cect dataset or an edge-list CSV) as a circuit YAML "
@@ -242,7 +256,13 @@ def import_main(argv: Sequence[str] | None = None) -> int:
                         help="a typical gap junction's initial conductance, over the mean count (default 0.01)")
     parser.add_argument("--nmj-strength", type=float, default=3.0,
                         help="a typical neuromuscular synapse's initial weight, over the mean count (default 3)")
-    args = parser.parse_args(argv)
+    return parser
+
+
+def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output: Path):
+    """The import options the command line gives, checked."""
+    from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, ImportOptions
+
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
     pair_signs = {tuple(k.split(":", 1)): v for k, v in _pairs("--pair-sign", args.pair_sign).items()}
     for where, value in [*(("--sign", s) for s in signs.values()), *(("--pair-sign", s) for s in pair_signs.values())]:
@@ -255,8 +275,7 @@ def import_main(argv: Sequence[str] | None = None) -> int:
         raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
     if not min(args.tau, args.strength, args.gap_strength, args.nmj_strength) > 0:
         raise ValueError("--tau and the strengths must be positive")
-    output = Path(args.output)
-    options = ImportOptions(
+    return ImportOptions(
         cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
@@ -264,11 +283,6 @@ def import_main(argv: Sequence[str] | None = None) -> int:
         oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, learn_tau=args.learn_tau, strength=args.strength,
         gap_strength=args.gap_strength, nmj_strength=args.nmj_strength,
         name=args.name or output.stem, command=_command("ncap-import", argv, output))
-    text = import_circuit(load_connectome(args.source), options)
-    load_circuit_text(text, str(output))  # what is written compiles
-    atomic_write_bytes(output, text.encode("utf-8"))
-    print(f"wrote {output}", file=sys.stderr)
-    return 0
 
 
 def ncap_import() -> None:

@@ -261,28 +261,7 @@ def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
         blocks.append(("p", str(sweep["description"]).strip()))
     blocks.append(("p", f"{len(study.rows)} runs ({counts}), {steps} environment steps each, seeds per group: {seeds}."))
 
-    blocks.append(("h", "Learning curves"))
-    parts = dict.fromkeys(r[split] for r in done) if split else [None]
-    for part in parts:
-        members = [r for r in done if split is None or r[split] == part]
-        groups = {label: [study.run(r) for r in rows] for label, rows in study.groups(members).items()}
-        path = study.path / (f"curves-{_file_name(part)}.png" if part else "curves.png")
-        atomic_write_bytes(path, plot_groups(groups))
-        written.append(path)
-        caption = f"test score vs environment steps{f', {split} = {part}' if part else ''}: mean ± s.e. over seeds"
-        blocks.append(("img", path.name, caption))
-
-    blocks.append(("h", "Scores"))
-    path = study.path / "scores.png"
-    atomic_write_bytes(path, score_chart(study))
-    written.append(path)
-    blocks.append(("img", path.name, "test score of the untrained policy (step 0) and the final one, mean ± 95% CI"))
-    budgets = ", ".join(c.removeprefix("score_at_") for c in study.budgets)
-    blocks.append(("p", f"Test score: the mean over each run's test episodes; at N steps: the last test within N steps "
-                        f"(budgets {budgets}); AUC: the area under the score curve from step 0, divided by the steps; "
-                        f"steps to {study.threshold.removeprefix('steps_to_')}: median over the runs that reached it. "
-                        "± is the half-width of the 95% t-interval over seeds."))
-    blocks.append(("table", group_table(study)))
+    blocks += _curves_and_scores(study, split, written)
 
     effect_rows = effects(study, split)
     if effect_rows:
@@ -307,6 +286,33 @@ def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
         atomic_write_bytes(study.path / name, text.encode())
         written.append(study.path / name)
     return written
+
+
+def _curves_and_scores(study: Study, split: str | None, written: list[Path]) -> list[tuple]:
+    """The learning-curve figures (one per value of `split`) and the score chart and table; figures join `written`."""
+    done, blocks = study.done, [("h", "Learning curves")]
+    parts = dict.fromkeys(r[split] for r in done) if split else [None]
+    for part in parts:
+        members = [r for r in done if split is None or r[split] == part]
+        groups = {label: [study.run(r) for r in rows] for label, rows in study.groups(members).items()}
+        path = study.path / (f"curves-{_file_name(part)}.png" if part else "curves.png")
+        atomic_write_bytes(path, plot_groups(groups))
+        written.append(path)
+        caption = f"test score vs environment steps{f', {split} = {part}' if part else ''}: mean ± s.e. over seeds"
+        blocks.append(("img", path.name, caption))
+
+    blocks.append(("h", "Scores"))
+    path = study.path / "scores.png"
+    atomic_write_bytes(path, score_chart(study))
+    written.append(path)
+    blocks.append(("img", path.name, "test score of the untrained policy (step 0) and the final one, mean ± 95% CI"))
+    budgets = ", ".join(c.removeprefix("score_at_") for c in study.budgets)
+    blocks.append(("p", f"Test score: the mean over each run's test episodes; at N steps: the last test within N steps "
+                        f"(budgets {budgets}); AUC: the area under the score curve from step 0, divided by the steps; "
+                        f"steps to {study.threshold.removeprefix('steps_to_')}: median over the runs that reached it. "
+                        "± is the half-width of the 95% t-interval over seeds."))
+    blocks.append(("table", group_table(study)))
+    return blocks
 
 
 def report_main(argv: Sequence[str] | None = None) -> int:

@@ -54,23 +54,8 @@ def embed_mlp(
     per hidden layer of the circuit. `mask='keep'` keeps non-circuit weights at zero while
     training (a sparse prior inside a dense net); `'release'` trains them all.
     """
-    if compiled.plan.dynamics is not None:
-        raise ValueError(f"{compiled.circuit.name} is stateful (leaky neurons or delayed synapses): an MLP has no state to "
-                         "hold them; embed a memoryless circuit")
-    if activation not in _MLP_ACTIVATION:
-        raise ValueError(f"activation must be 'graded' or 'relu', not {activation!r}")
-    if mask not in ("keep", "release"):
-        raise ValueError(f"mask must be 'keep' or 'release', not {mask!r}")
     plan, module = compiled.plan, compiled.module
-    widths = [layer.shape[0] for layer in plan.layers[:-1]]
-    hidden = list(widths if hidden is None else hidden)
-    if len(hidden) != len(widths):
-        raise ValueError(f"the circuit has {len(widths)} hidden layers (widths {widths}); got {len(hidden)} hidden sizes")
-    small = [(k, h, w) for k, (h, w) in enumerate(zip(hidden, widths, strict=True)) if h < w]
-    if small:
-        k, h, w = small[0]
-        raise ValueError(f"hidden layer {k + 1} needs at least {w} units for the circuit; got {h}")
-
+    hidden = _check(compiled, hidden, activation, mask)
     with torch.no_grad():
         weights = [w.detach() for w in module.layer_weights()]
     weights[-1] = weights[-1][list(plan.output_rows)]
@@ -112,6 +97,26 @@ def embed_mlp(
         if plan.layers[-1].activation[r] != "identity"
     ]
     return mlp
+
+
+def _check(compiled: Compiled, hidden: Sequence[int] | None, activation: str, mask: str) -> list[int]:
+    """The hidden widths, checked against the circuit's layers, after the options."""
+    if compiled.plan.dynamics is not None:
+        raise ValueError(f"{compiled.circuit.name} is stateful (leaky neurons or delayed synapses): an MLP has no state to "
+                         "hold them; embed a memoryless circuit")
+    if activation not in _MLP_ACTIVATION:
+        raise ValueError(f"activation must be 'graded' or 'relu', not {activation!r}")
+    if mask not in ("keep", "release"):
+        raise ValueError(f"mask must be 'keep' or 'release', not {mask!r}")
+    widths = [layer.shape[0] for layer in compiled.plan.layers[:-1]]
+    hidden = list(widths if hidden is None else hidden)
+    if len(hidden) != len(widths):
+        raise ValueError(f"the circuit has {len(widths)} hidden layers (widths {widths}); got {len(hidden)} hidden sizes")
+    small = [(k, h, w) for k, (h, w) in enumerate(zip(hidden, widths, strict=True)) if h < w]
+    if small:
+        k, h, w = small[0]
+        raise ValueError(f"hidden layer {k + 1} needs at least {w} units for the circuit; got {h}")
+    return hidden
 
 
 def _circuit_mask(module: CircuitModule, plan: Plan, k: int) -> Tensor:

@@ -17,8 +17,9 @@ from ..language.spec import Circuit
 from ..plumbing import Location
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .ir import Instance
-from .module import TAU_FLOOR, CircuitModule, Execution
+from .module import CircuitModule
 from .plan import Init, Plan, make_plan
+from .weights import TAU_FLOOR, Execution
 
 
 @dataclass(frozen=True)

@@ -128,10 +128,29 @@ def make_plan(
 
     inputs = _input_specs(graph, sorted((n for n in graph if depth[n] == 0), key=_input_key(graph, sort_key)))
     values = _parameters(circuit, instance, graph, weight_sharing, sign_constraints, init, seed)
-    edge_slot = values.edge_slot
 
-    # Units per layer; relays carry a value forward one layer at a time.
-    # Within a layer, units are grouped by activation so each activation runs on one row range.
+    layer_units, needs_relay = _units_and_relays(graph, inputs, depth, sinks, sort_key)
+    layers: list[LayerPlan] = []
+    position: list[dict[str, int]] = [{u: k for k, u in enumerate(layer_units[0])}]
+    for d in range(1, n_layers + 1):
+        layers.append(_layer(graph, layer_units[d], needs_relay[d], depth, d, position[d - 1], values.edge_slot,
+                             values.relay_slot))
+        position.append({u: k for k, u in enumerate(layers[-1].units)})
+    last = position[-1]
+
+    def rows(nodes: list[str]) -> tuple[int, ...]:
+        return tuple(last[o] if o in last else last[f"{o}@{n_layers}"] for o in nodes)
+
+    dynamics = _dynamics(circuit, full, graph, inputs, values, rows, sort_key) if stateful else None
+    return Plan(tuple(inputs), tuple(layers), values.parameters, values.fixed, tuple(outputs), rows(outputs), dynamics,
+                values.scaled)
+
+
+def _units_and_relays(graph: nx.DiGraph, inputs: list[InputSpec], depth: dict[str, int], sinks: set[str],
+                      sort_key: Callable[[str], tuple[int, int]]) -> tuple[list[list[str]], dict[int, list[str]]]:
+    """Units per layer, and the units each layer relays: a relay carries a value forward one layer at a time.
+    Within a layer, units are grouped by activation so each activation runs on one row range."""
+    n_layers = max(depth.values())
     rank = {a: k for k, a in enumerate(ACTIVATIONS)}
     layer_units: list[list[str]] = [[i.node for i in inputs]] + [
         sorted((n for n in graph if depth[n] == d), key=lambda n: (rank[graph.nodes[n]["activation"]], *sort_key(n)))
@@ -146,21 +165,7 @@ def make_plan(
             needs_relay[d].append(node)
         if node in sinks and depth[node] < n_layers:
             needs_relay[n_layers].append(node)
-
-    layers: list[LayerPlan] = []
-    position: list[dict[str, int]] = [{u: k for k, u in enumerate(layer_units[0])}]
-    for d in range(1, n_layers + 1):
-        layers.append(_layer(graph, layer_units[d], needs_relay[d], depth, d, position[d - 1], edge_slot,
-                             values.relay_slot))
-        position.append({u: k for k, u in enumerate(layers[-1].units)})
-    last = position[-1]
-
-    def rows(nodes: list[str]) -> tuple[int, ...]:
-        return tuple(last[o] if o in last else last[f"{o}@{n_layers}"] for o in nodes)
-
-    dynamics = _dynamics(circuit, full, graph, inputs, values, rows, sort_key) if stateful else None
-    return Plan(tuple(inputs), tuple(layers), values.parameters, values.fixed, tuple(outputs), rows(outputs), dynamics,
-                values.scaled)
+    return layer_units, needs_relay
 
 
 def _layer(graph: nx.DiGraph, units: list[str], relayed: list[str], depth: dict[str, int], d: int,
@@ -317,6 +322,20 @@ def _parameters(
         parameters.append(Parameter(name, group.name, group.sign if constrained else "unsigned",
                                     _init_value(group, constrained, init, generator),
                                     **{kind: tuple(indices) for kind, indices in drives[name].items()}))
+    fixed, scaled, slots = _slots(parameters, entries)
+    n_edges, n_taus = len(edges), len(taus)
+    return _Values(
+        parameters=tuple(parameters), fixed=fixed, scaled=scaled,
+        edge_slot={(u, v): slot for (u, v, _), slot in zip(edges, slots, strict=False)},
+        node_slot={n.id: slot for (_, n), slot in zip(taus, slots[n_edges:], strict=False)},
+        gap_slot=tuple(slots[n_edges + n_taus:]), relay_slot=len(parameters) + len(fixed),
+    )
+
+
+def _slots(parameters: list[Parameter], entries: list[tuple[str | None, float | str | None, float]],
+           ) -> tuple[tuple[float, ...], tuple[tuple[int, float], ...], list[int]]:
+    """The fixed values (the relays' 1.0 last), the scaled parameters and each entry's slot in the value vector
+    [0, parameters..., fixed..., scaled...]; an entry is (its parameter or None, its fixed value, its scale)."""
     slot_of = {p.name: 1 + k for k, p in enumerate(parameters)}
     fixed: list[float] = []
     scaled: dict[tuple[int, float], int] = {}
@@ -331,14 +350,7 @@ def _parameters(
             places.append(("scaled", scaled.setdefault((slot_of[name] - 1, scale), len(scaled))))
     fixed.append(1.0)  # the relays' weight
     first = {"parameter": 0, "fixed": 1 + len(parameters), "scaled": 1 + len(parameters) + len(fixed)}
-    slots = [first[kind] + k for kind, k in places]
-    n_edges, n_taus = len(edges), len(taus)
-    return _Values(
-        parameters=tuple(parameters), fixed=tuple(fixed), scaled=tuple(scaled),
-        edge_slot={(u, v): slot for (u, v, _), slot in zip(edges, slots, strict=False)},
-        node_slot={n.id: slot for (_, n), slot in zip(taus, slots[n_edges:], strict=False)},
-        gap_slot=tuple(slots[n_edges + n_taus:]), relay_slot=1 + len(parameters) + len(fixed) - 1,
-    )
+    return tuple(fixed), tuple(scaled), [first[kind] + k for kind, k in places]
 
 
 def _dynamics(circuit: Circuit, full: nx.DiGraph, graph: nx.DiGraph, inputs: list[InputSpec], values: _Values,

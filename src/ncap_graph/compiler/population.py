@@ -4,10 +4,10 @@ An evolution-strategies rollout calls the circuit once per environment step, one
 gradient. At the swimmer's size (tens of units) such a call is ~35 small operations, and torch's dispatch
 (2-3 µs each) costs more than their arithmetic; numpy's costs under 1 µs (the swimmer at 8 samples: ~33 µs a
 call against torch's ~80, ~130 with leaky neurons). So the weights are built once per population by the module
-itself (`CircuitModule._population_weights`: the same gather, sign clamp and folded time constants), and only
-what every step repeats is written here, as the module's population path runs it: the products
+itself (`CircuitModule.population_weights`: the same gather, sign clamp and folded time constants), and the
+step is the one `step.control_step` defines, executed here batch-major: the products
 `(B, n_l, n_{l-1}) @ (B, n_{l-1}, 1)`, the bias added after, activations in place, v' = drive + update v, in the
-module's dtype and batch-major throughout.
+module's dtype. The input layer is the module's own encoding (`encoding.InputLayout`), in numpy.
 
 The inputs are the module's bit for bit. The outputs equal the module's to rounding, not always bit for bit:
 numpy's products go through BLAS, which sums in another order than torch's `bmm`, and torch fuses the leaky
@@ -23,6 +23,7 @@ import numpy as np
 import torch
 
 from .module import CircuitModule
+from .step import Rows, Segments, as_slice, control_step
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -46,7 +47,7 @@ _ACTIVATE: dict[str, Callable[[np.ndarray], object]] = {  # in place; identity: 
 }
 
 
-def _activate(segments: tuple[tuple[int, int, str], ...], x: np.ndarray) -> np.ndarray:
+def _activate(segments: Segments, x: np.ndarray) -> np.ndarray:
     """Each row range's activation in place on units along axis 1."""
     for start, end, activation in segments:
         if activation != "identity":
@@ -63,9 +64,10 @@ def _array(t: torch.Tensor | None) -> np.ndarray | None:
     return None if t is None else t.detach().cpu().numpy()
 
 
-def _rows(index: slice | None, rows: torch.Tensor) -> slice | np.ndarray:
-    """The module's cut of the last layer as a numpy index: its slice where the rows are one run."""
-    return index if index is not None else rows.cpu().numpy()
+def _index(rows: tuple[int, ...]) -> slice | np.ndarray:
+    """Rows of the last layer as a numpy index: a slice where they are one run."""
+    cut = as_slice(rows)
+    return cut if cut is not None else np.asarray(rows, dtype=np.int64)
 
 
 class NumpyPopulation:
@@ -77,27 +79,25 @@ class NumpyPopulation:
         self.module, self.batch = module, len(theta)
         self.dtype = _array(module.theta).dtype  # float32, or float64 for a module made `.double()`
         with torch.no_grad():
-            built = module._population_weights(theta.to(module.theta))
-        self._segments = [layer.segments for layer in module._layers]
+            built = module.population_weights(theta.to(module.theta))
+        self._segments = module.feed_layout.layer_segments
         self.state: np.ndarray | None = None  # a stateful circuit's (B, state_size): v, then the delayed values' history
-        layout = self._layout = module._state_layout
+        layout = self._layout = module.step_layout
         if layout is None:
-            self._weights = [_array(w) for w in built]
-            self._biases = [None if b is None else _array(b).T for b in module._biases()]
-            self._outputs = None if module._output_identity else module.output_rows.cpu().numpy()
+            self._weights = [_array(w) for w in built.layers]
+            self._biases = [None if b is None else _array(b).T for b in module.layer_biases()]
+            feed = module.feed_layout
+            self._rows = {"output_rows": None if feed.outputs_are_last_layer else np.asarray(feed.output_rows)}
             return
-        leak = built[-1]
+        leak = built.leak
         self._weights = [_array(w) for w in leak.weights]
         # (n_l, 1) shared, or (n_l, B) where the time constants scale a sample's drive rows: batch-major, (1 or B, n_l)
         self._biases = [None if b is None else _array(b).T for b in leak.biases]
         update = leak.update  # (n, B) decay without gap junctions, else (B, n, n)
         self._update = _array(update).T if update.dim() == 2 else _array(update)
-        self._initial = _array(module.initial)[:, 0]
-        cuts = module._cuts
-        self._drive = _rows(cuts["drive_rows"], module.drive_rows)
-        self._outputs = _rows(cuts["output_rows"], module.output_rows)
-        self._taps = _rows(cuts["tap_rows"], module.tap_rows)
-        self._delay_sources = module.delay_sources.cpu().numpy()
+        self._initial = _array(module.initial)[:, 0]  # the state at rest
+        self._rows = {rows: _index(getattr(layout, rows)) for rows in ("drive_rows", "output_rows", "tap_rows")}
+        self._delay_sources = np.asarray(layout.delay_sources, dtype=np.int64)
 
     def reset(self) -> None:
         """Every sample back at rest on the next step."""
@@ -106,17 +106,7 @@ class NumpyPopulation:
     def encode(self, joint_pos: np.ndarray, timesteps: np.ndarray, controls: Mapping[str, np.ndarray]) -> np.ndarray:
         """`CircuitModule.encode` in numpy: (B, n_inputs) from joint angles (B, n_joints) in [-1, 1], step indices
         (B, 1) and each control signal the circuit reads (B, 1), all of the module's dtype."""
-        module = self.module
-        pieces = [joint_pos] * module._joint_classes
-        if module._oscillators:
-            t = np.round(timesteps)
-            first_half: dict[float, np.ndarray] = {}
-            for period, half, dorsal in module._oscillators:
-                if period not in first_half:
-                    first_half[period] = (np.remainder(t, self.dtype.type(period)) < half).astype(self.dtype)
-                pieces.append(first_half[period] if dorsal else 1.0 - first_half[period])
-        pieces += [np.asarray(controls[signal], dtype=self.dtype).reshape(-1, 1) for signal in module.signals]
-        return np.concatenate(pieces, axis=1, dtype=self.dtype)
+        return self.module.inputs.encode_numpy(joint_pos, timesteps, controls, self.dtype)
 
     def _feed(self, x: np.ndarray) -> np.ndarray:
         """The layers on layer 0 (B, n_0): the last layer (B, n_L)."""
@@ -132,8 +122,8 @@ class NumpyPopulation:
         control step on, from rest for the rows where `starting` (B,) is true (and for every row at first)."""
         layout = self._layout
         if layout is None:
-            y = self._feed(x0)
-            return y if self._outputs is None else y[:, self._outputs]
+            y, outputs = self._feed(x0), self._rows["output_rows"]
+            return y if outputs is None else y[:, outputs]
         if self.state is None:
             self.state = np.tile(self._initial, (self.batch, 1))
         elif starting is not None and starting.any():
@@ -141,13 +131,32 @@ class NumpyPopulation:
         n = layout.units
         v, history = self.state[:, :n], self.state[:, n:]
         delayed = [history[:, self._delay_sources]] if len(self._delay_sources) else []
-        gaps = self._update.ndim == 3  # gap junctions: one update matrix per sample
-        for substep in range(layout.substeps):  # held drives: the layers on the first and last substep (as the module)
-            if not layout.held_drive or substep in (0, layout.substeps - 1):
-                y = self._feed(np.concatenate([x0, _activate(layout.segments, v.copy()), *delayed], axis=1))
-                drive = y[:, self._drive]
-            v = drive + (_product(self._update, v) if gaps else self._update * v)
+        y, v = control_step(layout, _NumpyStep(self, x0, delayed), v)
         if layout.taps:
-            history = np.concatenate([y[:, self._taps], history[:, : (layout.depth - 1) * layout.taps]], axis=1)
+            history = np.concatenate([y[:, self._rows["tap_rows"]], history[:, : (layout.depth - 1) * layout.taps]], axis=1)
         self.state = np.concatenate([v, history], axis=1)
-        return y[:, self._outputs]
+        return y[:, self._rows["output_rows"]]
+
+
+class _NumpyStep:
+    """`control_step`'s executor in numpy, for one call: batch-major arrays (batch x units), nothing in place."""
+
+    __slots__ = ("delayed", "population", "x0")
+
+    def __init__(self, population: NumpyPopulation, x0: np.ndarray, delayed: list[np.ndarray]):
+        self.population, self.x0, self.delayed = population, x0, delayed
+
+    def layers(self, v: np.ndarray, substep: int, last: bool) -> np.ndarray:  # noqa: ARG002 - no kept buffers here
+        population = self.population
+        return population._feed(np.concatenate([self.x0, _activate(population._layout.segments, v.copy()), *self.delayed],
+                                               axis=1))
+
+    def take(self, y: np.ndarray, rows: Rows) -> np.ndarray:
+        return y[:, self.population._rows[rows]]
+
+    def hold(self, drive: np.ndarray) -> np.ndarray:
+        return drive  # `advance` makes a new array
+
+    def advance(self, drive: np.ndarray, v: np.ndarray, reuse: bool) -> np.ndarray:  # noqa: ARG002
+        update = self.population._update
+        return drive + (_product(update, v) if update.ndim == 3 else update * v)

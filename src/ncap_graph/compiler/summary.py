@@ -18,10 +18,17 @@ def format_table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> st
 
 
 def summary(compiled: Compiled) -> str:
-    circuit, options, graph, plan, module = compiled.circuit, compiled.options, compiled.graph, compiled.plan, compiled.module
+    """What `ncap-compile` prints: the options, the neuron classes, synapses, state, parameters, layers and the MLP."""
+    parts = [*_header(compiled), *_neurons(compiled), *_synapses(compiled), *_parameters(compiled), *_layers(compiled)]
+    parts += [f"warning: {w}" for w in compiled.warnings]
+    return "\n".join(parts) + "\n"
+
+
+def _header(compiled: Compiled) -> list[str]:
+    circuit, options = compiled.circuit, compiled.options
     on_off = {True: "on", False: "off"}
     constants = " · ".join(f"{k} {v}" for k, v in options.constants)
-    parts = [
+    return [
         f"circuit  {circuit.name}" + (f"  ({circuit.file})" if circuit.file else ""),
         f"options  joints {options.joints}"
         + (f" · {constants}" if constants else "")
@@ -29,58 +36,61 @@ def summary(compiled: Compiled) -> str:
         + f" · sign constraints {on_off[options.sign_constraints]} · init {options.init} · seed {options.seed}",
         "",
     ]
-    counts = Counter(d["cls"] for _, d in graph.nodes(data=True))
-    stateful = plan.dynamics is not None
-    neuron_rows = [
+
+
+def _neurons(compiled: Compiled) -> list[str]:
+    instance, stateful = compiled.instance, compiled.plan.dynamics is not None
+    counts = Counter(n.cls for n in instance.neurons)
+    rows = [
         (n.name, n.role, "joint" if n.per_joint else "single", n.activation, f"{n.bias:g}" if n.bias else "",
          *([_tau(n.tau), f"{n.rest:g}" if n.stateful else ""] if stateful else []), counts[n.name])
-        for n in circuit.neurons
+        for n in compiled.circuit.neurons
         if counts[n.name]
     ]
     timed = ("tau", "rest") if stateful else ()
-    neuron_rows.append(("total", "", "", "", "", *("" for _ in timed), graph.number_of_nodes()))
-    parts += [format_table(("neuron class", "role", "per", "activation", "bias", *timed, "instances"), neuron_rows), ""]
-    fixed = sum(1 for *_, d in graph.edges(data=True) if d["group"] is None)
-    delayed = sum(1 for *_, d in graph.edges(data=True) if d["delay"])
-    gaps = len(graph.graph.get("gap_junctions", []))
-    parts += [f"synapses  {graph.number_of_edges()}  ({fixed} fixed, {graph.number_of_edges() - fixed} learnable"
-              + (f"; {delayed} delayed" if delayed else "") + ")"
-              + (f"  ·  gap junctions  {gaps}" if gaps else ""), ""]
-    if stateful:
-        dyn, integration = plan.dynamics, plan.dynamics.integration
+    rows.append(("total", "", "", "", "", *("" for _ in timed), len(instance.neurons)))
+    return [format_table(("neuron class", "role", "per", "activation", "bias", *timed, "instances"), rows), ""]
+
+
+def _synapses(compiled: Compiled) -> list[str]:
+    """The synapse counts and, for a stateful circuit, its state and integration."""
+    instance, dyn = compiled.instance, compiled.plan.dynamics
+    total = len(instance.synapses)
+    fixed = sum(s.group is None for s in instance.synapses)
+    delayed = sum(bool(s.delay) for s in instance.synapses)
+    gaps = len(instance.gap_junctions)
+    parts = [f"synapses  {total}  ({fixed} fixed, {total - fixed} learnable" + (f"; {delayed} delayed" if delayed else "")
+             + ")" + (f"  ·  gap junctions  {gaps}" if gaps else ""), ""]
+    if dyn is not None:
+        integration = dyn.integration
         parts += [f"state  {len(dyn.units)} leaky neurons + {dyn.depth} x {len(dyn.taps)} delayed values = "
-                  f"{module.state_size} per sample  ·  integration {integration.method} Euler, {integration.substeps} "
-                  f"substep{'s' if integration.substeps > 1 else ''} of {integration.timestep / integration.substeps:g} s "
-                  f"per {integration.timestep:g} s control step", ""]
-    weights = module.named_weights()
-    param_rows = [(p.name, p.group, p.sign, f"{weights[p.name]:+.4g}", p.readers) for p in plan.parameters]
+                  f"{compiled.module.state_size} per sample  ·  integration {integration.method} Euler, "
+                  f"{integration.substeps} substep{'s' if integration.substeps > 1 else ''} of "
+                  f"{integration.timestep / integration.substeps:g} s per {integration.timestep:g} s control step", ""]
+    return parts
+
+
+def _parameters(compiled: Compiled) -> list[str]:
+    plan, weights = compiled.plan, compiled.module.named_weights()
+    rows = [(p.name, p.group, p.sign, f"{weights[p.name]:+.4g}", p.readers) for p in plan.parameters]
     # a time constant is used by neurons and a conductance by gap junctions: 'uses' counts them all
-    parts += [format_table(("parameter", "group", "sign", "value", "uses" if stateful else "synapses"), param_rows)]
-    parts += [f"learnable parameters  {len(plan.parameters)}", ""]
-    layer_rows = [
-        (
-            k + 1,
-            layer.shape[0],
-            layer.relays,
-            layer.shape[1],
-            len(layer.slots),
-            f"{100 * layer.density:.1f}%",
-            {"sparse": "sparse (CSR)", "dense": "dense (masked)"}[module.execution[k]],
-        )
-        for k, layer in enumerate(plan.layers)
-    ]
-    parts += [format_table(("layer", "units", "relays", "fan-in", "synapses", "density", "execution"), layer_rows), ""]
-    if stateful:
-        parts.append("MLP embedding  none: an MLP holds no state (the layers above are one substep's)")
-    else:
-        sizes = [len(plan.inputs)] + [layer.shape[0] for layer in plan.layers[:-1]] + [len(plan.outputs)]
-        dense = sum(a * b + b for a, b in pairwise(sizes))
-        parts.append(
-            f"MLP embedding  {' -> '.join(map(str, sizes))}  ({len(sizes) - 2} hidden layers; "
-            f"{dense} dense weights and biases hold the circuit's {sum(len(layer.slots) for layer in plan.layers)} synapses)"
-        )
-    parts += [f"warning: {w}" for w in compiled.warnings]
-    return "\n".join(parts) + "\n"
+    header = ("parameter", "group", "sign", "value", "uses" if plan.dynamics is not None else "synapses")
+    return [format_table(header, rows), f"learnable parameters  {len(plan.parameters)}", ""]
+
+
+def _layers(compiled: Compiled) -> list[str]:
+    """The layer table, then the MLP embedding's sizes."""
+    plan, module = compiled.plan, compiled.module
+    execution = {"sparse": "sparse (CSR)", "dense": "dense (masked)"}
+    rows = [(k + 1, layer.shape[0], layer.relays, layer.shape[1], len(layer.slots), f"{100 * layer.density:.1f}%",
+             execution[module.execution[k]]) for k, layer in enumerate(plan.layers)]
+    parts = [format_table(("layer", "units", "relays", "fan-in", "synapses", "density", "execution"), rows), ""]
+    if plan.dynamics is not None:
+        return [*parts, "MLP embedding  none: an MLP holds no state (the layers above are one substep's)"]
+    sizes = [len(plan.inputs)] + [layer.shape[0] for layer in plan.layers[:-1]] + [len(plan.outputs)]
+    dense = sum(a * b + b for a, b in pairwise(sizes))
+    return [*parts, f"MLP embedding  {' -> '.join(map(str, sizes))}  ({len(sizes) - 2} hidden layers; "
+            f"{dense} dense weights and biases hold the circuit's {sum(len(layer.slots) for layer in plan.layers)} synapses)"]
 
 
 def _tau(tau: float | str | None) -> str:

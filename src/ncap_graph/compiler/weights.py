@@ -1,0 +1,315 @@
+"""Building a compiled circuit's weights: one gather of every layer's index map from the parameter vector.
+
+Every layer's matrix is `values[index_map]` with `values = [0, w, fixed, scaled]`, where `w` is the learnable
+vector `theta` after the sign clamp and `scaled` the parameters that a fixed factor multiplies (a synapse count
+from data). Index 0 (a constant zero) is the mask: entries with no synapse point at it, so sign constraints,
+weight sharing and sparsity are all one gather (of all layers' index maps at once). A stateful circuit's time
+constants and gap conductances are read through the same gather and folded into the step's tensors (`Leak`).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import warnings
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from typing import Literal, NamedTuple
+
+import torch
+from torch import Tensor, nn
+
+from .plan import Plan
+from .step import StepLayout, segments
+
+Execution = Literal["auto", "dense", "sparse"]
+SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf),
+               "positive": (0.0, math.inf)}
+TAU_FLOOR = 1e-6  # seconds: a learnable tau clamped at 0 still gives a finite dt / tau
+# Above this many matrix entries and below this density a layer runs as CSR (see bench/scale.py).
+SPARSE_MIN_ENTRIES = 65_536
+SPARSE_MAX_DENSITY = 0.05
+
+
+@dataclass(frozen=True)
+class Layer:
+    index: int
+    shape: tuple[int, int]
+    sparse: bool
+    segments: tuple[tuple[int, int, str], ...]  # (start row, end row, activation)
+    has_bias: bool
+    entries: int  # its share of `CircuitModule.slots`: n_l * n_{l-1} (dense) or its synapses (CSR)
+
+
+class Leak(NamedTuple):
+    """A stateful circuit's substep tensors. With beta folded into the last layer's drive rows (weight and bias),
+    v' = drive + (1 - alpha) v + beta G v is one pass: drive + update * v without gap junctions (update = 1 - alpha,
+    per neuron), drive + update @ v with them (update = beta G - ... + diag(1 - alpha); CSR: G's entries and the
+    diagonal). See `step` for the equations."""
+
+    weights: list[Tensor]  # every layer's, as `_feed` takes them (the last one scaled)
+    biases: list[Tensor | None]
+    update: Tensor
+    blocks: tuple[tuple[int, int, Tensor | None], ...]  # a dense first layer's block per layer-0 piece (see `_first_blocks`)
+
+
+class Weights(NamedTuple):
+    """Every layer's weights as built from `theta` (dense, or CSR), and a stateful circuit's `Leak`."""
+
+    layers: list[Tensor]
+    leak: Leak | None
+
+
+def step_fraction(rate: Tensor, euler: bool) -> Tensor:
+    """alpha, the share of the way to its input a leaky neuron moves in one substep, for dt / tau = `rate`:
+    dt / tau (explicit Euler) or 1 - exp(-dt / tau) (exponential Euler)."""
+    return rate if euler else -torch.expm1(-rate)
+
+
+def use_sparse(execution: str, n: int, m: int, density: float) -> bool:
+    return execution == "sparse" or (execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and density <= SPARSE_MAX_DENSITY)
+
+
+def _row_range(rows: tuple[int, ...], cols: tuple[int, ...], start: int, end: int) -> tuple[int, int]:
+    """The rows with an entry in columns start..end-1, as one range ((0, 0) if none)."""
+    inside = [r for r, c in zip(rows, cols, strict=True) if start <= c < end]
+    return (min(inside), max(inside) + 1) if inside else (0, 0)
+
+
+def _csr_layout(rows: Tensor, cols: Tensor, n: int, m: int) -> tuple[Tensor, Tensor, Tensor]:
+    """CSR row pointers, columns in row order, and the order that sorts entries so."""
+    order = torch.argsort(rows * m + cols)
+    crow = torch.zeros(n + 1, dtype=torch.long)
+    crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
+    return crow, cols[order].contiguous(), order
+
+
+class CircuitWeights(nn.Module):
+    """The weights part of `CircuitModule`: parameters, index maps and their buffers, and the builds (one weight set,
+    a population's, with caches for rollouts). `step_layout` is None for a memoryless circuit."""
+
+    def _register_weights(self, plan: Plan, execution: Execution) -> None:
+        self.theta = nn.Parameter(torch.tensor([p.init for p in plan.parameters], dtype=torch.float32))
+        bounds = torch.tensor([SIGN_BOUNDS[p.sign] for p in plan.parameters], dtype=torch.float32).reshape(-1, 2)
+        self.register_buffer("lower", bounds[:, 0].contiguous())
+        self.register_buffer("upper", bounds[:, 1].contiguous())
+        self._constrained = any(p.sign != "unsigned" for p in plan.parameters)
+        self.register_buffer("zero", torch.zeros(1))
+        self.register_buffer("fixed", torch.tensor(plan.fixed, dtype=torch.float32))
+        # Scaled parameters (a weight from data: synapse count x a learnable strength) come after the fixed values.
+        self._scaled = bool(plan.scaled)
+        self.register_buffer("scaled_index", torch.tensor([k for k, _ in plan.scaled], dtype=torch.long), persistent=False)
+        self.register_buffer("scaled_factor", torch.tensor([f for _, f in plan.scaled], dtype=torch.float32), persistent=False)
+        self._weights_cache: tuple[Tensor, Weights] | None = None
+        self._shared_weights: Weights | None = None  # inside `shared_weights()`
+        self._population_cache: tuple[Tensor, int, Weights] | None = None
+        self._layers: list[Layer] = []
+        slot_maps: list[Tensor] = []  # every layer's entries, flat, gathered from `values` in one go
+        for k, lp in enumerate(plan.layers):
+            n, m = lp.shape
+            rows, cols, slots = (torch.tensor(x, dtype=torch.long) for x in (lp.rows, lp.cols, lp.slots))
+            sparse = use_sparse(execution, n, m, lp.density)
+            slot_maps.append(self._index_map(f"{k}", rows, cols, slots, n, m, sparse))
+            self.register_buffer(f"bias{k}", torch.tensor(lp.bias).reshape(n, 1), persistent=False)
+            self._layers.append(Layer(k, (n, m), sparse, segments(lp.activation), any(lp.bias), len(slot_maps[-1])))
+        self.step_layout: StepLayout | None = None
+        if plan.dynamics is not None:
+            slot_maps += self._register_dynamics(plan, execution)
+        self.register_buffer("slots", torch.cat(slot_maps), persistent=False)
+
+    def _index_map(self, name: str, rows: Tensor, cols: Tensor, slots: Tensor, n: int, m: int, sparse: bool) -> Tensor:
+        """A matrix's slots: flat n x m (dense, 0 = no entry) or in CSR order with its `crow{name}`, `col{name}`."""
+        if sparse:
+            crow, col, order = _csr_layout(rows, cols, n, m)
+            self.register_buffer(f"crow{name}", crow, persistent=False)
+            self.register_buffer(f"col{name}", col, persistent=False)
+            return slots[order]
+        index = torch.zeros(n, m, dtype=torch.long)
+        index[rows, cols] = slots
+        return index.flatten()
+
+    def _register_dynamics(self, plan: Plan, execution: Execution) -> list[Tensor]:
+        """Buffers of the stateful part; returns its slot maps (time constants, then gap junctions)."""
+        dyn = plan.dynamics
+        n, long = len(dyn.units), torch.long
+        # a dense first layer multiplies layer 0's pieces (inputs, f(v), delayed values) by their blocks of columns,
+        # each only over the rows where its block has entries (f(v) feeds only the neurons that the leaky ones drive)
+        n_inputs = sum(i.kind not in ("state", "delay") for i in plan.inputs)
+        sizes = [n_inputs, n] + ([len(dyn.delay_sources)] if dyn.delay_sources else [])
+        bounds = list(itertools.accumulate([0, *sizes]))
+        first = plan.layers[0]
+        self._pieces = tuple((*_row_range(first.rows, first.cols, a, b), a, b) for a, b in itertools.pairwise(bounds))
+        maps = [torch.tensor(dyn.tau_slots, dtype=long)]
+        gap = "none"
+        if dyn.gap_slots:
+            rows, cols = torch.tensor(dyn.gap_rows, dtype=long), torch.tensor(dyn.gap_cols, dtype=long)
+            gap = "sparse" if use_sparse(execution, n, n, len(dyn.gap_slots) / (n * n)) else "dense"
+            if gap == "sparse":  # G's entries and then its diagonal, in the order of their CSR layout
+                self.register_buffer("gap_rows", rows, persistent=False)
+                diagonal = torch.arange(n)
+                crow, col, order = _csr_layout(torch.cat([rows, diagonal]), torch.cat([cols, diagonal]), n, n)
+                for name, buffer in (("crow_gap", crow), ("col_gap", col), ("order_gap", order)):
+                    self.register_buffer(name, buffer, persistent=False)
+                maps.append(torch.tensor(dyn.gap_slots, dtype=long))
+            else:
+                maps.append(self._index_map("_gap", rows, cols, torch.tensor(dyn.gap_slots, dtype=long), n, n, False))
+        last = self._layers[-1]
+        if last.sparse:  # each CSR entry's row, to scale the drive rows by alpha
+            entry_rows = torch.repeat_interleave(torch.arange(last.shape[0]), torch.diff(getattr(self, f"crow{last.index}")))
+            self.register_buffer("last_entry_rows", entry_rows, persistent=False)
+        self.register_buffer("drive_rows", torch.tensor(dyn.drive_rows, dtype=long), persistent=False)
+        self.step_layout = StepLayout.from_plan(plan, gap, len(maps[1]) if len(maps) > 1 else 0)
+        return maps
+
+    def weights(self) -> Tensor:
+        """The learnable weights as the circuit uses them (sign constraints applied)."""
+        if not self._constrained:
+            return self.theta
+        return torch.clamp(self.theta, self.lower, self.upper)
+
+    def values(self, w: Tensor) -> Tensor:
+        """What the slots index: [0, w, fixed values, scaled parameters], along the last axis of `w`
+        (the constrained weights, or a population of them)."""
+        lead = w.shape[:-1]
+        pieces = [self.zero.expand(*lead, 1), w, self.fixed.expand(*lead, -1)]
+        if self._scaled:
+            pieces.append(w.index_select(-1, self.scaled_index) * self.scaled_factor)
+        return torch.cat(pieces, dim=-1)
+
+    def layer_biases(self) -> list[Tensor | None]:
+        """Each layer's bias (n_l, 1), None where it has none."""
+        return [getattr(self, f"bias{layer.index}") if layer.has_bias else None for layer in self._layers]
+
+    def layer_weights(self) -> list[Tensor]:
+        """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it."""
+        return [w.to_dense() if layer.sparse else w for layer, w in zip(self._layers, self._build_weights().layers, strict=True)]
+
+    def layer_mask(self, k: int) -> Tensor:
+        """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
+        layer, slots = self._layers[k], self._per_layer(self.slots)[k]
+        if not layer.sparse:
+            return (slots != 0).to(self.theta.dtype)
+        mask = torch.zeros(layer.shape, dtype=self.theta.dtype, device=slots.device)
+        rows = torch.repeat_interleave(torch.arange(layer.shape[0], device=slots.device), torch.diff(getattr(self, f"crow{k}")))
+        mask[rows, getattr(self, f"col{k}")] = 1.0
+        return mask
+
+    def _per_layer(self, entries: Tensor) -> list[Tensor]:
+        """Split (..., total entries), laid out as `slots`, into each layer's: (..., n_l, n_{l-1}) if dense, flat if CSR;
+        a stateful circuit's time constants and gap conductances follow, flat."""
+        sizes = [layer.entries for layer in self._layers]
+        layout = self.step_layout
+        if layout is not None:
+            sizes += [layout.units, layout.gap_entries]
+        chunks = entries.split(sizes, dim=-1)
+        layers = [c if layer.sparse else c.unflatten(-1, layer.shape) for layer, c in zip(self._layers, chunks, strict=False)]
+        return layers + list(chunks[len(layers):])
+
+    def _weights_for_run(self) -> Weights:
+        """The weights; without autograd on the CPU they are reused while `theta` is unchanged.
+
+        A rollout calls forward once per environment step with the same weights; comparing `theta`
+        to a snapshot costs one small op, rebuilding costs a clamp, a concat and a gather.
+        """
+        if self._shared_weights is not None:
+            return self._shared_weights
+        theta = self.theta
+        if torch.is_grad_enabled() or theta.device.type != "cpu":
+            return self._build_weights()
+        cache = self._weights_cache
+        if cache is not None and cache[0].dtype == theta.dtype and torch.equal(cache[0], theta):
+            return cache[1]
+        built = self._build_weights()
+        self._weights_cache = (theta.detach().clone(), built)
+        return built
+
+    @contextmanager
+    def shared_weights(self) -> Iterator[None]:
+        """Build the weights once for every call inside: an unrolled sequence under autograd builds them once, not
+        per step, and its gradient still reaches `theta` through each use. `theta` must not change inside."""
+        self._shared_weights = self._build_weights()
+        try:
+            yield
+        finally:
+            self._shared_weights = None
+
+    def _build_weights(self) -> Weights:
+        values = self.values(self.weights())
+        parts = self._per_layer(values.index_select(0, self.slots))
+        out = [self._csr(layer, part) if layer.sparse else part for layer, part in zip(self._layers, parts, strict=False)]
+        leak = None if self.step_layout is None else self._leak(out, parts[len(out) - 1], parts[len(out):])
+        return Weights(out, leak)
+
+    def population_weights(self, theta: Tensor) -> Weights:
+        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (and a stateful circuit's `Leak`).
+
+        Without autograd they are reused while the same, unmodified `theta` tensor comes back: an
+        evolution-strategies rollout passes one population's weights for a whole episode.
+        """
+        if any(layer.sparse for layer in self._layers) or (self.step_layout and self.step_layout.gap == "sparse"):
+            raise ValueError("per-sample weights need dense layers: compile with execution='dense'")
+        cache = self._population_cache
+        if not torch.is_grad_enabled() and cache is not None and cache[0] is theta and cache[1] == theta._version:
+            return cache[2]
+        w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
+        parts = self._per_layer(self.values(w)[:, self.slots])
+        layers = parts[: len(self._layers)]
+        built = Weights(layers, None if self.step_layout is None else self._leak(layers, layers[-1], parts[len(layers):]))
+        self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
+        return built
+
+    def _csr(self, layer: Layer, entries: Tensor) -> Tensor:
+        """A CSR layer's matrix from its entries in CSR order."""
+        with warnings.catch_warnings():  # "sparse CSR support is in beta"
+            warnings.simplefilter("ignore", UserWarning)
+            crow, col = getattr(self, f"crow{layer.index}"), getattr(self, f"col{layer.index}")
+            return torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
+
+    def _leak(self, layers: list[Tensor], last: Tensor, entries: list[Tensor]) -> Leak:
+        """The substep's tensors from the layers' weights, the last layer's entries and the time constants' and
+        conductances' (per sample for a population, whose last layer is dense).
+
+        With gap junctions of total conductance s into a neuron, tau dv/dt = drive + G v - (1 + s) v: a leak of rate
+        (1 + s) / tau towards (drive + G v) / (1 + s). With alpha the step fraction of dt (1 + s) / tau,
+        v' = (1 - alpha) v + beta (drive + G v), beta = alpha / (1 + s): explicit Euler exactly, and for exponential
+        Euler exact in the neuron's own leak and conductance with its inputs and neighbours held, which keeps it
+        stable for any conductance. beta is folded into the drive rows."""
+        layout, layer = self.step_layout, self._layers[-1]
+        n = layout.units
+        rate = layout.dt / entries[0].clamp_min(TAU_FLOOR)  # (n,) or (B, n)
+        g = entries[1] if layout.gap != "none" else None
+        if g is None:
+            row_sum = None
+        elif layout.gap == "sparse":
+            row_sum = torch.zeros(n, dtype=g.dtype, device=g.device).index_add(0, self.gap_rows, g)
+        else:
+            g = g.unflatten(-1, (n, n))
+            row_sum = g.sum(-1)
+        alpha = step_fraction(rate if row_sum is None else rate * (1 + row_sum), layout.euler)
+        beta = alpha if row_sum is None else alpha / (1 + row_sum)
+        scale = beta.new_ones(*beta.shape[:-1], layer.shape[0]).index_copy(-1, self.drive_rows, beta)
+        weight = self._csr(layer, last * scale[self.last_entry_rows]) if layer.sparse else last * scale.unsqueeze(-1)
+        rows_first = scale.T if scale.dim() == 2 else scale.unsqueeze(-1)  # (n_L, B) or (n_L, 1)
+        bias = getattr(self, f"bias{layer.index}") * rows_first if layer.has_bias else None
+        decay = 1 - alpha
+        if layout.gap == "none":
+            update = decay.T if decay.dim() == 2 else decay.unsqueeze(-1)
+        elif layout.gap == "sparse":
+            values = torch.cat([g * beta[self.gap_rows], decay])[self.order_gap]
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)
+                update = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, values, (n, n), check_invariants=False)
+        else:
+            update = beta.unsqueeze(-1) * g + torch.diag_embed(decay)
+        weights = [*layers[:-1], weight]
+        return Leak(weights, [*self.layer_biases()[:-1], bias], update, self._first_blocks(weights[0]))
+
+    def _first_blocks(self, weight: Tensor) -> tuple[tuple[int, int, Tensor | None], ...]:
+        """A dense first layer's column block per layer-0 piece, over the rows where it has entries (the first piece's
+        over every row); none for CSR or a population's (which concatenate the pieces)."""
+        if self._layers[0].sparse or weight.dim() != 2:
+            return ()
+        (_, _, start, end), *rest = self._pieces
+        return ((0, len(weight), weight[:, start:end]),
+                *((first, last, weight[first:last, a:b] if last > first else None) for first, last, a, b in rest))
