@@ -86,13 +86,18 @@ class CircuitActor(nn.Module):
 
     def encode(self, observations: Tensor) -> Tensor:
         """The circuit's input layer for a batch of observations (B, obs_size)."""
-        joint_pos = (observations[..., : self.action_size] / self.joint_limit).clamp_(-1.0, 1.0)
-        timesteps = (observations[..., -1:] + 1.0).mul_(self.max_steps / 2)  # step indices, to within rounding
-        controls = {}
-        if self.circuit.signals:
-            to_target = observations[..., self.to_target]
-            controls = {signal: TARGET_SIGNALS[signal](to_target) for signal in self.circuit.signals}
-        return self.circuit.encode(joint_pos, timesteps, controls)
+        return self.circuit.encode(*self.circuit_inputs(observations, lambda x: x.clamp_(-1.0, 1.0), self.joint_limit,
+                                                        self.max_steps / 2))
+
+    def circuit_inputs(self, observations, clip: Callable, joint_limit: float, half_episode: float) -> tuple:
+        """(joint angles in [-1, 1], step indices, control signals) from observations (B, obs_size), torch or numpy
+        (`clip` clamps to [-1, 1]): the time feature runs from -1 to 1 over an episode, so (f + 1) x half an
+        episode's steps is the step index, to within rounding."""
+        joint_pos = clip(observations[..., : self.action_size] / joint_limit)
+        timesteps = (observations[..., -1:] + 1.0) * half_episode
+        signals = self.circuit.signals
+        to_target = observations[..., self.to_target] if signals else None
+        return joint_pos, timesteps, {signal: TARGET_SIGNALS[signal](to_target) for signal in signals}
 
     def forward(self, observations: Tensor, theta: Tensor | None = None) -> Tensor:
         """Torques (B, action_size); `theta` (B, n_parameters) gives each row its own weights."""
@@ -159,11 +164,8 @@ class PopulationPolicy:
 
     def encode(self, observations: np.ndarray) -> np.ndarray:
         """`CircuitActor.encode` in numpy, bit for bit."""
-        actor = self.actor
-        joint_pos = clamp(observations[:, : actor.action_size] / self._joint_limit, -1.0, 1.0)
-        timesteps = (observations[:, -1:] + 1.0) * self._half_episode
-        controls = {signal: TARGET_SIGNALS[signal](observations[:, actor.to_target]) for signal in actor.circuit.signals}
-        return self.circuit.encode(joint_pos, timesteps, controls)
+        clip = lambda x: clamp(x, -1.0, 1.0)  # noqa: E731
+        return self.circuit.encode(*self.actor.circuit_inputs(observations, clip, self._joint_limit, self._half_episode))
 
     def __call__(self, observations: np.ndarray) -> np.ndarray:
         return self.circuit.step(self.encode(observations), observations[:, -1] <= self._episode_start)

@@ -308,20 +308,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                 bad = [k for k, v in metrics.items() if not k.startswith("train/") and not math.isfinite(v)]
                 if bad:
                     raise TrainingError(f"{', '.join(bad)} became NaN or infinite at step {algo.env_steps}")
-                tests = run_episodes(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)
-                scores = tests.scores
-                rows.append({
-                    "train/steps": algo.env_steps,
-                    "train/seconds": round(seconds, 3),
-                    "train/steps_per_second": round((algo.env_steps - before) / elapsed, 1),
-                    "test/episode_score/mean": float(scores.mean()),
-                    "test/episode_score/std": float(scores.std()),
-                    "test/episode_score/min": float(scores.min()),
-                    "test/episode_score/max": float(scores.max()),
-                    "test/episode_length/mean": config.env_spec.max_steps,
-                    **summarize(tests.metrics, "test"),
-                    **metrics,
-                })
+                rows.append(_epoch_row(algo, config, before, seconds, elapsed, metrics))
                 run.write_log(rows)
                 if board is not None:
                     for key, value in rows[-1].items():
@@ -330,7 +317,8 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                 checkpoint = {"algo": algo.state_dict(), "policy": policy.state_dict(), "log_rows": len(rows)}  # policy: to act
                 atomic_torch_save(checkpoint, run.checkpoint(algo.env_steps))
                 bar.update(algo.env_steps - before)
-                bar.set_postfix(score=f"{scores.mean():.0f}", steps_per_s=rows[-1]["train/steps_per_second"])
+                row = rows[-1]
+                bar.set_postfix(score=f"{row['test/episode_score/mean']:.0f}", steps_per_s=row["train/steps_per_second"])
         if isinstance(policy, CircuitActor):
             save_artifact(policy.compiled, run.path / "model.ncap")
         else:
@@ -338,6 +326,25 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     finally:
         algo.close()
     return run
+
+
+def _epoch_row(algo: Algorithm, config: RunConfig, before: int, seconds: float, elapsed: float,
+               metrics: dict[str, float]) -> dict[str, Any]:
+    """An epoch's log row: its steps and time, the test episodes' scores, then the algorithm's metrics."""
+    tests = run_episodes(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)
+    scores = tests.scores
+    return {
+        "train/steps": algo.env_steps,
+        "train/seconds": round(seconds, 3),
+        "train/steps_per_second": round((algo.env_steps - before) / elapsed, 1),
+        "test/episode_score/mean": float(scores.mean()),
+        "test/episode_score/std": float(scores.std()),
+        "test/episode_score/min": float(scores.min()),
+        "test/episode_score/max": float(scores.max()),
+        "test/episode_length/mean": config.env_spec.max_steps,
+        **summarize(tests.metrics, "test"),
+        **metrics,
+    }
 
 
 def _set_aside(damaged: list[ConfigError], step: int) -> None:

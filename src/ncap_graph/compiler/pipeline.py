@@ -124,7 +124,7 @@ def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
 def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: CircuitModule) -> None:
     """Warn, per neuron class, where an explicit Euler substep may diverge at the initial values. With gap junctions
     of total conductance g into a neuron, the step is stable if dt / tau (1 + 2 g) < 2 (Gershgorin's bound); the
-    exponential step is stable for any dt / tau and g (see `CircuitModule._dynamics_tensors`)."""
+    exponential step is stable for any dt / tau and g (see `compiler.step`)."""
     dyn = plan.dynamics
     integration = dyn.integration
     if integration.method != "euler":
