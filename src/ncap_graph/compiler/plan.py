@@ -45,6 +45,7 @@ class InputSpec:
 @dataclass(frozen=True)
 class LayerPlan:
     units: tuple[str, ...]  # node ids, or relay ids 'node@depth'
+    carries: tuple[str, ...]  # the node whose value each unit holds: itself, or the node a relay carries
     activation: tuple[str, ...]
     bias: tuple[float, ...]
     rows: tuple[int, ...]  # one entry per nonzero weight
@@ -183,6 +184,7 @@ def _layer(graph: nx.DiGraph, units: list[str], relayed: list[str], depth: dict[
         slots.append(relay_slot)
     return LayerPlan(
         units=(*units, *(f"{node}@{d}" for node in relayed)),
+        carries=(*units, *relayed),
         activation=(*(graph.nodes[u]["activation"] for u in units), *("identity" for _ in relayed)),
         bias=(*(float(graph.nodes[u]["bias"]) for u in units), *(0.0 for _ in relayed)),
         rows=tuple(rows), cols=tuple(cols), slots=tuple(slots), relays=len(relayed), fan_in=len(previous),

@@ -36,7 +36,7 @@ def mlp_diagram(compiled: Compiled) -> Diagram:
         ("mlp", f"weight ({len(edges)} in all)"),
         ("note", f"sizes, inputs and outputs: {_name(compiled)}'s MLP embedding"),
     ]
-    nodes = _units(compiled.graph, mlp, hidden_labels=False)
+    nodes = _units(compiled, mlp, hidden_labels=False)
     return Diagram(f"{_name(compiled)}-mlp", nodes, edges, legend, title, curved=False, font_size=_FONT_SIZE)
 
 
@@ -45,13 +45,13 @@ def embedded_diagram(compiled: Compiled) -> Diagram:
     mlp = embed_mlp(compiled)
     sizes = _sizes(mlp)
     masks = [mask.tolist() for mask in _masks(mlp)]
-    columns = _columns(mlp)
+    columns, carried = _columns(mlp), _carried(compiled)
     background: list[DiagramEdge] = []
     circuit: list[DiagramEdge] = []
     for k, i, j in _all_weights(sizes):
         u, v = unit_id(k, i), unit_id(k + 1, j)
         if masks[k][j][i]:
-            circuit.append(_circuit_weight(compiled.graph, columns[k][i], columns[k + 1][j], u, v))
+            circuit.append(_circuit_weight(compiled.graph, carried[columns[k][i]], carried[columns[k + 1][j]], u, v))
         else:
             background.append(DiagramEdge(u, v, None, width=0.5, faint=True))
     total = len(circuit) + len(background)
@@ -62,41 +62,41 @@ def embedded_diagram(compiled: Compiled) -> Diagram:
         ("mlp", "MLP weight outside the circuit (masked to 0)"),
         ("note", "units: the neuron instance each carries"),
     ]
-    nodes = _units(compiled.graph, mlp, hidden_labels=True)
+    nodes = _units(compiled, mlp, hidden_labels=True)
     return Diagram(f"{_name(compiled)}-embedded", nodes, background + circuit, legend, title, curved=False, font_size=_FONT_SIZE)
 
 
-def _circuit_weight(graph: nx.DiGraph, pre: str, post: str, u: str, v: str) -> DiagramEdge:
-    """A masked-in weight: the graph's synapse between the instances the two units carry, or a relay."""
-    pre_node, post_node = _carried(pre), _carried(post)
+def _circuit_weight(graph: nx.DiGraph, pre_node: str, post_node: str, u: str, v: str) -> DiagramEdge:
+    """A masked-in weight: the graph's synapse between the instances two units carry, or a relay (the same one)."""
     if pre_node == post_node:
         return DiagramEdge(u, v, "excitatory", dashed=True)
     data = graph.edges[pre_node, post_node]
     return DiagramEdge(u, v, data["sign"], dashed=data["group"] is None)
 
 
-def _units(graph: nx.DiGraph, mlp: EmbeddedMLP, hidden_labels: bool) -> list[DiagramNode]:
+def _units(compiled: Compiled, mlp: EmbeddedMLP, hidden_labels: bool) -> list[DiagramNode]:
     """One column per layer, centred on y = 0; hidden units labelled by what they carry if asked."""
-    columns = _columns(mlp)
+    columns, carried = _columns(mlp), _carried(compiled)
     nodes = []
     for k, column in enumerate(columns):
         shape: Shape = "box" if k == 0 else "doublecircle" if k == len(columns) - 1 else "circle"
         labelled = hidden_labels or shape != "circle"
         for i, unit in enumerate(column):
             y = ((len(column) - 1) / 2 - i) * _ROW_INCHES
-            label = _unit_label(graph, unit) if labelled and unit is not None else ""
+            label = _unit_label(compiled.graph, unit, carried[unit]) if labelled and unit is not None else ""
             nodes.append(DiagramNode(unit_id(k, i), label, k * _COLUMN_INCHES, y, shape, unit or "unused unit"))
     return nodes
 
 
-def _unit_label(graph: nx.DiGraph, unit: str) -> str:
-    node = _carried(unit)
+def _unit_label(graph: nx.DiGraph, unit: str, node: str) -> str:
     return node_label(graph, node) + ("\nrelay" if node != unit else "")
 
 
-def _carried(unit: str) -> str:
-    """The neuron instance a unit carries: a relay 'node@depth' carries 'node'."""
-    return unit.partition("@")[0]
+def _carried(compiled: Compiled) -> dict[str, str]:
+    """The neuron instance each unit carries (the plan's record): itself, or the one a relay copies."""
+    plan = compiled.plan
+    return {i.node: i.node for i in plan.inputs} | {
+        unit: node for layer in plan.layers for unit, node in zip(layer.units, layer.carries, strict=True)}
 
 
 def _columns(mlp: EmbeddedMLP) -> list[list[str | None]]:
