@@ -1,5 +1,5 @@
-"""Swimmer environments: plain-data specs, the seed's swim task, the target task, and batched stepping in worker
-processes.
+"""Swimmer environments: plain-data specs, the tasks (written once in `rl.envs.task`, on dm_control in `swim` and
+`navigate`, batched in `batched`), and batched stepping in worker processes.
 
 The Gymnasium adapter lives in `rl.envs.gym` and is imported on its own, so gymnasium stays optional.
 """
@@ -11,7 +11,8 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # headless rendering; also keeps dm_c
 from .make import make_env
 from .navigate import Navigate
 from .spec import EnvSpec
-from .swim import Swim, flatten_observation, joint_limit, time_feature
+from .swim import Swim, flatten_observation, joint_limit
+from .task import time_feature
 from .vector import StepResult, VectorEnv
 
 __all__ = ["EnvSpec", "Navigate", "StepResult", "Swim", "VectorEnv", "flatten_observation", "joint_limit", "make_env",

@@ -6,13 +6,13 @@ backend keeps the physics and drops the layers. Each swimmer owns an `MjModel` (
 its fluid and target are fields of its own) and an `MjData`. A control step sets the controls, calls MuJoCo in
 dm_control's order (`mj_step2`, `mj_step` n - 1 times, `mj_step1`, so observations see the new state; sensors
 off until that last `mj_step1`, since nothing reads them in between and they never feed back into the dynamics:
-4-7% less per step), gathers each swimmer's `qpos` and `sensordata` into one array, and computes every
-observation, reward and reach from those arrays at once. Episodes start exactly as `Swim` and `Navigate` start
-them: the same RandomState calls in the same order, and the same two actuation-free `mj_forward` calls of
-dm_control's `reset_context`.
+4-7% less per step), gathers each swimmer's `qpos` and `sensordata` into one array, and measures from those
+arrays at once what `rl.envs.task` turns into every observation, reward and reach. Episodes start exactly as
+`Swim` and `Navigate` start them: the same RandomState calls in the same order, and the same two
+actuation-free `mj_forward` calls of dm_control's `reset_context`.
 
 Bit for bit with dm_control (tests/rl/test_batched.py): the same MuJoCo dynamics on the same model, the same
-draws, and the tasks' arithmetic as the same float operations. The nose-to-target vector in the head frame
+draws, and the same task functions on the same measurements. The nose-to-target vector in the head frame
 and its length use `np.matmul`, which rounds like dm_control's `ndarray.dot` on each row (an einsum or a
 written-out sum does not, in about 8% of rows); the head's axes and the nose and target positions are read
 from the model's own sensors (`head_xaxis`, `head_yaxis`, `nose_pos`, `target_pos`), which copy `xmat` and
@@ -35,9 +35,8 @@ import mujoco
 import numpy as np
 from dm_control.rl import control
 from dm_control.suite import swimmer
-from dm_control.utils import rewards
 
-from .navigate import CLOSE_BOX, CLOSE_ODDS, FAR_BOX, REACH_BONUS
+from . import task
 from .spec import CONTROL_TIMESTEP, MEDIUM, EnvSpec
 from .state import physics_state, random_state, restore_physics, restore_random
 
@@ -136,10 +135,8 @@ class SwimmerBatch:
             _forward_unactuated(model, data)
             for address, low, high in self._draws:
                 data.qpos[address] = random.uniform(low, high)
-            box = CLOSE_BOX if random.rand() < CLOSE_ODDS else FAR_BOX
-            self._place(k, random.uniform(-box, box, size=2))
-            for name, (low, high) in self.spec.randomize.items():
-                setattr(model.opt, name, random.uniform(low, high))
+            self._place(k, task.draw_target(random))
+            task.draw_medium(model.opt, self.spec.randomize, random)
             _forward_unactuated(model, data)
             self._gather(k)
         self.steps[rows] = 0
@@ -179,11 +176,8 @@ class SwimmerBatch:
         raise control.PhysicsError(f"swimmer {k}: MuJoCo warned {', '.join(names)} (the physics state is invalid)")
 
     def _swim_reward(self) -> np.ndarray:
-        """`Swim.get_reward` over the batch: dm_control's linear tolerance is 1 at or above the speed, 0 at or below
-        rest and 1 - (speed - forward) / speed between, the same float operations, which this clips to [0, 1]."""
-        forward = -self.sensors[:, self._forward]
-        speed = self.spec.desired_speed
-        return np.clip(1.0 - (speed - forward) / speed, 0.0, 1.0)
+        """`Swim.get_reward` over the batch."""
+        return task.swim_reward(-self.sensors[:, self._forward], self.spec.desired_speed)
 
     def _target_distance(self) -> np.ndarray:
         """`navigate.target_distance`: nose to the model's target position, in the plane."""
@@ -192,28 +186,18 @@ class SwimmerBatch:
     def _before_step(self) -> None:
         """`Navigate.before_step`: a target reached last step is replaced, then the distance to beat is measured."""
         for k in np.flatnonzero(self.replace_target):
-            nose, random = self.sensors[k, _NOSE][:2], self.randoms[k]
-            while True:  # navigate.place_target
-                box = CLOSE_BOX if random.rand() < CLOSE_ODDS else FAR_BOX
-                xy = random.uniform(-box, box, size=2)
-                if np.linalg.norm(xy - nose) > 2 * self._radius:
-                    break
-            self._place(k, xy)
+            self._place(k, task.draw_next_target(self.randoms[k], self.sensors[k, _NOSE][:2], self._radius))
         self.replace_target[:] = False
         self.distance_before = self._target_distance()
 
     def _after_step(self) -> np.ndarray:
         """`Navigate.after_step` and `get_reward`: count reaches, measure progress, reward by `spec.reward`."""
-        distance = _norm(self.to_target())
-        pending = self.targets_reached == 0 if self.spec.targets == "single" else np.ones(self.n, dtype=bool)
-        reached = pending & (distance <= self._radius)
-        self.targets_reached += reached
-        self.first_reach_step = np.where(reached & (self.first_reach_step == 0), self.steps, self.first_reach_step)
-        self.replace_target = reached & (self.spec.targets == "sequence")
-        self.progress = np.where(pending, self.distance_before - self._target_distance() + REACH_BONUS * reached, 0.0)
-        if self.spec.reward == "progress":
-            return self.progress
-        return rewards.tolerance(distance, bounds=(0, self._radius), margin=5 * self._radius, sigmoid="long_tail")
+        distance, targets = _norm(self.to_target()), self.spec.targets
+        pending, reached = task.reaches(distance, self._radius, self.targets_reached, targets)
+        self.targets_reached, self.first_reach_step, self.replace_target = task.count_reaches(
+            self.targets_reached, self.first_reach_step, self.steps, reached, targets)
+        self.progress = task.progress(self.distance_before, self._target_distance(), pending, reached)
+        return self.progress if self.spec.reward == "progress" else task.target_reward(distance, self._radius)
 
     def to_target(self) -> np.ndarray:
         """dm_control's `nose_to_target` per swimmer, (n, 2): the nose-to-target vector in the head frame."""
@@ -226,27 +210,26 @@ class SwimmerBatch:
         parts = [self._physics[:, self._observed]]
         if self.spec.env == "navigate":
             parts.append(self.to_target())
-        parts.append((-1.0 + 2.0 * self.steps / self.spec.max_steps)[:, None])
-        return np.concatenate(parts, axis=1, dtype=np.float32)
+        return task.observation(parts, self.steps, self.spec.max_steps)
 
     def episode_metrics(self) -> np.ndarray:
         """(n, len(spec.metric_names)) float64: `Navigate.episode_metrics` of each swimmer's episode so far."""
         if self.spec.env != "navigate":
             return np.empty((self.n, 0))
-        first = np.where(self.first_reach_step > 0, self.first_reach_step * CONTROL_TIMESTEP, math.nan)
-        return np.stack([self.targets_reached.astype(np.float64), first, _norm(self.to_target())], axis=1)
+        metrics = task.navigate_metrics(self.targets_reached, self.first_reach_step, _norm(self.to_target()))
+        return np.stack(list(metrics.values()), axis=1)
 
     def state(self, k: int) -> dict[str, Any]:
         """Swimmer k mid-episode, in `rl.envs.state`'s format: a dm_control environment can load it, and back."""
         if self.spec.env == "navigate":
-            task = {"steps": int(self.steps[k]), "targets_reached": int(self.targets_reached[k]),
+            task_state = {"steps": int(self.steps[k]), "targets_reached": int(self.targets_reached[k]),
                     "first_reach_step": int(self.first_reach_step[k]) or None,
                     "replace_target": bool(self.replace_target[k]), "distance_before": float(self.distance_before[k]),
                     "progress": float(self.progress[k])}
         else:
-            task = {"forward_index": self._forward}
+            task_state = {"forward_index": self._forward}
         return {**physics_state(self.models[k], self.datas[k]), "step_count": int(self.steps[k]),
-                "reset_next_step": False, "random": random_state(self.randoms[k]), "task": task}
+                "reset_next_step": False, "random": random_state(self.randoms[k]), "task": task_state}
 
     def load_state(self, k: int, state: dict[str, Any]) -> None:
         if state["reset_next_step"]:
@@ -257,7 +240,7 @@ class SwimmerBatch:
         self.steps[k] = state["step_count"]
         self._gather(k)
         if self.spec.env == "navigate":
-            task = state["task"]
-            self.targets_reached[k], self.first_reach_step[k] = task["targets_reached"], task["first_reach_step"] or 0
-            self.replace_target[k], self.distance_before[k] = task["replace_target"], task["distance_before"]
-            self.progress[k] = task["progress"]
+            task_state = state["task"]
+            self.targets_reached[k], self.first_reach_step[k] = task_state["targets_reached"], task_state["first_reach_step"] or 0
+            self.replace_target[k], self.distance_before[k] = task_state["replace_target"], task_state["distance_before"]
+            self.progress[k] = task_state["progress"]

@@ -26,11 +26,11 @@ from collections.abc import Mapping
 import numpy as np
 from dm_control.suite import swimmer
 
-from .spec import CONTROL_TIMESTEP, EnvSpec
-from .swim import draw_medium
+from . import task
+from .spec import EnvSpec
+from .task import REACH_BONUS
 
-CLOSE_ODDS, CLOSE_BOX, FAR_BOX = 0.2, 0.3, 2.0  # dm_control's target draw: Swimmer.initialize_episode
-REACH_BONUS = 1.0  # reward: progress, per counted reach (about the distance the 6-link swimmer covers in 12 s)
+__all__ = ["REACH_BONUS", "Navigate", "place_target", "summarize", "target_distance", "target_radius"]
 
 
 def target_radius(physics: swimmer.Physics) -> float:
@@ -44,14 +44,8 @@ def target_distance(physics: swimmer.Physics) -> float:
 
 
 def place_target(physics: swimmer.Physics, random: np.random.RandomState) -> None:
-    """Move the target to a new draw from dm_control's boxes, at least two radii from the nose (a target that
-    appears on the nose would count as reached for nothing)."""
-    nose = physics.named.data.geom_xpos["nose"][:2]
-    while True:
-        box = CLOSE_BOX if random.rand() < CLOSE_ODDS else FAR_BOX
-        xy = random.uniform(-box, box, size=2)
-        if np.linalg.norm(xy - nose) > 2 * target_radius(physics):
-            break
+    """Move the target (and its light) to `task.draw_next_target`'s draw."""
+    xy = task.draw_next_target(random, physics.named.data.geom_xpos["nose"][:2], target_radius(physics))
     physics.named.model.geom_pos["target"][:2] = xy
     physics.named.model.light_pos["target_light"][:2] = xy
 
@@ -68,7 +62,7 @@ class Navigate(swimmer.Swimmer):
     def initialize_episode(self, physics: swimmer.Physics) -> None:
         """Stock pose and target draws first (the same random stream as dm_control's), then the fluid."""
         super().initialize_episode(physics)
-        draw_medium(physics, self.spec, self.random)
+        task.draw_medium(physics.model.opt, self.spec.randomize, self.random)
         self.steps, self.targets_reached, self.first_reach_step, self.replace_target = 0, 0, None, False
 
     def before_step(self, action: np.ndarray, physics: swimmer.Physics) -> None:
@@ -82,17 +76,20 @@ class Navigate(swimmer.Swimmer):
         """Count a reach; the reward and observation of this step still see the reached target."""
         super().after_step(physics)
         self.steps += 1
-        pending = self.spec.targets == "sequence" or self.targets_reached == 0
-        reached = pending and physics.nose_to_target_dist() <= target_radius(physics)
-        if reached:
-            self.targets_reached += 1
-            self.first_reach_step = self.first_reach_step or self.steps
-            self.replace_target = self.spec.targets == "sequence"
-        self.progress = self.distance_before - target_distance(physics) + REACH_BONUS * reached if pending else 0.0
+        targets = self.spec.targets
+        pending, reached = task.reaches(physics.nose_to_target_dist(), target_radius(physics), self.targets_reached,
+                                        targets)
+        if reached:  # the counters change only then (`replace_target` is False since `before_step`)
+            count, first, replace = task.count_reaches(self.targets_reached, self.first_reach_step or 0, self.steps,
+                                                       reached, targets)
+            self.targets_reached, self.first_reach_step, self.replace_target = int(count), int(first), bool(replace)
+        self.progress = float(task.progress(self.distance_before, target_distance(physics), pending, reached))
 
     def get_reward(self, physics: swimmer.Physics) -> float:
         """dm_control's nearness to the target, or with `reward: progress` this step's progress (module doc)."""
-        return self.progress if self.spec.reward == "progress" else super().get_reward(physics)
+        if self.spec.reward == "progress":
+            return self.progress
+        return task.target_reward(physics.nose_to_target_dist(), target_radius(physics))
 
     def get_observation(self, physics: swimmer.Physics) -> collections.OrderedDict[str, np.ndarray]:
         """Swim's parts, then the target: the flat layout keeps the time feature last for every task."""
@@ -101,9 +98,8 @@ class Navigate(swimmer.Swimmer):
 
     def episode_metrics(self, physics: swimmer.Physics) -> dict[str, float]:
         """The episode so far, by `EnvSpec.metric_names`: read it at the last step, before the reset."""
-        first = math.nan if self.first_reach_step is None else self.first_reach_step * CONTROL_TIMESTEP
-        return {"targets_reached": float(self.targets_reached), "time_to_reach": first,
-                "final_distance": float(physics.nose_to_target_dist())}
+        metrics = task.navigate_metrics(self.targets_reached, self.first_reach_step or 0, physics.nose_to_target_dist())
+        return {name: float(value) for name, value in metrics.items()}
 
 
 def summarize(metrics: Mapping[str, np.ndarray], prefix: str) -> dict[str, float]:
