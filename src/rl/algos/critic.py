@@ -11,18 +11,17 @@ update with the segment. With one torch thread on both sides the two give the sa
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import importlib
-import traceback
 from concurrent.futures import Future
 from multiprocessing.connection import Connection
-from typing import Any, NoReturn
+from multiprocessing.process import BaseProcess
+from typing import Any
 
 import torch
 
-from ..envs import vector
 from ..networks import Critic, ObservationNormalizer
+from ..workers import PRELOAD, Worker, process_context, serve, stop
 from .base import adam, gradient_step, trainable
 
 
@@ -84,22 +83,14 @@ class _Learner(CriticFit):
 # The critic's process steps a torch optimiser, whose first `zero_grad` (like its constructor) imports torch._dynamo:
 # ~1.1 s here, which PPO's first epoch waited for. The process server imports it once, before it forks; a server
 # that some other caller started without it leaves the import to `_serve`, at the start, beside PPO's own start-up.
-_PRELOAD = (vector.__name__, "torch._dynamo")
+_PRELOAD = (*PRELOAD, "torch._dynamo")
 
 
 def _serve(conn: Connection, learner: _Learner) -> None:
-    """The critic's process: (method, arguments) -> ('ok', result) or ('error', traceback), in order, until None."""
+    """The critic's process: the learner's methods, answered in order (`rl.workers.serve`)."""
     torch.set_num_threads(1)
     importlib.import_module("torch._dynamo")  # already there when the server preloaded it (see _PRELOAD)
-    try:
-        while (message := conn.recv()) is not None:
-            method, arguments = message
-            try:
-                conn.send(("ok", getattr(learner, method)(*arguments)))
-            except Exception:
-                conn.send(("error", traceback.format_exc()))
-    except (EOFError, KeyboardInterrupt):
-        pass  # the main process went away or is stopping
+    serve(conn, learner)
 
 
 class CriticProcess:
@@ -112,53 +103,35 @@ class CriticProcess:
 
     def __init__(self, critic: Critic, lr: float, epochs: int, max_grad_norm: float | None):
         self.critic = critic
-        context = vector.process_context(preload=_PRELOAD)
-        self._conn, theirs = context.Pipe()
         learner = _Learner(copy.deepcopy(critic).cpu(), lr, epochs, max_grad_norm)
-        self._process = context.Process(target=_serve, args=(theirs, learner), name="ppo-critic", daemon=True)
-        self._process.start()
-        theirs.close()
+        self._worker = Worker(process_context(preload=_PRELOAD), _serve, (learner,), "ppo-critic", "the critic's process")
         self._pending: list[Future[float]] = []  # fits whose answer has not been read yet
+
+    @property
+    def _process(self) -> BaseProcess:
+        """The critic's process."""
+        return self._worker.process
 
     @staticmethod
     def start_server() -> None:
         """Start the process server now, so that its imports overlap this process's own start-up."""
-        vector.process_context(preload=_PRELOAD, start=True)
-
-    def _send(self, method: str, *arguments: Any) -> None:
-        try:
-            self._conn.send((method, arguments))
-        except (BrokenPipeError, ConnectionResetError, EOFError):
-            self._stopped()
-
-    def _answer(self) -> Any:
-        try:
-            status, result = self._conn.recv()
-        except (EOFError, ConnectionResetError):
-            self._stopped()
-        if status == "error":
-            raise RuntimeError(f"the critic's process failed:\n{result}")
-        return result
-
-    def _stopped(self) -> NoReturn:
-        self._process.join(timeout=1.0)
-        raise RuntimeError(f"the critic's process stopped (exit code {self._process.exitcode})")
+        process_context(preload=_PRELOAD, start=True)
 
     def _call(self, method: str, *arguments: Any) -> Any:
-        self._send(method, *arguments)
+        self._worker.request(method, *arguments)
         self._drain()
-        return self._answer()
+        return self._worker.reply()
 
     def _drain(self) -> None:
         """Read the answers of the fits sent before (each a loss), oldest first."""
         while self._pending:
-            self._pending.pop(0).set_result(self._answer())
+            self._pending.pop(0).set_result(self._worker.reply())
 
     def values(self, observations: torch.Tensor, next_observations: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         return self._call("values", observations, next_observations)
 
     def fit(self, observations: torch.Tensor, returns: torch.Tensor) -> Future[float]:
-        self._send("learn", observations, returns)
+        self._worker.request("learn", observations, returns)
         self._pending.append(Future())
         return self._pending[-1]
 
@@ -173,10 +146,4 @@ class CriticProcess:
         self.critic.load_state_dict(critic)
 
     def close(self) -> None:
-        if self._process.is_alive():
-            with contextlib.suppress(BrokenPipeError, ConnectionResetError):
-                self._conn.send(None)
-            self._process.join(timeout=5.0)
-        if self._process.is_alive():
-            self._process.kill()
-        self._conn.close()
+        stop([self._worker])

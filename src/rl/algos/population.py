@@ -10,22 +10,20 @@ process boundary, once per generation. Member i's episode e is environment `seed
 
 from __future__ import annotations
 
-import contextlib
 import copy
 import itertools
 import os
-import traceback
 from collections.abc import Callable
 from multiprocessing.connection import Connection
-from multiprocessing.process import BaseProcess
+from typing import Any
 
 import numpy as np
 import torch
 
 from ..envs import EnvSpec, VectorEnv
 from ..envs.navigate import summarize
-from ..envs.vector import process_context
 from ..policies import CircuitActor
+from ..workers import Worker, process_context, serve, stop
 
 
 class _Batch:
@@ -70,22 +68,15 @@ class _Batch:
 
 
 def _serve(conn: Connection, actor: CircuitActor, spec: EnvSpec, episodes: int, seeds: list[int]) -> None:
-    """A worker: one `_Batch` on the CPU, answering ('scores', thetas) and ('skip', rounds) until None."""
+    """A worker: one `_Batch` on the CPU, answering `scores` and `skip` requests (`rl.workers.serve`); its first
+    reply, once the batch is built, says it is ready."""
     torch.set_num_threads(1)
-    batch = None
+    batch = _Batch(actor, spec, episodes, seeds, torch.device("cpu"))
     try:
-        batch = _Batch(actor, spec, episodes, seeds, torch.device("cpu"))
-        conn.send(("ready", None))
-        while (message := conn.recv()) is not None:
-            command, argument = message
-            conn.send(("ok", batch.scores(argument) if command == "scores" else batch.skip(argument)))
-    except (EOFError, KeyboardInterrupt):
-        pass  # the main process went away or is stopping: nothing to report
-    except Exception:
-        conn.send(("error", traceback.format_exc()))
+        conn.send(None)
+        serve(conn, batch)
     finally:
-        if batch is not None:
-            batch.close()
+        batch.close()
 
 
 class PopulationRollout:
@@ -107,7 +98,7 @@ class PopulationRollout:
         self.env_steps = 0
         self.rounds = 0  # episodes each environment has run
         self._local: _Batch | None = None
-        self._shards: list[tuple[slice, Connection, BaseProcess]] = []
+        self._shards: list[tuple[slice, Worker]] = []
         seeds = [seed + (e if common_episodes else member * episodes + e)
                  for member in range(population) for e in range(episodes)]
         if workers == 0:
@@ -117,14 +108,11 @@ class PopulationRollout:
         bounds = np.linspace(0, population, workers + 1).round().astype(int)
         try:
             for lo, hi in itertools.pairwise(bounds):
-                mine, theirs = context.Pipe()
-                process = context.Process(target=_serve, args=(theirs, cpu_actor, spec, episodes,
-                                                               seeds[lo * episodes : hi * episodes]), daemon=True)
-                process.start()
-                theirs.close()
-                self._shards.append((slice(lo, hi), mine, process))
-            for _, conn, _ in self._shards:
-                self._answer(conn)
+                arguments = (cpu_actor, spec, episodes, seeds[lo * episodes : hi * episodes])
+                worker = Worker(context, _serve, arguments, f"population-{lo}-{hi}", "population worker")
+                self._shards.append((slice(lo, hi), worker))
+            for _, worker in self._shards:
+                worker.reply()  # ready
         except BaseException:
             self.close()
             raise
@@ -148,34 +136,18 @@ class PopulationRollout:
         self.episode_metrics = []
         return summarize(dict(zip(self.metric_names, metrics.T, strict=True)), "train")
 
-    def _run(self, command: str, argument):
+    def _run(self, command: str, argument: Any) -> Any:
         if self._local is not None:
             return getattr(self._local, command)(argument)
-        for members, conn, _ in self._shards:  # all shards start before any answer is awaited
-            conn.send((command, argument[members] if command == "scores" else argument))
-        answers = [self._answer(conn) for _, conn, _ in self._shards]
+        for members, worker in self._shards:  # all shards start before any answer is awaited
+            worker.request(command, argument[members] if command == "scores" else argument)
+        answers = [worker.reply() for _, worker in self._shards]
         if command == "scores":
             return tuple(np.concatenate(part) for part in zip(*answers, strict=True))
         return None
 
-    @staticmethod
-    def _answer(conn: Connection):
-        try:
-            status, value = conn.recv()
-        except EOFError:
-            raise RuntimeError("a population worker died (see its output above)") from None
-        if status == "error":
-            raise RuntimeError(f"a population worker failed:\n{value}")
-        return value
-
     def close(self) -> None:
         if self._local is not None:
             self._local.close()
-        for _, conn, process in self._shards:
-            with contextlib.suppress(BrokenPipeError, OSError):
-                conn.send(None)
-            process.join(timeout=5)
-            if process.is_alive():
-                process.terminate()
-            conn.close()
+        stop([worker for _, worker in self._shards])
         self._shards = []

@@ -1,32 +1,31 @@
 """Many swimmers stepped together, so the policy runs once per step on the whole batch.
 
-Worker processes each own a contiguous slice of the environments. Actions, observations, rewards and
-flags live in one `multiprocessing.shared_memory` block seen as numpy arrays by every process. A step
-writes the command byte into the block's header and wakes each worker through its semaphore; each
-posts one shared `done` semaphore when its slice has stepped. Nothing is pickled per step, and a
-semaphore round trip took ~3x less than a one-byte pipe message and reply (~20 µs against ~65 µs on
-the 2-CPU VM this was written on). A pipe per worker carries only what is rare: the
-environments' states at checkpoints (`state`, `load_state`) and a failure's traceback.
+Worker processes (`rl.workers`) each own a contiguous slice of the environments. Actions, observations,
+rewards and flags live in one `multiprocessing.shared_memory` block seen as numpy arrays by every process.
+A step writes the command byte into the block's header and wakes each worker through its semaphore; each
+posts one shared `done` semaphore when its slice has stepped, or sets its failure byte in the header first
+if it raised. Nothing is pickled per step, and a semaphore round trip took ~3x less than a one-byte pipe
+message and reply (~20 µs against ~65 µs on the 2-CPU VM this was written on). The worker's pipe carries
+only what is rare, as `rl.workers` requests and replies: the environments' states at checkpoints (`state`,
+`load_state`), a failure's traceback, the stop.
 
 Environment k is exactly `make_env(spec, seed + k)`, so any one environment of a batch can be replayed
 on its own, and results do not depend on how many workers share the work (`workers=0`: in-process).
 Each process steps its slice with the spec's backend: `spec.backend: mujoco` as one `SwimmerBatch`
 (`rl.envs.batched`), `dm_control` as one `control.Environment` per swimmer; the episodes are the same.
-Workers start with 'forkserver' (its server imports dm_control and torch once, then forks workers in
-a fraction of a second; plain fork is unsafe once torch is loaded), or 'spawn' where there is no forkserver.
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import itertools
 import math
 import multiprocessing as mp
 import os
-import traceback
 import weakref
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, fields
-from multiprocessing import forkserver
 from multiprocessing.connection import Connection
 from multiprocessing.process import BaseProcess
 from multiprocessing.shared_memory import SharedMemory
@@ -35,22 +34,18 @@ from multiprocessing.synchronize import Semaphore
 import numpy as np
 import torch
 
+from ..workers import POLL_S, Worker, WorkerError, answer, collect_failures, process_context, stop
 from .batched import SwimmerBatch
 from .make import make_env
 from .spec import EnvSpec
 from .state import env_state, restore_env_state
 from .swim import flatten_observation
 
+__all__ = ["StepResult", "VectorEnv", "process_context"]
+
 # Header of the shared block: byte 0 holds the command, byte 1 + w is set when worker w failed.
-_RESET, _STEP, _CLOSE, _GET_STATE, _SET_STATE = 1, 2, 3, 4, 5
-_POLL_S = 1.0  # how often a waiting process checks that the other side is still alive
-
-
-@dataclass(frozen=True)
-class _Failure:
-    """What a failed worker sends back."""
-
-    traceback: str
+_RESET, _STEP, _REQUEST = 1, 2, 3  # _REQUEST: answer the request waiting on the worker's pipe
+_WHAT = "environment worker"  # as errors name the workers
 
 
 @dataclass(frozen=True)
@@ -228,70 +223,46 @@ def _slice(spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]) -
     return (_BatchedSlice if spec.backend == "mujoco" else _Slice)(spec, seeds, arrays)
 
 
-def _worker(spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int, seeds: list[int],
-            go: Semaphore, done: Semaphore, conn: Connection) -> None:
-    """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`.
-    States travel over `conn` (rarely: at checkpoints), and so does a failure's traceback."""
+def _worker(conn: Connection, spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int,
+            seeds: list[int], go: Semaphore, done: Semaphore) -> None:
+    """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`; on
+    `_REQUEST`, answer the request on `conn` (states, at checkpoints) instead. A failure sets this worker's byte
+    and posts `done` before `rl.workers` sends its traceback, so that a long one cannot block both sides."""
     shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
     try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
         envs = _slice(spec, seeds, _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
         done.release()
         while True:
-            if not go.acquire(timeout=_POLL_S):
+            if not go.acquire(timeout=POLL_S):
                 if parent is not None and not parent.is_alive():
                     break  # the main process died without closing us
                 continue
-            if shm.buf[0] == _CLOSE:
-                break
             command = shm.buf[0]
-            if command == _GET_STATE:
-                conn.send(envs.state())
-            elif command == _SET_STATE:
-                envs.load_state(conn.recv())
-            else:
+            if command != _REQUEST:
                 envs.run(command)
-            done.release()
+                done.release()
+            elif not answer(conn, envs):
+                break
     except Exception:
         shm.buf[1 + index] = 1
-        done.release()  # before sending, so a long traceback cannot block both sides
-        conn.send(_Failure(traceback.format_exc()))
+        done.release()
+        raise
     finally:
         if envs is not None:
             envs.close()
         shm.close()
 
 
-def process_context(start_method: str = "forkserver", preload: Sequence[str] = (__name__,),
-                    start: bool = False) -> mp.context.BaseContext:
-    """The start context for worker processes; a forkserver (spawn where there is none) preloads the modules
-    `preload`, by default this one, so each worker forks with dm_control and torch already imported.
-
-    The server is one per process and imports what the first start asks for. It starts with the first process
-    it forks, which waits for its imports (~1.5 s); `start` starts it now instead, so that its imports overlap
-    the caller's own work."""
-    if start_method == "forkserver" and "forkserver" not in mp.get_all_start_methods():
-        start_method = "spawn"
-    context = mp.get_context(start_method)
-    if start_method == "forkserver":
-        context.set_forkserver_preload(list(preload))
-        if start:
-            forkserver.ensure_running()
-    return context
+def _wake(shm: SharedMemory, go: Semaphore) -> None:
+    """Have a worker read its pipe: what `Worker` runs after sending it a message."""
+    shm.buf[0] = _REQUEST
+    go.release()
 
 
-def _release(processes: list[BaseProcess], gos: list[Semaphore], conns: list[Connection], shm: SharedMemory) -> None:
+def _release(workers: list[Worker], shm: SharedMemory) -> None:
     """Stop the workers and remove the shared block; also runs at exit if `close` was never called."""
-    shm.buf[0] = _CLOSE
-    for go in gos:
-        go.release()
-    for process in processes:
-        process.join(timeout=5)
-        if process.is_alive():
-            process.terminate()
-            process.join()
-    for conn in conns:
-        conn.close()
+    stop(workers)
     shm.unlink()
 
 
@@ -336,25 +307,20 @@ class VectorEnv:
         context = process_context(start_method)
         self._done = context.Semaphore(0)
         self._gos: list[Semaphore] = []
-        self._conns: list[Connection] = []
-        self._processes: list[BaseProcess] = []
-        self._finalizer = weakref.finalize(self, _release, self._processes, self._gos, self._conns, self._shm)
+        self._workers: list[Worker] = []
+        self._finalizer = weakref.finalize(self, _release, self._workers, self._shm)
         self._slices = [slice(lo, hi) for lo, hi in itertools.pairwise(bounds)]
         for index, (lo, hi) in enumerate(itertools.pairwise(bounds)):
-            go, (ours, theirs) = context.Semaphore(0), context.Pipe()
-            process = context.Process(target=_worker, name=f"swim-envs-{lo}-{hi}", daemon=True,
-                                      args=(spec, self._shm.name, n_envs, header, index, lo, hi, seeds[lo:hi], go, self._done,
-                                            theirs))
-            process.start()
-            theirs.close()
+            go = context.Semaphore(0)
+            arguments = (spec, self._shm.name, n_envs, header, index, lo, hi, seeds[lo:hi], go, self._done)
             self._gos.append(go)
-            self._conns.append(ours)
-            self._processes.append(process)
+            self._workers.append(Worker(context, _worker, arguments, f"swim-envs-{lo}-{hi}", _WHAT,
+                                        wake=functools.partial(_wake, self._shm, go)))
         self._wait()
         self._started = False
 
     def _command(self, command: int) -> None:
-        if not self._processes:
+        if not self._workers:
             self._local.run(command)
             return
         self._shm.buf[0] = command
@@ -366,35 +332,34 @@ class VectorEnv:
         finally:  # the workers finish their part either way, so that the next command finds them waiting
             self._wait()
 
+    @property
+    def _processes(self) -> list[BaseProcess]:
+        """The worker processes, in row order."""
+        return [worker.process for worker in self._workers]
+
     def _wait(self) -> None:
         """Block until every worker has posted `done`; a failure anywhere surfaces here, with its traceback."""
-        pending = len(self._processes)
+        pending = len(self._workers)
         while pending:
-            if self._done.acquire(timeout=_POLL_S):
+            if self._done.acquire(timeout=POLL_S):
                 pending -= 1
             elif not all(process.is_alive() for process in self._processes):
                 break  # a worker died without posting (killed, out of memory, crashed in C)
-        flags = self._shm.buf[1 : 1 + len(self._processes)].tobytes()
+        flags = self._shm.buf[1 : 1 + len(self._workers)].tobytes()
         if pending or any(flags):
-            failures = [conn.recv().traceback if failed else f"{process.name} exited with code {process.exitcode}"
-                        for process, conn, failed in zip(self._processes, self._conns, flags, strict=True)
-                        if failed or not process.is_alive()]
-            self._fail(failures)
+            failed = [worker for worker, flag in zip(self._workers, flags, strict=True)
+                      if flag or not worker.process.is_alive()]
+            with self._closing_on_failure():
+                collect_failures(failed)
 
-    def _fail(self, failures: list[str]) -> None:
-        self.close()
-        raise RuntimeError("environment worker failed:\n" + "\n".join(failures))
-
-    def _receive(self, index: int) -> object:
-        """A worker's reply over its pipe, watching that it is still alive."""
-        conn, process = self._conns[index], self._processes[index]
-        while not conn.poll(_POLL_S):
-            if not process.is_alive():
-                self._fail([f"{process.name} exited with code {process.exitcode}"])
-        reply = conn.recv()
-        if isinstance(reply, _Failure):
-            self._fail([reply.traceback])
-        return reply
+    @contextlib.contextmanager
+    def _closing_on_failure(self) -> Iterator[None]:
+        """Close this VectorEnv when a worker has failed (a `WorkerError`), then let the error through."""
+        try:
+            yield
+        except WorkerError:
+            self.close()
+            raise
 
     def state(self) -> dict:
         """The episodes in flight, as checkpointable data: `load_state` on a VectorEnv of the same spec, size and
@@ -402,12 +367,10 @@ class VectorEnv:
         if not self._started:
             raise RuntimeError("call reset() before state()")
         envs = [] if self._local is None else self._local.state()
-        if self._processes:
-            self._shm.buf[0] = _GET_STATE
-            for go in self._gos:
-                go.release()
-            envs += [state for index in range(len(self._processes)) for state in self._receive(index)]
-            self._wait()
+        with self._closing_on_failure():
+            for worker in self._workers:
+                worker.request("state")
+            envs += [state for worker in self._workers for state in worker.reply()]
         return {"envs": envs, "observations": torch.from_numpy(self._arrays["observations"].copy())}
 
     def load_state(self, state: dict) -> np.ndarray:
@@ -416,12 +379,11 @@ class VectorEnv:
             raise ValueError(f"the state holds {len(state['envs'])} environments, this VectorEnv has {self.n_envs}")
         if self._local is not None:
             self._local.load_state(state["envs"][self._local_rows])
-        if self._processes:
-            self._shm.buf[0] = _SET_STATE
-            for go, conn, rows in zip(self._gos, self._conns, self._slices, strict=True):
-                go.release()
-                conn.send(state["envs"][rows])
-            self._wait()
+        with self._closing_on_failure():
+            for worker, rows in zip(self._workers, self._slices, strict=True):
+                worker.request("load_state", state["envs"][rows])
+            for worker in self._workers:
+                worker.reply()
         self._arrays["observations"][:] = state["observations"].numpy()
         self._started = True
         return self._arrays["observations"].copy()
