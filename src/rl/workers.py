@@ -117,11 +117,6 @@ class Worker:
             raise_failures([self], [message])
         return message
 
-    def call(self, method: str, *arguments: Any) -> Any:
-        """`request` and its `reply`, for a caller with no requests in flight."""
-        self.request(method, *arguments)
-        return self.reply()
-
     def _send(self, message: object) -> None:
         try:
             self.conn.send(message)

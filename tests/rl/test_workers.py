@@ -20,6 +20,11 @@ from rl.workers import Worker, WorkerError, process_context, serve, stop
 SHORT = EnvSpec(links=4, time_limit=0.3)
 
 
+def _call(worker: Worker, method: str, *arguments) -> object:
+    worker.request(method, *arguments)
+    return worker.reply()
+
+
 def _dict_worker(contents: dict) -> Worker:
     """A worker serving a dict's methods: a server that needs no code of the tests' in the worker."""
     return Worker(process_context(), serve, (contents,), "dict-worker", "dict worker")
@@ -35,7 +40,7 @@ def test_replies_come_in_order_and_stop_ends_the_worker():
     worker.request("get", "a")
     worker.request("get", "b")
     assert (worker.reply(), worker.reply()) == (1, 2)
-    assert worker.call("__len__") == 2
+    assert _call(worker, "__len__") == 2
     stop([worker])
     _assert_gone([worker.process])
     assert worker.process.exitcode == 0  # it returned on the stop request, not terminated
@@ -44,11 +49,11 @@ def test_replies_come_in_order_and_stop_ends_the_worker():
 def test_a_workers_exception_reaches_the_caller_with_its_traceback():
     worker = _dict_worker({})
     with pytest.raises(WorkerError, match=r"(?s)dict worker failed:.*Traceback.*KeyError: 'missing'"):
-        worker.call("__getitem__", "missing")
+        _call(worker, "__getitem__", "missing")
     worker.process.join(5)
     assert worker.process.exitcode == 0  # a failure ends the worker
     with pytest.raises(WorkerError, match="dict worker stopped:\ndict-worker exited with code 0"):
-        worker.call("get", "a")
+        _call(worker, "get", "a")
     stop([worker])
 
 
@@ -56,7 +61,7 @@ def test_a_killed_worker_is_reported_not_waited_on():
     worker = _dict_worker({})
     worker.process.kill()
     with pytest.raises(WorkerError, match="dict worker stopped:\ndict-worker exited with code -9"):
-        worker.call("get", "a")
+        _call(worker, "get", "a")
     stop([worker])
     _assert_gone([worker.process])
 
