@@ -114,7 +114,7 @@ class Worker:
         """The next reply; a `WorkerError` if the worker failed or stopped instead."""
         message = self._receive()
         if message is _GONE or isinstance(message, Failure):
-            raise_failures([self], [message])
+            _raise_failures([self], [message])
         return message
 
     def _send(self, message: object) -> None:
@@ -123,7 +123,7 @@ class Worker:
         except _BROKEN:  # it has exited: report why, skipping any replies still in the pipe
             while (reply := self._receive()) is not _GONE and not isinstance(reply, Failure):
                 pass
-            raise_failures([self], [reply])
+            _raise_failures([self], [reply])
         if self._wake is not None:
             self._wake()
 
@@ -137,7 +137,7 @@ class Worker:
         except _BROKEN:
             return _GONE
 
-    def report(self, message: object = _GONE) -> str:
+    def _report(self, message: object) -> str:
         """What went wrong: the traceback in `message` if it is a `Failure`, else how the process ended."""
         if isinstance(message, Failure):
             return message.traceback
@@ -145,16 +145,16 @@ class Worker:
         return f"{self.process.name} exited with code {self.process.exitcode}"
 
 
-def raise_failures(workers: Sequence[Worker], messages: Sequence[object]) -> NoReturn:
+def _raise_failures(workers: Sequence[Worker], messages: Sequence[object]) -> NoReturn:
     """Raise one `WorkerError` for `workers`, each with what it sent last (a `Failure`, or `_GONE`)."""
     verb = "failed" if any(isinstance(message, Failure) for message in messages) else "stopped"
-    reports = [worker.report(message) for worker, message in zip(workers, messages, strict=True)]
+    reports = [worker._report(message) for worker, message in zip(workers, messages, strict=True)]
     raise WorkerError(f"{workers[0].what} {verb}:\n" + "\n".join(reports))
 
 
 def collect_failures(workers: Sequence[Worker]) -> NoReturn:
     """Raise one `WorkerError` for `workers`, which have failed or died: each one's traceback or exit."""
-    raise_failures(workers, [worker._receive() for worker in workers])
+    _raise_failures(workers, [worker._receive() for worker in workers])
 
 
 def stop(workers: Sequence[Worker], timeout: float = 5.0) -> None:
