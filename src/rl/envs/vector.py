@@ -41,7 +41,7 @@ from .spec import EnvSpec
 from .state import env_state, restore_env_state
 from .swim import flatten_observation
 
-__all__ = ["StepResult", "VectorEnv", "process_context"]
+__all__ = ["StepResult", "VectorEnv"]
 
 # Header of the shared block: byte 0 holds the command, byte 1 + w is set when worker w failed.
 _RESET, _STEP, _REQUEST = 1, 2, 3  # _REQUEST: answer the request waiting on the worker's pipe

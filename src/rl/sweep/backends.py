@@ -24,8 +24,8 @@ import torch
 from ncap_graph.plumbing import atomic_write_bytes
 
 from ..checkpoints import load_policy
-from ..envs.vector import process_context
 from ..trainer import TEST_SEED_OFFSET, Run, RunConfig, evaluate, train
+from ..workers import process_context
 from .file import PlannedRun
 
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
