@@ -1,0 +1,275 @@
+"""One way to read input data, for the circuit language and the training package alike: typed getters over located
+YAML (or plain dicts), each mistake a located error that names file, line and key, what was expected and what was
+written instead.
+
+A `Reader` is made with its package's error type (CircuitError, ConfigError) and its wording of a wrong value, so
+each package keeps the messages its documentation and users know: the circuit language says `expected a number, got
+text 'x'`, a run setting `steps must be >= 1, got 0`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import operator
+import re
+import types
+import typing
+from collections import abc
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any, Generic, TypeVar
+
+from .language.source import line_of
+from .plumbing import Location, did_you_mean
+
+E = TypeVar("E", bound=Exception)
+
+# How a wrong value is worded: {name} is the key (or the path, for a list item), {expected} what the value must be,
+# {got} its kind and value ('a list [1]'), {value} the value itself.
+EXPECTED = "expected {expected}, got {got}"  # the circuit language's
+MUST_BE = "{name} must be {expected}, got {value!r}"  # run settings' and environment specs'
+TAKES = "{name} takes {expected}, got {value!r}"  # sweep files'
+
+_NAME = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_REQUIRED = object()  # a getter's default: the field must be there
+_BOUNDS = (("at_least", ">=", operator.ge), ("above", ">", operator.gt), ("at_most", "<=", operator.le))
+
+
+def kind(value: Any) -> str:
+    """What sort of YAML value this is, as a message says it."""
+    if isinstance(value, Mapping):
+        return "a mapping"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, bool):
+        return "a boolean"
+    if isinstance(value, int | float):
+        return "a number"
+    if isinstance(value, str):
+        return "text"
+    return "nothing" if value is None else type(value).__name__
+
+
+def got(value: Any) -> str:
+    """What was written instead: its kind and value ('a list ['q', 'x']'), or 'nothing'."""
+    return "nothing" if value is None else f"{kind(value)} {value!r}"
+
+
+def is_bool(v: Any) -> bool:
+    return isinstance(v, bool)
+
+
+def is_int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def is_count(v: Any) -> bool:
+    return is_int(v) and v >= 0
+
+
+def is_number(v: Any) -> bool:
+    return isinstance(v, int | float) and not isinstance(v, bool)
+
+
+def out_of_range(value: Any, at_least: float | None = None, above: float | None = None,
+                 at_most: float | None = None) -> str | None:
+    """The bound `value` (or an item of a list value) breaks, as '>= 2'; None when it keeps them all (NaN never
+    does: it compares false)."""
+    bounds = {"at_least": at_least, "above": above, "at_most": at_most}
+    items = value if isinstance(value, list) else [value]
+    for name, text, compare in _BOUNDS:
+        bound = bounds[name]
+        if bound is not None and not all(compare(item, bound) for item in items):
+            return f"{text} {bound}"
+    return None
+
+
+def describe(hint: Any) -> str:
+    """A type annotation as a message says what it takes: `float | None` is 'a number or null'."""
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if hint is type(None):
+        return "null"
+    if origin in (typing.Union, types.UnionType):
+        return " or ".join(describe(arg) for arg in args)
+    if origin is typing.Literal:
+        return " or ".join(repr(arg) for arg in args)
+    if origin in (list, abc.Iterable):
+        return f"a list of {describe(args[0]).removeprefix('an ').removeprefix('a ')}s"
+    if origin in (dict, abc.Mapping):
+        return f"a mapping ({describe(args[0]).removeprefix('a ')}: {describe(args[1]).removeprefix('an ').removeprefix('a ')})"
+    return {bool: "true or false", int: "an integer", float: "a number", str: "a string"}.get(hint, str(hint))
+
+
+def matches(value: Any, hint: Any) -> bool:
+    """Whether `value`, as YAML gives it (an int for a float, a list for a sequence), is of the annotated type."""
+    origin, args = typing.get_origin(hint), typing.get_args(hint)
+    if hint is Any:
+        return True
+    if hint is type(None):
+        return value is None
+    if origin in (typing.Union, types.UnionType):
+        return any(matches(value, arg) for arg in args)
+    if origin is typing.Literal:
+        return value in args
+    if origin in (list, abc.Iterable):
+        return isinstance(value, list) and all(matches(v, args[0]) for v in value)
+    if origin in (dict, abc.Mapping):
+        return isinstance(value, dict) and all(matches(k, args[0]) and matches(v, args[1]) for k, v in value.items())
+    if hint is float:
+        return is_number(value)
+    if hint is int:
+        return is_int(value)
+    return isinstance(value, hint)
+
+
+class Reader(Generic[E]):
+    """Typed getters over the fields of located data; each raises `error(Location, message, hint)`.
+
+    `path` is the dotted key of the entry a field belongs to ('' at the top level): the field `key` of it is
+    reported at `path.key`, on the line the field was written on.
+    """
+
+    def __init__(self, file: str | None, error: Callable[[Location, str, str | None], E], wording: str = EXPECTED):
+        self.file = file
+        self.make_error = error
+        self.wording = wording
+
+    def error(self, container: Any, key: str | int | None, path: str, message: str, hint: str | None = None) -> E:
+        """An error at `path`, on the line of `container[key]` (of `container` itself for no key)."""
+        return self.make_error(Location(self.file, line_of(container, key), path), message, hint)
+
+    def field_error(self, data: Any, key: str | int, path: str, message: str, hint: str | None = None) -> E:
+        """An error about `data[key]`, the field `key` of the entry at `path` (a top-level field's path is its key)."""
+        where = f"{path}[{key}]" if isinstance(key, int) else f"{path}.{key}" if path else key
+        return self.error(data, key, where, message, hint)
+
+    def wrong(self, data: Any, key: str | int, path: str, expected: str, hint: str | None = None) -> E:
+        """`data[key]` is not what it must be, worded as this reader words it."""
+        value = data[key]
+        name = key if isinstance(key, str) else path
+        message = self.wording.format(name=name, expected=expected, got=got(value), value=value)
+        return self.field_error(data, key, path, message, hint)
+
+    def unknown(self, data: Mapping[str, Any], path: str, allowed: Iterable[str],
+                message: str = "unknown field '{key}'") -> None:
+        """Every key of `data` one of `allowed`, else `message` about the first that is not, naming the closest."""
+        allowed = tuple(allowed)
+        for key in data:
+            if key not in allowed:
+                raise self.field_error(data, str(key), path, message.format(key=key), did_you_mean(key, allowed))
+
+    def fields(
+        self, data: Any, path: str, allowed: tuple[str, ...], required: tuple[str, ...] = (), at: tuple[Any, str] | None = None
+    ) -> Mapping[str, Any]:
+        """`data` checked as a mapping of these fields; `at` is the (container, key) it was read from, whose line
+        locates a value that has none of its own (nothing, a number)."""
+        if not isinstance(data, Mapping):
+            container, key = at or (data, None)
+            raise self.error(container, key, path, f"expected a mapping of fields, got {kind(data)}")
+        self.unknown(data, path, allowed)
+        for key in required:
+            if key not in data:
+                raise self.error(data, None, path, f"missing required field '{key}'")
+        return data
+
+    def mapping(self, data: Mapping[str, Any] | list, key: str | int, path: str) -> Mapping[str, Any]:
+        """The mapping at `data[key]`; nothing there reads as an empty one."""
+        value = data[key] if isinstance(data, list) else data.get(key)
+        if value is None:
+            return {}
+        if not isinstance(value, Mapping):
+            raise self.wrong(data, key, path, "a mapping")
+        return value
+
+    def value(self, data: Any, key: str | int, path: str, check: Callable[[Any], bool], expected: str,
+              hint: str | None = None, default: Any = _REQUIRED) -> Any:
+        """`data[key]`, if `check` passes it; `default` where there is no such field."""
+        if default is not _REQUIRED and key not in data:
+            return default
+        if not check(data[key]):
+            raise self.wrong(data, key, path, expected, hint)
+        return data[key]
+
+    def integer(self, data: Any, key: str | int, path: str, *, at_least: int | None = None, expected: str | None = None,
+                hint: str | None = None, default: Any = _REQUIRED) -> int:
+        """An integer (not a boolean) >= `at_least`; `expected` words both checks, else each says its own."""
+        if default is not _REQUIRED and key not in data:
+            return default
+        return self._ranged(data, key, path, is_int, expected or "an integer", expected, hint, at_least=at_least)
+
+    def number(self, data: Any, key: str | int, path: str, *, above: float | None = None, at_least: float | None = None,
+               at_most: float | None = None, finite: bool = False, expected: str | None = None, hint: str | None = None,
+               default: Any = _REQUIRED) -> float:
+        """A number (an integer reads as one) in the bounds, and `finite` if asked; as a float."""
+        if default is not _REQUIRED and key not in data:
+            return default
+        check = (lambda v: is_number(v) and math.isfinite(v)) if finite else is_number
+        value = self._ranged(data, key, path, check, expected or "a number", expected, hint, at_least=at_least,
+                             above=above, at_most=at_most)
+        return float(value)
+
+    def _ranged(self, data: Any, key: str | int, path: str, check: Callable[[Any], bool], sort: str, expected: str | None,
+                hint: str | None, **bounds: float | None) -> Any:
+        """`data[key]` of the `sort` that `check` passes, then in the bounds."""
+        value = self.value(data, key, path, check, sort, hint)
+        broken = out_of_range(value, **bounds)
+        if broken:
+            raise self.wrong(data, key, path, expected or broken, hint)
+        return value
+
+    def boolean(self, data: Any, key: str, path: str, expected: str = "true or false", default: Any = _REQUIRED) -> bool:
+        return self.value(data, key, path, is_bool, expected, default=default)
+
+    def text(self, data: Mapping[str, Any], key: str, path: str) -> str:
+        """Free text (a number reads as its digits); '' where there is none."""
+        if key not in data or data[key] is None:
+            return ""
+        return str(self.value(data, key, path, lambda v: isinstance(v, str | int | float), "text"))
+
+    def choice(self, data: Any, key: str, path: str, options: Iterable[str], what: str | None = None,
+               default: Any = _REQUIRED) -> str:
+        """One of `options`: a string that is none of them is an unknown `what` (or 'not valid here'), with the
+        closest option as a hint."""
+        if default is not _REQUIRED and key not in data:
+            return default
+        options, value = tuple(options), data[key]
+        if not isinstance(value, str):
+            raise self.wrong(data, key, path, f"one of {', '.join(options)}")
+        if value not in options:
+            message = f"unknown {what} {value!r}" if what else f"'{value}' is not valid here"
+            raise self.field_error(data, key, path, message, did_you_mean(value, options))
+        return value
+
+    def name(self, container: Any, key: Any, path: str) -> str:
+        """A key that names something (a neuron class, a constant): letters, digits and _."""
+        if not isinstance(key, str) or not _NAME.match(key):
+            raise self.error(container, key, path, f"'{key}' is not a valid name", "use letters, digits and _")
+        return key
+
+    def ref(self, data: Mapping[str, Any], key: str, path: str, names: Iterable[str], what: str) -> str:
+        """The name at `data[key]`, checked to be text before it is looked up (a list cannot be, a number never is)."""
+        value = data[key]
+        if not isinstance(value, str):
+            raise self.field_error(data, key, path, f"expected the name of a {what}, got {got(value)}")
+        if value not in names:
+            raise self.field_error(data, key, path, f"unknown {what} '{value}'", did_you_mean(value, names))
+        return value
+
+    def typed(self, data: Mapping[str, Any], key: str, path: str, hint: Any, **bounds: float | None) -> Any:
+        """`data[key]` of the annotated type and, unless null or a boolean, in the bounds (see `out_of_range`)."""
+        value = data[key]
+        if not matches(value, hint):
+            raise self.wrong(data, key, path, describe(hint))
+        broken = None if value is None or isinstance(value, bool) else out_of_range(value, **bounds)
+        if broken:
+            raise self.wrong(data, key, path, broken)
+        return value
+
+    def settings(self, settings: Any, path: str = "", at_least: Mapping[str, float] | None = None,
+                 above: Mapping[str, float] | None = None, at_most: Mapping[str, float] | None = None) -> None:
+        """Every field of the dataclass `settings` of its annotated type, and in its bounds where it has them."""
+        hints = typing.get_type_hints(type(settings))
+        data = {f.name: getattr(settings, f.name) for f in dataclasses.fields(settings)}
+        for key in data:
+            bounds = {"at_least": at_least, "above": above, "at_most": at_most}
+            self.typed(data, key, path, hints[key], **{k: (v or {}).get(key) for k, v in bounds.items()})
