@@ -24,7 +24,7 @@ from .plumbing import Location, did_you_mean
 
 E = TypeVar("E", bound=Exception)
 
-# How a wrong value is worded: {name} is the key (or the path, for a list item), {expected} what the value must be,
+# How a wrong value is worded: {name} is the key (a list item's path), {expected} what the value must be,
 # {got} its kind and value ('a list [1]'), {value} the value itself.
 EXPECTED = "expected {expected}, got {got}"  # the circuit language's
 MUST_BE = "{name} must be {expected}, got {value!r}"  # run settings' and environment specs'
@@ -140,13 +140,13 @@ class Reader(Generic[E]):
 
     def field_error(self, data: Any, key: str | int, path: str, message: str, hint: str | None = None) -> E:
         """An error about `data[key]`, the field `key` of the entry at `path` (a top-level field's path is its key)."""
-        where = f"{path}[{key}]" if isinstance(key, int) else f"{path}.{key}" if path else key
+        where = f"{path}[{key}]" if isinstance(data, list) else f"{path}.{key}" if path else str(key)
         return self.error(data, key, where, message, hint)
 
     def wrong(self, data: Any, key: str | int, path: str, expected: str, hint: str | None = None) -> E:
         """`data[key]` is not what it must be, worded as this reader words it."""
         value = data[key]
-        name = key if isinstance(key, str) else path
+        name = key if isinstance(key, str) else f"{path}[{key}]"
         message = self.wording.format(name=name, expected=expected, got=got(value), value=value)
         return self.field_error(data, key, path, message, hint)
 

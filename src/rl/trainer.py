@@ -26,13 +26,14 @@ from tqdm import tqdm
 
 from ncap_graph import CircuitWarning, compile_circuit, save_artifact
 from ncap_graph.language.source import read_source
-from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save, did_you_mean
+from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save
+from ncap_graph.reader import MUST_BE, Reader
 
 from .algos.base import Algorithm
 from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
 from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
 from .algos.ppo import PPO, PPOConfig
-from .algos.settings import SettingError, check_settings, check_value
+from .algos.settings import SettingError
 from .envs import EnvSpec, VectorEnv
 from .envs.navigate import summarize
 from .errors import ConfigError
@@ -86,48 +87,38 @@ class RunConfig:
     device: str = "cpu"  # where the networks learn: cpu, cuda or cuda:N (the environments always step on the CPU)
 
     def __post_init__(self) -> None:
-        try:
-            check_settings(self, at_least={"steps": 1, "epoch_steps": 1, "test_episodes": 1, "threads": 1, "seed": 0,
-                                           "hidden": 1, "saturated_slope": 0}, above={"action_std": 0},
-                           at_most={"saturated_slope": 1})
-            options = typing.get_type_hints(compile_circuit)
-            for key, value in self.compile.items():
-                if key not in COMPILE_OPTIONS:
-                    raise ConfigError(Location(key=f"compile.{key}"), f"unknown compile option '{key}'",
-                                       did_you_mean(key, COMPILE_OPTIONS))
-                check_value(f"compile.{key}", value, options[key])
-        except SettingError as error:
-            raise ConfigError(Location(key=error.name), f"{error.name.split('.')[-1]} {error.message}") from None
-        if self.algo not in ALGORITHMS:
-            raise ConfigError(Location(key="algo"), f"unknown algorithm '{self.algo}'", did_you_mean(self.algo, ALGORITHMS))
-        if self.model not in MODELS:
-            raise ConfigError(Location(key="model"), f"unknown model '{self.model}'", did_you_mean(self.model, MODELS))
+        reader, values = Reader(None, ConfigError, MUST_BE), vars(self)
+        reader.settings(self, at_least={"steps": 1, "epoch_steps": 1, "test_episodes": 1, "threads": 1, "seed": 0,
+                                        "hidden": 1, "saturated_slope": 0}, above={"action_std": 0},
+                        at_most={"saturated_slope": 1})
+        reader.unknown(self.compile, "compile", COMPILE_OPTIONS, "unknown compile option '{key}'")
+        options = typing.get_type_hints(compile_circuit)
+        for key in self.compile:
+            reader.typed(self.compile, key, "compile", options[key])
+        reader.choice(values, "algo", "", ALGORITHMS, "algorithm")
+        reader.choice(values, "model", "", MODELS, "model")
         if self.model == "mlp" and self.algo in SEARCH:
-            hint = "use --model circuit, or --algo ppo"
-            raise ConfigError(Location(key="model"), f"{self.algo} searches a circuit's weights", hint)
+            raise reader.field_error(values, "model", "", f"{self.algo} searches a circuit's weights",
+                                     "use --model circuit, or --algo ppo")
         if self.action_std is None:
             self.action_std = 0.1 if self.model == "circuit" else 1.0
         if self.learnable_std is None:
             self.learnable_std = self.model == "mlp"
         if not re.fullmatch(r"cpu|cuda(:\d+)?", str(self.device)):
-            raise ConfigError(Location(key="device"), f"unknown device '{self.device}'", "expected cpu, cuda or cuda:N")
+            raise reader.field_error(values, "device", "", f"unknown device '{self.device}'", "expected cpu, cuda or cuda:N")
         if self.device != "cpu" and not torch.cuda.is_available():
-            raise ConfigError(Location(key="device"), "CUDA was requested but no CUDA device is available", "use --device cpu")
+            raise reader.field_error(values, "device", "", "CUDA was requested but no CUDA device is available",
+                                     "use --device cpu")
         if self.activation is None:
             self.activation = "relu" if self.algo in OFF_POLICY else "tanh"
-        if self.activation not in ("tanh", "relu"):
-            raise ConfigError(Location(key="activation"), f"unknown activation '{self.activation}'", "expected tanh or relu")
+        reader.choice(values, "activation", "", ("tanh", "relu"), "activation")
         if not self.hidden:
-            raise ConfigError(Location(key="hidden"), "hidden must be a list of positive sizes, got []")
+            raise reader.field_error(values, "hidden", "", "hidden must be a list of positive sizes, got []")
         self.env_spec = EnvSpec.from_dict(self.env)
         self.env = self.env_spec.to_dict()
         config_cls = ALGORITHMS[self.algo][1]
-        names = [f.name for f in dataclasses.fields(config_cls)]
-        for key in self.algo_config:
-            if key not in names:
-                raise ConfigError(
-                    Location(key=f"algo_config.{key}"), f"unknown {self.algo} setting '{key}'", did_you_mean(key, names)
-                )
+        reader.unknown(self.algo_config, "algo_config", [f.name for f in dataclasses.fields(config_cls)],
+                       f"unknown {self.algo} setting '{{key}}'")
         try:
             self.algo_settings = config_cls(**self.algo_config)
         except SettingError as error:
@@ -140,10 +131,7 @@ class RunConfig:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> RunConfig:
-        names = [f.name for f in dataclasses.fields(cls)]
-        for key in data:
-            if key not in names:
-                raise ConfigError(Location(where, None, str(key)), f"unknown run setting '{key}'", did_you_mean(key, names))
+        Reader(where, ConfigError).unknown(data, "", [f.name for f in dataclasses.fields(cls)], "unknown run setting '{key}'")
         try:
             return cls(**data)
         except LocatedError as error:

@@ -24,6 +24,7 @@ from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 from ncap_graph.plumbing import LocatedError, Location, did_you_mean
+from ncap_graph.reader import MUST_BE, Reader, is_number
 
 from ..errors import ConfigError
 
@@ -34,10 +35,6 @@ MEDIUM = ("viscosity", "density")
 BACKENDS = ("mujoco", "dm_control")  # batched MuJoCo (rl.envs.batched) or one dm_control Environment per swimmer
 NAVIGATION_METRICS = ("targets_reached", "time_to_reach", "final_distance")  # per episode; see rl.envs.navigate
 CONTROL_TIMESTEP = 0.03  # seconds per action: dm_control.suite.swimmer._CONTROL_TIMESTEP (15 physics steps of 2 ms)
-
-
-def _is_number(value: object) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
 @dataclass(frozen=True)
@@ -57,49 +54,24 @@ class EnvSpec:
 
     def __post_init__(self) -> None:
         """Reject specs that would build a broken or silently different environment."""
-        if self.env not in ENVS:
-            raise ConfigError(Location(key="env"), f"unknown environment {self.env!r}", did_you_mean(self.env, ENVS))
-        if self.backend not in BACKENDS:
-            raise ConfigError(Location(key="backend"), f"unknown physics backend {self.backend!r}",
-                               did_you_mean(self.backend, BACKENDS))
-        if self.targets not in TARGETS:
-            raise ConfigError(Location(key="targets"), f"unknown target mode {self.targets!r}",
-                               did_you_mean(self.targets, TARGETS))
+        reader, values = Reader(None, ConfigError, MUST_BE), vars(self)
+        reader.choice(values, "env", "", ENVS, "environment")
+        reader.choice(values, "backend", "", BACKENDS, "physics backend")
+        reader.choice(values, "targets", "", TARGETS, "target mode")
         if self.targets != "single" and self.env != "navigate":
-            raise ConfigError(Location(key="targets"), f"the {self.env} task has no targets", "use env: navigate")
-        if self.reward not in REWARDS:
-            raise ConfigError(Location(key="reward"), f"unknown navigate reward {self.reward!r}",
-                               did_you_mean(self.reward, REWARDS))
+            raise reader.field_error(values, "targets", "", f"the {self.env} task has no targets", "use env: navigate")
+        reader.choice(values, "reward", "", REWARDS, "navigate reward")
         if self.reward != "target" and self.env != "navigate":
-            raise ConfigError(Location(key="reward"), f"the {self.env} task rewards speed only", "use env: navigate")
-        if not isinstance(self.links, int) or isinstance(self.links, bool) or self.links < 3:
-            raise ConfigError(Location(key="links"), f"links must be an integer >= 3, got {self.links!r}",
-                               "dm_control's swimmer needs at least 3 bodies")
+            raise reader.field_error(values, "reward", "", f"the {self.env} task rewards speed only", "use env: navigate")
+        reader.integer(values, "links", "", at_least=3, expected="an integer >= 3",
+                       hint="dm_control's swimmer needs at least 3 bodies")
         for name in ("desired_speed", "time_limit"):
-            value = getattr(self, name)
-            if not _is_number(value) or value <= 0:
-                raise ConfigError(Location(key=name), f"{name} must be a positive number, got {value!r}")
+            reader.number(values, name, "", above=0, finite=True, expected="a positive number")
         for name in MEDIUM:
-            value = getattr(self, name)
-            if value is not None and (not _is_number(value) or value < 0):
-                raise ConfigError(Location(key=name), f"{name} must be a non-negative number or null, got {value!r}")
-        if not isinstance(self.randomize, Mapping):
-            raise ConfigError(Location(key="randomize"), f"randomize must be a mapping, got {self.randomize!r}",
-                               "e.g. {viscosity: [0.0, 0.2]}")
-        ranges = {}
-        for name, bounds in self.randomize.items():
-            key = f"randomize.{name}"
-            if name not in MEDIUM:
-                raise ConfigError(Location(key=key), f"cannot randomize {name!r}", did_you_mean(name, MEDIUM))
-            if getattr(self, name) is not None:
-                raise ConfigError(Location(key=key), f"{name} is both fixed and randomized", f"drop {name} or randomize.{name}")
-            if isinstance(bounds, (str, bytes)) or not isinstance(bounds, (tuple, list)) or len(bounds) != 2 \
-                    or not all(_is_number(b) for b in bounds):
-                raise ConfigError(Location(key=key), f"expected a range [low, high], got {bounds!r}")
-            low, high = bounds
-            if not 0 <= low <= high:
-                raise ConfigError(Location(key=key), f"range must satisfy 0 <= low <= high, got [{low}, {high}]")
-            ranges[name] = (float(low), float(high))
+            if values[name] is not None:
+                reader.number(values, name, "", at_least=0, finite=True, expected="a non-negative number or null")
+        reader.value(values, "randomize", "", lambda v: isinstance(v, Mapping), "a mapping", "e.g. {viscosity: [0.0, 0.2]}")
+        ranges = {name: _medium_range(self, reader, name) for name in self.randomize}
         object.__setattr__(self, "randomize", ranges)  # tuples of floats, whatever sequence type came in
 
     @property
@@ -145,12 +117,27 @@ class EnvSpec:
         if not isinstance(data, Mapping):
             raise ConfigError(Location(where), f"an environment spec must be a mapping, got {type(data).__name__}",
                                "e.g. {env: swim, links: 12, viscosity: 0.1} or {env: navigate, targets: sequence}")
-        names = [f.name for f in fields(cls)]
-        for key in data:
-            if key not in names:
-                raise ConfigError(Location(where, None, str(key)), f"unknown environment setting {key!r}",
-                                   did_you_mean(key, names))
+        Reader(where, ConfigError).unknown(data, "", [f.name for f in fields(cls)], "unknown environment setting '{key}'")
         try:
             return cls(**data)
         except LocatedError as error:
             raise ConfigError(Location(where, None, error.location.key), error.message, error.hint) from None
+
+
+def _medium_range(spec: EnvSpec, reader: Reader[ConfigError], name: str) -> tuple[float, float]:
+    """The range `randomize.NAME` draws a fluid property from, each episode: [low, high] with 0 <= low <= high."""
+    message, hint = None, None
+    bounds = spec.randomize[name]
+    if name not in MEDIUM:
+        message, hint = f"cannot randomize {name!r}", did_you_mean(name, MEDIUM)
+    elif getattr(spec, name) is not None:
+        message, hint = f"{name} is both fixed and randomized", f"drop {name} or randomize.{name}"
+    elif isinstance(bounds, (str, bytes)) or not isinstance(bounds, (tuple, list)) or len(bounds) != 2 \
+            or not all(is_number(b) and math.isfinite(b) for b in bounds):
+        message = f"expected a range [low, high], got {bounds!r}"
+    elif not 0 <= bounds[0] <= bounds[1]:
+        message = f"range must satisfy 0 <= low <= high, got [{bounds[0]}, {bounds[1]}]"
+    if message:
+        raise reader.field_error(spec.randomize, name, "randomize", message, hint)
+    return float(bounds[0]), float(bounds[1])
+

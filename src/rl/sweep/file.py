@@ -25,6 +25,7 @@ from typing import Any
 
 from ncap_graph.language.source import LocatedDict, line_of, load_located, read_source
 from ncap_graph.plumbing import LocatedError, Location, did_you_mean
+from ncap_graph.reader import TAKES, Reader, is_count, is_int, is_number
 
 from ..envs import EnvSpec
 from ..errors import ConfigError
@@ -114,21 +115,11 @@ def _leaves(value: Any, key: str, path: str, file: str | None, container: Any = 
     return [Setting(key, _plain(value), Location(file, line_of(container, name), path))]
 
 
-class _Reader:
+class _Reader(Reader[ConfigError]):
     """Reads a sweep file into a Sweep, every mistake a located error, before anything runs."""
 
     def __init__(self, file: str):
-        self.file = file
-
-    def error(self, container: Any, key: Any, path: str, message: str, hint: str | None = None) -> ConfigError:
-        return ConfigError(Location(self.file, line_of(container, key), path), message, hint)
-
-    def mapping(self, value: Any, container: Any, key: Any, path: str) -> Mapping[str, Any]:
-        if value is None:
-            return {}
-        if not isinstance(value, Mapping):
-            raise self.error(container, key, path, f"expected a mapping, got {type(value).__name__}")
-        return value
+        super().__init__(file, ConfigError, TAKES)
 
     @staticmethod
     def check_key(key: str, where: Location) -> None:
@@ -161,25 +152,28 @@ class _Reader:
             self.check_setting(setting)
         return settings
 
-    def grid(self, value: Any, container: Any, key: Any, path: str) -> dict[str, Axis]:
-        axes = {}
-        for name, values in self.mapping(value, container, key, path).items():
-            where = f"{path}.{name}"
+    def grid(self, container: Any, key: str, path: str) -> dict[str, Axis]:
+        """The axes at `container[key]`, the field `key` of the entry at `path`."""
+        axes, at = {}, f"{path}.{key}" if path else key
+        value = self.mapping(container, key, path)
+        for name, values in value.items():
+            where = f"{at}.{name}"
             self.check_key(name, Location(self.file, line_of(value, name), where))
             if not isinstance(values, list) or not values:
                 raise self.error(value, name, where, "an axis takes a non-empty list of values", f"e.g. {name}: [a, b]")
             axes[name] = Axis(name, tuple(self.settings(v, name, f"{where}[{i}]", values, i) for i, v in enumerate(values)))
         return axes
 
-    def cases(self, value: Any, top: Mapping[str, Any]) -> list[Case]:
+    def cases(self, top: Mapping[str, Any]) -> list[Case]:
+        value = top.get("cases")
         if value is None:
             return [Case("", (), {}, Location(self.file, line_of(top, "grid") or line_of(top), "grid"))]
         if not isinstance(value, list) or not value:
             raise self.error(top, "cases", "cases", "cases takes a non-empty list of partial run configs")
         cases, names = [], {}
-        for i, data in enumerate(value):
+        for i in range(len(value)):
             path = f"cases[{i}]"
-            data = self.mapping(data, value, i, path)
+            data = self.mapping(value, i, "cases")
             fixed = tuple(s for key, v in data.items() if key not in ("name", "grid")
                           for s in self.settings(v, key, f"{path}.{key}", data, key))
             name = str(data.get("name") or ", ".join(f"{s.key}={s.value}" for s in fixed) or f"case{i}")
@@ -187,58 +181,43 @@ class _Reader:
                 raise self.error(data, "name", f"{path}.name", f"case name '{name}' is used twice",
                                  f"first used by cases[{names[name]}]")
             names[name] = i
-            grid = self.grid(data.get("grid"), data, "grid", f"{path}.grid")
-            cases.append(Case(name, fixed, grid, Location(self.file, line_of(value, i), path)))
+            cases.append(Case(name, fixed, self.grid(data, "grid", path), Location(self.file, line_of(value, i), path)))
         return cases
 
-    def seeds(self, value: Any, top: Mapping[str, Any]) -> list[int]:
-        if value is None:
+    def seeds(self, top: Mapping[str, Any]) -> list[int]:
+        if top.get("seeds") is None:
             return [0]
-        if _is_seed(value) and value > 0:
-            return list(range(value))
-        if isinstance(value, list) and value and all(_is_seed(s) for s in value) and len(set(value)) == len(value):
-            return list(value)
-        raise self.error(top, "seeds", "seeds", f"seeds takes a count or a list of distinct seeds, got {value!r}",
-                         "e.g. seeds: 3, or seeds: [0, 1, 2]")
+        value = self.value(top, "seeds", "", lambda v: (is_count(v) and v > 0) or (
+            isinstance(v, list) and v and all(is_count(s) for s in v) and len(set(v)) == len(v)),
+            "a count or a list of distinct seeds", "e.g. seeds: 3, or seeds: [0, 1, 2]")
+        return list(value) if isinstance(value, list) else list(range(value))
 
-    def summary(self, value: Any, top: Mapping[str, Any], base: RunConfig) -> tuple[tuple[int, ...], float]:
-        data = self.mapping(value, top, "summary", "summary")
-        for key in data:
-            if key not in ("budgets", "threshold"):
-                raise self.error(data, key, f"summary.{key}", f"unknown summary option '{key}'",
-                                 did_you_mean(key, ("budgets", "threshold")))
-        budgets = data.get("budgets", [base.steps // 10, base.steps // 2])
-        if not isinstance(budgets, list) or not all(isinstance(b, int | float) and b > 0 for b in budgets):
-            raise self.error(data, "budgets", "summary.budgets", f"budgets takes a list of step counts, got {budgets!r}")
-        threshold = data.get("threshold", 0.85 * base.env_spec.max_steps)  # the reward is at most 1 per step
-        if not isinstance(threshold, int | float) or isinstance(threshold, bool):
-            raise self.error(data, "threshold", "summary.threshold", f"threshold takes a score, got {threshold!r}")
+    def summary(self, top: Mapping[str, Any], base: RunConfig) -> tuple[tuple[int, ...], float]:
+        data = self.mapping(top, "summary", "")
+        self.unknown(data, "summary", ("budgets", "threshold"), "unknown summary option '{key}'")
+        budgets = self.value(data, "budgets", "summary", lambda v: isinstance(v, list) and all(
+            is_number(b) and b > 0 for b in v), "a list of step counts", default=[base.steps // 10, base.steps // 2])
+        threshold = self.number(data, "threshold", "summary", expected="a score",
+                                default=0.85 * base.env_spec.max_steps)  # the reward is at most 1 per step
         return tuple(sorted({int(b) for b in budgets})), float(threshold)
 
-    def evaluate(self, value: Any, top: Mapping[str, Any]) -> dict[str, Any] | None:
-        if value is None:
+    def evaluate(self, top: Mapping[str, Any]) -> dict[str, Any] | None:
+        if top.get("evaluate") is None:
             return None
-        data = self.mapping(value, top, "evaluate", "evaluate")
-        for key in data:
-            if key not in EVALUATE_KEYS:
-                raise self.error(data, key, f"evaluate.{key}", f"unknown evaluate option '{key}'",
-                                 did_you_mean(key, EVALUATE_KEYS))
+        data = self.mapping(top, "evaluate", "")
+        self.unknown(data, "evaluate", EVALUATE_KEYS, "unknown evaluate option '{key}'")
         for key in ("links", "viscosity"):
             if not isinstance(data.get(key), list) or not data[key]:
                 raise self.error(data, key if key in data else None, f"evaluate.{key}", f"evaluate needs a list of {key} values")
         episodes = data.get("episodes", 5)
-        if not isinstance(episodes, int) or isinstance(episodes, bool) or episodes < 1:
-            raise self.error(data, "episodes", "evaluate.episodes", f"episodes must be a positive integer, got {episodes!r}")
+        if not is_int(episodes) or episodes < 1:
+            raise self.field_error(data, "episodes", "evaluate", f"episodes must be a positive integer, got {episodes!r}")
         try:
             import rl.transfer  # noqa: F401
         except ImportError as exc:
             raise self.error(top, "evaluate", "evaluate", f"the transfer evaluation needs rl.transfer ({exc})") from None
         return {"links": list(data["links"]), "viscosity": list(data["viscosity"]), "density": _plain(data.get("density")),
                 "episodes": episodes}
-
-
-def _is_seed(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool) and value >= 0
 
 
 def load_sweep(path: str | Path) -> Sweep:
@@ -251,26 +230,24 @@ def load_sweep(path: str | Path) -> Sweep:
     if not isinstance(top, LocatedDict):
         raise ConfigError(Location(file, 1), "a sweep file is a mapping", "with base:, grid: and/or cases:, seeds:")
     for key in top:
-        if key not in TOP_KEYS:
-            hint = f"run settings go under base: (base.{key})" if key in RUN_KEYS else did_you_mean(key, TOP_KEYS)
-            raise reader.error(top, key, key, f"unknown sweep field '{key}'", hint)
-    base = reader.settings(reader.mapping(top.get("base"), top, "base", "base"), "", "base", top, "base")
-    grid = reader.grid(top.get("grid"), top, "grid", "grid")
-    cases = reader.cases(top.get("cases"), top)
-    seeds = reader.seeds(top.get("seeds"), top)
-    skip_invalid = top.get("skip_invalid", False)
-    if not isinstance(skip_invalid, bool):
-        raise reader.error(top, "skip_invalid", "skip_invalid", f"skip_invalid takes true or false, got {skip_invalid!r}")
+        if key not in TOP_KEYS and key in RUN_KEYS:
+            raise reader.error(top, key, key, f"unknown sweep field '{key}'", f"run settings go under base: (base.{key})")
+    reader.unknown(top, "", TOP_KEYS, "unknown sweep field '{key}'")
+    base = reader.settings(reader.mapping(top, "base", ""), "", "base", top, "base")
+    grid = reader.grid(top, "grid", "")
+    cases = reader.cases(top)
+    seeds = reader.seeds(top)
+    skip_invalid = reader.boolean(top, "skip_invalid", "", default=False)
     runs, skipped = _expand(base, grid, cases, seeds, skip_invalid)
     if not runs:
         raise ConfigError(Location(file, line_of(top)), "every combination of this sweep is invalid", "; ".join(skipped[:3]))
-    budgets, threshold = reader.summary(top.get("summary"), top, runs[0].config)
+    budgets, threshold = reader.summary(top, runs[0].config)
     columns = (["case"] if top.get("cases") is not None else []) + list(dict.fromkeys(
         [*grid, *(key for case in cases for key in [*case.grid, *(s.key for s in case.fixed)])]))
     planned = _with_labels([dataclasses.replace(r, values={c: _column(r, c) for c in columns}) for r in runs], columns)
     description = top.get("description") or ""
     return Sweep(str(top.get("name") or path.stem), file, str(description).strip(), tuple(planned), tuple(columns),
-                 budgets, threshold, reader.evaluate(top.get("evaluate"), top), tuple(skipped))
+                 budgets, threshold, reader.evaluate(top), tuple(skipped))
 
 
 # Runs of a sweep step their environments in their own process: the sweep's parallelism is across runs.
