@@ -204,8 +204,8 @@ class Reader(Generic[E]):
         if default is not _REQUIRED and key not in data:
             return default
         check = (lambda v: is_number(v) and math.isfinite(v)) if finite else is_number
-        value = self._ranged(data, key, path, check, expected or "a number", expected, hint, at_least=at_least,
-                             above=above, at_most=at_most)
+        sort = expected or ("a finite number" if finite else "a number")
+        value = self._ranged(data, key, path, check, sort, expected, hint, at_least=at_least, above=above, at_most=at_most)
         return float(value)
 
     def _ranged(self, data: Any, key: str | int, path: str, check: Callable[[Any], bool], sort: str, expected: str | None,
@@ -265,11 +265,11 @@ class Reader(Generic[E]):
             raise self.wrong(data, key, path, broken)
         return value
 
-    def settings(self, settings: Any, path: str = "", at_least: Mapping[str, float] | None = None,
+    def settings(self, settings: Any, at_least: Mapping[str, float] | None = None,
                  above: Mapping[str, float] | None = None, at_most: Mapping[str, float] | None = None) -> None:
         """Every field of the dataclass `settings` of its annotated type, and in its bounds where it has them."""
         hints = typing.get_type_hints(type(settings))
         data = {f.name: getattr(settings, f.name) for f in dataclasses.fields(settings)}
         for key in data:
-            bounds = {"at_least": at_least, "above": above, "at_most": at_most}
-            self.typed(data, key, path, hints[key], **{k: (v or {}).get(key) for k, v in bounds.items()})
+            self.typed(data, key, "", hints[key], at_least=(at_least or {}).get(key), above=(above or {}).get(key),
+                       at_most=(at_most or {}).get(key))

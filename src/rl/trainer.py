@@ -298,18 +298,7 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
                     raise TrainingError(f"{', '.join(bad)} became NaN or infinite at step {algo.env_steps}")
                 tests = run_episodes(algo.act, config.env_spec, config.test_episodes, seed=config.seed + TEST_SEED_OFFSET)
                 scores = tests.scores
-                rows.append({
-                    "train/steps": algo.env_steps,
-                    "train/seconds": round(seconds, 3),
-                    "train/steps_per_second": round((algo.env_steps - before) / elapsed, 1),
-                    "test/episode_score/mean": float(scores.mean()),
-                    "test/episode_score/std": float(scores.std()),
-                    "test/episode_score/min": float(scores.min()),
-                    "test/episode_score/max": float(scores.max()),
-                    "test/episode_length/mean": config.env_spec.max_steps,
-                    **summarize(tests.metrics, "test"),
-                    **metrics,
-                })
+                rows.append(_log_row(algo.env_steps, seconds, (algo.env_steps - before) / elapsed, tests, config, metrics))
                 run.write_log(rows)
                 if board is not None:
                     for key, value in rows[-1].items():
@@ -326,6 +315,24 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     finally:
         algo.close()
     return run
+
+
+def _log_row(steps: int, seconds: float, speed: float, tests: Episodes, config: RunConfig,
+             metrics: Mapping[str, float]) -> dict[str, Any]:
+    """One epoch's row of log.csv: its steps and time, the test episodes' scores and metrics, the learner's."""
+    scores = tests.scores
+    return {
+        "train/steps": steps,
+        "train/seconds": round(seconds, 3),
+        "train/steps_per_second": round(speed, 1),
+        "test/episode_score/mean": float(scores.mean()),
+        "test/episode_score/std": float(scores.std()),
+        "test/episode_score/min": float(scores.min()),
+        "test/episode_score/max": float(scores.max()),
+        "test/episode_length/mean": config.env_spec.max_steps,
+        **summarize(tests.metrics, "test"),
+        **metrics,
+    }
 
 
 def _set_aside(damaged: list[ConfigError], step: int) -> None:
