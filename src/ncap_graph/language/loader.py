@@ -4,6 +4,9 @@ A file may `extends: BASE.yaml` (a path relative to it): the base is loaded and 
 then the file's constants, modules, neurons and groups are added to the base's, an entry with a base
 entry's name replacing it (a control input becomes a unit driven by a controller; a module is switched
 on by default), and its synapses are appended. The result is one flat circuit.
+
+The file's sections are read by `neurons` (neuron classes, groups) and `synapses` (synapses, index maps), with the
+typed getters every input file is read with (`ncap_graph.reader`).
 """
 
 from __future__ import annotations
