@@ -236,7 +236,7 @@ class CircuitModule(CircuitWeights):
                 if layer.sparse:
                     x = torch.cat(x)
                 else:
-                    x = self._activate(layer.segments, _blocks(x, blocks, bias, into))
+                    x = activate_segments(layer.segments, _blocks(x, blocks, bias, into), self.saturated_slope)
                     if trace is not None:
                         trace.append(x.T)
                     continue
@@ -246,7 +246,7 @@ class CircuitModule(CircuitWeights):
                 x = (x.new_empty(layer.shape[0], x.shape[1]) if into is None else into).addmm_(weight, x, beta=0)
             else:
                 x = torch.mm(weight, x, out=into)
-            x = self._activate(layer.segments, x)
+            x = activate_segments(layer.segments, x, self.saturated_slope)
             if trace is not None:
                 trace.append(x.T)
         return x
@@ -260,13 +260,10 @@ class CircuitModule(CircuitWeights):
             x = torch.bmm(weight, x)
             if bias is not None:  # (n_l, 1), or (n_l, B) where a stateful circuit scales it per sample
                 x = x + (bias.T.unsqueeze(-1) if bias.shape[-1] > 1 else bias)
-            x = self._activate(layer.segments, x, dim=1)
+            x = activate_segments(layer.segments, x, self.saturated_slope, dim=1)
             if trace is not None:
                 trace.append(x.squeeze(-1))
         return x.squeeze(-1).T
-
-    def _activate(self, segments, x: Tensor, inplace: bool = True, dim: int = 0) -> Tensor:
-        return activate_segments(segments, x, self.saturated_slope, inplace, dim)
 
     def _apply(self, fn, recurse=True):  # .to(), .double(), .cuda(): drop weights built for the old tensors
         self._weights_cache = self._population_cache = None
@@ -296,11 +293,12 @@ class _TorchStep:
     block. Without autograd or a trace, v moves on in the last layer's drive rows (rows no output or tap reads),
     and every substep but the last writes that layer into one of two kept buffers (the last one's is returned)."""
 
-    __slots__ = ("assemble", "inplace", "leak", "module", "pieces", "population", "spares", "trace")
+    __slots__ = ("assemble", "inplace", "leak", "module", "pieces", "population", "spares", "take", "trace")
 
     def __init__(self, module: CircuitModule, pieces: list[Tensor | None], leak: Leak, population: bool,
                  trace: list[Tensor] | None):
         self.module, self.pieces, self.leak, self.population, self.trace = module, pieces, leak, population, trace
+        self.take = module._take  # the last layer's rows, as `Executor.take`
         self.assemble = not torch.is_grad_enabled() and (population or module._layers[0].sparse)
         self.inplace = trace is None and not torch.is_grad_enabled()
         self.spares = self.inplace and not population
@@ -310,15 +308,12 @@ class _TorchStep:
         if self.assemble:
             layer0 = module._layer0(self.pieces, v)
         else:
-            self.pieces[1] = module._activate(module.step_layout.segments, v, inplace=False)
+            self.pieces[1] = activate_segments(module.step_layout.segments, v, module.saturated_slope, inplace=False)
             layer0 = self.pieces
         shape = (module._layers[-1].shape[0], v.shape[1])
         out = module._kept(f"substep{substep % 2}", shape, v) if self.spares and not last else None
         return module._feed(layer0, leak.weights, leak.biases, self.population, self.trace if last else None, leak.blocks,
                             out)
-
-    def take(self, y: Tensor, rows: Rows) -> Tensor:
-        return self.module._take(y, rows)
 
     def hold(self, drive: Tensor) -> Tensor:
         return drive.clone() if self.inplace else drive  # the advance in place would write over it
