@@ -77,12 +77,13 @@ def shrink(argv: list[str], scratch: Path) -> bool:
     if key not in SHRINK:
         return False
     values, extra = SHRINK[key]
+    resume = key == "ncap-train" and "--resume" in argv  # a run resumes as configured: --steps alone may change
     for option, value in values.items():
         if option in argv:
             argv[argv.index(option) + 1] = value
-        elif not (key == "ncap-train" and "--resume" in argv):
+        elif not resume:
             argv += [option, value]
-    argv += extra
+    argv += ["--no-progress"] if resume else extra
     return True
 
 

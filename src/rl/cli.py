@@ -31,7 +31,8 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="ncap-train",
                                 description="Train a circuit (or an MLP) on a swimmer task into a run directory.")
     p.add_argument("--config", help="a run YAML (the keys of a run's config.yaml); flags below override it")
-    p.add_argument("--resume", metavar="RUN_DIR", help="continue an interrupted run from its last checkpoint")
+    p.add_argument("--resume", metavar="RUN_DIR",
+                   help="continue a run from its last checkpoint (with --steps N: on to N steps in all)")
     p.add_argument("--out", help="run directory to create (required unless --resume)")
     p.add_argument("--circuit", help="connectome YAML, a shipped circuit's name (e.g. swimmer_fast) or a .ncap artifact "
                                      "(default connectomes/swimmer.yaml)")
@@ -110,7 +111,12 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
 def train_main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.resume:
-        run = train(RunConfig(), args.resume, resume=True, progress=not args.no_progress)
+        given = [f"--{k.replace('_', '-')}" for k, v in vars(args).items()
+                 if k not in ("resume", "steps", "no_progress") and v not in (None, False, [])]
+        if given:
+            raise ValueError(f"--resume continues a run as it was configured: {', '.join(given)} cannot change it "
+                             "(--steps extends it)")
+        run = train(RunConfig(), args.resume, resume=True, progress=not args.no_progress, steps=args.steps)
     else:
         if not args.out:
             raise ValueError("--out RUN_DIR is required (or --resume RUN_DIR)")

@@ -65,7 +65,8 @@ def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30):
 
 
 def lesion_main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="ncap-lesion", description=__doc__.splitlines()[0].split(": ", 1)[1])
+    summary = " ".join(__doc__.split("\n\n")[0].split())  # the docstring's first paragraph, unwrapped
+    parser = argparse.ArgumentParser(prog="ncap-lesion", description=summary.split(": ", 1)[1])
     parser.add_argument("run", help="a run directory (made by ncap-train) of a circuit")
     parser.add_argument("--episodes", type=int, default=5, help="test episodes per lesion (default 5)")
     parser.add_argument("--seed", type=int, default=12345, help="seed of the test episodes, the same for every lesion")

@@ -26,7 +26,7 @@ from tqdm import tqdm
 
 from ncap_graph import CircuitWarning, compile_circuit, save_artifact
 from ncap_graph.language.source import read_source
-from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save
+from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save, atomic_write_bytes
 from ncap_graph.reader import MUST_BE, Reader
 
 from .algos.base import Algorithm
@@ -55,6 +55,10 @@ COMPILE_OPTIONS = [name for name in typing.get_type_hints(compile_circuit)
                    if name not in ("circuit", "joints", "execution", "return")]
 TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
 CHECKPOINT_KEYS = ("algo", "policy", "log_rows")  # what resuming and acting read from a checkpoint
+
+
+class StepsWarning(UserWarning):
+    """The steps a run takes are not the ones asked for: an algorithm takes whole rounds of steps."""
 
 
 class TrainingError(RuntimeError):
@@ -262,17 +266,18 @@ class Run:
         tmp.replace(self.log_path)
 
 
-def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bool = True) -> Run:
-    """Train `config` into the run directory `out`; with `resume`, continue it from its last checkpoint."""
+def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bool = True,
+          steps: int | None = None) -> Run:
+    """Train `config` into the run directory `out`; with `resume`, continue it from its last checkpoint (to `steps`
+    in all, where given: a finished run is extended, its config.yaml saying so)."""
     run = Run(out)
     if resume:
-        if not run.config_path.exists():
-            raise ConfigError(Location(str(run.path)), "no run to resume here (config.yaml is missing)")
-        config = RunConfig.load(run.config_path)
+        config = _resumed_config(run, steps)
     elif run.config_path.exists():
         hint = "use --resume to continue it or choose another --out"
         raise ConfigError(Location(str(run.path)), "a run already exists here", hint)
     algo, policy = build(config)
+    _say_rounding(config, algo)
     try:
         rows: list[dict[str, Any]] = []
         seconds = 0.0
@@ -314,6 +319,43 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
     finally:
         algo.close()
     return run
+
+
+def _resumed_config(run: Run, steps: int | None) -> RunConfig:
+    if not run.config_path.exists():
+        raise ConfigError(Location(str(run.path)), "no run to resume here (config.yaml is missing)")
+    config = RunConfig.load(run.config_path)
+    if steps is None or steps == config.steps:
+        return config
+    done = max(run.checkpoint_steps(), default=0)
+    if steps < done:
+        raise ConfigError(Location(str(run.config_path), None, "steps"),
+                          f"the run has trained {done} steps already; it cannot be shortened to {steps}",
+                          f"give --steps {done} or more to extend it")
+    config = dataclasses.replace(config, steps=steps)
+    atomic_write_bytes(run.config_path, yaml.safe_dump(config.to_dict(), sort_keys=False).encode())
+    return config
+
+
+def planned_steps(start: int, steps: int, epoch_steps: int, per_round: int) -> tuple[int, int]:
+    """(the steps a run ends at, its epochs) from `start`: each epoch asks for `epoch_steps` (the rest, last) and takes
+    whole rounds of `per_round` steps, as the trainer's loop does."""
+    done, epochs = start, 0
+    while done < steps:
+        done += -(-min(epoch_steps, steps - done) // per_round) * per_round
+        epochs += 1
+    return done, epochs
+
+
+def _say_rounding(config: RunConfig, algo: Algorithm) -> None:
+    """Warn where whole rounds make the run longer than `steps` or its epochs longer than `epoch_steps`."""
+    per_round = algo.steps_per_round
+    total, epochs = planned_steps(algo.env_steps, config.steps, config.epoch_steps, per_round)
+    if total != config.steps or (config.epoch_steps % per_round and epochs > 1):
+        warnings.warn(StepsWarning(
+            f"{config.algo} trains in whole rounds of {per_round} environment steps (a generation for CMA-ES and ES, a "
+            f"segment for PPO, one step of every environment for DDPG and D4PG): {config.steps} steps with epochs of "
+            f"{config.epoch_steps} train {total} steps in {epochs} epoch{'s' if epochs > 1 else ''}"), stacklevel=3)
 
 
 def _epoch_row(algo: Algorithm, config: RunConfig, before: int, seconds: float, elapsed: float,

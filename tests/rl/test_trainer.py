@@ -16,7 +16,7 @@ from rl import trainer
 from rl.cli import train_main
 from rl.errors import ConfigError
 from rl.policies import CircuitActor
-from rl.trainer import CheckpointWarning, Run, RunConfig, TrainingError, build, train
+from rl.trainer import CheckpointWarning, Run, RunConfig, TrainingError, build, planned_steps, train
 
 TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
 TIMING = ("train/seconds", "train/steps_per_second")
@@ -340,3 +340,30 @@ def test_navigation_runs_log_reach_metrics_of_training_and_test_episodes(tmp_pat
         assert 0 <= float(last[f"{phase}/success_rate"]) <= 1
         assert float(last[f"{phase}/final_distance/mean"]) > 0
         assert float(last[f"{phase}/targets_reached/mean"]) >= 0
+
+
+def test_planned_steps_follow_the_trainer_loop():
+    assert planned_steps(0, 2000, 1000, 16_000) == (16_000, 1)
+    assert planned_steps(0, 100_000, 32_000, 16_000) == (112_000, 4)  # the demo: 32k, 64k, 96k, then the 4k rest
+    assert planned_steps(0, 80, 40, 40) == (80, 2)
+    assert planned_steps(40, 80, 40, 40) == (80, 1)
+
+
+def test_the_run_says_when_whole_rounds_change_its_steps_and_resume_extends_it(tmp_path, capsys):
+    out = tmp_path / "run"
+    args = [a if a != "40" else "30" for a in CLI_TRAINING]  # --steps 30 --epoch-steps 30: rounds of 4 x 1 x 10 steps
+    assert run_cli(train_main, [*args, "--set", "workers=0", "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert "warning: cmaes trains in whole rounds of 40 environment steps" in err
+    assert "30 steps with epochs of 30 train 40 steps in 1 epoch" in err
+    assert [int(r["train/steps"]) for r in Run(out).read_log()] == [40]
+    assert run_cli(train_main, ["--resume", str(out), "--steps", "80", "--no-progress"]) == 0
+    assert f"{out}: 80 steps" in capsys.readouterr().err
+    assert [int(r["train/steps"]) for r in Run(out).read_log()] == [40, 80]
+    assert RunConfig.load(out / "config.yaml").steps == 80  # extended, and the run's config says so
+    before = (out / "log.csv").read_text()
+    assert run_cli(train_main, ["--resume", str(out), "--links", "5", "--no-progress"]) == 2
+    assert "error: --resume continues a run as it was configured: --links cannot change it" in capsys.readouterr().err
+    assert run_cli(train_main, ["--resume", str(out), "--steps", "40", "--no-progress"]) == 2
+    assert "the run has trained 80 steps already; it cannot be shortened to 40" in capsys.readouterr().err
+    assert (out / "log.csv").read_text() == before and RunConfig.load(out / "config.yaml").steps == 80

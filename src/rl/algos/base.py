@@ -20,6 +20,7 @@ from ..envs.navigate import summarize
 
 class Algorithm(Protocol):
     env_steps: int  # every environment step taken so far, all rollouts counted
+    steps_per_round: int  # `train` takes whole rounds of this many steps (a generation, a segment, one step of each env)
 
     def train(self, steps: int) -> dict[str, float]:
         """Learn until at least `steps` more environment steps are taken; returns metrics to log."""

@@ -220,6 +220,7 @@ class DDPG:
         self.observations = self.env.reset()
         self.window: deque[Step] = deque(maxlen=config.n_step)
         self.env_steps = 0
+        self.steps_per_round = config.n_envs  # one step of every environment
         self.blocks = 0  # update blocks done
 
     def train(self, steps: int) -> dict[str, float]:

@@ -43,6 +43,11 @@ class _Search:
     def env_steps(self) -> int:
         return self.rollout.env_steps
 
+    @property
+    def steps_per_round(self) -> int:
+        """A generation: every candidate's episodes."""
+        return self.rollout.steps_per_round
+
     def act(self, observations: np.ndarray) -> np.ndarray:
         return deterministic_actions(self.actor, observations, self.device)
 

@@ -117,6 +117,10 @@ class PopulationRollout:
             self.close()
             raise
 
+    @property
+    def steps_per_round(self) -> int:
+        return self.population * self.episodes * self.max_steps
+
     def fast_forward(self, rounds: int) -> None:
         """Advance every environment's episode stream to episode `rounds`, as a resumed run must."""
         self._run("skip", rounds - self.rounds)
@@ -126,7 +130,7 @@ class PopulationRollout:
         """(population,) mean returns of one round of episodes, one weight vector per member."""
         scores, metrics = self._run("scores", thetas)
         self.episode_metrics.append(metrics)
-        self.env_steps += self.population * self.episodes * self.max_steps
+        self.env_steps += self.steps_per_round
         self.rounds += 1
         return scores
 

@@ -108,6 +108,7 @@ class PPO:
             CriticProcess.start_server()  # its imports overlap building the actor's optimiser below
         self.actor, self.critic, self.normalizer, self.config = actor.to(self.device), critic.to(self.device), normalizer, config
         self.steps_per_env = config.segment // config.n_envs
+        self.steps_per_round = self.steps_per_env * config.n_envs  # a segment
         self.actor_optimizer = adam(trainable(actor), config.actor_lr)
         self.generator = torch.Generator(device=self.device).manual_seed(seed)
         self.recurrent = bool(getattr(actor.mean, "stateful", False))
@@ -166,7 +167,7 @@ class PPO:
             terminations.append(torch.from_numpy(result.terminations).to(self.device))
             episodes.add(result)
             self.observations = result.observations
-        self.env_steps += self.steps_per_env * self.config.n_envs
+        self.env_steps += self.steps_per_round
         return Segment(torch.stack(observations), torch.stack(next_observations), torch.stack(actions),
                        torch.stack(rewards), torch.stack(resets).float(), torch.stack(terminations).float(),
                        torch.stack(starts) if starts else None)
