@@ -116,6 +116,8 @@ def run(command: str, scratch: Path) -> tuple[int, str, bool]:
     for program in downstream:  # a pipe into another program: it reads the command's stdout
         done = subprocess.run(program, cwd=scratch, input=out, capture_output=True, text=True)
         code, out, err = code or done.returncode, done.stdout, err + done.stderr
+    if shrunk:  # a budget cut to a part of a generation: the run's note that it trains whole rounds is the cut's
+        err = "".join(line for line in err.splitlines(keepends=True) if "trains in whole rounds of" not in line)
     return code, out + err, shrunk
 
 
