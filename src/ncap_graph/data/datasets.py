@@ -13,6 +13,8 @@ import csv
 import importlib.util
 import io
 import json
+import unicodedata
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -49,6 +51,7 @@ DATASETS: dict[str, Dataset] = {
 TRANSMITTER_FILE = "OpenWormUnifiedReader.json"
 ELECTRICAL_CLASSES = ("Generic_GJ",)
 CSV_COLUMNS = ("pre", "post", "kind", "count")
+MAX_COUNT = 1e9  # a synapse count is finite and below this (see _count)
 
 
 @dataclass
@@ -88,45 +91,116 @@ def load_dataset(name: str) -> Connectome:
 
 
 def read_cect_json(path: Path) -> Connectome:
-    data = _json(path)
-    cells = data["nodes"]
-    out = Connectome(list(cells))
-    for synclass, matrix in data["connections"].items():
+    nodes, matrices = _matrices(path)
+    out = Connectome(list(nodes))
+    for synclass, entries in matrices.items():
         electrical = synclass in ELECTRICAL_CLASSES
-        for i, row in enumerate(matrix):
-            for j, count in enumerate(row):
-                if not count:
-                    continue
-                if electrical:
-                    if i != j:
-                        key = (cells[i], cells[j]) if cells[i] < cells[j] else (cells[j], cells[i])
-                        out.electrical[key] = max(out.electrical.get(key, 0.0), float(count))  # symmetric: each pair twice
-                else:
-                    out.chemical[cells[i], cells[j]] = out.chemical.get((cells[i], cells[j]), 0.0) + float(count)
+        for i, j, count in entries:
+            a, b = nodes[i], nodes[j]
+            if not electrical:
+                out.chemical[a, b] = out.chemical.get((a, b), 0.0) + count
+            elif i != j:
+                key = (a, b) if a < b else (b, a)
+                out.electrical[key] = max(out.electrical.get(key, 0.0), count)  # symmetric: each pair twice
     return out
 
 
 def read_transmitters(path: Path) -> dict[str, tuple[str, ...]]:
     """Each presynaptic cell's transmitters: the synapse classes its chemical synapses fall in."""
-    data = _json(path)
+    nodes, matrices = _matrices(path)
     found: dict[str, set[str]] = {}
-    for synclass, matrix in data["connections"].items():
-        if synclass in ELECTRICAL_CLASSES:
-            continue
-        for i, row in enumerate(matrix):
-            if any(row):
-                found.setdefault(data["nodes"][i], set()).add(synclass)
+    for synclass, entries in matrices.items():
+        if synclass not in ELECTRICAL_CLASSES:
+            for i, _, _ in entries:
+                found.setdefault(nodes[i], set()).add(synclass)
     return {cell: tuple(sorted(names)) for cell, names in found.items()}
 
 
-def _json(path: Path) -> dict:
+def _matrices(path: Path) -> tuple[list[str], dict[str, list[tuple[int, int, float]]]]:
+    """A cect-style file's nodes and each synapse class's nonzero entries (row, column, count), checked: such a file
+    may come from anywhere, so a bad value is reported at its key here, not as a traceback or in the output."""
+    where = str(path)
+    data = _json(path)
+    if not isinstance(data, dict):
+        raise CircuitError(Location(where, None, "top level"),
+                           f"expected an object {{\"nodes\": [...], \"connections\": {{...}}}}, got {_kind(data)}")
+    nodes = data.get("nodes")
+    if not isinstance(nodes, list) or not nodes:
+        raise CircuitError(Location(where, None, "nodes"), f"expected a list of cell names, got {_kind(nodes)}")
+    first: dict[str, int] = {}
+    for k, node in enumerate(nodes):
+        name = _cell(node, Location(where, None, f"nodes[{k}]"))
+        if first.setdefault(name, k) != k:
+            raise CircuitError(Location(where, None, f"nodes[{k}]"), f"'{name}' is listed twice (also nodes[{first[name]}])")
+    connections = data.get("connections")
+    if not isinstance(connections, dict):
+        raise CircuitError(Location(where, None, "connections"),
+                           f"expected an object {{synapse class: N x N matrix}}, got {_kind(connections)}")
+    n = len(nodes)
+    matrices: dict[str, list[tuple[int, int, float]]] = {}
+    for synclass, matrix in connections.items():
+        key = f"connections.{synclass}"
+        if not isinstance(matrix, list) or len(matrix) != n:
+            raise CircuitError(Location(where, None, key), f"expected a {n} x {n} matrix (a list of {n} rows, one per "
+                               f"node), got {_kind(matrix)}")
+        entries = matrices[synclass] = []
+        for i, row in enumerate(matrix):
+            if not isinstance(row, list) or len(row) != n:
+                raise CircuitError(Location(where, None, f"{key}[{i}]"),
+                                   f"expected a row of {n} counts (one per node), got {_kind(row)}")
+            for j, value in enumerate(row):
+                if value == 0 and value is not False:
+                    continue
+                number = value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+                entries.append((i, j, _count(number, json.dumps(value), Location(where, None, f"{key}[{i}][{j}]"), False)))
+    return nodes, matrices
+
+
+def _json(path: Path) -> object:
+    """A JSON file's data; text that is not JSON is an error at its line."""
+    text = read_source(path, "dataset")
     try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
-        if not isinstance(data.get("nodes"), list) or not isinstance(data.get("connections"), dict):
-            raise ValueError("expected {'nodes': [...], 'connections': {...}}")
-        return data
-    except (OSError, ValueError) as error:
-        raise CircuitError(Location(str(path), None, "dataset"), f"cannot read the dataset: {error}") from None
+        return json.loads(text)
+    except json.JSONDecodeError as error:
+        raise CircuitError(Location(str(path), error.lineno), f"not JSON: {error.msg} (column {error.colno})") from None
+
+
+def _count(number: float | None, shown: str, where: Location, positive: bool) -> float:
+    """A synapse count: finite, at least 0 (above 0 in an edge list's row), below MAX_COUNT. Weights are scaled over
+    the selection's mean count, so one huge count would shrink every other weight towards zero."""
+    if number is not None and not -MAX_COUNT < number < MAX_COUNT:  # inf, 1e400 (inf when read) and NaN too
+        raise CircuitError(where, f"expected a finite synapse count below {MAX_COUNT:,.0f}, got {shown}",
+                           "a count is a number of synapses; the largest in the cect datasets is 401")
+    if number is None or not (number > 0 if positive else number >= 0):
+        raise CircuitError(where, f"expected a {'positive' if positive else 'non-negative'} synapse count, got {shown}")
+    return float(number)
+
+
+def _cell(value: object, where: Location) -> str:
+    """A cell name: text without control characters (a NUL or a line break would break the circuit file far from
+    here)."""
+    if not isinstance(value, str) or not value.strip():
+        raise CircuitError(where, f"expected a cell name, got {_shown(value)}")
+    bad = next((c for c in value if unicodedata.category(c) == "Cc"), None)
+    if bad is not None:
+        raise CircuitError(where, f"expected a cell name, got {_shown(value)}, which holds the control character "
+                           f"{bad!a}")
+    return value
+
+
+def _shown(value: object) -> str:
+    """A value as an error shows it: text quoted (empty text as 'nothing'), other JSON data as JSON."""
+    if isinstance(value, str):
+        return ascii(value) if value else "nothing"
+    return json.dumps(value)
+
+
+def _kind(value: object) -> str:
+    """What a JSON value is, for an error that expected something else."""
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    names = {dict: "an object", str: "a string", bool: "a boolean", int: "a number", float: "a number", type(None): "null"}
+    return names.get(type(value), type(value).__name__)
 
 
 def read_csv(path: str | Path) -> Connectome:
@@ -134,33 +208,20 @@ def read_csv(path: str | Path) -> Connectome:
 
     A gap junction may be listed once or both ways (the larger count is kept); a repeated chemical pair adds up.
     """
-    text = read_source(path, "edge list")
     where = str(path)
-    reader = csv.DictReader(io.StringIO(text))
-    columns = [c.strip() for c in reader.fieldnames or []]
-    missing = [c for c in CSV_COLUMNS if c not in columns]
-    if missing:
-        raise CircuitError(Location(where, 1, "header"), f"missing column '{missing[0]}'",
-                           f"the header must name {', '.join(CSV_COLUMNS)} and optionally transmitter or sign")
     out = Connectome([], source=f"edge list {Path(path).name}", citation="")
     seen: dict[str, None] = {}
-    for line, raw in enumerate(reader, start=2):
-        row = {k.strip(): (v or "").strip() for k, v in raw.items() if k is not None}
-        if None in raw:
-            raise CircuitError(Location(where, line, "row"), f"expected {len(columns)} fields, got more")
-        pre, post, kind = row["pre"], row["post"], row["kind"]
-        for key in ("pre", "post"):
-            if not row[key]:
-                raise CircuitError(Location(where, line, key), f"expected a cell name in column '{key}', got nothing")
+    for line, row in _csv_rows(path):
+        pre, post = (_cell(row[key], Location(where, line, key)) for key in ("pre", "post"))
+        kind = row["kind"]
         if kind not in ("chemical", "electrical"):
             raise CircuitError(Location(where, line, "kind"), f"expected chemical or electrical, got '{kind}'",
                                did_you_mean(kind, ("chemical", "electrical")))
         try:
-            count = float(row["count"])
+            number: float | None = float(row["count"])
         except ValueError:
-            count = -1.0
-        if not count > 0:
-            raise CircuitError(Location(where, line, "count"), f"expected a positive synapse count, got '{row['count']}'")
+            number = None
+        count = _count(number, _shown(row["count"]), Location(where, line, "count"), True)
         seen.setdefault(pre)
         seen.setdefault(post)
         if kind == "electrical":
@@ -182,6 +243,43 @@ def read_csv(path: str | Path) -> Connectome:
     out.cells = list(seen)
     out.transmitter_source = "the edge list's transmitter column" if out.transmitters else ""
     return out
+
+
+def _csv_rows(path: str | Path) -> Iterator[tuple[int, dict[str, str]]]:
+    """An edge list's rows as (the file's line where the row starts, {column: stripped text}), blank lines skipped;
+    a leading byte-order mark (as spreadsheet programs write) is dropped."""
+    where = str(path)
+    reader = csv.reader(io.StringIO(read_source(path, "edge list").removeprefix("\ufeff")))
+    columns: list[str] | None = None
+    while True:
+        line = reader.line_num + 1
+        try:
+            fields = next(reader, None)
+        except csv.Error as error:
+            raise CircuitError(Location(where, line, "row"), f"not CSV: {error}") from None
+        if fields is None:
+            break
+        if not fields:
+            continue
+        if columns is None:
+            columns = [c.strip() for c in fields]
+            _check_header(columns, where, line)
+            continue
+        if len(fields) > len(columns):
+            raise CircuitError(Location(where, line, "row"), f"expected {len(columns)} fields, got {len(fields)}")
+        yield line, {c: (fields[k].strip() if k < len(fields) else "") for k, c in enumerate(columns)}
+    if columns is None:
+        _check_header([], where, 1)
+
+
+def _check_header(columns: list[str], where: str, line: int) -> None:
+    missing = [c for c in CSV_COLUMNS if c not in columns]
+    if missing:
+        raise CircuitError(Location(where, line, "header"), f"missing column '{missing[0]}'",
+                           f"the header must name {', '.join(CSV_COLUMNS)} and optionally transmitter or sign")
+    twice = next((c for k, c in enumerate(columns) if c and c in columns[:k]), None)
+    if twice:
+        raise CircuitError(Location(where, line, "header"), f"column '{twice}' is named twice")
 
 
 def load_connectome(source: str) -> Connectome:
