@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import shlex
 import sys
 from collections.abc import Sequence
@@ -175,11 +176,14 @@ def ncap_draw() -> None:
 
 
 def _pairs(option: str, items: Sequence[str], split: str = "=") -> dict[str, str]:
-    out = {}
+    """KEY=VALUE items as a mapping; a key given twice is an error, since the last would silently win."""
+    out: dict[str, str] = {}
     for item in items:
         key, sep, value = item.partition(split)
         if not sep or not key.strip() or not value.strip():
             raise ValueError(f"{option} expects KEY{split}VALUE, got {item!r}")
+        if key.strip() in out:
+            raise ValueError(f"{option}: {key.strip()} is given twice ({out[key.strip()]!r}, then {value.strip()!r})")
         out[key.strip()] = value.strip()
     return out
 
@@ -203,6 +207,8 @@ def import_main(argv: Sequence[str] | None = None) -> int:
 
     args = _import_parser().parse_args(argv)
     output = Path(args.output)
+    if output.is_dir():
+        raise ValueError(f"-o: {output} is a directory (name the circuit YAML to write, e.g. {output / 'circuit.yaml'})")
     options = _import_options(args, argv, output)
     text = import_circuit(load_connectome(args.source), options)
     load_circuit_text(text, str(output))  # what is written compiles
@@ -264,17 +270,24 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
     from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, ImportOptions
 
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
-    pair_signs = {tuple(k.split(":", 1)): v for k, v in _pairs("--pair-sign", args.pair_sign).items()}
+    pair_signs: dict[tuple[str, str], str] = {}
+    for key, value in _pairs("--pair-sign", args.pair_sign).items():
+        pre, sep, post = (x.strip() for x in key.partition(":"))
+        if not (pre and sep and post):
+            raise ValueError(f"--pair-sign expects PRE:POST=SIGN, got {key!r}")
+        if (pre, post) in pair_signs:
+            raise ValueError(f"--pair-sign: {pre}:{post} is given twice ({pair_signs[pre, post]!r}, then {value!r})")
+        pair_signs[pre, post] = value
     for where, value in [*(("--sign", s) for s in signs.values()), *(("--pair-sign", s) for s in pair_signs.values())]:
         if value not in ("excitatory", "inhibitory", "unsigned"):
             raise ValueError(f"{where}: expected excitatory, inhibitory or unsigned, got {value!r}")
-    if any(len(k) != 2 for k in pair_signs):
-        raise ValueError("--pair-sign expects PRE:POST=SIGN")
     proprioception = _pairs("--proprioception", _list(args.proprioception), split=":")
     if any(side not in ("dorsal", "ventral") for side in proprioception.values()):
         raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
-    if not min(args.tau, args.strength, args.gap_strength, args.nmj_strength) > 0:
-        raise ValueError("--tau and the strengths must be positive")
+    for flag in ("--tau", "--strength", "--gap-strength", "--nmj-strength"):
+        value = getattr(args, flag[2:].replace("-", "_"))
+        if not 0 < value < math.inf:  # NaN fails too
+            raise ValueError(f"{flag}: expected a finite positive number, got {value}")
     return ImportOptions(
         cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,

@@ -128,6 +128,7 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
         if not re.match(r"^[A-Za-z_][A-Za-z0-9_]*$", name) or name in _BODY_NAMES:
             raise CircuitError(Location(None, None, "class rule"), f"class '{name}' is not a usable class name",
                                "rename it with a class rule; body names " + ", ".join(sorted(_BODY_NAMES)) + " are taken")
+    _check_pair_signs(options, by_class)
     positions = _positions(connectome, cells, by_class)
     neurons = [k for k, v in by_class.items() if not v[0].muscle]
     if options.drive is None:
@@ -144,6 +145,18 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
 
 
 _BODY_NAMES = {"q", "q_d", "q_v", "osc_d", "osc_v", "torque"}
+
+
+def _check_pair_signs(options: ImportOptions, by_class: Mapping[str, list[_Cell]]) -> None:
+    """Each sign override names selected classes with chemical synapses to sign: a typo would be ignored silently."""
+    if options.pair_signs and options.learn_signs:
+        raise CircuitError(Location(None, None, "--pair-sign"), "signs are learnt (--learn-signs): no pair is signed")
+    neurons = [name for name, members in by_class.items() if not members[0].muscle]
+    for pre, post in options.pair_signs:
+        for name, choices in ((pre, neurons), (post, list(by_class))):
+            if name not in choices:
+                raise CircuitError(Location(None, None, "--pair-sign"), f"{pre}:{post}: '{name}' is not a selected "
+                                   f"{'neuron ' if choices is neurons else ''}class", did_you_mean(name, choices))
 
 
 def _select(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]], options: ImportOptions) -> list[str]:
@@ -212,6 +225,10 @@ class _Writer:
         self.mean_count = {kind: _mean(n for (a, b), n in pairs.items() if a in self.cells and b in self.cells)
                            for kind, pairs in kinds}
         self.data_synapses()
+        unused = sorted(set(self.options.pair_signs) - {(s["from"], s["to"]) for s in self.synapses if "kind" not in s})
+        if unused:
+            raise CircuitError(Location(None, None, "--pair-sign"), f"{':'.join(unused[0])}: the selection has no chemical "
+                               f"synapse from {unused[0][0]} to {unused[0][1]}", "a sign override needs synapses to sign")
         self.body_synapses()
         if self.unknown:
             warnings.warn(CircuitWarning(
