@@ -269,9 +269,9 @@ def test_an_edge_list_reads_with_gap_junctions_once(tmp_path):
     ("a,b,chemcial,3,", "edges.csv:3: kind: expected chemical or electrical, got 'chemcial' (did you mean 'chemical'?)"),
     ("a,b,chemical,three,", "edges.csv:3: count: expected a positive synapse count, got 'three'"),
     ("a,b,chemical,-1,", "edges.csv:3: count: expected a positive synapse count, got '-1'"),
-    (",b,chemical,1,", "edges.csv:3: pre: expected a cell name in column 'pre', got nothing"),
+    (",b,chemical,1,", "edges.csv:3: pre: expected a cell name, got nothing"),
     ("a,a,electrical,1,", "edges.csv:3: post: the gap junction couples a to itself"),
-    ("a,b,chemical,1,x,y", "edges.csv:3: row: expected 5 fields, got more"),
+    ("a,b,chemical,1,x,y", "edges.csv:3: row: expected 5 fields, got 6"),
 ])
 def test_malformed_csv_rows_are_located_errors(tmp_path, row, message):
     path = tmp_path / "edges.csv"
