@@ -165,6 +165,15 @@ def test_output_naming_a_directory_says_so(tmp_path, capsys):
     assert list(tmp_path.iterdir()) == []
 
 
+def test_output_inside_a_file_says_so(tmp_path, capsys):
+    (tmp_path / "f").write_text("old\n")
+    code = run_cli(import_main, ["cook2019", "-o", str(tmp_path / "f" / "out.yaml")])
+    err = capsys.readouterr().err
+    assert code == 2 and err == f"error: -o: cannot write {tmp_path / 'f' / 'out.yaml'}: {tmp_path / 'f'} is a file, " \
+                                "not a directory\n"
+    assert list(tmp_path.iterdir()) == [tmp_path / "f"] and (tmp_path / "f").read_text() == "old\n"
+
+
 def test_a_bad_import_leaves_an_existing_output_unchanged(tmp_path, capsys):
     (tmp_path / "out.yaml").write_text("old\n")
     code, err = _run(tmp_path, capsys, ["cook2019", "--strength", "nan"])
@@ -179,3 +188,13 @@ def test_a_good_pair_sign_still_signs_its_pair(tmp_path, capsys):
     signs = {data["groups"][s["group"]]["sign"] for s in data["synapses"]
              if s["from"] == "VB" and s["to"] == "DD" and "kind" not in s}
     assert signs == {"inhibitory"}
+
+
+def test_a_failed_write_names_the_output_not_its_temporary_file(tmp_path, capsys, monkeypatch):
+    def refuse(path, _data):
+        raise PermissionError(13, "Permission denied", str(path.parent / f".{path.name}.x1y2.tmp"))
+
+    monkeypatch.setattr("ncap_graph.cli.atomic_write_bytes", refuse)
+    code, err = _run(tmp_path, capsys, ["cook2019"])
+    assert code == 2 and err.splitlines()[-1] == f"error: -o: cannot write {tmp_path / 'out.yaml'}: Permission denied"
+    assert ".tmp" not in err and not (tmp_path / "out.yaml").exists()

@@ -206,15 +206,27 @@ def import_main(argv: Sequence[str] | None = None) -> int:
     from .language.loader import load_circuit_text
 
     args = _import_parser().parse_args(argv)
-    output = Path(args.output)
-    if output.is_dir():
-        raise ValueError(f"-o: {output} is a directory (name the circuit YAML to write, e.g. {output / 'circuit.yaml'})")
+    output = _output_file(args.output)
     options = _import_options(args, argv, output)
     text = import_circuit(load_connectome(args.source), options)
     load_circuit_text(text, str(output))  # what is written compiles
-    atomic_write_bytes(output, text.encode("utf-8"))
+    try:
+        atomic_write_bytes(output, text.encode("utf-8"))
+    except OSError as exc:  # else the message names the temporary file
+        raise ValueError(f"-o: cannot write {output}: {exc.strerror}") from None
     print(f"wrote {output}", file=sys.stderr)
     return 0
+
+
+def _output_file(name: str) -> Path:
+    """The -o path, checked before any work: a directory, or a file where a folder should be, cannot be written."""
+    output = Path(name)
+    if output.is_dir():
+        raise ValueError(f"-o: {output} is a directory (name the circuit YAML to write, e.g. {output / 'circuit.yaml'})")
+    folder = next((p for p in output.parents if p.exists()), None)
+    if folder is not None and not folder.is_dir():
+        raise ValueError(f"-o: cannot write {output}: {folder} is a file, not a directory")
+    return output
 
 
 def _import_parser() -> argparse.ArgumentParser:
