@@ -6,9 +6,9 @@ import argparse
 import math
 import shlex
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .compiler.artifact import load_artifact, save_artifact
 from .compiler.pipeline import Compiled, compile_circuit
@@ -175,17 +175,28 @@ def ncap_draw() -> None:
     sys.exit(run_cli(draw_main))
 
 
-def _pairs(option: str, items: Sequence[str], split: str = "=") -> dict[str, str]:
-    """KEY=VALUE items as a mapping; a key given twice is an error, since the last would silently win."""
-    out: dict[str, str] = {}
+def _pairs(option: str, items: Sequence[str], split: str = "=", key: Callable[[str], Any] = str.strip) -> dict[Any, str]:
+    """KEY=VALUE items as a mapping, each key read by `key`; a key given twice is an error, since the last would
+    silently win."""
+    out: dict[Any, str] = {}
     for item in items:
-        key, sep, value = item.partition(split)
-        if not sep or not key.strip() or not value.strip():
+        text, sep, value = item.partition(split)
+        if not sep or not text.strip() or not value.strip():
             raise ValueError(f"{option} expects KEY{split}VALUE, got {item!r}")
-        if key.strip() in out:
-            raise ValueError(f"{option}: {key.strip()} is given twice ({out[key.strip()]!r}, then {value.strip()!r})")
-        out[key.strip()] = value.strip()
+        name = key(text)
+        if name in out:
+            shown = ":".join(name) if isinstance(name, tuple) else name
+            raise ValueError(f"{option}: {shown} is given twice ({out[name]!r}, then {value.strip()!r})")
+        out[name] = value.strip()
     return out
+
+
+def _class_pair(text: str) -> tuple[str, str]:
+    """A --pair-sign key, PRE:POST, spaces around either name dropped."""
+    pre, sep, post = (x.strip() for x in text.partition(":"))
+    if not (pre and sep and post):
+        raise ValueError(f"--pair-sign expects PRE:POST=SIGN, got {text.strip()!r}")
+    return pre, post
 
 
 def _list(text: str) -> list[str]:
@@ -282,14 +293,7 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
     from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, ImportOptions
 
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
-    pair_signs: dict[tuple[str, str], str] = {}
-    for key, value in _pairs("--pair-sign", args.pair_sign).items():
-        pre, sep, post = (x.strip() for x in key.partition(":"))
-        if not (pre and sep and post):
-            raise ValueError(f"--pair-sign expects PRE:POST=SIGN, got {key!r}")
-        if (pre, post) in pair_signs:
-            raise ValueError(f"--pair-sign: {pre}:{post} is given twice ({pair_signs[pre, post]!r}, then {value!r})")
-        pair_signs[pre, post] = value
+    pair_signs = _pairs("--pair-sign", args.pair_sign, key=_class_pair)
     for where, value in [*(("--sign", s) for s in signs.values()), *(("--pair-sign", s) for s in pair_signs.values())]:
         if value not in ("excitatory", "inhibitory", "unsigned"):
             raise ValueError(f"{where}: expected excitatory, inhibitory or unsigned, got {value!r}")
