@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import math
 import shlex
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from .compiler.artifact import load_artifact, save_artifact
 from .compiler.pipeline import Compiled, compile_circuit
@@ -174,14 +175,28 @@ def ncap_draw() -> None:
     sys.exit(run_cli(draw_main))
 
 
-def _pairs(option: str, items: Sequence[str], split: str = "=") -> dict[str, str]:
-    out = {}
+def _pairs(option: str, items: Sequence[str], split: str = "=", key: Callable[[str], Any] = str.strip) -> dict[Any, str]:
+    """KEY=VALUE items as a mapping, each key read by `key`; a key given twice is an error, since the last would
+    silently win."""
+    out: dict[Any, str] = {}
     for item in items:
-        key, sep, value = item.partition(split)
-        if not sep or not key.strip() or not value.strip():
+        text, sep, value = item.partition(split)
+        if not sep or not text.strip() or not value.strip():
             raise ValueError(f"{option} expects KEY{split}VALUE, got {item!r}")
-        out[key.strip()] = value.strip()
+        name = key(text)
+        if name in out:
+            shown = ":".join(name) if isinstance(name, tuple) else name
+            raise ValueError(f"{option}: {shown} is given twice ({out[name]!r}, then {value.strip()!r})")
+        out[name] = value.strip()
     return out
+
+
+def _class_pair(text: str) -> tuple[str, str]:
+    """A --pair-sign key, PRE:POST, spaces around either name dropped."""
+    pre, sep, post = (x.strip() for x in text.partition(":"))
+    if not (pre and sep and post):
+        raise ValueError(f"--pair-sign expects PRE:POST=SIGN, got {text.strip()!r}")
+    return pre, post
 
 
 def _list(text: str) -> list[str]:
@@ -202,13 +217,27 @@ def import_main(argv: Sequence[str] | None = None) -> int:
     from .language.loader import load_circuit_text
 
     args = _import_parser().parse_args(argv)
-    output = Path(args.output)
+    output = _output_file(args.output)
     options = _import_options(args, argv, output)
     text = import_circuit(load_connectome(args.source), options)
     load_circuit_text(text, str(output))  # what is written compiles
-    atomic_write_bytes(output, text.encode("utf-8"))
+    try:
+        atomic_write_bytes(output, text.encode("utf-8"))
+    except OSError as exc:  # else the message names the temporary file
+        raise ValueError(f"-o: cannot write {output}: {exc.strerror}") from None
     print(f"wrote {output}", file=sys.stderr)
     return 0
+
+
+def _output_file(name: str) -> Path:
+    """The -o path, checked before any work: a directory, or a file where a folder should be, cannot be written."""
+    output = Path(name)
+    if output.is_dir():
+        raise ValueError(f"-o: {output} is a directory (name the circuit YAML to write, e.g. {output / 'circuit.yaml'})")
+    folder = next((p for p in output.parents if p.exists()), None)
+    if folder is not None and not folder.is_dir():
+        raise ValueError(f"-o: cannot write {output}: {folder} is a file, not a directory")
+    return output
 
 
 def _import_parser() -> argparse.ArgumentParser:
@@ -264,17 +293,17 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
     from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, ImportOptions
 
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
-    pair_signs = {tuple(k.split(":", 1)): v for k, v in _pairs("--pair-sign", args.pair_sign).items()}
+    pair_signs = _pairs("--pair-sign", args.pair_sign, key=_class_pair)
     for where, value in [*(("--sign", s) for s in signs.values()), *(("--pair-sign", s) for s in pair_signs.values())]:
         if value not in ("excitatory", "inhibitory", "unsigned"):
             raise ValueError(f"{where}: expected excitatory, inhibitory or unsigned, got {value!r}")
-    if any(len(k) != 2 for k in pair_signs):
-        raise ValueError("--pair-sign expects PRE:POST=SIGN")
     proprioception = _pairs("--proprioception", _list(args.proprioception), split=":")
     if any(side not in ("dorsal", "ventral") for side in proprioception.values()):
         raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
-    if not min(args.tau, args.strength, args.gap_strength, args.nmj_strength) > 0:
-        raise ValueError("--tau and the strengths must be positive")
+    for flag in ("--tau", "--strength", "--gap-strength", "--nmj-strength"):
+        value = getattr(args, flag[2:].replace("-", "_"))
+        if not 0 < value < math.inf:  # NaN fails too
+            raise ValueError(f"{flag}: expected a finite positive number, got {value}")
     return ImportOptions(
         cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
