@@ -21,7 +21,7 @@ from ncap_graph import compile_with_options, set_weights
 from ncap_graph.plumbing import LocatedError, Location
 
 from .algos.base import deterministic_actions
-from .envs import EnvSpec
+from .envs import EnvSpec, retime
 from .errors import ConfigError
 from .policies import CircuitActor
 from .trainer import CheckpointWarning, Run, RunConfig, build_policy
@@ -35,7 +35,7 @@ class NotTransferable(ConfigError):
 class Policy:
     """A run's deterministic policy for one environment spec."""
 
-    act: Callable[[np.ndarray], np.ndarray]
+    act: Callable[[np.ndarray], np.ndarray]  # actions for observations of `spec`'s episodes
     config: RunConfig  # the run's training config
     spec: EnvSpec  # the environment the policy acts in (the training one, or the transfer target)
     module: torch.nn.Module  # the CircuitActor or the MLP actor
@@ -74,7 +74,12 @@ def _readable_hint(run: Run) -> str:
 
 def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str, Any] | None = None) -> Policy:
     """The run's deterministic policy at `checkpoint`, acting in the training environment changed by `env`
-    (EnvSpec fields such as links, viscosity, density, time_limit)."""
+    (EnvSpec fields such as links, viscosity, density, time_limit).
+
+    Another time limit changes what the time feature means (the share of the episode played): a circuit is retimed
+    to decode step indices with the played length (`CircuitActor.time_episodes`), and an MLP's `act` re-expresses the
+    feature in the training episode's units (`rl.envs.task.retime`), so either acts at step s as it would at step s
+    of a training-length episode, and a shorter episode is exactly the start of a longer one."""
     run = Run(run_dir)
     if not run.config_path.exists():
         raise ConfigError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
@@ -88,7 +93,9 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
         module.load_state_dict(state["policy"])
     spec = EnvSpec.from_dict({**config.env, **(env or {})})
     if spec.links == config.env_spec.links:
-        return Policy(_acting(module), config, spec, module, step)
+        if isinstance(module, CircuitActor):
+            return Policy(_acting(module.time_episodes(spec)), config, spec, module, step)
+        return Policy(_acting(module, spec.max_steps, config.env_spec.max_steps), config, spec, module, step)
     where = Location(str(run.config_path), None, "links")
     if not isinstance(module, CircuitActor):
         raise NotTransferable(where, f"an MLP trained on {config.env_spec.links} links cannot read a {spec.links}-link body",
@@ -108,5 +115,9 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
     return Policy(_acting(actor), config, spec, actor, step)
 
 
-def _acting(module: torch.nn.Module) -> Callable[[np.ndarray], np.ndarray]:
-    return lambda observations: deterministic_actions(module, observations, "cpu")
+def _acting(module: torch.nn.Module, max_steps: int = 0, trained_steps: int = 0) -> Callable[[np.ndarray], np.ndarray]:
+    """The module's deterministic actions; with two different lengths, for observations of `max_steps`-action
+    episodes retimed to the `trained_steps` the module learnt on (an MLP: it reads the time feature itself)."""
+    if max_steps == trained_steps:
+        return lambda observations: deterministic_actions(module, observations, "cpu")
+    return lambda observations: deterministic_actions(module, retime(observations, max_steps, trained_steps), "cpu")

@@ -67,8 +67,6 @@ class CircuitActor(nn.Module):
         self.circuit = compiled.module
         self.action_size = spec.action_size
         self.joint_limit = joint_limit(spec.links)
-        self.max_steps = spec.max_steps
-        self.episode_start = -1.0 + 1.0 / spec.max_steps  # a time feature at or below it: an episode's first step
         self.to_target = spec.observation_layout.get("to_target")
         provided = list(TARGET_SIGNALS) if self.to_target else []
         unknown = [signal for signal in self.circuit.signals if signal not in provided]
@@ -79,6 +77,21 @@ class CircuitActor(nn.Module):
             raise CircuitError(Location(compiled.circuit.file, None, "neurons"),
                                f"the {spec.env} task provides {offered}, but the circuit reads {unknown}", hint)
         self.state: Tensor | None = None  # forward's state of a stateful circuit, one row per observation
+        self.time_episodes(spec)
+
+    def time_episodes(self, spec: EnvSpec) -> CircuitActor:
+        """Decode the time feature for episodes of `spec`'s length from now on (only its `max_steps` is read).
+
+        The time feature is the share of the episode played, -1 + 2 s / max_steps (`rl.envs.task.time_feature`);
+        the length is not in the observation, so the step index s that the oscillators read (and the first step,
+        where a stateful circuit starts at rest) can be recovered only with the length of the episode the actor
+        acts in, not the one it trained on. Retimed so (`load_policy` for `ncap-play --time-limit`), step s is step
+        s whatever the length, and a shorter episode is exactly the start of a longer one with the same seed.
+        A `PopulationPolicy` keeps the length its actor had when it was made."""
+        self.max_steps = spec.max_steps
+        self.episode_start = -1.0 + 1.0 / spec.max_steps  # a time feature at or below it: an episode's first step
+        self.state = None  # episodes of another length: forward's next call starts at rest
+        return self
 
     @property
     def stateful(self) -> bool:

@@ -10,14 +10,16 @@ import pytest
 from conftest import SWIMMER
 from ncap_graph.plumbing import run_cli
 from rl import play
+from rl.activity import Recording
 from rl.play import play_main
 from rl.trainer import Run, RunConfig, train
 
 
-def train_tiny_run(path: Path) -> Run:
-    """A CMA-ES circuit run on a 4-link body with 10-step episodes: seconds to train and to play."""
-    config = RunConfig(algo="cmaes", circuit=str(SWIMMER), env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
-                       test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+def train_tiny_run(path: Path, time_limit: float = 0.3, options: dict | None = None) -> Run:
+    """A CMA-ES circuit run on a 4-link body with 10-step episodes (by default): seconds to train and to play."""
+    config = RunConfig(algo="cmaes", circuit=str(SWIMMER), env={"links": 4, "time_limit": time_limit}, steps=40,
+                       epoch_steps=40, test_episodes=1, compile=options or {},
+                       algo_config={"population": 4, "episodes": 1, "workers": 0})
     return train(config, path, progress=False)
 
 
@@ -107,3 +109,17 @@ def test_play_falls_back_from_a_damaged_last_checkpoint_saying_so_and_exits_2_wh
     err = capsys.readouterr().err
     assert err.startswith(f"error: {run.checkpoints}: no checkpoint of the run can be read (step_40.pt: cannot read")
     assert "Traceback" not in err
+
+
+def test_a_shorter_time_limit_plays_the_start_of_a_longer_one(tmp_path):
+    """`--time-limit`: the circuit reads its clock with the played episode's length, not the training one's (a
+    4-step oscillator period trained on 5-step episodes: decoded with 5 steps, steps 3 and on would differ)."""
+    run = train_tiny_run(tmp_path / "clocked", time_limit=0.15, options={"constants": {"oscillator_period": 4}})
+    played = []
+    for limit in ("0.3", "0.6"):
+        assert run_cli(play_main, [str(run.path), "--time-limit", limit, "--record", str(tmp_path / f"{limit}.npz")]) == 0
+        played.append(Recording.load(tmp_path / f"{limit}.npz"))
+    short, long = played
+    assert (short.steps, long.steps) == (10, 20)
+    for key in ("actions", "rewards", "activity"):
+        np.testing.assert_array_equal(getattr(short, key), getattr(long, key)[:10])

@@ -12,8 +12,8 @@ from .make import make_env
 from .navigate import Navigate
 from .spec import EnvSpec
 from .swim import Swim, flatten_observation, joint_limit
-from .task import time_feature
+from .task import retime, time_feature
 from .vector import StepResult, VectorEnv
 
 __all__ = ["EnvSpec", "Navigate", "StepResult", "Swim", "VectorEnv", "flatten_observation", "joint_limit", "make_env",
-           "time_feature"]
+           "retime", "time_feature"]

@@ -37,6 +37,19 @@ def observation(parts: Sequence[np.ndarray], steps: int | np.ndarray, max_steps:
     return np.concatenate([*parts, time], axis=-1, dtype=np.float32)
 
 
+def retime(observations: np.ndarray, max_steps: int, trained_steps: int) -> np.ndarray:
+    """Observations of episodes of `max_steps` actions with the time feature an episode of `trained_steps` has at
+    the same step, float32 as the environment makes it: a network that reads the feature (the MLP actor) then sees
+    at step s what it saw at step s in training, so a shorter episode is exactly the start of a longer one.
+
+    The step index is exact: the float32 feature carries it to far under half a step for any practical length.
+    Past `trained_steps` the feature runs beyond 1, the time the network never saw (it extrapolates)."""
+    steps = np.rint((observations[..., -1].astype(np.float64) + 1.0) * (max_steps / 2))
+    retimed = np.array(observations, dtype=np.float32)
+    retimed[..., -1] = time_feature(steps, trained_steps)
+    return retimed
+
+
 def draw_medium(options: Any, randomize: Mapping[str, tuple[float, float]], random: np.random.RandomState) -> None:
     """Draw this episode's fluid into a model's `opt`, for the settings `randomize` ranges over; drawn after
     dm_control's own draws, so an unrandomized spec sees dm_control's exact random stream."""
