@@ -15,7 +15,16 @@ from ncap_graph import compile_circuit, load_circuit, load_circuit_text
 from ncap_graph.cli import compile_main, import_main
 from ncap_graph.compiler.instance import instantiate, joint_of
 from ncap_graph.data.datasets import DATASETS, cect_dir, load_dataset, read_csv
-from ncap_graph.data.importer import DEFAULT_RULES, ImportOptions, classify, import_circuit
+from ncap_graph.data.importer import (
+    DEFAULT_RULES,
+    LUMPED_MUSCLES,
+    MOTOR_CIRCUIT,
+    ImportOptions,
+    classify,
+    default_cells,
+    import_circuit,
+    split_lumped_muscles,
+)
 from ncap_graph.language.errors import CircuitError, CircuitWarning
 from ncap_graph.plumbing import run_cli
 
@@ -355,3 +364,56 @@ def test_gains_start_at_one_and_scales_carry_the_units():
     scales = {(s["from"], s["to"], s.get("kind", "chemical")): s["scale"] for s in data["synapses"] if "scale" in s}
     assert scales["DB", "MD", "chemical"] == pytest.approx(30 * scales["DB", "VD", "chemical"], rel=1e-3)  # 3 / 0.1
     assert scales["VB", "VB", "electrical"] < scales["DB", "VD", "chemical"]
+
+
+@pytest.mark.parametrize("name", sorted(DATASETS))
+def test_every_dataset_imports_with_its_defaults_compiles_and_writes_the_datas_counts(name):
+    """Every listed dataset binds to the swimmer body: each chemical synapse between the selected cells, or from a
+    selected neuron onto the body's muscles, is written with its count (a lumped-muscle dataset's, once split)."""
+    connectome = load_dataset(name)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CircuitWarning)
+        circuit = load_circuit_text(import_circuit(connectome, ImportOptions(name=name)), f"{name}.yaml")
+        compile_circuit(circuit, joints=5)
+    classes = classify(connectome.cells, DEFAULT_RULES)
+    if LUMPED_MUSCLES in connectome.cells:
+        connectome = split_lumped_muscles(connectome, classes)
+        classes = classify(connectome.cells, DEFAULT_RULES)
+    cells = {n.name: {c for c, _ in n.cells} for n in circuit.neurons}
+    muscles, neurons = cells.pop("MD") | cells.pop("MV"), set().union(*cells.values())
+    assert muscles and neurons and all(classes[m][0] in ("MD", "MV") for m in muscles)
+    written = sum(n for s in circuit.synapses if s.kind == "chemical" and s.map.kind == "contacts" for *_, n in s.map.contacts)
+    expected = sum(n for (a, b), n in connectome.chemical.items() if a in neurons and (b in neurons or b in muscles))
+    assert written == expected > 0
+
+
+def test_lumped_muscles_split_by_the_motor_neurons_side_and_place():
+    connectome = load_dataset("white1986")
+    split = split_lumped_muscles(connectome, classify(connectome.cells, DEFAULT_RULES))
+    assert "BWM" not in split.cells and {"MDL02", "MVL23"} <= set(split.cells)
+    onto_bwm = {(a, n) for (a, b), n in connectome.chemical.items() if b == "BWM"}
+    moved = {a: n for (a, b), n in split.chemical.items() if b.startswith(("MDL", "MVL"))}
+    assert moved["DB1"] == dict(onto_bwm)["DB1"] and split.chemical["DB1", "MDL02"] == moved["DB1"]  # DB1 of 7: place 2
+    assert split.chemical["VB11", "MVL23"] == dict(onto_bwm)["VB11"]  # VB11 of 11 at the tail
+    kept = sum(moved.values())
+    assert kept + sum(n for a, n in onto_bwm if a not in moved) == sum(n for _, n in onto_bwm)
+    assert split.left_out["synapses onto the lumped muscles (BWM) from cells of no cord motor class"] == len(
+        [a for a, _ in onto_bwm if a not in moved])
+
+
+def test_a_nerve_ring_imports_whole_and_the_male_has_its_own_transmitters():
+    stage5 = load_dataset("witvliet2021_5")  # DB, VB and others along the cord's start, with no synapse onto muscles
+    assert default_cells(stage5, classify(stage5.cells, DEFAULT_RULES)) == ["*"]
+    ring = load_dataset("witvliet2021")  # the adult nerve ring: no B-type neuron to sense stretch
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CircuitWarning)
+        text = import_circuit(ring, ImportOptions(name="ring"))
+    data = yaml.safe_load(text)
+    assert "osc_d" not in data["neurons"] and "head_oscillators" not in data.get("modules", {})  # nothing to drive
+    assert "NCAP proprioception onto none" in data["description"]
+    cook = load_dataset("cook2019")
+    assert default_cells(cook, classify(cook.cells, DEFAULT_RULES)) == list(MOTOR_CIRCUIT)
+    male = load_dataset("cook2019_male")
+    assert "Wang2024MaleReader" in male.transmitter_source
+    presynaptic = {a for a, _ in male.chemical}
+    assert len(presynaptic - set(male.transmitters)) < 30  # the hermaphrodite's table leaves 111 without one

@@ -246,14 +246,14 @@ def _import_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(
         prog="ncap-import", description="Import published wiring (a cect dataset or an edge-list CSV) as a circuit YAML "
-        "for the swimmer body.", epilog="datasets: " + "; ".join(f"{k} ({v.doc})" for k, v in DATASETS.items()))
+        "for the swimmer body.", epilog="datasets: " + "; ".join(f"{k} ({v.doc})" for k, v in DATASETS.items() if not v.hidden))
     parser.add_argument("source", help="a dataset name, a cect-style .json file, or a .csv edge list "
                         "(columns pre, post, kind, count[, transmitter | sign])")
     parser.add_argument("-o", "--output", required=True, help="the circuit YAML to write")
     parser.add_argument("--name", help="the circuit's name (default: the output file's stem)")
-    parser.add_argument("--cells", default=",".join(MOTOR_CIRCUIT),
-                        help="cells or classes to import, comma-separated glob patterns (default: the ventral-cord "
-                        "motor circuit, %(default)s); body-wall muscles are added for the body")
+    parser.add_argument("--cells", help="cells or classes to import, comma-separated glob patterns (default: the "
+                        f"ventral-cord motor circuit, {','.join(MOTOR_CIRCUIT)}, what of it the dataset has; every cell "
+                        "where it has none); body-wall muscles are added for the body")
     parser.add_argument("--exclude", default="", help="cells or classes to leave out, comma-separated glob patterns")
     parser.add_argument("--class-rule", action="append", default=[], metavar="REGEX",
                         help="a rule from cell names to classes, tried before the defaults: a regular expression with a "
@@ -272,9 +272,9 @@ def _import_parser() -> argparse.ArgumentParser:
                         help="joint: a motor neuron drives its own joint's muscles (default); cell: each synapse the "
                         "joint of its muscle")
     parser.add_argument("--drive", help="classes tonically active (rest 1), comma-separated (default: AVB if selected)")
-    parser.add_argument("--proprioception", default="DB:dorsal,VB:ventral",
+    parser.add_argument("--proprioception",
                         help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
-                        "(default %(default)s, NCAP's B-neurons)")
+                        "(default: DB:dorsal,VB:ventral, NCAP's B-neurons, where selected; '' for none)")
     parser.add_argument("--no-oscillators", action="store_true", help="the head oscillators' module off by default")
     parser.add_argument("--tau", type=float, default=0.1, help="time constant of every neuron class, s (default 0.1)")
     parser.add_argument("--learn-tau", action="store_true", help="a learnable time constant per class (starting at --tau)")
@@ -297,15 +297,17 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
     for where, value in [*(("--sign", s) for s in signs.values()), *(("--pair-sign", s) for s in pair_signs.values())]:
         if value not in ("excitatory", "inhibitory", "unsigned"):
             raise ValueError(f"{where}: expected excitatory, inhibitory or unsigned, got {value!r}")
-    proprioception = _pairs("--proprioception", _list(args.proprioception), split=":")
-    if any(side not in ("dorsal", "ventral") for side in proprioception.values()):
+    proprioception = None if args.proprioception is None else _pairs("--proprioception", _list(args.proprioception),
+                                                                      split=":")
+    if any(side not in ("dorsal", "ventral") for side in (proprioception or {}).values()):
         raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
     for flag in ("--tau", "--strength", "--gap-strength", "--nmj-strength"):
         value = getattr(args, flag[2:].replace("-", "_"))
         if not 0 < value < math.inf:  # NaN fails too
             raise ValueError(f"{flag}: expected a finite positive number, got {value}")
     return ImportOptions(
-        cells=_list(args.cells), exclude=_list(args.exclude), rules=(*args.class_rule, *DEFAULT_RULES),
+        cells=None if args.cells is None else _list(args.cells), exclude=_list(args.exclude),
+        rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,

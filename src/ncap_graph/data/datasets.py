@@ -28,27 +28,34 @@ class Dataset:
     file: str  # in cect/cache
     citation: str
     doc: str
+    transmitters: str = "OpenWormUnifiedReader.json"  # each presynaptic cell's transmitters (Wang et al. 2024)
+    hidden: bool = False  # named in the help only through another entry's doc (the Witvliet stages)
 
 
 WANG_2024 = ("Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites. "
-             "eLife 13:RP95402 (via cect's OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic "
-             "cell's transmitter)")
+             "eLife 13:RP95402 (via cect's {reader}: Cook 2019 chemical synapses split by the presynaptic cell's "
+             "transmitter)")
+WITVLIET_2021 = ("Witvliet, Mulcahy, Mitchell et al. (2021) Connectomes across development reveal principles of brain "
+                 "maturation. Nature 596:257-261")
+WITVLIET_STAGES = {1: "L1", 2: "L1", 3: "L1", 4: "L1", 5: "L2", 6: "L3", 7: "adult", 8: "adult"}  # cect's descriptions
 COOK_2019 = ("Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes. "
              "Nature 571:63-71")
 DATASETS: dict[str, Dataset] = {
     "cook2019": Dataset("Cook2019HermReader.json", COOK_2019, "adult hermaphrodite: 302 neurons, 95 body-wall muscles, more"),
-    "cook2019_male": Dataset("Cook2019MaleReader.json", COOK_2019, "adult male"),
-    "witvliet2021": Dataset("WitvlietDataReader8.json", "Witvliet, Mulcahy, Mitchell et al. (2021) Connectomes across "
-                            "development reveal principles of brain maturation. Nature 596:257-261 (dataset 8, adult)",
-                            "adult nerve ring (no ventral cord)"),
+    "cook2019_male": Dataset("Cook2019MaleReader.json", COOK_2019, "adult male", transmitters="Wang2024MaleReader.json"),
+    "witvliet2021": Dataset("WitvlietDataReader8.json", f"{WITVLIET_2021} (dataset 8, adult)",
+                            "adult nerve ring (no ventral cord); witvliet2021_1 to _8: each stage"),
     "varshney2011": Dataset("VarshneyDataReader.json", "Varshney, Chen, Paniagua, Hall & Chklovskii (2011) Structural "
                             "properties of the Caenorhabditis elegans neuronal network. PLoS Comput. Biol. 7:e1001066",
                             "hermaphrodite somatic neurons"),
     "white1986": Dataset("White_whole.json", "White, Southgate, Thomson & Brenner (1986) The structure of the nervous "
                          "system of the nematode Caenorhabditis elegans. Phil. Trans. R. Soc. Lond. B 314:1-340",
                          "hermaphrodite, whole animal"),
+} | {
+    f"witvliet2021_{k}": Dataset(f"WitvlietDataReader{k}.json", f"{WITVLIET_2021} (dataset {k}, {stage})",
+                                 f"nerve ring, dataset {k} of 8 ({stage})", hidden=True)
+    for k, stage in WITVLIET_STAGES.items()
 }
-TRANSMITTER_FILE = "OpenWormUnifiedReader.json"
 ELECTRICAL_CLASSES = ("Generic_GJ",)
 CSV_COLUMNS = ("pre", "post", "kind", "count")
 MAX_COUNT = 1e9  # a synapse count is finite and below this (see _count)
@@ -66,6 +73,7 @@ class Connectome:
     source: str = ""
     citation: str = ""
     transmitter_source: str = ""
+    left_out: dict[str, int] = field(default_factory=dict)  # what binding it to the body left out, counted
 
 
 def cect_dir() -> Path:
@@ -85,8 +93,8 @@ def load_dataset(name: str) -> Connectome:
     dataset = DATASETS[name]
     connectome = read_cect_json(cect_dir() / dataset.file)
     connectome.source, connectome.citation = f"cect {dataset.file}", dataset.citation
-    connectome.transmitters = read_transmitters(cect_dir() / TRANSMITTER_FILE)
-    connectome.transmitter_source = WANG_2024
+    connectome.transmitters = read_transmitters(cect_dir() / dataset.transmitters)
+    connectome.transmitter_source = WANG_2024.format(reader=dataset.transmitters.removesuffix(".json"))
     return connectome
 
 

@@ -49,12 +49,16 @@ DEFAULT_RULES: tuple[str, ...] = (
 DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitatory", "Glutamate": "excitatory"}
 MUSCLES_PER_ROW = 24
 MUSCLE_CLASSES = {"MD": "dorsal", "MV": "ventral"}
-MOTOR_CIRCUIT = ("AS", "DA", "DB", "DD", "VA", "VB", "VD", "AVA", "AVB")  # classes: the ventral-cord motor circuit
+NCAP_PROPRIOCEPTION = {"DB": "dorsal", "VB": "ventral"}  # the classes that sense stretch by default, where selected
+CORD_MOTOR_NEURONS = ("AS", "DA", "DB", "DD", "VA", "VB", "VD")  # the ventral cord's body-wall motor neuron classes
+MOTOR_CIRCUIT = (*CORD_MOTOR_NEURONS, "AVA", "AVB")  # classes: the ventral-cord motor circuit
+CORD_SIDES = {"AS": "D", "DA": "D", "DB": "D", "DD": "D", "VA": "V", "VB": "V", "VD": "V"}  # each class: its muscles
+LUMPED_MUSCLES = "BWM"  # White 1986's and Varshney 2011's one node for every body-wall muscle
 
 
 @dataclass
 class ImportOptions:
-    cells: Sequence[str] = MOTOR_CIRCUIT  # glob patterns on cell or class names
+    cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`
     exclude: Sequence[str] = ()
     rules: Sequence[str] = DEFAULT_RULES
     sharing: str = "class"  # "class" | "fixed"
@@ -63,7 +67,7 @@ class ImportOptions:
     learn_signs: bool = False  # every chemical group unsigned: the signs are learnt, not taken from data
     gap_junctions: bool = True
     drive: Sequence[str] | None = None  # classes at rest 1; None: AVB where selected
-    proprioception: Mapping[str, str] = field(default_factory=lambda: {"DB": "dorsal", "VB": "ventral"})
+    proprioception: Mapping[str, str] | None = None  # class -> side sensing stretch; None: NCAP_PROPRIOCEPTION's selected
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
     tau: float = 0.1  # time constant of every neuron class, s
     learn_tau: bool = False  # a learnable time constant per class (a positive group) instead of a fixed one
@@ -114,6 +118,11 @@ def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str,
 def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
     """The circuit file's text: YAML in the circuit language, with its provenance in comments and fields."""
     classes = classify(connectome.cells, options.rules)
+    if LUMPED_MUSCLES in connectome.cells and not any(cls in MUSCLE_CLASSES for cls, _ in classes.values()):
+        connectome = split_lumped_muscles(connectome, classes)
+        classes = classify(connectome.cells, options.rules)
+    if options.cells is None:
+        options = dataclasses.replace(options, cells=default_cells(connectome, classes))
     selected = _select(connectome, classes, options)
     cells = {c: _Cell(c, *classes[c], muscle=classes[c][0] in MUSCLE_CLASSES) for c in selected}
     cells.update({c: _Cell(c, *classes[c], muscle=True) for c in connectome.cells if classes[c][0] in MUSCLE_CLASSES})
@@ -133,6 +142,10 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
     neurons = [k for k, v in by_class.items() if not v[0].muscle]
     if options.drive is None:
         options = dataclasses.replace(options, drive=[name for name in ("AVB",) if name in neurons])
+    if options.proprioception is None:  # NCAP's B-neurons where the selection has them along the body
+        options = dataclasses.replace(options, proprioception={
+            name: side for name, side in NCAP_PROPRIOCEPTION.items()
+            if name in neurons and all(c.index is not None for c in by_class[name])})
     for option, names in (("drive", options.drive), ("proprioception", list(options.proprioception))):
         for name in names:
             if name not in neurons:
@@ -157,6 +170,46 @@ def _check_pair_signs(options: ImportOptions, by_class: Mapping[str, list[_Cell]
             if name not in choices:
                 raise CircuitError(Location(None, None, "--pair-sign"), f"{pre}:{post}: '{name}' is not a selected "
                                    f"{'neuron ' if choices is neurons else ''}class", did_you_mean(name, choices))
+
+
+def split_lumped_muscles(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]]) -> Connectome:
+    """White 1986 and Varshney 2011 give every body-wall muscle as one node, BWM. Bind the cord's motor neurons to the
+    body from what the data has: a motor neuron of a dorsal class (AS, DA, DB, DD) synapses onto the dorsal muscle at
+    its place along the cord, one of a ventral class (VA, VB, VD) onto the ventral one; its place is its rank in its
+    class (numbered head to tail) over the 24 muscle positions, and the muscle is named as that left muscle
+    (MDL05). Other cells' synapses onto BWM, and every gap junction with it, are left out and counted."""
+    members: dict[str, list[str]] = {}
+    for cell in connectome.cells:
+        cls, index = classes[cell]
+        if cls in CORD_SIDES and index is not None:
+            members.setdefault(cls, []).append(cell)
+    chemical: dict[tuple[str, str], float] = {}
+    left = 0
+    for (pre, post), count in connectome.chemical.items():
+        if post != LUMPED_MUSCLES:
+            chemical[pre, post] = count
+        elif pre in members.get(classes[pre][0], ()):
+            ranked = sorted(members[classes[pre][0]], key=lambda c: classes[c][1])
+            place = min(int((ranked.index(pre) + 0.5) / len(ranked) * MUSCLES_PER_ROW), MUSCLES_PER_ROW - 1) + 1
+            muscle = f"M{CORD_SIDES[classes[pre][0]]}L{place:02d}"
+            chemical[pre, muscle] = chemical.get((pre, muscle), 0.0) + count
+        else:
+            left += 1
+    muscles = sorted({post for _, post in chemical} - set(connectome.cells))
+    electrical = {pair: n for pair, n in connectome.electrical.items() if LUMPED_MUSCLES not in pair}
+    left_out = {"synapses onto the lumped muscles (BWM) from cells of no cord motor class": left,
+                "gap junctions with the lumped muscles": len(connectome.electrical) - len(electrical)}
+    return dataclasses.replace(connectome, cells=[c for c in connectome.cells if c != LUMPED_MUSCLES] + muscles,
+                               chemical=chemical, electrical=electrical, left_out={**connectome.left_out, **left_out})
+
+
+def default_cells(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]]) -> list[str]:
+    """The ventral-cord motor circuit (what of it the dataset has) where its motor neurons drive both the dorsal and
+    the ventral body-wall muscles; else every cell (a nerve ring, whose head muscles other neurons drive)."""
+    driven = {classes[post][0] for (pre, post) in connectome.chemical if classes[pre][0] in CORD_MOTOR_NEURONS}
+    if not set(MUSCLE_CLASSES) <= driven:
+        return ["*"]
+    return [p for p in MOTOR_CIRCUIT if any(classes[c][0] == p for c in connectome.cells)]
 
 
 def _select(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]], options: ImportOptions) -> list[str]:
@@ -217,7 +270,7 @@ class _Writer:
         self.given_signs: dict[str, set[str]] = {}  # signs a CSV gives, per presynaptic cell
         for (cell, _), sign in connectome.signs.items():
             self.given_signs.setdefault(cell, set()).add(sign)
-        self.dropped: dict[str, int] = {"gap junctions onto muscles": 0}
+        self.dropped: dict[str, int] = {"gap junctions onto muscles": 0, **connectome.left_out}
 
     def text(self) -> str:
         neurons = self.neurons()
@@ -238,9 +291,10 @@ class _Writer:
             "name": self.options.name or "imported",
             "description": self.description(),
             "reference": "; ".join(x for x in (self.connectome.citation, self.connectome.transmitter_source) if x),
-            "constants": {"oscillator_period": 60},
-            "modules": {"head_oscillators": {"default": self.options.oscillators,
-                                             "doc": "a square wave drives the first joint's proprioceptive classes"}},
+            **({"constants": {"oscillator_period": 60},
+                "modules": {"head_oscillators": {"default": self.options.oscillators,
+                                                 "doc": "a square wave drives the first joint's proprioceptive classes"}}}
+               if self.options.proprioception else {}),  # the oscillators drive the proprioceptive classes: none, none
             "integration": {"timestep": 0.03, "substeps": 1, "method": "exponential"},
             "neurons": neurons,
             "groups": self.groups,
@@ -272,17 +326,20 @@ class _Writer:
                 f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau {'learnable per class' if o.learn_tau else o.tau}"
                 f" s), graded; body-wall "
                 f"muscles per joint, torque = MD - MV; NCAP proprioception onto "
-                f"{', '.join(f'{k} ({v})' for k, v in o.proprioception.items())}; tonic drive: {', '.join(o.drive) or 'none'}. "
-                f"Left out: {dropped}.")
+                f"{', '.join(f'{k} ({v})' for k, v in o.proprioception.items()) or 'none'}; "
+                f"tonic drive: {', '.join(o.drive) or 'none'}. Left out: {dropped}.")
 
     def neurons(self) -> dict[str, Any]:
         o = self.options
-        out: dict[str, Any] = {
-            "q": {"role": "input", "per": "joint", "source": "joint_angle", "label": "q", "doc": "joint angle / limit"},
+        oscillators = {
             "osc_d": {"role": "input", "source": "oscillator", "period": "oscillator_period", "phase": "dorsal",
                       "side": "dorsal", "module": "head_oscillators", "label": "o^d"},
             "osc_v": {"role": "input", "source": "oscillator", "period": "oscillator_period", "phase": "ventral",
                       "side": "ventral", "module": "head_oscillators", "label": "o^v"},
+        }
+        out: dict[str, Any] = {
+            "q": {"role": "input", "per": "joint", "source": "joint_angle", "label": "q", "doc": "joint angle / limit"},
+            **(oscillators if o.proprioception else {}),
             "q_d": {"role": "hidden", "per": "joint", "activation": "graded", "side": "dorsal", "label": "q^d",
                     "doc": "dorsal stretch"},
             "q_v": {"role": "hidden", "per": "joint", "activation": "graded", "side": "ventral", "label": "q^v",
