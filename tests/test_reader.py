@@ -37,6 +37,8 @@ def entry():
     (lambda r, e: r.number(e, "nan", "entry", finite=True),
      r"^f.yaml:10: entry.nan: expected a finite number, got a number nan$"),
     (lambda r, e: r.number(e, "nan", "entry", above=0), r"^f.yaml:10: entry.nan: expected > 0, got a number nan$"),
+    (lambda r, e: r.number(e, "nan", "entry", above=0, finite=True, expected="a positive number"),
+     r"^f.yaml:10: entry.nan: expected a finite number, got a number nan$"),
     (lambda r, e: r.boolean(e, "flag", "entry"), r"^f.yaml:4: entry.flag: expected true or false, got text 'maybe'$"),
     (lambda r, e: r.choice(e, "mode", "entry", ("fast", "slow")),
      r"^f.yaml:5: entry.mode: 'fats' is not valid here \(did you mean 'fast'\?\)$"),

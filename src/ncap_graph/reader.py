@@ -200,12 +200,15 @@ class Reader(Generic[E]):
     def number(self, data: Any, key: str | int, path: str, *, above: float | None = None, at_least: float | None = None,
                at_most: float | None = None, finite: bool = False, expected: str | None = None, hint: str | None = None,
                default: Any = _REQUIRED) -> float:
-        """A number (an integer reads as one) in the bounds, and `finite` if asked; as a float."""
+        """A number (an integer reads as one) in the bounds, and `finite` if asked; as a float. A NaN or infinity
+        where a finite number is asked says so, whatever `expected` words the other checks."""
         if default is not _REQUIRED and key not in data:
             return default
-        check = (lambda v: is_number(v) and math.isfinite(v)) if finite else is_number
-        sort = expected or ("a finite number" if finite else "a number")
-        value = self._ranged(data, key, path, check, sort, expected, hint, at_least=at_least, above=above, at_most=at_most)
+        sort = expected or "a number"
+        value = self.value(data, key, path, is_number, sort, hint)
+        if finite and not math.isfinite(value):
+            raise self.wrong(data, key, path, "a finite number", hint)
+        value = self._ranged(data, key, path, is_number, sort, expected, hint, at_least=at_least, above=above, at_most=at_most)
         return float(value)
 
     def _ranged(self, data: Any, key: str | int, path: str, check: Callable[[Any], bool], sort: str, expected: str | None,

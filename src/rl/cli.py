@@ -7,9 +7,8 @@ import sys
 from collections.abc import Sequence
 from typing import Any
 
-import yaml
-
 from ncap_graph.cli import parse_constants
+from ncap_graph.language.source import load_plain
 from ncap_graph.plumbing import run_cli
 
 from .envs.spec import ENVS, REWARDS, TARGETS
@@ -103,7 +102,7 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
         key, sep, value = item.partition("=")
         if not sep:
             raise ValueError(f"--set expects KEY=VALUE, got {item!r}")
-        algo_config[key.strip()] = yaml.safe_load(value)
+        algo_config[key.strip()] = load_plain(value)
     return {"data": data, "env": env, "compile": compile_options, "algo_config": algo_config}
 
 

@@ -22,9 +22,9 @@ from pathlib import Path
 
 import matplotlib
 import numpy as np
-import yaml
 from scipy import stats
 
+from ncap_graph.language.source import load_plain
 from ncap_graph.plumbing import Location, atomic_write_bytes, did_you_mean, run_cli
 
 from .errors import ConfigError
@@ -252,7 +252,7 @@ def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
     if not done:
         raise ConfigError(Location(str(study.path)), "no finished run to report yet", "let ncap-sweep finish some runs")
     sweep_file = study.path / "sweep.yaml"
-    sweep = yaml.safe_load(sweep_file.read_text()) if sweep_file.exists() else {}
+    sweep = load_plain(sweep_file.read_text()) if sweep_file.exists() else {}
     written, blocks = [], []
     counts = ", ".join(f"{n} {status}" for status, n in Counter(r["status"] for r in study.rows).items())
     steps = "/".join(dict.fromkeys(r["steps"] for r in done))

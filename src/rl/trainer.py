@@ -25,7 +25,7 @@ from torch import nn
 from tqdm import tqdm
 
 from ncap_graph import CircuitWarning, compile_circuit, save_artifact
-from ncap_graph.language.source import read_source
+from ncap_graph.language.source import load_plain, read_source
 from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save
 from ncap_graph.reader import MUST_BE, Reader
 
@@ -140,7 +140,7 @@ class RunConfig:
     @classmethod
     def load(cls, path: str | Path, **overrides: Any) -> RunConfig:
         """A run YAML, with `overrides` applied before validation (e.g. device='cpu' to replay a GPU run)."""
-        data = yaml.safe_load(read_source(path, "run config"))
+        data = load_plain(read_source(path, "run config"))
         return cls.from_dict({**(data or {}), **overrides}, where=str(path))
 
 

@@ -158,7 +158,7 @@ class _Reader(NeuronSections, SynapseSections):
                              f"expected a mapping {{timestep, substeps, method}}, got {kind(data)}")
         body = self.fields(data, "integration", _INTEGRATION_KEYS)
         default = Integration()
-        timestep = self.number(body, "timestep", "integration", above=0, expected="a positive number of seconds",
+        timestep = self.number(body, "timestep", "integration", above=0, finite=True, expected="a positive number of seconds",
                                default=default.timestep)
         substeps = self.integer(body, "substeps", "integration", at_least=1, expected="a positive integer",
                                 default=default.substeps)

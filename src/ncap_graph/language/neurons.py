@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from typing import Any
@@ -65,7 +66,7 @@ class NeuronSections(CircuitFields):
         source = self.role_fields(body, path, role, constants, per_joint)
         default_activation = {"input": "identity", "hidden": "graded", "output": "identity"}[role]
         activation = self.choice(body, "activation", path, ACTIVATIONS, default=default_activation)
-        bias = self.number(body, "bias", path, default=0.0)
+        bias = self.number(body, "bias", path, finite=True, default=0.0)
         tau, rest = self.time_constant(body, path, groups)
         return NeuronClass(
             name=key,
@@ -112,7 +113,7 @@ class NeuronSections(CircuitFields):
                                  "a per-joint class bins its cells to joints by position, head (0) to tail (1)")
             for cell in raw:
                 self.cell_name(raw, cell, key)
-                self.number(raw, cell, key, at_least=0, at_most=1, expected="a body position in [0, 1]")
+                self.number(raw, cell, key, at_least=0, at_most=1, finite=True, expected="a body position in [0, 1]")
             return tuple((cell, float(position)) for cell, position in raw.items())
         if not isinstance(raw, list) or not raw:
             raise self.error(body, "cells", key, f"expected a non-empty list of cell names, got {got(raw)}",
@@ -150,9 +151,9 @@ class NeuronSections(CircuitFields):
                 raise self.field_error(body, "tau", path, f"group '{raw}' is {groups[raw].sign}; a time constant's group "
                                        "must be positive", "declare it with sign: positive")
         else:
-            tau = self.number(body, "tau", path, above=0,
+            tau = self.number(body, "tau", path, above=0, finite=True,
                               expected="a positive time constant in seconds or a positive group's name")
-        return tau, self.number(body, "rest", path, default=0.0)
+        return tau, self.number(body, "rest", path, finite=True, default=0.0)
 
     def source(self, body: Mapping[str, Any], path: str, constants: dict[str, int], per_joint: bool) -> Source:
         kind = self.choice(body, "source", path, SOURCES)
@@ -186,18 +187,12 @@ class NeuronSections(CircuitFields):
             self.name(data, key, path)
             body = self.fields(body, path, _GROUP_KEYS, ("sign",), at=(data, key))
             sign = self.choice(body, "sign", path, SIGNS)
-            init = self.number(body, "init", path, default=None)
+            init = self.number(body, "init", path, finite=True, default=None)
             if init is not None and not sign_allows(sign, init):
                 raise self.field_error(body, "init", path, f"init {init:g} contradicts sign '{sign}'")
             init_range = None
             if "init_range" in body:
-                pair = self.value(
-                    body,
-                    "init_range",
-                    path,
-                    lambda v: isinstance(v, list) and len(v) == 2 and all(is_number(x) for x in v) and v[0] <= v[1],
-                    "[low, high] with low <= high",
-                )
+                pair = self.value(body, "init_range", path, _is_range, "finite [low, high] with low <= high")
                 init_range = (float(pair[0]), float(pair[1]))
                 if not (sign_allows(sign, init_range[0]) and sign_allows(sign, init_range[1])):
                     raise self.field_error(body, "init_range", path, f"range {list(init_range)} contradicts sign '{sign}'")
@@ -208,3 +203,9 @@ class NeuronSections(CircuitFields):
 def sign_allows(sign: str, value: float) -> bool:
     """Whether a value of this sign may be `value` (a weight, an init)."""
     return sign == "unsigned" or (sign in ("excitatory", "positive") and value >= 0) or (sign == "inhibitory" and value <= 0)
+
+
+def _is_range(value: Any) -> bool:
+    """A [low, high] of finite numbers, low <= high: an init range a uniform draw can take."""
+    return (isinstance(value, list) and len(value) == 2 and all(is_number(x) and math.isfinite(x) for x in value)
+            and value[0] <= value[1])

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -10,7 +11,26 @@ import yaml
 from ..plumbing import Location
 from .errors import CircuitError
 
-_FAST_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml, where installed
+# YAML 1.2's float: PyYAML implements YAML 1.1, whose float needs a dot, so it reads `5e-2` and `1e3` as text.
+_FLOAT_12 = re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)[eE][-+]?[0-9]+$")
+
+
+def _with_yaml12_floats(base: type) -> type:
+    """A subclass of the loader `base` that also reads YAML 1.2 floats with an exponent and no dot as numbers (a
+    quoted '5e-2' stays text: only plain scalars are resolved)."""
+    loader = type(f"{base.__name__}12", (base,), {})
+    loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
+    return loader
+
+
+_SAFE_LOADER = _with_yaml12_floats(yaml.SafeLoader)
+_FAST_LOADER = _with_yaml12_floats(getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml, where installed
+
+
+def load_plain(text: str) -> Any:
+    """Plain YAML values (no line numbers), numbers read as YAML 1.2 writes them: for files and command-line values
+    that are not validated by a located reader."""
+    return yaml.load(text, Loader=_FAST_LOADER)  # SafeLoader, with YAML 1.2 floats
 
 
 class LocatedDict(dict):
@@ -90,9 +110,9 @@ def _compose(text: str) -> tuple[Any, yaml.Node | None]:
     try:
         return loader, loader.get_single_node()
     except yaml.YAMLError:
-        if _FAST_LOADER is yaml.SafeLoader:
+        if _FAST_LOADER.__bases__[0] is yaml.SafeLoader:
             raise
-    loader = yaml.SafeLoader(text)
+    loader = _SAFE_LOADER(text)
     return loader, loader.get_single_node()
 
 

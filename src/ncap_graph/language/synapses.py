@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
 from ..plumbing import did_you_mean
-from ..reader import got, is_count, is_int, is_number, kind
+from ..reader import got, is_int, is_number, kind
 from .neurons import CircuitFields, sign_allows
 from .source import line_of
 from .spec import MAPS, SYNAPSE_KINDS, SYNAPSE_SIGNS, Circuit, Group, IndexMap, NeuronClass, Synapse
@@ -58,10 +59,9 @@ class SynapseSections(CircuitFields):
         if ("group" in body) == ("weight" in body):
             raise self.error(body, None, path, "a synapse needs exactly one of 'group' (learnable) or 'weight' (fixed)")
         group = self.ref(body, "group", path, groups, "group") if "group" in body else None
-        weight = self.number(body, "weight", path, default=None)
-        delay = self.value(body, "delay", path, is_count, "a non-negative number of control steps",
-                           default=0)
-        scale = self.number(body, "scale", path, above=0, expected="a positive number", default=1.0)
+        weight = self.number(body, "weight", path, finite=True, default=None)
+        delay = self.integer(body, "delay", path, at_least=0, expected="a whole number of control steps >= 0", default=0)
+        scale = self.number(body, "scale", path, above=0, finite=True, expected="a positive number", default=1.0)
         sign = self.choice(body, "sign", path, SYNAPSE_SIGNS, default=None)
         if synapse_kind == "electrical":
             self.check_electrical(body, path, pre, post, group and groups[group], weight)
@@ -188,7 +188,7 @@ class SynapseSections(CircuitFields):
     def contact(self, entries: list, k: int, path: str, pre: NeuronClass, post: NeuronClass) -> tuple[str, str, float]:
         """One [pre cell, post cell, count] of a contacts map."""
         where, entry = f"{path}[{k}]", entries[k]
-        if not (isinstance(entry, list) and len(entry) == 3 and is_number(entry[2]) and entry[2] > 0):
+        if not (isinstance(entry, list) and len(entry) == 3 and is_number(entry[2]) and math.isfinite(entry[2]) and entry[2] > 0):
             raise self.error(entries, k, where, f"expected [pre cell, post cell, count > 0], got {got(entry)}")
         a, b = (self.cell_name(entries, k, where, c) for c in entry[:2])
         pre_cells, post_cells = dict(pre.cells), dict(post.cells)

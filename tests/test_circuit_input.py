@@ -1,0 +1,106 @@
+"""Issue 29, circuit files: numbers that would make the states NaN, YAML 1.2 floats, fractional delays, errors in an
+`extends` base, and joints asked of a circuit that reads none: each a located error (or read right)."""
+
+import pytest
+
+from ncap_graph import CircuitError, load_circuit
+from ncap_graph.cli import compile_main
+from ncap_graph.language.source import load_located, load_plain
+from ncap_graph.plumbing import run_cli
+
+# A small circuit with every float field of the language: a rate neuron, stateful neurons, a gap junction, groups.
+CIRCUIT = """\
+integration: {timestep: 0.01, substeps: 2}
+neurons:
+  q: {role: input, source: joint_angle, per: joint}
+  h: {role: hidden, per: joint, bias: 0.5}
+  a: {role: hidden, per: joint, tau: 0.05, rest: 0.1}
+  b: {role: output, per: joint, tau: g_tau, cells: {B1: 0.2, B2: 0.8}}
+groups:
+  g_tau: {sign: positive, init: 0.1}
+  w: {sign: unsigned, init_range: [-1, 1]}
+synapses:
+  - {from: q, to: h, weight: 1, scale: 2}
+  - {from: h, to: a, group: w}
+  - {from: a, to: b, weight: 1, delay: 1}
+  - {from: a, to: b, kind: electrical, weight: 0.5}
+"""
+
+
+def _write(tmp_path, text, name="c.yaml"):
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def _edited(old, new):
+    assert CIRCUIT.count(old) == 1, old
+    text = CIRCUIT.replace(old, new)
+    return text, next(k for k, line in enumerate(text.splitlines(), 1) if new in line)
+
+
+def test_the_circuit_loads(tmp_path):
+    """Each case below breaks one field of a circuit that is valid as it stands."""
+    circuit = load_circuit(_write(tmp_path, CIRCUIT))
+    assert circuit.neuron("a").tau == 0.05 and circuit.synapses[3].kind == "electrical"
+
+
+@pytest.mark.parametrize(("old", "new", "key"), [
+    ("bias: 0.5", "bias: .nan", "neurons.h.bias"),
+    ("rest: 0.1", "rest: .inf", "neurons.a.rest"),
+    ("tau: 0.05", "tau: .inf", "neurons.a.tau"),
+    ("B2: 0.8", "B2: .nan", "neurons.b.cells.B2"),
+    ("init: 0.1", "init: .inf", "groups.g_tau.init"),
+    ("weight: 1, scale", "weight: -.inf, scale", "synapses[0].weight"),
+    ("scale: 2", "scale: .inf", "synapses[0].scale"),
+    ("weight: 1, delay", "weight: .nan, delay", "synapses[2].weight"),
+    ("electrical, weight: 0.5", "electrical, weight: .inf", "synapses[3].weight"),
+    ("timestep: 0.01", "timestep: .inf", "integration.timestep"),
+])
+def test_nan_or_infinity_in_a_float_field_is_a_located_error(tmp_path, old, new, key):
+    text, line = _edited(old, new)
+    path = _write(tmp_path, text)
+    with pytest.raises(CircuitError) as error:
+        load_circuit(path)
+    value = new.split(": ")[-1].split(",")[0].replace(".", "")
+    assert str(error.value) == f"{path}:{line}: {key}: expected a finite number, got a number {value}"
+
+
+def test_an_infinite_end_of_an_init_range_is_a_located_error(tmp_path):
+    text, line = _edited("init_range: [-1, 1]", "init_range: [-1, .inf]")
+    path = _write(tmp_path, text)
+    with pytest.raises(CircuitError) as error:
+        load_circuit(path)
+    assert str(error.value) == (f"{path}:{line}: groups.w.init_range: expected finite [low, high] with low <= high, "
+                                "got a list [-1, inf]")
+
+
+def test_nan_in_a_circuit_exits_2_with_the_located_message(tmp_path, capsys):
+    text, line = _edited("electrical, weight: 0.5", "electrical, weight: .nan")
+    path = _write(tmp_path, text)
+    assert run_cli(compile_main, [str(path), "--joints", "3"]) == 2
+    expected = f"error: {path}:{line}: synapses[3].weight: expected a finite number, got a number nan\n"
+    assert capsys.readouterr().err == expected
+
+
+def test_yaml_12_floats_are_numbers_and_quoted_ones_stay_text():
+    data = load_located("a: 5e-2\nb: '5e-2'\nc: 1e3\nd: -2E+1\ne: 1.5e3\nf: 5e\ng: \"1e3\"\n", "f.yaml")
+    assert data == {"a": 0.05, "b": "5e-2", "c": 1000.0, "d": -20.0, "e": 1500.0, "f": "5e", "g": "1e3"}
+    assert isinstance(data["c"], float)
+    assert load_plain("lr: 3e-4\nname: '3e-4'\n") == {"lr": 3e-4, "name": "3e-4"}  # run configs, sweep reports
+
+
+def test_a_tau_and_a_weight_in_yaml_12_form_are_read_as_numbers(tmp_path):
+    text = CIRCUIT.replace("tau: 0.05", "tau: 5e-2").replace("weight: 1, delay", "weight: 5e-1, delay")
+    circuit = load_circuit(_write(tmp_path, text))
+    assert circuit.neuron("a").tau == 0.05
+    assert circuit.synapses[2].weight == 0.5
+
+
+def test_a_fractional_delay_asks_for_a_whole_number_of_steps(tmp_path):
+    text, line = _edited("delay: 1}", "delay: 1.5}")
+    path = _write(tmp_path, text)
+    with pytest.raises(CircuitError) as error:
+        load_circuit(path)
+    assert str(error.value) == (f"{path}:{line}: synapses[2].delay: expected a whole number of control steps >= 0, "
+                                "got a number 1.5")
