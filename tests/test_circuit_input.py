@@ -104,3 +104,46 @@ def test_a_fractional_delay_asks_for_a_whole_number_of_steps(tmp_path):
         load_circuit(path)
     assert str(error.value) == (f"{path}:{line}: synapses[2].delay: expected a whole number of control steps >= 0, "
                                 "got a number 1.5")
+
+
+BASE = """\
+neurons:
+  q: {role: input, source: joint_angle, per: joint}
+  h: {role: hidden, per: joint}
+  k: {role: hidden, per: joint}
+  m: {role: output, per: joint}
+synapses:
+  - {from: q, to: h, weight: 1}
+  - {from: h, to: k, weight: 1}
+  - {from: k, to: m, weight: 1}
+"""
+
+
+def _child(tmp_path, text):
+    base = _write(tmp_path, BASE, "base.yaml")
+    return base.resolve(), _write(tmp_path, "extends: base.yaml\n" + text, "child.yaml")
+
+
+def test_a_cycle_through_a_base_synapse_names_the_base_file_and_line(tmp_path, capsys):
+    base, child = _child(tmp_path, "neurons:\n  x: {role: hidden, per: joint}\nsynapses:\n"
+                                   "  - {from: k, to: x, weight: 1}\n  - {from: x, to: h, weight: 1}\n")
+    assert run_cli(compile_main, [str(child), "--joints", "2"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {child}:6: synapses[1]: the synapses form a cycle of memoryless neurons: "), err
+    assert err.endswith(f"the cycle also runs through {base}:8: synapses[1], synapses[0] (line 5))\n"), err
+    assert "None" not in err
+
+
+def test_an_error_about_a_base_entry_is_located_in_the_base(tmp_path, capsys):
+    base, child = _child(tmp_path, "neurons:\n  q: {role: hidden, per: joint}\n  o: {role: input, source: control}\n"
+                                   "synapses:\n  - {from: o, to: q, map: head, weight: 1}\n")
+    assert run_cli(compile_main, [str(child), "--joints", "2"]) == 2
+    assert capsys.readouterr().err == (f"error: {base}:5: neurons.m: output m[1] is reached by no input "
+                                       "(add a synapse path from an input to it)\n")
+
+
+def test_a_repeated_base_synapse_names_the_base_synapse(tmp_path):
+    base, child = _child(tmp_path, "synapses:\n  - {from: h, to: k, weight: 2}\n")
+    with pytest.raises(CircuitError) as error:
+        load_circuit(child)
+    assert str(error.value) == f"{child}:3: synapses[0]: duplicate synapse h -> k (same as {base}:8: synapses[1])"

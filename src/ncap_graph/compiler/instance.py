@@ -89,7 +89,7 @@ def instantiate(
             u, v = index[node_id(pre, a)], index[node_id(post, b)]
             scale = syn.scale * (count / max(len(neurons[v].cells), 1) if syn.map.normalize else count)
             module = syn.module or post.module or pre.module
-            where = Location(circuit.file, syn.line, f"synapses[{k}]")
+            where = syn.located(circuit.file, f"synapses[{k}]")
             if syn.kind == "electrical":
                 if u != v or syn.map.kind != "contacts":  # cells binned to one unit share its potential: no current
                     _add_gap_junction(gaps, where, neurons, GapJunction(u, v, k, syn.group, syn.weight, scale, syn.note,
@@ -114,7 +114,7 @@ def _neurons(circuit: Circuit, cls: NeuronClass, joints: int, constants: Mapping
     if isinstance(period, str):  # a constant, whose value is known only now (a literal was checked as the file loaded)
         period = constants[source.period]
         if period < 2:
-            raise CircuitError(Location(circuit.file, cls.line, f"neurons.{cls.name}.period"),
+            raise CircuitError(cls.located(circuit.file, f"neurons.{cls.name}", "period"),
                                f"an oscillator period must be at least 2 steps; the constant {source.period} is {period}",
                                f"set {source.period} to 2 or more")
     return [Neuron(cls=cls.name, unit=unit, role=cls.role, activation=cls.activation,
@@ -181,7 +181,7 @@ def _index_pairs(
             for value, per in ((a, pre.per_joint), (b, post.per_joint)):
                 if per and not -joints <= value < joints:
                     raise CircuitError(
-                        Location(circuit.file, syn.line, "map.pairs"),
+                        syn.located(circuit.file, f"synapses[{circuit.synapses.index(syn)}]", "map.pairs"),
                         f"joint index {value} is out of range for a body with {joints} joints",
                     )
             pairs.append((a % joints if pre.per_joint else pre_idx[0], b % joints if post.per_joint else post_idx[0]))
@@ -213,10 +213,11 @@ def check_graph(circuit: Circuit, instance: Instance, unreachable: str = "warn")
     if cycle:
         involved = sorted({graph.edges[u, v]["synapse"] for u, v in cycle})
         path = " -> ".join([u for u, _ in cycle] + [cycle[0][0]])
-        others = ", ".join(f"synapses[{k}] (line {circuit.synapses[k].line})" for k in involved[:-1])
+        where = [circuit.synapses[k].located(circuit.file, f"synapses[{k}]") for k in involved]
+        others = ", ".join(_also(at, where[-1].file) for at in where[:-1])
         hint = "a cycle must pass through a stateful neuron (one with a time constant tau) or a delayed synapse (delay: 1)"
         raise CircuitError(
-            Location(circuit.file, circuit.synapses[involved[-1]].line, f"synapses[{involved[-1]}]"),
+            where[-1],
             f"the synapses form a cycle of memoryless neurons: {path}",
             hint + ("; the cycle also runs through " + others if others else ""),
         )
@@ -228,11 +229,18 @@ def check_graph(circuit: Circuit, instance: Instance, unreachable: str = "warn")
             if unreachable == "class" and data["cls"] in reached_classes:
                 continue  # a joint without cells from data: its instance is idle in this body, not the class
             cls = circuit.neuron(data["cls"])
-            location = Location(circuit.file, cls.line, f"neurons.{cls.name}")
+            location = cls.located(circuit.file, f"neurons.{cls.name}")
             message = f"output {node} is reached by no input"
             if unreachable in ("error", "class"):
                 raise CircuitError(location, message, "add a synapse path from an input to it")
             warnings.warn(CircuitWarning(f"{location}: {message}"), stacklevel=3)
+
+
+def _also(at: Location, file: str | None) -> str:
+    """Another place a message names: by key and line in the message's own file, in full in another (a base's)."""
+    if at.file != file:
+        return str(at)
+    return f"{at.key} (line {at.line})" if at.line is not None else str(at.key)
 
 
 def _reachable(graph: nx.DiGraph, sources: list[str]) -> set[str]:

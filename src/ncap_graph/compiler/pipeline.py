@@ -144,7 +144,7 @@ def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: Circ
             worst[cls] = (factor, f"{unit}: dt / tau = {rate[k]:.3g}, gap conductance {conductance[k]:.3g}")
     for cls, (factor, detail) in worst.items():
         warnings.warn(CircuitWarning(
-            f"{Location(circuit.file, circuit.neuron(cls).line, f'neurons.{cls}')}: the integration step may be unstable "
+            f"{circuit.neuron(cls).located(circuit.file, f'neurons.{cls}')}: the integration step may be unstable "
             f"({detail}; dt / tau (1 + 2 g) = {factor:.3g} >= 2 with dt = {dt:g} s, method euler) "
             "(raise integration.substeps, or use method: exponential)"), stacklevel=2)
 

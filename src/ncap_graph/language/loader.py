@@ -11,7 +11,6 @@ typed getters every input file is read with (`ncap_graph.reader`).
 
 from __future__ import annotations
 
-import dataclasses
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
@@ -113,8 +112,8 @@ class _Reader(NeuronSections, SynapseSections):
         return circuit
 
     def base(self, top: Mapping[str, Any]) -> Circuit:
-        """The circuit named by `extends`, loaded on its own; its items lose their line numbers, which point into
-        another file than the one the merged circuit reports."""
+        """The circuit named by `extends`, loaded on its own; its entries keep where they were written (the base's
+        file and lines), so a mistake found in one later names the base."""
         where = self.file if self.file is not None else "."
         raw = top["extends"]
         if not isinstance(raw, str) or not raw.strip():
@@ -125,20 +124,14 @@ class _Reader(NeuronSections, SynapseSections):
             raise self.error(top, "extends", "extends", f"'{raw}' extends this file again", "the bases form a loop")
         at = Location(self.file, line_of(top, "extends"), "extends")
         text = read_source(path, f"base circuit '{raw}'", at)
-        base = load_circuit_data(load_located(text, str(path)), str(path), chain)
-        return dataclasses.replace(
-            base,
-            neurons=tuple(dataclasses.replace(n, line=None) for n in base.neurons),
-            groups=tuple(dataclasses.replace(g, line=None) for g in base.groups),
-            synapses=tuple(dataclasses.replace(s, line=None) for s in base.synapses),
-        )
+        return load_circuit_data(load_located(text, str(path)), str(path), chain)
 
     def check_base_synapses(self, base: Circuit, top: Mapping[str, Any], neurons: Mapping[str, NeuronClass],
                             groups: Mapping[str, Group]) -> None:
         """The base's synapses must still make sense between the neurons and groups that replaced the base's."""
         for index, syn in enumerate(base.synapses):
             pre, post = neurons[syn.pre], neurons[syn.post]
-            what = f"{syn.pre} -> {syn.post} (synapses[{index}] of {base.file})"
+            what = f"{syn.pre} -> {syn.post} ({syn.located(base.file, f'synapses[{index}]')})"
             for cls in {pre, post} - set(base.neurons):
                 section = top["neurons"]
                 if cls is post and post.role == "input":
@@ -193,13 +186,13 @@ class _Reader(NeuronSections, SynapseSections):
         for n in circuit.neurons:
             if n.role == "input" and n.name not in used_pre:
                 warnings.warn(
-                    CircuitWarning(f"{Location(self.file, n.line, f'neurons.{n.name}')}: input '{n.name}' feeds nothing"),
+                    CircuitWarning(f"{n.located(self.file, f'neurons.{n.name}')}: input '{n.name}' feeds nothing"),
                     stacklevel=4,
                 )
         for g in circuit.groups:
             if g.name not in used_groups:
                 warnings.warn(
-                    CircuitWarning(f"{Location(self.file, g.line, f'groups.{g.name}')}: group '{g.name}' is used by no synapse"),
+                    CircuitWarning(f"{g.located(self.file, f'groups.{g.name}')}: group '{g.name}' is used by no synapse"),
                     stacklevel=4,
                 )
 

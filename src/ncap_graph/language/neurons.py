@@ -7,7 +7,7 @@ import re
 from collections.abc import Mapping
 from typing import Any
 
-from ..plumbing import did_you_mean
+from ..plumbing import Location, did_you_mean
 from ..reader import Reader, got, is_count, is_number
 from .errors import CircuitError
 from .source import line_of
@@ -82,7 +82,7 @@ class NeuronSections(CircuitFields):
             tau=tau,
             rest=rest,
             cells=self.cells(body, path, per_joint, role) if "cells" in body else (),
-            line=line,
+            at=Location(self.file, line, path),
         )
 
     def role_fields(self, body: Mapping[str, Any], path: str, role: str, constants: dict[str, int],
@@ -196,7 +196,8 @@ class NeuronSections(CircuitFields):
                 init_range = (float(pair[0]), float(pair[1]))
                 if not (sign_allows(sign, init_range[0]) and sign_allows(sign, init_range[1])):
                     raise self.field_error(body, "init_range", path, f"range {list(init_range)} contradicts sign '{sign}'")
-            out[key] = Group(key, sign, init, init_range, self.text(body, "doc", path), line=line_of(data, key))
+            out[key] = Group(key, sign, init, init_range, self.text(body, "doc", path),
+                             at=Location(self.file, line_of(data, key), path))
         return out
 
 

@@ -13,6 +13,8 @@ from typing import Any, Literal
 
 import yaml
 
+from ..plumbing import Location
+
 Role = Literal["input", "hidden", "output"]
 Sign = Literal["excitatory", "inhibitory", "unsigned", "positive"]
 SourceKind = Literal["joint_angle", "oscillator", "control"]
@@ -39,6 +41,22 @@ Number = int | float
 Count = int | str  # an integer, or the name of a circuit constant
 
 
+class Declared:
+    """An entry of a circuit file that remembers where it was written, so a complaint about it, found at any stage,
+    names that place: its own file, line and key, also where it came from an `extends` base."""
+
+    at: Location | None
+
+    def located(self, file: str | None, key: str, field_name: str = "") -> Location:
+        """Where this entry (or its field `field_name`) was written; for an entry made in code, `key` in `file`."""
+        at = self.at or Location(file, None, key)
+        return Location(at.file, at.line, f"{at.key}.{field_name}" if field_name else at.key)
+
+    @property
+    def line(self) -> int | None:
+        return None if self.at is None else self.at.line
+
+
 @dataclass(frozen=True)
 class Source:
     """Where an input neuron's value comes from."""
@@ -50,7 +68,7 @@ class Source:
 
 
 @dataclass(frozen=True)
-class NeuronClass:
+class NeuronClass(Declared):
     name: str
     role: Role
     per_joint: bool = False
@@ -66,7 +84,7 @@ class NeuronClass:
     # Cells from data: (name, body position in [0, 1] head to tail, for a per-joint class; else None).
     # A per-joint class bins its cells to joints by position; a single class has one unit per cell.
     cells: tuple[tuple[str, float | None], ...] = ()
-    line: int | None = field(default=None, compare=False)
+    at: Location | None = field(default=None, compare=False)  # where it was written, in its own file (a base's)
 
     @property
     def stateful(self) -> bool:
@@ -88,7 +106,7 @@ class Integration:
 
 
 @dataclass(frozen=True)
-class Group:
+class Group(Declared):
     """A learnable weight shared by every synapse that names it (when sharing is on)."""
 
     name: str
@@ -96,7 +114,7 @@ class Group:
     init: float | None = None  # constant init; default +1 / -1 / +-1 by sign
     init_range: tuple[float, float] | None = None  # uniform init; default [0,1] / [-1,0] / [-1,1]
     doc: str = ""
-    line: int | None = field(default=None, compare=False)
+    at: Location | None = field(default=None, compare=False)  # where it was written, in its own file (a base's)
 
     @property
     def constant(self) -> float:
@@ -124,7 +142,7 @@ class IndexMap:
 
 
 @dataclass(frozen=True)
-class Synapse:
+class Synapse(Declared):
     pre: str
     post: str
     map: IndexMap
@@ -136,7 +154,7 @@ class Synapse:
     kind: Literal["chemical", "electrical"] = "chemical"  # electrical: a gap junction, weight = conductance
     delay: int = 0  # control steps: the post neuron reads the pre neuron's value from `delay` steps before
     scale: float = 1.0  # a fixed factor on the weight: e.g. a unit per synapse for counts from data
-    line: int | None = field(default=None, compare=False)
+    at: Location | None = field(default=None, compare=False)  # where it was written, in its own file (a base's)
 
     @property
     def resolved_sign(self) -> Sign:

@@ -6,7 +6,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from ..plumbing import did_you_mean
+from ..plumbing import Location, did_you_mean
 from ..reader import got, is_int, is_number, kind
 from .neurons import CircuitFields, sign_allows
 from .source import line_of
@@ -33,7 +33,8 @@ class SynapseSections(CircuitFields):
             raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses")
         out: list[Synapse] = []
         seen: dict[tuple[str, str, IndexMap, str], str] = {
-            (syn.pre, syn.post, syn.map, syn.kind): f"synapses[{k}] of {base.file}" for k, syn in enumerate(base.synapses)
+            (syn.pre, syn.post, syn.map, syn.kind): str(syn.located(base.file, f"synapses[{k}]"))
+            for k, syn in enumerate(base.synapses)
         }
         for index, body in enumerate(data):
             path = f"synapses[{index}]"
@@ -79,7 +80,7 @@ class SynapseSections(CircuitFields):
             kind=synapse_kind,
             delay=delay,
             scale=scale,
-            line=line,
+            at=Location(self.file, line, path),
         )
 
     def check_sign(self, body: Mapping[str, Any], path: str, synapse_kind: str, sign: str | None, weight: float | None,
