@@ -147,3 +147,36 @@ def test_a_repeated_base_synapse_names_the_base_synapse(tmp_path):
     with pytest.raises(CircuitError) as error:
         load_circuit(child)
     assert str(error.value) == f"{child}:3: synapses[0]: duplicate synapse h -> k (same as {base}:8: synapses[1])"
+
+
+OSCILLATOR = """\
+neurons:
+  osc: {role: input, source: oscillator, period: 10, phase: dorsal}
+  m: {role: output, per: joint}
+synapses:
+  - {from: osc, to: m, weight: 1}
+"""
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    (OSCILLATOR, "--joints 3: the circuit has no joint-angle input, so its joints come from nowhere "
+                 "(add an input with source: joint_angle, per: joint)"),
+    (OSCILLATOR.replace("m: {role: output, per: joint}", "m: {role: output}"),
+     "--joints 3: the circuit has no per-joint neuron class, so it has no joints "
+     "(leave out --joints, or declare classes with per: joint and a joint-angle input)"),
+    (OSCILLATOR.replace("neurons:\n", "modules:\n  body: {}\nneurons:\n  q: {role: input, source: joint_angle, per: joint, "
+                        "module: body}\n") + "  - {from: q, to: m, weight: 1}\n",
+     "--joints 3: every joint-angle input of the circuit is switched off with these modules "
+     "(switch on the module of an input with source: joint_angle)"),
+], ids=["per-joint classes, no joint input", "no per-joint class", "joint input switched off"])
+def test_joints_asked_of_a_circuit_that_reads_none_are_an_error(tmp_path, capsys, text, message):
+    path = _write(tmp_path, text)
+    assert run_cli(compile_main, [str(path), "--joints", "3"]) == 2
+    assert capsys.readouterr().err == f"error: {path}: {message}\n"
+
+
+def test_a_circuit_that_reads_joints_compiles_for_them_and_one_without_compiles_with_the_default(tmp_path, capsys):
+    assert run_cli(compile_main, [str(_write(tmp_path, CIRCUIT)), "--joints", "3"]) == 0
+    assert "joints 3" in capsys.readouterr().out
+    assert run_cli(compile_main, [str(_write(tmp_path, OSCILLATOR, "osc.yaml"))]) == 0  # no --joints: nothing asked
+    assert "joints 5" in capsys.readouterr().out

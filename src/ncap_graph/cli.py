@@ -13,10 +13,14 @@ from .compiler.artifact import load_artifact, save_artifact
 from .compiler.pipeline import Compiled, compile_circuit
 from .compiler.summary import summary
 from .data.export import graph_to_dot, graph_to_graphml, graph_to_json
-from .plumbing import atomic_write_bytes, run_cli
+from .language.errors import CircuitError
+from .plumbing import Location, atomic_write_bytes, run_cli
 
 if TYPE_CHECKING:
     from .draw.diagram import Diagram
+
+
+DEFAULT_JOINTS = 5  # the dm_control swimmer's 6 links
 
 
 def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap artifact") -> argparse.ArgumentParser:
@@ -24,7 +28,7 @@ def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap art
     parser = argparse.ArgumentParser(prog=prog, description=description)
     parser.add_argument("circuit", help=f"connectome YAML (e.g. connectomes/swimmer.yaml), a shipped circuit's name "
                                         f"(e.g. swimmer_fast){sources}")
-    parser.add_argument("--joints", type=int, default=5, help="body joints (links - 1); default 5")
+    parser.add_argument("--joints", type=int, help=f"body joints (links - 1); default {DEFAULT_JOINTS}")
     parser.add_argument("--turn-joints", type=int, help="head joints taking turn commands (constant turn_joints)")
     parser.add_argument(
         "--modules", default="", help="modules to switch on, comma-separated (e.g. speed,turn; -name switches one off)"
@@ -67,9 +71,9 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
     if str(args.circuit).endswith(".ncap"):
         return load_artifact(args.circuit)
     constants = parse_constants(args.set, "--set")
-    return compile_circuit(
+    compiled = compile_circuit(
         args.circuit,
-        joints=args.joints,
+        joints=DEFAULT_JOINTS if args.joints is None else args.joints,
         turn_joints=args.turn_joints,
         modules=[m.strip() for m in args.modules.split(",") if m.strip()],
         weight_sharing=not args.no_weight_sharing,
@@ -79,6 +83,27 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
         constants=constants,
         execution=args.execution,
     )
+    if args.joints is not None:
+        check_joints(compiled, args.joints)
+    return compiled
+
+
+def check_joints(compiled: Compiled, joints: int) -> None:
+    """Joints asked for (`--joints`) must be read by the compiled circuit: one that reads no joint angles would
+    compile for 0 joints without a word, its body's joints coming from nowhere."""
+    if compiled.module.n_joints:
+        return
+    circuit = compiled.circuit
+    if not any(n.per_joint for n in circuit.neurons):
+        message = f"--joints {joints}: the circuit has no per-joint neuron class, so it has no joints"
+        hint = "leave out --joints, or declare classes with per: joint and a joint-angle input"
+    elif any(n.source is not None and n.source.kind == "joint_angle" for n in circuit.neurons):
+        message = f"--joints {joints}: every joint-angle input of the circuit is switched off with these modules"
+        hint = "switch on the module of an input with source: joint_angle"
+    else:
+        message = f"--joints {joints}: the circuit has no joint-angle input, so its joints come from nowhere"
+        hint = "add an input with source: joint_angle, per: joint"
+    raise CircuitError(Location(circuit.file), message, hint)
 
 
 def compile_main(argv: Sequence[str] | None = None) -> int:
