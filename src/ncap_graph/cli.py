@@ -238,14 +238,14 @@ def _command(prog: str, argv: Sequence[str] | None, output: Path) -> str:
 
 def import_main(argv: Sequence[str] | None = None) -> int:
     from .data.datasets import load_connectome
-    from .data.importer import import_circuit
-    from .language.loader import load_circuit_text
+    from .data.importer import imported
+    from .language.loader import load_circuit_data
 
     args = _import_parser().parse_args(argv)
     output = _output_file(args.output)
     options = _import_options(args, argv, output)
-    text = import_circuit(load_connectome(args.source), options)
-    load_circuit_text(text, str(output))  # what is written compiles
+    data, text = imported(load_connectome(args.source), options)
+    load_circuit_data(data, str(output))  # what is written compiles (the data, as its text reads back)
     try:
         atomic_write_bytes(output, text.encode("utf-8"))
     except OSError as exc:  # else the message names the temporary file
@@ -277,8 +277,8 @@ def _import_parser() -> argparse.ArgumentParser:
     parser.add_argument("-o", "--output", required=True, help="the circuit YAML to write")
     parser.add_argument("--name", help="the circuit's name (default: the output file's stem)")
     parser.add_argument("--cells", help="cells or classes to import, comma-separated glob patterns (default: the "
-                        f"ventral-cord motor circuit, {','.join(MOTOR_CIRCUIT)}, what of it the dataset has; every cell "
-                        "where it has none); body-wall muscles are added for the body")
+                        f"ventral-cord motor circuit, {','.join(MOTOR_CIRCUIT)}, where its motor neurons drive the "
+                        "muscles; else every cell); body-wall muscles are added for the body")
     parser.add_argument("--exclude", default="", help="cells or classes to leave out, comma-separated glob patterns")
     parser.add_argument("--class-rule", action="append", default=[], metavar="REGEX",
                         help="a rule from cell names to classes, tried before the defaults: a regular expression with a "

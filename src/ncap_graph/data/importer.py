@@ -117,6 +117,11 @@ def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str,
 
 def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
     """The circuit file's text: YAML in the circuit language, with its provenance in comments and fields."""
+    return imported(connectome, options)[1]
+
+
+def imported(connectome: Connectome, options: ImportOptions) -> tuple[dict[str, Any], str]:
+    """The circuit file's data and its text: the data validates as the text would, without parsing it again."""
     classes = classify(connectome.cells, options.rules)
     if LUMPED_MUSCLES in connectome.cells and not any(cls in MUSCLE_CLASSES for cls, _ in classes.values()):
         connectome = split_lumped_muscles(connectome, classes)
@@ -154,9 +159,12 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
             if option == "proprioception" and any(c.index is None for c in by_class[name]):
                 raise CircuitError(Location(None, None, option), f"'{name}' does not repeat along the body",
                                    "proprioception reaches a per-joint class (one whose class rule captures an index)")
-    return _Writer(connectome, options, cells, by_class, positions).text()
+    writer = _Writer(connectome, options, cells, by_class, positions)
+    data = writer.data()
+    return data, writer.text(data)
 
 
+_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter, where installed: the same text, ~4x faster
 _BODY_NAMES = {"q", "q_d", "q_v", "osc_d", "osc_v", "torque"}
 
 
@@ -272,7 +280,8 @@ class _Writer:
             self.given_signs.setdefault(cell, set()).add(sign)
         self.dropped: dict[str, int] = {"gap junctions onto muscles": 0, **connectome.left_out}
 
-    def text(self) -> str:
+    def data(self) -> dict[str, Any]:
+        """The circuit file's data, in the language's YAML structure."""
         neurons = self.neurons()
         kinds = (("chemical", self.connectome.chemical), ("electrical", self.connectome.electrical))
         self.mean_count = {kind: _mean(n for (a, b), n in pairs.items() if a in self.cells and b in self.cells)
@@ -287,7 +296,7 @@ class _Writer:
             warnings.warn(CircuitWarning(
                 f"{len(self.unknown)} presynaptic cells have no transmitter sign ({', '.join(sorted(self.unknown)[:8])}"
                 f"{', ...' if len(self.unknown) > 8 else ''}): their synapses are unsigned"), stacklevel=3)
-        data: dict[str, Any] = {
+        return {
             "name": self.options.name or "imported",
             "description": self.description(),
             "reference": "; ".join(x for x in (self.connectome.citation, self.connectome.transmitter_source) if x),
@@ -300,8 +309,12 @@ class _Writer:
             "groups": self.groups,
             "synapses": self.synapses,
         }
+
+    def text(self, data: Mapping[str, Any]) -> str:
+        """`data` as the file's text, its provenance in a comment header first."""
         header = "\n".join(f"# {line}".rstrip() for line in self.header())
-        return header + "\n" + yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=110, allow_unicode=True)
+        return header + "\n" + yaml.dump(data, Dumper=_DUMPER, sort_keys=False, default_flow_style=None, width=110,
+                                         allow_unicode=True)
 
     def header(self) -> list[str]:
         o, c = self.options, self.connectome
