@@ -5,6 +5,7 @@ The convention (docs/contributing.md, "Documentation examples"), by a fenced blo
 - `console`: each `$ COMMAND` line is run; the lines after it are its expected output (stdout and stderr);
 - `bash`: each command is run and must succeed;
 - `yaml`: parsed, or, with a first line `# file: NAME`, written to NAME (as printed, mistakes included);
+- `csv`: with a first line `# file: NAME`, the lines after it written to NAME;
 - anything else (`text`): shown only.
 A page runs in a scratch directory holding copies of connectomes/ and sweeps/ and empty docs/ and out/.
 `ncap-*` commands run in this process through their console-script entry points; others run as programs.
@@ -181,6 +182,8 @@ def test_page_examples_run_as_printed(page, tmp_path, monkeypatch):
                 (scratch / name.group(1)).write_text(text)  # as printed: a page may show a broken file on purpose
             else:
                 yaml.safe_load(text)
+        elif language == "csv" and (name := re.match(r"# file: (\S+)\n", text)):
+            (scratch / name.group(1)).write_text(text[name.end():])
         elif language in ("console", "bash"):
             checks = console(text) if language == "console" else [(c, None) for c in commands(text)]
             for command, expected in checks:

@@ -417,3 +417,21 @@ def test_a_nerve_ring_imports_whole_and_the_male_has_its_own_transmitters():
     assert "Wang2024MaleReader" in male.transmitter_source
     presynaptic = {a for a, _ in male.chemical}
     assert len(presynaptic - set(male.transmitters)) < 30  # the hermaphrodite's table leaves 111 without one
+
+
+def test_any_species_binds_to_the_body_through_named_muscles(tmp_path, capsys):
+    edges = tmp_path / "edges.csv"
+    edges.write_text("pre,post,kind,count,sign\nm1,d1,chemical,2,excitatory\nm2,d2,chemical,3,excitatory\n"
+                     "m1,v1,chemical,1,excitatory\nm2,v2,chemical,4,excitatory\nm1,m2,chemical,1,inhibitory\n")
+    out = tmp_path / "any.yaml"
+    argv = [str(edges), "-o", str(out), "--class-rule", r"^(?P<class>m)(?P<index>\d+)$"]
+    assert run_cli(import_main, argv) == 2 and not out.exists()
+    assert "the swimmer body needs dorsal and ventral muscles: C. elegans names" in capsys.readouterr().err
+    assert run_cli(import_main, [*argv, "--dorsal-muscles", "d*", "--ventral-muscles", "x*"]) == 2
+    assert "error: --ventral-muscles: 'x*' matches no cell" in capsys.readouterr().err and not out.exists()
+    assert run_cli(import_main, [*argv, "--dorsal-muscles", "d*", "--ventral-muscles", "v*"]) == 0
+    circuit = load_circuit(out)
+    md, mv = circuit.neuron("MD"), circuit.neuron("MV")
+    assert [c for c, _ in md.cells] == ["d1", "d2"] and [c for c, _ in mv.cells] == ["v1", "v2"]
+    assert md.cells[0][1] < md.cells[1][1]  # d1 before d2, head first
+    assert compile_circuit(circuit, joints=2).module.n_joints == 2

@@ -280,6 +280,11 @@ def _import_parser() -> argparse.ArgumentParser:
                         f"ventral-cord motor circuit, {','.join(MOTOR_CIRCUIT)}, where its motor neurons drive the "
                         "muscles; else every cell); body-wall muscles are added for the body")
     parser.add_argument("--exclude", default="", help="cells or classes to leave out, comma-separated glob patterns")
+    parser.add_argument("--dorsal-muscles", default="", metavar="PATTERNS",
+                        help="cells that are the body's dorsal muscles, comma-separated glob patterns, for wiring "
+                        "without C. elegans muscle names (MDL/MDR); each at the number its name ends in")
+    parser.add_argument("--ventral-muscles", default="", metavar="PATTERNS",
+                        help="the same for the ventral muscles (MVL/MVR)")
     parser.add_argument("--class-rule", action="append", default=[], metavar="REGEX",
                         help="a rule from cell names to classes, tried before the defaults: a regular expression with a "
                         "(?P<class>...) group and, for cells repeating along the body, an (?P<index>...) group")
@@ -332,6 +337,7 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
             raise ValueError(f"{flag}: expected a finite positive number, got {value}")
     return ImportOptions(
         cells=None if args.cells is None else _list(args.cells), exclude=_list(args.exclude),
+        dorsal_muscles=_list(args.dorsal_muscles), ventral_muscles=_list(args.ventral_muscles),
         rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),

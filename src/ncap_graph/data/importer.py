@@ -61,6 +61,9 @@ class ImportOptions:
     cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`
     exclude: Sequence[str] = ()
     rules: Sequence[str] = DEFAULT_RULES
+    # cells (glob patterns) that are the body's dorsal / ventral muscles, for wiring without C. elegans muscle names
+    dorsal_muscles: Sequence[str] = ()
+    ventral_muscles: Sequence[str] = ()
     sharing: str = "class"  # "class" | "fixed"
     signs: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_SIGNS))  # transmitter -> sign
     pair_signs: Mapping[tuple[str, str], str] = field(default_factory=dict)  # (pre class, post class) -> sign
@@ -122,7 +125,7 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
 
 def imported(connectome: Connectome, options: ImportOptions) -> tuple[dict[str, Any], str]:
     """The circuit file's data and its text: the data validates as the text would, without parsing it again."""
-    classes = classify(connectome.cells, options.rules)
+    classes = _with_muscles(classify(connectome.cells, options.rules), connectome.cells, options)
     if LUMPED_MUSCLES in connectome.cells and not any(cls in MUSCLE_CLASSES for cls, _ in classes.values()):
         connectome = split_lumped_muscles(connectome, classes)
         classes = classify(connectome.cells, options.rules)
@@ -134,7 +137,8 @@ def imported(connectome: Connectome, options: ImportOptions) -> tuple[dict[str, 
     missing = [m for m in MUSCLE_CLASSES if not any(c.cls == m for c in cells.values())]
     if missing:
         raise CircuitError(Location(None, None, "dataset"), f"the dataset has no body-wall muscles of class '{missing[0]}'",
-                           "the swimmer body needs dorsal and ventral muscles (MDL/MDR, MVL/MVR 01-24)")
+                           "the swimmer body needs dorsal and ventral muscles: C. elegans names (MDL/MDR, MVL/MVR 01-24), or "
+                           "cells named with --dorsal-muscles and --ventral-muscles")
     by_class: dict[str, list[_Cell]] = {}
     for cell in cells.values():
         by_class.setdefault(cell.cls, []).append(cell)
@@ -178,6 +182,23 @@ def _check_pair_signs(options: ImportOptions, by_class: Mapping[str, list[_Cell]
             if name not in choices:
                 raise CircuitError(Location(None, None, "--pair-sign"), f"{pre}:{post}: '{name}' is not a selected "
                                    f"{'neuron ' if choices is neurons else ''}class", did_you_mean(name, choices))
+
+
+def _with_muscles(classes: dict[str, tuple[str, int | None]], cells: Sequence[str],
+                  options: ImportOptions) -> dict[str, tuple[str, int | None]]:
+    """`classes` with the cells that `dorsal_muscles` / `ventral_muscles` name as the body's muscles (MD / MV), each
+    at the number its name ends in (else its rank in the data, head first): their place along the body."""
+    for side, patterns, flag in (("MD", options.dorsal_muscles, "--dorsal-muscles"),
+                                 ("MV", options.ventral_muscles, "--ventral-muscles")):
+        for pattern in patterns:
+            if not any(fnmatch.fnmatchcase(c, pattern) for c in cells):
+                raise CircuitError(Location(None, None, flag), f"'{pattern}' matches no cell",
+                                   did_you_mean(pattern, cells) or "patterns match cell names")
+        matched = [c for c in cells if any(fnmatch.fnmatchcase(c, p) for p in patterns)]
+        for rank, cell in enumerate(matched, 1):
+            digits = re.search(r"(\d+)$", cell)
+            classes[cell] = (side, int(digits.group(1)) if digits else rank)
+    return classes
 
 
 def split_lumped_muscles(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]]) -> Connectome:
