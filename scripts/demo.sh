@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 mkdir -p out
-.venv/bin/ncap-compile connectomes/swimmer.yaml --joints 5 -o out/swimmer.ncap
+.venv/bin/ncap-compile connectomes/swimmer.yaml --links 6 -o out/swimmer.ncap
 rm -rf runs/demo
 .venv/bin/ncap-train --circuit connectomes/swimmer.yaml --algo cmaes --links 6 --steps 1e5 --epoch-steps 3.2e4 \
   --test-episodes 10 --seed 0 --out runs/demo

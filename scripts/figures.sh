@@ -22,11 +22,11 @@ train_once() {  # ncap-train ARGS... --out RUN, unless RUN is already trained
 drawings() {  # docs/drawing.md, docs/compiling.md; the trained circuit is the demo's run
   train_once --circuit connectomes/swimmer.yaml --algo cmaes --links 6 --steps 1e5 --epoch-steps 3.2e4 \
     --test-episodes 10 --seed 0 --out runs/demo
-  ncap-compile connectomes/swimmer.yaml --joints 3 --format dot | dot -Tpng -Gdpi=60 -o docs/swimmer-graph.png
+  ncap-compile connectomes/swimmer.yaml --links 4 --format dot | dot -Tpng -Gdpi=60 -o docs/swimmer-graph.png
   ncap-draw runs/demo -o docs/swimmer-circuit.png
-  ncap-draw connectomes/swimmer.yaml --joints 5 --mlp -o docs/swimmer-mlp.png
-  ncap-draw connectomes/swimmer.yaml --joints 5 --embedded -o docs/swimmer-embedded.png
-  ncap-draw connectomes/swimmer.yaml --joints 5 --backend matplotlib -o docs/swimmer-circuit-matplotlib.png
+  ncap-draw connectomes/swimmer.yaml --links 6 --mlp -o docs/swimmer-mlp.png
+  ncap-draw connectomes/swimmer.yaml --links 6 --embedded -o docs/swimmer-embedded.png
+  ncap-draw connectomes/swimmer.yaml --links 6 --backend matplotlib -o docs/swimmer-circuit-matplotlib.png
 }
 
 video() {  # docs/training.md: a frame of the demo's video

@@ -78,7 +78,7 @@ def test_an_infinite_end_of_an_init_range_is_a_located_error(tmp_path):
 def test_nan_in_a_circuit_exits_2_with_the_located_message(tmp_path, capsys):
     text, line = _edited("electrical, weight: 0.5", "electrical, weight: .nan")
     path = _write(tmp_path, text)
-    assert run_cli(compile_main, [str(path), "--joints", "3"]) == 2
+    assert run_cli(compile_main, [str(path), "--links", "4"]) == 2
     expected = f"error: {path}:{line}: synapses[3].weight: expected a finite number, got a number nan\n"
     assert capsys.readouterr().err == expected
 
@@ -127,7 +127,7 @@ def _child(tmp_path, text):
 def test_a_cycle_through_a_base_synapse_names_the_base_file_and_line(tmp_path, capsys):
     base, child = _child(tmp_path, "neurons:\n  x: {role: hidden, per: joint}\nsynapses:\n"
                                    "  - {from: k, to: x, weight: 1}\n  - {from: x, to: h, weight: 1}\n")
-    assert run_cli(compile_main, [str(child), "--joints", "2"]) == 2
+    assert run_cli(compile_main, [str(child), "--links", "3"]) == 2
     err = capsys.readouterr().err
     assert err.startswith(f"error: {child}:6: synapses[1]: the synapses form a cycle of memoryless neurons: "), err
     assert err.endswith(f"the cycle also runs through {base}:8: synapses[1], synapses[0] (line 5))\n"), err
@@ -137,7 +137,7 @@ def test_a_cycle_through_a_base_synapse_names_the_base_file_and_line(tmp_path, c
 def test_an_error_about_a_base_entry_is_located_in_the_base(tmp_path, capsys):
     base, child = _child(tmp_path, "neurons:\n  q: {role: hidden, per: joint}\n  o: {role: input, source: control}\n"
                                    "synapses:\n  - {from: o, to: q, map: head, weight: 1}\n")
-    assert run_cli(compile_main, [str(child), "--joints", "2"]) == 2
+    assert run_cli(compile_main, [str(child), "--links", "3"]) == 2
     assert capsys.readouterr().err == (f"error: {base}:5: neurons.m: output m[1] is reached by no input "
                                        "(add a synapse path from an input to it)\n")
 
@@ -159,24 +159,24 @@ synapses:
 
 
 @pytest.mark.parametrize(("text", "message"), [
-    (OSCILLATOR, "--joints 3: the circuit has no joint-angle input, so its joints come from nowhere "
+    (OSCILLATOR, "--links 4: the circuit has no joint-angle input, so its joints come from nowhere "
                  "(add an input with source: joint_angle, per: joint)"),
     (OSCILLATOR.replace("m: {role: output, per: joint}", "m: {role: output}"),
-     "--joints 3: the circuit has no per-joint neuron class, so it has no joints "
-     "(leave out --joints, or declare classes with per: joint and a joint-angle input)"),
+     "--links 4: the circuit has no per-joint neuron class, so it has no joints "
+     "(leave out --links, or declare classes with per: joint and a joint-angle input)"),
     (OSCILLATOR.replace("neurons:\n", "modules:\n  body: {}\nneurons:\n  q: {role: input, source: joint_angle, per: joint, "
                         "module: body}\n") + "  - {from: q, to: m, weight: 1}\n",
-     "--joints 3: every joint-angle input of the circuit is switched off with these modules "
+     "--links 4: every joint-angle input of the circuit is switched off with these modules "
      "(switch on the module of an input with source: joint_angle)"),
 ], ids=["per-joint classes, no joint input", "no per-joint class", "joint input switched off"])
 def test_joints_asked_of_a_circuit_that_reads_none_are_an_error(tmp_path, capsys, text, message):
     path = _write(tmp_path, text)
-    assert run_cli(compile_main, [str(path), "--joints", "3"]) == 2
+    assert run_cli(compile_main, [str(path), "--links", "4"]) == 2
     assert capsys.readouterr().err == f"error: {path}: {message}\n"
 
 
 def test_a_circuit_that_reads_joints_compiles_for_them_and_one_without_compiles_with_the_default(tmp_path, capsys):
-    assert run_cli(compile_main, [str(_write(tmp_path, CIRCUIT)), "--joints", "3"]) == 0
+    assert run_cli(compile_main, [str(_write(tmp_path, CIRCUIT)), "--links", "4"]) == 0
     assert "joints 3" in capsys.readouterr().out
-    assert run_cli(compile_main, [str(_write(tmp_path, OSCILLATOR, "osc.yaml"))]) == 0  # no --joints: nothing asked
+    assert run_cli(compile_main, [str(_write(tmp_path, OSCILLATOR, "osc.yaml"))]) == 0  # no --links: nothing asked
     assert "joints 5" in capsys.readouterr().out

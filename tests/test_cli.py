@@ -17,7 +17,7 @@ def _run(capsys, *argv):
 
 
 def test_summary_table(capsys):
-    code, out, _ = _run(capsys, SWIMMER, "--joints", 5, "--modules", "speed,turn")
+    code, out, _ = _run(capsys, SWIMMER, "--links", 6, "--modules", "speed,turn")
     assert code == 0
     assert "learnable parameters  6" in out
     assert "b_d           hidden  joint   graded            5" in out
@@ -27,7 +27,7 @@ def test_summary_table(capsys):
 
 def test_ablation_flags_and_artifact(capsys, tmp_path):
     target = tmp_path / "out" / "swimmer5.ncap"
-    code, out, err = _run(capsys, SWIMMER, "--joints", 5, "--no-weight-sharing", "--unsigned", "--init", "uniform", "-o", target)
+    code, out, err = _run(capsys, SWIMMER, "--links", 6, "--no-weight-sharing", "--unsigned", "--init", "uniform", "-o", target)
     assert code == 0 and f"wrote {target}" in err
     assert "learnable parameters  30" in out
     loaded = load_artifact(target)
@@ -35,10 +35,10 @@ def test_ablation_flags_and_artifact(capsys, tmp_path):
 
 
 def test_graph_exports(capsys):
-    code, out, _ = _run(capsys, SWIMMER, "--joints", 3, "--format", "json")
+    code, out, _ = _run(capsys, SWIMMER, "--links", 4, "--format", "json")
     data = json.loads(out)
     assert code == 0 and len(data["nodes"]) == 3 * 8 + 2 and len(data["edges"]) == 6 + 4 + 2 + 12 + 6
-    code, out, _ = _run(capsys, SWIMMER, "--joints", 3, "--format", "dot")
+    code, out, _ = _run(capsys, SWIMMER, "--links", 4, "--format", "dot")
     assert out.startswith('digraph "swimmer" {') and '"b_d[0]" -> "m_v[0]"' in out and "arrowhead=tee" in out
 
 
@@ -54,19 +54,19 @@ def test_bad_circuit_exits_2_with_a_located_message_and_writes_nothing(capsys, t
 
 def test_bad_options_exit_2(capsys, tmp_path):
     assert _run(capsys, SWIMMER, "--modules", "warp")[0] == 2
-    assert _run(capsys, SWIMMER, "--joints", 0)[0] == 2
-    assert _run(capsys, SWIMMER, "--set", "oscillator_period=abc")[0] == 2
+    assert _run(capsys, SWIMMER, "--links", 1)[0] == 2
+    assert _run(capsys, SWIMMER, "--constant", "oscillator_period=abc")[0] == 2
     assert _run(capsys, tmp_path / "missing.yaml")[0] == 2
 
 
 def test_a_constant_that_makes_an_oscillator_period_too_short_is_located(capsys):
     line = next(k for k, text in enumerate(SWIMMER.read_text().splitlines(), 1) if text.startswith("  osc_d:"))
     for period in (0, 1):
-        code, out, err = _run(capsys, SWIMMER, "--set", f"oscillator_period={period}")
+        code, out, err = _run(capsys, SWIMMER, "--constant", f"oscillator_period={period}")
         assert code == 2 and out == ""
         assert err == (f"error: {SWIMMER}:{line}: neurons.osc_d.period: an oscillator period must be at least 2 steps; "
                        f"the constant oscillator_period is {period} (set oscillator_period to 2 or more)\n")
-    assert _run(capsys, SWIMMER, "--set", "oscillator_period=2")[0] == 0
+    assert _run(capsys, SWIMMER, "--constant", "oscillator_period=2")[0] == 0
 
 
 def test_console_script_prints_no_traceback(tmp_path):
@@ -82,3 +82,15 @@ def test_an_output_that_cannot_be_written_exits_2_with_one_message(capsys, tmp_p
     blocker.write_text("")
     code, _, err = _run(capsys, SWIMMER, "--format", "json", "-o", blocker / "swimmer.ncap")
     assert code == 2 and err.startswith("error: ") and str(blocker) in err and "Traceback" not in err
+
+
+def test_the_old_spellings_still_work_and_say_which_to_use(capsys):
+    """--joints and --set were ncap-compile's; --links and --constant are every command's now."""
+    code, out, err = _run(capsys, SWIMMER, "--joints", 3, "--set", "oscillator_period=40")
+    assert code == 0 and "joints 3 · oscillator_period 40" in out
+    assert "warning: --joints is deprecated: use --links, as ncap-train does (a body of N links has N - 1 joints: " \
+           "--joints 3 is --links 4)" in err
+    assert "warning: --set is deprecated here: use --constant NAME=INT" in err
+    assert _run(capsys, SWIMMER, "--links", 4, "--constant", "oscillator_period=40")[1] == out  # the same circuit
+    code, _, err = _run(capsys, SWIMMER, "--links", 4, "--joints", 3)
+    assert code == 2 and "error: give the body once: --links" in err

@@ -123,27 +123,27 @@ def test_the_mlp_drawing_has_every_weight_of_the_dense_mlp():
 
 def test_cli_writes_svg_from_yaml_and_from_an_artifact(tmp_path):
     svg = tmp_path / "swimmer.svg"
-    assert run_cli(draw_main, [str(SWIMMER), "--joints", "5", "--modules", "speed", "-o", str(svg)]) == 0
+    assert run_cli(draw_main, [str(SWIMMER), "--links", "6", "--modules", "speed", "-o", str(svg)]) == 0
     root = ET.parse(svg).getroot()
     assert root.tag.endswith("svg") and "excitatory" in svg.read_text()
     artifact = save_artifact(compile_circuit(SWIMMER, joints=6), tmp_path / "six.ncap")
     png = tmp_path / "six.png"
     assert run_cli(draw_main, [str(artifact), "-o", str(png)]) == 0
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert run_cli(draw_main, [str(SWIMMER), "--joints", "6", "--weights", str(artifact), "-o", str(tmp_path / "w.svg")]) == 0
+    assert run_cli(draw_main, [str(SWIMMER), "--links", "7", "--weights", str(artifact), "-o", str(tmp_path / "w.svg")]) == 0
 
 
 def test_cli_draws_the_mlp_and_the_embedding(tmp_path):
     for flag, title in (("--mlp", "354 weights"), ("--embedded", "52 of its 354 weights")):
         svg = tmp_path / f"{flag[2:]}.svg"
-        assert run_cli(draw_main, [str(SWIMMER), "--joints", "5", flag, "-o", str(svg)]) == 0
+        assert run_cli(draw_main, [str(SWIMMER), "--links", "6", flag, "-o", str(svg)]) == 0
         assert ET.parse(svg).getroot().tag.endswith("svg") and title in svg.read_text()
 
 
 def test_matplotlib_backend_writes_svg_png_and_pdf_with_trained_weights(tmp_path):
     compiled = compile_circuit(SWIMMER, joints=3)
     artifact = save_artifact(compiled, tmp_path / "three.ncap")
-    common = [str(SWIMMER), "--joints", "3", "--backend", "matplotlib", "--weights", str(artifact)]
+    common = [str(SWIMMER), "--links", "4", "--backend", "matplotlib", "--weights", str(artifact)]
     for suffix in ("svg", "png", "pdf"):
         assert run_cli(draw_main, [*common, "-o", str(tmp_path / f"c.{suffix}")]) == 0
     ids = {element.get("id") for element in ET.parse(tmp_path / "c.svg").getroot().iter()}
@@ -156,13 +156,13 @@ def test_matplotlib_backend_writes_svg_png_and_pdf_with_trained_weights(tmp_path
 def test_graphviz_falls_back_to_matplotlib_when_its_binary_is_missing(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("PATH", str(tmp_path))  # no neato, no dot
     png = tmp_path / "fallback.png"
-    assert run_cli(draw_main, [str(SWIMMER), "--joints", "3", "--embedded", "-o", str(png)]) == 0
+    assert run_cli(draw_main, [str(SWIMMER), "--links", "4", "--embedded", "-o", str(png)]) == 0
     err = capsys.readouterr().err
     assert err.count("\n") == 2 and "warning: graphviz's 'neato' program is not installed" in err and "matplotlib" in err
     width, height = figure(embedded_diagram(compile_circuit(SWIMMER, joints=3))).get_size_inches() * DPI
     assert _png_size(png.read_bytes()) == (round(width), round(height))
     dot = tmp_path / "circuit.dot"
-    assert run_cli(draw_main, [str(SWIMMER), "--joints", "3", "-o", str(dot)]) == 0  # DOT source needs no binary
+    assert run_cli(draw_main, [str(SWIMMER), "--links", "4", "-o", str(dot)]) == 0  # DOT source needs no binary
     assert "warning" not in capsys.readouterr().err and dot.read_text().startswith("digraph swimmer {")
 
 

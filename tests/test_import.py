@@ -14,17 +14,9 @@ from conftest import ROOT
 from ncap_graph import compile_circuit, load_circuit, load_circuit_text
 from ncap_graph.cli import compile_main, import_main
 from ncap_graph.compiler.instance import instantiate, joint_of
+from ncap_graph.data.body import LUMPED_MUSCLES, MOTOR_CIRCUIT, default_cells, split_lumped_muscles
 from ncap_graph.data.datasets import DATASETS, cect_dir, load_dataset, read_csv
-from ncap_graph.data.importer import (
-    DEFAULT_RULES,
-    LUMPED_MUSCLES,
-    MOTOR_CIRCUIT,
-    ImportOptions,
-    classify,
-    default_cells,
-    import_circuit,
-    split_lumped_muscles,
-)
+from ncap_graph.data.importer import DEFAULT_RULES, ImportOptions, classify, import_circuit
 from ncap_graph.language.errors import CircuitError, CircuitWarning
 from ncap_graph.plumbing import run_cli
 
@@ -309,7 +301,7 @@ def test_a_csv_connectome_imports_compiles_and_swims_the_body(tmp_path, capsys):
     data = yaml.safe_load(out.read_text())
     assert _groups_of(data, "DD", "MD")[0]["sign"] == "inhibitory" and data["name"] == "worm"
     assert data["neurons"]["MD"]["cells"] == {"MDL01": 0.0, "MDL02": 1.0}
-    assert run_cli(compile_main, [str(out), "--joints", "5"]) == 0
+    assert run_cli(compile_main, [str(out), "--links", "6"]) == 0
     assert "gap junctions  2" in capsys.readouterr().out  # DB1 -- DB2 and VB1 -- VB2: head and tail, apart at 5 joints
 
 

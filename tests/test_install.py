@@ -26,7 +26,7 @@ def test_compile_draw_and_import_run_with_the_rl_packages_blocked(tmp_path):
     code = (
         "from ncap_graph.cli import compile_main, draw_main\n"
         "from ncap_graph.data import importer\n"
-        f"assert compile_main(['connectomes/swimmer.yaml', '--joints', '3', '-o', r'{tmp_path}/s.ncap']) == 0\n"
+        f"assert compile_main(['connectomes/swimmer.yaml', '--links', '4', '-o', r'{tmp_path}/s.ncap']) == 0\n"
         f"assert draw_main([r'{tmp_path}/s.ncap', '--backend', 'matplotlib', '-o', r'{tmp_path}/s.svg']) == 0\n"
         "assert not [m for m in sys.modules if m.split('.')[0] in ('mujoco', 'dm_control', 'rl') and sys.modules[m]]\n"
     )

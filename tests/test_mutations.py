@@ -168,7 +168,7 @@ def test_the_cli_reports_the_loaders_error_in_one_line(capsys, tmp_path):
         except CircuitError as exc:
             error = exc
         assert error is not None or name.startswith("mutant"), name
-        code = run_cli(compile_main, [str(path), "--joints", "3", "--format", "json"])
+        code = run_cli(compile_main, [str(path), "--links", "4", "--format", "json"])
         out, err = capsys.readouterr()
         assert "Traceback" not in err, err
         if error is not None:

@@ -6,6 +6,7 @@ import argparse
 import math
 import shlex
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -29,7 +30,9 @@ def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap art
     parser = argparse.ArgumentParser(prog=prog, description=description)
     parser.add_argument("circuit", help=f"connectome YAML (e.g. connectomes/swimmer.yaml), a shipped circuit's name "
                                         f"(e.g. swimmer_fast){sources}")
-    parser.add_argument("--joints", type=int, help=f"body joints (links - 1); default {DEFAULT_JOINTS}")
+    parser.add_argument("--links", type=int, help=f"the body's links, as ncap-train's (joints = links - 1); "
+                        f"default {DEFAULT_JOINTS + 1}")
+    parser.add_argument("--joints", type=int, help=argparse.SUPPRESS)  # deprecated: --links
     parser.add_argument("--turn-joints", type=int, help="head joints taking turn commands (constant turn_joints)")
     parser.add_argument(
         "--modules", default="", help="modules to switch on, comma-separated (e.g. speed,turn; -name switches one off)"
@@ -38,7 +41,9 @@ def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap art
     parser.add_argument("--unsigned", action="store_true", help="drop sign constraints (every group unsigned)")
     parser.add_argument("--init", choices=("constant", "uniform"), default="constant", help="initial weights (default constant)")
     parser.add_argument("--seed", type=int, default=0, help="seed for random initialisations")
-    parser.add_argument("--set", action="append", default=[], metavar="NAME=INT", help="override a circuit constant")
+    parser.add_argument("--constant", action="append", default=[], metavar="NAME=INT",
+                        help="override a circuit constant, e.g. oscillator_period=40 (as ncap-train's)")
+    parser.add_argument("--set", action="append", default=[], help=argparse.SUPPRESS)  # deprecated: --constant
     parser.add_argument("--execution", choices=("auto", "dense", "sparse"), default="auto",
                         help="layers as masked dense or CSR matrices (default auto: CSR for large, sparse layers)")
     return parser
@@ -71,10 +76,14 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
     """The circuit a compile-style command line describes: a YAML compiled with its options, or an artifact."""
     if str(args.circuit).endswith(".ncap"):
         return load_artifact(args.circuit)
-    constants = parse_constants(args.set, "--set")
+    joints = _joints(args)
+    if args.set:
+        warnings.warn(DeprecatedFlag("--set is deprecated here: use --constant NAME=INT, as ncap-train does (whose "
+                                     "--set is an algorithm setting)"), stacklevel=2)
+    constants = parse_constants([*args.constant, *args.set], "--constant")
     compiled = compile_circuit(
         args.circuit,
-        joints=DEFAULT_JOINTS if args.joints is None else args.joints,
+        joints=DEFAULT_JOINTS if joints is None else joints,
         turn_joints=args.turn_joints,
         modules=[m.strip() for m in args.modules.split(",") if m.strip()],
         weight_sharing=not args.no_weight_sharing,
@@ -84,25 +93,42 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
         constants=constants,
         execution=args.execution,
     )
-    if args.joints is not None:
-        check_joints(compiled, args.joints)
+    if joints is not None:
+        check_joints(compiled, args.links if args.links is not None else joints + 1)
     return compiled
 
 
-def check_joints(compiled: Compiled, joints: int) -> None:
-    """Joints asked for (`--joints`) must be read by the compiled circuit: one that reads no joint angles would
+class DeprecatedFlag(UserWarning):
+    """A command-line spelling kept working for now: the message names the one to use."""
+
+
+def _joints(args: argparse.Namespace) -> int | None:
+    """The body's joints from --links (or the deprecated --joints, saying so); None where neither is given."""
+    if args.joints is not None:
+        if args.links is not None:
+            raise ValueError("give the body once: --links (--joints is its deprecated spelling)")
+        warnings.warn(DeprecatedFlag(f"--joints is deprecated: use --links, as ncap-train does (a body of N links has "
+                                     f"N - 1 joints: --joints {args.joints} is --links {args.joints + 1})"), stacklevel=3)
+        return args.joints
+    if args.links is not None and args.links < 2:
+        raise ValueError(f"--links: a body has at least 2 links (1 joint), got {args.links}")
+    return None if args.links is None else args.links - 1
+
+
+def check_joints(compiled: Compiled, links: int) -> None:
+    """A body asked for (`--links`) must be read by the compiled circuit: one that reads no joint angles would
     compile for 0 joints without a word, its body's joints coming from nowhere."""
     if compiled.module.n_joints:
         return
     circuit = compiled.circuit
     if not any(n.per_joint for n in circuit.neurons):
-        message = f"--joints {joints}: the circuit has no per-joint neuron class, so it has no joints"
-        hint = "leave out --joints, or declare classes with per: joint and a joint-angle input"
+        message = f"--links {links}: the circuit has no per-joint neuron class, so it has no joints"
+        hint = "leave out --links, or declare classes with per: joint and a joint-angle input"
     elif any(n.source is not None and n.source.kind == "joint_angle" for n in circuit.neurons):
-        message = f"--joints {joints}: every joint-angle input of the circuit is switched off with these modules"
+        message = f"--links {links}: every joint-angle input of the circuit is switched off with these modules"
         hint = "switch on the module of an input with source: joint_angle"
     else:
-        message = f"--joints {joints}: the circuit has no joint-angle input, so its joints come from nowhere"
+        message = f"--links {links}: the circuit has no joint-angle input, so its joints come from nowhere"
         hint = "add an input with source: joint_angle, per: joint"
     raise CircuitError(Location(circuit.file), message, hint)
 
@@ -266,8 +292,9 @@ def _output_file(name: str) -> Path:
 
 
 def _import_parser() -> argparse.ArgumentParser:
+    from .data.body import MOTOR_CIRCUIT
     from .data.datasets import DATASETS
-    from .data.importer import DEFAULT_SIGNS, MOTOR_CIRCUIT
+    from .data.importer import DEFAULT_SIGNS
 
     parser = argparse.ArgumentParser(
         prog="ncap-import", description="Import published wiring (a cect dataset or an edge-list CSV) as a circuit YAML "

@@ -47,7 +47,7 @@ def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, 
             Location(str(source), None, "joints"),
             f"the circuit has {compiled.module.n_joints} joint inputs and {outputs} outputs, "
             f"but a {spec.links}-link swimmer has {spec.action_size} joints",
-            f"compile it with --joints {spec.action_size}",
+            f"compile it with --links {spec.links}",
         )
     return compiled
 
