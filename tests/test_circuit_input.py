@@ -45,6 +45,15 @@ def test_the_circuit_loads(tmp_path):
     assert circuit.neuron("a").tau == 0.05 and circuit.synapses[3].kind == "electrical"
 
 
+def _load_error(tmp_path, old: str, new: str) -> tuple[str, int, str]:
+    """The circuit with `old` edited to `new`: its path, the edited line and the message loading it raises."""
+    text, line = _edited(old, new)
+    path = _write(tmp_path, text)
+    with pytest.raises(CircuitError) as error:
+        load_circuit(path)
+    return str(path), line, str(error.value)
+
+
 @pytest.mark.parametrize(("old", "new", "key"), [
     ("bias: 0.5", "bias: .nan", "neurons.h.bias"),
     ("rest: 0.1", "rest: .inf", "neurons.a.rest"),
@@ -58,21 +67,14 @@ def test_the_circuit_loads(tmp_path):
     ("timestep: 0.01", "timestep: .inf", "integration.timestep"),
 ])
 def test_nan_or_infinity_in_a_float_field_is_a_located_error(tmp_path, old, new, key):
-    text, line = _edited(old, new)
-    path = _write(tmp_path, text)
-    with pytest.raises(CircuitError) as error:
-        load_circuit(path)
+    path, line, message = _load_error(tmp_path, old, new)
     value = new.split(": ")[-1].split(",")[0].replace(".", "")
-    assert str(error.value) == f"{path}:{line}: {key}: expected a finite number, got a number {value}"
+    assert message == f"{path}:{line}: {key}: expected a finite number, got a number {value}"
 
 
 def test_an_infinite_end_of_an_init_range_is_a_located_error(tmp_path):
-    text, line = _edited("init_range: [-1, 1]", "init_range: [-1, .inf]")
-    path = _write(tmp_path, text)
-    with pytest.raises(CircuitError) as error:
-        load_circuit(path)
-    assert str(error.value) == (f"{path}:{line}: groups.w.init_range: expected finite [low, high] with low <= high, "
-                                "got a list [-1, inf]")
+    path, line, message = _load_error(tmp_path, "init_range: [-1, 1]", "init_range: [-1, .inf]")
+    assert message == f"{path}:{line}: groups.w.init_range: expected finite [low, high] with low <= high, got a list [-1, inf]"
 
 
 def test_nan_in_a_circuit_exits_2_with_the_located_message(tmp_path, capsys):
@@ -98,12 +100,8 @@ def test_a_tau_and_a_weight_in_yaml_12_form_are_read_as_numbers(tmp_path):
 
 
 def test_a_fractional_delay_asks_for_a_whole_number_of_steps(tmp_path):
-    text, line = _edited("delay: 1}", "delay: 1.5}")
-    path = _write(tmp_path, text)
-    with pytest.raises(CircuitError) as error:
-        load_circuit(path)
-    assert str(error.value) == (f"{path}:{line}: synapses[2].delay: expected a whole number of control steps >= 0, "
-                                "got a number 1.5")
+    path, line, message = _load_error(tmp_path, "delay: 1}", "delay: 1.5}")
+    assert message == f"{path}:{line}: synapses[2].delay: expected a whole number of control steps >= 0, got a number 1.5"
 
 
 BASE = """\
