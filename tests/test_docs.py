@@ -301,3 +301,37 @@ def test_every_algorithm_setting_is_documented_with_its_default():
                 shown = documented[documented.index("d4pg") + 1] if config is not configs[0] and "d4pg" in documented \
                     else documented[0]
                 assert shown == str(value), f"{config.__name__}.{name}: documented {shown}, default {value}"
+
+
+def _counts(name: str) -> dict[str, int]:
+    """What the docs say of a shipped imported circuit, from the file and its compiled 6-link body."""
+    from ncap_graph import compile_circuit, load_circuit
+
+    circuit = load_circuit(ROOT / "connectomes" / f"{name}.yaml")
+    compiled = compile_circuit(circuit, joints=5)
+    muscles = [n for n in circuit.neurons if n.name in ("MD", "MV")]
+    pairs = {kind: len({(s.pre, s.post) for s in circuit.synapses if s.kind == kind and s.map.kind == "contacts"})
+             for kind in ("chemical", "electrical")}
+    return {"neurons": sum(len(n.cells) for n in circuit.neurons if n.cells and n not in muscles),
+            "muscles": sum(len(n.cells) for n in muscles), "classes": sum(1 for n in circuit.neurons if n.cells),
+            "chemical": pairs["chemical"], "electrical": pairs["electrical"], "units": len(compiled.instance.neurons),
+            "synapses": len(compiled.instance.synapses), "gaps": len(compiled.instance.gap_junctions),
+            "parameters": len(compiled.plan.parameters)}
+
+
+@pytest.mark.parametrize("name", ["celegans_motor", "celegans_cook2019"])
+def test_the_counts_the_docs_give_of_the_shipped_connectomes_are_the_files(name):
+    """Numbers written in prose drift: each one stated of these files is computed here from the file itself."""
+    c = _counts(name)
+    header = (f"# {c['neurons']} neurons and {c['muscles']} muscles in {c['classes']} classes; {c['chemical']} chemical "
+              f"and {c['electrical']} electrical class pairs from data")
+    assert header in (ROOT / "connectomes" / f"{name}.yaml").read_text()
+    row = f"| {c['units']:,} | {c['synapses']:,} | {c['gaps']:,} | {c['parameters']:,} |"
+    assert re.search(rf"^\| `{name}\.yaml` \|.*{re.escape(row)}$", (ROOT / "docs" / "connectomes.md").read_text(), re.M)
+    readme = (ROOT / "README.md").read_text()
+    if name == "celegans_motor":
+        assert (f"({c['neurons']} neurons and {c['muscles']} muscles in {c['classes']} classes, {c['parameters']} "
+                "parameters)") in readme
+        assert f"the {c['electrical']} electrical class pairs" in (ROOT / "docs" / "connectomes.md").read_text()
+    else:
+        assert f"{c['units']} units, {c['synapses']:,} synapses, {c['gaps']} gap junctions" in readme
