@@ -14,6 +14,7 @@ theme:
     - navigation.top
     - content.code.copy
     - toc.follow
+    - navigation.footer  # previous / next links under every page
 
 nav:
   - Home: index.md
@@ -59,3 +60,7 @@ plugins:
             members_order: source
             filters: ["!^_"]
             heading_level: 2
+            show_signature_annotations: true  # the types the code declares
+            separate_signature: true
+            merge_init_into_class: true
+            show_if_no_docstring: true  # dataclass fields and undocumented public names are listed too
