@@ -208,7 +208,7 @@ def test_stateful_neurons_delays_and_gap_junctions_are_drawn():
     edges = _edges(source)
     assert set(edges) == {*graph.edges, ("a", "b")}  # the gap junction, once, undirected
     assert f'color="{COLOUR["electrical"]}"' in edges["a", "b"] and "dir=none" in edges["a", "b"]
-    assert "z^-1" in edges["b", "out"] and "z^-2" in edges["out", "a"] and "z^-" not in edges["x", "a"]
+    assert "z<SUP>-1</SUP>" in edges["b", "out"] and "z<SUP>-2</SUP>" in edges["out", "a"] and "z<SUP>" not in edges["x", "a"]
     assert "τ 0.1s" in source and "τ 0.2s" in source and "gap junction" in source
     cpg = compile_circuit(CPG, joints=5)
     learnable = to_graphviz(circuit_diagram(cpg.graph)).source
@@ -237,3 +237,16 @@ def test_the_dot_and_json_exports_hold_the_gap_junctions():
     assert data["graph"]["gap_junctions"] == [{"a": "a", "b": "b", "synapse": 1, "group": None, "weight": 0.5, "scale": 1.0,
                                                "note": "", "module": None}]
     assert {(e["source"], e["target"]): e["delay"] for e in data["edges"]}[("b", "out")] == 1
+
+
+def test_labels_raise_what_follows_a_caret_in_both_backends():
+    """b^v is typeset b with a raised v (an HTML <SUP> for graphviz, a mathtext superscript for matplotlib), not
+    printed with its caret; the diagram itself keeps the plain text."""
+    from ncap_graph.draw.matplotlib_backend import figure
+
+    diagram = circuit_diagram(compile_circuit(SWIMMER, joints=3).graph)
+    source = to_graphviz(diagram).source
+    assert "label=<b<SUP>v</SUP><BR/>2>" in source and "label=<o<SUP>d</SUP>>" in source
+    assert not re.search(r"label=[^\n]*\^", source)
+    texts = {t.get_text() for t in figure(diagram).axes[0].texts}
+    assert "b$^{v}$\n2" in texts and not any("^" in t and "$" not in t for t in texts)

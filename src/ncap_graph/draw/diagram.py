@@ -13,6 +13,7 @@ drawing reads only the graph, so a YAML edit shows up in the next drawing.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Literal
@@ -77,6 +78,21 @@ class Diagram:
     title: str = ""
     curved: bool = True  # graphviz may bend edges around nodes; False: straight lines
     font_size: float = 11.0
+
+
+_RAISED = re.compile(r"\^([-+]?\w+)")  # b^v, o^d, z^-1: what follows the caret is a superscript
+
+
+def label_runs(text: str) -> list[list[tuple[str, bool]]]:
+    """A label's lines, each a list of (text, raised) runs, for the backends to typeset: `b^v` is b with a raised v."""
+    lines = []
+    for line in text.split("\n"):
+        runs, end = [], 0
+        for match in _RAISED.finditer(line):
+            runs += [(line[end:match.start()], False), (match.group(1), True)]
+            end = match.end()
+        lines.append([r for r in [*runs, (line[end:], False)] if r[0]])
+    return lines
 
 
 def node_label(graph: nx.DiGraph, node: str, weights: Mapping[str, float] | None = None) -> str:

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import html
 import io
 
 import graphviz
 from PIL import Image  # pillow: a matplotlib dependency
 
-from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, LegendKey
+from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, LegendKey, label_runs
 
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
 
@@ -37,7 +38,7 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
     )
     dot.attr("edge", fontname="Helvetica", fontsize="8")
     for node in diagram.nodes:
-        dot.node(node.id, label=node.label, shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
+        dot.node(node.id, label=html_label(node.label), shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
     for edge in diagram.edges:
         style = {
             "color": edge.colour,
@@ -48,10 +49,17 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         if edge.dashed:
             style["style"] = "dashed"
         if edge.label:
-            style["label"] = edge.label
+            style["label"] = html_label(edge.label)
         dot.edge(edge.u, edge.v, **style)
     _graphviz_legend(dot, diagram)
     return dot
+
+
+def html_label(text: str) -> str:
+    """A label as a graphviz HTML-like label: raised runs as <SUP>, lines as <BR/>, the rest escaped."""
+    lines = ("".join(f"<SUP>{html.escape(t)}</SUP>" if raised else html.escape(t) for t, raised in runs)
+             for runs in label_runs(text))
+    return "<" + "<BR/>".join(lines) + ">"
 
 
 _LEGEND_SYMBOL = {

@@ -16,7 +16,7 @@ from matplotlib.collections import LineCollection
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .diagram import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge
+from .diagram import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, label_runs
 
 DPI = 100
 ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-", "electrical": "-"}  # tees and dots: `_draw_heads`
@@ -38,6 +38,12 @@ _LEGEND_HANDLE = {
 }
 
 
+def mathtext(text: str) -> str:
+    """A label for matplotlib: raised runs as mathtext superscripts ($^{v}$), any other $ escaped."""
+    return "\n".join("".join(f"$^{{{t}}}$" if raised else t.replace("$", r"\$") for t, raised in runs)
+                     for runs in label_runs(text))
+
+
 def figure(diagram: Diagram) -> Figure:
     """The diagram on a new Figure, kept out of pyplot's figure list: show it in a notebook or `savefig` it."""
     graph = nx.DiGraph()
@@ -51,7 +57,7 @@ def figure(diagram: Diagram) -> Figure:
         rims = [(_NODE_AREA, "white"), (0.7 * _NODE_AREA, "none")] if shape == "doublecircle" else [(_NODE_AREA, "white")]
         for area, fill in rims:
             nx.draw_networkx_nodes(graph, pos, nodelist, area, fill, marker, ax=ax, edgecolors="black", linewidths=1.0)
-    nx.draw_networkx_labels(graph, pos, {node.id: node.label for node in diagram.nodes}, diagram.font_size, ax=ax)
+    nx.draw_networkx_labels(graph, pos, {node.id: mathtext(node.label) for node in diagram.nodes}, diagram.font_size, ax=ax)
     handles = [Line2D([], [], label=text, **_LEGEND_HANDLE[key]) for key, text in diagram.legend]
     ax.legend(handles=handles, loc="lower left", fontsize=9, handlelength=2.5, edgecolor="black", fancybox=False)
     return fig
@@ -115,7 +121,7 @@ def _draw_edges(ax: Axes, graph: nx.DiGraph, pos: dict[str, tuple[float, float]]
         ax.text(
             (x1 + x2) / 2,
             (y1 + y2) / 2,
-            edge.label,
+            mathtext(edge.label),
             fontsize=8,
             ha="center",
             va="top" if y2 > y1 else "bottom",
