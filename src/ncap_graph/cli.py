@@ -94,7 +94,7 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
         execution=args.execution,
     )
     if joints is not None:
-        check_joints(compiled, args.links if args.links is not None else joints + 1)
+        check_joints(compiled, joints + 1)
     return compiled
 
 

@@ -207,7 +207,7 @@ def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int
 def check_graph(circuit: Circuit, instance: Instance, unreachable: str = "warn") -> None:
     """A cycle within a step is always an error; outputs that no input or stateful neuron reaches are an error or a
     warning, or with `unreachable="class"` an error where no instance of the output class is reached."""
-    graph = instance.to_networkx()
+    graph = instance.graph
     step = within_step(graph)
     cycle = None if nx.is_directed_acyclic_graph(step) else nx.find_cycle(step)  # find_cycle alone is slow at scale
     if cycle:

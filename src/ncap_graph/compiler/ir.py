@@ -128,9 +128,9 @@ class Instance:
         return self.neurons[self.index[id]]
 
     @cached_property
-    def stateful(self) -> bool:
-        """Whether compiling needs a state: a leaky neuron or a delayed synapse."""
-        return any(n.stateful for n in self.neurons) or any(s.delay for s in self.synapses)
+    def graph(self) -> nx.DiGraph:
+        """The bare networkx view (`to_networkx()`), built once for the checks and the plan that read it: read it only."""
+        return self.to_networkx()
 
     def validate(self, error: _Raises = ValueError) -> None:
         """Structural checks: ids unique, every index in range, no synapse declared twice, no self-coupling."""

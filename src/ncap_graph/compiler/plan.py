@@ -112,7 +112,7 @@ def make_plan(
     if init not in ("constant", "uniform"):
         raise CircuitError(Location(circuit.file, None, "init"), f"unknown init '{init}'", "expected 'constant' or 'uniform'")
     order = {n.name: k for k, n in enumerate(circuit.neurons)}
-    graph = instance.to_networkx()
+    graph = instance.graph
 
     def sort_key(node: str) -> tuple[int, int]:
         data = graph.nodes[node]
