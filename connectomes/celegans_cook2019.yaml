@@ -3,13 +3,14 @@
 # selection: [A-Z]* minus CEPsh*, GLR*
 # 302 neurons and 95 muscles in 138 classes; 2075 chemical and 658 electrical class pairs from data
 # class rules: ^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$; ^(?P<class>M[DV])[LR](?P<index>\d+)$; then L/R pairs
-# sharing: class; signs: GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory
+# sharing: factorised (auto), folds dv; gains from 127 classes outside AS, AVA, AVB, DA, DB, DD, VA, VB, VD start at +-0.25
+# signs: GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory
 name: celegans_cook2019
 description: 'Wiring from cect Cook2019HermReader.json: the cells matching [A-Z]*, grouped into classes, their chemical
-  synapses weighted by synapse count x a learnable strength per class pair (class sharing) and signed by the presynaptic
-  transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory), gap junctions as conductances (on).
-  Leaky neurons (tau 0.1 s), graded; body-wall muscles per joint, torque = MD - MV; NCAP proprioception onto DB
-  (dorsal), VB (ventral); tonic drive: AVB. Left out: 101 gap junctions onto muscles.'
+  synapses weighted by synapse count x a presynaptic times a postsynaptic class''s gain (factorised sharing) and
+  signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory), gap junctions
+  as conductances (on). Leaky neurons (tau 0.1 s), graded; body-wall muscles per joint, torque = MD - MV; NCAP proprioception
+  onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 101 gap junctions onto muscles.'
 reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes.
   Nature 571:63-71; Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites.
   eLife 13:RP95402 (via cect''s OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic cell''s
@@ -883,2743 +884,245 @@ neurons:
       MDR21: 0.876, MDL22: 0.936, MDR22: 0.936, MDL23: 0.997, MDR23: 0.997, MDL24: 1.0, MDR24: 1.0}
   torque: {role: output, per: joint, activation: identity, label: τ, doc: joint torque = dorsal - ventral muscle}
 groups:
-  I1_I2: {sign: excitatory, init: 1.0, doc: 'I1 -> I2 chemical gain; 2 cell pairs, mean count 8'}
-  I1_I3: {sign: excitatory, init: 1.0, doc: 'I1 -> I3 chemical gain; 2 cell pairs, mean count 2'}
-  I1_I5: {sign: excitatory, init: 1.0, doc: 'I1 -> I5 chemical gain; 2 cell pairs, mean count 2'}
-  I1_I6: {sign: excitatory, init: 1.0, doc: 'I1 -> I6 chemical gain; 1 cell pairs, mean count 1'}
-  I1_M2: {sign: excitatory, init: 1.0, doc: 'I1 -> M2 chemical gain; 3 cell pairs, mean count 2.33'}
-  I1_M3: {sign: excitatory, init: 1.0, doc: 'I1 -> M3 chemical gain; 4 cell pairs, mean count 4.25'}
-  I1_MC: {sign: excitatory, init: 1.0, doc: 'I1 -> MC chemical gain; 4 cell pairs, mean count 2.75'}
-  I1_MI: {sign: excitatory, init: 1.0, doc: 'I1 -> MI chemical gain; 2 cell pairs, mean count 1.5'}
-  I1_NSM: {sign: excitatory, init: 1.0, doc: 'I1 -> NSM chemical gain; 3 cell pairs, mean count 2'}
-  I2_I1: {sign: excitatory, init: 1.0, doc: 'I2 -> I1 chemical gain; 2 cell pairs, mean count 1.5'}
-  I2_I5: {sign: excitatory, init: 1.0, doc: 'I2 -> I5 chemical gain; 2 cell pairs, mean count 2'}
-  I2_I6: {sign: excitatory, init: 1.0, doc: 'I2 -> I6 chemical gain; 2 cell pairs, mean count 2.5'}
-  I2_M3: {sign: excitatory, init: 1.0, doc: 'I2 -> M3 chemical gain; 2 cell pairs, mean count 2.5'}
-  I2_NSM: {sign: excitatory, init: 1.0, doc: 'I2 -> NSM chemical gain; 4 cell pairs, mean count 19.8'}
-  I2_I2: {sign: excitatory, init: 1.0, doc: 'I2 -> I2 chemical gain; 2 cell pairs, mean count 3'}
-  I2_M1: {sign: excitatory, init: 1.0, doc: 'I2 -> M1 chemical gain; 2 cell pairs, mean count 2'}
-  I2_I4: {sign: excitatory, init: 1.0, doc: 'I2 -> I4 chemical gain; 2 cell pairs, mean count 16.5'}
-  I2_M4: {sign: excitatory, init: 1.0, doc: 'I2 -> M4 chemical gain; 2 cell pairs, mean count 3.5'}
-  I3_I1: {sign: excitatory, init: 1.0, doc: 'I3 -> I1 chemical gain; 2 cell pairs, mean count 1'}
-  I3_I5: {sign: excitatory, init: 1.0, doc: 'I3 -> I5 chemical gain; 1 cell pairs, mean count 2'}
-  I3_I6: {sign: excitatory, init: 1.0, doc: 'I3 -> I6 chemical gain; 1 cell pairs, mean count 1'}
-  I3_M2: {sign: excitatory, init: 1.0, doc: 'I3 -> M2 chemical gain; 1 cell pairs, mean count 2'}
-  I3_M3: {sign: excitatory, init: 1.0, doc: 'I3 -> M3 chemical gain; 2 cell pairs, mean count 2'}
-  I3_MC: {sign: excitatory, init: 1.0, doc: 'I3 -> MC chemical gain; 2 cell pairs, mean count 1.5'}
-  I3_MI: {sign: excitatory, init: 1.0, doc: 'I3 -> MI chemical gain; 1 cell pairs, mean count 1'}
-  I3_M1: {sign: excitatory, init: 1.0, doc: 'I3 -> M1 chemical gain; 1 cell pairs, mean count 2'}
-  I3_NSM: {sign: excitatory, init: 1.0, doc: 'I3 -> NSM chemical gain; 1 cell pairs, mean count 2'}
-  I3_M4: {sign: excitatory, init: 1.0, doc: 'I3 -> M4 chemical gain; 1 cell pairs, mean count 2'}
-  I5_I1: {sign: excitatory, init: 1.0, doc: 'I5 -> I1 chemical gain; 1 cell pairs, mean count 2'}
-  I5_I2: {sign: excitatory, init: 1.0, doc: 'I5 -> I2 chemical gain; 2 cell pairs, mean count 2'}
-  I5_I3: {sign: excitatory, init: 1.0, doc: 'I5 -> I3 chemical gain; 1 cell pairs, mean count 1'}
-  I5_M2: {sign: excitatory, init: 1.0, doc: 'I5 -> M2 chemical gain; 1 cell pairs, mean count 4'}
-  I5_M3: {sign: excitatory, init: 1.0, doc: 'I5 -> M3 chemical gain; 2 cell pairs, mean count 3'}
-  I5_MI: {sign: excitatory, init: 1.0, doc: 'I5 -> MI chemical gain; 1 cell pairs, mean count 4'}
-  I5_NSM: {sign: excitatory, init: 1.0, doc: 'I5 -> NSM chemical gain; 2 cell pairs, mean count 3'}
-  I5_M1: {sign: excitatory, init: 1.0, doc: 'I5 -> M1 chemical gain; 1 cell pairs, mean count 3'}
-  I5_I4: {sign: excitatory, init: 1.0, doc: 'I5 -> I4 chemical gain; 1 cell pairs, mean count 7'}
-  I5_M4: {sign: excitatory, init: 1.0, doc: 'I5 -> M4 chemical gain; 1 cell pairs, mean count 19'}
-  I5_M5: {sign: excitatory, init: 1.0, doc: 'I5 -> M5 chemical gain; 1 cell pairs, mean count 2'}
-  I6_I2: {sign: unsigned, init: 1.0, doc: 'I6 -> I2 chemical gain; 2 cell pairs, mean count 2.5'}
-  I6_I3: {sign: unsigned, init: 1.0, doc: 'I6 -> I3 chemical gain; 1 cell pairs, mean count 12'}
-  I6_M3: {sign: unsigned, init: 1.0, doc: 'I6 -> M3 chemical gain; 1 cell pairs, mean count 10'}
-  I6_NSM: {sign: unsigned, init: 1.0, doc: 'I6 -> NSM chemical gain; 2 cell pairs, mean count 23.5'}
-  I6_I1: {sign: unsigned, init: 1.0, doc: 'I6 -> I1 chemical gain; 1 cell pairs, mean count 1'}
-  I6_M4: {sign: unsigned, init: 1.0, doc: 'I6 -> M4 chemical gain; 1 cell pairs, mean count 15'}
-  M2_I3: {sign: excitatory, init: 1.0, doc: 'M2 -> I3 chemical gain; 1 cell pairs, mean count 2'}
-  M2_I5: {sign: excitatory, init: 1.0, doc: 'M2 -> I5 chemical gain; 2 cell pairs, mean count 2.5'}
-  M2_M3: {sign: excitatory, init: 1.0, doc: 'M2 -> M3 chemical gain; 4 cell pairs, mean count 1.75'}
-  M2_I4: {sign: excitatory, init: 1.0, doc: 'M2 -> I4 chemical gain; 2 cell pairs, mean count 4.5'}
-  M3_NSM: {sign: excitatory, init: 1.0, doc: 'M3 -> NSM chemical gain; 1 cell pairs, mean count 1'}
-  M3_M4: {sign: excitatory, init: 1.0, doc: 'M3 -> M4 chemical gain; 1 cell pairs, mean count 2'}
-  MI_I1: {sign: excitatory, init: 1.0, doc: 'MI -> I1 chemical gain; 1 cell pairs, mean count 1'}
-  MI_I3: {sign: excitatory, init: 1.0, doc: 'MI -> I3 chemical gain; 1 cell pairs, mean count 2'}
-  MI_M2: {sign: excitatory, init: 1.0, doc: 'MI -> M2 chemical gain; 2 cell pairs, mean count 2.5'}
-  MI_M3: {sign: excitatory, init: 1.0, doc: 'MI -> M3 chemical gain; 2 cell pairs, mean count 2'}
-  MI_MC: {sign: excitatory, init: 1.0, doc: 'MI -> MC chemical gain; 1 cell pairs, mean count 3'}
-  MI_NSM: {sign: excitatory, init: 1.0, doc: 'MI -> NSM chemical gain; 2 cell pairs, mean count 1.5'}
-  MI_M1: {sign: excitatory, init: 1.0, doc: 'MI -> M1 chemical gain; 1 cell pairs, mean count 7'}
-  MI_I4: {sign: excitatory, init: 1.0, doc: 'MI -> I4 chemical gain; 1 cell pairs, mean count 1'}
-  NSM_I6: {sign: unsigned, init: 1.0, doc: 'NSM -> I6 chemical gain; 2 cell pairs, mean count 2.5'}
-  NSM_M3: {sign: unsigned, init: 1.0, doc: 'NSM -> M3 chemical gain; 3 cell pairs, mean count 15.3'}
-  NSM_NSM: {sign: unsigned, init: 1.0, doc: 'NSM -> NSM chemical gain; 1 cell pairs, mean count 7'}
-  NSM_I4: {sign: unsigned, init: 1.0, doc: 'NSM -> I4 chemical gain; 2 cell pairs, mean count 2'}
-  NSM_M4: {sign: unsigned, init: 1.0, doc: 'NSM -> M4 chemical gain; 1 cell pairs, mean count 13'}
-  I1_M1: {sign: excitatory, init: 1.0, doc: 'I1 -> M1 chemical gain; 1 cell pairs, mean count 1'}
-  I2_MC: {sign: excitatory, init: 1.0, doc: 'I2 -> MC chemical gain; 1 cell pairs, mean count 1'}
-  I2_M2: {sign: excitatory, init: 1.0, doc: 'I2 -> M2 chemical gain; 1 cell pairs, mean count 2'}
-  M1_I2: {sign: excitatory, init: 1.0, doc: 'M1 -> I2 chemical gain; 2 cell pairs, mean count 2.5'}
-  M1_I3: {sign: excitatory, init: 1.0, doc: 'M1 -> I3 chemical gain; 1 cell pairs, mean count 8'}
-  M1_I5: {sign: excitatory, init: 1.0, doc: 'M1 -> I5 chemical gain; 1 cell pairs, mean count 2'}
-  M1_MI: {sign: excitatory, init: 1.0, doc: 'M1 -> MI chemical gain; 1 cell pairs, mean count 6'}
-  M1_NSM: {sign: excitatory, init: 1.0, doc: 'M1 -> NSM chemical gain; 1 cell pairs, mean count 2'}
-  M1_I1: {sign: excitatory, init: 1.0, doc: 'M1 -> I1 chemical gain; 1 cell pairs, mean count 1'}
-  M1_I4: {sign: excitatory, init: 1.0, doc: 'M1 -> I4 chemical gain; 1 cell pairs, mean count 1'}
-  M1_M4: {sign: excitatory, init: 1.0, doc: 'M1 -> M4 chemical gain; 1 cell pairs, mean count 1'}
-  M1_M5: {sign: excitatory, init: 1.0, doc: 'M1 -> M5 chemical gain; 1 cell pairs, mean count 1'}
-  M1_RIP: {sign: excitatory, init: 1.0, doc: 'M1 -> RIP chemical gain; 1 cell pairs, mean count 1'}
-  M2_NSM: {sign: excitatory, init: 1.0, doc: 'M2 -> NSM chemical gain; 1 cell pairs, mean count 1'}
-  NSM_I2: {sign: unsigned, init: 1.0, doc: 'NSM -> I2 chemical gain; 2 cell pairs, mean count 1'}
-  I4_I5: {sign: excitatory, init: 1.0, doc: 'I4 -> I5 chemical gain; 1 cell pairs, mean count 2'}
-  I4_M2: {sign: excitatory, init: 1.0, doc: 'I4 -> M2 chemical gain; 1 cell pairs, mean count 5'}
-  I4_M3: {sign: excitatory, init: 1.0, doc: 'I4 -> M3 chemical gain; 2 cell pairs, mean count 14'}
-  I4_MI: {sign: excitatory, init: 1.0, doc: 'I4 -> MI chemical gain; 1 cell pairs, mean count 1'}
-  I4_NSM: {sign: excitatory, init: 1.0, doc: 'I4 -> NSM chemical gain; 2 cell pairs, mean count 11.5'}
-  I4_I2: {sign: excitatory, init: 1.0, doc: 'I4 -> I2 chemical gain; 1 cell pairs, mean count 7'}
-  M4_I5: {sign: excitatory, init: 1.0, doc: 'M4 -> I5 chemical gain; 1 cell pairs, mean count 1'}
-  M4_M2: {sign: excitatory, init: 1.0, doc: 'M4 -> M2 chemical gain; 1 cell pairs, mean count 1'}
-  M4_M3: {sign: excitatory, init: 1.0, doc: 'M4 -> M3 chemical gain; 1 cell pairs, mean count 1'}
-  M4_MC: {sign: excitatory, init: 1.0, doc: 'M4 -> MC chemical gain; 1 cell pairs, mean count 1'}
-  M4_I4: {sign: excitatory, init: 1.0, doc: 'M4 -> I4 chemical gain; 1 cell pairs, mean count 5'}
-  M4_M4: {sign: excitatory, init: 1.0, doc: 'M4 -> M4 chemical gain; 1 cell pairs, mean count 15'}
-  M5_I5: {sign: excitatory, init: 1.0, doc: 'M5 -> I5 chemical gain; 1 cell pairs, mean count 1'}
-  M5_M1: {sign: excitatory, init: 1.0, doc: 'M5 -> M1 chemical gain; 1 cell pairs, mean count 1'}
-  RIP_RIP: {sign: excitatory, init: 1.0, doc: 'RIP -> RIP chemical gain; 1 cell pairs, mean count 3'}
-  RIP_ADF: {sign: excitatory, init: 1.0, doc: 'RIP -> ADF chemical gain; 2 cell pairs, mean count 2'}
-  RIP_BAG: {sign: excitatory, init: 1.0, doc: 'RIP -> BAG chemical gain; 2 cell pairs, mean count 4.5'}
-  RIP_RIH: {sign: excitatory, init: 1.0, doc: 'RIP -> RIH chemical gain; 2 cell pairs, mean count 1.5'}
-  RIP_OLQV: {sign: excitatory, init: 1.0, doc: 'RIP -> OLQV chemical gain; 2 cell pairs, mean count 1.5'}
-  RIP_OLL: {sign: excitatory, init: 1.0, doc: 'RIP -> OLL chemical gain; 1 cell pairs, mean count 4'}
-  RIP_OLQD: {sign: excitatory, init: 1.0, doc: 'RIP -> OLQD chemical gain; 2 cell pairs, mean count 2.5'}
-  ASI_AWA: {sign: unsigned, init: 1.0, doc: 'ASI -> AWA chemical gain; 2 cell pairs, mean count 1.5'}
-  ASI_ASG: {sign: unsigned, init: 1.0, doc: 'ASI -> ASG chemical gain; 2 cell pairs, mean count 3'}
-  ASI_ASE: {sign: unsigned, init: 1.0, doc: 'ASI -> ASE chemical gain; 3 cell pairs, mean count 4'}
-  ASI_ADF: {sign: unsigned, init: 1.0, doc: 'ASI -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  ASI_AWC: {sign: unsigned, init: 1.0, doc: 'ASI -> AWC chemical gain; 4 cell pairs, mean count 3.5'}
-  ASI_ASK: {sign: unsigned, init: 1.0, doc: 'ASI -> ASK chemical gain; 1 cell pairs, mean count 3'}
-  ASI_CEPV: {sign: unsigned, init: 1.0, doc: 'ASI -> CEPV chemical gain; 2 cell pairs, mean count 1'}
-  ASI_AIY: {sign: unsigned, init: 1.0, doc: 'ASI -> AIY chemical gain; 2 cell pairs, mean count 2.5'}
-  ASI_AIA: {sign: unsigned, init: 1.0, doc: 'ASI -> AIA chemical gain; 3 cell pairs, mean count 2.33'}
-  ASI_AIZ: {sign: unsigned, init: 1.0, doc: 'ASI -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  ASI_RIB: {sign: unsigned, init: 1.0, doc: 'ASI -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  ASI_AIB: {sign: unsigned, init: 1.0, doc: 'ASI -> AIB chemical gain; 2 cell pairs, mean count 3'}
-  ASI_SAAV: {sign: unsigned, init: 1.0, doc: 'ASI -> SAAV chemical gain; 1 cell pairs, mean count 2'}
-  ASI_RIA: {sign: unsigned, init: 1.0, doc: 'ASI -> RIA chemical gain; 1 cell pairs, mean count 3'}
-  ASI_RMF: {sign: unsigned, init: 1.0, doc: 'ASI -> RMF chemical gain; 1 cell pairs, mean count 1'}
-  AWA_ASI: {sign: excitatory, init: 1.0, doc: 'AWA -> ASI chemical gain; 1 cell pairs, mean count 2'}
-  AWA_ASE: {sign: excitatory, init: 1.0, doc: 'AWA -> ASE chemical gain; 2 cell pairs, mean count 6'}
-  AWA_AIY: {sign: excitatory, init: 1.0, doc: 'AWA -> AIY chemical gain; 2 cell pairs, mean count 5.5'}
-  AWA_ASG: {sign: excitatory, init: 1.0, doc: 'AWA -> ASG chemical gain; 2 cell pairs, mean count 1'}
-  AWA_AIA: {sign: excitatory, init: 1.0, doc: 'AWA -> AIA chemical gain; 1 cell pairs, mean count 3'}
-  AWA_AWB: {sign: excitatory, init: 1.0, doc: 'AWA -> AWB chemical gain; 2 cell pairs, mean count 6'}
-  AWA_ADF: {sign: excitatory, init: 1.0, doc: 'AWA -> ADF chemical gain; 1 cell pairs, mean count 9'}
-  AWA_AFD: {sign: excitatory, init: 1.0, doc: 'AWA -> AFD chemical gain; 2 cell pairs, mean count 15'}
-  AWA_RIR: {sign: excitatory, init: 1.0, doc: 'AWA -> RIR chemical gain; 1 cell pairs, mean count 2'}
-  AWA_AUA: {sign: excitatory, init: 1.0, doc: 'AWA -> AUA chemical gain; 1 cell pairs, mean count 1'}
-  AWA_AIZ: {sign: excitatory, init: 1.0, doc: 'AWA -> AIZ chemical gain; 2 cell pairs, mean count 24'}
-  AWA_RIF: {sign: excitatory, init: 1.0, doc: 'AWA -> RIF chemical gain; 1 cell pairs, mean count 5'}
-  AWA_RIG: {sign: excitatory, init: 1.0, doc: 'AWA -> RIG chemical gain; 1 cell pairs, mean count 6'}
-  ASG_ASK: {sign: excitatory, init: 1.0, doc: 'ASG -> ASK chemical gain; 1 cell pairs, mean count 2'}
-  ASG_AIA: {sign: excitatory, init: 1.0, doc: 'ASG -> AIA chemical gain; 2 cell pairs, mean count 48.5'}
-  ASG_AIB: {sign: excitatory, init: 1.0, doc: 'ASG -> AIB chemical gain; 2 cell pairs, mean count 18.5'}
-  ASG_AIN: {sign: excitatory, init: 1.0, doc: 'ASG -> AIN chemical gain; 1 cell pairs, mean count 2'}
-  ASE_AWA: {sign: excitatory, init: 1.0, doc: 'ASE -> AWA chemical gain; 1 cell pairs, mean count 1'}
-  ASE_AWC: {sign: excitatory, init: 1.0, doc: 'ASE -> AWC chemical gain; 4 cell pairs, mean count 7.25'}
-  ASE_ASK: {sign: excitatory, init: 1.0, doc: 'ASE -> ASK chemical gain; 1 cell pairs, mean count 1'}
-  ASE_AIY: {sign: excitatory, init: 1.0, doc: 'ASE -> AIY chemical gain; 4 cell pairs, mean count 25'}
-  ASE_AIA: {sign: excitatory, init: 1.0, doc: 'ASE -> AIA chemical gain; 3 cell pairs, mean count 6'}
-  ASE_AIZ: {sign: excitatory, init: 1.0, doc: 'ASE -> AIZ chemical gain; 2 cell pairs, mean count 1'}
-  ASE_AIB: {sign: excitatory, init: 1.0, doc: 'ASE -> AIB chemical gain; 4 cell pairs, mean count 16.2'}
-  ASE_ASE: {sign: excitatory, init: 1.0, doc: 'ASE -> ASE chemical gain; 2 cell pairs, mean count 2.5'}
-  ASE_ASH: {sign: excitatory, init: 1.0, doc: 'ASE -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  ASE_ADL: {sign: excitatory, init: 1.0, doc: 'ASE -> ADL chemical gain; 2 cell pairs, mean count 2.5'}
-  ASE_AFD: {sign: excitatory, init: 1.0, doc: 'ASE -> AFD chemical gain; 3 cell pairs, mean count 2.67'}
-  ADF_AWC: {sign: excitatory, init: 1.0, doc: 'ADF -> AWC chemical gain; 2 cell pairs, mean count 1.5'}
-  ADF_AIA: {sign: excitatory, init: 1.0, doc: 'ADF -> AIA chemical gain; 1 cell pairs, mean count 2'}
-  ADF_AIZ: {sign: excitatory, init: 1.0, doc: 'ADF -> AIZ chemical gain; 2 cell pairs, mean count 38'}
-  ADF_RIB: {sign: excitatory, init: 1.0, doc: 'ADF -> RIB chemical gain; 1 cell pairs, mean count 4'}
-  ADF_AIB: {sign: excitatory, init: 1.0, doc: 'ADF -> AIB chemical gain; 2 cell pairs, mean count 1.5'}
-  ADF_RIA: {sign: excitatory, init: 1.0, doc: 'ADF -> RIA chemical gain; 2 cell pairs, mean count 53.5'}
-  ADF_AWB: {sign: excitatory, init: 1.0, doc: 'ADF -> AWB chemical gain; 2 cell pairs, mean count 3'}
-  ADF_AFD: {sign: excitatory, init: 1.0, doc: 'ADF -> AFD chemical gain; 2 cell pairs, mean count 1'}
-  ADF_ADA: {sign: excitatory, init: 1.0, doc: 'ADF -> ADA chemical gain; 2 cell pairs, mean count 3'}
-  ADF_RIR: {sign: excitatory, init: 1.0, doc: 'ADF -> RIR chemical gain; 2 cell pairs, mean count 5.5'}
-  ADF_RIG: {sign: excitatory, init: 1.0, doc: 'ADF -> RIG chemical gain; 3 cell pairs, mean count 9.67'}
-  ADF_SMBD: {sign: excitatory, init: 1.0, doc: 'ADF -> SMBD chemical gain; 2 cell pairs, mean count 1.5'}
-  ADF_SMBV: {sign: excitatory, init: 1.0, doc: 'ADF -> SMBV chemical gain; 2 cell pairs, mean count 14'}
-  ADF_ADL: {sign: excitatory, init: 1.0, doc: 'ADF -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  ADF_URX: {sign: excitatory, init: 1.0, doc: 'ADF -> URX chemical gain; 2 cell pairs, mean count 5.5'}
-  ADF_AUA: {sign: excitatory, init: 1.0, doc: 'ADF -> AUA chemical gain; 2 cell pairs, mean count 10.5'}
-  ADF_RIV: {sign: excitatory, init: 1.0, doc: 'ADF -> RIV chemical gain; 1 cell pairs, mean count 1'}
-  ADF_SMDV: {sign: excitatory, init: 1.0, doc: 'ADF -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  AWC_ASI: {sign: excitatory, init: 1.0, doc: 'AWC -> ASI chemical gain; 3 cell pairs, mean count 1.67'}
-  AWC_ASE: {sign: excitatory, init: 1.0, doc: 'AWC -> ASE chemical gain; 3 cell pairs, mean count 4.67'}
-  AWC_AWC: {sign: excitatory, init: 1.0, doc: 'AWC -> AWC chemical gain; 2 cell pairs, mean count 14'}
-  AWC_AIY: {sign: excitatory, init: 1.0, doc: 'AWC -> AIY chemical gain; 3 cell pairs, mean count 18.7'}
-  AWC_AIA: {sign: excitatory, init: 1.0, doc: 'AWC -> AIA chemical gain; 4 cell pairs, mean count 3.75'}
-  AWC_AIZ: {sign: excitatory, init: 1.0, doc: 'AWC -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  AWC_AIB: {sign: excitatory, init: 1.0, doc: 'AWC -> AIB chemical gain; 4 cell pairs, mean count 8.75'}
-  AWC_RIA: {sign: excitatory, init: 1.0, doc: 'AWC -> RIA chemical gain; 2 cell pairs, mean count 4.5'}
-  AWC_ASG: {sign: excitatory, init: 1.0, doc: 'AWC -> ASG chemical gain; 2 cell pairs, mean count 2'}
-  AWC_AFD: {sign: excitatory, init: 1.0, doc: 'AWC -> AFD chemical gain; 1 cell pairs, mean count 2'}
-  AWC_SMDV: {sign: excitatory, init: 1.0, doc: 'AWC -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  AWC_AVA: {sign: excitatory, init: 1.0, doc: 'AWC -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  AWC_ASH: {sign: excitatory, init: 1.0, doc: 'AWC -> ASH chemical gain; 1 cell pairs, mean count 1'}
-  AWC_ADF: {sign: excitatory, init: 1.0, doc: 'AWC -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  AWC_RIV: {sign: excitatory, init: 1.0, doc: 'AWC -> RIV chemical gain; 1 cell pairs, mean count 3'}
-  AWC_IL2: {sign: excitatory, init: 1.0, doc: 'AWC -> IL2 chemical gain; 1 cell pairs, mean count 2'}
-  ASK_ASE: {sign: excitatory, init: 1.0, doc: 'ASK -> ASE chemical gain; 2 cell pairs, mean count 2.5'}
-  ASK_AIA: {sign: excitatory, init: 1.0, doc: 'ASK -> AIA chemical gain; 3 cell pairs, mean count 21.7'}
-  ASK_AIB: {sign: excitatory, init: 1.0, doc: 'ASK -> AIB chemical gain; 2 cell pairs, mean count 5.5'}
-  ASK_ASJ: {sign: excitatory, init: 1.0, doc: 'ASK -> ASJ chemical gain; 1 cell pairs, mean count 1'}
-  ASK_AIM: {sign: excitatory, init: 1.0, doc: 'ASK -> AIM chemical gain; 2 cell pairs, mean count 5'}
-  CEPV_RIA: {sign: unsigned, init: 1.0, doc: 'CEPV -> RIA chemical gain; 3 cell pairs, mean count 1'}
-  CEPV_ASG: {sign: unsigned, init: 1.0, doc: 'CEPV -> ASG chemical gain; 1 cell pairs, mean count 2'}
-  CEPV_ADL: {sign: unsigned, init: 1.0, doc: 'CEPV -> ADL chemical gain; 1 cell pairs, mean count 3'}
-  CEPV_URYV: {sign: unsigned, init: 1.0, doc: 'CEPV -> URYV chemical gain; 2 cell pairs, mean count 3.5'}
-  CEPV_OLQV: {sign: unsigned, init: 1.0, doc: 'CEPV -> OLQV chemical gain; 2 cell pairs, mean count 15'}
-  CEPV_OLL: {sign: unsigned, init: 1.0, doc: 'CEPV -> OLL chemical gain; 2 cell pairs, mean count 9'}
-  CEPV_RIV: {sign: unsigned, init: 1.0, doc: 'CEPV -> RIV chemical gain; 1 cell pairs, mean count 2'}
-  CEPV_SMBV: {sign: unsigned, init: 1.0, doc: 'CEPV -> SMBV chemical gain; 2 cell pairs, mean count 1.5'}
-  CEPV_RIC: {sign: unsigned, init: 1.0, doc: 'CEPV -> RIC chemical gain; 4 cell pairs, mean count 15.5'}
-  CEPV_RIP: {sign: unsigned, init: 1.0, doc: 'CEPV -> RIP chemical gain; 2 cell pairs, mean count 3.5'}
-  CEPV_AVE: {sign: unsigned, init: 1.0, doc: 'CEPV -> AVE chemical gain; 2 cell pairs, mean count 9'}
-  CEPV_URAV: {sign: unsigned, init: 1.0, doc: 'CEPV -> URAV chemical gain; 2 cell pairs, mean count 4.5'}
-  CEPV_CEPD: {sign: unsigned, init: 1.0, doc: 'CEPV -> CEPD chemical gain; 1 cell pairs, mean count 1'}
-  CEPV_SIAV: {sign: unsigned, init: 1.0, doc: 'CEPV -> SIAV chemical gain; 2 cell pairs, mean count 6.5'}
-  CEPV_RMDD: {sign: unsigned, init: 1.0, doc: 'CEPV -> RMDD chemical gain; 2 cell pairs, mean count 5.5'}
-  CEPV_SMDD: {sign: unsigned, init: 1.0, doc: 'CEPV -> SMDD chemical gain; 1 cell pairs, mean count 2'}
-  CEPV_RMH: {sign: unsigned, init: 1.0, doc: 'CEPV -> RMH chemical gain; 3 cell pairs, mean count 10'}
-  CEPV_IL2V: {sign: unsigned, init: 1.0, doc: 'CEPV -> IL2V chemical gain; 1 cell pairs, mean count 3'}
-  CEPV_IL1V: {sign: unsigned, init: 1.0, doc: 'CEPV -> IL1V chemical gain; 2 cell pairs, mean count 8.5'}
-  CEPV_MV: {sign: unsigned, init: 1.0, doc: 'CEPV -> MV chemical gain; 5 cell pairs, mean count 1.6'}
-  AIY_ASE: {sign: excitatory, init: 1.0, doc: 'AIY -> ASE chemical gain; 3 cell pairs, mean count 2.33'}
-  AIY_AWC: {sign: excitatory, init: 1.0, doc: 'AIY -> AWC chemical gain; 2 cell pairs, mean count 4'}
-  AIY_AIZ: {sign: excitatory, init: 1.0, doc: 'AIY -> AIZ chemical gain; 2 cell pairs, mean count 68.5'}
-  AIY_RIB: {sign: excitatory, init: 1.0, doc: 'AIY -> RIB chemical gain; 2 cell pairs, mean count 51'}
-  AIY_AIB: {sign: excitatory, init: 1.0, doc: 'AIY -> AIB chemical gain; 1 cell pairs, mean count 3'}
-  AIY_RIA: {sign: excitatory, init: 1.0, doc: 'AIY -> RIA chemical gain; 2 cell pairs, mean count 50.5'}
-  AIY_HSN: {sign: excitatory, init: 1.0, doc: 'AIY -> HSN chemical gain; 1 cell pairs, mean count 1'}
-  AIY_AWA: {sign: excitatory, init: 1.0, doc: 'AIY -> AWA chemical gain; 2 cell pairs, mean count 7.5'}
-  AIY_AFD: {sign: excitatory, init: 1.0, doc: 'AIY -> AFD chemical gain; 2 cell pairs, mean count 1.5'}
-  AIY_RIR: {sign: excitatory, init: 1.0, doc: 'AIY -> RIR chemical gain; 1 cell pairs, mean count 1'}
-  AIY_RIH: {sign: excitatory, init: 1.0, doc: 'AIY -> RIH chemical gain; 1 cell pairs, mean count 1'}
-  AIY_AIY: {sign: excitatory, init: 1.0, doc: 'AIY -> AIY chemical gain; 1 cell pairs, mean count 7'}
-  AIY_ASG: {sign: excitatory, init: 1.0, doc: 'AIY -> ASG chemical gain; 1 cell pairs, mean count 2'}
-  AIY_AWB: {sign: excitatory, init: 1.0, doc: 'AIY -> AWB chemical gain; 1 cell pairs, mean count 1'}
-  AIY_ADF: {sign: excitatory, init: 1.0, doc: 'AIY -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  AIY_BAG: {sign: excitatory, init: 1.0, doc: 'AIY -> BAG chemical gain; 1 cell pairs, mean count 1'}
-  AIY_AIN: {sign: excitatory, init: 1.0, doc: 'AIY -> AIN chemical gain; 1 cell pairs, mean count 1'}
-  AIY_RIV: {sign: excitatory, init: 1.0, doc: 'AIY -> RIV chemical gain; 1 cell pairs, mean count 1'}
-  AIA_ASG: {sign: excitatory, init: 1.0, doc: 'AIA -> ASG chemical gain; 2 cell pairs, mean count 3'}
-  AIA_ASE: {sign: excitatory, init: 1.0, doc: 'AIA -> ASE chemical gain; 3 cell pairs, mean count 6.67'}
-  AIA_ADF: {sign: excitatory, init: 1.0, doc: 'AIA -> ADF chemical gain; 1 cell pairs, mean count 2'}
-  AIA_AWC: {sign: excitatory, init: 1.0, doc: 'AIA -> AWC chemical gain; 4 cell pairs, mean count 4.75'}
-  AIA_ASK: {sign: excitatory, init: 1.0, doc: 'AIA -> ASK chemical gain; 2 cell pairs, mean count 5'}
-  AIA_AIZ: {sign: excitatory, init: 1.0, doc: 'AIA -> AIZ chemical gain; 2 cell pairs, mean count 3'}
-  AIA_AIB: {sign: excitatory, init: 1.0, doc: 'AIA -> AIB chemical gain; 2 cell pairs, mean count 34'}
-  AIA_ASJ: {sign: excitatory, init: 1.0, doc: 'AIA -> ASJ chemical gain; 1 cell pairs, mean count 4'}
-  AIA_PVQ: {sign: excitatory, init: 1.0, doc: 'AIA -> PVQ chemical gain; 1 cell pairs, mean count 1'}
-  AIA_ASH: {sign: excitatory, init: 1.0, doc: 'AIA -> ASH chemical gain; 1 cell pairs, mean count 1'}
-  AIA_ADA: {sign: excitatory, init: 1.0, doc: 'AIA -> ADA chemical gain; 2 cell pairs, mean count 2.5'}
-  AIA_RIR: {sign: excitatory, init: 1.0, doc: 'AIA -> RIR chemical gain; 1 cell pairs, mean count 2'}
-  AIA_ADL: {sign: excitatory, init: 1.0, doc: 'AIA -> ADL chemical gain; 2 cell pairs, mean count 5.5'}
-  AIA_AIM: {sign: excitatory, init: 1.0, doc: 'AIA -> AIM chemical gain; 1 cell pairs, mean count 6'}
-  AIA_RMG: {sign: excitatory, init: 1.0, doc: 'AIA -> RMG chemical gain; 1 cell pairs, mean count 2'}
-  AIA_RIF: {sign: excitatory, init: 1.0, doc: 'AIA -> RIF chemical gain; 2 cell pairs, mean count 10'}
-  AIZ_ADF: {sign: excitatory, init: 1.0, doc: 'AIZ -> ADF chemical gain; 2 cell pairs, mean count 1'}
-  AIZ_AWC: {sign: excitatory, init: 1.0, doc: 'AIZ -> AWC chemical gain; 2 cell pairs, mean count 2'}
-  AIZ_AIA: {sign: excitatory, init: 1.0, doc: 'AIZ -> AIA chemical gain; 2 cell pairs, mean count 8.5'}
-  AIZ_AIB: {sign: excitatory, init: 1.0, doc: 'AIZ -> AIB chemical gain; 4 cell pairs, mean count 29'}
-  AIZ_RIA: {sign: excitatory, init: 1.0, doc: 'AIZ -> RIA chemical gain; 2 cell pairs, mean count 27'}
-  AIZ_ASE: {sign: excitatory, init: 1.0, doc: 'AIZ -> ASE chemical gain; 2 cell pairs, mean count 3'}
-  AIZ_AFD: {sign: excitatory, init: 1.0, doc: 'AIZ -> AFD chemical gain; 1 cell pairs, mean count 1'}
-  AIZ_RIG: {sign: excitatory, init: 1.0, doc: 'AIZ -> RIG chemical gain; 1 cell pairs, mean count 4'}
-  AIZ_SMBD: {sign: excitatory, init: 1.0, doc: 'AIZ -> SMBD chemical gain; 2 cell pairs, mean count 20.5'}
-  AIZ_SMBV: {sign: excitatory, init: 1.0, doc: 'AIZ -> SMBV chemical gain; 2 cell pairs, mean count 15.5'}
-  AIZ_SMDV: {sign: excitatory, init: 1.0, doc: 'AIZ -> SMDV chemical gain; 1 cell pairs, mean count 3'}
-  AIZ_RIM: {sign: excitatory, init: 1.0, doc: 'AIZ -> RIM chemical gain; 2 cell pairs, mean count 34.5'}
-  AIZ_AVE: {sign: excitatory, init: 1.0, doc: 'AIZ -> AVE chemical gain; 4 cell pairs, mean count 14.5'}
-  AIZ_RIC: {sign: excitatory, init: 1.0, doc: 'AIZ -> RIC chemical gain; 1 cell pairs, mean count 11'}
-  AIZ_DVA: {sign: excitatory, init: 1.0, doc: 'AIZ -> DVA chemical gain; 2 cell pairs, mean count 2'}
-  AIZ_URYD: {sign: excitatory, init: 1.0, doc: 'AIZ -> URYD chemical gain; 1 cell pairs, mean count 3'}
-  AIZ_VB: {sign: excitatory, init: 1.0, doc: 'AIZ -> VB chemical gain; 1 cell pairs, mean count 1'}
-  AIZ_MV: {sign: excitatory, init: 1.0, doc: 'AIZ -> MV chemical gain; 1 cell pairs, mean count 1'}
-  AIZ_AVK: {sign: excitatory, init: 1.0, doc: 'AIZ -> AVK chemical gain; 1 cell pairs, mean count 4'}
-  RIB_RIA: {sign: inhibitory, init: -1.0, doc: 'RIB -> RIA chemical gain; 2 cell pairs, mean count 7'}
-  RIB_AIB: {sign: inhibitory, init: -1.0, doc: 'RIB -> AIB chemical gain; 2 cell pairs, mean count 5.5'}
-  RIB_RIG: {sign: inhibitory, init: -1.0, doc: 'RIB -> RIG chemical gain; 2 cell pairs, mean count 3'}
-  RIB_AVB: {sign: inhibitory, init: -1.0, doc: 'RIB -> AVB chemical gain; 2 cell pairs, mean count 1.5'}
-  RIB_AUA: {sign: inhibitory, init: -1.0, doc: 'RIB -> AUA chemical gain; 2 cell pairs, mean count 5.5'}
-  RIB_AVA: {sign: inhibitory, init: -1.0, doc: 'RIB -> AVA chemical gain; 2 cell pairs, mean count 5.5'}
-  RIB_AVD: {sign: inhibitory, init: -1.0, doc: 'RIB -> AVD chemical gain; 1 cell pairs, mean count 4'}
-  RIB_RIM: {sign: inhibitory, init: -1.0, doc: 'RIB -> RIM chemical gain; 1 cell pairs, mean count 1'}
-  RIB_AVE: {sign: inhibitory, init: -1.0, doc: 'RIB -> AVE chemical gain; 4 cell pairs, mean count 8.25'}
-  RIB_BAG: {sign: inhibitory, init: -1.0, doc: 'RIB -> BAG chemical gain; 2 cell pairs, mean count 5.5'}
-  RIB_RMD: {sign: inhibitory, init: -1.0, doc: 'RIB -> RMD chemical gain; 1 cell pairs, mean count 1'}
-  RIB_RIS: {sign: inhibitory, init: -1.0, doc: 'RIB -> RIS chemical gain; 2 cell pairs, mean count 3'}
-  RIB_CEPV: {sign: inhibitory, init: -1.0, doc: 'RIB -> CEPV chemical gain; 1 cell pairs, mean count 5'}
-  RIB_URYD: {sign: inhibitory, init: -1.0, doc: 'RIB -> URYD chemical gain; 1 cell pairs, mean count 3'}
-  RIB_SMDV: {sign: inhibitory, init: -1.0, doc: 'RIB -> SMDV chemical gain; 3 cell pairs, mean count 3.33'}
-  RIB_DVC: {sign: inhibitory, init: -1.0, doc: 'RIB -> DVC chemical gain; 1 cell pairs, mean count 1'}
-  AIB_AIB: {sign: excitatory, init: 1.0, doc: 'AIB -> AIB chemical gain; 1 cell pairs, mean count 2'}
-  AIB_SAAV: {sign: excitatory, init: 1.0, doc: 'AIB -> SAAV chemical gain; 3 cell pairs, mean count 1.67'}
-  AIB_ASH: {sign: excitatory, init: 1.0, doc: 'AIB -> ASH chemical gain; 2 cell pairs, mean count 2'}
-  AIB_AIZ: {sign: excitatory, init: 1.0, doc: 'AIB -> AIZ chemical gain; 1 cell pairs, mean count 7'}
-  AIB_RIG: {sign: excitatory, init: 1.0, doc: 'AIB -> RIG chemical gain; 2 cell pairs, mean count 3'}
-  AIB_AVB: {sign: excitatory, init: 1.0, doc: 'AIB -> AVB chemical gain; 2 cell pairs, mean count 17'}
-  AIB_AVA: {sign: excitatory, init: 1.0, doc: 'AIB -> AVA chemical gain; 2 cell pairs, mean count 3.5'}
-  AIB_RIM: {sign: excitatory, init: 1.0, doc: 'AIB -> RIM chemical gain; 4 cell pairs, mean count 27.2'}
-  AIB_RIB: {sign: excitatory, init: 1.0, doc: 'AIB -> RIB chemical gain; 2 cell pairs, mean count 13.5'}
-  AIB_AVE: {sign: excitatory, init: 1.0, doc: 'AIB -> AVE chemical gain; 2 cell pairs, mean count 2.5'}
-  AIB_SIAV: {sign: excitatory, init: 1.0, doc: 'AIB -> SIAV chemical gain; 1 cell pairs, mean count 2'}
-  AIB_SIAD: {sign: excitatory, init: 1.0, doc: 'AIB -> SIAD chemical gain; 2 cell pairs, mean count 1.5'}
-  AIB_SMDD: {sign: excitatory, init: 1.0, doc: 'AIB -> SMDD chemical gain; 2 cell pairs, mean count 16.5'}
-  AIB_SAAD: {sign: excitatory, init: 1.0, doc: 'AIB -> SAAD chemical gain; 4 cell pairs, mean count 5'}
-  AIB_FLP: {sign: excitatory, init: 1.0, doc: 'AIB -> FLP chemical gain; 1 cell pairs, mean count 1'}
-  AIB_RIF: {sign: excitatory, init: 1.0, doc: 'AIB -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  AIB_SMDV: {sign: excitatory, init: 1.0, doc: 'AIB -> SMDV chemical gain; 2 cell pairs, mean count 5.5'}
-  AIB_SIBV: {sign: excitatory, init: 1.0, doc: 'AIB -> SIBV chemical gain; 1 cell pairs, mean count 2'}
-  AIB_RMF: {sign: excitatory, init: 1.0, doc: 'AIB -> RMF chemical gain; 2 cell pairs, mean count 3.5'}
-  SAAV_AIB: {sign: excitatory, init: 1.0, doc: 'SAAV -> AIB chemical gain; 2 cell pairs, mean count 1'}
-  SAAV_OLL: {sign: excitatory, init: 1.0, doc: 'SAAV -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_SMDV: {sign: excitatory, init: 1.0, doc: 'SAAV -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_SMBD: {sign: excitatory, init: 1.0, doc: 'SAAV -> SMBD chemical gain; 2 cell pairs, mean count 1.5'}
-  SAAV_AVA: {sign: excitatory, init: 1.0, doc: 'SAAV -> AVA chemical gain; 2 cell pairs, mean count 47.5'}
-  SAAV_RIM: {sign: excitatory, init: 1.0, doc: 'SAAV -> RIM chemical gain; 4 cell pairs, mean count 14.2'}
-  SAAV_SMDD: {sign: excitatory, init: 1.0, doc: 'SAAV -> SMDD chemical gain; 2 cell pairs, mean count 17.5'}
-  SAAV_SABD: {sign: excitatory, init: 1.0, doc: 'SAAV -> SABD chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_MV: {sign: excitatory, init: 1.0, doc: 'SAAV -> MV chemical gain; 7 cell pairs, mean count 3.57'}
-  SAAV_RMF: {sign: excitatory, init: 1.0, doc: 'SAAV -> RMF chemical gain; 1 cell pairs, mean count 11'}
-  RIA_AIZ: {sign: excitatory, init: 1.0, doc: 'RIA -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  RIA_RIB: {sign: excitatory, init: 1.0, doc: 'RIA -> RIB chemical gain; 2 cell pairs, mean count 1.5'}
-  RIA_CEPD: {sign: excitatory, init: 1.0, doc: 'RIA -> CEPD chemical gain; 1 cell pairs, mean count 1'}
-  RIA_RIR: {sign: excitatory, init: 1.0, doc: 'RIA -> RIR chemical gain; 1 cell pairs, mean count 3'}
-  RIA_RIA: {sign: excitatory, init: 1.0, doc: 'RIA -> RIA chemical gain; 3 cell pairs, mean count 21.3'}
-  RIA_URX: {sign: excitatory, init: 1.0, doc: 'RIA -> URX chemical gain; 1 cell pairs, mean count 2'}
-  RIA_RIV: {sign: excitatory, init: 1.0, doc: 'RIA -> RIV chemical gain; 4 cell pairs, mean count 6.5'}
-  RIA_SMDV: {sign: excitatory, init: 1.0, doc: 'RIA -> SMDV chemical gain; 4 cell pairs, mean count 28.8'}
-  RIA_SMBD: {sign: excitatory, init: 1.0, doc: 'RIA -> SMBD chemical gain; 2 cell pairs, mean count 4.5'}
-  RIA_AVA: {sign: excitatory, init: 1.0, doc: 'RIA -> AVA chemical gain; 2 cell pairs, mean count 2'}
-  RIA_RIM: {sign: excitatory, init: 1.0, doc: 'RIA -> RIM chemical gain; 2 cell pairs, mean count 2'}
-  RIA_BAG: {sign: excitatory, init: 1.0, doc: 'RIA -> BAG chemical gain; 1 cell pairs, mean count 2'}
-  RIA_AQR: {sign: excitatory, init: 1.0, doc: 'RIA -> AQR chemical gain; 1 cell pairs, mean count 4'}
-  RIA_RMDD: {sign: excitatory, init: 1.0, doc: 'RIA -> RMDD chemical gain; 4 cell pairs, mean count 46'}
-  RIA_RMD: {sign: excitatory, init: 1.0, doc: 'RIA -> RMD chemical gain; 4 cell pairs, mean count 21.8'}
-  RIA_SIAD: {sign: excitatory, init: 1.0, doc: 'RIA -> SIAD chemical gain; 2 cell pairs, mean count 3.5'}
-  RIA_SIAV: {sign: excitatory, init: 1.0, doc: 'RIA -> SIAV chemical gain; 2 cell pairs, mean count 4.5'}
-  RIA_SMDD: {sign: excitatory, init: 1.0, doc: 'RIA -> SMDD chemical gain; 4 cell pairs, mean count 28.2'}
-  RIA_SAAD: {sign: excitatory, init: 1.0, doc: 'RIA -> SAAD chemical gain; 2 cell pairs, mean count 1'}
-  RIA_RMDV: {sign: excitatory, init: 1.0, doc: 'RIA -> RMDV chemical gain; 4 cell pairs, mean count 50'}
-  RMF_SMDV: {sign: excitatory, init: 1.0, doc: 'RMF -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  RMF_BAG: {sign: excitatory, init: 1.0, doc: 'RMF -> BAG chemical gain; 1 cell pairs, mean count 1'}
-  RMF_RIB: {sign: excitatory, init: 1.0, doc: 'RMF -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  RMF_RMD: {sign: excitatory, init: 1.0, doc: 'RMF -> RMD chemical gain; 3 cell pairs, mean count 6.67'}
-  RMF_RMH: {sign: excitatory, init: 1.0, doc: 'RMF -> RMH chemical gain; 1 cell pairs, mean count 2'}
-  RMF_SAAV: {sign: excitatory, init: 1.0, doc: 'RMF -> SAAV chemical gain; 1 cell pairs, mean count 1'}
-  RMF_RIS: {sign: excitatory, init: 1.0, doc: 'RMF -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  RMF_AVK: {sign: excitatory, init: 1.0, doc: 'RMF -> AVK chemical gain; 4 cell pairs, mean count 9.75'}
-  RMF_RIM: {sign: excitatory, init: 1.0, doc: 'RMF -> RIM chemical gain; 1 cell pairs, mean count 2'}
-  RMF_PVT: {sign: excitatory, init: 1.0, doc: 'RMF -> PVT chemical gain; 1 cell pairs, mean count 3'}
-  RMF_DVC: {sign: excitatory, init: 1.0, doc: 'RMF -> DVC chemical gain; 2 cell pairs, mean count 1.5'}
-  ASI_ASH: {sign: unsigned, init: 1.0, doc: 'ASI -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  ASI_ADL: {sign: unsigned, init: 1.0, doc: 'ASI -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  ASG_ASE: {sign: excitatory, init: 1.0, doc: 'ASG -> ASE chemical gain; 1 cell pairs, mean count 3'}
-  ASG_AIY: {sign: excitatory, init: 1.0, doc: 'ASG -> AIY chemical gain; 1 cell pairs, mean count 1'}
-  ASE_ASJ: {sign: excitatory, init: 1.0, doc: 'ASE -> ASJ chemical gain; 1 cell pairs, mean count 1'}
-  ASE_AWB: {sign: excitatory, init: 1.0, doc: 'ASE -> AWB chemical gain; 1 cell pairs, mean count 1'}
-  ASE_ADF: {sign: excitatory, init: 1.0, doc: 'ASE -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  ASE_RIR: {sign: excitatory, init: 1.0, doc: 'ASE -> RIR chemical gain; 1 cell pairs, mean count 1'}
-  ASE_RIA: {sign: excitatory, init: 1.0, doc: 'ASE -> RIA chemical gain; 1 cell pairs, mean count 2'}
-  ASE_IL2: {sign: excitatory, init: 1.0, doc: 'ASE -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  ASE_OLL: {sign: excitatory, init: 1.0, doc: 'ASE -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  ASH_AWA: {sign: excitatory, init: 1.0, doc: 'ASH -> AWA chemical gain; 1 cell pairs, mean count 1'}
-  ASH_ASH: {sign: excitatory, init: 1.0, doc: 'ASH -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  ASH_ADL: {sign: excitatory, init: 1.0, doc: 'ASH -> ADL chemical gain; 2 cell pairs, mean count 9.5'}
-  ASH_AIA: {sign: excitatory, init: 1.0, doc: 'ASH -> AIA chemical gain; 2 cell pairs, mean count 26'}
-  ASH_AIB: {sign: excitatory, init: 1.0, doc: 'ASH -> AIB chemical gain; 2 cell pairs, mean count 10'}
-  ASH_HSN: {sign: excitatory, init: 1.0, doc: 'ASH -> HSN chemical gain; 3 cell pairs, mean count 3.67'}
-  ASH_AWB: {sign: excitatory, init: 1.0, doc: 'ASH -> AWB chemical gain; 1 cell pairs, mean count 1'}
-  ASH_ADF: {sign: excitatory, init: 1.0, doc: 'ASH -> ADF chemical gain; 2 cell pairs, mean count 4.5'}
-  ASH_RIA: {sign: excitatory, init: 1.0, doc: 'ASH -> RIA chemical gain; 2 cell pairs, mean count 6'}
-  ASH_AVB: {sign: excitatory, init: 1.0, doc: 'ASH -> AVB chemical gain; 2 cell pairs, mean count 10'}
-  ASH_ADA: {sign: excitatory, init: 1.0, doc: 'ASH -> ADA chemical gain; 2 cell pairs, mean count 3.5'}
-  ASH_AVH: {sign: excitatory, init: 1.0, doc: 'ASH -> AVH chemical gain; 2 cell pairs, mean count 1.5'}
-  ASH_PVP: {sign: excitatory, init: 1.0, doc: 'ASH -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  ASH_SMBV: {sign: excitatory, init: 1.0, doc: 'ASH -> SMBV chemical gain; 1 cell pairs, mean count 7'}
-  ASH_AVD: {sign: excitatory, init: 1.0, doc: 'ASH -> AVD chemical gain; 4 cell pairs, mean count 14'}
-  ASH_AVA: {sign: excitatory, init: 1.0, doc: 'ASH -> AVA chemical gain; 3 cell pairs, mean count 8.67'}
-  ASH_RMG: {sign: excitatory, init: 1.0, doc: 'ASH -> RMG chemical gain; 1 cell pairs, mean count 6'}
-  ASH_AVE: {sign: excitatory, init: 1.0, doc: 'ASH -> AVE chemical gain; 1 cell pairs, mean count 7'}
-  ASH_PVC: {sign: excitatory, init: 1.0, doc: 'ASH -> PVC chemical gain; 1 cell pairs, mean count 3'}
-  ADL_ASE: {sign: excitatory, init: 1.0, doc: 'ADL -> ASE chemical gain; 3 cell pairs, mean count 5'}
-  ADL_AWC: {sign: excitatory, init: 1.0, doc: 'ADL -> AWC chemical gain; 2 cell pairs, mean count 4.5'}
-  ADL_CEPV: {sign: excitatory, init: 1.0, doc: 'ADL -> CEPV chemical gain; 1 cell pairs, mean count 1'}
-  ADL_ASH: {sign: excitatory, init: 1.0, doc: 'ADL -> ASH chemical gain; 2 cell pairs, mean count 5'}
-  ADL_ADL: {sign: excitatory, init: 1.0, doc: 'ADL -> ADL chemical gain; 1 cell pairs, mean count 3'}
-  ADL_AIA: {sign: excitatory, init: 1.0, doc: 'ADL -> AIA chemical gain; 2 cell pairs, mean count 20.5'}
-  ADL_AIB: {sign: excitatory, init: 1.0, doc: 'ADL -> AIB chemical gain; 2 cell pairs, mean count 26.5'}
-  ADL_RIF: {sign: excitatory, init: 1.0, doc: 'ADL -> RIF chemical gain; 1 cell pairs, mean count 2'}
-  ADL_AVB: {sign: excitatory, init: 1.0, doc: 'ADL -> AVB chemical gain; 3 cell pairs, mean count 7.33'}
-  ADL_OLQV: {sign: excitatory, init: 1.0, doc: 'ADL -> OLQV chemical gain; 2 cell pairs, mean count 1.5'}
-  ADL_OLL: {sign: excitatory, init: 1.0, doc: 'ADL -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  ADL_URX: {sign: excitatory, init: 1.0, doc: 'ADL -> URX chemical gain; 1 cell pairs, mean count 8'}
-  ADL_ADA: {sign: excitatory, init: 1.0, doc: 'ADL -> ADA chemical gain; 2 cell pairs, mean count 1'}
-  ADL_SMBV: {sign: excitatory, init: 1.0, doc: 'ADL -> SMBV chemical gain; 2 cell pairs, mean count 5'}
-  ADL_AVD: {sign: excitatory, init: 1.0, doc: 'ADL -> AVD chemical gain; 4 cell pairs, mean count 12'}
-  ADL_AVA: {sign: excitatory, init: 1.0, doc: 'ADL -> AVA chemical gain; 3 cell pairs, mean count 7.33'}
-  ADL_PVC: {sign: excitatory, init: 1.0, doc: 'ADL -> PVC chemical gain; 1 cell pairs, mean count 3'}
-  ADL_AVJ: {sign: excitatory, init: 1.0, doc: 'ADL -> AVJ chemical gain; 4 cell pairs, mean count 4.25'}
-  ADL_URB: {sign: excitatory, init: 1.0, doc: 'ADL -> URB chemical gain; 1 cell pairs, mean count 6'}
-  ADL_RIC: {sign: excitatory, init: 1.0, doc: 'ADL -> RIC chemical gain; 2 cell pairs, mean count 3'}
-  ADL_RIP: {sign: excitatory, init: 1.0, doc: 'ADL -> RIP chemical gain; 2 cell pairs, mean count 2.5'}
-  ADL_SIBV: {sign: excitatory, init: 1.0, doc: 'ADL -> SIBV chemical gain; 1 cell pairs, mean count 2'}
-  AIA_AWA: {sign: excitatory, init: 1.0, doc: 'AIA -> AWA chemical gain; 1 cell pairs, mean count 4'}
-  AIA_ASI: {sign: excitatory, init: 1.0, doc: 'AIA -> ASI chemical gain; 1 cell pairs, mean count 2'}
-  AIA_AIA: {sign: excitatory, init: 1.0, doc: 'AIA -> AIA chemical gain; 1 cell pairs, mean count 1'}
-  AIB_AWC: {sign: excitatory, init: 1.0, doc: 'AIB -> AWC chemical gain; 1 cell pairs, mean count 1'}
-  AIB_AIY: {sign: excitatory, init: 1.0, doc: 'AIB -> AIY chemical gain; 1 cell pairs, mean count 1'}
-  AIB_RIA: {sign: excitatory, init: 1.0, doc: 'AIB -> RIA chemical gain; 1 cell pairs, mean count 2'}
-  AIB_ADL: {sign: excitatory, init: 1.0, doc: 'AIB -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  AIB_AIA: {sign: excitatory, init: 1.0, doc: 'AIB -> AIA chemical gain; 1 cell pairs, mean count 1'}
-  AIB_AUA: {sign: excitatory, init: 1.0, doc: 'AIB -> AUA chemical gain; 1 cell pairs, mean count 1'}
-  AIB_RIC: {sign: excitatory, init: 1.0, doc: 'AIB -> RIC chemical gain; 1 cell pairs, mean count 1'}
-  AIB_AQR: {sign: excitatory, init: 1.0, doc: 'AIB -> AQR chemical gain; 1 cell pairs, mean count 1'}
-  AIB_DVA: {sign: excitatory, init: 1.0, doc: 'AIB -> DVA chemical gain; 1 cell pairs, mean count 1'}
-  AIB_VB: {sign: excitatory, init: 1.0, doc: 'AIB -> VB chemical gain; 1 cell pairs, mean count 3'}
-  AIB_SIBD: {sign: excitatory, init: 1.0, doc: 'AIB -> SIBD chemical gain; 2 cell pairs, mean count 1'}
-  ASJ_ASK: {sign: excitatory, init: 1.0, doc: 'ASJ -> ASK chemical gain; 3 cell pairs, mean count 8.33'}
-  ASJ_CEPD: {sign: excitatory, init: 1.0, doc: 'ASJ -> CEPD chemical gain; 1 cell pairs, mean count 1'}
-  ASJ_ALA: {sign: excitatory, init: 1.0, doc: 'ASJ -> ALA chemical gain; 1 cell pairs, mean count 3'}
-  ASJ_PVQ: {sign: excitatory, init: 1.0, doc: 'ASJ -> PVQ chemical gain; 2 cell pairs, mean count 26.5'}
-  ASJ_HSN: {sign: excitatory, init: 1.0, doc: 'ASJ -> HSN chemical gain; 3 cell pairs, mean count 1'}
-  ASK_AWA: {sign: excitatory, init: 1.0, doc: 'ASK -> AWA chemical gain; 1 cell pairs, mean count 2'}
-  ASK_CEPV: {sign: excitatory, init: 1.0, doc: 'ASK -> CEPV chemical gain; 1 cell pairs, mean count 2'}
-  ASK_ASG: {sign: excitatory, init: 1.0, doc: 'ASK -> ASG chemical gain; 1 cell pairs, mean count 1'}
-  ASK_ADL: {sign: excitatory, init: 1.0, doc: 'ASK -> ADL chemical gain; 1 cell pairs, mean count 3'}
-  ASK_ALA: {sign: excitatory, init: 1.0, doc: 'ASK -> ALA chemical gain; 1 cell pairs, mean count 1'}
-  ASK_HSN: {sign: excitatory, init: 1.0, doc: 'ASK -> HSN chemical gain; 1 cell pairs, mean count 1'}
-  ASK_RIF: {sign: excitatory, init: 1.0, doc: 'ASK -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  CEPD_RIP: {sign: unsigned, init: 1.0, doc: 'CEPD -> RIP chemical gain; 1 cell pairs, mean count 8'}
-  CEPD_RIB: {sign: unsigned, init: 1.0, doc: 'CEPD -> RIB chemical gain; 2 cell pairs, mean count 3'}
-  CEPD_AFD: {sign: unsigned, init: 1.0, doc: 'CEPD -> AFD chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_RIH: {sign: unsigned, init: 1.0, doc: 'CEPD -> RIH chemical gain; 2 cell pairs, mean count 2.5'}
-  CEPD_SMBD: {sign: unsigned, init: 1.0, doc: 'CEPD -> SMBD chemical gain; 2 cell pairs, mean count 3'}
-  CEPD_AVE: {sign: unsigned, init: 1.0, doc: 'CEPD -> AVE chemical gain; 2 cell pairs, mean count 11'}
-  CEPD_RIC: {sign: unsigned, init: 1.0, doc: 'CEPD -> RIC chemical gain; 4 cell pairs, mean count 12.8'}
-  CEPD_AIN: {sign: unsigned, init: 1.0, doc: 'CEPD -> AIN chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_IL1D: {sign: unsigned, init: 1.0, doc: 'CEPD -> IL1D chemical gain; 2 cell pairs, mean count 16.5'}
-  CEPD_RMG: {sign: unsigned, init: 1.0, doc: 'CEPD -> RMG chemical gain; 2 cell pairs, mean count 3.5'}
-  CEPD_CEPD: {sign: unsigned, init: 1.0, doc: 'CEPD -> CEPD chemical gain; 2 cell pairs, mean count 3.5'}
-  CEPD_RMDD: {sign: unsigned, init: 1.0, doc: 'CEPD -> RMDD chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_RMH: {sign: unsigned, init: 1.0, doc: 'CEPD -> RMH chemical gain; 4 cell pairs, mean count 4.25'}
-  CEPD_SIAD: {sign: unsigned, init: 1.0, doc: 'CEPD -> SIAD chemical gain; 1 cell pairs, mean count 4'}
-  CEPD_RMDV: {sign: unsigned, init: 1.0, doc: 'CEPD -> RMDV chemical gain; 2 cell pairs, mean count 8'}
-  CEPD_ALM: {sign: unsigned, init: 1.0, doc: 'CEPD -> ALM chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_RIS: {sign: unsigned, init: 1.0, doc: 'CEPD -> RIS chemical gain; 1 cell pairs, mean count 3'}
-  CEPD_URYD: {sign: unsigned, init: 1.0, doc: 'CEPD -> URYD chemical gain; 2 cell pairs, mean count 5'}
-  CEPD_OLL: {sign: unsigned, init: 1.0, doc: 'CEPD -> OLL chemical gain; 2 cell pairs, mean count 10.5'}
-  CEPD_URB: {sign: unsigned, init: 1.0, doc: 'CEPD -> URB chemical gain; 2 cell pairs, mean count 12.5'}
-  CEPD_SIBD: {sign: unsigned, init: 1.0, doc: 'CEPD -> SIBD chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_MD: {sign: unsigned, init: 1.0, doc: 'CEPD -> MD chemical gain; 3 cell pairs, mean count 3'}
-  CEPD_IL2D: {sign: unsigned, init: 1.0, doc: 'CEPD -> IL2D chemical gain; 1 cell pairs, mean count 1'}
-  CEPD_OLQD: {sign: unsigned, init: 1.0, doc: 'CEPD -> OLQD chemical gain; 2 cell pairs, mean count 23.5'}
-  CEPD_URAD: {sign: unsigned, init: 1.0, doc: 'CEPD -> URAD chemical gain; 2 cell pairs, mean count 5.5'}
-  ALA_ASJ: {sign: inhibitory, init: -1.0, doc: 'ALA -> ASJ chemical gain; 1 cell pairs, mean count 4'}
-  ALA_RIA: {sign: inhibitory, init: -1.0, doc: 'ALA -> RIA chemical gain; 1 cell pairs, mean count 2'}
-  ALA_AVD: {sign: inhibitory, init: -1.0, doc: 'ALA -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  ALA_AVE: {sign: inhibitory, init: -1.0, doc: 'ALA -> AVE chemical gain; 2 cell pairs, mean count 6'}
-  ALA_RMD: {sign: inhibitory, init: -1.0, doc: 'ALA -> RMD chemical gain; 1 cell pairs, mean count 3'}
-  ALA_PVD: {sign: inhibitory, init: -1.0, doc: 'ALA -> PVD chemical gain; 2 cell pairs, mean count 75'}
-  ALA_CAN: {sign: inhibitory, init: -1.0, doc: 'ALA -> CAN chemical gain; 2 cell pairs, mean count 30'}
-  PVQ_ASK: {sign: unsigned, init: 1.0, doc: 'PVQ -> ASK chemical gain; 2 cell pairs, mean count 9'}
-  PVQ_AIA: {sign: unsigned, init: 1.0, doc: 'PVQ -> AIA chemical gain; 3 cell pairs, mean count 7.67'}
-  PVQ_ASJ: {sign: unsigned, init: 1.0, doc: 'PVQ -> ASJ chemical gain; 2 cell pairs, mean count 2'}
-  PVQ_HSN: {sign: unsigned, init: 1.0, doc: 'PVQ -> HSN chemical gain; 2 cell pairs, mean count 4.5'}
-  PVQ_AWA: {sign: unsigned, init: 1.0, doc: 'PVQ -> AWA chemical gain; 2 cell pairs, mean count 2.5'}
-  PVQ_AVH: {sign: unsigned, init: 1.0, doc: 'PVQ -> AVH chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_RMG: {sign: unsigned, init: 1.0, doc: 'PVQ -> RMG chemical gain; 2 cell pairs, mean count 1'}
-  PVQ_PVP: {sign: unsigned, init: 1.0, doc: 'PVQ -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_DA: {sign: unsigned, init: 1.0, doc: 'PVQ -> DA chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_MV: {sign: unsigned, init: 1.0, doc: 'PVQ -> MV chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_DD: {sign: unsigned, init: 1.0, doc: 'PVQ -> DD chemical gain; 3 cell pairs, mean count 1.33'}
-  HSN_AWA: {sign: excitatory, init: 1.0, doc: 'HSN -> AWA chemical gain; 1 cell pairs, mean count 3'}
-  HSN_ASK: {sign: excitatory, init: 1.0, doc: 'HSN -> ASK chemical gain; 2 cell pairs, mean count 2.5'}
-  HSN_AIA: {sign: excitatory, init: 1.0, doc: 'HSN -> AIA chemical gain; 2 cell pairs, mean count 5.5'}
-  HSN_AIZ: {sign: excitatory, init: 1.0, doc: 'HSN -> AIZ chemical gain; 4 cell pairs, mean count 3.25'}
-  HSN_ASH: {sign: excitatory, init: 1.0, doc: 'HSN -> ASH chemical gain; 3 cell pairs, mean count 2.67'}
-  HSN_ADL: {sign: excitatory, init: 1.0, doc: 'HSN -> ADL chemical gain; 2 cell pairs, mean count 1'}
-  HSN_PVQ: {sign: excitatory, init: 1.0, doc: 'HSN -> PVQ chemical gain; 2 cell pairs, mean count 1'}
-  HSN_HSN: {sign: excitatory, init: 1.0, doc: 'HSN -> HSN chemical gain; 3 cell pairs, mean count 2.33'}
-  HSN_ASJ: {sign: excitatory, init: 1.0, doc: 'HSN -> ASJ chemical gain; 1 cell pairs, mean count 2'}
-  HSN_AWB: {sign: excitatory, init: 1.0, doc: 'HSN -> AWB chemical gain; 3 cell pairs, mean count 3.33'}
-  HSN_RIR: {sign: excitatory, init: 1.0, doc: 'HSN -> RIR chemical gain; 1 cell pairs, mean count 3'}
-  HSN_AIM: {sign: excitatory, init: 1.0, doc: 'HSN -> AIM chemical gain; 1 cell pairs, mean count 2'}
-  HSN_AVF: {sign: excitatory, init: 1.0, doc: 'HSN -> AVF chemical gain; 4 cell pairs, mean count 5.25'}
-  HSN_RIM: {sign: excitatory, init: 1.0, doc: 'HSN -> RIM chemical gain; 3 cell pairs, mean count 2'}
-  HSN_RMG: {sign: excitatory, init: 1.0, doc: 'HSN -> RMG chemical gain; 2 cell pairs, mean count 1'}
-  HSN_AVJ: {sign: excitatory, init: 1.0, doc: 'HSN -> AVJ chemical gain; 2 cell pairs, mean count 3'}
-  HSN_RIF: {sign: excitatory, init: 1.0, doc: 'HSN -> RIF chemical gain; 2 cell pairs, mean count 7.5'}
-  HSN_MV: {sign: excitatory, init: 1.0, doc: 'HSN -> MV chemical gain; 8 cell pairs, mean count 1.75'}
-  HSN_VC: {sign: excitatory, init: 1.0, doc: 'HSN -> VC chemical gain; 5 cell pairs, mean count 3.8'}
-  HSN_AIB: {sign: excitatory, init: 1.0, doc: 'HSN -> AIB chemical gain; 1 cell pairs, mean count 2'}
-  HSN_AVH: {sign: excitatory, init: 1.0, doc: 'HSN -> AVH chemical gain; 2 cell pairs, mean count 2'}
-  HSN_PVP: {sign: excitatory, init: 1.0, doc: 'HSN -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  HSN_AVD: {sign: excitatory, init: 1.0, doc: 'HSN -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  HSN_AVE: {sign: excitatory, init: 1.0, doc: 'HSN -> AVE chemical gain; 2 cell pairs, mean count 1'}
-  HSN_RMDD: {sign: excitatory, init: 1.0, doc: 'HSN -> RMDD chemical gain; 1 cell pairs, mean count 1'}
-  HSN_BDU: {sign: excitatory, init: 1.0, doc: 'HSN -> BDU chemical gain; 1 cell pairs, mean count 2'}
-  HSN_PVN: {sign: excitatory, init: 1.0, doc: 'HSN -> PVN chemical gain; 1 cell pairs, mean count 2'}
-  HSN_SABD: {sign: excitatory, init: 1.0, doc: 'HSN -> SABD chemical gain; 1 cell pairs, mean count 1'}
-  HSN_VA: {sign: excitatory, init: 1.0, doc: 'HSN -> VA chemical gain; 1 cell pairs, mean count 2'}
-  HSN_PVT: {sign: excitatory, init: 1.0, doc: 'HSN -> PVT chemical gain; 1 cell pairs, mean count 1'}
-  HSN_DA: {sign: excitatory, init: 1.0, doc: 'HSN -> DA chemical gain; 2 cell pairs, mean count 1.5'}
-  HSN_SABV: {sign: excitatory, init: 1.0, doc: 'HSN -> SABV chemical gain; 1 cell pairs, mean count 1'}
-  HSN_AS: {sign: excitatory, init: 1.0, doc: 'HSN -> AS chemical gain; 1 cell pairs, mean count 2'}
-  HSN_DB: {sign: excitatory, init: 1.0, doc: 'HSN -> DB chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_ASE: {sign: unsigned, init: 1.0, doc: 'PVQ -> ASE chemical gain; 1 cell pairs, mean count 2'}
-  PVQ_RIF: {sign: unsigned, init: 1.0, doc: 'PVQ -> RIF chemical gain; 1 cell pairs, mean count 4'}
-  PVQ_AIM: {sign: unsigned, init: 1.0, doc: 'PVQ -> AIM chemical gain; 1 cell pairs, mean count 2'}
-  PVQ_AVB: {sign: unsigned, init: 1.0, doc: 'PVQ -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_AVL: {sign: unsigned, init: 1.0, doc: 'PVQ -> AVL chemical gain; 1 cell pairs, mean count 2'}
-  PVQ_PVT: {sign: unsigned, init: 1.0, doc: 'PVQ -> PVT chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_DVC: {sign: unsigned, init: 1.0, doc: 'PVQ -> DVC chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_AVF: {sign: unsigned, init: 1.0, doc: 'PVQ -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_VD: {sign: unsigned, init: 1.0, doc: 'PVQ -> VD chemical gain; 1 cell pairs, mean count 1'}
-  PVQ_VC: {sign: unsigned, init: 1.0, doc: 'PVQ -> VC chemical gain; 1 cell pairs, mean count 1'}
-  AWA_ASH: {sign: excitatory, init: 1.0, doc: 'AWA -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  AWA_ADA: {sign: excitatory, init: 1.0, doc: 'AWA -> ADA chemical gain; 1 cell pairs, mean count 2'}
-  AWB_ADF: {sign: excitatory, init: 1.0, doc: 'AWB -> ADF chemical gain; 2 cell pairs, mean count 16'}
-  AWB_AWC: {sign: excitatory, init: 1.0, doc: 'AWB -> AWC chemical gain; 1 cell pairs, mean count 1'}
-  AWB_AIY: {sign: excitatory, init: 1.0, doc: 'AWB -> AIY chemical gain; 2 cell pairs, mean count 1'}
-  AWB_AIA: {sign: excitatory, init: 1.0, doc: 'AWB -> AIA chemical gain; 1 cell pairs, mean count 4'}
-  AWB_AIZ: {sign: excitatory, init: 1.0, doc: 'AWB -> AIZ chemical gain; 2 cell pairs, mean count 11.5'}
-  AWB_RIA: {sign: excitatory, init: 1.0, doc: 'AWB -> RIA chemical gain; 2 cell pairs, mean count 6.5'}
-  AWB_ASE: {sign: excitatory, init: 1.0, doc: 'AWB -> ASE chemical gain; 2 cell pairs, mean count 1'}
-  AWB_AIB: {sign: excitatory, init: 1.0, doc: 'AWB -> AIB chemical gain; 1 cell pairs, mean count 1'}
-  AWB_HSN: {sign: excitatory, init: 1.0, doc: 'AWB -> HSN chemical gain; 3 cell pairs, mean count 1.67'}
-  AWB_AWA: {sign: excitatory, init: 1.0, doc: 'AWB -> AWA chemical gain; 1 cell pairs, mean count 2'}
-  AWB_ASH: {sign: excitatory, init: 1.0, doc: 'AWB -> ASH chemical gain; 2 cell pairs, mean count 2'}
-  AWB_AVH: {sign: excitatory, init: 1.0, doc: 'AWB -> AVH chemical gain; 1 cell pairs, mean count 2'}
-  AWB_RIG: {sign: excitatory, init: 1.0, doc: 'AWB -> RIG chemical gain; 1 cell pairs, mean count 2'}
-  AWB_AVB: {sign: excitatory, init: 1.0, doc: 'AWB -> AVB chemical gain; 2 cell pairs, mean count 2'}
-  AWB_SMBD: {sign: excitatory, init: 1.0, doc: 'AWB -> SMBD chemical gain; 1 cell pairs, mean count 2'}
-  AWB_SMBV: {sign: excitatory, init: 1.0, doc: 'AWB -> SMBV chemical gain; 1 cell pairs, mean count 3'}
-  AFD_ASE: {sign: excitatory, init: 1.0, doc: 'AFD -> ASE chemical gain; 4 cell pairs, mean count 1.75'}
-  AFD_AIY: {sign: excitatory, init: 1.0, doc: 'AFD -> AIY chemical gain; 2 cell pairs, mean count 27'}
-  AFD_AIB: {sign: excitatory, init: 1.0, doc: 'AFD -> AIB chemical gain; 1 cell pairs, mean count 1'}
-  AFD_AWB: {sign: excitatory, init: 1.0, doc: 'AFD -> AWB chemical gain; 1 cell pairs, mean count 4'}
-  AFD_AFD: {sign: excitatory, init: 1.0, doc: 'AFD -> AFD chemical gain; 2 cell pairs, mean count 1'}
-  AFD_AIN: {sign: excitatory, init: 1.0, doc: 'AFD -> AIN chemical gain; 1 cell pairs, mean count 3'}
-  ASH_RIP: {sign: excitatory, init: 1.0, doc: 'ASH -> RIP chemical gain; 1 cell pairs, mean count 4'}
-  ASH_ASK: {sign: excitatory, init: 1.0, doc: 'ASH -> ASK chemical gain; 1 cell pairs, mean count 1'}
-  ASH_AIZ: {sign: excitatory, init: 1.0, doc: 'ASH -> AIZ chemical gain; 1 cell pairs, mean count 3'}
-  ASH_RIR: {sign: excitatory, init: 1.0, doc: 'ASH -> RIR chemical gain; 1 cell pairs, mean count 4'}
-  ASH_URX: {sign: excitatory, init: 1.0, doc: 'ASH -> URX chemical gain; 1 cell pairs, mean count 2'}
-  ASH_AVF: {sign: excitatory, init: 1.0, doc: 'ASH -> AVF chemical gain; 1 cell pairs, mean count 2'}
-  ASH_RIM: {sign: excitatory, init: 1.0, doc: 'ASH -> RIM chemical gain; 1 cell pairs, mean count 4'}
-  ADA_RIP: {sign: excitatory, init: 1.0, doc: 'ADA -> RIP chemical gain; 2 cell pairs, mean count 6.5'}
-  ADA_AIA: {sign: excitatory, init: 1.0, doc: 'ADA -> AIA chemical gain; 1 cell pairs, mean count 2'}
-  ADA_AIB: {sign: excitatory, init: 1.0, doc: 'ADA -> AIB chemical gain; 4 cell pairs, mean count 2'}
-  ADA_ADA: {sign: excitatory, init: 1.0, doc: 'ADA -> ADA chemical gain; 1 cell pairs, mean count 6'}
-  ADA_AVB: {sign: excitatory, init: 1.0, doc: 'ADA -> AVB chemical gain; 4 cell pairs, mean count 12.2'}
-  ADA_ADL: {sign: excitatory, init: 1.0, doc: 'ADA -> ADL chemical gain; 1 cell pairs, mean count 2'}
-  ADA_URX: {sign: excitatory, init: 1.0, doc: 'ADA -> URX chemical gain; 2 cell pairs, mean count 2'}
-  ADA_AVA: {sign: excitatory, init: 1.0, doc: 'ADA -> AVA chemical gain; 3 cell pairs, mean count 6'}
-  ADA_AVD: {sign: excitatory, init: 1.0, doc: 'ADA -> AVD chemical gain; 4 cell pairs, mean count 2'}
-  ADA_RIM: {sign: excitatory, init: 1.0, doc: 'ADA -> RIM chemical gain; 2 cell pairs, mean count 12'}
-  ADA_AVJ: {sign: excitatory, init: 1.0, doc: 'ADA -> AVJ chemical gain; 2 cell pairs, mean count 12'}
-  ADA_RIC: {sign: excitatory, init: 1.0, doc: 'ADA -> RIC chemical gain; 2 cell pairs, mean count 2'}
-  ADA_AVE: {sign: excitatory, init: 1.0, doc: 'ADA -> AVE chemical gain; 2 cell pairs, mean count 2'}
-  ADA_PVP: {sign: excitatory, init: 1.0, doc: 'ADA -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  ADA_SMDV: {sign: excitatory, init: 1.0, doc: 'ADA -> SMDV chemical gain; 2 cell pairs, mean count 2'}
-  ADA_URAV: {sign: excitatory, init: 1.0, doc: 'ADA -> URAV chemical gain; 1 cell pairs, mean count 1'}
-  AWB_ASG: {sign: excitatory, init: 1.0, doc: 'AWB -> ASG chemical gain; 1 cell pairs, mean count 1'}
-  AWB_RIR: {sign: excitatory, init: 1.0, doc: 'AWB -> RIR chemical gain; 1 cell pairs, mean count 7'}
-  AWB_RIF: {sign: excitatory, init: 1.0, doc: 'AWB -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  AWB_URYV: {sign: excitatory, init: 1.0, doc: 'AWB -> URYV chemical gain; 1 cell pairs, mean count 1'}
-  AWB_OLQV: {sign: excitatory, init: 1.0, doc: 'AWB -> OLQV chemical gain; 1 cell pairs, mean count 1'}
-  AWB_AIM: {sign: excitatory, init: 1.0, doc: 'AWB -> AIM chemical gain; 1 cell pairs, mean count 1'}
-  ADF_AWA: {sign: excitatory, init: 1.0, doc: 'ADF -> AWA chemical gain; 1 cell pairs, mean count 1'}
-  ADF_AIY: {sign: excitatory, init: 1.0, doc: 'ADF -> AIY chemical gain; 1 cell pairs, mean count 2'}
-  ADF_ASH: {sign: excitatory, init: 1.0, doc: 'ADF -> ASH chemical gain; 1 cell pairs, mean count 6'}
-  ADF_ADF: {sign: excitatory, init: 1.0, doc: 'ADF -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  ADF_URYV: {sign: excitatory, init: 1.0, doc: 'ADF -> URYV chemical gain; 1 cell pairs, mean count 2'}
-  ADF_OLQV: {sign: excitatory, init: 1.0, doc: 'ADF -> OLQV chemical gain; 1 cell pairs, mean count 1'}
-  ADF_BAG: {sign: excitatory, init: 1.0, doc: 'ADF -> BAG chemical gain; 1 cell pairs, mean count 6'}
-  ADF_RIH: {sign: excitatory, init: 1.0, doc: 'ADF -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  ADF_AVH: {sign: excitatory, init: 1.0, doc: 'ADF -> AVH chemical gain; 1 cell pairs, mean count 1'}
-  ADF_PVP: {sign: excitatory, init: 1.0, doc: 'ADF -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  RIR_ADF: {sign: unsigned, init: 1.0, doc: 'RIR -> ADF chemical gain; 2 cell pairs, mean count 2.5'}
-  RIR_AIZ: {sign: unsigned, init: 1.0, doc: 'RIR -> AIZ chemical gain; 2 cell pairs, mean count 13.5'}
-  RIR_RIA: {sign: unsigned, init: 1.0, doc: 'RIR -> RIA chemical gain; 2 cell pairs, mean count 7.5'}
-  RIR_ASH: {sign: unsigned, init: 1.0, doc: 'RIR -> ASH chemical gain; 2 cell pairs, mean count 1'}
-  RIR_HSN: {sign: unsigned, init: 1.0, doc: 'RIR -> HSN chemical gain; 1 cell pairs, mean count 1'}
-  RIR_AWB: {sign: unsigned, init: 1.0, doc: 'RIR -> AWB chemical gain; 1 cell pairs, mean count 1'}
-  RIR_AFD: {sign: unsigned, init: 1.0, doc: 'RIR -> AFD chemical gain; 1 cell pairs, mean count 1'}
-  RIR_RIG: {sign: unsigned, init: 1.0, doc: 'RIR -> RIG chemical gain; 2 cell pairs, mean count 3'}
-  RIR_AIM: {sign: unsigned, init: 1.0, doc: 'RIR -> AIM chemical gain; 1 cell pairs, mean count 1'}
-  RIR_URX: {sign: unsigned, init: 1.0, doc: 'RIR -> URX chemical gain; 2 cell pairs, mean count 7.5'}
-  RIR_AUA: {sign: unsigned, init: 1.0, doc: 'RIR -> AUA chemical gain; 1 cell pairs, mean count 7'}
-  RIR_ADA: {sign: unsigned, init: 1.0, doc: 'RIR -> ADA chemical gain; 1 cell pairs, mean count 1'}
-  RIR_PVP: {sign: unsigned, init: 1.0, doc: 'RIR -> PVP chemical gain; 2 cell pairs, mean count 1.5'}
-  RIR_RMG: {sign: unsigned, init: 1.0, doc: 'RIR -> RMG chemical gain; 2 cell pairs, mean count 1'}
-  RIR_BAG: {sign: unsigned, init: 1.0, doc: 'RIR -> BAG chemical gain; 1 cell pairs, mean count 1'}
-  RIR_AVE: {sign: unsigned, init: 1.0, doc: 'RIR -> AVE chemical gain; 1 cell pairs, mean count 4'}
-  RIR_AQR: {sign: unsigned, init: 1.0, doc: 'RIR -> AQR chemical gain; 1 cell pairs, mean count 2'}
-  RIR_DVA: {sign: unsigned, init: 1.0, doc: 'RIR -> DVA chemical gain; 1 cell pairs, mean count 9'}
-  AUA_AIY: {sign: unsigned, init: 1.0, doc: 'AUA -> AIY chemical gain; 2 cell pairs, mean count 1'}
-  AUA_AIZ: {sign: unsigned, init: 1.0, doc: 'AUA -> AIZ chemical gain; 2 cell pairs, mean count 2'}
-  AUA_AIN: {sign: unsigned, init: 1.0, doc: 'AUA -> AIN chemical gain; 2 cell pairs, mean count 1'}
-  AUA_RIA: {sign: unsigned, init: 1.0, doc: 'AUA -> RIA chemical gain; 2 cell pairs, mean count 21.5'}
-  AUA_BAG: {sign: unsigned, init: 1.0, doc: 'AUA -> BAG chemical gain; 2 cell pairs, mean count 2'}
-  AUA_URX: {sign: unsigned, init: 1.0, doc: 'AUA -> URX chemical gain; 2 cell pairs, mean count 3'}
-  AUA_AVA: {sign: unsigned, init: 1.0, doc: 'AUA -> AVA chemical gain; 2 cell pairs, mean count 7'}
-  AUA_AVE: {sign: unsigned, init: 1.0, doc: 'AUA -> AVE chemical gain; 2 cell pairs, mean count 11'}
-  AUA_RIB: {sign: unsigned, init: 1.0, doc: 'AUA -> RIB chemical gain; 2 cell pairs, mean count 33'}
-  AIZ_AWA: {sign: excitatory, init: 1.0, doc: 'AIZ -> AWA chemical gain; 1 cell pairs, mean count 1'}
-  AIZ_SIAD: {sign: excitatory, init: 1.0, doc: 'AIZ -> SIAD chemical gain; 1 cell pairs, mean count 1'}
-  AIZ_SMDD: {sign: excitatory, init: 1.0, doc: 'AIZ -> SMDD chemical gain; 1 cell pairs, mean count 4'}
-  RIF_CEPV: {sign: excitatory, init: 1.0, doc: 'RIF -> CEPV chemical gain; 1 cell pairs, mean count 2'}
-  RIF_AIZ: {sign: excitatory, init: 1.0, doc: 'RIF -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  RIF_ASH: {sign: excitatory, init: 1.0, doc: 'RIF -> ASH chemical gain; 1 cell pairs, mean count 6'}
-  RIF_ADL: {sign: excitatory, init: 1.0, doc: 'RIF -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  RIF_HSN: {sign: excitatory, init: 1.0, doc: 'RIF -> HSN chemical gain; 2 cell pairs, mean count 2.5'}
-  RIF_AWB: {sign: excitatory, init: 1.0, doc: 'RIF -> AWB chemical gain; 1 cell pairs, mean count 2'}
-  RIF_AVB: {sign: excitatory, init: 1.0, doc: 'RIF -> AVB chemical gain; 4 cell pairs, mean count 15.8'}
-  RIF_RIA: {sign: excitatory, init: 1.0, doc: 'RIF -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  RIF_URX: {sign: excitatory, init: 1.0, doc: 'RIF -> URX chemical gain; 1 cell pairs, mean count 3'}
-  RIF_PVP: {sign: excitatory, init: 1.0, doc: 'RIF -> PVP chemical gain; 2 cell pairs, mean count 7'}
-  RIF_AVF: {sign: excitatory, init: 1.0, doc: 'RIF -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  RIF_PVC: {sign: excitatory, init: 1.0, doc: 'RIF -> PVC chemical gain; 2 cell pairs, mean count 1'}
-  RIF_AVJ: {sign: excitatory, init: 1.0, doc: 'RIF -> AVJ chemical gain; 3 cell pairs, mean count 4'}
-  RIF_RIP: {sign: excitatory, init: 1.0, doc: 'RIF -> RIP chemical gain; 1 cell pairs, mean count 2'}
-  RIF_RIF: {sign: excitatory, init: 1.0, doc: 'RIF -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  RIF_RIM: {sign: excitatory, init: 1.0, doc: 'RIF -> RIM chemical gain; 2 cell pairs, mean count 8.5'}
-  RIG_AIB: {sign: excitatory, init: 1.0, doc: 'RIG -> AIB chemical gain; 2 cell pairs, mean count 3'}
-  RIG_AFD: {sign: excitatory, init: 1.0, doc: 'RIG -> AFD chemical gain; 1 cell pairs, mean count 1'}
-  RIG_RIR: {sign: excitatory, init: 1.0, doc: 'RIG -> RIR chemical gain; 2 cell pairs, mean count 6.5'}
-  RIG_AIZ: {sign: excitatory, init: 1.0, doc: 'RIG -> AIZ chemical gain; 3 cell pairs, mean count 5.67'}
-  RIG_URYV: {sign: excitatory, init: 1.0, doc: 'RIG -> URYV chemical gain; 1 cell pairs, mean count 2'}
-  RIG_OLQV: {sign: excitatory, init: 1.0, doc: 'RIG -> OLQV chemical gain; 2 cell pairs, mean count 2'}
-  RIG_RIA: {sign: excitatory, init: 1.0, doc: 'RIG -> RIA chemical gain; 1 cell pairs, mean count 3'}
-  RIG_BAG: {sign: excitatory, init: 1.0, doc: 'RIG -> BAG chemical gain; 2 cell pairs, mean count 2.5'}
-  RIG_URX: {sign: excitatory, init: 1.0, doc: 'RIG -> URX chemical gain; 2 cell pairs, mean count 4.5'}
-  RIG_AVD: {sign: excitatory, init: 1.0, doc: 'RIG -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  RIG_AVE: {sign: excitatory, init: 1.0, doc: 'RIG -> AVE chemical gain; 3 cell pairs, mean count 4'}
-  RIG_RIB: {sign: excitatory, init: 1.0, doc: 'RIG -> RIB chemical gain; 2 cell pairs, mean count 2.5'}
-  RIG_RMH: {sign: excitatory, init: 1.0, doc: 'RIG -> RMH chemical gain; 2 cell pairs, mean count 20'}
-  RIG_ALN: {sign: excitatory, init: 1.0, doc: 'RIG -> ALN chemical gain; 2 cell pairs, mean count 4.5'}
-  RIG_DVA: {sign: excitatory, init: 1.0, doc: 'RIG -> DVA chemical gain; 2 cell pairs, mean count 2.5'}
-  RIG_AVK: {sign: excitatory, init: 1.0, doc: 'RIG -> AVK chemical gain; 3 cell pairs, mean count 14.3'}
-  RIG_PVT: {sign: excitatory, init: 1.0, doc: 'RIG -> PVT chemical gain; 1 cell pairs, mean count 5'}
-  RIG_DVC: {sign: excitatory, init: 1.0, doc: 'RIG -> DVC chemical gain; 1 cell pairs, mean count 2'}
-  AIN_ASG: {sign: excitatory, init: 1.0, doc: 'AIN -> ASG chemical gain; 2 cell pairs, mean count 1'}
-  AIN_ASE: {sign: excitatory, init: 1.0, doc: 'AIN -> ASE chemical gain; 3 cell pairs, mean count 1.67'}
-  AIN_AWC: {sign: excitatory, init: 1.0, doc: 'AIN -> AWC chemical gain; 1 cell pairs, mean count 2'}
-  AIN_AIA: {sign: excitatory, init: 1.0, doc: 'AIN -> AIA chemical gain; 2 cell pairs, mean count 1.5'}
-  AIN_RIB: {sign: excitatory, init: 1.0, doc: 'AIN -> RIB chemical gain; 3 cell pairs, mean count 4.33'}
-  AIN_AIB: {sign: excitatory, init: 1.0, doc: 'AIN -> AIB chemical gain; 1 cell pairs, mean count 2'}
-  AIN_CEPD: {sign: excitatory, init: 1.0, doc: 'AIN -> CEPD chemical gain; 1 cell pairs, mean count 2'}
-  AIN_AFD: {sign: excitatory, init: 1.0, doc: 'AIN -> AFD chemical gain; 3 cell pairs, mean count 7.33'}
-  AIN_AUA: {sign: excitatory, init: 1.0, doc: 'AIN -> AUA chemical gain; 3 cell pairs, mean count 1.67'}
-  AIN_AIN: {sign: excitatory, init: 1.0, doc: 'AIN -> AIN chemical gain; 2 cell pairs, mean count 1'}
-  AIN_URX: {sign: excitatory, init: 1.0, doc: 'AIN -> URX chemical gain; 2 cell pairs, mean count 2'}
-  AIN_BAG: {sign: excitatory, init: 1.0, doc: 'AIN -> BAG chemical gain; 2 cell pairs, mean count 7'}
-  AIN_RID: {sign: excitatory, init: 1.0, doc: 'AIN -> RID chemical gain; 2 cell pairs, mean count 2'}
-  AVH_ADL: {sign: unsigned, init: 1.0, doc: 'AVH -> ADL chemical gain; 1 cell pairs, mean count 3'}
-  AVH_ASK: {sign: unsigned, init: 1.0, doc: 'AVH -> ASK chemical gain; 1 cell pairs, mean count 1'}
-  AVH_AWB: {sign: unsigned, init: 1.0, doc: 'AVH -> AWB chemical gain; 2 cell pairs, mean count 2'}
-  AVH_RIR: {sign: unsigned, init: 1.0, doc: 'AVH -> RIR chemical gain; 2 cell pairs, mean count 5'}
-  AVH_RIG: {sign: unsigned, init: 1.0, doc: 'AVH -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  AVH_AVB: {sign: unsigned, init: 1.0, doc: 'AVH -> AVB chemical gain; 4 cell pairs, mean count 1.75'}
-  AVH_SMBD: {sign: unsigned, init: 1.0, doc: 'AVH -> SMBD chemical gain; 2 cell pairs, mean count 3.5'}
-  AVH_SMBV: {sign: unsigned, init: 1.0, doc: 'AVH -> SMBV chemical gain; 2 cell pairs, mean count 2.5'}
-  AVH_AVH: {sign: unsigned, init: 1.0, doc: 'AVH -> AVH chemical gain; 2 cell pairs, mean count 1'}
-  AVH_AVA: {sign: unsigned, init: 1.0, doc: 'AVH -> AVA chemical gain; 2 cell pairs, mean count 1'}
-  AVH_AVF: {sign: unsigned, init: 1.0, doc: 'AVH -> AVF chemical gain; 4 cell pairs, mean count 2.5'}
-  AVH_AVD: {sign: unsigned, init: 1.0, doc: 'AVH -> AVD chemical gain; 2 cell pairs, mean count 1'}
-  AVH_AVJ: {sign: unsigned, init: 1.0, doc: 'AVH -> AVJ chemical gain; 3 cell pairs, mean count 3.33'}
-  AVH_AQR: {sign: unsigned, init: 1.0, doc: 'AVH -> AQR chemical gain; 1 cell pairs, mean count 1'}
-  AVH_DVA: {sign: unsigned, init: 1.0, doc: 'AVH -> DVA chemical gain; 1 cell pairs, mean count 1'}
-  AVH_PVP: {sign: unsigned, init: 1.0, doc: 'AVH -> PVP chemical gain; 3 cell pairs, mean count 4'}
-  AVH_AVG: {sign: unsigned, init: 1.0, doc: 'AVH -> AVG chemical gain; 1 cell pairs, mean count 1'}
-  AVH_MV: {sign: unsigned, init: 1.0, doc: 'AVH -> MV chemical gain; 1 cell pairs, mean count 1'}
-  RIG_ADF: {sign: excitatory, init: 1.0, doc: 'RIG -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  RIG_ADL: {sign: excitatory, init: 1.0, doc: 'RIG -> ADL chemical gain; 1 cell pairs, mean count 2'}
-  RIG_RIH: {sign: excitatory, init: 1.0, doc: 'RIG -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  RIG_RMG: {sign: excitatory, init: 1.0, doc: 'RIG -> RMG chemical gain; 1 cell pairs, mean count 6'}
-  RIG_PVP: {sign: excitatory, init: 1.0, doc: 'RIG -> PVP chemical gain; 1 cell pairs, mean count 2'}
-  AVB_AVB: {sign: excitatory, init: 1.0, doc: 'AVB -> AVB chemical gain; 2 cell pairs, mean count 4'}
-  AVB_PVP: {sign: excitatory, init: 1.0, doc: 'AVB -> PVP chemical gain; 1 cell pairs, mean count 3'}
-  AVB_AVA: {sign: excitatory, init: 1.0, doc: 'AVB -> AVA chemical gain; 4 cell pairs, mean count 11.8'}
-  AVB_AVD: {sign: excitatory, init: 1.0, doc: 'AVB -> AVD chemical gain; 2 cell pairs, mean count 3.5'}
-  AVB_AVE: {sign: excitatory, init: 1.0, doc: 'AVB -> AVE chemical gain; 3 cell pairs, mean count 1.33'}
-  AVB_AVJ: {sign: excitatory, init: 1.0, doc: 'AVB -> AVJ chemical gain; 2 cell pairs, mean count 1.5'}
-  AVB_SDQ: {sign: excitatory, init: 1.0, doc: 'AVB -> SDQ chemical gain; 1 cell pairs, mean count 1'}
-  AVB_DVA: {sign: excitatory, init: 1.0, doc: 'AVB -> DVA chemical gain; 1 cell pairs, mean count 2'}
-  AVB_PVC: {sign: excitatory, init: 1.0, doc: 'AVB -> PVC chemical gain; 1 cell pairs, mean count 2'}
-  AVB_PVN: {sign: excitatory, init: 1.0, doc: 'AVB -> PVN chemical gain; 1 cell pairs, mean count 3'}
-  AVB_VA: {sign: excitatory, init: 1.0, doc: 'AVB -> VA chemical gain; 5 cell pairs, mean count 1.6'}
-  AVB_AVL: {sign: excitatory, init: 1.0, doc: 'AVB -> AVL chemical gain; 1 cell pairs, mean count 1'}
-  AVB_VB: {sign: excitatory, init: 1.0, doc: 'AVB -> VB chemical gain; 1 cell pairs, mean count 3'}
-  AVB_DA: {sign: excitatory, init: 1.0, doc: 'AVB -> DA chemical gain; 4 cell pairs, mean count 1.5'}
-  AVB_AS: {sign: excitatory, init: 1.0, doc: 'AVB -> AS chemical gain; 8 cell pairs, mean count 1.75'}
-  AVB_VC: {sign: excitatory, init: 1.0, doc: 'AVB -> VC chemical gain; 1 cell pairs, mean count 3'}
-  SMBD_AIZ: {sign: excitatory, init: 1.0, doc: 'SMBD -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  SMBD_SMBV: {sign: excitatory, init: 1.0, doc: 'SMBD -> SMBV chemical gain; 1 cell pairs, mean count 2'}
-  SMBD_RIH: {sign: excitatory, init: 1.0, doc: 'SMBD -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  SMBD_SIAD: {sign: excitatory, init: 1.0, doc: 'SMBD -> SIAD chemical gain; 2 cell pairs, mean count 19.5'}
-  SMBD_ALN: {sign: excitatory, init: 1.0, doc: 'SMBD -> ALN chemical gain; 2 cell pairs, mean count 3'}
-  SMBD_SAAV: {sign: excitatory, init: 1.0, doc: 'SMBD -> SAAV chemical gain; 2 cell pairs, mean count 8.5'}
-  SMBD_SIAV: {sign: excitatory, init: 1.0, doc: 'SMBD -> SIAV chemical gain; 2 cell pairs, mean count 2'}
-  SMBD_SDQ: {sign: excitatory, init: 1.0, doc: 'SMBD -> SDQ chemical gain; 2 cell pairs, mean count 18'}
-  SMBD_SMDD: {sign: excitatory, init: 1.0, doc: 'SMBD -> SMDD chemical gain; 2 cell pairs, mean count 5.5'}
-  SMBD_MD: {sign: excitatory, init: 1.0, doc: 'SMBD -> MD chemical gain; 34 cell pairs, mean count 8.35'}
-  SMBD_RMED: {sign: excitatory, init: 1.0, doc: 'SMBD -> RMED chemical gain; 2 cell pairs, mean count 14.5'}
-  SMBV_AVH: {sign: excitatory, init: 1.0, doc: 'SMBV -> AVH chemical gain; 2 cell pairs, mean count 1.5'}
-  SMBV_SMBD: {sign: excitatory, init: 1.0, doc: 'SMBV -> SMBD chemical gain; 2 cell pairs, mean count 2'}
-  SMBV_AVB: {sign: excitatory, init: 1.0, doc: 'SMBV -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_AIM: {sign: excitatory, init: 1.0, doc: 'SMBV -> AIM chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_AVF: {sign: excitatory, init: 1.0, doc: 'SMBV -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_AVJ: {sign: excitatory, init: 1.0, doc: 'SMBV -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_PLN: {sign: excitatory, init: 1.0, doc: 'SMBV -> PLN chemical gain; 2 cell pairs, mean count 5'}
-  SMBV_SAAD: {sign: excitatory, init: 1.0, doc: 'SMBV -> SAAD chemical gain; 2 cell pairs, mean count 14'}
-  SMBV_SIAV: {sign: excitatory, init: 1.0, doc: 'SMBV -> SIAV chemical gain; 2 cell pairs, mean count 1'}
-  SMBV_PVP: {sign: excitatory, init: 1.0, doc: 'SMBV -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_MV: {sign: excitatory, init: 1.0, doc: 'SMBV -> MV chemical gain; 32 cell pairs, mean count 4.62'}
-  SMBV_RMEV: {sign: excitatory, init: 1.0, doc: 'SMBV -> RMEV chemical gain; 2 cell pairs, mean count 14'}
-  SMBV_RMDV: {sign: excitatory, init: 1.0, doc: 'SMBV -> RMDV chemical gain; 1 cell pairs, mean count 1'}
-  URYV_CEPV: {sign: excitatory, init: 1.0, doc: 'URYV -> CEPV chemical gain; 2 cell pairs, mean count 2'}
-  URYV_AVB: {sign: excitatory, init: 1.0, doc: 'URYV -> AVB chemical gain; 2 cell pairs, mean count 3'}
-  URYV_RIA: {sign: excitatory, init: 1.0, doc: 'URYV -> RIA chemical gain; 2 cell pairs, mean count 2'}
-  URYV_SMDV: {sign: excitatory, init: 1.0, doc: 'URYV -> SMDV chemical gain; 2 cell pairs, mean count 12'}
-  URYV_ADA: {sign: excitatory, init: 1.0, doc: 'URYV -> ADA chemical gain; 2 cell pairs, mean count 1'}
-  URYV_SMBD: {sign: excitatory, init: 1.0, doc: 'URYV -> SMBD chemical gain; 1 cell pairs, mean count 1'}
-  URYV_AVA: {sign: excitatory, init: 1.0, doc: 'URYV -> AVA chemical gain; 1 cell pairs, mean count 2'}
-  URYV_SIBV: {sign: excitatory, init: 1.0, doc: 'URYV -> SIBV chemical gain; 3 cell pairs, mean count 3.33'}
-  URYV_RIB: {sign: excitatory, init: 1.0, doc: 'URYV -> RIB chemical gain; 2 cell pairs, mean count 14'}
-  URYV_AVE: {sign: excitatory, init: 1.0, doc: 'URYV -> AVE chemical gain; 2 cell pairs, mean count 24.5'}
-  URYV_RMDD: {sign: excitatory, init: 1.0, doc: 'URYV -> RMDD chemical gain; 2 cell pairs, mean count 27.5'}
-  URYV_RMDV: {sign: excitatory, init: 1.0, doc: 'URYV -> RMDV chemical gain; 2 cell pairs, mean count 18'}
-  URYV_AVL: {sign: excitatory, init: 1.0, doc: 'URYV -> AVL chemical gain; 1 cell pairs, mean count 5'}
-  URYV_RMD: {sign: excitatory, init: 1.0, doc: 'URYV -> RMD chemical gain; 1 cell pairs, mean count 2'}
-  URYV_SIBD: {sign: excitatory, init: 1.0, doc: 'URYV -> SIBD chemical gain; 1 cell pairs, mean count 4'}
-  URYV_IL1V: {sign: excitatory, init: 1.0, doc: 'URYV -> IL1V chemical gain; 2 cell pairs, mean count 2'}
-  OLQV_RIH: {sign: excitatory, init: 1.0, doc: 'OLQV -> RIH chemical gain; 1 cell pairs, mean count 18'}
-  OLQV_RIC: {sign: excitatory, init: 1.0, doc: 'OLQV -> RIC chemical gain; 2 cell pairs, mean count 3.5'}
-  OLQV_RIP: {sign: excitatory, init: 1.0, doc: 'OLQV -> RIP chemical gain; 1 cell pairs, mean count 18'}
-  OLQV_RMDV: {sign: excitatory, init: 1.0, doc: 'OLQV -> RMDV chemical gain; 2 cell pairs, mean count 16'}
-  OLQV_RMH: {sign: excitatory, init: 1.0, doc: 'OLQV -> RMH chemical gain; 2 cell pairs, mean count 1.5'}
-  OLQV_RME: {sign: excitatory, init: 1.0, doc: 'OLQV -> RME chemical gain; 1 cell pairs, mean count 2'}
-  OLQV_SIBD: {sign: excitatory, init: 1.0, doc: 'OLQV -> SIBD chemical gain; 2 cell pairs, mean count 15.5'}
-  OLQV_IL1V: {sign: excitatory, init: 1.0, doc: 'OLQV -> IL1V chemical gain; 1 cell pairs, mean count 2'}
-  AIM_CEPV: {sign: excitatory, init: 1.0, doc: 'AIM -> CEPV chemical gain; 1 cell pairs, mean count 1'}
-  AIM_ASG: {sign: excitatory, init: 1.0, doc: 'AIM -> ASG chemical gain; 2 cell pairs, mean count 7'}
-  AIM_AIA: {sign: excitatory, init: 1.0, doc: 'AIM -> AIA chemical gain; 2 cell pairs, mean count 10.5'}
-  AIM_ASK: {sign: excitatory, init: 1.0, doc: 'AIM -> ASK chemical gain; 2 cell pairs, mean count 5.5'}
-  AIM_ALA: {sign: excitatory, init: 1.0, doc: 'AIM -> ALA chemical gain; 1 cell pairs, mean count 2'}
-  AIM_HSN: {sign: excitatory, init: 1.0, doc: 'AIM -> HSN chemical gain; 2 cell pairs, mean count 3'}
-  AIM_ASJ: {sign: excitatory, init: 1.0, doc: 'AIM -> ASJ chemical gain; 2 cell pairs, mean count 3'}
-  AIM_ADF: {sign: excitatory, init: 1.0, doc: 'AIM -> ADF chemical gain; 1 cell pairs, mean count 2'}
-  AIM_RIF: {sign: excitatory, init: 1.0, doc: 'AIM -> RIF chemical gain; 2 cell pairs, mean count 2.5'}
-  AIM_AVH: {sign: excitatory, init: 1.0, doc: 'AIM -> AVH chemical gain; 3 cell pairs, mean count 1.67'}
-  AIM_AIM: {sign: excitatory, init: 1.0, doc: 'AIM -> AIM chemical gain; 1 cell pairs, mean count 1'}
-  AIM_URX: {sign: excitatory, init: 1.0, doc: 'AIM -> URX chemical gain; 2 cell pairs, mean count 3'}
-  AIM_AVF: {sign: excitatory, init: 1.0, doc: 'AIM -> AVF chemical gain; 4 cell pairs, mean count 4'}
-  AIM_AVD: {sign: excitatory, init: 1.0, doc: 'AIM -> AVD chemical gain; 2 cell pairs, mean count 1.5'}
-  AIM_AVA: {sign: excitatory, init: 1.0, doc: 'AIM -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  AIM_RMG: {sign: excitatory, init: 1.0, doc: 'AIM -> RMG chemical gain; 2 cell pairs, mean count 3.5'}
-  AIM_AVJ: {sign: excitatory, init: 1.0, doc: 'AIM -> AVJ chemical gain; 2 cell pairs, mean count 1'}
-  AIM_RMD: {sign: excitatory, init: 1.0, doc: 'AIM -> RMD chemical gain; 1 cell pairs, mean count 1'}
-  AIM_BDU: {sign: excitatory, init: 1.0, doc: 'AIM -> BDU chemical gain; 1 cell pairs, mean count 2'}
-  AIM_PVN: {sign: excitatory, init: 1.0, doc: 'AIM -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  AIM_OLQD: {sign: excitatory, init: 1.0, doc: 'AIM -> OLQD chemical gain; 1 cell pairs, mean count 1'}
-  RIA_CEPV: {sign: excitatory, init: 1.0, doc: 'RIA -> CEPV chemical gain; 2 cell pairs, mean count 1'}
-  RIA_ADF: {sign: excitatory, init: 1.0, doc: 'RIA -> ADF chemical gain; 1 cell pairs, mean count 2'}
-  RIA_AUA: {sign: excitatory, init: 1.0, doc: 'RIA -> AUA chemical gain; 1 cell pairs, mean count 2'}
-  RIA_SMBV: {sign: excitatory, init: 1.0, doc: 'RIA -> SMBV chemical gain; 1 cell pairs, mean count 2'}
-  RIA_IL1: {sign: excitatory, init: 1.0, doc: 'RIA -> IL1 chemical gain; 1 cell pairs, mean count 2'}
-  RIA_MV: {sign: excitatory, init: 1.0, doc: 'RIA -> MV chemical gain; 1 cell pairs, mean count 2'}
-  AVB_AIB: {sign: excitatory, init: 1.0, doc: 'AVB -> AIB chemical gain; 1 cell pairs, mean count 1'}
-  AVB_HSN: {sign: excitatory, init: 1.0, doc: 'AVB -> HSN chemical gain; 1 cell pairs, mean count 1'}
-  AVB_VD: {sign: excitatory, init: 1.0, doc: 'AVB -> VD chemical gain; 1 cell pairs, mean count 2'}
-  AVB_MV: {sign: excitatory, init: 1.0, doc: 'AVB -> MV chemical gain; 2 cell pairs, mean count 1'}
-  IL2_OLQV: {sign: excitatory, init: 1.0, doc: 'IL2 -> OLQV chemical gain; 2 cell pairs, mean count 22.5'}
-  IL2_OLL: {sign: excitatory, init: 1.0, doc: 'IL2 -> OLL chemical gain; 1 cell pairs, mean count 5'}
-  IL2_URX: {sign: excitatory, init: 1.0, doc: 'IL2 -> URX chemical gain; 2 cell pairs, mean count 2'}
-  IL2_RIH: {sign: excitatory, init: 1.0, doc: 'IL2 -> RIH chemical gain; 2 cell pairs, mean count 22'}
-  IL2_RMG: {sign: excitatory, init: 1.0, doc: 'IL2 -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  IL2_AVE: {sign: excitatory, init: 1.0, doc: 'IL2 -> AVE chemical gain; 2 cell pairs, mean count 2'}
-  IL2_URB: {sign: excitatory, init: 1.0, doc: 'IL2 -> URB chemical gain; 1 cell pairs, mean count 3'}
-  IL2_URAV: {sign: excitatory, init: 1.0, doc: 'IL2 -> URAV chemical gain; 2 cell pairs, mean count 1.5'}
-  IL2_ADE: {sign: excitatory, init: 1.0, doc: 'IL2 -> ADE chemical gain; 2 cell pairs, mean count 5.5'}
-  IL2_RMD: {sign: excitatory, init: 1.0, doc: 'IL2 -> RMD chemical gain; 2 cell pairs, mean count 3'}
-  IL2_IL1: {sign: excitatory, init: 1.0, doc: 'IL2 -> IL1 chemical gain; 2 cell pairs, mean count 4'}
-  IL2_RME: {sign: excitatory, init: 1.0, doc: 'IL2 -> RME chemical gain; 2 cell pairs, mean count 7.5'}
-  IL2_RMEV: {sign: excitatory, init: 1.0, doc: 'IL2 -> RMEV chemical gain; 2 cell pairs, mean count 3.5'}
-  IL2_OLQD: {sign: excitatory, init: 1.0, doc: 'IL2 -> OLQD chemical gain; 2 cell pairs, mean count 15'}
-  IL2_URAD: {sign: excitatory, init: 1.0, doc: 'IL2 -> URAD chemical gain; 1 cell pairs, mean count 2'}
-  OLL_CEPV: {sign: excitatory, init: 1.0, doc: 'OLL -> CEPV chemical gain; 2 cell pairs, mean count 15'}
-  OLL_IL2: {sign: excitatory, init: 1.0, doc: 'OLL -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  OLL_OLL: {sign: excitatory, init: 1.0, doc: 'OLL -> OLL chemical gain; 2 cell pairs, mean count 4'}
-  OLL_SMDV: {sign: excitatory, init: 1.0, doc: 'OLL -> SMDV chemical gain; 3 cell pairs, mean count 8.33'}
-  OLL_RIB: {sign: excitatory, init: 1.0, doc: 'OLL -> RIB chemical gain; 2 cell pairs, mean count 22.5'}
-  OLL_AVE: {sign: excitatory, init: 1.0, doc: 'OLL -> AVE chemical gain; 2 cell pairs, mean count 46'}
-  OLL_CEPD: {sign: excitatory, init: 1.0, doc: 'OLL -> CEPD chemical gain; 2 cell pairs, mean count 4.5'}
-  OLL_RMD: {sign: excitatory, init: 1.0, doc: 'OLL -> RMD chemical gain; 3 cell pairs, mean count 5.67'}
-  OLL_RMDD: {sign: excitatory, init: 1.0, doc: 'OLL -> RMDD chemical gain; 2 cell pairs, mean count 24'}
-  OLL_ADE: {sign: excitatory, init: 1.0, doc: 'OLL -> ADE chemical gain; 2 cell pairs, mean count 3.5'}
-  OLL_SMDD: {sign: excitatory, init: 1.0, doc: 'OLL -> SMDD chemical gain; 4 cell pairs, mean count 5.25'}
-  OLL_RIS: {sign: excitatory, init: 1.0, doc: 'OLL -> RIS chemical gain; 1 cell pairs, mean count 2'}
-  OLL_RME: {sign: excitatory, init: 1.0, doc: 'OLL -> RME chemical gain; 2 cell pairs, mean count 4'}
-  OLL_RMED: {sign: excitatory, init: 1.0, doc: 'OLL -> RMED chemical gain; 1 cell pairs, mean count 1'}
-  OLL_OLQD: {sign: excitatory, init: 1.0, doc: 'OLL -> OLQD chemical gain; 1 cell pairs, mean count 1'}
-  OLL_IL1D: {sign: excitatory, init: 1.0, doc: 'OLL -> IL1D chemical gain; 1 cell pairs, mean count 1'}
-  OLL_IL1V: {sign: excitatory, init: 1.0, doc: 'OLL -> IL1V chemical gain; 2 cell pairs, mean count 2.5'}
-  OLL_RMDV: {sign: excitatory, init: 1.0, doc: 'OLL -> RMDV chemical gain; 2 cell pairs, mean count 4.5'}
-  ADL_ASG: {sign: excitatory, init: 1.0, doc: 'ADL -> ASG chemical gain; 1 cell pairs, mean count 2'}
-  ADL_RIA: {sign: excitatory, init: 1.0, doc: 'ADL -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  ADL_ALA: {sign: excitatory, init: 1.0, doc: 'ADL -> ALA chemical gain; 1 cell pairs, mean count 5'}
-  ADL_AWA: {sign: excitatory, init: 1.0, doc: 'ADL -> AWA chemical gain; 1 cell pairs, mean count 1'}
-  ADL_AWB: {sign: excitatory, init: 1.0, doc: 'ADL -> AWB chemical gain; 1 cell pairs, mean count 3'}
-  ADL_RIR: {sign: excitatory, init: 1.0, doc: 'ADL -> RIR chemical gain; 1 cell pairs, mean count 1'}
-  ADL_RIG: {sign: excitatory, init: 1.0, doc: 'ADL -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  URX_ASI: {sign: excitatory, init: 1.0, doc: 'URX -> ASI chemical gain; 1 cell pairs, mean count 1'}
-  URX_ADF: {sign: excitatory, init: 1.0, doc: 'URX -> ADF chemical gain; 2 cell pairs, mean count 2.5'}
-  URX_AIZ: {sign: excitatory, init: 1.0, doc: 'URX -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  URX_RIA: {sign: excitatory, init: 1.0, doc: 'URX -> RIA chemical gain; 2 cell pairs, mean count 17.5'}
-  URX_CEPD: {sign: excitatory, init: 1.0, doc: 'URX -> CEPD chemical gain; 2 cell pairs, mean count 1'}
-  URX_HSN: {sign: excitatory, init: 1.0, doc: 'URX -> HSN chemical gain; 1 cell pairs, mean count 1'}
-  URX_ASH: {sign: excitatory, init: 1.0, doc: 'URX -> ASH chemical gain; 1 cell pairs, mean count 1'}
-  URX_ADA: {sign: excitatory, init: 1.0, doc: 'URX -> ADA chemical gain; 2 cell pairs, mean count 3.5'}
-  URX_RIR: {sign: excitatory, init: 1.0, doc: 'URX -> RIR chemical gain; 2 cell pairs, mean count 2.5'}
-  URX_RIG: {sign: excitatory, init: 1.0, doc: 'URX -> RIG chemical gain; 2 cell pairs, mean count 6.5'}
-  URX_AVB: {sign: excitatory, init: 1.0, doc: 'URX -> AVB chemical gain; 3 cell pairs, mean count 3'}
-  URX_URX: {sign: excitatory, init: 1.0, doc: 'URX -> URX chemical gain; 1 cell pairs, mean count 3'}
-  URX_AUA: {sign: excitatory, init: 1.0, doc: 'URX -> AUA chemical gain; 2 cell pairs, mean count 17.5'}
-  URX_AVA: {sign: excitatory, init: 1.0, doc: 'URX -> AVA chemical gain; 2 cell pairs, mean count 1.5'}
-  URX_IL2: {sign: excitatory, init: 1.0, doc: 'URX -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  URX_AIM: {sign: excitatory, init: 1.0, doc: 'URX -> AIM chemical gain; 2 cell pairs, mean count 2.5'}
-  URX_AVD: {sign: excitatory, init: 1.0, doc: 'URX -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  URX_OLQV: {sign: excitatory, init: 1.0, doc: 'URX -> OLQV chemical gain; 2 cell pairs, mean count 2'}
-  URX_AVJ: {sign: excitatory, init: 1.0, doc: 'URX -> AVJ chemical gain; 1 cell pairs, mean count 4'}
-  URX_RIC: {sign: excitatory, init: 1.0, doc: 'URX -> RIC chemical gain; 2 cell pairs, mean count 5.5'}
-  URX_BAG: {sign: excitatory, init: 1.0, doc: 'URX -> BAG chemical gain; 1 cell pairs, mean count 2'}
-  URX_AVE: {sign: excitatory, init: 1.0, doc: 'URX -> AVE chemical gain; 2 cell pairs, mean count 5.5'}
-  URX_RID: {sign: excitatory, init: 1.0, doc: 'URX -> RID chemical gain; 1 cell pairs, mean count 1'}
-  URX_IL1D: {sign: excitatory, init: 1.0, doc: 'URX -> IL1D chemical gain; 1 cell pairs, mean count 2'}
-  URX_RMG: {sign: excitatory, init: 1.0, doc: 'URX -> RMG chemical gain; 2 cell pairs, mean count 5.5'}
-  AUA_ADF: {sign: unsigned, init: 1.0, doc: 'AUA -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  AUA_AIB: {sign: unsigned, init: 1.0, doc: 'AUA -> AIB chemical gain; 1 cell pairs, mean count 1'}
-  AUA_AVD: {sign: unsigned, init: 1.0, doc: 'AUA -> AVD chemical gain; 1 cell pairs, mean count 2'}
-  AUA_DVA: {sign: unsigned, init: 1.0, doc: 'AUA -> DVA chemical gain; 1 cell pairs, mean count 2'}
-  RIV_RIA: {sign: excitatory, init: 1.0, doc: 'RIV -> RIA chemical gain; 4 cell pairs, mean count 3.75'}
-  RIV_SMDV: {sign: excitatory, init: 1.0, doc: 'RIV -> SMDV chemical gain; 2 cell pairs, mean count 2.5'}
-  RIV_RIV: {sign: excitatory, init: 1.0, doc: 'RIV -> RIV chemical gain; 2 cell pairs, mean count 4.5'}
-  RIV_SIAV: {sign: excitatory, init: 1.0, doc: 'RIV -> SIAV chemical gain; 2 cell pairs, mean count 5'}
-  RIV_SMDD: {sign: excitatory, init: 1.0, doc: 'RIV -> SMDD chemical gain; 2 cell pairs, mean count 7'}
-  RIV_SAAD: {sign: excitatory, init: 1.0, doc: 'RIV -> SAAD chemical gain; 2 cell pairs, mean count 11.5'}
-  RIV_RMDV: {sign: excitatory, init: 1.0, doc: 'RIV -> RMDV chemical gain; 2 cell pairs, mean count 3'}
-  RIV_MV: {sign: excitatory, init: 1.0, doc: 'RIV -> MV chemical gain; 8 cell pairs, mean count 7.62'}
-  RIV_RMD: {sign: excitatory, init: 1.0, doc: 'RIV -> RMD chemical gain; 2 cell pairs, mean count 4'}
-  SMDV_CEPV: {sign: unsigned, init: 1.0, doc: 'SMDV -> CEPV chemical gain; 2 cell pairs, mean count 1'}
-  SMDV_RIA: {sign: unsigned, init: 1.0, doc: 'SMDV -> RIA chemical gain; 4 cell pairs, mean count 22.5'}
-  SMDV_RIV: {sign: unsigned, init: 1.0, doc: 'SMDV -> RIV chemical gain; 2 cell pairs, mean count 3.5'}
-  SMDV_IL2: {sign: unsigned, init: 1.0, doc: 'SMDV -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_SIBV: {sign: unsigned, init: 1.0, doc: 'SMDV -> SIBV chemical gain; 2 cell pairs, mean count 30'}
-  SMDV_RIB: {sign: unsigned, init: 1.0, doc: 'SMDV -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_SIAV: {sign: unsigned, init: 1.0, doc: 'SMDV -> SIAV chemical gain; 2 cell pairs, mean count 30'}
-  SMDV_ALN: {sign: unsigned, init: 1.0, doc: 'SMDV -> ALN chemical gain; 2 cell pairs, mean count 4'}
-  SMDV_RMDD: {sign: unsigned, init: 1.0, doc: 'SMDV -> RMDD chemical gain; 2 cell pairs, mean count 3'}
-  SMDV_SIAD: {sign: unsigned, init: 1.0, doc: 'SMDV -> SIAD chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_SMDD: {sign: unsigned, init: 1.0, doc: 'SMDV -> SMDD chemical gain; 2 cell pairs, mean count 18'}
-  SMDV_PLN: {sign: unsigned, init: 1.0, doc: 'SMDV -> PLN chemical gain; 2 cell pairs, mean count 6'}
-  SMDV_PVR: {sign: unsigned, init: 1.0, doc: 'SMDV -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_MV: {sign: unsigned, init: 1.0, doc: 'SMDV -> MV chemical gain; 29 cell pairs, mean count 13.6'}
-  SMDV_SMDV: {sign: unsigned, init: 1.0, doc: 'SMDV -> SMDV chemical gain; 2 cell pairs, mean count 1.5'}
-  SMDV_MD: {sign: unsigned, init: 1.0, doc: 'SMDV -> MD chemical gain; 2 cell pairs, mean count 3'}
-  BAG_CEPV: {sign: excitatory, init: 1.0, doc: 'BAG -> CEPV chemical gain; 1 cell pairs, mean count 2'}
-  BAG_AIB: {sign: excitatory, init: 1.0, doc: 'BAG -> AIB chemical gain; 1 cell pairs, mean count 2'}
-  BAG_ADF: {sign: excitatory, init: 1.0, doc: 'BAG -> ADF chemical gain; 1 cell pairs, mean count 1'}
-  BAG_AUA: {sign: excitatory, init: 1.0, doc: 'BAG -> AUA chemical gain; 1 cell pairs, mean count 2'}
-  BAG_AIZ: {sign: excitatory, init: 1.0, doc: 'BAG -> AIZ chemical gain; 1 cell pairs, mean count 2'}
-  BAG_RIG: {sign: excitatory, init: 1.0, doc: 'BAG -> RIG chemical gain; 3 cell pairs, mean count 6.67'}
-  BAG_RIA: {sign: excitatory, init: 1.0, doc: 'BAG -> RIA chemical gain; 2 cell pairs, mean count 18'}
-  BAG_URX: {sign: excitatory, init: 1.0, doc: 'BAG -> URX chemical gain; 1 cell pairs, mean count 1'}
-  BAG_AVA: {sign: excitatory, init: 1.0, doc: 'BAG -> AVA chemical gain; 2 cell pairs, mean count 3.5'}
-  BAG_AVE: {sign: excitatory, init: 1.0, doc: 'BAG -> AVE chemical gain; 3 cell pairs, mean count 5.67'}
-  BAG_RIP: {sign: excitatory, init: 1.0, doc: 'BAG -> RIP chemical gain; 1 cell pairs, mean count 1'}
-  BAG_BAG: {sign: excitatory, init: 1.0, doc: 'BAG -> BAG chemical gain; 2 cell pairs, mean count 2'}
-  BAG_AIN: {sign: excitatory, init: 1.0, doc: 'BAG -> AIN chemical gain; 1 cell pairs, mean count 1'}
-  BAG_RIB: {sign: excitatory, init: 1.0, doc: 'BAG -> RIB chemical gain; 3 cell pairs, mean count 14'}
-  BAG_RID: {sign: excitatory, init: 1.0, doc: 'BAG -> RID chemical gain; 1 cell pairs, mean count 3'}
-  BAG_URAV: {sign: excitatory, init: 1.0, doc: 'BAG -> URAV chemical gain; 1 cell pairs, mean count 1'}
-  BAG_RIV: {sign: excitatory, init: 1.0, doc: 'BAG -> RIV chemical gain; 1 cell pairs, mean count 2'}
-  URX_ADL: {sign: excitatory, init: 1.0, doc: 'URX -> ADL chemical gain; 1 cell pairs, mean count 3'}
-  URX_AWB: {sign: excitatory, init: 1.0, doc: 'URX -> AWB chemical gain; 1 cell pairs, mean count 2'}
-  URX_RIF: {sign: excitatory, init: 1.0, doc: 'URX -> RIF chemical gain; 1 cell pairs, mean count 3'}
-  URX_SMBV: {sign: excitatory, init: 1.0, doc: 'URX -> SMBV chemical gain; 1 cell pairs, mean count 7'}
-  URX_URB: {sign: excitatory, init: 1.0, doc: 'URX -> URB chemical gain; 1 cell pairs, mean count 8'}
-  URX_RIP: {sign: excitatory, init: 1.0, doc: 'URX -> RIP chemical gain; 1 cell pairs, mean count 10'}
-  URX_ALM: {sign: excitatory, init: 1.0, doc: 'URX -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  URX_RMDD: {sign: excitatory, init: 1.0, doc: 'URX -> RMDD chemical gain; 1 cell pairs, mean count 2'}
-  URX_RMD: {sign: excitatory, init: 1.0, doc: 'URX -> RMD chemical gain; 1 cell pairs, mean count 8'}
-  URX_SIAD: {sign: excitatory, init: 1.0, doc: 'URX -> SIAD chemical gain; 1 cell pairs, mean count 2'}
-  URX_SIAV: {sign: excitatory, init: 1.0, doc: 'URX -> SIAV chemical gain; 1 cell pairs, mean count 4'}
-  RIH_RIP: {sign: excitatory, init: 1.0, doc: 'RIH -> RIP chemical gain; 2 cell pairs, mean count 12.5'}
-  RIH_CEPV: {sign: excitatory, init: 1.0, doc: 'RIH -> CEPV chemical gain; 2 cell pairs, mean count 4.5'}
-  RIH_AIY: {sign: excitatory, init: 1.0, doc: 'RIH -> AIY chemical gain; 2 cell pairs, mean count 3.5'}
-  RIH_AIZ: {sign: excitatory, init: 1.0, doc: 'RIH -> AIZ chemical gain; 2 cell pairs, mean count 15.5'}
-  RIH_RIB: {sign: excitatory, init: 1.0, doc: 'RIH -> RIB chemical gain; 2 cell pairs, mean count 16.5'}
-  RIH_RIA: {sign: excitatory, init: 1.0, doc: 'RIH -> RIA chemical gain; 2 cell pairs, mean count 35'}
-  RIH_CEPD: {sign: excitatory, init: 1.0, doc: 'RIH -> CEPD chemical gain; 1 cell pairs, mean count 6'}
-  RIH_ADF: {sign: excitatory, init: 1.0, doc: 'RIH -> ADF chemical gain; 1 cell pairs, mean count 3'}
-  RIH_AUA: {sign: excitatory, init: 1.0, doc: 'RIH -> AUA chemical gain; 1 cell pairs, mean count 2'}
-  RIH_URYV: {sign: excitatory, init: 1.0, doc: 'RIH -> URYV chemical gain; 1 cell pairs, mean count 4'}
-  RIH_OLQV: {sign: excitatory, init: 1.0, doc: 'RIH -> OLQV chemical gain; 2 cell pairs, mean count 10'}
-  RIH_IL2: {sign: excitatory, init: 1.0, doc: 'RIH -> IL2 chemical gain; 2 cell pairs, mean count 2.5'}
-  RIH_BAG: {sign: excitatory, init: 1.0, doc: 'RIH -> BAG chemical gain; 2 cell pairs, mean count 3.5'}
-  RIH_URAV: {sign: excitatory, init: 1.0, doc: 'RIH -> URAV chemical gain; 1 cell pairs, mean count 1'}
-  RIH_RME: {sign: excitatory, init: 1.0, doc: 'RIH -> RME chemical gain; 1 cell pairs, mean count 6'}
-  RIH_OLQD: {sign: excitatory, init: 1.0, doc: 'RIH -> OLQD chemical gain; 2 cell pairs, mean count 9'}
-  RIH_RMEV: {sign: excitatory, init: 1.0, doc: 'RIH -> RMEV chemical gain; 1 cell pairs, mean count 10'}
-  RIH_IL2V: {sign: excitatory, init: 1.0, doc: 'RIH -> IL2V chemical gain; 2 cell pairs, mean count 4.5'}
-  ADA_ASH: {sign: excitatory, init: 1.0, doc: 'ADA -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  ADA_RIF: {sign: excitatory, init: 1.0, doc: 'ADA -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  ADA_RIV: {sign: excitatory, init: 1.0, doc: 'ADA -> RIV chemical gain; 1 cell pairs, mean count 5'}
-  ADA_PVR: {sign: excitatory, init: 1.0, doc: 'ADA -> PVR chemical gain; 1 cell pairs, mean count 6'}
-  ADA_URYD: {sign: excitatory, init: 1.0, doc: 'ADA -> URYD chemical gain; 1 cell pairs, mean count 2'}
-  AVH_ASH: {sign: unsigned, init: 1.0, doc: 'AVH -> ASH chemical gain; 1 cell pairs, mean count 1'}
-  AVH_PVQ: {sign: unsigned, init: 1.0, doc: 'AVH -> PVQ chemical gain; 1 cell pairs, mean count 3'}
-  AVH_ADF: {sign: unsigned, init: 1.0, doc: 'AVH -> ADF chemical gain; 1 cell pairs, mean count 5'}
-  AVH_RIF: {sign: unsigned, init: 1.0, doc: 'AVH -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  AVH_BDU: {sign: unsigned, init: 1.0, doc: 'AVH -> BDU chemical gain; 1 cell pairs, mean count 1'}
-  AVH_DD: {sign: unsigned, init: 1.0, doc: 'AVH -> DD chemical gain; 1 cell pairs, mean count 1'}
-  AVH_RIM: {sign: unsigned, init: 1.0, doc: 'AVH -> RIM chemical gain; 1 cell pairs, mean count 1'}
-  AVH_SABD: {sign: unsigned, init: 1.0, doc: 'AVH -> SABD chemical gain; 1 cell pairs, mean count 1'}
-  AVH_VD: {sign: unsigned, init: 1.0, doc: 'AVH -> VD chemical gain; 1 cell pairs, mean count 1'}
-  PVP_ASH: {sign: excitatory, init: 1.0, doc: 'PVP -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  PVP_HSN: {sign: excitatory, init: 1.0, doc: 'PVP -> HSN chemical gain; 1 cell pairs, mean count 2'}
-  PVP_PVQ: {sign: excitatory, init: 1.0, doc: 'PVP -> PVQ chemical gain; 1 cell pairs, mean count 1'}
-  PVP_ADF: {sign: excitatory, init: 1.0, doc: 'PVP -> ADF chemical gain; 1 cell pairs, mean count 2'}
-  PVP_RIG: {sign: excitatory, init: 1.0, doc: 'PVP -> RIG chemical gain; 2 cell pairs, mean count 2.5'}
-  PVP_AVB: {sign: excitatory, init: 1.0, doc: 'PVP -> AVB chemical gain; 4 cell pairs, mean count 11'}
-  PVP_RIA: {sign: excitatory, init: 1.0, doc: 'PVP -> RIA chemical gain; 1 cell pairs, mean count 2'}
-  PVP_URX: {sign: excitatory, init: 1.0, doc: 'PVP -> URX chemical gain; 1 cell pairs, mean count 1'}
-  PVP_AVH: {sign: excitatory, init: 1.0, doc: 'PVP -> AVH chemical gain; 2 cell pairs, mean count 3'}
-  PVP_AVA: {sign: excitatory, init: 1.0, doc: 'PVP -> AVA chemical gain; 4 cell pairs, mean count 3.25'}
-  PVP_PVC: {sign: excitatory, init: 1.0, doc: 'PVP -> PVC chemical gain; 4 cell pairs, mean count 7.75'}
-  PVP_AVJ: {sign: excitatory, init: 1.0, doc: 'PVP -> AVJ chemical gain; 1 cell pairs, mean count 2'}
-  PVP_AQR: {sign: excitatory, init: 1.0, doc: 'PVP -> AQR chemical gain; 2 cell pairs, mean count 6.5'}
-  PVP_AVG: {sign: excitatory, init: 1.0, doc: 'PVP -> AVG chemical gain; 1 cell pairs, mean count 1'}
-  PVP_MV: {sign: excitatory, init: 1.0, doc: 'PVP -> MV chemical gain; 3 cell pairs, mean count 1.33'}
-  PVP_RIM: {sign: excitatory, init: 1.0, doc: 'PVP -> RIM chemical gain; 1 cell pairs, mean count 1'}
-  PVP_AVL: {sign: excitatory, init: 1.0, doc: 'PVP -> AVL chemical gain; 1 cell pairs, mean count 4'}
-  PVP_DVC: {sign: excitatory, init: 1.0, doc: 'PVP -> DVC chemical gain; 1 cell pairs, mean count 3'}
-  PVP_DD: {sign: excitatory, init: 1.0, doc: 'PVP -> DD chemical gain; 1 cell pairs, mean count 1'}
-  SMBD_SMBD: {sign: excitatory, init: 1.0, doc: 'SMBD -> SMBD chemical gain; 1 cell pairs, mean count 3'}
-  SMBD_RIV: {sign: excitatory, init: 1.0, doc: 'SMBD -> RIV chemical gain; 1 cell pairs, mean count 1'}
-  SMBD_AVA: {sign: excitatory, init: 1.0, doc: 'SMBD -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_CEPV: {sign: excitatory, init: 1.0, doc: 'SMBV -> CEPV chemical gain; 1 cell pairs, mean count 8'}
-  SMBV_ADL: {sign: excitatory, init: 1.0, doc: 'SMBV -> ADL chemical gain; 1 cell pairs, mean count 2'}
-  SMBV_RIA: {sign: excitatory, init: 1.0, doc: 'SMBV -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  SMBV_RMG: {sign: excitatory, init: 1.0, doc: 'SMBV -> RMG chemical gain; 1 cell pairs, mean count 3'}
-  SMBV_RMD: {sign: excitatory, init: 1.0, doc: 'SMBV -> RMD chemical gain; 2 cell pairs, mean count 2.5'}
-  SMBV_PVR: {sign: excitatory, init: 1.0, doc: 'SMBV -> PVR chemical gain; 1 cell pairs, mean count 2'}
-  SMBV_MD: {sign: excitatory, init: 1.0, doc: 'SMBV -> MD chemical gain; 1 cell pairs, mean count 1'}
-  AVA_RIA: {sign: excitatory, init: 1.0, doc: 'AVA -> RIA chemical gain; 1 cell pairs, mean count 3'}
-  AVA_AVB: {sign: excitatory, init: 1.0, doc: 'AVA -> AVB chemical gain; 3 cell pairs, mean count 3'}
-  AVA_AVD: {sign: excitatory, init: 1.0, doc: 'AVA -> AVD chemical gain; 4 cell pairs, mean count 3.5'}
-  AVA_AVA: {sign: excitatory, init: 1.0, doc: 'AVA -> AVA chemical gain; 2 cell pairs, mean count 9.5'}
-  AVA_AVE: {sign: excitatory, init: 1.0, doc: 'AVA -> AVE chemical gain; 4 cell pairs, mean count 2'}
-  AVA_PVC: {sign: excitatory, init: 1.0, doc: 'AVA -> PVC chemical gain; 4 cell pairs, mean count 19.2'}
-  AVA_LUA: {sign: excitatory, init: 1.0, doc: 'AVA -> LUA chemical gain; 4 cell pairs, mean count 7'}
-  AVA_PVN: {sign: excitatory, init: 1.0, doc: 'AVA -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  AVA_DA: {sign: excitatory, init: 1.0, doc: 'AVA -> DA chemical gain; 18 cell pairs, mean count 7.61'}
-  AVA_DB: {sign: excitatory, init: 1.0, doc: 'AVA -> DB chemical gain; 5 cell pairs, mean count 2'}
-  AVA_AS: {sign: excitatory, init: 1.0, doc: 'AVA -> AS chemical gain; 16 cell pairs, mean count 5.06'}
-  AVA_VA: {sign: excitatory, init: 1.0, doc: 'AVA -> VA chemical gain; 22 cell pairs, mean count 6.59'}
-  AVA_SABV: {sign: excitatory, init: 1.0, doc: 'AVA -> SABV chemical gain; 2 cell pairs, mean count 2'}
-  IL2_RIC: {sign: excitatory, init: 1.0, doc: 'IL2 -> RIC chemical gain; 1 cell pairs, mean count 1'}
-  AIM_CEPD: {sign: excitatory, init: 1.0, doc: 'AIM -> CEPD chemical gain; 1 cell pairs, mean count 3'}
-  AIM_PVQ: {sign: excitatory, init: 1.0, doc: 'AIM -> PVQ chemical gain; 1 cell pairs, mean count 1'}
-  AIM_SMBV: {sign: excitatory, init: 1.0, doc: 'AIM -> SMBV chemical gain; 1 cell pairs, mean count 4'}
-  AIM_RID: {sign: excitatory, init: 1.0, doc: 'AIM -> RID chemical gain; 1 cell pairs, mean count 2'}
-  AIM_ALM: {sign: excitatory, init: 1.0, doc: 'AIM -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  AVF_PVQ: {sign: unsigned, init: 1.0, doc: 'AVF -> PVQ chemical gain; 3 cell pairs, mean count 1.33'}
-  AVF_HSN: {sign: unsigned, init: 1.0, doc: 'AVF -> HSN chemical gain; 4 cell pairs, mean count 3'}
-  AVF_RIF: {sign: unsigned, init: 1.0, doc: 'AVF -> RIF chemical gain; 2 cell pairs, mean count 1'}
-  AVF_AVH: {sign: unsigned, init: 1.0, doc: 'AVF -> AVH chemical gain; 4 cell pairs, mean count 2.75'}
-  AVF_AVB: {sign: unsigned, init: 1.0, doc: 'AVF -> AVB chemical gain; 4 cell pairs, mean count 4.25'}
-  AVF_SMBV: {sign: unsigned, init: 1.0, doc: 'AVF -> SMBV chemical gain; 1 cell pairs, mean count 1'}
-  AVF_AIM: {sign: unsigned, init: 1.0, doc: 'AVF -> AIM chemical gain; 2 cell pairs, mean count 1'}
-  AVF_AVJ: {sign: unsigned, init: 1.0, doc: 'AVF -> AVJ chemical gain; 3 cell pairs, mean count 2.67'}
-  AVF_PVN: {sign: unsigned, init: 1.0, doc: 'AVF -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  AVF_AVG: {sign: unsigned, init: 1.0, doc: 'AVF -> AVG chemical gain; 2 cell pairs, mean count 3'}
-  AVF_PDE: {sign: unsigned, init: 1.0, doc: 'AVF -> PDE chemical gain; 1 cell pairs, mean count 1'}
-  AVF_VB: {sign: unsigned, init: 1.0, doc: 'AVF -> VB chemical gain; 2 cell pairs, mean count 2'}
-  AVF_AVL: {sign: unsigned, init: 1.0, doc: 'AVF -> AVL chemical gain; 1 cell pairs, mean count 5'}
-  AVF_AVF: {sign: unsigned, init: 1.0, doc: 'AVF -> AVF chemical gain; 2 cell pairs, mean count 9.5'}
-  AVF_DVB: {sign: unsigned, init: 1.0, doc: 'AVF -> DVB chemical gain; 1 cell pairs, mean count 1'}
-  AVF_AS: {sign: unsigned, init: 1.0, doc: 'AVF -> AS chemical gain; 1 cell pairs, mean count 1'}
-  AVF_MV: {sign: unsigned, init: 1.0, doc: 'AVF -> MV chemical gain; 8 cell pairs, mean count 1.12'}
-  AVF_VC: {sign: unsigned, init: 1.0, doc: 'AVF -> VC chemical gain; 1 cell pairs, mean count 1'}
-  AVD_AVA: {sign: excitatory, init: 1.0, doc: 'AVD -> AVA chemical gain; 4 cell pairs, mean count 41.8'}
-  AVD_AVD: {sign: excitatory, init: 1.0, doc: 'AVD -> AVD chemical gain; 2 cell pairs, mean count 4'}
-  AVD_PVC: {sign: excitatory, init: 1.0, doc: 'AVD -> PVC chemical gain; 2 cell pairs, mean count 1.5'}
-  AVD_AVJ: {sign: excitatory, init: 1.0, doc: 'AVD -> AVJ chemical gain; 2 cell pairs, mean count 1'}
-  AVD_AVE: {sign: excitatory, init: 1.0, doc: 'AVD -> AVE chemical gain; 2 cell pairs, mean count 3.5'}
-  AVD_DA: {sign: excitatory, init: 1.0, doc: 'AVD -> DA chemical gain; 14 cell pairs, mean count 3'}
-  AVD_AS: {sign: excitatory, init: 1.0, doc: 'AVD -> AS chemical gain; 5 cell pairs, mean count 2.4'}
-  AVD_VA: {sign: excitatory, init: 1.0, doc: 'AVD -> VA chemical gain; 9 cell pairs, mean count 1.78'}
-  AVD_SABD: {sign: excitatory, init: 1.0, doc: 'AVD -> SABD chemical gain; 2 cell pairs, mean count 3'}
-  AVD_LUA: {sign: excitatory, init: 1.0, doc: 'AVD -> LUA chemical gain; 2 cell pairs, mean count 2.5'}
-  AVD_DVC: {sign: excitatory, init: 1.0, doc: 'AVD -> DVC chemical gain; 2 cell pairs, mean count 3'}
-  AVD_SABV: {sign: excitatory, init: 1.0, doc: 'AVD -> SABV chemical gain; 4 cell pairs, mean count 3.25'}
-  AVD_ALA: {sign: excitatory, init: 1.0, doc: 'AVD -> ALA chemical gain; 1 cell pairs, mean count 1'}
-  AVD_AVB: {sign: excitatory, init: 1.0, doc: 'AVD -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  AVD_PQR: {sign: excitatory, init: 1.0, doc: 'AVD -> PQR chemical gain; 1 cell pairs, mean count 3'}
-  AVD_DB: {sign: excitatory, init: 1.0, doc: 'AVD -> DB chemical gain; 2 cell pairs, mean count 1'}
-  RIM_RIB: {sign: unsigned, init: 1.0, doc: 'RIM -> RIB chemical gain; 2 cell pairs, mean count 6.5'}
-  RIM_AIB: {sign: unsigned, init: 1.0, doc: 'RIM -> AIB chemical gain; 3 cell pairs, mean count 12.7'}
-  RIM_SAAV: {sign: unsigned, init: 1.0, doc: 'RIM -> SAAV chemical gain; 4 cell pairs, mean count 9.75'}
-  RIM_RIA: {sign: unsigned, init: 1.0, doc: 'RIM -> RIA chemical gain; 1 cell pairs, mean count 3'}
-  RIM_RMF: {sign: unsigned, init: 1.0, doc: 'RIM -> RMF chemical gain; 4 cell pairs, mean count 3'}
-  RIM_AVB: {sign: unsigned, init: 1.0, doc: 'RIM -> AVB chemical gain; 4 cell pairs, mean count 10.2'}
-  RIM_SMDV: {sign: unsigned, init: 1.0, doc: 'RIM -> SMDV chemical gain; 3 cell pairs, mean count 5.33'}
-  RIM_AVA: {sign: unsigned, init: 1.0, doc: 'RIM -> AVA chemical gain; 3 cell pairs, mean count 5.33'}
-  RIM_RIM: {sign: unsigned, init: 1.0, doc: 'RIM -> RIM chemical gain; 3 cell pairs, mean count 5.67'}
-  RIM_AVE: {sign: unsigned, init: 1.0, doc: 'RIM -> AVE chemical gain; 1 cell pairs, mean count 5'}
-  RIM_RIC: {sign: unsigned, init: 1.0, doc: 'RIM -> RIC chemical gain; 1 cell pairs, mean count 1'}
-  RIM_RMD: {sign: unsigned, init: 1.0, doc: 'RIM -> RMD chemical gain; 4 cell pairs, mean count 14.2'}
-  RIM_SMDD: {sign: unsigned, init: 1.0, doc: 'RIM -> SMDD chemical gain; 4 cell pairs, mean count 12'}
-  RIM_SAAD: {sign: unsigned, init: 1.0, doc: 'RIM -> SAAD chemical gain; 2 cell pairs, mean count 2.5'}
-  RIM_VB: {sign: unsigned, init: 1.0, doc: 'RIM -> VB chemical gain; 2 cell pairs, mean count 5'}
-  RIM_MD: {sign: unsigned, init: 1.0, doc: 'RIM -> MD chemical gain; 2 cell pairs, mean count 10.5'}
-  RIM_MV: {sign: unsigned, init: 1.0, doc: 'RIM -> MV chemical gain; 2 cell pairs, mean count 3.5'}
-  RIM_AVK: {sign: unsigned, init: 1.0, doc: 'RIM -> AVK chemical gain; 2 cell pairs, mean count 1'}
-  AVA_RIG: {sign: excitatory, init: 1.0, doc: 'AVA -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  AVA_SAAV: {sign: excitatory, init: 1.0, doc: 'AVA -> SAAV chemical gain; 1 cell pairs, mean count 6'}
-  AVA_PDE: {sign: excitatory, init: 1.0, doc: 'AVA -> PDE chemical gain; 2 cell pairs, mean count 3'}
-  AVA_SMDV: {sign: excitatory, init: 1.0, doc: 'AVA -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  RMG_ASH: {sign: unsigned, init: 1.0, doc: 'RMG -> ASH chemical gain; 2 cell pairs, mean count 1'}
-  RMG_RIR: {sign: unsigned, init: 1.0, doc: 'RMG -> RIR chemical gain; 1 cell pairs, mean count 1'}
-  RMG_RIG: {sign: unsigned, init: 1.0, doc: 'RMG -> RIG chemical gain; 1 cell pairs, mean count 2'}
-  RMG_AVB: {sign: unsigned, init: 1.0, doc: 'RMG -> AVB chemical gain; 3 cell pairs, mean count 2.67'}
-  RMG_AIM: {sign: unsigned, init: 1.0, doc: 'RMG -> AIM chemical gain; 2 cell pairs, mean count 2.5'}
-  RMG_IL2: {sign: unsigned, init: 1.0, doc: 'RMG -> IL2 chemical gain; 1 cell pairs, mean count 2'}
-  RMG_OLL: {sign: unsigned, init: 1.0, doc: 'RMG -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  RMG_URX: {sign: unsigned, init: 1.0, doc: 'RMG -> URX chemical gain; 2 cell pairs, mean count 3'}
-  RMG_ADA: {sign: unsigned, init: 1.0, doc: 'RMG -> ADA chemical gain; 2 cell pairs, mean count 3'}
-  RMG_SMBV: {sign: unsigned, init: 1.0, doc: 'RMG -> SMBV chemical gain; 2 cell pairs, mean count 1.5'}
-  RMG_AVA: {sign: unsigned, init: 1.0, doc: 'RMG -> AVA chemical gain; 2 cell pairs, mean count 2'}
-  RMG_AVD: {sign: unsigned, init: 1.0, doc: 'RMG -> AVD chemical gain; 1 cell pairs, mean count 2'}
-  RMG_AVE: {sign: unsigned, init: 1.0, doc: 'RMG -> AVE chemical gain; 2 cell pairs, mean count 4'}
-  RMG_AVJ: {sign: unsigned, init: 1.0, doc: 'RMG -> AVJ chemical gain; 1 cell pairs, mean count 4'}
-  RMG_ALM: {sign: unsigned, init: 1.0, doc: 'RMG -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  RMG_RMDD: {sign: unsigned, init: 1.0, doc: 'RMG -> RMDD chemical gain; 2 cell pairs, mean count 1'}
-  RMG_RMD: {sign: unsigned, init: 1.0, doc: 'RMG -> RMD chemical gain; 4 cell pairs, mean count 11.2'}
-  RMG_SIAD: {sign: unsigned, init: 1.0, doc: 'RMG -> SIAD chemical gain; 3 cell pairs, mean count 1.67'}
-  RMG_SIAV: {sign: unsigned, init: 1.0, doc: 'RMG -> SIAV chemical gain; 2 cell pairs, mean count 3'}
-  RMG_ALN: {sign: unsigned, init: 1.0, doc: 'RMG -> ALN chemical gain; 1 cell pairs, mean count 4'}
-  RMG_ADE: {sign: unsigned, init: 1.0, doc: 'RMG -> ADE chemical gain; 1 cell pairs, mean count 2'}
-  RMG_SAAV: {sign: unsigned, init: 1.0, doc: 'RMG -> SAAV chemical gain; 1 cell pairs, mean count 1'}
-  RMG_SAAD: {sign: unsigned, init: 1.0, doc: 'RMG -> SAAD chemical gain; 2 cell pairs, mean count 2'}
-  RMG_RMDV: {sign: unsigned, init: 1.0, doc: 'RMG -> RMDV chemical gain; 2 cell pairs, mean count 19'}
-  RMG_MD: {sign: unsigned, init: 1.0, doc: 'RMG -> MD chemical gain; 3 cell pairs, mean count 3.67'}
-  RMG_MV: {sign: unsigned, init: 1.0, doc: 'RMG -> MV chemical gain; 2 cell pairs, mean count 2'}
-  RMG_SIBD: {sign: unsigned, init: 1.0, doc: 'RMG -> SIBD chemical gain; 2 cell pairs, mean count 1.5'}
-  AVE_CEPD: {sign: excitatory, init: 1.0, doc: 'AVE -> CEPD chemical gain; 1 cell pairs, mean count 1'}
-  AVE_AIZ: {sign: excitatory, init: 1.0, doc: 'AVE -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  AVE_URX: {sign: excitatory, init: 1.0, doc: 'AVE -> URX chemical gain; 1 cell pairs, mean count 1'}
-  AVE_AVA: {sign: excitatory, init: 1.0, doc: 'AVE -> AVA chemical gain; 4 cell pairs, mean count 16.8'}
-  AVE_AVD: {sign: excitatory, init: 1.0, doc: 'AVE -> AVD chemical gain; 3 cell pairs, mean count 4.33'}
-  AVE_RMG: {sign: excitatory, init: 1.0, doc: 'AVE -> RMG chemical gain; 2 cell pairs, mean count 1.5'}
-  AVE_AVE: {sign: excitatory, init: 1.0, doc: 'AVE -> AVE chemical gain; 1 cell pairs, mean count 3'}
-  AVE_DA: {sign: excitatory, init: 1.0, doc: 'AVE -> DA chemical gain; 7 cell pairs, mean count 6.29'}
-  AVE_VA: {sign: excitatory, init: 1.0, doc: 'AVE -> VA chemical gain; 7 cell pairs, mean count 3.71'}
-  AVE_RIM: {sign: excitatory, init: 1.0, doc: 'AVE -> RIM chemical gain; 1 cell pairs, mean count 1'}
-  AVE_SABD: {sign: excitatory, init: 1.0, doc: 'AVE -> SABD chemical gain; 2 cell pairs, mean count 9.5'}
-  AVE_DB: {sign: excitatory, init: 1.0, doc: 'AVE -> DB chemical gain; 3 cell pairs, mean count 1'}
-  AVE_OLL: {sign: excitatory, init: 1.0, doc: 'AVE -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  AVE_SABV: {sign: excitatory, init: 1.0, doc: 'AVE -> SABV chemical gain; 4 cell pairs, mean count 12.8'}
-  AVE_AS: {sign: excitatory, init: 1.0, doc: 'AVE -> AS chemical gain; 5 cell pairs, mean count 3.2'}
-  PVC_ASH: {sign: excitatory, init: 1.0, doc: 'PVC -> ASH chemical gain; 1 cell pairs, mean count 2'}
-  PVC_ADL: {sign: excitatory, init: 1.0, doc: 'PVC -> ADL chemical gain; 1 cell pairs, mean count 2'}
-  PVC_AVB: {sign: excitatory, init: 1.0, doc: 'PVC -> AVB chemical gain; 4 cell pairs, mean count 17.2'}
-  PVC_SMBV: {sign: excitatory, init: 1.0, doc: 'PVC -> SMBV chemical gain; 1 cell pairs, mean count 3'}
-  PVC_AVA: {sign: excitatory, init: 1.0, doc: 'PVC -> AVA chemical gain; 4 cell pairs, mean count 6.75'}
-  PVC_AVD: {sign: excitatory, init: 1.0, doc: 'PVC -> AVD chemical gain; 4 cell pairs, mean count 10'}
-  PVC_AVE: {sign: excitatory, init: 1.0, doc: 'PVC -> AVE chemical gain; 4 cell pairs, mean count 5.25'}
-  PVC_PVC: {sign: excitatory, init: 1.0, doc: 'PVC -> PVC chemical gain; 3 cell pairs, mean count 5.33'}
-  PVC_AVJ: {sign: excitatory, init: 1.0, doc: 'PVC -> AVJ chemical gain; 2 cell pairs, mean count 2.5'}
-  PVC_SIBV: {sign: excitatory, init: 1.0, doc: 'PVC -> SIBV chemical gain; 2 cell pairs, mean count 8.5'}
-  PVC_RID: {sign: excitatory, init: 1.0, doc: 'PVC -> RID chemical gain; 2 cell pairs, mean count 15.5'}
-  PVC_DVA: {sign: excitatory, init: 1.0, doc: 'PVC -> DVA chemical gain; 2 cell pairs, mean count 3.5'}
-  PVC_RIS: {sign: excitatory, init: 1.0, doc: 'PVC -> RIS chemical gain; 1 cell pairs, mean count 2'}
-  PVC_AVG: {sign: excitatory, init: 1.0, doc: 'PVC -> AVG chemical gain; 1 cell pairs, mean count 2'}
-  PVC_DA: {sign: excitatory, init: 1.0, doc: 'PVC -> DA chemical gain; 6 cell pairs, mean count 1.33'}
-  PVC_DB: {sign: excitatory, init: 1.0, doc: 'PVC -> DB chemical gain; 10 cell pairs, mean count 3.9'}
-  PVC_PDE: {sign: excitatory, init: 1.0, doc: 'PVC -> PDE chemical gain; 2 cell pairs, mean count 1'}
-  PVC_VB: {sign: excitatory, init: 1.0, doc: 'PVC -> VB chemical gain; 11 cell pairs, mean count 1.82'}
-  PVC_SIBD: {sign: excitatory, init: 1.0, doc: 'PVC -> SIBD chemical gain; 1 cell pairs, mean count 2'}
-  PVC_AS: {sign: excitatory, init: 1.0, doc: 'PVC -> AS chemical gain; 2 cell pairs, mean count 1'}
-  OLQV_AVA: {sign: excitatory, init: 1.0, doc: 'OLQV -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  OLQV_IL2: {sign: excitatory, init: 1.0, doc: 'OLQV -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  OLQV_AVD: {sign: excitatory, init: 1.0, doc: 'OLQV -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  OLQV_SIAV: {sign: excitatory, init: 1.0, doc: 'OLQV -> SIAV chemical gain; 1 cell pairs, mean count 9'}
-  AVJ_ASH: {sign: inhibitory, init: -1.0, doc: 'AVJ -> ASH chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_RIF: {sign: inhibitory, init: -1.0, doc: 'AVJ -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_AVB: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVB chemical gain; 4 cell pairs, mean count 5.75'}
-  AVJ_AVH: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVH chemical gain; 1 cell pairs, mean count 3'}
-  AVJ_AVD: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVD chemical gain; 3 cell pairs, mean count 3'}
-  AVJ_AVA: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVA chemical gain; 3 cell pairs, mean count 3.33'}
-  AVJ_PVC: {sign: inhibitory, init: -1.0, doc: 'AVJ -> PVC chemical gain; 4 cell pairs, mean count 4.5'}
-  AVJ_AVJ: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVJ chemical gain; 2 cell pairs, mean count 1'}
-  AVJ_AIN: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AIN chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_AVE: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVE chemical gain; 2 cell pairs, mean count 2'}
-  AVJ_RIS: {sign: inhibitory, init: -1.0, doc: 'AVJ -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_PVN: {sign: inhibitory, init: -1.0, doc: 'AVJ -> PVN chemical gain; 1 cell pairs, mean count 4'}
-  AVJ_SABD: {sign: inhibitory, init: -1.0, doc: 'AVJ -> SABD chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_PVQ: {sign: inhibitory, init: -1.0, doc: 'AVJ -> PVQ chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_RID: {sign: inhibitory, init: -1.0, doc: 'AVJ -> RID chemical gain; 1 cell pairs, mean count 2'}
-  AVJ_ALM: {sign: inhibitory, init: -1.0, doc: 'AVJ -> ALM chemical gain; 1 cell pairs, mean count 3'}
-  AVJ_AVM: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVM chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_FLP: {sign: inhibitory, init: -1.0, doc: 'AVJ -> FLP chemical gain; 1 cell pairs, mean count 2'}
-  AVJ_AVF: {sign: inhibitory, init: -1.0, doc: 'AVJ -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  AVJ_SABV: {sign: inhibitory, init: -1.0, doc: 'AVJ -> SABV chemical gain; 1 cell pairs, mean count 3'}
-  URB_CEPV: {sign: excitatory, init: 1.0, doc: 'URB -> CEPV chemical gain; 1 cell pairs, mean count 4'}
-  URB_ADL: {sign: excitatory, init: 1.0, doc: 'URB -> ADL chemical gain; 1 cell pairs, mean count 2'}
-  URB_SMBD: {sign: excitatory, init: 1.0, doc: 'URB -> SMBD chemical gain; 2 cell pairs, mean count 3.5'}
-  URB_AVB: {sign: excitatory, init: 1.0, doc: 'URB -> AVB chemical gain; 2 cell pairs, mean count 1'}
-  URB_IL2: {sign: excitatory, init: 1.0, doc: 'URB -> IL2 chemical gain; 1 cell pairs, mean count 3'}
-  URB_OLL: {sign: excitatory, init: 1.0, doc: 'URB -> OLL chemical gain; 2 cell pairs, mean count 1'}
-  URB_URX: {sign: excitatory, init: 1.0, doc: 'URB -> URX chemical gain; 2 cell pairs, mean count 21'}
-  URB_ADA: {sign: excitatory, init: 1.0, doc: 'URB -> ADA chemical gain; 2 cell pairs, mean count 4'}
-  URB_SMBV: {sign: excitatory, init: 1.0, doc: 'URB -> SMBV chemical gain; 1 cell pairs, mean count 1'}
-  URB_AVD: {sign: excitatory, init: 1.0, doc: 'URB -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  URB_RMG: {sign: excitatory, init: 1.0, doc: 'URB -> RMG chemical gain; 1 cell pairs, mean count 8'}
-  URB_RIC: {sign: excitatory, init: 1.0, doc: 'URB -> RIC chemical gain; 4 cell pairs, mean count 1'}
-  URB_CEPD: {sign: excitatory, init: 1.0, doc: 'URB -> CEPD chemical gain; 2 cell pairs, mean count 1.5'}
-  URB_RMD: {sign: excitatory, init: 1.0, doc: 'URB -> RMD chemical gain; 2 cell pairs, mean count 1'}
-  URB_SIAD: {sign: excitatory, init: 1.0, doc: 'URB -> SIAD chemical gain; 2 cell pairs, mean count 2.5'}
-  URB_SIAV: {sign: excitatory, init: 1.0, doc: 'URB -> SIAV chemical gain; 2 cell pairs, mean count 2.5'}
-  URB_ADE: {sign: excitatory, init: 1.0, doc: 'URB -> ADE chemical gain; 1 cell pairs, mean count 1'}
-  URB_SIBD: {sign: excitatory, init: 1.0, doc: 'URB -> SIBD chemical gain; 1 cell pairs, mean count 2'}
-  URB_IL1: {sign: excitatory, init: 1.0, doc: 'URB -> IL1 chemical gain; 2 cell pairs, mean count 7.5'}
-  URB_OLQD: {sign: excitatory, init: 1.0, doc: 'URB -> OLQD chemical gain; 1 cell pairs, mean count 2'}
-  URB_IL1D: {sign: excitatory, init: 1.0, doc: 'URB -> IL1D chemical gain; 1 cell pairs, mean count 2'}
-  URB_SIBV: {sign: excitatory, init: 1.0, doc: 'URB -> SIBV chemical gain; 1 cell pairs, mean count 2'}
-  RIC_SAAV: {sign: excitatory, init: 1.0, doc: 'RIC -> SAAV chemical gain; 1 cell pairs, mean count 2'}
-  RIC_ADL: {sign: excitatory, init: 1.0, doc: 'RIC -> ADL chemical gain; 1 cell pairs, mean count 2'}
-  RIC_CEPD: {sign: excitatory, init: 1.0, doc: 'RIC -> CEPD chemical gain; 3 cell pairs, mean count 1'}
-  RIC_ADA: {sign: excitatory, init: 1.0, doc: 'RIC -> ADA chemical gain; 3 cell pairs, mean count 3.33'}
-  RIC_SMBD: {sign: excitatory, init: 1.0, doc: 'RIC -> SMBD chemical gain; 3 cell pairs, mean count 3'}
-  RIC_AVA: {sign: excitatory, init: 1.0, doc: 'RIC -> AVA chemical gain; 4 cell pairs, mean count 15.2'}
-  RIC_RIM: {sign: excitatory, init: 1.0, doc: 'RIC -> RIM chemical gain; 4 cell pairs, mean count 5'}
-  RIC_OLQV: {sign: excitatory, init: 1.0, doc: 'RIC -> OLQV chemical gain; 1 cell pairs, mean count 1'}
-  RIC_URB: {sign: excitatory, init: 1.0, doc: 'RIC -> URB chemical gain; 2 cell pairs, mean count 2'}
-  RIC_RIC: {sign: excitatory, init: 1.0, doc: 'RIC -> RIC chemical gain; 2 cell pairs, mean count 2.5'}
-  RIC_RIV: {sign: excitatory, init: 1.0, doc: 'RIC -> RIV chemical gain; 2 cell pairs, mean count 2.5'}
-  RIC_SMDD: {sign: excitatory, init: 1.0, doc: 'RIC -> SMDD chemical gain; 4 cell pairs, mean count 9.25'}
-  RIC_CEPV: {sign: excitatory, init: 1.0, doc: 'RIC -> CEPV chemical gain; 1 cell pairs, mean count 2'}
-  RIC_SMDV: {sign: excitatory, init: 1.0, doc: 'RIC -> SMDV chemical gain; 3 cell pairs, mean count 3.33'}
-  RIC_RMF: {sign: excitatory, init: 1.0, doc: 'RIC -> RMF chemical gain; 2 cell pairs, mean count 1.5'}
-  RIC_AIZ: {sign: excitatory, init: 1.0, doc: 'RIC -> AIZ chemical gain; 1 cell pairs, mean count 6'}
-  RIC_AIB: {sign: excitatory, init: 1.0, doc: 'RIC -> AIB chemical gain; 2 cell pairs, mean count 2'}
-  RIC_RMG: {sign: excitatory, init: 1.0, doc: 'RIC -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  RIC_VB: {sign: excitatory, init: 1.0, doc: 'RIC -> VB chemical gain; 1 cell pairs, mean count 7'}
-  RIC_AVK: {sign: excitatory, init: 1.0, doc: 'RIC -> AVK chemical gain; 1 cell pairs, mean count 1'}
-  RIP_AVB: {sign: excitatory, init: 1.0, doc: 'RIP -> AVB chemical gain; 1 cell pairs, mean count 2'}
-  RIP_URB: {sign: excitatory, init: 1.0, doc: 'RIP -> URB chemical gain; 1 cell pairs, mean count 1'}
-  RIP_URAV: {sign: excitatory, init: 1.0, doc: 'RIP -> URAV chemical gain; 1 cell pairs, mean count 1'}
-  RIP_IL1: {sign: excitatory, init: 1.0, doc: 'RIP -> IL1 chemical gain; 1 cell pairs, mean count 1'}
-  SIBV_SMBD: {sign: excitatory, init: 1.0, doc: 'SIBV -> SMBD chemical gain; 1 cell pairs, mean count 1'}
-  SIBV_SIAV: {sign: excitatory, init: 1.0, doc: 'SIBV -> SIAV chemical gain; 2 cell pairs, mean count 5'}
-  SIBV_ALN: {sign: excitatory, init: 1.0, doc: 'SIBV -> ALN chemical gain; 1 cell pairs, mean count 1'}
-  SIBV_MV: {sign: excitatory, init: 1.0, doc: 'SIBV -> MV chemical gain; 25 cell pairs, mean count 8.84'}
-  SIBV_PVP: {sign: excitatory, init: 1.0, doc: 'SIBV -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  BAG_AIY: {sign: excitatory, init: 1.0, doc: 'BAG -> AIY chemical gain; 1 cell pairs, mean count 3'}
-  BAG_SMDV: {sign: excitatory, init: 1.0, doc: 'BAG -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  BAG_OLQV: {sign: excitatory, init: 1.0, doc: 'BAG -> OLQV chemical gain; 1 cell pairs, mean count 2'}
-  BAG_AQR: {sign: excitatory, init: 1.0, doc: 'BAG -> AQR chemical gain; 1 cell pairs, mean count 3'}
-  AIN_ASI: {sign: excitatory, init: 1.0, doc: 'AIN -> ASI chemical gain; 1 cell pairs, mean count 11'}
-  AIN_SAAV: {sign: excitatory, init: 1.0, doc: 'AIN -> SAAV chemical gain; 1 cell pairs, mean count 3'}
-  AIN_RMF: {sign: excitatory, init: 1.0, doc: 'AIN -> RMF chemical gain; 1 cell pairs, mean count 1'}
-  AIN_RMDV: {sign: excitatory, init: 1.0, doc: 'AIN -> RMDV chemical gain; 1 cell pairs, mean count 3'}
-  RIB_AIZ: {sign: inhibitory, init: -1.0, doc: 'RIB -> AIZ chemical gain; 1 cell pairs, mean count 2'}
-  RIB_URYV: {sign: inhibitory, init: -1.0, doc: 'RIB -> URYV chemical gain; 1 cell pairs, mean count 2'}
-  RIB_OLL: {sign: inhibitory, init: -1.0, doc: 'RIB -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  RIB_RIH: {sign: inhibitory, init: -1.0, doc: 'RIB -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  RIB_AIN: {sign: inhibitory, init: -1.0, doc: 'RIB -> AIN chemical gain; 1 cell pairs, mean count 1'}
-  RIB_SMDD: {sign: inhibitory, init: -1.0, doc: 'RIB -> SMDD chemical gain; 1 cell pairs, mean count 2'}
-  RIB_RMED: {sign: inhibitory, init: -1.0, doc: 'RIB -> RMED chemical gain; 1 cell pairs, mean count 1'}
-  RIB_RMDV: {sign: inhibitory, init: -1.0, doc: 'RIB -> RMDV chemical gain; 1 cell pairs, mean count 1'}
-  AVE_PVC: {sign: excitatory, init: 1.0, doc: 'AVE -> PVC chemical gain; 2 cell pairs, mean count 1.5'}
-  AVE_ALM: {sign: excitatory, init: 1.0, doc: 'AVE -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  AVE_PVT: {sign: excitatory, init: 1.0, doc: 'AVE -> PVT chemical gain; 1 cell pairs, mean count 1'}
-  AVE_VD: {sign: excitatory, init: 1.0, doc: 'AVE -> VD chemical gain; 2 cell pairs, mean count 1'}
-  RID_FLP: {sign: unsigned, init: 1.0, doc: 'RID -> FLP chemical gain; 1 cell pairs, mean count 1'}
-  RID_AS: {sign: unsigned, init: 1.0, doc: 'RID -> AS chemical gain; 1 cell pairs, mean count 1'}
-  RID_DD: {sign: unsigned, init: 1.0, doc: 'RID -> DD chemical gain; 3 cell pairs, mean count 2.33'}
-  RID_DA: {sign: unsigned, init: 1.0, doc: 'RID -> DA chemical gain; 2 cell pairs, mean count 1.5'}
-  RID_RMED: {sign: unsigned, init: 1.0, doc: 'RID -> RMED chemical gain; 1 cell pairs, mean count 5'}
-  RID_VD: {sign: unsigned, init: 1.0, doc: 'RID -> VD chemical gain; 2 cell pairs, mean count 1.5'}
-  RID_DB: {sign: unsigned, init: 1.0, doc: 'RID -> DB chemical gain; 1 cell pairs, mean count 1'}
-  RID_MD: {sign: unsigned, init: 1.0, doc: 'RID -> MD chemical gain; 3 cell pairs, mean count 1'}
-  URAV_URYV: {sign: excitatory, init: 1.0, doc: 'URAV -> URYV chemical gain; 1 cell pairs, mean count 1'}
-  URAV_RIH: {sign: excitatory, init: 1.0, doc: 'URAV -> RIH chemical gain; 1 cell pairs, mean count 1'}
-  URAV_ADA: {sign: excitatory, init: 1.0, doc: 'URAV -> ADA chemical gain; 1 cell pairs, mean count 1'}
-  URAV_RIP: {sign: excitatory, init: 1.0, doc: 'URAV -> RIP chemical gain; 2 cell pairs, mean count 14'}
-  URAV_RMDD: {sign: excitatory, init: 1.0, doc: 'URAV -> RMDD chemical gain; 2 cell pairs, mean count 4'}
-  URAV_RMDV: {sign: excitatory, init: 1.0, doc: 'URAV -> RMDV chemical gain; 2 cell pairs, mean count 1'}
-  URAV_RME: {sign: excitatory, init: 1.0, doc: 'URAV -> RME chemical gain; 4 cell pairs, mean count 4'}
-  URAV_IL1: {sign: excitatory, init: 1.0, doc: 'URAV -> IL1 chemical gain; 2 cell pairs, mean count 2.5'}
-  URAV_PVT: {sign: excitatory, init: 1.0, doc: 'URAV -> PVT chemical gain; 1 cell pairs, mean count 3'}
-  URAV_RMEV: {sign: excitatory, init: 1.0, doc: 'URAV -> RMEV chemical gain; 2 cell pairs, mean count 6'}
-  URAV_IL2V: {sign: excitatory, init: 1.0, doc: 'URAV -> IL2V chemical gain; 1 cell pairs, mean count 3'}
-  URAV_IL1V: {sign: excitatory, init: 1.0, doc: 'URAV -> IL1V chemical gain; 2 cell pairs, mean count 7.5'}
-  URAV_MV: {sign: excitatory, init: 1.0, doc: 'URAV -> MV chemical gain; 7 cell pairs, mean count 11.7'}
-  RIV_SMBV: {sign: excitatory, init: 1.0, doc: 'RIV -> SMBV chemical gain; 1 cell pairs, mean count 1'}
-  RIV_RMDD: {sign: excitatory, init: 1.0, doc: 'RIV -> RMDD chemical gain; 1 cell pairs, mean count 1'}
-  RIV_RMH: {sign: excitatory, init: 1.0, doc: 'RIV -> RMH chemical gain; 1 cell pairs, mean count 2'}
-  RIV_MD: {sign: excitatory, init: 1.0, doc: 'RIV -> MD chemical gain; 1 cell pairs, mean count 1'}
-  AQR_RIA: {sign: excitatory, init: 1.0, doc: 'AQR -> RIA chemical gain; 2 cell pairs, mean count 6'}
-  AQR_RIR: {sign: excitatory, init: 1.0, doc: 'AQR -> RIR chemical gain; 1 cell pairs, mean count 1'}
-  AQR_RIG: {sign: excitatory, init: 1.0, doc: 'AQR -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  AQR_AVB: {sign: excitatory, init: 1.0, doc: 'AQR -> AVB chemical gain; 2 cell pairs, mean count 9.5'}
-  AQR_URX: {sign: excitatory, init: 1.0, doc: 'AQR -> URX chemical gain; 1 cell pairs, mean count 5'}
-  AQR_BAG: {sign: excitatory, init: 1.0, doc: 'AQR -> BAG chemical gain; 2 cell pairs, mean count 6.5'}
-  AQR_PVP: {sign: excitatory, init: 1.0, doc: 'AQR -> PVP chemical gain; 2 cell pairs, mean count 2'}
-  AQR_AVA: {sign: excitatory, init: 1.0, doc: 'AQR -> AVA chemical gain; 2 cell pairs, mean count 5'}
-  AQR_AVD: {sign: excitatory, init: 1.0, doc: 'AQR -> AVD chemical gain; 2 cell pairs, mean count 2.5'}
-  AQR_PVC: {sign: excitatory, init: 1.0, doc: 'AQR -> PVC chemical gain; 2 cell pairs, mean count 2.5'}
-  AQR_AVJ: {sign: excitatory, init: 1.0, doc: 'AQR -> AVJ chemical gain; 1 cell pairs, mean count 3'}
-  AQR_DVA: {sign: excitatory, init: 1.0, doc: 'AQR -> DVA chemical gain; 1 cell pairs, mean count 6'}
-  IL1D_RIP: {sign: excitatory, init: 1.0, doc: 'IL1D -> RIP chemical gain; 2 cell pairs, mean count 19.5'}
-  IL1D_RMDD: {sign: excitatory, init: 1.0, doc: 'IL1D -> RMDD chemical gain; 2 cell pairs, mean count 7'}
-  IL1D_RMDV: {sign: excitatory, init: 1.0, doc: 'IL1D -> RMDV chemical gain; 2 cell pairs, mean count 17.5'}
-  IL1D_MD: {sign: excitatory, init: 1.0, doc: 'IL1D -> MD chemical gain; 8 cell pairs, mean count 7.88'}
-  IL1D_IL2D: {sign: excitatory, init: 1.0, doc: 'IL1D -> IL2D chemical gain; 2 cell pairs, mean count 3'}
-  IL1D_URAD: {sign: excitatory, init: 1.0, doc: 'IL1D -> URAD chemical gain; 2 cell pairs, mean count 9'}
-  IL1D_RME: {sign: excitatory, init: 1.0, doc: 'IL1D -> RME chemical gain; 1 cell pairs, mean count 1'}
-  RMG_AIB: {sign: unsigned, init: 1.0, doc: 'RMG -> AIB chemical gain; 1 cell pairs, mean count 2'}
-  RMG_CEPD: {sign: unsigned, init: 1.0, doc: 'RMG -> CEPD chemical gain; 1 cell pairs, mean count 1'}
-  RMG_ADL: {sign: unsigned, init: 1.0, doc: 'RMG -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  RMG_SIBV: {sign: unsigned, init: 1.0, doc: 'RMG -> SIBV chemical gain; 2 cell pairs, mean count 4'}
-  RMG_RID: {sign: unsigned, init: 1.0, doc: 'RMG -> RID chemical gain; 1 cell pairs, mean count 2'}
-  RMG_RMH: {sign: unsigned, init: 1.0, doc: 'RMG -> RMH chemical gain; 2 cell pairs, mean count 2.5'}
-  RMG_SMDD: {sign: unsigned, init: 1.0, doc: 'RMG -> SMDD chemical gain; 2 cell pairs, mean count 1.5'}
-  RMG_PVP: {sign: unsigned, init: 1.0, doc: 'RMG -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  RMG_RIF: {sign: unsigned, init: 1.0, doc: 'RMG -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  RMG_AVF: {sign: unsigned, init: 1.0, doc: 'RMG -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  ALM_CEPV: {sign: excitatory, init: 1.0, doc: 'ALM -> CEPV chemical gain; 2 cell pairs, mean count 3'}
-  ALM_URB: {sign: excitatory, init: 1.0, doc: 'ALM -> URB chemical gain; 1 cell pairs, mean count 1'}
-  ALM_CEPD: {sign: excitatory, init: 1.0, doc: 'ALM -> CEPD chemical gain; 2 cell pairs, mean count 1.5'}
-  ALM_RMDD: {sign: excitatory, init: 1.0, doc: 'ALM -> RMDD chemical gain; 2 cell pairs, mean count 1'}
-  ALM_SIAD: {sign: excitatory, init: 1.0, doc: 'ALM -> SIAD chemical gain; 1 cell pairs, mean count 1'}
-  ALM_PVC: {sign: excitatory, init: 1.0, doc: 'ALM -> PVC chemical gain; 3 cell pairs, mean count 8.33'}
-  ALM_BDU: {sign: excitatory, init: 1.0, doc: 'ALM -> BDU chemical gain; 2 cell pairs, mean count 14.5'}
-  ALM_SMDD: {sign: excitatory, init: 1.0, doc: 'ALM -> SMDD chemical gain; 1 cell pairs, mean count 1'}
-  CEPD_RIF: {sign: unsigned, init: 1.0, doc: 'CEPD -> RIF chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_URX: {sign: unsigned, init: 1.0, doc: 'CEPD -> URX chemical gain; 1 cell pairs, mean count 2'}
-  CEPD_RMD: {sign: unsigned, init: 1.0, doc: 'CEPD -> RMD chemical gain; 1 cell pairs, mean count 1'}
-  CEPD_BDU: {sign: unsigned, init: 1.0, doc: 'CEPD -> BDU chemical gain; 1 cell pairs, mean count 5'}
-  CEPD_IL1: {sign: unsigned, init: 1.0, doc: 'CEPD -> IL1 chemical gain; 1 cell pairs, mean count 1'}
-  CEPD_SIBV: {sign: unsigned, init: 1.0, doc: 'CEPD -> SIBV chemical gain; 1 cell pairs, mean count 1'}
-  RMDD_RIA: {sign: excitatory, init: 1.0, doc: 'RMDD -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  RMDD_AVE: {sign: excitatory, init: 1.0, doc: 'RMDD -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  RMDD_RMH: {sign: excitatory, init: 1.0, doc: 'RMDD -> RMH chemical gain; 1 cell pairs, mean count 1'}
-  RMDD_RMDV: {sign: excitatory, init: 1.0, doc: 'RMDD -> RMDV chemical gain; 4 cell pairs, mean count 13'}
-  RMDD_CEPV: {sign: excitatory, init: 1.0, doc: 'RMDD -> CEPV chemical gain; 1 cell pairs, mean count 2'}
-  RMDD_MV: {sign: excitatory, init: 1.0, doc: 'RMDD -> MV chemical gain; 2 cell pairs, mean count 1.5'}
-  RMDD_IL1: {sign: excitatory, init: 1.0, doc: 'RMDD -> IL1 chemical gain; 1 cell pairs, mean count 9'}
-  RMDD_MD: {sign: excitatory, init: 1.0, doc: 'RMDD -> MD chemical gain; 15 cell pairs, mean count 6.53'}
-  RMDD_RMEV: {sign: excitatory, init: 1.0, doc: 'RMDD -> RMEV chemical gain; 1 cell pairs, mean count 2'}
-  RMDD_IL1D: {sign: excitatory, init: 1.0, doc: 'RMDD -> IL1D chemical gain; 1 cell pairs, mean count 2'}
-  RMD_RIA: {sign: excitatory, init: 1.0, doc: 'RMD -> RIA chemical gain; 4 cell pairs, mean count 19.2'}
-  RMD_OLL: {sign: excitatory, init: 1.0, doc: 'RMD -> OLL chemical gain; 2 cell pairs, mean count 2.5'}
-  RMD_RMG: {sign: excitatory, init: 1.0, doc: 'RMD -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  RMD_RMDD: {sign: excitatory, init: 1.0, doc: 'RMD -> RMDD chemical gain; 2 cell pairs, mean count 6.5'}
-  RMD_SMDD: {sign: excitatory, init: 1.0, doc: 'RMD -> SMDD chemical gain; 2 cell pairs, mean count 1'}
-  RMD_SIAV: {sign: excitatory, init: 1.0, doc: 'RMD -> SIAV chemical gain; 1 cell pairs, mean count 1'}
-  RMD_RMDV: {sign: excitatory, init: 1.0, doc: 'RMD -> RMDV chemical gain; 3 cell pairs, mean count 4.67'}
-  RMD_RIS: {sign: excitatory, init: 1.0, doc: 'RMD -> RIS chemical gain; 2 cell pairs, mean count 1'}
-  RMD_RIM: {sign: excitatory, init: 1.0, doc: 'RMD -> RIM chemical gain; 2 cell pairs, mean count 2'}
-  RMD_IL1: {sign: excitatory, init: 1.0, doc: 'RMD -> IL1 chemical gain; 3 cell pairs, mean count 1.33'}
-  RMD_RMD: {sign: excitatory, init: 1.0, doc: 'RMD -> RMD chemical gain; 2 cell pairs, mean count 9.5'}
-  RMD_MD: {sign: excitatory, init: 1.0, doc: 'RMD -> MD chemical gain; 5 cell pairs, mean count 3'}
-  RMD_MV: {sign: excitatory, init: 1.0, doc: 'RMD -> MV chemical gain; 5 cell pairs, mean count 3.4'}
-  RMD_AVK: {sign: excitatory, init: 1.0, doc: 'RMD -> AVK chemical gain; 2 cell pairs, mean count 1'}
-  SIAD_SMBD: {sign: excitatory, init: 1.0, doc: 'SIAD -> SMBD chemical gain; 2 cell pairs, mean count 17.5'}
-  SIAD_ALN: {sign: excitatory, init: 1.0, doc: 'SIAD -> ALN chemical gain; 1 cell pairs, mean count 4'}
-  SIAD_SDQ: {sign: excitatory, init: 1.0, doc: 'SIAD -> SDQ chemical gain; 2 cell pairs, mean count 4'}
-  SIAD_SMDD: {sign: excitatory, init: 1.0, doc: 'SIAD -> SMDD chemical gain; 2 cell pairs, mean count 17'}
-  SIAD_RMD: {sign: excitatory, init: 1.0, doc: 'SIAD -> RMD chemical gain; 1 cell pairs, mean count 4'}
-  SIAD_MD: {sign: excitatory, init: 1.0, doc: 'SIAD -> MD chemical gain; 24 cell pairs, mean count 7.5'}
-  SIAD_SIBD: {sign: excitatory, init: 1.0, doc: 'SIAD -> SIBD chemical gain; 2 cell pairs, mean count 4'}
-  SIAD_AVF: {sign: excitatory, init: 1.0, doc: 'SIAD -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  SIAV_SIBV: {sign: excitatory, init: 1.0, doc: 'SIAV -> SIBV chemical gain; 2 cell pairs, mean count 2'}
-  SIAV_PLN: {sign: excitatory, init: 1.0, doc: 'SIAV -> PLN chemical gain; 2 cell pairs, mean count 10'}
-  SIAV_MV: {sign: excitatory, init: 1.0, doc: 'SIAV -> MV chemical gain; 24 cell pairs, mean count 3.58'}
-  SIAV_RMD: {sign: excitatory, init: 1.0, doc: 'SIAV -> RMD chemical gain; 1 cell pairs, mean count 1'}
-  ALN_SAAV: {sign: excitatory, init: 1.0, doc: 'ALN -> SAAV chemical gain; 2 cell pairs, mean count 7'}
-  ALN_RIA: {sign: excitatory, init: 1.0, doc: 'ALN -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  ALN_SMDV: {sign: excitatory, init: 1.0, doc: 'ALN -> SMDV chemical gain; 2 cell pairs, mean count 1.5'}
-  ALN_SMBD: {sign: excitatory, init: 1.0, doc: 'ALN -> SMBD chemical gain; 2 cell pairs, mean count 5.5'}
-  ALN_RMG: {sign: excitatory, init: 1.0, doc: 'ALN -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  ALN_RMDD: {sign: excitatory, init: 1.0, doc: 'ALN -> RMDD chemical gain; 1 cell pairs, mean count 1'}
-  ALN_RMH: {sign: excitatory, init: 1.0, doc: 'ALN -> RMH chemical gain; 1 cell pairs, mean count 1'}
-  ALN_SIAD: {sign: excitatory, init: 1.0, doc: 'ALN -> SIAD chemical gain; 1 cell pairs, mean count 1'}
-  RMDD_RMDD: {sign: excitatory, init: 1.0, doc: 'RMDD -> RMDD chemical gain; 1 cell pairs, mean count 1'}
-  RMH_SAAV: {sign: excitatory, init: 1.0, doc: 'RMH -> SAAV chemical gain; 1 cell pairs, mean count 1'}
-  RMH_URX: {sign: excitatory, init: 1.0, doc: 'RMH -> URX chemical gain; 1 cell pairs, mean count 1'}
-  RMH_AVA: {sign: excitatory, init: 1.0, doc: 'RMH -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  RMH_RIC: {sign: excitatory, init: 1.0, doc: 'RMH -> RIC chemical gain; 2 cell pairs, mean count 1'}
-  RMH_RID: {sign: excitatory, init: 1.0, doc: 'RMH -> RID chemical gain; 1 cell pairs, mean count 1'}
-  RMH_RMDD: {sign: excitatory, init: 1.0, doc: 'RMH -> RMDD chemical gain; 1 cell pairs, mean count 2'}
-  RMH_RMD: {sign: excitatory, init: 1.0, doc: 'RMH -> RMD chemical gain; 3 cell pairs, mean count 2'}
-  RMH_IL1: {sign: excitatory, init: 1.0, doc: 'RMH -> IL1 chemical gain; 1 cell pairs, mean count 2'}
-  RMH_MD: {sign: excitatory, init: 1.0, doc: 'RMH -> MD chemical gain; 6 cell pairs, mean count 4.5'}
-  SIAD_CEPD: {sign: excitatory, init: 1.0, doc: 'SIAD -> CEPD chemical gain; 1 cell pairs, mean count 1'}
-  SIAD_AVA: {sign: excitatory, init: 1.0, doc: 'SIAD -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  SIAD_ALM: {sign: excitatory, init: 1.0, doc: 'SIAD -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  SIAD_IL1V: {sign: excitatory, init: 1.0, doc: 'SIAD -> IL1V chemical gain; 1 cell pairs, mean count 1'}
-  ALN_AVA: {sign: excitatory, init: 1.0, doc: 'ALN -> AVA chemical gain; 1 cell pairs, mean count 6'}
-  ALN_RIM: {sign: excitatory, init: 1.0, doc: 'ALN -> RIM chemical gain; 1 cell pairs, mean count 5'}
-  ALN_ADE: {sign: excitatory, init: 1.0, doc: 'ALN -> ADE chemical gain; 1 cell pairs, mean count 1'}
-  ALN_SMDD: {sign: excitatory, init: 1.0, doc: 'ALN -> SMDD chemical gain; 1 cell pairs, mean count 1'}
-  ADE_CEPV: {sign: unsigned, init: 1.0, doc: 'ADE -> CEPV chemical gain; 2 cell pairs, mean count 1'}
-  ADE_ASI: {sign: unsigned, init: 1.0, doc: 'ADE -> ASI chemical gain; 1 cell pairs, mean count 1'}
-  ADE_RIG: {sign: unsigned, init: 1.0, doc: 'ADE -> RIG chemical gain; 4 cell pairs, mean count 14'}
-  ADE_RIA: {sign: unsigned, init: 1.0, doc: 'ADE -> RIA chemical gain; 2 cell pairs, mean count 1.5'}
-  ADE_IL2: {sign: unsigned, init: 1.0, doc: 'ADE -> IL2 chemical gain; 2 cell pairs, mean count 3'}
-  ADE_OLL: {sign: unsigned, init: 1.0, doc: 'ADE -> OLL chemical gain; 2 cell pairs, mean count 4.5'}
-  ADE_URX: {sign: unsigned, init: 1.0, doc: 'ADE -> URX chemical gain; 1 cell pairs, mean count 2'}
-  ADE_ADA: {sign: unsigned, init: 1.0, doc: 'ADE -> ADA chemical gain; 2 cell pairs, mean count 1'}
-  ADE_AVA: {sign: unsigned, init: 1.0, doc: 'ADE -> AVA chemical gain; 4 cell pairs, mean count 7.25'}
-  ADE_AVD: {sign: unsigned, init: 1.0, doc: 'ADE -> AVD chemical gain; 2 cell pairs, mean count 3.5'}
-  ADE_RMG: {sign: unsigned, init: 1.0, doc: 'ADE -> RMG chemical gain; 2 cell pairs, mean count 6'}
-  ADE_AVE: {sign: unsigned, init: 1.0, doc: 'ADE -> AVE chemical gain; 2 cell pairs, mean count 3.5'}
-  ADE_AVJ: {sign: unsigned, init: 1.0, doc: 'ADE -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  ADE_URB: {sign: unsigned, init: 1.0, doc: 'ADE -> URB chemical gain; 2 cell pairs, mean count 1.5'}
-  ADE_CEPD: {sign: unsigned, init: 1.0, doc: 'ADE -> CEPD chemical gain; 2 cell pairs, mean count 3'}
-  ADE_RMD: {sign: unsigned, init: 1.0, doc: 'ADE -> RMD chemical gain; 3 cell pairs, mean count 6'}
-  ADE_ALN: {sign: unsigned, init: 1.0, doc: 'ADE -> ALN chemical gain; 1 cell pairs, mean count 1'}
-  ADE_FLP: {sign: unsigned, init: 1.0, doc: 'ADE -> FLP chemical gain; 3 cell pairs, mean count 3'}
-  ADE_ADE: {sign: unsigned, init: 1.0, doc: 'ADE -> ADE chemical gain; 3 cell pairs, mean count 3.33'}
-  ADE_IL1: {sign: unsigned, init: 1.0, doc: 'ADE -> IL1 chemical gain; 2 cell pairs, mean count 2'}
-  ADE_SMDV: {sign: unsigned, init: 1.0, doc: 'ADE -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  ADE_MD: {sign: unsigned, init: 1.0, doc: 'ADE -> MD chemical gain; 3 cell pairs, mean count 1'}
-  SAAV_RIP: {sign: excitatory, init: 1.0, doc: 'SAAV -> RIP chemical gain; 1 cell pairs, mean count 12'}
-  SAAV_ASI: {sign: excitatory, init: 1.0, doc: 'SAAV -> ASI chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_AVB: {sign: excitatory, init: 1.0, doc: 'SAAV -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_RIA: {sign: excitatory, init: 1.0, doc: 'SAAV -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_IL1D: {sign: excitatory, init: 1.0, doc: 'SAAV -> IL1D chemical gain; 1 cell pairs, mean count 12'}
-  SAAV_ALN: {sign: excitatory, init: 1.0, doc: 'SAAV -> ALN chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_SAAV: {sign: excitatory, init: 1.0, doc: 'SAAV -> SAAV chemical gain; 1 cell pairs, mean count 1'}
-  SAAV_RMEV: {sign: excitatory, init: 1.0, doc: 'SAAV -> RMEV chemical gain; 1 cell pairs, mean count 1'}
-  SMDD_ASG: {sign: unsigned, init: 1.0, doc: 'SMDD -> ASG chemical gain; 1 cell pairs, mean count 1'}
-  SMDD_RIB: {sign: unsigned, init: 1.0, doc: 'SMDD -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  SMDD_RIA: {sign: unsigned, init: 1.0, doc: 'SMDD -> RIA chemical gain; 4 cell pairs, mean count 7.75'}
-  SMDD_ASJ: {sign: unsigned, init: 1.0, doc: 'SMDD -> ASJ chemical gain; 1 cell pairs, mean count 1'}
-  SMDD_AIZ: {sign: unsigned, init: 1.0, doc: 'SMDD -> AIZ chemical gain; 1 cell pairs, mean count 2'}
-  SMDD_RIV: {sign: unsigned, init: 1.0, doc: 'SMDD -> RIV chemical gain; 2 cell pairs, mean count 1'}
-  SMDD_SMDV: {sign: unsigned, init: 1.0, doc: 'SMDD -> SMDV chemical gain; 3 cell pairs, mean count 8'}
-  SMDD_SMBD: {sign: unsigned, init: 1.0, doc: 'SMDD -> SMBD chemical gain; 2 cell pairs, mean count 3'}
-  SMDD_AVE: {sign: unsigned, init: 1.0, doc: 'SMDD -> AVE chemical gain; 3 cell pairs, mean count 1'}
-  SMDD_RMD: {sign: unsigned, init: 1.0, doc: 'SMDD -> RMD chemical gain; 3 cell pairs, mean count 1.67'}
-  SMDD_ALN: {sign: unsigned, init: 1.0, doc: 'SMDD -> ALN chemical gain; 2 cell pairs, mean count 1.5'}
-  SMDD_SIAD: {sign: unsigned, init: 1.0, doc: 'SMDD -> SIAD chemical gain; 2 cell pairs, mean count 14'}
-  SMDD_RIS: {sign: unsigned, init: 1.0, doc: 'SMDD -> RIS chemical gain; 2 cell pairs, mean count 2.5'}
-  SMDD_SMDD: {sign: unsigned, init: 1.0, doc: 'SMDD -> SMDD chemical gain; 2 cell pairs, mean count 2.5'}
-  SMDD_RIM: {sign: unsigned, init: 1.0, doc: 'SMDD -> RIM chemical gain; 3 cell pairs, mean count 2'}
-  SMDD_SIBD: {sign: unsigned, init: 1.0, doc: 'SMDD -> SIBD chemical gain; 2 cell pairs, mean count 14'}
-  SMDD_MD: {sign: unsigned, init: 1.0, doc: 'SMDD -> MD chemical gain; 31 cell pairs, mean count 5.03'}
-  SMDD_MV: {sign: unsigned, init: 1.0, doc: 'SMDD -> MV chemical gain; 5 cell pairs, mean count 5'}
-  PLN_SMBV: {sign: excitatory, init: 1.0, doc: 'PLN -> SMBV chemical gain; 2 cell pairs, mean count 10'}
-  PLN_SAAD: {sign: excitatory, init: 1.0, doc: 'PLN -> SAAD chemical gain; 2 cell pairs, mean count 6.5'}
-  PLN_SIAV: {sign: excitatory, init: 1.0, doc: 'PLN -> SIAV chemical gain; 2 cell pairs, mean count 10'}
-  SAAD_AIB: {sign: excitatory, init: 1.0, doc: 'SAAD -> AIB chemical gain; 3 cell pairs, mean count 1'}
-  SAAD_RIG: {sign: excitatory, init: 1.0, doc: 'SAAD -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_OLL: {sign: excitatory, init: 1.0, doc: 'SAAD -> OLL chemical gain; 2 cell pairs, mean count 3.5'}
-  SAAD_AVA: {sign: excitatory, init: 1.0, doc: 'SAAD -> AVA chemical gain; 3 cell pairs, mean count 14.7'}
-  SAAD_RIM: {sign: excitatory, init: 1.0, doc: 'SAAD -> RIM chemical gain; 4 cell pairs, mean count 16'}
-  SAAD_RIV: {sign: excitatory, init: 1.0, doc: 'SAAD -> RIV chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_SABD: {sign: excitatory, init: 1.0, doc: 'SAAD -> SABD chemical gain; 2 cell pairs, mean count 2'}
-  SAAD_MD: {sign: excitatory, init: 1.0, doc: 'SAAD -> MD chemical gain; 6 cell pairs, mean count 4'}
-  SAAD_RMDV: {sign: excitatory, init: 1.0, doc: 'SAAD -> RMDV chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_SIBV: {sign: excitatory, init: 1.0, doc: 'SAAD -> SIBV chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_RMF: {sign: excitatory, init: 1.0, doc: 'SAAD -> RMF chemical gain; 3 cell pairs, mean count 2.33'}
-  SIAV_SMBV: {sign: excitatory, init: 1.0, doc: 'SIAV -> SMBV chemical gain; 1 cell pairs, mean count 2'}
-  SIAV_IL2: {sign: excitatory, init: 1.0, doc: 'SIAV -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  SIAV_ADE: {sign: excitatory, init: 1.0, doc: 'SIAV -> ADE chemical gain; 1 cell pairs, mean count 1'}
-  SIAV_SMDV: {sign: excitatory, init: 1.0, doc: 'SIAV -> SMDV chemical gain; 1 cell pairs, mean count 10'}
-  PLN_SAAV: {sign: excitatory, init: 1.0, doc: 'PLN -> SAAV chemical gain; 1 cell pairs, mean count 1'}
-  PLN_SMDV: {sign: excitatory, init: 1.0, doc: 'PLN -> SMDV chemical gain; 1 cell pairs, mean count 2'}
-  PLN_RMDV: {sign: excitatory, init: 1.0, doc: 'PLN -> RMDV chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_SMDV: {sign: excitatory, init: 1.0, doc: 'SAAD -> SMDV chemical gain; 1 cell pairs, mean count 5'}
-  SAAD_SMBD: {sign: excitatory, init: 1.0, doc: 'SAAD -> SMBD chemical gain; 1 cell pairs, mean count 2'}
-  SAAD_SMBV: {sign: excitatory, init: 1.0, doc: 'SAAD -> SMBV chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_RMG: {sign: excitatory, init: 1.0, doc: 'SAAD -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  SAAD_PLN: {sign: excitatory, init: 1.0, doc: 'SAAD -> PLN chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_CEPD: {sign: excitatory, init: 1.0, doc: 'RMDV -> CEPD chemical gain; 2 cell pairs, mean count 2'}
-  RMDV_URYV: {sign: excitatory, init: 1.0, doc: 'RMDV -> URYV chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_OLQV: {sign: excitatory, init: 1.0, doc: 'RMDV -> OLQV chemical gain; 2 cell pairs, mean count 2.5'}
-  RMDV_AVE: {sign: excitatory, init: 1.0, doc: 'RMDV -> AVE chemical gain; 1 cell pairs, mean count 2'}
-  RMDV_RMD: {sign: excitatory, init: 1.0, doc: 'RMDV -> RMD chemical gain; 1 cell pairs, mean count 2'}
-  RMDV_SIAV: {sign: excitatory, init: 1.0, doc: 'RMDV -> SIAV chemical gain; 2 cell pairs, mean count 2'}
-  RMDV_RMDD: {sign: excitatory, init: 1.0, doc: 'RMDV -> RMDD chemical gain; 2 cell pairs, mean count 42'}
-  RMDV_MV: {sign: excitatory, init: 1.0, doc: 'RMDV -> MV chemical gain; 15 cell pairs, mean count 11.1'}
-  RMDV_SIBD: {sign: excitatory, init: 1.0, doc: 'RMDV -> SIBD chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_IL1: {sign: excitatory, init: 1.0, doc: 'RMDV -> IL1 chemical gain; 2 cell pairs, mean count 1.5'}
-  RMDV_IL2V: {sign: excitatory, init: 1.0, doc: 'RMDV -> IL2V chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_RMDV: {sign: excitatory, init: 1.0, doc: 'RMDV -> RMDV chemical gain; 2 cell pairs, mean count 1.5'}
-  SDQ_RMF: {sign: excitatory, init: 1.0, doc: 'SDQ -> RMF chemical gain; 1 cell pairs, mean count 3'}
-  SDQ_AIB: {sign: excitatory, init: 1.0, doc: 'SDQ -> AIB chemical gain; 2 cell pairs, mean count 5'}
-  SDQ_AVB: {sign: excitatory, init: 1.0, doc: 'SDQ -> AVB chemical gain; 4 cell pairs, mean count 11.2'}
-  SDQ_SMBD: {sign: excitatory, init: 1.0, doc: 'SDQ -> SMBD chemical gain; 1 cell pairs, mean count 11'}
-  SDQ_AVA: {sign: excitatory, init: 1.0, doc: 'SDQ -> AVA chemical gain; 3 cell pairs, mean count 7.33'}
-  SDQ_AVD: {sign: excitatory, init: 1.0, doc: 'SDQ -> AVD chemical gain; 1 cell pairs, mean count 3'}
-  SDQ_PVC: {sign: excitatory, init: 1.0, doc: 'SDQ -> PVC chemical gain; 1 cell pairs, mean count 1'}
-  SDQ_RIC: {sign: excitatory, init: 1.0, doc: 'SDQ -> RIC chemical gain; 3 cell pairs, mean count 2.33'}
-  SDQ_RIP: {sign: excitatory, init: 1.0, doc: 'SDQ -> RIP chemical gain; 1 cell pairs, mean count 1'}
-  SDQ_SIBV: {sign: excitatory, init: 1.0, doc: 'SDQ -> SIBV chemical gain; 1 cell pairs, mean count 1'}
-  SDQ_AVE: {sign: excitatory, init: 1.0, doc: 'SDQ -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  SDQ_SIAD: {sign: excitatory, init: 1.0, doc: 'SDQ -> SIAD chemical gain; 2 cell pairs, mean count 2'}
-  SDQ_SAAD: {sign: excitatory, init: 1.0, doc: 'SDQ -> SAAD chemical gain; 1 cell pairs, mean count 2'}
-  SDQ_ALM: {sign: excitatory, init: 1.0, doc: 'SDQ -> ALM chemical gain; 2 cell pairs, mean count 1'}
-  SDQ_FLP: {sign: excitatory, init: 1.0, doc: 'SDQ -> FLP chemical gain; 1 cell pairs, mean count 2'}
-  SDQ_DVA: {sign: excitatory, init: 1.0, doc: 'SDQ -> DVA chemical gain; 2 cell pairs, mean count 5.5'}
-  SDQ_RIS: {sign: excitatory, init: 1.0, doc: 'SDQ -> RIS chemical gain; 1 cell pairs, mean count 8'}
-  SDQ_PVR: {sign: excitatory, init: 1.0, doc: 'SDQ -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  ALM_SMBD: {sign: excitatory, init: 1.0, doc: 'ALM -> SMBD chemical gain; 1 cell pairs, mean count 2'}
-  ALM_AIM: {sign: excitatory, init: 1.0, doc: 'ALM -> AIM chemical gain; 1 cell pairs, mean count 1'}
-  ALM_AVD: {sign: excitatory, init: 1.0, doc: 'ALM -> AVD chemical gain; 1 cell pairs, mean count 3'}
-  ALM_RIC: {sign: excitatory, init: 1.0, doc: 'ALM -> RIC chemical gain; 2 cell pairs, mean count 2.5'}
-  ALM_AVE: {sign: excitatory, init: 1.0, doc: 'ALM -> AVE chemical gain; 1 cell pairs, mean count 3'}
-  ALM_RMG: {sign: excitatory, init: 1.0, doc: 'ALM -> RMG chemical gain; 1 cell pairs, mean count 3'}
-  ALM_SDQ: {sign: excitatory, init: 1.0, doc: 'ALM -> SDQ chemical gain; 1 cell pairs, mean count 2'}
-  ALM_ALM: {sign: excitatory, init: 1.0, doc: 'ALM -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  ALM_RIF: {sign: excitatory, init: 1.0, doc: 'ALM -> RIF chemical gain; 1 cell pairs, mean count 2'}
-  FLP_AIB: {sign: excitatory, init: 1.0, doc: 'FLP -> AIB chemical gain; 2 cell pairs, mean count 3'}
-  FLP_AVB: {sign: excitatory, init: 1.0, doc: 'FLP -> AVB chemical gain; 4 cell pairs, mean count 21.2'}
-  FLP_AVA: {sign: excitatory, init: 1.0, doc: 'FLP -> AVA chemical gain; 4 cell pairs, mean count 28.5'}
-  FLP_AVD: {sign: excitatory, init: 1.0, doc: 'FLP -> AVD chemical gain; 4 cell pairs, mean count 24.2'}
-  FLP_ADE: {sign: excitatory, init: 1.0, doc: 'FLP -> ADE chemical gain; 3 cell pairs, mean count 10.3'}
-  FLP_DVA: {sign: excitatory, init: 1.0, doc: 'FLP -> DVA chemical gain; 2 cell pairs, mean count 3.5'}
-  FLP_RIS: {sign: excitatory, init: 1.0, doc: 'FLP -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  FLP_PVC: {sign: excitatory, init: 1.0, doc: 'FLP -> PVC chemical gain; 2 cell pairs, mean count 4'}
-  FLP_FLP: {sign: excitatory, init: 1.0, doc: 'FLP -> FLP chemical gain; 2 cell pairs, mean count 8'}
-  FLP_DD: {sign: excitatory, init: 1.0, doc: 'FLP -> DD chemical gain; 1 cell pairs, mean count 6'}
-  FLP_VA: {sign: excitatory, init: 1.0, doc: 'FLP -> VA chemical gain; 1 cell pairs, mean count 5'}
-  DVA_AIZ: {sign: excitatory, init: 1.0, doc: 'DVA -> AIZ chemical gain; 2 cell pairs, mean count 4'}
-  DVA_SAAV: {sign: excitatory, init: 1.0, doc: 'DVA -> SAAV chemical gain; 2 cell pairs, mean count 2'}
-  DVA_RIA: {sign: excitatory, init: 1.0, doc: 'DVA -> RIA chemical gain; 2 cell pairs, mean count 3.5'}
-  DVA_RIR: {sign: excitatory, init: 1.0, doc: 'DVA -> RIR chemical gain; 1 cell pairs, mean count 4'}
-  DVA_AUA: {sign: excitatory, init: 1.0, doc: 'DVA -> AUA chemical gain; 2 cell pairs, mean count 6'}
-  DVA_AVB: {sign: excitatory, init: 1.0, doc: 'DVA -> AVB chemical gain; 2 cell pairs, mean count 1'}
-  DVA_SMBD: {sign: excitatory, init: 1.0, doc: 'DVA -> SMBD chemical gain; 2 cell pairs, mean count 6'}
-  DVA_SMBV: {sign: excitatory, init: 1.0, doc: 'DVA -> SMBV chemical gain; 2 cell pairs, mean count 5.5'}
-  DVA_URX: {sign: excitatory, init: 1.0, doc: 'DVA -> URX chemical gain; 1 cell pairs, mean count 1'}
-  DVA_SMDV: {sign: excitatory, init: 1.0, doc: 'DVA -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  DVA_PVP: {sign: excitatory, init: 1.0, doc: 'DVA -> PVP chemical gain; 1 cell pairs, mean count 3'}
-  DVA_AVA: {sign: excitatory, init: 1.0, doc: 'DVA -> AVA chemical gain; 2 cell pairs, mean count 4'}
-  DVA_AVD: {sign: excitatory, init: 1.0, doc: 'DVA -> AVD chemical gain; 1 cell pairs, mean count 2'}
-  DVA_AVE: {sign: excitatory, init: 1.0, doc: 'DVA -> AVE chemical gain; 2 cell pairs, mean count 18'}
-  DVA_PVC: {sign: excitatory, init: 1.0, doc: 'DVA -> PVC chemical gain; 2 cell pairs, mean count 2.5'}
-  DVA_AQR: {sign: excitatory, init: 1.0, doc: 'DVA -> AQR chemical gain; 1 cell pairs, mean count 6'}
-  DVA_SAAD: {sign: excitatory, init: 1.0, doc: 'DVA -> SAAD chemical gain; 1 cell pairs, mean count 5'}
-  DVA_PVR: {sign: excitatory, init: 1.0, doc: 'DVA -> PVR chemical gain; 1 cell pairs, mean count 2'}
-  DVA_DB: {sign: excitatory, init: 1.0, doc: 'DVA -> DB chemical gain; 4 cell pairs, mean count 1.75'}
-  DVA_VA: {sign: excitatory, init: 1.0, doc: 'DVA -> VA chemical gain; 4 cell pairs, mean count 1.25'}
-  DVA_PDE: {sign: excitatory, init: 1.0, doc: 'DVA -> PDE chemical gain; 1 cell pairs, mean count 2'}
-  DVA_VB: {sign: excitatory, init: 1.0, doc: 'DVA -> VB chemical gain; 3 cell pairs, mean count 1.33'}
-  DVA_URYD: {sign: excitatory, init: 1.0, doc: 'DVA -> URYD chemical gain; 1 cell pairs, mean count 3'}
-  DVA_RIM: {sign: excitatory, init: 1.0, doc: 'DVA -> RIM chemical gain; 1 cell pairs, mean count 5'}
-  DVA_SABD: {sign: excitatory, init: 1.0, doc: 'DVA -> SABD chemical gain; 1 cell pairs, mean count 2'}
-  DVA_DA: {sign: excitatory, init: 1.0, doc: 'DVA -> DA chemical gain; 1 cell pairs, mean count 1'}
-  DVA_MV: {sign: excitatory, init: 1.0, doc: 'DVA -> MV chemical gain; 1 cell pairs, mean count 2'}
-  RIS_CEPV: {sign: inhibitory, init: -1.0, doc: 'RIS -> CEPV chemical gain; 2 cell pairs, mean count 5.5'}
-  RIS_RIB: {sign: inhibitory, init: -1.0, doc: 'RIS -> RIB chemical gain; 2 cell pairs, mean count 13'}
-  RIS_CEPD: {sign: inhibitory, init: -1.0, doc: 'RIS -> CEPD chemical gain; 2 cell pairs, mean count 2.5'}
-  RIS_URYV: {sign: inhibitory, init: -1.0, doc: 'RIS -> URYV chemical gain; 1 cell pairs, mean count 5'}
-  RIS_OLL: {sign: inhibitory, init: -1.0, doc: 'RIS -> OLL chemical gain; 1 cell pairs, mean count 5'}
-  RIS_SMDV: {sign: inhibitory, init: -1.0, doc: 'RIS -> SMDV chemical gain; 2 cell pairs, mean count 1'}
-  RIS_RIM: {sign: inhibitory, init: -1.0, doc: 'RIS -> RIM chemical gain; 2 cell pairs, mean count 12.5'}
-  RIS_AVE: {sign: inhibitory, init: -1.0, doc: 'RIS -> AVE chemical gain; 2 cell pairs, mean count 17.5'}
-  RIS_RMDD: {sign: inhibitory, init: -1.0, doc: 'RIS -> RMDD chemical gain; 2 cell pairs, mean count 1'}
-  RIS_RMD: {sign: inhibitory, init: -1.0, doc: 'RIS -> RMD chemical gain; 2 cell pairs, mean count 13'}
-  RIS_SMDD: {sign: inhibitory, init: -1.0, doc: 'RIS -> SMDD chemical gain; 2 cell pairs, mean count 3.5'}
-  RIS_RIS: {sign: inhibitory, init: -1.0, doc: 'RIS -> RIS chemical gain; 1 cell pairs, mean count 3'}
-  RIS_AVK: {sign: inhibitory, init: -1.0, doc: 'RIS -> AVK chemical gain; 2 cell pairs, mean count 9.5'}
-  RIS_AVL: {sign: inhibitory, init: -1.0, doc: 'RIS -> AVL chemical gain; 1 cell pairs, mean count 9'}
-  RIS_RMEV: {sign: inhibitory, init: -1.0, doc: 'RIS -> RMEV chemical gain; 1 cell pairs, mean count 3'}
-  RIS_URYD: {sign: inhibitory, init: -1.0, doc: 'RIS -> URYD chemical gain; 1 cell pairs, mean count 1'}
-  PVR_RIP: {sign: excitatory, init: 1.0, doc: 'PVR -> RIP chemical gain; 2 cell pairs, mean count 17.5'}
-  PVR_CEPV: {sign: excitatory, init: 1.0, doc: 'PVR -> CEPV chemical gain; 1 cell pairs, mean count 2'}
-  PVR_AVB: {sign: excitatory, init: 1.0, doc: 'PVR -> AVB chemical gain; 2 cell pairs, mean count 17'}
-  PVR_ADA: {sign: excitatory, init: 1.0, doc: 'PVR -> ADA chemical gain; 1 cell pairs, mean count 1'}
-  PVR_PVC: {sign: excitatory, init: 1.0, doc: 'PVR -> PVC chemical gain; 1 cell pairs, mean count 4'}
-  PVR_AVJ: {sign: excitatory, init: 1.0, doc: 'PVR -> AVJ chemical gain; 2 cell pairs, mean count 8'}
-  PVR_ALM: {sign: excitatory, init: 1.0, doc: 'PVR -> ALM chemical gain; 1 cell pairs, mean count 2'}
-  PVR_DVA: {sign: excitatory, init: 1.0, doc: 'PVR -> DVA chemical gain; 1 cell pairs, mean count 2'}
-  PVR_PVR: {sign: excitatory, init: 1.0, doc: 'PVR -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  PVR_SDQ: {sign: excitatory, init: 1.0, doc: 'PVR -> SDQ chemical gain; 1 cell pairs, mean count 5'}
-  PVR_DB: {sign: excitatory, init: 1.0, doc: 'PVR -> DB chemical gain; 4 cell pairs, mean count 2'}
-  PVR_AVK: {sign: excitatory, init: 1.0, doc: 'PVR -> AVK chemical gain; 1 cell pairs, mean count 1'}
-  PVR_VB: {sign: excitatory, init: 1.0, doc: 'PVR -> VB chemical gain; 2 cell pairs, mean count 1.5'}
-  PVR_PVM: {sign: excitatory, init: 1.0, doc: 'PVR -> PVM chemical gain; 1 cell pairs, mean count 1'}
-  PVR_PDE: {sign: excitatory, init: 1.0, doc: 'PVR -> PDE chemical gain; 1 cell pairs, mean count 1'}
-  PVR_SABD: {sign: excitatory, init: 1.0, doc: 'PVR -> SABD chemical gain; 1 cell pairs, mean count 2'}
-  PVR_DA: {sign: excitatory, init: 1.0, doc: 'PVR -> DA chemical gain; 2 cell pairs, mean count 1.5'}
-  PVR_URAD: {sign: excitatory, init: 1.0, doc: 'PVR -> URAD chemical gain; 1 cell pairs, mean count 3'}
-  PVR_IL1D: {sign: excitatory, init: 1.0, doc: 'PVR -> IL1D chemical gain; 1 cell pairs, mean count 5'}
-  PVR_IL1V: {sign: excitatory, init: 1.0, doc: 'PVR -> IL1V chemical gain; 2 cell pairs, mean count 9'}
-  PVR_MV: {sign: excitatory, init: 1.0, doc: 'PVR -> MV chemical gain; 1 cell pairs, mean count 1'}
-  SDQ_ADL: {sign: excitatory, init: 1.0, doc: 'SDQ -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  SDQ_RMH: {sign: excitatory, init: 1.0, doc: 'SDQ -> RMH chemical gain; 2 cell pairs, mean count 11'}
-  SDQ_SDQ: {sign: excitatory, init: 1.0, doc: 'SDQ -> SDQ chemical gain; 1 cell pairs, mean count 4'}
-  SDQ_MV: {sign: excitatory, init: 1.0, doc: 'SDQ -> MV chemical gain; 1 cell pairs, mean count 1'}
-  RMH_AIB: {sign: excitatory, init: 1.0, doc: 'RMH -> AIB chemical gain; 1 cell pairs, mean count 3'}
-  RMH_RMG: {sign: excitatory, init: 1.0, doc: 'RMH -> RMG chemical gain; 1 cell pairs, mean count 8'}
-  RMH_RMH: {sign: excitatory, init: 1.0, doc: 'RMH -> RMH chemical gain; 1 cell pairs, mean count 3'}
-  RMH_CEPV: {sign: excitatory, init: 1.0, doc: 'RMH -> CEPV chemical gain; 1 cell pairs, mean count 1'}
-  RMH_SMDD: {sign: excitatory, init: 1.0, doc: 'RMH -> SMDD chemical gain; 1 cell pairs, mean count 3'}
-  RMH_RME: {sign: excitatory, init: 1.0, doc: 'RMH -> RME chemical gain; 1 cell pairs, mean count 4'}
-  RMH_MV: {sign: excitatory, init: 1.0, doc: 'RMH -> MV chemical gain; 1 cell pairs, mean count 3'}
-  PVP_ADA: {sign: excitatory, init: 1.0, doc: 'PVP -> ADA chemical gain; 1 cell pairs, mean count 1'}
-  PVP_RIR: {sign: excitatory, init: 1.0, doc: 'PVP -> RIR chemical gain; 1 cell pairs, mean count 1'}
-  PVP_AVD: {sign: excitatory, init: 1.0, doc: 'PVP -> AVD chemical gain; 1 cell pairs, mean count 3'}
-  PVP_PVD: {sign: excitatory, init: 1.0, doc: 'PVP -> PVD chemical gain; 1 cell pairs, mean count 1'}
-  PVC_AVH: {sign: excitatory, init: 1.0, doc: 'PVC -> AVH chemical gain; 1 cell pairs, mean count 1'}
-  PVC_PVP: {sign: excitatory, init: 1.0, doc: 'PVC -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  PVC_AQR: {sign: excitatory, init: 1.0, doc: 'PVC -> AQR chemical gain; 1 cell pairs, mean count 2'}
-  PVC_FLP: {sign: excitatory, init: 1.0, doc: 'PVC -> FLP chemical gain; 1 cell pairs, mean count 2'}
-  PVC_PVR: {sign: excitatory, init: 1.0, doc: 'PVC -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  PVC_LUA: {sign: excitatory, init: 1.0, doc: 'PVC -> LUA chemical gain; 1 cell pairs, mean count 1'}
-  PVC_PVD: {sign: excitatory, init: 1.0, doc: 'PVC -> PVD chemical gain; 2 cell pairs, mean count 1.5'}
-  PVC_AVL: {sign: excitatory, init: 1.0, doc: 'PVC -> AVL chemical gain; 1 cell pairs, mean count 1'}
-  PVC_PVW: {sign: excitatory, init: 1.0, doc: 'PVC -> PVW chemical gain; 1 cell pairs, mean count 1'}
-  PQR_AVH: {sign: excitatory, init: 1.0, doc: 'PQR -> AVH chemical gain; 1 cell pairs, mean count 1'}
-  PQR_PVP: {sign: excitatory, init: 1.0, doc: 'PQR -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  PQR_AVA: {sign: excitatory, init: 1.0, doc: 'PQR -> AVA chemical gain; 2 cell pairs, mean count 24.5'}
-  PQR_AVD: {sign: excitatory, init: 1.0, doc: 'PQR -> AVD chemical gain; 2 cell pairs, mean count 17.5'}
-  PQR_PVC: {sign: excitatory, init: 1.0, doc: 'PQR -> PVC chemical gain; 2 cell pairs, mean count 1'}
-  PQR_AVJ: {sign: excitatory, init: 1.0, doc: 'PQR -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  PQR_PHB: {sign: excitatory, init: 1.0, doc: 'PQR -> PHB chemical gain; 1 cell pairs, mean count 2'}
-  PQR_LUA: {sign: excitatory, init: 1.0, doc: 'PQR -> LUA chemical gain; 1 cell pairs, mean count 3'}
-  PQR_PVN: {sign: excitatory, init: 1.0, doc: 'PQR -> PVN chemical gain; 1 cell pairs, mean count 2'}
-  PQR_AVG: {sign: excitatory, init: 1.0, doc: 'PQR -> AVG chemical gain; 1 cell pairs, mean count 1'}
-  PQR_DA: {sign: excitatory, init: 1.0, doc: 'PQR -> DA chemical gain; 1 cell pairs, mean count 1'}
-  PQR_DB: {sign: excitatory, init: 1.0, doc: 'PQR -> DB chemical gain; 1 cell pairs, mean count 2'}
-  PQR_AS: {sign: excitatory, init: 1.0, doc: 'PQR -> AS chemical gain; 1 cell pairs, mean count 2'}
-  PHB_AVA: {sign: excitatory, init: 1.0, doc: 'PHB -> AVA chemical gain; 4 cell pairs, mean count 38.5'}
-  PHB_AVD: {sign: excitatory, init: 1.0, doc: 'PHB -> AVD chemical gain; 4 cell pairs, mean count 4.75'}
-  PHB_PVC: {sign: excitatory, init: 1.0, doc: 'PHB -> PVC chemical gain; 3 cell pairs, mean count 43.7'}
-  PHB_PVN: {sign: excitatory, init: 1.0, doc: 'PHB -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  PHB_AVG: {sign: excitatory, init: 1.0, doc: 'PHB -> AVG chemical gain; 1 cell pairs, mean count 1'}
-  PHB_DA: {sign: excitatory, init: 1.0, doc: 'PHB -> DA chemical gain; 1 cell pairs, mean count 1'}
-  PHB_AS: {sign: excitatory, init: 1.0, doc: 'PHB -> AS chemical gain; 1 cell pairs, mean count 1'}
-  PHB_VA: {sign: excitatory, init: 1.0, doc: 'PHB -> VA chemical gain; 2 cell pairs, mean count 3'}
-  PHB_PHB: {sign: excitatory, init: 1.0, doc: 'PHB -> PHB chemical gain; 2 cell pairs, mean count 3.5'}
-  LUA_AVA: {sign: excitatory, init: 1.0, doc: 'LUA -> AVA chemical gain; 4 cell pairs, mean count 23.5'}
-  LUA_AVD: {sign: excitatory, init: 1.0, doc: 'LUA -> AVD chemical gain; 4 cell pairs, mean count 13'}
-  LUA_AVJ: {sign: excitatory, init: 1.0, doc: 'LUA -> AVJ chemical gain; 3 cell pairs, mean count 3'}
-  LUA_PVR: {sign: excitatory, init: 1.0, doc: 'LUA -> PVR chemical gain; 1 cell pairs, mean count 2'}
-  LUA_PVC: {sign: excitatory, init: 1.0, doc: 'LUA -> PVC chemical gain; 1 cell pairs, mean count 9'}
-  LUA_PQR: {sign: excitatory, init: 1.0, doc: 'LUA -> PQR chemical gain; 1 cell pairs, mean count 7'}
-  LUA_PVN: {sign: excitatory, init: 1.0, doc: 'LUA -> PVN chemical gain; 2 cell pairs, mean count 1'}
-  LUA_PVW: {sign: excitatory, init: 1.0, doc: 'LUA -> PVW chemical gain; 3 cell pairs, mean count 2'}
-  LUA_PDB: {sign: excitatory, init: 1.0, doc: 'LUA -> PDB chemical gain; 1 cell pairs, mean count 2'}
-  PVN_AVB: {sign: excitatory, init: 1.0, doc: 'PVN -> AVB chemical gain; 2 cell pairs, mean count 1.5'}
-  PVN_PVP: {sign: excitatory, init: 1.0, doc: 'PVN -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  PVN_AVA: {sign: excitatory, init: 1.0, doc: 'PVN -> AVA chemical gain; 2 cell pairs, mean count 5.5'}
-  PVN_AVD: {sign: excitatory, init: 1.0, doc: 'PVN -> AVD chemical gain; 4 cell pairs, mean count 4'}
-  PVN_PVC: {sign: excitatory, init: 1.0, doc: 'PVN -> PVC chemical gain; 2 cell pairs, mean count 3.5'}
-  PVN_AVJ: {sign: excitatory, init: 1.0, doc: 'PVN -> AVJ chemical gain; 4 cell pairs, mean count 4'}
-  PVN_PQR: {sign: excitatory, init: 1.0, doc: 'PVN -> PQR chemical gain; 2 cell pairs, mean count 4.5'}
-  PVN_AVG: {sign: excitatory, init: 1.0, doc: 'PVN -> AVG chemical gain; 1 cell pairs, mean count 2'}
-  PVN_BDU: {sign: excitatory, init: 1.0, doc: 'PVN -> BDU chemical gain; 3 cell pairs, mean count 2.67'}
-  PVN_PVN: {sign: excitatory, init: 1.0, doc: 'PVN -> PVN chemical gain; 2 cell pairs, mean count 5'}
-  PVN_DD: {sign: excitatory, init: 1.0, doc: 'PVN -> DD chemical gain; 2 cell pairs, mean count 3'}
-  PVN_VA: {sign: excitatory, init: 1.0, doc: 'PVN -> VA chemical gain; 3 cell pairs, mean count 1'}
-  PVN_PVD: {sign: excitatory, init: 1.0, doc: 'PVN -> PVD chemical gain; 2 cell pairs, mean count 4'}
-  PVN_AVL: {sign: excitatory, init: 1.0, doc: 'PVN -> AVL chemical gain; 2 cell pairs, mean count 2'}
-  PVN_PVT: {sign: excitatory, init: 1.0, doc: 'PVN -> PVT chemical gain; 2 cell pairs, mean count 4.5'}
-  PVN_LUA: {sign: excitatory, init: 1.0, doc: 'PVN -> LUA chemical gain; 1 cell pairs, mean count 3'}
-  PVN_MV: {sign: excitatory, init: 1.0, doc: 'PVN -> MV chemical gain; 7 cell pairs, mean count 2.43'}
-  PVN_PVW: {sign: excitatory, init: 1.0, doc: 'PVN -> PVW chemical gain; 4 cell pairs, mean count 4'}
-  PVN_VD: {sign: excitatory, init: 1.0, doc: 'PVN -> VD chemical gain; 7 cell pairs, mean count 2'}
-  AVG_PVQ: {sign: excitatory, init: 1.0, doc: 'AVG -> PVQ chemical gain; 1 cell pairs, mean count 2'}
-  AVG_AVB: {sign: excitatory, init: 1.0, doc: 'AVG -> AVB chemical gain; 2 cell pairs, mean count 4'}
-  AVG_AVA: {sign: excitatory, init: 1.0, doc: 'AVG -> AVA chemical gain; 2 cell pairs, mean count 3'}
-  AVG_AVF: {sign: excitatory, init: 1.0, doc: 'AVG -> AVF chemical gain; 1 cell pairs, mean count 3'}
-  AVG_AVD: {sign: excitatory, init: 1.0, doc: 'AVG -> AVD chemical gain; 2 cell pairs, mean count 2'}
-  AVG_AVE: {sign: excitatory, init: 1.0, doc: 'AVG -> AVE chemical gain; 2 cell pairs, mean count 1.5'}
-  AVG_PVC: {sign: excitatory, init: 1.0, doc: 'AVG -> PVC chemical gain; 2 cell pairs, mean count 1.5'}
-  AVG_AVJ: {sign: excitatory, init: 1.0, doc: 'AVG -> AVJ chemical gain; 2 cell pairs, mean count 5'}
-  AVG_PVN: {sign: excitatory, init: 1.0, doc: 'AVG -> PVN chemical gain; 2 cell pairs, mean count 3'}
-  AVG_AVG: {sign: excitatory, init: 1.0, doc: 'AVG -> AVG chemical gain; 1 cell pairs, mean count 2'}
-  AVG_DA: {sign: excitatory, init: 1.0, doc: 'AVG -> DA chemical gain; 1 cell pairs, mean count 1'}
-  AVG_VA: {sign: excitatory, init: 1.0, doc: 'AVG -> VA chemical gain; 1 cell pairs, mean count 1'}
-  AVG_PHA: {sign: excitatory, init: 1.0, doc: 'AVG -> PHA chemical gain; 1 cell pairs, mean count 3'}
-  AVG_PVT: {sign: excitatory, init: 1.0, doc: 'AVG -> PVT chemical gain; 1 cell pairs, mean count 2'}
-  AVG_DVC: {sign: excitatory, init: 1.0, doc: 'AVG -> DVC chemical gain; 1 cell pairs, mean count 2'}
-  AVG_MV: {sign: excitatory, init: 1.0, doc: 'AVG -> MV chemical gain; 4 cell pairs, mean count 1.75'}
-  AVG_VC: {sign: excitatory, init: 1.0, doc: 'AVG -> VC chemical gain; 1 cell pairs, mean count 2'}
-  DA_DB: {sign: excitatory, init: 1.0, doc: 'DA -> DB chemical gain; 9 cell pairs, mean count 1.33'}
-  DA_DD: {sign: excitatory, init: 1.0, doc: 'DA -> DD chemical gain; 10 cell pairs, mean count 6'}
-  DA_VD: {sign: excitatory, init: 1.0, doc: 'DA -> VD chemical gain; 28 cell pairs, mean count 10.3'}
-  DA_DA: {sign: excitatory, init: 1.0, doc: 'DA -> DA chemical gain; 7 cell pairs, mean count 1.14'}
-  DA_MD: {sign: excitatory, init: 1.0, doc: 'DA -> MD chemical gain; 9 cell pairs, mean count 38.4'}
-  DB_AS: {sign: excitatory, init: 1.0, doc: 'DB -> AS chemical gain; 13 cell pairs, mean count 4.15'}
-  DB_VD: {sign: excitatory, init: 1.0, doc: 'DB -> VD chemical gain; 22 cell pairs, mean count 10.7'}
-  DB_DA: {sign: excitatory, init: 1.0, doc: 'DB -> DA chemical gain; 14 cell pairs, mean count 4.71'}
-  DB_DD: {sign: excitatory, init: 1.0, doc: 'DB -> DD chemical gain; 11 cell pairs, mean count 9.45'}
-  DB_MD: {sign: excitatory, init: 1.0, doc: 'DB -> MD chemical gain; 7 cell pairs, mean count 24.3'}
-  AS_DB: {sign: excitatory, init: 1.0, doc: 'AS -> DB chemical gain; 5 cell pairs, mean count 1.6'}
-  AS_DD: {sign: excitatory, init: 1.0, doc: 'AS -> DD chemical gain; 8 cell pairs, mean count 2.5'}
-  AS_VD: {sign: excitatory, init: 1.0, doc: 'AS -> VD chemical gain; 13 cell pairs, mean count 16.9'}
-  AS_MD: {sign: excitatory, init: 1.0, doc: 'AS -> MD chemical gain; 11 cell pairs, mean count 15.8'}
-  CEPV_RIB: {sign: unsigned, init: 1.0, doc: 'CEPV -> RIB chemical gain; 1 cell pairs, mean count 3'}
-  CEPV_URX: {sign: unsigned, init: 1.0, doc: 'CEPV -> URX chemical gain; 1 cell pairs, mean count 2'}
-  CEPV_RMG: {sign: unsigned, init: 1.0, doc: 'CEPV -> RMG chemical gain; 1 cell pairs, mean count 2'}
-  CEPV_PVR: {sign: unsigned, init: 1.0, doc: 'CEPV -> PVR chemical gain; 1 cell pairs, mean count 3'}
-  CEPV_SMDV: {sign: unsigned, init: 1.0, doc: 'CEPV -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  CEPV_RMDV: {sign: unsigned, init: 1.0, doc: 'CEPV -> RMDV chemical gain; 1 cell pairs, mean count 8'}
-  RIF_AVH: {sign: excitatory, init: 1.0, doc: 'RIF -> AVH chemical gain; 1 cell pairs, mean count 1'}
-  RIF_ALM: {sign: excitatory, init: 1.0, doc: 'RIF -> ALM chemical gain; 1 cell pairs, mean count 5'}
-  RIF_MD: {sign: excitatory, init: 1.0, doc: 'RIF -> MD chemical gain; 1 cell pairs, mean count 2'}
-  BDU_HSN: {sign: unsigned, init: 1.0, doc: 'BDU -> HSN chemical gain; 2 cell pairs, mean count 5.5'}
-  BDU_ADA: {sign: unsigned, init: 1.0, doc: 'BDU -> ADA chemical gain; 1 cell pairs, mean count 2'}
-  BDU_AVH: {sign: unsigned, init: 1.0, doc: 'BDU -> AVH chemical gain; 2 cell pairs, mean count 2'}
-  BDU_AVJ: {sign: unsigned, init: 1.0, doc: 'BDU -> AVJ chemical gain; 2 cell pairs, mean count 3.5'}
-  BDU_RMG: {sign: unsigned, init: 1.0, doc: 'BDU -> RMG chemical gain; 1 cell pairs, mean count 3'}
-  BDU_SAAD: {sign: unsigned, init: 1.0, doc: 'BDU -> SAAD chemical gain; 1 cell pairs, mean count 3'}
-  BDU_ALM: {sign: unsigned, init: 1.0, doc: 'BDU -> ALM chemical gain; 2 cell pairs, mean count 2.5'}
-  BDU_PVN: {sign: unsigned, init: 1.0, doc: 'BDU -> PVN chemical gain; 4 cell pairs, mean count 5.5'}
-  BDU_RIF: {sign: unsigned, init: 1.0, doc: 'BDU -> RIF chemical gain; 1 cell pairs, mean count 2'}
-  BDU_ADE: {sign: unsigned, init: 1.0, doc: 'BDU -> ADE chemical gain; 2 cell pairs, mean count 5'}
-  BDU_MD: {sign: unsigned, init: 1.0, doc: 'BDU -> MD chemical gain; 2 cell pairs, mean count 2'}
-  BDU_URAD: {sign: unsigned, init: 1.0, doc: 'BDU -> URAD chemical gain; 2 cell pairs, mean count 3'}
-  BDU_CEPV: {sign: unsigned, init: 1.0, doc: 'BDU -> CEPV chemical gain; 1 cell pairs, mean count 1'}
-  BDU_AVB: {sign: unsigned, init: 1.0, doc: 'BDU -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  BDU_AVA: {sign: unsigned, init: 1.0, doc: 'BDU -> AVA chemical gain; 1 cell pairs, mean count 7'}
-  BDU_PVC: {sign: unsigned, init: 1.0, doc: 'BDU -> PVC chemical gain; 1 cell pairs, mean count 3'}
-  BDU_SDQ: {sign: unsigned, init: 1.0, doc: 'BDU -> SDQ chemical gain; 1 cell pairs, mean count 2'}
-  SMDD_SAAV: {sign: unsigned, init: 1.0, doc: 'SMDD -> SAAV chemical gain; 1 cell pairs, mean count 1'}
-  SMDD_URYD: {sign: unsigned, init: 1.0, doc: 'SMDD -> URYD chemical gain; 1 cell pairs, mean count 1'}
-  AVM_AVB: {sign: excitatory, init: 1.0, doc: 'AVM -> AVB chemical gain; 2 cell pairs, mean count 11'}
-  AVM_AVH: {sign: excitatory, init: 1.0, doc: 'AVM -> AVH chemical gain; 1 cell pairs, mean count 3'}
-  AVM_AVD: {sign: excitatory, init: 1.0, doc: 'AVM -> AVD chemical gain; 2 cell pairs, mean count 1'}
-  AVM_PVC: {sign: excitatory, init: 1.0, doc: 'AVM -> PVC chemical gain; 2 cell pairs, mean count 13.5'}
-  AVM_AVJ: {sign: excitatory, init: 1.0, doc: 'AVM -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  AVM_SIBV: {sign: excitatory, init: 1.0, doc: 'AVM -> SIBV chemical gain; 1 cell pairs, mean count 4'}
-  AVM_RID: {sign: excitatory, init: 1.0, doc: 'AVM -> RID chemical gain; 1 cell pairs, mean count 2'}
-  AVM_ADE: {sign: excitatory, init: 1.0, doc: 'AVM -> ADE chemical gain; 1 cell pairs, mean count 4'}
-  AVM_PVR: {sign: excitatory, init: 1.0, doc: 'AVM -> PVR chemical gain; 1 cell pairs, mean count 6'}
-  AVM_PVN: {sign: excitatory, init: 1.0, doc: 'AVM -> PVN chemical gain; 2 cell pairs, mean count 3.5'}
-  AVM_BDU: {sign: excitatory, init: 1.0, doc: 'AVM -> BDU chemical gain; 2 cell pairs, mean count 4'}
-  AVM_AVK: {sign: excitatory, init: 1.0, doc: 'AVM -> AVK chemical gain; 1 cell pairs, mean count 1'}
-  AVM_DA: {sign: excitatory, init: 1.0, doc: 'AVM -> DA chemical gain; 1 cell pairs, mean count 2'}
-  AVM_VA: {sign: excitatory, init: 1.0, doc: 'AVM -> VA chemical gain; 1 cell pairs, mean count 1'}
-  AVM_VB: {sign: excitatory, init: 1.0, doc: 'AVM -> VB chemical gain; 1 cell pairs, mean count 1'}
-  PVN_CEPD: {sign: excitatory, init: 1.0, doc: 'PVN -> CEPD chemical gain; 1 cell pairs, mean count 2'}
-  PVN_HSN: {sign: excitatory, init: 1.0, doc: 'PVN -> HSN chemical gain; 1 cell pairs, mean count 1'}
-  PVN_URX: {sign: excitatory, init: 1.0, doc: 'PVN -> URX chemical gain; 1 cell pairs, mean count 2'}
-  PVN_AVE: {sign: excitatory, init: 1.0, doc: 'PVN -> AVE chemical gain; 1 cell pairs, mean count 5'}
-  PVN_ALM: {sign: excitatory, init: 1.0, doc: 'PVN -> ALM chemical gain; 1 cell pairs, mean count 2'}
-  PVN_PVR: {sign: excitatory, init: 1.0, doc: 'PVN -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  PVN_DB: {sign: excitatory, init: 1.0, doc: 'PVN -> DB chemical gain; 1 cell pairs, mean count 1'}
-  PVN_URB: {sign: excitatory, init: 1.0, doc: 'PVN -> URB chemical gain; 1 cell pairs, mean count 2'}
-  PVN_VC: {sign: excitatory, init: 1.0, doc: 'PVN -> VC chemical gain; 1 cell pairs, mean count 1'}
-  AVK_RMF: {sign: unsigned, init: 1.0, doc: 'AVK -> RMF chemical gain; 2 cell pairs, mean count 2'}
-  AVK_AVB: {sign: unsigned, init: 1.0, doc: 'AVK -> AVB chemical gain; 1 cell pairs, mean count 2'}
-  AVK_RIV: {sign: unsigned, init: 1.0, doc: 'AVK -> RIV chemical gain; 1 cell pairs, mean count 5'}
-  AVK_RIM: {sign: unsigned, init: 1.0, doc: 'AVK -> RIM chemical gain; 4 cell pairs, mean count 3.25'}
-  AVK_AVE: {sign: unsigned, init: 1.0, doc: 'AVK -> AVE chemical gain; 2 cell pairs, mean count 3'}
-  AVK_SIAV: {sign: unsigned, init: 1.0, doc: 'AVK -> SIAV chemical gain; 1 cell pairs, mean count 2'}
-  AVK_SAAD: {sign: unsigned, init: 1.0, doc: 'AVK -> SAAD chemical gain; 3 cell pairs, mean count 2'}
-  AVK_DVA: {sign: unsigned, init: 1.0, doc: 'AVK -> DVA chemical gain; 1 cell pairs, mean count 1'}
-  AVK_AVM: {sign: unsigned, init: 1.0, doc: 'AVK -> AVM chemical gain; 1 cell pairs, mean count 2'}
-  AVK_PDE: {sign: unsigned, init: 1.0, doc: 'AVK -> PDE chemical gain; 2 cell pairs, mean count 1.5'}
-  AVK_VB: {sign: unsigned, init: 1.0, doc: 'AVK -> VB chemical gain; 1 cell pairs, mean count 3'}
-  AVK_RMD: {sign: unsigned, init: 1.0, doc: 'AVK -> RMD chemical gain; 3 cell pairs, mean count 1.33'}
-  AVK_SIBD: {sign: unsigned, init: 1.0, doc: 'AVK -> SIBD chemical gain; 1 cell pairs, mean count 2'}
-  AVK_MV: {sign: unsigned, init: 1.0, doc: 'AVK -> MV chemical gain; 7 cell pairs, mean count 2.14'}
-  DA_FLP: {sign: excitatory, init: 1.0, doc: 'DA -> FLP chemical gain; 1 cell pairs, mean count 2'}
-  DA_AS: {sign: excitatory, init: 1.0, doc: 'DA -> AS chemical gain; 4 cell pairs, mean count 4.25'}
-  VA_AVA: {sign: excitatory, init: 1.0, doc: 'VA -> AVA chemical gain; 4 cell pairs, mean count 1.5'}
-  VA_MV: {sign: excitatory, init: 1.0, doc: 'VA -> MV chemical gain; 12 cell pairs, mean count 26.5'}
-  VA_DD: {sign: excitatory, init: 1.0, doc: 'VA -> DD chemical gain; 19 cell pairs, mean count 11.4'}
-  VA_VA: {sign: excitatory, init: 1.0, doc: 'VA -> VA chemical gain; 6 cell pairs, mean count 2.33'}
-  VA_VB: {sign: excitatory, init: 1.0, doc: 'VA -> VB chemical gain; 17 cell pairs, mean count 2.35'}
-  VA_VD: {sign: excitatory, init: 1.0, doc: 'VA -> VD chemical gain; 24 cell pairs, mean count 5.71'}
-  VB_MV: {sign: excitatory, init: 1.0, doc: 'VB -> MV chemical gain; 11 cell pairs, mean count 30.7'}
-  VB_DD: {sign: excitatory, init: 1.0, doc: 'VB -> DD chemical gain; 16 cell pairs, mean count 18.1'}
-  VB_VA: {sign: excitatory, init: 1.0, doc: 'VB -> VA chemical gain; 19 cell pairs, mean count 3.32'}
-  VB_VD: {sign: excitatory, init: 1.0, doc: 'VB -> VD chemical gain; 21 cell pairs, mean count 6.71'}
-  PVM_PVC: {sign: unsigned, init: 1.0, doc: 'PVM -> PVC chemical gain; 2 cell pairs, mean count 1.5'}
-  PVM_DVA: {sign: unsigned, init: 1.0, doc: 'PVM -> DVA chemical gain; 1 cell pairs, mean count 3'}
-  PVM_PVR: {sign: unsigned, init: 1.0, doc: 'PVM -> PVR chemical gain; 1 cell pairs, mean count 3'}
-  PVM_AVM: {sign: unsigned, init: 1.0, doc: 'PVM -> AVM chemical gain; 1 cell pairs, mean count 2'}
-  PVM_AVK: {sign: unsigned, init: 1.0, doc: 'PVM -> AVK chemical gain; 1 cell pairs, mean count 15'}
-  PVM_PVM: {sign: unsigned, init: 1.0, doc: 'PVM -> PVM chemical gain; 1 cell pairs, mean count 6'}
-  PVM_PDE: {sign: unsigned, init: 1.0, doc: 'PVM -> PDE chemical gain; 2 cell pairs, mean count 8.5'}
-  PVM_MV: {sign: unsigned, init: 1.0, doc: 'PVM -> MV chemical gain; 1 cell pairs, mean count 2'}
-  PDE_DVA: {sign: excitatory, init: 1.0, doc: 'PDE -> DVA chemical gain; 2 cell pairs, mean count 4'}
-  PDE_PVR: {sign: excitatory, init: 1.0, doc: 'PDE -> PVR chemical gain; 1 cell pairs, mean count 2'}
-  PDE_AVK: {sign: excitatory, init: 1.0, doc: 'PDE -> AVK chemical gain; 2 cell pairs, mean count 10.5'}
-  PDE_PVM: {sign: excitatory, init: 1.0, doc: 'PDE -> PVM chemical gain; 2 cell pairs, mean count 2'}
-  PDE_PDE: {sign: excitatory, init: 1.0, doc: 'PDE -> PDE chemical gain; 1 cell pairs, mean count 4'}
-  PDE_PVC: {sign: excitatory, init: 1.0, doc: 'PDE -> PVC chemical gain; 2 cell pairs, mean count 1'}
-  PDE_VB: {sign: excitatory, init: 1.0, doc: 'PDE -> VB chemical gain; 1 cell pairs, mean count 1'}
-  PLM_AVA: {sign: excitatory, init: 1.0, doc: 'PLM -> AVA chemical gain; 4 cell pairs, mean count 4.25'}
-  PLM_AVD: {sign: excitatory, init: 1.0, doc: 'PLM -> AVD chemical gain; 3 cell pairs, mean count 6'}
-  PLM_DVA: {sign: excitatory, init: 1.0, doc: 'PLM -> DVA chemical gain; 2 cell pairs, mean count 14'}
-  PLM_PDE: {sign: excitatory, init: 1.0, doc: 'PLM -> PDE chemical gain; 4 cell pairs, mean count 15.8'}
-  PLM_VA: {sign: excitatory, init: 1.0, doc: 'PLM -> VA chemical gain; 1 cell pairs, mean count 6'}
-  VA_AS: {sign: excitatory, init: 1.0, doc: 'VA -> AS chemical gain; 21 cell pairs, mean count 4.76'}
-  FLP_ADA: {sign: excitatory, init: 1.0, doc: 'FLP -> ADA chemical gain; 2 cell pairs, mean count 1'}
-  FLP_AVE: {sign: excitatory, init: 1.0, doc: 'FLP -> AVE chemical gain; 2 cell pairs, mean count 14'}
-  FLP_AVJ: {sign: excitatory, init: 1.0, doc: 'FLP -> AVJ chemical gain; 2 cell pairs, mean count 2'}
-  FLP_VB: {sign: excitatory, init: 1.0, doc: 'FLP -> VB chemical gain; 1 cell pairs, mean count 1'}
-  ADE_SMBV: {sign: unsigned, init: 1.0, doc: 'ADE -> SMBV chemical gain; 1 cell pairs, mean count 2'}
-  ADE_RIV: {sign: unsigned, init: 1.0, doc: 'ADE -> RIV chemical gain; 2 cell pairs, mean count 2'}
-  ADE_RIH: {sign: unsigned, init: 1.0, doc: 'ADE -> RIH chemical gain; 1 cell pairs, mean count 3'}
-  ADE_AVH: {sign: unsigned, init: 1.0, doc: 'ADE -> AVH chemical gain; 1 cell pairs, mean count 2'}
-  ADE_SMBD: {sign: unsigned, init: 1.0, doc: 'ADE -> SMBD chemical gain; 1 cell pairs, mean count 1'}
-  ADE_RMH: {sign: unsigned, init: 1.0, doc: 'ADE -> RMH chemical gain; 2 cell pairs, mean count 1.5'}
-  ADE_SIAD: {sign: unsigned, init: 1.0, doc: 'ADE -> SIAD chemical gain; 1 cell pairs, mean count 2'}
-  ADE_SAAD: {sign: unsigned, init: 1.0, doc: 'ADE -> SAAD chemical gain; 1 cell pairs, mean count 1'}
-  ADE_ALM: {sign: unsigned, init: 1.0, doc: 'ADE -> ALM chemical gain; 1 cell pairs, mean count 1'}
-  ADE_RIF: {sign: unsigned, init: 1.0, doc: 'ADE -> RIF chemical gain; 1 cell pairs, mean count 1'}
-  ADE_BDU: {sign: unsigned, init: 1.0, doc: 'ADE -> BDU chemical gain; 1 cell pairs, mean count 1'}
-  ADE_VB: {sign: unsigned, init: 1.0, doc: 'ADE -> VB chemical gain; 1 cell pairs, mean count 2'}
-  ADE_AVL: {sign: unsigned, init: 1.0, doc: 'ADE -> AVL chemical gain; 1 cell pairs, mean count 1'}
-  ADE_RME: {sign: unsigned, init: 1.0, doc: 'ADE -> RME chemical gain; 1 cell pairs, mean count 1'}
-  ADE_SIBD: {sign: unsigned, init: 1.0, doc: 'ADE -> SIBD chemical gain; 1 cell pairs, mean count 2'}
-  ADE_MV: {sign: unsigned, init: 1.0, doc: 'ADE -> MV chemical gain; 1 cell pairs, mean count 4'}
-  DD_DA: {sign: inhibitory, init: -1.0, doc: 'DD -> DA chemical gain; 3 cell pairs, mean count 2'}
-  DD_MD: {sign: inhibitory, init: -1.0, doc: 'DD -> MD chemical gain; 6 cell pairs, mean count 40.5'}
-  DD_VD: {sign: inhibitory, init: -1.0, doc: 'DD -> VD chemical gain; 4 cell pairs, mean count 1.5'}
-  VA_DA: {sign: excitatory, init: 1.0, doc: 'VA -> DA chemical gain; 3 cell pairs, mean count 9'}
-  VB_RMF: {sign: excitatory, init: 1.0, doc: 'VB -> RMF chemical gain; 1 cell pairs, mean count 10'}
-  VB_AIB: {sign: excitatory, init: 1.0, doc: 'VB -> AIB chemical gain; 1 cell pairs, mean count 2'}
-  VB_ADA: {sign: excitatory, init: 1.0, doc: 'VB -> ADA chemical gain; 1 cell pairs, mean count 5'}
-  VB_SMBV: {sign: excitatory, init: 1.0, doc: 'VB -> SMBV chemical gain; 1 cell pairs, mean count 3'}
-  VB_RIM: {sign: excitatory, init: 1.0, doc: 'VB -> RIM chemical gain; 1 cell pairs, mean count 10'}
-  VB_SAAD: {sign: excitatory, init: 1.0, doc: 'VB -> SAAD chemical gain; 2 cell pairs, mean count 11.5'}
-  VB_SABD: {sign: excitatory, init: 1.0, doc: 'VB -> SABD chemical gain; 1 cell pairs, mean count 1'}
-  VB_VB: {sign: excitatory, init: 1.0, doc: 'VB -> VB chemical gain; 3 cell pairs, mean count 1'}
-  URYD_AIZ: {sign: excitatory, init: 1.0, doc: 'URYD -> AIZ chemical gain; 1 cell pairs, mean count 1'}
-  URYD_RIB: {sign: excitatory, init: 1.0, doc: 'URYD -> RIB chemical gain; 2 cell pairs, mean count 4.5'}
-  URYD_AVE: {sign: excitatory, init: 1.0, doc: 'URYD -> AVE chemical gain; 4 cell pairs, mean count 4.25'}
-  URYD_IL1D: {sign: excitatory, init: 1.0, doc: 'URYD -> IL1D chemical gain; 2 cell pairs, mean count 4'}
-  URYD_RMDD: {sign: excitatory, init: 1.0, doc: 'URYD -> RMDD chemical gain; 2 cell pairs, mean count 12'}
-  URYD_SMDD: {sign: excitatory, init: 1.0, doc: 'URYD -> SMDD chemical gain; 3 cell pairs, mean count 5.33'}
-  URYD_RMDV: {sign: excitatory, init: 1.0, doc: 'URYD -> RMDV chemical gain; 2 cell pairs, mean count 15'}
-  URYD_OLL: {sign: excitatory, init: 1.0, doc: 'URYD -> OLL chemical gain; 1 cell pairs, mean count 3'}
-  URYD_OLQD: {sign: excitatory, init: 1.0, doc: 'URYD -> OLQD chemical gain; 2 cell pairs, mean count 1.5'}
-  RIM_ADA: {sign: unsigned, init: 1.0, doc: 'RIM -> ADA chemical gain; 1 cell pairs, mean count 9'}
-  RIM_AVJ: {sign: unsigned, init: 1.0, doc: 'RIM -> AVJ chemical gain; 1 cell pairs, mean count 4'}
-  RIM_RIS: {sign: unsigned, init: 1.0, doc: 'RIM -> RIS chemical gain; 1 cell pairs, mean count 2'}
-  SABD_SAAD: {sign: excitatory, init: 1.0, doc: 'SABD -> SAAD chemical gain; 2 cell pairs, mean count 4'}
-  SABD_MD: {sign: excitatory, init: 1.0, doc: 'SABD -> MD chemical gain; 8 cell pairs, mean count 41.2'}
-  VA_PVC: {sign: excitatory, init: 1.0, doc: 'VA -> PVC chemical gain; 2 cell pairs, mean count 3.5'}
-  VA_DB: {sign: excitatory, init: 1.0, doc: 'VA -> DB chemical gain; 1 cell pairs, mean count 10'}
-  VA_PHC: {sign: excitatory, init: 1.0, doc: 'VA -> PHC chemical gain; 1 cell pairs, mean count 1'}
-  VA_LUA: {sign: excitatory, init: 1.0, doc: 'VA -> LUA chemical gain; 1 cell pairs, mean count 2'}
-  VB_PVC: {sign: excitatory, init: 1.0, doc: 'VB -> PVC chemical gain; 1 cell pairs, mean count 1'}
-  VB_PVW: {sign: excitatory, init: 1.0, doc: 'VB -> PVW chemical gain; 2 cell pairs, mean count 1'}
-  PVD_AVA: {sign: excitatory, init: 1.0, doc: 'PVD -> AVA chemical gain; 4 cell pairs, mean count 20.2'}
-  PVD_AVF: {sign: excitatory, init: 1.0, doc: 'PVD -> AVF chemical gain; 1 cell pairs, mean count 1'}
-  PVD_AVD: {sign: excitatory, init: 1.0, doc: 'PVD -> AVD chemical gain; 3 cell pairs, mean count 1'}
-  PVD_PVC: {sign: excitatory, init: 1.0, doc: 'PVD -> PVC chemical gain; 4 cell pairs, mean count 26.8'}
-  PVD_PVP: {sign: excitatory, init: 1.0, doc: 'PVD -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  PVD_AVG: {sign: excitatory, init: 1.0, doc: 'PVD -> AVG chemical gain; 1 cell pairs, mean count 8'}
-  PVD_PVD: {sign: excitatory, init: 1.0, doc: 'PVD -> PVD chemical gain; 2 cell pairs, mean count 6'}
-  PVD_DD: {sign: excitatory, init: 1.0, doc: 'PVD -> DD chemical gain; 1 cell pairs, mean count 3'}
-  PVD_VD: {sign: excitatory, init: 1.0, doc: 'PVD -> VD chemical gain; 1 cell pairs, mean count 3'}
-  PVD_DVA: {sign: excitatory, init: 1.0, doc: 'PVD -> DVA chemical gain; 1 cell pairs, mean count 5'}
-  PVD_PVR: {sign: excitatory, init: 1.0, doc: 'PVD -> PVR chemical gain; 1 cell pairs, mean count 4'}
-  PVD_VA: {sign: excitatory, init: 1.0, doc: 'PVD -> VA chemical gain; 2 cell pairs, mean count 2.5'}
-  PVD_VB: {sign: excitatory, init: 1.0, doc: 'PVD -> VB chemical gain; 2 cell pairs, mean count 3'}
-  VD_MV: {sign: inhibitory, init: -1.0, doc: 'VD -> MV chemical gain; 13 cell pairs, mean count 27.8'}
-  VD_VA: {sign: inhibitory, init: -1.0, doc: 'VD -> VA chemical gain; 16 cell pairs, mean count 4.38'}
-  VD_VB: {sign: inhibitory, init: -1.0, doc: 'VD -> VB chemical gain; 15 cell pairs, mean count 1.87'}
-  VB_DVA: {sign: excitatory, init: 1.0, doc: 'VB -> DVA chemical gain; 1 cell pairs, mean count 1'}
-  VB_PVN: {sign: excitatory, init: 1.0, doc: 'VB -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  OLL_URYD: {sign: excitatory, init: 1.0, doc: 'OLL -> URYD chemical gain; 1 cell pairs, mean count 2'}
-  OLL_URYV: {sign: excitatory, init: 1.0, doc: 'OLL -> URYV chemical gain; 1 cell pairs, mean count 1'}
-  IL1_IL2: {sign: excitatory, init: 1.0, doc: 'IL1 -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  IL1_AVE: {sign: excitatory, init: 1.0, doc: 'IL1 -> AVE chemical gain; 3 cell pairs, mean count 4'}
-  IL1_RMG: {sign: excitatory, init: 1.0, doc: 'IL1 -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  IL1_RMDD: {sign: excitatory, init: 1.0, doc: 'IL1 -> RMDD chemical gain; 3 cell pairs, mean count 13.3'}
-  IL1_RMD: {sign: excitatory, init: 1.0, doc: 'IL1 -> RMD chemical gain; 3 cell pairs, mean count 8'}
-  IL1_RMDV: {sign: excitatory, init: 1.0, doc: 'IL1 -> RMDV chemical gain; 4 cell pairs, mean count 13'}
-  IL1_ADE: {sign: excitatory, init: 1.0, doc: 'IL1 -> ADE chemical gain; 1 cell pairs, mean count 3'}
-  IL1_OLL: {sign: excitatory, init: 1.0, doc: 'IL1 -> OLL chemical gain; 2 cell pairs, mean count 1'}
-  IL1_URB: {sign: excitatory, init: 1.0, doc: 'IL1 -> URB chemical gain; 1 cell pairs, mean count 1'}
-  IL1_RME: {sign: excitatory, init: 1.0, doc: 'IL1 -> RME chemical gain; 2 cell pairs, mean count 4.5'}
-  IL1_MD: {sign: excitatory, init: 1.0, doc: 'IL1 -> MD chemical gain; 6 cell pairs, mean count 11.7'}
-  IL1_MV: {sign: excitatory, init: 1.0, doc: 'IL1 -> MV chemical gain; 4 cell pairs, mean count 12.2'}
-  IL1_URAV: {sign: excitatory, init: 1.0, doc: 'IL1 -> URAV chemical gain; 1 cell pairs, mean count 4'}
-  URB_RMDD: {sign: excitatory, init: 1.0, doc: 'URB -> RMDD chemical gain; 1 cell pairs, mean count 2'}
-  URB_PVR: {sign: excitatory, init: 1.0, doc: 'URB -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  URB_RMH: {sign: excitatory, init: 1.0, doc: 'URB -> RMH chemical gain; 1 cell pairs, mean count 5'}
-  URB_URYD: {sign: excitatory, init: 1.0, doc: 'URB -> URYD chemical gain; 1 cell pairs, mean count 1'}
-  URB_URB: {sign: excitatory, init: 1.0, doc: 'URB -> URB chemical gain; 1 cell pairs, mean count 1'}
-  AVL_HSN: {sign: inhibitory, init: -1.0, doc: 'AVL -> HSN chemical gain; 1 cell pairs, mean count 2'}
-  AVL_PVP: {sign: inhibitory, init: -1.0, doc: 'AVL -> PVP chemical gain; 1 cell pairs, mean count 2'}
-  AVL_AVE: {sign: inhibitory, init: -1.0, doc: 'AVL -> AVE chemical gain; 1 cell pairs, mean count 3'}
-  AVL_RIS: {sign: inhibitory, init: -1.0, doc: 'AVL -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  AVL_DD: {sign: inhibitory, init: -1.0, doc: 'AVL -> DD chemical gain; 2 cell pairs, mean count 2.5'}
-  AVL_RIM: {sign: inhibitory, init: -1.0, doc: 'AVL -> RIM chemical gain; 1 cell pairs, mean count 2'}
-  AVL_SABD: {sign: inhibitory, init: -1.0, doc: 'AVL -> SABD chemical gain; 1 cell pairs, mean count 9'}
-  AVL_DVC: {sign: inhibitory, init: -1.0, doc: 'AVL -> DVC chemical gain; 1 cell pairs, mean count 2'}
-  AVL_MV: {sign: inhibitory, init: -1.0, doc: 'AVL -> MV chemical gain; 6 cell pairs, mean count 2.83'}
-  AVL_AVK: {sign: inhibitory, init: -1.0, doc: 'AVL -> AVK chemical gain; 1 cell pairs, mean count 2'}
-  AVL_VC: {sign: inhibitory, init: -1.0, doc: 'AVL -> VC chemical gain; 3 cell pairs, mean count 1.67'}
-  AVL_DVB: {sign: inhibitory, init: -1.0, doc: 'AVL -> DVB chemical gain; 1 cell pairs, mean count 1'}
-  AVL_PVW: {sign: inhibitory, init: -1.0, doc: 'AVL -> PVW chemical gain; 1 cell pairs, mean count 1'}
-  AVL_VD: {sign: inhibitory, init: -1.0, doc: 'AVL -> VD chemical gain; 1 cell pairs, mean count 3'}
-  AVL_SABV: {sign: inhibitory, init: -1.0, doc: 'AVL -> SABV chemical gain; 2 cell pairs, mean count 7.5'}
-  RME_RMH: {sign: inhibitory, init: -1.0, doc: 'RME -> RMH chemical gain; 1 cell pairs, mean count 3'}
-  RME_IL1: {sign: inhibitory, init: -1.0, doc: 'RME -> IL1 chemical gain; 2 cell pairs, mean count 3'}
-  RME_RME: {sign: inhibitory, init: -1.0, doc: 'RME -> RME chemical gain; 1 cell pairs, mean count 5'}
-  RME_MD: {sign: inhibitory, init: -1.0, doc: 'RME -> MD chemical gain; 4 cell pairs, mean count 19.5'}
-  RME_MV: {sign: inhibitory, init: -1.0, doc: 'RME -> MV chemical gain; 3 cell pairs, mean count 10'}
-  RMD_RIV: {sign: excitatory, init: 1.0, doc: 'RMD -> RIV chemical gain; 1 cell pairs, mean count 1'}
-  RMD_URX: {sign: excitatory, init: 1.0, doc: 'RMD -> URX chemical gain; 1 cell pairs, mean count 1'}
-  RMD_SMBV: {sign: excitatory, init: 1.0, doc: 'RMD -> SMBV chemical gain; 1 cell pairs, mean count 2'}
-  RMD_RIB: {sign: excitatory, init: 1.0, doc: 'RMD -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  RMD_RMH: {sign: excitatory, init: 1.0, doc: 'RMD -> RMH chemical gain; 1 cell pairs, mean count 3'}
-  RMD_ADE: {sign: excitatory, init: 1.0, doc: 'RMD -> ADE chemical gain; 1 cell pairs, mean count 3'}
-  RMD_SIBV: {sign: excitatory, init: 1.0, doc: 'RMD -> SIBV chemical gain; 1 cell pairs, mean count 3'}
-  RMD_RMF: {sign: excitatory, init: 1.0, doc: 'RMD -> RMF chemical gain; 1 cell pairs, mean count 1'}
-  SIBD_SIAD: {sign: excitatory, init: 1.0, doc: 'SIBD -> SIAD chemical gain; 2 cell pairs, mean count 2'}
-  SIBD_SMDD: {sign: excitatory, init: 1.0, doc: 'SIBD -> SMDD chemical gain; 1 cell pairs, mean count 10'}
-  SIBD_MD: {sign: excitatory, init: 1.0, doc: 'SIBD -> MD chemical gain; 25 cell pairs, mean count 2.68'}
-  IL1_URX: {sign: excitatory, init: 1.0, doc: 'IL1 -> URX chemical gain; 1 cell pairs, mean count 1'}
-  IL1_RMH: {sign: excitatory, init: 1.0, doc: 'IL1 -> RMH chemical gain; 1 cell pairs, mean count 3'}
-  SMDV_AIB: {sign: unsigned, init: 1.0, doc: 'SMDV -> AIB chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_RIM: {sign: unsigned, init: 1.0, doc: 'SMDV -> RIM chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_AVA: {sign: unsigned, init: 1.0, doc: 'SMDV -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_AVE: {sign: unsigned, init: 1.0, doc: 'SMDV -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_VB: {sign: unsigned, init: 1.0, doc: 'SMDV -> VB chemical gain; 1 cell pairs, mean count 1'}
-  SMDV_RMED: {sign: unsigned, init: 1.0, doc: 'SMDV -> RMED chemical gain; 1 cell pairs, mean count 9'}
-  VB_AVE: {sign: excitatory, init: 1.0, doc: 'VB -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  VB_VC: {sign: excitatory, init: 1.0, doc: 'VB -> VC chemical gain; 1 cell pairs, mean count 1'}
-  PHA_PVQ: {sign: excitatory, init: 1.0, doc: 'PHA -> PVQ chemical gain; 3 cell pairs, mean count 2.67'}
-  PHA_AVH: {sign: excitatory, init: 1.0, doc: 'PHA -> AVH chemical gain; 3 cell pairs, mean count 2'}
-  PHA_AVF: {sign: excitatory, init: 1.0, doc: 'PHA -> AVF chemical gain; 1 cell pairs, mean count 4'}
-  PHA_AVD: {sign: excitatory, init: 1.0, doc: 'PHA -> AVD chemical gain; 2 cell pairs, mean count 2'}
-  PHA_DVA: {sign: excitatory, init: 1.0, doc: 'PHA -> DVA chemical gain; 2 cell pairs, mean count 4'}
-  PHA_PHB: {sign: excitatory, init: 1.0, doc: 'PHA -> PHB chemical gain; 4 cell pairs, mean count 7'}
-  PHA_AVG: {sign: excitatory, init: 1.0, doc: 'PHA -> AVG chemical gain; 2 cell pairs, mean count 10'}
-  PHA_DA: {sign: excitatory, init: 1.0, doc: 'PHA -> DA chemical gain; 2 cell pairs, mean count 2.5'}
-  PHA_PHA: {sign: excitatory, init: 1.0, doc: 'PHA -> PHA chemical gain; 2 cell pairs, mean count 12'}
-  PHA_PVP: {sign: excitatory, init: 1.0, doc: 'PHA -> PVP chemical gain; 1 cell pairs, mean count 3'}
-  PHA_PVT: {sign: excitatory, init: 1.0, doc: 'PHA -> PVT chemical gain; 1 cell pairs, mean count 2'}
-  PHB_PHC: {sign: excitatory, init: 1.0, doc: 'PHB -> PHC chemical gain; 2 cell pairs, mean count 2'}
-  PVT_AIB: {sign: unsigned, init: 1.0, doc: 'PVT -> AIB chemical gain; 2 cell pairs, mean count 7.5'}
-  PVT_RMF: {sign: unsigned, init: 1.0, doc: 'PVT -> RMF chemical gain; 2 cell pairs, mean count 5'}
-  PVT_RIG: {sign: unsigned, init: 1.0, doc: 'PVT -> RIG chemical gain; 2 cell pairs, mean count 3.5'}
-  PVT_RIH: {sign: unsigned, init: 1.0, doc: 'PVT -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  PVT_RIS: {sign: unsigned, init: 1.0, doc: 'PVT -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  PVT_AVK: {sign: unsigned, init: 1.0, doc: 'PVT -> AVK chemical gain; 2 cell pairs, mean count 7.5'}
-  PVT_AVL: {sign: unsigned, init: 1.0, doc: 'PVT -> AVL chemical gain; 1 cell pairs, mean count 3'}
-  PVT_RMEV: {sign: unsigned, init: 1.0, doc: 'PVT -> RMEV chemical gain; 1 cell pairs, mean count 4'}
-  PVT_DVC: {sign: unsigned, init: 1.0, doc: 'PVT -> DVC chemical gain; 1 cell pairs, mean count 3'}
-  PHC_PVQ: {sign: excitatory, init: 1.0, doc: 'PHC -> PVQ chemical gain; 2 cell pairs, mean count 3'}
-  PHC_AVH: {sign: excitatory, init: 1.0, doc: 'PHC -> AVH chemical gain; 2 cell pairs, mean count 1.5'}
-  PHC_AVA: {sign: excitatory, init: 1.0, doc: 'PHC -> AVA chemical gain; 1 cell pairs, mean count 5'}
-  PHC_PVC: {sign: excitatory, init: 1.0, doc: 'PHC -> PVC chemical gain; 2 cell pairs, mean count 16'}
-  PHC_DVA: {sign: excitatory, init: 1.0, doc: 'PHC -> DVA chemical gain; 2 cell pairs, mean count 17'}
-  PHC_VA: {sign: excitatory, init: 1.0, doc: 'PHC -> VA chemical gain; 2 cell pairs, mean count 7'}
-  PHC_PHA: {sign: excitatory, init: 1.0, doc: 'PHC -> PHA chemical gain; 2 cell pairs, mean count 1.5'}
-  PHC_PHC: {sign: excitatory, init: 1.0, doc: 'PHC -> PHC chemical gain; 2 cell pairs, mean count 3'}
-  PHC_LUA: {sign: excitatory, init: 1.0, doc: 'PHC -> LUA chemical gain; 2 cell pairs, mean count 4'}
-  PHC_DA: {sign: excitatory, init: 1.0, doc: 'PHC -> DA chemical gain; 2 cell pairs, mean count 12'}
-  LUA_PHB: {sign: excitatory, init: 1.0, doc: 'LUA -> PHB chemical gain; 1 cell pairs, mean count 2'}
-  DA_DVA: {sign: excitatory, init: 1.0, doc: 'DA -> DVA chemical gain; 1 cell pairs, mean count 1'}
-  DA_VA: {sign: excitatory, init: 1.0, doc: 'DA -> VA chemical gain; 2 cell pairs, mean count 1'}
-  IL2D_RIP: {sign: excitatory, init: 1.0, doc: 'IL2D -> RIP chemical gain; 3 cell pairs, mean count 24'}
-  IL2D_RIB: {sign: excitatory, init: 1.0, doc: 'IL2D -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  IL2D_AVB: {sign: excitatory, init: 1.0, doc: 'IL2D -> AVB chemical gain; 1 cell pairs, mean count 2'}
-  IL2D_AUA: {sign: excitatory, init: 1.0, doc: 'IL2D -> AUA chemical gain; 1 cell pairs, mean count 2'}
-  IL2D_RIH: {sign: excitatory, init: 1.0, doc: 'IL2D -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  IL2D_IL1D: {sign: excitatory, init: 1.0, doc: 'IL2D -> IL1D chemical gain; 2 cell pairs, mean count 22.5'}
-  IL2D_RMH: {sign: excitatory, init: 1.0, doc: 'IL2D -> RMH chemical gain; 1 cell pairs, mean count 1'}
-  IL2D_RME: {sign: excitatory, init: 1.0, doc: 'IL2D -> RME chemical gain; 4 cell pairs, mean count 10.5'}
-  IL2D_IL2D: {sign: excitatory, init: 1.0, doc: 'IL2D -> IL2D chemical gain; 1 cell pairs, mean count 2'}
-  IL2D_OLQD: {sign: excitatory, init: 1.0, doc: 'IL2D -> OLQD chemical gain; 2 cell pairs, mean count 2'}
-  IL2D_URAD: {sign: excitatory, init: 1.0, doc: 'IL2D -> URAD chemical gain; 2 cell pairs, mean count 6.5'}
-  IL2D_RMED: {sign: excitatory, init: 1.0, doc: 'IL2D -> RMED chemical gain; 2 cell pairs, mean count 2.5'}
-  IL2D_RMEV: {sign: excitatory, init: 1.0, doc: 'IL2D -> RMEV chemical gain; 2 cell pairs, mean count 3'}
-  OLQD_CEPD: {sign: excitatory, init: 1.0, doc: 'OLQD -> CEPD chemical gain; 1 cell pairs, mean count 3'}
-  OLQD_RIH: {sign: excitatory, init: 1.0, doc: 'OLQD -> RIH chemical gain; 2 cell pairs, mean count 2.5'}
-  OLQD_RIC: {sign: excitatory, init: 1.0, doc: 'OLQD -> RIC chemical gain; 3 cell pairs, mean count 3.33'}
-  OLQD_SIBV: {sign: excitatory, init: 1.0, doc: 'OLQD -> SIBV chemical gain; 2 cell pairs, mean count 8'}
-  OLQD_RMDD: {sign: excitatory, init: 1.0, doc: 'OLQD -> RMDD chemical gain; 3 cell pairs, mean count 7.33'}
-  OLQD_RMH: {sign: excitatory, init: 1.0, doc: 'OLQD -> RMH chemical gain; 2 cell pairs, mean count 2'}
-  OLQD_URYD: {sign: excitatory, init: 1.0, doc: 'OLQD -> URYD chemical gain; 1 cell pairs, mean count 3'}
-  OLQD_RME: {sign: excitatory, init: 1.0, doc: 'OLQD -> RME chemical gain; 2 cell pairs, mean count 1.5'}
-  OLQD_RMED: {sign: excitatory, init: 1.0, doc: 'OLQD -> RMED chemical gain; 1 cell pairs, mean count 1'}
-  OLQD_MD: {sign: excitatory, init: 1.0, doc: 'OLQD -> MD chemical gain; 1 cell pairs, mean count 1'}
-  URAD_RIP: {sign: excitatory, init: 1.0, doc: 'URAD -> RIP chemical gain; 2 cell pairs, mean count 14'}
-  URAD_RIH: {sign: excitatory, init: 1.0, doc: 'URAD -> RIH chemical gain; 1 cell pairs, mean count 3'}
-  URAD_IL1D: {sign: excitatory, init: 1.0, doc: 'URAD -> IL1D chemical gain; 2 cell pairs, mean count 3.5'}
-  URAD_RME: {sign: excitatory, init: 1.0, doc: 'URAD -> RME chemical gain; 2 cell pairs, mean count 4.5'}
-  URAD_MD: {sign: excitatory, init: 1.0, doc: 'URAD -> MD chemical gain; 8 cell pairs, mean count 6.88'}
-  RME_OLL: {sign: inhibitory, init: -1.0, doc: 'RME -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  RME_RIP: {sign: inhibitory, init: -1.0, doc: 'RME -> RIP chemical gain; 1 cell pairs, mean count 1'}
-  RME_RMEV: {sign: inhibitory, init: -1.0, doc: 'RME -> RMEV chemical gain; 1 cell pairs, mean count 1'}
-  RMED_RIB: {sign: inhibitory, init: -1.0, doc: 'RMED -> RIB chemical gain; 2 cell pairs, mean count 1'}
-  RMED_SMDD: {sign: inhibitory, init: -1.0, doc: 'RMED -> SMDD chemical gain; 2 cell pairs, mean count 2.5'}
-  RMED_RMED: {sign: inhibitory, init: -1.0, doc: 'RMED -> RMED chemical gain; 1 cell pairs, mean count 1'}
-  RMED_MV: {sign: inhibitory, init: -1.0, doc: 'RMED -> MV chemical gain; 5 cell pairs, mean count 15.6'}
-  RMEV_SMDV: {sign: inhibitory, init: -1.0, doc: 'RMEV -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  RMEV_RIH: {sign: inhibitory, init: -1.0, doc: 'RMEV -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  RMEV_RIB: {sign: inhibitory, init: -1.0, doc: 'RMEV -> RIB chemical gain; 1 cell pairs, mean count 2'}
-  RMEV_RMDD: {sign: inhibitory, init: -1.0, doc: 'RMEV -> RMDD chemical gain; 2 cell pairs, mean count 1'}
-  RMEV_SMDD: {sign: inhibitory, init: -1.0, doc: 'RMEV -> SMDD chemical gain; 1 cell pairs, mean count 1'}
-  RMEV_RIS: {sign: inhibitory, init: -1.0, doc: 'RMEV -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  RMEV_RMED: {sign: inhibitory, init: -1.0, doc: 'RMEV -> RMED chemical gain; 1 cell pairs, mean count 1'}
-  RMEV_MD: {sign: inhibitory, init: -1.0, doc: 'RMEV -> MD chemical gain; 6 cell pairs, mean count 4.83'}
-  IL2D_RIC: {sign: excitatory, init: 1.0, doc: 'IL2D -> RIC chemical gain; 2 cell pairs, mean count 1.5'}
-  IL2D_CEPD: {sign: excitatory, init: 1.0, doc: 'IL2D -> CEPD chemical gain; 1 cell pairs, mean count 2'}
-  OLQD_IL1D: {sign: excitatory, init: 1.0, doc: 'OLQD -> IL1D chemical gain; 1 cell pairs, mean count 1'}
-  IL1D_OLL: {sign: excitatory, init: 1.0, doc: 'IL1D -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  IL1D_PVR: {sign: excitatory, init: 1.0, doc: 'IL1D -> PVR chemical gain; 1 cell pairs, mean count 5'}
-  IL1D_IL1: {sign: excitatory, init: 1.0, doc: 'IL1D -> IL1 chemical gain; 1 cell pairs, mean count 2'}
-  IL1D_IL1D: {sign: excitatory, init: 1.0, doc: 'IL1D -> IL1D chemical gain; 1 cell pairs, mean count 1'}
-  IL1D_URYD: {sign: excitatory, init: 1.0, doc: 'IL1D -> URYD chemical gain; 1 cell pairs, mean count 2'}
-  URAD_URYD: {sign: excitatory, init: 1.0, doc: 'URAD -> URYD chemical gain; 1 cell pairs, mean count 1'}
-  URAV_RIB: {sign: excitatory, init: 1.0, doc: 'URAV -> RIB chemical gain; 1 cell pairs, mean count 1'}
-  URAV_AVE: {sign: excitatory, init: 1.0, doc: 'URAV -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  URAV_CEPV: {sign: excitatory, init: 1.0, doc: 'URAV -> CEPV chemical gain; 1 cell pairs, mean count 1'}
-  URAV_DVC: {sign: excitatory, init: 1.0, doc: 'URAV -> DVC chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_RIP: {sign: excitatory, init: 1.0, doc: 'IL2V -> RIP chemical gain; 2 cell pairs, mean count 39.5'}
-  IL2V_RIA: {sign: excitatory, init: 1.0, doc: 'IL2V -> RIA chemical gain; 2 cell pairs, mean count 3'}
-  IL2V_RIH: {sign: excitatory, init: 1.0, doc: 'IL2V -> RIH chemical gain; 2 cell pairs, mean count 5'}
-  IL2V_IL2: {sign: excitatory, init: 1.0, doc: 'IL2V -> IL2 chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_OLQV: {sign: excitatory, init: 1.0, doc: 'IL2V -> OLQV chemical gain; 2 cell pairs, mean count 7.5'}
-  IL2V_BAG: {sign: excitatory, init: 1.0, doc: 'IL2V -> BAG chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_RME: {sign: excitatory, init: 1.0, doc: 'IL2V -> RME chemical gain; 4 cell pairs, mean count 9.5'}
-  IL2V_RMEV: {sign: excitatory, init: 1.0, doc: 'IL2V -> RMEV chemical gain; 2 cell pairs, mean count 8.5'}
-  IL2V_URAV: {sign: excitatory, init: 1.0, doc: 'IL2V -> URAV chemical gain; 2 cell pairs, mean count 11.5'}
-  IL2V_IL1V: {sign: excitatory, init: 1.0, doc: 'IL2V -> IL1V chemical gain; 2 cell pairs, mean count 28'}
-  IL2V_DVC: {sign: excitatory, init: 1.0, doc: 'IL2V -> DVC chemical gain; 1 cell pairs, mean count 1'}
-  IL1V_RIP: {sign: excitatory, init: 1.0, doc: 'IL1V -> RIP chemical gain; 2 cell pairs, mean count 14.5'}
-  IL1V_OLQV: {sign: excitatory, init: 1.0, doc: 'IL1V -> OLQV chemical gain; 2 cell pairs, mean count 3.5'}
-  IL1V_RMDD: {sign: excitatory, init: 1.0, doc: 'IL1V -> RMDD chemical gain; 2 cell pairs, mean count 35'}
-  IL1V_RMH: {sign: excitatory, init: 1.0, doc: 'IL1V -> RMH chemical gain; 1 cell pairs, mean count 1'}
-  IL1V_IL1: {sign: excitatory, init: 1.0, doc: 'IL1V -> IL1 chemical gain; 2 cell pairs, mean count 3.5'}
-  IL1V_AVL: {sign: excitatory, init: 1.0, doc: 'IL1V -> AVL chemical gain; 1 cell pairs, mean count 1'}
-  IL1V_MV: {sign: excitatory, init: 1.0, doc: 'IL1V -> MV chemical gain; 4 cell pairs, mean count 18.2'}
-  IL1V_URAV: {sign: excitatory, init: 1.0, doc: 'IL1V -> URAV chemical gain; 2 cell pairs, mean count 4'}
-  IL1V_IL1V: {sign: excitatory, init: 1.0, doc: 'IL1V -> IL1V chemical gain; 1 cell pairs, mean count 5'}
-  IL1V_RMDV: {sign: excitatory, init: 1.0, doc: 'IL1V -> RMDV chemical gain; 2 cell pairs, mean count 4'}
-  IL1V_URYV: {sign: excitatory, init: 1.0, doc: 'IL1V -> URYV chemical gain; 1 cell pairs, mean count 4'}
-  DVC_RIB: {sign: excitatory, init: 1.0, doc: 'DVC -> RIB chemical gain; 2 cell pairs, mean count 4'}
-  DVC_AIB: {sign: excitatory, init: 1.0, doc: 'DVC -> AIB chemical gain; 2 cell pairs, mean count 3'}
-  DVC_RMF: {sign: excitatory, init: 1.0, doc: 'DVC -> RMF chemical gain; 2 cell pairs, mean count 11.5'}
-  DVC_RIG: {sign: excitatory, init: 1.0, doc: 'DVC -> RIG chemical gain; 2 cell pairs, mean count 14.5'}
-  DVC_AVB: {sign: excitatory, init: 1.0, doc: 'DVC -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  DVC_AVA: {sign: excitatory, init: 1.0, doc: 'DVC -> AVA chemical gain; 2 cell pairs, mean count 15'}
-  DVC_RIV: {sign: excitatory, init: 1.0, doc: 'DVC -> RIV chemical gain; 1 cell pairs, mean count 2'}
-  DVC_AVK: {sign: excitatory, init: 1.0, doc: 'DVC -> AVK chemical gain; 1 cell pairs, mean count 2'}
-  DVC_PVD: {sign: excitatory, init: 1.0, doc: 'DVC -> PVD chemical gain; 1 cell pairs, mean count 1'}
-  DVC_PVT: {sign: excitatory, init: 1.0, doc: 'DVC -> PVT chemical gain; 1 cell pairs, mean count 1'}
-  DVC_URAV: {sign: excitatory, init: 1.0, doc: 'DVC -> URAV chemical gain; 1 cell pairs, mean count 1'}
-  DVC_MV: {sign: excitatory, init: 1.0, doc: 'DVC -> MV chemical gain; 1 cell pairs, mean count 2'}
-  DVC_VD: {sign: excitatory, init: 1.0, doc: 'DVC -> VD chemical gain; 1 cell pairs, mean count 2'}
-  IL2V_ADL: {sign: excitatory, init: 1.0, doc: 'IL2V -> ADL chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_URX: {sign: excitatory, init: 1.0, doc: 'IL2V -> URX chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_AVA: {sign: excitatory, init: 1.0, doc: 'IL2V -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_SIAD: {sign: excitatory, init: 1.0, doc: 'IL2V -> SIAD chemical gain; 1 cell pairs, mean count 1'}
-  IL2V_RMED: {sign: excitatory, init: 1.0, doc: 'IL2V -> RMED chemical gain; 1 cell pairs, mean count 2'}
-  IL1V_OLL: {sign: excitatory, init: 1.0, doc: 'IL1V -> OLL chemical gain; 1 cell pairs, mean count 1'}
-  IL1V_IL2V: {sign: excitatory, init: 1.0, doc: 'IL1V -> IL2V chemical gain; 1 cell pairs, mean count 2'}
-  URYD_AWC: {sign: excitatory, init: 1.0, doc: 'URYD -> AWC chemical gain; 1 cell pairs, mean count 1'}
-  URYD_AVB: {sign: excitatory, init: 1.0, doc: 'URYD -> AVB chemical gain; 1 cell pairs, mean count 1'}
-  URYD_URX: {sign: excitatory, init: 1.0, doc: 'URYD -> URX chemical gain; 1 cell pairs, mean count 1'}
-  URYD_CEPD: {sign: excitatory, init: 1.0, doc: 'URYD -> CEPD chemical gain; 1 cell pairs, mean count 3'}
-  URYD_SMDV: {sign: excitatory, init: 1.0, doc: 'URYD -> SMDV chemical gain; 1 cell pairs, mean count 3'}
-  URYD_RMED: {sign: excitatory, init: 1.0, doc: 'URYD -> RMED chemical gain; 1 cell pairs, mean count 7'}
-  URYD_MD: {sign: excitatory, init: 1.0, doc: 'URYD -> MD chemical gain; 1 cell pairs, mean count 2'}
-  RMDV_RIA: {sign: excitatory, init: 1.0, doc: 'RMDV -> RIA chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_SMBD: {sign: excitatory, init: 1.0, doc: 'RMDV -> SMBD chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_AVA: {sign: excitatory, init: 1.0, doc: 'RMDV -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_MD: {sign: excitatory, init: 1.0, doc: 'RMDV -> MD chemical gain; 1 cell pairs, mean count 5'}
-  RMDV_IL1D: {sign: excitatory, init: 1.0, doc: 'RMDV -> IL1D chemical gain; 1 cell pairs, mean count 1'}
-  RMDV_URAV: {sign: excitatory, init: 1.0, doc: 'RMDV -> URAV chemical gain; 1 cell pairs, mean count 8'}
-  RMDV_SIBV: {sign: excitatory, init: 1.0, doc: 'RMDV -> SIBV chemical gain; 1 cell pairs, mean count 1'}
-  SIBV_AVD: {sign: excitatory, init: 1.0, doc: 'SIBV -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  SIBV_RID: {sign: excitatory, init: 1.0, doc: 'SIBV -> RID chemical gain; 1 cell pairs, mean count 1'}
-  SIBV_MD: {sign: excitatory, init: 1.0, doc: 'SIBV -> MD chemical gain; 1 cell pairs, mean count 1'}
-  URYV_URX: {sign: excitatory, init: 1.0, doc: 'URYV -> URX chemical gain; 1 cell pairs, mean count 2'}
-  URYV_RIH: {sign: excitatory, init: 1.0, doc: 'URYV -> RIH chemical gain; 1 cell pairs, mean count 2'}
-  URYV_AVD: {sign: excitatory, init: 1.0, doc: 'URYV -> AVD chemical gain; 1 cell pairs, mean count 2'}
-  URYV_OLQV: {sign: excitatory, init: 1.0, doc: 'URYV -> OLQV chemical gain; 1 cell pairs, mean count 9'}
-  URYV_AVJ: {sign: excitatory, init: 1.0, doc: 'URYV -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  URYV_RID: {sign: excitatory, init: 1.0, doc: 'URYV -> RID chemical gain; 1 cell pairs, mean count 4'}
-  URYV_RIS: {sign: excitatory, init: 1.0, doc: 'URYV -> RIS chemical gain; 1 cell pairs, mean count 1'}
-  URYV_OLL: {sign: excitatory, init: 1.0, doc: 'URYV -> OLL chemical gain; 1 cell pairs, mean count 9'}
-  AVF_AIA: {sign: unsigned, init: 1.0, doc: 'AVF -> AIA chemical gain; 1 cell pairs, mean count 1'}
-  AVF_ASH: {sign: unsigned, init: 1.0, doc: 'AVF -> ASH chemical gain; 1 cell pairs, mean count 1'}
-  AVF_PVP: {sign: unsigned, init: 1.0, doc: 'AVF -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  AVF_AVA: {sign: unsigned, init: 1.0, doc: 'AVF -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  AVF_RMG: {sign: unsigned, init: 1.0, doc: 'AVF -> RMG chemical gain; 1 cell pairs, mean count 1'}
-  AVF_RMDD: {sign: unsigned, init: 1.0, doc: 'AVF -> RMDD chemical gain; 1 cell pairs, mean count 1'}
-  AVF_PVC: {sign: unsigned, init: 1.0, doc: 'AVF -> PVC chemical gain; 1 cell pairs, mean count 1'}
-  AVF_VA: {sign: unsigned, init: 1.0, doc: 'AVF -> VA chemical gain; 1 cell pairs, mean count 1'}
-  AVF_PVD: {sign: unsigned, init: 1.0, doc: 'AVF -> PVD chemical gain; 1 cell pairs, mean count 1'}
-  AVF_VD: {sign: unsigned, init: 1.0, doc: 'AVF -> VD chemical gain; 1 cell pairs, mean count 1'}
-  AVK_PVQ: {sign: unsigned, init: 1.0, doc: 'AVK -> PVQ chemical gain; 1 cell pairs, mean count 1'}
-  AVK_RIG: {sign: unsigned, init: 1.0, doc: 'AVK -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  AVK_SMBD: {sign: unsigned, init: 1.0, doc: 'AVK -> SMBD chemical gain; 1 cell pairs, mean count 3'}
-  AVK_RMG: {sign: unsigned, init: 1.0, doc: 'AVK -> RMG chemical gain; 1 cell pairs, mean count 2'}
-  AVK_SIAD: {sign: unsigned, init: 1.0, doc: 'AVK -> SIAD chemical gain; 1 cell pairs, mean count 3'}
-  AVK_SMDD: {sign: unsigned, init: 1.0, doc: 'AVK -> SMDD chemical gain; 1 cell pairs, mean count 3'}
-  AVK_RMH: {sign: unsigned, init: 1.0, doc: 'AVK -> RMH chemical gain; 1 cell pairs, mean count 1'}
-  AVK_PVP: {sign: unsigned, init: 1.0, doc: 'AVK -> PVP chemical gain; 1 cell pairs, mean count 1'}
-  AVK_BDU: {sign: unsigned, init: 1.0, doc: 'AVK -> BDU chemical gain; 1 cell pairs, mean count 3'}
-  AVK_AVK: {sign: unsigned, init: 1.0, doc: 'AVK -> AVK chemical gain; 1 cell pairs, mean count 3'}
-  AVK_PVM: {sign: unsigned, init: 1.0, doc: 'AVK -> PVM chemical gain; 1 cell pairs, mean count 2'}
-  AVK_SMDV: {sign: unsigned, init: 1.0, doc: 'AVK -> SMDV chemical gain; 1 cell pairs, mean count 1'}
-  DD_DB: {sign: inhibitory, init: -1.0, doc: 'DD -> DB chemical gain; 1 cell pairs, mean count 1'}
-  VD_DD: {sign: inhibitory, init: -1.0, doc: 'VD -> DD chemical gain; 10 cell pairs, mean count 2.9'}
-  VC_PVQ: {sign: excitatory, init: 1.0, doc: 'VC -> PVQ chemical gain; 2 cell pairs, mean count 1.5'}
-  VC_PVP: {sign: excitatory, init: 1.0, doc: 'VC -> PVP chemical gain; 3 cell pairs, mean count 1.33'}
-  VC_PVC: {sign: excitatory, init: 1.0, doc: 'VC -> PVC chemical gain; 1 cell pairs, mean count 1'}
-  VC_DD: {sign: excitatory, init: 1.0, doc: 'VC -> DD chemical gain; 11 cell pairs, mean count 6.45'}
-  VC_DB: {sign: excitatory, init: 1.0, doc: 'VC -> DB chemical gain; 1 cell pairs, mean count 1'}
-  VC_PVT: {sign: excitatory, init: 1.0, doc: 'VC -> PVT chemical gain; 4 cell pairs, mean count 4'}
-  VC_DVC: {sign: excitatory, init: 1.0, doc: 'VC -> DVC chemical gain; 3 cell pairs, mean count 2.33'}
-  VC_MV: {sign: excitatory, init: 1.0, doc: 'VC -> MV chemical gain; 6 cell pairs, mean count 8.83'}
-  VC_VD: {sign: excitatory, init: 1.0, doc: 'VC -> VD chemical gain; 20 cell pairs, mean count 3.75'}
-  VC_VC: {sign: excitatory, init: 1.0, doc: 'VC -> VC chemical gain; 10 cell pairs, mean count 3.3'}
-  DVB_PVP: {sign: inhibitory, init: -1.0, doc: 'DVB -> PVP chemical gain; 1 cell pairs, mean count 10'}
-  DVB_DA: {sign: inhibitory, init: -1.0, doc: 'DVB -> DA chemical gain; 1 cell pairs, mean count 10'}
-  DVB_AVL: {sign: inhibitory, init: -1.0, doc: 'DVB -> AVL chemical gain; 1 cell pairs, mean count 21'}
-  DVB_PHC: {sign: inhibitory, init: -1.0, doc: 'DVB -> PHC chemical gain; 1 cell pairs, mean count 2'}
-  DVB_DVC: {sign: inhibitory, init: -1.0, doc: 'DVB -> DVC chemical gain; 1 cell pairs, mean count 5'}
-  DVB_DD: {sign: inhibitory, init: -1.0, doc: 'DVB -> DD chemical gain; 1 cell pairs, mean count 10'}
-  DVB_VD: {sign: inhibitory, init: -1.0, doc: 'DVB -> VD chemical gain; 1 cell pairs, mean count 1'}
-  DVB_PDA: {sign: inhibitory, init: -1.0, doc: 'DVB -> PDA chemical gain; 1 cell pairs, mean count 2'}
-  VC_AVF: {sign: excitatory, init: 1.0, doc: 'VC -> AVF chemical gain; 3 cell pairs, mean count 1.33'}
-  VC_AVL: {sign: excitatory, init: 1.0, doc: 'VC -> AVL chemical gain; 3 cell pairs, mean count 2.33'}
-  VD_AVA: {sign: inhibitory, init: -1.0, doc: 'VD -> AVA chemical gain; 4 cell pairs, mean count 1.5'}
-  VD_PVT: {sign: inhibitory, init: -1.0, doc: 'VD -> PVT chemical gain; 2 cell pairs, mean count 1'}
-  PVW_PVC: {sign: unsigned, init: 1.0, doc: 'PVW -> PVC chemical gain; 3 cell pairs, mean count 1'}
-  PVW_AVJ: {sign: unsigned, init: 1.0, doc: 'PVW -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  PVW_PVT: {sign: unsigned, init: 1.0, doc: 'PVW -> PVT chemical gain; 2 cell pairs, mean count 1.5'}
-  PVW_PVW: {sign: unsigned, init: 1.0, doc: 'PVW -> PVW chemical gain; 1 cell pairs, mean count 1'}
-  PVW_VD: {sign: unsigned, init: 1.0, doc: 'PVW -> VD chemical gain; 1 cell pairs, mean count 1'}
-  PVW_AVD: {sign: unsigned, init: 1.0, doc: 'PVW -> AVD chemical gain; 1 cell pairs, mean count 2'}
-  PVW_AVA: {sign: unsigned, init: 1.0, doc: 'PVW -> AVA chemical gain; 1 cell pairs, mean count 1'}
-  PVW_LUA: {sign: unsigned, init: 1.0, doc: 'PVW -> LUA chemical gain; 1 cell pairs, mean count 1'}
-  PVW_VA: {sign: unsigned, init: 1.0, doc: 'PVW -> VA chemical gain; 1 cell pairs, mean count 1'}
-  PVW_AVL: {sign: unsigned, init: 1.0, doc: 'PVW -> AVL chemical gain; 1 cell pairs, mean count 1'}
-  PDB_DD: {sign: excitatory, init: 1.0, doc: 'PDB -> DD chemical gain; 1 cell pairs, mean count 2'}
-  PDB_VD: {sign: excitatory, init: 1.0, doc: 'PDB -> VD chemical gain; 2 cell pairs, mean count 6'}
-  PDB_MD: {sign: excitatory, init: 1.0, doc: 'PDB -> MD chemical gain; 5 cell pairs, mean count 2.4'}
-  VD_VC: {sign: inhibitory, init: -1.0, doc: 'VD -> VC chemical gain; 1 cell pairs, mean count 1'}
-  VA_PVN: {sign: excitatory, init: 1.0, doc: 'VA -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  VD_PVN: {sign: inhibitory, init: -1.0, doc: 'VD -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  VD_PVC: {sign: inhibitory, init: -1.0, doc: 'VD -> PVC chemical gain; 1 cell pairs, mean count 1'}
-  VD_PVW: {sign: inhibitory, init: -1.0, doc: 'VD -> PVW chemical gain; 1 cell pairs, mean count 1'}
-  VD_VD: {sign: inhibitory, init: -1.0, doc: 'VD -> VD chemical gain; 2 cell pairs, mean count 1.5'}
-  VD_MD: {sign: inhibitory, init: -1.0, doc: 'VD -> MD chemical gain; 1 cell pairs, mean count 3'}
-  PDA_PVN: {sign: excitatory, init: 1.0, doc: 'PDA -> PVN chemical gain; 1 cell pairs, mean count 1'}
-  PDA_DA: {sign: excitatory, init: 1.0, doc: 'PDA -> DA chemical gain; 1 cell pairs, mean count 1'}
-  PDA_DD: {sign: excitatory, init: 1.0, doc: 'PDA -> DD chemical gain; 1 cell pairs, mean count 3'}
-  PDA_VD: {sign: excitatory, init: 1.0, doc: 'PDA -> VD chemical gain; 3 cell pairs, mean count 8.33'}
-  PDA_MD: {sign: excitatory, init: 1.0, doc: 'PDA -> MD chemical gain; 8 cell pairs, mean count 4.38'}
-  RMF_RIH: {sign: excitatory, init: 1.0, doc: 'RMF -> RIH chemical gain; 1 cell pairs, mean count 1'}
-  SABV_RIG: {sign: excitatory, init: 1.0, doc: 'SABV -> RIG chemical gain; 1 cell pairs, mean count 1'}
-  SABV_MV: {sign: excitatory, init: 1.0, doc: 'SABV -> MV chemical gain; 8 cell pairs, mean count 41.2'}
-  AS_DA: {sign: excitatory, init: 1.0, doc: 'AS -> DA chemical gain; 5 cell pairs, mean count 2.6'}
-  DB_RID: {sign: excitatory, init: 1.0, doc: 'DB -> RID chemical gain; 1 cell pairs, mean count 1'}
-  DB_FLP: {sign: excitatory, init: 1.0, doc: 'DB -> FLP chemical gain; 1 cell pairs, mean count 1'}
-  VC_AVG: {sign: excitatory, init: 1.0, doc: 'VC -> AVG chemical gain; 1 cell pairs, mean count 2'}
-  VC_PVN: {sign: excitatory, init: 1.0, doc: 'VC -> PVN chemical gain; 2 cell pairs, mean count 2.5'}
-  AS_AS: {sign: excitatory, init: 1.0, doc: 'AS -> AS chemical gain; 2 cell pairs, mean count 3'}
-  VA_AVD: {sign: excitatory, init: 1.0, doc: 'VA -> AVD chemical gain; 1 cell pairs, mean count 1'}
-  VA_AVE: {sign: excitatory, init: 1.0, doc: 'VA -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  VD_AVE: {sign: inhibitory, init: -1.0, doc: 'VD -> AVE chemical gain; 1 cell pairs, mean count 1'}
-  VD_AS: {sign: inhibitory, init: -1.0, doc: 'VD -> AS chemical gain; 1 cell pairs, mean count 1'}
-  AS_RID: {sign: excitatory, init: 1.0, doc: 'AS -> RID chemical gain; 1 cell pairs, mean count 2'}
-  DD_MV: {sign: inhibitory, init: -1.0, doc: 'DD -> MV chemical gain; 1 cell pairs, mean count 1'}
-  AS_PVD: {sign: excitatory, init: 1.0, doc: 'AS -> PVD chemical gain; 1 cell pairs, mean count 1'}
-  VC_HSN: {sign: excitatory, init: 1.0, doc: 'VC -> HSN chemical gain; 3 cell pairs, mean count 1.67'}
-  VC_AVB: {sign: excitatory, init: 1.0, doc: 'VC -> AVB chemical gain; 2 cell pairs, mean count 1'}
-  VC_AVJ: {sign: excitatory, init: 1.0, doc: 'VC -> AVJ chemical gain; 1 cell pairs, mean count 1'}
-  VC_VB: {sign: excitatory, init: 1.0, doc: 'VC -> VB chemical gain; 2 cell pairs, mean count 1'}
-  VC_SABV: {sign: excitatory, init: 1.0, doc: 'VC -> SABV chemical gain; 1 cell pairs, mean count 1'}
-  VB_AVG: {sign: excitatory, init: 1.0, doc: 'VB -> AVG chemical gain; 1 cell pairs, mean count 1'}
-  VB_PVT: {sign: excitatory, init: 1.0, doc: 'VB -> PVT chemical gain; 1 cell pairs, mean count 1'}
-  VC_PVR: {sign: excitatory, init: 1.0, doc: 'VC -> PVR chemical gain; 1 cell pairs, mean count 1'}
-  VC_AVH: {sign: excitatory, init: 1.0, doc: 'VC -> AVH chemical gain; 1 cell pairs, mean count 1'}
-  I1_I2_gap: {sign: positive, init: 1.0, doc: 'I1 -> I2 electrical gain; 2 cell pairs, mean count 1.5'}
-  I1_M3_gap: {sign: positive, init: 1.0, doc: 'I1 -> M3 electrical gain; 1 cell pairs, mean count 2'}
-  I1_MC_gap: {sign: positive, init: 1.0, doc: 'I1 -> MC electrical gain; 2 cell pairs, mean count 2.5'}
-  I1_NSM_gap: {sign: positive, init: 1.0, doc: 'I1 -> NSM electrical gain; 2 cell pairs, mean count 2.5'}
-  I1_RIP_gap: {sign: positive, init: 1.0, doc: 'I1 -> RIP electrical gain; 2 cell pairs, mean count 2'}
-  I2_M2_gap: {sign: positive, init: 1.0, doc: 'I2 -> M2 electrical gain; 2 cell pairs, mean count 1'}
-  I2_I4_gap: {sign: positive, init: 1.0, doc: 'I2 -> I4 electrical gain; 1 cell pairs, mean count 1'}
-  I3_MI_gap: {sign: positive, init: 1.0, doc: 'I3 -> MI electrical gain; 1 cell pairs, mean count 1'}
-  I1_I3_gap: {sign: positive, init: 1.0, doc: 'I1 -> I3 electrical gain; 1 cell pairs, mean count 1'}
-  I3_M1_gap: {sign: positive, init: 1.0, doc: 'I3 -> M1 electrical gain; 1 cell pairs, mean count 1'}
-  I3_M2_gap: {sign: positive, init: 1.0, doc: 'I3 -> M2 electrical gain; 1 cell pairs, mean count 1'}
-  I5_M2_gap: {sign: positive, init: 1.0, doc: 'I5 -> M2 electrical gain; 2 cell pairs, mean count 1'}
-  I5_M5_gap: {sign: positive, init: 1.0, doc: 'I5 -> M5 electrical gain; 1 cell pairs, mean count 1'}
-  I6_M4_gap: {sign: positive, init: 1.0, doc: 'I6 -> M4 electrical gain; 1 cell pairs, mean count 5'}
-  M2_MC_gap: {sign: positive, init: 1.0, doc: 'M2 -> MC electrical gain; 2 cell pairs, mean count 6'}
-  M2_M4_gap: {sign: positive, init: 1.0, doc: 'M2 -> M4 electrical gain; 1 cell pairs, mean count 1'}
-  M3_NSM_gap: {sign: positive, init: 1.0, doc: 'M3 -> NSM electrical gain; 2 cell pairs, mean count 1.5'}
-  M2_M3_gap: {sign: positive, init: 1.0, doc: 'M2 -> M3 electrical gain; 1 cell pairs, mean count 1'}
-  I2_MC_gap: {sign: positive, init: 1.0, doc: 'I2 -> MC electrical gain; 1 cell pairs, mean count 1'}
-  M2_MI_gap: {sign: positive, init: 1.0, doc: 'M2 -> MI electrical gain; 1 cell pairs, mean count 5'}
-  NSM_NSM_gap: {sign: positive, init: 1.0, doc: 'NSM -> NSM electrical gain; 1 cell pairs, mean count 2'}
-  I2_M1_gap: {sign: positive, init: 1.0, doc: 'I2 -> M1 electrical gain; 1 cell pairs, mean count 1'}
-  I2_NSM_gap: {sign: positive, init: 1.0, doc: 'I2 -> NSM electrical gain; 1 cell pairs, mean count 2'}
-  I4_M2_gap: {sign: positive, init: 1.0, doc: 'I4 -> M2 electrical gain; 1 cell pairs, mean count 2'}
-  I4_M4_gap: {sign: positive, init: 1.0, doc: 'I4 -> M4 electrical gain; 1 cell pairs, mean count 1'}
-  M4_M5_gap: {sign: positive, init: 1.0, doc: 'M4 -> M5 electrical gain; 1 cell pairs, mean count 2'}
-  ADF_RIP_gap: {sign: positive, init: 1.0, doc: 'ADF -> RIP electrical gain; 1 cell pairs, mean count 2'}
-  RIP_RIP_gap: {sign: positive, init: 1.0, doc: 'RIP -> RIP electrical gain; 1 cell pairs, mean count 2'}
-  IL1_RIP_gap: {sign: positive, init: 1.0, doc: 'IL1 -> RIP electrical gain; 1 cell pairs, mean count 1'}
-  RIP_RMED_gap: {sign: positive, init: 1.0, doc: 'RIP -> RMED electrical gain; 2 cell pairs, mean count 3'}
-  RIP_URAV_gap: {sign: positive, init: 1.0, doc: 'RIP -> URAV electrical gain; 1 cell pairs, mean count 1'}
-  AIA_ASI_gap: {sign: positive, init: 1.0, doc: 'AIA -> ASI electrical gain; 3 cell pairs, mean count 2'}
-  ASI_ASI_gap: {sign: positive, init: 1.0, doc: 'ASI -> ASI electrical gain; 1 cell pairs, mean count 3'}
-  AIN_ASI_gap: {sign: positive, init: 1.0, doc: 'AIN -> ASI electrical gain; 1 cell pairs, mean count 1'}
-  AIA_AWA_gap: {sign: positive, init: 1.0, doc: 'AIA -> AWA electrical gain; 2 cell pairs, mean count 2'}
-  AWA_AWA_gap: {sign: positive, init: 1.0, doc: 'AWA -> AWA electrical gain; 1 cell pairs, mean count 2'}
-  ADF_AWA_gap: {sign: positive, init: 1.0, doc: 'ADF -> AWA electrical gain; 1 cell pairs, mean count 3'}
-  AIZ_AWA_gap: {sign: positive, init: 1.0, doc: 'AIZ -> AWA electrical gain; 2 cell pairs, mean count 3'}
-  AIZ_ASG_gap: {sign: positive, init: 1.0, doc: 'AIZ -> ASG electrical gain; 2 cell pairs, mean count 2'}
-  ASE_ASG_gap: {sign: positive, init: 1.0, doc: 'ASE -> ASG electrical gain; 2 cell pairs, mean count 3'}
-  ASG_AWB_gap: {sign: positive, init: 1.0, doc: 'ASG -> AWB electrical gain; 1 cell pairs, mean count 1'}
-  AIN_ASG_gap: {sign: positive, init: 1.0, doc: 'AIN -> ASG electrical gain; 2 cell pairs, mean count 1'}
-  AIM_ASG_gap: {sign: positive, init: 1.0, doc: 'AIM -> ASG electrical gain; 1 cell pairs, mean count 1'}
-  ASG_SMDD_gap: {sign: positive, init: 1.0, doc: 'ASG -> SMDD electrical gain; 1 cell pairs, mean count 2'}
-  ASE_PVQ_gap: {sign: positive, init: 1.0, doc: 'ASE -> PVQ electrical gain; 1 cell pairs, mean count 1'}
-  ASE_AWB_gap: {sign: positive, init: 1.0, doc: 'ASE -> AWB electrical gain; 1 cell pairs, mean count 1'}
-  AFD_ASE_gap: {sign: positive, init: 1.0, doc: 'AFD -> ASE electrical gain; 3 cell pairs, mean count 3'}
-  ADF_AWC_gap: {sign: positive, init: 1.0, doc: 'ADF -> AWC electrical gain; 1 cell pairs, mean count 1'}
-  ADF_AIZ_gap: {sign: positive, init: 1.0, doc: 'ADF -> AIZ electrical gain; 1 cell pairs, mean count 1'}
-  ADF_RIA_gap: {sign: positive, init: 1.0, doc: 'ADF -> RIA electrical gain; 1 cell pairs, mean count 1'}
-  ADF_AFD_gap: {sign: positive, init: 1.0, doc: 'ADF -> AFD electrical gain; 2 cell pairs, mean count 4'}
-  ADF_ASH_gap: {sign: positive, init: 1.0, doc: 'ADF -> ASH electrical gain; 1 cell pairs, mean count 1'}
-  ADA_ADF_gap: {sign: positive, init: 1.0, doc: 'ADA -> ADF electrical gain; 2 cell pairs, mean count 4.5'}
-  ADF_URB_gap: {sign: positive, init: 1.0, doc: 'ADF -> URB electrical gain; 1 cell pairs, mean count 1'}
-  ASE_AWC_gap: {sign: positive, init: 1.0, doc: 'ASE -> AWC electrical gain; 2 cell pairs, mean count 1.5'}
-  AUA_AWC_gap: {sign: positive, init: 1.0, doc: 'AUA -> AWC electrical gain; 1 cell pairs, mean count 1'}
-  AIA_AWC_gap: {sign: positive, init: 1.0, doc: 'AIA -> AWC electrical gain; 2 cell pairs, mean count 1'}
-  ASG_AWC_gap: {sign: positive, init: 1.0, doc: 'ASG -> AWC electrical gain; 1 cell pairs, mean count 2'}
-  AFD_AWC_gap: {sign: positive, init: 1.0, doc: 'AFD -> AWC electrical gain; 1 cell pairs, mean count 3'}
-  AIA_ASK_gap: {sign: positive, init: 1.0, doc: 'AIA -> ASK electrical gain; 2 cell pairs, mean count 1.5'}
-  AIB_ASK_gap: {sign: positive, init: 1.0, doc: 'AIB -> ASK electrical gain; 2 cell pairs, mean count 2'}
-  ASK_ASK_gap: {sign: positive, init: 1.0, doc: 'ASK -> ASK electrical gain; 1 cell pairs, mean count 9'}
-  ASK_PVQ_gap: {sign: positive, init: 1.0, doc: 'ASK -> PVQ electrical gain; 2 cell pairs, mean count 16.5'}
-  ASK_HSN_gap: {sign: positive, init: 1.0, doc: 'ASK -> HSN electrical gain; 3 cell pairs, mean count 2.33'}
-  ASH_ASK_gap: {sign: positive, init: 1.0, doc: 'ASH -> ASK electrical gain; 2 cell pairs, mean count 10'}
-  ASK_AVH_gap: {sign: positive, init: 1.0, doc: 'ASK -> AVH electrical gain; 2 cell pairs, mean count 9'}
-  CEPV_OLQV_gap: {sign: positive, init: 1.0, doc: 'CEPV -> OLQV electrical gain; 2 cell pairs, mean count 2.5'}
-  AIM_CEPV_gap: {sign: positive, init: 1.0, doc: 'AIM -> CEPV electrical gain; 1 cell pairs, mean count 1'}
-  CEPV_IL2V_gap: {sign: positive, init: 1.0, doc: 'CEPV -> IL2V electrical gain; 1 cell pairs, mean count 1'}
-  AIY_AIY_gap: {sign: positive, init: 1.0, doc: 'AIY -> AIY electrical gain; 1 cell pairs, mean count 4'}
-  AFD_AIY_gap: {sign: positive, init: 1.0, doc: 'AFD -> AIY electrical gain; 1 cell pairs, mean count 2'}
-  AIY_RIM_gap: {sign: positive, init: 1.0, doc: 'AIY -> RIM electrical gain; 2 cell pairs, mean count 4'}
-  AIY_AVK_gap: {sign: positive, init: 1.0, doc: 'AIY -> AVK electrical gain; 1 cell pairs, mean count 1'}
-  AIY_ASI_gap: {sign: positive, init: 1.0, doc: 'AIY -> ASI electrical gain; 1 cell pairs, mean count 1'}
-  AIY_AUA_gap: {sign: positive, init: 1.0, doc: 'AIY -> AUA electrical gain; 1 cell pairs, mean count 1'}
-  AIA_AIB_gap: {sign: positive, init: 1.0, doc: 'AIA -> AIB electrical gain; 1 cell pairs, mean count 5'}
-  AIA_AIA_gap: {sign: positive, init: 1.0, doc: 'AIA -> AIA electrical gain; 1 cell pairs, mean count 7'}
-  AIA_ASJ_gap: {sign: positive, init: 1.0, doc: 'AIA -> ASJ electrical gain; 1 cell pairs, mean count 1'}
-  AIA_AWB_gap: {sign: positive, init: 1.0, doc: 'AIA -> AWB electrical gain; 1 cell pairs, mean count 1'}
-  AIB_AIZ_gap: {sign: positive, init: 1.0, doc: 'AIB -> AIZ electrical gain; 2 cell pairs, mean count 3.5'}
-  AIZ_ASH_gap: {sign: positive, init: 1.0, doc: 'AIZ -> ASH electrical gain; 2 cell pairs, mean count 4'}
-  AIZ_AIZ_gap: {sign: positive, init: 1.0, doc: 'AIZ -> AIZ electrical gain; 1 cell pairs, mean count 18'}
-  AIZ_RIG_gap: {sign: positive, init: 1.0, doc: 'AIZ -> RIG electrical gain; 1 cell pairs, mean count 1'}
-  AIZ_RIH_gap: {sign: positive, init: 1.0, doc: 'AIZ -> RIH electrical gain; 1 cell pairs, mean count 1'}
-  RIA_RIB_gap: {sign: positive, init: 1.0, doc: 'RIA -> RIB electrical gain; 1 cell pairs, mean count 1'}
-  RIB_RIG_gap: {sign: positive, init: 1.0, doc: 'RIB -> RIG electrical gain; 2 cell pairs, mean count 2.5'}
-  AVB_RIB_gap: {sign: positive, init: 1.0, doc: 'AVB -> RIB electrical gain; 4 cell pairs, mean count 3.5'}
-  OLQV_RIB_gap: {sign: positive, init: 1.0, doc: 'OLQV -> RIB electrical gain; 2 cell pairs, mean count 4'}
-  RIB_RIB_gap: {sign: positive, init: 1.0, doc: 'RIB -> RIB electrical gain; 1 cell pairs, mean count 15'}
-  RIB_SIAD_gap: {sign: positive, init: 1.0, doc: 'RIB -> SIAD electrical gain; 2 cell pairs, mean count 2.5'}
-  RIB_SIAV_gap: {sign: positive, init: 1.0, doc: 'RIB -> SIAV electrical gain; 2 cell pairs, mean count 1.5'}
-  RIB_SMDD_gap: {sign: positive, init: 1.0, doc: 'RIB -> SMDD electrical gain; 3 cell pairs, mean count 3'}
-  OLQD_RIB_gap: {sign: positive, init: 1.0, doc: 'OLQD -> RIB electrical gain; 2 cell pairs, mean count 5'}
-  RIB_RMEV_gap: {sign: positive, init: 1.0, doc: 'RIB -> RMEV electrical gain; 1 cell pairs, mean count 2'}
-  RIB_SIBV_gap: {sign: positive, init: 1.0, doc: 'RIB -> SIBV electrical gain; 2 cell pairs, mean count 4'}
-  RIB_SIBD_gap: {sign: positive, init: 1.0, doc: 'RIB -> SIBD electrical gain; 2 cell pairs, mean count 3.5'}
-  AFD_AIB_gap: {sign: positive, init: 1.0, doc: 'AFD -> AIB electrical gain; 2 cell pairs, mean count 2'}
-  AIB_RIG_gap: {sign: positive, init: 1.0, doc: 'AIB -> RIG electrical gain; 2 cell pairs, mean count 3'}
-  AIB_RIV_gap: {sign: positive, init: 1.0, doc: 'AIB -> RIV electrical gain; 2 cell pairs, mean count 2'}
-  AIB_SIAD_gap: {sign: positive, init: 1.0, doc: 'AIB -> SIAD electrical gain; 1 cell pairs, mean count 1'}
-  AIB_SMDD_gap: {sign: positive, init: 1.0, doc: 'AIB -> SMDD electrical gain; 2 cell pairs, mean count 1.5'}
-  AIB_FLP_gap: {sign: positive, init: 1.0, doc: 'AIB -> FLP electrical gain; 1 cell pairs, mean count 1'}
-  AIB_RIS_gap: {sign: positive, init: 1.0, doc: 'AIB -> RIS electrical gain; 2 cell pairs, mean count 2'}
-  AIB_SDQ_gap: {sign: positive, init: 1.0, doc: 'AIB -> SDQ electrical gain; 1 cell pairs, mean count 1'}
-  AIB_RIM_gap: {sign: positive, init: 1.0, doc: 'AIB -> RIM electrical gain; 2 cell pairs, mean count 1.5'}
-  AIB_RMED_gap: {sign: positive, init: 1.0, doc: 'AIB -> RMED electrical gain; 1 cell pairs, mean count 2'}
-  AIB_DVC_gap: {sign: positive, init: 1.0, doc: 'AIB -> DVC electrical gain; 2 cell pairs, mean count 5.5'}
-  SAAV_SMDV_gap: {sign: positive, init: 1.0, doc: 'SAAV -> SMDV electrical gain; 1 cell pairs, mean count 8'}
-  SAAV_SMBD_gap: {sign: positive, init: 1.0, doc: 'SAAV -> SMBD electrical gain; 2 cell pairs, mean count 1.5'}
-  SAAV_SMBV_gap: {sign: positive, init: 1.0, doc: 'SAAV -> SMBV electrical gain; 2 cell pairs, mean count 16.5'}
-  SAAV_SAAV_gap: {sign: positive, init: 1.0, doc: 'SAAV -> SAAV electrical gain; 1 cell pairs, mean count 1'}
-  RMDV_SAAV_gap: {sign: positive, init: 1.0, doc: 'RMDV -> SAAV electrical gain; 2 cell pairs, mean count 6'}
-  AIN_RIA_gap: {sign: positive, init: 1.0, doc: 'AIN -> RIA electrical gain; 1 cell pairs, mean count 2'}
-  RIA_SMDV_gap: {sign: positive, init: 1.0, doc: 'RIA -> SMDV electrical gain; 2 cell pairs, mean count 2.5'}
-  RIG_RMF_gap: {sign: positive, init: 1.0, doc: 'RIG -> RMF electrical gain; 2 cell pairs, mean count 1'}
-  RIM_RMF_gap: {sign: positive, init: 1.0, doc: 'RIM -> RMF electrical gain; 1 cell pairs, mean count 3'}
-  RMF_SAAV_gap: {sign: positive, init: 1.0, doc: 'RMF -> SAAV electrical gain; 1 cell pairs, mean count 1'}
-  RMF_SAAD_gap: {sign: positive, init: 1.0, doc: 'RMF -> SAAD electrical gain; 1 cell pairs, mean count 1'}
-  ASG_ASI_gap: {sign: positive, init: 1.0, doc: 'ASG -> ASI electrical gain; 1 cell pairs, mean count 4'}
-  ADL_ASG_gap: {sign: positive, init: 1.0, doc: 'ADL -> ASG electrical gain; 1 cell pairs, mean count 1'}
-  AIA_ASG_gap: {sign: positive, init: 1.0, doc: 'AIA -> ASG electrical gain; 1 cell pairs, mean count 3'}
-  ADF_ASG_gap: {sign: positive, init: 1.0, doc: 'ADF -> ASG electrical gain; 1 cell pairs, mean count 1'}
-  AIA_ASH_gap: {sign: positive, init: 1.0, doc: 'AIA -> ASH electrical gain; 1 cell pairs, mean count 1'}
-  ASH_ASH_gap: {sign: positive, init: 1.0, doc: 'ASH -> ASH electrical gain; 1 cell pairs, mean count 7'}
-  AFD_ASH_gap: {sign: positive, init: 1.0, doc: 'AFD -> ASH electrical gain; 1 cell pairs, mean count 4'}
-  ADA_ASH_gap: {sign: positive, init: 1.0, doc: 'ADA -> ASH electrical gain; 2 cell pairs, mean count 2.5'}
-  ASH_AVH_gap: {sign: positive, init: 1.0, doc: 'ASH -> AVH electrical gain; 1 cell pairs, mean count 2'}
-  ASH_AVA_gap: {sign: positive, init: 1.0, doc: 'ASH -> AVA electrical gain; 1 cell pairs, mean count 2'}
-  ASH_RMG_gap: {sign: positive, init: 1.0, doc: 'ASH -> RMG electrical gain; 2 cell pairs, mean count 3'}
-  ASH_AVE_gap: {sign: positive, init: 1.0, doc: 'ASH -> AVE electrical gain; 1 cell pairs, mean count 1'}
-  ASH_RIC_gap: {sign: positive, init: 1.0, doc: 'ASH -> RIC electrical gain; 2 cell pairs, mean count 4.5'}
-  ADL_ASK_gap: {sign: positive, init: 1.0, doc: 'ADL -> ASK electrical gain; 1 cell pairs, mean count 1'}
-  ADL_ADL_gap: {sign: positive, init: 1.0, doc: 'ADL -> ADL electrical gain; 1 cell pairs, mean count 6'}
-  ADF_AIA_gap: {sign: positive, init: 1.0, doc: 'ADF -> AIA electrical gain; 1 cell pairs, mean count 4'}
-  AIB_RIC_gap: {sign: positive, init: 1.0, doc: 'AIB -> RIC electrical gain; 1 cell pairs, mean count 1'}
-  AIB_SIAV_gap: {sign: positive, init: 1.0, doc: 'AIB -> SIAV electrical gain; 1 cell pairs, mean count 1'}
-  AIB_PVP_gap: {sign: positive, init: 1.0, doc: 'AIB -> PVP electrical gain; 1 cell pairs, mean count 2'}
-  AIB_PVT_gap: {sign: positive, init: 1.0, doc: 'AIB -> PVT electrical gain; 1 cell pairs, mean count 1'}
-  ALA_ASJ_gap: {sign: positive, init: 1.0, doc: 'ALA -> ASJ electrical gain; 1 cell pairs, mean count 2'}
-  ASJ_PVQ_gap: {sign: positive, init: 1.0, doc: 'ASJ -> PVQ electrical gain; 2 cell pairs, mean count 3'}
-  ASJ_ASJ_gap: {sign: positive, init: 1.0, doc: 'ASJ -> ASJ electrical gain; 1 cell pairs, mean count 7'}
-  ASJ_IL2_gap: {sign: positive, init: 1.0, doc: 'ASJ -> IL2 electrical gain; 1 cell pairs, mean count 1'}
-  ASJ_SMDD_gap: {sign: positive, init: 1.0, doc: 'ASJ -> SMDD electrical gain; 1 cell pairs, mean count 1'}
-  ALA_ASK_gap: {sign: positive, init: 1.0, doc: 'ALA -> ASK electrical gain; 1 cell pairs, mean count 1'}
-  ASK_RMG_gap: {sign: positive, init: 1.0, doc: 'ASK -> RMG electrical gain; 1 cell pairs, mean count 1'}
-  CEPD_OLQD_gap: {sign: positive, init: 1.0, doc: 'CEPD -> OLQD electrical gain; 2 cell pairs, mean count 5'}
-  ALA_HSN_gap: {sign: positive, init: 1.0, doc: 'ALA -> HSN electrical gain; 2 cell pairs, mean count 1'}
-  ALA_AVE_gap: {sign: positive, init: 1.0, doc: 'ALA -> AVE electrical gain; 1 cell pairs, mean count 3'}
-  ALA_RID_gap: {sign: positive, init: 1.0, doc: 'ALA -> RID electrical gain; 1 cell pairs, mean count 4'}
-  ALA_PVD_gap: {sign: positive, init: 1.0, doc: 'ALA -> PVD electrical gain; 2 cell pairs, mean count 250'}
-  ALA_CAN_gap: {sign: positive, init: 1.0, doc: 'ALA -> CAN electrical gain; 2 cell pairs, mean count 401'}
-  PVQ_PVQ_gap: {sign: positive, init: 1.0, doc: 'PVQ -> PVQ electrical gain; 1 cell pairs, mean count 46'}
-  ADA_PVQ_gap: {sign: positive, init: 1.0, doc: 'ADA -> PVQ electrical gain; 2 cell pairs, mean count 3'}
-  AVH_PVQ_gap: {sign: positive, init: 1.0, doc: 'AVH -> PVQ electrical gain; 2 cell pairs, mean count 2.5'}
-  PVP_PVQ_gap: {sign: positive, init: 1.0, doc: 'PVP -> PVQ electrical gain; 1 cell pairs, mean count 8'}
-  PHB_PVQ_gap: {sign: positive, init: 1.0, doc: 'PHB -> PVQ electrical gain; 1 cell pairs, mean count 3'}
-  DA_PVQ_gap: {sign: positive, init: 1.0, doc: 'DA -> PVQ electrical gain; 1 cell pairs, mean count 1'}
-  AVF_PVQ_gap: {sign: positive, init: 1.0, doc: 'AVF -> PVQ electrical gain; 2 cell pairs, mean count 3.5'}
-  AVK_PVQ_gap: {sign: positive, init: 1.0, doc: 'AVK -> PVQ electrical gain; 1 cell pairs, mean count 2'}
-  HSN_HSN_gap: {sign: positive, init: 1.0, doc: 'HSN -> HSN electrical gain; 1 cell pairs, mean count 1'}
-  HSN_PVP_gap: {sign: positive, init: 1.0, doc: 'HSN -> PVP electrical gain; 2 cell pairs, mean count 1'}
-  HSN_RIF_gap: {sign: positive, init: 1.0, doc: 'HSN -> RIF electrical gain; 1 cell pairs, mean count 1'}
-  BDU_HSN_gap: {sign: positive, init: 1.0, doc: 'BDU -> HSN electrical gain; 2 cell pairs, mean count 1'}
-  HSN_PVN_gap: {sign: positive, init: 1.0, doc: 'HSN -> PVN electrical gain; 2 cell pairs, mean count 2'}
-  DD_HSN_gap: {sign: positive, init: 1.0, doc: 'DD -> HSN electrical gain; 1 cell pairs, mean count 1'}
-  AIM_ASJ_gap: {sign: positive, init: 1.0, doc: 'AIM -> ASJ electrical gain; 1 cell pairs, mean count 1'}
-  ADE_PVQ_gap: {sign: positive, init: 1.0, doc: 'ADE -> PVQ electrical gain; 1 cell pairs, mean count 2'}
-  PVQ_PVT_gap: {sign: positive, init: 1.0, doc: 'PVQ -> PVT electrical gain; 1 cell pairs, mean count 1'}
-  DVC_PVQ_gap: {sign: positive, init: 1.0, doc: 'DVC -> PVQ electrical gain; 1 cell pairs, mean count 7'}
-  DVB_PVQ_gap: {sign: positive, init: 1.0, doc: 'DVB -> PVQ electrical gain; 1 cell pairs, mean count 1'}
-  PVQ_PVW_gap: {sign: positive, init: 1.0, doc: 'PVQ -> PVW electrical gain; 1 cell pairs, mean count 1'}
-  PDA_PVQ_gap: {sign: positive, init: 1.0, doc: 'PDA -> PVQ electrical gain; 1 cell pairs, mean count 1'}
-  ADL_AWA_gap: {sign: positive, init: 1.0, doc: 'ADL -> AWA electrical gain; 1 cell pairs, mean count 1'}
-  AWB_AWB_gap: {sign: positive, init: 1.0, doc: 'AWB -> AWB electrical gain; 1 cell pairs, mean count 3'}
-  AUA_AWB_gap: {sign: positive, init: 1.0, doc: 'AUA -> AWB electrical gain; 2 cell pairs, mean count 3.5'}
-  AWB_RMG_gap: {sign: positive, init: 1.0, doc: 'AWB -> RMG electrical gain; 2 cell pairs, mean count 1'}
-  AFD_AFD_gap: {sign: positive, init: 1.0, doc: 'AFD -> AFD electrical gain; 1 cell pairs, mean count 1'}
-  AFD_AVE_gap: {sign: positive, init: 1.0, doc: 'AFD -> AVE electrical gain; 1 cell pairs, mean count 1'}
-  AFD_URB_gap: {sign: positive, init: 1.0, doc: 'AFD -> URB electrical gain; 2 cell pairs, mean count 5.5'}
-  ADA_ADA_gap: {sign: positive, init: 1.0, doc: 'ADA -> ADA electrical gain; 1 cell pairs, mean count 3'}
-  ADA_AVD_gap: {sign: positive, init: 1.0, doc: 'ADA -> AVD electrical gain; 2 cell pairs, mean count 2.5'}
-  ADA_OLQV_gap: {sign: positive, init: 1.0, doc: 'ADA -> OLQV electrical gain; 1 cell pairs, mean count 4'}
-  ADF_AWB_gap: {sign: positive, init: 1.0, doc: 'ADF -> AWB electrical gain; 1 cell pairs, mean count 1'}
-  AWB_RIC_gap: {sign: positive, init: 1.0, doc: 'AWB -> RIC electrical gain; 1 cell pairs, mean count 4'}
-  ADF_RIH_gap: {sign: positive, init: 1.0, doc: 'ADF -> RIH electrical gain; 1 cell pairs, mean count 1'}
-  ADF_SMBV_gap: {sign: positive, init: 1.0, doc: 'ADF -> SMBV electrical gain; 1 cell pairs, mean count 1'}
-  ADF_SMDV_gap: {sign: positive, init: 1.0, doc: 'ADF -> SMDV electrical gain; 1 cell pairs, mean count 2'}
-  AFD_RMDV_gap: {sign: positive, init: 1.0, doc: 'AFD -> RMDV electrical gain; 1 cell pairs, mean count 1'}
-  BAG_RIR_gap: {sign: positive, init: 1.0, doc: 'BAG -> RIR electrical gain; 2 cell pairs, mean count 4.5'}
-  AUA_AUA_gap: {sign: positive, init: 1.0, doc: 'AUA -> AUA electrical gain; 1 cell pairs, mean count 2'}
-  AUA_URX_gap: {sign: positive, init: 1.0, doc: 'AUA -> URX electrical gain; 1 cell pairs, mean count 3'}
-  AIN_AUA_gap: {sign: positive, init: 1.0, doc: 'AIN -> AUA electrical gain; 2 cell pairs, mean count 2'}
-  RIF_RMG_gap: {sign: positive, init: 1.0, doc: 'RIF -> RMG electrical gain; 1 cell pairs, mean count 1'}
-  AVJ_RIF_gap: {sign: positive, init: 1.0, doc: 'AVJ -> RIF electrical gain; 1 cell pairs, mean count 1'}
-  AVG_RIF_gap: {sign: positive, init: 1.0, doc: 'AVG -> RIF electrical gain; 1 cell pairs, mean count 3'}
-  DD_RIF_gap: {sign: positive, init: 1.0, doc: 'DD -> RIF electrical gain; 1 cell pairs, mean count 2'}
-  RIG_RIG_gap: {sign: positive, init: 1.0, doc: 'RIG -> RIG electrical gain; 1 cell pairs, mean count 81'}
-  OLQV_RIG_gap: {sign: positive, init: 1.0, doc: 'OLQV -> RIG electrical gain; 2 cell pairs, mean count 4'}
-  OLL_RIG_gap: {sign: positive, init: 1.0, doc: 'OLL -> RIG electrical gain; 2 cell pairs, mean count 4'}
-  BAG_RIG_gap: {sign: positive, init: 1.0, doc: 'BAG -> RIG electrical gain; 2 cell pairs, mean count 1.5'}
-  AQR_RIG_gap: {sign: positive, init: 1.0, doc: 'AQR -> RIG electrical gain; 1 cell pairs, mean count 3'}
-  AVK_RIG_gap: {sign: positive, init: 1.0, doc: 'AVK -> RIG electrical gain; 3 cell pairs, mean count 1.67'}
-  ADE_RIG_gap: {sign: positive, init: 1.0, doc: 'ADE -> RIG electrical gain; 1 cell pairs, mean count 1'}
-  OLQD_RIG_gap: {sign: positive, init: 1.0, doc: 'OLQD -> RIG electrical gain; 2 cell pairs, mean count 3.5'}
-  RIG_URYD_gap: {sign: positive, init: 1.0, doc: 'RIG -> URYD electrical gain; 2 cell pairs, mean count 3.5'}
-  RIG_VD_gap: {sign: positive, init: 1.0, doc: 'RIG -> VD electrical gain; 2 cell pairs, mean count 2.5'}
-  AIN_BAG_gap: {sign: positive, init: 1.0, doc: 'AIN -> BAG electrical gain; 1 cell pairs, mean count 3'}
-  AIN_AIN_gap: {sign: positive, init: 1.0, doc: 'AIN -> AIN electrical gain; 1 cell pairs, mean count 1'}
-  ADE_AIN_gap: {sign: positive, init: 1.0, doc: 'ADE -> AIN electrical gain; 2 cell pairs, mean count 3'}
-  AVH_AVH_gap: {sign: positive, init: 1.0, doc: 'AVH -> AVH electrical gain; 1 cell pairs, mean count 15'}
-  AVH_PVP_gap: {sign: positive, init: 1.0, doc: 'AVH -> PVP electrical gain; 3 cell pairs, mean count 4.33'}
-  AVF_AVH_gap: {sign: positive, init: 1.0, doc: 'AVF -> AVH electrical gain; 4 cell pairs, mean count 6.75'}
-  AVH_AVJ_gap: {sign: positive, init: 1.0, doc: 'AVH -> AVJ electrical gain; 3 cell pairs, mean count 3.67'}
-  AVH_SIAV_gap: {sign: positive, init: 1.0, doc: 'AVH -> SIAV electrical gain; 1 cell pairs, mean count 1'}
-  AVH_PHB_gap: {sign: positive, init: 1.0, doc: 'AVH -> PHB electrical gain; 4 cell pairs, mean count 3.75'}
-  AVG_AVH_gap: {sign: positive, init: 1.0, doc: 'AVG -> AVH electrical gain; 1 cell pairs, mean count 4'}
-  AVH_DA_gap: {sign: positive, init: 1.0, doc: 'AVH -> DA electrical gain; 1 cell pairs, mean count 5'}
-  AS_AVH_gap: {sign: positive, init: 1.0, doc: 'AS -> AVH electrical gain; 3 cell pairs, mean count 7'}
-  AVH_PHA_gap: {sign: positive, init: 1.0, doc: 'AVH -> PHA electrical gain; 2 cell pairs, mean count 1.5'}
-  AVH_DVC_gap: {sign: positive, init: 1.0, doc: 'AVH -> DVC electrical gain; 1 cell pairs, mean count 4'}
-  AVH_DD_gap: {sign: positive, init: 1.0, doc: 'AVH -> DD electrical gain; 1 cell pairs, mean count 1'}
-  AVH_VD_gap: {sign: positive, init: 1.0, doc: 'AVH -> VD electrical gain; 2 cell pairs, mean count 10.5'}
-  PVP_RIG_gap: {sign: positive, init: 1.0, doc: 'PVP -> RIG electrical gain; 1 cell pairs, mean count 2'}
-  RIG_RME_gap: {sign: positive, init: 1.0, doc: 'RIG -> RME electrical gain; 1 cell pairs, mean count 2'}
-  RIG_URYV_gap: {sign: positive, init: 1.0, doc: 'RIG -> URYV electrical gain; 1 cell pairs, mean count 3'}
-  AVB_AVB_gap: {sign: positive, init: 1.0, doc: 'AVB -> AVB electrical gain; 1 cell pairs, mean count 18'}
-  AVA_AVB_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVB electrical gain; 1 cell pairs, mean count 3'}
-  AVB_SIBV_gap: {sign: positive, init: 1.0, doc: 'AVB -> SIBV electrical gain; 3 cell pairs, mean count 2.33'}
-  AVB_RID_gap: {sign: positive, init: 1.0, doc: 'AVB -> RID electrical gain; 2 cell pairs, mean count 4.5'}
-  AQR_AVB_gap: {sign: positive, init: 1.0, doc: 'AQR -> AVB electrical gain; 1 cell pairs, mean count 3'}
-  AVB_DVA_gap: {sign: positive, init: 1.0, doc: 'AVB -> DVA electrical gain; 2 cell pairs, mean count 7'}
-  AVB_SDQ_gap: {sign: positive, init: 1.0, doc: 'AVB -> SDQ electrical gain; 1 cell pairs, mean count 1'}
-  AVB_DB_gap: {sign: positive, init: 1.0, doc: 'AVB -> DB electrical gain; 12 cell pairs, mean count 5.75'}
-  AVB_PVN_gap: {sign: positive, init: 1.0, doc: 'AVB -> PVN electrical gain; 3 cell pairs, mean count 4.67'}
-  AVB_VB_gap: {sign: positive, init: 1.0, doc: 'AVB -> VB electrical gain; 19 cell pairs, mean count 4.58'}
-  AS_AVB_gap: {sign: positive, init: 1.0, doc: 'AS -> AVB electrical gain; 3 cell pairs, mean count 1.33'}
-  SIAD_SMBD_gap: {sign: positive, init: 1.0, doc: 'SIAD -> SMBD electrical gain; 2 cell pairs, mean count 2.5'}
-  SAAD_SMBD_gap: {sign: positive, init: 1.0, doc: 'SAAD -> SMBD electrical gain; 1 cell pairs, mean count 3'}
-  AVK_SMBD_gap: {sign: positive, init: 1.0, doc: 'AVK -> SMBD electrical gain; 4 cell pairs, mean count 3.5'}
-  SIBV_SMBD_gap: {sign: positive, init: 1.0, doc: 'SIBV -> SMBD electrical gain; 1 cell pairs, mean count 1'}
-  SIBD_SMBD_gap: {sign: positive, init: 1.0, doc: 'SIBD -> SMBD electrical gain; 1 cell pairs, mean count 1'}
-  SIBV_SMBV_gap: {sign: positive, init: 1.0, doc: 'SIBV -> SMBV electrical gain; 1 cell pairs, mean count 2'}
-  AVK_SMBV_gap: {sign: positive, init: 1.0, doc: 'AVK -> SMBV electrical gain; 3 cell pairs, mean count 4.67'}
-  SIBD_SMBV_gap: {sign: positive, init: 1.0, doc: 'SIBD -> SMBV electrical gain; 2 cell pairs, mean count 2'}
-  AVA_URYV_gap: {sign: positive, init: 1.0, doc: 'AVA -> URYV electrical gain; 2 cell pairs, mean count 1.5'}
-  OLQV_URB_gap: {sign: positive, init: 1.0, doc: 'OLQV -> URB electrical gain; 1 cell pairs, mean count 5'}
-  OLQV_RMDD_gap: {sign: positive, init: 1.0, doc: 'OLQV -> RMDD electrical gain; 2 cell pairs, mean count 2'}
-  OLQV_RMDV_gap: {sign: positive, init: 1.0, doc: 'OLQV -> RMDV electrical gain; 1 cell pairs, mean count 2'}
-  OLQV_RMH_gap: {sign: positive, init: 1.0, doc: 'OLQV -> RMH electrical gain; 1 cell pairs, mean count 1'}
-  AIM_SMBV_gap: {sign: positive, init: 1.0, doc: 'AIM -> SMBV electrical gain; 1 cell pairs, mean count 1'}
-  AIM_AVK_gap: {sign: positive, init: 1.0, doc: 'AIM -> AVK electrical gain; 1 cell pairs, mean count 3'}
-  RIA_RMDD_gap: {sign: positive, init: 1.0, doc: 'RIA -> RMDD electrical gain; 2 cell pairs, mean count 1'}
-  RIA_SIAV_gap: {sign: positive, init: 1.0, doc: 'RIA -> SIAV electrical gain; 2 cell pairs, mean count 1'}
-  RIA_SAAV_gap: {sign: positive, init: 1.0, doc: 'RIA -> SAAV electrical gain; 1 cell pairs, mean count 1'}
-  RIA_SMDD_gap: {sign: positive, init: 1.0, doc: 'RIA -> SMDD electrical gain; 1 cell pairs, mean count 1'}
-  IL2_URX_gap: {sign: positive, init: 1.0, doc: 'IL2 -> URX electrical gain; 2 cell pairs, mean count 2.5'}
-  IL2_RMG_gap: {sign: positive, init: 1.0, doc: 'IL2 -> RMG electrical gain; 2 cell pairs, mean count 3'}
-  IL2_URB_gap: {sign: positive, init: 1.0, doc: 'IL2 -> URB electrical gain; 2 cell pairs, mean count 4'}
-  OLL_OLL_gap: {sign: positive, init: 1.0, doc: 'OLL -> OLL electrical gain; 1 cell pairs, mean count 11'}
-  ADL_AVD_gap: {sign: positive, init: 1.0, doc: 'ADL -> AVD electrical gain; 1 cell pairs, mean count 2'}
-  ADL_RMG_gap: {sign: positive, init: 1.0, doc: 'ADL -> RMG electrical gain; 1 cell pairs, mean count 3'}
-  RMG_URX_gap: {sign: positive, init: 1.0, doc: 'RMG -> URX electrical gain; 2 cell pairs, mean count 4'}
-  AUA_RMDV_gap: {sign: positive, init: 1.0, doc: 'AUA -> RMDV electrical gain; 1 cell pairs, mean count 2'}
-  RIV_SMDV_gap: {sign: positive, init: 1.0, doc: 'RIV -> SMDV electrical gain; 2 cell pairs, mean count 5'}
-  RIV_RIV_gap: {sign: positive, init: 1.0, doc: 'RIV -> RIV electrical gain; 1 cell pairs, mean count 28'}
-  RIV_SAAD_gap: {sign: positive, init: 1.0, doc: 'RIV -> SAAD electrical gain; 2 cell pairs, mean count 1.5'}
-  RIV_SDQ_gap: {sign: positive, init: 1.0, doc: 'RIV -> SDQ electrical gain; 2 cell pairs, mean count 4'}
-  RIV_SIBD_gap: {sign: positive, init: 1.0, doc: 'RIV -> SIBD electrical gain; 1 cell pairs, mean count 1'}
-  ALN_SMDV_gap: {sign: positive, init: 1.0, doc: 'ALN -> SMDV electrical gain; 1 cell pairs, mean count 1'}
-  SMDD_SMDV_gap: {sign: positive, init: 1.0, doc: 'SMDD -> SMDV electrical gain; 1 cell pairs, mean count 1'}
-  RMDV_SMDV_gap: {sign: positive, init: 1.0, doc: 'RMDV -> SMDV electrical gain; 2 cell pairs, mean count 6.5'}
-  RIS_SMDV_gap: {sign: positive, init: 1.0, doc: 'RIS -> SMDV electrical gain; 1 cell pairs, mean count 2'}
-  SMDV_VB_gap: {sign: positive, init: 1.0, doc: 'SMDV -> VB electrical gain; 1 cell pairs, mean count 6'}
-  RMEV_SMDV_gap: {sign: positive, init: 1.0, doc: 'RMEV -> SMDV electrical gain; 1 cell pairs, mean count 1'}
-  BAG_BAG_gap: {sign: positive, init: 1.0, doc: 'BAG -> BAG electrical gain; 1 cell pairs, mean count 1'}
-  RIC_URX_gap: {sign: positive, init: 1.0, doc: 'RIC -> URX electrical gain; 1 cell pairs, mean count 1'}
-  FLP_RIH_gap: {sign: positive, init: 1.0, doc: 'FLP -> RIH electrical gain; 1 cell pairs, mean count 1'}
-  CEPV_RIH_gap: {sign: positive, init: 1.0, doc: 'CEPV -> RIH electrical gain; 1 cell pairs, mean count 1'}
-  OLQD_RIH_gap: {sign: positive, init: 1.0, doc: 'OLQD -> RIH electrical gain; 1 cell pairs, mean count 2'}
-  AVD_AVH_gap: {sign: positive, init: 1.0, doc: 'AVD -> AVH electrical gain; 1 cell pairs, mean count 2'}
-  AVH_PVN_gap: {sign: positive, init: 1.0, doc: 'AVH -> PVN electrical gain; 1 cell pairs, mean count 1'}
-  AVH_DB_gap: {sign: positive, init: 1.0, doc: 'AVH -> DB electrical gain; 1 cell pairs, mean count 3'}
-  AVH_LUA_gap: {sign: positive, init: 1.0, doc: 'AVH -> LUA electrical gain; 1 cell pairs, mean count 1'}
-  AVA_PVP_gap: {sign: positive, init: 1.0, doc: 'AVA -> PVP electrical gain; 2 cell pairs, mean count 1.5'}
-  PVP_RMG_gap: {sign: positive, init: 1.0, doc: 'PVP -> RMG electrical gain; 1 cell pairs, mean count 3'}
-  AVJ_PVP_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PVP electrical gain; 1 cell pairs, mean count 1'}
-  AVE_PVP_gap: {sign: positive, init: 1.0, doc: 'AVE -> PVP electrical gain; 1 cell pairs, mean count 1'}
-  AQR_PVP_gap: {sign: positive, init: 1.0, doc: 'AQR -> PVP electrical gain; 2 cell pairs, mean count 51'}
-  PVP_PVP_gap: {sign: positive, init: 1.0, doc: 'PVP -> PVP electrical gain; 1 cell pairs, mean count 2'}
-  PQR_PVP_gap: {sign: positive, init: 1.0, doc: 'PQR -> PVP electrical gain; 2 cell pairs, mean count 13'}
-  PVN_PVP_gap: {sign: positive, init: 1.0, doc: 'PVN -> PVP electrical gain; 2 cell pairs, mean count 2'}
-  AVK_PVP_gap: {sign: positive, init: 1.0, doc: 'AVK -> PVP electrical gain; 3 cell pairs, mean count 10.3'}
-  AVL_PVP_gap: {sign: positive, init: 1.0, doc: 'AVL -> PVP electrical gain; 2 cell pairs, mean count 4.5'}
-  PHA_PVP_gap: {sign: positive, init: 1.0, doc: 'PHA -> PVP electrical gain; 2 cell pairs, mean count 11'}
-  PVP_PVT_gap: {sign: positive, init: 1.0, doc: 'PVP -> PVT electrical gain; 2 cell pairs, mean count 15.5'}
-  DVC_PVP_gap: {sign: positive, init: 1.0, doc: 'DVC -> PVP electrical gain; 2 cell pairs, mean count 27'}
-  DD_PVP_gap: {sign: positive, init: 1.0, doc: 'DD -> PVP electrical gain; 2 cell pairs, mean count 5.5'}
-  DVB_PVP_gap: {sign: positive, init: 1.0, doc: 'DVB -> PVP electrical gain; 2 cell pairs, mean count 4'}
-  PVP_VC_gap: {sign: positive, init: 1.0, doc: 'PVP -> VC electrical gain; 1 cell pairs, mean count 1'}
-  PVP_PVW_gap: {sign: positive, init: 1.0, doc: 'PVP -> PVW electrical gain; 1 cell pairs, mean count 1'}
-  PVP_VD_gap: {sign: positive, init: 1.0, doc: 'PVP -> VD electrical gain; 2 cell pairs, mean count 23'}
-  SMBD_SMBV_gap: {sign: positive, init: 1.0, doc: 'SMBD -> SMBV electrical gain; 1 cell pairs, mean count 2'}
-  RIB_SMBD_gap: {sign: positive, init: 1.0, doc: 'RIB -> SMBD electrical gain; 1 cell pairs, mean count 2'}
-  ALN_SMBD_gap: {sign: positive, init: 1.0, doc: 'ALN -> SMBD electrical gain; 1 cell pairs, mean count 3'}
-  SMBD_SMDD_gap: {sign: positive, init: 1.0, doc: 'SMBD -> SMDD electrical gain; 1 cell pairs, mean count 1'}
-  ALM_SMBD_gap: {sign: positive, init: 1.0, doc: 'ALM -> SMBD electrical gain; 1 cell pairs, mean count 1'}
-  RMG_SMBV_gap: {sign: positive, init: 1.0, doc: 'RMG -> SMBV electrical gain; 1 cell pairs, mean count 3'}
-  SMBV_URB_gap: {sign: positive, init: 1.0, doc: 'SMBV -> URB electrical gain; 1 cell pairs, mean count 1'}
-  AVA_AVD_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVD electrical gain; 4 cell pairs, mean count 8.25'}
-  AVA_AVA_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVA electrical gain; 1 cell pairs, mean count 18'}
-  AVA_PVC_gap: {sign: positive, init: 1.0, doc: 'AVA -> PVC electrical gain; 4 cell pairs, mean count 13'}
-  AVA_AVJ_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVJ electrical gain; 3 cell pairs, mean count 4.67'}
-  AVA_AVE_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVE electrical gain; 2 cell pairs, mean count 2'}
-  AVA_LUA_gap: {sign: positive, init: 1.0, doc: 'AVA -> LUA electrical gain; 3 cell pairs, mean count 2.67'}
-  AVA_PVN_gap: {sign: positive, init: 1.0, doc: 'AVA -> PVN electrical gain; 1 cell pairs, mean count 1'}
-  AVA_DA_gap: {sign: positive, init: 1.0, doc: 'AVA -> DA electrical gain; 17 cell pairs, mean count 4.76'}
-  AVA_VA_gap: {sign: positive, init: 1.0, doc: 'AVA -> VA electrical gain; 20 cell pairs, mean count 5.65'}
-  AVA_PLM_gap: {sign: positive, init: 1.0, doc: 'AVA -> PLM electrical gain; 3 cell pairs, mean count 2'}
-  AVA_URYD_gap: {sign: positive, init: 1.0, doc: 'AVA -> URYD electrical gain; 2 cell pairs, mean count 3.5'}
-  AVA_RIM_gap: {sign: positive, init: 1.0, doc: 'AVA -> RIM electrical gain; 3 cell pairs, mean count 7'}
-  AVA_SABD_gap: {sign: positive, init: 1.0, doc: 'AVA -> SABD electrical gain; 1 cell pairs, mean count 7'}
-  AVA_VB_gap: {sign: positive, init: 1.0, doc: 'AVA -> VB electrical gain; 1 cell pairs, mean count 2'}
-  AVA_PVD_gap: {sign: positive, init: 1.0, doc: 'AVA -> PVD electrical gain; 2 cell pairs, mean count 5'}
-  AVA_PHC_gap: {sign: positive, init: 1.0, doc: 'AVA -> PHC electrical gain; 3 cell pairs, mean count 1.67'}
-  AS_AVA_gap: {sign: positive, init: 1.0, doc: 'AS -> AVA electrical gain; 5 cell pairs, mean count 2.6'}
-  AVA_SABV_gap: {sign: positive, init: 1.0, doc: 'AVA -> SABV electrical gain; 3 cell pairs, mean count 8.33'}
-  ADE_IL2_gap: {sign: positive, init: 1.0, doc: 'ADE -> IL2 electrical gain; 1 cell pairs, mean count 2'}
-  IL2_OLL_gap: {sign: positive, init: 1.0, doc: 'IL2 -> OLL electrical gain; 1 cell pairs, mean count 2'}
-  IL2_RME_gap: {sign: positive, init: 1.0, doc: 'IL2 -> RME electrical gain; 1 cell pairs, mean count 2'}
-  IL2_RMD_gap: {sign: positive, init: 1.0, doc: 'IL2 -> RMD electrical gain; 1 cell pairs, mean count 2'}
-  IL2_URAV_gap: {sign: positive, init: 1.0, doc: 'IL2 -> URAV electrical gain; 1 cell pairs, mean count 1'}
-  AIM_SIBD_gap: {sign: positive, init: 1.0, doc: 'AIM -> SIBD electrical gain; 1 cell pairs, mean count 2'}
-  AVF_PVC_gap: {sign: positive, init: 1.0, doc: 'AVF -> PVC electrical gain; 1 cell pairs, mean count 1'}
-  AVF_PVP_gap: {sign: positive, init: 1.0, doc: 'AVF -> PVP electrical gain; 2 cell pairs, mean count 2.5'}
-  AVF_AVG_gap: {sign: positive, init: 1.0, doc: 'AVF -> AVG electrical gain; 1 cell pairs, mean count 1'}
-  AS_AVF_gap: {sign: positive, init: 1.0, doc: 'AS -> AVF electrical gain; 1 cell pairs, mean count 2'}
-  AVF_PVN_gap: {sign: positive, init: 1.0, doc: 'AVF -> PVN electrical gain; 1 cell pairs, mean count 1'}
-  AVF_AVF_gap: {sign: positive, init: 1.0, doc: 'AVF -> AVF electrical gain; 1 cell pairs, mean count 31'}
-  AVF_VD_gap: {sign: positive, init: 1.0, doc: 'AVF -> VD electrical gain; 1 cell pairs, mean count 3'}
-  AVF_VC_gap: {sign: positive, init: 1.0, doc: 'AVF -> VC electrical gain; 4 cell pairs, mean count 1'}
-  AVD_AVD_gap: {sign: positive, init: 1.0, doc: 'AVD -> AVD electrical gain; 1 cell pairs, mean count 6'}
-  AVD_AVJ_gap: {sign: positive, init: 1.0, doc: 'AVD -> AVJ electrical gain; 2 cell pairs, mean count 3.5'}
-  AVD_FLP_gap: {sign: positive, init: 1.0, doc: 'AVD -> FLP electrical gain; 3 cell pairs, mean count 5.33'}
-  AVD_PQR_gap: {sign: positive, init: 1.0, doc: 'AVD -> PQR electrical gain; 2 cell pairs, mean count 2.5'}
-  AVD_RIF_gap: {sign: positive, init: 1.0, doc: 'AVD -> RIF electrical gain; 1 cell pairs, mean count 1'}
-  AVD_AVM_gap: {sign: positive, init: 1.0, doc: 'AVD -> AVM electrical gain; 1 cell pairs, mean count 8'}
-  AVD_PVN_gap: {sign: positive, init: 1.0, doc: 'AVD -> PVN electrical gain; 3 cell pairs, mean count 1'}
-  AVD_PLM_gap: {sign: positive, init: 1.0, doc: 'AVD -> PLM electrical gain; 2 cell pairs, mean count 2.5'}
-  AVD_PVT_gap: {sign: positive, init: 1.0, doc: 'AVD -> PVT electrical gain; 1 cell pairs, mean count 1'}
-  AVD_VA_gap: {sign: positive, init: 1.0, doc: 'AVD -> VA electrical gain; 1 cell pairs, mean count 1'}
-  ALM_AVD_gap: {sign: positive, init: 1.0, doc: 'ALM -> AVD electrical gain; 1 cell pairs, mean count 2'}
-  AVD_SIAD_gap: {sign: positive, init: 1.0, doc: 'AVD -> SIAD electrical gain; 1 cell pairs, mean count 1'}
-  AVD_PVC_gap: {sign: positive, init: 1.0, doc: 'AVD -> PVC electrical gain; 1 cell pairs, mean count 2'}
-  AVD_SIBD_gap: {sign: positive, init: 1.0, doc: 'AVD -> SIBD electrical gain; 1 cell pairs, mean count 1'}
-  AVD_PVW_gap: {sign: positive, init: 1.0, doc: 'AVD -> PVW electrical gain; 1 cell pairs, mean count 1'}
-  AVE_RIM_gap: {sign: positive, init: 1.0, doc: 'AVE -> RIM electrical gain; 4 cell pairs, mean count 9.25'}
-  RIM_SIAD_gap: {sign: positive, init: 1.0, doc: 'RIM -> SIAD electrical gain; 2 cell pairs, mean count 1'}
-  RIM_RIS_gap: {sign: positive, init: 1.0, doc: 'RIM -> RIS electrical gain; 2 cell pairs, mean count 2'}
-  RIM_RMD_gap: {sign: positive, init: 1.0, doc: 'RIM -> RMD electrical gain; 1 cell pairs, mean count 1'}
-  AVA_RMD_gap: {sign: positive, init: 1.0, doc: 'AVA -> RMD electrical gain; 1 cell pairs, mean count 2'}
-  AVA_SAAV_gap: {sign: positive, init: 1.0, doc: 'AVA -> SAAV electrical gain; 1 cell pairs, mean count 1'}
-  AVA_PQR_gap: {sign: positive, init: 1.0, doc: 'AVA -> PQR electrical gain; 1 cell pairs, mean count 17'}
-  AVA_PHB_gap: {sign: positive, init: 1.0, doc: 'AVA -> PHB electrical gain; 1 cell pairs, mean count 1'}
-  AVA_PVT_gap: {sign: positive, init: 1.0, doc: 'AVA -> PVT electrical gain; 1 cell pairs, mean count 2'}
-  AVA_RMDV_gap: {sign: positive, init: 1.0, doc: 'AVA -> RMDV electrical gain; 1 cell pairs, mean count 1'}
-  AVA_SIBD_gap: {sign: positive, init: 1.0, doc: 'AVA -> SIBD electrical gain; 1 cell pairs, mean count 1'}
-  AVA_VD_gap: {sign: positive, init: 1.0, doc: 'AVA -> VD electrical gain; 1 cell pairs, mean count 1'}
-  AVA_PVW_gap: {sign: positive, init: 1.0, doc: 'AVA -> PVW electrical gain; 1 cell pairs, mean count 2'}
-  RMG_RMH_gap: {sign: positive, init: 1.0, doc: 'RMG -> RMH electrical gain; 3 cell pairs, mean count 3.67'}
-  ALN_RMG_gap: {sign: positive, init: 1.0, doc: 'ALN -> RMG electrical gain; 1 cell pairs, mean count 1'}
-  AVE_AVE_gap: {sign: positive, init: 1.0, doc: 'AVE -> AVE electrical gain; 1 cell pairs, mean count 5'}
-  AVE_RMDD_gap: {sign: positive, init: 1.0, doc: 'AVE -> RMDD electrical gain; 1 cell pairs, mean count 2'}
-  AVE_RMD_gap: {sign: positive, init: 1.0, doc: 'AVE -> RMD electrical gain; 1 cell pairs, mean count 5'}
-  AVE_SMDD_gap: {sign: positive, init: 1.0, doc: 'AVE -> SMDD electrical gain; 1 cell pairs, mean count 1'}
-  AVE_RMDV_gap: {sign: positive, init: 1.0, doc: 'AVE -> RMDV electrical gain; 3 cell pairs, mean count 3.33'}
-  AVE_RIF_gap: {sign: positive, init: 1.0, doc: 'AVE -> RIF electrical gain; 1 cell pairs, mean count 1'}
-  AVE_DA_gap: {sign: positive, init: 1.0, doc: 'AVE -> DA electrical gain; 1 cell pairs, mean count 1'}
-  AVE_RMEV_gap: {sign: positive, init: 1.0, doc: 'AVE -> RMEV electrical gain; 2 cell pairs, mean count 1'}
-  AVE_AVK_gap: {sign: positive, init: 1.0, doc: 'AVE -> AVK electrical gain; 1 cell pairs, mean count 1'}
-  AS_AVE_gap: {sign: positive, init: 1.0, doc: 'AS -> AVE electrical gain; 2 cell pairs, mean count 1.5'}
-  AVJ_PVC_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PVC electrical gain; 4 cell pairs, mean count 6.5'}
-  DVA_PVC_gap: {sign: positive, init: 1.0, doc: 'DVA -> PVC electrical gain; 2 cell pairs, mean count 2'}
-  PVC_PVC_gap: {sign: positive, init: 1.0, doc: 'PVC -> PVC electrical gain; 1 cell pairs, mean count 67'}
-  PQR_PVC_gap: {sign: positive, init: 1.0, doc: 'PQR -> PVC electrical gain; 1 cell pairs, mean count 2'}
-  PHB_PVC_gap: {sign: positive, init: 1.0, doc: 'PHB -> PVC electrical gain; 1 cell pairs, mean count 3'}
-  PVC_PVN_gap: {sign: positive, init: 1.0, doc: 'PVC -> PVN electrical gain; 1 cell pairs, mean count 2'}
-  DA_PVC_gap: {sign: positive, init: 1.0, doc: 'DA -> PVC electrical gain; 5 cell pairs, mean count 5'}
-  DB_PVC_gap: {sign: positive, init: 1.0, doc: 'DB -> PVC electrical gain; 2 cell pairs, mean count 5'}
-  PDE_PVC_gap: {sign: positive, init: 1.0, doc: 'PDE -> PVC electrical gain; 3 cell pairs, mean count 1.67'}
-  PLM_PVC_gap: {sign: positive, init: 1.0, doc: 'PLM -> PVC electrical gain; 2 cell pairs, mean count 6'}
-  PVC_VA_gap: {sign: positive, init: 1.0, doc: 'PVC -> VA electrical gain; 4 cell pairs, mean count 8'}
-  PVC_VB_gap: {sign: positive, init: 1.0, doc: 'PVC -> VB electrical gain; 4 cell pairs, mean count 2.25'}
-  LUA_PVC_gap: {sign: positive, init: 1.0, doc: 'LUA -> PVC electrical gain; 1 cell pairs, mean count 1'}
-  DD_PVC_gap: {sign: positive, init: 1.0, doc: 'DD -> PVC electrical gain; 1 cell pairs, mean count 1'}
-  PVC_PVW_gap: {sign: positive, init: 1.0, doc: 'PVC -> PVW electrical gain; 3 cell pairs, mean count 8'}
-  PVC_VD_gap: {sign: positive, init: 1.0, doc: 'PVC -> VD electrical gain; 1 cell pairs, mean count 1'}
-  AVJ_AVJ_gap: {sign: positive, init: 1.0, doc: 'AVJ -> AVJ electrical gain; 1 cell pairs, mean count 10'}
-  AVJ_RIS_gap: {sign: positive, init: 1.0, doc: 'AVJ -> RIS electrical gain; 1 cell pairs, mean count 15'}
-  AVJ_PQR_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PQR electrical gain; 2 cell pairs, mean count 3.5'}
-  AVJ_LUA_gap: {sign: positive, init: 1.0, doc: 'AVJ -> LUA electrical gain; 3 cell pairs, mean count 2.33'}
-  AVJ_PVN_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PVN electrical gain; 3 cell pairs, mean count 3.67'}
-  AVJ_PVT_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PVT electrical gain; 1 cell pairs, mean count 1'}
-  AVJ_PVW_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PVW electrical gain; 2 cell pairs, mean count 4'}
-  AVJ_PDB_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PDB electrical gain; 1 cell pairs, mean count 2'}
-  ADE_AVJ_gap: {sign: positive, init: 1.0, doc: 'ADE -> AVJ electrical gain; 1 cell pairs, mean count 1'}
-  AVJ_PHB_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PHB electrical gain; 1 cell pairs, mean count 1'}
-  AVG_AVJ_gap: {sign: positive, init: 1.0, doc: 'AVG -> AVJ electrical gain; 1 cell pairs, mean count 1'}
-  AVJ_PHC_gap: {sign: positive, init: 1.0, doc: 'AVJ -> PHC electrical gain; 1 cell pairs, mean count 1'}
-  OLQD_URB_gap: {sign: positive, init: 1.0, doc: 'OLQD -> URB electrical gain; 2 cell pairs, mean count 5'}
-  AVK_RIC_gap: {sign: positive, init: 1.0, doc: 'AVK -> RIC electrical gain; 2 cell pairs, mean count 3'}
-  RIC_RMH_gap: {sign: positive, init: 1.0, doc: 'RIC -> RMH electrical gain; 1 cell pairs, mean count 1'}
-  SIAV_SIBV_gap: {sign: positive, init: 1.0, doc: 'SIAV -> SIBV electrical gain; 1 cell pairs, mean count 2'}
-  SDQ_SIBV_gap: {sign: positive, init: 1.0, doc: 'SDQ -> SIBV electrical gain; 1 cell pairs, mean count 2'}
-  PVC_SIBV_gap: {sign: positive, init: 1.0, doc: 'PVC -> SIBV electrical gain; 2 cell pairs, mean count 1'}
-  ADE_SIBV_gap: {sign: positive, init: 1.0, doc: 'ADE -> SIBV electrical gain; 1 cell pairs, mean count 1'}
-  RMD_SIBV_gap: {sign: positive, init: 1.0, doc: 'RMD -> SIBV electrical gain; 1 cell pairs, mean count 2'}
-  SIBV_SIBV_gap: {sign: positive, init: 1.0, doc: 'SIBV -> SIBV electrical gain; 1 cell pairs, mean count 1'}
-  SIBD_SIBV_gap: {sign: positive, init: 1.0, doc: 'SIBD -> SIBV electrical gain; 2 cell pairs, mean count 9'}
-  AVE_BAG_gap: {sign: positive, init: 1.0, doc: 'AVE -> BAG electrical gain; 1 cell pairs, mean count 1'}
-  AVE_RMG_gap: {sign: positive, init: 1.0, doc: 'AVE -> RMG electrical gain; 1 cell pairs, mean count 2'}
-  AVE_RIS_gap: {sign: positive, init: 1.0, doc: 'AVE -> RIS electrical gain; 1 cell pairs, mean count 3'}
-  AVE_AVL_gap: {sign: positive, init: 1.0, doc: 'AVE -> AVL electrical gain; 1 cell pairs, mean count 1'}
-  AVE_SMDV_gap: {sign: positive, init: 1.0, doc: 'AVE -> SMDV electrical gain; 1 cell pairs, mean count 1'}
-  AS_RID_gap: {sign: positive, init: 1.0, doc: 'AS -> RID electrical gain; 1 cell pairs, mean count 1'}
-  DB_RID_gap: {sign: positive, init: 1.0, doc: 'DB -> RID electrical gain; 2 cell pairs, mean count 1.5'}
-  DA_RID_gap: {sign: positive, init: 1.0, doc: 'DA -> RID electrical gain; 1 cell pairs, mean count 1'}
-  PDB_RID_gap: {sign: positive, init: 1.0, doc: 'PDB -> RID electrical gain; 1 cell pairs, mean count 2'}
-  IL1V_URAV_gap: {sign: positive, init: 1.0, doc: 'IL1V -> URAV electrical gain; 1 cell pairs, mean count 4'}
-  AQR_AVK_gap: {sign: positive, init: 1.0, doc: 'AQR -> AVK electrical gain; 2 cell pairs, mean count 4.5'}
-  IL1_IL1D_gap: {sign: positive, init: 1.0, doc: 'IL1 -> IL1D electrical gain; 2 cell pairs, mean count 5'}
-  IL1D_RMEV_gap: {sign: positive, init: 1.0, doc: 'IL1D -> RMEV electrical gain; 2 cell pairs, mean count 2.5'}
-  IL1D_IL1D_gap: {sign: positive, init: 1.0, doc: 'IL1D -> IL1D electrical gain; 1 cell pairs, mean count 3'}
-  RMDD_RMG_gap: {sign: positive, init: 1.0, doc: 'RMDD -> RMG electrical gain; 1 cell pairs, mean count 1'}
-  ALM_RMG_gap: {sign: positive, init: 1.0, doc: 'ALM -> RMG electrical gain; 1 cell pairs, mean count 3'}
-  AVF_RMG_gap: {sign: positive, init: 1.0, doc: 'AVF -> RMG electrical gain; 1 cell pairs, mean count 1'}
-  ALM_PVR_gap: {sign: positive, init: 1.0, doc: 'ALM -> PVR electrical gain; 2 cell pairs, mean count 3'}
-  ALM_SDQ_gap: {sign: positive, init: 1.0, doc: 'ALM -> SDQ electrical gain; 1 cell pairs, mean count 2'}
-  ALM_AVM_gap: {sign: positive, init: 1.0, doc: 'ALM -> AVM electrical gain; 2 cell pairs, mean count 11.5'}
-  RMDD_RMDV_gap: {sign: positive, init: 1.0, doc: 'RMDD -> RMDV electrical gain; 2 cell pairs, mean count 3.5'}
-  RMDD_SMDD_gap: {sign: positive, init: 1.0, doc: 'RMDD -> SMDD electrical gain; 2 cell pairs, mean count 2'}
-  RMD_RMDD_gap: {sign: positive, init: 1.0, doc: 'RMD -> RMDD electrical gain; 2 cell pairs, mean count 1'}
-  IL1V_RMDD_gap: {sign: positive, init: 1.0, doc: 'IL1V -> RMDD electrical gain; 1 cell pairs, mean count 1'}
-  RMDD_SIBV_gap: {sign: positive, init: 1.0, doc: 'RMDD -> SIBV electrical gain; 1 cell pairs, mean count 2'}
-  RIS_RMD_gap: {sign: positive, init: 1.0, doc: 'RIS -> RMD electrical gain; 1 cell pairs, mean count 1'}
-  RMD_RMDV_gap: {sign: positive, init: 1.0, doc: 'RMD -> RMDV electrical gain; 2 cell pairs, mean count 1'}
-  RMDD_SIAD_gap: {sign: positive, init: 1.0, doc: 'RMDD -> SIAD electrical gain; 1 cell pairs, mean count 1'}
-  RMDV_SIAV_gap: {sign: positive, init: 1.0, doc: 'RMDV -> SIAV electrical gain; 2 cell pairs, mean count 1'}
-  DVA_SIAV_gap: {sign: positive, init: 1.0, doc: 'DVA -> SIAV electrical gain; 1 cell pairs, mean count 1'}
-  SDQ_SIAV_gap: {sign: positive, init: 1.0, doc: 'SDQ -> SIAV electrical gain; 1 cell pairs, mean count 1'}
-  RMD_SIAV_gap: {sign: positive, init: 1.0, doc: 'RMD -> SIAV electrical gain; 1 cell pairs, mean count 1'}
-  ALN_SMDD_gap: {sign: positive, init: 1.0, doc: 'ALN -> SMDD electrical gain; 2 cell pairs, mean count 1.5'}
-  RMDD_SAAD_gap: {sign: positive, init: 1.0, doc: 'RMDD -> SAAD electrical gain; 1 cell pairs, mean count 1'}
-  ALM_RMDD_gap: {sign: positive, init: 1.0, doc: 'ALM -> RMDD electrical gain; 1 cell pairs, mean count 2'}
-  ADE_RMDD_gap: {sign: positive, init: 1.0, doc: 'ADE -> RMDD electrical gain; 1 cell pairs, mean count 1'}
-  RMH_SMDD_gap: {sign: positive, init: 1.0, doc: 'RMH -> SMDD electrical gain; 1 cell pairs, mean count 1'}
-  RMH_SIBV_gap: {sign: positive, init: 1.0, doc: 'RMH -> SIBV electrical gain; 1 cell pairs, mean count 3'}
-  SIAD_SMDD_gap: {sign: positive, init: 1.0, doc: 'SIAD -> SMDD electrical gain; 1 cell pairs, mean count 1'}
-  SDQ_SIAD_gap: {sign: positive, init: 1.0, doc: 'SDQ -> SIAD electrical gain; 1 cell pairs, mean count 1'}
-  FLP_SIAD_gap: {sign: positive, init: 1.0, doc: 'FLP -> SIAD electrical gain; 1 cell pairs, mean count 1'}
-  DVA_SIAD_gap: {sign: positive, init: 1.0, doc: 'DVA -> SIAD electrical gain; 1 cell pairs, mean count 1'}
-  ADE_ALN_gap: {sign: positive, init: 1.0, doc: 'ADE -> ALN electrical gain; 1 cell pairs, mean count 2'}
-  ALN_PVR_gap: {sign: positive, init: 1.0, doc: 'ALN -> PVR electrical gain; 1 cell pairs, mean count 16'}
-  ADE_AVK_gap: {sign: positive, init: 1.0, doc: 'ADE -> AVK electrical gain; 1 cell pairs, mean count 4'}
-  ADE_PVM_gap: {sign: positive, init: 1.0, doc: 'ADE -> PVM electrical gain; 1 cell pairs, mean count 1'}
-  ADE_FLP_gap: {sign: positive, init: 1.0, doc: 'ADE -> FLP electrical gain; 1 cell pairs, mean count 4'}
-  DVA_SAAV_gap: {sign: positive, init: 1.0, doc: 'DVA -> SAAV electrical gain; 1 cell pairs, mean count 1'}
-  SAAV_SMDD_gap: {sign: positive, init: 1.0, doc: 'SAAV -> SMDD electrical gain; 1 cell pairs, mean count 4'}
-  SAAV_VB_gap: {sign: positive, init: 1.0, doc: 'SAAV -> VB electrical gain; 1 cell pairs, mean count 1'}
-  RIS_SMDD_gap: {sign: positive, init: 1.0, doc: 'RIS -> SMDD electrical gain; 2 cell pairs, mean count 3.5'}
-  SMDD_VD_gap: {sign: positive, init: 1.0, doc: 'SMDD -> VD electrical gain; 1 cell pairs, mean count 5'}
-  PHB_PLN_gap: {sign: positive, init: 1.0, doc: 'PHB -> PLN electrical gain; 1 cell pairs, mean count 1'}
-  PHA_PLN_gap: {sign: positive, init: 1.0, doc: 'PHA -> PLN electrical gain; 2 cell pairs, mean count 3.5'}
-  PHC_PLN_gap: {sign: positive, init: 1.0, doc: 'PHC -> PLN electrical gain; 1 cell pairs, mean count 2'}
-  SAAD_SDQ_gap: {sign: positive, init: 1.0, doc: 'SAAD -> SDQ electrical gain; 1 cell pairs, mean count 1'}
-  RMDV_SAAD_gap: {sign: positive, init: 1.0, doc: 'RMDV -> SAAD electrical gain; 1 cell pairs, mean count 1'}
-  SIAV_SIBD_gap: {sign: positive, init: 1.0, doc: 'SIAV -> SIBD electrical gain; 1 cell pairs, mean count 2'}
-  PLN_VA_gap: {sign: positive, init: 1.0, doc: 'PLN -> VA electrical gain; 1 cell pairs, mean count 2'}
-  PLM_PLN_gap: {sign: positive, init: 1.0, doc: 'PLM -> PLN electrical gain; 1 cell pairs, mean count 1'}
-  OLQD_RMDV_gap: {sign: positive, init: 1.0, doc: 'OLQD -> RMDV electrical gain; 2 cell pairs, mean count 1'}
-  RMDV_SIBV_gap: {sign: positive, init: 1.0, doc: 'RMDV -> SIBV electrical gain; 1 cell pairs, mean count 1'}
-  FLP_SDQ_gap: {sign: positive, init: 1.0, doc: 'FLP -> SDQ electrical gain; 1 cell pairs, mean count 1'}
-  DVA_SDQ_gap: {sign: positive, init: 1.0, doc: 'DVA -> SDQ electrical gain; 2 cell pairs, mean count 1'}
-  SDQ_SDQ_gap: {sign: positive, init: 1.0, doc: 'SDQ -> SDQ electrical gain; 1 cell pairs, mean count 2'}
-  FLP_FLP_gap: {sign: positive, init: 1.0, doc: 'FLP -> FLP electrical gain; 1 cell pairs, mean count 6'}
-  DD_FLP_gap: {sign: positive, init: 1.0, doc: 'DD -> FLP electrical gain; 1 cell pairs, mean count 1'}
-  DVA_PVR_gap: {sign: positive, init: 1.0, doc: 'DVA -> PVR electrical gain; 1 cell pairs, mean count 15'}
-  DVA_PVP_gap: {sign: positive, init: 1.0, doc: 'DVA -> PVP electrical gain; 1 cell pairs, mean count 1'}
-  DB_DVA_gap: {sign: positive, init: 1.0, doc: 'DB -> DVA electrical gain; 2 cell pairs, mean count 3'}
-  AS_DVA_gap: {sign: positive, init: 1.0, doc: 'AS -> DVA electrical gain; 1 cell pairs, mean count 1'}
-  AVK_DVA_gap: {sign: positive, init: 1.0, doc: 'AVK -> DVA electrical gain; 1 cell pairs, mean count 18'}
-  DVA_PVM_gap: {sign: positive, init: 1.0, doc: 'DVA -> PVM electrical gain; 1 cell pairs, mean count 1'}
-  DVA_PDE_gap: {sign: positive, init: 1.0, doc: 'DVA -> PDE electrical gain; 2 cell pairs, mean count 4.5'}
-  DVA_PVT_gap: {sign: positive, init: 1.0, doc: 'DVA -> PVT electrical gain; 1 cell pairs, mean count 8'}
-  DA_DVA_gap: {sign: positive, init: 1.0, doc: 'DA -> DVA electrical gain; 1 cell pairs, mean count 3'}
-  DVA_DVC_gap: {sign: positive, init: 1.0, doc: 'DVA -> DVC electrical gain; 1 cell pairs, mean count 1'}
-  DVA_VA_gap: {sign: positive, init: 1.0, doc: 'DVA -> VA electrical gain; 1 cell pairs, mean count 1'}
-  DVA_PDA_gap: {sign: positive, init: 1.0, doc: 'DVA -> PDA electrical gain; 1 cell pairs, mean count 1'}
-  RIS_RMEV_gap: {sign: positive, init: 1.0, doc: 'RIS -> RMEV electrical gain; 1 cell pairs, mean count 1'}
-  PVC_PVR_gap: {sign: positive, init: 1.0, doc: 'PVC -> PVR electrical gain; 1 cell pairs, mean count 19'}
-  LUA_PVR_gap: {sign: positive, init: 1.0, doc: 'LUA -> PVR electrical gain; 2 cell pairs, mean count 7.5'}
-  DB_PVR_gap: {sign: positive, init: 1.0, doc: 'DB -> PVR electrical gain; 1 cell pairs, mean count 4'}
-  BDU_PVR_gap: {sign: positive, init: 1.0, doc: 'BDU -> PVR electrical gain; 1 cell pairs, mean count 3'}
-  AVM_PVR_gap: {sign: positive, init: 1.0, doc: 'AVM -> PVR electrical gain; 1 cell pairs, mean count 4'}
-  PVN_PVR_gap: {sign: positive, init: 1.0, doc: 'PVN -> PVR electrical gain; 1 cell pairs, mean count 5'}
-  PVM_PVR_gap: {sign: positive, init: 1.0, doc: 'PVM -> PVR electrical gain; 1 cell pairs, mean count 1'}
-  PDE_PVR_gap: {sign: positive, init: 1.0, doc: 'PDE -> PVR electrical gain; 2 cell pairs, mean count 8.5'}
-  PLM_PVR_gap: {sign: positive, init: 1.0, doc: 'PLM -> PVR electrical gain; 2 cell pairs, mean count 9'}
-  PHA_PVR_gap: {sign: positive, init: 1.0, doc: 'PHA -> PVR electrical gain; 1 cell pairs, mean count 2'}
-  DA_PVR_gap: {sign: positive, init: 1.0, doc: 'DA -> PVR electrical gain; 1 cell pairs, mean count 15'}
-  PVR_PVW_gap: {sign: positive, init: 1.0, doc: 'PVR -> PVW electrical gain; 1 cell pairs, mean count 2'}
-  PDB_PVR_gap: {sign: positive, init: 1.0, doc: 'PDB -> PVR electrical gain; 1 cell pairs, mean count 13'}
-  PVR_VD_gap: {sign: positive, init: 1.0, doc: 'PVR -> VD electrical gain; 1 cell pairs, mean count 1'}
-  AVG_PVP_gap: {sign: positive, init: 1.0, doc: 'AVG -> PVP electrical gain; 1 cell pairs, mean count 3'}
-  AS_PVP_gap: {sign: positive, init: 1.0, doc: 'AS -> PVP electrical gain; 1 cell pairs, mean count 6'}
-  PVP_VA_gap: {sign: positive, init: 1.0, doc: 'PVP -> VA electrical gain; 1 cell pairs, mean count 1'}
-  PHB_PVP_gap: {sign: positive, init: 1.0, doc: 'PHB -> PVP electrical gain; 1 cell pairs, mean count 1'}
-  PDB_PVP_gap: {sign: positive, init: 1.0, doc: 'PDB -> PVP electrical gain; 1 cell pairs, mean count 1'}
-  PVC_PVD_gap: {sign: positive, init: 1.0, doc: 'PVC -> PVD electrical gain; 2 cell pairs, mean count 1.5'}
-  PVC_SIBD_gap: {sign: positive, init: 1.0, doc: 'PVC -> SIBD electrical gain; 1 cell pairs, mean count 1'}
-  PVC_PVT_gap: {sign: positive, init: 1.0, doc: 'PVC -> PVT electrical gain; 1 cell pairs, mean count 4'}
-  PHC_PVC_gap: {sign: positive, init: 1.0, doc: 'PHC -> PVC electrical gain; 1 cell pairs, mean count 5'}
-  PQR_PVN_gap: {sign: positive, init: 1.0, doc: 'PQR -> PVN electrical gain; 2 cell pairs, mean count 2.5'}
-  PHB_PHB_gap: {sign: positive, init: 1.0, doc: 'PHB -> PHB electrical gain; 1 cell pairs, mean count 17'}
-  LUA_PVN_gap: {sign: positive, init: 1.0, doc: 'LUA -> PVN electrical gain; 2 cell pairs, mean count 2.5'}
-  LUA_PLM_gap: {sign: positive, init: 1.0, doc: 'LUA -> PLM electrical gain; 2 cell pairs, mean count 8.5'}
-  LUA_PVT_gap: {sign: positive, init: 1.0, doc: 'LUA -> PVT electrical gain; 1 cell pairs, mean count 4'}
-  LUA_PVW_gap: {sign: positive, init: 1.0, doc: 'LUA -> PVW electrical gain; 2 cell pairs, mean count 3'}
-  BDU_PVN_gap: {sign: positive, init: 1.0, doc: 'BDU -> PVN electrical gain; 1 cell pairs, mean count 1'}
-  PVN_PVN_gap: {sign: positive, init: 1.0, doc: 'PVN -> PVN electrical gain; 1 cell pairs, mean count 2'}
-  PVN_PVT_gap: {sign: positive, init: 1.0, doc: 'PVN -> PVT electrical gain; 2 cell pairs, mean count 2.5'}
-  AS_AVG_gap: {sign: positive, init: 1.0, doc: 'AS -> AVG electrical gain; 1 cell pairs, mean count 1'}
-  AVG_PVD_gap: {sign: positive, init: 1.0, doc: 'AVG -> PVD electrical gain; 1 cell pairs, mean count 1'}
-  AVG_PHA_gap: {sign: positive, init: 1.0, doc: 'AVG -> PHA electrical gain; 2 cell pairs, mean count 2.5'}
-  AVG_PVT_gap: {sign: positive, init: 1.0, doc: 'AVG -> PVT electrical gain; 1 cell pairs, mean count 4'}
-  AVG_PHC_gap: {sign: positive, init: 1.0, doc: 'AVG -> PHC electrical gain; 1 cell pairs, mean count 1'}
-  AVG_DVC_gap: {sign: positive, init: 1.0, doc: 'AVG -> DVC electrical gain; 1 cell pairs, mean count 12'}
-  AVG_DD_gap: {sign: positive, init: 1.0, doc: 'AVG -> DD electrical gain; 1 cell pairs, mean count 1'}
-  AS_DA_gap: {sign: positive, init: 1.0, doc: 'AS -> DA electrical gain; 6 cell pairs, mean count 2.33'}
-  DA_VA_gap: {sign: positive, init: 1.0, doc: 'DA -> VA electrical gain; 9 cell pairs, mean count 3'}
-  DA_DA_gap: {sign: positive, init: 1.0, doc: 'DA -> DA electrical gain; 6 cell pairs, mean count 3.33'}
-  DA_DD_gap: {sign: positive, init: 1.0, doc: 'DA -> DD electrical gain; 1 cell pairs, mean count 2'}
-  DA_DVB_gap: {sign: positive, init: 1.0, doc: 'DA -> DVB electrical gain; 1 cell pairs, mean count 5'}
-  DA_PDA_gap: {sign: positive, init: 1.0, doc: 'DA -> PDA electrical gain; 2 cell pairs, mean count 5'}
-  AS_DB_gap: {sign: positive, init: 1.0, doc: 'AS -> DB electrical gain; 1 cell pairs, mean count 1'}
-  DB_PDB_gap: {sign: positive, init: 1.0, doc: 'DB -> PDB electrical gain; 1 cell pairs, mean count 2'}
-  DB_VA_gap: {sign: positive, init: 1.0, doc: 'DB -> VA electrical gain; 1 cell pairs, mean count 1'}
-  DB_DB_gap: {sign: positive, init: 1.0, doc: 'DB -> DB electrical gain; 6 cell pairs, mean count 5.83'}
-  AS_AVK_gap: {sign: positive, init: 1.0, doc: 'AS -> AVK electrical gain; 2 cell pairs, mean count 1'}
-  AS_VB_gap: {sign: positive, init: 1.0, doc: 'AS -> VB electrical gain; 1 cell pairs, mean count 1'}
-  AS_DVB_gap: {sign: positive, init: 1.0, doc: 'AS -> DVB electrical gain; 1 cell pairs, mean count 4'}
-  AS_PDB_gap: {sign: positive, init: 1.0, doc: 'AS -> PDB electrical gain; 1 cell pairs, mean count 4'}
-  CEPV_URAV_gap: {sign: positive, init: 1.0, doc: 'CEPV -> URAV electrical gain; 1 cell pairs, mean count 3'}
-  RIF_VD_gap: {sign: positive, init: 1.0, doc: 'RIF -> VD electrical gain; 1 cell pairs, mean count 1'}
-  RMD_SMDD_gap: {sign: positive, init: 1.0, doc: 'RMD -> SMDD electrical gain; 1 cell pairs, mean count 2'}
-  SIBD_SMDD_gap: {sign: positive, init: 1.0, doc: 'SIBD -> SMDD electrical gain; 1 cell pairs, mean count 3'}
-  DVC_PVN_gap: {sign: positive, init: 1.0, doc: 'DVC -> PVN electrical gain; 1 cell pairs, mean count 1'}
-  PVN_PVW_gap: {sign: positive, init: 1.0, doc: 'PVN -> PVW electrical gain; 1 cell pairs, mean count 6'}
-  PVN_VD_gap: {sign: positive, init: 1.0, doc: 'PVN -> VD electrical gain; 1 cell pairs, mean count 1'}
-  AVK_PVM_gap: {sign: positive, init: 1.0, doc: 'AVK -> PVM electrical gain; 1 cell pairs, mean count 1'}
-  AVK_PDE_gap: {sign: positive, init: 1.0, doc: 'AVK -> PDE electrical gain; 2 cell pairs, mean count 1'}
-  AVK_VB_gap: {sign: positive, init: 1.0, doc: 'AVK -> VB electrical gain; 2 cell pairs, mean count 1'}
-  AVK_AVL_gap: {sign: positive, init: 1.0, doc: 'AVK -> AVL electrical gain; 1 cell pairs, mean count 3'}
-  AVK_PVT_gap: {sign: positive, init: 1.0, doc: 'AVK -> PVT electrical gain; 2 cell pairs, mean count 3'}
-  AVK_AVK_gap: {sign: positive, init: 1.0, doc: 'AVK -> AVK electrical gain; 1 cell pairs, mean count 9'}
-  DA_FLP_gap: {sign: positive, init: 1.0, doc: 'DA -> FLP electrical gain; 3 cell pairs, mean count 9'}
-  DA_SABV_gap: {sign: positive, init: 1.0, doc: 'DA -> SABV electrical gain; 1 cell pairs, mean count 1'}
-  SABD_VA_gap: {sign: positive, init: 1.0, doc: 'SABD -> VA electrical gain; 2 cell pairs, mean count 7'}
-  VA_VA_gap: {sign: positive, init: 1.0, doc: 'VA -> VA electrical gain; 3 cell pairs, mean count 1'}
-  VA_VD_gap: {sign: positive, init: 1.0, doc: 'VA -> VD electrical gain; 4 cell pairs, mean count 4'}
-  VB_VB_gap: {sign: positive, init: 1.0, doc: 'VB -> VB electrical gain; 11 cell pairs, mean count 3.73'}
-  DB_VB_gap: {sign: positive, init: 1.0, doc: 'DB -> VB electrical gain; 5 cell pairs, mean count 1.8'}
-  VA_VB_gap: {sign: positive, init: 1.0, doc: 'VA -> VB electrical gain; 4 cell pairs, mean count 3.5'}
-  PDE_PVM_gap: {sign: positive, init: 1.0, doc: 'PDE -> PVM electrical gain; 2 cell pairs, mean count 9.5'}
-  DB_PVM_gap: {sign: positive, init: 1.0, doc: 'DB -> PVM electrical gain; 1 cell pairs, mean count 2'}
-  PVM_VD_gap: {sign: positive, init: 1.0, doc: 'PVM -> VD electrical gain; 1 cell pairs, mean count 1'}
-  PDE_PDE_gap: {sign: positive, init: 1.0, doc: 'PDE -> PDE electrical gain; 1 cell pairs, mean count 25'}
-  PDE_PLM_gap: {sign: positive, init: 1.0, doc: 'PDE -> PLM electrical gain; 4 cell pairs, mean count 2.75'}
-  PDE_VD_gap: {sign: positive, init: 1.0, doc: 'PDE -> VD electrical gain; 2 cell pairs, mean count 3.5'}
-  PDE_VB_gap: {sign: positive, init: 1.0, doc: 'PDE -> VB electrical gain; 3 cell pairs, mean count 4'}
-  PDE_PVD_gap: {sign: positive, init: 1.0, doc: 'PDE -> PVD electrical gain; 1 cell pairs, mean count 1'}
-  AS_FLP_gap: {sign: positive, init: 1.0, doc: 'AS -> FLP electrical gain; 1 cell pairs, mean count 1'}
-  ADE_RME_gap: {sign: positive, init: 1.0, doc: 'ADE -> RME electrical gain; 1 cell pairs, mean count 1'}
-  ADE_SIBD_gap: {sign: positive, init: 1.0, doc: 'ADE -> SIBD electrical gain; 1 cell pairs, mean count 1'}
-  DD_VD_gap: {sign: positive, init: 1.0, doc: 'DD -> VD electrical gain; 18 cell pairs, mean count 2.39'}
-  DD_VC_gap: {sign: positive, init: 1.0, doc: 'DD -> VC electrical gain; 3 cell pairs, mean count 1.67'}
-  DD_DD_gap: {sign: positive, init: 1.0, doc: 'DD -> DD electrical gain; 5 cell pairs, mean count 3.4'}
-  DD_SABV_gap: {sign: positive, init: 1.0, doc: 'DD -> SABV electrical gain; 1 cell pairs, mean count 1'}
-  SABD_VB_gap: {sign: positive, init: 1.0, doc: 'SABD -> VB electrical gain; 1 cell pairs, mean count 3'}
-  AVF_VB_gap: {sign: positive, init: 1.0, doc: 'AVF -> VB electrical gain; 1 cell pairs, mean count 1'}
-  AVK_RIM_gap: {sign: positive, init: 1.0, doc: 'AVK -> RIM electrical gain; 1 cell pairs, mean count 1'}
-  DB_DD_gap: {sign: positive, init: 1.0, doc: 'DB -> DD electrical gain; 2 cell pairs, mean count 1'}
-  PHC_VA_gap: {sign: positive, init: 1.0, doc: 'PHC -> VA electrical gain; 1 cell pairs, mean count 1'}
-  DD_VA_gap: {sign: positive, init: 1.0, doc: 'DD -> VA electrical gain; 1 cell pairs, mean count 7'}
-  AS_VA_gap: {sign: positive, init: 1.0, doc: 'AS -> VA electrical gain; 5 cell pairs, mean count 4'}
-  DA_VB_gap: {sign: positive, init: 1.0, doc: 'DA -> VB electrical gain; 1 cell pairs, mean count 1'}
-  VB_VD_gap: {sign: positive, init: 1.0, doc: 'VB -> VD electrical gain; 3 cell pairs, mean count 1'}
-  PVD_PVD_gap: {sign: positive, init: 1.0, doc: 'PVD -> PVD electrical gain; 1 cell pairs, mean count 3'}
-  CAN_PVD_gap: {sign: positive, init: 1.0, doc: 'CAN -> PVD electrical gain; 2 cell pairs, mean count 100'}
-  DA_PVD_gap: {sign: positive, init: 1.0, doc: 'DA -> PVD electrical gain; 2 cell pairs, mean count 1'}
-  PVD_VA_gap: {sign: positive, init: 1.0, doc: 'PVD -> VA electrical gain; 1 cell pairs, mean count 1'}
-  DB_PVD_gap: {sign: positive, init: 1.0, doc: 'DB -> PVD electrical gain; 1 cell pairs, mean count 1'}
-  DVC_PVD_gap: {sign: positive, init: 1.0, doc: 'DVC -> PVD electrical gain; 1 cell pairs, mean count 1'}
-  PVD_VD_gap: {sign: positive, init: 1.0, doc: 'PVD -> VD electrical gain; 1 cell pairs, mean count 1'}
-  AS_PVD_gap: {sign: positive, init: 1.0, doc: 'AS -> PVD electrical gain; 1 cell pairs, mean count 1'}
-  VD_VD_gap: {sign: positive, init: 1.0, doc: 'VD -> VD electrical gain; 12 cell pairs, mean count 6.58'}
-  IL1_URB_gap: {sign: positive, init: 1.0, doc: 'IL1 -> URB electrical gain; 1 cell pairs, mean count 2'}
-  IL1_RME_gap: {sign: positive, init: 1.0, doc: 'IL1 -> RME electrical gain; 1 cell pairs, mean count 1'}
-  IL1_IL1V_gap: {sign: positive, init: 1.0, doc: 'IL1 -> IL1V electrical gain; 2 cell pairs, mean count 8'}
-  AVL_PVT_gap: {sign: positive, init: 1.0, doc: 'AVL -> PVT electrical gain; 1 cell pairs, mean count 6'}
-  AVL_DA_gap: {sign: positive, init: 1.0, doc: 'AVL -> DA electrical gain; 1 cell pairs, mean count 4'}
-  AVL_DVC_gap: {sign: positive, init: 1.0, doc: 'AVL -> DVC electrical gain; 1 cell pairs, mean count 22'}
-  AVL_DD_gap: {sign: positive, init: 1.0, doc: 'AVL -> DD electrical gain; 1 cell pairs, mean count 28'}
-  AVL_DVB_gap: {sign: positive, init: 1.0, doc: 'AVL -> DVB electrical gain; 1 cell pairs, mean count 14'}
-  AVL_VD_gap: {sign: positive, init: 1.0, doc: 'AVL -> VD electrical gain; 3 cell pairs, mean count 2.67'}
-  AVL_PVW_gap: {sign: positive, init: 1.0, doc: 'AVL -> PVW electrical gain; 1 cell pairs, mean count 3'}
-  AVL_PDA_gap: {sign: positive, init: 1.0, doc: 'AVL -> PDA electrical gain; 1 cell pairs, mean count 3'}
-  RMD_RME_gap: {sign: positive, init: 1.0, doc: 'RMD -> RME electrical gain; 1 cell pairs, mean count 1'}
-  RME_RMEV_gap: {sign: positive, init: 1.0, doc: 'RME -> RMEV electrical gain; 2 cell pairs, mean count 2.5'}
-  PHA_PHA_gap: {sign: positive, init: 1.0, doc: 'PHA -> PHA electrical gain; 1 cell pairs, mean count 7'}
-  PHA_PHC_gap: {sign: positive, init: 1.0, doc: 'PHA -> PHC electrical gain; 2 cell pairs, mean count 1'}
-  PDA_PHA_gap: {sign: positive, init: 1.0, doc: 'PDA -> PHA electrical gain; 1 cell pairs, mean count 1'}
-  PHB_PVT_gap: {sign: positive, init: 1.0, doc: 'PHB -> PVT electrical gain; 1 cell pairs, mean count 1'}
-  PHB_PHC_gap: {sign: positive, init: 1.0, doc: 'PHB -> PHC electrical gain; 1 cell pairs, mean count 1'}
-  PVT_RMEV_gap: {sign: positive, init: 1.0, doc: 'PVT -> RMEV electrical gain; 1 cell pairs, mean count 1'}
-  PVT_URAV_gap: {sign: positive, init: 1.0, doc: 'PVT -> URAV electrical gain; 1 cell pairs, mean count 1'}
-  DVC_PVT_gap: {sign: positive, init: 1.0, doc: 'DVC -> PVT electrical gain; 1 cell pairs, mean count 11'}
-  DD_PVT_gap: {sign: positive, init: 1.0, doc: 'DD -> PVT electrical gain; 1 cell pairs, mean count 3'}
-  PVT_VC_gap: {sign: positive, init: 1.0, doc: 'PVT -> VC electrical gain; 4 cell pairs, mean count 1.5'}
-  DVB_PVT_gap: {sign: positive, init: 1.0, doc: 'DVB -> PVT electrical gain; 1 cell pairs, mean count 3'}
-  PVT_VD_gap: {sign: positive, init: 1.0, doc: 'PVT -> VD electrical gain; 3 cell pairs, mean count 8'}
-  PVT_PVW_gap: {sign: positive, init: 1.0, doc: 'PVT -> PVW electrical gain; 1 cell pairs, mean count 2'}
-  PHC_PHC_gap: {sign: positive, init: 1.0, doc: 'PHC -> PHC electrical gain; 1 cell pairs, mean count 2'}
-  DA_PHC_gap: {sign: positive, init: 1.0, doc: 'DA -> PHC electrical gain; 1 cell pairs, mean count 7'}
-  DA_VD_gap: {sign: positive, init: 1.0, doc: 'DA -> VD electrical gain; 1 cell pairs, mean count 2'}
-  IL2D_URAD_gap: {sign: positive, init: 1.0, doc: 'IL2D -> URAD electrical gain; 2 cell pairs, mean count 1'}
-  RMED_RMEV_gap: {sign: positive, init: 1.0, doc: 'RMED -> RMEV electrical gain; 1 cell pairs, mean count 6'}
-  IL2D_RMED_gap: {sign: positive, init: 1.0, doc: 'IL2D -> RMED electrical gain; 1 cell pairs, mean count 1'}
-  IL1V_RMED_gap: {sign: positive, init: 1.0, doc: 'IL1V -> RMED electrical gain; 1 cell pairs, mean count 3'}
-  IL1D_RMDV_gap: {sign: positive, init: 1.0, doc: 'IL1D -> RMDV electrical gain; 1 cell pairs, mean count 1'}
-  URAD_URYD_gap: {sign: positive, init: 1.0, doc: 'URAD -> URYD electrical gain; 1 cell pairs, mean count 1'}
-  IL2V_URAV_gap: {sign: positive, init: 1.0, doc: 'IL2V -> URAV electrical gain; 1 cell pairs, mean count 3'}
-  IL1V_IL1V_gap: {sign: positive, init: 1.0, doc: 'IL1V -> IL1V electrical gain; 1 cell pairs, mean count 11'}
-  DD_DVC_gap: {sign: positive, init: 1.0, doc: 'DD -> DVC electrical gain; 1 cell pairs, mean count 1'}
-  DVC_VD_gap: {sign: positive, init: 1.0, doc: 'DVC -> VD electrical gain; 3 cell pairs, mean count 1.33'}
-  DVB_DVC_gap: {sign: positive, init: 1.0, doc: 'DVB -> DVC electrical gain; 1 cell pairs, mean count 15'}
-  DVC_VC_gap: {sign: positive, init: 1.0, doc: 'DVC -> VC electrical gain; 2 cell pairs, mean count 1'}
-  IL1V_IL2V_gap: {sign: positive, init: 1.0, doc: 'IL1V -> IL2V electrical gain; 1 cell pairs, mean count 1'}
-  DD_DVB_gap: {sign: positive, init: 1.0, doc: 'DD -> DVB electrical gain; 1 cell pairs, mean count 3'}
-  DD_PDB_gap: {sign: positive, init: 1.0, doc: 'DD -> PDB electrical gain; 1 cell pairs, mean count 2'}
-  DD_PDA_gap: {sign: positive, init: 1.0, doc: 'DD -> PDA electrical gain; 1 cell pairs, mean count 1'}
-  VC_VD_gap: {sign: positive, init: 1.0, doc: 'VC -> VD electrical gain; 2 cell pairs, mean count 1'}
-  VC_VC_gap: {sign: positive, init: 1.0, doc: 'VC -> VC electrical gain; 6 cell pairs, mean count 5.67'}
-  DVB_VD_gap: {sign: positive, init: 1.0, doc: 'DVB -> VD electrical gain; 1 cell pairs, mean count 5'}
-  PVW_PVW_gap: {sign: positive, init: 1.0, doc: 'PVW -> PVW electrical gain; 1 cell pairs, mean count 2'}
-  PVW_VD_gap: {sign: positive, init: 1.0, doc: 'PVW -> VD electrical gain; 2 cell pairs, mean count 1.5'}
-  PDB_VD_gap: {sign: positive, init: 1.0, doc: 'PDB -> VD electrical gain; 1 cell pairs, mean count 4'}
-  PDA_PDB_gap: {sign: positive, init: 1.0, doc: 'PDA -> PDB electrical gain; 1 cell pairs, mean count 5'}
-  DA_DB_gap: {sign: positive, init: 1.0, doc: 'DA -> DB electrical gain; 1 cell pairs, mean count 1'}
-  prop_DB: {sign: excitatory, init: 1.0, doc: the previous joint's dorsal stretch onto DB}
-  osc_DB: {sign: excitatory, init: 1.0, doc: the head oscillator onto DB}
-  prop_VB: {sign: excitatory, init: 1.0, doc: the previous joint's ventral stretch onto VB}
-  osc_VB: {sign: excitatory, init: 1.0, doc: the head oscillator onto VB}
+  out_I1: {sign: excitatory, init: 0.25, doc: I1's presynaptic gain, rule: presynaptic class}
+  in_I2: {sign: positive, init: 1.0, doc: I2's postsynaptic gain, rule: postsynaptic class}
+  in_I3: {sign: positive, init: 1.0, doc: I3's postsynaptic gain, rule: postsynaptic class}
+  in_I5: {sign: positive, init: 1.0, doc: I5's postsynaptic gain, rule: postsynaptic class}
+  in_I6: {sign: positive, init: 1.0, doc: I6's postsynaptic gain, rule: postsynaptic class}
+  in_M2: {sign: positive, init: 1.0, doc: M2's postsynaptic gain, rule: postsynaptic class}
+  in_M3: {sign: positive, init: 1.0, doc: M3's postsynaptic gain, rule: postsynaptic class}
+  in_MC: {sign: positive, init: 1.0, doc: MC's postsynaptic gain, rule: postsynaptic class}
+  in_MI: {sign: positive, init: 1.0, doc: MI's postsynaptic gain, rule: postsynaptic class}
+  in_NSM: {sign: positive, init: 1.0, doc: NSM's postsynaptic gain, rule: postsynaptic class}
+  out_I2: {sign: excitatory, init: 0.25, doc: I2's presynaptic gain, rule: presynaptic class}
+  in_I1: {sign: positive, init: 1.0, doc: I1's postsynaptic gain, rule: postsynaptic class}
+  in_M1: {sign: positive, init: 1.0, doc: M1's postsynaptic gain, rule: postsynaptic class}
+  in_I4: {sign: positive, init: 1.0, doc: I4's postsynaptic gain, rule: postsynaptic class}
+  in_M4: {sign: positive, init: 1.0, doc: M4's postsynaptic gain, rule: postsynaptic class}
+  out_I3: {sign: excitatory, init: 0.25, doc: I3's presynaptic gain, rule: presynaptic class}
+  out_I5: {sign: excitatory, init: 0.25, doc: I5's presynaptic gain, rule: presynaptic class}
+  in_M5: {sign: positive, init: 1.0, doc: M5's postsynaptic gain, rule: postsynaptic class}
+  out_I6: {sign: unsigned, init: 0.25, doc: I6's presynaptic gain, rule: presynaptic class}
+  out_M2: {sign: excitatory, init: 0.25, doc: M2's presynaptic gain, rule: presynaptic class}
+  out_M3: {sign: excitatory, init: 0.25, doc: M3's presynaptic gain, rule: presynaptic class}
+  out_MI: {sign: excitatory, init: 0.25, doc: MI's presynaptic gain, rule: presynaptic class}
+  out_NSM: {sign: unsigned, init: 0.25, doc: NSM's presynaptic gain, rule: presynaptic class}
+  out_M1: {sign: excitatory, init: 0.25, doc: M1's presynaptic gain, rule: presynaptic class}
+  in_RIP: {sign: positive, init: 1.0, doc: RIP's postsynaptic gain, rule: postsynaptic class}
+  out_I4: {sign: excitatory, init: 0.25, doc: I4's presynaptic gain, rule: presynaptic class}
+  out_M4: {sign: excitatory, init: 0.25, doc: M4's presynaptic gain, rule: presynaptic class}
+  out_M5: {sign: excitatory, init: 0.25, doc: M5's presynaptic gain, rule: presynaptic class}
+  out_RIP: {sign: excitatory, init: 0.25, doc: RIP's presynaptic gain, rule: presynaptic class}
+  in_ADF: {sign: positive, init: 1.0, doc: ADF's postsynaptic gain, rule: postsynaptic class}
+  in_BAG: {sign: positive, init: 1.0, doc: BAG's postsynaptic gain, rule: postsynaptic class}
+  in_RIH: {sign: positive, init: 1.0, doc: RIH's postsynaptic gain, rule: postsynaptic class}
+  in_OLQ: {sign: positive, init: 1.0, doc: OLQ's postsynaptic gain, rule: postsynaptic class}
+  in_OLL: {sign: positive, init: 1.0, doc: OLL's postsynaptic gain, rule: postsynaptic class}
+  out_ASI: {sign: unsigned, init: 0.25, doc: ASI's presynaptic gain, rule: presynaptic class}
+  in_AWA: {sign: positive, init: 1.0, doc: AWA's postsynaptic gain, rule: postsynaptic class}
+  in_ASG: {sign: positive, init: 1.0, doc: ASG's postsynaptic gain, rule: postsynaptic class}
+  in_ASE: {sign: positive, init: 1.0, doc: ASE's postsynaptic gain, rule: postsynaptic class}
+  in_AWC: {sign: positive, init: 1.0, doc: AWC's postsynaptic gain, rule: postsynaptic class}
+  in_ASK: {sign: positive, init: 1.0, doc: ASK's postsynaptic gain, rule: postsynaptic class}
+  in_CEP: {sign: positive, init: 1.0, doc: CEP's postsynaptic gain, rule: postsynaptic class}
+  in_AIY: {sign: positive, init: 1.0, doc: AIY's postsynaptic gain, rule: postsynaptic class}
+  in_AIA: {sign: positive, init: 1.0, doc: AIA's postsynaptic gain, rule: postsynaptic class}
+  in_AIZ: {sign: positive, init: 1.0, doc: AIZ's postsynaptic gain, rule: postsynaptic class}
+  in_RIB: {sign: positive, init: 1.0, doc: RIB's postsynaptic gain, rule: postsynaptic class}
+  in_AIB: {sign: positive, init: 1.0, doc: AIB's postsynaptic gain, rule: postsynaptic class}
+  in_SAA: {sign: positive, init: 1.0, doc: SAA's postsynaptic gain, rule: postsynaptic class}
+  in_RIA: {sign: positive, init: 1.0, doc: RIA's postsynaptic gain, rule: postsynaptic class}
+  in_RMF: {sign: positive, init: 1.0, doc: RMF's postsynaptic gain, rule: postsynaptic class}
+  out_AWA: {sign: excitatory, init: 0.25, doc: AWA's presynaptic gain, rule: presynaptic class}
+  in_ASI: {sign: positive, init: 1.0, doc: ASI's postsynaptic gain, rule: postsynaptic class}
+  in_AWB: {sign: positive, init: 1.0, doc: AWB's postsynaptic gain, rule: postsynaptic class}
+  in_AFD: {sign: positive, init: 1.0, doc: AFD's postsynaptic gain, rule: postsynaptic class}
+  in_RIR: {sign: positive, init: 1.0, doc: RIR's postsynaptic gain, rule: postsynaptic class}
+  in_AUA: {sign: positive, init: 1.0, doc: AUA's postsynaptic gain, rule: postsynaptic class}
+  in_RIF: {sign: positive, init: 1.0, doc: RIF's postsynaptic gain, rule: postsynaptic class}
+  in_RIG: {sign: positive, init: 1.0, doc: RIG's postsynaptic gain, rule: postsynaptic class}
+  out_ASG: {sign: excitatory, init: 0.25, doc: ASG's presynaptic gain, rule: presynaptic class}
+  in_AIN: {sign: positive, init: 1.0, doc: AIN's postsynaptic gain, rule: postsynaptic class}
+  out_ASE: {sign: excitatory, init: 0.25, doc: ASE's presynaptic gain, rule: presynaptic class}
+  in_ASH: {sign: positive, init: 1.0, doc: ASH's postsynaptic gain, rule: postsynaptic class}
+  in_ADL: {sign: positive, init: 1.0, doc: ADL's postsynaptic gain, rule: postsynaptic class}
+  out_ADF: {sign: excitatory, init: 0.25, doc: ADF's presynaptic gain, rule: presynaptic class}
+  in_ADA: {sign: positive, init: 1.0, doc: ADA's postsynaptic gain, rule: postsynaptic class}
+  in_SMB: {sign: positive, init: 1.0, doc: SMB's postsynaptic gain, rule: postsynaptic class}
+  in_URX: {sign: positive, init: 1.0, doc: URX's postsynaptic gain, rule: postsynaptic class}
+  in_RIV: {sign: positive, init: 1.0, doc: RIV's postsynaptic gain, rule: postsynaptic class}
+  in_SMD: {sign: positive, init: 1.0, doc: SMD's postsynaptic gain, rule: postsynaptic class}
+  out_AWC: {sign: excitatory, init: 0.25, doc: AWC's presynaptic gain, rule: presynaptic class}
+  in_AVA: {sign: positive, init: 1.0, doc: AVA's postsynaptic gain, rule: postsynaptic class}
+  in_IL2: {sign: positive, init: 1.0, doc: IL2's postsynaptic gain, rule: postsynaptic class}
+  out_ASK: {sign: excitatory, init: 0.25, doc: ASK's presynaptic gain, rule: presynaptic class}
+  in_ASJ: {sign: positive, init: 1.0, doc: ASJ's postsynaptic gain, rule: postsynaptic class}
+  in_AIM: {sign: positive, init: 1.0, doc: AIM's postsynaptic gain, rule: postsynaptic class}
+  out_CEP: {sign: unsigned, init: 0.25, doc: CEP's presynaptic gain, rule: presynaptic class}
+  in_URY: {sign: positive, init: 1.0, doc: URY's postsynaptic gain, rule: postsynaptic class}
+  in_RIC: {sign: positive, init: 1.0, doc: RIC's postsynaptic gain, rule: postsynaptic class}
+  in_AVE: {sign: positive, init: 1.0, doc: AVE's postsynaptic gain, rule: postsynaptic class}
+  in_URA: {sign: positive, init: 1.0, doc: URA's postsynaptic gain, rule: postsynaptic class}
+  in_SIA: {sign: positive, init: 1.0, doc: SIA's postsynaptic gain, rule: postsynaptic class}
+  in_RMD_dv: {sign: positive, init: 1.0, doc: RMD_dv's postsynaptic gain, rule: postsynaptic class}
+  in_RMH: {sign: positive, init: 1.0, doc: RMH's postsynaptic gain, rule: postsynaptic class}
+  in_IL2_dv: {sign: positive, init: 1.0, doc: IL2_dv's postsynaptic gain, rule: postsynaptic class}
+  in_IL1_dv: {sign: positive, init: 1.0, doc: IL1_dv's postsynaptic gain, rule: postsynaptic class}
+  in_M: {sign: positive, init: 1.0, doc: M's postsynaptic gain, rule: postsynaptic class}
+  out_AIY: {sign: excitatory, init: 0.25, doc: AIY's presynaptic gain, rule: presynaptic class}
+  in_HSN: {sign: positive, init: 1.0, doc: HSN's postsynaptic gain, rule: postsynaptic class}
+  out_AIA: {sign: excitatory, init: 0.25, doc: AIA's presynaptic gain, rule: presynaptic class}
+  in_PVQ: {sign: positive, init: 1.0, doc: PVQ's postsynaptic gain, rule: postsynaptic class}
+  in_RMG: {sign: positive, init: 1.0, doc: RMG's postsynaptic gain, rule: postsynaptic class}
+  out_AIZ: {sign: excitatory, init: 0.25, doc: AIZ's presynaptic gain, rule: presynaptic class}
+  in_RIM: {sign: positive, init: 1.0, doc: RIM's postsynaptic gain, rule: postsynaptic class}
+  in_DVA: {sign: positive, init: 1.0, doc: DVA's postsynaptic gain, rule: postsynaptic class}
+  in_B: {sign: positive, init: 1.0, doc: B's postsynaptic gain, rule: postsynaptic class}
+  in_AVK: {sign: positive, init: 1.0, doc: AVK's postsynaptic gain, rule: postsynaptic class}
+  out_RIB: {sign: inhibitory, init: -0.25, doc: RIB's presynaptic gain, rule: presynaptic class}
+  in_AVB: {sign: positive, init: 1.0, doc: AVB's postsynaptic gain, rule: postsynaptic class}
+  in_AVD: {sign: positive, init: 1.0, doc: AVD's postsynaptic gain, rule: postsynaptic class}
+  in_RMD: {sign: positive, init: 1.0, doc: RMD's postsynaptic gain, rule: postsynaptic class}
+  in_RIS: {sign: positive, init: 1.0, doc: RIS's postsynaptic gain, rule: postsynaptic class}
+  in_DVC: {sign: positive, init: 1.0, doc: DVC's postsynaptic gain, rule: postsynaptic class}
+  out_AIB: {sign: excitatory, init: 0.25, doc: AIB's presynaptic gain, rule: presynaptic class}
+  in_FLP: {sign: positive, init: 1.0, doc: FLP's postsynaptic gain, rule: postsynaptic class}
+  in_SIB: {sign: positive, init: 1.0, doc: SIB's postsynaptic gain, rule: postsynaptic class}
+  out_SAA: {sign: excitatory, init: 0.25, doc: SAA's presynaptic gain, rule: presynaptic class}
+  in_SAB: {sign: positive, init: 1.0, doc: SAB's postsynaptic gain, rule: postsynaptic class}
+  out_RIA: {sign: excitatory, init: 0.25, doc: RIA's presynaptic gain, rule: presynaptic class}
+  in_AQR: {sign: positive, init: 1.0, doc: AQR's postsynaptic gain, rule: postsynaptic class}
+  out_RMF: {sign: excitatory, init: 0.25, doc: RMF's presynaptic gain, rule: presynaptic class}
+  in_PVT: {sign: positive, init: 1.0, doc: PVT's postsynaptic gain, rule: postsynaptic class}
+  out_ASH: {sign: excitatory, init: 0.25, doc: ASH's presynaptic gain, rule: presynaptic class}
+  in_AVH: {sign: positive, init: 1.0, doc: AVH's postsynaptic gain, rule: postsynaptic class}
+  in_PVP: {sign: positive, init: 1.0, doc: PVP's postsynaptic gain, rule: postsynaptic class}
+  in_PVC: {sign: positive, init: 1.0, doc: PVC's postsynaptic gain, rule: postsynaptic class}
+  out_ADL: {sign: excitatory, init: 0.25, doc: ADL's presynaptic gain, rule: presynaptic class}
+  in_AVJ: {sign: positive, init: 1.0, doc: AVJ's postsynaptic gain, rule: postsynaptic class}
+  in_URB: {sign: positive, init: 1.0, doc: URB's postsynaptic gain, rule: postsynaptic class}
+  out_ASJ: {sign: excitatory, init: 0.25, doc: ASJ's presynaptic gain, rule: presynaptic class}
+  in_ALA: {sign: positive, init: 1.0, doc: ALA's postsynaptic gain, rule: postsynaptic class}
+  in_ALM: {sign: positive, init: 1.0, doc: ALM's postsynaptic gain, rule: postsynaptic class}
+  out_ALA: {sign: inhibitory, init: -0.25, doc: ALA's presynaptic gain, rule: presynaptic class}
+  in_PVD: {sign: positive, init: 1.0, doc: PVD's postsynaptic gain, rule: postsynaptic class}
+  in_CAN: {sign: positive, init: 1.0, doc: CAN's postsynaptic gain, rule: postsynaptic class}
+  out_PVQ: {sign: unsigned, init: 0.25, doc: PVQ's presynaptic gain, rule: presynaptic class}
+  in_A: {sign: positive, init: 1.0, doc: A's postsynaptic gain, rule: postsynaptic class}
+  in_D: {sign: positive, init: 1.0, doc: D's postsynaptic gain, rule: postsynaptic class}
+  out_HSN: {sign: excitatory, init: 0.25, doc: HSN's presynaptic gain, rule: presynaptic class}
+  in_AVF: {sign: positive, init: 1.0, doc: AVF's postsynaptic gain, rule: postsynaptic class}
+  in_VC: {sign: positive, init: 1.0, doc: VC's postsynaptic gain, rule: postsynaptic class}
+  in_BDU: {sign: positive, init: 1.0, doc: BDU's postsynaptic gain, rule: postsynaptic class}
+  in_PVN: {sign: positive, init: 1.0, doc: PVN's postsynaptic gain, rule: postsynaptic class}
+  in_AS: {sign: positive, init: 1.0, doc: AS's postsynaptic gain, rule: postsynaptic class}
+  in_AVL: {sign: positive, init: 1.0, doc: AVL's postsynaptic gain, rule: postsynaptic class}
+  out_AWB: {sign: excitatory, init: 0.25, doc: AWB's presynaptic gain, rule: presynaptic class}
+  out_AFD: {sign: excitatory, init: 0.25, doc: AFD's presynaptic gain, rule: presynaptic class}
+  out_ADA: {sign: excitatory, init: 0.25, doc: ADA's presynaptic gain, rule: presynaptic class}
+  out_RIR: {sign: unsigned, init: 0.25, doc: RIR's presynaptic gain, rule: presynaptic class}
+  out_AUA: {sign: unsigned, init: 0.25, doc: AUA's presynaptic gain, rule: presynaptic class}
+  out_RIF: {sign: excitatory, init: 0.25, doc: RIF's presynaptic gain, rule: presynaptic class}
+  out_RIG: {sign: excitatory, init: 0.25, doc: RIG's presynaptic gain, rule: presynaptic class}
+  in_ALN: {sign: positive, init: 1.0, doc: ALN's postsynaptic gain, rule: postsynaptic class}
+  out_AIN: {sign: excitatory, init: 0.25, doc: AIN's presynaptic gain, rule: presynaptic class}
+  in_RID: {sign: positive, init: 1.0, doc: RID's postsynaptic gain, rule: postsynaptic class}
+  out_AVH: {sign: unsigned, init: 0.25, doc: AVH's presynaptic gain, rule: presynaptic class}
+  in_AVG: {sign: positive, init: 1.0, doc: AVG's postsynaptic gain, rule: postsynaptic class}
+  out_AVB: {sign: excitatory, init: 1.0, doc: AVB's presynaptic gain, rule: presynaptic class}
+  in_SDQ: {sign: positive, init: 1.0, doc: SDQ's postsynaptic gain, rule: postsynaptic class}
+  out_SMB: {sign: excitatory, init: 0.25, doc: SMB's presynaptic gain, rule: presynaptic class}
+  in_RME_dv: {sign: positive, init: 1.0, doc: RME_dv's postsynaptic gain, rule: postsynaptic class}
+  in_PLN: {sign: positive, init: 1.0, doc: PLN's postsynaptic gain, rule: postsynaptic class}
+  out_URY: {sign: excitatory, init: 0.25, doc: URY's presynaptic gain, rule: presynaptic class}
+  out_OLQ: {sign: excitatory, init: 0.25, doc: OLQ's presynaptic gain, rule: presynaptic class}
+  in_RME: {sign: positive, init: 1.0, doc: RME's postsynaptic gain, rule: postsynaptic class}
+  out_AIM: {sign: excitatory, init: 0.25, doc: AIM's presynaptic gain, rule: presynaptic class}
+  in_IL1: {sign: positive, init: 1.0, doc: IL1's postsynaptic gain, rule: postsynaptic class}
+  out_IL2: {sign: excitatory, init: 0.25, doc: IL2's presynaptic gain, rule: presynaptic class}
+  in_ADE: {sign: positive, init: 1.0, doc: ADE's postsynaptic gain, rule: postsynaptic class}
+  out_OLL: {sign: excitatory, init: 0.25, doc: OLL's presynaptic gain, rule: presynaptic class}
+  out_URX: {sign: excitatory, init: 0.25, doc: URX's presynaptic gain, rule: presynaptic class}
+  out_RIV: {sign: excitatory, init: 0.25, doc: RIV's presynaptic gain, rule: presynaptic class}
+  out_SMD: {sign: unsigned, init: 0.25, doc: SMD's presynaptic gain, rule: presynaptic class}
+  in_PVR: {sign: positive, init: 1.0, doc: PVR's postsynaptic gain, rule: postsynaptic class}
+  out_BAG: {sign: excitatory, init: 0.25, doc: BAG's presynaptic gain, rule: presynaptic class}
+  out_RIH: {sign: excitatory, init: 0.25, doc: RIH's presynaptic gain, rule: presynaptic class}
+  out_PVP: {sign: excitatory, init: 0.25, doc: PVP's presynaptic gain, rule: presynaptic class}
+  out_AVA: {sign: excitatory, init: 1.0, doc: AVA's presynaptic gain, rule: presynaptic class}
+  in_LUA: {sign: positive, init: 1.0, doc: LUA's postsynaptic gain, rule: postsynaptic class}
+  out_AVF: {sign: unsigned, init: 0.25, doc: AVF's presynaptic gain, rule: presynaptic class}
+  in_PDE: {sign: positive, init: 1.0, doc: PDE's postsynaptic gain, rule: postsynaptic class}
+  in_DVB: {sign: positive, init: 1.0, doc: DVB's postsynaptic gain, rule: postsynaptic class}
+  out_AVD: {sign: excitatory, init: 0.25, doc: AVD's presynaptic gain, rule: presynaptic class}
+  in_PQR: {sign: positive, init: 1.0, doc: PQR's postsynaptic gain, rule: postsynaptic class}
+  out_RIM: {sign: unsigned, init: 0.25, doc: RIM's presynaptic gain, rule: presynaptic class}
+  out_RMG: {sign: unsigned, init: 0.25, doc: RMG's presynaptic gain, rule: presynaptic class}
+  out_AVE: {sign: excitatory, init: 0.25, doc: AVE's presynaptic gain, rule: presynaptic class}
+  out_PVC: {sign: excitatory, init: 0.25, doc: PVC's presynaptic gain, rule: presynaptic class}
+  out_AVJ: {sign: inhibitory, init: -0.25, doc: AVJ's presynaptic gain, rule: presynaptic class}
+  in_AVM: {sign: positive, init: 1.0, doc: AVM's postsynaptic gain, rule: postsynaptic class}
+  out_URB: {sign: excitatory, init: 0.25, doc: URB's presynaptic gain, rule: presynaptic class}
+  out_RIC: {sign: excitatory, init: 0.25, doc: RIC's presynaptic gain, rule: presynaptic class}
+  out_SIB: {sign: excitatory, init: 0.25, doc: SIB's presynaptic gain, rule: presynaptic class}
+  out_RID: {sign: unsigned, init: 0.25, doc: RID's presynaptic gain, rule: presynaptic class}
+  out_URA: {sign: excitatory, init: 0.25, doc: URA's presynaptic gain, rule: presynaptic class}
+  out_AQR: {sign: excitatory, init: 0.25, doc: AQR's presynaptic gain, rule: presynaptic class}
+  out_IL1_dv: {sign: excitatory, init: 0.25, doc: IL1_dv's presynaptic gain, rule: presynaptic class}
+  out_ALM: {sign: excitatory, init: 0.25, doc: ALM's presynaptic gain, rule: presynaptic class}
+  out_RMD_dv: {sign: excitatory, init: 0.25, doc: RMD_dv's presynaptic gain, rule: presynaptic class}
+  out_RMD: {sign: excitatory, init: 0.25, doc: RMD's presynaptic gain, rule: presynaptic class}
+  out_SIA: {sign: excitatory, init: 0.25, doc: SIA's presynaptic gain, rule: presynaptic class}
+  out_ALN: {sign: excitatory, init: 0.25, doc: ALN's presynaptic gain, rule: presynaptic class}
+  out_RMH: {sign: excitatory, init: 0.25, doc: RMH's presynaptic gain, rule: presynaptic class}
+  out_ADE: {sign: unsigned, init: 0.25, doc: ADE's presynaptic gain, rule: presynaptic class}
+  out_PLN: {sign: excitatory, init: 0.25, doc: PLN's presynaptic gain, rule: presynaptic class}
+  out_SDQ: {sign: excitatory, init: 0.25, doc: SDQ's presynaptic gain, rule: presynaptic class}
+  out_FLP: {sign: excitatory, init: 0.25, doc: FLP's presynaptic gain, rule: presynaptic class}
+  out_DVA: {sign: excitatory, init: 0.25, doc: DVA's presynaptic gain, rule: presynaptic class}
+  out_RIS: {sign: inhibitory, init: -0.25, doc: RIS's presynaptic gain, rule: presynaptic class}
+  out_PVR: {sign: excitatory, init: 0.25, doc: PVR's presynaptic gain, rule: presynaptic class}
+  in_PVM: {sign: positive, init: 1.0, doc: PVM's postsynaptic gain, rule: postsynaptic class}
+  in_PVW: {sign: positive, init: 1.0, doc: PVW's postsynaptic gain, rule: postsynaptic class}
+  out_PQR: {sign: excitatory, init: 0.25, doc: PQR's presynaptic gain, rule: presynaptic class}
+  in_PHB: {sign: positive, init: 1.0, doc: PHB's postsynaptic gain, rule: postsynaptic class}
+  out_PHB: {sign: excitatory, init: 0.25, doc: PHB's presynaptic gain, rule: presynaptic class}
+  out_LUA: {sign: excitatory, init: 0.25, doc: LUA's presynaptic gain, rule: presynaptic class}
+  in_PDB: {sign: positive, init: 1.0, doc: PDB's postsynaptic gain, rule: postsynaptic class}
+  out_PVN: {sign: excitatory, init: 0.25, doc: PVN's presynaptic gain, rule: presynaptic class}
+  out_AVG: {sign: excitatory, init: 0.25, doc: AVG's presynaptic gain, rule: presynaptic class}
+  in_PHA: {sign: positive, init: 1.0, doc: PHA's postsynaptic gain, rule: postsynaptic class}
+  out_A: {sign: excitatory, init: 1.0, doc: A's presynaptic gain, rule: presynaptic class}
+  out_B: {sign: excitatory, init: 1.0, doc: B's presynaptic gain, rule: presynaptic class}
+  out_AS: {sign: excitatory, init: 1.0, doc: AS's presynaptic gain, rule: presynaptic class}
+  out_BDU: {sign: unsigned, init: 0.25, doc: BDU's presynaptic gain, rule: presynaptic class}
+  out_AVM: {sign: excitatory, init: 0.25, doc: AVM's presynaptic gain, rule: presynaptic class}
+  out_AVK: {sign: unsigned, init: 0.25, doc: AVK's presynaptic gain, rule: presynaptic class}
+  out_PVM: {sign: unsigned, init: 0.25, doc: PVM's presynaptic gain, rule: presynaptic class}
+  out_PDE: {sign: excitatory, init: 0.25, doc: PDE's presynaptic gain, rule: presynaptic class}
+  out_PLM: {sign: excitatory, init: 0.25, doc: PLM's presynaptic gain, rule: presynaptic class}
+  out_D: {sign: inhibitory, init: -1.0, doc: D's presynaptic gain, rule: presynaptic class}
+  out_SAB: {sign: excitatory, init: 0.25, doc: SAB's presynaptic gain, rule: presynaptic class}
+  in_PHC: {sign: positive, init: 1.0, doc: PHC's postsynaptic gain, rule: postsynaptic class}
+  out_PVD: {sign: excitatory, init: 0.25, doc: PVD's presynaptic gain, rule: presynaptic class}
+  out_IL1: {sign: excitatory, init: 0.25, doc: IL1's presynaptic gain, rule: presynaptic class}
+  out_AVL: {sign: inhibitory, init: -0.25, doc: AVL's presynaptic gain, rule: presynaptic class}
+  out_RME: {sign: inhibitory, init: -0.25, doc: RME's presynaptic gain, rule: presynaptic class}
+  out_PHA: {sign: excitatory, init: 0.25, doc: PHA's presynaptic gain, rule: presynaptic class}
+  out_PVT: {sign: unsigned, init: 0.25, doc: PVT's presynaptic gain, rule: presynaptic class}
+  out_PHC: {sign: excitatory, init: 0.25, doc: PHC's presynaptic gain, rule: presynaptic class}
+  out_IL2_dv: {sign: excitatory, init: 0.25, doc: IL2_dv's presynaptic gain, rule: presynaptic class}
+  out_RME_dv: {sign: inhibitory, init: -0.25, doc: RME_dv's presynaptic gain, rule: presynaptic class}
+  out_DVC: {sign: excitatory, init: 0.25, doc: DVC's presynaptic gain, rule: presynaptic class}
+  out_VC: {sign: excitatory, init: 0.25, doc: VC's presynaptic gain, rule: presynaptic class}
+  out_DVB: {sign: inhibitory, init: -0.25, doc: DVB's presynaptic gain, rule: presynaptic class}
+  in_PDA: {sign: positive, init: 1.0, doc: PDA's postsynaptic gain, rule: postsynaptic class}
+  out_PVW: {sign: unsigned, init: 0.25, doc: PVW's presynaptic gain, rule: presynaptic class}
+  out_PDB: {sign: excitatory, init: 0.25, doc: PDB's presynaptic gain, rule: presynaptic class}
+  out_PDA: {sign: excitatory, init: 0.25, doc: PDA's presynaptic gain, rule: presynaptic class}
+  gap: {sign: positive, init: 1.0, doc: every gap junction's conductance gain, rule: gap junctions}
+  prop_B: {sign: excitatory, init: 1.0, doc: the previous joint's stretch onto B, rule: proprioception}
+  osc_B: {sign: excitatory, init: 1.0, doc: the head oscillator onto B, rule: head oscillator}
 synapses:
 - from: I1
   to: I2
@@ -3628,7 +1131,7 @@ synapses:
     - [I1L, I2L, 10]
     - [I1R, I2R, 6]
     normalize: true
-  group: I1_I2
+  group: [out_I1, in_I2]
   scale: 0.01762
 - from: I1
   to: I3
@@ -3637,7 +1140,7 @@ synapses:
     - [I1L, I3, 3]
     - [I1R, I3, 1]
     normalize: true
-  group: I1_I3
+  group: [out_I1, in_I3]
   scale: 0.01762
 - from: I1
   to: I5
@@ -3646,7 +1149,7 @@ synapses:
     - [I1L, I5, 2]
     - [I1R, I5, 2]
     normalize: true
-  group: I1_I5
+  group: [out_I1, in_I5]
   scale: 0.01762
 - from: I1
   to: I6
@@ -3654,7 +1157,7 @@ synapses:
     contacts:
     - [I1L, I6, 1]
     normalize: true
-  group: I1_I6
+  group: [out_I1, in_I6]
   scale: 0.01762
 - from: I1
   to: M2
@@ -3664,7 +1167,7 @@ synapses:
     - [I1R, M2L, 1]
     - [I1R, M2R, 3]
     normalize: true
-  group: I1_M2
+  group: [out_I1, in_M2]
   scale: 0.01762
 - from: I1
   to: M3
@@ -3675,7 +1178,7 @@ synapses:
     - [I1R, M3L, 1]
     - [I1R, M3R, 6]
     normalize: true
-  group: I1_M3
+  group: [out_I1, in_M3]
   scale: 0.01762
 - from: I1
   to: MC
@@ -3686,7 +1189,7 @@ synapses:
     - [I1R, MCL, 3]
     - [I1R, MCR, 4]
     normalize: true
-  group: I1_MC
+  group: [out_I1, in_MC]
   scale: 0.01762
 - from: I1
   to: MI
@@ -3695,7 +1198,7 @@ synapses:
     - [I1L, MI, 2]
     - [I1R, MI, 1]
     normalize: true
-  group: I1_MI
+  group: [out_I1, in_MI]
   scale: 0.01762
 - from: I1
   to: NSM
@@ -3705,7 +1208,7 @@ synapses:
     - [I1R, NSML, 1]
     - [I1R, NSMR, 2]
     normalize: true
-  group: I1_NSM
+  group: [out_I1, in_NSM]
   scale: 0.01762
 - from: I2
   to: I1
@@ -3714,7 +1217,7 @@ synapses:
     - [I2L, I1L, 2]
     - [I2R, I1R, 1]
     normalize: true
-  group: I2_I1
+  group: [out_I2, in_I1]
   scale: 0.01762
 - from: I2
   to: I5
@@ -3723,7 +1226,7 @@ synapses:
     - [I2L, I5, 2]
     - [I2R, I5, 2]
     normalize: true
-  group: I2_I5
+  group: [out_I2, in_I5]
   scale: 0.01762
 - from: I2
   to: I6
@@ -3732,7 +1235,7 @@ synapses:
     - [I2L, I6, 2]
     - [I2R, I6, 3]
     normalize: true
-  group: I2_I6
+  group: [out_I2, in_I6]
   scale: 0.01762
 - from: I2
   to: M3
@@ -3741,7 +1244,7 @@ synapses:
     - [I2L, M3R, 3]
     - [I2R, M3R, 2]
     normalize: true
-  group: I2_M3
+  group: [out_I2, in_M3]
   scale: 0.01762
 - from: I2
   to: NSM
@@ -3752,7 +1255,7 @@ synapses:
     - [I2R, NSML, 34]
     - [I2R, NSMR, 7]
     normalize: true
-  group: I2_NSM
+  group: [out_I2, in_NSM]
   scale: 0.01762
 - from: I2
   to: I2
@@ -3761,7 +1264,7 @@ synapses:
     - [I2L, I2R, 3]
     - [I2R, I2L, 3]
     normalize: true
-  group: I2_I2
+  group: [out_I2, in_I2]
   scale: 0.01762
 - from: I2
   to: M1
@@ -3770,7 +1273,7 @@ synapses:
     - [I2L, M1, 1]
     - [I2R, M1, 3]
     normalize: true
-  group: I2_M1
+  group: [out_I2, in_M1]
   scale: 0.01762
 - from: I2
   to: I4
@@ -3779,7 +1282,7 @@ synapses:
     - [I2L, I4, 13]
     - [I2R, I4, 20]
     normalize: true
-  group: I2_I4
+  group: [out_I2, in_I4]
   scale: 0.01762
 - from: I2
   to: M4
@@ -3788,7 +1291,7 @@ synapses:
     - [I2L, M4, 4]
     - [I2R, M4, 3]
     normalize: true
-  group: I2_M4
+  group: [out_I2, in_M4]
   scale: 0.01762
 - from: I3
   to: I1
@@ -3797,7 +1300,7 @@ synapses:
     - [I3, I1L, 1]
     - [I3, I1R, 1]
     normalize: true
-  group: I3_I1
+  group: [out_I3, in_I1]
   scale: 0.01762
 - from: I3
   to: I5
@@ -3805,7 +1308,7 @@ synapses:
     contacts:
     - [I3, I5, 2]
     normalize: true
-  group: I3_I5
+  group: [out_I3, in_I5]
   scale: 0.01762
 - from: I3
   to: I6
@@ -3813,7 +1316,7 @@ synapses:
     contacts:
     - [I3, I6, 1]
     normalize: true
-  group: I3_I6
+  group: [out_I3, in_I6]
   scale: 0.01762
 - from: I3
   to: M2
@@ -3821,7 +1324,7 @@ synapses:
     contacts:
     - [I3, M2L, 2]
     normalize: true
-  group: I3_M2
+  group: [out_I3, in_M2]
   scale: 0.01762
 - from: I3
   to: M3
@@ -3830,7 +1333,7 @@ synapses:
     - [I3, M3L, 2]
     - [I3, M3R, 2]
     normalize: true
-  group: I3_M3
+  group: [out_I3, in_M3]
   scale: 0.01762
 - from: I3
   to: MC
@@ -3839,7 +1342,7 @@ synapses:
     - [I3, MCL, 1]
     - [I3, MCR, 2]
     normalize: true
-  group: I3_MC
+  group: [out_I3, in_MC]
   scale: 0.01762
 - from: I3
   to: MI
@@ -3847,7 +1350,7 @@ synapses:
     contacts:
     - [I3, MI, 1]
     normalize: true
-  group: I3_MI
+  group: [out_I3, in_MI]
   scale: 0.01762
 - from: I3
   to: M1
@@ -3855,7 +1358,7 @@ synapses:
     contacts:
     - [I3, M1, 2]
     normalize: true
-  group: I3_M1
+  group: [out_I3, in_M1]
   scale: 0.01762
 - from: I3
   to: NSM
@@ -3863,7 +1366,7 @@ synapses:
     contacts:
     - [I3, NSMR, 2]
     normalize: true
-  group: I3_NSM
+  group: [out_I3, in_NSM]
   scale: 0.01762
 - from: I3
   to: M4
@@ -3871,7 +1374,7 @@ synapses:
     contacts:
     - [I3, M4, 2]
     normalize: true
-  group: I3_M4
+  group: [out_I3, in_M4]
   scale: 0.01762
 - from: I5
   to: I1
@@ -3879,7 +1382,7 @@ synapses:
     contacts:
     - [I5, I1L, 2]
     normalize: true
-  group: I5_I1
+  group: [out_I5, in_I1]
   scale: 0.01762
 - from: I5
   to: I2
@@ -3888,7 +1391,7 @@ synapses:
     - [I5, I2L, 3]
     - [I5, I2R, 1]
     normalize: true
-  group: I5_I2
+  group: [out_I5, in_I2]
   scale: 0.01762
 - from: I5
   to: I3
@@ -3896,7 +1399,7 @@ synapses:
     contacts:
     - [I5, I3, 1]
     normalize: true
-  group: I5_I3
+  group: [out_I5, in_I3]
   scale: 0.01762
 - from: I5
   to: M2
@@ -3904,7 +1407,7 @@ synapses:
     contacts:
     - [I5, M2L, 4]
     normalize: true
-  group: I5_M2
+  group: [out_I5, in_M2]
   scale: 0.01762
 - from: I5
   to: M3
@@ -3913,7 +1416,7 @@ synapses:
     - [I5, M3L, 4]
     - [I5, M3R, 2]
     normalize: true
-  group: I5_M3
+  group: [out_I5, in_M3]
   scale: 0.01762
 - from: I5
   to: MI
@@ -3921,7 +1424,7 @@ synapses:
     contacts:
     - [I5, MI, 4]
     normalize: true
-  group: I5_MI
+  group: [out_I5, in_MI]
   scale: 0.01762
 - from: I5
   to: NSM
@@ -3930,7 +1433,7 @@ synapses:
     - [I5, NSML, 1]
     - [I5, NSMR, 5]
     normalize: true
-  group: I5_NSM
+  group: [out_I5, in_NSM]
   scale: 0.01762
 - from: I5
   to: M1
@@ -3938,7 +1441,7 @@ synapses:
     contacts:
     - [I5, M1, 3]
     normalize: true
-  group: I5_M1
+  group: [out_I5, in_M1]
   scale: 0.01762
 - from: I5
   to: I4
@@ -3946,7 +1449,7 @@ synapses:
     contacts:
     - [I5, I4, 7]
     normalize: true
-  group: I5_I4
+  group: [out_I5, in_I4]
   scale: 0.01762
 - from: I5
   to: M4
@@ -3954,7 +1457,7 @@ synapses:
     contacts:
     - [I5, M4, 19]
     normalize: true
-  group: I5_M4
+  group: [out_I5, in_M4]
   scale: 0.01762
 - from: I5
   to: M5
@@ -3962,7 +1465,7 @@ synapses:
     contacts:
     - [I5, M5, 2]
     normalize: true
-  group: I5_M5
+  group: [out_I5, in_M5]
   scale: 0.01762
 - from: I6
   to: I2
@@ -3971,7 +1474,7 @@ synapses:
     - [I6, I2L, 1]
     - [I6, I2R, 4]
     normalize: true
-  group: I6_I2
+  group: [out_I6, in_I2]
   scale: 0.01762
 - from: I6
   to: I3
@@ -3979,7 +1482,7 @@ synapses:
     contacts:
     - [I6, I3, 12]
     normalize: true
-  group: I6_I3
+  group: [out_I6, in_I3]
   scale: 0.01762
 - from: I6
   to: M3
@@ -3987,7 +1490,7 @@ synapses:
     contacts:
     - [I6, M3L, 10]
     normalize: true
-  group: I6_M3
+  group: [out_I6, in_M3]
   scale: 0.01762
 - from: I6
   to: NSM
@@ -3996,7 +1499,7 @@ synapses:
     - [I6, NSML, 24]
     - [I6, NSMR, 23]
     normalize: true
-  group: I6_NSM
+  group: [out_I6, in_NSM]
   scale: 0.01762
 - from: I6
   to: I1
@@ -4004,7 +1507,7 @@ synapses:
     contacts:
     - [I6, I1R, 1]
     normalize: true
-  group: I6_I1
+  group: [out_I6, in_I1]
   scale: 0.01762
 - from: I6
   to: M4
@@ -4012,7 +1515,7 @@ synapses:
     contacts:
     - [I6, M4, 15]
     normalize: true
-  group: I6_M4
+  group: [out_I6, in_M4]
   scale: 0.01762
 - from: M2
   to: I3
@@ -4020,7 +1523,7 @@ synapses:
     contacts:
     - [M2L, I3, 2]
     normalize: true
-  group: M2_I3
+  group: [out_M2, in_I3]
   scale: 0.01762
 - from: M2
   to: I5
@@ -4029,7 +1532,7 @@ synapses:
     - [M2L, I5, 2]
     - [M2R, I5, 3]
     normalize: true
-  group: M2_I5
+  group: [out_M2, in_I5]
   scale: 0.01762
 - from: M2
   to: M3
@@ -4040,7 +1543,7 @@ synapses:
     - [M2R, M3L, 2]
     - [M2R, M3R, 1]
     normalize: true
-  group: M2_M3
+  group: [out_M2, in_M3]
   scale: 0.01762
 - from: M2
   to: I4
@@ -4049,7 +1552,7 @@ synapses:
     - [M2L, I4, 8]
     - [M2R, I4, 1]
     normalize: true
-  group: M2_I4
+  group: [out_M2, in_I4]
   scale: 0.01762
 - from: M3
   to: NSM
@@ -4057,7 +1560,7 @@ synapses:
     contacts:
     - [M3L, NSML, 1]
     normalize: true
-  group: M3_NSM
+  group: [out_M3, in_NSM]
   scale: 0.01762
 - from: M3
   to: M4
@@ -4065,7 +1568,7 @@ synapses:
     contacts:
     - [M3R, M4, 2]
     normalize: true
-  group: M3_M4
+  group: [out_M3, in_M4]
   scale: 0.01762
 - from: MI
   to: I1
@@ -4073,7 +1576,7 @@ synapses:
     contacts:
     - [MI, I1L, 1]
     normalize: true
-  group: MI_I1
+  group: [out_MI, in_I1]
   scale: 0.01762
 - from: MI
   to: I3
@@ -4081,7 +1584,7 @@ synapses:
     contacts:
     - [MI, I3, 2]
     normalize: true
-  group: MI_I3
+  group: [out_MI, in_I3]
   scale: 0.01762
 - from: MI
   to: M2
@@ -4090,7 +1593,7 @@ synapses:
     - [MI, M2L, 3]
     - [MI, M2R, 2]
     normalize: true
-  group: MI_M2
+  group: [out_MI, in_M2]
   scale: 0.01762
 - from: MI
   to: M3
@@ -4099,7 +1602,7 @@ synapses:
     - [MI, M3L, 2]
     - [MI, M3R, 2]
     normalize: true
-  group: MI_M3
+  group: [out_MI, in_M3]
   scale: 0.01762
 - from: MI
   to: MC
@@ -4107,7 +1610,7 @@ synapses:
     contacts:
     - [MI, MCL, 3]
     normalize: true
-  group: MI_MC
+  group: [out_MI, in_MC]
   scale: 0.01762
 - from: MI
   to: NSM
@@ -4116,7 +1619,7 @@ synapses:
     - [MI, NSML, 1]
     - [MI, NSMR, 2]
     normalize: true
-  group: MI_NSM
+  group: [out_MI, in_NSM]
   scale: 0.01762
 - from: MI
   to: M1
@@ -4124,7 +1627,7 @@ synapses:
     contacts:
     - [MI, M1, 7]
     normalize: true
-  group: MI_M1
+  group: [out_MI, in_M1]
   scale: 0.01762
 - from: MI
   to: I4
@@ -4132,7 +1635,7 @@ synapses:
     contacts:
     - [MI, I4, 1]
     normalize: true
-  group: MI_I4
+  group: [out_MI, in_I4]
   scale: 0.01762
 - from: NSM
   to: I6
@@ -4141,7 +1644,7 @@ synapses:
     - [NSML, I6, 1]
     - [NSMR, I6, 4]
     normalize: true
-  group: NSM_I6
+  group: [out_NSM, in_I6]
   scale: 0.01762
 - from: NSM
   to: M3
@@ -4151,7 +1654,7 @@ synapses:
     - [NSML, M3R, 1]
     - [NSMR, M3R, 24]
     normalize: true
-  group: NSM_M3
+  group: [out_NSM, in_M3]
   scale: 0.01762
 - from: NSM
   to: NSM
@@ -4159,7 +1662,7 @@ synapses:
     contacts:
     - [NSML, NSMR, 7]
     normalize: true
-  group: NSM_NSM
+  group: [out_NSM, in_NSM]
   scale: 0.01762
 - from: NSM
   to: I4
@@ -4168,7 +1671,7 @@ synapses:
     - [NSML, I4, 1]
     - [NSMR, I4, 3]
     normalize: true
-  group: NSM_I4
+  group: [out_NSM, in_I4]
   scale: 0.01762
 - from: NSM
   to: M4
@@ -4176,7 +1679,7 @@ synapses:
     contacts:
     - [NSML, M4, 13]
     normalize: true
-  group: NSM_M4
+  group: [out_NSM, in_M4]
   scale: 0.01762
 - from: I1
   to: M1
@@ -4184,7 +1687,7 @@ synapses:
     contacts:
     - [I1R, M1, 1]
     normalize: true
-  group: I1_M1
+  group: [out_I1, in_M1]
   scale: 0.01762
 - from: I2
   to: MC
@@ -4192,7 +1695,7 @@ synapses:
     contacts:
     - [I2R, MCL, 1]
     normalize: true
-  group: I2_MC
+  group: [out_I2, in_MC]
   scale: 0.01762
 - from: I2
   to: M2
@@ -4200,7 +1703,7 @@ synapses:
     contacts:
     - [I2R, M2R, 2]
     normalize: true
-  group: I2_M2
+  group: [out_I2, in_M2]
   scale: 0.01762
 - from: M1
   to: I2
@@ -4209,7 +1712,7 @@ synapses:
     - [M1, I2L, 3]
     - [M1, I2R, 2]
     normalize: true
-  group: M1_I2
+  group: [out_M1, in_I2]
   scale: 0.01762
 - from: M1
   to: I3
@@ -4217,7 +1720,7 @@ synapses:
     contacts:
     - [M1, I3, 8]
     normalize: true
-  group: M1_I3
+  group: [out_M1, in_I3]
   scale: 0.01762
 - from: M1
   to: I5
@@ -4225,7 +1728,7 @@ synapses:
     contacts:
     - [M1, I5, 2]
     normalize: true
-  group: M1_I5
+  group: [out_M1, in_I5]
   scale: 0.01762
 - from: M1
   to: MI
@@ -4233,7 +1736,7 @@ synapses:
     contacts:
     - [M1, MI, 6]
     normalize: true
-  group: M1_MI
+  group: [out_M1, in_MI]
   scale: 0.01762
 - from: M1
   to: NSM
@@ -4241,7 +1744,7 @@ synapses:
     contacts:
     - [M1, NSML, 2]
     normalize: true
-  group: M1_NSM
+  group: [out_M1, in_NSM]
   scale: 0.01762
 - from: M1
   to: I1
@@ -4249,7 +1752,7 @@ synapses:
     contacts:
     - [M1, I1R, 1]
     normalize: true
-  group: M1_I1
+  group: [out_M1, in_I1]
   scale: 0.01762
 - from: M1
   to: I4
@@ -4257,7 +1760,7 @@ synapses:
     contacts:
     - [M1, I4, 1]
     normalize: true
-  group: M1_I4
+  group: [out_M1, in_I4]
   scale: 0.01762
 - from: M1
   to: M4
@@ -4265,7 +1768,7 @@ synapses:
     contacts:
     - [M1, M4, 1]
     normalize: true
-  group: M1_M4
+  group: [out_M1, in_M4]
   scale: 0.01762
 - from: M1
   to: M5
@@ -4273,7 +1776,7 @@ synapses:
     contacts:
     - [M1, M5, 1]
     normalize: true
-  group: M1_M5
+  group: [out_M1, in_M5]
   scale: 0.01762
 - from: M1
   to: RIP
@@ -4281,7 +1784,7 @@ synapses:
     contacts:
     - [M1, RIPL, 1]
     normalize: true
-  group: M1_RIP
+  group: [out_M1, in_RIP]
   scale: 0.01762
 - from: M2
   to: NSM
@@ -4289,7 +1792,7 @@ synapses:
     contacts:
     - [M2R, NSMR, 1]
     normalize: true
-  group: M2_NSM
+  group: [out_M2, in_NSM]
   scale: 0.01762
 - from: NSM
   to: I2
@@ -4298,7 +1801,7 @@ synapses:
     - [NSMR, I2L, 1]
     - [NSMR, I2R, 1]
     normalize: true
-  group: NSM_I2
+  group: [out_NSM, in_I2]
   scale: 0.01762
 - from: I4
   to: I5
@@ -4306,7 +1809,7 @@ synapses:
     contacts:
     - [I4, I5, 2]
     normalize: true
-  group: I4_I5
+  group: [out_I4, in_I5]
   scale: 0.01762
 - from: I4
   to: M2
@@ -4314,7 +1817,7 @@ synapses:
     contacts:
     - [I4, M2L, 5]
     normalize: true
-  group: I4_M2
+  group: [out_I4, in_M2]
   scale: 0.01762
 - from: I4
   to: M3
@@ -4323,7 +1826,7 @@ synapses:
     - [I4, M3L, 6]
     - [I4, M3R, 22]
     normalize: true
-  group: I4_M3
+  group: [out_I4, in_M3]
   scale: 0.01762
 - from: I4
   to: MI
@@ -4331,7 +1834,7 @@ synapses:
     contacts:
     - [I4, MI, 1]
     normalize: true
-  group: I4_MI
+  group: [out_I4, in_MI]
   scale: 0.01762
 - from: I4
   to: NSM
@@ -4340,7 +1843,7 @@ synapses:
     - [I4, NSML, 8]
     - [I4, NSMR, 15]
     normalize: true
-  group: I4_NSM
+  group: [out_I4, in_NSM]
   scale: 0.01762
 - from: I4
   to: I2
@@ -4348,7 +1851,7 @@ synapses:
     contacts:
     - [I4, I2R, 7]
     normalize: true
-  group: I4_I2
+  group: [out_I4, in_I2]
   scale: 0.01762
 - from: M4
   to: I5
@@ -4356,7 +1859,7 @@ synapses:
     contacts:
     - [M4, I5, 1]
     normalize: true
-  group: M4_I5
+  group: [out_M4, in_I5]
   scale: 0.01762
 - from: M4
   to: M2
@@ -4364,7 +1867,7 @@ synapses:
     contacts:
     - [M4, M2L, 1]
     normalize: true
-  group: M4_M2
+  group: [out_M4, in_M2]
   scale: 0.01762
 - from: M4
   to: M3
@@ -4372,7 +1875,7 @@ synapses:
     contacts:
     - [M4, M3L, 1]
     normalize: true
-  group: M4_M3
+  group: [out_M4, in_M3]
   scale: 0.01762
 - from: M4
   to: MC
@@ -4380,7 +1883,7 @@ synapses:
     contacts:
     - [M4, MCL, 1]
     normalize: true
-  group: M4_MC
+  group: [out_M4, in_MC]
   scale: 0.01762
 - from: M4
   to: I4
@@ -4388,7 +1891,7 @@ synapses:
     contacts:
     - [M4, I4, 5]
     normalize: true
-  group: M4_I4
+  group: [out_M4, in_I4]
   scale: 0.01762
 - from: M4
   to: M4
@@ -4396,7 +1899,7 @@ synapses:
     contacts:
     - [M4, M4, 15]
     normalize: true
-  group: M4_M4
+  group: [out_M4, in_M4]
   scale: 0.01762
 - from: M5
   to: I5
@@ -4404,7 +1907,7 @@ synapses:
     contacts:
     - [M5, I5, 1]
     normalize: true
-  group: M5_I5
+  group: [out_M5, in_I5]
   scale: 0.01762
 - from: M5
   to: M1
@@ -4412,7 +1915,7 @@ synapses:
     contacts:
     - [M5, M1, 1]
     normalize: true
-  group: M5_M1
+  group: [out_M5, in_M1]
   scale: 0.01762
 - from: RIP
   to: RIP
@@ -4420,7 +1923,7 @@ synapses:
     contacts:
     - [RIPL, RIPL, 3]
     normalize: true
-  group: RIP_RIP
+  group: [out_RIP, in_RIP]
   scale: 0.01762
 - from: RIP
   to: ADF
@@ -4429,7 +1932,7 @@ synapses:
     - [RIPL, ADFL, 3]
     - [RIPR, ADFR, 1]
     normalize: true
-  group: RIP_ADF
+  group: [out_RIP, in_ADF]
   scale: 0.01762
 - from: RIP
   to: BAG
@@ -4438,7 +1941,7 @@ synapses:
     - [RIPL, BAGL, 7]
     - [RIPR, BAGR, 2]
     normalize: true
-  group: RIP_BAG
+  group: [out_RIP, in_BAG]
   scale: 0.01762
 - from: RIP
   to: RIH
@@ -4447,7 +1950,7 @@ synapses:
     - [RIPL, RIH, 2]
     - [RIPR, RIH, 1]
     normalize: true
-  group: RIP_RIH
+  group: [out_RIP, in_RIH]
   scale: 0.01762
 - from: RIP
   to: OLQV
@@ -4456,7 +1959,7 @@ synapses:
     - [RIPL, OLQVL, 1]
     - [RIPR, OLQVR, 2]
     normalize: true
-  group: RIP_OLQV
+  group: [out_RIP, in_OLQ]
   scale: 0.01762
 - from: RIP
   to: OLL
@@ -4464,7 +1967,7 @@ synapses:
     contacts:
     - [RIPL, OLLL, 4]
     normalize: true
-  group: RIP_OLL
+  group: [out_RIP, in_OLL]
   scale: 0.01762
 - from: RIP
   to: OLQD
@@ -4473,7 +1976,7 @@ synapses:
     - [RIPL, OLQDR, 2]
     - [RIPR, OLQDR, 3]
     normalize: true
-  group: RIP_OLQD
+  group: [out_RIP, in_OLQ]
   scale: 0.01762
 - from: ASI
   to: AWA
@@ -4482,7 +1985,7 @@ synapses:
     - [ASIL, AWAR, 2]
     - [ASIR, AWAR, 1]
     normalize: true
-  group: ASI_AWA
+  group: [out_ASI, in_AWA]
   scale: 0.01762
 - from: ASI
   to: ASG
@@ -4491,7 +1994,7 @@ synapses:
     - [ASIL, ASGL, 3]
     - [ASIR, ASGR, 3]
     normalize: true
-  group: ASI_ASG
+  group: [out_ASI, in_ASG]
   scale: 0.01762
 - from: ASI
   to: ASE
@@ -4501,7 +2004,7 @@ synapses:
     - [ASIR, ASER, 2]
     - [ASIR, ASEL, 2]
     normalize: true
-  group: ASI_ASE
+  group: [out_ASI, in_ASE]
   scale: 0.01762
 - from: ASI
   to: ADF
@@ -4509,7 +2012,7 @@ synapses:
     contacts:
     - [ASIL, ADFL, 1]
     normalize: true
-  group: ASI_ADF
+  group: [out_ASI, in_ADF]
   scale: 0.01762
 - from: ASI
   to: AWC
@@ -4520,7 +2023,7 @@ synapses:
     - [ASIR, AWCL, 2]
     - [ASIR, AWCR, 5]
     normalize: true
-  group: ASI_AWC
+  group: [out_ASI, in_AWC]
   scale: 0.01762
 - from: ASI
   to: ASK
@@ -4528,7 +2031,7 @@ synapses:
     contacts:
     - [ASIL, ASKL, 3]
     normalize: true
-  group: ASI_ASK
+  group: [out_ASI, in_ASK]
   scale: 0.01762
 - from: ASI
   to: CEPV
@@ -4537,7 +2040,7 @@ synapses:
     - [ASIL, CEPVR, 1]
     - [ASIR, CEPVR, 1]
     normalize: true
-  group: ASI_CEPV
+  group: [out_ASI, in_CEP]
   scale: 0.01762
 - from: ASI
   to: AIY
@@ -4546,7 +2049,7 @@ synapses:
     - [ASIL, AIYL, 3]
     - [ASIL, AIYR, 2]
     normalize: true
-  group: ASI_AIY
+  group: [out_ASI, in_AIY]
   scale: 0.01762
 - from: ASI
   to: AIA
@@ -4556,7 +2059,7 @@ synapses:
     - [ASIR, AIAL, 1]
     - [ASIR, AIAR, 4]
     normalize: true
-  group: ASI_AIA
+  group: [out_ASI, in_AIA]
   scale: 0.01762
 - from: ASI
   to: AIZ
@@ -4564,7 +2067,7 @@ synapses:
     contacts:
     - [ASIL, AIZL, 1]
     normalize: true
-  group: ASI_AIZ
+  group: [out_ASI, in_AIZ]
   scale: 0.01762
 - from: ASI
   to: RIB
@@ -4572,7 +2075,7 @@ synapses:
     contacts:
     - [ASIL, RIBL, 1]
     normalize: true
-  group: ASI_RIB
+  group: [out_ASI, in_RIB]
   scale: 0.01762
 - from: ASI
   to: AIB
@@ -4581,7 +2084,7 @@ synapses:
     - [ASIL, AIBL, 3]
     - [ASIR, AIBR, 3]
     normalize: true
-  group: ASI_AIB
+  group: [out_ASI, in_AIB]
   scale: 0.01762
 - from: ASI
   to: SAAV
@@ -4589,7 +2092,7 @@ synapses:
     contacts:
     - [ASIL, SAAVL, 2]
     normalize: true
-  group: ASI_SAAV
+  group: [out_ASI, in_SAA]
   scale: 0.01762
 - from: ASI
   to: RIA
@@ -4597,7 +2100,7 @@ synapses:
     contacts:
     - [ASIL, RIAL, 3]
     normalize: true
-  group: ASI_RIA
+  group: [out_ASI, in_RIA]
   scale: 0.01762
 - from: ASI
   to: RMF
@@ -4605,7 +2108,7 @@ synapses:
     contacts:
     - [ASIL, RMFL, 1]
     normalize: true
-  group: ASI_RMF
+  group: [out_ASI, in_RMF]
   scale: 0.01762
 - from: AWA
   to: ASI
@@ -4613,7 +2116,7 @@ synapses:
     contacts:
     - [AWAR, ASIL, 2]
     normalize: true
-  group: AWA_ASI
+  group: [out_AWA, in_ASI]
   scale: 0.01762
 - from: AWA
   to: ASE
@@ -4622,7 +2125,7 @@ synapses:
     - [AWAR, ASER, 5]
     - [AWAL, ASEL, 7]
     normalize: true
-  group: AWA_ASE
+  group: [out_AWA, in_ASE]
   scale: 0.01762
 - from: AWA
   to: AIY
@@ -4631,7 +2134,7 @@ synapses:
     - [AWAR, AIYR, 8]
     - [AWAL, AIYL, 3]
     normalize: true
-  group: AWA_AIY
+  group: [out_AWA, in_AIY]
   scale: 0.01762
 - from: AWA
   to: ASG
@@ -4640,7 +2143,7 @@ synapses:
     - [AWAR, ASGR, 1]
     - [AWAL, ASGL, 1]
     normalize: true
-  group: AWA_ASG
+  group: [out_AWA, in_ASG]
   scale: 0.01762
 - from: AWA
   to: AIA
@@ -4648,7 +2151,7 @@ synapses:
     contacts:
     - [AWAR, AIAR, 3]
     normalize: true
-  group: AWA_AIA
+  group: [out_AWA, in_AIA]
   scale: 0.01762
 - from: AWA
   to: AWB
@@ -4657,7 +2160,7 @@ synapses:
     - [AWAR, AWBR, 3]
     - [AWAL, AWBL, 9]
     normalize: true
-  group: AWA_AWB
+  group: [out_AWA, in_AWB]
   scale: 0.01762
 - from: AWA
   to: ADF
@@ -4665,7 +2168,7 @@ synapses:
     contacts:
     - [AWAR, ADFR, 9]
     normalize: true
-  group: AWA_ADF
+  group: [out_AWA, in_ADF]
   scale: 0.01762
 - from: AWA
   to: AFD
@@ -4674,7 +2177,7 @@ synapses:
     - [AWAR, AFDR, 23]
     - [AWAL, AFDL, 7]
     normalize: true
-  group: AWA_AFD
+  group: [out_AWA, in_AFD]
   scale: 0.01762
 - from: AWA
   to: RIR
@@ -4682,7 +2185,7 @@ synapses:
     contacts:
     - [AWAR, RIR, 2]
     normalize: true
-  group: AWA_RIR
+  group: [out_AWA, in_RIR]
   scale: 0.01762
 - from: AWA
   to: AUA
@@ -4690,7 +2193,7 @@ synapses:
     contacts:
     - [AWAR, AUAR, 1]
     normalize: true
-  group: AWA_AUA
+  group: [out_AWA, in_AUA]
   scale: 0.01762
 - from: AWA
   to: AIZ
@@ -4699,7 +2202,7 @@ synapses:
     - [AWAR, AIZR, 25]
     - [AWAL, AIZL, 23]
     normalize: true
-  group: AWA_AIZ
+  group: [out_AWA, in_AIZ]
   scale: 0.01762
 - from: AWA
   to: RIF
@@ -4707,7 +2210,7 @@ synapses:
     contacts:
     - [AWAR, RIFR, 5]
     normalize: true
-  group: AWA_RIF
+  group: [out_AWA, in_RIF]
   scale: 0.01762
 - from: AWA
   to: RIG
@@ -4715,7 +2218,7 @@ synapses:
     contacts:
     - [AWAR, RIGR, 6]
     normalize: true
-  group: AWA_RIG
+  group: [out_AWA, in_RIG]
   scale: 0.01762
 - from: ASG
   to: ASK
@@ -4723,7 +2226,7 @@ synapses:
     contacts:
     - [ASGL, ASKL, 2]
     normalize: true
-  group: ASG_ASK
+  group: [out_ASG, in_ASK]
   scale: 0.01762
 - from: ASG
   to: AIA
@@ -4732,7 +2235,7 @@ synapses:
     - [ASGL, AIAL, 46]
     - [ASGR, AIAR, 51]
     normalize: true
-  group: ASG_AIA
+  group: [out_ASG, in_AIA]
   scale: 0.01762
 - from: ASG
   to: AIB
@@ -4741,7 +2244,7 @@ synapses:
     - [ASGL, AIBL, 17]
     - [ASGR, AIBR, 20]
     normalize: true
-  group: ASG_AIB
+  group: [out_ASG, in_AIB]
   scale: 0.01762
 - from: ASG
   to: AIN
@@ -4749,7 +2252,7 @@ synapses:
     contacts:
     - [ASGL, AINR, 2]
     normalize: true
-  group: ASG_AIN
+  group: [out_ASG, in_AIN]
   scale: 0.01762
 - from: ASE
   to: AWA
@@ -4757,7 +2260,7 @@ synapses:
     contacts:
     - [ASER, AWAR, 1]
     normalize: true
-  group: ASE_AWA
+  group: [out_ASE, in_AWA]
   scale: 0.01762
 - from: ASE
   to: AWC
@@ -4768,7 +2271,7 @@ synapses:
     - [ASEL, AWCL, 16]
     - [ASEL, AWCR, 11]
     normalize: true
-  group: ASE_AWC
+  group: [out_ASE, in_AWC]
   scale: 0.01762
 - from: ASE
   to: ASK
@@ -4776,7 +2279,7 @@ synapses:
     contacts:
     - [ASER, ASKL, 1]
     normalize: true
-  group: ASE_ASK
+  group: [out_ASE, in_ASK]
   scale: 0.01762
 - from: ASE
   to: AIY
@@ -4787,7 +2290,7 @@ synapses:
     - [ASEL, AIYL, 32]
     - [ASEL, AIYR, 21]
     normalize: true
-  group: ASE_AIY
+  group: [out_ASE, in_AIY]
   scale: 0.01762
 - from: ASE
   to: AIA
@@ -4797,7 +2300,7 @@ synapses:
     - [ASER, AIAR, 4]
     - [ASEL, AIAL, 6]
     normalize: true
-  group: ASE_AIA
+  group: [out_ASE, in_AIA]
   scale: 0.01762
 - from: ASE
   to: AIZ
@@ -4806,7 +2309,7 @@ synapses:
     - [ASER, AIZL, 1]
     - [ASEL, AIZL, 1]
     normalize: true
-  group: ASE_AIZ
+  group: [out_ASE, in_AIZ]
   scale: 0.01762
 - from: ASE
   to: AIB
@@ -4817,7 +2320,7 @@ synapses:
     - [ASEL, AIBL, 16]
     - [ASEL, AIBR, 13]
     normalize: true
-  group: ASE_AIB
+  group: [out_ASE, in_AIB]
   scale: 0.01762
 - from: ASE
   to: ASE
@@ -4826,7 +2329,7 @@ synapses:
     - [ASER, ASEL, 3]
     - [ASEL, ASER, 2]
     normalize: true
-  group: ASE_ASE
+  group: [out_ASE, in_ASE]
   scale: 0.01762
 - from: ASE
   to: ASH
@@ -4834,7 +2337,7 @@ synapses:
     contacts:
     - [ASER, ASHR, 2]
     normalize: true
-  group: ASE_ASH
+  group: [out_ASE, in_ASH]
   scale: 0.01762
 - from: ASE
   to: ADL
@@ -4843,7 +2346,7 @@ synapses:
     - [ASER, ADLR, 1]
     - [ASER, ADLL, 4]
     normalize: true
-  group: ASE_ADL
+  group: [out_ASE, in_ADL]
   scale: 0.01762
 - from: ASE
   to: AFD
@@ -4853,7 +2356,7 @@ synapses:
     - [ASER, AFDR, 3]
     - [ASEL, AFDR, 3]
     normalize: true
-  group: ASE_AFD
+  group: [out_ASE, in_AFD]
   scale: 0.01762
 - from: ADF
   to: AWC
@@ -4862,7 +2365,7 @@ synapses:
     - [ADFL, AWCR, 2]
     - [ADFR, AWCR, 1]
     normalize: true
-  group: ADF_AWC
+  group: [out_ADF, in_AWC]
   scale: 0.01762
 - from: ADF
   to: AIA
@@ -4870,7 +2373,7 @@ synapses:
     contacts:
     - [ADFL, AIAL, 2]
     normalize: true
-  group: ADF_AIA
+  group: [out_ADF, in_AIA]
   scale: 0.01762
 - from: ADF
   to: AIZ
@@ -4879,7 +2382,7 @@ synapses:
     - [ADFL, AIZL, 39]
     - [ADFR, AIZR, 37]
     normalize: true
-  group: ADF_AIZ
+  group: [out_ADF, in_AIZ]
   scale: 0.01762
 - from: ADF
   to: RIB
@@ -4887,7 +2390,7 @@ synapses:
     contacts:
     - [ADFL, RIBL, 4]
     normalize: true
-  group: ADF_RIB
+  group: [out_ADF, in_RIB]
   scale: 0.01762
 - from: ADF
   to: AIB
@@ -4896,7 +2399,7 @@ synapses:
     - [ADFL, AIBL, 2]
     - [ADFL, AIBR, 1]
     normalize: true
-  group: ADF_AIB
+  group: [out_ADF, in_AIB]
   scale: 0.01762
 - from: ADF
   to: RIA
@@ -4905,7 +2408,7 @@ synapses:
     - [ADFL, RIAL, 46]
     - [ADFR, RIAR, 61]
     normalize: true
-  group: ADF_RIA
+  group: [out_ADF, in_RIA]
   scale: 0.01762
 - from: ADF
   to: AWB
@@ -4914,7 +2417,7 @@ synapses:
     - [ADFL, AWBL, 2]
     - [ADFR, AWBR, 4]
     normalize: true
-  group: ADF_AWB
+  group: [out_ADF, in_AWB]
   scale: 0.01762
 - from: ADF
   to: AFD
@@ -4923,7 +2426,7 @@ synapses:
     - [ADFL, AFDL, 1]
     - [ADFR, AFDR, 1]
     normalize: true
-  group: ADF_AFD
+  group: [out_ADF, in_AFD]
   scale: 0.01762
 - from: ADF
   to: ADA
@@ -4932,7 +2435,7 @@ synapses:
     - [ADFL, ADAL, 2]
     - [ADFR, ADAR, 4]
     normalize: true
-  group: ADF_ADA
+  group: [out_ADF, in_ADA]
   scale: 0.01762
 - from: ADF
   to: RIR
@@ -4941,7 +2444,7 @@ synapses:
     - [ADFL, RIR, 4]
     - [ADFR, RIR, 7]
     normalize: true
-  group: ADF_RIR
+  group: [out_ADF, in_RIR]
   scale: 0.01762
 - from: ADF
   to: RIG
@@ -4951,7 +2454,7 @@ synapses:
     - [ADFL, RIGL, 4]
     - [ADFR, RIGR, 24]
     normalize: true
-  group: ADF_RIG
+  group: [out_ADF, in_RIG]
   scale: 0.01762
 - from: ADF
   to: SMBD
@@ -4960,7 +2463,7 @@ synapses:
     - [ADFL, SMBDL, 1]
     - [ADFR, SMBDR, 2]
     normalize: true
-  group: ADF_SMBD
+  group: [out_ADF, in_SMB]
   scale: 0.01762
 - from: ADF
   to: SMBV
@@ -4969,7 +2472,7 @@ synapses:
     - [ADFL, SMBVL, 9]
     - [ADFR, SMBVR, 19]
     normalize: true
-  group: ADF_SMBV
+  group: [out_ADF, in_SMB]
   scale: 0.01762
 - from: ADF
   to: ADL
@@ -4977,7 +2480,7 @@ synapses:
     contacts:
     - [ADFL, ADLL, 1]
     normalize: true
-  group: ADF_ADL
+  group: [out_ADF, in_ADL]
   scale: 0.01762
 - from: ADF
   to: URX
@@ -4986,7 +2489,7 @@ synapses:
     - [ADFL, URXL, 1]
     - [ADFR, URXR, 10]
     normalize: true
-  group: ADF_URX
+  group: [out_ADF, in_URX]
   scale: 0.01762
 - from: ADF
   to: AUA
@@ -4995,7 +2498,7 @@ synapses:
     - [ADFL, AUAL, 12]
     - [ADFR, AUAR, 9]
     normalize: true
-  group: ADF_AUA
+  group: [out_ADF, in_AUA]
   scale: 0.01762
 - from: ADF
   to: RIV
@@ -5003,7 +2506,7 @@ synapses:
     contacts:
     - [ADFL, RIVL, 1]
     normalize: true
-  group: ADF_RIV
+  group: [out_ADF, in_RIV]
   scale: 0.01762
 - from: ADF
   to: SMDV
@@ -5011,7 +2514,7 @@ synapses:
     contacts:
     - [ADFL, SMDVL, 1]
     normalize: true
-  group: ADF_SMDV
+  group: [out_ADF, in_SMD]
   scale: 0.01762
 - from: AWC
   to: ASI
@@ -5021,7 +2524,7 @@ synapses:
     - [AWCR, ASIL, 2]
     - [AWCR, ASIR, 2]
     normalize: true
-  group: AWC_ASI
+  group: [out_AWC, in_ASI]
   scale: 0.01762
 - from: AWC
   to: ASE
@@ -5031,7 +2534,7 @@ synapses:
     - [AWCR, ASER, 5]
     - [AWCR, ASEL, 8]
     normalize: true
-  group: AWC_ASE
+  group: [out_AWC, in_ASE]
   scale: 0.01762
 - from: AWC
   to: AWC
@@ -5040,7 +2543,7 @@ synapses:
     - [AWCL, AWCR, 11]
     - [AWCR, AWCL, 17]
     normalize: true
-  group: AWC_AWC
+  group: [out_AWC, in_AWC]
   scale: 0.01762
 - from: AWC
   to: AIY
@@ -5050,7 +2553,7 @@ synapses:
     - [AWCR, AIYL, 12]
     - [AWCR, AIYR, 22]
     normalize: true
-  group: AWC_AIY
+  group: [out_AWC, in_AIY]
   scale: 0.01762
 - from: AWC
   to: AIA
@@ -5061,7 +2564,7 @@ synapses:
     - [AWCR, AIAL, 1]
     - [AWCR, AIAR, 8]
     normalize: true
-  group: AWC_AIA
+  group: [out_AWC, in_AIA]
   scale: 0.01762
 - from: AWC
   to: AIZ
@@ -5069,7 +2572,7 @@ synapses:
     contacts:
     - [AWCL, AIZL, 1]
     normalize: true
-  group: AWC_AIZ
+  group: [out_AWC, in_AIZ]
   scale: 0.01762
 - from: AWC
   to: AIB
@@ -5080,7 +2583,7 @@ synapses:
     - [AWCR, AIBL, 3]
     - [AWCR, AIBR, 18]
     normalize: true
-  group: AWC_AIB
+  group: [out_AWC, in_AIB]
   scale: 0.01762
 - from: AWC
   to: RIA
@@ -5089,7 +2592,7 @@ synapses:
     - [AWCL, RIAL, 6]
     - [AWCR, RIAL, 3]
     normalize: true
-  group: AWC_RIA
+  group: [out_AWC, in_RIA]
   scale: 0.01762
 - from: AWC
   to: ASG
@@ -5098,7 +2601,7 @@ synapses:
     - [AWCL, ASGR, 1]
     - [AWCR, ASGR, 3]
     normalize: true
-  group: AWC_ASG
+  group: [out_AWC, in_ASG]
   scale: 0.01762
 - from: AWC
   to: AFD
@@ -5106,7 +2609,7 @@ synapses:
     contacts:
     - [AWCL, AFDL, 2]
     normalize: true
-  group: AWC_AFD
+  group: [out_AWC, in_AFD]
   scale: 0.01762
 - from: AWC
   to: SMDV
@@ -5114,7 +2617,7 @@ synapses:
     contacts:
     - [AWCL, SMDVL, 1]
     normalize: true
-  group: AWC_SMDV
+  group: [out_AWC, in_SMD]
   scale: 0.01762
 - from: AWC
   to: AVA
@@ -5122,7 +2625,7 @@ synapses:
     contacts:
     - [AWCL, AVAL, 1]
     normalize: true
-  group: AWC_AVA
+  group: [out_AWC, in_AVA]
   scale: 0.01762
 - from: AWC
   to: ASH
@@ -5130,7 +2633,7 @@ synapses:
     contacts:
     - [AWCR, ASHR, 1]
     normalize: true
-  group: AWC_ASH
+  group: [out_AWC, in_ASH]
   scale: 0.01762
 - from: AWC
   to: ADF
@@ -5138,7 +2641,7 @@ synapses:
     contacts:
     - [AWCR, ADFR, 1]
     normalize: true
-  group: AWC_ADF
+  group: [out_AWC, in_ADF]
   scale: 0.01762
 - from: AWC
   to: RIV
@@ -5146,7 +2649,7 @@ synapses:
     contacts:
     - [AWCR, RIVL, 3]
     normalize: true
-  group: AWC_RIV
+  group: [out_AWC, in_RIV]
   scale: 0.01762
 - from: AWC
   to: IL2
@@ -5154,7 +2657,7 @@ synapses:
     contacts:
     - [AWCR, IL2L, 2]
     normalize: true
-  group: AWC_IL2
+  group: [out_AWC, in_IL2]
   scale: 0.01762
 - from: ASK
   to: ASE
@@ -5163,7 +2666,7 @@ synapses:
     - [ASKL, ASER, 4]
     - [ASKR, ASER, 1]
     normalize: true
-  group: ASK_ASE
+  group: [out_ASK, in_ASE]
   scale: 0.01762
 - from: ASK
   to: AIA
@@ -5173,7 +2676,7 @@ synapses:
     - [ASKR, AIAL, 1]
     - [ASKR, AIAR, 35]
     normalize: true
-  group: ASK_AIA
+  group: [out_ASK, in_AIA]
   scale: 0.01762
 - from: ASK
   to: AIB
@@ -5182,7 +2685,7 @@ synapses:
     - [ASKL, AIBL, 9]
     - [ASKR, AIBR, 2]
     normalize: true
-  group: ASK_AIB
+  group: [out_ASK, in_AIB]
   scale: 0.01762
 - from: ASK
   to: ASJ
@@ -5190,7 +2693,7 @@ synapses:
     contacts:
     - [ASKL, ASJL, 1]
     normalize: true
-  group: ASK_ASJ
+  group: [out_ASK, in_ASJ]
   scale: 0.01762
 - from: ASK
   to: AIM
@@ -5199,7 +2702,7 @@ synapses:
     - [ASKL, AIML, 5]
     - [ASKR, AIMR, 5]
     normalize: true
-  group: ASK_AIM
+  group: [out_ASK, in_AIM]
   scale: 0.01762
 - from: CEPV
   to: RIA
@@ -5209,7 +2712,7 @@ synapses:
     - [CEPVR, RIAR, 1]
     - [CEPVL, RIAL, 1]
     normalize: true
-  group: CEPV_RIA
+  group: [out_CEP, in_RIA]
   scale: 0.01762
 - from: CEPV
   to: ASG
@@ -5217,7 +2720,7 @@ synapses:
     contacts:
     - [CEPVR, ASGR, 2]
     normalize: true
-  group: CEPV_ASG
+  group: [out_CEP, in_ASG]
   scale: 0.01762
 - from: CEPV
   to: ADL
@@ -5225,7 +2728,7 @@ synapses:
     contacts:
     - [CEPVR, ADLR, 3]
     normalize: true
-  group: CEPV_ADL
+  group: [out_CEP, in_ADL]
   scale: 0.01762
 - from: CEPV
   to: URYV
@@ -5234,7 +2737,7 @@ synapses:
     - [CEPVR, URYVR, 2]
     - [CEPVL, URYVL, 5]
     normalize: true
-  group: CEPV_URYV
+  group: [out_CEP, in_URY]
   scale: 0.01762
 - from: CEPV
   to: OLQV
@@ -5243,7 +2746,7 @@ synapses:
     - [CEPVR, OLQVR, 11]
     - [CEPVL, OLQVL, 19]
     normalize: true
-  group: CEPV_OLQV
+  group: [out_CEP, in_OLQ]
   scale: 0.01762
 - from: CEPV
   to: OLL
@@ -5252,7 +2755,7 @@ synapses:
     - [CEPVR, OLLR, 14]
     - [CEPVL, OLLL, 4]
     normalize: true
-  group: CEPV_OLL
+  group: [out_CEP, in_OLL]
   scale: 0.01762
 - from: CEPV
   to: RIV
@@ -5260,7 +2763,7 @@ synapses:
     contacts:
     - [CEPVR, RIVL, 2]
     normalize: true
-  group: CEPV_RIV
+  group: [out_CEP, in_RIV]
   scale: 0.01762
 - from: CEPV
   to: SMBV
@@ -5269,7 +2772,7 @@ synapses:
     - [CEPVR, SMBVR, 2]
     - [CEPVL, SMBVL, 1]
     normalize: true
-  group: CEPV_SMBV
+  group: [out_CEP, in_SMB]
   scale: 0.01762
 - from: CEPV
   to: RIC
@@ -5280,7 +2783,7 @@ synapses:
     - [CEPVL, RICL, 20]
     - [CEPVL, RICR, 17]
     normalize: true
-  group: CEPV_RIC
+  group: [out_CEP, in_RIC]
   scale: 0.01762
 - from: CEPV
   to: RIP
@@ -5289,7 +2792,7 @@ synapses:
     - [CEPVR, RIPR, 3]
     - [CEPVL, RIPL, 4]
     normalize: true
-  group: CEPV_RIP
+  group: [out_CEP, in_RIP]
   scale: 0.01762
 - from: CEPV
   to: AVE
@@ -5298,7 +2801,7 @@ synapses:
     - [CEPVR, AVEL, 13]
     - [CEPVL, AVER, 5]
     normalize: true
-  group: CEPV_AVE
+  group: [out_CEP, in_AVE]
   scale: 0.01762
 - from: CEPV
   to: URAV
@@ -5307,7 +2810,7 @@ synapses:
     - [CEPVR, URAVR, 3]
     - [CEPVL, URAVL, 6]
     normalize: true
-  group: CEPV_URAV
+  group: [out_CEP, in_URA]
   scale: 0.01762
 - from: CEPV
   to: CEPD
@@ -5315,7 +2818,7 @@ synapses:
     contacts:
     - [CEPVR, CEPDR, 1]
     normalize: true
-  group: CEPV_CEPD
+  group: [out_CEP, in_CEP]
   scale: 0.01762
 - from: CEPV
   to: SIAV
@@ -5324,7 +2827,7 @@ synapses:
     - [CEPVR, SIAVR, 7]
     - [CEPVL, SIAVL, 6]
     normalize: true
-  group: CEPV_SIAV
+  group: [out_CEP, in_SIA]
   scale: 0.01762
 - from: CEPV
   to: RMDD
@@ -5333,7 +2836,7 @@ synapses:
     - [CEPVR, RMDDR, 4]
     - [CEPVL, RMDDL, 7]
     normalize: true
-  group: CEPV_RMDD
+  group: [out_CEP, in_RMD_dv]
   scale: 0.01762
 - from: CEPV
   to: SMDD
@@ -5341,7 +2844,7 @@ synapses:
     contacts:
     - [CEPVR, SMDDR, 2]
     normalize: true
-  group: CEPV_SMDD
+  group: [out_CEP, in_SMD]
   scale: 0.01762
 - from: CEPV
   to: RMH
@@ -5351,7 +2854,7 @@ synapses:
     - [CEPVL, RMHL, 10]
     - [CEPVL, RMHR, 5]
     normalize: true
-  group: CEPV_RMH
+  group: [out_CEP, in_RMH]
   scale: 0.01762
 - from: CEPV
   to: IL2V
@@ -5359,7 +2862,7 @@ synapses:
     contacts:
     - [CEPVR, IL2VR, 3]
     normalize: true
-  group: CEPV_IL2V
+  group: [out_CEP, in_IL2_dv]
   scale: 0.01762
 - from: CEPV
   to: IL1V
@@ -5368,7 +2871,7 @@ synapses:
     - [CEPVR, IL1VR, 8]
     - [CEPVL, IL1VL, 9]
     normalize: true
-  group: CEPV_IL1V
+  group: [out_CEP, in_IL1_dv]
   scale: 0.01762
 - from: CEPV
   to: MV
@@ -5380,7 +2883,7 @@ synapses:
     - [CEPVL, MVL05, 1]
     - [CEPVL, MVL07, 2]
     normalize: true
-  group: CEPV_MV
+  group: [out_CEP, in_M]
   scale: 0.5285
 - from: AIY
   to: ASE
@@ -5390,7 +2893,7 @@ synapses:
     - [AIYR, ASER, 4]
     - [AIYR, ASEL, 2]
     normalize: true
-  group: AIY_ASE
+  group: [out_AIY, in_ASE]
   scale: 0.01762
 - from: AIY
   to: AWC
@@ -5399,7 +2902,7 @@ synapses:
     - [AIYL, AWCL, 5]
     - [AIYL, AWCR, 3]
     normalize: true
-  group: AIY_AWC
+  group: [out_AIY, in_AWC]
   scale: 0.01762
 - from: AIY
   to: AIZ
@@ -5408,7 +2911,7 @@ synapses:
     - [AIYL, AIZL, 67]
     - [AIYR, AIZR, 70]
     normalize: true
-  group: AIY_AIZ
+  group: [out_AIY, in_AIZ]
   scale: 0.01762
 - from: AIY
   to: RIB
@@ -5417,7 +2920,7 @@ synapses:
     - [AIYL, RIBL, 42]
     - [AIYR, RIBR, 60]
     normalize: true
-  group: AIY_RIB
+  group: [out_AIY, in_RIB]
   scale: 0.01762
 - from: AIY
   to: AIB
@@ -5425,7 +2928,7 @@ synapses:
     contacts:
     - [AIYL, AIBL, 3]
     normalize: true
-  group: AIY_AIB
+  group: [out_AIY, in_AIB]
   scale: 0.01762
 - from: AIY
   to: RIA
@@ -5434,7 +2937,7 @@ synapses:
     - [AIYL, RIAL, 51]
     - [AIYR, RIAR, 50]
     normalize: true
-  group: AIY_RIA
+  group: [out_AIY, in_RIA]
   scale: 0.01762
 - from: AIY
   to: HSN
@@ -5442,7 +2945,7 @@ synapses:
     contacts:
     - [AIYL, HSNR, 1]
     normalize: true
-  group: AIY_HSN
+  group: [out_AIY, in_HSN]
   scale: 0.01762
 - from: AIY
   to: AWA
@@ -5451,7 +2954,7 @@ synapses:
     - [AIYL, AWAL, 14]
     - [AIYR, AWAR, 1]
     normalize: true
-  group: AIY_AWA
+  group: [out_AIY, in_AWA]
   scale: 0.01762
 - from: AIY
   to: AFD
@@ -5460,7 +2963,7 @@ synapses:
     - [AIYL, AFDL, 2]
     - [AIYR, AFDR, 1]
     normalize: true
-  group: AIY_AFD
+  group: [out_AIY, in_AFD]
   scale: 0.01762
 - from: AIY
   to: RIR
@@ -5468,7 +2971,7 @@ synapses:
     contacts:
     - [AIYL, RIR, 1]
     normalize: true
-  group: AIY_RIR
+  group: [out_AIY, in_RIR]
   scale: 0.01762
 - from: AIY
   to: RIH
@@ -5476,7 +2979,7 @@ synapses:
     contacts:
     - [AIYL, RIH, 1]
     normalize: true
-  group: AIY_RIH
+  group: [out_AIY, in_RIH]
   scale: 0.01762
 - from: AIY
   to: AIY
@@ -5484,7 +2987,7 @@ synapses:
     contacts:
     - [AIYR, AIYL, 7]
     normalize: true
-  group: AIY_AIY
+  group: [out_AIY, in_AIY]
   scale: 0.01762
 - from: AIY
   to: ASG
@@ -5492,7 +2995,7 @@ synapses:
     contacts:
     - [AIYR, ASGR, 2]
     normalize: true
-  group: AIY_ASG
+  group: [out_AIY, in_ASG]
   scale: 0.01762
 - from: AIY
   to: AWB
@@ -5500,7 +3003,7 @@ synapses:
     contacts:
     - [AIYR, AWBR, 1]
     normalize: true
-  group: AIY_AWB
+  group: [out_AIY, in_AWB]
   scale: 0.01762
 - from: AIY
   to: ADF
@@ -5508,7 +3011,7 @@ synapses:
     contacts:
     - [AIYR, ADFR, 1]
     normalize: true
-  group: AIY_ADF
+  group: [out_AIY, in_ADF]
   scale: 0.01762
 - from: AIY
   to: BAG
@@ -5516,7 +3019,7 @@ synapses:
     contacts:
     - [AIYR, BAGR, 1]
     normalize: true
-  group: AIY_BAG
+  group: [out_AIY, in_BAG]
   scale: 0.01762
 - from: AIY
   to: AIN
@@ -5524,7 +3027,7 @@ synapses:
     contacts:
     - [AIYR, AINL, 1]
     normalize: true
-  group: AIY_AIN
+  group: [out_AIY, in_AIN]
   scale: 0.01762
 - from: AIY
   to: RIV
@@ -5532,7 +3035,7 @@ synapses:
     contacts:
     - [AIYR, RIVR, 1]
     normalize: true
-  group: AIY_RIV
+  group: [out_AIY, in_RIV]
   scale: 0.01762
 - from: AIA
   to: ASG
@@ -5541,7 +3044,7 @@ synapses:
     - [AIAL, ASGL, 1]
     - [AIAR, ASGR, 5]
     normalize: true
-  group: AIA_ASG
+  group: [out_AIA, in_ASG]
   scale: 0.01762
 - from: AIA
   to: ASE
@@ -5551,7 +3054,7 @@ synapses:
     - [AIAL, ASEL, 5]
     - [AIAR, ASER, 5]
     normalize: true
-  group: AIA_ASE
+  group: [out_AIA, in_ASE]
   scale: 0.01762
 - from: AIA
   to: ADF
@@ -5559,7 +3062,7 @@ synapses:
     contacts:
     - [AIAL, ADFL, 2]
     normalize: true
-  group: AIA_ADF
+  group: [out_AIA, in_ADF]
   scale: 0.01762
 - from: AIA
   to: AWC
@@ -5570,7 +3073,7 @@ synapses:
     - [AIAR, AWCL, 6]
     - [AIAR, AWCR, 6]
     normalize: true
-  group: AIA_AWC
+  group: [out_AIA, in_AWC]
   scale: 0.01762
 - from: AIA
   to: ASK
@@ -5579,7 +3082,7 @@ synapses:
     - [AIAL, ASKL, 9]
     - [AIAR, ASKR, 1]
     normalize: true
-  group: AIA_ASK
+  group: [out_AIA, in_ASK]
   scale: 0.01762
 - from: AIA
   to: AIZ
@@ -5588,7 +3091,7 @@ synapses:
     - [AIAL, AIZL, 4]
     - [AIAR, AIZR, 2]
     normalize: true
-  group: AIA_AIZ
+  group: [out_AIA, in_AIZ]
   scale: 0.01762
 - from: AIA
   to: AIB
@@ -5597,7 +3100,7 @@ synapses:
     - [AIAL, AIBL, 35]
     - [AIAR, AIBR, 33]
     normalize: true
-  group: AIA_AIB
+  group: [out_AIA, in_AIB]
   scale: 0.01762
 - from: AIA
   to: ASJ
@@ -5605,7 +3108,7 @@ synapses:
     contacts:
     - [AIAL, ASJL, 4]
     normalize: true
-  group: AIA_ASJ
+  group: [out_AIA, in_ASJ]
   scale: 0.01762
 - from: AIA
   to: PVQ
@@ -5613,7 +3116,7 @@ synapses:
     contacts:
     - [AIAL, PVQL, 1]
     normalize: true
-  group: AIA_PVQ
+  group: [out_AIA, in_PVQ]
   scale: 0.01762
 - from: AIA
   to: ASH
@@ -5621,7 +3124,7 @@ synapses:
     contacts:
     - [AIAL, ASHL, 1]
     normalize: true
-  group: AIA_ASH
+  group: [out_AIA, in_ASH]
   scale: 0.01762
 - from: AIA
   to: ADA
@@ -5630,7 +3133,7 @@ synapses:
     - [AIAL, ADAL, 1]
     - [AIAR, ADAR, 4]
     normalize: true
-  group: AIA_ADA
+  group: [out_AIA, in_ADA]
   scale: 0.01762
 - from: AIA
   to: RIR
@@ -5638,7 +3141,7 @@ synapses:
     contacts:
     - [AIAL, RIR, 2]
     normalize: true
-  group: AIA_RIR
+  group: [out_AIA, in_RIR]
   scale: 0.01762
 - from: AIA
   to: ADL
@@ -5647,7 +3150,7 @@ synapses:
     - [AIAL, ADLL, 1]
     - [AIAR, ADLR, 10]
     normalize: true
-  group: AIA_ADL
+  group: [out_AIA, in_ADL]
   scale: 0.01762
 - from: AIA
   to: AIM
@@ -5655,7 +3158,7 @@ synapses:
     contacts:
     - [AIAL, AIML, 6]
     normalize: true
-  group: AIA_AIM
+  group: [out_AIA, in_AIM]
   scale: 0.01762
 - from: AIA
   to: RMG
@@ -5663,7 +3166,7 @@ synapses:
     contacts:
     - [AIAL, RMGL, 2]
     normalize: true
-  group: AIA_RMG
+  group: [out_AIA, in_RMG]
   scale: 0.01762
 - from: AIA
   to: RIF
@@ -5672,7 +3175,7 @@ synapses:
     - [AIAL, RIFL, 10]
     - [AIAR, RIFR, 10]
     normalize: true
-  group: AIA_RIF
+  group: [out_AIA, in_RIF]
   scale: 0.01762
 - from: AIZ
   to: ADF
@@ -5681,7 +3184,7 @@ synapses:
     - [AIZL, ADFL, 1]
     - [AIZR, ADFR, 1]
     normalize: true
-  group: AIZ_ADF
+  group: [out_AIZ, in_ADF]
   scale: 0.01762
 - from: AIZ
   to: AWC
@@ -5690,7 +3193,7 @@ synapses:
     - [AIZL, AWCR, 2]
     - [AIZR, AWCR, 2]
     normalize: true
-  group: AIZ_AWC
+  group: [out_AIZ, in_AWC]
   scale: 0.01762
 - from: AIZ
   to: AIA
@@ -5699,7 +3202,7 @@ synapses:
     - [AIZL, AIAL, 12]
     - [AIZR, AIAR, 5]
     normalize: true
-  group: AIZ_AIA
+  group: [out_AIZ, in_AIA]
   scale: 0.01762
 - from: AIZ
   to: AIB
@@ -5710,7 +3213,7 @@ synapses:
     - [AIZR, AIBL, 50]
     - [AIZR, AIBR, 3]
     normalize: true
-  group: AIZ_AIB
+  group: [out_AIZ, in_AIB]
   scale: 0.01762
 - from: AIZ
   to: RIA
@@ -5719,7 +3222,7 @@ synapses:
     - [AIZL, RIAL, 29]
     - [AIZR, RIAR, 25]
     normalize: true
-  group: AIZ_RIA
+  group: [out_AIZ, in_RIA]
   scale: 0.01762
 - from: AIZ
   to: ASE
@@ -5728,7 +3231,7 @@ synapses:
     - [AIZL, ASEL, 4]
     - [AIZR, ASER, 2]
     normalize: true
-  group: AIZ_ASE
+  group: [out_AIZ, in_ASE]
   scale: 0.01762
 - from: AIZ
   to: AFD
@@ -5736,7 +3239,7 @@ synapses:
     contacts:
     - [AIZL, AFDL, 1]
     normalize: true
-  group: AIZ_AFD
+  group: [out_AIZ, in_AFD]
   scale: 0.01762
 - from: AIZ
   to: RIG
@@ -5744,7 +3247,7 @@ synapses:
     contacts:
     - [AIZL, RIGL, 4]
     normalize: true
-  group: AIZ_RIG
+  group: [out_AIZ, in_RIG]
   scale: 0.01762
 - from: AIZ
   to: SMBD
@@ -5753,7 +3256,7 @@ synapses:
     - [AIZL, SMBDL, 24]
     - [AIZR, SMBDR, 17]
     normalize: true
-  group: AIZ_SMBD
+  group: [out_AIZ, in_SMB]
   scale: 0.01762
 - from: AIZ
   to: SMBV
@@ -5762,7 +3265,7 @@ synapses:
     - [AIZL, SMBVL, 21]
     - [AIZR, SMBVR, 10]
     normalize: true
-  group: AIZ_SMBV
+  group: [out_AIZ, in_SMB]
   scale: 0.01762
 - from: AIZ
   to: SMDV
@@ -5770,7 +3273,7 @@ synapses:
     contacts:
     - [AIZL, SMDVL, 3]
     normalize: true
-  group: AIZ_SMDV
+  group: [out_AIZ, in_SMD]
   scale: 0.01762
 - from: AIZ
   to: RIM
@@ -5779,7 +3282,7 @@ synapses:
     - [AIZL, RIML, 35]
     - [AIZR, RIMR, 34]
     normalize: true
-  group: AIZ_RIM
+  group: [out_AIZ, in_RIM]
   scale: 0.01762
 - from: AIZ
   to: AVE
@@ -5790,7 +3293,7 @@ synapses:
     - [AIZR, AVER, 1]
     - [AIZR, AVEL, 28]
     normalize: true
-  group: AIZ_AVE
+  group: [out_AIZ, in_AVE]
   scale: 0.01762
 - from: AIZ
   to: RIC
@@ -5798,7 +3301,7 @@ synapses:
     contacts:
     - [AIZL, RICR, 11]
     normalize: true
-  group: AIZ_RIC
+  group: [out_AIZ, in_RIC]
   scale: 0.01762
 - from: AIZ
   to: DVA
@@ -5807,7 +3310,7 @@ synapses:
     - [AIZL, DVA, 1]
     - [AIZR, DVA, 3]
     normalize: true
-  group: AIZ_DVA
+  group: [out_AIZ, in_DVA]
   scale: 0.01762
 - from: AIZ
   to: URYD
@@ -5815,7 +3318,7 @@ synapses:
     contacts:
     - [AIZL, URYDL, 3]
     normalize: true
-  group: AIZ_URYD
+  group: [out_AIZ, in_URY]
   scale: 0.01762
 - from: AIZ
   to: VB
@@ -5823,7 +3326,7 @@ synapses:
     contacts:
     - [AIZL, VB2, 1]
     normalize: true
-  group: AIZ_VB
+  group: [out_AIZ, in_B]
   scale: 0.01762
 - from: AIZ
   to: MV
@@ -5831,7 +3334,7 @@ synapses:
     contacts:
     - [AIZL, MVL07, 1]
     normalize: true
-  group: AIZ_MV
+  group: [out_AIZ, in_M]
   scale: 0.5285
 - from: AIZ
   to: AVK
@@ -5839,7 +3342,7 @@ synapses:
     contacts:
     - [AIZL, AVKR, 4]
     normalize: true
-  group: AIZ_AVK
+  group: [out_AIZ, in_AVK]
   scale: 0.01762
 - from: RIB
   to: RIA
@@ -5848,7 +3351,7 @@ synapses:
     - [RIBL, RIAL, 6]
     - [RIBR, RIAR, 8]
     normalize: true
-  group: RIB_RIA
+  group: [out_RIB, in_RIA]
   scale: 0.01762
 - from: RIB
   to: AIB
@@ -5857,7 +3360,7 @@ synapses:
     - [RIBL, AIBR, 8]
     - [RIBR, AIBL, 3]
     normalize: true
-  group: RIB_AIB
+  group: [out_RIB, in_AIB]
   scale: 0.01762
 - from: RIB
   to: RIG
@@ -5866,7 +3369,7 @@ synapses:
     - [RIBL, RIGL, 1]
     - [RIBR, RIGR, 5]
     normalize: true
-  group: RIB_RIG
+  group: [out_RIB, in_RIG]
   scale: 0.01762
 - from: RIB
   to: AVB
@@ -5875,7 +3378,7 @@ synapses:
     - [RIBL, AVBR, 1]
     - [RIBR, AVBL, 2]
     normalize: true
-  group: RIB_AVB
+  group: [out_RIB, in_AVB]
   scale: 0.01762
 - from: RIB
   to: AUA
@@ -5884,7 +3387,7 @@ synapses:
     - [RIBL, AUAL, 9]
     - [RIBR, AUAR, 2]
     normalize: true
-  group: RIB_AUA
+  group: [out_RIB, in_AUA]
   scale: 0.01762
 - from: RIB
   to: AVA
@@ -5893,7 +3396,7 @@ synapses:
     - [RIBL, AVAL, 5]
     - [RIBR, AVAR, 6]
     normalize: true
-  group: RIB_AVA
+  group: [out_RIB, in_AVA]
   scale: 0.01762
 - from: RIB
   to: AVD
@@ -5901,7 +3404,7 @@ synapses:
     contacts:
     - [RIBL, AVDR, 4]
     normalize: true
-  group: RIB_AVD
+  group: [out_RIB, in_AVD]
   scale: 0.01762
 - from: RIB
   to: RIM
@@ -5909,7 +3412,7 @@ synapses:
     contacts:
     - [RIBL, RIML, 1]
     normalize: true
-  group: RIB_RIM
+  group: [out_RIB, in_RIM]
   scale: 0.01762
 - from: RIB
   to: AVE
@@ -5920,7 +3423,7 @@ synapses:
     - [RIBR, AVER, 4]
     - [RIBR, AVEL, 6]
     normalize: true
-  group: RIB_AVE
+  group: [out_RIB, in_AVE]
   scale: 0.01762
 - from: RIB
   to: BAG
@@ -5929,7 +3432,7 @@ synapses:
     - [RIBL, BAGR, 3]
     - [RIBR, BAGL, 8]
     normalize: true
-  group: RIB_BAG
+  group: [out_RIB, in_BAG]
   scale: 0.01762
 - from: RIB
   to: RMD
@@ -5937,7 +3440,7 @@ synapses:
     contacts:
     - [RIBL, RMDR, 1]
     normalize: true
-  group: RIB_RMD
+  group: [out_RIB, in_RMD]
   scale: 0.01762
 - from: RIB
   to: RIS
@@ -5946,7 +3449,7 @@ synapses:
     - [RIBL, RIS, 5]
     - [RIBR, RIS, 1]
     normalize: true
-  group: RIB_RIS
+  group: [out_RIB, in_RIS]
   scale: 0.01762
 - from: RIB
   to: CEPV
@@ -5954,7 +3457,7 @@ synapses:
     contacts:
     - [RIBL, CEPVL, 5]
     normalize: true
-  group: RIB_CEPV
+  group: [out_RIB, in_CEP]
   scale: 0.01762
 - from: RIB
   to: URYD
@@ -5962,7 +3465,7 @@ synapses:
     contacts:
     - [RIBL, URYDL, 3]
     normalize: true
-  group: RIB_URYD
+  group: [out_RIB, in_URY]
   scale: 0.01762
 - from: RIB
   to: SMDV
@@ -5972,7 +3475,7 @@ synapses:
     - [RIBR, SMDVL, 2]
     - [RIBR, SMDVR, 2]
     normalize: true
-  group: RIB_SMDV
+  group: [out_RIB, in_SMD]
   scale: 0.01762
 - from: RIB
   to: DVC
@@ -5980,7 +3483,7 @@ synapses:
     contacts:
     - [RIBL, DVC, 1]
     normalize: true
-  group: RIB_DVC
+  group: [out_RIB, in_DVC]
   scale: 0.01762
 - from: AIB
   to: AIB
@@ -5988,7 +3491,7 @@ synapses:
     contacts:
     - [AIBL, AIBL, 2]
     normalize: true
-  group: AIB_AIB
+  group: [out_AIB, in_AIB]
   scale: 0.01762
 - from: AIB
   to: SAAV
@@ -5998,7 +3501,7 @@ synapses:
     - [AIBL, SAAVR, 1]
     - [AIBR, SAAVR, 1]
     normalize: true
-  group: AIB_SAAV
+  group: [out_AIB, in_SAA]
   scale: 0.01762
 - from: AIB
   to: ASH
@@ -6007,7 +3510,7 @@ synapses:
     - [AIBL, ASHR, 3]
     - [AIBL, ASHL, 1]
     normalize: true
-  group: AIB_ASH
+  group: [out_AIB, in_ASH]
   scale: 0.01762
 - from: AIB
   to: AIZ
@@ -6015,7 +3518,7 @@ synapses:
     contacts:
     - [AIBL, AIZR, 7]
     normalize: true
-  group: AIB_AIZ
+  group: [out_AIB, in_AIZ]
   scale: 0.01762
 - from: AIB
   to: RIG
@@ -6024,7 +3527,7 @@ synapses:
     - [AIBL, RIGR, 5]
     - [AIBR, RIGL, 1]
     normalize: true
-  group: AIB_RIG
+  group: [out_AIB, in_RIG]
   scale: 0.01762
 - from: AIB
   to: AVB
@@ -6033,7 +3536,7 @@ synapses:
     - [AIBL, AVBL, 21]
     - [AIBR, AVBR, 13]
     normalize: true
-  group: AIB_AVB
+  group: [out_AIB, in_AVB]
   scale: 0.01762
 - from: AIB
   to: AVA
@@ -6042,7 +3545,7 @@ synapses:
     - [AIBL, AVAL, 5]
     - [AIBR, AVAR, 2]
     normalize: true
-  group: AIB_AVA
+  group: [out_AIB, in_AVA]
   scale: 0.01762
 - from: AIB
   to: RIM
@@ -6053,7 +3556,7 @@ synapses:
     - [AIBR, RIML, 47]
     - [AIBR, RIMR, 5]
     normalize: true
-  group: AIB_RIM
+  group: [out_AIB, in_RIM]
   scale: 0.01762
 - from: AIB
   to: RIB
@@ -6062,7 +3565,7 @@ synapses:
     - [AIBL, RIBR, 16]
     - [AIBR, RIBL, 11]
     normalize: true
-  group: AIB_RIB
+  group: [out_AIB, in_RIB]
   scale: 0.01762
 - from: AIB
   to: AVE
@@ -6071,7 +3574,7 @@ synapses:
     - [AIBL, AVEL, 1]
     - [AIBR, AVEL, 4]
     normalize: true
-  group: AIB_AVE
+  group: [out_AIB, in_AVE]
   scale: 0.01762
 - from: AIB
   to: SIAV
@@ -6079,7 +3582,7 @@ synapses:
     contacts:
     - [AIBL, SIAVR, 2]
     normalize: true
-  group: AIB_SIAV
+  group: [out_AIB, in_SIA]
   scale: 0.01762
 - from: AIB
   to: SIAD
@@ -6088,7 +3591,7 @@ synapses:
     - [AIBL, SIADR, 2]
     - [AIBR, SIADL, 1]
     normalize: true
-  group: AIB_SIAD
+  group: [out_AIB, in_SIA]
   scale: 0.01762
 - from: AIB
   to: SMDD
@@ -6097,7 +3600,7 @@ synapses:
     - [AIBL, SMDDR, 16]
     - [AIBR, SMDDL, 17]
     normalize: true
-  group: AIB_SMDD
+  group: [out_AIB, in_SMD]
   scale: 0.01762
 - from: AIB
   to: SAAD
@@ -6108,7 +3611,7 @@ synapses:
     - [AIBR, SAADL, 2]
     - [AIBR, SAADR, 2]
     normalize: true
-  group: AIB_SAAD
+  group: [out_AIB, in_SAA]
   scale: 0.01762
 - from: AIB
   to: FLP
@@ -6116,7 +3619,7 @@ synapses:
     contacts:
     - [AIBL, FLPL, 1]
     normalize: true
-  group: AIB_FLP
+  group: [out_AIB, in_FLP]
   scale: 0.01762
 - from: AIB
   to: RIF
@@ -6124,7 +3627,7 @@ synapses:
     contacts:
     - [AIBL, RIFL, 1]
     normalize: true
-  group: AIB_RIF
+  group: [out_AIB, in_RIF]
   scale: 0.01762
 - from: AIB
   to: SMDV
@@ -6133,7 +3636,7 @@ synapses:
     - [AIBL, SMDVR, 4]
     - [AIBR, SMDVL, 7]
     normalize: true
-  group: AIB_SMDV
+  group: [out_AIB, in_SMD]
   scale: 0.01762
 - from: AIB
   to: SIBV
@@ -6141,7 +3644,7 @@ synapses:
     contacts:
     - [AIBL, SIBVR, 2]
     normalize: true
-  group: AIB_SIBV
+  group: [out_AIB, in_SIB]
   scale: 0.01762
 - from: AIB
   to: RMF
@@ -6150,7 +3653,7 @@ synapses:
     - [AIBL, RMFR, 6]
     - [AIBR, RMFL, 1]
     normalize: true
-  group: AIB_RMF
+  group: [out_AIB, in_RMF]
   scale: 0.01762
 - from: SAAV
   to: AIB
@@ -6159,7 +3662,7 @@ synapses:
     - [SAAVL, AIBL, 1]
     - [SAAVR, AIBR, 1]
     normalize: true
-  group: SAAV_AIB
+  group: [out_SAA, in_AIB]
   scale: 0.01762
 - from: SAAV
   to: OLL
@@ -6167,7 +3670,7 @@ synapses:
     contacts:
     - [SAAVL, OLLR, 1]
     normalize: true
-  group: SAAV_OLL
+  group: [out_SAA, in_OLL]
   scale: 0.01762
 - from: SAAV
   to: SMDV
@@ -6175,7 +3678,7 @@ synapses:
     contacts:
     - [SAAVL, SMDVL, 1]
     normalize: true
-  group: SAAV_SMDV
+  group: [out_SAA, in_SMD]
   scale: 0.01762
 - from: SAAV
   to: SMBD
@@ -6184,7 +3687,7 @@ synapses:
     - [SAAVL, SMBDR, 2]
     - [SAAVR, SMBDL, 1]
     normalize: true
-  group: SAAV_SMBD
+  group: [out_SAA, in_SMB]
   scale: 0.01762
 - from: SAAV
   to: AVA
@@ -6193,7 +3696,7 @@ synapses:
     - [SAAVL, AVAL, 56]
     - [SAAVR, AVAR, 39]
     normalize: true
-  group: SAAV_AVA
+  group: [out_SAA, in_AVA]
   scale: 0.01762
 - from: SAAV
   to: RIM
@@ -6204,7 +3707,7 @@ synapses:
     - [SAAVR, RIML, 12]
     - [SAAVR, RIMR, 7]
     normalize: true
-  group: SAAV_RIM
+  group: [out_SAA, in_RIM]
   scale: 0.01762
 - from: SAAV
   to: SMDD
@@ -6213,7 +3716,7 @@ synapses:
     - [SAAVL, SMDDR, 18]
     - [SAAVR, SMDDL, 17]
     normalize: true
-  group: SAAV_SMDD
+  group: [out_SAA, in_SMD]
   scale: 0.01762
 - from: SAAV
   to: SABD
@@ -6221,7 +3724,7 @@ synapses:
     contacts:
     - [SAAVL, SABD, 1]
     normalize: true
-  group: SAAV_SABD
+  group: [out_SAA, in_SAB]
   scale: 0.01762
 - from: SAAV
   to: MV
@@ -6235,7 +3738,7 @@ synapses:
     - [SAAVR, MVL03, 7]
     - [SAAVR, MVL06, 2]
     normalize: true
-  group: SAAV_MV
+  group: [out_SAA, in_M]
   scale: 0.5285
 - from: SAAV
   to: RMF
@@ -6243,7 +3746,7 @@ synapses:
     contacts:
     - [SAAVL, RMFR, 11]
     normalize: true
-  group: SAAV_RMF
+  group: [out_SAA, in_RMF]
   scale: 0.01762
 - from: RIA
   to: AIZ
@@ -6251,7 +3754,7 @@ synapses:
     contacts:
     - [RIAL, AIZL, 1]
     normalize: true
-  group: RIA_AIZ
+  group: [out_RIA, in_AIZ]
   scale: 0.01762
 - from: RIA
   to: RIB
@@ -6260,7 +3763,7 @@ synapses:
     - [RIAL, RIBL, 2]
     - [RIAR, RIBR, 1]
     normalize: true
-  group: RIA_RIB
+  group: [out_RIA, in_RIB]
   scale: 0.01762
 - from: RIA
   to: CEPD
@@ -6268,7 +3771,7 @@ synapses:
     contacts:
     - [RIAL, CEPDL, 1]
     normalize: true
-  group: RIA_CEPD
+  group: [out_RIA, in_CEP]
   scale: 0.01762
 - from: RIA
   to: RIR
@@ -6276,7 +3779,7 @@ synapses:
     contacts:
     - [RIAL, RIR, 3]
     normalize: true
-  group: RIA_RIR
+  group: [out_RIA, in_RIR]
   scale: 0.01762
 - from: RIA
   to: RIA
@@ -6286,7 +3789,7 @@ synapses:
     - [RIAR, RIAL, 38]
     - [RIAR, RIAR, 3]
     normalize: true
-  group: RIA_RIA
+  group: [out_RIA, in_RIA]
   scale: 0.01762
 - from: RIA
   to: URX
@@ -6294,7 +3797,7 @@ synapses:
     contacts:
     - [RIAL, URXL, 2]
     normalize: true
-  group: RIA_URX
+  group: [out_RIA, in_URX]
   scale: 0.01762
 - from: RIA
   to: RIV
@@ -6305,7 +3808,7 @@ synapses:
     - [RIAR, RIVL, 3]
     - [RIAR, RIVR, 3]
     normalize: true
-  group: RIA_RIV
+  group: [out_RIA, in_RIV]
   scale: 0.01762
 - from: RIA
   to: SMDV
@@ -6316,7 +3819,7 @@ synapses:
     - [RIAR, SMDVL, 43]
     - [RIAR, SMDVR, 26]
     normalize: true
-  group: RIA_SMDV
+  group: [out_RIA, in_SMD]
   scale: 0.01762
 - from: RIA
   to: SMBD
@@ -6325,7 +3828,7 @@ synapses:
     - [RIAL, SMBDR, 7]
     - [RIAR, SMBDR, 2]
     normalize: true
-  group: RIA_SMBD
+  group: [out_RIA, in_SMB]
   scale: 0.01762
 - from: RIA
   to: AVA
@@ -6334,7 +3837,7 @@ synapses:
     - [RIAL, AVAL, 2]
     - [RIAR, AVAR, 2]
     normalize: true
-  group: RIA_AVA
+  group: [out_RIA, in_AVA]
   scale: 0.01762
 - from: RIA
   to: RIM
@@ -6343,7 +3846,7 @@ synapses:
     - [RIAL, RIML, 2]
     - [RIAL, RIMR, 2]
     normalize: true
-  group: RIA_RIM
+  group: [out_RIA, in_RIM]
   scale: 0.01762
 - from: RIA
   to: BAG
@@ -6351,7 +3854,7 @@ synapses:
     contacts:
     - [RIAL, BAGR, 2]
     normalize: true
-  group: RIA_BAG
+  group: [out_RIA, in_BAG]
   scale: 0.01762
 - from: RIA
   to: AQR
@@ -6359,7 +3862,7 @@ synapses:
     contacts:
     - [RIAL, AQR, 4]
     normalize: true
-  group: RIA_AQR
+  group: [out_RIA, in_AQR]
   scale: 0.01762
 - from: RIA
   to: RMDD
@@ -6370,7 +3873,7 @@ synapses:
     - [RIAR, RMDDL, 48]
     - [RIAR, RMDDR, 53]
     normalize: true
-  group: RIA_RMDD
+  group: [out_RIA, in_RMD_dv]
   scale: 0.01762
 - from: RIA
   to: RMD
@@ -6381,7 +3884,7 @@ synapses:
     - [RIAR, RMDR, 35]
     - [RIAR, RMDL, 9]
     normalize: true
-  group: RIA_RMD
+  group: [out_RIA, in_RMD]
   scale: 0.01762
 - from: RIA
   to: SIAD
@@ -6390,7 +3893,7 @@ synapses:
     - [RIAL, SIADL, 3]
     - [RIAR, SIADR, 4]
     normalize: true
-  group: RIA_SIAD
+  group: [out_RIA, in_SIA]
   scale: 0.01762
 - from: RIA
   to: SIAV
@@ -6399,7 +3902,7 @@ synapses:
     - [RIAL, SIAVR, 2]
     - [RIAR, SIAVL, 7]
     normalize: true
-  group: RIA_SIAV
+  group: [out_RIA, in_SIA]
   scale: 0.01762
 - from: RIA
   to: SMDD
@@ -6410,7 +3913,7 @@ synapses:
     - [RIAR, SMDDR, 26]
     - [RIAR, SMDDL, 32]
     normalize: true
-  group: RIA_SMDD
+  group: [out_RIA, in_SMD]
   scale: 0.01762
 - from: RIA
   to: SAAD
@@ -6419,7 +3922,7 @@ synapses:
     - [RIAL, SAADL, 1]
     - [RIAR, SAADR, 1]
     normalize: true
-  group: RIA_SAAD
+  group: [out_RIA, in_SAA]
   scale: 0.01762
 - from: RIA
   to: RMDV
@@ -6430,7 +3933,7 @@ synapses:
     - [RIAR, RMDVL, 57]
     - [RIAR, RMDVR, 47]
     normalize: true
-  group: RIA_RMDV
+  group: [out_RIA, in_RMD_dv]
   scale: 0.01762
 - from: RMF
   to: SMDV
@@ -6438,7 +3941,7 @@ synapses:
     contacts:
     - [RMFL, SMDVL, 1]
     normalize: true
-  group: RMF_SMDV
+  group: [out_RMF, in_SMD]
   scale: 0.01762
 - from: RMF
   to: BAG
@@ -6446,7 +3949,7 @@ synapses:
     contacts:
     - [RMFL, BAGL, 1]
     normalize: true
-  group: RMF_BAG
+  group: [out_RMF, in_BAG]
   scale: 0.01762
 - from: RMF
   to: RIB
@@ -6454,7 +3957,7 @@ synapses:
     contacts:
     - [RMFL, RIBR, 1]
     normalize: true
-  group: RMF_RIB
+  group: [out_RMF, in_RIB]
   scale: 0.01762
 - from: RMF
   to: RMD
@@ -6464,7 +3967,7 @@ synapses:
     - [RMFR, RMDR, 1]
     - [RMFR, RMDL, 6]
     normalize: true
-  group: RMF_RMD
+  group: [out_RMF, in_RMD]
   scale: 0.01762
 - from: RMF
   to: RMH
@@ -6472,7 +3975,7 @@ synapses:
     contacts:
     - [RMFL, RMHL, 2]
     normalize: true
-  group: RMF_RMH
+  group: [out_RMF, in_RMH]
   scale: 0.01762
 - from: RMF
   to: SAAV
@@ -6480,7 +3983,7 @@ synapses:
     contacts:
     - [RMFL, SAAVR, 1]
     normalize: true
-  group: RMF_SAAV
+  group: [out_RMF, in_SAA]
   scale: 0.01762
 - from: RMF
   to: RIS
@@ -6488,7 +3991,7 @@ synapses:
     contacts:
     - [RMFL, RIS, 1]
     normalize: true
-  group: RMF_RIS
+  group: [out_RMF, in_RIS]
   scale: 0.01762
 - from: RMF
   to: AVK
@@ -6499,7 +4002,7 @@ synapses:
     - [RMFR, AVKL, 7]
     - [RMFR, AVKR, 9]
     normalize: true
-  group: RMF_AVK
+  group: [out_RMF, in_AVK]
   scale: 0.01762
 - from: RMF
   to: RIM
@@ -6507,7 +4010,7 @@ synapses:
     contacts:
     - [RMFL, RIMR, 2]
     normalize: true
-  group: RMF_RIM
+  group: [out_RMF, in_RIM]
   scale: 0.01762
 - from: RMF
   to: PVT
@@ -6515,7 +4018,7 @@ synapses:
     contacts:
     - [RMFL, PVT, 3]
     normalize: true
-  group: RMF_PVT
+  group: [out_RMF, in_PVT]
   scale: 0.01762
 - from: RMF
   to: DVC
@@ -6524,7 +4027,7 @@ synapses:
     - [RMFL, DVC, 1]
     - [RMFR, DVC, 2]
     normalize: true
-  group: RMF_DVC
+  group: [out_RMF, in_DVC]
   scale: 0.01762
 - from: ASI
   to: ASH
@@ -6532,7 +4035,7 @@ synapses:
     contacts:
     - [ASIR, ASHR, 2]
     normalize: true
-  group: ASI_ASH
+  group: [out_ASI, in_ASH]
   scale: 0.01762
 - from: ASI
   to: ADL
@@ -6540,7 +4043,7 @@ synapses:
     contacts:
     - [ASIR, ADLR, 1]
     normalize: true
-  group: ASI_ADL
+  group: [out_ASI, in_ADL]
   scale: 0.01762
 - from: ASG
   to: ASE
@@ -6548,7 +4051,7 @@ synapses:
     contacts:
     - [ASGR, ASER, 3]
     normalize: true
-  group: ASG_ASE
+  group: [out_ASG, in_ASE]
   scale: 0.01762
 - from: ASG
   to: AIY
@@ -6556,7 +4059,7 @@ synapses:
     contacts:
     - [ASGR, AIYR, 1]
     normalize: true
-  group: ASG_AIY
+  group: [out_ASG, in_AIY]
   scale: 0.01762
 - from: ASE
   to: ASJ
@@ -6564,7 +4067,7 @@ synapses:
     contacts:
     - [ASEL, ASJL, 1]
     normalize: true
-  group: ASE_ASJ
+  group: [out_ASE, in_ASJ]
   scale: 0.01762
 - from: ASE
   to: AWB
@@ -6572,7 +4075,7 @@ synapses:
     contacts:
     - [ASEL, AWBL, 1]
     normalize: true
-  group: ASE_AWB
+  group: [out_ASE, in_AWB]
   scale: 0.01762
 - from: ASE
   to: ADF
@@ -6580,7 +4083,7 @@ synapses:
     contacts:
     - [ASEL, ADFR, 1]
     normalize: true
-  group: ASE_ADF
+  group: [out_ASE, in_ADF]
   scale: 0.01762
 - from: ASE
   to: RIR
@@ -6588,7 +4091,7 @@ synapses:
     contacts:
     - [ASEL, RIR, 1]
     normalize: true
-  group: ASE_RIR
+  group: [out_ASE, in_RIR]
   scale: 0.01762
 - from: ASE
   to: RIA
@@ -6596,7 +4099,7 @@ synapses:
     contacts:
     - [ASEL, RIAR, 2]
     normalize: true
-  group: ASE_RIA
+  group: [out_ASE, in_RIA]
   scale: 0.01762
 - from: ASE
   to: IL2
@@ -6604,7 +4107,7 @@ synapses:
     contacts:
     - [ASEL, IL2R, 1]
     normalize: true
-  group: ASE_IL2
+  group: [out_ASE, in_IL2]
   scale: 0.01762
 - from: ASE
   to: OLL
@@ -6612,7 +4115,7 @@ synapses:
     contacts:
     - [ASEL, OLLR, 1]
     normalize: true
-  group: ASE_OLL
+  group: [out_ASE, in_OLL]
   scale: 0.01762
 - from: ASH
   to: AWA
@@ -6620,7 +4123,7 @@ synapses:
     contacts:
     - [ASHR, AWAR, 1]
     normalize: true
-  group: ASH_AWA
+  group: [out_ASH, in_AWA]
   scale: 0.01762
 - from: ASH
   to: ASH
@@ -6628,7 +4131,7 @@ synapses:
     contacts:
     - [ASHR, ASHR, 2]
     normalize: true
-  group: ASH_ASH
+  group: [out_ASH, in_ASH]
   scale: 0.01762
 - from: ASH
   to: ADL
@@ -6637,7 +4140,7 @@ synapses:
     - [ASHR, ADLR, 13]
     - [ASHL, ADLL, 6]
     normalize: true
-  group: ASH_ADL
+  group: [out_ASH, in_ADL]
   scale: 0.01762
 - from: ASH
   to: AIA
@@ -6646,7 +4149,7 @@ synapses:
     - [ASHR, AIAR, 28]
     - [ASHL, AIAL, 24]
     normalize: true
-  group: ASH_AIA
+  group: [out_ASH, in_AIA]
   scale: 0.01762
 - from: ASH
   to: AIB
@@ -6655,7 +4158,7 @@ synapses:
     - [ASHR, AIBR, 7]
     - [ASHL, AIBL, 13]
     normalize: true
-  group: ASH_AIB
+  group: [out_ASH, in_AIB]
   scale: 0.01762
 - from: ASH
   to: HSN
@@ -6665,7 +4168,7 @@ synapses:
     - [ASHR, HSNR, 5]
     - [ASHL, HSNL, 2]
     normalize: true
-  group: ASH_HSN
+  group: [out_ASH, in_HSN]
   scale: 0.01762
 - from: ASH
   to: AWB
@@ -6673,7 +4176,7 @@ synapses:
     contacts:
     - [ASHR, AWBL, 1]
     normalize: true
-  group: ASH_AWB
+  group: [out_ASH, in_AWB]
   scale: 0.01762
 - from: ASH
   to: ADF
@@ -6682,7 +4185,7 @@ synapses:
     - [ASHR, ADFR, 3]
     - [ASHL, ADFL, 6]
     normalize: true
-  group: ASH_ADF
+  group: [out_ASH, in_ADF]
   scale: 0.01762
 - from: ASH
   to: RIA
@@ -6691,7 +4194,7 @@ synapses:
     - [ASHR, RIAR, 3]
     - [ASHL, RIAL, 9]
     normalize: true
-  group: ASH_RIA
+  group: [out_ASH, in_RIA]
   scale: 0.01762
 - from: ASH
   to: AVB
@@ -6700,7 +4203,7 @@ synapses:
     - [ASHR, AVBR, 6]
     - [ASHL, AVBL, 14]
     normalize: true
-  group: ASH_AVB
+  group: [out_ASH, in_AVB]
   scale: 0.01762
 - from: ASH
   to: ADA
@@ -6709,7 +4212,7 @@ synapses:
     - [ASHR, ADAR, 5]
     - [ASHL, ADAL, 2]
     normalize: true
-  group: ASH_ADA
+  group: [out_ASH, in_ADA]
   scale: 0.01762
 - from: ASH
   to: AVH
@@ -6718,7 +4221,7 @@ synapses:
     - [ASHR, AVHL, 1]
     - [ASHL, AVHR, 2]
     normalize: true
-  group: ASH_AVH
+  group: [out_ASH, in_AVH]
   scale: 0.01762
 - from: ASH
   to: PVP
@@ -6726,7 +4229,7 @@ synapses:
     contacts:
     - [ASHR, PVPR, 1]
     normalize: true
-  group: ASH_PVP
+  group: [out_ASH, in_PVP]
   scale: 0.01762
 - from: ASH
   to: SMBV
@@ -6734,7 +4237,7 @@ synapses:
     contacts:
     - [ASHR, SMBVR, 7]
     normalize: true
-  group: ASH_SMBV
+  group: [out_ASH, in_SMB]
   scale: 0.01762
 - from: ASH
   to: AVD
@@ -6745,7 +4248,7 @@ synapses:
     - [ASHL, AVDL, 7]
     - [ASHL, AVDR, 20]
     normalize: true
-  group: ASH_AVD
+  group: [out_ASH, in_AVD]
   scale: 0.01762
 - from: ASH
   to: AVA
@@ -6755,7 +4258,7 @@ synapses:
     - [ASHL, AVAL, 15]
     - [ASHL, AVAR, 1]
     normalize: true
-  group: ASH_AVA
+  group: [out_ASH, in_AVA]
   scale: 0.01762
 - from: ASH
   to: RMG
@@ -6763,7 +4266,7 @@ synapses:
     contacts:
     - [ASHR, RMGR, 6]
     normalize: true
-  group: ASH_RMG
+  group: [out_ASH, in_RMG]
   scale: 0.01762
 - from: ASH
   to: AVE
@@ -6771,7 +4274,7 @@ synapses:
     contacts:
     - [ASHR, AVER, 7]
     normalize: true
-  group: ASH_AVE
+  group: [out_ASH, in_AVE]
   scale: 0.01762
 - from: ASH
   to: PVC
@@ -6779,7 +4282,7 @@ synapses:
     contacts:
     - [ASHR, PVCL, 3]
     normalize: true
-  group: ASH_PVC
+  group: [out_ASH, in_PVC]
   scale: 0.01762
 - from: ADL
   to: ASE
@@ -6789,7 +4292,7 @@ synapses:
     - [ADLL, ASER, 12]
     - [ADLL, ASEL, 1]
     normalize: true
-  group: ADL_ASE
+  group: [out_ADL, in_ASE]
   scale: 0.01762
 - from: ADL
   to: AWC
@@ -6798,7 +4301,7 @@ synapses:
     - [ADLR, AWCR, 7]
     - [ADLL, AWCL, 2]
     normalize: true
-  group: ADL_AWC
+  group: [out_ADL, in_AWC]
   scale: 0.01762
 - from: ADL
   to: CEPV
@@ -6806,7 +4309,7 @@ synapses:
     contacts:
     - [ADLR, CEPVR, 1]
     normalize: true
-  group: ADL_CEPV
+  group: [out_ADL, in_CEP]
   scale: 0.01762
 - from: ADL
   to: ASH
@@ -6815,7 +4318,7 @@ synapses:
     - [ADLR, ASHR, 4]
     - [ADLL, ASHL, 6]
     normalize: true
-  group: ADL_ASH
+  group: [out_ADL, in_ASH]
   scale: 0.01762
 - from: ADL
   to: ADL
@@ -6823,7 +4326,7 @@ synapses:
     contacts:
     - [ADLR, ADLR, 3]
     normalize: true
-  group: ADL_ADL
+  group: [out_ADL, in_ADL]
   scale: 0.01762
 - from: ADL
   to: AIA
@@ -6832,7 +4335,7 @@ synapses:
     - [ADLR, AIAR, 22]
     - [ADLL, AIAL, 19]
     normalize: true
-  group: ADL_AIA
+  group: [out_ADL, in_AIA]
   scale: 0.01762
 - from: ADL
   to: AIB
@@ -6841,7 +4344,7 @@ synapses:
     - [ADLR, AIBR, 27]
     - [ADLL, AIBL, 26]
     normalize: true
-  group: ADL_AIB
+  group: [out_ADL, in_AIB]
   scale: 0.01762
 - from: ADL
   to: RIF
@@ -6849,7 +4352,7 @@ synapses:
     contacts:
     - [ADLR, RIFR, 2]
     normalize: true
-  group: ADL_RIF
+  group: [out_ADL, in_RIF]
   scale: 0.01762
 - from: ADL
   to: AVB
@@ -6859,7 +4362,7 @@ synapses:
     - [ADLR, AVBR, 7]
     - [ADLL, AVBL, 12]
     normalize: true
-  group: ADL_AVB
+  group: [out_ADL, in_AVB]
   scale: 0.01762
 - from: ADL
   to: OLQV
@@ -6868,7 +4371,7 @@ synapses:
     - [ADLR, OLQVR, 1]
     - [ADLL, OLQVL, 2]
     normalize: true
-  group: ADL_OLQV
+  group: [out_ADL, in_OLQ]
   scale: 0.01762
 - from: ADL
   to: OLL
@@ -6876,7 +4379,7 @@ synapses:
     contacts:
     - [ADLR, OLLR, 1]
     normalize: true
-  group: ADL_OLL
+  group: [out_ADL, in_OLL]
   scale: 0.01762
 - from: ADL
   to: URX
@@ -6884,7 +4387,7 @@ synapses:
     contacts:
     - [ADLR, URXR, 8]
     normalize: true
-  group: ADL_URX
+  group: [out_ADL, in_URX]
   scale: 0.01762
 - from: ADL
   to: ADA
@@ -6893,7 +4396,7 @@ synapses:
     - [ADLR, ADAR, 1]
     - [ADLL, ADAL, 1]
     normalize: true
-  group: ADL_ADA
+  group: [out_ADL, in_ADA]
   scale: 0.01762
 - from: ADL
   to: SMBV
@@ -6902,7 +4405,7 @@ synapses:
     - [ADLR, SMBVR, 5]
     - [ADLL, SMBVL, 5]
     normalize: true
-  group: ADL_SMBV
+  group: [out_ADL, in_SMB]
   scale: 0.01762
 - from: ADL
   to: AVD
@@ -6913,7 +4416,7 @@ synapses:
     - [ADLL, AVDL, 4]
     - [ADLL, AVDR, 15]
     normalize: true
-  group: ADL_AVD
+  group: [out_ADL, in_AVD]
   scale: 0.01762
 - from: ADL
   to: AVA
@@ -6923,7 +4426,7 @@ synapses:
     - [ADLL, AVAL, 9]
     - [ADLL, AVAR, 5]
     normalize: true
-  group: ADL_AVA
+  group: [out_ADL, in_AVA]
   scale: 0.01762
 - from: ADL
   to: PVC
@@ -6931,7 +4434,7 @@ synapses:
     contacts:
     - [ADLR, PVCL, 3]
     normalize: true
-  group: ADL_PVC
+  group: [out_ADL, in_PVC]
   scale: 0.01762
 - from: ADL
   to: AVJ
@@ -6942,7 +4445,7 @@ synapses:
     - [ADLL, AVJL, 3]
     - [ADLL, AVJR, 9]
     normalize: true
-  group: ADL_AVJ
+  group: [out_ADL, in_AVJ]
   scale: 0.01762
 - from: ADL
   to: URB
@@ -6950,7 +4453,7 @@ synapses:
     contacts:
     - [ADLR, URBR, 6]
     normalize: true
-  group: ADL_URB
+  group: [out_ADL, in_URB]
   scale: 0.01762
 - from: ADL
   to: RIC
@@ -6959,7 +4462,7 @@ synapses:
     - [ADLR, RICL, 1]
     - [ADLR, RICR, 5]
     normalize: true
-  group: ADL_RIC
+  group: [out_ADL, in_RIC]
   scale: 0.01762
 - from: ADL
   to: RIP
@@ -6968,7 +4471,7 @@ synapses:
     - [ADLR, RIPR, 2]
     - [ADLL, RIPL, 3]
     normalize: true
-  group: ADL_RIP
+  group: [out_ADL, in_RIP]
   scale: 0.01762
 - from: ADL
   to: SIBV
@@ -6976,7 +4479,7 @@ synapses:
     contacts:
     - [ADLR, SIBVL, 2]
     normalize: true
-  group: ADL_SIBV
+  group: [out_ADL, in_SIB]
   scale: 0.01762
 - from: AIA
   to: AWA
@@ -6984,7 +4487,7 @@ synapses:
     contacts:
     - [AIAR, AWAR, 4]
     normalize: true
-  group: AIA_AWA
+  group: [out_AIA, in_AWA]
   scale: 0.01762
 - from: AIA
   to: ASI
@@ -6992,7 +4495,7 @@ synapses:
     contacts:
     - [AIAR, ASIR, 2]
     normalize: true
-  group: AIA_ASI
+  group: [out_AIA, in_ASI]
   scale: 0.01762
 - from: AIA
   to: AIA
@@ -7000,7 +4503,7 @@ synapses:
     contacts:
     - [AIAR, AIAR, 1]
     normalize: true
-  group: AIA_AIA
+  group: [out_AIA, in_AIA]
   scale: 0.01762
 - from: AIB
   to: AWC
@@ -7008,7 +4511,7 @@ synapses:
     contacts:
     - [AIBR, AWCR, 1]
     normalize: true
-  group: AIB_AWC
+  group: [out_AIB, in_AWC]
   scale: 0.01762
 - from: AIB
   to: AIY
@@ -7016,7 +4519,7 @@ synapses:
     contacts:
     - [AIBR, AIYR, 1]
     normalize: true
-  group: AIB_AIY
+  group: [out_AIB, in_AIY]
   scale: 0.01762
 - from: AIB
   to: RIA
@@ -7024,7 +4527,7 @@ synapses:
     contacts:
     - [AIBR, RIAL, 2]
     normalize: true
-  group: AIB_RIA
+  group: [out_AIB, in_RIA]
   scale: 0.01762
 - from: AIB
   to: ADL
@@ -7032,7 +4535,7 @@ synapses:
     contacts:
     - [AIBR, ADLR, 1]
     normalize: true
-  group: AIB_ADL
+  group: [out_AIB, in_ADL]
   scale: 0.01762
 - from: AIB
   to: AIA
@@ -7040,7 +4543,7 @@ synapses:
     contacts:
     - [AIBR, AIAR, 1]
     normalize: true
-  group: AIB_AIA
+  group: [out_AIB, in_AIA]
   scale: 0.01762
 - from: AIB
   to: AUA
@@ -7048,7 +4551,7 @@ synapses:
     contacts:
     - [AIBR, AUAL, 1]
     normalize: true
-  group: AIB_AUA
+  group: [out_AIB, in_AUA]
   scale: 0.01762
 - from: AIB
   to: RIC
@@ -7056,7 +4559,7 @@ synapses:
     contacts:
     - [AIBR, RICR, 1]
     normalize: true
-  group: AIB_RIC
+  group: [out_AIB, in_RIC]
   scale: 0.01762
 - from: AIB
   to: AQR
@@ -7064,7 +4567,7 @@ synapses:
     contacts:
     - [AIBR, AQR, 1]
     normalize: true
-  group: AIB_AQR
+  group: [out_AIB, in_AQR]
   scale: 0.01762
 - from: AIB
   to: DVA
@@ -7072,7 +4575,7 @@ synapses:
     contacts:
     - [AIBR, DVA, 1]
     normalize: true
-  group: AIB_DVA
+  group: [out_AIB, in_DVA]
   scale: 0.01762
 - from: AIB
   to: VB
@@ -7080,7 +4583,7 @@ synapses:
     contacts:
     - [AIBR, VB1, 3]
     normalize: true
-  group: AIB_VB
+  group: [out_AIB, in_B]
   scale: 0.01762
 - from: AIB
   to: SIBD
@@ -7089,7 +4592,7 @@ synapses:
     - [AIBR, SIBDR, 1]
     - [AIBR, SIBDL, 1]
     normalize: true
-  group: AIB_SIBD
+  group: [out_AIB, in_SIB]
   scale: 0.01762
 - from: ASJ
   to: ASK
@@ -7099,7 +4602,7 @@ synapses:
     - [ASJL, ASKR, 1]
     - [ASJR, ASKR, 12]
     normalize: true
-  group: ASJ_ASK
+  group: [out_ASJ, in_ASK]
   scale: 0.01762
 - from: ASJ
   to: CEPD
@@ -7107,7 +4610,7 @@ synapses:
     contacts:
     - [ASJL, CEPDL, 1]
     normalize: true
-  group: ASJ_CEPD
+  group: [out_ASJ, in_CEP]
   scale: 0.01762
 - from: ASJ
   to: ALA
@@ -7115,7 +4618,7 @@ synapses:
     contacts:
     - [ASJL, ALA, 3]
     normalize: true
-  group: ASJ_ALA
+  group: [out_ASJ, in_ALA]
   scale: 0.01762
 - from: ASJ
   to: PVQ
@@ -7124,7 +4627,7 @@ synapses:
     - [ASJL, PVQL, 34]
     - [ASJR, PVQR, 19]
     normalize: true
-  group: ASJ_PVQ
+  group: [out_ASJ, in_PVQ]
   scale: 0.01762
 - from: ASJ
   to: HSN
@@ -7134,7 +4637,7 @@ synapses:
     - [ASJL, HSNR, 1]
     - [ASJR, HSNR, 1]
     normalize: true
-  group: ASJ_HSN
+  group: [out_ASJ, in_HSN]
   scale: 0.01762
 - from: ASK
   to: AWA
@@ -7142,7 +4645,7 @@ synapses:
     contacts:
     - [ASKR, AWAR, 2]
     normalize: true
-  group: ASK_AWA
+  group: [out_ASK, in_AWA]
   scale: 0.01762
 - from: ASK
   to: CEPV
@@ -7150,7 +4653,7 @@ synapses:
     contacts:
     - [ASKR, CEPVR, 2]
     normalize: true
-  group: ASK_CEPV
+  group: [out_ASK, in_CEP]
   scale: 0.01762
 - from: ASK
   to: ASG
@@ -7158,7 +4661,7 @@ synapses:
     contacts:
     - [ASKR, ASGR, 1]
     normalize: true
-  group: ASK_ASG
+  group: [out_ASK, in_ASG]
   scale: 0.01762
 - from: ASK
   to: ADL
@@ -7166,7 +4669,7 @@ synapses:
     contacts:
     - [ASKR, ADLR, 3]
     normalize: true
-  group: ASK_ADL
+  group: [out_ASK, in_ADL]
   scale: 0.01762
 - from: ASK
   to: ALA
@@ -7174,7 +4677,7 @@ synapses:
     contacts:
     - [ASKR, ALA, 1]
     normalize: true
-  group: ASK_ALA
+  group: [out_ASK, in_ALA]
   scale: 0.01762
 - from: ASK
   to: HSN
@@ -7182,7 +4685,7 @@ synapses:
     contacts:
     - [ASKR, HSNL, 1]
     normalize: true
-  group: ASK_HSN
+  group: [out_ASK, in_HSN]
   scale: 0.01762
 - from: ASK
   to: RIF
@@ -7190,7 +4693,7 @@ synapses:
     contacts:
     - [ASKR, RIFR, 1]
     normalize: true
-  group: ASK_RIF
+  group: [out_ASK, in_RIF]
   scale: 0.01762
 - from: CEPD
   to: RIP
@@ -7198,7 +4701,7 @@ synapses:
     contacts:
     - [CEPDL, RIPL, 8]
     normalize: true
-  group: CEPD_RIP
+  group: [out_CEP, in_RIP]
   scale: 0.01762
 - from: CEPD
   to: RIB
@@ -7207,7 +4710,7 @@ synapses:
     - [CEPDL, RIBL, 3]
     - [CEPDR, RIBR, 3]
     normalize: true
-  group: CEPD_RIB
+  group: [out_CEP, in_RIB]
   scale: 0.01762
 - from: CEPD
   to: AFD
@@ -7215,7 +4718,7 @@ synapses:
     contacts:
     - [CEPDL, AFDL, 2]
     normalize: true
-  group: CEPD_AFD
+  group: [out_CEP, in_AFD]
   scale: 0.01762
 - from: CEPD
   to: RIH
@@ -7224,7 +4727,7 @@ synapses:
     - [CEPDL, RIH, 1]
     - [CEPDR, RIH, 4]
     normalize: true
-  group: CEPD_RIH
+  group: [out_CEP, in_RIH]
   scale: 0.01762
 - from: CEPD
   to: SMBD
@@ -7233,7 +4736,7 @@ synapses:
     - [CEPDL, SMBDR, 5]
     - [CEPDR, SMBDL, 1]
     normalize: true
-  group: CEPD_SMBD
+  group: [out_CEP, in_SMB]
   scale: 0.01762
 - from: CEPD
   to: AVE
@@ -7242,7 +4745,7 @@ synapses:
     - [CEPDL, AVER, 13]
     - [CEPDR, AVEL, 9]
     normalize: true
-  group: CEPD_AVE
+  group: [out_CEP, in_AVE]
   scale: 0.01762
 - from: CEPD
   to: RIC
@@ -7253,7 +4756,7 @@ synapses:
     - [CEPDR, RICL, 13]
     - [CEPDR, RICR, 19]
     normalize: true
-  group: CEPD_RIC
+  group: [out_CEP, in_RIC]
   scale: 0.01762
 - from: CEPD
   to: AIN
@@ -7261,7 +4764,7 @@ synapses:
     contacts:
     - [CEPDL, AINL, 2]
     normalize: true
-  group: CEPD_AIN
+  group: [out_CEP, in_AIN]
   scale: 0.01762
 - from: CEPD
   to: IL1D
@@ -7270,7 +4773,7 @@ synapses:
     - [CEPDL, IL1DL, 18]
     - [CEPDR, IL1DR, 15]
     normalize: true
-  group: CEPD_IL1D
+  group: [out_CEP, in_IL1_dv]
   scale: 0.01762
 - from: CEPD
   to: RMG
@@ -7279,7 +4782,7 @@ synapses:
     - [CEPDL, RMGL, 6]
     - [CEPDR, RMGR, 1]
     normalize: true
-  group: CEPD_RMG
+  group: [out_CEP, in_RMG]
   scale: 0.01762
 - from: CEPD
   to: CEPD
@@ -7288,7 +4791,7 @@ synapses:
     - [CEPDL, CEPDR, 1]
     - [CEPDR, CEPDR, 6]
     normalize: true
-  group: CEPD_CEPD
+  group: [out_CEP, in_CEP]
   scale: 0.01762
 - from: CEPD
   to: RMDD
@@ -7296,7 +4799,7 @@ synapses:
     contacts:
     - [CEPDL, RMDDL, 2]
     normalize: true
-  group: CEPD_RMDD
+  group: [out_CEP, in_RMD_dv]
   scale: 0.01762
 - from: CEPD
   to: RMH
@@ -7307,7 +4810,7 @@ synapses:
     - [CEPDR, RMHL, 7]
     - [CEPDR, RMHR, 1]
     normalize: true
-  group: CEPD_RMH
+  group: [out_CEP, in_RMH]
   scale: 0.01762
 - from: CEPD
   to: SIAD
@@ -7315,7 +4818,7 @@ synapses:
     contacts:
     - [CEPDL, SIADR, 4]
     normalize: true
-  group: CEPD_SIAD
+  group: [out_CEP, in_SIA]
   scale: 0.01762
 - from: CEPD
   to: RMDV
@@ -7324,7 +4827,7 @@ synapses:
     - [CEPDL, RMDVL, 13]
     - [CEPDR, RMDVR, 3]
     normalize: true
-  group: CEPD_RMDV
+  group: [out_CEP, in_RMD_dv]
   scale: 0.01762
 - from: CEPD
   to: ALM
@@ -7332,7 +4835,7 @@ synapses:
     contacts:
     - [CEPDL, ALML, 2]
     normalize: true
-  group: CEPD_ALM
+  group: [out_CEP, in_ALM]
   scale: 0.01762
 - from: CEPD
   to: RIS
@@ -7340,7 +4843,7 @@ synapses:
     contacts:
     - [CEPDL, RIS, 3]
     normalize: true
-  group: CEPD_RIS
+  group: [out_CEP, in_RIS]
   scale: 0.01762
 - from: CEPD
   to: URYD
@@ -7349,7 +4852,7 @@ synapses:
     - [CEPDL, URYDL, 7]
     - [CEPDR, URYDR, 3]
     normalize: true
-  group: CEPD_URYD
+  group: [out_CEP, in_URY]
   scale: 0.01762
 - from: CEPD
   to: OLL
@@ -7358,7 +4861,7 @@ synapses:
     - [CEPDL, OLLL, 8]
     - [CEPDR, OLLR, 13]
     normalize: true
-  group: CEPD_OLL
+  group: [out_CEP, in_OLL]
   scale: 0.01762
 - from: CEPD
   to: URB
@@ -7367,7 +4870,7 @@ synapses:
     - [CEPDL, URBL, 11]
     - [CEPDR, URBR, 14]
     normalize: true
-  group: CEPD_URB
+  group: [out_CEP, in_URB]
   scale: 0.01762
 - from: CEPD
   to: SIBD
@@ -7375,7 +4878,7 @@ synapses:
     contacts:
     - [CEPDL, SIBDR, 2]
     normalize: true
-  group: CEPD_SIBD
+  group: [out_CEP, in_SIB]
   scale: 0.01762
 - from: CEPD
   to: MD
@@ -7385,7 +4888,7 @@ synapses:
     - [CEPDR, MDR03, 5]
     - [CEPDR, MDR05, 2]
     normalize: true
-  group: CEPD_MD
+  group: [out_CEP, in_M]
   scale: 0.5285
 - from: CEPD
   to: IL2D
@@ -7393,7 +4896,7 @@ synapses:
     contacts:
     - [CEPDL, IL2DL, 1]
     normalize: true
-  group: CEPD_IL2D
+  group: [out_CEP, in_IL2_dv]
   scale: 0.01762
 - from: CEPD
   to: OLQD
@@ -7402,7 +4905,7 @@ synapses:
     - [CEPDL, OLQDL, 27]
     - [CEPDR, OLQDR, 20]
     normalize: true
-  group: CEPD_OLQD
+  group: [out_CEP, in_OLQ]
   scale: 0.01762
 - from: CEPD
   to: URAD
@@ -7411,7 +4914,7 @@ synapses:
     - [CEPDL, URADL, 8]
     - [CEPDR, URADR, 3]
     normalize: true
-  group: CEPD_URAD
+  group: [out_CEP, in_URA]
   scale: 0.01762
 - from: ALA
   to: ASJ
@@ -7419,7 +4922,7 @@ synapses:
     contacts:
     - [ALA, ASJR, 4]
     normalize: true
-  group: ALA_ASJ
+  group: [out_ALA, in_ASJ]
   scale: 0.01762
 - from: ALA
   to: RIA
@@ -7427,7 +4930,7 @@ synapses:
     contacts:
     - [ALA, RIAR, 2]
     normalize: true
-  group: ALA_RIA
+  group: [out_ALA, in_RIA]
   scale: 0.01762
 - from: ALA
   to: AVD
@@ -7435,7 +4938,7 @@ synapses:
     contacts:
     - [ALA, AVDR, 1]
     normalize: true
-  group: ALA_AVD
+  group: [out_ALA, in_AVD]
   scale: 0.01762
 - from: ALA
   to: AVE
@@ -7444,7 +4947,7 @@ synapses:
     - [ALA, AVER, 4]
     - [ALA, AVEL, 8]
     normalize: true
-  group: ALA_AVE
+  group: [out_ALA, in_AVE]
   scale: 0.01762
 - from: ALA
   to: RMD
@@ -7452,7 +4955,7 @@ synapses:
     contacts:
     - [ALA, RMDR, 3]
     normalize: true
-  group: ALA_RMD
+  group: [out_ALA, in_RMD]
   scale: 0.01762
 - from: ALA
   to: PVD
@@ -7461,7 +4964,7 @@ synapses:
     - [ALA, PVDL, 75]
     - [ALA, PVDR, 75]
     normalize: true
-  group: ALA_PVD
+  group: [out_ALA, in_PVD]
   scale: 0.01762
 - from: ALA
   to: CAN
@@ -7470,7 +4973,7 @@ synapses:
     - [ALA, CANL, 30]
     - [ALA, CANR, 30]
     normalize: true
-  group: ALA_CAN
+  group: [out_ALA, in_CAN]
   scale: 0.01762
 - from: PVQ
   to: ASK
@@ -7479,7 +4982,7 @@ synapses:
     - [PVQL, ASKL, 12]
     - [PVQR, ASKR, 6]
     normalize: true
-  group: PVQ_ASK
+  group: [out_PVQ, in_ASK]
   scale: 0.01762
 - from: PVQ
   to: AIA
@@ -7489,7 +4992,7 @@ synapses:
     - [PVQR, AIAL, 1]
     - [PVQR, AIAR, 12]
     normalize: true
-  group: PVQ_AIA
+  group: [out_PVQ, in_AIA]
   scale: 0.01762
 - from: PVQ
   to: ASJ
@@ -7498,7 +5001,7 @@ synapses:
     - [PVQL, ASJL, 3]
     - [PVQR, ASJL, 1]
     normalize: true
-  group: PVQ_ASJ
+  group: [out_PVQ, in_ASJ]
   scale: 0.01762
 - from: PVQ
   to: HSN
@@ -7507,7 +5010,7 @@ synapses:
     - [PVQL, HSNL, 3]
     - [PVQL, HSNR, 6]
     normalize: true
-  group: PVQ_HSN
+  group: [out_PVQ, in_HSN]
   scale: 0.01762
 - from: PVQ
   to: AWA
@@ -7516,7 +5019,7 @@ synapses:
     - [PVQL, AWAL, 1]
     - [PVQR, AWAR, 4]
     normalize: true
-  group: PVQ_AWA
+  group: [out_PVQ, in_AWA]
   scale: 0.01762
 - from: PVQ
   to: AVH
@@ -7524,7 +5027,7 @@ synapses:
     contacts:
     - [PVQL, AVHR, 1]
     normalize: true
-  group: PVQ_AVH
+  group: [out_PVQ, in_AVH]
   scale: 0.01762
 - from: PVQ
   to: RMG
@@ -7533,7 +5036,7 @@ synapses:
     - [PVQL, RMGL, 1]
     - [PVQR, RMGR, 1]
     normalize: true
-  group: PVQ_RMG
+  group: [out_PVQ, in_RMG]
   scale: 0.01762
 - from: PVQ
   to: PVP
@@ -7541,7 +5044,7 @@ synapses:
     contacts:
     - [PVQL, PVPL, 1]
     normalize: true
-  group: PVQ_PVP
+  group: [out_PVQ, in_PVP]
   scale: 0.01762
 - from: PVQ
   to: DA
@@ -7549,7 +5052,7 @@ synapses:
     contacts:
     - [PVQL, DA8, 1]
     normalize: true
-  group: PVQ_DA
+  group: [out_PVQ, in_A]
   scale: 0.01762
 - from: PVQ
   to: MV
@@ -7557,7 +5060,7 @@ synapses:
     contacts:
     - [PVQL, MVR10, 1]
     normalize: true
-  group: PVQ_MV
+  group: [out_PVQ, in_M]
   scale: 0.5285
 - from: PVQ
   to: DD
@@ -7567,7 +5070,7 @@ synapses:
     - [PVQR, DD1, 1]
     - [PVQR, DD6, 2]
     normalize: true
-  group: PVQ_DD
+  group: [out_PVQ, in_D]
   scale: 0.01762
 - from: HSN
   to: AWA
@@ -7575,7 +5078,7 @@ synapses:
     contacts:
     - [HSNL, AWAR, 3]
     normalize: true
-  group: HSN_AWA
+  group: [out_HSN, in_AWA]
   scale: 0.01762
 - from: HSN
   to: ASK
@@ -7584,7 +5087,7 @@ synapses:
     - [HSNL, ASKL, 3]
     - [HSNL, ASKR, 2]
     normalize: true
-  group: HSN_ASK
+  group: [out_HSN, in_ASK]
   scale: 0.01762
 - from: HSN
   to: AIA
@@ -7593,7 +5096,7 @@ synapses:
     - [HSNL, AIAL, 8]
     - [HSNR, AIAL, 3]
     normalize: true
-  group: HSN_AIA
+  group: [out_HSN, in_AIA]
   scale: 0.01762
 - from: HSN
   to: AIZ
@@ -7604,7 +5107,7 @@ synapses:
     - [HSNR, AIZL, 3]
     - [HSNR, AIZR, 1]
     normalize: true
-  group: HSN_AIZ
+  group: [out_HSN, in_AIZ]
   scale: 0.01762
 - from: HSN
   to: ASH
@@ -7614,7 +5117,7 @@ synapses:
     - [HSNL, ASHL, 3]
     - [HSNR, ASHL, 4]
     normalize: true
-  group: HSN_ASH
+  group: [out_HSN, in_ASH]
   scale: 0.01762
 - from: HSN
   to: ADL
@@ -7623,7 +5126,7 @@ synapses:
     - [HSNL, ADLR, 1]
     - [HSNL, ADLL, 1]
     normalize: true
-  group: HSN_ADL
+  group: [out_HSN, in_ADL]
   scale: 0.01762
 - from: HSN
   to: PVQ
@@ -7632,7 +5135,7 @@ synapses:
     - [HSNL, PVQL, 1]
     - [HSNR, PVQR, 1]
     normalize: true
-  group: HSN_PVQ
+  group: [out_HSN, in_PVQ]
   scale: 0.01762
 - from: HSN
   to: HSN
@@ -7642,7 +5145,7 @@ synapses:
     - [HSNL, HSNR, 5]
     - [HSNR, HSNL, 1]
     normalize: true
-  group: HSN_HSN
+  group: [out_HSN, in_HSN]
   scale: 0.01762
 - from: HSN
   to: ASJ
@@ -7650,7 +5153,7 @@ synapses:
     contacts:
     - [HSNL, ASJR, 2]
     normalize: true
-  group: HSN_ASJ
+  group: [out_HSN, in_ASJ]
   scale: 0.01762
 - from: HSN
   to: AWB
@@ -7660,7 +5163,7 @@ synapses:
     - [HSNL, AWBR, 3]
     - [HSNR, AWBL, 2]
     normalize: true
-  group: HSN_AWB
+  group: [out_HSN, in_AWB]
   scale: 0.01762
 - from: HSN
   to: RIR
@@ -7668,7 +5171,7 @@ synapses:
     contacts:
     - [HSNL, RIR, 3]
     normalize: true
-  group: HSN_RIR
+  group: [out_HSN, in_RIR]
   scale: 0.01762
 - from: HSN
   to: AIM
@@ -7676,7 +5179,7 @@ synapses:
     contacts:
     - [HSNL, AIMR, 2]
     normalize: true
-  group: HSN_AIM
+  group: [out_HSN, in_AIM]
   scale: 0.01762
 - from: HSN
   to: AVF
@@ -7687,7 +5190,7 @@ synapses:
     - [HSNR, AVFL, 4]
     - [HSNR, AVFR, 2]
     normalize: true
-  group: HSN_AVF
+  group: [out_HSN, in_AVF]
   scale: 0.01762
 - from: HSN
   to: RIM
@@ -7697,7 +5200,7 @@ synapses:
     - [HSNR, RIML, 1]
     - [HSNR, RIMR, 1]
     normalize: true
-  group: HSN_RIM
+  group: [out_HSN, in_RIM]
   scale: 0.01762
 - from: HSN
   to: RMG
@@ -7706,7 +5209,7 @@ synapses:
     - [HSNL, RMGR, 1]
     - [HSNR, RMGR, 1]
     normalize: true
-  group: HSN_RMG
+  group: [out_HSN, in_RMG]
   scale: 0.01762
 - from: HSN
   to: AVJ
@@ -7715,7 +5218,7 @@ synapses:
     - [HSNL, AVJL, 3]
     - [HSNR, AVJL, 3]
     normalize: true
-  group: HSN_AVJ
+  group: [out_HSN, in_AVJ]
   scale: 0.01762
 - from: HSN
   to: RIF
@@ -7724,7 +5227,7 @@ synapses:
     - [HSNL, RIFL, 9]
     - [HSNR, RIFR, 6]
     normalize: true
-  group: HSN_RIF
+  group: [out_HSN, in_RIF]
   scale: 0.01762
 - from: HSN
   to: MV
@@ -7739,7 +5242,7 @@ synapses:
     - [HSNR, MVR16, 2]
     - [HSNR, MVR15, 1]
     normalize: true
-  group: HSN_MV
+  group: [out_HSN, in_M]
   scale: 0.5285
 - from: HSN
   to: VC
@@ -7751,7 +5254,7 @@ synapses:
     - [HSNR, VC5, 2]
     - [HSNR, VC4, 1]
     normalize: true
-  group: HSN_VC
+  group: [out_HSN, in_VC]
   scale: 0.01762
 - from: HSN
   to: AIB
@@ -7759,7 +5262,7 @@ synapses:
     contacts:
     - [HSNR, AIBL, 2]
     normalize: true
-  group: HSN_AIB
+  group: [out_HSN, in_AIB]
   scale: 0.01762
 - from: HSN
   to: AVH
@@ -7768,7 +5271,7 @@ synapses:
     - [HSNR, AVHR, 2]
     - [HSNR, AVHL, 2]
     normalize: true
-  group: HSN_AVH
+  group: [out_HSN, in_AVH]
   scale: 0.01762
 - from: HSN
   to: PVP
@@ -7776,7 +5279,7 @@ synapses:
     contacts:
     - [HSNR, PVPR, 1]
     normalize: true
-  group: HSN_PVP
+  group: [out_HSN, in_PVP]
   scale: 0.01762
 - from: HSN
   to: AVD
@@ -7784,7 +5287,7 @@ synapses:
     contacts:
     - [HSNR, AVDR, 1]
     normalize: true
-  group: HSN_AVD
+  group: [out_HSN, in_AVD]
   scale: 0.01762
 - from: HSN
   to: AVE
@@ -7793,7 +5296,7 @@ synapses:
     - [HSNR, AVER, 1]
     - [HSNR, AVEL, 1]
     normalize: true
-  group: HSN_AVE
+  group: [out_HSN, in_AVE]
   scale: 0.01762
 - from: HSN
   to: RMDD
@@ -7801,7 +5304,7 @@ synapses:
     contacts:
     - [HSNR, RMDDR, 1]
     normalize: true
-  group: HSN_RMDD
+  group: [out_HSN, in_RMD_dv]
   scale: 0.01762
 - from: HSN
   to: BDU
@@ -7809,7 +5312,7 @@ synapses:
     contacts:
     - [HSNR, BDUR, 2]
     normalize: true
-  group: HSN_BDU
+  group: [out_HSN, in_BDU]
   scale: 0.01762
 - from: HSN
   to: PVN
@@ -7817,7 +5320,7 @@ synapses:
     contacts:
     - [HSNR, PVNR, 2]
     normalize: true
-  group: HSN_PVN
+  group: [out_HSN, in_PVN]
   scale: 0.01762
 - from: HSN
   to: SABD
@@ -7825,7 +5328,7 @@ synapses:
     contacts:
     - [HSNR, SABD, 1]
     normalize: true
-  group: HSN_SABD
+  group: [out_HSN, in_SAB]
   scale: 0.01762
 - from: HSN
   to: VA
@@ -7833,7 +5336,7 @@ synapses:
     contacts:
     - [HSNR, VA6, 2]
     normalize: true
-  group: HSN_VA
+  group: [out_HSN, in_A]
   scale: 0.01762
 - from: HSN
   to: PVT
@@ -7841,7 +5344,7 @@ synapses:
     contacts:
     - [HSNR, PVT, 1]
     normalize: true
-  group: HSN_PVT
+  group: [out_HSN, in_PVT]
   scale: 0.01762
 - from: HSN
   to: DA
@@ -7850,7 +5353,7 @@ synapses:
     - [HSNR, DA5, 2]
     - [HSNR, DA6, 1]
     normalize: true
-  group: HSN_DA
+  group: [out_HSN, in_A]
   scale: 0.01762
 - from: HSN
   to: SABV
@@ -7858,7 +5361,7 @@ synapses:
     contacts:
     - [HSNR, SABVR, 1]
     normalize: true
-  group: HSN_SABV
+  group: [out_HSN, in_SAB]
   scale: 0.01762
 - from: HSN
   to: AS
@@ -7866,7 +5369,7 @@ synapses:
     contacts:
     - [HSNR, AS5, 2]
     normalize: true
-  group: HSN_AS
+  group: [out_HSN, in_AS]
   scale: 0.01762
 - from: HSN
   to: DB
@@ -7874,7 +5377,7 @@ synapses:
     contacts:
     - [HSNR, DB5, 1]
     normalize: true
-  group: HSN_DB
+  group: [out_HSN, in_B]
   scale: 0.01762
 - from: PVQ
   to: ASE
@@ -7882,7 +5385,7 @@ synapses:
     contacts:
     - [PVQR, ASER, 2]
     normalize: true
-  group: PVQ_ASE
+  group: [out_PVQ, in_ASE]
   scale: 0.01762
 - from: PVQ
   to: RIF
@@ -7890,7 +5393,7 @@ synapses:
     contacts:
     - [PVQR, RIFR, 4]
     normalize: true
-  group: PVQ_RIF
+  group: [out_PVQ, in_RIF]
   scale: 0.01762
 - from: PVQ
   to: AIM
@@ -7898,7 +5401,7 @@ synapses:
     contacts:
     - [PVQR, AIMR, 2]
     normalize: true
-  group: PVQ_AIM
+  group: [out_PVQ, in_AIM]
   scale: 0.01762
 - from: PVQ
   to: AVB
@@ -7906,7 +5409,7 @@ synapses:
     contacts:
     - [PVQR, AVBR, 1]
     normalize: true
-  group: PVQ_AVB
+  group: [out_PVQ, in_AVB]
   scale: 0.01762
 - from: PVQ
   to: AVL
@@ -7914,7 +5417,7 @@ synapses:
     contacts:
     - [PVQR, AVL, 2]
     normalize: true
-  group: PVQ_AVL
+  group: [out_PVQ, in_AVL]
   scale: 0.01762
 - from: PVQ
   to: PVT
@@ -7922,7 +5425,7 @@ synapses:
     contacts:
     - [PVQR, PVT, 1]
     normalize: true
-  group: PVQ_PVT
+  group: [out_PVQ, in_PVT]
   scale: 0.01762
 - from: PVQ
   to: DVC
@@ -7930,7 +5433,7 @@ synapses:
     contacts:
     - [PVQR, DVC, 1]
     normalize: true
-  group: PVQ_DVC
+  group: [out_PVQ, in_DVC]
   scale: 0.01762
 - from: PVQ
   to: AVF
@@ -7938,7 +5441,7 @@ synapses:
     contacts:
     - [PVQR, AVFR, 1]
     normalize: true
-  group: PVQ_AVF
+  group: [out_PVQ, in_AVF]
   scale: 0.01762
 - from: PVQ
   to: VD
@@ -7946,7 +5449,7 @@ synapses:
     contacts:
     - [PVQR, VD1, 1]
     normalize: true
-  group: PVQ_VD
+  group: [out_PVQ, in_D]
   scale: 0.01762
 - from: PVQ
   to: VC
@@ -7954,7 +5457,7 @@ synapses:
     contacts:
     - [PVQR, VC2, 1]
     normalize: true
-  group: PVQ_VC
+  group: [out_PVQ, in_VC]
   scale: 0.01762
 - from: AWA
   to: ASH
@@ -7962,7 +5465,7 @@ synapses:
     contacts:
     - [AWAL, ASHL, 2]
     normalize: true
-  group: AWA_ASH
+  group: [out_AWA, in_ASH]
   scale: 0.01762
 - from: AWA
   to: ADA
@@ -7970,7 +5473,7 @@ synapses:
     contacts:
     - [AWAL, ADAL, 2]
     normalize: true
-  group: AWA_ADA
+  group: [out_AWA, in_ADA]
   scale: 0.01762
 - from: AWB
   to: ADF
@@ -7979,7 +5482,7 @@ synapses:
     - [AWBL, ADFL, 25]
     - [AWBR, ADFR, 7]
     normalize: true
-  group: AWB_ADF
+  group: [out_AWB, in_ADF]
   scale: 0.01762
 - from: AWB
   to: AWC
@@ -7987,7 +5490,7 @@ synapses:
     contacts:
     - [AWBL, AWCL, 1]
     normalize: true
-  group: AWB_AWC
+  group: [out_AWB, in_AWC]
   scale: 0.01762
 - from: AWB
   to: AIY
@@ -7996,7 +5499,7 @@ synapses:
     - [AWBL, AIYL, 1]
     - [AWBR, AIYR, 1]
     normalize: true
-  group: AWB_AIY
+  group: [out_AWB, in_AIY]
   scale: 0.01762
 - from: AWB
   to: AIA
@@ -8004,7 +5507,7 @@ synapses:
     contacts:
     - [AWBL, AIAL, 4]
     normalize: true
-  group: AWB_AIA
+  group: [out_AWB, in_AIA]
   scale: 0.01762
 - from: AWB
   to: AIZ
@@ -8013,7 +5516,7 @@ synapses:
     - [AWBL, AIZL, 15]
     - [AWBR, AIZR, 8]
     normalize: true
-  group: AWB_AIZ
+  group: [out_AWB, in_AIZ]
   scale: 0.01762
 - from: AWB
   to: RIA
@@ -8022,7 +5525,7 @@ synapses:
     - [AWBL, RIAL, 10]
     - [AWBR, RIAR, 3]
     normalize: true
-  group: AWB_RIA
+  group: [out_AWB, in_RIA]
   scale: 0.01762
 - from: AWB
   to: ASE
@@ -8031,7 +5534,7 @@ synapses:
     - [AWBL, ASEL, 1]
     - [AWBR, ASER, 1]
     normalize: true
-  group: AWB_ASE
+  group: [out_AWB, in_ASE]
   scale: 0.01762
 - from: AWB
   to: AIB
@@ -8039,7 +5542,7 @@ synapses:
     contacts:
     - [AWBL, AIBR, 1]
     normalize: true
-  group: AWB_AIB
+  group: [out_AWB, in_AIB]
   scale: 0.01762
 - from: AWB
   to: HSN
@@ -8049,7 +5552,7 @@ synapses:
     - [AWBR, HSNL, 2]
     - [AWBR, HSNR, 2]
     normalize: true
-  group: AWB_HSN
+  group: [out_AWB, in_HSN]
   scale: 0.01762
 - from: AWB
   to: AWA
@@ -8057,7 +5560,7 @@ synapses:
     contacts:
     - [AWBL, AWAL, 2]
     normalize: true
-  group: AWB_AWA
+  group: [out_AWB, in_AWA]
   scale: 0.01762
 - from: AWB
   to: ASH
@@ -8066,7 +5569,7 @@ synapses:
     - [AWBL, ASHL, 2]
     - [AWBR, ASHR, 2]
     normalize: true
-  group: AWB_ASH
+  group: [out_AWB, in_ASH]
   scale: 0.01762
 - from: AWB
   to: AVH
@@ -8074,7 +5577,7 @@ synapses:
     contacts:
     - [AWBL, AVHR, 2]
     normalize: true
-  group: AWB_AVH
+  group: [out_AWB, in_AVH]
   scale: 0.01762
 - from: AWB
   to: RIG
@@ -8082,7 +5585,7 @@ synapses:
     contacts:
     - [AWBL, RIGL, 2]
     normalize: true
-  group: AWB_RIG
+  group: [out_AWB, in_RIG]
   scale: 0.01762
 - from: AWB
   to: AVB
@@ -8091,7 +5594,7 @@ synapses:
     - [AWBL, AVBL, 2]
     - [AWBR, AVBR, 2]
     normalize: true
-  group: AWB_AVB
+  group: [out_AWB, in_AVB]
   scale: 0.01762
 - from: AWB
   to: SMBD
@@ -8099,7 +5602,7 @@ synapses:
     contacts:
     - [AWBL, SMBDL, 2]
     normalize: true
-  group: AWB_SMBD
+  group: [out_AWB, in_SMB]
   scale: 0.01762
 - from: AWB
   to: SMBV
@@ -8107,7 +5610,7 @@ synapses:
     contacts:
     - [AWBL, SMBVL, 3]
     normalize: true
-  group: AWB_SMBV
+  group: [out_AWB, in_SMB]
   scale: 0.01762
 - from: AFD
   to: ASE
@@ -8118,7 +5621,7 @@ synapses:
     - [AFDR, ASER, 4]
     - [AFDR, ASEL, 1]
     normalize: true
-  group: AFD_ASE
+  group: [out_AFD, in_ASE]
   scale: 0.01762
 - from: AFD
   to: AIY
@@ -8127,7 +5630,7 @@ synapses:
     - [AFDL, AIYL, 25]
     - [AFDR, AIYR, 29]
     normalize: true
-  group: AFD_AIY
+  group: [out_AFD, in_AIY]
   scale: 0.01762
 - from: AFD
   to: AIB
@@ -8135,7 +5638,7 @@ synapses:
     contacts:
     - [AFDL, AIBL, 1]
     normalize: true
-  group: AFD_AIB
+  group: [out_AFD, in_AIB]
   scale: 0.01762
 - from: AFD
   to: AWB
@@ -8143,7 +5646,7 @@ synapses:
     contacts:
     - [AFDL, AWBL, 4]
     normalize: true
-  group: AFD_AWB
+  group: [out_AFD, in_AWB]
   scale: 0.01762
 - from: AFD
   to: AFD
@@ -8152,7 +5655,7 @@ synapses:
     - [AFDL, AFDL, 1]
     - [AFDR, AFDL, 1]
     normalize: true
-  group: AFD_AFD
+  group: [out_AFD, in_AFD]
   scale: 0.01762
 - from: AFD
   to: AIN
@@ -8160,7 +5663,7 @@ synapses:
     contacts:
     - [AFDL, AINR, 3]
     normalize: true
-  group: AFD_AIN
+  group: [out_AFD, in_AIN]
   scale: 0.01762
 - from: ASH
   to: RIP
@@ -8168,7 +5671,7 @@ synapses:
     contacts:
     - [ASHL, RIPL, 4]
     normalize: true
-  group: ASH_RIP
+  group: [out_ASH, in_RIP]
   scale: 0.01762
 - from: ASH
   to: ASK
@@ -8176,7 +5679,7 @@ synapses:
     contacts:
     - [ASHL, ASKL, 1]
     normalize: true
-  group: ASH_ASK
+  group: [out_ASH, in_ASK]
   scale: 0.01762
 - from: ASH
   to: AIZ
@@ -8184,7 +5687,7 @@ synapses:
     contacts:
     - [ASHL, AIZL, 3]
     normalize: true
-  group: ASH_AIZ
+  group: [out_ASH, in_AIZ]
   scale: 0.01762
 - from: ASH
   to: RIR
@@ -8192,7 +5695,7 @@ synapses:
     contacts:
     - [ASHL, RIR, 4]
     normalize: true
-  group: ASH_RIR
+  group: [out_ASH, in_RIR]
   scale: 0.01762
 - from: ASH
   to: URX
@@ -8200,7 +5703,7 @@ synapses:
     contacts:
     - [ASHL, URXL, 2]
     normalize: true
-  group: ASH_URX
+  group: [out_ASH, in_URX]
   scale: 0.01762
 - from: ASH
   to: AVF
@@ -8208,7 +5711,7 @@ synapses:
     contacts:
     - [ASHL, AVFL, 2]
     normalize: true
-  group: ASH_AVF
+  group: [out_ASH, in_AVF]
   scale: 0.01762
 - from: ASH
   to: RIM
@@ -8216,7 +5719,7 @@ synapses:
     contacts:
     - [ASHL, RIML, 4]
     normalize: true
-  group: ASH_RIM
+  group: [out_ASH, in_RIM]
   scale: 0.01762
 - from: ADA
   to: RIP
@@ -8225,7 +5728,7 @@ synapses:
     - [ADAL, RIPL, 4]
     - [ADAR, RIPR, 9]
     normalize: true
-  group: ADA_RIP
+  group: [out_ADA, in_RIP]
   scale: 0.01762
 - from: ADA
   to: AIA
@@ -8233,7 +5736,7 @@ synapses:
     contacts:
     - [ADAL, AIAL, 2]
     normalize: true
-  group: ADA_AIA
+  group: [out_ADA, in_AIA]
   scale: 0.01762
 - from: ADA
   to: AIB
@@ -8244,7 +5747,7 @@ synapses:
     - [ADAR, AIBL, 1]
     - [ADAR, AIBR, 3]
     normalize: true
-  group: ADA_AIB
+  group: [out_ADA, in_AIB]
   scale: 0.01762
 - from: ADA
   to: ADA
@@ -8252,7 +5755,7 @@ synapses:
     contacts:
     - [ADAL, ADAL, 6]
     normalize: true
-  group: ADA_ADA
+  group: [out_ADA, in_ADA]
   scale: 0.01762
 - from: ADA
   to: AVB
@@ -8263,7 +5766,7 @@ synapses:
     - [ADAR, AVBL, 8]
     - [ADAR, AVBR, 15]
     normalize: true
-  group: ADA_AVB
+  group: [out_ADA, in_AVB]
   scale: 0.01762
 - from: ADA
   to: ADL
@@ -8271,7 +5774,7 @@ synapses:
     contacts:
     - [ADAL, ADLL, 2]
     normalize: true
-  group: ADA_ADL
+  group: [out_ADA, in_ADL]
   scale: 0.01762
 - from: ADA
   to: URX
@@ -8280,7 +5783,7 @@ synapses:
     - [ADAL, URXL, 2]
     - [ADAR, URXR, 2]
     normalize: true
-  group: ADA_URX
+  group: [out_ADA, in_URX]
   scale: 0.01762
 - from: ADA
   to: AVA
@@ -8290,7 +5793,7 @@ synapses:
     - [ADAL, AVAR, 7]
     - [ADAR, AVAR, 8]
     normalize: true
-  group: ADA_AVA
+  group: [out_ADA, in_AVA]
   scale: 0.01762
 - from: ADA
   to: AVD
@@ -8301,7 +5804,7 @@ synapses:
     - [ADAR, AVDL, 2]
     - [ADAR, AVDR, 3]
     normalize: true
-  group: ADA_AVD
+  group: [out_ADA, in_AVD]
   scale: 0.01762
 - from: ADA
   to: RIM
@@ -8310,7 +5813,7 @@ synapses:
     - [ADAL, RIML, 9]
     - [ADAR, RIMR, 15]
     normalize: true
-  group: ADA_RIM
+  group: [out_ADA, in_RIM]
   scale: 0.01762
 - from: ADA
   to: AVJ
@@ -8319,7 +5822,7 @@ synapses:
     - [ADAL, AVJR, 11]
     - [ADAR, AVJL, 13]
     normalize: true
-  group: ADA_AVJ
+  group: [out_ADA, in_AVJ]
   scale: 0.01762
 - from: ADA
   to: RIC
@@ -8328,7 +5831,7 @@ synapses:
     - [ADAL, RICL, 3]
     - [ADAL, RICR, 1]
     normalize: true
-  group: ADA_RIC
+  group: [out_ADA, in_RIC]
   scale: 0.01762
 - from: ADA
   to: AVE
@@ -8337,7 +5840,7 @@ synapses:
     - [ADAL, AVEL, 3]
     - [ADAR, AVEL, 1]
     normalize: true
-  group: ADA_AVE
+  group: [out_ADA, in_AVE]
   scale: 0.01762
 - from: ADA
   to: PVP
@@ -8345,7 +5848,7 @@ synapses:
     contacts:
     - [ADAL, PVPL, 1]
     normalize: true
-  group: ADA_PVP
+  group: [out_ADA, in_PVP]
   scale: 0.01762
 - from: ADA
   to: SMDV
@@ -8354,7 +5857,7 @@ synapses:
     - [ADAL, SMDVR, 3]
     - [ADAR, SMDVL, 1]
     normalize: true
-  group: ADA_SMDV
+  group: [out_ADA, in_SMD]
   scale: 0.01762
 - from: ADA
   to: URAV
@@ -8362,7 +5865,7 @@ synapses:
     contacts:
     - [ADAL, URAVL, 1]
     normalize: true
-  group: ADA_URAV
+  group: [out_ADA, in_URA]
   scale: 0.01762
 - from: AWB
   to: ASG
@@ -8370,7 +5873,7 @@ synapses:
     contacts:
     - [AWBR, ASGR, 1]
     normalize: true
-  group: AWB_ASG
+  group: [out_AWB, in_ASG]
   scale: 0.01762
 - from: AWB
   to: RIR
@@ -8378,7 +5881,7 @@ synapses:
     contacts:
     - [AWBR, RIR, 7]
     normalize: true
-  group: AWB_RIR
+  group: [out_AWB, in_RIR]
   scale: 0.01762
 - from: AWB
   to: RIF
@@ -8386,7 +5889,7 @@ synapses:
     contacts:
     - [AWBR, RIFR, 1]
     normalize: true
-  group: AWB_RIF
+  group: [out_AWB, in_RIF]
   scale: 0.01762
 - from: AWB
   to: URYV
@@ -8394,7 +5897,7 @@ synapses:
     contacts:
     - [AWBR, URYVR, 1]
     normalize: true
-  group: AWB_URYV
+  group: [out_AWB, in_URY]
   scale: 0.01762
 - from: AWB
   to: OLQV
@@ -8402,7 +5905,7 @@ synapses:
     contacts:
     - [AWBR, OLQVR, 1]
     normalize: true
-  group: AWB_OLQV
+  group: [out_AWB, in_OLQ]
   scale: 0.01762
 - from: AWB
   to: AIM
@@ -8410,7 +5913,7 @@ synapses:
     contacts:
     - [AWBR, AIMR, 1]
     normalize: true
-  group: AWB_AIM
+  group: [out_AWB, in_AIM]
   scale: 0.01762
 - from: ADF
   to: AWA
@@ -8418,7 +5921,7 @@ synapses:
     contacts:
     - [ADFR, AWAR, 1]
     normalize: true
-  group: ADF_AWA
+  group: [out_ADF, in_AWA]
   scale: 0.01762
 - from: ADF
   to: AIY
@@ -8426,7 +5929,7 @@ synapses:
     contacts:
     - [ADFR, AIYR, 2]
     normalize: true
-  group: ADF_AIY
+  group: [out_ADF, in_AIY]
   scale: 0.01762
 - from: ADF
   to: ASH
@@ -8434,7 +5937,7 @@ synapses:
     contacts:
     - [ADFR, ASHR, 6]
     normalize: true
-  group: ADF_ASH
+  group: [out_ADF, in_ASH]
   scale: 0.01762
 - from: ADF
   to: ADF
@@ -8442,7 +5945,7 @@ synapses:
     contacts:
     - [ADFR, ADFR, 1]
     normalize: true
-  group: ADF_ADF
+  group: [out_ADF, in_ADF]
   scale: 0.01762
 - from: ADF
   to: URYV
@@ -8450,7 +5953,7 @@ synapses:
     contacts:
     - [ADFR, URYVR, 2]
     normalize: true
-  group: ADF_URYV
+  group: [out_ADF, in_URY]
   scale: 0.01762
 - from: ADF
   to: OLQV
@@ -8458,7 +5961,7 @@ synapses:
     contacts:
     - [ADFR, OLQVR, 1]
     normalize: true
-  group: ADF_OLQV
+  group: [out_ADF, in_OLQ]
   scale: 0.01762
 - from: ADF
   to: BAG
@@ -8466,7 +5969,7 @@ synapses:
     contacts:
     - [ADFR, BAGL, 6]
     normalize: true
-  group: ADF_BAG
+  group: [out_ADF, in_BAG]
   scale: 0.01762
 - from: ADF
   to: RIH
@@ -8474,7 +5977,7 @@ synapses:
     contacts:
     - [ADFR, RIH, 2]
     normalize: true
-  group: ADF_RIH
+  group: [out_ADF, in_RIH]
   scale: 0.01762
 - from: ADF
   to: AVH
@@ -8482,7 +5985,7 @@ synapses:
     contacts:
     - [ADFR, AVHL, 1]
     normalize: true
-  group: ADF_AVH
+  group: [out_ADF, in_AVH]
   scale: 0.01762
 - from: ADF
   to: PVP
@@ -8490,7 +5993,7 @@ synapses:
     contacts:
     - [ADFR, PVPR, 1]
     normalize: true
-  group: ADF_PVP
+  group: [out_ADF, in_PVP]
   scale: 0.01762
 - from: RIR
   to: ADF
@@ -8499,7 +6002,7 @@ synapses:
     - [RIR, ADFL, 1]
     - [RIR, ADFR, 4]
     normalize: true
-  group: RIR_ADF
+  group: [out_RIR, in_ADF]
   scale: 0.01762
 - from: RIR
   to: AIZ
@@ -8508,7 +6011,7 @@ synapses:
     - [RIR, AIZL, 12]
     - [RIR, AIZR, 15]
     normalize: true
-  group: RIR_AIZ
+  group: [out_RIR, in_AIZ]
   scale: 0.01762
 - from: RIR
   to: RIA
@@ -8517,7 +6020,7 @@ synapses:
     - [RIR, RIAL, 11]
     - [RIR, RIAR, 4]
     normalize: true
-  group: RIR_RIA
+  group: [out_RIR, in_RIA]
   scale: 0.01762
 - from: RIR
   to: ASH
@@ -8526,7 +6029,7 @@ synapses:
     - [RIR, ASHR, 1]
     - [RIR, ASHL, 1]
     normalize: true
-  group: RIR_ASH
+  group: [out_RIR, in_ASH]
   scale: 0.01762
 - from: RIR
   to: HSN
@@ -8534,7 +6037,7 @@ synapses:
     contacts:
     - [RIR, HSNL, 1]
     normalize: true
-  group: RIR_HSN
+  group: [out_RIR, in_HSN]
   scale: 0.01762
 - from: RIR
   to: AWB
@@ -8542,7 +6045,7 @@ synapses:
     contacts:
     - [RIR, AWBR, 1]
     normalize: true
-  group: RIR_AWB
+  group: [out_RIR, in_AWB]
   scale: 0.01762
 - from: RIR
   to: AFD
@@ -8550,7 +6053,7 @@ synapses:
     contacts:
     - [RIR, AFDR, 1]
     normalize: true
-  group: RIR_AFD
+  group: [out_RIR, in_AFD]
   scale: 0.01762
 - from: RIR
   to: RIG
@@ -8559,7 +6062,7 @@ synapses:
     - [RIR, RIGR, 4]
     - [RIR, RIGL, 2]
     normalize: true
-  group: RIR_RIG
+  group: [out_RIR, in_RIG]
   scale: 0.01762
 - from: RIR
   to: AIM
@@ -8567,7 +6070,7 @@ synapses:
     contacts:
     - [RIR, AIMR, 1]
     normalize: true
-  group: RIR_AIM
+  group: [out_RIR, in_AIM]
   scale: 0.01762
 - from: RIR
   to: URX
@@ -8576,7 +6079,7 @@ synapses:
     - [RIR, URXL, 9]
     - [RIR, URXR, 6]
     normalize: true
-  group: RIR_URX
+  group: [out_RIR, in_URX]
   scale: 0.01762
 - from: RIR
   to: AUA
@@ -8584,7 +6087,7 @@ synapses:
     contacts:
     - [RIR, AUAL, 7]
     normalize: true
-  group: RIR_AUA
+  group: [out_RIR, in_AUA]
   scale: 0.01762
 - from: RIR
   to: ADA
@@ -8592,7 +6095,7 @@ synapses:
     contacts:
     - [RIR, ADAR, 1]
     normalize: true
-  group: RIR_ADA
+  group: [out_RIR, in_ADA]
   scale: 0.01762
 - from: RIR
   to: PVP
@@ -8601,7 +6104,7 @@ synapses:
     - [RIR, PVPR, 1]
     - [RIR, PVPL, 2]
     normalize: true
-  group: RIR_PVP
+  group: [out_RIR, in_PVP]
   scale: 0.01762
 - from: RIR
   to: RMG
@@ -8610,7 +6113,7 @@ synapses:
     - [RIR, RMGR, 1]
     - [RIR, RMGL, 1]
     normalize: true
-  group: RIR_RMG
+  group: [out_RIR, in_RMG]
   scale: 0.01762
 - from: RIR
   to: BAG
@@ -8618,7 +6121,7 @@ synapses:
     contacts:
     - [RIR, BAGR, 1]
     normalize: true
-  group: RIR_BAG
+  group: [out_RIR, in_BAG]
   scale: 0.01762
 - from: RIR
   to: AVE
@@ -8626,7 +6129,7 @@ synapses:
     contacts:
     - [RIR, AVEL, 4]
     normalize: true
-  group: RIR_AVE
+  group: [out_RIR, in_AVE]
   scale: 0.01762
 - from: RIR
   to: AQR
@@ -8634,7 +6137,7 @@ synapses:
     contacts:
     - [RIR, AQR, 2]
     normalize: true
-  group: RIR_AQR
+  group: [out_RIR, in_AQR]
   scale: 0.01762
 - from: RIR
   to: DVA
@@ -8642,7 +6145,7 @@ synapses:
     contacts:
     - [RIR, DVA, 9]
     normalize: true
-  group: RIR_DVA
+  group: [out_RIR, in_DVA]
   scale: 0.01762
 - from: AUA
   to: AIY
@@ -8651,7 +6154,7 @@ synapses:
     - [AUAR, AIYR, 1]
     - [AUAL, AIYL, 1]
     normalize: true
-  group: AUA_AIY
+  group: [out_AUA, in_AIY]
   scale: 0.01762
 - from: AUA
   to: AIZ
@@ -8660,7 +6163,7 @@ synapses:
     - [AUAR, AIZR, 2]
     - [AUAL, AIZL, 2]
     normalize: true
-  group: AUA_AIZ
+  group: [out_AUA, in_AIZ]
   scale: 0.01762
 - from: AUA
   to: AIN
@@ -8669,7 +6172,7 @@ synapses:
     - [AUAR, AINR, 1]
     - [AUAR, AINL, 1]
     normalize: true
-  group: AUA_AIN
+  group: [out_AUA, in_AIN]
   scale: 0.01762
 - from: AUA
   to: RIA
@@ -8678,7 +6181,7 @@ synapses:
     - [AUAR, RIAR, 22]
     - [AUAL, RIAL, 21]
     normalize: true
-  group: AUA_RIA
+  group: [out_AUA, in_RIA]
   scale: 0.01762
 - from: AUA
   to: BAG
@@ -8687,7 +6190,7 @@ synapses:
     - [AUAR, BAGL, 1]
     - [AUAL, BAGR, 3]
     normalize: true
-  group: AUA_BAG
+  group: [out_AUA, in_BAG]
   scale: 0.01762
 - from: AUA
   to: URX
@@ -8696,7 +6199,7 @@ synapses:
     - [AUAR, URXR, 5]
     - [AUAL, URXL, 1]
     normalize: true
-  group: AUA_URX
+  group: [out_AUA, in_URX]
   scale: 0.01762
 - from: AUA
   to: AVA
@@ -8705,7 +6208,7 @@ synapses:
     - [AUAR, AVAR, 3]
     - [AUAL, AVAL, 11]
     normalize: true
-  group: AUA_AVA
+  group: [out_AUA, in_AVA]
   scale: 0.01762
 - from: AUA
   to: AVE
@@ -8714,7 +6217,7 @@ synapses:
     - [AUAR, AVER, 13]
     - [AUAL, AVEL, 9]
     normalize: true
-  group: AUA_AVE
+  group: [out_AUA, in_AVE]
   scale: 0.01762
 - from: AUA
   to: RIB
@@ -8723,7 +6226,7 @@ synapses:
     - [AUAR, RIBR, 31]
     - [AUAL, RIBL, 35]
     normalize: true
-  group: AUA_RIB
+  group: [out_AUA, in_RIB]
   scale: 0.01762
 - from: AIZ
   to: AWA
@@ -8731,7 +6234,7 @@ synapses:
     contacts:
     - [AIZR, AWAR, 1]
     normalize: true
-  group: AIZ_AWA
+  group: [out_AIZ, in_AWA]
   scale: 0.01762
 - from: AIZ
   to: SIAD
@@ -8739,7 +6242,7 @@ synapses:
     contacts:
     - [AIZR, SIADR, 1]
     normalize: true
-  group: AIZ_SIAD
+  group: [out_AIZ, in_SIA]
   scale: 0.01762
 - from: AIZ
   to: SMDD
@@ -8747,7 +6250,7 @@ synapses:
     contacts:
     - [AIZR, SMDDR, 4]
     normalize: true
-  group: AIZ_SMDD
+  group: [out_AIZ, in_SMD]
   scale: 0.01762
 - from: RIF
   to: CEPV
@@ -8755,7 +6258,7 @@ synapses:
     contacts:
     - [RIFR, CEPVR, 2]
     normalize: true
-  group: RIF_CEPV
+  group: [out_RIF, in_CEP]
   scale: 0.01762
 - from: RIF
   to: AIZ
@@ -8763,7 +6266,7 @@ synapses:
     contacts:
     - [RIFR, AIZL, 1]
     normalize: true
-  group: RIF_AIZ
+  group: [out_RIF, in_AIZ]
   scale: 0.01762
 - from: RIF
   to: ASH
@@ -8771,7 +6274,7 @@ synapses:
     contacts:
     - [RIFR, ASHR, 6]
     normalize: true
-  group: RIF_ASH
+  group: [out_RIF, in_ASH]
   scale: 0.01762
 - from: RIF
   to: ADL
@@ -8779,7 +6282,7 @@ synapses:
     contacts:
     - [RIFR, ADLR, 1]
     normalize: true
-  group: RIF_ADL
+  group: [out_RIF, in_ADL]
   scale: 0.01762
 - from: RIF
   to: HSN
@@ -8788,7 +6291,7 @@ synapses:
     - [RIFR, HSNL, 2]
     - [RIFR, HSNR, 3]
     normalize: true
-  group: RIF_HSN
+  group: [out_RIF, in_HSN]
   scale: 0.01762
 - from: RIF
   to: AWB
@@ -8796,7 +6299,7 @@ synapses:
     contacts:
     - [RIFR, AWBR, 2]
     normalize: true
-  group: RIF_AWB
+  group: [out_RIF, in_AWB]
   scale: 0.01762
 - from: RIF
   to: AVB
@@ -8807,7 +6310,7 @@ synapses:
     - [RIFL, AVBL, 26]
     - [RIFL, AVBR, 1]
     normalize: true
-  group: RIF_AVB
+  group: [out_RIF, in_AVB]
   scale: 0.01762
 - from: RIF
   to: RIA
@@ -8815,7 +6318,7 @@ synapses:
     contacts:
     - [RIFR, RIAR, 1]
     normalize: true
-  group: RIF_RIA
+  group: [out_RIF, in_RIA]
   scale: 0.01762
 - from: RIF
   to: URX
@@ -8823,7 +6326,7 @@ synapses:
     contacts:
     - [RIFR, URXR, 3]
     normalize: true
-  group: RIF_URX
+  group: [out_RIF, in_URX]
   scale: 0.01762
 - from: RIF
   to: PVP
@@ -8832,7 +6335,7 @@ synapses:
     - [RIFR, PVPR, 6]
     - [RIFL, PVPL, 8]
     normalize: true
-  group: RIF_PVP
+  group: [out_RIF, in_PVP]
   scale: 0.01762
 - from: RIF
   to: AVF
@@ -8840,7 +6343,7 @@ synapses:
     contacts:
     - [RIFR, AVFL, 1]
     normalize: true
-  group: RIF_AVF
+  group: [out_RIF, in_AVF]
   scale: 0.01762
 - from: RIF
   to: PVC
@@ -8849,7 +6352,7 @@ synapses:
     - [RIFR, PVCL, 1]
     - [RIFR, PVCR, 1]
     normalize: true
-  group: RIF_PVC
+  group: [out_RIF, in_PVC]
   scale: 0.01762
 - from: RIF
   to: AVJ
@@ -8859,7 +6362,7 @@ synapses:
     - [RIFR, AVJR, 2]
     - [RIFL, AVJR, 8]
     normalize: true
-  group: RIF_AVJ
+  group: [out_RIF, in_AVJ]
   scale: 0.01762
 - from: RIF
   to: RIP
@@ -8867,7 +6370,7 @@ synapses:
     contacts:
     - [RIFR, RIPR, 2]
     normalize: true
-  group: RIF_RIP
+  group: [out_RIF, in_RIP]
   scale: 0.01762
 - from: RIF
   to: RIF
@@ -8875,7 +6378,7 @@ synapses:
     contacts:
     - [RIFR, RIFL, 1]
     normalize: true
-  group: RIF_RIF
+  group: [out_RIF, in_RIF]
   scale: 0.01762
 - from: RIF
   to: RIM
@@ -8884,7 +6387,7 @@ synapses:
     - [RIFR, RIMR, 10]
     - [RIFL, RIML, 7]
     normalize: true
-  group: RIF_RIM
+  group: [out_RIF, in_RIM]
   scale: 0.01762
 - from: RIG
   to: AIB
@@ -8893,7 +6396,7 @@ synapses:
     - [RIGR, AIBL, 2]
     - [RIGL, AIBR, 4]
     normalize: true
-  group: RIG_AIB
+  group: [out_RIG, in_AIB]
   scale: 0.01762
 - from: RIG
   to: AFD
@@ -8901,7 +6404,7 @@ synapses:
     contacts:
     - [RIGR, AFDR, 1]
     normalize: true
-  group: RIG_AFD
+  group: [out_RIG, in_AFD]
   scale: 0.01762
 - from: RIG
   to: RIR
@@ -8910,7 +6413,7 @@ synapses:
     - [RIGR, RIR, 5]
     - [RIGL, RIR, 8]
     normalize: true
-  group: RIG_RIR
+  group: [out_RIG, in_RIR]
   scale: 0.01762
 - from: RIG
   to: AIZ
@@ -8920,7 +6423,7 @@ synapses:
     - [RIGL, AIZL, 10]
     - [RIGL, AIZR, 2]
     normalize: true
-  group: RIG_AIZ
+  group: [out_RIG, in_AIZ]
   scale: 0.01762
 - from: RIG
   to: URYV
@@ -8928,7 +6431,7 @@ synapses:
     contacts:
     - [RIGR, URYVR, 2]
     normalize: true
-  group: RIG_URYV
+  group: [out_RIG, in_URY]
   scale: 0.01762
 - from: RIG
   to: OLQV
@@ -8937,7 +6440,7 @@ synapses:
     - [RIGR, OLQVR, 2]
     - [RIGL, OLQVL, 2]
     normalize: true
-  group: RIG_OLQV
+  group: [out_RIG, in_OLQ]
   scale: 0.01762
 - from: RIG
   to: RIA
@@ -8945,7 +6448,7 @@ synapses:
     contacts:
     - [RIGR, RIAR, 3]
     normalize: true
-  group: RIG_RIA
+  group: [out_RIG, in_RIA]
   scale: 0.01762
 - from: RIG
   to: BAG
@@ -8954,7 +6457,7 @@ synapses:
     - [RIGR, BAGL, 2]
     - [RIGL, BAGR, 3]
     normalize: true
-  group: RIG_BAG
+  group: [out_RIG, in_BAG]
   scale: 0.01762
 - from: RIG
   to: URX
@@ -8963,7 +6466,7 @@ synapses:
     - [RIGR, URXR, 3]
     - [RIGL, URXL, 6]
     normalize: true
-  group: RIG_URX
+  group: [out_RIG, in_URX]
   scale: 0.01762
 - from: RIG
   to: AVD
@@ -8971,7 +6474,7 @@ synapses:
     contacts:
     - [RIGR, AVDL, 1]
     normalize: true
-  group: RIG_AVD
+  group: [out_RIG, in_AVD]
   scale: 0.01762
 - from: RIG
   to: AVE
@@ -8981,7 +6484,7 @@ synapses:
     - [RIGL, AVER, 1]
     - [RIGL, AVEL, 7]
     normalize: true
-  group: RIG_AVE
+  group: [out_RIG, in_AVE]
   scale: 0.01762
 - from: RIG
   to: RIB
@@ -8990,7 +6493,7 @@ synapses:
     - [RIGR, RIBR, 2]
     - [RIGL, RIBL, 3]
     normalize: true
-  group: RIG_RIB
+  group: [out_RIG, in_RIB]
   scale: 0.01762
 - from: RIG
   to: RMH
@@ -8999,7 +6502,7 @@ synapses:
     - [RIGR, RMHL, 17]
     - [RIGL, RMHR, 23]
     normalize: true
-  group: RIG_RMH
+  group: [out_RIG, in_RMH]
   scale: 0.01762
 - from: RIG
   to: ALN
@@ -9008,7 +6511,7 @@ synapses:
     - [RIGR, ALNR, 3]
     - [RIGL, ALNL, 6]
     normalize: true
-  group: RIG_ALN
+  group: [out_RIG, in_ALN]
   scale: 0.01762
 - from: RIG
   to: DVA
@@ -9017,7 +6520,7 @@ synapses:
     - [RIGR, DVA, 4]
     - [RIGL, DVA, 1]
     normalize: true
-  group: RIG_DVA
+  group: [out_RIG, in_DVA]
   scale: 0.01762
 - from: RIG
   to: AVK
@@ -9027,7 +6530,7 @@ synapses:
     - [RIGR, AVKR, 5]
     - [RIGL, AVKR, 17]
     normalize: true
-  group: RIG_AVK
+  group: [out_RIG, in_AVK]
   scale: 0.01762
 - from: RIG
   to: PVT
@@ -9035,7 +6538,7 @@ synapses:
     contacts:
     - [RIGR, PVT, 5]
     normalize: true
-  group: RIG_PVT
+  group: [out_RIG, in_PVT]
   scale: 0.01762
 - from: RIG
   to: DVC
@@ -9043,7 +6546,7 @@ synapses:
     contacts:
     - [RIGR, DVC, 2]
     normalize: true
-  group: RIG_DVC
+  group: [out_RIG, in_DVC]
   scale: 0.01762
 - from: AIN
   to: ASG
@@ -9052,7 +6555,7 @@ synapses:
     - [AINR, ASGL, 1]
     - [AINL, ASGR, 1]
     normalize: true
-  group: AIN_ASG
+  group: [out_AIN, in_ASG]
   scale: 0.01762
 - from: AIN
   to: ASE
@@ -9062,7 +6565,7 @@ synapses:
     - [AINR, ASEL, 1]
     - [AINL, ASEL, 1]
     normalize: true
-  group: AIN_ASE
+  group: [out_AIN, in_ASE]
   scale: 0.01762
 - from: AIN
   to: AWC
@@ -9070,7 +6573,7 @@ synapses:
     contacts:
     - [AINR, AWCL, 2]
     normalize: true
-  group: AIN_AWC
+  group: [out_AIN, in_AWC]
   scale: 0.01762
 - from: AIN
   to: AIA
@@ -9079,7 +6582,7 @@ synapses:
     - [AINR, AIAL, 2]
     - [AINL, AIAR, 1]
     normalize: true
-  group: AIN_AIA
+  group: [out_AIN, in_AIA]
   scale: 0.01762
 - from: AIN
   to: RIB
@@ -9089,7 +6592,7 @@ synapses:
     - [AINL, RIBL, 2]
     - [AINL, RIBR, 3]
     normalize: true
-  group: AIN_RIB
+  group: [out_AIN, in_RIB]
   scale: 0.01762
 - from: AIN
   to: AIB
@@ -9097,7 +6600,7 @@ synapses:
     contacts:
     - [AINR, AIBL, 2]
     normalize: true
-  group: AIN_AIB
+  group: [out_AIN, in_AIB]
   scale: 0.01762
 - from: AIN
   to: CEPD
@@ -9105,7 +6608,7 @@ synapses:
     contacts:
     - [AINR, CEPDL, 2]
     normalize: true
-  group: AIN_CEPD
+  group: [out_AIN, in_CEP]
   scale: 0.01762
 - from: AIN
   to: AFD
@@ -9115,7 +6618,7 @@ synapses:
     - [AINR, AFDR, 3]
     - [AINL, AFDR, 10]
     normalize: true
-  group: AIN_AFD
+  group: [out_AIN, in_AFD]
   scale: 0.01762
 - from: AIN
   to: AUA
@@ -9125,7 +6628,7 @@ synapses:
     - [AINR, AUAL, 1]
     - [AINL, AUAR, 2]
     normalize: true
-  group: AIN_AUA
+  group: [out_AIN, in_AUA]
   scale: 0.01762
 - from: AIN
   to: AIN
@@ -9134,7 +6637,7 @@ synapses:
     - [AINR, AINR, 1]
     - [AINR, AINL, 1]
     normalize: true
-  group: AIN_AIN
+  group: [out_AIN, in_AIN]
   scale: 0.01762
 - from: AIN
   to: URX
@@ -9143,7 +6646,7 @@ synapses:
     - [AINR, URXL, 2]
     - [AINR, URXR, 2]
     normalize: true
-  group: AIN_URX
+  group: [out_AIN, in_URX]
   scale: 0.01762
 - from: AIN
   to: BAG
@@ -9152,7 +6655,7 @@ synapses:
     - [AINR, BAGR, 9]
     - [AINL, BAGL, 5]
     normalize: true
-  group: AIN_BAG
+  group: [out_AIN, in_BAG]
   scale: 0.01762
 - from: AIN
   to: RID
@@ -9161,7 +6664,7 @@ synapses:
     - [AINR, RID, 2]
     - [AINL, RID, 2]
     normalize: true
-  group: AIN_RID
+  group: [out_AIN, in_RID]
   scale: 0.01762
 - from: AVH
   to: ADL
@@ -9169,7 +6672,7 @@ synapses:
     contacts:
     - [AVHR, ADLR, 3]
     normalize: true
-  group: AVH_ADL
+  group: [out_AVH, in_ADL]
   scale: 0.01762
 - from: AVH
   to: ASK
@@ -9177,7 +6680,7 @@ synapses:
     contacts:
     - [AVHR, ASKR, 1]
     normalize: true
-  group: AVH_ASK
+  group: [out_AVH, in_ASK]
   scale: 0.01762
 - from: AVH
   to: AWB
@@ -9186,7 +6689,7 @@ synapses:
     - [AVHR, AWBL, 1]
     - [AVHL, AWBR, 3]
     normalize: true
-  group: AVH_AWB
+  group: [out_AVH, in_AWB]
   scale: 0.01762
 - from: AVH
   to: RIR
@@ -9195,7 +6698,7 @@ synapses:
     - [AVHR, RIR, 8]
     - [AVHL, RIR, 2]
     normalize: true
-  group: AVH_RIR
+  group: [out_AVH, in_RIR]
   scale: 0.01762
 - from: AVH
   to: RIG
@@ -9203,7 +6706,7 @@ synapses:
     contacts:
     - [AVHR, RIGL, 1]
     normalize: true
-  group: AVH_RIG
+  group: [out_AVH, in_RIG]
   scale: 0.01762
 - from: AVH
   to: AVB
@@ -9214,7 +6717,7 @@ synapses:
     - [AVHL, AVBL, 2]
     - [AVHL, AVBR, 1]
     normalize: true
-  group: AVH_AVB
+  group: [out_AVH, in_AVB]
   scale: 0.01762
 - from: AVH
   to: SMBD
@@ -9223,7 +6726,7 @@ synapses:
     - [AVHR, SMBDL, 3]
     - [AVHL, SMBDR, 4]
     normalize: true
-  group: AVH_SMBD
+  group: [out_AVH, in_SMB]
   scale: 0.01762
 - from: AVH
   to: SMBV
@@ -9232,7 +6735,7 @@ synapses:
     - [AVHR, SMBVL, 1]
     - [AVHL, SMBVR, 4]
     normalize: true
-  group: AVH_SMBV
+  group: [out_AVH, in_SMB]
   scale: 0.01762
 - from: AVH
   to: AVH
@@ -9241,7 +6744,7 @@ synapses:
     - [AVHR, AVHL, 1]
     - [AVHL, AVHR, 1]
     normalize: true
-  group: AVH_AVH
+  group: [out_AVH, in_AVH]
   scale: 0.01762
 - from: AVH
   to: AVA
@@ -9250,7 +6753,7 @@ synapses:
     - [AVHR, AVAL, 1]
     - [AVHL, AVAR, 1]
     normalize: true
-  group: AVH_AVA
+  group: [out_AVH, in_AVA]
   scale: 0.01762
 - from: AVH
   to: AVF
@@ -9261,7 +6764,7 @@ synapses:
     - [AVHL, AVFL, 1]
     - [AVHL, AVFR, 5]
     normalize: true
-  group: AVH_AVF
+  group: [out_AVH, in_AVF]
   scale: 0.01762
 - from: AVH
   to: AVD
@@ -9270,7 +6773,7 @@ synapses:
     - [AVHR, AVDR, 1]
     - [AVHL, AVDL, 1]
     normalize: true
-  group: AVH_AVD
+  group: [out_AVH, in_AVD]
   scale: 0.01762
 - from: AVH
   to: AVJ
@@ -9280,7 +6783,7 @@ synapses:
     - [AVHL, AVJL, 4]
     - [AVHL, AVJR, 1]
     normalize: true
-  group: AVH_AVJ
+  group: [out_AVH, in_AVJ]
   scale: 0.01762
 - from: AVH
   to: AQR
@@ -9288,7 +6791,7 @@ synapses:
     contacts:
     - [AVHR, AQR, 1]
     normalize: true
-  group: AVH_AQR
+  group: [out_AVH, in_AQR]
   scale: 0.01762
 - from: AVH
   to: DVA
@@ -9296,7 +6799,7 @@ synapses:
     contacts:
     - [AVHR, DVA, 1]
     normalize: true
-  group: AVH_DVA
+  group: [out_AVH, in_DVA]
   scale: 0.01762
 - from: AVH
   to: PVP
@@ -9306,7 +6809,7 @@ synapses:
     - [AVHL, PVPR, 2]
     - [AVHL, PVPL, 1]
     normalize: true
-  group: AVH_PVP
+  group: [out_AVH, in_PVP]
   scale: 0.01762
 - from: AVH
   to: AVG
@@ -9314,7 +6817,7 @@ synapses:
     contacts:
     - [AVHR, AVG, 1]
     normalize: true
-  group: AVH_AVG
+  group: [out_AVH, in_AVG]
   scale: 0.01762
 - from: AVH
   to: MV
@@ -9322,7 +6825,7 @@ synapses:
     contacts:
     - [AVHR, MVR09, 1]
     normalize: true
-  group: AVH_MV
+  group: [out_AVH, in_M]
   scale: 0.5285
 - from: RIG
   to: ADF
@@ -9330,7 +6833,7 @@ synapses:
     contacts:
     - [RIGL, ADFL, 1]
     normalize: true
-  group: RIG_ADF
+  group: [out_RIG, in_ADF]
   scale: 0.01762
 - from: RIG
   to: ADL
@@ -9338,7 +6841,7 @@ synapses:
     contacts:
     - [RIGL, ADLL, 2]
     normalize: true
-  group: RIG_ADL
+  group: [out_RIG, in_ADL]
   scale: 0.01762
 - from: RIG
   to: RIH
@@ -9346,7 +6849,7 @@ synapses:
     contacts:
     - [RIGL, RIH, 2]
     normalize: true
-  group: RIG_RIH
+  group: [out_RIG, in_RIH]
   scale: 0.01762
 - from: RIG
   to: RMG
@@ -9354,7 +6857,7 @@ synapses:
     contacts:
     - [RIGL, RMGL, 6]
     normalize: true
-  group: RIG_RMG
+  group: [out_RIG, in_RMG]
   scale: 0.01762
 - from: RIG
   to: PVP
@@ -9362,7 +6865,7 @@ synapses:
     contacts:
     - [RIGL, PVPL, 2]
     normalize: true
-  group: RIG_PVP
+  group: [out_RIG, in_PVP]
   scale: 0.01762
 - from: AVB
   to: AVB
@@ -9371,7 +6874,7 @@ synapses:
     - [AVBL, AVBR, 6]
     - [AVBR, AVBL, 2]
     normalize: true
-  group: AVB_AVB
+  group: [out_AVB, in_AVB]
   scale: 0.01762
 - from: AVB
   to: PVP
@@ -9379,7 +6882,7 @@ synapses:
     contacts:
     - [AVBL, PVPR, 3]
     normalize: true
-  group: AVB_PVP
+  group: [out_AVB, in_PVP]
   scale: 0.01762
 - from: AVB
   to: AVA
@@ -9390,7 +6893,7 @@ synapses:
     - [AVBR, AVAL, 10]
     - [AVBR, AVAR, 14]
     normalize: true
-  group: AVB_AVA
+  group: [out_AVB, in_AVA]
   scale: 0.01762
 - from: AVB
   to: AVD
@@ -9399,7 +6902,7 @@ synapses:
     - [AVBL, AVDR, 3]
     - [AVBR, AVDL, 4]
     normalize: true
-  group: AVB_AVD
+  group: [out_AVB, in_AVD]
   scale: 0.01762
 - from: AVB
   to: AVE
@@ -9409,7 +6912,7 @@ synapses:
     - [AVBL, AVEL, 1]
     - [AVBR, AVER, 2]
     normalize: true
-  group: AVB_AVE
+  group: [out_AVB, in_AVE]
   scale: 0.01762
 - from: AVB
   to: AVJ
@@ -9418,7 +6921,7 @@ synapses:
     - [AVBL, AVJR, 1]
     - [AVBR, AVJL, 2]
     normalize: true
-  group: AVB_AVJ
+  group: [out_AVB, in_AVJ]
   scale: 0.01762
 - from: AVB
   to: SDQ
@@ -9426,7 +6929,7 @@ synapses:
     contacts:
     - [AVBL, SDQL, 1]
     normalize: true
-  group: AVB_SDQ
+  group: [out_AVB, in_SDQ]
   scale: 0.01762
 - from: AVB
   to: DVA
@@ -9434,7 +6937,7 @@ synapses:
     contacts:
     - [AVBL, DVA, 2]
     normalize: true
-  group: AVB_DVA
+  group: [out_AVB, in_DVA]
   scale: 0.01762
 - from: AVB
   to: PVC
@@ -9442,7 +6945,7 @@ synapses:
     contacts:
     - [AVBL, PVCR, 2]
     normalize: true
-  group: AVB_PVC
+  group: [out_AVB, in_PVC]
   scale: 0.01762
 - from: AVB
   to: PVN
@@ -9450,7 +6953,7 @@ synapses:
     contacts:
     - [AVBL, PVNR, 3]
     normalize: true
-  group: AVB_PVN
+  group: [out_AVB, in_PVN]
   scale: 0.01762
 - from: AVB
   to: VA
@@ -9462,7 +6965,7 @@ synapses:
     - [AVBR, VA4, 2]
     - [AVBR, VA7, 1]
     normalize: true
-  group: AVB_VA
+  group: [out_AVB, in_A]
   scale: 0.01762
 - from: AVB
   to: AVL
@@ -9470,7 +6973,7 @@ synapses:
     contacts:
     - [AVBL, AVL, 1]
     normalize: true
-  group: AVB_AVL
+  group: [out_AVB, in_AVL]
   scale: 0.01762
 - from: AVB
   to: VB
@@ -9478,7 +6981,7 @@ synapses:
     contacts:
     - [AVBL, VB2, 3]
     normalize: true
-  group: AVB_VB
+  group: [out_AVB, in_B]
   scale: 0.01762
 - from: AVB
   to: DA
@@ -9489,7 +6992,7 @@ synapses:
     - [AVBR, DA3, 3]
     - [AVBR, DA7, 1]
     normalize: true
-  group: AVB_DA
+  group: [out_AVB, in_A]
   scale: 0.01762
 - from: AVB
   to: AS
@@ -9504,7 +7007,7 @@ synapses:
     - [AVBR, AS3, 3]
     - [AVBR, AS5, 2]
     normalize: true
-  group: AVB_AS
+  group: [out_AVB, in_AS]
   scale: 0.01762
 - from: AVB
   to: VC
@@ -9512,7 +7015,7 @@ synapses:
     contacts:
     - [AVBL, VC3, 3]
     normalize: true
-  group: AVB_VC
+  group: [out_AVB, in_VC]
   scale: 0.01762
 - from: SMBD
   to: AIZ
@@ -9520,7 +7023,7 @@ synapses:
     contacts:
     - [SMBDL, AIZL, 1]
     normalize: true
-  group: SMBD_AIZ
+  group: [out_SMB, in_AIZ]
   scale: 0.01762
 - from: SMBD
   to: SMBV
@@ -9528,7 +7031,7 @@ synapses:
     contacts:
     - [SMBDL, SMBVL, 2]
     normalize: true
-  group: SMBD_SMBV
+  group: [out_SMB, in_SMB]
   scale: 0.01762
 - from: SMBD
   to: RIH
@@ -9536,7 +7039,7 @@ synapses:
     contacts:
     - [SMBDL, RIH, 2]
     normalize: true
-  group: SMBD_RIH
+  group: [out_SMB, in_RIH]
   scale: 0.01762
 - from: SMBD
   to: SIAD
@@ -9545,7 +7048,7 @@ synapses:
     - [SMBDL, SIADL, 19]
     - [SMBDR, SIADR, 20]
     normalize: true
-  group: SMBD_SIAD
+  group: [out_SMB, in_SIA]
   scale: 0.01762
 - from: SMBD
   to: ALN
@@ -9554,7 +7057,7 @@ synapses:
     - [SMBDL, ALNR, 1]
     - [SMBDR, ALNL, 5]
     normalize: true
-  group: SMBD_ALN
+  group: [out_SMB, in_ALN]
   scale: 0.01762
 - from: SMBD
   to: SAAV
@@ -9563,7 +7066,7 @@ synapses:
     - [SMBDL, SAAVR, 9]
     - [SMBDR, SAAVL, 8]
     normalize: true
-  group: SMBD_SAAV
+  group: [out_SMB, in_SAA]
   scale: 0.01762
 - from: SMBD
   to: SIAV
@@ -9572,7 +7075,7 @@ synapses:
     - [SMBDL, SIAVL, 3]
     - [SMBDR, SIAVR, 1]
     normalize: true
-  group: SMBD_SIAV
+  group: [out_SMB, in_SIA]
   scale: 0.01762
 - from: SMBD
   to: SDQ
@@ -9581,7 +7084,7 @@ synapses:
     - [SMBDL, SDQR, 18]
     - [SMBDR, SDQL, 18]
     normalize: true
-  group: SMBD_SDQ
+  group: [out_SMB, in_SDQ]
   scale: 0.01762
 - from: SMBD
   to: SMDD
@@ -9590,7 +7093,7 @@ synapses:
     - [SMBDL, SMDDL, 7]
     - [SMBDR, SMDDR, 4]
     normalize: true
-  group: SMBD_SMDD
+  group: [out_SMB, in_SMD]
   scale: 0.01762
 - from: SMBD
   to: MD
@@ -9631,7 +7134,7 @@ synapses:
     - [SMBDR, MDL15, 9]
     - [SMBDR, MDL16, 3]
     normalize: true
-  group: SMBD_MD
+  group: [out_SMB, in_M]
   scale: 0.5285
 - from: SMBD
   to: RMED
@@ -9640,7 +7143,7 @@ synapses:
     - [SMBDL, RMED, 4]
     - [SMBDR, RMED, 25]
     normalize: true
-  group: SMBD_RMED
+  group: [out_SMB, in_RME_dv]
   scale: 0.01762
 - from: SMBV
   to: AVH
@@ -9649,7 +7152,7 @@ synapses:
     - [SMBVL, AVHR, 1]
     - [SMBVR, AVHL, 2]
     normalize: true
-  group: SMBV_AVH
+  group: [out_SMB, in_AVH]
   scale: 0.01762
 - from: SMBV
   to: SMBD
@@ -9658,7 +7161,7 @@ synapses:
     - [SMBVL, SMBDL, 2]
     - [SMBVR, SMBDR, 2]
     normalize: true
-  group: SMBV_SMBD
+  group: [out_SMB, in_SMB]
   scale: 0.01762
 - from: SMBV
   to: AVB
@@ -9666,7 +7169,7 @@ synapses:
     contacts:
     - [SMBVL, AVBR, 1]
     normalize: true
-  group: SMBV_AVB
+  group: [out_SMB, in_AVB]
   scale: 0.01762
 - from: SMBV
   to: AIM
@@ -9674,7 +7177,7 @@ synapses:
     contacts:
     - [SMBVL, AIML, 1]
     normalize: true
-  group: SMBV_AIM
+  group: [out_SMB, in_AIM]
   scale: 0.01762
 - from: SMBV
   to: AVF
@@ -9682,7 +7185,7 @@ synapses:
     contacts:
     - [SMBVL, AVFL, 1]
     normalize: true
-  group: SMBV_AVF
+  group: [out_SMB, in_AVF]
   scale: 0.01762
 - from: SMBV
   to: AVJ
@@ -9690,7 +7193,7 @@ synapses:
     contacts:
     - [SMBVL, AVJR, 1]
     normalize: true
-  group: SMBV_AVJ
+  group: [out_SMB, in_AVJ]
   scale: 0.01762
 - from: SMBV
   to: PLN
@@ -9699,7 +7202,7 @@ synapses:
     - [SMBVL, PLNL, 5]
     - [SMBVR, PLNR, 5]
     normalize: true
-  group: SMBV_PLN
+  group: [out_SMB, in_PLN]
   scale: 0.01762
 - from: SMBV
   to: SAAD
@@ -9708,7 +7211,7 @@ synapses:
     - [SMBVL, SAADL, 16]
     - [SMBVR, SAADR, 12]
     normalize: true
-  group: SMBV_SAAD
+  group: [out_SMB, in_SAA]
   scale: 0.01762
 - from: SMBV
   to: SIAV
@@ -9717,7 +7220,7 @@ synapses:
     - [SMBVL, SIAVL, 1]
     - [SMBVR, SIAVR, 1]
     normalize: true
-  group: SMBV_SIAV
+  group: [out_SMB, in_SIA]
   scale: 0.01762
 - from: SMBV
   to: PVP
@@ -9725,7 +7228,7 @@ synapses:
     contacts:
     - [SMBVL, PVPL, 1]
     normalize: true
-  group: SMBV_PVP
+  group: [out_SMB, in_PVP]
   scale: 0.01762
 - from: SMBV
   to: MV
@@ -9764,7 +7267,7 @@ synapses:
     - [SMBVR, MVR12, 2]
     - [SMBVR, MVR15, 2]
     normalize: true
-  group: SMBV_MV
+  group: [out_SMB, in_M]
   scale: 0.5285
 - from: SMBV
   to: RMEV
@@ -9773,7 +7276,7 @@ synapses:
     - [SMBVL, RMEV, 20]
     - [SMBVR, RMEV, 8]
     normalize: true
-  group: SMBV_RMEV
+  group: [out_SMB, in_RME_dv]
   scale: 0.01762
 - from: SMBV
   to: RMDV
@@ -9781,7 +7284,7 @@ synapses:
     contacts:
     - [SMBVL, RMDVR, 1]
     normalize: true
-  group: SMBV_RMDV
+  group: [out_SMB, in_RMD_dv]
   scale: 0.01762
 - from: URYV
   to: CEPV
@@ -9790,7 +7293,7 @@ synapses:
     - [URYVR, CEPVR, 1]
     - [URYVL, CEPVL, 3]
     normalize: true
-  group: URYV_CEPV
+  group: [out_URY, in_CEP]
   scale: 0.01762
 - from: URYV
   to: AVB
@@ -9799,7 +7302,7 @@ synapses:
     - [URYVR, AVBL, 5]
     - [URYVL, AVBR, 1]
     normalize: true
-  group: URYV_AVB
+  group: [out_URY, in_AVB]
   scale: 0.01762
 - from: URYV
   to: RIA
@@ -9808,7 +7311,7 @@ synapses:
     - [URYVR, RIAR, 2]
     - [URYVL, RIAL, 2]
     normalize: true
-  group: URYV_RIA
+  group: [out_URY, in_RIA]
   scale: 0.01762
 - from: URYV
   to: SMDV
@@ -9817,7 +7320,7 @@ synapses:
     - [URYVR, SMDVL, 11]
     - [URYVL, SMDVR, 13]
     normalize: true
-  group: URYV_SMDV
+  group: [out_URY, in_SMD]
   scale: 0.01762
 - from: URYV
   to: ADA
@@ -9826,7 +7329,7 @@ synapses:
     - [URYVR, ADAR, 1]
     - [URYVL, ADAL, 1]
     normalize: true
-  group: URYV_ADA
+  group: [out_URY, in_ADA]
   scale: 0.01762
 - from: URYV
   to: SMBD
@@ -9834,7 +7337,7 @@ synapses:
     contacts:
     - [URYVR, SMBDR, 1]
     normalize: true
-  group: URYV_SMBD
+  group: [out_URY, in_SMB]
   scale: 0.01762
 - from: URYV
   to: AVA
@@ -9842,7 +7345,7 @@ synapses:
     contacts:
     - [URYVR, AVAL, 2]
     normalize: true
-  group: URYV_AVA
+  group: [out_URY, in_AVA]
   scale: 0.01762
 - from: URYV
   to: SIBV
@@ -9852,7 +7355,7 @@ synapses:
     - [URYVL, SIBVL, 1]
     - [URYVL, SIBVR, 4]
     normalize: true
-  group: URYV_SIBV
+  group: [out_URY, in_SIB]
   scale: 0.01762
 - from: URYV
   to: RIB
@@ -9861,7 +7364,7 @@ synapses:
     - [URYVR, RIBR, 19]
     - [URYVL, RIBL, 9]
     normalize: true
-  group: URYV_RIB
+  group: [out_URY, in_RIB]
   scale: 0.01762
 - from: URYV
   to: AVE
@@ -9870,7 +7373,7 @@ synapses:
     - [URYVR, AVEL, 26]
     - [URYVL, AVER, 23]
     normalize: true
-  group: URYV_AVE
+  group: [out_URY, in_AVE]
   scale: 0.01762
 - from: URYV
   to: RMDD
@@ -9879,7 +7382,7 @@ synapses:
     - [URYVR, RMDDR, 32]
     - [URYVL, RMDDL, 23]
     normalize: true
-  group: URYV_RMDD
+  group: [out_URY, in_RMD_dv]
   scale: 0.01762
 - from: URYV
   to: RMDV
@@ -9888,7 +7391,7 @@ synapses:
     - [URYVR, RMDVL, 19]
     - [URYVL, RMDVR, 17]
     normalize: true
-  group: URYV_RMDV
+  group: [out_URY, in_RMD_dv]
   scale: 0.01762
 - from: URYV
   to: AVL
@@ -9896,7 +7399,7 @@ synapses:
     contacts:
     - [URYVR, AVL, 5]
     normalize: true
-  group: URYV_AVL
+  group: [out_URY, in_AVL]
   scale: 0.01762
 - from: URYV
   to: RMD
@@ -9904,7 +7407,7 @@ synapses:
     contacts:
     - [URYVR, RMDL, 2]
     normalize: true
-  group: URYV_RMD
+  group: [out_URY, in_RMD]
   scale: 0.01762
 - from: URYV
   to: SIBD
@@ -9912,7 +7415,7 @@ synapses:
     contacts:
     - [URYVR, SIBDR, 4]
     normalize: true
-  group: URYV_SIBD
+  group: [out_URY, in_SIB]
   scale: 0.01762
 - from: URYV
   to: IL1V
@@ -9921,7 +7424,7 @@ synapses:
     - [URYVR, IL1VR, 3]
     - [URYVL, IL1VL, 1]
     normalize: true
-  group: URYV_IL1V
+  group: [out_URY, in_IL1_dv]
   scale: 0.01762
 - from: OLQV
   to: RIH
@@ -9929,7 +7432,7 @@ synapses:
     contacts:
     - [OLQVR, RIH, 18]
     normalize: true
-  group: OLQV_RIH
+  group: [out_OLQ, in_RIH]
   scale: 0.01762
 - from: OLQV
   to: RIC
@@ -9938,7 +7441,7 @@ synapses:
     - [OLQVR, RICR, 3]
     - [OLQVL, RICL, 4]
     normalize: true
-  group: OLQV_RIC
+  group: [out_OLQ, in_RIC]
   scale: 0.01762
 - from: OLQV
   to: RIP
@@ -9946,7 +7449,7 @@ synapses:
     contacts:
     - [OLQVR, RIPR, 18]
     normalize: true
-  group: OLQV_RIP
+  group: [out_OLQ, in_RIP]
   scale: 0.01762
 - from: OLQV
   to: RMDV
@@ -9955,7 +7458,7 @@ synapses:
     - [OLQVR, RMDVL, 18]
     - [OLQVL, RMDVR, 14]
     normalize: true
-  group: OLQV_RMDV
+  group: [out_OLQ, in_RMD_dv]
   scale: 0.01762
 - from: OLQV
   to: RMH
@@ -9964,7 +7467,7 @@ synapses:
     - [OLQVR, RMHR, 1]
     - [OLQVL, RMHL, 2]
     normalize: true
-  group: OLQV_RMH
+  group: [out_OLQ, in_RMH]
   scale: 0.01762
 - from: OLQV
   to: RME
@@ -9972,7 +7475,7 @@ synapses:
     contacts:
     - [OLQVR, RMER, 2]
     normalize: true
-  group: OLQV_RME
+  group: [out_OLQ, in_RME]
   scale: 0.01762
 - from: OLQV
   to: SIBD
@@ -9981,7 +7484,7 @@ synapses:
     - [OLQVR, SIBDR, 18]
     - [OLQVL, SIBDL, 13]
     normalize: true
-  group: OLQV_SIBD
+  group: [out_OLQ, in_SIB]
   scale: 0.01762
 - from: OLQV
   to: IL1V
@@ -9989,7 +7492,7 @@ synapses:
     contacts:
     - [OLQVR, IL1VR, 2]
     normalize: true
-  group: OLQV_IL1V
+  group: [out_OLQ, in_IL1_dv]
   scale: 0.01762
 - from: AIM
   to: CEPV
@@ -9997,7 +7500,7 @@ synapses:
     contacts:
     - [AIMR, CEPVR, 1]
     normalize: true
-  group: AIM_CEPV
+  group: [out_AIM, in_CEP]
   scale: 0.01762
 - from: AIM
   to: ASG
@@ -10006,7 +7509,7 @@ synapses:
     - [AIMR, ASGR, 6]
     - [AIML, ASGL, 8]
     normalize: true
-  group: AIM_ASG
+  group: [out_AIM, in_ASG]
   scale: 0.01762
 - from: AIM
   to: AIA
@@ -10015,7 +7518,7 @@ synapses:
     - [AIMR, AIAR, 10]
     - [AIML, AIAL, 11]
     normalize: true
-  group: AIM_AIA
+  group: [out_AIM, in_AIA]
   scale: 0.01762
 - from: AIM
   to: ASK
@@ -10024,7 +7527,7 @@ synapses:
     - [AIMR, ASKR, 4]
     - [AIML, ASKL, 7]
     normalize: true
-  group: AIM_ASK
+  group: [out_AIM, in_ASK]
   scale: 0.01762
 - from: AIM
   to: ALA
@@ -10032,7 +7535,7 @@ synapses:
     contacts:
     - [AIMR, ALA, 2]
     normalize: true
-  group: AIM_ALA
+  group: [out_AIM, in_ALA]
   scale: 0.01762
 - from: AIM
   to: HSN
@@ -10041,7 +7544,7 @@ synapses:
     - [AIMR, HSNL, 3]
     - [AIMR, HSNR, 3]
     normalize: true
-  group: AIM_HSN
+  group: [out_AIM, in_HSN]
   scale: 0.01762
 - from: AIM
   to: ASJ
@@ -10050,7 +7553,7 @@ synapses:
     - [AIMR, ASJR, 4]
     - [AIML, ASJL, 2]
     normalize: true
-  group: AIM_ASJ
+  group: [out_AIM, in_ASJ]
   scale: 0.01762
 - from: AIM
   to: ADF
@@ -10058,7 +7561,7 @@ synapses:
     contacts:
     - [AIMR, ADFR, 2]
     normalize: true
-  group: AIM_ADF
+  group: [out_AIM, in_ADF]
   scale: 0.01762
 - from: AIM
   to: RIF
@@ -10067,7 +7570,7 @@ synapses:
     - [AIMR, RIFR, 3]
     - [AIML, RIFL, 2]
     normalize: true
-  group: AIM_RIF
+  group: [out_AIM, in_RIF]
   scale: 0.01762
 - from: AIM
   to: AVH
@@ -10077,7 +7580,7 @@ synapses:
     - [AIML, AVHR, 1]
     - [AIML, AVHL, 2]
     normalize: true
-  group: AIM_AVH
+  group: [out_AIM, in_AVH]
   scale: 0.01762
 - from: AIM
   to: AIM
@@ -10085,7 +7588,7 @@ synapses:
     contacts:
     - [AIMR, AIMR, 1]
     normalize: true
-  group: AIM_AIM
+  group: [out_AIM, in_AIM]
   scale: 0.01762
 - from: AIM
   to: URX
@@ -10094,7 +7597,7 @@ synapses:
     - [AIMR, URXR, 5]
     - [AIML, URXL, 1]
     normalize: true
-  group: AIM_URX
+  group: [out_AIM, in_URX]
   scale: 0.01762
 - from: AIM
   to: AVF
@@ -10105,7 +7608,7 @@ synapses:
     - [AIML, AVFL, 5]
     - [AIML, AVFR, 4]
     normalize: true
-  group: AIM_AVF
+  group: [out_AIM, in_AVF]
   scale: 0.01762
 - from: AIM
   to: AVD
@@ -10114,7 +7617,7 @@ synapses:
     - [AIMR, AVDR, 2]
     - [AIML, AVDL, 1]
     normalize: true
-  group: AIM_AVD
+  group: [out_AIM, in_AVD]
   scale: 0.01762
 - from: AIM
   to: AVA
@@ -10122,7 +7625,7 @@ synapses:
     contacts:
     - [AIMR, AVAR, 1]
     normalize: true
-  group: AIM_AVA
+  group: [out_AIM, in_AVA]
   scale: 0.01762
 - from: AIM
   to: RMG
@@ -10131,7 +7634,7 @@ synapses:
     - [AIMR, RMGR, 4]
     - [AIML, RMGL, 3]
     normalize: true
-  group: AIM_RMG
+  group: [out_AIM, in_RMG]
   scale: 0.01762
 - from: AIM
   to: AVJ
@@ -10140,7 +7643,7 @@ synapses:
     - [AIMR, AVJR, 1]
     - [AIML, AVJL, 1]
     normalize: true
-  group: AIM_AVJ
+  group: [out_AIM, in_AVJ]
   scale: 0.01762
 - from: AIM
   to: RMD
@@ -10148,7 +7651,7 @@ synapses:
     contacts:
     - [AIMR, RMDR, 1]
     normalize: true
-  group: AIM_RMD
+  group: [out_AIM, in_RMD]
   scale: 0.01762
 - from: AIM
   to: BDU
@@ -10156,7 +7659,7 @@ synapses:
     contacts:
     - [AIMR, BDUR, 2]
     normalize: true
-  group: AIM_BDU
+  group: [out_AIM, in_BDU]
   scale: 0.01762
 - from: AIM
   to: PVN
@@ -10164,7 +7667,7 @@ synapses:
     contacts:
     - [AIMR, PVNR, 1]
     normalize: true
-  group: AIM_PVN
+  group: [out_AIM, in_PVN]
   scale: 0.01762
 - from: AIM
   to: OLQD
@@ -10172,7 +7675,7 @@ synapses:
     contacts:
     - [AIMR, OLQDR, 1]
     normalize: true
-  group: AIM_OLQD
+  group: [out_AIM, in_OLQ]
   scale: 0.01762
 - from: RIA
   to: CEPV
@@ -10181,7 +7684,7 @@ synapses:
     - [RIAR, CEPVR, 1]
     - [RIAR, CEPVL, 1]
     normalize: true
-  group: RIA_CEPV
+  group: [out_RIA, in_CEP]
   scale: 0.01762
 - from: RIA
   to: ADF
@@ -10189,7 +7692,7 @@ synapses:
     contacts:
     - [RIAR, ADFR, 2]
     normalize: true
-  group: RIA_ADF
+  group: [out_RIA, in_ADF]
   scale: 0.01762
 - from: RIA
   to: AUA
@@ -10197,7 +7700,7 @@ synapses:
     contacts:
     - [RIAR, AUAR, 2]
     normalize: true
-  group: RIA_AUA
+  group: [out_RIA, in_AUA]
   scale: 0.01762
 - from: RIA
   to: SMBV
@@ -10205,7 +7708,7 @@ synapses:
     contacts:
     - [RIAR, SMBVR, 2]
     normalize: true
-  group: RIA_SMBV
+  group: [out_RIA, in_SMB]
   scale: 0.01762
 - from: RIA
   to: IL1
@@ -10213,7 +7716,7 @@ synapses:
     contacts:
     - [RIAR, IL1R, 2]
     normalize: true
-  group: RIA_IL1
+  group: [out_RIA, in_IL1]
   scale: 0.01762
 - from: RIA
   to: MV
@@ -10221,7 +7724,7 @@ synapses:
     contacts:
     - [RIAR, MVL06, 2]
     normalize: true
-  group: RIA_MV
+  group: [out_RIA, in_M]
   scale: 0.5285
 - from: AVB
   to: AIB
@@ -10229,7 +7732,7 @@ synapses:
     contacts:
     - [AVBR, AIBR, 1]
     normalize: true
-  group: AVB_AIB
+  group: [out_AVB, in_AIB]
   scale: 0.01762
 - from: AVB
   to: HSN
@@ -10237,7 +7740,7 @@ synapses:
     contacts:
     - [AVBR, HSNR, 1]
     normalize: true
-  group: AVB_HSN
+  group: [out_AVB, in_HSN]
   scale: 0.01762
 - from: AVB
   to: VD
@@ -10245,7 +7748,7 @@ synapses:
     contacts:
     - [AVBR, VD3, 2]
     normalize: true
-  group: AVB_VD
+  group: [out_AVB, in_D]
   scale: 0.01762
 - from: AVB
   to: MV
@@ -10254,7 +7757,7 @@ synapses:
     - [AVBR, MVL16, 1]
     - [AVBR, MVR16, 1]
     normalize: true
-  group: AVB_MV
+  group: [out_AVB, in_M]
   scale: 0.5285
 - from: IL2
   to: OLQV
@@ -10263,7 +7766,7 @@ synapses:
     - [IL2R, OLQVR, 26]
     - [IL2L, OLQVL, 19]
     normalize: true
-  group: IL2_OLQV
+  group: [out_IL2, in_OLQ]
   scale: 0.01762
 - from: IL2
   to: OLL
@@ -10271,7 +7774,7 @@ synapses:
     contacts:
     - [IL2R, OLLR, 5]
     normalize: true
-  group: IL2_OLL
+  group: [out_IL2, in_OLL]
   scale: 0.01762
 - from: IL2
   to: URX
@@ -10280,7 +7783,7 @@ synapses:
     - [IL2R, URXR, 1]
     - [IL2L, URXL, 3]
     normalize: true
-  group: IL2_URX
+  group: [out_IL2, in_URX]
   scale: 0.01762
 - from: IL2
   to: RIH
@@ -10289,7 +7792,7 @@ synapses:
     - [IL2R, RIH, 19]
     - [IL2L, RIH, 25]
     normalize: true
-  group: IL2_RIH
+  group: [out_IL2, in_RIH]
   scale: 0.01762
 - from: IL2
   to: RMG
@@ -10297,7 +7800,7 @@ synapses:
     contacts:
     - [IL2R, RMGR, 1]
     normalize: true
-  group: IL2_RMG
+  group: [out_IL2, in_RMG]
   scale: 0.01762
 - from: IL2
   to: AVE
@@ -10306,7 +7809,7 @@ synapses:
     - [IL2R, AVER, 2]
     - [IL2L, AVEL, 2]
     normalize: true
-  group: IL2_AVE
+  group: [out_IL2, in_AVE]
   scale: 0.01762
 - from: IL2
   to: URB
@@ -10314,7 +7817,7 @@ synapses:
     contacts:
     - [IL2R, URBR, 3]
     normalize: true
-  group: IL2_URB
+  group: [out_IL2, in_URB]
   scale: 0.01762
 - from: IL2
   to: URAV
@@ -10323,7 +7826,7 @@ synapses:
     - [IL2R, URAVR, 1]
     - [IL2L, URAVL, 2]
     normalize: true
-  group: IL2_URAV
+  group: [out_IL2, in_URA]
   scale: 0.01762
 - from: IL2
   to: ADE
@@ -10332,7 +7835,7 @@ synapses:
     - [IL2R, ADER, 5]
     - [IL2L, ADEL, 6]
     normalize: true
-  group: IL2_ADE
+  group: [out_IL2, in_ADE]
   scale: 0.01762
 - from: IL2
   to: RMD
@@ -10341,7 +7844,7 @@ synapses:
     - [IL2R, RMDL, 3]
     - [IL2L, RMDR, 3]
     normalize: true
-  group: IL2_RMD
+  group: [out_IL2, in_RMD]
   scale: 0.01762
 - from: IL2
   to: IL1
@@ -10350,7 +7853,7 @@ synapses:
     - [IL2R, IL1R, 2]
     - [IL2L, IL1L, 6]
     normalize: true
-  group: IL2_IL1
+  group: [out_IL2, in_IL1]
   scale: 0.01762
 - from: IL2
   to: RME
@@ -10359,7 +7862,7 @@ synapses:
     - [IL2R, RMEL, 5]
     - [IL2L, RMER, 10]
     normalize: true
-  group: IL2_RME
+  group: [out_IL2, in_RME]
   scale: 0.01762
 - from: IL2
   to: RMEV
@@ -10368,7 +7871,7 @@ synapses:
     - [IL2R, RMEV, 2]
     - [IL2L, RMEV, 5]
     normalize: true
-  group: IL2_RMEV
+  group: [out_IL2, in_RME_dv]
   scale: 0.01762
 - from: IL2
   to: OLQD
@@ -10377,7 +7880,7 @@ synapses:
     - [IL2R, OLQDR, 10]
     - [IL2L, OLQDL, 20]
     normalize: true
-  group: IL2_OLQD
+  group: [out_IL2, in_OLQ]
   scale: 0.01762
 - from: IL2
   to: URAD
@@ -10385,7 +7888,7 @@ synapses:
     contacts:
     - [IL2R, URADR, 2]
     normalize: true
-  group: IL2_URAD
+  group: [out_IL2, in_URA]
   scale: 0.01762
 - from: OLL
   to: CEPV
@@ -10394,7 +7897,7 @@ synapses:
     - [OLLR, CEPVR, 16]
     - [OLLL, CEPVL, 14]
     normalize: true
-  group: OLL_CEPV
+  group: [out_OLL, in_CEP]
   scale: 0.01762
 - from: OLL
   to: IL2
@@ -10402,7 +7905,7 @@ synapses:
     contacts:
     - [OLLR, IL2R, 1]
     normalize: true
-  group: OLL_IL2
+  group: [out_OLL, in_IL2]
   scale: 0.01762
 - from: OLL
   to: OLL
@@ -10411,7 +7914,7 @@ synapses:
     - [OLLR, OLLR, 4]
     - [OLLL, OLLL, 4]
     normalize: true
-  group: OLL_OLL
+  group: [out_OLL, in_OLL]
   scale: 0.01762
 - from: OLL
   to: SMDV
@@ -10421,7 +7924,7 @@ synapses:
     - [OLLR, SMDVR, 4]
     - [OLLL, SMDVR, 10]
     normalize: true
-  group: OLL_SMDV
+  group: [out_OLL, in_SMD]
   scale: 0.01762
 - from: OLL
   to: RIB
@@ -10430,7 +7933,7 @@ synapses:
     - [OLLR, RIBR, 21]
     - [OLLL, RIBL, 24]
     normalize: true
-  group: OLL_RIB
+  group: [out_OLL, in_RIB]
   scale: 0.01762
 - from: OLL
   to: AVE
@@ -10439,7 +7942,7 @@ synapses:
     - [OLLR, AVEL, 39]
     - [OLLL, AVER, 53]
     normalize: true
-  group: OLL_AVE
+  group: [out_OLL, in_AVE]
   scale: 0.01762
 - from: OLL
   to: CEPD
@@ -10448,7 +7951,7 @@ synapses:
     - [OLLR, CEPDR, 4]
     - [OLLL, CEPDL, 5]
     normalize: true
-  group: OLL_CEPD
+  group: [out_OLL, in_CEP]
   scale: 0.01762
 - from: OLL
   to: RMD
@@ -10458,7 +7961,7 @@ synapses:
     - [OLLR, RMDL, 9]
     - [OLLL, RMDL, 6]
     normalize: true
-  group: OLL_RMD
+  group: [out_OLL, in_RMD]
   scale: 0.01762
 - from: OLL
   to: RMDD
@@ -10467,7 +7970,7 @@ synapses:
     - [OLLR, RMDDR, 26]
     - [OLLL, RMDDL, 22]
     normalize: true
-  group: OLL_RMDD
+  group: [out_OLL, in_RMD_dv]
   scale: 0.01762
 - from: OLL
   to: ADE
@@ -10476,7 +7979,7 @@ synapses:
     - [OLLR, ADER, 2]
     - [OLLL, ADEL, 5]
     normalize: true
-  group: OLL_ADE
+  group: [out_OLL, in_ADE]
   scale: 0.01762
 - from: OLL
   to: SMDD
@@ -10487,7 +7990,7 @@ synapses:
     - [OLLL, SMDDR, 9]
     - [OLLL, SMDDL, 8]
     normalize: true
-  group: OLL_SMDD
+  group: [out_OLL, in_SMD]
   scale: 0.01762
 - from: OLL
   to: RIS
@@ -10495,7 +7998,7 @@ synapses:
     contacts:
     - [OLLR, RIS, 2]
     normalize: true
-  group: OLL_RIS
+  group: [out_OLL, in_RIS]
   scale: 0.01762
 - from: OLL
   to: RME
@@ -10504,7 +8007,7 @@ synapses:
     - [OLLR, RMER, 3]
     - [OLLL, RMEL, 5]
     normalize: true
-  group: OLL_RME
+  group: [out_OLL, in_RME]
   scale: 0.01762
 - from: OLL
   to: RMED
@@ -10512,7 +8015,7 @@ synapses:
     contacts:
     - [OLLR, RMED, 1]
     normalize: true
-  group: OLL_RMED
+  group: [out_OLL, in_RME_dv]
   scale: 0.01762
 - from: OLL
   to: OLQD
@@ -10520,7 +8023,7 @@ synapses:
     contacts:
     - [OLLR, OLQDR, 1]
     normalize: true
-  group: OLL_OLQD
+  group: [out_OLL, in_OLQ]
   scale: 0.01762
 - from: OLL
   to: IL1D
@@ -10528,7 +8031,7 @@ synapses:
     contacts:
     - [OLLR, IL1DR, 1]
     normalize: true
-  group: OLL_IL1D
+  group: [out_OLL, in_IL1_dv]
   scale: 0.01762
 - from: OLL
   to: IL1V
@@ -10537,7 +8040,7 @@ synapses:
     - [OLLR, IL1VR, 2]
     - [OLLL, IL1VL, 3]
     normalize: true
-  group: OLL_IL1V
+  group: [out_OLL, in_IL1_dv]
   scale: 0.01762
 - from: OLL
   to: RMDV
@@ -10546,7 +8049,7 @@ synapses:
     - [OLLR, RMDVR, 6]
     - [OLLL, RMDVL, 3]
     normalize: true
-  group: OLL_RMDV
+  group: [out_OLL, in_RMD_dv]
   scale: 0.01762
 - from: ADL
   to: ASG
@@ -10554,7 +8057,7 @@ synapses:
     contacts:
     - [ADLL, ASGL, 2]
     normalize: true
-  group: ADL_ASG
+  group: [out_ADL, in_ASG]
   scale: 0.01762
 - from: ADL
   to: RIA
@@ -10562,7 +8065,7 @@ synapses:
     contacts:
     - [ADLL, RIAL, 1]
     normalize: true
-  group: ADL_RIA
+  group: [out_ADL, in_RIA]
   scale: 0.01762
 - from: ADL
   to: ALA
@@ -10570,7 +8073,7 @@ synapses:
     contacts:
     - [ADLL, ALA, 5]
     normalize: true
-  group: ADL_ALA
+  group: [out_ADL, in_ALA]
   scale: 0.01762
 - from: ADL
   to: AWA
@@ -10578,7 +8081,7 @@ synapses:
     contacts:
     - [ADLL, AWAL, 1]
     normalize: true
-  group: ADL_AWA
+  group: [out_ADL, in_AWA]
   scale: 0.01762
 - from: ADL
   to: AWB
@@ -10586,7 +8089,7 @@ synapses:
     contacts:
     - [ADLL, AWBL, 3]
     normalize: true
-  group: ADL_AWB
+  group: [out_ADL, in_AWB]
   scale: 0.01762
 - from: ADL
   to: RIR
@@ -10594,7 +8097,7 @@ synapses:
     contacts:
     - [ADLL, RIR, 1]
     normalize: true
-  group: ADL_RIR
+  group: [out_ADL, in_RIR]
   scale: 0.01762
 - from: ADL
   to: RIG
@@ -10602,7 +8105,7 @@ synapses:
     contacts:
     - [ADLL, RIGL, 1]
     normalize: true
-  group: ADL_RIG
+  group: [out_ADL, in_RIG]
   scale: 0.01762
 - from: URX
   to: ASI
@@ -10610,7 +8113,7 @@ synapses:
     contacts:
     - [URXL, ASIL, 1]
     normalize: true
-  group: URX_ASI
+  group: [out_URX, in_ASI]
   scale: 0.01762
 - from: URX
   to: ADF
@@ -10619,7 +8122,7 @@ synapses:
     - [URXL, ADFL, 1]
     - [URXR, ADFR, 4]
     normalize: true
-  group: URX_ADF
+  group: [out_URX, in_ADF]
   scale: 0.01762
 - from: URX
   to: AIZ
@@ -10627,7 +8130,7 @@ synapses:
     contacts:
     - [URXL, AIZL, 1]
     normalize: true
-  group: URX_AIZ
+  group: [out_URX, in_AIZ]
   scale: 0.01762
 - from: URX
   to: RIA
@@ -10636,7 +8139,7 @@ synapses:
     - [URXL, RIAL, 15]
     - [URXR, RIAR, 20]
     normalize: true
-  group: URX_RIA
+  group: [out_URX, in_RIA]
   scale: 0.01762
 - from: URX
   to: CEPD
@@ -10645,7 +8148,7 @@ synapses:
     - [URXL, CEPDL, 1]
     - [URXR, CEPDR, 1]
     normalize: true
-  group: URX_CEPD
+  group: [out_URX, in_CEP]
   scale: 0.01762
 - from: URX
   to: HSN
@@ -10653,7 +8156,7 @@ synapses:
     contacts:
     - [URXL, HSNR, 1]
     normalize: true
-  group: URX_HSN
+  group: [out_URX, in_HSN]
   scale: 0.01762
 - from: URX
   to: ASH
@@ -10661,7 +8164,7 @@ synapses:
     contacts:
     - [URXL, ASHL, 1]
     normalize: true
-  group: URX_ASH
+  group: [out_URX, in_ASH]
   scale: 0.01762
 - from: URX
   to: ADA
@@ -10670,7 +8173,7 @@ synapses:
     - [URXL, ADAL, 6]
     - [URXR, ADAR, 1]
     normalize: true
-  group: URX_ADA
+  group: [out_URX, in_ADA]
   scale: 0.01762
 - from: URX
   to: RIR
@@ -10679,7 +8182,7 @@ synapses:
     - [URXL, RIR, 1]
     - [URXR, RIR, 4]
     normalize: true
-  group: URX_RIR
+  group: [out_URX, in_RIR]
   scale: 0.01762
 - from: URX
   to: RIG
@@ -10688,7 +8191,7 @@ synapses:
     - [URXL, RIGL, 6]
     - [URXR, RIGR, 7]
     normalize: true
-  group: URX_RIG
+  group: [out_URX, in_RIG]
   scale: 0.01762
 - from: URX
   to: AVB
@@ -10698,7 +8201,7 @@ synapses:
     - [URXR, AVBL, 2]
     - [URXR, AVBR, 3]
     normalize: true
-  group: URX_AVB
+  group: [out_URX, in_AVB]
   scale: 0.01762
 - from: URX
   to: URX
@@ -10706,7 +8209,7 @@ synapses:
     contacts:
     - [URXL, URXL, 3]
     normalize: true
-  group: URX_URX
+  group: [out_URX, in_URX]
   scale: 0.01762
 - from: URX
   to: AUA
@@ -10715,7 +8218,7 @@ synapses:
     - [URXL, AUAL, 14]
     - [URXR, AUAR, 21]
     normalize: true
-  group: URX_AUA
+  group: [out_URX, in_AUA]
   scale: 0.01762
 - from: URX
   to: AVA
@@ -10724,7 +8227,7 @@ synapses:
     - [URXL, AVAL, 1]
     - [URXR, AVAR, 2]
     normalize: true
-  group: URX_AVA
+  group: [out_URX, in_AVA]
   scale: 0.01762
 - from: URX
   to: IL2
@@ -10732,7 +8235,7 @@ synapses:
     contacts:
     - [URXL, IL2L, 1]
     normalize: true
-  group: URX_IL2
+  group: [out_URX, in_IL2]
   scale: 0.01762
 - from: URX
   to: AIM
@@ -10741,7 +8244,7 @@ synapses:
     - [URXL, AIML, 2]
     - [URXR, AIMR, 3]
     normalize: true
-  group: URX_AIM
+  group: [out_URX, in_AIM]
   scale: 0.01762
 - from: URX
   to: AVD
@@ -10749,7 +8252,7 @@ synapses:
     contacts:
     - [URXL, AVDR, 1]
     normalize: true
-  group: URX_AVD
+  group: [out_URX, in_AVD]
   scale: 0.01762
 - from: URX
   to: OLQV
@@ -10758,7 +8261,7 @@ synapses:
     - [URXL, OLQVL, 2]
     - [URXR, OLQVR, 2]
     normalize: true
-  group: URX_OLQV
+  group: [out_URX, in_OLQ]
   scale: 0.01762
 - from: URX
   to: AVJ
@@ -10766,7 +8269,7 @@ synapses:
     contacts:
     - [URXL, AVJR, 4]
     normalize: true
-  group: URX_AVJ
+  group: [out_URX, in_AVJ]
   scale: 0.01762
 - from: URX
   to: RIC
@@ -10775,7 +8278,7 @@ synapses:
     - [URXL, RICL, 8]
     - [URXR, RICR, 3]
     normalize: true
-  group: URX_RIC
+  group: [out_URX, in_RIC]
   scale: 0.01762
 - from: URX
   to: BAG
@@ -10783,7 +8286,7 @@ synapses:
     contacts:
     - [URXL, BAGR, 2]
     normalize: true
-  group: URX_BAG
+  group: [out_URX, in_BAG]
   scale: 0.01762
 - from: URX
   to: AVE
@@ -10792,7 +8295,7 @@ synapses:
     - [URXL, AVEL, 9]
     - [URXR, AVER, 2]
     normalize: true
-  group: URX_AVE
+  group: [out_URX, in_AVE]
   scale: 0.01762
 - from: URX
   to: RID
@@ -10800,7 +8303,7 @@ synapses:
     contacts:
     - [URXL, RID, 1]
     normalize: true
-  group: URX_RID
+  group: [out_URX, in_RID]
   scale: 0.01762
 - from: URX
   to: IL1D
@@ -10808,7 +8311,7 @@ synapses:
     contacts:
     - [URXL, IL1DL, 2]
     normalize: true
-  group: URX_IL1D
+  group: [out_URX, in_IL1_dv]
   scale: 0.01762
 - from: URX
   to: RMG
@@ -10817,7 +8320,7 @@ synapses:
     - [URXL, RMGL, 5]
     - [URXR, RMGR, 6]
     normalize: true
-  group: URX_RMG
+  group: [out_URX, in_RMG]
   scale: 0.01762
 - from: AUA
   to: ADF
@@ -10825,7 +8328,7 @@ synapses:
     contacts:
     - [AUAL, ADFL, 1]
     normalize: true
-  group: AUA_ADF
+  group: [out_AUA, in_ADF]
   scale: 0.01762
 - from: AUA
   to: AIB
@@ -10833,7 +8336,7 @@ synapses:
     contacts:
     - [AUAL, AIBR, 1]
     normalize: true
-  group: AUA_AIB
+  group: [out_AUA, in_AIB]
   scale: 0.01762
 - from: AUA
   to: AVD
@@ -10841,7 +8344,7 @@ synapses:
     contacts:
     - [AUAL, AVDR, 2]
     normalize: true
-  group: AUA_AVD
+  group: [out_AUA, in_AVD]
   scale: 0.01762
 - from: AUA
   to: DVA
@@ -10849,7 +8352,7 @@ synapses:
     contacts:
     - [AUAL, DVA, 2]
     normalize: true
-  group: AUA_DVA
+  group: [out_AUA, in_DVA]
   scale: 0.01762
 - from: RIV
   to: RIA
@@ -10860,7 +8363,7 @@ synapses:
     - [RIVR, RIAL, 6]
     - [RIVR, RIAR, 2]
     normalize: true
-  group: RIV_RIA
+  group: [out_RIV, in_RIA]
   scale: 0.01762
 - from: RIV
   to: SMDV
@@ -10869,7 +8372,7 @@ synapses:
     - [RIVL, SMDVL, 2]
     - [RIVR, SMDVR, 3]
     normalize: true
-  group: RIV_SMDV
+  group: [out_RIV, in_SMD]
   scale: 0.01762
 - from: RIV
   to: RIV
@@ -10878,7 +8381,7 @@ synapses:
     - [RIVL, RIVR, 1]
     - [RIVR, RIVL, 8]
     normalize: true
-  group: RIV_RIV
+  group: [out_RIV, in_RIV]
   scale: 0.01762
 - from: RIV
   to: SIAV
@@ -10887,7 +8390,7 @@ synapses:
     - [RIVL, SIAVR, 5]
     - [RIVR, SIAVL, 5]
     normalize: true
-  group: RIV_SIAV
+  group: [out_RIV, in_SIA]
   scale: 0.01762
 - from: RIV
   to: SMDD
@@ -10896,7 +8399,7 @@ synapses:
     - [RIVL, SMDDR, 8]
     - [RIVR, SMDDL, 6]
     normalize: true
-  group: RIV_SMDD
+  group: [out_RIV, in_SMD]
   scale: 0.01762
 - from: RIV
   to: SAAD
@@ -10905,7 +8408,7 @@ synapses:
     - [RIVL, SAADR, 11]
     - [RIVR, SAADL, 12]
     normalize: true
-  group: RIV_SAAD
+  group: [out_RIV, in_SAA]
   scale: 0.01762
 - from: RIV
   to: RMDV
@@ -10914,7 +8417,7 @@ synapses:
     - [RIVL, RMDVL, 5]
     - [RIVR, RMDVR, 1]
     normalize: true
-  group: RIV_RMDV
+  group: [out_RIV, in_RMD_dv]
   scale: 0.01762
 - from: RIV
   to: MV
@@ -10929,7 +8432,7 @@ synapses:
     - [RIVR, MVR06, 8]
     - [RIVR, MVL03, 2]
     normalize: true
-  group: RIV_MV
+  group: [out_RIV, in_M]
   scale: 0.5285
 - from: RIV
   to: RMD
@@ -10938,7 +8441,7 @@ synapses:
     - [RIVL, RMDL, 4]
     - [RIVR, RMDR, 4]
     normalize: true
-  group: RIV_RMD
+  group: [out_RIV, in_RMD]
   scale: 0.01762
 - from: SMDV
   to: CEPV
@@ -10947,7 +8450,7 @@ synapses:
     - [SMDVL, CEPVR, 1]
     - [SMDVR, CEPVL, 1]
     normalize: true
-  group: SMDV_CEPV
+  group: [out_SMD, in_CEP]
   scale: 0.01762
 - from: SMDV
   to: RIA
@@ -10958,7 +8461,7 @@ synapses:
     - [SMDVR, RIAL, 24]
     - [SMDVR, RIAR, 16]
     normalize: true
-  group: SMDV_RIA
+  group: [out_SMD, in_RIA]
   scale: 0.01762
 - from: SMDV
   to: RIV
@@ -10967,7 +8470,7 @@ synapses:
     - [SMDVL, RIVL, 6]
     - [SMDVR, RIVR, 1]
     normalize: true
-  group: SMDV_RIV
+  group: [out_SMD, in_RIV]
   scale: 0.01762
 - from: SMDV
   to: IL2
@@ -10975,7 +8478,7 @@ synapses:
     contacts:
     - [SMDVL, IL2L, 1]
     normalize: true
-  group: SMDV_IL2
+  group: [out_SMD, in_IL2]
   scale: 0.01762
 - from: SMDV
   to: SIBV
@@ -10984,7 +8487,7 @@ synapses:
     - [SMDVL, SIBVL, 30]
     - [SMDVR, SIBVR, 30]
     normalize: true
-  group: SMDV_SIBV
+  group: [out_SMD, in_SIB]
   scale: 0.01762
 - from: SMDV
   to: RIB
@@ -10992,7 +8495,7 @@ synapses:
     contacts:
     - [SMDVL, RIBR, 1]
     normalize: true
-  group: SMDV_RIB
+  group: [out_SMD, in_RIB]
   scale: 0.01762
 - from: SMDV
   to: SIAV
@@ -11001,7 +8504,7 @@ synapses:
     - [SMDVL, SIAVR, 30]
     - [SMDVR, SIAVL, 30]
     normalize: true
-  group: SMDV_SIAV
+  group: [out_SMD, in_SIA]
   scale: 0.01762
 - from: SMDV
   to: ALN
@@ -11010,7 +8513,7 @@ synapses:
     - [SMDVL, ALNL, 2]
     - [SMDVL, ALNR, 6]
     normalize: true
-  group: SMDV_ALN
+  group: [out_SMD, in_ALN]
   scale: 0.01762
 - from: SMDV
   to: RMDD
@@ -11019,7 +8522,7 @@ synapses:
     - [SMDVL, RMDDR, 3]
     - [SMDVR, RMDDL, 3]
     normalize: true
-  group: SMDV_RMDD
+  group: [out_SMD, in_RMD_dv]
   scale: 0.01762
 - from: SMDV
   to: SIAD
@@ -11027,7 +8530,7 @@ synapses:
     contacts:
     - [SMDVL, SIADR, 1]
     normalize: true
-  group: SMDV_SIAD
+  group: [out_SMD, in_SIA]
   scale: 0.01762
 - from: SMDV
   to: SMDD
@@ -11036,7 +8539,7 @@ synapses:
     - [SMDVL, SMDDR, 22]
     - [SMDVR, SMDDL, 14]
     normalize: true
-  group: SMDV_SMDD
+  group: [out_SMD, in_SMD]
   scale: 0.01762
 - from: SMDV
   to: PLN
@@ -11045,7 +8548,7 @@ synapses:
     - [SMDVL, PLNL, 6]
     - [SMDVR, PLNL, 6]
     normalize: true
-  group: SMDV_PLN
+  group: [out_SMD, in_PLN]
   scale: 0.01762
 - from: SMDV
   to: PVR
@@ -11053,7 +8556,7 @@ synapses:
     contacts:
     - [SMDVL, PVR, 1]
     normalize: true
-  group: SMDV_PVR
+  group: [out_SMD, in_PVR]
   scale: 0.01762
 - from: SMDV
   to: MV
@@ -11089,7 +8592,7 @@ synapses:
     - [SMDVR, MVL08, 19]
     - [SMDVR, MVL14, 15]
     normalize: true
-  group: SMDV_MV
+  group: [out_SMD, in_M]
   scale: 0.5285
 - from: SMDV
   to: SMDV
@@ -11098,7 +8601,7 @@ synapses:
     - [SMDVL, SMDVR, 2]
     - [SMDVR, SMDVL, 1]
     normalize: true
-  group: SMDV_SMDV
+  group: [out_SMD, in_SMD]
   scale: 0.01762
 - from: SMDV
   to: MD
@@ -11107,7 +8610,7 @@ synapses:
     - [SMDVL, MDL01, 3]
     - [SMDVL, MDL02, 3]
     normalize: true
-  group: SMDV_MD
+  group: [out_SMD, in_M]
   scale: 0.5285
 - from: BAG
   to: CEPV
@@ -11115,7 +8618,7 @@ synapses:
     contacts:
     - [BAGL, CEPVR, 2]
     normalize: true
-  group: BAG_CEPV
+  group: [out_BAG, in_CEP]
   scale: 0.01762
 - from: BAG
   to: AIB
@@ -11123,7 +8626,7 @@ synapses:
     contacts:
     - [BAGL, AIBL, 2]
     normalize: true
-  group: BAG_AIB
+  group: [out_BAG, in_AIB]
   scale: 0.01762
 - from: BAG
   to: ADF
@@ -11131,7 +8634,7 @@ synapses:
     contacts:
     - [BAGL, ADFR, 1]
     normalize: true
-  group: BAG_ADF
+  group: [out_BAG, in_ADF]
   scale: 0.01762
 - from: BAG
   to: AUA
@@ -11139,7 +8642,7 @@ synapses:
     contacts:
     - [BAGL, AUAR, 2]
     normalize: true
-  group: BAG_AUA
+  group: [out_BAG, in_AUA]
   scale: 0.01762
 - from: BAG
   to: AIZ
@@ -11147,7 +8650,7 @@ synapses:
     contacts:
     - [BAGL, AIZR, 2]
     normalize: true
-  group: BAG_AIZ
+  group: [out_BAG, in_AIZ]
   scale: 0.01762
 - from: BAG
   to: RIG
@@ -11157,7 +8660,7 @@ synapses:
     - [BAGL, RIGL, 3]
     - [BAGR, RIGL, 10]
     normalize: true
-  group: BAG_RIG
+  group: [out_BAG, in_RIG]
   scale: 0.01762
 - from: BAG
   to: RIA
@@ -11166,7 +8669,7 @@ synapses:
     - [BAGL, RIAR, 18]
     - [BAGR, RIAL, 18]
     normalize: true
-  group: BAG_RIA
+  group: [out_BAG, in_RIA]
   scale: 0.01762
 - from: BAG
   to: URX
@@ -11174,7 +8677,7 @@ synapses:
     contacts:
     - [BAGL, URXR, 1]
     normalize: true
-  group: BAG_URX
+  group: [out_BAG, in_URX]
   scale: 0.01762
 - from: BAG
   to: AVA
@@ -11183,7 +8686,7 @@ synapses:
     - [BAGL, AVAR, 3]
     - [BAGR, AVAL, 4]
     normalize: true
-  group: BAG_AVA
+  group: [out_BAG, in_AVA]
   scale: 0.01762
 - from: BAG
   to: AVE
@@ -11193,7 +8696,7 @@ synapses:
     - [BAGL, AVEL, 2]
     - [BAGR, AVEL, 8]
     normalize: true
-  group: BAG_AVE
+  group: [out_BAG, in_AVE]
   scale: 0.01762
 - from: BAG
   to: RIP
@@ -11201,7 +8704,7 @@ synapses:
     contacts:
     - [BAGL, RIPR, 1]
     normalize: true
-  group: BAG_RIP
+  group: [out_BAG, in_RIP]
   scale: 0.01762
 - from: BAG
   to: BAG
@@ -11210,7 +8713,7 @@ synapses:
     - [BAGL, BAGR, 1]
     - [BAGR, BAGL, 3]
     normalize: true
-  group: BAG_BAG
+  group: [out_BAG, in_BAG]
   scale: 0.01762
 - from: BAG
   to: AIN
@@ -11218,7 +8721,7 @@ synapses:
     contacts:
     - [BAGL, AINL, 1]
     normalize: true
-  group: BAG_AIN
+  group: [out_BAG, in_AIN]
   scale: 0.01762
 - from: BAG
   to: RIB
@@ -11228,7 +8731,7 @@ synapses:
     - [BAGR, RIBL, 22]
     - [BAGR, RIBR, 1]
     normalize: true
-  group: BAG_RIB
+  group: [out_BAG, in_RIB]
   scale: 0.01762
 - from: BAG
   to: RID
@@ -11236,7 +8739,7 @@ synapses:
     contacts:
     - [BAGL, RID, 3]
     normalize: true
-  group: BAG_RID
+  group: [out_BAG, in_RID]
   scale: 0.01762
 - from: BAG
   to: URAV
@@ -11244,7 +8747,7 @@ synapses:
     contacts:
     - [BAGL, URAVR, 1]
     normalize: true
-  group: BAG_URAV
+  group: [out_BAG, in_URA]
   scale: 0.01762
 - from: BAG
   to: RIV
@@ -11252,7 +8755,7 @@ synapses:
     contacts:
     - [BAGL, RIVR, 2]
     normalize: true
-  group: BAG_RIV
+  group: [out_BAG, in_RIV]
   scale: 0.01762
 - from: URX
   to: ADL
@@ -11260,7 +8763,7 @@ synapses:
     contacts:
     - [URXR, ADLR, 3]
     normalize: true
-  group: URX_ADL
+  group: [out_URX, in_ADL]
   scale: 0.01762
 - from: URX
   to: AWB
@@ -11268,7 +8771,7 @@ synapses:
     contacts:
     - [URXR, AWBR, 2]
     normalize: true
-  group: URX_AWB
+  group: [out_URX, in_AWB]
   scale: 0.01762
 - from: URX
   to: RIF
@@ -11276,7 +8779,7 @@ synapses:
     contacts:
     - [URXR, RIFR, 3]
     normalize: true
-  group: URX_RIF
+  group: [out_URX, in_RIF]
   scale: 0.01762
 - from: URX
   to: SMBV
@@ -11284,7 +8787,7 @@ synapses:
     contacts:
     - [URXR, SMBVR, 7]
     normalize: true
-  group: URX_SMBV
+  group: [out_URX, in_SMB]
   scale: 0.01762
 - from: URX
   to: URB
@@ -11292,7 +8795,7 @@ synapses:
     contacts:
     - [URXR, URBR, 8]
     normalize: true
-  group: URX_URB
+  group: [out_URX, in_URB]
   scale: 0.01762
 - from: URX
   to: RIP
@@ -11300,7 +8803,7 @@ synapses:
     contacts:
     - [URXR, RIPR, 10]
     normalize: true
-  group: URX_RIP
+  group: [out_URX, in_RIP]
   scale: 0.01762
 - from: URX
   to: ALM
@@ -11308,7 +8811,7 @@ synapses:
     contacts:
     - [URXR, ALMR, 1]
     normalize: true
-  group: URX_ALM
+  group: [out_URX, in_ALM]
   scale: 0.01762
 - from: URX
   to: RMDD
@@ -11316,7 +8819,7 @@ synapses:
     contacts:
     - [URXR, RMDDL, 2]
     normalize: true
-  group: URX_RMDD
+  group: [out_URX, in_RMD_dv]
   scale: 0.01762
 - from: URX
   to: RMD
@@ -11324,7 +8827,7 @@ synapses:
     contacts:
     - [URXR, RMDR, 8]
     normalize: true
-  group: URX_RMD
+  group: [out_URX, in_RMD]
   scale: 0.01762
 - from: URX
   to: SIAD
@@ -11332,7 +8835,7 @@ synapses:
     contacts:
     - [URXR, SIADL, 2]
     normalize: true
-  group: URX_SIAD
+  group: [out_URX, in_SIA]
   scale: 0.01762
 - from: URX
   to: SIAV
@@ -11340,7 +8843,7 @@ synapses:
     contacts:
     - [URXR, SIAVR, 4]
     normalize: true
-  group: URX_SIAV
+  group: [out_URX, in_SIA]
   scale: 0.01762
 - from: RIH
   to: RIP
@@ -11349,7 +8852,7 @@ synapses:
     - [RIH, RIPL, 18]
     - [RIH, RIPR, 7]
     normalize: true
-  group: RIH_RIP
+  group: [out_RIH, in_RIP]
   scale: 0.01762
 - from: RIH
   to: CEPV
@@ -11358,7 +8861,7 @@ synapses:
     - [RIH, CEPVR, 6]
     - [RIH, CEPVL, 3]
     normalize: true
-  group: RIH_CEPV
+  group: [out_RIH, in_CEP]
   scale: 0.01762
 - from: RIH
   to: AIY
@@ -11367,7 +8870,7 @@ synapses:
     - [RIH, AIYL, 3]
     - [RIH, AIYR, 4]
     normalize: true
-  group: RIH_AIY
+  group: [out_RIH, in_AIY]
   scale: 0.01762
 - from: RIH
   to: AIZ
@@ -11376,7 +8879,7 @@ synapses:
     - [RIH, AIZL, 12]
     - [RIH, AIZR, 19]
     normalize: true
-  group: RIH_AIZ
+  group: [out_RIH, in_AIZ]
   scale: 0.01762
 - from: RIH
   to: RIB
@@ -11385,7 +8888,7 @@ synapses:
     - [RIH, RIBL, 18]
     - [RIH, RIBR, 15]
     normalize: true
-  group: RIH_RIB
+  group: [out_RIH, in_RIB]
   scale: 0.01762
 - from: RIH
   to: RIA
@@ -11394,7 +8897,7 @@ synapses:
     - [RIH, RIAL, 34]
     - [RIH, RIAR, 36]
     normalize: true
-  group: RIH_RIA
+  group: [out_RIH, in_RIA]
   scale: 0.01762
 - from: RIH
   to: CEPD
@@ -11402,7 +8905,7 @@ synapses:
     contacts:
     - [RIH, CEPDL, 6]
     normalize: true
-  group: RIH_CEPD
+  group: [out_RIH, in_CEP]
   scale: 0.01762
 - from: RIH
   to: ADF
@@ -11410,7 +8913,7 @@ synapses:
     contacts:
     - [RIH, ADFR, 3]
     normalize: true
-  group: RIH_ADF
+  group: [out_RIH, in_ADF]
   scale: 0.01762
 - from: RIH
   to: AUA
@@ -11418,7 +8921,7 @@ synapses:
     contacts:
     - [RIH, AUAR, 2]
     normalize: true
-  group: RIH_AUA
+  group: [out_RIH, in_AUA]
   scale: 0.01762
 - from: RIH
   to: URYV
@@ -11426,7 +8929,7 @@ synapses:
     contacts:
     - [RIH, URYVR, 4]
     normalize: true
-  group: RIH_URYV
+  group: [out_RIH, in_URY]
   scale: 0.01762
 - from: RIH
   to: OLQV
@@ -11435,7 +8938,7 @@ synapses:
     - [RIH, OLQVR, 7]
     - [RIH, OLQVL, 13]
     normalize: true
-  group: RIH_OLQV
+  group: [out_RIH, in_OLQ]
   scale: 0.01762
 - from: RIH
   to: IL2
@@ -11444,7 +8947,7 @@ synapses:
     - [RIH, IL2R, 3]
     - [RIH, IL2L, 2]
     normalize: true
-  group: RIH_IL2
+  group: [out_RIH, in_IL2]
   scale: 0.01762
 - from: RIH
   to: BAG
@@ -11453,7 +8956,7 @@ synapses:
     - [RIH, BAGL, 2]
     - [RIH, BAGR, 5]
     normalize: true
-  group: RIH_BAG
+  group: [out_RIH, in_BAG]
   scale: 0.01762
 - from: RIH
   to: URAV
@@ -11461,7 +8964,7 @@ synapses:
     contacts:
     - [RIH, URAVR, 1]
     normalize: true
-  group: RIH_URAV
+  group: [out_RIH, in_URA]
   scale: 0.01762
 - from: RIH
   to: RME
@@ -11469,7 +8972,7 @@ synapses:
     contacts:
     - [RIH, RMER, 6]
     normalize: true
-  group: RIH_RME
+  group: [out_RIH, in_RME]
   scale: 0.01762
 - from: RIH
   to: OLQD
@@ -11478,7 +8981,7 @@ synapses:
     - [RIH, OLQDL, 11]
     - [RIH, OLQDR, 7]
     normalize: true
-  group: RIH_OLQD
+  group: [out_RIH, in_OLQ]
   scale: 0.01762
 - from: RIH
   to: RMEV
@@ -11486,7 +8989,7 @@ synapses:
     contacts:
     - [RIH, RMEV, 10]
     normalize: true
-  group: RIH_RMEV
+  group: [out_RIH, in_RME_dv]
   scale: 0.01762
 - from: RIH
   to: IL2V
@@ -11495,7 +8998,7 @@ synapses:
     - [RIH, IL2VL, 4]
     - [RIH, IL2VR, 5]
     normalize: true
-  group: RIH_IL2V
+  group: [out_RIH, in_IL2_dv]
   scale: 0.01762
 - from: ADA
   to: ASH
@@ -11503,7 +9006,7 @@ synapses:
     contacts:
     - [ADAR, ASHR, 2]
     normalize: true
-  group: ADA_ASH
+  group: [out_ADA, in_ASH]
   scale: 0.01762
 - from: ADA
   to: RIF
@@ -11511,7 +9014,7 @@ synapses:
     contacts:
     - [ADAR, RIFR, 1]
     normalize: true
-  group: ADA_RIF
+  group: [out_ADA, in_RIF]
   scale: 0.01762
 - from: ADA
   to: RIV
@@ -11519,7 +9022,7 @@ synapses:
     contacts:
     - [ADAR, RIVR, 5]
     normalize: true
-  group: ADA_RIV
+  group: [out_ADA, in_RIV]
   scale: 0.01762
 - from: ADA
   to: PVR
@@ -11527,7 +9030,7 @@ synapses:
     contacts:
     - [ADAR, PVR, 6]
     normalize: true
-  group: ADA_PVR
+  group: [out_ADA, in_PVR]
   scale: 0.01762
 - from: ADA
   to: URYD
@@ -11535,7 +9038,7 @@ synapses:
     contacts:
     - [ADAR, URYDR, 2]
     normalize: true
-  group: ADA_URYD
+  group: [out_ADA, in_URY]
   scale: 0.01762
 - from: AVH
   to: ASH
@@ -11543,7 +9046,7 @@ synapses:
     contacts:
     - [AVHL, ASHR, 1]
     normalize: true
-  group: AVH_ASH
+  group: [out_AVH, in_ASH]
   scale: 0.01762
 - from: AVH
   to: PVQ
@@ -11551,7 +9054,7 @@ synapses:
     contacts:
     - [AVHL, PVQR, 3]
     normalize: true
-  group: AVH_PVQ
+  group: [out_AVH, in_PVQ]
   scale: 0.01762
 - from: AVH
   to: ADF
@@ -11559,7 +9062,7 @@ synapses:
     contacts:
     - [AVHL, ADFR, 5]
     normalize: true
-  group: AVH_ADF
+  group: [out_AVH, in_ADF]
   scale: 0.01762
 - from: AVH
   to: RIF
@@ -11567,7 +9070,7 @@ synapses:
     contacts:
     - [AVHL, RIFR, 1]
     normalize: true
-  group: AVH_RIF
+  group: [out_AVH, in_RIF]
   scale: 0.01762
 - from: AVH
   to: BDU
@@ -11575,7 +9078,7 @@ synapses:
     contacts:
     - [AVHL, BDUR, 1]
     normalize: true
-  group: AVH_BDU
+  group: [out_AVH, in_BDU]
   scale: 0.01762
 - from: AVH
   to: DD
@@ -11583,7 +9086,7 @@ synapses:
     contacts:
     - [AVHL, DD1, 1]
     normalize: true
-  group: AVH_DD
+  group: [out_AVH, in_D]
   scale: 0.01762
 - from: AVH
   to: RIM
@@ -11591,7 +9094,7 @@ synapses:
     contacts:
     - [AVHL, RIMR, 1]
     normalize: true
-  group: AVH_RIM
+  group: [out_AVH, in_RIM]
   scale: 0.01762
 - from: AVH
   to: SABD
@@ -11599,7 +9102,7 @@ synapses:
     contacts:
     - [AVHL, SABD, 1]
     normalize: true
-  group: AVH_SABD
+  group: [out_AVH, in_SAB]
   scale: 0.01762
 - from: AVH
   to: VD
@@ -11607,7 +9110,7 @@ synapses:
     contacts:
     - [AVHL, VD1, 1]
     normalize: true
-  group: AVH_VD
+  group: [out_AVH, in_D]
   scale: 0.01762
 - from: PVP
   to: ASH
@@ -11615,7 +9118,7 @@ synapses:
     contacts:
     - [PVPR, ASHR, 2]
     normalize: true
-  group: PVP_ASH
+  group: [out_PVP, in_ASH]
   scale: 0.01762
 - from: PVP
   to: HSN
@@ -11623,7 +9126,7 @@ synapses:
     contacts:
     - [PVPR, HSNR, 2]
     normalize: true
-  group: PVP_HSN
+  group: [out_PVP, in_HSN]
   scale: 0.01762
 - from: PVP
   to: PVQ
@@ -11631,7 +9134,7 @@ synapses:
     contacts:
     - [PVPR, PVQR, 1]
     normalize: true
-  group: PVP_PVQ
+  group: [out_PVP, in_PVQ]
   scale: 0.01762
 - from: PVP
   to: ADF
@@ -11639,7 +9142,7 @@ synapses:
     contacts:
     - [PVPR, ADFR, 2]
     normalize: true
-  group: PVP_ADF
+  group: [out_PVP, in_ADF]
   scale: 0.01762
 - from: PVP
   to: RIG
@@ -11648,7 +9151,7 @@ synapses:
     - [PVPR, RIGR, 2]
     - [PVPL, RIGL, 3]
     normalize: true
-  group: PVP_RIG
+  group: [out_PVP, in_RIG]
   scale: 0.01762
 - from: PVP
   to: AVB
@@ -11659,7 +9162,7 @@ synapses:
     - [PVPL, AVBL, 13]
     - [PVPL, AVBR, 12]
     normalize: true
-  group: PVP_AVB
+  group: [out_PVP, in_AVB]
   scale: 0.01762
 - from: PVP
   to: RIA
@@ -11667,7 +9170,7 @@ synapses:
     contacts:
     - [PVPR, RIAR, 2]
     normalize: true
-  group: PVP_RIA
+  group: [out_PVP, in_RIA]
   scale: 0.01762
 - from: PVP
   to: URX
@@ -11675,7 +9178,7 @@ synapses:
     contacts:
     - [PVPR, URXR, 1]
     normalize: true
-  group: PVP_URX
+  group: [out_PVP, in_URX]
   scale: 0.01762
 - from: PVP
   to: AVH
@@ -11684,7 +9187,7 @@ synapses:
     - [PVPR, AVHL, 3]
     - [PVPL, AVHR, 3]
     normalize: true
-  group: PVP_AVH
+  group: [out_PVP, in_AVH]
   scale: 0.01762
 - from: PVP
   to: AVA
@@ -11695,7 +9198,7 @@ synapses:
     - [PVPL, AVAL, 4]
     - [PVPL, AVAR, 3]
     normalize: true
-  group: PVP_AVA
+  group: [out_PVP, in_AVA]
   scale: 0.01762
 - from: PVP
   to: PVC
@@ -11706,7 +9209,7 @@ synapses:
     - [PVPL, PVCL, 3]
     - [PVPL, PVCR, 9]
     normalize: true
-  group: PVP_PVC
+  group: [out_PVP, in_PVC]
   scale: 0.01762
 - from: PVP
   to: AVJ
@@ -11714,7 +9217,7 @@ synapses:
     contacts:
     - [PVPR, AVJL, 2]
     normalize: true
-  group: PVP_AVJ
+  group: [out_PVP, in_AVJ]
   scale: 0.01762
 - from: PVP
   to: AQR
@@ -11723,7 +9226,7 @@ synapses:
     - [PVPR, AQR, 5]
     - [PVPL, AQR, 8]
     normalize: true
-  group: PVP_AQR
+  group: [out_PVP, in_AQR]
   scale: 0.01762
 - from: PVP
   to: AVG
@@ -11731,7 +9234,7 @@ synapses:
     contacts:
     - [PVPR, AVG, 1]
     normalize: true
-  group: PVP_AVG
+  group: [out_PVP, in_AVG]
   scale: 0.01762
 - from: PVP
   to: MV
@@ -11741,7 +9244,7 @@ synapses:
     - [PVPR, MVR11, 1]
     - [PVPL, MVL10, 2]
     normalize: true
-  group: PVP_MV
+  group: [out_PVP, in_M]
   scale: 0.5285
 - from: PVP
   to: RIM
@@ -11749,7 +9252,7 @@ synapses:
     contacts:
     - [PVPR, RIMR, 1]
     normalize: true
-  group: PVP_RIM
+  group: [out_PVP, in_RIM]
   scale: 0.01762
 - from: PVP
   to: AVL
@@ -11757,7 +9260,7 @@ synapses:
     contacts:
     - [PVPR, AVL, 4]
     normalize: true
-  group: PVP_AVL
+  group: [out_PVP, in_AVL]
   scale: 0.01762
 - from: PVP
   to: DVC
@@ -11765,7 +9268,7 @@ synapses:
     contacts:
     - [PVPR, DVC, 3]
     normalize: true
-  group: PVP_DVC
+  group: [out_PVP, in_DVC]
   scale: 0.01762
 - from: PVP
   to: DD
@@ -11773,7 +9276,7 @@ synapses:
     contacts:
     - [PVPR, DD2, 1]
     normalize: true
-  group: PVP_DD
+  group: [out_PVP, in_D]
   scale: 0.01762
 - from: SMBD
   to: SMBD
@@ -11781,7 +9284,7 @@ synapses:
     contacts:
     - [SMBDR, SMBDL, 3]
     normalize: true
-  group: SMBD_SMBD
+  group: [out_SMB, in_SMB]
   scale: 0.01762
 - from: SMBD
   to: RIV
@@ -11789,7 +9292,7 @@ synapses:
     contacts:
     - [SMBDR, RIVL, 1]
     normalize: true
-  group: SMBD_RIV
+  group: [out_SMB, in_RIV]
   scale: 0.01762
 - from: SMBD
   to: AVA
@@ -11797,7 +9300,7 @@ synapses:
     contacts:
     - [SMBDR, AVAL, 1]
     normalize: true
-  group: SMBD_AVA
+  group: [out_SMB, in_AVA]
   scale: 0.01762
 - from: SMBV
   to: CEPV
@@ -11805,7 +9308,7 @@ synapses:
     contacts:
     - [SMBVR, CEPVR, 8]
     normalize: true
-  group: SMBV_CEPV
+  group: [out_SMB, in_CEP]
   scale: 0.01762
 - from: SMBV
   to: ADL
@@ -11813,7 +9316,7 @@ synapses:
     contacts:
     - [SMBVR, ADLR, 2]
     normalize: true
-  group: SMBV_ADL
+  group: [out_SMB, in_ADL]
   scale: 0.01762
 - from: SMBV
   to: RIA
@@ -11821,7 +9324,7 @@ synapses:
     contacts:
     - [SMBVR, RIAR, 1]
     normalize: true
-  group: SMBV_RIA
+  group: [out_SMB, in_RIA]
   scale: 0.01762
 - from: SMBV
   to: RMG
@@ -11829,7 +9332,7 @@ synapses:
     contacts:
     - [SMBVR, RMGR, 3]
     normalize: true
-  group: SMBV_RMG
+  group: [out_SMB, in_RMG]
   scale: 0.01762
 - from: SMBV
   to: RMD
@@ -11838,7 +9341,7 @@ synapses:
     - [SMBVR, RMDR, 3]
     - [SMBVR, RMDL, 2]
     normalize: true
-  group: SMBV_RMD
+  group: [out_SMB, in_RMD]
   scale: 0.01762
 - from: SMBV
   to: PVR
@@ -11846,7 +9349,7 @@ synapses:
     contacts:
     - [SMBVR, PVR, 2]
     normalize: true
-  group: SMBV_PVR
+  group: [out_SMB, in_PVR]
   scale: 0.01762
 - from: SMBV
   to: MD
@@ -11854,7 +9357,7 @@ synapses:
     contacts:
     - [SMBVR, MDR04, 1]
     normalize: true
-  group: SMBV_MD
+  group: [out_SMB, in_M]
   scale: 0.5285
 - from: AVA
   to: RIA
@@ -11862,7 +9365,7 @@ synapses:
     contacts:
     - [AVAL, RIAL, 3]
     normalize: true
-  group: AVA_RIA
+  group: [out_AVA, in_RIA]
   scale: 0.01762
 - from: AVA
   to: AVB
@@ -11872,7 +9375,7 @@ synapses:
     - [AVAR, AVBL, 3]
     - [AVAR, AVBR, 4]
     normalize: true
-  group: AVA_AVB
+  group: [out_AVA, in_AVB]
   scale: 0.01762
 - from: AVA
   to: AVD
@@ -11883,7 +9386,7 @@ synapses:
     - [AVAR, AVDL, 3]
     - [AVAR, AVDR, 6]
     normalize: true
-  group: AVA_AVD
+  group: [out_AVA, in_AVD]
   scale: 0.01762
 - from: AVA
   to: AVA
@@ -11892,7 +9395,7 @@ synapses:
     - [AVAL, AVAR, 12]
     - [AVAR, AVAL, 7]
     normalize: true
-  group: AVA_AVA
+  group: [out_AVA, in_AVA]
   scale: 0.01762
 - from: AVA
   to: AVE
@@ -11903,7 +9406,7 @@ synapses:
     - [AVAR, AVER, 3]
     - [AVAR, AVEL, 2]
     normalize: true
-  group: AVA_AVE
+  group: [out_AVA, in_AVE]
   scale: 0.01762
 - from: AVA
   to: PVC
@@ -11914,7 +9417,7 @@ synapses:
     - [AVAR, PVCL, 20]
     - [AVAR, PVCR, 20]
     normalize: true
-  group: AVA_PVC
+  group: [out_AVA, in_PVC]
   scale: 0.01762
 - from: AVA
   to: LUA
@@ -11925,7 +9428,7 @@ synapses:
     - [AVAR, LUAR, 16]
     - [AVAR, LUAL, 4]
     normalize: true
-  group: AVA_LUA
+  group: [out_AVA, in_LUA]
   scale: 0.01762
 - from: AVA
   to: PVN
@@ -11933,7 +9436,7 @@ synapses:
     contacts:
     - [AVAL, PVNL, 1]
     normalize: true
-  group: AVA_PVN
+  group: [out_AVA, in_PVN]
   scale: 0.01762
 - from: AVA
   to: DA
@@ -11958,7 +9461,7 @@ synapses:
     - [AVAR, DA6, 4]
     - [AVAR, DA7, 6]
     normalize: true
-  group: AVA_DA
+  group: [out_AVA, in_A]
   scale: 0.01762
 - from: AVA
   to: DB
@@ -11970,7 +9473,7 @@ synapses:
     - [AVAR, DB3, 2]
     - [AVAR, DB5, 2]
     normalize: true
-  group: AVA_DB
+  group: [out_AVA, in_B]
   scale: 0.01762
 - from: AVA
   to: AS
@@ -11993,7 +9496,7 @@ synapses:
     - [AVAR, AS6, 2]
     - [AVAR, AS9, 10]
     normalize: true
-  group: AVA_AS
+  group: [out_AVA, in_AS]
   scale: 0.01762
 - from: AVA
   to: VA
@@ -12022,7 +9525,7 @@ synapses:
     - [AVAR, VA4, 6]
     - [AVAR, VA7, 7]
     normalize: true
-  group: AVA_VA
+  group: [out_AVA, in_A]
   scale: 0.01762
 - from: AVA
   to: SABV
@@ -12031,7 +9534,7 @@ synapses:
     - [AVAL, SABVL, 2]
     - [AVAR, SABVR, 2]
     normalize: true
-  group: AVA_SABV
+  group: [out_AVA, in_SAB]
   scale: 0.01762
 - from: IL2
   to: RIC
@@ -12039,7 +9542,7 @@ synapses:
     contacts:
     - [IL2L, RICL, 1]
     normalize: true
-  group: IL2_RIC
+  group: [out_IL2, in_RIC]
   scale: 0.01762
 - from: AIM
   to: CEPD
@@ -12047,7 +9550,7 @@ synapses:
     contacts:
     - [AIML, CEPDL, 3]
     normalize: true
-  group: AIM_CEPD
+  group: [out_AIM, in_CEP]
   scale: 0.01762
 - from: AIM
   to: PVQ
@@ -12055,7 +9558,7 @@ synapses:
     contacts:
     - [AIML, PVQL, 1]
     normalize: true
-  group: AIM_PVQ
+  group: [out_AIM, in_PVQ]
   scale: 0.01762
 - from: AIM
   to: SMBV
@@ -12063,7 +9566,7 @@ synapses:
     contacts:
     - [AIML, SMBVL, 4]
     normalize: true
-  group: AIM_SMBV
+  group: [out_AIM, in_SMB]
   scale: 0.01762
 - from: AIM
   to: RID
@@ -12071,7 +9574,7 @@ synapses:
     contacts:
     - [AIML, RID, 2]
     normalize: true
-  group: AIM_RID
+  group: [out_AIM, in_RID]
   scale: 0.01762
 - from: AIM
   to: ALM
@@ -12079,7 +9582,7 @@ synapses:
     contacts:
     - [AIML, ALML, 1]
     normalize: true
-  group: AIM_ALM
+  group: [out_AIM, in_ALM]
   scale: 0.01762
 - from: AVF
   to: PVQ
@@ -12089,7 +9592,7 @@ synapses:
     - [AVFL, PVQR, 1]
     - [AVFR, PVQL, 2]
     normalize: true
-  group: AVF_PVQ
+  group: [out_AVF, in_PVQ]
   scale: 0.01762
 - from: AVF
   to: HSN
@@ -12100,7 +9603,7 @@ synapses:
     - [AVFR, HSNL, 4]
     - [AVFR, HSNR, 3]
     normalize: true
-  group: AVF_HSN
+  group: [out_AVF, in_HSN]
   scale: 0.01762
 - from: AVF
   to: RIF
@@ -12109,7 +9612,7 @@ synapses:
     - [AVFL, RIFR, 1]
     - [AVFL, RIFL, 1]
     normalize: true
-  group: AVF_RIF
+  group: [out_AVF, in_RIF]
   scale: 0.01762
 - from: AVF
   to: AVH
@@ -12120,7 +9623,7 @@ synapses:
     - [AVFR, AVHR, 3]
     - [AVFR, AVHL, 3]
     normalize: true
-  group: AVF_AVH
+  group: [out_AVF, in_AVH]
   scale: 0.01762
 - from: AVF
   to: AVB
@@ -12131,7 +9634,7 @@ synapses:
     - [AVFR, AVBL, 6]
     - [AVFR, AVBR, 6]
     normalize: true
-  group: AVF_AVB
+  group: [out_AVF, in_AVB]
   scale: 0.01762
 - from: AVF
   to: SMBV
@@ -12139,7 +9642,7 @@ synapses:
     contacts:
     - [AVFL, SMBVL, 1]
     normalize: true
-  group: AVF_SMBV
+  group: [out_AVF, in_SMB]
   scale: 0.01762
 - from: AVF
   to: AIM
@@ -12148,7 +9651,7 @@ synapses:
     - [AVFL, AIML, 1]
     - [AVFR, AIML, 1]
     normalize: true
-  group: AVF_AIM
+  group: [out_AVF, in_AIM]
   scale: 0.01762
 - from: AVF
   to: AVJ
@@ -12158,7 +9661,7 @@ synapses:
     - [AVFR, AVJL, 5]
     - [AVFR, AVJR, 1]
     normalize: true
-  group: AVF_AVJ
+  group: [out_AVF, in_AVJ]
   scale: 0.01762
 - from: AVF
   to: PVN
@@ -12166,7 +9669,7 @@ synapses:
     contacts:
     - [AVFL, PVNL, 1]
     normalize: true
-  group: AVF_PVN
+  group: [out_AVF, in_PVN]
   scale: 0.01762
 - from: AVF
   to: AVG
@@ -12175,7 +9678,7 @@ synapses:
     - [AVFL, AVG, 5]
     - [AVFR, AVG, 1]
     normalize: true
-  group: AVF_AVG
+  group: [out_AVF, in_AVG]
   scale: 0.01762
 - from: AVF
   to: PDE
@@ -12183,7 +9686,7 @@ synapses:
     contacts:
     - [AVFL, PDER, 1]
     normalize: true
-  group: AVF_PDE
+  group: [out_AVF, in_PDE]
   scale: 0.01762
 - from: AVF
   to: VB
@@ -12192,7 +9695,7 @@ synapses:
     - [AVFL, VB1, 2]
     - [AVFL, VB2, 2]
     normalize: true
-  group: AVF_VB
+  group: [out_AVF, in_B]
   scale: 0.01762
 - from: AVF
   to: AVL
@@ -12200,7 +9703,7 @@ synapses:
     contacts:
     - [AVFL, AVL, 5]
     normalize: true
-  group: AVF_AVL
+  group: [out_AVF, in_AVL]
   scale: 0.01762
 - from: AVF
   to: AVF
@@ -12209,7 +9712,7 @@ synapses:
     - [AVFL, AVFR, 12]
     - [AVFR, AVFL, 7]
     normalize: true
-  group: AVF_AVF
+  group: [out_AVF, in_AVF]
   scale: 0.01762
 - from: AVF
   to: DVB
@@ -12217,7 +9720,7 @@ synapses:
     contacts:
     - [AVFL, DVB, 1]
     normalize: true
-  group: AVF_DVB
+  group: [out_AVF, in_DVB]
   scale: 0.01762
 - from: AVF
   to: AS
@@ -12225,7 +9728,7 @@ synapses:
     contacts:
     - [AVFL, AS10, 1]
     normalize: true
-  group: AVF_AS
+  group: [out_AVF, in_AS]
   scale: 0.01762
 - from: AVF
   to: MV
@@ -12240,7 +9743,7 @@ synapses:
     - [AVFR, MVL12, 1]
     - [AVFR, MVR14, 2]
     normalize: true
-  group: AVF_MV
+  group: [out_AVF, in_M]
   scale: 0.5285
 - from: AVF
   to: VC
@@ -12248,7 +9751,7 @@ synapses:
     contacts:
     - [AVFL, VC1, 1]
     normalize: true
-  group: AVF_VC
+  group: [out_AVF, in_VC]
   scale: 0.01762
 - from: AVD
   to: AVA
@@ -12259,7 +9762,7 @@ synapses:
     - [AVDR, AVAL, 41]
     - [AVDR, AVAR, 52]
     normalize: true
-  group: AVD_AVA
+  group: [out_AVD, in_AVA]
   scale: 0.01762
 - from: AVD
   to: AVD
@@ -12268,7 +9771,7 @@ synapses:
     - [AVDL, AVDR, 5]
     - [AVDR, AVDL, 3]
     normalize: true
-  group: AVD_AVD
+  group: [out_AVD, in_AVD]
   scale: 0.01762
 - from: AVD
   to: PVC
@@ -12277,7 +9780,7 @@ synapses:
     - [AVDL, PVCL, 1]
     - [AVDR, PVCR, 2]
     normalize: true
-  group: AVD_PVC
+  group: [out_AVD, in_PVC]
   scale: 0.01762
 - from: AVD
   to: AVJ
@@ -12286,7 +9789,7 @@ synapses:
     - [AVDL, AVJL, 1]
     - [AVDR, AVJR, 1]
     normalize: true
-  group: AVD_AVJ
+  group: [out_AVD, in_AVJ]
   scale: 0.01762
 - from: AVD
   to: AVE
@@ -12295,7 +9798,7 @@ synapses:
     - [AVDL, AVEL, 5]
     - [AVDR, AVER, 2]
     normalize: true
-  group: AVD_AVE
+  group: [out_AVD, in_AVE]
   scale: 0.01762
 - from: AVD
   to: DA
@@ -12316,7 +9819,7 @@ synapses:
     - [AVDR, DA4, 2]
     - [AVDR, DA6, 1]
     normalize: true
-  group: AVD_DA
+  group: [out_AVD, in_A]
   scale: 0.01762
 - from: AVD
   to: AS
@@ -12328,7 +9831,7 @@ synapses:
     - [AVDR, AS11, 3]
     - [AVDR, AS10, 2]
     normalize: true
-  group: AVD_AS
+  group: [out_AVD, in_AS]
   scale: 0.01762
 - from: AVD
   to: VA
@@ -12344,7 +9847,7 @@ synapses:
     - [AVDR, VA11, 1]
     - [AVDR, VA3, 2]
     normalize: true
-  group: AVD_VA
+  group: [out_AVD, in_A]
   scale: 0.01762
 - from: AVD
   to: SABD
@@ -12353,7 +9856,7 @@ synapses:
     - [AVDL, SABD, 5]
     - [AVDR, SABD, 1]
     normalize: true
-  group: AVD_SABD
+  group: [out_AVD, in_SAB]
   scale: 0.01762
 - from: AVD
   to: LUA
@@ -12362,7 +9865,7 @@ synapses:
     - [AVDL, LUAL, 2]
     - [AVDR, LUAL, 3]
     normalize: true
-  group: AVD_LUA
+  group: [out_AVD, in_LUA]
   scale: 0.01762
 - from: AVD
   to: DVC
@@ -12371,7 +9874,7 @@ synapses:
     - [AVDL, DVC, 2]
     - [AVDR, DVC, 4]
     normalize: true
-  group: AVD_DVC
+  group: [out_AVD, in_DVC]
   scale: 0.01762
 - from: AVD
   to: SABV
@@ -12382,7 +9885,7 @@ synapses:
     - [AVDR, SABVL, 5]
     - [AVDR, SABVR, 1]
     normalize: true
-  group: AVD_SABV
+  group: [out_AVD, in_SAB]
   scale: 0.01762
 - from: AVD
   to: ALA
@@ -12390,7 +9893,7 @@ synapses:
     contacts:
     - [AVDR, ALA, 1]
     normalize: true
-  group: AVD_ALA
+  group: [out_AVD, in_ALA]
   scale: 0.01762
 - from: AVD
   to: AVB
@@ -12398,7 +9901,7 @@ synapses:
     contacts:
     - [AVDR, AVBL, 1]
     normalize: true
-  group: AVD_AVB
+  group: [out_AVD, in_AVB]
   scale: 0.01762
 - from: AVD
   to: PQR
@@ -12406,7 +9909,7 @@ synapses:
     contacts:
     - [AVDR, PQR, 3]
     normalize: true
-  group: AVD_PQR
+  group: [out_AVD, in_PQR]
   scale: 0.01762
 - from: AVD
   to: DB
@@ -12415,7 +9918,7 @@ synapses:
     - [AVDR, DB4, 1]
     - [AVDR, DB1, 1]
     normalize: true
-  group: AVD_DB
+  group: [out_AVD, in_B]
   scale: 0.01762
 - from: RIM
   to: RIB
@@ -12424,7 +9927,7 @@ synapses:
     - [RIML, RIBL, 9]
     - [RIMR, RIBR, 4]
     normalize: true
-  group: RIM_RIB
+  group: [out_RIM, in_RIB]
   scale: 0.01762
 - from: RIM
   to: AIB
@@ -12434,7 +9937,7 @@ synapses:
     - [RIML, AIBR, 22]
     - [RIMR, AIBL, 15]
     normalize: true
-  group: RIM_AIB
+  group: [out_RIM, in_AIB]
   scale: 0.01762
 - from: RIM
   to: SAAV
@@ -12445,7 +9948,7 @@ synapses:
     - [RIMR, SAAVL, 11]
     - [RIMR, SAAVR, 8]
     normalize: true
-  group: RIM_SAAV
+  group: [out_RIM, in_SAA]
   scale: 0.01762
 - from: RIM
   to: RIA
@@ -12453,7 +9956,7 @@ synapses:
     contacts:
     - [RIML, RIAL, 3]
     normalize: true
-  group: RIM_RIA
+  group: [out_RIM, in_RIA]
   scale: 0.01762
 - from: RIM
   to: RMF
@@ -12464,7 +9967,7 @@ synapses:
     - [RIMR, RMFL, 1]
     - [RIMR, RMFR, 7]
     normalize: true
-  group: RIM_RMF
+  group: [out_RIM, in_RMF]
   scale: 0.01762
 - from: RIM
   to: AVB
@@ -12475,7 +9978,7 @@ synapses:
     - [RIMR, AVBL, 9]
     - [RIMR, AVBR, 12]
     normalize: true
-  group: RIM_AVB
+  group: [out_RIM, in_AVB]
   scale: 0.01762
 - from: RIM
   to: SMDV
@@ -12485,7 +9988,7 @@ synapses:
     - [RIMR, SMDVL, 2]
     - [RIMR, SMDVR, 3]
     normalize: true
-  group: RIM_SMDV
+  group: [out_RIM, in_SMD]
   scale: 0.01762
 - from: RIM
   to: AVA
@@ -12495,7 +9998,7 @@ synapses:
     - [RIML, AVAR, 2]
     - [RIMR, AVAL, 9]
     normalize: true
-  group: RIM_AVA
+  group: [out_RIM, in_AVA]
   scale: 0.01762
 - from: RIM
   to: RIM
@@ -12505,7 +10008,7 @@ synapses:
     - [RIML, RIMR, 2]
     - [RIMR, RIML, 4]
     normalize: true
-  group: RIM_RIM
+  group: [out_RIM, in_RIM]
   scale: 0.01762
 - from: RIM
   to: AVE
@@ -12513,7 +10016,7 @@ synapses:
     contacts:
     - [RIML, AVER, 5]
     normalize: true
-  group: RIM_AVE
+  group: [out_RIM, in_AVE]
   scale: 0.01762
 - from: RIM
   to: RIC
@@ -12521,7 +10024,7 @@ synapses:
     contacts:
     - [RIML, RICR, 1]
     normalize: true
-  group: RIM_RIC
+  group: [out_RIM, in_RIC]
   scale: 0.01762
 - from: RIM
   to: RMD
@@ -12532,7 +10035,7 @@ synapses:
     - [RIMR, RMDR, 12]
     - [RIMR, RMDL, 15]
     normalize: true
-  group: RIM_RMD
+  group: [out_RIM, in_RMD]
   scale: 0.01762
 - from: RIM
   to: SMDD
@@ -12543,7 +10046,7 @@ synapses:
     - [RIMR, SMDDR, 14]
     - [RIMR, SMDDL, 9]
     normalize: true
-  group: RIM_SMDD
+  group: [out_RIM, in_SMD]
   scale: 0.01762
 - from: RIM
   to: SAAD
@@ -12552,7 +10055,7 @@ synapses:
     - [RIML, SAADL, 1]
     - [RIML, SAADR, 4]
     normalize: true
-  group: RIM_SAAD
+  group: [out_RIM, in_SAA]
   scale: 0.01762
 - from: RIM
   to: VB
@@ -12561,7 +10064,7 @@ synapses:
     - [RIML, VB1, 8]
     - [RIMR, VB1, 2]
     normalize: true
-  group: RIM_VB
+  group: [out_RIM, in_B]
   scale: 0.01762
 - from: RIM
   to: MD
@@ -12570,7 +10073,7 @@ synapses:
     - [RIML, MDR05, 6]
     - [RIMR, MDL05, 15]
     normalize: true
-  group: RIM_MD
+  group: [out_RIM, in_M]
   scale: 0.5285
 - from: RIM
   to: MV
@@ -12579,7 +10082,7 @@ synapses:
     - [RIML, MVR04, 2]
     - [RIMR, MVL04, 5]
     normalize: true
-  group: RIM_MV
+  group: [out_RIM, in_M]
   scale: 0.5285
 - from: RIM
   to: AVK
@@ -12588,7 +10091,7 @@ synapses:
     - [RIML, AVKR, 1]
     - [RIMR, AVKL, 1]
     normalize: true
-  group: RIM_AVK
+  group: [out_RIM, in_AVK]
   scale: 0.01762
 - from: AVA
   to: RIG
@@ -12596,7 +10099,7 @@ synapses:
     contacts:
     - [AVAR, RIGL, 1]
     normalize: true
-  group: AVA_RIG
+  group: [out_AVA, in_RIG]
   scale: 0.01762
 - from: AVA
   to: SAAV
@@ -12604,7 +10107,7 @@ synapses:
     contacts:
     - [AVAR, SAAVR, 6]
     normalize: true
-  group: AVA_SAAV
+  group: [out_AVA, in_SAA]
   scale: 0.01762
 - from: AVA
   to: PDE
@@ -12613,7 +10116,7 @@ synapses:
     - [AVAR, PDEL, 3]
     - [AVAR, PDER, 3]
     normalize: true
-  group: AVA_PDE
+  group: [out_AVA, in_PDE]
   scale: 0.01762
 - from: AVA
   to: SMDV
@@ -12621,7 +10124,7 @@ synapses:
     contacts:
     - [AVAR, SMDVR, 1]
     normalize: true
-  group: AVA_SMDV
+  group: [out_AVA, in_SMD]
   scale: 0.01762
 - from: RMG
   to: ASH
@@ -12630,7 +10133,7 @@ synapses:
     - [RMGR, ASHR, 1]
     - [RMGL, ASHL, 1]
     normalize: true
-  group: RMG_ASH
+  group: [out_RMG, in_ASH]
   scale: 0.01762
 - from: RMG
   to: RIR
@@ -12638,7 +10141,7 @@ synapses:
     contacts:
     - [RMGR, RIR, 1]
     normalize: true
-  group: RMG_RIR
+  group: [out_RMG, in_RIR]
   scale: 0.01762
 - from: RMG
   to: RIG
@@ -12646,7 +10149,7 @@ synapses:
     contacts:
     - [RMGR, RIGR, 2]
     normalize: true
-  group: RMG_RIG
+  group: [out_RMG, in_RIG]
   scale: 0.01762
 - from: RMG
   to: AVB
@@ -12656,7 +10159,7 @@ synapses:
     - [RMGR, AVBR, 3]
     - [RMGL, AVBR, 3]
     normalize: true
-  group: RMG_AVB
+  group: [out_RMG, in_AVB]
   scale: 0.01762
 - from: RMG
   to: AIM
@@ -12665,7 +10168,7 @@ synapses:
     - [RMGR, AIMR, 2]
     - [RMGL, AIML, 3]
     normalize: true
-  group: RMG_AIM
+  group: [out_RMG, in_AIM]
   scale: 0.01762
 - from: RMG
   to: IL2
@@ -12673,7 +10176,7 @@ synapses:
     contacts:
     - [RMGR, IL2R, 2]
     normalize: true
-  group: RMG_IL2
+  group: [out_RMG, in_IL2]
   scale: 0.01762
 - from: RMG
   to: OLL
@@ -12681,7 +10184,7 @@ synapses:
     contacts:
     - [RMGR, OLLR, 1]
     normalize: true
-  group: RMG_OLL
+  group: [out_RMG, in_OLL]
   scale: 0.01762
 - from: RMG
   to: URX
@@ -12690,7 +10193,7 @@ synapses:
     - [RMGR, URXR, 3]
     - [RMGL, URXL, 3]
     normalize: true
-  group: RMG_URX
+  group: [out_RMG, in_URX]
   scale: 0.01762
 - from: RMG
   to: ADA
@@ -12699,7 +10202,7 @@ synapses:
     - [RMGR, ADAR, 2]
     - [RMGL, ADAL, 4]
     normalize: true
-  group: RMG_ADA
+  group: [out_RMG, in_ADA]
   scale: 0.01762
 - from: RMG
   to: SMBV
@@ -12708,7 +10211,7 @@ synapses:
     - [RMGR, SMBVR, 1]
     - [RMGL, SMBVL, 2]
     normalize: true
-  group: RMG_SMBV
+  group: [out_RMG, in_SMB]
   scale: 0.01762
 - from: RMG
   to: AVA
@@ -12717,7 +10220,7 @@ synapses:
     - [RMGR, AVAL, 1]
     - [RMGL, AVAL, 3]
     normalize: true
-  group: RMG_AVA
+  group: [out_RMG, in_AVA]
   scale: 0.01762
 - from: RMG
   to: AVD
@@ -12725,7 +10228,7 @@ synapses:
     contacts:
     - [RMGR, AVDL, 2]
     normalize: true
-  group: RMG_AVD
+  group: [out_RMG, in_AVD]
   scale: 0.01762
 - from: RMG
   to: AVE
@@ -12734,7 +10237,7 @@ synapses:
     - [RMGR, AVER, 6]
     - [RMGL, AVEL, 2]
     normalize: true
-  group: RMG_AVE
+  group: [out_RMG, in_AVE]
   scale: 0.01762
 - from: RMG
   to: AVJ
@@ -12742,7 +10245,7 @@ synapses:
     contacts:
     - [RMGR, AVJL, 4]
     normalize: true
-  group: RMG_AVJ
+  group: [out_RMG, in_AVJ]
   scale: 0.01762
 - from: RMG
   to: ALM
@@ -12750,7 +10253,7 @@ synapses:
     contacts:
     - [RMGR, ALMR, 1]
     normalize: true
-  group: RMG_ALM
+  group: [out_RMG, in_ALM]
   scale: 0.01762
 - from: RMG
   to: RMDD
@@ -12759,7 +10262,7 @@ synapses:
     - [RMGR, RMDDL, 1]
     - [RMGL, RMDDR, 1]
     normalize: true
-  group: RMG_RMDD
+  group: [out_RMG, in_RMD_dv]
   scale: 0.01762
 - from: RMG
   to: RMD
@@ -12770,7 +10273,7 @@ synapses:
     - [RMGL, RMDR, 16]
     - [RMGL, RMDL, 2]
     normalize: true
-  group: RMG_RMD
+  group: [out_RMG, in_RMD]
   scale: 0.01762
 - from: RMG
   to: SIAD
@@ -12780,7 +10283,7 @@ synapses:
     - [RMGL, SIADL, 2]
     - [RMGL, SIADR, 2]
     normalize: true
-  group: RMG_SIAD
+  group: [out_RMG, in_SIA]
   scale: 0.01762
 - from: RMG
   to: SIAV
@@ -12789,7 +10292,7 @@ synapses:
     - [RMGR, SIAVR, 2]
     - [RMGL, SIAVL, 4]
     normalize: true
-  group: RMG_SIAV
+  group: [out_RMG, in_SIA]
   scale: 0.01762
 - from: RMG
   to: ALN
@@ -12797,7 +10300,7 @@ synapses:
     contacts:
     - [RMGR, ALNR, 4]
     normalize: true
-  group: RMG_ALN
+  group: [out_RMG, in_ALN]
   scale: 0.01762
 - from: RMG
   to: ADE
@@ -12805,7 +10308,7 @@ synapses:
     contacts:
     - [RMGR, ADER, 2]
     normalize: true
-  group: RMG_ADE
+  group: [out_RMG, in_ADE]
   scale: 0.01762
 - from: RMG
   to: SAAV
@@ -12813,7 +10316,7 @@ synapses:
     contacts:
     - [RMGR, SAAVR, 1]
     normalize: true
-  group: RMG_SAAV
+  group: [out_RMG, in_SAA]
   scale: 0.01762
 - from: RMG
   to: SAAD
@@ -12822,7 +10325,7 @@ synapses:
     - [RMGR, SAADL, 3]
     - [RMGL, SAADL, 1]
     normalize: true
-  group: RMG_SAAD
+  group: [out_RMG, in_SAA]
   scale: 0.01762
 - from: RMG
   to: RMDV
@@ -12831,7 +10334,7 @@ synapses:
     - [RMGR, RMDVR, 23]
     - [RMGL, RMDVL, 15]
     normalize: true
-  group: RMG_RMDV
+  group: [out_RMG, in_RMD_dv]
   scale: 0.01762
 - from: RMG
   to: MD
@@ -12841,7 +10344,7 @@ synapses:
     - [RMGL, MDL05, 1]
     - [RMGL, MDL04, 7]
     normalize: true
-  group: RMG_MD
+  group: [out_RMG, in_M]
   scale: 0.5285
 - from: RMG
   to: MV
@@ -12850,7 +10353,7 @@ synapses:
     - [RMGR, MVR08, 2]
     - [RMGL, MVL05, 2]
     normalize: true
-  group: RMG_MV
+  group: [out_RMG, in_M]
   scale: 0.5285
 - from: RMG
   to: SIBD
@@ -12859,7 +10362,7 @@ synapses:
     - [RMGR, SIBDL, 2]
     - [RMGL, SIBDR, 1]
     normalize: true
-  group: RMG_SIBD
+  group: [out_RMG, in_SIB]
   scale: 0.01762
 - from: AVE
   to: CEPD
@@ -12867,7 +10370,7 @@ synapses:
     contacts:
     - [AVER, CEPDL, 1]
     normalize: true
-  group: AVE_CEPD
+  group: [out_AVE, in_CEP]
   scale: 0.01762
 - from: AVE
   to: AIZ
@@ -12875,7 +10378,7 @@ synapses:
     contacts:
     - [AVER, AIZR, 1]
     normalize: true
-  group: AVE_AIZ
+  group: [out_AVE, in_AIZ]
   scale: 0.01762
 - from: AVE
   to: URX
@@ -12883,7 +10386,7 @@ synapses:
     contacts:
     - [AVER, URXR, 1]
     normalize: true
-  group: AVE_URX
+  group: [out_AVE, in_URX]
   scale: 0.01762
 - from: AVE
   to: AVA
@@ -12894,7 +10397,7 @@ synapses:
     - [AVEL, AVAL, 17]
     - [AVEL, AVAR, 3]
     normalize: true
-  group: AVE_AVA
+  group: [out_AVE, in_AVA]
   scale: 0.01762
 - from: AVE
   to: AVD
@@ -12904,7 +10407,7 @@ synapses:
     - [AVER, AVDR, 4]
     - [AVEL, AVDL, 5]
     normalize: true
-  group: AVE_AVD
+  group: [out_AVE, in_AVD]
   scale: 0.01762
 - from: AVE
   to: RMG
@@ -12913,7 +10416,7 @@ synapses:
     - [AVER, RMGR, 1]
     - [AVEL, RMGL, 2]
     normalize: true
-  group: AVE_RMG
+  group: [out_AVE, in_RMG]
   scale: 0.01762
 - from: AVE
   to: AVE
@@ -12921,7 +10424,7 @@ synapses:
     contacts:
     - [AVER, AVEL, 3]
     normalize: true
-  group: AVE_AVE
+  group: [out_AVE, in_AVE]
   scale: 0.01762
 - from: AVE
   to: DA
@@ -12935,7 +10438,7 @@ synapses:
     - [AVEL, DA3, 6]
     - [AVEL, DA4, 1]
     normalize: true
-  group: AVE_DA
+  group: [out_AVE, in_A]
   scale: 0.01762
 - from: AVE
   to: VA
@@ -12949,7 +10452,7 @@ synapses:
     - [AVEL, VA3, 1]
     - [AVEL, VA4, 1]
     normalize: true
-  group: AVE_VA
+  group: [out_AVE, in_A]
   scale: 0.01762
 - from: AVE
   to: RIM
@@ -12957,7 +10460,7 @@ synapses:
     contacts:
     - [AVER, RIMR, 1]
     normalize: true
-  group: AVE_RIM
+  group: [out_AVE, in_RIM]
   scale: 0.01762
 - from: AVE
   to: SABD
@@ -12966,7 +10469,7 @@ synapses:
     - [AVER, SABD, 1]
     - [AVEL, SABD, 18]
     normalize: true
-  group: AVE_SABD
+  group: [out_AVE, in_SAB]
   scale: 0.01762
 - from: AVE
   to: DB
@@ -12976,7 +10479,7 @@ synapses:
     - [AVEL, DB3, 1]
     - [AVEL, DB4, 1]
     normalize: true
-  group: AVE_DB
+  group: [out_AVE, in_B]
   scale: 0.01762
 - from: AVE
   to: OLL
@@ -12984,7 +10487,7 @@ synapses:
     contacts:
     - [AVER, OLLL, 1]
     normalize: true
-  group: AVE_OLL
+  group: [out_AVE, in_OLL]
   scale: 0.01762
 - from: AVE
   to: SABV
@@ -12995,7 +10498,7 @@ synapses:
     - [AVEL, SABVL, 16]
     - [AVEL, SABVR, 12]
     normalize: true
-  group: AVE_SABV
+  group: [out_AVE, in_SAB]
   scale: 0.01762
 - from: AVE
   to: AS
@@ -13007,7 +10510,7 @@ synapses:
     - [AVEL, AS1, 3]
     - [AVEL, AS3, 2]
     normalize: true
-  group: AVE_AS
+  group: [out_AVE, in_AS]
   scale: 0.01762
 - from: PVC
   to: ASH
@@ -13015,7 +10518,7 @@ synapses:
     contacts:
     - [PVCL, ASHR, 2]
     normalize: true
-  group: PVC_ASH
+  group: [out_PVC, in_ASH]
   scale: 0.01762
 - from: PVC
   to: ADL
@@ -13023,7 +10526,7 @@ synapses:
     contacts:
     - [PVCL, ADLR, 2]
     normalize: true
-  group: PVC_ADL
+  group: [out_PVC, in_ADL]
   scale: 0.01762
 - from: PVC
   to: AVB
@@ -13034,7 +10537,7 @@ synapses:
     - [PVCR, AVBL, 21]
     - [PVCR, AVBR, 14]
     normalize: true
-  group: PVC_AVB
+  group: [out_PVC, in_AVB]
   scale: 0.01762
 - from: PVC
   to: SMBV
@@ -13042,7 +10545,7 @@ synapses:
     contacts:
     - [PVCL, SMBVR, 3]
     normalize: true
-  group: PVC_SMBV
+  group: [out_PVC, in_SMB]
   scale: 0.01762
 - from: PVC
   to: AVA
@@ -13053,7 +10556,7 @@ synapses:
     - [PVCR, AVAL, 10]
     - [PVCR, AVAR, 5]
     normalize: true
-  group: PVC_AVA
+  group: [out_PVC, in_AVA]
   scale: 0.01762
 - from: PVC
   to: AVD
@@ -13064,7 +10567,7 @@ synapses:
     - [PVCR, AVDL, 16]
     - [PVCR, AVDR, 6]
     normalize: true
-  group: PVC_AVD
+  group: [out_PVC, in_AVD]
   scale: 0.01762
 - from: PVC
   to: AVE
@@ -13075,7 +10578,7 @@ synapses:
     - [PVCR, AVER, 6]
     - [PVCR, AVEL, 6]
     normalize: true
-  group: PVC_AVE
+  group: [out_PVC, in_AVE]
   scale: 0.01762
 - from: PVC
   to: PVC
@@ -13085,7 +10588,7 @@ synapses:
     - [PVCL, PVCR, 10]
     - [PVCR, PVCL, 5]
     normalize: true
-  group: PVC_PVC
+  group: [out_PVC, in_PVC]
   scale: 0.01762
 - from: PVC
   to: AVJ
@@ -13094,7 +10597,7 @@ synapses:
     - [PVCL, AVJL, 3]
     - [PVCL, AVJR, 2]
     normalize: true
-  group: PVC_AVJ
+  group: [out_PVC, in_AVJ]
   scale: 0.01762
 - from: PVC
   to: SIBV
@@ -13103,7 +10606,7 @@ synapses:
     - [PVCL, SIBVL, 7]
     - [PVCR, SIBVR, 10]
     normalize: true
-  group: PVC_SIBV
+  group: [out_PVC, in_SIB]
   scale: 0.01762
 - from: PVC
   to: RID
@@ -13112,7 +10615,7 @@ synapses:
     - [PVCL, RID, 12]
     - [PVCR, RID, 19]
     normalize: true
-  group: PVC_RID
+  group: [out_PVC, in_RID]
   scale: 0.01762
 - from: PVC
   to: DVA
@@ -13121,7 +10624,7 @@ synapses:
     - [PVCL, DVA, 4]
     - [PVCR, DVA, 3]
     normalize: true
-  group: PVC_DVA
+  group: [out_PVC, in_DVA]
   scale: 0.01762
 - from: PVC
   to: RIS
@@ -13129,7 +10632,7 @@ synapses:
     contacts:
     - [PVCL, RIS, 2]
     normalize: true
-  group: PVC_RIS
+  group: [out_PVC, in_RIS]
   scale: 0.01762
 - from: PVC
   to: AVG
@@ -13137,7 +10640,7 @@ synapses:
     contacts:
     - [PVCL, AVG, 2]
     normalize: true
-  group: PVC_AVG
+  group: [out_PVC, in_AVG]
   scale: 0.01762
 - from: PVC
   to: DA
@@ -13150,7 +10653,7 @@ synapses:
     - [PVCR, DA4, 1]
     - [PVCR, DA7, 1]
     normalize: true
-  group: PVC_DA
+  group: [out_PVC, in_A]
   scale: 0.01762
 - from: PVC
   to: DB
@@ -13167,7 +10670,7 @@ synapses:
     - [PVCR, DB4, 6]
     - [PVCR, DB5, 3]
     normalize: true
-  group: PVC_DB
+  group: [out_PVC, in_B]
   scale: 0.01762
 - from: PVC
   to: PDE
@@ -13176,7 +10679,7 @@ synapses:
     - [PVCL, PDEL, 1]
     - [PVCR, PDEL, 1]
     normalize: true
-  group: PVC_PDE
+  group: [out_PVC, in_PDE]
   scale: 0.01762
 - from: PVC
   to: VB
@@ -13194,7 +10697,7 @@ synapses:
     - [PVCR, VB4, 1]
     - [PVCR, VB8, 2]
     normalize: true
-  group: PVC_VB
+  group: [out_PVC, in_B]
   scale: 0.01762
 - from: PVC
   to: SIBD
@@ -13202,7 +10705,7 @@ synapses:
     contacts:
     - [PVCL, SIBDL, 2]
     normalize: true
-  group: PVC_SIBD
+  group: [out_PVC, in_SIB]
   scale: 0.01762
 - from: PVC
   to: AS
@@ -13211,7 +10714,7 @@ synapses:
     - [PVCL, AS1, 1]
     - [PVCL, AS2, 1]
     normalize: true
-  group: PVC_AS
+  group: [out_PVC, in_AS]
   scale: 0.01762
 - from: OLQV
   to: AVA
@@ -13219,7 +10722,7 @@ synapses:
     contacts:
     - [OLQVL, AVAL, 1]
     normalize: true
-  group: OLQV_AVA
+  group: [out_OLQ, in_AVA]
   scale: 0.01762
 - from: OLQV
   to: IL2
@@ -13227,7 +10730,7 @@ synapses:
     contacts:
     - [OLQVL, IL2L, 1]
     normalize: true
-  group: OLQV_IL2
+  group: [out_OLQ, in_IL2]
   scale: 0.01762
 - from: OLQV
   to: AVD
@@ -13235,7 +10738,7 @@ synapses:
     contacts:
     - [OLQVL, AVDR, 1]
     normalize: true
-  group: OLQV_AVD
+  group: [out_OLQ, in_AVD]
   scale: 0.01762
 - from: OLQV
   to: SIAV
@@ -13243,7 +10746,7 @@ synapses:
     contacts:
     - [OLQVL, SIAVL, 9]
     normalize: true
-  group: OLQV_SIAV
+  group: [out_OLQ, in_SIA]
   scale: 0.01762
 - from: AVJ
   to: ASH
@@ -13251,7 +10754,7 @@ synapses:
     contacts:
     - [AVJL, ASHR, 1]
     normalize: true
-  group: AVJ_ASH
+  group: [out_AVJ, in_ASH]
   scale: 0.01762
 - from: AVJ
   to: RIF
@@ -13259,7 +10762,7 @@ synapses:
     contacts:
     - [AVJL, RIFR, 1]
     normalize: true
-  group: AVJ_RIF
+  group: [out_AVJ, in_RIF]
   scale: 0.01762
 - from: AVJ
   to: AVB
@@ -13270,7 +10773,7 @@ synapses:
     - [AVJR, AVBL, 10]
     - [AVJR, AVBR, 2]
     normalize: true
-  group: AVJ_AVB
+  group: [out_AVJ, in_AVB]
   scale: 0.01762
 - from: AVJ
   to: AVH
@@ -13278,7 +10781,7 @@ synapses:
     contacts:
     - [AVJL, AVHL, 3]
     normalize: true
-  group: AVJ_AVH
+  group: [out_AVJ, in_AVH]
   scale: 0.01762
 - from: AVJ
   to: AVD
@@ -13288,7 +10791,7 @@ synapses:
     - [AVJR, AVDL, 1]
     - [AVJR, AVDR, 7]
     normalize: true
-  group: AVJ_AVD
+  group: [out_AVJ, in_AVD]
   scale: 0.01762
 - from: AVJ
   to: AVA
@@ -13298,7 +10801,7 @@ synapses:
     - [AVJR, AVAL, 4]
     - [AVJR, AVAR, 5]
     normalize: true
-  group: AVJ_AVA
+  group: [out_AVJ, in_AVA]
   scale: 0.01762
 - from: AVJ
   to: PVC
@@ -13309,7 +10812,7 @@ synapses:
     - [AVJR, PVCL, 5]
     - [AVJR, PVCR, 7]
     normalize: true
-  group: AVJ_PVC
+  group: [out_AVJ, in_PVC]
   scale: 0.01762
 - from: AVJ
   to: AVJ
@@ -13318,7 +10821,7 @@ synapses:
     - [AVJL, AVJR, 1]
     - [AVJR, AVJL, 1]
     normalize: true
-  group: AVJ_AVJ
+  group: [out_AVJ, in_AVJ]
   scale: 0.01762
 - from: AVJ
   to: AIN
@@ -13326,7 +10829,7 @@ synapses:
     contacts:
     - [AVJL, AINL, 1]
     normalize: true
-  group: AVJ_AIN
+  group: [out_AVJ, in_AIN]
   scale: 0.01762
 - from: AVJ
   to: AVE
@@ -13335,7 +10838,7 @@ synapses:
     - [AVJL, AVEL, 1]
     - [AVJR, AVER, 3]
     normalize: true
-  group: AVJ_AVE
+  group: [out_AVJ, in_AVE]
   scale: 0.01762
 - from: AVJ
   to: RIS
@@ -13343,7 +10846,7 @@ synapses:
     contacts:
     - [AVJL, RIS, 1]
     normalize: true
-  group: AVJ_RIS
+  group: [out_AVJ, in_RIS]
   scale: 0.01762
 - from: AVJ
   to: PVN
@@ -13351,7 +10854,7 @@ synapses:
     contacts:
     - [AVJL, PVNR, 4]
     normalize: true
-  group: AVJ_PVN
+  group: [out_AVJ, in_PVN]
   scale: 0.01762
 - from: AVJ
   to: SABD
@@ -13359,7 +10862,7 @@ synapses:
     contacts:
     - [AVJL, SABD, 1]
     normalize: true
-  group: AVJ_SABD
+  group: [out_AVJ, in_SAB]
   scale: 0.01762
 - from: AVJ
   to: PVQ
@@ -13367,7 +10870,7 @@ synapses:
     contacts:
     - [AVJR, PVQR, 1]
     normalize: true
-  group: AVJ_PVQ
+  group: [out_AVJ, in_PVQ]
   scale: 0.01762
 - from: AVJ
   to: RID
@@ -13375,7 +10878,7 @@ synapses:
     contacts:
     - [AVJR, RID, 2]
     normalize: true
-  group: AVJ_RID
+  group: [out_AVJ, in_RID]
   scale: 0.01762
 - from: AVJ
   to: ALM
@@ -13383,7 +10886,7 @@ synapses:
     contacts:
     - [AVJR, ALML, 3]
     normalize: true
-  group: AVJ_ALM
+  group: [out_AVJ, in_ALM]
   scale: 0.01762
 - from: AVJ
   to: AVM
@@ -13391,7 +10894,7 @@ synapses:
     contacts:
     - [AVJR, AVM, 1]
     normalize: true
-  group: AVJ_AVM
+  group: [out_AVJ, in_AVM]
   scale: 0.01762
 - from: AVJ
   to: FLP
@@ -13399,7 +10902,7 @@ synapses:
     contacts:
     - [AVJR, FLPR, 2]
     normalize: true
-  group: AVJ_FLP
+  group: [out_AVJ, in_FLP]
   scale: 0.01762
 - from: AVJ
   to: AVF
@@ -13407,7 +10910,7 @@ synapses:
     contacts:
     - [AVJR, AVFR, 1]
     normalize: true
-  group: AVJ_AVF
+  group: [out_AVJ, in_AVF]
   scale: 0.01762
 - from: AVJ
   to: SABV
@@ -13415,7 +10918,7 @@ synapses:
     contacts:
     - [AVJR, SABVL, 3]
     normalize: true
-  group: AVJ_SABV
+  group: [out_AVJ, in_SAB]
   scale: 0.01762
 - from: URB
   to: CEPV
@@ -13423,7 +10926,7 @@ synapses:
     contacts:
     - [URBR, CEPVR, 4]
     normalize: true
-  group: URB_CEPV
+  group: [out_URB, in_CEP]
   scale: 0.01762
 - from: URB
   to: ADL
@@ -13431,7 +10934,7 @@ synapses:
     contacts:
     - [URBR, ADLR, 2]
     normalize: true
-  group: URB_ADL
+  group: [out_URB, in_ADL]
   scale: 0.01762
 - from: URB
   to: SMBD
@@ -13440,7 +10943,7 @@ synapses:
     - [URBR, SMBDL, 4]
     - [URBL, SMBDR, 3]
     normalize: true
-  group: URB_SMBD
+  group: [out_URB, in_SMB]
   scale: 0.01762
 - from: URB
   to: AVB
@@ -13449,7 +10952,7 @@ synapses:
     - [URBR, AVBR, 1]
     - [URBL, AVBL, 1]
     normalize: true
-  group: URB_AVB
+  group: [out_URB, in_AVB]
   scale: 0.01762
 - from: URB
   to: IL2
@@ -13457,7 +10960,7 @@ synapses:
     contacts:
     - [URBR, IL2R, 3]
     normalize: true
-  group: URB_IL2
+  group: [out_URB, in_IL2]
   scale: 0.01762
 - from: URB
   to: OLL
@@ -13466,7 +10969,7 @@ synapses:
     - [URBR, OLLR, 1]
     - [URBL, OLLL, 1]
     normalize: true
-  group: URB_OLL
+  group: [out_URB, in_OLL]
   scale: 0.01762
 - from: URB
   to: URX
@@ -13475,7 +10978,7 @@ synapses:
     - [URBR, URXR, 16]
     - [URBL, URXL, 26]
     normalize: true
-  group: URB_URX
+  group: [out_URB, in_URX]
   scale: 0.01762
 - from: URB
   to: ADA
@@ -13484,7 +10987,7 @@ synapses:
     - [URBR, ADAR, 5]
     - [URBL, ADAL, 3]
     normalize: true
-  group: URB_ADA
+  group: [out_URB, in_ADA]
   scale: 0.01762
 - from: URB
   to: SMBV
@@ -13492,7 +10995,7 @@ synapses:
     contacts:
     - [URBR, SMBVR, 1]
     normalize: true
-  group: URB_SMBV
+  group: [out_URB, in_SMB]
   scale: 0.01762
 - from: URB
   to: AVD
@@ -13500,7 +11003,7 @@ synapses:
     contacts:
     - [URBR, AVDL, 1]
     normalize: true
-  group: URB_AVD
+  group: [out_URB, in_AVD]
   scale: 0.01762
 - from: URB
   to: RMG
@@ -13508,7 +11011,7 @@ synapses:
     contacts:
     - [URBR, RMGR, 8]
     normalize: true
-  group: URB_RMG
+  group: [out_URB, in_RMG]
   scale: 0.01762
 - from: URB
   to: RIC
@@ -13519,7 +11022,7 @@ synapses:
     - [URBL, RICL, 1]
     - [URBL, RICR, 1]
     normalize: true
-  group: URB_RIC
+  group: [out_URB, in_RIC]
   scale: 0.01762
 - from: URB
   to: CEPD
@@ -13528,7 +11031,7 @@ synapses:
     - [URBR, CEPDR, 1]
     - [URBL, CEPDL, 2]
     normalize: true
-  group: URB_CEPD
+  group: [out_URB, in_CEP]
   scale: 0.01762
 - from: URB
   to: RMD
@@ -13537,7 +11040,7 @@ synapses:
     - [URBR, RMDR, 1]
     - [URBR, RMDL, 1]
     normalize: true
-  group: URB_RMD
+  group: [out_URB, in_RMD]
   scale: 0.01762
 - from: URB
   to: SIAD
@@ -13546,7 +11049,7 @@ synapses:
     - [URBR, SIADL, 3]
     - [URBL, SIADR, 2]
     normalize: true
-  group: URB_SIAD
+  group: [out_URB, in_SIA]
   scale: 0.01762
 - from: URB
   to: SIAV
@@ -13555,7 +11058,7 @@ synapses:
     - [URBR, SIAVR, 3]
     - [URBL, SIAVL, 2]
     normalize: true
-  group: URB_SIAV
+  group: [out_URB, in_SIA]
   scale: 0.01762
 - from: URB
   to: ADE
@@ -13563,7 +11066,7 @@ synapses:
     contacts:
     - [URBR, ADER, 1]
     normalize: true
-  group: URB_ADE
+  group: [out_URB, in_ADE]
   scale: 0.01762
 - from: URB
   to: SIBD
@@ -13571,7 +11074,7 @@ synapses:
     contacts:
     - [URBR, SIBDR, 2]
     normalize: true
-  group: URB_SIBD
+  group: [out_URB, in_SIB]
   scale: 0.01762
 - from: URB
   to: IL1
@@ -13580,7 +11083,7 @@ synapses:
     - [URBR, IL1R, 5]
     - [URBL, IL1L, 10]
     normalize: true
-  group: URB_IL1
+  group: [out_URB, in_IL1]
   scale: 0.01762
 - from: URB
   to: OLQD
@@ -13588,7 +11091,7 @@ synapses:
     contacts:
     - [URBR, OLQDR, 2]
     normalize: true
-  group: URB_OLQD
+  group: [out_URB, in_OLQ]
   scale: 0.01762
 - from: URB
   to: IL1D
@@ -13596,7 +11099,7 @@ synapses:
     contacts:
     - [URBR, IL1DR, 2]
     normalize: true
-  group: URB_IL1D
+  group: [out_URB, in_IL1_dv]
   scale: 0.01762
 - from: URB
   to: SIBV
@@ -13604,7 +11107,7 @@ synapses:
     contacts:
     - [URBR, SIBVR, 2]
     normalize: true
-  group: URB_SIBV
+  group: [out_URB, in_SIB]
   scale: 0.01762
 - from: RIC
   to: SAAV
@@ -13612,7 +11115,7 @@ synapses:
     contacts:
     - [RICL, SAAVL, 2]
     normalize: true
-  group: RIC_SAAV
+  group: [out_RIC, in_SAA]
   scale: 0.01762
 - from: RIC
   to: ADL
@@ -13620,7 +11123,7 @@ synapses:
     contacts:
     - [RICL, ADLR, 2]
     normalize: true
-  group: RIC_ADL
+  group: [out_RIC, in_ADL]
   scale: 0.01762
 - from: RIC
   to: CEPD
@@ -13630,7 +11133,7 @@ synapses:
     - [RICR, CEPDL, 1]
     - [RICR, CEPDR, 1]
     normalize: true
-  group: RIC_CEPD
+  group: [out_RIC, in_CEP]
   scale: 0.01762
 - from: RIC
   to: ADA
@@ -13640,7 +11143,7 @@ synapses:
     - [RICL, ADAR, 7]
     - [RICR, ADAR, 2]
     normalize: true
-  group: RIC_ADA
+  group: [out_RIC, in_ADA]
   scale: 0.01762
 - from: RIC
   to: SMBD
@@ -13650,7 +11153,7 @@ synapses:
     - [RICL, SMBDR, 1]
     - [RICR, SMBDR, 3]
     normalize: true
-  group: RIC_SMBD
+  group: [out_RIC, in_SMB]
   scale: 0.01762
 - from: RIC
   to: AVA
@@ -13661,7 +11164,7 @@ synapses:
     - [RICR, AVAL, 15]
     - [RICR, AVAR, 13]
     normalize: true
-  group: RIC_AVA
+  group: [out_RIC, in_AVA]
   scale: 0.01762
 - from: RIC
   to: RIM
@@ -13672,7 +11175,7 @@ synapses:
     - [RICR, RIML, 10]
     - [RICR, RIMR, 1]
     normalize: true
-  group: RIC_RIM
+  group: [out_RIC, in_RIM]
   scale: 0.01762
 - from: RIC
   to: OLQV
@@ -13680,7 +11183,7 @@ synapses:
     contacts:
     - [RICL, OLQVL, 1]
     normalize: true
-  group: RIC_OLQV
+  group: [out_RIC, in_OLQ]
   scale: 0.01762
 - from: RIC
   to: URB
@@ -13689,7 +11192,7 @@ synapses:
     - [RICL, URBR, 2]
     - [RICR, URBR, 2]
     normalize: true
-  group: RIC_URB
+  group: [out_RIC, in_URB]
   scale: 0.01762
 - from: RIC
   to: RIC
@@ -13698,7 +11201,7 @@ synapses:
     - [RICL, RICR, 2]
     - [RICR, RICL, 3]
     normalize: true
-  group: RIC_RIC
+  group: [out_RIC, in_RIC]
   scale: 0.01762
 - from: RIC
   to: RIV
@@ -13707,7 +11210,7 @@ synapses:
     - [RICL, RIVR, 4]
     - [RICR, RIVL, 1]
     normalize: true
-  group: RIC_RIV
+  group: [out_RIC, in_RIV]
   scale: 0.01762
 - from: RIC
   to: SMDD
@@ -13718,7 +11221,7 @@ synapses:
     - [RICR, SMDDR, 9]
     - [RICR, SMDDL, 9]
     normalize: true
-  group: RIC_SMDD
+  group: [out_RIC, in_SMD]
   scale: 0.01762
 - from: RIC
   to: CEPV
@@ -13726,7 +11229,7 @@ synapses:
     contacts:
     - [RICL, CEPVL, 2]
     normalize: true
-  group: RIC_CEPV
+  group: [out_RIC, in_CEP]
   scale: 0.01762
 - from: RIC
   to: SMDV
@@ -13736,7 +11239,7 @@ synapses:
     - [RICR, SMDVL, 6]
     - [RICR, SMDVR, 3]
     normalize: true
-  group: RIC_SMDV
+  group: [out_RIC, in_SMD]
   scale: 0.01762
 - from: RIC
   to: RMF
@@ -13745,7 +11248,7 @@ synapses:
     - [RICL, RMFR, 2]
     - [RICR, RMFL, 1]
     normalize: true
-  group: RIC_RMF
+  group: [out_RIC, in_RMF]
   scale: 0.01762
 - from: RIC
   to: AIZ
@@ -13753,7 +11256,7 @@ synapses:
     contacts:
     - [RICR, AIZL, 6]
     normalize: true
-  group: RIC_AIZ
+  group: [out_RIC, in_AIZ]
   scale: 0.01762
 - from: RIC
   to: AIB
@@ -13762,7 +11265,7 @@ synapses:
     - [RICR, AIBL, 2]
     - [RICR, AIBR, 2]
     normalize: true
-  group: RIC_AIB
+  group: [out_RIC, in_AIB]
   scale: 0.01762
 - from: RIC
   to: RMG
@@ -13770,7 +11273,7 @@ synapses:
     contacts:
     - [RICR, RMGL, 1]
     normalize: true
-  group: RIC_RMG
+  group: [out_RIC, in_RMG]
   scale: 0.01762
 - from: RIC
   to: VB
@@ -13778,7 +11281,7 @@ synapses:
     contacts:
     - [RICR, VB1, 7]
     normalize: true
-  group: RIC_VB
+  group: [out_RIC, in_B]
   scale: 0.01762
 - from: RIC
   to: AVK
@@ -13786,7 +11289,7 @@ synapses:
     contacts:
     - [RICR, AVKR, 1]
     normalize: true
-  group: RIC_AVK
+  group: [out_RIC, in_AVK]
   scale: 0.01762
 - from: RIP
   to: AVB
@@ -13794,7 +11297,7 @@ synapses:
     contacts:
     - [RIPR, AVBR, 2]
     normalize: true
-  group: RIP_AVB
+  group: [out_RIP, in_AVB]
   scale: 0.01762
 - from: RIP
   to: URB
@@ -13802,7 +11305,7 @@ synapses:
     contacts:
     - [RIPR, URBR, 1]
     normalize: true
-  group: RIP_URB
+  group: [out_RIP, in_URB]
   scale: 0.01762
 - from: RIP
   to: URAV
@@ -13810,7 +11313,7 @@ synapses:
     contacts:
     - [RIPR, URAVR, 1]
     normalize: true
-  group: RIP_URAV
+  group: [out_RIP, in_URA]
   scale: 0.01762
 - from: RIP
   to: IL1
@@ -13818,7 +11321,7 @@ synapses:
     contacts:
     - [RIPR, IL1R, 1]
     normalize: true
-  group: RIP_IL1
+  group: [out_RIP, in_IL1]
   scale: 0.01762
 - from: SIBV
   to: SMBD
@@ -13826,7 +11329,7 @@ synapses:
     contacts:
     - [SIBVL, SMBDR, 1]
     normalize: true
-  group: SIBV_SMBD
+  group: [out_SIB, in_SMB]
   scale: 0.01762
 - from: SIBV
   to: SIAV
@@ -13835,7 +11338,7 @@ synapses:
     - [SIBVL, SIAVR, 5]
     - [SIBVR, SIAVL, 5]
     normalize: true
-  group: SIBV_SIAV
+  group: [out_SIB, in_SIA]
   scale: 0.01762
 - from: SIBV
   to: ALN
@@ -13843,7 +11346,7 @@ synapses:
     contacts:
     - [SIBVL, ALNR, 1]
     normalize: true
-  group: SIBV_ALN
+  group: [out_SIB, in_ALN]
   scale: 0.01762
 - from: SIBV
   to: MV
@@ -13875,7 +11378,7 @@ synapses:
     - [SIBVR, MVL08, 13]
     - [SIBVR, MVL14, 10]
     normalize: true
-  group: SIBV_MV
+  group: [out_SIB, in_M]
   scale: 0.5285
 - from: SIBV
   to: PVP
@@ -13883,7 +11386,7 @@ synapses:
     contacts:
     - [SIBVL, PVPL, 1]
     normalize: true
-  group: SIBV_PVP
+  group: [out_SIB, in_PVP]
   scale: 0.01762
 - from: BAG
   to: AIY
@@ -13891,7 +11394,7 @@ synapses:
     contacts:
     - [BAGR, AIYL, 3]
     normalize: true
-  group: BAG_AIY
+  group: [out_BAG, in_AIY]
   scale: 0.01762
 - from: BAG
   to: SMDV
@@ -13899,7 +11402,7 @@ synapses:
     contacts:
     - [BAGR, SMDVL, 1]
     normalize: true
-  group: BAG_SMDV
+  group: [out_BAG, in_SMD]
   scale: 0.01762
 - from: BAG
   to: OLQV
@@ -13907,7 +11410,7 @@ synapses:
     contacts:
     - [BAGR, OLQVL, 2]
     normalize: true
-  group: BAG_OLQV
+  group: [out_BAG, in_OLQ]
   scale: 0.01762
 - from: BAG
   to: AQR
@@ -13915,7 +11418,7 @@ synapses:
     contacts:
     - [BAGR, AQR, 3]
     normalize: true
-  group: BAG_AQR
+  group: [out_BAG, in_AQR]
   scale: 0.01762
 - from: AIN
   to: ASI
@@ -13923,7 +11426,7 @@ synapses:
     contacts:
     - [AINL, ASIL, 11]
     normalize: true
-  group: AIN_ASI
+  group: [out_AIN, in_ASI]
   scale: 0.01762
 - from: AIN
   to: SAAV
@@ -13931,7 +11434,7 @@ synapses:
     contacts:
     - [AINL, SAAVL, 3]
     normalize: true
-  group: AIN_SAAV
+  group: [out_AIN, in_SAA]
   scale: 0.01762
 - from: AIN
   to: RMF
@@ -13939,7 +11442,7 @@ synapses:
     contacts:
     - [AINL, RMFL, 1]
     normalize: true
-  group: AIN_RMF
+  group: [out_AIN, in_RMF]
   scale: 0.01762
 - from: AIN
   to: RMDV
@@ -13947,7 +11450,7 @@ synapses:
     contacts:
     - [AINL, RMDVL, 3]
     normalize: true
-  group: AIN_RMDV
+  group: [out_AIN, in_RMD_dv]
   scale: 0.01762
 - from: RIB
   to: AIZ
@@ -13955,7 +11458,7 @@ synapses:
     contacts:
     - [RIBR, AIZR, 2]
     normalize: true
-  group: RIB_AIZ
+  group: [out_RIB, in_AIZ]
   scale: 0.01762
 - from: RIB
   to: URYV
@@ -13963,7 +11466,7 @@ synapses:
     contacts:
     - [RIBR, URYVR, 2]
     normalize: true
-  group: RIB_URYV
+  group: [out_RIB, in_URY]
   scale: 0.01762
 - from: RIB
   to: OLL
@@ -13971,7 +11474,7 @@ synapses:
     contacts:
     - [RIBR, OLLR, 1]
     normalize: true
-  group: RIB_OLL
+  group: [out_RIB, in_OLL]
   scale: 0.01762
 - from: RIB
   to: RIH
@@ -13979,7 +11482,7 @@ synapses:
     contacts:
     - [RIBR, RIH, 2]
     normalize: true
-  group: RIB_RIH
+  group: [out_RIB, in_RIH]
   scale: 0.01762
 - from: RIB
   to: AIN
@@ -13987,7 +11490,7 @@ synapses:
     contacts:
     - [RIBR, AINL, 1]
     normalize: true
-  group: RIB_AIN
+  group: [out_RIB, in_AIN]
   scale: 0.01762
 - from: RIB
   to: SMDD
@@ -13995,7 +11498,7 @@ synapses:
     contacts:
     - [RIBR, SMDDL, 2]
     normalize: true
-  group: RIB_SMDD
+  group: [out_RIB, in_SMD]
   scale: 0.01762
 - from: RIB
   to: RMED
@@ -14003,7 +11506,7 @@ synapses:
     contacts:
     - [RIBR, RMED, 1]
     normalize: true
-  group: RIB_RMED
+  group: [out_RIB, in_RME_dv]
   scale: 0.01762
 - from: RIB
   to: RMDV
@@ -14011,7 +11514,7 @@ synapses:
     contacts:
     - [RIBR, RMDVR, 1]
     normalize: true
-  group: RIB_RMDV
+  group: [out_RIB, in_RMD_dv]
   scale: 0.01762
 - from: AVE
   to: PVC
@@ -14020,7 +11523,7 @@ synapses:
     - [AVEL, PVCL, 1]
     - [AVEL, PVCR, 2]
     normalize: true
-  group: AVE_PVC
+  group: [out_AVE, in_PVC]
   scale: 0.01762
 - from: AVE
   to: ALM
@@ -14028,7 +11531,7 @@ synapses:
     contacts:
     - [AVEL, ALML, 1]
     normalize: true
-  group: AVE_ALM
+  group: [out_AVE, in_ALM]
   scale: 0.01762
 - from: AVE
   to: PVT
@@ -14036,7 +11539,7 @@ synapses:
     contacts:
     - [AVEL, PVT, 1]
     normalize: true
-  group: AVE_PVT
+  group: [out_AVE, in_PVT]
   scale: 0.01762
 - from: AVE
   to: VD
@@ -14045,7 +11548,7 @@ synapses:
     - [AVEL, VD3, 1]
     - [AVEL, VD2, 1]
     normalize: true
-  group: AVE_VD
+  group: [out_AVE, in_D]
   scale: 0.01762
 - from: RID
   to: FLP
@@ -14053,7 +11556,7 @@ synapses:
     contacts:
     - [RID, FLPL, 1]
     normalize: true
-  group: RID_FLP
+  group: [out_RID, in_FLP]
   scale: 0.01762
 - from: RID
   to: AS
@@ -14061,7 +11564,7 @@ synapses:
     contacts:
     - [RID, AS11, 1]
     normalize: true
-  group: RID_AS
+  group: [out_RID, in_AS]
   scale: 0.01762
 - from: RID
   to: DD
@@ -14071,7 +11574,7 @@ synapses:
     - [RID, DD2, 2]
     - [RID, DD3, 2]
     normalize: true
-  group: RID_DD
+  group: [out_RID, in_D]
   scale: 0.01762
 - from: RID
   to: DA
@@ -14080,7 +11583,7 @@ synapses:
     - [RID, DA2, 1]
     - [RID, DA6, 2]
     normalize: true
-  group: RID_DA
+  group: [out_RID, in_A]
   scale: 0.01762
 - from: RID
   to: RMED
@@ -14088,7 +11591,7 @@ synapses:
     contacts:
     - [RID, RMED, 5]
     normalize: true
-  group: RID_RMED
+  group: [out_RID, in_RME_dv]
   scale: 0.01762
 - from: RID
   to: VD
@@ -14097,7 +11600,7 @@ synapses:
     - [RID, VD13, 2]
     - [RID, VD5, 1]
     normalize: true
-  group: RID_VD
+  group: [out_RID, in_D]
   scale: 0.01762
 - from: RID
   to: DB
@@ -14105,7 +11608,7 @@ synapses:
     contacts:
     - [RID, DB1, 1]
     normalize: true
-  group: RID_DB
+  group: [out_RID, in_B]
   scale: 0.01762
 - from: RID
   to: MD
@@ -14115,7 +11618,7 @@ synapses:
     - [RID, MDL14, 1]
     - [RID, MDR10, 1]
     normalize: true
-  group: RID_MD
+  group: [out_RID, in_M]
   scale: 0.5285
 - from: URAV
   to: URYV
@@ -14123,7 +11626,7 @@ synapses:
     contacts:
     - [URAVR, URYVR, 1]
     normalize: true
-  group: URAV_URYV
+  group: [out_URA, in_URY]
   scale: 0.01762
 - from: URAV
   to: RIH
@@ -14131,7 +11634,7 @@ synapses:
     contacts:
     - [URAVR, RIH, 1]
     normalize: true
-  group: URAV_RIH
+  group: [out_URA, in_RIH]
   scale: 0.01762
 - from: URAV
   to: ADA
@@ -14139,7 +11642,7 @@ synapses:
     contacts:
     - [URAVR, ADAR, 1]
     normalize: true
-  group: URAV_ADA
+  group: [out_URA, in_ADA]
   scale: 0.01762
 - from: URAV
   to: RIP
@@ -14148,7 +11651,7 @@ synapses:
     - [URAVR, RIPR, 13]
     - [URAVL, RIPL, 15]
     normalize: true
-  group: URAV_RIP
+  group: [out_URA, in_RIP]
   scale: 0.01762
 - from: URAV
   to: RMDD
@@ -14157,7 +11660,7 @@ synapses:
     - [URAVR, RMDDR, 1]
     - [URAVL, RMDDL, 7]
     normalize: true
-  group: URAV_RMDD
+  group: [out_URA, in_RMD_dv]
   scale: 0.01762
 - from: URAV
   to: RMDV
@@ -14166,7 +11669,7 @@ synapses:
     - [URAVR, RMDVL, 1]
     - [URAVL, RMDVR, 1]
     normalize: true
-  group: URAV_RMDV
+  group: [out_URA, in_RMD_dv]
   scale: 0.01762
 - from: URAV
   to: RME
@@ -14177,7 +11680,7 @@ synapses:
     - [URAVL, RMER, 3]
     - [URAVL, RMEL, 8]
     normalize: true
-  group: URAV_RME
+  group: [out_URA, in_RME]
   scale: 0.01762
 - from: URAV
   to: IL1
@@ -14186,7 +11689,7 @@ synapses:
     - [URAVR, IL1R, 2]
     - [URAVL, IL1L, 3]
     normalize: true
-  group: URAV_IL1
+  group: [out_URA, in_IL1]
   scale: 0.01762
 - from: URAV
   to: PVT
@@ -14194,7 +11697,7 @@ synapses:
     contacts:
     - [URAVR, PVT, 3]
     normalize: true
-  group: URAV_PVT
+  group: [out_URA, in_PVT]
   scale: 0.01762
 - from: URAV
   to: RMEV
@@ -14203,7 +11706,7 @@ synapses:
     - [URAVR, RMEV, 2]
     - [URAVL, RMEV, 10]
     normalize: true
-  group: URAV_RMEV
+  group: [out_URA, in_RME_dv]
   scale: 0.01762
 - from: URAV
   to: IL2V
@@ -14211,7 +11714,7 @@ synapses:
     contacts:
     - [URAVR, IL2VR, 3]
     normalize: true
-  group: URAV_IL2V
+  group: [out_URA, in_IL2_dv]
   scale: 0.01762
 - from: URAV
   to: IL1V
@@ -14220,7 +11723,7 @@ synapses:
     - [URAVR, IL1VR, 9]
     - [URAVL, IL1VL, 6]
     normalize: true
-  group: URAV_IL1V
+  group: [out_URA, in_IL1_dv]
   scale: 0.01762
 - from: URAV
   to: MV
@@ -14234,7 +11737,7 @@ synapses:
     - [URAVL, MVL02, 17]
     - [URAVL, MVL03, 5]
     normalize: true
-  group: URAV_MV
+  group: [out_URA, in_M]
   scale: 0.5285
 - from: RIV
   to: SMBV
@@ -14242,7 +11745,7 @@ synapses:
     contacts:
     - [RIVR, SMBVL, 1]
     normalize: true
-  group: RIV_SMBV
+  group: [out_RIV, in_SMB]
   scale: 0.01762
 - from: RIV
   to: RMDD
@@ -14250,7 +11753,7 @@ synapses:
     contacts:
     - [RIVR, RMDDL, 1]
     normalize: true
-  group: RIV_RMDD
+  group: [out_RIV, in_RMD_dv]
   scale: 0.01762
 - from: RIV
   to: RMH
@@ -14258,7 +11761,7 @@ synapses:
     contacts:
     - [RIVR, RMHR, 2]
     normalize: true
-  group: RIV_RMH
+  group: [out_RIV, in_RMH]
   scale: 0.01762
 - from: RIV
   to: MD
@@ -14266,7 +11769,7 @@ synapses:
     contacts:
     - [RIVR, MDR07, 1]
     normalize: true
-  group: RIV_MD
+  group: [out_RIV, in_M]
   scale: 0.5285
 - from: AQR
   to: RIA
@@ -14275,7 +11778,7 @@ synapses:
     - [AQR, RIAL, 8]
     - [AQR, RIAR, 4]
     normalize: true
-  group: AQR_RIA
+  group: [out_AQR, in_RIA]
   scale: 0.01762
 - from: AQR
   to: RIR
@@ -14283,7 +11786,7 @@ synapses:
     contacts:
     - [AQR, RIR, 1]
     normalize: true
-  group: AQR_RIR
+  group: [out_AQR, in_RIR]
   scale: 0.01762
 - from: AQR
   to: RIG
@@ -14291,7 +11794,7 @@ synapses:
     contacts:
     - [AQR, RIGL, 1]
     normalize: true
-  group: AQR_RIG
+  group: [out_AQR, in_RIG]
   scale: 0.01762
 - from: AQR
   to: AVB
@@ -14300,7 +11803,7 @@ synapses:
     - [AQR, AVBL, 7]
     - [AQR, AVBR, 12]
     normalize: true
-  group: AQR_AVB
+  group: [out_AQR, in_AVB]
   scale: 0.01762
 - from: AQR
   to: URX
@@ -14308,7 +11811,7 @@ synapses:
     contacts:
     - [AQR, URXL, 5]
     normalize: true
-  group: AQR_URX
+  group: [out_AQR, in_URX]
   scale: 0.01762
 - from: AQR
   to: BAG
@@ -14317,7 +11820,7 @@ synapses:
     - [AQR, BAGL, 8]
     - [AQR, BAGR, 5]
     normalize: true
-  group: AQR_BAG
+  group: [out_AQR, in_BAG]
   scale: 0.01762
 - from: AQR
   to: PVP
@@ -14326,7 +11829,7 @@ synapses:
     - [AQR, PVPR, 1]
     - [AQR, PVPL, 3]
     normalize: true
-  group: AQR_PVP
+  group: [out_AQR, in_PVP]
   scale: 0.01762
 - from: AQR
   to: AVA
@@ -14335,7 +11838,7 @@ synapses:
     - [AQR, AVAL, 4]
     - [AQR, AVAR, 6]
     normalize: true
-  group: AQR_AVA
+  group: [out_AQR, in_AVA]
   scale: 0.01762
 - from: AQR
   to: AVD
@@ -14344,7 +11847,7 @@ synapses:
     - [AQR, AVDL, 3]
     - [AQR, AVDR, 2]
     normalize: true
-  group: AQR_AVD
+  group: [out_AQR, in_AVD]
   scale: 0.01762
 - from: AQR
   to: PVC
@@ -14353,7 +11856,7 @@ synapses:
     - [AQR, PVCL, 1]
     - [AQR, PVCR, 4]
     normalize: true
-  group: AQR_PVC
+  group: [out_AQR, in_PVC]
   scale: 0.01762
 - from: AQR
   to: AVJ
@@ -14361,7 +11864,7 @@ synapses:
     contacts:
     - [AQR, AVJL, 3]
     normalize: true
-  group: AQR_AVJ
+  group: [out_AQR, in_AVJ]
   scale: 0.01762
 - from: AQR
   to: DVA
@@ -14369,7 +11872,7 @@ synapses:
     contacts:
     - [AQR, DVA, 6]
     normalize: true
-  group: AQR_DVA
+  group: [out_AQR, in_DVA]
   scale: 0.01762
 - from: IL1D
   to: RIP
@@ -14378,7 +11881,7 @@ synapses:
     - [IL1DL, RIPL, 11]
     - [IL1DR, RIPR, 28]
     normalize: true
-  group: IL1D_RIP
+  group: [out_IL1_dv, in_RIP]
   scale: 0.01762
 - from: IL1D
   to: RMDD
@@ -14387,7 +11890,7 @@ synapses:
     - [IL1DL, RMDDR, 3]
     - [IL1DR, RMDDL, 11]
     normalize: true
-  group: IL1D_RMDD
+  group: [out_IL1_dv, in_RMD_dv]
   scale: 0.01762
 - from: IL1D
   to: RMDV
@@ -14396,7 +11899,7 @@ synapses:
     - [IL1DL, RMDVL, 3]
     - [IL1DR, RMDVR, 32]
     normalize: true
-  group: IL1D_RMDV
+  group: [out_IL1_dv, in_RMD_dv]
   scale: 0.01762
 - from: IL1D
   to: MD
@@ -14411,7 +11914,7 @@ synapses:
     - [IL1DR, MDR02, 6]
     - [IL1DR, MDR01, 14]
     normalize: true
-  group: IL1D_MD
+  group: [out_IL1_dv, in_M]
   scale: 0.5285
 - from: IL1D
   to: IL2D
@@ -14420,7 +11923,7 @@ synapses:
     - [IL1DL, IL2DL, 1]
     - [IL1DR, IL2DR, 5]
     normalize: true
-  group: IL1D_IL2D
+  group: [out_IL1_dv, in_IL2_dv]
   scale: 0.01762
 - from: IL1D
   to: URAD
@@ -14429,7 +11932,7 @@ synapses:
     - [IL1DL, URADL, 10]
     - [IL1DR, URADR, 8]
     normalize: true
-  group: IL1D_URAD
+  group: [out_IL1_dv, in_URA]
   scale: 0.01762
 - from: IL1D
   to: RME
@@ -14437,7 +11940,7 @@ synapses:
     contacts:
     - [IL1DL, RMEL, 1]
     normalize: true
-  group: IL1D_RME
+  group: [out_IL1_dv, in_RME]
   scale: 0.01762
 - from: RMG
   to: AIB
@@ -14445,7 +11948,7 @@ synapses:
     contacts:
     - [RMGL, AIBR, 2]
     normalize: true
-  group: RMG_AIB
+  group: [out_RMG, in_AIB]
   scale: 0.01762
 - from: RMG
   to: CEPD
@@ -14453,7 +11956,7 @@ synapses:
     contacts:
     - [RMGL, CEPDL, 1]
     normalize: true
-  group: RMG_CEPD
+  group: [out_RMG, in_CEP]
   scale: 0.01762
 - from: RMG
   to: ADL
@@ -14461,7 +11964,7 @@ synapses:
     contacts:
     - [RMGL, ADLL, 1]
     normalize: true
-  group: RMG_ADL
+  group: [out_RMG, in_ADL]
   scale: 0.01762
 - from: RMG
   to: SIBV
@@ -14470,7 +11973,7 @@ synapses:
     - [RMGL, SIBVL, 4]
     - [RMGL, SIBVR, 4]
     normalize: true
-  group: RMG_SIBV
+  group: [out_RMG, in_SIB]
   scale: 0.01762
 - from: RMG
   to: RID
@@ -14478,7 +11981,7 @@ synapses:
     contacts:
     - [RMGL, RID, 2]
     normalize: true
-  group: RMG_RID
+  group: [out_RMG, in_RID]
   scale: 0.01762
 - from: RMG
   to: RMH
@@ -14487,7 +11990,7 @@ synapses:
     - [RMGL, RMHL, 1]
     - [RMGL, RMHR, 4]
     normalize: true
-  group: RMG_RMH
+  group: [out_RMG, in_RMH]
   scale: 0.01762
 - from: RMG
   to: SMDD
@@ -14496,7 +11999,7 @@ synapses:
     - [RMGL, SMDDR, 2]
     - [RMGL, SMDDL, 1]
     normalize: true
-  group: RMG_SMDD
+  group: [out_RMG, in_SMD]
   scale: 0.01762
 - from: RMG
   to: PVP
@@ -14504,7 +12007,7 @@ synapses:
     contacts:
     - [RMGL, PVPL, 1]
     normalize: true
-  group: RMG_PVP
+  group: [out_RMG, in_PVP]
   scale: 0.01762
 - from: RMG
   to: RIF
@@ -14512,7 +12015,7 @@ synapses:
     contacts:
     - [RMGL, RIFL, 1]
     normalize: true
-  group: RMG_RIF
+  group: [out_RMG, in_RIF]
   scale: 0.01762
 - from: RMG
   to: AVF
@@ -14520,7 +12023,7 @@ synapses:
     contacts:
     - [RMGL, AVFR, 1]
     normalize: true
-  group: RMG_AVF
+  group: [out_RMG, in_AVF]
   scale: 0.01762
 - from: ALM
   to: CEPV
@@ -14529,7 +12032,7 @@ synapses:
     - [ALMR, CEPVR, 3]
     - [ALML, CEPVL, 3]
     normalize: true
-  group: ALM_CEPV
+  group: [out_ALM, in_CEP]
   scale: 0.01762
 - from: ALM
   to: URB
@@ -14537,7 +12040,7 @@ synapses:
     contacts:
     - [ALMR, URBR, 1]
     normalize: true
-  group: ALM_URB
+  group: [out_ALM, in_URB]
   scale: 0.01762
 - from: ALM
   to: CEPD
@@ -14546,7 +12049,7 @@ synapses:
     - [ALMR, CEPDR, 1]
     - [ALML, CEPDL, 2]
     normalize: true
-  group: ALM_CEPD
+  group: [out_ALM, in_CEP]
   scale: 0.01762
 - from: ALM
   to: RMDD
@@ -14555,7 +12058,7 @@ synapses:
     - [ALMR, RMDDL, 1]
     - [ALML, RMDDR, 1]
     normalize: true
-  group: ALM_RMDD
+  group: [out_ALM, in_RMD_dv]
   scale: 0.01762
 - from: ALM
   to: SIAD
@@ -14563,7 +12066,7 @@ synapses:
     contacts:
     - [ALMR, SIADL, 1]
     normalize: true
-  group: ALM_SIAD
+  group: [out_ALM, in_SIA]
   scale: 0.01762
 - from: ALM
   to: PVC
@@ -14573,7 +12076,7 @@ synapses:
     - [ALML, PVCL, 11]
     - [ALML, PVCR, 4]
     normalize: true
-  group: ALM_PVC
+  group: [out_ALM, in_PVC]
   scale: 0.01762
 - from: ALM
   to: BDU
@@ -14582,7 +12085,7 @@ synapses:
     - [ALMR, BDUR, 14]
     - [ALML, BDUL, 15]
     normalize: true
-  group: ALM_BDU
+  group: [out_ALM, in_BDU]
   scale: 0.01762
 - from: ALM
   to: SMDD
@@ -14590,7 +12093,7 @@ synapses:
     contacts:
     - [ALMR, SMDDL, 1]
     normalize: true
-  group: ALM_SMDD
+  group: [out_ALM, in_SMD]
   scale: 0.01762
 - from: CEPD
   to: RIF
@@ -14598,7 +12101,7 @@ synapses:
     contacts:
     - [CEPDR, RIFR, 2]
     normalize: true
-  group: CEPD_RIF
+  group: [out_CEP, in_RIF]
   scale: 0.01762
 - from: CEPD
   to: URX
@@ -14606,7 +12109,7 @@ synapses:
     contacts:
     - [CEPDR, URXR, 2]
     normalize: true
-  group: CEPD_URX
+  group: [out_CEP, in_URX]
   scale: 0.01762
 - from: CEPD
   to: RMD
@@ -14614,7 +12117,7 @@ synapses:
     contacts:
     - [CEPDR, RMDR, 1]
     normalize: true
-  group: CEPD_RMD
+  group: [out_CEP, in_RMD]
   scale: 0.01762
 - from: CEPD
   to: BDU
@@ -14622,7 +12125,7 @@ synapses:
     contacts:
     - [CEPDR, BDUR, 5]
     normalize: true
-  group: CEPD_BDU
+  group: [out_CEP, in_BDU]
   scale: 0.01762
 - from: CEPD
   to: IL1
@@ -14630,7 +12133,7 @@ synapses:
     contacts:
     - [CEPDR, IL1R, 1]
     normalize: true
-  group: CEPD_IL1
+  group: [out_CEP, in_IL1]
   scale: 0.01762
 - from: CEPD
   to: SIBV
@@ -14638,7 +12141,7 @@ synapses:
     contacts:
     - [CEPDR, SIBVR, 1]
     normalize: true
-  group: CEPD_SIBV
+  group: [out_CEP, in_SIB]
   scale: 0.01762
 - from: RMDD
   to: RIA
@@ -14646,7 +12149,7 @@ synapses:
     contacts:
     - [RMDDL, RIAL, 1]
     normalize: true
-  group: RMDD_RIA
+  group: [out_RMD_dv, in_RIA]
   scale: 0.01762
 - from: RMDD
   to: AVE
@@ -14654,7 +12157,7 @@ synapses:
     contacts:
     - [RMDDL, AVER, 1]
     normalize: true
-  group: RMDD_AVE
+  group: [out_RMD_dv, in_AVE]
   scale: 0.01762
 - from: RMDD
   to: RMH
@@ -14662,7 +12165,7 @@ synapses:
     contacts:
     - [RMDDL, RMHL, 1]
     normalize: true
-  group: RMDD_RMH
+  group: [out_RMD_dv, in_RMH]
   scale: 0.01762
 - from: RMDD
   to: RMDV
@@ -14673,7 +12176,7 @@ synapses:
     - [RMDDR, RMDVL, 26]
     - [RMDDR, RMDVR, 3]
     normalize: true
-  group: RMDD_RMDV
+  group: [out_RMD_dv, in_RMD_dv]
   scale: 0.01762
 - from: RMDD
   to: CEPV
@@ -14681,7 +12184,7 @@ synapses:
     contacts:
     - [RMDDL, CEPVL, 2]
     normalize: true
-  group: RMDD_CEPV
+  group: [out_RMD_dv, in_CEP]
   scale: 0.01762
 - from: RMDD
   to: MV
@@ -14690,7 +12193,7 @@ synapses:
     - [RMDDL, MVL01, 1]
     - [RMDDR, MVL01, 2]
     normalize: true
-  group: RMDD_MV
+  group: [out_RMD_dv, in_M]
   scale: 0.5285
 - from: RMDD
   to: IL1
@@ -14698,7 +12201,7 @@ synapses:
     contacts:
     - [RMDDL, IL1R, 9]
     normalize: true
-  group: RMDD_IL1
+  group: [out_RMD_dv, in_IL1]
   scale: 0.01762
 - from: RMDD
   to: MD
@@ -14720,7 +12223,7 @@ synapses:
     - [RMDDR, MDL04, 17]
     - [RMDDR, MDR06, 3]
     normalize: true
-  group: RMDD_MD
+  group: [out_RMD_dv, in_M]
   scale: 0.5285
 - from: RMDD
   to: RMEV
@@ -14728,7 +12231,7 @@ synapses:
     contacts:
     - [RMDDL, RMEV, 2]
     normalize: true
-  group: RMDD_RMEV
+  group: [out_RMD_dv, in_RME_dv]
   scale: 0.01762
 - from: RMDD
   to: IL1D
@@ -14736,7 +12239,7 @@ synapses:
     contacts:
     - [RMDDL, IL1DR, 2]
     normalize: true
-  group: RMDD_IL1D
+  group: [out_RMD_dv, in_IL1_dv]
   scale: 0.01762
 - from: RMD
   to: RIA
@@ -14747,7 +12250,7 @@ synapses:
     - [RMDL, RIAL, 20]
     - [RMDL, RIAR, 22]
     normalize: true
-  group: RMD_RIA
+  group: [out_RMD, in_RIA]
   scale: 0.01762
 - from: RMD
   to: OLL
@@ -14756,7 +12259,7 @@ synapses:
     - [RMDR, OLLR, 2]
     - [RMDL, OLLR, 3]
     normalize: true
-  group: RMD_OLL
+  group: [out_RMD, in_OLL]
   scale: 0.01762
 - from: RMD
   to: RMG
@@ -14764,7 +12267,7 @@ synapses:
     contacts:
     - [RMDR, RMGL, 1]
     normalize: true
-  group: RMD_RMG
+  group: [out_RMD, in_RMG]
   scale: 0.01762
 - from: RMD
   to: RMDD
@@ -14773,7 +12276,7 @@ synapses:
     - [RMDR, RMDDL, 6]
     - [RMDL, RMDDR, 7]
     normalize: true
-  group: RMD_RMDD
+  group: [out_RMD, in_RMD_dv]
   scale: 0.01762
 - from: RMD
   to: SMDD
@@ -14782,7 +12285,7 @@ synapses:
     - [RMDR, SMDDR, 1]
     - [RMDL, SMDDR, 1]
     normalize: true
-  group: RMD_SMDD
+  group: [out_RMD, in_SMD]
   scale: 0.01762
 - from: RMD
   to: SIAV
@@ -14790,7 +12293,7 @@ synapses:
     contacts:
     - [RMDR, SIAVL, 1]
     normalize: true
-  group: RMD_SIAV
+  group: [out_RMD, in_SIA]
   scale: 0.01762
 - from: RMD
   to: RMDV
@@ -14800,7 +12303,7 @@ synapses:
     - [RMDL, RMDVL, 2]
     - [RMDL, RMDVR, 3]
     normalize: true
-  group: RMD_RMDV
+  group: [out_RMD, in_RMD_dv]
   scale: 0.01762
 - from: RMD
   to: RIS
@@ -14809,7 +12312,7 @@ synapses:
     - [RMDR, RIS, 1]
     - [RMDL, RIS, 1]
     normalize: true
-  group: RMD_RIS
+  group: [out_RMD, in_RIS]
   scale: 0.01762
 - from: RMD
   to: RIM
@@ -14818,7 +12321,7 @@ synapses:
     - [RMDR, RIMR, 1]
     - [RMDL, RIML, 3]
     normalize: true
-  group: RMD_RIM
+  group: [out_RMD, in_RIM]
   scale: 0.01762
 - from: RMD
   to: IL1
@@ -14828,7 +12331,7 @@ synapses:
     - [RMDL, IL1L, 1]
     - [RMDL, IL1R, 1]
     normalize: true
-  group: RMD_IL1
+  group: [out_RMD, in_IL1]
   scale: 0.01762
 - from: RMD
   to: RMD
@@ -14837,7 +12340,7 @@ synapses:
     - [RMDR, RMDL, 11]
     - [RMDL, RMDR, 8]
     normalize: true
-  group: RMD_RMD
+  group: [out_RMD, in_RMD]
   scale: 0.01762
 - from: RMD
   to: MD
@@ -14849,7 +12352,7 @@ synapses:
     - [RMDL, MDR04, 6]
     - [RMDL, MDR03, 4]
     normalize: true
-  group: RMD_MD
+  group: [out_RMD, in_M]
   scale: 0.5285
 - from: RMD
   to: MV
@@ -14861,7 +12364,7 @@ synapses:
     - [RMDL, MVR08, 1]
     - [RMDL, MVR04, 8]
     normalize: true
-  group: RMD_MV
+  group: [out_RMD, in_M]
   scale: 0.5285
 - from: RMD
   to: AVK
@@ -14870,7 +12373,7 @@ synapses:
     - [RMDR, AVKR, 1]
     - [RMDL, AVKR, 1]
     normalize: true
-  group: RMD_AVK
+  group: [out_RMD, in_AVK]
   scale: 0.01762
 - from: SIAD
   to: SMBD
@@ -14879,7 +12382,7 @@ synapses:
     - [SIADL, SMBDL, 18]
     - [SIADR, SMBDR, 17]
     normalize: true
-  group: SIAD_SMBD
+  group: [out_SIA, in_SMB]
   scale: 0.01762
 - from: SIAD
   to: ALN
@@ -14887,7 +12390,7 @@ synapses:
     contacts:
     - [SIADL, ALNR, 4]
     normalize: true
-  group: SIAD_ALN
+  group: [out_SIA, in_ALN]
   scale: 0.01762
 - from: SIAD
   to: SDQ
@@ -14896,7 +12399,7 @@ synapses:
     - [SIADL, SDQR, 4]
     - [SIADR, SDQL, 4]
     normalize: true
-  group: SIAD_SDQ
+  group: [out_SIA, in_SDQ]
   scale: 0.01762
 - from: SIAD
   to: SMDD
@@ -14905,7 +12408,7 @@ synapses:
     - [SIADL, SMDDL, 17]
     - [SIADR, SMDDR, 17]
     normalize: true
-  group: SIAD_SMDD
+  group: [out_SIA, in_SMD]
   scale: 0.01762
 - from: SIAD
   to: RMD
@@ -14913,7 +12416,7 @@ synapses:
     contacts:
     - [SIADL, RMDL, 4]
     normalize: true
-  group: SIAD_RMD
+  group: [out_SIA, in_RMD]
   scale: 0.01762
 - from: SIAD
   to: MD
@@ -14944,7 +12447,7 @@ synapses:
     - [SIADR, MDL15, 8]
     - [SIADR, MDL16, 3]
     normalize: true
-  group: SIAD_MD
+  group: [out_SIA, in_M]
   scale: 0.5285
 - from: SIAD
   to: SIBD
@@ -14953,7 +12456,7 @@ synapses:
     - [SIADL, SIBDL, 4]
     - [SIADR, SIBDR, 4]
     normalize: true
-  group: SIAD_SIBD
+  group: [out_SIA, in_SIB]
   scale: 0.01762
 - from: SIAD
   to: AVF
@@ -14961,7 +12464,7 @@ synapses:
     contacts:
     - [SIADL, AVFR, 1]
     normalize: true
-  group: SIAD_AVF
+  group: [out_SIA, in_AVF]
   scale: 0.01762
 - from: SIAV
   to: SIBV
@@ -14970,7 +12473,7 @@ synapses:
     - [SIAVR, SIBVL, 2]
     - [SIAVL, SIBVR, 2]
     normalize: true
-  group: SIAV_SIBV
+  group: [out_SIA, in_SIB]
   scale: 0.01762
 - from: SIAV
   to: PLN
@@ -14979,7 +12482,7 @@ synapses:
     - [SIAVR, PLNR, 10]
     - [SIAVL, PLNL, 10]
     normalize: true
-  group: SIAV_PLN
+  group: [out_SIA, in_PLN]
   scale: 0.01762
 - from: SIAV
   to: MV
@@ -15010,7 +12513,7 @@ synapses:
     - [SIAVL, MVL08, 5]
     - [SIAVL, MVL14, 4]
     normalize: true
-  group: SIAV_MV
+  group: [out_SIA, in_M]
   scale: 0.5285
 - from: SIAV
   to: RMD
@@ -15018,7 +12521,7 @@ synapses:
     contacts:
     - [SIAVR, RMDL, 1]
     normalize: true
-  group: SIAV_RMD
+  group: [out_SIA, in_RMD]
   scale: 0.01762
 - from: ALN
   to: SAAV
@@ -15027,7 +12530,7 @@ synapses:
     - [ALNL, SAAVL, 8]
     - [ALNR, SAAVR, 6]
     normalize: true
-  group: ALN_SAAV
+  group: [out_ALN, in_SAA]
   scale: 0.01762
 - from: ALN
   to: RIA
@@ -15035,7 +12538,7 @@ synapses:
     contacts:
     - [ALNL, RIAL, 1]
     normalize: true
-  group: ALN_RIA
+  group: [out_ALN, in_RIA]
   scale: 0.01762
 - from: ALN
   to: SMDV
@@ -15044,7 +12547,7 @@ synapses:
     - [ALNL, SMDVL, 1]
     - [ALNR, SMDVL, 2]
     normalize: true
-  group: ALN_SMDV
+  group: [out_ALN, in_SMD]
   scale: 0.01762
 - from: ALN
   to: SMBD
@@ -15053,7 +12556,7 @@ synapses:
     - [ALNL, SMBDR, 7]
     - [ALNR, SMBDL, 4]
     normalize: true
-  group: ALN_SMBD
+  group: [out_ALN, in_SMB]
   scale: 0.01762
 - from: ALN
   to: RMG
@@ -15061,7 +12564,7 @@ synapses:
     contacts:
     - [ALNL, RMGL, 1]
     normalize: true
-  group: ALN_RMG
+  group: [out_ALN, in_RMG]
   scale: 0.01762
 - from: ALN
   to: RMDD
@@ -15069,7 +12572,7 @@ synapses:
     contacts:
     - [ALNL, RMDDR, 1]
     normalize: true
-  group: ALN_RMDD
+  group: [out_ALN, in_RMD_dv]
   scale: 0.01762
 - from: ALN
   to: RMH
@@ -15077,7 +12580,7 @@ synapses:
     contacts:
     - [ALNL, RMHL, 1]
     normalize: true
-  group: ALN_RMH
+  group: [out_ALN, in_RMH]
   scale: 0.01762
 - from: ALN
   to: SIAD
@@ -15085,7 +12588,7 @@ synapses:
     contacts:
     - [ALNL, SIADR, 1]
     normalize: true
-  group: ALN_SIAD
+  group: [out_ALN, in_SIA]
   scale: 0.01762
 - from: RMDD
   to: RMDD
@@ -15093,7 +12596,7 @@ synapses:
     contacts:
     - [RMDDR, RMDDL, 1]
     normalize: true
-  group: RMDD_RMDD
+  group: [out_RMD_dv, in_RMD_dv]
   scale: 0.01762
 - from: RMH
   to: SAAV
@@ -15101,7 +12604,7 @@ synapses:
     contacts:
     - [RMHL, SAAVL, 1]
     normalize: true
-  group: RMH_SAAV
+  group: [out_RMH, in_SAA]
   scale: 0.01762
 - from: RMH
   to: URX
@@ -15109,7 +12612,7 @@ synapses:
     contacts:
     - [RMHL, URXR, 1]
     normalize: true
-  group: RMH_URX
+  group: [out_RMH, in_URX]
   scale: 0.01762
 - from: RMH
   to: AVA
@@ -15117,7 +12620,7 @@ synapses:
     contacts:
     - [RMHL, AVAR, 1]
     normalize: true
-  group: RMH_AVA
+  group: [out_RMH, in_AVA]
   scale: 0.01762
 - from: RMH
   to: RIC
@@ -15126,7 +12629,7 @@ synapses:
     - [RMHL, RICL, 1]
     - [RMHL, RICR, 1]
     normalize: true
-  group: RMH_RIC
+  group: [out_RMH, in_RIC]
   scale: 0.01762
 - from: RMH
   to: RID
@@ -15134,7 +12637,7 @@ synapses:
     contacts:
     - [RMHL, RID, 1]
     normalize: true
-  group: RMH_RID
+  group: [out_RMH, in_RID]
   scale: 0.01762
 - from: RMH
   to: RMDD
@@ -15142,7 +12645,7 @@ synapses:
     contacts:
     - [RMHL, RMDDL, 2]
     normalize: true
-  group: RMH_RMDD
+  group: [out_RMH, in_RMD_dv]
   scale: 0.01762
 - from: RMH
   to: RMD
@@ -15152,7 +12655,7 @@ synapses:
     - [RMHR, RMDR, 1]
     - [RMHR, RMDL, 4]
     normalize: true
-  group: RMH_RMD
+  group: [out_RMH, in_RMD]
   scale: 0.01762
 - from: RMH
   to: IL1
@@ -15160,7 +12663,7 @@ synapses:
     contacts:
     - [RMHL, IL1R, 2]
     normalize: true
-  group: RMH_IL1
+  group: [out_RMH, in_IL1]
   scale: 0.01762
 - from: RMH
   to: MD
@@ -15173,7 +12676,7 @@ synapses:
     - [RMHR, MDL05, 8]
     - [RMHR, MDL04, 7]
     normalize: true
-  group: RMH_MD
+  group: [out_RMH, in_M]
   scale: 0.5285
 - from: SIAD
   to: CEPD
@@ -15181,7 +12684,7 @@ synapses:
     contacts:
     - [SIADR, CEPDL, 1]
     normalize: true
-  group: SIAD_CEPD
+  group: [out_SIA, in_CEP]
   scale: 0.01762
 - from: SIAD
   to: AVA
@@ -15189,7 +12692,7 @@ synapses:
     contacts:
     - [SIADR, AVAL, 1]
     normalize: true
-  group: SIAD_AVA
+  group: [out_SIA, in_AVA]
   scale: 0.01762
 - from: SIAD
   to: ALM
@@ -15197,7 +12700,7 @@ synapses:
     contacts:
     - [SIADR, ALML, 1]
     normalize: true
-  group: SIAD_ALM
+  group: [out_SIA, in_ALM]
   scale: 0.01762
 - from: SIAD
   to: IL1V
@@ -15205,7 +12708,7 @@ synapses:
     contacts:
     - [SIADR, IL1VR, 1]
     normalize: true
-  group: SIAD_IL1V
+  group: [out_SIA, in_IL1_dv]
   scale: 0.01762
 - from: ALN
   to: AVA
@@ -15213,7 +12716,7 @@ synapses:
     contacts:
     - [ALNR, AVAL, 6]
     normalize: true
-  group: ALN_AVA
+  group: [out_ALN, in_AVA]
   scale: 0.01762
 - from: ALN
   to: RIM
@@ -15221,7 +12724,7 @@ synapses:
     contacts:
     - [ALNR, RIML, 5]
     normalize: true
-  group: ALN_RIM
+  group: [out_ALN, in_RIM]
   scale: 0.01762
 - from: ALN
   to: ADE
@@ -15229,7 +12732,7 @@ synapses:
     contacts:
     - [ALNR, ADER, 1]
     normalize: true
-  group: ALN_ADE
+  group: [out_ALN, in_ADE]
   scale: 0.01762
 - from: ALN
   to: SMDD
@@ -15237,7 +12740,7 @@ synapses:
     contacts:
     - [ALNR, SMDDR, 1]
     normalize: true
-  group: ALN_SMDD
+  group: [out_ALN, in_SMD]
   scale: 0.01762
 - from: ADE
   to: CEPV
@@ -15246,7 +12749,7 @@ synapses:
     - [ADER, CEPVR, 1]
     - [ADEL, CEPVL, 1]
     normalize: true
-  group: ADE_CEPV
+  group: [out_ADE, in_CEP]
   scale: 0.01762
 - from: ADE
   to: ASI
@@ -15254,7 +12757,7 @@ synapses:
     contacts:
     - [ADER, ASIR, 1]
     normalize: true
-  group: ADE_ASI
+  group: [out_ADE, in_ASI]
   scale: 0.01762
 - from: ADE
   to: RIG
@@ -15265,7 +12768,7 @@ synapses:
     - [ADEL, RIGR, 15]
     - [ADEL, RIGL, 18]
     normalize: true
-  group: ADE_RIG
+  group: [out_ADE, in_RIG]
   scale: 0.01762
 - from: ADE
   to: RIA
@@ -15274,7 +12777,7 @@ synapses:
     - [ADER, RIAR, 1]
     - [ADEL, RIAL, 2]
     normalize: true
-  group: ADE_RIA
+  group: [out_ADE, in_RIA]
   scale: 0.01762
 - from: ADE
   to: IL2
@@ -15283,7 +12786,7 @@ synapses:
     - [ADER, IL2R, 1]
     - [ADEL, IL2L, 5]
     normalize: true
-  group: ADE_IL2
+  group: [out_ADE, in_IL2]
   scale: 0.01762
 - from: ADE
   to: OLL
@@ -15292,7 +12795,7 @@ synapses:
     - [ADER, OLLR, 3]
     - [ADEL, OLLL, 6]
     normalize: true
-  group: ADE_OLL
+  group: [out_ADE, in_OLL]
   scale: 0.01762
 - from: ADE
   to: URX
@@ -15300,7 +12803,7 @@ synapses:
     contacts:
     - [ADER, URXR, 2]
     normalize: true
-  group: ADE_URX
+  group: [out_ADE, in_URX]
   scale: 0.01762
 - from: ADE
   to: ADA
@@ -15309,7 +12812,7 @@ synapses:
     - [ADER, ADAR, 1]
     - [ADEL, ADAL, 1]
     normalize: true
-  group: ADE_ADA
+  group: [out_ADE, in_ADA]
   scale: 0.01762
 - from: ADE
   to: AVA
@@ -15320,7 +12823,7 @@ synapses:
     - [ADEL, AVAL, 7]
     - [ADEL, AVAR, 9]
     normalize: true
-  group: ADE_AVA
+  group: [out_ADE, in_AVA]
   scale: 0.01762
 - from: ADE
   to: AVD
@@ -15329,7 +12832,7 @@ synapses:
     - [ADER, AVDR, 5]
     - [ADEL, AVDL, 2]
     normalize: true
-  group: ADE_AVD
+  group: [out_ADE, in_AVD]
   scale: 0.01762
 - from: ADE
   to: RMG
@@ -15338,7 +12841,7 @@ synapses:
     - [ADER, RMGR, 5]
     - [ADEL, RMGL, 7]
     normalize: true
-  group: ADE_RMG
+  group: [out_ADE, in_RMG]
   scale: 0.01762
 - from: ADE
   to: AVE
@@ -15347,7 +12850,7 @@ synapses:
     - [ADER, AVER, 4]
     - [ADEL, AVEL, 3]
     normalize: true
-  group: ADE_AVE
+  group: [out_ADE, in_AVE]
   scale: 0.01762
 - from: ADE
   to: AVJ
@@ -15355,7 +12858,7 @@ synapses:
     contacts:
     - [ADER, AVJR, 1]
     normalize: true
-  group: ADE_AVJ
+  group: [out_ADE, in_AVJ]
   scale: 0.01762
 - from: ADE
   to: URB
@@ -15364,7 +12867,7 @@ synapses:
     - [ADER, URBR, 1]
     - [ADEL, URBL, 2]
     normalize: true
-  group: ADE_URB
+  group: [out_ADE, in_URB]
   scale: 0.01762
 - from: ADE
   to: CEPD
@@ -15373,7 +12876,7 @@ synapses:
     - [ADER, CEPDR, 5]
     - [ADEL, CEPDL, 1]
     normalize: true
-  group: ADE_CEPD
+  group: [out_ADE, in_CEP]
   scale: 0.01762
 - from: ADE
   to: RMD
@@ -15383,7 +12886,7 @@ synapses:
     - [ADER, RMDL, 1]
     - [ADEL, RMDL, 11]
     normalize: true
-  group: ADE_RMD
+  group: [out_ADE, in_RMD]
   scale: 0.01762
 - from: ADE
   to: ALN
@@ -15391,7 +12894,7 @@ synapses:
     contacts:
     - [ADER, ALNR, 1]
     normalize: true
-  group: ADE_ALN
+  group: [out_ADE, in_ALN]
   scale: 0.01762
 - from: ADE
   to: FLP
@@ -15401,7 +12904,7 @@ synapses:
     - [ADER, FLPR, 4]
     - [ADEL, FLPL, 4]
     normalize: true
-  group: ADE_FLP
+  group: [out_ADE, in_FLP]
   scale: 0.01762
 - from: ADE
   to: ADE
@@ -15411,7 +12914,7 @@ synapses:
     - [ADEL, ADER, 5]
     - [ADEL, ADEL, 2]
     normalize: true
-  group: ADE_ADE
+  group: [out_ADE, in_ADE]
   scale: 0.01762
 - from: ADE
   to: IL1
@@ -15420,7 +12923,7 @@ synapses:
     - [ADER, IL1R, 1]
     - [ADEL, IL1L, 3]
     normalize: true
-  group: ADE_IL1
+  group: [out_ADE, in_IL1]
   scale: 0.01762
 - from: ADE
   to: SMDV
@@ -15428,7 +12931,7 @@ synapses:
     contacts:
     - [ADER, SMDVR, 1]
     normalize: true
-  group: ADE_SMDV
+  group: [out_ADE, in_SMD]
   scale: 0.01762
 - from: ADE
   to: MD
@@ -15438,7 +12941,7 @@ synapses:
     - [ADEL, MDL03, 1]
     - [ADEL, MDL05, 1]
     normalize: true
-  group: ADE_MD
+  group: [out_ADE, in_M]
   scale: 0.5285
 - from: SAAV
   to: RIP
@@ -15446,7 +12949,7 @@ synapses:
     contacts:
     - [SAAVR, RIPL, 12]
     normalize: true
-  group: SAAV_RIP
+  group: [out_SAA, in_RIP]
   scale: 0.01762
 - from: SAAV
   to: ASI
@@ -15454,7 +12957,7 @@ synapses:
     contacts:
     - [SAAVR, ASIR, 1]
     normalize: true
-  group: SAAV_ASI
+  group: [out_SAA, in_ASI]
   scale: 0.01762
 - from: SAAV
   to: AVB
@@ -15462,7 +12965,7 @@ synapses:
     contacts:
     - [SAAVR, AVBL, 1]
     normalize: true
-  group: SAAV_AVB
+  group: [out_SAA, in_AVB]
   scale: 0.01762
 - from: SAAV
   to: RIA
@@ -15470,7 +12973,7 @@ synapses:
     contacts:
     - [SAAVR, RIAR, 1]
     normalize: true
-  group: SAAV_RIA
+  group: [out_SAA, in_RIA]
   scale: 0.01762
 - from: SAAV
   to: IL1D
@@ -15478,7 +12981,7 @@ synapses:
     contacts:
     - [SAAVR, IL1DL, 12]
     normalize: true
-  group: SAAV_IL1D
+  group: [out_SAA, in_IL1_dv]
   scale: 0.01762
 - from: SAAV
   to: ALN
@@ -15486,7 +12989,7 @@ synapses:
     contacts:
     - [SAAVR, ALNR, 1]
     normalize: true
-  group: SAAV_ALN
+  group: [out_SAA, in_ALN]
   scale: 0.01762
 - from: SAAV
   to: SAAV
@@ -15494,7 +12997,7 @@ synapses:
     contacts:
     - [SAAVR, SAAVR, 1]
     normalize: true
-  group: SAAV_SAAV
+  group: [out_SAA, in_SAA]
   scale: 0.01762
 - from: SAAV
   to: RMEV
@@ -15502,7 +13005,7 @@ synapses:
     contacts:
     - [SAAVR, RMEV, 1]
     normalize: true
-  group: SAAV_RMEV
+  group: [out_SAA, in_RME_dv]
   scale: 0.01762
 - from: SMDD
   to: ASG
@@ -15510,7 +13013,7 @@ synapses:
     contacts:
     - [SMDDR, ASGL, 1]
     normalize: true
-  group: SMDD_ASG
+  group: [out_SMD, in_ASG]
   scale: 0.01762
 - from: SMDD
   to: RIB
@@ -15518,7 +13021,7 @@ synapses:
     contacts:
     - [SMDDR, RIBL, 1]
     normalize: true
-  group: SMDD_RIB
+  group: [out_SMD, in_RIB]
   scale: 0.01762
 - from: SMDD
   to: RIA
@@ -15529,7 +13032,7 @@ synapses:
     - [SMDDL, RIAL, 9]
     - [SMDDL, RIAR, 14]
     normalize: true
-  group: SMDD_RIA
+  group: [out_SMD, in_RIA]
   scale: 0.01762
 - from: SMDD
   to: ASJ
@@ -15537,7 +13040,7 @@ synapses:
     contacts:
     - [SMDDR, ASJL, 1]
     normalize: true
-  group: SMDD_ASJ
+  group: [out_SMD, in_ASJ]
   scale: 0.01762
 - from: SMDD
   to: AIZ
@@ -15545,7 +13048,7 @@ synapses:
     contacts:
     - [SMDDR, AIZR, 2]
     normalize: true
-  group: SMDD_AIZ
+  group: [out_SMD, in_AIZ]
   scale: 0.01762
 - from: SMDD
   to: RIV
@@ -15554,7 +13057,7 @@ synapses:
     - [SMDDR, RIVL, 1]
     - [SMDDL, RIVR, 1]
     normalize: true
-  group: SMDD_RIV
+  group: [out_SMD, in_RIV]
   scale: 0.01762
 - from: SMDD
   to: SMDV
@@ -15564,7 +13067,7 @@ synapses:
     - [SMDDL, SMDVL, 2]
     - [SMDDL, SMDVR, 17]
     normalize: true
-  group: SMDD_SMDV
+  group: [out_SMD, in_SMD]
   scale: 0.01762
 - from: SMDD
   to: SMBD
@@ -15573,7 +13076,7 @@ synapses:
     - [SMDDR, SMBDR, 3]
     - [SMDDL, SMBDL, 3]
     normalize: true
-  group: SMDD_SMBD
+  group: [out_SMD, in_SMB]
   scale: 0.01762
 - from: SMDD
   to: AVE
@@ -15583,7 +13086,7 @@ synapses:
     - [SMDDL, AVER, 1]
     - [SMDDL, AVEL, 1]
     normalize: true
-  group: SMDD_AVE
+  group: [out_SMD, in_AVE]
   scale: 0.01762
 - from: SMDD
   to: RMD
@@ -15593,7 +13096,7 @@ synapses:
     - [SMDDL, RMDR, 1]
     - [SMDDL, RMDL, 3]
     normalize: true
-  group: SMDD_RMD
+  group: [out_SMD, in_RMD]
   scale: 0.01762
 - from: SMDD
   to: ALN
@@ -15602,7 +13105,7 @@ synapses:
     - [SMDDR, ALNL, 1]
     - [SMDDR, ALNR, 2]
     normalize: true
-  group: SMDD_ALN
+  group: [out_SMD, in_ALN]
   scale: 0.01762
 - from: SMDD
   to: SIAD
@@ -15611,7 +13114,7 @@ synapses:
     - [SMDDR, SIADR, 14]
     - [SMDDL, SIADL, 14]
     normalize: true
-  group: SMDD_SIAD
+  group: [out_SMD, in_SIA]
   scale: 0.01762
 - from: SMDD
   to: RIS
@@ -15620,7 +13123,7 @@ synapses:
     - [SMDDR, RIS, 3]
     - [SMDDL, RIS, 2]
     normalize: true
-  group: SMDD_RIS
+  group: [out_SMD, in_RIS]
   scale: 0.01762
 - from: SMDD
   to: SMDD
@@ -15629,7 +13132,7 @@ synapses:
     - [SMDDR, SMDDL, 4]
     - [SMDDL, SMDDR, 1]
     normalize: true
-  group: SMDD_SMDD
+  group: [out_SMD, in_SMD]
   scale: 0.01762
 - from: SMDD
   to: RIM
@@ -15639,7 +13142,7 @@ synapses:
     - [SMDDL, RIML, 2]
     - [SMDDL, RIMR, 1]
     normalize: true
-  group: SMDD_RIM
+  group: [out_SMD, in_RIM]
   scale: 0.01762
 - from: SMDD
   to: SIBD
@@ -15648,7 +13151,7 @@ synapses:
     - [SMDDR, SIBDR, 14]
     - [SMDDL, SIBDL, 14]
     normalize: true
-  group: SMDD_SIBD
+  group: [out_SMD, in_SIB]
   scale: 0.01762
 - from: SMDD
   to: MD
@@ -15686,7 +13189,7 @@ synapses:
     - [SMDDL, MDR15, 6]
     - [SMDDL, MDR16, 2]
     normalize: true
-  group: SMDD_MD
+  group: [out_SMD, in_M]
   scale: 0.5285
 - from: SMDD
   to: MV
@@ -15698,7 +13201,7 @@ synapses:
     - [SMDDL, MVL02, 7]
     - [SMDDL, MVL03, 7]
     normalize: true
-  group: SMDD_MV
+  group: [out_SMD, in_M]
   scale: 0.5285
 - from: PLN
   to: SMBV
@@ -15707,7 +13210,7 @@ synapses:
     - [PLNL, SMBVL, 10]
     - [PLNR, SMBVR, 10]
     normalize: true
-  group: PLN_SMBV
+  group: [out_PLN, in_SMB]
   scale: 0.01762
 - from: PLN
   to: SAAD
@@ -15716,7 +13219,7 @@ synapses:
     - [PLNL, SAADL, 5]
     - [PLNR, SAADR, 8]
     normalize: true
-  group: PLN_SAAD
+  group: [out_PLN, in_SAA]
   scale: 0.01762
 - from: PLN
   to: SIAV
@@ -15725,7 +13228,7 @@ synapses:
     - [PLNL, SIAVL, 10]
     - [PLNR, SIAVR, 10]
     normalize: true
-  group: PLN_SIAV
+  group: [out_PLN, in_SIA]
   scale: 0.01762
 - from: SAAD
   to: AIB
@@ -15735,7 +13238,7 @@ synapses:
     - [SAADR, AIBL, 1]
     - [SAADR, AIBR, 1]
     normalize: true
-  group: SAAD_AIB
+  group: [out_SAA, in_AIB]
   scale: 0.01762
 - from: SAAD
   to: RIG
@@ -15743,7 +13246,7 @@ synapses:
     contacts:
     - [SAADL, RIGL, 1]
     normalize: true
-  group: SAAD_RIG
+  group: [out_SAA, in_RIG]
   scale: 0.01762
 - from: SAAD
   to: OLL
@@ -15752,7 +13255,7 @@ synapses:
     - [SAADL, OLLR, 4]
     - [SAADR, OLLL, 3]
     normalize: true
-  group: SAAD_OLL
+  group: [out_SAA, in_OLL]
   scale: 0.01762
 - from: SAAD
   to: AVA
@@ -15762,7 +13265,7 @@ synapses:
     - [SAADR, AVAL, 1]
     - [SAADR, AVAR, 26]
     normalize: true
-  group: SAAD_AVA
+  group: [out_SAA, in_AVA]
   scale: 0.01762
 - from: SAAD
   to: RIM
@@ -15773,7 +13276,7 @@ synapses:
     - [SAADR, RIML, 14]
     - [SAADR, RIMR, 23]
     normalize: true
-  group: SAAD_RIM
+  group: [out_SAA, in_RIM]
   scale: 0.01762
 - from: SAAD
   to: RIV
@@ -15781,7 +13284,7 @@ synapses:
     contacts:
     - [SAADL, RIVR, 1]
     normalize: true
-  group: SAAD_RIV
+  group: [out_SAA, in_RIV]
   scale: 0.01762
 - from: SAAD
   to: SABD
@@ -15790,7 +13293,7 @@ synapses:
     - [SAADL, SABD, 2]
     - [SAADR, SABD, 2]
     normalize: true
-  group: SAAD_SABD
+  group: [out_SAA, in_SAB]
   scale: 0.01762
 - from: SAAD
   to: MD
@@ -15803,7 +13306,7 @@ synapses:
     - [SAADR, MDL06, 2]
     - [SAADR, MDL04, 3]
     normalize: true
-  group: SAAD_MD
+  group: [out_SAA, in_M]
   scale: 0.5285
 - from: SAAD
   to: RMDV
@@ -15811,7 +13314,7 @@ synapses:
     contacts:
     - [SAADL, RMDVR, 1]
     normalize: true
-  group: SAAD_RMDV
+  group: [out_SAA, in_RMD_dv]
   scale: 0.01762
 - from: SAAD
   to: SIBV
@@ -15819,7 +13322,7 @@ synapses:
     contacts:
     - [SAADL, SIBVR, 1]
     normalize: true
-  group: SAAD_SIBV
+  group: [out_SAA, in_SIB]
   scale: 0.01762
 - from: SAAD
   to: RMF
@@ -15829,7 +13332,7 @@ synapses:
     - [SAADR, RMFL, 5]
     - [SAADR, RMFR, 1]
     normalize: true
-  group: SAAD_RMF
+  group: [out_SAA, in_RMF]
   scale: 0.01762
 - from: SIAV
   to: SMBV
@@ -15837,7 +13340,7 @@ synapses:
     contacts:
     - [SIAVL, SMBVL, 2]
     normalize: true
-  group: SIAV_SMBV
+  group: [out_SIA, in_SMB]
   scale: 0.01762
 - from: SIAV
   to: IL2
@@ -15845,7 +13348,7 @@ synapses:
     contacts:
     - [SIAVL, IL2L, 1]
     normalize: true
-  group: SIAV_IL2
+  group: [out_SIA, in_IL2]
   scale: 0.01762
 - from: SIAV
   to: ADE
@@ -15853,7 +13356,7 @@ synapses:
     contacts:
     - [SIAVL, ADEL, 1]
     normalize: true
-  group: SIAV_ADE
+  group: [out_SIA, in_ADE]
   scale: 0.01762
 - from: SIAV
   to: SMDV
@@ -15861,7 +13364,7 @@ synapses:
     contacts:
     - [SIAVL, SMDVR, 10]
     normalize: true
-  group: SIAV_SMDV
+  group: [out_SIA, in_SMD]
   scale: 0.01762
 - from: PLN
   to: SAAV
@@ -15869,7 +13372,7 @@ synapses:
     contacts:
     - [PLNR, SAAVL, 1]
     normalize: true
-  group: PLN_SAAV
+  group: [out_PLN, in_SAA]
   scale: 0.01762
 - from: PLN
   to: SMDV
@@ -15877,7 +13380,7 @@ synapses:
     contacts:
     - [PLNR, SMDVL, 2]
     normalize: true
-  group: PLN_SMDV
+  group: [out_PLN, in_SMD]
   scale: 0.01762
 - from: PLN
   to: RMDV
@@ -15885,7 +13388,7 @@ synapses:
     contacts:
     - [PLNR, RMDVL, 1]
     normalize: true
-  group: PLN_RMDV
+  group: [out_PLN, in_RMD_dv]
   scale: 0.01762
 - from: SAAD
   to: SMDV
@@ -15893,7 +13396,7 @@ synapses:
     contacts:
     - [SAADR, SMDVL, 5]
     normalize: true
-  group: SAAD_SMDV
+  group: [out_SAA, in_SMD]
   scale: 0.01762
 - from: SAAD
   to: SMBD
@@ -15901,7 +13404,7 @@ synapses:
     contacts:
     - [SAADR, SMBDR, 2]
     normalize: true
-  group: SAAD_SMBD
+  group: [out_SAA, in_SMB]
   scale: 0.01762
 - from: SAAD
   to: SMBV
@@ -15909,7 +13412,7 @@ synapses:
     contacts:
     - [SAADR, SMBVR, 1]
     normalize: true
-  group: SAAD_SMBV
+  group: [out_SAA, in_SMB]
   scale: 0.01762
 - from: SAAD
   to: RMG
@@ -15917,7 +13420,7 @@ synapses:
     contacts:
     - [SAADR, RMGL, 1]
     normalize: true
-  group: SAAD_RMG
+  group: [out_SAA, in_RMG]
   scale: 0.01762
 - from: SAAD
   to: PLN
@@ -15925,7 +13428,7 @@ synapses:
     contacts:
     - [SAADR, PLNR, 1]
     normalize: true
-  group: SAAD_PLN
+  group: [out_SAA, in_PLN]
   scale: 0.01762
 - from: RMDV
   to: CEPD
@@ -15934,7 +13437,7 @@ synapses:
     - [RMDVL, CEPDL, 2]
     - [RMDVR, CEPDR, 2]
     normalize: true
-  group: RMDV_CEPD
+  group: [out_RMD_dv, in_CEP]
   scale: 0.01762
 - from: RMDV
   to: URYV
@@ -15942,7 +13445,7 @@ synapses:
     contacts:
     - [RMDVL, URYVR, 1]
     normalize: true
-  group: RMDV_URYV
+  group: [out_RMD_dv, in_URY]
   scale: 0.01762
 - from: RMDV
   to: OLQV
@@ -15951,7 +13454,7 @@ synapses:
     - [RMDVL, OLQVR, 3]
     - [RMDVR, OLQVL, 2]
     normalize: true
-  group: RMDV_OLQV
+  group: [out_RMD_dv, in_OLQ]
   scale: 0.01762
 - from: RMDV
   to: AVE
@@ -15959,7 +13462,7 @@ synapses:
     contacts:
     - [RMDVL, AVER, 2]
     normalize: true
-  group: RMDV_AVE
+  group: [out_RMD_dv, in_AVE]
   scale: 0.01762
 - from: RMDV
   to: RMD
@@ -15967,7 +13470,7 @@ synapses:
     contacts:
     - [RMDVL, RMDR, 2]
     normalize: true
-  group: RMDV_RMD
+  group: [out_RMD_dv, in_RMD]
   scale: 0.01762
 - from: RMDV
   to: SIAV
@@ -15976,7 +13479,7 @@ synapses:
     - [RMDVL, SIAVR, 2]
     - [RMDVR, SIAVL, 2]
     normalize: true
-  group: RMDV_SIAV
+  group: [out_RMD_dv, in_SIA]
   scale: 0.01762
 - from: RMDV
   to: RMDD
@@ -15985,7 +13488,7 @@ synapses:
     - [RMDVL, RMDDR, 41]
     - [RMDVR, RMDDL, 43]
     normalize: true
-  group: RMDV_RMDD
+  group: [out_RMD_dv, in_RMD_dv]
   scale: 0.01762
 - from: RMDV
   to: MV
@@ -16007,7 +13510,7 @@ synapses:
     - [RMDVR, MVL03, 8]
     - [RMDVR, MVL06, 5]
     normalize: true
-  group: RMDV_MV
+  group: [out_RMD_dv, in_M]
   scale: 0.5285
 - from: RMDV
   to: SIBD
@@ -16015,7 +13518,7 @@ synapses:
     contacts:
     - [RMDVL, SIBDR, 1]
     normalize: true
-  group: RMDV_SIBD
+  group: [out_RMD_dv, in_SIB]
   scale: 0.01762
 - from: RMDV
   to: IL1
@@ -16024,7 +13527,7 @@ synapses:
     - [RMDVL, IL1R, 2]
     - [RMDVR, IL1L, 1]
     normalize: true
-  group: RMDV_IL1
+  group: [out_RMD_dv, in_IL1]
   scale: 0.01762
 - from: RMDV
   to: IL2V
@@ -16032,7 +13535,7 @@ synapses:
     contacts:
     - [RMDVL, IL2VR, 1]
     normalize: true
-  group: RMDV_IL2V
+  group: [out_RMD_dv, in_IL2_dv]
   scale: 0.01762
 - from: RMDV
   to: RMDV
@@ -16041,7 +13544,7 @@ synapses:
     - [RMDVL, RMDVR, 1]
     - [RMDVR, RMDVR, 2]
     normalize: true
-  group: RMDV_RMDV
+  group: [out_RMD_dv, in_RMD_dv]
   scale: 0.01762
 - from: SDQ
   to: RMF
@@ -16049,7 +13552,7 @@ synapses:
     contacts:
     - [SDQL, RMFL, 3]
     normalize: true
-  group: SDQ_RMF
+  group: [out_SDQ, in_RMF]
   scale: 0.01762
 - from: SDQ
   to: AIB
@@ -16058,7 +13561,7 @@ synapses:
     - [SDQL, AIBR, 2]
     - [SDQR, AIBL, 8]
     normalize: true
-  group: SDQ_AIB
+  group: [out_SDQ, in_AIB]
   scale: 0.01762
 - from: SDQ
   to: AVB
@@ -16069,7 +13572,7 @@ synapses:
     - [SDQR, AVBL, 23]
     - [SDQR, AVBR, 19]
     normalize: true
-  group: SDQ_AVB
+  group: [out_SDQ, in_AVB]
   scale: 0.01762
 - from: SDQ
   to: SMBD
@@ -16077,7 +13580,7 @@ synapses:
     contacts:
     - [SDQL, SMBDR, 11]
     normalize: true
-  group: SDQ_SMBD
+  group: [out_SDQ, in_SMB]
   scale: 0.01762
 - from: SDQ
   to: AVA
@@ -16087,7 +13590,7 @@ synapses:
     - [SDQL, AVAR, 8]
     - [SDQR, AVAL, 8]
     normalize: true
-  group: SDQ_AVA
+  group: [out_SDQ, in_AVA]
   scale: 0.01762
 - from: SDQ
   to: AVD
@@ -16095,7 +13598,7 @@ synapses:
     contacts:
     - [SDQL, AVDL, 3]
     normalize: true
-  group: SDQ_AVD
+  group: [out_SDQ, in_AVD]
   scale: 0.01762
 - from: SDQ
   to: PVC
@@ -16103,7 +13606,7 @@ synapses:
     contacts:
     - [SDQL, PVCL, 1]
     normalize: true
-  group: SDQ_PVC
+  group: [out_SDQ, in_PVC]
   scale: 0.01762
 - from: SDQ
   to: RIC
@@ -16113,7 +13616,7 @@ synapses:
     - [SDQR, RICL, 1]
     - [SDQR, RICR, 3]
     normalize: true
-  group: SDQ_RIC
+  group: [out_SDQ, in_RIC]
   scale: 0.01762
 - from: SDQ
   to: RIP
@@ -16121,7 +13624,7 @@ synapses:
     contacts:
     - [SDQL, RIPR, 1]
     normalize: true
-  group: SDQ_RIP
+  group: [out_SDQ, in_RIP]
   scale: 0.01762
 - from: SDQ
   to: SIBV
@@ -16129,7 +13632,7 @@ synapses:
     contacts:
     - [SDQL, SIBVL, 1]
     normalize: true
-  group: SDQ_SIBV
+  group: [out_SDQ, in_SIB]
   scale: 0.01762
 - from: SDQ
   to: AVE
@@ -16137,7 +13640,7 @@ synapses:
     contacts:
     - [SDQL, AVEL, 1]
     normalize: true
-  group: SDQ_AVE
+  group: [out_SDQ, in_AVE]
   scale: 0.01762
 - from: SDQ
   to: SIAD
@@ -16146,7 +13649,7 @@ synapses:
     - [SDQL, SIADR, 2]
     - [SDQR, SIADL, 2]
     normalize: true
-  group: SDQ_SIAD
+  group: [out_SDQ, in_SIA]
   scale: 0.01762
 - from: SDQ
   to: SAAD
@@ -16154,7 +13657,7 @@ synapses:
     contacts:
     - [SDQL, SAADR, 2]
     normalize: true
-  group: SDQ_SAAD
+  group: [out_SDQ, in_SAA]
   scale: 0.01762
 - from: SDQ
   to: ALM
@@ -16163,7 +13666,7 @@ synapses:
     - [SDQL, ALML, 1]
     - [SDQR, ALML, 1]
     normalize: true
-  group: SDQ_ALM
+  group: [out_SDQ, in_ALM]
   scale: 0.01762
 - from: SDQ
   to: FLP
@@ -16171,7 +13674,7 @@ synapses:
     contacts:
     - [SDQL, FLPL, 2]
     normalize: true
-  group: SDQ_FLP
+  group: [out_SDQ, in_FLP]
   scale: 0.01762
 - from: SDQ
   to: DVA
@@ -16180,7 +13683,7 @@ synapses:
     - [SDQL, DVA, 1]
     - [SDQR, DVA, 10]
     normalize: true
-  group: SDQ_DVA
+  group: [out_SDQ, in_DVA]
   scale: 0.01762
 - from: SDQ
   to: RIS
@@ -16188,7 +13691,7 @@ synapses:
     contacts:
     - [SDQL, RIS, 8]
     normalize: true
-  group: SDQ_RIS
+  group: [out_SDQ, in_RIS]
   scale: 0.01762
 - from: SDQ
   to: PVR
@@ -16196,7 +13699,7 @@ synapses:
     contacts:
     - [SDQL, PVR, 1]
     normalize: true
-  group: SDQ_PVR
+  group: [out_SDQ, in_PVR]
   scale: 0.01762
 - from: ALM
   to: SMBD
@@ -16204,7 +13707,7 @@ synapses:
     contacts:
     - [ALML, SMBDR, 2]
     normalize: true
-  group: ALM_SMBD
+  group: [out_ALM, in_SMB]
   scale: 0.01762
 - from: ALM
   to: AIM
@@ -16212,7 +13715,7 @@ synapses:
     contacts:
     - [ALML, AIML, 1]
     normalize: true
-  group: ALM_AIM
+  group: [out_ALM, in_AIM]
   scale: 0.01762
 - from: ALM
   to: AVD
@@ -16220,7 +13723,7 @@ synapses:
     contacts:
     - [ALML, AVDR, 3]
     normalize: true
-  group: ALM_AVD
+  group: [out_ALM, in_AVD]
   scale: 0.01762
 - from: ALM
   to: RIC
@@ -16229,7 +13732,7 @@ synapses:
     - [ALML, RICL, 2]
     - [ALML, RICR, 3]
     normalize: true
-  group: ALM_RIC
+  group: [out_ALM, in_RIC]
   scale: 0.01762
 - from: ALM
   to: AVE
@@ -16237,7 +13740,7 @@ synapses:
     contacts:
     - [ALML, AVEL, 3]
     normalize: true
-  group: ALM_AVE
+  group: [out_ALM, in_AVE]
   scale: 0.01762
 - from: ALM
   to: RMG
@@ -16245,7 +13748,7 @@ synapses:
     contacts:
     - [ALML, RMGL, 3]
     normalize: true
-  group: ALM_RMG
+  group: [out_ALM, in_RMG]
   scale: 0.01762
 - from: ALM
   to: SDQ
@@ -16253,7 +13756,7 @@ synapses:
     contacts:
     - [ALML, SDQL, 2]
     normalize: true
-  group: ALM_SDQ
+  group: [out_ALM, in_SDQ]
   scale: 0.01762
 - from: ALM
   to: ALM
@@ -16261,7 +13764,7 @@ synapses:
     contacts:
     - [ALML, ALML, 1]
     normalize: true
-  group: ALM_ALM
+  group: [out_ALM, in_ALM]
   scale: 0.01762
 - from: ALM
   to: RIF
@@ -16269,7 +13772,7 @@ synapses:
     contacts:
     - [ALML, RIFL, 2]
     normalize: true
-  group: ALM_RIF
+  group: [out_ALM, in_RIF]
   scale: 0.01762
 - from: FLP
   to: AIB
@@ -16278,7 +13781,7 @@ synapses:
     - [FLPL, AIBL, 3]
     - [FLPL, AIBR, 3]
     normalize: true
-  group: FLP_AIB
+  group: [out_FLP, in_AIB]
   scale: 0.01762
 - from: FLP
   to: AVB
@@ -16289,7 +13792,7 @@ synapses:
     - [FLPR, AVBL, 30]
     - [FLPR, AVBR, 11]
     normalize: true
-  group: FLP_AVB
+  group: [out_FLP, in_AVB]
   scale: 0.01762
 - from: FLP
   to: AVA
@@ -16300,7 +13803,7 @@ synapses:
     - [FLPR, AVAL, 23]
     - [FLPR, AVAR, 10]
     normalize: true
-  group: FLP_AVA
+  group: [out_FLP, in_AVA]
   scale: 0.01762
 - from: FLP
   to: AVD
@@ -16311,7 +13814,7 @@ synapses:
     - [FLPR, AVDL, 25]
     - [FLPR, AVDR, 8]
     normalize: true
-  group: FLP_AVD
+  group: [out_FLP, in_AVD]
   scale: 0.01762
 - from: FLP
   to: ADE
@@ -16321,7 +13824,7 @@ synapses:
     - [FLPL, ADEL, 22]
     - [FLPR, ADER, 6]
     normalize: true
-  group: FLP_ADE
+  group: [out_FLP, in_ADE]
   scale: 0.01762
 - from: FLP
   to: DVA
@@ -16330,7 +13833,7 @@ synapses:
     - [FLPL, DVA, 1]
     - [FLPR, DVA, 6]
     normalize: true
-  group: FLP_DVA
+  group: [out_FLP, in_DVA]
   scale: 0.01762
 - from: FLP
   to: RIS
@@ -16338,7 +13841,7 @@ synapses:
     contacts:
     - [FLPL, RIS, 1]
     normalize: true
-  group: FLP_RIS
+  group: [out_FLP, in_RIS]
   scale: 0.01762
 - from: FLP
   to: PVC
@@ -16347,7 +13850,7 @@ synapses:
     - [FLPL, PVCR, 6]
     - [FLPR, PVCL, 2]
     normalize: true
-  group: FLP_PVC
+  group: [out_FLP, in_PVC]
   scale: 0.01762
 - from: FLP
   to: FLP
@@ -16356,7 +13859,7 @@ synapses:
     - [FLPL, FLPR, 2]
     - [FLPR, FLPL, 14]
     normalize: true
-  group: FLP_FLP
+  group: [out_FLP, in_FLP]
   scale: 0.01762
 - from: FLP
   to: DD
@@ -16364,7 +13867,7 @@ synapses:
     contacts:
     - [FLPL, DD1, 6]
     normalize: true
-  group: FLP_DD
+  group: [out_FLP, in_D]
   scale: 0.01762
 - from: FLP
   to: VA
@@ -16372,7 +13875,7 @@ synapses:
     contacts:
     - [FLPL, VA1, 5]
     normalize: true
-  group: FLP_VA
+  group: [out_FLP, in_A]
   scale: 0.01762
 - from: DVA
   to: AIZ
@@ -16381,7 +13884,7 @@ synapses:
     - [DVA, AIZL, 5]
     - [DVA, AIZR, 3]
     normalize: true
-  group: DVA_AIZ
+  group: [out_DVA, in_AIZ]
   scale: 0.01762
 - from: DVA
   to: SAAV
@@ -16390,7 +13893,7 @@ synapses:
     - [DVA, SAAVL, 3]
     - [DVA, SAAVR, 1]
     normalize: true
-  group: DVA_SAAV
+  group: [out_DVA, in_SAA]
   scale: 0.01762
 - from: DVA
   to: RIA
@@ -16399,7 +13902,7 @@ synapses:
     - [DVA, RIAL, 3]
     - [DVA, RIAR, 4]
     normalize: true
-  group: DVA_RIA
+  group: [out_DVA, in_RIA]
   scale: 0.01762
 - from: DVA
   to: RIR
@@ -16407,7 +13910,7 @@ synapses:
     contacts:
     - [DVA, RIR, 4]
     normalize: true
-  group: DVA_RIR
+  group: [out_DVA, in_RIR]
   scale: 0.01762
 - from: DVA
   to: AUA
@@ -16416,7 +13919,7 @@ synapses:
     - [DVA, AUAR, 8]
     - [DVA, AUAL, 4]
     normalize: true
-  group: DVA_AUA
+  group: [out_DVA, in_AUA]
   scale: 0.01762
 - from: DVA
   to: AVB
@@ -16425,7 +13928,7 @@ synapses:
     - [DVA, AVBL, 1]
     - [DVA, AVBR, 1]
     normalize: true
-  group: DVA_AVB
+  group: [out_DVA, in_AVB]
   scale: 0.01762
 - from: DVA
   to: SMBD
@@ -16434,7 +13937,7 @@ synapses:
     - [DVA, SMBDL, 6]
     - [DVA, SMBDR, 6]
     normalize: true
-  group: DVA_SMBD
+  group: [out_DVA, in_SMB]
   scale: 0.01762
 - from: DVA
   to: SMBV
@@ -16443,7 +13946,7 @@ synapses:
     - [DVA, SMBVL, 5]
     - [DVA, SMBVR, 6]
     normalize: true
-  group: DVA_SMBV
+  group: [out_DVA, in_SMB]
   scale: 0.01762
 - from: DVA
   to: URX
@@ -16451,7 +13954,7 @@ synapses:
     contacts:
     - [DVA, URXL, 1]
     normalize: true
-  group: DVA_URX
+  group: [out_DVA, in_URX]
   scale: 0.01762
 - from: DVA
   to: SMDV
@@ -16459,7 +13962,7 @@ synapses:
     contacts:
     - [DVA, SMDVL, 1]
     normalize: true
-  group: DVA_SMDV
+  group: [out_DVA, in_SMD]
   scale: 0.01762
 - from: DVA
   to: PVP
@@ -16467,7 +13970,7 @@ synapses:
     contacts:
     - [DVA, PVPR, 3]
     normalize: true
-  group: DVA_PVP
+  group: [out_DVA, in_PVP]
   scale: 0.01762
 - from: DVA
   to: AVA
@@ -16476,7 +13979,7 @@ synapses:
     - [DVA, AVAL, 6]
     - [DVA, AVAR, 2]
     normalize: true
-  group: DVA_AVA
+  group: [out_DVA, in_AVA]
   scale: 0.01762
 - from: DVA
   to: AVD
@@ -16484,7 +13987,7 @@ synapses:
     contacts:
     - [DVA, AVDR, 2]
     normalize: true
-  group: DVA_AVD
+  group: [out_DVA, in_AVD]
   scale: 0.01762
 - from: DVA
   to: AVE
@@ -16493,7 +13996,7 @@ synapses:
     - [DVA, AVER, 17]
     - [DVA, AVEL, 19]
     normalize: true
-  group: DVA_AVE
+  group: [out_DVA, in_AVE]
   scale: 0.01762
 - from: DVA
   to: PVC
@@ -16502,7 +14005,7 @@ synapses:
     - [DVA, PVCL, 4]
     - [DVA, PVCR, 1]
     normalize: true
-  group: DVA_PVC
+  group: [out_DVA, in_PVC]
   scale: 0.01762
 - from: DVA
   to: AQR
@@ -16510,7 +14013,7 @@ synapses:
     contacts:
     - [DVA, AQR, 6]
     normalize: true
-  group: DVA_AQR
+  group: [out_DVA, in_AQR]
   scale: 0.01762
 - from: DVA
   to: SAAD
@@ -16518,7 +14021,7 @@ synapses:
     contacts:
     - [DVA, SAADR, 5]
     normalize: true
-  group: DVA_SAAD
+  group: [out_DVA, in_SAA]
   scale: 0.01762
 - from: DVA
   to: PVR
@@ -16526,7 +14029,7 @@ synapses:
     contacts:
     - [DVA, PVR, 2]
     normalize: true
-  group: DVA_PVR
+  group: [out_DVA, in_PVR]
   scale: 0.01762
 - from: DVA
   to: DB
@@ -16537,7 +14040,7 @@ synapses:
     - [DVA, DB3, 3]
     - [DVA, DB4, 1]
     normalize: true
-  group: DVA_DB
+  group: [out_DVA, in_B]
   scale: 0.01762
 - from: DVA
   to: VA
@@ -16548,7 +14051,7 @@ synapses:
     - [DVA, VA8, 1]
     - [DVA, VA12, 1]
     normalize: true
-  group: DVA_VA
+  group: [out_DVA, in_A]
   scale: 0.01762
 - from: DVA
   to: PDE
@@ -16556,7 +14059,7 @@ synapses:
     contacts:
     - [DVA, PDEL, 2]
     normalize: true
-  group: DVA_PDE
+  group: [out_DVA, in_PDE]
   scale: 0.01762
 - from: DVA
   to: VB
@@ -16566,7 +14069,7 @@ synapses:
     - [DVA, VB7, 1]
     - [DVA, VB11, 2]
     normalize: true
-  group: DVA_VB
+  group: [out_DVA, in_B]
   scale: 0.01762
 - from: DVA
   to: URYD
@@ -16574,7 +14077,7 @@ synapses:
     contacts:
     - [DVA, URYDL, 3]
     normalize: true
-  group: DVA_URYD
+  group: [out_DVA, in_URY]
   scale: 0.01762
 - from: DVA
   to: RIM
@@ -16582,7 +14085,7 @@ synapses:
     contacts:
     - [DVA, RIMR, 5]
     normalize: true
-  group: DVA_RIM
+  group: [out_DVA, in_RIM]
   scale: 0.01762
 - from: DVA
   to: SABD
@@ -16590,7 +14093,7 @@ synapses:
     contacts:
     - [DVA, SABD, 2]
     normalize: true
-  group: DVA_SABD
+  group: [out_DVA, in_SAB]
   scale: 0.01762
 - from: DVA
   to: DA
@@ -16598,7 +14101,7 @@ synapses:
     contacts:
     - [DVA, DA2, 1]
     normalize: true
-  group: DVA_DA
+  group: [out_DVA, in_A]
   scale: 0.01762
 - from: DVA
   to: MV
@@ -16606,7 +14109,7 @@ synapses:
     contacts:
     - [DVA, MVL22, 2]
     normalize: true
-  group: DVA_MV
+  group: [out_DVA, in_M]
   scale: 0.5285
 - from: RIS
   to: CEPV
@@ -16615,7 +14118,7 @@ synapses:
     - [RIS, CEPVR, 4]
     - [RIS, CEPVL, 7]
     normalize: true
-  group: RIS_CEPV
+  group: [out_RIS, in_CEP]
   scale: 0.01762
 - from: RIS
   to: RIB
@@ -16624,7 +14127,7 @@ synapses:
     - [RIS, RIBL, 8]
     - [RIS, RIBR, 18]
     normalize: true
-  group: RIS_RIB
+  group: [out_RIS, in_RIB]
   scale: 0.01762
 - from: RIS
   to: CEPD
@@ -16633,7 +14136,7 @@ synapses:
     - [RIS, CEPDL, 4]
     - [RIS, CEPDR, 1]
     normalize: true
-  group: RIS_CEPD
+  group: [out_RIS, in_CEP]
   scale: 0.01762
 - from: RIS
   to: URYV
@@ -16641,7 +14144,7 @@ synapses:
     contacts:
     - [RIS, URYVR, 5]
     normalize: true
-  group: RIS_URYV
+  group: [out_RIS, in_URY]
   scale: 0.01762
 - from: RIS
   to: OLL
@@ -16649,7 +14152,7 @@ synapses:
     contacts:
     - [RIS, OLLR, 5]
     normalize: true
-  group: RIS_OLL
+  group: [out_RIS, in_OLL]
   scale: 0.01762
 - from: RIS
   to: SMDV
@@ -16658,7 +14161,7 @@ synapses:
     - [RIS, SMDVL, 1]
     - [RIS, SMDVR, 1]
     normalize: true
-  group: RIS_SMDV
+  group: [out_RIS, in_SMD]
   scale: 0.01762
 - from: RIS
   to: RIM
@@ -16667,7 +14170,7 @@ synapses:
     - [RIS, RIML, 10]
     - [RIS, RIMR, 15]
     normalize: true
-  group: RIS_RIM
+  group: [out_RIS, in_RIM]
   scale: 0.01762
 - from: RIS
   to: AVE
@@ -16676,7 +14179,7 @@ synapses:
     - [RIS, AVER, 18]
     - [RIS, AVEL, 17]
     normalize: true
-  group: RIS_AVE
+  group: [out_RIS, in_AVE]
   scale: 0.01762
 - from: RIS
   to: RMDD
@@ -16685,7 +14188,7 @@ synapses:
     - [RIS, RMDDL, 1]
     - [RIS, RMDDR, 1]
     normalize: true
-  group: RIS_RMDD
+  group: [out_RIS, in_RMD_dv]
   scale: 0.01762
 - from: RIS
   to: RMD
@@ -16694,7 +14197,7 @@ synapses:
     - [RIS, RMDR, 16]
     - [RIS, RMDL, 10]
     normalize: true
-  group: RIS_RMD
+  group: [out_RIS, in_RMD]
   scale: 0.01762
 - from: RIS
   to: SMDD
@@ -16703,7 +14206,7 @@ synapses:
     - [RIS, SMDDR, 6]
     - [RIS, SMDDL, 1]
     normalize: true
-  group: RIS_SMDD
+  group: [out_RIS, in_SMD]
   scale: 0.01762
 - from: RIS
   to: RIS
@@ -16711,7 +14214,7 @@ synapses:
     contacts:
     - [RIS, RIS, 3]
     normalize: true
-  group: RIS_RIS
+  group: [out_RIS, in_RIS]
   scale: 0.01762
 - from: RIS
   to: AVK
@@ -16720,7 +14223,7 @@ synapses:
     - [RIS, AVKL, 6]
     - [RIS, AVKR, 13]
     normalize: true
-  group: RIS_AVK
+  group: [out_RIS, in_AVK]
   scale: 0.01762
 - from: RIS
   to: AVL
@@ -16728,7 +14231,7 @@ synapses:
     contacts:
     - [RIS, AVL, 9]
     normalize: true
-  group: RIS_AVL
+  group: [out_RIS, in_AVL]
   scale: 0.01762
 - from: RIS
   to: RMEV
@@ -16736,7 +14239,7 @@ synapses:
     contacts:
     - [RIS, RMEV, 3]
     normalize: true
-  group: RIS_RMEV
+  group: [out_RIS, in_RME_dv]
   scale: 0.01762
 - from: RIS
   to: URYD
@@ -16744,7 +14247,7 @@ synapses:
     contacts:
     - [RIS, URYDR, 1]
     normalize: true
-  group: RIS_URYD
+  group: [out_RIS, in_URY]
   scale: 0.01762
 - from: PVR
   to: RIP
@@ -16753,7 +14256,7 @@ synapses:
     - [PVR, RIPL, 16]
     - [PVR, RIPR, 19]
     normalize: true
-  group: PVR_RIP
+  group: [out_PVR, in_RIP]
   scale: 0.01762
 - from: PVR
   to: CEPV
@@ -16761,7 +14264,7 @@ synapses:
     contacts:
     - [PVR, CEPVR, 2]
     normalize: true
-  group: PVR_CEPV
+  group: [out_PVR, in_CEP]
   scale: 0.01762
 - from: PVR
   to: AVB
@@ -16770,7 +14273,7 @@ synapses:
     - [PVR, AVBL, 17]
     - [PVR, AVBR, 17]
     normalize: true
-  group: PVR_AVB
+  group: [out_PVR, in_AVB]
   scale: 0.01762
 - from: PVR
   to: ADA
@@ -16778,7 +14281,7 @@ synapses:
     contacts:
     - [PVR, ADAR, 1]
     normalize: true
-  group: PVR_ADA
+  group: [out_PVR, in_ADA]
   scale: 0.01762
 - from: PVR
   to: PVC
@@ -16786,7 +14289,7 @@ synapses:
     contacts:
     - [PVR, PVCL, 4]
     normalize: true
-  group: PVR_PVC
+  group: [out_PVR, in_PVC]
   scale: 0.01762
 - from: PVR
   to: AVJ
@@ -16795,7 +14298,7 @@ synapses:
     - [PVR, AVJL, 11]
     - [PVR, AVJR, 5]
     normalize: true
-  group: PVR_AVJ
+  group: [out_PVR, in_AVJ]
   scale: 0.01762
 - from: PVR
   to: ALM
@@ -16803,7 +14306,7 @@ synapses:
     contacts:
     - [PVR, ALMR, 2]
     normalize: true
-  group: PVR_ALM
+  group: [out_PVR, in_ALM]
   scale: 0.01762
 - from: PVR
   to: DVA
@@ -16811,7 +14314,7 @@ synapses:
     contacts:
     - [PVR, DVA, 2]
     normalize: true
-  group: PVR_DVA
+  group: [out_PVR, in_DVA]
   scale: 0.01762
 - from: PVR
   to: PVR
@@ -16819,7 +14322,7 @@ synapses:
     contacts:
     - [PVR, PVR, 1]
     normalize: true
-  group: PVR_PVR
+  group: [out_PVR, in_PVR]
   scale: 0.01762
 - from: PVR
   to: SDQ
@@ -16827,7 +14330,7 @@ synapses:
     contacts:
     - [PVR, SDQR, 5]
     normalize: true
-  group: PVR_SDQ
+  group: [out_PVR, in_SDQ]
   scale: 0.01762
 - from: PVR
   to: DB
@@ -16838,7 +14341,7 @@ synapses:
     - [PVR, DB3, 3]
     - [PVR, DB4, 1]
     normalize: true
-  group: PVR_DB
+  group: [out_PVR, in_B]
   scale: 0.01762
 - from: PVR
   to: AVK
@@ -16846,7 +14349,7 @@ synapses:
     contacts:
     - [PVR, AVKL, 1]
     normalize: true
-  group: PVR_AVK
+  group: [out_PVR, in_AVK]
   scale: 0.01762
 - from: PVR
   to: VB
@@ -16855,7 +14358,7 @@ synapses:
     - [PVR, VB3, 2]
     - [PVR, VB7, 1]
     normalize: true
-  group: PVR_VB
+  group: [out_PVR, in_B]
   scale: 0.01762
 - from: PVR
   to: PVM
@@ -16863,7 +14366,7 @@ synapses:
     contacts:
     - [PVR, PVM, 1]
     normalize: true
-  group: PVR_PVM
+  group: [out_PVR, in_PVM]
   scale: 0.01762
 - from: PVR
   to: PDE
@@ -16871,7 +14374,7 @@ synapses:
     contacts:
     - [PVR, PDER, 1]
     normalize: true
-  group: PVR_PDE
+  group: [out_PVR, in_PDE]
   scale: 0.01762
 - from: PVR
   to: SABD
@@ -16879,7 +14382,7 @@ synapses:
     contacts:
     - [PVR, SABD, 2]
     normalize: true
-  group: PVR_SABD
+  group: [out_PVR, in_SAB]
   scale: 0.01762
 - from: PVR
   to: DA
@@ -16888,7 +14391,7 @@ synapses:
     - [PVR, DA9, 2]
     - [PVR, DA5, 1]
     normalize: true
-  group: PVR_DA
+  group: [out_PVR, in_A]
   scale: 0.01762
 - from: PVR
   to: URAD
@@ -16896,7 +14399,7 @@ synapses:
     contacts:
     - [PVR, URADL, 3]
     normalize: true
-  group: PVR_URAD
+  group: [out_PVR, in_URA]
   scale: 0.01762
 - from: PVR
   to: IL1D
@@ -16904,7 +14407,7 @@ synapses:
     contacts:
     - [PVR, IL1DR, 5]
     normalize: true
-  group: PVR_IL1D
+  group: [out_PVR, in_IL1_dv]
   scale: 0.01762
 - from: PVR
   to: IL1V
@@ -16913,7 +14416,7 @@ synapses:
     - [PVR, IL1VL, 9]
     - [PVR, IL1VR, 9]
     normalize: true
-  group: PVR_IL1V
+  group: [out_PVR, in_IL1_dv]
   scale: 0.01762
 - from: PVR
   to: MV
@@ -16921,7 +14424,7 @@ synapses:
     contacts:
     - [PVR, MVR11, 1]
     normalize: true
-  group: PVR_MV
+  group: [out_PVR, in_M]
   scale: 0.5285
 - from: SDQ
   to: ADL
@@ -16929,7 +14432,7 @@ synapses:
     contacts:
     - [SDQR, ADLL, 1]
     normalize: true
-  group: SDQ_ADL
+  group: [out_SDQ, in_ADL]
   scale: 0.01762
 - from: SDQ
   to: RMH
@@ -16938,7 +14441,7 @@ synapses:
     - [SDQR, RMHL, 15]
     - [SDQR, RMHR, 7]
     normalize: true
-  group: SDQ_RMH
+  group: [out_SDQ, in_RMH]
   scale: 0.01762
 - from: SDQ
   to: SDQ
@@ -16946,7 +14449,7 @@ synapses:
     contacts:
     - [SDQR, SDQL, 4]
     normalize: true
-  group: SDQ_SDQ
+  group: [out_SDQ, in_SDQ]
   scale: 0.01762
 - from: SDQ
   to: MV
@@ -16954,7 +14457,7 @@ synapses:
     contacts:
     - [SDQR, MVR07, 1]
     normalize: true
-  group: SDQ_MV
+  group: [out_SDQ, in_M]
   scale: 0.5285
 - from: RMH
   to: AIB
@@ -16962,7 +14465,7 @@ synapses:
     contacts:
     - [RMHR, AIBR, 3]
     normalize: true
-  group: RMH_AIB
+  group: [out_RMH, in_AIB]
   scale: 0.01762
 - from: RMH
   to: RMG
@@ -16970,7 +14473,7 @@ synapses:
     contacts:
     - [RMHR, RMGL, 8]
     normalize: true
-  group: RMH_RMG
+  group: [out_RMH, in_RMG]
   scale: 0.01762
 - from: RMH
   to: RMH
@@ -16978,7 +14481,7 @@ synapses:
     contacts:
     - [RMHR, RMHL, 3]
     normalize: true
-  group: RMH_RMH
+  group: [out_RMH, in_RMH]
   scale: 0.01762
 - from: RMH
   to: CEPV
@@ -16986,7 +14489,7 @@ synapses:
     contacts:
     - [RMHR, CEPVL, 1]
     normalize: true
-  group: RMH_CEPV
+  group: [out_RMH, in_CEP]
   scale: 0.01762
 - from: RMH
   to: SMDD
@@ -16994,7 +14497,7 @@ synapses:
     contacts:
     - [RMHR, SMDDL, 3]
     normalize: true
-  group: RMH_SMDD
+  group: [out_RMH, in_SMD]
   scale: 0.01762
 - from: RMH
   to: RME
@@ -17002,7 +14505,7 @@ synapses:
     contacts:
     - [RMHR, RMER, 4]
     normalize: true
-  group: RMH_RME
+  group: [out_RMH, in_RME]
   scale: 0.01762
 - from: RMH
   to: MV
@@ -17010,7 +14513,7 @@ synapses:
     contacts:
     - [RMHR, MVL01, 3]
     normalize: true
-  group: RMH_MV
+  group: [out_RMH, in_M]
   scale: 0.5285
 - from: PVP
   to: ADA
@@ -17018,7 +14521,7 @@ synapses:
     contacts:
     - [PVPL, ADAL, 1]
     normalize: true
-  group: PVP_ADA
+  group: [out_PVP, in_ADA]
   scale: 0.01762
 - from: PVP
   to: RIR
@@ -17026,7 +14529,7 @@ synapses:
     contacts:
     - [PVPL, RIR, 1]
     normalize: true
-  group: PVP_RIR
+  group: [out_PVP, in_RIR]
   scale: 0.01762
 - from: PVP
   to: AVD
@@ -17034,7 +14537,7 @@ synapses:
     contacts:
     - [PVPL, AVDR, 3]
     normalize: true
-  group: PVP_AVD
+  group: [out_PVP, in_AVD]
   scale: 0.01762
 - from: PVP
   to: PVD
@@ -17042,7 +14545,7 @@ synapses:
     contacts:
     - [PVPL, PVDL, 1]
     normalize: true
-  group: PVP_PVD
+  group: [out_PVP, in_PVD]
   scale: 0.01762
 - from: PVC
   to: AVH
@@ -17050,7 +14553,7 @@ synapses:
     contacts:
     - [PVCR, AVHL, 1]
     normalize: true
-  group: PVC_AVH
+  group: [out_PVC, in_AVH]
   scale: 0.01762
 - from: PVC
   to: PVP
@@ -17058,7 +14561,7 @@ synapses:
     contacts:
     - [PVCR, PVPR, 1]
     normalize: true
-  group: PVC_PVP
+  group: [out_PVC, in_PVP]
   scale: 0.01762
 - from: PVC
   to: AQR
@@ -17066,7 +14569,7 @@ synapses:
     contacts:
     - [PVCR, AQR, 2]
     normalize: true
-  group: PVC_AQR
+  group: [out_PVC, in_AQR]
   scale: 0.01762
 - from: PVC
   to: FLP
@@ -17074,7 +14577,7 @@ synapses:
     contacts:
     - [PVCR, FLPL, 2]
     normalize: true
-  group: PVC_FLP
+  group: [out_PVC, in_FLP]
   scale: 0.01762
 - from: PVC
   to: PVR
@@ -17082,7 +14585,7 @@ synapses:
     contacts:
     - [PVCR, PVR, 1]
     normalize: true
-  group: PVC_PVR
+  group: [out_PVC, in_PVR]
   scale: 0.01762
 - from: PVC
   to: LUA
@@ -17090,7 +14593,7 @@ synapses:
     contacts:
     - [PVCR, LUAR, 1]
     normalize: true
-  group: PVC_LUA
+  group: [out_PVC, in_LUA]
   scale: 0.01762
 - from: PVC
   to: PVD
@@ -17099,7 +14602,7 @@ synapses:
     - [PVCR, PVDL, 2]
     - [PVCR, PVDR, 1]
     normalize: true
-  group: PVC_PVD
+  group: [out_PVC, in_PVD]
   scale: 0.01762
 - from: PVC
   to: AVL
@@ -17107,7 +14610,7 @@ synapses:
     contacts:
     - [PVCR, AVL, 1]
     normalize: true
-  group: PVC_AVL
+  group: [out_PVC, in_AVL]
   scale: 0.01762
 - from: PVC
   to: PVW
@@ -17115,7 +14618,7 @@ synapses:
     contacts:
     - [PVCR, PVWR, 1]
     normalize: true
-  group: PVC_PVW
+  group: [out_PVC, in_PVW]
   scale: 0.01762
 - from: PQR
   to: AVH
@@ -17123,7 +14626,7 @@ synapses:
     contacts:
     - [PQR, AVHL, 1]
     normalize: true
-  group: PQR_AVH
+  group: [out_PQR, in_AVH]
   scale: 0.01762
 - from: PQR
   to: PVP
@@ -17131,7 +14634,7 @@ synapses:
     contacts:
     - [PQR, PVPR, 1]
     normalize: true
-  group: PQR_PVP
+  group: [out_PQR, in_PVP]
   scale: 0.01762
 - from: PQR
   to: AVA
@@ -17140,7 +14643,7 @@ synapses:
     - [PQR, AVAL, 23]
     - [PQR, AVAR, 26]
     normalize: true
-  group: PQR_AVA
+  group: [out_PQR, in_AVA]
   scale: 0.01762
 - from: PQR
   to: AVD
@@ -17149,7 +14652,7 @@ synapses:
     - [PQR, AVDL, 15]
     - [PQR, AVDR, 20]
     normalize: true
-  group: PQR_AVD
+  group: [out_PQR, in_AVD]
   scale: 0.01762
 - from: PQR
   to: PVC
@@ -17158,7 +14661,7 @@ synapses:
     - [PQR, PVCL, 1]
     - [PQR, PVCR, 1]
     normalize: true
-  group: PQR_PVC
+  group: [out_PQR, in_PVC]
   scale: 0.01762
 - from: PQR
   to: AVJ
@@ -17166,7 +14669,7 @@ synapses:
     contacts:
     - [PQR, AVJR, 1]
     normalize: true
-  group: PQR_AVJ
+  group: [out_PQR, in_AVJ]
   scale: 0.01762
 - from: PQR
   to: PHB
@@ -17174,7 +14677,7 @@ synapses:
     contacts:
     - [PQR, PHBL, 2]
     normalize: true
-  group: PQR_PHB
+  group: [out_PQR, in_PHB]
   scale: 0.01762
 - from: PQR
   to: LUA
@@ -17182,7 +14685,7 @@ synapses:
     contacts:
     - [PQR, LUAR, 3]
     normalize: true
-  group: PQR_LUA
+  group: [out_PQR, in_LUA]
   scale: 0.01762
 - from: PQR
   to: PVN
@@ -17190,7 +14693,7 @@ synapses:
     contacts:
     - [PQR, PVNL, 2]
     normalize: true
-  group: PQR_PVN
+  group: [out_PQR, in_PVN]
   scale: 0.01762
 - from: PQR
   to: AVG
@@ -17198,7 +14701,7 @@ synapses:
     contacts:
     - [PQR, AVG, 1]
     normalize: true
-  group: PQR_AVG
+  group: [out_PQR, in_AVG]
   scale: 0.01762
 - from: PQR
   to: DA
@@ -17206,7 +14709,7 @@ synapses:
     contacts:
     - [PQR, DA8, 1]
     normalize: true
-  group: PQR_DA
+  group: [out_PQR, in_A]
   scale: 0.01762
 - from: PQR
   to: DB
@@ -17214,7 +14717,7 @@ synapses:
     contacts:
     - [PQR, DB7, 2]
     normalize: true
-  group: PQR_DB
+  group: [out_PQR, in_B]
   scale: 0.01762
 - from: PQR
   to: AS
@@ -17222,7 +14725,7 @@ synapses:
     contacts:
     - [PQR, AS11, 2]
     normalize: true
-  group: PQR_AS
+  group: [out_PQR, in_AS]
   scale: 0.01762
 - from: PHB
   to: AVA
@@ -17233,7 +14736,7 @@ synapses:
     - [PHBR, AVAL, 35]
     - [PHBR, AVAR, 38]
     normalize: true
-  group: PHB_AVA
+  group: [out_PHB, in_AVA]
   scale: 0.01762
 - from: PHB
   to: AVD
@@ -17244,7 +14747,7 @@ synapses:
     - [PHBR, AVDL, 7]
     - [PHBR, AVDR, 5]
     normalize: true
-  group: PHB_AVD
+  group: [out_PHB, in_AVD]
   scale: 0.01762
 - from: PHB
   to: PVC
@@ -17254,7 +14757,7 @@ synapses:
     - [PHBR, PVCL, 39]
     - [PHBR, PVCR, 21]
     normalize: true
-  group: PHB_PVC
+  group: [out_PHB, in_PVC]
   scale: 0.01762
 - from: PHB
   to: PVN
@@ -17262,7 +14765,7 @@ synapses:
     contacts:
     - [PHBL, PVNL, 1]
     normalize: true
-  group: PHB_PVN
+  group: [out_PHB, in_PVN]
   scale: 0.01762
 - from: PHB
   to: AVG
@@ -17270,7 +14773,7 @@ synapses:
     contacts:
     - [PHBL, AVG, 1]
     normalize: true
-  group: PHB_AVG
+  group: [out_PHB, in_AVG]
   scale: 0.01762
 - from: PHB
   to: DA
@@ -17278,7 +14781,7 @@ synapses:
     contacts:
     - [PHBL, DA8, 1]
     normalize: true
-  group: PHB_DA
+  group: [out_PHB, in_A]
   scale: 0.01762
 - from: PHB
   to: AS
@@ -17286,7 +14789,7 @@ synapses:
     contacts:
     - [PHBL, AS11, 1]
     normalize: true
-  group: PHB_AS
+  group: [out_PHB, in_AS]
   scale: 0.01762
 - from: PHB
   to: VA
@@ -17295,7 +14798,7 @@ synapses:
     - [PHBL, VA12, 5]
     - [PHBR, VA12, 1]
     normalize: true
-  group: PHB_VA
+  group: [out_PHB, in_A]
   scale: 0.01762
 - from: PHB
   to: PHB
@@ -17304,7 +14807,7 @@ synapses:
     - [PHBL, PHBR, 4]
     - [PHBR, PHBL, 3]
     normalize: true
-  group: PHB_PHB
+  group: [out_PHB, in_PHB]
   scale: 0.01762
 - from: LUA
   to: AVA
@@ -17315,7 +14818,7 @@ synapses:
     - [LUAL, AVAL, 27]
     - [LUAL, AVAR, 23]
     normalize: true
-  group: LUA_AVA
+  group: [out_LUA, in_AVA]
   scale: 0.01762
 - from: LUA
   to: AVD
@@ -17326,7 +14829,7 @@ synapses:
     - [LUAL, AVDL, 27]
     - [LUAL, AVDR, 6]
     normalize: true
-  group: LUA_AVD
+  group: [out_LUA, in_AVD]
   scale: 0.01762
 - from: LUA
   to: AVJ
@@ -17336,7 +14839,7 @@ synapses:
     - [LUAL, AVJL, 4]
     - [LUAL, AVJR, 1]
     normalize: true
-  group: LUA_AVJ
+  group: [out_LUA, in_AVJ]
   scale: 0.01762
 - from: LUA
   to: PVR
@@ -17344,7 +14847,7 @@ synapses:
     contacts:
     - [LUAR, PVR, 2]
     normalize: true
-  group: LUA_PVR
+  group: [out_LUA, in_PVR]
   scale: 0.01762
 - from: LUA
   to: PVC
@@ -17352,7 +14855,7 @@ synapses:
     contacts:
     - [LUAR, PVCR, 9]
     normalize: true
-  group: LUA_PVC
+  group: [out_LUA, in_PVC]
   scale: 0.01762
 - from: LUA
   to: PQR
@@ -17360,7 +14863,7 @@ synapses:
     contacts:
     - [LUAR, PQR, 7]
     normalize: true
-  group: LUA_PQR
+  group: [out_LUA, in_PQR]
   scale: 0.01762
 - from: LUA
   to: PVN
@@ -17369,7 +14872,7 @@ synapses:
     - [LUAR, PVNL, 1]
     - [LUAL, PVNL, 1]
     normalize: true
-  group: LUA_PVN
+  group: [out_LUA, in_PVN]
   scale: 0.01762
 - from: LUA
   to: PVW
@@ -17379,7 +14882,7 @@ synapses:
     - [LUAR, PVWR, 2]
     - [LUAL, PVWL, 1]
     normalize: true
-  group: LUA_PVW
+  group: [out_LUA, in_PVW]
   scale: 0.01762
 - from: LUA
   to: PDB
@@ -17387,7 +14890,7 @@ synapses:
     contacts:
     - [LUAR, PDB, 2]
     normalize: true
-  group: LUA_PDB
+  group: [out_LUA, in_PDB]
   scale: 0.01762
 - from: PVN
   to: AVB
@@ -17396,7 +14899,7 @@ synapses:
     - [PVNL, AVBR, 2]
     - [PVNR, AVBR, 1]
     normalize: true
-  group: PVN_AVB
+  group: [out_PVN, in_AVB]
   scale: 0.01762
 - from: PVN
   to: PVP
@@ -17404,7 +14907,7 @@ synapses:
     contacts:
     - [PVNL, PVPR, 1]
     normalize: true
-  group: PVN_PVP
+  group: [out_PVN, in_PVP]
   scale: 0.01762
 - from: PVN
   to: AVA
@@ -17413,7 +14916,7 @@ synapses:
     - [PVNL, AVAL, 6]
     - [PVNR, AVAL, 5]
     normalize: true
-  group: PVN_AVA
+  group: [out_PVN, in_AVA]
   scale: 0.01762
 - from: PVN
   to: AVD
@@ -17424,7 +14927,7 @@ synapses:
     - [PVNR, AVDL, 1]
     - [PVNR, AVDR, 2]
     normalize: true
-  group: PVN_AVD
+  group: [out_PVN, in_AVD]
   scale: 0.01762
 - from: PVN
   to: PVC
@@ -17433,7 +14936,7 @@ synapses:
     - [PVNL, PVCL, 5]
     - [PVNR, PVCR, 2]
     normalize: true
-  group: PVN_PVC
+  group: [out_PVN, in_PVC]
   scale: 0.01762
 - from: PVN
   to: AVJ
@@ -17444,7 +14947,7 @@ synapses:
     - [PVNR, AVJL, 1]
     - [PVNR, AVJR, 1]
     normalize: true
-  group: PVN_AVJ
+  group: [out_PVN, in_AVJ]
   scale: 0.01762
 - from: PVN
   to: PQR
@@ -17453,7 +14956,7 @@ synapses:
     - [PVNL, PQR, 5]
     - [PVNR, PQR, 4]
     normalize: true
-  group: PVN_PQR
+  group: [out_PVN, in_PQR]
   scale: 0.01762
 - from: PVN
   to: AVG
@@ -17461,7 +14964,7 @@ synapses:
     contacts:
     - [PVNL, AVG, 2]
     normalize: true
-  group: PVN_AVG
+  group: [out_PVN, in_AVG]
   scale: 0.01762
 - from: PVN
   to: BDU
@@ -17471,7 +14974,7 @@ synapses:
     - [PVNL, BDUR, 2]
     - [PVNR, BDUL, 1]
     normalize: true
-  group: PVN_BDU
+  group: [out_PVN, in_BDU]
   scale: 0.01762
 - from: PVN
   to: PVN
@@ -17480,7 +14983,7 @@ synapses:
     - [PVNL, PVNR, 9]
     - [PVNR, PVNR, 1]
     normalize: true
-  group: PVN_PVN
+  group: [out_PVN, in_PVN]
   scale: 0.01762
 - from: PVN
   to: DD
@@ -17489,7 +14992,7 @@ synapses:
     - [PVNL, DD1, 5]
     - [PVNR, DD2, 1]
     normalize: true
-  group: PVN_DD
+  group: [out_PVN, in_D]
   scale: 0.01762
 - from: PVN
   to: VA
@@ -17499,7 +15002,7 @@ synapses:
     - [PVNR, VA5, 1]
     - [PVNR, VA11, 1]
     normalize: true
-  group: PVN_VA
+  group: [out_PVN, in_A]
   scale: 0.01762
 - from: PVN
   to: PVD
@@ -17508,7 +15011,7 @@ synapses:
     - [PVNL, PVDL, 3]
     - [PVNR, PVDR, 5]
     normalize: true
-  group: PVN_PVD
+  group: [out_PVN, in_PVD]
   scale: 0.01762
 - from: PVN
   to: AVL
@@ -17517,7 +15020,7 @@ synapses:
     - [PVNL, AVL, 1]
     - [PVNR, AVL, 3]
     normalize: true
-  group: PVN_AVL
+  group: [out_PVN, in_AVL]
   scale: 0.01762
 - from: PVN
   to: PVT
@@ -17526,7 +15029,7 @@ synapses:
     - [PVNL, PVT, 6]
     - [PVNR, PVT, 3]
     normalize: true
-  group: PVN_PVT
+  group: [out_PVN, in_PVT]
   scale: 0.01762
 - from: PVN
   to: LUA
@@ -17534,7 +15037,7 @@ synapses:
     contacts:
     - [PVNL, LUAL, 3]
     normalize: true
-  group: PVN_LUA
+  group: [out_PVN, in_LUA]
   scale: 0.01762
 - from: PVN
   to: MV
@@ -17548,7 +15051,7 @@ synapses:
     - [PVNR, MVL21, 3]
     - [PVNR, MVR21, 1]
     normalize: true
-  group: PVN_MV
+  group: [out_PVN, in_M]
   scale: 0.5285
 - from: PVN
   to: PVW
@@ -17559,7 +15062,7 @@ synapses:
     - [PVNR, PVWL, 9]
     - [PVNR, PVWR, 2]
     normalize: true
-  group: PVN_PVW
+  group: [out_PVN, in_PVW]
   scale: 0.01762
 - from: PVN
   to: VD
@@ -17573,7 +15076,7 @@ synapses:
     - [PVNR, VD7, 1]
     - [PVNR, VD13, 1]
     normalize: true
-  group: PVN_VD
+  group: [out_PVN, in_D]
   scale: 0.01762
 - from: AVG
   to: PVQ
@@ -17581,7 +15084,7 @@ synapses:
     contacts:
     - [AVG, PVQR, 2]
     normalize: true
-  group: AVG_PVQ
+  group: [out_AVG, in_PVQ]
   scale: 0.01762
 - from: AVG
   to: AVB
@@ -17590,7 +15093,7 @@ synapses:
     - [AVG, AVBL, 5]
     - [AVG, AVBR, 3]
     normalize: true
-  group: AVG_AVB
+  group: [out_AVG, in_AVB]
   scale: 0.01762
 - from: AVG
   to: AVA
@@ -17599,7 +15102,7 @@ synapses:
     - [AVG, AVAL, 3]
     - [AVG, AVAR, 3]
     normalize: true
-  group: AVG_AVA
+  group: [out_AVG, in_AVA]
   scale: 0.01762
 - from: AVG
   to: AVF
@@ -17607,7 +15110,7 @@ synapses:
     contacts:
     - [AVG, AVFL, 3]
     normalize: true
-  group: AVG_AVF
+  group: [out_AVG, in_AVF]
   scale: 0.01762
 - from: AVG
   to: AVD
@@ -17616,7 +15119,7 @@ synapses:
     - [AVG, AVDL, 1]
     - [AVG, AVDR, 3]
     normalize: true
-  group: AVG_AVD
+  group: [out_AVG, in_AVD]
   scale: 0.01762
 - from: AVG
   to: AVE
@@ -17625,7 +15128,7 @@ synapses:
     - [AVG, AVER, 1]
     - [AVG, AVEL, 2]
     normalize: true
-  group: AVG_AVE
+  group: [out_AVG, in_AVE]
   scale: 0.01762
 - from: AVG
   to: PVC
@@ -17634,7 +15137,7 @@ synapses:
     - [AVG, PVCL, 1]
     - [AVG, PVCR, 2]
     normalize: true
-  group: AVG_PVC
+  group: [out_AVG, in_PVC]
   scale: 0.01762
 - from: AVG
   to: AVJ
@@ -17643,7 +15146,7 @@ synapses:
     - [AVG, AVJL, 7]
     - [AVG, AVJR, 3]
     normalize: true
-  group: AVG_AVJ
+  group: [out_AVG, in_AVJ]
   scale: 0.01762
 - from: AVG
   to: PVN
@@ -17652,7 +15155,7 @@ synapses:
     - [AVG, PVNL, 2]
     - [AVG, PVNR, 4]
     normalize: true
-  group: AVG_PVN
+  group: [out_AVG, in_PVN]
   scale: 0.01762
 - from: AVG
   to: AVG
@@ -17660,7 +15163,7 @@ synapses:
     contacts:
     - [AVG, AVG, 2]
     normalize: true
-  group: AVG_AVG
+  group: [out_AVG, in_AVG]
   scale: 0.01762
 - from: AVG
   to: DA
@@ -17668,7 +15171,7 @@ synapses:
     contacts:
     - [AVG, DA8, 1]
     normalize: true
-  group: AVG_DA
+  group: [out_AVG, in_A]
   scale: 0.01762
 - from: AVG
   to: VA
@@ -17676,7 +15179,7 @@ synapses:
     contacts:
     - [AVG, VA6, 1]
     normalize: true
-  group: AVG_VA
+  group: [out_AVG, in_A]
   scale: 0.01762
 - from: AVG
   to: PHA
@@ -17684,7 +15187,7 @@ synapses:
     contacts:
     - [AVG, PHAL, 3]
     normalize: true
-  group: AVG_PHA
+  group: [out_AVG, in_PHA]
   scale: 0.01762
 - from: AVG
   to: PVT
@@ -17692,7 +15195,7 @@ synapses:
     contacts:
     - [AVG, PVT, 2]
     normalize: true
-  group: AVG_PVT
+  group: [out_AVG, in_PVT]
   scale: 0.01762
 - from: AVG
   to: DVC
@@ -17700,7 +15203,7 @@ synapses:
     contacts:
     - [AVG, DVC, 2]
     normalize: true
-  group: AVG_DVC
+  group: [out_AVG, in_DVC]
   scale: 0.01762
 - from: AVG
   to: MV
@@ -17711,7 +15214,7 @@ synapses:
     - [AVG, MVL16, 2]
     - [AVG, MVR16, 2]
     normalize: true
-  group: AVG_MV
+  group: [out_AVG, in_M]
   scale: 0.5285
 - from: AVG
   to: VC
@@ -17719,7 +15222,7 @@ synapses:
     contacts:
     - [AVG, VC1, 2]
     normalize: true
-  group: AVG_VC
+  group: [out_AVG, in_VC]
   scale: 0.01762
 - from: DA
   to: DB
@@ -17735,7 +15238,7 @@ synapses:
     - [DA6, DB5, 1]
     - [DA7, DB6, 1]
     normalize: true
-  group: DA_DB
+  group: [out_A, in_B]
   scale: 0.01762
 - from: DA
   to: DD
@@ -17752,7 +15255,7 @@ synapses:
     - [DA6, DD3, 7]
     - [DA7, DD4, 3]
     normalize: true
-  group: DA_DD
+  group: [out_A, in_D]
   scale: 0.01762
 - from: DA
   to: VD
@@ -17787,7 +15290,7 @@ synapses:
     - [DA7, VD9, 10]
     - [DA7, VD8, 12]
     normalize: true
-  group: DA_VD
+  group: [out_A, in_D]
   scale: 0.01762
 - from: DA
   to: DA
@@ -17801,7 +15304,7 @@ synapses:
     - [DA6, DA5, 1]
     - [DA7, DA6, 1]
     normalize: true
-  group: DA_DA
+  group: [out_A, in_A]
   scale: 0.01762
 - from: DA
   to: MD
@@ -17817,7 +15320,7 @@ synapses:
     - [DA6, MD, 39]
     - [DA7, MD, 38]
     normalize: true
-  group: DA_MD
+  group: [out_A, in_M]
   scale: 0.5285
 - from: DB
   to: AS
@@ -17837,7 +15340,7 @@ synapses:
     - [DB6, AS8, 2]
     - [DB6, AS9, 1]
     normalize: true
-  group: DB_AS
+  group: [out_B, in_AS]
   scale: 0.01762
 - from: DB
   to: VD
@@ -17866,7 +15369,7 @@ synapses:
     - [DB6, VD9, 10]
     - [DB6, VD8, 12]
     normalize: true
-  group: DB_VD
+  group: [out_B, in_D]
   scale: 0.01762
 - from: DB
   to: DA
@@ -17887,7 +15390,7 @@ synapses:
     - [DB6, DA8, 4]
     - [DB6, DA9, 1]
     normalize: true
-  group: DB_DA
+  group: [out_B, in_A]
   scale: 0.01762
 - from: DB
   to: DD
@@ -17905,7 +15408,7 @@ synapses:
     - [DB4, DD4, 2]
     - [DB1, DD1, 31]
     normalize: true
-  group: DB_DD
+  group: [out_B, in_D]
   scale: 0.01762
 - from: DB
   to: MD
@@ -17919,7 +15422,7 @@ synapses:
     - [DB5, MD, 24]
     - [DB6, MD, 24]
     normalize: true
-  group: DB_MD
+  group: [out_B, in_M]
   scale: 0.5285
 - from: AS
   to: DB
@@ -17931,7 +15434,7 @@ synapses:
     - [AS2, DB1, 1]
     - [AS6, DB4, 1]
     normalize: true
-  group: AS_DB
+  group: [out_AS, in_B]
   scale: 0.01762
 - from: AS
   to: DD
@@ -17946,7 +15449,7 @@ synapses:
     - [AS5, DD3, 1]
     - [AS6, DD3, 4]
     normalize: true
-  group: AS_DD
+  group: [out_AS, in_D]
   scale: 0.01762
 - from: AS
   to: VD
@@ -17966,7 +15469,7 @@ synapses:
     - [AS6, VD6, 20]
     - [AS9, VD9, 20]
     normalize: true
-  group: AS_VD
+  group: [out_AS, in_D]
   scale: 0.01762
 - from: AS
   to: MD
@@ -17984,7 +15487,7 @@ synapses:
     - [AS6, MD, 19]
     - [AS9, MD, 10]
     normalize: true
-  group: AS_MD
+  group: [out_AS, in_M]
   scale: 0.5285
 - from: CEPV
   to: RIB
@@ -17992,7 +15495,7 @@ synapses:
     contacts:
     - [CEPVL, RIBL, 3]
     normalize: true
-  group: CEPV_RIB
+  group: [out_CEP, in_RIB]
   scale: 0.01762
 - from: CEPV
   to: URX
@@ -18000,7 +15503,7 @@ synapses:
     contacts:
     - [CEPVL, URXL, 2]
     normalize: true
-  group: CEPV_URX
+  group: [out_CEP, in_URX]
   scale: 0.01762
 - from: CEPV
   to: RMG
@@ -18008,7 +15511,7 @@ synapses:
     contacts:
     - [CEPVL, RMGL, 2]
     normalize: true
-  group: CEPV_RMG
+  group: [out_CEP, in_RMG]
   scale: 0.01762
 - from: CEPV
   to: PVR
@@ -18016,7 +15519,7 @@ synapses:
     contacts:
     - [CEPVL, PVR, 3]
     normalize: true
-  group: CEPV_PVR
+  group: [out_CEP, in_PVR]
   scale: 0.01762
 - from: CEPV
   to: SMDV
@@ -18024,7 +15527,7 @@ synapses:
     contacts:
     - [CEPVL, SMDVR, 1]
     normalize: true
-  group: CEPV_SMDV
+  group: [out_CEP, in_SMD]
   scale: 0.01762
 - from: CEPV
   to: RMDV
@@ -18032,7 +15535,7 @@ synapses:
     contacts:
     - [CEPVL, RMDVR, 8]
     normalize: true
-  group: CEPV_RMDV
+  group: [out_CEP, in_RMD_dv]
   scale: 0.01762
 - from: RIF
   to: AVH
@@ -18040,7 +15543,7 @@ synapses:
     contacts:
     - [RIFL, AVHR, 1]
     normalize: true
-  group: RIF_AVH
+  group: [out_RIF, in_AVH]
   scale: 0.01762
 - from: RIF
   to: ALM
@@ -18048,7 +15551,7 @@ synapses:
     contacts:
     - [RIFL, ALML, 5]
     normalize: true
-  group: RIF_ALM
+  group: [out_RIF, in_ALM]
   scale: 0.01762
 - from: RIF
   to: MD
@@ -18056,7 +15559,7 @@ synapses:
     contacts:
     - [RIFL, MDL05, 2]
     normalize: true
-  group: RIF_MD
+  group: [out_RIF, in_M]
   scale: 0.5285
 - from: BDU
   to: HSN
@@ -18065,7 +15568,7 @@ synapses:
     - [BDUL, HSNL, 3]
     - [BDUR, HSNR, 8]
     normalize: true
-  group: BDU_HSN
+  group: [out_BDU, in_HSN]
   scale: 0.01762
 - from: BDU
   to: ADA
@@ -18073,7 +15576,7 @@ synapses:
     contacts:
     - [BDUL, ADAL, 2]
     normalize: true
-  group: BDU_ADA
+  group: [out_BDU, in_ADA]
   scale: 0.01762
 - from: BDU
   to: AVH
@@ -18082,7 +15585,7 @@ synapses:
     - [BDUL, AVHL, 2]
     - [BDUR, AVHL, 2]
     normalize: true
-  group: BDU_AVH
+  group: [out_BDU, in_AVH]
   scale: 0.01762
 - from: BDU
   to: AVJ
@@ -18091,7 +15594,7 @@ synapses:
     - [BDUL, AVJR, 2]
     - [BDUR, AVJL, 5]
     normalize: true
-  group: BDU_AVJ
+  group: [out_BDU, in_AVJ]
   scale: 0.01762
 - from: BDU
   to: RMG
@@ -18099,7 +15602,7 @@ synapses:
     contacts:
     - [BDUL, RMGL, 3]
     normalize: true
-  group: BDU_RMG
+  group: [out_BDU, in_RMG]
   scale: 0.01762
 - from: BDU
   to: SAAD
@@ -18107,7 +15610,7 @@ synapses:
     contacts:
     - [BDUL, SAADL, 3]
     normalize: true
-  group: BDU_SAAD
+  group: [out_BDU, in_SAA]
   scale: 0.01762
 - from: BDU
   to: ALM
@@ -18116,7 +15619,7 @@ synapses:
     - [BDUL, ALML, 1]
     - [BDUR, ALMR, 4]
     normalize: true
-  group: BDU_ALM
+  group: [out_BDU, in_ALM]
   scale: 0.01762
 - from: BDU
   to: PVN
@@ -18127,7 +15630,7 @@ synapses:
     - [BDUR, PVNL, 11]
     - [BDUR, PVNR, 5]
     normalize: true
-  group: BDU_PVN
+  group: [out_BDU, in_PVN]
   scale: 0.01762
 - from: BDU
   to: RIF
@@ -18135,7 +15638,7 @@ synapses:
     contacts:
     - [BDUL, RIFL, 2]
     normalize: true
-  group: BDU_RIF
+  group: [out_BDU, in_RIF]
   scale: 0.01762
 - from: BDU
   to: ADE
@@ -18144,7 +15647,7 @@ synapses:
     - [BDUL, ADEL, 6]
     - [BDUR, ADER, 4]
     normalize: true
-  group: BDU_ADE
+  group: [out_BDU, in_ADE]
   scale: 0.01762
 - from: BDU
   to: MD
@@ -18153,7 +15656,7 @@ synapses:
     - [BDUL, MDL05, 3]
     - [BDUR, MDR06, 1]
     normalize: true
-  group: BDU_MD
+  group: [out_BDU, in_M]
   scale: 0.5285
 - from: BDU
   to: URAD
@@ -18162,7 +15665,7 @@ synapses:
     - [BDUL, URADL, 3]
     - [BDUR, URADR, 3]
     normalize: true
-  group: BDU_URAD
+  group: [out_BDU, in_URA]
   scale: 0.01762
 - from: BDU
   to: CEPV
@@ -18170,7 +15673,7 @@ synapses:
     contacts:
     - [BDUR, CEPVR, 1]
     normalize: true
-  group: BDU_CEPV
+  group: [out_BDU, in_CEP]
   scale: 0.01762
 - from: BDU
   to: AVB
@@ -18178,7 +15681,7 @@ synapses:
     contacts:
     - [BDUR, AVBR, 1]
     normalize: true
-  group: BDU_AVB
+  group: [out_BDU, in_AVB]
   scale: 0.01762
 - from: BDU
   to: AVA
@@ -18186,7 +15689,7 @@ synapses:
     contacts:
     - [BDUR, AVAL, 7]
     normalize: true
-  group: BDU_AVA
+  group: [out_BDU, in_AVA]
   scale: 0.01762
 - from: BDU
   to: PVC
@@ -18194,7 +15697,7 @@ synapses:
     contacts:
     - [BDUR, PVCL, 3]
     normalize: true
-  group: BDU_PVC
+  group: [out_BDU, in_PVC]
   scale: 0.01762
 - from: BDU
   to: SDQ
@@ -18202,7 +15705,7 @@ synapses:
     contacts:
     - [BDUR, SDQL, 2]
     normalize: true
-  group: BDU_SDQ
+  group: [out_BDU, in_SDQ]
   scale: 0.01762
 - from: SMDD
   to: SAAV
@@ -18210,7 +15713,7 @@ synapses:
     contacts:
     - [SMDDL, SAAVR, 1]
     normalize: true
-  group: SMDD_SAAV
+  group: [out_SMD, in_SAA]
   scale: 0.01762
 - from: SMDD
   to: URYD
@@ -18218,7 +15721,7 @@ synapses:
     contacts:
     - [SMDDL, URYDL, 1]
     normalize: true
-  group: SMDD_URYD
+  group: [out_SMD, in_URY]
   scale: 0.01762
 - from: AVM
   to: AVB
@@ -18227,7 +15730,7 @@ synapses:
     - [AVM, AVBL, 13]
     - [AVM, AVBR, 9]
     normalize: true
-  group: AVM_AVB
+  group: [out_AVM, in_AVB]
   scale: 0.01762
 - from: AVM
   to: AVH
@@ -18235,7 +15738,7 @@ synapses:
     contacts:
     - [AVM, AVHL, 3]
     normalize: true
-  group: AVM_AVH
+  group: [out_AVM, in_AVH]
   scale: 0.01762
 - from: AVM
   to: AVD
@@ -18244,7 +15747,7 @@ synapses:
     - [AVM, AVDL, 1]
     - [AVM, AVDR, 1]
     normalize: true
-  group: AVM_AVD
+  group: [out_AVM, in_AVD]
   scale: 0.01762
 - from: AVM
   to: PVC
@@ -18253,7 +15756,7 @@ synapses:
     - [AVM, PVCL, 10]
     - [AVM, PVCR, 17]
     normalize: true
-  group: AVM_PVC
+  group: [out_AVM, in_PVC]
   scale: 0.01762
 - from: AVM
   to: AVJ
@@ -18261,7 +15764,7 @@ synapses:
     contacts:
     - [AVM, AVJR, 1]
     normalize: true
-  group: AVM_AVJ
+  group: [out_AVM, in_AVJ]
   scale: 0.01762
 - from: AVM
   to: SIBV
@@ -18269,7 +15772,7 @@ synapses:
     contacts:
     - [AVM, SIBVL, 4]
     normalize: true
-  group: AVM_SIBV
+  group: [out_AVM, in_SIB]
   scale: 0.01762
 - from: AVM
   to: RID
@@ -18277,7 +15780,7 @@ synapses:
     contacts:
     - [AVM, RID, 2]
     normalize: true
-  group: AVM_RID
+  group: [out_AVM, in_RID]
   scale: 0.01762
 - from: AVM
   to: ADE
@@ -18285,7 +15788,7 @@ synapses:
     contacts:
     - [AVM, ADER, 4]
     normalize: true
-  group: AVM_ADE
+  group: [out_AVM, in_ADE]
   scale: 0.01762
 - from: AVM
   to: PVR
@@ -18293,7 +15796,7 @@ synapses:
     contacts:
     - [AVM, PVR, 6]
     normalize: true
-  group: AVM_PVR
+  group: [out_AVM, in_PVR]
   scale: 0.01762
 - from: AVM
   to: PVN
@@ -18302,7 +15805,7 @@ synapses:
     - [AVM, PVNL, 4]
     - [AVM, PVNR, 3]
     normalize: true
-  group: AVM_PVN
+  group: [out_AVM, in_PVN]
   scale: 0.01762
 - from: AVM
   to: BDU
@@ -18311,7 +15814,7 @@ synapses:
     - [AVM, BDUL, 3]
     - [AVM, BDUR, 5]
     normalize: true
-  group: AVM_BDU
+  group: [out_AVM, in_BDU]
   scale: 0.01762
 - from: AVM
   to: AVK
@@ -18319,7 +15822,7 @@ synapses:
     contacts:
     - [AVM, AVKL, 1]
     normalize: true
-  group: AVM_AVK
+  group: [out_AVM, in_AVK]
   scale: 0.01762
 - from: AVM
   to: DA
@@ -18327,7 +15830,7 @@ synapses:
     contacts:
     - [AVM, DA1, 2]
     normalize: true
-  group: AVM_DA
+  group: [out_AVM, in_A]
   scale: 0.01762
 - from: AVM
   to: VA
@@ -18335,7 +15838,7 @@ synapses:
     contacts:
     - [AVM, VA2, 1]
     normalize: true
-  group: AVM_VA
+  group: [out_AVM, in_A]
   scale: 0.01762
 - from: AVM
   to: VB
@@ -18343,7 +15846,7 @@ synapses:
     contacts:
     - [AVM, VB3, 1]
     normalize: true
-  group: AVM_VB
+  group: [out_AVM, in_B]
   scale: 0.01762
 - from: PVN
   to: CEPD
@@ -18351,7 +15854,7 @@ synapses:
     contacts:
     - [PVNR, CEPDL, 2]
     normalize: true
-  group: PVN_CEPD
+  group: [out_PVN, in_CEP]
   scale: 0.01762
 - from: PVN
   to: HSN
@@ -18359,7 +15862,7 @@ synapses:
     contacts:
     - [PVNR, HSNR, 1]
     normalize: true
-  group: PVN_HSN
+  group: [out_PVN, in_HSN]
   scale: 0.01762
 - from: PVN
   to: URX
@@ -18367,7 +15870,7 @@ synapses:
     contacts:
     - [PVNR, URXL, 2]
     normalize: true
-  group: PVN_URX
+  group: [out_PVN, in_URX]
   scale: 0.01762
 - from: PVN
   to: AVE
@@ -18375,7 +15878,7 @@ synapses:
     contacts:
     - [PVNR, AVEL, 5]
     normalize: true
-  group: PVN_AVE
+  group: [out_PVN, in_AVE]
   scale: 0.01762
 - from: PVN
   to: ALM
@@ -18383,7 +15886,7 @@ synapses:
     contacts:
     - [PVNR, ALML, 2]
     normalize: true
-  group: PVN_ALM
+  group: [out_PVN, in_ALM]
   scale: 0.01762
 - from: PVN
   to: PVR
@@ -18391,7 +15894,7 @@ synapses:
     contacts:
     - [PVNR, PVR, 1]
     normalize: true
-  group: PVN_PVR
+  group: [out_PVN, in_PVR]
   scale: 0.01762
 - from: PVN
   to: DB
@@ -18399,7 +15902,7 @@ synapses:
     contacts:
     - [PVNR, DB3, 1]
     normalize: true
-  group: PVN_DB
+  group: [out_PVN, in_B]
   scale: 0.01762
 - from: PVN
   to: URB
@@ -18407,7 +15910,7 @@ synapses:
     contacts:
     - [PVNR, URBL, 2]
     normalize: true
-  group: PVN_URB
+  group: [out_PVN, in_URB]
   scale: 0.01762
 - from: PVN
   to: VC
@@ -18415,7 +15918,7 @@ synapses:
     contacts:
     - [PVNR, VC2, 1]
     normalize: true
-  group: PVN_VC
+  group: [out_PVN, in_VC]
   scale: 0.01762
 - from: AVK
   to: RMF
@@ -18424,7 +15927,7 @@ synapses:
     - [AVKL, RMFL, 2]
     - [AVKR, RMFL, 2]
     normalize: true
-  group: AVK_RMF
+  group: [out_AVK, in_RMF]
   scale: 0.01762
 - from: AVK
   to: AVB
@@ -18432,7 +15935,7 @@ synapses:
     contacts:
     - [AVKL, AVBL, 2]
     normalize: true
-  group: AVK_AVB
+  group: [out_AVK, in_AVB]
   scale: 0.01762
 - from: AVK
   to: RIV
@@ -18440,7 +15943,7 @@ synapses:
     contacts:
     - [AVKL, RIVL, 5]
     normalize: true
-  group: AVK_RIV
+  group: [out_AVK, in_RIV]
   scale: 0.01762
 - from: AVK
   to: RIM
@@ -18451,7 +15954,7 @@ synapses:
     - [AVKR, RIML, 5]
     - [AVKR, RIMR, 3]
     normalize: true
-  group: AVK_RIM
+  group: [out_AVK, in_RIM]
   scale: 0.01762
 - from: AVK
   to: AVE
@@ -18460,7 +15963,7 @@ synapses:
     - [AVKL, AVER, 2]
     - [AVKL, AVEL, 4]
     normalize: true
-  group: AVK_AVE
+  group: [out_AVK, in_AVE]
   scale: 0.01762
 - from: AVK
   to: SIAV
@@ -18468,7 +15971,7 @@ synapses:
     contacts:
     - [AVKL, SIAVR, 2]
     normalize: true
-  group: AVK_SIAV
+  group: [out_AVK, in_SIA]
   scale: 0.01762
 - from: AVK
   to: SAAD
@@ -18478,7 +15981,7 @@ synapses:
     - [AVKL, SAADR, 3]
     - [AVKR, SAADL, 2]
     normalize: true
-  group: AVK_SAAD
+  group: [out_AVK, in_SAA]
   scale: 0.01762
 - from: AVK
   to: DVA
@@ -18486,7 +15989,7 @@ synapses:
     contacts:
     - [AVKL, DVA, 1]
     normalize: true
-  group: AVK_DVA
+  group: [out_AVK, in_DVA]
   scale: 0.01762
 - from: AVK
   to: AVM
@@ -18494,7 +15997,7 @@ synapses:
     contacts:
     - [AVKL, AVM, 2]
     normalize: true
-  group: AVK_AVM
+  group: [out_AVK, in_AVM]
   scale: 0.01762
 - from: AVK
   to: PDE
@@ -18503,7 +16006,7 @@ synapses:
     - [AVKL, PDEL, 2]
     - [AVKL, PDER, 1]
     normalize: true
-  group: AVK_PDE
+  group: [out_AVK, in_PDE]
   scale: 0.01762
 - from: AVK
   to: VB
@@ -18511,7 +16014,7 @@ synapses:
     contacts:
     - [AVKL, VB1, 3]
     normalize: true
-  group: AVK_VB
+  group: [out_AVK, in_B]
   scale: 0.01762
 - from: AVK
   to: RMD
@@ -18521,7 +16024,7 @@ synapses:
     - [AVKR, RMDR, 2]
     - [AVKR, RMDL, 1]
     normalize: true
-  group: AVK_RMD
+  group: [out_AVK, in_RMD]
   scale: 0.01762
 - from: AVK
   to: SIBD
@@ -18529,7 +16032,7 @@ synapses:
     contacts:
     - [AVKL, SIBDR, 2]
     normalize: true
-  group: AVK_SIBD
+  group: [out_AVK, in_SIB]
   scale: 0.01762
 - from: AVK
   to: MV
@@ -18543,7 +16046,7 @@ synapses:
     - [AVKR, MVL09, 2]
     - [AVKR, MVR22, 3]
     normalize: true
-  group: AVK_MV
+  group: [out_AVK, in_M]
   scale: 0.5285
 - from: DA
   to: FLP
@@ -18551,7 +16054,7 @@ synapses:
     contacts:
     - [DA1, FLPR, 2]
     normalize: true
-  group: DA_FLP
+  group: [out_A, in_FLP]
   scale: 0.01762
 - from: DA
   to: AS
@@ -18562,7 +16065,7 @@ synapses:
     - [DA9, AS11, 1]
     - [DA3, AS4, 2]
     normalize: true
-  group: DA_AS
+  group: [out_A, in_AS]
   scale: 0.01762
 - from: VA
   to: AVA
@@ -18573,7 +16076,7 @@ synapses:
     - [VA12, AVAL, 3]
     - [VA4, AVAR, 1]
     normalize: true
-  group: VA_AVA
+  group: [out_A, in_AVA]
   scale: 0.01762
 - from: VA
   to: MV
@@ -18592,7 +16095,7 @@ synapses:
     - [VA4, MV, 22]
     - [VA7, MV, 31]
     normalize: true
-  group: VA_MV
+  group: [out_A, in_M]
   scale: 0.5285
 - from: VA
   to: DD
@@ -18618,7 +16121,7 @@ synapses:
     - [VA7, DD3, 3]
     - [VA7, DD4, 17]
     normalize: true
-  group: VA_DD
+  group: [out_A, in_D]
   scale: 0.01762
 - from: VA
   to: VA
@@ -18631,7 +16134,7 @@ synapses:
     - [VA5, VA6, 2]
     - [VA3, VA4, 2]
     normalize: true
-  group: VA_VA
+  group: [out_A, in_A]
   scale: 0.01762
 - from: VA
   to: VB
@@ -18655,7 +16158,7 @@ synapses:
     - [VA4, VB4, 1]
     - [VA7, VB6, 1]
     normalize: true
-  group: VA_VB
+  group: [out_A, in_B]
   scale: 0.01762
 - from: VA
   to: VD
@@ -18686,7 +16189,7 @@ synapses:
     - [VA7, VD6, 2]
     - [VA7, VD7, 13]
     normalize: true
-  group: VA_VD
+  group: [out_A, in_D]
   scale: 0.01762
 - from: VB
   to: MV
@@ -18704,7 +16207,7 @@ synapses:
     - [VB9, MV, 24]
     - [VB10, MV, 37]
     normalize: true
-  group: VB_MV
+  group: [out_B, in_M]
   scale: 0.5285
 - from: VB
   to: DD
@@ -18727,7 +16230,7 @@ synapses:
     - [VB9, DD6, 19]
     - [VB10, DD6, 19]
     normalize: true
-  group: VB_DD
+  group: [out_B, in_D]
   scale: 0.01762
 - from: VB
   to: VA
@@ -18753,7 +16256,7 @@ synapses:
     - [VB9, VA11, 2]
     - [VB10, VA11, 3]
     normalize: true
-  group: VB_VA
+  group: [out_B, in_A]
   scale: 0.01762
 - from: VB
   to: VD
@@ -18781,7 +16284,7 @@ synapses:
     - [VB10, VD11, 7]
     - [VB10, VD12, 6]
     normalize: true
-  group: VB_VD
+  group: [out_B, in_D]
   scale: 0.01762
 - from: PVM
   to: PVC
@@ -18790,7 +16293,7 @@ synapses:
     - [PVM, PVCL, 1]
     - [PVM, PVCR, 2]
     normalize: true
-  group: PVM_PVC
+  group: [out_PVM, in_PVC]
   scale: 0.01762
 - from: PVM
   to: DVA
@@ -18798,7 +16301,7 @@ synapses:
     contacts:
     - [PVM, DVA, 3]
     normalize: true
-  group: PVM_DVA
+  group: [out_PVM, in_DVA]
   scale: 0.01762
 - from: PVM
   to: PVR
@@ -18806,7 +16309,7 @@ synapses:
     contacts:
     - [PVM, PVR, 3]
     normalize: true
-  group: PVM_PVR
+  group: [out_PVM, in_PVR]
   scale: 0.01762
 - from: PVM
   to: AVM
@@ -18814,7 +16317,7 @@ synapses:
     contacts:
     - [PVM, AVM, 2]
     normalize: true
-  group: PVM_AVM
+  group: [out_PVM, in_AVM]
   scale: 0.01762
 - from: PVM
   to: AVK
@@ -18822,7 +16325,7 @@ synapses:
     contacts:
     - [PVM, AVKL, 15]
     normalize: true
-  group: PVM_AVK
+  group: [out_PVM, in_AVK]
   scale: 0.01762
 - from: PVM
   to: PVM
@@ -18830,7 +16333,7 @@ synapses:
     contacts:
     - [PVM, PVM, 6]
     normalize: true
-  group: PVM_PVM
+  group: [out_PVM, in_PVM]
   scale: 0.01762
 - from: PVM
   to: PDE
@@ -18839,7 +16342,7 @@ synapses:
     - [PVM, PDEL, 10]
     - [PVM, PDER, 7]
     normalize: true
-  group: PVM_PDE
+  group: [out_PVM, in_PDE]
   scale: 0.01762
 - from: PVM
   to: MV
@@ -18847,7 +16350,7 @@ synapses:
     contacts:
     - [PVM, MVR10, 2]
     normalize: true
-  group: PVM_MV
+  group: [out_PVM, in_M]
   scale: 0.5285
 - from: PDE
   to: DVA
@@ -18856,7 +16359,7 @@ synapses:
     - [PDEL, DVA, 7]
     - [PDER, DVA, 1]
     normalize: true
-  group: PDE_DVA
+  group: [out_PDE, in_DVA]
   scale: 0.01762
 - from: PDE
   to: PVR
@@ -18864,7 +16367,7 @@ synapses:
     contacts:
     - [PDEL, PVR, 2]
     normalize: true
-  group: PDE_PVR
+  group: [out_PDE, in_PVR]
   scale: 0.01762
 - from: PDE
   to: AVK
@@ -18873,7 +16376,7 @@ synapses:
     - [PDEL, AVKL, 5]
     - [PDER, AVKL, 16]
     normalize: true
-  group: PDE_AVK
+  group: [out_PDE, in_AVK]
   scale: 0.01762
 - from: PDE
   to: PVM
@@ -18882,7 +16385,7 @@ synapses:
     - [PDEL, PVM, 3]
     - [PDER, PVM, 1]
     normalize: true
-  group: PDE_PVM
+  group: [out_PDE, in_PVM]
   scale: 0.01762
 - from: PDE
   to: PDE
@@ -18890,7 +16393,7 @@ synapses:
     contacts:
     - [PDEL, PDER, 4]
     normalize: true
-  group: PDE_PDE
+  group: [out_PDE, in_PDE]
   scale: 0.01762
 - from: PDE
   to: PVC
@@ -18899,7 +16402,7 @@ synapses:
     - [PDER, PVCL, 1]
     - [PDER, PVCR, 1]
     normalize: true
-  group: PDE_PVC
+  group: [out_PDE, in_PVC]
   scale: 0.01762
 - from: PDE
   to: VB
@@ -18907,7 +16410,7 @@ synapses:
     contacts:
     - [PDER, VB2, 1]
     normalize: true
-  group: PDE_VB
+  group: [out_PDE, in_B]
   scale: 0.01762
 - from: PLM
   to: AVA
@@ -18918,7 +16421,7 @@ synapses:
     - [PLMR, AVAL, 3]
     - [PLMR, AVAR, 5]
     normalize: true
-  group: PLM_AVA
+  group: [out_PLM, in_AVA]
   scale: 0.01762
 - from: PLM
   to: AVD
@@ -18928,7 +16431,7 @@ synapses:
     - [PLMR, AVDL, 8]
     - [PLMR, AVDR, 5]
     normalize: true
-  group: PLM_AVD
+  group: [out_PLM, in_AVD]
   scale: 0.01762
 - from: PLM
   to: DVA
@@ -18937,7 +16440,7 @@ synapses:
     - [PLML, DVA, 9]
     - [PLMR, DVA, 19]
     normalize: true
-  group: PLM_DVA
+  group: [out_PLM, in_DVA]
   scale: 0.01762
 - from: PLM
   to: PDE
@@ -18948,7 +16451,7 @@ synapses:
     - [PLMR, PDEL, 18]
     - [PLMR, PDER, 10]
     normalize: true
-  group: PLM_PDE
+  group: [out_PLM, in_PDE]
   scale: 0.01762
 - from: PLM
   to: VA
@@ -18956,7 +16459,7 @@ synapses:
     contacts:
     - [PLML, VA9, 6]
     normalize: true
-  group: PLM_VA
+  group: [out_PLM, in_A]
   scale: 0.01762
 - from: VA
   to: AS
@@ -18984,7 +16487,7 @@ synapses:
     - [VA7, AS3, 3]
     - [VA7, AS2, 10]
     normalize: true
-  group: VA_AS
+  group: [out_A, in_AS]
   scale: 0.01762
 - from: FLP
   to: ADA
@@ -18993,7 +16496,7 @@ synapses:
     - [FLPR, ADAL, 1]
     - [FLPR, ADAR, 1]
     normalize: true
-  group: FLP_ADA
+  group: [out_FLP, in_ADA]
   scale: 0.01762
 - from: FLP
   to: AVE
@@ -19002,7 +16505,7 @@ synapses:
     - [FLPR, AVER, 7]
     - [FLPR, AVEL, 21]
     normalize: true
-  group: FLP_AVE
+  group: [out_FLP, in_AVE]
   scale: 0.01762
 - from: FLP
   to: AVJ
@@ -19011,7 +16514,7 @@ synapses:
     - [FLPR, AVJL, 2]
     - [FLPR, AVJR, 2]
     normalize: true
-  group: FLP_AVJ
+  group: [out_FLP, in_AVJ]
   scale: 0.01762
 - from: FLP
   to: VB
@@ -19019,7 +16522,7 @@ synapses:
     contacts:
     - [FLPR, VB1, 1]
     normalize: true
-  group: FLP_VB
+  group: [out_FLP, in_B]
   scale: 0.01762
 - from: ADE
   to: SMBV
@@ -19027,7 +16530,7 @@ synapses:
     contacts:
     - [ADEL, SMBVL, 2]
     normalize: true
-  group: ADE_SMBV
+  group: [out_ADE, in_SMB]
   scale: 0.01762
 - from: ADE
   to: RIV
@@ -19036,7 +16539,7 @@ synapses:
     - [ADEL, RIVL, 2]
     - [ADEL, RIVR, 2]
     normalize: true
-  group: ADE_RIV
+  group: [out_ADE, in_RIV]
   scale: 0.01762
 - from: ADE
   to: RIH
@@ -19044,7 +16547,7 @@ synapses:
     contacts:
     - [ADEL, RIH, 3]
     normalize: true
-  group: ADE_RIH
+  group: [out_ADE, in_RIH]
   scale: 0.01762
 - from: ADE
   to: AVH
@@ -19052,7 +16555,7 @@ synapses:
     contacts:
     - [ADEL, AVHL, 2]
     normalize: true
-  group: ADE_AVH
+  group: [out_ADE, in_AVH]
   scale: 0.01762
 - from: ADE
   to: SMBD
@@ -19060,7 +16563,7 @@ synapses:
     contacts:
     - [ADEL, SMBDR, 1]
     normalize: true
-  group: ADE_SMBD
+  group: [out_ADE, in_SMB]
   scale: 0.01762
 - from: ADE
   to: RMH
@@ -19069,7 +16572,7 @@ synapses:
     - [ADEL, RMHL, 1]
     - [ADEL, RMHR, 2]
     normalize: true
-  group: ADE_RMH
+  group: [out_ADE, in_RMH]
   scale: 0.01762
 - from: ADE
   to: SIAD
@@ -19077,7 +16580,7 @@ synapses:
     contacts:
     - [ADEL, SIADR, 2]
     normalize: true
-  group: ADE_SIAD
+  group: [out_ADE, in_SIA]
   scale: 0.01762
 - from: ADE
   to: SAAD
@@ -19085,7 +16588,7 @@ synapses:
     contacts:
     - [ADEL, SAADR, 1]
     normalize: true
-  group: ADE_SAAD
+  group: [out_ADE, in_SAA]
   scale: 0.01762
 - from: ADE
   to: ALM
@@ -19093,7 +16596,7 @@ synapses:
     contacts:
     - [ADEL, ALML, 1]
     normalize: true
-  group: ADE_ALM
+  group: [out_ADE, in_ALM]
   scale: 0.01762
 - from: ADE
   to: RIF
@@ -19101,7 +16604,7 @@ synapses:
     contacts:
     - [ADEL, RIFL, 1]
     normalize: true
-  group: ADE_RIF
+  group: [out_ADE, in_RIF]
   scale: 0.01762
 - from: ADE
   to: BDU
@@ -19109,7 +16612,7 @@ synapses:
     contacts:
     - [ADEL, BDUL, 1]
     normalize: true
-  group: ADE_BDU
+  group: [out_ADE, in_BDU]
   scale: 0.01762
 - from: ADE
   to: VB
@@ -19117,7 +16620,7 @@ synapses:
     contacts:
     - [ADEL, VB1, 2]
     normalize: true
-  group: ADE_VB
+  group: [out_ADE, in_B]
   scale: 0.01762
 - from: ADE
   to: AVL
@@ -19125,7 +16628,7 @@ synapses:
     contacts:
     - [ADEL, AVL, 1]
     normalize: true
-  group: ADE_AVL
+  group: [out_ADE, in_AVL]
   scale: 0.01762
 - from: ADE
   to: RME
@@ -19133,7 +16636,7 @@ synapses:
     contacts:
     - [ADEL, RMER, 1]
     normalize: true
-  group: ADE_RME
+  group: [out_ADE, in_RME]
   scale: 0.01762
 - from: ADE
   to: SIBD
@@ -19141,7 +16644,7 @@ synapses:
     contacts:
     - [ADEL, SIBDR, 2]
     normalize: true
-  group: ADE_SIBD
+  group: [out_ADE, in_SIB]
   scale: 0.01762
 - from: ADE
   to: MV
@@ -19149,7 +16652,7 @@ synapses:
     contacts:
     - [ADEL, MVL01, 4]
     normalize: true
-  group: ADE_MV
+  group: [out_ADE, in_M]
   scale: 0.5285
 - from: DD
   to: DA
@@ -19159,7 +16662,7 @@ synapses:
     - [DD2, DA3, 2]
     - [DD3, DA5, 1]
     normalize: true
-  group: DD_DA
+  group: [out_D, in_A]
   scale: 0.01762
 - from: DD
   to: MD
@@ -19172,7 +16675,7 @@ synapses:
     - [DD3, MD, 42]
     - [DD4, MD, 43]
     normalize: true
-  group: DD_MD
+  group: [out_D, in_M]
   scale: 0.5285
 - from: DD
   to: VD
@@ -19183,7 +16686,7 @@ synapses:
     - [DD2, VD3, 1]
     - [DD2, VD4, 1]
     normalize: true
-  group: DD_VD
+  group: [out_D, in_D]
   scale: 0.01762
 - from: VA
   to: DA
@@ -19193,7 +16696,7 @@ synapses:
     - [VA12, DA8, 9]
     - [VA12, DA9, 17]
     normalize: true
-  group: VA_DA
+  group: [out_A, in_A]
   scale: 0.01762
 - from: VB
   to: RMF
@@ -19201,7 +16704,7 @@ synapses:
     contacts:
     - [VB1, RMFL, 10]
     normalize: true
-  group: VB_RMF
+  group: [out_B, in_RMF]
   scale: 0.01762
 - from: VB
   to: AIB
@@ -19209,7 +16712,7 @@ synapses:
     contacts:
     - [VB1, AIBR, 2]
     normalize: true
-  group: VB_AIB
+  group: [out_B, in_AIB]
   scale: 0.01762
 - from: VB
   to: ADA
@@ -19217,7 +16720,7 @@ synapses:
     contacts:
     - [VB1, ADAL, 5]
     normalize: true
-  group: VB_ADA
+  group: [out_B, in_ADA]
   scale: 0.01762
 - from: VB
   to: SMBV
@@ -19225,7 +16728,7 @@ synapses:
     contacts:
     - [VB1, SMBVL, 3]
     normalize: true
-  group: VB_SMBV
+  group: [out_B, in_SMB]
   scale: 0.01762
 - from: VB
   to: RIM
@@ -19233,7 +16736,7 @@ synapses:
     contacts:
     - [VB1, RIML, 10]
     normalize: true
-  group: VB_RIM
+  group: [out_B, in_RIM]
   scale: 0.01762
 - from: VB
   to: SAAD
@@ -19242,7 +16745,7 @@ synapses:
     - [VB1, SAADL, 18]
     - [VB1, SAADR, 5]
     normalize: true
-  group: VB_SAAD
+  group: [out_B, in_SAA]
   scale: 0.01762
 - from: VB
   to: SABD
@@ -19250,7 +16753,7 @@ synapses:
     contacts:
     - [VB1, SABD, 1]
     normalize: true
-  group: VB_SABD
+  group: [out_B, in_SAB]
   scale: 0.01762
 - from: VB
   to: VB
@@ -19260,7 +16763,7 @@ synapses:
     - [VB6, VB7, 1]
     - [VB4, VB5, 1]
     normalize: true
-  group: VB_VB
+  group: [out_B, in_B]
   scale: 0.01762
 - from: URYD
   to: AIZ
@@ -19268,7 +16771,7 @@ synapses:
     contacts:
     - [URYDL, AIZL, 1]
     normalize: true
-  group: URYD_AIZ
+  group: [out_URY, in_AIZ]
   scale: 0.01762
 - from: URYD
   to: RIB
@@ -19277,7 +16780,7 @@ synapses:
     - [URYDL, RIBL, 8]
     - [URYDR, RIBR, 1]
     normalize: true
-  group: URYD_RIB
+  group: [out_URY, in_RIB]
   scale: 0.01762
 - from: URYD
   to: AVE
@@ -19288,7 +16791,7 @@ synapses:
     - [URYDR, AVER, 2]
     - [URYDR, AVEL, 5]
     normalize: true
-  group: URYD_AVE
+  group: [out_URY, in_AVE]
   scale: 0.01762
 - from: URYD
   to: IL1D
@@ -19297,7 +16800,7 @@ synapses:
     - [URYDL, IL1DL, 3]
     - [URYDR, IL1DR, 5]
     normalize: true
-  group: URYD_IL1D
+  group: [out_URY, in_IL1_dv]
   scale: 0.01762
 - from: URYD
   to: RMDD
@@ -19306,7 +16809,7 @@ synapses:
     - [URYDL, RMDDR, 15]
     - [URYDR, RMDDL, 9]
     normalize: true
-  group: URYD_RMDD
+  group: [out_URY, in_RMD_dv]
   scale: 0.01762
 - from: URYD
   to: SMDD
@@ -19316,7 +16819,7 @@ synapses:
     - [URYDL, SMDDL, 2]
     - [URYDR, SMDDL, 11]
     normalize: true
-  group: URYD_SMDD
+  group: [out_URY, in_SMD]
   scale: 0.01762
 - from: URYD
   to: RMDV
@@ -19325,7 +16828,7 @@ synapses:
     - [URYDL, RMDVL, 18]
     - [URYDR, RMDVR, 12]
     normalize: true
-  group: URYD_RMDV
+  group: [out_URY, in_RMD_dv]
   scale: 0.01762
 - from: URYD
   to: OLL
@@ -19333,7 +16836,7 @@ synapses:
     contacts:
     - [URYDL, OLLL, 3]
     normalize: true
-  group: URYD_OLL
+  group: [out_URY, in_OLL]
   scale: 0.01762
 - from: URYD
   to: OLQD
@@ -19342,7 +16845,7 @@ synapses:
     - [URYDL, OLQDL, 2]
     - [URYDR, OLQDR, 1]
     normalize: true
-  group: URYD_OLQD
+  group: [out_URY, in_OLQ]
   scale: 0.01762
 - from: RIM
   to: ADA
@@ -19350,7 +16853,7 @@ synapses:
     contacts:
     - [RIMR, ADAR, 9]
     normalize: true
-  group: RIM_ADA
+  group: [out_RIM, in_ADA]
   scale: 0.01762
 - from: RIM
   to: AVJ
@@ -19358,7 +16861,7 @@ synapses:
     contacts:
     - [RIMR, AVJL, 4]
     normalize: true
-  group: RIM_AVJ
+  group: [out_RIM, in_AVJ]
   scale: 0.01762
 - from: RIM
   to: RIS
@@ -19366,7 +16869,7 @@ synapses:
     contacts:
     - [RIMR, RIS, 2]
     normalize: true
-  group: RIM_RIS
+  group: [out_RIM, in_RIS]
   scale: 0.01762
 - from: SABD
   to: SAAD
@@ -19375,7 +16878,7 @@ synapses:
     - [SABD, SAADL, 4]
     - [SABD, SAADR, 4]
     normalize: true
-  group: SABD_SAAD
+  group: [out_SAB, in_SAA]
   scale: 0.01762
 - from: SABD
   to: MD
@@ -19390,7 +16893,7 @@ synapses:
     - [SABD, MDL04, 63]
     - [SABD, MDR06, 20]
     normalize: true
-  group: SABD_MD
+  group: [out_SAB, in_M]
   scale: 0.5285
 - from: VA
   to: PVC
@@ -19399,7 +16902,7 @@ synapses:
     - [VA12, PVCL, 3]
     - [VA12, PVCR, 4]
     normalize: true
-  group: VA_PVC
+  group: [out_A, in_PVC]
   scale: 0.01762
 - from: VA
   to: DB
@@ -19407,7 +16910,7 @@ synapses:
     contacts:
     - [VA12, DB7, 10]
     normalize: true
-  group: VA_DB
+  group: [out_A, in_B]
   scale: 0.01762
 - from: VA
   to: PHC
@@ -19415,7 +16918,7 @@ synapses:
     contacts:
     - [VA12, PHCR, 1]
     normalize: true
-  group: VA_PHC
+  group: [out_A, in_PHC]
   scale: 0.01762
 - from: VA
   to: LUA
@@ -19423,7 +16926,7 @@ synapses:
     contacts:
     - [VA12, LUAL, 2]
     normalize: true
-  group: VA_LUA
+  group: [out_A, in_LUA]
   scale: 0.01762
 - from: VB
   to: PVC
@@ -19431,7 +16934,7 @@ synapses:
     contacts:
     - [VB11, PVCR, 1]
     normalize: true
-  group: VB_PVC
+  group: [out_B, in_PVC]
   scale: 0.01762
 - from: VB
   to: PVW
@@ -19440,7 +16943,7 @@ synapses:
     - [VB11, PVWL, 1]
     - [VB11, PVWR, 1]
     normalize: true
-  group: VB_PVW
+  group: [out_B, in_PVW]
   scale: 0.01762
 - from: PVD
   to: AVA
@@ -19451,7 +16954,7 @@ synapses:
     - [PVDR, AVAL, 9]
     - [PVDR, AVAR, 30]
     normalize: true
-  group: PVD_AVA
+  group: [out_PVD, in_AVA]
   scale: 0.01762
 - from: PVD
   to: AVF
@@ -19459,7 +16962,7 @@ synapses:
     contacts:
     - [PVDL, AVFL, 1]
     normalize: true
-  group: PVD_AVF
+  group: [out_PVD, in_AVF]
   scale: 0.01762
 - from: PVD
   to: AVD
@@ -19469,7 +16972,7 @@ synapses:
     - [PVDL, AVDR, 1]
     - [PVDR, AVDL, 1]
     normalize: true
-  group: PVD_AVD
+  group: [out_PVD, in_AVD]
   scale: 0.01762
 - from: PVD
   to: PVC
@@ -19480,7 +16983,7 @@ synapses:
     - [PVDR, PVCL, 29]
     - [PVDR, PVCR, 29]
     normalize: true
-  group: PVD_PVC
+  group: [out_PVD, in_PVC]
   scale: 0.01762
 - from: PVD
   to: PVP
@@ -19488,7 +16991,7 @@ synapses:
     contacts:
     - [PVDL, PVPL, 1]
     normalize: true
-  group: PVD_PVP
+  group: [out_PVD, in_PVP]
   scale: 0.01762
 - from: PVD
   to: AVG
@@ -19496,7 +16999,7 @@ synapses:
     contacts:
     - [PVDL, AVG, 8]
     normalize: true
-  group: PVD_AVG
+  group: [out_PVD, in_AVG]
   scale: 0.01762
 - from: PVD
   to: PVD
@@ -19505,7 +17008,7 @@ synapses:
     - [PVDL, PVDR, 10]
     - [PVDR, PVDL, 2]
     normalize: true
-  group: PVD_PVD
+  group: [out_PVD, in_PVD]
   scale: 0.01762
 - from: PVD
   to: DD
@@ -19513,7 +17016,7 @@ synapses:
     contacts:
     - [PVDL, DD5, 3]
     normalize: true
-  group: PVD_DD
+  group: [out_PVD, in_D]
   scale: 0.01762
 - from: PVD
   to: VD
@@ -19521,7 +17024,7 @@ synapses:
     contacts:
     - [PVDL, VD10, 3]
     normalize: true
-  group: PVD_VD
+  group: [out_PVD, in_D]
   scale: 0.01762
 - from: PVD
   to: DVA
@@ -19529,7 +17032,7 @@ synapses:
     contacts:
     - [PVDR, DVA, 5]
     normalize: true
-  group: PVD_DVA
+  group: [out_PVD, in_DVA]
   scale: 0.01762
 - from: PVD
   to: PVR
@@ -19537,7 +17040,7 @@ synapses:
     contacts:
     - [PVDR, PVR, 4]
     normalize: true
-  group: PVD_PVR
+  group: [out_PVD, in_PVR]
   scale: 0.01762
 - from: PVD
   to: VA
@@ -19546,7 +17049,7 @@ synapses:
     - [PVDR, VA9, 2]
     - [PVDR, VA12, 3]
     normalize: true
-  group: PVD_VA
+  group: [out_PVD, in_A]
   scale: 0.01762
 - from: PVD
   to: VB
@@ -19555,7 +17058,7 @@ synapses:
     - [PVDR, VB5, 2]
     - [PVDR, VB6, 4]
     normalize: true
-  group: PVD_VB
+  group: [out_PVD, in_B]
   scale: 0.01762
 - from: VD
   to: MV
@@ -19575,7 +17078,7 @@ synapses:
     - [VD5, MV, 25]
     - [VD8, MV, 24]
     normalize: true
-  group: VD_MV
+  group: [out_D, in_M]
   scale: 0.5285
 - from: VD
   to: VA
@@ -19598,7 +17101,7 @@ synapses:
     - [VD8, VA9, 1]
     - [VD8, VA8, 2]
     normalize: true
-  group: VD_VA
+  group: [out_D, in_A]
   scale: 0.01762
 - from: VD
   to: VB
@@ -19620,7 +17123,7 @@ synapses:
     - [VD5, VB4, 2]
     - [VD8, VB7, 2]
     normalize: true
-  group: VD_VB
+  group: [out_D, in_B]
   scale: 0.01762
 - from: VB
   to: DVA
@@ -19628,7 +17131,7 @@ synapses:
     contacts:
     - [VB6, DVA, 1]
     normalize: true
-  group: VB_DVA
+  group: [out_B, in_DVA]
   scale: 0.01762
 - from: VB
   to: PVN
@@ -19636,7 +17139,7 @@ synapses:
     contacts:
     - [VB6, PVNR, 1]
     normalize: true
-  group: VB_PVN
+  group: [out_B, in_PVN]
   scale: 0.01762
 - from: OLL
   to: URYD
@@ -19644,7 +17147,7 @@ synapses:
     contacts:
     - [OLLL, URYDL, 2]
     normalize: true
-  group: OLL_URYD
+  group: [out_OLL, in_URY]
   scale: 0.01762
 - from: OLL
   to: URYV
@@ -19652,7 +17155,7 @@ synapses:
     contacts:
     - [OLLL, URYVL, 1]
     normalize: true
-  group: OLL_URYV
+  group: [out_OLL, in_URY]
   scale: 0.01762
 - from: IL1
   to: IL2
@@ -19660,7 +17163,7 @@ synapses:
     contacts:
     - [IL1L, IL2L, 1]
     normalize: true
-  group: IL1_IL2
+  group: [out_IL1, in_IL2]
   scale: 0.01762
 - from: IL1
   to: AVE
@@ -19670,7 +17173,7 @@ synapses:
     - [IL1R, AVER, 5]
     - [IL1R, AVEL, 2]
     normalize: true
-  group: IL1_AVE
+  group: [out_IL1, in_AVE]
   scale: 0.01762
 - from: IL1
   to: RMG
@@ -19678,7 +17181,7 @@ synapses:
     contacts:
     - [IL1L, RMGL, 1]
     normalize: true
-  group: IL1_RMG
+  group: [out_IL1, in_RMG]
   scale: 0.01762
 - from: IL1
   to: RMDD
@@ -19688,7 +17191,7 @@ synapses:
     - [IL1R, RMDDL, 8]
     - [IL1R, RMDDR, 12]
     normalize: true
-  group: IL1_RMDD
+  group: [out_IL1, in_RMD_dv]
   scale: 0.01762
 - from: IL1
   to: RMD
@@ -19698,7 +17201,7 @@ synapses:
     - [IL1R, RMDR, 4]
     - [IL1R, RMDL, 11]
     normalize: true
-  group: IL1_RMD
+  group: [out_IL1, in_RMD]
   scale: 0.01762
 - from: IL1
   to: RMDV
@@ -19709,7 +17212,7 @@ synapses:
     - [IL1R, RMDVL, 8]
     - [IL1R, RMDVR, 17]
     normalize: true
-  group: IL1_RMDV
+  group: [out_IL1, in_RMD_dv]
   scale: 0.01762
 - from: IL1
   to: ADE
@@ -19717,7 +17220,7 @@ synapses:
     contacts:
     - [IL1L, ADEL, 3]
     normalize: true
-  group: IL1_ADE
+  group: [out_IL1, in_ADE]
   scale: 0.01762
 - from: IL1
   to: OLL
@@ -19726,7 +17229,7 @@ synapses:
     - [IL1L, OLLL, 1]
     - [IL1R, OLLR, 1]
     normalize: true
-  group: IL1_OLL
+  group: [out_IL1, in_OLL]
   scale: 0.01762
 - from: IL1
   to: URB
@@ -19734,7 +17237,7 @@ synapses:
     contacts:
     - [IL1L, URBL, 1]
     normalize: true
-  group: IL1_URB
+  group: [out_IL1, in_URB]
   scale: 0.01762
 - from: IL1
   to: RME
@@ -19743,7 +17246,7 @@ synapses:
     - [IL1L, RMER, 4]
     - [IL1R, RMEL, 5]
     normalize: true
-  group: IL1_RME
+  group: [out_IL1, in_RME]
   scale: 0.01762
 - from: IL1
   to: MD
@@ -19756,7 +17259,7 @@ synapses:
     - [IL1R, MDR03, 16]
     - [IL1R, MDR05, 13]
     normalize: true
-  group: IL1_MD
+  group: [out_IL1, in_M]
   scale: 0.5285
 - from: IL1
   to: MV
@@ -19767,7 +17270,7 @@ synapses:
     - [IL1L, MVL04, 4]
     - [IL1R, MVR04, 19]
     normalize: true
-  group: IL1_MV
+  group: [out_IL1, in_M]
   scale: 0.5285
 - from: IL1
   to: URAV
@@ -19775,7 +17278,7 @@ synapses:
     contacts:
     - [IL1L, URAVL, 4]
     normalize: true
-  group: IL1_URAV
+  group: [out_IL1, in_URA]
   scale: 0.01762
 - from: URB
   to: RMDD
@@ -19783,7 +17286,7 @@ synapses:
     contacts:
     - [URBL, RMDDR, 2]
     normalize: true
-  group: URB_RMDD
+  group: [out_URB, in_RMD_dv]
   scale: 0.01762
 - from: URB
   to: PVR
@@ -19791,7 +17294,7 @@ synapses:
     contacts:
     - [URBL, PVR, 1]
     normalize: true
-  group: URB_PVR
+  group: [out_URB, in_PVR]
   scale: 0.01762
 - from: URB
   to: RMH
@@ -19799,7 +17302,7 @@ synapses:
     contacts:
     - [URBL, RMHR, 5]
     normalize: true
-  group: URB_RMH
+  group: [out_URB, in_RMH]
   scale: 0.01762
 - from: URB
   to: URYD
@@ -19807,7 +17310,7 @@ synapses:
     contacts:
     - [URBL, URYDL, 1]
     normalize: true
-  group: URB_URYD
+  group: [out_URB, in_URY]
   scale: 0.01762
 - from: URB
   to: URB
@@ -19815,7 +17318,7 @@ synapses:
     contacts:
     - [URBL, URBL, 1]
     normalize: true
-  group: URB_URB
+  group: [out_URB, in_URB]
   scale: 0.01762
 - from: AVL
   to: HSN
@@ -19823,7 +17326,7 @@ synapses:
     contacts:
     - [AVL, HSNR, 2]
     normalize: true
-  group: AVL_HSN
+  group: [out_AVL, in_HSN]
   scale: 0.01762
 - from: AVL
   to: PVP
@@ -19831,7 +17334,7 @@ synapses:
     contacts:
     - [AVL, PVPR, 2]
     normalize: true
-  group: AVL_PVP
+  group: [out_AVL, in_PVP]
   scale: 0.01762
 - from: AVL
   to: AVE
@@ -19839,7 +17342,7 @@ synapses:
     contacts:
     - [AVL, AVEL, 3]
     normalize: true
-  group: AVL_AVE
+  group: [out_AVL, in_AVE]
   scale: 0.01762
 - from: AVL
   to: RIS
@@ -19847,7 +17350,7 @@ synapses:
     contacts:
     - [AVL, RIS, 1]
     normalize: true
-  group: AVL_RIS
+  group: [out_AVL, in_RIS]
   scale: 0.01762
 - from: AVL
   to: DD
@@ -19856,7 +17359,7 @@ synapses:
     - [AVL, DD1, 4]
     - [AVL, DD6, 1]
     normalize: true
-  group: AVL_DD
+  group: [out_AVL, in_D]
   scale: 0.01762
 - from: AVL
   to: RIM
@@ -19864,7 +17367,7 @@ synapses:
     contacts:
     - [AVL, RIMR, 2]
     normalize: true
-  group: AVL_RIM
+  group: [out_AVL, in_RIM]
   scale: 0.01762
 - from: AVL
   to: SABD
@@ -19872,7 +17375,7 @@ synapses:
     contacts:
     - [AVL, SABD, 9]
     normalize: true
-  group: AVL_SABD
+  group: [out_AVL, in_SAB]
   scale: 0.01762
 - from: AVL
   to: DVC
@@ -19880,7 +17383,7 @@ synapses:
     contacts:
     - [AVL, DVC, 2]
     normalize: true
-  group: AVL_DVC
+  group: [out_AVL, in_DVC]
   scale: 0.01762
 - from: AVL
   to: MV
@@ -19893,7 +17396,7 @@ synapses:
     - [AVL, MVL12, 1]
     - [AVL, MVL15, 1]
     normalize: true
-  group: AVL_MV
+  group: [out_AVL, in_M]
   scale: 0.5285
 - from: AVL
   to: AVK
@@ -19901,7 +17404,7 @@ synapses:
     contacts:
     - [AVL, AVKR, 2]
     normalize: true
-  group: AVL_AVK
+  group: [out_AVL, in_AVK]
   scale: 0.01762
 - from: AVL
   to: VC
@@ -19911,7 +17414,7 @@ synapses:
     - [AVL, VC1, 2]
     - [AVL, VC6, 1]
     normalize: true
-  group: AVL_VC
+  group: [out_AVL, in_VC]
   scale: 0.01762
 - from: AVL
   to: DVB
@@ -19919,7 +17422,7 @@ synapses:
     contacts:
     - [AVL, DVB, 1]
     normalize: true
-  group: AVL_DVB
+  group: [out_AVL, in_DVB]
   scale: 0.01762
 - from: AVL
   to: PVW
@@ -19927,7 +17430,7 @@ synapses:
     contacts:
     - [AVL, PVWL, 1]
     normalize: true
-  group: AVL_PVW
+  group: [out_AVL, in_PVW]
   scale: 0.01762
 - from: AVL
   to: VD
@@ -19935,7 +17438,7 @@ synapses:
     contacts:
     - [AVL, VD12, 3]
     normalize: true
-  group: AVL_VD
+  group: [out_AVL, in_D]
   scale: 0.01762
 - from: AVL
   to: SABV
@@ -19944,7 +17447,7 @@ synapses:
     - [AVL, SABVL, 9]
     - [AVL, SABVR, 6]
     normalize: true
-  group: AVL_SABV
+  group: [out_AVL, in_SAB]
   scale: 0.01762
 - from: RME
   to: RMH
@@ -19952,7 +17455,7 @@ synapses:
     contacts:
     - [RMER, RMHR, 3]
     normalize: true
-  group: RME_RMH
+  group: [out_RME, in_RMH]
   scale: 0.01762
 - from: RME
   to: IL1
@@ -19961,7 +17464,7 @@ synapses:
     - [RMER, IL1L, 4]
     - [RMEL, IL1R, 2]
     normalize: true
-  group: RME_IL1
+  group: [out_RME, in_IL1]
   scale: 0.01762
 - from: RME
   to: RME
@@ -19969,7 +17472,7 @@ synapses:
     contacts:
     - [RMER, RMER, 5]
     normalize: true
-  group: RME_RME
+  group: [out_RME, in_RME]
   scale: 0.01762
 - from: RME
   to: MD
@@ -19980,7 +17483,7 @@ synapses:
     - [RMEL, MDR03, 22]
     - [RMEL, MDR05, 7]
     normalize: true
-  group: RME_MD
+  group: [out_RME, in_M]
   scale: 0.5285
 - from: RME
   to: MV
@@ -19990,7 +17493,7 @@ synapses:
     - [RMER, MVL04, 7]
     - [RMEL, MVR04, 9]
     normalize: true
-  group: RME_MV
+  group: [out_RME, in_M]
   scale: 0.5285
 - from: RMD
   to: RIV
@@ -19998,7 +17501,7 @@ synapses:
     contacts:
     - [RMDL, RIVL, 1]
     normalize: true
-  group: RMD_RIV
+  group: [out_RMD, in_RIV]
   scale: 0.01762
 - from: RMD
   to: URX
@@ -20006,7 +17509,7 @@ synapses:
     contacts:
     - [RMDL, URXR, 1]
     normalize: true
-  group: RMD_URX
+  group: [out_RMD, in_URX]
   scale: 0.01762
 - from: RMD
   to: SMBV
@@ -20014,7 +17517,7 @@ synapses:
     contacts:
     - [RMDL, SMBVR, 2]
     normalize: true
-  group: RMD_SMBV
+  group: [out_RMD, in_SMB]
   scale: 0.01762
 - from: RMD
   to: RIB
@@ -20022,7 +17525,7 @@ synapses:
     contacts:
     - [RMDL, RIBR, 1]
     normalize: true
-  group: RMD_RIB
+  group: [out_RMD, in_RIB]
   scale: 0.01762
 - from: RMD
   to: RMH
@@ -20030,7 +17533,7 @@ synapses:
     contacts:
     - [RMDL, RMHL, 3]
     normalize: true
-  group: RMD_RMH
+  group: [out_RMD, in_RMH]
   scale: 0.01762
 - from: RMD
   to: ADE
@@ -20038,7 +17541,7 @@ synapses:
     contacts:
     - [RMDL, ADER, 3]
     normalize: true
-  group: RMD_ADE
+  group: [out_RMD, in_ADE]
   scale: 0.01762
 - from: RMD
   to: SIBV
@@ -20046,7 +17549,7 @@ synapses:
     contacts:
     - [RMDL, SIBVR, 3]
     normalize: true
-  group: RMD_SIBV
+  group: [out_RMD, in_SIB]
   scale: 0.01762
 - from: RMD
   to: RMF
@@ -20054,7 +17557,7 @@ synapses:
     contacts:
     - [RMDL, RMFR, 1]
     normalize: true
-  group: RMD_RMF
+  group: [out_RMD, in_RMF]
   scale: 0.01762
 - from: SIBD
   to: SIAD
@@ -20063,7 +17566,7 @@ synapses:
     - [SIBDR, SIADR, 2]
     - [SIBDL, SIADL, 2]
     normalize: true
-  group: SIBD_SIAD
+  group: [out_SIB, in_SIA]
   scale: 0.01762
 - from: SIBD
   to: SMDD
@@ -20071,7 +17574,7 @@ synapses:
     contacts:
     - [SIBDR, SMDDR, 10]
     normalize: true
-  group: SIBD_SMDD
+  group: [out_SIB, in_SMD]
   scale: 0.01762
 - from: SIBD
   to: MD
@@ -20103,7 +17606,7 @@ synapses:
     - [SIBDL, MDR15, 3]
     - [SIBDL, MDR16, 1]
     normalize: true
-  group: SIBD_MD
+  group: [out_SIB, in_M]
   scale: 0.5285
 - from: IL1
   to: URX
@@ -20111,7 +17614,7 @@ synapses:
     contacts:
     - [IL1R, URXR, 1]
     normalize: true
-  group: IL1_URX
+  group: [out_IL1, in_URX]
   scale: 0.01762
 - from: IL1
   to: RMH
@@ -20119,7 +17622,7 @@ synapses:
     contacts:
     - [IL1R, RMHL, 3]
     normalize: true
-  group: IL1_RMH
+  group: [out_IL1, in_RMH]
   scale: 0.01762
 - from: SMDV
   to: AIB
@@ -20127,7 +17630,7 @@ synapses:
     contacts:
     - [SMDVR, AIBR, 1]
     normalize: true
-  group: SMDV_AIB
+  group: [out_SMD, in_AIB]
   scale: 0.01762
 - from: SMDV
   to: RIM
@@ -20135,7 +17638,7 @@ synapses:
     contacts:
     - [SMDVR, RIML, 1]
     normalize: true
-  group: SMDV_RIM
+  group: [out_SMD, in_RIM]
   scale: 0.01762
 - from: SMDV
   to: AVA
@@ -20143,7 +17646,7 @@ synapses:
     contacts:
     - [SMDVR, AVAR, 1]
     normalize: true
-  group: SMDV_AVA
+  group: [out_SMD, in_AVA]
   scale: 0.01762
 - from: SMDV
   to: AVE
@@ -20151,7 +17654,7 @@ synapses:
     contacts:
     - [SMDVR, AVER, 1]
     normalize: true
-  group: SMDV_AVE
+  group: [out_SMD, in_AVE]
   scale: 0.01762
 - from: SMDV
   to: VB
@@ -20159,7 +17662,7 @@ synapses:
     contacts:
     - [SMDVR, VB1, 1]
     normalize: true
-  group: SMDV_VB
+  group: [out_SMD, in_B]
   scale: 0.01762
 - from: SMDV
   to: RMED
@@ -20167,7 +17670,7 @@ synapses:
     contacts:
     - [SMDVR, RMED, 9]
     normalize: true
-  group: SMDV_RMED
+  group: [out_SMD, in_RME_dv]
   scale: 0.01762
 - from: VB
   to: AVE
@@ -20175,7 +17678,7 @@ synapses:
     contacts:
     - [VB2, AVEL, 1]
     normalize: true
-  group: VB_AVE
+  group: [out_B, in_AVE]
   scale: 0.01762
 - from: VB
   to: VC
@@ -20183,7 +17686,7 @@ synapses:
     contacts:
     - [VB2, VC2, 1]
     normalize: true
-  group: VB_VC
+  group: [out_B, in_VC]
   scale: 0.01762
 - from: PHA
   to: PVQ
@@ -20193,7 +17696,7 @@ synapses:
     - [PHAR, PVQL, 4]
     - [PHAR, PVQR, 1]
     normalize: true
-  group: PHA_PVQ
+  group: [out_PHA, in_PVQ]
   scale: 0.01762
 - from: PHA
   to: AVH
@@ -20203,7 +17706,7 @@ synapses:
     - [PHAL, AVHL, 4]
     - [PHAR, AVHR, 1]
     normalize: true
-  group: PHA_AVH
+  group: [out_PHA, in_AVH]
   scale: 0.01762
 - from: PHA
   to: AVF
@@ -20211,7 +17714,7 @@ synapses:
     contacts:
     - [PHAL, AVFL, 4]
     normalize: true
-  group: PHA_AVF
+  group: [out_PHA, in_AVF]
   scale: 0.01762
 - from: PHA
   to: AVD
@@ -20220,7 +17723,7 @@ synapses:
     - [PHAL, AVDR, 2]
     - [PHAR, AVDR, 2]
     normalize: true
-  group: PHA_AVD
+  group: [out_PHA, in_AVD]
   scale: 0.01762
 - from: PHA
   to: DVA
@@ -20229,7 +17732,7 @@ synapses:
     - [PHAL, DVA, 2]
     - [PHAR, DVA, 6]
     normalize: true
-  group: PHA_DVA
+  group: [out_PHA, in_DVA]
   scale: 0.01762
 - from: PHA
   to: PHB
@@ -20240,7 +17743,7 @@ synapses:
     - [PHAR, PHBL, 3]
     - [PHAR, PHBR, 8]
     normalize: true
-  group: PHA_PHB
+  group: [out_PHA, in_PHB]
   scale: 0.01762
 - from: PHA
   to: AVG
@@ -20249,7 +17752,7 @@ synapses:
     - [PHAL, AVG, 11]
     - [PHAR, AVG, 9]
     normalize: true
-  group: PHA_AVG
+  group: [out_PHA, in_AVG]
   scale: 0.01762
 - from: PHA
   to: DA
@@ -20258,7 +17761,7 @@ synapses:
     - [PHAL, DA8, 3]
     - [PHAR, DA8, 2]
     normalize: true
-  group: PHA_DA
+  group: [out_PHA, in_A]
   scale: 0.01762
 - from: PHA
   to: PHA
@@ -20267,7 +17770,7 @@ synapses:
     - [PHAL, PHAR, 13]
     - [PHAR, PHAL, 11]
     normalize: true
-  group: PHA_PHA
+  group: [out_PHA, in_PHA]
   scale: 0.01762
 - from: PHA
   to: PVP
@@ -20275,7 +17778,7 @@ synapses:
     contacts:
     - [PHAR, PVPL, 3]
     normalize: true
-  group: PHA_PVP
+  group: [out_PHA, in_PVP]
   scale: 0.01762
 - from: PHA
   to: PVT
@@ -20283,7 +17786,7 @@ synapses:
     contacts:
     - [PHAR, PVT, 2]
     normalize: true
-  group: PHA_PVT
+  group: [out_PHA, in_PVT]
   scale: 0.01762
 - from: PHB
   to: PHC
@@ -20292,7 +17795,7 @@ synapses:
     - [PHBR, PHCL, 1]
     - [PHBR, PHCR, 3]
     normalize: true
-  group: PHB_PHC
+  group: [out_PHB, in_PHC]
   scale: 0.01762
 - from: PVT
   to: AIB
@@ -20301,7 +17804,7 @@ synapses:
     - [PVT, AIBL, 5]
     - [PVT, AIBR, 10]
     normalize: true
-  group: PVT_AIB
+  group: [out_PVT, in_AIB]
   scale: 0.01762
 - from: PVT
   to: RMF
@@ -20310,7 +17813,7 @@ synapses:
     - [PVT, RMFL, 3]
     - [PVT, RMFR, 7]
     normalize: true
-  group: PVT_RMF
+  group: [out_PVT, in_RMF]
   scale: 0.01762
 - from: PVT
   to: RIG
@@ -20319,7 +17822,7 @@ synapses:
     - [PVT, RIGR, 6]
     - [PVT, RIGL, 1]
     normalize: true
-  group: PVT_RIG
+  group: [out_PVT, in_RIG]
   scale: 0.01762
 - from: PVT
   to: RIH
@@ -20327,7 +17830,7 @@ synapses:
     contacts:
     - [PVT, RIH, 2]
     normalize: true
-  group: PVT_RIH
+  group: [out_PVT, in_RIH]
   scale: 0.01762
 - from: PVT
   to: RIS
@@ -20335,7 +17838,7 @@ synapses:
     contacts:
     - [PVT, RIS, 1]
     normalize: true
-  group: PVT_RIS
+  group: [out_PVT, in_RIS]
   scale: 0.01762
 - from: PVT
   to: AVK
@@ -20344,7 +17847,7 @@ synapses:
     - [PVT, AVKL, 7]
     - [PVT, AVKR, 8]
     normalize: true
-  group: PVT_AVK
+  group: [out_PVT, in_AVK]
   scale: 0.01762
 - from: PVT
   to: AVL
@@ -20352,7 +17855,7 @@ synapses:
     contacts:
     - [PVT, AVL, 3]
     normalize: true
-  group: PVT_AVL
+  group: [out_PVT, in_AVL]
   scale: 0.01762
 - from: PVT
   to: RMEV
@@ -20360,7 +17863,7 @@ synapses:
     contacts:
     - [PVT, RMEV, 4]
     normalize: true
-  group: PVT_RMEV
+  group: [out_PVT, in_RME_dv]
   scale: 0.01762
 - from: PVT
   to: DVC
@@ -20368,7 +17871,7 @@ synapses:
     contacts:
     - [PVT, DVC, 3]
     normalize: true
-  group: PVT_DVC
+  group: [out_PVT, in_DVC]
   scale: 0.01762
 - from: PHC
   to: PVQ
@@ -20377,7 +17880,7 @@ synapses:
     - [PHCL, PVQR, 2]
     - [PHCR, PVQR, 4]
     normalize: true
-  group: PHC_PVQ
+  group: [out_PHC, in_PVQ]
   scale: 0.01762
 - from: PHC
   to: AVH
@@ -20386,7 +17889,7 @@ synapses:
     - [PHCL, AVHR, 1]
     - [PHCR, AVHR, 2]
     normalize: true
-  group: PHC_AVH
+  group: [out_PHC, in_AVH]
   scale: 0.01762
 - from: PHC
   to: AVA
@@ -20394,7 +17897,7 @@ synapses:
     contacts:
     - [PHCL, AVAL, 5]
     normalize: true
-  group: PHC_AVA
+  group: [out_PHC, in_AVA]
   scale: 0.01762
 - from: PHC
   to: PVC
@@ -20403,7 +17906,7 @@ synapses:
     - [PHCL, PVCL, 7]
     - [PHCR, PVCR, 25]
     normalize: true
-  group: PHC_PVC
+  group: [out_PHC, in_PVC]
   scale: 0.01762
 - from: PHC
   to: DVA
@@ -20412,7 +17915,7 @@ synapses:
     - [PHCL, DVA, 12]
     - [PHCR, DVA, 22]
     normalize: true
-  group: PHC_DVA
+  group: [out_PHC, in_DVA]
   scale: 0.01762
 - from: PHC
   to: VA
@@ -20421,7 +17924,7 @@ synapses:
     - [PHCL, VA12, 6]
     - [PHCR, VA12, 8]
     normalize: true
-  group: PHC_VA
+  group: [out_PHC, in_A]
   scale: 0.01762
 - from: PHC
   to: PHA
@@ -20430,7 +17933,7 @@ synapses:
     - [PHCL, PHAR, 1]
     - [PHCR, PHAR, 2]
     normalize: true
-  group: PHC_PHA
+  group: [out_PHC, in_PHA]
   scale: 0.01762
 - from: PHC
   to: PHC
@@ -20439,7 +17942,7 @@ synapses:
     - [PHCL, PHCR, 2]
     - [PHCR, PHCL, 4]
     normalize: true
-  group: PHC_PHC
+  group: [out_PHC, in_PHC]
   scale: 0.01762
 - from: PHC
   to: LUA
@@ -20448,7 +17951,7 @@ synapses:
     - [PHCL, LUAL, 2]
     - [PHCR, LUAR, 6]
     normalize: true
-  group: PHC_LUA
+  group: [out_PHC, in_LUA]
   scale: 0.01762
 - from: PHC
   to: DA
@@ -20457,7 +17960,7 @@ synapses:
     - [PHCL, DA9, 1]
     - [PHCR, DA9, 23]
     normalize: true
-  group: PHC_DA
+  group: [out_PHC, in_A]
   scale: 0.01762
 - from: LUA
   to: PHB
@@ -20465,7 +17968,7 @@ synapses:
     contacts:
     - [LUAL, PHBL, 2]
     normalize: true
-  group: LUA_PHB
+  group: [out_LUA, in_PHB]
   scale: 0.01762
 - from: DA
   to: DVA
@@ -20473,7 +17976,7 @@ synapses:
     contacts:
     - [DA9, DVA, 1]
     normalize: true
-  group: DA_DVA
+  group: [out_A, in_DVA]
   scale: 0.01762
 - from: DA
   to: VA
@@ -20482,7 +17985,7 @@ synapses:
     - [DA9, VA12, 1]
     - [DA9, VA11, 1]
     normalize: true
-  group: DA_VA
+  group: [out_A, in_A]
   scale: 0.01762
 - from: IL2D
   to: RIP
@@ -20492,7 +17995,7 @@ synapses:
     - [IL2DR, RIPL, 1]
     - [IL2DR, RIPR, 43]
     normalize: true
-  group: IL2D_RIP
+  group: [out_IL2_dv, in_RIP]
   scale: 0.01762
 - from: IL2D
   to: RIB
@@ -20500,7 +18003,7 @@ synapses:
     contacts:
     - [IL2DL, RIBL, 1]
     normalize: true
-  group: IL2D_RIB
+  group: [out_IL2_dv, in_RIB]
   scale: 0.01762
 - from: IL2D
   to: AVB
@@ -20508,7 +18011,7 @@ synapses:
     contacts:
     - [IL2DL, AVBR, 2]
     normalize: true
-  group: IL2D_AVB
+  group: [out_IL2_dv, in_AVB]
   scale: 0.01762
 - from: IL2D
   to: AUA
@@ -20516,7 +18019,7 @@ synapses:
     contacts:
     - [IL2DL, AUAL, 2]
     normalize: true
-  group: IL2D_AUA
+  group: [out_IL2_dv, in_AUA]
   scale: 0.01762
 - from: IL2D
   to: RIH
@@ -20524,7 +18027,7 @@ synapses:
     contacts:
     - [IL2DL, RIH, 2]
     normalize: true
-  group: IL2D_RIH
+  group: [out_IL2_dv, in_RIH]
   scale: 0.01762
 - from: IL2D
   to: IL1D
@@ -20533,7 +18036,7 @@ synapses:
     - [IL2DL, IL1DL, 17]
     - [IL2DR, IL1DR, 28]
     normalize: true
-  group: IL2D_IL1D
+  group: [out_IL2_dv, in_IL1_dv]
   scale: 0.01762
 - from: IL2D
   to: RMH
@@ -20541,7 +18044,7 @@ synapses:
     contacts:
     - [IL2DL, RMHL, 1]
     normalize: true
-  group: IL2D_RMH
+  group: [out_IL2_dv, in_RMH]
   scale: 0.01762
 - from: IL2D
   to: RME
@@ -20552,7 +18055,7 @@ synapses:
     - [IL2DR, RMER, 11]
     - [IL2DR, RMEL, 12]
     normalize: true
-  group: IL2D_RME
+  group: [out_IL2_dv, in_RME]
   scale: 0.01762
 - from: IL2D
   to: IL2D
@@ -20560,7 +18063,7 @@ synapses:
     contacts:
     - [IL2DL, IL2DL, 2]
     normalize: true
-  group: IL2D_IL2D
+  group: [out_IL2_dv, in_IL2_dv]
   scale: 0.01762
 - from: IL2D
   to: OLQD
@@ -20569,7 +18072,7 @@ synapses:
     - [IL2DL, OLQDL, 2]
     - [IL2DR, OLQDR, 2]
     normalize: true
-  group: IL2D_OLQD
+  group: [out_IL2_dv, in_OLQ]
   scale: 0.01762
 - from: IL2D
   to: URAD
@@ -20578,7 +18081,7 @@ synapses:
     - [IL2DL, URADL, 8]
     - [IL2DR, URADR, 5]
     normalize: true
-  group: IL2D_URAD
+  group: [out_IL2_dv, in_URA]
   scale: 0.01762
 - from: IL2D
   to: RMED
@@ -20587,7 +18090,7 @@ synapses:
     - [IL2DL, RMED, 2]
     - [IL2DR, RMED, 3]
     normalize: true
-  group: IL2D_RMED
+  group: [out_IL2_dv, in_RME_dv]
   scale: 0.01762
 - from: IL2D
   to: RMEV
@@ -20596,7 +18099,7 @@ synapses:
     - [IL2DL, RMEV, 1]
     - [IL2DR, RMEV, 5]
     normalize: true
-  group: IL2D_RMEV
+  group: [out_IL2_dv, in_RME_dv]
   scale: 0.01762
 - from: OLQD
   to: CEPD
@@ -20604,7 +18107,7 @@ synapses:
     contacts:
     - [OLQDL, CEPDL, 3]
     normalize: true
-  group: OLQD_CEPD
+  group: [out_OLQ, in_CEP]
   scale: 0.01762
 - from: OLQD
   to: RIH
@@ -20613,7 +18116,7 @@ synapses:
     - [OLQDL, RIH, 3]
     - [OLQDR, RIH, 2]
     normalize: true
-  group: OLQD_RIH
+  group: [out_OLQ, in_RIH]
   scale: 0.01762
 - from: OLQD
   to: RIC
@@ -20623,7 +18126,7 @@ synapses:
     - [OLQDR, RICL, 2]
     - [OLQDR, RICR, 2]
     normalize: true
-  group: OLQD_RIC
+  group: [out_OLQ, in_RIC]
   scale: 0.01762
 - from: OLQD
   to: SIBV
@@ -20632,7 +18135,7 @@ synapses:
     - [OLQDL, SIBVL, 10]
     - [OLQDR, SIBVR, 6]
     normalize: true
-  group: OLQD_SIBV
+  group: [out_OLQ, in_SIB]
   scale: 0.01762
 - from: OLQD
   to: RMDD
@@ -20642,7 +18145,7 @@ synapses:
     - [OLQDL, RMDDR, 10]
     - [OLQDR, RMDDL, 11]
     normalize: true
-  group: OLQD_RMDD
+  group: [out_OLQ, in_RMD_dv]
   scale: 0.01762
 - from: OLQD
   to: RMH
@@ -20651,7 +18154,7 @@ synapses:
     - [OLQDL, RMHL, 1]
     - [OLQDR, RMHR, 3]
     normalize: true
-  group: OLQD_RMH
+  group: [out_OLQ, in_RMH]
   scale: 0.01762
 - from: OLQD
   to: URYD
@@ -20659,7 +18162,7 @@ synapses:
     contacts:
     - [OLQDL, URYDL, 3]
     normalize: true
-  group: OLQD_URYD
+  group: [out_OLQ, in_URY]
   scale: 0.01762
 - from: OLQD
   to: RME
@@ -20668,7 +18171,7 @@ synapses:
     - [OLQDL, RMEL, 2]
     - [OLQDR, RMER, 1]
     normalize: true
-  group: OLQD_RME
+  group: [out_OLQ, in_RME]
   scale: 0.01762
 - from: OLQD
   to: RMED
@@ -20676,7 +18179,7 @@ synapses:
     contacts:
     - [OLQDL, RMED, 1]
     normalize: true
-  group: OLQD_RMED
+  group: [out_OLQ, in_RME_dv]
   scale: 0.01762
 - from: OLQD
   to: MD
@@ -20684,7 +18187,7 @@ synapses:
     contacts:
     - [OLQDL, MDL06, 1]
     normalize: true
-  group: OLQD_MD
+  group: [out_OLQ, in_M]
   scale: 0.5285
 - from: URAD
   to: RIP
@@ -20693,7 +18196,7 @@ synapses:
     - [URADL, RIPL, 12]
     - [URADR, RIPR, 16]
     normalize: true
-  group: URAD_RIP
+  group: [out_URA, in_RIP]
   scale: 0.01762
 - from: URAD
   to: RIH
@@ -20701,7 +18204,7 @@ synapses:
     contacts:
     - [URADL, RIH, 3]
     normalize: true
-  group: URAD_RIH
+  group: [out_URA, in_RIH]
   scale: 0.01762
 - from: URAD
   to: IL1D
@@ -20710,7 +18213,7 @@ synapses:
     - [URADL, IL1DL, 4]
     - [URADR, IL1DR, 3]
     normalize: true
-  group: URAD_IL1D
+  group: [out_URA, in_IL1_dv]
   scale: 0.01762
 - from: URAD
   to: RME
@@ -20719,7 +18222,7 @@ synapses:
     - [URADL, RMEL, 8]
     - [URADR, RMER, 1]
     normalize: true
-  group: URAD_RME
+  group: [out_URA, in_RME]
   scale: 0.01762
 - from: URAD
   to: MD
@@ -20734,7 +18237,7 @@ synapses:
     - [URADR, MDR02, 5]
     - [URADR, MDR01, 15]
     normalize: true
-  group: URAD_MD
+  group: [out_URA, in_M]
   scale: 0.5285
 - from: RME
   to: OLL
@@ -20742,7 +18245,7 @@ synapses:
     contacts:
     - [RMEL, OLLR, 1]
     normalize: true
-  group: RME_OLL
+  group: [out_RME, in_OLL]
   scale: 0.01762
 - from: RME
   to: RIP
@@ -20750,7 +18253,7 @@ synapses:
     contacts:
     - [RMEL, RIPR, 1]
     normalize: true
-  group: RME_RIP
+  group: [out_RME, in_RIP]
   scale: 0.01762
 - from: RME
   to: RMEV
@@ -20758,7 +18261,7 @@ synapses:
     contacts:
     - [RMEL, RMEV, 1]
     normalize: true
-  group: RME_RMEV
+  group: [out_RME, in_RME_dv]
   scale: 0.01762
 - from: RMED
   to: RIB
@@ -20767,7 +18270,7 @@ synapses:
     - [RMED, RIBL, 1]
     - [RMED, RIBR, 1]
     normalize: true
-  group: RMED_RIB
+  group: [out_RME_dv, in_RIB]
   scale: 0.01762
 - from: RMED
   to: SMDD
@@ -20776,7 +18279,7 @@ synapses:
     - [RMED, SMDDR, 4]
     - [RMED, SMDDL, 1]
     normalize: true
-  group: RMED_SMDD
+  group: [out_RME_dv, in_SMD]
   scale: 0.01762
 - from: RMED
   to: RMED
@@ -20784,7 +18287,7 @@ synapses:
     contacts:
     - [RMED, RMED, 1]
     normalize: true
-  group: RMED_RMED
+  group: [out_RME_dv, in_RME_dv]
   scale: 0.01762
 - from: RMED
   to: MV
@@ -20796,7 +18299,7 @@ synapses:
     - [RMED, MVR06, 2]
     - [RMED, MVL03, 10]
     normalize: true
-  group: RMED_MV
+  group: [out_RME_dv, in_M]
   scale: 0.5285
 - from: RMEV
   to: SMDV
@@ -20804,7 +18307,7 @@ synapses:
     contacts:
     - [RMEV, SMDVL, 1]
     normalize: true
-  group: RMEV_SMDV
+  group: [out_RME_dv, in_SMD]
   scale: 0.01762
 - from: RMEV
   to: RIH
@@ -20812,7 +18315,7 @@ synapses:
     contacts:
     - [RMEV, RIH, 2]
     normalize: true
-  group: RMEV_RIH
+  group: [out_RME_dv, in_RIH]
   scale: 0.01762
 - from: RMEV
   to: RIB
@@ -20820,7 +18323,7 @@ synapses:
     contacts:
     - [RMEV, RIBR, 2]
     normalize: true
-  group: RMEV_RIB
+  group: [out_RME_dv, in_RIB]
   scale: 0.01762
 - from: RMEV
   to: RMDD
@@ -20829,7 +18332,7 @@ synapses:
     - [RMEV, RMDDL, 1]
     - [RMEV, RMDDR, 1]
     normalize: true
-  group: RMEV_RMDD
+  group: [out_RME_dv, in_RMD_dv]
   scale: 0.01762
 - from: RMEV
   to: SMDD
@@ -20837,7 +18340,7 @@ synapses:
     contacts:
     - [RMEV, SMDDR, 1]
     normalize: true
-  group: RMEV_SMDD
+  group: [out_RME_dv, in_SMD]
   scale: 0.01762
 - from: RMEV
   to: RIS
@@ -20845,7 +18348,7 @@ synapses:
     contacts:
     - [RMEV, RIS, 1]
     normalize: true
-  group: RMEV_RIS
+  group: [out_RME_dv, in_RIS]
   scale: 0.01762
 - from: RMEV
   to: RMED
@@ -20853,7 +18356,7 @@ synapses:
     contacts:
     - [RMEV, RMED, 1]
     normalize: true
-  group: RMEV_RMED
+  group: [out_RME_dv, in_RME_dv]
   scale: 0.01762
 - from: RMEV
   to: MD
@@ -20866,7 +18369,7 @@ synapses:
     - [RMEV, MDR01, 9]
     - [RMEV, MDR06, 5]
     normalize: true
-  group: RMEV_MD
+  group: [out_RME_dv, in_M]
   scale: 0.5285
 - from: IL2D
   to: RIC
@@ -20875,7 +18378,7 @@ synapses:
     - [IL2DR, RICL, 1]
     - [IL2DR, RICR, 2]
     normalize: true
-  group: IL2D_RIC
+  group: [out_IL2_dv, in_RIC]
   scale: 0.01762
 - from: IL2D
   to: CEPD
@@ -20883,7 +18386,7 @@ synapses:
     contacts:
     - [IL2DR, CEPDR, 2]
     normalize: true
-  group: IL2D_CEPD
+  group: [out_IL2_dv, in_CEP]
   scale: 0.01762
 - from: OLQD
   to: IL1D
@@ -20891,7 +18394,7 @@ synapses:
     contacts:
     - [OLQDR, IL1DR, 1]
     normalize: true
-  group: OLQD_IL1D
+  group: [out_OLQ, in_IL1_dv]
   scale: 0.01762
 - from: IL1D
   to: OLL
@@ -20899,7 +18402,7 @@ synapses:
     contacts:
     - [IL1DR, OLLR, 1]
     normalize: true
-  group: IL1D_OLL
+  group: [out_IL1_dv, in_OLL]
   scale: 0.01762
 - from: IL1D
   to: PVR
@@ -20907,7 +18410,7 @@ synapses:
     contacts:
     - [IL1DR, PVR, 5]
     normalize: true
-  group: IL1D_PVR
+  group: [out_IL1_dv, in_PVR]
   scale: 0.01762
 - from: IL1D
   to: IL1
@@ -20915,7 +18418,7 @@ synapses:
     contacts:
     - [IL1DR, IL1R, 2]
     normalize: true
-  group: IL1D_IL1
+  group: [out_IL1_dv, in_IL1]
   scale: 0.01762
 - from: IL1D
   to: IL1D
@@ -20923,7 +18426,7 @@ synapses:
     contacts:
     - [IL1DR, IL1DR, 1]
     normalize: true
-  group: IL1D_IL1D
+  group: [out_IL1_dv, in_IL1_dv]
   scale: 0.01762
 - from: IL1D
   to: URYD
@@ -20931,7 +18434,7 @@ synapses:
     contacts:
     - [IL1DR, URYDR, 2]
     normalize: true
-  group: IL1D_URYD
+  group: [out_IL1_dv, in_URY]
   scale: 0.01762
 - from: URAD
   to: URYD
@@ -20939,7 +18442,7 @@ synapses:
     contacts:
     - [URADR, URYDR, 1]
     normalize: true
-  group: URAD_URYD
+  group: [out_URA, in_URY]
   scale: 0.01762
 - from: URAV
   to: RIB
@@ -20947,7 +18450,7 @@ synapses:
     contacts:
     - [URAVL, RIBL, 1]
     normalize: true
-  group: URAV_RIB
+  group: [out_URA, in_RIB]
   scale: 0.01762
 - from: URAV
   to: AVE
@@ -20955,7 +18458,7 @@ synapses:
     contacts:
     - [URAVL, AVER, 1]
     normalize: true
-  group: URAV_AVE
+  group: [out_URA, in_AVE]
   scale: 0.01762
 - from: URAV
   to: CEPV
@@ -20963,7 +18466,7 @@ synapses:
     contacts:
     - [URAVL, CEPVL, 1]
     normalize: true
-  group: URAV_CEPV
+  group: [out_URA, in_CEP]
   scale: 0.01762
 - from: URAV
   to: DVC
@@ -20971,7 +18474,7 @@ synapses:
     contacts:
     - [URAVL, DVC, 1]
     normalize: true
-  group: URAV_DVC
+  group: [out_URA, in_DVC]
   scale: 0.01762
 - from: IL2V
   to: RIP
@@ -20980,7 +18483,7 @@ synapses:
     - [IL2VL, RIPL, 36]
     - [IL2VR, RIPR, 43]
     normalize: true
-  group: IL2V_RIP
+  group: [out_IL2_dv, in_RIP]
   scale: 0.01762
 - from: IL2V
   to: RIA
@@ -20989,7 +18492,7 @@ synapses:
     - [IL2VL, RIAL, 4]
     - [IL2VR, RIAR, 2]
     normalize: true
-  group: IL2V_RIA
+  group: [out_IL2_dv, in_RIA]
   scale: 0.01762
 - from: IL2V
   to: RIH
@@ -20998,7 +18501,7 @@ synapses:
     - [IL2VL, RIH, 5]
     - [IL2VR, RIH, 5]
     normalize: true
-  group: IL2V_RIH
+  group: [out_IL2_dv, in_RIH]
   scale: 0.01762
 - from: IL2V
   to: IL2
@@ -21006,7 +18509,7 @@ synapses:
     contacts:
     - [IL2VL, IL2L, 1]
     normalize: true
-  group: IL2V_IL2
+  group: [out_IL2_dv, in_IL2]
   scale: 0.01762
 - from: IL2V
   to: OLQV
@@ -21015,7 +18518,7 @@ synapses:
     - [IL2VL, OLQVL, 6]
     - [IL2VR, OLQVR, 9]
     normalize: true
-  group: IL2V_OLQV
+  group: [out_IL2_dv, in_OLQ]
   scale: 0.01762
 - from: IL2V
   to: BAG
@@ -21023,7 +18526,7 @@ synapses:
     contacts:
     - [IL2VL, BAGR, 1]
     normalize: true
-  group: IL2V_BAG
+  group: [out_IL2_dv, in_BAG]
   scale: 0.01762
 - from: IL2V
   to: RME
@@ -21034,7 +18537,7 @@ synapses:
     - [IL2VR, RMER, 17]
     - [IL2VR, RMEL, 8]
     normalize: true
-  group: IL2V_RME
+  group: [out_IL2_dv, in_RME]
   scale: 0.01762
 - from: IL2V
   to: RMEV
@@ -21043,7 +18546,7 @@ synapses:
     - [IL2VL, RMEV, 2]
     - [IL2VR, RMEV, 15]
     normalize: true
-  group: IL2V_RMEV
+  group: [out_IL2_dv, in_RME_dv]
   scale: 0.01762
 - from: IL2V
   to: URAV
@@ -21052,7 +18555,7 @@ synapses:
     - [IL2VL, URAVL, 7]
     - [IL2VR, URAVR, 16]
     normalize: true
-  group: IL2V_URAV
+  group: [out_IL2_dv, in_URA]
   scale: 0.01762
 - from: IL2V
   to: IL1V
@@ -21061,7 +18564,7 @@ synapses:
     - [IL2VL, IL1VL, 27]
     - [IL2VR, IL1VR, 29]
     normalize: true
-  group: IL2V_IL1V
+  group: [out_IL2_dv, in_IL1_dv]
   scale: 0.01762
 - from: IL2V
   to: DVC
@@ -21069,7 +18572,7 @@ synapses:
     contacts:
     - [IL2VL, DVC, 1]
     normalize: true
-  group: IL2V_DVC
+  group: [out_IL2_dv, in_DVC]
   scale: 0.01762
 - from: IL1V
   to: RIP
@@ -21078,7 +18581,7 @@ synapses:
     - [IL1VL, RIPL, 13]
     - [IL1VR, RIPR, 16]
     normalize: true
-  group: IL1V_RIP
+  group: [out_IL1_dv, in_RIP]
   scale: 0.01762
 - from: IL1V
   to: OLQV
@@ -21087,7 +18590,7 @@ synapses:
     - [IL1VL, OLQVL, 2]
     - [IL1VR, OLQVR, 5]
     normalize: true
-  group: IL1V_OLQV
+  group: [out_IL1_dv, in_OLQ]
   scale: 0.01762
 - from: IL1V
   to: RMDD
@@ -21096,7 +18599,7 @@ synapses:
     - [IL1VL, RMDDL, 30]
     - [IL1VR, RMDDR, 40]
     normalize: true
-  group: IL1V_RMDD
+  group: [out_IL1_dv, in_RMD_dv]
   scale: 0.01762
 - from: IL1V
   to: RMH
@@ -21104,7 +18607,7 @@ synapses:
     contacts:
     - [IL1VL, RMHL, 1]
     normalize: true
-  group: IL1V_RMH
+  group: [out_IL1_dv, in_RMH]
   scale: 0.01762
 - from: IL1V
   to: IL1
@@ -21113,7 +18616,7 @@ synapses:
     - [IL1VL, IL1L, 3]
     - [IL1VR, IL1R, 4]
     normalize: true
-  group: IL1V_IL1
+  group: [out_IL1_dv, in_IL1]
   scale: 0.01762
 - from: IL1V
   to: AVL
@@ -21121,7 +18624,7 @@ synapses:
     contacts:
     - [IL1VL, AVL, 1]
     normalize: true
-  group: IL1V_AVL
+  group: [out_IL1_dv, in_AVL]
   scale: 0.01762
 - from: IL1V
   to: MV
@@ -21132,7 +18635,7 @@ synapses:
     - [IL1VR, MVR04, 24]
     - [IL1VR, MVR02, 16]
     normalize: true
-  group: IL1V_MV
+  group: [out_IL1_dv, in_M]
   scale: 0.5285
 - from: IL1V
   to: URAV
@@ -21141,7 +18644,7 @@ synapses:
     - [IL1VL, URAVL, 4]
     - [IL1VR, URAVR, 4]
     normalize: true
-  group: IL1V_URAV
+  group: [out_IL1_dv, in_URA]
   scale: 0.01762
 - from: IL1V
   to: IL1V
@@ -21149,7 +18652,7 @@ synapses:
     contacts:
     - [IL1VL, IL1VL, 5]
     normalize: true
-  group: IL1V_IL1V
+  group: [out_IL1_dv, in_IL1_dv]
   scale: 0.01762
 - from: IL1V
   to: RMDV
@@ -21158,7 +18661,7 @@ synapses:
     - [IL1VL, RMDVR, 3]
     - [IL1VR, RMDVL, 5]
     normalize: true
-  group: IL1V_RMDV
+  group: [out_IL1_dv, in_RMD_dv]
   scale: 0.01762
 - from: IL1V
   to: URYV
@@ -21166,7 +18669,7 @@ synapses:
     contacts:
     - [IL1VL, URYVL, 4]
     normalize: true
-  group: IL1V_URYV
+  group: [out_IL1_dv, in_URY]
   scale: 0.01762
 - from: DVC
   to: RIB
@@ -21175,7 +18678,7 @@ synapses:
     - [DVC, RIBL, 2]
     - [DVC, RIBR, 6]
     normalize: true
-  group: DVC_RIB
+  group: [out_DVC, in_RIB]
   scale: 0.01762
 - from: DVC
   to: AIB
@@ -21184,7 +18687,7 @@ synapses:
     - [DVC, AIBL, 3]
     - [DVC, AIBR, 3]
     normalize: true
-  group: DVC_AIB
+  group: [out_DVC, in_AIB]
   scale: 0.01762
 - from: DVC
   to: RMF
@@ -21193,7 +18696,7 @@ synapses:
     - [DVC, RMFL, 14]
     - [DVC, RMFR, 9]
     normalize: true
-  group: DVC_RMF
+  group: [out_DVC, in_RMF]
   scale: 0.01762
 - from: DVC
   to: RIG
@@ -21202,7 +18705,7 @@ synapses:
     - [DVC, RIGR, 13]
     - [DVC, RIGL, 16]
     normalize: true
-  group: DVC_RIG
+  group: [out_DVC, in_RIG]
   scale: 0.01762
 - from: DVC
   to: AVB
@@ -21210,7 +18713,7 @@ synapses:
     contacts:
     - [DVC, AVBL, 1]
     normalize: true
-  group: DVC_AVB
+  group: [out_DVC, in_AVB]
   scale: 0.01762
 - from: DVC
   to: AVA
@@ -21219,7 +18722,7 @@ synapses:
     - [DVC, AVAL, 14]
     - [DVC, AVAR, 16]
     normalize: true
-  group: DVC_AVA
+  group: [out_DVC, in_AVA]
   scale: 0.01762
 - from: DVC
   to: RIV
@@ -21227,7 +18730,7 @@ synapses:
     contacts:
     - [DVC, RIVR, 2]
     normalize: true
-  group: DVC_RIV
+  group: [out_DVC, in_RIV]
   scale: 0.01762
 - from: DVC
   to: AVK
@@ -21235,7 +18738,7 @@ synapses:
     contacts:
     - [DVC, AVKL, 2]
     normalize: true
-  group: DVC_AVK
+  group: [out_DVC, in_AVK]
   scale: 0.01762
 - from: DVC
   to: PVD
@@ -21243,7 +18746,7 @@ synapses:
     contacts:
     - [DVC, PVDR, 1]
     normalize: true
-  group: DVC_PVD
+  group: [out_DVC, in_PVD]
   scale: 0.01762
 - from: DVC
   to: PVT
@@ -21251,7 +18754,7 @@ synapses:
     contacts:
     - [DVC, PVT, 1]
     normalize: true
-  group: DVC_PVT
+  group: [out_DVC, in_PVT]
   scale: 0.01762
 - from: DVC
   to: URAV
@@ -21259,7 +18762,7 @@ synapses:
     contacts:
     - [DVC, URAVL, 1]
     normalize: true
-  group: DVC_URAV
+  group: [out_DVC, in_URA]
   scale: 0.01762
 - from: DVC
   to: MV
@@ -21267,7 +18770,7 @@ synapses:
     contacts:
     - [DVC, MVR20, 2]
     normalize: true
-  group: DVC_MV
+  group: [out_DVC, in_M]
   scale: 0.5285
 - from: DVC
   to: VD
@@ -21275,7 +18778,7 @@ synapses:
     contacts:
     - [DVC, VD9, 2]
     normalize: true
-  group: DVC_VD
+  group: [out_DVC, in_D]
   scale: 0.01762
 - from: IL2V
   to: ADL
@@ -21283,7 +18786,7 @@ synapses:
     contacts:
     - [IL2VR, ADLR, 1]
     normalize: true
-  group: IL2V_ADL
+  group: [out_IL2_dv, in_ADL]
   scale: 0.01762
 - from: IL2V
   to: URX
@@ -21291,7 +18794,7 @@ synapses:
     contacts:
     - [IL2VR, URXR, 1]
     normalize: true
-  group: IL2V_URX
+  group: [out_IL2_dv, in_URX]
   scale: 0.01762
 - from: IL2V
   to: AVA
@@ -21299,7 +18802,7 @@ synapses:
     contacts:
     - [IL2VR, AVAL, 1]
     normalize: true
-  group: IL2V_AVA
+  group: [out_IL2_dv, in_AVA]
   scale: 0.01762
 - from: IL2V
   to: SIAD
@@ -21307,7 +18810,7 @@ synapses:
     contacts:
     - [IL2VR, SIADR, 1]
     normalize: true
-  group: IL2V_SIAD
+  group: [out_IL2_dv, in_SIA]
   scale: 0.01762
 - from: IL2V
   to: RMED
@@ -21315,7 +18818,7 @@ synapses:
     contacts:
     - [IL2VR, RMED, 2]
     normalize: true
-  group: IL2V_RMED
+  group: [out_IL2_dv, in_RME_dv]
   scale: 0.01762
 - from: IL1V
   to: OLL
@@ -21323,7 +18826,7 @@ synapses:
     contacts:
     - [IL1VR, OLLR, 1]
     normalize: true
-  group: IL1V_OLL
+  group: [out_IL1_dv, in_OLL]
   scale: 0.01762
 - from: IL1V
   to: IL2V
@@ -21331,7 +18834,7 @@ synapses:
     contacts:
     - [IL1VR, IL2VR, 2]
     normalize: true
-  group: IL1V_IL2V
+  group: [out_IL1_dv, in_IL2_dv]
   scale: 0.01762
 - from: URYD
   to: AWC
@@ -21339,7 +18842,7 @@ synapses:
     contacts:
     - [URYDR, AWCL, 1]
     normalize: true
-  group: URYD_AWC
+  group: [out_URY, in_AWC]
   scale: 0.01762
 - from: URYD
   to: AVB
@@ -21347,7 +18850,7 @@ synapses:
     contacts:
     - [URYDR, AVBL, 1]
     normalize: true
-  group: URYD_AVB
+  group: [out_URY, in_AVB]
   scale: 0.01762
 - from: URYD
   to: URX
@@ -21355,7 +18858,7 @@ synapses:
     contacts:
     - [URYDR, URXR, 1]
     normalize: true
-  group: URYD_URX
+  group: [out_URY, in_URX]
   scale: 0.01762
 - from: URYD
   to: CEPD
@@ -21363,7 +18866,7 @@ synapses:
     contacts:
     - [URYDR, CEPDR, 3]
     normalize: true
-  group: URYD_CEPD
+  group: [out_URY, in_CEP]
   scale: 0.01762
 - from: URYD
   to: SMDV
@@ -21371,7 +18874,7 @@ synapses:
     contacts:
     - [URYDR, SMDVR, 3]
     normalize: true
-  group: URYD_SMDV
+  group: [out_URY, in_SMD]
   scale: 0.01762
 - from: URYD
   to: RMED
@@ -21379,7 +18882,7 @@ synapses:
     contacts:
     - [URYDR, RMED, 7]
     normalize: true
-  group: URYD_RMED
+  group: [out_URY, in_RME_dv]
   scale: 0.01762
 - from: URYD
   to: MD
@@ -21387,7 +18890,7 @@ synapses:
     contacts:
     - [URYDR, MDR02, 2]
     normalize: true
-  group: URYD_MD
+  group: [out_URY, in_M]
   scale: 0.5285
 - from: RMDV
   to: RIA
@@ -21395,7 +18898,7 @@ synapses:
     contacts:
     - [RMDVR, RIAR, 1]
     normalize: true
-  group: RMDV_RIA
+  group: [out_RMD_dv, in_RIA]
   scale: 0.01762
 - from: RMDV
   to: SMBD
@@ -21403,7 +18906,7 @@ synapses:
     contacts:
     - [RMDVR, SMBDR, 1]
     normalize: true
-  group: RMDV_SMBD
+  group: [out_RMD_dv, in_SMB]
   scale: 0.01762
 - from: RMDV
   to: AVA
@@ -21411,7 +18914,7 @@ synapses:
     contacts:
     - [RMDVR, AVAR, 1]
     normalize: true
-  group: RMDV_AVA
+  group: [out_RMD_dv, in_AVA]
   scale: 0.01762
 - from: RMDV
   to: MD
@@ -21419,7 +18922,7 @@ synapses:
     contacts:
     - [RMDVR, MDL03, 5]
     normalize: true
-  group: RMDV_MD
+  group: [out_RMD_dv, in_M]
   scale: 0.5285
 - from: RMDV
   to: IL1D
@@ -21427,7 +18930,7 @@ synapses:
     contacts:
     - [RMDVR, IL1DR, 1]
     normalize: true
-  group: RMDV_IL1D
+  group: [out_RMD_dv, in_IL1_dv]
   scale: 0.01762
 - from: RMDV
   to: URAV
@@ -21435,7 +18938,7 @@ synapses:
     contacts:
     - [RMDVR, URAVL, 8]
     normalize: true
-  group: RMDV_URAV
+  group: [out_RMD_dv, in_URA]
   scale: 0.01762
 - from: RMDV
   to: SIBV
@@ -21443,7 +18946,7 @@ synapses:
     contacts:
     - [RMDVR, SIBVR, 1]
     normalize: true
-  group: RMDV_SIBV
+  group: [out_RMD_dv, in_SIB]
   scale: 0.01762
 - from: SIBV
   to: AVD
@@ -21451,7 +18954,7 @@ synapses:
     contacts:
     - [SIBVR, AVDR, 1]
     normalize: true
-  group: SIBV_AVD
+  group: [out_SIB, in_AVD]
   scale: 0.01762
 - from: SIBV
   to: RID
@@ -21459,7 +18962,7 @@ synapses:
     contacts:
     - [SIBVR, RID, 1]
     normalize: true
-  group: SIBV_RID
+  group: [out_SIB, in_RID]
   scale: 0.01762
 - from: SIBV
   to: MD
@@ -21467,7 +18970,7 @@ synapses:
     contacts:
     - [SIBVR, MDR04, 1]
     normalize: true
-  group: SIBV_MD
+  group: [out_SIB, in_M]
   scale: 0.5285
 - from: URYV
   to: URX
@@ -21475,7 +18978,7 @@ synapses:
     contacts:
     - [URYVL, URXL, 2]
     normalize: true
-  group: URYV_URX
+  group: [out_URY, in_URX]
   scale: 0.01762
 - from: URYV
   to: RIH
@@ -21483,7 +18986,7 @@ synapses:
     contacts:
     - [URYVL, RIH, 2]
     normalize: true
-  group: URYV_RIH
+  group: [out_URY, in_RIH]
   scale: 0.01762
 - from: URYV
   to: AVD
@@ -21491,7 +18994,7 @@ synapses:
     contacts:
     - [URYVL, AVDR, 2]
     normalize: true
-  group: URYV_AVD
+  group: [out_URY, in_AVD]
   scale: 0.01762
 - from: URYV
   to: OLQV
@@ -21499,7 +19002,7 @@ synapses:
     contacts:
     - [URYVL, OLQVL, 9]
     normalize: true
-  group: URYV_OLQV
+  group: [out_URY, in_OLQ]
   scale: 0.01762
 - from: URYV
   to: AVJ
@@ -21507,7 +19010,7 @@ synapses:
     contacts:
     - [URYVL, AVJR, 1]
     normalize: true
-  group: URYV_AVJ
+  group: [out_URY, in_AVJ]
   scale: 0.01762
 - from: URYV
   to: RID
@@ -21515,7 +19018,7 @@ synapses:
     contacts:
     - [URYVL, RID, 4]
     normalize: true
-  group: URYV_RID
+  group: [out_URY, in_RID]
   scale: 0.01762
 - from: URYV
   to: RIS
@@ -21523,7 +19026,7 @@ synapses:
     contacts:
     - [URYVL, RIS, 1]
     normalize: true
-  group: URYV_RIS
+  group: [out_URY, in_RIS]
   scale: 0.01762
 - from: URYV
   to: OLL
@@ -21531,7 +19034,7 @@ synapses:
     contacts:
     - [URYVL, OLLL, 9]
     normalize: true
-  group: URYV_OLL
+  group: [out_URY, in_OLL]
   scale: 0.01762
 - from: AVF
   to: AIA
@@ -21539,7 +19042,7 @@ synapses:
     contacts:
     - [AVFR, AIAL, 1]
     normalize: true
-  group: AVF_AIA
+  group: [out_AVF, in_AIA]
   scale: 0.01762
 - from: AVF
   to: ASH
@@ -21547,7 +19050,7 @@ synapses:
     contacts:
     - [AVFR, ASHR, 1]
     normalize: true
-  group: AVF_ASH
+  group: [out_AVF, in_ASH]
   scale: 0.01762
 - from: AVF
   to: PVP
@@ -21555,7 +19058,7 @@ synapses:
     contacts:
     - [AVFR, PVPR, 1]
     normalize: true
-  group: AVF_PVP
+  group: [out_AVF, in_PVP]
   scale: 0.01762
 - from: AVF
   to: AVA
@@ -21563,7 +19066,7 @@ synapses:
     contacts:
     - [AVFR, AVAL, 1]
     normalize: true
-  group: AVF_AVA
+  group: [out_AVF, in_AVA]
   scale: 0.01762
 - from: AVF
   to: RMG
@@ -21571,7 +19074,7 @@ synapses:
     contacts:
     - [AVFR, RMGL, 1]
     normalize: true
-  group: AVF_RMG
+  group: [out_AVF, in_RMG]
   scale: 0.01762
 - from: AVF
   to: RMDD
@@ -21579,7 +19082,7 @@ synapses:
     contacts:
     - [AVFR, RMDDL, 1]
     normalize: true
-  group: AVF_RMDD
+  group: [out_AVF, in_RMD_dv]
   scale: 0.01762
 - from: AVF
   to: PVC
@@ -21587,7 +19090,7 @@ synapses:
     contacts:
     - [AVFR, PVCR, 1]
     normalize: true
-  group: AVF_PVC
+  group: [out_AVF, in_PVC]
   scale: 0.01762
 - from: AVF
   to: VA
@@ -21595,7 +19098,7 @@ synapses:
     contacts:
     - [AVFR, VA2, 1]
     normalize: true
-  group: AVF_VA
+  group: [out_AVF, in_A]
   scale: 0.01762
 - from: AVF
   to: PVD
@@ -21603,7 +19106,7 @@ synapses:
     contacts:
     - [AVFR, PVDL, 1]
     normalize: true
-  group: AVF_PVD
+  group: [out_AVF, in_PVD]
   scale: 0.01762
 - from: AVF
   to: VD
@@ -21611,7 +19114,7 @@ synapses:
     contacts:
     - [AVFR, VD11, 1]
     normalize: true
-  group: AVF_VD
+  group: [out_AVF, in_D]
   scale: 0.01762
 - from: AVK
   to: PVQ
@@ -21619,7 +19122,7 @@ synapses:
     contacts:
     - [AVKR, PVQL, 1]
     normalize: true
-  group: AVK_PVQ
+  group: [out_AVK, in_PVQ]
   scale: 0.01762
 - from: AVK
   to: RIG
@@ -21627,7 +19130,7 @@ synapses:
     contacts:
     - [AVKR, RIGL, 1]
     normalize: true
-  group: AVK_RIG
+  group: [out_AVK, in_RIG]
   scale: 0.01762
 - from: AVK
   to: SMBD
@@ -21635,7 +19138,7 @@ synapses:
     contacts:
     - [AVKR, SMBDL, 3]
     normalize: true
-  group: AVK_SMBD
+  group: [out_AVK, in_SMB]
   scale: 0.01762
 - from: AVK
   to: RMG
@@ -21643,7 +19146,7 @@ synapses:
     contacts:
     - [AVKR, RMGL, 2]
     normalize: true
-  group: AVK_RMG
+  group: [out_AVK, in_RMG]
   scale: 0.01762
 - from: AVK
   to: SIAD
@@ -21651,7 +19154,7 @@ synapses:
     contacts:
     - [AVKR, SIADL, 3]
     normalize: true
-  group: AVK_SIAD
+  group: [out_AVK, in_SIA]
   scale: 0.01762
 - from: AVK
   to: SMDD
@@ -21659,7 +19162,7 @@ synapses:
     contacts:
     - [AVKR, SMDDR, 3]
     normalize: true
-  group: AVK_SMDD
+  group: [out_AVK, in_SMD]
   scale: 0.01762
 - from: AVK
   to: RMH
@@ -21667,7 +19170,7 @@ synapses:
     contacts:
     - [AVKR, RMHR, 1]
     normalize: true
-  group: AVK_RMH
+  group: [out_AVK, in_RMH]
   scale: 0.01762
 - from: AVK
   to: PVP
@@ -21675,7 +19178,7 @@ synapses:
     contacts:
     - [AVKR, PVPL, 1]
     normalize: true
-  group: AVK_PVP
+  group: [out_AVK, in_PVP]
   scale: 0.01762
 - from: AVK
   to: BDU
@@ -21683,7 +19186,7 @@ synapses:
     contacts:
     - [AVKR, BDUL, 3]
     normalize: true
-  group: AVK_BDU
+  group: [out_AVK, in_BDU]
   scale: 0.01762
 - from: AVK
   to: AVK
@@ -21691,7 +19194,7 @@ synapses:
     contacts:
     - [AVKR, AVKL, 3]
     normalize: true
-  group: AVK_AVK
+  group: [out_AVK, in_AVK]
   scale: 0.01762
 - from: AVK
   to: PVM
@@ -21699,7 +19202,7 @@ synapses:
     contacts:
     - [AVKR, PVM, 2]
     normalize: true
-  group: AVK_PVM
+  group: [out_AVK, in_PVM]
   scale: 0.01762
 - from: AVK
   to: SMDV
@@ -21707,7 +19210,7 @@ synapses:
     contacts:
     - [AVKR, SMDVR, 1]
     normalize: true
-  group: AVK_SMDV
+  group: [out_AVK, in_SMD]
   scale: 0.01762
 - from: DD
   to: DB
@@ -21715,7 +19218,7 @@ synapses:
     contacts:
     - [DD6, DB7, 1]
     normalize: true
-  group: DD_DB
+  group: [out_D, in_B]
   scale: 0.01762
 - from: VD
   to: DD
@@ -21732,7 +19235,7 @@ synapses:
     - [VD5, DD3, 1]
     - [VD8, DD4, 5]
     normalize: true
-  group: VD_DD
+  group: [out_D, in_D]
   scale: 0.01762
 - from: VC
   to: PVQ
@@ -21741,7 +19244,7 @@ synapses:
     - [VC2, PVQR, 1]
     - [VC3, PVQR, 2]
     normalize: true
-  group: VC_PVQ
+  group: [out_VC, in_PVQ]
   scale: 0.01762
 - from: VC
   to: PVP
@@ -21751,7 +19254,7 @@ synapses:
     - [VC1, PVPR, 1]
     - [VC3, PVPR, 2]
     normalize: true
-  group: VC_PVP
+  group: [out_VC, in_PVP]
   scale: 0.01762
 - from: VC
   to: PVC
@@ -21759,7 +19262,7 @@ synapses:
     contacts:
     - [VC2, PVCL, 1]
     normalize: true
-  group: VC_PVC
+  group: [out_VC, in_PVC]
   scale: 0.01762
 - from: VC
   to: DD
@@ -21777,7 +19280,7 @@ synapses:
     - [VC3, DD3, 5]
     - [VC3, DD4, 16]
     normalize: true
-  group: VC_DD
+  group: [out_VC, in_D]
   scale: 0.01762
 - from: VC
   to: DB
@@ -21785,7 +19288,7 @@ synapses:
     contacts:
     - [VC2, DB4, 1]
     normalize: true
-  group: VC_DB
+  group: [out_VC, in_B]
   scale: 0.01762
 - from: VC
   to: PVT
@@ -21796,7 +19299,7 @@ synapses:
     - [VC3, PVT, 5]
     - [VC5, PVT, 1]
     normalize: true
-  group: VC_PVT
+  group: [out_VC, in_PVT]
   scale: 0.01762
 - from: VC
   to: DVC
@@ -21806,7 +19309,7 @@ synapses:
     - [VC1, DVC, 1]
     - [VC5, DVC, 3]
     normalize: true
-  group: VC_DVC
+  group: [out_VC, in_DVC]
   scale: 0.01762
 - from: VC
   to: MV
@@ -21819,7 +19322,7 @@ synapses:
     - [VC5, MV, 5]
     - [VC4, MV, 4]
     normalize: true
-  group: VC_MV
+  group: [out_VC, in_M]
   scale: 0.5285
 - from: VC
   to: VD
@@ -21846,7 +19349,7 @@ synapses:
     - [VC3, VD2, 1]
     - [VC3, VD5, 3]
     normalize: true
-  group: VC_VD
+  group: [out_VC, in_D]
   scale: 0.01762
 - from: VC
   to: VC
@@ -21863,7 +19366,7 @@ synapses:
     - [VC4, VC3, 1]
     - [VC4, VC5, 2]
     normalize: true
-  group: VC_VC
+  group: [out_VC, in_VC]
   scale: 0.01762
 - from: DVB
   to: PVP
@@ -21871,7 +19374,7 @@ synapses:
     contacts:
     - [DVB, PVPL, 10]
     normalize: true
-  group: DVB_PVP
+  group: [out_DVB, in_PVP]
   scale: 0.01762
 - from: DVB
   to: DA
@@ -21879,7 +19382,7 @@ synapses:
     contacts:
     - [DVB, DA8, 10]
     normalize: true
-  group: DVB_DA
+  group: [out_DVB, in_A]
   scale: 0.01762
 - from: DVB
   to: AVL
@@ -21887,7 +19390,7 @@ synapses:
     contacts:
     - [DVB, AVL, 21]
     normalize: true
-  group: DVB_AVL
+  group: [out_DVB, in_AVL]
   scale: 0.01762
 - from: DVB
   to: PHC
@@ -21895,7 +19398,7 @@ synapses:
     contacts:
     - [DVB, PHCL, 2]
     normalize: true
-  group: DVB_PHC
+  group: [out_DVB, in_PHC]
   scale: 0.01762
 - from: DVB
   to: DVC
@@ -21903,7 +19406,7 @@ synapses:
     contacts:
     - [DVB, DVC, 5]
     normalize: true
-  group: DVB_DVC
+  group: [out_DVB, in_DVC]
   scale: 0.01762
 - from: DVB
   to: DD
@@ -21911,7 +19414,7 @@ synapses:
     contacts:
     - [DVB, DD6, 10]
     normalize: true
-  group: DVB_DD
+  group: [out_DVB, in_D]
   scale: 0.01762
 - from: DVB
   to: VD
@@ -21919,7 +19422,7 @@ synapses:
     contacts:
     - [DVB, VD13, 1]
     normalize: true
-  group: DVB_VD
+  group: [out_DVB, in_D]
   scale: 0.01762
 - from: DVB
   to: PDA
@@ -21927,7 +19430,7 @@ synapses:
     contacts:
     - [DVB, PDA, 2]
     normalize: true
-  group: DVB_PDA
+  group: [out_DVB, in_PDA]
   scale: 0.01762
 - from: VC
   to: AVF
@@ -21937,7 +19440,7 @@ synapses:
     - [VC5, AVFL, 2]
     - [VC5, AVFR, 1]
     normalize: true
-  group: VC_AVF
+  group: [out_VC, in_AVF]
   scale: 0.01762
 - from: VC
   to: AVL
@@ -21947,7 +19450,7 @@ synapses:
     - [VC6, AVL, 4]
     - [VC3, AVL, 1]
     normalize: true
-  group: VC_AVL
+  group: [out_VC, in_AVL]
   scale: 0.01762
 - from: VD
   to: AVA
@@ -21958,7 +19461,7 @@ synapses:
     - [VD13, AVAR, 2]
     - [VD5, AVAR, 1]
     normalize: true
-  group: VD_AVA
+  group: [out_D, in_AVA]
   scale: 0.01762
 - from: VD
   to: PVT
@@ -21967,7 +19470,7 @@ synapses:
     - [VD11, PVT, 1]
     - [VD8, PVT, 1]
     normalize: true
-  group: VD_PVT
+  group: [out_D, in_PVT]
   scale: 0.01762
 - from: PVW
   to: PVC
@@ -21977,7 +19480,7 @@ synapses:
     - [PVWL, PVCR, 1]
     - [PVWR, PVCR, 1]
     normalize: true
-  group: PVW_PVC
+  group: [out_PVW, in_PVC]
   scale: 0.01762
 - from: PVW
   to: AVJ
@@ -21985,7 +19488,7 @@ synapses:
     contacts:
     - [PVWL, AVJL, 1]
     normalize: true
-  group: PVW_AVJ
+  group: [out_PVW, in_AVJ]
   scale: 0.01762
 - from: PVW
   to: PVT
@@ -21994,7 +19497,7 @@ synapses:
     - [PVWL, PVT, 1]
     - [PVWR, PVT, 2]
     normalize: true
-  group: PVW_PVT
+  group: [out_PVW, in_PVT]
   scale: 0.01762
 - from: PVW
   to: PVW
@@ -22002,7 +19505,7 @@ synapses:
     contacts:
     - [PVWL, PVWR, 1]
     normalize: true
-  group: PVW_PVW
+  group: [out_PVW, in_PVW]
   scale: 0.01762
 - from: PVW
   to: VD
@@ -22010,7 +19513,7 @@ synapses:
     contacts:
     - [PVWL, VD12, 1]
     normalize: true
-  group: PVW_VD
+  group: [out_PVW, in_D]
   scale: 0.01762
 - from: PVW
   to: AVD
@@ -22018,7 +19521,7 @@ synapses:
     contacts:
     - [PVWR, AVDR, 2]
     normalize: true
-  group: PVW_AVD
+  group: [out_PVW, in_AVD]
   scale: 0.01762
 - from: PVW
   to: AVA
@@ -22026,7 +19529,7 @@ synapses:
     contacts:
     - [PVWR, AVAR, 1]
     normalize: true
-  group: PVW_AVA
+  group: [out_PVW, in_AVA]
   scale: 0.01762
 - from: PVW
   to: LUA
@@ -22034,7 +19537,7 @@ synapses:
     contacts:
     - [PVWR, LUAR, 1]
     normalize: true
-  group: PVW_LUA
+  group: [out_PVW, in_LUA]
   scale: 0.01762
 - from: PVW
   to: VA
@@ -22042,7 +19545,7 @@ synapses:
     contacts:
     - [PVWR, VA12, 1]
     normalize: true
-  group: PVW_VA
+  group: [out_PVW, in_A]
   scale: 0.01762
 - from: PVW
   to: AVL
@@ -22050,7 +19553,7 @@ synapses:
     contacts:
     - [PVWR, AVL, 1]
     normalize: true
-  group: PVW_AVL
+  group: [out_PVW, in_AVL]
   scale: 0.01762
 - from: PDB
   to: DD
@@ -22058,7 +19561,7 @@ synapses:
     contacts:
     - [PDB, DD6, 2]
     normalize: true
-  group: PDB_DD
+  group: [out_PDB, in_D]
   scale: 0.01762
 - from: PDB
   to: VD
@@ -22067,7 +19570,7 @@ synapses:
     - [PDB, VD12, 10]
     - [PDB, VD13, 2]
     normalize: true
-  group: PDB_VD
+  group: [out_PDB, in_D]
   scale: 0.01762
 - from: PDB
   to: MD
@@ -22079,7 +19582,7 @@ synapses:
     - [PDB, MDR23, 3]
     - [PDB, MDR24, 2]
     normalize: true
-  group: PDB_MD
+  group: [out_PDB, in_M]
   scale: 0.5285
 - from: VD
   to: VC
@@ -22087,7 +19590,7 @@ synapses:
     contacts:
     - [VD12, VC6, 1]
     normalize: true
-  group: VD_VC
+  group: [out_D, in_VC]
   scale: 0.01762
 - from: VA
   to: PVN
@@ -22095,7 +19598,7 @@ synapses:
     contacts:
     - [VA11, PVNR, 1]
     normalize: true
-  group: VA_PVN
+  group: [out_A, in_PVN]
   scale: 0.01762
 - from: VD
   to: PVN
@@ -22103,7 +19606,7 @@ synapses:
     contacts:
     - [VD6, PVNR, 1]
     normalize: true
-  group: VD_PVN
+  group: [out_D, in_PVN]
   scale: 0.01762
 - from: VD
   to: PVC
@@ -22111,7 +19614,7 @@ synapses:
     contacts:
     - [VD13, PVCR, 1]
     normalize: true
-  group: VD_PVC
+  group: [out_D, in_PVC]
   scale: 0.01762
 - from: VD
   to: PVW
@@ -22119,7 +19622,7 @@ synapses:
     contacts:
     - [VD13, PVWL, 1]
     normalize: true
-  group: VD_PVW
+  group: [out_D, in_PVW]
   scale: 0.01762
 - from: VD
   to: VD
@@ -22128,7 +19631,7 @@ synapses:
     - [VD13, VD12, 1]
     - [VD13, VD13, 2]
     normalize: true
-  group: VD_VD
+  group: [out_D, in_D]
   scale: 0.01762
 - from: VD
   to: MD
@@ -22136,7 +19639,7 @@ synapses:
     contacts:
     - [VD13, MD, 3]
     normalize: true
-  group: VD_MD
+  group: [out_D, in_M]
   scale: 0.5285
 - from: PDA
   to: PVN
@@ -22144,7 +19647,7 @@ synapses:
     contacts:
     - [PDA, PVNR, 1]
     normalize: true
-  group: PDA_PVN
+  group: [out_PDA, in_PVN]
   scale: 0.01762
 - from: PDA
   to: DA
@@ -22152,7 +19655,7 @@ synapses:
     contacts:
     - [PDA, DA9, 1]
     normalize: true
-  group: PDA_DA
+  group: [out_PDA, in_A]
   scale: 0.01762
 - from: PDA
   to: DD
@@ -22160,7 +19663,7 @@ synapses:
     contacts:
     - [PDA, DD6, 3]
     normalize: true
-  group: PDA_DD
+  group: [out_PDA, in_D]
   scale: 0.01762
 - from: PDA
   to: VD
@@ -22170,7 +19673,7 @@ synapses:
     - [PDA, VD12, 12]
     - [PDA, VD13, 3]
     normalize: true
-  group: PDA_VD
+  group: [out_PDA, in_D]
   scale: 0.01762
 - from: PDA
   to: MD
@@ -22185,7 +19688,7 @@ synapses:
     - [PDA, MDR23, 5]
     - [PDA, MDR24, 6]
     normalize: true
-  group: PDA_MD
+  group: [out_PDA, in_M]
   scale: 0.5285
 - from: RMF
   to: RIH
@@ -22193,7 +19696,7 @@ synapses:
     contacts:
     - [RMFR, RIH, 1]
     normalize: true
-  group: RMF_RIH
+  group: [out_RMF, in_RIH]
   scale: 0.01762
 - from: SABV
   to: RIG
@@ -22201,7 +19704,7 @@ synapses:
     contacts:
     - [SABVL, RIGR, 1]
     normalize: true
-  group: SABV_RIG
+  group: [out_SAB, in_RIG]
   scale: 0.01762
 - from: SABV
   to: MV
@@ -22216,7 +19719,7 @@ synapses:
     - [SABVR, MVR06, 20]
     - [SABVR, MVR01, 15]
     normalize: true
-  group: SABV_MV
+  group: [out_SAB, in_M]
   scale: 0.5285
 - from: AS
   to: DA
@@ -22228,7 +19731,7 @@ synapses:
     - [AS5, DA4, 1]
     - [AS6, DA5, 1]
     normalize: true
-  group: AS_DA
+  group: [out_AS, in_A]
   scale: 0.01762
 - from: DB
   to: RID
@@ -22236,7 +19739,7 @@ synapses:
     contacts:
     - [DB1, RID, 1]
     normalize: true
-  group: DB_RID
+  group: [out_B, in_RID]
   scale: 0.01762
 - from: DB
   to: FLP
@@ -22244,7 +19747,7 @@ synapses:
     contacts:
     - [DB1, FLPR, 1]
     normalize: true
-  group: DB_FLP
+  group: [out_B, in_FLP]
   scale: 0.01762
 - from: VC
   to: AVG
@@ -22252,7 +19755,7 @@ synapses:
     contacts:
     - [VC6, AVG, 2]
     normalize: true
-  group: VC_AVG
+  group: [out_VC, in_AVG]
   scale: 0.01762
 - from: VC
   to: PVN
@@ -22261,7 +19764,7 @@ synapses:
     - [VC6, PVNR, 4]
     - [VC3, PVNR, 1]
     normalize: true
-  group: VC_PVN
+  group: [out_VC, in_PVN]
   scale: 0.01762
 - from: AS
   to: AS
@@ -22270,7 +19773,7 @@ synapses:
     - [AS1, AS1, 3]
     - [AS5, AS5, 3]
     normalize: true
-  group: AS_AS
+  group: [out_AS, in_AS]
   scale: 0.01762
 - from: VA
   to: AVD
@@ -22278,7 +19781,7 @@ synapses:
     contacts:
     - [VA4, AVDL, 1]
     normalize: true
-  group: VA_AVD
+  group: [out_A, in_AVD]
   scale: 0.01762
 - from: VA
   to: AVE
@@ -22286,7 +19789,7 @@ synapses:
     contacts:
     - [VA4, AVER, 1]
     normalize: true
-  group: VA_AVE
+  group: [out_A, in_AVE]
   scale: 0.01762
 - from: VD
   to: AVE
@@ -22294,7 +19797,7 @@ synapses:
     contacts:
     - [VD2, AVEL, 1]
     normalize: true
-  group: VD_AVE
+  group: [out_D, in_AVE]
   scale: 0.01762
 - from: VD
   to: AS
@@ -22302,7 +19805,7 @@ synapses:
     contacts:
     - [VD2, AS1, 1]
     normalize: true
-  group: VD_AS
+  group: [out_D, in_AS]
   scale: 0.01762
 - from: AS
   to: RID
@@ -22310,7 +19813,7 @@ synapses:
     contacts:
     - [AS2, RID, 2]
     normalize: true
-  group: AS_RID
+  group: [out_AS, in_RID]
   scale: 0.01762
 - from: DD
   to: MV
@@ -22318,7 +19821,7 @@ synapses:
     contacts:
     - [DD3, MV, 1]
     normalize: true
-  group: DD_MV
+  group: [out_D, in_M]
   scale: 0.5285
 - from: AS
   to: PVD
@@ -22326,7 +19829,7 @@ synapses:
     contacts:
     - [AS5, PVDL, 1]
     normalize: true
-  group: AS_PVD
+  group: [out_AS, in_PVD]
   scale: 0.01762
 - from: VC
   to: HSN
@@ -22336,7 +19839,7 @@ synapses:
     - [VC5, HSNL, 1]
     - [VC5, HSNR, 3]
     normalize: true
-  group: VC_HSN
+  group: [out_VC, in_HSN]
   scale: 0.01762
 - from: VC
   to: AVB
@@ -22345,7 +19848,7 @@ synapses:
     - [VC3, AVBL, 1]
     - [VC4, AVBR, 1]
     normalize: true
-  group: VC_AVB
+  group: [out_VC, in_AVB]
   scale: 0.01762
 - from: VC
   to: AVJ
@@ -22353,7 +19856,7 @@ synapses:
     contacts:
     - [VC3, AVJL, 1]
     normalize: true
-  group: VC_AVJ
+  group: [out_VC, in_AVJ]
   scale: 0.01762
 - from: VC
   to: VB
@@ -22362,7 +19865,7 @@ synapses:
     - [VC3, VB2, 1]
     - [VC3, VB4, 1]
     normalize: true
-  group: VC_VB
+  group: [out_VC, in_B]
   scale: 0.01762
 - from: VC
   to: SABV
@@ -22370,7 +19873,7 @@ synapses:
     contacts:
     - [VC3, SABVL, 1]
     normalize: true
-  group: VC_SABV
+  group: [out_VC, in_SAB]
   scale: 0.01762
 - from: VB
   to: AVG
@@ -22378,7 +19881,7 @@ synapses:
     contacts:
     - [VB4, AVG, 1]
     normalize: true
-  group: VB_AVG
+  group: [out_B, in_AVG]
   scale: 0.01762
 - from: VB
   to: PVT
@@ -22386,7 +19889,7 @@ synapses:
     contacts:
     - [VB10, PVT, 1]
     normalize: true
-  group: VB_PVT
+  group: [out_B, in_PVT]
   scale: 0.01762
 - from: VC
   to: PVR
@@ -22394,7 +19897,7 @@ synapses:
     contacts:
     - [VC5, PVR, 1]
     normalize: true
-  group: VC_PVR
+  group: [out_VC, in_PVR]
   scale: 0.01762
 - from: VC
   to: AVH
@@ -22402,7 +19905,7 @@ synapses:
     contacts:
     - [VC4, AVHR, 1]
     normalize: true
-  group: VC_AVH
+  group: [out_VC, in_AVH]
   scale: 0.01762
 - from: I1
   to: I2
@@ -22411,7 +19914,7 @@ synapses:
     contacts:
     - [I1L, I2L, 2]
     - [I1R, I2R, 1]
-  group: I1_I2_gap
+  group: gap
   scale: 0.00166
 - from: I1
   to: M3
@@ -22419,7 +19922,7 @@ synapses:
   map:
     contacts:
     - [I1L, M3L, 2]
-  group: I1_M3_gap
+  group: gap
   scale: 0.00166
 - from: I1
   to: MC
@@ -22428,7 +19931,7 @@ synapses:
     contacts:
     - [I1L, MCR, 1]
     - [I1R, MCR, 4]
-  group: I1_MC_gap
+  group: gap
   scale: 0.00166
 - from: I1
   to: NSM
@@ -22437,7 +19940,7 @@ synapses:
     contacts:
     - [I1L, NSML, 3]
     - [I1R, NSMR, 2]
-  group: I1_NSM_gap
+  group: gap
   scale: 0.00166
 - from: I1
   to: RIP
@@ -22446,7 +19949,7 @@ synapses:
     contacts:
     - [I1L, RIPL, 2]
     - [I1R, RIPR, 2]
-  group: I1_RIP_gap
+  group: gap
   scale: 0.00166
 - from: I2
   to: M2
@@ -22455,7 +19958,7 @@ synapses:
     contacts:
     - [I2L, M2L, 1]
     - [I2R, M2R, 1]
-  group: I2_M2_gap
+  group: gap
   scale: 0.00166
 - from: I2
   to: I4
@@ -22463,7 +19966,7 @@ synapses:
   map:
     contacts:
     - [I2L, I4, 1]
-  group: I2_I4_gap
+  group: gap
   scale: 0.00166
 - from: I3
   to: MI
@@ -22471,7 +19974,7 @@ synapses:
   map:
     contacts:
     - [I3, MI, 1]
-  group: I3_MI_gap
+  group: gap
   scale: 0.00166
 - from: I1
   to: I3
@@ -22479,7 +19982,7 @@ synapses:
   map:
     contacts:
     - [I1R, I3, 1]
-  group: I1_I3_gap
+  group: gap
   scale: 0.00166
 - from: I3
   to: M1
@@ -22487,7 +19990,7 @@ synapses:
   map:
     contacts:
     - [I3, M1, 1]
-  group: I3_M1_gap
+  group: gap
   scale: 0.00166
 - from: I3
   to: M2
@@ -22495,7 +19998,7 @@ synapses:
   map:
     contacts:
     - [I3, M2R, 1]
-  group: I3_M2_gap
+  group: gap
   scale: 0.00166
 - from: I5
   to: M2
@@ -22504,7 +20007,7 @@ synapses:
     contacts:
     - [I5, M2L, 1]
     - [I5, M2R, 1]
-  group: I5_M2_gap
+  group: gap
   scale: 0.00166
 - from: I5
   to: M5
@@ -22512,7 +20015,7 @@ synapses:
   map:
     contacts:
     - [I5, M5, 1]
-  group: I5_M5_gap
+  group: gap
   scale: 0.00166
 - from: I6
   to: M4
@@ -22520,7 +20023,7 @@ synapses:
   map:
     contacts:
     - [I6, M4, 5]
-  group: I6_M4_gap
+  group: gap
   scale: 0.00166
 - from: M2
   to: MC
@@ -22529,7 +20032,7 @@ synapses:
     contacts:
     - [M2L, MCL, 1]
     - [M2R, MCR, 11]
-  group: M2_MC_gap
+  group: gap
   scale: 0.00166
 - from: M2
   to: M4
@@ -22537,7 +20040,7 @@ synapses:
   map:
     contacts:
     - [M2L, M4, 1]
-  group: M2_M4_gap
+  group: gap
   scale: 0.00166
 - from: M3
   to: NSM
@@ -22546,7 +20049,7 @@ synapses:
     contacts:
     - [M3L, NSMR, 1]
     - [M3R, NSMR, 2]
-  group: M3_NSM_gap
+  group: gap
   scale: 0.00166
 - from: M2
   to: M3
@@ -22554,7 +20057,7 @@ synapses:
   map:
     contacts:
     - [M2R, M3R, 1]
-  group: M2_M3_gap
+  group: gap
   scale: 0.00166
 - from: I2
   to: MC
@@ -22562,7 +20065,7 @@ synapses:
   map:
     contacts:
     - [I2R, MCR, 1]
-  group: I2_MC_gap
+  group: gap
   scale: 0.00166
 - from: M2
   to: MI
@@ -22570,7 +20073,7 @@ synapses:
   map:
     contacts:
     - [M2R, MI, 5]
-  group: M2_MI_gap
+  group: gap
   scale: 0.00166
 - from: NSM
   to: NSM
@@ -22578,7 +20081,7 @@ synapses:
   map:
     contacts:
     - [NSML, NSMR, 2]
-  group: NSM_NSM_gap
+  group: gap
   scale: 0.00166
 - from: I2
   to: M1
@@ -22586,7 +20089,7 @@ synapses:
   map:
     contacts:
     - [I2R, M1, 1]
-  group: I2_M1_gap
+  group: gap
   scale: 0.00166
 - from: I2
   to: NSM
@@ -22594,7 +20097,7 @@ synapses:
   map:
     contacts:
     - [I2R, NSMR, 2]
-  group: I2_NSM_gap
+  group: gap
   scale: 0.00166
 - from: I4
   to: M2
@@ -22602,7 +20105,7 @@ synapses:
   map:
     contacts:
     - [I4, M2R, 2]
-  group: I4_M2_gap
+  group: gap
   scale: 0.00166
 - from: I4
   to: M4
@@ -22610,7 +20113,7 @@ synapses:
   map:
     contacts:
     - [I4, M4, 1]
-  group: I4_M4_gap
+  group: gap
   scale: 0.00166
 - from: M4
   to: M5
@@ -22618,7 +20121,7 @@ synapses:
   map:
     contacts:
     - [M4, M5, 2]
-  group: M4_M5_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: RIP
@@ -22626,7 +20129,7 @@ synapses:
   map:
     contacts:
     - [ADFL, RIPL, 2]
-  group: ADF_RIP_gap
+  group: gap
   scale: 0.00166
 - from: RIP
   to: RIP
@@ -22634,7 +20137,7 @@ synapses:
   map:
     contacts:
     - [RIPL, RIPR, 2]
-  group: RIP_RIP_gap
+  group: gap
   scale: 0.00166
 - from: IL1
   to: RIP
@@ -22642,7 +20145,7 @@ synapses:
   map:
     contacts:
     - [IL1L, RIPL, 1]
-  group: IL1_RIP_gap
+  group: gap
   scale: 0.00166
 - from: RIP
   to: RMED
@@ -22651,7 +20154,7 @@ synapses:
     contacts:
     - [RIPL, RMED, 2]
     - [RIPR, RMED, 4]
-  group: RIP_RMED_gap
+  group: gap
   scale: 0.00166
 - from: RIP
   to: URAV
@@ -22659,7 +20162,7 @@ synapses:
   map:
     contacts:
     - [RIPL, URAVL, 1]
-  group: RIP_URAV_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: ASI
@@ -22669,7 +20172,7 @@ synapses:
     - [AIAL, ASIL, 1]
     - [AIAL, ASIR, 2]
     - [AIAR, ASIR, 3]
-  group: AIA_ASI_gap
+  group: gap
   scale: 0.00166
 - from: ASI
   to: ASI
@@ -22677,7 +20180,7 @@ synapses:
   map:
     contacts:
     - [ASIL, ASIR, 3]
-  group: ASI_ASI_gap
+  group: gap
   scale: 0.00166
 - from: AIN
   to: ASI
@@ -22685,7 +20188,7 @@ synapses:
   map:
     contacts:
     - [AINR, ASIL, 1]
-  group: AIN_ASI_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: AWA
@@ -22694,7 +20197,7 @@ synapses:
     contacts:
     - [AIAR, AWAR, 3]
     - [AIAL, AWAL, 1]
-  group: AIA_AWA_gap
+  group: gap
   scale: 0.00166
 - from: AWA
   to: AWA
@@ -22702,7 +20205,7 @@ synapses:
   map:
     contacts:
     - [AWAL, AWAR, 2]
-  group: AWA_AWA_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: AWA
@@ -22710,7 +20213,7 @@ synapses:
   map:
     contacts:
     - [ADFR, AWAR, 3]
-  group: ADF_AWA_gap
+  group: gap
   scale: 0.00166
 - from: AIZ
   to: AWA
@@ -22719,7 +20222,7 @@ synapses:
     contacts:
     - [AIZR, AWAR, 3]
     - [AIZL, AWAL, 3]
-  group: AIZ_AWA_gap
+  group: gap
   scale: 0.00166
 - from: AIZ
   to: ASG
@@ -22728,7 +20231,7 @@ synapses:
     contacts:
     - [AIZL, ASGL, 3]
     - [AIZR, ASGR, 1]
-  group: AIZ_ASG_gap
+  group: gap
   scale: 0.00166
 - from: ASE
   to: ASG
@@ -22737,7 +20240,7 @@ synapses:
     contacts:
     - [ASEL, ASGL, 3]
     - [ASER, ASGR, 3]
-  group: ASE_ASG_gap
+  group: gap
   scale: 0.00166
 - from: ASG
   to: AWB
@@ -22745,7 +20248,7 @@ synapses:
   map:
     contacts:
     - [ASGL, AWBL, 1]
-  group: ASG_AWB_gap
+  group: gap
   scale: 0.00166
 - from: AIN
   to: ASG
@@ -22754,7 +20257,7 @@ synapses:
     contacts:
     - [AINR, ASGL, 1]
     - [AINL, ASGR, 1]
-  group: AIN_ASG_gap
+  group: gap
   scale: 0.00166
 - from: AIM
   to: ASG
@@ -22762,7 +20265,7 @@ synapses:
   map:
     contacts:
     - [AIML, ASGL, 1]
-  group: AIM_ASG_gap
+  group: gap
   scale: 0.00166
 - from: ASG
   to: SMDD
@@ -22770,7 +20273,7 @@ synapses:
   map:
     contacts:
     - [ASGL, SMDDR, 2]
-  group: ASG_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: ASE
   to: PVQ
@@ -22778,7 +20281,7 @@ synapses:
   map:
     contacts:
     - [ASER, PVQR, 1]
-  group: ASE_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: ASE
   to: AWB
@@ -22786,7 +20289,7 @@ synapses:
   map:
     contacts:
     - [ASER, AWBR, 1]
-  group: ASE_AWB_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: ASE
@@ -22796,7 +20299,7 @@ synapses:
     - [AFDR, ASER, 1]
     - [AFDL, ASEL, 6]
     - [AFDR, ASEL, 2]
-  group: AFD_ASE_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: AWC
@@ -22804,7 +20307,7 @@ synapses:
   map:
     contacts:
     - [ADFL, AWCL, 1]
-  group: ADF_AWC_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: AIZ
@@ -22812,7 +20315,7 @@ synapses:
   map:
     contacts:
     - [ADFL, AIZL, 1]
-  group: ADF_AIZ_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: RIA
@@ -22820,7 +20323,7 @@ synapses:
   map:
     contacts:
     - [ADFL, RIAL, 1]
-  group: ADF_RIA_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: AFD
@@ -22829,7 +20332,7 @@ synapses:
     contacts:
     - [ADFL, AFDL, 3]
     - [ADFR, AFDR, 5]
-  group: ADF_AFD_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: ASH
@@ -22837,7 +20340,7 @@ synapses:
   map:
     contacts:
     - [ADFL, ASHL, 1]
-  group: ADF_ASH_gap
+  group: gap
   scale: 0.00166
 - from: ADA
   to: ADF
@@ -22846,7 +20349,7 @@ synapses:
     contacts:
     - [ADAL, ADFL, 5]
     - [ADAR, ADFR, 4]
-  group: ADA_ADF_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: URB
@@ -22854,7 +20357,7 @@ synapses:
   map:
     contacts:
     - [ADFL, URBL, 1]
-  group: ADF_URB_gap
+  group: gap
   scale: 0.00166
 - from: ASE
   to: AWC
@@ -22863,7 +20366,7 @@ synapses:
     contacts:
     - [ASEL, AWCL, 1]
     - [ASEL, AWCR, 2]
-  group: ASE_AWC_gap
+  group: gap
   scale: 0.00166
 - from: AUA
   to: AWC
@@ -22871,7 +20374,7 @@ synapses:
   map:
     contacts:
     - [AUAL, AWCL, 1]
-  group: AUA_AWC_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: AWC
@@ -22880,7 +20383,7 @@ synapses:
     contacts:
     - [AIAL, AWCR, 1]
     - [AIAR, AWCR, 1]
-  group: AIA_AWC_gap
+  group: gap
   scale: 0.00166
 - from: ASG
   to: AWC
@@ -22888,7 +20391,7 @@ synapses:
   map:
     contacts:
     - [ASGR, AWCR, 2]
-  group: ASG_AWC_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: AWC
@@ -22896,7 +20399,7 @@ synapses:
   map:
     contacts:
     - [AFDR, AWCR, 3]
-  group: AFD_AWC_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: ASK
@@ -22905,7 +20408,7 @@ synapses:
     contacts:
     - [AIAL, ASKL, 2]
     - [AIAR, ASKR, 1]
-  group: AIA_ASK_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: ASK
@@ -22914,7 +20417,7 @@ synapses:
     contacts:
     - [AIBL, ASKL, 1]
     - [AIBR, ASKR, 3]
-  group: AIB_ASK_gap
+  group: gap
   scale: 0.00166
 - from: ASK
   to: ASK
@@ -22922,7 +20425,7 @@ synapses:
   map:
     contacts:
     - [ASKL, ASKR, 9]
-  group: ASK_ASK_gap
+  group: gap
   scale: 0.00166
 - from: ASK
   to: PVQ
@@ -22931,7 +20434,7 @@ synapses:
     contacts:
     - [ASKL, PVQL, 8]
     - [ASKR, PVQR, 25]
-  group: ASK_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: ASK
   to: HSN
@@ -22941,7 +20444,7 @@ synapses:
     - [ASKL, HSNL, 1]
     - [ASKR, HSNL, 3]
     - [ASKR, HSNR, 3]
-  group: ASK_HSN_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: ASK
@@ -22950,7 +20453,7 @@ synapses:
     contacts:
     - [ASHL, ASKL, 18]
     - [ASHR, ASKR, 2]
-  group: ASH_ASK_gap
+  group: gap
   scale: 0.00166
 - from: ASK
   to: AVH
@@ -22959,7 +20462,7 @@ synapses:
     contacts:
     - [ASKL, AVHL, 8]
     - [ASKR, AVHR, 10]
-  group: ASK_AVH_gap
+  group: gap
   scale: 0.00166
 - from: CEPV
   to: OLQV
@@ -22968,7 +20471,7 @@ synapses:
     contacts:
     - [CEPVR, OLQVR, 1]
     - [CEPVL, OLQVL, 4]
-  group: CEPV_OLQV_gap
+  group: gap
   scale: 0.00166
 - from: AIM
   to: CEPV
@@ -22976,7 +20479,7 @@ synapses:
   map:
     contacts:
     - [AIMR, CEPVR, 1]
-  group: AIM_CEPV_gap
+  group: gap
   scale: 0.00166
 - from: CEPV
   to: IL2V
@@ -22984,7 +20487,7 @@ synapses:
   map:
     contacts:
     - [CEPVR, IL2VR, 1]
-  group: CEPV_IL2V_gap
+  group: gap
   scale: 0.00166
 - from: AIY
   to: AIY
@@ -22992,7 +20495,7 @@ synapses:
   map:
     contacts:
     - [AIYL, AIYR, 4]
-  group: AIY_AIY_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: AIY
@@ -23000,7 +20503,7 @@ synapses:
   map:
     contacts:
     - [AFDL, AIYL, 2]
-  group: AFD_AIY_gap
+  group: gap
   scale: 0.00166
 - from: AIY
   to: RIM
@@ -23009,7 +20512,7 @@ synapses:
     contacts:
     - [AIYL, RIML, 5]
     - [AIYR, RIMR, 3]
-  group: AIY_RIM_gap
+  group: gap
   scale: 0.00166
 - from: AIY
   to: AVK
@@ -23017,7 +20520,7 @@ synapses:
   map:
     contacts:
     - [AIYL, AVKL, 1]
-  group: AIY_AVK_gap
+  group: gap
   scale: 0.00166
 - from: AIY
   to: ASI
@@ -23025,7 +20528,7 @@ synapses:
   map:
     contacts:
     - [AIYR, ASIR, 1]
-  group: AIY_ASI_gap
+  group: gap
   scale: 0.00166
 - from: AIY
   to: AUA
@@ -23033,7 +20536,7 @@ synapses:
   map:
     contacts:
     - [AIYR, AUAR, 1]
-  group: AIY_AUA_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: AIB
@@ -23041,7 +20544,7 @@ synapses:
   map:
     contacts:
     - [AIAL, AIBL, 5]
-  group: AIA_AIB_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: AIA
@@ -23049,7 +20552,7 @@ synapses:
   map:
     contacts:
     - [AIAL, AIAR, 7]
-  group: AIA_AIA_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: ASJ
@@ -23057,7 +20560,7 @@ synapses:
   map:
     contacts:
     - [AIAL, ASJL, 1]
-  group: AIA_ASJ_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: AWB
@@ -23065,7 +20568,7 @@ synapses:
   map:
     contacts:
     - [AIAL, AWBL, 1]
-  group: AIA_AWB_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: AIZ
@@ -23074,7 +20577,7 @@ synapses:
     contacts:
     - [AIBR, AIZL, 3]
     - [AIBL, AIZR, 4]
-  group: AIB_AIZ_gap
+  group: gap
   scale: 0.00166
 - from: AIZ
   to: ASH
@@ -23083,7 +20586,7 @@ synapses:
     contacts:
     - [AIZL, ASHL, 2]
     - [AIZR, ASHR, 6]
-  group: AIZ_ASH_gap
+  group: gap
   scale: 0.00166
 - from: AIZ
   to: AIZ
@@ -23091,7 +20594,7 @@ synapses:
   map:
     contacts:
     - [AIZL, AIZR, 18]
-  group: AIZ_AIZ_gap
+  group: gap
   scale: 0.00166
 - from: AIZ
   to: RIG
@@ -23099,7 +20602,7 @@ synapses:
   map:
     contacts:
     - [AIZL, RIGL, 1]
-  group: AIZ_RIG_gap
+  group: gap
   scale: 0.00166
 - from: AIZ
   to: RIH
@@ -23107,7 +20610,7 @@ synapses:
   map:
     contacts:
     - [AIZL, RIH, 1]
-  group: AIZ_RIH_gap
+  group: gap
   scale: 0.00166
 - from: RIA
   to: RIB
@@ -23115,7 +20618,7 @@ synapses:
   map:
     contacts:
     - [RIAL, RIBL, 1]
-  group: RIA_RIB_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: RIG
@@ -23124,7 +20627,7 @@ synapses:
     contacts:
     - [RIBL, RIGL, 3]
     - [RIBR, RIGR, 2]
-  group: RIB_RIG_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: RIB
@@ -23135,7 +20638,7 @@ synapses:
     - [AVBR, RIBL, 3]
     - [AVBL, RIBR, 2]
     - [AVBR, RIBR, 3]
-  group: AVB_RIB_gap
+  group: gap
   scale: 0.00166
 - from: OLQV
   to: RIB
@@ -23144,7 +20647,7 @@ synapses:
     contacts:
     - [OLQVL, RIBL, 2]
     - [OLQVR, RIBR, 6]
-  group: OLQV_RIB_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: RIB
@@ -23152,7 +20655,7 @@ synapses:
   map:
     contacts:
     - [RIBL, RIBR, 15]
-  group: RIB_RIB_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: SIAD
@@ -23161,7 +20664,7 @@ synapses:
     contacts:
     - [RIBL, SIADL, 2]
     - [RIBR, SIADR, 3]
-  group: RIB_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: SIAV
@@ -23170,7 +20673,7 @@ synapses:
     contacts:
     - [RIBL, SIAVL, 1]
     - [RIBR, SIAVR, 2]
-  group: RIB_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: SMDD
@@ -23180,7 +20683,7 @@ synapses:
     - [RIBL, SMDDL, 3]
     - [RIBR, SMDDR, 2]
     - [RIBR, SMDDL, 4]
-  group: RIB_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: OLQD
   to: RIB
@@ -23189,7 +20692,7 @@ synapses:
     contacts:
     - [OLQDL, RIBL, 5]
     - [OLQDR, RIBR, 5]
-  group: OLQD_RIB_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: RMEV
@@ -23197,7 +20700,7 @@ synapses:
   map:
     contacts:
     - [RIBL, RMEV, 2]
-  group: RIB_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: SIBV
@@ -23206,7 +20709,7 @@ synapses:
     contacts:
     - [RIBL, SIBVR, 2]
     - [RIBR, SIBVR, 6]
-  group: RIB_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: SIBD
@@ -23215,7 +20718,7 @@ synapses:
     contacts:
     - [RIBL, SIBDL, 5]
     - [RIBR, SIBDR, 2]
-  group: RIB_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: AIB
@@ -23224,7 +20727,7 @@ synapses:
     contacts:
     - [AFDL, AIBL, 2]
     - [AFDR, AIBR, 2]
-  group: AFD_AIB_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: RIG
@@ -23233,7 +20736,7 @@ synapses:
     contacts:
     - [AIBL, RIGR, 3]
     - [AIBR, RIGL, 3]
-  group: AIB_RIG_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: RIV
@@ -23242,7 +20745,7 @@ synapses:
     contacts:
     - [AIBL, RIVL, 1]
     - [AIBR, RIVR, 3]
-  group: AIB_RIV_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: SIAD
@@ -23250,7 +20753,7 @@ synapses:
   map:
     contacts:
     - [AIBL, SIADR, 1]
-  group: AIB_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: SMDD
@@ -23259,7 +20762,7 @@ synapses:
     contacts:
     - [AIBL, SMDDR, 1]
     - [AIBR, SMDDL, 2]
-  group: AIB_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: FLP
@@ -23267,7 +20770,7 @@ synapses:
   map:
     contacts:
     - [AIBL, FLPL, 1]
-  group: AIB_FLP_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: RIS
@@ -23276,7 +20779,7 @@ synapses:
     contacts:
     - [AIBL, RIS, 1]
     - [AIBR, RIS, 3]
-  group: AIB_RIS_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: SDQ
@@ -23284,7 +20787,7 @@ synapses:
   map:
     contacts:
     - [AIBL, SDQR, 1]
-  group: AIB_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: RIM
@@ -23293,7 +20796,7 @@ synapses:
     contacts:
     - [AIBL, RIMR, 1]
     - [AIBR, RIML, 2]
-  group: AIB_RIM_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: RMED
@@ -23301,7 +20804,7 @@ synapses:
   map:
     contacts:
     - [AIBL, RMED, 2]
-  group: AIB_RMED_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: DVC
@@ -23310,7 +20813,7 @@ synapses:
     contacts:
     - [AIBL, DVC, 2]
     - [AIBR, DVC, 9]
-  group: AIB_DVC_gap
+  group: gap
   scale: 0.00166
 - from: SAAV
   to: SMDV
@@ -23318,7 +20821,7 @@ synapses:
   map:
     contacts:
     - [SAAVL, SMDVL, 8]
-  group: SAAV_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: SAAV
   to: SMBD
@@ -23327,7 +20830,7 @@ synapses:
     contacts:
     - [SAAVL, SMBDR, 2]
     - [SAAVR, SMBDL, 1]
-  group: SAAV_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: SAAV
   to: SMBV
@@ -23336,7 +20839,7 @@ synapses:
     contacts:
     - [SAAVL, SMBVR, 17]
     - [SAAVR, SMBVL, 16]
-  group: SAAV_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: SAAV
   to: SAAV
@@ -23344,7 +20847,7 @@ synapses:
   map:
     contacts:
     - [SAAVL, SAAVR, 1]
-  group: SAAV_SAAV_gap
+  group: gap
   scale: 0.00166
 - from: RMDV
   to: SAAV
@@ -23353,7 +20856,7 @@ synapses:
     contacts:
     - [RMDVL, SAAVL, 3]
     - [RMDVR, SAAVR, 9]
-  group: RMDV_SAAV_gap
+  group: gap
   scale: 0.00166
 - from: AIN
   to: RIA
@@ -23361,7 +20864,7 @@ synapses:
   map:
     contacts:
     - [AINR, RIAL, 2]
-  group: AIN_RIA_gap
+  group: gap
   scale: 0.00166
 - from: RIA
   to: SMDV
@@ -23370,7 +20873,7 @@ synapses:
     contacts:
     - [RIAL, SMDVL, 4]
     - [RIAR, SMDVR, 1]
-  group: RIA_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: RIG
   to: RMF
@@ -23379,7 +20882,7 @@ synapses:
     contacts:
     - [RIGR, RMFL, 1]
     - [RIGL, RMFL, 1]
-  group: RIG_RMF_gap
+  group: gap
   scale: 0.00166
 - from: RIM
   to: RMF
@@ -23387,7 +20890,7 @@ synapses:
   map:
     contacts:
     - [RIML, RMFL, 3]
-  group: RIM_RMF_gap
+  group: gap
   scale: 0.00166
 - from: RMF
   to: SAAV
@@ -23395,7 +20898,7 @@ synapses:
   map:
     contacts:
     - [RMFL, SAAVR, 1]
-  group: RMF_SAAV_gap
+  group: gap
   scale: 0.00166
 - from: RMF
   to: SAAD
@@ -23403,7 +20906,7 @@ synapses:
   map:
     contacts:
     - [RMFL, SAADR, 1]
-  group: RMF_SAAD_gap
+  group: gap
   scale: 0.00166
 - from: ASG
   to: ASI
@@ -23411,7 +20914,7 @@ synapses:
   map:
     contacts:
     - [ASGR, ASIR, 4]
-  group: ASG_ASI_gap
+  group: gap
   scale: 0.00166
 - from: ADL
   to: ASG
@@ -23419,7 +20922,7 @@ synapses:
   map:
     contacts:
     - [ADLR, ASGR, 1]
-  group: ADL_ASG_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: ASG
@@ -23427,7 +20930,7 @@ synapses:
   map:
     contacts:
     - [AIAR, ASGR, 3]
-  group: AIA_ASG_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: ASG
@@ -23435,7 +20938,7 @@ synapses:
   map:
     contacts:
     - [ADFR, ASGR, 1]
-  group: ADF_ASG_gap
+  group: gap
   scale: 0.00166
 - from: AIA
   to: ASH
@@ -23443,7 +20946,7 @@ synapses:
   map:
     contacts:
     - [AIAR, ASHR, 1]
-  group: AIA_ASH_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: ASH
@@ -23451,7 +20954,7 @@ synapses:
   map:
     contacts:
     - [ASHL, ASHR, 7]
-  group: ASH_ASH_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: ASH
@@ -23459,7 +20962,7 @@ synapses:
   map:
     contacts:
     - [AFDR, ASHR, 4]
-  group: AFD_ASH_gap
+  group: gap
   scale: 0.00166
 - from: ADA
   to: ASH
@@ -23468,7 +20971,7 @@ synapses:
     contacts:
     - [ADAR, ASHR, 3]
     - [ADAL, ASHL, 2]
-  group: ADA_ASH_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: AVH
@@ -23476,7 +20979,7 @@ synapses:
   map:
     contacts:
     - [ASHR, AVHL, 2]
-  group: ASH_AVH_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: AVA
@@ -23484,7 +20987,7 @@ synapses:
   map:
     contacts:
     - [ASHR, AVAR, 2]
-  group: ASH_AVA_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: RMG
@@ -23493,7 +20996,7 @@ synapses:
     contacts:
     - [ASHR, RMGR, 3]
     - [ASHL, RMGL, 3]
-  group: ASH_RMG_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: AVE
@@ -23501,7 +21004,7 @@ synapses:
   map:
     contacts:
     - [ASHR, AVER, 1]
-  group: ASH_AVE_gap
+  group: gap
   scale: 0.00166
 - from: ASH
   to: RIC
@@ -23510,7 +21013,7 @@ synapses:
     contacts:
     - [ASHR, RICR, 4]
     - [ASHL, RICL, 5]
-  group: ASH_RIC_gap
+  group: gap
   scale: 0.00166
 - from: ADL
   to: ASK
@@ -23518,7 +21021,7 @@ synapses:
   map:
     contacts:
     - [ADLR, ASKR, 1]
-  group: ADL_ASK_gap
+  group: gap
   scale: 0.00166
 - from: ADL
   to: ADL
@@ -23526,7 +21029,7 @@ synapses:
   map:
     contacts:
     - [ADLL, ADLR, 6]
-  group: ADL_ADL_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: AIA
@@ -23534,7 +21037,7 @@ synapses:
   map:
     contacts:
     - [ADFR, AIAR, 4]
-  group: ADF_AIA_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: RIC
@@ -23542,7 +21045,7 @@ synapses:
   map:
     contacts:
     - [AIBR, RICR, 1]
-  group: AIB_RIC_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: SIAV
@@ -23550,7 +21053,7 @@ synapses:
   map:
     contacts:
     - [AIBR, SIAVL, 1]
-  group: AIB_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: PVP
@@ -23558,7 +21061,7 @@ synapses:
   map:
     contacts:
     - [AIBR, PVPL, 2]
-  group: AIB_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AIB
   to: PVT
@@ -23566,7 +21069,7 @@ synapses:
   map:
     contacts:
     - [AIBR, PVT, 1]
-  group: AIB_PVT_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: ASJ
@@ -23574,7 +21077,7 @@ synapses:
   map:
     contacts:
     - [ALA, ASJL, 2]
-  group: ALA_ASJ_gap
+  group: gap
   scale: 0.00166
 - from: ASJ
   to: PVQ
@@ -23583,7 +21086,7 @@ synapses:
     contacts:
     - [ASJL, PVQL, 1]
     - [ASJR, PVQR, 5]
-  group: ASJ_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: ASJ
   to: ASJ
@@ -23591,7 +21094,7 @@ synapses:
   map:
     contacts:
     - [ASJL, ASJR, 7]
-  group: ASJ_ASJ_gap
+  group: gap
   scale: 0.00166
 - from: ASJ
   to: IL2
@@ -23599,7 +21102,7 @@ synapses:
   map:
     contacts:
     - [ASJL, IL2L, 1]
-  group: ASJ_IL2_gap
+  group: gap
   scale: 0.00166
 - from: ASJ
   to: SMDD
@@ -23607,7 +21110,7 @@ synapses:
   map:
     contacts:
     - [ASJL, SMDDR, 1]
-  group: ASJ_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: ASK
@@ -23615,7 +21118,7 @@ synapses:
   map:
     contacts:
     - [ALA, ASKR, 1]
-  group: ALA_ASK_gap
+  group: gap
   scale: 0.00166
 - from: ASK
   to: RMG
@@ -23623,7 +21126,7 @@ synapses:
   map:
     contacts:
     - [ASKR, RMGR, 1]
-  group: ASK_RMG_gap
+  group: gap
   scale: 0.00166
 - from: CEPD
   to: OLQD
@@ -23632,7 +21135,7 @@ synapses:
     contacts:
     - [CEPDL, OLQDL, 2]
     - [CEPDR, OLQDR, 8]
-  group: CEPD_OLQD_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: HSN
@@ -23641,7 +21144,7 @@ synapses:
     contacts:
     - [ALA, HSNL, 1]
     - [ALA, HSNR, 1]
-  group: ALA_HSN_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: AVE
@@ -23649,7 +21152,7 @@ synapses:
   map:
     contacts:
     - [ALA, AVER, 3]
-  group: ALA_AVE_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: RID
@@ -23657,7 +21160,7 @@ synapses:
   map:
     contacts:
     - [ALA, RID, 4]
-  group: ALA_RID_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: PVD
@@ -23666,7 +21169,7 @@ synapses:
     contacts:
     - [ALA, PVDL, 250]
     - [ALA, PVDR, 250]
-  group: ALA_PVD_gap
+  group: gap
   scale: 0.00166
 - from: ALA
   to: CAN
@@ -23675,7 +21178,7 @@ synapses:
     contacts:
     - [ALA, CANL, 401]
     - [ALA, CANR, 401]
-  group: ALA_CAN_gap
+  group: gap
   scale: 0.00166
 - from: PVQ
   to: PVQ
@@ -23683,7 +21186,7 @@ synapses:
   map:
     contacts:
     - [PVQL, PVQR, 46]
-  group: PVQ_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: ADA
   to: PVQ
@@ -23692,7 +21195,7 @@ synapses:
     contacts:
     - [ADAL, PVQL, 4]
     - [ADAR, PVQR, 2]
-  group: ADA_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: PVQ
@@ -23701,7 +21204,7 @@ synapses:
     contacts:
     - [AVHR, PVQL, 3]
     - [AVHR, PVQR, 2]
-  group: AVH_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: PVQ
@@ -23709,7 +21212,7 @@ synapses:
   map:
     contacts:
     - [PVPL, PVQL, 8]
-  group: PVP_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PVQ
@@ -23717,7 +21220,7 @@ synapses:
   map:
     contacts:
     - [PHBL, PVQL, 3]
-  group: PHB_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: PVQ
@@ -23725,7 +21228,7 @@ synapses:
   map:
     contacts:
     - [DA8, PVQL, 1]
-  group: DA_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: PVQ
@@ -23734,7 +21237,7 @@ synapses:
     contacts:
     - [AVFR, PVQL, 2]
     - [AVFL, PVQR, 5]
-  group: AVF_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: PVQ
@@ -23742,7 +21245,7 @@ synapses:
   map:
     contacts:
     - [AVKR, PVQL, 2]
-  group: AVK_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: HSN
   to: HSN
@@ -23750,7 +21253,7 @@ synapses:
   map:
     contacts:
     - [HSNL, HSNR, 1]
-  group: HSN_HSN_gap
+  group: gap
   scale: 0.00166
 - from: HSN
   to: PVP
@@ -23759,7 +21262,7 @@ synapses:
     contacts:
     - [HSNL, PVPL, 1]
     - [HSNR, PVPR, 1]
-  group: HSN_PVP_gap
+  group: gap
   scale: 0.00166
 - from: HSN
   to: RIF
@@ -23767,7 +21270,7 @@ synapses:
   map:
     contacts:
     - [HSNL, RIFL, 1]
-  group: HSN_RIF_gap
+  group: gap
   scale: 0.00166
 - from: BDU
   to: HSN
@@ -23776,7 +21279,7 @@ synapses:
     contacts:
     - [BDUR, HSNL, 1]
     - [BDUR, HSNR, 1]
-  group: BDU_HSN_gap
+  group: gap
   scale: 0.00166
 - from: HSN
   to: PVN
@@ -23785,7 +21288,7 @@ synapses:
     contacts:
     - [HSNL, PVNR, 2]
     - [HSNR, PVNR, 2]
-  group: HSN_PVN_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: HSN
@@ -23793,7 +21296,7 @@ synapses:
   map:
     contacts:
     - [DD1, HSNR, 1]
-  group: DD_HSN_gap
+  group: gap
   scale: 0.00166
 - from: AIM
   to: ASJ
@@ -23801,7 +21304,7 @@ synapses:
   map:
     contacts:
     - [AIMR, ASJR, 1]
-  group: AIM_ASJ_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: PVQ
@@ -23809,7 +21312,7 @@ synapses:
   map:
     contacts:
     - [ADER, PVQR, 2]
-  group: ADE_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: PVQ
   to: PVT
@@ -23817,7 +21320,7 @@ synapses:
   map:
     contacts:
     - [PVQR, PVT, 1]
-  group: PVQ_PVT_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: PVQ
@@ -23825,7 +21328,7 @@ synapses:
   map:
     contacts:
     - [DVC, PVQR, 7]
-  group: DVC_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: DVB
   to: PVQ
@@ -23833,7 +21336,7 @@ synapses:
   map:
     contacts:
     - [DVB, PVQR, 1]
-  group: DVB_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: PVQ
   to: PVW
@@ -23841,7 +21344,7 @@ synapses:
   map:
     contacts:
     - [PVQR, PVWR, 1]
-  group: PVQ_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PDA
   to: PVQ
@@ -23849,7 +21352,7 @@ synapses:
   map:
     contacts:
     - [PDA, PVQR, 1]
-  group: PDA_PVQ_gap
+  group: gap
   scale: 0.00166
 - from: ADL
   to: AWA
@@ -23857,7 +21360,7 @@ synapses:
   map:
     contacts:
     - [ADLL, AWAL, 1]
-  group: ADL_AWA_gap
+  group: gap
   scale: 0.00166
 - from: AWB
   to: AWB
@@ -23865,7 +21368,7 @@ synapses:
   map:
     contacts:
     - [AWBL, AWBR, 3]
-  group: AWB_AWB_gap
+  group: gap
   scale: 0.00166
 - from: AUA
   to: AWB
@@ -23874,7 +21377,7 @@ synapses:
     contacts:
     - [AUAL, AWBL, 4]
     - [AUAR, AWBR, 3]
-  group: AUA_AWB_gap
+  group: gap
   scale: 0.00166
 - from: AWB
   to: RMG
@@ -23883,7 +21386,7 @@ synapses:
     contacts:
     - [AWBL, RMGL, 1]
     - [AWBR, RMGR, 1]
-  group: AWB_RMG_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: AFD
@@ -23891,7 +21394,7 @@ synapses:
   map:
     contacts:
     - [AFDL, AFDR, 1]
-  group: AFD_AFD_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: AVE
@@ -23899,7 +21402,7 @@ synapses:
   map:
     contacts:
     - [AFDL, AVEL, 1]
-  group: AFD_AVE_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: URB
@@ -23908,7 +21411,7 @@ synapses:
     contacts:
     - [AFDL, URBL, 9]
     - [AFDR, URBR, 2]
-  group: AFD_URB_gap
+  group: gap
   scale: 0.00166
 - from: ADA
   to: ADA
@@ -23916,7 +21419,7 @@ synapses:
   map:
     contacts:
     - [ADAL, ADAR, 3]
-  group: ADA_ADA_gap
+  group: gap
   scale: 0.00166
 - from: ADA
   to: AVD
@@ -23925,7 +21428,7 @@ synapses:
     contacts:
     - [ADAL, AVDR, 2]
     - [ADAR, AVDL, 3]
-  group: ADA_AVD_gap
+  group: gap
   scale: 0.00166
 - from: ADA
   to: OLQV
@@ -23933,7 +21436,7 @@ synapses:
   map:
     contacts:
     - [ADAL, OLQVL, 4]
-  group: ADA_OLQV_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: AWB
@@ -23941,7 +21444,7 @@ synapses:
   map:
     contacts:
     - [ADFR, AWBR, 1]
-  group: ADF_AWB_gap
+  group: gap
   scale: 0.00166
 - from: AWB
   to: RIC
@@ -23949,7 +21452,7 @@ synapses:
   map:
     contacts:
     - [AWBR, RICL, 4]
-  group: AWB_RIC_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: RIH
@@ -23957,7 +21460,7 @@ synapses:
   map:
     contacts:
     - [ADFR, RIH, 1]
-  group: ADF_RIH_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: SMBV
@@ -23965,7 +21468,7 @@ synapses:
   map:
     contacts:
     - [ADFR, SMBVR, 1]
-  group: ADF_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: ADF
   to: SMDV
@@ -23973,7 +21476,7 @@ synapses:
   map:
     contacts:
     - [ADFR, SMDVR, 2]
-  group: ADF_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: AFD
   to: RMDV
@@ -23981,7 +21484,7 @@ synapses:
   map:
     contacts:
     - [AFDR, RMDVR, 1]
-  group: AFD_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: BAG
   to: RIR
@@ -23990,7 +21493,7 @@ synapses:
     contacts:
     - [BAGL, RIR, 4]
     - [BAGR, RIR, 5]
-  group: BAG_RIR_gap
+  group: gap
   scale: 0.00166
 - from: AUA
   to: AUA
@@ -23998,7 +21501,7 @@ synapses:
   map:
     contacts:
     - [AUAL, AUAR, 2]
-  group: AUA_AUA_gap
+  group: gap
   scale: 0.00166
 - from: AUA
   to: URX
@@ -24006,7 +21509,7 @@ synapses:
   map:
     contacts:
     - [AUAR, URXR, 3]
-  group: AUA_URX_gap
+  group: gap
   scale: 0.00166
 - from: AIN
   to: AUA
@@ -24015,7 +21518,7 @@ synapses:
     contacts:
     - [AINL, AUAR, 1]
     - [AINR, AUAL, 3]
-  group: AIN_AUA_gap
+  group: gap
   scale: 0.00166
 - from: RIF
   to: RMG
@@ -24023,7 +21526,7 @@ synapses:
   map:
     contacts:
     - [RIFR, RMGR, 1]
-  group: RIF_RMG_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: RIF
@@ -24031,7 +21534,7 @@ synapses:
   map:
     contacts:
     - [AVJL, RIFR, 1]
-  group: AVJ_RIF_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: RIF
@@ -24039,7 +21542,7 @@ synapses:
   map:
     contacts:
     - [AVG, RIFR, 3]
-  group: AVG_RIF_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: RIF
@@ -24047,7 +21550,7 @@ synapses:
   map:
     contacts:
     - [DD1, RIFR, 2]
-  group: DD_RIF_gap
+  group: gap
   scale: 0.00166
 - from: RIG
   to: RIG
@@ -24055,7 +21558,7 @@ synapses:
   map:
     contacts:
     - [RIGL, RIGR, 81]
-  group: RIG_RIG_gap
+  group: gap
   scale: 0.00166
 - from: OLQV
   to: RIG
@@ -24064,7 +21567,7 @@ synapses:
     contacts:
     - [OLQVR, RIGR, 6]
     - [OLQVL, RIGL, 2]
-  group: OLQV_RIG_gap
+  group: gap
   scale: 0.00166
 - from: OLL
   to: RIG
@@ -24073,7 +21576,7 @@ synapses:
     contacts:
     - [OLLR, RIGR, 5]
     - [OLLL, RIGL, 3]
-  group: OLL_RIG_gap
+  group: gap
   scale: 0.00166
 - from: BAG
   to: RIG
@@ -24082,7 +21585,7 @@ synapses:
     contacts:
     - [BAGL, RIGR, 2]
     - [BAGL, RIGL, 1]
-  group: BAG_RIG_gap
+  group: gap
   scale: 0.00166
 - from: AQR
   to: RIG
@@ -24090,7 +21593,7 @@ synapses:
   map:
     contacts:
     - [AQR, RIGR, 3]
-  group: AQR_RIG_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: RIG
@@ -24100,7 +21603,7 @@ synapses:
     - [AVKL, RIGR, 1]
     - [AVKR, RIGR, 2]
     - [AVKL, RIGL, 2]
-  group: AVK_RIG_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: RIG
@@ -24108,7 +21611,7 @@ synapses:
   map:
     contacts:
     - [ADEL, RIGR, 1]
-  group: ADE_RIG_gap
+  group: gap
   scale: 0.00166
 - from: OLQD
   to: RIG
@@ -24117,7 +21620,7 @@ synapses:
     contacts:
     - [OLQDR, RIGR, 4]
     - [OLQDL, RIGL, 3]
-  group: OLQD_RIG_gap
+  group: gap
   scale: 0.00166
 - from: RIG
   to: URYD
@@ -24126,7 +21629,7 @@ synapses:
     contacts:
     - [RIGR, URYDR, 3]
     - [RIGL, URYDL, 4]
-  group: RIG_URYD_gap
+  group: gap
   scale: 0.00166
 - from: RIG
   to: VD
@@ -24135,7 +21638,7 @@ synapses:
     contacts:
     - [RIGR, VD1, 2]
     - [RIGL, VD1, 3]
-  group: RIG_VD_gap
+  group: gap
   scale: 0.00166
 - from: AIN
   to: BAG
@@ -24143,7 +21646,7 @@ synapses:
   map:
     contacts:
     - [AINR, BAGL, 3]
-  group: AIN_BAG_gap
+  group: gap
   scale: 0.00166
 - from: AIN
   to: AIN
@@ -24151,7 +21654,7 @@ synapses:
   map:
     contacts:
     - [AINL, AINR, 1]
-  group: AIN_AIN_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: AIN
@@ -24160,7 +21663,7 @@ synapses:
     contacts:
     - [ADER, AINR, 4]
     - [ADEL, AINL, 2]
-  group: ADE_AIN_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: AVH
@@ -24168,7 +21671,7 @@ synapses:
   map:
     contacts:
     - [AVHL, AVHR, 15]
-  group: AVH_AVH_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: PVP
@@ -24178,7 +21681,7 @@ synapses:
     - [AVHR, PVPR, 3]
     - [AVHR, PVPL, 4]
     - [AVHL, PVPR, 6]
-  group: AVH_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: AVH
@@ -24189,7 +21692,7 @@ synapses:
     - [AVFR, AVHR, 7]
     - [AVFL, AVHL, 4]
     - [AVFR, AVHL, 11]
-  group: AVF_AVH_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: AVJ
@@ -24199,7 +21702,7 @@ synapses:
     - [AVHR, AVJL, 3]
     - [AVHR, AVJR, 2]
     - [AVHL, AVJR, 6]
-  group: AVH_AVJ_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: SIAV
@@ -24207,7 +21710,7 @@ synapses:
   map:
     contacts:
     - [AVHR, SIAVL, 1]
-  group: AVH_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: PHB
@@ -24218,7 +21721,7 @@ synapses:
     - [AVHR, PHBR, 2]
     - [AVHL, PHBL, 1]
     - [AVHL, PHBR, 10]
-  group: AVH_PHB_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: AVH
@@ -24226,7 +21729,7 @@ synapses:
   map:
     contacts:
     - [AVG, AVHR, 4]
-  group: AVG_AVH_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: DA
@@ -24234,7 +21737,7 @@ synapses:
   map:
     contacts:
     - [AVHR, DA8, 5]
-  group: AVH_DA_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVH
@@ -24244,7 +21747,7 @@ synapses:
     - [AS11, AVHR, 17]
     - [AS11, AVHL, 3]
     - [AS10, AVHL, 1]
-  group: AS_AVH_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: PHA
@@ -24253,7 +21756,7 @@ synapses:
     contacts:
     - [AVHR, PHAR, 2]
     - [AVHL, PHAL, 1]
-  group: AVH_PHA_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: DVC
@@ -24261,7 +21764,7 @@ synapses:
   map:
     contacts:
     - [AVHR, DVC, 4]
-  group: AVH_DVC_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: DD
@@ -24269,7 +21772,7 @@ synapses:
   map:
     contacts:
     - [AVHR, DD6, 1]
-  group: AVH_DD_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: VD
@@ -24278,7 +21781,7 @@ synapses:
     contacts:
     - [AVHR, VD12, 13]
     - [AVHL, VD12, 8]
-  group: AVH_VD_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: RIG
@@ -24286,7 +21789,7 @@ synapses:
   map:
     contacts:
     - [PVPL, RIGL, 2]
-  group: PVP_RIG_gap
+  group: gap
   scale: 0.00166
 - from: RIG
   to: RME
@@ -24294,7 +21797,7 @@ synapses:
   map:
     contacts:
     - [RIGL, RMEL, 2]
-  group: RIG_RME_gap
+  group: gap
   scale: 0.00166
 - from: RIG
   to: URYV
@@ -24302,7 +21805,7 @@ synapses:
   map:
     contacts:
     - [RIGL, URYVL, 3]
-  group: RIG_URYV_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: AVB
@@ -24310,7 +21813,7 @@ synapses:
   map:
     contacts:
     - [AVBL, AVBR, 18]
-  group: AVB_AVB_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: AVB
@@ -24318,7 +21821,7 @@ synapses:
   map:
     contacts:
     - [AVAR, AVBL, 3]
-  group: AVA_AVB_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: SIBV
@@ -24328,7 +21831,7 @@ synapses:
     - [AVBL, SIBVL, 2]
     - [AVBR, SIBVL, 4]
     - [AVBR, SIBVR, 1]
-  group: AVB_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: RID
@@ -24337,7 +21840,7 @@ synapses:
     contacts:
     - [AVBL, RID, 2]
     - [AVBR, RID, 7]
-  group: AVB_RID_gap
+  group: gap
   scale: 0.00166
 - from: AQR
   to: AVB
@@ -24345,7 +21848,7 @@ synapses:
   map:
     contacts:
     - [AQR, AVBL, 3]
-  group: AQR_AVB_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: DVA
@@ -24354,7 +21857,7 @@ synapses:
     contacts:
     - [AVBL, DVA, 11]
     - [AVBR, DVA, 3]
-  group: AVB_DVA_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: SDQ
@@ -24362,7 +21865,7 @@ synapses:
   map:
     contacts:
     - [AVBL, SDQR, 1]
-  group: AVB_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: DB
@@ -24381,7 +21884,7 @@ synapses:
     - [AVBR, DB1, 15]
     - [AVBR, DB5, 4]
     - [AVBR, DB6, 4]
-  group: AVB_DB_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: PVN
@@ -24391,7 +21894,7 @@ synapses:
     - [AVBL, PVNR, 5]
     - [AVBR, PVNL, 7]
     - [AVBR, PVNR, 2]
-  group: AVB_PVN_gap
+  group: gap
   scale: 0.00166
 - from: AVB
   to: VB
@@ -24417,7 +21920,7 @@ synapses:
     - [AVBR, VB4, 5]
     - [AVBR, VB8, 4]
     - [AVBR, VB9, 4]
-  group: AVB_VB_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVB
@@ -24427,7 +21930,7 @@ synapses:
     - [AS6, AVBL, 1]
     - [AS5, AVBR, 2]
     - [AS6, AVBR, 1]
-  group: AS_AVB_gap
+  group: gap
   scale: 0.00166
 - from: SIAD
   to: SMBD
@@ -24436,7 +21939,7 @@ synapses:
     contacts:
     - [SIADL, SMBDL, 2]
     - [SIADR, SMBDR, 3]
-  group: SIAD_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: SAAD
   to: SMBD
@@ -24444,7 +21947,7 @@ synapses:
   map:
     contacts:
     - [SAADL, SMBDL, 3]
-  group: SAAD_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: SMBD
@@ -24455,7 +21958,7 @@ synapses:
     - [AVKR, SMBDL, 1]
     - [AVKL, SMBDR, 2]
     - [AVKR, SMBDR, 9]
-  group: AVK_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: SIBV
   to: SMBD
@@ -24463,7 +21966,7 @@ synapses:
   map:
     contacts:
     - [SIBVR, SMBDL, 1]
-  group: SIBV_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: SIBD
   to: SMBD
@@ -24471,7 +21974,7 @@ synapses:
   map:
     contacts:
     - [SIBDL, SMBDL, 1]
-  group: SIBD_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: SIBV
   to: SMBV
@@ -24479,7 +21982,7 @@ synapses:
   map:
     contacts:
     - [SIBVL, SMBVL, 2]
-  group: SIBV_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: SMBV
@@ -24489,7 +21992,7 @@ synapses:
     - [AVKL, SMBVL, 6]
     - [AVKL, SMBVR, 2]
     - [AVKR, SMBVR, 6]
-  group: AVK_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: SIBD
   to: SMBV
@@ -24498,7 +22001,7 @@ synapses:
     contacts:
     - [SIBDL, SMBVL, 3]
     - [SIBDR, SMBVR, 1]
-  group: SIBD_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: URYV
@@ -24507,7 +22010,7 @@ synapses:
     contacts:
     - [AVAL, URYVR, 2]
     - [AVAR, URYVL, 1]
-  group: AVA_URYV_gap
+  group: gap
   scale: 0.00166
 - from: OLQV
   to: URB
@@ -24515,7 +22018,7 @@ synapses:
   map:
     contacts:
     - [OLQVR, URBR, 5]
-  group: OLQV_URB_gap
+  group: gap
   scale: 0.00166
 - from: OLQV
   to: RMDD
@@ -24524,7 +22027,7 @@ synapses:
     contacts:
     - [OLQVR, RMDDR, 1]
     - [OLQVL, RMDDL, 3]
-  group: OLQV_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: OLQV
   to: RMDV
@@ -24532,7 +22035,7 @@ synapses:
   map:
     contacts:
     - [OLQVR, RMDVL, 2]
-  group: OLQV_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: OLQV
   to: RMH
@@ -24540,7 +22043,7 @@ synapses:
   map:
     contacts:
     - [OLQVR, RMHR, 1]
-  group: OLQV_RMH_gap
+  group: gap
   scale: 0.00166
 - from: AIM
   to: SMBV
@@ -24548,7 +22051,7 @@ synapses:
   map:
     contacts:
     - [AIMR, SMBVR, 1]
-  group: AIM_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: AIM
   to: AVK
@@ -24556,7 +22059,7 @@ synapses:
   map:
     contacts:
     - [AIMR, AVKR, 3]
-  group: AIM_AVK_gap
+  group: gap
   scale: 0.00166
 - from: RIA
   to: RMDD
@@ -24565,7 +22068,7 @@ synapses:
     contacts:
     - [RIAR, RMDDL, 1]
     - [RIAR, RMDDR, 1]
-  group: RIA_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: RIA
   to: SIAV
@@ -24574,7 +22077,7 @@ synapses:
     contacts:
     - [RIAR, SIAVR, 1]
     - [RIAR, SIAVL, 1]
-  group: RIA_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: RIA
   to: SAAV
@@ -24582,7 +22085,7 @@ synapses:
   map:
     contacts:
     - [RIAR, SAAVR, 1]
-  group: RIA_SAAV_gap
+  group: gap
   scale: 0.00166
 - from: RIA
   to: SMDD
@@ -24590,7 +22093,7 @@ synapses:
   map:
     contacts:
     - [RIAR, SMDDL, 1]
-  group: RIA_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: URX
@@ -24599,7 +22102,7 @@ synapses:
     contacts:
     - [IL2R, URXR, 4]
     - [IL2L, URXL, 1]
-  group: IL2_URX_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: RMG
@@ -24608,7 +22111,7 @@ synapses:
     contacts:
     - [IL2R, RMGR, 1]
     - [IL2L, RMGL, 5]
-  group: IL2_RMG_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: URB
@@ -24617,7 +22120,7 @@ synapses:
     contacts:
     - [IL2R, URBR, 4]
     - [IL2L, URBL, 4]
-  group: IL2_URB_gap
+  group: gap
   scale: 0.00166
 - from: OLL
   to: OLL
@@ -24625,7 +22128,7 @@ synapses:
   map:
     contacts:
     - [OLLL, OLLR, 11]
-  group: OLL_OLL_gap
+  group: gap
   scale: 0.00166
 - from: ADL
   to: AVD
@@ -24633,7 +22136,7 @@ synapses:
   map:
     contacts:
     - [ADLL, AVDR, 2]
-  group: ADL_AVD_gap
+  group: gap
   scale: 0.00166
 - from: ADL
   to: RMG
@@ -24641,7 +22144,7 @@ synapses:
   map:
     contacts:
     - [ADLL, RMGL, 3]
-  group: ADL_RMG_gap
+  group: gap
   scale: 0.00166
 - from: RMG
   to: URX
@@ -24650,7 +22153,7 @@ synapses:
     contacts:
     - [RMGL, URXL, 3]
     - [RMGR, URXR, 5]
-  group: RMG_URX_gap
+  group: gap
   scale: 0.00166
 - from: AUA
   to: RMDV
@@ -24658,7 +22161,7 @@ synapses:
   map:
     contacts:
     - [AUAL, RMDVL, 2]
-  group: AUA_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: RIV
   to: SMDV
@@ -24667,7 +22170,7 @@ synapses:
     contacts:
     - [RIVL, SMDVL, 2]
     - [RIVR, SMDVR, 8]
-  group: RIV_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: RIV
   to: RIV
@@ -24675,7 +22178,7 @@ synapses:
   map:
     contacts:
     - [RIVL, RIVR, 28]
-  group: RIV_RIV_gap
+  group: gap
   scale: 0.00166
 - from: RIV
   to: SAAD
@@ -24684,7 +22187,7 @@ synapses:
     contacts:
     - [RIVL, SAADR, 2]
     - [RIVR, SAADL, 1]
-  group: RIV_SAAD_gap
+  group: gap
   scale: 0.00166
 - from: RIV
   to: SDQ
@@ -24693,7 +22196,7 @@ synapses:
     contacts:
     - [RIVL, SDQR, 5]
     - [RIVR, SDQR, 3]
-  group: RIV_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: RIV
   to: SIBD
@@ -24701,7 +22204,7 @@ synapses:
   map:
     contacts:
     - [RIVL, SIBDR, 1]
-  group: RIV_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: ALN
   to: SMDV
@@ -24709,7 +22212,7 @@ synapses:
   map:
     contacts:
     - [ALNL, SMDVL, 1]
-  group: ALN_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: SMDD
   to: SMDV
@@ -24717,7 +22220,7 @@ synapses:
   map:
     contacts:
     - [SMDDR, SMDVL, 1]
-  group: SMDD_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: RMDV
   to: SMDV
@@ -24726,7 +22229,7 @@ synapses:
     contacts:
     - [RMDVL, SMDVL, 5]
     - [RMDVR, SMDVR, 8]
-  group: RMDV_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: RIS
   to: SMDV
@@ -24734,7 +22237,7 @@ synapses:
   map:
     contacts:
     - [RIS, SMDVL, 2]
-  group: RIS_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: SMDV
   to: VB
@@ -24742,7 +22245,7 @@ synapses:
   map:
     contacts:
     - [SMDVL, VB1, 6]
-  group: SMDV_VB_gap
+  group: gap
   scale: 0.00166
 - from: RMEV
   to: SMDV
@@ -24750,7 +22253,7 @@ synapses:
   map:
     contacts:
     - [RMEV, SMDVL, 1]
-  group: RMEV_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: BAG
   to: BAG
@@ -24758,7 +22261,7 @@ synapses:
   map:
     contacts:
     - [BAGL, BAGR, 1]
-  group: BAG_BAG_gap
+  group: gap
   scale: 0.00166
 - from: RIC
   to: URX
@@ -24766,7 +22269,7 @@ synapses:
   map:
     contacts:
     - [RICR, URXR, 1]
-  group: RIC_URX_gap
+  group: gap
   scale: 0.00166
 - from: FLP
   to: RIH
@@ -24774,7 +22277,7 @@ synapses:
   map:
     contacts:
     - [FLPL, RIH, 1]
-  group: FLP_RIH_gap
+  group: gap
   scale: 0.00166
 - from: CEPV
   to: RIH
@@ -24782,7 +22285,7 @@ synapses:
   map:
     contacts:
     - [CEPVL, RIH, 1]
-  group: CEPV_RIH_gap
+  group: gap
   scale: 0.00166
 - from: OLQD
   to: RIH
@@ -24790,7 +22293,7 @@ synapses:
   map:
     contacts:
     - [OLQDR, RIH, 2]
-  group: OLQD_RIH_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: AVH
@@ -24798,7 +22301,7 @@ synapses:
   map:
     contacts:
     - [AVDL, AVHL, 2]
-  group: AVD_AVH_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: PVN
@@ -24806,7 +22309,7 @@ synapses:
   map:
     contacts:
     - [AVHL, PVNL, 1]
-  group: AVH_PVN_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: DB
@@ -24814,7 +22317,7 @@ synapses:
   map:
     contacts:
     - [AVHL, DB7, 3]
-  group: AVH_DB_gap
+  group: gap
   scale: 0.00166
 - from: AVH
   to: LUA
@@ -24822,7 +22325,7 @@ synapses:
   map:
     contacts:
     - [AVHL, LUAL, 1]
-  group: AVH_LUA_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PVP
@@ -24831,7 +22334,7 @@ synapses:
     contacts:
     - [AVAL, PVPR, 2]
     - [AVAL, PVPL, 1]
-  group: AVA_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: RMG
@@ -24839,7 +22342,7 @@ synapses:
   map:
     contacts:
     - [PVPR, RMGR, 3]
-  group: PVP_RMG_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PVP
@@ -24847,7 +22350,7 @@ synapses:
   map:
     contacts:
     - [AVJL, PVPR, 1]
-  group: AVJ_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: PVP
@@ -24855,7 +22358,7 @@ synapses:
   map:
     contacts:
     - [AVEL, PVPR, 1]
-  group: AVE_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AQR
   to: PVP
@@ -24864,7 +22367,7 @@ synapses:
     contacts:
     - [AQR, PVPR, 61]
     - [AQR, PVPL, 41]
-  group: AQR_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: PVP
@@ -24872,7 +22375,7 @@ synapses:
   map:
     contacts:
     - [PVPL, PVPR, 2]
-  group: PVP_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PQR
   to: PVP
@@ -24881,7 +22384,7 @@ synapses:
     contacts:
     - [PQR, PVPR, 10]
     - [PQR, PVPL, 16]
-  group: PQR_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVN
   to: PVP
@@ -24890,7 +22393,7 @@ synapses:
     contacts:
     - [PVNR, PVPR, 2]
     - [PVNL, PVPL, 2]
-  group: PVN_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: PVP
@@ -24900,7 +22403,7 @@ synapses:
     - [AVKL, PVPR, 6]
     - [AVKL, PVPL, 3]
     - [AVKR, PVPL, 22]
-  group: AVK_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: PVP
@@ -24909,7 +22412,7 @@ synapses:
     contacts:
     - [AVL, PVPR, 8]
     - [AVL, PVPL, 1]
-  group: AVL_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PHA
   to: PVP
@@ -24918,7 +22421,7 @@ synapses:
     contacts:
     - [PHAL, PVPR, 7]
     - [PHAR, PVPL, 15]
-  group: PHA_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: PVT
@@ -24927,7 +22430,7 @@ synapses:
     contacts:
     - [PVPR, PVT, 17]
     - [PVPL, PVT, 14]
-  group: PVP_PVT_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: PVP
@@ -24936,7 +22439,7 @@ synapses:
     contacts:
     - [DVC, PVPR, 34]
     - [DVC, PVPL, 20]
-  group: DVC_PVP_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: PVP
@@ -24945,7 +22448,7 @@ synapses:
     contacts:
     - [DD6, PVPR, 9]
     - [DD6, PVPL, 2]
-  group: DD_PVP_gap
+  group: gap
   scale: 0.00166
 - from: DVB
   to: PVP
@@ -24954,7 +22457,7 @@ synapses:
     contacts:
     - [DVB, PVPR, 4]
     - [DVB, PVPL, 4]
-  group: DVB_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: VC
@@ -24962,7 +22465,7 @@ synapses:
   map:
     contacts:
     - [PVPR, VC1, 1]
-  group: PVP_VC_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: PVW
@@ -24970,7 +22473,7 @@ synapses:
   map:
     contacts:
     - [PVPR, PVWL, 1]
-  group: PVP_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: VD
@@ -24979,7 +22482,7 @@ synapses:
     contacts:
     - [PVPR, VD12, 35]
     - [PVPL, VD13, 11]
-  group: PVP_VD_gap
+  group: gap
   scale: 0.00166
 - from: SMBD
   to: SMBV
@@ -24987,7 +22490,7 @@ synapses:
   map:
     contacts:
     - [SMBDR, SMBVR, 2]
-  group: SMBD_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: RIB
   to: SMBD
@@ -24995,7 +22498,7 @@ synapses:
   map:
     contacts:
     - [RIBR, SMBDR, 2]
-  group: RIB_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: ALN
   to: SMBD
@@ -25003,7 +22506,7 @@ synapses:
   map:
     contacts:
     - [ALNL, SMBDR, 3]
-  group: ALN_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: SMBD
   to: SMDD
@@ -25011,7 +22514,7 @@ synapses:
   map:
     contacts:
     - [SMBDR, SMDDR, 1]
-  group: SMBD_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: SMBD
@@ -25019,7 +22522,7 @@ synapses:
   map:
     contacts:
     - [ALML, SMBDR, 1]
-  group: ALM_SMBD_gap
+  group: gap
   scale: 0.00166
 - from: RMG
   to: SMBV
@@ -25027,7 +22530,7 @@ synapses:
   map:
     contacts:
     - [RMGR, SMBVR, 3]
-  group: RMG_SMBV_gap
+  group: gap
   scale: 0.00166
 - from: SMBV
   to: URB
@@ -25035,7 +22538,7 @@ synapses:
   map:
     contacts:
     - [SMBVR, URBR, 1]
-  group: SMBV_URB_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: AVD
@@ -25046,7 +22549,7 @@ synapses:
     - [AVAL, AVDR, 9]
     - [AVAR, AVDL, 2]
     - [AVAR, AVDR, 15]
-  group: AVA_AVD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: AVA
@@ -25054,7 +22557,7 @@ synapses:
   map:
     contacts:
     - [AVAL, AVAR, 18]
-  group: AVA_AVA_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PVC
@@ -25065,7 +22568,7 @@ synapses:
     - [AVAL, PVCR, 15]
     - [AVAR, PVCL, 10]
     - [AVAR, PVCR, 22]
-  group: AVA_PVC_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: AVJ
@@ -25075,7 +22578,7 @@ synapses:
     - [AVAL, AVJL, 7]
     - [AVAL, AVJR, 4]
     - [AVAR, AVJR, 3]
-  group: AVA_AVJ_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: AVE
@@ -25084,7 +22587,7 @@ synapses:
     contacts:
     - [AVAL, AVEL, 2]
     - [AVAR, AVER, 2]
-  group: AVA_AVE_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: LUA
@@ -25094,7 +22597,7 @@ synapses:
     - [AVAL, LUAR, 2]
     - [AVAL, LUAL, 2]
     - [AVAR, LUAR, 4]
-  group: AVA_LUA_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PVN
@@ -25102,7 +22605,7 @@ synapses:
   map:
     contacts:
     - [AVAL, PVNL, 1]
-  group: AVA_PVN_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: DA
@@ -25126,7 +22629,7 @@ synapses:
     - [AVAR, DA3, 7]
     - [AVAR, DA4, 2]
     - [AVAR, DA6, 4]
-  group: AVA_DA_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: VA
@@ -25153,7 +22656,7 @@ synapses:
     - [AVAR, VA10, 4]
     - [AVAR, VA4, 3]
     - [AVAR, VA7, 5]
-  group: AVA_VA_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PLM
@@ -25163,7 +22666,7 @@ synapses:
     - [AVAL, PLML, 2]
     - [AVAL, PLMR, 1]
     - [AVAR, PLML, 3]
-  group: AVA_PLM_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: URYD
@@ -25172,7 +22675,7 @@ synapses:
     contacts:
     - [AVAL, URYDL, 2]
     - [AVAR, URYDR, 5]
-  group: AVA_URYD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: RIM
@@ -25182,7 +22685,7 @@ synapses:
     - [AVAL, RIMR, 11]
     - [AVAR, RIML, 8]
     - [AVAR, RIMR, 2]
-  group: AVA_RIM_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: SABD
@@ -25190,7 +22693,7 @@ synapses:
   map:
     contacts:
     - [AVAL, SABD, 7]
-  group: AVA_SABD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: VB
@@ -25198,7 +22701,7 @@ synapses:
   map:
     contacts:
     - [AVAL, VB11, 2]
-  group: AVA_VB_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PVD
@@ -25207,7 +22710,7 @@ synapses:
     contacts:
     - [AVAL, PVDR, 6]
     - [AVAR, PVDL, 4]
-  group: AVA_PVD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PHC
@@ -25217,7 +22720,7 @@ synapses:
     - [AVAL, PHCL, 1]
     - [AVAL, PHCR, 3]
     - [AVAR, PHCR, 1]
-  group: AVA_PHC_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVA
@@ -25229,7 +22732,7 @@ synapses:
     - [AS3, AVAR, 1]
     - [AS5, AVAR, 3]
     - [AS6, AVAR, 2]
-  group: AS_AVA_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: SABV
@@ -25239,7 +22742,7 @@ synapses:
     - [AVAL, SABVR, 8]
     - [AVAR, SABVL, 15]
     - [AVAR, SABVR, 2]
-  group: AVA_SABV_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: IL2
@@ -25247,7 +22750,7 @@ synapses:
   map:
     contacts:
     - [ADEL, IL2L, 2]
-  group: ADE_IL2_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: OLL
@@ -25255,7 +22758,7 @@ synapses:
   map:
     contacts:
     - [IL2L, OLLL, 2]
-  group: IL2_OLL_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: RME
@@ -25263,7 +22766,7 @@ synapses:
   map:
     contacts:
     - [IL2L, RMER, 2]
-  group: IL2_RME_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: RMD
@@ -25271,7 +22774,7 @@ synapses:
   map:
     contacts:
     - [IL2L, RMDL, 2]
-  group: IL2_RMD_gap
+  group: gap
   scale: 0.00166
 - from: IL2
   to: URAV
@@ -25279,7 +22782,7 @@ synapses:
   map:
     contacts:
     - [IL2L, URAVL, 1]
-  group: IL2_URAV_gap
+  group: gap
   scale: 0.00166
 - from: AIM
   to: SIBD
@@ -25287,7 +22790,7 @@ synapses:
   map:
     contacts:
     - [AIML, SIBDR, 2]
-  group: AIM_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: PVC
@@ -25295,7 +22798,7 @@ synapses:
   map:
     contacts:
     - [AVFL, PVCL, 1]
-  group: AVF_PVC_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: PVP
@@ -25304,7 +22807,7 @@ synapses:
     contacts:
     - [AVFL, PVPL, 2]
     - [AVFR, PVPL, 3]
-  group: AVF_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: AVG
@@ -25312,7 +22815,7 @@ synapses:
   map:
     contacts:
     - [AVFL, AVG, 1]
-  group: AVF_AVG_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVF
@@ -25320,7 +22823,7 @@ synapses:
   map:
     contacts:
     - [AS11, AVFL, 2]
-  group: AS_AVF_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: PVN
@@ -25328,7 +22831,7 @@ synapses:
   map:
     contacts:
     - [AVFL, PVNR, 1]
-  group: AVF_PVN_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: AVF
@@ -25336,7 +22839,7 @@ synapses:
   map:
     contacts:
     - [AVFL, AVFR, 31]
-  group: AVF_AVF_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: VD
@@ -25344,7 +22847,7 @@ synapses:
   map:
     contacts:
     - [AVFL, VD12, 3]
-  group: AVF_VD_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: VC
@@ -25355,7 +22858,7 @@ synapses:
     - [AVFL, VC4, 1]
     - [AVFR, VC5, 1]
     - [AVFR, VC4, 1]
-  group: AVF_VC_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: AVD
@@ -25363,7 +22866,7 @@ synapses:
   map:
     contacts:
     - [AVDL, AVDR, 6]
-  group: AVD_AVD_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: AVJ
@@ -25372,7 +22875,7 @@ synapses:
     contacts:
     - [AVDL, AVJR, 1]
     - [AVDR, AVJL, 6]
-  group: AVD_AVJ_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: FLP
@@ -25382,7 +22885,7 @@ synapses:
     - [AVDL, FLPL, 5]
     - [AVDL, FLPR, 9]
     - [AVDR, FLPR, 2]
-  group: AVD_FLP_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: PQR
@@ -25391,7 +22894,7 @@ synapses:
     contacts:
     - [AVDL, PQR, 2]
     - [AVDR, PQR, 3]
-  group: AVD_PQR_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: RIF
@@ -25399,7 +22902,7 @@ synapses:
   map:
     contacts:
     - [AVDL, RIFL, 1]
-  group: AVD_RIF_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: AVM
@@ -25407,7 +22910,7 @@ synapses:
   map:
     contacts:
     - [AVDL, AVM, 8]
-  group: AVD_AVM_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: PVN
@@ -25417,7 +22920,7 @@ synapses:
     - [AVDL, PVNR, 1]
     - [AVDR, PVNL, 1]
     - [AVDR, PVNR, 1]
-  group: AVD_PVN_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: PLM
@@ -25426,7 +22929,7 @@ synapses:
     contacts:
     - [AVDL, PLML, 3]
     - [AVDR, PLML, 2]
-  group: AVD_PLM_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: PVT
@@ -25434,7 +22937,7 @@ synapses:
   map:
     contacts:
     - [AVDL, PVT, 1]
-  group: AVD_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: VA
@@ -25442,7 +22945,7 @@ synapses:
   map:
     contacts:
     - [AVDL, VA10, 1]
-  group: AVD_VA_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: AVD
@@ -25450,7 +22953,7 @@ synapses:
   map:
     contacts:
     - [ALMR, AVDR, 2]
-  group: ALM_AVD_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: SIAD
@@ -25458,7 +22961,7 @@ synapses:
   map:
     contacts:
     - [AVDR, SIADL, 1]
-  group: AVD_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: PVC
@@ -25466,7 +22969,7 @@ synapses:
   map:
     contacts:
     - [AVDR, PVCR, 2]
-  group: AVD_PVC_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: SIBD
@@ -25474,7 +22977,7 @@ synapses:
   map:
     contacts:
     - [AVDR, SIBDL, 1]
-  group: AVD_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: AVD
   to: PVW
@@ -25482,7 +22985,7 @@ synapses:
   map:
     contacts:
     - [AVDR, PVWR, 1]
-  group: AVD_PVW_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RIM
@@ -25493,7 +22996,7 @@ synapses:
     - [AVEL, RIML, 10]
     - [AVER, RIMR, 11]
     - [AVEL, RIMR, 7]
-  group: AVE_RIM_gap
+  group: gap
   scale: 0.00166
 - from: RIM
   to: SIAD
@@ -25502,7 +23005,7 @@ synapses:
     contacts:
     - [RIML, SIADL, 1]
     - [RIMR, SIADR, 1]
-  group: RIM_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: RIM
   to: RIS
@@ -25511,7 +23014,7 @@ synapses:
     contacts:
     - [RIML, RIS, 2]
     - [RIMR, RIS, 2]
-  group: RIM_RIS_gap
+  group: gap
   scale: 0.00166
 - from: RIM
   to: RMD
@@ -25519,7 +23022,7 @@ synapses:
   map:
     contacts:
     - [RIML, RMDL, 1]
-  group: RIM_RMD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: RMD
@@ -25527,7 +23030,7 @@ synapses:
   map:
     contacts:
     - [AVAR, RMDR, 2]
-  group: AVA_RMD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: SAAV
@@ -25535,7 +23038,7 @@ synapses:
   map:
     contacts:
     - [AVAR, SAAVR, 1]
-  group: AVA_SAAV_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PQR
@@ -25543,7 +23046,7 @@ synapses:
   map:
     contacts:
     - [AVAR, PQR, 17]
-  group: AVA_PQR_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PHB
@@ -25551,7 +23054,7 @@ synapses:
   map:
     contacts:
     - [AVAR, PHBL, 1]
-  group: AVA_PHB_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PVT
@@ -25559,7 +23062,7 @@ synapses:
   map:
     contacts:
     - [AVAR, PVT, 2]
-  group: AVA_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: RMDV
@@ -25567,7 +23070,7 @@ synapses:
   map:
     contacts:
     - [AVAR, RMDVR, 1]
-  group: AVA_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: SIBD
@@ -25575,7 +23078,7 @@ synapses:
   map:
     contacts:
     - [AVAR, SIBDL, 1]
-  group: AVA_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: VD
@@ -25583,7 +23086,7 @@ synapses:
   map:
     contacts:
     - [AVAR, VD11, 1]
-  group: AVA_VD_gap
+  group: gap
   scale: 0.00166
 - from: AVA
   to: PVW
@@ -25591,7 +23094,7 @@ synapses:
   map:
     contacts:
     - [AVAR, PVWR, 2]
-  group: AVA_PVW_gap
+  group: gap
   scale: 0.00166
 - from: RMG
   to: RMH
@@ -25601,7 +23104,7 @@ synapses:
     - [RMGR, RMHL, 1]
     - [RMGR, RMHR, 4]
     - [RMGL, RMHL, 6]
-  group: RMG_RMH_gap
+  group: gap
   scale: 0.00166
 - from: ALN
   to: RMG
@@ -25609,7 +23112,7 @@ synapses:
   map:
     contacts:
     - [ALNR, RMGR, 1]
-  group: ALN_RMG_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: AVE
@@ -25617,7 +23120,7 @@ synapses:
   map:
     contacts:
     - [AVEL, AVER, 5]
-  group: AVE_AVE_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RMDD
@@ -25625,7 +23128,7 @@ synapses:
   map:
     contacts:
     - [AVER, RMDDL, 2]
-  group: AVE_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RMD
@@ -25633,7 +23136,7 @@ synapses:
   map:
     contacts:
     - [AVER, RMDR, 5]
-  group: AVE_RMD_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: SMDD
@@ -25641,7 +23144,7 @@ synapses:
   map:
     contacts:
     - [AVER, SMDDR, 1]
-  group: AVE_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RMDV
@@ -25651,7 +23154,7 @@ synapses:
     - [AVER, RMDVL, 1]
     - [AVER, RMDVR, 7]
     - [AVEL, RMDVR, 2]
-  group: AVE_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RIF
@@ -25659,7 +23162,7 @@ synapses:
   map:
     contacts:
     - [AVER, RIFL, 1]
-  group: AVE_RIF_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: DA
@@ -25667,7 +23170,7 @@ synapses:
   map:
     contacts:
     - [AVER, DA1, 1]
-  group: AVE_DA_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RMEV
@@ -25676,7 +23179,7 @@ synapses:
     contacts:
     - [AVER, RMEV, 1]
     - [AVEL, RMEV, 1]
-  group: AVE_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: AVK
@@ -25684,7 +23187,7 @@ synapses:
   map:
     contacts:
     - [AVER, AVKR, 1]
-  group: AVE_AVK_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVE
@@ -25693,7 +23196,7 @@ synapses:
     contacts:
     - [AS1, AVER, 1]
     - [AS1, AVEL, 2]
-  group: AS_AVE_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PVC
@@ -25704,7 +23207,7 @@ synapses:
     - [AVJR, PVCL, 3]
     - [AVJL, PVCR, 19]
     - [AVJR, PVCR, 1]
-  group: AVJ_PVC_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PVC
@@ -25713,7 +23216,7 @@ synapses:
     contacts:
     - [DVA, PVCL, 3]
     - [DVA, PVCR, 1]
-  group: DVA_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: PVC
@@ -25721,7 +23224,7 @@ synapses:
   map:
     contacts:
     - [PVCL, PVCR, 67]
-  group: PVC_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PQR
   to: PVC
@@ -25729,7 +23232,7 @@ synapses:
   map:
     contacts:
     - [PQR, PVCL, 2]
-  group: PQR_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PVC
@@ -25737,7 +23240,7 @@ synapses:
   map:
     contacts:
     - [PHBL, PVCL, 3]
-  group: PHB_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: PVN
@@ -25745,7 +23248,7 @@ synapses:
   map:
     contacts:
     - [PVCL, PVNL, 2]
-  group: PVC_PVN_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: PVC
@@ -25757,7 +23260,7 @@ synapses:
     - [DA7, PVCL, 1]
     - [DA9, PVCR, 3]
     - [DA7, PVCR, 3]
-  group: DA_PVC_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: PVC
@@ -25766,7 +23269,7 @@ synapses:
     contacts:
     - [DB7, PVCL, 8]
     - [DB7, PVCR, 2]
-  group: DB_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: PVC
@@ -25776,7 +23279,7 @@ synapses:
     - [PDEL, PVCL, 2]
     - [PDER, PVCL, 1]
     - [PDER, PVCR, 2]
-  group: PDE_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PLM
   to: PVC
@@ -25785,7 +23288,7 @@ synapses:
     contacts:
     - [PLML, PVCL, 4]
     - [PLMR, PVCR, 8]
-  group: PLM_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: VA
@@ -25796,7 +23299,7 @@ synapses:
     - [PVCR, VA9, 3]
     - [PVCR, VA12, 8]
     - [PVCR, VA11, 3]
-  group: PVC_VA_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: VB
@@ -25807,7 +23310,7 @@ synapses:
     - [PVCL, VB10, 2]
     - [PVCR, VB11, 2]
     - [PVCR, VB10, 1]
-  group: PVC_VB_gap
+  group: gap
   scale: 0.00166
 - from: LUA
   to: PVC
@@ -25815,7 +23318,7 @@ synapses:
   map:
     contacts:
     - [LUAL, PVCL, 1]
-  group: LUA_PVC_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: PVC
@@ -25823,7 +23326,7 @@ synapses:
   map:
     contacts:
     - [DD6, PVCL, 1]
-  group: DD_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: PVW
@@ -25833,7 +23336,7 @@ synapses:
     - [PVCL, PVWL, 4]
     - [PVCR, PVWL, 10]
     - [PVCR, PVWR, 10]
-  group: PVC_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: VD
@@ -25841,7 +23344,7 @@ synapses:
   map:
     contacts:
     - [PVCL, VD13, 1]
-  group: PVC_VD_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: AVJ
@@ -25849,7 +23352,7 @@ synapses:
   map:
     contacts:
     - [AVJL, AVJR, 10]
-  group: AVJ_AVJ_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: RIS
@@ -25857,7 +23360,7 @@ synapses:
   map:
     contacts:
     - [AVJL, RIS, 15]
-  group: AVJ_RIS_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PQR
@@ -25866,7 +23369,7 @@ synapses:
     contacts:
     - [AVJL, PQR, 5]
     - [AVJR, PQR, 2]
-  group: AVJ_PQR_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: LUA
@@ -25876,7 +23379,7 @@ synapses:
     - [AVJL, LUAR, 1]
     - [AVJL, LUAL, 5]
     - [AVJR, LUAR, 1]
-  group: AVJ_LUA_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PVN
@@ -25886,7 +23389,7 @@ synapses:
     - [AVJL, PVNL, 5]
     - [AVJR, PVNL, 1]
     - [AVJR, PVNR, 5]
-  group: AVJ_PVN_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PVT
@@ -25894,7 +23397,7 @@ synapses:
   map:
     contacts:
     - [AVJL, PVT, 1]
-  group: AVJ_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PVW
@@ -25903,7 +23406,7 @@ synapses:
     contacts:
     - [AVJL, PVWL, 3]
     - [AVJL, PVWR, 5]
-  group: AVJ_PVW_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PDB
@@ -25911,7 +23414,7 @@ synapses:
   map:
     contacts:
     - [AVJL, PDB, 2]
-  group: AVJ_PDB_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: AVJ
@@ -25919,7 +23422,7 @@ synapses:
   map:
     contacts:
     - [ADER, AVJR, 1]
-  group: ADE_AVJ_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PHB
@@ -25927,7 +23430,7 @@ synapses:
   map:
     contacts:
     - [AVJR, PHBL, 1]
-  group: AVJ_PHB_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: AVJ
@@ -25935,7 +23438,7 @@ synapses:
   map:
     contacts:
     - [AVG, AVJR, 1]
-  group: AVG_AVJ_gap
+  group: gap
   scale: 0.00166
 - from: AVJ
   to: PHC
@@ -25943,7 +23446,7 @@ synapses:
   map:
     contacts:
     - [AVJR, PHCR, 1]
-  group: AVJ_PHC_gap
+  group: gap
   scale: 0.00166
 - from: OLQD
   to: URB
@@ -25952,7 +23455,7 @@ synapses:
     contacts:
     - [OLQDR, URBR, 7]
     - [OLQDL, URBL, 3]
-  group: OLQD_URB_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: RIC
@@ -25961,7 +23464,7 @@ synapses:
     contacts:
     - [AVKR, RICL, 4]
     - [AVKL, RICR, 2]
-  group: AVK_RIC_gap
+  group: gap
   scale: 0.00166
 - from: RIC
   to: RMH
@@ -25969,7 +23472,7 @@ synapses:
   map:
     contacts:
     - [RICR, RMHR, 1]
-  group: RIC_RMH_gap
+  group: gap
   scale: 0.00166
 - from: SIAV
   to: SIBV
@@ -25977,7 +23480,7 @@ synapses:
   map:
     contacts:
     - [SIAVL, SIBVL, 2]
-  group: SIAV_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: SDQ
   to: SIBV
@@ -25985,7 +23488,7 @@ synapses:
   map:
     contacts:
     - [SDQR, SIBVL, 2]
-  group: SDQ_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: SIBV
@@ -25994,7 +23497,7 @@ synapses:
     contacts:
     - [PVCR, SIBVL, 1]
     - [PVCR, SIBVR, 1]
-  group: PVC_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: SIBV
@@ -26002,7 +23505,7 @@ synapses:
   map:
     contacts:
     - [ADEL, SIBVL, 1]
-  group: ADE_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: RMD
   to: SIBV
@@ -26010,7 +23513,7 @@ synapses:
   map:
     contacts:
     - [RMDL, SIBVL, 2]
-  group: RMD_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: SIBV
   to: SIBV
@@ -26018,7 +23521,7 @@ synapses:
   map:
     contacts:
     - [SIBVL, SIBVR, 1]
-  group: SIBV_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: SIBD
   to: SIBV
@@ -26027,7 +23530,7 @@ synapses:
     contacts:
     - [SIBDL, SIBVL, 8]
     - [SIBDR, SIBVR, 10]
-  group: SIBD_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: BAG
@@ -26035,7 +23538,7 @@ synapses:
   map:
     contacts:
     - [AVEL, BAGR, 1]
-  group: AVE_BAG_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RMG
@@ -26043,7 +23546,7 @@ synapses:
   map:
     contacts:
     - [AVEL, RMGL, 2]
-  group: AVE_RMG_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: RIS
@@ -26051,7 +23554,7 @@ synapses:
   map:
     contacts:
     - [AVEL, RIS, 3]
-  group: AVE_RIS_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: AVL
@@ -26059,7 +23562,7 @@ synapses:
   map:
     contacts:
     - [AVEL, AVL, 1]
-  group: AVE_AVL_gap
+  group: gap
   scale: 0.00166
 - from: AVE
   to: SMDV
@@ -26067,7 +23570,7 @@ synapses:
   map:
     contacts:
     - [AVEL, SMDVR, 1]
-  group: AVE_SMDV_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: RID
@@ -26075,7 +23578,7 @@ synapses:
   map:
     contacts:
     - [AS11, RID, 1]
-  group: AS_RID_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: RID
@@ -26084,7 +23587,7 @@ synapses:
     contacts:
     - [DB3, RID, 1]
     - [DB1, RID, 2]
-  group: DB_RID_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: RID
@@ -26092,7 +23595,7 @@ synapses:
   map:
     contacts:
     - [DA9, RID, 1]
-  group: DA_RID_gap
+  group: gap
   scale: 0.00166
 - from: PDB
   to: RID
@@ -26100,7 +23603,7 @@ synapses:
   map:
     contacts:
     - [PDB, RID, 2]
-  group: PDB_RID_gap
+  group: gap
   scale: 0.00166
 - from: IL1V
   to: URAV
@@ -26108,7 +23611,7 @@ synapses:
   map:
     contacts:
     - [IL1VR, URAVR, 4]
-  group: IL1V_URAV_gap
+  group: gap
   scale: 0.00166
 - from: AQR
   to: AVK
@@ -26117,7 +23620,7 @@ synapses:
     contacts:
     - [AQR, AVKL, 7]
     - [AQR, AVKR, 2]
-  group: AQR_AVK_gap
+  group: gap
   scale: 0.00166
 - from: IL1
   to: IL1D
@@ -26126,7 +23629,7 @@ synapses:
     contacts:
     - [IL1L, IL1DL, 2]
     - [IL1R, IL1DR, 8]
-  group: IL1_IL1D_gap
+  group: gap
   scale: 0.00166
 - from: IL1D
   to: RMEV
@@ -26135,7 +23638,7 @@ synapses:
     contacts:
     - [IL1DL, RMEV, 1]
     - [IL1DR, RMEV, 4]
-  group: IL1D_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: IL1D
   to: IL1D
@@ -26143,7 +23646,7 @@ synapses:
   map:
     contacts:
     - [IL1DL, IL1DR, 3]
-  group: IL1D_IL1D_gap
+  group: gap
   scale: 0.00166
 - from: RMDD
   to: RMG
@@ -26151,7 +23654,7 @@ synapses:
   map:
     contacts:
     - [RMDDR, RMGL, 1]
-  group: RMDD_RMG_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: RMG
@@ -26159,7 +23662,7 @@ synapses:
   map:
     contacts:
     - [ALML, RMGL, 3]
-  group: ALM_RMG_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: RMG
@@ -26167,7 +23670,7 @@ synapses:
   map:
     contacts:
     - [AVFR, RMGL, 1]
-  group: AVF_RMG_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: PVR
@@ -26176,7 +23679,7 @@ synapses:
     contacts:
     - [ALMR, PVR, 3]
     - [ALML, PVR, 3]
-  group: ALM_PVR_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: SDQ
@@ -26184,7 +23687,7 @@ synapses:
   map:
     contacts:
     - [ALMR, SDQR, 2]
-  group: ALM_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: AVM
@@ -26193,7 +23696,7 @@ synapses:
     contacts:
     - [ALMR, AVM, 16]
     - [ALML, AVM, 7]
-  group: ALM_AVM_gap
+  group: gap
   scale: 0.00166
 - from: RMDD
   to: RMDV
@@ -26202,7 +23705,7 @@ synapses:
     contacts:
     - [RMDDL, RMDVL, 2]
     - [RMDDR, RMDVR, 5]
-  group: RMDD_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: RMDD
   to: SMDD
@@ -26211,7 +23714,7 @@ synapses:
     contacts:
     - [RMDDL, SMDDL, 3]
     - [RMDDR, SMDDR, 1]
-  group: RMDD_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: RMD
   to: RMDD
@@ -26220,7 +23723,7 @@ synapses:
     contacts:
     - [RMDL, RMDDL, 1]
     - [RMDL, RMDDR, 1]
-  group: RMD_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: IL1V
   to: RMDD
@@ -26228,7 +23731,7 @@ synapses:
   map:
     contacts:
     - [IL1VL, RMDDL, 1]
-  group: IL1V_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: RMDD
   to: SIBV
@@ -26236,7 +23739,7 @@ synapses:
   map:
     contacts:
     - [RMDDL, SIBVR, 2]
-  group: RMDD_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: RIS
   to: RMD
@@ -26244,7 +23747,7 @@ synapses:
   map:
     contacts:
     - [RIS, RMDR, 1]
-  group: RIS_RMD_gap
+  group: gap
   scale: 0.00166
 - from: RMD
   to: RMDV
@@ -26253,7 +23756,7 @@ synapses:
     contacts:
     - [RMDR, RMDVR, 1]
     - [RMDL, RMDVL, 1]
-  group: RMD_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: RMDD
   to: SIAD
@@ -26261,7 +23764,7 @@ synapses:
   map:
     contacts:
     - [RMDDR, SIADL, 1]
-  group: RMDD_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: RMDV
   to: SIAV
@@ -26270,7 +23773,7 @@ synapses:
     contacts:
     - [RMDVL, SIAVR, 1]
     - [RMDVR, SIAVL, 1]
-  group: RMDV_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: SIAV
@@ -26278,7 +23781,7 @@ synapses:
   map:
     contacts:
     - [DVA, SIAVR, 1]
-  group: DVA_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: SDQ
   to: SIAV
@@ -26286,7 +23789,7 @@ synapses:
   map:
     contacts:
     - [SDQR, SIAVR, 1]
-  group: SDQ_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: RMD
   to: SIAV
@@ -26294,7 +23797,7 @@ synapses:
   map:
     contacts:
     - [RMDL, SIAVR, 1]
-  group: RMD_SIAV_gap
+  group: gap
   scale: 0.00166
 - from: ALN
   to: SMDD
@@ -26303,7 +23806,7 @@ synapses:
     contacts:
     - [ALNL, SMDDR, 2]
     - [ALNR, SMDDL, 1]
-  group: ALN_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: RMDD
   to: SAAD
@@ -26311,7 +23814,7 @@ synapses:
   map:
     contacts:
     - [RMDDR, SAADR, 1]
-  group: RMDD_SAAD_gap
+  group: gap
   scale: 0.00166
 - from: ALM
   to: RMDD
@@ -26319,7 +23822,7 @@ synapses:
   map:
     contacts:
     - [ALML, RMDDR, 2]
-  group: ALM_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: RMDD
@@ -26327,7 +23830,7 @@ synapses:
   map:
     contacts:
     - [ADEL, RMDDR, 1]
-  group: ADE_RMDD_gap
+  group: gap
   scale: 0.00166
 - from: RMH
   to: SMDD
@@ -26335,7 +23838,7 @@ synapses:
   map:
     contacts:
     - [RMHL, SMDDL, 1]
-  group: RMH_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: RMH
   to: SIBV
@@ -26343,7 +23846,7 @@ synapses:
   map:
     contacts:
     - [RMHL, SIBVR, 3]
-  group: RMH_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: SIAD
   to: SMDD
@@ -26351,7 +23854,7 @@ synapses:
   map:
     contacts:
     - [SIADR, SMDDR, 1]
-  group: SIAD_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: SDQ
   to: SIAD
@@ -26359,7 +23862,7 @@ synapses:
   map:
     contacts:
     - [SDQL, SIADR, 1]
-  group: SDQ_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: FLP
   to: SIAD
@@ -26367,7 +23870,7 @@ synapses:
   map:
     contacts:
     - [FLPL, SIADR, 1]
-  group: FLP_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: SIAD
@@ -26375,7 +23878,7 @@ synapses:
   map:
     contacts:
     - [DVA, SIADR, 1]
-  group: DVA_SIAD_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: ALN
@@ -26383,7 +23886,7 @@ synapses:
   map:
     contacts:
     - [ADER, ALNR, 2]
-  group: ADE_ALN_gap
+  group: gap
   scale: 0.00166
 - from: ALN
   to: PVR
@@ -26391,7 +23894,7 @@ synapses:
   map:
     contacts:
     - [ALNR, PVR, 16]
-  group: ALN_PVR_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: AVK
@@ -26399,7 +23902,7 @@ synapses:
   map:
     contacts:
     - [ADER, AVKL, 4]
-  group: ADE_AVK_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: PVM
@@ -26407,7 +23910,7 @@ synapses:
   map:
     contacts:
     - [ADER, PVM, 1]
-  group: ADE_PVM_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: FLP
@@ -26415,7 +23918,7 @@ synapses:
   map:
     contacts:
     - [ADER, FLPR, 4]
-  group: ADE_FLP_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: SAAV
@@ -26423,7 +23926,7 @@ synapses:
   map:
     contacts:
     - [DVA, SAAVR, 1]
-  group: DVA_SAAV_gap
+  group: gap
   scale: 0.00166
 - from: SAAV
   to: SMDD
@@ -26431,7 +23934,7 @@ synapses:
   map:
     contacts:
     - [SAAVR, SMDDL, 4]
-  group: SAAV_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: SAAV
   to: VB
@@ -26439,7 +23942,7 @@ synapses:
   map:
     contacts:
     - [SAAVR, VB1, 1]
-  group: SAAV_VB_gap
+  group: gap
   scale: 0.00166
 - from: RIS
   to: SMDD
@@ -26448,7 +23951,7 @@ synapses:
     contacts:
     - [RIS, SMDDR, 5]
     - [RIS, SMDDL, 2]
-  group: RIS_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: SMDD
   to: VD
@@ -26456,7 +23959,7 @@ synapses:
   map:
     contacts:
     - [SMDDR, VD1, 5]
-  group: SMDD_VD_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PLN
@@ -26464,7 +23967,7 @@ synapses:
   map:
     contacts:
     - [PHBL, PLNL, 1]
-  group: PHB_PLN_gap
+  group: gap
   scale: 0.00166
 - from: PHA
   to: PLN
@@ -26473,7 +23976,7 @@ synapses:
     contacts:
     - [PHAL, PLNL, 1]
     - [PHAR, PLNR, 6]
-  group: PHA_PLN_gap
+  group: gap
   scale: 0.00166
 - from: PHC
   to: PLN
@@ -26481,7 +23984,7 @@ synapses:
   map:
     contacts:
     - [PHCL, PLNL, 2]
-  group: PHC_PLN_gap
+  group: gap
   scale: 0.00166
 - from: SAAD
   to: SDQ
@@ -26489,7 +23992,7 @@ synapses:
   map:
     contacts:
     - [SAADL, SDQR, 1]
-  group: SAAD_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: RMDV
   to: SAAD
@@ -26497,7 +24000,7 @@ synapses:
   map:
     contacts:
     - [RMDVR, SAADL, 1]
-  group: RMDV_SAAD_gap
+  group: gap
   scale: 0.00166
 - from: SIAV
   to: SIBD
@@ -26505,7 +24008,7 @@ synapses:
   map:
     contacts:
     - [SIAVL, SIBDL, 2]
-  group: SIAV_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: PLN
   to: VA
@@ -26513,7 +24016,7 @@ synapses:
   map:
     contacts:
     - [PLNR, VA2, 2]
-  group: PLN_VA_gap
+  group: gap
   scale: 0.00166
 - from: PLM
   to: PLN
@@ -26521,7 +24024,7 @@ synapses:
   map:
     contacts:
     - [PLMR, PLNR, 1]
-  group: PLM_PLN_gap
+  group: gap
   scale: 0.00166
 - from: OLQD
   to: RMDV
@@ -26530,7 +24033,7 @@ synapses:
     contacts:
     - [OLQDL, RMDVL, 1]
     - [OLQDR, RMDVR, 1]
-  group: OLQD_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: RMDV
   to: SIBV
@@ -26538,7 +24041,7 @@ synapses:
   map:
     contacts:
     - [RMDVL, SIBVR, 1]
-  group: RMDV_SIBV_gap
+  group: gap
   scale: 0.00166
 - from: FLP
   to: SDQ
@@ -26546,7 +24049,7 @@ synapses:
   map:
     contacts:
     - [FLPL, SDQL, 1]
-  group: FLP_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: SDQ
@@ -26555,7 +24058,7 @@ synapses:
     contacts:
     - [DVA, SDQL, 1]
     - [DVA, SDQR, 1]
-  group: DVA_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: SDQ
   to: SDQ
@@ -26563,7 +24066,7 @@ synapses:
   map:
     contacts:
     - [SDQL, SDQR, 2]
-  group: SDQ_SDQ_gap
+  group: gap
   scale: 0.00166
 - from: FLP
   to: FLP
@@ -26571,7 +24074,7 @@ synapses:
   map:
     contacts:
     - [FLPL, FLPR, 6]
-  group: FLP_FLP_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: FLP
@@ -26579,7 +24082,7 @@ synapses:
   map:
     contacts:
     - [DD1, FLPL, 1]
-  group: DD_FLP_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PVR
@@ -26587,7 +24090,7 @@ synapses:
   map:
     contacts:
     - [DVA, PVR, 15]
-  group: DVA_PVR_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PVP
@@ -26595,7 +24098,7 @@ synapses:
   map:
     contacts:
     - [DVA, PVPL, 1]
-  group: DVA_PVP_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: DVA
@@ -26604,7 +24107,7 @@ synapses:
     contacts:
     - [DB7, DVA, 3]
     - [DB1, DVA, 3]
-  group: DB_DVA_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: DVA
@@ -26612,7 +24115,7 @@ synapses:
   map:
     contacts:
     - [AS11, DVA, 1]
-  group: AS_DVA_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: DVA
@@ -26620,7 +24123,7 @@ synapses:
   map:
     contacts:
     - [AVKL, DVA, 18]
-  group: AVK_DVA_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PVM
@@ -26628,7 +24131,7 @@ synapses:
   map:
     contacts:
     - [DVA, PVM, 1]
-  group: DVA_PVM_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PDE
@@ -26637,7 +24140,7 @@ synapses:
     contacts:
     - [DVA, PDEL, 3]
     - [DVA, PDER, 6]
-  group: DVA_PDE_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PVT
@@ -26645,7 +24148,7 @@ synapses:
   map:
     contacts:
     - [DVA, PVT, 8]
-  group: DVA_PVT_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: DVA
@@ -26653,7 +24156,7 @@ synapses:
   map:
     contacts:
     - [DA9, DVA, 3]
-  group: DA_DVA_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: DVC
@@ -26661,7 +24164,7 @@ synapses:
   map:
     contacts:
     - [DVA, DVC, 1]
-  group: DVA_DVC_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: VA
@@ -26669,7 +24172,7 @@ synapses:
   map:
     contacts:
     - [DVA, VA11, 1]
-  group: DVA_VA_gap
+  group: gap
   scale: 0.00166
 - from: DVA
   to: PDA
@@ -26677,7 +24180,7 @@ synapses:
   map:
     contacts:
     - [DVA, PDA, 1]
-  group: DVA_PDA_gap
+  group: gap
   scale: 0.00166
 - from: RIS
   to: RMEV
@@ -26685,7 +24188,7 @@ synapses:
   map:
     contacts:
     - [RIS, RMEV, 1]
-  group: RIS_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: PVR
@@ -26693,7 +24196,7 @@ synapses:
   map:
     contacts:
     - [PVCR, PVR, 19]
-  group: PVC_PVR_gap
+  group: gap
   scale: 0.00166
 - from: LUA
   to: PVR
@@ -26702,7 +24205,7 @@ synapses:
     contacts:
     - [LUAR, PVR, 9]
     - [LUAL, PVR, 6]
-  group: LUA_PVR_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: PVR
@@ -26710,7 +24213,7 @@ synapses:
   map:
     contacts:
     - [DB7, PVR, 4]
-  group: DB_PVR_gap
+  group: gap
   scale: 0.00166
 - from: BDU
   to: PVR
@@ -26718,7 +24221,7 @@ synapses:
   map:
     contacts:
     - [BDUR, PVR, 3]
-  group: BDU_PVR_gap
+  group: gap
   scale: 0.00166
 - from: AVM
   to: PVR
@@ -26726,7 +24229,7 @@ synapses:
   map:
     contacts:
     - [AVM, PVR, 4]
-  group: AVM_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PVN
   to: PVR
@@ -26734,7 +24237,7 @@ synapses:
   map:
     contacts:
     - [PVNR, PVR, 5]
-  group: PVN_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PVM
   to: PVR
@@ -26742,7 +24245,7 @@ synapses:
   map:
     contacts:
     - [PVM, PVR, 1]
-  group: PVM_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: PVR
@@ -26751,7 +24254,7 @@ synapses:
     contacts:
     - [PDEL, PVR, 8]
     - [PDER, PVR, 9]
-  group: PDE_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PLM
   to: PVR
@@ -26760,7 +24263,7 @@ synapses:
     contacts:
     - [PLML, PVR, 15]
     - [PLMR, PVR, 3]
-  group: PLM_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PHA
   to: PVR
@@ -26768,7 +24271,7 @@ synapses:
   map:
     contacts:
     - [PHAR, PVR, 2]
-  group: PHA_PVR_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: PVR
@@ -26776,7 +24279,7 @@ synapses:
   map:
     contacts:
     - [DA9, PVR, 15]
-  group: DA_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PVR
   to: PVW
@@ -26784,7 +24287,7 @@ synapses:
   map:
     contacts:
     - [PVR, PVWR, 2]
-  group: PVR_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PDB
   to: PVR
@@ -26792,7 +24295,7 @@ synapses:
   map:
     contacts:
     - [PDB, PVR, 13]
-  group: PDB_PVR_gap
+  group: gap
   scale: 0.00166
 - from: PVR
   to: VD
@@ -26800,7 +24303,7 @@ synapses:
   map:
     contacts:
     - [PVR, VD13, 1]
-  group: PVR_VD_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: PVP
@@ -26808,7 +24311,7 @@ synapses:
   map:
     contacts:
     - [AVG, PVPL, 3]
-  group: AVG_PVP_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: PVP
@@ -26816,7 +24319,7 @@ synapses:
   map:
     contacts:
     - [AS11, PVPL, 6]
-  group: AS_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVP
   to: VA
@@ -26824,7 +24327,7 @@ synapses:
   map:
     contacts:
     - [PVPL, VA12, 1]
-  group: PVP_VA_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PVP
@@ -26832,7 +24335,7 @@ synapses:
   map:
     contacts:
     - [PHBR, PVPL, 1]
-  group: PHB_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PDB
   to: PVP
@@ -26840,7 +24343,7 @@ synapses:
   map:
     contacts:
     - [PDB, PVPL, 1]
-  group: PDB_PVP_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: PVD
@@ -26849,7 +24352,7 @@ synapses:
     contacts:
     - [PVCR, PVDL, 1]
     - [PVCR, PVDR, 2]
-  group: PVC_PVD_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: SIBD
@@ -26857,7 +24360,7 @@ synapses:
   map:
     contacts:
     - [PVCR, SIBDR, 1]
-  group: PVC_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: PVC
   to: PVT
@@ -26865,7 +24368,7 @@ synapses:
   map:
     contacts:
     - [PVCR, PVT, 4]
-  group: PVC_PVT_gap
+  group: gap
   scale: 0.00166
 - from: PHC
   to: PVC
@@ -26873,7 +24376,7 @@ synapses:
   map:
     contacts:
     - [PHCR, PVCR, 5]
-  group: PHC_PVC_gap
+  group: gap
   scale: 0.00166
 - from: PQR
   to: PVN
@@ -26882,7 +24385,7 @@ synapses:
     contacts:
     - [PQR, PVNL, 3]
     - [PQR, PVNR, 2]
-  group: PQR_PVN_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PHB
@@ -26890,7 +24393,7 @@ synapses:
   map:
     contacts:
     - [PHBL, PHBR, 17]
-  group: PHB_PHB_gap
+  group: gap
   scale: 0.00166
 - from: LUA
   to: PVN
@@ -26899,7 +24402,7 @@ synapses:
     contacts:
     - [LUAR, PVNR, 2]
     - [LUAL, PVNL, 3]
-  group: LUA_PVN_gap
+  group: gap
   scale: 0.00166
 - from: LUA
   to: PLM
@@ -26908,7 +24411,7 @@ synapses:
     contacts:
     - [LUAR, PLMR, 9]
     - [LUAL, PLML, 8]
-  group: LUA_PLM_gap
+  group: gap
   scale: 0.00166
 - from: LUA
   to: PVT
@@ -26916,7 +24419,7 @@ synapses:
   map:
     contacts:
     - [LUAR, PVT, 4]
-  group: LUA_PVT_gap
+  group: gap
   scale: 0.00166
 - from: LUA
   to: PVW
@@ -26925,7 +24428,7 @@ synapses:
     contacts:
     - [LUAR, PVWL, 3]
     - [LUAR, PVWR, 3]
-  group: LUA_PVW_gap
+  group: gap
   scale: 0.00166
 - from: BDU
   to: PVN
@@ -26933,7 +24436,7 @@ synapses:
   map:
     contacts:
     - [BDUL, PVNL, 1]
-  group: BDU_PVN_gap
+  group: gap
   scale: 0.00166
 - from: PVN
   to: PVN
@@ -26941,7 +24444,7 @@ synapses:
   map:
     contacts:
     - [PVNL, PVNR, 2]
-  group: PVN_PVN_gap
+  group: gap
   scale: 0.00166
 - from: PVN
   to: PVT
@@ -26950,7 +24453,7 @@ synapses:
     contacts:
     - [PVNL, PVT, 2]
     - [PVNR, PVT, 3]
-  group: PVN_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVG
@@ -26958,7 +24461,7 @@ synapses:
   map:
     contacts:
     - [AS11, AVG, 1]
-  group: AS_AVG_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: PVD
@@ -26966,7 +24469,7 @@ synapses:
   map:
     contacts:
     - [AVG, PVDL, 1]
-  group: AVG_PVD_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: PHA
@@ -26975,7 +24478,7 @@ synapses:
     contacts:
     - [AVG, PHAL, 3]
     - [AVG, PHAR, 2]
-  group: AVG_PHA_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: PVT
@@ -26983,7 +24486,7 @@ synapses:
   map:
     contacts:
     - [AVG, PVT, 4]
-  group: AVG_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: PHC
@@ -26991,7 +24494,7 @@ synapses:
   map:
     contacts:
     - [AVG, PHCR, 1]
-  group: AVG_PHC_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: DVC
@@ -26999,7 +24502,7 @@ synapses:
   map:
     contacts:
     - [AVG, DVC, 12]
-  group: AVG_DVC_gap
+  group: gap
   scale: 0.00166
 - from: AVG
   to: DD
@@ -27007,7 +24510,7 @@ synapses:
   map:
     contacts:
     - [AVG, DD6, 1]
-  group: AVG_DD_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: DA
@@ -27020,7 +24523,7 @@ synapses:
     - [AS6, DA5, 5]
     - [AS10, DA7, 1]
     - [AS4, DA3, 4]
-  group: AS_DA_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: VA
@@ -27036,7 +24539,7 @@ synapses:
     - [DA9, VA12, 1]
     - [DA9, VA11, 3]
     - [DA4, VA3, 1]
-  group: DA_VA_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: DA
@@ -27049,7 +24552,7 @@ synapses:
     - [DA2, DA5, 1]
     - [DA3, DA5, 1]
     - [DA3, DA4, 1]
-  group: DA_DA_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: DD
@@ -27057,7 +24560,7 @@ synapses:
   map:
     contacts:
     - [DA8, DD6, 2]
-  group: DA_DD_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: DVB
@@ -27065,7 +24568,7 @@ synapses:
   map:
     contacts:
     - [DA8, DVB, 5]
-  group: DA_DVB_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: PDA
@@ -27074,7 +24577,7 @@ synapses:
     contacts:
     - [DA8, PDA, 1]
     - [DA9, PDA, 9]
-  group: DA_PDA_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: DB
@@ -27082,7 +24585,7 @@ synapses:
   map:
     contacts:
     - [AS10, DB7, 1]
-  group: AS_DB_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: PDB
@@ -27090,7 +24593,7 @@ synapses:
   map:
     contacts:
     - [DB7, PDB, 2]
-  group: DB_PDB_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: VA
@@ -27098,7 +24601,7 @@ synapses:
   map:
     contacts:
     - [DB7, VA10, 1]
-  group: DB_VA_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: DB
@@ -27111,7 +24614,7 @@ synapses:
     - [DB3, DB4, 1]
     - [DB4, DB5, 5]
     - [DB5, DB6, 5]
-  group: DB_DB_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: AVK
@@ -27120,7 +24623,7 @@ synapses:
     contacts:
     - [AS11, AVKL, 1]
     - [AS10, AVKL, 1]
-  group: AS_AVK_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: VB
@@ -27128,7 +24631,7 @@ synapses:
   map:
     contacts:
     - [AS11, VB11, 1]
-  group: AS_VB_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: DVB
@@ -27136,7 +24639,7 @@ synapses:
   map:
     contacts:
     - [AS11, DVB, 4]
-  group: AS_DVB_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: PDB
@@ -27144,7 +24647,7 @@ synapses:
   map:
     contacts:
     - [AS11, PDB, 4]
-  group: AS_PDB_gap
+  group: gap
   scale: 0.00166
 - from: CEPV
   to: URAV
@@ -27152,7 +24655,7 @@ synapses:
   map:
     contacts:
     - [CEPVL, URAVL, 3]
-  group: CEPV_URAV_gap
+  group: gap
   scale: 0.00166
 - from: RIF
   to: VD
@@ -27160,7 +24663,7 @@ synapses:
   map:
     contacts:
     - [RIFL, VD1, 1]
-  group: RIF_VD_gap
+  group: gap
   scale: 0.00166
 - from: RMD
   to: SMDD
@@ -27168,7 +24671,7 @@ synapses:
   map:
     contacts:
     - [RMDL, SMDDL, 2]
-  group: RMD_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: SIBD
   to: SMDD
@@ -27176,7 +24679,7 @@ synapses:
   map:
     contacts:
     - [SIBDL, SMDDL, 3]
-  group: SIBD_SMDD_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: PVN
@@ -27184,7 +24687,7 @@ synapses:
   map:
     contacts:
     - [DVC, PVNR, 1]
-  group: DVC_PVN_gap
+  group: gap
   scale: 0.00166
 - from: PVN
   to: PVW
@@ -27192,7 +24695,7 @@ synapses:
   map:
     contacts:
     - [PVNR, PVWR, 6]
-  group: PVN_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PVN
   to: VD
@@ -27200,7 +24703,7 @@ synapses:
   map:
     contacts:
     - [PVNR, VD13, 1]
-  group: PVN_VD_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: PVM
@@ -27208,7 +24711,7 @@ synapses:
   map:
     contacts:
     - [AVKL, PVM, 1]
-  group: AVK_PVM_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: PDE
@@ -27217,7 +24720,7 @@ synapses:
     contacts:
     - [AVKL, PDER, 1]
     - [AVKR, PDEL, 1]
-  group: AVK_PDE_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: VB
@@ -27226,7 +24729,7 @@ synapses:
     contacts:
     - [AVKL, VB11, 1]
     - [AVKL, VB10, 1]
-  group: AVK_VB_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: AVL
@@ -27234,7 +24737,7 @@ synapses:
   map:
     contacts:
     - [AVKL, AVL, 3]
-  group: AVK_AVL_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: PVT
@@ -27243,7 +24746,7 @@ synapses:
     contacts:
     - [AVKL, PVT, 5]
     - [AVKR, PVT, 1]
-  group: AVK_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: AVK
@@ -27251,7 +24754,7 @@ synapses:
   map:
     contacts:
     - [AVKL, AVKR, 9]
-  group: AVK_AVK_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: FLP
@@ -27261,7 +24764,7 @@ synapses:
     - [DA1, FLPR, 5]
     - [DA2, FLPR, 6]
     - [DA3, FLPR, 16]
-  group: DA_FLP_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: SABV
@@ -27269,7 +24772,7 @@ synapses:
   map:
     contacts:
     - [DA1, SABVR, 1]
-  group: DA_SABV_gap
+  group: gap
   scale: 0.00166
 - from: SABD
   to: VA
@@ -27278,7 +24781,7 @@ synapses:
     contacts:
     - [SABD, VA2, 12]
     - [SABD, VA3, 2]
-  group: SABD_VA_gap
+  group: gap
   scale: 0.00166
 - from: VA
   to: VA
@@ -27288,7 +24791,7 @@ synapses:
     - [VA2, VA6, 1]
     - [VA11, VA12, 1]
     - [VA4, VA7, 1]
-  group: VA_VA_gap
+  group: gap
   scale: 0.00166
 - from: VA
   to: VD
@@ -27299,7 +24802,7 @@ synapses:
     - [VA12, VD12, 8]
     - [VA12, VD13, 6]
     - [VA3, VD3, 1]
-  group: VA_VD_gap
+  group: gap
   scale: 0.00166
 - from: VB
   to: VB
@@ -27317,7 +24820,7 @@ synapses:
     - [VB2, VB4, 1]
     - [VB8, VB9, 5]
     - [VB10, VB9, 5]
-  group: VB_VB_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: VB
@@ -27329,7 +24832,7 @@ synapses:
     - [DB2, VB4, 1]
     - [DB3, VB6, 1]
     - [DB4, VB7, 1]
-  group: DB_VB_gap
+  group: gap
   scale: 0.00166
 - from: VA
   to: VB
@@ -27340,7 +24843,7 @@ synapses:
     - [VA9, VB8, 3]
     - [VA12, VB11, 7]
     - [VA11, VB10, 3]
-  group: VA_VB_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: PVM
@@ -27349,7 +24852,7 @@ synapses:
     contacts:
     - [PDEL, PVM, 11]
     - [PDER, PVM, 8]
-  group: PDE_PVM_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: PVM
@@ -27357,7 +24860,7 @@ synapses:
   map:
     contacts:
     - [DB3, PVM, 2]
-  group: DB_PVM_gap
+  group: gap
   scale: 0.00166
 - from: PVM
   to: VD
@@ -27365,7 +24868,7 @@ synapses:
   map:
     contacts:
     - [PVM, VD9, 1]
-  group: PVM_VD_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: PDE
@@ -27373,7 +24876,7 @@ synapses:
   map:
     contacts:
     - [PDEL, PDER, 25]
-  group: PDE_PDE_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: PLM
@@ -27384,7 +24887,7 @@ synapses:
     - [PDEL, PLMR, 4]
     - [PDER, PLML, 3]
     - [PDER, PLMR, 2]
-  group: PDE_PLM_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: VD
@@ -27393,7 +24896,7 @@ synapses:
     contacts:
     - [PDEL, VD6, 2]
     - [PDER, VD9, 5]
-  group: PDE_VD_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: VB
@@ -27403,7 +24906,7 @@ synapses:
     - [PDEL, VB10, 1]
     - [PDER, VB9, 7]
     - [PDER, VB10, 4]
-  group: PDE_VB_gap
+  group: gap
   scale: 0.00166
 - from: PDE
   to: PVD
@@ -27411,7 +24914,7 @@ synapses:
   map:
     contacts:
     - [PDER, PVDR, 1]
-  group: PDE_PVD_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: FLP
@@ -27419,7 +24922,7 @@ synapses:
   map:
     contacts:
     - [AS1, FLPR, 1]
-  group: AS_FLP_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: RME
@@ -27427,7 +24930,7 @@ synapses:
   map:
     contacts:
     - [ADEL, RMER, 1]
-  group: ADE_RME_gap
+  group: gap
   scale: 0.00166
 - from: ADE
   to: SIBD
@@ -27435,7 +24938,7 @@ synapses:
   map:
     contacts:
     - [ADEL, SIBDL, 1]
-  group: ADE_SIBD_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: VD
@@ -27460,7 +24963,7 @@ synapses:
     - [DD4, VD9, 1]
     - [DD3, VD5, 1]
     - [DD4, VD8, 2]
-  group: DD_VD_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: VC
@@ -27470,7 +24973,7 @@ synapses:
     - [DD1, VC1, 1]
     - [DD4, VC2, 2]
     - [DD4, VC3, 2]
-  group: DD_VC_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: DD
@@ -27482,7 +24985,7 @@ synapses:
     - [DD4, DD5, 3]
     - [DD2, DD3, 2]
     - [DD3, DD4, 3]
-  group: DD_DD_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: SABV
@@ -27490,7 +24993,7 @@ synapses:
   map:
     contacts:
     - [DD1, SABVR, 1]
-  group: DD_SABV_gap
+  group: gap
   scale: 0.00166
 - from: SABD
   to: VB
@@ -27498,7 +25001,7 @@ synapses:
   map:
     contacts:
     - [SABD, VB1, 3]
-  group: SABD_VB_gap
+  group: gap
   scale: 0.00166
 - from: AVF
   to: VB
@@ -27506,7 +25009,7 @@ synapses:
   map:
     contacts:
     - [AVFR, VB1, 1]
-  group: AVF_VB_gap
+  group: gap
   scale: 0.00166
 - from: AVK
   to: RIM
@@ -27514,7 +25017,7 @@ synapses:
   map:
     contacts:
     - [AVKR, RIMR, 1]
-  group: AVK_RIM_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: DD
@@ -27523,7 +25026,7 @@ synapses:
     contacts:
     - [DB3, DD3, 1]
     - [DB4, DD3, 1]
-  group: DB_DD_gap
+  group: gap
   scale: 0.00166
 - from: PHC
   to: VA
@@ -27531,7 +25034,7 @@ synapses:
   map:
     contacts:
     - [PHCL, VA12, 1]
-  group: PHC_VA_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: VA
@@ -27539,7 +25042,7 @@ synapses:
   map:
     contacts:
     - [DD6, VA12, 7]
-  group: DD_VA_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: VA
@@ -27551,7 +25054,7 @@ synapses:
     - [AS1, VA3, 3]
     - [AS2, VA3, 2]
     - [AS2, VA4, 9]
-  group: AS_VA_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: VB
@@ -27559,7 +25062,7 @@ synapses:
   map:
     contacts:
     - [DA9, VB11, 1]
-  group: DA_VB_gap
+  group: gap
   scale: 0.00166
 - from: VB
   to: VD
@@ -27569,7 +25072,7 @@ synapses:
     - [VB11, VD12, 1]
     - [VB10, VD11, 1]
     - [VB10, VD12, 1]
-  group: VB_VD_gap
+  group: gap
   scale: 0.00166
 - from: PVD
   to: PVD
@@ -27577,7 +25080,7 @@ synapses:
   map:
     contacts:
     - [PVDL, PVDR, 3]
-  group: PVD_PVD_gap
+  group: gap
   scale: 0.00166
 - from: CAN
   to: PVD
@@ -27586,7 +25089,7 @@ synapses:
     contacts:
     - [CANL, PVDL, 100]
     - [CANR, PVDR, 100]
-  group: CAN_PVD_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: PVD
@@ -27595,7 +25098,7 @@ synapses:
     contacts:
     - [DA5, PVDL, 1]
     - [DA3, PVDL, 1]
-  group: DA_PVD_gap
+  group: gap
   scale: 0.00166
 - from: PVD
   to: VA
@@ -27603,7 +25106,7 @@ synapses:
   map:
     contacts:
     - [PVDL, VA10, 1]
-  group: PVD_VA_gap
+  group: gap
   scale: 0.00166
 - from: DB
   to: PVD
@@ -27611,7 +25114,7 @@ synapses:
   map:
     contacts:
     - [DB1, PVDL, 1]
-  group: DB_PVD_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: PVD
@@ -27619,7 +25122,7 @@ synapses:
   map:
     contacts:
     - [DVC, PVDR, 1]
-  group: DVC_PVD_gap
+  group: gap
   scale: 0.00166
 - from: PVD
   to: VD
@@ -27627,7 +25130,7 @@ synapses:
   map:
     contacts:
     - [PVDR, VD9, 1]
-  group: PVD_VD_gap
+  group: gap
   scale: 0.00166
 - from: AS
   to: PVD
@@ -27635,7 +25138,7 @@ synapses:
   map:
     contacts:
     - [AS3, PVDR, 1]
-  group: AS_PVD_gap
+  group: gap
   scale: 0.00166
 - from: VD
   to: VD
@@ -27654,7 +25157,7 @@ synapses:
     - [VD5, VD6, 10]
     - [VD7, VD8, 6]
     - [VD8, VD9, 6]
-  group: VD_VD_gap
+  group: gap
   scale: 0.00166
 - from: IL1
   to: URB
@@ -27662,7 +25165,7 @@ synapses:
   map:
     contacts:
     - [IL1L, URBL, 2]
-  group: IL1_URB_gap
+  group: gap
   scale: 0.00166
 - from: IL1
   to: RME
@@ -27670,7 +25173,7 @@ synapses:
   map:
     contacts:
     - [IL1L, RMER, 1]
-  group: IL1_RME_gap
+  group: gap
   scale: 0.00166
 - from: IL1
   to: IL1V
@@ -27679,7 +25182,7 @@ synapses:
     contacts:
     - [IL1L, IL1VL, 8]
     - [IL1R, IL1VR, 8]
-  group: IL1_IL1V_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: PVT
@@ -27687,7 +25190,7 @@ synapses:
   map:
     contacts:
     - [AVL, PVT, 6]
-  group: AVL_PVT_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: DA
@@ -27695,7 +25198,7 @@ synapses:
   map:
     contacts:
     - [AVL, DA9, 4]
-  group: AVL_DA_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: DVC
@@ -27703,7 +25206,7 @@ synapses:
   map:
     contacts:
     - [AVL, DVC, 22]
-  group: AVL_DVC_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: DD
@@ -27711,7 +25214,7 @@ synapses:
   map:
     contacts:
     - [AVL, DD6, 28]
-  group: AVL_DD_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: DVB
@@ -27719,7 +25222,7 @@ synapses:
   map:
     contacts:
     - [AVL, DVB, 14]
-  group: AVL_DVB_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: VD
@@ -27729,7 +25232,7 @@ synapses:
     - [AVL, VD11, 1]
     - [AVL, VD12, 2]
     - [AVL, VD13, 5]
-  group: AVL_VD_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: PVW
@@ -27737,7 +25240,7 @@ synapses:
   map:
     contacts:
     - [AVL, PVWR, 3]
-  group: AVL_PVW_gap
+  group: gap
   scale: 0.00166
 - from: AVL
   to: PDA
@@ -27745,7 +25248,7 @@ synapses:
   map:
     contacts:
     - [AVL, PDA, 3]
-  group: AVL_PDA_gap
+  group: gap
   scale: 0.00166
 - from: RMD
   to: RME
@@ -27753,7 +25256,7 @@ synapses:
   map:
     contacts:
     - [RMDL, RMER, 1]
-  group: RMD_RME_gap
+  group: gap
   scale: 0.00166
 - from: RME
   to: RMEV
@@ -27762,7 +25265,7 @@ synapses:
     contacts:
     - [RMER, RMEV, 1]
     - [RMEL, RMEV, 4]
-  group: RME_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: PHA
   to: PHA
@@ -27770,7 +25273,7 @@ synapses:
   map:
     contacts:
     - [PHAL, PHAR, 7]
-  group: PHA_PHA_gap
+  group: gap
   scale: 0.00166
 - from: PHA
   to: PHC
@@ -27779,7 +25282,7 @@ synapses:
     contacts:
     - [PHAL, PHCL, 1]
     - [PHAR, PHCR, 1]
-  group: PHA_PHC_gap
+  group: gap
   scale: 0.00166
 - from: PDA
   to: PHA
@@ -27787,7 +25290,7 @@ synapses:
   map:
     contacts:
     - [PDA, PHAR, 1]
-  group: PDA_PHA_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PVT
@@ -27795,7 +25298,7 @@ synapses:
   map:
     contacts:
     - [PHBR, PVT, 1]
-  group: PHB_PVT_gap
+  group: gap
   scale: 0.00166
 - from: PHB
   to: PHC
@@ -27803,7 +25306,7 @@ synapses:
   map:
     contacts:
     - [PHBR, PHCR, 1]
-  group: PHB_PHC_gap
+  group: gap
   scale: 0.00166
 - from: PVT
   to: RMEV
@@ -27811,7 +25314,7 @@ synapses:
   map:
     contacts:
     - [PVT, RMEV, 1]
-  group: PVT_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: PVT
   to: URAV
@@ -27819,7 +25322,7 @@ synapses:
   map:
     contacts:
     - [PVT, URAVL, 1]
-  group: PVT_URAV_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: PVT
@@ -27827,7 +25330,7 @@ synapses:
   map:
     contacts:
     - [DVC, PVT, 11]
-  group: DVC_PVT_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: PVT
@@ -27835,7 +25338,7 @@ synapses:
   map:
     contacts:
     - [DD6, PVT, 3]
-  group: DD_PVT_gap
+  group: gap
   scale: 0.00166
 - from: PVT
   to: VC
@@ -27846,7 +25349,7 @@ synapses:
     - [PVT, VC6, 2]
     - [PVT, VC3, 1]
     - [PVT, VC5, 2]
-  group: PVT_VC_gap
+  group: gap
   scale: 0.00166
 - from: DVB
   to: PVT
@@ -27854,7 +25357,7 @@ synapses:
   map:
     contacts:
     - [DVB, PVT, 3]
-  group: DVB_PVT_gap
+  group: gap
   scale: 0.00166
 - from: PVT
   to: VD
@@ -27864,7 +25367,7 @@ synapses:
     - [PVT, VD11, 3]
     - [PVT, VD12, 4]
     - [PVT, VD13, 17]
-  group: PVT_VD_gap
+  group: gap
   scale: 0.00166
 - from: PVT
   to: PVW
@@ -27872,7 +25375,7 @@ synapses:
   map:
     contacts:
     - [PVT, PVWR, 2]
-  group: PVT_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PHC
   to: PHC
@@ -27880,7 +25383,7 @@ synapses:
   map:
     contacts:
     - [PHCL, PHCR, 2]
-  group: PHC_PHC_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: PHC
@@ -27888,7 +25391,7 @@ synapses:
   map:
     contacts:
     - [DA9, PHCR, 7]
-  group: DA_PHC_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: VD
@@ -27896,7 +25399,7 @@ synapses:
   map:
     contacts:
     - [DA9, VD13, 2]
-  group: DA_VD_gap
+  group: gap
   scale: 0.00166
 - from: IL2D
   to: URAD
@@ -27905,7 +25408,7 @@ synapses:
     contacts:
     - [IL2DL, URADL, 1]
     - [IL2DR, URADR, 1]
-  group: IL2D_URAD_gap
+  group: gap
   scale: 0.00166
 - from: RMED
   to: RMEV
@@ -27913,7 +25416,7 @@ synapses:
   map:
     contacts:
     - [RMED, RMEV, 6]
-  group: RMED_RMEV_gap
+  group: gap
   scale: 0.00166
 - from: IL2D
   to: RMED
@@ -27921,7 +25424,7 @@ synapses:
   map:
     contacts:
     - [IL2DR, RMED, 1]
-  group: IL2D_RMED_gap
+  group: gap
   scale: 0.00166
 - from: IL1V
   to: RMED
@@ -27929,7 +25432,7 @@ synapses:
   map:
     contacts:
     - [IL1VL, RMED, 3]
-  group: IL1V_RMED_gap
+  group: gap
   scale: 0.00166
 - from: IL1D
   to: RMDV
@@ -27937,7 +25440,7 @@ synapses:
   map:
     contacts:
     - [IL1DR, RMDVR, 1]
-  group: IL1D_RMDV_gap
+  group: gap
   scale: 0.00166
 - from: URAD
   to: URYD
@@ -27945,7 +25448,7 @@ synapses:
   map:
     contacts:
     - [URADR, URYDR, 1]
-  group: URAD_URYD_gap
+  group: gap
   scale: 0.00166
 - from: IL2V
   to: URAV
@@ -27953,7 +25456,7 @@ synapses:
   map:
     contacts:
     - [IL2VL, URAVL, 3]
-  group: IL2V_URAV_gap
+  group: gap
   scale: 0.00166
 - from: IL1V
   to: IL1V
@@ -27961,7 +25464,7 @@ synapses:
   map:
     contacts:
     - [IL1VL, IL1VR, 11]
-  group: IL1V_IL1V_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: DVC
@@ -27969,7 +25472,7 @@ synapses:
   map:
     contacts:
     - [DD6, DVC, 1]
-  group: DD_DVC_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: VD
@@ -27979,7 +25482,7 @@ synapses:
     - [DVC, VD1, 2]
     - [DVC, VD11, 1]
     - [DVC, VD13, 1]
-  group: DVC_VD_gap
+  group: gap
   scale: 0.00166
 - from: DVB
   to: DVC
@@ -27987,7 +25490,7 @@ synapses:
   map:
     contacts:
     - [DVB, DVC, 15]
-  group: DVB_DVC_gap
+  group: gap
   scale: 0.00166
 - from: DVC
   to: VC
@@ -27996,7 +25499,7 @@ synapses:
     contacts:
     - [DVC, VC6, 1]
     - [DVC, VC5, 1]
-  group: DVC_VC_gap
+  group: gap
   scale: 0.00166
 - from: IL1V
   to: IL2V
@@ -28004,7 +25507,7 @@ synapses:
   map:
     contacts:
     - [IL1VR, IL2VR, 1]
-  group: IL1V_IL2V_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: DVB
@@ -28012,7 +25515,7 @@ synapses:
   map:
     contacts:
     - [DD6, DVB, 3]
-  group: DD_DVB_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: PDB
@@ -28020,7 +25523,7 @@ synapses:
   map:
     contacts:
     - [DD6, PDB, 2]
-  group: DD_PDB_gap
+  group: gap
   scale: 0.00166
 - from: DD
   to: PDA
@@ -28028,7 +25531,7 @@ synapses:
   map:
     contacts:
     - [DD6, PDA, 1]
-  group: DD_PDA_gap
+  group: gap
   scale: 0.00166
 - from: VC
   to: VD
@@ -28037,7 +25540,7 @@ synapses:
     contacts:
     - [VC2, VD1, 1]
     - [VC1, VD1, 1]
-  group: VC_VD_gap
+  group: gap
   scale: 0.00166
 - from: VC
   to: VC
@@ -28050,7 +25553,7 @@ synapses:
     - [VC5, VC6, 4]
     - [VC3, VC4, 4]
     - [VC4, VC5, 4]
-  group: VC_VC_gap
+  group: gap
   scale: 0.00166
 - from: DVB
   to: VD
@@ -28058,7 +25561,7 @@ synapses:
   map:
     contacts:
     - [DVB, VD13, 5]
-  group: DVB_VD_gap
+  group: gap
   scale: 0.00166
 - from: PVW
   to: PVW
@@ -28066,7 +25569,7 @@ synapses:
   map:
     contacts:
     - [PVWL, PVWR, 2]
-  group: PVW_PVW_gap
+  group: gap
   scale: 0.00166
 - from: PVW
   to: VD
@@ -28075,7 +25578,7 @@ synapses:
     contacts:
     - [PVWL, VD13, 1]
     - [PVWR, VD13, 2]
-  group: PVW_VD_gap
+  group: gap
   scale: 0.00166
 - from: PDB
   to: VD
@@ -28083,7 +25586,7 @@ synapses:
   map:
     contacts:
     - [PDB, VD13, 4]
-  group: PDB_VD_gap
+  group: gap
   scale: 0.00166
 - from: PDA
   to: PDB
@@ -28091,7 +25594,7 @@ synapses:
   map:
     contacts:
     - [PDA, PDB, 5]
-  group: PDA_PDB_gap
+  group: gap
   scale: 0.00166
 - from: DA
   to: DB
@@ -28099,13 +25602,13 @@ synapses:
   map:
     contacts:
     - [DA6, DB1, 1]
-  group: DA_DB_gap
+  group: gap
   scale: 0.00166
 - {from: q, to: q_d, weight: 1, note: 'dorsal stretch = clamp(q, 0, 1)'}
 - {from: q, to: q_v, weight: -1, note: 'ventral stretch = clamp(-q, 0, 1)'}
-- {from: q_d, to: DB, map: previous, group: prop_DB, note: 'NCAP proprioception: a bend travels down the body'}
-- {from: osc_d, to: DB, map: head, group: osc_DB, module: head_oscillators, note: starts the wave at the head}
-- {from: q_v, to: VB, map: previous, group: prop_VB, note: 'NCAP proprioception: a bend travels down the body'}
-- {from: osc_v, to: VB, map: head, group: osc_VB, module: head_oscillators, note: starts the wave at the head}
+- {from: q_d, to: DB, map: previous, group: prop_B, note: 'NCAP proprioception: a bend travels down the body'}
+- {from: osc_d, to: DB, map: head, group: osc_B, module: head_oscillators, note: starts the wave at the head}
+- {from: q_v, to: VB, map: previous, group: prop_B, note: 'NCAP proprioception: a bend travels down the body'}
+- {from: osc_v, to: VB, map: head, group: osc_B, module: head_oscillators, note: starts the wave at the head}
 - {from: MD, to: torque, weight: 1}
 - {from: MV, to: torque, weight: -1}

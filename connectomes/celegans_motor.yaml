@@ -3,14 +3,14 @@
 # selection: AS, DA, DB, DD, VA, VB, VD, AVA, AVB
 # 73 neurons and 95 muscles in 11 classes; 59 chemical and 34 electrical class pairs from data
 # class rules: ^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$; ^(?P<class>M[DV])[LR](?P<index>\d+)$; then L/R pairs
-# sharing: class; signs: GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory
+# sharing: class (auto); every class's gains start at +-1
+# signs: GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory
 name: celegans_motor
 description: 'Wiring from cect Cook2019HermReader.json: the cells matching AS, DA, DB, DD, VA, VB, VD, AVA, AVB,
-  grouped into classes, their chemical synapses weighted by synapse count x a learnable strength per class pair
-  (class sharing) and signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate
-  excitatory), gap junctions as conductances (on). Leaky neurons (tau 0.1 s), graded; body-wall muscles per joint,
-  torque = MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100 gap junctions
-  onto muscles.'
+  grouped into classes, their chemical synapses weighted by synapse count x a learnable gain per class pair (class
+  sharing) and signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory),
+  gap junctions as conductances (on). Leaky neurons (tau 0.1 s), graded; body-wall muscles per joint, torque = MD
+  - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100 gap junctions onto muscles.'
 reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes.
   Nature 571:63-71; Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites.
   eLife 13:RP95402 (via cect''s OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic cell''s
@@ -121,103 +121,185 @@ neurons:
       MDR21: 0.876, MDL22: 0.936, MDR22: 0.936, MDL23: 0.997, MDR23: 0.997, MDL24: 1.0, MDR24: 1.0}
   torque: {role: output, per: joint, activation: identity, label: τ, doc: joint torque = dorsal - ventral muscle}
 groups:
-  AVB_AVB: {sign: excitatory, init: 1.0, doc: 'AVB -> AVB chemical gain; 2 cell pairs, mean count 4'}
-  AVB_AVA: {sign: excitatory, init: 1.0, doc: 'AVB -> AVA chemical gain; 4 cell pairs, mean count 11.8'}
-  AVB_VA: {sign: excitatory, init: 1.0, doc: 'AVB -> VA chemical gain; 5 cell pairs, mean count 1.6'}
-  AVB_VB: {sign: excitatory, init: 1.0, doc: 'AVB -> VB chemical gain; 1 cell pairs, mean count 3'}
-  AVB_DA: {sign: excitatory, init: 1.0, doc: 'AVB -> DA chemical gain; 4 cell pairs, mean count 1.5'}
-  AVB_AS: {sign: excitatory, init: 1.0, doc: 'AVB -> AS chemical gain; 8 cell pairs, mean count 1.75'}
-  AVB_VD: {sign: excitatory, init: 1.0, doc: 'AVB -> VD chemical gain; 1 cell pairs, mean count 2'}
-  AVB_MV: {sign: excitatory, init: 1.0, doc: 'AVB -> MV chemical gain; 2 cell pairs, mean count 1'}
-  AVA_AVB: {sign: excitatory, init: 1.0, doc: 'AVA -> AVB chemical gain; 3 cell pairs, mean count 3'}
-  AVA_AVA: {sign: excitatory, init: 1.0, doc: 'AVA -> AVA chemical gain; 2 cell pairs, mean count 9.5'}
-  AVA_DA: {sign: excitatory, init: 1.0, doc: 'AVA -> DA chemical gain; 18 cell pairs, mean count 7.61'}
-  AVA_DB: {sign: excitatory, init: 1.0, doc: 'AVA -> DB chemical gain; 5 cell pairs, mean count 2'}
-  AVA_AS: {sign: excitatory, init: 1.0, doc: 'AVA -> AS chemical gain; 16 cell pairs, mean count 5.06'}
-  AVA_VA: {sign: excitatory, init: 1.0, doc: 'AVA -> VA chemical gain; 22 cell pairs, mean count 6.59'}
-  DA_DB: {sign: excitatory, init: 1.0, doc: 'DA -> DB chemical gain; 9 cell pairs, mean count 1.33'}
-  DA_DD: {sign: excitatory, init: 1.0, doc: 'DA -> DD chemical gain; 10 cell pairs, mean count 6'}
-  DA_VD: {sign: excitatory, init: 1.0, doc: 'DA -> VD chemical gain; 28 cell pairs, mean count 10.3'}
-  DA_DA: {sign: excitatory, init: 1.0, doc: 'DA -> DA chemical gain; 7 cell pairs, mean count 1.14'}
-  DA_MD: {sign: excitatory, init: 1.0, doc: 'DA -> MD chemical gain; 9 cell pairs, mean count 38.4'}
-  DB_AS: {sign: excitatory, init: 1.0, doc: 'DB -> AS chemical gain; 13 cell pairs, mean count 4.15'}
-  DB_VD: {sign: excitatory, init: 1.0, doc: 'DB -> VD chemical gain; 22 cell pairs, mean count 10.7'}
-  DB_DA: {sign: excitatory, init: 1.0, doc: 'DB -> DA chemical gain; 14 cell pairs, mean count 4.71'}
-  DB_DD: {sign: excitatory, init: 1.0, doc: 'DB -> DD chemical gain; 11 cell pairs, mean count 9.45'}
-  DB_MD: {sign: excitatory, init: 1.0, doc: 'DB -> MD chemical gain; 7 cell pairs, mean count 24.3'}
-  AS_DB: {sign: excitatory, init: 1.0, doc: 'AS -> DB chemical gain; 5 cell pairs, mean count 1.6'}
-  AS_DD: {sign: excitatory, init: 1.0, doc: 'AS -> DD chemical gain; 8 cell pairs, mean count 2.5'}
-  AS_VD: {sign: excitatory, init: 1.0, doc: 'AS -> VD chemical gain; 13 cell pairs, mean count 16.9'}
-  AS_MD: {sign: excitatory, init: 1.0, doc: 'AS -> MD chemical gain; 11 cell pairs, mean count 15.8'}
-  DA_AS: {sign: excitatory, init: 1.0, doc: 'DA -> AS chemical gain; 4 cell pairs, mean count 4.25'}
-  VA_AVA: {sign: excitatory, init: 1.0, doc: 'VA -> AVA chemical gain; 4 cell pairs, mean count 1.5'}
-  VA_MV: {sign: excitatory, init: 1.0, doc: 'VA -> MV chemical gain; 12 cell pairs, mean count 26.5'}
-  VA_DD: {sign: excitatory, init: 1.0, doc: 'VA -> DD chemical gain; 19 cell pairs, mean count 11.4'}
-  VA_VA: {sign: excitatory, init: 1.0, doc: 'VA -> VA chemical gain; 6 cell pairs, mean count 2.33'}
-  VA_VB: {sign: excitatory, init: 1.0, doc: 'VA -> VB chemical gain; 17 cell pairs, mean count 2.35'}
-  VA_VD: {sign: excitatory, init: 1.0, doc: 'VA -> VD chemical gain; 24 cell pairs, mean count 5.71'}
-  VB_MV: {sign: excitatory, init: 1.0, doc: 'VB -> MV chemical gain; 11 cell pairs, mean count 30.7'}
-  VB_DD: {sign: excitatory, init: 1.0, doc: 'VB -> DD chemical gain; 16 cell pairs, mean count 18.1'}
-  VB_VA: {sign: excitatory, init: 1.0, doc: 'VB -> VA chemical gain; 19 cell pairs, mean count 3.32'}
-  VB_VD: {sign: excitatory, init: 1.0, doc: 'VB -> VD chemical gain; 21 cell pairs, mean count 6.71'}
-  VA_AS: {sign: excitatory, init: 1.0, doc: 'VA -> AS chemical gain; 21 cell pairs, mean count 4.76'}
-  DD_DA: {sign: inhibitory, init: -1.0, doc: 'DD -> DA chemical gain; 3 cell pairs, mean count 2'}
-  DD_MD: {sign: inhibitory, init: -1.0, doc: 'DD -> MD chemical gain; 6 cell pairs, mean count 40.5'}
-  DD_VD: {sign: inhibitory, init: -1.0, doc: 'DD -> VD chemical gain; 4 cell pairs, mean count 1.5'}
-  VA_DA: {sign: excitatory, init: 1.0, doc: 'VA -> DA chemical gain; 3 cell pairs, mean count 9'}
-  VB_VB: {sign: excitatory, init: 1.0, doc: 'VB -> VB chemical gain; 3 cell pairs, mean count 1'}
-  VA_DB: {sign: excitatory, init: 1.0, doc: 'VA -> DB chemical gain; 1 cell pairs, mean count 10'}
-  VD_MV: {sign: inhibitory, init: -1.0, doc: 'VD -> MV chemical gain; 13 cell pairs, mean count 27.8'}
-  VD_VA: {sign: inhibitory, init: -1.0, doc: 'VD -> VA chemical gain; 16 cell pairs, mean count 4.38'}
-  VD_VB: {sign: inhibitory, init: -1.0, doc: 'VD -> VB chemical gain; 15 cell pairs, mean count 1.87'}
-  DA_VA: {sign: excitatory, init: 1.0, doc: 'DA -> VA chemical gain; 2 cell pairs, mean count 1'}
-  DD_DB: {sign: inhibitory, init: -1.0, doc: 'DD -> DB chemical gain; 1 cell pairs, mean count 1'}
-  VD_DD: {sign: inhibitory, init: -1.0, doc: 'VD -> DD chemical gain; 10 cell pairs, mean count 2.9'}
-  VD_AVA: {sign: inhibitory, init: -1.0, doc: 'VD -> AVA chemical gain; 4 cell pairs, mean count 1.5'}
-  VD_VD: {sign: inhibitory, init: -1.0, doc: 'VD -> VD chemical gain; 2 cell pairs, mean count 1.5'}
-  VD_MD: {sign: inhibitory, init: -1.0, doc: 'VD -> MD chemical gain; 1 cell pairs, mean count 3'}
-  AS_DA: {sign: excitatory, init: 1.0, doc: 'AS -> DA chemical gain; 5 cell pairs, mean count 2.6'}
-  AS_AS: {sign: excitatory, init: 1.0, doc: 'AS -> AS chemical gain; 2 cell pairs, mean count 3'}
-  VD_AS: {sign: inhibitory, init: -1.0, doc: 'VD -> AS chemical gain; 1 cell pairs, mean count 1'}
-  DD_MV: {sign: inhibitory, init: -1.0, doc: 'DD -> MV chemical gain; 1 cell pairs, mean count 1'}
-  AVB_AVB_gap: {sign: positive, init: 1.0, doc: 'AVB -> AVB electrical gain; 1 cell pairs, mean count 18'}
-  AVA_AVB_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVB electrical gain; 1 cell pairs, mean count 3'}
-  AVB_DB_gap: {sign: positive, init: 1.0, doc: 'AVB -> DB electrical gain; 12 cell pairs, mean count 5.75'}
-  AVB_VB_gap: {sign: positive, init: 1.0, doc: 'AVB -> VB electrical gain; 19 cell pairs, mean count 4.58'}
-  AS_AVB_gap: {sign: positive, init: 1.0, doc: 'AS -> AVB electrical gain; 3 cell pairs, mean count 1.33'}
-  AVA_AVA_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVA electrical gain; 1 cell pairs, mean count 18'}
-  AVA_DA_gap: {sign: positive, init: 1.0, doc: 'AVA -> DA electrical gain; 17 cell pairs, mean count 4.76'}
-  AVA_VA_gap: {sign: positive, init: 1.0, doc: 'AVA -> VA electrical gain; 20 cell pairs, mean count 5.65'}
-  AVA_VB_gap: {sign: positive, init: 1.0, doc: 'AVA -> VB electrical gain; 1 cell pairs, mean count 2'}
-  AS_AVA_gap: {sign: positive, init: 1.0, doc: 'AS -> AVA electrical gain; 5 cell pairs, mean count 2.6'}
-  AVA_VD_gap: {sign: positive, init: 1.0, doc: 'AVA -> VD electrical gain; 1 cell pairs, mean count 1'}
-  AS_DA_gap: {sign: positive, init: 1.0, doc: 'AS -> DA electrical gain; 6 cell pairs, mean count 2.33'}
-  DA_VA_gap: {sign: positive, init: 1.0, doc: 'DA -> VA electrical gain; 9 cell pairs, mean count 3'}
-  DA_DA_gap: {sign: positive, init: 1.0, doc: 'DA -> DA electrical gain; 6 cell pairs, mean count 3.33'}
-  DA_DD_gap: {sign: positive, init: 1.0, doc: 'DA -> DD electrical gain; 1 cell pairs, mean count 2'}
-  AS_DB_gap: {sign: positive, init: 1.0, doc: 'AS -> DB electrical gain; 1 cell pairs, mean count 1'}
-  DB_VA_gap: {sign: positive, init: 1.0, doc: 'DB -> VA electrical gain; 1 cell pairs, mean count 1'}
-  DB_DB_gap: {sign: positive, init: 1.0, doc: 'DB -> DB electrical gain; 6 cell pairs, mean count 5.83'}
-  AS_VB_gap: {sign: positive, init: 1.0, doc: 'AS -> VB electrical gain; 1 cell pairs, mean count 1'}
-  VA_VA_gap: {sign: positive, init: 1.0, doc: 'VA -> VA electrical gain; 3 cell pairs, mean count 1'}
-  VA_VD_gap: {sign: positive, init: 1.0, doc: 'VA -> VD electrical gain; 4 cell pairs, mean count 4'}
-  VB_VB_gap: {sign: positive, init: 1.0, doc: 'VB -> VB electrical gain; 11 cell pairs, mean count 3.73'}
-  DB_VB_gap: {sign: positive, init: 1.0, doc: 'DB -> VB electrical gain; 5 cell pairs, mean count 1.8'}
-  VA_VB_gap: {sign: positive, init: 1.0, doc: 'VA -> VB electrical gain; 4 cell pairs, mean count 3.5'}
-  DD_VD_gap: {sign: positive, init: 1.0, doc: 'DD -> VD electrical gain; 18 cell pairs, mean count 2.39'}
-  DD_DD_gap: {sign: positive, init: 1.0, doc: 'DD -> DD electrical gain; 5 cell pairs, mean count 3.4'}
-  DB_DD_gap: {sign: positive, init: 1.0, doc: 'DB -> DD electrical gain; 2 cell pairs, mean count 1'}
-  DD_VA_gap: {sign: positive, init: 1.0, doc: 'DD -> VA electrical gain; 1 cell pairs, mean count 7'}
-  AS_VA_gap: {sign: positive, init: 1.0, doc: 'AS -> VA electrical gain; 5 cell pairs, mean count 4'}
-  DA_VB_gap: {sign: positive, init: 1.0, doc: 'DA -> VB electrical gain; 1 cell pairs, mean count 1'}
-  VB_VD_gap: {sign: positive, init: 1.0, doc: 'VB -> VD electrical gain; 3 cell pairs, mean count 1'}
-  VD_VD_gap: {sign: positive, init: 1.0, doc: 'VD -> VD electrical gain; 12 cell pairs, mean count 6.58'}
-  DA_VD_gap: {sign: positive, init: 1.0, doc: 'DA -> VD electrical gain; 1 cell pairs, mean count 2'}
-  DA_DB_gap: {sign: positive, init: 1.0, doc: 'DA -> DB electrical gain; 1 cell pairs, mean count 1'}
-  prop_DB: {sign: excitatory, init: 1.0, doc: the previous joint's dorsal stretch onto DB}
-  osc_DB: {sign: excitatory, init: 1.0, doc: the head oscillator onto DB}
-  prop_VB: {sign: excitatory, init: 1.0, doc: the previous joint's ventral stretch onto VB}
-  osc_VB: {sign: excitatory, init: 1.0, doc: the head oscillator onto VB}
+  AVB_AVB: {sign: excitatory, init: 1.0, doc: 'AVB -> AVB chemical gain; 2 cell pairs, mean count 4', rule: class
+      pair}
+  AVB_AVA: {sign: excitatory, init: 1.0, doc: 'AVB -> AVA chemical gain; 4 cell pairs, mean count 11.8', rule: class
+      pair}
+  AVB_VA: {sign: excitatory, init: 1.0, doc: 'AVB -> VA chemical gain; 5 cell pairs, mean count 1.6', rule: class
+      pair}
+  AVB_VB: {sign: excitatory, init: 1.0, doc: 'AVB -> VB chemical gain; 1 cell pairs, mean count 3', rule: class
+      pair}
+  AVB_DA: {sign: excitatory, init: 1.0, doc: 'AVB -> DA chemical gain; 4 cell pairs, mean count 1.5', rule: class
+      pair}
+  AVB_AS: {sign: excitatory, init: 1.0, doc: 'AVB -> AS chemical gain; 8 cell pairs, mean count 1.75', rule: class
+      pair}
+  AVB_VD: {sign: excitatory, init: 1.0, doc: 'AVB -> VD chemical gain; 1 cell pairs, mean count 2', rule: class
+      pair}
+  AVB_MV: {sign: excitatory, init: 1.0, doc: 'AVB -> MV chemical gain; 2 cell pairs, mean count 1', rule: class
+      pair}
+  AVA_AVB: {sign: excitatory, init: 1.0, doc: 'AVA -> AVB chemical gain; 3 cell pairs, mean count 3', rule: class
+      pair}
+  AVA_AVA: {sign: excitatory, init: 1.0, doc: 'AVA -> AVA chemical gain; 2 cell pairs, mean count 9.5', rule: class
+      pair}
+  AVA_DA: {sign: excitatory, init: 1.0, doc: 'AVA -> DA chemical gain; 18 cell pairs, mean count 7.61', rule: class
+      pair}
+  AVA_DB: {sign: excitatory, init: 1.0, doc: 'AVA -> DB chemical gain; 5 cell pairs, mean count 2', rule: class
+      pair}
+  AVA_AS: {sign: excitatory, init: 1.0, doc: 'AVA -> AS chemical gain; 16 cell pairs, mean count 5.06', rule: class
+      pair}
+  AVA_VA: {sign: excitatory, init: 1.0, doc: 'AVA -> VA chemical gain; 22 cell pairs, mean count 6.59', rule: class
+      pair}
+  DA_DB: {sign: excitatory, init: 1.0, doc: 'DA -> DB chemical gain; 9 cell pairs, mean count 1.33', rule: class
+      pair}
+  DA_DD: {sign: excitatory, init: 1.0, doc: 'DA -> DD chemical gain; 10 cell pairs, mean count 6', rule: class pair}
+  DA_VD: {sign: excitatory, init: 1.0, doc: 'DA -> VD chemical gain; 28 cell pairs, mean count 10.3', rule: class
+      pair}
+  DA_DA: {sign: excitatory, init: 1.0, doc: 'DA -> DA chemical gain; 7 cell pairs, mean count 1.14', rule: class
+      pair}
+  DA_MD: {sign: excitatory, init: 1.0, doc: 'DA -> MD chemical gain; 9 cell pairs, mean count 38.4', rule: class
+      pair}
+  DB_AS: {sign: excitatory, init: 1.0, doc: 'DB -> AS chemical gain; 13 cell pairs, mean count 4.15', rule: class
+      pair}
+  DB_VD: {sign: excitatory, init: 1.0, doc: 'DB -> VD chemical gain; 22 cell pairs, mean count 10.7', rule: class
+      pair}
+  DB_DA: {sign: excitatory, init: 1.0, doc: 'DB -> DA chemical gain; 14 cell pairs, mean count 4.71', rule: class
+      pair}
+  DB_DD: {sign: excitatory, init: 1.0, doc: 'DB -> DD chemical gain; 11 cell pairs, mean count 9.45', rule: class
+      pair}
+  DB_MD: {sign: excitatory, init: 1.0, doc: 'DB -> MD chemical gain; 7 cell pairs, mean count 24.3', rule: class
+      pair}
+  AS_DB: {sign: excitatory, init: 1.0, doc: 'AS -> DB chemical gain; 5 cell pairs, mean count 1.6', rule: class
+      pair}
+  AS_DD: {sign: excitatory, init: 1.0, doc: 'AS -> DD chemical gain; 8 cell pairs, mean count 2.5', rule: class
+      pair}
+  AS_VD: {sign: excitatory, init: 1.0, doc: 'AS -> VD chemical gain; 13 cell pairs, mean count 16.9', rule: class
+      pair}
+  AS_MD: {sign: excitatory, init: 1.0, doc: 'AS -> MD chemical gain; 11 cell pairs, mean count 15.8', rule: class
+      pair}
+  DA_AS: {sign: excitatory, init: 1.0, doc: 'DA -> AS chemical gain; 4 cell pairs, mean count 4.25', rule: class
+      pair}
+  VA_AVA: {sign: excitatory, init: 1.0, doc: 'VA -> AVA chemical gain; 4 cell pairs, mean count 1.5', rule: class
+      pair}
+  VA_MV: {sign: excitatory, init: 1.0, doc: 'VA -> MV chemical gain; 12 cell pairs, mean count 26.5', rule: class
+      pair}
+  VA_DD: {sign: excitatory, init: 1.0, doc: 'VA -> DD chemical gain; 19 cell pairs, mean count 11.4', rule: class
+      pair}
+  VA_VA: {sign: excitatory, init: 1.0, doc: 'VA -> VA chemical gain; 6 cell pairs, mean count 2.33', rule: class
+      pair}
+  VA_VB: {sign: excitatory, init: 1.0, doc: 'VA -> VB chemical gain; 17 cell pairs, mean count 2.35', rule: class
+      pair}
+  VA_VD: {sign: excitatory, init: 1.0, doc: 'VA -> VD chemical gain; 24 cell pairs, mean count 5.71', rule: class
+      pair}
+  VB_MV: {sign: excitatory, init: 1.0, doc: 'VB -> MV chemical gain; 11 cell pairs, mean count 30.7', rule: class
+      pair}
+  VB_DD: {sign: excitatory, init: 1.0, doc: 'VB -> DD chemical gain; 16 cell pairs, mean count 18.1', rule: class
+      pair}
+  VB_VA: {sign: excitatory, init: 1.0, doc: 'VB -> VA chemical gain; 19 cell pairs, mean count 3.32', rule: class
+      pair}
+  VB_VD: {sign: excitatory, init: 1.0, doc: 'VB -> VD chemical gain; 21 cell pairs, mean count 6.71', rule: class
+      pair}
+  VA_AS: {sign: excitatory, init: 1.0, doc: 'VA -> AS chemical gain; 21 cell pairs, mean count 4.76', rule: class
+      pair}
+  DD_DA: {sign: inhibitory, init: -1.0, doc: 'DD -> DA chemical gain; 3 cell pairs, mean count 2', rule: class pair}
+  DD_MD: {sign: inhibitory, init: -1.0, doc: 'DD -> MD chemical gain; 6 cell pairs, mean count 40.5', rule: class
+      pair}
+  DD_VD: {sign: inhibitory, init: -1.0, doc: 'DD -> VD chemical gain; 4 cell pairs, mean count 1.5', rule: class
+      pair}
+  VA_DA: {sign: excitatory, init: 1.0, doc: 'VA -> DA chemical gain; 3 cell pairs, mean count 9', rule: class pair}
+  VB_VB: {sign: excitatory, init: 1.0, doc: 'VB -> VB chemical gain; 3 cell pairs, mean count 1', rule: class pair}
+  VA_DB: {sign: excitatory, init: 1.0, doc: 'VA -> DB chemical gain; 1 cell pairs, mean count 10', rule: class pair}
+  VD_MV: {sign: inhibitory, init: -1.0, doc: 'VD -> MV chemical gain; 13 cell pairs, mean count 27.8', rule: class
+      pair}
+  VD_VA: {sign: inhibitory, init: -1.0, doc: 'VD -> VA chemical gain; 16 cell pairs, mean count 4.38', rule: class
+      pair}
+  VD_VB: {sign: inhibitory, init: -1.0, doc: 'VD -> VB chemical gain; 15 cell pairs, mean count 1.87', rule: class
+      pair}
+  DA_VA: {sign: excitatory, init: 1.0, doc: 'DA -> VA chemical gain; 2 cell pairs, mean count 1', rule: class pair}
+  DD_DB: {sign: inhibitory, init: -1.0, doc: 'DD -> DB chemical gain; 1 cell pairs, mean count 1', rule: class pair}
+  VD_DD: {sign: inhibitory, init: -1.0, doc: 'VD -> DD chemical gain; 10 cell pairs, mean count 2.9', rule: class
+      pair}
+  VD_AVA: {sign: inhibitory, init: -1.0, doc: 'VD -> AVA chemical gain; 4 cell pairs, mean count 1.5', rule: class
+      pair}
+  VD_VD: {sign: inhibitory, init: -1.0, doc: 'VD -> VD chemical gain; 2 cell pairs, mean count 1.5', rule: class
+      pair}
+  VD_MD: {sign: inhibitory, init: -1.0, doc: 'VD -> MD chemical gain; 1 cell pairs, mean count 3', rule: class pair}
+  AS_DA: {sign: excitatory, init: 1.0, doc: 'AS -> DA chemical gain; 5 cell pairs, mean count 2.6', rule: class
+      pair}
+  AS_AS: {sign: excitatory, init: 1.0, doc: 'AS -> AS chemical gain; 2 cell pairs, mean count 3', rule: class pair}
+  VD_AS: {sign: inhibitory, init: -1.0, doc: 'VD -> AS chemical gain; 1 cell pairs, mean count 1', rule: class pair}
+  DD_MV: {sign: inhibitory, init: -1.0, doc: 'DD -> MV chemical gain; 1 cell pairs, mean count 1', rule: class pair}
+  AVB_AVB_gap: {sign: positive, init: 1.0, doc: 'AVB -> AVB electrical gain; 1 cell pairs, mean count 18', rule: class
+      pair}
+  AVA_AVB_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVB electrical gain; 1 cell pairs, mean count 3', rule: class
+      pair}
+  AVB_DB_gap: {sign: positive, init: 1.0, doc: 'AVB -> DB electrical gain; 12 cell pairs, mean count 5.75', rule: class
+      pair}
+  AVB_VB_gap: {sign: positive, init: 1.0, doc: 'AVB -> VB electrical gain; 19 cell pairs, mean count 4.58', rule: class
+      pair}
+  AS_AVB_gap: {sign: positive, init: 1.0, doc: 'AS -> AVB electrical gain; 3 cell pairs, mean count 1.33', rule: class
+      pair}
+  AVA_AVA_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVA electrical gain; 1 cell pairs, mean count 18', rule: class
+      pair}
+  AVA_DA_gap: {sign: positive, init: 1.0, doc: 'AVA -> DA electrical gain; 17 cell pairs, mean count 4.76', rule: class
+      pair}
+  AVA_VA_gap: {sign: positive, init: 1.0, doc: 'AVA -> VA electrical gain; 20 cell pairs, mean count 5.65', rule: class
+      pair}
+  AVA_VB_gap: {sign: positive, init: 1.0, doc: 'AVA -> VB electrical gain; 1 cell pairs, mean count 2', rule: class
+      pair}
+  AS_AVA_gap: {sign: positive, init: 1.0, doc: 'AS -> AVA electrical gain; 5 cell pairs, mean count 2.6', rule: class
+      pair}
+  AVA_VD_gap: {sign: positive, init: 1.0, doc: 'AVA -> VD electrical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  AS_DA_gap: {sign: positive, init: 1.0, doc: 'AS -> DA electrical gain; 6 cell pairs, mean count 2.33', rule: class
+      pair}
+  DA_VA_gap: {sign: positive, init: 1.0, doc: 'DA -> VA electrical gain; 9 cell pairs, mean count 3', rule: class
+      pair}
+  DA_DA_gap: {sign: positive, init: 1.0, doc: 'DA -> DA electrical gain; 6 cell pairs, mean count 3.33', rule: class
+      pair}
+  DA_DD_gap: {sign: positive, init: 1.0, doc: 'DA -> DD electrical gain; 1 cell pairs, mean count 2', rule: class
+      pair}
+  AS_DB_gap: {sign: positive, init: 1.0, doc: 'AS -> DB electrical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  DB_VA_gap: {sign: positive, init: 1.0, doc: 'DB -> VA electrical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  DB_DB_gap: {sign: positive, init: 1.0, doc: 'DB -> DB electrical gain; 6 cell pairs, mean count 5.83', rule: class
+      pair}
+  AS_VB_gap: {sign: positive, init: 1.0, doc: 'AS -> VB electrical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  VA_VA_gap: {sign: positive, init: 1.0, doc: 'VA -> VA electrical gain; 3 cell pairs, mean count 1', rule: class
+      pair}
+  VA_VD_gap: {sign: positive, init: 1.0, doc: 'VA -> VD electrical gain; 4 cell pairs, mean count 4', rule: class
+      pair}
+  VB_VB_gap: {sign: positive, init: 1.0, doc: 'VB -> VB electrical gain; 11 cell pairs, mean count 3.73', rule: class
+      pair}
+  DB_VB_gap: {sign: positive, init: 1.0, doc: 'DB -> VB electrical gain; 5 cell pairs, mean count 1.8', rule: class
+      pair}
+  VA_VB_gap: {sign: positive, init: 1.0, doc: 'VA -> VB electrical gain; 4 cell pairs, mean count 3.5', rule: class
+      pair}
+  DD_VD_gap: {sign: positive, init: 1.0, doc: 'DD -> VD electrical gain; 18 cell pairs, mean count 2.39', rule: class
+      pair}
+  DD_DD_gap: {sign: positive, init: 1.0, doc: 'DD -> DD electrical gain; 5 cell pairs, mean count 3.4', rule: class
+      pair}
+  DB_DD_gap: {sign: positive, init: 1.0, doc: 'DB -> DD electrical gain; 2 cell pairs, mean count 1', rule: class
+      pair}
+  DD_VA_gap: {sign: positive, init: 1.0, doc: 'DD -> VA electrical gain; 1 cell pairs, mean count 7', rule: class
+      pair}
+  AS_VA_gap: {sign: positive, init: 1.0, doc: 'AS -> VA electrical gain; 5 cell pairs, mean count 4', rule: class
+      pair}
+  DA_VB_gap: {sign: positive, init: 1.0, doc: 'DA -> VB electrical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  VB_VD_gap: {sign: positive, init: 1.0, doc: 'VB -> VD electrical gain; 3 cell pairs, mean count 1', rule: class
+      pair}
+  VD_VD_gap: {sign: positive, init: 1.0, doc: 'VD -> VD electrical gain; 12 cell pairs, mean count 6.58', rule: class
+      pair}
+  DA_VD_gap: {sign: positive, init: 1.0, doc: 'DA -> VD electrical gain; 1 cell pairs, mean count 2', rule: class
+      pair}
+  DA_DB_gap: {sign: positive, init: 1.0, doc: 'DA -> DB electrical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  prop_DB: {sign: excitatory, init: 1.0, doc: the previous joint's stretch onto DB, rule: proprioception}
+  osc_DB: {sign: excitatory, init: 1.0, doc: the head oscillator onto DB, rule: head oscillator}
+  prop_VB: {sign: excitatory, init: 1.0, doc: the previous joint's stretch onto VB, rule: proprioception}
+  osc_VB: {sign: excitatory, init: 1.0, doc: the head oscillator onto VB, rule: head oscillator}
 synapses:
 - from: AVB
   to: AVB

@@ -255,7 +255,7 @@ def test_an_entry_with_no_fields_is_located_at_its_key(tmp_path, section, name):
         ("{from: b_d, to: m_d,", "{from: [q, x], to: m_d,", "from", "expected the name of a neuron class, got a list ['q', 'x']"),
         ("{from: b_d, to: m_d,", "{from: b_d, to: {m_d: 1},", "to", "expected the name of a neuron class, got a mapping"),
         ("{from: b_d, to: m_d,", "{from: yes, to: m_d,", "from", "expected the name of a neuron class, got a boolean True"),
-        ("to: m_d, group: muscle_ipsi}", "to: m_d, group: [muscle_ipsi]}", "group", "expected the name of a group, got a list"),
+        ("to: m_d, group: muscle_ipsi}", "to: m_d, group: [muscle_ipsi, 3]}", "group[1]", "expected the name of a group, got a"),
         ("to: m_d, group: muscle_ipsi}", "to: m_d, group: muscle_ipsi, sign: 1}", "sign", "expected one of excitatory"),
     ],
     ids=["list", "mapping", "boolean", "group list", "number for a choice"],

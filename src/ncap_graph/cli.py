@@ -15,6 +15,7 @@ from .compiler.artifact import load_artifact, save_artifact
 from .compiler.pipeline import Compiled, compile_circuit
 from .compiler.summary import summary
 from .data.export import graph_to_dot, graph_to_graphml, graph_to_json
+from .data.sharing import AUTO_MAX_PARAMETERS, RULES
 from .language.errors import CircuitError
 from .plumbing import Location, atomic_write_bytes, run_cli
 
@@ -315,9 +316,7 @@ def _import_parser() -> argparse.ArgumentParser:
     parser.add_argument("--class-rule", action="append", default=[], metavar="REGEX",
                         help="a rule from cell names to classes, tried before the defaults: a regular expression with a "
                         "(?P<class>...) group and, for cells repeating along the body, an (?P<index>...) group")
-    parser.add_argument("--sharing", choices=("class", "fixed"), default="class",
-                        help="class: a learnable gain per (pre class, post class, kind) times count x scale (default); "
-                        "fixed: the gains fixed at +-1, only time constants learnable")
+    _sharing_arguments(parser)
     parser.add_argument("--sign", action="append", default=[], metavar="TRANSMITTER=SIGN",
                         help="the sign of a transmitter (defaults: " + ", ".join(f"{k}={v}" for k, v in DEFAULT_SIGNS.items())
                         + ")")
@@ -345,6 +344,23 @@ def _import_parser() -> argparse.ArgumentParser:
     return parser
 
 
+
+def _sharing_arguments(parser: argparse.ArgumentParser) -> None:
+    """ncap-import's sharing rule, folds and prior (see `data.sharing`)."""
+    parser.add_argument("--sharing", choices=RULES, default="auto",
+                        help="the gains a weight (count x scale) is made of. class: one per (pre class, post class, kind); "
+                        "factorised: a presynaptic class's signed gain x a postsynaptic class's, one gap-junction gain; "
+                        "transmitter: one per (presynaptic transmitter, post class); fixed: +-1, only time constants "
+                        f"learnable; auto (default): class up to {AUTO_MAX_PARAMETERS} parameters, else factorised")
+    parser.add_argument("--fold", action="append", metavar="dv|NAME=A,B",
+                        help="classes that share gains: dv (every dorsal/ventral pair, e.g. SMDD+SMDV, DA+VA; the default "
+                        "with factorised sharing), or NAME=CLASS,CLASS; repeat for more; --fold none for no folds")
+    parser.add_argument("--active", metavar="CLASSES",
+                        help="classes whose gains start at +-1, comma-separated (default: the ventral-cord motor circuit "
+                        "where selected, else every class); the others' start at --inactive-gain")
+    parser.add_argument("--inactive-gain", type=float, default=0.25,
+                        help="initial gain magnitude of synapses from classes not --active (default 0.25: a resting nerve ring)")
+
 def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output: Path):
     """The import options the command line gives, checked."""
     from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, ImportOptions
@@ -358,15 +374,17 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
                                                                       split=":")
     if any(side not in ("dorsal", "ventral") for side in (proprioception or {}).values()):
         raise ValueError(f"--proprioception: a side is dorsal or ventral, got {args.proprioception!r}")
-    for flag in ("--tau", "--strength", "--gap-strength", "--nmj-strength"):
+    for flag in ("--tau", "--strength", "--gap-strength", "--nmj-strength", "--inactive-gain"):
         value = getattr(args, flag[2:].replace("-", "_"))
         if not 0 < value < math.inf:  # NaN fails too
             raise ValueError(f"{flag}: expected a finite positive number, got {value}")
+    folds = None if args.fold is None else [f for f in args.fold if f != "none"]
     return ImportOptions(
         cells=None if args.cells is None else _list(args.cells), exclude=_list(args.exclude),
         dorsal_muscles=_list(args.dorsal_muscles), ventral_muscles=_list(args.ventral_muscles),
         rules=(*args.class_rule, *DEFAULT_RULES),
-        sharing=args.sharing, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
+        sharing=args.sharing, folds=folds, active=None if args.active is None else _list(args.active),
+        inactive_gain=args.inactive_gain, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
         oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, learn_tau=args.learn_tau, strength=args.strength,

@@ -93,13 +93,15 @@ def instantiate(
             if syn.kind == "electrical":
                 if u != v or syn.map.kind != "contacts":  # cells binned to one unit share its potential: no current
                     _add_gap_junction(gaps, where, neurons, GapJunction(u, v, k, syn.group, syn.weight, scale, syn.note,
-                                                                        syn.module or neurons[u].module or neurons[v].module))
+                                                                        syn.module or neurons[u].module or neurons[v].module,
+                                                                        syn.gains))
                 continue
             if (u, v) in synapses:
                 raise CircuitError(where, f"synapse {neurons[u].id} -> {neurons[v].id} is declared twice",
                                    f"also by synapses[{synapses[u, v].declaration}]")
             sign = circuit.group(syn.group).sign if syn.group else syn.resolved_sign
-            synapses[u, v] = ChemicalSynapse(u, v, k, sign, syn.group, syn.weight, scale, syn.delay, syn.note, module)
+            synapses[u, v] = ChemicalSynapse(u, v, k, sign, syn.group, syn.weight, scale, syn.delay, syn.note, module,
+                                             syn.gains)
     return Instance(circuit.name, joints, tuple(sorted(enabled)), tuple(sorted(values.items())), tuple(neurons),
                     tuple(synapses.values()), tuple(gaps.values()), tuple(k for k, _ in in_force))
 

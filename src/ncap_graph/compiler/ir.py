@@ -67,6 +67,7 @@ class ChemicalSynapse:
     delay: int = 0  # control steps between the pre neuron's value and the post neuron reading it
     note: str = ""
     module: str | None = None
+    gains: tuple[str, ...] = ()  # positive groups whose parameters multiply `group`'s (factorised sharing)
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,7 @@ class GapJunction:
     scale: float = 1.0
     note: str = ""
     module: str | None = None
+    gains: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -175,8 +177,8 @@ class Instance:
             modules=tuple(data["modules"]),
             constants=tuple(sorted(data["constants"].items())),
             neurons=tuple(Neuron(**{**n, "cells": tuple(n.get("cells", ()))}) for n in data["neurons"]),
-            synapses=tuple(ChemicalSynapse(**s) for s in data["synapses"]),
-            gap_junctions=tuple(GapJunction(**g) for g in data["gap_junctions"]),
+            synapses=tuple(ChemicalSynapse(**{**s, "gains": tuple(s.get("gains", ()))}) for s in data["synapses"]),
+            gap_junctions=tuple(GapJunction(**{**g, "gains": tuple(g.get("gains", ()))}) for g in data["gap_junctions"]),
             declarations=tuple(data["declarations"]),
         )
 
@@ -186,10 +188,14 @@ class Instance:
         junctions (undirected) as dicts in `graph["gap_junctions"]`. With `parameters`, every learnable synapse and
         gap junction names its `parameter`, every learnt time constant its `tau_parameter`, and a synapse's `sign`
         is its parameter's (unsigned when sign constraints are off)."""
-        by_synapse, by_gap, by_neuron = {}, {}, {}
+        by_synapse: dict[int, list[Parameter]] = {}
+        by_gap: dict[int, list[Parameter]] = {}
+        by_neuron = {}
         for p in parameters:
-            by_synapse |= dict.fromkeys(p.synapses, p)
-            by_gap |= dict.fromkeys(p.gap_junctions, p)
+            for k in p.synapses:
+                by_synapse.setdefault(k, []).append(p)
+            for k in p.gap_junctions:
+                by_gap.setdefault(k, []).append(p)
             by_neuron |= dict.fromkeys(p.neurons, p)
         ids = [n.id for n in self.neurons]
         graph = nx.DiGraph(circuit=self.circuit, joints=self.joints, modules=sorted(self.modules),
@@ -200,16 +206,18 @@ class Instance:
                 attrs["tau_parameter"] = by_neuron[k].name
             graph.add_node(ids[k], **attrs)
         for k, s in enumerate(self.synapses):
-            attrs = {"synapse": s.declaration, "group": s.group, "weight": s.weight, "scale": s.scale, "sign": s.sign,
-                     "note": s.note, "delay": s.delay, "module": s.module}
+            attrs = {"synapse": s.declaration, "group": _product(s.group, s.gains), "weight": s.weight, "scale": s.scale,
+                     "sign": s.sign, "note": s.note, "delay": s.delay, "module": s.module}
             if k in by_synapse:
-                attrs.update(parameter=by_synapse[k].name, sign=by_synapse[k].sign)
+                first = _ordered(by_synapse[k], s.group, s.gains)
+                attrs.update(parameter=_product(first[0].name, [p.name for p in first[1:]]), sign=first[0].sign)
             graph.add_edge(ids[s.pre], ids[s.post], **attrs)
         for k, g in enumerate(self.gap_junctions):
-            junction = {"a": ids[g.a], "b": ids[g.b], "synapse": g.declaration, "group": g.group, "weight": g.weight,
-                        "scale": g.scale, "note": g.note, "module": g.module}
+            junction = {"a": ids[g.a], "b": ids[g.b], "synapse": g.declaration, "group": _product(g.group, g.gains),
+                        "weight": g.weight, "scale": g.scale, "note": g.note, "module": g.module}
             if k in by_gap:
-                junction["parameter"] = by_gap[k].name
+                names = [p.name for p in _ordered(by_gap[k], g.group, g.gains)]
+                junction["parameter"] = _product(names[0], names[1:])
             graph.graph["gap_junctions"].append(junction)
         return graph
 
@@ -221,6 +229,18 @@ _NODE_KEYS = ("cls", "joint", "cells", "role", "activation", "bias", "side", "la
 
 def _record(record: Any) -> dict[str, Any]:
     d = asdict(record)
-    if "cells" in d:
-        d["cells"] = list(d["cells"])
+    for key in ("cells", "gains"):
+        if key in d:
+            d[key] = list(d[key])
     return d
+
+
+def _product(first: str | None, rest: Sequence[str]) -> str | None:
+    """A weight's groups or parameters as the graph views write them: `a`, or `a*b` for a product."""
+    return first if first is None or not rest else "*".join((first, *rest))
+
+
+def _ordered(parameters: list[Parameter], group: str | None, gains: Sequence[str]) -> list[Parameter]:
+    """The parameters of one weight in the order of its groups (the signed group's first)."""
+    order = {name: k for k, name in enumerate((group, *gains))}
+    return sorted(parameters, key=lambda p: order.get(p.group, len(order)))

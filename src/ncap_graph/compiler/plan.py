@@ -88,8 +88,9 @@ class Dynamics:
 
 @dataclass(frozen=True)
 class Plan:
-    """Slots index the value vector [0, parameters..., fixed..., scaled...]: a scaled slot k holds parameter
-    `scaled[k][0]` times `scaled[k][1]` (a learnable strength times a synapse count)."""
+    """Slots index the value vector [0, parameters..., fixed..., scaled...]: a scaled slot k holds the product of
+    the parameters `scaled[k][0]` times `scaled[k][1]` (a learnable strength, or a factorised pre x post gain, times a
+    synapse count)."""
 
     inputs: tuple[InputSpec, ...]
     layers: tuple[LayerPlan, ...]
@@ -98,7 +99,7 @@ class Plan:
     outputs: tuple[str, ...]
     output_rows: tuple[int, ...]
     dynamics: Dynamics | None = None  # None: a memoryless circuit
-    scaled: tuple[tuple[int, float], ...] = ()  # (parameter index, factor): slots after `fixed`
+    scaled: tuple[tuple[tuple[int, ...], float], ...] = ()  # (parameter indices, factor): slots after `fixed`
 
 
 def make_plan(
@@ -270,7 +271,7 @@ class _Values:
 
     parameters: tuple[Parameter, ...]
     fixed: tuple[float, ...]  # the relays' 1.0 last
-    scaled: tuple[tuple[int, float], ...]  # (parameter index, factor), slots after the fixed values
+    scaled: tuple[tuple[tuple[int, ...], float], ...]  # (parameter indices, factor), slots after the fixed values
     edge_slot: dict[tuple[str, str], int]  # within-step edge -> slot
     node_slot: dict[str, int]  # stateful neuron -> its tau's slot
     gap_slot: tuple[int, ...]  # per gap junction
@@ -296,25 +297,30 @@ def _parameters(
             groups[name] = group
             drives[name] = {"synapses": [], "gap_junctions": [], "neurons": []}
 
-    def read(group: str | None, unshared: str, kind: str, index: int) -> str | None:
-        if group is None:
+    def read(groups_of_value: tuple[str | None, ...], unshared: str, kind: str, index: int) -> tuple[str, ...] | None:
+        """The parameters whose product a value is (one, or a factorised weight's several); None: it is fixed."""
+        if groups_of_value[0] is None:
             return None
-        name = group if weight_sharing else f"{group}/{unshared}"
-        new(name, group)
-        drives[name][kind].append(index)
-        return name
+        names = []
+        for group in groups_of_value:
+            name = group if weight_sharing else f"{group}/{unshared}"
+            new(name, group)
+            drives[name][kind].append(index)
+            names.append(name)
+        return tuple(names)
 
     if weight_sharing:
-        # One parameter per group in force, even where this body has no instance of it (a 1-joint
-        # body has no proprioceptive synapse), so shared parameters transfer across body lengths.
-        in_force = {circuit.synapses[k].group for k in instance.declarations} | {n.tau for _, n in taus if isinstance(n.tau, str)}
+        # One parameter per group in force, even with no instance in this body (1 joint: no proprioception): it transfers.
+        in_force = {g for k in instance.declarations for g in (circuit.synapses[k].group, *circuit.synapses[k].gains)} | {
+            n.tau for _, n in taus if isinstance(n.tau, str)}
         for g in circuit.groups:
             if g.name in in_force:
                 new(g.name, g.name)
-    entries = [(read(d["group"], "->".join(d.get("origin", (u, v))), "synapses", synapse_of[d.get("origin", (u, v))]),
-                d["weight"], d["scale"]) for u, v, d in edges]
-    entries += [(read(n.tau, n.id, "neurons", k) if isinstance(n.tau, str) else None, n.tau, 1.0) for k, n in taus]
-    entries += [(read(g.group, f"{ids[g.a]}--{ids[g.b]}", "gap_junctions", k), g.weight, g.scale)
+    origins = [d.get("origin", (u, v)) for u, v, d in edges]
+    entries = [(read((s.group, *s.gains), "->".join(o), "synapses", synapse_of[o]), d["weight"], d["scale"])
+               for s, o, (_, _, d) in zip((instance.synapses[synapse_of[o]] for o in origins), origins, edges, strict=True)]
+    entries += [(read((n.tau,), n.id, "neurons", k) if isinstance(n.tau, str) else None, n.tau, 1.0) for k, n in taus]
+    entries += [(read((g.group, *g.gains), f"{ids[g.a]}--{ids[g.b]}", "gap_junctions", k), g.weight, g.scale)
                 for k, g in enumerate(instance.gap_junctions)]
     generator = torch.Generator().manual_seed(seed)
     parameters = []
@@ -334,22 +340,22 @@ def _parameters(
     )
 
 
-def _slots(parameters: list[Parameter], entries: list[tuple[str | None, float | str | None, float]],
-           ) -> tuple[tuple[float, ...], tuple[tuple[int, float], ...], list[int]]:
-    """The fixed values (the relays' 1.0 last), the scaled parameters and each entry's slot in the value vector
-    [0, parameters..., fixed..., scaled...]; an entry is (its parameter or None, its fixed value, its scale)."""
-    slot_of = {p.name: 1 + k for k, p in enumerate(parameters)}
+def _slots(parameters: list[Parameter], entries: list[tuple[tuple[str, ...] | None, float | str | None, float]],
+           ) -> tuple[tuple[float, ...], tuple[tuple[tuple[int, ...], float], ...], list[int]]:
+    """The fixed values (the relays' 1.0 last), the scaled products and each entry's slot in the value vector
+    [0, parameters..., fixed..., scaled...]; an entry is (its parameters or None, its fixed value, its scale)."""
+    index_of = {p.name: k for k, p in enumerate(parameters)}
     fixed: list[float] = []
-    scaled: dict[tuple[int, float], int] = {}
+    scaled: dict[tuple[tuple[int, ...], float], int] = {}
     places: list[tuple[str, int]] = []
-    for name, value, scale in entries:
-        if name is None:
+    for names, value, scale in entries:
+        if names is None:
             fixed.append(float(value) * scale if scale != 1.0 else float(value))
             places.append(("fixed", len(fixed) - 1))
-        elif scale == 1.0:
-            places.append(("parameter", slot_of[name]))
+        elif scale == 1.0 and len(names) == 1:
+            places.append(("parameter", 1 + index_of[names[0]]))
         else:
-            places.append(("scaled", scaled.setdefault((slot_of[name] - 1, scale), len(scaled))))
+            places.append(("scaled", scaled.setdefault((tuple(index_of[n] for n in names), scale), len(scaled))))
     fixed.append(1.0)  # the relays' weight
     first = {"parameter": 0, "fixed": 1 + len(parameters), "scaled": 1 + len(parameters) + len(fixed)}
     return tuple(fixed), tuple(scaled), [first[kind] + k for kind, k in places]

@@ -75,7 +75,15 @@ def _parameters(compiled: Compiled) -> list[str]:
     rows = [(p.name, p.group, p.sign, f"{weights[p.name]:+.4g}", p.readers) for p in plan.parameters]
     # a time constant is used by neurons and a conductance by gap junctions: 'uses' counts them all
     header = ("parameter", "group", "sign", "value", "uses" if plan.dynamics is not None else "synapses")
-    return [format_table(header, rows), f"learnable parameters  {len(plan.parameters)}", ""]
+    return [format_table(header, rows), f"learnable parameters  {len(plan.parameters)}{_by_rule(compiled)}", ""]
+
+
+def _by_rule(compiled: Compiled) -> str:
+    """How many parameters each sharing rule made (an imported circuit's groups say their rule), in order of count."""
+    rules = Counter(compiled.circuit.group(p.group).rule or "declared" for p in compiled.plan.parameters)
+    if set(rules) <= {"declared"}:
+        return ""
+    return "  (" + ", ".join(f"{rule} {n}" for rule, n in rules.most_common()) + ")"
 
 
 def _layers(compiled: Compiled) -> list[str]:

@@ -1,10 +1,11 @@
 """Building a compiled circuit's weights: one gather of every layer's index map from the parameter vector.
 
 Every layer's matrix is `values[index_map]` with `values = [0, w, fixed, scaled]`, where `w` is the learnable
-vector `theta` after the sign clamp and `scaled` the parameters that a fixed factor multiplies (a synapse count
-from data). Index 0 (a constant zero) is the mask: entries with no synapse point at it, so sign constraints,
-weight sharing and sparsity are all one gather (of all layers' index maps at once). A stateful circuit's time
-constants and gap conductances are read through the same gather and folded into the step's tensors (`Leak`).
+vector `theta` after the sign clamp and `scaled` the parameters (or products of them: factorised sharing) that a
+fixed factor multiplies (a synapse count from data). Index 0 (a constant zero) is the mask: entries with no
+synapse point at it, so sign constraints, weight sharing and sparsity are all one gather (of all layers' index
+maps at once). A stateful circuit's time constants and gap conductances are read through the same gather and
+folded into the step's tensors (`Leak`).
 """
 
 from __future__ import annotations
@@ -99,7 +100,11 @@ class CircuitWeights(nn.Module):
         self.register_buffer("fixed", torch.tensor(plan.fixed, dtype=torch.float32))
         # Scaled parameters (a weight from data: synapse count x a learnable strength) come after the fixed values.
         self._scaled = bool(plan.scaled)
-        self.register_buffer("scaled_index", torch.tensor([k for k, _ in plan.scaled], dtype=torch.long), persistent=False)
+        # a product's factors, one row per factor, padded with the index of a constant 1 after the parameters
+        arity = max((len(k) for k, _ in plan.scaled), default=1)
+        pad = len(plan.parameters)
+        rows = [[k[i] if i < len(k) else pad for k, _ in plan.scaled] for i in range(arity)]
+        self.register_buffer("scaled_index", torch.tensor(rows, dtype=torch.long).reshape(arity, -1), persistent=False)
         self.register_buffer("scaled_factor", torch.tensor([f for _, f in plan.scaled], dtype=torch.float32), persistent=False)
         self._weights_cache: tuple[Tensor, Weights] | None = None
         self._shared_weights: Weights | None = None  # inside `shared_weights()`
@@ -174,7 +179,11 @@ class CircuitWeights(nn.Module):
         lead = w.shape[:-1]
         pieces = [self.zero.expand(*lead, 1), w, self.fixed.expand(*lead, -1)]
         if self._scaled:
-            pieces.append(w.index_select(-1, self.scaled_index) * self.scaled_factor)
+            factors = w if len(self.scaled_index) == 1 else torch.cat([w, torch.ones_like(w[..., :1])], dim=-1)
+            product = factors.index_select(-1, self.scaled_index[0])
+            for index in self.scaled_index[1:]:
+                product = product * factors.index_select(-1, index)
+            pieces.append(product * self.scaled_factor)
         return torch.cat(pieces, dim=-1)
 
     def layer_biases(self) -> list[Tensor | None]:

@@ -9,10 +9,10 @@ The rules, each configurable:
 - Body positions (per-joint classes, head 0 to tail 1): a muscle's from its index (of 24); a motor neuron's the
   count-weighted mean index of the body-wall muscles it synapses onto, else its rank in its class. The selected
   neurons' span of the body is stretched over the swimmer's joints, so the body models what the circuit drives.
-- Sharing: one learnable strength per (pre class, post class, synapse kind), times the synapse count from data
-  (`contacts`), as flyvis shares per cell-type pair; a unit that merges cells gets their mean input; or `fixed`
-  weights (count x sign x strength) with only the time constants learnable. Per-unit parameters are the compile-time ablation
-  (`--no-weight-sharing`).
+- Sharing: learnable gains times the synapse count from data (`contacts`); a unit that merges cells gets their mean
+  input. The rules (one gain per class pair as flyvis shares per cell-type pair, factorised pre x post gains, per
+  transmitter, fixed), folds of dorsal/ventral classes and the prior (which classes start active) are `sharing`'s.
+  Per-unit parameters are the compile-time ablation (`--no-weight-sharing`).
 - Signs: from the presynaptic cell's transmitters through a table (GABA inhibitory; acetylcholine and glutamate
   excitatory), with per-class-pair overrides; a cell whose transmitters are unknown or disagree gives unsigned
   synapses, counted in a warning. Receptor-level polarity is not in the data: this is an approximation.
@@ -42,6 +42,7 @@ from ..language.spec import plain_number
 from ..plumbing import Location, did_you_mean
 from .body import (
     LUMPED_MUSCLES,
+    MOTOR_CIRCUIT,
     MUSCLE_CLASSES,
     MUSCLES_PER_ROW,
     NCAP_PROPRIOCEPTION,
@@ -50,6 +51,7 @@ from .body import (
     with_muscles,
 )
 from .datasets import Connectome
+from .sharing import AUTO_MAX_PARAMETERS, Sharing, check_active, dv_folds, explicit_folds
 
 DEFAULT_RULES: tuple[str, ...] = (
     r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail
@@ -66,7 +68,10 @@ class ImportOptions:
     # cells (glob patterns) that are the body's dorsal / ventral muscles, for wiring without C. elegans muscle names
     dorsal_muscles: Sequence[str] = ()
     ventral_muscles: Sequence[str] = ()
-    sharing: str = "class"  # "class" | "fixed"
+    sharing: str = "auto"  # a rule of `sharing.RULES`
+    folds: Sequence[str] | None = None  # "dv" and/or NAME=A,B folds; None: dv when the rule is factorised
+    active: Sequence[str] | None = None  # classes whose gains start at +-1; None: the motor circuit's (else every class)
+    inactive_gain: float = 0.25  # the other classes' gains start at +-inactive_gain (see `sharing`)
     signs: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_SIGNS))  # transmitter -> sign
     pair_signs: Mapping[tuple[str, str], str] = field(default_factory=dict)  # (pre class, post class) -> sign
     learn_signs: bool = False  # every chemical group unsigned: the signs are learnt, not taken from data
@@ -237,7 +242,6 @@ class _Writer:
                  by_class: Mapping[str, list[_Cell]], positions: Mapping[str, float]):
         self.connectome, self.options, self.cells, self.by_class, self.positions = connectome, options, cells, by_class, positions
         self.per_joint = {name: all(c.index is not None for c in members) for name, members in by_class.items()}
-        self.groups: dict[str, dict[str, Any]] = {}
         self.synapses: list[dict[str, Any]] = []
         self.unknown: set[str] = set()  # presynaptic cells without a usable transmitter sign
         self.class_signs: dict[str, str] = {}  # a presynaptic class's sign, from its cells' transmitters
@@ -248,11 +252,17 @@ class _Writer:
 
     def data(self) -> dict[str, Any]:
         """The circuit file's data, in the language's YAML structure."""
-        neurons = self.neurons()
         kinds = (("chemical", self.connectome.chemical), ("electrical", self.connectome.electrical))
         self.mean_count = {kind: _mean(n for (a, b), n in pairs.items() if a in self.cells and b in self.cells)
                            for kind, pairs in kinds}
-        self.data_synapses()
+        chemical, electrical = self.chemical_pairs(), self.electrical_pairs()
+        self.sharing = self.make_sharing(len(chemical) + len(electrical))
+        self.groups = self.sharing.groups
+        neurons = self.neurons()
+        for (pre, post), contacts in chemical.items():
+            self.add(pre, post, "chemical", self.sign(pre, post), [[a, b, plain_number(n)] for (a, b), n in contacts.items()])
+        for (pre, post), contacts in electrical.items():
+            self.add(pre, post, "electrical", "positive", contacts)
         unused = sorted(set(self.options.pair_signs) - {(s["from"], s["to"]) for s in self.synapses if "kind" not in s})
         if unused:
             raise CircuitError(Location(None, None, "--pair-sign"), f"{':'.join(unused[0])}: the selection has no chemical "
@@ -293,14 +303,23 @@ class _Writer:
                 f"muscles in {len(self.by_class)} classes; {len(from_data) - electrical} chemical and {electrical} "
                 "electrical class pairs from data",
                 f"class rules: {'; '.join(o.rules)}; then L/R pairs",
-                f"sharing: {o.sharing}; signs: {'learnt' if o.learn_signs else _table(o.signs)}"]
+                f"sharing: {self.rule}" + (f" ({o.sharing})" if o.sharing != self.rule else "")
+                + (f", folds {', '.join(self.folds)}" if self.folds else "") + f"; {self.prior()}",
+                f"signs: {'learnt' if o.learn_signs else _table(o.signs)}"]
+
+    def prior(self) -> str:
+        inactive = sorted({c.cls for c in self.cells.values() if not c.muscle} - self.sharing.active)
+        if not inactive or self.rule == "fixed":
+            return "every class's gains start at +-1"
+        return (f"gains from {len(inactive)} classes outside {', '.join(sorted(self.sharing.active))} start at "
+                f"+-{self.options.inactive_gain:g}")
 
     def description(self) -> str:
         o = self.options
         dropped = ", ".join(f"{n} {what}" for what, n in self.dropped.items() if n) or "nothing"
         return (f"Wiring from {self.connectome.source}: the cells matching {', '.join(o.cells)}, grouped into classes, "
-                f"their chemical synapses weighted by synapse count x a learnable strength per class pair "
-                f"({o.sharing} sharing) and signed by the presynaptic transmitter "
+                f"their chemical synapses weighted by synapse count x {_RULE_TEXT[self.rule]} "
+                f"({self.rule} sharing) and signed by the presynaptic transmitter "
                 f"({'signs learnt' if o.learn_signs else _table(o.signs)}), gap junctions as conductances "
                 f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau {'learnable per class' if o.learn_tau else o.tau}"
                 f" s), graded; body-wall "
@@ -333,7 +352,8 @@ class _Writer:
             if not muscle:
                 body["tau"] = f"tau_{name}" if o.learn_tau else o.tau
                 if o.learn_tau:
-                    self.groups[body["tau"]] = {"sign": "positive", "init": o.tau, "doc": f"{name}'s time constant, s"}
+                    self.groups[body["tau"]] = {"sign": "positive", "init": o.tau, "doc": f"{name}'s time constant, s",
+                                                "rule": "time constant"}
                 if name in o.drive:
                     body["rest"] = 1.0
             side = MUSCLE_CLASSES.get(name) or o.proprioception.get(name)
@@ -349,8 +369,27 @@ class _Writer:
                          "doc": "joint torque = dorsal - ventral muscle"}
         return out
 
-    def data_synapses(self) -> None:
-        """One synapse per (pre class, post class, kind) with the cells' contacts and counts."""
+    def make_sharing(self, class_pairs: int) -> Sharing:
+        """The sharing rule in force (`auto` resolved by the class-pair count), its folds and its active classes."""
+        o = self.options
+        neurons = [name for name, members in self.by_class.items() if not members[0].muscle]
+        rule = o.sharing
+        if rule == "auto":
+            body = 2 * len(o.proprioception)
+            rule = "class" if class_pairs + body <= AUTO_MAX_PARAMETERS else "factorised"
+        signs = {name: self.class_sign(name) for name in neurons}
+        folds = o.folds if o.folds is not None else ["dv"] if rule == "factorised" else []
+        fold = dv_folds(list(self.by_class), signs) if "dv" in folds else {}
+        fold.update(explicit_folds([f for f in folds if f != "dv"], list(self.by_class), signs))
+        motor = [name for name in MOTOR_CIRCUIT if name in neurons]
+        active = o.active if o.active is not None else motor or neurons
+        check_active(active, list(self.by_class))
+        self.rule, self.folds = rule, folds
+        return Sharing(rule, fold, frozenset(active), o.inactive_gain,
+                       {name: self.transmitter(name) for name in neurons})
+
+    def chemical_pairs(self) -> dict[tuple[str, str], dict[tuple[str, str], float]]:
+        """Chemical contacts per (pre class, post class): (pre cell, post cell or muscle class) -> count."""
         chemical: dict[tuple[str, str], dict[tuple[str, str], float]] = {}
         for (pre, post), count in self.connectome.chemical.items():
             if pre in self.cells and post in self.cells and not self.cells[pre].muscle:
@@ -359,11 +398,13 @@ class _Writer:
                     post = pair[1]  # onto the muscles of the motor neuron's own joint
                 contacts = chemical.setdefault(pair, {})
                 contacts[pre, post] = contacts.get((pre, post), 0.0) + count
-        for (pre, post), contacts in chemical.items():
-            self.add(pre, post, "chemical", self.sign(pre, post), [[a, b, plain_number(n)] for (a, b), n in contacts.items()])
-        if not self.options.gap_junctions:
-            return
+        return chemical
+
+    def electrical_pairs(self) -> dict[tuple[str, str], list[list[Any]]]:
+        """Gap-junction contacts per class pair (sorted), muscles left out (counted in `dropped`)."""
         electrical: dict[tuple[str, str], list[list[Any]]] = {}
+        if not self.options.gap_junctions:
+            return electrical
         for (a, b), count in self.connectome.electrical.items():
             if a not in self.cells or b not in self.cells:
                 continue
@@ -373,14 +414,19 @@ class _Writer:
             pair = tuple(sorted((self.cells[a].cls, self.cells[b].cls)))
             first, second = (a, b) if self.cells[a].cls == pair[0] else (b, a)
             electrical.setdefault(pair, []).append([first, second, plain_number(count)])
-        for (pre, post), contacts in electrical.items():
-            self.add(pre, post, "electrical", "positive", contacts)
+        return electrical
 
     def sign(self, pre: str, post: str) -> str:
         if self.options.learn_signs:
             return "unsigned"
         if (pre, post) in self.options.pair_signs:
             return self.options.pair_signs[pre, post]
+        return self.class_sign(pre)
+
+    def class_sign(self, pre: str) -> str:
+        """A presynaptic class's sign from its cells' transmitters (unsigned where unknown or mixed)."""
+        if self.options.learn_signs:
+            return "unsigned"
         if pre not in self.class_signs:
             signs = set()
             for cell in self.by_class[pre]:
@@ -393,6 +439,11 @@ class _Writer:
             self.class_signs[pre] = signs.pop() if len(signs) == 1 else "unsigned"
         return self.class_signs[pre]
 
+    def transmitter(self, cls: str) -> str:
+        """A class's transmitters as a name part (e.g. Acetylcholine), `unknown` where the data has none."""
+        found = sorted({t for c in self.by_class[cls] for t in self.connectome.transmitters.get(c.name, ())})
+        return re.sub(r"\W", "_", "_".join(found)) if found else "unknown"
+
     def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
         """A weight is the synapse count x `scale` (one synapse's weight: `strength` over the selection's mean count,
         so weights start in the data's proportions) x a learnable gain per class pair, starting at +-1 as NCAP's
@@ -404,17 +455,16 @@ class _Writer:
                     self.options.nmj_strength if post in MUSCLE_CLASSES else self.options.strength)
         magnitude = float(f"{strength / self.mean_count[kind]:.4g}")  # the weight of one synapse at gain 1
         value = -1.0 if sign == "inhibitory" else 1.0
-        name = f"{pre}_{post}" + ("_gap" if electrical else "")
         entry: dict[str, Any] = {"from": pre, "to": post}
         if electrical:
             entry["kind"] = "electrical"
         entry["map"] = {"contacts": contacts} if electrical else {"contacts": contacts, "normalize": True}
-        if self.options.sharing == "fixed":
+        doc = f"{pre} -> {post} {kind} gain; {len(contacts)} cell pairs, mean count {mean:.3g}"
+        if self.rule == "fixed":
             entry["weight"] = value
         else:
-            self.groups[name] = {"sign": sign, "init": value,
-                                 "doc": f"{pre} -> {post} {kind} gain; {len(contacts)} cell pairs, mean count {mean:.3g}"}
-            entry["group"] = name
+            share = self.sharing
+            entry["group"] = share.electrical(pre, post, doc) if electrical else share.chemical(pre, post, sign, doc)
         entry["scale"] = magnitude
         self.synapses.append(entry)
 
@@ -424,16 +474,19 @@ class _Writer:
                 {"from": "q", "to": "q_v", "weight": -1, "note": "ventral stretch = clamp(-q, 0, 1)"}]
         for cls, side in self.options.proprioception.items():
             stretch = "q_d" if side == "dorsal" else "q_v"
-            self.groups[f"prop_{cls}"] = {"sign": "excitatory", "init": 1.0,
-                                          "doc": f"the previous joint's {side} stretch onto {cls}"}
-            body.append({"from": stretch, "to": cls, "map": "previous", "group": f"prop_{cls}",
+            prop = self.sharing.body("prop", cls, f"the previous joint's stretch onto {self.sharing.shared(cls)}")
+            body.append({"from": stretch, "to": cls, "map": "previous", "group": prop,
                          "note": "NCAP proprioception: a bend travels down the body"})
             oscillator = "osc_d" if side == "dorsal" else "osc_v"
-            self.groups[f"osc_{cls}"] = {"sign": "excitatory", "init": 1.0, "doc": f"the head oscillator onto {cls}"}
-            body.append({"from": oscillator, "to": cls, "map": "head", "group": f"osc_{cls}", "module": "head_oscillators",
+            osc = self.sharing.body("osc", cls, f"the head oscillator onto {self.sharing.shared(cls)}")
+            body.append({"from": oscillator, "to": cls, "map": "head", "group": osc, "module": "head_oscillators",
                          "note": "starts the wave at the head"})
         body += [{"from": "MD", "to": "torque", "weight": 1}, {"from": "MV", "to": "torque", "weight": -1}]
         self.synapses += body
+
+
+_RULE_TEXT = {"class": "a learnable gain per class pair", "factorised": "a presynaptic times a postsynaptic class's gain",
+              "transmitter": "a learnable gain per transmitter and postsynaptic class", "fixed": "a fixed strength"}
 
 
 def _mean(values: Iterable[float]) -> float:

@@ -13,6 +13,7 @@ drawing reads only the graph, so a YAML edit shows up in the next drawing.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -168,6 +169,6 @@ def _circuit_edge(u: str, v: str, data: Mapping, weights: Mapping[str, float] | 
         return DiagramEdge(u, v, data["sign"], dashed=True, label=f"{data['weight']:+g}{delay}")
     if weights is None:
         return DiagramEdge(u, v, data["sign"], label=f"{data['group']}{delay}")
-    value = weights[data["parameter"]]
+    value = math.prod(weights[name] for name in data["parameter"].split("*"))  # a product: factorised sharing
     return DiagramEdge(u, v, data["sign"], label=f"{data['group']} {value:+.3g}{delay}",
                        width=0.6 + 2.4 * min(abs(value), 2.0) / 2.0, faint=value == 0)

@@ -144,6 +144,10 @@ class _Reader(NeuronSections, SynapseSections):
             if syn.group is not None and syn.sign is not None and groups[syn.group].sign != syn.sign:
                 raise self.error(top["groups"], syn.group, f"groups.{syn.group}",
                                  f"sign '{groups[syn.group].sign}' contradicts the base synapse {what}, declared {syn.sign}")
+            for gain in syn.gains:
+                if groups[gain].sign != "positive":
+                    raise self.error(top["groups"], gain, f"groups.{gain}",
+                                     f"'{gain}' is a gain of the base synapse {what}, so it must stay positive")
 
     def integration(self, data: Any, top: Any) -> Integration:
         if not isinstance(data, Mapping):
@@ -182,7 +186,8 @@ class _Reader(NeuronSections, SynapseSections):
 
     def warn_unused(self, circuit: Circuit) -> None:
         used_pre = {s.pre for s in circuit.synapses}
-        used_groups = {s.group for s in circuit.synapses} | {n.tau for n in circuit.neurons if isinstance(n.tau, str)}
+        used_groups = {g for s in circuit.synapses for g in (s.group, *s.gains)}
+        used_groups |= {n.tau for n in circuit.neurons if isinstance(n.tau, str)}
         for n in circuit.neurons:
             if n.role == "input" and n.name not in used_pre:
                 warnings.warn(

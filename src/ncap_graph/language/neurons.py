@@ -16,7 +16,7 @@ from .spec import ACTIVATIONS, ROLES, SIDES, SIGNS, SOURCES, Circuit, Group, Neu
 _NEURON_KEYS = ("role", "per", "activation", "bias", "tau", "rest", "source", "signal", "period", "phase", "module", "side",
                 "label", "doc", "cells")
 _CELL = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.'-]*$")
-_GROUP_KEYS = ("sign", "init", "init_range", "doc")
+_GROUP_KEYS = ("sign", "init", "init_range", "doc", "rule")
 
 
 class CircuitFields(Reader[CircuitError]):
@@ -196,7 +196,7 @@ class NeuronSections(CircuitFields):
                 init_range = (float(pair[0]), float(pair[1]))
                 if not (sign_allows(sign, init_range[0]) and sign_allows(sign, init_range[1])):
                     raise self.field_error(body, "init_range", path, f"range {list(init_range)} contradicts sign '{sign}'")
-            out[key] = Group(key, sign, init, init_range, self.text(body, "doc", path),
+            out[key] = Group(key, sign, init, init_range, self.text(body, "doc", path), self.text(body, "rule", path),
                              at=Location(self.file, line_of(data, key), path))
         return out
 

@@ -114,6 +114,7 @@ class Group(Declared):
     init: float | None = None  # constant init; default +1 / -1 / +-1 by sign
     init_range: tuple[float, float] | None = None  # uniform init; default [0,1] / [-1,0] / [-1,1]
     doc: str = ""
+    rule: str = ""  # the sharing rule that made it (an importer's: 'class pair', 'presynaptic class', ...)
     at: Location | None = field(default=None, compare=False)  # where it was written, in its own file (a base's)
 
     @property
@@ -147,6 +148,7 @@ class Synapse(Declared):
     post: str
     map: IndexMap
     group: str | None = None
+    gains: tuple[str, ...] = ()  # positive groups that multiply `group`'s value (factorised sharing: pre x post gain)
     weight: float | None = None  # a fixed weight, when no group is named
     sign: Sign | None = None  # declared sign of a fixed weight (checked against the weight)
     module: str | None = None
@@ -259,7 +261,7 @@ def _group_dict(g: Group) -> dict[str, Any]:
         d["init"] = g.init
     if g.init_range is not None:
         d["init_range"] = list(g.init_range)
-    return d | _compact({"doc": g.doc})
+    return d | _compact({"doc": g.doc, "rule": g.rule})
 
 
 def _synapse_dict(s: Synapse) -> dict[str, Any]:
@@ -277,7 +279,7 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
     else:
         d["map"] = s.map.kind
     if s.group is not None:
-        d["group"] = s.group
+        d["group"] = [s.group, *s.gains] if s.gains else s.group
     if s.weight is not None:
         d["weight"] = s.weight
     if s.delay:

@@ -59,7 +59,7 @@ class SynapseSections(CircuitFields):
         index_map = self.index_map(body, path, pre, post, constants)
         if ("group" in body) == ("weight" in body):
             raise self.error(body, None, path, "a synapse needs exactly one of 'group' (learnable) or 'weight' (fixed)")
-        group = self.ref(body, "group", path, groups, "group") if "group" in body else None
+        group, gains = self.groups_of(body, path, groups) if "group" in body else (None, ())
         weight = self.number(body, "weight", path, finite=True, default=None)
         delay = self.integer(body, "delay", path, at_least=0, expected="a whole number of control steps >= 0", default=0)
         scale = self.number(body, "scale", path, above=0, finite=True, expected="a positive number", default=1.0)
@@ -73,6 +73,7 @@ class SynapseSections(CircuitFields):
             post.name,
             index_map,
             group=group,
+            gains=gains,
             weight=weight,
             sign=sign,
             module=self.ref(body, "module", path, modules, "module") if "module" in body else None,
@@ -82,6 +83,23 @@ class SynapseSections(CircuitFields):
             scale=scale,
             at=Location(self.file, line, path),
         )
+
+    def groups_of(self, body: Mapping[str, Any], path: str, groups: dict[str, Group]) -> tuple[str, tuple[str, ...]]:
+        """`group: NAME`, or `group: [NAME, GAIN, ...]`: the product of the groups' values (factorised sharing, e.g. a
+        presynaptic class's signed gain times a postsynaptic class's positive one); the gains after the first are positive."""
+        names = body["group"]
+        if not isinstance(names, list):
+            return self.ref(body, "group", path, groups, "group"), ()
+        if not names:
+            raise self.field_error(body, "group", path, "expected a group's name or a list of them, got []")
+        for k, name in enumerate(names):
+            self.ref(names, k, f"{path}.group", groups, "group")
+            if k and groups[name].sign != "positive":
+                raise self.field_error(names, k, f"{path}.group", f"group '{name}' multiplies '{names[0]}' but is "
+                                       f"{groups[name].sign}", "the groups after the first are gains: declare them positive")
+        if len(set(names)) < len(names):
+            raise self.field_error(body, "group", path, f"a group appears twice in {names}")
+        return names[0], tuple(names[1:])
 
     def check_sign(self, body: Mapping[str, Any], path: str, synapse_kind: str, sign: str | None, weight: float | None,
                    group: Group | None) -> None:

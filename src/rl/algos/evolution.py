@@ -1,8 +1,10 @@
 """Evolution strategies over a circuit's learnable weights: OpenAI-ES and CMA-ES.
 
-Both search only `theta`, the circuit's few learnable parameters (4 for the swimmer), and score a
-whole population per generation with `PopulationRollout` (whole episodes in worker processes). Every
-environment step of every rollout counts towards `env_steps`.
+Both search only `theta`, the circuit's learnable parameters (4 for the swimmer, 239 for the whole worm), and
+score a whole population per generation with `PopulationRollout` (whole episodes in worker processes). Every
+environment step of every rollout counts towards `env_steps`. CMA-ES adapts a full covariance up to
+`FULL_COVARIANCE_MAX` parameters and a diagonal one beyond (sep-CMA-ES, Ros & Hansen 2008): a full n x n
+covariance needs on the order of n^2 evaluations to learn and its eigendecomposition each generation costs n^3.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ from .base import deterministic_actions
 from .population import PopulationRollout
 from .settings import SettingError, check_settings
 
+FULL_COVARIANCE_MAX = 100
 _BOUNDS = {"excitatory": (0.0, 1.0), "positive": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
 
 
@@ -63,9 +66,17 @@ class CMAESConfig:
     bound: float = 4.0  # |weight| <= bound, and sign-constrained weights stay on their side of 0
     workers: int | None = None
     common_episodes: bool = False  # every candidate plays the same episodes per generation (common random numbers)
+    covariance: str = "auto"  # full | diagonal (sep-CMA-ES) | auto: full up to FULL_COVARIANCE_MAX parameters
 
     def __post_init__(self) -> None:
         check_settings(self, at_least={"population": 2, "episodes": 1, "workers": 0}, above={"sigma": 0, "bound": 0})
+        if self.covariance not in ("auto", "full", "diagonal"):
+            raise SettingError("covariance", f"must be auto, full or diagonal, got {self.covariance!r}")
+
+    def resolved_covariance(self, parameters: int) -> str:
+        if self.covariance != "auto":
+            return self.covariance
+        return "full" if parameters <= FULL_COVARIANCE_MAX else "diagonal"
 
 
 class CMAES(_Search):
@@ -78,7 +89,11 @@ class CMAES(_Search):
                                          config.common_episodes)
         bounds = _parameter_bounds(actor, config.bound)
         start = np.clip(actor.parameter_vector.detach().cpu().double().numpy(), bounds[:, 0], bounds[:, 1])
-        self.optimizer = cmaes.CMA(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
+        self.covariance = config.resolved_covariance(len(start))
+        strategy = cmaes.CMA if self.covariance == "full" else cmaes.SepCMA
+        self.optimizer = strategy(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
+        self.method = (f"CMA-ES with a {self.covariance} covariance over {len(start)} parameters"
+                       + (" (sep-CMA-ES)" if self.covariance == "diagonal" else ""))
 
     def train(self, steps: int) -> dict[str, float]:
         target, scores = self.env_steps + steps, []

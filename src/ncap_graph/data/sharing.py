@@ -1,0 +1,124 @@
+"""Sharing rules: which learnable gains an imported synapse's weight (its count from data times a scale) is made of.
+
+- `class`: one gain per (pre class, post class, kind), as flyvis shares per cell-type pair. Exact, but a whole
+  connectome has thousands of class pairs (Cook 2019: 2,075 chemical, 658 electrical).
+- `factorised`: a chemical weight is count x out[pre class] x in[post class]: the presynaptic gain carries the
+  transmitter's sign, the postsynaptic one is positive (the language's `group: [out_X, in_Y]`); gap junctions share
+  one conductance gain. A whole connectome in a few hundred parameters.
+- `transmitter`: one gain per (presynaptic transmitter, post class), gap junctions one per class pair.
+- `fixed`: no learnable synapse (count x sign x strength); `auto`: `class` while it gives at most
+  `AUTO_MAX_PARAMETERS` parameters, else `factorised` with dorsal/ventral folds.
+
+Folds name classes alike for sharing only (each keeps its units and wiring): `dv` folds every pair of classes that
+differ by a dorsal/ventral letter (SMDD + SMDV -> SMD, DA + VA -> A, MD + MV -> M) and agree in sign; `NAME=A,B`
+folds the named classes. L/R cells are already one class (the class rules).
+
+The prior: gains of synapses from classes outside `active` (by default the ventral-cord motor circuit, where
+selected) start at `inactive_gain` x their sign. At gain 1 the nerve ring, whose synapses the transmitter rule makes
+mostly excitatory, excites itself into a tonic state that drives both sides' muscles alike and the body does not
+undulate (whole Cook 2019: 23.7); at 0.25 the ring rests, the motor circuit swims (772) and training may raise them.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..language.errors import CircuitError
+from ..plumbing import Location, did_you_mean
+
+RULES = ("auto", "class", "factorised", "transmitter", "fixed")
+AUTO_MAX_PARAMETERS = 300
+
+
+@dataclass
+class Sharing:
+    """The groups of one import: created as synapses ask for them, with their docs and the rule that made them."""
+
+    rule: str
+    fold: Mapping[str, str]  # class -> the name it shares under (folded classes only)
+    active: frozenset[str]
+    inactive_gain: float
+    transmitter: Mapping[str, str] = field(default_factory=dict)  # class -> its transmitter label
+    groups: dict[str, dict[str, Any]] = field(default_factory=dict)
+
+    def shared(self, cls: str) -> str:
+        return self.fold.get(cls, cls)
+
+    def start(self, sign: str, pre: str | None) -> float:
+        """A gain's initial value: +-1 by sign, times `inactive_gain` when it is a synapse from an inactive class."""
+        value = -1.0 if sign == "inhibitory" else 1.0
+        return value * self.inactive_gain if pre is not None and pre not in self.active else value
+
+    def add(self, name: str, sign: str, init: float, doc: str, rule: str) -> str:
+        self.groups.setdefault(name, {"sign": sign, "init": init, "doc": doc, "rule": rule})
+        return name
+
+    def chemical(self, pre: str, post: str, sign: str, doc: str) -> str | list[str]:
+        """The group (or the product of groups) of the chemical synapse pre -> post."""
+        a, b = self.shared(pre), self.shared(post)
+        if self.rule == "factorised":
+            return [self.add(f"out_{a}", sign, self.start(sign, pre), f"{a}'s presynaptic gain", "presynaptic class"),
+                    self.add(f"in_{b}", "positive", 1.0, f"{b}'s postsynaptic gain", "postsynaptic class")]
+        if self.rule == "transmitter":
+            label = self.transmitter.get(pre, "unknown")
+            return self.add(f"{label}_{b}" + ("" if sign != "unsigned" else "_unsigned"), sign, self.start(sign, None),
+                            f"{label} synapses onto {b}", "transmitter x class")
+        return self.add(f"{a}_{b}", sign, self.start(sign, pre), doc, "class pair")
+
+    def electrical(self, a: str, b: str, doc: str) -> str:
+        if self.rule == "factorised":
+            return self.add("gap", "positive", 1.0, "every gap junction's conductance gain", "gap junctions")
+        x, y = sorted((self.shared(a), self.shared(b)))
+        return self.add(f"{x}_{y}_gap", "positive", 1.0, doc, "class pair")
+
+    def body(self, kind: str, cls: str, doc: str) -> str:
+        """NCAP's proprioception or head oscillator onto a class (`kind` prop or osc), folded as the classes are."""
+        rule = {"prop": "proprioception", "osc": "head oscillator"}[kind]
+        return self.add(f"{kind}_{self.shared(cls)}", "excitatory", 1.0, doc, rule)
+
+
+def dv_folds(classes: Sequence[str], signs: Mapping[str, str]) -> dict[str, str]:
+    """Pairs of classes that differ by one dorsal/ventral letter, first (DA/VA) or last (SMDD/SMDV), same sign."""
+    names, out = set(classes), {}
+    for cls in classes:
+        for stem, ventral in ((cls[1:], "V" + cls[1:]) if cls.startswith("D") else (None, None),
+                              (cls[:-1], cls[:-1] + "V") if cls.endswith("D") else (None, None)):
+            if stem and cls not in out and ventral in names and signs.get(cls) == signs.get(ventral):
+                name = stem if stem not in names else f"{stem}_dv"  # RMED + RMEV beside the lateral RME
+                out[cls] = out[ventral] = name
+    return out
+
+
+def explicit_folds(specs: Sequence[str], classes: Sequence[str], signs: Mapping[str, str]) -> dict[str, str]:
+    """`NAME=A,B,...` folds: each member a selected class, at least two, of one sign."""
+    out: dict[str, str] = {}
+    for spec in specs:
+        where = Location(None, None, "--fold")
+        name, _, members = spec.partition("=")
+        listed = [m.strip() for m in members.split(",") if m.strip()]
+        if not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name.strip()) or not listed:
+            raise CircuitError(where, f"'{spec}' is not a fold", "write NAME=CLASS,CLASS (e.g. SMD=SMDD,SMDV), or dv")
+        for member in listed:
+            if member not in classes:
+                raise CircuitError(where, f"{spec}: '{member}' names no selected class", did_you_mean(member, classes))
+            if member in out:
+                raise CircuitError(where, f"{spec}: '{member}' is already folded into '{out[member]}'")
+        if len(listed) < 2:
+            raise CircuitError(where, f"{spec}: a fold of one class leaves its other side unmatched",
+                               "name both sides, e.g. SMD=SMDD,SMDV")
+        if len({signs.get(m) for m in listed}) > 1:
+            mixed = ", ".join(f"{m} {signs.get(m)}" for m in listed)
+            raise CircuitError(where, f"{spec}: folds classes of different signs ({mixed})",
+                               "a shared gain has one sign: fold classes of one transmitter sign")
+        out.update(dict.fromkeys(listed, name.strip()))
+    return out
+
+
+def check_active(active: Sequence[str], classes: Sequence[str]) -> None:
+    for name in active:
+        if name not in classes:
+            raise CircuitError(Location(None, None, "--active"), f"'{name}' names no selected class",
+                               did_you_mean(name, classes))
