@@ -190,7 +190,9 @@ def _index_pairs(
 
 def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int,
                    undirected: bool) -> list[tuple[Unit, Unit, float]]:
-    """Contacts binned to units, the synapse counts of those that fall in the same pair summed (in the order first seen)."""
+    """Contacts binned to units, the synapse counts of those that fall in the same pair summed (in the order first seen).
+    An undirected pair within one class is one pair either way round; between two classes (per joint, DA[0] -- VA[1]
+    and DA[1] -- VA[0]) the units' order is the classes', so reversing it would name another pair."""
     def unit_of(cls: NeuronClass) -> dict[str, Unit]:
         return {c: joint_of(p, joints) if cls.per_joint else c for c, p in cls.cells}
 
@@ -198,7 +200,7 @@ def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int
     counts: dict[tuple[Unit, Unit], float] = {}
     for a, b, count in m.contacts:
         pair = (pre_unit[a], post_unit[b] if b in post_unit else pre_unit[a])  # onto the class: the cell's own joint
-        if undirected and pair[::-1] in counts:
+        if undirected and pre.name == post.name and pair[::-1] in counts:
             pair = pair[::-1]
         counts[pair] = counts.get(pair, 0.0) + count
     return [(a, b, n) for (a, b), n in counts.items()]
