@@ -2,6 +2,8 @@
 conductance, a time constant) is set to zero in turn, the others kept, and the policy scored on the same test
 episodes; the drop in score from the intact circuit says how much the circuit relies on that connection.
 
+`--neurons` silences each neuron instead (`rl.neuron_lesions`), all of them in one batched rollout.
+
 A lesion is not retraining: a connection whose loss the rest could make up for still shows its drop here.
 """
 
@@ -22,6 +24,7 @@ from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .checkpoints import load_policy
 from .errors import ConfigError
+from .neuron_lesions import neuron_figure, neuron_rows
 from .plot import png_bytes
 from .policies import CircuitActor
 from .trainer import evaluate
@@ -64,29 +67,44 @@ def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30):
     return fig
 
 
-def lesion_main(argv: Sequence[str] | None = None) -> int:
-    summary = " ".join(__doc__.split("\n\n")[0].split())  # the docstring's first paragraph, unwrapped
-    parser = argparse.ArgumentParser(prog="ncap-lesion", description=summary.split(": ", 1)[1])
-    parser.add_argument("run", help="a run directory (made by ncap-train) of a circuit")
-    parser.add_argument("--episodes", type=int, default=5, help="test episodes per lesion (default 5)")
-    parser.add_argument("--seed", type=int, default=12345, help="seed of the test episodes, the same for every lesion")
-    parser.add_argument("--checkpoint", default="last", help="last (default), first or a step")
-    parser.add_argument("--top", type=int, default=30, help="bars in the figure (default 30)")
-    parser.add_argument("--out", default=".", help="directory for lesions.csv and lesions.png (default .)")
-    args = parser.parse_args(argv)
-    if args.episodes < 1 or args.top < 1:
-        raise ValueError("--episodes and --top must be at least 1")
-    rows = lesion_rows(args.run, args.episodes, args.seed, args.checkpoint)
+def _csv(rows: Sequence[dict[str, Any]]) -> bytes:
     text = StringIO()
     writer = csv.DictWriter(text, fieldnames=list(rows[0]))
     writer.writeheader()
     writer.writerows(rows)
+    return text.getvalue().encode()
+
+
+def lesion_main(argv: Sequence[str] | None = None) -> int:
+    summary = " ".join(__doc__.split("\n\n")[0].split())  # the docstring's first paragraph, unwrapped
+    parser = argparse.ArgumentParser(prog="ncap-lesion", description=summary.split(": ", 1)[1])
+    parser.add_argument("run", help="a run directory (made by ncap-train) of a circuit")
+    parser.add_argument("--neurons", action="store_true",
+                        help="silence each neuron in turn (all its synapses and gap junctions), all in one batched "
+                             "rollout: neurons.csv and neurons.png")
+    parser.add_argument("--episodes", type=int, default=5, help="test episodes per lesion (default 5)")
+    parser.add_argument("--seed", type=int, default=12345, help="seed of the test episodes, the same for every lesion")
+    parser.add_argument("--checkpoint", default="last", help="last (default), first or a step")
+    parser.add_argument("--top", type=int, default=None,
+                        help="bars in the figure (default 30); with --neurons, the neurons named (default 10)")
+    parser.add_argument("--out", default=".", help="directory for the table and the figure (default .)")
+    args = parser.parse_args(argv)
+    if args.episodes < 1 or (args.top is not None and args.top < 1):
+        raise ValueError("--episodes and --top must be at least 1")
+    if args.neurons:
+        name, key = "neurons", "neuron"
+        rows = neuron_rows(args.run, args.episodes, args.seed, args.checkpoint)
+        fig = neuron_figure(rows, 10 if args.top is None else args.top)
+    else:
+        name, key = "lesions", "parameter"
+        rows = lesion_rows(args.run, args.episodes, args.seed, args.checkpoint)
+        fig = lesion_figure(rows, 30 if args.top is None else args.top)
     out = Path(args.out)
-    atomic_write_bytes(out / "lesions.csv", text.getvalue().encode())
-    atomic_write_bytes(out / "lesions.png", png_bytes(lesion_figure(rows, args.top)))
+    atomic_write_bytes(out / f"{name}.csv", _csv(rows))
+    atomic_write_bytes(out / f"{name}.png", png_bytes(fig))
     worst = sorted(rows[1:], key=lambda r: -r["drop"])[:5]
-    print(f"intact {rows[0]['score']:.1f}; largest drops: " + ", ".join(f"{r['parameter']} {r['drop']:+.1f}" for r in worst))
-    print(f"wrote {out / 'lesions.csv'} and {out / 'lesions.png'}", file=sys.stderr)
+    print(f"intact {rows[0]['score']:.1f}; largest drops: " + ", ".join(f"{r[key]} {r['drop']:+.1f}" for r in worst))
+    print(f"wrote {out / f'{name}.csv'} and {out / f'{name}.png'}", file=sys.stderr)
     return 0
 
 

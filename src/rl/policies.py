@@ -19,6 +19,7 @@ from torch import Tensor, nn
 
 from ncap_graph import CircuitError, Compiled, compile_circuit, load_artifact
 from ncap_graph.compiler.population import NumpyPopulation, clamp
+from ncap_graph.compiler.weights import Mask
 from ncap_graph.plumbing import Location
 
 from .envs import EnvSpec, joint_limit
@@ -153,9 +154,10 @@ class CircuitActor(nn.Module):
                 torques.append(action)
         return torch.stack(torques)
 
-    def population(self, theta: Tensor) -> PopulationPolicy:
-        """This actor with the weights `theta[i]` for observation row i, stepped in numpy (see `PopulationPolicy`)."""
-        return PopulationPolicy(self, theta)
+    def population(self, theta: Tensor, mask: Mask | None = None, repeats: int = 1) -> PopulationPolicy:
+        """This actor with the weights `theta[i]` (times `mask[i]`) for observation rows i * repeats ... (i + 1) *
+        repeats - 1, stepped in numpy (see `PopulationPolicy`)."""
+        return PopulationPolicy(self, theta, mask, repeats)
 
     @property
     def parameter_vector(self) -> Tensor:
@@ -169,8 +171,8 @@ class PopulationPolicy:
     float32 operations, without torch's per-operation dispatch. A stateful circuit keeps its state here, and rows
     at an episode's first observation start at rest, as in `CircuitActor.step`."""
 
-    def __init__(self, actor: CircuitActor, theta: Tensor):
-        self.actor, self.circuit = actor, NumpyPopulation(actor.circuit, theta)
+    def __init__(self, actor: CircuitActor, theta: Tensor, mask: Mask | None = None, repeats: int = 1):
+        self.actor, self.circuit = actor, NumpyPopulation(actor.circuit, theta, mask, repeats)
         self._joint_limit = np.float32(actor.joint_limit)
         self._half_episode = np.float32(actor.max_steps / 2)
         self._episode_start = np.float32(actor.episode_start)

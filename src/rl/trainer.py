@@ -13,7 +13,7 @@ import re
 import time
 import typing
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -187,8 +187,9 @@ class Episodes:
     metrics: dict[str, np.ndarray]  # name -> (episodes,); empty for the swim task
 
 
-def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> Episodes:
-    """`episodes` test episodes of the deterministic policy, all run side by side."""
+def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int | Sequence[int]) -> Episodes:
+    """`episodes` test episodes of the deterministic policy, all run side by side: episode e in environment `seed + e`,
+    or `seed[e]` (a population's members playing the same episodes)."""
     with VectorEnv(spec, episodes, seed=seed, workers=0) as env:  # in-process: no worker start-up per test
         observations, scores = env.reset(), np.zeros(episodes)
         for _ in range(spec.max_steps):

@@ -24,6 +24,7 @@ import torch
 
 from .module import CircuitModule
 from .step import Rows, Segments, as_slice, control_step
+from .weights import Mask
 
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
@@ -55,9 +56,18 @@ def _activate(segments: Segments, x: np.ndarray) -> np.ndarray:
     return x
 
 
-def _product(weight: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """Each sample's weight @ x: (B, n) from weights (B, n, m) and x (B, m)."""
-    return np.matmul(weight, x[:, :, None])[:, :, 0]
+def _product(weight: np.ndarray, x: np.ndarray, repeats: int) -> np.ndarray:
+    """Each sample's weight @ x: (B, n) from weights (B / repeats, n, m), each set read by `repeats` consecutive rows
+    of x (B, m). The rows that share a set are one matrix product: its weights are read once, not once a row."""
+    if repeats == 1:
+        return np.matmul(weight, x[:, :, None])[:, :, 0]
+    sets, n = weight.shape[:2]
+    return np.matmul(weight, x.reshape(sets, repeats, -1).transpose(0, 2, 1)).transpose(0, 2, 1).reshape(-1, n)
+
+
+def _rows(per_set: np.ndarray, repeats: int) -> np.ndarray:
+    """A (1 or sets, n) array as one row per sample: each set's row `repeats` times."""
+    return per_set if len(per_set) == 1 else np.repeat(per_set, repeats, axis=0)
 
 
 def _array(t: torch.Tensor | None) -> np.ndarray | None:
@@ -71,15 +81,19 @@ def _index(rows: tuple[int, ...]) -> slice | np.ndarray:
 
 
 class NumpyPopulation:
-    """`module` with the weight set `theta[i]` for sample i, B samples: `encode`, then `step` once per control
-    step. A stateful circuit's state lives here, one row per sample; `step` starts the rows flagged as an
-    episode's first at rest, as `CircuitModule.restart` does."""
+    """`module` with the weight set `theta[i]` (times `mask`'s row i, if given) for the `repeats` samples
+    i * repeats ... (i + 1) * repeats - 1: `encode`, then `step` once per control step. A stateful circuit's
+    state lives here, one row per sample; `step` starts the rows flagged as an episode's first at rest, as
+    `CircuitModule.restart` does. Samples that share a weight set (a member's episodes) are stepped as one
+    matrix product each."""
 
-    def __init__(self, module: CircuitModule, theta: torch.Tensor):
-        self.module, self.batch = module, len(theta)
+    def __init__(self, module: CircuitModule, theta: torch.Tensor, mask: Mask | None = None, repeats: int = 1):
+        if repeats < 1:
+            raise ValueError(f"repeats must be at least 1, got {repeats}")
+        self.module, self.batch, self.repeats = module, len(theta) * repeats, repeats
         self.dtype = _array(module.theta).dtype  # float32, or float64 for a module made `.double()`
         with torch.no_grad():
-            built = module.population_weights(theta.to(module.theta))
+            built = module.population_weights(theta.to(module.theta), mask)
         self._segments = module.feed_layout.layer_segments
         self.state: np.ndarray | None = None  # a stateful circuit's (B, state_size): v, then the delayed values' history
         layout = self._layout = module.step_layout
@@ -92,9 +106,9 @@ class NumpyPopulation:
         leak = built.leak
         self._weights = [_array(w) for w in leak.weights]
         # (n_l, 1) shared, or (n_l, B) where the time constants scale a sample's drive rows: batch-major, (1 or B, n_l)
-        self._biases = [None if b is None else _array(b).T for b in leak.biases]
+        self._biases = [None if b is None else _rows(_array(b).T, repeats) for b in leak.biases]
         update = leak.update  # (n, B) decay without gap junctions, else (B, n, n)
-        self._update = _array(update).T if update.dim() == 2 else _array(update)
+        self._update = _rows(_array(update).T, repeats) if update.dim() == 2 else _array(update)
         self._initial = _array(module.initial)[:, 0]  # the state at rest
         self._rows = {rows: _index(getattr(layout, rows)) for rows in ("drive_rows", "output_rows", "tap_rows")}
         self._delay_sources = np.asarray(layout.delay_sources, dtype=np.int64)
@@ -111,7 +125,7 @@ class NumpyPopulation:
     def _feed(self, x: np.ndarray) -> np.ndarray:
         """The layers on layer 0 (B, n_0): the last layer (B, n_L)."""
         for weight, bias, segments in zip(self._weights, self._biases, self._segments, strict=True):
-            x = _product(weight, x)
+            x = _product(weight, x, self.repeats)
             if bias is not None:
                 x += bias
             _activate(segments, x)
@@ -158,5 +172,6 @@ class _NumpyStep:
         return drive  # `advance` makes a new array
 
     def advance(self, drive: np.ndarray, v: np.ndarray, reuse: bool) -> np.ndarray:  # noqa: ARG002
-        update = self.population._update
-        return drive + (_product(update, v) if update.ndim == 3 else update * v)
+        population = self.population
+        update = population._update
+        return drive + (_product(update, v, population.repeats) if update.ndim == 3 else update * v)

@@ -54,6 +54,17 @@ class Leak(NamedTuple):
     blocks: tuple[tuple[int, int, Tensor | None], ...]  # a dense first layer's block per layer-0 piece (see `_first_blocks`)
 
 
+class Mask(NamedTuple):
+    """Per-sample factors on a population's weights, in the layouts `population_weights` builds them in: a lesion
+    (a synapse's weight times 0, or times the share of its contacts left) as data. `layers[k]` (B, n_l, n_{l-1})
+    multiplies layer k's matrix before a stateful circuit's time constants are folded into it; `gaps` (B, n, n),
+    over the state's units (`Dynamics.units`), multiplies the gap conductances, so that a lesioned junction also
+    leaves its neurons' leak (the total conductance) without it. None for a circuit without gap junctions."""
+
+    layers: list[Tensor]
+    gaps: Tensor | None = None
+
+
 class Weights(NamedTuple):
     """Every layer's weights as built from `theta` (dense, or CSR), and a stateful circuit's `Leak`."""
 
@@ -103,7 +114,7 @@ class CircuitWeights(nn.Module):
         self.register_buffer("scaled_factor", torch.tensor([f for _, f in plan.scaled], dtype=torch.float32), persistent=False)
         self._weights_cache: tuple[Tensor, Weights] | None = None
         self._shared_weights: Weights | None = None  # inside `shared_weights()`
-        self._population_cache: tuple[Tensor, int, Weights] | None = None
+        self._population_cache: tuple[Tensor, int, Mask | None, Weights] | None = None
         self._layers: list[Layer] = []
         slot_maps: list[Tensor] = []  # every layer's entries, flat, gathered from `values` in one go
         for k, lp in enumerate(plan.layers):
@@ -241,23 +252,39 @@ class CircuitWeights(nn.Module):
         leak = None if self.step_layout is None else self._leak(out, parts[len(out) - 1], parts[len(out):])
         return Weights(out, leak)
 
-    def population_weights(self, theta: Tensor) -> Weights:
-        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (and a stateful circuit's `Leak`).
+    def population_weights(self, theta: Tensor, mask: Mask | None = None) -> Weights:
+        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (and a stateful circuit's `Leak`), each
+        multiplied by its row of `mask` if given.
 
-        Without autograd they are reused while the same, unmodified `theta` tensor comes back: an
+        Without autograd they are reused while the same, unmodified `theta` tensor (and the same mask) comes back: an
         evolution-strategies rollout passes one population's weights for a whole episode.
         """
         if any(layer.sparse for layer in self._layers) or (self.step_layout and self.step_layout.gap == "sparse"):
             raise ValueError("per-sample weights need dense layers: compile with execution='dense'")
         cache = self._population_cache
-        if not torch.is_grad_enabled() and cache is not None and cache[0] is theta and cache[1] == theta._version:
-            return cache[2]
+        if (not torch.is_grad_enabled() and cache is not None and cache[0] is theta and cache[1] == theta._version
+                and cache[2] is mask):
+            return cache[3]
         w = torch.clamp(theta, self.lower, self.upper) if self._constrained else theta
         parts = self._per_layer(self.values(w)[:, self.slots])
-        layers = parts[: len(self._layers)]
-        built = Weights(layers, None if self.step_layout is None else self._leak(layers, layers[-1], parts[len(layers):]))
-        self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, built)
+        n = len(self._layers)
+        if mask is not None:
+            parts = self._masked(parts, mask)
+        layers = parts[:n]
+        built = Weights(layers, None if self.step_layout is None else self._leak(layers, layers[-1], parts[n:]))
+        self._population_cache = None if torch.is_grad_enabled() else (theta, theta._version, mask, built)
         return built
+
+    def _masked(self, parts: list[Tensor], mask: Mask) -> list[Tensor]:
+        """`_per_layer`'s parts of a population times `mask`: the layers', and the dense gap matrix's if any."""
+        n = len(self._layers)
+        if len(mask.layers) != n or (mask.gaps is not None) != (self.step_layout is not None and self.step_layout.gap == "dense"):
+            raise ValueError("the mask needs a factor per layer, and one for the gap junctions exactly where there are some")
+        layers = [part * factor.to(part) for part, factor in zip(parts[:n], mask.layers, strict=True)]
+        rest = parts[n:]
+        if mask.gaps is not None:
+            rest = [rest[0], rest[1] * mask.gaps.to(rest[1]).flatten(-2)]
+        return layers + rest
 
     def _csr(self, layer: Layer, entries: Tensor) -> Tensor:
         """A CSR layer's matrix from its entries in CSR order."""
