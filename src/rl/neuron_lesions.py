@@ -3,9 +3,10 @@ instance of a class without cells) is silenced in turn, all its chemical and ele
 policy scored on the same test episodes as the intact circuit.
 
 What silencing a cell does to the weights is `ncap_graph.compiler.lesions`' (its docstring gives the semantics).
-All lesions and the intact circuit are evaluated as one population in one batched rollout: member m is the trained
-weights times lesion m's mask, and its episode e is environment `seed + e`, as `evaluate`'s, so every member
-plays the same episodes and the intact score is `evaluate`'s to rounding (numpy's float32 sums against torch's).
+All lesions and the intact circuit are evaluated as one population, batched: member m is the trained weights times
+lesion m's mask, and its episode e is environment `seed + e`, as `evaluate`'s, so every member plays the same
+episodes and the intact score is `evaluate`'s to rounding (numpy's float32 sums against torch's). The members are
+stepped side by side in slices of at most `ENVIRONMENTS` swimmers, whose memory (not the circuit's) bounds a slice.
 A lesion is not retraining: a neuron whose loss the rest could make up for still shows its drop here.
 """
 
@@ -30,15 +31,26 @@ from .policies import CircuitActor
 from .trainer import run_episodes
 
 INTACT = "(intact)"
+# Swimmers stepped at once: each batched swimmer owns a copy of the MuJoCo model (~12 MB at 6 links, textures
+# included), so the whole connectome's 313 members x 5 episodes at once would hold ~19 GB; a slice of 100, ~1.2 GB.
+ENVIRONMENTS = 100
 
 
-def population_scores(actor: CircuitActor, spec: EnvSpec, mask: Mask, episodes: int, seed: int) -> np.ndarray:
-    """(members,) mean test scores of the actor's weights times each row of `mask`, all in one batched rollout."""
+def population_scores(actor: CircuitActor, spec: EnvSpec, mask: Mask, episodes: int, seed: int,
+                      environments: int = ENVIRONMENTS) -> np.ndarray:
+    """(members,) mean test scores of the actor's weights times each row of `mask`, in batched rollouts of at most
+    `environments` swimmers (whole members each: at least one member's episodes)."""
     members = len(mask.layers[0])
-    theta = actor.circuit.theta.detach().expand(members, -1).contiguous()
-    act = actor.population(theta, mask, repeats=episodes)
-    seeds = [seed + e for _ in range(members) for e in range(episodes)]
-    return run_episodes(act, spec, members * episodes, seeds).scores.reshape(members, episodes).mean(axis=1)
+    per_slice = max(1, environments // episodes)
+    scores = []
+    for lo in range(0, members, per_slice):
+        rows = slice(lo, min(lo + per_slice, members))
+        part = Mask([m[rows] for m in mask.layers], None if mask.gaps is None else mask.gaps[rows])
+        n = rows.stop - rows.start
+        act = actor.population(actor.circuit.theta.detach().expand(n, -1).contiguous(), part, repeats=episodes)
+        seeds = [seed + e for _ in range(n) for e in range(episodes)]
+        scores.append(run_episodes(act, spec, n * episodes, seeds).scores.reshape(n, episodes).mean(axis=1))
+    return np.concatenate(scores)
 
 
 def neuron_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoint: str = "last") -> list[dict[str, Any]]:
