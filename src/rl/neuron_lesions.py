@@ -96,6 +96,7 @@ def neuron_figure(rows: Sequence[dict[str, Any]], top: int = 10):
     centres = [np.mean([k for k, r in enumerate(lesions) if r["class"] == c]) for c in classes]
     ax.set_xticks(centres, classes, rotation=90, fontsize=6 if len(classes) > 30 else 8)
     ax.set_xlim(-1, len(lesions))
+    ax.margins(y=0.2)  # room for the names above the bars
     ax.set_ylabel(f"score lost when silenced (intact: {rows[0]['score']:.1f})")
     ax.set_title("Which neurons the trained circuit needs")
     return fig
