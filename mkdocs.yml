@@ -26,6 +26,7 @@ nav:
       - Drawing: drawing.md
       - Training: training.md
       - Studies: studies.md
+      - Lesions: lesions.md
       - Navigation: navigation.md
       - Command reference: cli.md
   - Results:

@@ -158,3 +158,15 @@ def test_neurons_of_an_mlp_a_circuit_without_neurons_or_a_bad_checkpoint_exit_2_
         assert run_cli(lesion_main, [*argv, "--neurons", "--episodes", "1", "--out", str(out)]) == 2
         assert message in capsys.readouterr().err
     assert not list(out.iterdir())
+
+
+@pytest.mark.slow
+def test_every_neuron_of_the_whole_connectome_is_silenced_in_one_batched_rollout(tmp_path):
+    config = RunConfig(algo="es", circuit=str(ROOT / "connectomes" / "celegans_cook2019.yaml"),
+                       env={"links": 4, "time_limit": 0.6}, steps=1, epoch_steps=1, test_episodes=1,
+                       algo_config={"population": 2, "episodes": 1, "workers": 0})
+    run = train(config, tmp_path / "cook", progress=False).path
+    rows = neuron_rows(run, episodes=1)
+    assert len(rows) == 1 + 302 + 2 * 3 and len({r["neuron"] for r in rows}) == len(rows)  # every cell, and q_d, q_v
+    policy = load_policy(run)
+    assert rows[0]["score"] == pytest.approx(float(np.mean(evaluate(policy.act, policy.spec, 1, 12345))), rel=1e-4)
