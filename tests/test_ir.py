@@ -37,13 +37,18 @@ def test_every_artifact_recompiles_to_the_same_instance(path, tmp_path):
 def test_each_learnable_value_is_driven_by_exactly_one_named_parameter(path, options):
     compiled = compile_circuit(path, joints=5, **options)
     instance, parameters = compiled.instance, compiled.plan.parameters
-    driven = {kind: [k for p in parameters for k in getattr(p, kind)] for kind in ("synapses", "gap_junctions", "neurons")}
     for kind, records in (("synapses", instance.synapses), ("gap_junctions", instance.gap_junctions)):
-        assert sorted(driven[kind]) == [k for k, r in enumerate(records) if r.group is not None]
-    assert sorted(driven["neurons"]) == [k for k, n in enumerate(instance.neurons) if isinstance(n.tau, str)]
+        drivers: dict[int, list[str]] = {}
+        for p in parameters:
+            for k in getattr(p, kind):
+                drivers.setdefault(k, []).append(p.group)
+        # a weight is driven by one parameter per group of its product (one, or a factorised pre x post gain)
+        expected = {k: sorted((r.group, *r.gains)) for k, r in enumerate(records) if r.group is not None}
+        assert {k: sorted(groups) for k, groups in drivers.items()} == expected
+    learnt_tau = [k for k, n in enumerate(instance.neurons) if isinstance(n.tau, str)]
+    assert sorted(k for p in parameters for k in p.neurons) == learnt_tau
     for p in parameters:
-        groups = {instance.synapses[k].group for k in p.synapses} | {instance.gap_junctions[k].group for k in p.gap_junctions}
-        assert groups <= {p.group} and {instance.neurons[k].tau for k in p.neurons} <= {p.group}
+        assert {instance.neurons[k].tau for k in p.neurons} <= {p.group}
     if options.get("weight_sharing", True):
         assert len({p.group for p in parameters}) == len(parameters)
     else:  # one per synapse instance, neuron or gap junction
