@@ -9,8 +9,9 @@ name: celegans_motor
 description: 'Wiring from cect Cook2019HermReader.json: the cells matching AS, DA, DB, DD, VA, VB, VD, AVA, AVB,
   grouped into classes, their chemical synapses weighted by synapse count x a learnable gain per class pair (class
   sharing) and signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory),
-  gap junctions as conductances (on). Leaky neurons (tau 0.1 s), graded; body-wall muscles per joint, torque = MD
-  - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100 gap junctions onto muscles.'
+  gap junctions as conductances (on). Leaky neurons (tau 0.03 s), graded; body-wall muscles per joint, torque =
+  MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100 gap junctions onto
+  muscles.'
 reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes.
   Nature 571:63-71; Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites.
   eLife 13:RP95402 (via cect''s OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic cell''s
@@ -30,28 +31,28 @@ neurons:
   AVB:
     role: hidden
     activation: graded
-    tau: 0.1
+    tau: 0.03
     rest: 1.0
     doc: 2 cells, tonic drive
     cells: [AVBL, AVBR]
   AVA:
     role: hidden
     activation: graded
-    tau: 0.1
+    tau: 0.03
     doc: 2 cells
     cells: [AVAL, AVAR]
   DA:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     doc: 9 cells
     cells: {DA1: 0.005, DA2: 0.113, DA3: 0.225, DA4: 0.329, DA5: 0.412, DA6: 0.452, DA7: 0.608, DA8: 0.729, DA9: 0.915}
   DB:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     side: dorsal
     doc: 7 cells
     cells: {DB1: 0.095, DB2: 0.237, DB3: 0.326, DB4: 0.479, DB5: 0.603, DB6: 0.724, DB7: 0.905}
@@ -59,7 +60,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     doc: 11 cells
     cells: {AS1: 0.0, AS2: 0.097, AS3: 0.184, AS4: 0.276, AS5: 0.321, AS6: 0.43, AS7: 0.549, AS8: 0.67, AS9: 0.785,
       AS10: 0.87, AS11: 0.929}
@@ -67,7 +68,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     doc: 12 cells
     cells: {VA1: 0.038, VA2: 0.093, VA3: 0.212, VA4: 0.32, VA5: 0.378, VA6: 0.438, VA7: 0.518, VA8: 0.626, VA9: 0.7,
       VA10: 0.768, VA11: 0.846, VA12: 0.934}
@@ -75,7 +76,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     side: ventral
     doc: 11 cells
     cells: {VB1: 0.043, VB2: 0.177, VB3: 0.306, VB4: 0.385, VB5: 0.445, VB6: 0.522, VB7: 0.633, VB8: 0.755, VB9: 0.815,
@@ -84,14 +85,14 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     doc: 6 cells
     cells: {DD1: 0.102, DD2: 0.272, DD3: 0.407, DD4: 0.614, DD5: 0.815, DD6: 1.0}
   VD:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.1
+    tau: 0.03
     doc: 13 cells
     cells: {VD1: 0.041, VD2: 0.106, VD3: 0.248, VD4: 0.345, VD5: 0.377, VD6: 0.454, VD7: 0.514, VD8: 0.603, VD9: 0.724,
       VD10: 0.785, VD11: 0.844, VD12: 0.892, VD13: 0.933}

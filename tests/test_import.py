@@ -346,7 +346,7 @@ def test_time_constants_are_fixed_or_learnt_per_class():
     assert fixed["neurons"]["VB"]["tau"] == 0.2 and not any(name.startswith("tau_") for name in fixed["groups"])
     learnt, _ = _motor(learn_tau=True)
     assert learnt["neurons"]["VB"]["tau"] == "tau_VB" and learnt["groups"]["tau_VB"] == {
-        "sign": "positive", "init": 0.1, "doc": "VB's time constant, s", "rule": "time constant"}
+        "sign": "positive", "init": 0.03, "doc": "VB's time constant, s", "rule": "time constant"}
 
 
 def test_gains_start_at_one_and_scales_carry_the_units():

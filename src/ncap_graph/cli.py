@@ -332,7 +332,8 @@ def _import_parser() -> argparse.ArgumentParser:
                         help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
                         "(default: DB:dorsal,VB:ventral, NCAP's B-neurons, where selected; '' for none)")
     parser.add_argument("--no-oscillators", action="store_true", help="the head oscillators' module off by default")
-    parser.add_argument("--tau", type=float, default=0.1, help="time constant of every neuron class, s (default 0.1)")
+    parser.add_argument("--tau", type=float, default=0.03,
+                        help="time constant of every neuron class, s (default 0.03: one control step)")
     parser.add_argument("--learn-tau", action="store_true", help="a learnable time constant per class (starting at --tau)")
     parser.add_argument("--strength", type=float, default=0.1,
                         help="a typical synapse's initial weight between neurons, over the mean count (default 0.1: the "

@@ -79,7 +79,7 @@ class ImportOptions:
     drive: Sequence[str] | None = None  # classes at rest 1; None: AVB where selected
     proprioception: Mapping[str, str] | None = None  # class -> side sensing stretch; None: NCAP_PROPRIOCEPTION's selected
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
-    tau: float = 0.1  # time constant of every neuron class, s
+    tau: float = 0.03  # time constant of every neuron class, s: one control step (at 0.1 s the circuit lags the body)
     learn_tau: bool = False  # a learnable time constant per class (a positive group) instead of a fixed one
     strength: float = 0.1  # a typical chemical contact's initial weight between neurons (over the mean count)
     gap_strength: float = 0.01  # a typical gap junction's initial conductance (over the mean count)
