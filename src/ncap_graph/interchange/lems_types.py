@@ -1,0 +1,223 @@
+"""The LEMS ComponentTypes an exported circuit runs on: the control step of `compiler.step` as clocked discrete updates.
+
+jLEMS evaluates a derived value that crosses cells (a synapse reading its pre cell) a step late or on time depending
+on the order it visits the cells in, so a chain of memoryless units cannot settle within one LEMS step. Every unit
+therefore publishes its value as a state that changes only at its own event, and a control step is a fixed
+schedule of *phases* of `ticks` LEMS steps each, long enough for every published value to reach its readers:
+
+    phase 0: delayed synapses shift their history (from the second control step on)
+    phase 1: input cells latch the recorded value of this control step
+    per substep s (phases 2 + s * stride onwards, stride = layers + 2):
+        phase + d - 1: memoryless units at layer d latch act(bias + sum_j w_j x_j)
+        phase + layers: leaky units compute v' = (1 - alpha) v + beta (rest + sum_j w_j x_j + sum_k g_k (v_k - v) + s v)
+        phase + layers + 1: leaky units commit v' (their output f(v) follows), keeping the output before as `tap`
+
+alpha and beta are the module's (exponential or explicit Euler with the substep dt and the gap conductance s),
+so the traces equal the module's to rounding. A unit fires when t passes its next due time, computed from its
+counts of substeps and control steps (no drifting clock). Currents are in amperes and potentials in volts, one unit each.
+"""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import quoteattr
+
+# each activation as the LEMS cases of y = f(x); the graded clamp and relu are exact, tanh and sigmoid to rounding
+ACTIVATION_CASES = {
+    "graded": (("x .lt. 0", "0"), ("x .gt. 1", "1"), (None, "x")),
+    "relu": (("x .lt. 0", "0"), (None, "x")),
+    "identity": ((None, "x"),),
+    "tanh": ((None, "tanh(x)"),),
+    "sigmoid": ((None, "1 / (1 + exp(-x))"),),
+}
+CLOCK_PARAMETERS = ("phase", "substeps", "stride", "phases", "ticks")  # dimensionless; `tick` is the LEMS dt
+
+
+def type_name(kind: str, activation: str) -> str:
+    """`ncapLeakyGraded`, `ncapMemorylessRelu`: the ComponentType of a unit."""
+    return f"ncap{kind.capitalize()}{activation.capitalize()}"
+
+
+def _events(counter: str, phase: str, assignments: str) -> str:
+    """The OnConditions of an event at `phase` of every substep: `assignments`, then the counters on (`counter`_sub
+    the substep, `counter`_step the control step). The due time is computed from the counters in the test itself,
+    so a counter moved on by the first OnCondition is seen by the second within the same LEMS step."""
+    sub, step = f"{counter}_sub", f"{counter}_step"
+    due = f"t .gt. tick * (ticks * (phases * {step} + {phase} + stride * {sub}) + 0.5)"
+    return f"""
+    <OnCondition test="{due} .and. {sub} .lt. substeps - 1.5">{assignments}
+      <StateAssignment variable="{sub}" value="{sub} + 1"/>
+    </OnCondition>
+    <OnCondition test="{due} .and. {sub} .gt. substeps - 1.5">{assignments}
+      <StateAssignment variable="{sub}" value="0"/>
+      <StateAssignment variable="{step}" value="{step} + 1"/>
+    </OnCondition>"""
+
+
+NO_EVENT = '\n    <OnCondition test="t .lt. 0"><EventOut port="spike"/></OnCondition>'  # the port in use, never fired
+
+
+def _counters(*counters: str) -> tuple[str, str]:
+    """The counters' state variables and their OnStart assignments (0)."""
+    names = [f"{c}_{part}" for c in counters for part in ("sub", "step")]
+    return ("".join(f'\n    <StateVariable name="{n}" dimension="none"/>' for n in names),
+            "".join(f'<StateAssignment variable="{n}" value="0"/>' for n in names))
+
+
+def _clock() -> str:
+    return "".join(f'\n  <Parameter name="{p}" dimension="none"/>' for p in CLOCK_PARAMETERS) + \
+        '\n  <Parameter name="tick" dimension="time" description="the LEMS time step"/>'
+
+
+def _activation(name: str, variable: str = "y") -> str:
+    exposed = f' exposure="{variable}"' if variable == "output" else ""
+    cases = "".join(f'\n      <Case condition="{c}" value="{v}"/>' if c else f'\n      <Case value="{v}"/>'
+                    for c, v in ACTIVATION_CASES[name])
+    return f'\n    <ConditionalDerivedVariable name="{variable}" dimension="none"{exposed}>{cases}\n    </ConditionalDerivedVariable>'
+
+
+def memoryless_type(activation: str) -> str:
+    states, starts = _counters("fired")
+    latch = '\n      <StateAssignment variable="output" value="y"/>'
+    return f"""
+<ComponentType name="{type_name('memoryless', activation)}" extends="baseCell"
+  description="A memoryless unit: at its phase of every substep it latches {activation}(bias + sum of its inputs).">
+  <Parameter name="bias" dimension="none"/>{_clock()}
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Attachments name="synapses" type="basePointCurrent"/>
+  <Exposure name="output" dimension="none"/>
+  <Exposure name="tap" dimension="none"/>
+  <EventPort name="spike" direction="out" description="never fires (jLEMS connects an input to its cell through an event port)"/>
+  <Dynamics>
+    <StateVariable name="output" dimension="none" exposure="output"/>{states}
+    <DerivedVariable name="iSyn" dimension="current" select="synapses[*]/i" reduce="add"/>
+    <DerivedVariable name="x" dimension="none" value="bias + iSyn / AMP"/>{_activation(activation)}
+    <DerivedVariable name="tap" dimension="none" exposure="tap" value="output"/>
+    <OnStart><StateAssignment variable="output" value="0"/>{starts}</OnStart>{_events("fired", "phase", latch)}{NO_EVENT}
+  </Dynamics>
+</ComponentType>"""
+
+
+def leaky_type(activation: str, euler: bool) -> str:
+    alpha = "rate" if euler else "1 - exp(-rate)"
+    method = "explicit Euler" if euler else "exponential Euler"
+    states, starts = _counters("computed", "committed")
+    compute = ('\n      <StateAssignment variable="vnext" '
+               'value="VOLT * ((1 - alpha) * x + beta * (rest + iSyn / AMP + conductance * x))"/>')
+    commit = '\n      <StateAssignment variable="tap" value="output"/>\n      <StateAssignment variable="v" value="vnext"/>'
+    return f"""
+<ComponentType name="{type_name('leaky', activation)}" extends="baseCellMembPot"
+  description="A leaky graded unit, tau dv/dt = rest + sum_j w_j x_j - v + sum_k g_k (v_k - v), output {activation}(v), moved one substep of dt at a time by {method} (alpha = {alpha}, rate = dt (1 + conductance) / tau).">
+  <Parameter name="tau" dimension="time"/>
+  <Parameter name="dt" dimension="time" description="the module's substep"/>
+  <Parameter name="rest" dimension="none"/>
+  <Parameter name="conductance" dimension="none" description="the sum of its gap junctions' conductances"/>{_clock()}
+  <DerivedParameter name="rate" dimension="none" value="dt * (1 + conductance) / tau"/>
+  <DerivedParameter name="alpha" dimension="none" value="{alpha}"/>
+  <DerivedParameter name="beta" dimension="none" value="alpha / (1 + conductance)"/>
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Constant name="VOLT" dimension="voltage" value="1V"/>
+  <Attachments name="synapses" type="basePointCurrent"/>
+  <Exposure name="output" dimension="none"/>
+  <Exposure name="tap" dimension="none"/>
+  <EventPort name="spike" direction="out" description="never fires (jLEMS connects an input to its cell through an event port)"/>
+  <Dynamics>
+    <StateVariable name="v" dimension="voltage" exposure="v"/>
+    <StateVariable name="vnext" dimension="voltage"/>
+    <StateVariable name="tap" dimension="none" exposure="tap"/>{states}
+    <DerivedVariable name="iSyn" dimension="current" select="synapses[*]/i" reduce="add"/>
+    <DerivedVariable name="x" dimension="none" value="v / VOLT"/>{_activation(activation, 'output')}
+    <OnStart>
+      <StateAssignment variable="v" value="rest * VOLT"/><StateAssignment variable="vnext" value="rest * VOLT"/>
+      <StateAssignment variable="tap" value="0"/>{starts}
+    </OnStart>{_events("computed", "phase", compute)}{_events("committed", "(phase + 1)", commit)}{NO_EVENT}
+  </Dynamics>
+</ComponentType>"""
+
+
+def input_type() -> str:
+    states, starts = _counters("fired")
+    latch = '\n      <StateAssignment variable="output" value="y"/>'
+    return f"""
+<ComponentType name="ncapInput" extends="baseCell"
+  description="An input unit (joint angle, oscillator, control): at phase 1 of every control step it latches the sum of its inputs in amperes: the recording's pulse for that step (its connections' presynaptic ends add none).">{_clock()}
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Attachments name="synapses" type="basePointCurrent"/>
+  <Exposure name="output" dimension="none"/>
+  <Exposure name="tap" dimension="none"/>
+  <EventPort name="spike" direction="out" description="never fires (jLEMS connects an input to its cell through an event port)"/>
+  <Dynamics>
+    <StateVariable name="output" dimension="none" exposure="output"/>{states}
+    <DerivedVariable name="iSyn" dimension="current" select="synapses[*]/i" reduce="add"/>
+    <DerivedVariable name="y" dimension="none" value="iSyn / AMP"/>
+    <DerivedVariable name="tap" dimension="none" exposure="tap" value="output"/>
+    <OnStart><StateAssignment variable="output" value="0"/>{starts}</OnStart>{_events("fired", "phase", latch)}{NO_EVENT}
+  </Dynamics>
+</ComponentType>"""
+
+SYNAPSE_TYPES = """
+<ComponentType name="ncapSilentSynapse" extends="baseGradedSynapse"
+  description="The presynaptic end of a graded connection: passes on its cell's output and tap, carries no current.">
+  <Property name="weight" dimension="none" defaultValue="1"/>
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Exposure name="i" dimension="current"/>
+  <Requirement name="output" dimension="none"/>
+  <Requirement name="tap" dimension="none"/>
+  <InstanceRequirement name="peer" type="baseGradedSynapse"/>
+  <Dynamics><DerivedVariable name="i" dimension="current" exposure="i" value="0 * AMP"/></Dynamics>
+</ComponentType>
+
+<ComponentType name="ncapSynapse" extends="baseGradedSynapse"
+  description="A chemical synapse, graded and signed: a current of weight times its presynaptic unit's output.">
+  <Property name="weight" dimension="none" defaultValue="1"/>
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Exposure name="i" dimension="current"/>
+  <Requirement name="output" dimension="none"/>
+  <Requirement name="tap" dimension="none"/>
+  <InstanceRequirement name="peer" type="baseGradedSynapse"/>
+  <Dynamics>
+    <DerivedVariable name="pre" dimension="none" select="peer/output"/>
+    <DerivedVariable name="i" dimension="current" exposure="i" value="weight * pre * AMP"/>
+  </Dynamics>
+</ComponentType>"""
+
+
+def delayed_synapse_type(delay: int) -> str:
+    """A synapse reading its presynaptic unit's value `delay` control steps ago: a history shifted at phase 0."""
+    shifts = "".join(f'\n      <StateAssignment variable="h{k}" value="h{k - 1}"/>' for k in range(delay, 1, -1))
+    states = "".join(f'\n    <StateVariable name="h{k}" dimension="none"/>' for k in range(1, delay + 1))
+    starts = "".join(f'<StateAssignment variable="h{k}" value="0"/>' for k in range(1, delay + 1))
+    return f"""
+<ComponentType name="ncapDelayedSynapse{delay}" extends="baseGradedSynapse"
+  description="A chemical synapse delayed by {delay} control steps: weight times its presynaptic unit's value then.">
+  <Property name="weight" dimension="none" defaultValue="1"/>
+  <Parameter name="phases" dimension="none"/>
+  <Parameter name="ticks" dimension="none"/>
+  <Parameter name="tick" dimension="time"/>
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Exposure name="i" dimension="current"/>
+  <Requirement name="output" dimension="none"/>
+  <Requirement name="tap" dimension="none"/>
+  <InstanceRequirement name="peer" type="baseGradedSynapse"/>
+  <Dynamics>{states}
+    <StateVariable name="shifted" dimension="none"/>
+    <DerivedVariable name="pre" dimension="none" select="peer/tap"/>
+    <DerivedVariable name="i" dimension="current" exposure="i" value="weight * h{delay} * AMP"/>
+    <OnStart>{starts}<StateAssignment variable="shifted" value="0"/></OnStart>
+    <OnCondition test="t .gt. tick * (ticks * phases * (shifted + 1) + 0.5)">{shifts}
+      <StateAssignment variable="h1" value="pre"/>
+      <StateAssignment variable="shifted" value="shifted + 1"/>
+    </OnCondition>
+  </Dynamics>
+</ComponentType>"""
+
+
+def lems_document(body: str, comment: str = "") -> str:
+    """A LEMS file of `body`, its `comment` at the top."""
+    note = f"<!-- {comment} -->\n" if comment else ""
+    return f'<?xml version="1.0" encoding="UTF-8"?>\n{note}<Lems>\n{body}\n</Lems>\n'
+
+
+def component(type_: str, id_: str, **values: object) -> str:
+    """One LEMS component element: `<type id=... key=value .../>`."""
+    attrs = "".join(f" {k}={quoteattr(str(v))}" for k, v in values.items())
+    return f'<Component id={quoteattr(id_)} type={quoteattr(type_)}{attrs}/>'

@@ -1,0 +1,134 @@
+"""Parity of an exported circuit: record an episode, run the module and jNeuroML on it, compare every unit's trace.
+
+The episode is deterministic: joint j's angle is 0.5 sin(2 pi t / 60 + j pi / 4) at control step t, every control
+signal 0.5 + 0.5 sin(2 pi t / 90), and the oscillators follow the step counter as the module's do. The module runs
+in float64. A unit's value in control step t is, for an input or memoryless unit, what it held in the step's last
+substep; for a leaky unit, its output f(v) and its v at the end of the step: what jNeuroML records at the end of
+the step's last phase.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import subprocess
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from ..compiler.pipeline import Compiled
+from .neuroml import TICKS, Recording, network_id, population_ids, quantities, schedule_of
+
+
+@dataclass(frozen=True)
+class Parity:
+    max_abs_difference: float
+    worst: str  # the trace where it is largest
+    steps: int
+    lems_dt: float
+    jnml_seconds: float
+
+
+def episode_inputs(compiled: Compiled, steps: int) -> np.ndarray:
+    """The episode's input layer per control step, (steps, n_inputs) in `module.input_names` order."""
+    module = compiled.module
+    rows = []
+    for t in range(steps):
+        q = torch.tensor([[0.5 * math.sin(2 * math.pi * t / 60 + j * math.pi / 4) for j in range(module.n_joints)]],
+                         dtype=torch.float64)
+        controls = {s: torch.tensor([[0.5 + 0.5 * math.sin(2 * math.pi * t / 90)]], dtype=torch.float64)
+                    for s in module.signals}
+        rows.append(module.inputs.encode_torch(q, torch.tensor([[float(t)]]), controls, torch.float64)[0].numpy())
+    return np.array(rows).reshape(steps, -1)
+
+
+def episode(compiled: Compiled, steps: int) -> tuple[Recording, np.ndarray]:
+    """The recording the export replays, and the input layer it comes from."""
+    x0 = episode_inputs(compiled, steps)
+    names = compiled.module.input_names
+    return Recording(steps, {name: tuple(x0[:, k].tolist()) for k, name in enumerate(names)}), x0
+
+
+def module_traces(compiled: Compiled, x0: np.ndarray) -> dict[str, np.ndarray]:
+    """Every unit's value per control step (and a leaky unit's v, as 'id:v') as the float64 module computes it."""
+    module = compiled.module.double()
+    module.reset()
+    where = {u: (k, r) for k, units in enumerate(module.unit_names) for r, u in enumerate(units)}
+    ids = [n.id for n in compiled.instance.neurons]
+    leaky = {u: k for k, u in enumerate(module.state_names)}
+    traces = {i: np.empty(len(x0)) for i in ids} | {f"{u}:v": np.empty(len(x0)) for u in leaky}
+    inputs = {name: k for k, name in enumerate(module.input_names)}
+    activation = {n.id: n.activation for n in compiled.instance.neurons}
+    with torch.no_grad():
+        for t, row in enumerate(x0):
+            layers = module.run(torch.as_tensor(row).reshape(1, -1), record=True)
+            v = module.state[0, : len(leaky)].numpy()
+            for i in ids:
+                if i in leaky:
+                    traces[f"{i}:v"][t] = v[leaky[i]]
+                    traces[i][t] = _activate(activation[i], v[leaky[i]])
+                elif i in inputs:
+                    traces[i][t] = row[inputs[i]]
+                else:
+                    k, r = where[i]
+                    traces[i][t] = float(layers[k][0, r])
+    module.reset()
+    return traces
+
+
+def _activate(name: str, x: float) -> float:
+    return {"graded": min(max(x, 0.0), 1.0), "relu": max(x, 0.0), "identity": x, "tanh": math.tanh(x),
+            "sigmoid": 1 / (1 + math.exp(-x))}[name]
+
+
+def jnml_available() -> bool:
+    """pyNeuroML (which bundles jNeuroML) and a Java runtime, as the export's checks need them."""
+    try:
+        import pyneuroml  # noqa: F401
+    except ImportError:
+        return False
+    return shutil.which("java") is not None
+
+
+def run_jnml(lems_file: Path, timeout: float = 3600) -> float:
+    """Run a LEMS file in jNeuroML (no GUI), in its directory; the seconds it took."""
+    from pyneuroml.utils.misc import get_path_to_jnml_jar  # noqa: PLC0415 - optional
+
+    start = time.perf_counter()
+    done = subprocess.run(["java", "-Xmx2G", "-Djava.awt.headless=true", "-jar", get_path_to_jnml_jar(), lems_file.name, "-nogui"],
+                          cwd=lems_file.parent, capture_output=True, text=True, timeout=timeout, check=False)
+    if done.returncode != 0:
+        raise RuntimeError(f"jNeuroML failed on {lems_file}:\n{done.stdout[-3000:]}{done.stderr[-3000:]}")
+    return time.perf_counter() - start
+
+
+def validate(directory: Path, compiled: Compiled) -> None:
+    """The network file against the NeuroML 2 schema (libNeuroML's validator, which pyNeuroML's uses) and the LEMS
+    file in jNeuroML's LEMS validator (every include, component, type and path resolved). `jnml -validate` on the
+    network alone also asks for every cell component in NeuroML files: ours are LEMS components, as c302's W2D."""
+    from neuroml.utils import validate_neuroml2  # noqa: PLC0415 - optional
+    from pyneuroml.pynml import validate_neuroml2_lems_file  # noqa: PLC0415
+
+    name = network_id(compiled)
+    validate_neuroml2(str(directory / f"{name}.net.nml"))  # raises where it does not validate
+    if not validate_neuroml2_lems_file(str(directory / f"LEMS_{name}.xml"), max_memory="2G"):
+        raise RuntimeError(f"{directory / f'LEMS_{name}.xml'} does not validate in jNeuroML")
+
+
+def lems_traces(compiled: Compiled, directory: Path, steps: int) -> dict[str, np.ndarray]:
+    """What jNeuroML recorded, at the end of every control step (the last LEMS step of its last phase)."""
+    data = np.loadtxt(directory / f"{network_id(compiled)}.units.dat", ndmin=2)
+    schedule = schedule_of(compiled)
+    rows = [(t + 1) * schedule.phases * TICKS - 1 for t in range(steps)]
+    columns = quantities(compiled, population_ids(compiled))
+    return {name: data[rows, 1 + k] for k, (name, _) in enumerate(columns)}
+
+
+def compare(compiled: Compiled, directory: Path, x0: np.ndarray, jnml_seconds: float) -> Parity:
+    ours, theirs = module_traces(compiled, x0), lems_traces(compiled, directory, len(x0))
+    gaps = {name: float(np.max(np.abs(ours[name] - theirs[name]))) for name in ours}
+    worst = max(gaps, key=gaps.get)
+    return Parity(gaps[worst], worst, len(x0), schedule_of(compiled).tick, jnml_seconds)
