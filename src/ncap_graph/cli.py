@@ -50,14 +50,18 @@ def _circuit_parser(prog: str, description: str, sources: str = " or a .ncap art
 
 
 def _compile_parser() -> argparse.ArgumentParser:
-    parser = _circuit_parser("ncap-compile", "Validate a connectome YAML, compile it into a torch network, print its summary.")
-    parser.add_argument("-o", "--output", help="write the compiled artifact (.ncap)")
+    parser = _circuit_parser("ncap-compile", "Validate a connectome YAML, compile it into a torch network, print its summary.",
+                             ", a .ncap artifact or a run directory (its trained model.ncap)")
+    parser.add_argument("-o", "--output", help="write the compiled artifact (.ncap); with --format neuroml, the directory")
     parser.add_argument(
         "--format",
-        choices=("table", "json", "dot", "graphml"),
+        choices=("table", "json", "dot", "graphml", "neuroml"),
         default="table",
-        help="print the summary table (default) or the instanced graph as JSON, DOT or GraphML (Cytoscape, Gephi)",
+        help="print the summary table (default) or the instanced graph as JSON, DOT or GraphML (Cytoscape, Gephi); "
+        "neuroml: write a NeuroML 2 network and its LEMS simulation into the directory -o (docs/interchange.md)",
     )
+    parser.add_argument("--steps", type=int, default=1000,
+                        help="--format neuroml: control steps of the recorded episode its inputs replay (default 1000)")
     return parser
 
 
@@ -135,13 +139,31 @@ def check_joints(compiled: Compiled, links: int) -> None:
 
 def compile_main(argv: Sequence[str] | None = None) -> int:
     args = _compile_parser().parse_args(argv)
+    if args.format == "neuroml" and not args.output:
+        raise ValueError("--format neuroml writes a directory: give it with -o DIR")
+    if args.steps < 1:
+        raise ValueError(f"--steps: expected a positive number of control steps, got {args.steps}")
+    if Path(args.circuit).is_dir():  # a run directory: its trained circuit
+        args.circuit = str(Path(args.circuit) / "model.ncap")
     compiled = _compile_from(args)
+    if args.format == "neuroml":
+        return _export_neuroml(compiled, args.output, args.steps)
     exports = {"json": graph_to_json, "dot": graph_to_dot, "graphml": graph_to_graphml}
     text = summary(compiled) if args.format == "table" else exports[args.format](compiled.graph)
     sys.stdout.write(text)
     if args.output:
         path = save_artifact(compiled, args.output)
         print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def _export_neuroml(compiled: Compiled, output: str, steps: int) -> int:
+    from .interchange.neuroml import export_neuroml
+    from .interchange.parity import episode
+
+    recording, _ = episode(compiled, steps)
+    files = export_neuroml(compiled, recording, output)
+    print(f"wrote {output}: {', '.join(f.name for f in files)}", file=sys.stderr)
     return 0
 
 
@@ -297,10 +319,12 @@ def _import_parser() -> argparse.ArgumentParser:
     from .data.importer import DEFAULT_SIGNS
 
     parser = argparse.ArgumentParser(
-        prog="ncap-import", description="Import published wiring (a cect dataset or an edge-list CSV) as a circuit YAML "
-        "for the swimmer body.", epilog="datasets: " + "; ".join(f"{k} ({v.doc})" for k, v in DATASETS.items() if not v.hidden))
-    parser.add_argument("source", help="a dataset name, a cect-style .json file, or a .csv edge list "
-                        "(columns pre, post, kind, count[, transmitter | sign])")
+        prog="ncap-import", description="Import published wiring (a cect dataset, an edge-list CSV or a NeuroML 2 "
+        "network) as a circuit YAML for the swimmer body.",
+        epilog="datasets: " + "; ".join(f"{k} ({v.doc})" for k, v in DATASETS.items() if not v.hidden))
+    parser.add_argument("source", help="a dataset name, a cect-style .json file, a .csv edge list "
+                        "(columns pre, post, kind, count[, transmitter | sign]), or a NeuroML 2 network of graded cells "
+                        "(.nml, as c302 writes)")
     parser.add_argument("-o", "--output", required=True, help="the circuit YAML to write")
     parser.add_argument("--name", help="the circuit's name (default: the output file's stem)")
     parser.add_argument("--cells", help="cells or classes to import, comma-separated glob patterns (default: the "

@@ -291,9 +291,13 @@ def _check_header(columns: list[str], where: str, line: int) -> None:
 
 
 def load_connectome(source: str) -> Connectome:
-    """A dataset name, a cect-style .json file, or a .csv edge list."""
+    """A dataset name, a cect-style .json file, a .csv edge list, or a NeuroML 2 network (.nml)."""
     if source.endswith(".csv"):
         return read_csv(source)
+    if source.endswith(".nml"):
+        from ..interchange.neuroml_read import read_neuroml  # it reads this module's Connectome
+
+        return read_neuroml(source)
     if source.endswith(".json"):
         connectome = read_cect_json(Path(source))
         connectome.source = Path(source).name

@@ -5,8 +5,8 @@ on the order it visits the cells in, so a chain of memoryless units cannot settl
 therefore publishes its value as a state that changes only at its own event, and a control step is a fixed
 schedule of *phases* of `ticks` LEMS steps each, long enough for every published value to reach its readers:
 
-    phase 0: delayed synapses shift their history (from the second control step on)
-    phase 1: input cells latch the recorded value of this control step
+    phase 0: delayed synapses shift their history (from the second control step on); tapes move to this step's value
+    phase 1: input cells latch the recorded value of this control step (the current of their tapes)
     per substep s (phases 2 + s * stride onwards, stride = layers + 2):
         phase + d - 1: memoryless units at layer d latch act(bias + sum_j w_j x_j)
         phase + layers: leaky units compute v' = (1 - alpha) v + beta (rest + sum_j w_j x_j + sum_k g_k (v_k - v) + s v)
@@ -72,7 +72,8 @@ def _activation(name: str, variable: str = "y") -> str:
     exposed = f' exposure="{variable}"' if variable == "output" else ""
     cases = "".join(f'\n      <Case condition="{c}" value="{v}"/>' if c else f'\n      <Case value="{v}"/>'
                     for c, v in ACTIVATION_CASES[name])
-    return f'\n    <ConditionalDerivedVariable name="{variable}" dimension="none"{exposed}>{cases}\n    </ConditionalDerivedVariable>'
+    head = f'<ConditionalDerivedVariable name="{variable}" dimension="none"{exposed}>'
+    return f"\n    {head}{cases}\n    </ConditionalDerivedVariable>"
 
 
 def memoryless_type(activation: str) -> str:
@@ -106,7 +107,8 @@ def leaky_type(activation: str, euler: bool) -> str:
     commit = '\n      <StateAssignment variable="tap" value="output"/>\n      <StateAssignment variable="v" value="vnext"/>'
     return f"""
 <ComponentType name="{type_name('leaky', activation)}" extends="baseCellMembPot"
-  description="A leaky graded unit, tau dv/dt = rest + sum_j w_j x_j - v + sum_k g_k (v_k - v), output {activation}(v), moved one substep of dt at a time by {method} (alpha = {alpha}, rate = dt (1 + conductance) / tau).">
+  description="A leaky graded unit, tau dv/dt = rest + sum_j w_j x_j - v + sum_k g_k (v_k - v), output {activation}(v),
+    moved one substep of dt at a time by {method} (alpha = {alpha}, rate = dt (1 + conductance) / tau).">
   <Parameter name="tau" dimension="time"/>
   <Parameter name="dt" dimension="time" description="the module's substep"/>
   <Parameter name="rest" dimension="none"/>
@@ -139,7 +141,8 @@ def input_type() -> str:
     latch = '\n      <StateAssignment variable="output" value="y"/>'
     return f"""
 <ComponentType name="ncapInput" extends="baseCell"
-  description="An input unit (joint angle, oscillator, control): at phase 1 of every control step it latches the sum of its inputs in amperes: the recording's pulse for that step (its connections' presynaptic ends add none).">{_clock()}
+  description="An input unit (joint angle, oscillator, control): at phase 1 of every control step it latches the sum
+    of its currents in amperes: its tapes', the recording's value for that step (its connections' ends add none).">{_clock()}
   <Constant name="AMP" dimension="current" value="1A"/>
   <Attachments name="synapses" type="basePointCurrent"/>
   <Exposure name="output" dimension="none"/>
@@ -153,6 +156,43 @@ def input_type() -> str:
     <OnStart><StateAssignment variable="output" value="0"/>{starts}</OnStart>{_events("fired", "phase", latch)}{NO_EVENT}
   </Dynamics>
 </ComponentType>"""
+
+def tape_type(length: int) -> str:
+    """A piece of recording: `length` values from control step `start` on, a current of each value in turn (a
+    shift register moved at phase 0 of its steps, 0 outside them). An input cell's tapes, one after the other, replay
+    its recording at the cost of one condition per tape per LEMS step (a pulse per step would cost one per step)."""
+    values = "".join(f'\n  <Parameter name="v{k}" dimension="none"/>' for k in range(length))
+    states = "".join(f'\n    <StateVariable name="s{k}" dimension="none"/>' for k in range(length))
+    starts = "".join(f'<StateAssignment variable="s{k}" value="v{k}"/>' for k in range(length))
+    shifts = "".join(f'\n      <StateAssignment variable="s{k}" value="s{k + 1}"/>' for k in range(length - 1))
+    due = "t .gt. tick * (ticks * phases * (start + n) + 0.5)"
+    return f"""
+<ComponentType name="ncapTape{length}" extends="basePointCurrent"
+  description="{length} recorded values of an input from control step start on, one a step, as a current of 1 A each.">
+  <Property name="weight" dimension="none" defaultValue="1"/>
+  <Parameter name="start" dimension="none"/>
+  <Parameter name="phases" dimension="none"/>
+  <Parameter name="ticks" dimension="none"/>
+  <Parameter name="tick" dimension="time"/>{values}
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <EventPort name="in" direction="in" description="unused: jLEMS connects an input to its cell through an event port"/>
+  <Dynamics>{states}
+    <StateVariable name="out" dimension="none"/>
+    <StateVariable name="n" dimension="none"/>
+    <DerivedVariable name="i" dimension="current" exposure="i" value="weight * out * AMP"/>
+    <OnStart>{starts}<StateAssignment variable="out" value="0"/><StateAssignment variable="n" value="0"/></OnStart>
+    <OnEvent port="in"/>
+    <OnCondition test="{due} .and. n .lt. {length} - 0.5">
+      <StateAssignment variable="out" value="s0"/>{shifts}
+      <StateAssignment variable="n" value="n + 1"/>
+    </OnCondition>
+    <OnCondition test="{due} .and. n .gt. {length} - 0.5 .and. n .lt. {length} + 0.5">
+      <StateAssignment variable="out" value="0"/>
+      <StateAssignment variable="n" value="n + 1"/>
+    </OnCondition>
+  </Dynamics>
+</ComponentType>"""
+
 
 SYNAPSE_TYPES = """
 <ComponentType name="ncapSilentSynapse" extends="baseGradedSynapse"

@@ -2,8 +2,8 @@
 
 A unit is a population of one cell of its own component (the ComponentTypes of `lems_types`), a chemical synapse a
 continuous (graded) projection carrying its signed effective weight, a gap junction an electrical projection of a
-standard `gapJunction` weighted by its conductance, and every input a cell that replays a recording: one
-`pulseGenerator` (of 1 A) per control step, weighted by the input's value in that step. What the directory holds:
+standard `gapJunction` weighted by its conductance, and every input a cell that replays a recording from its
+tapes (`ncapTape`: a hundred control steps' values each, in turn). What the directory holds:
 
     {name}.net.nml      the NeuroML 2 network (validates against the NeuroML 2 schema)
     ncap_types.xml      the LEMS ComponentTypes of the units and synapses
@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from ..compiler.ir import Instance, Parameter
 from ..compiler.pipeline import Compiled
 from ..compiler.weights import TAU_FLOOR
 from ..language.errors import CircuitError
@@ -33,6 +34,7 @@ from ..plumbing import Location
 from . import lems_types as lt
 
 TICKS = 4  # LEMS steps per phase: a published value reaches every reader within 3 (see `lems_types`)
+TAPE = 100  # recorded values per tape component
 NML_HEADER = ('<neuroml xmlns="http://www.neuroml.org/schema/neuroml2" '
               'xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:schemaLocation="http://www.neuroml.org/schema/'
               'neuroml2 https://raw.github.com/NeuroML/NeuroML2/development/Schemas/NeuroML2/NeuroML_v2.3.1.xsd" id={id}>')
@@ -80,10 +82,9 @@ class Schedule:
                 "ticks": TICKS, "tick": f"{self.tick!r}s"}
 
 
-def effective_values(compiled: Compiled) -> Values:
-    """Each synapse's weight, gap junction's conductance and leaky neuron's time constant as the module uses them."""
-    instance, parameters = compiled.instance, compiled.plan.parameters
-    value = dict(zip((p.name for p in parameters), compiled.module.weights().double().tolist(), strict=True))
+def effective_values(instance: Instance, parameters: Sequence[Parameter], value: Mapping[str, float]) -> Values:
+    """Each synapse's weight, gap junction's conductance and leaky neuron's time constant as the module uses them:
+    its scale times its fixed value or the product of the (constrained) `value` of every parameter driving it."""
     synapse_factor = [1.0] * len(instance.synapses)
     gap_factor = [1.0] * len(instance.gap_junctions)
     tau_factor = [1.0] * len(instance.neurons)
@@ -101,6 +102,13 @@ def effective_values(compiled: Compiled) -> Values:
     taus = tuple(None if n.tau is None else max(float(n.tau) if not isinstance(n.tau, str) else tau_factor[k], TAU_FLOOR)
                  for k, n in enumerate(instance.neurons))
     return Values(weights, conductances, taus)
+
+
+def compiled_values(compiled: Compiled) -> Values:
+    """`effective_values` of a compiled circuit, with its module's constrained parameters in float64."""
+    parameters = compiled.plan.parameters
+    value = dict(zip((p.name for p in parameters), compiled.module.weights().double().tolist(), strict=True))
+    return effective_values(compiled.instance, parameters, value)
 
 
 def population_ids(compiled: Compiled) -> list[str]:
@@ -144,7 +152,7 @@ def check_exportable(compiled: Compiled, values: Values) -> None:
 def export_neuroml(compiled: Compiled, recording: Recording, directory: str | Path) -> list[Path]:
     """Write the NeuroML network and LEMS simulation of `compiled` replaying `recording` into `directory`, whole or
     not at all (a temporary directory, then a rename); returns the files written."""
-    values = effective_values(compiled)
+    values = compiled_values(compiled)
     check_exportable(compiled, values)
     files = _files(compiled, recording, values)
     target = Path(directory)
@@ -184,7 +192,7 @@ def _files(compiled: Compiled, recording: Recording, values: Values) -> dict[str
     name = network_id(compiled)
     schedule = schedule_of(compiled)
     pops = population_ids(compiled)
-    types, cells = _types_and_cells(compiled, values, schedule, pops)
+    types, cells = _types_and_cells(compiled, recording, values, schedule, pops)
     return {
         f"{name}.net.nml": _network(compiled, recording, values, schedule, pops, name),
         "ncap_types.xml": lt.lems_document(types, "ComponentTypes of ncap-graph's units (see ncap_graph.interchange)"),
@@ -193,9 +201,26 @@ def _files(compiled: Compiled, recording: Recording, values: Values) -> dict[str
     }
 
 
-def _types_and_cells(compiled: Compiled, values: Values, schedule: Schedule, pops: list[str]) -> tuple[str, str]:
+def tapes(compiled: Compiled, recording: Recording, pops: list[str]) -> list[tuple[str, str, int, list[float]]]:
+    """(tape id, population, first control step, values padded with 0 to `TAPE`) for every input's recording."""
+    out = []
+    for n, pop in zip(compiled.instance.neurons, pops, strict=True):
+        if n.role != "input":
+            continue
+        trace = [float(x) for x in recording.inputs.get(n.id, [0.0] * recording.steps)]
+        if len(trace) != recording.steps:
+            raise ValueError(f"the recording of {n.id} has {len(trace)} values for {recording.steps} control steps")
+        for start in range(0, recording.steps, TAPE):
+            piece = trace[start : start + TAPE]
+            out.append((f"tape_{pop}_{start // TAPE}", pop, start, piece + [0.0] * (TAPE - len(piece))))
+    return out
+
+
+def _types_and_cells(compiled: Compiled, recording: Recording, values: Values, schedule: Schedule,
+                     pops: list[str]) -> tuple[str, str]:
     """The ComponentTypes the circuit uses and its components: a cell per unit, the synapse kinds."""
-    layers, euler = layer_of(compiled), compiled.plan.dynamics is not None and compiled.plan.dynamics.integration.method == "euler"
+    dynamics = compiled.plan.dynamics
+    layers, euler = layer_of(compiled), dynamics is not None and dynamics.integration.method == "euler"
     conductance = [0.0] * len(compiled.instance.neurons)
     for g, c in zip(compiled.instance.gap_junctions, values.conductances, strict=True):
         conductance[g.a] += c
@@ -216,6 +241,11 @@ def _types_and_cells(compiled: Compiled, values: Values, schedule: Schedule, pop
             types.setdefault(type_, lt.memoryless_type(n.activation))
             cells.append(lt.component(type_, f"cell_{pop}", bias=repr(float(n.bias)), **schedule.clock(1 + layers[n.id])))
     cells += [lt.component("ncapSilentSynapse", "ncap_silent"), lt.component("ncapSynapse", "ncap_synapse")]
+    if any(n.role == "input" for n in compiled.instance.neurons):
+        types["tape"] = lt.tape_type(TAPE)
+        cells += [lt.component(f"ncapTape{TAPE}", tape, start=start, phases=schedule.phases, ticks=TICKS,
+                               tick=f"{schedule.tick!r}s", **{f"v{k}": repr(float(x)) for k, x in enumerate(values)})
+                  for tape, _, start, values in tapes(compiled, recording, pops)]
     for delay in sorted({s.delay for s in compiled.instance.synapses if s.delay}):
         types.setdefault(f"delay{delay}", lt.delayed_synapse_type(delay))
         cells.append(lt.component(f"ncapDelayedSynapse{delay}", f"ncap_synapse_delay{delay}", phases=schedule.phases,
@@ -230,9 +260,6 @@ def _network(compiled: Compiled, recording: Recording, values: Values, schedule:
              f"  <notes>{instance.circuit} compiled by ncap-graph for {instance.joints} joints, replaying "
              f"{recording.steps} control steps of {schedule.timestep!r} s</notes>",
              '  <gapJunction id="ncap_gap" conductance="1S"/>']
-    period = schedule.timestep
-    lines += [f'  <pulseGenerator id="step{c}" delay="{c * period!r}s" duration="{period!r}s" amplitude="1A"/>'
-              for c in range(recording.steps)]
     lines.append(f'  <network id={quoteattr(name)}>')
     for n, pop in zip(instance.neurons, pops, strict=True):
         lines.append(f'    <population id="{pop}" component="cell_{pop}" size="1" type="populationList">'
@@ -249,11 +276,9 @@ def _network(compiled: Compiled, recording: Recording, values: Values, schedule:
         lines.append(f'    <electricalProjection id="gap{k}" presynapticPopulation="{a}" postsynapticPopulation="{b}">'
                      f'<electricalConnectionInstanceW id="0" preCell="../{a}/0/cell_{a}" postCell="../{b}/0/cell_{b}"'
                      f' synapse="ncap_gap" weight="{c!r}"/></electricalProjection>')
-    for n, pop in zip(instance.neurons, pops, strict=True):
-        for c, x in enumerate(recording.inputs.get(n.id, ()) if n.role == "input" else ()):
-            if x:
-                lines.append(f'    <inputList id="in_{pop}_{c}" population="{pop}" component="step{c}"><inputW id="0" '
-                             f'target="../{pop}/0/cell_{pop}" destination="synapses" weight="{float(x)!r}"/></inputList>')
+    for tape, pop, _, _ in tapes(compiled, recording, pops):
+        lines.append(f'    <inputList id="in_{tape}" population="{pop}" component="{tape}"><input id="0" '
+                     f'target="../{pop}/0/cell_{pop}" destination="synapses"/></inputList>')
     lines += ["  </network>", "</neuroml>", ""]
     return "\n".join(lines)
 

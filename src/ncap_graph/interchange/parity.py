@@ -9,6 +9,8 @@ the step's last phase.
 
 from __future__ import annotations
 
+import contextlib
+import io
 import math
 import shutil
 import subprocess
@@ -95,11 +97,11 @@ def jnml_available() -> bool:
 
 def run_jnml(lems_file: Path, timeout: float = 3600) -> float:
     """Run a LEMS file in jNeuroML (no GUI), in its directory; the seconds it took."""
-    from pyneuroml.utils.misc import get_path_to_jnml_jar  # noqa: PLC0415 - optional
+    from pyneuroml.utils.misc import get_path_to_jnml_jar
 
     start = time.perf_counter()
-    done = subprocess.run(["java", "-Xmx2G", "-Djava.awt.headless=true", "-jar", get_path_to_jnml_jar(), lems_file.name, "-nogui"],
-                          cwd=lems_file.parent, capture_output=True, text=True, timeout=timeout, check=False)
+    command = ["java", "-Xmx2G", "-Djava.awt.headless=true", "-jar", get_path_to_jnml_jar(), lems_file.name, "-nogui"]
+    done = subprocess.run(command, cwd=lems_file.parent, capture_output=True, text=True, timeout=timeout, check=False)
     if done.returncode != 0:
         raise RuntimeError(f"jNeuroML failed on {lems_file}:\n{done.stdout[-3000:]}{done.stderr[-3000:]}")
     return time.perf_counter() - start
@@ -109,22 +111,28 @@ def validate(directory: Path, compiled: Compiled) -> None:
     """The network file against the NeuroML 2 schema (libNeuroML's validator, which pyNeuroML's uses) and the LEMS
     file in jNeuroML's LEMS validator (every include, component, type and path resolved). `jnml -validate` on the
     network alone also asks for every cell component in NeuroML files: ours are LEMS components, as c302's W2D."""
-    from neuroml.utils import validate_neuroml2  # noqa: PLC0415 - optional
-    from pyneuroml.pynml import validate_neuroml2_lems_file  # noqa: PLC0415
+    from neuroml.utils import validate_neuroml2
+    from pyneuroml.pynml import validate_neuroml2_lems_file
 
     name = network_id(compiled)
-    validate_neuroml2(str(directory / f"{name}.net.nml"))  # raises where it does not validate
-    if not validate_neuroml2_lems_file(str(directory / f"LEMS_{name}.xml"), max_memory="2G"):
+    with contextlib.redirect_stdout(io.StringIO()):  # "It's valid!"
+        validate_neuroml2(str(directory / f"{name}.net.nml"))  # raises where it does not validate
+        valid = validate_neuroml2_lems_file(str(directory / f"LEMS_{name}.xml"), max_memory="2G")
+    if not valid:
         raise RuntimeError(f"{directory / f'LEMS_{name}.xml'} does not validate in jNeuroML")
 
 
 def lems_traces(compiled: Compiled, directory: Path, steps: int) -> dict[str, np.ndarray]:
-    """What jNeuroML recorded, at the end of every control step (the last LEMS step of its last phase)."""
-    data = np.loadtxt(directory / f"{network_id(compiled)}.units.dat", ndmin=2)
+    """What jNeuroML recorded at the end of every control step (the last LEMS step of its last phase); the other
+    rows are skipped unparsed (a connectome's file holds every LEMS step: tens of millions of numbers)."""
     schedule = schedule_of(compiled)
-    rows = [(t + 1) * schedule.phases * TICKS - 1 for t in range(steps)]
+    stride = schedule.phases * TICKS
+    wanted = {(t + 1) * stride - 1 for t in range(steps)}
+    with open(directory / f"{network_id(compiled)}.units.dat") as lines:
+        rows = [line.split() for k, line in enumerate(lines) if k in wanted]
+    data = np.array(rows, dtype=float)
     columns = quantities(compiled, population_ids(compiled))
-    return {name: data[rows, 1 + k] for k, (name, _) in enumerate(columns)}
+    return {name: data[:, 1 + k] for k, (name, _) in enumerate(columns)}
 
 
 def compare(compiled: Compiled, directory: Path, x0: np.ndarray, jnml_seconds: float) -> Parity:
