@@ -4,6 +4,7 @@ import dataclasses
 from pathlib import Path
 
 import pytest
+import yaml
 
 from conftest import SWIMMER
 from ncap_graph import load_circuit_text
@@ -127,3 +128,111 @@ def test_a_non_finite_value_is_refused():
     recording, _ = parity.episode(dataclasses.replace(compiled), 2)
     with pytest.raises(ValueError, match="NeuroML needs finite values"):
         export_neuroml(compiled, recording, "/nonexistent/never-written")
+
+
+W2D_CELLS = """<Lems>
+<ComponentType name="cellW2D" extends="baseCellMembPotCap"/>
+<ComponentType name="outputSynapse" extends="baseGradedSynapse"/>
+<cellW2D id="GenericNeuronCell" tau="100ms" bias="1" gain="1" state0="0"/>
+<cellW2D id="GenericMuscleCell" tau="100ms" bias="1" gain="1" state0="0"/>
+<outputSynapse id="neuron_to_neuron_exc_w2d" sign="1"/>
+<outputSynapse id="neuron_to_neuron_inh_w2d" sign="-1"/>
+</Lems>
+"""
+WIRING = [("VB1", "VB2", "electrical", 2), ("DB1", "DB2", "electrical", 2), ("AVBL", "VB1", "excitatory", 1),
+          ("AVBL", "DB1", "excitatory", 1)]
+for _k in (1, 2):
+    WIRING += [(f"VB{_k}", f"MVL0{_k}", "excitatory", 3), (f"DB{_k}", f"MDL0{_k}", "excitatory", 3),
+               (f"VB{_k}", f"DD{_k}", "excitatory", 2), (f"DD{_k}", f"MDL0{_k}", "inhibitory", 2)]
+
+
+def _c302(tmp_path: Path, extra: str = "") -> Path:
+    """A c302-like W2D network (populations of one cell, outputSynapse connections, junctions both ways)."""
+    cells = list(dict.fromkeys(c for pre, post, _, _ in WIRING for c in (pre, post)))  # as the edge list meets them
+    lines = ['<neuroml xmlns="http://www.neuroml.org/schema/neuroml2" id="c302_W2D_motor">',
+             '  <include href="cell_W2D.xml"/>', '  <gapJunction id="gj" conductance="1 nS"/>', '  <silentSynapse id="silent"/>',
+             '  <network id="c302_W2D_motor">']
+    for cell in cells:
+        component = "GenericMuscleCell" if cell.startswith("M") else "GenericNeuronCell"
+        transmitter = "GABA" if cell.startswith("DD") else "Acetylcholine"
+        lines.append(f'    <population id="{cell}" component="{component}" size="1" type="populationList">'
+                     f'<property tag="neurotransmitter" value="{transmitter}"/><instance id="0"/></population>')
+    for pre, post, kind, count in WIRING:
+        ends = [(pre, post)] if kind != "electrical" else [(pre, post), (post, pre)]
+        for a, b in ends:
+            tag = "electricalProjection" if kind == "electrical" else "continuousProjection"
+            syn = ('synapse="gj"' if kind == "electrical" else
+                   f'preComponent="silent" postComponent="neuron_to_neuron_{kind[:3]}_w2d"')
+            connection = "electricalConnectionInstanceW" if kind == "electrical" else "continuousConnectionInstanceW"
+            lines.append(f'    <{tag} id="NC_{a}_{b}" presynapticPopulation="{a}" postsynapticPopulation="{b}">'
+                         f'<{connection} id="0" preCell="../{a}/0/x" postCell="../{b}/0/x" {syn} weight="{count}"/></{tag}>')
+    lines += [extra, "  </network>", "</neuroml>", ""]
+    (tmp_path / "cell_W2D.xml").write_text(W2D_CELLS)
+    (tmp_path / "worm.nml").write_text("\n".join(lines))
+    return tmp_path / "worm.nml"
+
+
+def test_a_c302_network_of_graded_cells_reads_as_its_wiring(tmp_path):
+    from ncap_graph.interchange.neuroml_read import read_neuroml
+
+    connectome = read_neuroml(_c302(tmp_path))
+    assert connectome.electrical == {("DB1", "DB2"): 2, ("VB1", "VB2"): 2}  # written both ways, counted once
+    assert connectome.chemical[("DD1", "MDL01")] == 2 and connectome.signs[("DD1", "MDL01")] == "inhibitory"
+    assert connectome.signs[("VB1", "DD1")] == "excitatory" and connectome.transmitters["DD2"] == ("GABA",)
+    assert sum(connectome.chemical.values()) == sum(c for *_, kind, c in WIRING if kind != "electrical")
+
+
+def test_ncap_import_of_a_neuroml_network_is_the_import_of_its_edge_list(tmp_path):
+    from ncap_graph.cli import import_main
+
+    rows = ["pre,post,kind,count,sign"] + [f"{a},{b},{'electrical' if k == 'electrical' else 'chemical'},{c},"
+                                           f"{'' if k == 'electrical' else k}" for a, b, k, c in WIRING]
+    (tmp_path / "worm.csv").write_text("\n".join(rows) + "\n")
+    texts = []
+    for source in (_c302(tmp_path), tmp_path / "worm.csv"):
+        out = tmp_path / f"{source.suffix[1:]}.yaml"
+        assert run_cli(import_main, [str(source), "-o", str(out), "--cells", "VB,DB,DD,AVB*", "--name", "worm"]) == 0
+        compile_circuit(out, joints=5)
+        data = yaml.safe_load(out.read_text())
+        texts.append({key: data[key] for key in data if key not in ("description", "reference")})
+    assert texts[0] == texts[1]
+
+
+@pytest.mark.parametrize(("extra", "message"), [
+    ('<projection id="spikes" presynapticPopulation="VB1" postsynapticPopulation="VB2" synapse="ampa"/>',
+     "worm.nml:{line}: projection spikes: a spiking projection (synapse 'ampa', by spike events)"),
+    ('<population id="X" component="iaf" size="1"/>',
+     "worm.nml:{line}: population X.component: 'iaf' is a spiking cell (iafCell)"),
+    ('<population id="Y" component="nowhere" size="1"/>', "population Y.component: component 'nowhere' is defined neither"),
+    ('<continuousProjection id="e" presynapticPopulation="VB1" postsynapticPopulation="VB2"><continuousConnectionInstanceW '
+     'id="0" preCell="../VB1/0/x" postCell="../VB2/0/x" preComponent="silent" postComponent="exp2" weight="1"/>'
+     '</continuousProjection>', "'exp2' is a expTwoSynapse, a synapse ncap-import does not read"),
+])
+def test_what_an_import_cannot_carry_is_one_located_error(tmp_path, capsys, extra, message):
+    from ncap_graph.cli import import_main
+
+    path = _c302(tmp_path, extra)
+    text = path.read_text().replace("<network", '<iafCell id="iaf"/>\n  <expTwoSynapse id="exp2"/>\n  <network')
+    path.write_text(text)
+    line = next(k for k, row in enumerate(text.splitlines(), 1) if extra[:30] in row)
+    assert run_cli(import_main, [str(path), "-o", str(tmp_path / "out.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 1 and message.format(line=line) in err, err
+    assert not (tmp_path / "out.yaml").exists()
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("<neuroml><network>\n<population id='a'\n", "bad.nml:2: not XML: unclosed token"),
+    ("<Lems/>", "bad.nml:1: Lems: expected a NeuroML 2 document (<neuroml>), found <Lems>"),
+    ("<neuroml/>", "bad.nml:1: neuroml: the file has no <network>"),
+])
+def test_an_unreadable_or_invalid_neuroml_file_is_one_located_error(tmp_path, capsys, text, message):
+    from ncap_graph.cli import import_main
+
+    (tmp_path / "bad.nml").write_text(text)
+    assert run_cli(import_main, [str(tmp_path / "bad.nml"), "-o", str(tmp_path / "out.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("error:") == 1 and message in err, err
+    assert run_cli(import_main, [str(tmp_path / "missing.nml"), "-o", str(tmp_path / "out.yaml")]) == 2
+    assert "cannot read the NeuroML file" in capsys.readouterr().err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.nml"]

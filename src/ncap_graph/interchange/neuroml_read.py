@@ -120,7 +120,7 @@ def read_neuroml(path: str | Path) -> Connectome:
     for element in network.children:
         reader.element(element)
     out = Connectome(cells=reader.cells, chemical=reader.chemical, electrical=reader.electrical,
-                     transmitters=reader.transmitters, signs=reader.signs, source=path.name)
+                     transmitters=reader.transmitters, signs=reader.signs, source=f"NeuroML network {path.name}")
     out.transmitter_source = "the populations' neurotransmitter properties" if reader.transmitters else ""
     return out
 
