@@ -24,6 +24,7 @@ nav:
       - Connectomes from data: connectomes.md
       - Compiling: compiling.md
       - Drawing: drawing.md
+      - Interchange (NeuroML, LEMS): interchange.md
       - Training: training.md
       - Studies: studies.md
       - Navigation: navigation.md
