@@ -1,6 +1,5 @@
 """NeuroML 2 / LEMS interchange: the export's contents, its parity with the module in jNeuroML, import, bad input."""
 
-import dataclasses
 from pathlib import Path
 
 import pytest
@@ -123,9 +122,8 @@ def test_what_the_export_cannot_carry_is_one_located_error_and_nothing_written(c
 
 def test_a_non_finite_value_is_refused():
     compiled = compile_circuit(CPG, joints=5)
-    module = compiled.module
-    module.theta.data[0] = float("nan")
-    recording, _ = parity.episode(dataclasses.replace(compiled), 2)
+    recording, _ = parity.episode(compiled, 2)
+    compiled.module.theta.data[0] = float("nan")
     with pytest.raises(ValueError, match="NeuroML needs finite values"):
         export_neuroml(compiled, recording, "/nonexistent/never-written")
 
