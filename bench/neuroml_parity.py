@@ -49,7 +49,7 @@ def measure(source: Path, steps: int, directory: Path) -> dict:
             "steps": steps, "max_abs_difference": result.max_abs_difference, "worst": result.worst,
             "lems_dt_s": result.lems_dt, "phases_per_step": schedule.phases,
             "lems_steps_per_control_step": schedule.phases * TICKS,
-            "jnml_seconds": round(seconds, 1), "export_seconds": round(exported, 1)}
+            "jnml_seconds": round(seconds, 1), "export_seconds": round(exported, 2)}
 
 
 def main() -> None:

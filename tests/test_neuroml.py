@@ -234,3 +234,13 @@ def test_an_unreadable_or_invalid_neuroml_file_is_one_located_error(tmp_path, ca
     assert run_cli(import_main, [str(tmp_path / "missing.nml"), "-o", str(tmp_path / "out.yaml")]) == 2
     assert "cannot read the NeuroML file" in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.nml"]
+
+
+def test_a_malformed_number_is_located(tmp_path):
+    from ncap_graph.interchange.neuroml_read import read_neuroml
+    from ncap_graph.language.errors import CircuitError
+
+    path = _c302(tmp_path)
+    path.write_text(path.read_text().replace('weight="3"', 'weight="three"', 1))
+    with pytest.raises(CircuitError, match=r"worm.nml:\d+: continuousConnectionInstanceW 0.weight: expected a number"):
+        read_neuroml(path)

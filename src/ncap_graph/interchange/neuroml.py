@@ -207,7 +207,9 @@ def tapes(compiled: Compiled, recording: Recording, pops: list[str]) -> list[tup
     for n, pop in zip(compiled.instance.neurons, pops, strict=True):
         if n.role != "input":
             continue
-        trace = [float(x) for x in recording.inputs.get(n.id, [0.0] * recording.steps)]
+        if n.id not in recording.inputs:
+            raise ValueError(f"the recording has no values for the input {n.id}")
+        trace = [float(x) for x in recording.inputs[n.id]]
         if len(trace) != recording.steps:
             raise ValueError(f"the recording of {n.id} has {len(trace)} values for {recording.steps} control steps")
         for start in range(0, recording.steps, TAPE):

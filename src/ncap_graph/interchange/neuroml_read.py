@@ -142,6 +142,13 @@ class _Network:
         return Location(self.file, element.line, f"{element.tag} {element.attrs.get('id', '')}".strip()
                         + (f".{key}" if key else ""))
 
+    def number(self, element: Element, key: str, default: float) -> float:
+        text = element.attrs.get(key)
+        try:
+            return default if text is None else float(text)
+        except ValueError:
+            raise CircuitError(self.at(element, key), f"expected a number, got '{text}'") from None
+
     def element(self, element: Element) -> None:
         if element.tag == "population":
             self.population(element)
@@ -163,8 +170,10 @@ class _Network:
         if cell.type in SPIKING_CELLS:
             raise CircuitError(self.at(element, "component"), f"'{component}' is a spiking cell ({cell.type})",
                                "ncap-import reads networks of graded cells (as c302's C1 or W2D)")
-        pop = element.attrs["id"]
-        size = int(element.attrs.get("size", len(element.all("instance")) or 1))
+        pop = element.attrs.get("id")
+        if not pop:
+            raise CircuitError(self.at(element), "a population needs an id")
+        size = int(self.number(element, "size", len(element.all("instance")) or 1))
         names = [pop] if size == 1 else [f"{pop}_{k}" for k in range(size)]
         self.members[pop] = names
         self.cells += names
@@ -194,7 +203,7 @@ class _Network:
             if not connection.tag.startswith(("continuousConnection", "electricalConnection")):
                 continue
             pre, post = self.cell(connection, "pre", pre_pop), self.cell(connection, "post", post_pop)
-            weight = float(connection.attrs.get("weight", 1.0))
+            weight = self.number(connection, "weight", 1.0)
             if chemical:
                 self.chemical_synapse(connection, pre, post, weight)
             else:
