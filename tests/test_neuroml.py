@@ -244,3 +244,16 @@ def test_a_malformed_number_is_located(tmp_path):
     path.write_text(path.read_text().replace('weight="3"', 'weight="three"', 1))
     with pytest.raises(CircuitError, match=r"worm.nml:\d+: continuousConnectionInstanceW 0.weight: expected a number"):
         read_neuroml(path)
+
+
+def test_a_trained_run_exports_its_learnt_weights(capsys, tmp_path):
+    from ncap_graph.compiler.artifact import save_artifact
+    from ncap_graph.compiler.pipeline import set_weights
+
+    compiled = compile_circuit(CPG, joints=5)
+    set_weights(compiled.module, {"hco_inhibition": -1.25})
+    (tmp_path / "run").mkdir()
+    save_artifact(compiled, tmp_path / "run" / "model.ncap")
+    code, _ = _compile(capsys, tmp_path / "run", "--format", "neuroml", "-o", tmp_path / "out", "--steps", 2)
+    network = (tmp_path / "out" / "swimmer_cpg.net.nml").read_text()
+    assert code == 0 and network.count('postComponent="ncap_synapse" weight="-1.25"') == 2  # hco_d <-> hco_v

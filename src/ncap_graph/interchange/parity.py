@@ -10,6 +10,7 @@ the step's last phase.
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import io
 import math
 import shutil
@@ -88,11 +89,7 @@ def _activate(name: str, x: float) -> float:
 
 def jnml_available() -> bool:
     """pyNeuroML (which bundles jNeuroML) and a Java runtime, as the export's checks need them."""
-    try:
-        import pyneuroml  # noqa: F401
-    except ImportError:
-        return False
-    return shutil.which("java") is not None
+    return importlib.util.find_spec("pyneuroml") is not None and shutil.which("java") is not None
 
 
 def run_jnml(lems_file: Path, timeout: float = 3600) -> float:
