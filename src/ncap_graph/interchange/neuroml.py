@@ -157,24 +157,31 @@ def export_neuroml(compiled: Compiled, recording: Recording, directory: str | Pa
     files = _files(compiled, recording, values)
     target = Path(directory)
     if target.exists() and not target.is_dir():
-        raise ValueError(f"-o: {target} is a file; the NeuroML export writes a directory")
+        raise ValueError(f"{target} is a file; the NeuroML export writes a directory")
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp"))
+    old = target.with_name(f".{target.name}.old.{os.getpid()}") if target.exists() else None
     try:
         for name, text in files.items():
             (staging / name).write_text(text, encoding="utf-8")
-        os.chmod(staging, 0o755)
-        old = None
-        if target.exists():
-            old = target.with_name(f".{target.name}.old.{os.getpid()}")
+        os.chmod(staging, 0o777 & ~_umask())
+        if old is not None:
             os.replace(target, old)
         os.replace(staging, target)
-        if old is not None:
-            shutil.rmtree(old)
     except BaseException:
+        if old is not None and old.exists() and not target.exists():  # the old export back
+            os.replace(old, target)
         shutil.rmtree(staging, ignore_errors=True)
         raise
+    if old is not None:
+        shutil.rmtree(old)
     return [target / name for name in files]
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def network_id(compiled: Compiled) -> str:
