@@ -44,8 +44,9 @@ def _parity(compiled, tmp_path: Path, steps: int) -> parity.Parity:
 
 
 @needs_jnml
-def test_the_swimmer_cpg_runs_in_jneuroml_as_the_module_does(tmp_path):
-    result = _parity(compile_circuit(CPG, joints=5), tmp_path, 40)
+@pytest.mark.parametrize("circuit", [CPG, SWIMMER], ids=["swimmer_cpg", "swimmer (memoryless)"])
+def test_the_swimmers_run_in_jneuroml_as_the_module_does(tmp_path, circuit):
+    result = _parity(compile_circuit(circuit, joints=5), tmp_path, 40)
     assert result.max_abs_difference < 1e-4, result
 
 

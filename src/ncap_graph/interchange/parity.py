@@ -68,7 +68,7 @@ def module_traces(compiled: Compiled, x0: np.ndarray) -> dict[str, np.ndarray]:
     with torch.no_grad():
         for t, row in enumerate(x0):
             layers = module.run(torch.as_tensor(row).reshape(1, -1), record=True)
-            v = module.state[0, : len(leaky)].numpy()
+            v = module.state[0, : len(leaky)].numpy() if leaky else None
             for i in ids:
                 if i in leaky:
                     traces[f"{i}:v"][t] = v[leaky[i]]
