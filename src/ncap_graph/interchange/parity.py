@@ -10,6 +10,7 @@ the step's last phase.
 from __future__ import annotations
 
 import contextlib
+import copy
 import importlib.util
 import io
 import math
@@ -57,7 +58,7 @@ def episode(compiled: Compiled, steps: int) -> tuple[Recording, np.ndarray]:
 
 def module_traces(compiled: Compiled, x0: np.ndarray) -> dict[str, np.ndarray]:
     """Every unit's value per control step (and a leaky unit's v, as 'id:v') as the float64 module computes it."""
-    module = compiled.module.double()
+    module = copy.deepcopy(compiled.module).double()  # the caller's module left as it is
     module.reset()
     where = {u: (k, r) for k, units in enumerate(module.unit_names) for r, u in enumerate(units)}
     ids = [n.id for n in compiled.instance.neurons]
@@ -78,7 +79,6 @@ def module_traces(compiled: Compiled, x0: np.ndarray) -> dict[str, np.ndarray]:
                 else:
                     k, r = where[i]
                     traces[i][t] = float(layers[k][0, r])
-    module.reset()
     return traces
 
 
