@@ -1,8 +1,10 @@
 """NeuroML 2 / LEMS interchange: the export's contents, its parity with the module in jNeuroML, import, bad input."""
 
+import warnings
 from pathlib import Path
 
 import pytest
+import torch
 import yaml
 
 from conftest import SWIMMER
@@ -10,8 +12,11 @@ from ncap_graph import load_circuit_text
 from ncap_graph.cli import compile_main
 from ncap_graph.compiler.ir import Parameter
 from ncap_graph.compiler.pipeline import compile_circuit
+from ncap_graph.data.datasets import load_dataset
+from ncap_graph.data.importer import ImportOptions, imported
 from ncap_graph.interchange import lems_types, parity
 from ncap_graph.interchange.neuroml import effective_values, export_neuroml, network_id
+from ncap_graph.language.errors import CircuitWarning
 from ncap_graph.plumbing import run_cli
 
 CPG = SWIMMER.parent / "swimmer_cpg.yaml"
@@ -73,6 +78,21 @@ def test_the_export_writes_the_network_its_types_cells_and_simulation(tmp_path):
     assert 'value="rate"' in types  # explicit Euler's alpha
     export_neuroml(compiled, recording, tmp_path / "out")  # again: the directory replaced whole
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]
+
+
+@needs_jnml
+def test_a_factorised_connectome_keeps_parity(tmp_path):
+    """Imported with factorised sharing (group: [out_X, in_Y]): each weight is a product of two trained factors."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CircuitWarning)
+        _, text = imported(load_dataset("cook2019"), ImportOptions(sharing="factorised"))
+    compiled = compile_circuit(load_circuit_text(text), joints=5)
+    assert any(s.gains for s in compiled.instance.synapses)
+    theta = compiled.module.theta
+    with torch.no_grad():  # trained-looking factors, none at its initial +-1
+        theta.copy_(theta * torch.linspace(0.5, 1.5, len(theta)))
+    result = _parity(compiled, tmp_path, 20)
+    assert result.max_abs_difference < 1e-4, result
 
 
 def test_an_effective_weight_is_the_product_of_every_parameter_driving_it():
