@@ -280,8 +280,8 @@ def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bo
         raise ConfigError(Location(str(run.path)), "a run already exists here", hint)
     algo, policy = build(config)
     _say_rounding(config, algo)
-    if hasattr(algo, "method"):  # a choice made for the circuit's size (CMA-ES's covariance)
-        print(f"{config.algo}: {algo.method}", file=sys.stderr)
+    if getattr(algo, "announcement", None):  # a choice made for the circuit's size (CMA-ES's covariance)
+        print(f"{config.algo}: {algo.announcement}", file=sys.stderr)
     try:
         rows: list[dict[str, Any]] = []
         seconds = 0.0

@@ -367,3 +367,27 @@ def test_the_run_says_when_whole_rounds_change_its_steps_and_resume_extends_it(t
     assert run_cli(train_main, ["--resume", str(out), "--steps", "40", "--no-progress"]) == 2
     assert "the run has trained 80 steps already; it cannot be shortened to 40" in capsys.readouterr().err
     assert (out / "log.csv").read_text() == before and RunConfig.load(out / "config.yaml").steps == 80
+
+
+def test_cmaes_takes_a_diagonal_covariance_above_100_parameters_and_says_so(tmp_path, capsys):
+    def built(circuit, **settings):
+        config = RunConfig(circuit=str(ROOT / "connectomes" / circuit), algo="cmaes", env=TINY,
+                           algo_config={"workers": 0, **settings})
+        algo, _ = build(config)
+        algo.close()
+        return algo
+
+    motor, whole = built("celegans_motor.yaml"), built("celegans_cook2019.yaml")
+    assert motor.covariance == "full" and motor.announcement is None  # 97 parameters: CMA-ES as usual
+    assert whole.covariance == "diagonal" and type(whole.optimizer).__name__ == "SepCMA"
+    assert "diagonal covariance (sep-CMA-ES) over 239 parameters" in whole.announcement
+    forced = built("celegans_cook2019.yaml", covariance="full")
+    assert type(forced.optimizer).__name__ == "CMA" and forced.announcement is None
+    args = ["--circuit", str(ROOT / "connectomes" / "celegans_cook2019.yaml"), "--links", "4", "--time-limit", "0.3",
+            "--steps", "40", "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=2",
+            "--set", "episodes=1", "--set", "workers=0", "--no-progress"]
+    assert run_cli(train_main, [*args, "--out", str(tmp_path / "whole")]) == 0
+    assert "cmaes: CMA-ES with a diagonal covariance (sep-CMA-ES) over 239 parameters" in capsys.readouterr().err
+    assert run_cli(train_main, [*args, "--set", "covariance=sparse", "--out", str(tmp_path / "bad")]) == 2
+    assert "covariance must be auto, full or diagonal, got 'sparse'" in capsys.readouterr().err
+    assert not (tmp_path / "bad").exists()

@@ -92,8 +92,10 @@ class CMAES(_Search):
         self.covariance = config.resolved_covariance(len(start))
         strategy = cmaes.CMA if self.covariance == "full" else cmaes.SepCMA
         self.optimizer = strategy(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
-        self.method = (f"CMA-ES with a {self.covariance} covariance over {len(start)} parameters"
-                       + (" (sep-CMA-ES)" if self.covariance == "diagonal" else ""))
+        # what ncap-train says when the circuit's size made the choice (a full covariance is CMA-ES as usual)
+        self.announcement = (f"CMA-ES with a diagonal covariance (sep-CMA-ES) over {len(start)} parameters, as more "
+                             f"than {FULL_COVARIANCE_MAX} make a full one slow to learn"
+                             if config.covariance == "auto" and self.covariance == "diagonal" else None)
 
     def train(self, steps: int) -> dict[str, float]:
         target, scores = self.env_steps + steps, []
