@@ -22,6 +22,7 @@ nav:
   - User guide:
       - The circuit language: language.md
       - Connectomes from data: connectomes.md
+      - The whole worm: whole-worm.md
       - Compiling: compiling.md
       - Drawing: drawing.md
       - Interchange (NeuroML, LEMS): interchange.md
