@@ -335,3 +335,4 @@ def test_the_counts_the_docs_give_of_the_shipped_connectomes_are_the_files(name)
         assert f"the {c['electrical']} electrical class pairs" in (ROOT / "docs" / "connectomes.md").read_text()
     else:
         assert f"{c['units']} units, {c['synapses']:,} synapses, {c['gaps']} gap junctions" in readme
+        assert f"{c['parameters']} parameters" in readme
