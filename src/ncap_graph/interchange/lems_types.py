@@ -32,6 +32,17 @@ ACTIVATION_CASES = {
 CLOCK_PARAMETERS = ("phase", "substeps", "stride", "phases", "ticks")  # dimensionless; `tick` is the LEMS dt
 
 
+
+# what every unit's component type has: the synapses it sums (in amperes), its output and delayed tap, a spike port
+_CELL_PORTS = """
+  <Constant name="AMP" dimension="current" value="1A"/>
+  <Attachments name="synapses" type="basePointCurrent"/>
+  <Exposure name="output" dimension="none"/>
+  <Exposure name="tap" dimension="none"/>
+  <EventPort name="spike" direction="out"
+    description="never fires (jLEMS connects an input to its cell through an event port)"/>"""
+
+
 def type_name(kind: str, activation: str) -> str:
     """`ncapLeakyGraded`, `ncapMemorylessRelu`: the ComponentType of a unit."""
     return f"ncap{kind.capitalize()}{activation.capitalize()}"
@@ -82,12 +93,7 @@ def memoryless_type(activation: str) -> str:
     return f"""
 <ComponentType name="{type_name('memoryless', activation)}" extends="baseCell"
   description="A memoryless unit: at its phase of every substep it latches {activation}(bias + sum of its inputs).">
-  <Parameter name="bias" dimension="none"/>{_clock()}
-  <Constant name="AMP" dimension="current" value="1A"/>
-  <Attachments name="synapses" type="basePointCurrent"/>
-  <Exposure name="output" dimension="none"/>
-  <Exposure name="tap" dimension="none"/>
-  <EventPort name="spike" direction="out" description="never fires (jLEMS connects an input to its cell through an event port)"/>
+  <Parameter name="bias" dimension="none"/>{_clock()}{_CELL_PORTS}
   <Dynamics>
     <StateVariable name="output" dimension="none" exposure="output"/>{states}
     <DerivedVariable name="iSyn" dimension="current" select="synapses[*]/i" reduce="add"/>
@@ -115,13 +121,8 @@ def leaky_type(activation: str, euler: bool) -> str:
   <Parameter name="conductance" dimension="none" description="the sum of its gap junctions' conductances"/>{_clock()}
   <DerivedParameter name="rate" dimension="none" value="dt * (1 + conductance) / tau"/>
   <DerivedParameter name="alpha" dimension="none" value="{alpha}"/>
-  <DerivedParameter name="beta" dimension="none" value="alpha / (1 + conductance)"/>
-  <Constant name="AMP" dimension="current" value="1A"/>
+  <DerivedParameter name="beta" dimension="none" value="alpha / (1 + conductance)"/>{_CELL_PORTS}
   <Constant name="VOLT" dimension="voltage" value="1V"/>
-  <Attachments name="synapses" type="basePointCurrent"/>
-  <Exposure name="output" dimension="none"/>
-  <Exposure name="tap" dimension="none"/>
-  <EventPort name="spike" direction="out" description="never fires (jLEMS connects an input to its cell through an event port)"/>
   <Dynamics>
     <StateVariable name="v" dimension="voltage" exposure="v"/>
     <StateVariable name="vnext" dimension="voltage"/>
@@ -142,12 +143,8 @@ def input_type() -> str:
     return f"""
 <ComponentType name="ncapInput" extends="baseCell"
   description="An input unit (joint angle, oscillator, control): at phase 1 of every control step it latches the sum
-    of its currents in amperes: its tapes', the recording's value for that step (its connections' ends add none).">{_clock()}
-  <Constant name="AMP" dimension="current" value="1A"/>
-  <Attachments name="synapses" type="basePointCurrent"/>
-  <Exposure name="output" dimension="none"/>
-  <Exposure name="tap" dimension="none"/>
-  <EventPort name="spike" direction="out" description="never fires (jLEMS connects an input to its cell through an event port)"/>
+    of its currents in amperes: its tapes', the recording's value for that step (its connections' ends add none).">
+  {_clock()}{_CELL_PORTS}
   <Dynamics>
     <StateVariable name="output" dimension="none" exposure="output"/>{states}
     <DerivedVariable name="iSyn" dimension="current" select="synapses[*]/i" reduce="add"/>
