@@ -2,7 +2,7 @@
 # Regenerate every figure in docs/ (the README's picture among them) from real runs, with the commands the
 # docs give for them. Runs go to runs/ and out/; the two studies to studies/ (their reports too).
 #   bash scripts/figures.sh                  # everything: about 60 minutes on 2 cores (the ablation study ~20, the fast swimmer's 6 runs ~17)
-#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg fast transfer curves d4pg navigate studies
+#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg fast transfer curves d4pg navigate whole studies
 # Not run by CI. Rendering is headless (MUJOCO_GL=egl).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -97,6 +97,19 @@ navigate() {  # docs/navigation.md: the hand-set circuit's swim paths
   ncap-plot-paths runs/navigate-ppo --checkpoint none -o docs/navigate-paths.png
 }
 
+whole() {  # docs/whole-worm.md, docs/lesions.md: the whole connectome's methods, its video and its lesion map
+  local c=connectomes/celegans_cook2019.yaml
+  train_once --circuit $c --steps 2.4e6 --epoch-steps 1e5 --seed 0 --out runs/whole
+  train_once --circuit $c --algo es --steps 4e6 --epoch-steps 1e5 --seed 0 --out runs/whole-es
+  train_once --circuit $c --algo ppo --steps 1.6e5 --epoch-steps 5e4 --seed 0 --out runs/whole-ppo
+  ncap-plot runs/whole runs/whole-es runs/whole-ppo --x seconds --reference "824.9=untrained (10 episodes)" \
+    -o docs/whole-worm-curves.png
+  ncap-play runs/whole --episodes 1 --video docs/whole-worm.mp4 --overlay --time-limit 10
+  ncap-lesion runs/whole --neurons --episodes 5 --out runs/whole/lesions
+  cp runs/whole/lesions/neurons.png docs/celegans-whole-neurons.png
+  python scripts/lesion_phenotypes.py runs/whole/lesions/neurons.csv
+}
+
 studies() {  # docs/results.md: the ablation and transfer studies and their reports
   ncap-sweep sweeps/ablations.yaml && ncap-report studies/ablations
   ncap-sweep sweeps/transfer.yaml && ncap-report studies/transfer
@@ -104,11 +117,11 @@ studies() {  # docs/results.md: the ablation and transfer studies and their repo
 }
 
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg fast transfer curves d4pg navigate studies)
+[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg fast transfer curves d4pg navigate whole studies)
 for part in "${parts[@]}"; do
   case "$part" in
-    drawings|video|activity|cpg|fast|transfer|curves|d4pg|navigate|studies) "$part" ;;
-    *) echo "unknown part '$part' (drawings video activity cpg fast transfer curves d4pg navigate studies)" >&2; exit 2 ;;
+    drawings|video|activity|cpg|fast|transfer|curves|d4pg|navigate|whole|studies) "$part" ;;
+    *) echo "unknown part '$part' (drawings video activity cpg fast transfer curves d4pg navigate whole studies)" >&2; exit 2 ;;
   esac
 done
 echo "regenerated the figures of: ${parts[*]}"
