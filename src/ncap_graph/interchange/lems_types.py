@@ -191,26 +191,25 @@ def tape_type(length: int) -> str:
 </ComponentType>"""
 
 
-SYNAPSE_TYPES = """
-<ComponentType name="ncapSilentSynapse" extends="baseGradedSynapse"
-  description="The presynaptic end of a graded connection: passes on its cell's output and tap, carries no current.">
+# what every synapse's component type has: its weight, a current out and its presynaptic unit's output and tap in
+_SYNAPSE_PORTS = """
   <Property name="weight" dimension="none" defaultValue="1"/>
   <Constant name="AMP" dimension="current" value="1A"/>
   <Exposure name="i" dimension="current"/>
   <Requirement name="output" dimension="none"/>
   <Requirement name="tap" dimension="none"/>
-  <InstanceRequirement name="peer" type="baseGradedSynapse"/>
+  <InstanceRequirement name="peer" type="baseGradedSynapse"/>"""
+
+
+SYNAPSE_TYPES = f"""
+<ComponentType name="ncapSilentSynapse" extends="baseGradedSynapse"
+  description="The presynaptic end of a graded connection: passes on its cell's output and tap, carries no current.">
+  {_SYNAPSE_PORTS}
   <Dynamics><DerivedVariable name="i" dimension="current" exposure="i" value="0 * AMP"/></Dynamics>
 </ComponentType>
 
 <ComponentType name="ncapSynapse" extends="baseGradedSynapse"
-  description="A chemical synapse, graded and signed: a current of weight times its presynaptic unit's output.">
-  <Property name="weight" dimension="none" defaultValue="1"/>
-  <Constant name="AMP" dimension="current" value="1A"/>
-  <Exposure name="i" dimension="current"/>
-  <Requirement name="output" dimension="none"/>
-  <Requirement name="tap" dimension="none"/>
-  <InstanceRequirement name="peer" type="baseGradedSynapse"/>
+  description="A chemical synapse, graded and signed: a current of weight times its presynaptic unit's output.">{_SYNAPSE_PORTS}
   <Dynamics>
     <DerivedVariable name="pre" dimension="none" select="peer/output"/>
     <DerivedVariable name="i" dimension="current" exposure="i" value="weight * pre * AMP"/>
@@ -226,15 +225,9 @@ def delayed_synapse_type(delay: int) -> str:
     return f"""
 <ComponentType name="ncapDelayedSynapse{delay}" extends="baseGradedSynapse"
   description="A chemical synapse delayed by {delay} control steps: weight times its presynaptic unit's value then.">
-  <Property name="weight" dimension="none" defaultValue="1"/>
   <Parameter name="phases" dimension="none"/>
   <Parameter name="ticks" dimension="none"/>
-  <Parameter name="tick" dimension="time"/>
-  <Constant name="AMP" dimension="current" value="1A"/>
-  <Exposure name="i" dimension="current"/>
-  <Requirement name="output" dimension="none"/>
-  <Requirement name="tap" dimension="none"/>
-  <InstanceRequirement name="peer" type="baseGradedSynapse"/>
+  <Parameter name="tick" dimension="time"/>{_SYNAPSE_PORTS}
   <Dynamics>{states}
     <StateVariable name="shifted" dimension="none"/>
     <DerivedVariable name="pre" dimension="none" select="peer/tap"/>
