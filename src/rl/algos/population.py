@@ -22,6 +22,7 @@ import torch
 
 from ..envs import EnvSpec, VectorEnv
 from ..envs.navigate import summarize
+from ..memory import release_freed_memory
 from ..policies import CircuitActor
 from ..workers import Worker, process_context, serve, stop
 
@@ -50,6 +51,8 @@ class _Batch:
             result = self.env.step(act(self.observations))
             returns += result.rewards
             self.observations = result.observations
+        del act  # this generation's weights, before the heap is trimmed
+        release_freed_memory()  # a long run's memory stays flat (see rl.memory)
         return returns.reshape(len(thetas), self.episodes).mean(axis=1), result.episode_metrics
 
     def _policy(self, rows: torch.Tensor) -> Callable[[np.ndarray], np.ndarray]:
