@@ -43,7 +43,7 @@ def test_each_learnable_value_is_driven_by_exactly_one_named_parameter(path, opt
             for k in getattr(p, kind):
                 drivers.setdefault(k, []).append(p.group)
         # a weight is driven by one parameter per group of its product (one, or a factorised pre x post gain)
-        expected = {k: sorted((r.group, *r.gains)) for k, r in enumerate(records) if r.group is not None}
+        expected = {k: sorted(r.groups) for k, r in enumerate(records) if r.groups}
         assert {k: sorted(groups) for k, groups in drivers.items()} == expected
     learnt_tau = [k for k, n in enumerate(instance.neurons) if isinstance(n.tau, str)]
     assert sorted(k for p in parameters for k in p.neurons) == learnt_tau

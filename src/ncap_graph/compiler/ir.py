@@ -69,6 +69,11 @@ class ChemicalSynapse:
     module: str | None = None
     gains: tuple[str, ...] = ()  # positive groups whose parameters multiply `group`'s (factorised sharing)
 
+    @property
+    def groups(self) -> tuple[str, ...]:
+        """The groups whose values' product the weight is (the signed one first); () for a fixed weight."""
+        return () if self.group is None else (self.group, *self.gains)
+
 
 @dataclass(frozen=True)
 class GapJunction:
@@ -83,6 +88,11 @@ class GapJunction:
     note: str = ""
     module: str | None = None
     gains: tuple[str, ...] = ()
+
+    @property
+    def groups(self) -> tuple[str, ...]:
+        """The groups whose values' product the weight is (the signed one first); () for a fixed weight."""
+        return () if self.group is None else (self.group, *self.gains)
 
 
 @dataclass(frozen=True)
@@ -206,18 +216,17 @@ class Instance:
                 attrs["tau_parameter"] = by_neuron[k].name
             graph.add_node(ids[k], **attrs)
         for k, s in enumerate(self.synapses):
-            attrs = {"synapse": s.declaration, "group": _product(s.group, s.gains), "weight": s.weight, "scale": s.scale,
+            attrs = {"synapse": s.declaration, "group": _product(s.groups), "weight": s.weight, "scale": s.scale,
                      "sign": s.sign, "note": s.note, "delay": s.delay, "module": s.module}
             if k in by_synapse:
-                first = _ordered(by_synapse[k], s.group, s.gains)
-                attrs.update(parameter=_product(first[0].name, [p.name for p in first[1:]]), sign=first[0].sign)
+                ordered = _ordered(by_synapse[k], s.groups)
+                attrs.update(parameter=_product([p.name for p in ordered]), sign=ordered[0].sign)
             graph.add_edge(ids[s.pre], ids[s.post], **attrs)
         for k, g in enumerate(self.gap_junctions):
-            junction = {"a": ids[g.a], "b": ids[g.b], "synapse": g.declaration, "group": _product(g.group, g.gains),
+            junction = {"a": ids[g.a], "b": ids[g.b], "synapse": g.declaration, "group": _product(g.groups),
                         "weight": g.weight, "scale": g.scale, "note": g.note, "module": g.module}
             if k in by_gap:
-                names = [p.name for p in _ordered(by_gap[k], g.group, g.gains)]
-                junction["parameter"] = _product(names[0], names[1:])
+                junction["parameter"] = _product([p.name for p in _ordered(by_gap[k], g.groups)])
             graph.graph["gap_junctions"].append(junction)
         return graph
 
@@ -235,12 +244,12 @@ def _record(record: Any) -> dict[str, Any]:
     return d
 
 
-def _product(first: str | None, rest: Sequence[str]) -> str | None:
-    """A weight's groups or parameters as the graph views write them: `a`, or `a*b` for a product."""
-    return first if first is None or not rest else "*".join((first, *rest))
+def _product(names: Sequence[str]) -> str | None:
+    """A weight's groups or parameters as the graph views write them: `a`, or `a*b` for a product; None: fixed."""
+    return "*".join(names) or None
 
 
-def _ordered(parameters: list[Parameter], group: str | None, gains: Sequence[str]) -> list[Parameter]:
+def _ordered(parameters: list[Parameter], groups: Sequence[str]) -> list[Parameter]:
     """The parameters of one weight in the order of its groups (the signed group's first)."""
-    order = {name: k for k, name in enumerate((group, *gains))}
+    order = {name: k for k, name in enumerate(groups)}
     return sorted(parameters, key=lambda p: order.get(p.group, len(order)))

@@ -297,9 +297,9 @@ def _parameters(
             groups[name] = group
             drives[name] = {"synapses": [], "gap_junctions": [], "neurons": []}
 
-    def read(groups_of_value: tuple[str | None, ...], unshared: str, kind: str, index: int) -> tuple[str, ...] | None:
+    def read(groups_of_value: tuple[str, ...], unshared: str, kind: str, index: int) -> tuple[str, ...] | None:
         """The parameters whose product a value is (one, or a factorised weight's several); None: it is fixed."""
-        if groups_of_value[0] is None:
+        if not groups_of_value:
             return None
         names = []
         for group in groups_of_value:
@@ -311,16 +311,16 @@ def _parameters(
 
     if weight_sharing:
         # One parameter per group in force, even with no instance in this body (1 joint: no proprioception): it transfers.
-        in_force = {g for k in instance.declarations for g in (circuit.synapses[k].group, *circuit.synapses[k].gains)} | {
-            n.tau for _, n in taus if isinstance(n.tau, str)}
+        in_force = {g for k in instance.declarations for g in circuit.synapses[k].groups}
+        in_force |= {n.tau for _, n in taus if isinstance(n.tau, str)}
         for g in circuit.groups:
             if g.name in in_force:
                 new(g.name, g.name)
-    origins = [d.get("origin", (u, v)) for u, v, d in edges]
-    entries = [(read((s.group, *s.gains), "->".join(o), "synapses", synapse_of[o]), d["weight"], d["scale"])
-               for s, o, (_, _, d) in zip((instance.synapses[synapse_of[o]] for o in origins), origins, edges, strict=True)]
+    origins = [(d.get("origin", (u, v)), d) for u, v, d in edges]
+    entries = [(read(instance.synapses[synapse_of[o]].groups, "->".join(o), "synapses", synapse_of[o]), d["weight"],
+                d["scale"]) for o, d in origins]
     entries += [(read((n.tau,), n.id, "neurons", k) if isinstance(n.tau, str) else None, n.tau, 1.0) for k, n in taus]
-    entries += [(read((g.group, *g.gains), f"{ids[g.a]}--{ids[g.b]}", "gap_junctions", k), g.weight, g.scale)
+    entries += [(read(g.groups, f"{ids[g.a]}--{ids[g.b]}", "gap_junctions", k), g.weight, g.scale)
                 for k, g in enumerate(instance.gap_junctions)]
     generator = torch.Generator().manual_seed(seed)
     parameters = []

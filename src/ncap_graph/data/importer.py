@@ -293,7 +293,7 @@ class _Writer:
                                          allow_unicode=True)
 
     def header(self) -> list[str]:
-        o, c = self.options, self.connectome
+        o, c, rule = self.options, self.connectome, self.sharing.rule
         from_data = [s for s in self.synapses if isinstance(s.get("map"), dict)]
         electrical = sum(1 for s in from_data if s.get("kind") == "electrical")
         return [f"Imported by ncap-import from {c.source}. Edit freely; re-import to refresh from data.",
@@ -303,13 +303,13 @@ class _Writer:
                 f"muscles in {len(self.by_class)} classes; {len(from_data) - electrical} chemical and {electrical} "
                 "electrical class pairs from data",
                 f"class rules: {'; '.join(o.rules)}; then L/R pairs",
-                f"sharing: {self.rule}" + (f" ({o.sharing})" if o.sharing != self.rule else "")
-                + (f", folds {', '.join(self.folds)}" if self.folds else "") + f"; {self.prior()}",
+                f"sharing: {rule}" + (f" ({o.sharing})" if o.sharing != rule else "")
+                + (f", folds {', '.join(self.sharing.folds)}" if self.sharing.folds else "") + f"; {self.prior()}",
                 f"signs: {'learnt' if o.learn_signs else _table(o.signs)}"]
 
     def prior(self) -> str:
         inactive = sorted({c.cls for c in self.cells.values() if not c.muscle} - self.sharing.active)
-        if not inactive or self.rule == "fixed":
+        if not inactive or self.sharing.rule == "fixed":
             return "every class's gains start at +-1"
         return (f"gains from {len(inactive)} classes outside {', '.join(sorted(self.sharing.active))} start at "
                 f"+-{self.options.inactive_gain:g}")
@@ -318,8 +318,8 @@ class _Writer:
         o = self.options
         dropped = ", ".join(f"{n} {what}" for what, n in self.dropped.items() if n) or "nothing"
         return (f"Wiring from {self.connectome.source}: the cells matching {', '.join(o.cells)}, grouped into classes, "
-                f"their chemical synapses weighted by synapse count x {_RULE_TEXT[self.rule]} "
-                f"({self.rule} sharing) and signed by the presynaptic transmitter "
+                f"their chemical synapses weighted by synapse count x {_RULE_TEXT[self.sharing.rule]} "
+                f"({self.sharing.rule} sharing) and signed by the presynaptic transmitter "
                 f"({'signs learnt' if o.learn_signs else _table(o.signs)}), gap junctions as conductances "
                 f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau {'learnable per class' if o.learn_tau else o.tau}"
                 f" s), graded; body-wall "
@@ -384,9 +384,8 @@ class _Writer:
         motor = [name for name in MOTOR_CIRCUIT if name in neurons]
         active = o.active if o.active is not None else motor or neurons
         check_active(active, list(self.by_class))
-        self.rule, self.folds = rule, folds
-        return Sharing(rule, fold, frozenset(active), o.inactive_gain,
-                       {name: self.transmitter(name) for name in neurons})
+        transmitters = {name: self.transmitter(name) for name in neurons} if rule == "transmitter" else {}
+        return Sharing(rule, tuple(folds), fold, frozenset(active), o.inactive_gain, transmitters)
 
     def chemical_pairs(self) -> dict[tuple[str, str], dict[tuple[str, str], float]]:
         """Chemical contacts per (pre class, post class): (pre cell, post cell or muscle class) -> count."""
@@ -460,7 +459,7 @@ class _Writer:
             entry["kind"] = "electrical"
         entry["map"] = {"contacts": contacts} if electrical else {"contacts": contacts, "normalize": True}
         doc = f"{pre} -> {post} {kind} gain; {len(contacts)} cell pairs, mean count {mean:.3g}"
-        if self.rule == "fixed":
+        if self.sharing.rule == "fixed":
             entry["weight"] = value
         else:
             share = self.sharing

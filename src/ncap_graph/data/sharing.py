@@ -37,7 +37,8 @@ AUTO_MAX_PARAMETERS = 300
 class Sharing:
     """The groups of one import: created as synapses ask for them, with their docs and the rule that made them."""
 
-    rule: str
+    rule: str  # resolved: not auto
+    folds: tuple[str, ...]  # the folds asked for ("dv", NAME=A,B), as the file's header records them
     fold: Mapping[str, str]  # class -> the name it shares under (folded classes only)
     active: frozenset[str]
     inactive_gain: float

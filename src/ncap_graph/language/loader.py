@@ -186,7 +186,7 @@ class _Reader(NeuronSections, SynapseSections):
 
     def warn_unused(self, circuit: Circuit) -> None:
         used_pre = {s.pre for s in circuit.synapses}
-        used_groups = {g for s in circuit.synapses for g in (s.group, *s.gains)}
+        used_groups = {g for s in circuit.synapses for g in s.groups}
         used_groups |= {n.tau for n in circuit.neurons if isinstance(n.tau, str)}
         for n in circuit.neurons:
             if n.role == "input" and n.name not in used_pre:

@@ -159,6 +159,11 @@ class Synapse(Declared):
     at: Location | None = field(default=None, compare=False)  # where it was written, in its own file (a base's)
 
     @property
+    def groups(self) -> tuple[str, ...]:
+        """The groups whose values' product the weight is (the signed one first); () for a fixed weight."""
+        return () if self.group is None else (self.group, *self.gains)
+
+    @property
     def resolved_sign(self) -> Sign:
         """The declared sign, else that of the fixed weight ('unsigned' for a group: ask the group)."""
         if self.sign is not None:
@@ -279,7 +284,7 @@ def _synapse_dict(s: Synapse) -> dict[str, Any]:
     else:
         d["map"] = s.map.kind
     if s.group is not None:
-        d["group"] = [s.group, *s.gains] if s.gains else s.group
+        d["group"] = list(s.groups) if s.gains else s.group
     if s.weight is not None:
         d["weight"] = s.weight
     if s.delay:
