@@ -317,7 +317,7 @@ def _output_file(name: str) -> Path:
 def _import_parser() -> argparse.ArgumentParser:
     from .data.body import MOTOR_CIRCUIT
     from .data.datasets import DATASETS
-    from .data.importer import DEFAULT_SIGNS
+    from .data.importer import DEFAULT_SIGNS, TABLE_ABOVE
 
     parser = argparse.ArgumentParser(
         prog="ncap-import", description="Import published wiring (a cect dataset, an edge-list CSV or a NeuroML 2 "
@@ -351,6 +351,10 @@ def _import_parser() -> argparse.ArgumentParser:
     parser.add_argument("--muscles", choices=("joint", "cell"), default="joint",
                         help="joint: a motor neuron drives its own joint's muscles (default); cell: each synapse the "
                         "joint of its muscle")
+    parser.add_argument("--synapses", choices=("auto", "list", "table"), default="auto",
+                        help="how the synapses from data are written: list (a synapses entry per class pair), table (a "
+                        "synapse_table row per contact, read ~10x faster) or auto (default: the table above "
+                        f"{TABLE_ABOVE:,} contacts)")
     parser.add_argument("--drive", help="classes tonically active (rest 1), comma-separated (default: AVB if selected)")
     parser.add_argument("--proprioception",
                         help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
@@ -412,7 +416,8 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
         inactive_gain=args.inactive_gain, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
-        oscillators=not args.no_oscillators, muscles=args.muscles, tau=args.tau, learn_tau=args.learn_tau, strength=args.strength,
+        oscillators=not args.no_oscillators, muscles=args.muscles, synapses=args.synapses, tau=args.tau,
+        learn_tau=args.learn_tau, strength=args.strength,
         gap_strength=args.gap_strength, nmj_strength=args.nmj_strength,
         name=args.name or output.stem, command=_command("ncap-import", argv, output))
 

@@ -7,11 +7,13 @@ every command-line body runs under `run_cli`, which turns errors into one messag
 from __future__ import annotations
 
 import difflib
+import gc
 import os
 import sys
 import tempfile
 import warnings
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -61,6 +63,19 @@ def did_you_mean(name: object, choices: Iterable[str]) -> str | None:
     if close:
         return f"did you mean '{close[0]}'?"
     return "expected one of: " + ", ".join(options)
+
+
+@contextmanager
+def without_cycle_collection() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while building many small objects that all stay alive: on a large
+    connectome's hundreds of thousands of records its repeated passes took over half of a load's or compile's time."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()
 
 
 def atomic_torch_save(payload: Any, path: Path) -> None:

@@ -14,7 +14,7 @@ import torch
 from ..language.errors import CircuitError, CircuitWarning
 from ..language.loader import load_circuit
 from ..language.spec import Circuit
-from ..plumbing import Location
+from ..plumbing import Location, without_cycle_collection
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .ir import Instance
 from .module import CircuitModule
@@ -104,6 +104,7 @@ def compile_circuit(
     return compile_with_options(circuit, options)
 
 
+@without_cycle_collection()
 def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
     modules = {m.name: m.name in options.modules for m in circuit.modules}
     with warnings.catch_warnings(record=True) as caught:

@@ -35,11 +35,10 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-import yaml
-
 from ..language.errors import CircuitError, CircuitWarning
 from ..language.spec import plain_number
-from ..plumbing import Location, did_you_mean
+from ..language.table import circuit_text, tabulated
+from ..plumbing import Location, did_you_mean, without_cycle_collection
 from .body import (
     LUMPED_MUSCLES,
     MOTOR_CIRCUIT,
@@ -57,6 +56,7 @@ DEFAULT_RULES: tuple[str, ...] = (
     r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail
     r"^(?P<class>M[DV])[LR](?P<index>\d+)$",  # body-wall muscles: dorsal / ventral, left and right, 24 along the body
 )
+TABLE_ABOVE = 10_000  # contacts: a larger connectome's synapses are written as a table, which YAML reads ~10x faster
 DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitatory", "Glutamate": "excitatory"}
 
 
@@ -85,6 +85,7 @@ class ImportOptions:
     gap_strength: float = 0.01  # a typical gap junction's initial conductance (over the mean count)
     nmj_strength: float = 3.0  # a typical neuromuscular synapse's initial weight (over the mean count)
     muscles: str = "joint"  # "joint": a motor neuron drives its own joint's muscles; "cell": each muscle's joint
+    synapses: str = "auto"  # "list", "table" (a synapse_table row per contact) or "auto": the table above TABLE_ABOVE
     name: str = ""
     command: str = ""  # the command line that wrote the file, for its header
 
@@ -130,6 +131,7 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
     return imported(connectome, options)[1]
 
 
+@without_cycle_collection()
 def imported(connectome: Connectome, options: ImportOptions) -> tuple[dict[str, Any], str]:
     """The circuit file's data and its text: the data validates as the text would, without parsing it again."""
     classes = with_muscles(classify(connectome.cells, options.rules), connectome.cells, options)
@@ -175,7 +177,6 @@ def imported(connectome: Connectome, options: ImportOptions) -> tuple[dict[str, 
     return data, writer.text(data)
 
 
-_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter, where installed: the same text, ~4x faster
 _BODY_NAMES = {"q", "q_d", "q_v", "osc_d", "osc_v", "torque"}
 
 
@@ -287,10 +288,11 @@ class _Writer:
         }
 
     def text(self, data: Mapping[str, Any]) -> str:
-        """`data` as the file's text, its provenance in a comment header first."""
+        """`data` as the file's text, its provenance in a comment header first, its synapses from data a table if asked."""
+        contacts = sum(len(s["map"]["contacts"]) for s in self.synapses if isinstance(s.get("map"), dict))
+        table = self.options.synapses == "table" or (self.options.synapses == "auto" and contacts > TABLE_ABOVE)
         header = "\n".join(f"# {line}".rstrip() for line in self.header())
-        return header + "\n" + yaml.dump(data, Dumper=_DUMPER, sort_keys=False, default_flow_style=None, width=110,
-                                         allow_unicode=True)
+        return header + "\n" + circuit_text(tabulated(data) if table else data)
 
     def header(self) -> list[str]:
         o, c, rule = self.options, self.connectome, self.sharing.rule

@@ -16,16 +16,17 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from ..plumbing import Location
+from ..plumbing import Location, without_cycle_collection
 from ..reader import got, is_count, kind
 from .errors import CircuitError, CircuitWarning
 from .neurons import NeuronSections
 from .source import line_of, load_located, read_source
 from .spec import METHODS, Circuit, Group, Integration, Module, NeuronClass
 from .synapses import SynapseSections, electrical_problem, map_problem
+from .table import table_entries
 
 _TOP_KEYS = ("name", "extends", "description", "reference", "constants", "integration", "modules", "neurons", "groups",
-             "synapses")
+             "synapses", "synapse_table")
 _MODULE_KEYS = ("default", "doc")
 _INTEGRATION_KEYS = ("timestep", "substeps", "method")
 
@@ -58,10 +59,12 @@ def load_circuit(path: str | Path) -> Circuit:
     return load_circuit_text(read_source(found, "circuit file"), str(found))
 
 
+@without_cycle_collection()
 def load_circuit_text(text: str, file: str | None = None) -> Circuit:
     return load_circuit_data(load_located(text, file), file)
 
 
+@without_cycle_collection()
 def load_circuit_data(data: Any, file: str | None = None, extending: tuple[Path, ...] = ()) -> Circuit:
     """Validate parsed YAML (or plain dicts, e.g. from an artifact) into a Circuit.
 
@@ -82,7 +85,7 @@ class _Reader(NeuronSections, SynapseSections):
 
     def circuit(self, data: Any) -> Circuit:
         extending = isinstance(data, Mapping) and "extends" in data
-        top = self.fields(data, "", _TOP_KEYS, () if extending else ("neurons", "synapses"))
+        top = self.fields(data, "", _TOP_KEYS, () if extending else ("neurons",))
         base = self.base(top) if extending else Circuit("", (), ())  # no base: nothing to add to
         name = self.text(top, "name", "") or (Path(self.file).stem if self.file else "circuit")
         constants = dict(base.constants) | dict(self.constants(top.get("constants") or {}, top))
@@ -95,7 +98,8 @@ class _Reader(NeuronSections, SynapseSections):
             raise self.error(top.get("neurons"), None, "neurons", "the circuit has no output neuron", hint)
         self.check_cells(neurons, top.get("neurons"))
         self.check_base_synapses(base, top, neurons, groups)
-        synapses = self.synapses(top.get("synapses", []), top, neurons, groups, list(modules), constants, base)
+        table = table_entries(top["synapse_table"], self.file, line_of(top, "synapse_table")) if "synapse_table" in top else []
+        synapses = self.synapses(top.get("synapses", []), table, top, neurons, groups, list(modules), constants, base)
         circuit = Circuit(
             name=name,
             neurons=tuple(neurons.values()),

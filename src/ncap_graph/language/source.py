@@ -40,6 +40,13 @@ class LocatedDict(dict):
     key_lines: dict[str, int]
 
 
+class LocatedText(str):
+    """A literal block scalar (`key: |`) from YAML: its text's lines are the file's lines after `line`, the
+    line of its `|`."""
+
+    line: int | None = None
+
+
 class LocatedList(list):
     """A sequence from YAML that knows the line of itself and of each item."""
 
@@ -167,7 +174,11 @@ class _Builder:
         the text does not fit (`!!int abc`, an unquoted 2001-13-01 read as a date) makes the constructor raise what
         its Python conversion raises: both are located errors here."""
         if node.tag == _STR:  # the common case, as PyYAML's constructor would read it, without its dispatch
-            return node.value
+            if node.style != "|":
+                return node.value
+            text = LocatedText(node.value)
+            text.line = node.start_mark.line + 1
+            return text
         where = Location(self.file, node.start_mark.line + 1, path)
         if node.tag == "tag:yaml.org,2002:merge":
             raise CircuitError(where, "YAML merge keys (<<) are not supported", "write the fields out")

@@ -21,6 +21,7 @@ class SynapseSections(CircuitFields):
     def synapses(
         self,
         data: Any,
+        table: list,
         top: Any,
         neurons: dict[str, NeuronClass],
         groups: dict[str, Group],
@@ -28,24 +29,28 @@ class SynapseSections(CircuitFields):
         constants: dict[str, int],
         base: Circuit,
     ) -> tuple[Synapse, ...]:
-        """The file's synapses (an extending file's may be none); a repeat of a base synapse is a duplicate."""
-        if not isinstance(data, list) or not (data or base.synapses):
-            raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses")
+        """The file's synapses, its list's then its table's (an extending file's may be none); a repeat of a base
+        synapse is a duplicate."""
+        if ("synapses" in top and not isinstance(data, list)) or not (data or table or base.synapses):
+            raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses (or a synapse_table)")
         out: list[Synapse] = []
         seen: dict[tuple[str, str, IndexMap, str], str] = {
             (syn.pre, syn.post, syn.map, syn.kind): str(syn.located(base.file, f"synapses[{k}]"))
             for k, syn in enumerate(base.synapses)
         }
-        for index, body in enumerate(data):
-            path = f"synapses[{index}]"
+        entries = [(data, index, f"synapses[{index}]") for index in range(len(data))]
+        entries += [(table, index, "synapse_table") for index in range(len(table))]
+        for section, index, path in entries:
+            body = section[index]
             if not isinstance(body, Mapping):
-                raise self.error(data, index, path, f"expected a mapping {{from, to, ...}}, got {kind(body)}")
+                raise self.error(section, index, path, f"expected a mapping {{from, to, ...}}, got {kind(body)}")
             body = self.fields(body, path, _SYNAPSE_KEYS, ("from", "to"))
-            synapse = self.synapse(body, path, neurons, groups, modules, constants, line_of(data, index))
+            synapse = self.synapse(body, path, neurons, groups, modules, constants, line_of(section, index))
             key = (synapse.pre, synapse.post, synapse.map, synapse.kind)
             if key in seen:
-                raise self.error(data, index, path, f"duplicate synapse {synapse.pre} -> {synapse.post}", f"same as {seen[key]}")
-            seen[key] = path
+                raise self.error(section, index, path, f"duplicate synapse {synapse.pre} -> {synapse.post}",
+                                 f"same as {seen[key]}")
+            seen[key] = str(synapse.at) if section is table else path
             out.append(synapse)
         return tuple(out)
 

@@ -1,0 +1,179 @@
+"""The synapse table: a circuit's data-derived synapses as one text table, a row per cell contact.
+
+Written as YAML lists, a connectome of tens of thousands of cell pairs is a million YAML nodes, and PyYAML takes
+seconds to read or write them. As a literal block (`synapse_table: |`) it is one scalar: the first line names the
+columns, each later line is one contact (pre cell, post cell, count) of the synapse its other columns describe.
+Rows with the same `from`, `to` and `kind` are one synapse and give the same values in its other columns; `-`
+leaves a column unset. The table reads into the entries a `synapses:` list holds, located at their rows, and is
+validated as they are, so the two forms are one language.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
+
+import yaml
+
+from ..plumbing import Location, did_you_mean
+from ..reader import got
+from .errors import CircuitError
+from .source import LocatedDict, LocatedList, LocatedText
+
+# A synapse's fields, then its contact's; `normalize` is the contacts map's
+COLUMNS = ("from", "to", "kind", "group", "weight", "scale", "sign", "delay", "normalize", "pre", "post", "count")
+REQUIRED = ("from", "to", "pre", "post", "count")
+UNSET = "-"
+_SYNAPSE = COLUMNS[:9]
+_NUMBERS = {"weight", "scale", "delay", "count"}
+_BOOLEANS = {"true": True, "false": False}
+_TOKEN = re.compile(r"^[^\s#][^\s]*$")
+_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter, where installed: the same text, ~4x faster
+
+
+def is_table_token(value: str) -> bool:
+    """Whether a name can be written as one cell of the table (no blanks, not a comment, not `-`)."""
+    return value != UNSET and bool(_TOKEN.match(value))
+
+
+def table_entries(raw: Any, file: str | None, line: int | None) -> LocatedList:
+    """The synapse entries a table's text holds, each a `synapses:` list entry whose keys are located at its first
+    row and whose contacts at their own rows. `line` is the line of the table's key in the file (None for plain
+    data); a table in a file must be a literal block, whose rows then fall on the lines after its `|`."""
+    where = Location(file, line, "synapse_table")
+    if not isinstance(raw, str):
+        raise CircuitError(where, f"expected the table as a literal block of text (synapse_table: |), got {got(raw)}")
+    if line is not None and not isinstance(raw, LocatedText):
+        raise CircuitError(where, "the synapse table must be a literal block, so that each row is one line",
+                           "write 'synapse_table: |' and the rows below it, indented")
+    first = raw.line + 1 if isinstance(raw, LocatedText) and raw.line is not None else None
+    rows = [(None if first is None else first + k, text.split()) for k, text in enumerate(raw.split("\n"))]
+    rows = [(at, cells) for at, cells in rows if cells and not cells[0].startswith("#")]
+    if not rows:
+        raise CircuitError(where, "the synapse table is empty", f"its first line names the columns: {' '.join(COLUMNS)}")
+    header_line, columns = rows[0]
+    _check_columns(columns, Location(file, header_line, "synapse_table"))
+    entries, synapses = LocatedList(), {}  # (from, to, kind) -> (first row's line, its synapse columns, entry)
+    entries.line, entries.item_lines = line, []
+    for at, cells in rows[1:]:
+        here = Location(file, at, "synapse_table")
+        if len(cells) != len(columns):
+            raise CircuitError(here, f"the row has {len(cells)} values for {len(columns)} columns", " ".join(columns))
+        row = dict(zip(columns, cells, strict=True))
+        key = (row["from"], row["to"], row.get("kind", UNSET))
+        fields = {c: row[c] for c in _SYNAPSE if c in row and row[c] != UNSET}
+        if key not in synapses:
+            synapses[key] = (at, fields, _entry(fields, at))
+            entries.append(synapses[key][2])
+            entries.item_lines.append(at)
+        first_at, first_fields, entry = synapses[key]
+        if fields != first_fields:
+            column = next(c for c in _SYNAPSE if fields.get(c) != first_fields.get(c))
+            raise CircuitError(here, f"{column} {fields.get(column, UNSET)} differs from {first_fields.get(column, UNSET)} "
+                               f"on the first row of {key[0]} -> {key[1]}" + (f" (line {first_at})" if first_at else ""),
+                               "a synapse's rows differ only in pre, post and count")
+        contacts = entry["map"]["contacts"]
+        contacts.append(_located_list([row["pre"], row["post"], _value("count", row["count"])], at))
+        contacts.item_lines.append(at)
+    return entries
+
+
+def _check_columns(columns: Sequence[str], where: Location) -> None:
+    for name in columns:
+        if name not in COLUMNS:
+            raise CircuitError(where, f"unknown column '{name}'", did_you_mean(name, COLUMNS))
+    repeated = sorted({c for c in columns if columns.count(c) > 1})
+    if repeated:
+        raise CircuitError(where, f"column '{repeated[0]}' is named twice")
+    missing = [c for c in REQUIRED if c not in columns]
+    if missing:
+        raise CircuitError(where, f"the table has no '{missing[0]}' column", f"it needs {', '.join(REQUIRED)}")
+
+
+def _entry(fields: Mapping[str, str], at: int | None) -> LocatedDict:
+    """A synapse entry from a row's synapse columns, every key on the row's line."""
+    entry = LocatedDict()
+    for column, value in fields.items():
+        if column == "normalize":
+            continue
+        entry[column] = _group(value, at) if column == "group" else _value(column, value)
+    index_map = LocatedDict(contacts=_located_list([], at))
+    if "normalize" in fields:
+        index_map["normalize"] = _BOOLEANS.get(fields["normalize"].lower(), fields["normalize"])
+    entry["map"] = index_map
+    for located in (entry, index_map):
+        located.line, located.key_lines = at, dict.fromkeys(located, at)
+    return entry
+
+
+def _located_list(items: list, at: int | None) -> LocatedList:
+    out = LocatedList(items)
+    out.line, out.item_lines = at, [at] * len(items)
+    return out
+
+
+def _group(value: str, at: int | None) -> str | LocatedList:
+    """`NAME`, or `A*B`: the product of groups, as `group: [A, B]` writes it."""
+    return value if "*" not in value else _located_list(value.split("*"), at)
+
+
+def _value(column: str, text: str) -> Any:
+    """A cell as YAML would read it: numbers in number columns (anything else stays text, for the validator to name)."""
+    if column not in _NUMBERS:
+        return text
+    try:
+        return int(text)
+    except ValueError:
+        try:
+            return float(text)
+        except ValueError:
+            return text
+
+
+def table_text(synapses: Iterable[Mapping[str, Any]]) -> str:
+    """The rows of `synapses` (entries with contacts maps, as a `synapses:` list writes them) as a table whose
+    columns line up; a column no synapse sets is left out."""
+    rows = []
+    for synapse in synapses:
+        index_map = synapse["map"]
+        group = synapse.get("group")
+        fields = {**synapse, "group": "*".join(group) if isinstance(group, list) else group,
+                  "normalize": "true" if index_map.get("normalize") else None}
+        head = [_cell(fields.get(c)) for c in _SYNAPSE]
+        rows.extend([*head, a, b, _cell(n)] for a, b, n in index_map["contacts"])
+    used = [k for k, c in enumerate(COLUMNS) if c in REQUIRED or any(row[k] != UNSET for row in rows)]
+    table = [[COLUMNS[k] for k in used], *([row[k] for k in used] for row in rows)]
+    widths = [max(len(row[k]) for row in table) for k in range(len(used))]
+    return "".join(" ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip() + "\n" for row in table)
+
+
+def _cell(value: Any) -> str:
+    return UNSET if value is None else str(value)
+
+
+def tabulated(data: Mapping[str, Any]) -> dict[str, Any]:
+    """Circuit data with its synapses from data (contacts maps) moved from the `synapses` list into a
+    `synapse_table`, written last; a synapse the table cannot hold (a name with a blank, a module, a note) stays."""
+    rows, kept = [], []
+    for synapse in data.get("synapses", []):
+        (rows if _tabular(synapse) else kept).append(synapse)
+    out = {k: v for k, v in data.items() if k != "synapses" or kept} | ({"synapses": kept} if kept else {})
+    return out | ({"synapse_table": table_text(rows)} if rows else {})
+
+
+def _tabular(synapse: Mapping[str, Any]) -> bool:
+    index_map, group = synapse.get("map"), synapse.get("group")
+    if not (isinstance(index_map, Mapping) and "contacts" in index_map) or set(synapse) - {*_SYNAPSE, "map"}:
+        return False
+    names = [synapse["from"], synapse["to"], *(group if isinstance(group, list) else [group or "-x"])]
+    names += [cell for a, b, _ in index_map["contacts"] for cell in (a, b)]
+    return all(isinstance(name, str) and is_table_token(name) for name in names)
+
+
+def circuit_text(data: Mapping[str, Any]) -> str:
+    """Circuit data as YAML (libyaml's emitter where installed), its synapse table as a literal block at the end."""
+    rest = {k: v for k, v in data.items() if k != "synapse_table"}
+    text = yaml.dump(rest, Dumper=_DUMPER, sort_keys=False, default_flow_style=None, width=110, allow_unicode=True)
+    table = data.get("synapse_table")
+    return text + ("synapse_table: |\n" + "".join(f"  {row}\n" for row in table.splitlines()) if table else "")
