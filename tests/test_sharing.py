@@ -157,3 +157,63 @@ def test_a_shipped_imported_file_records_its_rules():
     assert "sharing: factorised" in head and "start at +-0.25" in head
     groups = yaml.safe_load((ROOT / "connectomes" / "celegans_motor.yaml").read_text())["groups"]
     assert {g["rule"] for g in groups.values()} == {"class pair", "proprioception", "head oscillator"}
+
+
+def test_the_type_rule_shares_one_gain_per_cell_type_pair_and_sign():
+    data, text = _whole(sharing="type")
+    groups = data["groups"]
+    assert {g["rule"] for g in groups.values()} == {"cell type pair", "proprioception", "head oscillator"}
+    assert len(groups) <= 60  # a whole connectome in a few dozen gains
+    chemical = {(s["from"], s["to"]): s["group"] for s in data["synapses"]
+                if isinstance(s.get("map"), dict) and s.get("kind") != "electrical"}
+    assert chemical["DB", "MD"] == chemical["VA", "MV"] == "motor_muscle_excitatory"
+    assert chemical["DD", "MD"] == "motor_muscle_inhibitory" and groups["motor_muscle_inhibitory"]["sign"] == "inhibitory"
+    assert chemical["AVB", "VB"] == chemical["AVA", "DA"] == "interneuron_motor_excitatory"
+    assert chemical["AWC", "AIY"] == chemical["ASE", "AIB"] == "sensory_interneuron_excitatory"
+    # a type starts active when one of its classes is (AVA, AVB: interneurons); sensory types start weak
+    assert groups["interneuron_motor_excitatory"]["init"] == 1.0
+    assert abs(groups["sensory_interneuron_excitatory"]["init"]) == 0.25
+    assert compile_circuit(load_circuit_text(text), joints=5).n_parameters == len(groups)
+
+
+def test_the_shipped_cell_types_cover_every_hermaphrodite_neuron():
+    from ncap_graph.data.sharing import CELL_TYPES, read_cell_types
+
+    types = read_cell_types(CELL_TYPES)
+    neurons = [c for c in load_dataset("cook2019").cells if c[0].isupper() and not c.startswith(("MDL", "MDR", "MVL", "MVR",
+                                                                                                 "CEPsh", "GLR"))]
+    assert len(neurons) == 302 and all(c in types for c in neurons)
+    assert (types["AVBL"], types["DB01" if "DB01" in types else "DB1"], types["ASEL"], types["M1"]) == (
+        "interneuron", "motor", "sensory", "pharyngeal")
+
+
+def test_a_users_cell_type_table_types_another_species(tmp_path):
+    edges = tmp_path / "e.csv"
+    edges.write_text("pre,post,kind,count,sign\ns1,i1,chemical,2,excitatory\ni1,m1,chemical,3,excitatory\n"
+                     "m1,MDL01,chemical,4,excitatory\nm1,MVL01,chemical,4,excitatory\n")
+    table = tmp_path / "types.csv"
+    table.write_text("cell,type\ns1,sensory\ni1,inter\nm1,motor\n")
+    out = tmp_path / "c.yaml"
+    argv = [str(edges), "--sharing", "type", "--cell-types", str(table), "-o", str(out)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        assert run_cli(import_main, argv) == 0
+    groups = yaml.safe_load(out.read_text())["groups"]
+    assert {"sensory_inter_excitatory", "inter_motor_excitatory", "motor_muscle_excitatory"} <= set(groups)
+
+
+@pytest.mark.parametrize(("table", "message"), [
+    ("cell,kind\nAVBL,inter\n", "types.csv:1: expected the header 'cell,type'"),
+    ("cell,type\nAVBL,inter\nAVBL,motor\n", "types.csv:3: cell 'AVBL' is typed twice"),
+    ("cell,type\n\nAVBL,two words\n", "types.csv:3: expected a cell and a type"),
+    ("cell,type\nAVBL\n", "types.csv:2: expected a cell and a type"),
+    ("cell,type\nNOSUCH,inter\n", "--sharing type: no selected cell has a type in"),
+    (None, "types.csv: cannot read the cell-type table: No such file or directory"),
+])
+def test_a_bad_cell_type_table_exits_2_and_writes_nothing(tmp_path, capsys, table, message):
+    path, out = tmp_path / "types.csv", tmp_path / "out.yaml"
+    if table is not None:
+        path.write_text(table)
+    assert run_cli(import_main, ["cook2019", "--sharing", "type", "--cell-types", str(path), "-o", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err and not out.exists()

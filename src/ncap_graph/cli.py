@@ -379,11 +379,15 @@ def _sharing_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--sharing", choices=RULES, default="auto",
                         help="the gains a weight (count x scale) is made of. class: one per (pre class, post class, kind); "
                         "factorised: a presynaptic class's signed gain x a postsynaptic class's, one gap-junction gain; "
-                        "transmitter: one per (presynaptic transmitter, post class); fixed: +-1, only time constants "
+                        "transmitter: one per (presynaptic transmitter, post class); type: one per (pre cell type, "
+                        "post cell type, sign), see --cell-types; fixed: +-1, only time constants "
                         f"learnable; auto (default): class up to {AUTO_MAX_PARAMETERS} parameters, else factorised")
     parser.add_argument("--fold", action="append", metavar="dv|NAME=A,B",
                         help="classes that share gains: dv (every dorsal/ventral pair, e.g. SMDD+SMDV, DA+VA; the default "
                         "with factorised sharing), or NAME=CLASS,CLASS; repeat for more; --fold none for no folds")
+    parser.add_argument("--cell-types", metavar="FILE.csv",
+                        help="the type rule's table, CSV with columns cell,type (default: Cook 2019's neuron types, "
+                        "sensory, interneuron, motor, pharyngeal, unknown, as cect groups them)")
     parser.add_argument("--active", metavar="CLASSES",
                         help="classes whose gains start at +-1, comma-separated (default: the ventral-cord motor circuit "
                         "where selected, else every class); the others' start at --inactive-gain")
@@ -392,7 +396,8 @@ def _sharing_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output: Path):
     """The import options the command line gives, checked."""
-    from .data.importer import DEFAULT_RULES, DEFAULT_SIGNS, ImportOptions
+    from .data.classes import DEFAULT_RULES
+    from .data.importer import DEFAULT_SIGNS, ImportOptions
 
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
     pair_signs = _pairs("--pair-sign", args.pair_sign, key=_class_pair)
@@ -413,7 +418,8 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
         dorsal_muscles=_list(args.dorsal_muscles), ventral_muscles=_list(args.ventral_muscles),
         rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, folds=folds, active=None if args.active is None else _list(args.active),
-        inactive_gain=args.inactive_gain, signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
+        inactive_gain=args.inactive_gain, **({"cell_types": args.cell_types} if args.cell_types else {}),
+        signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
         oscillators=not args.no_oscillators, muscles=args.muscles, synapses=args.synapses, tau=args.tau,

@@ -2,16 +2,14 @@
 along the body, and write YAML in the circuit language with its provenance.
 
 The rules, each configurable:
-- Classes: an ordered list of regular expressions whose named group `class` names a cell's class; a rule with an
-  `index` group marks cells that repeat along the body (VB01..VB11, MDL01..MDL24), which become `per: joint`
-  classes. A cell that no rule matches loses a final L or R when its mirror cell exists (AVBL, AVBR -> AVB), else
-  is a class of its own. Cells of a single class are one unit each.
+- Classes: `classes`' rules, from cell names (VB01..VB11 repeat along the body; AVBL, AVBR -> AVB).
 - Body positions (per-joint classes, head 0 to tail 1): a muscle's from its index (of 24); a motor neuron's the
   count-weighted mean index of the body-wall muscles it synapses onto, else its rank in its class. The selected
   neurons' span of the body is stretched over the swimmer's joints, so the body models what the circuit drives.
 - Sharing: learnable gains times the synapse count from data (`contacts`); a unit that merges cells gets their mean
   input. The rules (one gain per class pair as flyvis shares per cell-type pair, factorised pre x post gains, per
-  transmitter, fixed), folds of dorsal/ventral classes and the prior (which classes start active) are `sharing`'s.
+  transmitter, per cell-type pair, fixed), folds of dorsal/ventral classes and the prior (which classes start
+  active) are `sharing`'s.
   Per-unit parameters are the compile-time ablation (`--no-weight-sharing`).
 - Signs: from the presynaptic cell's transmitters through a table (GABA inhibitory; acetylcholine and glutamate
   excitatory), with per-class-pair overrides; a cell whose transmitters are unknown or disagree gives unsigned
@@ -33,6 +31,7 @@ import re
 import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from ..language.errors import CircuitError, CircuitWarning
@@ -49,13 +48,19 @@ from .body import (
     split_lumped_muscles,
     with_muscles,
 )
+from .classes import DEFAULT_RULES, classify
 from .datasets import Connectome
-from .sharing import AUTO_MAX_PARAMETERS, Sharing, check_active, dv_folds, explicit_folds
-
-DEFAULT_RULES: tuple[str, ...] = (
-    r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail
-    r"^(?P<class>M[DV])[LR](?P<index>\d+)$",  # body-wall muscles: dorsal / ventral, left and right, 24 along the body
+from .sharing import (
+    AUTO_MAX_PARAMETERS,
+    CELL_TYPES,
+    Sharing,
+    check_active,
+    class_types,
+    dv_folds,
+    explicit_folds,
+    read_cell_types,
 )
+
 TABLE_ABOVE = 10_000  # contacts: a larger connectome's synapses are written as a table, which YAML reads ~10x faster
 DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitatory", "Glutamate": "excitatory"}
 
@@ -72,6 +77,7 @@ class ImportOptions:
     folds: Sequence[str] | None = None  # "dv" and/or NAME=A,B folds; None: dv when the rule is factorised
     active: Sequence[str] | None = None  # classes whose gains start at +-1; None: the motor circuit's (else every class)
     inactive_gain: float = 0.25  # the other classes' gains start at +-inactive_gain (see `sharing`)
+    cell_types: str | Path = CELL_TYPES  # the type rule's table, CSV cell,type
     signs: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_SIGNS))  # transmitter -> sign
     pair_signs: Mapping[tuple[str, str], str] = field(default_factory=dict)  # (pre class, post class) -> sign
     learn_signs: bool = False  # every chemical group unsigned: the signs are learnt, not taken from data
@@ -96,34 +102,6 @@ class _Cell:
     cls: str
     index: int | None  # along the body, from a rule's `index` group
     muscle: bool
-
-
-def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str, int | None]]:
-    """Each cell's (class, index along the body or None)."""
-    compiled = []
-    for rule in rules:
-        try:
-            pattern = re.compile(rule)
-        except re.error as error:
-            raise CircuitError(Location(None, None, "class rule"), f"'{rule}' is not a regular expression: {error}") from None
-        if "class" not in pattern.groupindex:
-            raise CircuitError(Location(None, None, "class rule"), f"'{rule}' has no (?P<class>...) group")
-        compiled.append(pattern)
-    names = set(cells)
-    out: dict[str, tuple[str, int | None]] = {}
-    for cell in cells:
-        match = next((m for m in (p.match(cell) for p in compiled) if m), None)
-        if match is not None:
-            index = match.groupdict().get("index")
-            if index and not index.isdigit():
-                raise CircuitError(Location(None, None, "class rule"), f"rule '{match.re.pattern}' gives {cell} the index "
-                                   f"'{index}'", "the (?P<index>...) group must match digits, the position along the body")
-            out[cell] = (match.group("class"), int(index) if index else None)
-        elif cell[-1:] in ("L", "R") and cell[:-1] + {"L": "R", "R": "L"}[cell[-1]] in names:
-            out[cell] = (cell[:-1], None)
-        else:
-            out[cell] = (cell, None)
-    return out
 
 
 def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
@@ -313,8 +291,8 @@ class _Writer:
         inactive = sorted({c.cls for c in self.cells.values() if not c.muscle} - self.sharing.active)
         if not inactive or self.sharing.rule == "fixed":
             return "every class's gains start at +-1"
-        return (f"gains from {len(inactive)} classes outside {', '.join(sorted(self.sharing.active))} start at "
-                f"+-{self.options.inactive_gain:g}")
+        source = "cell types without any of" if self.sharing.rule == "type" else f"{len(inactive)} classes outside"
+        return f"gains from {source} {', '.join(sorted(self.sharing.active))} start at +-{self.options.inactive_gain:g}"
 
     def description(self) -> str:
         o = self.options
@@ -386,8 +364,10 @@ class _Writer:
         motor = [name for name in MOTOR_CIRCUIT if name in neurons]
         active = o.active if o.active is not None else motor or neurons
         check_active(active, list(self.by_class))
-        transmitters = {name: self.transmitter(name) for name in neurons} if rule == "transmitter" else {}
-        return Sharing(rule, tuple(folds), fold, frozenset(active), o.inactive_gain, transmitters)
+        labels = ({name: self.transmitter(name) for name in neurons} if rule == "transmitter" else class_types(
+            {k: [c.name for c in v] for k, v in self.by_class.items()}, MUSCLE_CLASSES, read_cell_types(o.cell_types),
+            str(o.cell_types)) if rule == "type" else {})
+        return Sharing(rule, tuple(folds), fold, frozenset(active), o.inactive_gain, labels)
 
     def chemical_pairs(self) -> dict[tuple[str, str], dict[tuple[str, str], float]]:
         """Chemical contacts per (pre class, post class): (pre cell, post cell or muscle class) -> count."""
@@ -487,7 +467,8 @@ class _Writer:
 
 
 _RULE_TEXT = {"class": "a learnable gain per class pair", "factorised": "a presynaptic times a postsynaptic class's gain",
-              "transmitter": "a learnable gain per transmitter and postsynaptic class", "fixed": "a fixed strength"}
+              "transmitter": "a learnable gain per transmitter and postsynaptic class", "fixed": "a fixed strength",
+              "type": "a learnable gain per pair of cell types"}
 
 
 def _mean(values: Iterable[float]) -> float:

@@ -6,6 +6,10 @@
   transmitter's sign, the postsynaptic one is positive (the language's `group: [out_X, in_Y]`); gap junctions share
   one conductance gain. A whole connectome in a few hundred parameters.
 - `transmitter`: one gain per (presynaptic transmitter, post class), gap junctions one per class pair.
+- `type`: one gain per (pre cell type, post cell type, sign), gap junctions one per type pair: the coarsest rule,
+  a few dozen gains for a whole connectome. Types (sensory, interneuron, motor, pharyngeal, unknown; muscles are
+  `muscle`) come from `cell_types.csv`, Cook 2019's grouping as cect records it (`scripts/cell_types.py`), or a
+  user's table (`--cell-types`). A type's gains start active when any of its classes is.
 - `fixed`: no learnable synapse (count x sign x strength); `auto`: `class` while it gives at most
   `AUTO_MAX_PARAMETERS` parameters, else `factorised` with dorsal/ventral folds.
 
@@ -21,15 +25,19 @@ undulate (whole Cook 2019: 23.7); at 0.25 the ring rests, the motor circuit swim
 
 from __future__ import annotations
 
+import csv
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from ..language.errors import CircuitError
 from ..plumbing import Location, did_you_mean
 
-RULES = ("auto", "class", "factorised", "transmitter", "fixed")
+RULES = ("auto", "class", "factorised", "transmitter", "type", "fixed")
+CELL_TYPES = Path(__file__).resolve().parent / "cell_types.csv"
+UNTYPED = "other"
 AUTO_MAX_PARAMETERS = 300
 
 
@@ -42,7 +50,7 @@ class Sharing:
     fold: Mapping[str, str]  # class -> the name it shares under (folded classes only)
     active: frozenset[str]
     inactive_gain: float
-    transmitter: Mapping[str, str] = field(default_factory=dict)  # class -> its transmitter label
+    labels: Mapping[str, str] = field(default_factory=dict)  # class -> its transmitter (transmitter) or cell type (type)
     groups: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def shared(self, cls: str) -> str:
@@ -64,14 +72,21 @@ class Sharing:
             return [self.add(f"out_{a}", sign, self.start(sign, pre), f"{a}'s presynaptic gain", "presynaptic class"),
                     self.add(f"in_{b}", "positive", 1.0, f"{b}'s postsynaptic gain", "postsynaptic class")]
         if self.rule == "transmitter":
-            label = self.transmitter.get(pre, "unknown")
+            label = self.labels.get(pre, "unknown")
             return self.add(f"{label}_{b}" + ("" if sign != "unsigned" else "_unsigned"), sign, self.start(sign, None),
                             f"{label} synapses onto {b}", "transmitter x class")
+        if self.rule == "type":
+            x, y = self.labels[pre], self.labels[post]
+            init = self.start(sign, None) * (1.0 if any(self.labels.get(c) == x for c in self.active) else self.inactive_gain)
+            return self.add(f"{x}_{y}_{sign}", sign, init, f"{sign} synapses from {x} onto {y} cells", "cell type pair")
         return self.add(f"{a}_{b}", sign, self.start(sign, pre), doc, "class pair")
 
     def electrical(self, a: str, b: str, doc: str) -> str:
         if self.rule == "factorised":
             return self.add("gap", "positive", 1.0, "every gap junction's conductance gain", "gap junctions")
+        if self.rule == "type":
+            x, y = sorted((self.labels[a], self.labels[b]))
+            return self.add(f"{x}_{y}_gap", "positive", 1.0, f"gap junctions between {x} and {y} cells", "cell type pair")
         x, y = sorted((self.shared(a), self.shared(b)))
         return self.add(f"{x}_{y}_gap", "positive", 1.0, doc, "class pair")
 
@@ -123,3 +138,38 @@ def check_active(active: Sequence[str], classes: Sequence[str]) -> None:
         if name not in classes:
             raise CircuitError(Location(None, None, "--active"), f"'{name}' names no selected class",
                                did_you_mean(name, classes))
+
+
+def read_cell_types(path: str | Path) -> dict[str, str]:
+    """A cell-type table: CSV with columns `cell` and `type`, one row per cell; each mistake is located."""
+    where = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CircuitError(Location(where), f"cannot read the cell-type table: {getattr(exc, 'strerror', None) or exc}") from None
+    rows = [(k, row) for k, row in enumerate(csv.reader(text.splitlines()), 1) if any(v.strip() for v in row)]
+    if not rows or [v.strip() for v in rows[0][1]] != ["cell", "type"]:
+        raise CircuitError(Location(where, rows[0][0] if rows else 1), "expected the header 'cell,type'")
+    types: dict[str, str] = {}
+    for line, row in rows[1:]:
+        if len(row) != 2 or not row[0].strip() or not re.fullmatch(r"[A-Za-z][A-Za-z0-9]*", row[1].strip()):
+            raise CircuitError(Location(where, line), f"expected a cell and a type (a word of letters and digits), got {row}")
+        cell, cell_type = row[0].strip(), row[1].strip()
+        if cell in types:
+            raise CircuitError(Location(where, line), f"cell '{cell}' is typed twice")
+        types[cell] = cell_type
+    return types
+
+
+def class_types(by_class: Mapping[str, Sequence[str]], muscles: Sequence[str], table: Mapping[str, str],
+                source: str) -> dict[str, str]:
+    """Each class's cell type: its cells' (muscles `muscle`); a class whose cells disagree or are not in the table is
+    `other`. A table that types none of the selected neurons is an error: the rule would have nothing to share by."""
+    out = {}
+    for cls, cells in by_class.items():
+        found = {table.get(cell, UNTYPED) for cell in cells}
+        out[cls] = "muscle" if cls in muscles else found.pop() if len(found) == 1 else UNTYPED
+    if all(t in (UNTYPED, "muscle") for t in out.values()):
+        raise CircuitError(Location(None, None, "--sharing type"), f"no selected cell has a type in {source}",
+                           "give a table of cell,type rows with --cell-types FILE.csv")
+    return out
