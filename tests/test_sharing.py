@@ -159,7 +159,7 @@ def test_a_shipped_imported_file_records_its_rules():
     assert {g["rule"] for g in groups.values()} == {"class pair", "proprioception", "head oscillator"}
 
 
-def test_the_type_rule_shares_one_gain_per_cell_type_pair_and_sign():
+def test_the_type_rule_shares_one_gain_per_cell_type_pair_and_sign(whole):
     data, text = _whole(sharing="type")
     groups = data["groups"]
     assert {g["rule"] for g in groups.values()} == {"cell type pair", "proprioception", "head oscillator"}
@@ -170,9 +170,18 @@ def test_the_type_rule_shares_one_gain_per_cell_type_pair_and_sign():
     assert chemical["DD", "MD"] == "motor_muscle_inhibitory" and groups["motor_muscle_inhibitory"]["sign"] == "inhibitory"
     assert chemical["AVB", "VB"] == chemical["AVA", "DA"] == "interneuron_motor_excitatory"
     assert chemical["AWC", "AIY"] == chemical["ASE", "AIB"] == "sensory_interneuron_excitatory"
-    # a type starts active when one of its classes is (AVA, AVB: interneurons); sensory types start weak
-    assert groups["interneuron_motor_excitatory"]["init"] == 1.0
-    assert abs(groups["sensory_interneuron_excitatory"]["init"]) == 0.25
+    # the prior is in the scale: a resting class's synapses carry inactive_gain, so every chemical weight starts
+    # where the factorised rule's does (out x in = +-1 active, +-0.25 resting), while classes of a type share its gain
+    assert {abs(g["init"]) for g in groups.values()} == {1.0}
+    factorised = {(s["from"], s["to"]): s for s in whole[0]["synapses"]
+                  if isinstance(s.get("map"), dict) and s.get("kind") != "electrical"}
+    factorised_groups = whole[0]["groups"]
+    for synapse in data["synapses"]:
+        if isinstance(synapse.get("map"), dict) and synapse.get("kind") != "electrical":
+            other = factorised[synapse["from"], synapse["to"]]
+            start = factorised_groups[other["group"][0]]["init"] * factorised_groups[other["group"][1]]["init"]
+            assert synapse["scale"] * groups[synapse["group"]]["init"] == pytest.approx(other["scale"] * start, rel=1e-3)
+    assert "# sharing: type; chemical synapses from 127 classes outside AS, AVA" in text and "fixed factor 0.25" in text
     assert compile_circuit(load_circuit_text(text), joints=5).n_parameters == len(groups)
 
 

@@ -291,8 +291,10 @@ class _Writer:
         inactive = sorted({c.cls for c in self.cells.values() if not c.muscle} - self.sharing.active)
         if not inactive or self.sharing.rule == "fixed":
             return "every class's gains start at +-1"
-        source = "cell types without any of" if self.sharing.rule == "type" else f"{len(inactive)} classes outside"
-        return f"gains from {source} {', '.join(sorted(self.sharing.active))} start at +-{self.options.inactive_gain:g}"
+        outside = f"from {len(inactive)} classes outside {', '.join(sorted(self.sharing.active))}"
+        if self.sharing.rule == "type":
+            return f"chemical synapses {outside} carry a fixed factor {self.options.inactive_gain:g}"
+        return f"gains {outside} start at +-{self.options.inactive_gain:g}"
 
     def description(self) -> str:
         o = self.options
@@ -434,7 +436,8 @@ class _Writer:
         electrical = kind == "electrical"
         strength = (self.options.gap_strength if electrical else
                     self.options.nmj_strength if post in MUSCLE_CLASSES else self.options.strength)
-        magnitude = float(f"{strength / self.mean_count[kind]:.4g}")  # the weight of one synapse at gain 1
+        resting = self.sharing.rule == "type" and not electrical and pre not in self.sharing.active  # see `sharing`
+        magnitude = float(f"{strength / self.mean_count[kind] * (self.options.inactive_gain if resting else 1):.4g}")
         value = -1.0 if sign == "inhibitory" else 1.0
         entry: dict[str, Any] = {"from": pre, "to": post}
         if electrical:

@@ -9,7 +9,8 @@
 - `type`: one gain per (pre cell type, post cell type, sign), gap junctions one per type pair: the coarsest rule,
   a few dozen gains for a whole connectome. Types (sensory, interneuron, motor, pharyngeal, unknown; muscles are
   `muscle`) come from `cell_types.csv`, Cook 2019's grouping as cect records it (`scripts/cell_types.py`), or a
-  user's table (`--cell-types`). A type's gains start active when any of its classes is.
+  user's table (`--cell-types`). A type's gain is shared by classes the prior keeps active and classes it rests,
+  so the prior is in the synapses' fixed scale instead: a resting class's chemical synapses carry `inactive_gain`.
 - `fixed`: no learnable synapse (count x sign x strength); `auto`: `class` while it gives at most
   `AUTO_MAX_PARAMETERS` parameters, else `factorised` with dorsal/ventral folds.
 
@@ -77,8 +78,8 @@ class Sharing:
                             f"{label} synapses onto {b}", "transmitter x class")
         if self.rule == "type":
             x, y = self.labels[pre], self.labels[post]
-            init = self.start(sign, None) * (1.0 if any(self.labels.get(c) == x for c in self.active) else self.inactive_gain)
-            return self.add(f"{x}_{y}_{sign}", sign, init, f"{sign} synapses from {x} onto {y} cells", "cell type pair")
+            return self.add(f"{x}_{y}_{sign}", sign, self.start(sign, None), f"{sign} synapses from {x} onto {y} cells",
+                            "cell type pair")
         return self.add(f"{a}_{b}", sign, self.start(sign, pre), doc, "class pair")
 
     def electrical(self, a: str, b: str, doc: str) -> str:
