@@ -37,6 +37,7 @@ nav:
   - Project:
       - Design: design.md
       - Contributing: contributing.md
+      - Papers and data: references.md
   - API reference:
       - ncap_graph: api/ncap_graph.md
       - rl: api/rl.md
