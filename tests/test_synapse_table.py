@@ -79,9 +79,11 @@ def test_table_text_and_tabulated_round_trip_the_list_form():
     table = tabulated(data)
     assert [s["from"] for s in table["synapses"]] == ["q", "B"]  # fixed body synapses stay in the list
     assert list(table)[-1] == "synapse_table"
-    assert [dict(e) for e in table_entries(table["synapse_table"], None, None)] == [
+    assert [dict(e) for e in table_entries(table, None)] == [
         {**s, "map": {**s["map"]}} for s in data["synapses"][2:]]
     assert table_text(data["synapses"][2:]) == table["synapse_table"]
+    circuit = load_circuit_text(HEAD + TABLE)
+    assert load_circuit_text(circuit.to_yaml()) == circuit  # the spec writes its list form
 
 
 def test_the_importer_writes_the_same_circuit_as_a_table(tmp_path):

@@ -98,7 +98,7 @@ class _Reader(NeuronSections, SynapseSections):
             raise self.error(top.get("neurons"), None, "neurons", "the circuit has no output neuron", hint)
         self.check_cells(neurons, top.get("neurons"))
         self.check_base_synapses(base, top, neurons, groups)
-        table = table_entries(top["synapse_table"], self.file, line_of(top, "synapse_table")) if "synapse_table" in top else []
+        table = table_entries(top, self.file) if "synapse_table" in top else []
         synapses = self.synapses(top.get("synapses", []), table, top, neurons, groups, list(modules), constants, base)
         circuit = Circuit(
             name=name,

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import yaml
@@ -38,13 +40,7 @@ class LocatedDict(dict):
 
     line: int | None = None
     key_lines: dict[str, int]
-
-
-class LocatedText(str):
-    """A literal block scalar (`key: |`) from YAML: its text's lines are the file's lines after `line`, the
-    line of its `|`."""
-
-    line: int | None = None
+    block_lines: Mapping[str, int] = MappingProxyType({})  # key -> the line of its value's `|`, for literal blocks
 
 
 class LocatedList(list):
@@ -156,6 +152,8 @@ class _Builder:
                     )
                 out.key_lines[key] = key_node.start_mark.line + 1
                 out[key] = self.build(value_node, child)
+                if isinstance(value_node, yaml.ScalarNode) and value_node.style == "|":  # its text's lines are the file's
+                    out.block_lines = {**out.block_lines, key: value_node.start_mark.line + 1}
             self.built[id(node)] = out
             return out
         if isinstance(node, yaml.SequenceNode):
@@ -174,11 +172,7 @@ class _Builder:
         the text does not fit (`!!int abc`, an unquoted 2001-13-01 read as a date) makes the constructor raise what
         its Python conversion raises: both are located errors here."""
         if node.tag == _STR:  # the common case, as PyYAML's constructor would read it, without its dispatch
-            if node.style != "|":
-                return node.value
-            text = LocatedText(node.value)
-            text.line = node.start_mark.line + 1
-            return text
+            return node.value
         where = Location(self.file, node.start_mark.line + 1, path)
         if node.tag == "tag:yaml.org,2002:merge":
             raise CircuitError(where, "YAML merge keys (<<) are not supported", "write the fields out")

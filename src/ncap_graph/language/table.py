@@ -19,7 +19,7 @@ import yaml
 from ..plumbing import Location, did_you_mean
 from ..reader import got
 from .errors import CircuitError
-from .source import LocatedDict, LocatedList, LocatedText
+from .source import LocatedDict, LocatedList, line_of
 
 # A synapse's fields, then its contact's; `normalize` is the contacts map's
 COLUMNS = ("from", "to", "kind", "group", "weight", "scale", "sign", "delay", "normalize", "pre", "post", "count")
@@ -37,17 +37,19 @@ def is_table_token(value: str) -> bool:
     return value != UNSET and bool(_TOKEN.match(value))
 
 
-def table_entries(raw: Any, file: str | None, line: int | None) -> LocatedList:
-    """The synapse entries a table's text holds, each a `synapses:` list entry whose keys are located at its first
-    row and whose contacts at their own rows. `line` is the line of the table's key in the file (None for plain
-    data); a table in a file must be a literal block, whose rows then fall on the lines after its `|`."""
+def table_entries(top: Mapping[str, Any], file: str | None) -> LocatedList:
+    """The synapse entries `top["synapse_table"]` holds, each a `synapses:` list entry whose keys are located at its
+    first row and whose contacts at their own rows. In a file the table must be a literal block, whose rows are the
+    lines after its `|` (plain data has no lines)."""
+    raw, line = top["synapse_table"], line_of(top, "synapse_table")
     where = Location(file, line, "synapse_table")
     if not isinstance(raw, str):
         raise CircuitError(where, f"expected the table as a literal block of text (synapse_table: |), got {got(raw)}")
-    if line is not None and not isinstance(raw, LocatedText):
+    block = getattr(top, "block_lines", {}).get("synapse_table")
+    if line is not None and block is None:
         raise CircuitError(where, "the synapse table must be a literal block, so that each row is one line",
                            "write 'synapse_table: |' and the rows below it, indented")
-    first = raw.line + 1 if isinstance(raw, LocatedText) and raw.line is not None else None
+    first = None if block is None else block + 1
     rows = [(None if first is None else first + k, text.split()) for k, text in enumerate(raw.split("\n"))]
     rows = [(at, cells) for at, cells in rows if cells and not cells[0].startswith("#")]
     if not rows:
