@@ -19,6 +19,14 @@ theme:
 nav:
   - Home: index.md
   - Getting started: getting-started.md
+  - Quickstart notebook: quickstart.ipynb
+  - Tutorials:
+      - Overview: tutorials/index.md
+      - 1. Compile and draw: tutorials/compile-and-draw.md
+      - 2. Train and watch: tutorials/train-and-watch.md
+      - 3. Circuits with time: tutorials/circuits-with-time.md
+      - 4. Your own connectome: tutorials/your-own-connectome.md
+      - 5. A study: tutorials/a-study.md
   - User guide:
       - The circuit language: language.md
       - Connectomes from data: connectomes.md
@@ -50,8 +58,17 @@ markdown_extensions:
   - pymdownx.highlight
   - pymdownx.superfences
 
+hooks:
+  - scripts/mkdocs_hooks.py  # adds notebooks/quickstart.ipynb to the site (an executed copy where one is given)
+
 plugins:
   - search
+  - mkdocs-jupyter:  # renders the quickstart notebook as a page; executing it is tests/test_notebook.py's job
+      include: ["quickstart.ipynb"]
+      execute: false
+      allow_errors: false
+      include_source: true  # a download link for the notebook
+      cache: false
   - mkdocstrings:
       handlers:
         python:

@@ -2,7 +2,7 @@
 # Regenerate every figure in docs/ (the README's picture among them) from real runs, with the commands the
 # docs give for them. Runs go to runs/ and out/; the two studies to studies/ (their reports too).
 #   bash scripts/figures.sh                  # everything: about 60 minutes on 2 cores (the ablation study ~20, the fast swimmer's 6 runs ~17)
-#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg fast transfer curves d4pg navigate whole studies
+#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg fast transfer curves d4pg navigate whole studies tutorials
 # Not run by CI. Rendering is headless (MUJOCO_GL=egl).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -116,12 +116,23 @@ studies() {  # docs/results.md: the ablation and transfer studies and their repo
   cp studies/ablations/scores.png docs/ablations.png
 }
 
+tutorials() {  # docs/tutorials/your-own-connectome.md: the page's edge list, imported and drawn by its commands
+  python - docs/tutorials/your-own-connectome.md out/chain.csv <<'EOF'
+import re, sys
+page = open(sys.argv[1], encoding="utf-8").read()
+open(sys.argv[2], "w").write(re.search(r"```csv\n# file: chain.csv\n(.*?)```", page, re.S).group(1))
+EOF
+  ncap-import out/chain.csv -o out/chain.yaml --class-rule '^(?P<class>(mn|i)[DV])(?P<index>\d+)$' \
+    --dorsal-muscles 'dm*' --ventral-muscles 'vm*' --proprioception mnD:dorsal,mnV:ventral
+  ncap-draw out/chain.yaml --links 5 --backend matplotlib -o docs/tutorials/chain.png
+}
+
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg fast transfer curves d4pg navigate whole studies)
+[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg fast transfer curves d4pg navigate whole studies tutorials)
 for part in "${parts[@]}"; do
   case "$part" in
-    drawings|video|activity|cpg|fast|transfer|curves|d4pg|navigate|whole|studies) "$part" ;;
-    *) echo "unknown part '$part' (drawings video activity cpg fast transfer curves d4pg navigate whole studies)" >&2; exit 2 ;;
+    drawings|video|activity|cpg|fast|transfer|curves|d4pg|navigate|whole|studies|tutorials) "$part" ;;
+    *) echo "unknown part '$part' (drawings video activity cpg fast transfer curves d4pg navigate whole studies tutorials)" >&2; exit 2 ;;
   esac
 done
 echo "regenerated the figures of: ${parts[*]}"
