@@ -67,7 +67,6 @@ plugins:
       include: ["quickstart.ipynb"]
       execute: false
       allow_errors: false
-      include_source: true  # a download link for the notebook
       cache: false
   - mkdocstrings:
       handlers:

@@ -84,4 +84,4 @@ def test_the_site_shows_the_executed_notebook(executed, tmp_path):
     assert done.returncode == 0, done.stderr[-5000:]
     page = (site / "quickstart" / "index.html").read_text(encoding="utf-8")
     assert page.count("data:image/png;base64,") >= 3 and "<video" in page
-    assert "A small ablation sweep" in page and "quickstart.ipynb" in page  # the last section, the download link
+    assert "A small ablation sweep" in page and "No checkout of the ncap-graph repository" in page  # every cell, as run
