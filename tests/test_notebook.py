@@ -76,6 +76,21 @@ def test_the_first_cell_finds_a_checkout_named_by_the_environment(tmp_path, monk
     assert f"circuit: {ROOT / 'connectomes' / 'swimmer.yaml'} | working in {tmp_path}" in printed
 
 
+def test_the_first_cell_installs_missing_system_packages_with_apt(tmp_path, monkeypatch):
+    """Without graphviz's `dot` on the PATH, the setup cell runs apt-get update and install (a stand-in here)."""
+    if os.geteuid() != 0:
+        pytest.skip("the cell runs apt-get itself only as root (else through sudo)")
+    bin_dir, log = tmp_path / "bin", tmp_path / "apt.log"
+    bin_dir.mkdir()
+    (bin_dir / "apt-get").write_text(f'#!/bin/sh\necho "$@" >> {log}\n')
+    (bin_dir / "apt-get").chmod(0o755)
+    monkeypatch.setenv("PATH", str(bin_dir))  # no dot; libEGL is found through ldconfig's own path
+    monkeypatch.setenv("NCAP_GRAPH_CHECKOUT", str(ROOT))
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
+    execute(nbformat.read(NOTEBOOK, as_version=4), tmp_path, cells=2)
+    assert log.read_text().splitlines() == ["update -qq", "install -y -qq --no-install-recommends graphviz"]
+
+
 def test_the_site_shows_the_executed_notebook(executed, tmp_path):
     site = tmp_path / "site"
     done = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(site)], cwd=ROOT,
