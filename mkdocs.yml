@@ -57,7 +57,7 @@ plugins:
         python:
           paths: [src]
           options:
-            docstring_style: null
+            docstring_style: google  # Args / Returns / Raises / Examples as sections (ruff checks the style)
             show_source: false
             show_root_heading: true
             members_order: source
