@@ -40,8 +40,11 @@ def shipped_circuits() -> list[str]:
 
 
 def circuit_path(source: str | Path) -> Path:
-    """The file a circuit names: `source` where it is one; else, for a name (`swimmer_fast`, `swimmer_fast.yaml`)
-    or a relative `connectomes/NAME.yaml` (the default circuit, from another directory), the shipped circuit."""
+    """The file a circuit names.
+
+    `source` where it is one; else, for a name (`swimmer_fast`, `swimmer_fast.yaml`) or a relative `connectomes/NAME.yaml` (the
+    default circuit, from another directory), the shipped circuit.
+    """
     path = Path(source)
     if path.exists() or path.is_absolute() or str(path.parent) not in (".", "connectomes"):
         return path
@@ -50,7 +53,23 @@ def circuit_path(source: str | Path) -> Path:
 
 
 def load_circuit(path: str | Path) -> Circuit:
-    """Read and validate a circuit YAML file, or a shipped circuit by name (see `circuit_path`)."""
+    """Read and validate a circuit YAML file, or a shipped circuit by name (see `circuit_path`).
+
+    Args:
+        path: A circuit file, or the name of a shipped circuit (`swimmer`, `celegans_motor`).
+
+    Returns:
+        The validated circuit.
+
+    Raises:
+        CircuitError: The file does not exist or is invalid; the error names its file, line and key.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> circuit = ng.load_circuit("swimmer")
+        >>> circuit.name, circuit.neuron("q").per_joint
+        ('swimmer', True)
+    """
     found = circuit_path(path)
     if not found.exists():
         raise CircuitError(Location(str(path)), "cannot read the circuit file: No such file or directory",
@@ -59,13 +78,55 @@ def load_circuit(path: str | Path) -> Circuit:
 
 
 def load_circuit_text(text: str, file: str | None = None) -> Circuit:
+    """Validate a circuit from YAML text.
+
+    Args:
+        text: The circuit file's text.
+        file: The file to name in errors and to resolve `extends` against; None for text from nowhere.
+
+    Returns:
+        The validated circuit.
+
+    Raises:
+        CircuitError: The text is not valid YAML or not a valid circuit.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> circuit = ng.load_circuit_text('''
+        ... name: tiny
+        ... neurons:
+        ...   q: {role: input, source: joint_angle, per: joint}
+        ...   m: {role: output, per: joint}
+        ... groups:
+        ...   w: {sign: excitatory}
+        ... synapses:
+        ...   - {from: q, to: m, group: w}
+        ... ''')
+        >>> [n.name for n in circuit.neurons], circuit.synapses[0].map.kind
+        (['q', 'm'], 'same')
+    """
     return load_circuit_data(load_located(text, file), file)
 
 
 def load_circuit_data(data: Any, file: str | None = None, extending: tuple[Path, ...] = ()) -> Circuit:
     """Validate parsed YAML (or plain dicts, e.g. from an artifact) into a Circuit.
 
-    `extending` lists the files whose `extends` led here, so a loop of bases is an error, not a hang.
+    Args:
+        data: The file's data, as `yaml.safe_load` or `Circuit.to_dict` gives it.
+        file: The file to name in errors and to resolve `extends` against.
+        extending: The files whose `extends` led here, so a loop of bases is an error, not a hang.
+
+    Returns:
+        The validated circuit.
+
+    Raises:
+        CircuitError: The data is not a valid circuit.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> circuit = ng.load_circuit("swimmer")
+        >>> ng.load_circuit_data(circuit.to_dict()) == circuit
+        True
     """
     circuit = _Reader(file, extending).circuit(data)
     _check_instances(circuit)
@@ -73,8 +134,7 @@ def load_circuit_data(data: Any, file: str | None = None, extending: tuple[Path,
 
 
 class _Reader(NeuronSections, SynapseSections):
-    """Turns located YAML data into spec objects, raising located errors; `extending` lists the files whose
-    `extends` led here."""
+    """Turns located YAML data into spec objects, raising located errors; `extending` lists the files whose `extends` led here."""
 
     def __init__(self, file: str | None, extending: tuple[Path, ...] = ()):
         super().__init__(file)
@@ -112,8 +172,10 @@ class _Reader(NeuronSections, SynapseSections):
         return circuit
 
     def base(self, top: Mapping[str, Any]) -> Circuit:
-        """The circuit named by `extends`, loaded on its own; its entries keep where they were written (the base's
-        file and lines), so a mistake found in one later names the base."""
+        """The circuit named by `extends`, loaded on its own.
+
+        Its entries keep where they were written (the base's file and lines), so a mistake found in one later names the base.
+        """
         where = self.file if self.file is not None else "."
         raw = top["extends"]
         if not isinstance(raw, str) or not raw.strip():
@@ -203,9 +265,11 @@ class _Reader(NeuronSections, SynapseSections):
 
 
 def _check_instances(circuit: Circuit) -> None:
-    """Cycles and unreachable outputs show up on instances; check a small body with default modules. With cells from
-    data an output's instance may be idle (its joint holds no cells): only a class that nothing reaches is an error,
-    and compiling for a body warns."""
+    """Cycles and unreachable outputs show up on instances; check a small body with default modules.
+
+    With cells from data an output's instance may be idle (its joint holds no cells): only a class that nothing reaches is an
+    error, and compiling for a body warns.
+    """
     from ..compiler.instance import check_graph, instantiate
 
     joints = 3 + max((max(abs(a), abs(b)) for s in circuit.synapses for a, b in s.map.pairs), default=0)

@@ -61,6 +61,7 @@ class NeuronSections(CircuitFields):
 
     def neuron(self, key: str, body: Mapping[str, Any], path: str, modules: list[str], constants: dict[str, int],
                groups: Mapping[str, Group], line: int | None) -> NeuronClass:
+        """The neuron class `key` from its YAML `body`."""
         role = self.choice(body, "role", path, ROLES)
         per_joint = self.choice(body, "per", path, ("joint", "single"), default="single") == "joint"
         source = self.role_fields(body, path, role, constants, per_joint)
@@ -156,6 +157,7 @@ class NeuronSections(CircuitFields):
         return tau, self.number(body, "rest", path, finite=True, default=0.0)
 
     def source(self, body: Mapping[str, Any], path: str, constants: dict[str, int], per_joint: bool) -> Source:
+        """An input neuron's source: a joint angle, an oscillator (period, phase) or a control signal."""
         kind = self.choice(body, "source", path, SOURCES)
         allowed = {"joint_angle": (), "oscillator": ("period", "phase"), "control": ("signal",)}[kind]
         for key in ("signal", "period", "phase"):
@@ -179,6 +181,7 @@ class NeuronSections(CircuitFields):
         return Source(kind, signal=signal)
 
     def groups(self, data: Any, top: Any) -> dict[str, Group]:
+        """The `groups` section: each group's sign and initial value or range."""
         if not isinstance(data, Mapping):
             raise self.error(top, "groups", "groups", "expected a mapping of group name: {sign, init, init_range}")
         out: dict[str, Group] = {}

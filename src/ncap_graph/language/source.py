@@ -16,8 +16,10 @@ _FLOAT_12 = re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)[eE][-+]?[0-9]+$"
 
 
 def _with_yaml12_floats(base: type) -> type:
-    """A subclass of the loader `base` that also reads YAML 1.2 floats with an exponent and no dot as numbers (a
-    quoted '5e-2' stays text: only plain scalars are resolved)."""
+    """A subclass of the loader `base` that also reads YAML 1.2 floats with an exponent and no dot as numbers.
+
+    (a quoted '5e-2' stays text: only plain scalars are resolved).
+    """
     loader = type(f"{base.__name__}12", (base,), {})
     loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
     return loader
@@ -28,8 +30,10 @@ _FAST_LOADER = _with_yaml12_floats(getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def load_plain(text: str) -> Any:
-    """Plain YAML values (no line numbers), numbers read as YAML 1.2 writes them: for files and command-line values
-    that are not validated by a located reader."""
+    """Plain YAML values (no line numbers), numbers read as YAML 1.2 writes them.
+
+    For files and command-line values that are not validated by a located reader.
+    """
     return yaml.load(text, Loader=_FAST_LOADER)  # SafeLoader, with YAML 1.2 floats
 
 
@@ -48,8 +52,11 @@ class LocatedList(list):
 
 
 def read_source(path: str | Path, what: str, at: Location | None = None) -> str:
-    """A source file's text; an unreadable file is a located error naming `what` it should have been (reported `at`
-    the key that names the file, where one does), and a byte that is not UTF-8 is one at its own line."""
+    """A source file's text.
+
+    An unreadable file is a located error naming `what` it should have been (reported `at` the key that names the file, where one
+    does), and a byte that is not UTF-8 is one at its own line.
+    """
     try:
         data = Path(path).read_bytes()
     except OSError as exc:
@@ -103,9 +110,11 @@ _STR = "tag:yaml.org,2002:str"
 
 
 def _compose(text: str) -> tuple[Any, yaml.Node | None]:
-    """The document's node and the loader that composed it. libyaml parses ~8x faster, to the same nodes; a text it
-    refuses is parsed again by PyYAML, whose messages name the offending character and put an unclosed bracket on
-    its own line rather than past the end of the file."""
+    """The document's node and the loader that composed it.
+
+    libyaml parses ~8x faster, to the same nodes; a text it refuses is parsed again by PyYAML, whose messages name the offending
+    character and put an unclosed bracket on its own line rather than past the end of the file.
+    """
     loader = _FAST_LOADER(text)
     try:
         return loader, loader.get_single_node()
@@ -117,8 +126,11 @@ def _compose(text: str) -> tuple[Any, yaml.Node | None]:
 
 
 class _Builder:
-    """Located values from composed YAML nodes. A node that aliases repeat is built once and shared, as PyYAML does
-    (so nested aliases cannot blow up); one that holds an alias of itself is an error, not endless recursion."""
+    """Located values from composed YAML nodes.
+
+    A node that aliases repeat is built once and shared, as PyYAML does (so nested aliases cannot blow up); one that holds an
+    alias of itself is an error, not endless recursion.
+    """
 
     def __init__(self, loader: Any, file: str | None):
         self.loader = loader
@@ -163,9 +175,12 @@ class _Builder:
         return self.scalar(node, path)
 
     def scalar(self, node: yaml.Node, path: str) -> Any:
-        """A plain value. A merge key's constructor runs only inside PyYAML's own mapping constructor, and a tag that
-        the text does not fit (`!!int abc`, an unquoted 2001-13-01 read as a date) makes the constructor raise what
-        its Python conversion raises: both are located errors here."""
+        """A plain value.
+
+        A merge key's constructor runs only inside PyYAML's own mapping constructor, and a tag that the text does not fit (`!!int
+        abc`, an unquoted 2001-13-01 read as a date) makes the constructor raise what its Python conversion raises: both are
+        located errors here.
+        """
         if node.tag == _STR:  # the common case, as PyYAML's constructor would read it, without its dispatch
             return node.value
         where = Location(self.file, node.start_mark.line + 1, path)

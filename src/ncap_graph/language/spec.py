@@ -42,8 +42,11 @@ Count = int | str  # an integer, or the name of a circuit constant
 
 
 class Declared:
-    """An entry of a circuit file that remembers where it was written, so a complaint about it, found at any stage,
-    names that place: its own file, line and key, also where it came from an `extends` base."""
+    """An entry of a circuit file that remembers where it was written.
+
+    So a complaint about it, found at any stage, names that place: its own file, line and key, also where it came from an
+    `extends` base.
+    """
 
     at: Location | None
 
@@ -54,6 +57,7 @@ class Declared:
 
     @property
     def line(self) -> int | None:
+        """The line it was written on, where known."""
         return None if self.at is None else self.at.line
 
 
@@ -69,6 +73,24 @@ class Source:
 
 @dataclass(frozen=True)
 class NeuronClass(Declared):
+    """A class of neurons: one neuron per joint (`per_joint`), one per cell from data, or a single one.
+
+    Attributes:
+        name: The class's name (`q`, `b_d`, `AVB`).
+        role: 'input', 'hidden' or 'output'.
+        per_joint: One instance per body joint, else a single neuron (or one per cell).
+        activation: 'graded' (clamp to [0, 1]), 'relu', 'identity', 'tanh' or 'sigmoid'.
+        bias: Added to its summed input.
+        source: An input's source (joint angle, oscillator, control signal); None for other roles.
+        module: The module it belongs to; None: always on.
+        side: 'dorsal' or 'ventral', for drawing and the body's muscles.
+        label: The name drawings show; None: `name`.
+        doc: Free text.
+        tau: A leaky neuron's time constant in seconds, or the positive group that learns it; None: memoryless.
+        rest: A leaky neuron's resting level v_rest.
+        cells: Cells from data as (name, body position in [0, 1] for a per-joint class, else None).
+        at: Where it was written.
+    """
     name: str
     role: Role
     per_joint: bool = False
@@ -119,12 +141,14 @@ class Group(Declared):
 
     @property
     def constant(self) -> float:
+        """Its constant initial value: `init`, else +1 (-1 for an inhibitory group)."""
         if self.init is not None:
             return self.init
         return -1.0 if self.sign == "inhibitory" else 1.0
 
     @property
     def uniform(self) -> tuple[float, float]:
+        """Its uniform init's range: `init_range`, else [0, 1], [-1, 0] or [-1, 1] by sign."""
         if self.init_range is not None:
             return self.init_range
         return {"excitatory": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0), "positive": (0.0, 1.0)}[self.sign]
@@ -144,6 +168,23 @@ class IndexMap:
 
 @dataclass(frozen=True)
 class Synapse(Declared):
+    """A synapse declaration from one class to another; its index map says which instances connect.
+
+    Attributes:
+        pre: The presynaptic class.
+        post: The postsynaptic class.
+        map: Which instances of `pre` connect to which of `post`.
+        group: The learnable group of its weight; None for a fixed `weight`.
+        gains: Positive groups that multiply `group`'s value (factorised sharing: pre x post gains).
+        weight: A fixed weight, when no group is named.
+        sign: The declared sign of a fixed weight (checked against the weight).
+        module: The module it belongs to; None: always on.
+        note: Free text.
+        kind: 'chemical', or 'electrical' for a gap junction (weight = conductance).
+        delay: Control steps between the pre neuron's value and the post neuron reading it.
+        scale: A fixed factor on the weight, such as a synapse count from data.
+        at: Where it was written.
+    """
     pre: str
     post: str
     map: IndexMap
@@ -184,6 +225,30 @@ class Module:
 
 @dataclass(frozen=True)
 class Circuit:
+    """A validated circuit: neuron classes, learnable groups and synapses between classes, for a body of any length.
+
+    Load one with `load_circuit`; it is immutable and round-trips through `to_dict` / `load_circuit_data`.
+
+    Attributes:
+        name: The circuit's name.
+        neurons: The neuron classes, in declaration order (the order layers and drawings keep).
+        synapses: The synapse declarations between classes.
+        groups: The learnable parameter groups.
+        modules: The optional parts, each switched on by default or not.
+        constants: (name, value) counts that index maps and periods may name.
+        integration: How leaky neurons integrate over one control step.
+        description: Free text from the file.
+        reference: Where the circuit comes from (a paper, a dataset).
+        file: The file it was read from, for errors; None for data from elsewhere.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> circuit = ng.load_circuit("swimmer")
+        >>> circuit.neuron("q").role, circuit.group("muscle_ipsi").sign
+        ('input', 'excitatory')
+        >>> ng.load_circuit_text(circuit.to_yaml()) == circuit
+        True
+    """
     name: str
     neurons: tuple[NeuronClass, ...]
     synapses: tuple[Synapse, ...]
@@ -196,9 +261,11 @@ class Circuit:
     file: str | None = field(default=None, compare=False)
 
     def neuron(self, name: str) -> NeuronClass:
+        """The neuron class called `name`; KeyError if there is none."""
         return self._by_name[0][name]
 
     def group(self, name: str) -> Group:
+        """The group called `name`; KeyError if there is none."""
         return self._by_name[1][name]
 
     @cached_property
@@ -227,6 +294,7 @@ class Circuit:
         return out
 
     def to_yaml(self) -> str:
+        """The circuit as a YAML file: `load_circuit_text(to_yaml())` gives back an equal circuit."""
         return yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
 
 

@@ -51,6 +51,7 @@ class SynapseSections(CircuitFields):
 
     def synapse(self, body: Mapping[str, Any], path: str, neurons: dict[str, NeuronClass], groups: dict[str, Group],
                 modules: list[str], constants: dict[str, int], line: int | None) -> Synapse:
+        """One entry of `synapses`: its classes, index map, group or fixed weight, and options."""
         pre = neurons[self.ref(body, "from", path, neurons, "neuron class")]
         post = neurons[self.ref(body, "to", path, neurons, "neuron class")]
         if post.role == "input":
@@ -85,8 +86,11 @@ class SynapseSections(CircuitFields):
         )
 
     def groups_of(self, body: Mapping[str, Any], path: str, groups: dict[str, Group]) -> tuple[str, tuple[str, ...]]:
-        """`group: NAME`, or `group: [NAME, GAIN, ...]`: the product of the groups' values (factorised sharing, e.g. a
-        presynaptic class's signed gain times a postsynaptic class's positive one); the gains after the first are positive."""
+        """`group: NAME`, or `group: [NAME, GAIN, ...]`.
+
+        The product of the groups' values (factorised sharing, e.g. a presynaptic class's signed gain times a postsynaptic class's
+        positive one); the gains after the first are positive.
+        """
         names = body["group"]
         if not isinstance(names, list):
             return self.ref(body, "group", path, groups, "group"), ()
@@ -145,6 +149,7 @@ class SynapseSections(CircuitFields):
     def index_map(
         self, body: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass, constants: dict[str, int]
     ) -> IndexMap:
+        """A synapse's `map`: a named map, `first: N`, explicit `pairs` or `contacts` from data."""
         key = f"{path}.map"
         if "map" not in body:
             return IndexMap("same" if pre.per_joint and post.per_joint else "all")
@@ -180,10 +185,12 @@ class SynapseSections(CircuitFields):
         return index_map
 
     def contacts(self, raw: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass) -> IndexMap:
-        """Cell-to-cell contacts from data, each with its synapse count: the units they fall in connect, their
-        counts summed into a fixed factor on the synapse's weight (with `normalize`, divided by the number of cells
-        the post unit merges, so that its input is their mean input). A contact onto the post class's name lands on
-        the pre cell's own joint."""
+        """Cell-to-cell contacts from data, each with its synapse count.
+
+        The units they fall in connect, their counts summed into a fixed factor on the synapse's weight (with `normalize`, divided
+        by the number of cells the post unit merges, so that its input is their mean input). A contact onto the post class's name
+        lands on the pre cell's own joint.
+        """
         key = f"{path}.contacts"
         entries = raw["contacts"]
         onto_class = isinstance(entries, list) and all(
