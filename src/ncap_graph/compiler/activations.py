@@ -18,9 +18,12 @@ GRADED_FUNCTION_MIN_ENTRIES = 10_000
 
 
 class _Graded(torch.autograd.Function):
-    """clamp(x, 0, 1) whose gradient passes where 0 <= x <= 1 (bounds included, as torch.clamp's) and,
-    where x is clamped, `slope` times the gradient instead of none: a surrogate gradient. Its backward
-    is one product with a mask saved in the forward, cheaper than clamp's own on large batches."""
+    """A clamp to [0, 1] with a surrogate gradient where it clamps.
+
+    Clamp(x, 0, 1) whose gradient passes where 0 <= x <= 1 (bounds included, as torch.clamp's) and, where x is clamped, `slope`
+    times the gradient instead of none: a surrogate gradient. Its backward is one product with a mask saved in the forward,
+    cheaper than clamp's own on large batches.
+    """
 
     @staticmethod
     def forward(ctx, x: Tensor, slope: float) -> Tensor:
@@ -37,8 +40,10 @@ class _Graded(torch.autograd.Function):
 
 
 def _graded(x: Tensor, slope: float) -> Tensor:
-    """With slope 0 torch.clamp's own autograd gives the same gradient, and below `GRADED_FUNCTION_MIN_ENTRIES`
-    it is the cheaper: a Python Function's overhead outweighs clamp's longer backward."""
+    """With slope 0 torch.clamp's own autograd gives the same gradient, and below `GRADED_FUNCTION_MIN_ENTRIES` it is the cheaper.
+
+    A Python Function's overhead outweighs clamp's longer backward.
+    """
     if x.requires_grad and (slope or x.numel() >= GRADED_FUNCTION_MIN_ENTRIES):
         return _Graded.apply(x, slope)
     return x.clamp(0.0, 1.0)
@@ -66,6 +71,7 @@ ACTIVATE_OUT = {  # activation(x) written into `out`, for buffers built without 
 
 
 def activation(name: str, x: Tensor, slope: float) -> Tensor:
+    """`name`'s activation of `x`; `slope` is a graded unit's surrogate gradient where it clamps."""
     return _graded(x, slope) if name == "graded" else _ACTIVATE[name](x)
 
 

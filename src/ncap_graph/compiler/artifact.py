@@ -21,7 +21,24 @@ VERSION = 1
 
 
 def save_artifact(compiled: Compiled, path: str | Path) -> Path:
-    """Write atomically: a crash mid-write never leaves a half-written artifact behind."""
+    """Save a compiled circuit and its current weights as a `.ncap` artifact.
+
+    The file is written atomically: a crash mid-write never leaves a half-written artifact behind.
+
+    Args:
+        compiled: The compiled circuit; its circuit, options and `theta` are stored.
+        path: The file to write.
+
+    Returns:
+        The path written.
+
+    Examples:
+        >>> import tempfile, pathlib
+        >>> import ncap_graph as ng
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "swimmer.ncap"
+        >>> ng.save_artifact(ng.compile_circuit("swimmer", joints=5), path).name
+        'swimmer.ncap'
+    """
     path = Path(path)
     payload: dict[str, Any] = {
         "format": FORMAT,
@@ -37,7 +54,27 @@ def save_artifact(compiled: Compiled, path: str | Path) -> Path:
 
 
 def load_artifact(path: str | Path) -> Compiled:
-    """Recompile the stored circuit with its stored options and load the stored weights."""
+    """Recompile the stored circuit with its stored options and load the stored weights.
+
+    Args:
+        path: A `.ncap` file written by `save_artifact` (or `ncap-compile -o FILE.ncap`).
+
+    Returns:
+        The compiled circuit, its `module.theta` the stored weights.
+
+    Raises:
+        CircuitError: The file is missing, unreadable, not an artifact, of another version, or its parameters no longer
+            match the recompiled circuit.
+
+    Examples:
+        >>> import tempfile, pathlib
+        >>> import ncap_graph as ng
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> ng.set_weights(compiled.module, {"muscle_ipsi": 2.0})
+        >>> path = ng.save_artifact(compiled, pathlib.Path(tempfile.mkdtemp()) / "swimmer.ncap")
+        >>> ng.load_artifact(path).module.named_weights()["muscle_ipsi"]
+        2.0
+    """
     path = Path(path)
     where = Location(str(path))
     try:

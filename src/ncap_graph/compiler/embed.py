@@ -34,7 +34,25 @@ class _Masked(nn.Module):
 
 
 class EmbeddedMLP(nn.Sequential):
-    """Linear, act, Linear, act, ..., Linear: input = the circuit's input layer (`encode`)."""
+    """Linear, act, Linear, act, ..., Linear: input = the circuit's input layer (`encode`); made by `embed_mlp`.
+
+    Attributes:
+        input_names: The input units, in the circuit's input-layer order.
+        unit_names: Per hidden layer, the circuit unit each row holds (None for a row the circuit does not use).
+        output_names: The output units.
+        activation_changed: (unit, its circuit activation) wherever the MLP's activation differs from the circuit's.
+
+    Examples:
+        >>> import torch
+        >>> import ncap_graph as ng
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> mlp = ng.embed_mlp(compiled, hidden=[32, 32, 32])
+        >>> [layer.out_features for layer in mlp if isinstance(layer, torch.nn.Linear)]
+        [32, 32, 32, 5]
+        >>> x0 = compiled.module.encode(torch.rand(4, 5) * 2 - 1)
+        >>> bool(torch.allclose(mlp(x0), compiled.module.run(x0)))
+        True
+    """
 
     input_names: list[str]
     unit_names: list[list[str | None]]
@@ -48,11 +66,16 @@ def embed_mlp(
     activation: Literal["graded", "relu"] = "relu",
     mask: Literal["keep", "release"] = "keep",
 ) -> EmbeddedMLP:
-    """A dense MLP holding the circuit's current weights; every other weight is zero.
+    """A dense MLP that computes what the circuit does: its current weights, every other weight zero (see `EmbeddedMLP`).
 
-    `hidden` gives the hidden widths (default: the circuit's own layer widths); there must be one
-    per hidden layer of the circuit. `mask='keep'` keeps non-circuit weights at zero while
-    training (a sparse prior inside a dense net); `'release'` trains them all.
+    Args:
+        compiled: A memoryless compiled circuit.
+        hidden: The hidden widths, one per hidden layer of the circuit, each at least its own (the default).
+        activation: The MLP's activation in every hidden layer (the circuit's outputs stay identity).
+        mask: 'keep' holds the non-circuit weights at zero in training (a sparse prior in a dense net); 'release' trains all.
+
+    Raises:
+        ValueError: The circuit is stateful, `hidden` does not fit its layers, or an option is unknown.
     """
     plan, module = compiled.plan, compiled.module
     hidden = _check(compiled, hidden, activation, mask)

@@ -19,6 +19,7 @@ from .plan import Plan
 
 @dataclass(frozen=True)
 class InputLayout:
+    """What the input layer holds, and in what order: the joint angles, the oscillators and the control signals."""
     n_joints: int
     joint_classes: int  # per-joint input classes: each reads the joint angles
     oscillators: tuple[tuple[float, float, bool], ...]  # (period, half period, dorsal) per oscillator input
@@ -26,6 +27,7 @@ class InputLayout:
 
     @classmethod
     def from_plan(cls, plan: Plan) -> InputLayout:
+        """The layout of the plan's inputs."""
         joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
         n_joints = 1 + max((i.joint for i in joint_inputs), default=-1)
         oscillators = tuple((float(o.period), float(o.period // 2), o.phase == "dorsal")
@@ -66,7 +68,7 @@ class InputLayout:
 
 
 def _torch_rows(x: torch.Tensor, width: int, dtype: torch.dtype) -> torch.Tensor:
-    """x as (rows, width) of `dtype`; x itself where it already is (a rollout's every step: no dispatch)."""
+    """`x` as (rows, width) of `dtype`; x itself where it already is (a rollout's every step: no dispatch)."""
     if x.dim() != 2 or x.shape[1] != width:
         x = x.reshape(-1, width)
     return x if x.dtype == dtype else x.to(dtype)

@@ -14,6 +14,7 @@ from .ir import ChemicalSynapse, GapJunction, Instance, Neuron, Unit
 
 
 def node_id(cls: NeuronClass, unit: Unit) -> str:
+    """A neuron instance's id as the graph and drawings write it: `cls`, or `cls[unit]`."""
     return cls.name if unit is None else f"{cls.name}[{unit}]"
 
 
@@ -48,6 +49,7 @@ def resolve_modules(circuit: Circuit, modules: Iterable[str] | Mapping[str, bool
 
 
 def resolve_constants(circuit: Circuit, overrides: Mapping[str, int] | None = None) -> dict[str, int]:
+    """The circuit's constants with `overrides` applied, each override a known name and a count >= 0."""
     constants = dict(circuit.constants)
     for key, value in (overrides or {}).items():
         if key not in constants:
@@ -68,9 +70,26 @@ def instantiate(
     modules: Iterable[str] | Mapping[str, bool] | None = None,
     constants: Mapping[str, int] | None = None,
 ) -> Instance:
-    """The instanced circuit for a body with `joints` joints (see `ir`): a neuron per instance of every class in
-    force, a chemical synapse per directed pair that a synapse declaration's index map connects, a gap junction
-    per electrically coupled pair. Drawing and compiling read this."""
+    """The instanced circuit for a body with `joints` joints (see `ir`): drawing and compiling read this.
+
+    Args:
+        circuit: The validated spec.
+        joints: The body's joints (at least 1).
+        modules: Modules to switch on or off, as for `compile_circuit`.
+        constants: Values for the circuit's constants, by name.
+
+    Returns:
+        A neuron per instance of every class in force, a chemical synapse per directed pair that an index map connects, a gap
+        junction per electrically coupled pair.
+
+    Raises:
+        CircuitError: `joints` is not a positive integer, or a module or constant is unknown or invalid.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> ng.instantiate(ng.load_circuit("swimmer"), joints=5).neuron("q[0]").role
+        'input'
+    """
     if not isinstance(joints, int) or joints < 1:
         raise CircuitError(Location(circuit.file, None, "joints"), f"joints must be a positive integer, got {joints!r}")
     enabled = resolve_modules(circuit, modules)
@@ -145,8 +164,11 @@ def is_stateful(graph: nx.DiGraph) -> bool:
 
 
 def within_step(graph: nx.DiGraph) -> nx.DiGraph:
-    """The synapses that act within a substep: not delayed, and not out of a stateful neuron (whose output
-    is read from the previous substep). A cycle of these is what no order of evaluation can satisfy."""
+    """The synapses that act within a substep.
+
+    Not delayed, and not out of a stateful neuron (whose output is read from the previous substep). A cycle of these is what no
+    order of evaluation can satisfy.
+    """
     if not is_stateful(graph):
         return graph
     step = nx.DiGraph()
@@ -193,8 +215,10 @@ def _index_pairs(
 def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int,
                    undirected: bool) -> list[tuple[Unit, Unit, float]]:
     """Contacts binned to units, the synapse counts of those that fall in the same pair summed (in the order first seen).
-    An undirected pair within one class is one pair either way round; between two classes (per joint, DA[0] -- VA[1]
-    and DA[1] -- VA[0]) the units' order is the classes', so reversing it would name another pair."""
+
+    An undirected pair within one class is one pair either way round; between two classes (per joint, DA[0] -- VA[1] and DA[1] --
+    VA[0]) the units' order is the classes', so reversing it would name another pair.
+    """
     def unit_of(cls: NeuronClass) -> dict[str, Unit]:
         return {c: joint_of(p, joints) if cls.per_joint else c for c, p in cls.cells}
 
@@ -209,8 +233,11 @@ def _contact_pairs(m: IndexMap, pre: NeuronClass, post: NeuronClass, joints: int
 
 
 def check_graph(circuit: Circuit, instance: Instance, unreachable: str = "warn") -> None:
-    """A cycle within a step is always an error; outputs that no input or stateful neuron reaches are an error or a
-    warning, or with `unreachable="class"` an error where no instance of the output class is reached."""
+    """A cycle within a step is always an error.
+
+    Outputs that no input or stateful neuron reaches are an error or a warning, or with `unreachable="class"` an error where no
+    instance of the output class is reached.
+    """
     graph = instance.graph
     step = within_step(graph)
     cycle = None if nx.is_directed_acyclic_graph(step) else nx.find_cycle(step)  # find_cycle alone is slow at scale

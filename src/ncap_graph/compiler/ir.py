@@ -25,7 +25,32 @@ Unit = int | str | None  # a joint, a cell of a single class with cells, or None
 
 @dataclass(frozen=True)
 class Neuron:
-    """One neuron instance: its class's properties, where it sits, and (an input) where its value comes from."""
+    """One neuron instance: its class's properties, where it sits, and (an input) where its value comes from.
+
+    Attributes:
+        cls: Its class's name.
+        unit: The joint of a per-joint class, a cell of a single class with cells, else None.
+        role: 'input', 'hidden' or 'output'.
+        activation: Its class's activation.
+        joint: The body joint it belongs to (per-joint classes).
+        bias: Added to its summed input.
+        side: 'dorsal' or 'ventral', or None.
+        label: The name drawings show.
+        module: The module it belongs to, or None.
+        cells: The cells from data binned to this unit.
+        source: An input's source: 'joint_angle', 'oscillator' or 'control'.
+        signal: A control input's signal.
+        period: An oscillator's period in control steps.
+        phase: An oscillator's half: 'dorsal' or 'ventral'.
+        tau: A leaky neuron's time constant (seconds) or the positive group that learns it; None: memoryless.
+        rest: A leaky neuron's resting level.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> neuron = ng.instantiate(ng.load_circuit("swimmer"), joints=5).neuron("q[2]")
+        >>> neuron.id, neuron.cls, neuron.joint, neuron.source
+        ('q[2]', 'q', 2, 'joint_angle')
+    """
 
     cls: str
     unit: Unit  # the joint of a per-joint class, a cell of a single class with cells, else None
@@ -46,16 +71,39 @@ class Neuron:
 
     @property
     def id(self) -> str:
+        """The neuron as the graph and drawings write it: `cls`, or `cls[unit]` (`b_d[3]`)."""
         return self.cls if self.unit is None else f"{self.cls}[{self.unit}]"
 
     @property
     def stateful(self) -> bool:
+        """A leaky neuron with a time constant; the others are memoryless."""
         return self.tau is not None
 
 
 @dataclass(frozen=True)
 class ChemicalSynapse:
-    """A directed synapse pre -> post; its weight is `scale` times a fixed `weight` or its group's parameter."""
+    """A directed synapse pre -> post; its weight is `scale` times a fixed `weight` or its group's parameter.
+
+    Attributes:
+        pre: The presynaptic neuron, an index into `Instance.neurons`.
+        post: The postsynaptic neuron, an index into `Instance.neurons`.
+        declaration: The index of the spec's synapse that made it.
+        sign: The declared sign: 'excitatory', 'inhibitory' or 'unsigned'.
+        group: The parameter group it learns in; None: fixed.
+        weight: A fixed weight.
+        scale: A fixed factor (synapse counts from data).
+        delay: Control steps between the pre neuron's value and the post neuron reading it.
+        note: Free text from the declaration.
+        module: The module it belongs to, or None.
+        gains: Positive groups whose parameters multiply `group`'s (factorised sharing).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> instance = ng.instantiate(ng.load_circuit("swimmer"), joints=5)
+        >>> synapse = instance.synapses[0]
+        >>> instance.neurons[synapse.pre].id, synapse.sign
+        ('q[0]', 'excitatory')
+    """
 
     pre: int  # index into Instance.neurons
     post: int
@@ -77,7 +125,19 @@ class ChemicalSynapse:
 
 @dataclass(frozen=True)
 class GapJunction:
-    """An electrical coupling of two neurons: undirected, of conductance `scale` times `weight` or its group's parameter."""
+    """An electrical coupling of two neurons: undirected, of conductance `scale` times `weight` or its group's parameter.
+
+    Attributes:
+        a: One neuron, an index into `Instance.neurons`.
+        b: The other neuron.
+        declaration: The index of the spec's synapse that made it.
+        group: The positive group of its conductance; None: fixed.
+        weight: A fixed conductance.
+        scale: A fixed factor (synapse counts from data).
+        note: Free text from the declaration.
+        module: The module it belongs to, or None.
+        gains: Positive groups whose parameters multiply `group`'s.
+    """
 
     a: int  # indices into Instance.neurons
     b: int
@@ -97,9 +157,25 @@ class GapJunction:
 
 @dataclass(frozen=True)
 class Parameter:
-    """A learnable value by name, and everything it drives: the synapses and gap junctions whose weight is it (times
-    their own `scale`) and the leaky neurons whose time constant it is. `init` is its raw initial value; `sign`
-    bounds it (the sign clamp): 'unsigned' when sign constraints are off."""
+    """A learnable value by name, and everything it drives.
+
+    The synapses and gap junctions whose weight is it (times their own `scale`) and the leaky neurons whose time constant it is.
+
+    Attributes:
+        name: The parameter's name: its group's, or with sharing off the group's and the instance's.
+        group: The group it belongs to.
+        sign: The bound on its value (the sign clamp): 'unsigned' when sign constraints are off.
+        init: Its raw initial value.
+        synapses: Indices into `Instance.synapses`.
+        gap_junctions: Indices into `Instance.gap_junctions`.
+        neurons: Indices into `Instance.neurons` (time constants).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> parameter = ng.compile_circuit("swimmer", joints=5).plan.parameters[0]
+        >>> parameter.name, parameter.sign, parameter.init
+        ('bneuron_prop', 'excitatory', 1.0)
+    """
 
     name: str
     group: str
@@ -121,7 +197,27 @@ class _Raises(Protocol):
 
 @dataclass(frozen=True)
 class Instance:
-    """A circuit instanced for a body of `joints` joints, with `modules` on and `constants` resolved."""
+    """A circuit instanced for a body of `joints` joints, with `modules` on and `constants` resolved.
+
+    Attributes:
+        circuit: The circuit's name.
+        joints: The body's joints.
+        modules: The modules on.
+        constants: Every constant as sorted (name, value) pairs.
+        neurons: The neuron instances; synapses name them by position here.
+        synapses: The chemical synapses.
+        gap_junctions: The gap junctions.
+        declarations: The spec's synapses in force (their module on).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.ir import Instance
+        >>> instance = ng.instantiate(ng.load_circuit("swimmer"), joints=5)
+        >>> Instance.from_dict(instance.to_dict()) == instance
+        True
+        >>> instance.graph.number_of_nodes() == len(instance.neurons)
+        True
+    """
 
     circuit: str
     joints: int
@@ -137,6 +233,7 @@ class Instance:
         object.__setattr__(self, "index", {n.id: k for k, n in enumerate(self.neurons)})
 
     def neuron(self, id: str) -> Neuron:  # noqa: A002 - a neuron's id
+        """The neuron with this id (`b_d[3]`); KeyError if there is none."""
         return self.neurons[self.index[id]]
 
     @cached_property
@@ -181,6 +278,7 @@ class Instance:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Instance:
+        """The instance `to_dict` wrote."""
         return cls(
             circuit=data["circuit"],
             joints=data["joints"],
@@ -193,11 +291,13 @@ class Instance:
         )
 
     def to_networkx(self, parameters: Sequence[Parameter] = ()) -> nx.DiGraph:
-        """The instance as a networkx graph for algorithms and export: a node per neuron (keyed by id, its fields as
-        attributes, the class as `cls`), an edge per chemical synapse (`synapse` = its declaration), and the gap
-        junctions (undirected) as dicts in `graph["gap_junctions"]`. With `parameters`, every learnable synapse and
-        gap junction names its `parameter`, every learnt time constant its `tau_parameter`, and a synapse's `sign`
-        is its parameter's (unsigned when sign constraints are off)."""
+        """The instance as a networkx graph for algorithms and export.
+
+        A node per neuron (keyed by id, its fields as attributes, the class as `cls`), an edge per chemical synapse (`synapse` =
+        its declaration), and the gap junctions (undirected) as dicts in `graph["gap_junctions"]`. With `parameters`, every
+        learnable synapse and gap junction names its `parameter`, every learnt time constant its `tau_parameter`, and a synapse's
+        `sign` is its parameter's (unsigned when sign constraints are off).
+        """
         by_synapse: dict[int, list[Parameter]] = {}
         by_gap: dict[int, list[Parameter]] = {}
         by_neuron = {}

@@ -1,5 +1,7 @@
-"""Lesions as data: what is left of each synapse and gap junction when a neuron is silenced, and the `Mask` that
-applies it to a compiled circuit's weights, so that many lesions are evaluated as one population.
+"""Lesions as data.
+
+What is left of each synapse and gap junction when a neuron is silenced, and the `Mask` that applies it to a compiled circuit's
+weights, so that many lesions are evaluated as one population.
 
 A lesion target is a neuron: a cell from data (AVBL, VB03) or, in a class without cells, a neuron instance
 (b_d[3]). The body's effectors are not targets: the classes that synapse onto an output (the muscles MD/MV of an
@@ -52,8 +54,10 @@ class Factors:
 
 
 def lesion_targets(circuit: Circuit, instance: Instance) -> list[Target]:
-    """Every neuron of the instance's hidden classes but the effectors', in the instance's order: its cells where its
-    class has cells (a unit without any is idle, not a target), else the instance itself."""
+    """Every neuron of the instance's hidden classes but the effectors', in the instance's order.
+
+    Its cells where its class has cells (a unit without any is idle, not a target), else the instance itself.
+    """
     neurons = instance.neurons
     effectors = {neurons[s.pre].cls for s in instance.synapses if neurons[s.post].role == "output"}
     targets = []
@@ -73,8 +77,10 @@ def _unit_of(cls: NeuronClass, joints: int) -> dict[str, Unit]:
 
 
 def _contact_shares(circuit: Circuit, instance: Instance) -> tuple[dict[int, dict[str, float]], dict[int, dict[str, float]]]:
-    """Per instance synapse and per gap junction made from contacts: each cell's synapse count in it (a contact
-    counts for both its cells) and, under the key '', the total."""
+    """Per instance synapse and per gap junction made from contacts.
+
+    Each cell's synapse count in it (a contact counts for both its cells) and, under the key '', the total.
+    """
     index = instance.index
     synapse_of = {(s.pre, s.post): k for k, s in enumerate(instance.synapses)}
     gap_of = {frozenset((g.a, g.b)): k for k, g in enumerate(instance.gap_junctions)}

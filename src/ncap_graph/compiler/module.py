@@ -23,7 +23,7 @@ from .weights import CircuitWeights, Execution, Leak
 
 
 class CircuitModule(CircuitWeights):
-    """A compiled circuit.
+    """A compiled circuit as a torch module (`compile_circuit` builds it from a plan).
 
     Drop-in for the seed notebook's `SwimmerModule`: `forward(joint_pos, right_control,
     left_control, speed_control, timesteps)` maps joint positions in [-1, 1] of shape (..., N) to
@@ -35,6 +35,22 @@ class CircuitModule(CircuitWeights):
     A weight whose units are saturated wherever it acts gets no exact gradient at all (the swimmer's
     head oscillator weight, whose B-neuron the oscillator drives to 1 or beyond), so gradient
     learners cannot move it; a small slope lets them.
+
+    Args:
+        plan: The layered plan (`make_plan`).
+        execution: 'auto' (dense or CSR per layer by size and density), 'dense' or 'sparse'.
+
+    Raises:
+        ValueError: `execution` is unknown.
+
+    Examples:
+        >>> import torch
+        >>> import ncap_graph as ng
+        >>> module = ng.compile_circuit("swimmer", joints=5).module
+        >>> module(torch.zeros(2, 5), speed_control=torch.ones(2, 1)).shape
+        torch.Size([2, 5])
+        >>> module.output_names[:2], module.stateful
+        (['torque[0]', 'torque[1]'], False)
     """
 
     saturated_slope: float = 0.0
@@ -72,6 +88,7 @@ class CircuitModule(CircuitWeights):
         return {name: self.theta[k : k + 1] for k, name in enumerate(self.parameter_names)}
 
     def named_weights(self) -> dict[str, float]:
+        """Each learnable parameter's value after the sign clamp, by name."""
         return dict(zip(self.parameter_names, self.weights().tolist(), strict=True))
 
     @property
@@ -96,6 +113,7 @@ class CircuitModule(CircuitWeights):
 
     @property
     def state_size(self) -> int:
+        """The rows of a stateful circuit's state (v, then the delayed values' history); 0 when memoryless."""
         return 0 if self.step_layout is None else self.step_layout.size
 
     def restart(self, state: Tensor, starting: Tensor) -> Tensor:
@@ -141,8 +159,11 @@ class CircuitModule(CircuitWeights):
         return outputs, torch.cat([v, history]).T
 
     def _kept(self, name: str, shape: tuple[int, int], like: Tensor) -> Tensor:
-        """The buffer `name` of `shape`, kept between calls (no autograd): at connectome scale (10,000 x 4096) a fresh
-        one costs more than writing it, the kernel zeroing each new page on its first touch."""
+        """The buffer `name` of `shape`, kept between calls (no autograd).
+
+        At connectome scale (10,000 x 4096) a fresh one costs more than writing it, the kernel zeroing each new page on its first
+        touch.
+        """
         buffer = self._scratch.get(name)
         if buffer is None or buffer.shape != shape or buffer.dtype != like.dtype or buffer.device != like.device:
             buffer = self._scratch[name] = like.new_empty(shape)
@@ -221,8 +242,9 @@ class CircuitModule(CircuitWeights):
     def _feed(self, x: Tensor | list[Tensor], weights: list[Tensor], biases: list[Tensor | None], population: bool,
               trace: list[Tensor] | None = None, blocks: tuple[tuple[int, int, Tensor | None], ...] = (),
               out: Tensor | None = None) -> Tensor:
-        """The layers on a feature-major layer 0 (n_0, B): the last layer (n_L, B), written into `out` if given (no
-        autograd, no population); with `trace`, each layer (B, n_l).
+        """The layers on a feature-major layer 0 (n_0, B).
+
+        The last layer (n_L, B), written into `out` if given (no autograd, no population); with `trace`, each layer (B, n_l).
 
         Layer 0 may come in pieces (a stateful circuit's inputs, f(v) and delayed values): a dense first layer then
         multiplies each piece by its block of columns, instead of copying the pieces together.
@@ -253,8 +275,11 @@ class CircuitModule(CircuitWeights):
 
     def _feed_population(self, x: Tensor, weights: list[Tensor], biases: list[Tensor | None],
                          trace: list[Tensor] | None) -> Tensor:
-        """`_feed` with a weight set per sample (B, n_l, n_{l-1}): the layers run batch-major, (B, n_l, 1), one `bmm`
-        each and no transposes between them; returns the last layer feature-major (n_L, B), as `_feed` does."""
+        """`_feed` with a weight set per sample (B, n_l, n_{l-1}).
+
+        The layers run batch-major, (B, n_l, 1), one `bmm` each and no transposes between them; returns the last layer
+        feature-major (n_L, B), as `_feed` does.
+        """
         x = x.T.unsqueeze(-1)
         for layer, weight, bias in zip(self._layers, weights, biases, strict=True):
             x = torch.bmm(weight, x)
@@ -275,8 +300,11 @@ class CircuitModule(CircuitWeights):
 
 def _blocks(pieces: list[Tensor], blocks: tuple[tuple[int, int, Tensor | None], ...], bias: Tensor | None,
             into: Tensor | None = None) -> Tensor:
-    """weight @ cat(pieces) + bias (into `into` if given): the first piece's block of columns over every row, each
-    later block (built with the weights, `_first_blocks`) added in place onto its rows with entries."""
+    """`weight @ cat(pieces) + bias` (into `into` if given).
+
+    The first piece's block of columns over every row, each later block (built with the weights, `_first_blocks`) added in place
+    onto its rows with entries.
+    """
     (_, _, block), *rest = blocks
     out = torch.mm(block, pieces[0], out=into) if bias is None else torch.addmm(bias, block, pieces[0], out=into)
     for piece, (first, end, block) in zip(pieces[1:], rest, strict=True):
@@ -291,7 +319,8 @@ class _TorchStep:
     Layer 0 is one kept buffer with f(v) written straight into it where a single product reads it (a CSR first
     layer, a population) and no gradient is needed, else pieces that a dense first layer multiplies block by
     block. Without autograd or a trace, v moves on in the last layer's drive rows (rows no output or tap reads),
-    and every substep but the last writes that layer into one of two kept buffers (the last one's is returned)."""
+    and every substep but the last writes that layer into one of two kept buffers (the last one's is returned).
+    """
 
     __slots__ = ("assemble", "inplace", "leak", "module", "pieces", "population", "spares", "take", "trace")
 
@@ -319,7 +348,7 @@ class _TorchStep:
         return drive.clone() if self.inplace else drive  # the advance in place would write over it
 
     def advance(self, drive: Tensor, v: Tensor, reuse: bool) -> Tensor:
-        """drive + update * v, or + update @ v (see `Leak`)."""
+        """`drive + update * v`, or `drive + update @ v` (see `Leak`)."""
         update = self.leak.update
         inplace = reuse and self.inplace
         if update.dim() == 3:  # a population's gap junctions, one matrix per sample

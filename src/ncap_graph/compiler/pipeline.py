@@ -24,7 +24,28 @@ from .weights import TAU_FLOOR, Execution
 
 @dataclass(frozen=True)
 class CompileOptions:
-    """Everything besides the circuit that decides the compiled network (ablations included)."""
+    """Everything besides the circuit that decides the compiled network (ablations included).
+
+    An artifact stores these with the circuit, so `compile_with_options` rebuilds exactly the same network.
+
+    Attributes:
+        joints: The body's joints: per-joint classes get one instance per joint.
+        modules: The modules switched on, resolved against the circuit's defaults (all of them, in circuit order).
+        constants: Every circuit constant as sorted (name, value) pairs, overrides applied.
+        weight_sharing: One parameter per group (True) or one per synapse instance, neuron or gap junction (False).
+        sign_constraints: Clamp each parameter to its group's sign in `forward`; off, every parameter is unsigned.
+        init: 'constant' (each group's `init`, else +-1 by sign) or 'uniform' (a draw from its `init_range`).
+        seed: The seed of a uniform init.
+        execution: 'auto' picks dense or CSR per layer by size and density; 'dense' or 'sparse' forces one.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> options = ng.compile_circuit("swimmer", joints=5).options
+        >>> options.joints, options.modules
+        (5, ('proprioception', 'head_oscillators'))
+        >>> ng.CompileOptions.from_dict(options.to_dict()) == options
+        True
+    """
 
     joints: int
     modules: tuple[str, ...] = ()  # modules switched on, resolved against the circuit's defaults
@@ -36,6 +57,7 @@ class CompileOptions:
     execution: Execution = "auto"
 
     def to_dict(self) -> dict[str, Any]:
+        """Plain data for an artifact or JSON: modules as a list, constants as a mapping."""
         d = asdict(self)
         d["modules"] = list(self.modules)
         d["constants"] = dict(self.constants)
@@ -43,6 +65,7 @@ class CompileOptions:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> CompileOptions:
+        """The options `to_dict` wrote (missing modules or constants: none)."""
         d = dict(data)
         d["modules"] = tuple(d.get("modules", ()))
         d["constants"] = tuple(sorted(dict(d.get("constants", {})).items()))
@@ -51,8 +74,23 @@ class CompileOptions:
 
 @dataclass
 class Compiled:
-    """A compiled circuit: the typed instance, its networkx view with each synapse's parameter (for drawing, export and
-    graph algorithms), the plan (for embedding), the module (for running)."""
+    """A compiled circuit and every stage that made it.
+
+    Attributes:
+        circuit: The validated spec.
+        options: The options it was compiled with.
+        instance: The typed instance for the body (`ir`).
+        graph: The instance's networkx view with each synapse's parameter, for drawing, export and graph algorithms.
+        plan: The layered plan (layers, index maps, parameters), for embedding.
+        module: The torch module, for running and training.
+        warnings: The `CircuitWarning` messages compiling raised.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> compiled.n_parameters, compiled.module.n_joints, compiled.warnings
+        (4, 5, [])
+    """
 
     circuit: Circuit
     options: CompileOptions
@@ -64,6 +102,7 @@ class Compiled:
 
     @property
     def n_parameters(self) -> int:
+        """The number of learnable parameters (the length of `module.theta`)."""
         return len(self.plan.parameters)
 
 
@@ -79,10 +118,35 @@ def compile_circuit(
     constants: Mapping[str, int] | None = None,
     execution: Execution = "auto",
 ) -> Compiled:
-    """Compile a circuit (a Circuit or a YAML path) for a body with `joints` joints.
+    """Compile a circuit for a body with `joints` joints: spec, instance, plan and torch module in one call.
 
-    `turn_joints` is shorthand for the constant of that name; `modules` switches optional modules
-    on (see `resolve_modules`); sharing, sign constraints and init are the ablations.
+    Args:
+        circuit: A `Circuit`, a circuit YAML file, or a shipped circuit by name (`"swimmer"`).
+        joints: The body's joints (at least 1).
+        turn_joints: Shorthand for the circuit constant `turn_joints`.
+        modules: Module names to switch on ('-name' off; a prefix will do) or a name -> on mapping (see `resolve_modules`).
+        weight_sharing: One parameter per group; False gives every synapse instance its own (an ablation).
+        sign_constraints: Clamp parameters to their group's sign; False leaves them unsigned (an ablation).
+        init: 'constant' or 'uniform' initial values (see `CompileOptions`).
+        seed: The seed of a uniform init.
+        constants: Values for the circuit's constants, by name.
+        execution: 'auto', 'dense' or 'sparse' layers.
+
+    Returns:
+        The compiled circuit; its `module` maps joint angles (..., joints) to outputs (..., n_outputs).
+
+    Raises:
+        CircuitError: The file is invalid, a module or constant is unknown, a step has a cycle, or no output is left.
+        ValueError: `execution` is unknown.
+
+    Examples:
+        >>> import torch
+        >>> import ncap_graph as ng
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> compiled.module.parameter_names
+        ['bneuron_prop', 'bneuron_osc', 'muscle_ipsi', 'muscle_contra']
+        >>> compiled.module(torch.zeros(1, 5)).shape
+        torch.Size([1, 5])
     """
     if not isinstance(circuit, Circuit):
         circuit = load_circuit(circuit)
@@ -105,6 +169,25 @@ def compile_circuit(
 
 
 def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
+    """Compile a circuit with the options it was compiled with before (an artifact's, a run's).
+
+    Args:
+        circuit: The validated spec.
+        options: Fully resolved options: every constant and the exact modules on.
+
+    Returns:
+        The compiled circuit, with the warnings compiling raised in `warnings`.
+
+    Raises:
+        CircuitError: A step has a cycle, an output is unreachable in a way that is an error, or no output is left.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> first = ng.compile_circuit("swimmer", joints=5)
+        >>> again = ng.compile_with_options(first.circuit, first.options)
+        >>> again.module.parameter_names == first.module.parameter_names
+        True
+    """
     modules = {m.name: m.name in options.modules for m in circuit.modules}
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CircuitWarning)
@@ -122,9 +205,11 @@ def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
 
 
 def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: CircuitModule) -> None:
-    """Warn, per neuron class, where an explicit Euler substep may diverge at the initial values. With gap junctions
-    of total conductance g into a neuron, the step is stable if dt / tau (1 + 2 g) < 2 (Gershgorin's bound); the
-    exponential step is stable for any dt / tau and g (see `compiler.step`)."""
+    """Warn, per neuron class, where an explicit Euler substep may diverge at the initial values.
+
+    With gap junctions of total conductance g into a neuron, the step is stable if dt / tau (1 + 2 g) < 2 (Gershgorin's bound);
+    the exponential step is stable for any dt / tau and g (see `compiler.step`).
+    """
     dyn = plan.dynamics
     integration = dyn.integration
     if integration.method != "euler":
@@ -150,7 +235,22 @@ def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: Circ
 
 
 def set_weights(module: CircuitModule, values: Mapping[str, float | torch.Tensor]) -> None:
-    """Assign learnable parameters by name (raw values: a wrong sign is clamped in forward)."""
+    """Assign learnable parameters by name (raw values: a wrong sign is clamped in forward).
+
+    Args:
+        module: The compiled module whose `theta` changes in place.
+        values: Raw values by parameter name; the others keep theirs.
+
+    Raises:
+        KeyError: A name is not one of `module.parameter_names`.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> module = ng.compile_circuit("swimmer", joints=5).module
+        >>> ng.set_weights(module, {"muscle_ipsi": 2.0})
+        >>> module.named_weights()["muscle_ipsi"]
+        2.0
+    """
     unknown = [k for k in values if k not in module.parameter_names]
     if unknown:
         raise KeyError(f"unknown parameter(s) {unknown}; this circuit has {module.parameter_names}")

@@ -34,6 +34,7 @@ Init = Literal["constant", "uniform"]
 
 @dataclass(frozen=True)
 class InputSpec:
+    """One unit of the input layer: a joint angle, an oscillator, a control signal, or (inside) a state or delay tap."""
     node: str
     kind: str  # joint_angle | oscillator | control; inside the circuit: state | delay
     joint: int | None = None
@@ -44,6 +45,7 @@ class InputSpec:
 
 @dataclass(frozen=True)
 class LayerPlan:
+    """One layer: its units, their activation and bias, and its nonzero weights as (row, col, slot) triples."""
     units: tuple[str, ...]  # node ids, or relay ids 'node@depth'
     carries: tuple[str, ...]  # the node whose value each unit holds: itself, or the node a relay carries
     activation: tuple[str, ...]
@@ -56,19 +58,24 @@ class LayerPlan:
 
     @property
     def shape(self) -> tuple[int, int]:
+        """(units, fan-in): the weight matrix's shape."""
         return (len(self.units), self.fan_in)
 
     @property
     def density(self) -> float:
+        """The share of the weight matrix that is nonzero."""
         rows, cols = self.shape
         return len(self.slots) / (rows * cols) if rows * cols else 0.0
 
 
 @dataclass(frozen=True)
 class Dynamics:
-    """The stateful part of a plan. Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give
-    the last layer y; v += alpha * (y[drive_rows] + gap current - v), the rest being the drive rows' bias.
-    After the last substep the outputs are y[output_rows] and the history takes y[tap_rows]."""
+    """The stateful part of a plan.
+
+    Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give the last layer y; v += alpha * (y[drive_rows] + gap
+    current - v), the rest being the drive rows' bias. After the last substep the outputs are y[output_rows] and the history takes
+    y[tap_rows].
+    """
 
     units: tuple[str, ...]  # stateful neurons, in state order (= their layer-0 sources' order)
     activation: tuple[str, ...]
@@ -88,9 +95,11 @@ class Dynamics:
 
 @dataclass(frozen=True)
 class Plan:
-    """Slots index the value vector [0, parameters..., fixed..., scaled...]: a scaled slot k holds the product of
-    the parameters `scaled[k][0]` times `scaled[k][1]` (a learnable strength, or a factorised pre x post gain, times a
-    synapse count)."""
+    """Slots index the value vector [0, parameters..., fixed..., scaled...].
+
+    A scaled slot k holds the product of the parameters `scaled[k][0]` times `scaled[k][1]` (a learnable strength, or a factorised
+    pre x post gain, times a synapse count).
+    """
 
     inputs: tuple[InputSpec, ...]
     layers: tuple[LayerPlan, ...]
@@ -110,6 +119,22 @@ def make_plan(
     init: Init = "constant",
     seed: int = 0,
 ) -> Plan:
+    """Lay an instance out as layers, index maps and parameters: what the torch module is built from.
+
+    Args:
+        circuit: The spec the instance came from (groups, integration).
+        instance: The instanced circuit.
+        weight_sharing: One parameter per group, else one per synapse instance, neuron or gap junction.
+        sign_constraints: Bound each parameter by its group's sign, else leave them all unsigned.
+        init: 'constant' or 'uniform' initial values.
+        seed: The seed of a uniform init.
+
+    Returns:
+        The plan.
+
+    Raises:
+        CircuitError: `init` is unknown.
+    """
     if init not in ("constant", "uniform"):
         raise CircuitError(Location(circuit.file, None, "init"), f"unknown init '{init}'", "expected 'constant' or 'uniform'")
     order = {n.name: k for k, n in enumerate(circuit.neurons)}
@@ -151,7 +176,9 @@ def make_plan(
 def _units_and_relays(graph: nx.DiGraph, inputs: list[InputSpec], depth: dict[str, int], sinks: set[str],
                       sort_key: Callable[[str], tuple[int, int]]) -> tuple[list[list[str]], dict[int, list[str]]]:
     """Units per layer, and the units each layer relays: a relay carries a value forward one layer at a time.
-    Within a layer, units are grouped by activation so each activation runs on one row range."""
+
+    Within a layer, units are grouped by activation so each activation runs on one row range.
+    """
     n_layers = max(depth.values())
     rank = {a: k for k, a in enumerate(ACTIVATIONS)}
     layer_units: list[list[str]] = [[i.node for i in inputs]] + [
@@ -219,8 +246,11 @@ def within_step_graph(graph: nx.DiGraph) -> tuple[nx.DiGraph, set[str]]:
 
 
 def layer_depths(graph: nx.DiGraph, sinks: set[str] | None = None) -> dict[str, int]:
-    """Layer of each node: as late as possible (so a class shares a layer: b_d[0] sits with b_d[1:]),
-    inputs at 0, and units that reach no sink (by default: no output) right after their latest input."""
+    """Layer of each node.
+
+    As late as possible (so a class shares a layer: b_d[0] sits with b_d[1:]), inputs at 0, and units that reach no sink (by
+    default: no output) right after their latest input.
+    """
     if sinks is None:
         sinks = {n for n, d in graph.nodes(data=True) if d["role"] == "output"}
     order = list(nx.topological_sort(graph))
@@ -282,9 +312,7 @@ def _parameters(
     circuit: Circuit, instance: Instance, graph: nx.DiGraph, weight_sharing: bool, sign_constraints: bool, init: Init,
     seed: int,
 ) -> _Values:
-    """Learnable parameters (one per group, or one per synapse instance, neuron or gap junction), each naming what it
-    drives, and every value's slot. `graph` is the within-step graph whose edges the layers hold (the instance's
-    own graph for a memoryless circuit); an edge's `origin` names the instanced synapse it stands for."""
+    """Learnable parameters naming what each drives, and every value's slot, for the within-step `graph` the layers hold."""
     ids = [n.id for n in instance.neurons]
     synapse_of = {(ids[s.pre], ids[s.post]): k for k, s in enumerate(instance.synapses)}
     edges = sorted(graph.edges(data=True), key=lambda e: (e[2]["synapse"], _joint_order(graph, e[0], e[1])))
@@ -342,8 +370,11 @@ def _parameters(
 
 def _slots(parameters: list[Parameter], entries: list[tuple[tuple[str, ...] | None, float | str | None, float]],
            ) -> tuple[tuple[float, ...], tuple[tuple[tuple[int, ...], float], ...], list[int]]:
-    """The fixed values (the relays' 1.0 last), the scaled products and each entry's slot in the value vector
-    [0, parameters..., fixed..., scaled...]; an entry is (its parameters or None, its fixed value, its scale)."""
+    """Lay the entries out in the value vector [0, parameters..., fixed..., scaled...].
+
+    The fixed values (the relays' 1.0 last), the scaled products and each entry's slot in the value vector [0, parameters...,
+    fixed..., scaled...]; an entry is (its parameters or None, its fixed value, its scale).
+    """
     index_of = {p.name: k for k, p in enumerate(parameters)}
     fixed: list[float] = []
     scaled: dict[tuple[tuple[int, ...], float], int] = {}

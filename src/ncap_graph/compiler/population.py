@@ -57,8 +57,10 @@ def _activate(segments: Segments, x: np.ndarray) -> np.ndarray:
 
 
 def _product(weight: np.ndarray, x: np.ndarray, repeats: int) -> np.ndarray:
-    """Each sample's weight @ x: (B, n) from weights (B / repeats, n, m), each set read by `repeats` consecutive rows
-    of x (B, m). The rows that share a set are one matrix product: its weights are read once, not once a row."""
+    """Each sample's weight @ x: (B, n) from weights (B / repeats, n, m), each set read by `repeats` consecutive rows of x (B, m).
+
+    The rows that share a set are one matrix product: its weights are read once, not once a row.
+    """
     if repeats == 1:
         return np.matmul(weight, x[:, :, None])[:, :, 0]
     sets, n = weight.shape[:2]
@@ -81,11 +83,32 @@ def _index(rows: tuple[int, ...]) -> slice | np.ndarray:
 
 
 class NumpyPopulation:
-    """`module` with the weight set `theta[i]` (times `mask`'s row i, if given) for the `repeats` samples
-    i * repeats ... (i + 1) * repeats - 1: `encode`, then `step` once per control step. A stateful circuit's
-    state lives here, one row per sample; `step` starts the rows flagged as an episode's first at rest, as
-    `CircuitModule.restart` does. Samples that share a weight set (a member's episodes) are stepped as one
-    matrix product each."""
+    """A compiled module run in numpy for a population: one weight set per row of `theta`, for `repeats` samples each.
+
+    Samples i * repeats .. (i + 1) * repeats - 1 use `theta[i]` (times `mask`'s row i, if given): `encode`, then `step` once per
+    control step. A stateful circuit's state lives here, one row per sample;
+    `step` starts the rows flagged as an episode's first at rest, as `CircuitModule.restart` does. Samples that share a weight set
+    (a member's episodes) are stepped as one matrix product each.
+
+    Args:
+        module: The compiled module whose layouts and weights it runs.
+        theta: (members, n_parameters) weight sets.
+        mask: Per-member factors on the weights (a lesion), or None.
+        repeats: The samples (episodes) per weight set.
+
+    Raises:
+        ValueError: `repeats` is below 1.
+
+    Examples:
+        >>> import numpy as np
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.population import NumpyPopulation
+        >>> module = ng.compile_circuit("swimmer", joints=5).module
+        >>> population = NumpyPopulation(module, module.theta.detach().repeat(3, 1), repeats=2)
+        >>> x0 = population.encode(np.zeros((6, 5), np.float32), np.zeros((6, 1), np.float32), {})
+        >>> population.step(x0).shape
+        (6, 5)
+    """
 
     def __init__(self, module: CircuitModule, theta: torch.Tensor, mask: Mask | None = None, repeats: int = 1):
         if repeats < 1:
@@ -118,8 +141,11 @@ class NumpyPopulation:
         self.state = None
 
     def encode(self, joint_pos: np.ndarray, timesteps: np.ndarray, controls: Mapping[str, np.ndarray]) -> np.ndarray:
-        """`CircuitModule.encode` in numpy: (B, n_inputs) from joint angles (B, n_joints) in [-1, 1], step indices
-        (B, 1) and each control signal the circuit reads (B, 1), all of the module's dtype."""
+        """`CircuitModule.encode` in numpy.
+
+        (B, n_inputs) from joint angles (B, n_joints) in [-1, 1], step indices (B, 1) and each control signal the circuit reads
+        (B, 1), all of the module's dtype.
+        """
         return self.module.inputs.encode_numpy(joint_pos, timesteps, controls, self.dtype)
 
     def _feed(self, x: np.ndarray) -> np.ndarray:
@@ -132,8 +158,11 @@ class NumpyPopulation:
         return x
 
     def step(self, x0: np.ndarray, starting: np.ndarray | None = None) -> np.ndarray:
-        """Outputs (B, n_outputs) for the input layer (B, n_inputs); a stateful circuit moves its state one
-        control step on, from rest for the rows where `starting` (B,) is true (and for every row at first)."""
+        """Outputs (B, n_outputs) for the input layer (B, n_inputs).
+
+        A stateful circuit moves its state one control step on, from rest for the rows where `starting` (B,) is true (and for
+        every row at first).
+        """
         layout = self._layout
         if layout is None:
             y, outputs = self._feed(x0), self._rows["output_rows"]

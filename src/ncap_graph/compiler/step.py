@@ -66,6 +66,7 @@ class FeedLayout:
 
     @classmethod
     def from_plan(cls, plan: Plan) -> FeedLayout:
+        """The layout of the plan's layers and outputs."""
         rows = tuple(plan.output_rows)
         return cls(tuple(segments(layer.activation) for layer in plan.layers), rows,
                    rows == tuple(range(plan.layers[-1].shape[0])))
@@ -93,6 +94,7 @@ class StepLayout:
 
     @classmethod
     def from_plan(cls, plan: Plan, gap: Literal["none", "dense", "sparse"], gap_entries: int) -> StepLayout:
+        """The layout of the plan's dynamics, with the gap junctions run as `gap` with `gap_entries` entries."""
         dyn = plan.dynamics
         integration = dyn.integration
         return cls(len(dyn.units), len(dyn.taps), dyn.depth, integration.substeps,
@@ -123,11 +125,11 @@ class Executor(Protocol, Generic[Array]):
         """The first substep's drive, kept for the substeps that do not run the layers."""
 
     def advance(self, drive: Array, v: Array, reuse: bool) -> Array:
-        """v one substep on from its drive (see the equations); `reuse`: the drive's memory may take the result."""
+        """`v` one substep on from its drive (see the equations); `reuse`: the drive's memory may take the result."""
 
 
 def control_step(layout: StepLayout, run: Executor[Array], v: Array) -> tuple[Array, Array]:
-    """v one control step on: (the last substep's last layer, the new v)."""
+    """`v` one control step on: (the last substep's last layer, the new v)."""
     held = None
     for substep in range(layout.substeps):
         last = substep == layout.substeps - 1

@@ -35,6 +35,7 @@ SPARSE_MAX_DENSITY = 0.05
 
 @dataclass(frozen=True)
 class Layer:
+    """One layer's weights as the module holds them: dense or CSR, its activation segments and its share of the slots."""
     index: int
     shape: tuple[int, int]
     sparse: bool
@@ -44,10 +45,12 @@ class Layer:
 
 
 class Leak(NamedTuple):
-    """A stateful circuit's substep tensors. With beta folded into the last layer's drive rows (weight and bias),
-    v' = drive + (1 - alpha) v + beta G v is one pass: drive + update * v without gap junctions (update = 1 - alpha,
-    per neuron), drive + update @ v with them (update = beta G - ... + diag(1 - alpha); CSR: G's entries and the
-    diagonal). See `step` for the equations."""
+    """A stateful circuit's substep tensors.
+
+    With beta folded into the last layer's drive rows (weight and bias), v' = drive + (1 - alpha) v + beta G v is one pass: drive
+    + update * v without gap junctions (update = 1 - alpha, per neuron), drive + update @ v with them (update = beta G - ... +
+    diag(1 - alpha); CSR: G's entries and the diagonal). See `step` for the equations.
+    """
 
     weights: list[Tensor]  # every layer's, as `_feed` takes them (the last one scaled)
     biases: list[Tensor | None]
@@ -56,11 +59,13 @@ class Leak(NamedTuple):
 
 
 class Mask(NamedTuple):
-    """Per-sample factors on a population's weights, in the layouts `population_weights` builds them in: a lesion
-    (a synapse's weight times 0, or times the share of its contacts left) as data. `layers[k]` (B, n_l, n_{l-1})
-    multiplies layer k's matrix before a stateful circuit's time constants are folded into it; `gaps` (B, n, n),
-    over the state's units (`Dynamics.units`), multiplies the gap conductances, so that a lesioned junction also
-    leaves its neurons' leak (the total conductance) without it. None for a circuit without gap junctions."""
+    """Per-sample factors on a population's weights, in the layouts `population_weights` builds them in.
+
+    A lesion (a synapse's weight times 0, or times the share of its contacts left) as data. `layers[k]` (B, n_l, n_{l-1})
+    multiplies layer k's matrix before a stateful circuit's time constants are folded into it; `gaps` (B, n, n), over the state's
+    units (`Dynamics.units`), multiplies the gap conductances, so that a lesioned junction also leaves its neurons' leak (the
+    total conductance) without it. None for a circuit without gap junctions.
+    """
 
     layers: list[Tensor]
     gaps: Tensor | None = None
@@ -74,12 +79,15 @@ class Weights(NamedTuple):
 
 
 def step_fraction(rate: Tensor, euler: bool) -> Tensor:
-    """alpha, the share of the way to its input a leaky neuron moves in one substep, for dt / tau = `rate`:
-    dt / tau (explicit Euler) or 1 - exp(-dt / tau) (exponential Euler)."""
+    """alpha, the share of the way to its input a leaky neuron moves in one substep, for dt / tau = `rate`.
+
+    Dt / tau (explicit Euler) or 1 - exp(-dt / tau) (exponential Euler).
+    """
     return rate if euler else -torch.expm1(-rate)
 
 
 def use_sparse(execution: str, n: int, m: int, density: float) -> bool:
+    """Whether a layer of n x m entries at `density` runs as CSR under `execution`."""
     return execution == "sparse" or (execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and density <= SPARSE_MAX_DENSITY)
 
 
@@ -98,8 +106,11 @@ def _csr_layout(rows: Tensor, cols: Tensor, n: int, m: int) -> tuple[Tensor, Ten
 
 
 class CircuitWeights(nn.Module):
-    """The weights part of `CircuitModule`: parameters, index maps and their buffers, and the builds (one weight set,
-    a population's, with caches for rollouts). `step_layout` is None for a memoryless circuit."""
+    """The weights part of `CircuitModule`.
+
+    Parameters, index maps and their buffers, and the builds (one weight set, a population's, with caches for rollouts).
+    `step_layout` is None for a memoryless circuit.
+    """
 
     def _register_weights(self, plan: Plan, execution: Execution) -> None:
         self.theta = nn.Parameter(torch.tensor([p.init for p in plan.parameters], dtype=torch.float32))
@@ -185,8 +196,10 @@ class CircuitWeights(nn.Module):
         return torch.clamp(self.theta, self.lower, self.upper)
 
     def values(self, w: Tensor) -> Tensor:
-        """What the slots index: [0, w, fixed values, scaled parameters], along the last axis of `w`
-        (the constrained weights, or a population of them)."""
+        """What the slots index.
+
+        [0, w, fixed values, scaled parameters], along the last axis of `w` (the constrained weights, or a population of them).
+        """
         lead = w.shape[:-1]
         pieces = [self.zero.expand(*lead, 1), w, self.fixed.expand(*lead, -1)]
         if self._scaled:
@@ -216,8 +229,10 @@ class CircuitWeights(nn.Module):
         return mask
 
     def _per_layer(self, entries: Tensor) -> list[Tensor]:
-        """Split (..., total entries), laid out as `slots`, into each layer's: (..., n_l, n_{l-1}) if dense, flat if CSR;
-        a stateful circuit's time constants and gap conductances follow, flat."""
+        """Split (..., total entries), laid out as `slots`, into each layer's.
+
+        (..., n_l, n_{l-1}) if dense, flat if CSR; a stateful circuit's time constants and gap conductances follow, flat.
+        """
         sizes = [layer.entries for layer in self._layers]
         layout = self.step_layout
         if layout is not None:
@@ -246,8 +261,11 @@ class CircuitWeights(nn.Module):
 
     @contextmanager
     def shared_weights(self) -> Iterator[None]:
-        """Build the weights once for every call inside: an unrolled sequence under autograd builds them once, not
-        per step, and its gradient still reaches `theta` through each use. `theta` must not change inside."""
+        """Build the weights once for every call inside.
+
+        An unrolled sequence under autograd builds them once, not per step, and its gradient still reaches `theta` through each
+        use. `theta` must not change inside.
+        """
         self._shared_weights = self._build_weights()
         try:
             yield
@@ -262,8 +280,10 @@ class CircuitWeights(nn.Module):
         return Weights(out, leak)
 
     def population_weights(self, theta: Tensor, mask: Mask | None = None) -> Weights:
-        """(B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (and a stateful circuit's `Leak`), each
-        multiplied by its row of `mask` if given.
+        """The weights of a population: one set per row of `theta`.
+
+        (B, n_l, n_{l-1}) weights per layer, one set per row of `theta` (and a stateful circuit's `Leak`), each multiplied by its
+        row of `mask` if given.
 
         Without autograd they are reused while the same, unmodified `theta` tensor (and the same mask) comes back: an
         evolution-strategies rollout passes one population's weights for a whole episode.
@@ -303,14 +323,17 @@ class CircuitWeights(nn.Module):
             return torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
 
     def _leak(self, layers: list[Tensor], last: Tensor, entries: list[Tensor]) -> Leak:
-        """The substep's tensors from the layers' weights, the last layer's entries and the time constants' and
-        conductances' (per sample for a population, whose last layer is dense).
+        """The substep's tensors for a stateful circuit (see `Leak`).
+
+        The substep's tensors from the layers' weights, the last layer's entries and the time constants' and conductances' (per
+        sample for a population, whose last layer is dense).
 
         With gap junctions of total conductance s into a neuron, tau dv/dt = drive + G v - (1 + s) v: a leak of rate
         (1 + s) / tau towards (drive + G v) / (1 + s). With alpha the step fraction of dt (1 + s) / tau,
         v' = (1 - alpha) v + beta (drive + G v), beta = alpha / (1 + s): explicit Euler exactly, and for exponential
         Euler exact in the neuron's own leak and conductance with its inputs and neighbours held, which keeps it
-        stable for any conductance. beta is folded into the drive rows."""
+        stable for any conductance. beta is folded into the drive rows.
+        """
         layout, layer = self.step_layout, self._layers[-1]
         n = layout.units
         rate = layout.dt / entries[0].clamp_min(TAU_FLOOR)  # (n,) or (B, n)
@@ -342,8 +365,11 @@ class CircuitWeights(nn.Module):
         return Leak(weights, [*self.layer_biases()[:-1], bias], update, self._first_blocks(weights[0]))
 
     def _first_blocks(self, weight: Tensor) -> tuple[tuple[int, int, Tensor | None], ...]:
-        """A dense first layer's column block per layer-0 piece, over the rows where it has entries (the first piece's
-        over every row); none for CSR or a population's (which concatenate the pieces)."""
+        """A dense first layer's column block per layer-0 piece.
+
+        Over the rows where it has entries (the first piece's over every row); none for CSR or a population's (which concatenate
+        the pieces).
+        """
         if self._layers[0].sparse or weight.dim() != 2:
             return ()
         (_, _, start, end), *rest = self._pieces
