@@ -1,5 +1,8 @@
-"""Binding wiring to the swimmer body: which cells are its dorsal and ventral muscles, which cells drive them, and
-which cells an import takes by default. C. elegans names bind by themselves; other wiring names its muscles."""
+"""Binding wiring to the swimmer body.
+
+Which cells are its dorsal and ventral muscles, which cells drive them, and which cells an import takes by default. C. elegans
+names bind by themselves; other wiring names its muscles.
+"""
 
 from __future__ import annotations
 
@@ -27,8 +30,10 @@ LUMPED_MUSCLES = "BWM"  # White 1986's and Varshney 2011's one node for every bo
 
 def with_muscles(classes: dict[str, tuple[str, int | None]], cells: Sequence[str],
                   options: ImportOptions) -> dict[str, tuple[str, int | None]]:
-    """`classes` with the cells that `dorsal_muscles` / `ventral_muscles` name as the body's muscles (MD / MV), each
-    at the number its name ends in (else its rank in the data, head first): their place along the body."""
+    """`classes` with the body's muscles (MD / MV): the cells that `dorsal_muscles` / `ventral_muscles` name.
+
+    Each at the number its name ends in (else its rank in the data, head first): their place along the body.
+    """
     for side, patterns, flag in (("MD", options.dorsal_muscles, "--dorsal-muscles"),
                                  ("MV", options.ventral_muscles, "--ventral-muscles")):
         for pattern in patterns:
@@ -43,11 +48,13 @@ def with_muscles(classes: dict[str, tuple[str, int | None]], cells: Sequence[str
 
 
 def split_lumped_muscles(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]]) -> Connectome:
-    """White 1986 and Varshney 2011 give every body-wall muscle as one node, BWM. Bind the cord's motor neurons to the
-    body from what the data has: a motor neuron of a dorsal class (AS, DA, DB, DD) synapses onto the dorsal muscle at
-    its place along the cord, one of a ventral class (VA, VB, VD) onto the ventral one; its place is its rank in its
-    class (numbered head to tail) over the 24 muscle positions, and the muscle is named as that left muscle
-    (MDL05). Other cells' synapses onto BWM, and every gap junction with it, are left out and counted."""
+    """White 1986 and Varshney 2011 give every body-wall muscle as one node, BWM.
+
+    Bind the cord's motor neurons to the body from what the data has: a motor neuron of a dorsal class (AS, DA, DB, DD) synapses
+    onto the dorsal muscle at its place along the cord, one of a ventral class (VA, VB, VD) onto the ventral one; its place is its
+    rank in its class (numbered head to tail) over the 24 muscle positions, and the muscle is named as that left muscle (MDL05).
+    Other cells' synapses onto BWM, and every gap junction with it, are left out and counted.
+    """
     members: dict[str, list[str]] = {}
     for cell in connectome.cells:
         cls, index = classes[cell]
@@ -74,8 +81,11 @@ def split_lumped_muscles(connectome: Connectome, classes: Mapping[str, tuple[str
 
 
 def default_cells(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]]) -> list[str]:
-    """The ventral-cord motor circuit (what of it the dataset has) where its motor neurons drive both the dorsal and
-    the ventral body-wall muscles; else every cell (a nerve ring, whose head muscles other neurons drive)."""
+    """The cells a circuit is imported from by default.
+
+    The ventral-cord motor circuit (what of it the dataset has) where its motor neurons drive both the dorsal and the ventral
+    body-wall muscles; else every cell (a nerve ring, whose head muscles other neurons drive).
+    """
     driven = {classes[post][0] for (pre, post) in connectome.chemical if classes[pre][0] in CORD_MOTOR_NEURONS}
     if not set(MUSCLE_CLASSES) <= driven:
         return ["*"]

@@ -25,6 +25,7 @@ from ..plumbing import Location, did_you_mean
 
 @dataclass(frozen=True)
 class Dataset:
+    """A published connectome that `load_connectome` reads by name from the cect cache."""
     file: str  # in cect/cache
     citation: str
     doc: str
@@ -63,7 +64,21 @@ MAX_COUNT = 1e9  # a synapse count is finite and below this (see _count)
 
 @dataclass
 class Connectome:
-    """Counts between named cells. `electrical` holds each gap junction once, keyed (a, b) with a < b."""
+    """Counts between named cells. `electrical` holds each gap junction once, keyed (a, b) with a < b.
+
+    Examples:
+        Wiring made in code, imported as a circuit (C. elegans names bind the muscles by themselves):
+
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.datasets import Connectome
+        >>> from ncap_graph.data.importer import ImportOptions, import_circuit
+        >>> wiring = Connectome(["VB01", "VB02", "DB01", "MDL01", "MDL02", "MVL01", "MVL02"])
+        >>> wiring.chemical.update({("VB01", "MVL01"): 5.0, ("VB02", "MVL02"): 4.0, ("DB01", "MDL01"): 2.0})
+        >>> wiring.transmitters.update({cell: ("Acetylcholine",) for cell in ("VB01", "VB02", "DB01")})
+        >>> circuit = ng.load_circuit_text(import_circuit(wiring, ImportOptions(name="demo")))
+        >>> circuit.name, [n.name for n in circuit.neurons if n.role == "hidden"]
+        ('demo', ['q_d', 'q_v', 'VB', 'DB', 'MD', 'MV'])
+    """
 
     cells: list[str]
     chemical: dict[tuple[str, str], float] = field(default_factory=dict)
@@ -99,6 +114,7 @@ def load_dataset(name: str) -> Connectome:
 
 
 def read_cect_json(path: Path) -> Connectome:
+    """A cect JSON export: summed chemical counts per ordered pair, the larger gap junction count per unordered pair."""
     nodes, matrices = _matrices(path)
     out = Connectome(list(nodes))
     for synclass, entries in matrices.items():
@@ -125,8 +141,10 @@ def read_transmitters(path: Path) -> dict[str, tuple[str, ...]]:
 
 
 def _matrices(path: Path) -> tuple[list[str], dict[str, list[tuple[int, int, float]]]]:
-    """A cect-style file's nodes and each synapse class's nonzero entries (row, column, count), checked: such a file
-    may come from anywhere, so a bad value is reported at its key here, not as a traceback or in the output."""
+    """A cect-style file's nodes and each synapse class's nonzero entries (row, column, count), checked.
+
+    Such a file may come from anywhere, so a bad value is reported at its key here, not as a traceback or in the output.
+    """
     where = str(path)
     data = _json(path)
     if not isinstance(data, dict):
@@ -174,8 +192,10 @@ def _json(path: Path) -> object:
 
 
 def _count(number: float | None, shown: str, where: Location, positive: bool) -> float:
-    """A synapse count: finite, at least 0 (above 0 in an edge list's row), below MAX_COUNT. Weights are scaled over
-    the selection's mean count, so one huge count would shrink every other weight towards zero."""
+    """A synapse count: finite, at least 0 (above 0 in an edge list's row), below MAX_COUNT.
+
+    Weights are scaled over the selection's mean count, so one huge count would shrink every other weight towards zero.
+    """
     if number is not None and not -MAX_COUNT < number < MAX_COUNT:  # inf, 1e400 (inf when read) and NaN too
         raise CircuitError(where, f"expected a finite synapse count below {MAX_COUNT:,.0f}, got {shown}",
                            "a count is a number of synapses; the largest in the cect datasets is 401")
@@ -185,8 +205,7 @@ def _count(number: float | None, shown: str, where: Location, positive: bool) ->
 
 
 def _cell(value: object, where: Location) -> str:
-    """A cell name: text without control characters (a NUL or a line break would break the circuit file far from
-    here)."""
+    """A cell name: text without control characters (a NUL or a line break would break the circuit file far from here)."""
     if not isinstance(value, str) or not value.strip():
         raise CircuitError(where, f"expected a cell name, got {_shown(value)}")
     bad = next((c for c in value if unicodedata.category(c) == "Cc"), None)
@@ -254,8 +273,10 @@ def read_csv(path: str | Path) -> Connectome:
 
 
 def _csv_rows(path: str | Path) -> Iterator[tuple[int, dict[str, str]]]:
-    """An edge list's rows as (the file's line where the row starts, {column: stripped text}), blank lines skipped;
-    a leading byte-order mark (as spreadsheet programs write) is dropped."""
+    """An edge list's rows as (the file's line where the row starts, {column: stripped text}), blank lines skipped.
+
+    A leading byte-order mark (as spreadsheet programs write) is dropped.
+    """
     where = str(path)
     reader = csv.reader(io.StringIO(read_source(path, "edge list").removeprefix("\ufeff")))
     columns: list[str] | None = None

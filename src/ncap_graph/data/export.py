@@ -11,13 +11,17 @@ import networkx as nx
 
 
 def graph_to_json(graph: nx.DiGraph) -> str:
+    """The graph as node-link JSON (networkx's), values it cannot write as text."""
     data = nx.node_link_data(graph, edges="edges")
     return json.dumps(data, indent=1, default=str)
 
 
 def graph_to_dot(graph: nx.DiGraph) -> str:
-    """Plain DOT: one node per neuron instance, edges coloured by sign and labelled by parameter; gap junctions as
-    green lines without arrowheads."""
+    """Plain DOT.
+
+    One node per neuron instance, edges coloured by sign and labelled by parameter; gap junctions as green lines without
+    arrowheads.
+    """
     colour = {"excitatory": "#0072B2", "inhibitory": "#D55E00", "unsigned": "#555555"}
     head = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot"}
     lines = [f"digraph {_quote(graph.graph.get('circuit', 'circuit'))} {{", "  rankdir=LR;"]
@@ -39,8 +43,11 @@ def graph_to_dot(graph: nx.DiGraph) -> str:
 
 
 def graph_to_graphml(graph: nx.DiGraph) -> str:
-    """GraphML with one edge per chemical synapse (`kind: chemical`) and one per gap junction (`kind: electrical`,
-    `directed: false`); attributes that GraphML cannot hold (lists, nothing) become text or are left out."""
+    """GraphML with one edge per chemical synapse and one per gap junction.
+
+    Chemical edges have `kind: chemical`, gap junctions `kind: electrical` and `directed: false`; attributes that GraphML
+    cannot hold (lists, nothing) become text or are left out.
+    """
     out = nx.MultiDiGraph(**_plain(graph.graph, skip=("gap_junctions", "synapses")))
     for node, data in graph.nodes(data=True):
         out.add_node(node, **_plain(data))

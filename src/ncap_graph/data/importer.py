@@ -1,5 +1,4 @@
-"""From published wiring to a circuit file: select cells, group them into classes, sign their synapses, lay them
-along the body, and write YAML in the circuit language with its provenance.
+"""From published wiring to a circuit file: select, classify and sign cells, lay them along the body, write YAML with provenance.
 
 The rules, each configurable:
 - Classes: an ordered list of regular expressions whose named group `class` names a cell's class; a rule with an
@@ -62,6 +61,7 @@ DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitat
 
 @dataclass
 class ImportOptions:
+    """How `import_circuit` turns wiring into a circuit; each field is the `ncap-import` option of its name (see its comment)."""
     cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`
     exclude: Sequence[str] = ()
     rules: Sequence[str] = DEFAULT_RULES
@@ -126,7 +126,7 @@ def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str,
 
 
 def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
-    """The circuit file's text: YAML in the circuit language, with its provenance in comments and fields."""
+    """The circuit file's text, with its provenance; CircuitError where the data cannot be bound (example: `Connectome`)."""
     return imported(connectome, options)[1]
 
 
@@ -192,8 +192,7 @@ def _check_pair_signs(options: ImportOptions, by_class: Mapping[str, list[_Cell]
 
 
 def _select(connectome: Connectome, classes: Mapping[str, tuple[str, int | None]], options: ImportOptions) -> list[str]:
-    """The cells whose name or class matches a pattern of `cells` and none of `exclude`; a pattern matching
-    nothing is an error (a typo would otherwise drop cells silently)."""
+    """The cells matching a pattern of `cells` (by name or class) and none of `exclude`; an unmatched pattern is an error."""
     def matches(pattern: str, cell: str) -> bool:
         return fnmatch.fnmatchcase(cell, pattern) or fnmatch.fnmatchcase(classes[cell][0], pattern)
 
@@ -444,10 +443,11 @@ class _Writer:
         return re.sub(r"\W", "_", "_".join(found)) if found else "unknown"
 
     def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
-        """A weight is the synapse count x `scale` (one synapse's weight: `strength` over the selection's mean count,
-        so weights start in the data's proportions) x a learnable gain per class pair, starting at +-1 as NCAP's
-        weights do (so one step size suits every gain); chemical counts onto a unit that merges cells are divided by
-        their number (its mean input)."""
+        """Add a class pair's synapse: each weight is its synapse count x `scale` x a learnable gain per class pair.
+
+        `scale` is `strength` over the selection's mean count, so weights start in the data's proportions; gains start at +-1 as
+        NCAP's weights do (one step size suits every gain); chemical counts onto a merged unit are divided by its cells' number.
+        """
         mean = sum(c[2] for c in contacts) / len(contacts)
         electrical = kind == "electrical"
         strength = (self.options.gap_strength if electrical else

@@ -46,6 +46,7 @@ class Sharing:
     groups: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def shared(self, cls: str) -> str:
+        """The class whose gains `cls` shares: itself, or the one a fold merges it into."""
         return self.fold.get(cls, cls)
 
     def start(self, sign: str, pre: str | None) -> float:
@@ -54,6 +55,7 @@ class Sharing:
         return value * self.inactive_gain if pre is not None and pre not in self.active else value
 
     def add(self, name: str, sign: str, init: float, doc: str, rule: str) -> str:
+        """Register the group `name` (the first registration wins) and return its name."""
         self.groups.setdefault(name, {"sign": sign, "init": init, "doc": doc, "rule": rule})
         return name
 
@@ -70,6 +72,7 @@ class Sharing:
         return self.add(f"{a}_{b}", sign, self.start(sign, pre), doc, "class pair")
 
     def electrical(self, a: str, b: str, doc: str) -> str:
+        """The conductance group of a gap junction between classes `a` and `b`."""
         if self.rule == "factorised":
             return self.add("gap", "positive", 1.0, "every gap junction's conductance gain", "gap junctions")
         x, y = sorted((self.shared(a), self.shared(b)))
@@ -119,6 +122,7 @@ def explicit_folds(specs: Sequence[str], classes: Sequence[str], signs: Mapping[
 
 
 def check_active(active: Sequence[str], classes: Sequence[str]) -> None:
+    """Fail on an `--active` class that is not selected."""
     for name in active:
         if name not in classes:
             raise CircuitError(Location(None, None, "--active"), f"'{name}' names no selected class",
