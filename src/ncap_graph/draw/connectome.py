@@ -44,6 +44,7 @@ class ClassNode:
 
     @property
     def label(self) -> str:
+        """The node's label: its name and how many units (and cells from data) it stands for."""
         if self.cells == 0:  # a body signal or a model neuron, not a cell from data
             return f"{self.name}\n{self.units} unit{'s' * (self.units != 1)}"
         if self.cells == self.units:
@@ -53,8 +54,11 @@ class ClassNode:
 
 @dataclass(frozen=True)
 class ClassEdge:
-    """The synapses of one kind and sign from a class to another: `count` sums their scales (synapses from data, or
-    1 for a synapse without a count), `contacts` counts the instanced edges (unit pairs)."""
+    """The synapses of one kind and sign from a class to another.
+
+    `count` sums their scales (synapses from data, or 1 for a synapse without a count), `contacts` counts the instanced edges
+    (unit pairs).
+    """
 
     pre: str
     post: str
@@ -66,6 +70,7 @@ class ClassEdge:
 
 @dataclass
 class ClassCircuit:
+    """A circuit drawn per class: a node per neuron class, an edge per class pair and kind."""
     name: str
     nodes: list[ClassNode]  # in circuit order
     edges: list[ClassEdge]
@@ -100,6 +105,7 @@ def edge_width(count: float, largest: float) -> float:
 
 
 def engine(circuit: ClassCircuit) -> str:
+    """The graphviz layout for `circuit`: `dot` by layers, `sfdp` (force-directed) for a large one."""
     return "sfdp" if len(circuit.nodes) > LARGE else "dot"
 
 
@@ -202,8 +208,11 @@ def adjacency(graph: nx.DiGraph) -> Adjacency:
 
 
 def adjacency_figure(matrix: Adjacency) -> Figure:
-    """Two panels, chemical and electrical; a cell's colour is its sign, its shade the log of its synapse count; class
-    labels alternate between the two sides of each axis so that 150 of them stay readable."""
+    """Two panels, chemical and electrical.
+
+    A cell's colour is its sign, its shade the log of its synapse count; class labels alternate between the two sides of each axis
+    so that 150 of them stay readable.
+    """
     n = len(matrix.units)
     panel = min(max(0.04 * n, 5.0), 12.0)  # inches
     fig = Figure(figsize=(2 * panel + 3.2, panel + 3.0), dpi=120)

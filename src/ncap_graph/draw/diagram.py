@@ -64,6 +64,7 @@ class DiagramEdge:
 
     @property
     def colour(self) -> str:
+        """The edge's colour: by sign (grey for an MLP's), faint where asked."""
         base = MLP_COLOUR if self.sign is None else COLOUR[self.sign]
         return base + FAINT if self.faint else base
 
@@ -97,8 +98,11 @@ def label_runs(text: str) -> list[list[tuple[str, bool]]]:
 
 
 def node_label(graph: nx.DiGraph, node: str, weights: Mapping[str, float] | None = None) -> str:
-    """A neuron instance's label: its class label, with its joint below, and a leaky neuron's time constant
-    (τ* if learnable, unless trained `weights` give its value)."""
+    """A neuron instance's label.
+
+    Its class label, with its joint below, and a leaky neuron's time constant (τ* if learnable, unless trained `weights` give its
+    value).
+    """
     data = graph.nodes[node]
     label = data["label"] or data["cls"]
     if data["joint"] is not None:
@@ -133,9 +137,11 @@ def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
 
 
 def _feed_forward(graph: nx.DiGraph) -> nx.DiGraph:
-    """The graph without the synapses that close its cycles, to lay it out by layers: every cycle runs through a
-    delayed synapse or out of a stateful neuron (the validator requires it), and one whose two ends share a strongly
-    connected component lies on a cycle, so dropping those leaves no cycle and keeps every feed-forward path."""
+    """The graph without the synapses that close its cycles, to lay it out by layers.
+
+    Every cycle runs through a delayed synapse or out of a stateful neuron (the validator requires it), and one whose two ends
+    share a strongly connected component lies on a cycle, so dropping those leaves no cycle and keeps every feed-forward path.
+    """
     if not is_stateful(graph):
         return graph
     component = {n: k for k, nodes in enumerate(nx.strongly_connected_components(graph)) for n in nodes}

@@ -1,5 +1,6 @@
-"""The matplotlib backend: a `Diagram` drawn with networkx on a matplotlib Figure, for notebooks
-and for machines without graphviz's binaries.
+"""The matplotlib backend.
+
+A `Diagram` drawn with networkx on a matplotlib Figure, for notebooks and for machines without graphviz's binaries.
 
 The axes are in inches (the figure is sized to the diagram), so nodes sit where graphviz pins
 them. Signs stay readable without colour: excitatory edges end in an arrow, inhibitory ones in a

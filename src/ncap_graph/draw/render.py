@@ -15,8 +15,10 @@ FORMATS = {"graphviz": ("svg", "png", "pdf", "dot"), "matplotlib": ("svg", "png"
 
 
 def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
-    """The diagram as a file's bytes. Where graphviz's binary is missing, graphviz falls back to
-    matplotlib with a warning (a .dot file needs no binary)."""
+    """The diagram as a file's bytes.
+
+    Where graphviz's binary is missing, graphviz falls back to matplotlib with a warning (a .dot file needs no binary).
+    """
     check_format(fmt, backend)
     if backend == "graphviz" and fmt != "dot" and shutil.which(ENGINE) is None:
         warnings.warn(
