@@ -49,9 +49,12 @@ def type_name(kind: str, activation: str) -> str:
 
 
 def _events(counter: str, phase: str, assignments: str) -> str:
-    """The OnConditions of an event at `phase` of every substep: `assignments`, then the counters on (`counter`_sub
-    the substep, `counter`_step the control step). The due time is computed from the counters in the test itself,
-    so a counter moved on by the first OnCondition is seen by the second within the same LEMS step."""
+    """The OnConditions of an event at `phase` of every substep.
+
+    `assignments`, then the counters on (`counter`_sub the substep, `counter`_step the control step). The due time is computed
+    from the counters in the test itself, so a counter moved on by the first OnCondition is seen by the second within the same
+    LEMS step.
+    """
     sub, step = f"{counter}_sub", f"{counter}_step"
     due = f"t .gt. tick * (ticks * (phases * {step} + {phase} + stride * {sub}) + 0.5)"
     return f"""
@@ -88,6 +91,7 @@ def _activation(name: str, variable: str = "y") -> str:
 
 
 def memoryless_type(activation: str) -> str:
+    """The LEMS ComponentType of a memoryless unit of `activation`, latching its value once per substep."""
     states, starts = _counters("fired")
     latch = '\n      <StateAssignment variable="output" value="y"/>'
     return f"""
@@ -105,6 +109,7 @@ def memoryless_type(activation: str) -> str:
 
 
 def leaky_type(activation: str, euler: bool) -> str:
+    """The LEMS ComponentType of a leaky unit of `activation`, integrated by explicit or exponential Euler."""
     alpha = "rate" if euler else "1 - exp(-rate)"
     method = "explicit Euler" if euler else "exponential Euler"
     states, starts = _counters("computed", "committed")
@@ -138,6 +143,7 @@ def leaky_type(activation: str, euler: bool) -> str:
 
 
 def input_type() -> str:
+    """The LEMS ComponentType of an input unit, latching its recorded value once per control step."""
     states, starts = _counters("fired")
     latch = '\n      <StateAssignment variable="output" value="y"/>'
     return f"""
@@ -155,9 +161,12 @@ def input_type() -> str:
 </ComponentType>"""
 
 def tape_type(length: int) -> str:
-    """A piece of recording: `length` values from control step `start` on, a current of each value in turn (a
-    shift register moved at phase 0 of its steps, 0 outside them). An input cell's tapes, one after the other, replay
-    its recording at the cost of one condition per tape per LEMS step (a pulse per step would cost one per step)."""
+    """A piece of recording.
+
+    `length` values from control step `start` on, a current of each value in turn (a shift register moved at phase 0 of its steps,
+    0 outside them). An input cell's tapes, one after the other, replay its recording at the cost of one condition per tape per
+    LEMS step (a pulse per step would cost one per step).
+    """
     values = "".join(f'\n  <Parameter name="v{k}" dimension="none"/>' for k in range(length))
     states = "".join(f'\n    <StateVariable name="s{k}" dimension="none"/>' for k in range(length))
     starts = "".join(f'<StateAssignment variable="s{k}" value="v{k}"/>' for k in range(length))

@@ -67,24 +67,30 @@ class Schedule:
 
     @property
     def stride(self) -> int:
+        """Phases per substep: one per layer, and two to compute and commit the leaky units."""
         return self.layers + 2
 
     @property
     def phases(self) -> int:
+        """Phases per control step: the inputs' two, then every substep's."""
         return 2 + self.substeps * self.stride
 
     @property
     def tick(self) -> float:
+        """The LEMS time step, in seconds: `TICKS` ticks per phase."""
         return self.timestep / (self.phases * TICKS)
 
     def clock(self, phase: int) -> dict[str, object]:
+        """The clock parameters of a component that acts at `phase`."""
         return {"phase": phase, "substeps": self.substeps, "stride": self.stride, "phases": self.phases,
                 "ticks": TICKS, "tick": f"{self.tick!r}s"}
 
 
 def effective_values(instance: Instance, parameters: Sequence[Parameter], value: Mapping[str, float]) -> Values:
-    """Each synapse's weight, gap junction's conductance and leaky neuron's time constant as the module uses them:
-    its scale times its fixed value or the product of the (constrained) `value` of every parameter driving it."""
+    """Each synapse's weight, gap junction's conductance and leaky neuron's time constant as the module uses them.
+
+    Its scale times its fixed value or the product of the (constrained) `value` of every parameter driving it.
+    """
     synapse_factor = [1.0] * len(instance.synapses)
     gap_factor = [1.0] * len(instance.gap_junctions)
     tau_factor = [1.0] * len(instance.neurons)
@@ -112,8 +118,11 @@ def compiled_values(compiled: Compiled) -> Values:
 
 
 def population_ids(compiled: Compiled) -> list[str]:
-    """A NeuroML id per unit: the one data cell binned to it where there is one (as c302 names populations),
-    else its id with the brackets written as `_` (`b_d[3]` -> `b_d_3`)."""
+    """A NeuroML id per unit.
+
+    The one data cell binned to it where there is one (as c302 names populations), else its id with the brackets written as `_`
+    (`b_d[3]` -> `b_d_3`).
+    """
     ids = []
     for n in compiled.instance.neurons:
         name = n.cells[0] if len(n.cells) == 1 else n.id
@@ -150,8 +159,10 @@ def check_exportable(compiled: Compiled, values: Values) -> None:
 
 
 def export_neuroml(compiled: Compiled, recording: Recording, directory: str | Path) -> list[Path]:
-    """Write the NeuroML network and LEMS simulation of `compiled` replaying `recording` into `directory`, whole or
-    not at all (a temporary directory, then a rename); returns the files written."""
+    """Write the NeuroML network and LEMS simulation of `compiled` replaying `recording` into `directory`.
+
+    Whole or not at all (a temporary directory, then a rename); returns the files written.
+    """
     values = compiled_values(compiled)
     check_exportable(compiled, values)
     files = _files(compiled, recording, values)
@@ -185,11 +196,13 @@ def _umask() -> int:
 
 
 def network_id(compiled: Compiled) -> str:
+    """The circuit's name as a NeuroML id (letters, digits and _, not starting with a digit)."""
     name = re.sub(r"[^A-Za-z0-9_]", "_", compiled.instance.circuit)
     return name if re.match(r"[A-Za-z_]", name) else f"c_{name}"
 
 
 def schedule_of(compiled: Compiled) -> Schedule:
+    """The phase schedule of `compiled`: its substeps, layers and control step."""
     dynamics = compiled.plan.dynamics
     integration = compiled.circuit.integration if dynamics is None else dynamics.integration
     return Schedule(1 if dynamics is None else integration.substeps, len(compiled.plan.layers), integration.timestep)

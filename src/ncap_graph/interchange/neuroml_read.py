@@ -47,6 +47,7 @@ class Element:
     children: list[Element] = field(default_factory=list)
 
     def all(self, *tags: str) -> list[Element]:
+        """The children with any of these tags, in file order."""
         return [c for c in self.children if c.tag in tags]
 
 

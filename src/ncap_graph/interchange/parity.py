@@ -29,6 +29,7 @@ from .neuroml import TICKS, Recording, network_id, population_ids, quantities, s
 
 @dataclass(frozen=True)
 class Parity:
+    """How closely jNeuroML's simulation of the exported files matches the module, and what it cost."""
     max_abs_difference: float
     worst: str  # the trace where it is largest
     steps: int
@@ -88,7 +89,7 @@ def _activate(name: str, x: float) -> float:
 
 
 def jnml_available() -> bool:
-    """pyNeuroML (which bundles jNeuroML) and a Java runtime, as the export's checks need them."""
+    """`pyNeuroML` (which bundles jNeuroML) and a Java runtime, as the export's checks need them."""
     return importlib.util.find_spec("pyneuroml") is not None and shutil.which("java") is not None
 
 
@@ -105,9 +106,12 @@ def run_jnml(lems_file: Path, timeout: float = 3600) -> float:
 
 
 def validate(directory: Path, compiled: Compiled) -> None:
-    """The network file against the NeuroML 2 schema (libNeuroML's validator, which pyNeuroML's uses) and the LEMS
-    file in jNeuroML's LEMS validator (every include, component, type and path resolved). `jnml -validate` on the
-    network alone also asks for every cell component in NeuroML files: ours are LEMS components, as c302's W2D."""
+    """Validate the exported files: the network against the NeuroML 2 schema, the LEMS file in jNeuroML.
+
+    The network file against the NeuroML 2 schema (libNeuroML's validator, which pyNeuroML's uses) and the LEMS file in jNeuroML's
+    LEMS validator (every include, component, type and path resolved). `jnml -validate` on the network alone also asks for every
+    cell component in NeuroML files: ours are LEMS components, as c302's W2D.
+    """
     from neuroml.utils import validate_neuroml2
     from pyneuroml.pynml import validate_neuroml2_lems_file
 
@@ -120,8 +124,10 @@ def validate(directory: Path, compiled: Compiled) -> None:
 
 
 def lems_traces(compiled: Compiled, directory: Path, steps: int) -> dict[str, np.ndarray]:
-    """What jNeuroML recorded at the end of every control step (the last LEMS step of its last phase); the other
-    rows are skipped unparsed (a connectome's file holds every LEMS step: tens of millions of numbers)."""
+    """What jNeuroML recorded at the end of every control step (the last LEMS step of its last phase).
+
+    The other rows are skipped unparsed (a connectome's file holds every LEMS step: tens of millions of numbers).
+    """
     schedule = schedule_of(compiled)
     stride = schedule.phases * TICKS
     wanted = {(t + 1) * stride - 1 for t in range(steps)}
@@ -133,6 +139,7 @@ def lems_traces(compiled: Compiled, directory: Path, steps: int) -> dict[str, np
 
 
 def compare(compiled: Compiled, directory: Path, x0: np.ndarray, jnml_seconds: float) -> Parity:
+    """The module's traces against jNeuroML's for the inputs `x0`, and the worst trace's difference."""
     ours, theirs = module_traces(compiled, x0), lems_traces(compiled, directory, len(x0))
     gaps = {name: float(np.max(np.abs(ours[name] - theirs[name]))) for name in ours}
     worst = max(gaps, key=gaps.get)
