@@ -121,8 +121,10 @@ def _joints(args: argparse.Namespace) -> int | None:
 
 
 def check_joints(compiled: Compiled, links: int) -> None:
-    """A body asked for (`--links`) must be read by the compiled circuit: one that reads no joint angles would
-    compile for 0 joints without a word, its body's joints coming from nowhere."""
+    """A body asked for (`--links`) must be read by the compiled circuit.
+
+    One that reads no joint angles would compile for 0 joints without a word, its body's joints coming from nowhere.
+    """
     if compiled.module.n_joints:
         return
     circuit = compiled.circuit
@@ -139,6 +141,7 @@ def check_joints(compiled: Compiled, links: int) -> None:
 
 
 def compile_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-compile`: compile a circuit and print a summary or an export (or write a .ncap artifact); exit status."""
     args = _compile_parser().parse_args(argv)
     if args.format == "neuroml" and not args.output:
         raise ValueError("--format neuroml writes a directory: give it with -o DIR")
@@ -169,10 +172,12 @@ def _export_neuroml(compiled: Compiled, output: str, steps: int) -> int:
 
 
 def ncap_compile() -> None:
+    """The `ncap-compile` command."""
     sys.exit(run_cli(compile_main))
 
 
 def draw_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-draw`: draw a circuit, its MLP embedding, or its classes and adjacency; exit status."""
     from .draw.connectome import adjacency_bytes, class_circuit, render_classes
     from .draw.render import FORMATS, check_format, render
 
@@ -246,12 +251,12 @@ def _drawn_weights(args: argparse.Namespace, compiled: Compiled) -> dict[str, fl
 
 
 def ncap_draw() -> None:
+    """The `ncap-draw` command."""
     sys.exit(run_cli(draw_main))
 
 
 def _pairs(option: str, items: Sequence[str], split: str = "=", key: Callable[[str], Any] = str.strip) -> dict[Any, str]:
-    """KEY=VALUE items as a mapping, each key read by `key`; a key given twice is an error, since the last would
-    silently win."""
+    """KEY=VALUE items as a mapping, each key read by `key`; a key given twice is an error, since the last would silently win."""
     out: dict[Any, str] = {}
     for item in items:
         text, sep, value = item.partition(split)
@@ -286,6 +291,7 @@ def _command(prog: str, argv: Sequence[str] | None, output: Path) -> str:
 
 
 def import_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-import`: write a circuit file from published wiring; exit status."""
     from .data.datasets import load_connectome
     from .data.importer import imported
     from .language.loader import load_circuit_data
@@ -418,4 +424,5 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
 
 
 def ncap_import() -> None:
+    """The `ncap-import` command."""
     sys.exit(run_cli(import_main))

@@ -64,12 +64,14 @@ def did_you_mean(name: object, choices: Iterable[str]) -> str | None:
 
 
 def atomic_torch_save(payload: Any, path: Path) -> None:
+    """`torch.save` to `path` atomically: a crash mid-write leaves the old file or none."""
     import torch  # the one writer that needs it
 
     _atomic_write(path, lambda tmp: torch.save(payload, tmp))
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write `data` to `path` atomically: a crash mid-write leaves the old file or none."""
     _atomic_write(path, lambda tmp: Path(tmp).write_bytes(data))
 
 
@@ -94,8 +96,11 @@ def run_cli(
     argv: Sequence[str] | None = None,
     failures: tuple[type[Exception], ...] = (),
 ) -> int:
-    """Run a CLI body: located errors, bad options and files that cannot be read or written print one message and
-    exit 2, never a traceback; `failures` (e.g. a training run that diverged) print one message and exit 1."""
+    """Run a CLI body.
+
+    Located errors, bad options and files that cannot be read or written print one message and exit 2, never a traceback;
+    `failures` (e.g. a training run that diverged) print one message and exit 1.
+    """
 
     def show(message, category, filename, lineno, file=None, line=None):  # noqa: ARG001 (warnings API)
         print(f"warning: {message}", file=sys.stderr)

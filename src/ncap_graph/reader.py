@@ -1,6 +1,7 @@
-"""One way to read input data, for the circuit language and the training package alike: typed getters over located
-YAML (or plain dicts), each mistake a located error that names file, line and key, what was expected and what was
-written instead.
+"""One way to read input data, for the circuit language and the training package alike.
+
+Typed getters over located YAML (or plain dicts), each mistake a located error that names file, line and key, what was expected
+and what was written instead.
 
 A `Reader` is made with its package's error type (CircuitError, ConfigError) and its wording of a wrong value, so
 each package keeps the messages its documentation and users know: the circuit language says `expected a number, got
@@ -56,25 +57,31 @@ def got(value: Any) -> str:
 
 
 def is_bool(v: Any) -> bool:
+    """Whether `v` is true or false (YAML's booleans)."""
     return isinstance(v, bool)
 
 
 def is_int(v: Any) -> bool:
+    """Whether `v` is an integer (not a boolean)."""
     return isinstance(v, int) and not isinstance(v, bool)
 
 
 def is_count(v: Any) -> bool:
+    """Whether `v` is an integer >= 0."""
     return is_int(v) and v >= 0
 
 
 def is_number(v: Any) -> bool:
+    """Whether `v` is an integer or a float (not a boolean)."""
     return isinstance(v, int | float) and not isinstance(v, bool)
 
 
 def out_of_range(value: Any, at_least: float | None = None, above: float | None = None,
                  at_most: float | None = None) -> str | None:
-    """The bound `value` (or an item of a list value) breaks, as '>= 2'; None when it keeps them all (NaN never
-    does: it compares false)."""
+    """The bound `value` (or an item of a list value) breaks, as '>= 2'.
+
+    None when it keeps them all (NaN never does: it compares false).
+    """
     bounds = {"at_least": at_least, "above": above, "at_most": at_most}
     items = value if isinstance(value, list) else [value]
     for name, text, compare in _BOUNDS:
@@ -161,8 +168,10 @@ class Reader(Generic[E]):
     def fields(
         self, data: Any, path: str, allowed: tuple[str, ...], required: tuple[str, ...] = (), at: tuple[Any, str] | None = None
     ) -> Mapping[str, Any]:
-        """`data` checked as a mapping of these fields; `at` is the (container, key) it was read from, whose line
-        locates a value that has none of its own (nothing, a number)."""
+        """`data` checked as a mapping of these fields.
+
+        `at` is the (container, key) it was read from, whose line locates a value that has none of its own (nothing, a number).
+        """
         if not isinstance(data, Mapping):
             container, key = at or (data, None)
             raise self.error(container, key, path, f"expected a mapping of fields, got {kind(data)}")
@@ -200,8 +209,10 @@ class Reader(Generic[E]):
     def number(self, data: Any, key: str | int, path: str, *, above: float | None = None, at_least: float | None = None,
                at_most: float | None = None, finite: bool = False, expected: str | None = None, hint: str | None = None,
                default: Any = _REQUIRED) -> float:
-        """A number (an integer reads as one) in the bounds, and `finite` if asked; as a float. A NaN or infinity
-        where a finite number is asked says so, whatever `expected` words the other checks."""
+        """A number (an integer reads as one) in the bounds, and `finite` if asked; as a float.
+
+        A NaN or infinity where a finite number is asked says so, whatever `expected` words the other checks.
+        """
         if default is not _REQUIRED and key not in data:
             return default
         sort = expected or "a number"
@@ -221,6 +232,7 @@ class Reader(Generic[E]):
         return value
 
     def boolean(self, data: Any, key: str, path: str, expected: str = "true or false", default: Any = _REQUIRED) -> bool:
+        """The boolean at `key` of `data`."""
         return self.value(data, key, path, is_bool, expected, default=default)
 
     def text(self, data: Mapping[str, Any], key: str, path: str) -> str:
@@ -231,8 +243,10 @@ class Reader(Generic[E]):
 
     def choice(self, data: Any, key: str, path: str, options: Iterable[str], what: str | None = None,
                default: Any = _REQUIRED) -> str:
-        """One of `options`: a string that is none of them is an unknown `what` (or 'not valid here'), with the
-        closest option as a hint."""
+        """One of `options`.
+
+        A string that is none of them is an unknown `what` (or 'not valid here'), with the closest option as a hint.
+        """
         if default is not _REQUIRED and key not in data:
             return default
         options, value = tuple(options), data[key]
