@@ -20,6 +20,7 @@ from .plan import Plan
 @dataclass(frozen=True)
 class InputLayout:
     """What the input layer holds, and in what order: the joint angles, the oscillators and the control signals."""
+
     n_joints: int
     joint_classes: int  # per-joint input classes: each reads the joint angles
     oscillators: tuple[tuple[float, float, bool], ...]  # (period, half period, dorsal) per oscillator input

@@ -35,6 +35,7 @@ Init = Literal["constant", "uniform"]
 @dataclass(frozen=True)
 class InputSpec:
     """One unit of the input layer: a joint angle, an oscillator, a control signal, or (inside) a state or delay tap."""
+
     node: str
     kind: str  # joint_angle | oscillator | control; inside the circuit: state | delay
     joint: int | None = None
@@ -46,6 +47,7 @@ class InputSpec:
 @dataclass(frozen=True)
 class LayerPlan:
     """One layer: its units, their activation and bias, and its nonzero weights as (row, col, slot) triples."""
+
     units: tuple[str, ...]  # node ids, or relay ids 'node@depth'
     carries: tuple[str, ...]  # the node whose value each unit holds: itself, or the node a relay carries
     activation: tuple[str, ...]

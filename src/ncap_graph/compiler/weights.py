@@ -36,6 +36,7 @@ SPARSE_MAX_DENSITY = 0.05
 @dataclass(frozen=True)
 class Layer:
     """One layer's weights as the module holds them: dense or CSR, its activation segments and its share of the slots."""
+
     index: int
     shape: tuple[int, int]
     sparse: bool

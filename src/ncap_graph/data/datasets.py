@@ -26,6 +26,7 @@ from ..plumbing import Location, did_you_mean
 @dataclass(frozen=True)
 class Dataset:
     """A published connectome that `load_connectome` reads by name from the cect cache."""
+
     file: str  # in cect/cache
     citation: str
     doc: str

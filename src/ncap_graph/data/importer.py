@@ -62,6 +62,7 @@ DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitat
 @dataclass
 class ImportOptions:
     """How `import_circuit` turns wiring into a circuit; each field is the `ncap-import` option of its name (see its comment)."""
+
     cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`
     exclude: Sequence[str] = ()
     rules: Sequence[str] = DEFAULT_RULES

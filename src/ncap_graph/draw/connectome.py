@@ -71,6 +71,7 @@ class ClassEdge:
 @dataclass
 class ClassCircuit:
     """A circuit drawn per class: a node per neuron class, an edge per class pair and kind."""
+
     name: str
     nodes: list[ClassNode]  # in circuit order
     edges: list[ClassEdge]

@@ -30,6 +30,7 @@ from .neuroml import TICKS, Recording, network_id, population_ids, quantities, s
 @dataclass(frozen=True)
 class Parity:
     """How closely jNeuroML's simulation of the exported files matches the module, and what it cost."""
+
     max_abs_difference: float
     worst: str  # the trace where it is largest
     steps: int

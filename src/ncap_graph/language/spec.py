@@ -91,6 +91,7 @@ class NeuronClass(Declared):
         cells: Cells from data as (name, body position in [0, 1] for a per-joint class, else None).
         at: Where it was written.
     """
+
     name: str
     role: Role
     per_joint: bool = False
@@ -185,6 +186,7 @@ class Synapse(Declared):
         scale: A fixed factor on the weight, such as a synapse count from data.
         at: Where it was written.
     """
+
     pre: str
     post: str
     map: IndexMap
@@ -249,6 +251,7 @@ class Circuit:
         >>> ng.load_circuit_text(circuit.to_yaml()) == circuit
         True
     """
+
     name: str
     neurons: tuple[NeuronClass, ...]
     synapses: tuple[Synapse, ...]
