@@ -1,5 +1,7 @@
-"""Swimmer environments: plain-data specs, the tasks (written once in `rl.envs.task`, on dm_control in `swim` and
-`navigate`, batched in `batched`), and batched stepping in worker processes.
+"""Swimmer environments.
+
+Plain-data specs, the tasks (written once in `rl.envs.task`, on dm_control in `swim` and `navigate`, batched in `batched`), and
+batched stepping in worker processes.
 
 The Gymnasium adapter lives in `rl.envs.gym` and is imported on its own, so gymnasium stays optional.
 """

@@ -1,5 +1,6 @@
-"""The batched MuJoCo backend: a batch of dm_control swimmers stepped straight in MuJoCo, the tasks computed
-as numpy over the whole batch.
+"""The batched MuJoCo backend.
+
+A batch of dm_control swimmers stepped straight in MuJoCo, the tasks computed as numpy over the whole batch.
 
 A dm_control `control.Environment` spends ~15-25 µs of Python per step around ~55 µs of physics (6 links); this
 backend keeps the physics and drops the layers. Each swimmer owns an `MjModel` (a copy of one compiled model, so
@@ -57,8 +58,10 @@ def swimmer_model(spec: EnvSpec) -> mujoco.MjModel:
 
 
 def _joint_draws(model: mujoco.MjModel) -> list[tuple[int, float, float]]:
-    """(qpos address, low, high) per joint, as dm_control's `randomize_limited_and_rotational_joints` draws them:
-    a limited hinge within its range, a free hinge within ±π, a free slide not at all."""
+    """(qpos address, low, high) per joint, as dm_control's `randomize_limited_and_rotational_joints` draws them.
+
+    A limited hinge within its range, a free hinge within ±π, a free slide not at all.
+    """
     draws = []
     for joint in range(model.njnt):
         kind, address = int(model.jnt_type[joint]), int(model.jnt_qposadr[joint])
@@ -232,6 +235,7 @@ class SwimmerBatch:
                 "reset_next_step": False, "random": random_state(self.randoms[k]), "task": task_state}
 
     def load_state(self, k: int, state: dict[str, Any]) -> None:
+        """Put swimmer `k` back in a checkpointed state (physics, RNG, task)."""
         if state["reset_next_step"]:
             raise ValueError(f"swimmer {k}'s state is between episodes; VectorEnv states never are")
         restore_physics(self.models[k], self.datas[k], state)

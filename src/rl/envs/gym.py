@@ -1,5 +1,7 @@
-"""Gymnasium adapter: the swim and navigate tasks for tools that speak Gymnasium (checkers, baselines,
-recorders), one swimmer as a `gymnasium.Env` or a batch as a `gymnasium.vector.VectorEnv`.
+"""Gymnasium adapter.
+
+The swim and navigate tasks for tools that speak Gymnasium (checkers, baselines, recorders), one swimmer as a `gymnasium.Env` or a
+batch as a `gymnasium.vector.VectorEnv`.
 
 Observations are the same flat float32 vectors as `VectorEnv`'s (joints, body velocities, for navigate the
 target in the head frame, time feature); episodes end by truncation at the time limit, never by termination.
@@ -44,8 +46,10 @@ def _spaces(spec: EnvSpec) -> tuple[spaces.Box, spaces.Box]:
 
 
 class SwimEnv(gymnasium.Env):
-    """One swimmer as a `gymnasium.Env`; keyword overrides (links=12, viscosity=0.1, env='navigate') edit `spec`
-    and are validated."""
+    """One swimmer as a `gymnasium.Env`.
+
+    Keyword overrides (links=12, viscosity=0.1, env='navigate') edit `spec` and are validated.
+    """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1 / CONTROL_TIMESTEP}  # noqa: RUF012 - gymnasium's convention
 
@@ -89,8 +93,9 @@ class SwimEnv(gymnasium.Env):
 
 
 class SwimVectorEnv(gymnasium.vector.VectorEnv):
-    """`num_envs` swimmers stepped together by `rl.envs.VectorEnv` (the spec's backend; `workers` processes, by
-    default none: in-process), as a `gymnasium.vector.VectorEnv`.
+    """`num_envs` swimmers stepped together, as a `gymnasium.vector.VectorEnv`.
+
+    `rl.envs.VectorEnv` (the spec's backend; `workers` processes, by default none: in-process), as a `gymnasium.vector.VectorEnv`.
 
     `reset(seed=s)` seeds swimmer k with s + k, exactly as `make_env(spec, s + k)`; `reset()` starts new
     episodes where the swimmers' draws left off. An ended episode restarts in the same step (Gymnasium's
@@ -133,14 +138,18 @@ class SwimVectorEnv(gymnasium.vector.VectorEnv):
         return result.observations, result.rewards, result.terminations, truncations, infos
 
     def close_extras(self, **kwargs: Any) -> None:  # noqa: ARG002 - gymnasium passes close() its keywords
+        """Stop the underlying `VectorEnv`."""
         if self._envs is not None:
             self._envs.close()
             self._envs = None
 
 
 def register() -> None:
-    """Register `ncap/Swim-v0` and `ncap/Navigate-v0`: `gymnasium.make("ncap/Swim-v0", links=12, viscosity=0.1)`
-    passes the overrides on, and `gymnasium.make_vec(id, num_envs=16)` builds a `SwimVectorEnv`."""
+    """Register `ncap/Swim-v0` and `ncap/Navigate-v0`.
+
+    `gymnasium.make("ncap/Swim-v0", links=12, viscosity=0.1)` passes the overrides on, and `gymnasium.make_vec(id, num_envs=16)`
+    builds a `SwimVectorEnv`.
+    """
     for task, env_id in IDS.items():
         if env_id not in gymnasium.registry:
             gymnasium.register(env_id, entry_point=f"{__name__}:SwimEnv", vector_entry_point=f"{__name__}:SwimVectorEnv",

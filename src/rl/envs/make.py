@@ -13,7 +13,22 @@ TASKS = {"swim": Swim, "navigate": Navigate}
 
 
 def make_env(spec: EnvSpec, seed: int | None = None) -> control.Environment:
-    """A dm_control environment for `spec`; `seed` seeds the task's RandomState (poses, targets and fluid draws)."""
+    """A dm_control environment for `spec`: the body, the fluid and the task (rendering and the dm_control backend).
+
+    Args:
+        spec: The environment.
+        seed: Seeds the task's RandomState (poses, targets and fluid draws); None: a random one.
+
+    Returns:
+        The dm_control environment, one action every `CONTROL_TIMESTEP` seconds.
+
+    Examples:
+        >>> from rl.envs.make import make_env
+        >>> from rl.envs.spec import EnvSpec
+        >>> env = make_env(EnvSpec(links=4), seed=0)
+        >>> sorted(env.reset().observation), env.action_spec().shape
+        (['body_velocities', 'joints'], (3,))
+    """
     model, assets = swimmer.get_model_and_assets(spec.links)
     physics = swimmer.Physics.from_xml_string(model, assets=assets)
     for name in MEDIUM:

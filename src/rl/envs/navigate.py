@@ -34,12 +34,16 @@ __all__ = ["REACH_BONUS", "Navigate", "place_target", "summarize", "target_dista
 
 
 def target_radius(physics: swimmer.Physics) -> float:
+    """The target's radius: a reach is the nose within it."""
     return float(physics.named.model.geom_size["target", 0])
 
 
 def target_distance(physics: swimmer.Physics) -> float:
-    """Nose to target in the plane, from the target's model position: right even before the physics has seen a
-    target just moved (`nose_to_target_dist` reads the target's position as of the last physics step)."""
+    """Nose to target in the plane, from the target's model position.
+
+    Right even before the physics has seen a target just moved (`nose_to_target_dist` reads the target's position as of the last
+    physics step).
+    """
     return float(np.linalg.norm(physics.named.model.geom_pos["target"][:2] - physics.named.data.geom_xpos["nose"][:2]))
 
 
@@ -66,6 +70,7 @@ class Navigate(swimmer.Swimmer):
         self.steps, self.targets_reached, self.first_reach_step, self.replace_target = 0, 0, None, False
 
     def before_step(self, action: np.ndarray, physics: swimmer.Physics) -> None:
+        """Place a new target if the last was reached, and note the distance before the step."""
         if self.replace_target:
             place_target(physics, self.random)
             self.replace_target = False
@@ -103,9 +108,11 @@ class Navigate(swimmer.Swimmer):
 
 
 def summarize(metrics: Mapping[str, np.ndarray], prefix: str) -> dict[str, float]:
-    """Log columns for finished episodes' metrics (empty for tasks without any): mean targets reached, the
-    success rate (share of episodes reaching a target), mean seconds to the first reach over the episodes
-    that reached one (NaN if none did), mean final distance."""
+    """Log columns for finished episodes' metrics (empty for tasks without any).
+
+    Mean targets reached, the success rate (share of episodes reaching a target), mean seconds to the first reach over the
+    episodes that reached one (NaN if none did), mean final distance.
+    """
     if not metrics or not len(metrics["targets_reached"]):
         return {}
     times = metrics["time_to_reach"][np.isfinite(metrics["time_to_reach"])]

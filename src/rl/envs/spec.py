@@ -39,7 +39,30 @@ CONTROL_TIMESTEP = 0.03  # seconds per action: dm_control.suite.swimmer._CONTROL
 
 @dataclass(frozen=True)
 class EnvSpec:
-    """One swimmer environment: the task, body length, reward target and the fluid it swims in."""
+    """One swimmer environment: the task, body length, reward target and the fluid it swims in.
+
+    Checked on construction: a located `ConfigError` names a bad field.
+
+    Attributes:
+        env: 'swim' (swim forward) or 'navigate' (reach targets).
+        links: The body's links (at least 3); it has links - 1 joints.
+        desired_speed: The speed swim's reward asks for.
+        targets: navigate: 'single', or 'sequence' for a new target whenever one is reached.
+        reward: navigate: 'target' (dm_control's nearness) or 'progress' (the distance gained per step).
+        viscosity: The fluid's viscosity; None: the stock 0.
+        density: The fluid's density; None: the stock 3000.
+        time_limit: The episode's length, in seconds.
+        randomize: Ranges (low, high) of viscosity or density to draw at each episode start.
+        backend: 'mujoco' (batched) or 'dm_control'; the same episodes bit for bit.
+
+    Examples:
+        >>> from rl.envs.spec import EnvSpec
+        >>> spec = EnvSpec(links=4, viscosity=0.1)
+        >>> spec.action_size, spec.max_steps
+        (3, 1000)
+        >>> EnvSpec.from_dict(spec.to_dict()) == spec
+        True
+    """
 
     env: str = "swim"
     links: int = 6
@@ -81,8 +104,11 @@ class EnvSpec:
 
     @property
     def observation_layout(self) -> dict[str, slice]:
-        """Where each part sits in the flat observation: joint angles (links - 1), body velocities (3 per link:
-        vx, vy, wz), for navigate the nose-to-target vector in the head frame (2), and the time feature, always last."""
+        """Where each part sits in the flat observation.
+
+        Joint angles (links - 1), body velocities (3 per link: vx, vy, wz), for navigate the nose-to-target vector in the head
+        frame (2), and the time feature, always last.
+        """
         sizes = {"joints": self.links - 1, "body_velocities": 3 * self.links}
         if self.env == "navigate":
             sizes["to_target"] = 2

@@ -45,17 +45,20 @@ def restore_physics(model: mujoco.MjModel, data: mujoco.MjData, state: dict[str,
 
 
 def random_state(random: np.random.RandomState) -> dict[str, Any]:
+    """A NumPy RandomState's state as checkpointable data."""
     _, key, position, has_gauss, cached_gaussian = random.get_state()
     return {"key": torch.from_numpy(key.astype(np.int64)), "position": position, "has_gauss": has_gauss,
             "cached_gaussian": cached_gaussian}
 
 
 def restore_random(random: np.random.RandomState, state: dict[str, Any]) -> None:
+    """Set a RandomState back to `random_state`'s data."""
     random.set_state(("MT19937", state["key"].numpy().astype(np.uint32), state["position"], state["has_gauss"],
                       state["cached_gaussian"]))
 
 
 def env_state(env: control.Environment) -> dict[str, Any]:
+    """A dm_control environment's whole state: physics, step count, RNG and the task's plain fields."""
     physics, task = env.physics, env.task
     return {
         **physics_state(physics.model.ptr, physics.data.ptr),

@@ -1,5 +1,7 @@
-"""The seed notebook's swim task on dm_control: swim forward (head's -y) at `desired_speed` or faster, target
-hidden; its reward and the flat float32 vector the policies read are `rl.envs.task`'s.
+"""The seed notebook's swim task on dm_control.
+
+Swim forward (head's -y) at `desired_speed` or faster, target hidden; its reward and the flat float32 vector the policies read are
+`rl.envs.task`'s.
 """
 
 from __future__ import annotations
@@ -46,6 +48,8 @@ class Swim(swimmer.Swimmer):
 
 
 def flatten_observation(time_step: dm_env.TimeStep, step_index: int, max_steps: int) -> np.ndarray:
-    """Flat float32 observation: the task's parts in order (see `EnvSpec.observation_layout`), then the time
-    feature for `step_index`."""
+    """Flat float32 observation.
+
+    The task's parts in order (see `EnvSpec.observation_layout`), then the time feature for `step_index`.
+    """
     return task.observation(list(time_step.observation.values()), step_index, max_steps)

@@ -31,19 +31,23 @@ def time_feature(steps: Value, max_steps: int) -> Value:
 
 
 def observation(parts: Sequence[np.ndarray], steps: int | np.ndarray, max_steps: int) -> np.ndarray:
-    """The flat float32 observation (`EnvSpec.observation_layout`): the task's parts in order along the last
-    axis, then the time feature for `steps` actions into the episode."""
+    """The flat float32 observation (`EnvSpec.observation_layout`).
+
+    The task's parts in order along the last axis, then the time feature for `steps` actions into the episode.
+    """
     time = np.asarray(time_feature(steps, max_steps))[..., None]
     return np.concatenate([*parts, time], axis=-1, dtype=np.float32)
 
 
 def retime(observations: np.ndarray, max_steps: int, trained_steps: int) -> np.ndarray:
-    """Observations of episodes of `max_steps` actions with the time feature an episode of `trained_steps` has at
-    the same step, float32 as the environment makes it: a network that reads the feature (the MLP actor) then sees
-    at step s what it saw at step s in training, so a shorter episode is exactly the start of a longer one.
+    """Observations of `max_steps`-long episodes, retimed to the time feature of `trained_steps`-long ones.
+
+    Float32 as the environment makes it: a network that reads the feature (the MLP actor) then sees at step s what it saw at step
+    s in training, so a shorter episode is exactly the start of a longer one.
 
     The step index is exact: the float32 feature carries it to far under half a step for any practical length.
-    Past `trained_steps` the feature runs beyond 1, the time the network never saw (it extrapolates)."""
+    Past `trained_steps` the feature runs beyond 1, the time the network never saw (it extrapolates).
+    """
     steps = np.rint((observations[..., -1].astype(np.float64) + 1.0) * (max_steps / 2))
     retimed = np.array(observations, dtype=np.float32)
     retimed[..., -1] = time_feature(steps, trained_steps)
@@ -51,8 +55,10 @@ def retime(observations: np.ndarray, max_steps: int, trained_steps: int) -> np.n
 
 
 def draw_medium(options: Any, randomize: Mapping[str, tuple[float, float]], random: np.random.RandomState) -> None:
-    """Draw this episode's fluid into a model's `opt`, for the settings `randomize` ranges over; drawn after
-    dm_control's own draws, so an unrandomized spec sees dm_control's exact random stream."""
+    """Draw this episode's fluid into a model's `opt`, for the settings `randomize` ranges over.
+
+    Drawn after dm_control's own draws, so an unrandomized spec sees dm_control's exact random stream.
+    """
     for name, (low, high) in randomize.items():
         setattr(options, name, random.uniform(low, high))
 
@@ -64,8 +70,10 @@ def draw_target(random: np.random.RandomState) -> np.ndarray:
 
 
 def draw_next_target(random: np.random.RandomState, nose: np.ndarray, radius: float) -> np.ndarray:
-    """The next target of a sequence: dm_control's draw, at least two radii from the nose (a target that
-    appears on the nose would count as reached for nothing)."""
+    """The next target of a sequence.
+
+    Dm_control's draw, at least two radii from the nose (a target that appears on the nose would count as reached for nothing).
+    """
     while True:
         xy = draw_target(random)
         if np.linalg.norm(xy - nose) > 2 * radius:
@@ -88,23 +96,31 @@ def target_reward(distance: Value, radius: float) -> Value:
 
 
 def reaches(distance: Value, radius: float, targets_reached: Value, targets: str) -> tuple[Value, Value]:
-    """(pending, reached): whether a step can count a reach (always for a sequence, else until the first one),
-    and whether it does (the nose within the target's radius after the step)."""
+    """(pending, reached).
+
+    Whether a step can count a reach (always for a sequence, else until the first one), and whether it does (the nose within the
+    target's radius after the step).
+    """
     pending = (targets_reached == 0) | (targets == "sequence")
     return pending, pending & (distance <= radius)
 
 
 def count_reaches(targets_reached: Value, first_reach_step: Value, steps: Value, reached: Value,
                   targets: str) -> tuple[Value, Value, Value]:
-    """The reach counters after a step: (targets reached, step of the first reach (0: none yet), whether the
-    next step starts by drawing a new target)."""
+    """The reach counters after a step.
+
+    (targets reached, step of the first reach (0: none yet), whether the next step starts by drawing a new target).
+    """
     first = np.where(reached & (first_reach_step == 0), steps, first_reach_step)
     return targets_reached + reached, first, reached & (targets == "sequence")
 
 
 def progress(distance_before: Value, distance_after: Value, pending: Value, reached: Value) -> Value:
-    """`reward: progress`: the distance a step brought the nose nearer its target plus `REACH_BONUS` per reach,
-    0 once a single target is reached (see `rl.envs.navigate`)."""
+    """`reward: progress`.
+
+    The distance a step brought the nose nearer its target plus `REACH_BONUS` per reach, 0 once a single target is reached (see
+    `rl.envs.navigate`).
+    """
     return np.where(pending, distance_before - distance_after + REACH_BONUS * reached, 0.0)
 
 

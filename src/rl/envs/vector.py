@@ -110,8 +110,7 @@ class _Commands:
 
 
 class _Slice(_Commands):
-    """Environments [lo, hi) of a batch on the dm_control backend, reading and writing their rows of the shared
-    arrays."""
+    """Environments [lo, hi) of a batch on the dm_control backend, reading and writing their rows of the shared arrays."""
 
     def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
         self.envs = [make_env(spec, seed) for seed in seeds]
@@ -225,9 +224,12 @@ def _slice(spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]) -
 
 def _worker(conn: Connection, spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int,
             seeds: list[int], go: Semaphore, done: Semaphore) -> None:
-    """Serve commands for environments [lo, hi): wait on `go`, run the command in the header, post `done`; on
-    `_REQUEST`, answer the request on `conn` (states, at checkpoints) instead. A failure sets this worker's byte
-    and posts `done` before `rl.workers` sends its traceback, so that a long one cannot block both sides."""
+    """Serve commands for environments [lo, hi) until told to stop.
+
+    Wait on `go`, run the command in the header, post `done`; on `_REQUEST`, answer the request on `conn` (states, at checkpoints)
+    instead. A failure sets this worker's byte and posts `done` before `rl.workers` sends its traceback, so that a long one cannot
+    block both sides.
+    """
     shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
     try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
@@ -267,8 +269,10 @@ def _release(workers: list[Worker], shm: SharedMemory) -> None:
 
 
 class VectorEnv:
-    """`n_envs` swimmers for `spec`; environment k is seeded `seed + k` (or `seed[k]`, given one seed per
-    environment, as for episodes shared by a population), whatever the number of workers.
+    """`n_envs` swimmers for `spec`, stepped together; finished episodes restart by themselves.
+
+    Environment k is seeded `seed + k` (or `seed[k]`, given one seed per environment, as for episodes shared by a population),
+    whatever the number of workers.
 
     `workers=None` uses min(n_envs, cpu count) processes, none for a single environment (a lone worker only
     adds a round trip per step: 213 against 86 µs); `workers=0` steps all environments in this process. With
@@ -278,6 +282,28 @@ class VectorEnv:
     ~0.1 s; on dm_control, compiling each MuJoCo model adds ~60 ms per environment, spread over the workers
     (the batched backend compiles once per process and copies the model). Workers exit by themselves if this
     process dies.
+
+    Args:
+        spec: The environment.
+        n_envs: How many swimmers.
+        seed: The first environment's seed, or one seed per environment.
+        workers: Environment processes (see above).
+        start_method: The multiprocessing start method of the workers.
+        main_share: Step a share in this process too.
+
+    Raises:
+        ValueError: `n_envs` or `workers` is out of range, or the seeds do not match `n_envs`.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.envs.vector import VectorEnv
+        >>> spec = EnvSpec(links=4, time_limit=0.3)
+        >>> with VectorEnv(spec, n_envs=2, seed=0, workers=0) as env:
+        ...     observations = env.reset()
+        ...     result = env.step(np.zeros((2, spec.action_size)))
+        >>> observations.shape, result.rewards.shape
+        ((2, 16), (2,))
     """
 
     def __init__(self, spec: EnvSpec, n_envs: int, seed: int | Sequence[int] = 0, workers: int | None = None,
@@ -362,8 +388,11 @@ class VectorEnv:
             raise
 
     def state(self) -> dict:
-        """The episodes in flight, as checkpointable data: `load_state` on a VectorEnv of the same spec, size and
-        seed continues them bit for bit, whatever the number of workers on either side."""
+        """The episodes in flight, as checkpointable data.
+
+        `load_state` on a VectorEnv of the same spec, size and seed continues them bit for bit, whatever the number of workers on
+        either side.
+        """
         if not self._started:
             raise RuntimeError("call reset() before state()")
         envs = [] if self._local is None else self._local.state()
