@@ -19,6 +19,13 @@ from ..envs.navigate import summarize
 
 
 class Algorithm(Protocol):
+    """What the trainer asks of a learning algorithm: learn for some steps, act, save and resume, close.
+
+    Attributes:
+        env_steps: Every environment step taken so far, all rollouts counted.
+        steps_per_round: `train` takes whole rounds of this many steps (a generation, a segment, one step of each env).
+    """
+
     env_steps: int  # every environment step taken so far, all rollouts counted
     steps_per_round: int  # `train` takes whole rounds of this many steps (a generation, a segment, one step of each env)
 
@@ -31,14 +38,18 @@ class Algorithm(Protocol):
     def state_dict(self) -> dict[str, Any]:
         """Everything needed to resume: weights, optimiser, normaliser, RNG states (plain data + tensors)."""
 
-    def load_state_dict(self, state: dict[str, Any]) -> None: ...
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Resume from a `state_dict`."""
 
-    def close(self) -> None: ...
+    def close(self) -> None:
+        """Stop the environment workers and any learner process."""
 
 
 class FinishedEpisodes:
-    """The episodes that finish during one `train` call, gathered from each batched step: their scores,
-    lengths and the task's metrics (the navigate task's reaches)."""
+    """The episodes that finish during one `train` call, gathered from each batched step.
+
+    Their scores, lengths and the task's metrics (the navigate task's reaches).
+    """
 
     def __init__(self, spec: EnvSpec):
         self.metric_names = spec.metric_names
@@ -47,6 +58,7 @@ class FinishedEpisodes:
         self.metrics: list[np.ndarray] = []
 
     def add(self, result: StepResult) -> None:
+        """Gather the episodes that ended with this step."""
         ended = result.resets
         if not ended.any():
             return
@@ -55,6 +67,7 @@ class FinishedEpisodes:
         self.metrics.extend(result.episode_metrics[ended])
 
     def log(self) -> dict[str, float]:
+        """The mean score and length of the gathered episodes, and their metrics' summaries; {} if none ended."""
         if not self.scores:
             return {}
         metrics = np.array(self.metrics).reshape(len(self.scores), len(self.metric_names))
@@ -67,8 +80,10 @@ class FinishedEpisodes:
 
 
 def epoch_metrics(updates: Sequence[Mapping[str, float | torch.Tensor]], episodes: FinishedEpisodes) -> dict[str, float]:
-    """What a gradient-based algorithm logs per `train` call: its update metrics averaged (floats, or
-    0-d tensors read here in one go), and the episodes that finished meanwhile."""
+    """What a gradient-based algorithm logs per `train` call.
+
+    Its update metrics averaged (floats, or 0-d tensors read here in one go), and the episodes that finished meanwhile.
+    """
     metrics = {}
     for key in updates[0] if updates else ():
         values = [u[key] for u in updates]
@@ -104,8 +119,9 @@ def gradient_step(optimizer: torch.optim.Optimizer, module: nn.Module, loss: tor
 
 @contextmanager
 def learner_threads(configured: int | None, workers: int) -> Iterator[None]:
-    """Let the learner use `configured` torch threads, by default one per environment worker, for the
-    duration (never fewer than it has).
+    """Let the learner use `configured` torch threads for the duration (by default one per environment worker).
+
+    Never fewer than it has).
 
     Collection and learning take turns: while the learner updates, the environment workers wait, each
     with its core idle, so an update may use one thread per worker (PPO with the circuit: 446 -> 374 ms

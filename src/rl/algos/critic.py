@@ -1,5 +1,6 @@
-"""PPO's critic learning: the values of a segment, then full-batch regression on its lambda-returns, in turn with
-the actor or in a process of its own.
+"""PPO's critic learning.
+
+The values of a segment, then full-batch regression on its lambda-returns, in turn with the actor or in a process of its own.
 
 Fitting the critic needs only the segment's observations and returns, and neither the actor's epochs nor the
 collection of the next segment read the critic, so on the CPU it can learn in a second process meanwhile
@@ -55,19 +56,24 @@ class CriticFit:
         """Every fit has finished and `critic` holds its weights (here: always)."""
 
     def optimizer_state(self) -> dict[str, Any]:
+        """The critic optimiser's state, for a checkpoint."""
         return self.optimizer.state_dict()
 
     def load(self, critic: dict[str, Any], optimizer: dict[str, Any]) -> None:
+        """Resume the critic and its optimiser from a checkpoint."""
         self.critic.load_state_dict(critic)
         self.optimizer.load_state_dict(optimizer)
 
     def close(self) -> None:
+        """Nothing to release here."""
         pass
 
 
 class _Learner(CriticFit):
-    """A `CriticFit` in the critic's process: after each fit its normaliser (a copy) learns the segment too, as
-    PPO's does in the main process."""
+    """A `CriticFit` in the critic's process.
+
+    After each fit its normaliser (a copy) learns the segment too, as PPO's does in the main process.
+    """
 
     def learn(self, observations: torch.Tensor, returns: torch.Tensor) -> float:
         loss = super().learn(observations, returns)
@@ -128,22 +134,28 @@ class CriticProcess:
             self._pending.pop(0).set_result(self._worker.reply())
 
     def values(self, observations: torch.Tensor, next_observations: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """V of `observations` and of `next_observations`, computed in the critic's process."""
         return self._call("values", observations, next_observations)
 
     def fit(self, observations: torch.Tensor, returns: torch.Tensor) -> Future[float]:
+        """Start fitting the critic to `returns` in its process; the future holds the loss."""
         self._worker.request("learn", observations, returns)
         self._pending.append(Future())
         return self._pending[-1]
 
     def learnt(self) -> None:
+        """Copy the fitted critic's weights back into this process."""
         self.critic.load_state_dict(self._call("critic_state"))
 
     def optimizer_state(self) -> dict[str, Any]:
+        """The critic optimiser's state, from its process."""
         return self._call("optimizer_state")
 
     def load(self, critic: dict[str, Any], optimizer: dict[str, Any]) -> None:
+        """Resume the critic and its optimiser, here and in its process."""
         self._call("load", critic, optimizer)
         self.critic.load_state_dict(critic)
 
     def close(self) -> None:
+        """Stop the critic's process."""
         stop([self._worker])

@@ -33,7 +33,29 @@ from .settings import SettingError, check_settings
 
 @dataclass
 class DDPGConfig:
-    """Hyperparameters; the defaults are tonic's DDPG with the seed's discount."""
+    """DDPG's hyperparameters (`RunConfig.algo_config`); the defaults are tonic's DDPG with the seed's discount.
+
+    Attributes:
+        n_envs: Environments collecting (tonic trains off-policy with one).
+        workers: Environment processes; None: one per core up to n_envs (none for one); 0: in-process.
+        replay_size: Transitions the replay buffer holds.
+        batch_size: Transitions per gradient step.
+        steps_between_updates: Environment steps (all environments counted) between update blocks.
+        updates_per_step_block: Gradient steps per block: one per environment step on average.
+        warmup_steps: Uniform random actions, and no learning, for this many environment steps.
+        actor_lr: The actor's Adam step size.
+        critic_lr: The critic's Adam step size.
+        tau: The Polyak step of the target networks after every gradient step.
+        exploration_std: Gaussian noise on the actor's actions while collecting.
+        gamma: The discount.
+        critic_hidden: The critic's ReLU MLP sizes.
+        distributional: A categorical critic over `atoms` returns in [v_min, v_max] (D4PG).
+        atoms: The categorical critic's atoms.
+        v_min: The lowest return it represents.
+        v_max: The highest return it represents.
+        n_step: Rewards summed per transition before bootstrapping.
+        update_threads: Torch threads while learning; None: one per environment worker (they wait meanwhile).
+    """
 
     n_envs: int = 1  # tonic trains off-policy with one environment
     workers: int | None = None  # environment processes; None: one per core up to n_envs (none for one), 0: in-process
@@ -133,12 +155,15 @@ class ActionCritic(nn.Module):
         self.net = MLP(obs_size + action_size, hidden, outputs, "relu")
 
     def forward(self, observations: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
+        """Q(observations, actions): one value, or a distribution's logits for D4PG."""
         return self.net(torch.cat([self.normalizer(observations), actions], -1))
 
 
 class Replay:
-    """Transitions as the rows of one preallocated tensor used as a ring, sampled uniformly with the
-    learner's generator (on its device): one gather a batch, the fields column views of it."""
+    """A replay buffer: transitions as the rows of one preallocated tensor used as a ring.
+
+    Sampled uniformly with the learner's generator (on its device): one gather a batch, the fields column views of it.
+    """
 
     SCALARS = ("returns", "discounts")  # one number per transition: (B,) when sampled
 
@@ -158,6 +183,7 @@ class Replay:
         self.size = min(self.size + len(rows), self.capacity)
 
     def sample(self, batch_size: int, generator: torch.Generator) -> dict[str, torch.Tensor]:
+        """`batch_size` transitions drawn uniformly, as named columns."""
         batch = self.rows[torch.randint(self.size, (batch_size,), generator=generator, device=self.device)]
         return self._fields(batch)
 
@@ -171,6 +197,7 @@ class Replay:
                 **{name: field.clone() for name, field in self._fields(self.rows[: self.size]).items()}}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Refill the buffer from a `state_dict`."""
         self.position, self.size = state["position"], state["size"]
         for name, columns in self.columns.items():
             self.rows[: self.size, columns] = state[name].reshape(self.size, -1)
@@ -307,6 +334,7 @@ class DDPG:
         return deterministic_actions(self.actor, observations, self.device)
 
     def state_dict(self) -> dict[str, Any]:
+        """Networks, targets, optimisers, replay buffer, generator and environments, to resume exactly."""
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "target_actor": self.target_actor.state_dict(), "target_critic": self.target_critic.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
@@ -315,6 +343,7 @@ class DDPG:
                 "window": [list(step) for step in self.window]}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Resume from a `state_dict`."""
         self.actor.load_state_dict(state["actor"])
         self.critic.load_state_dict(state["critic"])
         self.target_actor.load_state_dict(state["target_actor"])
@@ -329,6 +358,7 @@ class DDPG:
         self.window.extend(Step(*(t.to(self.device) for t in step)) for step in state["window"])
 
     def close(self) -> None:
+        """Stop the environment workers."""
         self.env.close()
 
 

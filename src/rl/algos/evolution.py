@@ -29,8 +29,11 @@ _BOUNDS = {"excitatory": (0.0, 1.0), "positive": (0.0, 1.0), "inhibitory": (-1.0
 
 
 def _parameter_bounds(actor: CircuitActor, bound: float) -> np.ndarray:
-    """Box per parameter from its sign: searching below an excitatory weight's 0 is searching a flat,
-    clamped direction (where an unbounded CMA-ES lets sigma drift to ~150)."""
+    """Box per parameter from its sign.
+
+    Searching below an excitatory weight's 0 is searching a flat, clamped direction (where an unbounded CMA-ES lets sigma drift to
+    ~150).
+    """
     signs = [p.sign for p in actor.compiled.plan.parameters]
     return np.array([_BOUNDS[s] for s in signs], dtype=np.float64) * bound
 
@@ -60,6 +63,18 @@ class _Search:
 
 @dataclass
 class CMAESConfig:
+    """CMA-ES's settings.
+
+    Attributes:
+        population: Candidates per generation.
+        episodes: Episodes per candidate.
+        sigma: The initial step size.
+        bound: |weight| <= bound, and sign-constrained weights stay on their side of 0.
+        workers: Rollout processes; None: one per core.
+        common_episodes: Every candidate plays the same episodes per generation (common random numbers).
+        covariance: 'full', 'diagonal' (sep-CMA-ES) or 'auto': full up to `FULL_COVARIANCE_MAX` parameters.
+    """
+
     population: int = 8
     episodes: int = 2  # episodes per candidate
     sigma: float = 0.25  # initial step size
@@ -74,6 +89,7 @@ class CMAESConfig:
             raise SettingError("covariance", f"must be auto, full or diagonal, got {self.covariance!r}")
 
     def resolved_covariance(self, parameters: int) -> str:
+        """'full' or 'diagonal' for a search over `parameters` weights."""
         if self.covariance != "auto":
             return self.covariance
         return "full" if parameters <= FULL_COVARIANCE_MAX else "diagonal"
@@ -98,6 +114,7 @@ class CMAES(_Search):
                              if config.covariance == "auto" and self.covariance == "diagonal" else None)
 
     def train(self, steps: int) -> dict[str, float]:
+        """Run whole generations until at least `steps` more environment steps are taken; metrics to log."""
         target, scores = self.env_steps + steps, []
         while self.env_steps < target:
             candidates = np.stack([self.optimizer.ask() for _ in range(self.optimizer.population_size)])
@@ -133,6 +150,7 @@ class CMAES(_Search):
         return {"cmaes": state, "env_steps": self.env_steps, "rounds": self.rollout.rounds}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Resume the search (its RNG included) and the rollouts' episode seeds."""
         for name, value in state["cmaes"].items():
             if name == "_rng":
                 rng_state = json.loads(value)
@@ -147,6 +165,18 @@ class CMAES(_Search):
 
 @dataclass
 class ESConfig:
+    """OpenAI-style evolution strategies' settings (antithetic pairs, centred ranks, Adam).
+
+    Attributes:
+        population: Candidates per generation, in antithetic pairs: population / 2 noise vectors (even).
+        episodes: Episodes per candidate.
+        sigma: The noise's standard deviation.
+        learning_rate: Adam's step size.
+        l2: Weight decay on the mean.
+        workers: Rollout processes; None: one per core.
+        common_episodes: Every candidate plays the same episodes per generation (common random numbers).
+    """
+
     population: int = 16  # antithetic pairs: population / 2 noise vectors
     episodes: int = 1
     sigma: float = 0.02
@@ -175,6 +205,7 @@ class ES(_Search):
         self.rng = np.random.default_rng(seed)
 
     def train(self, steps: int) -> dict[str, float]:
+        """Run whole generations until at least `steps` more environment steps are taken; metrics to log."""
         target, scores, norms = self.env_steps + steps, [], []
         while self.env_steps < target:
             noise = self.rng.standard_normal((self.config.population // 2, self.theta.size))
@@ -206,6 +237,7 @@ class ES(_Search):
         return step_size * self.moment1 / (np.sqrt(self.moment2) + eps)
 
     def state_dict(self) -> dict[str, Any]:
+        """The mean, Adam's moments, the RNG and the rollouts' position, to resume exactly."""
         return {
             "theta": torch.from_numpy(self.theta.copy()),
             "moment1": torch.from_numpy(self.moment1.copy()),
@@ -217,6 +249,7 @@ class ES(_Search):
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Resume from a `state_dict`."""
         self.theta, self.moment1, self.moment2 = (state[k].numpy().copy() for k in ("theta", "moment1", "moment2"))
         self.updates = state["updates"]
         self.rng.bit_generator.state = json.loads(state["rng"])

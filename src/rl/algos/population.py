@@ -42,8 +42,10 @@ class _Batch:
             self.observations = self.env.reset()
 
     def scores(self, thetas: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Run one episode in every environment (they all start and end together): (members,) mean returns, and
-        each episode's task metrics (environments × `spec.metric_names`)."""
+        """Run one episode in every environment (they all start and end together).
+
+        (members,) mean returns, and each episode's task metrics (environments × `spec.metric_names`).
+        """
         rows = torch.as_tensor(np.repeat(thetas, self.episodes, axis=0), dtype=torch.float32, device=self.device)
         returns = np.zeros(self.env.n_envs)
         act = self._policy(rows)
@@ -56,8 +58,11 @@ class _Batch:
         return returns.reshape(len(thetas), self.episodes).mean(axis=1), result.episode_metrics
 
     def _policy(self, rows: torch.Tensor) -> Callable[[np.ndarray], np.ndarray]:
-        """Torques for numpy observations, row i with the weights `rows[i]`: in numpy on the CPU (`PopulationPolicy`:
-        the circuit's small products cost less there than torch's dispatch), else the actor on the device."""
+        """Torques for numpy observations, row i with the weights `rows[i]`.
+
+        In numpy on the CPU (`PopulationPolicy`: the circuit's small products cost less there than torch's dispatch), else the
+        actor on the device.
+        """
         if self.device.type == "cpu":
             return self.actor.population(rows)
 
@@ -71,8 +76,11 @@ class _Batch:
 
 
 def _serve(conn: Connection, actor: CircuitActor, spec: EnvSpec, episodes: int, seeds: list[int]) -> None:
-    """A worker: one `_Batch` on the CPU, answering `scores` and `skip` requests (`rl.workers.serve`); its first
-    reply, once the batch is built, says it is ready."""
+    """A worker.
+
+    One `_Batch` on the CPU, answering `scores` and `skip` requests (`rl.workers.serve`); its first reply, once the batch is
+    built, says it is ready.
+    """
     torch.set_num_threads(1)
     batch = _Batch(actor, spec, episodes, seeds, torch.device("cpu"))
     try:
@@ -122,6 +130,7 @@ class PopulationRollout:
 
     @property
     def steps_per_round(self) -> int:
+        """Environment steps per generation: every candidate's episodes played in full."""
         return self.population * self.episodes * self.max_steps
 
     def fast_forward(self, rounds: int) -> None:
@@ -154,6 +163,7 @@ class PopulationRollout:
         return None
 
     def close(self) -> None:
+        """Stop the rollout workers."""
         if self._local is not None:
             self._local.close()
         stop([worker for _, worker in self._shards])

@@ -33,7 +33,28 @@ from .settings import SettingError, check_settings
 
 @dataclass
 class PPOConfig:
-    """Hyperparameters; the defaults are tonic's PPO with the seed's discount."""
+    """PPO's hyperparameters (`RunConfig.algo_config`); the defaults are tonic's PPO with the seed's discount.
+
+    Attributes:
+        n_envs: Environments collecting each segment.
+        workers: Environment processes; None: one per core up to n_envs (with `critic_process`, one fewer, and this
+            process steps a share too); 0: in-process.
+        critic_process: On the CPU, the critic learns in a process of its own while the actor learns.
+        segment: Transitions per update, across all environments (a multiple of n_envs).
+        gamma: The discount.
+        gae_lambda: GAE's lambda.
+        clip_ratio: The policy ratio's clip.
+        target_kl: Stop the actor's epochs once the KL to the behaviour policy exceeds this.
+        actor_epochs: Full-batch actor epochs per segment, at most.
+        critic_epochs: Critic epochs per segment.
+        actor_lr: The actor's Adam step size.
+        critic_lr: The critic's Adam step size.
+        max_grad_norm: Clip gradients to this norm; None: no clipping (tonic's).
+        entropy_coef: The entropy bonus.
+        normalize_advantages: Standardise the advantages per segment.
+        update_threads: Torch threads while learning; None: one per environment worker (they wait meanwhile).
+        bptt: A stateful actor's truncated backpropagation through time: steps per chunk (divides segment / n_envs).
+    """
 
     n_envs: int = 16
     workers: int | None = None  # environment processes; None: one per core up to n_envs (with critic_process,
@@ -173,7 +194,8 @@ class PPO:
                        torch.stack(starts) if starts else None)
 
     def distribution(self, segment: Segment, inputs: torch.Tensor | None = None) -> DiagonalGaussian:
-        """The actor's distribution at every step of the segment, flat (T * n_envs, action_size) as the observations;
+        """The actor's distribution at every step of the segment, flat (T * n_envs, action_size) as the observations.
+
         `inputs`: the actor's `inputs` of those observations, when already computed.
 
         A recurrent actor unrolls each `bptt`-step chunk from its stored start state, all chunks as one batch.
@@ -190,8 +212,10 @@ class PPO:
         return self.actor.gaussian(means)
 
     def _update(self, segment: Segment) -> dict[str, Any]:
-        """The critic's epochs (here or in its process) and full-batch actor epochs (KL early stop); the normaliser
-        learns the segment last. The value loss is a future, read once the critic has learnt."""
+        """The critic's epochs (here or in its process) and full-batch actor epochs (KL early stop).
+
+        The normaliser learns the segment last. The value loss is a future, read once the critic has learnt.
+        """
         cfg = self.config
         obs = segment.observations.flatten(0, 1)
         actions = segment.actions.flatten(0, 1)
@@ -235,6 +259,7 @@ class PPO:
         return deterministic_actions(self.actor, observations, self.device)
 
     def state_dict(self) -> dict[str, Any]:
+        """Actor, critic, normaliser, optimisers, generator and environments, to resume exactly."""
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "normalizer": None if self.normalizer is None else self.normalizer.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_learner.optimizer_state(),
@@ -242,6 +267,7 @@ class PPO:
                 "rollout_state": self.rollout_state}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
+        """Resume from a `state_dict`."""
         self.actor.load_state_dict(state["actor"])
         self.critic_learner.load(state["critic"], state["critic_optimizer"])
         if self.normalizer is not None:
@@ -254,5 +280,6 @@ class PPO:
             self.rollout_state = state["rollout_state"].to(self.device)
 
     def close(self) -> None:
+        """Stop the environment workers and the critic's process."""
         self.env.close()
         self.critic_learner.close()

@@ -32,7 +32,9 @@ _READER = Reader(None, SettingError.at, "must be {expected}, got {value!r}")  # 
 
 def check_settings(settings: Any, at_least: Mapping[str, float] | None = None, above: Mapping[str, float] | None = None,
                    at_most: Mapping[str, float] | None = None) -> None:
-    """Every field of the dataclass `settings` of its annotated type and, unless null, >= its `at_least`, > its
-    `above` and <= its `at_most` bound (each element of a list); SettingError for the first that is not (NaN never
-    is in range: it compares false)."""
+    """Check every field of the dataclass `settings` against its annotated type and bounds.
+
+    Every field of the dataclass `settings` of its annotated type and, unless null, >= its `at_least`, > its `above` and <= its
+    `at_most` bound (each element of a list); SettingError for the first that is not (NaN never is in range: it compares false).
+    """
     _READER.settings(settings, at_least=at_least, above=above, at_most=at_most)
