@@ -33,6 +33,7 @@ RESULT, ERROR = "result.json", "error.txt"
 
 
 def run_directory(study: Path, run: PlannedRun) -> Path:
+    """Where a planned run of the study trains."""
     return study / "runs" / run.key
 
 
@@ -45,6 +46,7 @@ def read_result(run_dir: Path) -> dict[str, Any]:
 
 
 def write_result(run_dir: Path, result: Mapping[str, Any]) -> None:
+    """Write a run's outcome to RUN/result.json, atomically."""
     atomic_write_bytes(run_dir / RESULT, json.dumps(result, indent=1).encode())
 
 
@@ -70,8 +72,10 @@ def _pinned_environment(threads: int) -> Iterator[None]:
 
 
 def execute_run(config_data: Mapping[str, Any], run_dir: str, workdir: str | None = None) -> str:
-    """Train one run of a sweep to its end (resuming it), then score its untrained policy on the same test
-    episodes (the curve's step 0); the outcome goes to RUN/result.json, a failure's traceback to RUN/error.txt."""
+    """Train one run of a sweep to its end (resuming it), then score its untrained policy.
+
+    On the same test episodes (the curve's step 0); the outcome goes to RUN/result.json, a failure's traceback to RUN/error.txt.
+    """
     if workdir and Path(workdir).is_dir():
         os.chdir(workdir)  # a Ray worker starts elsewhere; relative circuit paths are the sweep's
     run, start, cpu_start = Run(run_dir), time.perf_counter(), time.process_time()
@@ -104,22 +108,33 @@ def _process_main(config_data: Mapping[str, Any], run_dir: str) -> None:
 
 
 class Backend(Protocol):
+    """Where a sweep's runs train: start them, wait for them to end, stop them.
+
+    Attributes:
+        capacity: Runs at a time.
+    """
+
     capacity: int  # runs at a time
 
-    def start(self, key: str, config: RunConfig, run_dir: Path) -> None: ...
+    def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
+        """Start training `config` into `run_dir`, known as `key`."""
 
     def wait(self, timeout: float) -> list[tuple[str, str | None]]:
         """Runs that ended within `timeout` seconds, each with why it crashed (None if it ended by itself)."""
         ...
 
-    def stop(self) -> None: ...
+    def stop(self) -> None:
+        """Stop every run still going."""
 
-    def close(self) -> None: ...
+    def close(self) -> None:
+        """Stop, and release what the backend holds."""
 
 
 class LocalBackend:
-    """Each run in its own process, forked from a server that has imported the trainer (start-up ~0.1 s),
-    `capacity` at a time; a run's crash (even in C) ends only its process."""
+    """Each run in its own process, forked from a server that has imported the trainer (start-up ~0.1 s), `capacity` at a time.
+
+    A run's crash (even in C) ends only its process.
+    """
 
     def __init__(self, capacity: int):
         self.capacity = capacity
@@ -127,6 +142,7 @@ class LocalBackend:
         self.processes: dict[str, BaseProcess] = {}
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
+        """Start the run in a process of its own."""
         process = self.context.Process(target=_process_main, args=(config.to_dict(), str(run_dir.resolve())),
                                        name=f"ncap-sweep-{key}")
         with _pinned_environment(config.threads):  # the server (and spawned runs) load their libraries with these
@@ -134,6 +150,7 @@ class LocalBackend:
         self.processes[key] = process
 
     def wait(self, timeout: float) -> list[tuple[str, str | None]]:
+        """Runs whose process ended within `timeout` seconds, each with why it crashed (None if it ended by itself)."""
         wait_for([p.sentinel for p in self.processes.values()], timeout)
         ended = []
         for key, process in list(self.processes.items()):
@@ -144,6 +161,7 @@ class LocalBackend:
         return ended
 
     def stop(self) -> None:
+        """Terminate every run's process (killing any that do not exit in 10 s)."""
         for process in self.processes.values():
             process.terminate()
         for process in self.processes.values():
@@ -154,6 +172,7 @@ class LocalBackend:
         self.processes.clear()
 
     def close(self) -> None:
+        """Stop every run."""
         self.stop()
 
 
@@ -167,7 +186,9 @@ def _ray():
 
 class RayBackend:
     """Each run a Ray task declaring its CPUs, on a cluster (`address`) or on a Ray started for the sweep.
-    The study directory must be one path on every node (a shared file system)."""
+
+    The study directory must be one path on every node (a shared file system).
+    """
 
     def __init__(self, address: str | None, capacity: int | None, threads: int):
         self.ray = _ray()
@@ -184,12 +205,14 @@ class RayBackend:
         self.refs: dict[Any, str] = {}
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
+        """Start the run as a Ray task with `config.threads` CPUs."""
         env = {"env_vars": dict.fromkeys(THREAD_VARIABLES, str(config.threads))}
         ref = self.task.options(num_cpus=config.threads, max_retries=0, runtime_env=env, name=f"ncap-sweep-{key}") \
             .remote(config.to_dict(), str(run_dir.resolve()), os.getcwd())
         self.refs[ref] = key
 
     def wait(self, timeout: float) -> list[tuple[str, str | None]]:
+        """Runs whose task ended within `timeout` seconds, each with why it failed (None if it did not)."""
         if not self.refs:
             return []
         ready, _ = self.ray.wait(list(self.refs), num_returns=1, timeout=timeout)
@@ -204,11 +227,13 @@ class RayBackend:
         return ended
 
     def stop(self) -> None:
+        """Cancel every run's task."""
         for ref in self.refs:
             self.ray.cancel(ref, force=True)
         self.refs.clear()
 
     def close(self) -> None:
+        """Stop every run, and shut down a Ray this backend started."""
         self.stop()
         if self.owned:
             self.ray.shutdown()

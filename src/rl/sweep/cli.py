@@ -17,6 +17,7 @@ from .runner import run_sweep
 
 
 def sweep_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-sweep`: run a sweep of training runs into a study directory; exit status."""
     parser = argparse.ArgumentParser(prog="ncap-sweep", description="Run a sweep of training runs into a study directory.")
     parser.add_argument("sweep", help="sweep YAML (e.g. sweeps/ablations.yaml)")
     parser.add_argument("--out", help="study directory (default studies/NAME)")
@@ -56,4 +57,5 @@ def sweep_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_sweep() -> None:
+    """The `ncap-sweep` command."""
     sys.exit(run_cli(sweep_main))

@@ -76,11 +76,26 @@ class PlannedRun:
 
     @functools.cached_property
     def key(self) -> str:
+        """The run's directory name: the hash of its complete config."""
         return config_hash(self.config)
 
 
 @dataclass(frozen=True)
 class Sweep:
+    """A sweep file, expanded: every run it plans, and what summary.csv reports.
+
+    Attributes:
+        name: The study's name.
+        file: The sweep file.
+        description: Free text from the file.
+        runs: The planned runs, seeds included.
+        columns: summary.csv's axis columns: 'case' (when there are cases), then each axis key.
+        budgets: The steps at which summary.csv reports the test score.
+        threshold: summary.csv reports the steps to reach this test score.
+        evaluate: A transfer evaluation after training (links, viscosity, density, episodes), or None.
+        skipped: The invalid combinations left out (only with skip_invalid: true).
+    """
+
     name: str
     file: str
     description: str

@@ -21,15 +21,19 @@ TIMING = ("train_seconds", "wall_seconds", "steps_per_second")  # the columns th
 
 
 def summary_columns(sweep: Sweep) -> list[str]:
+    """summary.csv's columns for `sweep`."""
     budgets = [f"score_at_{b}" for b in sweep.budgets]
     return ["run", "group", *sweep.columns, "seed", "status", "score_at_0", *budgets, "final_score", "best_score", "auc",
             f"steps_to_{sweep.threshold:g}", "steps", "parameters", *TIMING, "error"]
 
 
 def run_metrics(run: Run, result: Mapping[str, Any], budgets: Sequence[int], threshold: float) -> dict[str, Any]:
-    """A finished run's figures: the test score at step 0 (untrained) and at each budget (the last test within
-    it), the final and best scores, the area under the score curve over the steps trained divided by those
-    steps (the mean test score during training), and the steps until the test score first reached `threshold`."""
+    """A finished run's figures.
+
+    The test score at step 0 (untrained) and at each budget (the last test within it), the final and best scores, the area under
+    the score curve over the steps trained divided by those steps (the mean test score during training), and the steps until the
+    test score first reached `threshold`.
+    """
     rows = run.read_log()
     points = [(0, float(result["initial_score"]))] + [(int(float(r["train/steps"])), float(r["test/episode_score/mean"]))
                                                       for r in rows]
@@ -71,6 +75,7 @@ def summary_rows(sweep: Sweep, study: Path) -> list[dict[str, Any]]:
 
 
 def write_summary(sweep: Sweep, study: Path) -> Path:
+    """Write the study's summary.csv, one row per planned run, atomically."""
     text = StringIO()
     writer = csv.DictWriter(text, fieldnames=summary_columns(sweep), lineterminator="\n")
     writer.writeheader()
@@ -81,6 +86,7 @@ def write_summary(sweep: Sweep, study: Path) -> Path:
 
 
 def read_summary(study: str | Path) -> list[dict[str, str]]:
+    """summary.csv's rows; a located `ConfigError` if `study` is not a study directory."""
     path = Path(study) / "summary.csv"
     if not path.exists():
         raise ConfigError(Location(str(study)), "not a study directory (summary.csv is missing)", "run ncap-sweep first")

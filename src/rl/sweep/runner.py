@@ -30,10 +30,12 @@ class StatusLine:
 
     @staticmethod
     def text(name: str, done: int, running: int, failed: int, left: int, eta: float | None) -> str:
+        """The status line's text."""
         when = "?" if eta is None else _duration(eta)
         return f"{name}: {done} done · {running} running · {failed} failed · {left} left · ETA {when}"
 
     def show(self, line: str, final: bool = False) -> None:
+        """Show `line`: rewritten in place on a terminal, else written when the counts change."""
         if self.live:
             self.stream.write(f"\r\033[K{line}" + ("\n" if final else ""))
         elif line.split(" · ETA")[0] != self.last.split(" · ETA")[0] or final:
@@ -42,6 +44,7 @@ class StatusLine:
         self.last = line
 
     def message(self, text: str) -> None:
+        """Print `text` above the status line."""
         self.stream.write(("\r\033[K" if self.live else "") + text + "\n")
         if self.live and self.last:
             self.stream.write(self.last)
@@ -50,6 +53,15 @@ class StatusLine:
 
 @dataclass
 class Outcome:
+    """What running a sweep came to.
+
+    Attributes:
+        done: Runs finished.
+        failed: Runs that failed.
+        left: Runs not run (stopped early).
+        trained: Runs that ran in this invocation (finished or failed).
+    """
+
     done: int
     failed: int
     left: int
@@ -58,7 +70,9 @@ class Outcome:
 
 def run_sweep(sweep: Sweep, study: Path, backend: Backend, status: StatusLine | None = None) -> Outcome:
     """Run every unfinished run of the sweep (failed ones again); the summary is rewritten as runs end.
-    Ctrl-C stops the running runs (they resume from their last checkpoint next time) and keeps every result."""
+
+    Ctrl-C stops the running runs (they resume from their last checkpoint next time) and keeps every result.
+    """
     status = status or StatusLine(sweep.name)
     study.mkdir(parents=True, exist_ok=True)
     atomic_write_bytes(study / "sweep.yaml", Path(sweep.file).read_bytes())
