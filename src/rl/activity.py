@@ -58,9 +58,11 @@ class Recording:
 
     @property
     def steps(self) -> int:
+        """The steps recorded."""
         return len(self.activity)
 
     def to_npz(self) -> bytes:
+        """The recording as compressed npz bytes (`Recording.load` reads them)."""
         buffer = BytesIO()
         np.savez_compressed(buffer, format=FORMAT, **{f.name: getattr(self, f.name) for f in fields(self)})
         return buffer.getvalue()
@@ -116,6 +118,7 @@ class ActivityRecorder:
         self.rows: dict[str, list[np.ndarray]] = {"activity": [], "observations": [], "actions": [], "rewards": []}
 
     def step(self, observation: np.ndarray, action: np.ndarray, reward: float) -> None:
+        """Record one step: every neuron's value, the observation, the action and the reward."""
         with torch.no_grad():
             circuit = self.actor.circuit
             x0 = self.actor.encode(torch.as_tensor(observation[None], dtype=torch.float32))
@@ -126,6 +129,7 @@ class ActivityRecorder:
             self.rows[key].append(np.asarray(value, dtype=np.float32))
 
     def recording(self, run: str, checkpoint: str, seed: int) -> Recording:
+        """The episode recorded so far, with the circuit's neurons and the run's provenance."""
         compiled = self.actor.compiled
         graph = compiled.graph
         attribute = {key: [graph.nodes[n][key] for n in self.nodes] for key in ("cls", "joint", "side", "role")}
@@ -155,9 +159,12 @@ class Panel:
 
 
 def choose_panels(recording: Recording) -> list[Panel]:
-    """Single neurons as lines, each per-joint output class as stacked traces, each per-joint hidden class
-    as a joint x time heatmap, in the circuit's declaration order. Per-joint inputs (the body's own joint
-    angles) are left out: the first hidden classes read them."""
+    """The activity figure: every neuron class over time, in the circuit's declaration order.
+
+    Single neurons as lines, each per-joint output class as stacked traces, each per-joint hidden class as a joint x time heatmap,
+    in the circuit's declaration order. Per-joint inputs (the body's own joint angles) are left out: the first hidden classes read
+    them.
+    """
     per_joint: dict[str, list[int]] = {}
     for k, cls in enumerate(recording.cls):
         if recording.joint[k] >= 0:
@@ -237,6 +244,7 @@ def parse_steps(text: str, total: int) -> slice:
 
 
 def plot_activity_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-plot-activity`: draw a recorded episode as a kymograph; exit status."""
     parser = argparse.ArgumentParser(prog="ncap-plot-activity",
                                      description="Draw a recorded episode's neural activity as a kymograph.")
     parser.add_argument("recording", help="an npz written by ncap-play --record")
@@ -253,4 +261,5 @@ def plot_activity_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_plot_activity() -> None:
+    """The `ncap-plot-activity` command."""
     sys.exit(run_cli(plot_activity_main))

@@ -33,7 +33,15 @@ class NotTransferable(ConfigError):
 
 @dataclass
 class Policy:
-    """A run's deterministic policy for one environment spec."""
+    """A run's deterministic policy for one environment spec (`load_policy` makes it).
+
+    Attributes:
+        act: Actions (n, action_size) for observations (n, obs_size) of `spec`'s episodes.
+        config: The run's training config.
+        spec: The environment the policy acts in (the training one, or the transfer target).
+        module: The `CircuitActor` or the MLP actor.
+        step: The checkpoint's step; None: the untrained policy.
+    """
 
     act: Callable[[np.ndarray], np.ndarray]  # actions for observations of `spec`'s episodes
     config: RunConfig  # the run's training config
@@ -43,8 +51,11 @@ class Policy:
 
 
 def read_checkpoint(run: Run, checkpoint: str) -> tuple[int, dict[str, Any]] | None:
-    """The step and data of a checkpoint name: 'last' (the newest readable one, each newer damaged one reported as a
-    `CheckpointWarning`), 'first', a step number; None for 'none' (untrained). A damaged named one is an error."""
+    """The step and data of a checkpoint name.
+
+    'last' (the newest readable one, each newer damaged one reported as a `CheckpointWarning`), 'first', a step number; None for
+    'none' (untrained). A damaged named one is an error.
+    """
     steps = run.checkpoint_steps()
     if checkpoint == "none":
         return None
@@ -73,13 +84,25 @@ def _readable_hint(run: Run) -> str:
 
 
 def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str, Any] | None = None) -> Policy:
-    """The run's deterministic policy at `checkpoint`, acting in the training environment changed by `env`
-    (EnvSpec fields such as links, viscosity, density, time_limit).
+    """The run's deterministic policy at `checkpoint`, acting in the training environment changed by `env`.
 
     Another time limit changes what the time feature means (the share of the episode played): a circuit is retimed
     to decode step indices with the played length (`CircuitActor.time_episodes`), and an MLP's `act` re-expresses the
     feature in the training episode's units (`rl.envs.task.retime`), so either acts at step s as it would at step s
-    of a training-length episode, and a shorter episode is exactly the start of a longer one."""
+    of a training-length episode, and a shorter episode is exactly the start of a longer one.
+
+    Args:
+        run_dir: A run directory made by `train` (or `ncap-train`).
+        checkpoint: 'last', 'first', a step, or 'none' (the untrained policy).
+        env: `EnvSpec` fields to change, such as links, viscosity, density, time_limit.
+
+    Returns:
+        The policy: `act` maps observations (n, obs_size) to actions, with the spec it acts in.
+
+    Raises:
+        ConfigError: `run_dir` is not a run, or the checkpoint is missing or unreadable.
+        NotTransferable: Another body length for a policy that cannot act in it (an MLP, an unshared circuit).
+    """
     run = Run(run_dir)
     if not run.config_path.exists():
         raise ConfigError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
@@ -116,8 +139,11 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
 
 
 def _acting(module: torch.nn.Module, max_steps: int = 0, trained_steps: int = 0) -> Callable[[np.ndarray], np.ndarray]:
-    """The module's deterministic actions; with two different lengths, for observations of `max_steps`-action
-    episodes retimed to the `trained_steps` the module learnt on (an MLP: it reads the time feature itself)."""
+    """The module's deterministic actions.
+
+    With two different lengths, for observations of `max_steps`-action episodes retimed to the `trained_steps` the module learnt
+    on (an MLP: it reads the time feature itself).
+    """
     if max_steps == trained_steps:
         return lambda observations: deterministic_actions(module, observations, "cpu")
     return lambda observations: deterministic_actions(module, retime(observations, max_steps, trained_steps), "cpu")

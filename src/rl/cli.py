@@ -108,6 +108,7 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def train_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-train`: train a run, or resume one; exit status."""
     args = _parser().parse_args(argv)
     if args.resume:
         given = [f"--{k.replace('_', '-')}" for k, v in vars(args).items()
@@ -133,6 +134,7 @@ def train_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_train() -> None:
+    """The `ncap-train` command (a diverged run exits 1)."""
     sys.exit(run_cli(train_main, failures=(TrainingError,)))
 
 

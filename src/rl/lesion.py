@@ -1,6 +1,8 @@
-"""`ncap-lesion`: which connections a trained circuit needs. Each learnable parameter (a class pair's gain, a
-conductance, a time constant) is set to zero in turn, the others kept, and the policy scored on the same test
-episodes; the drop in score from the intact circuit says how much the circuit relies on that connection.
+"""`ncap-lesion`: which connections a trained circuit needs.
+
+Each learnable parameter (a class pair's gain, a conductance, a time constant) is set to zero in turn, the others kept, and the
+policy scored on the same test episodes; the drop in score from the intact circuit says how much the circuit relies on that
+connection.
 
 `--neurons` silences each neuron instead (`rl.neuron_lesions`), all of them in one batched rollout.
 
@@ -76,6 +78,7 @@ def _csv(rows: Sequence[dict[str, Any]]) -> bytes:
 
 
 def lesion_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-lesion`: score a trained circuit with each connection (or neuron) silenced; exit status."""
     summary = " ".join(__doc__.split("\n\n")[0].split())  # the docstring's first paragraph, unwrapped
     parser = argparse.ArgumentParser(prog="ncap-lesion", description=summary.split(": ", 1)[1])
     parser.add_argument("run", help="a run directory (made by ncap-train) of a circuit")
@@ -109,4 +112,5 @@ def lesion_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_lesion() -> None:
+    """The `ncap-lesion` command."""
     sys.exit(run_cli(lesion_main))

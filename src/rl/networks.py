@@ -51,6 +51,7 @@ class ObservationNormalizer(nn.Module):
 
     @property
     def std(self) -> torch.Tensor:
+        """The running standard deviation, floored at 1e-2."""
         return self.var.sqrt().clamp_min(1e-2)
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
@@ -101,10 +102,11 @@ class DiagonalGaussian(NamedTuple):
 
     @property
     def stddev(self) -> torch.Tensor:
+        """The standard deviation per action, broadcast to the mean's shape."""
         return self.log_std.exp().expand_as(self.mean)
 
     def log_prob(self, actions: torch.Tensor) -> torch.Tensor:
-        """log p(actions), (batch,)."""
+        """`log p(actions)`, (batch,)."""
         scale = self.log_std.exp()
         return (-((actions - self.mean) ** 2) / (2 * scale**2) - scale.log() - math.log(math.sqrt(2 * math.pi))).sum(-1)
 
@@ -134,12 +136,15 @@ class GaussianActor(nn.Module):
         return self.mean(observations)
 
     def distribution(self, observations: torch.Tensor) -> DiagonalGaussian:
+        """The action distribution for `observations`."""
         return self.gaussian(self.mean(observations))
 
     def inputs(self, observations: torch.Tensor) -> torch.Tensor:
-        """What the mean network reads of `observations` before any learnable weight, once for many evaluations
-        (PPO's epochs on one segment): its `inputs` where it splits its forward so (`from_inputs` the rest, as
-        `MeanMLP` and the circuit actor do), else the observations themselves."""
+        """What the mean network reads of `observations` before any learnable weight.
+
+        Once for many evaluations (PPO's epochs on one segment): its `inputs` where it splits its forward so (`from_inputs` the
+        rest, as `MeanMLP` and the circuit actor do), else the observations themselves.
+        """
         split = getattr(self.mean, "inputs", None)
         return observations if split is None else split(observations)
 
@@ -157,12 +162,15 @@ class GaussianActor(nn.Module):
         return mean + self.log_std.exp() * noise
 
     def gaussian(self, mean: torch.Tensor) -> DiagonalGaussian:
+        """The action distribution around `mean`, with the actor's std."""
         return DiagonalGaussian(mean, self.log_std)
 
 
 class MeanMLP(nn.Sequential):
-    """Mean-action network for `GaussianActor`: normalise (with a normaliser), MLP, tanh (tonic's Gaussian head with
-    a tanh loc). `inputs` then `from_inputs` is `forward` in two parts, as the critic's `inputs` then `value`."""
+    """Mean-action network for `GaussianActor`: normalise (with a normaliser), MLP, tanh (tonic's Gaussian head with a tanh loc).
+
+    `inputs` then `from_inputs` is `forward` in two parts, as the critic's `inputs` then `value`.
+    """
 
     def __init__(self, obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
                  normalizer: ObservationNormalizer | None = None):
@@ -177,6 +185,7 @@ class MeanMLP(nn.Sequential):
             return self[0](observations)
 
     def from_inputs(self, inputs: torch.Tensor) -> torch.Tensor:
+        """The mean action from normalised inputs (`inputs`' output)."""
         return self[-1](self[-2](inputs))
 
 
@@ -184,7 +193,8 @@ class Critic(nn.Module):
     """State-value function V(observations) -> (batch,) on normalised observations.
 
     `inputs` then `value` is `forward` in two parts, so a learner fitting it for many epochs on one batch normalises
-    that batch once."""
+    that batch once.
+    """
 
     def __init__(self, obs_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
                  normalizer: ObservationNormalizer | None = None):
@@ -193,6 +203,7 @@ class Critic(nn.Module):
         self.net = nn.Sequential(*layers, MLP(obs_size, hidden, 1, activation))
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
+        """V(observations), (batch,)."""
         return self.value(self.inputs(observations))
 
     def inputs(self, observations: torch.Tensor) -> torch.Tensor:
@@ -201,4 +212,5 @@ class Critic(nn.Module):
             return self.net[:-1](observations)
 
     def value(self, inputs: torch.Tensor) -> torch.Tensor:
+        """V from normalised inputs (`inputs`' output), (batch,)."""
         return self.net[-1](inputs).squeeze(-1)

@@ -1,6 +1,7 @@
-"""`ncap-lesion RUN --neurons`: which neurons a trained circuit needs. Each neuron (a cell from data, or a neuron
-instance of a class without cells) is silenced in turn, all its chemical and electrical synapses cut, and the
-policy scored on the same test episodes as the intact circuit.
+"""`ncap-lesion RUN --neurons`: which neurons a trained circuit needs.
+
+Each neuron (a cell from data, or a neuron instance of a class without cells) is silenced in turn, all its chemical and electrical
+synapses cut, and the policy scored on the same test episodes as the intact circuit.
 
 What silencing a cell does to the weights is `ncap_graph.compiler.lesions`' (its docstring gives the semantics).
 All lesions and the intact circuit are evaluated as one population, batched: member m is the trained weights times
@@ -38,8 +39,10 @@ ENVIRONMENTS = 100
 
 def population_scores(actor: CircuitActor, spec: EnvSpec, mask: Mask, episodes: int, seed: int,
                       environments: int = ENVIRONMENTS) -> np.ndarray:
-    """(members,) mean test scores of the actor's weights times each row of `mask`, in batched rollouts of at most
-    `environments` swimmers (whole members each: at least one member's episodes)."""
+    """(members,) mean test scores of the actor's weights times each row of `mask`.
+
+    In batched rollouts of at most `environments` swimmers (whole members each: at least one member's episodes).
+    """
     members = len(mask.layers[0])
     per_slice = max(1, environments // episodes)
     scores = []
@@ -78,8 +81,10 @@ def neuron_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
 
 
 def neuron_figure(rows: Sequence[dict[str, Any]], top: int = 10):
-    """The drop in score per neuron, bars grouped and coloured by class (classes in the circuit's order), the `top`
-    largest drops named."""
+    """The drop in score per neuron, bars grouped and coloured by class, the `top` largest drops named.
+
+    Classes in the circuit's order), the `top` largest drops named.
+    """
     import matplotlib.pyplot as plt
 
     lesions = list(rows[1:])

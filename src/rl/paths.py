@@ -114,6 +114,7 @@ def plot_paths(paths: Sequence[SwimPath], title: str) -> bytes:
 
 
 def paths_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-plot-paths`: draw a navigate run's swim paths and targets; exit status."""
     parser = argparse.ArgumentParser(prog="ncap-plot-paths", description="Draw a navigate run's swim paths and targets.")
     parser.add_argument("run", help="run directory of a navigate run (made by ncap-train --env navigate)")
     parser.add_argument("-o", "--output", required=True, help="PNG file to write")
@@ -143,4 +144,5 @@ def paths_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_plot_paths() -> None:
+    """The `ncap-plot-paths` command."""
     sys.exit(run_cli(paths_main))

@@ -29,9 +29,11 @@ OVERLAY_BOX = (40, 184)  # height, width of the top-left corner the overlay draw
 
 def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int,
          video: str | Path | None = None, overlay: bool = False, recorder: ActivityRecorder | None = None) -> list[float]:
-    """Scores of `episodes` episodes; with `video`, the first episode is rendered to that file (with
-    `overlay`, step, time, last reward and score so far in each frame's corner); `recorder` sees every
-    step of the first episode."""
+    """Scores of `episodes` episodes.
+
+    With `video`, the first episode is rendered to that file (with `overlay`, step, time, last reward and score so far in each
+    frame's corner); `recorder` sees every step of the first episode.
+    """
     env = make_env(spec, seed)
     dt = env.control_timestep()
     frames: list[np.ndarray] = []
@@ -60,8 +62,10 @@ def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, 
 
 
 def draw_overlay(frame: np.ndarray, text: str) -> np.ndarray:
-    """A copy of `frame` with `text` in white on its darkened top-left corner (`OVERLAY_BOX`), drawn with PIL
-    on that corner alone so the rest of the frame stays untouched."""
+    """A copy of `frame` with `text` in white on its darkened top-left corner (`OVERLAY_BOX`).
+
+    Drawn with PIL on that corner alone so the rest of the frame stays untouched.
+    """
     from PIL import Image, ImageDraw
 
     height, width = OVERLAY_BOX
@@ -95,6 +99,7 @@ def _write_video(path: Path, frames: list[np.ndarray], fps: int) -> None:
 
 
 def play_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-play`: score a run's policy on episodes, and write a video or a recording; exit status."""
     parser = argparse.ArgumentParser(prog="ncap-play", description="Score a run's policy on episodes and write a video.")
     parser.add_argument("run", help="run directory (made by ncap-train)")
     parser.add_argument("--checkpoint", default="last", help="last (default), first, a step, or none (untrained)")
@@ -133,4 +138,5 @@ def play_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_play() -> None:
+    """The `ncap-play` command."""
     sys.exit(run_cli(play_main))

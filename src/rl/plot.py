@@ -62,8 +62,10 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
 
 def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x: str = "steps", log_x: bool = False,
          references: Sequence[tuple[float, str]] = ()) -> bytes:
-    """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group; each (value, label) of
-    `references` a dashed horizontal line (a baseline's score, a goal)."""
+    """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group.
+
+    Each (value, label) of `references` a dashed horizontal line (a baseline's score, a goal).
+    """
     return plot_groups(group_runs(paths), metric, x, log_x, references)
 
 
@@ -119,6 +121,7 @@ def png_bytes(fig) -> bytes:
 
 
 def plot_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-plot`: plot learning curves of run directories; exit status."""
     parser = argparse.ArgumentParser(prog="ncap-plot", description="Plot learning curves of run directories.")
     parser.add_argument("runs", nargs="+", help="run directories (made by ncap-train)")
     parser.add_argument("-o", "--output", default="curves.png", help="PNG to write (default curves.png)")
@@ -150,4 +153,5 @@ def _reference(text: str) -> tuple[float, str]:
 
 
 def ncap_plot() -> None:
+    """The `ncap-plot` command."""
     sys.exit(run_cli(plot_main))

@@ -34,8 +34,17 @@ TARGET_SIGNALS: dict[str, Callable[[Tensor], Tensor]] = {
 def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, Any] | None = None) -> Compiled:
     """Compile a circuit YAML for the body in `spec` (or load a `.ncap` artifact) and check it fits.
 
-    `options` are `compile_circuit` keyword arguments (modules, weight_sharing, sign_constraints,
-    init, seed, turn_joints, constants); `joints` always comes from the body.
+    Args:
+        source: A circuit file, shipped circuit name or `.ncap` artifact.
+        spec: The environment: the circuit gets one joint per joint of its body.
+        options: `compile_circuit` keyword arguments (modules, weight_sharing, sign_constraints, init, seed, turn_joints,
+            constants); `joints` always comes from the body.
+
+    Returns:
+        The compiled circuit, with dense layers.
+
+    Raises:
+        CircuitError: The circuit is invalid, or its joint inputs or outputs do not match the body.
     """
     options = dict(options or {})
     if str(source).endswith(".ncap"):
@@ -60,6 +69,22 @@ class CircuitActor(nn.Module):
     rollout and its unroll), `forward` keeps its own (acting, testing, playing, evolution strategies).
     Either way a row whose observation is an episode's first (time feature -1) starts at rest, so an
     episode's actions never depend on the episode before it, whoever steps the environments.
+
+    Args:
+        compiled: A circuit compiled for the body in `spec` (see `load_circuit_model`).
+        spec: The environment it acts in: the joints' limits, the episode's length, the control signals it provides.
+
+    Raises:
+        CircuitError: The circuit reads a control signal the task does not provide.
+
+    Examples:
+        >>> import torch
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4)
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> actor(torch.zeros(2, spec.obs_size)).shape
+        torch.Size([2, 3])
     """
 
     def __init__(self, compiled: Compiled, spec: EnvSpec):
@@ -88,7 +113,8 @@ class CircuitActor(nn.Module):
         where a stateful circuit starts at rest) can be recovered only with the length of the episode the actor
         acts in, not the one it trained on. Retimed so (`load_policy` for `ncap-play --time-limit`), step s is step
         s whatever the length, and a shorter episode is exactly the start of a longer one with the same seed.
-        A `PopulationPolicy` keeps the length its actor had when it was made."""
+        A `PopulationPolicy` keeps the length its actor had when it was made.
+        """
         self.max_steps = spec.max_steps
         self.episode_start = -1.0 + 1.0 / spec.max_steps  # a time feature at or below it: an episode's first step
         self.state = None  # episodes of another length: forward's next call starts at rest
@@ -96,6 +122,7 @@ class CircuitActor(nn.Module):
 
     @property
     def stateful(self) -> bool:
+        """Whether the circuit has state (leaky neurons or delayed synapses)."""
         return self.circuit.stateful
 
     def encode(self, observations: Tensor) -> Tensor:
@@ -104,9 +131,11 @@ class CircuitActor(nn.Module):
                                                         self.max_steps / 2))
 
     def circuit_inputs(self, observations, clip: Callable, joint_limit: float, half_episode: float) -> tuple:
-        """(joint angles in [-1, 1], step indices, control signals) from observations (B, obs_size), torch or numpy
-        (`clip` clamps to [-1, 1]): the time feature runs from -1 to 1 over an episode, so (f + 1) x half an
-        episode's steps is the step index, to within rounding."""
+        """(joint angles in [-1, 1], step indices, control signals) from observations (B, obs_size).
+
+        Torch or numpy (`clip` clamps to [-1, 1]): the time feature runs from -1 to 1 over an episode, so (f + 1) x half an
+        episode's steps is the step index, to within rounding.
+        """
         joint_pos = clip(observations[..., : self.action_size] / joint_limit)
         timesteps = (observations[..., -1:] + 1.0) * half_episode
         signals = self.circuit.signals
@@ -126,18 +155,24 @@ class CircuitActor(nn.Module):
         return torques
 
     def inputs(self, observations: Tensor) -> Tensor:
-        """A memoryless circuit's input layer for observations (B, obs_size): `from_inputs` of it is `forward`'s
-        torques, so that many evaluations on one batch (PPO's epochs) encode it once."""
+        """A memoryless circuit's input layer for observations (B, obs_size).
+
+        `from_inputs` of it is `forward`'s torques, so that many evaluations on one batch (PPO's epochs) encode it once.
+        """
         return self.encode(observations)
 
     def from_inputs(self, inputs: Tensor) -> Tensor:
+        """Torques from a memoryless circuit's input layer (`inputs`' output)."""
         if self.stateful:
             raise ValueError("a stateful circuit's torques depend on its state as well: use step or unroll")
         return self.circuit.run(inputs)
 
     def step(self, observations: Tensor, state: Tensor, theta: Tensor | None = None) -> tuple[Tensor, Tensor]:
-        """(torques (..., action_size), new state (B, state_size)) for observations (..., obs_size) and a state
-        (B, state_size), B the observations' batch; rows at an episode's first observation start at rest."""
+        """(torques (..., action_size), new state (B, state_size)) one control step on.
+
+        For observations (..., obs_size) and a state (B, state_size), B the observations' batch; rows at an episode's first
+        observation start at rest.
+        """
         lead = observations.shape[:-1]
         flat = observations.reshape(-1, observations.shape[-1])
         first = flat[:, -1:] <= self.episode_start
@@ -145,8 +180,10 @@ class CircuitActor(nn.Module):
         return torques.reshape(*lead, -1), state
 
     def unroll(self, observations: Tensor, state: Tensor) -> Tensor:
-        """Torques (T, B, action_size) for a sequence of observations (T, B, obs_size) from a state (B, state_size):
-        `step` in a loop, so gradients flow through the whole sequence (and not into `state`, which is given)."""
+        """Torques (T, B, action_size) for a sequence of observations (T, B, obs_size) from a state (B, state_size).
+
+        `step` in a loop, so gradients flow through the whole sequence (and not into `state`, which is given).
+        """
         torques = []
         with self.circuit.shared_weights():
             for obs in observations:
@@ -155,8 +192,10 @@ class CircuitActor(nn.Module):
         return torch.stack(torques)
 
     def population(self, theta: Tensor, mask: Mask | None = None, repeats: int = 1) -> PopulationPolicy:
-        """This actor with the weights `theta[i]` (times `mask[i]`) for observation rows i * repeats ... (i + 1) *
-        repeats - 1, stepped in numpy (see `PopulationPolicy`)."""
+        """This actor with a weight set per row of `theta`, stepped in numpy (see `PopulationPolicy`).
+
+        Observation rows i * repeats .. (i + 1) * repeats - 1 use the weights `theta[i]` (times `mask[i]`).
+        """
         return PopulationPolicy(self, theta, mask, repeats)
 
     @property
@@ -166,10 +205,12 @@ class CircuitActor(nn.Module):
 
 
 class PopulationPolicy:
-    """A `CircuitActor` with a weight set per row, numpy observations (B, obs_size) in and torques out, for search
-    methods on the CPU: the actor's encoding and the circuit (`ncap_graph.compiler.population.NumpyPopulation`) as the same
-    float32 operations, without torch's per-operation dispatch. A stateful circuit keeps its state here, and rows
-    at an episode's first observation start at rest, as in `CircuitActor.step`."""
+    """A `CircuitActor` with a weight set per row, numpy observations (B, obs_size) in and torques out.
+
+    For search methods on the CPU: the actor's encoding and the circuit (`ncap_graph.compiler.population.NumpyPopulation`)
+    as the same float32 operations, without torch's per-operation dispatch. A stateful circuit keeps its state here, and
+    rows at an episode's first observation start at rest, as in `CircuitActor.step`.
+    """
 
     def __init__(self, actor: CircuitActor, theta: Tensor, mask: Mask | None = None, repeats: int = 1):
         self.actor, self.circuit = actor, NumpyPopulation(actor.circuit, theta, mask, repeats)
@@ -183,4 +224,5 @@ class PopulationPolicy:
         return self.circuit.encode(*self.actor.circuit_inputs(observations, clip, self._joint_limit, self._half_episode))
 
     def __call__(self, observations: np.ndarray) -> np.ndarray:
+        """Torques (B, action_size) for observations (B, obs_size), row i with its weight set; steps the state."""
         return self.circuit.step(self.encode(observations), observations[:, -1] <= self._episode_start)

@@ -54,6 +54,7 @@ class Estimate:
 
     @classmethod
     def of(cls, values: Sequence[float]) -> Estimate:
+        """The estimate of `values` (NaN and n = 0 for none)."""
         n = len(values)
         if n == 0:
             return cls(float("nan"), 0.0, 0)
@@ -61,6 +62,7 @@ class Estimate:
         return cls(statistics.fmean(values), float(spread), n)
 
     def text(self, signed: bool = False) -> str:
+        """'mean ± half-width' (the mean alone for one seed; '' for none), signed if asked."""
         if self.n == 0:
             return ""
         mean = f"{self.mean:+.1f}" if signed else f"{self.mean:.1f}"
@@ -83,6 +85,7 @@ class Study:
 
     @classmethod
     def read(cls, path: str | Path) -> Study:
+        """The study in directory `path`, from its summary.csv."""
         rows = read_summary(path)
         with (Path(path) / "summary.csv").open() as f:
             header = next(csv.reader(f))
@@ -92,6 +95,7 @@ class Study:
 
     @property
     def done(self) -> list[dict[str, str]]:
+        """The rows of the runs that finished."""
         return [r for r in self.rows if r["status"] == "done"]
 
     def groups(self, rows: Sequence[Row] | None = None) -> dict[str, list[Row]]:
@@ -102,12 +106,16 @@ class Study:
         return out
 
     def run(self, row: Row) -> Run:
+        """The run directory of a row."""
         return Run(self.path / "runs" / row["run"])
 
 
 def effects(study: Study, split: str | None) -> list[dict[str, str]]:
-    """The paired effect of each axis: for every run at another level than the axis's first, the difference to
-    the run with the first level and everything else equal (case, other axes, seed); mean ± 95% CI per level."""
+    """The paired effect of each axis.
+
+    For every run at another level than the axis's first, the difference to the run with the first level and everything else equal
+    (case, other axes, seed); mean ± 95% CI per level.
+    """
     rows, table = study.done, []
     for axis in (a for a in study.axes if a not in ("case", split)):
         levels = list(dict.fromkeys(r[axis] for r in rows if r[axis] != ""))
@@ -128,6 +136,7 @@ def effects(study: Study, split: str | None) -> list[dict[str, str]]:
 
 
 def group_table(study: Study) -> list[dict[str, str]]:
+    """One row per group: runs done, parameters, scores at each budget with 95% intervals, AUC, steps to threshold."""
     table = []
     for label, members in study.groups().items():
         done = [r for r in members if r["status"] == "done"]
@@ -316,6 +325,7 @@ def _curves_and_scores(study: Study, split: str | None, written: list[Path]) -> 
 
 
 def report_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-report`: a study's plots and tables; exit status."""
     parser = argparse.ArgumentParser(prog="ncap-report", description="Plots and tables of a study made by ncap-sweep.")
     parser.add_argument("study", help="study directory (made by ncap-sweep)")
     parser.add_argument("--split", default="algo", help="one curve figure and effect table per value of this axis "
@@ -327,4 +337,5 @@ def report_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_report() -> None:
+    """The `ncap-report` command."""
     sys.exit(run_cli(report_main))

@@ -72,6 +72,39 @@ class CheckpointWarning(CircuitWarning):
 
 @dataclass
 class RunConfig:
+    """Everything a training run is: algorithm, model, circuit, environment and budget, as config.yaml holds it.
+
+    Checked on construction (a located `ConfigError` names the bad setting); unset choices are resolved by algorithm and model.
+
+    Attributes:
+        algo: 'cmaes', 'es', 'ppo', 'ddpg' or 'd4pg'.
+        model: 'circuit' (a compiled circuit as the actor) or 'mlp'.
+        circuit: The circuit file, shipped circuit name or `.ncap` artifact of a circuit run.
+        compile: `compile_circuit` options (modules, init, weight_sharing, ...).
+        env: `EnvSpec` fields.
+        algo_config: Overrides of the algorithm's settings (`CMAESConfig`, `ESConfig`, `PPOConfig`, `DDPGConfig`).
+        hidden: The MLP actor's (and PPO critic's) hidden sizes.
+        activation: The MLP actor's activation; unset: tanh for PPO, relu for DDPG and D4PG.
+        action_std: PPO's Gaussian noise; unset: 0.1 fixed for the circuit (the seed's), 1.0 for an MLP.
+        learnable_std: Whether that noise is learnt; unset: for an MLP (tonic's policy head).
+        saturated_slope: For a circuit and a gradient learner, the gradient share through clamped units (0: exact).
+        steps: Environment steps in all.
+        seed: Seeds the networks, the environments and the search.
+        epoch_steps: Environment steps between a test, a log row and a checkpoint.
+        test_episodes: Deterministic test episodes per epoch.
+        threads: Torch threads of the learner.
+        tensorboard: Also log every column to RUN/tensorboard.
+        device: Where the networks learn: 'cpu', 'cuda' or 'cuda:N' (the environments always step on the CPU).
+
+    Examples:
+        >>> from rl.trainer import RunConfig
+        >>> config = RunConfig(algo="ppo", model="mlp", steps=100_000)
+        >>> config.activation, config.action_std, config.algo_settings.n_envs
+        ('tanh', 1.0, 16)
+        >>> RunConfig.from_dict(config.to_dict()).to_dict() == config.to_dict()
+        True
+    """
+
     algo: str = "cmaes"
     model: str = "circuit"
     circuit: str = "connectomes/swimmer.yaml"
@@ -130,12 +163,14 @@ class RunConfig:
             raise ConfigError(Location(key=f"algo_config.{error.name}"), f"{self.algo} {error.name} {error.message}") from None
 
     def to_dict(self) -> dict[str, Any]:
+        """Plain data for config.yaml, the algorithm's settings written out in full."""
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
         data["algo_config"] = dataclasses.asdict(self.algo_settings)  # complete: defaults written out
         return data
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> RunConfig:
+        """The config in `data`; unknown or bad settings are a `ConfigError` located in `where`."""
         Reader(where, ConfigError).unknown(data, "", [f.name for f in dataclasses.fields(cls)], "unknown run setting '{key}'")
         try:
             return cls(**data)
@@ -189,8 +224,10 @@ class Episodes:
 
 
 def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int | Sequence[int]) -> Episodes:
-    """`episodes` test episodes of the deterministic policy, all run side by side: episode e in environment `seed + e`,
-    or `seed[e]` (a population's members playing the same episodes)."""
+    """`episodes` test episodes of the deterministic policy, all run side by side.
+
+    Episode e in environment `seed + e`, or `seed[e]` (a population's members playing the same episodes).
+    """
     with VectorEnv(spec, episodes, seed=seed, workers=0) as env:  # in-process: no worker start-up per test
         observations, scores = env.reset(), np.zeros(episodes)
         for _ in range(spec.max_steps):
@@ -218,15 +255,19 @@ class Run:
         self.checkpoints = self.path / "checkpoints"
 
     def checkpoint_steps(self) -> list[int]:
+        """The steps that have a checkpoint, oldest first."""
         return sorted(int(p.stem.removeprefix("step_")) for p in self.checkpoints.glob("step_*.pt"))
 
     def checkpoint(self, step: int) -> Path:
+        """The checkpoint file of `step`."""
         return self.checkpoints / f"step_{step}.pt"
 
     def load_checkpoint(self, step: int) -> dict[str, Any]:
-        """A checkpoint's plain data (no code runs on load), mapped to the CPU so a GPU run's checkpoints load on any
-        machine (`load_state_dict` moves them to the algorithm's device); a damaged file (truncated, empty, garbage,
-        or a torch file that is no checkpoint) is a located error."""
+        """A checkpoint's plain data (no code runs on load), mapped to the CPU.
+
+        So a GPU run's checkpoints load on any machine (`load_state_dict` moves them to the algorithm's device); a damaged file
+        (truncated, empty, garbage, or a torch file that is no checkpoint) is a located error.
+        """
         path = self.checkpoint(step)
         try:
             state = torch.load(path, map_location="cpu", weights_only=True)
@@ -238,8 +279,10 @@ class Run:
         return state
 
     def newest_readable_checkpoint(self) -> tuple[int, dict[str, Any], list[ConfigError]]:
-        """The newest checkpoint that can be read, its data, and why each newer one cannot: a save cut short costs
-        an epoch, not the run. A located error when there is none, or none can be read."""
+        """The newest checkpoint that can be read, its data, and why each newer one cannot.
+
+        A save cut short costs an epoch, not the run. A located error when there is none, or none can be read.
+        """
         damaged: list[ConfigError] = []
         for step in reversed(self.checkpoint_steps()):
             try:
@@ -252,6 +295,7 @@ class Run:
         raise ConfigError(Location(str(self.checkpoints)), "no checkpoint of the run can be read", reasons)
 
     def read_log(self) -> list[dict[str, str]]:
+        """log.csv's rows (none before the first epoch)."""
         if not self.log_path.exists():
             return []
         with self.log_path.open() as f:
@@ -270,8 +314,12 @@ class Run:
 
 def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bool = True,
           steps: int | None = None) -> Run:
-    """Train `config` into the run directory `out`; with `resume`, continue it from its last checkpoint (to `steps`
-    in all, where given: a finished run is extended, its config.yaml saying so)."""
+    """Train `config` into the run directory `out` and return its `Run` (examples: the training guide).
+
+    `out` gets config.yaml, log.csv, checkpoints/ and, for a circuit, model.ncap; a run already there is a ConfigError. With
+    `resume`, continue it from its newest readable checkpoint instead (its own config.yaml, not `config`), to `steps` in all where
+    given (a finished run is extended, its config.yaml saying so); `progress` shows a progress bar.
+    """
     run = Run(out)
     if resume:
         config = _resumed_config(run, steps)
@@ -342,8 +390,10 @@ def _resumed_config(run: Run, steps: int | None) -> RunConfig:
 
 
 def planned_steps(start: int, steps: int, epoch_steps: int, per_round: int) -> tuple[int, int]:
-    """(the steps a run ends at, its epochs) from `start`: each epoch asks for `epoch_steps` (the rest, last) and takes
-    whole rounds of `per_round` steps, as the trainer's loop does."""
+    """(the steps a run ends at, its epochs) from `start`.
+
+    Each epoch asks for `epoch_steps` (the rest, last) and takes whole rounds of `per_round` steps, as the trainer's loop does.
+    """
     done, epochs = start, 0
     while done < steps:
         done += -(-min(epoch_steps, steps - done) // per_round) * per_round
@@ -382,8 +432,11 @@ def _epoch_row(algo: Algorithm, config: RunConfig, before: int, seconds: float, 
 
 
 def _set_aside(damaged: list[ConfigError], step: int) -> None:
-    """Rename each damaged checkpoint newer than the resumed `step` to STEP.pt.damaged, saying so: no reader picks it
-    up again until training writes that step afresh, and its bytes stay for a look (nothing that might be good is lost)."""
+    """Rename each damaged checkpoint newer than the resumed `step` to STEP.pt.damaged, saying so.
+
+    No reader picks it up again until training writes that step afresh, and its bytes stay for a look (nothing that might be good
+    is lost).
+    """
     for error in damaged:
         path = Path(str(error.location.file))
         kept = path.replace(path.with_name(f"{path.name}.damaged"))

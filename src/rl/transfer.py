@@ -71,8 +71,11 @@ def run_labels(runs: Sequence[str | Path]) -> list[str]:
 
 
 def _run_config(run_dir: str | Path, checkpoint: str) -> tuple[RunConfig, str]:
-    """The run's config and the checkpoint its cells load: a missing run or an unknown or damaged checkpoint fails
-    here, before any cell is scored, and 'last' becomes the newest readable step, said once, not by every worker."""
+    """The run's config and the checkpoint its cells load.
+
+    A missing run or an unknown or damaged checkpoint fails here, before any cell is scored, and 'last' becomes the newest
+    readable step, said once, not by every worker.
+    """
     run = Run(run_dir)
     if not run.config_path.exists():
         raise ConfigError(Location(str(run.path)), "not a run directory (config.yaml is missing)")
@@ -156,9 +159,11 @@ def _start_worker() -> None:
 def transfer_rows(runs: Sequence[str | Path], links: Sequence[int], viscosities: Sequence[float], episodes: int = 5,
                   seed: int = DEFAULT_SEED, checkpoint: str = "last", workers: int | None = None, *,
                   densities: Sequence[float] | None = None) -> list[dict[str, Any]]:
-    """One row per (run, links, viscosity[, density]), in that order: the scores of `episodes` episodes, or why the
-    run's policy cannot act in that body. `workers` processes score the cells (default: one per core; 0: in this
-    process); without `densities`, each run keeps its own fluid density."""
+    """One row per (run, links, viscosity[, density]), in that order.
+
+    The scores of `episodes` episodes, or why the run's policy cannot act in that body. `workers` processes score the cells
+    (default: one per core; 0: in this process); without `densities`, each run keeps its own fluid density.
+    """
     cells = _cells(runs, links, viscosities, densities, episodes, seed, checkpoint)
     workers = (os.cpu_count() or 1) if workers is None else workers
     if workers < 0:
@@ -187,8 +192,10 @@ def _media(rows: Sequence[Mapping[str, Any]]) -> tuple[list[tuple[float, float |
 
 
 def heatmap_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
-    """Mean score per body (rows) × medium (columns), one panel per run, on one colour scale; cells a policy
-    cannot act in are grey and marked n/t."""
+    """Mean score per body (rows) × medium (columns), one panel per run, on one colour scale.
+
+    Cells a policy cannot act in are grey and marked n/t.
+    """
     from matplotlib import colormaps
     from matplotlib.cm import ScalarMappable
     from matplotlib.colors import Normalize, to_rgba
@@ -280,6 +287,7 @@ def _list(text: str, kind: type, option: str) -> list:
 
 
 def eval_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-eval`: score runs' policies across body lengths and media; exit status."""
     description = "Score runs' policies across body lengths and media: transfer.csv and transfer.png."
     parser = argparse.ArgumentParser(prog="ncap-eval", description=description)
     parser.add_argument("runs", nargs="+", help="run directories (made by ncap-train)")
@@ -303,4 +311,5 @@ def eval_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_eval() -> None:
+    """The `ncap-eval` command (a diverged policy exits 1)."""
     sys.exit(run_cli(eval_main, failures=(TrainingError,)))

@@ -46,12 +46,15 @@ class WorkerError(RuntimeError):
 
 def process_context(start_method: str = "forkserver", preload: Sequence[str] = PRELOAD,
                     start: bool = False) -> BaseContext:
-    """The start context for worker processes; a forkserver (spawn where there is none) preloads the modules
-    `preload`, so each worker forks with dm_control and torch already imported.
+    """The start context for worker processes.
+
+    A forkserver (spawn where there is none) preloads the modules `preload`, so each worker forks with dm_control and torch
+    already imported.
 
     The server is one per process and imports what the first start asks for. It starts with the first process
     it forks, which waits for its imports (~1.5 s); `start` starts it now instead, so that its imports overlap
-    the caller's own work."""
+    the caller's own work.
+    """
     if start_method == "forkserver" and "forkserver" not in mp.get_all_start_methods():
         start_method = "spawn"
     context = mp.get_context(start_method)
