@@ -215,7 +215,9 @@ def test_the_site_builds_strictly(tmp_path):
     done = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
                           cwd=ROOT, capture_output=True, text=True, env={**os.environ, "NO_MKDOCS_2_WARNING": "1"})
     assert done.returncode == 0, done.stderr[-5000:]
-    assert (tmp_path / "site" / "api" / "ncap_graph" / "index.html").exists()
+    reference = (tmp_path / "site" / "api" / "ncap_graph" / "index.html").read_text()
+    for section in ("Parameters:", "Returns:", "Raises:", "Attributes:", "Examples:"):  # Google docstrings, rendered
+        assert section in reference, section
 
 
 MAP_HEADER = re.compile(r"map: (.+?) {2,}a: (per joint|single) {2,}b: (per joint|single)$")

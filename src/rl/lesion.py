@@ -1,13 +1,11 @@
-"""`ncap-lesion`: which connections a trained circuit needs.
-
-Each learnable parameter (a class pair's gain, a conductance, a time constant) is set to zero in turn, the others kept, and the
-policy scored on the same test episodes; the drop in score from the intact circuit says how much the circuit relies on that
-connection.
+"""`ncap-lesion`: which connections a trained circuit needs. Each learnable parameter (a class pair's gain, a
+conductance, a time constant) is set to zero in turn, the others kept, and the policy scored on the same test
+episodes; the drop in score from the intact circuit says how much the circuit relies on that connection.
 
 `--neurons` silences each neuron instead (`rl.neuron_lesions`), all of them in one batched rollout.
 
 A lesion is not retraining: a connection whose loss the rest could make up for still shows its drop here.
-"""
+"""  # noqa: D205 - the first paragraph is ncap-lesion's --help description (lesion_main), whole
 
 from __future__ import annotations
 
