@@ -14,7 +14,7 @@ import torch
 from ..language.errors import CircuitError, CircuitWarning
 from ..language.loader import load_circuit
 from ..language.spec import Circuit
-from ..plumbing import Location
+from ..plumbing import Location, without_cycle_collection
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .ir import Instance
 from .module import CircuitModule
@@ -168,6 +168,7 @@ def compile_circuit(
     return compile_with_options(circuit, options)
 
 
+@without_cycle_collection()
 def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
     """Compile a circuit with the options it was compiled with before (an artifact's, a run's).
 
