@@ -45,8 +45,7 @@ class LocatedDict(dict):
 
 
 class LocatedText(str):
-    """A literal block scalar (`key: |`) from YAML: its text's lines are the file's lines after `line`, the
-    line of its `|`."""
+    """A literal block scalar (`key: |`) from YAML: its text's lines are the file's lines after `line`, the line of its `|`."""
 
     line: int | None = None
 

@@ -29,8 +29,10 @@ class SynapseSections(CircuitFields):
         constants: dict[str, int],
         base: Circuit,
     ) -> tuple[Synapse, ...]:
-        """The file's synapses, its list's then its table's (an extending file's may be none); a repeat of a base
-        synapse is a duplicate."""
+        """The file's synapses, its list's then its table's (an extending file's may be none).
+
+        A repeat of a base synapse is a duplicate.
+        """
         if ("synapses" in top and not isinstance(data, list)) or not (data or table or base.synapses):
             raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses (or a synapse_table)")
         out: list[Synapse] = []

@@ -38,9 +38,12 @@ def is_table_token(value: str) -> bool:
 
 
 def table_entries(raw: Any, file: str | None, line: int | None) -> LocatedList:
-    """The synapse entries a table's text holds, each a `synapses:` list entry whose keys are located at its first
-    row and whose contacts at their own rows. `line` is the line of the table's key in the file (None for plain
-    data); a table in a file must be a literal block, whose rows then fall on the lines after its `|`."""
+    """The synapse entries a table's text holds, each located at its rows.
+
+    Each is a `synapses:` list entry whose keys are located at its first row and whose contacts at their own rows. `line` is the line
+    of the table's key in the file (None for plain data); a table in a file must be a literal block, whose rows then fall on the
+    lines after its `|`.
+    """
     where = Location(file, line, "synapse_table")
     if not isinstance(raw, str):
         raise CircuitError(where, f"expected the table as a literal block of text (synapse_table: |), got {got(raw)}")
@@ -132,8 +135,10 @@ def _value(column: str, text: str) -> Any:
 
 
 def table_text(synapses: Iterable[Mapping[str, Any]]) -> str:
-    """The rows of `synapses` (entries with contacts maps, as a `synapses:` list writes them) as a table whose
-    columns line up; a column no synapse sets is left out."""
+    """The rows of `synapses` (entries with contacts maps, as a `synapses:` list writes them) as a table whose columns line up.
+
+    A column no synapse sets is left out.
+    """
     rows = []
     for synapse in synapses:
         index_map = synapse["map"]
@@ -153,8 +158,10 @@ def _cell(value: Any) -> str:
 
 
 def tabulated(data: Mapping[str, Any]) -> dict[str, Any]:
-    """Circuit data with its synapses from data (contacts maps) moved from the `synapses` list into a
-    `synapse_table`, written last; a synapse the table cannot hold (a name with a blank, a module, a note) stays."""
+    """Circuit data with its synapses from data (contacts maps) moved into a `synapse_table`, written last.
+
+    A synapse the table cannot hold (a name with a blank, a module, a note) stays.
+    """
     rows, kept = [], []
     for synapse in data.get("synapses", []):
         (rows if _tabular(synapse) else kept).append(synapse)
