@@ -446,10 +446,9 @@ class _Writer:
         return re.sub(r"\W", "_", "_".join(found)) if found else "unknown"
 
     def add(self, pre: str, post: str, kind: str, sign: str, contacts: list[list[Any]]) -> None:
-        """Add a class pair's synapse: each weight is its synapse count x `scale` x a learnable gain per class pair.
+        """Add a class pair's synapse: weight = count (chemical onto a merged unit: per cell) x `scale` x a gain per class pair.
 
-        `scale` is `strength` over the selection's mean count, so weights start in the data's proportions; gains start at +-1 as
-        NCAP's weights do (one step size suits every gain); chemical counts onto a merged unit are divided by its cells' number.
+        `scale` (`strength` over the mean count) starts weights in the data's proportions; gains start at +-1, as NCAP's weights.
         """
         mean = sum(c[2] for c in contacts) / len(contacts)
         electrical = kind == "electrical"
