@@ -67,8 +67,10 @@ def did_you_mean(name: object, choices: Iterable[str]) -> str | None:
 
 @contextmanager
 def without_cycle_collection() -> Iterator[None]:
-    """Pause Python's cyclic garbage collector while building many small objects that all stay alive: on a large
-    connectome's hundreds of thousands of records its repeated passes took over half of a load's or compile's time."""
+    """Pause Python's cyclic garbage collector while building many small objects that all stay alive.
+
+    On a large connectome's hundreds of thousands of records its repeated passes took over half of a load's or compile's time.
+    """
     enabled = gc.isenabled()
     gc.disable()
     try:
