@@ -40,9 +40,9 @@ def is_table_token(value: str) -> bool:
 def table_entries(raw: Any, file: str | None, line: int | None) -> LocatedList:
     """The synapse entries a table's text holds, each located at its rows.
 
-    Each is a `synapses:` list entry whose keys are located at its first row and whose contacts at their own rows. `line` is the line
-    of the table's key in the file (None for plain data); a table in a file must be a literal block, whose rows then fall on the
-    lines after its `|`.
+    Each is a `synapses:` list entry whose keys are located at its first row and whose contacts at their own rows. `line` is
+    the line of the table's key in the file (None for plain data); a table in a file must be a literal block, whose rows then
+    fall on the lines after its `|`.
     """
     where = Location(file, line, "synapse_table")
     if not isinstance(raw, str):
