@@ -9,6 +9,7 @@ import pytest
 
 DOCS = Path(__file__).resolve().parent.parent / "docs" / "api"
 SRC = Path(__file__).resolve().parent.parent / "src"
+OPTIONAL = {"rl.envs.gym": "gymnasium"}  # modules of an extra: their examples run where it is installed
 
 
 def _documented() -> list[str]:
@@ -31,6 +32,8 @@ def test_the_reference_has_examples():
 def test_examples_run(name):
     if name.split(".")[0] == "rl":
         pytest.importorskip("dm_control")  # the rl extra
+    if name in OPTIONAL:
+        pytest.importorskip(OPTIONAL[name])
     module = importlib.import_module(name)
     finder = doctest.DocTestFinder(exclude_empty=True)
     runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)
