@@ -57,6 +57,24 @@ def lesion_targets(circuit: Circuit, instance: Instance) -> list[Target]:
     """Every neuron of the instance's hidden classes but the effectors', in the instance's order.
 
     Its cells where its class has cells (a unit without any is idle, not a target), else the instance itself.
+
+    Args:
+        circuit: The spec (which classes have cells).
+        instance: The instance the targets are neurons of.
+
+    Returns:
+        The targets, each named by its cell or its instance id.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.lesions import lesion_mask, lesion_targets, silencing
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> targets = lesion_targets(compiled.circuit, compiled.instance)
+        >>> targets[0].name, len(targets)
+        ('q_d[0]', 20)
+        >>> mask = lesion_mask(compiled.plan, compiled.instance, silencing(compiled.circuit, compiled.instance, targets))
+        >>> len(mask.layers) == len(compiled.plan.layers)
+        True
     """
     neurons = instance.neurons
     effectors = {neurons[s.pre].cls for s in instance.synapses if neurons[s.post].role == "output"}
@@ -108,7 +126,16 @@ def _contact_shares(circuit: Circuit, instance: Instance) -> tuple[dict[int, dic
 
 
 def silencing(circuit: Circuit, instance: Instance, targets: Sequence[Target]) -> Factors:
-    """The factors that silence each target in turn (one row per target; see the module docstring)."""
+    """The factors that silence each target in turn (one row per target; see the module docstring).
+
+    Args:
+        circuit: The spec, whose contacts give a cell's share of each synapse.
+        instance: The instance the factors apply to.
+        targets: The neurons to silence, one lesion each (`lesion_targets`).
+
+    Returns:
+        Per lesion, a factor on every synapse and gap junction (example: `lesion_targets`).
+    """
     row = {t.name: k for k, t in enumerate(targets)}
     synapses = np.ones((len(targets), len(instance.synapses)))
     gaps = np.ones((len(targets), len(instance.gap_junctions)))
@@ -152,7 +179,16 @@ def _entry_synapses(plan: Plan, instance: Instance) -> list[tuple[list[int], lis
 
 
 def lesion_mask(plan: Plan, instance: Instance, factors: Factors) -> Mask:
-    """The factors as a `Mask` on the compiled circuit's weights, one row per lesion."""
+    """The factors as a `Mask` on the compiled circuit's weights, one row per lesion.
+
+    Args:
+        plan: The compiled circuit's plan.
+        instance: Its instance.
+        factors: The lesions' factors (`silencing`).
+
+    Returns:
+        The mask, for `CircuitModule.population_weights` or `NumpyPopulation` (example: `lesion_targets`).
+    """
     lesions = len(factors.synapses)
     synapses = torch.from_numpy(factors.synapses).float()
     layers = []

@@ -19,7 +19,20 @@ def format_table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> st
 
 
 def summary(compiled: Compiled) -> str:
-    """What `ncap-compile` prints: the options, the neuron classes, synapses, state, parameters, layers and the MLP."""
+    """What `ncap-compile` prints: the options, the neuron classes, synapses, state, parameters, layers and the MLP.
+
+    Args:
+        compiled: The compiled circuit.
+
+    Returns:
+        Plain-text tables, one block per part, then any warnings.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.summary import summary
+        >>> summary(ng.compile_circuit("swimmer", joints=5)).split()[:2]
+        ['circuit', 'swimmer']
+    """
     parts = [*_header(compiled), *_neurons(compiled), *_synapses(compiled), *_parameters(compiled), *_layers(compiled)]
     parts += [f"warning: {w}" for w in compiled.warnings]
     return "\n".join(parts) + "\n"
