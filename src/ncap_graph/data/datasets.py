@@ -313,7 +313,26 @@ def _check_header(columns: list[str], where: str, line: int) -> None:
 
 
 def load_connectome(source: str) -> Connectome:
-    """A dataset name, a cect-style .json file, a .csv edge list, or a NeuroML 2 network (.nml)."""
+    r"""A dataset name, a cect-style .json file, a .csv edge list, or a NeuroML 2 network (.nml).
+
+    Args:
+        source: A name of `DATASETS` (read from the cect package's cache) or a file.
+
+    Returns:
+        The wiring, with its source and citation.
+
+    Raises:
+        CircuitError: The dataset is unknown or the file unreadable; a bad row or element is located at its line.
+
+    Examples:
+        >>> import tempfile, pathlib
+        >>> from ncap_graph.data.datasets import load_connectome
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "wiring.csv"
+        >>> _ = path.write_text("pre,post,kind,count\nAVBL,VB01,chemical,3\nVB01,VB02,electrical,2\n")
+        >>> wiring = load_connectome(str(path))
+        >>> wiring.cells, wiring.chemical, wiring.electrical
+        (['AVBL', 'VB01', 'VB02'], {('AVBL', 'VB01'): 3.0}, {('VB01', 'VB02'): 2.0})
+    """
     if source.endswith(".csv"):
         return read_csv(source)
     if source.endswith(".nml"):

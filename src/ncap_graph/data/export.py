@@ -11,7 +11,16 @@ import networkx as nx
 
 
 def graph_to_json(graph: nx.DiGraph) -> str:
-    """The graph as node-link JSON (networkx's), values it cannot write as text."""
+    """The graph as node-link JSON (networkx's), values it cannot write as text.
+
+    Examples:
+        >>> import json
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.export import graph_to_json
+        >>> data = json.loads(graph_to_json(ng.compile_circuit("swimmer", joints=5).graph))
+        >>> sorted(data), data["nodes"][0]["id"]
+        (['directed', 'edges', 'graph', 'multigraph', 'nodes'], 'q[0]')
+    """
     data = nx.node_link_data(graph, edges="edges")
     return json.dumps(data, indent=1, default=str)
 
