@@ -18,6 +18,24 @@ def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
     """The diagram as a file's bytes.
 
     Where graphviz's binary is missing, graphviz falls back to matplotlib with a warning (a .dot file needs no binary).
+
+    Args:
+        diagram: What to draw (`circuit_diagram`, `mlp_diagram`).
+        fmt: 'svg', 'png', 'pdf' or (graphviz only) 'dot'.
+        backend: 'graphviz' or 'matplotlib'.
+
+    Returns:
+        The file's bytes.
+
+    Raises:
+        ValueError: The backend is unknown or cannot write `fmt`.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import circuit_diagram
+        >>> from ncap_graph.draw.render import render
+        >>> render(circuit_diagram(ng.compile_circuit("swimmer", joints=5).graph), "dot")[:15]
+        b'digraph swimmer'
     """
     check_format(fmt, backend)
     if backend == "graphviz" and fmt != "dot" and shutil.which(ENGINE) is None:
