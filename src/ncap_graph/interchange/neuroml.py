@@ -161,7 +161,28 @@ def check_exportable(compiled: Compiled, values: Values) -> None:
 def export_neuroml(compiled: Compiled, recording: Recording, directory: str | Path) -> list[Path]:
     """Write the NeuroML network and LEMS simulation of `compiled` replaying `recording` into `directory`.
 
-    Whole or not at all (a temporary directory, then a rename); returns the files written.
+    Whole or not at all (a temporary directory, then a rename).
+
+    Args:
+        compiled: The compiled circuit, with its current weights.
+        recording: The inputs' values per control step, replayed by the simulation.
+        directory: The directory to write (replaced if it exists).
+
+    Returns:
+        The files written: the network, the LEMS types, the cells and the simulation.
+
+    Raises:
+        CircuitError: The circuit has what NeuroML cannot carry (an activation without a LEMS definition, a value not finite).
+        ValueError: `directory` is a file.
+
+    Examples:
+        >>> import tempfile, pathlib
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import Recording, export_neuroml
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> recording = Recording(3, {name: [0.0, 0.5, 1.0] for name in compiled.module.input_names})
+        >>> [f.name for f in export_neuroml(compiled, recording, pathlib.Path(tempfile.mkdtemp()) / "swimmer")]
+        ['swimmer.net.nml', 'ncap_types.xml', 'swimmer.cells.xml', 'LEMS_swimmer.xml']
     """
     values = compiled_values(compiled)
     check_exportable(compiled, values)

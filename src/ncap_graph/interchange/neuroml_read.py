@@ -106,7 +106,18 @@ def components(path: Path, root: Element, seen: set[Path] | None = None) -> dict
 
 
 def read_neuroml(path: str | Path) -> Connectome:
-    """The wiring of the first network in a NeuroML 2 file (see the module docstring)."""
+    """The wiring of the first network in a NeuroML 2 file (see the module docstring).
+
+    Args:
+        path: A NeuroML 2 file; the components it uses may be defined in the files it includes.
+
+    Returns:
+        The wiring, its populations' cells named as c302 names them.
+
+    Raises:
+        CircuitError: What cannot carry over, located at its element: a spiking cell or connection, an unknown synapse
+            type, a component defined nowhere, a file that is not NeuroML 2 XML.
+    """
     path = Path(path)
     root = parse(path)
     where = str(path)
