@@ -48,7 +48,26 @@ def _spaces(spec: EnvSpec) -> tuple[spaces.Box, spaces.Box]:
 class SwimEnv(gymnasium.Env):
     """One swimmer as a `gymnasium.Env`.
 
-    Keyword overrides (links=12, viscosity=0.1, env='navigate') edit `spec` and are validated.
+    Args:
+        spec: The environment; None: the default swimmer.
+        render_mode: None, or 'rgb_array' for `render` frames.
+        **overrides: `EnvSpec` fields that edit `spec` (links=12, viscosity=0.1, env='navigate'), validated.
+
+    Raises:
+        ValueError: `render_mode` is unknown.
+        ConfigError: An override is unknown or out of range.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.gym import SwimEnv
+        >>> env = SwimEnv(links=4)
+        >>> observation, info = env.reset(seed=0)
+        >>> observation.shape, env.action_space.shape
+        ((16,), (3,))
+        >>> observation, reward, terminated, truncated, info = env.step(np.zeros(3))
+        >>> terminated, truncated
+        (False, False)
+        >>> env.close()
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 1 / CONTROL_TIMESTEP}  # noqa: RUF012 - gymnasium's convention
@@ -93,14 +112,26 @@ class SwimEnv(gymnasium.Env):
 
 
 class SwimVectorEnv(gymnasium.vector.VectorEnv):
-    """`num_envs` swimmers stepped together, as a `gymnasium.vector.VectorEnv`.
-
-    `rl.envs.VectorEnv` (the spec's backend; `workers` processes, by default none: in-process), as a `gymnasium.vector.VectorEnv`.
+    """`num_envs` swimmers stepped together by `rl.envs.VectorEnv`, as a `gymnasium.vector.VectorEnv`.
 
     `reset(seed=s)` seeds swimmer k with s + k, exactly as `make_env(spec, s + k)`; `reset()` starts new
     episodes where the swimmers' draws left off. An ended episode restarts in the same step (Gymnasium's
     `AutoresetMode.SAME_STEP`): the observation returned is the new episode's first, and the last one is in
     `infos['final_obs']` (masked by `infos['_final_obs']`).
+
+    Args:
+        num_envs: How many swimmers.
+        spec: The environment; None: the default swimmer.
+        workers: Environment processes (the spec's backend steps them); 0: in-process.
+        **overrides: `EnvSpec` fields that edit `spec`, validated.
+
+    Examples:
+        >>> from rl.envs.gym import SwimVectorEnv
+        >>> envs = SwimVectorEnv(2, links=4)
+        >>> observations, infos = envs.reset(seed=0)
+        >>> observations.shape
+        (2, 16)
+        >>> envs.close()
     """
 
     metadata = {"autoreset_mode": AutoresetMode.SAME_STEP}  # noqa: RUF012 - gymnasium's convention
