@@ -134,6 +134,9 @@ class LocalBackend:
     """Each run in its own process, forked from a server that has imported the trainer (start-up ~0.1 s), `capacity` at a time.
 
     A run's crash (even in C) ends only its process.
+
+    Args:
+        capacity: Runs at a time.
     """
 
     def __init__(self, capacity: int):
@@ -188,6 +191,14 @@ class RayBackend:
     """Each run a Ray task declaring its CPUs, on a cluster (`address`) or on a Ray started for the sweep.
 
     The study directory must be one path on every node (a shared file system).
+
+    Args:
+        address: A Ray cluster to join ('auto' or HOST:PORT); None: start a local Ray for the sweep.
+        capacity: Runs at a time; None: the cluster's CPUs over `threads`.
+        threads: CPUs per run.
+
+    Raises:
+        ValueError: The cluster cannot be reached.
     """
 
     def __init__(self, address: str | None, capacity: int | None, threads: int):

@@ -236,7 +236,26 @@ class _Reader(Reader[ConfigError]):
 
 
 def load_sweep(path: str | Path) -> Sweep:
-    """Read, expand and validate a sweep file: every run's config, checked as a run would check it."""
+    r"""Read, expand and validate a sweep file: every run's config, checked as a run would check it.
+
+    Args:
+        path: A sweep YAML file (`base:`, `grid:` and/or `cases:`, `seeds:`; see sweeps/).
+
+    Returns:
+        The sweep, every planned run's config complete.
+
+    Raises:
+        ConfigError: The file is unreadable or invalid, or a run it plans would be (located at its key).
+
+    Examples:
+        >>> import tempfile, pathlib
+        >>> from rl.sweep.file import load_sweep
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "demo.yaml"
+        >>> _ = path.write_text("name: demo\nbase: {steps: 1000}\ngrid: {algo: [es, cmaes]}\nseeds: [0, 1]\n")
+        >>> sweep = load_sweep(path)
+        >>> sweep.columns, [run.config.algo for run in sweep.runs]
+        (('algo',), ['es', 'cmaes', 'es', 'cmaes'])
+    """
     path = Path(path)
     text = read_source(path, "sweep file")
     file = str(path)

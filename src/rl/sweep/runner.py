@@ -69,9 +69,15 @@ class Outcome:
 
 
 def run_sweep(sweep: Sweep, study: Path, backend: Backend, status: StatusLine | None = None) -> Outcome:
-    """Run every unfinished run of the sweep (failed ones again); the summary is rewritten as runs end.
+    """Run every unfinished run of the sweep (failed ones again) and count the outcomes; summary.csv follows as runs end.
 
     Ctrl-C stops the running runs (they resume from their last checkpoint next time) and keeps every result.
+
+    Args:
+        sweep: The sweep (`load_sweep`).
+        study: The study directory: runs/, summary.csv.
+        backend: Where the runs train (`LocalBackend`, `RayBackend`).
+        status: The live status line; None: one on stderr.
     """
     status = status or StatusLine(sweep.name)
     study.mkdir(parents=True, exist_ok=True)
