@@ -21,7 +21,14 @@ ACTIVATIONS: dict[str, type[nn.Module]] = {"tanh": nn.Tanh, "relu": nn.ReLU}
 
 
 class MLP(nn.Sequential):
-    """Linear layers with an activation between them and none after the last, PyTorch's default init (as tonic)."""
+    """Linear layers with an activation between them and none after the last, PyTorch's default init (as tonic).
+
+    Args:
+        in_size: The input's features.
+        hidden: The hidden layers' sizes.
+        out_size: The output's features.
+        activation: 'tanh' or 'relu'.
+    """
 
     def __init__(self, in_size: int, hidden: Sequence[int], out_size: int, activation: Activation = "tanh"):
         sizes = [in_size, *hidden, out_size]
@@ -40,6 +47,10 @@ class ObservationNormalizer(nn.Module):
     gives the same result as merging observation by observation. They live in buffers, so they travel with
     the state dict of every module that holds this normaliser. The std is floored at 1e-2 (as tonic's MeanStd),
     so a nearly constant feature is not blown up.
+
+    Args:
+        size: The observation's features.
+        clip: Normalised values are clipped to [-clip, clip].
     """
 
     def __init__(self, size: int, clip: float = 5.0):
@@ -120,6 +131,12 @@ class GaussianActor(nn.Module):
     """A diagonal Gaussian around `mean(observations)`; the std is a fixed buffer or a learnt parameter.
 
     Either way it is stored as `log_std`, so checkpoints of both kinds have the same keys.
+
+    Args:
+        mean: The mean-action network (`MeanMLP`, or a `CircuitActor`).
+        action_size: The actions' size.
+        std: The initial (or fixed) standard deviation.
+        learnable_std: Learn the std.
     """
 
     def __init__(self, mean: nn.Module, action_size: int, std: float = 0.1, learnable_std: bool = False):

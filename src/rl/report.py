@@ -250,7 +250,19 @@ def _file_name(value: str) -> str:
 
 
 def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
-    """Write the study's figures and its page; returns the paths written."""
+    """Write the study's figures and its page.
+
+    Args:
+        study_dir: A study directory made by `ncap-sweep`.
+        split: One curve figure and effect table per value of this axis; None: one of each ('algo' splits only where
+            the sweep varies the algorithm).
+
+    Returns:
+        The paths written.
+
+    Raises:
+        ConfigError: Not a study, no such axis, or no run finished yet.
+    """
     study = Study.read(study_dir)
     if split is not None and split not in study.axes:
         if split != "algo":

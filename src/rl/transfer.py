@@ -161,8 +161,23 @@ def transfer_rows(runs: Sequence[str | Path], links: Sequence[int], viscosities:
                   densities: Sequence[float] | None = None) -> list[dict[str, Any]]:
     """One row per (run, links, viscosity[, density]), in that order.
 
-    The scores of `episodes` episodes, or why the run's policy cannot act in that body. `workers` processes score the cells
-    (default: one per core; 0: in this process); without `densities`, each run keeps its own fluid density.
+    The scores of `episodes` episodes, or why the run's policy cannot act in that body.
+
+    Args:
+        runs: Run directories.
+        links: Body lengths.
+        viscosities: Fluid viscosities.
+        episodes: Episodes per cell.
+        seed: The episodes' seed, the same in every cell.
+        checkpoint: 'last', 'first', a step, or 'none' (untrained).
+        workers: Processes scoring the cells; None: one per core; 0: in this process.
+        densities: Fluid densities; None: each run keeps its own.
+
+    Returns:
+        The rows, as transfer.csv holds them.
+
+    Raises:
+        ValueError: `workers` is negative.
     """
     cells = _cells(runs, links, viscosities, densities, episodes, seed, checkpoint)
     workers = (os.cpu_count() or 1) if workers is None else workers
