@@ -167,8 +167,10 @@ def read_cell_types(path: str | Path) -> dict[str, str]:
 
 def class_types(by_class: Mapping[str, Sequence[str]], muscles: Sequence[str], table: Mapping[str, str],
                 source: str) -> dict[str, str]:
-    """Each class's cell type: its cells' (muscles `muscle`); a class whose cells disagree or are not in the table is
-    `other`. A table that types none of the selected neurons is an error: the rule would have nothing to share by."""
+    """Each class's cell type: its cells' (muscles `muscle`), or `other` where they disagree or are not in the table.
+
+    A table that types none of the selected neurons is an error: the rule would have nothing to share by.
+    """
     out = {}
     for cls, cells in by_class.items():
         found = {table.get(cell, UNTYPED) for cell in cells}
