@@ -106,7 +106,18 @@ class _Cell:
 
 
 def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
-    """The circuit file's text, with its provenance; CircuitError where the data cannot be bound (example: `Connectome`)."""
+    """The circuit file's text: YAML in the circuit language, with its provenance (example: `Connectome`).
+
+    Args:
+        connectome: The wiring (`load_connectome`, or made in code).
+        options: Which cells, classes, signs, sharing and body binding.
+
+    Returns:
+        The file's text; `imported` gives its data too.
+
+    Raises:
+        CircuitError: An option names nothing in the data or contradicts it, or the body's muscles are missing.
+    """
     return imported(connectome, options)[1]
 
 
