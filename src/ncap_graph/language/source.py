@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping
 from pathlib import Path
+from types import MappingProxyType
 from typing import Any
 
 import yaml
@@ -42,12 +44,7 @@ class LocatedDict(dict):
 
     line: int | None = None
     key_lines: dict[str, int]
-
-
-class LocatedText(str):
-    """A literal block scalar (`key: |`) from YAML: its text's lines are the file's lines after `line`, the line of its `|`."""
-
-    line: int | None = None
+    block_lines: Mapping[str, int] = MappingProxyType({})  # key -> the line of its value's `|`, for literal blocks
 
 
 class LocatedList(list):
@@ -167,6 +164,8 @@ class _Builder:
                     )
                 out.key_lines[key] = key_node.start_mark.line + 1
                 out[key] = self.build(value_node, child)
+                if isinstance(value_node, yaml.ScalarNode) and value_node.style == "|":  # its text's lines are the file's
+                    out.block_lines = {**out.block_lines, key: value_node.start_mark.line + 1}
             self.built[id(node)] = out
             return out
         if isinstance(node, yaml.SequenceNode):
@@ -188,11 +187,7 @@ class _Builder:
         located errors here.
         """
         if node.tag == _STR:  # the common case, as PyYAML's constructor would read it, without its dispatch
-            if node.style != "|":
-                return node.value
-            text = LocatedText(node.value)
-            text.line = node.start_mark.line + 1
-            return text
+            return node.value
         where = Location(self.file, node.start_mark.line + 1, path)
         if node.tag == "tag:yaml.org,2002:merge":
             raise CircuitError(where, "YAML merge keys (<<) are not supported", "write the fields out")
