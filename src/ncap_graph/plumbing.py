@@ -67,8 +67,10 @@ def did_you_mean(name: object, choices: Iterable[str]) -> str | None:
 
 @contextmanager
 def without_cycle_collection() -> Iterator[None]:
-    """Pause Python's cyclic garbage collector while building many small objects that all stay alive: on a large
-    connectome's hundreds of thousands of records its repeated passes took over half of a load's or compile's time."""
+    """Pause Python's cyclic garbage collector while building many small objects that all stay alive.
+
+    On a large connectome's hundreds of thousands of records its repeated passes took over half of a load's or compile's time.
+    """
     enabled = gc.isenabled()
     gc.disable()
     try:
@@ -79,12 +81,14 @@ def without_cycle_collection() -> Iterator[None]:
 
 
 def atomic_torch_save(payload: Any, path: Path) -> None:
+    """`torch.save` to `path` atomically: a crash mid-write leaves the old file or none."""
     import torch  # the one writer that needs it
 
     _atomic_write(path, lambda tmp: torch.save(payload, tmp))
 
 
 def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write `data` to `path` atomically: a crash mid-write leaves the old file or none."""
     _atomic_write(path, lambda tmp: Path(tmp).write_bytes(data))
 
 
@@ -109,8 +113,11 @@ def run_cli(
     argv: Sequence[str] | None = None,
     failures: tuple[type[Exception], ...] = (),
 ) -> int:
-    """Run a CLI body: located errors, bad options and files that cannot be read or written print one message and
-    exit 2, never a traceback; `failures` (e.g. a training run that diverged) print one message and exit 1."""
+    """Run a CLI body.
+
+    Located errors, bad options and files that cannot be read or written print one message and exit 2, never a traceback;
+    `failures` (e.g. a training run that diverged) print one message and exit 1.
+    """
 
     def show(message, category, filename, lineno, file=None, line=None):  # noqa: ARG001 (warnings API)
         print(f"warning: {message}", file=sys.stderr)

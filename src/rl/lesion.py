@@ -5,7 +5,7 @@ episodes; the drop in score from the intact circuit says how much the circuit re
 `--neurons` silences each neuron instead (`rl.neuron_lesions`), all of them in one batched rollout.
 
 A lesion is not retraining: a connection whose loss the rest could make up for still shows its drop here.
-"""
+"""  # noqa: D205 - the first paragraph is ncap-lesion's --help description (lesion_main), whole
 
 from __future__ import annotations
 
@@ -76,6 +76,7 @@ def _csv(rows: Sequence[dict[str, Any]]) -> bytes:
 
 
 def lesion_main(argv: Sequence[str] | None = None) -> int:
+    """`ncap-lesion`: score a trained circuit with each connection (or neuron) silenced; exit status."""
     summary = " ".join(__doc__.split("\n\n")[0].split())  # the docstring's first paragraph, unwrapped
     parser = argparse.ArgumentParser(prog="ncap-lesion", description=summary.split(": ", 1)[1])
     parser.add_argument("run", help="a run directory (made by ncap-train) of a circuit")
@@ -109,4 +110,5 @@ def lesion_main(argv: Sequence[str] | None = None) -> int:
 
 
 def ncap_lesion() -> None:
+    """The `ncap-lesion` command."""
     sys.exit(run_cli(lesion_main))

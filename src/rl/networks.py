@@ -21,7 +21,14 @@ ACTIVATIONS: dict[str, type[nn.Module]] = {"tanh": nn.Tanh, "relu": nn.ReLU}
 
 
 class MLP(nn.Sequential):
-    """Linear layers with an activation between them and none after the last, PyTorch's default init (as tonic)."""
+    """Linear layers with an activation between them and none after the last, PyTorch's default init (as tonic).
+
+    Args:
+        in_size: The input's features.
+        hidden: The hidden layers' sizes.
+        out_size: The output's features.
+        activation: 'tanh' or 'relu'.
+    """
 
     def __init__(self, in_size: int, hidden: Sequence[int], out_size: int, activation: Activation = "tanh"):
         sizes = [in_size, *hidden, out_size]
@@ -40,6 +47,10 @@ class ObservationNormalizer(nn.Module):
     gives the same result as merging observation by observation. They live in buffers, so they travel with
     the state dict of every module that holds this normaliser. The std is floored at 1e-2 (as tonic's MeanStd),
     so a nearly constant feature is not blown up.
+
+    Args:
+        size: The observation's features.
+        clip: Normalised values are clipped to [-clip, clip].
     """
 
     def __init__(self, size: int, clip: float = 5.0):
@@ -51,6 +62,7 @@ class ObservationNormalizer(nn.Module):
 
     @property
     def std(self) -> torch.Tensor:
+        """The running standard deviation, floored at 1e-2."""
         return self.var.sqrt().clamp_min(1e-2)
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
@@ -101,10 +113,11 @@ class DiagonalGaussian(NamedTuple):
 
     @property
     def stddev(self) -> torch.Tensor:
+        """The standard deviation per action, broadcast to the mean's shape."""
         return self.log_std.exp().expand_as(self.mean)
 
     def log_prob(self, actions: torch.Tensor) -> torch.Tensor:
-        """log p(actions), (batch,)."""
+        """`log p(actions)`, (batch,)."""
         scale = self.log_std.exp()
         return (-((actions - self.mean) ** 2) / (2 * scale**2) - scale.log() - math.log(math.sqrt(2 * math.pi))).sum(-1)
 
@@ -118,6 +131,12 @@ class GaussianActor(nn.Module):
     """A diagonal Gaussian around `mean(observations)`; the std is a fixed buffer or a learnt parameter.
 
     Either way it is stored as `log_std`, so checkpoints of both kinds have the same keys.
+
+    Args:
+        mean: The mean-action network (`MeanMLP`, or a `CircuitActor`).
+        action_size: The actions' size.
+        std: The initial (or fixed) standard deviation.
+        learnable_std: Learn the std.
     """
 
     def __init__(self, mean: nn.Module, action_size: int, std: float = 0.1, learnable_std: bool = False):
@@ -134,12 +153,15 @@ class GaussianActor(nn.Module):
         return self.mean(observations)
 
     def distribution(self, observations: torch.Tensor) -> DiagonalGaussian:
+        """The action distribution for `observations`."""
         return self.gaussian(self.mean(observations))
 
     def inputs(self, observations: torch.Tensor) -> torch.Tensor:
-        """What the mean network reads of `observations` before any learnable weight, once for many evaluations
-        (PPO's epochs on one segment): its `inputs` where it splits its forward so (`from_inputs` the rest, as
-        `MeanMLP` and the circuit actor do), else the observations themselves."""
+        """What the mean network reads of `observations` before any learnable weight.
+
+        Once for many evaluations (PPO's epochs on one segment): its `inputs` where it splits its forward so (`from_inputs` the
+        rest, as `MeanMLP` and the circuit actor do), else the observations themselves.
+        """
         split = getattr(self.mean, "inputs", None)
         return observations if split is None else split(observations)
 
@@ -157,12 +179,15 @@ class GaussianActor(nn.Module):
         return mean + self.log_std.exp() * noise
 
     def gaussian(self, mean: torch.Tensor) -> DiagonalGaussian:
+        """The action distribution around `mean`, with the actor's std."""
         return DiagonalGaussian(mean, self.log_std)
 
 
 class MeanMLP(nn.Sequential):
-    """Mean-action network for `GaussianActor`: normalise (with a normaliser), MLP, tanh (tonic's Gaussian head with
-    a tanh loc). `inputs` then `from_inputs` is `forward` in two parts, as the critic's `inputs` then `value`."""
+    """Mean-action network for `GaussianActor`: normalise (with a normaliser), MLP, tanh (tonic's Gaussian head with a tanh loc).
+
+    `inputs` then `from_inputs` is `forward` in two parts, as the critic's `inputs` then `value`.
+    """
 
     def __init__(self, obs_size: int, action_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
                  normalizer: ObservationNormalizer | None = None):
@@ -177,6 +202,7 @@ class MeanMLP(nn.Sequential):
             return self[0](observations)
 
     def from_inputs(self, inputs: torch.Tensor) -> torch.Tensor:
+        """The mean action from normalised inputs (`inputs`' output)."""
         return self[-1](self[-2](inputs))
 
 
@@ -184,7 +210,8 @@ class Critic(nn.Module):
     """State-value function V(observations) -> (batch,) on normalised observations.
 
     `inputs` then `value` is `forward` in two parts, so a learner fitting it for many epochs on one batch normalises
-    that batch once."""
+    that batch once.
+    """
 
     def __init__(self, obs_size: int, hidden: Sequence[int] = (64, 64), activation: Activation = "tanh",
                  normalizer: ObservationNormalizer | None = None):
@@ -193,6 +220,7 @@ class Critic(nn.Module):
         self.net = nn.Sequential(*layers, MLP(obs_size, hidden, 1, activation))
 
     def forward(self, observations: torch.Tensor) -> torch.Tensor:
+        """V(observations), (batch,)."""
         return self.value(self.inputs(observations))
 
     def inputs(self, observations: torch.Tensor) -> torch.Tensor:
@@ -201,4 +229,5 @@ class Critic(nn.Module):
             return self.net[:-1](observations)
 
     def value(self, inputs: torch.Tensor) -> torch.Tensor:
+        """V from normalised inputs (`inputs`' output), (batch,)."""
         return self.net[-1](inputs).squeeze(-1)

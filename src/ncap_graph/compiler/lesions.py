@@ -1,5 +1,7 @@
-"""Lesions as data: what is left of each synapse and gap junction when a neuron is silenced, and the `Mask` that
-applies it to a compiled circuit's weights, so that many lesions are evaluated as one population.
+"""Lesions as data.
+
+What is left of each synapse and gap junction when a neuron is silenced, and the `Mask` that applies it to a compiled circuit's
+weights, so that many lesions are evaluated as one population.
 
 A lesion target is a neuron: a cell from data (AVBL, VB03) or, in a class without cells, a neuron instance
 (b_d[3]). The body's effectors are not targets: the classes that synapse onto an output (the muscles MD/MV of an
@@ -52,8 +54,28 @@ class Factors:
 
 
 def lesion_targets(circuit: Circuit, instance: Instance) -> list[Target]:
-    """Every neuron of the instance's hidden classes but the effectors', in the instance's order: its cells where its
-    class has cells (a unit without any is idle, not a target), else the instance itself."""
+    """Every neuron of the instance's hidden classes but the effectors', in the instance's order.
+
+    Its cells where its class has cells (a unit without any is idle, not a target), else the instance itself.
+
+    Args:
+        circuit: The spec (which classes have cells).
+        instance: The instance the targets are neurons of.
+
+    Returns:
+        The targets, each named by its cell or its instance id.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.lesions import lesion_mask, lesion_targets, silencing
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> targets = lesion_targets(compiled.circuit, compiled.instance)
+        >>> targets[0].name, len(targets)
+        ('q_d[0]', 20)
+        >>> mask = lesion_mask(compiled.plan, compiled.instance, silencing(compiled.circuit, compiled.instance, targets))
+        >>> len(mask.layers) == len(compiled.plan.layers)
+        True
+    """
     neurons = instance.neurons
     effectors = {neurons[s.pre].cls for s in instance.synapses if neurons[s.post].role == "output"}
     targets = []
@@ -73,8 +95,10 @@ def _unit_of(cls: NeuronClass, joints: int) -> dict[str, Unit]:
 
 
 def _contact_shares(circuit: Circuit, instance: Instance) -> tuple[dict[int, dict[str, float]], dict[int, dict[str, float]]]:
-    """Per instance synapse and per gap junction made from contacts: each cell's synapse count in it (a contact
-    counts for both its cells) and, under the key '', the total."""
+    """Per instance synapse and per gap junction made from contacts.
+
+    Each cell's synapse count in it (a contact counts for both its cells) and, under the key '', the total.
+    """
     index = instance.index
     synapse_of = {(s.pre, s.post): k for k, s in enumerate(instance.synapses)}
     gap_of = {frozenset((g.a, g.b)): k for k, g in enumerate(instance.gap_junctions)}
@@ -102,7 +126,16 @@ def _contact_shares(circuit: Circuit, instance: Instance) -> tuple[dict[int, dic
 
 
 def silencing(circuit: Circuit, instance: Instance, targets: Sequence[Target]) -> Factors:
-    """The factors that silence each target in turn (one row per target; see the module docstring)."""
+    """The factors that silence each target in turn (one row per target; see the module docstring).
+
+    Args:
+        circuit: The spec, whose contacts give a cell's share of each synapse.
+        instance: The instance the factors apply to.
+        targets: The neurons to silence, one lesion each (`lesion_targets`).
+
+    Returns:
+        Per lesion, a factor on every synapse and gap junction (example: `lesion_targets`).
+    """
     row = {t.name: k for k, t in enumerate(targets)}
     synapses = np.ones((len(targets), len(instance.synapses)))
     gaps = np.ones((len(targets), len(instance.gap_junctions)))
@@ -146,7 +179,16 @@ def _entry_synapses(plan: Plan, instance: Instance) -> list[tuple[list[int], lis
 
 
 def lesion_mask(plan: Plan, instance: Instance, factors: Factors) -> Mask:
-    """The factors as a `Mask` on the compiled circuit's weights, one row per lesion."""
+    """The factors as a `Mask` on the compiled circuit's weights, one row per lesion.
+
+    Args:
+        plan: The compiled circuit's plan.
+        instance: Its instance.
+        factors: The lesions' factors (`silencing`).
+
+    Returns:
+        The mask, for `CircuitModule.population_weights` or `NumpyPopulation` (example: `lesion_targets`).
+    """
     lesions = len(factors.synapses)
     synapses = torch.from_numpy(factors.synapses).float()
     layers = []

@@ -29,8 +29,10 @@ class SynapseSections(CircuitFields):
         constants: dict[str, int],
         base: Circuit,
     ) -> tuple[Synapse, ...]:
-        """The file's synapses, its list's then its table's (an extending file's may be none); a repeat of a base
-        synapse is a duplicate."""
+        """The file's synapses, its list's then its table's (an extending file's may be none).
+
+        A repeat of a base synapse is a duplicate.
+        """
         if ("synapses" in top and not isinstance(data, list)) or not (data or table or base.synapses):
             raise self.error(top, "synapses", "synapses", "expected a non-empty list of synapses (or a synapse_table)")
         out: list[Synapse] = []
@@ -56,6 +58,7 @@ class SynapseSections(CircuitFields):
 
     def synapse(self, body: Mapping[str, Any], path: str, neurons: dict[str, NeuronClass], groups: dict[str, Group],
                 modules: list[str], constants: dict[str, int], line: int | None) -> Synapse:
+        """One entry of `synapses`: its classes, index map, group or fixed weight, and options."""
         pre = neurons[self.ref(body, "from", path, neurons, "neuron class")]
         post = neurons[self.ref(body, "to", path, neurons, "neuron class")]
         if post.role == "input":
@@ -90,8 +93,11 @@ class SynapseSections(CircuitFields):
         )
 
     def groups_of(self, body: Mapping[str, Any], path: str, groups: dict[str, Group]) -> tuple[str, tuple[str, ...]]:
-        """`group: NAME`, or `group: [NAME, GAIN, ...]`: the product of the groups' values (factorised sharing, e.g. a
-        presynaptic class's signed gain times a postsynaptic class's positive one); the gains after the first are positive."""
+        """`group: NAME`, or `group: [NAME, GAIN, ...]`.
+
+        The product of the groups' values (factorised sharing, e.g. a presynaptic class's signed gain times a postsynaptic class's
+        positive one); the gains after the first are positive.
+        """
         names = body["group"]
         if not isinstance(names, list):
             return self.ref(body, "group", path, groups, "group"), ()
@@ -150,6 +156,7 @@ class SynapseSections(CircuitFields):
     def index_map(
         self, body: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass, constants: dict[str, int]
     ) -> IndexMap:
+        """A synapse's `map`: a named map, `first: N`, explicit `pairs` or `contacts` from data."""
         key = f"{path}.map"
         if "map" not in body:
             return IndexMap("same" if pre.per_joint and post.per_joint else "all")
@@ -185,10 +192,12 @@ class SynapseSections(CircuitFields):
         return index_map
 
     def contacts(self, raw: Mapping[str, Any], path: str, pre: NeuronClass, post: NeuronClass) -> IndexMap:
-        """Cell-to-cell contacts from data, each with its synapse count: the units they fall in connect, their
-        counts summed into a fixed factor on the synapse's weight (with `normalize`, divided by the number of cells
-        the post unit merges, so that its input is their mean input). A contact onto the post class's name lands on
-        the pre cell's own joint."""
+        """Cell-to-cell contacts from data, each with its synapse count.
+
+        The units they fall in connect, their counts summed into a fixed factor on the synapse's weight (with `normalize`, divided
+        by the number of cells the post unit merges, so that its input is their mean input). A contact onto the post class's name
+        lands on the pre cell's own joint.
+        """
         key = f"{path}.contacts"
         entries = raw["contacts"]
         onto_class = isinstance(entries, list) and all(

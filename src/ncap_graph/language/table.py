@@ -38,9 +38,11 @@ def is_table_token(value: str) -> bool:
 
 
 def table_entries(top: Mapping[str, Any], file: str | None) -> LocatedList:
-    """The synapse entries `top["synapse_table"]` holds, each a `synapses:` list entry whose keys are located at its
-    first row and whose contacts at their own rows. In a file the table must be a literal block, whose rows are the
-    lines after its `|` (plain data has no lines)."""
+    """The synapse entries `top["synapse_table"]` holds, each located at its rows.
+
+    Each is a `synapses:` list entry whose keys are located at its first row and whose contacts at their own rows. In a file
+    the table must be a literal block, whose rows are the lines after its `|` (plain data has no lines).
+    """
     raw, line = top["synapse_table"], line_of(top, "synapse_table")
     where = Location(file, line, "synapse_table")
     if not isinstance(raw, str):
@@ -134,8 +136,10 @@ def _value(column: str, text: str) -> Any:
 
 
 def table_text(synapses: Iterable[Mapping[str, Any]]) -> str:
-    """The rows of `synapses` (entries with contacts maps, as a `synapses:` list writes them) as a table whose
-    columns line up; a column no synapse sets is left out."""
+    """The rows of `synapses` (entries with contacts maps, as a `synapses:` list writes them) as a table whose columns line up.
+
+    A column no synapse sets is left out.
+    """
     rows = []
     for synapse in synapses:
         index_map = synapse["map"]
@@ -155,8 +159,10 @@ def _cell(value: Any) -> str:
 
 
 def tabulated(data: Mapping[str, Any]) -> dict[str, Any]:
-    """Circuit data with its synapses from data (contacts maps) moved from the `synapses` list into a
-    `synapse_table`, written last; a synapse the table cannot hold (a name with a blank, a module, a note) stays."""
+    """Circuit data with its synapses from data (contacts maps) moved into a `synapse_table`, written last.
+
+    A synapse the table cannot hold (a name with a blank, a module, a note) stays.
+    """
     rows, kept = [], []
     for synapse in data.get("synapses", []):
         (rows if _tabular(synapse) else kept).append(synapse)

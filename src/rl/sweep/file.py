@@ -76,11 +76,26 @@ class PlannedRun:
 
     @functools.cached_property
     def key(self) -> str:
+        """The run's directory name: the hash of its complete config."""
         return config_hash(self.config)
 
 
 @dataclass(frozen=True)
 class Sweep:
+    """A sweep file, expanded: every run it plans, and what summary.csv reports.
+
+    Attributes:
+        name: The study's name.
+        file: The sweep file.
+        description: Free text from the file.
+        runs: The planned runs, seeds included.
+        columns: summary.csv's axis columns: 'case' (when there are cases), then each axis key.
+        budgets: The steps at which summary.csv reports the test score.
+        threshold: summary.csv reports the steps to reach this test score.
+        evaluate: A transfer evaluation after training (links, viscosity, density, episodes), or None.
+        skipped: The invalid combinations left out (only with skip_invalid: true).
+    """
+
     name: str
     file: str
     description: str
@@ -221,7 +236,26 @@ class _Reader(Reader[ConfigError]):
 
 
 def load_sweep(path: str | Path) -> Sweep:
-    """Read, expand and validate a sweep file: every run's config, checked as a run would check it."""
+    r"""Read, expand and validate a sweep file: every run's config, checked as a run would check it.
+
+    Args:
+        path: A sweep YAML file (`base:`, `grid:` and/or `cases:`, `seeds:`; see sweeps/).
+
+    Returns:
+        The sweep, every planned run's config complete.
+
+    Raises:
+        ConfigError: The file is unreadable or invalid, or a run it plans would be (located at its key).
+
+    Examples:
+        >>> import tempfile, pathlib
+        >>> from rl.sweep.file import load_sweep
+        >>> path = pathlib.Path(tempfile.mkdtemp()) / "demo.yaml"
+        >>> _ = path.write_text("name: demo\nbase: {steps: 1000}\ngrid: {algo: [es, cmaes]}\nseeds: [0, 1]\n")
+        >>> sweep = load_sweep(path)
+        >>> sweep.columns, [run.config.algo for run in sweep.runs]
+        (('algo',), ['es', 'cmaes', 'es', 'cmaes'])
+    """
     path = Path(path)
     text = read_source(path, "sweep file")
     file = str(path)
