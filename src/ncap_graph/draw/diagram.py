@@ -59,6 +59,7 @@ class DiagramEdge:
     sign: Sign | None  # None: a plain MLP weight (grey, no head); 'electrical': a gap junction (green, no head)
     dashed: bool = False  # a fixed weight
     label: str = ""
+    label_at: float = 0.5  # where the label's centre sits: this share of the way from u's centre to v's
     width: float = 1.2  # points
     faint: bool = False  # a weight at zero: clamped there, or outside the circuit
 
@@ -145,7 +146,10 @@ def _feed_forward(graph: nx.DiGraph) -> nx.DiGraph:
 
 
 def circuit_diagram(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> Diagram:
-    """The circuit; with `weights` (parameter name -> trained value) edges are labelled and sized by them."""
+    """The circuit; with `weights` (parameter name -> trained value) edges are labelled and sized by them.
+    Each label sits where it overlaps no other (`labels.place_labels`)."""
+    from .labels import place_labels  # labels reads this module's names
+
     nodes = [DiagramNode(n, node_label(graph, n, weights), x, y, _node_shape(graph, n), n)
              for n, (x, y) in positions(graph).items()]
     edges = [_circuit_edge(u, v, data, weights) for u, v, data in graph.edges(data=True)]
@@ -160,7 +164,7 @@ def circuit_diagram(graph: nx.DiGraph, weights: Mapping[str, float] | None = Non
     if any(d.get("tau") is not None for _, d in graph.nodes(data=True)):
         legend.append(("note", "τ: a leaky neuron's time constant (τ*: learnable)"))
     legend.append(("note", label_note))
-    return Diagram(graph.graph.get("circuit", "circuit"), nodes, edges, legend)
+    return Diagram(graph.graph.get("circuit", "circuit"), nodes, place_labels(nodes, edges), legend)
 
 
 def _circuit_edge(u: str, v: str, data: Mapping, weights: Mapping[str, float] | None) -> DiagramEdge:

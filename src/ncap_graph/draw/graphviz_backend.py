@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import html
 import io
+import math
 
 import graphviz
 from PIL import Image  # pillow: a matplotlib dependency
 
-from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, LegendKey, label_runs
+from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, DiagramNode, LegendKey, label_runs
+from .labels import BOX_HEIGHT, LABEL_POINTS, along
 
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
+_PORT_LABEL_POINTS = 10  # graphviz's unit of `labeldistance`, in points
 
 
 def palette_png(data: bytes) -> bytes:
@@ -36,9 +39,10 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         style="filled",
         fillcolor="white",
     )
-    dot.attr("edge", fontname="Helvetica", fontsize="8")
+    dot.attr("edge", fontname="Helvetica", fontsize=f"{LABEL_POINTS:g}")
     for node in diagram.nodes:
         dot.node(node.id, label=html_label(node.label), shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
+    nodes = {node.id: node for node in diagram.nodes}
     for edge in diagram.edges:
         style = {
             "color": edge.colour,
@@ -49,10 +53,31 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         if edge.dashed:
             style["style"] = "dashed"
         if edge.label:
-            style["label"] = html_label(edge.label)
+            style |= _label_style(edge, nodes[edge.u], nodes[edge.v])
         dot.edge(edge.u, edge.v, **style)
     _graphviz_legend(dot, diagram)
     return dot
+
+
+def _label_style(edge: DiagramEdge, source: DiagramNode, target: DiagramNode) -> dict[str, str]:
+    """The label at `edge.label_at` along the edge, on a white ground: a tail label (which graphviz centres
+    `labeldistance` x 10 points from where the edge leaves its source, `labelangle` degrees off the edge; 0 is on it),
+    as graphviz places a plain edge label beside the midpoint whatever lies there."""
+    start, end = (source.x, source.y), (target.x, target.y)
+    x, y = along(start, end, edge.label_at)
+    inches = math.hypot(x - start[0], y - start[1]) - _rim(source, end)
+    table = '<table border="0" cellborder="0" cellspacing="0" cellpadding="1" bgcolor="white"><tr><td>{}</td></tr></table>'
+    return {"taillabel": "<" + table.format(html_label(edge.label)[1:-1]) + ">", "labelangle": "0",
+            "labeldistance": f"{max(inches, 0.0) * 72 / _PORT_LABEL_POINTS:.3f}"}
+
+
+def _rim(node: DiagramNode, towards: tuple[float, float]) -> float:
+    """Inches from a node's centre to its outline, in the direction of `towards`."""
+    dx, dy = abs(towards[0] - node.x), abs(towards[1] - node.y)
+    if node.shape != "box":
+        return NODE_INCHES / 2
+    length = math.hypot(dx, dy)
+    return length * min(NODE_INCHES / 2 / dx if dx else math.inf, BOX_HEIGHT / 2 / dy if dy else math.inf)
 
 
 def html_label(text: str) -> str:

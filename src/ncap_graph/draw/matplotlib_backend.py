@@ -17,6 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from .diagram import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, label_runs
+from .labels import LABEL_POINTS, along
 
 DPI = 100
 ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-", "electrical": "-"}  # tees and dots: `_draw_heads`
@@ -25,7 +26,7 @@ _MARGIN = 0.6
 _LEGEND_ROW = 0.24
 _TITLE_BAND = 0.6
 _TEE_HALF = 0.08  # inches
-_LABEL_BOX = {"boxstyle": "square,pad=0.05", "facecolor": "white", "edgecolor": "none", "alpha": 0.8}
+_LABEL_BOX = {"boxstyle": "square,pad=0.05", "facecolor": "white", "edgecolor": "none"}
 _MARKER = {"box": "s", "circle": "o", "doublecircle": "o"}
 _LEGEND_HANDLE = {
     "excitatory": {"color": COLOUR["excitatory"], "marker": ">"},
@@ -115,16 +116,13 @@ def _draw_edges(ax: Axes, graph: nx.DiGraph, pos: dict[str, tuple[float, float]]
     for edge, arrow in zip(signed, arrows, strict=True):
         arrow.set_gid(f"{edge.u} -> {edge.v}")
     _draw_heads(ax, pos, signed)
-    for edge in (e for e in signed if e.label):
-        (x1, y1), (x2, y2) = pos[edge.u], pos[edge.v]
-        # above the midpoint of a falling or level edge, below a rising one: crossing edges' labels stay apart
+    for edge in (e for e in signed if e.label):  # where graphviz puts it: `label_at` along the edge, on its line
         ax.text(
-            (x1 + x2) / 2,
-            (y1 + y2) / 2,
+            *along(pos[edge.u], pos[edge.v], edge.label_at),
             mathtext(edge.label),
-            fontsize=8,
+            fontsize=LABEL_POINTS,
             ha="center",
-            va="top" if y2 > y1 else "bottom",
+            va="center",
             bbox=_LABEL_BOX,
             zorder=4,
         )

@@ -1,0 +1,100 @@
+"""ncap-draw's edge labels: no two overlap, measured where graphviz and matplotlib actually put them.
+
+Every joint of the swimmer has two `muscle_contra` synapses crossing at their midpoints; a label at each
+midpoint lies on the other. The boxes here are the drawn text's (graphviz's `-Tjson` text operations, one line
+1.2 font sizes high; matplotlib's rendered label boxes), for the swimmer at several body lengths, with and
+without trained values (longer labels).
+"""
+
+import itertools
+import json
+import shutil
+
+import pytest
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+from conftest import SWIMMER
+from ncap_graph import compile_circuit
+from ncap_graph.draw.diagram import circuit_diagram
+from ncap_graph.draw.graphviz_backend import to_graphviz
+from ncap_graph.draw.matplotlib_backend import figure
+
+CASES = [(joints, trained) for joints in (3, 5, 9) for trained in (False, True)]
+_LINE = 1.2  # graphviz's line height, in font sizes
+_TEXT_OPS = ("_ldraw_", "_tldraw_", "_hldraw_", "_xldraw_")  # an edge's label, tail, head and external labels
+
+
+def _diagram(joints, trained, modules=None):
+    compiled = compile_circuit(SWIMMER, joints=joints, modules=modules)
+    # trained values, 3 significant figures like a run's: the longest labels a trained swimmer has
+    weights = {name: -1.2345 for name in compiled.module.named_weights()} if trained else None
+    return circuit_diagram(compiled.graph, weights)
+
+
+def _graphviz_label_boxes(diagram):
+    """(edge, left, bottom, right, top) in points of every edge label neato draws, from its text operations."""
+    layout = json.loads(to_graphviz(diagram).pipe(format="json", quiet=True))
+    names = {node["_gvid"]: node["name"] for node in layout["objects"]}
+    boxes = []
+    for edge in layout["edges"]:
+        for key in (k for k in _TEXT_OPS if k in edge):
+            size, lines = 14.0, []
+            for op in edge[key]:
+                if op["op"] == "F":
+                    size = op["size"]
+                elif op["op"] == "T":
+                    (x, y), width = op["pt"], op["width"]
+                    left = {"l": x, "c": x - width / 2, "r": x - width}[op["align"]]
+                    lines.append((left, y - 0.3 * size, left + width, y + (_LINE - 0.3) * size))
+            if lines:
+                boxes.append(((names[edge["tail"]], names[edge["head"]]), *_union(lines)))
+    return boxes
+
+
+def _union(boxes):
+    return min(b[0] for b in boxes), min(b[1] for b in boxes), max(b[2] for b in boxes), max(b[3] for b in boxes)
+
+
+def _overlapping(boxes):
+    return [(a[0], b[0]) for a, b in itertools.combinations(boxes, 2)
+            if a[1] < b[3] and b[1] < a[3] and a[2] < b[4] and b[2] < a[4]]
+
+
+@pytest.mark.skipif(shutil.which("neato") is None, reason="graphviz's neato is not installed")
+@pytest.mark.parametrize(("joints", "trained"), CASES)
+def test_no_two_graphviz_edge_labels_overlap(joints, trained):
+    diagram = _diagram(joints, trained)
+    boxes = _graphviz_label_boxes(diagram)
+    assert len(boxes) == sum(bool(edge.label) for edge in diagram.edges)  # every label drawn, once
+    assert _overlapping(boxes) == []
+
+
+@pytest.mark.parametrize(("joints", "trained"), CASES)
+def test_no_two_matplotlib_edge_labels_overlap(joints, trained):
+    diagram = _diagram(joints, trained)
+    fig = figure(diagram)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()  # lays out the text boxes
+    renderer = canvas.get_renderer()
+    labels = [text for text in fig.axes[0].texts if text.get_bbox_patch() is not None]  # edge labels sit on a box
+    assert len(labels) == sum(bool(edge.label) for edge in diagram.edges)
+    boxes = []
+    for text in labels:
+        box = text.get_bbox_patch().get_window_extent(renderer)
+        boxes.append((text.get_text(), box.x0, box.y0, box.x1, box.y1))
+    assert _overlapping(boxes) == []
+
+
+def test_the_contralateral_labels_leave_their_crossing_and_sit_on_their_own_edges():
+    """The two labels of a joint's crossing pair sit at different shares of their edges (at the same share both
+    would sit on the crossing); each label is on its own edge's line in both backends (the same share)."""
+    diagram = _diagram(5, trained=True)
+    contra = {(e.u, e.v): e.label_at for e in diagram.edges if e.label.startswith("muscle_contra")}
+    for joint in range(5):
+        assert contra[f"b_d[{joint}]", f"m_v[{joint}]"] != contra[f"b_v[{joint}]", f"m_d[{joint}]"]
+    nodes = {node.id: node for node in diagram.nodes}
+    texts = {(round(t.get_position()[0], 6), round(t.get_position()[1], 6)) for t in figure(diagram).axes[0].texts}
+    for edge in (e for e in diagram.edges if e.label):
+        u, v = nodes[edge.u], nodes[edge.v]
+        share = edge.label_at
+        assert (round(u.x + share * (v.x - u.x), 6), round(u.y + share * (v.y - u.y), 6)) in texts
