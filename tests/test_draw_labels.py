@@ -8,6 +8,7 @@ without trained values (longer labels).
 
 import itertools
 import json
+import math
 import shutil
 
 import pytest
@@ -17,6 +18,7 @@ from conftest import SWIMMER
 from ncap_graph import compile_circuit
 from ncap_graph.draw.diagram import circuit_diagram
 from ncap_graph.draw.graphviz_backend import to_graphviz
+from ncap_graph.draw.labels import label_size
 from ncap_graph.draw.matplotlib_backend import figure
 
 CASES = [(joints, trained) for joints in (3, 5, 9) for trained in (False, True)]
@@ -85,16 +87,21 @@ def test_no_two_matplotlib_edge_labels_overlap(joints, trained):
     assert _overlapping(boxes) == []
 
 
-def test_the_contralateral_labels_leave_their_crossing_and_sit_on_their_own_edges():
-    """The two labels of a joint's crossing pair sit at different shares of their edges (at the same share both
-    would sit on the crossing); each label is on its own edge's line in both backends (the same share)."""
+def test_the_contralateral_labels_leave_their_crossing_and_sit_by_their_own_edges():
+    """The labels of a joint's crossing pair are apart (at the midpoint both would sit on the crossing); every
+    label is centred on its own edge's line or beside it (its box touching the line), the same in both backends."""
     diagram = _diagram(5, trained=True)
-    contra = {(e.u, e.v): e.label_at for e in diagram.edges if e.label.startswith("muscle_contra")}
-    for joint in range(5):
-        assert contra[f"b_d[{joint}]", f"m_v[{joint}]"] != contra[f"b_v[{joint}]", f"m_d[{joint}]"]
     nodes = {node.id: node for node in diagram.nodes}
-    texts = {(round(t.get_position()[0], 6), round(t.get_position()[1], 6)) for t in figure(diagram).axes[0].texts}
+    centres = {(e.u, e.v): e.label_xy for e in diagram.edges if e.label}
+    for joint in range(5):
+        (_, y1), (_, y2) = centres[f"b_d[{joint}]", f"m_v[{joint}]"], centres[f"b_v[{joint}]", f"m_d[{joint}]"]
+        assert abs(y1 - y2) > label_size("muscle_contra -1.23")[1]
     for edge in (e for e in diagram.edges if e.label):
-        u, v = nodes[edge.u], nodes[edge.v]
-        share = edge.label_at
-        assert (round(u.x + share * (v.x - u.x), 6), round(u.y + share * (v.y - u.y), 6)) in texts
+        (x, y), u, v = edge.label_xy, nodes[edge.u], nodes[edge.v]
+        length = math.hypot(v.x - u.x, v.y - u.y)
+        share = ((x - u.x) * (v.x - u.x) + (y - u.y) * (v.y - u.y)) / length**2
+        off = abs((x - u.x) * (v.y - u.y) - (y - u.y) * (v.x - u.x)) / length  # the centre's distance from the line
+        width, height = label_size(edge.label)
+        assert 0.2 <= share <= 0.8 and off <= math.hypot(width, height) / 2 + 0.05
+    texts = {tuple(round(c, 6) for c in t.get_position()) for t in figure(diagram).axes[0].texts if t.get_bbox_patch()}
+    assert texts == {(round(x, 6), round(y, 6)) for x, y in centres.values()}

@@ -59,7 +59,7 @@ class DiagramEdge:
     sign: Sign | None  # None: a plain MLP weight (grey, no head); 'electrical': a gap junction (green, no head)
     dashed: bool = False  # a fixed weight
     label: str = ""
-    label_at: float = 0.5  # where the label's centre sits: this share of the way from u's centre to v's
+    label_xy: tuple[float, float] | None = None  # the label's centre in inches (None: the edge's midpoint)
     width: float = 1.2  # points
     faint: bool = False  # a weight at zero: clamped there, or outside the circuit
 

@@ -10,7 +10,7 @@ import graphviz
 from PIL import Image  # pillow: a matplotlib dependency
 
 from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, DiagramNode, LegendKey, label_runs
-from .labels import BOX_HEIGHT, LABEL_POINTS, along
+from .labels import BOX_HEIGHT, LABEL_POINTS, label_centre
 
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
 _PORT_LABEL_POINTS = 10  # graphviz's unit of `labeldistance`, in points
@@ -60,15 +60,19 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
 
 
 def _label_style(edge: DiagramEdge, source: DiagramNode, target: DiagramNode) -> dict[str, str]:
-    """The label at `edge.label_at` along the edge, on a white ground: a tail label (which graphviz centres
-    `labeldistance` x 10 points from where the edge leaves its source, `labelangle` degrees off the edge; 0 is on it),
-    as graphviz places a plain edge label beside the midpoint whatever lies there."""
+    """The label centred at its `label_xy`, on a white ground: a tail label, which graphviz centres `labeldistance`
+    x 10 points from where the edge leaves its source's outline, `labelangle` degrees anticlockwise off the edge
+    (graphviz places a plain edge label beside the midpoint, whatever lies there)."""
     start, end = (source.x, source.y), (target.x, target.y)
-    x, y = along(start, end, edge.label_at)
-    inches = math.hypot(x - start[0], y - start[1]) - _rim(source, end)
+    x, y = label_centre(edge, start, end)
+    heading = math.atan2(end[1] - start[1], end[0] - start[0])
+    rim = _rim(source, end)
+    leaves = (start[0] + rim * math.cos(heading), start[1] + rim * math.sin(heading))
+    distance = math.hypot(x - leaves[0], y - leaves[1])
+    angle = math.degrees(math.atan2(y - leaves[1], x - leaves[0]) - heading) if distance else 0.0
     table = '<table border="0" cellborder="0" cellspacing="0" cellpadding="1" bgcolor="white"><tr><td>{}</td></tr></table>'
-    return {"taillabel": "<" + table.format(html_label(edge.label)[1:-1]) + ">", "labelangle": "0",
-            "labeldistance": f"{max(inches, 0.0) * 72 / _PORT_LABEL_POINTS:.3f}"}
+    return {"taillabel": "<" + table.format(html_label(edge.label)[1:-1]) + ">",
+            "labelangle": f"{(angle + 180) % 360 - 180:.2f}", "labeldistance": f"{distance * 72 / _PORT_LABEL_POINTS:.3f}"}
 
 
 def _rim(node: DiagramNode, towards: tuple[float, float]) -> float:

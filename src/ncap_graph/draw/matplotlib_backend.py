@@ -17,7 +17,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from .diagram import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, label_runs
-from .labels import LABEL_POINTS, along
+from .labels import LABEL_POINTS, label_centre
 
 DPI = 100
 ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-", "electrical": "-"}  # tees and dots: `_draw_heads`
@@ -116,9 +116,9 @@ def _draw_edges(ax: Axes, graph: nx.DiGraph, pos: dict[str, tuple[float, float]]
     for edge, arrow in zip(signed, arrows, strict=True):
         arrow.set_gid(f"{edge.u} -> {edge.v}")
     _draw_heads(ax, pos, signed)
-    for edge in (e for e in signed if e.label):  # where graphviz puts it: `label_at` along the edge, on its line
+    for edge in (e for e in signed if e.label):  # centred where graphviz centres it
         ax.text(
-            *along(pos[edge.u], pos[edge.v], edge.label_at),
+            *label_centre(edge, pos[edge.u], pos[edge.v]),
             mathtext(edge.label),
             fontsize=LABEL_POINTS,
             ha="center",
