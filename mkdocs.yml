@@ -31,9 +31,11 @@ nav:
       - Lesions: lesions.md
       - Navigation: navigation.md
       - Command reference: cli.md
+      - Troubleshooting: troubleshooting.md
   - Results:
       - Results: results.md
       - Benchmarks: benchmarks.md
+      - Gallery: gallery.md
   - Project:
       - Design: design.md
       - Contributing: contributing.md

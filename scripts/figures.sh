@@ -2,7 +2,7 @@
 # Regenerate every figure in docs/ (the README's picture among them) from real runs, with the commands the
 # docs give for them. Runs go to runs/ and out/; the two studies to studies/ (their reports too).
 #   bash scripts/figures.sh                  # everything: about 60 minutes on 2 cores (the ablation study ~20, the fast swimmer's 6 runs ~17)
-#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg fast transfer curves d4pg navigate whole studies
+#   bash scripts/figures.sh drawings video   # only some parts: drawings video activity cpg gallery fast transfer curves d4pg navigate whole studies
 # Not run by CI. Rendering is headless (MUJOCO_GL=egl).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -48,6 +48,16 @@ cpg() {  # docs/language.md, docs/results.md: the half-centre oscillator swimmer
   ncap-draw runs/cpg -o docs/swimmer-cpg.png
   ncap-play runs/cpg --record out/cpg.npz
   ncap-plot-activity out/cpg.npz -o docs/cpg-activity.png --steps 0:300
+}
+
+gallery() {  # docs/gallery.md: a 10-s clip of each circuit beside its drawing (the whole worm's clip: the whole part's)
+  drawings
+  cpg
+  train_once --circuit connectomes/celegans_motor.yaml --steps 1.5e6 --seed 0 --out runs/motor
+  ncap-play runs/demo --episodes 1 --video docs/gallery-swimmer.mp4 --overlay --time-limit 10
+  ncap-play runs/cpg --episodes 1 --video docs/gallery-cpg.mp4 --overlay --time-limit 10
+  ncap-play runs/motor --episodes 1 --video docs/gallery-motor.mp4 --overlay --time-limit 10
+  ncap-draw connectomes/celegans_motor.yaml --level class -o docs/celegans-motor-classes.png
 }
 
 transfer() {  # docs/training.md, docs/results.md: one circuit and one MLP across bodies and media
@@ -117,11 +127,11 @@ studies() {  # docs/results.md: the ablation and transfer studies and their repo
 }
 
 parts=("$@")
-[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg fast transfer curves d4pg navigate whole studies)
+[ ${#parts[@]} -gt 0 ] || parts=(video activity cpg gallery fast transfer curves d4pg navigate whole studies)
 for part in "${parts[@]}"; do
   case "$part" in
-    drawings|video|activity|cpg|fast|transfer|curves|d4pg|navigate|whole|studies) "$part" ;;
-    *) echo "unknown part '$part' (drawings video activity cpg fast transfer curves d4pg navigate whole studies)" >&2; exit 2 ;;
+    drawings|video|activity|cpg|gallery|fast|transfer|curves|d4pg|navigate|whole|studies) "$part" ;;
+    *) echo "unknown part '$part' (drawings video activity cpg gallery fast transfer curves d4pg navigate whole studies)" >&2; exit 2 ;;
   esac
 done
 echo "regenerated the figures of: ${parts[*]}"
