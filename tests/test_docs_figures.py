@@ -27,7 +27,7 @@ def test_a_figure_wider_than_the_column_links_to_its_full_size_file(page):
     for image, link in _images(page):
         assert image.exists(), f"{page.name}: {image.name} is missing"
         if Image.open(image).size[0] > COLUMN:
-            assert link == image, f"{page.name}: {image.name} is wider than {COLUMN} px: write [![...]({image.name})]({image.name})"
+            assert link == image, f"{page.name}: {image.name} is over {COLUMN} px wide: [![...]({image.name})]({image.name})"
 
 
 def test_every_video_on_the_site_is_a_small_h264_mp4():
