@@ -208,7 +208,8 @@ def test_stateful_neurons_delays_and_gap_junctions_are_drawn():
     edges = _edges(source)
     assert set(edges) == {*graph.edges, ("a", "b")}  # the gap junction, once, undirected
     assert f'color="{COLOUR["electrical"]}"' in edges["a", "b"] and "dir=none" in edges["a", "b"]
-    assert "z<SUP>-1</SUP>" in edges["b", "out"] and "z<SUP>-2</SUP>" in edges["out", "a"] and "z<SUP>" not in edges["x", "a"]
+    labels = {m[1]: m[2] for m in re.finditer(r'^\s*"label:([^"]+)" \[(.*)\]$', source, re.M)}  # a label is a node
+    assert "z<SUP>-1</SUP>" in labels["b:out"] and "z<SUP>-2</SUP>" in labels["out:a"] and "z<SUP>" not in labels["x:a"]
     assert "τ 0.1s" in source and "τ 0.2s" in source and "gap junction" in source
     cpg = compile_circuit(CPG, joints=5)
     learnable = to_graphviz(circuit_diagram(cpg.graph)).source

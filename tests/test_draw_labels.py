@@ -3,14 +3,17 @@
 Every joint of the swimmer has two `muscle_contra` synapses crossing at their midpoints; a label at each
 midpoint lies on the other. The boxes here are the drawn text's (graphviz's `-Tjson` text operations, one line
 1.2 font sizes high; matplotlib's rendered label boxes), for the swimmer at several body lengths, with and
-without trained values (longer labels).
+without trained values (longer labels), and for the swimmer with its speed and turn modules (long edges that
+graphviz bends round nodes) and the CPG swimmer (pairs of opposite edges).
 """
 
+import dataclasses
 import itertools
 import json
 import math
 import shutil
 
+import graphviz
 import pytest
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 
@@ -22,26 +25,33 @@ from ncap_graph.draw.labels import label_size
 from ncap_graph.draw.matplotlib_backend import figure
 
 CASES = [(joints, trained) for joints in (3, 5, 9) for trained in (False, True)]
+OTHERS = [(SWIMMER, ["speed", "turn"]), (SWIMMER.parent / "swimmer_cpg.yaml", None)]  # long bent edges; opposite edges
 _LINE = 1.2  # graphviz's line height, in font sizes
 _TEXT_OPS = ("_ldraw_", "_tldraw_", "_hldraw_", "_xldraw_")  # an edge's label, tail, head and external labels
 
 
-def _diagram(joints, trained, modules=None):
-    compiled = compile_circuit(SWIMMER, joints=joints, modules=modules)
+def _diagram(joints, trained, modules=None, circuit=SWIMMER):
+    compiled = compile_circuit(circuit, joints=joints, modules=modules)
     # trained values, 3 significant figures like a run's: the longest labels a trained swimmer has
     weights = {name: -1.2345 for name in compiled.module.named_weights()} if trained else None
     return circuit_diagram(compiled.graph, weights)
 
 
 def _graphviz_label_boxes(diagram):
-    """(edge, left, bottom, right, top) in points of every edge label neato draws, from its text operations."""
-    layout = json.loads(to_graphviz(diagram).pipe(format="json", quiet=True))
+    """(what, left, bottom, right, top) in points of every edge label neato draws (an edge's own label, tail, head
+    or external label, or a label node), from its text operations."""
+    try:
+        layout = json.loads(to_graphviz(diagram).pipe(format="json", quiet=True))
+    except graphviz.CalledProcessError:  # neato's spline router crashes on some layouts: `render` draws them straight
+        layout = json.loads(to_graphviz(dataclasses.replace(diagram, curved=False)).pipe(format="json", quiet=True))
     names = {node["_gvid"]: node["name"] for node in layout["objects"]}
+    drawn = [((names[e["tail"]], names[e["head"]]), e) for e in layout["edges"]]
+    drawn += [(node["name"], node) for node in layout["objects"] if node["name"].startswith("label:")]
     boxes = []
-    for edge in layout["edges"]:
-        for key in (k for k in _TEXT_OPS if k in edge):
+    for what, element in drawn:
+        for key in (k for k in _TEXT_OPS if k in element):
             size, lines = 14.0, []
-            for op in edge[key]:
+            for op in element[key]:
                 if op["op"] == "F":
                     size = op["size"]
                 elif op["op"] == "T":
@@ -49,7 +59,7 @@ def _graphviz_label_boxes(diagram):
                     left = {"l": x, "c": x - width / 2, "r": x - width}[op["align"]]
                     lines.append((left, y - 0.3 * size, left + width, y + (_LINE - 0.3) * size))
             if lines:
-                boxes.append(((names[edge["tail"]], names[edge["head"]]), *_union(lines)))
+                boxes.append((what, *_union(lines)))
     return boxes
 
 
@@ -69,6 +79,14 @@ def test_no_two_graphviz_edge_labels_overlap(joints, trained):
     boxes = _graphviz_label_boxes(diagram)
     assert len(boxes) == sum(bool(edge.label) for edge in diagram.edges)  # every label drawn, once
     assert _overlapping(boxes) == []
+
+
+@pytest.mark.skipif(shutil.which("neato") is None, reason="graphviz's neato is not installed")
+@pytest.mark.parametrize(("circuit", "modules"), OTHERS, ids=["speed-turn", "cpg"])
+@pytest.mark.parametrize("trained", [False, True])
+def test_no_two_graphviz_edge_labels_overlap_with_modules_and_in_the_cpg(circuit, modules, trained):
+    diagram = _diagram(5, trained, modules, circuit)
+    assert _overlapping(_graphviz_label_boxes(diagram)) == []
 
 
 @pytest.mark.parametrize(("joints", "trained"), CASES)

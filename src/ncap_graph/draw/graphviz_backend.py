@@ -4,16 +4,14 @@ from __future__ import annotations
 
 import html
 import io
-import math
 
 import graphviz
 from PIL import Image  # pillow: a matplotlib dependency
 
 from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, DiagramNode, LegendKey, label_runs
-from .labels import BOX_HEIGHT, LABEL_POINTS, label_centre
+from .labels import LABEL_POINTS, label_centre
 
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
-_PORT_LABEL_POINTS = 10  # graphviz's unit of `labeldistance`, in points
 
 
 def palette_png(data: bytes) -> bytes:
@@ -27,7 +25,8 @@ def palette_png(data: bytes) -> bytes:
 def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
     """The diagram for graphviz's `neato`, every node pinned at its position."""
     dot = graphviz.Digraph(diagram.name, engine=ENGINE)
-    dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica")
+    # esep 0: the routes keep no margin round the label nodes (points), which would bend them
+    dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica", esep="0")
     if diagram.title:
         dot.attr(label=diagram.title, labelloc="t", fontsize="16")
     dot.attr(
@@ -39,7 +38,7 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         style="filled",
         fillcolor="white",
     )
-    dot.attr("edge", fontname="Helvetica", fontsize=f"{LABEL_POINTS:g}")
+    dot.attr("edge", fontname="Helvetica")
     for node in diagram.nodes:
         dot.node(node.id, label=html_label(node.label), shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
     nodes = {node.id: node for node in diagram.nodes}
@@ -53,35 +52,29 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         if edge.dashed:
             style["style"] = "dashed"
         if edge.label:
-            style |= _label_style(edge, nodes[edge.u], nodes[edge.v])
+            style["tooltip"] = edge.label  # the SVG's hover text; the label itself is a node of its own
         dot.edge(edge.u, edge.v, **style)
+    for edge in (e for e in diagram.edges if e.label):
+        _label_node(dot, edge, nodes[edge.u], nodes[edge.v])
     _graphviz_legend(dot, diagram)
     return dot
 
 
-def _label_style(edge: DiagramEdge, source: DiagramNode, target: DiagramNode) -> dict[str, str]:
-    """The label centred at its `label_xy`, on a white ground: a tail label, which graphviz centres `labeldistance`
-    x 10 points from where the edge leaves its source's outline, `labelangle` degrees anticlockwise off the edge
-    (graphviz places a plain edge label beside the midpoint, whatever lies there)."""
-    start, end = (source.x, source.y), (target.x, target.y)
-    x, y = label_centre(edge, start, end)
-    heading = math.atan2(end[1] - start[1], end[0] - start[0])
-    rim = _rim(source, end)
-    leaves = (start[0] + rim * math.cos(heading), start[1] + rim * math.sin(heading))
-    distance = math.hypot(x - leaves[0], y - leaves[1])
-    angle = math.degrees(math.atan2(y - leaves[1], x - leaves[0]) - heading) if distance else 0.0
+def label_node_id(u: str, v: str) -> str:
+    """The id of the node that carries the label of edge u -> v."""
+    return f"label:{u}:{v}"
+
+
+def _label_node(dot: graphviz.Digraph, edge: DiagramEdge, source: DiagramNode, target: DiagramNode) -> None:
+    """The edge's label, on a white ground, pinned at its `label_xy`: a node of no size (no obstacle to the routed
+    edges) whose label overflows it, drawn after the edges. Graphviz places an edge's own labels (label, tail and
+    head labels) from the route it chose, which bends round nodes and splits opposite edges: not where
+    `labels.place_labels` measured the room."""
+    x, y = label_centre(edge, (source.x, source.y), (target.x, target.y))
     table = '<table border="0" cellborder="0" cellspacing="0" cellpadding="1" bgcolor="white"><tr><td>{}</td></tr></table>'
-    return {"taillabel": "<" + table.format(html_label(edge.label)[1:-1]) + ">",
-            "labelangle": f"{(angle + 180) % 360 - 180:.2f}", "labeldistance": f"{distance * 72 / _PORT_LABEL_POINTS:.3f}"}
-
-
-def _rim(node: DiagramNode, towards: tuple[float, float]) -> float:
-    """Inches from a node's centre to its outline, in the direction of `towards`."""
-    dx, dy = abs(towards[0] - node.x), abs(towards[1] - node.y)
-    if node.shape != "box":
-        return NODE_INCHES / 2
-    length = math.hypot(dx, dy)
-    return length * min(NODE_INCHES / 2 / dx if dx else math.inf, BOX_HEIGHT / 2 / dy if dy else math.inf)
+    dot.node(label_node_id(edge.u, edge.v), label="<" + table.format(html_label(edge.label)[1:-1]) + ">",
+             shape="plaintext", width="0.01", height="0.01", margin="0", fontsize=f"{LABEL_POINTS:g}",
+             pos=f"{x:.3f},{y:.3f}!", tooltip=f"{edge.u} -> {edge.v}")
 
 
 def html_label(text: str) -> str:

@@ -1,7 +1,7 @@
 """Where an edge's label sits: on or beside its edge, chosen so that no two labels overlap.
 
-Both backends centre a label at its edge's `DiagramEdge.label_xy`, on a white ground (graphviz: a tail label
-placed there; matplotlib: a text box there). At the midpoint, the labels of two edges that cross at their
+Both backends centre a label at its edge's `DiagramEdge.label_xy`, on a white ground (graphviz: a label node
+pinned there; matplotlib: a text box there). At the midpoint, the labels of two edges that cross at their
 middles (the swimmer's two `muscle_contra` synapses of every joint) would lie on top of each other, so each
 label, in the edges' order, takes the place that costs least of a few: at each of `SHARES` of the way along its
 straight line, on the line (interrupting it) or beside it on either side. Overlapping a label placed before it
@@ -22,7 +22,7 @@ from .diagram import NODE_INCHES, DiagramEdge, DiagramNode, label_runs
 
 LABEL_POINTS = 8.0  # the labels' font size
 SHARES = (0.5, 0.45, 0.55, 0.4, 0.6, 0.35, 0.65, 0.3, 0.7, 0.25, 0.75, 0.2, 0.8)  # where along its edge a label may sit
-_CHAR_EM = 0.55  # a character's width in ems (Helvetica's: 0.5-0.56 for lower case and digits)
+_CHAR_EM = 0.6  # a character's width in ems: over what graphviz measures (0.55-0.58 on average) and matplotlib's DejaVu Sans
 _LINE_EM = 1.2
 _GAP = 2 / 72  # inches kept clear around a label
 BOX_HEIGHT = 0.5  # inches: graphviz's default height, which a box node keeps (only its width is set)
