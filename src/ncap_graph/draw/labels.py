@@ -7,8 +7,8 @@ label, in the edges' order, takes the place that costs least of a few: at each o
 straight line, on the line (interrupting it) or beside it on either side. Overlapping a label placed before it
 costs most (only where no place avoids it), then reaching into a node, then covering where two edges cross, then
 each inch of another edge it hides, then its distance from the middle of its edge; a label "group value" too
-wide for any place may go on two lines. A label's box is estimated from its characters (Helvetica's widths at
-`LABEL_POINTS`); tests/test_draw_labels.py measures the boxes graphviz and matplotlib draw.
+wide for any place may go on two lines. A label's box is estimated from its characters (0.6 em each at
+`LABEL_POINTS`: a little over what either backend draws); tests/test_draw_labels.py measures the boxes they draw.
 """
 
 from __future__ import annotations
