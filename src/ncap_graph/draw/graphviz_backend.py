@@ -8,7 +8,8 @@ import io
 import graphviz
 from PIL import Image  # pillow: a matplotlib dependency
 
-from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, LegendKey, label_runs
+from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, DiagramNode, LegendKey, label_runs
+from .labels import LABEL_POINTS, label_centre
 
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
 
@@ -24,7 +25,8 @@ def palette_png(data: bytes) -> bytes:
 def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
     """The diagram for graphviz's `neato`, every node pinned at its position."""
     dot = graphviz.Digraph(diagram.name, engine=ENGINE)
-    dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica")
+    # esep 0: the routes keep no margin round the label nodes (points), which would bend them
+    dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica", esep="0")
     if diagram.title:
         dot.attr(label=diagram.title, labelloc="t", fontsize="16")
     dot.attr(
@@ -36,9 +38,10 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         style="filled",
         fillcolor="white",
     )
-    dot.attr("edge", fontname="Helvetica", fontsize="8")
+    dot.attr("edge", fontname="Helvetica")
     for node in diagram.nodes:
         dot.node(node.id, label=html_label(node.label), shape=node.shape, pos=f"{node.x:.2f},{node.y:.2f}!", tooltip=node.tooltip)
+    nodes = {node.id: node for node in diagram.nodes}
     for edge in diagram.edges:
         style = {
             "color": edge.colour,
@@ -49,10 +52,29 @@ def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
         if edge.dashed:
             style["style"] = "dashed"
         if edge.label:
-            style["label"] = html_label(edge.label)
+            style["tooltip"] = edge.label  # the SVG's hover text; the label itself is a node of its own
         dot.edge(edge.u, edge.v, **style)
+    for edge in (e for e in diagram.edges if e.label):
+        _label_node(dot, edge, nodes[edge.u], nodes[edge.v])
     _graphviz_legend(dot, diagram)
     return dot
+
+
+def label_node_id(u: str, v: str) -> str:
+    """The id of the node that carries the label of edge u -> v."""
+    return f"label:{u}:{v}"
+
+
+def _label_node(dot: graphviz.Digraph, edge: DiagramEdge, source: DiagramNode, target: DiagramNode) -> None:
+    """The edge's label, on a white ground, pinned at its `label_xy`: a node of no size (no obstacle to the routed
+    edges) whose label overflows it, drawn after the edges. Graphviz places an edge's own labels (label, tail and
+    head labels) from the route it chose, which bends round nodes and splits opposite edges: not where
+    `labels.place_labels` measured the room."""
+    x, y = label_centre(edge, (source.x, source.y), (target.x, target.y))
+    table = '<table border="0" cellborder="0" cellspacing="0" cellpadding="1" bgcolor="white"><tr><td>{}</td></tr></table>'
+    dot.node(label_node_id(edge.u, edge.v), label="<" + table.format(html_label(edge.label)[1:-1]) + ">",
+             shape="plaintext", width="0.01", height="0.01", margin="0", fontsize=f"{LABEL_POINTS:g}",
+             pos=f"{x:.3f},{y:.3f}!", tooltip=f"{edge.u} -> {edge.v}")
 
 
 def html_label(text: str) -> str:
