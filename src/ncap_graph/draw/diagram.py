@@ -153,7 +153,9 @@ def _feed_forward(graph: nx.DiGraph) -> nx.DiGraph:
 
 def circuit_diagram(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> Diagram:
     """The circuit; with `weights` (parameter name -> trained value) edges are labelled and sized by them.
-    Each label sits where it overlaps no other (`labels.place_labels`)."""
+
+    Each label sits where it overlaps no other (`labels.place_labels`).
+    """
     from .labels import place_labels  # labels reads this module's names
 
     nodes = [DiagramNode(n, node_label(graph, n, weights), x, y, _node_shape(graph, n), n)

@@ -66,10 +66,12 @@ def label_node_id(u: str, v: str) -> str:
 
 
 def _label_node(dot: graphviz.Digraph, edge: DiagramEdge, source: DiagramNode, target: DiagramNode) -> None:
-    """The edge's label, on a white ground, pinned at its `label_xy`: a node of no size (no obstacle to the routed
-    edges) whose label overflows it, drawn after the edges. Graphviz places an edge's own labels (label, tail and
-    head labels) from the route it chose, which bends round nodes and splits opposite edges: not where
-    `labels.place_labels` measured the room."""
+    """The edge's label, on a white ground, pinned at its `label_xy`.
+
+    A node of no size (no obstacle to the routed edges) whose label overflows it, drawn after the edges.
+    Graphviz places an edge's own labels (label, tail and head labels) from the route it chose, which bends round
+    nodes and splits opposite edges: not where `labels.place_labels` measured the room.
+    """
     x, y = label_centre(edge, (source.x, source.y), (target.x, target.y))
     table = '<table border="0" cellborder="0" cellspacing="0" cellpadding="1" bgcolor="white"><tr><td>{}</td></tr></table>'
     dot.node(label_node_id(edge.u, edge.v), label="<" + table.format(html_label(edge.label)[1:-1]) + ">",

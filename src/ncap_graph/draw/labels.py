@@ -54,8 +54,11 @@ def label_centre(edge: DiagramEdge, source: Point, target: Point) -> Point:
 
 
 def place_labels(nodes: Sequence[DiagramNode], edges: Sequence[DiagramEdge]) -> list[DiagramEdge]:
-    """The edges, each labelled one with the `label_xy` where its label overlaps no label placed before it
-    (where a place allows) and, at the least cost, covers no node and hides little of other edges."""
+    """The edges, each labelled one with the `label_xy` its label is drawn at.
+
+    There its label overlaps no label placed before it (where a place allows) and, at the least cost, covers no
+    node and hides little of other edges.
+    """
     pos = {node.id: (node.x, node.y) for node in nodes}
     segments = [(pos[edge.u], pos[edge.v]) for edge in edges]
     crossings = [point for a, b in itertools.combinations(segments, 2) if (point := _crossing(*a, *b))]
@@ -91,8 +94,10 @@ def _texts(label: str) -> list[tuple[str, float]]:
 
 
 def _places(source: Point, target: Point, width: float, height: float) -> list[tuple[Point, float]]:
-    """Where a label may sit, each with its cost of being away from the edge's middle: at each of `SHARES`, on
-    the line or beside it on either side, clear of it by `_GAP`."""
+    """Where a label may sit, each with its cost of being away from the edge's middle.
+
+    At each of `SHARES`, on the line or beside it on either side, clear of it by `_GAP`.
+    """
     length = math.hypot(target[0] - source[0], target[1] - source[1]) or 1.0
     nx, ny = (source[1] - target[1]) / length, (target[0] - source[0]) / length  # the unit normal, to the left
     clear = abs(nx) * width / 2 + abs(ny) * height / 2 + _GAP
