@@ -28,7 +28,8 @@ import torch
 
 from ncap_graph import compile_circuit
 from ncap_graph.data.datasets import load_dataset
-from ncap_graph.data.importer import ImportOptions, import_circuit
+from ncap_graph.data.importer import import_circuit
+from ncap_graph.data.options import ImportOptions
 from ncap_graph.language.errors import CircuitWarning
 
 ROOT = Path(__file__).resolve().parent.parent

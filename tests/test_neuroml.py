@@ -13,7 +13,8 @@ from ncap_graph.cli import compile_main
 from ncap_graph.compiler.ir import Parameter
 from ncap_graph.compiler.pipeline import compile_circuit
 from ncap_graph.data.datasets import load_dataset
-from ncap_graph.data.importer import ImportOptions, imported
+from ncap_graph.data.importer import imported
+from ncap_graph.data.options import ImportOptions
 from ncap_graph.interchange import lems_types, parity
 from ncap_graph.interchange.neuroml import effective_values, export_neuroml, network_id
 from ncap_graph.language.errors import CircuitWarning

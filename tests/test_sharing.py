@@ -12,7 +12,8 @@ from ncap_graph import CircuitError, compile_circuit, load_circuit_text
 from ncap_graph.cli import compile_main, import_main
 from ncap_graph.compiler.pipeline import set_weights
 from ncap_graph.data.datasets import load_dataset
-from ncap_graph.data.importer import ImportOptions, imported
+from ncap_graph.data.importer import imported
+from ncap_graph.data.options import ImportOptions
 from ncap_graph.data.sharing import dv_folds
 from ncap_graph.language.errors import CircuitWarning
 from ncap_graph.plumbing import run_cli

@@ -323,7 +323,7 @@ def _output_file(name: str) -> Path:
 def _import_parser() -> argparse.ArgumentParser:
     from .data.body import MOTOR_CIRCUIT
     from .data.datasets import DATASETS
-    from .data.importer import DEFAULT_SIGNS, TABLE_ABOVE
+    from .data.options import DEFAULT_SIGNS, TABLE_ABOVE
 
     parser = argparse.ArgumentParser(
         prog="ncap-import", description="Import published wiring (a cect dataset, an edge-list CSV or a NeuroML 2 "
@@ -403,7 +403,7 @@ def _sharing_arguments(parser: argparse.ArgumentParser) -> None:
 def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output: Path):
     """The import options the command line gives, checked."""
     from .data.classes import DEFAULT_RULES
-    from .data.importer import DEFAULT_SIGNS, ImportOptions
+    from .data.options import DEFAULT_SIGNS, ImportOptions
 
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
     pair_signs = _pairs("--pair-sign", args.pair_sign, key=_class_pair)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import warnings
 from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass, field
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -95,10 +96,17 @@ class Compiled:
     circuit: Circuit
     options: CompileOptions
     instance: Instance
-    graph: nx.DiGraph
     plan: Plan
     module: CircuitModule
     warnings: list[str] = field(default_factory=list)
+
+    @cached_property
+    def graph(self) -> nx.DiGraph:
+        """The instance's networkx view with each synapse's parameter, built on first use.
+
+        A large connectome's takes a while, and training never reads it.
+        """
+        return self.instance.to_networkx(self.plan.parameters)
 
     @property
     def n_parameters(self) -> int:
@@ -106,6 +114,7 @@ class Compiled:
         return len(self.plan.parameters)
 
 
+@without_cycle_collection()  # loading and compiling in one pause
 def compile_circuit(
     circuit: Circuit | str | Path,
     joints: int,
@@ -197,15 +206,14 @@ def compile_with_options(circuit: Circuit, options: CompileOptions) -> Compiled:
         if not any(n.role == "output" for n in instance.neurons):
             raise CircuitError(Location(circuit.file, None, "modules"), "no output neuron is left with these modules")
         plan = make_plan(circuit, instance, options.weight_sharing, options.sign_constraints, options.init, options.seed)
-        graph = instance.to_networkx(plan.parameters)
         module = CircuitModule(plan, execution=options.execution)
         if plan.dynamics is not None:
-            _warn_unstable(circuit, graph, plan, module)
+            _warn_unstable(circuit, instance, plan, module)
     messages = [str(w.message) for w in caught if issubclass(w.category, CircuitWarning)]
-    return Compiled(circuit, options, instance, graph, plan, module, messages)
+    return Compiled(circuit, options, instance, plan, module, messages)
 
 
-def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: CircuitModule) -> None:
+def _warn_unstable(circuit: Circuit, instance: Instance, plan: Plan, module: CircuitModule) -> None:
     """Warn, per neuron class, where an explicit Euler substep may diverge at the initial values.
 
     With gap junctions of total conductance g into a neuron, the step is stable if dt / tau (1 + 2 g) < 2 (Gershgorin's bound);
@@ -225,7 +233,7 @@ def _warn_unstable(circuit: Circuit, graph: nx.DiGraph, plan: Plan, module: Circ
     worst: dict[str, tuple[float, str]] = {}
     for k, unit in enumerate(dyn.units):
         factor = rate[k] * (1 + 2 * conductance[k])
-        cls = graph.nodes[unit]["cls"]
+        cls = instance.neuron(unit).cls
         if factor >= 2 and factor > worst.get(cls, (0.0, ""))[0]:
             worst[cls] = (factor, f"{unit}: dt / tau = {rate[k]:.3g}, gap conductance {conductance[k]:.3g}")
     for cls, (factor, detail) in worst.items():

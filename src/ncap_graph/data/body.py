@@ -17,7 +17,7 @@ from ..plumbing import Location, did_you_mean
 from .datasets import Connectome
 
 if TYPE_CHECKING:
-    from .importer import ImportOptions
+    from .options import ImportOptions
 
 MUSCLES_PER_ROW = 24
 MUSCLE_CLASSES = {"MD": "dorsal", "MV": "ventral"}

@@ -72,7 +72,8 @@ class Connectome:
 
         >>> import ncap_graph as ng
         >>> from ncap_graph.data.datasets import Connectome
-        >>> from ncap_graph.data.importer import ImportOptions, import_circuit
+        >>> from ncap_graph.data.importer import import_circuit
+        >>> from ncap_graph.data.options import ImportOptions
         >>> wiring = Connectome(["VB01", "VB02", "DB01", "MDL01", "MDL02", "MVL01", "MVL02"])
         >>> wiring.chemical.update({("VB01", "MVL01"): 5.0, ("VB02", "MVL02"): 4.0, ("DB01", "MDL01"): 2.0})
         >>> wiring.transmitters.update({cell: ("Acetylcholine",) for cell in ("VB01", "VB02", "DB01")})

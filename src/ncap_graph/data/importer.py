@@ -28,9 +28,8 @@ import difflib
 import fnmatch
 import re
 import warnings
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
-from pathlib import Path
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
 from typing import Any
 
 from ..language.errors import CircuitError, CircuitWarning
@@ -47,11 +46,11 @@ from .body import (
     split_lumped_muscles,
     with_muscles,
 )
-from .classes import DEFAULT_RULES, classify
+from .classes import classify
 from .datasets import Connectome
+from .options import TABLE_ABOVE, ImportOptions
 from .sharing import (
     AUTO_MAX_PARAMETERS,
-    CELL_TYPES,
     Sharing,
     check_active,
     class_types,
@@ -59,42 +58,6 @@ from .sharing import (
     explicit_folds,
     read_cell_types,
 )
-
-TABLE_ABOVE = 10_000  # contacts: a larger connectome's synapses are written as a table, which YAML reads ~10x faster
-DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitatory", "Glutamate": "excitatory"}
-
-
-@dataclass
-class ImportOptions:
-    """How `import_circuit` turns wiring into a circuit; each field is the `ncap-import` option of its name (see its comment)."""
-
-    cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`
-    exclude: Sequence[str] = ()
-    rules: Sequence[str] = DEFAULT_RULES
-    # cells (glob patterns) that are the body's dorsal / ventral muscles, for wiring without C. elegans muscle names
-    dorsal_muscles: Sequence[str] = ()
-    ventral_muscles: Sequence[str] = ()
-    sharing: str = "auto"  # a rule of `sharing.RULES`
-    folds: Sequence[str] | None = None  # "dv" and/or NAME=A,B folds; None: dv when the rule is factorised
-    active: Sequence[str] | None = None  # classes whose gains start at +-1; None: the motor circuit's (else every class)
-    inactive_gain: float = 0.25  # the other classes' gains start at +-inactive_gain (see `sharing`)
-    cell_types: str | Path = CELL_TYPES  # the type rule's table, CSV cell,type
-    signs: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_SIGNS))  # transmitter -> sign
-    pair_signs: Mapping[tuple[str, str], str] = field(default_factory=dict)  # (pre class, post class) -> sign
-    learn_signs: bool = False  # every chemical group unsigned: the signs are learnt, not taken from data
-    gap_junctions: bool = True
-    drive: Sequence[str] | None = None  # classes at rest 1; None: AVB where selected
-    proprioception: Mapping[str, str] | None = None  # class -> side sensing stretch; None: NCAP_PROPRIOCEPTION's selected
-    oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
-    tau: float = 0.03  # time constant of every neuron class, s: one control step (at 0.1 s the circuit lags the body)
-    learn_tau: bool = False  # a learnable time constant per class (a positive group) instead of a fixed one
-    strength: float = 0.1  # a typical chemical contact's initial weight between neurons (over the mean count)
-    gap_strength: float = 0.01  # a typical gap junction's initial conductance (over the mean count)
-    nmj_strength: float = 3.0  # a typical neuromuscular synapse's initial weight (over the mean count)
-    muscles: str = "joint"  # "joint": a motor neuron drives its own joint's muscles; "cell": each muscle's joint
-    synapses: str = "auto"  # "list", "table" (a synapse_table row per contact) or "auto": the table above TABLE_ABOVE
-    name: str = ""
-    command: str = ""  # the command line that wrote the file, for its header
 
 
 @dataclass
