@@ -31,8 +31,9 @@ def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, 
          video: str | Path | None = None, overlay: bool = False, recorder: ActivityRecorder | None = None) -> list[float]:
     """Scores of `episodes` episodes.
 
-    With `video`, the first episode is rendered to that file (with `overlay`, step, time, last reward and score so far in each
-    frame's corner); `recorder` sees every step of the first episode.
+    With `video`, the first episode is rendered to that file, a frame per state from the start to the end (with `overlay`,
+    step, time, last reward and score so far in each frame's corner: the last frame's score is the episode's); `recorder`
+    sees every step of the first episode.
     """
     env = make_env(spec, seed)
     dt = env.control_timestep()
@@ -41,11 +42,13 @@ def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, 
     try:
         for episode in range(episodes):
             time_step, step, score, reward = env.reset(), 0, 0.0, 0.0
-            while not time_step.last():
+            while True:
                 if video and episode == 0:
                     frame = env.physics.render(*FRAME_SIZE, camera_id=0)
                     text = f"step {step}   t {step * dt:.2f} s\nreward {reward:.2f}   score {score:.1f}"
                     frames.append(draw_overlay(frame, text) if overlay else frame)
+                if time_step.last():
+                    break
                 observation = flatten_observation(time_step, step, spec.max_steps)
                 action = act(observation[None])[0]
                 time_step = env.step(action)

@@ -1,5 +1,6 @@
 """ncap-play: scores a run's policy and writes a headless video (optionally overlaid); bad input exits 2."""
 
+import re
 import shutil
 from pathlib import Path
 
@@ -34,7 +35,7 @@ def test_play_prints_scores_and_writes_a_video_with_one_frame_per_step(tiny_run,
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("episode 0: ") and out[1].startswith("episode 1: ") and out[2].startswith("mean: ")
     frames = iio.imread(video)
-    assert frames.shape == (10, 240, 320, 3)  # 0.3 s at 0.03 s per step
+    assert frames.shape == (11, 240, 320, 3)  # 0.3 s at 0.03 s per step: the start and the state after each step
     assert frames.std() > 5  # a rendered scene, not a blank frame
 
 
@@ -48,7 +49,7 @@ def _played_frames(run: Run, monkeypatch, *options: str) -> np.ndarray:
 
 def test_overlaid_frames_differ_from_plain_ones_only_in_the_overlay_corner(tiny_run, monkeypatch):
     plain, overlaid = _played_frames(tiny_run, monkeypatch), _played_frames(tiny_run, monkeypatch, "--overlay")
-    assert plain.shape == overlaid.shape == (10, 240, 320, 3)
+    assert plain.shape == overlaid.shape == (11, 240, 320, 3)
     height, width = play.OVERLAY_BOX
     changed = (plain != overlaid).any(axis=-1)
     assert changed[:, :height, :width].any(axis=(1, 2)).all()  # every frame carries it
@@ -123,3 +124,12 @@ def test_a_shorter_time_limit_plays_the_start_of_a_longer_one(tmp_path):
     assert (short.steps, long.steps) == (10, 20)
     for key in ("actions", "rewards", "activity"):
         np.testing.assert_array_equal(getattr(short, key), getattr(long, key)[:10])
+
+
+def test_the_last_overlaid_frame_shows_the_episodes_score(tiny_run, monkeypatch, capsys):
+    texts = []
+    monkeypatch.setattr(play, "draw_overlay", lambda frame, text: texts.append(text) or frame)
+    _played_frames(tiny_run, monkeypatch, "--overlay")
+    printed = re.search(r"episode 0: ([-\d.]+)", capsys.readouterr().out)
+    assert texts[0].startswith("step 0 ") and texts[-1].startswith("step 10 ")
+    assert texts[-1].endswith(f"score {float(printed.group(1)):.1f}")
