@@ -21,7 +21,22 @@ DEFAULT_RULES: tuple[str, ...] = (
 
 
 def classify(cells: Sequence[str], rules: Sequence[str]) -> dict[str, tuple[str, int | None]]:
-    """Each cell's (class, index along the body or None)."""
+    """Each cell's (class, index along the body or None).
+
+    Args:
+        cells: The cell names.
+        rules: Regular expressions, tried in order, with a `class` group and for repeating cells an `index` group.
+
+    Returns:
+        Cell -> (class, index); a cell no rule matches loses a final L or R where its mirror cell exists.
+
+    Raises:
+        CircuitError: A rule is not a regular expression, has no `class` group, or its `index` is not digits.
+
+    Examples:
+        >>> classify(["VB01", "VB11", "AVBL", "AVBR", "AVL"], DEFAULT_RULES)
+        {'VB01': ('VB', 1), 'VB11': ('VB', 11), 'AVBL': ('AVB', None), 'AVBR': ('AVB', None), 'AVL': ('AVL', None)}
+    """
     compiled = []
     for rule in rules:
         try:

@@ -101,7 +101,12 @@ class Sharing:
 
 
 def dv_folds(classes: Sequence[str], signs: Mapping[str, str]) -> dict[str, str]:
-    """Pairs of classes that differ by one dorsal/ventral letter, first (DA/VA) or last (SMDD/SMDV), same sign."""
+    """Pairs of classes that differ by one dorsal/ventral letter, first (DA/VA) or last (SMDD/SMDV), same sign.
+
+    Examples:
+        >>> dv_folds(["DA", "VA", "SMDD", "SMDV", "DD", "VD", "AVB"], {"DD": "inhibitory", "VD": "inhibitory"})
+        {'DA': 'A', 'VA': 'A', 'SMDD': 'SMD', 'SMDV': 'SMD', 'DD': 'D', 'VD': 'D'}
+    """
     names, out = set(classes), {}
     for cls in classes:
         for stem, ventral in ((cls[1:], "V" + cls[1:]) if cls.startswith("D") else (None, None),
@@ -146,7 +151,13 @@ def check_active(active: Sequence[str], classes: Sequence[str]) -> None:
 
 
 def read_cell_types(path: str | Path) -> dict[str, str]:
-    """A cell-type table: CSV with columns `cell` and `type`, one row per cell; each mistake is located."""
+    """A cell-type table: CSV with columns `cell` and `type`, one row per cell; each mistake is located.
+
+    Examples:
+        >>> types = read_cell_types(CELL_TYPES)  # Cook 2019's neuron types, shipped with the package
+        >>> types["AVBL"], types["DB1"], types["ASEL"]
+        ('interneuron', 'motor', 'sensory')
+    """
     where = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8-sig")

@@ -33,7 +33,12 @@ _DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter, wh
 
 
 def is_table_token(value: str) -> bool:
-    """Whether a name can be written as one cell of the table (no blanks, not a comment, not `-`)."""
+    """Whether a name can be written as one cell of the table (no blanks, not a comment, not `-`).
+
+    Examples:
+        >>> is_table_token("AVBL"), is_table_token("cell 1"), is_table_token("#x"), is_table_token("-")
+        (True, False, False, False)
+    """
     return value != UNSET and bool(_TOKEN.match(value))
 
 
@@ -139,6 +144,14 @@ def table_text(synapses: Iterable[Mapping[str, Any]]) -> str:
     """The rows of `synapses` (entries with contacts maps, as a `synapses:` list writes them) as a table whose columns line up.
 
     A column no synapse sets is left out.
+
+    Examples:
+        >>> synapse = {"from": "AVB", "to": "VB", "group": ["out_AVB", "in_VB"], "scale": 0.5,
+        ...            "map": {"contacts": [["AVBL", "VB1", 3], ["AVBR", "VB1", 2]]}}
+        >>> print(table_text([synapse]), end="")
+        from to group         scale pre  post count
+        AVB  VB out_AVB*in_VB 0.5   AVBL VB1  3
+        AVB  VB out_AVB*in_VB 0.5   AVBR VB1  2
     """
     rows = []
     for synapse in synapses:
@@ -162,6 +175,13 @@ def tabulated(data: Mapping[str, Any]) -> dict[str, Any]:
     """Circuit data with its synapses from data (contacts maps) moved into a `synapse_table`, written last.
 
     A synapse the table cannot hold (a name with a blank, a module, a note) stays.
+
+    Examples:
+        >>> data = {"name": "c", "synapses": [{"from": "q", "to": "A", "weight": 1},
+        ...                                   {"from": "A", "to": "B", "weight": 1, "map": {"contacts": [["A1", "B1", 2]]}}]}
+        >>> table = tabulated(data)
+        >>> table["synapses"], list(table)
+        ([{'from': 'q', 'to': 'A', 'weight': 1}], ['name', 'synapses', 'synapse_table'])
     """
     rows, kept = [], []
     for synapse in data.get("synapses", []):
