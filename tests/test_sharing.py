@@ -213,10 +213,13 @@ def test_a_users_cell_type_table_types_another_species(tmp_path):
 
 
 @pytest.mark.parametrize(("table", "message"), [
-    ("cell,kind\nAVBL,inter\n", "types.csv:1: expected the header 'cell,type'"),
-    ("cell,type\nAVBL,inter\nAVBL,motor\n", "types.csv:3: cell 'AVBL' is typed twice"),
-    ("cell,type\n\nAVBL,two words\n", "types.csv:3: expected a cell and a type"),
-    ("cell,type\nAVBL\n", "types.csv:2: expected a cell and a type"),
+    ("cell,kind\nAVBL,inter\n", "types.csv:1: header: missing column 'type' (the header must name cell and type)"),
+    ("cell,type\nAVBL,inter\nAVBL,motor\n", "types.csv:3: cell: cell 'AVBL' is typed twice"),
+    ("cell,type\n\nAVBL,two words\n", "types.csv:3: type: expected a cell and a type (a word of letters and digits), "
+     "got 'AVBL', 'two words'"),
+    ("cell,type\nAVBL\n", "types.csv:2: type: expected a cell and a type"),
+    ("cell,type\n,inter\n", "types.csv:2: cell: expected a cell and a type"),
+    ("cell,type\nAVBL,inter,extra\n", "types.csv:2: row: expected 2 fields, got 3"),
     ("cell,type\nNOSUCH,inter\n", "--sharing type: no selected cell has a type in"),
     (None, "types.csv: cannot read the cell-type table: No such file or directory"),
 ])

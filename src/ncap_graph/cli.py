@@ -404,6 +404,7 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
     """The import options the command line gives, checked."""
     from .data.classes import DEFAULT_RULES
     from .data.options import DEFAULT_SIGNS, ImportOptions
+    from .data.sharing import CELL_TYPES
 
     signs = {**DEFAULT_SIGNS, **_pairs("--sign", args.sign)}
     pair_signs = _pairs("--pair-sign", args.pair_sign, key=_class_pair)
@@ -424,8 +425,8 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
         dorsal_muscles=_list(args.dorsal_muscles), ventral_muscles=_list(args.ventral_muscles),
         rules=(*args.class_rule, *DEFAULT_RULES),
         sharing=args.sharing, folds=folds, active=None if args.active is None else _list(args.active),
-        inactive_gain=args.inactive_gain, **({"cell_types": args.cell_types} if args.cell_types else {}),
-        signs=signs, pair_signs=pair_signs, learn_signs=args.learn_signs,
+        inactive_gain=args.inactive_gain, cell_types=args.cell_types or CELL_TYPES, signs=signs, pair_signs=pair_signs,
+        learn_signs=args.learn_signs,
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
         oscillators=not args.no_oscillators, muscles=args.muscles, synapses=args.synapses, tau=args.tau,

@@ -240,7 +240,7 @@ def read_csv(path: str | Path) -> Connectome:
     where = str(path)
     out = Connectome([], source=f"edge list {Path(path).name}", citation="")
     seen: dict[str, None] = {}
-    for line, row in _csv_rows(path):
+    for line, row in csv_rows(path):
         pre, post = (_cell(row[key], Location(where, line, key)) for key in ("pre", "post"))
         kind = row["kind"]
         if kind not in ("chemical", "electrical"):
@@ -274,13 +274,16 @@ def read_csv(path: str | Path) -> Connectome:
     return out
 
 
-def _csv_rows(path: str | Path) -> Iterator[tuple[int, dict[str, str]]]:
-    """An edge list's rows as (the file's line where the row starts, {column: stripped text}), blank lines skipped.
+def csv_rows(path: str | Path, what: str = "edge list", required: tuple[str, ...] = CSV_COLUMNS,
+             hint: str = "the header must name pre, post, kind, count and optionally transmitter or sign",
+             ) -> Iterator[tuple[int, dict[str, str]]]:
+    """A CSV file's rows as (the file's line where the row starts, {column: stripped text}), blank lines skipped.
 
-    A leading byte-order mark (as spreadsheet programs write) is dropped.
+    A leading byte-order mark (as spreadsheet programs write) is dropped. The header must name the `required`
+    columns, each once; a row may be shorter than the header (its missing fields are empty), not longer.
     """
     where = str(path)
-    reader = csv.reader(io.StringIO(read_source(path, "edge list").removeprefix("\ufeff")))
+    reader = csv.reader(io.StringIO(read_source(path, what).removeprefix("\ufeff")))
     columns: list[str] | None = None
     while True:
         line = reader.line_num + 1
@@ -294,20 +297,19 @@ def _csv_rows(path: str | Path) -> Iterator[tuple[int, dict[str, str]]]:
             continue
         if columns is None:
             columns = [c.strip() for c in fields]
-            _check_header(columns, where, line)
+            _check_header(columns, where, line, required, hint)
             continue
         if len(fields) > len(columns):
             raise CircuitError(Location(where, line, "row"), f"expected {len(columns)} fields, got {len(fields)}")
         yield line, {c: (fields[k].strip() if k < len(fields) else "") for k, c in enumerate(columns)}
     if columns is None:
-        _check_header([], where, 1)
+        _check_header([], where, 1, required, hint)
 
 
-def _check_header(columns: list[str], where: str, line: int) -> None:
-    missing = [c for c in CSV_COLUMNS if c not in columns]
+def _check_header(columns: list[str], where: str, line: int, required: tuple[str, ...], hint: str) -> None:
+    missing = [c for c in required if c not in columns]
     if missing:
-        raise CircuitError(Location(where, line, "header"), f"missing column '{missing[0]}'",
-                           f"the header must name {', '.join(CSV_COLUMNS)} and optionally transmitter or sign")
+        raise CircuitError(Location(where, line, "header"), f"missing column '{missing[0]}'", hint)
     twice = next((c for k, c in enumerate(columns) if c and c in columns[:k]), None)
     if twice:
         raise CircuitError(Location(where, line, "header"), f"column '{twice}' is named twice")

@@ -340,9 +340,12 @@ class _Writer:
         motor = [name for name in MOTOR_CIRCUIT if name in neurons]
         active = o.active if o.active is not None else motor or neurons
         check_active(active, list(self.by_class))
-        labels = ({name: self.transmitter(name) for name in neurons} if rule == "transmitter" else class_types(
-            {k: [c.name for c in v] for k, v in self.by_class.items()}, MUSCLE_CLASSES, read_cell_types(o.cell_types),
-            str(o.cell_types)) if rule == "type" else {})
+        labels: dict[str, str] = {}  # a class's transmitter or cell type, for the rules that share by them
+        if rule == "transmitter":
+            labels = {name: self.transmitter(name) for name in neurons}
+        elif rule == "type":
+            cells = {name: [c.name for c in members] for name, members in self.by_class.items()}
+            labels = class_types(cells, MUSCLE_CLASSES, read_cell_types(o.cell_types), str(o.cell_types))
         return Sharing(rule, tuple(folds), fold, frozenset(active), o.inactive_gain, labels)
 
     def chemical_pairs(self) -> dict[tuple[str, str], dict[tuple[str, str], float]]:

@@ -26,7 +26,6 @@ undulate (whole Cook 2019: 23.7); at 0.25 the ring rests, the motor circuit swim
 
 from __future__ import annotations
 
-import csv
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -35,6 +34,7 @@ from typing import Any
 
 from ..language.errors import CircuitError
 from ..plumbing import Location, did_you_mean
+from .datasets import csv_rows
 
 RULES = ("auto", "class", "factorised", "transmitter", "type", "fixed")
 CELL_TYPES = Path(__file__).resolve().parent / "cell_types.csv"
@@ -158,21 +158,14 @@ def read_cell_types(path: str | Path) -> dict[str, str]:
         >>> types["AVBL"], types["DB1"], types["ASEL"]
         ('interneuron', 'motor', 'sensory')
     """
-    where = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CircuitError(Location(where), f"cannot read the cell-type table: {getattr(exc, 'strerror', None) or exc}") from None
-    rows = [(k, row) for k, row in enumerate(csv.reader(text.splitlines()), 1) if any(v.strip() for v in row)]
-    if not rows or [v.strip() for v in rows[0][1]] != ["cell", "type"]:
-        raise CircuitError(Location(where, rows[0][0] if rows else 1), "expected the header 'cell,type'")
     types: dict[str, str] = {}
-    for line, row in rows[1:]:
-        if len(row) != 2 or not row[0].strip() or not re.fullmatch(r"[A-Za-z][A-Za-z0-9]*", row[1].strip()):
-            raise CircuitError(Location(where, line), f"expected a cell and a type (a word of letters and digits), got {row}")
-        cell, cell_type = row[0].strip(), row[1].strip()
+    for line, row in csv_rows(path, "cell-type table", ("cell", "type"), "the header must name cell and type"):
+        cell, cell_type = row["cell"], row["type"]
+        if not cell or not re.fullmatch(r"[A-Za-z][A-Za-z0-9]*", cell_type):
+            raise CircuitError(Location(str(path), line, "type" if cell else "cell"),
+                               f"expected a cell and a type (a word of letters and digits), got {cell!r}, {cell_type!r}")
         if cell in types:
-            raise CircuitError(Location(where, line), f"cell '{cell}' is typed twice")
+            raise CircuitError(Location(str(path), line, "cell"), f"cell '{cell}' is typed twice")
         types[cell] = cell_type
     return types
 

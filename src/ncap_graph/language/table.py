@@ -194,7 +194,8 @@ def _tabular(synapse: Mapping[str, Any]) -> bool:
     index_map, group = synapse.get("map"), synapse.get("group")
     if not (isinstance(index_map, Mapping) and "contacts" in index_map) or set(synapse) - {*_SYNAPSE, "map"}:
         return False
-    names = [synapse["from"], synapse["to"], *(group if isinstance(group, list) else [group or "-x"])]
+    groups = group if isinstance(group, list) else [group] if group is not None else []
+    names = [synapse["from"], synapse["to"], *groups]
     names += [cell for a, b, _ in index_map["contacts"] for cell in (a, b)]
     return all(isinstance(name, str) and is_table_token(name) for name in names)
 
