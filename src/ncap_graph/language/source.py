@@ -20,7 +20,7 @@ _FLOAT_12 = re.compile(r"^[-+]?(?:\.[0-9]+|[0-9]+(?:\.[0-9]*)?)[eE][-+]?[0-9]+$"
 def _with_yaml12_floats(base: type) -> type:
     """A subclass of the loader `base` that also reads YAML 1.2 floats with an exponent and no dot as numbers.
 
-    (a quoted '5e-2' stays text: only plain scalars are resolved).
+    A quoted '5e-2' stays text: only plain scalars are resolved.
     """
     loader = type(f"{base.__name__}12", (base,), {})
     loader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT_12, list("-+0123456789."))
