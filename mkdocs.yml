@@ -3,6 +3,11 @@ site_name: ncap-graph
 site_description: A connectome graph compiler for C. elegans-style circuits, and the swimmer they control
 docs_dir: docs
 site_dir: site
+# Where the site is served, for its 404 page and canonical links (the default is `mkdocs serve`'s address; set
+# NCAP_SITE_URL to the published address, subpath included), and the code's repository, linked in every page's
+# header once NCAP_REPO_URL names it: the project has no public address of its own yet.
+site_url: !ENV [NCAP_SITE_URL, "http://127.0.0.1:8000/"]
+repo_url: !ENV [NCAP_REPO_URL, null]
 strict: true
 validation:
   anchors: warn  # with strict: a link to a missing #section fails the build

@@ -212,9 +212,15 @@ def test_every_command_has_its_help_in_the_command_reference():
 
 
 def test_the_site_builds_strictly(tmp_path):
+    """Served under a subpath (NCAP_SITE_URL) with a repository (NCAP_REPO_URL): 404 page and header follow."""
+    published = {"NCAP_SITE_URL": "https://example.org/docs/ncap-graph/", "NCAP_REPO_URL": "https://example.org/code"}
     done = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
-                          cwd=ROOT, capture_output=True, text=True, env={**os.environ, "NO_MKDOCS_2_WARNING": "1"})
+                          cwd=ROOT, capture_output=True, text=True,
+                          env={**os.environ, "NO_MKDOCS_2_WARNING": "1", **published})
     assert done.returncode == 0, done.stderr[-5000:]
+    missing_page = (tmp_path / "site" / "404.html").read_text()
+    assert 'href="/docs/ncap-graph/assets/' in missing_page  # its styles load from any depth under the subpath
+    assert 'href="https://example.org/code"' in (tmp_path / "site" / "index.html").read_text()
     reference = (tmp_path / "site" / "api" / "ncap_graph" / "index.html").read_text()
     for section in ("Parameters:", "Returns:", "Raises:", "Attributes:", "Examples:"):  # Google docstrings, rendered
         assert section in reference, section
