@@ -179,7 +179,11 @@ def transfer_table(study: Study) -> list[dict[str, str]]:
 
 
 def score_chart(study: Study) -> bytes:
-    """Horizontal bars per group: the untrained and the final test score, mean with 95% CI over seeds."""
+    """Horizontal bars per group: the untrained and the final test score, their mean over seeds and every seed.
+
+    With a few seeds a t-interval is wider than the score's range (at 3 seeds it is 2.5 standard deviations each
+    side), so the chart shows each seed's score as a dot over its bar: what the data is, not an extrapolation.
+    """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -188,12 +192,15 @@ def score_chart(study: Study) -> bytes:
     y = np.arange(len(groups))
     for offset, column, name, colour in ((-0.2, "score_at_0", "untrained (step 0)", PALETTE[4]),
                                          (0.2, "final_score", "final", PALETTE[0])):
-        estimates = [Estimate.of(_numbers(rows, column)) for rows in groups.values()]
-        ax.barh(y + offset, [e.mean for e in estimates], height=0.38, xerr=[e.half_width for e in estimates],
-                color=colour, label=name, error_kw={"elinewidth": 1, "capsize": 2})
+        seeds = [_numbers(rows, column) for rows in groups.values()]
+        ax.barh(y + offset, [statistics.fmean(v) if v else np.nan for v in seeds], height=0.38, color=colour,
+                alpha=0.55, label=f"{name}: mean")
+        points = np.array([(value, row + offset) for row, values in enumerate(seeds) for value in values])
+        if len(points):
+            ax.scatter(points[:, 0], points[:, 1], s=9, color=colour, edgecolors="black", linewidths=0.4, zorder=3)
     ax.set_yticks(y, [textwrap.fill(label, 34) for label in groups], fontsize=8)
     ax.invert_yaxis()
-    ax.set_xlabel("test score, mean ± 95% CI over seeds")
+    ax.set_xlabel("test score: bars the mean over seeds, dots each seed")
     ax.grid(axis="x", alpha=0.3)
     ax.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, frameon=False)
     fig.tight_layout()
@@ -326,7 +333,7 @@ def _curves_and_scores(study: Study, split: str | None, written: list[Path]) -> 
     path = study.path / "scores.png"
     atomic_write_bytes(path, score_chart(study))
     written.append(path)
-    blocks.append(("img", path.name, "test score of the untrained policy (step 0) and the final one, mean ± 95% CI"))
+    blocks.append(("img", path.name, "test score of the untrained policy (step 0) and the final one: mean and each seed"))
     budgets = ", ".join(c.removeprefix("score_at_") for c in study.budgets)
     blocks.append(("p", f"Test score: the mean over each run's test episodes; at N steps: the last test within N steps "
                         f"(budgets {budgets}); AUC: the area under the score curve from step 0, divided by the steps; "
