@@ -80,7 +80,7 @@ plugins:
             show_source: false
             show_root_heading: true
             members_order: source
-            filters: ["!^_"]
+            filters: public  # a module's `__all__` (tests/test_api_examples.py holds each to the full form)
             heading_level: 2
             show_signature_annotations: true  # the types the code declares
             separate_signature: true

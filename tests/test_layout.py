@@ -1,4 +1,8 @@
-"""The code's shape: sizes a reader can hold, no import cycle, and the seams between the packages."""
+"""The code's shape: sizes a reader can hold, no import cycle, and the seams between the packages.
+
+The size limits count code: docstrings (the API reference's arguments, returns and examples) are not counted, so
+documenting a function in full never forces it apart.
+"""
 
 import ast
 from pathlib import Path
@@ -43,18 +47,32 @@ def _imports(name: str, path: Path, modules: dict[str, Path]) -> set[str]:
     return {m for m in found if m in modules and m != name}
 
 
+def _docstring_lines(node: ast.AST) -> int:
+    """Lines of the docstrings in `node`: its own and those of the classes and functions inside it."""
+    lines = 0
+    for inner in ast.walk(node):
+        if isinstance(inner, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef) and inner.body:
+            first = inner.body[0]
+            if isinstance(first, ast.Expr) and isinstance(first.value, ast.Constant) and isinstance(
+                    first.value.value, str):
+                lines += first.end_lineno - first.lineno + 1
+    return lines
+
+
 def test_no_source_file_class_or_function_is_too_long():
     too_long = []
     for path in sorted(SRC.rglob("*.py")):
         text = path.read_text()
         where = path.relative_to(SRC)
-        if text.count("\n") > LIMITS["file"]:
-            too_long.append(f"{where}: {text.count(chr(10))} lines")
-        for node in ast.walk(ast.parse(text)):
+        tree = ast.parse(text)
+        if text.count("\n") - _docstring_lines(tree) > LIMITS["file"]:
+            too_long.append(f"{where}: {text.count(chr(10)) - _docstring_lines(tree)} lines of code")
+        for node in ast.walk(tree):
             kind = "class" if isinstance(node, ast.ClassDef) else "function" if isinstance(
                 node, ast.FunctionDef | ast.AsyncFunctionDef) else None
-            if kind and node.end_lineno - node.lineno + 1 > LIMITS[kind]:
-                too_long.append(f"{where}:{node.lineno} {kind} {node.name}: {node.end_lineno - node.lineno + 1} lines")
+            size = node.end_lineno - node.lineno + 1 - _docstring_lines(node) if kind else 0
+            if kind and size > LIMITS[kind]:
+                too_long.append(f"{where}:{node.lineno} {kind} {node.name}: {size} lines of code")
     assert not too_long, f"over the limits {LIMITS}:\n" + "\n".join(too_long)
 
 
