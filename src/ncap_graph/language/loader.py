@@ -25,6 +25,8 @@ from .spec import METHODS, Circuit, Group, Integration, Module, NeuronClass
 from .synapses import SynapseSections, electrical_problem, map_problem
 from .table import table_entries
 
+__all__ = ["SHIPPED", "circuit_path", "load_circuit", "load_circuit_data", "load_circuit_text", "shipped_circuits"]
+
 _TOP_KEYS = ("name", "extends", "description", "reference", "constants", "integration", "modules", "neurons", "groups",
              "synapses", "synapse_table")
 _MODULE_KEYS = ("default", "doc")
@@ -36,7 +38,16 @@ SHIPPED = (Path(__file__).resolve().parent.parent / "connectomes").resolve()
 
 
 def shipped_circuits() -> list[str]:
-    """The names of the circuits that come with the package (connectomes/*.yaml)."""
+    """The names of the circuits that come with the package (connectomes/*.yaml), each loadable by name.
+
+    Returns:
+        The names, sorted.
+
+    Examples:
+        >>> from ncap_graph.language.loader import shipped_circuits
+        >>> shipped_circuits()
+        ['celegans_cook2019', 'celegans_motor', 'swimmer', ...]
+    """
     return sorted(path.stem for path in SHIPPED.glob("*.yaml"))
 
 
@@ -45,6 +56,20 @@ def circuit_path(source: str | Path) -> Path:
 
     `source` where it is one; else, for a name (`swimmer_fast`, `swimmer_fast.yaml`) or a relative `connectomes/NAME.yaml` (the
     default circuit, from another directory), the shipped circuit.
+
+    Args:
+        source: A path, or the name of a shipped circuit.
+
+    Returns:
+        The path to read: `source` itself where it exists or names no shipped circuit (so reading it says it is missing).
+
+    Examples:
+        >>> from pathlib import Path
+        >>> from ncap_graph.language.loader import SHIPPED, circuit_path
+        >>> circuit_path("swimmer_fast") == SHIPPED / "swimmer_fast.yaml"
+        True
+        >>> circuit_path("no_such_circuit.yaml")
+        PosixPath('no_such_circuit.yaml')
     """
     path = Path(source)
     if path.exists() or path.is_absolute() or str(path.parent) not in (".", "connectomes"):

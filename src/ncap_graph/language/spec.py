@@ -15,6 +15,33 @@ import yaml
 
 from ..plumbing import Location
 
+__all__ = [
+    "ACTIVATIONS",
+    "CLAMP_ACTIVATIONS",
+    "MAPS",
+    "METHODS",
+    "ROLES",
+    "SIDES",
+    "SIGNS",
+    "SOURCES",
+    "SYNAPSE_KINDS",
+    "SYNAPSE_SIGNS",
+    "Circuit",
+    "Count",
+    "Declared",
+    "Group",
+    "IndexMap",
+    "Integration",
+    "MapKind",
+    "Module",
+    "NeuronClass",
+    "Role",
+    "Sign",
+    "Source",
+    "SourceKind",
+    "Synapse",
+]
+
 Role = Literal["input", "hidden", "output"]
 Sign = Literal["excitatory", "inhibitory", "unsigned", "positive"]
 SourceKind = Literal["joint_angle", "oscillator", "control"]
@@ -45,13 +72,37 @@ class Declared:
     """An entry of a circuit file that remembers where it was written.
 
     So a complaint about it, found at any stage, names that place: its own file, line and key, also where it came from an
-    `extends` base.
+    `extends` base. Neuron classes, groups and synapses are declared entries.
+
+    Attributes:
+        at: Where it was written, or None for an entry made in code.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> b_d = ng.load_circuit("swimmer").neuron("b_d")
+        >>> where = b_d.located(None, "neurons.b_d", "bias")
+        >>> where.file.endswith("swimmer.yaml"), where.line == b_d.line, where.key
+        (True, True, 'neurons.b_d.bias')
     """
 
     at: Location | None
 
     def located(self, file: str | None, key: str, field_name: str = "") -> Location:
-        """Where this entry (or its field `field_name`) was written; for an entry made in code, `key` in `file`."""
+        """Where this entry (or its field `field_name`) was written; for an entry made in code, `key` in `file`.
+
+        Args:
+            file: The file to name for an entry made in code (one read from a file names its own).
+            key: The entry's key for an entry made in code (`neurons.b_d`, `synapses[3]`).
+            field_name: One of its fields, appended to the key; '' for the entry itself.
+
+        Returns:
+            The file, line and key to name in a complaint about it.
+
+        Examples:
+            >>> from ncap_graph.language.spec import NeuronClass
+            >>> str(NeuronClass("m", "output").located("tiny.yaml", "neurons.m", "activation"))
+            'tiny.yaml: neurons.m.activation'
+        """
         at = self.at or Location(file, None, key)
         return Location(at.file, at.line, f"{at.key}.{field_name}" if field_name else at.key)
 
@@ -63,7 +114,19 @@ class Declared:
 
 @dataclass(frozen=True)
 class Source:
-    """Where an input neuron's value comes from."""
+    """Where an input neuron's value comes from.
+
+    Attributes:
+        kind: 'joint_angle', 'oscillator' or 'control'.
+        signal: A control input's signal name ('speed', 'right', ...); None for the others.
+        period: An oscillator's control steps per cycle, or the name of the circuit constant that holds them.
+        phase: An oscillator's half: 'dorsal' is on in the first half of each cycle, 'ventral' in the second.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> ng.load_circuit("swimmer").neuron("osc_d").source
+        Source(kind='oscillator', signal=None, period='oscillator_period', phase='dorsal')
+    """
 
     kind: SourceKind
     signal: str | None = None  # control: the signal's name ("speed", "right", ...)
@@ -90,6 +153,12 @@ class NeuronClass(Declared):
         rest: A leaky neuron's resting level v_rest.
         cells: Cells from data as (name, body position in [0, 1] for a per-joint class, else None).
         at: Where it was written.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> b_d = ng.load_circuit("swimmer").neuron("b_d")
+        >>> b_d.role, b_d.per_joint, b_d.activation, b_d.side, b_d.stateful
+        ('hidden', True, 'graded', 'dorsal', False)
     """
 
     name: str
@@ -121,6 +190,16 @@ class Integration:
 
     'exponential' (exponential Euler) is exact for the leak with held inputs and stable for any dt / tau,
     so a learnable tau cannot make it diverge; 'euler' (explicit Euler, flyvis's) needs dt / tau < 2.
+
+    Attributes:
+        timestep: Seconds per control step (0.03: the dm_control swimmer's).
+        substeps: Integration steps per control step.
+        method: 'exponential' or 'euler'.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> ng.load_circuit("swimmer").integration
+        Integration(timestep=0.03, substeps=1, method='exponential')
     """
 
     timestep: float = 0.03  # seconds per control step: the dm_control swimmer's
@@ -130,7 +209,23 @@ class Integration:
 
 @dataclass(frozen=True)
 class Group(Declared):
-    """A learnable weight shared by every synapse that names it (when sharing is on)."""
+    """A learnable weight shared by every synapse that names it (when sharing is on).
+
+    Attributes:
+        name: The group's name.
+        sign: 'excitatory', 'inhibitory', 'unsigned', or 'positive' (time constants, conductances, gains).
+        init: A constant initial value; None: +1, -1 or +-1 by sign (see `constant`).
+        init_range: The range of a uniform initial value; None: by sign (see `uniform`).
+        doc: Free text.
+        rule: The sharing rule that made it, in an imported circuit ('class pair', 'presynaptic class', ...); '' otherwise.
+        at: Where it was written.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> group = ng.load_circuit("swimmer").group("muscle_contra")
+        >>> group.sign, group.constant, group.uniform
+        ('inhibitory', -1.0, (-1.0, 0.0))
+    """
 
     name: str
     sign: Sign
@@ -157,7 +252,21 @@ class Group(Declared):
 
 @dataclass(frozen=True)
 class IndexMap:
-    """Which instances of the pre class connect to which of the post class."""
+    """Which instances of the pre class connect to which of the post class.
+
+    Attributes:
+        kind: 'same', 'previous', 'next', 'head', 'first', 'all', 'pairs' or 'contacts' (see the language reference).
+        count: For 'first': how many joints, or the name of the circuit constant that holds it.
+        pairs: For 'pairs': explicit (pre index, post index) pairs.
+        contacts: For 'contacts', from data: (pre cell, post cell or the post class's name for the pre cell's own joint,
+            synapse count).
+        normalize: For 'contacts': each count divided by the post unit's number of cells (their mean input).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> ng.load_circuit("swimmer").synapses[2].map
+        IndexMap(kind='previous', count=None, pairs=(), contacts=(), normalize=False)
+    """
 
     kind: MapKind
     count: Count | None = None  # "first": how many joints
@@ -185,6 +294,12 @@ class Synapse(Declared):
         delay: Control steps between the pre neuron's value and the post neuron reading it.
         scale: A fixed factor on the weight, such as a synapse count from data.
         at: Where it was written.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> synapse = ng.load_circuit("swimmer").synapses[2]
+        >>> synapse.pre, synapse.post, synapse.map.kind, synapse.groups
+        ('q_d', 'b_d', 'previous', ('bneuron_prop',))
     """
 
     pre: str
@@ -218,7 +333,18 @@ class Synapse(Declared):
 
 @dataclass(frozen=True)
 class Module:
-    """An optional part of the circuit, switched on or off at compile time."""
+    """An optional part of the circuit, switched on or off at compile time.
+
+    Attributes:
+        name: The module's name, as `compile_circuit(modules=...)` and `--modules` name it.
+        default: Whether it is on unless switched off.
+        doc: Free text.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> [(m.name, m.default) for m in ng.load_circuit("swimmer").modules][:3]
+        [('proprioception', True), ('head_oscillators', True), ('speed_control', False)]
+    """
 
     name: str
     default: bool = False
@@ -264,11 +390,31 @@ class Circuit:
     file: str | None = field(default=None, compare=False)
 
     def neuron(self, name: str) -> NeuronClass:
-        """The neuron class called `name`; KeyError if there is none."""
+        """The neuron class called `name`.
+
+        Args:
+            name: The class's name.
+
+        Returns:
+            The neuron class.
+
+        Raises:
+            KeyError: There is no class of that name.
+        """
         return self._by_name[0][name]
 
     def group(self, name: str) -> Group:
-        """The group called `name`; KeyError if there is none."""
+        """The group called `name`.
+
+        Args:
+            name: The group's name.
+
+        Returns:
+            The group.
+
+        Raises:
+            KeyError: There is no group of that name.
+        """
         return self._by_name[1][name]
 
     @cached_property
@@ -277,7 +423,11 @@ class Circuit:
         return {n.name: n for n in self.neurons}, {g.name: g for g in self.groups}
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data in the YAML format; `load_circuit_data(to_dict())` gives back an equal circuit."""
+        """Plain data in the YAML format; `load_circuit_data(to_dict())` gives back an equal circuit.
+
+        Returns:
+            The circuit as the mappings and lists a circuit file holds.
+        """
         out: dict[str, Any] = {"name": self.name}
         if self.description:
             out["description"] = self.description
@@ -297,7 +447,11 @@ class Circuit:
         return out
 
     def to_yaml(self) -> str:
-        """The circuit as a YAML file: `load_circuit_text(to_yaml())` gives back an equal circuit."""
+        """The circuit as a YAML file: `load_circuit_text(to_yaml())` gives back an equal circuit.
+
+        Returns:
+            The YAML text.
+        """
         return yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
 
 

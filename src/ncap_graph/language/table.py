@@ -21,6 +21,8 @@ from ..reader import got
 from .errors import CircuitError
 from .source import LocatedDict, LocatedList, line_of
 
+__all__ = ["COLUMNS", "REQUIRED", "UNSET", "circuit_text", "is_table_token", "table_entries", "table_text", "tabulated"]
+
 # A synapse's fields, then its contact's; `normalize` is the contacts map's
 COLUMNS = ("from", "to", "kind", "group", "weight", "scale", "sign", "delay", "normalize", "pre", "post", "count")
 REQUIRED = ("from", "to", "pre", "post", "count")
@@ -35,6 +37,12 @@ _DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)  # libyaml's emitter, wh
 def is_table_token(value: str) -> bool:
     """Whether a name can be written as one cell of the table (no blanks, not a comment, not `-`).
 
+    Args:
+        value: A cell, class or group name.
+
+    Returns:
+        True where the table can hold it.
+
     Examples:
         >>> is_table_token("AVBL"), is_table_token("cell 1"), is_table_token("#x"), is_table_token("-")
         (True, False, False, False)
@@ -43,10 +51,31 @@ def is_table_token(value: str) -> bool:
 
 
 def table_entries(top: Mapping[str, Any], file: str | None) -> LocatedList:
-    """The synapse entries `top["synapse_table"]` holds, each located at its rows.
+    r"""The synapse entries `top["synapse_table"]` holds, each located at its rows.
 
     Each is a `synapses:` list entry whose keys are located at its first row and whose contacts at their own rows. In a file
     the table must be a literal block, whose rows are the lines after its `|` (plain data has no lines).
+
+    Args:
+        top: The circuit file's top-level mapping (located, as the loader reads it, or plain data).
+        file: The file to name in errors.
+
+    Returns:
+        The synapse entries, one per (from, to, kind), in the order of their first rows.
+
+    Raises:
+        CircuitError: The table is not a literal block, is empty, names an unknown, repeated or missing column, has a row of
+            the wrong length, or gives one synapse's rows different values outside pre, post and count.
+
+    Examples:
+        >>> from ncap_graph.language.table import table_entries
+        >>> table = "from to group pre post count\nAVB VB w AVBL VB1 3\nAVB VB w AVBR VB1 2\n"
+        >>> table_entries({"synapse_table": table}, None)
+        [{'from': 'AVB', 'to': 'VB', 'group': 'w', 'map': {'contacts': [['AVBL', 'VB1', 3], ['AVBR', 'VB1', 2]]}}]
+        >>> table_entries({"synapse_table": "from to pre post cuont\n"}, "c.yaml")
+        Traceback (most recent call last):
+        ...
+        ncap_graph.language.errors.CircuitError: c.yaml: synapse_table: unknown column 'cuont' (did you mean 'count'?)
     """
     raw, line = top["synapse_table"], line_of(top, "synapse_table")
     where = Location(file, line, "synapse_table")
@@ -145,6 +174,12 @@ def table_text(synapses: Iterable[Mapping[str, Any]]) -> str:
 
     A column no synapse sets is left out.
 
+    Args:
+        synapses: Synapse entries whose maps are contacts maps.
+
+    Returns:
+        The header line and a line per contact, each ending in a newline.
+
     Examples:
         >>> synapse = {"from": "AVB", "to": "VB", "group": ["out_AVB", "in_VB"], "scale": 0.5,
         ...            "map": {"contacts": [["AVBL", "VB1", 3], ["AVBR", "VB1", 2]]}}
@@ -176,6 +211,12 @@ def tabulated(data: Mapping[str, Any]) -> dict[str, Any]:
 
     A synapse the table cannot hold (a name with a blank, a module, a note) stays.
 
+    Args:
+        data: Circuit data, as `Circuit.to_dict` or the importer gives it.
+
+    Returns:
+        A copy whose `synapses` keeps only what the table cannot hold (none: no such key).
+
     Examples:
         >>> data = {"name": "c", "synapses": [{"from": "q", "to": "A", "weight": 1},
         ...                                   {"from": "A", "to": "B", "weight": 1, "map": {"contacts": [["A1", "B1", 2]]}}]}
@@ -201,7 +242,25 @@ def _tabular(synapse: Mapping[str, Any]) -> bool:
 
 
 def circuit_text(data: Mapping[str, Any]) -> str:
-    """Circuit data as YAML (libyaml's emitter where installed), its synapse table as a literal block at the end."""
+    r"""Circuit data as YAML (libyaml's emitter where installed), its synapse table as a literal block at the end.
+
+    Args:
+        data: Circuit data, with or without a `synapse_table` (see `tabulated`).
+
+    Returns:
+        The circuit file's text.
+
+    Examples:
+        >>> from ncap_graph.language.table import circuit_text
+        >>> data = {"name": "c", "neurons": {"A": {"role": "hidden"}}, "synapse_table": "from to pre post count\nA B A1 B1 2\n"}
+        >>> print(circuit_text(data), end="")
+        name: c
+        neurons:
+          A: {role: hidden}
+        synapse_table: |
+          from to pre post count
+          A B A1 B1 2
+    """
     rest = {k: v for k, v in data.items() if k != "synapse_table"}
     text = yaml.dump(rest, Dumper=_DUMPER, sort_keys=False, default_flow_style=None, width=110, allow_unicode=True)
     table = data.get("synapse_table")
