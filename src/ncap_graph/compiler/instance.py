@@ -12,6 +12,8 @@ from ..language.spec import Circuit, IndexMap, NeuronClass, Synapse
 from ..plumbing import Location, did_you_mean
 from .ir import ChemicalSynapse, GapJunction, Instance, Neuron, Unit
 
+__all__ = ["check_graph", "instantiate", "joint_of", "resolve_constants", "resolve_modules"]
+
 
 def node_id(cls: NeuronClass, unit: Unit) -> str:
     """A neuron instance's id as the graph and drawings write it: `cls`, or `cls[unit]`."""
@@ -26,7 +28,22 @@ def units(cls: NeuronClass, joints: int) -> list[Unit]:
 
 
 def joint_of(position: float, joints: int) -> int:
-    """The joint whose stretch of the body (head 0, tail 1, in equal parts) holds a cell at `position`."""
+    """The joint whose stretch of the body (head 0, tail 1, in equal parts) holds a cell at `position`.
+
+    How a per-joint class's cells from data are binned to its units.
+
+    Args:
+        position: The cell's place along the body, head 0 to tail 1.
+        joints: The body's joints.
+
+    Returns:
+        The joint's index, 0 to `joints - 1` (the tail end, 1, is in the last).
+
+    Examples:
+        >>> from ncap_graph.compiler.instance import joint_of
+        >>> [joint_of(position, 5) for position in (0.0, 0.199, 0.2, 0.99, 1.0)]
+        [0, 0, 1, 4, 4]
+    """
     return min(int(position * joints), joints - 1)
 
 
@@ -35,6 +52,27 @@ def resolve_modules(circuit: Circuit, modules: Iterable[str] | Mapping[str, bool
 
     `modules` is a list of names to switch on (a leading '-' switches one off; an unambiguous
     prefix such as 'speed' for 'speed_control' is enough) or a mapping of name to on/off.
+
+    Args:
+        circuit: The spec whose modules these are.
+        modules: Names to switch on ('-name' off), or a name -> on mapping; None: the defaults.
+
+    Returns:
+        The names of the modules on.
+
+    Raises:
+        CircuitError: A name (or prefix) is no module's, or is the prefix of several.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.instance import resolve_modules
+        >>> swimmer = ng.load_circuit("swimmer")
+        >>> sorted(resolve_modules(swimmer, ["speed", "-head_oscillators"]))
+        ['proprioception', 'speed_control']
+        >>> resolve_modules(swimmer, ["sped"])
+        Traceback (most recent call last):
+        ...
+        ncap_graph.language.errors.CircuitError: ...swimmer.yaml: modules: unknown module 'sped' (did you mean 'speed_control'?)
     """
     enabled = {m.name for m in circuit.modules if m.default}
     names = [m.name for m in circuit.modules]
@@ -49,7 +87,24 @@ def resolve_modules(circuit: Circuit, modules: Iterable[str] | Mapping[str, bool
 
 
 def resolve_constants(circuit: Circuit, overrides: Mapping[str, int] | None = None) -> dict[str, int]:
-    """The circuit's constants with `overrides` applied, each override a known name and a count >= 0."""
+    """The circuit's constants with `overrides` applied, each override a known name and a count >= 0.
+
+    Args:
+        circuit: The spec whose constants these are.
+        overrides: New values by name; None: none.
+
+    Returns:
+        Every constant by name.
+
+    Raises:
+        CircuitError: An override names no constant, or is not an integer >= 0.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.instance import resolve_constants
+        >>> resolve_constants(ng.load_circuit("swimmer"), {"turn_joints": 2})
+        {'oscillator_period': 60, 'turn_joints': 2}
+    """
     constants = dict(circuit.constants)
     for key, value in (overrides or {}).items():
         if key not in constants:
@@ -236,7 +291,30 @@ def check_graph(circuit: Circuit, instance: Instance, unreachable: str = "warn")
     """A cycle within a step is always an error.
 
     Outputs that no input or stateful neuron reaches are an error or a warning, or with `unreachable="class"` an error where no
-    instance of the output class is reached.
+    instance of the output class is reached. Loading a circuit checks a small body; compiling checks the body compiled for.
+
+    Args:
+        circuit: The spec, whose synapses and classes the complaints name.
+        instance: The instance to check.
+        unreachable: What an unreached output is: 'warn' (a `CircuitWarning`), 'error', or 'class' (see above).
+
+    Raises:
+        CircuitError: The memoryless synapses form a cycle, or an output is unreached where that is an error.
+
+    Examples:
+        >>> import dataclasses
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.instance import check_graph
+        >>> from ncap_graph.language.spec import IndexMap, Synapse
+        >>> swimmer = ng.load_circuit("swimmer")
+        >>> check_graph(swimmer, ng.instantiate(swimmer, joints=5))
+        >>> back = Synapse("m_d", "b_d", IndexMap("same"), weight=1.0)  # muscle back onto the B-neuron: a loop
+        >>> looped = dataclasses.replace(swimmer, synapses=(*swimmer.synapses, back))
+        >>> try:
+        ...     check_graph(looped, ng.instantiate(looped, joints=5))
+        ... except ng.CircuitError as error:
+        ...     print(error.message)
+        the synapses form a cycle of memoryless neurons: b_d[1] -> m_d[1] -> b_d[1]
     """
     graph = instance.graph
     step = within_step(graph)

@@ -20,6 +20,8 @@ from typing import Any, Protocol
 
 import networkx as nx
 
+__all__ = ["ChemicalSynapse", "GapJunction", "Instance", "Neuron", "Parameter", "Unit"]
+
 Unit = int | str | None  # a joint, a cell of a single class with cells, or None for a single neuron
 
 
@@ -137,6 +139,13 @@ class GapJunction:
         note: Free text from the declaration.
         module: The module it belongs to, or None.
         gains: Positive groups whose parameters multiply `group`'s.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> instance = ng.instantiate(ng.load_circuit("celegans_motor"), joints=5)
+        >>> junction = instance.gap_junctions[0]
+        >>> instance.neurons[junction.a].id, instance.neurons[junction.b].id, junction.group
+        ('AVB[AVBL]', 'AVB[AVBR]', 'AVB_AVB_gap')
     """
 
     a: int  # indices into Instance.neurons
@@ -208,6 +217,7 @@ class Instance:
         synapses: The chemical synapses.
         gap_junctions: The gap junctions.
         declarations: The spec's synapses in force (their module on).
+        index: Each neuron's position in `neurons` by id (made from `neurons`, not passed).
 
     Examples:
         >>> import ncap_graph as ng
@@ -233,7 +243,17 @@ class Instance:
         object.__setattr__(self, "index", {n.id: k for k, n in enumerate(self.neurons)})
 
     def neuron(self, id: str) -> Neuron:  # noqa: A002 - a neuron's id
-        """The neuron with this id (`b_d[3]`); KeyError if there is none."""
+        """The neuron with this id (`b_d[3]`).
+
+        Args:
+            id: The neuron's id: `cls`, or `cls[unit]`.
+
+        Returns:
+            The neuron instance.
+
+        Raises:
+            KeyError: No neuron has that id.
+        """
         return self.neurons[self.index[id]]
 
     @cached_property
@@ -242,7 +262,24 @@ class Instance:
         return self.to_networkx()
 
     def validate(self, error: _Raises = ValueError) -> None:
-        """Structural checks: ids unique, every index in range, no synapse declared twice, no self-coupling."""
+        """Structural checks: ids unique, every index in range, no synapse declared twice, no self-coupling.
+
+        Args:
+            error: Makes the error to raise from a message (ValueError; a caller's located error).
+
+        Raises:
+            ValueError: A check fails (or whatever `error` makes).
+
+        Examples:
+            >>> import dataclasses
+            >>> import ncap_graph as ng
+            >>> instance = ng.instantiate(ng.load_circuit("swimmer"), joints=5)
+            >>> instance.validate()
+            >>> dataclasses.replace(instance, synapses=instance.synapses * 2).validate()
+            Traceback (most recent call last):
+            ...
+            ValueError: synapses[50]: q[0] -> q_d[0] appears twice
+        """
         if len(self.index) != len(self.neurons):
             raise error("two neurons share an id")
         n = len(self.neurons)
@@ -264,7 +301,11 @@ class Instance:
             pairs.add(frozenset((g.a, g.b)))
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data (lists, dicts, strings, numbers); `Instance.from_dict` gives back an equal instance."""
+        """Plain data (lists, dicts, strings, numbers); `Instance.from_dict` gives back an equal instance.
+
+        Returns:
+            Every field by name, each record as a dict of its fields.
+        """
         return {
             "circuit": self.circuit,
             "joints": self.joints,
@@ -278,7 +319,14 @@ class Instance:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Instance:
-        """The instance `to_dict` wrote."""
+        """The instance `to_dict` wrote.
+
+        Args:
+            data: Plain data as `to_dict` writes it.
+
+        Returns:
+            The instance.
+        """
         return cls(
             circuit=data["circuit"],
             joints=data["joints"],
@@ -297,6 +345,20 @@ class Instance:
         its declaration), and the gap junctions (undirected) as dicts in `graph["gap_junctions"]`. With `parameters`, every
         learnable synapse and gap junction names its `parameter`, every learnt time constant its `tau_parameter`, and a synapse's
         `sign` is its parameter's (unsigned when sign constraints are off).
+
+        Args:
+            parameters: The compiled plan's parameters (`Compiled.plan.parameters`); none: the bare structure.
+
+        Returns:
+            A new graph (`Compiled.graph` is this with the compiled parameters).
+
+        Examples:
+            >>> import ncap_graph as ng
+            >>> compiled = ng.compile_circuit("swimmer", joints=5)
+            >>> graph = compiled.instance.to_networkx(compiled.plan.parameters)
+            >>> edge = graph.edges["b_d[0]", "m_d[0]"]
+            >>> edge["parameter"], edge["sign"], graph.nodes["b_d[0]"]["activation"]
+            ('muscle_ipsi', 'excitatory', 'graded')
         """
         by_synapse: dict[int, list[Parameter]] = {}
         by_gap: dict[int, list[Parameter]] = {}

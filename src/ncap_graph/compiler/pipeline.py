@@ -22,6 +22,8 @@ from .module import CircuitModule
 from .plan import Init, Plan, make_plan
 from .weights import TAU_FLOOR, Execution
 
+__all__ = ["CompileOptions", "Compiled", "compile_circuit", "compile_with_options", "set_weights"]
+
 
 @dataclass(frozen=True)
 class CompileOptions:
@@ -58,7 +60,11 @@ class CompileOptions:
     execution: Execution = "auto"
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data for an artifact or JSON: modules as a list, constants as a mapping."""
+        """Plain data for an artifact or JSON: modules as a list, constants as a mapping.
+
+        Returns:
+            Every field by name.
+        """
         d = asdict(self)
         d["modules"] = list(self.modules)
         d["constants"] = dict(self.constants)
@@ -66,7 +72,14 @@ class CompileOptions:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> CompileOptions:
-        """The options `to_dict` wrote (missing modules or constants: none)."""
+        """The options `to_dict` wrote (missing modules or constants: none).
+
+        Args:
+            data: Plain data as `to_dict` writes it.
+
+        Returns:
+            The options.
+        """
         d = dict(data)
         d["modules"] = tuple(d.get("modules", ()))
         d["constants"] = tuple(sorted(dict(d.get("constants", {})).items()))
