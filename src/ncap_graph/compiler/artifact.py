@@ -16,8 +16,10 @@ from ..language.loader import load_circuit_data
 from ..plumbing import Location, atomic_torch_save
 from .pipeline import Compiled, CompileOptions, compile_with_options
 
-FORMAT = "ncap-artifact"
-VERSION = 1
+__all__ = ["FORMAT", "VERSION", "load_artifact", "save_artifact"]
+
+FORMAT = "ncap-artifact"  # the payload's "format": what marks a file as an artifact
+VERSION = 1  # the payload's "version": the one this code reads and writes
 
 
 def save_artifact(compiled: Compiled, path: str | Path) -> Path:
@@ -33,11 +35,13 @@ def save_artifact(compiled: Compiled, path: str | Path) -> Path:
         The path written.
 
     Examples:
-        >>> import tempfile, pathlib
+        >>> import tempfile
+        >>> from pathlib import Path
         >>> import ncap_graph as ng
-        >>> path = pathlib.Path(tempfile.mkdtemp()) / "swimmer.ncap"
-        >>> ng.save_artifact(ng.compile_circuit("swimmer", joints=5), path).name
-        'swimmer.ncap'
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = ng.save_artifact(ng.compile_circuit("swimmer", joints=5), Path(folder) / "swimmer.ncap")
+        ...     path.name, path.is_file()
+        ('swimmer.ncap', True)
     """
     path = Path(path)
     payload: dict[str, Any] = {
@@ -67,13 +71,20 @@ def load_artifact(path: str | Path) -> Compiled:
             match the recompiled circuit.
 
     Examples:
-        >>> import tempfile, pathlib
+        >>> import tempfile
+        >>> from pathlib import Path
         >>> import ncap_graph as ng
         >>> compiled = ng.compile_circuit("swimmer", joints=5)
         >>> ng.set_weights(compiled.module, {"muscle_ipsi": 2.0})
-        >>> path = ng.save_artifact(compiled, pathlib.Path(tempfile.mkdtemp()) / "swimmer.ncap")
-        >>> ng.load_artifact(path).module.named_weights()["muscle_ipsi"]
-        2.0
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = ng.save_artifact(compiled, Path(folder) / "swimmer.ncap")
+        ...     loaded = ng.load_artifact(path)
+        >>> loaded.module.named_weights()["muscle_ipsi"], loaded.options == compiled.options
+        (2.0, True)
+        >>> ng.load_artifact("no_such.ncap")
+        Traceback (most recent call last):
+        ...
+        ncap_graph.language.errors.CircuitError: no_such.ncap: no such artifact file
     """
     path = Path(path)
     where = Location(str(path))

@@ -19,6 +19,8 @@ from .module import CircuitModule
 from .pipeline import Compiled
 from .plan import Plan
 
+__all__ = ["EmbeddedMLP", "embed_mlp"]
+
 _MLP_ACTIVATION = {"graded": lambda: nn.Hardtanh(0.0, 1.0), "relu": nn.ReLU}
 
 
@@ -74,8 +76,23 @@ def embed_mlp(
         activation: The MLP's activation in every hidden layer (the circuit's outputs stay identity).
         mask: 'keep' holds the non-circuit weights at zero in training (a sparse prior in a dense net); 'release' trains all.
 
+    Returns:
+        The MLP: `Linear` layers with the circuit's weights in their top-left corners, its activation between them.
+
     Raises:
         ValueError: The circuit is stateful, `hidden` does not fit its layers, or an option is unknown.
+
+    Examples:
+        >>> import torch
+        >>> import ncap_graph as ng
+        >>> compiled = ng.compile_circuit("swimmer", joints=5)
+        >>> mlp = ng.embed_mlp(compiled, activation="graded")
+        >>> [layer.out_features for layer in mlp if isinstance(layer, torch.nn.Linear)], mlp.activation_changed
+        ([12, 10, 10, 5], [('osc_d@1', 'identity'), ('osc_v@1', 'identity')])
+        >>> ng.embed_mlp(compiled, hidden=[8, 8, 8])
+        Traceback (most recent call last):
+        ...
+        ValueError: hidden layer 1 needs at least 12 units for the circuit; got 8
     """
     plan, module = compiled.plan, compiled.module
     hidden = _check(compiled, hidden, activation, mask)

@@ -35,10 +35,25 @@ from .ir import Instance, Unit
 from .plan import Plan, within_step_graph
 from .weights import Mask
 
+__all__ = ["Factors", "Target", "lesion_mask", "lesion_targets", "silencing"]
+
 
 @dataclass(frozen=True)
 class Target:
-    """A neuron to silence: a cell (`unit` the id of the unit it is binned to) or a neuron instance (its own id)."""
+    """A neuron to silence: a cell (`unit` the id of the unit it is binned to) or a neuron instance (its own id).
+
+    Attributes:
+        name: The cell (`DA1`), or the neuron instance's id (`b_d[3]`) in a class without cells.
+        cls: Its class.
+        unit: The id of the neuron instance that holds it (`DA[0]`); for an instance, its own id.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.lesions import lesion_targets
+        >>> compiled = ng.compile_circuit("celegans_motor", joints=5)
+        >>> next(t for t in lesion_targets(compiled.circuit, compiled.instance) if t.name == "DA1")
+        Target(name='DA1', cls='DA', unit='DA[0]')
+    """
 
     name: str
     cls: str
@@ -47,7 +62,20 @@ class Target:
 
 @dataclass(frozen=True)
 class Factors:
-    """Per lesion (rows), the factor on each instance synapse's weight and on each gap junction's conductance."""
+    """Per lesion (rows), the factor on each instance synapse's weight and on each gap junction's conductance.
+
+    Attributes:
+        synapses: (lesions, len(instance.synapses)): 1 untouched, 0 cut, between them the share of its contacts left.
+        gap_junctions: (lesions, len(instance.gap_junctions)), the same for the gap junctions.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.lesions import lesion_targets, silencing
+        >>> compiled = ng.compile_circuit("celegans_motor", joints=5)
+        >>> factors = silencing(compiled.circuit, compiled.instance, lesion_targets(compiled.circuit, compiled.instance))
+        >>> factors.synapses.shape, factors.gap_junctions.shape
+        ((83, 330), (83, 119))
+    """
 
     synapses: np.ndarray  # (lesions, len(instance.synapses))
     gap_junctions: np.ndarray  # (lesions, len(instance.gap_junctions))
@@ -134,7 +162,19 @@ def silencing(circuit: Circuit, instance: Instance, targets: Sequence[Target]) -
         targets: The neurons to silence, one lesion each (`lesion_targets`).
 
     Returns:
-        Per lesion, a factor on every synapse and gap junction (example: `lesion_targets`).
+        Per lesion, a factor on every synapse and gap junction.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.lesions import lesion_targets, silencing
+        >>> compiled = ng.compile_circuit("celegans_motor", joints=5)
+        >>> circuit, instance = compiled.circuit, compiled.instance
+        >>> da1 = [t for t in lesion_targets(circuit, instance) if t.name == "DA1"]
+        >>> factors = silencing(circuit, instance, da1)
+        >>> ids = [n.id for n in instance.neurons]
+        >>> kept = zip(instance.synapses, factors.synapses[0])  # the share of each synapse's contacts DA1 leaves
+        >>> [(ids[s.pre], ids[s.post], round(float(f), 3)) for s, f in kept if 0 < f < 1][:2]
+        [('AVA[AVAL]', 'DA[0]', 0.625), ('AVA[AVAR]', 'DA[0]', 0.818)]
     """
     row = {t.name: k for k, t in enumerate(targets)}
     synapses = np.ones((len(targets), len(instance.synapses)))
@@ -187,7 +227,17 @@ def lesion_mask(plan: Plan, instance: Instance, factors: Factors) -> Mask:
         factors: The lesions' factors (`silencing`).
 
     Returns:
-        The mask, for `CircuitModule.population_weights` or `NumpyPopulation` (example: `lesion_targets`).
+        The mask, for `CircuitModule.population_weights` or `NumpyPopulation`: per layer (lesions, rows, columns), and for a
+        circuit with gap junctions (lesions, n, n) over the state's units.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.lesions import lesion_mask, lesion_targets, silencing
+        >>> compiled = ng.compile_circuit("celegans_motor", joints=5)
+        >>> circuit, instance = compiled.circuit, compiled.instance
+        >>> mask = lesion_mask(compiled.plan, instance, silencing(circuit, instance, lesion_targets(circuit, instance)[:4]))
+        >>> [tuple(layer.shape) for layer in mask.layers], tuple(mask.gaps.shape)
+        ([(4, 60, 46), (4, 44, 60)], (4, 39, 39))
     """
     lesions = len(factors.synapses)
     synapses = torch.from_numpy(factors.synapses).float()

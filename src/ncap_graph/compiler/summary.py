@@ -8,6 +8,8 @@ from itertools import pairwise
 
 from .pipeline import Compiled
 
+__all__ = ["summary"]
+
 
 def format_table(headers: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
     """A plain-text table, each column as wide as its widest cell, a rule under the headers."""
@@ -30,8 +32,13 @@ def summary(compiled: Compiled) -> str:
     Examples:
         >>> import ncap_graph as ng
         >>> from ncap_graph.compiler.summary import summary
-        >>> summary(ng.compile_circuit("swimmer", joints=5)).split()[:2]
-        ['circuit', 'swimmer']
+        >>> print(summary(ng.compile_circuit("swimmer", joints=5)))
+        circuit  swimmer  (...swimmer.yaml)
+        options  joints 5 · oscillator_period 60 · turn_joints 1 · modules proprioception, head_oscillators · ...
+        ...
+        learnable parameters  4
+        ...
+        MLP embedding  7 -> 12 -> 10 -> 10 -> 5  (3 hidden layers; 391 dense weights and biases hold the circuit's 52 synapses)
     """
     parts = [*_header(compiled), *_neurons(compiled), *_synapses(compiled), *_parameters(compiled), *_layers(compiled)]
     parts += [f"warning: {w}" for w in compiled.warnings]
