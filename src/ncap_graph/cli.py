@@ -23,6 +23,8 @@ if TYPE_CHECKING:
     from .draw.diagram import Diagram
 
 
+__all__ = ["DEFAULT_JOINTS", "DeprecatedFlag", "compile_main", "draw_main", "import_main", "parse_constants"]
+
 DEFAULT_JOINTS = 5  # the dm_control swimmer's 6 links
 
 
@@ -67,7 +69,27 @@ def _compile_parser() -> argparse.ArgumentParser:
 
 
 def parse_constants(items: Sequence[str], flag: str) -> dict[str, int]:
-    """Circuit constants from command-line `NAME=INT` items (the option `flag`, for its error)."""
+    """Circuit constants from command-line `NAME=INT` items (the option `flag`, for its error).
+
+    Args:
+        items: The items, as the option gave them.
+        flag: The option's name, for the error (`--constant`).
+
+    Returns:
+        The values by name (a name given twice: the last).
+
+    Raises:
+        ValueError: An item is not NAME=INTEGER.
+
+    Examples:
+        >>> from ncap_graph.cli import parse_constants
+        >>> parse_constants(["oscillator_period=40", "turn_joints=2"], "--constant")
+        {'oscillator_period': 40, 'turn_joints': 2}
+        >>> parse_constants(["oscillator_period"], "--constant")
+        Traceback (most recent call last):
+        ...
+        ValueError: --constant expects NAME=INTEGER, got 'oscillator_period'
+    """
     constants = {}
     for item in items:
         name, sep, value = item.partition("=")
@@ -104,7 +126,19 @@ def _compile_from(args: argparse.Namespace) -> Compiled:
 
 
 class DeprecatedFlag(UserWarning):
-    """A command-line spelling kept working for now: the message names the one to use."""
+    """A command-line spelling kept working for now: the message names the one to use.
+
+    The commands print it as a `warning:` line; `warnings.simplefilter("error", DeprecatedFlag)` makes it an error.
+
+    Examples:
+        >>> import contextlib, io, warnings
+        >>> from ncap_graph.cli import DeprecatedFlag, compile_main
+        >>> with warnings.catch_warnings(record=True) as caught, contextlib.redirect_stdout(io.StringIO()):
+        ...     warnings.simplefilter("always", DeprecatedFlag)
+        ...     status = compile_main(["swimmer", "--joints", "5"])
+        >>> print(status, caught[0].message)
+        0 --joints is deprecated: use --links, as ncap-train does (a body of N links has N - 1 joints: --joints 5 is --links 6)
+    """
 
 
 def _joints(args: argparse.Namespace) -> int | None:
@@ -141,7 +175,34 @@ def check_joints(compiled: Compiled, links: int) -> None:
 
 
 def compile_main(argv: Sequence[str] | None = None) -> int:
-    """`ncap-compile`: compile a circuit and print a summary or an export (or write a .ncap artifact); exit status."""
+    """`ncap-compile`: compile a circuit and print a summary or an export (or write a .ncap artifact); exit status.
+
+    The command's body: `ncap-compile` runs it under `run_cli`, which turns its errors into one message and exit 2.
+
+    Args:
+        argv: The command-line arguments (`ncap-compile --help` lists them); None: the process's own.
+
+    Returns:
+        The exit status, 0.
+
+    Raises:
+        CircuitError: The circuit is invalid or does not compile with these options.
+        ValueError: An option is invalid.
+
+    Examples:
+        >>> import contextlib, io
+        >>> from ncap_graph.cli import compile_main
+        >>> out = io.StringIO()
+        >>> with contextlib.redirect_stdout(out):
+        ...     status = compile_main(["swimmer", "--links", "6", "--modules", "speed"])
+        >>> status
+        0
+        >>> for line in out.getvalue().splitlines():
+        ...     if line.startswith(("learnable", "MLP")):
+        ...         print(line)
+        learnable parameters  5
+        MLP embedding  8 -> 13 -> 10 -> 10 -> 5  (3 hidden layers; 422 dense weights and biases hold the circuit's 63 synapses)
+    """
     args = _compile_parser().parse_args(argv)
     if args.format == "neuroml" and not args.output:
         raise ValueError("--format neuroml writes a directory: give it with -o DIR")
@@ -177,8 +238,30 @@ def ncap_compile() -> None:
 
 
 def draw_main(argv: Sequence[str] | None = None) -> int:
-    """`ncap-draw`: draw a circuit, its MLP embedding, or its classes and adjacency; exit status."""
-    from .draw.connectome import adjacency_bytes, class_circuit, render_classes
+    """`ncap-draw`: draw a circuit, its MLP embedding, or its classes and adjacency; exit status.
+
+    The command's body: `ncap-draw` runs it under `run_cli`, which turns its errors into one message and exit 2.
+
+    Args:
+        argv: The command-line arguments (`ncap-draw --help` lists them); None: the process's own.
+
+    Returns:
+        The exit status, 0.
+
+    Raises:
+        CircuitError: The circuit is invalid or does not compile with these options.
+        ValueError: An option is invalid, or the format cannot be written by the backend.
+
+    Examples:
+        >>> import contextlib, sys, tempfile
+        >>> from pathlib import Path
+        >>> from ncap_graph.cli import draw_main
+        >>> with tempfile.TemporaryDirectory() as folder, contextlib.redirect_stderr(sys.stdout):
+        ...     status = draw_main(["swimmer", "-o", f"{folder}/swimmer.dot"])
+        ...     print(Path(folder, "swimmer.dot").read_text().splitlines()[0])
+        wrote .../swimmer.dot
+        digraph swimmer {
+    """
     from .draw.render import FORMATS, check_format, render
 
     parser = _circuit_parser(
@@ -216,8 +299,12 @@ def draw_main(argv: Sequence[str] | None = None) -> int:
         args.circuit = str(Path(args.circuit) / "model.ncap")
     compiled = _compile_from(args)
     if args.adjacency:
+        from .draw.connectome import adjacency_bytes  # matplotlib's figures: imported only for the pictures that need them
+
         data = adjacency_bytes(compiled.graph, fmt)
     elif args.level == "class":
+        from .draw.connectome import class_circuit, render_classes
+
         data = render_classes(class_circuit(compiled.graph), fmt)
     else:
         data = render(_picture(args, compiled), fmt, args.backend)
@@ -291,7 +378,35 @@ def _command(prog: str, argv: Sequence[str] | None, output: Path) -> str:
 
 
 def import_main(argv: Sequence[str] | None = None) -> int:
-    """`ncap-import`: write a circuit file from published wiring; exit status."""
+    r"""`ncap-import`: write a circuit file from published wiring; exit status.
+
+    The command's body: `ncap-import` runs it under `run_cli`, which turns its errors into one message and exit 2. What it
+    writes is checked to load first.
+
+    Args:
+        argv: The command-line arguments (`ncap-import --help` lists them); None: the process's own.
+
+    Returns:
+        The exit status, 0.
+
+    Raises:
+        CircuitError: The wiring cannot be read, or makes no circuit for the body (no muscles, say).
+        ValueError: An option is invalid, or the output cannot be written.
+
+    Examples:
+        >>> import contextlib, sys, tempfile
+        >>> from pathlib import Path
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.cli import import_main
+        >>> edges = "pre,post,kind,count,sign\nDB1,MDL07,chemical,3,excitatory\nVB1,MVL07,chemical,2,excitatory\n"
+        >>> with tempfile.TemporaryDirectory() as folder, contextlib.redirect_stderr(sys.stdout):
+        ...     _ = Path(folder, "wiring.csv").write_text(edges)
+        ...     status = import_main([f"{folder}/wiring.csv", "-o", f"{folder}/tiny.yaml"])
+        ...     circuit = ng.load_circuit(f"{folder}/tiny.yaml")
+        wrote .../tiny.yaml
+        >>> status, [n.name for n in circuit.neurons]
+        (0, ['q', 'osc_d', 'osc_v', 'q_d', 'q_v', 'DB', 'VB', 'MD', 'MV', 'torque'])
+    """
     from .data.datasets import load_connectome
     from .data.importer import imported
     from .language.loader import load_circuit_data

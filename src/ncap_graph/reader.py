@@ -263,8 +263,8 @@ class Reader(Generic[E]):
     r"""Typed getters over the fields of located data; each raises `error(Location, message, hint)`.
 
     `path` is the dotted key of the entry a field belongs to ('' at the top level): the field `key` of it is
-    reported at `path.key`, on the line the field was written on (data with no lines, such as plain dicts, names the key
-    alone).
+    reported at `path.key`, on the line the field was written on (data without lines, such as plain dicts, is reported
+    without one).
 
     Args:
         file: The file to name in errors; None for input from no file.
@@ -542,7 +542,7 @@ class Reader(Generic[E]):
             The text; '' for a missing field or null.
 
         Raises:
-            Exception: The reader's error type: the value is a mapping, a list or a boolean.
+            Exception: The reader's error type: the value is a mapping or a list.
         """
         if key not in data or data[key] is None:
             return ""

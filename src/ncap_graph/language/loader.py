@@ -61,7 +61,7 @@ def circuit_path(source: str | Path) -> Path:
         source: A path, or the name of a shipped circuit.
 
     Returns:
-        The path to read: `source` itself where it exists or names no shipped circuit (so reading it says it is missing).
+        The path to read: the shipped circuit's file for a name that has one, else `source` as given.
 
     Examples:
         >>> from pathlib import Path
