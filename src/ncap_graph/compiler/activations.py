@@ -11,6 +11,8 @@ from torch import Tensor
 
 from .step import Segments
 
+__all__ = ["GRADED_FUNCTION_MIN_ENTRIES", "activate_segments", "activation"]
+
 # Units x batch from which a graded layer's backward goes through `_Graded`: the swimmer's forward and
 # backward costs the same both ways at batch 1024 (10 units a layer), 430 against 355 us at batch 100,
 # 1.2 against 1.4 ms at batch 4096.
@@ -71,12 +73,50 @@ ACTIVATE_OUT = {  # activation(x) written into `out`, for buffers built without 
 
 
 def activation(name: str, x: Tensor, slope: float) -> Tensor:
-    """`name`'s activation of `x`; `slope` is a graded unit's surrogate gradient where it clamps."""
+    """`name`'s activation of `x`; `slope` is a graded unit's surrogate gradient where it clamps.
+
+    Args:
+        name: 'graded' (a clamp to [0, 1]), 'relu', 'identity', 'tanh' or 'sigmoid'.
+        x: The units' inputs.
+        slope: The share of the gradient a graded unit passes where it is clamped (0: torch.clamp's exact gradient).
+
+    Returns:
+        The activated units, a new tensor (`x` itself for identity).
+
+    Examples:
+        >>> import torch
+        >>> from ncap_graph.compiler.activations import activation
+        >>> x = torch.tensor([-0.5, 0.5, 1.5], requires_grad=True)
+        >>> y = activation("graded", x, slope=0.1)
+        >>> y.detach()
+        tensor([0.0000, 0.5000, 1.0000])
+        >>> y.sum().backward()
+        >>> x.grad  # a tenth of the gradient where it clamps
+        tensor([0.1000, 1.0000, 0.1000])
+    """
     return _graded(x, slope) if name == "graded" else _ACTIVATE[name](x)
 
 
 def activate_segments(segments: Segments, x: Tensor, slope: float, inplace: bool = True, dim: int = 0) -> Tensor:
-    """Each row range's activation along `dim` (units: 0 feature-major, 1 in a population's (B, n, 1))."""
+    """Each row range's activation along `dim` (units: 0 feature-major, 1 in a population's (B, n, 1)).
+
+    Args:
+        segments: Row ranges of one activation each, (start, end, activation), covering `x` along `dim`.
+        x: The layer's inputs.
+        slope: A graded unit's surrogate gradient where it clamps (see `activation`).
+        inplace: Without autograd, activate `x` itself, range by range, instead of building a new tensor.
+        dim: The units' dimension of `x`.
+
+    Returns:
+        The activated layer: `x` itself where it was activated in place.
+
+    Examples:
+        >>> import torch
+        >>> from ncap_graph.compiler.activations import activate_segments
+        >>> x = torch.tensor([[-0.5], [0.5], [1.5], [-2.0]])  # four units, feature-major, a batch of one
+        >>> activate_segments(((0, 3, "graded"), (3, 4, "identity")), x, slope=0.0).T
+        tensor([[ 0.0000,  0.5000,  1.0000, -2.0000]])
+    """
     if len(segments) <= 1:  # none: a circuit whose only state is its delayed values
         return activation(segments[0][2], x, slope) if segments else x
     if inplace and not torch.is_grad_enabled():  # rollouts: activate each row range in place

@@ -16,10 +16,26 @@ import torch
 
 from .plan import Plan
 
+__all__ = ["InputLayout"]
+
 
 @dataclass(frozen=True)
 class InputLayout:
-    """What the input layer holds, and in what order: the joint angles, the oscillators and the control signals."""
+    """What the input layer holds, and in what order: the joint angles, the oscillators and the control signals.
+
+    Attributes:
+        n_joints: The body's joints.
+        joint_classes: The per-joint input classes: each holds a copy of the joint angles.
+        oscillators: Per oscillator input: (period, half period, dorsal), in control steps.
+        signals: The control signals the circuit reads, in input order.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.encoding import InputLayout
+        >>> layout = InputLayout.from_plan(ng.compile_circuit("swimmer_navigate", joints=2).plan)
+        >>> layout.oscillators, layout.signals
+        (((60.0, 30.0, True), (60.0, 30.0, False)), ('target_x', 'target_y'))
+    """
 
     n_joints: int
     joint_classes: int  # per-joint input classes: each reads the joint angles
@@ -28,7 +44,14 @@ class InputLayout:
 
     @classmethod
     def from_plan(cls, plan: Plan) -> InputLayout:
-        """The layout of the plan's inputs."""
+        """The layout of the plan's inputs.
+
+        Args:
+            plan: The layered plan (`make_plan`).
+
+        Returns:
+            What its input layer holds.
+        """
         joint_inputs = [i for i in plan.inputs if i.kind == "joint_angle"]
         n_joints = 1 + max((i.joint for i in joint_inputs), default=-1)
         oscillators = tuple((float(o.period), float(o.period // 2), o.phase == "dorsal")
@@ -38,7 +61,29 @@ class InputLayout:
 
     def encode_torch(self, joint_pos: torch.Tensor, timesteps: torch.Tensor | int, controls: Mapping[str, Any],
                      dtype: torch.dtype) -> torch.Tensor:
-        """(B, n_inputs) from joint angles (..., n_joints) and the step: one index for all, or one per row (..., 1)."""
+        """(B, n_inputs) from joint angles (..., n_joints) and the step: one index for all, or one per row (..., 1).
+
+        Args:
+            joint_pos: Joint angles over their limits, in [-1, 1], shape (..., n_joints).
+            timesteps: The control step: one index for every row, or one per row (..., 1) (rounded).
+            controls: Each control signal the circuit reads, by name, shape (..., 1).
+            dtype: The input layer's dtype.
+
+        Returns:
+            The input layer, one row per sample, in the plan's input order.
+
+        Raises:
+            ValueError: `joint_pos` has another number of joints, or a control signal the circuit reads is missing.
+
+        Examples:
+            >>> import torch
+            >>> import ncap_graph as ng
+            >>> from ncap_graph.compiler.encoding import InputLayout
+            >>> layout = InputLayout.from_plan(ng.compile_circuit("swimmer_navigate", joints=2).plan)
+            >>> controls = {"target_x": torch.ones(1, 1), "target_y": torch.zeros(1, 1)}
+            >>> layout.encode_torch(torch.tensor([[0.5, -0.5]]), 30, controls, torch.float32)  # step 30: the ventral half
+            tensor([[ 0.5000, -0.5000,  0.0000,  1.0000,  1.0000,  0.0000]])
+        """
         if joint_pos.shape[-1] != self.n_joints:
             raise ValueError(f"joint_pos has {joint_pos.shape[-1]} joints; this circuit was compiled for {self.n_joints}")
         q = _torch_rows(joint_pos, self.n_joints, dtype)
@@ -50,7 +95,29 @@ class InputLayout:
 
     def encode_numpy(self, joint_pos: np.ndarray, timesteps: np.ndarray, controls: Mapping[str, Any],
                      dtype: np.dtype) -> np.ndarray:
-        """`encode_torch` in numpy: joint angles (B, n_joints), step indices (B, 1), controls (B, 1), of `dtype`."""
+        """`encode_torch` in numpy: joint angles (B, n_joints), step indices (B, 1), controls (B, 1), of `dtype`.
+
+        Args:
+            joint_pos: Joint angles over their limits, shape (B, n_joints).
+            timesteps: Each row's control step, shape (B, 1).
+            controls: Each control signal the circuit reads, by name, shape (B, 1).
+            dtype: The input layer's dtype.
+
+        Returns:
+            The input layer (B, n_inputs).
+
+        Raises:
+            ValueError: A control signal the circuit reads is missing.
+
+        Examples:
+            >>> import numpy as np
+            >>> import ncap_graph as ng
+            >>> from ncap_graph.compiler.encoding import InputLayout
+            >>> layout = InputLayout.from_plan(ng.compile_circuit("swimmer", joints=2).plan)
+            >>> layout.encode_numpy(np.zeros((2, 2)), np.array([[0], [30]]), {}, np.dtype(np.float32))
+            array([[0., 0., 1., 0.],
+                   [0., 0., 0., 1.]], dtype=float32)
+        """
         return self._encode(_NUMPY, joint_pos, np.round(timesteps) if self.oscillators else None, controls, dtype)
 
     def _encode(self, xp: _Torch | _Numpy, q, t, controls: Mapping[str, Any], dtype):

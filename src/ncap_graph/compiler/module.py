@@ -21,6 +21,8 @@ from .plan import Plan
 from .step import FeedLayout, Rows, control_step
 from .weights import CircuitWeights, Execution, Leak
 
+__all__ = ["CircuitModule"]
+
 
 class CircuitModule(CircuitWeights):
     """A compiled circuit as a torch module (`compile_circuit` builds it from a plan).
@@ -88,7 +90,16 @@ class CircuitModule(CircuitWeights):
         return {name: self.theta[k : k + 1] for k, name in enumerate(self.parameter_names)}
 
     def named_weights(self) -> dict[str, float]:
-        """Each learnable parameter's value after the sign clamp, by name."""
+        """Each learnable parameter's value after the sign clamp, by name.
+
+        Returns:
+            Parameter name -> its value as the circuit uses it.
+
+        Examples:
+            >>> import ncap_graph as ng
+            >>> ng.compile_circuit("swimmer", joints=5).module.named_weights()
+            {'bneuron_prop': 1.0, 'bneuron_osc': 1.0, 'muscle_ipsi': 1.0, 'muscle_contra': -1.0}
+        """
         return dict(zip(self.parameter_names, self.weights().tolist(), strict=True))
 
     @property
@@ -117,7 +128,15 @@ class CircuitModule(CircuitWeights):
         return 0 if self.step_layout is None else self.step_layout.size
 
     def restart(self, state: Tensor, starting: Tensor) -> Tensor:
-        """`state` with the rows where `starting` (B, 1) is true back at the initial state: episodes that begin."""
+        """`state` with the rows where `starting` (B, 1) is true back at the initial state: episodes that begin.
+
+        Args:
+            state: The state (B, state_size), as `step` returns it.
+            starting: (B, 1) booleans: the rows whose episode begins.
+
+        Returns:
+            The state with those rows at rest (`state` itself for a memoryless circuit).
+        """
         if self.step_layout is None:
             return state
         return torch.where(starting.T, self.initial.to(state.dtype), state.T).T  # feature-major, as `step` keeps it
@@ -127,6 +146,12 @@ class CircuitModule(CircuitWeights):
 
         Stored feature-major (the transpose of a contiguous (state_size, batch)), as `step` returns it: each
         neuron's batch is contiguous, which `step` reads without copies.
+
+        Args:
+            batch: The samples.
+
+        Returns:
+            The state at rest; (batch, 0) for a memoryless circuit.
         """
         if self.step_layout is None:
             return self.theta.new_zeros(batch, 0)
@@ -137,6 +162,28 @@ class CircuitModule(CircuitWeights):
 
         Inputs are held over the step's substeps. `theta` (B, n_parameters) gives every sample its own
         parameters, as in `run`. Functional: nothing in the module changes, so gradients flow through time.
+
+        Args:
+            x0: The input layer (B, n_inputs), as `encode` gives it.
+            state: The state (B, state_size) (`initial_state` at the start).
+            theta: (B, n_parameters) weights per sample, or None for `theta` itself.
+
+        Returns:
+            The outputs (B, n_outputs) and the new state (B, state_size).
+
+        Raises:
+            ValueError: `state` does not have the shape (B, state_size).
+
+        Examples:
+            >>> import torch
+            >>> import ncap_graph as ng
+            >>> module = ng.compile_circuit("swimmer_fast", joints=2).module  # leaky B-neurons
+            >>> state = module.initial_state(1)
+            >>> x0 = module.encode(torch.zeros(1, 2), timesteps=torch.zeros(1, 1))  # the dorsal oscillator on
+            >>> with torch.no_grad():
+            ...     outputs, state = module.step(x0, state)
+            >>> outputs, state
+            (tensor([[0.7408, 0.0000]]), tensor([[0.7769, 0.0000, 0.0000, 0.0000]]))
         """
         if self.step_layout is None:
             return self.run(x0, theta=theta), state
@@ -197,14 +244,48 @@ class CircuitModule(CircuitWeights):
         timesteps: Tensor | None = None,
         controls: Mapping[str, Tensor] | None = None,
     ) -> Tensor:
-        """The seed's SwimmerModule signature; `controls` passes any other control signal by name."""
+        """The seed's SwimmerModule signature; `controls` passes any other control signal by name.
+
+        Args:
+            joint_pos: Joint angles over their limits, in [-1, 1], shape (..., n_joints).
+            right_control: The `right` control signal (..., 1), where the circuit reads it.
+            left_control: The `left` control signal (..., 1).
+            speed_control: The `speed` control signal (..., 1).
+            timesteps: The control step per row (..., 1); None: the module's own counter, which each call advances.
+            controls: Any other control signal, by name.
+
+        Returns:
+            The outputs (..., n_outputs); a stateful circuit's state moves one control step on inside the module.
+
+        Raises:
+            ValueError: `joint_pos` has another number of joints, or a control signal the circuit reads is missing.
+        """
         seed_controls = {"right": right_control, "left": left_control, "speed": speed_control}
         named = {k: v for k, v in seed_controls.items() if v is not None} | dict(controls or {})
         x0 = self.encode(joint_pos, timesteps, named)
         return self.run(x0).reshape(*joint_pos.shape[:-1], -1)
 
     def encode(self, joint_pos: Tensor, timesteps: Tensor | None = None, controls: Mapping[str, Tensor] | None = None) -> Tensor:
-        """The input layer, shape (B, n_inputs) in `input_names` order; advances the step counter."""
+        """The input layer, shape (B, n_inputs) in `input_names` order; advances the step counter.
+
+        Args:
+            joint_pos: Joint angles over their limits, shape (..., n_joints).
+            timesteps: The control step per row (..., 1); None: the module's own counter.
+            controls: Each control signal the circuit reads, by name, shape (..., 1).
+
+        Returns:
+            The input layer.
+
+        Raises:
+            ValueError: `joint_pos` has another number of joints, or a control signal the circuit reads is missing.
+
+        Examples:
+            >>> import torch
+            >>> import ncap_graph as ng
+            >>> module = ng.compile_circuit("swimmer", joints=2).module
+            >>> module.input_names, module.encode(torch.tensor([[0.5, -0.5]]))
+            (['q[0]', 'q[1]', 'osc_d', 'osc_v'], tensor([[ 0.5000, -0.5000,  1.0000,  0.0000]]))
+        """
         x0 = self.inputs.encode_torch(joint_pos, self.timestep if timesteps is None else timesteps, controls or {},
                                       self.theta.dtype)
         self.timestep += 1
@@ -217,6 +298,26 @@ class CircuitModule(CircuitWeights):
         evolution-strategies population in one call); dense layers only. A stateful circuit advances
         its own `state` (starting at rest), and `record` shows the last substep (a leaky neuron's drive row holding alpha
         times its drive, as `Leak` folds it in).
+
+        Args:
+            x0: The input layer (B, n_inputs), as `encode` gives it.
+            record: Return every layer's units instead of the outputs.
+            theta: (B, n_parameters) weights per sample, or None for `theta` itself.
+
+        Returns:
+            The outputs (B, n_outputs), or with `record` a list of each layer's units (B, n_l).
+
+        Raises:
+            ValueError: `theta` is given for CSR layers, or a stateful circuit holds a state for another batch size.
+
+        Examples:
+            >>> import torch
+            >>> import ncap_graph as ng
+            >>> module = ng.compile_circuit("swimmer", joints=2).module
+            >>> x0 = module.encode(torch.zeros(1, 2))
+            >>> with torch.no_grad():
+            ...     module.run(x0), [layer.shape[1] for layer in module.run(x0, record=True)]
+            (tensor([[1., 0.]]), [6, 4, 4, 2])
         """
         if self.step_layout is not None:
             return self._run_stateful(x0, record, theta)

@@ -29,12 +29,32 @@ from ..plumbing import Location
 from .instance import is_stateful
 from .ir import Instance, Parameter
 
+__all__ = ["Dynamics", "Init", "InputSpec", "LayerPlan", "Plan", "make_plan"]
+
 Init = Literal["constant", "uniform"]
 
 
 @dataclass(frozen=True)
 class InputSpec:
-    """One unit of the input layer: a joint angle, an oscillator, a control signal, or (inside) a state or delay tap."""
+    """One unit of the input layer: a joint angle, an oscillator, a control signal, or (inside) a state or delay tap.
+
+    Attributes:
+        node: The unit's node in the (within-step) graph: `q[0]`, `osc_d`, a leaky neuron's name or `u:delay2`.
+        kind: 'joint_angle', 'oscillator' or 'control'; inside a stateful circuit's substep also 'state' (a leaky neuron's
+            output f(v)) or 'delay' (a value from an earlier control step).
+        joint: The joint a joint angle is read from; None for the other kinds.
+        signal: The control signal's name (`speed`, `left`, ...); None for the other kinds.
+        period: An oscillator's period in control steps; None for the other kinds.
+        phase: An oscillator's phase, 'dorsal' (on in the first half of its period) or 'ventral'; None for the other kinds.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> plan = ng.compile_circuit("swimmer", joints=2).plan
+        >>> plan.inputs[0]
+        InputSpec(node='q[0]', kind='joint_angle', joint=0, signal=None, period=None, phase=None)
+        >>> [(i.node, i.kind) for i in plan.inputs[2:]]
+        [('osc_d', 'oscillator'), ('osc_v', 'oscillator')]
+    """
 
     node: str
     kind: str  # joint_angle | oscillator | control; inside the circuit: state | delay
@@ -46,7 +66,27 @@ class InputSpec:
 
 @dataclass(frozen=True)
 class LayerPlan:
-    """One layer: its units, their activation and bias, and its nonzero weights as (row, col, slot) triples."""
+    """One layer: its units, their activation and bias, and its nonzero weights as (row, col, slot) triples.
+
+    Attributes:
+        units: The layer's units: node ids, then its relays as `node@depth`.
+        carries: The node whose value each unit holds: itself, or for a relay the node it carries forward.
+        activation: Each unit's activation (a relay's is 'identity'); units are grouped by activation.
+        bias: Each unit's bias (a relay's is 0).
+        rows: The row (unit) of each nonzero weight.
+        cols: The column (unit of the previous layer) of each nonzero weight.
+        slots: Where each nonzero weight reads its value in `[0, parameters..., fixed..., scaled...]`.
+        relays: How many of `units` are relays (the last ones).
+        fan_in: The previous layer's width: the weight matrix's columns.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> layer = ng.compile_circuit("swimmer", joints=2).plan.layers[0]
+        >>> layer.units, layer.relays
+        (('q_d[0]', 'q_d[1]', 'q_v[0]', 'q_v[1]', 'osc_d@1', 'osc_v@1'), 2)
+        >>> layer.shape, layer.density
+        ((6, 4), 0.25)
+    """
 
     units: tuple[str, ...]  # node ids, or relay ids 'node@depth'
     carries: tuple[str, ...]  # the node whose value each unit holds: itself, or the node a relay carries
@@ -77,6 +117,30 @@ class Dynamics:
     Per substep: layer 0 = [inputs, f(v), delayed values]; the layers give the last layer y; v += alpha * (y[drive_rows] + gap
     current - v), the rest being the drive rows' bias. After the last substep the outputs are y[output_rows] and the history takes
     y[tap_rows].
+
+    Attributes:
+        units: The leaky neurons, in state order (= their layer-0 sources' order).
+        activation: Each leaky neuron's activation f.
+        rest: Each leaky neuron's resting level (its drive row's bias).
+        tau_slots: Each leaky neuron's time constant as a slot into `[0, parameters..., fixed...]`.
+        drive_rows: The last layer's row holding each leaky neuron's chemical input (its drive).
+        gap_rows: Per gap junction, in both directions: the neuron (index into `units`) the current flows into.
+        gap_cols: The same entries' neuron the current flows from.
+        gap_slots: The same entries' conductance slots.
+        taps: The neurons whose values delayed synapses read later.
+        tap_rows: The last layer's row of each tap.
+        delay_sources: Per layer-0 delay source: its place in the history, (k - 1) * len(taps) + its tap.
+        depth: The longest delay, in control steps (the history's length).
+        integration: The circuit's timestep, substeps and method.
+        held_drive: True where no drive reads a leaky neuron's output, so every substep's drive is the first one's.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> dynamics = ng.compile_circuit("swimmer_fast", joints=2).plan.dynamics  # leaky B-neurons
+        >>> dynamics.units
+        ('b_d[0]', 'b_d[1]', 'b_v[0]', 'b_v[1]')
+        >>> dynamics.integration.substeps, dynamics.depth, dynamics.held_drive
+        (10, 0, True)
     """
 
     units: tuple[str, ...]  # stateful neurons, in state order (= their layer-0 sources' order)
@@ -101,6 +165,27 @@ class Plan:
 
     A scaled slot k holds the product of the parameters `scaled[k][0]` times `scaled[k][1]` (a learnable strength, or a factorised
     pre x post gain, times a synapse count).
+
+    Attributes:
+        inputs: The input layer (layer 0), in the module's concatenation order: joint angles, oscillators, controls (then a
+            stateful circuit's state and delay sources).
+        layers: Layers 1 to L.
+        parameters: The learnable parameters, each naming the synapses, gap junctions and time constants it drives.
+        fixed: Fixed weight values: slot 1 + len(parameters) + k (the relays' 1.0 last).
+        outputs: The output neurons, in output order.
+        output_rows: Each output's row in the last layer.
+        dynamics: The stateful part (leaky neurons, gap junctions, delays); None for a memoryless circuit.
+        scaled: Per scaled slot (after `fixed`): the parameter indices whose product it is, and the fixed factor.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> plan = ng.compile_circuit("swimmer", joints=2).plan
+        >>> [p.name for p in plan.parameters]
+        ['bneuron_prop', 'bneuron_osc', 'muscle_ipsi', 'muscle_contra']
+        >>> len(plan.inputs), [layer.shape for layer in plan.layers]
+        (4, [(6, 4), (4, 6), (4, 4), (2, 4)])
+        >>> plan.outputs, plan.output_rows, plan.dynamics is None
+        (('torque[0]', 'torque[1]'), (0, 1), True)
     """
 
     inputs: tuple[InputSpec, ...]
@@ -135,7 +220,15 @@ def make_plan(
         The plan.
 
     Raises:
-        CircuitError: `init` is unknown.
+        CircuitError: `init` is unknown, or no layer lies between the inputs and the outputs.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.plan import make_plan
+        >>> compiled = ng.compile_circuit("swimmer", joints=2)
+        >>> plan = make_plan(compiled.circuit, compiled.instance, weight_sharing=False)
+        >>> len(plan.parameters), plan.parameters[0].name
+        (12, 'bneuron_prop/q_d[0]->b_d[1]')
     """
     if init not in ("constant", "uniform"):
         raise CircuitError(Location(circuit.file, None, "init"), f"unknown init '{init}'", "expected 'constant' or 'uniform'")

@@ -26,6 +26,8 @@ from .module import CircuitModule
 from .step import Rows, Segments, as_slice, control_step
 from .weights import Mask
 
+__all__ = ["NumpyPopulation"]
+
 
 def _sigmoid(x: np.ndarray) -> np.ndarray:
     np.negative(x, out=x)
@@ -145,6 +147,17 @@ class NumpyPopulation:
 
         (B, n_inputs) from joint angles (B, n_joints) in [-1, 1], step indices (B, 1) and each control signal the circuit reads
         (B, 1), all of the module's dtype.
+
+        Args:
+            joint_pos: Joint angles (B, n_joints).
+            timesteps: Each row's control step (B, 1).
+            controls: Each control signal the circuit reads, by name, (B, 1).
+
+        Returns:
+            The input layer (B, n_inputs), of the module's dtype.
+
+        Raises:
+            ValueError: A control signal the circuit reads is missing.
         """
         return self.module.inputs.encode_numpy(joint_pos, timesteps, controls, self.dtype)
 
@@ -162,6 +175,24 @@ class NumpyPopulation:
 
         A stateful circuit moves its state one control step on, from rest for the rows where `starting` (B,) is true (and for
         every row at first).
+
+        Args:
+            x0: The input layer (B, n_inputs), as `encode` gives it.
+            starting: (B,) booleans: the rows whose episode begins at this step; None: none (but every row at first).
+
+        Returns:
+            The outputs (B, n_outputs).
+
+        Examples:
+            >>> import numpy as np
+            >>> import ncap_graph as ng
+            >>> from ncap_graph.compiler.population import NumpyPopulation
+            >>> module = ng.compile_circuit("swimmer_fast", joints=2).module  # leaky: the state lives in the population
+            >>> population = NumpyPopulation(module, module.theta.detach().repeat(2, 1))
+            >>> x0 = population.encode(np.zeros((2, 2), np.float32), np.zeros((2, 1), np.float32), {})
+            >>> population.step(x0).round(4), population.state.shape
+            (array([[0.7408, 0.    ],
+                   [0.7408, 0.    ]], dtype=float32), (2, 4))
         """
         layout = self._layout
         if layout is None:

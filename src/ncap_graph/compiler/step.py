@@ -33,6 +33,8 @@ from typing import Generic, Literal, Protocol, TypeVar
 
 from .plan import Plan
 
+__all__ = ["Executor", "FeedLayout", "Rows", "Segments", "StepLayout", "control_step"]
+
 Array = TypeVar("Array")
 Segments = tuple[tuple[int, int, str], ...]  # (start row, end row, activation): row ranges of one activation
 Rows = Literal["drive_rows", "output_rows", "tap_rows"]
@@ -58,7 +60,20 @@ def as_slice(rows: tuple[int, ...]) -> slice | None:
 
 @dataclass(frozen=True)
 class FeedLayout:
-    """What every circuit's pass through its layers reads: each layer's activations and where the outputs are."""
+    """What every circuit's pass through its layers reads: each layer's activations and where the outputs are.
+
+    Attributes:
+        layer_segments: Per layer, its row ranges of one activation each, (start row, end row, activation).
+        output_rows: Each output's row in the last layer.
+        outputs_are_last_layer: The outputs are the last layer's rows in order, so no cut is needed.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.step import FeedLayout
+        >>> layout = FeedLayout.from_plan(ng.compile_circuit("swimmer", joints=2).plan)
+        >>> layout.layer_segments[0], layout.output_rows, layout.outputs_are_last_layer
+        (((0, 4, 'graded'), (4, 6, 'identity')), (0, 1), True)
+    """
 
     layer_segments: tuple[Segments, ...]
     output_rows: tuple[int, ...]
@@ -66,7 +81,14 @@ class FeedLayout:
 
     @classmethod
     def from_plan(cls, plan: Plan) -> FeedLayout:
-        """The layout of the plan's layers and outputs."""
+        """The layout of the plan's layers and outputs.
+
+        Args:
+            plan: The layered plan (`make_plan`).
+
+        Returns:
+            Its layers' activation segments and its output rows.
+        """
         rows = tuple(plan.output_rows)
         return cls(tuple(segments(layer.activation) for layer in plan.layers), rows,
                    rows == tuple(range(plan.layers[-1].shape[0])))
@@ -74,7 +96,33 @@ class FeedLayout:
 
 @dataclass(frozen=True)
 class StepLayout:
-    """A stateful circuit's step: `units` leaky neurons, then `depth` control steps of history of `taps` values."""
+    """A stateful circuit's step: `units` leaky neurons, then `depth` control steps of history of `taps` values.
+
+    Attributes:
+        units: The leaky neurons: the first rows of the state.
+        taps: The neurons whose values delayed synapses read.
+        depth: The longest delay in control steps: the history holds `depth` x `taps` values.
+        substeps: Substeps per control step.
+        dt: A substep's length, s (the timestep over the substeps).
+        euler: Explicit Euler (True) or exponential Euler (False).
+        segments: f(v)'s row ranges of one activation each.
+        gap: How the gap junctions' product runs: 'none', 'dense' or 'sparse'.
+        gap_entries: The gap junctions' share of the module's slot map, after the time constants.
+        held_drive: No drive reads f(v): the layers run on the first and last substeps only.
+        rest: Each leaky neuron's v at rest.
+        drive_rows: The last layer's rows holding each leaky neuron's drive.
+        output_rows: The last layer's rows of the outputs.
+        tap_rows: The last layer's rows that the history takes.
+        delay_sources: Per delayed layer-0 source: its place in the history.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> layout = ng.compile_circuit("swimmer_fast", joints=2).module.step_layout
+        >>> layout.units, layout.substeps, layout.dt, layout.held_drive, layout.size
+        (4, 10, 0.003, True, 4)
+        >>> layout.cut("drive_rows"), layout.cut("output_rows")
+        (slice(0, 4, None), slice(4, 6, None))
+    """
 
     units: int
     taps: int
@@ -94,7 +142,16 @@ class StepLayout:
 
     @classmethod
     def from_plan(cls, plan: Plan, gap: Literal["none", "dense", "sparse"], gap_entries: int) -> StepLayout:
-        """The layout of the plan's dynamics, with the gap junctions run as `gap` with `gap_entries` entries."""
+        """The layout of the plan's dynamics, with the gap junctions run as `gap` with `gap_entries` entries.
+
+        Args:
+            plan: A stateful circuit's plan (its `dynamics` set).
+            gap: How the gap junctions' product runs: 'none', 'dense' or 'sparse'.
+            gap_entries: The gap junctions' entries in the module's slot map.
+
+        Returns:
+            The step's layout.
+        """
         dyn = plan.dynamics
         integration = dyn.integration
         return cls(len(dyn.units), len(dyn.taps), dyn.depth, integration.substeps,
@@ -108,28 +165,124 @@ class StepLayout:
         return self.units + self.depth * self.taps
 
     def cut(self, rows: Rows) -> slice | None:
-        """`rows` of the last layer as a slice where they are one run (a view), else None (an index)."""
+        """`rows` of the last layer as a slice where they are one run (a view), else None (an index).
+
+        Args:
+            rows: Which rows: 'drive_rows', 'output_rows' or 'tap_rows'.
+
+        Returns:
+            The slice, or None where the rows are not one ascending run.
+        """
         return as_slice(getattr(self, rows))
 
 
 class Executor(Protocol, Generic[Array]):
-    """How one executor runs a substep's pieces; it holds the step's inputs, delayed values and weights."""
+    """How one executor runs a substep's pieces; it holds the step's inputs, delayed values and weights.
+
+    `CircuitModule` (torch, feature-major) and `NumpyPopulation` (numpy, batch-major) each have one; any object with
+    these four methods will do.
+
+    Examples:
+        One leaky neuron whose drive is always 0.5 and whose v keeps half of itself each substep:
+
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.step import control_step
+        >>> class Leaky:
+        ...     def layers(self, v, substep, last):
+        ...         return 0.5
+        ...     def take(self, y, rows):
+        ...         return y
+        ...     def hold(self, drive):
+        ...         return drive
+        ...     def advance(self, drive, v, reuse):
+        ...         return drive + 0.5 * v
+        >>> layout = ng.compile_circuit("swimmer_fast", joints=2).module.step_layout  # 10 substeps
+        >>> control_step(layout, Leaky(), 0.0)
+        (0.5, 0.9990234375)
+    """
 
     def layers(self, v: Array, substep: int, last: bool) -> Array:
-        """The last layer y of the layers on [inputs, f(v), delayed values]."""
+        """The last layer y of the layers on [inputs, f(v), delayed values].
+
+        Args:
+            v: The leaky neurons' potentials.
+            substep: The substep's index within the control step.
+            last: Whether it is the control step's last substep (whose layer gives the outputs and taps).
+
+        Returns:
+            The last layer's values.
+        """
 
     def take(self, y: Array, rows: Rows) -> Array:
-        """Rows of the last layer."""
+        """Rows of the last layer.
+
+        Args:
+            y: The last layer, as `layers` returned it.
+            rows: Which rows: 'drive_rows', 'output_rows' or 'tap_rows'.
+
+        Returns:
+            Those rows.
+        """
 
     def hold(self, drive: Array) -> Array:
-        """The first substep's drive, kept for the substeps that do not run the layers."""
+        """The first substep's drive, kept for the substeps that do not run the layers.
+
+        Args:
+            drive: The first substep's drive rows.
+
+        Returns:
+            The drive, safe from the in-place `advance` that follows.
+        """
 
     def advance(self, drive: Array, v: Array, reuse: bool) -> Array:
-        """`v` one substep on from its drive (see the equations); `reuse`: the drive's memory may take the result."""
+        """`v` one substep on from its drive (see the equations); `reuse`: the drive's memory may take the result.
+
+        Args:
+            drive: The substep's drive (beta folded in).
+            v: The leaky neurons' potentials.
+            reuse: Whether the result may be written into `drive`'s memory.
+
+        Returns:
+            The new v.
+        """
 
 
 def control_step(layout: StepLayout, run: Executor[Array], v: Array) -> tuple[Array, Array]:
-    """`v` one control step on: (the last substep's last layer, the new v)."""
+    """`v` one control step on: (the last substep's last layer, the new v).
+
+    Args:
+        layout: The step's layout (`StepLayout.from_plan`).
+        run: The executor that runs the pieces on its arrays.
+        v: The leaky neurons' potentials at the step's start.
+
+    Returns:
+        The last substep's last layer (outputs and taps are rows of it) and v after the step.
+
+    Examples:
+        With a held drive the layers run on the first and the last substep only:
+
+        >>> import dataclasses
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.step import control_step
+        >>> class Leaky:  # one neuron: drive 0.5, v keeps half of itself each substep
+        ...     def __init__(self):
+        ...         self.ran = []
+        ...     def layers(self, v, substep, last):
+        ...         self.ran.append(substep)
+        ...         return 0.5
+        ...     def take(self, y, rows):
+        ...         return y
+        ...     def hold(self, drive):
+        ...         return drive
+        ...     def advance(self, drive, v, reuse):
+        ...         return drive + 0.5 * v
+        >>> layout = ng.compile_circuit("swimmer_fast", joints=2).module.step_layout
+        >>> held, every = Leaky(), Leaky()
+        >>> control_step(layout, held, 0.0), held.ran
+        ((0.5, 0.9990234375), [0, 9])
+        >>> control_step(dataclasses.replace(layout, held_drive=False), every, 0.0), len(every.ran)
+        ((0.5, 0.9990234375), 10)
+    """
     held = None
     for substep in range(layout.substeps):
         last = substep == layout.substeps - 1

@@ -24,6 +24,9 @@ from torch import Tensor, nn
 from .plan import Plan
 from .step import StepLayout, segments
 
+__all__ = ["SIGN_BOUNDS", "SPARSE_MAX_DENSITY", "SPARSE_MIN_ENTRIES", "TAU_FLOOR", "CircuitWeights", "Execution", "Leak", "Mask",
+           "Weights", "use_sparse"]
+
 Execution = Literal["auto", "dense", "sparse"]
 SIGN_BOUNDS = {"excitatory": (0.0, math.inf), "inhibitory": (-math.inf, 0.0), "unsigned": (-math.inf, math.inf),
                "positive": (0.0, math.inf)}
@@ -51,6 +54,24 @@ class Leak(NamedTuple):
     With beta folded into the last layer's drive rows (weight and bias), v' = drive + (1 - alpha) v + beta G v is one pass: drive
     + update * v without gap junctions (update = 1 - alpha, per neuron), drive + update @ v with them (update = beta G - ... +
     diag(1 - alpha); CSR: G's entries and the diagonal). See `step` for the equations.
+
+    Attributes:
+        weights: Every layer's weights, as the layers take them, the last one's drive rows scaled by beta.
+        biases: Every layer's bias, the last one's drive rows scaled by beta (None where a layer has none).
+        update: v's factor in v' = drive + update v: 1 - alpha per neuron (n, 1) or per sample (n, B) without gap junctions,
+            else a matrix (n, n), or one per sample (B, n, n).
+        blocks: A dense first layer's column block per layer-0 piece (inputs, f(v), delayed values), with the rows where
+            each has entries; empty for CSR or a population.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> module = ng.compile_circuit("swimmer_fast", joints=2).module  # leaky B-neurons, tau 20 ms, dt 3 ms
+        >>> leak = module.population_weights(module.theta.detach().repeat(2, 1)).leak
+        >>> leak.update  # 1 - alpha = exp(-dt / tau), per neuron and sample
+        tensor([[0.8607, 0.8607],
+                [0.8607, 0.8607],
+                [0.8607, 0.8607],
+                [0.8607, 0.8607]])
     """
 
     weights: list[Tensor]  # every layer's, as `_feed` takes them (the last one scaled)
@@ -66,6 +87,23 @@ class Mask(NamedTuple):
     multiplies layer k's matrix before a stateful circuit's time constants are folded into it; `gaps` (B, n, n), over the state's
     units (`Dynamics.units`), multiplies the gap conductances, so that a lesioned junction also leaves its neurons' leak (the
     total conductance) without it. None for a circuit without gap junctions.
+
+    Attributes:
+        layers: Per layer, the factors on its weights, (B, n_l, n_{l-1}).
+        gaps: The factors on the gap conductances (B, n, n); None for a circuit without gap junctions.
+
+    Examples:
+        Member 0 without its torque synapses, member 1 intact:
+
+        >>> import torch
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.compiler.weights import Mask
+        >>> module = ng.compile_circuit("swimmer", joints=2).module
+        >>> mask = Mask([torch.ones(2, *w.shape) for w in module.layer_weights()])
+        >>> mask.layers[-1][0] = 0.0
+        >>> weights = module.population_weights(module.theta.detach().repeat(2, 1), mask)
+        >>> weights.layers[-1].abs().sum(dim=(1, 2))
+        tensor([0., 4.])
     """
 
     layers: list[Tensor]
@@ -73,7 +111,19 @@ class Mask(NamedTuple):
 
 
 class Weights(NamedTuple):
-    """Every layer's weights as built from `theta` (dense, or CSR), and a stateful circuit's `Leak`."""
+    """Every layer's weights as built from `theta` (dense, or CSR), and a stateful circuit's `Leak`.
+
+    Attributes:
+        layers: Every layer's weight matrix (n_l, n_{l-1}), or a population's (B, n_l, n_{l-1}).
+        leak: A stateful circuit's substep tensors; None for a memoryless circuit.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> module = ng.compile_circuit("swimmer", joints=2).module
+        >>> weights = module.population_weights(module.theta.detach().repeat(3, 1))  # three weight sets
+        >>> [tuple(w.shape) for w in weights.layers], weights.leak
+        ([(3, 6, 4), (3, 4, 6), (3, 4, 4), (3, 2, 4)], None)
+    """
 
     layers: list[Tensor]
     leak: Leak | None
@@ -88,7 +138,24 @@ def step_fraction(rate: Tensor, euler: bool) -> Tensor:
 
 
 def use_sparse(execution: str, n: int, m: int, density: float) -> bool:
-    """Whether a layer of n x m entries at `density` runs as CSR under `execution`."""
+    """Whether a layer of n x m entries at `density` runs as CSR under `execution`.
+
+    'auto' picks CSR from `SPARSE_MIN_ENTRIES` entries at a density of at most `SPARSE_MAX_DENSITY`.
+
+    Args:
+        execution: 'auto', 'dense' or 'sparse'.
+        n: The layer's rows (units).
+        m: Its columns (the previous layer's units).
+        density: The share of its entries that are synapses.
+
+    Returns:
+        True for CSR, False for a dense masked matrix.
+
+    Examples:
+        >>> from ncap_graph.compiler.weights import use_sparse
+        >>> use_sparse("auto", 300, 300, 0.01), use_sparse("auto", 100, 100, 0.01), use_sparse("sparse", 2, 2, 1.0)
+        (True, False, True)
+    """
     return execution == "sparse" or (execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and density <= SPARSE_MAX_DENSITY)
 
 
@@ -111,6 +178,17 @@ class CircuitWeights(nn.Module):
 
     Parameters, index maps and their buffers, and the builds (one weight set, a population's, with caches for rollouts).
     `step_layout` is None for a memoryless circuit.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> module = ng.compile_circuit("swimmer", joints=2).module  # a CircuitModule is a CircuitWeights
+        >>> module.weights().tolist()
+        [1.0, 1.0, 1.0, -1.0]
+        >>> [tuple(w.shape) for w in module.layer_weights()]
+        [(6, 4), (4, 6), (4, 4), (2, 4)]
+        >>> module.layer_weights()[-1]  # torque = m_d - m_v per joint
+        tensor([[ 1.,  0., -1.,  0.],
+                [ 0.,  1.,  0., -1.]], grad_fn=<ViewBackward0>)
     """
 
     def _register_weights(self, plan: Plan, execution: Execution) -> None:
@@ -191,7 +269,11 @@ class CircuitWeights(nn.Module):
         return maps
 
     def weights(self) -> Tensor:
-        """The learnable weights as the circuit uses them (sign constraints applied)."""
+        """The learnable weights as the circuit uses them (sign constraints applied).
+
+        Returns:
+            `theta` clamped to each parameter's sign, (n_parameters,).
+        """
         if not self._constrained:
             return self.theta
         return torch.clamp(self.theta, self.lower, self.upper)
@@ -200,6 +282,18 @@ class CircuitWeights(nn.Module):
         """What the slots index.
 
         [0, w, fixed values, scaled parameters], along the last axis of `w` (the constrained weights, or a population of them).
+
+        Args:
+            w: The constrained weights (n_parameters,), or a population's (B, n_parameters).
+
+        Returns:
+            The value vector (..., 1 + n_parameters + fixed + scaled) that every slot indexes.
+
+        Examples:
+            >>> import ncap_graph as ng
+            >>> module = ng.compile_circuit("swimmer", joints=2).module
+            >>> module.values(module.weights()).tolist()  # 0, the 4 parameters, 9 fixed values (the relays' 1 last)
+            [0.0, 1.0, 1.0, 1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0, 1.0, -1.0, -1.0, 1.0]
         """
         lead = w.shape[:-1]
         pieces = [self.zero.expand(*lead, 1), w, self.fixed.expand(*lead, -1)]
@@ -212,15 +306,36 @@ class CircuitWeights(nn.Module):
         return torch.cat(pieces, dim=-1)
 
     def layer_biases(self) -> list[Tensor | None]:
-        """Each layer's bias (n_l, 1), None where it has none."""
+        """Each layer's bias (n_l, 1), None where it has none.
+
+        Returns:
+            One entry per layer.
+        """
         return [getattr(self, f"bias{layer.index}") if layer.has_bias else None for layer in self._layers]
 
     def layer_weights(self) -> list[Tensor]:
-        """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it."""
+        """Each layer's weight matrix (n_l, n_{l-1}) as a dense tensor, as forward uses it.
+
+        Returns:
+            One matrix per layer (CSR layers made dense), with their gradient to `theta`.
+        """
         return [w.to_dense() if layer.sparse else w for layer, w in zip(self._layers, self._build_weights().layers, strict=True)]
 
     def layer_mask(self, k: int) -> Tensor:
-        """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects."""
+        """Layer k's 0/1 synapse mask (n_l, n_{l-1}): 1 where a synapse or relay connects.
+
+        Args:
+            k: The layer's index (0 is the first layer of weights).
+
+        Returns:
+            The mask, of `theta`'s dtype.
+
+        Examples:
+            >>> import ncap_graph as ng
+            >>> ng.compile_circuit("swimmer", joints=2).module.layer_mask(3)
+            tensor([[1., 0., 1., 0.],
+                    [0., 1., 0., 1.]])
+        """
         layer, slots = self._layers[k], self._per_layer(self.slots)[k]
         if not layer.sparse:
             return (slots != 0).to(self.theta.dtype)
@@ -266,6 +381,19 @@ class CircuitWeights(nn.Module):
 
         An unrolled sequence under autograd builds them once, not per step, and its gradient still reaches `theta` through each
         use. `theta` must not change inside.
+
+        Yields:
+            Nothing: the module's calls inside use the weights built on entry.
+
+        Examples:
+            >>> import torch
+            >>> import ncap_graph as ng
+            >>> module = ng.compile_circuit("swimmer", joints=2).module
+            >>> with module.shared_weights():
+            ...     loss = sum(module(torch.zeros(1, 2)).sum() for _ in range(3))  # three steps, one build
+            >>> loss.backward()
+            >>> module.theta.grad
+            tensor([0., 3., 3., 0.])
         """
         self._shared_weights = self._build_weights()
         try:
@@ -288,6 +416,25 @@ class CircuitWeights(nn.Module):
 
         Without autograd they are reused while the same, unmodified `theta` tensor (and the same mask) comes back: an
         evolution-strategies rollout passes one population's weights for a whole episode.
+
+        Args:
+            theta: (B, n_parameters) raw weight sets, one per sample (clamped to their signs here).
+            mask: Per-sample factors on the weights (a lesion), or None.
+
+        Returns:
+            The population's weights, (B, n_l, n_{l-1}) per layer.
+
+        Raises:
+            ValueError: A layer or the gap junctions run as CSR, or `mask` does not match the layers and gap junctions.
+
+        Examples:
+            >>> import ncap_graph as ng
+            >>> module = ng.compile_circuit("swimmer", joints=2).module
+            >>> theta = module.theta.detach().repeat(2, 1)
+            >>> theta[1] *= 2.0
+            >>> weights = module.population_weights(theta)
+            >>> weights.layers[2][:, 0].tolist()  # each member's weights onto m_d[0], from b_d[0] and b_v[0]
+            [[1.0, 0.0, -1.0, 0.0], [2.0, 0.0, -2.0, 0.0]]
         """
         if any(layer.sparse for layer in self._layers) or (self.step_layout and self.step_layout.gap == "sparse"):
             raise ValueError("per-sample weights need dense layers: compile with execution='dense'")
