@@ -19,6 +19,9 @@ from .datasets import Connectome
 if TYPE_CHECKING:
     from .options import ImportOptions
 
+__all__ = ["CORD_MOTOR_NEURONS", "CORD_SIDES", "LUMPED_MUSCLES", "MOTOR_CIRCUIT", "MUSCLES_PER_ROW", "MUSCLE_CLASSES",
+           "NCAP_PROPRIOCEPTION", "default_cells", "split_lumped_muscles", "with_muscles"]
+
 MUSCLES_PER_ROW = 24
 MUSCLE_CLASSES = {"MD": "dorsal", "MV": "ventral"}
 NCAP_PROPRIOCEPTION = {"DB": "dorsal", "VB": "ventral"}  # the classes that sense stretch by default, where selected
@@ -33,6 +36,26 @@ def with_muscles(classes: dict[str, tuple[str, int | None]], cells: Sequence[str
     """`classes` with the body's muscles (MD / MV): the cells that `dorsal_muscles` / `ventral_muscles` name.
 
     Each at the number its name ends in (else its rank in the data, head first): their place along the body.
+
+    Args:
+        classes: Each cell's (class, index), as `classify` gives them; updated in place.
+        cells: The data's cell names, in its order.
+        options: The import's options: their `dorsal_muscles` and `ventral_muscles` patterns.
+
+    Returns:
+        `classes`, the named muscles now of class MD or MV.
+
+    Raises:
+        CircuitError: A muscle pattern matches no cell.
+
+    Examples:
+        >>> from ncap_graph.data.body import with_muscles
+        >>> from ncap_graph.data.classes import DEFAULT_RULES, classify
+        >>> from ncap_graph.data.options import ImportOptions
+        >>> cells = ["n1", "n2", "dm1", "dm2", "vm_head", "vm_tail"]
+        >>> options = ImportOptions(dorsal_muscles=["dm*"], ventral_muscles=["vm*"])
+        >>> with_muscles(classify(cells, DEFAULT_RULES), cells, options)
+        {'n1': ('n1', None), 'n2': ('n2', None), 'dm1': ('MD', 1), 'dm2': ('MD', 2), 'vm_head': ('MV', 1), 'vm_tail': ('MV', 2)}
     """
     for side, patterns, flag in (("MD", options.dorsal_muscles, "--dorsal-muscles"),
                                  ("MV", options.ventral_muscles, "--ventral-muscles")):
@@ -54,6 +77,28 @@ def split_lumped_muscles(connectome: Connectome, classes: Mapping[str, tuple[str
     onto the dorsal muscle at its place along the cord, one of a ventral class (VA, VB, VD) onto the ventral one; its place is its
     rank in its class (numbered head to tail) over the 24 muscle positions, and the muscle is named as that left muscle (MDL05).
     Other cells' synapses onto BWM, and every gap junction with it, are left out and counted.
+
+    Args:
+        connectome: Wiring with the one muscle node `LUMPED_MUSCLES`.
+        classes: Each cell's (class, index), as `classify` gives them.
+
+    Returns:
+        A copy with BWM replaced by the muscles its motor neurons reach, what was left out counted in `left_out`.
+
+    Examples:
+        >>> from ncap_graph.data.body import split_lumped_muscles
+        >>> from ncap_graph.data.classes import DEFAULT_RULES, classify
+        >>> from ncap_graph.data.datasets import Connectome
+        >>> wiring = Connectome(["DB01", "DB02", "VB01", "AVBL", "AVBR", "BWM"])
+        >>> wiring.chemical.update({("DB01", "BWM"): 3.0, ("DB02", "BWM"): 2.0, ("VB01", "BWM"): 1.0, ("AVBL", "BWM"): 1.0})
+        >>> wiring.electrical[("BWM", "DB01")] = 1.0
+        >>> split = split_lumped_muscles(wiring, classify(wiring.cells, DEFAULT_RULES))
+        >>> split.cells
+        ['DB01', 'DB02', 'VB01', 'AVBL', 'AVBR', 'MDL07', 'MDL19', 'MVL13']
+        >>> split.chemical  # DB01 and DB02 ranked along the cord's 24 muscle positions
+        {('DB01', 'MDL07'): 3.0, ('DB02', 'MDL19'): 2.0, ('VB01', 'MVL13'): 1.0}
+        >>> list(split.left_out.values())
+        [1, 1]
     """
     members: dict[str, list[str]] = {}
     for cell in connectome.cells:
@@ -85,6 +130,26 @@ def default_cells(connectome: Connectome, classes: Mapping[str, tuple[str, int |
 
     The ventral-cord motor circuit (what of it the dataset has) where its motor neurons drive both the dorsal and the ventral
     body-wall muscles; else every cell (a nerve ring, whose head muscles other neurons drive).
+
+    Args:
+        connectome: The wiring.
+        classes: Each cell's (class, index), as `classify` gives them (muscles included).
+
+    Returns:
+        The motor circuit's classes that the data has, or `["*"]` (every cell).
+
+    Examples:
+        >>> from ncap_graph.data.body import default_cells
+        >>> from ncap_graph.data.classes import DEFAULT_RULES, classify
+        >>> from ncap_graph.data.datasets import Connectome
+        >>> wiring = Connectome(["DB01", "VB01", "AVBL", "AVBR", "RIAL", "MDL07", "MVL07"])
+        >>> wiring.chemical.update({("DB01", "MDL07"): 3.0, ("VB01", "MVL07"): 2.0, ("AVBL", "VB01"): 4.0})
+        >>> classes = classify(wiring.cells, DEFAULT_RULES)
+        >>> default_cells(wiring, classes)
+        ['DB', 'VB', 'AVB']
+        >>> del wiring.chemical["VB01", "MVL07"]  # no cord motor neuron drives the ventral muscles: every cell
+        >>> default_cells(wiring, classes)
+        ['*']
     """
     driven = {classes[post][0] for (pre, post) in connectome.chemical if classes[pre][0] in CORD_MOTOR_NEURONS}
     if not set(MUSCLE_CLASSES) <= driven:

@@ -14,6 +14,8 @@ from collections.abc import Sequence
 from ..language.errors import CircuitError
 from ..plumbing import Location
 
+__all__ = ["DEFAULT_RULES", "classify"]
+
 DEFAULT_RULES: tuple[str, ...] = (
     r"^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$",  # ventral-cord motor neurons, numbered head to tail
     r"^(?P<class>M[DV])[LR](?P<index>\d+)$",  # body-wall muscles: dorsal / ventral, left and right, 24 along the body

@@ -22,10 +22,28 @@ from ..language.errors import CircuitError
 from ..language.source import read_source
 from ..plumbing import Location, did_you_mean
 
+__all__ = ["CSV_COLUMNS", "DATASETS", "MAX_COUNT", "Connectome", "Dataset", "load_connectome", "load_dataset", "read_cect_json",
+           "read_csv", "read_transmitters"]
+
 
 @dataclass(frozen=True)
 class Dataset:
-    """A published connectome that `load_connectome` reads by name from the cect cache."""
+    """A published connectome that `load_connectome` reads by name from the cect cache.
+
+    Attributes:
+        file: Its file in `cect/cache`.
+        citation: The publication to cite.
+        doc: What it holds, for the help.
+        transmitters: The cect file that gives each presynaptic cell's transmitters (Wang et al. 2024).
+        hidden: Named in the help only through another entry's doc (the Witvliet stages).
+
+    Examples:
+        >>> from ncap_graph.data.datasets import DATASETS
+        >>> sorted(name for name, dataset in DATASETS.items() if not dataset.hidden)
+        ['cook2019', 'cook2019_male', 'varshney2011', 'white1986', 'witvliet2021']
+        >>> DATASETS["cook2019"].file, DATASETS["cook2019"].doc
+        ('Cook2019HermReader.json', 'adult hermaphrodite: 302 neurons, 95 body-wall muscles, more')
+    """
 
     file: str  # in cect/cache
     citation: str
@@ -67,6 +85,17 @@ MAX_COUNT = 1e9  # a synapse count is finite and below this (see _count)
 class Connectome:
     """Counts between named cells. `electrical` holds each gap junction once, keyed (a, b) with a < b.
 
+    Attributes:
+        cells: The cell names, in the data's order.
+        chemical: Chemical synapse counts by (pre, post).
+        electrical: Gap-junction counts by (a, b), a < b.
+        transmitters: Each presynaptic cell's transmitters (signs come from them).
+        signs: Per-synapse signs an edge list gives, by (pre, post): excitatory, inhibitory or unsigned.
+        source: Where the wiring comes from, for the circuit file's header.
+        citation: The publication to cite, or empty.
+        transmitter_source: Where the transmitters come from, or empty.
+        left_out: What binding the wiring to the body left out, counted by what it is.
+
     Examples:
         Wiring made in code, imported as a circuit (C. elegans names bind the muscles by themselves):
 
@@ -94,7 +123,14 @@ class Connectome:
 
 
 def cect_dir() -> Path:
-    """The installed `cect` package's data cache, found without importing it."""
+    """The installed `cect` package's data cache, found without importing it.
+
+    Returns:
+        The cache folder.
+
+    Raises:
+        CircuitError: `cect` is not installed.
+    """
     spec = importlib.util.find_spec("cect")
     if spec is None or not spec.submodule_search_locations:
         raise CircuitError(Location(None, None, "dataset"), "the cect datasets are not installed",
@@ -103,7 +139,26 @@ def cect_dir() -> Path:
 
 
 def load_dataset(name: str) -> Connectome:
-    """A cect dataset by name (see DATASETS), with transmitters from Wang et al. 2024."""
+    """A cect dataset by name (see DATASETS), with transmitters from Wang et al. 2024.
+
+    Args:
+        name: A key of `DATASETS` (`cook2019`, `witvliet2021_3`, ...).
+
+    Returns:
+        The wiring, with its source, citation and transmitters.
+
+    Raises:
+        CircuitError: The name is unknown, or the cect package (its data files) is not installed.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.datasets import load_dataset
+        >>> try:
+        ...     load_dataset("cook2020")
+        ... except ng.CircuitError as error:
+        ...     print(error)
+        dataset: unknown dataset 'cook2020' (did you mean 'cook2019'?)
+    """
     if name not in DATASETS:
         raise CircuitError(Location(None, None, "dataset"), f"unknown dataset '{name}'",
                            did_you_mean(name, DATASETS) or f"one of {', '.join(DATASETS)}, or a .csv edge list")
@@ -116,7 +171,32 @@ def load_dataset(name: str) -> Connectome:
 
 
 def read_cect_json(path: Path) -> Connectome:
-    """A cect JSON export: summed chemical counts per ordered pair, the larger gap junction count per unordered pair."""
+    """A cect JSON export: summed chemical counts per ordered pair, the larger gap junction count per unordered pair.
+
+    Args:
+        path: A JSON file `{"nodes": [...], "connections": {synapse class: N x N matrix}}`, `M[pre][post]` a count;
+            the class `Generic_GJ` holds the gap junctions, every other class chemical synapses.
+
+    Returns:
+        The wiring (without a source or transmitters).
+
+    Raises:
+        CircuitError: The file is unreadable or not JSON, or a node, matrix or count is malformed (located at its key).
+
+    Examples:
+        >>> import json, tempfile
+        >>> from pathlib import Path
+        >>> from ncap_graph.data.datasets import read_cect_json
+        >>> data = {"nodes": ["AVBL", "VB01", "DB01"],
+        ...         "connections": {"Acetylcholine": [[0, 3, 1], [0, 0, 0], [0, 0, 0]],
+        ...                         "Generic_GJ": [[0, 2, 0], [2, 0, 0], [0, 0, 0]]}}
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = Path(folder) / "wiring.json"
+        ...     _ = path.write_text(json.dumps(data))
+        ...     wiring = read_cect_json(path)
+        >>> wiring.chemical, wiring.electrical
+        ({('AVBL', 'VB01'): 3.0, ('AVBL', 'DB01'): 1.0}, {('AVBL', 'VB01'): 2.0})
+    """
     nodes, matrices = _matrices(path)
     out = Connectome(list(nodes))
     for synclass, entries in matrices.items():
@@ -132,7 +212,30 @@ def read_cect_json(path: Path) -> Connectome:
 
 
 def read_transmitters(path: Path) -> dict[str, tuple[str, ...]]:
-    """Each presynaptic cell's transmitters: the synapse classes its chemical synapses fall in."""
+    """Each presynaptic cell's transmitters: the synapse classes its chemical synapses fall in.
+
+    Args:
+        path: A cect-style JSON file whose synapse classes are transmitters (as cect's `Wang2024*` readers write).
+
+    Returns:
+        Presynaptic cell -> its transmitters, sorted.
+
+    Raises:
+        CircuitError: The file is unreadable or malformed.
+
+    Examples:
+        >>> import json, tempfile
+        >>> from pathlib import Path
+        >>> from ncap_graph.data.datasets import read_transmitters
+        >>> data = {"nodes": ["AVBL", "DD01", "VB01"],
+        ...         "connections": {"Acetylcholine": [[0, 0, 3], [0, 0, 0], [0, 0, 0]],
+        ...                         "GABA": [[0, 0, 0], [0, 0, 2], [0, 0, 0]]}}
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = Path(folder) / "transmitters.json"
+        ...     _ = path.write_text(json.dumps(data))
+        ...     read_transmitters(path)
+        {'AVBL': ('Acetylcholine',), 'DD01': ('GABA',)}
+    """
     nodes, matrices = _matrices(path)
     found: dict[str, set[str]] = {}
     for synclass, entries in matrices.items():
@@ -233,9 +336,31 @@ def _kind(value: object) -> str:
 
 
 def read_csv(path: str | Path) -> Connectome:
-    """An edge list: pre, post, kind (chemical | electrical), count, and optionally transmitter or sign.
+    r"""An edge list: pre, post, kind (chemical | electrical), count, and optionally transmitter or sign.
 
     A gap junction may be listed once or both ways (the larger count is kept); a repeated chemical pair adds up.
+
+    Args:
+        path: The CSV file; its header names the columns `CSV_COLUMNS` and optionally `transmitter` or `sign`.
+
+    Returns:
+        The wiring, its cells in the order the rows first name them.
+
+    Raises:
+        CircuitError: The file is unreadable or has no synapses, the header lacks a column, or a row's cell, kind,
+            count or sign is bad (located at its line).
+
+    Examples:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> from ncap_graph.data.datasets import read_csv
+        >>> rows = "pre,post,kind,count,sign\nDD01,VB01,chemical,2,inhibitory\nVB01,DD01,electrical,1,\n"
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = Path(folder) / "wiring.csv"
+        ...     _ = path.write_text(rows)
+        ...     wiring = read_csv(path)
+        >>> wiring.cells, wiring.signs, wiring.electrical, wiring.source
+        (['DD01', 'VB01'], {('DD01', 'VB01'): 'inhibitory'}, {('DD01', 'VB01'): 1.0}, 'edge list wiring.csv')
     """
     where = str(path)
     out = Connectome([], source=f"edge list {Path(path).name}", citation="")
@@ -328,11 +453,13 @@ def load_connectome(source: str) -> Connectome:
         CircuitError: The dataset is unknown or the file unreadable; a bad row or element is located at its line.
 
     Examples:
-        >>> import tempfile, pathlib
+        >>> import tempfile
+        >>> from pathlib import Path
         >>> from ncap_graph.data.datasets import load_connectome
-        >>> path = pathlib.Path(tempfile.mkdtemp()) / "wiring.csv"
-        >>> _ = path.write_text("pre,post,kind,count\nAVBL,VB01,chemical,3\nVB01,VB02,electrical,2\n")
-        >>> wiring = load_connectome(str(path))
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     path = Path(folder) / "wiring.csv"
+        ...     _ = path.write_text("pre,post,kind,count\nAVBL,VB01,chemical,3\nVB01,VB02,electrical,2\n")
+        ...     wiring = load_connectome(str(path))
         >>> wiring.cells, wiring.chemical, wiring.electrical
         (['AVBL', 'VB01', 'VB02'], {('AVBL', 'VB01'): 3.0}, {('VB01', 'VB02'): 2.0})
     """

@@ -9,9 +9,17 @@ from typing import Any
 
 import networkx as nx
 
+__all__ = ["graph_to_dot", "graph_to_graphml", "graph_to_json"]
+
 
 def graph_to_json(graph: nx.DiGraph) -> str:
     """The graph as node-link JSON (networkx's), values it cannot write as text.
+
+    Args:
+        graph: The instanced graph (`Compiled.graph`, or `Instance.to_networkx`).
+
+    Returns:
+        The JSON text (`networkx.node_link_graph` reads it back, with `edges="edges"`).
 
     Examples:
         >>> import json
@@ -30,6 +38,21 @@ def graph_to_dot(graph: nx.DiGraph) -> str:
 
     One node per neuron instance, edges coloured by sign and labelled by parameter; gap junctions as green lines without
     arrowheads.
+
+    Args:
+        graph: The instanced graph (`Compiled.graph`, or `Instance.to_networkx`).
+
+    Returns:
+        The DOT text, for `dot -Tsvg` and other Graphviz tools.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.export import graph_to_dot
+        >>> lines = graph_to_dot(ng.compile_circuit("swimmer", joints=2).graph).splitlines()
+        >>> lines[0], lines[2]
+        ('digraph "swimmer" {', '  "q[0]" [shape=box, class="q"];')
+        >>> [line for line in lines if line.startswith('  "osc_d" ->')]
+        ['  "osc_d" -> "b_d[0]" [color="#0072B2", arrowhead=normal, label="bneuron_osc"];']
     """
     colour = {"excitatory": "#0072B2", "inhibitory": "#D55E00", "unsigned": "#555555"}
     head = {"excitatory": "normal", "inhibitory": "tee", "unsigned": "dot"}
@@ -56,6 +79,22 @@ def graph_to_graphml(graph: nx.DiGraph) -> str:
 
     Chemical edges have `kind: chemical`, gap junctions `kind: electrical` and `directed: false`; attributes that GraphML
     cannot hold (lists, nothing) become text or are left out.
+
+    Args:
+        graph: The instanced graph (`Compiled.graph`, or `Instance.to_networkx`).
+
+    Returns:
+        The GraphML text, UTF-8 XML.
+
+    Examples:
+        >>> import io
+        >>> import networkx as nx
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.export import graph_to_graphml
+        >>> text = graph_to_graphml(ng.compile_circuit("swimmer", joints=2).graph)
+        >>> read = nx.read_graphml(io.StringIO(text))
+        >>> read.number_of_nodes(), read.number_of_edges(), read.edges["osc_d", "b_d[0]"]["kind"]
+        (18, 20, 'chemical')
     """
     out = nx.MultiDiGraph(**_plain(graph.graph, skip=("gap_junctions", "synapses")))
     for node, data in graph.nodes(data=True):

@@ -59,6 +59,8 @@ from .sharing import (
     read_cell_types,
 )
 
+__all__ = ["import_circuit", "imported"]
+
 
 @dataclass
 class _Cell:
@@ -80,13 +82,54 @@ def import_circuit(connectome: Connectome, options: ImportOptions) -> str:
 
     Raises:
         CircuitError: An option names nothing in the data or contradicts it, or the body's muscles are missing.
+
+    Examples:
+        >>> from ncap_graph.data.datasets import Connectome
+        >>> from ncap_graph.data.importer import import_circuit
+        >>> from ncap_graph.data.options import ImportOptions
+        >>> wiring = Connectome(["VB01", "VB02", "DB01", "MDL01", "MDL02", "MVL01", "MVL02"], source="a demo")
+        >>> wiring.chemical.update({("VB01", "MVL01"): 5.0, ("VB02", "MVL02"): 4.0, ("DB01", "MDL01"): 2.0})
+        >>> wiring.transmitters.update({cell: ("Acetylcholine",) for cell in ("VB01", "VB02", "DB01")})
+        >>> text = import_circuit(wiring, ImportOptions(name="demo"))
+        >>> for line in text.splitlines()[:3]:
+        ...     print(line)
+        # Imported by ncap-import from a demo. Edit freely; re-import to refresh from data.
+        # selection: DB, VB
+        # 3 neurons and 4 muscles in 4 classes; 2 chemical and 0 electrical class pairs from data
     """
     return imported(connectome, options)[1]
 
 
 @without_cycle_collection()
 def imported(connectome: Connectome, options: ImportOptions) -> tuple[dict[str, Any], str]:
-    """The circuit file's data and its text: the data validates as the text would, without parsing it again."""
+    """The circuit file's data and its text: the data validates as the text would, without parsing it again.
+
+    Args:
+        connectome: The wiring (`load_connectome`, or made in code).
+        options: Which cells, classes, signs, sharing and body binding.
+
+    Returns:
+        The circuit file's data (for `load_circuit_data`) and its text (for a file), the same circuit.
+
+    Raises:
+        CircuitError: An option names nothing in the data or contradicts it, or the body's muscles are missing.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.datasets import Connectome
+        >>> from ncap_graph.data.importer import imported
+        >>> from ncap_graph.data.options import ImportOptions
+        >>> wiring = Connectome(["VB01", "VB02", "DB01", "MDL01", "MDL02", "MVL01", "MVL02"])
+        >>> wiring.chemical.update({("VB01", "MVL01"): 5.0, ("VB02", "MVL02"): 4.0, ("DB01", "MDL01"): 2.0})
+        >>> wiring.transmitters.update({cell: ("Acetylcholine",) for cell in ("VB01", "VB02", "DB01")})
+        >>> data, text = imported(wiring, ImportOptions(name="demo", tau=0.05))
+        >>> list(data["groups"])
+        ['VB_MV', 'DB_MD', 'prop_DB', 'osc_DB', 'prop_VB', 'osc_VB']
+        >>> data["neurons"]["VB"]["tau"], data["neurons"]["VB"]["cells"]
+        (0.05, {'VB01': 0.0, 'VB02': 1.0})
+        >>> ng.load_circuit_data(data) == ng.load_circuit_text(text)
+        True
+    """
     classes = with_muscles(classify(connectome.cells, options.rules), connectome.cells, options)
     if LUMPED_MUSCLES in connectome.cells and not any(cls in MUSCLE_CLASSES for cls, _ in classes.values()):
         connectome = split_lumped_muscles(connectome, classes)

@@ -9,6 +9,8 @@ from pathlib import Path
 from .classes import DEFAULT_RULES
 from .sharing import CELL_TYPES
 
+__all__ = ["DEFAULT_SIGNS", "TABLE_ABOVE", "ImportOptions"]
+
 TABLE_ABOVE = 10_000  # contacts: a larger connectome's synapses are written as a table, which YAML reads ~10x faster
 DEFAULT_SIGNS: dict[str, str] = {"GABA": "inhibitory", "Acetylcholine": "excitatory", "Glutamate": "excitatory"}
 
@@ -45,6 +47,12 @@ class ImportOptions:
         synapses: `list`, `table` (a `synapse_table` row per contact) or `auto`: the table above `TABLE_ABOVE`.
         name: The circuit's name.
         command: The command line that wrote the file, for its header.
+
+    Examples:
+        >>> from ncap_graph.data.options import ImportOptions
+        >>> options = ImportOptions(cells=["VB*", "DB*"], sharing="factorised", name="cord")
+        >>> options.sharing, options.tau, options.signs["GABA"], options.cell_types.name
+        ('factorised', 0.03, 'inhibitory', 'cell_types.csv')
     """
 
     cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`

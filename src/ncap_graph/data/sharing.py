@@ -36,6 +36,9 @@ from ..language.errors import CircuitError
 from ..plumbing import Location, did_you_mean
 from .datasets import csv_rows
 
+__all__ = ["AUTO_MAX_PARAMETERS", "CELL_TYPES", "RULES", "Sharing", "class_types", "dv_folds", "explicit_folds",
+           "read_cell_types"]
+
 RULES = ("auto", "class", "factorised", "transmitter", "type", "fixed")
 CELL_TYPES = Path(__file__).resolve().parent / "cell_types.csv"
 UNTYPED = "other"
@@ -44,7 +47,27 @@ AUTO_MAX_PARAMETERS = 300
 
 @dataclass
 class Sharing:
-    """The groups of one import: created as synapses ask for them, with their docs and the rule that made them."""
+    """The groups of one import: created as synapses ask for them, with their docs and the rule that made them.
+
+    Attributes:
+        rule: The sharing rule in force, resolved (not `auto`): class, factorised, transmitter, type or fixed.
+        folds: The folds asked for (`dv`, `NAME=A,B`), as the file's header records them.
+        fold: Class -> the name it shares its gains under (folded classes only).
+        active: The classes whose synapses' gains start at +-1 (the prior).
+        inactive_gain: The other classes' starting gain magnitude.
+        labels: Class -> its transmitter (transmitter rule) or cell type (type rule).
+        groups: The groups made so far, by name: sign, init, doc and the rule that made each.
+
+    Examples:
+        Factorised sharing with the dorsal and ventral B-neurons folded, AVA outside the active motor circuit:
+
+        >>> from ncap_graph.data.sharing import Sharing
+        >>> sharing = Sharing("factorised", ("dv",), {"DB": "B", "VB": "B"}, frozenset({"DB", "VB"}), 0.25)
+        >>> sharing.chemical("DB", "MD", "excitatory", "DB -> MD"), sharing.chemical("AVA", "VB", "excitatory", "AVA -> VB")
+        (['out_B', 'in_MD'], ['out_AVA', 'in_B'])
+        >>> {name: group["init"] for name, group in sharing.groups.items()}
+        {'out_B': 1.0, 'in_MD': 1.0, 'out_AVA': 0.25, 'in_B': 1.0}
+    """
 
     rule: str  # resolved: not auto
     folds: tuple[str, ...]  # the folds asked for ("dv", NAME=A,B), as the file's header records them
@@ -55,21 +78,57 @@ class Sharing:
     groups: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     def shared(self, cls: str) -> str:
-        """The class whose gains `cls` shares: itself, or the one a fold merges it into."""
+        """The class whose gains `cls` shares: itself, or the one a fold merges it into.
+
+        Args:
+            cls: A class name.
+
+        Returns:
+            The name its gains are shared under.
+        """
         return self.fold.get(cls, cls)
 
     def start(self, sign: str, pre: str | None) -> float:
-        """A gain's initial value: +-1 by sign, times `inactive_gain` when it is a synapse from an inactive class."""
+        """A gain's initial value: +-1 by sign, times `inactive_gain` when it is a synapse from an inactive class.
+
+        Args:
+            sign: The gain's sign (inhibitory starts negative).
+            pre: The presynaptic class, or None for a gain the prior does not scale.
+
+        Returns:
+            The initial value.
+        """
         value = -1.0 if sign == "inhibitory" else 1.0
         return value * self.inactive_gain if pre is not None and pre not in self.active else value
 
     def add(self, name: str, sign: str, init: float, doc: str, rule: str) -> str:
-        """Register the group `name` (the first registration wins) and return its name."""
+        """Register the group `name` (the first registration wins) and return its name.
+
+        Args:
+            name: The group's name.
+            sign: Its sign.
+            init: Its initial value.
+            doc: Its documentation, for the circuit file.
+            rule: The sharing rule that made it, for the circuit file.
+
+        Returns:
+            `name`.
+        """
         self.groups.setdefault(name, {"sign": sign, "init": init, "doc": doc, "rule": rule})
         return name
 
     def chemical(self, pre: str, post: str, sign: str, doc: str) -> str | list[str]:
-        """The group (or the product of groups) of the chemical synapse pre -> post."""
+        """The group (or the product of groups) of the chemical synapse pre -> post.
+
+        Args:
+            pre: The presynaptic class.
+            post: The postsynaptic class (or muscle class).
+            sign: The synapse's sign.
+            doc: The group's documentation where the rule makes one per class pair.
+
+        Returns:
+            The group's name, or for factorised sharing the presynaptic and postsynaptic gains' names.
+        """
         a, b = self.shared(pre), self.shared(post)
         if self.rule == "factorised":
             return [self.add(f"out_{a}", sign, self.start(sign, pre), f"{a}'s presynaptic gain", "presynaptic class"),
@@ -85,7 +144,16 @@ class Sharing:
         return self.add(f"{a}_{b}", sign, self.start(sign, pre), doc, "class pair")
 
     def electrical(self, a: str, b: str, doc: str) -> str:
-        """The conductance group of a gap junction between classes `a` and `b`."""
+        """The conductance group of a gap junction between classes `a` and `b`.
+
+        Args:
+            a: One class.
+            b: The other class.
+            doc: The group's documentation where the rule makes one per class pair.
+
+        Returns:
+            The group's name.
+        """
         if self.rule == "factorised":
             return self.add("gap", "positive", 1.0, "every gap junction's conductance gain", "gap junctions")
         if self.rule == "type":
@@ -95,13 +163,29 @@ class Sharing:
         return self.add(f"{x}_{y}_gap", "positive", 1.0, doc, "class pair")
 
     def body(self, kind: str, cls: str, doc: str) -> str:
-        """NCAP's proprioception or head oscillator onto a class (`kind` prop or osc), folded as the classes are."""
+        """NCAP's proprioception or head oscillator onto a class (`kind` prop or osc), folded as the classes are.
+
+        Args:
+            kind: 'prop' (proprioception) or 'osc' (the head oscillator).
+            cls: The class it drives.
+            doc: The group's documentation.
+
+        Returns:
+            The group's name.
+        """
         rule = {"prop": "proprioception", "osc": "head oscillator"}[kind]
         return self.add(f"{kind}_{self.shared(cls)}", "excitatory", 1.0, doc, rule)
 
 
 def dv_folds(classes: Sequence[str], signs: Mapping[str, str]) -> dict[str, str]:
     """Pairs of classes that differ by one dorsal/ventral letter, first (DA/VA) or last (SMDD/SMDV), same sign.
+
+    Args:
+        classes: The selected class names.
+        signs: Each class's sign (a pair folds only where the signs agree; a class not given has none).
+
+    Returns:
+        Class -> the name it shares under: the stem, or `STEM_dv` where the stem is itself a class.
 
     Examples:
         >>> dv_folds(["DA", "VA", "SMDD", "SMDV", "DD", "VD", "AVB"], {"DD": "inhibitory", "VD": "inhibitory"})
@@ -118,7 +202,30 @@ def dv_folds(classes: Sequence[str], signs: Mapping[str, str]) -> dict[str, str]
 
 
 def explicit_folds(specs: Sequence[str], classes: Sequence[str], signs: Mapping[str, str]) -> dict[str, str]:
-    """`NAME=A,B,...` folds: each member a selected class, at least two, of one sign."""
+    """`NAME=A,B,...` folds: each member a selected class, at least two, of one sign.
+
+    Args:
+        specs: The folds, `NAME=CLASS,CLASS,...` each.
+        classes: The selected class names.
+        signs: Each class's sign.
+
+    Returns:
+        Class -> the name it shares under.
+
+    Raises:
+        CircuitError: A fold is malformed, names a class not selected or folded already, has one member, or mixes signs.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.data.sharing import explicit_folds
+        >>> explicit_folds(["SMD=SMDD,SMDV"], ["SMDD", "SMDV", "AVB"], {})
+        {'SMDD': 'SMD', 'SMDV': 'SMD'}
+        >>> try:
+        ...     explicit_folds(["SMD=SMDD"], ["SMDD", "SMDV"], {})
+        ... except ng.CircuitError as error:
+        ...     print(error)
+        --fold: SMD=SMDD: a fold of one class leaves its other side unmatched (name both sides, e.g. SMD=SMDD,SMDV)
+    """
     out: dict[str, str] = {}
     for spec in specs:
         where = Location(None, None, "--fold")
@@ -153,6 +260,16 @@ def check_active(active: Sequence[str], classes: Sequence[str]) -> None:
 def read_cell_types(path: str | Path) -> dict[str, str]:
     """A cell-type table: CSV with columns `cell` and `type`, one row per cell; each mistake is located.
 
+    Args:
+        path: The CSV file (`CELL_TYPES`: the shipped one).
+
+    Returns:
+        Cell -> its type.
+
+    Raises:
+        CircuitError: The file is unreadable, its header lacks `cell` or `type`, a row has no cell or a type that is not a
+            word, or a cell is typed twice.
+
     Examples:
         >>> types = read_cell_types(CELL_TYPES)  # Cook 2019's neuron types, shipped with the package
         >>> types["AVBL"], types["DB1"], types["ASEL"]
@@ -175,6 +292,24 @@ def class_types(by_class: Mapping[str, Sequence[str]], muscles: Sequence[str], t
     """Each class's cell type: its cells' (muscles `muscle`), or `other` where they disagree or are not in the table.
 
     A table that types none of the selected neurons is an error: the rule would have nothing to share by.
+
+    Args:
+        by_class: Each class's cells.
+        muscles: The muscle classes (typed `muscle`).
+        table: Cell -> type (`read_cell_types`).
+        source: The table's file, for the error.
+
+    Returns:
+        Class -> its cell type.
+
+    Raises:
+        CircuitError: No selected neuron has a type in the table.
+
+    Examples:
+        >>> from ncap_graph.data.sharing import CELL_TYPES, class_types, read_cell_types
+        >>> cells = {"AVB": ["AVBL", "AVBR"], "DB": ["DB1", "DB2"], "MD": ["MDL01"], "X": ["AVBL", "DB1"]}
+        >>> class_types(cells, ["MD"], read_cell_types(CELL_TYPES), "cell_types.csv")
+        {'AVB': 'interneuron', 'DB': 'motor', 'MD': 'muscle', 'X': 'other'}
     """
     out = {}
     for cls, cells in by_class.items():
