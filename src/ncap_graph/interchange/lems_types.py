@@ -21,6 +21,9 @@ from __future__ import annotations
 
 from xml.sax.saxutils import quoteattr
 
+__all__ = ["ACTIVATION_CASES", "CLOCK_PARAMETERS", "SYNAPSE_TYPES", "component", "delayed_synapse_type", "input_type",
+           "leaky_type", "lems_document", "memoryless_type", "tape_type", "type_name"]
+
 # each activation as the LEMS cases of y = f(x); the graded clamp and relu are exact, tanh and sigmoid to rounding
 ACTIVATION_CASES = {
     "graded": (("x .lt. 0", "0"), ("x .gt. 1", "1"), (None, "x")),
@@ -30,7 +33,6 @@ ACTIVATION_CASES = {
     "sigmoid": ((None, "1 / (1 + exp(-x))"),),
 }
 CLOCK_PARAMETERS = ("phase", "substeps", "stride", "phases", "ticks")  # dimensionless; `tick` is the LEMS dt
-
 
 
 # what every unit's component type has: the synapses it sums (in amperes), its output and delayed tap, a spike port
@@ -44,7 +46,20 @@ _CELL_PORTS = """
 
 
 def type_name(kind: str, activation: str) -> str:
-    """`ncapLeakyGraded`, `ncapMemorylessRelu`: the ComponentType of a unit."""
+    """`ncapLeakyGraded`, `ncapMemorylessRelu`: the ComponentType of a unit.
+
+    Args:
+        kind: 'leaky' or 'memoryless'.
+        activation: The unit's activation (a key of `ACTIVATION_CASES`).
+
+    Returns:
+        The ComponentType's name.
+
+    Examples:
+        >>> from ncap_graph.interchange.lems_types import type_name
+        >>> type_name("leaky", "graded"), type_name("memoryless", "relu")
+        ('ncapLeakyGraded', 'ncapMemorylessRelu')
+    """
     return f"ncap{kind.capitalize()}{activation.capitalize()}"
 
 
@@ -91,7 +106,21 @@ def _activation(name: str, variable: str = "y") -> str:
 
 
 def memoryless_type(activation: str) -> str:
-    """The LEMS ComponentType of a memoryless unit of `activation`, latching its value once per substep."""
+    """The LEMS ComponentType of a memoryless unit of `activation`, latching its value once per substep.
+
+    Args:
+        activation: The unit's activation (a key of `ACTIVATION_CASES`).
+
+    Returns:
+        The `<ComponentType>` element, as XML text.
+
+    Examples:
+        >>> import xml.etree.ElementTree as ET
+        >>> from ncap_graph.interchange.lems_types import memoryless_type
+        >>> element = ET.fromstring(memoryless_type("relu"))
+        >>> element.get("name"), element.get("extends"), [p.get("name") for p in element.iter("Parameter")]
+        ('ncapMemorylessRelu', 'baseCell', ['bias', 'phase', 'substeps', 'stride', 'phases', 'ticks', 'tick'])
+    """
     states, starts = _counters("fired")
     latch = '\n      <StateAssignment variable="output" value="y"/>'
     return f"""
@@ -109,7 +138,24 @@ def memoryless_type(activation: str) -> str:
 
 
 def leaky_type(activation: str, euler: bool) -> str:
-    """The LEMS ComponentType of a leaky unit of `activation`, integrated by explicit or exponential Euler."""
+    """The LEMS ComponentType of a leaky unit of `activation`, integrated by explicit or exponential Euler.
+
+    Args:
+        activation: The unit's activation of its v (a key of `ACTIVATION_CASES`).
+        euler: Explicit Euler (alpha = rate); False: exponential Euler (alpha = 1 - exp(-rate)), as the module.
+
+    Returns:
+        The `<ComponentType>` element, as XML text.
+
+    Examples:
+        >>> import xml.etree.ElementTree as ET
+        >>> from ncap_graph.interchange.lems_types import leaky_type
+        >>> element = ET.fromstring(leaky_type("graded", euler=False))
+        >>> element.get("name"), [p.get("name") for p in element.iter("Parameter")][:4]
+        ('ncapLeakyGraded', ['tau', 'dt', 'rest', 'conductance'])
+        >>> [p.get("value") for p in element.iter("DerivedParameter") if p.get("name") == "alpha"]
+        ['1 - exp(-rate)']
+    """
     alpha = "rate" if euler else "1 - exp(-rate)"
     method = "explicit Euler" if euler else "exponential Euler"
     states, starts = _counters("computed", "committed")
@@ -143,7 +189,18 @@ def leaky_type(activation: str, euler: bool) -> str:
 
 
 def input_type() -> str:
-    """The LEMS ComponentType of an input unit, latching its recorded value once per control step."""
+    """The LEMS ComponentType of an input unit, latching its recorded value once per control step.
+
+    Returns:
+        The `ncapInput` `<ComponentType>` element, as XML text.
+
+    Examples:
+        >>> import xml.etree.ElementTree as ET
+        >>> from ncap_graph.interchange.lems_types import input_type
+        >>> element = ET.fromstring(input_type())
+        >>> element.get("name"), element.get("extends"), [v.get("name") for v in element.iter("StateVariable")]
+        ('ncapInput', 'baseCell', ['output', 'fired_sub', 'fired_step'])
+    """
     states, starts = _counters("fired")
     latch = '\n      <StateAssignment variable="output" value="y"/>'
     return f"""
@@ -166,6 +223,19 @@ def tape_type(length: int) -> str:
     `length` values from control step `start` on, a current of each value in turn (a shift register moved at phase 0 of its steps,
     0 outside them). An input cell's tapes, one after the other, replay its recording at the cost of one condition per tape per
     LEMS step (a pulse per step would cost one per step).
+
+    Args:
+        length: The values one tape holds (the export's `TAPE`, 100).
+
+    Returns:
+        The `ncapTape{length}` `<ComponentType>` element, as XML text.
+
+    Examples:
+        >>> import xml.etree.ElementTree as ET
+        >>> from ncap_graph.interchange.lems_types import tape_type
+        >>> element = ET.fromstring(tape_type(3))
+        >>> element.get("name"), [p.get("name") for p in element.iter("Parameter")]
+        ('ncapTape3', ['start', 'phases', 'ticks', 'tick', 'v0', 'v1', 'v2'])
     """
     values = "".join(f'\n  <Parameter name="v{k}" dimension="none"/>' for k in range(length))
     states = "".join(f'\n    <StateVariable name="s{k}" dimension="none"/>' for k in range(length))
@@ -227,7 +297,21 @@ SYNAPSE_TYPES = f"""
 
 
 def delayed_synapse_type(delay: int) -> str:
-    """A synapse reading its presynaptic unit's value `delay` control steps ago: a history shifted at phase 0."""
+    """A synapse reading its presynaptic unit's value `delay` control steps ago: a history shifted at phase 0.
+
+    Args:
+        delay: The synapse's delay, in control steps (at least 1).
+
+    Returns:
+        The `ncapDelayedSynapse{delay}` `<ComponentType>` element, as XML text.
+
+    Examples:
+        >>> import xml.etree.ElementTree as ET
+        >>> from ncap_graph.interchange.lems_types import delayed_synapse_type
+        >>> element = ET.fromstring(delayed_synapse_type(2))
+        >>> element.get("name"), [v.get("name") for v in element.iter("StateVariable")]
+        ('ncapDelayedSynapse2', ['h1', 'h2', 'shifted'])
+    """
     shifts = "".join(f'\n      <StateAssignment variable="h{k}" value="h{k - 1}"/>' for k in range(delay, 1, -1))
     states = "".join(f'\n    <StateVariable name="h{k}" dimension="none"/>' for k in range(1, delay + 1))
     starts = "".join(f'<StateAssignment variable="h{k}" value="0"/>' for k in range(1, delay + 1))
@@ -251,12 +335,47 @@ def delayed_synapse_type(delay: int) -> str:
 
 
 def lems_document(body: str, comment: str = "") -> str:
-    """A LEMS file of `body`, its `comment` at the top."""
+    """A LEMS file of `body`, its `comment` at the top.
+
+    Args:
+        body: The elements inside `<Lems>`, as XML text.
+        comment: A note for the reader, written as an XML comment (none where empty).
+
+    Returns:
+        The file's text.
+
+    Examples:
+        >>> from ncap_graph.interchange.lems_types import SYNAPSE_TYPES, lems_document
+        >>> print(lems_document('<Component id="s" type="ncapSynapse"/>', "the synapses"))
+        <?xml version="1.0" encoding="UTF-8"?>
+        <!-- the synapses -->
+        <Lems>
+        <Component id="s" type="ncapSynapse"/>
+        </Lems>
+        <BLANKLINE>
+        >>> import xml.etree.ElementTree as ET
+        >>> [t.get("name") for t in ET.fromstring(lems_document(SYNAPSE_TYPES)).iter("ComponentType")]
+        ['ncapSilentSynapse', 'ncapSynapse']
+    """
     note = f"<!-- {comment} -->\n" if comment else ""
     return f'<?xml version="1.0" encoding="UTF-8"?>\n{note}<Lems>\n{body}\n</Lems>\n'
 
 
 def component(type_: str, id_: str, **values: object) -> str:
-    """One LEMS component element: `<type id=... key=value .../>`."""
+    """One LEMS component element: `<Component id=... type=... key=value .../>`.
+
+    Args:
+        type_: Its ComponentType's name.
+        id_: Its id.
+        **values: Its parameters, by name (each written as `str(value)`, quoted and escaped).
+
+    Returns:
+        The element, as XML text.
+
+    Examples:
+        >>> from ncap_graph.interchange.lems_types import component
+        >>> component("ncapMemorylessRelu", "cell_a", bias=0.5, phase=2)
+        '<Component id="cell_a" type="ncapMemorylessRelu" bias="0.5" phase="2"/>'
+    """
     attrs = "".join(f" {k}={quoteattr(str(v))}" for k, v in values.items())
     return f'<Component id={quoteattr(id_)} type={quoteattr(type_)}{attrs}/>'

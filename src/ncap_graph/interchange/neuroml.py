@@ -33,6 +33,9 @@ from ..language.errors import CircuitError
 from ..plumbing import Location
 from . import lems_types as lt
 
+__all__ = ["TAPE", "TICKS", "Recording", "Schedule", "Values", "compiled_values", "effective_values", "export_neuroml",
+           "network_id", "population_ids", "quantities", "schedule_of"]
+
 TICKS = 4  # LEMS steps per phase: a published value reaches every reader within 3 (see `lems_types`)
 TAPE = 100  # recorded values per tape component
 NML_HEADER = ('<neuroml xmlns="http://www.neuroml.org/schema/neuroml2" '
@@ -42,7 +45,19 @@ NML_HEADER = ('<neuroml xmlns="http://www.neuroml.org/schema/neuroml2" '
 
 @dataclass(frozen=True)
 class Recording:
-    """The values every input unit takes, one per control step, keyed by the unit's id."""
+    """The values every input unit takes, one per control step, keyed by the unit's id: what the simulation replays.
+
+    Attributes:
+        steps: The control steps recorded (the simulation's length).
+        inputs: Each input unit's id (`module.input_names`) -> its `steps` values, one per control step.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import Recording
+        >>> names = ng.compile_circuit("swimmer", joints=2).module.input_names
+        >>> Recording(2, {name: [0.0, 0.5] for name in names}).inputs["q[1]"]
+        [0.0, 0.5]
+    """
 
     steps: int
     inputs: Mapping[str, Sequence[float]]
@@ -50,7 +65,20 @@ class Recording:
 
 @dataclass(frozen=True)
 class Values:
-    """What the module computes with: per synapse, gap junction and leaky neuron (None: not leaky)."""
+    """What the module computes with: per synapse, gap junction and leaky neuron (None: not leaky).
+
+    Attributes:
+        weights: Each synapse's effective (signed) weight, in `instance.synapses` order.
+        conductances: Each gap junction's effective conductance, in `instance.gap_junctions` order.
+        taus: Each neuron's time constant in seconds (at least `TAU_FLOOR`), None where it is not leaky.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import compiled_values
+        >>> values = compiled_values(ng.compile_circuit("swimmer_cpg", joints=2))
+        >>> len(values.weights), values.conductances, [round(tau, 3) for tau in values.taus[-4:]]
+        (30, (), [0.12, 0.12, 0.72, 0.72])
+    """
 
     weights: tuple[float, ...]
     conductances: tuple[float, ...]
@@ -59,7 +87,19 @@ class Values:
 
 @dataclass(frozen=True)
 class Schedule:
-    """The clock of the exported network (see `lems_types`): phases per control step, LEMS dt."""
+    """The clock of the exported network (see `lems_types`): phases per control step, LEMS dt.
+
+    Attributes:
+        substeps: The module's substeps per control step (1 without dynamics).
+        layers: The plan's within-step layers: a memoryless unit latches at its layer's phase.
+        timestep: The control step, in seconds.
+
+    Examples:
+        >>> from ncap_graph.interchange.neuroml import Schedule
+        >>> schedule = Schedule(substeps=1, layers=4, timestep=0.03)
+        >>> schedule.stride, schedule.phases, schedule.tick
+        (6, 8, 0.0009375)
+    """
 
     substeps: int
     layers: int
@@ -81,7 +121,19 @@ class Schedule:
         return self.timestep / (self.phases * TICKS)
 
     def clock(self, phase: int) -> dict[str, object]:
-        """The clock parameters of a component that acts at `phase`."""
+        """The clock parameters of a component that acts at `phase`.
+
+        Args:
+            phase: The phase (of a control step, or of its first substep) the component acts at.
+
+        Returns:
+            The LEMS parameters of its clock, by name (`lems_types.CLOCK_PARAMETERS` and the `tick`).
+
+        Examples:
+            >>> from ncap_graph.interchange.neuroml import Schedule
+            >>> Schedule(substeps=1, layers=4, timestep=0.03).clock(3)
+            {'phase': 3, 'substeps': 1, 'stride': 6, 'phases': 8, 'ticks': 4, 'tick': '0.0009375s'}
+        """
         return {"phase": phase, "substeps": self.substeps, "stride": self.stride, "phases": self.phases,
                 "ticks": TICKS, "tick": f"{self.tick!r}s"}
 
@@ -90,6 +142,24 @@ def effective_values(instance: Instance, parameters: Sequence[Parameter], value:
     """Each synapse's weight, gap junction's conductance and leaky neuron's time constant as the module uses them.
 
     Its scale times its fixed value or the product of the (constrained) `value` of every parameter driving it.
+
+    Args:
+        instance: The instanced circuit (`compiled.instance`).
+        parameters: Its parameters (`compiled.plan.parameters`): which synapses, gap junctions and neurons each drives.
+        value: Each parameter's constrained value, by name.
+
+    Returns:
+        The weights, conductances and time constants, in the instance's order.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import effective_values
+        >>> compiled = ng.compile_circuit("swimmer", joints=2)
+        >>> parameters = compiled.plan.parameters
+        >>> [p.name for p in parameters]
+        ['bneuron_prop', 'bneuron_osc', 'muscle_ipsi', 'muscle_contra']
+        >>> effective_values(compiled.instance, parameters, {p.name: 2.0 for p in parameters}).weights[:6]
+        (1.0, 1.0, -1.0, -1.0, 2.0, 2.0)
     """
     synapse_factor = [1.0] * len(instance.synapses)
     gap_factor = [1.0] * len(instance.gap_junctions)
@@ -111,7 +181,20 @@ def effective_values(instance: Instance, parameters: Sequence[Parameter], value:
 
 
 def compiled_values(compiled: Compiled) -> Values:
-    """`effective_values` of a compiled circuit, with its module's constrained parameters in float64."""
+    """`effective_values` of a compiled circuit, with its module's constrained parameters in float64.
+
+    Args:
+        compiled: The compiled circuit, with its current (initial or trained) weights.
+
+    Returns:
+        The values its module computes with.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import compiled_values
+        >>> compiled_values(ng.compile_circuit("swimmer", joints=2)).weights[:6]
+        (1.0, 1.0, -1.0, -1.0, 1.0, 1.0)
+    """
     parameters = compiled.plan.parameters
     value = dict(zip((p.name for p in parameters), compiled.module.weights().double().tolist(), strict=True))
     return effective_values(compiled.instance, parameters, value)
@@ -122,6 +205,21 @@ def population_ids(compiled: Compiled) -> list[str]:
 
     The one data cell binned to it where there is one (as c302 names populations), else its id with the brackets written as `_`
     (`b_d[3]` -> `b_d_3`).
+
+    Args:
+        compiled: The compiled circuit.
+
+    Returns:
+        The population id of every neuron instance, in `instance.neurons` order.
+
+    Raises:
+        CircuitError: Two units would be written with the same id.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import population_ids
+        >>> population_ids(ng.compile_circuit("swimmer", joints=2))[:6]
+        ['q_0', 'q_1', 'osc_d', 'osc_v', 'q_d_0', 'q_d_1']
     """
     ids = []
     for n in compiled.instance.neurons:
@@ -161,7 +259,7 @@ def check_exportable(compiled: Compiled, values: Values) -> None:
 def export_neuroml(compiled: Compiled, recording: Recording, directory: str | Path) -> list[Path]:
     """Write the NeuroML network and LEMS simulation of `compiled` replaying `recording` into `directory`.
 
-    Whole or not at all (a temporary directory, then a rename).
+    Whole or not at all (a temporary directory, then a rename). The command line's `ncap-compile --format neuroml`.
 
     Args:
         compiled: The compiled circuit, with its current weights.
@@ -176,13 +274,17 @@ def export_neuroml(compiled: Compiled, recording: Recording, directory: str | Pa
         ValueError: `directory` is a file.
 
     Examples:
-        >>> import tempfile, pathlib
+        >>> import pathlib, tempfile
         >>> import ncap_graph as ng
         >>> from ncap_graph.interchange.neuroml import Recording, export_neuroml
         >>> compiled = ng.compile_circuit("swimmer", joints=5)
         >>> recording = Recording(3, {name: [0.0, 0.5, 1.0] for name in compiled.module.input_names})
-        >>> [f.name for f in export_neuroml(compiled, recording, pathlib.Path(tempfile.mkdtemp()) / "swimmer")]
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     files = export_neuroml(compiled, recording, pathlib.Path(tmp) / "swimmer")
+        ...     print([f.name for f in files])
+        ...     print(files[0].read_text().splitlines()[3])
         ['swimmer.net.nml', 'ncap_types.xml', 'swimmer.cells.xml', 'LEMS_swimmer.xml']
+          <network id="swimmer">
     """
     values = compiled_values(compiled)
     check_exportable(compiled, values)
@@ -217,13 +319,40 @@ def _umask() -> int:
 
 
 def network_id(compiled: Compiled) -> str:
-    """The circuit's name as a NeuroML id (letters, digits and _, not starting with a digit)."""
+    """The circuit's name as a NeuroML id (letters, digits and _, not starting with a digit): the files' names.
+
+    Args:
+        compiled: The compiled circuit.
+
+    Returns:
+        The id of its network (and the `{id}.net.nml`, `LEMS_{id}.xml` files' stem).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import network_id
+        >>> network_id(ng.compile_circuit("swimmer_cpg", joints=2))
+        'swimmer_cpg'
+    """
     name = re.sub(r"[^A-Za-z0-9_]", "_", compiled.instance.circuit)
     return name if re.match(r"[A-Za-z_]", name) else f"c_{name}"
 
 
 def schedule_of(compiled: Compiled) -> Schedule:
-    """The phase schedule of `compiled`: its substeps, layers and control step."""
+    """The phase schedule of `compiled`: its substeps, layers and control step.
+
+    Args:
+        compiled: The compiled circuit.
+
+    Returns:
+        The clock its export runs on.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import schedule_of
+        >>> schedule = schedule_of(ng.compile_circuit("swimmer", joints=2))
+        >>> schedule, schedule.tick
+        (Schedule(substeps=1, layers=4, timestep=0.03), 0.0009375)
+    """
     dynamics = compiled.plan.dynamics
     integration = compiled.circuit.integration if dynamics is None else dynamics.integration
     return Schedule(1 if dynamics is None else integration.substeps, len(compiled.plan.layers), integration.timestep)
@@ -327,7 +456,25 @@ def _network(compiled: Compiled, recording: Recording, values: Values, schedule:
 
 
 def quantities(compiled: Compiled, pops: list[str]) -> list[tuple[str, str]]:
-    """(column, LEMS quantity) of what the simulation records: every unit's output, then every leaky unit's v."""
+    """(column, LEMS quantity) of what the simulation records: every unit's output, then every leaky unit's v.
+
+    The output file's columns after the time, in this order.
+
+    Args:
+        compiled: The compiled circuit.
+        pops: Its population ids (`population_ids`).
+
+    Returns:
+        (column name: the unit's id, or 'id:v' for a leaky unit's v; its LEMS path) per recorded quantity.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.neuroml import population_ids, quantities
+        >>> compiled = ng.compile_circuit("swimmer_cpg", joints=2)
+        >>> columns = quantities(compiled, population_ids(compiled))
+        >>> columns[0], columns[-1]
+        (('q[0]', 'q_0/0/cell_q_0/output'), ('adapt_v:v', 'adapt_v/0/cell_adapt_v/v'))
+    """
     out = [(f"{n.id}", f"{pop}/0/cell_{pop}/output") for n, pop in zip(compiled.instance.neurons, pops, strict=True)]
     return out + [(f"{n.id}:v", f"{pop}/0/cell_{pop}/v") for n, pop in zip(compiled.instance.neurons, pops, strict=True)
                   if n.tau is not None]
