@@ -25,6 +25,8 @@ from ..language.errors import CircuitError
 from ..language.source import read_source
 from ..plumbing import Location
 
+__all__ = ["read_neuroml"]
+
 SPIKING_CELLS = frozenset({
     "iafCell", "iafTauCell", "iafRefCell", "iafTauRefCell", "izhikevichCell", "izhikevich2007Cell", "adExIaFCell",
     "fitzHughNagumoCell", "fitzHughNagumo1969Cell", "pinskyRinzelCA3Cell", "hindmarshRose1984Cell", "spikeGenerator",
@@ -117,6 +119,41 @@ def read_neuroml(path: str | Path) -> Connectome:
     Raises:
         CircuitError: What cannot carry over, located at its element: a spiking cell or connection, an unknown synapse
             type, a component defined nowhere, a file that is not NeuroML 2 XML.
+
+    Examples:
+        A c302-like network of three graded cells: a synapse of count 3 and a junction written both ways:
+
+        >>> import pathlib, tempfile
+        >>> from ncap_graph.interchange.neuroml_read import read_neuroml
+        >>> network = '''<neuroml xmlns="http://www.neuroml.org/schema/neuroml2" id="demo">
+        ...   <cellW2D id="cell" tau="100ms"/> <outputSynapse id="exc" sign="1"/> <silentSynapse id="silent"/>
+        ...   <gapJunction id="gj" conductance="1nS"/>
+        ...   <network id="demo">
+        ...     <population id="AVBL" component="cell" size="1">
+        ...       <property tag="neurotransmitter" value="Acetylcholine"/></population>
+        ...     <population id="VB1" component="cell" size="1"/> <population id="VB2" component="cell" size="1"/>
+        ...     <continuousProjection id="c" presynapticPopulation="AVBL" postsynapticPopulation="VB1">
+        ...       <continuousConnectionInstanceW id="0" preCell="../AVBL/0/cell" postCell="../VB1/0/cell"
+        ...         preComponent="silent" postComponent="exc" weight="3"/></continuousProjection>
+        ...     <electricalProjection id="g" presynapticPopulation="VB1" postsynapticPopulation="VB2">
+        ...       <electricalConnectionInstanceW id="0" preCell="../VB1/0/cell" postCell="../VB2/0/cell" synapse="gj" weight="2"/>
+        ...       <electricalConnectionInstanceW id="1" preCell="../VB2/0/cell" postCell="../VB1/0/cell" synapse="gj" weight="2"/>
+        ...     </electricalProjection>
+        ...   </network>
+        ... </neuroml>'''
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     path = pathlib.Path(tmp) / "demo.nml"
+        ...     _ = path.write_text(network)
+        ...     wiring = read_neuroml(path)
+        ...     _ = path.write_text(network.replace("cellW2D", "iafCell"))
+        ...     read_neuroml(path)
+        Traceback (most recent call last):
+        ...
+        ncap_graph.language.errors.CircuitError: ...demo.nml:5: population AVBL.component: 'cell' is a spiking cell (iafCell) ...
+        >>> wiring.cells, wiring.chemical, wiring.signs, wiring.electrical
+        (['AVBL', 'VB1', 'VB2'], {('AVBL', 'VB1'): 3.0}, {('AVBL', 'VB1'): 'excitatory'}, {('VB1', 'VB2'): 2.0})
+        >>> wiring.transmitters["AVBL"], wiring.source
+        (('Acetylcholine',), 'NeuroML network demo.nml')
     """
     path = Path(path)
     root = parse(path)

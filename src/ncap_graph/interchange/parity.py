@@ -26,10 +26,26 @@ import torch
 from ..compiler.pipeline import Compiled
 from .neuroml import TICKS, Recording, network_id, population_ids, quantities, schedule_of
 
+__all__ = ["Parity", "compare", "episode", "episode_inputs", "jnml_available", "lems_traces", "module_traces"]
+
 
 @dataclass(frozen=True)
 class Parity:
-    """How closely jNeuroML's simulation of the exported files matches the module, and what it cost."""
+    """How closely jNeuroML's simulation of the exported files matches the module, and what it cost.
+
+    Attributes:
+        max_abs_difference: The largest absolute difference between a trace of the module and jNeuroML's.
+        worst: The trace where it is largest (a unit's id, or 'id:v' for a leaky unit's v).
+        steps: The control steps compared.
+        lems_dt: The LEMS time step, in seconds.
+        jnml_seconds: How long jNeuroML took.
+
+    Examples:
+        >>> from ncap_graph.interchange.parity import Parity
+        >>> result = Parity(3.2e-7, "hco_d:v", steps=1000, lems_dt=0.0009375, jnml_seconds=17.0)
+        >>> result.max_abs_difference < 1e-6, result.worst
+        (True, 'hco_d:v')
+    """
 
     max_abs_difference: float
     worst: str  # the trace where it is largest
@@ -39,7 +55,23 @@ class Parity:
 
 
 def episode_inputs(compiled: Compiled, steps: int) -> np.ndarray:
-    """The episode's input layer per control step, (steps, n_inputs) in `module.input_names` order."""
+    """The episode's input layer per control step, (steps, n_inputs) in `module.input_names` order.
+
+    Args:
+        compiled: The compiled circuit: its joints, control signals and input encoding.
+        steps: The control steps of the episode.
+
+    Returns:
+        The module's input layer at every control step, float64.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.parity import episode_inputs
+        >>> episode_inputs(ng.compile_circuit("swimmer", joints=2), 3).round(3)
+        array([[0.   , 0.354, 1.   , 0.   ],
+               [0.052, 0.389, 1.   , 0.   ],
+               [0.104, 0.419, 1.   , 0.   ]])
+    """
     module = compiled.module
     rows = []
     for t in range(steps):
@@ -52,14 +84,47 @@ def episode_inputs(compiled: Compiled, steps: int) -> np.ndarray:
 
 
 def episode(compiled: Compiled, steps: int) -> tuple[Recording, np.ndarray]:
-    """The recording the export replays, and the input layer it comes from."""
+    """The recording the export replays, and the input layer it comes from.
+
+    Args:
+        compiled: The compiled circuit.
+        steps: The control steps of the episode.
+
+    Returns:
+        The `Recording` for `export_neuroml`, and its input layer per control step (`episode_inputs`).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.parity import episode
+        >>> recording, x0 = episode(ng.compile_circuit("swimmer", joints=2), 3)
+        >>> recording.steps, list(recording.inputs), recording.inputs["osc_d"], x0.shape
+        (3, ['q[0]', 'q[1]', 'osc_d', 'osc_v'], (1.0, 1.0, 1.0), (3, 4))
+    """
     x0 = episode_inputs(compiled, steps)
     names = compiled.module.input_names
     return Recording(steps, {name: tuple(x0[:, k].tolist()) for k, name in enumerate(names)}), x0
 
 
 def module_traces(compiled: Compiled, x0: np.ndarray) -> dict[str, np.ndarray]:
-    """Every unit's value per control step (and a leaky unit's v, as 'id:v') as the float64 module computes it."""
+    """Every unit's value per control step (and a leaky unit's v, as 'id:v') as the float64 module computes it.
+
+    The caller's module is left as it is (a copy runs).
+
+    Args:
+        compiled: The compiled circuit, with its current weights.
+        x0: The input layer per control step (`episode`'s), (steps, n_inputs).
+
+    Returns:
+        Each trace by unit id ('id:v' for a leaky unit's v): its value at every control step.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange.parity import episode, module_traces
+        >>> compiled = ng.compile_circuit("swimmer_cpg", joints=2)
+        >>> traces = module_traces(compiled, episode(compiled, 3)[1])
+        >>> list(traces)[-2:], traces["hco_d:v"].round(4)
+        (['adapt_d:v', 'adapt_v:v'], array([0.5797, 0.4256, 0.373 ]))
+    """
     module = copy.deepcopy(compiled.module).double()  # the caller's module left as it is
     module.reset()
     where = {u: (k, r) for k, units in enumerate(module.unit_names) for r, u in enumerate(units)}
@@ -90,7 +155,16 @@ def _activate(name: str, x: float) -> float:
 
 
 def jnml_available() -> bool:
-    """`pyNeuroML` (which bundles jNeuroML) and a Java runtime, as the export's checks need them."""
+    """`pyNeuroML` (which bundles jNeuroML) and a Java runtime, as the export's checks need them.
+
+    Returns:
+        Whether both are installed: the tests and `bench/neuroml_parity.py` run jNeuroML only then.
+
+    Examples:
+        >>> from ncap_graph.interchange.parity import jnml_available
+        >>> isinstance(jnml_available(), bool)
+        True
+    """
     return importlib.util.find_spec("pyneuroml") is not None and shutil.which("java") is not None
 
 
@@ -128,6 +202,32 @@ def lems_traces(compiled: Compiled, directory: Path, steps: int) -> dict[str, np
     """What jNeuroML recorded at the end of every control step (the last LEMS step of its last phase).
 
     The other rows are skipped unparsed (a connectome's file holds every LEMS step: tens of millions of numbers).
+
+    Args:
+        compiled: The compiled circuit that was exported.
+        directory: The export's directory, where jNeuroML wrote `{name}.units.dat`.
+        steps: The control steps simulated.
+
+    Returns:
+        Each trace by its column name (`neuroml.quantities`): its value at the end of every control step.
+
+    Examples:
+        >>> import pathlib, tempfile
+        >>> import numpy as np
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange import parity
+        >>> from ncap_graph.interchange.neuroml import population_ids, quantities
+        >>> compiled = ng.compile_circuit("swimmer_cpg", joints=2)
+        >>> recording, x0 = parity.episode(compiled, 3)
+        >>> ours = parity.module_traces(compiled, x0)
+        >>> columns = [name for name, _ in quantities(compiled, population_ids(compiled))]
+        >>> rows = np.repeat(np.column_stack([ours[name] for name in columns]), 32, axis=0)  # 32 LEMS steps a control step
+        >>> rows[:, columns.index("hco_d:v")] += 1e-7  # a stand-in for jNeuroML's file, one trace off by 1e-7
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     np.savetxt(pathlib.Path(tmp) / "swimmer_cpg.units.dat", np.column_stack([np.arange(96.0), rows]))
+        ...     traces = parity.lems_traces(compiled, pathlib.Path(tmp), 3)
+        >>> len(traces), np.array_equal(traces["torque[1]"], ours["torque[1]"])
+        (24, True)
     """
     schedule = schedule_of(compiled)
     stride = schedule.phases * TICKS
@@ -140,7 +240,35 @@ def lems_traces(compiled: Compiled, directory: Path, steps: int) -> dict[str, np
 
 
 def compare(compiled: Compiled, directory: Path, x0: np.ndarray, jnml_seconds: float) -> Parity:
-    """The module's traces against jNeuroML's for the inputs `x0`, and the worst trace's difference."""
+    """The module's traces against jNeuroML's for the inputs `x0`, and the worst trace's difference.
+
+    Args:
+        compiled: The compiled circuit that was exported.
+        directory: The export's directory, where jNeuroML wrote its output file.
+        x0: The input layer per control step that the recording replayed (`episode`'s).
+        jnml_seconds: How long jNeuroML took (reported, not measured here).
+
+    Returns:
+        The largest difference, its trace, and the run's steps, LEMS dt and time.
+
+    Examples:
+        >>> import pathlib, tempfile
+        >>> import numpy as np
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.interchange import parity
+        >>> from ncap_graph.interchange.neuroml import population_ids, quantities
+        >>> compiled = ng.compile_circuit("swimmer_cpg", joints=2)
+        >>> recording, x0 = parity.episode(compiled, 3)
+        >>> ours = parity.module_traces(compiled, x0)
+        >>> columns = [name for name, _ in quantities(compiled, population_ids(compiled))]
+        >>> rows = np.repeat(np.column_stack([ours[name] for name in columns]), 32, axis=0)  # 32 LEMS steps a control step
+        >>> rows[:, columns.index("hco_d:v")] += 1e-7  # a stand-in for jNeuroML's file, one trace off by 1e-7
+        >>> with tempfile.TemporaryDirectory() as tmp:
+        ...     np.savetxt(pathlib.Path(tmp) / "swimmer_cpg.units.dat", np.column_stack([np.arange(96.0), rows]))
+        ...     result = parity.compare(compiled, pathlib.Path(tmp), x0, jnml_seconds=0.0)
+        >>> result.worst, round(result.max_abs_difference, 12), result.steps, result.lems_dt
+        ('hco_d:v', 1e-07, 3, 0.0009375)
+    """
     ours, theirs = module_traces(compiled, x0), lems_traces(compiled, directory, len(x0))
     gaps = {name: float(np.max(np.abs(ours[name] - theirs[name]))) for name in ours}
     worst = max(gaps, key=gaps.get)
