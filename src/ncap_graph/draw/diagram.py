@@ -24,6 +24,9 @@ import networkx as nx
 from ..compiler.instance import is_stateful
 from ..compiler.plan import layer_depths
 
+__all__ = ["ARROWHEAD", "COLOUR", "Diagram", "DiagramEdge", "DiagramNode", "LegendKey", "Shape", "Sign", "circuit_diagram",
+           "label_runs", "node_label", "positions"]
+
 Sign = Literal["excitatory", "inhibitory", "unsigned", "electrical"]
 Shape = Literal["box", "circle", "doublecircle"]
 LegendKey = Literal["excitatory", "inhibitory", "unsigned", "electrical", "fixed", "mlp", "note"]
@@ -40,7 +43,21 @@ _SIDE_OFFSET = {"dorsal": 0.45, "ventral": -0.45, None: 0.0}
 
 @dataclass(frozen=True)
 class DiagramNode:
-    """A unit pinned where both backends place it."""
+    r"""A unit pinned where both backends place it.
+
+    Attributes:
+        id: The node's id: the neuron instance's (`b_d[3]`), or the backend's own (an MLP unit's `L1/0`).
+        label: Its text; `^` raises what follows (`b^d`), lines break at `\n` (see `label_runs`).
+        x: Its centre, in inches from the left.
+        y: Its centre, in inches up.
+        shape: 'box' (an input), 'circle' or 'doublecircle' (an output).
+        tooltip: The SVG's hover text.
+
+    Examples:
+        >>> from ncap_graph.draw.diagram import DiagramNode
+        >>> DiagramNode("b_d[0]", "b^d\n0", x=1.8, y=0.45, shape="circle", tooltip="b_d[0]").label.splitlines()
+        ['b^d', '0']
+    """
 
     id: str
     label: str
@@ -52,7 +69,26 @@ class DiagramNode:
 
 @dataclass(frozen=True)
 class DiagramEdge:
-    """A connection, styled by what it is (sign, fixed or not, trained value), not by a backend's terms."""
+    """A connection, styled by what it is (sign, fixed or not, trained value), not by a backend's terms.
+
+    Attributes:
+        u: The source node's id.
+        v: The target node's id.
+        sign: 'excitatory', 'inhibitory' or 'unsigned' (a synapse), 'electrical' (a gap junction: green, no head), or
+            None (a plain MLP weight: grey, no head).
+        dashed: A fixed weight.
+        label: Its text (none where empty).
+        label_xy: The label's centre in inches (None: the edge's midpoint).
+        width: The line's width, in points.
+        faint: A weight at zero (clamped there, or outside the circuit): drawn translucent.
+
+    Examples:
+        >>> from ncap_graph.draw.diagram import DiagramEdge
+        >>> DiagramEdge("b_d[0]", "m_v[0]", "inhibitory", label="muscle_contra").colour
+        '#D55E00'
+        >>> DiagramEdge("L0/0", "L1/0", None, faint=True).colour
+        '#99999940'
+    """
 
     u: str
     v: str
@@ -72,7 +108,24 @@ class DiagramEdge:
 
 @dataclass
 class Diagram:
-    """What to draw, whichever backend draws it: one description, so both backends show the same picture."""
+    """What to draw, whichever backend draws it: one description, so both backends show the same picture.
+
+    Attributes:
+        name: The drawing's name (graphviz's graph name).
+        nodes: The units, pinned.
+        edges: The connections, drawn in order: later edges on top.
+        legend: (symbol, text) rows of the key: a sign, 'fixed', 'mlp' or 'note' (text only).
+        title: A title above the drawing (none where empty).
+        curved: Graphviz may bend edges around nodes; False: straight lines.
+        font_size: The nodes' labels' size, in points.
+
+    Examples:
+        >>> from ncap_graph.draw.diagram import Diagram, DiagramEdge, DiagramNode
+        >>> nodes = [DiagramNode("a", "a", 0.0, 0.0, "box", "a"), DiagramNode("b", "b", 1.8, 0.0, "circle", "b")]
+        >>> diagram = Diagram("tiny", nodes, [DiagramEdge("a", "b", "excitatory", label="w")], [("excitatory", "excitatory")])
+        >>> diagram.curved, diagram.font_size
+        (True, 11.0)
+    """
 
     name: str
     nodes: list[DiagramNode]
@@ -87,7 +140,19 @@ _RAISED = re.compile(r"\^([-+]?\w+)")  # b^v, o^d, z^-1: what follows the caret 
 
 
 def label_runs(text: str) -> list[list[tuple[str, bool]]]:
-    """A label's lines, each a list of (text, raised) runs, for the backends to typeset: `b^v` is b with a raised v."""
+    r"""A label's lines, each a list of (text, raised) runs, for the backends to typeset: `b^v` is b with a raised v.
+
+    Args:
+        text: The label: `^` raises the word that follows (with a sign: `z^-1`), `\n` breaks the line.
+
+    Returns:
+        Each line's runs, in order; empty runs left out.
+
+    Examples:
+        >>> from ncap_graph.draw.diagram import label_runs
+        >>> label_runs("b^v\nz^-1 x")
+        [[('b', False), ('v', True)], [('z', False), ('-1', True), (' x', False)]]
+    """
     lines = []
     for line in text.split("\n"):
         runs, end = [], 0
@@ -99,10 +164,25 @@ def label_runs(text: str) -> list[list[tuple[str, bool]]]:
 
 
 def node_label(graph: nx.DiGraph, node: str, weights: Mapping[str, float] | None = None) -> str:
-    """A neuron instance's label.
+    r"""A neuron instance's label.
 
     Its class label, with its joint below, and a leaky neuron's time constant (τ* if learnable, unless trained `weights` give its
     value).
+
+    Args:
+        graph: The instanced graph (`compiled.graph`).
+        node: The neuron instance's id.
+        weights: Trained values by parameter name, for a learnable time constant's value (None: shown as τ*).
+
+    Returns:
+        The label, its lines separated by `\n`.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import node_label
+        >>> graph = ng.compile_circuit("swimmer_cpg", joints=1).graph
+        >>> node_label(graph, "b_d[0]"), node_label(graph, "hco_d"), node_label(graph, "hco_d", {"tau_hco": 0.12})
+        ('b^d\n0', 'h^d\nτ*', 'h^d\nτ 0.12s')
     """
     data = graph.nodes[node]
     label = data["label"] or data["cls"]
@@ -122,7 +202,21 @@ def _node_shape(graph: nx.DiGraph, node: str) -> Shape:
 
 
 def positions(graph: nx.DiGraph) -> dict[str, tuple[float, float]]:
-    """(x, y) in inches: x by layer, y by joint band (head on top) and side within the band."""
+    """(x, y) in inches: x by layer, y by joint band (head on top) and side within the band.
+
+    Args:
+        graph: The instanced graph (`compiled.graph`).
+
+    Returns:
+        Each node's centre, in inches.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import positions
+        >>> xy = positions(ng.compile_circuit("swimmer", joints=2).graph)
+        >>> xy["q[0]"], xy["q_d[0]"], xy["b_d[0]"], xy["torque[1]"]
+        ((0.0, 0.0), (1.8, 0.45), (3.6, 0.45), (7.2, -1.6))
+    """
     depth = layer_depths(_feed_forward(graph))
     singles = [n for n, d in graph.nodes(data=True) if d["joint"] is None]
     out: dict[str, tuple[float, float]] = {}
@@ -154,7 +248,25 @@ def _feed_forward(graph: nx.DiGraph) -> nx.DiGraph:
 def circuit_diagram(graph: nx.DiGraph, weights: Mapping[str, float] | None = None) -> Diagram:
     """The circuit; with `weights` (parameter name -> trained value) edges are labelled and sized by them.
 
-    Each label sits where it overlaps no other (`labels.place_labels`).
+    Each label sits where it overlaps no other (`labels.place_labels`). `ncap-draw` draws it.
+
+    Args:
+        graph: The instanced graph (`compiled.graph`).
+        weights: Trained values by parameter name (as `compiled.module.named_weights()`); None labels edges by group.
+
+    Returns:
+        What to draw: a node per neuron instance, an edge per synapse and gap junction, the legend.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import circuit_diagram
+        >>> compiled = ng.compile_circuit("swimmer", joints=1)
+        >>> diagram = circuit_diagram(compiled.graph)
+        >>> diagram.name, len(diagram.nodes), [(e.u, e.v, e.label) for e in diagram.edges[4:6]]
+        ('swimmer', 10, [('b_d[0]', 'm_d[0]', 'muscle_ipsi'), ('b_d[0]', 'm_v[0]', 'muscle_contra')])
+        >>> trained = circuit_diagram(compiled.graph, {p.name: 1.5 for p in compiled.plan.parameters})
+        >>> trained.edges[4].label, trained.edges[4].width
+        ('muscle_ipsi +1.5', 2.4)
     """
     from .labels import place_labels  # labels reads this module's names
 
