@@ -11,6 +11,8 @@ from PIL import Image  # pillow: a matplotlib dependency
 from .diagram import ARROWHEAD, COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, DiagramNode, LegendKey, label_runs
 from .labels import LABEL_POINTS, label_centre
 
+__all__ = ["ENGINE", "to_graphviz"]
+
 ENGINE = "neato"  # pinned positions; the graphviz binary `render` needs
 
 
@@ -23,7 +25,27 @@ def palette_png(data: bytes) -> bytes:
 
 
 def to_graphviz(diagram: Diagram) -> graphviz.Digraph:
-    """The diagram for graphviz's `neato`, every node pinned at its position."""
+    """The diagram for graphviz's `neato`, every node pinned at its position.
+
+    Each edge's label is a node of its own, pinned where `labels.place_labels` put it; the legend an HTML table under
+    the lowest node. `render.render` pipes it through the binary; in a notebook the object shows itself.
+
+    Args:
+        diagram: What to draw (`circuit_diagram`, `mlp_diagram`, `embedded_diagram`).
+
+    Returns:
+        The graph (`.source` its DOT text, `.pipe(format=...)` the drawing's bytes).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import circuit_diagram
+        >>> from ncap_graph.draw.graphviz_backend import to_graphviz
+        >>> dot = to_graphviz(circuit_diagram(ng.compile_circuit("swimmer", joints=1).graph))
+        >>> dot.engine, dot.source.splitlines()[4].strip()
+        ('neato', '"q[0]" [label=<q<BR/>0> pos="0.00,0.00!" shape=box tooltip="q[0]"]')
+        >>> dot.pipe(format="svg", quiet=True)[:5]  # quiet: neato's notes on the label nodes
+        b'<?xml'
+    """
     dot = graphviz.Digraph(diagram.name, engine=ENGINE)
     # esep 0: the routes keep no margin round the label nodes (points), which would bend them
     dot.attr(splines="true" if diagram.curved else "line", outputorder="edgesfirst", fontname="Helvetica", esep="0")

@@ -20,6 +20,8 @@ from matplotlib.lines import Line2D
 from .diagram import COLOUR, MLP_COLOUR, NODE_INCHES, Diagram, DiagramEdge, label_runs
 from .labels import LABEL_POINTS, label_centre
 
+__all__ = ["DPI", "figure", "figure_bytes"]
+
 DPI = 100
 ARROWSTYLE = {"excitatory": "-|>", "inhibitory": "-", "unsigned": "-", "electrical": "-"}  # tees and dots: `_draw_heads`
 _NODE_AREA = (NODE_INCHES * 72) ** 2  # a scatter marker's area in points^2
@@ -47,7 +49,24 @@ def mathtext(text: str) -> str:
 
 
 def figure(diagram: Diagram) -> Figure:
-    """The diagram on a new Figure, kept out of pyplot's figure list: show it in a notebook or `savefig` it."""
+    """The diagram on a new Figure, kept out of pyplot's figure list: show it in a notebook or `savefig` it.
+
+    One inch per data unit, so nodes sit where graphviz pins them; each signed edge's arrow has the gid 'u -> v'.
+
+    Args:
+        diagram: What to draw (`circuit_diagram`, `mlp_diagram`, `embedded_diagram`).
+
+    Returns:
+        The figure, sized to the diagram with room for its title and legend.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import circuit_diagram
+        >>> from ncap_graph.draw.matplotlib_backend import figure
+        >>> fig = figure(circuit_diagram(ng.compile_circuit("swimmer", joints=1).graph))
+        >>> fig.get_size_inches().round(2).tolist(), [arrow.get_gid() for arrow in fig.axes[0].patches][:2]
+        ([6.6, 6.49], ['q[0] -> q_d[0]', 'q[0] -> q_v[0]'])
+    """
     graph = nx.DiGraph()
     graph.add_nodes_from(node.id for node in diagram.nodes)
     graph.add_edges_from((edge.u, edge.v) for edge in diagram.edges)
@@ -66,7 +85,23 @@ def figure(diagram: Diagram) -> Figure:
 
 
 def figure_bytes(diagram: Diagram, fmt: str) -> bytes:
-    """The figure as .png (at DPI), .svg or .pdf bytes, at the figure's own size."""
+    r"""The figure as .png (at DPI), .svg or .pdf bytes, at the figure's own size.
+
+    Args:
+        diagram: What to draw.
+        fmt: 'png', 'svg' or 'pdf'.
+
+    Returns:
+        The file's bytes.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.diagram import circuit_diagram
+        >>> from ncap_graph.draw.matplotlib_backend import figure_bytes
+        >>> diagram = circuit_diagram(ng.compile_circuit("swimmer", joints=1).graph)
+        >>> figure_bytes(diagram, "png")[:8], figure_bytes(diagram, "pdf")[:5]
+        (b'\x89PNG\r\n\x1a\n', b'%PDF-')
+    """
     buffer = io.BytesIO()
     figure(diagram).savefig(buffer, format=fmt, dpi=DPI)
     return buffer.getvalue()

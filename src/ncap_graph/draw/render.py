@@ -11,13 +11,16 @@ import graphviz
 from .diagram import Diagram
 from .graphviz_backend import ENGINE, palette_png, to_graphviz
 
+__all__ = ["FORMATS", "check_format", "render"]
+
 FORMATS = {"graphviz": ("svg", "png", "pdf", "dot"), "matplotlib": ("svg", "png", "pdf")}
 
 
 def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
-    """The diagram as a file's bytes.
+    r"""The diagram as a file's bytes.
 
-    Where graphviz's binary is missing, graphviz falls back to matplotlib with a warning (a .dot file needs no binary).
+    Where graphviz's binary is missing, graphviz falls back to matplotlib with a warning (a .dot file needs no binary);
+    a PNG is written with a 256-colour palette (about 4x smaller, no visible change).
 
     Args:
         diagram: What to draw (`circuit_diagram`, `mlp_diagram`).
@@ -34,8 +37,13 @@ def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
         >>> import ncap_graph as ng
         >>> from ncap_graph.draw.diagram import circuit_diagram
         >>> from ncap_graph.draw.render import render
-        >>> render(circuit_diagram(ng.compile_circuit("swimmer", joints=5).graph), "dot")[:15]
-        b'digraph swimmer'
+        >>> diagram = circuit_diagram(ng.compile_circuit("swimmer", joints=1).graph)
+        >>> render(diagram, "dot")[:15], render(diagram, "png")[:8]
+        (b'digraph swimmer', b'\x89PNG\r\n\x1a\n')
+        >>> render(diagram, "jpg")
+        Traceback (most recent call last):
+        ...
+        ValueError: graphviz writes .svg, .png, .pdf or .dot, not '.jpg'
     """
     check_format(fmt, backend)
     if backend == "graphviz" and fmt != "dot" and shutil.which(ENGINE) is None:
@@ -61,7 +69,23 @@ def render(diagram: Diagram, fmt: str, backend: str = "graphviz") -> bytes:
 
 
 def check_format(fmt: str, backend: str) -> None:
-    """Raise ValueError unless `backend` exists and writes `fmt` (a suffix without its dot)."""
+    """Raise ValueError unless `backend` exists and writes `fmt` (a suffix without its dot): before drawing, not after.
+
+    Args:
+        fmt: The file's format: its suffix without the dot ('svg', 'png', 'pdf', 'dot').
+        backend: 'graphviz' or 'matplotlib' (see `FORMATS`).
+
+    Raises:
+        ValueError: The backend is unknown or cannot write `fmt`.
+
+    Examples:
+        >>> from ncap_graph.draw.render import check_format
+        >>> check_format("dot", "graphviz")
+        >>> check_format("dot", "matplotlib")
+        Traceback (most recent call last):
+        ...
+        ValueError: matplotlib writes .svg, .png or .pdf, not '.dot'
+    """
     if backend not in FORMATS:
         raise ValueError(f"unknown backend '{backend}': expected {' or '.join(FORMATS)}")
     if fmt not in FORMATS[backend]:
