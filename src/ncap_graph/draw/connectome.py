@@ -27,6 +27,9 @@ from matplotlib.patches import Patch
 from .diagram import ARROWHEAD, COLOUR, ROLE_SHAPE, LegendKey, Sign
 from .graphviz_backend import legend_table, palette_png
 
+__all__ = ["LARGE", "SIGNS", "Adjacency", "ClassCircuit", "ClassEdge", "ClassNode", "Kind", "adjacency", "adjacency_bytes",
+           "adjacency_figure", "class_circuit", "class_graphviz", "render_classes"]
+
 Kind = Literal["chemical", "electrical"]
 LARGE = 40  # classes: above this, a force-directed layout (sfdp); a layered one (dot) would be kilometres wide
 MIN_WIDTH, MAX_WIDTH = 0.4, 6.0  # points: an edge of one synapse, and the circuit's largest
@@ -35,7 +38,19 @@ SIGNS: tuple[Sign, ...] = ("excitatory", "inhibitory", "unsigned")  # the adjace
 
 @dataclass(frozen=True)
 class ClassNode:
-    """A neuron class: how many units (instances) it has and how many data cells they merge."""
+    """A neuron class: how many units (instances) it has and how many data cells they merge.
+
+    Attributes:
+        name: The class's name.
+        role: Its role ('input', 'hidden', 'output'): its node's shape.
+        units: Its neuron instances.
+        cells: The data cells its instances merge (0 for a body signal or a model neuron).
+
+    Examples:
+        >>> from ncap_graph.draw.connectome import ClassNode
+        >>> ClassNode("DA", "hidden", units=2, cells=9).label.splitlines()
+        ['DA', '2 units, 9 cells']
+    """
 
     name: str
     role: str
@@ -58,6 +73,22 @@ class ClassEdge:
 
     `count` sums their scales (synapses from data, or 1 for a synapse without a count), `contacts` counts the instanced edges
     (unit pairs).
+
+    Attributes:
+        pre: The presynaptic class (a gap junction's first class in circuit order).
+        post: The postsynaptic class (a gap junction's second).
+        kind: 'chemical' or 'electrical'.
+        sign: 'excitatory', 'inhibitory' or 'unsigned'; 'electrical' for a gap junction.
+        count: The synapses summed (their scales).
+        contacts: The instanced edges summed (unit pairs).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import class_circuit
+        >>> edges = class_circuit(ng.compile_circuit("celegans_motor", joints=2).graph).edges
+        >>> vb = next(e for e in edges if (e.pre, e.post) == ("VB", "MV"))
+        >>> vb.kind, vb.sign, round(vb.count, 2), vb.contacts
+        ('chemical', 'excitatory', 8.8, 2)
     """
 
     pre: str
@@ -70,7 +101,20 @@ class ClassEdge:
 
 @dataclass
 class ClassCircuit:
-    """A circuit drawn per class: a node per neuron class, an edge per class pair and kind."""
+    """A circuit drawn per class: a node per neuron class, an edge per class pair and kind.
+
+    Attributes:
+        name: The circuit's name.
+        nodes: The classes, in circuit order.
+        edges: The class pairs' synapses, a `ClassEdge` per (pre, post, kind, sign).
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import class_circuit
+        >>> circuit = class_circuit(ng.compile_circuit("celegans_motor", joints=2).graph)
+        >>> circuit.name, len(circuit.nodes), len(circuit.edges)
+        ('celegans_motor', 17, 100)
+    """
 
     name: str
     nodes: list[ClassNode]  # in circuit order
@@ -78,7 +122,23 @@ class ClassCircuit:
 
 
 def class_circuit(graph: nx.DiGraph) -> ClassCircuit:
-    """The instanced graph summed per class: what a class-level drawing shows."""
+    """The instanced graph summed per class: what a class-level drawing shows (`ncap-draw --level class`).
+
+    Args:
+        graph: The instanced graph (`compiled.graph`).
+
+    Returns:
+        A node per class with its units and cells, an edge per class pair, kind and sign with its summed count.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import class_circuit
+        >>> circuit = class_circuit(ng.compile_circuit("celegans_motor", joints=2).graph)
+        >>> [node.label.splitlines() for node in circuit.nodes if node.cells][:3]
+        [['AVB', '2 cells'], ['AVA', '2 cells'], ['DA', '2 units, 9 cells']]
+        >>> [(e.pre, e.post, e.contacts) for e in circuit.edges if e.kind == "electrical"][:2]
+        [('AVB', 'AVB', 1), ('AVB', 'AVA', 1)]
+    """
     units: dict[str, list[str]] = defaultdict(list)
     for node, data in graph.nodes(data=True):
         units[data["cls"]].append(node)
@@ -111,7 +171,26 @@ def engine(circuit: ClassCircuit) -> str:
 
 
 def class_graphviz(circuit: ClassCircuit) -> graphviz.Digraph:
-    """The class-level drawing for graphviz: large circuits get straight, translucent edges (the thin ones faint)."""
+    """The class-level drawing for graphviz: large circuits get straight, translucent edges (the thin ones faint).
+
+    Laid out by `dot` left to right, or by `sfdp` with overlap removal above `LARGE` classes; an edge's width grows
+    with the square root of its count, and a small circuit's edges are labelled with it.
+
+    Args:
+        circuit: The circuit per class (`class_circuit`).
+
+    Returns:
+        The graph, its engine chosen for the circuit's size, the legend as its label.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import class_circuit, class_graphviz
+        >>> dot = class_graphviz(class_circuit(ng.compile_circuit("celegans_motor", joints=2).graph))
+        >>> dot.engine
+        'dot'
+        >>> print(next(line.strip() for line in dot.source.splitlines() if line.strip().startswith("VB -> MV")))
+        VB -> MV [label=8.8 arrowhead=normal color="#0072B2" penwidth=5.81 tooltip="VB → MV: 8.803 synapses, 2 unit pairs"]
+    """
     large = len(circuit.nodes) > LARGE
     dot = graphviz.Digraph(circuit.name, engine=engine(circuit))
     dot.attr(outputorder="edgesfirst", fontname="Helvetica", labelloc="b")
@@ -157,7 +236,29 @@ def _class_legend(circuit: ClassCircuit, largest: float) -> list[tuple[LegendKey
 
 
 def render_classes(circuit: ClassCircuit, fmt: str) -> bytes:
-    """The class-level drawing as .svg, .png, .pdf or .dot bytes; it needs graphviz's binary (but for .dot)."""
+    """The class-level drawing as .svg, .png, .pdf or .dot bytes; it needs graphviz's binary (but for .dot).
+
+    Args:
+        circuit: The circuit per class (`class_circuit`).
+        fmt: 'svg', 'png', 'pdf' or 'dot'.
+
+    Returns:
+        The file's bytes (a PNG with a 256-colour palette).
+
+    Raises:
+        ValueError: `fmt` is none of those, or the layout's graphviz program is not installed.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import class_circuit, render_classes
+        >>> circuit = class_circuit(ng.compile_circuit("celegans_motor", joints=2).graph)
+        >>> render_classes(circuit, "dot")[:22], render_classes(circuit, "svg")[:5]
+        (b'digraph celegans_motor', b'<?xml')
+        >>> render_classes(circuit, "jpg")
+        Traceback (most recent call last):
+        ...
+        ValueError: the class-level drawing writes .svg, .png, .pdf or .dot, not '.jpg'
+    """
     if fmt not in ("svg", "png", "pdf", "dot"):
         raise ValueError(f"the class-level drawing writes .svg, .png, .pdf or .dot, not '.{fmt}'")
     dot = class_graphviz(circuit)
@@ -172,7 +273,24 @@ def render_classes(circuit: ClassCircuit, fmt: str) -> bytes:
 
 @dataclass
 class Adjacency:
-    """Unit-by-unit synapse counts, rows presynaptic, columns postsynaptic, units sorted by class then joint."""
+    """Unit-by-unit synapse counts, rows presynaptic, columns postsynaptic, units sorted by class then joint.
+
+    Attributes:
+        name: The circuit's name.
+        units: The neuron instances, the matrices' row and column order.
+        classes: (class, first row, row after its last) per class, in circuit order.
+        chemical: The summed scale per (pre, post) unit pair; 0 where none.
+        sign: Each pair's sign as an index into `SIGNS`; -1 where no chemical synapse.
+        electrical: Symmetric: the summed scale of the gap junctions between two units.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import SIGNS, adjacency
+        >>> matrix = adjacency(ng.compile_circuit("celegans_motor", joints=2).graph)
+        >>> pre, post = matrix.units.index("VB[0]"), matrix.units.index("MV[0]")
+        >>> round(float(matrix.chemical[pre, post]), 3), SIGNS[matrix.sign[pre, post]], matrix.classes[-1]
+        (2.972, 'excitatory', ('torque', 30, 32))
+    """
 
     name: str
     units: list[str]
@@ -183,7 +301,21 @@ class Adjacency:
 
 
 def adjacency(graph: nx.DiGraph) -> Adjacency:
-    """The instanced graph as matrices, in the circuit's class order (how the YAML lists its neurons)."""
+    """The instanced graph as matrices, in the circuit's class order (how the YAML lists its neurons).
+
+    Args:
+        graph: The instanced graph (`compiled.graph`).
+
+    Returns:
+        Its chemical counts, signs and gap junctions, unit by unit.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import adjacency
+        >>> matrix = adjacency(ng.compile_circuit("celegans_motor", joints=2).graph)
+        >>> len(matrix.units), matrix.units[:4], matrix.chemical.shape, bool((matrix.electrical == matrix.electrical.T).all())
+        (32, ['q[0]', 'q[1]', 'osc_d', 'osc_v'], (32, 32), True)
+    """
     by_class: dict[str, list[str]] = defaultdict(list)
     for node, data in graph.nodes(data=True):
         by_class[data["cls"]].append(node)
@@ -213,6 +345,21 @@ def adjacency_figure(matrix: Adjacency) -> Figure:
 
     A cell's colour is its sign, its shade the log of its synapse count; class labels alternate between the two sides of each axis
     so that 150 of them stay readable.
+
+    Args:
+        matrix: The adjacency (`adjacency`).
+
+    Returns:
+        The figure (kept out of pyplot's figure list), 5 to 12 inches a panel.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import adjacency, adjacency_figure
+        >>> fig = adjacency_figure(adjacency(ng.compile_circuit("celegans_motor", joints=2).graph))
+        >>> [ax.get_title() for ax in fig.axes if ax.get_title()]
+        ['chemical synapses (row → column)', 'gap junctions (symmetric)']
+        >>> fig.get_suptitle()
+        'celegans_motor: 32 units in 17 classes, 145 chemical unit pairs (74 synapses), 56 gap-junction pairs'
     """
     n = len(matrix.units)
     panel = min(max(0.04 * n, 5.0), 12.0)  # inches
@@ -275,7 +422,24 @@ def _label_size(centres: list[float], points_per_unit: float) -> float:
 
 
 def adjacency_bytes(graph: nx.DiGraph, fmt: str) -> bytes:
-    """The adjacency figure as .png, .svg or .pdf bytes."""
+    """The adjacency figure as .png, .svg or .pdf bytes (`ncap-draw --adjacency`).
+
+    Args:
+        graph: The instanced graph (`compiled.graph`).
+        fmt: 'png', 'svg' or 'pdf'.
+
+    Returns:
+        The file's bytes (a PNG with a 256-colour palette).
+
+    Raises:
+        ValueError: `fmt` is none of those.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.connectome import adjacency_bytes
+        >>> adjacency_bytes(ng.compile_circuit("swimmer", joints=1).graph, "svg")[:5]
+        b'<?xml'
+    """
     if fmt not in ("svg", "png", "pdf"):
         raise ValueError(f"the adjacency figure writes .svg, .png or .pdf, not '.{fmt}'")
     buffer = io.BytesIO()

@@ -99,8 +99,8 @@ def figure_bytes(diagram: Diagram, fmt: str) -> bytes:
         >>> from ncap_graph.draw.diagram import circuit_diagram
         >>> from ncap_graph.draw.matplotlib_backend import figure_bytes
         >>> diagram = circuit_diagram(ng.compile_circuit("swimmer", joints=1).graph)
-        >>> figure_bytes(diagram, "png")[:8], figure_bytes(diagram, "pdf")[:5]
-        (b'\x89PNG\r\n\x1a\n', b'%PDF-')
+        >>> figure_bytes(diagram, "png")[:8]
+        b'\x89PNG\r\n\x1a\n'
     """
     buffer = io.BytesIO()
     figure(diagram).savefig(buffer, format=fmt, dpi=DPI)

@@ -16,18 +16,47 @@ from ..compiler.embed import EmbeddedMLP, embed_mlp
 from ..compiler.pipeline import Compiled
 from .diagram import SIGN_LEGEND, Diagram, DiagramEdge, DiagramNode, LegendKey, Shape, node_label
 
+__all__ = ["embedded_diagram", "mlp_diagram", "unit_id"]
+
 _COLUMN_INCHES = 2.4
 _ROW_INCHES = 0.75
 _FONT_SIZE = 10.0
 
 
 def unit_id(layer: int, index: int) -> str:
-    """The node id of unit `index` in MLP layer `layer` (0: the inputs)."""
+    """The node id of unit `index` in MLP layer `layer` (0: the inputs), as both diagrams name their nodes.
+
+    Args:
+        layer: The MLP layer: 0 the inputs, then each linear layer's outputs.
+        index: The unit's row in that layer, in the embedding's order.
+
+    Returns:
+        The node's id.
+
+    Examples:
+        >>> from ncap_graph.draw.mlp import unit_id
+        >>> unit_id(0, 1), unit_id(2, 0)
+        ('L0/1', 'L2/0')
+    """
     return f"L{layer}/{index}"
 
 
 def mlp_diagram(compiled: Compiled) -> Diagram:
-    """The fully connected MLP with the embedding's layer sizes, every weight a grey line."""
+    """The fully connected MLP with the embedding's layer sizes, every weight a grey line (`ncap-draw --mlp`).
+
+    Args:
+        compiled: The compiled circuit, whose MLP embedding (`embed_mlp`) gives the sizes, inputs and outputs.
+
+    Returns:
+        What to draw: a column per layer, an edge per weight.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.mlp import mlp_diagram
+        >>> diagram = mlp_diagram(ng.compile_circuit("swimmer", joints=1))
+        >>> diagram.name, diagram.title
+        ('swimmer-mlp', 'fully connected MLP 3 → 4 → 2 → 1: 22 weights')
+    """
     mlp = embed_mlp(compiled)
     sizes = _sizes(mlp)
     edges = [DiagramEdge(unit_id(k, i), unit_id(k + 1, j), None, width=0.6) for k, i, j in _all_weights(sizes)]
@@ -41,7 +70,25 @@ def mlp_diagram(compiled: Compiled) -> Diagram:
 
 
 def embedded_diagram(compiled: Compiled) -> Diagram:
-    """The circuit inside that MLP: its masked-in weights coloured by sign, every other weight faint grey."""
+    """The circuit inside that MLP: its masked-in weights coloured by sign, every other weight faint grey.
+
+    `ncap-draw --embedded`; hidden units are labelled by the neuron instance they carry (a relay: the one it copies).
+
+    Args:
+        compiled: The compiled circuit, embedded by `embed_mlp`.
+
+    Returns:
+        What to draw: the MLP's units, its weights outside the circuit faint and underneath, the circuit's on top.
+
+    Examples:
+        >>> import ncap_graph as ng
+        >>> from ncap_graph.draw.mlp import embedded_diagram
+        >>> diagram = embedded_diagram(ng.compile_circuit("swimmer", joints=1))
+        >>> diagram.title
+        'swimmer inside the MLP 3 → 4 → 2 → 1: 10 of its 22 weights carry the circuit'
+        >>> [(e.u, e.v, e.sign) for e in diagram.edges if e.sign][:2], diagram.nodes[5].label.splitlines()
+        ([('L0/0', 'L1/0', 'excitatory'), ('L0/0', 'L1/1', 'inhibitory')], ['b^d', '0'])
+    """
     mlp = embed_mlp(compiled)
     sizes = _sizes(mlp)
     masks = [mask.tolist() for mask in _masks(mlp)]
