@@ -33,6 +33,8 @@ __all__ = ["Parity", "compare", "episode", "episode_inputs", "jnml_available", "
 class Parity:
     """How closely jNeuroML's simulation of the exported files matches the module, and what it cost.
 
+    `compare` returns one; `bench/neuroml_parity.py` prints it.
+
     Attributes:
         max_abs_difference: The largest absolute difference between a trace of the module and jNeuroML's.
         worst: The trace where it is largest (a unit's id, or 'id:v' for a leaky unit's v).
