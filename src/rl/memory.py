@@ -13,6 +13,8 @@ import ctypes
 import ctypes.util
 from functools import cache
 
+__all__ = ["release_freed_memory"]
+
 
 @cache
 def _malloc_trim():
@@ -24,7 +26,14 @@ def _malloc_trim():
 
 
 def release_freed_memory() -> None:
-    """Return the C heap's free pages to the OS (glibc's `malloc_trim(0)`), where the C library has it."""
+    """Return the C heap's free pages to the OS (glibc's `malloc_trim(0)`), where the C library has it.
+
+    Examples:
+        >>> from rl.memory import release_freed_memory
+        >>> buffers = [bytearray(1 << 16) for _ in range(64)]
+        >>> del buffers
+        >>> release_freed_memory()  # a no-op where the C library is not glibc
+    """
     trim = _malloc_trim()
     if trim is not None:
         trim(0)

@@ -41,6 +41,8 @@ from . import task
 from .spec import CONTROL_TIMESTEP, MEDIUM, EnvSpec
 from .state import physics_state, random_state, restore_physics, restore_random
 
+__all__ = ["SwimmerBatch", "swimmer_model"]
+
 _NOSE, _TARGET, _XAXIS, _YAXIS = slice(0, 3), slice(3, 6), slice(6, 9), slice(9, 12)  # the swimmer's first sensors
 _VELOCITIES = 12  # sensordata[12:]: a velocimeter and a gyro per body, as dm_control's Physics.body_velocities
 _UNACTUATED = int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
@@ -48,7 +50,21 @@ _HINGE, _SLIDE = int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLI
 
 
 def swimmer_model(spec: EnvSpec) -> mujoco.MjModel:
-    """dm_control's swimmer of `spec.links` bodies, in the spec's fixed fluid (as `make_env` builds it)."""
+    """dm_control's swimmer of `spec.links` bodies, in the spec's fixed fluid (as `make_env` builds it).
+
+    Args:
+        spec: The environment: its links and fixed viscosity or density.
+
+    Returns:
+        The compiled MuJoCo model.
+
+    Examples:
+        >>> from rl.envs.batched import swimmer_model
+        >>> from rl.envs.spec import EnvSpec
+        >>> model = swimmer_model(EnvSpec(links=4, viscosity=0.1))
+        >>> model.nu, model.opt.viscosity, model.opt.density
+        (3, 0.1, 3000.0)
+    """
     xml, assets = swimmer.get_model_and_assets(spec.links)
     model = mujoco.MjModel.from_xml_string(xml, assets)
     for name in MEDIUM:
@@ -93,6 +109,24 @@ class SwimmerBatch:
 
     The caller starts episodes (`reset`), steps all swimmers at once (`step`) and reads `observations`;
     `steps` counts each episode's actions, and an episode is over at `spec.max_steps`, as dm_control ends it.
+    `VectorEnv` steps it for the `mujoco` backend (episode ends, resets, scores).
+
+    Args:
+        spec: The environment, the same for every swimmer.
+        seeds: One seed per swimmer, for its task's RandomState.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.batched import SwimmerBatch
+        >>> from rl.envs.spec import EnvSpec
+        >>> batch = SwimmerBatch(EnvSpec(env="navigate", links=4), seeds=[0, 1, 2])
+        >>> batch.reset(range(3))
+        >>> batch.observations().shape
+        (3, 18)
+        >>> batch.step(np.full((3, 3), 0.5))  # swimmer 0's reward is make_env(spec, 0)'s
+        array([0.09604356, 0.48367263, 0.01863819])
+        >>> batch.steps
+        array([1, 1, 1])
     """
 
     def __init__(self, spec: EnvSpec, seeds: Sequence[int]):
@@ -131,7 +165,11 @@ class SwimmerBatch:
         self._no_warnings = bytes(self._views[0][4].nbytes)
 
     def reset(self, rows: Sequence[int]) -> None:
-        """Start a new episode for each swimmer in `rows`: pose, target and fluid drawn as dm_control does."""
+        """Start a new episode for each swimmer in `rows`: pose, target and fluid drawn as dm_control does.
+
+        Args:
+            rows: The swimmers' indices.
+        """
         for k in rows:
             model, data, random = self.models[k], self.datas[k], self.randoms[k]
             mujoco.mj_resetData(model, data)
@@ -155,7 +193,17 @@ class SwimmerBatch:
         self.qpos[k], self.sensors[k] = qpos, sensors
 
     def step(self, actions: np.ndarray) -> np.ndarray:
-        """Apply (n, action_size) float64 controls for one control step; returns the (n,) float64 rewards."""
+        """Apply (n, action_size) float64 controls for one control step; returns the (n,) float64 rewards.
+
+        Args:
+            actions: (n, action_size) controls, already in [-1, 1].
+
+        Returns:
+            (n,) float64 rewards of the step.
+
+        Raises:
+            PhysicsError: MuJoCo warned for a swimmer (an unstable state), as dm_control's environment raises.
+        """
         navigate = self.spec.env == "navigate"
         if navigate:
             self._before_step()
@@ -203,27 +251,46 @@ class SwimmerBatch:
         return self.progress if self.spec.reward == "progress" else task.target_reward(distance, self._radius)
 
     def to_target(self) -> np.ndarray:
-        """dm_control's `nose_to_target` per swimmer, (n, 2): the nose-to-target vector in the head frame."""
+        """dm_control's `nose_to_target` per swimmer, (n, 2): the nose-to-target vector in the head frame.
+
+        Returns:
+            (n, 2) float64 vectors, in metres.
+        """
         offset = self.sensors[:, _TARGET] - self.sensors[:, _NOSE]
         head = np.stack([self.sensors[:, _XAXIS], self.sensors[:, _YAXIS]], axis=2)  # xmat's first two columns
         return np.matmul(offset[:, None, :], head)[:, 0]
 
     def observations(self) -> np.ndarray:
-        """(n, obs_size) float32, laid out as `EnvSpec.observation_layout`, time feature from `steps`."""
+        """(n, obs_size) float32, laid out as `EnvSpec.observation_layout`, time feature from `steps`.
+
+        Returns:
+            Every swimmer's flat observation now.
+        """
         parts = [self._physics[:, self._observed]]
         if self.spec.env == "navigate":
             parts.append(self.to_target())
         return task.observation(parts, self.steps, self.spec.max_steps)
 
     def episode_metrics(self) -> np.ndarray:
-        """(n, len(spec.metric_names)) float64: `Navigate.episode_metrics` of each swimmer's episode so far."""
+        """(n, len(spec.metric_names)) float64: `Navigate.episode_metrics` of each swimmer's episode so far.
+
+        Returns:
+            One row per swimmer (no columns for the swim task).
+        """
         if self.spec.env != "navigate":
             return np.empty((self.n, 0))
         metrics = task.navigate_metrics(self.targets_reached, self.first_reach_step, _norm(self.to_target()))
         return np.stack(list(metrics.values()), axis=1)
 
     def state(self, k: int) -> dict[str, Any]:
-        """Swimmer k mid-episode, in `rl.envs.state`'s format: a dm_control environment can load it, and back."""
+        """Swimmer k mid-episode, in `rl.envs.state`'s format: a dm_control environment can load it, and back.
+
+        Args:
+            k: The swimmer's index.
+
+        Returns:
+            `env_state`'s data for that swimmer.
+        """
         if self.spec.env == "navigate":
             task_state = {"steps": int(self.steps[k]), "targets_reached": int(self.targets_reached[k]),
                     "first_reach_step": int(self.first_reach_step[k]) or None,
@@ -235,7 +302,15 @@ class SwimmerBatch:
                 "reset_next_step": False, "random": random_state(self.randoms[k]), "task": task_state}
 
     def load_state(self, k: int, state: dict[str, Any]) -> None:
-        """Put swimmer `k` back in a checkpointed state (physics, RNG, task)."""
+        """Put swimmer `k` back in a checkpointed state (physics, RNG, task).
+
+        Args:
+            k: The swimmer's index.
+            state: `state`'s (or `env_state`'s) data for a swimmer of the same spec.
+
+        Raises:
+            ValueError: The state is between two episodes (a dm_control environment's after its last step).
+        """
         if state["reset_next_step"]:
             raise ValueError(f"swimmer {k}'s state is between episodes; VectorEnv states never are")
         restore_physics(self.models[k], self.datas[k], state)

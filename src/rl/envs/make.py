@@ -9,7 +9,9 @@ from .navigate import Navigate
 from .spec import CONTROL_TIMESTEP, MEDIUM, EnvSpec
 from .swim import Swim
 
-TASKS = {"swim": Swim, "navigate": Navigate}
+__all__ = ["TASKS", "make_env"]
+
+TASKS = {"swim": Swim, "navigate": Navigate}  # the task class of each `EnvSpec.env`
 
 
 def make_env(spec: EnvSpec, seed: int | None = None) -> control.Environment:
@@ -28,6 +30,7 @@ def make_env(spec: EnvSpec, seed: int | None = None) -> control.Environment:
         >>> env = make_env(EnvSpec(links=4), seed=0)
         >>> sorted(env.reset().observation), env.action_spec().shape
         (['body_velocities', 'joints'], (3,))
+        >>> env.physics.free()  # MuJoCo's memory now, rather than in dm_control's noisy atexit hook
     """
     model, assets = swimmer.get_model_and_assets(spec.links)
     physics = swimmer.Physics.from_xml_string(model, assets=assets)

@@ -28,6 +28,8 @@ from ncap_graph.reader import MUST_BE, Reader, is_number
 
 from ..errors import ConfigError
 
+__all__ = ["BACKENDS", "CONTROL_TIMESTEP", "ENVS", "MEDIUM", "NAVIGATION_METRICS", "REWARDS", "TARGETS", "EnvSpec"]
+
 ENVS = ("swim", "navigate")
 TARGETS = ("single", "sequence")  # navigate: one target per episode, or a new one whenever the current is reached
 REWARDS = ("target", "progress")  # navigate: dm_control's nearness to the target, or the distance gained per step
@@ -132,14 +134,38 @@ class EnvSpec:
         return math.ceil(self.time_limit / CONTROL_TIMESTEP)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data (YAML/JSON friendly) that `from_dict` turns back into an equal spec."""
+        """Plain data (YAML/JSON friendly) that `from_dict` turns back into an equal spec.
+
+        Returns:
+            Every field by name, `randomize`'s ranges as lists.
+        """
         data = asdict(self)
         data["randomize"] = {name: list(bounds) for name, bounds in self.randomize.items()}
         return data
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> EnvSpec:
-        """Build a spec from config data; errors name `where` (the config file) and the offending key."""
+        """Build a spec from config data; errors name `where` (the config file) and the offending key.
+
+        Args:
+            data: `EnvSpec` fields by name (a run config's `env:` mapping); absent ones take their defaults.
+            where: The file the data came from, for the errors.
+
+        Returns:
+            The checked spec.
+
+        Raises:
+            ConfigError: `data` is not a mapping, has an unknown key, or a value out of range.
+
+        Examples:
+            >>> from rl.envs.spec import EnvSpec
+            >>> EnvSpec.from_dict({"env": "navigate", "targets": "sequence", "links": 5}).obs_size
+            22
+            >>> EnvSpec.from_dict({"link": 5}, where="run.yaml")
+            Traceback (most recent call last):
+            ...
+            rl.errors.ConfigError: run.yaml: link: unknown environment setting 'link' (did you mean 'links'?)
+        """
         if not isinstance(data, Mapping):
             raise ConfigError(Location(where), f"an environment spec must be a mapping, got {type(data).__name__}",
                                "e.g. {env: swim, links: 12, viscosity: 0.1} or {env: navigate, targets: sequence}")
