@@ -29,8 +29,10 @@ from .spec import CONTROL_TIMESTEP, EnvSpec
 from .swim import flatten_observation
 from .vector import VectorEnv
 
-SWIM_ID, NAVIGATE_ID = "ncap/Swim-v0", "ncap/Navigate-v0"
-IDS = {"swim": SWIM_ID, "navigate": NAVIGATE_ID}
+__all__ = ["IDS", "NAVIGATE_ID", "SWIM_ID", "SwimEnv", "SwimVectorEnv", "register"]
+
+SWIM_ID, NAVIGATE_ID = "ncap/Swim-v0", "ncap/Navigate-v0"  # the ids `register` registers
+IDS = {"swim": SWIM_ID, "navigate": NAVIGATE_ID}  # each task's id
 
 
 def _spec(spec: EnvSpec | None, overrides: dict[str, Any]) -> EnvSpec:
@@ -82,7 +84,15 @@ class SwimEnv(gymnasium.Env):
         self._steps = 0
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
-        """Start an episode; a seed reseeds the task, so `reset(seed=s)` matches `make_env(spec, s).reset()`."""
+        """Start an episode; a seed reseeds the task, so `reset(seed=s)` matches `make_env(spec, s).reset()`.
+
+        Args:
+            seed: Reseeds the task's draws; None: the episode after the last one.
+            options: Unused (Gymnasium's signature).
+
+        Returns:
+            (the first observation, an empty info dict).
+        """
         super().reset(seed=seed, options=options)
         if seed is not None:
             self._env.task.random.seed(seed)
@@ -90,7 +100,14 @@ class SwimEnv(gymnasium.Env):
         return flatten_observation(self._env.reset(), 0, self.swim_spec.max_steps), {}
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
-        """Advance one control step (15 physics steps); actions are clipped to [-1, 1] like `VectorEnv`'s."""
+        """Advance one control step (15 physics steps); actions are clipped to [-1, 1] like `VectorEnv`'s.
+
+        Args:
+            action: (action_size,) controls.
+
+        Returns:
+            (observation, reward, terminated, truncated, info): truncated at the time limit, never terminated.
+        """
         time_step = self._env.step(np.clip(action, -1.0, 1.0))
         self._steps += 1
         terminated = time_step.last() and time_step.discount == 0
@@ -99,7 +116,11 @@ class SwimEnv(gymnasium.Env):
         return observation, time_step.reward, terminated, truncated, {}
 
     def render(self) -> np.ndarray | None:
-        """An RGB frame from the tracking camera (needs an OpenGL backend: MUJOCO_GL=egl on headless machines)."""
+        """An RGB frame from the tracking camera (needs an OpenGL backend: MUJOCO_GL=egl on headless machines).
+
+        Returns:
+            A (240, 320, 3) uint8 frame with `render_mode='rgb_array'`, else None.
+        """
         if self.render_mode is None:
             return None
         return self._env.physics.render(height=240, width=320, camera_id=0)
@@ -145,7 +166,15 @@ class SwimVectorEnv(gymnasium.vector.VectorEnv):
         self._envs: VectorEnv | None = None
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None) -> tuple[np.ndarray, dict[str, Any]]:
-        """First observations (num_envs, obs_size) of new episodes; a seed rebuilds the swimmers from it."""
+        """First observations (num_envs, obs_size) of new episodes; a seed rebuilds the swimmers from it.
+
+        Args:
+            seed: Swimmer k's seed is seed + k; None: the first reset draws one, later ones continue the draws.
+            options: Unused (Gymnasium's signature).
+
+        Returns:
+            (the first observations, an empty info dict).
+        """
         super().reset(seed=seed, options=options)
         if seed is not None or self._envs is None:
             if self._envs is not None:
@@ -155,7 +184,28 @@ class SwimVectorEnv(gymnasium.vector.VectorEnv):
         return self._envs.reset(), {}
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, dict[str, Any]]:
-        """One step of every swimmer; actions (num_envs, action_size) are clipped to [-1, 1]."""
+        """One step of every swimmer; actions (num_envs, action_size) are clipped to [-1, 1].
+
+        Args:
+            actions: One row of controls per swimmer.
+
+        Returns:
+            (observations, rewards, terminations, truncations, infos); infos holds `final_obs` where episodes ended.
+
+        Raises:
+            RuntimeError: `reset` was not called.
+
+        Examples:
+            >>> import numpy as np
+            >>> from rl.envs.gym import SwimVectorEnv
+            >>> envs = SwimVectorEnv(2, links=4, time_limit=0.06)  # episodes of 2 steps
+            >>> _ = envs.reset(seed=0)
+            >>> _ = envs.step(np.zeros((2, 3)))
+            >>> observations, rewards, terminations, truncations, infos = envs.step(np.zeros((2, 3)))
+            >>> truncations, sorted(infos), observations[:, -1]  # new episodes' first observations
+            (array([ True,  True]), ['_final_obs', 'final_obs'], array([-1., -1.], dtype=float32))
+            >>> envs.close()
+        """
         if self._envs is None:
             raise RuntimeError("call reset() before step()")
         result = self._envs.step(np.asarray(actions, dtype=np.float64))
@@ -179,7 +229,20 @@ def register() -> None:
     """Register `ncap/Swim-v0` and `ncap/Navigate-v0`.
 
     `gymnasium.make("ncap/Swim-v0", links=12, viscosity=0.1)` passes the overrides on, and `gymnasium.make_vec(id, num_envs=16)`
-    builds a `SwimVectorEnv`.
+    builds a `SwimVectorEnv`. Registering twice changes nothing.
+
+    Examples:
+        >>> import gymnasium
+        >>> import numpy as np
+        >>> from rl.envs.gym import register
+        >>> register()
+        >>> env = gymnasium.make("ncap/Navigate-v0", links=4, targets="sequence")
+        >>> observation, info = env.reset(seed=0)
+        >>> observation.shape
+        (18,)
+        >>> env.step(np.full(3, 0.5, dtype=np.float32))[1]  # the reward of make_env(spec, 0)'s first step
+        0.09604356010252212
+        >>> env.close()
     """
     for task, env_id in IDS.items():
         if env_id not in gymnasium.registry:

@@ -50,7 +50,36 @@ _WHAT = "environment worker"  # as errors name the workers
 
 @dataclass(frozen=True)
 class StepResult:
-    """One batched step; row k belongs to environment k. The arrays are copies, safe to keep."""
+    """One batched step; row k belongs to environment k. The arrays are copies, safe to keep.
+
+    Attributes:
+        observations: (n, obs) float32: what the policy sees next (a new episode's first where resets).
+        next_observations: (n, obs) float32: reached by this step, before any reset (bootstrap at time limits).
+        rewards: (n,) float32.
+        resets: (n,) bool: an episode ended with this step and the environment was reset.
+        terminations: (n,) bool: a true terminal state (dm_control discount 0); the swimmer only times out.
+        episode_scores: (n,) float64: return of the episode that ended here, NaN where none did.
+        episode_lengths: (n,) int64: length of the episode that ended here, 0 where none did.
+        episode_metrics: (n, len(spec.metric_names)) float64: the task's metrics of that episode, NaN where none.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.envs.vector import VectorEnv
+        >>> spec = EnvSpec(env="navigate", links=4, time_limit=0.06)  # episodes of 2 steps
+        >>> with VectorEnv(spec, n_envs=2, seed=0, workers=0) as env:
+        ...     _ = env.reset()
+        ...     first = env.step(np.full((2, 3), 0.5))
+        ...     last = env.step(np.full((2, 3), 0.5))
+        >>> first.resets, first.episode_scores
+        (array([False, False]), array([nan, nan]))
+        >>> last.resets, last.episode_scores, last.episode_lengths
+        (array([ True,  True]), array([0.19169491, 0.96890847]), array([2, 2]))
+        >>> last.next_observations[:, -1], last.observations[:, -1]  # time features: the end, a new start
+        (array([1., 1.], dtype=float32), array([-1., -1.], dtype=float32))
+        >>> spec.metric_names, last.episode_metrics[0]
+        (('targets_reached', 'time_to_reach', 'final_distance'), array([0.       ,       nan, 0.6124732]))
+    """
 
     observations: np.ndarray  # (n, obs) float32: what the policy sees next (a new episode's first where resets)
     next_observations: np.ndarray  # (n, obs) float32: reached by this step, before any reset (bootstrap at time limits)
@@ -392,6 +421,14 @@ class VectorEnv:
 
         `load_state` on a VectorEnv of the same spec, size and seed continues them bit for bit, whatever the number of workers on
         either side.
+
+        Returns:
+            `envs`: each environment's state (`rl.envs.state`) with its episode's steps and score so far;
+            `observations`: the current observations, a tensor.
+
+        Raises:
+            RuntimeError: No episode has started (`reset` was not called).
+            WorkerError: A worker failed; this VectorEnv is closed.
         """
         if not self._started:
             raise RuntimeError("call reset() before state()")
@@ -403,7 +440,34 @@ class VectorEnv:
         return {"envs": envs, "observations": torch.from_numpy(self._arrays["observations"].copy())}
 
     def load_state(self, state: dict) -> np.ndarray:
-        """Continue the episodes `state` holds; returns their current observations."""
+        """Continue the episodes `state` holds; returns their current observations.
+
+        Args:
+            state: `state`'s data from a VectorEnv of the same spec, size and seed.
+
+        Returns:
+            The current observations, (n_envs, obs_size) float32.
+
+        Raises:
+            ValueError: The state holds another number of environments.
+            WorkerError: A worker failed; this VectorEnv is closed.
+
+        Examples:
+            >>> import numpy as np
+            >>> from rl.envs.spec import EnvSpec
+            >>> from rl.envs.vector import VectorEnv
+            >>> spec = EnvSpec(links=4)
+            >>> with VectorEnv(spec, n_envs=2, seed=0, workers=0) as env:
+            ...     _ = env.reset()
+            ...     _ = env.step(np.full((2, 3), 0.5))
+            ...     state = env.state()
+            ...     after = env.step(np.zeros((2, 3)))
+            >>> with VectorEnv(spec, n_envs=2, seed=0, workers=0) as resumed:
+            ...     _ = resumed.load_state(state)
+            ...     again = resumed.step(np.zeros((2, 3)))
+            >>> np.array_equal(again.observations, after.observations)
+            True
+        """
         if len(state["envs"]) != self.n_envs:
             raise ValueError(f"the state holds {len(state['envs'])} environments, this VectorEnv has {self.n_envs}")
         if self._local is not None:
@@ -418,13 +482,32 @@ class VectorEnv:
         return self._arrays["observations"].copy()
 
     def reset(self) -> np.ndarray:
-        """Start an episode in every environment; returns the first observations, (n_envs, obs_size) float32."""
+        """Start an episode in every environment; returns the first observations, (n_envs, obs_size) float32.
+
+        Returns:
+            A copy of the first observations.
+
+        Raises:
+            WorkerError: A worker failed; this VectorEnv is closed.
+        """
         self._command(_RESET)
         self._started = True
         return self._arrays["observations"].copy()
 
     def step(self, actions: np.ndarray) -> StepResult:
-        """Apply (n_envs, action_size) actions, clipped to [-1, 1]; finished episodes restart automatically."""
+        """Apply (n_envs, action_size) actions, clipped to [-1, 1]; finished episodes restart automatically.
+
+        Args:
+            actions: One row of controls per environment.
+
+        Returns:
+            The step's observations, rewards, ends and finished episodes' scores.
+
+        Raises:
+            RuntimeError: No episode has started (`reset` was not called).
+            ValueError: `actions` has the wrong shape.
+            WorkerError: A worker failed; this VectorEnv is closed.
+        """
         if not self._started:
             raise RuntimeError("call reset() before step()")
         actions = np.asarray(actions)
