@@ -26,6 +26,9 @@ from multiprocessing.connection import Connection
 from multiprocessing.context import BaseContext
 from typing import Any, NoReturn
 
+__all__ = ["POLL_S", "PRELOAD", "STOP", "Worker", "WorkerError", "answer", "collect_failures", "process_context", "serve",
+           "stop"]
+
 POLL_S = 1.0  # how often a waiting process checks that the other side is still alive
 PRELOAD = ("rl.envs.vector",)  # what a forkserver imports before forking: the environments, dm_control and torch
 STOP = None  # the request that ends a worker's `serve`
@@ -41,7 +44,20 @@ class Failure:
 
 
 class WorkerError(RuntimeError):
-    """A worker failed (its traceback follows) or stopped without saying why (its exit code follows)."""
+    """A worker failed (its traceback follows) or stopped without saying why (its exit code follows).
+
+    Examples:
+        >>> from rl.workers import Worker, WorkerError, process_context, serve, stop
+        >>> worker = Worker(process_context("spawn"), serve, ({},), "dict-worker", "dict worker")
+        >>> worker.request("__getitem__", "missing")
+        >>> try:
+        ...     worker.reply()
+        ... except WorkerError as error:
+        ...     lines = str(error).splitlines()
+        >>> lines[0], lines[1], lines[-1]
+        ('dict worker failed:', 'Traceback (most recent call last):', "KeyError: 'missing'")
+        >>> stop([worker])
+    """
 
 
 def process_context(start_method: str = "forkserver", preload: Sequence[str] = PRELOAD,
@@ -54,6 +70,19 @@ def process_context(start_method: str = "forkserver", preload: Sequence[str] = P
     The server is one per process and imports what the first start asks for. It starts with the first process
     it forks, which waits for its imports (~1.5 s); `start` starts it now instead, so that its imports overlap
     the caller's own work.
+
+    Args:
+        start_method: 'forkserver' (spawn where there is none), 'spawn' or 'fork'.
+        preload: The modules a forkserver imports before forking.
+        start: Start the forkserver now.
+
+    Returns:
+        The multiprocessing context to give `Worker`.
+
+    Examples:
+        >>> from rl.workers import process_context
+        >>> process_context().get_start_method(), process_context("spawn").get_start_method()
+        ('forkserver', 'spawn')
     """
     if start_method == "forkserver" and "forkserver" not in mp.get_all_start_methods():
         start_method = "spawn"
@@ -79,7 +108,28 @@ def _main(conn: Connection, target: Callable[..., None], arguments: tuple[Any, .
 
 
 def answer(conn: Connection, server: object) -> bool:
-    """Answer one request with `server`'s method; False when the request is `STOP`."""
+    """Answer one request with `server`'s method; False when the request is `STOP`.
+
+    For a worker's own loop, when it waits on something besides its pipe (as `rl.envs.vector`'s do).
+
+    Args:
+        conn: The worker's end of the pipe.
+        server: The object whose methods answer.
+
+    Returns:
+        Whether to go on answering.
+
+    Examples:
+        >>> from multiprocessing import Pipe
+        >>> from rl.workers import STOP, answer
+        >>> caller, worker = Pipe()
+        >>> caller.send(("upper", ()))
+        >>> answer(worker, "swim"), caller.recv()
+        (True, 'SWIM')
+        >>> caller.send(STOP)
+        >>> answer(worker, "swim")
+        False
+    """
     request = conn.recv()
     if request is STOP:
         return False
@@ -89,7 +139,24 @@ def answer(conn: Connection, server: object) -> bool:
 
 
 def serve(conn: Connection, server: object) -> None:
-    """Answer requests with `server`'s methods, in order, until `STOP`."""
+    """Answer requests with `server`'s methods, in order, until `STOP`.
+
+    A `Worker`'s target: `Worker(context, serve, (server,), ...)` serves a picklable object's methods.
+
+    Args:
+        conn: The worker's end of the pipe.
+        server: The object whose methods answer.
+
+    Examples:
+        >>> from multiprocessing import Pipe
+        >>> from rl.workers import STOP, serve
+        >>> caller, worker = Pipe()
+        >>> for request in [("get", ("a",)), ("__len__", ()), STOP]:
+        ...     caller.send(request)
+        >>> serve(worker, {"a": 1, "b": 2})
+        >>> caller.recv(), caller.recv()
+        (1, 2)
+    """
     while answer(conn, server):
         pass
 
@@ -99,6 +166,25 @@ class Worker:
 
     `what` names the worker in errors ("population worker failed: ..."); `wake`, if given, runs after each
     message sent, for a worker that waits on something other than its pipe.
+
+    Args:
+        context: The start context (`process_context`).
+        target: The worker's function, `target(conn, *arguments)`, importable by name (`serve`, or a module's own).
+        arguments: Its further arguments, picklable.
+        name: The process's name.
+        what: The worker's name in errors.
+        wake: Runs after each message sent.
+
+    Examples:
+        >>> from rl.workers import Worker, process_context, serve, stop
+        >>> worker = Worker(process_context("spawn"), serve, ({"a": 1, "b": 2},), "dict-worker", "dict worker")
+        >>> worker.request("get", "a")
+        >>> worker.request("get", "b")
+        >>> worker.reply(), worker.reply()
+        (1, 2)
+        >>> stop([worker])
+        >>> worker.process.exitcode
+        0
     """
 
     def __init__(self, context: BaseContext, target: Callable[..., None], arguments: tuple[Any, ...], name: str,
@@ -110,11 +196,26 @@ class Worker:
         theirs.close()
 
     def request(self, method: str, *arguments: Any) -> None:
-        """Send a request; its reply comes from `reply`, after those of the requests sent before it."""
+        """Send a request; its reply comes from `reply`, after those of the requests sent before it.
+
+        Args:
+            method: The server's method to call.
+            *arguments: Its arguments, picklable.
+
+        Raises:
+            WorkerError: The worker has exited (its traceback or exit code).
+        """
         self._send((method, arguments))
 
     def reply(self) -> Any:
-        """The next reply; a `WorkerError` if the worker failed or stopped instead."""
+        """The next reply; a `WorkerError` if the worker failed or stopped instead.
+
+        Returns:
+            The oldest unread request's answer.
+
+        Raises:
+            WorkerError: The worker failed (its traceback) or stopped (its exit code).
+        """
         message = self._receive()
         if message is _GONE or isinstance(message, Failure):
             _raise_failures([self], [message])
@@ -156,12 +257,52 @@ def _raise_failures(workers: Sequence[Worker], messages: Sequence[object]) -> No
 
 
 def collect_failures(workers: Sequence[Worker]) -> NoReturn:
-    """Raise one `WorkerError` for `workers`, which have failed or died: each one's traceback or exit."""
+    """Raise one `WorkerError` for `workers`, which have failed or died: each one's traceback or exit.
+
+    For a fast path beside the pipe that has learnt of a failure some other way (`rl.envs.vector`'s failure bytes).
+
+    Args:
+        workers: The failed workers.
+
+    Returns:
+        Never: it raises.
+
+    Raises:
+        WorkerError: Always, with each worker's report.
+
+    Examples:
+        >>> from rl.workers import Worker, WorkerError, collect_failures, process_context, serve, stop
+        >>> worker = Worker(process_context("spawn"), serve, ({},), "dict-worker", "dict worker")
+        >>> worker.request("pop", "missing")
+        >>> worker.process.join()  # it failed and exited
+        >>> try:
+        ...     collect_failures([worker])
+        ... except WorkerError as error:
+        ...     lines = str(error).splitlines()
+        >>> lines[0], lines[-1]
+        ('dict worker failed:', "KeyError: 'missing'")
+        >>> stop([worker])
+    """
     _raise_failures(workers, [worker._receive() for worker in workers])
 
 
 def stop(workers: Sequence[Worker], timeout: float = 5.0) -> None:
-    """End the workers: ask them all to stop, wait up to `timeout` for each, terminate whichever still runs."""
+    """End the workers: ask them all to stop, wait up to `timeout` for each, terminate whichever still runs.
+
+    Safe for workers that have already exited, and to call twice.
+
+    Args:
+        workers: The workers.
+        timeout: Seconds to wait for each before terminating it.
+
+    Examples:
+        >>> from rl.workers import Worker, process_context, serve, stop
+        >>> worker = Worker(process_context("spawn"), serve, ([],), "list-worker", "list worker")
+        >>> stop([worker])
+        >>> worker.process.exitcode  # it returned on the stop request
+        0
+        >>> stop([worker])  # a second time: nothing to do
+    """
     for worker in workers:
         if worker.process.is_alive():
             with contextlib.suppress(WorkerError, *_BROKEN):
