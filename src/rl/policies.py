@@ -24,6 +24,8 @@ from ncap_graph.plumbing import Location
 
 from .envs import EnvSpec, joint_limit
 
+__all__ = ["TARGET_SIGNALS", "CircuitActor", "PopulationPolicy", "load_circuit_model"]
+
 # Control signals computed from the nose-to-target vector `to_target` (head frame; the head points along -y).
 TARGET_SIGNALS: dict[str, Callable[[Tensor], Tensor]] = {
     "target_x": lambda to_target: -to_target[..., 0:1],  # > 0: the target is on the swimmer's right
@@ -45,6 +47,22 @@ def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, 
 
     Raises:
         CircuitError: The circuit is invalid, or its joint inputs or outputs do not match the body.
+
+    Examples:
+        >>> import tempfile
+        >>> from pathlib import Path
+        >>> import ncap_graph as ng
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import load_circuit_model
+        >>> compiled = load_circuit_model("swimmer", EnvSpec(links=4))
+        >>> compiled.module.n_joints, compiled.module.parameter_names
+        (3, ['bneuron_prop', 'bneuron_osc', 'muscle_ipsi', 'muscle_contra'])
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     artifact = ng.save_artifact(ng.compile_circuit("swimmer", joints=5), Path(folder) / "swimmer.ncap")
+        ...     load_circuit_model(artifact, EnvSpec(links=4))
+        Traceback (most recent call last):
+        ...
+        ncap_graph.language.errors.CircuitError: .../swimmer.ncap: joints: the circuit has 5 joint inputs and 5 outputs, but a 4-link swimmer has 3 joints (compile it with --links 4)
     """
     options = dict(options or {})
     if str(source).endswith(".ncap"):
@@ -114,6 +132,20 @@ class CircuitActor(nn.Module):
         acts in, not the one it trained on. Retimed so (`load_policy` for `ncap-play --time-limit`), step s is step
         s whatever the length, and a shorter episode is exactly the start of a longer one with the same seed.
         A `PopulationPolicy` keeps the length its actor had when it was made.
+
+        Args:
+            spec: The environment whose episodes the actor acts in from now on.
+
+        Returns:
+            This actor.
+
+        Examples:
+            >>> from rl.envs.spec import EnvSpec
+            >>> from rl.policies import CircuitActor, load_circuit_model
+            >>> spec = EnvSpec(links=4)
+            >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+            >>> actor.max_steps, actor.time_episodes(EnvSpec(links=4, time_limit=3.0)).max_steps
+            (1000, 100)
         """
         self.max_steps = spec.max_steps
         self.episode_start = -1.0 + 1.0 / spec.max_steps  # a time feature at or below it: an episode's first step
@@ -126,7 +158,14 @@ class CircuitActor(nn.Module):
         return self.circuit.stateful
 
     def encode(self, observations: Tensor) -> Tensor:
-        """The circuit's input layer for a batch of observations (B, obs_size)."""
+        """The circuit's input layer for a batch of observations (B, obs_size).
+
+        Args:
+            observations: Flat observations (B, obs_size).
+
+        Returns:
+            The input layer (B, the circuit's input width).
+        """
         return self.circuit.encode(*self.circuit_inputs(observations, lambda x: x.clamp_(-1.0, 1.0), self.joint_limit,
                                                         self.max_steps / 2))
 
@@ -135,6 +174,15 @@ class CircuitActor(nn.Module):
 
         Torch or numpy (`clip` clamps to [-1, 1]): the time feature runs from -1 to 1 over an episode, so (f + 1) x half an
         episode's steps is the step index, to within rounding.
+
+        Args:
+            observations: Flat observations (B, obs_size), a tensor or an array.
+            clip: Clamps its argument to [-1, 1] (torch's or numpy's way).
+            joint_limit: The joints' limit, in radians (`rl.envs.swim.joint_limit`).
+            half_episode: Half the episode's steps.
+
+        Returns:
+            (joint angles (B, joints), step indices (B, 1), control signals by name).
         """
         joint_pos = clip(observations[..., : self.action_size] / joint_limit)
         timesteps = (observations[..., -1:] + 1.0) * half_episode
@@ -143,7 +191,15 @@ class CircuitActor(nn.Module):
         return joint_pos, timesteps, {signal: TARGET_SIGNALS[signal](to_target) for signal in signals}
 
     def forward(self, observations: Tensor, theta: Tensor | None = None) -> Tensor:
-        """Torques (B, action_size); `theta` (B, n_parameters) gives each row its own weights."""
+        """Torques (B, action_size); `theta` (B, n_parameters) gives each row its own weights.
+
+        Args:
+            observations: Flat observations (..., obs_size).
+            theta: One weight set per row; None: the circuit's own.
+
+        Returns:
+            The torques (..., action_size); a stateful circuit's state steps on.
+        """
         if not self.circuit.stateful:
             lead = observations.shape[:-1]
             x0 = self.encode(observations.reshape(-1, observations.shape[-1]))
@@ -158,11 +214,37 @@ class CircuitActor(nn.Module):
         """A memoryless circuit's input layer for observations (B, obs_size).
 
         `from_inputs` of it is `forward`'s torques, so that many evaluations on one batch (PPO's epochs) encode it once.
+
+        Args:
+            observations: Flat observations (B, obs_size).
+
+        Returns:
+            The input layer (`encode`).
         """
         return self.encode(observations)
 
     def from_inputs(self, inputs: Tensor) -> Tensor:
-        """Torques from a memoryless circuit's input layer (`inputs`' output)."""
+        """Torques from a memoryless circuit's input layer (`inputs`' output).
+
+        Args:
+            inputs: `inputs`' output.
+
+        Returns:
+            The torques (B, action_size).
+
+        Raises:
+            ValueError: The circuit is stateful.
+
+        Examples:
+            >>> import torch
+            >>> from rl.envs.spec import EnvSpec
+            >>> from rl.policies import CircuitActor, load_circuit_model
+            >>> spec = EnvSpec(links=4)
+            >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+            >>> observations = torch.zeros(2, spec.obs_size)
+            >>> torch.equal(actor.from_inputs(actor.inputs(observations)), actor(observations))
+            True
+        """
         if self.stateful:
             raise ValueError("a stateful circuit's torques depend on its state as well: use step or unroll")
         return self.circuit.run(inputs)
@@ -172,6 +254,26 @@ class CircuitActor(nn.Module):
 
         For observations (..., obs_size) and a state (B, state_size), B the observations' batch; rows at an episode's first
         observation start at rest.
+
+        Args:
+            observations: Flat observations (..., obs_size).
+            state: The circuit's state (B, state_size) (`circuit.initial_state(B)` at rest).
+            theta: One weight set per row; None: the circuit's own.
+
+        Returns:
+            (torques, the state after the step).
+
+        Examples:
+            >>> import torch
+            >>> from rl.envs.spec import EnvSpec
+            >>> from rl.policies import CircuitActor, load_circuit_model
+            >>> spec = EnvSpec(links=4)
+            >>> actor = CircuitActor(load_circuit_model("swimmer_cpg", spec), spec)
+            >>> actor.stateful
+            True
+            >>> torques, state = actor.step(torch.zeros(2, spec.obs_size), actor.circuit.initial_state(2))
+            >>> torques.shape, state.shape
+            (torch.Size([2, 3]), torch.Size([2, 4]))
         """
         lead = observations.shape[:-1]
         flat = observations.reshape(-1, observations.shape[-1])
@@ -183,6 +285,13 @@ class CircuitActor(nn.Module):
         """Torques (T, B, action_size) for a sequence of observations (T, B, obs_size) from a state (B, state_size).
 
         `step` in a loop, so gradients flow through the whole sequence (and not into `state`, which is given).
+
+        Args:
+            observations: A sequence of flat observations (T, B, obs_size).
+            state: The circuit's state before the first (B, state_size).
+
+        Returns:
+            The torques of every step, (T, B, action_size).
         """
         torques = []
         with self.circuit.shared_weights():
@@ -195,6 +304,14 @@ class CircuitActor(nn.Module):
         """This actor with a weight set per row of `theta`, stepped in numpy (see `PopulationPolicy`).
 
         Observation rows i * repeats .. (i + 1) * repeats - 1 use the weights `theta[i]` (times `mask[i]`).
+
+        Args:
+            theta: Weight sets (members, n_parameters).
+            mask: Per-member masks on the weights (lesions); None: none.
+            repeats: Observation rows per member (its episodes side by side).
+
+        Returns:
+            The population's numpy policy.
         """
         return PopulationPolicy(self, theta, mask, repeats)
 
@@ -210,6 +327,27 @@ class PopulationPolicy:
     For search methods on the CPU: the actor's encoding and the circuit (`ncap_graph.compiler.population.NumpyPopulation`)
     as the same float32 operations, without torch's per-operation dispatch. A stateful circuit keeps its state here, and
     rows at an episode's first observation start at rest, as in `CircuitActor.step`.
+
+    Args:
+        actor: The actor whose encoding and circuit it runs.
+        theta: Weight sets (members, n_parameters).
+        mask: Per-member masks on the weights (lesions); None: none.
+        repeats: Observation rows per member.
+
+    Examples:
+        >>> import numpy as np
+        >>> import torch
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4)
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> weights = actor.parameter_vector.detach()
+        >>> policy = actor.population(torch.stack([weights, 2 * weights]))  # two members
+        >>> observations = np.zeros((2, spec.obs_size), dtype=np.float32)
+        >>> observations[:, 0] = 0.5  # the first joint bent
+        >>> policy(observations)
+        array([[1.        , 0.31830987, 0.        ],
+               [1.        , 1.        , 0.        ]], dtype=float32)
     """
 
     def __init__(self, actor: CircuitActor, theta: Tensor, mask: Mask | None = None, repeats: int = 1):
@@ -219,7 +357,14 @@ class PopulationPolicy:
         self._episode_start = np.float32(actor.episode_start)
 
     def encode(self, observations: np.ndarray) -> np.ndarray:
-        """`CircuitActor.encode` in numpy, bit for bit."""
+        """`CircuitActor.encode` in numpy, bit for bit.
+
+        Args:
+            observations: Flat observations (B, obs_size).
+
+        Returns:
+            The circuit's input layer (B, input width), float32.
+        """
         clip = lambda x: clamp(x, -1.0, 1.0)  # noqa: E731
         return self.circuit.encode(*self.actor.circuit_inputs(observations, clip, self._joint_limit, self._half_episode))
 
