@@ -17,6 +17,8 @@ from torch import nn
 from ..envs import EnvSpec, StepResult
 from ..envs.navigate import summarize
 
+__all__ = ["Algorithm", "FinishedEpisodes", "deterministic_actions", "epoch_metrics"]
+
 
 class Algorithm(Protocol):
     """What the trainer asks of a learning algorithm: learn for some steps, act, save and resume, close.
@@ -24,22 +26,59 @@ class Algorithm(Protocol):
     Attributes:
         env_steps: Every environment step taken so far, all rollouts counted.
         steps_per_round: `train` takes whole rounds of this many steps (a generation, a segment, one step of each env).
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.algos.evolution import ES, ESConfig
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10-step episodes
+        >>> algo = ES(CircuitActor(load_circuit_model("swimmer", spec), spec), spec, ESConfig(population=2, workers=0), seed=0)
+        >>> algo.steps_per_round  # a generation: 2 candidates x 1 episode x 10 steps
+        20
+        >>> sorted(algo.train(algo.steps_per_round)), algo.env_steps
+        (['es/gradient_norm', 'train/episode_score/max', 'train/episode_score/mean'], 20)
+        >>> algo.act(np.zeros((1, spec.obs_size), dtype=np.float32)).shape
+        (1, 3)
+        >>> algo.close()
     """
 
     env_steps: int  # every environment step taken so far, all rollouts counted
     steps_per_round: int  # `train` takes whole rounds of this many steps (a generation, a segment, one step of each env)
 
     def train(self, steps: int) -> dict[str, float]:
-        """Learn until at least `steps` more environment steps are taken; returns metrics to log."""
+        """Learn until at least `steps` more environment steps are taken; returns metrics to log.
+
+        Args:
+            steps: Environment steps to take at least (whole rounds).
+
+        Returns:
+            Log columns by name (`train/episode_score/mean`, the algorithm's own).
+        """
 
     def act(self, observations: np.ndarray) -> np.ndarray:
-        """Deterministic test actions (n, action_size) for observations (n, obs_size)."""
+        """Deterministic test actions (n, action_size) for observations (n, obs_size).
+
+        Args:
+            observations: (n, obs_size) observations.
+
+        Returns:
+            (n, action_size) actions.
+        """
 
     def state_dict(self) -> dict[str, Any]:
-        """Everything needed to resume: weights, optimiser, normaliser, RNG states (plain data + tensors)."""
+        """Everything needed to resume: weights, optimiser, normaliser, RNG states (plain data + tensors).
+
+        Returns:
+            Data `torch.save` writes and `torch.load(weights_only=True)` reads.
+        """
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Resume from a `state_dict`."""
+        """Resume from a `state_dict`.
+
+        Args:
+            state: `state_dict`'s data, from an algorithm built with the same settings.
+        """
 
     def close(self) -> None:
         """Stop the environment workers and any learner process."""
@@ -49,6 +88,27 @@ class FinishedEpisodes:
     """The episodes that finish during one `train` call, gathered from each batched step.
 
     Their scores, lengths and the task's metrics (the navigate task's reaches).
+
+    Args:
+        spec: The environment, for its metrics' names.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.algos.base import FinishedEpisodes
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.envs.vector import VectorEnv
+        >>> spec = EnvSpec(env="navigate", links=4, time_limit=0.06)  # episodes of 2 steps
+        >>> episodes = FinishedEpisodes(spec)
+        >>> with VectorEnv(spec, n_envs=2, seed=0, workers=0) as env:
+        ...     _ = env.reset()
+        ...     for _ in range(2):
+        ...         episodes.add(env.step(np.full((2, 3), 0.5)))
+        >>> episodes.scores, episodes.lengths
+        ([0.1916949..., 0.9689084...], [2, 2])
+        >>> episodes.log()
+        {'train/episode_score/mean': 0.58030168..., 'train/episode_length/mean': 2.0, 'train/episodes': 2.0,
+         'train/targets_reached/mean': 0.0, 'train/success_rate': 0.0, 'train/time_to_reach/mean': nan,
+         'train/final_distance/mean': 0.44206805...}
     """
 
     def __init__(self, spec: EnvSpec):
@@ -58,7 +118,11 @@ class FinishedEpisodes:
         self.metrics: list[np.ndarray] = []
 
     def add(self, result: StepResult) -> None:
-        """Gather the episodes that ended with this step."""
+        """Gather the episodes that ended with this step.
+
+        Args:
+            result: A batched step of `VectorEnv`.
+        """
         ended = result.resets
         if not ended.any():
             return
@@ -67,7 +131,11 @@ class FinishedEpisodes:
         self.metrics.extend(result.episode_metrics[ended])
 
     def log(self) -> dict[str, float]:
-        """The mean score and length of the gathered episodes, and their metrics' summaries; {} if none ended."""
+        """The mean score and length of the gathered episodes, and their metrics' summaries; {} if none ended.
+
+        Returns:
+            Log columns by name (`train/...`).
+        """
         if not self.scores:
             return {}
         metrics = np.array(self.metrics).reshape(len(self.scores), len(self.metric_names))
@@ -83,6 +151,21 @@ def epoch_metrics(updates: Sequence[Mapping[str, float | torch.Tensor]], episode
     """What a gradient-based algorithm logs per `train` call.
 
     Its update metrics averaged (floats, or 0-d tensors read here in one go), and the episodes that finished meanwhile.
+
+    Args:
+        updates: Each gradient update's metrics, the same keys in each.
+        episodes: The episodes finished during the call.
+
+    Returns:
+        Each update metric's mean, then `episodes.log()`.
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.base import FinishedEpisodes, epoch_metrics
+        >>> from rl.envs.spec import EnvSpec
+        >>> updates = [{"ppo/kl": torch.tensor(0.01)}, {"ppo/kl": torch.tensor(0.02)}]
+        >>> epoch_metrics(updates, FinishedEpisodes(EnvSpec()))  # no episode ended
+        {'ppo/kl': 0.0149...}
     """
     metrics = {}
     for key in updates[0] if updates else ():
@@ -92,7 +175,23 @@ def epoch_metrics(updates: Sequence[Mapping[str, float | torch.Tensor]], episode
 
 
 def deterministic_actions(policy: nn.Module, observations: np.ndarray, device: torch.device | str) -> np.ndarray:
-    """A policy's noise-free actions for numpy observations: every algorithm's `act`."""
+    """A policy's noise-free actions for numpy observations: every algorithm's `act`.
+
+    Args:
+        policy: Maps float32 observations to actions (a `CircuitActor`, a `GaussianActor`'s mean, any module).
+        observations: (n, obs_size) observations.
+        device: Where the policy lives.
+
+    Returns:
+        (n, action_size) actions, on the CPU, without gradient.
+
+    Examples:
+        >>> import numpy as np
+        >>> import torch
+        >>> from rl.algos.base import deterministic_actions
+        >>> deterministic_actions(torch.nn.Tanh(), np.array([[0.0, 10.0]]), "cpu")
+        array([[0., 1.]], dtype=float32)
+    """
     with torch.no_grad():
         return policy(torch.as_tensor(observations, dtype=torch.float32, device=device)).cpu().numpy()
 
