@@ -24,7 +24,9 @@ from .base import deterministic_actions
 from .population import PopulationRollout
 from .settings import SettingError, check_settings
 
-FULL_COVARIANCE_MAX = 100
+__all__ = ["FULL_COVARIANCE_MAX", "CMAES", "ES", "CMAESConfig", "ESConfig"]
+
+FULL_COVARIANCE_MAX = 100  # CMA-ES's 'auto' covariance is full up to this many parameters, diagonal beyond
 _BOUNDS = {"excitatory": (0.0, 1.0), "positive": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
 
 
@@ -55,9 +57,18 @@ class _Search:
         return self.rollout.steps_per_round
 
     def act(self, observations: np.ndarray) -> np.ndarray:
+        """The circuit's actions with the search's current mean weights.
+
+        Args:
+            observations: (n, obs_size) observations.
+
+        Returns:
+            (n, action_size) actions.
+        """
         return deterministic_actions(self.actor, observations, self.device)
 
     def close(self) -> None:
+        """Stop the rollout workers."""
         self.rollout.close()
 
 
@@ -73,6 +84,18 @@ class CMAESConfig:
         workers: Rollout processes; None: one per core.
         common_episodes: Every candidate plays the same episodes per generation (common random numbers).
         covariance: 'full', 'diagonal' (sep-CMA-ES) or 'auto': full up to `FULL_COVARIANCE_MAX` parameters.
+
+    Raises:
+        SettingError: A setting of the wrong type or out of range, named.
+
+    Examples:
+        >>> from rl.algos.evolution import CMAESConfig
+        >>> CMAESConfig(population=4)
+        CMAESConfig(population=4, episodes=2, sigma=0.25, bound=4.0, workers=None, common_episodes=False, covariance='auto')
+        >>> CMAESConfig(covariance="ful")
+        Traceback (most recent call last):
+        ...
+        rl.algos.settings.SettingError: covariance: must be auto, full or diagonal, got 'ful'
     """
 
     population: int = 8
@@ -89,14 +112,55 @@ class CMAESConfig:
             raise SettingError("covariance", f"must be auto, full or diagonal, got {self.covariance!r}")
 
     def resolved_covariance(self, parameters: int) -> str:
-        """'full' or 'diagonal' for a search over `parameters` weights."""
+        """'full' or 'diagonal' for a search over `parameters` weights.
+
+        Args:
+            parameters: The number of weights searched.
+
+        Returns:
+            The covariance CMA-ES adapts.
+
+        Examples:
+            >>> from rl.algos.evolution import CMAESConfig
+            >>> CMAESConfig().resolved_covariance(4), CMAESConfig().resolved_covariance(239)
+            ('full', 'diagonal')
+        """
         if self.covariance != "auto":
             return self.covariance
         return "full" if parameters <= FULL_COVARIANCE_MAX else "diagonal"
 
 
 class CMAES(_Search):
-    """CMA-ES (the `cmaes` package) on the circuit's weights, started from their current values."""
+    """CMA-ES (the `cmaes` package) on the circuit's weights, started from their current values.
+
+    Each weight is searched within ±`bound`, on its side of 0 where its sign is constrained; after each `train` the
+    actor holds the search's mean.
+
+    Args:
+        actor: The circuit actor whose weights are searched.
+        spec: The environment the candidates are scored in.
+        config: The settings.
+        seed: Seeds the search and the episodes (`PopulationRollout`).
+        device: Where the actor runs.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.algos.evolution import CMAES, CMAESConfig
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10-step episodes
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> algo = CMAES(actor, spec, CMAESConfig(population=4, episodes=1, workers=0), seed=0)
+        >>> algo.covariance, algo.steps_per_round
+        ('full', 40)
+        >>> algo.train(algo.steps_per_round)  # one generation
+        {'train/episode_score/mean': 2.2358..., 'train/episode_score/max': 5.8706..., 'cmaes/sigma': 0.2253...,
+         'cmaes/generations': 1.0}
+        >>> actor.parameter_vector  # the search's mean
+        Parameter containing:
+        tensor([ 1.0707,  1.0347,  1.0755, -0.7150], requires_grad=True)
+        >>> algo.close()
+    """
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int, device: torch.device | str = "cpu"):
         self.device = torch.device(device)
@@ -114,7 +178,14 @@ class CMAES(_Search):
                              if config.covariance == "auto" and self.covariance == "diagonal" else None)
 
     def train(self, steps: int) -> dict[str, float]:
-        """Run whole generations until at least `steps` more environment steps are taken; metrics to log."""
+        """Run whole generations until at least `steps` more environment steps are taken; metrics to log.
+
+        Args:
+            steps: Environment steps to take at least.
+
+        Returns:
+            The generations' mean and best scores, the step size, the generation count, the task's metrics.
+        """
         target, scores = self.env_steps + steps, []
         while self.env_steps < target:
             candidates = np.stack([self.optimizer.ask() for _ in range(self.optimizer.population_size)])
@@ -136,7 +207,11 @@ class CMAES(_Search):
             self.actor.parameter_vector.copy_(torch.from_numpy(self.optimizer._mean))
 
     def state_dict(self) -> dict[str, Any]:
-        """The optimiser's full state (the `cmaes` package keeps it in private attributes)."""
+        """The optimiser's full state (the `cmaes` package keeps it in private attributes).
+
+        Returns:
+            The optimiser's state (`cmaes`), the steps taken and the rollouts' rounds.
+        """
         state: dict[str, Any] = {}
         for name, value in vars(self.optimizer).items():
             if name == "_rng":
@@ -150,7 +225,11 @@ class CMAES(_Search):
         return {"cmaes": state, "env_steps": self.env_steps, "rounds": self.rollout.rounds}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Resume the search (its RNG included) and the rollouts' episode seeds."""
+        """Resume the search (its RNG included) and the rollouts' episode seeds.
+
+        Args:
+            state: `state_dict`'s data, from a search built with the same settings.
+        """
         for name, value in state["cmaes"].items():
             if name == "_rng":
                 rng_state = json.loads(value)
@@ -175,6 +254,18 @@ class ESConfig:
         l2: Weight decay on the mean.
         workers: Rollout processes; None: one per core.
         common_episodes: Every candidate plays the same episodes per generation (common random numbers).
+
+    Raises:
+        SettingError: A setting of the wrong type or out of range, or an odd population.
+
+    Examples:
+        >>> from rl.algos.evolution import ESConfig
+        >>> ESConfig(population=8, sigma=0.05)
+        ESConfig(population=8, episodes=1, sigma=0.05, learning_rate=0.01, l2=0.005, workers=None, common_episodes=False)
+        >>> ESConfig(population=3)
+        Traceback (most recent call last):
+        ...
+        rl.algos.settings.SettingError: population: must be even (antithetic pairs), got 3
     """
 
     population: int = 16  # antithetic pairs: population / 2 noise vectors
@@ -193,7 +284,30 @@ class ESConfig:
 
 
 class ES(_Search):
-    """OpenAI-style evolution strategies: antithetic sampling, centred ranks, Adam, L2 decay."""
+    """OpenAI-style evolution strategies: antithetic sampling, centred ranks, Adam, L2 decay.
+
+    After each `train` the actor holds the search's mean.
+
+    Args:
+        actor: The circuit actor whose weights are searched.
+        spec: The environment the candidates are scored in.
+        config: The settings.
+        seed: Seeds the noise and the episodes (`PopulationRollout`).
+        device: Where the actor runs.
+
+    Examples:
+        >>> from rl.algos.evolution import ES, ESConfig
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10-step episodes
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> algo = ES(actor, spec, ESConfig(population=2, workers=0), seed=0)
+        >>> algo.train(algo.steps_per_round)  # one generation: an antithetic pair
+        {'train/episode_score/mean': 0.1704..., 'train/episode_score/max': 0.3408..., 'es/gradient_norm': 16.856...}
+        >>> sorted(algo.state_dict())
+        ['env_steps', 'moment1', 'moment2', 'rng', 'rounds', 'theta', 'updates']
+        >>> algo.close()
+    """
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: ESConfig, seed: int, device: torch.device | str = "cpu"):
         self.device = torch.device(device)
@@ -205,7 +319,14 @@ class ES(_Search):
         self.rng = np.random.default_rng(seed)
 
     def train(self, steps: int) -> dict[str, float]:
-        """Run whole generations until at least `steps` more environment steps are taken; metrics to log."""
+        """Run whole generations until at least `steps` more environment steps are taken; metrics to log.
+
+        Args:
+            steps: Environment steps to take at least.
+
+        Returns:
+            The generations' mean and best scores, the mean gradient norm, the task's metrics.
+        """
         target, scores, norms = self.env_steps + steps, [], []
         while self.env_steps < target:
             noise = self.rng.standard_normal((self.config.population // 2, self.theta.size))
@@ -237,7 +358,11 @@ class ES(_Search):
         return step_size * self.moment1 / (np.sqrt(self.moment2) + eps)
 
     def state_dict(self) -> dict[str, Any]:
-        """The mean, Adam's moments, the RNG and the rollouts' position, to resume exactly."""
+        """The mean, Adam's moments, the RNG and the rollouts' position, to resume exactly.
+
+        Returns:
+            Tensors and plain data by name.
+        """
         return {
             "theta": torch.from_numpy(self.theta.copy()),
             "moment1": torch.from_numpy(self.moment1.copy()),
@@ -249,7 +374,11 @@ class ES(_Search):
         }
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Resume from a `state_dict`."""
+        """Resume from a `state_dict`.
+
+        Args:
+            state: `state_dict`'s data, from a search built with the same settings.
+        """
         self.theta, self.moment1, self.moment2 = (state[k].numpy().copy() for k in ("theta", "moment1", "moment2"))
         self.updates = state["updates"]
         self.rng.bit_generator.state = json.loads(state["rng"])
