@@ -26,6 +26,8 @@ from ..memory import release_freed_memory
 from ..policies import CircuitActor
 from ..workers import Worker, process_context, serve, stop
 
+__all__ = ["PopulationRollout"]
+
 
 class _Batch:
     """A slice of the population, stepped in this process: its episodes side by side."""
@@ -96,6 +98,36 @@ class PopulationRollout:
     `workers=None` uses one process per core (up to the population size), `workers=0` runs in-process.
     With `common_episodes`, every member plays the same `episodes` episodes each round (common random numbers:
     members are ranked on their weights, not on their luck with the initial states and targets).
+
+    Args:
+        actor: The circuit actor; each member sets its weights.
+        spec: The environment.
+        population: Members per round.
+        episodes: Episodes per member per round.
+        seed: The first environment's seed.
+        workers: Rollout processes (see above).
+        device: Where the actor runs in this process (workers step on the CPU).
+        common_episodes: Every member plays the same episodes.
+
+    Raises:
+        ValueError: `workers` is negative.
+
+    Examples:
+        >>> import numpy as np
+        >>> import torch
+        >>> from rl.algos.population import PopulationRollout
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(env="navigate", links=4, time_limit=0.3)  # 10-step episodes
+        >>> actor = CircuitActor(load_circuit_model("swimmer_navigate", spec), spec)
+        >>> rollout = PopulationRollout(actor, spec, population=2, episodes=2, seed=0, workers=0, device=torch.device("cpu"))
+        >>> weights = actor.parameter_vector.detach().numpy()
+        >>> rollout.scores(np.stack([weights, 0.5 * weights])), rollout.env_steps
+        (array([3.04138158, 0.12750851]), 40)
+        >>> rollout.take_metrics()  # the navigate task's, over the round's 4 episodes
+        {'train/targets_reached/mean': 0.0, 'train/success_rate': 0.0, 'train/time_to_reach/mean': nan,
+         'train/final_distance/mean': 1.0726...}
+        >>> rollout.close()
     """
 
     def __init__(self, actor: CircuitActor, spec: EnvSpec, population: int, episodes: int, seed: int, workers: int | None,
@@ -130,16 +162,34 @@ class PopulationRollout:
 
     @property
     def steps_per_round(self) -> int:
-        """Environment steps per generation: every candidate's episodes played in full."""
+        """Environment steps per generation: every candidate's episodes played in full.
+
+        Returns:
+            population x episodes x max_steps.
+        """
         return self.population * self.episodes * self.max_steps
 
     def fast_forward(self, rounds: int) -> None:
-        """Advance every environment's episode stream to episode `rounds`, as a resumed run must."""
+        """Advance every environment's episode stream to episode `rounds`, as a resumed run must.
+
+        Args:
+            rounds: The rounds a checkpointed rollout had run (`rounds`).
+        """
         self._run("skip", rounds - self.rounds)
         self.rounds = rounds
 
     def scores(self, thetas: np.ndarray) -> np.ndarray:
-        """(population,) mean returns of one round of episodes, one weight vector per member."""
+        """(population,) mean returns of one round of episodes, one weight vector per member.
+
+        Args:
+            thetas: (population, n_parameters) weights.
+
+        Returns:
+            Each member's mean return over its episodes.
+
+        Raises:
+            WorkerError: A rollout worker failed.
+        """
         scores, metrics = self._run("scores", thetas)
         self.episode_metrics.append(metrics)
         self.env_steps += self.steps_per_round
@@ -147,7 +197,11 @@ class PopulationRollout:
         return scores
 
     def take_metrics(self) -> dict[str, float]:
-        """Log columns of the task metrics of the episodes run since the last call (none for the swim task)."""
+        """Log columns of the task metrics of the episodes run since the last call (none for the swim task).
+
+        Returns:
+            `rl.envs.navigate.summarize`'s columns, prefixed `train`.
+        """
         metrics = np.concatenate(self.episode_metrics) if self.episode_metrics else np.empty((0, len(self.metric_names)))
         self.episode_metrics = []
         return summarize(dict(zip(self.metric_names, metrics.T, strict=True)), "train")
