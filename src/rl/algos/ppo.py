@@ -30,6 +30,8 @@ from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, 
 from .critic import CriticFit, CriticProcess
 from .settings import SettingError, check_settings
 
+__all__ = ["PPO", "PPOConfig", "Segment", "gae"]
+
 
 @dataclass
 class PPOConfig:
@@ -54,6 +56,19 @@ class PPOConfig:
         normalize_advantages: Standardise the advantages per segment.
         update_threads: Torch threads while learning; None: one per environment worker (they wait meanwhile).
         bptt: A stateful actor's truncated backpropagation through time: steps per chunk (divides segment / n_envs).
+
+    Raises:
+        SettingError: A setting of the wrong type or out of range, or a segment that n_envs does not divide.
+
+    Examples:
+        >>> from rl.algos.ppo import PPOConfig
+        >>> config = PPOConfig(n_envs=8, segment=2048)
+        >>> config.segment // config.n_envs, config.actor_epochs, config.gamma  # steps per environment per segment
+        (256, 80, 0.99)
+        >>> PPOConfig(n_envs=3, segment=8)
+        Traceback (most recent call last):
+        ...
+        rl.algos.settings.SettingError: segment: must be a multiple of n_envs (3), got 8
     """
 
     n_envs: int = 16
@@ -86,7 +101,26 @@ class PPOConfig:
 
 @dataclass
 class Segment:
-    """One segment of experience, (steps per env, n_envs, ...) float32 tensors."""
+    """One segment of experience, (steps per env, n_envs, ...) float32 tensors.
+
+    Attributes:
+        observations: What the actor saw at each step.
+        next_observations: What each step reached, before any reset, so time-limited episodes can be bootstrapped.
+        actions: The actions taken.
+        rewards: The rewards.
+        resets: 1 where an episode ended at this step: no advantage flows back across it.
+        terminations: 1 at a true terminal state: no value beyond it.
+        starts: A recurrent actor's state at each chunk's start (chunks, n_envs, state_size); None for a memoryless one.
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.ppo import Segment
+        >>> steps, n_envs, obs_size, action_size = 4, 2, 16, 3
+        >>> segment = Segment(*[torch.zeros(steps, n_envs, size) for size in (obs_size, obs_size, action_size)],
+        ...                   *[torch.zeros(steps, n_envs) for _ in range(3)])
+        >>> segment.observations.flatten(0, 1).shape, segment.starts  # flat, as PPO's update reads it
+        (torch.Size([8, 16]), None)
+    """
 
     observations: torch.Tensor
     next_observations: torch.Tensor  # before any reset, so time-limited episodes can be bootstrapped
@@ -103,6 +137,28 @@ def gae(rewards: torch.Tensor, values: torch.Tensor, next_values: torch.Tensor, 
 
     `next_values` are the values of the states each step reached, before any reset: episodes cut by a time
     limit bootstrap from them, only true terminations count as zero. The trace stops at every reset.
+
+    Args:
+        rewards: (T, N) rewards.
+        values: (T, N) values of the states acted in.
+        next_values: (T, N) values of the states reached, before any reset.
+        resets: (T, N) 1 where an episode ended with the step.
+        terminations: (T, N) 1 where it ended in a true terminal state.
+        gamma: The discount.
+        lam: GAE's lambda.
+
+    Returns:
+        (T, N) advantages.
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.ppo import gae
+        >>> rewards, zeros = torch.ones(3, 2), torch.zeros(3, 2)
+        >>> resets = torch.tensor([[0.0, 0.0], [0.0, 1.0], [0.0, 0.0]])  # environment 1's episode ends at step 1
+        >>> gae(rewards, zeros, zeros, resets, zeros, gamma=0.9, lam=1.0)
+        tensor([[2.7100, 1.9000],
+                [1.9000, 1.0000],
+                [1.0000, 1.0000]])
     """
     deltas = rewards + gamma * next_values * (1.0 - terminations) - values
     advantages = torch.zeros_like(deltas)
@@ -119,6 +175,36 @@ class PPO:
     The caller builds (and seeds) the networks; `seed` seeds the environments and the exploration noise.
     Checkpoints hold the learner (networks, optimisers, normaliser, noise generator, step count) and the
     episodes in flight, so a resumed run continues exactly as an uninterrupted one.
+
+    Args:
+        actor: The Gaussian actor, its mean an MLP or a `CircuitActor` (stateful ones learn by truncated BPTT).
+        critic: The critic.
+        normalizer: The observation normaliser the networks share, updated after each update; None: none.
+        spec: The environment.
+        config: The hyperparameters.
+        seed: Seeds the environments and the exploration noise.
+        device: Where the networks learn.
+
+    Raises:
+        ValueError: A stateful actor's `bptt` does not divide the steps per environment in a segment.
+        WorkerError: An environment worker failed to start.
+
+    Examples:
+        >>> import numpy as np
+        >>> import torch
+        >>> from rl.algos.ppo import PPO, PPOConfig
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.networks import Critic, GaussianActor, MeanMLP
+        >>> spec = EnvSpec(links=4)
+        >>> _ = torch.manual_seed(0)
+        >>> actor = GaussianActor(MeanMLP(spec.obs_size, spec.action_size), spec.action_size)
+        >>> config = PPOConfig(n_envs=2, workers=0, critic_process=False, segment=8, actor_epochs=1, critic_epochs=1)
+        >>> algo = PPO(actor, Critic(spec.obs_size), None, spec, config, seed=0)
+        >>> sorted(algo.train(algo.steps_per_round)), algo.env_steps  # one segment: 4 steps of 2 environments
+        (['ppo/clip_fraction', 'ppo/epochs', 'ppo/kl', 'ppo/policy_loss', 'ppo/std', 'ppo/value_loss'], 8)
+        >>> algo.act(np.zeros((1, spec.obs_size), dtype=np.float32)).shape
+        (1, 3)
+        >>> algo.close()
     """
 
     def __init__(self, actor: GaussianActor, critic: Critic, normalizer: ObservationNormalizer | None, spec: EnvSpec,
@@ -153,7 +239,14 @@ class PPO:
         self.env_steps = 0
 
     def train(self, steps: int) -> dict[str, float]:
-        """Collect and learn from whole segments until at least `steps` more environment steps are taken."""
+        """Collect and learn from whole segments until at least `steps` more environment steps are taken.
+
+        Args:
+            steps: Environment steps to take at least.
+
+        Returns:
+            The updates' mean losses, KL, clip fraction, epochs and std, and the finished episodes' scores.
+        """
         target = self.env_steps + steps
         updates: list[dict[str, float]] = []
         episodes = FinishedEpisodes(self.env.spec)
@@ -199,6 +292,13 @@ class PPO:
         `inputs`: the actor's `inputs` of those observations, when already computed.
 
         A recurrent actor unrolls each `bptt`-step chunk from its stored start state, all chunks as one batch.
+
+        Args:
+            segment: The segment.
+            inputs: The actor's `inputs` of its observations, when already computed.
+
+        Returns:
+            The actor's Gaussian at every step, (T * n_envs, action_size).
         """
         if not self.recurrent:
             return self.actor.distribution_of(self.actor.inputs(segment.observations.flatten(0, 1))
@@ -255,11 +355,22 @@ class PPO:
                 "ppo/std": self.actor.log_std.exp().mean().item()}
 
     def act(self, observations: np.ndarray) -> np.ndarray:
-        """The actor's mean action: deterministic, for tests and evaluation."""
+        """The actor's mean action: deterministic, for tests and evaluation.
+
+        Args:
+            observations: (n, obs_size) observations.
+
+        Returns:
+            (n, action_size) actions.
+        """
         return deterministic_actions(self.actor, observations, self.device)
 
     def state_dict(self) -> dict[str, Any]:
-        """Actor, critic, normaliser, optimisers, generator and environments, to resume exactly."""
+        """Actor, critic, normaliser, optimisers, generator and environments, to resume exactly.
+
+        Returns:
+            Tensors and plain data by name.
+        """
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "normalizer": None if self.normalizer is None else self.normalizer.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_learner.optimizer_state(),
@@ -267,7 +378,11 @@ class PPO:
                 "rollout_state": self.rollout_state}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Resume from a `state_dict`."""
+        """Resume from a `state_dict`.
+
+        Args:
+            state: `state_dict`'s data, from a PPO built with the same networks and settings.
+        """
         self.actor.load_state_dict(state["actor"])
         self.critic_learner.load(state["critic"], state["critic_optimizer"])
         if self.normalizer is not None:
