@@ -30,6 +30,8 @@ from ..networks import MLP, ObservationNormalizer
 from .base import FinishedEpisodes, adam, deterministic_actions, epoch_metrics, gradient_step, learner_threads, trainable
 from .settings import SettingError, check_settings
 
+__all__ = ["D4PG", "DDPG", "ActionCritic", "D4PGConfig", "DDPGConfig", "Replay", "categorical_projection", "n_step_transition"]
+
 
 @dataclass
 class DDPGConfig:
@@ -55,6 +57,19 @@ class DDPGConfig:
         v_max: The highest return it represents.
         n_step: Rewards summed per transition before bootstrapping.
         update_threads: Torch threads while learning; None: one per environment worker (they wait meanwhile).
+
+    Raises:
+        SettingError: A setting of the wrong type or out of range, or v_min not below v_max.
+
+    Examples:
+        >>> from rl.algos.ddpg import DDPGConfig
+        >>> config = DDPGConfig(n_envs=4, warmup_steps=1000)
+        >>> config.distributional, config.n_step, config.critic_hidden
+        (False, 1, [256, 256])
+        >>> DDPGConfig(v_min=1.0, v_max=0.0)
+        Traceback (most recent call last):
+        ...
+        rl.algos.settings.SettingError: v_min: must be below v_max (0.0), got 1.0
     """
 
     n_envs: int = 1  # tonic trains off-policy with one environment
@@ -88,7 +103,38 @@ class DDPGConfig:
 
 @dataclass
 class D4PGConfig(DDPGConfig):
-    """DDPG's settings with D4PG's categorical critic and 5-step returns, as tonic's D4PG."""
+    """DDPG's settings with D4PG's categorical critic and 5-step returns, as tonic's D4PG.
+
+    Attributes:
+        n_envs: Environments collecting (tonic trains off-policy with one).
+        workers: Environment processes; None: one per core up to n_envs (none for one); 0: in-process.
+        replay_size: Transitions the replay buffer holds.
+        batch_size: Transitions per gradient step.
+        steps_between_updates: Environment steps (all environments counted) between update blocks.
+        updates_per_step_block: Gradient steps per block: one per environment step on average.
+        warmup_steps: Uniform random actions, and no learning, for this many environment steps.
+        actor_lr: The actor's Adam step size.
+        critic_lr: The critic's Adam step size.
+        tau: The Polyak step of the target networks after every gradient step.
+        exploration_std: Gaussian noise on the actor's actions while collecting.
+        gamma: The discount.
+        critic_hidden: The critic's ReLU MLP sizes.
+        distributional: A categorical critic over `atoms` returns in [v_min, v_max]: True here.
+        atoms: The categorical critic's atoms.
+        v_min: The lowest return it represents.
+        v_max: The highest return it represents.
+        n_step: Rewards summed per transition before bootstrapping: 5 here.
+        update_threads: Torch threads while learning; None: one per environment worker (they wait meanwhile).
+
+    Raises:
+        SettingError: A setting of the wrong type or out of range, or v_min not below v_max.
+
+    Examples:
+        >>> from rl.algos.ddpg import D4PGConfig
+        >>> config = D4PGConfig(atoms=21)
+        >>> config.distributional, config.n_step, config.atoms, (config.v_min, config.v_max)
+        (True, 5, 21, (-150.0, 150.0))
+    """
 
     distributional: bool = True
     n_step: int = 5
@@ -112,6 +158,26 @@ def n_step_transition(rewards: torch.Tensor, next_observations: torch.Tensor, re
     Rewards are summed (discounted) up to and including the first episode end, if any; the returned
     observations (N, obs) are those reached at that last step, before any reset, and the discounts (N,) are
     gamma^steps, zero where that step was a true termination. So time limits bootstrap and terminations do not.
+
+    Args:
+        rewards: (n, N) rewards of n consecutive steps of N environments.
+        next_observations: (n, N, obs) observations each step reached, before any reset.
+        resets: (n, N) bool: an episode ended with the step.
+        terminations: (n, N) bool: it ended in a true terminal state.
+        gamma: The discount.
+
+    Returns:
+        (returns (N,), the observations to bootstrap from (N, obs), discounts (N,)).
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.ddpg import n_step_transition
+        >>> rewards = torch.ones(3, 2)
+        >>> resets = torch.tensor([[False, False], [False, True], [False, False]])  # environment 1 ends at step 1
+        >>> next_observations = torch.arange(6.0).reshape(3, 2, 1)
+        >>> n_step_transition(rewards, next_observations, resets, torch.zeros(3, 2, dtype=torch.bool), gamma=0.5)
+        (tensor([1.7500, 1.5000]), tensor([[4.],
+                [3.]]), tensor([0.1250, 0.2500]))
     """
     n = rewards.shape[0]
     ended_before = (resets.cumsum(0) - resets.long()) > 0  # a step after an episode end belongs to the next one
@@ -130,6 +196,25 @@ def categorical_projection(probs: torch.Tensor, returns: torch.Tensor, discounts
     Each shifted atom, clipped to the support's range, splits its mass between its two neighbouring atoms
     in proportion to closeness, so mass beyond either edge lands on that edge. Two scatter-adds of (B, K)
     do it: ~17x faster on the CPU than the equivalent (B, K, K) triangular kernel.
+
+    Args:
+        probs: (B, K) probabilities over the support's atoms.
+        returns: (B,) the n-step returns.
+        discounts: (B,) the discounts of the bootstrapped distribution.
+        support: (K,) evenly spaced atoms.
+
+    Returns:
+        (B, K) the projected probabilities.
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.ddpg import categorical_projection
+        >>> support = torch.linspace(-1.0, 1.0, 5)  # atoms -1, -0.5, 0, 0.5, 1
+        >>> at_zero = torch.tensor([[0.0, 0.0, 1.0, 0.0, 0.0]])
+        >>> categorical_projection(at_zero, torch.tensor([0.25]), torch.tensor([1.0]), support)  # between 0 and 0.5
+        tensor([[0.0000, 0.0000, 0.5000, 0.5000, 0.0000]])
+        >>> categorical_projection(at_zero, torch.tensor([5.0]), torch.tensor([0.5]), support)  # beyond the edge
+        tensor([[0., 0., 0., 0., 1.]])
     """
     v_min, v_max, atoms = support[0], support[-1], support.numel()
     shifted = (returns[:, None] + discounts[:, None] * support).clamp(v_min, v_max)
@@ -147,6 +232,20 @@ class ActionCritic(nn.Module):
     """Q(observations, actions) -> (B, outputs): one value (DDPG) or logits over return atoms (D4PG).
 
     It normalises its own observations, so the actor can read them raw.
+
+    Args:
+        obs_size: The observation's features.
+        action_size: The actions' size.
+        hidden: The ReLU MLP's hidden sizes.
+        outputs: 1 (a value) or the number of atoms.
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.ddpg import ActionCritic
+        >>> _ = torch.manual_seed(0)
+        >>> critic = ActionCritic(obs_size=16, action_size=3, hidden=[8], outputs=51)
+        >>> critic(torch.zeros(2, 16), torch.zeros(2, 3)).shape
+        torch.Size([2, 51])
     """
 
     def __init__(self, obs_size: int, action_size: int, hidden: list[int], outputs: int):
@@ -155,7 +254,15 @@ class ActionCritic(nn.Module):
         self.net = MLP(obs_size + action_size, hidden, outputs, "relu")
 
     def forward(self, observations: torch.Tensor, actions: torch.Tensor) -> torch.Tensor:
-        """Q(observations, actions): one value, or a distribution's logits for D4PG."""
+        """Q(observations, actions): one value, or a distribution's logits for D4PG.
+
+        Args:
+            observations: (B, obs_size) raw observations.
+            actions: (B, action_size) actions.
+
+        Returns:
+            (B, outputs).
+        """
         return self.net(torch.cat([self.normalizer(observations), actions], -1))
 
 
@@ -163,6 +270,26 @@ class Replay:
     """A replay buffer: transitions as the rows of one preallocated tensor used as a ring.
 
     Sampled uniformly with the learner's generator (on its device): one gather a batch, the fields column views of it.
+
+    Args:
+        capacity: The transitions it holds; the oldest are overwritten beyond.
+        obs_size: The observation's features.
+        action_size: The actions' size.
+        device: Where the rows live.
+
+    Examples:
+        >>> import torch
+        >>> from rl.algos.ddpg import Replay
+        >>> replay = Replay(4, obs_size=2, action_size=1)
+        >>> for returns in ([1.0, 2.0, 3.0], [4.0, 5.0]):  # five transitions: the fifth overwrites the first
+        ...     n = len(returns)
+        ...     replay.add(observations=torch.zeros(n, 2), actions=torch.ones(n, 1), returns=torch.tensor(returns),
+        ...                next_observations=torch.ones(n, 2), discounts=torch.full((n,), 0.99))
+        >>> replay.size, replay.position
+        (4, 1)
+        >>> batch = replay.sample(3, torch.Generator().manual_seed(0))
+        >>> batch["observations"].shape, batch["returns"]
+        (torch.Size([3, 2]), tensor([5., 4., 2.]))
     """
 
     SCALARS = ("returns", "discounts")  # one number per transition: (B,) when sampled
@@ -175,7 +302,11 @@ class Replay:
         self.rows = torch.zeros(capacity, ends[-1], device=self.device)
 
     def add(self, **fields: torch.Tensor) -> None:
-        """Write a batch of transitions over the oldest ones once full."""
+        """Write a batch of transitions over the oldest ones once full.
+
+        Args:
+            **fields: `observations`, `actions`, `returns`, `next_observations`, `discounts`, one row per transition.
+        """
         rows = torch.cat([fields[name].reshape(len(fields["returns"]), -1) for name in self.columns], 1)
         index = (self.position + torch.arange(len(rows), device=self.device)) % self.capacity
         self.rows[index] = rows
@@ -183,7 +314,15 @@ class Replay:
         self.size = min(self.size + len(rows), self.capacity)
 
     def sample(self, batch_size: int, generator: torch.Generator) -> dict[str, torch.Tensor]:
-        """`batch_size` transitions drawn uniformly, as named columns."""
+        """`batch_size` transitions drawn uniformly, as named columns.
+
+        Args:
+            batch_size: Transitions to draw (with replacement).
+            generator: The learner's generator, on the replay's device.
+
+        Returns:
+            The fields by name, (batch_size, width) or (batch_size,) for `returns` and `discounts`.
+        """
         batch = self.rows[torch.randint(self.size, (batch_size,), generator=generator, device=self.device)]
         return self._fields(batch)
 
@@ -192,12 +331,20 @@ class Replay:
         return fields | {name: fields[name].squeeze(1) for name in self.SCALARS}
 
     def state_dict(self) -> dict[str, Any]:
-        """The filled rows only, field by field, cloned: saving a view would write the whole preallocated storage."""
+        """The filled rows only, field by field, cloned: saving a view would write the whole preallocated storage.
+
+        Returns:
+            `position`, `size` and each field's filled rows.
+        """
         return {"position": self.position, "size": self.size,
                 **{name: field.clone() for name, field in self._fields(self.rows[: self.size]).items()}}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Refill the buffer from a `state_dict`."""
+        """Refill the buffer from a `state_dict`.
+
+        Args:
+            state: `state_dict`'s data, from a replay of the same widths (and capacity).
+        """
         self.position, self.size = state["position"], state["size"]
         for name, columns in self.columns.items():
             self.rows[: self.size, columns] = state[name].reshape(self.size, -1)
@@ -210,6 +357,32 @@ class DDPG:
     is left as it was), and `seed` also seeds the environments, the exploration noise and the batches.
     Checkpoints hold the learner, its replay and the episodes in flight (the environments and the n-step
     window of unfinished transitions), so a resumed run continues exactly as an uninterrupted one.
+
+    Args:
+        actor: A deterministic module from raw observations to actions in [-1, 1] (a `CircuitActor`, a `MeanMLP`).
+        spec: The environment.
+        config: The hyperparameters; None: the class's `Config()`.
+        seed: Seeds the critic, the environments, the exploration noise and the batches.
+        device: Where the networks learn.
+
+    Raises:
+        ValueError: The warm-up is shorter than one n-step window of every environment.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.algos.ddpg import DDPG, DDPGConfig
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4)
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> config = DDPGConfig(workers=0, warmup_steps=2, steps_between_updates=2, updates_per_step_block=1, batch_size=2,
+        ...                     replay_size=16, critic_hidden=[8])
+        >>> algo = DDPG(actor, spec, config, seed=0)
+        >>> sorted(algo.train(4)), algo.env_steps, algo.replay.size  # 2 random steps, then a gradient step every 2
+        (['ddpg/actor_loss', 'ddpg/critic_loss', 'ddpg/q'], 4, 4)
+        >>> algo.act(np.zeros((1, spec.obs_size), dtype=np.float32)).shape
+        (1, 3)
+        >>> algo.close()
     """
 
     Config: ClassVar[type[DDPGConfig]] = DDPGConfig  # the settings used when none are given
@@ -254,6 +427,12 @@ class DDPG:
         """Step the environments until at least `steps` more steps are taken, running each update block when due.
 
         The learner's metrics are averaged over this call's gradient steps; none during the warm-up.
+
+        Args:
+            steps: Environment steps to take at least.
+
+        Returns:
+            The mean actor and critic losses and Q, and the finished episodes' scores.
         """
         target = self.env_steps + steps
         updates: list[dict[str, torch.Tensor]] = []
@@ -330,11 +509,22 @@ class DDPG:
                 "ddpg/q": self._value(out.detach()).mean()}  # tensors: read once per epoch, not once per update
 
     def act(self, observations: np.ndarray) -> np.ndarray:
-        """The actor's action without exploration noise: deterministic, for tests and evaluation."""
+        """The actor's action without exploration noise: deterministic, for tests and evaluation.
+
+        Args:
+            observations: (n, obs_size) observations.
+
+        Returns:
+            (n, action_size) actions.
+        """
         return deterministic_actions(self.actor, observations, self.device)
 
     def state_dict(self) -> dict[str, Any]:
-        """Networks, targets, optimisers, replay buffer, generator and environments, to resume exactly."""
+        """Networks, targets, optimisers, replay buffer, generator and environments, to resume exactly.
+
+        Returns:
+            Tensors and plain data by name.
+        """
         return {"actor": self.actor.state_dict(), "critic": self.critic.state_dict(),
                 "target_actor": self.target_actor.state_dict(), "target_critic": self.target_critic.state_dict(),
                 "actor_optimizer": self.actor_optimizer.state_dict(), "critic_optimizer": self.critic_optimizer.state_dict(),
@@ -343,7 +533,11 @@ class DDPG:
                 "window": [list(step) for step in self.window]}
 
     def load_state_dict(self, state: dict[str, Any]) -> None:
-        """Resume from a `state_dict`."""
+        """Resume from a `state_dict`.
+
+        Args:
+            state: `state_dict`'s data, from a learner built with the same actor and settings.
+        """
         self.actor.load_state_dict(state["actor"])
         self.critic.load_state_dict(state["critic"])
         self.target_actor.load_state_dict(state["target_actor"])
@@ -363,6 +557,29 @@ class DDPG:
 
 
 class D4PG(DDPG):
-    """DDPG with a categorical critic and 5-step returns by default (D4PGConfig), as the seed trained with."""
+    """DDPG with a categorical critic and 5-step returns by default (D4PGConfig), as the seed trained with.
+
+    Args:
+        actor: A deterministic module from raw observations to actions in [-1, 1].
+        spec: The environment.
+        config: The hyperparameters; None: `D4PGConfig()`.
+        seed: Seeds the critic, the environments, the exploration noise and the batches.
+        device: Where the networks learn.
+
+    Examples:
+        >>> from rl.algos.ddpg import D4PG, D4PGConfig
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4)
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> config = D4PGConfig(workers=0, warmup_steps=5, steps_between_updates=2, updates_per_step_block=1, batch_size=2,
+        ...                     replay_size=16, critic_hidden=[8], atoms=11)
+        >>> algo = D4PG(actor, spec, config, seed=0)
+        >>> sorted(algo.train(6)), algo.replay.size  # 5-step transitions: the first enters the replay at step 5
+        (['ddpg/actor_loss', 'ddpg/critic_loss', 'ddpg/q'], 2)
+        >>> algo.critic.net[-1].out_features  # logits over 11 return atoms
+        11
+        >>> algo.close()
+    """
 
     Config = D4PGConfig
