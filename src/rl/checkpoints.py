@@ -26,9 +26,27 @@ from .errors import ConfigError
 from .policies import CircuitActor
 from .trainer import CheckpointWarning, Run, RunConfig, build_policy
 
+__all__ = ["NotTransferable", "Policy", "load_policy", "read_checkpoint"]
+
 
 class NotTransferable(ConfigError):
-    """The run's policy cannot act in the requested body (its input or parameter layout would change)."""
+    """The run's policy cannot act in the requested body (its input or parameter layout would change).
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.checkpoints import NotTransferable, load_policy
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(algo="cmaes", circuit="swimmer", compile={"weight_sharing": False},
+        ...                    env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40, test_episodes=1,
+        ...                    algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> with tempfile.TemporaryDirectory() as folder:
+        ...     run = train(config, f"{folder}/run", progress=False)
+        ...     try:
+        ...         load_policy(run.path, env={"links": 6})
+        ...     except NotTransferable as error:
+        ...         print(error.message)
+        an unshared circuit has one weight per joint and does not transfer to another body
+    """
 
 
 @dataclass
@@ -41,6 +59,19 @@ class Policy:
         spec: The environment the policy acts in (the training one, or the transfer target).
         module: The `CircuitActor` or the MLP actor.
         step: The checkpoint's step; None: the untrained policy.
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(algo="cmaes", circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> run = train(config, f"{folder.name}/run", progress=False)  # one generation of 4 ten-step episodes
+        >>> from rl.checkpoints import load_policy
+        >>> policy = load_policy(run.path)
+        >>> policy.step, policy.spec.links, type(policy.module).__name__, policy.config.algo
+        (40, 4, 'CircuitActor', 'cmaes')
+        >>> folder.cleanup()
     """
 
     act: Callable[[np.ndarray], np.ndarray]  # actions for observations of `spec`'s episodes
@@ -55,6 +86,33 @@ def read_checkpoint(run: Run, checkpoint: str) -> tuple[int, dict[str, Any]] | N
 
     'last' (the newest readable one, each newer damaged one reported as a `CheckpointWarning`), 'first', a step number; None for
     'none' (untrained). A damaged named one is an error.
+
+    Args:
+        run: The run directory.
+        checkpoint: 'last', 'first', 'none' or a step.
+
+    Returns:
+        (step, the checkpoint's data: `algo`, `policy`, `log_rows`), or None for 'none'.
+
+    Raises:
+        ConfigError: There is no such checkpoint, none at all, or the named one cannot be read.
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(algo="cmaes", circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> run = train(config, f"{folder.name}/run", progress=False)  # one generation of 4 ten-step episodes
+        >>> from rl.checkpoints import read_checkpoint
+        >>> step, state = read_checkpoint(run, "last")
+        >>> step, sorted(state), read_checkpoint(run, "none")
+        (40, ['algo', 'log_rows', 'policy'], None)
+        >>> read_checkpoint(run, "7")
+        Traceback (most recent call last):
+        ...
+        rl.errors.ConfigError: .../run/checkpoints: no checkpoint '7' (expected last, first, none or one of [40])
+        >>> folder.cleanup()
     """
     steps = run.checkpoint_steps()
     if checkpoint == "none":
@@ -102,6 +160,28 @@ def load_policy(run_dir: str | Path, checkpoint: str = "last", env: Mapping[str,
     Raises:
         ConfigError: `run_dir` is not a run, or the checkpoint is missing or unreadable.
         NotTransferable: Another body length for a policy that cannot act in it (an MLP, an unshared circuit).
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(algo="cmaes", circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> run = train(config, f"{folder.name}/run", progress=False)  # one generation of 4 ten-step episodes
+        >>> import numpy as np
+        >>> from rl.checkpoints import load_policy
+        >>> trained = load_policy(run.path)
+        >>> trained.module.circuit.named_weights()
+        {'bneuron_prop': 1.0706..., 'bneuron_osc': 1.0347..., 'muscle_ipsi': 1.0754..., 'muscle_contra': -0.7150...}
+        >>> trained.act(np.zeros((2, trained.spec.obs_size), dtype=np.float32))
+        array([[1., 0., 0.],
+               [1., 0., 0.]], dtype=float32)
+        >>> longer = load_policy(run.path, env={"links": 6})  # the shared weights, recompiled for 5 joints
+        >>> longer.module.circuit.n_joints, longer.module.circuit.named_weights() == trained.module.circuit.named_weights()
+        (5, True)
+        >>> load_policy(run.path, "none").module.circuit.named_weights()  # the run's start
+        {'bneuron_prop': 1.0, 'bneuron_osc': 1.0, 'muscle_ipsi': 1.0, 'muscle_contra': -1.0}
+        >>> folder.cleanup()
     """
     run = Run(run_dir)
     if not run.config_path.exists():

@@ -59,10 +59,13 @@ def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, 
         (3, ['bneuron_prop', 'bneuron_osc', 'muscle_ipsi', 'muscle_contra'])
         >>> with tempfile.TemporaryDirectory() as folder:
         ...     artifact = ng.save_artifact(ng.compile_circuit("swimmer", joints=5), Path(folder) / "swimmer.ncap")
-        ...     load_circuit_model(artifact, EnvSpec(links=4))
-        Traceback (most recent call last):
-        ...
-        ncap_graph.language.errors.CircuitError: .../swimmer.ncap: joints: the circuit has 5 joint inputs and 5 outputs, but a 4-link swimmer has 3 joints (compile it with --links 4)
+        ...     try:
+        ...         load_circuit_model(artifact, EnvSpec(links=4))
+        ...     except ng.CircuitError as error:
+        ...         print(error.message)
+        ...         print(error.hint)
+        the circuit has 5 joint inputs and 5 outputs, but a 4-link swimmer has 3 joints
+        compile it with --links 4
     """
     options = dict(options or {})
     if str(source).endswith(".ncap"):

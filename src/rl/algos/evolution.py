@@ -24,7 +24,7 @@ from .base import deterministic_actions
 from .population import PopulationRollout
 from .settings import SettingError, check_settings
 
-__all__ = ["FULL_COVARIANCE_MAX", "CMAES", "ES", "CMAESConfig", "ESConfig"]
+__all__ = ["CMAES", "ES", "FULL_COVARIANCE_MAX", "CMAESConfig", "ESConfig"]
 
 FULL_COVARIANCE_MAX = 100  # CMA-ES's 'auto' covariance is full up to this many parameters, diagonal beyond
 _BOUNDS = {"excitatory": (0.0, 1.0), "positive": (0.0, 1.0), "inhibitory": (-1.0, 0.0), "unsigned": (-1.0, 1.0)}
