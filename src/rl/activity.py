@@ -32,10 +32,60 @@ from .policies import CircuitActor
 
 FORMAT = "ncap-activity/1"  # marks an npz written by `ncap-play --record`
 
+__all__ = ["FORMAT", "ActivityRecorder", "Panel", "Recording", "choose_panels", "parse_steps", "plot_activity"]
+
 
 @dataclass(frozen=True)
 class Recording:
-    """One episode of a circuit policy: per-neuron columns (graph order) and per-step rows."""
+    """One episode of a circuit policy: per-neuron columns (graph order) and per-step rows.
+
+    `ActivityRecorder.recording` makes one; `to_npz` and `load` write and read it.
+
+    Attributes:
+        names: (neurons,) instance ids, e.g. 'b_d[2]'.
+        cls: (neurons,) each neuron's class.
+        joint: (neurons,) its joint index; -1 for a single neuron.
+        side: (neurons,) 'dorsal', 'ventral' or ''.
+        role: (neurons,) 'input', 'hidden' or 'output'.
+        doc: (neurons,) its class's doc string, for panel titles.
+        activity: (steps, neurons) float32 activations; a leaky neuron's state at the end of each step.
+        observations: (steps, obs_size) what the policy acted on.
+        actions: (steps, joints) the torques sent to the body.
+        rewards: (steps,) each step's reward.
+        joint_angles: (steps, joints) radians.
+        dt: Seconds per step.
+        links: The body's links.
+        checkpoint: The checkpoint's step, or 'none' (untrained).
+        run: The run directory.
+        circuit: The circuit's name.
+        env: The `EnvSpec`, as JSON.
+        seed: The episode's seed.
+
+    Examples:
+        >>> import torch
+        >>> from ncap_graph.plumbing import Location
+        >>> from rl.activity import ActivityRecorder
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.play import play
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10 steps
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> def act(observations):
+        ...     with torch.no_grad():
+        ...         return actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+        >>> recorder = ActivityRecorder(actor, spec, Location("example"))
+        >>> scores = play(act, spec, episodes=1, seed=0, recorder=recorder)
+        >>> recording = recorder.recording("example", checkpoint="none", seed=0)
+        >>> recording.steps, recording.activity.shape, recording.names[:5].tolist()
+        (10, (10, 26), ['q[0]', 'q[1]', 'q[2]', 'osc_d', 'osc_v'])
+        >>> import pathlib, tempfile
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "activity.npz"
+        >>> _ = path.write_bytes(recording.to_npz())
+        >>> bool((Recording.load(path).activity == recording.activity).all())
+        True
+        >>> folder.cleanup()
+    """
 
     names: np.ndarray  # (neurons,) instance ids, e.g. 'b_d[2]'
     cls: np.ndarray  # (neurons,) neuron class
@@ -62,14 +112,28 @@ class Recording:
         return len(self.activity)
 
     def to_npz(self) -> bytes:
-        """The recording as compressed npz bytes (`Recording.load` reads them)."""
+        """The recording as compressed npz bytes (`Recording.load` reads them).
+
+        Returns:
+            The npz file's bytes, every field and the `FORMAT` mark.
+        """
         buffer = BytesIO()
         np.savez_compressed(buffer, format=FORMAT, **{f.name: getattr(self, f.name) for f in fields(self)})
         return buffer.getvalue()
 
     @classmethod
     def load(cls, path: str | Path) -> Recording:
-        """Read an npz written by `ncap-play --record`; anything else is a located error."""
+        """Read an npz written by `ncap-play --record`; anything else is a located error.
+
+        Args:
+            path: The npz file.
+
+        Returns:
+            The recording.
+
+        Raises:
+            ConfigError: No such file, not an npz, not a recording, or an inconsistent one.
+        """
         where = Location(str(path))
         if not Path(path).is_file():
             raise ConfigError(where, "no such file")
@@ -101,6 +165,33 @@ class ActivityRecorder:
     change an action. Activations are read from the input layer and every layer's units; a relay unit
     (`node@d`, an identity copy through a skipped layer) is never read: each instance once, at its layer.
     A leaky neuron's column is its state v at the end of the step (the circuit replays the episode from rest).
+
+    Args:
+        actor: The policy: a `CircuitActor`.
+        spec: The environment it acts in.
+        where: Where to locate the error when `actor` is no circuit (the run's config.yaml).
+
+    Raises:
+        ConfigError: `actor` is not a circuit (an MLP).
+
+    Examples:
+        `play` hands it each step of the first episode:
+
+        >>> import torch
+        >>> from ncap_graph.plumbing import Location
+        >>> from rl.activity import ActivityRecorder
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.play import play
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10 steps
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> def act(observations):
+        ...     with torch.no_grad():
+        ...         return actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+        >>> recorder = ActivityRecorder(actor, spec, Location("example"))
+        >>> scores = play(act, spec, episodes=1, seed=0, recorder=recorder)
+        >>> len(recorder.rows["activity"]), recorder.recording("example", "none", 0).actions.shape
+        (10, (10, 3))
     """
 
     def __init__(self, actor: torch.nn.Module, spec: EnvSpec, where: Location):
@@ -118,7 +209,13 @@ class ActivityRecorder:
         self.rows: dict[str, list[np.ndarray]] = {"activity": [], "observations": [], "actions": [], "rewards": []}
 
     def step(self, observation: np.ndarray, action: np.ndarray, reward: float) -> None:
-        """Record one step: every neuron's value, the observation, the action and the reward."""
+        """Record one step: every neuron's value, the observation, the action and the reward.
+
+        Args:
+            observation: (obs_size,) what the policy acted on.
+            action: (joints,) its action.
+            reward: The step's reward.
+        """
         with torch.no_grad():
             circuit = self.actor.circuit
             x0 = self.actor.encode(torch.as_tensor(observation[None], dtype=torch.float32))
@@ -129,7 +226,16 @@ class ActivityRecorder:
             self.rows[key].append(np.asarray(value, dtype=np.float32))
 
     def recording(self, run: str, checkpoint: str, seed: int) -> Recording:
-        """The episode recorded so far, with the circuit's neurons and the run's provenance."""
+        """The episode recorded so far, with the circuit's neurons and the run's provenance.
+
+        Args:
+            run: The run directory, for the record.
+            checkpoint: The checkpoint's step, or 'none'.
+            seed: The episode's seed.
+
+        Returns:
+            The recording.
+        """
         compiled = self.actor.compiled
         graph = compiled.graph
         attribute = {key: [graph.nodes[n][key] for n in self.nodes] for key in ("cls", "joint", "side", "role")}
@@ -151,7 +257,18 @@ class ActivityRecorder:
 
 @dataclass(frozen=True)
 class Panel:
-    """One row of the kymograph: `columns` of the recording, in joint order for a per-joint class."""
+    """One row of the kymograph: `columns` of the recording, in joint order for a per-joint class.
+
+    Attributes:
+        kind: 'lines' (single neurons), 'traces' (a per-joint output, one offset trace per joint) or 'heatmap'.
+        title: The panel's title: the class and its doc.
+        columns: The recording's columns it draws.
+
+    Examples:
+        >>> from rl.activity import Panel
+        >>> Panel("heatmap", "b_d: dorsal B-neuron", [11, 12, 13]).kind
+        'heatmap'
+    """
 
     kind: str  # 'lines' (single neurons), 'traces' (a per-joint output, one offset trace per joint), 'heatmap'
     title: str
@@ -164,6 +281,34 @@ def choose_panels(recording: Recording) -> list[Panel]:
     Single neurons as lines, each per-joint output class as stacked traces, each per-joint hidden class as a joint x time heatmap,
     in the circuit's declaration order. Per-joint inputs (the body's own joint angles) are left out: the first hidden classes read
     them.
+
+    Args:
+        recording: The episode.
+
+    Returns:
+        The panels, top to bottom.
+
+    Examples:
+        >>> import torch
+        >>> from ncap_graph.plumbing import Location
+        >>> from rl.activity import ActivityRecorder
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.play import play
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10 steps
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> def act(observations):
+        ...     with torch.no_grad():
+        ...         return actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+        >>> recorder = ActivityRecorder(actor, spec, Location("example"))
+        >>> scores = play(act, spec, episodes=1, seed=0, recorder=recorder)
+        >>> from rl.activity import choose_panels
+        >>> for panel in choose_panels(recorder.recording("example", "none", 0))[:4]:
+        ...     print(panel.kind, panel.title, panel.columns)
+        lines single neurons [3, 4]
+        traces torque: joint torque in [-1, 1] [23, 24, 25]
+        heatmap q_d: dorsal stretch [5, 6, 7]
+        heatmap q_v: ventral stretch [8, 9, 10]
     """
     per_joint: dict[str, list[int]] = {}
     for k, cls in enumerate(recording.cls):
@@ -186,7 +331,34 @@ MARGIN_INCHES = 1.0  # title above, time axis below
 
 
 def plot_activity(recording: Recording, steps: slice) -> bytes:
-    """PNG bytes of the kymograph of `recording` over `steps` (time in seconds on a shared axis)."""
+    """PNG bytes of the kymograph of `recording` over `steps` (time in seconds on a shared axis).
+
+    Args:
+        recording: The episode.
+        steps: The window of steps to draw (`parse_steps`).
+
+    Returns:
+        The PNG file's bytes: one panel per `choose_panels` entry.
+
+    Examples:
+        >>> import torch
+        >>> from ncap_graph.plumbing import Location
+        >>> from rl.activity import ActivityRecorder
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.play import play
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10 steps
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> def act(observations):
+        ...     with torch.no_grad():
+        ...         return actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+        >>> recorder = ActivityRecorder(actor, spec, Location("example"))
+        >>> scores = play(act, spec, episodes=1, seed=0, recorder=recorder)
+        >>> from rl.activity import plot_activity
+        >>> png = plot_activity(recorder.recording("example", "none", 0), slice(0, 10))
+        >>> png[:4]
+        b'\x89PNG'
+    """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -232,7 +404,26 @@ def plot_activity(recording: Recording, steps: slice) -> bytes:
 
 
 def parse_steps(text: str, total: int) -> slice:
-    """'A:B' (either side may be left out) as a slice of a recording of `total` steps."""
+    """'A:B' (either side may be left out) as a slice of a recording of `total` steps.
+
+    Args:
+        text: 'A:B', ':B' or 'A:'.
+        total: The recording's steps.
+
+    Returns:
+        The slice.
+
+    Raises:
+        ValueError: Not A:B, or not 0 <= A < B <= `total`.
+
+    Examples:
+        >>> from rl.activity import parse_steps
+        >>> parse_steps("200:", 1000), parse_steps(":50", 1000)
+        (slice(200, 1000, None), slice(0, 50, None))
+        >>> parse_steps("50:20", 1000)
+        Traceback (most recent call last):
+        ValueError: --steps 50:20: need A < B <= 1000 (the recording has 1000 steps)
+    """
     match = re.fullmatch(r"(\d*):(\d*)", text)
     if match is None:
         raise ValueError(f"--steps must look like A:B, e.g. 0:200, got {text!r}")

@@ -14,6 +14,8 @@ from ncap_graph.plumbing import run_cli
 from .envs.spec import ENVS, REWARDS, TARGETS
 from .trainer import ALGORITHMS, RunConfig, TrainingError, train
 
+__all__ = ["train_main"]
+
 
 def _number(text: str) -> int:
     """Step counts as people write them: 20000, 2e4, 1_000_000."""
@@ -108,7 +110,39 @@ def _overrides(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def train_main(argv: Sequence[str] | None = None) -> int:
-    """`ncap-train`: train a run, or resume one; exit status."""
+    """`ncap-train`: train a run, or resume one; exit status.
+
+    Flags override `--config`'s settings, which override `RunConfig`'s defaults; the run's line (its directory, steps
+    and last test score) goes to stderr. `ncap_train` is the command: it prints an error as one line and exits.
+
+    Args:
+        argv: The command's arguments (`ncap-train --help` lists them); None: `sys.argv[1:]`.
+
+    Returns:
+        0 (failures raise).
+
+    Raises:
+        ValueError: Flags that contradict each other (`--resume` with a setting, no `--out`), or a bad `--set`.
+        ConfigError: A bad setting or file, or a run already in `--out` (see `train`).
+        TrainingError: The run diverged.
+
+    Examples:
+        One tiny generation of CMA-ES, then the run extended by resuming it:
+
+        >>> import tempfile
+        >>> from rl.cli import train_main
+        >>> from rl.trainer import Run
+        >>> out = tempfile.TemporaryDirectory()
+        >>> train_main(["--circuit", "swimmer", "--out", out.name, "--links", "4", "--time-limit", "0.3",
+        ...             "--steps", "40", "--epoch-steps", "40", "--test-episodes", "1",
+        ...             "--set", "population=4", "--set", "episodes=1", "--set", "workers=0", "--no-progress"])
+        0
+        >>> train_main(["--resume", out.name, "--steps", "80", "--no-progress"])
+        0
+        >>> Run(out.name).checkpoint_steps()
+        [40, 80]
+        >>> out.cleanup()
+    """
     args = _parser().parse_args(argv)
     if args.resume:
         given = [f"--{k.replace('_', '-')}" for k, v in vars(args).items()

@@ -29,9 +29,44 @@ from .plot import png_bytes
 from .policies import CircuitActor
 from .trainer import evaluate
 
+__all__ = ["lesion_figure", "lesion_rows"]
+
 
 def lesion_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoint: str = "last") -> list[dict[str, Any]]:
-    """One row per parameter, the intact circuit first: its value and the mean score with it set to zero."""
+    """One row per parameter, the intact circuit first: its value and the mean score with it set to zero.
+
+    Every lesion is scored on the same test episodes as the intact circuit (episode e seeded `seed + e`).
+
+    Args:
+        run: A run directory of a circuit (made by `train` or `ncap-train`).
+        episodes: Test episodes per lesion.
+        seed: The test episodes' seed.
+        checkpoint: 'last', 'first', a step, or 'none' (the untrained circuit).
+
+    Returns:
+        Rows with 'parameter', 'value' (NaN for the intact circuit), 'score' (the mean) and 'drop' (the intact score
+        less this one), as lesions.csv holds them.
+
+    Raises:
+        ConfigError: Not a run, a missing checkpoint, or an MLP's run.
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> out = tempfile.TemporaryDirectory()
+        >>> run = train(config, out.name, progress=False)  # one tiny generation
+        >>> from rl.lesion import lesion_rows
+        >>> for row in lesion_rows(run.path, episodes=1):
+        ...     print(f"{row['parameter']:<14} {row['score']:5.2f} {row['drop']:+.2f}")
+        (intact)        1.05 +0.00
+        bneuron_prop    0.64 +0.41
+        bneuron_osc     0.82 +0.23
+        muscle_ipsi     0.00 +1.05
+        muscle_contra   1.05 +0.00
+        >>> out.cleanup()
+    """
     policy = load_policy(run, checkpoint)
     if not isinstance(policy.module, CircuitActor):
         raise ConfigError(Location(str(run)), "an MLP has no connections to lesion", "lesion a circuit's run")
@@ -55,7 +90,27 @@ def lesion_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
 
 
 def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30):
-    """Horizontal bars: the `top` largest drops in score, largest first."""
+    """Horizontal bars: the `top` largest drops in score, largest first.
+
+    Args:
+        rows: `lesion_rows`' rows, the intact circuit first.
+        top: The bars drawn.
+
+    Returns:
+        The matplotlib figure (pyplot's: close it, or save it with `rl.plot.png_bytes`, which does).
+
+    Examples:
+        >>> from rl.lesion import lesion_figure
+        >>> from rl.plot import png_bytes
+        >>> rows = [{"parameter": "(intact)", "value": float("nan"), "score": 900.0, "drop": 0.0},
+        ...         {"parameter": "muscle_ipsi", "value": 1.1, "score": 40.0, "drop": 860.0},
+        ...         {"parameter": "bneuron_osc", "value": 1.0, "score": 700.0, "drop": 200.0}]
+        >>> fig = lesion_figure(rows, top=2)
+        >>> [label.get_text() for label in fig.axes[0].get_yticklabels()], fig.axes[0].get_xlabel()
+        (['bneuron_osc', 'muscle_ipsi'], 'score lost when set to 0 (intact: 900.0)')
+        >>> png_bytes(fig)[:4]
+        b'\x89PNG'
+    """
     import matplotlib.pyplot as plt
 
     lesions = sorted(rows[1:], key=lambda r: -r["drop"])[:top]

@@ -36,12 +36,40 @@ INTACT = "(intact)"
 # included), so the whole connectome's 313 members x 5 episodes at once would hold ~19 GB; a slice of 100, ~1.2 GB.
 ENVIRONMENTS = 100
 
+__all__ = ["ENVIRONMENTS", "INTACT", "neuron_figure", "neuron_rows", "population_scores"]
+
 
 def population_scores(actor: CircuitActor, spec: EnvSpec, mask: Mask, episodes: int, seed: int,
                       environments: int = ENVIRONMENTS) -> np.ndarray:
     """(members,) mean test scores of the actor's weights times each row of `mask`.
 
     In batched rollouts of at most `environments` swimmers (whole members each: at least one member's episodes).
+
+    Args:
+        actor: The circuit policy; its trained weights are each member's, masked.
+        spec: The environment.
+        mask: One row per member: factors on the circuit's weights (`ncap_graph.compiler.lesions.lesion_mask`).
+        episodes: Episodes per member; member m's episode e is seeded `seed + e`, the same for every member.
+        seed: The episodes' seed.
+        environments: The most swimmers stepped at once.
+
+    Returns:
+        (members,) each member's mean score.
+
+    Examples:
+        The untrained swimmer circuit with each of its first two neurons silenced:
+
+        >>> from ncap_graph.compiler.lesions import lesion_mask, lesion_targets, silencing
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.neuron_lesions import population_scores
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=0.3)
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> compiled = actor.compiled
+        >>> targets = lesion_targets(compiled.circuit, compiled.instance)[:2]
+        >>> mask = lesion_mask(compiled.plan, compiled.instance, silencing(compiled.circuit, compiled.instance, targets))
+        >>> [target.name for target in targets], population_scores(actor, spec, mask, episodes=2, seed=0).round(2)
+        (['q_d[0]', 'q_d[1]'], array([0.  , 0.18]))
     """
     members = len(mask.layers[0])
     per_slice = max(1, environments // episodes)
@@ -57,7 +85,34 @@ def population_scores(actor: CircuitActor, spec: EnvSpec, mask: Mask, episodes: 
 
 
 def neuron_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoint: str = "last") -> list[dict[str, Any]]:
-    """One row per neuron, the intact circuit first: its class and the mean score with it silenced."""
+    """One row per neuron, the intact circuit first: its class and the mean score with it silenced.
+
+    Args:
+        run: A run directory of a circuit (made by `train` or `ncap-train`).
+        episodes: Test episodes per lesion.
+        seed: The test episodes' seed.
+        checkpoint: 'last', 'first', a step, or 'none' (the untrained circuit).
+
+    Returns:
+        Rows with 'neuron' (`INTACT` first), 'class', 'score' (the mean) and 'drop' (the intact score less this one), as
+        neurons.csv holds them.
+
+    Raises:
+        ConfigError: Not a run, a missing checkpoint, an MLP's run, or a circuit with no neuron to silence.
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> out = tempfile.TemporaryDirectory()
+        >>> run = train(config, out.name, progress=False)  # one tiny generation
+        >>> from rl.neuron_lesions import neuron_rows
+        >>> rows = neuron_rows(run.path, episodes=1)
+        >>> len(rows), [f"{row['neuron']} {row['drop']:+.2f}" for row in rows[:3]]
+        (13, ['(intact) +0.00', 'q_d[0] +0.02', 'q_d[1] +0.00'])
+        >>> out.cleanup()
+    """
     policy = load_policy(run, checkpoint)
     actor = policy.module
     if not isinstance(actor, CircuitActor):
@@ -83,7 +138,27 @@ def neuron_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
 def neuron_figure(rows: Sequence[dict[str, Any]], top: int = 10):
     """The drop in score per neuron, bars grouped and coloured by class, the `top` largest drops named.
 
-    Classes in the circuit's order), the `top` largest drops named.
+    Classes in the circuit's order (the rows').
+
+    Args:
+        rows: `neuron_rows`' rows, the intact circuit first.
+        top: The neurons named above their bars.
+
+    Returns:
+        The matplotlib figure (pyplot's: close it, or save it with `rl.plot.png_bytes`, which does).
+
+    Examples:
+        >>> from rl.neuron_lesions import neuron_figure
+        >>> from rl.plot import png_bytes
+        >>> rows = [{"neuron": "(intact)", "class": "", "score": 900.0, "drop": 0.0},
+        ...         {"neuron": "b_d[0]", "class": "b_d", "score": 600.0, "drop": 300.0},
+        ...         {"neuron": "b_d[1]", "class": "b_d", "score": 890.0, "drop": 10.0},
+        ...         {"neuron": "b_v[0]", "class": "b_v", "score": 700.0, "drop": 200.0}]
+        >>> fig = neuron_figure(rows, top=2)
+        >>> [text.get_text() for text in fig.axes[0].texts], [label.get_text() for label in fig.axes[0].get_xticklabels()]
+        (['b_d[0]', 'b_v[0]'], ['b_d', 'b_v'])
+        >>> png_bytes(fig)[:4]
+        b'\x89PNG'
     """
     import matplotlib.pyplot as plt
 

@@ -28,10 +28,29 @@ from .envs.spec import TARGETS
 from .errors import ConfigError
 from .plot import PALETTE, png_bytes
 
+__all__ = ["SwimPath", "plot_paths", "summary", "swim_paths", "wilson_interval"]
+
 
 @dataclass(frozen=True)
 class SwimPath:
-    """One navigate episode: where the nose went and the targets it was given."""
+    """One navigate episode: where the nose went and the targets it was given.
+
+    Attributes:
+        nose: (steps + 1, 2) world x, y of the nose, from the first observation to the last.
+        targets: (k, 2) the episode's targets, in the order they appeared.
+        targets_reached: The targets reached.
+        time_to_reach: Seconds to the first reach; NaN if none.
+        radius: The targets' radius, in metres.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.paths import SwimPath, summary
+        >>> path = SwimPath(np.array([[0.0, 0.0], [0.1, 0.05]]), np.array([[0.2, 0.1]]), targets_reached=1,
+        ...                 time_to_reach=12.3, radius=0.1)
+        >>> print(summary([path]))
+        1 episodes: 1 reached a target (100%, 95% interval 21%-100%); mean time to the first reach 12.3 s; targets reached
+        per episode 1.00
+    """
 
     nose: np.ndarray  # (steps + 1, 2) world x, y of the nose, from the first observation to the last
     targets: np.ndarray  # (k, 2) the episode's targets in the order they appeared
@@ -41,7 +60,28 @@ class SwimPath:
 
 
 def swim_paths(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> list[SwimPath]:
-    """`episodes` navigate episodes of `act`, stepped side by side (one policy call per step)."""
+    """`episodes` navigate episodes of `act`, stepped side by side (one policy call per step).
+
+    Args:
+        act: Actions (n, action_size) for observations (n, obs_size).
+        spec: A navigate environment.
+        episodes: Episodes to play; episode k is seeded `seed + k`.
+        seed: The first episode's seed.
+
+    Returns:
+        One path per episode.
+
+    Examples:
+        A swimmer that never moves, on a 10-step episode:
+
+        >>> import numpy as np
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.paths import swim_paths
+        >>> spec = EnvSpec(env="navigate", links=4, time_limit=0.3)
+        >>> [path] = swim_paths(lambda observations: np.zeros((len(observations), 3)), spec, episodes=1, seed=0)
+        >>> path.nose.shape, path.targets.round(2), path.targets_reached, path.radius
+        ((11, 2), array([[ 0.58, -0.25]]), 0, 0.1)
+    """
     envs = [make_env(spec, seed + k) for k in range(episodes)]
     try:
         steps = [env.reset() for env in envs]
@@ -70,7 +110,21 @@ def _xy(env, geom: str) -> np.ndarray:
 
 
 def wilson_interval(successes: int, trials: int, z: float = 1.96) -> tuple[float, float]:
-    """95% interval of a success rate that stays inside [0, 1] and is honest near 0% and 100%."""
+    """95% interval of a success rate that stays inside [0, 1] and is honest near 0% and 100%.
+
+    Args:
+        successes: The trials that succeeded.
+        trials: The trials (at least 1).
+        z: The normal quantile: 1.96 for 95%.
+
+    Returns:
+        The interval's low and high ends.
+
+    Examples:
+        >>> from rl.paths import wilson_interval
+        >>> [round(end, 3) for end in wilson_interval(0, 10)], [round(end, 3) for end in wilson_interval(8, 10)]
+        ([0.0, 0.278], [0.49, 0.943])
+    """
     rate = successes / trials
     centre = (rate + z * z / (2 * trials)) / (1 + z * z / trials)
     half = z * math.sqrt(rate * (1 - rate) / trials + z * z / (4 * trials * trials)) / (1 + z * z / trials)
@@ -78,7 +132,23 @@ def wilson_interval(successes: int, trials: int, z: float = 1.96) -> tuple[float
 
 
 def summary(paths: Sequence[SwimPath]) -> str:
-    """One line: success rate with its interval, mean time to the first reach, targets per episode."""
+    """One line: success rate with its interval, mean time to the first reach, targets per episode.
+
+    Args:
+        paths: The episodes (`swim_paths`).
+
+    Returns:
+        The line `ncap-plot-paths` prints.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.paths import SwimPath, summary
+        >>> reached = SwimPath(np.zeros((2, 2)), np.array([[0.2, 0.1]]), 1, 12.3, 0.1)
+        >>> missed = SwimPath(np.zeros((2, 2)), np.array([[0.5, 0.5]]), 0, float("nan"), 0.1)
+        >>> print(summary([reached, missed]))
+        2 episodes: 1 reached a target (50%, 95% interval 9%-91%); mean time to the first reach 12.3 s; targets reached per
+        episode 0.50
+    """
     reached = sum(p.targets_reached > 0 for p in paths)
     low, high = wilson_interval(reached, len(paths))
     times = [p.time_to_reach for p in paths if p.targets_reached]
@@ -89,7 +159,22 @@ def summary(paths: Sequence[SwimPath]) -> str:
 
 
 def plot_paths(paths: Sequence[SwimPath], title: str) -> bytes:
-    """PNG bytes: one colour per episode, its path, start (dot) and targets (circles, filled once reached)."""
+    """PNG bytes: one colour per episode, its path, start (dot) and targets (circles, filled once reached).
+
+    Args:
+        paths: The episodes (`swim_paths`).
+        title: The figure's title.
+
+    Returns:
+        The PNG file's bytes.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.paths import SwimPath, plot_paths
+        >>> path = SwimPath(np.array([[0.0, 0.0], [0.1, 0.05], [0.2, 0.1]]), np.array([[0.2, 0.1]]), 1, 0.06, 0.1)
+        >>> plot_paths([path], "one episode")[:4]
+        b'\x89PNG'
+    """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.patches import Circle

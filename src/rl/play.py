@@ -26,6 +26,8 @@ from .trainer import Run
 FRAME_SIZE = (240, 320)  # height, width
 OVERLAY_BOX = (40, 184)  # height, width of the top-left corner the overlay draws in; nothing outside changes
 
+__all__ = ["FRAME_SIZE", "OVERLAY_BOX", "draw_overlay", "play"]
+
 
 def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int,
          video: str | Path | None = None, overlay: bool = False, recorder: ActivityRecorder | None = None) -> list[float]:
@@ -34,6 +36,35 @@ def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, 
     With `video`, the first episode is rendered to that file, a frame per state from the start to the end (with `overlay`,
     step, time, last reward and score so far in each frame's corner: the last frame's score is the episode's); `recorder`
     sees every step of the first episode.
+
+    Episodes are played one after another in one dm_control environment seeded `seed` (rendering uses dm_control).
+
+    Args:
+        act: Actions (n, action_size) for observations (n, obs_size); called with one observation at a time.
+        spec: The environment.
+        episodes: Episodes to play.
+        seed: The environment's seed: the episodes' initial states.
+        video: An .mp4 or .gif file for the first episode (`FRAME_SIZE` frames, rendered headless); None: no video.
+        overlay: Draw step, time, reward and score into each frame (`draw_overlay`).
+        recorder: Sees the first episode's every step (`rl.activity.ActivityRecorder`).
+
+    Returns:
+        Each episode's score.
+
+    Examples:
+        The untrained swimmer circuit, two 1.5 s episodes:
+
+        >>> import torch
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.play import play
+        >>> from rl.policies import CircuitActor, load_circuit_model
+        >>> spec = EnvSpec(links=4, time_limit=1.5)
+        >>> actor = CircuitActor(load_circuit_model("swimmer", spec), spec)
+        >>> def act(observations):
+        ...     with torch.no_grad():
+        ...         return actor(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+        >>> [round(score, 1) for score in play(act, spec, episodes=2, seed=12345)]
+        [17.7, 23.3]
     """
     env = make_env(spec, seed)
     dt = env.control_timestep()
@@ -65,9 +96,25 @@ def play(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, 
 
 
 def draw_overlay(frame: np.ndarray, text: str) -> np.ndarray:
-    """A copy of `frame` with `text` in white on its darkened top-left corner (`OVERLAY_BOX`).
+    r"""A copy of `frame` with `text` in white on its darkened top-left corner (`OVERLAY_BOX`).
 
     Drawn with PIL on that corner alone so the rest of the frame stays untouched.
+
+    Args:
+        frame: An RGB frame (height, width, 3) of uint8, at least `OVERLAY_BOX` in size.
+        text: The text; lines split at newlines.
+
+    Returns:
+        The new frame; `frame` is unchanged.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.play import draw_overlay
+        >>> frame = np.full((240, 320, 3), 200, dtype=np.uint8)
+        >>> drawn = draw_overlay(frame, "step 0   t 0.00 s\nreward 0.00   score 0.0")
+        >>> corner = drawn[:40, :184]
+        >>> int(corner.min()), int(corner.max()), bool((drawn[40:] == frame[40:]).all())  # darkened, white text
+        (70, 255, True)
     """
     from PIL import Image, ImageDraw
 

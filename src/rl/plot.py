@@ -30,6 +30,8 @@ LINE_STYLES = ["-", "--", ":", "-."]  # past 8 groups the colours repeat with an
 X_COLUMNS = {"steps": "train/steps", "seconds": "train/seconds"}
 SEED_KEYS = ("seed", "compile.seed")  # replicates: a sweep seeds a circuit's random init with the run's seed
 
+__all__ = ["PALETTE", "figure", "group_runs", "plot", "plot_groups", "png_bytes"]
+
 
 def _flat(config: dict, prefix: str = "") -> dict[str, str]:
     out = {}
@@ -42,7 +44,42 @@ def _flat(config: dict, prefix: str = "") -> dict[str, str]:
 
 
 def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
-    """Runs grouped by config without the seed, labelled by the settings that tell groups apart."""
+    """Runs grouped by config without the seed, labelled by the settings that tell groups apart.
+
+    Only settings all the runs have are compared (one algorithm's settings are not another's); a label is the
+    algorithm's name where nothing else differs.
+
+    Args:
+        paths: Run directories.
+
+    Returns:
+        Label -> the group's runs, in order of appearance.
+
+    Raises:
+        ConfigError: A directory has no log.csv (or no readable config.yaml).
+
+    Examples:
+        Three run directories as `train` leaves them (config.yaml, log.csv), written by hand: two seeds on 4 links, one
+        on 6.
+
+        >>> import tempfile, yaml
+        >>> from pathlib import Path
+        >>> from rl.trainer import Run, RunConfig
+        >>> out = tempfile.TemporaryDirectory()
+        >>> def fake_run(name, **settings):
+        ...     run = Run(Path(out.name) / name)
+        ...     run.path.mkdir()
+        ...     config = RunConfig(circuit="swimmer", **settings)
+        ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
+        ...                    for step in (1000, 2000)])
+        ...     return run.path
+        >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
+        >>> from rl.plot import group_runs
+        >>> {label: [run.path.name for run in group] for label, group in group_runs(runs).items()}
+        {'links=4': ['a', 'b'], 'links=6': ['c']}
+        >>> out.cleanup()
+    """
     runs, configs = [], []
     for path in paths:
         run = Run(path)
@@ -65,19 +102,131 @@ def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x
     """PNG bytes of `metric` against steps or seconds, one mean ± s.e. band per group.
 
     Each (value, label) of `references` a dashed horizontal line (a baseline's score, a goal).
+
+    Args:
+        paths: Run directories, grouped by `group_runs`.
+        metric: A column of log.csv.
+        x: 'steps' (environment steps) or 'seconds' (training time).
+        log_x: A logarithmic x axis.
+        references: (value, label) horizontal lines.
+
+    Returns:
+        The PNG file's bytes.
+
+    Raises:
+        ConfigError: A directory is not a run with a log, or its log has no column `metric`.
+
+    Examples:
+        Three run directories as `train` leaves them (config.yaml, log.csv), written by hand: two seeds on 4 links, one
+        on 6.
+
+        >>> import tempfile, yaml
+        >>> from pathlib import Path
+        >>> from rl.trainer import Run, RunConfig
+        >>> out = tempfile.TemporaryDirectory()
+        >>> def fake_run(name, **settings):
+        ...     run = Run(Path(out.name) / name)
+        ...     run.path.mkdir()
+        ...     config = RunConfig(circuit="swimmer", **settings)
+        ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
+        ...                    for step in (1000, 2000)])
+        ...     return run.path
+        >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
+        >>> from rl.plot import plot
+        >>> plot(runs, references=[(150.0, "a goal")])[:4]
+        b'\x89PNG'
+        >>> out.cleanup()
     """
     return plot_groups(group_runs(paths), metric, x, log_x, references)
 
 
 def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_score/mean", x: str = "steps",
                 log_x: bool = False, references: Sequence[tuple[float, str]] = ()) -> bytes:
-    """`plot` for groups the caller has formed and labelled (a sweep knows its own)."""
+    """`plot` for groups the caller has formed and labelled (a sweep knows its own).
+
+    Args:
+        groups: Label -> runs, one mean ± s.e. band each.
+        metric: A column of log.csv.
+        x: 'steps' or 'seconds'.
+        log_x: A logarithmic x axis.
+        references: (value, label) horizontal lines.
+
+    Returns:
+        The PNG file's bytes.
+
+    Raises:
+        ConfigError: A log has no column `metric`.
+
+    Examples:
+        Three run directories as `train` leaves them (config.yaml, log.csv), written by hand: two seeds on 4 links, one
+        on 6.
+
+        >>> import tempfile, yaml
+        >>> from pathlib import Path
+        >>> from rl.trainer import Run, RunConfig
+        >>> out = tempfile.TemporaryDirectory()
+        >>> def fake_run(name, **settings):
+        ...     run = Run(Path(out.name) / name)
+        ...     run.path.mkdir()
+        ...     config = RunConfig(circuit="swimmer", **settings)
+        ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
+        ...                    for step in (1000, 2000)])
+        ...     return run.path
+        >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
+        >>> from rl.plot import plot_groups
+        >>> plot_groups({"every run": [Run(path) for path in runs]}, x="seconds")[:4]
+        b'\x89PNG'
+        >>> out.cleanup()
+    """
     return png_bytes(figure(groups, metric, x, log_x, references))
 
 
 def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_score/mean", x: str = "steps",
            log_x: bool = False, references: Sequence[tuple[float, str]] = ()) -> Figure:
-    """The matplotlib figure `plot_groups` renders."""
+    """The matplotlib figure `plot_groups` renders.
+
+    Each group's curves are cut to its shortest log; the band is one standard error over the group's runs.
+
+    Args:
+        groups: Label -> runs.
+        metric: A column of log.csv.
+        x: 'steps' or 'seconds'.
+        log_x: A logarithmic x axis.
+        references: (value, label) horizontal lines.
+
+    Returns:
+        The figure (pyplot's: close it, or render it with `png_bytes`, which does).
+
+    Raises:
+        ConfigError: A log has no column `metric`.
+
+    Examples:
+        Three run directories as `train` leaves them (config.yaml, log.csv), written by hand: two seeds on 4 links, one
+        on 6.
+
+        >>> import tempfile, yaml
+        >>> from pathlib import Path
+        >>> from rl.trainer import Run, RunConfig
+        >>> out = tempfile.TemporaryDirectory()
+        >>> def fake_run(name, **settings):
+        ...     run = Run(Path(out.name) / name)
+        ...     run.path.mkdir()
+        ...     config = RunConfig(circuit="swimmer", **settings)
+        ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
+        ...                    for step in (1000, 2000)])
+        ...     return run.path
+        >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
+        >>> from rl.plot import figure, group_runs, png_bytes
+        >>> fig = figure(group_runs(runs))
+        >>> [text.get_text() for text in fig.axes[0].get_legend().get_texts()], fig.axes[0].get_xlabel()
+        (['links=4 (n=2)', 'links=6 (n=1)'], 'environment steps')
+        >>> png_bytes(fig)[:4]
+        b'\x89PNG'
+        >>> out.cleanup()
+    """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -111,7 +260,22 @@ def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_scor
 
 
 def png_bytes(fig) -> bytes:
-    """A finished figure as PNG bytes, the figure closed (pyplot keeps every open one alive)."""
+    """A finished figure as PNG bytes, the figure closed (pyplot keeps every open one alive).
+
+    Args:
+        fig: A matplotlib figure.
+
+    Returns:
+        The PNG file's bytes.
+
+    Examples:
+        >>> import matplotlib.pyplot as plt
+        >>> from rl.plot import PALETTE, png_bytes
+        >>> fig, ax = plt.subplots(figsize=(2, 2))
+        >>> _ = ax.plot([0, 1], [1, 0], color=PALETTE[0])
+        >>> png_bytes(fig)[:4], plt.fignum_exists(fig.number)
+        (b'\x89PNG', False)
+    """
     import matplotlib.pyplot as plt
 
     buffer = BytesIO()

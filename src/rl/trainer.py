@@ -57,17 +57,84 @@ COMPILE_OPTIONS = [name for name in typing.get_type_hints(compile_circuit)
 TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
 CHECKPOINT_KEYS = ("algo", "policy", "log_rows")  # what resuming and acting read from a checkpoint
 
+__all__ = [
+    "ALGORITHMS",
+    "MODELS",
+    "TEST_SEED_OFFSET",
+    "CheckpointWarning",
+    "Episodes",
+    "Run",
+    "RunConfig",
+    "StepsWarning",
+    "TrainingError",
+    "build",
+    "build_policy",
+    "evaluate",
+    "planned_steps",
+    "run_episodes",
+    "train",
+]
+
 
 class StepsWarning(UserWarning):
-    """The steps a run takes are not the ones asked for: an algorithm takes whole rounds of steps."""
+    """The steps a run takes are not the ones asked for: an algorithm takes whole rounds of steps.
+
+    `train` warns before it trains; `planned_steps` says what a run will take.
+
+    Examples:
+        A study that wants exact step counts can make the warning an error (nothing is trained or written):
+
+        >>> import warnings
+        >>> from rl.trainer import RunConfig, StepsWarning, train
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=50, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> with warnings.catch_warnings():
+        ...     warnings.simplefilter("error", StepsWarning)
+        ...     train(config, "never-written", progress=False)
+        Traceback (most recent call last):
+        rl.trainer.StepsWarning: cmaes trains in whole rounds of 40 environment steps (...): 50 steps with epochs of 40 train
+        80 steps in 2 epochs
+    """
 
 
 class TrainingError(RuntimeError):
-    """Training cannot go on (a NaN in a loss or an action); the last good checkpoint is kept."""
+    """Training cannot go on (a NaN in a loss or an action); the last good checkpoint is kept.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.trainer import run_episodes
+        >>> spec = EnvSpec(links=4, time_limit=0.3)
+        >>> run_episodes(lambda observations: np.full((len(observations), 3), np.nan), spec, episodes=1, seed=0)
+        Traceback (most recent call last):
+        rl.trainer.TrainingError: the policy produced a NaN or infinite action
+    """
 
 
 class CheckpointWarning(CircuitWarning):
-    """A damaged checkpoint was passed over for the newest readable one."""
+    """A damaged checkpoint was passed over for the newest readable one.
+
+    Loading the 'last' policy (`rl.checkpoints.load_policy`) warns and uses that one; resuming (`train(..., resume=True)`)
+    also sets the damaged file aside, as `step_N.pt.damaged`.
+
+    Examples:
+        >>> import tempfile, warnings
+        >>> from rl.checkpoints import load_policy
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> out = tempfile.TemporaryDirectory()
+        >>> run = train(config, out.name, progress=False)
+        >>> _ = run.checkpoint(80).write_bytes(b"cut short")  # a save that never finished
+        >>> with warnings.catch_warnings(record=True) as caught:
+        ...     warnings.simplefilter("always")
+        ...     policy = load_policy(run.path)
+        >>> policy.step, caught[0].category.__name__
+        (40, 'CheckpointWarning')
+        >>> print(caught[0].message)
+        /tmp/.../checkpoints/step_80.pt: cannot read the checkpoint (UnpicklingError); using step 40, the newest readable one
+        >>> out.cleanup()
+    """
 
 
 @dataclass
@@ -163,14 +230,29 @@ class RunConfig:
             raise ConfigError(Location(key=f"algo_config.{error.name}"), f"{self.algo} {error.name} {error.message}") from None
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data for config.yaml, the algorithm's settings written out in full."""
+        """Plain data for config.yaml, the algorithm's settings written out in full.
+
+        Returns:
+            Every field by name, `algo_config` complete (defaults included).
+        """
         data = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
         data["algo_config"] = dataclasses.asdict(self.algo_settings)  # complete: defaults written out
         return data
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], where: str | None = None) -> RunConfig:
-        """The config in `data`; unknown or bad settings are a `ConfigError` located in `where`."""
+        """The config in `data`; unknown or bad settings are a `ConfigError` located in `where`.
+
+        Args:
+            data: Run settings by name, as config.yaml holds them.
+            where: The file `data` came from, for the error's location.
+
+        Returns:
+            The checked config.
+
+        Raises:
+            ConfigError: An unknown setting, or a bad value (located at its key).
+        """
         Reader(where, ConfigError).unknown(data, "", [f.name for f in dataclasses.fields(cls)], "unknown run setting '{key}'")
         try:
             return cls(**data)
@@ -179,13 +261,40 @@ class RunConfig:
 
     @classmethod
     def load(cls, path: str | Path, **overrides: Any) -> RunConfig:
-        """A run YAML, with `overrides` applied before validation (e.g. device='cpu' to replay a GPU run)."""
+        """A run YAML, with `overrides` applied before validation (e.g. device='cpu' to replay a GPU run).
+
+        Args:
+            path: A run YAML: a run's config.yaml, or a file of its keys.
+            **overrides: Settings that replace the file's.
+
+        Returns:
+            The checked config.
+
+        Raises:
+            ConfigError: The file is unreadable, or a setting unknown or bad (located in the file).
+        """
         data = load_plain(read_source(path, "run config"))
         return cls.from_dict({**(data or {}), **overrides}, where=str(path))
 
 
 def build_policy(config: RunConfig) -> tuple[nn.Module, ObservationNormalizer | None]:
-    """The policy a run trains, acting on raw observations: the circuit actor, or the MLP actor and its normaliser."""
+    """The policy a run trains, acting on raw observations: the circuit actor, or the MLP actor and its normaliser.
+
+    Args:
+        config: The run's config (its model, circuit, compile options, body and device).
+
+    Returns:
+        The policy module, and the MLP's observation normaliser (None for a circuit).
+
+    Examples:
+        >>> from rl.trainer import RunConfig, build_policy
+        >>> policy, normalizer = build_policy(RunConfig(circuit="swimmer", env={"links": 4}))
+        >>> type(policy).__name__, normalizer, policy.compiled.n_parameters
+        ('CircuitActor', None, 4)
+        >>> policy, normalizer = build_policy(RunConfig(algo="ppo", model="mlp", env={"links": 4}, hidden=[8]))
+        >>> type(policy).__name__, type(normalizer).__name__
+        ('MeanMLP', 'ObservationNormalizer')
+    """
     spec, device = config.env_spec, torch.device(config.device)
     if config.model == "circuit":
         actor = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec)
@@ -196,7 +305,28 @@ def build_policy(config: RunConfig) -> tuple[nn.Module, ObservationNormalizer | 
 
 
 def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
-    """The algorithm and the policy module it trains (the circuit actor, or the MLP actor)."""
+    """The algorithm and the policy module it trains (the circuit actor, or the MLP actor).
+
+    Sets torch's threads and seed from the config, as a run starts.
+
+    Args:
+        config: The run's config.
+
+    Returns:
+        The algorithm (close it when done: it may hold environment workers) and the policy it trains.
+
+    Raises:
+        ConfigError: An off-policy algorithm (DDPG, D4PG) for a stateful circuit.
+
+    Examples:
+        >>> from rl.trainer import RunConfig, build
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3},
+        ...                    algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> algo, policy = build(config)
+        >>> type(algo).__name__, algo.steps_per_round, type(policy).__name__
+        ('CMAES', 40, 'CircuitActor')
+        >>> algo.close()
+    """
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
     spec, device = config.env_spec, torch.device(config.device)
@@ -217,7 +347,21 @@ def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
 
 @dataclass(frozen=True)
 class Episodes:
-    """Test episodes of a policy: their scores and the task's per-episode metrics (by `EnvSpec.metric_names`)."""
+    """Test episodes of a policy: their scores and the task's per-episode metrics (by `EnvSpec.metric_names`).
+
+    Attributes:
+        scores: (episodes,) each episode's score.
+        metrics: Name -> (episodes,) the task's per-episode metrics; empty for the swim task.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.trainer import run_episodes
+        >>> spec = EnvSpec(env="navigate", links=4, time_limit=0.3)
+        >>> episodes = run_episodes(lambda observations: np.zeros((len(observations), 3)), spec, episodes=2, seed=0)
+        >>> episodes.scores.round(2), sorted(episodes.metrics)
+        (array([0.96, 4.83]), ['final_distance', 'targets_reached', 'time_to_reach'])
+    """
 
     scores: np.ndarray  # (episodes,)
     metrics: dict[str, np.ndarray]  # name -> (episodes,); empty for the swim task
@@ -227,6 +371,27 @@ def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episode
     """`episodes` test episodes of the deterministic policy, all run side by side.
 
     Episode e in environment `seed + e`, or `seed[e]` (a population's members playing the same episodes).
+
+    Args:
+        act: Actions (n, action_size) for observations (n, obs_size).
+        spec: The environment.
+        episodes: Episodes to play.
+        seed: The first episode's seed, or one seed per episode.
+
+    Returns:
+        Their scores and the task's per-episode metrics.
+
+    Raises:
+        TrainingError: The policy produced a NaN or infinite action.
+
+    Examples:
+        >>> import numpy as np
+        >>> from rl.envs.spec import EnvSpec
+        >>> from rl.trainer import run_episodes
+        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10 steps
+        >>> still = lambda observations: np.zeros((len(observations), spec.action_size))  # never moves
+        >>> run_episodes(still, spec, episodes=2, seed=0)
+        Episodes(scores=array([0., 0.]), metrics={})
     """
     with VectorEnv(spec, episodes, seed=seed, workers=0) as env:  # in-process: no worker start-up per test
         observations, scores = env.reset(), np.zeros(episodes)
@@ -241,12 +406,62 @@ def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episode
 
 
 def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> np.ndarray:
-    """Scores of `episodes` test episodes of the deterministic policy, all run side by side."""
+    """Scores of `episodes` test episodes of the deterministic policy, all run side by side.
+
+    Args:
+        act: Actions (n, action_size) for observations (n, obs_size).
+        spec: The environment.
+        episodes: Episodes to play.
+        seed: Episode e is seeded `seed + e`.
+
+    Returns:
+        (episodes,) the scores.
+
+    Raises:
+        TrainingError: The policy produced a NaN or infinite action.
+
+    Examples:
+        >>> import torch
+        >>> from rl.trainer import RunConfig, build_policy, evaluate
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3})
+        >>> policy, _ = build_policy(config)  # the untrained circuit
+        >>> def act(observations):
+        ...     with torch.no_grad():
+        ...         return policy(torch.as_tensor(observations, dtype=torch.float32)).numpy()
+        >>> evaluate(act, config.env_spec, episodes=3, seed=0).round(2)
+        array([...])
+    """
     return run_episodes(act, spec, episodes, seed).scores
 
 
 class Run:
-    """A run directory: its config, log and checkpoints."""
+    """A run directory: its config, log and checkpoints.
+
+    Nothing is read or made on construction: a `Run` names the files (`train` makes them).
+
+    Args:
+        path: The run directory.
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.trainer import Run
+        >>> out = tempfile.TemporaryDirectory()
+        >>> run = Run(out.name)
+        >>> run.config_path.name, run.checkpoint(40).name, run.checkpoint_steps(), run.read_log()
+        ('config.yaml', 'step_40.pt', [], [])
+        >>> run.write_log([{"train/steps": 40, "test/episode_score/mean": 2.5}])
+        >>> run.read_log()
+        [{'train/steps': '40', 'test/episode_score/mean': '2.5'}]
+        >>> run.newest_readable_checkpoint()
+        Traceback (most recent call last):
+        rl.errors.ConfigError: /tmp/.../checkpoints: the run has no checkpoint yet
+        >>> run.checkpoints.mkdir()
+        >>> _ = run.checkpoint(40).write_bytes(b"garbage")
+        >>> run.load_checkpoint(40)
+        Traceback (most recent call last):
+        rl.errors.ConfigError: /tmp/.../checkpoints/step_40.pt: cannot read the checkpoint (UnpicklingError)
+        >>> out.cleanup()
+    """
 
     def __init__(self, path: str | Path):
         self.path = Path(path)
@@ -255,11 +470,22 @@ class Run:
         self.checkpoints = self.path / "checkpoints"
 
     def checkpoint_steps(self) -> list[int]:
-        """The steps that have a checkpoint, oldest first."""
+        """The steps that have a checkpoint, oldest first.
+
+        Returns:
+            The steps of the files `checkpoints/step_N.pt`, sorted.
+        """
         return sorted(int(p.stem.removeprefix("step_")) for p in self.checkpoints.glob("step_*.pt"))
 
     def checkpoint(self, step: int) -> Path:
-        """The checkpoint file of `step`."""
+        """The checkpoint file of `step`.
+
+        Args:
+            step: The environment steps trained when it was saved.
+
+        Returns:
+            Its path, `checkpoints/step_N.pt` (whether or not it exists).
+        """
         return self.checkpoints / f"step_{step}.pt"
 
     def load_checkpoint(self, step: int) -> dict[str, Any]:
@@ -267,6 +493,15 @@ class Run:
 
         So a GPU run's checkpoints load on any machine (`load_state_dict` moves them to the algorithm's device); a damaged file
         (truncated, empty, garbage, or a torch file that is no checkpoint) is a located error.
+
+        Args:
+            step: The checkpoint's step.
+
+        Returns:
+            Its data: 'algo' (the algorithm's state), 'policy' (the policy's state dict), 'log_rows' (log rows at the time).
+
+        Raises:
+            ConfigError: The file is missing, unreadable or no checkpoint.
         """
         path = self.checkpoint(step)
         try:
@@ -282,6 +517,12 @@ class Run:
         """The newest checkpoint that can be read, its data, and why each newer one cannot.
 
         A save cut short costs an epoch, not the run. A located error when there is none, or none can be read.
+
+        Returns:
+            The step, its data (as `load_checkpoint`'s), and the errors of the newer damaged ones, newest first.
+
+        Raises:
+            ConfigError: The run has no checkpoint, or none can be read.
         """
         damaged: list[ConfigError] = []
         for step in reversed(self.checkpoint_steps()):
@@ -295,14 +536,22 @@ class Run:
         raise ConfigError(Location(str(self.checkpoints)), "no checkpoint of the run can be read", reasons)
 
     def read_log(self) -> list[dict[str, str]]:
-        """log.csv's rows (none before the first epoch)."""
+        """log.csv's rows (none before the first epoch).
+
+        Returns:
+            One mapping per epoch, column -> the text log.csv holds.
+        """
         if not self.log_path.exists():
             return []
         with self.log_path.open() as f:
             return list(csv.DictReader(f))
 
     def write_log(self, rows: list[dict[str, Any]]) -> None:
-        """Rewrite the whole log atomically (it is small: one row per epoch)."""
+        """Rewrite the whole log atomically (it is small: one row per epoch).
+
+        Args:
+            rows: One mapping per epoch; the columns are every key in order of appearance.
+        """
         columns = list(dict.fromkeys(key for row in rows for key in row))
         tmp = self.log_path.with_suffix(".csv.tmp")
         with tmp.open("w", newline="") as f:
@@ -314,11 +563,49 @@ class Run:
 
 def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bool = True,
           steps: int | None = None) -> Run:
-    """Train `config` into the run directory `out` and return its `Run` (examples: the training guide).
+    """Train `config` into the run directory `out` and return its `Run` (more in the training guide).
 
-    `out` gets config.yaml, log.csv, checkpoints/ and, for a circuit, model.ncap; a run already there is a ConfigError. With
-    `resume`, continue it from its newest readable checkpoint instead (its own config.yaml, not `config`), to `steps` in all where
-    given (a finished run is extended, its config.yaml saying so); `progress` shows a progress bar.
+    `out` gets config.yaml, log.csv (one row per epoch: its steps and time, the test episodes' scores, the algorithm's
+    metrics), checkpoints/ (one per epoch) and the final model: model.ncap for a circuit, model.pt for an MLP. Each
+    epoch ends with `config.test_episodes` deterministic test episodes, seeded `seed + TEST_SEED_OFFSET`.
+
+    Args:
+        config: The run. Ignored with `resume`: the run's own config.yaml is continued.
+        out: The run directory; it must hold no run yet, unless resuming.
+        resume: Continue the run in `out` from its newest readable checkpoint (damaged newer ones are set aside with a
+            `CheckpointWarning`).
+        progress: Show a progress bar.
+        steps: With `resume`: train to this many steps in all; a finished run is extended, its config.yaml saying so.
+
+    Returns:
+        The run directory.
+
+    Raises:
+        ConfigError: A run exists in `out` already; there is none to resume; `steps` is fewer than it has trained; the
+            config cannot be built.
+        TrainingError: A loss or an action became NaN or infinite (the checkpoints so far are kept).
+
+    Examples:
+        One generation of CMA-ES (4 candidates, one 10-step episode each) on the 4-parameter swimmer circuit:
+
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> out = tempfile.TemporaryDirectory()
+        >>> run = train(config, out.name, progress=False)
+        >>> sorted(p.name for p in run.path.iterdir()), run.checkpoint_steps()
+        (['checkpoints', 'config.yaml', 'log.csv', 'model.ncap'], [40])
+        >>> row = run.read_log()[-1]
+        >>> row["train/steps"], round(float(row["test/episode_score/mean"]), 2)
+        ('40', 2.41)
+
+        Resumed with more steps, the run goes on from its last checkpoint:
+
+        >>> run = train(config, out.name, resume=True, progress=False, steps=80)
+        >>> run.checkpoint_steps(), RunConfig.load(run.config_path).steps
+        ([40, 80], 80)
+        >>> out.cleanup()
     """
     run = Run(out)
     if resume:
@@ -393,6 +680,22 @@ def planned_steps(start: int, steps: int, epoch_steps: int, per_round: int) -> t
     """(the steps a run ends at, its epochs) from `start`.
 
     Each epoch asks for `epoch_steps` (the rest, last) and takes whole rounds of `per_round` steps, as the trainer's loop does.
+
+    Args:
+        start: The steps trained already.
+        steps: The steps asked for in all.
+        epoch_steps: The steps asked for per epoch.
+        per_round: The algorithm's round (`Algorithm.steps_per_round`: a generation, a segment).
+
+    Returns:
+        The steps the run will have trained, and the epochs it takes from `start`.
+
+    Examples:
+        >>> from rl.trainer import planned_steps
+        >>> planned_steps(0, steps=100, epoch_steps=40, per_round=16)  # 48 + 48 + 16
+        (112, 3)
+        >>> planned_steps(0, steps=80, epoch_steps=40, per_round=40)
+        (80, 2)
     """
     done, epochs = start, 0
     while done < steps:

@@ -44,6 +44,8 @@ NOT_TRANSFERABLE = "#BBBBBB"
 COLOURMAP = "viridis"  # perceptually uniform, readable with colour-vision deficiencies, and never grey like n/t
 PANELS_PER_ROW = 4
 
+__all__ = ["COLUMNS", "DEFAULT_SEED", "heatmap", "heatmap_figure", "run_labels", "transfer_rows", "write_transfer"]
+
 
 @dataclass(frozen=True)
 class Cell:
@@ -61,7 +63,19 @@ class Cell:
 
 
 def run_labels(runs: Sequence[str | Path]) -> list[str]:
-    """Each run's directory name, with as many parent folders as it takes to tell the runs apart."""
+    """Each run's directory name, with as many parent folders as it takes to tell the runs apart.
+
+    Args:
+        runs: Run directories (resolved: relative ones from the working directory).
+
+    Returns:
+        One label per run, in order.
+
+    Examples:
+        >>> from rl.transfer import run_labels
+        >>> run_labels(["/studies/a/runs/0", "/studies/b/runs/0"]), run_labels(["/studies/a/runs/0"])
+        (['a/runs/0', 'b/runs/0'], ['0'])
+    """
     parts = [Path(run).resolve().parts for run in runs]
     for depth in range(1, max(len(p) for p in parts) + 1):
         labels = ["/".join(p[-depth:]) for p in parts]
@@ -174,10 +188,29 @@ def transfer_rows(runs: Sequence[str | Path], links: Sequence[int], viscosities:
         densities: Fluid densities; None: each run keeps its own.
 
     Returns:
-        The rows, as transfer.csv holds them.
+        The rows, as transfer.csv holds them (`COLUMNS`): a cell a policy cannot act in has NaN scores,
+        'transferable' False and the reason.
 
     Raises:
-        ValueError: `workers` is negative.
+        ValueError: No runs, a run given twice, fewer than one episode, or `workers` negative.
+        ConfigError: Not a run directory, a missing checkpoint, or a value the environment rejects (links < 3, ...).
+
+    Examples:
+        A tiny run on 4 links, scored on its own body and a longer one, in viscous water:
+
+        >>> import tempfile
+        >>> from rl.trainer import RunConfig, train
+        >>> from rl.transfer import transfer_rows
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> out = tempfile.TemporaryDirectory()
+        >>> run = train(config, f"{out.name}/cmaes", progress=False)  # one tiny generation
+        >>> rows = transfer_rows([run.path], links=[4, 6], viscosities=[0.1], episodes=1, workers=0)
+        >>> for row in rows:
+        ...     print(row["label"], row["links"], row["viscosity"], round(row["score_mean"], 2), row["transferable"])
+        cmaes 4 0.1 0.98 True
+        cmaes 6 0.1 0.25 True
+        >>> out.cleanup()
     """
     cells = _cells(runs, links, viscosities, densities, episodes, seed, checkpoint)
     workers = (os.cpu_count() or 1) if workers is None else workers
@@ -210,6 +243,26 @@ def heatmap_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
     """Mean score per body (rows) × medium (columns), one panel per run, on one colour scale.
 
     Cells a policy cannot act in are grey and marked n/t.
+
+    Args:
+        rows: `transfer_rows`' rows (or transfer.csv's, with their types).
+
+    Returns:
+        The figure (a plain matplotlib `Figure`, no pyplot state to close).
+
+    Raises:
+        ValueError: No rows.
+
+    Examples:
+        >>> from rl.transfer import heatmap_figure
+        >>> nan, cell = float("nan"), {"run": "runs/mlp", "label": "mlp", "viscosity": 0.0, "density": None, "episodes": 5}
+        >>> rows = [{**cell, "links": 4, "score_mean": 700.0, "score_std": 10.0, "score_min": 690.0, "score_max": 710.0,
+        ...          "transferable": True, "reason": ""},
+        ...         {**cell, "links": 6, "score_mean": nan, "score_std": nan, "score_min": nan, "score_max": nan,
+        ...          "transferable": False, "reason": "an MLP trained on 4 links cannot read a 6-link body"}]
+        >>> fig = heatmap_figure(rows)
+        >>> fig.axes[0].get_title(), [text.get_text() for text in fig.axes[0].texts]
+        ('mlp', ['700', 'n/t'])
     """
     from matplotlib import colormaps
     from matplotlib.cm import ScalarMappable
@@ -257,7 +310,27 @@ def heatmap_figure(rows: Sequence[Mapping[str, Any]]) -> Figure:
 
 
 def heatmap(rows: Sequence[Mapping[str, Any]]) -> bytes:
-    """PNG bytes of `heatmap_figure(rows)`."""
+    """PNG bytes of `heatmap_figure(rows)`.
+
+    Args:
+        rows: `transfer_rows`' rows.
+
+    Returns:
+        The PNG file's bytes.
+
+    Raises:
+        ValueError: No rows.
+
+    Examples:
+        >>> from rl.transfer import heatmap
+        >>> nan, cell = float("nan"), {"run": "runs/mlp", "label": "mlp", "viscosity": 0.0, "density": None, "episodes": 5}
+        >>> rows = [{**cell, "links": 4, "score_mean": 700.0, "score_std": 10.0, "score_min": 690.0, "score_max": 710.0,
+        ...          "transferable": True, "reason": ""},
+        ...         {**cell, "links": 6, "score_mean": nan, "score_std": nan, "score_min": nan, "score_max": nan,
+        ...          "transferable": False, "reason": "an MLP trained on 4 links cannot read a 6-link body"}]
+        >>> heatmap(rows)[:4]
+        b'\x89PNG'
+    """
     return png_bytes(heatmap_figure(rows))
 
 
@@ -273,7 +346,36 @@ def _csv(rows: Sequence[Mapping[str, Any]]) -> bytes:
 
 
 def write_transfer(rows: Sequence[Mapping[str, Any]], out_dir: str | Path) -> tuple[Path, Path]:
-    """Write DIR/transfer.csv and DIR/transfer.png atomically (both are made before either is written)."""
+    """Write DIR/transfer.csv and DIR/transfer.png atomically (both are made before either is written).
+
+    Args:
+        rows: `transfer_rows`' rows.
+        out_dir: The directory to write to.
+
+    Returns:
+        The paths of transfer.csv and transfer.png.
+
+    Raises:
+        ValueError: No rows.
+
+    Examples:
+        >>> import tempfile
+        >>> from rl.transfer import write_transfer
+        >>> nan, cell = float("nan"), {"run": "runs/mlp", "label": "mlp", "viscosity": 0.0, "density": None, "episodes": 5}
+        >>> rows = [{**cell, "links": 4, "score_mean": 700.0, "score_std": 10.0, "score_min": 690.0, "score_max": 710.0,
+        ...          "transferable": True, "reason": ""},
+        ...         {**cell, "links": 6, "score_mean": nan, "score_std": nan, "score_min": nan, "score_max": nan,
+        ...          "transferable": False, "reason": "an MLP trained on 4 links cannot read a 6-link body"}]
+        >>> out = tempfile.TemporaryDirectory()
+        >>> table, picture = write_transfer(rows, out.name)
+        >>> print(table.read_text())
+        run,label,links,viscosity,density,episodes,score_mean,score_std,score_min,score_max,transferable,reason
+        runs/mlp,mlp,4,0.0,,5,700.0,10.0,690.0,710.0,True,
+        runs/mlp,mlp,6,0.0,,5,,,,,False,an MLP trained on 4 links cannot read a 6-link body
+        >>> picture.name
+        'transfer.png'
+        >>> out.cleanup()
+    """
     table, picture = _csv(rows), heatmap(rows)
     csv_path, png_path = Path(out_dir) / "transfer.csv", Path(out_dir) / "transfer.png"
     atomic_write_bytes(csv_path, table)
