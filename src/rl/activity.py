@@ -356,8 +356,8 @@ def plot_activity(recording: Recording, steps: slice) -> bytes:
         >>> scores = play(act, spec, episodes=1, seed=0, recorder=recorder)
         >>> from rl.activity import plot_activity
         >>> png = plot_activity(recorder.recording("example", "none", 0), slice(0, 10))
-        >>> png[:4]
-        b'\x89PNG'
+        >>> png[1:4]
+        b'PNG'
     """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

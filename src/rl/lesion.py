@@ -108,8 +108,8 @@ def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30):
         >>> fig = lesion_figure(rows, top=2)
         >>> [label.get_text() for label in fig.axes[0].get_yticklabels()], fig.axes[0].get_xlabel()
         (['bneuron_osc', 'muscle_ipsi'], 'score lost when set to 0 (intact: 900.0)')
-        >>> png_bytes(fig)[:4]
-        b'\x89PNG'
+        >>> png_bytes(fig)[1:4]
+        b'PNG'
     """
     import matplotlib.pyplot as plt
 

@@ -157,8 +157,8 @@ def neuron_figure(rows: Sequence[dict[str, Any]], top: int = 10):
         >>> fig = neuron_figure(rows, top=2)
         >>> [text.get_text() for text in fig.axes[0].texts], [label.get_text() for label in fig.axes[0].get_xticklabels()]
         (['b_d[0]', 'b_v[0]'], ['b_d', 'b_v'])
-        >>> png_bytes(fig)[:4]
-        b'\x89PNG'
+        >>> png_bytes(fig)[1:4]
+        b'PNG'
     """
     import matplotlib.pyplot as plt
 

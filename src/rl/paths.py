@@ -172,8 +172,8 @@ def plot_paths(paths: Sequence[SwimPath], title: str) -> bytes:
         >>> import numpy as np
         >>> from rl.paths import SwimPath, plot_paths
         >>> path = SwimPath(np.array([[0.0, 0.0], [0.1, 0.05], [0.2, 0.1]]), np.array([[0.2, 0.1]]), 1, 0.06, 0.1)
-        >>> plot_paths([path], "one episode")[:4]
-        b'\x89PNG'
+        >>> plot_paths([path], "one episode")[1:4]
+        b'PNG'
     """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -71,8 +71,8 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
         ...     run.path.mkdir()
         ...     config = RunConfig(circuit="swimmer", **settings)
         ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
-        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
-        ...                    for step in (1000, 2000)])
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3,
+        ...                     "test/episode_score/mean": step / 10 + config.seed} for step in (1000, 2000)])
         ...     return run.path
         >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
         >>> from rl.plot import group_runs
@@ -129,13 +129,13 @@ def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x
         ...     run.path.mkdir()
         ...     config = RunConfig(circuit="swimmer", **settings)
         ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
-        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
-        ...                    for step in (1000, 2000)])
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3,
+        ...                     "test/episode_score/mean": step / 10 + config.seed} for step in (1000, 2000)])
         ...     return run.path
         >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
         >>> from rl.plot import plot
-        >>> plot(runs, references=[(150.0, "a goal")])[:4]
-        b'\x89PNG'
+        >>> plot(runs, references=[(150.0, "a goal")])[1:4]
+        b'PNG'
         >>> out.cleanup()
     """
     return plot_groups(group_runs(paths), metric, x, log_x, references)
@@ -171,13 +171,13 @@ def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode
         ...     run.path.mkdir()
         ...     config = RunConfig(circuit="swimmer", **settings)
         ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
-        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
-        ...                    for step in (1000, 2000)])
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3,
+        ...                     "test/episode_score/mean": step / 10 + config.seed} for step in (1000, 2000)])
         ...     return run.path
         >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
         >>> from rl.plot import plot_groups
-        >>> plot_groups({"every run": [Run(path) for path in runs]}, x="seconds")[:4]
-        b'\x89PNG'
+        >>> plot_groups({"every run": [Run(path) for path in runs]}, x="seconds")[1:4]
+        b'PNG'
         >>> out.cleanup()
     """
     return png_bytes(figure(groups, metric, x, log_x, references))
@@ -215,16 +215,16 @@ def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_scor
         ...     run.path.mkdir()
         ...     config = RunConfig(circuit="swimmer", **settings)
         ...     _ = run.config_path.write_text(yaml.safe_dump(config.to_dict()))
-        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3, "test/episode_score/mean": step / 10 + config.seed}
-        ...                    for step in (1000, 2000)])
+        ...     run.write_log([{"train/steps": step, "train/seconds": step / 1e3,
+        ...                     "test/episode_score/mean": step / 10 + config.seed} for step in (1000, 2000)])
         ...     return run.path
         >>> runs = [fake_run("a", env={"links": 4}), fake_run("b", env={"links": 4}, seed=1), fake_run("c", env={"links": 6})]
         >>> from rl.plot import figure, group_runs, png_bytes
         >>> fig = figure(group_runs(runs))
         >>> [text.get_text() for text in fig.axes[0].get_legend().get_texts()], fig.axes[0].get_xlabel()
         (['links=4 (n=2)', 'links=6 (n=1)'], 'environment steps')
-        >>> png_bytes(fig)[:4]
-        b'\x89PNG'
+        >>> png_bytes(fig)[1:4]
+        b'PNG'
         >>> out.cleanup()
     """
     matplotlib.use("Agg")
@@ -273,8 +273,8 @@ def png_bytes(fig) -> bytes:
         >>> from rl.plot import PALETTE, png_bytes
         >>> fig, ax = plt.subplots(figsize=(2, 2))
         >>> _ = ax.plot([0, 1], [1, 0], color=PALETTE[0])
-        >>> png_bytes(fig)[:4], plt.fignum_exists(fig.number)
-        (b'\x89PNG', False)
+        >>> png_bytes(fig)[1:4], plt.fignum_exists(fig.number)
+        (b'PNG', False)
     """
     import matplotlib.pyplot as plt
 

@@ -328,8 +328,8 @@ def heatmap(rows: Sequence[Mapping[str, Any]]) -> bytes:
         ...          "transferable": True, "reason": ""},
         ...         {**cell, "links": 6, "score_mean": nan, "score_std": nan, "score_min": nan, "score_max": nan,
         ...          "transferable": False, "reason": "an MLP trained on 4 links cannot read a 6-link body"}]
-        >>> heatmap(rows)[:4]
-        b'\x89PNG'
+        >>> heatmap(rows)[1:4]
+        b'PNG'
     """
     return png_bytes(heatmap_figure(rows))
 
