@@ -131,8 +131,8 @@ class CheckpointWarning(CircuitWarning):
         ...     policy = load_policy(run.path)
         >>> policy.step, caught[0].category.__name__
         (40, 'CheckpointWarning')
-        >>> print(caught[0].message)
-        /tmp/.../checkpoints/step_80.pt: cannot read the checkpoint (UnpicklingError); using step 40, the newest readable one
+        >>> print(str(caught[0].message).replace(out.name, "RUN"))
+        RUN/checkpoints/step_80.pt: cannot read the checkpoint (UnpicklingError); using step 40, the newest readable one
         >>> out.cleanup()
     """
 
@@ -454,12 +454,12 @@ class Run:
         [{'train/steps': '40', 'test/episode_score/mean': '2.5'}]
         >>> run.newest_readable_checkpoint()
         Traceback (most recent call last):
-        rl.errors.ConfigError: /tmp/.../checkpoints: the run has no checkpoint yet
+        rl.errors.ConfigError: .../checkpoints: the run has no checkpoint yet
         >>> run.checkpoints.mkdir()
         >>> _ = run.checkpoint(40).write_bytes(b"garbage")
         >>> run.load_checkpoint(40)
         Traceback (most recent call last):
-        rl.errors.ConfigError: /tmp/.../checkpoints/step_40.pt: cannot read the checkpoint (UnpicklingError)
+        rl.errors.ConfigError: .../checkpoints/step_40.pt: cannot read the checkpoint (UnpicklingError)
         >>> out.cleanup()
     """
 

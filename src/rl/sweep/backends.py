@@ -31,14 +31,56 @@ from .file import PlannedRun
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
 RESULT, ERROR = "result.json", "error.txt"
 
+__all__ = ["ERROR", "RESULT", "Backend", "LocalBackend", "RayBackend", "execute_run", "read_result", "run_directory",
+           "write_result"]
+
 
 def run_directory(study: Path, run: PlannedRun) -> Path:
-    """Where a planned run of the study trains."""
+    """Where a planned run of the study trains.
+
+    Args:
+        study: The study directory.
+        run: A run of its sweep.
+
+    Returns:
+        `study/runs/KEY`, KEY the hash of the run's config.
+
+    Examples:
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep.backends import run_directory
+        >>> from rl.sweep.file import load_sweep
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "demo.yaml"
+        >>> _ = path.write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer"}, "seeds": 2}))
+        >>> [run_directory(pathlib.Path("studies/demo"), run) == pathlib.Path("studies/demo/runs", run.key)
+        ...  for run in load_sweep(path).runs]
+        [True, True]
+        >>> folder.cleanup()
+    """
     return study / "runs" / run.key
 
 
 def read_result(run_dir: Path) -> dict[str, Any]:
-    """The run's outcome as the sweep recorded it; {} for a run that never ended (pending or interrupted)."""
+    """The run's outcome as the sweep recorded it; {} for a run that never ended (pending or interrupted).
+
+    Args:
+        run_dir: The run's directory.
+
+    Returns:
+        RUN/result.json's content: 'status' ('done' or 'failed'), and the figures or the error.
+
+    Examples:
+        >>> import pathlib, tempfile
+        >>> from rl.sweep.backends import read_result, write_result
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> run_dir = pathlib.Path(folder.name)
+        >>> read_result(run_dir)
+        {}
+        >>> write_result(run_dir, {"status": "failed", "error": "TrainingError: the policy produced a NaN"})
+        >>> read_result(run_dir)["status"]
+        'failed'
+        >>> folder.cleanup()
+    """
     try:
         return json.loads((run_dir / RESULT).read_text())
     except (OSError, json.JSONDecodeError):
@@ -46,7 +88,25 @@ def read_result(run_dir: Path) -> dict[str, Any]:
 
 
 def write_result(run_dir: Path, result: Mapping[str, Any]) -> None:
-    """Write a run's outcome to RUN/result.json, atomically."""
+    """Write a run's outcome to RUN/result.json, atomically.
+
+    Args:
+        run_dir: The run's directory.
+        result: Plain JSON data: 'status' and what the run came to.
+
+    Examples:
+        >>> import pathlib, tempfile
+        >>> from rl.sweep.backends import RESULT, write_result
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> write_result(pathlib.Path(folder.name), {"status": "done", "initial_score": 2.4, "parameters": 4})
+        >>> print((pathlib.Path(folder.name) / RESULT).read_text())
+        {
+         "status": "done",
+         "initial_score": 2.4,
+         "parameters": 4
+        }
+        >>> folder.cleanup()
+    """
     atomic_write_bytes(run_dir / RESULT, json.dumps(result, indent=1).encode())
 
 
@@ -75,6 +135,35 @@ def execute_run(config_data: Mapping[str, Any], run_dir: str, workdir: str | Non
     """Train one run of a sweep to its end (resuming it), then score its untrained policy.
 
     On the same test episodes (the curve's step 0); the outcome goes to RUN/result.json, a failure's traceback to RUN/error.txt.
+
+    What a backend runs, in a process of its own or a Ray task: it sets the thread counts (torch's and OpenMP's
+    environment variables) to the run's `threads`.
+
+    Args:
+        config_data: The run's config as plain data (`RunConfig.to_dict`).
+        run_dir: The run's directory (made, or resumed).
+        workdir: A directory to change to first, where relative circuit paths lead (a Ray worker starts elsewhere).
+
+    Returns:
+        'done' or 'failed' (any exception is recorded, not raised).
+
+    Examples:
+        >>> import pathlib, tempfile
+        >>> from rl.sweep.backends import execute_run, read_result
+        >>> from rl.trainer import RunConfig
+        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
+        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> execute_run(config.to_dict(), f"{folder.name}/run")
+        'done'
+        >>> result = read_result(pathlib.Path(folder.name, "run"))
+        >>> result["status"], round(result["initial_score"], 2), result["parameters"]
+        ('done', 2.41, 4)
+        >>> execute_run({**config.to_dict(), "steps": 0}, f"{folder.name}/bad")
+        'failed'
+        >>> read_result(pathlib.Path(folder.name, "bad"))["error"]
+        'ConfigError: steps: steps must be >= 1, got 0'
+        >>> folder.cleanup()
     """
     if workdir and Path(workdir).is_dir():
         os.chdir(workdir)  # a Ray worker starts elsewhere; relative circuit paths are the sweep's
@@ -110,17 +199,61 @@ def _process_main(config_data: Mapping[str, Any], run_dir: str) -> None:
 class Backend(Protocol):
     """Where a sweep's runs train: start them, wait for them to end, stop them.
 
+    Any class with these methods and `capacity` is one (`run_sweep` calls nothing else); `LocalBackend` and
+    `RayBackend` are the two the command offers.
+
     Attributes:
         capacity: Runs at a time.
+
+    Examples:
+        A backend that trains each run in this process as it starts:
+
+        >>> import io, pathlib, tempfile, yaml
+        >>> from rl.sweep import StatusLine, execute_run, load_sweep, run_sweep
+        >>> class InProcess:
+        ...     capacity = 1
+        ...     def __init__(self):
+        ...         self.ended = []
+        ...     def start(self, key, config, run_dir):
+        ...         execute_run(config.to_dict(), str(run_dir))
+        ...         self.ended.append((key, None))
+        ...     def wait(self, timeout):
+        ...         ended, self.ended = self.ended, []
+        ...         return ended
+        ...     def stop(self):
+        ...         pass
+        ...     def close(self):
+        ...         pass
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "tiny.yaml"
+        >>> _ = path.write_text(yaml.safe_dump({"name": "tiny", "base": {
+        ...     "circuit": "swimmer", "env": {"links": 4, "time_limit": 0.3}, "steps": 40, "epoch_steps": 40,
+        ...     "test_episodes": 1, "algo_config": {"population": 4, "episodes": 1}}}))
+        >>> run_sweep(load_sweep(path), pathlib.Path(folder.name, "study"), InProcess(), StatusLine("tiny", io.StringIO()))
+        Outcome(done=1, failed=0, left=0, trained=1)
+        >>> folder.cleanup()
     """
 
     capacity: int  # runs at a time
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
-        """Start training `config` into `run_dir`, known as `key`."""
+        """Start training `config` into `run_dir`, known as `key`.
+
+        Args:
+            key: The run's name (its hash), which `wait` reports.
+            config: The run's config.
+            run_dir: Its directory.
+        """
 
     def wait(self, timeout: float) -> list[tuple[str, str | None]]:
-        """Runs that ended within `timeout` seconds, each with why it crashed (None if it ended by itself)."""
+        """Runs that ended within `timeout` seconds, each with why it crashed (None if it ended by itself).
+
+        Args:
+            timeout: The most seconds to wait for one to end.
+
+        Returns:
+            (key, crash) per run that ended: crash None where it ended by itself (its result.json says how).
+        """
         ...
 
     def stop(self) -> None:
@@ -137,6 +270,15 @@ class LocalBackend:
 
     Args:
         capacity: Runs at a time.
+
+    Examples:
+        Nothing starts until the first run does (`run_sweep` starts them):
+
+        >>> from rl.sweep.backends import LocalBackend
+        >>> backend = LocalBackend(capacity=2)
+        >>> backend.capacity, backend.wait(0.0)
+        (2, [])
+        >>> backend.close()
     """
 
     def __init__(self, capacity: int):
@@ -145,7 +287,13 @@ class LocalBackend:
         self.processes: dict[str, BaseProcess] = {}
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
-        """Start the run in a process of its own."""
+        """Start the run in a process of its own.
+
+        Args:
+            key: The run's name, which `wait` reports.
+            config: The run's config.
+            run_dir: Its directory.
+        """
         process = self.context.Process(target=_process_main, args=(config.to_dict(), str(run_dir.resolve())),
                                        name=f"ncap-sweep-{key}")
         with _pinned_environment(config.threads):  # the server (and spawned runs) load their libraries with these
@@ -153,7 +301,14 @@ class LocalBackend:
         self.processes[key] = process
 
     def wait(self, timeout: float) -> list[tuple[str, str | None]]:
-        """Runs whose process ended within `timeout` seconds, each with why it crashed (None if it ended by itself)."""
+        """Runs whose process ended within `timeout` seconds, each with why it crashed (None if it ended by itself).
+
+        Args:
+            timeout: The most seconds to wait for one to end.
+
+        Returns:
+            (key, crash) per run that ended: crash names the exit code of a process that did not exit cleanly.
+        """
         wait_for([p.sentinel for p in self.processes.values()], timeout)
         ended = []
         for key, process in list(self.processes.items()):
@@ -190,7 +345,8 @@ def _ray():
 class RayBackend:
     """Each run a Ray task declaring its CPUs, on a cluster (`address`) or on a Ray started for the sweep.
 
-    The study directory must be one path on every node (a shared file system).
+    The study directory must be one path on every node (a shared file system). Constructing one starts a local Ray
+    (`address` None) or joins a running cluster (`RayBackend("auto", None, threads=1)` after `ray start --head`).
 
     Args:
         address: A Ray cluster to join ('auto' or HOST:PORT); None: start a local Ray for the sweep.
@@ -198,7 +354,14 @@ class RayBackend:
         threads: CPUs per run.
 
     Raises:
-        ValueError: The cluster cannot be reached.
+        ValueError: Ray is not installed, or the cluster cannot be reached.
+
+    Examples:
+        Starting Ray takes seconds, so this shows only what `run_sweep` calls on one:
+
+        >>> from rl.sweep.backends import RayBackend
+        >>> [name for name in ("start", "wait", "stop", "close") if callable(getattr(RayBackend, name))]
+        ['start', 'wait', 'stop', 'close']
     """
 
     def __init__(self, address: str | None, capacity: int | None, threads: int):
@@ -216,14 +379,27 @@ class RayBackend:
         self.refs: dict[Any, str] = {}
 
     def start(self, key: str, config: RunConfig, run_dir: Path) -> None:
-        """Start the run as a Ray task with `config.threads` CPUs."""
+        """Start the run as a Ray task with `config.threads` CPUs.
+
+        Args:
+            key: The run's name, which `wait` reports.
+            config: The run's config.
+            run_dir: Its directory (on the shared file system).
+        """
         env = {"env_vars": dict.fromkeys(THREAD_VARIABLES, str(config.threads))}
         ref = self.task.options(num_cpus=config.threads, max_retries=0, runtime_env=env, name=f"ncap-sweep-{key}") \
             .remote(config.to_dict(), str(run_dir.resolve()), os.getcwd())
         self.refs[ref] = key
 
     def wait(self, timeout: float) -> list[tuple[str, str | None]]:
-        """Runs whose task ended within `timeout` seconds, each with why it failed (None if it did not)."""
+        """Runs whose task ended within `timeout` seconds, each with why it failed (None if it did not).
+
+        Args:
+            timeout: The most seconds to wait for one to end.
+
+        Returns:
+            (key, crash) per run that ended: crash is Ray's reason where the task itself failed.
+        """
         if not self.refs:
             return []
         ready, _ = self.ray.wait(list(self.refs), num_returns=1, timeout=timeout)

@@ -37,6 +37,8 @@ RUN_KEYS = tuple(f.name for f in dataclasses.fields(RunConfig) if f.name != "see
 NESTED = ("compile", "env", "algo_config")  # settings that hold settings: compile.init, env.links, algo_config.sigma
 EVALUATE_KEYS = ("links", "viscosity", "density", "episodes")
 
+__all__ = ["PlannedRun", "Sweep", "config_hash", "load_sweep"]
+
 
 @dataclass(frozen=True)
 class Setting:
@@ -67,7 +69,29 @@ class Case:
 
 @dataclass(frozen=True)
 class PlannedRun:
-    """One run of the sweep: its config, the case it belongs to, its axis values and its group's label."""
+    """One run of the sweep: its config, the case it belongs to, its axis values and its group's label.
+
+    Attributes:
+        config: The run's complete config, seed included.
+        case: The case's name; '' without cases.
+        values: Column -> value, for every axis column of the sweep ('' where the run has none).
+        label: The group its seeds form: the case and the settings that vary within cases.
+
+    Examples:
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep.file import load_sweep
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "demo.yaml"
+        >>> _ = path.write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 1000},
+        ...                                     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2}))
+        >>> sweep = load_sweep(path)
+        >>> run = sweep.runs[1]
+        >>> run.label, run.values, run.config.seed, run.config.compile
+        ('uniform', {'compile.init': 'uniform'}, 0, {'init': 'uniform', 'seed': 0})
+        >>> run.key == config_hash(run.config)  # its directory's name
+        True
+        >>> folder.cleanup()
+    """
 
     config: RunConfig
     case: str
@@ -94,6 +118,20 @@ class Sweep:
         threshold: summary.csv reports the steps to reach this test score.
         evaluate: A transfer evaluation after training (links, viscosity, density, episodes), or None.
         skipped: The invalid combinations left out (only with skip_invalid: true).
+
+    Examples:
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep.file import load_sweep
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "demo.yaml"
+        >>> _ = path.write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 1000},
+        ...                                     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2}))
+        >>> sweep = load_sweep(path)
+        >>> sweep.name, sweep.columns, sweep.budgets, sweep.threshold, sweep.evaluate
+        ('demo', ('compile.init',), (100, 500), 850.0, None)
+        >>> [(run.label, run.config.seed) for run in sweep.runs]  # seed-major: the first results cover every group
+        [('constant', 0), ('uniform', 0), ('constant', 1), ('uniform', 1)]
+        >>> folder.cleanup()
     """
 
     name: str
@@ -108,7 +146,23 @@ class Sweep:
 
 
 def config_hash(config: RunConfig) -> str:
-    """A stable name for a run: the hash of its complete config (every default written out)."""
+    """A stable name for a run: the hash of its complete config (every default written out).
+
+    Args:
+        config: The run's config.
+
+    Returns:
+        12 hex digits of the SHA-256 of its config as sorted JSON.
+
+    Examples:
+        >>> from rl.trainer import RunConfig
+        >>> from rl.sweep.file import config_hash
+        >>> config = RunConfig(circuit="swimmer", steps=1000)
+        >>> len(config_hash(config)), config_hash(config) == config_hash(RunConfig.from_dict(config.to_dict()))
+        (12, True)
+        >>> config_hash(config) == config_hash(RunConfig(circuit="swimmer", steps=1000, seed=1))
+        False
+    """
     text = json.dumps(config.to_dict(), sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(text.encode()).hexdigest()[:12]
 
@@ -250,11 +304,17 @@ def load_sweep(path: str | Path) -> Sweep:
     Examples:
         >>> import tempfile, pathlib
         >>> from rl.sweep.file import load_sweep
-        >>> path = pathlib.Path(tempfile.mkdtemp()) / "demo.yaml"
-        >>> _ = path.write_text("name: demo\nbase: {steps: 1000}\ngrid: {algo: [es, cmaes]}\nseeds: [0, 1]\n")
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "demo.yaml"
+        >>> _ = path.write_text("name: demo\nbase: {circuit: swimmer, steps: 1000}\ngrid: {algo: [es, cmaes]}\nseeds: [0, 1]\n")
         >>> sweep = load_sweep(path)
         >>> sweep.columns, [run.config.algo for run in sweep.runs]
         (('algo',), ['es', 'cmaes', 'es', 'cmaes'])
+        >>> _ = path.write_text("name: demo\nbase: {circuit: swimmer, stepz: 1000}\n")
+        >>> load_sweep(path)
+        Traceback (most recent call last):
+        rl.errors.ConfigError: .../demo.yaml:2: base.stepz: unknown run setting 'stepz' (did you mean 'steps'?)
+        >>> folder.cleanup()
     """
     path = Path(path)
     text = read_source(path, "sweep file")

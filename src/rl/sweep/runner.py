@@ -14,6 +14,8 @@ from .backends import Backend, read_result, run_directory, write_result
 from .file import Sweep
 from .results import write_summary
 
+__all__ = ["Outcome", "StatusLine", "run_sweep"]
+
 
 def _duration(seconds: float) -> str:
     seconds = round(seconds)
@@ -21,7 +23,28 @@ def _duration(seconds: float) -> str:
 
 
 class StatusLine:
-    """The sweep's one live line: runs done / running / failed / left, and the ETA from the runs finished so far."""
+    """The sweep's one live line: runs done / running / failed / left, and the ETA from the runs finished so far.
+
+    On a terminal the line is rewritten in place; elsewhere (a log file) a line is written whenever the counts change.
+
+    Args:
+        name: The sweep's name, at the start of the line.
+        stream: Where to write; None: stderr.
+
+    Examples:
+        >>> import io
+        >>> from rl.sweep.runner import StatusLine
+        >>> log = io.StringIO()  # no terminal: one line per change of the counts
+        >>> status = StatusLine("demo", log)
+        >>> status.show(StatusLine.text("demo", done=0, running=2, failed=0, left=4, eta=None))
+        >>> status.show(StatusLine.text("demo", done=0, running=2, failed=0, left=4, eta=80.0))  # the same counts
+        >>> status.message("failed: uniform, seed 0 (studies/demo/runs/...): TrainingError: ...")
+        >>> status.show(StatusLine.text("demo", done=1, running=1, failed=0, left=4, eta=40.0), final=True)
+        >>> print(log.getvalue(), end="")
+        demo: 0 done · 2 running · 0 failed · 4 left · ETA ?
+        failed: uniform, seed 0 (studies/demo/runs/...): TrainingError: ...
+        demo: 1 done · 1 running · 0 failed · 4 left · ETA 0m40s
+    """
 
     def __init__(self, name: str, stream: Any = None):
         self.name, self.stream = name, stream or sys.stderr
@@ -30,12 +53,29 @@ class StatusLine:
 
     @staticmethod
     def text(name: str, done: int, running: int, failed: int, left: int, eta: float | None) -> str:
-        """The status line's text."""
+        """The status line's text.
+
+        Args:
+            name: The sweep's name.
+            done: Runs finished.
+            running: Runs running.
+            failed: Runs that failed.
+            left: Runs not started yet.
+            eta: Seconds left; None: not known yet (no run has ended).
+
+        Returns:
+            The line, without a newline.
+        """
         when = "?" if eta is None else _duration(eta)
         return f"{name}: {done} done · {running} running · {failed} failed · {left} left · ETA {when}"
 
     def show(self, line: str, final: bool = False) -> None:
-        """Show `line`: rewritten in place on a terminal, else written when the counts change."""
+        """Show `line`: rewritten in place on a terminal, else written when the counts change.
+
+        Args:
+            line: The line (`text`).
+            final: The last one: ended with a newline on a terminal, always written elsewhere.
+        """
         if self.live:
             self.stream.write(f"\r\033[K{line}" + ("\n" if final else ""))
         elif line.split(" · ETA")[0] != self.last.split(" · ETA")[0] or final:
@@ -44,7 +84,11 @@ class StatusLine:
         self.last = line
 
     def message(self, text: str) -> None:
-        """Print `text` above the status line."""
+        """Print `text` above the status line.
+
+        Args:
+            text: One line.
+        """
         self.stream.write(("\r\033[K" if self.live else "") + text + "\n")
         if self.live and self.last:
             self.stream.write(self.last)
@@ -60,6 +104,12 @@ class Outcome:
         failed: Runs that failed.
         left: Runs not run (stopped early).
         trained: Runs that ran in this invocation (finished or failed).
+
+    Examples:
+        >>> from rl.sweep.runner import Outcome
+        >>> outcome = Outcome(done=3, failed=1, left=0, trained=2)  # 2 of the 3 done were done already
+        >>> outcome.failed > 0  # ncap-sweep exits 1
+        True
     """
 
     done: int
@@ -78,6 +128,45 @@ def run_sweep(sweep: Sweep, study: Path, backend: Backend, status: StatusLine | 
         study: The study directory: runs/, summary.csv.
         backend: Where the runs train (`LocalBackend`, `RayBackend`).
         status: The live status line; None: one on stderr.
+
+    Returns:
+        The counts of runs done, failed, left and trained now.
+
+    Examples:
+        A one-run sweep, trained in this process by a backend of its own (see `Backend`):
+
+        >>> import io, pathlib, tempfile, yaml
+        >>> from rl.sweep import StatusLine, execute_run, load_sweep, read_summary, run_sweep
+        >>> class InProcess:
+        ...     capacity = 1
+        ...     def __init__(self):
+        ...         self.ended = []
+        ...     def start(self, key, config, run_dir):
+        ...         execute_run(config.to_dict(), str(run_dir))
+        ...         self.ended.append((key, None))
+        ...     def wait(self, timeout):
+        ...         ended, self.ended = self.ended, []
+        ...         return ended
+        ...     def stop(self):
+        ...         pass
+        ...     def close(self):
+        ...         pass
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> path = pathlib.Path(folder.name) / "tiny.yaml"
+        >>> _ = path.write_text(yaml.safe_dump({"name": "tiny", "base": {
+        ...     "circuit": "swimmer", "env": {"links": 4, "time_limit": 0.3}, "steps": 40, "epoch_steps": 40,
+        ...     "test_episodes": 1, "algo_config": {"population": 4, "episodes": 1}}}))
+        >>> study, log = pathlib.Path(folder.name) / "study", io.StringIO()
+        >>> run_sweep(load_sweep(path), study, InProcess(), StatusLine("tiny", log))
+        Outcome(done=1, failed=0, left=0, trained=1)
+        >>> print(log.getvalue(), end="")
+        tiny: 0 done · 1 running · 0 failed · 0 left · ETA ?
+        tiny: 1 done · 0 running · 0 failed · 0 left · ETA 0m00s
+        >>> [(row["status"], row["steps"]) for row in read_summary(study)]
+        [('done', '40')]
+        >>> run_sweep(load_sweep(path), study, InProcess(), StatusLine("tiny", io.StringIO()))  # nothing left to run
+        Outcome(done=1, failed=0, left=0, trained=0)
+        >>> folder.cleanup()
     """
     status = status or StatusLine(sweep.name)
     study.mkdir(parents=True, exist_ok=True)
