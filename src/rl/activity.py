@@ -171,6 +171,13 @@ class ActivityRecorder:
         spec: The environment it acts in.
         where: Where to locate the error when `actor` is no circuit (the run's config.yaml).
 
+    Attributes:
+        actor: The circuit policy.
+        spec: Its environment.
+        nodes: The circuit's neuron instances, in graph order: the recording's columns.
+        columns: Each node's column among the circuit's input, layer and state units.
+        rows: The steps recorded so far: 'activity', 'observations', 'actions' and 'rewards', one array per step.
+
     Raises:
         ConfigError: `actor` is not a circuit (an MLP).
 

@@ -15,7 +15,7 @@ import sys
 from collections.abc import Sequence
 from io import StringIO
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
@@ -28,6 +28,9 @@ from .neuron_lesions import neuron_figure, neuron_rows
 from .plot import png_bytes
 from .policies import CircuitActor
 from .trainer import evaluate
+
+if TYPE_CHECKING:  # matplotlib loads only to draw
+    from matplotlib.figure import Figure
 
 __all__ = ["lesion_figure", "lesion_rows"]
 
@@ -89,7 +92,7 @@ def lesion_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
     return rows
 
 
-def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30):
+def lesion_figure(rows: Sequence[dict[str, Any]], top: int = 30) -> Figure:
     """Horizontal bars: the `top` largest drops in score, largest first.
 
     Args:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
@@ -30,6 +30,9 @@ from .errors import ConfigError
 from .plot import PALETTE
 from .policies import CircuitActor
 from .trainer import run_episodes
+
+if TYPE_CHECKING:  # matplotlib loads only to draw
+    from matplotlib.figure import Figure
 
 INTACT = "(intact)"
 # Swimmers stepped at once: each batched swimmer owns a copy of the MuJoCo model (~12 MB at 6 links, textures
@@ -135,7 +138,7 @@ def neuron_rows(run: str | Path, episodes: int = 5, seed: int = 12345, checkpoin
     return rows
 
 
-def neuron_figure(rows: Sequence[dict[str, Any]], top: int = 10):
+def neuron_figure(rows: Sequence[dict[str, Any]], top: int = 10) -> Figure:
     """The drop in score per neuron, bars grouped and coloured by class, the `top` largest drops named.
 
     Classes in the circuit's order (the rows').

@@ -259,7 +259,7 @@ def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_scor
     return fig
 
 
-def png_bytes(fig) -> bytes:
+def png_bytes(fig: Figure) -> bytes:
     """A finished figure as PNG bytes, the figure closed (pyplot keeps every open one alive).
 
     Args:

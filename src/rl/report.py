@@ -40,13 +40,29 @@ EFFECT_MEASURES = {  # what an effect is measured on; the gain is what training 
     "Δ AUC": lambda r: float(r["auc"]),
 }
 
+__all__ = ["EFFECT_MEASURES", "Estimate", "Study", "effects", "group_table", "report", "score_chart", "transfer_table"]
+
 
 # ----------------------------------------------------------------------------------------------- statistics
 
 
 @dataclass(frozen=True)
 class Estimate:
-    """A mean over seeds with the half-width of its 95% t-interval (0 for a single seed)."""
+    """A mean over seeds with the half-width of its 95% t-interval (0 for a single seed).
+
+    Attributes:
+        mean: The mean.
+        half_width: The half-width of its 95% t-interval; 0 for a single value.
+        n: The values.
+
+    Examples:
+        >>> from rl.report import Estimate
+        >>> estimate = Estimate.of([900.0, 950.0])
+        >>> estimate.n, round(estimate.half_width, 1), estimate.text()
+        (2, 317.7, '925.0 ± 317.7')
+        >>> Estimate.of([-300.0]).text(signed=True), Estimate.of([]).text()
+        ('-300.0', '')
+    """
 
     mean: float
     half_width: float
@@ -54,7 +70,14 @@ class Estimate:
 
     @classmethod
     def of(cls, values: Sequence[float]) -> Estimate:
-        """The estimate of `values` (NaN and n = 0 for none)."""
+        """The estimate of `values` (NaN and n = 0 for none).
+
+        Args:
+            values: One value per seed.
+
+        Returns:
+            Their mean, its interval's half-width and their count.
+        """
         n = len(values)
         if n == 0:
             return cls(float("nan"), 0.0, 0)
@@ -62,7 +85,14 @@ class Estimate:
         return cls(statistics.fmean(values), float(spread), n)
 
     def text(self, signed: bool = False) -> str:
-        """'mean ± half-width' (the mean alone for one seed; '' for none), signed if asked."""
+        """'mean ± half-width' (the mean alone for one seed; '' for none), signed if asked.
+
+        Args:
+            signed: Write the mean's sign, + too (for a difference).
+
+        Returns:
+            The text, one decimal each.
+        """
         if self.n == 0:
             return ""
         mean = f"{self.mean:+.1f}" if signed else f"{self.mean:.1f}"
@@ -75,7 +105,46 @@ def _numbers(rows: Sequence[Row], column: str) -> list[float]:
 
 @dataclass(frozen=True)
 class Study:
-    """A study's summary rows and what their columns mean."""
+    """A study's summary rows and what their columns mean.
+
+    Attributes:
+        path: The study directory.
+        rows: summary.csv's rows.
+        axes: The axis columns: those between 'group' and 'seed'.
+        budgets: The score_at_N columns (N > 0).
+        threshold: The steps_to_T column.
+
+    Examples:
+        A study as `ncap-sweep` leaves it, written by hand (two inits × two seeds, each run's log and result):
+
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep import load_sweep, run_directory, write_summary
+        >>> from rl.sweep.backends import write_result
+        >>> from rl.trainer import Run
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> study = pathlib.Path(folder.name)
+        >>> _ = (study / "sweep.yaml").write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 2000},
+        ...     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2, "summary": {"budgets": [1000], "threshold": 900}}))
+        >>> sweep = load_sweep(study / "sweep.yaml")
+        >>> for planned in sweep.runs:
+        ...     run = Run(run_directory(study, planned))
+        ...     run.path.mkdir(parents=True)
+        ...     seed = planned.config.seed
+        ...     final = 600.0 + 100 * seed if planned.config.compile["init"] == "uniform" else 900.0 + 50 * seed
+        ...     run.write_log([{"train/steps": steps, "train/seconds": steps / 100,
+        ...                     "test/episode_score/mean": final * steps / 2000} for steps in (1000, 2000)])
+        ...     write_result(run.path, {"status": "done", "initial_score": 100.0 + 10 * seed, "parameters": 4})
+        >>> _ = write_summary(sweep, study)
+        >>> from rl.report import Study
+        >>> demo = Study.read(study)
+        >>> demo.axes, demo.budgets, demo.threshold, len(demo.done)
+        (['compile.init'], ['score_at_1000'], 'steps_to_900', 4)
+        >>> {group: [row["final_score"] for row in rows] for group, rows in demo.groups().items()}
+        {'constant': ['900.0', '950.0'], 'uniform': ['600.0', '700.0']}
+        >>> demo.run(demo.rows[0]).path == run_directory(study, sweep.runs[0])
+        True
+        >>> folder.cleanup()
+    """
 
     path: Path
     rows: list[dict[str, str]]
@@ -85,7 +154,17 @@ class Study:
 
     @classmethod
     def read(cls, path: str | Path) -> Study:
-        """The study in directory `path`, from its summary.csv."""
+        """The study in directory `path`, from its summary.csv.
+
+        Args:
+            path: A study directory made by `ncap-sweep`.
+
+        Returns:
+            The study.
+
+        Raises:
+            ConfigError: There is no summary.csv.
+        """
         rows = read_summary(path)
         with (Path(path) / "summary.csv").open() as f:
             header = next(csv.reader(f))
@@ -99,14 +178,28 @@ class Study:
         return [r for r in self.rows if r["status"] == "done"]
 
     def groups(self, rows: Sequence[Row] | None = None) -> dict[str, list[Row]]:
-        """Rows by group, in the sweep's order."""
+        """Rows by group, in the sweep's order.
+
+        Args:
+            rows: The rows to group; None: all of the study's.
+
+        Returns:
+            Group label -> its rows.
+        """
         out: dict[str, list[Row]] = {}
         for row in self.rows if rows is None else rows:
             out.setdefault(row["group"], []).append(row)
         return out
 
     def run(self, row: Row) -> Run:
-        """The run directory of a row."""
+        """The run directory of a row.
+
+        Args:
+            row: A row of summary.csv.
+
+        Returns:
+            Its run, `STUDY/runs/RUN`.
+        """
         return Run(self.path / "runs" / row["run"])
 
 
@@ -115,6 +208,40 @@ def effects(study: Study, split: str | None) -> list[dict[str, str]]:
 
     For every run at another level than the axis's first, the difference to the run with the first level and everything else equal
     (case, other axes, seed); mean ± 95% CI per level.
+
+    Args:
+        study: The study.
+        split: An axis to report per value of (each value its own rows), or None.
+
+    Returns:
+        One row per axis and level (and `split` value): the change, the pairs and each `EFFECT_MEASURES` difference.
+
+    Examples:
+        A study as `ncap-sweep` leaves it, written by hand (two inits × two seeds, each run's log and result):
+
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep import load_sweep, run_directory, write_summary
+        >>> from rl.sweep.backends import write_result
+        >>> from rl.trainer import Run
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> study = pathlib.Path(folder.name)
+        >>> _ = (study / "sweep.yaml").write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 2000},
+        ...     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2, "summary": {"budgets": [1000], "threshold": 900}}))
+        >>> sweep = load_sweep(study / "sweep.yaml")
+        >>> for planned in sweep.runs:
+        ...     run = Run(run_directory(study, planned))
+        ...     run.path.mkdir(parents=True)
+        ...     seed = planned.config.seed
+        ...     final = 600.0 + 100 * seed if planned.config.compile["init"] == "uniform" else 900.0 + 50 * seed
+        ...     run.write_log([{"train/steps": steps, "train/seconds": steps / 100,
+        ...                     "test/episode_score/mean": final * steps / 2000} for steps in (1000, 2000)])
+        ...     write_result(run.path, {"status": "done", "initial_score": 100.0 + 10 * seed, "parameters": 4})
+        >>> _ = write_summary(sweep, study)
+        >>> from rl.report import Study, effects
+        >>> [effect] = effects(Study.read(study), split=None)
+        >>> effect["change"], effect["pairs"], effect["Δ final score"], effect["Δ score at step 0"]
+        ('constant → uniform', '2', '-275.0 ± 317.7', '+0.0 ± 0.0')
+        >>> folder.cleanup()
     """
     rows, table = study.done, []
     for axis in (a for a in study.axes if a not in ("case", split)):
@@ -136,7 +263,42 @@ def effects(study: Study, split: str | None) -> list[dict[str, str]]:
 
 
 def group_table(study: Study) -> list[dict[str, str]]:
-    """One row per group: runs done, parameters, scores at each budget with 95% intervals, AUC, steps to threshold."""
+    """One row per group: runs done, parameters, scores at each budget with 95% intervals, AUC, steps to threshold.
+
+    Args:
+        study: The study.
+
+    Returns:
+        One row per group, in the sweep's order, its values as text (the report's table).
+
+    Examples:
+        A study as `ncap-sweep` leaves it, written by hand (two inits × two seeds, each run's log and result):
+
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep import load_sweep, run_directory, write_summary
+        >>> from rl.sweep.backends import write_result
+        >>> from rl.trainer import Run
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> study = pathlib.Path(folder.name)
+        >>> _ = (study / "sweep.yaml").write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 2000},
+        ...     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2, "summary": {"budgets": [1000], "threshold": 900}}))
+        >>> sweep = load_sweep(study / "sweep.yaml")
+        >>> for planned in sweep.runs:
+        ...     run = Run(run_directory(study, planned))
+        ...     run.path.mkdir(parents=True)
+        ...     seed = planned.config.seed
+        ...     final = 600.0 + 100 * seed if planned.config.compile["init"] == "uniform" else 900.0 + 50 * seed
+        ...     run.write_log([{"train/steps": steps, "train/seconds": steps / 100,
+        ...                     "test/episode_score/mean": final * steps / 2000} for steps in (1000, 2000)])
+        ...     write_result(run.path, {"status": "done", "initial_score": 100.0 + 10 * seed, "parameters": 4})
+        >>> _ = write_summary(sweep, study)
+        >>> from rl.report import Study, group_table
+        >>> for row in group_table(Study.read(study)):
+        ...     print(row["group"], row["runs"], row["final score"], row["steps to 900"])
+        constant 2/2 925.0 ± 317.7 2000 (2/2)
+        uniform 2/2 650.0 ± 635.3 – (0/2)
+        >>> folder.cleanup()
+    """
     table = []
     for label, members in study.groups().items():
         done = [r for r in members if r["status"] == "done"]
@@ -161,7 +323,48 @@ def _medium(cell: Row) -> str:
 
 
 def transfer_table(study: Study) -> list[dict[str, str]]:
-    """transfer.csv averaged over each group's seeds: one row per group and body, one column per medium."""
+    """transfer.csv averaged over each group's seeds: one row per group and body, one column per medium.
+
+    Args:
+        study: The study; it has a transfer.csv (`ncap-sweep` with `evaluate:`).
+
+    Returns:
+        One row per group and body: 'viscosity V' (or 'viscosity V/D' with densities) -> 'mean ± half-width', or 'n/t'.
+
+    Examples:
+        A study as `ncap-sweep` leaves it, written by hand (two inits × two seeds, each run's log and result):
+
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep import load_sweep, run_directory, write_summary
+        >>> from rl.sweep.backends import write_result
+        >>> from rl.trainer import Run
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> study = pathlib.Path(folder.name)
+        >>> _ = (study / "sweep.yaml").write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 2000},
+        ...     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2, "summary": {"budgets": [1000], "threshold": 900}}))
+        >>> sweep = load_sweep(study / "sweep.yaml")
+        >>> for planned in sweep.runs:
+        ...     run = Run(run_directory(study, planned))
+        ...     run.path.mkdir(parents=True)
+        ...     seed = planned.config.seed
+        ...     final = 600.0 + 100 * seed if planned.config.compile["init"] == "uniform" else 900.0 + 50 * seed
+        ...     run.write_log([{"train/steps": steps, "train/seconds": steps / 100,
+        ...                     "test/episode_score/mean": final * steps / 2000} for steps in (1000, 2000)])
+        ...     write_result(run.path, {"status": "done", "initial_score": 100.0 + 10 * seed, "parameters": 4})
+        >>> _ = write_summary(sweep, study)
+        >>> from rl.transfer import write_transfer
+        >>> cells = [{"run": str(run_directory(study, planned)), "label": planned.label, "links": links, "viscosity": 0.0,
+        ...           "density": None, "episodes": 5, "score_mean": score, "score_std": 0.0, "score_min": score,
+        ...           "score_max": score, "transferable": True, "reason": ""}
+        ...          for planned in sweep.runs for links in (4, 6)
+        ...          for score in [800.0 + 10 * planned.config.seed - 100 * (links - 4)]]
+        >>> _ = write_transfer(cells, study)
+        >>> from rl.report import Study, transfer_table
+        >>> transfer_table(Study.read(study))[:2]
+        [{'group': 'constant', 'links': '4', 'viscosity 0.0': '805.0 ± 63.5'},
+         {'group': 'constant', 'links': '6', 'viscosity 0.0': '605.0 ± 63.5'}]
+        >>> folder.cleanup()
+    """
     with (study.path / "transfer.csv").open() as f:
         cells = list(csv.DictReader(f))
     group_of = {r["run"]: r["group"] for r in study.rows}
@@ -179,7 +382,40 @@ def transfer_table(study: Study) -> list[dict[str, str]]:
 
 
 def score_chart(study: Study) -> bytes:
-    """Horizontal bars per group: the untrained and the final test score, mean with 95% CI over seeds."""
+    """Horizontal bars per group: the untrained and the final test score, mean with 95% CI over seeds.
+
+    Args:
+        study: The study (its finished runs).
+
+    Returns:
+        The PNG file's bytes.
+
+    Examples:
+        A study as `ncap-sweep` leaves it, written by hand (two inits × two seeds, each run's log and result):
+
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep import load_sweep, run_directory, write_summary
+        >>> from rl.sweep.backends import write_result
+        >>> from rl.trainer import Run
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> study = pathlib.Path(folder.name)
+        >>> _ = (study / "sweep.yaml").write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 2000},
+        ...     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2, "summary": {"budgets": [1000], "threshold": 900}}))
+        >>> sweep = load_sweep(study / "sweep.yaml")
+        >>> for planned in sweep.runs:
+        ...     run = Run(run_directory(study, planned))
+        ...     run.path.mkdir(parents=True)
+        ...     seed = planned.config.seed
+        ...     final = 600.0 + 100 * seed if planned.config.compile["init"] == "uniform" else 900.0 + 50 * seed
+        ...     run.write_log([{"train/steps": steps, "train/seconds": steps / 100,
+        ...                     "test/episode_score/mean": final * steps / 2000} for steps in (1000, 2000)])
+        ...     write_result(run.path, {"status": "done", "initial_score": 100.0 + 10 * seed, "parameters": 4})
+        >>> _ = write_summary(sweep, study)
+        >>> from rl.report import Study, score_chart
+        >>> score_chart(Study.read(study))[1:4]
+        b'PNG'
+        >>> folder.cleanup()
+    """
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
@@ -262,6 +498,41 @@ def report(study_dir: str | Path, split: str | None = "algo") -> list[Path]:
 
     Raises:
         ConfigError: Not a study, no such axis, or no run finished yet.
+
+    Examples:
+        A study as `ncap-sweep` leaves it, written by hand (two inits × two seeds, each run's log and result):
+
+        >>> import pathlib, tempfile, yaml
+        >>> from rl.sweep import load_sweep, run_directory, write_summary
+        >>> from rl.sweep.backends import write_result
+        >>> from rl.trainer import Run
+        >>> folder = tempfile.TemporaryDirectory()
+        >>> study = pathlib.Path(folder.name)
+        >>> _ = (study / "sweep.yaml").write_text(yaml.safe_dump({"name": "demo", "base": {"circuit": "swimmer", "steps": 2000},
+        ...     "grid": {"compile.init": ["constant", "uniform"]}, "seeds": 2, "summary": {"budgets": [1000], "threshold": 900}}))
+        >>> sweep = load_sweep(study / "sweep.yaml")
+        >>> for planned in sweep.runs:
+        ...     run = Run(run_directory(study, planned))
+        ...     run.path.mkdir(parents=True)
+        ...     seed = planned.config.seed
+        ...     final = 600.0 + 100 * seed if planned.config.compile["init"] == "uniform" else 900.0 + 50 * seed
+        ...     run.write_log([{"train/steps": steps, "train/seconds": steps / 100,
+        ...                     "test/episode_score/mean": final * steps / 2000} for steps in (1000, 2000)])
+        ...     write_result(run.path, {"status": "done", "initial_score": 100.0 + 10 * seed, "parameters": 4})
+        >>> _ = write_summary(sweep, study)
+        >>> from rl.report import report
+        >>> [path.name for path in report(study)]
+        ['curves.png', 'scores.png', 'report.md', 'report.html']
+        >>> print((study / "report.md").read_text()[:200])
+        # Study: demo
+        <BLANKLINE>
+        4 runs (4 done), 2000 environment steps each, seeds per group: 2.
+        <BLANKLINE>
+        ## Learning curves
+        <BLANKLINE>
+        ![test score vs environment steps: mean ± s.e. over seeds](curves.png)
+        ...
+        >>> folder.cleanup()
     """
     study = Study.read(study_dir)
     if split is not None and split not in study.axes:

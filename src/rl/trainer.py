@@ -162,6 +162,8 @@ class RunConfig:
         threads: Torch threads of the learner.
         tensorboard: Also log every column to RUN/tensorboard.
         device: Where the networks learn: 'cpu', 'cuda' or 'cuda:N' (the environments always step on the CPU).
+        env_spec: The `EnvSpec` that `env` gives (set on construction; `env` is written out in full).
+        algo_settings: The algorithm's settings (`CMAESConfig`, ...) with `algo_config` applied (set on construction).
 
     Examples:
         >>> from rl.trainer import RunConfig
@@ -441,6 +443,12 @@ class Run:
 
     Args:
         path: The run directory.
+
+    Attributes:
+        path: The run directory.
+        config_path: RUN/config.yaml, the run's complete config.
+        log_path: RUN/log.csv, one row per epoch.
+        checkpoints: RUN/checkpoints, one `step_N.pt` per epoch.
 
     Examples:
         >>> import tempfile

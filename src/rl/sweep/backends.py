@@ -271,6 +271,11 @@ class LocalBackend:
     Args:
         capacity: Runs at a time.
 
+    Attributes:
+        capacity: Runs at a time.
+        context: The forkserver context the runs' processes start from (it has imported the trainer).
+        processes: The running runs' processes, by key.
+
     Examples:
         Nothing starts until the first run does (`run_sweep` starts them):
 
@@ -352,6 +357,13 @@ class RayBackend:
         address: A Ray cluster to join ('auto' or HOST:PORT); None: start a local Ray for the sweep.
         capacity: Runs at a time; None: the cluster's CPUs over `threads`.
         threads: CPUs per run.
+
+    Attributes:
+        ray: The `ray` module.
+        owned: Whether this backend started Ray (and shuts it down on `close`).
+        capacity: Runs at a time.
+        task: `execute_run` as a Ray remote function.
+        refs: The running runs' task references, each with its key.
 
     Raises:
         ValueError: Ray is not installed, or the cluster cannot be reached.

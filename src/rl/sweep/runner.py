@@ -31,6 +31,12 @@ class StatusLine:
         name: The sweep's name, at the start of the line.
         stream: Where to write; None: stderr.
 
+    Attributes:
+        name: The sweep's name.
+        stream: Where the line goes.
+        live: Whether `stream` is a terminal (the line is rewritten in place).
+        last: The line shown last.
+
     Examples:
         >>> import io
         >>> from rl.sweep.runner import StatusLine
