@@ -430,8 +430,8 @@ def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: i
         >>> def act(observations):
         ...     with torch.no_grad():
         ...         return policy(torch.as_tensor(observations, dtype=torch.float32)).numpy()
-        >>> evaluate(act, config.env_spec, episodes=3, seed=0).round(2)
-        array([...])
+        >>> evaluate(act, config.env_spec, episodes=3, seed=0).round(2)  # 10-step episodes
+        array([0.  , 0.36, 5.86])
     """
     return run_episodes(act, spec, episodes, seed).scores
 
