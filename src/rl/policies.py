@@ -172,7 +172,7 @@ class CircuitActor(nn.Module):
         return self.circuit.encode(*self.circuit_inputs(observations, lambda x: x.clamp_(-1.0, 1.0), self.joint_limit,
                                                         self.max_steps / 2))
 
-    def circuit_inputs(self, observations, clip: Callable, joint_limit: float, half_episode: float) -> tuple:
+    def circuit_inputs(self, observations: Tensor | np.ndarray, clip: Callable, joint_limit: float, half_episode: float) -> tuple:
         """(joint angles in [-1, 1], step indices, control signals) from observations (B, obs_size).
 
         Torch or numpy (`clip` clamps to [-1, 1]): the time feature runs from -1 to 1 over an episode, so (f + 1) x half an
