@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 
 from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit, load_circuit_text
 from ncap_graph.compiler.population import NumpyPopulation
+from ncap_graph.compiler.weights import use_sparse
 from reference_interpreter import interpret
 
 ACTIVATIONS = ["identity", "relu", "graded", "tanh", "sigmoid"]
@@ -239,6 +240,24 @@ neurons:
 synapses:
   - {from: x, to: v, weight: 1}
 """
+
+
+def test_the_whole_connectome_population_in_numpy_steps_as_the_module_does():
+    """Its layers and gap junctions are large and sparse: the numpy population keeps them as entries (one shared
+    pattern, each member's values), and steps every member, two episodes each, as the module's per-sample path does."""
+    compiled = compile_circuit("celegans_cook2019", joints=5, execution="dense")
+    module = compiled.module.double()
+    assert all(use_sparse("auto", *layer.shape, layer.density) for layer in compiled.plan.layers)  # the entries' path
+    rng = np.random.default_rng(0)
+    theta = torch.from_numpy(module.theta.detach().numpy() * rng.uniform(0.5, 1.5, (3, module.theta.numel())))
+    x0 = rng.uniform(-1, 1, (20, 6, len(module.input_names)))
+    state, expected = module.initial_state(6), []
+    with torch.no_grad():
+        for x in torch.from_numpy(x0):
+            y, state = module.step(x, state, theta=theta.repeat_interleave(2, 0))
+            expected.append(y.numpy())
+    in_numpy = NumpyPopulation(module, theta, repeats=2)
+    np.testing.assert_allclose(np.array([in_numpy.step(x) for x in x0]), np.array(expected), rtol=1e-9, atol=1e-12)
 
 
 @pytest.mark.parametrize("method", ["exponential", "euler"])

@@ -9,6 +9,12 @@ step is the one `step.control_step` defines, executed here batch-major: the prod
 `(B, n_l, n_{l-1}) @ (B, n_{l-1}, 1)`, the bias added after, activations in place, v' = drive + update v, in the
 module's dtype. The input layer is the module's own encoding (`encoding.InputLayout`), in numpy.
 
+A large, sparse matrix (where the module's `execution='auto'` would take CSR: the whole connectome's layers and
+gap junctions, ~4% full) is kept as its entries instead, every weight set's on one shared pattern: its product is
+a gather of the columns, a multiply and a sum per row (`np.add.reduceat`), ~E x B operations against the dense
+product's n x m x B. At the whole connectome with 10 substeps a control step this made the population 3x
+faster (bench/whole_worm.py).
+
 The inputs are the module's bit for bit. The outputs equal the module's to rounding, not always bit for bit:
 numpy's products go through BLAS, which sums in another order than torch's `bmm`, and torch fuses the leaky
 update's multiply and add. Tests: random circuits against the reference interpreter (`tests/test_dynamics.py`)
@@ -18,13 +24,14 @@ and the shipped circuits against the module (`tests/rl/test_policies.py`).
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from typing import NamedTuple
 
 import numpy as np
 import torch
 
 from .module import CircuitModule
 from .step import Rows, Segments, as_slice, control_step
-from .weights import Mask
+from .weights import Mask, use_sparse
 
 __all__ = ["NumpyPopulation"]
 
@@ -67,6 +74,41 @@ def _product(weight: np.ndarray, x: np.ndarray, repeats: int) -> np.ndarray:
         return np.matmul(weight, x[:, :, None])[:, :, 0]
     sets, n = weight.shape[:2]
     return np.matmul(weight, x.reshape(sets, repeats, -1).transpose(0, 2, 1)).transpose(0, 2, 1).reshape(-1, n)
+
+
+class _Entries(NamedTuple):
+    """A population's matrices (sets, n, m) as their entries on one shared pattern, in row order."""
+
+    cols: np.ndarray  # (E,) each entry's column
+    rows: np.ndarray  # the rows that have entries
+    starts: np.ndarray  # each such row's first entry
+    values: np.ndarray  # (E, B): each sample's entries (its set's, repeated for the set's samples)
+    n: int
+
+    def product(self, x: np.ndarray) -> np.ndarray:
+        """Each sample's matrix @ its row of x (B, m), as (B, n): feature-major inside (contiguous gathers and sums)."""
+        y = np.zeros((self.n, len(x)), x.dtype)
+        if len(self.cols):
+            gathered = np.take(x.T, self.cols, axis=0)
+            gathered *= self.values
+            y[self.rows] = np.add.reduceat(gathered, self.starts, axis=0)
+        return y.T
+
+
+def _entries(weight: np.ndarray, repeats: int) -> np.ndarray | _Entries:
+    """`weight` (sets, n, m) as its entries where it is large and sparse (as `use_sparse` decides), else itself."""
+    n, m = weight.shape[1:]
+    pattern = np.any(weight != 0, axis=0)
+    if not use_sparse("auto", n, m, float(pattern.mean())):
+        return weight
+    rows, cols = np.nonzero(pattern)
+    kept, starts = np.unique(rows, return_index=True)
+    return _Entries(cols, kept, starts, np.ascontiguousarray(np.repeat(weight[:, rows, cols], repeats, axis=0).T), n)
+
+
+def _times(weight: np.ndarray | _Entries, x: np.ndarray, repeats: int) -> np.ndarray:
+    """Each sample's weight @ x, dense or from entries."""
+    return weight.product(x) if isinstance(weight, _Entries) else _product(weight, x, repeats)
 
 
 def _rows(per_set: np.ndarray, repeats: int) -> np.ndarray:
@@ -123,17 +165,17 @@ class NumpyPopulation:
         self.state: np.ndarray | None = None  # a stateful circuit's (B, state_size): v, then the delayed values' history
         layout = self._layout = module.step_layout
         if layout is None:
-            self._weights = [_array(w) for w in built.layers]
+            self._weights = [_entries(_array(w), repeats) for w in built.layers]
             self._biases = [None if b is None else _array(b).T for b in module.layer_biases()]
             feed = module.feed_layout
             self._rows = {"output_rows": None if feed.outputs_are_last_layer else np.asarray(feed.output_rows)}
             return
         leak = built.leak
-        self._weights = [_array(w) for w in leak.weights]
+        self._weights = [_entries(_array(w), repeats) for w in leak.weights]
         # (n_l, 1) shared, or (n_l, B) where the time constants scale a sample's drive rows: batch-major, (1 or B, n_l)
         self._biases = [None if b is None else _rows(_array(b).T, repeats) for b in leak.biases]
         update = leak.update  # (n, B) decay without gap junctions, else (B, n, n)
-        self._update = _rows(_array(update).T, repeats) if update.dim() == 2 else _array(update)
+        self._update = _rows(_array(update).T, repeats) if update.dim() == 2 else _entries(_array(update), repeats)
         self._initial = _array(module.initial)[:, 0]  # the state at rest
         self._rows = {rows: _index(getattr(layout, rows)) for rows in ("drive_rows", "output_rows", "tap_rows")}
         self._delay_sources = np.asarray(layout.delay_sources, dtype=np.int64)
@@ -164,7 +206,7 @@ class NumpyPopulation:
     def _feed(self, x: np.ndarray) -> np.ndarray:
         """The layers on layer 0 (B, n_0): the last layer (B, n_L)."""
         for weight, bias, segments in zip(self._weights, self._biases, self._segments, strict=True):
-            x = _product(weight, x, self.repeats)
+            x = _times(weight, x, self.repeats)
             if bias is not None:
                 x += bias
             _activate(segments, x)
@@ -234,4 +276,5 @@ class _NumpyStep:
     def advance(self, drive: np.ndarray, v: np.ndarray, reuse: bool) -> np.ndarray:  # noqa: ARG002
         population = self.population
         update = population._update
-        return drive + (_product(update, v, population.repeats) if update.ndim == 3 else update * v)
+        return drive + (update * v if isinstance(update, np.ndarray) and update.ndim == 2 else
+                        _times(update, v, population.repeats))
