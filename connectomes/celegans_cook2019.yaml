@@ -3,14 +3,15 @@
 # selection: [A-Z]* minus CEPsh*, GLR*
 # 302 neurons and 95 muscles in 138 classes; 2075 chemical and 658 electrical class pairs from data
 # class rules: ^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$; ^(?P<class>M[DV])[LR](?P<index>\d+)$; then L/R pairs
-# sharing: factorised (auto), folds dv; gains from 127 classes outside AS, AVA, AVB, DA, DB, DD, VA, VB, VD start at +-0.25
+# sharing: factorised (auto), folds dv; gains from 133 classes outside AVB, DB, VB start at +-0.25
 # signs: GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory
 name: celegans_cook2019
 description: 'Wiring from cect Cook2019HermReader.json: the cells matching [A-Z]*, grouped into classes, their chemical
   synapses weighted by synapse count x a presynaptic times a postsynaptic class''s gain (factorised sharing) and
   signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory), gap junctions
-  as conductances (on). Leaky neurons (tau 0.03 s), graded; body-wall muscles per joint, torque = MD - MV; NCAP
-  proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 101 gap junctions onto muscles.'
+  as conductances (on). Leaky neurons (tau 0.003 s, 10 substeps a control step), graded; body-wall muscles per joint,
+  torque = MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 101 gap junctions
+  onto muscles.'
 reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes.
   Nature 571:63-71; Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites.
   eLife 13:RP95402 (via cect''s OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic cell''s
@@ -18,7 +19,7 @@ reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of bot
 constants: {oscillator_period: 60}
 modules:
   head_oscillators: {default: true, doc: a square wave drives the first joint's proprioceptive classes}
-integration: {timestep: 0.03, substeps: 1, method: exponential}
+integration: {timestep: 0.03, substeps: 10, method: exponential}
 neurons:
   q: {role: input, per: joint, source: joint_angle, label: q, doc: joint angle / limit}
   osc_d: {role: input, source: oscillator, period: oscillator_period, phase: dorsal, side: dorsal, module: head_oscillators,
@@ -30,604 +31,604 @@ neurons:
   I1:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [I1L, I1R]
   I2:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [I2L, I2R]
   I3:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [I3]
   I5:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [I5]
   I6:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [I6]
   M2:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [M2L, M2R]
   M3:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [M3L, M3R]
   MC:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [MCL, MCR]
   MI:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [MI]
   NSM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [NSML, NSMR]
   M1:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [M1]
   I4:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [I4]
   M4:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [M4]
   M5:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [M5]
   RIP:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIPL, RIPR]
   ASI:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ASIL, ASIR]
   AWA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AWAL, AWAR]
   ASG:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ASGL, ASGR]
   ASE:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ASEL, ASER]
   ADF:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ADFL, ADFR]
   AWC:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AWCL, AWCR]
   ASK:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ASKL, ASKR]
   CEPV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [CEPVL, CEPVR]
   AIY:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AIYL, AIYR]
   AIA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AIAL, AIAR]
   AIZ:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AIZL, AIZR]
   RIB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIBL, RIBR]
   AIB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AIBL, AIBR]
   SAAV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SAAVL, SAAVR]
   RIA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIAL, RIAR]
   RMF:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMFL, RMFR]
   ASH:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ASHL, ASHR]
   ADL:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ADLL, ADLR]
   ASJ:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ASJL, ASJR]
   CEPD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [CEPDL, CEPDR]
   ALA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [ALA]
   PVQ:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PVQL, PVQR]
   HSN:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [HSNL, HSNR]
   AWB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AWBL, AWBR]
   AFD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AFDL, AFDR]
   ADA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ADAL, ADAR]
   RIR:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [RIR]
   AUA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AUAL, AUAR]
   RIF:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIFL, RIFR]
   RIG:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIGL, RIGR]
   AIN:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AINL, AINR]
   AVH:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVHL, AVHR]
   AVB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     rest: 1.0
     doc: 2 cells, tonic drive
     cells: [AVBL, AVBR]
   SMBD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SMBDL, SMBDR]
   SMBV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SMBVL, SMBVR]
   URYV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [URYVL, URYVR]
   OLQV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [OLQVL, OLQVR]
   AIM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AIML, AIMR]
   IL2:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [IL2L, IL2R]
   OLL:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [OLLL, OLLR]
   URX:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [URXL, URXR]
   RIV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIVL, RIVR]
   SMDV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SMDVL, SMDVR]
   BAG:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [BAGL, BAGR]
   RIH:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [RIH]
   PVP:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PVPL, PVPR]
   AVA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVAL, AVAR]
   AVF:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVFL, AVFR]
   AVD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVDL, AVDR]
   RIM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RIML, RIMR]
   RMG:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMGL, RMGR]
   AVE:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVEL, AVER]
   PVC:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PVCL, PVCR]
   AVJ:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVJL, AVJR]
   URB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [URBL, URBR]
   RIC:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RICL, RICR]
   SIBV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SIBVL, SIBVR]
   RID:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [RID]
   URAV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [URAVL, URAVR]
   AQR:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [AQR]
   IL1D:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [IL1DL, IL1DR]
   ALM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ALML, ALMR]
   RMDD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMDDL, RMDDR]
   RMD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMDL, RMDR]
   SIAD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SIADL, SIADR]
   SIAV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SIAVL, SIAVR]
   ALN:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ALNL, ALNR]
   RMH:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMHL, RMHR]
   ADE:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [ADEL, ADER]
   SMDD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SMDDL, SMDDR]
   PLN:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PLNL, PLNR]
   SAAD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SAADL, SAADR]
   RMDV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMDVL, RMDVR]
   SDQ:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SDQL, SDQR]
   FLP:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [FLPL, FLPR]
   DVA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [DVA]
   RIS:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [RIS]
   PVR:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [PVR]
   PQR:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [PQR]
   PHB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PHBL, PHBR]
   LUA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [LUAL, LUAR]
   PVN:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PVNL, PVNR]
   AVG:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [AVG]
   DA:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 9 cells
     cells: {DA1: 0.005, DA2: 0.113, DA3: 0.225, DA4: 0.329, DA5: 0.412, DA6: 0.452, DA7: 0.608, DA8: 0.729, DA9: 0.915}
   DB:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     side: dorsal
     doc: 7 cells
     cells: {DB1: 0.095, DB2: 0.237, DB3: 0.326, DB4: 0.479, DB5: 0.603, DB6: 0.724, DB7: 0.905}
@@ -635,33 +636,33 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 11 cells
     cells: {AS1: 0.0, AS2: 0.097, AS3: 0.184, AS4: 0.276, AS5: 0.321, AS6: 0.43, AS7: 0.549, AS8: 0.67, AS9: 0.785,
       AS10: 0.87, AS11: 0.929}
   BDU:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [BDUL, BDUR]
   AVM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [AVM]
   AVK:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVKL, AVKR]
   VA:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 12 cells
     cells: {VA1: 0.038, VA2: 0.093, VA3: 0.212, VA4: 0.32, VA5: 0.378, VA6: 0.438, VA7: 0.518, VA8: 0.626, VA9: 0.7,
       VA10: 0.768, VA11: 0.846, VA12: 0.934}
@@ -669,7 +670,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     side: ventral
     doc: 11 cells
     cells: {VB1: 0.043, VB2: 0.177, VB3: 0.306, VB4: 0.385, VB5: 0.445, VB6: 0.522, VB7: 0.633, VB8: 0.755, VB9: 0.815,
@@ -677,185 +678,185 @@ neurons:
   PVM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [PVM]
   PDE:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PDEL, PDER]
   PLM:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PLML, PLMR]
   DD:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 6 cells
     cells: {DD1: 0.102, DD2: 0.272, DD3: 0.407, DD4: 0.614, DD5: 0.815, DD6: 1.0}
   URYD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [URYDL, URYDR]
   SABD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [SABD]
   PVD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PVDL, PVDR]
   VD:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 13 cells
     cells: {VD1: 0.041, VD2: 0.106, VD3: 0.248, VD4: 0.345, VD5: 0.377, VD6: 0.454, VD7: 0.514, VD8: 0.603, VD9: 0.724,
       VD10: 0.785, VD11: 0.844, VD12: 0.892, VD13: 0.933}
   IL1:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [IL1L, IL1R]
   AVL:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [AVL]
   RME:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [RMEL, RMER]
   SIBD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SIBDL, SIBDR]
   PHA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PHAL, PHAR]
   PVT:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [PVT]
   PHC:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PHCL, PHCR]
   IL2D:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [IL2DL, IL2DR]
   OLQD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [OLQDL, OLQDR]
   URAD:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [URADL, URADR]
   RMED:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [RMED]
   RMEV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [RMEV]
   IL2V:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [IL2VL, IL2VR]
   IL1V:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [IL1VL, IL1VR]
   DVC:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [DVC]
   CAN:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [CANL, CANR]
   VC:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 6 cells
     cells: {VC1: 0.24, VC2: 0.261, VC3: 0.435, VC4: 0.573, VC5: 0.525, VC6: 0.67}
   DVB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [DVB]
   PVW:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [PVWL, PVWR]
   PDB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [PDB]
   PDA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 1 cell
     cells: [PDA]
   SABV:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [SABVL, SABVR]
   MV:
@@ -1049,7 +1050,7 @@ groups:
   out_BAG: {sign: excitatory, init: 0.25, doc: BAG's presynaptic gain, rule: presynaptic class}
   out_RIH: {sign: excitatory, init: 0.25, doc: RIH's presynaptic gain, rule: presynaptic class}
   out_PVP: {sign: excitatory, init: 0.25, doc: PVP's presynaptic gain, rule: presynaptic class}
-  out_AVA: {sign: excitatory, init: 1.0, doc: AVA's presynaptic gain, rule: presynaptic class}
+  out_AVA: {sign: excitatory, init: 0.25, doc: AVA's presynaptic gain, rule: presynaptic class}
   in_LUA: {sign: positive, init: 1.0, doc: LUA's postsynaptic gain, rule: postsynaptic class}
   out_AVF: {sign: unsigned, init: 0.25, doc: AVF's presynaptic gain, rule: presynaptic class}
   in_PDE: {sign: positive, init: 1.0, doc: PDE's postsynaptic gain, rule: postsynaptic class}
@@ -1092,16 +1093,16 @@ groups:
   out_PVN: {sign: excitatory, init: 0.25, doc: PVN's presynaptic gain, rule: presynaptic class}
   out_AVG: {sign: excitatory, init: 0.25, doc: AVG's presynaptic gain, rule: presynaptic class}
   in_PHA: {sign: positive, init: 1.0, doc: PHA's postsynaptic gain, rule: postsynaptic class}
-  out_A: {sign: excitatory, init: 1.0, doc: A's presynaptic gain, rule: presynaptic class}
+  out_A: {sign: excitatory, init: 0.25, doc: A's presynaptic gain, rule: presynaptic class}
   out_B: {sign: excitatory, init: 1.0, doc: B's presynaptic gain, rule: presynaptic class}
-  out_AS: {sign: excitatory, init: 1.0, doc: AS's presynaptic gain, rule: presynaptic class}
+  out_AS: {sign: excitatory, init: 0.25, doc: AS's presynaptic gain, rule: presynaptic class}
   out_BDU: {sign: unsigned, init: 0.25, doc: BDU's presynaptic gain, rule: presynaptic class}
   out_AVM: {sign: excitatory, init: 0.25, doc: AVM's presynaptic gain, rule: presynaptic class}
   out_AVK: {sign: unsigned, init: 0.25, doc: AVK's presynaptic gain, rule: presynaptic class}
   out_PVM: {sign: unsigned, init: 0.25, doc: PVM's presynaptic gain, rule: presynaptic class}
   out_PDE: {sign: excitatory, init: 0.25, doc: PDE's presynaptic gain, rule: presynaptic class}
   out_PLM: {sign: excitatory, init: 0.25, doc: PLM's presynaptic gain, rule: presynaptic class}
-  out_D: {sign: inhibitory, init: -1.0, doc: D's presynaptic gain, rule: presynaptic class}
+  out_D: {sign: inhibitory, init: -0.25, doc: D's presynaptic gain, rule: presynaptic class}
   out_SAB: {sign: excitatory, init: 0.25, doc: SAB's presynaptic gain, rule: presynaptic class}
   in_PHC: {sign: positive, init: 1.0, doc: PHC's postsynaptic gain, rule: postsynaptic class}
   out_PVD: {sign: excitatory, init: 0.25, doc: PVD's presynaptic gain, rule: presynaptic class}

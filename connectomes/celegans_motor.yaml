@@ -3,15 +3,15 @@
 # selection: AS, DA, DB, DD, VA, VB, VD, AVA, AVB
 # 73 neurons and 95 muscles in 11 classes; 59 chemical and 34 electrical class pairs from data
 # class rules: ^(?P<class>AS|DA|DB|DD|VA|VB|VC|VD)(?P<index>\d+)$; ^(?P<class>M[DV])[LR](?P<index>\d+)$; then L/R pairs
-# sharing: class (auto); every class's gains start at +-1
+# sharing: class (auto); gains from 6 classes outside AVB, DB, VB start at +-0.25
 # signs: GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory
 name: celegans_motor
 description: 'Wiring from cect Cook2019HermReader.json: the cells matching AS, DA, DB, DD, VA, VB, VD, AVA, AVB,
   grouped into classes, their chemical synapses weighted by synapse count x a learnable gain per class pair (class
   sharing) and signed by the presynaptic transmitter (GABA inhibitory, Acetylcholine excitatory, Glutamate excitatory),
-  gap junctions as conductances (on). Leaky neurons (tau 0.03 s), graded; body-wall muscles per joint, torque =
-  MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left out: 100 gap junctions onto
-  muscles.'
+  gap junctions as conductances (on). Leaky neurons (tau 0.003 s, 10 substeps a control step), graded; body-wall
+  muscles per joint, torque = MD - MV; NCAP proprioception onto DB (dorsal), VB (ventral); tonic drive: AVB. Left
+  out: 100 gap junctions onto muscles.'
 reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of both Caenorhabditis elegans sexes.
   Nature 571:63-71; Wang, Vidal, Sural et al. (2024) A neurotransmitter atlas of C. elegans males and hermaphrodites.
   eLife 13:RP95402 (via cect''s OpenWormUnifiedReader: Cook 2019 chemical synapses split by the presynaptic cell''s
@@ -19,7 +19,7 @@ reference: 'Cook, Jarrell, Brittin et al. (2019) Whole-animal connectomes of bot
 constants: {oscillator_period: 60}
 modules:
   head_oscillators: {default: true, doc: a square wave drives the first joint's proprioceptive classes}
-integration: {timestep: 0.03, substeps: 1, method: exponential}
+integration: {timestep: 0.03, substeps: 10, method: exponential}
 neurons:
   q: {role: input, per: joint, source: joint_angle, label: q, doc: joint angle / limit}
   osc_d: {role: input, source: oscillator, period: oscillator_period, phase: dorsal, side: dorsal, module: head_oscillators,
@@ -31,28 +31,28 @@ neurons:
   AVB:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     rest: 1.0
     doc: 2 cells, tonic drive
     cells: [AVBL, AVBR]
   AVA:
     role: hidden
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 2 cells
     cells: [AVAL, AVAR]
   DA:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 9 cells
     cells: {DA1: 0.005, DA2: 0.113, DA3: 0.225, DA4: 0.329, DA5: 0.412, DA6: 0.452, DA7: 0.608, DA8: 0.729, DA9: 0.915}
   DB:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     side: dorsal
     doc: 7 cells
     cells: {DB1: 0.095, DB2: 0.237, DB3: 0.326, DB4: 0.479, DB5: 0.603, DB6: 0.724, DB7: 0.905}
@@ -60,7 +60,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 11 cells
     cells: {AS1: 0.0, AS2: 0.097, AS3: 0.184, AS4: 0.276, AS5: 0.321, AS6: 0.43, AS7: 0.549, AS8: 0.67, AS9: 0.785,
       AS10: 0.87, AS11: 0.929}
@@ -68,7 +68,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 12 cells
     cells: {VA1: 0.038, VA2: 0.093, VA3: 0.212, VA4: 0.32, VA5: 0.378, VA6: 0.438, VA7: 0.518, VA8: 0.626, VA9: 0.7,
       VA10: 0.768, VA11: 0.846, VA12: 0.934}
@@ -76,7 +76,7 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     side: ventral
     doc: 11 cells
     cells: {VB1: 0.043, VB2: 0.177, VB3: 0.306, VB4: 0.385, VB5: 0.445, VB6: 0.522, VB7: 0.633, VB8: 0.755, VB9: 0.815,
@@ -85,14 +85,14 @@ neurons:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 6 cells
     cells: {DD1: 0.102, DD2: 0.272, DD3: 0.407, DD4: 0.614, DD5: 0.815, DD6: 1.0}
   VD:
     role: hidden
     per: joint
     activation: graded
-    tau: 0.03
+    tau: 0.003
     doc: 13 cells
     cells: {VD1: 0.041, VD2: 0.106, VD3: 0.248, VD4: 0.345, VD5: 0.377, VD6: 0.454, VD7: 0.514, VD8: 0.603, VD9: 0.724,
       VD10: 0.785, VD11: 0.844, VD12: 0.892, VD13: 0.933}
@@ -138,26 +138,27 @@ groups:
       pair}
   AVB_MV: {sign: excitatory, init: 1.0, doc: 'AVB -> MV chemical gain; 2 cell pairs, mean count 1', rule: class
       pair}
-  AVA_AVB: {sign: excitatory, init: 1.0, doc: 'AVA -> AVB chemical gain; 3 cell pairs, mean count 3', rule: class
+  AVA_AVB: {sign: excitatory, init: 0.25, doc: 'AVA -> AVB chemical gain; 3 cell pairs, mean count 3', rule: class
       pair}
-  AVA_AVA: {sign: excitatory, init: 1.0, doc: 'AVA -> AVA chemical gain; 2 cell pairs, mean count 9.5', rule: class
+  AVA_AVA: {sign: excitatory, init: 0.25, doc: 'AVA -> AVA chemical gain; 2 cell pairs, mean count 9.5', rule: class
       pair}
-  AVA_DA: {sign: excitatory, init: 1.0, doc: 'AVA -> DA chemical gain; 18 cell pairs, mean count 7.61', rule: class
+  AVA_DA: {sign: excitatory, init: 0.25, doc: 'AVA -> DA chemical gain; 18 cell pairs, mean count 7.61', rule: class
       pair}
-  AVA_DB: {sign: excitatory, init: 1.0, doc: 'AVA -> DB chemical gain; 5 cell pairs, mean count 2', rule: class
+  AVA_DB: {sign: excitatory, init: 0.25, doc: 'AVA -> DB chemical gain; 5 cell pairs, mean count 2', rule: class
       pair}
-  AVA_AS: {sign: excitatory, init: 1.0, doc: 'AVA -> AS chemical gain; 16 cell pairs, mean count 5.06', rule: class
+  AVA_AS: {sign: excitatory, init: 0.25, doc: 'AVA -> AS chemical gain; 16 cell pairs, mean count 5.06', rule: class
       pair}
-  AVA_VA: {sign: excitatory, init: 1.0, doc: 'AVA -> VA chemical gain; 22 cell pairs, mean count 6.59', rule: class
+  AVA_VA: {sign: excitatory, init: 0.25, doc: 'AVA -> VA chemical gain; 22 cell pairs, mean count 6.59', rule: class
       pair}
-  DA_DB: {sign: excitatory, init: 1.0, doc: 'DA -> DB chemical gain; 9 cell pairs, mean count 1.33', rule: class
+  DA_DB: {sign: excitatory, init: 0.25, doc: 'DA -> DB chemical gain; 9 cell pairs, mean count 1.33', rule: class
       pair}
-  DA_DD: {sign: excitatory, init: 1.0, doc: 'DA -> DD chemical gain; 10 cell pairs, mean count 6', rule: class pair}
-  DA_VD: {sign: excitatory, init: 1.0, doc: 'DA -> VD chemical gain; 28 cell pairs, mean count 10.3', rule: class
+  DA_DD: {sign: excitatory, init: 0.25, doc: 'DA -> DD chemical gain; 10 cell pairs, mean count 6', rule: class
       pair}
-  DA_DA: {sign: excitatory, init: 1.0, doc: 'DA -> DA chemical gain; 7 cell pairs, mean count 1.14', rule: class
+  DA_VD: {sign: excitatory, init: 0.25, doc: 'DA -> VD chemical gain; 28 cell pairs, mean count 10.3', rule: class
       pair}
-  DA_MD: {sign: excitatory, init: 1.0, doc: 'DA -> MD chemical gain; 9 cell pairs, mean count 38.4', rule: class
+  DA_DA: {sign: excitatory, init: 0.25, doc: 'DA -> DA chemical gain; 7 cell pairs, mean count 1.14', rule: class
+      pair}
+  DA_MD: {sign: excitatory, init: 0.25, doc: 'DA -> MD chemical gain; 9 cell pairs, mean count 38.4', rule: class
       pair}
   DB_AS: {sign: excitatory, init: 1.0, doc: 'DB -> AS chemical gain; 13 cell pairs, mean count 4.15', rule: class
       pair}
@@ -169,27 +170,27 @@ groups:
       pair}
   DB_MD: {sign: excitatory, init: 1.0, doc: 'DB -> MD chemical gain; 7 cell pairs, mean count 24.3', rule: class
       pair}
-  AS_DB: {sign: excitatory, init: 1.0, doc: 'AS -> DB chemical gain; 5 cell pairs, mean count 1.6', rule: class
+  AS_DB: {sign: excitatory, init: 0.25, doc: 'AS -> DB chemical gain; 5 cell pairs, mean count 1.6', rule: class
       pair}
-  AS_DD: {sign: excitatory, init: 1.0, doc: 'AS -> DD chemical gain; 8 cell pairs, mean count 2.5', rule: class
+  AS_DD: {sign: excitatory, init: 0.25, doc: 'AS -> DD chemical gain; 8 cell pairs, mean count 2.5', rule: class
       pair}
-  AS_VD: {sign: excitatory, init: 1.0, doc: 'AS -> VD chemical gain; 13 cell pairs, mean count 16.9', rule: class
+  AS_VD: {sign: excitatory, init: 0.25, doc: 'AS -> VD chemical gain; 13 cell pairs, mean count 16.9', rule: class
       pair}
-  AS_MD: {sign: excitatory, init: 1.0, doc: 'AS -> MD chemical gain; 11 cell pairs, mean count 15.8', rule: class
+  AS_MD: {sign: excitatory, init: 0.25, doc: 'AS -> MD chemical gain; 11 cell pairs, mean count 15.8', rule: class
       pair}
-  DA_AS: {sign: excitatory, init: 1.0, doc: 'DA -> AS chemical gain; 4 cell pairs, mean count 4.25', rule: class
+  DA_AS: {sign: excitatory, init: 0.25, doc: 'DA -> AS chemical gain; 4 cell pairs, mean count 4.25', rule: class
       pair}
-  VA_AVA: {sign: excitatory, init: 1.0, doc: 'VA -> AVA chemical gain; 4 cell pairs, mean count 1.5', rule: class
+  VA_AVA: {sign: excitatory, init: 0.25, doc: 'VA -> AVA chemical gain; 4 cell pairs, mean count 1.5', rule: class
       pair}
-  VA_MV: {sign: excitatory, init: 1.0, doc: 'VA -> MV chemical gain; 12 cell pairs, mean count 26.5', rule: class
+  VA_MV: {sign: excitatory, init: 0.25, doc: 'VA -> MV chemical gain; 12 cell pairs, mean count 26.5', rule: class
       pair}
-  VA_DD: {sign: excitatory, init: 1.0, doc: 'VA -> DD chemical gain; 19 cell pairs, mean count 11.4', rule: class
+  VA_DD: {sign: excitatory, init: 0.25, doc: 'VA -> DD chemical gain; 19 cell pairs, mean count 11.4', rule: class
       pair}
-  VA_VA: {sign: excitatory, init: 1.0, doc: 'VA -> VA chemical gain; 6 cell pairs, mean count 2.33', rule: class
+  VA_VA: {sign: excitatory, init: 0.25, doc: 'VA -> VA chemical gain; 6 cell pairs, mean count 2.33', rule: class
       pair}
-  VA_VB: {sign: excitatory, init: 1.0, doc: 'VA -> VB chemical gain; 17 cell pairs, mean count 2.35', rule: class
+  VA_VB: {sign: excitatory, init: 0.25, doc: 'VA -> VB chemical gain; 17 cell pairs, mean count 2.35', rule: class
       pair}
-  VA_VD: {sign: excitatory, init: 1.0, doc: 'VA -> VD chemical gain; 24 cell pairs, mean count 5.71', rule: class
+  VA_VD: {sign: excitatory, init: 0.25, doc: 'VA -> VD chemical gain; 24 cell pairs, mean count 5.71', rule: class
       pair}
   VB_MV: {sign: excitatory, init: 1.0, doc: 'VB -> MV chemical gain; 11 cell pairs, mean count 30.7', rule: class
       pair}
@@ -199,36 +200,42 @@ groups:
       pair}
   VB_VD: {sign: excitatory, init: 1.0, doc: 'VB -> VD chemical gain; 21 cell pairs, mean count 6.71', rule: class
       pair}
-  VA_AS: {sign: excitatory, init: 1.0, doc: 'VA -> AS chemical gain; 21 cell pairs, mean count 4.76', rule: class
+  VA_AS: {sign: excitatory, init: 0.25, doc: 'VA -> AS chemical gain; 21 cell pairs, mean count 4.76', rule: class
       pair}
-  DD_DA: {sign: inhibitory, init: -1.0, doc: 'DD -> DA chemical gain; 3 cell pairs, mean count 2', rule: class pair}
-  DD_MD: {sign: inhibitory, init: -1.0, doc: 'DD -> MD chemical gain; 6 cell pairs, mean count 40.5', rule: class
+  DD_DA: {sign: inhibitory, init: -0.25, doc: 'DD -> DA chemical gain; 3 cell pairs, mean count 2', rule: class
       pair}
-  DD_VD: {sign: inhibitory, init: -1.0, doc: 'DD -> VD chemical gain; 4 cell pairs, mean count 1.5', rule: class
+  DD_MD: {sign: inhibitory, init: -0.25, doc: 'DD -> MD chemical gain; 6 cell pairs, mean count 40.5', rule: class
       pair}
-  VA_DA: {sign: excitatory, init: 1.0, doc: 'VA -> DA chemical gain; 3 cell pairs, mean count 9', rule: class pair}
+  DD_VD: {sign: inhibitory, init: -0.25, doc: 'DD -> VD chemical gain; 4 cell pairs, mean count 1.5', rule: class
+      pair}
+  VA_DA: {sign: excitatory, init: 0.25, doc: 'VA -> DA chemical gain; 3 cell pairs, mean count 9', rule: class pair}
   VB_VB: {sign: excitatory, init: 1.0, doc: 'VB -> VB chemical gain; 3 cell pairs, mean count 1', rule: class pair}
-  VA_DB: {sign: excitatory, init: 1.0, doc: 'VA -> DB chemical gain; 1 cell pairs, mean count 10', rule: class pair}
-  VD_MV: {sign: inhibitory, init: -1.0, doc: 'VD -> MV chemical gain; 13 cell pairs, mean count 27.8', rule: class
+  VA_DB: {sign: excitatory, init: 0.25, doc: 'VA -> DB chemical gain; 1 cell pairs, mean count 10', rule: class
       pair}
-  VD_VA: {sign: inhibitory, init: -1.0, doc: 'VD -> VA chemical gain; 16 cell pairs, mean count 4.38', rule: class
+  VD_MV: {sign: inhibitory, init: -0.25, doc: 'VD -> MV chemical gain; 13 cell pairs, mean count 27.8', rule: class
       pair}
-  VD_VB: {sign: inhibitory, init: -1.0, doc: 'VD -> VB chemical gain; 15 cell pairs, mean count 1.87', rule: class
+  VD_VA: {sign: inhibitory, init: -0.25, doc: 'VD -> VA chemical gain; 16 cell pairs, mean count 4.38', rule: class
       pair}
-  DA_VA: {sign: excitatory, init: 1.0, doc: 'DA -> VA chemical gain; 2 cell pairs, mean count 1', rule: class pair}
-  DD_DB: {sign: inhibitory, init: -1.0, doc: 'DD -> DB chemical gain; 1 cell pairs, mean count 1', rule: class pair}
-  VD_DD: {sign: inhibitory, init: -1.0, doc: 'VD -> DD chemical gain; 10 cell pairs, mean count 2.9', rule: class
+  VD_VB: {sign: inhibitory, init: -0.25, doc: 'VD -> VB chemical gain; 15 cell pairs, mean count 1.87', rule: class
       pair}
-  VD_AVA: {sign: inhibitory, init: -1.0, doc: 'VD -> AVA chemical gain; 4 cell pairs, mean count 1.5', rule: class
+  DA_VA: {sign: excitatory, init: 0.25, doc: 'DA -> VA chemical gain; 2 cell pairs, mean count 1', rule: class pair}
+  DD_DB: {sign: inhibitory, init: -0.25, doc: 'DD -> DB chemical gain; 1 cell pairs, mean count 1', rule: class
       pair}
-  VD_VD: {sign: inhibitory, init: -1.0, doc: 'VD -> VD chemical gain; 2 cell pairs, mean count 1.5', rule: class
+  VD_DD: {sign: inhibitory, init: -0.25, doc: 'VD -> DD chemical gain; 10 cell pairs, mean count 2.9', rule: class
       pair}
-  VD_MD: {sign: inhibitory, init: -1.0, doc: 'VD -> MD chemical gain; 1 cell pairs, mean count 3', rule: class pair}
-  AS_DA: {sign: excitatory, init: 1.0, doc: 'AS -> DA chemical gain; 5 cell pairs, mean count 2.6', rule: class
+  VD_AVA: {sign: inhibitory, init: -0.25, doc: 'VD -> AVA chemical gain; 4 cell pairs, mean count 1.5', rule: class
       pair}
-  AS_AS: {sign: excitatory, init: 1.0, doc: 'AS -> AS chemical gain; 2 cell pairs, mean count 3', rule: class pair}
-  VD_AS: {sign: inhibitory, init: -1.0, doc: 'VD -> AS chemical gain; 1 cell pairs, mean count 1', rule: class pair}
-  DD_MV: {sign: inhibitory, init: -1.0, doc: 'DD -> MV chemical gain; 1 cell pairs, mean count 1', rule: class pair}
+  VD_VD: {sign: inhibitory, init: -0.25, doc: 'VD -> VD chemical gain; 2 cell pairs, mean count 1.5', rule: class
+      pair}
+  VD_MD: {sign: inhibitory, init: -0.25, doc: 'VD -> MD chemical gain; 1 cell pairs, mean count 3', rule: class
+      pair}
+  AS_DA: {sign: excitatory, init: 0.25, doc: 'AS -> DA chemical gain; 5 cell pairs, mean count 2.6', rule: class
+      pair}
+  AS_AS: {sign: excitatory, init: 0.25, doc: 'AS -> AS chemical gain; 2 cell pairs, mean count 3', rule: class pair}
+  VD_AS: {sign: inhibitory, init: -0.25, doc: 'VD -> AS chemical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
+  DD_MV: {sign: inhibitory, init: -0.25, doc: 'DD -> MV chemical gain; 1 cell pairs, mean count 1', rule: class
+      pair}
   AVB_AVB_gap: {sign: positive, init: 1.0, doc: 'AVB -> AVB electrical gain; 1 cell pairs, mean count 18', rule: class
       pair}
   AVA_AVB_gap: {sign: positive, init: 1.0, doc: 'AVA -> AVB electrical gain; 1 cell pairs, mean count 3', rule: class

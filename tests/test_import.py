@@ -348,13 +348,15 @@ def test_time_constants_are_fixed_or_learnt_per_class():
     assert fixed["neurons"]["VB"]["tau"] == 0.2 and not any(name.startswith("tau_") for name in fixed["groups"])
     learnt, _ = _motor(learn_tau=True)
     assert learnt["neurons"]["VB"]["tau"] == "tau_VB" and learnt["groups"]["tau_VB"] == {
-        "sign": "positive", "init": 0.03, "doc": "VB's time constant, s", "rule": "time constant"}
+        "sign": "positive", "init": 0.003, "doc": "VB's time constant, s", "rule": "time constant"}
+    assert learnt["integration"]["substeps"] == 10 and _motor(substeps=3)[0]["integration"]["substeps"] == 3
 
 
 def test_gains_start_at_one_and_scales_carry_the_units():
     data, _ = _motor()
-    gains = [g["init"] for name, g in data["groups"].items()]
-    assert set(gains) <= {1.0, -1.0}
+    gains = {name: g["init"] for name, g in data["groups"].items()}
+    assert set(gains.values()) <= {1.0, -1.0, 0.25, -0.25}
+    assert gains["DB_MD"] == gains["AVB_VB"] == 1.0 and gains["VD_MV"] == -0.25 and gains["VA_MV"] == 0.25  # the prior
     scales = {(s["from"], s["to"], s.get("kind", "chemical")): s["scale"] for s in data["synapses"] if "scale" in s}
     assert scales["DB", "MD", "chemical"] == pytest.approx(30 * scales["DB", "VD", "chemical"], rel=1e-3)  # 3 / 0.1
     assert scales["VB", "VB", "electrical"] < scales["DB", "VD", "chemical"]

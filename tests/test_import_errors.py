@@ -129,6 +129,7 @@ OPTION_CASES = {
     "--strength inf": (["--strength", "inf"], "--strength: expected a finite positive number, got inf"),
     "--tau inf": (["--tau", "inf"], "--tau: expected a finite positive number, got inf"),
     "--tau 0": (["--tau", "0"], "--tau: expected a finite positive number, got 0.0"),
+    "--substeps 0": (["--substeps", "0"], "--substeps: expected a whole number of at least 1, got 0"),
     "--gap-strength": (["--gap-strength=-inf"], "--gap-strength: expected a finite positive number, got -inf"),
     "--nmj-strength": (["--nmj-strength", "1e400"], "--nmj-strength: expected a finite positive number, got inf"),
     "unknown pre": (["--pair-sign", "VBX:DD=inhibitory"],

@@ -86,7 +86,8 @@ def test_a_factorised_connectome_keeps_parity(tmp_path):
     """Imported with factorised sharing (group: [out_X, in_Y]): each weight is a product of two trained factors."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CircuitWarning)
-        _, text = imported(load_dataset("cook2019"), ImportOptions(sharing="factorised"))
+        # one substep: the substeps' parity is the timed circuit's test; ten would run jNeuroML 7x longer
+        _, text = imported(load_dataset("cook2019"), ImportOptions(sharing="factorised", substeps=1))
     compiled = compile_circuit(load_circuit_text(text), joints=5)
     assert any(s.gains for s in compiled.instance.synapses)
     theta = compiled.module.theta

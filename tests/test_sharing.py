@@ -94,13 +94,15 @@ def test_the_whole_connectome_shares_factorised_gains_under_300_parameters(whole
     assert chemical["SMDD", "RIA"] == chemical["SMDV", "RIA"] == ["out_SMD", "in_RIA"]
     assert data["groups"]["out_D"]["sign"] == "inhibitory" and data["groups"]["in_M"]["sign"] == "positive"
     assert {s["group"] for s in data["synapses"] if s.get("kind") == "electrical"} == {"gap"}
-    assert "# sharing: factorised (auto), folds dv; gains from 127 classes outside" in text
+    assert "# sharing: factorised (auto), folds dv; gains from 133 classes outside AVB, DB, VB start at +-0.25" in text
 
 
-def test_the_prior_starts_classes_outside_the_motor_circuit_weak(whole):
+def test_the_prior_starts_classes_outside_the_forward_circuit_weak(whole):
+    """AVB and the B-type motor neurons at full gain; the backward circuit, the D-type neurons and the ring resting."""
     data, _ = whole
     groups = data["groups"]
-    assert groups["out_B"]["init"] == 1.0 and groups["out_D"]["init"] == -1.0 and groups["out_AVB"]["init"] == 1.0
+    assert groups["out_B"]["init"] == 1.0 and groups["out_AVB"]["init"] == 1.0
+    assert groups["out_D"]["init"] == -0.25 and groups["out_A"]["init"] == 0.25 and groups["out_AVA"]["init"] == 0.25
     assert groups["out_AIY"]["init"] == 0.25 and groups["in_AIY"]["init"] == 1.0
     everyone, _ = _whole(inactive_gain=1.0)
     assert everyone["groups"]["out_AIY"]["init"] == 1.0
@@ -182,7 +184,7 @@ def test_the_type_rule_shares_one_gain_per_cell_type_pair_and_sign(whole):
             other = factorised[synapse["from"], synapse["to"]]
             start = factorised_groups[other["group"][0]]["init"] * factorised_groups[other["group"][1]]["init"]
             assert synapse["scale"] * groups[synapse["group"]]["init"] == pytest.approx(other["scale"] * start, rel=1e-3)
-    assert "# sharing: type; chemical synapses from 127 classes outside AS, AVA" in text and "fixed factor 0.25" in text
+    assert "# sharing: type; chemical synapses from 133 classes outside AVB, DB, VB" in text and "fixed factor 0.25" in text
     assert compile_circuit(load_circuit_text(text), joints=5).n_parameters == len(groups)
 
 

@@ -481,8 +481,11 @@ def _import_parser() -> argparse.ArgumentParser:
                         help="per-joint classes sensing the previous joint's stretch, CLASS:SIDE comma-separated "
                         "(default: DB:dorsal,VB:ventral, NCAP's B-neurons, where selected; '' for none)")
     parser.add_argument("--no-oscillators", action="store_true", help="the head oscillators' module off by default")
-    parser.add_argument("--tau", type=float, default=0.03,
-                        help="time constant of every neuron class, s (default 0.03: one control step)")
+    parser.add_argument("--tau", type=float, default=0.003,
+                        help="time constant of every neuron class, s (default 0.003: a tenth of a control step)")
+    parser.add_argument("--substeps", type=int, default=10,
+                        help="integration substeps per 0.03 s control step (default 10: each neuron follows its "
+                        "input within the step)")
     parser.add_argument("--learn-tau", action="store_true", help="a learnable time constant per class (starting at --tau)")
     parser.add_argument("--strength", type=float, default=0.1,
                         help="a typical synapse's initial weight between neurons, over the mean count (default 0.1: the "
@@ -510,8 +513,8 @@ def _sharing_arguments(parser: argparse.ArgumentParser) -> None:
                         help="the type rule's table, CSV with columns cell,type (default: Cook 2019's neuron types, "
                         "sensory, interneuron, motor, pharyngeal, unknown, as cect groups them)")
     parser.add_argument("--active", metavar="CLASSES",
-                        help="classes whose gains start at +-1, comma-separated (default: the ventral-cord motor circuit "
-                        "where selected, else every class); the others' start at --inactive-gain")
+                        help="classes whose gains start at +-1, comma-separated (default: the forward-locomotion circuit "
+                        "AVB, DB, VB where selected, else every class); the others' start at --inactive-gain")
     parser.add_argument("--inactive-gain", type=float, default=0.25,
                         help="initial gain magnitude of synapses from classes not --active (default 0.25: a resting nerve ring)")
 
@@ -534,6 +537,8 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
         value = getattr(args, flag[2:].replace("-", "_"))
         if not 0 < value < math.inf:  # NaN fails too
             raise ValueError(f"{flag}: expected a finite positive number, got {value}")
+    if args.substeps < 1:
+        raise ValueError(f"--substeps: expected a whole number of at least 1, got {args.substeps}")
     folds = None if args.fold is None else [f for f in args.fold if f != "none"]
     return ImportOptions(
         cells=None if args.cells is None else _list(args.cells), exclude=_list(args.exclude),
@@ -545,6 +550,7 @@ def _import_options(args: argparse.Namespace, argv: Sequence[str] | None, output
         gap_junctions=not args.no_gap_junctions, drive=None if args.drive is None else _list(args.drive),
         proprioception=proprioception,
         oscillators=not args.no_oscillators, muscles=args.muscles, synapses=args.synapses, tau=args.tau,
+        substeps=args.substeps,
         learn_tau=args.learn_tau, strength=args.strength,
         gap_strength=args.gap_strength, nmj_strength=args.nmj_strength,
         name=args.name or output.stem, command=_command("ncap-import", argv, output))

@@ -12,8 +12,8 @@ module's dtype. The input layer is the module's own encoding (`encoding.InputLay
 A large, sparse matrix (where the module's `execution='auto'` would take CSR: the whole connectome's layers and
 gap junctions, ~4% full) is kept as its entries instead, every weight set's on one shared pattern: its product is
 a gather of the columns, a multiply and a sum per row (`np.add.reduceat`), ~E x B operations against the dense
-product's n x m x B. At the whole connectome with 10 substeps a control step this made the population 3x
-faster (bench/whole_worm.py).
+product's n x m x B: a control step of the whole connectome, 8 weight sets x 2 episodes, 4x faster
+(docs/benchmarks.md).
 
 The inputs are the module's bit for bit. The outputs equal the module's to rounding, not always bit for bit:
 numpy's products go through BLAS, which sums in another order than torch's `bmm`, and torch fuses the leaky

@@ -19,14 +19,17 @@ from .datasets import Connectome
 if TYPE_CHECKING:
     from .options import ImportOptions
 
-__all__ = ["CORD_MOTOR_NEURONS", "CORD_SIDES", "LUMPED_MUSCLES", "MOTOR_CIRCUIT", "MUSCLES_PER_ROW", "MUSCLE_CLASSES",
-           "NCAP_PROPRIOCEPTION", "default_cells", "split_lumped_muscles", "with_muscles"]
+__all__ = ["CORD_MOTOR_NEURONS", "CORD_SIDES", "FORWARD_CIRCUIT", "LUMPED_MUSCLES", "MOTOR_CIRCUIT", "MUSCLES_PER_ROW",
+           "MUSCLE_CLASSES", "NCAP_PROPRIOCEPTION", "default_cells", "split_lumped_muscles", "with_muscles"]
 
 MUSCLES_PER_ROW = 24
 MUSCLE_CLASSES = {"MD": "dorsal", "MV": "ventral"}
 NCAP_PROPRIOCEPTION = {"DB": "dorsal", "VB": "ventral"}  # the classes that sense stretch by default, where selected
 CORD_MOTOR_NEURONS = ("AS", "DA", "DB", "DD", "VA", "VB", "VD")  # the ventral cord's body-wall motor neuron classes
 MOTOR_CIRCUIT = (*CORD_MOTOR_NEURONS, "AVA", "AVB")  # classes: the ventral-cord motor circuit
+# the import's prior: the forward-locomotion circuit (B-type motor neurons, their command interneuron) starts at full
+# gain, the rest, the backward A-type/AVA and the D-type cross-inhibition among them, resting (docs/whole-worm.md)
+FORWARD_CIRCUIT = ("AVB", "DB", "VB")
 CORD_SIDES = {"AS": "D", "DA": "D", "DB": "D", "DD": "D", "VA": "V", "VB": "V", "VD": "V"}  # each class: its muscles
 LUMPED_MUSCLES = "BWM"  # White 1986's and Varshney 2011's one node for every body-wall muscle
 

@@ -37,8 +37,8 @@ from ..language.spec import plain_number
 from ..language.table import circuit_text, tabulated
 from ..plumbing import Location, did_you_mean, without_cycle_collection
 from .body import (
+    FORWARD_CIRCUIT,
     LUMPED_MUSCLES,
-    MOTOR_CIRCUIT,
     MUSCLE_CLASSES,
     MUSCLES_PER_ROW,
     NCAP_PROPRIOCEPTION,
@@ -276,7 +276,7 @@ class _Writer:
                 "modules": {"head_oscillators": {"default": self.options.oscillators,
                                                  "doc": "a square wave drives the first joint's proprioceptive classes"}}}
                if self.options.proprioception else {}),  # the oscillators drive the proprioceptive classes: none, none
-            "integration": {"timestep": 0.03, "substeps": 1, "method": "exponential"},
+            "integration": {"timestep": 0.03, "substeps": self.options.substeps, "method": "exponential"},
             "neurons": neurons,
             "groups": self.groups,
             "synapses": self.synapses,
@@ -321,7 +321,7 @@ class _Writer:
                 f"({self.sharing.rule} sharing) and signed by the presynaptic transmitter "
                 f"({'signs learnt' if o.learn_signs else _table(o.signs)}), gap junctions as conductances "
                 f"({'on' if o.gap_junctions else 'off'}). Leaky neurons (tau {'learnable per class' if o.learn_tau else o.tau}"
-                f" s), graded; body-wall "
+                f" s, {o.substeps} substeps a control step), graded; body-wall "
                 f"muscles per joint, torque = MD - MV; NCAP proprioception onto "
                 f"{', '.join(f'{k} ({v})' for k, v in o.proprioception.items()) or 'none'}; "
                 f"tonic drive: {', '.join(o.drive) or 'none'}. Left out: {dropped}.")
@@ -380,8 +380,8 @@ class _Writer:
         folds = o.folds if o.folds is not None else ["dv"] if rule == "factorised" else []
         fold = dv_folds(list(self.by_class), signs) if "dv" in folds else {}
         fold.update(explicit_folds([f for f in folds if f != "dv"], list(self.by_class), signs))
-        motor = [name for name in MOTOR_CIRCUIT if name in neurons]
-        active = o.active if o.active is not None else motor or neurons
+        forward = [name for name in FORWARD_CIRCUIT if name in neurons]
+        active = o.active if o.active is not None else forward or neurons
         check_active(active, list(self.by_class))
         labels: dict[str, str] = {}  # a class's transmitter or cell type, for the rules that share by them
         if rule == "transmitter":

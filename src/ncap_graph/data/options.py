@@ -28,7 +28,8 @@ class ImportOptions:
         ventral_muscles: The same for the ventral muscles.
         sharing: A rule of `sharing.RULES`: auto, class, factorised, transmitter, type or fixed.
         folds: `dv` and/or `NAME=A,B` folds; None: `dv` with factorised sharing.
-        active: Classes whose gains start at +-1; None: the motor circuit's where selected, else every class.
+        active: Classes whose gains start at +-1; None: the forward-locomotion circuit (AVB, DB, VB) where selected,
+            else every class.
         inactive_gain: The other classes' starting gain magnitude (with the type rule: their synapses' factor).
         cell_types: The type rule's table, a CSV of `cell,type` rows.
         signs: Transmitter -> sign (excitatory, inhibitory or unsigned).
@@ -38,7 +39,8 @@ class ImportOptions:
         drive: Classes at rest 1 (tonically active); None: AVB where selected.
         proprioception: Class -> the side whose stretch it senses; None: NCAP's B-neurons where selected.
         oscillators: NCAP's head oscillators onto the first joint's proprioceptive classes, on by default.
-        tau: Every neuron class's time constant, s (0.03: one control step).
+        tau: Every neuron class's time constant, s (0.003: a tenth of a control step).
+        substeps: Integration substeps per control step (10: a neuron follows its input within the step).
         learn_tau: A learnable time constant per class (a positive group) instead of a fixed one.
         strength: A typical chemical contact's initial weight between neurons, over the mean count.
         gap_strength: A typical gap junction's initial conductance, over the mean count.
@@ -52,7 +54,7 @@ class ImportOptions:
         >>> from ncap_graph.data.options import ImportOptions
         >>> options = ImportOptions(cells=["VB*", "DB*"], sharing="factorised", name="cord")
         >>> options.sharing, options.tau, options.signs["GABA"], options.cell_types.name
-        ('factorised', 0.03, 'inhibitory', 'cell_types.csv')
+        ('factorised', 0.003, 'inhibitory', 'cell_types.csv')
     """
 
     cells: Sequence[str] | None = None  # glob patterns on cell or class names; None: see `default_cells`
@@ -63,7 +65,7 @@ class ImportOptions:
     ventral_muscles: Sequence[str] = ()
     sharing: str = "auto"  # a rule of `sharing.RULES`
     folds: Sequence[str] | None = None  # "dv" and/or NAME=A,B folds; None: dv when the rule is factorised
-    active: Sequence[str] | None = None  # classes whose gains start at +-1; None: the motor circuit's (else every class)
+    active: Sequence[str] | None = None  # classes whose gains start at +-1; None: FORWARD_CIRCUIT's (else every class)
     inactive_gain: float = 0.25  # the other classes' gains start at +-inactive_gain (see `sharing`)
     cell_types: str | Path = CELL_TYPES  # the type rule's table, CSV cell,type
     signs: Mapping[str, str] = field(default_factory=lambda: dict(DEFAULT_SIGNS))  # transmitter -> sign
@@ -73,7 +75,10 @@ class ImportOptions:
     drive: Sequence[str] | None = None  # classes at rest 1; None: AVB where selected
     proprioception: Mapping[str, str] | None = None  # class -> side sensing stretch; None: NCAP_PROPRIOCEPTION's selected
     oscillators: bool = True  # NCAP's head oscillators onto the first joint's proprioceptive classes
-    tau: float = 0.03  # time constant of every neuron class, s: one control step (at 0.1 s the circuit lags the body)
+    # Fast neurons on substeps: each follows its input within the control step, as NCAP's memoryless ones do; at one
+    # substep a leaky neuron answers a step late, which costs the trained circuit ~45 points (docs/whole-worm.md)
+    tau: float = 0.003  # time constant of every neuron class, s
+    substeps: int = 10  # integration substeps per 0.03 s control step
     learn_tau: bool = False  # a learnable time constant per class (a positive group) instead of a fixed one
     strength: float = 0.1  # a typical chemical contact's initial weight between neurons (over the mean count)
     gap_strength: float = 0.01  # a typical gap junction's initial conductance (over the mean count)
