@@ -13,7 +13,7 @@ A large, sparse matrix (where the module's `execution='auto'` would take CSR: th
 gap junctions, ~4% full) is kept as its entries instead, every weight set's on one shared pattern: its product is
 a gather of the columns, a multiply and a sum per row (`np.add.reduceat`), ~E x B operations against the dense
 product's n x m x B: a control step of the whole connectome, 8 weight sets x 2 episodes, 4x faster
-(docs/benchmarks.md).
+(docs/whole-worm.md, "Speed and memory").
 
 The inputs are the module's bit for bit. The outputs equal the module's to rounding, not always bit for bit:
 numpy's products go through BLAS, which sums in another order than torch's `bmm`, and torch fuses the leaky
