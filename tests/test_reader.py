@@ -7,7 +7,8 @@ import pytest
 
 from ncap_graph.language.errors import CircuitError
 from ncap_graph.language.source import load_located
-from ncap_graph.reader import EXPECTED, MUST_BE, TAKES, Reader, describe, got, out_of_range
+from ncap_graph.reader import EXPECTED, MUST_BE, TAKES, Reader
+from ncap_graph.values import describe, got, out_of_range
 from rl.errors import ConfigError
 
 TEXT = """\

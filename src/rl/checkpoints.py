@@ -24,7 +24,8 @@ from .algos.base import deterministic_actions
 from .envs import EnvSpec, retime
 from .errors import ConfigError
 from .policies import CircuitActor
-from .trainer import CheckpointWarning, Run, RunConfig, build_policy
+from .run import CheckpointWarning, Run
+from .trainer import RunConfig, build_policy
 
 __all__ = ["NotTransferable", "Policy", "load_policy", "read_checkpoint"]
 

@@ -12,7 +12,8 @@ from ncap_graph.language.source import load_plain
 from ncap_graph.plumbing import run_cli
 
 from .envs.spec import ENVS, REWARDS, TARGETS
-from .trainer import ALGORITHMS, RunConfig, TrainingError, train
+from .episodes import TrainingError
+from .trainer import ALGORITHMS, RunConfig, train
 
 __all__ = ["train_main"]
 
@@ -131,7 +132,7 @@ def train_main(argv: Sequence[str] | None = None) -> int:
 
         >>> import tempfile
         >>> from rl.cli import train_main
-        >>> from rl.trainer import Run
+        >>> from rl.run import Run
         >>> out = tempfile.TemporaryDirectory()
         >>> train_main(["--circuit", "swimmer", "--out", out.name, "--links", "4", "--time-limit", "0.3",
         ...             "--steps", "40", "--epoch-steps", "40", "--test-episodes", "1",

@@ -23,11 +23,11 @@ import torch
 from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .checkpoints import load_policy
+from .episodes import evaluate
 from .errors import ConfigError
 from .neuron_lesions import neuron_figure, neuron_rows
 from .plot import png_bytes
 from .policies import CircuitActor
-from .trainer import evaluate
 
 if TYPE_CHECKING:  # matplotlib loads only to draw
     from matplotlib.figure import Figure

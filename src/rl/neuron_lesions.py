@@ -26,10 +26,10 @@ from ncap_graph.plumbing import Location
 
 from .checkpoints import load_policy
 from .envs import EnvSpec
+from .episodes import run_episodes
 from .errors import ConfigError
 from .plot import PALETTE
 from .policies import CircuitActor
-from .trainer import run_episodes
 
 if TYPE_CHECKING:  # matplotlib loads only to draw
     from matplotlib.figure import Figure

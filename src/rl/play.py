@@ -21,7 +21,7 @@ from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 from .activity import ActivityRecorder
 from .checkpoints import load_policy
 from .envs import EnvSpec, flatten_observation, make_env
-from .trainer import Run
+from .run import Run
 
 FRAME_SIZE = (240, 320)  # height, width
 OVERLAY_BOX = (40, 184)  # height, width of the top-left corner the overlay draws in; nothing outside changes

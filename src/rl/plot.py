@@ -19,7 +19,8 @@ import numpy as np
 from ncap_graph.plumbing import Location, atomic_write_bytes, did_you_mean, run_cli
 
 from .errors import ConfigError
-from .trainer import Run, RunConfig
+from .run import Run
+from .trainer import RunConfig
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -64,7 +65,8 @@ def group_runs(paths: Sequence[str | Path]) -> dict[str, list[Run]]:
 
         >>> import tempfile, yaml
         >>> from pathlib import Path
-        >>> from rl.trainer import Run, RunConfig
+        >>> from rl.run import Run
+        >>> from rl.trainer import RunConfig
         >>> out = tempfile.TemporaryDirectory()
         >>> def fake_run(name, **settings):
         ...     run = Run(Path(out.name) / name)
@@ -122,7 +124,8 @@ def plot(paths: Sequence[str | Path], metric: str = "test/episode_score/mean", x
 
         >>> import tempfile, yaml
         >>> from pathlib import Path
-        >>> from rl.trainer import Run, RunConfig
+        >>> from rl.run import Run
+        >>> from rl.trainer import RunConfig
         >>> out = tempfile.TemporaryDirectory()
         >>> def fake_run(name, **settings):
         ...     run = Run(Path(out.name) / name)
@@ -164,7 +167,8 @@ def plot_groups(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode
 
         >>> import tempfile, yaml
         >>> from pathlib import Path
-        >>> from rl.trainer import Run, RunConfig
+        >>> from rl.run import Run
+        >>> from rl.trainer import RunConfig
         >>> out = tempfile.TemporaryDirectory()
         >>> def fake_run(name, **settings):
         ...     run = Run(Path(out.name) / name)
@@ -208,7 +212,8 @@ def figure(groups: Mapping[str, Sequence[Run]], metric: str = "test/episode_scor
 
         >>> import tempfile, yaml
         >>> from pathlib import Path
-        >>> from rl.trainer import Run, RunConfig
+        >>> from rl.run import Run
+        >>> from rl.trainer import RunConfig
         >>> out = tempfile.TemporaryDirectory()
         >>> def fake_run(name, **settings):
         ...     run = Run(Path(out.name) / name)

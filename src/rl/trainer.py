@@ -6,7 +6,6 @@ Everything downstream (play, eval, plot, sweep) reads run directories and nothin
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import math
 import re
@@ -14,18 +13,17 @@ import sys
 import time
 import typing
 import warnings
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import torch
 import yaml
 from torch import nn
 from tqdm import tqdm
 
-from ncap_graph import CircuitWarning, compile_circuit, save_artifact
+from ncap_graph import compile_circuit, save_artifact
 from ncap_graph.language.source import load_plain, read_source
 from ncap_graph.plumbing import LocatedError, Location, atomic_torch_save, atomic_write_bytes
 from ncap_graph.reader import MUST_BE, Reader
@@ -35,11 +33,13 @@ from .algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig
 from .algos.evolution import CMAES, ES, CMAESConfig, ESConfig
 from .algos.ppo import PPO, PPOConfig
 from .algos.settings import SettingError
-from .envs import EnvSpec, VectorEnv
+from .envs import EnvSpec
 from .envs.navigate import summarize
+from .episodes import TEST_SEED_OFFSET, TrainingError, run_episodes
 from .errors import ConfigError
 from .networks import Critic, GaussianActor, MeanMLP, ObservationNormalizer
 from .policies import CircuitActor, load_circuit_model
+from .run import CheckpointWarning, Run
 
 ALGORITHMS: dict[str, tuple[type, type]] = {
     "cmaes": (CMAES, CMAESConfig),
@@ -54,24 +54,15 @@ MODELS = ("circuit", "mlp")
 # compile_circuit's options a run may set: the body gives the joints, and training always runs dense
 COMPILE_OPTIONS = [name for name in typing.get_type_hints(compile_circuit)
                    if name not in ("circuit", "joints", "execution", "return")]
-TEST_SEED_OFFSET = 1_000_003  # test episodes are seeded seed + this: never the training episodes' seeds
-CHECKPOINT_KEYS = ("algo", "policy", "log_rows")  # what resuming and acting read from a checkpoint
 
 __all__ = [
     "ALGORITHMS",
     "MODELS",
-    "TEST_SEED_OFFSET",
-    "CheckpointWarning",
-    "Episodes",
-    "Run",
     "RunConfig",
     "StepsWarning",
-    "TrainingError",
     "build",
     "build_policy",
-    "evaluate",
     "planned_steps",
-    "run_episodes",
     "train",
 ]
 
@@ -97,44 +88,6 @@ class StepsWarning(UserWarning):
     """
 
 
-class TrainingError(RuntimeError):
-    """Training cannot go on (a NaN in a loss or an action); the last good checkpoint is kept.
-
-    Examples:
-        >>> import numpy as np
-        >>> from rl.envs.spec import EnvSpec
-        >>> from rl.trainer import run_episodes
-        >>> spec = EnvSpec(links=4, time_limit=0.3)
-        >>> run_episodes(lambda observations: np.full((len(observations), 3), np.nan), spec, episodes=1, seed=0)
-        Traceback (most recent call last):
-        rl.trainer.TrainingError: the policy produced a NaN or infinite action
-    """
-
-
-class CheckpointWarning(CircuitWarning):
-    """A damaged checkpoint was passed over for the newest readable one.
-
-    Loading the 'last' policy (`rl.checkpoints.load_policy`) warns and uses that one; resuming (`train(..., resume=True)`)
-    also sets the damaged file aside, as `step_N.pt.damaged`.
-
-    Examples:
-        >>> import tempfile, warnings
-        >>> from rl.checkpoints import load_policy
-        >>> from rl.trainer import RunConfig, train
-        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3}, steps=40, epoch_steps=40,
-        ...                    test_episodes=1, algo_config={"population": 4, "episodes": 1, "workers": 0})
-        >>> out = tempfile.TemporaryDirectory()
-        >>> run = train(config, out.name, progress=False)
-        >>> _ = run.checkpoint(80).write_bytes(b"cut short")  # a save that never finished
-        >>> with warnings.catch_warnings(record=True) as caught:
-        ...     warnings.simplefilter("always")
-        ...     policy = load_policy(run.path)
-        >>> policy.step, caught[0].category.__name__
-        (40, 'CheckpointWarning')
-        >>> print(str(caught[0].message).replace(out.name, "RUN"))
-        RUN/checkpoints/step_80.pt: cannot read the checkpoint (UnpicklingError); using step 40, the newest readable one
-        >>> out.cleanup()
-    """
 
 
 @dataclass
@@ -347,226 +300,6 @@ def build(config: RunConfig) -> tuple[Algorithm, nn.Module]:
     return PPO(actor, critic, normalizer, spec, config.algo_settings, config.seed, device=device), policy
 
 
-@dataclass(frozen=True)
-class Episodes:
-    """Test episodes of a policy: their scores and the task's per-episode metrics (by `EnvSpec.metric_names`).
-
-    Attributes:
-        scores: (episodes,) each episode's score.
-        metrics: Name -> (episodes,) the task's per-episode metrics; empty for the swim task.
-
-    Examples:
-        >>> import numpy as np
-        >>> from rl.envs.spec import EnvSpec
-        >>> from rl.trainer import run_episodes
-        >>> spec = EnvSpec(env="navigate", links=4, time_limit=0.3)
-        >>> episodes = run_episodes(lambda observations: np.zeros((len(observations), 3)), spec, episodes=2, seed=0)
-        >>> episodes.scores.round(2), sorted(episodes.metrics)
-        (array([0.96, 4.83]), ['final_distance', 'targets_reached', 'time_to_reach'])
-    """
-
-    scores: np.ndarray  # (episodes,)
-    metrics: dict[str, np.ndarray]  # name -> (episodes,); empty for the swim task
-
-
-def run_episodes(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int | Sequence[int]) -> Episodes:
-    """`episodes` test episodes of the deterministic policy, all run side by side.
-
-    Episode e in environment `seed + e`, or `seed[e]` (a population's members playing the same episodes).
-
-    Args:
-        act: Actions (n, action_size) for observations (n, obs_size).
-        spec: The environment.
-        episodes: Episodes to play.
-        seed: The first episode's seed, or one seed per episode.
-
-    Returns:
-        Their scores and the task's per-episode metrics.
-
-    Raises:
-        TrainingError: The policy produced a NaN or infinite action.
-
-    Examples:
-        >>> import numpy as np
-        >>> from rl.envs.spec import EnvSpec
-        >>> from rl.trainer import run_episodes
-        >>> spec = EnvSpec(links=4, time_limit=0.3)  # 10 steps
-        >>> still = lambda observations: np.zeros((len(observations), spec.action_size))  # never moves
-        >>> run_episodes(still, spec, episodes=2, seed=0)
-        Episodes(scores=array([0., 0.]), metrics={})
-    """
-    with VectorEnv(spec, episodes, seed=seed, workers=0) as env:  # in-process: no worker start-up per test
-        observations, scores = env.reset(), np.zeros(episodes)
-        for _ in range(spec.max_steps):
-            actions = act(observations)
-            if not np.isfinite(actions).all():
-                raise TrainingError("the policy produced a NaN or infinite action")
-            result = env.step(actions)
-            scores += result.rewards
-            observations = result.observations
-    return Episodes(scores, dict(zip(spec.metric_names, result.episode_metrics.T, strict=True)))
-
-
-def evaluate(act: Callable[[np.ndarray], np.ndarray], spec: EnvSpec, episodes: int, seed: int) -> np.ndarray:
-    """Scores of `episodes` test episodes of the deterministic policy, all run side by side.
-
-    Args:
-        act: Actions (n, action_size) for observations (n, obs_size).
-        spec: The environment.
-        episodes: Episodes to play.
-        seed: Episode e is seeded `seed + e`.
-
-    Returns:
-        (episodes,) the scores.
-
-    Raises:
-        TrainingError: The policy produced a NaN or infinite action.
-
-    Examples:
-        >>> import torch
-        >>> from rl.trainer import RunConfig, build_policy, evaluate
-        >>> config = RunConfig(circuit="swimmer", env={"links": 4, "time_limit": 0.3})
-        >>> policy, _ = build_policy(config)  # the untrained circuit
-        >>> def act(observations):
-        ...     with torch.no_grad():
-        ...         return policy(torch.as_tensor(observations, dtype=torch.float32)).numpy()
-        >>> evaluate(act, config.env_spec, episodes=3, seed=0).round(2)  # 10-step episodes
-        array([0.  , 0.36, 5.86])
-    """
-    return run_episodes(act, spec, episodes, seed).scores
-
-
-class Run:
-    """A run directory: its config, log and checkpoints.
-
-    Nothing is read or made on construction: a `Run` names the files (`train` makes them).
-
-    Args:
-        path: The run directory.
-
-    Attributes:
-        path: The run directory.
-        config_path: RUN/config.yaml, the run's complete config.
-        log_path: RUN/log.csv, one row per epoch.
-        checkpoints: RUN/checkpoints, one `step_N.pt` per epoch.
-
-    Examples:
-        >>> import tempfile
-        >>> from rl.trainer import Run
-        >>> out = tempfile.TemporaryDirectory()
-        >>> run = Run(out.name)
-        >>> run.config_path.name, run.checkpoint(40).name, run.checkpoint_steps(), run.read_log()
-        ('config.yaml', 'step_40.pt', [], [])
-        >>> run.write_log([{"train/steps": 40, "test/episode_score/mean": 2.5}])
-        >>> run.read_log()
-        [{'train/steps': '40', 'test/episode_score/mean': '2.5'}]
-        >>> run.newest_readable_checkpoint()
-        Traceback (most recent call last):
-        rl.errors.ConfigError: .../checkpoints: the run has no checkpoint yet
-        >>> run.checkpoints.mkdir()
-        >>> _ = run.checkpoint(40).write_bytes(b"garbage")
-        >>> run.load_checkpoint(40)
-        Traceback (most recent call last):
-        rl.errors.ConfigError: .../checkpoints/step_40.pt: cannot read the checkpoint (UnpicklingError)
-        >>> out.cleanup()
-    """
-
-    def __init__(self, path: str | Path):
-        self.path = Path(path)
-        self.config_path = self.path / "config.yaml"
-        self.log_path = self.path / "log.csv"
-        self.checkpoints = self.path / "checkpoints"
-
-    def checkpoint_steps(self) -> list[int]:
-        """The steps that have a checkpoint, oldest first.
-
-        Returns:
-            The steps of the files `checkpoints/step_N.pt`, sorted.
-        """
-        return sorted(int(p.stem.removeprefix("step_")) for p in self.checkpoints.glob("step_*.pt"))
-
-    def checkpoint(self, step: int) -> Path:
-        """The checkpoint file of `step`.
-
-        Args:
-            step: The environment steps trained when it was saved.
-
-        Returns:
-            Its path, `checkpoints/step_N.pt` (whether or not it exists).
-        """
-        return self.checkpoints / f"step_{step}.pt"
-
-    def load_checkpoint(self, step: int) -> dict[str, Any]:
-        """A checkpoint's plain data (no code runs on load), mapped to the CPU.
-
-        So a GPU run's checkpoints load on any machine (`load_state_dict` moves them to the algorithm's device); a damaged file
-        (truncated, empty, garbage, or a torch file that is no checkpoint) is a located error.
-
-        Args:
-            step: The checkpoint's step.
-
-        Returns:
-            Its data: 'algo' (the algorithm's state), 'policy' (the policy's state dict), 'log_rows' (log rows at the time).
-
-        Raises:
-            ConfigError: The file is missing, unreadable or no checkpoint.
-        """
-        path = self.checkpoint(step)
-        try:
-            state = torch.load(path, map_location="cpu", weights_only=True)
-        except Exception as exc:  # torch raises many types for a damaged or foreign file
-            raise ConfigError(Location(str(path)), f"cannot read the checkpoint ({type(exc).__name__})") from None
-        missing = [key for key in CHECKPOINT_KEYS if not isinstance(state, dict) or key not in state]
-        if missing:
-            raise ConfigError(Location(str(path)), f"not a checkpoint (no {', '.join(map(repr, missing))})")
-        return state
-
-    def newest_readable_checkpoint(self) -> tuple[int, dict[str, Any], list[ConfigError]]:
-        """The newest checkpoint that can be read, its data, and why each newer one cannot.
-
-        A save cut short costs an epoch, not the run. A located error when there is none, or none can be read.
-
-        Returns:
-            The step, its data (as `load_checkpoint`'s), and the errors of the newer damaged ones, newest first.
-
-        Raises:
-            ConfigError: The run has no checkpoint, or none can be read.
-        """
-        damaged: list[ConfigError] = []
-        for step in reversed(self.checkpoint_steps()):
-            try:
-                return step, self.load_checkpoint(step), damaged
-            except LocatedError as error:
-                damaged.append(error)
-        if not damaged:
-            raise ConfigError(Location(str(self.checkpoints)), "the run has no checkpoint yet")
-        reasons = "; ".join(f"{Path(str(error.location.file)).name}: {error.message}" for error in reversed(damaged))
-        raise ConfigError(Location(str(self.checkpoints)), "no checkpoint of the run can be read", reasons)
-
-    def read_log(self) -> list[dict[str, str]]:
-        """log.csv's rows (none before the first epoch).
-
-        Returns:
-            One mapping per epoch, column -> the text log.csv holds.
-        """
-        if not self.log_path.exists():
-            return []
-        with self.log_path.open() as f:
-            return list(csv.DictReader(f))
-
-    def write_log(self, rows: list[dict[str, Any]]) -> None:
-        """Rewrite the whole log atomically (it is small: one row per epoch).
-
-        Args:
-            rows: One mapping per epoch; the columns are every key in order of appearance.
-        """
-        columns = list(dict.fromkeys(key for row in rows for key in row))
-        tmp = self.log_path.with_suffix(".csv.tmp")
-        with tmp.open("w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=columns)
-            writer.writeheader()
-            writer.writerows(rows)
-        tmp.replace(self.log_path)
 
 
 def train(config: RunConfig, out: str | Path, resume: bool = False, progress: bool = True,

@@ -29,9 +29,11 @@ from ncap_graph.plumbing import Location, atomic_write_bytes, run_cli
 
 from .checkpoints import NotTransferable, Policy, load_policy, read_checkpoint
 from .envs import EnvSpec
+from .episodes import TrainingError, evaluate
 from .errors import ConfigError
 from .plot import png_bytes
-from .trainer import Run, RunConfig, TrainingError, evaluate
+from .run import Run
+from .trainer import RunConfig
 from .workers import process_context  # forkserver (spawn where there is none), as the environment workers
 
 if TYPE_CHECKING:  # matplotlib loads only to draw: the pool's workers never import it

@@ -13,9 +13,9 @@ from dm_control.utils import rewards
 from conftest import SWIMMER
 from rl.envs import EnvSpec, StepResult, VectorEnv
 from rl.envs.batched import SwimmerBatch
+from rl.episodes import run_episodes
 from rl.errors import ConfigError
 from rl.policies import CircuitActor, load_circuit_model
-from rl.trainer import run_episodes
 
 SPECS = {  # 30-step episodes unless the episode length is the point; the runs below cross into new episodes
     "swim, 4 links": EnvSpec(links=4, time_limit=0.9),

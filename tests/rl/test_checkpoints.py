@@ -10,7 +10,8 @@ from ncap_graph import compile_circuit, load_artifact, save_artifact
 from rl.checkpoints import NotTransferable, load_policy
 from rl.envs import EnvSpec
 from rl.errors import ConfigError
-from rl.trainer import CheckpointWarning, RunConfig, train
+from rl.run import CheckpointWarning
+from rl.trainer import RunConfig, train
 
 TINY = {"links": 4, "time_limit": 0.3}
 CMAES = {"population": 4, "episodes": 1, "workers": 0}

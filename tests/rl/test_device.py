@@ -11,7 +11,8 @@ from conftest import SWIMMER
 from ncap_graph.plumbing import run_cli
 from rl.cli import train_main
 from rl.errors import ConfigError
-from rl.trainer import Run, RunConfig, build, train
+from rl.run import Run
+from rl.trainer import RunConfig, build, train
 
 TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
 TIMING = ("train/seconds", "train/steps_per_second")

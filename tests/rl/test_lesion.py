@@ -14,10 +14,11 @@ from ncap_graph.compiler.lesions import lesion_targets, silencing
 from ncap_graph.plumbing import run_cli
 from rl.algos.base import deterministic_actions
 from rl.checkpoints import load_policy
+from rl.episodes import evaluate
 from rl.lesion import lesion_main, lesion_rows
 from rl.neuron_lesions import neuron_rows
 from rl.policies import CircuitActor
-from rl.trainer import RunConfig, evaluate, train
+from rl.trainer import RunConfig, train
 
 TINY = {"links": 4, "time_limit": 1.5}
 

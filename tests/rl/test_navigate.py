@@ -13,10 +13,11 @@ from ncap_graph import CircuitError, compile_circuit
 from ncap_graph.plumbing import run_cli
 from rl.envs import EnvSpec, VectorEnv, flatten_observation, make_env
 from rl.envs.navigate import REACH_BONUS, summarize, target_radius
+from rl.episodes import run_episodes
 from rl.errors import ConfigError
 from rl.paths import paths_main, wilson_interval
 from rl.policies import CircuitActor, load_circuit_model
-from rl.trainer import RunConfig, run_episodes, train
+from rl.trainer import RunConfig, train
 
 NAVIGATE = ROOT / "connectomes" / "swimmer_navigate.yaml"
 LINEAR = ROOT / "connectomes" / "swimmer_navigate_linear.yaml"

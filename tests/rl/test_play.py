@@ -13,7 +13,8 @@ from ncap_graph.plumbing import run_cli
 from rl import play
 from rl.activity import Recording
 from rl.play import play_main
-from rl.trainer import Run, RunConfig, train
+from rl.run import Run
+from rl.trainer import RunConfig, train
 
 
 def train_tiny_run(path: Path, time_limit: float = 0.3, options: dict | None = None) -> Run:

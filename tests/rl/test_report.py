@@ -7,7 +7,8 @@ from matplotlib.image import imread
 
 from conftest import SWEEP_BASE
 from ncap_graph.plumbing import run_cli
-from rl.report import Estimate, Study, effects, report_main
+from rl.report import report_main
+from rl.study import Estimate, Study, effects
 from rl.sweep import read_summary, sweep_main
 
 SWEEP = """\

@@ -11,6 +11,7 @@ from ncap_graph.plumbing import run_cli
 from rl import sweep as sweep_module
 from rl.algos.evolution import CMAES
 from rl.errors import ConfigError
+from rl.run import Run
 from rl.sweep import (
     TIMING,
     LocalBackend,
@@ -23,7 +24,7 @@ from rl.sweep import (
     sweep_main,
     write_summary,
 )
-from rl.trainer import Run, RunConfig, train
+from rl.trainer import RunConfig, train
 
 BASE = SWEEP_BASE
 TINY = BASE + """\

@@ -14,9 +14,11 @@ from ncap_graph import compile_circuit, load_artifact, save_artifact
 from ncap_graph.plumbing import run_cli
 from rl import trainer
 from rl.cli import train_main
+from rl.episodes import TrainingError
 from rl.errors import ConfigError
 from rl.policies import CircuitActor
-from rl.trainer import CheckpointWarning, Run, RunConfig, TrainingError, build, planned_steps, train
+from rl.run import CheckpointWarning, Run
+from rl.trainer import RunConfig, build, planned_steps, train
 
 TINY = {"links": 4, "time_limit": 0.3}  # 10-step episodes
 TIMING = ("train/seconds", "train/steps_per_second")

@@ -9,7 +9,8 @@ import pytest
 
 from conftest import SWIMMER
 from ncap_graph.plumbing import run_cli
-from rl.trainer import CheckpointWarning, Run, RunConfig, train
+from rl.run import CheckpointWarning, Run
+from rl.trainer import RunConfig, train
 from rl.transfer import COLUMNS, eval_main, heatmap_figure, transfer_rows
 
 BODIES, VISCOSITIES, EPISODES = [4, 6], [0.0, 0.1], 2

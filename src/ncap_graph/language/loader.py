@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from ..plumbing import Location, without_cycle_collection
-from ..reader import got, is_count, kind
+from ..values import got, is_count, kind
 from .errors import CircuitError, CircuitWarning
 from .neurons import NeuronSections
 from .source import line_of, load_located, read_source

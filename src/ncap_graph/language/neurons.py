@@ -8,7 +8,8 @@ from collections.abc import Mapping
 from typing import Any
 
 from ..plumbing import Location, did_you_mean
-from ..reader import Reader, got, is_count, is_number
+from ..reader import Reader
+from ..values import got, is_count, is_number
 from .errors import CircuitError
 from .source import line_of
 from .spec import ACTIVATIONS, ROLES, SIDES, SIGNS, SOURCES, Circuit, Group, NeuronClass, Source

@@ -7,7 +7,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from ..plumbing import Location, did_you_mean
-from ..reader import got, is_int, is_number, kind
+from ..values import got, is_int, is_number, kind
 from .neurons import CircuitFields, sign_allows
 from .source import line_of
 from .spec import MAPS, SYNAPSE_KINDS, SYNAPSE_SIGNS, Circuit, Group, IndexMap, NeuronClass, Synapse

@@ -17,7 +17,7 @@ from typing import Any
 import yaml
 
 from ..plumbing import Location, did_you_mean
-from ..reader import got
+from ..values import got
 from .errors import CircuitError
 from .source import LocatedDict, LocatedList, line_of
 

@@ -24,7 +24,8 @@ from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 from ncap_graph.plumbing import LocatedError, Location, did_you_mean
-from ncap_graph.reader import MUST_BE, Reader, is_number
+from ncap_graph.reader import MUST_BE, Reader
+from ncap_graph.values import is_number
 
 from ..errors import ConfigError
 

@@ -24,7 +24,9 @@ import torch
 from ncap_graph.plumbing import atomic_write_bytes
 
 from ..checkpoints import load_policy
-from ..trainer import TEST_SEED_OFFSET, Run, RunConfig, evaluate, train
+from ..episodes import TEST_SEED_OFFSET, evaluate
+from ..run import Run
+from ..trainer import RunConfig, train
 from ..workers import process_context
 from .file import PlannedRun
 

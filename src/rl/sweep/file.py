@@ -25,7 +25,8 @@ from typing import Any
 
 from ncap_graph.language.source import LocatedDict, line_of, load_located, read_source
 from ncap_graph.plumbing import LocatedError, Location, did_you_mean
-from ncap_graph.reader import TAKES, Reader, is_count, is_int, is_number
+from ncap_graph.reader import TAKES, Reader
+from ncap_graph.values import is_count, is_int, is_number
 
 from ..envs import EnvSpec
 from ..errors import ConfigError

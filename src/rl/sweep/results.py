@@ -13,7 +13,7 @@ import numpy as np
 from ncap_graph.plumbing import Location, atomic_write_bytes
 
 from ..errors import ConfigError
-from ..trainer import Run
+from ..run import Run
 from .backends import read_result, run_directory
 from .file import Sweep
 
@@ -71,7 +71,7 @@ def run_metrics(run: Run, result: Mapping[str, Any], budgets: Sequence[int], thr
     Examples:
         >>> import tempfile
         >>> from rl.sweep.results import run_metrics
-        >>> from rl.trainer import Run
+        >>> from rl.run import Run
         >>> folder = tempfile.TemporaryDirectory()
         >>> run = Run(folder.name)
         >>> run.write_log([{"train/steps": steps, "train/seconds": steps / 100, "test/episode_score/mean": score}
