@@ -3,7 +3,8 @@
 A module the reference renders (`::: module` in docs/api/*.md) declares its public names in `__all__` (the site
 renders those only). Each public function or class has an example (`>>>`, run here as a doctest); each callable
 names every parameter under `Args:` and, returning something, says what under `Returns:` (or `Yields:`); each
-dataclass names every field under `Attributes:`. Public methods of public classes name theirs too.
+dataclass names every field it declares under `Attributes:` (inherited ones are
+its base's). Public methods of public classes name theirs too.
 """
 
 import dataclasses
@@ -73,7 +74,8 @@ def _class_gaps(where: str, cls) -> list[str]:
     doc = inspect.getdoc(cls) or ""
     gaps = []
     if dataclasses.is_dataclass(cls):
-        fields = {f.name for f in dataclasses.fields(cls) if not f.name.startswith("_")}
+        declared = set(vars(cls).get("__annotations__", {}))  # its own fields; a base dataclass documents the rest
+        fields = {f.name for f in dataclasses.fields(cls) if not f.name.startswith("_") and f.name in declared}
         missing = fields - _names_in(_section(doc, "Attributes") or "")
         if missing:
             gaps.append(f"{where}: Attributes: does not name the fields {sorted(missing)}")

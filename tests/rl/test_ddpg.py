@@ -10,7 +10,8 @@ import torch
 from torch import nn
 
 from conftest import SWIMMER
-from rl.algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig, categorical_projection, n_step_transition
+from rl.algos.ddpg import D4PG, DDPG, D4PGConfig, DDPGConfig, categorical_projection
+from rl.algos.replay import n_step_transition
 from rl.envs import EnvSpec
 from rl.networks import MeanMLP
 from rl.policies import CircuitActor, load_circuit_model
