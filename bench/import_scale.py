@@ -23,7 +23,7 @@ from pathlib import Path
 import torch
 
 from ncap_graph import compile_circuit
-from ncap_graph.cli import import_main
+from ncap_graph.import_cli import import_main
 from ncap_graph.language.errors import CircuitWarning
 
 GOAL_S = 5.0

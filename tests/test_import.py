@@ -12,13 +12,14 @@ import yaml
 
 from conftest import ROOT
 from ncap_graph import compile_circuit, load_circuit, load_circuit_text
-from ncap_graph.cli import compile_main, import_main
+from ncap_graph.cli import compile_main
 from ncap_graph.compiler.instance import instantiate, joint_of
 from ncap_graph.data.body import LUMPED_MUSCLES, MOTOR_CIRCUIT, default_cells, split_lumped_muscles
 from ncap_graph.data.classes import DEFAULT_RULES, classify
 from ncap_graph.data.datasets import DATASETS, cect_dir, load_dataset, read_csv
 from ncap_graph.data.importer import import_circuit
 from ncap_graph.data.options import ImportOptions
+from ncap_graph.import_cli import import_main
 from ncap_graph.language.errors import CircuitError, CircuitWarning
 from ncap_graph.plumbing import run_cli
 

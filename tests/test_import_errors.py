@@ -6,7 +6,7 @@ import json
 import pytest
 import yaml
 
-from ncap_graph.cli import import_main
+from ncap_graph.import_cli import import_main
 from ncap_graph.plumbing import run_cli
 
 HEADER = "pre,post,kind,count\n"
@@ -195,7 +195,7 @@ def test_a_failed_write_names_the_output_not_its_temporary_file(tmp_path, capsys
     def refuse(path, _data):
         raise PermissionError(13, "Permission denied", str(path.parent / f".{path.name}.x1y2.tmp"))
 
-    monkeypatch.setattr("ncap_graph.cli.atomic_write_bytes", refuse)
+    monkeypatch.setattr("ncap_graph.import_cli.atomic_write_bytes", refuse)
     code, err = _run(tmp_path, capsys, ["cook2019"])
     assert code == 2 and err.splitlines()[-1] == f"error: -o: cannot write {tmp_path / 'out.yaml'}: Permission denied"
     assert ".tmp" not in err and not (tmp_path / "out.yaml").exists()

@@ -204,7 +204,7 @@ def test_a_c302_network_of_graded_cells_reads_as_its_wiring(tmp_path):
 
 
 def test_ncap_import_of_a_neuroml_network_is_the_import_of_its_edge_list(tmp_path):
-    from ncap_graph.cli import import_main
+    from ncap_graph.import_cli import import_main
 
     rows = ["pre,post,kind,count,sign"] + [f"{a},{b},{'electrical' if k == 'electrical' else 'chemical'},{c},"
                                            f"{'' if k == 'electrical' else k}" for a, b, k, c in WIRING]
@@ -230,7 +230,7 @@ def test_ncap_import_of_a_neuroml_network_is_the_import_of_its_edge_list(tmp_pat
      '</continuousProjection>', "'exp2' is a expTwoSynapse, a synapse ncap-import does not read"),
 ])
 def test_what_an_import_cannot_carry_is_one_located_error(tmp_path, capsys, extra, message):
-    from ncap_graph.cli import import_main
+    from ncap_graph.import_cli import import_main
 
     path = _c302(tmp_path, extra)
     text = path.read_text().replace("<network", '<iafCell id="iaf"/>\n  <expTwoSynapse id="exp2"/>\n  <network')
@@ -248,7 +248,7 @@ def test_what_an_import_cannot_carry_is_one_located_error(tmp_path, capsys, extr
     ("<neuroml/>", "bad.nml:1: neuroml: the file has no <network>"),
 ])
 def test_an_unreadable_or_invalid_neuroml_file_is_one_located_error(tmp_path, capsys, text, message):
-    from ncap_graph.cli import import_main
+    from ncap_graph.import_cli import import_main
 
     (tmp_path / "bad.nml").write_text(text)
     assert run_cli(import_main, [str(tmp_path / "bad.nml"), "-o", str(tmp_path / "out.yaml")]) == 2

@@ -9,12 +9,13 @@ import yaml
 
 from conftest import ROOT
 from ncap_graph import CircuitError, compile_circuit, load_circuit_text
-from ncap_graph.cli import compile_main, import_main
+from ncap_graph.cli import compile_main
 from ncap_graph.compiler.pipeline import set_weights
 from ncap_graph.data.datasets import load_dataset
 from ncap_graph.data.importer import imported
 from ncap_graph.data.options import ImportOptions
 from ncap_graph.data.sharing import dv_folds
+from ncap_graph.import_cli import import_main
 from ncap_graph.language.errors import CircuitWarning
 from ncap_graph.plumbing import run_cli
 

@@ -7,8 +7,9 @@ import pytest
 import torch
 
 from ncap_graph import compile_circuit, load_circuit, load_circuit_text
-from ncap_graph.cli import compile_main, import_main
+from ncap_graph.cli import compile_main
 from ncap_graph.data import importer
+from ncap_graph.import_cli import import_main
 from ncap_graph.language.errors import CircuitError
 from ncap_graph.language.table import table_entries, table_text, tabulated
 from ncap_graph.plumbing import run_cli
