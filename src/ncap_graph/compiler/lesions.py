@@ -30,9 +30,10 @@ import numpy as np
 import torch
 
 from ..language.spec import Circuit, NeuronClass
+from .depths import within_step_graph
 from .instance import is_stateful, joint_of, node_id
 from .ir import Instance, Unit
-from .plan import Plan, within_step_graph
+from .plan import Plan
 from .weights import Mask
 
 __all__ = ["Factors", "Target", "lesion_mask", "lesion_targets", "silencing"]

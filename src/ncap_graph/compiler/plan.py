@@ -26,6 +26,7 @@ import torch
 from ..language.errors import CircuitError
 from ..language.spec import ACTIVATIONS, Circuit, Integration
 from ..plumbing import Location
+from .depths import layer_depths, within_step_graph
 from .instance import is_stateful
 from .ir import Instance, Parameter
 
@@ -312,64 +313,6 @@ def _layer(graph: nx.DiGraph, units: list[str], relayed: list[str], depth: dict[
         bias=(*(float(graph.nodes[u]["bias"]) for u in units), *(0.0 for _ in relayed)),
         rows=tuple(rows), cols=tuple(cols), slots=tuple(slots), relays=len(relayed), fan_in=len(previous),
     )
-
-
-def within_step_graph(graph: nx.DiGraph) -> tuple[nx.DiGraph, set[str]]:
-    """The graph one substep evaluates, and its sinks (outputs, drives, taps); see the module docstring.
-
-    Edges keep their attributes and name the instanced graph's edge they stand for in `origin`.
-    """
-    step = nx.DiGraph(**graph.graph)
-    sinks = {n for n, d in graph.nodes(data=True) if d["role"] == "output"}
-    for node, data in graph.nodes(data=True):
-        if data["tau"] is None:
-            step.add_node(node, **data)
-        else:  # the source keeps the neuron's name: layer 0 shows its output
-            step.add_node(node, **{**data, "role": "input", "source": "state"})
-            drive = {**data, "role": "hidden", "activation": "identity", "bias": data["rest"], "tau": None}
-            step.add_node(f"{node}:drive", **drive)
-            sinks.add(f"{node}:drive")
-    for u, v, data in graph.edges(data=True):
-        source = u
-        if data["delay"]:
-            source = f"{u}:delay{data['delay']}"
-            step.add_node(source, **{**graph.nodes[u], "role": "input", "source": "delay", "tau": None, "tap": u,
-                                     "delay": data["delay"]})
-            sinks.add(u)
-        step.add_edge(source, f"{v}:drive" if graph.nodes[v]["tau"] is not None else v, **data, origin=(u, v))
-    return step, sinks
-
-
-def layer_depths(graph: nx.DiGraph, sinks: set[str] | None = None) -> dict[str, int]:
-    """Layer of each node.
-
-    As late as possible (so a class shares a layer: b_d[0] sits with b_d[1:]), inputs at 0, and units that reach no sink (by
-    default: no output) right after their latest input.
-    """
-    if sinks is None:
-        sinks = {n for n, d in graph.nodes(data=True) if d["role"] == "output"}
-    order = list(nx.topological_sort(graph))
-    asap: dict[str, int] = {}
-    for node in order:
-        is_input = graph.nodes[node]["role"] == "input"
-        asap[node] = 0 if is_input else 1 + max((asap[p] for p in graph.predecessors(node)), default=0)
-    n_layers = max(asap.values())
-    height: dict[str, int | None] = {}  # longest path to an output; None if none is reached
-    for node in reversed(order):
-        below = [h for s in graph.successors(node) if (h := height[s]) is not None]
-        if below:
-            height[node] = 1 + max(below)
-        else:
-            height[node] = 0 if node in sinks else None
-    depth: dict[str, int] = {}
-    for node in order:
-        if graph.nodes[node]["role"] == "input":
-            depth[node] = 0
-        elif height[node] is not None:
-            depth[node] = n_layers - height[node]
-        else:
-            depth[node] = 1 + max((depth[p] for p in graph.predecessors(node)), default=0)
-    return depth
 
 
 def _input_key(graph: nx.DiGraph, sort_key):

@@ -21,8 +21,8 @@ from typing import Literal
 
 import networkx as nx
 
+from ..compiler.depths import layer_depths
 from ..compiler.instance import is_stateful
-from ..compiler.plan import layer_depths
 
 __all__ = ["ARROWHEAD", "COLOUR", "Diagram", "DiagramEdge", "DiagramNode", "LegendKey", "Shape", "Sign", "circuit_diagram",
            "label_runs", "node_label", "positions"]
