@@ -11,7 +11,7 @@ module's dtype. The input layer is the module's own encoding (`encoding.InputLay
 
 A large, sparse matrix (where the module's `execution='auto'` would take CSR: the whole connectome's layers and
 gap junctions, ~4% full) is kept as its entries instead, every weight set's on one shared pattern: its product is
-a gather of the columns, a multiply and a sum per row (`np.add.reduceat`), ~E x B operations against the dense
+a gather of the columns, a multiply and a sum per row (a CSR matrix of ones), ~E x B operations against the dense
 product's n x m x B: a control step of the whole connectome, 8 weight sets x 2 episodes, 4x faster
 (docs/whole-worm.md, "Speed and memory").
 
@@ -23,6 +23,7 @@ and the shipped circuits against the module (`tests/rl/test_policies.py`).
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping
 from typing import NamedTuple
 
@@ -80,30 +81,29 @@ class _Entries(NamedTuple):
     """A population's matrices (sets, n, m) as their entries on one shared pattern, in row order."""
 
     cols: np.ndarray  # (E,) each entry's column
-    rows: np.ndarray  # the rows that have entries
-    starts: np.ndarray  # each such row's first entry
+    sums: torch.Tensor  # (n, E) CSR of ones: row r sums its entries (a segment sum, ~2x np.add.reduceat's speed)
     values: np.ndarray  # (E, B): each sample's entries (its set's, repeated for the set's samples)
-    n: int
 
     def product(self, x: np.ndarray) -> np.ndarray:
         """Each sample's matrix @ its row of x (B, m), as (B, n): feature-major inside (contiguous gathers and sums)."""
-        y = np.zeros((self.n, len(x)), x.dtype)
-        if len(self.cols):
-            gathered = np.take(x.T, self.cols, axis=0)
-            gathered *= self.values
-            y[self.rows] = np.add.reduceat(gathered, self.starts, axis=0)
-        return y.T
+        gathered = np.take(x.T, self.cols, axis=0)
+        gathered *= self.values
+        return (self.sums @ torch.from_numpy(gathered)).numpy().T
 
 
 def _entries(weight: np.ndarray, repeats: int) -> np.ndarray | _Entries:
     """`weight` (sets, n, m) as its entries where it is large and sparse (as `use_sparse` decides), else itself."""
     n, m = weight.shape[1:]
     pattern = np.any(weight != 0, axis=0)
-    if not use_sparse("auto", n, m, float(pattern.mean())):
+    if not use_sparse("auto", n, m, float(pattern.mean())) or not pattern.any():
         return weight
     rows, cols = np.nonzero(pattern)
-    kept, starts = np.unique(rows, return_index=True)
-    return _Entries(cols, kept, starts, np.ascontiguousarray(np.repeat(weight[:, rows, cols], repeats, axis=0).T), n)
+    crow = torch.from_numpy(np.searchsorted(rows, np.arange(n + 1)))
+    with warnings.catch_warnings():  # "sparse CSR support is in beta"
+        warnings.simplefilter("ignore", UserWarning)
+        sums = torch.sparse_csr_tensor(crow, torch.arange(len(rows)), torch.ones(len(rows), dtype=torch.from_numpy(weight).dtype),
+                                       (n, len(rows)), check_invariants=False)
+    return _Entries(cols, sums, np.ascontiguousarray(np.repeat(weight[:, rows, cols], repeats, axis=0).T))
 
 
 def _times(weight: np.ndarray | _Entries, x: np.ndarray, repeats: int) -> np.ndarray:
