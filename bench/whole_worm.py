@@ -1,11 +1,12 @@
 """Training speed of the whole connectome against the NCAP swimmer, with the same algorithm, in one run.
 
-CMA-ES (its defaults: population 8, 2 episodes per candidate) trains each circuit for `--generations`
-generations in this process (`workers=0`, one torch thread), 6 links: `steps_per_second` counts environment
-steps. The whole connectome's circuit is stepped as a batched population, so its cost should hide under the
-physics: the goal (issue "The whole worm swims") is a ratio >= 0.5. Memory: the process's resident set after
-each generation of a longer whole-connectome run (`--memory-generations`); `rss_growth_mb` is the last minus
-the one after the first generation (flat: near 0).
+CMA-ES trains each circuit for `--generations` generations in this process (`workers=0`, one torch thread), 6
+links, with the same settings for both (8 candidates, 2 episodes each: the NCAP swimmer's default):
+`steps_per_second` counts environment steps. The whole connectome's circuit is stepped as a batched population,
+so its cost should hide under the physics: the goal (issue "The whole worm swims") is a ratio >= 0.5. The whole
+connectome's rate at its own default population (4 + floor(3 ln 239) = 20 candidates) is printed beside it.
+Memory: the process's resident set after each generation of a longer whole-connectome run
+(`--memory-generations`); `rss_growth_mb` is the last minus the one after the first generation (flat: near 0).
 
     python bench/whole_worm.py [--generations 6] [--memory-generations 30]
 """
@@ -36,9 +37,14 @@ def _rss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 
 
-def train_speed(circuit: Path, generations: int) -> tuple[float, list[float], int]:
-    """Steps per second over `generations` CMA-ES generations (after one untimed), the RSS after each, parameters."""
-    config = RunConfig(circuit=str(circuit), algo="cmaes", algo_config={"workers": 0}, env={"links": 6})
+def train_speed(circuit: Path, generations: int, population: int | None = 8) -> tuple[dict, list[float]]:
+    """Steps per second over `generations` CMA-ES generations (after one untimed), with the parameters and
+    population; the RSS after each generation.
+
+    `population` None: CMA-ES's default for the circuit's size.
+    """
+    config = RunConfig(circuit=str(circuit), algo="cmaes", algo_config={"workers": 0, "population": population},
+                       env={"links": 6})
     algo, _ = build(config)
     per_generation = algo.steps_per_round
     algo.train(per_generation)  # warm-up: first calls, allocations
@@ -47,9 +53,10 @@ def train_speed(circuit: Path, generations: int) -> tuple[float, list[float], in
         algo.train(per_generation)
         rss.append(_rss_mb())
     rate = (algo.env_steps - before) / (time.perf_counter() - start)
-    parameters = algo.actor.parameter_vector.numel()
+    figures = {"parameters": algo.actor.parameter_vector.numel(), "population": algo.rollout.population,
+               "steps_per_second": round(rate, 1)}
     algo.close()
-    return rate, rss, parameters
+    return figures, rss
 
 
 def main() -> None:
@@ -60,10 +67,10 @@ def main() -> None:
     torch.set_num_threads(1)
     out: dict = {"machine": platform.processor() or platform.machine(), "generations": args.generations}
     for name, path in CIRCUITS.items():
-        rate, _, parameters = train_speed(path, args.generations)
-        out[name] = {"parameters": parameters, "steps_per_second": round(rate, 1)}
+        out[name] = train_speed(path, args.generations)[0]
     out["ratio"] = round(out["whole_cook2019"]["steps_per_second"] / out["ncap_swimmer"]["steps_per_second"], 3)
-    _, rss, _ = train_speed(CIRCUITS["whole_cook2019"], args.memory_generations)
+    out["whole_cook2019_default_population"] = train_speed(CIRCUITS["whole_cook2019"], args.generations, None)[0]
+    _, rss = train_speed(CIRCUITS["whole_cook2019"], args.memory_generations)
     out["memory"] = {"generations": args.memory_generations, "rss_mb_first": round(rss[0], 1),
                      "rss_mb_last": round(rss[-1], 1), "rss_growth_mb": round(rss[-1] - rss[0], 1)}
     print(json.dumps(out, indent=1))

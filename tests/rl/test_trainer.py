@@ -371,7 +371,7 @@ def test_the_run_says_when_whole_rounds_change_its_steps_and_resume_extends_it(t
     assert (out / "log.csv").read_text() == before and RunConfig.load(out / "config.yaml").steps == 80
 
 
-def test_cmaes_takes_a_diagonal_covariance_above_100_parameters_and_says_so(tmp_path, capsys):
+def test_cmaes_takes_a_diagonal_covariance_above_100_parameters_and_a_population_for_the_size_and_says_so(tmp_path, capsys):
     def built(circuit, **settings):
         config = RunConfig(circuit=str(ROOT / "connectomes" / circuit), algo="cmaes", env=TINY,
                            algo_config={"workers": 0, **settings})
@@ -379,17 +379,22 @@ def test_cmaes_takes_a_diagonal_covariance_above_100_parameters_and_says_so(tmp_
         algo.close()
         return algo
 
-    motor, whole = built("celegans_motor.yaml"), built("celegans_cook2019.yaml")
-    assert motor.covariance == "full" and motor.announcement is None  # 97 parameters: CMA-ES as usual
+    swimmer, motor, whole = built("swimmer.yaml"), built("celegans_motor.yaml"), built("celegans_cook2019.yaml")
+    assert swimmer.optimizer.population_size == 8 and swimmer.announcement is None  # 4 weights: CMA-ES as usual
+    assert motor.covariance == "full" and motor.optimizer.population_size == 17  # 97 parameters: 4 + floor(3 ln 97)
+    assert motor.announcement == "CMA-ES over 97 parameters with 17 candidates a generation (4 + floor(3 ln n))"
     assert whole.covariance == "diagonal" and type(whole.optimizer).__name__ == "SepCMA"
-    assert "diagonal covariance (sep-CMA-ES) over 239 parameters" in whole.announcement
-    forced = built("celegans_cook2019.yaml", covariance="full")
+    assert whole.optimizer.population_size == whole.rollout.population == 20
+    assert whole.announcement.startswith("CMA-ES over 239 parameters with a diagonal covariance (sep-CMA-ES)")
+    assert whole.announcement.endswith("and 20 candidates a generation (4 + floor(3 ln n))")
+    forced = built("celegans_cook2019.yaml", covariance="full", population=8)
     assert type(forced.optimizer).__name__ == "CMA" and forced.announcement is None
+    assert forced.optimizer.population_size == 8
     args = ["--circuit", str(ROOT / "connectomes" / "celegans_cook2019.yaml"), "--links", "4", "--time-limit", "0.3",
             "--steps", "40", "--epoch-steps", "40", "--test-episodes", "1", "--set", "population=2",
             "--set", "episodes=1", "--set", "workers=0", "--no-progress"]
     assert run_cli(train_main, [*args, "--out", str(tmp_path / "whole")]) == 0
-    assert "cmaes: CMA-ES with a diagonal covariance (sep-CMA-ES) over 239 parameters" in capsys.readouterr().err
+    assert "cmaes: CMA-ES over 239 parameters with a diagonal covariance (sep-CMA-ES)" in capsys.readouterr().err
     assert run_cli(train_main, [*args, "--set", "covariance=sparse", "--out", str(tmp_path / "bad")]) == 2
     assert "covariance must be auto, full or diagonal, got 'sparse'" in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()

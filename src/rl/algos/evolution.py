@@ -77,7 +77,7 @@ class CMAESConfig:
     """CMA-ES's settings.
 
     Attributes:
-        population: Candidates per generation.
+        population: Candidates per generation; None: Hansen's default for the search's size, 4 + floor(3 ln n).
         episodes: Episodes per candidate.
         sigma: The initial step size.
         bound: |weight| <= bound, and sign-constrained weights stay on their side of 0.
@@ -92,13 +92,15 @@ class CMAESConfig:
         >>> from rl.algos.evolution import CMAESConfig
         >>> CMAESConfig(population=4)
         CMAESConfig(population=4, episodes=2, sigma=0.25, bound=4.0, workers=None, common_episodes=False, covariance='auto')
+        >>> CMAESConfig().resolved_population(4), CMAESConfig().resolved_population(239)
+        (8, 20)
         >>> CMAESConfig(covariance="ful")
         Traceback (most recent call last):
         ...
         rl.algos.settings.SettingError: covariance: must be auto, full or diagonal, got 'ful'
     """
 
-    population: int = 8
+    population: int | None = None  # None: 4 + floor(3 ln n), Hansen's default (8 for NCAP's 4 weights, 20 for 239)
     episodes: int = 2  # episodes per candidate
     sigma: float = 0.25  # initial step size
     bound: float = 4.0  # |weight| <= bound, and sign-constrained weights stay on their side of 0
@@ -110,6 +112,20 @@ class CMAESConfig:
         check_settings(self, at_least={"population": 2, "episodes": 1, "workers": 0}, above={"sigma": 0, "bound": 0})
         if self.covariance not in ("auto", "full", "diagonal"):
             raise SettingError("covariance", f"must be auto, full or diagonal, got {self.covariance!r}")
+
+    def resolved_population(self, parameters: int) -> int:
+        """The candidates per generation for a search over `parameters` weights.
+
+        A larger search needs more candidates a generation to estimate its direction. Hansen's rule (the `cmaes`
+        package's own default) keeps NCAP's 8 for its 4 weights and gives the whole connectome's 239 gains 20.
+
+        Args:
+            parameters: The number of weights searched.
+
+        Returns:
+            `population`, or Hansen's default 4 + floor(3 ln n) where it is None.
+        """
+        return self.population if self.population is not None else 4 + math.floor(3 * math.log(max(parameters, 1)))
 
     def resolved_covariance(self, parameters: int) -> str:
         """'full' or 'diagonal' for a search over `parameters` weights.
@@ -165,17 +181,24 @@ class CMAES(_Search):
     def __init__(self, actor: CircuitActor, spec: EnvSpec, config: CMAESConfig, seed: int, device: torch.device | str = "cpu"):
         self.device = torch.device(device)
         self.actor, self.config = actor.to(self.device), config
-        self.rollout = PopulationRollout(actor, spec, config.population, config.episodes, seed, config.workers, self.device,
-                                         config.common_episodes)
         bounds = _parameter_bounds(actor, config.bound)
         start = np.clip(actor.parameter_vector.detach().cpu().double().numpy(), bounds[:, 0], bounds[:, 1])
+        population = config.resolved_population(len(start))
+        self.rollout = PopulationRollout(actor, spec, population, config.episodes, seed, config.workers, self.device,
+                                         config.common_episodes)
         self.covariance = config.resolved_covariance(len(start))
         strategy = cmaes.CMA if self.covariance == "full" else cmaes.SepCMA
-        self.optimizer = strategy(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=config.population)
-        # what ncap-train says when the circuit's size made the choice (a full covariance is CMA-ES as usual)
-        self.announcement = (f"CMA-ES with a diagonal covariance (sep-CMA-ES) over {len(start)} parameters, as more "
-                             f"than {FULL_COVARIANCE_MAX} make a full one slow to learn"
-                             if config.covariance == "auto" and self.covariance == "diagonal" else None)
+        self.optimizer = strategy(mean=start, sigma=config.sigma, bounds=bounds, seed=seed, population_size=population)
+        self.announcement = self._announcement(len(start), population)
+
+    def _announcement(self, parameters: int, population: int) -> str | None:
+        """What ncap-train says where the circuit's size made a choice (a full covariance at 8 candidates is CMA-ES as usual)."""
+        said = []
+        if self.config.covariance == "auto" and self.covariance == "diagonal":
+            said.append(f"a diagonal covariance (sep-CMA-ES), as more than {FULL_COVARIANCE_MAX} make a full one slow to learn")
+        if self.config.population is None and population != self.config.resolved_population(4):
+            said.append(f"{population} candidates a generation (4 + floor(3 ln n))")
+        return f"CMA-ES over {parameters} parameters with {' and '.join(said)}" if said else None
 
     def train(self, steps: int) -> dict[str, float]:
         """Run whole generations until at least `steps` more environment steps are taken; metrics to log.
