@@ -33,7 +33,8 @@ TARGET_SIGNALS: dict[str, Callable[[Tensor], Tensor]] = {
 }
 
 
-def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, Any] | None = None) -> Compiled:
+def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, Any] | None = None,
+                       execution: str = "dense") -> Compiled:
     """Compile a circuit YAML for the body in `spec` (or load a `.ncap` artifact) and check it fits.
 
     Args:
@@ -41,9 +42,11 @@ def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, 
         spec: The environment: the circuit gets one joint per joint of its body.
         options: `compile_circuit` keyword arguments (modules, weight_sharing, sign_constraints, init, seed, turn_joints,
             constants); `joints` always comes from the body.
+        execution: 'dense' (masked layers: what a searched population of weight sets needs), or 'auto' for training
+            through gradients (CSR where a layer is large and sparse: the whole connectome's backward stays sparse).
 
     Returns:
-        The compiled circuit, with dense layers.
+        The compiled circuit.
 
     Raises:
         CircuitError: The circuit is invalid, or its joint inputs or outputs do not match the body.
@@ -71,7 +74,7 @@ def load_circuit_model(source: str | Path, spec: EnvSpec, options: Mapping[str, 
     if str(source).endswith(".ncap"):
         compiled = load_artifact(source)
     else:
-        compiled = compile_circuit(source, joints=spec.action_size, execution="dense", **options)
+        compiled = compile_circuit(source, joints=spec.action_size, execution=execution, **options)
     outputs = len(compiled.plan.outputs)
     if compiled.module.n_joints != spec.action_size or outputs != spec.action_size:
         raise CircuitError(

@@ -252,7 +252,8 @@ def build_policy(config: RunConfig) -> tuple[nn.Module, ObservationNormalizer | 
     """
     spec, device = config.env_spec, torch.device(config.device)
     if config.model == "circuit":
-        actor = CircuitActor(load_circuit_model(config.circuit, spec, config.compile), spec)
+        execution = "dense" if config.algo in SEARCH else "auto"  # a population needs dense layers; gradients, sparse ones
+        actor = CircuitActor(load_circuit_model(config.circuit, spec, config.compile, execution), spec)
         actor.circuit.saturated_slope = config.saturated_slope
         return actor.to(device), None
     normalizer = ObservationNormalizer(spec.obs_size)

@@ -18,6 +18,7 @@ from torch import Tensor
 from .activations import ACTIVATE_OUT, activate_segments
 from .encoding import InputLayout
 from .plan import Plan
+from .sparse import SparseWeight
 from .step import FeedLayout, Rows, control_step
 from .weights import CircuitWeights, Execution, Leak
 
@@ -363,10 +364,10 @@ class CircuitModule(CircuitWeights):
                     if trace is not None:
                         trace.append(x.T)
                     continue
-            if bias is not None:  # dense or CSR: one pass writes the product onto the bias
+            if layer.sparse:
+                x = weight.mm(x, out=into) if bias is None else weight.addmm(bias, x, out=into)
+            elif bias is not None:  # one pass writes the product onto the bias
                 x = torch.addmm(bias, weight, x, out=into)
-            elif layer.sparse:  # in place onto uninitialised memory (beta 0: not read): `@` fills zeros, then copies
-                x = (x.new_empty(layer.shape[0], x.shape[1]) if into is None else into).addmm_(weight, x, beta=0)
             else:
                 x = torch.mm(weight, x, out=into)
             x = activate_segments(layer.segments, x, self.saturated_slope)
@@ -452,6 +453,8 @@ class _TorchStep:
         """`drive + update * v`, or `drive + update @ v` (see `Leak`)."""
         update = self.leak.update
         inplace = reuse and self.inplace
+        if isinstance(update, SparseWeight):
+            return update.addmm(drive, v, inplace=inplace)
         if update.dim() == 3:  # a population's gap junctions, one matrix per sample
             return drive + torch.bmm(update, v.T.unsqueeze(-1)).squeeze(-1).T
         if self.module.step_layout.gap == "none":

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import itertools
 import math
-import warnings
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -22,6 +21,7 @@ import torch
 from torch import Tensor, nn
 
 from .plan import Plan
+from .sparse import Pattern, SparseWeight, csr_layout
 from .step import StepLayout, segments
 
 __all__ = ["SIGN_BOUNDS", "SPARSE_MAX_DENSITY", "SPARSE_MIN_ENTRIES", "TAU_FLOOR", "CircuitWeights", "Execution", "Leak", "Mask",
@@ -76,7 +76,7 @@ class Leak(NamedTuple):
 
     weights: list[Tensor]  # every layer's, as `_feed` takes them (the last one scaled)
     biases: list[Tensor | None]
-    update: Tensor
+    update: Tensor | SparseWeight
     blocks: tuple[tuple[int, int, Tensor | None], ...]  # a dense first layer's block per layer-0 piece (see `_first_blocks`)
 
 
@@ -165,14 +165,6 @@ def _row_range(rows: tuple[int, ...], cols: tuple[int, ...], start: int, end: in
     return (min(inside), max(inside) + 1) if inside else (0, 0)
 
 
-def _csr_layout(rows: Tensor, cols: Tensor, n: int, m: int) -> tuple[Tensor, Tensor, Tensor]:
-    """CSR row pointers, columns in row order, and the order that sorts entries so."""
-    order = torch.argsort(rows * m + cols)
-    crow = torch.zeros(n + 1, dtype=torch.long)
-    crow[1:] = torch.bincount(rows, minlength=n).cumsum(0)
-    return crow, cols[order].contiguous(), order
-
-
 class CircuitWeights(nn.Module):
     """The weights part of `CircuitModule`.
 
@@ -227,13 +219,20 @@ class CircuitWeights(nn.Module):
     def _index_map(self, name: str, rows: Tensor, cols: Tensor, slots: Tensor, n: int, m: int, sparse: bool) -> Tensor:
         """A matrix's slots: flat n x m (dense, 0 = no entry) or in CSR order with its `crow{name}`, `col{name}`."""
         if sparse:
-            crow, col, order = _csr_layout(rows, cols, n, m)
-            self.register_buffer(f"crow{name}", crow, persistent=False)
-            self.register_buffer(f"col{name}", col, persistent=False)
+            crow, col, order = csr_layout(rows, cols, n, m)
+            self._register_pattern(name, Pattern.of(crow, col, (n, m)))
             return slots[order]
         index = torch.zeros(n, m, dtype=torch.long)
         index[rows, cols] = slots
         return index.flatten()
+
+    def _register_pattern(self, name: str, pattern: Pattern) -> None:
+        """A CSR matrix's layout as buffers (they follow the module's device): `crow{name}`, `col{name}` and the rest."""
+        for field in Pattern._fields[1:]:
+            self.register_buffer(f"{field.replace('_', '')}{name}", getattr(pattern, field), persistent=False)
+
+    def _pattern(self, name: str, shape: tuple[int, int]) -> Pattern:
+        return Pattern(shape, *(getattr(self, f"{field.replace('_', '')}{name}") for field in Pattern._fields[1:]))
 
     def _register_dynamics(self, plan: Plan, execution: Execution) -> list[Tensor]:
         """Buffers of the stateful part; returns its slot maps (time constants, then gap junctions)."""
@@ -254,16 +253,12 @@ class CircuitWeights(nn.Module):
             if gap == "sparse":  # G's entries and then its diagonal, in the order of their CSR layout
                 self.register_buffer("gap_rows", rows, persistent=False)
                 diagonal = torch.arange(n)
-                crow, col, order = _csr_layout(torch.cat([rows, diagonal]), torch.cat([cols, diagonal]), n, n)
-                for name, buffer in (("crow_gap", crow), ("col_gap", col), ("order_gap", order)):
-                    self.register_buffer(name, buffer, persistent=False)
+                crow, col, order = csr_layout(torch.cat([rows, diagonal]), torch.cat([cols, diagonal]), n, n)
+                self._register_pattern("_gap", Pattern.of(crow, col, (n, n)))
+                self.register_buffer("order_gap", order, persistent=False)
                 maps.append(torch.tensor(dyn.gap_slots, dtype=long))
             else:
                 maps.append(self._index_map("_gap", rows, cols, torch.tensor(dyn.gap_slots, dtype=long), n, n, False))
-        last = self._layers[-1]
-        if last.sparse:  # each CSR entry's row, to scale the drive rows by alpha
-            entry_rows = torch.repeat_interleave(torch.arange(last.shape[0]), torch.diff(getattr(self, f"crow{last.index}")))
-            self.register_buffer("last_entry_rows", entry_rows, persistent=False)
         self.register_buffer("drive_rows", torch.tensor(dyn.drive_rows, dtype=long), persistent=False)
         self.step_layout = StepLayout.from_plan(plan, gap, len(maps[1]) if len(maps) > 1 else 0)
         return maps
@@ -340,8 +335,7 @@ class CircuitWeights(nn.Module):
         if not layer.sparse:
             return (slots != 0).to(self.theta.dtype)
         mask = torch.zeros(layer.shape, dtype=self.theta.dtype, device=slots.device)
-        rows = torch.repeat_interleave(torch.arange(layer.shape[0], device=slots.device), torch.diff(getattr(self, f"crow{k}")))
-        mask[rows, getattr(self, f"col{k}")] = 1.0
+        mask[getattr(self, f"rows{k}"), getattr(self, f"col{k}")] = 1.0
         return mask
 
     def _per_layer(self, entries: Tensor) -> list[Tensor]:
@@ -463,12 +457,9 @@ class CircuitWeights(nn.Module):
             rest = [rest[0], rest[1] * mask.gaps.to(rest[1]).flatten(-2)]
         return layers + rest
 
-    def _csr(self, layer: Layer, entries: Tensor) -> Tensor:
+    def _csr(self, layer: Layer, entries: Tensor) -> SparseWeight:
         """A CSR layer's matrix from its entries in CSR order."""
-        with warnings.catch_warnings():  # "sparse CSR support is in beta"
-            warnings.simplefilter("ignore", UserWarning)
-            crow, col = getattr(self, f"crow{layer.index}"), getattr(self, f"col{layer.index}")
-            return torch.sparse_csr_tensor(crow, col, entries, layer.shape, check_invariants=False)
+        return SparseWeight(entries, self._pattern(f"{layer.index}", layer.shape))
 
     def _leak(self, layers: list[Tensor], last: Tensor, entries: list[Tensor]) -> Leak:
         """The substep's tensors for a stateful circuit (see `Leak`).
@@ -496,7 +487,8 @@ class CircuitWeights(nn.Module):
         alpha = step_fraction(rate if row_sum is None else rate * (1 + row_sum), layout.euler)
         beta = alpha if row_sum is None else alpha / (1 + row_sum)
         scale = beta.new_ones(*beta.shape[:-1], layer.shape[0]).index_copy(-1, self.drive_rows, beta)
-        weight = self._csr(layer, last * scale[self.last_entry_rows]) if layer.sparse else last * scale.unsqueeze(-1)
+        weight = (self._csr(layer, last * scale[getattr(self, f"rows{layer.index}")]) if layer.sparse else
+                  last * scale.unsqueeze(-1))
         rows_first = scale.T if scale.dim() == 2 else scale.unsqueeze(-1)  # (n_L, B) or (n_L, 1)
         bias = getattr(self, f"bias{layer.index}") * rows_first if layer.has_bias else None
         decay = 1 - alpha
@@ -504,9 +496,7 @@ class CircuitWeights(nn.Module):
             update = decay.T if decay.dim() == 2 else decay.unsqueeze(-1)
         elif layout.gap == "sparse":
             values = torch.cat([g * beta[self.gap_rows], decay])[self.order_gap]
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", UserWarning)
-                update = torch.sparse_csr_tensor(self.crow_gap, self.col_gap, values, (n, n), check_invariants=False)
+            update = SparseWeight(values, self._pattern("_gap", (n, n)))
         else:
             update = beta.unsqueeze(-1) * g + torch.diag_embed(decay)
         weights = [*layers[:-1], weight]
