@@ -109,10 +109,11 @@ navigate() {  # docs/navigation.md: the hand-set circuit's swim paths
 
 whole() {  # docs/whole-worm.md, docs/lesions.md: the whole connectome's methods, its video and its lesion map
   local c=connectomes/celegans_cook2019.yaml
-  train_once --circuit $c --steps 4e6 --epoch-steps 1e5 --seed 0 --out runs/whole
-  train_once --circuit $c --algo es --steps 4e6 --epoch-steps 1e5 --seed 0 --out runs/whole-es
-  train_once --circuit $c --algo ppo --steps 1.6e5 --epoch-steps 5e4 --seed 0 --out runs/whole-ppo
-  ncap-plot runs/whole runs/whole-es runs/whole-ppo --x seconds --reference "847.7=untrained (10 episodes)" \
+  train_once --circuit $c --steps 1.2e7 --epoch-steps 5e5 --seed 0 --out runs/whole
+  train_once --circuit $c --algo es --steps 4e6 --epoch-steps 5e5 --seed 0 --out runs/whole-es
+  train_once --circuit $c --algo ppo --steps 4e4 --epoch-steps 2e4 --seed 0 --out runs/whole-ppo
+  ncap-plot runs/whole runs/whole-es runs/whole-ppo --log-x --reference "847.7=untrained (10 episodes)" \
+    --reference "922.2=NCAP (4 parameters)" \
     -o docs/whole-worm-curves.png
   ncap-play runs/whole --episodes 1 --video docs/whole-worm.mp4 --overlay --time-limit 10
   ncap-lesion runs/whole --neurons --episodes 5 --out runs/whole/lesions
