@@ -244,7 +244,8 @@ synapses:
 
 def test_the_whole_connectome_population_in_numpy_steps_as_the_module_does():
     """Its layers and gap junctions are large and sparse: the numpy population keeps them as entries (one shared
-    pattern, each member's values), and steps every member, two episodes each, as the module's per-sample path does."""
+    pattern, each member's values; the gap junctions inside the last layer's product), and steps every member, two
+    episodes each, as the module's per-sample path does."""
     compiled = compile_circuit("celegans_cook2019", joints=5, execution="dense")
     module = compiled.module.double()
     assert all(use_sparse("auto", *layer.shape, layer.density) for layer in compiled.plan.layers)  # the entries' path
@@ -257,6 +258,7 @@ def test_the_whole_connectome_population_in_numpy_steps_as_the_module_does():
             y, state = module.step(x, state, theta=theta.repeat_interleave(2, 0))
             expected.append(y.numpy())
     in_numpy = NumpyPopulation(module, theta, repeats=2)
+    assert in_numpy._merged  # the gap junctions' product joins the last layer's: drive + update @ v in one
     np.testing.assert_allclose(np.array([in_numpy.step(x) for x in x0]), np.array(expected), rtol=1e-9, atol=1e-12)
 
 

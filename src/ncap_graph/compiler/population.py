@@ -13,7 +13,8 @@ A large, sparse matrix (where the module's `execution='auto'` would take CSR: th
 gap junctions, ~4% full) is kept as its entries instead, every weight set's on one shared pattern: its product is
 a gather of the columns, a multiply and a sum per row (a CSR matrix of ones), ~E x B operations against the dense
 product's n x m x B: a control step of the whole connectome, 8 weight sets x 2 episodes, 4x faster
-(docs/whole-worm.md, "Speed and memory").
+(docs/whole-worm.md, "Speed and memory"). Where the gap junctions are such entries too, their product joins the
+last layer's (which then reads [layer L-1, v]), so a substep of the whole connectome is two products, not three.
 
 The inputs are the module's bit for bit. The outputs equal the module's to rounding, not always bit for bit:
 numpy's products go through BLAS, which sums in another order than torch's `bmm`, and torch fuses the leaky
@@ -31,7 +32,7 @@ import numpy as np
 import torch
 
 from .module import CircuitModule
-from .step import Rows, Segments, as_slice, control_step
+from .step import Rows, Segments, StepLayout, as_slice, control_step
 from .weights import Mask, use_sparse
 
 __all__ = ["NumpyPopulation"]
@@ -171,14 +172,36 @@ class NumpyPopulation:
             self._rows = {"output_rows": None if feed.outputs_are_last_layer else np.asarray(feed.output_rows)}
             return
         leak = built.leak
-        self._weights = [_entries(_array(w), repeats) for w in leak.weights]
+        weights = [_array(w) for w in leak.weights]
+        update = leak.update  # (n, B) decay without gap junctions, else (B, n, n)
+        # Large sparse gap junctions join the last layer's product, which then reads [layer L-1, v]: the drive
+        # rows come out as drive + update @ v, one product a substep fewer (see `_merges_update`).
+        self._merged = update.dim() == 3 and self._merges_update(weights[-1], _array(update), layout)
+        if self._merged:
+            last, gaps = weights[-1], _array(update)
+            merged = np.zeros((*last.shape[:2], last.shape[2] + gaps.shape[2]), last.dtype)
+            merged[:, :, : last.shape[2]] = last
+            merged[:, list(layout.drive_rows), last.shape[2]:] = gaps
+            weights[-1] = merged
+        self._weights = [_entries(w, repeats) for w in weights]
         # (n_l, 1) shared, or (n_l, B) where the time constants scale a sample's drive rows: batch-major, (1 or B, n_l)
         self._biases = [None if b is None else _rows(_array(b).T, repeats) for b in leak.biases]
-        update = leak.update  # (n, B) decay without gap junctions, else (B, n, n)
         self._update = _rows(_array(update).T, repeats) if update.dim() == 2 else _entries(_array(update), repeats)
         self._initial = _array(module.initial)[:, 0]  # the state at rest
         self._rows = {rows: _index(getattr(layout, rows)) for rows in ("drive_rows", "output_rows", "tap_rows")}
         self._delay_sources = np.asarray(layout.delay_sources, dtype=np.int64)
+
+    def _merges_update(self, last: np.ndarray, gaps: np.ndarray, layout: StepLayout) -> bool:
+        """Whether the gap junctions' product can join the last layer's.
+
+        Where both are large and sparse (entries), the drive is recomputed on every substep (no held drive), the
+        drive rows are pre-activation (identity) and no output or tap reads them.
+        """
+        drive = set(layout.drive_rows)
+        identity = all(activation == "identity" for start, end, activation in self._segments[-1]
+                       if drive & set(range(start, end)))
+        return (not layout.held_drive and identity and not drive & set(layout.output_rows + layout.tap_rows)
+                and all(isinstance(_entries(w, 1), _Entries) for w in (last[:1], gaps[:1])))
 
     def reset(self) -> None:
         """Every sample back at rest on the next step."""
@@ -203,9 +226,12 @@ class NumpyPopulation:
         """
         return self.module.inputs.encode_numpy(joint_pos, timesteps, controls, self.dtype)
 
-    def _feed(self, x: np.ndarray) -> np.ndarray:
-        """The layers on layer 0 (B, n_0): the last layer (B, n_L)."""
-        for weight, bias, segments in zip(self._weights, self._biases, self._segments, strict=True):
+    def _feed(self, x: np.ndarray, v: np.ndarray | None = None) -> np.ndarray:
+        """The layers on layer 0 (B, n_0): the last layer (B, n_L); with `v`, the last layer reads [layer L-1, v]."""
+        last = len(self._weights) - 1
+        for k, (weight, bias, segments) in enumerate(zip(self._weights, self._biases, self._segments, strict=True)):
+            if k == last and v is not None:
+                x = np.concatenate([x, v], axis=1)
             x = _times(weight, x, self.repeats)
             if bias is not None:
                 x += bias
@@ -265,7 +291,7 @@ class _NumpyStep:
     def layers(self, v: np.ndarray, substep: int, last: bool) -> np.ndarray:  # noqa: ARG002 - no kept buffers here
         population = self.population
         return population._feed(np.concatenate([self.x0, _activate(population._layout.segments, v.copy()), *self.delayed],
-                                               axis=1))
+                                               axis=1), v if population._merged else None)
 
     def take(self, y: np.ndarray, rows: Rows) -> np.ndarray:
         return y[:, self.population._rows[rows]]
@@ -275,6 +301,8 @@ class _NumpyStep:
 
     def advance(self, drive: np.ndarray, v: np.ndarray, reuse: bool) -> np.ndarray:  # noqa: ARG002
         population = self.population
+        if population._merged:
+            return drive  # the last layer's drive rows hold drive + update @ v already
         update = population._update
         return drive + (update * v if isinstance(update, np.ndarray) and update.ndim == 2 else
                         _times(update, v, population.repeats))
