@@ -381,8 +381,8 @@ def test_cmaes_takes_a_diagonal_covariance_above_100_parameters_and_a_population
 
     swimmer, motor, whole = built("swimmer.yaml"), built("celegans_motor.yaml"), built("celegans_cook2019.yaml")
     assert swimmer.optimizer.population_size == 8 and swimmer.announcement is None  # 4 weights: CMA-ES as usual
-    assert motor.covariance == "full" and motor.optimizer.population_size == 17  # 97 parameters: 4 + floor(3 ln 97)
-    assert motor.announcement == "CMA-ES over 97 parameters with 17 candidates a generation (4 + floor(3 ln n))"
+    assert motor.covariance == "full" and motor.optimizer.population_size == 8  # 97 parameters: CMA-ES as usual
+    assert motor.announcement is None
     assert whole.covariance == "diagonal" and type(whole.optimizer).__name__ == "SepCMA"
     assert whole.optimizer.population_size == whole.rollout.population == 20
     assert whole.announcement.startswith("CMA-ES over 239 parameters with a diagonal covariance (sep-CMA-ES)")

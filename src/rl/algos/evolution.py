@@ -77,7 +77,7 @@ class CMAESConfig:
     """CMA-ES's settings.
 
     Attributes:
-        population: Candidates per generation; None: Hansen's default for the search's size, 4 + floor(3 ln n).
+        population: Candidates per generation; None: 8 with a full covariance, Hansen's 4 + floor(3 ln n) with a diagonal one.
         episodes: Episodes per candidate.
         sigma: The initial step size.
         bound: |weight| <= bound, and sign-constrained weights stay on their side of 0.
@@ -92,15 +92,15 @@ class CMAESConfig:
         >>> from rl.algos.evolution import CMAESConfig
         >>> CMAESConfig(population=4)
         CMAESConfig(population=4, episodes=2, sigma=0.25, bound=4.0, workers=None, common_episodes=False, covariance='auto')
-        >>> CMAESConfig().resolved_population(4), CMAESConfig().resolved_population(239)
-        (8, 20)
+        >>> CMAESConfig().resolved_population(4), CMAESConfig().resolved_population(97), CMAESConfig().resolved_population(239)
+        (8, 8, 20)
         >>> CMAESConfig(covariance="ful")
         Traceback (most recent call last):
         ...
         rl.algos.settings.SettingError: covariance: must be auto, full or diagonal, got 'ful'
     """
 
-    population: int | None = None  # None: 4 + floor(3 ln n), Hansen's default (8 for NCAP's 4 weights, 20 for 239)
+    population: int | None = None  # None: 8 (full covariance), or 4 + floor(3 ln n) with a diagonal one (20 for 239)
     episodes: int = 2  # episodes per candidate
     sigma: float = 0.25  # initial step size
     bound: float = 4.0  # |weight| <= bound, and sign-constrained weights stay on their side of 0
@@ -116,16 +116,20 @@ class CMAESConfig:
     def resolved_population(self, parameters: int) -> int:
         """The candidates per generation for a search over `parameters` weights.
 
-        A larger search needs more candidates a generation to estimate its direction. Hansen's rule (the `cmaes`
-        package's own default) keeps NCAP's 8 for its 4 weights and gives the whole connectome's 239 gains 20.
+        With a full covariance (up to `FULL_COVARIANCE_MAX` parameters) 8, the NCAP recipe's, on which every small
+        circuit's documented result was measured. A diagonal search over hundreds of weights needs more candidates
+        a generation to estimate its direction: Hansen's rule (the `cmaes` package's own default) gives the whole
+        connectome's 239 gains 20.
 
         Args:
             parameters: The number of weights searched.
 
         Returns:
-            `population`, or Hansen's default 4 + floor(3 ln n) where it is None.
+            `population`, or where it is None 8 with a full covariance and 4 + floor(3 ln n) with a diagonal one.
         """
-        return self.population if self.population is not None else 4 + math.floor(3 * math.log(max(parameters, 1)))
+        if self.population is not None:
+            return self.population
+        return 8 if self.resolved_covariance(parameters) == "full" else 4 + math.floor(3 * math.log(parameters))
 
     def resolved_covariance(self, parameters: int) -> str:
         """'full' or 'diagonal' for a search over `parameters` weights.
@@ -196,7 +200,7 @@ class CMAES(_Search):
         said = []
         if self.config.covariance == "auto" and self.covariance == "diagonal":
             said.append(f"a diagonal covariance (sep-CMA-ES), as more than {FULL_COVARIANCE_MAX} make a full one slow to learn")
-        if self.config.population is None and population != self.config.resolved_population(4):
+        if self.config.population is None and population != 8:
             said.append(f"{population} candidates a generation (4 + floor(3 ln n))")
         return f"CMA-ES over {parameters} parameters with {' and '.join(said)}" if said else None
 
