@@ -92,11 +92,17 @@ class _Entries(NamedTuple):
         return (self.sums @ torch.from_numpy(gathered)).numpy().T
 
 
-def _entries(weight: np.ndarray, repeats: int) -> np.ndarray | _Entries:
-    """`weight` (sets, n, m) as its entries where it is large and sparse (as `use_sparse` decides), else itself."""
-    n, m = weight.shape[1:]
+def _sparse_pattern(weight: np.ndarray) -> np.ndarray | None:
+    """The entries every set of `weight` (sets, n, m) may have, where it is large and sparse (as `use_sparse` decides)."""
     pattern = np.any(weight != 0, axis=0)
-    if not use_sparse("auto", n, m, float(pattern.mean())) or not pattern.any():
+    return pattern if pattern.any() and use_sparse("auto", *pattern.shape, float(pattern.mean())) else None
+
+
+def _entries(weight: np.ndarray, repeats: int) -> np.ndarray | _Entries:
+    """`weight` (sets, n, m) as its entries where it is large and sparse, else itself."""
+    n = weight.shape[1]
+    pattern = _sparse_pattern(weight)
+    if pattern is None:
         return weight
     rows, cols = np.nonzero(pattern)
     crow = torch.from_numpy(np.searchsorted(rows, np.arange(n + 1)))
@@ -173,20 +179,21 @@ class NumpyPopulation:
             return
         leak = built.leak
         weights = [_array(w) for w in leak.weights]
-        update = leak.update  # (n, B) decay without gap junctions, else (B, n, n)
+        update = _array(leak.update)  # (n, B) decay without gap junctions, else (B, n, n)
         # Large sparse gap junctions join the last layer's product, which then reads [layer L-1, v]: the drive
         # rows come out as drive + update @ v, one product a substep fewer (see `_merges_update`).
-        self._merged = update.dim() == 3 and self._merges_update(weights[-1], _array(update), layout)
+        self._merged = update.ndim == 3 and self._merges_update(weights[-1], update, layout)
         if self._merged:
-            last, gaps = weights[-1], _array(update)
-            merged = np.zeros((*last.shape[:2], last.shape[2] + gaps.shape[2]), last.dtype)
+            last = weights[-1]
+            merged = np.zeros((*last.shape[:2], last.shape[2] + update.shape[2]), last.dtype)
             merged[:, :, : last.shape[2]] = last
-            merged[:, list(layout.drive_rows), last.shape[2]:] = gaps
+            merged[:, list(layout.drive_rows), last.shape[2]:] = update
             weights[-1] = merged
         self._weights = [_entries(w, repeats) for w in weights]
         # (n_l, 1) shared, or (n_l, B) where the time constants scale a sample's drive rows: batch-major, (1 or B, n_l)
         self._biases = [None if b is None else _rows(_array(b).T, repeats) for b in leak.biases]
-        self._update = _rows(_array(update).T, repeats) if update.dim() == 2 else _entries(_array(update), repeats)
+        # v's factor where `advance` applies it: none when merged into the last layer
+        self._update = None if self._merged else _rows(update.T, repeats) if update.ndim == 2 else _entries(update, repeats)
         self._initial = _array(module.initial)[:, 0]  # the state at rest
         self._rows = {rows: _index(getattr(layout, rows)) for rows in ("drive_rows", "output_rows", "tap_rows")}
         self._delay_sources = np.asarray(layout.delay_sources, dtype=np.int64)
@@ -201,7 +208,7 @@ class NumpyPopulation:
         identity = all(activation == "identity" for start, end, activation in self._segments[-1]
                        if drive & set(range(start, end)))
         return (not layout.held_drive and identity and not drive & set(layout.output_rows + layout.tap_rows)
-                and all(isinstance(_entries(w, 1), _Entries) for w in (last[:1], gaps[:1])))
+                and _sparse_pattern(last) is not None and _sparse_pattern(gaps) is not None)
 
     def reset(self) -> None:
         """Every sample back at rest on the next step."""
