@@ -58,7 +58,7 @@ import torch
 from torch import Tensor
 
 from ncap_graph import CircuitModule, Compiled, compile_circuit, load_circuit_data
-from ncap_graph.compiler.weights import SPARSE_MAX_DENSITY, SPARSE_MIN_ENTRIES
+from ncap_graph.compiler.sparse import SPARSE_MAX_DENSITY, SPARSE_MIN_ENTRIES
 
 CLASSES = ("q", "h1", "h2", "h3", "h4", "out")
 GROUPS = {

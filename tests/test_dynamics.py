@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from ncap_graph import CircuitError, CircuitWarning, compile_circuit, embed_mlp, load_circuit, load_circuit_text
 from ncap_graph.compiler.population import NumpyPopulation
-from ncap_graph.compiler.weights import use_sparse
+from ncap_graph.compiler.sparse import use_sparse
 from reference_interpreter import interpret
 
 ACTIVATIONS = ["identity", "relu", "graded", "tanh", "sigmoid"]

@@ -8,7 +8,7 @@ import torch
 
 from ncap_graph import compile_circuit, load_circuit, load_circuit_text
 from ncap_graph.cli import compile_main
-from ncap_graph.data import importer
+from ncap_graph.data import writer
 from ncap_graph.import_cli import import_main
 from ncap_graph.language.errors import CircuitError
 from ncap_graph.language.table import table_entries, table_text, tabulated
@@ -101,7 +101,7 @@ def test_the_importer_writes_the_same_circuit_as_a_table(tmp_path):
 
 def test_auto_writes_a_table_above_the_threshold_only(tmp_path, monkeypatch):
     assert "synapse_table" not in _import(tmp_path, "auto").read_text()  # the motor circuit: 300 contacts
-    monkeypatch.setattr(importer, "TABLE_ABOVE", 100)
+    monkeypatch.setattr(writer, "TABLE_ABOVE", 100)
     assert "synapse_table: |" in _import(tmp_path, "auto").read_text()
 
 

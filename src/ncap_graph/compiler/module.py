@@ -17,10 +17,11 @@ from torch import Tensor
 
 from .activations import ACTIVATE_OUT, activate_segments
 from .encoding import InputLayout
+from .leak import Leak
 from .plan import Plan
-from .sparse import SparseWeight
+from .sparse import Execution, SparseWeight
 from .step import FeedLayout, Rows, control_step
-from .weights import CircuitWeights, Execution, Leak
+from .weights import CircuitWeights
 
 __all__ = ["CircuitModule"]
 

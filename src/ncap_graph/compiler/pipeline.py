@@ -18,9 +18,10 @@ from ..language.spec import Circuit
 from ..plumbing import Location, without_cycle_collection
 from .instance import check_graph, instantiate, resolve_constants, resolve_modules
 from .ir import Instance
+from .leak import TAU_FLOOR
 from .module import CircuitModule
 from .plan import Init, Plan, make_plan
-from .weights import TAU_FLOOR, Execution
+from .sparse import Execution
 
 __all__ = ["CompileOptions", "Compiled", "compile_circuit", "compile_with_options", "set_weights"]
 

@@ -32,8 +32,9 @@ import numpy as np
 import torch
 
 from .module import CircuitModule
+from .sparse import use_sparse
 from .step import Rows, Segments, StepLayout, as_slice, control_step
-from .weights import Mask, use_sparse
+from .weights import Mask
 
 __all__ = ["NumpyPopulation"]
 

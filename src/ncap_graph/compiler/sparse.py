@@ -1,4 +1,4 @@
-"""A CSR weight matrix whose product's gradient stays sparse: what a large circuit's backpropagation multiplies by.
+"""A CSR weight matrix whose product's gradient stays sparse, and when a layer runs as one (`use_sparse`).
 
 torch's own backward of `csr @ x` transposes the matrix on every call (a sort and a CSR conversion) and forms the
 dense product grad @ x^T before masking it to the entries: on the whole connectome's layers, ten substeps a
@@ -11,12 +11,39 @@ Without autograd `SparseWeight` runs torch's CSR kernels as before.
 from __future__ import annotations
 
 import warnings
-from typing import NamedTuple
+from typing import Literal, NamedTuple
 
 import torch
 from torch import Tensor
 
-__all__ = ["Pattern", "SparseWeight", "csr_layout"]
+__all__ = ["SPARSE_MAX_DENSITY", "SPARSE_MIN_ENTRIES", "Execution", "Pattern", "SparseWeight", "csr_layout", "use_sparse"]
+
+Execution = Literal["auto", "dense", "sparse"]
+# Above this many matrix entries and below this density a layer runs as CSR (see bench/scale.py).
+SPARSE_MIN_ENTRIES = 65_536
+SPARSE_MAX_DENSITY = 0.05
+
+
+def use_sparse(execution: str, n: int, m: int, density: float) -> bool:
+    """Whether a layer of n x m entries at `density` runs as CSR under `execution`.
+
+    'auto' picks CSR from `SPARSE_MIN_ENTRIES` entries at a density of at most `SPARSE_MAX_DENSITY`.
+
+    Args:
+        execution: 'auto', 'dense' or 'sparse'.
+        n: The layer's rows (units).
+        m: Its columns (the previous layer's units).
+        density: The share of its entries that are synapses.
+
+    Returns:
+        True for CSR, False for a dense masked matrix.
+
+    Examples:
+        >>> from ncap_graph.compiler.sparse import use_sparse
+        >>> use_sparse("auto", 300, 300, 0.01), use_sparse("auto", 100, 100, 0.01), use_sparse("sparse", 2, 2, 1.0)
+        (True, False, True)
+    """
+    return execution == "sparse" or (execution == "auto" and n * m >= SPARSE_MIN_ENTRIES and density <= SPARSE_MAX_DENSITY)
 
 
 def csr_layout(rows: Tensor, cols: Tensor, n: int, m: int) -> tuple[Tensor, Tensor, Tensor]:
@@ -101,21 +128,27 @@ class _Product(torch.autograd.Function):
     """`matrix @ x` for a matrix given by its entries on a fixed pattern, with a backward that stays sparse."""
 
     @staticmethod
-    def forward(ctx, values: Tensor, x: Tensor, pattern: Pattern) -> Tensor:
-        ctx.pattern = pattern
-        ctx.save_for_backward(values, x)
-        return _csr(pattern.crow, pattern.col, values, pattern.shape) @ x
+    def forward(ctx, values: Tensor, x: Tensor, weight: SparseWeight) -> Tensor:  # noqa: ARG004
+        # `values` is an input so that autograd routes its gradient; the product reads the same entries in `weight.csr`
+        ctx.weight = weight
+        ctx.save_for_backward(x)
+        return _product(weight.csr, x)
 
     @staticmethod
     def backward(ctx, grad: Tensor) -> tuple[Tensor | None, Tensor | None, None]:
-        values, x = ctx.saved_tensors
-        p = ctx.pattern
+        (x,) = ctx.saved_tensors
+        weight = ctx.weight
         grad_values = grad_x = None
         if ctx.needs_input_grad[0]:  # d/dW_rc = sum over the batch of grad_r x_c, at the entries only (an SDDMM)
-            grad_values = torch.sparse.sampled_addmm(_csr(p.crow, p.col, values, p.shape), grad, x.T, beta=0.0).values()
+            grad_values = torch.sparse.sampled_addmm(weight.csr, grad, x.T, beta=0.0).values()
         if ctx.needs_input_grad[1]:  # W^T grad, on the transpose's precomputed layout
-            grad_x = _csr(p.t_crow, p.t_col, values[p.t_order], (p.shape[1], p.shape[0])) @ grad.contiguous()
+            grad_x = _product(weight.transposed(), grad.contiguous())
         return grad_values, grad_x, None
+
+
+def _product(csr: Tensor, x: Tensor) -> Tensor:
+    """`csr @ x` into a fresh buffer that is not read first (`@` would fill it with zeros, then copy)."""
+    return x.new_empty(csr.shape[0], x.shape[1]).addmm_(csr, x, beta=0)
 
 
 class SparseWeight:
@@ -140,11 +173,23 @@ class SparseWeight:
         tensor([2., 2., 2.])
     """
 
-    __slots__ = ("csr", "pattern", "values")
+    __slots__ = ("_transposed", "csr", "pattern", "values")
 
     def __init__(self, values: Tensor, pattern: Pattern):
         self.values, self.pattern = values, pattern
-        self.csr = _csr(pattern.crow, pattern.col, values, pattern.shape)  # torch's kernels, for products without autograd
+        self.csr = _csr(pattern.crow, pattern.col, values.detach(), pattern.shape)  # torch's kernels, on the entries' data
+        self._transposed: Tensor | None = None
+
+    def transposed(self) -> Tensor:
+        """The matrix's transpose as CSR, built on first use: one per weight build, however many steps backpropagate.
+
+        Returns:
+            The transpose (m, n), CSR, of the entries' data (no gradient).
+        """
+        if self._transposed is None:
+            p = self.pattern
+            self._transposed = _csr(p.t_crow, p.t_col, self.values.detach()[p.t_order], (p.shape[1], p.shape[0]))
+        return self._transposed
 
     def _tracked(self, x: Tensor) -> bool:
         return torch.is_grad_enabled() and (self.values.requires_grad or x.requires_grad)
@@ -160,7 +205,7 @@ class SparseWeight:
             (n, B).
         """
         if self._tracked(x):
-            return _Product.apply(self.values, x, self.pattern)
+            return _Product.apply(self.values, x, self)
         target = x.new_empty(self.pattern.shape[0], x.shape[1]) if out is None else out
         return target.addmm_(self.csr, x, beta=0)  # beta 0: the buffer is not read (`@` would fill zeros, then copy)
 
@@ -177,7 +222,7 @@ class SparseWeight:
             (n, B).
         """
         if self._tracked(x):
-            return bias + _Product.apply(self.values, x, self.pattern)
+            return bias + _Product.apply(self.values, x, self)
         if inplace:
             return bias.addmm_(self.csr, x)
         return torch.addmm(bias, self.csr, x, out=out)
@@ -188,4 +233,5 @@ class SparseWeight:
         Returns:
             The dense matrix.
         """
-        return self.csr.to_dense()
+        p = self.pattern
+        return _csr(p.crow, p.col, self.values, p.shape).to_dense()

@@ -27,8 +27,8 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from ..compiler.ir import Instance, Parameter
+from ..compiler.leak import TAU_FLOOR
 from ..compiler.pipeline import Compiled
-from ..compiler.weights import TAU_FLOOR
 from ..language.errors import CircuitError
 from ..plumbing import Location
 from . import lems_types as lt

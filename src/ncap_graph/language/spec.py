@@ -14,6 +14,7 @@ from typing import Any, Literal
 import yaml
 
 from ..plumbing import Location
+from .dump import circuit_dict
 
 __all__ = [
     "ACTIVATIONS",
@@ -428,23 +429,7 @@ class Circuit:
         Returns:
             The circuit as the mappings and lists a circuit file holds.
         """
-        out: dict[str, Any] = {"name": self.name}
-        if self.description:
-            out["description"] = self.description
-        if self.reference:
-            out["reference"] = self.reference
-        if self.constants:
-            out["constants"] = dict(self.constants)
-        if self.integration != Integration():
-            out["integration"] = {"timestep": self.integration.timestep, "substeps": self.integration.substeps,
-                                  "method": self.integration.method}
-        if self.modules:
-            out["modules"] = {m.name: _compact({"default": m.default, "doc": m.doc}) for m in self.modules}
-        out["neurons"] = {n.name: _neuron_dict(n) for n in self.neurons}
-        if self.groups:
-            out["groups"] = {g.name: _group_dict(g) for g in self.groups}
-        out["synapses"] = [_synapse_dict(s) for s in self.synapses]
-        return out
+        return circuit_dict(self)
 
     def to_yaml(self) -> str:
         """The circuit as a YAML file: `load_circuit_text(to_yaml())` gives back an equal circuit.
@@ -453,67 +438,3 @@ class Circuit:
             The YAML text.
         """
         return yaml.safe_dump(self.to_dict(), sort_keys=False, default_flow_style=None, width=100)
-
-
-def _compact(d: dict[str, Any]) -> dict[str, Any]:
-    return {k: v for k, v in d.items() if v not in (None, "", ())}
-
-
-def _neuron_dict(n: NeuronClass) -> dict[str, Any]:
-    d: dict[str, Any] = {"role": n.role}
-    if n.per_joint:
-        d["per"] = "joint"
-    if n.role != "input":
-        d["activation"] = n.activation
-    if n.bias:
-        d["bias"] = n.bias
-    if n.source is not None:
-        d["source"] = n.source.kind
-        d.update(_compact({"signal": n.source.signal, "period": n.source.period, "phase": n.source.phase}))
-    if n.stateful:
-        d["tau"] = n.tau
-        if n.rest:
-            d["rest"] = n.rest
-    d.update(_compact({"module": n.module, "side": n.side, "label": n.label, "doc": n.doc}))
-    if n.cells:
-        d["cells"] = {c: p for c, p in n.cells} if n.per_joint else [c for c, _ in n.cells]
-    return d
-
-
-def plain_number(x: float) -> float | int:
-    """A count as written: 3, not 3.0."""
-    return int(x) if float(x).is_integer() else x
-
-
-def _group_dict(g: Group) -> dict[str, Any]:
-    d: dict[str, Any] = {"sign": g.sign}
-    if g.init is not None:
-        d["init"] = g.init
-    if g.init_range is not None:
-        d["init_range"] = list(g.init_range)
-    return d | _compact({"doc": g.doc, "rule": g.rule})
-
-
-def _synapse_dict(s: Synapse) -> dict[str, Any]:
-    d: dict[str, Any] = {"from": s.pre, "to": s.post}
-    if s.kind != "chemical":
-        d["kind"] = s.kind
-    if s.map.kind == "first":
-        d["map"] = {"first": s.map.count}
-    elif s.map.kind == "pairs":
-        d["map"] = {"pairs": [list(p) for p in s.map.pairs]}
-    elif s.map.kind == "contacts":
-        d["map"] = {"contacts": [[a, b, plain_number(n)] for a, b, n in s.map.contacts]}
-        if s.map.normalize:
-            d["map"]["normalize"] = True
-    else:
-        d["map"] = s.map.kind
-    if s.group is not None:
-        d["group"] = list(s.groups) if s.gains else s.group
-    if s.weight is not None:
-        d["weight"] = s.weight
-    if s.delay:
-        d["delay"] = s.delay
-    if s.scale != 1.0:
-        d["scale"] = s.scale
-    return d | _compact({"sign": s.sign, "module": s.module, "note": s.note})

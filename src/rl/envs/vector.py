@@ -35,16 +35,13 @@ import numpy as np
 import torch
 
 from ..workers import POLL_S, Worker, WorkerError, answer, collect_failures, process_context, stop
-from .batched import SwimmerBatch
-from .make import make_env
+from .slices import REQUEST, RESET, STEP, Slice, make_slice
 from .spec import EnvSpec
-from .state import env_state, restore_env_state
-from .swim import flatten_observation
 
 __all__ = ["StepResult", "VectorEnv"]
 
-# Header of the shared block: byte 0 holds the command, byte 1 + w is set when worker w failed.
-_RESET, _STEP, _REQUEST = 1, 2, 3  # _REQUEST: answer the request waiting on the worker's pipe
+# Header of the shared block: byte 0 holds the command (`slices`' RESET, STEP or REQUEST), byte 1 + w is set when worker w
+# failed.
 _WHAT = "environment worker"  # as errors name the workers
 
 
@@ -123,146 +120,18 @@ def _views(buffer: memoryview, spec: EnvSpec, n_envs: int, offset: int, rows: sl
     return arrays
 
 
-class _Commands:
-    """What both backends' slices share: a reset or step command runs the same way in a worker or in-process."""
-
-    def reset(self) -> None: ...
-
-    def step(self) -> None: ...
-
-    def run(self, command: int) -> None:
-        """Execute a reset or step command, the same way in a worker or in-process."""
-        if command == _RESET:
-            self.reset()
-        else:
-            self.step()
-
-
-class _Slice(_Commands):
-    """Environments [lo, hi) of a batch on the dm_control backend, reading and writing their rows of the shared arrays."""
-
-    def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
-        self.envs = [make_env(spec, seed) for seed in seeds]
-        self.max_steps = spec.max_steps
-        self.metric_names = spec.metric_names
-        self.arrays = arrays
-        self.steps = [0] * len(self.envs)
-        self.scores = [0.0] * len(self.envs)
-
-    def _begin(self, k: int) -> None:
-        self.arrays["observations"][k] = flatten_observation(self.envs[k].reset(), 0, self.max_steps)
-        self.steps[k], self.scores[k] = 0, 0.0
-
-    def reset(self) -> None:
-        for k in range(len(self.envs)):
-            self._begin(k)
-
-    def step(self) -> None:
-        a = self.arrays
-        for k, env in enumerate(self.envs):
-            time_step = env.step(a["actions"][k])
-            self.steps[k] += 1
-            self.scores[k] += time_step.reward
-            a["next_observations"][k] = flatten_observation(time_step, self.steps[k], self.max_steps)
-            a["rewards"][k] = time_step.reward
-            ended = time_step.last()
-            a["resets"][k], a["terminations"][k] = ended, ended and time_step.discount == 0
-            a["episode_scores"][k] = self.scores[k] if ended else math.nan
-            a["episode_lengths"][k] = self.steps[k] if ended else 0
-            if self.metric_names:  # read from the task only when its episode ends
-                metrics = env.task.episode_metrics(env.physics) if ended else None
-                a["episode_metrics"][k] = [metrics[name] for name in self.metric_names] if metrics else math.nan
-            if ended:
-                self._begin(k)
-            else:
-                a["observations"][k] = a["next_observations"][k]
-
-    def state(self) -> list[dict]:
-        """Each environment's episode in flight (see `rl.envs.state`) with its step count and score so far."""
-        return [{"env": env_state(env), "steps": steps, "score": float(score)}
-                for env, steps, score in zip(self.envs, self.steps, self.scores, strict=True)]
-
-    def load_state(self, states: list[dict]) -> None:
-        for k, (env, state) in enumerate(zip(self.envs, states, strict=True)):
-            restore_env_state(env, state["env"])
-            self.steps[k], self.scores[k] = state["steps"], state["score"]
-
-    def close(self) -> None:
-        for env in self.envs:
-            env.physics.free()  # else dm_control's atexit hooks may print tracebacks
-        self.envs, self.arrays = [], {}
-
-
-class _BatchedSlice(_Commands):
-    """Environments [lo, hi) of a batch on the batched MuJoCo backend: `_Slice`'s bookkeeping, over arrays."""
-
-    def __init__(self, spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]):
-        self.batch = SwimmerBatch(spec, seeds)
-        self.max_steps = spec.max_steps
-        self.arrays = arrays
-        self.scores = np.zeros(len(seeds))
-        self._reported = True  # the episode columns may hold an ended episode (they are written only when one ends)
-
-    def reset(self) -> None:
-        self.batch.reset(range(self.batch.n))
-        self.scores[:] = 0.0
-        self.arrays["observations"][:] = self.batch.observations()
-        self.arrays["terminations"][:] = False  # the swimmer has no terminal states: episodes only time out
-
-    def step(self) -> None:
-        a, batch = self.arrays, self.batch
-        rewards = batch.step(a["actions"])
-        self.scores += rewards
-        observations = batch.observations()
-        a["next_observations"][:] = observations
-        a["rewards"][:] = rewards
-        ended = batch.steps >= self.max_steps
-        a["resets"][:] = ended
-        ending = ended.any()
-        if ending or self._reported:  # one step in a thousand: the others leave "no episode ended" as it was
-            a["episode_scores"][:] = np.where(ended, self.scores, math.nan)
-            a["episode_lengths"][:] = np.where(ended, batch.steps, 0)
-            a["episode_metrics"][:] = np.where(ended[:, None], batch.episode_metrics(), math.nan)
-            self._reported = ending
-        a["observations"][:] = observations
-        if ending:
-            rows = np.flatnonzero(ended)
-            batch.reset(rows)
-            self.scores[rows] = 0.0
-            a["observations"][rows] = batch.observations()[rows]
-
-    def state(self) -> list[dict]:
-        return [{"env": self.batch.state(k), "steps": int(self.batch.steps[k]), "score": float(self.scores[k])}
-                for k in range(self.batch.n)]
-
-    def load_state(self, states: list[dict]) -> None:
-        for k, state in zip(range(self.batch.n), states, strict=True):
-            self.batch.load_state(k, state["env"])
-            self.scores[k] = state["score"]
-        self.arrays["terminations"][:] = False
-        self._reported = True
-
-    def close(self) -> None:
-        self.batch, self.arrays = None, {}
-
-
-def _slice(spec: EnvSpec, seeds: Sequence[int], arrays: dict[str, np.ndarray]) -> _Slice | _BatchedSlice:
-    """The slice stepping `seeds`' environments with the spec's backend."""
-    return (_BatchedSlice if spec.backend == "mujoco" else _Slice)(spec, seeds, arrays)
-
-
 def _worker(conn: Connection, spec: EnvSpec, shm_name: str, n_envs: int, header: int, index: int, lo: int, hi: int,
             seeds: list[int], go: Semaphore, done: Semaphore) -> None:
     """Serve commands for environments [lo, hi) until told to stop.
 
-    Wait on `go`, run the command in the header, post `done`; on `_REQUEST`, answer the request on `conn` (states, at checkpoints)
+    Wait on `go`, run the command in the header, post `done`; on `REQUEST`, answer the request on `conn` (states, at checkpoints)
     instead. A failure sets this worker's byte and posts `done` before `rl.workers` sends its traceback, so that a long one cannot
     block both sides.
     """
     shm, parent = SharedMemory(name=shm_name), mp.parent_process()
     envs = None
     try:  # the slice holds the only views of the block, and drops them in close(), before shm.close()
-        envs = _slice(spec, seeds, _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
+        envs = make_slice(spec, seeds, _views(shm.buf, spec, n_envs, header, slice(lo, hi)))
         done.release()
         while True:
             if not go.acquire(timeout=POLL_S):
@@ -270,7 +139,7 @@ def _worker(conn: Connection, spec: EnvSpec, shm_name: str, n_envs: int, header:
                     break  # the main process died without closing us
                 continue
             command = shm.buf[0]
-            if command != _REQUEST:
+            if command != REQUEST:
                 envs.run(command)
                 done.release()
             elif not answer(conn, envs):
@@ -287,7 +156,7 @@ def _worker(conn: Connection, spec: EnvSpec, shm_name: str, n_envs: int, header:
 
 def _wake(shm: SharedMemory, go: Semaphore) -> None:
     """Have a worker read its pipe: what `Worker` runs after sending it a message."""
-    shm.buf[0] = _REQUEST
+    shm.buf[0] = REQUEST
     go.release()
 
 
@@ -353,11 +222,11 @@ class VectorEnv:
         self._arrays = _views(self._shm.buf, spec, n_envs, header)
         shares = workers + (main_share or workers == 0)
         bounds = np.linspace(0, n_envs, shares + 1).round().astype(int).tolist()
-        self._local: _Slice | _BatchedSlice | None = None
+        self._local: Slice | None = None
         self._local_rows = slice(0, 0)
         if shares > workers:  # the first share is this process's
             self._local_rows = slice(0, bounds[1])
-            self._local = _slice(spec, seeds[self._local_rows], _views(self._shm.buf, spec, n_envs, header, self._local_rows))
+            self._local = make_slice(spec, seeds[self._local_rows], _views(self._shm.buf, spec, n_envs, header, self._local_rows))
             bounds = bounds[1:]
         context = process_context(start_method)
         self._done = context.Semaphore(0)
@@ -490,7 +359,7 @@ class VectorEnv:
         Raises:
             WorkerError: A worker failed; this VectorEnv is closed.
         """
-        self._command(_RESET)
+        self._command(RESET)
         self._started = True
         return self._arrays["observations"].copy()
 
@@ -514,7 +383,7 @@ class VectorEnv:
         if actions.shape != (self.n_envs, self.spec.action_size):
             raise ValueError(f"actions must have shape {(self.n_envs, self.spec.action_size)}, got {actions.shape}")
         np.clip(actions, -1.0, 1.0, out=self._arrays["actions"])
-        self._command(_STEP)
+        self._command(STEP)
         return StepResult(*[self._arrays[name].copy() for name in _RESULTS])
 
     def close(self) -> None:
