@@ -4,7 +4,9 @@
 segment of 16 environments), forward and backward, the whole connectome's layers and gap junctions as CSR
 (`compiler/sparse.py`, what gradient training compiles) against dense masked matrices (what it compiled before),
 best of `--repeats`. `ppo`: PPO's environment steps per second with its defaults (2 cores: environment workers and
-the critic's process), over `--segments` segments after one untimed, on the NCAP swimmer and the whole connectome.
+the critic's process), over `--segments` segments after one untimed, on the NCAP swimmer and the whole connectome, and on
+the whole connectome with the settings PPO suggests for a stateful actor of its size (fewer epochs, a larger step; the
+KL stop then ends most updates early, so the rate depends on how far the policy moves: a figure of this run, not a law).
 
     python bench/bptt.py [--repeats 3] [--segments 2]
 """
@@ -20,10 +22,12 @@ from pathlib import Path
 import torch
 
 from ncap_graph import compile_circuit
+from rl.algos.ppo import LARGE_STATE_EPOCHS, LARGE_STATE_LR
 from rl.trainer import RunConfig, build
 
 ROOT = Path(__file__).resolve().parent.parent
 WHOLE = ROOT / "connectomes" / "celegans_cook2019.yaml"
+RECIPE = {"actor_epochs": LARGE_STATE_EPOCHS, "actor_lr": LARGE_STATE_LR}  # what PPO suggests at this size (docs/whole-worm.md)
 
 
 def unroll_seconds(execution: str, repeats: int, steps: int = 32, batch: int = 128) -> float:
@@ -44,9 +48,9 @@ def unroll_seconds(execution: str, repeats: int, steps: int = 32, batch: int = 1
     return best
 
 
-def ppo_rate(circuit: Path, segments: int) -> float:
-    """PPO's environment steps per second on `circuit` (6 links, its defaults), after one untimed segment."""
-    algo, _ = build(RunConfig(circuit=str(circuit), algo="ppo", env={"links": 6}))
+def ppo_rate(circuit: Path, segments: int, settings: dict | None = None) -> float:
+    """PPO's environment steps per second on `circuit` (6 links, its defaults but `settings`), after one untimed segment."""
+    algo, _ = build(RunConfig(circuit=str(circuit), algo="ppo", env={"links": 6}, algo_config=settings or {}))
     per_segment = algo.steps_per_round
     algo.train(per_segment)
     start, before = time.perf_counter(), algo.env_steps
@@ -66,8 +70,10 @@ def main() -> None:
     out: dict = {"machine": platform.processor() or platform.machine(),
                  "unroll": {"csr_seconds": round(csr, 4), "dense_seconds": round(dense, 4),
                             "speedup": round(dense / csr, 2)},
-                 "ppo": {name: {"steps_per_second": round(ppo_rate(path, args.segments), 1)}
-                         for name, path in (("ncap_swimmer", ROOT / "connectomes" / "swimmer.yaml"), ("whole_cook2019", WHOLE))}}
+                 "ppo": {name: {"steps_per_second": round(ppo_rate(path, args.segments, settings), 1)}
+                         for name, path, settings in (("ncap_swimmer", ROOT / "connectomes" / "swimmer.yaml", None),
+                                                      ("whole_cook2019", WHOLE, None),
+                                                      ("whole_cook2019_recipe", WHOLE, RECIPE))}}
     print(json.dumps(out, indent=1))
 
 

@@ -111,7 +111,8 @@ whole() {  # docs/whole-worm.md, docs/lesions.md: the whole connectome's methods
   local c=connectomes/celegans_cook2019.yaml
   train_once --circuit $c --steps 1.2e7 --epoch-steps 5e5 --seed 0 --out runs/whole
   train_once --circuit $c --algo es --steps 4e6 --epoch-steps 5e5 --seed 0 --out runs/whole-es
-  train_once --circuit $c --algo ppo --steps 4e4 --epoch-steps 2e4 --seed 0 --out runs/whole-ppo
+  train_once --circuit $c --algo ppo --steps 1e6 --epoch-steps 1e5 --saturated-slope 0.1 --set actor_epochs=10 \
+    --set actor_lr=2.4e-3 --seed 0 --out runs/whole-ppo
   ncap-plot runs/whole runs/whole-es runs/whole-ppo --log-x --reference "847.7=untrained (10 episodes)" \
     --reference "922.2=NCAP (4 parameters)" \
     -o docs/whole-worm-curves.png

@@ -2,6 +2,7 @@
 
 import csv
 import dataclasses
+import math
 import re
 
 import numpy as np
@@ -398,3 +399,28 @@ def test_cmaes_takes_a_diagonal_covariance_above_100_parameters_and_a_population
     assert run_cli(train_main, [*args, "--set", "covariance=sparse", "--out", str(tmp_path / "bad")]) == 2
     assert "covariance must be auto, full or diagonal, got 'sparse'" in capsys.readouterr().err
     assert not (tmp_path / "bad").exists()
+
+
+def test_ppo_suggests_fewer_larger_steps_for_a_large_stateful_actor_only():
+    def built(circuit, **settings):
+        config = RunConfig(circuit=str(ROOT / "connectomes" / circuit), algo="ppo", env=TINY,
+                           algo_config={"workers": 0, "critic_process": False, "n_envs": 2, "segment": 64, **settings})
+        return build(config)[0]
+
+    def announced(circuit, **settings):
+        algo = built(circuit, **settings)
+        algo.close()
+        return algo.announcement
+
+    whole = announced("celegans_cook2019.yaml")
+    assert re.match(r"each of up to 80 epochs a segment backpropagates through 2\d\d leaky neurons over 10 substeps", whole)
+    assert whole.endswith("--set actor_epochs=10 --set actor_lr=0.0024 (docs/whole-worm.md)")
+    suggested = built("celegans_cook2019.yaml", actor_epochs=10, actor_lr=2.4e-3)
+    assert suggested.announcement is None  # a choice made: nothing to suggest
+    before = suggested.actor.mean.circuit.theta.detach().clone()
+    metrics = suggested.train(suggested.steps_per_round)  # one segment: BPTT through the whole connectome's CSR layers
+    suggested.close()
+    assert "sparse" in suggested.actor.mean.circuit.execution and math.isfinite(metrics["ppo/policy_loss"])
+    assert not torch.equal(suggested.actor.mean.circuit.theta.detach(), before)
+    assert announced("swimmer_cpg.yaml") is None  # stateful, but small: tonic's epochs as documented
+    assert announced("swimmer.yaml") is None  # memoryless

@@ -32,6 +32,9 @@ from .settings import SettingError, check_settings
 
 __all__ = ["PPO", "PPOConfig", "Segment", "gae"]
 
+# Above this many leaky neurons an actor's update is slow at tonic's 80 epochs: the whole-worm recipe's settings instead
+LARGE_STATE, LARGE_STATE_EPOCHS, LARGE_STATE_LR = 100, 10, 2.4e-3
+
 
 @dataclass
 class PPOConfig:
@@ -225,6 +228,7 @@ class PPO:
                 raise ValueError(f"bptt ({config.bptt}) must divide the steps per environment in a segment "
                                  f"({self.steps_per_env} = segment / n_envs)")
             self.rollout_state = actor.mean.circuit.initial_state(config.n_envs).to(self.device)
+        self.announcement = self._announcement()
         workers, main_share = config.workers, False
         if workers is None and remote:  # the critic's process shares a core with a worker; this process steps too
             workers, main_share = max(0, (os.cpu_count() or 1) - 1), True
@@ -237,6 +241,17 @@ class PPO:
             raise
         self.observations = self.env.reset()
         self.env_steps = 0
+
+    def _announcement(self) -> str | None:
+        """What ncap-train says where tonic's epochs make a large stateful actor slow to learn (docs/whole-worm.md)."""
+        if not self.recurrent or self.config.actor_epochs != PPOConfig.actor_epochs:
+            return None
+        layout = self.actor.mean.circuit.step_layout
+        if layout.units <= LARGE_STATE:
+            return None
+        return (f"each of up to {self.config.actor_epochs} epochs a segment backpropagates through {layout.units} leaky neurons "
+                f"over {layout.substeps} substeps a step; at this size fewer, larger steps run ~7x faster and learn as well: "
+                f"--set actor_epochs={LARGE_STATE_EPOCHS} --set actor_lr={LARGE_STATE_LR:g} (docs/whole-worm.md)")
 
     def train(self, steps: int) -> dict[str, float]:
         """Collect and learn from whole segments until at least `steps` more environment steps are taken.
