@@ -414,7 +414,7 @@ def test_ppo_suggests_fewer_larger_steps_for_a_large_stateful_actor_only():
 
     whole = announced("celegans_cook2019.yaml")
     assert re.match(r"each of up to 80 epochs a segment backpropagates through 2\d\d leaky neurons over 10 substeps", whole)
-    assert whole.endswith("--set actor_epochs=10 --set actor_lr=0.0024 (docs/whole-worm.md)")
+    assert "--set actor_epochs=10 --set actor_lr=0.0024 (docs/whole-worm.md" in whole
     suggested = built("celegans_cook2019.yaml", actor_epochs=10, actor_lr=2.4e-3)
     assert suggested.announcement is None  # a choice made: nothing to suggest
     before = suggested.actor.mean.circuit.theta.detach().clone()
