@@ -146,9 +146,10 @@ class _Product(torch.autograd.Function):
         return grad_values, grad_x, None
 
 
-def _product(csr: Tensor, x: Tensor) -> Tensor:
-    """`csr @ x` into a fresh buffer that is not read first (`@` would fill it with zeros, then copy)."""
-    return x.new_empty(csr.shape[0], x.shape[1]).addmm_(csr, x, beta=0)
+def _product(csr: Tensor, x: Tensor, out: Tensor | None = None) -> Tensor:
+    """`csr @ x` into `out` or a fresh buffer, neither read first (beta 0: `@` would fill zeros, then copy)."""
+    target = x.new_empty(csr.shape[0], x.shape[1]) if out is None else out
+    return target.addmm_(csr, x, beta=0)
 
 
 class SparseWeight:
@@ -206,8 +207,7 @@ class SparseWeight:
         """
         if self._tracked(x):
             return _Product.apply(self.values, x, self)
-        target = x.new_empty(self.pattern.shape[0], x.shape[1]) if out is None else out
-        return target.addmm_(self.csr, x, beta=0)  # beta 0: the buffer is not read (`@` would fill zeros, then copy)
+        return _product(self.csr, x, out)
 
     def addmm(self, bias: Tensor, x: Tensor, out: Tensor | None = None, inplace: bool = False) -> Tensor:
         """`bias + matrix @ x`: into `out`, or into `bias` itself with `inplace`, where no gradient is tracked.

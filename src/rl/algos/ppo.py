@@ -252,7 +252,7 @@ class PPO:
         return (f"each of up to {self.config.actor_epochs} epochs a segment backpropagates through {layout.units} leaky neurons "
                 f"over {layout.substeps} substeps a step; at this size fewer, larger steps run ~7x faster: "
                 f"--set actor_epochs={LARGE_STATE_EPOCHS} --set actor_lr={LARGE_STATE_LR:g} (docs/whole-worm.md: "
-                "the whole connectome past 900 within 4e5 steps, less steady beyond)")
+                "the whole connectome's training-time tests past 900 within 4e5 steps, less steady beyond)")
 
     def train(self, steps: int) -> dict[str, float]:
         """Collect and learn from whole segments until at least `steps` more environment steps are taken.
